@@ -1,0 +1,6 @@
+# activities: the construction model (scenario YAML -> validated value types,
+# schedule, fleets, workers) and the runner that couples engine and planning.
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+sitesim_add_module(activities SOURCES ${SITESIM_ACTIVITIES_SOURCES}
+  PUBLIC_DEPS sitesim::engine sitesim::planning
+  PRIVATE_DEPS sitesim_dep::yaml Boost::boost Boost::graph Threads::Threads)

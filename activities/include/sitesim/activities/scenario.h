@@ -1,0 +1,222 @@
+#pragma once
+/// The scenario format v1 as plain, validated value types (see
+/// docs/scenario-format.md). A Scenario that comes out of the loader satisfies
+/// every rule of the format's validation list; later stages never re-check.
+/// Lengths are in the scenario's length unit, times in seconds.
+
+#include "sitesim/planning/geometry.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sitesim::activities {
+
+using planning::Polygon;
+using planning::Vec2;
+
+/// Where a value came from in its YAML file: 1-based line and column (0 = unknown).
+struct SourceMark {
+  int line = 0;
+  int column = 0;
+};
+
+/// A probability distribution of a duration (seconds) or other positive quantity.
+/// Parameters by kind: fixed {a = value}; exponential {a = mean};
+/// uniform {a = min, b = max}; triangular and pert {a = min, b = mode, c = max};
+/// normal {a = mean, b = sd} (truncated at 0); lognormal {a = mean, b = sd} of the
+/// variable itself (not of its logarithm).
+struct Distribution {
+  enum class Kind { fixed, exponential, uniform, triangular, normal, lognormal, pert };
+  Kind kind = Kind::fixed;
+  double a = 0.0;
+  double b = 0.0;
+  double c = 0.0;
+  /// The distribution's mean (for normal: of the untruncated distribution).
+  double mean() const;
+  static Distribution fixed(double value) { return {Kind::fixed, value, 0.0, 0.0}; }
+};
+
+/// A named place of the site.
+struct NamedPoint {
+  std::string name;
+  Vec2 xy;
+};
+
+/// A static obstacle (building, storage, fence, pit).
+struct Obstacle {
+  std::string id;
+  Polygon polygon;               ///< simple polygon inside the site boundary
+  bool initially_present = true; ///< `initially: absent` makes it false
+  SourceMark mark;
+};
+
+struct Site {
+  Polygon boundary;                ///< simple polygon, either orientation
+  std::vector<NamedPoint> points;  ///< in file order
+  std::vector<Obstacle> obstacles; ///< in file order; ids unique
+  /// The named point, or nullptr.
+  const NamedPoint* point(const std::string& name) const;
+  /// Index of the obstacle with this id, or -1.
+  int obstacle_index(const std::string& id) const;
+};
+
+/// How a scripted body repeats its route.
+enum class Pattern { once, loop, back_and_forth };
+
+/// An individually scripted moving body (the paper's dump truck).
+struct Equipment {
+  std::string id;
+  double radius = 0.0;          ///< disk footprint, > 0
+  double speed = 0.0;           ///< length units per second, > 0
+  std::vector<Vec2> route;      ///< >= 2 points, in free space
+  Pattern pattern = Pattern::once;
+  double start = 0.0;           ///< s; stands at route[0] before
+  std::optional<double> until;  ///< s, > start; stands where it is after
+  double dwell = 0.0;           ///< s stopped at every waypoint, >= 0
+  SourceMark mark;
+};
+
+/// A capacity-limited server used by fleet cycles (a loader).
+struct Resource {
+  std::string id;
+  std::int64_t capacity = 1;  ///< > 0
+};
+
+/// One step of a fleet unit's work cycle.
+struct CycleStep {
+  enum class Kind { use, travel, delay };
+  Kind kind = Kind::delay;
+  std::string resource;      ///< use: the resource's id
+  Distribution duration;     ///< use, delay
+  std::vector<Vec2> route;   ///< travel: >= 2 points
+  std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
+};
+
+/// `count` identical units driven by the discrete-event model.
+struct Fleet {
+  std::string id;
+  std::int64_t count = 1;  ///< > 0
+  double radius = 0.0;     ///< > 0
+  double speed = 0.0;      ///< > 0
+  Vec2 start_at{0.0, 0.0};
+  std::vector<CycleStep> cycle;  ///< non-empty
+  SourceMark mark;
+};
+
+/// A worker trip: from/to (planned on the roadmap) or a given path (evaluated).
+/// One-off trips depart at `depart`; recurring trips (`every`) depart at
+/// start, start + every, ... while < until (or the end of the run).
+struct Trip {
+  std::optional<Vec2> from;
+  std::optional<Vec2> to;
+  std::string from_name;         ///< as written, "" for [x, y]
+  std::string to_name;
+  std::vector<Vec2> path;        ///< given trajectory; empty for from/to trips
+  double depart = 0.0;
+  std::optional<double> every;   ///< > 0
+  double start = 0.0;
+  std::optional<double> until;   ///< > start
+  SourceMark mark;
+};
+
+struct Worker {
+  std::string id;
+  double radius = 0.0;  ///< > 0
+  double speed = 0.0;   ///< > 0
+  std::vector<Trip> trips;
+  SourceMark mark;
+};
+
+/// A finish-to-start precedence with a lag (s, >= 0).
+struct Precedence {
+  std::string id;
+  double lag = 0.0;
+};
+
+/// Obstacles added to and removed from the layout.
+struct LayoutEffect {
+  std::vector<std::string> add;
+  std::vector<std::string> remove;
+  bool empty() const { return add.empty() && remove.empty(); }
+};
+
+/// A work-driven activity finishes when `fleet` has completed `cycles` cycles.
+struct Work {
+  std::string fleet;
+  std::int64_t cycles = 0;  ///< > 0
+};
+
+/// A trip that exists while its activity runs; `trip.start`/`until` are
+/// offsets from the activity's start.
+struct ActivityTrip {
+  std::string worker;
+  Trip trip;
+};
+
+struct Activity {
+  std::string id;
+  std::vector<Precedence> after;
+  std::optional<Distribution> duration;  ///< exactly one of duration, work
+  std::optional<Work> work;
+  LayoutEffect layout;     ///< applied at the activity's start
+  LayoutEffect on_finish;  ///< applied at its finish
+  std::vector<ActivityTrip> trips;
+  SourceMark mark;
+};
+
+enum class VelocityMode { exact, paper };
+enum class RankKey { conflicts, length, arrival, wait, exposure, clearance };
+
+struct PlanningConfig {
+  double sample_spacing = 2.0;  ///< > 0
+  double margin = 0.5;          ///< >= 0
+  int alternatives = 5;         ///< >= 1
+  VelocityMode velocity = VelocityMode::exact;
+  double safety_buffer = 1.0;   ///< >= 0
+  std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};
+  bool convexify = false;       ///< replace obstacles by their convex hulls (the paper's approximation)
+};
+
+struct RunConfig {
+  std::uint64_t seed = 42;
+  int replications = 1;          ///< >= 1
+  double horizon = 30.0 * 86400; ///< s, > 0
+};
+
+/// One entry of the `expect:` block.
+struct Expectation {
+  enum class Kind { exact, range, approx };
+  std::string metric;  ///< dotted path into summary.json
+  Kind kind = Kind::exact;
+  double value = 0.0;  ///< exact, approx
+  double rel = 0.0;    ///< approx
+  std::optional<double> min;
+  std::optional<double> max;
+  SourceMark mark;
+};
+
+struct Scenario {
+  std::string file;  ///< as given to the loader
+  int version = 1;
+  std::string name;
+  std::string description;
+  std::string length_unit = "m";
+  Site site;
+  std::vector<Equipment> equipment;
+  std::vector<Resource> resources;
+  std::vector<Fleet> fleets;
+  std::vector<Worker> workers;
+  std::vector<Activity> activities;
+  PlanningConfig planning;
+  RunConfig run;
+  std::vector<Expectation> expect;
+
+  const Worker* worker(const std::string& id) const;
+  const Fleet* fleet(const std::string& id) const;
+  const Resource* resource(const std::string& id) const;
+  const Activity* activity(const std::string& id) const;
+};
+
+}  // namespace sitesim::activities

@@ -1,0 +1,149 @@
+#include "cli_util.h"
+
+#include "command.h"
+#include "sitesim/activities/loader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace sitesim::cli {
+namespace fs = std::filesystem;
+
+Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
+           const std::vector<std::string>& flags, const std::map<std::string, std::string>& aliases) {
+  auto is = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    std::string arg = argv[i];
+    if (arg.size() < 2 || arg[0] != '-' || (arg[1] >= '0' && arg[1] <= '9')) {
+      positional_.push_back(arg);
+      continue;
+    }
+    if (auto it = aliases.find(arg); it != aliases.end()) arg = it->second;
+    std::optional<std::string> inline_value;
+    if (auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+      inline_value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+    }
+    const std::string name = arg.rfind("--", 0) == 0 ? arg.substr(2) : arg.substr(1);
+    if (is(flags, name) && !inline_value) {
+      flags_.push_back(name);
+    } else if (is(value_options, name)) {
+      if (inline_value) {
+        values_[name].push_back(*inline_value);
+      } else if (i + 1 < argv.size()) {
+        values_[name].push_back(argv[++i]);
+      } else {
+        throw UsageError("option --" + name + " needs a value");
+      }
+    } else {
+      throw UsageError("unknown option '" + argv[i] + "'");
+    }
+  }
+}
+
+bool Args::flag(const std::string& name) const {
+  return std::find(flags_.begin(), flags_.end(), name) != flags_.end();
+}
+
+std::optional<std::string> Args::value(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end() || it->second.empty()) return std::nullopt;
+  return it->second.back();
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+std::string Args::required(const std::string& name) const {
+  auto v = value(name);
+  if (!v) throw UsageError("missing required option --" + name);
+  return *v;
+}
+
+long long Args::integer(const std::string& name, long long fallback, long long min_value) const {
+  auto v = value(name);
+  if (!v) return fallback;
+  long long out = 0;
+  auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
+  if (ec != std::errc() || ptr != v->data() + v->size()) {
+    throw UsageError("--" + name + " expects an integer (got '" + *v + "')");
+  }
+  if (out < min_value) {
+    throw UsageError("--" + name + " must be at least " + std::to_string(min_value) + " (got " + *v + ")");
+  }
+  return out;
+}
+
+double Args::number(const std::string& name, double fallback) const {
+  auto v = value(name);
+  if (!v) return fallback;
+  double out = 0;
+  auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
+  if (ec != std::errc() || ptr != v->data() + v->size() || !std::isfinite(out)) {
+    throw UsageError("--" + name + " expects a finite number (got '" + *v + "')");
+  }
+  return out;
+}
+
+activities::Scenario load_or_exit(const std::string& path, bool quiet) {
+  activities::LoadResult result = activities::load_scenario_file(path);
+  for (const auto& d : result.diagnostics) {
+    if (d.severity == activities::Diagnostic::Severity::error || !quiet) std::cerr << d.to_string() << "\n";
+  }
+  if (!result.scenario) throw ExitWith{kExitBadInput};
+  return std::move(*result.scenario);
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot rename onto " + path + ": " + ec.message());
+  }
+}
+
+planning::Vec2 parse_point(const activities::Scenario& scenario, const std::string& text,
+                           const std::string& option) {
+  if (const auto* p = scenario.site.point(text)) return p->xy;
+  const auto comma = text.find(',');
+  if (comma != std::string::npos) {
+    double x = 0, y = 0;
+    const char* b = text.data();
+    auto r1 = std::from_chars(b, b + comma, x);
+    auto r2 = std::from_chars(b + comma + 1, b + text.size(), y);
+    if (r1.ec == std::errc() && r1.ptr == b + comma && r2.ec == std::errc() && r2.ptr == b + text.size() &&
+        std::isfinite(x) && std::isfinite(y)) {
+      return {x, y};
+    }
+  }
+  std::string names;
+  for (const auto& p : scenario.site.points) names += (names.empty() ? "" : ", ") + p.name;
+  throw UsageError("--" + option + " expects a point name (" + (names.empty() ? "none defined" : names) +
+                   ") or x,y (got '" + text + "')");
+}
+
+}  // namespace sitesim::cli

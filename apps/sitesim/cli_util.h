@@ -1,0 +1,66 @@
+#pragma once
+// Shared CLI plumbing: argument parsing, scenario loading with diagnostics,
+// atomic output files.
+
+#include "sitesim/activities/scenario.h"
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sitesim::cli {
+
+/// Bad command-line usage; main() prints it with the command's usage line, exit 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A parsed command line: `--name value` options, `--flag` switches, positionals.
+/// Options may repeat (`--set A=1 --set B=2`).
+class Args {
+ public:
+  /// `value_options` take a value (`--json OUT` or `--json=OUT`); `flags` do not.
+  /// Short aliases map `-o` to `--output` etc. Anything else starting with '-' is an error.
+  Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
+       const std::vector<std::string>& flags,
+       const std::map<std::string, std::string>& aliases = {});
+
+  bool flag(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;  ///< last occurrence
+  std::vector<std::string> values(const std::string& name) const;   ///< all occurrences
+  std::string required(const std::string& name) const;              ///< UsageError if absent
+  const std::vector<std::string>& positional() const { return positional_; }
+
+  /// Parse helpers that throw UsageError naming the option on bad values.
+  long long integer(const std::string& name, long long fallback, long long min_value) const;
+  double number(const std::string& name, double fallback) const;
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> flags_;
+  std::vector<std::string> positional_;
+};
+
+/// Loads a scenario; on any error prints every diagnostic to stderr and throws
+/// ExitWith{2}. Warnings are printed unless `quiet`.
+activities::Scenario load_or_exit(const std::string& path, bool quiet = false);
+
+/// Thrown to end a command with an exit code after its message was printed.
+struct ExitWith {
+  int code;
+};
+
+/// Writes `content` to a temporary file beside `path`, then renames it over
+/// `path`, so that an interrupted run never leaves a half-written file.
+/// Creates missing parent directories. Throws std::runtime_error on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+/// Resolves a point given as a name from site.points or as `x,y`.
+/// Throws UsageError naming `option` when it is neither.
+planning::Vec2 parse_point(const activities::Scenario& scenario, const std::string& text,
+                           const std::string& option);
+
+}  // namespace sitesim::cli

@@ -1,0 +1,47 @@
+// sitesim: struck-by hazard simulation for construction sites.
+#include "cli_util.h"
+#include "command.h"
+
+#include <exception>
+#include <iostream>
+
+namespace {
+
+void print_help(std::ostream& out) {
+  out << "sitesim: finds struck-by hazards on construction sites before the work starts.\n\n"
+         "usage: sitesim COMMAND [ARGS...]   (sitesim COMMAND --help for details)\n\ncommands:\n";
+  for (const auto& c : sitesim::cli::commands()) out << "  " << c.usage << "\n      " << c.summary << "\n";
+  out << "\nexit codes: 0 success, 1 a check failed, 2 bad input or usage\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sitesim::cli;
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    print_help(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  if (std::string(argv[1]) == "--version") {
+    std::cout << "sitesim " << SITESIM_VERSION << "\n";
+    return kExitOk;
+  }
+  const std::string name = argv[1];
+  for (const auto& c : commands()) {
+    if (c.name != name) continue;
+    try {
+      return c.run(std::vector<std::string>(argv + 2, argv + argc));
+    } catch (const ExitWith& e) {
+      return e.code;
+    } catch (const UsageError& e) {
+      std::cerr << "sitesim " << name << ": " << e.what() << "\nusage: " << c.usage << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "sitesim " << name << ": error: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  std::cerr << "sitesim: unknown command '" << name << "'\n\n";
+  print_help(std::cerr);
+  return kExitBadInput;
+}

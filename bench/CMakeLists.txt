@@ -1,0 +1,13 @@
+# Google Benchmark programs, one per module area (bench/<area>_bench.cpp).
+function(sitesim_add_bench name)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark)
+  sitesim_set_warnings(${name})
+endfunction()
+sitesim_add_bench(engine_bench sitesim::engine)
+sitesim_add_bench(roadmap_bench sitesim::planning)
+sitesim_add_bench(spacetime_bench sitesim::planning)
+sitesim_add_bench(project_bench sitesim::activities)

@@ -1,0 +1,28 @@
+# Find the Debian-packaged dependencies once and normalise their target names:
+# yaml-cpp exports `yaml-cpp` (0.7) or `yaml-cpp::yaml-cpp` (0.8), FCL `fcl`.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(yaml-cpp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # JSON outputs (apps) and reading shard results
+
+if(NOT TARGET sitesim_dep::yaml)
+  add_library(sitesim_dep_yaml INTERFACE)
+  add_library(sitesim_dep::yaml ALIAS sitesim_dep_yaml)
+  if(TARGET yaml-cpp::yaml-cpp)
+    target_link_libraries(sitesim_dep_yaml INTERFACE yaml-cpp::yaml-cpp)
+  else()
+    target_link_libraries(sitesim_dep_yaml INTERFACE yaml-cpp)
+  endif()
+  add_library(sitesim_dep_fcl INTERFACE)
+  add_library(sitesim_dep::fcl ALIAS sitesim_dep_fcl)
+  target_link_libraries(sitesim_dep_fcl INTERFACE fcl)
+endif()
+
+if(SITESIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(SITESIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,14 @@
+# sitesim_set_warnings(target): the project's warning flags, PRIVATE so that
+# consumers of the libraries do not inherit them.
+function(sitesim_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+    -Wconversion -Wno-sign-conversion -Wnull-dereference -Wimplicit-fallthrough)
+  if(SITESIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(SITESIM_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

@@ -1,0 +1,18 @@
+# One test executable per module (tests/<module>/<unit>_test.cpp).
+include(GoogleTest)
+function(sitesim_add_test_exe name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SITESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SITESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  sitesim_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+foreach(module engine planning activities apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

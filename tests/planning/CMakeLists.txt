@@ -1,0 +1,8 @@
+set(SITESIM_PLANNING_TEST_SOURCES geometry_test.cpp)
+foreach(part roadmap spacetime)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
+  endif()
+endforeach()
+sitesim_add_test_exe(planning_tests SOURCES ${SITESIM_PLANNING_TEST_SOURCES}
+  LIBS sitesim::planning Boost::boost sitesim_dep::fcl)
