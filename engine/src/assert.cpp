@@ -1,0 +1,1 @@
+// sitesim::engine — assert (being written)

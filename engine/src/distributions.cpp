@@ -1,0 +1,1 @@
+// sitesim::engine — distributions (being written)

@@ -1,0 +1,1 @@
+// sitesim::engine — event_queue (being written)

@@ -1,0 +1,1 @@
+// sitesim::engine — level (being written)

@@ -1,0 +1,1 @@
+// sitesim::engine — process (being written)

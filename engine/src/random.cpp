@@ -1,0 +1,1 @@
+// sitesim::engine — random (being written)

@@ -1,0 +1,1 @@
+// sitesim::engine — resource (being written)

@@ -1,0 +1,1 @@
+// sitesim::engine — signal (being written)

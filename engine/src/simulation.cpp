@@ -1,0 +1,1 @@
+// sitesim::engine — simulation (being written)

@@ -1,0 +1,1 @@
+// sitesim::engine — statistics (being written)

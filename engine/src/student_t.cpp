@@ -1,0 +1,1 @@
+// sitesim::engine — student_t (being written)

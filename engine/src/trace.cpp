@@ -1,0 +1,1 @@
+// sitesim::engine — trace (being written)
