@@ -198,6 +198,12 @@ std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
   return std::nullopt;
 }
 
+bool covered_by(const Segment& s, const Polygon& poly) {
+  bg::model::linestring<BPoint> line{{s.a.x(), s.a.y()}, {s.b.x(), s.b.y()}};
+  if (s.a == s.b) return locate(s.a, poly) != Side::outside;
+  return bg::covered_by(line, to_boost(poly));
+}
+
 bool within(const Polygon& inner, const Polygon& outer) {
   return bg::covered_by(to_boost(inner), to_boost(outer));
 }

@@ -60,6 +60,9 @@ double boundary_distance(const Segment& s, const Polygon& poly);
 /// (touching the boundary, or running along it, does not count).
 bool crosses_interior(const Segment& s, const Polygon& poly);
 
+/// True when every point of segment s lies inside or on the polygon.
+bool covered_by(const Segment& s, const Polygon& poly);
+
 /// Why a vertex list is not a simple polygon, or nullopt when it is one:
 /// fewer than 3 distinct vertices, zero area, or a self-intersection
 /// (the message names the offending edges, 0-based).
