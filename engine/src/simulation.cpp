@@ -1,1 +1,127 @@
-// sitesim::engine — simulation (being written)
+#include "sitesim/engine/simulation.h"
+
+#include <cmath>
+#include <utility>
+
+#include "sitesim/engine/assert.h"
+
+namespace sitesim::engine {
+
+Simulation::Simulation() = default;
+
+Simulation::~Simulation() {
+  // Frames first (their locals may hold RAII guards, which check
+  // tearing_down()), in table order so teardown is deterministic; then the
+  // pending callbacks, some of which hold handles of the frames just destroyed
+  // but are never invoked.
+  tearing_down_ = true;
+  for (ProcessRecord& r : processes_) {
+    if (r.handle) std::exchange(r.handle, {}).destroy();
+  }
+  queue_.clear();
+}
+
+EventId Simulation::schedule(double delay, Callback callback, int priority, const char* label) {
+  SITESIM_ENGINE_ASSERT(delay >= 0.0, "delay must be >= 0 and not NaN");
+  return queue_.push(now_ + delay, priority, std::move(callback), label);
+}
+
+EventId Simulation::schedule_at(double time, Callback callback, int priority, const char* label) {
+  SITESIM_ENGINE_ASSERT(time >= now_, "cannot schedule in the past");
+  return queue_.push(time, priority, std::move(callback), label);
+}
+
+void Simulation::execute(const PoppedEvent& event) {
+  now_ = event.time;
+  ++executed_;
+  if (trace_ != nullptr) {
+    trace_->on_event(TraceEvent{event.time, event.priority, event.seq, queue_.label(event.slot)});
+  }
+  // Release the slot even when the callback throws: the error reaches the
+  // caller and the queue stays consistent.
+  struct Release {
+    EventQueue& queue;
+    std::uint32_t slot;
+    ~Release() { queue.release(slot); }
+  } release{queue_, event.slot};
+  queue_.callback(event.slot)();
+  if (failure_) [[unlikely]] {
+    std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
+}
+
+void Simulation::run_until(double t) {
+  SITESIM_ENGINE_ASSERT(!std::isnan(t), "run_until(NaN)");
+  PoppedEvent event;
+  while (queue_.pop_until(t, event)) execute(event);
+  if (std::isfinite(t) && t > now_) now_ = t;
+}
+
+void Simulation::run() {
+  PoppedEvent event;
+  while (queue_.pop_until(std::numeric_limits<double>::infinity(), event)) execute(event);
+}
+
+bool Simulation::step() {
+  PoppedEvent event;
+  if (!queue_.pop_until(std::numeric_limits<double>::infinity(), event)) return false;
+  execute(event);
+  return true;
+}
+
+EventId Simulation::resume_later(ProcessHandle handle, double delay, int priority) {
+  return schedule(delay, [handle] { handle.resume(); }, priority, handle.promise().label());
+}
+
+ProcessId Simulation::start(Process process, std::string name) {
+  ProcessHandle handle = process.release();
+  SITESIM_ENGINE_ASSERT(handle, "start() of an empty Process");
+  std::uint32_t index = 0;
+  if (!free_processes_.empty()) {
+    index = free_processes_.back();
+    free_processes_.pop_back();
+  } else {
+    index = static_cast<std::uint32_t>(processes_.size());
+    processes_.emplace_back();
+  }
+  ProcessRecord& record = processes_[index];
+  record.handle = handle;
+  ProcessPromise& promise = handle.promise();
+  promise.sim = this;
+  promise.name = std::move(name);
+  promise.index = index;
+  ++live_processes_;
+  resume_later(handle, 0.0, kUrgentPriority);
+  return ProcessId{index, record.generation};
+}
+
+bool Simulation::is_alive(ProcessId id) const noexcept {
+  if (!id.valid() || id.index >= processes_.size()) return false;
+  const ProcessRecord& r = processes_[id.index];
+  return r.generation == id.generation && r.handle;
+}
+
+void Simulation::add_joiner(ProcessId id, ProcessHandle handle) {
+  processes_[id.index].joiners.push_back(handle);
+}
+
+void Simulation::finish_process(ProcessHandle handle) noexcept {
+  ProcessRecord& record = processes_[handle.promise().index];
+  if (tearing_down_) return;  // the destructor owns the frame now
+  record.handle = {};
+  ++record.generation;
+  --live_processes_;
+  // Joiners wake in the order they started waiting. Scheduling can only fail
+  // by running out of memory, which terminates (noexcept) as elsewhere.
+  for (ProcessHandle joiner : record.joiners) resume_later(joiner, 0.0, kUrgentPriority);
+  record.joiners.clear();
+  free_processes_.push_back(handle.promise().index);
+  handle.destroy();
+}
+
+void Simulation::fail_process(std::exception_ptr error) noexcept {
+  // Keep the first failure; the loop rethrows it after the current event.
+  if (!failure_) failure_ = std::move(error);
+}
+
+}  // namespace sitesim::engine
