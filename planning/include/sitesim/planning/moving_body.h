@@ -1,0 +1,47 @@
+#pragma once
+/// Moving bodies (equipment) as disks on piecewise-linear trajectories, and the
+/// scripted route motion of the scenario's `equipment` entries (paper IV.A: the
+/// dump truck going back and forth between A and B).
+
+#include "sitesim/planning/trajectory.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sitesim::planning {
+
+/// A disk of radius `radius` (> 0, length units) whose centre follows
+/// `trajectory` (clamped: it stands at its first knot before, at its last after).
+struct MovingBody {
+  std::string id;
+  double radius = 0.0;
+  Trajectory trajectory;
+};
+
+/// How a scripted body repeats its route (the planning module's own enum;
+/// activities maps the scenario's Pattern onto it).
+enum class MotionPattern {
+  once,            ///< route[0] -> ... -> route[n-1], then stands there
+  loop,            ///< ... -> route[n-1] -> route[0] -> ..., forever
+  back_and_forth,  ///< route[0] -> route[n-1] -> route[0] -> ..., forever
+};
+
+/// A scripted motion along a route at constant speed.
+struct RouteMotion {
+  std::vector<Vec2> route;      ///< >= 1 point (a single point: it stands there)
+  double speed = 1.0;           ///< length units per second, > 0
+  MotionPattern pattern = MotionPattern::once;
+  double start = 0.0;           ///< s; stands at route[0] before
+  std::optional<double> until;  ///< s; stands where it is from then on
+  double dwell = 0.0;           ///< s stopped on arrival at every waypoint, >= 0
+};
+
+/// The knots of `motion` covering [min(0, start), horizon] (s): the body stands
+/// at route[0] until `start`, drives each leg at `speed` (zero-length legs are
+/// skipped, without dwell), dwells `dwell` on arrival at each waypoint, and is
+/// cut (with an interpolated knot) at min(until, horizon). Times are
+/// non-decreasing; the result has at least one knot when the route is non-empty.
+Trajectory route_trajectory(const RouteMotion& motion, double horizon);
+
+}  // namespace sitesim::planning

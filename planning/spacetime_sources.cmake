@@ -1,0 +1,7 @@
+# Space-time planning (issue 4): trajectories, moving bodies, forbidden regions,
+# STOP/MOVE velocity plans, trajectory safety and ranking of alternatives.
+list(APPEND SITESIM_PLANNING_SOURCES
+  src/trajectory.cpp
+  src/moving_body.cpp
+  src/region_math.cpp
+  src/forbidden_region.cpp)

@@ -1,0 +1,219 @@
+// Forbidden-region pieces (paper III.B, the ellipse per worker segment x body
+// segment) and the index that skips pairs that cannot interact.
+#include "sitesim/planning/forbidden_region.h"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <numeric>
+#include <tuple>
+
+namespace sitesim::planning {
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBig = 1e15;  // finite stand-in for +-inf inside the R-tree
+
+using Point3 = bg::model::point<double, 3, bg::cs::cartesian>;
+using Box3 = bg::model::box<Point3>;
+using Entry = std::pair<Box3, std::size_t>;
+
+double finite(double x) { return std::clamp(x, -kBig, kBig); }
+
+Box3 box3(const Vec2& a, const Vec2& b, double grow, double t0, double t1) {
+  return Box3(Point3(std::min(a.x(), b.x()) - grow, std::min(a.y(), b.y()) - grow, finite(t0)),
+              Point3(std::max(a.x(), b.x()) + grow, std::max(a.y(), b.y()) + grow, finite(t1)));
+}
+
+/// One motion piece of a body: from (ta, pa) with velocity w until tb.
+struct MotionPiece {
+  double ta, tb;
+  Vec2 pa, w;
+  Vec2 end() const { return std::isinf(tb) || w.isZero() ? pa : Vec2(pa + w * (tb - ta)); }
+};
+
+/// The body's pieces: parked before its first knot, each knot-to-knot piece of
+/// positive duration, parked after its last knot (index = position in list).
+std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
+  std::vector<MotionPiece> out;
+  if (tr.knots.empty()) return out;
+  out.push_back({-kInf, tr.knots.front().t, tr.knots.front().p, Vec2::Zero()});
+  for (std::size_t k = 0; k + 1 < tr.knots.size(); ++k) {
+    const Knot& a = tr.knots[k];
+    const Knot& b = tr.knots[k + 1];
+    const double dt = b.t - a.t;
+    if (dt <= 0.0) continue;
+    const Vec2 w = (b.p - a.p) / dt;
+    out.push_back({a.t, b.t, a.p, w.squaredNorm() < 1e-24 ? Vec2(Vec2::Zero()) : w});
+  }
+  out.push_back({tr.knots.back().t, kInf, tr.knots.back().p, Vec2::Zero()});
+  return out;
+}
+
+std::optional<StBox> bounding_box(const RegionPiece& p) {
+  auto s_hi = piece_max(p, 1.0, 0.0);
+  auto s_lo = piece_max(p, -1.0, 0.0);
+  auto t_hi = piece_max(p, 0.0, 1.0);
+  auto t_lo = piece_max(p, 0.0, -1.0);
+  if (!s_hi || !s_lo || !t_hi || !t_lo) return std::nullopt;
+  StBox b{-*s_lo, *s_hi, -*t_lo, *t_hi};
+  if (b.s_min >= b.s_max || b.t_min >= b.t_max) return std::nullopt;  // touching only
+  return b;
+}
+
+}  // namespace
+
+bool RegionPiece::parked() const { return w.isZero(); }
+
+bool RegionPiece::contains(double s, double t) const {
+  if (s < s0 || s > s1 || t < t0 || t > t1) return false;
+  const Vec2 d = parked() ? Vec2(e + u * s) : Vec2(e + u * s - w * t);
+  return d.squaredNorm() < R * R;
+}
+
+std::optional<Interval> RegionPiece::t_interval(double s) const {
+  if (s < s0 || s > s1) return std::nullopt;
+  return line_interval(s, 0.0, 0.0, 1.0);
+}
+
+std::optional<Interval> RegionPiece::line_interval(double sa, double ta, double ds,
+                                                   double dt) const {
+  // d(lambda) = d0 + lambda g; |d| < R is an open lambda interval (or all/none when g = 0).
+  const Vec2 d0 = parked() ? Vec2(e + u * sa) : Vec2(e + u * sa - w * ta);
+  const Vec2 g = u * ds - w * dt;
+  const double gg = g.squaredNorm();
+  Interval in{-kInf, kInf};
+  if (gg <= 1e-24) {
+    if (d0.squaredNorm() >= R * R) return std::nullopt;
+  } else {
+    const double perp = d0.x() * g.y() - d0.y() * g.x();
+    const double disc = R * R - perp * perp / gg;
+    if (disc <= 0.0) return std::nullopt;
+    const double mid = -g.dot(d0) / gg;
+    const double half = std::sqrt(disc / gg);
+    in = {mid - half, mid + half};
+  }
+  // Clip to the piece's rectangle: s in [s0, s1], t in [t0, t1].
+  auto clip = [&in](double start, double step, double lo, double hi) {
+    if (step == 0.0) {
+      if (start < lo || start > hi) in = {1.0, 0.0};
+      return;
+    }
+    double a = (lo - start) / step, b = (hi - start) / step;
+    if (a > b) std::swap(a, b);
+    in.lo = std::max(in.lo, a);
+    in.hi = std::min(in.hi, b);
+  };
+  clip(sa, ds, s0, s1);
+  clip(ta, dt, t0, t1);
+  if (!(in.lo < in.hi)) return std::nullopt;
+  return in;
+}
+
+std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, const Vec2& pa,
+                                      const Vec2& w, double ta, double tb, double R) {
+  RegionPiece p;
+  p.segment = j;
+  p.s0 = path.cum()[j];
+  p.s1 = path.cum()[j + 1];
+  p.t0 = ta;
+  p.t1 = tb;
+  p.u = path.direction(j);
+  p.w = w;
+  p.R = R;
+  // worker(s) - body(t) = A + u (s - s0) - pa - w (t - ta).
+  p.e = path.points()[j] - p.u * p.s0 - pa;
+  if (!w.isZero()) p.e += w * ta;
+  auto box = bounding_box(p);
+  if (!box) return std::nullopt;
+  p.box = *box;
+  return p;
+}
+
+std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
+                                           const std::vector<MovingBody>& bodies,
+                                           const RegionQuery& q) {
+  std::vector<RegionPiece> out;
+  const std::size_t m = path.segment_count();
+  if (m == 0) return out;
+  std::vector<Entry> entries;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double reach = q.depart + path.cum()[j] / q.worker_speed;
+    entries.emplace_back(box3(path.points()[j], path.points()[j + 1], 0.0, reach, kBig), j);
+  }
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(entries.begin(), entries.end());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const double R = q.worker_radius + bodies[b].radius + q.safety_buffer;
+    const std::vector<MotionPiece> pieces = motion_pieces(bodies[b].trajectory);
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      const MotionPiece& mp = pieces[k];
+      if (mp.ta > q.horizon) continue;
+      std::vector<Entry> hits;
+      tree.query(bgi::intersects(box3(mp.pa, mp.end(), R, mp.ta, mp.tb)), std::back_inserter(hits));
+      for (const Entry& h : hits) {
+        auto piece = make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, R);
+        if (!piece) continue;
+        piece->body = b;
+        piece->piece = k;
+        out.push_back(*piece);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const RegionPiece& x, const RegionPiece& y) {
+    return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+  });
+  return out;
+}
+
+std::vector<RegionComponent> merge_regions(const std::vector<RegionPiece>& pieces) {
+  // Union-find over box overlap, per body; a sweep in s_min order finds the overlaps.
+  std::vector<std::size_t> parent(pieces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::size_t> order(pieces.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(pieces[a].body, pieces[a].box.s_min, a) < std::tie(pieces[b].body, pieces[b].box.s_min, b);
+  });
+  const double tol = 1e-9;
+  for (std::size_t x = 0; x < order.size(); ++x) {
+    const RegionPiece& a = pieces[order[x]];
+    for (std::size_t y = x + 1; y < order.size(); ++y) {
+      const RegionPiece& b = pieces[order[y]];
+      if (b.body != a.body || b.box.s_min > a.box.s_max + tol) break;
+      if (b.box.t_min <= a.box.t_max + tol && a.box.t_min <= b.box.t_max + tol) {
+        parent[find(order[x])] = find(order[y]);
+      }
+    }
+  }
+  std::vector<RegionComponent> comps;
+  std::vector<std::size_t> slot(pieces.size(), pieces.size());
+  for (std::size_t i : order) {
+    const std::size_t r = find(i);
+    if (slot[r] == pieces.size()) {
+      slot[r] = comps.size();
+      comps.push_back({pieces[i].body, pieces[i].box});
+      continue;
+    }
+    StBox& box = comps[slot[r]].box;
+    box.s_min = std::min(box.s_min, pieces[i].box.s_min);
+    box.s_max = std::max(box.s_max, pieces[i].box.s_max);
+    box.t_min = std::min(box.t_min, pieces[i].box.t_min);
+    box.t_max = std::max(box.t_max, pieces[i].box.t_max);
+  }
+  std::sort(comps.begin(), comps.end(), [](const RegionComponent& a, const RegionComponent& b) {
+    return std::tie(a.body, a.box.s_min, a.box.t_min) < std::tie(b.body, b.box.s_min, b.box.t_min);
+  });
+  return comps;
+}
+
+}  // namespace sitesim::planning

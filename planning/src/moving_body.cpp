@@ -1,0 +1,62 @@
+#include "sitesim/planning/moving_body.h"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace sitesim::planning {
+namespace {
+
+/// The waypoint sequence of one cycle after route[0]: for `once` the route
+/// itself, for `loop` closed back to route[0], for back-and-forth there and back.
+std::vector<Vec2> cycle_waypoints(const RouteMotion& m) {
+  std::vector<Vec2> w(m.route.begin() + 1, m.route.end());
+  if (m.pattern == MotionPattern::loop) w.push_back(m.route.front());
+  if (m.pattern == MotionPattern::back_and_forth) {
+    for (std::size_t i = m.route.size() - 1; i-- > 0;) w.push_back(m.route[i]);
+  }
+  return w;
+}
+
+/// Appends knots for one pass over `waypoints`, stopping at `end`; returns false
+/// once the end time is reached.
+bool append_cycle(const std::vector<Vec2>& waypoints, const RouteMotion& m, double end,
+                  std::vector<Knot>& knots) {
+  for (const Vec2& target : waypoints) {
+    const Knot from = knots.back();
+    const double len = (target - from.p).norm();
+    if (len <= 1e-12) continue;  // zero-length leg: no motion, no dwell
+    const double arrive = from.t + len / m.speed;
+    if (arrive >= end) {
+      knots.push_back({end, from.p + (target - from.p) * ((end - from.t) / (arrive - from.t))});
+      return false;
+    }
+    knots.push_back({arrive, target});
+    if (m.dwell > 0.0) {
+      knots.push_back({std::min(arrive + m.dwell, end), target});
+      if (arrive + m.dwell >= end) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Trajectory route_trajectory(const RouteMotion& m, double horizon) {
+  Trajectory out;
+  if (m.route.empty()) return out;
+  const double t0 = std::min(0.0, m.start);
+  const double end = std::max(t0, m.until ? std::min(*m.until, horizon) : horizon);
+  out.knots.push_back({t0, m.route.front()});
+  if (m.start > t0) out.knots.push_back({std::min(m.start, end), m.route.front()});
+  if (m.start >= end || m.speed <= 0.0) return out;
+  const std::vector<Vec2> waypoints = cycle_waypoints(m);
+  for (;;) {
+    const std::size_t before = out.knots.size();
+    if (!append_cycle(waypoints, m, end, out.knots)) break;
+    // `once` ends after one pass; a cycle that added nothing never moves.
+    if (m.pattern == MotionPattern::once || out.knots.size() == before) break;
+  }
+  return out;
+}
+
+}  // namespace sitesim::planning
