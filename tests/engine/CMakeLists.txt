@@ -1,0 +1,12 @@
+sitesim_add_test_exe(engine_tests
+  SOURCES
+    event_queue_test.cpp
+    simulation_test.cpp
+    process_test.cpp
+    resource_test.cpp
+    level_signal_test.cpp
+    queueing_validation_test.cpp
+    random_test.cpp
+    statistics_test.cpp
+    trace_test.cpp
+  LIBS sitesim::engine)
