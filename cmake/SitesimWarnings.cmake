@@ -4,6 +4,12 @@ function(sitesim_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
     -Wconversion -Wno-sign-conversion -Wnull-dereference -Wimplicit-fallthrough)
+  # GCC 12 reports false positives at -O3: -Wmaybe-uninitialized from inlined
+  # Boost.Geometry code (rescale_policy), and -Wrestrict from std::string's
+  # operator+ (GCC bug 105329). The definite -Wuninitialized stays on.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-restrict)
+  endif()
   if(SITESIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

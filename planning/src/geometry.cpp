@@ -170,7 +170,6 @@ std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
       return "has a repeated consecutive point at index " + std::to_string((i + 1) % n);
     }
   }
-  if (std::abs(signed_area(poly)) <= 1e-12) return std::string("has zero area (all points collinear)");
   const std::vector<Segment> es = edges(poly);
   const std::size_t n = es.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -195,6 +194,7 @@ std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
       }
     }
   }
+  if (std::abs(signed_area(poly)) <= 1e-12) return std::string("has zero area (all points collinear)");
   return std::nullopt;
 }
 

@@ -1,0 +1,12 @@
+set(SITESIM_ACTIVITIES_SOURCES
+  src/scenario.cpp
+  src/diagnostics.cpp
+  src/yaml_reader.cpp
+  src/distribution_reader.cpp
+  src/input_guard.cpp
+  src/loader.cpp
+  src/site_reader.cpp
+  src/motion_reader.cpp
+  src/schedule_reader.cpp
+  src/config_reader.cpp
+)

@@ -1,0 +1,146 @@
+// Header keys (sitesim, name, description, units) and the planning, run and
+// expect sections.
+#include "scenario_parser.h"
+
+#include <algorithm>
+
+namespace sitesim::activities::detail {
+namespace {
+const std::vector<std::string> kSummaryRoots{"makespan", "activities", "fleets", "resources", "trips", "conflicts",
+                                             "replications", "seed"};
+}
+
+void ScenarioParser::header(const Field& root) {
+  const Field version = r_.child(root, "sitesim");
+  if (r_.require(version)) {
+    if (auto v = r_.integer(version)) {
+      if (*v != 1) {
+        r_.diags().error(version.node, version.path,
+                         "unsupported format version " + std::to_string(*v) + " (this sitesim reads version 1)");
+      }
+      sc_.version = static_cast<int>(*v);
+    }
+  }
+  if (const Field n = r_.child(root, "name"); n.present()) {
+    if (auto v = r_.string(n)) sc_.name = *v;
+  }
+  if (const Field d = r_.child(root, "description"); d.present()) {
+    if (d.node.IsScalar()) sc_.description = d.node.Scalar();
+    else r_.diags().error(d.node, d.path, "expected text, found " + describe(d.node));
+  }
+  if (const Field u = r_.child(root, "units"); u.present() && r_.expect_map(u, {"length"})) {
+    if (const Field l = r_.child(u, "length"); l.present()) {
+      if (auto v = r_.string(l)) sc_.length_unit = *v;
+    }
+  }
+}
+
+void ScenarioParser::planning(const Field& f) {
+  if (!r_.expect_map(f, {"sample_spacing", "margin", "alternatives", "velocity", "safety_buffer", "rank", "convexify"}))
+    return;
+  PlanningConfig& p = sc_.planning;
+  if (const Field k = r_.child(f, "sample_spacing"); k.present()) {
+    if (auto v = r_.number(k); v && r_.positive(k, *v)) p.sample_spacing = *v;
+  }
+  for (auto [key, dest] : {std::pair{"margin", &p.margin}, std::pair{"safety_buffer", &p.safety_buffer}}) {
+    if (const Field k = r_.child(f, key); k.present()) {
+      if (auto v = r_.number(k); v && r_.non_negative(k, *v)) *dest = *v;
+    }
+  }
+  if (const Field k = r_.child(f, "alternatives"); k.present()) {
+    if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
+      if (*v > 100) r_.diags().error(k.node, k.path, "must be at most 100 (got " + std::to_string(*v) + ")");
+      else p.alternatives = static_cast<int>(*v);
+    }
+  }
+  if (const Field k = r_.child(f, "velocity"); k.present()) {
+    if (auto v = r_.choice(k, {"exact", "paper"})) p.velocity = *v == "exact" ? VelocityMode::exact : VelocityMode::paper;
+  }
+  if (const Field k = r_.child(f, "convexify"); k.present()) {
+    if (auto v = r_.choice(k, {"true", "false"})) p.convexify = *v == "true";
+  }
+  if (const Field k = r_.child(f, "rank"); k.present() && r_.expect_sequence(k, 1)) {
+    p.rank.clear();
+    for (std::size_t i = 0; i < k.node.size(); ++i) {
+      auto v = r_.choice(r_.item(k, i), {"conflicts", "length", "arrival", "wait", "exposure", "clearance"});
+      if (!v) continue;
+      const RankKey key = *v == "conflicts" ? RankKey::conflicts
+                          : *v == "length"  ? RankKey::length
+                          : *v == "arrival" ? RankKey::arrival
+                          : *v == "wait"    ? RankKey::wait
+                          : *v == "exposure" ? RankKey::exposure
+                                             : RankKey::clearance;
+      p.rank.push_back(key);
+    }
+  }
+}
+
+void ScenarioParser::run(const Field& f) {
+  if (!r_.expect_map(f, {"seed", "replications", "horizon"})) return;
+  if (const Field k = r_.child(f, "seed"); k.present()) {
+    if (auto v = r_.integer(k); v && r_.non_negative(k, double(*v))) sc_.run.seed = static_cast<std::uint64_t>(*v);
+  }
+  if (const Field k = r_.child(f, "replications"); k.present()) {
+    if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
+      if (*v > 100000) r_.diags().error(k.node, k.path, "must be at most 100000 (got " + std::to_string(*v) + ")");
+      else sc_.run.replications = static_cast<int>(*v);
+    }
+  }
+  if (const Field k = r_.child(f, "horizon"); k.present()) {
+    if (auto v = r_.duration(k); v && r_.positive(k, *v)) sc_.run.horizon = *v;
+  }
+}
+
+void ScenarioParser::expect(const Field& f) {
+  if (!f.node.IsMap()) {
+    r_.diags().error(f.node, f.path, "expected a map of metric: expectation, found " + describe(f.node));
+    return;
+  }
+  for (const auto& kv : f.node) {
+    const std::string metric = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const Field ef{kv.second, f.path + "." + metric, f.node};
+    const std::string root = metric.substr(0, metric.find('.'));
+    if (std::find(kSummaryRoots.begin(), kSummaryRoots.end(), root) == kSummaryRoots.end()) {
+      std::string msg = "unknown metric '" + metric + "' (a path into summary.json";
+      if (auto hint = closest_match(root, kSummaryRoots); !hint.empty()) msg += "; did you mean '" + hint + "'?";
+      r_.diags().error(kv.first, ef.path, msg + ")");
+      continue;
+    }
+    Expectation e;
+    e.metric = metric;
+    e.mark = mark_of(kv.first);
+    if (ef.node.IsScalar()) {
+      auto v = r_.number(ef);
+      if (!v) continue;
+      e.value = *v;
+    } else if (ef.node.IsMap() && r_.child(ef, "approx").present()) {
+      if (!r_.expect_map(ef, {"approx", "rel"})) continue;
+      auto v = r_.number(r_.child(ef, "approx"));
+      const Field rel = r_.child(ef, "rel");
+      auto rv = rel.present() ? r_.number(rel) : std::optional<double>(1e-9);
+      if (!v || !rv || !r_.non_negative(rel, *rv)) continue;
+      e.kind = Expectation::Kind::approx;
+      e.value = *v;
+      e.rel = *rv;
+    } else if (r_.expect_map(ef, {"min", "max", "approx", "rel"})) {
+      e.kind = Expectation::Kind::range;
+      const Field lo = r_.child(ef, "min"), hi = r_.child(ef, "max");
+      if (!lo.present() && !hi.present()) {
+        r_.diags().error(ef.node, ef.path, "expected a number, {min, max} or {approx, rel}");
+        continue;
+      }
+      if (lo.present()) e.min = r_.number(lo);
+      if (hi.present()) e.max = r_.number(hi);
+      if ((lo.present() && !e.min) || (hi.present() && !e.max)) continue;
+      if (e.min && e.max && *e.min > *e.max) {
+        r_.diags().error(ef.node, ef.path, "min must not exceed max");
+        continue;
+      }
+    } else {
+      continue;
+    }
+    sc_.expect.push_back(e);
+  }
+}
+
+}  // namespace sitesim::activities::detail

@@ -1,0 +1,97 @@
+#include "input_guard.h"
+
+namespace sitesim::activities::detail {
+namespace {
+
+struct Cursor {
+  int line = 1;
+  int column = 1;
+};
+
+// Length of the UTF-8 sequence starting at s[i], or 0 when invalid.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  return n;
+}
+
+bool check_encoding(const std::string& text, Diagnostics& diags) {
+  Cursor at;
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    const std::size_t n = utf8_length(text, i);
+    const bool control = c != '\n' && c != '\r' && c != '\t' && static_cast<unsigned char>(c) < 0x20;
+    if (n == 0 || control) {
+      diags.error_at({at.line, at.column}, "", "the file is not a YAML text file (binary or non-UTF-8 data here)");
+      return false;
+    }
+    if (c == '\n') {
+      ++at.line;
+      at.column = 1;
+    } else {
+      ++at.column;
+    }
+    i += n;
+  }
+  return true;
+}
+
+// Upper bound on the nesting depth: flow brackets outside quotes and comments,
+// plus block nesting (each level is indented further, or is one more compact
+// "- " indicator on the same line).
+bool check_nesting(const std::string& text, Diagnostics& diags) {
+  int flow = 0;
+  Cursor at;
+  bool line_start = true;
+  int indent = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++at.line;
+      at.column = 1;
+      line_start = true;
+      indent = 0;
+      comment = false;
+      continue;
+    }
+    ++at.column;
+    if (comment) continue;
+    if (quote) {
+      if (quote == '"' && c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') ++i;  // escaped character
+      else if (c == quote) quote = 0;
+      continue;
+    }
+    if (line_start && (c == ' ' || (c == '-' && i + 1 < text.size() && text[i + 1] == ' '))) {
+      ++indent;
+    } else {
+      line_start = false;
+    }
+    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) comment = true;
+    else if (c == '"' || c == '\'') quote = (i == 0 || text[i - 1] == ' ' || text[i - 1] == '[' || text[i - 1] == ',' || text[i - 1] == '{' || text[i - 1] == ':') ? c : 0;
+    else if (c == '[' || c == '{') ++flow;
+    else if ((c == ']' || c == '}') && flow > 0) --flow;
+    if (flow + indent / 2 > kMaxNesting) {
+      diags.error_at({at.line, at.column - 1}, "",
+                     "the document is nested more than " + std::to_string(kMaxNesting) + " levels deep");
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool check_scenario_text(const std::string& text, Diagnostics& diags) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    diags.error_at({}, "", "the file is empty (expected a scenario map starting with 'sitesim: 1')");
+    return false;
+  }
+  return check_encoding(text, diags) && check_nesting(text, diags);
+}
+
+}  // namespace sitesim::activities::detail

@@ -1,0 +1,121 @@
+#include "sitesim/activities/loader.h"
+
+#include "input_guard.h"
+#include "scenario_parser.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sitesim::activities {
+namespace {
+
+using detail::Diagnostics;
+using detail::Field;
+
+LoadResult finish(Diagnostics& diags, std::optional<Scenario> scenario) {
+  auto& all = diags.all();
+  std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  });
+  LoadResult out;
+  out.diagnostics = std::move(all);
+  if (!has_errors(out.diagnostics)) out.scenario = std::move(scenario);
+  return out;
+}
+
+std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags) {
+  try {
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.empty() || docs.front().IsNull()) {
+      diags.error_at({}, "", "the file holds no YAML document (expected a scenario map starting with 'sitesim: 1')");
+      return std::nullopt;
+    }
+    if (docs.size() > 1) {
+      diags.error(docs[1], "", "the file holds " + std::to_string(docs.size()) + " YAML documents; a scenario is one");
+      return std::nullopt;
+    }
+    return docs.front();
+  } catch (const YAML::Exception& e) {
+    const SourceMark m = e.mark.is_null() ? SourceMark{} : SourceMark{e.mark.line + 1, e.mark.column + 1};
+    diags.error_at(m, "", "YAML syntax error: " + e.msg);
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+LoadResult load_scenario_text(const std::string& text, const std::string& name) {
+  Diagnostics diags(name);
+  if (text.size() > detail::kMaxScenarioBytes) {
+    diags.error_at({}, "", "the file is too large (" + std::to_string(text.size()) + " bytes; the limit is " +
+                               std::to_string(detail::kMaxScenarioBytes >> 20) + " MiB)");
+    return finish(diags, std::nullopt);
+  }
+  if (!detail::check_scenario_text(text, diags)) return finish(diags, std::nullopt);
+  auto root = parse_yaml(text, diags);
+  if (!root) return finish(diags, std::nullopt);
+  if (!root->IsMap()) {
+    diags.error(*root, "", "expected a scenario map starting with 'sitesim: 1', found " + detail::describe(*root));
+    return finish(diags, std::nullopt);
+  }
+  Scenario sc;
+  sc.file = name;
+  sc.name = std::filesystem::path(name).stem().string();
+  detail::ScenarioParser(diags, sc).parse(*root);
+  return finish(diags, std::move(sc));
+}
+
+LoadResult load_scenario_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    Diagnostics diags(path);
+    diags.error_at({}, "", fs::exists(path, ec) ? "not a regular file" : "no such file");
+    return finish(diags, std::nullopt);
+  }
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > detail::kMaxScenarioBytes) {
+    Diagnostics diags(path);
+    diags.error_at({}, "", "the file is too large (" + std::to_string(size) + " bytes; the limit is " +
+                               std::to_string(detail::kMaxScenarioBytes >> 20) + " MiB)");
+    return finish(diags, std::nullopt);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Diagnostics diags(path);
+    diags.error_at({}, "", "cannot open the file for reading");
+    return finish(diags, std::nullopt);
+  }
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return load_scenario_text(buf.str(), path);
+}
+
+Scenario load_scenario_or_throw(const std::string& path) {
+  LoadResult r = load_scenario_file(path);
+  if (!r.scenario) throw ScenarioError(std::move(r.diagnostics));
+  return std::move(*r.scenario);
+}
+
+namespace detail {
+
+void ScenarioParser::parse(const YAML::Node& root) {
+  const Field top{root, "", root};
+  r_.expect_map(top, {"sitesim", "name", "description", "units", "site", "equipment", "resources", "fleets",
+                      "workers", "activities", "planning", "run", "expect"});
+  header(top);
+  site(r_.child(top, "site"));
+  if (const Field f = r_.child(top, "resources"); f.present()) resources(f);
+  if (const Field f = r_.child(top, "equipment"); f.present()) equipment(f);
+  if (const Field f = r_.child(top, "fleets"); f.present()) fleets(f);
+  if (const Field f = r_.child(top, "workers"); f.present()) workers(f);
+  if (const Field f = r_.child(top, "activities"); f.present()) activities(f);
+  if (const Field f = r_.child(top, "planning"); f.present()) planning(f);
+  if (const Field f = r_.child(top, "run"); f.present()) run(f);
+  if (const Field f = r_.child(top, "expect"); f.present()) expect(f);
+}
+
+}  // namespace detail
+}  // namespace sitesim::activities

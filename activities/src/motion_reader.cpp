@@ -1,0 +1,248 @@
+// equipment (scripted bodies), resources and fleets (DES-driven bodies).
+#include "scenario_parser.h"
+
+#include <algorithm>
+
+namespace sitesim::activities::detail {
+namespace {
+
+std::vector<std::string> initially_present_plus(const Site& site, const std::vector<std::string>& extra) {
+  std::vector<std::string> out = extra;
+  for (const auto& o : site.obstacles)
+    if (o.initially_present) out.push_back(o.id);
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names) {
+  if (!r_.expect_sequence(f, 2)) return std::nullopt;
+  std::vector<Vec2> pts;
+  bool ok = true;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field pf = r_.item(f, i);
+    auto p = r_.point(pf, &sc_.site);
+    if (!p) {
+      ok = false;
+      continue;
+    }
+    pts.push_back(*p);
+    if (names) names->push_back(pf.node.IsScalar() ? pf.node.Scalar() : "");
+  }
+  if (!ok) return std::nullopt;
+  return pts;
+}
+
+void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra) {
+  if (!sc_.site.boundary.empty() && planning::locate(p, sc_.site.boundary) == planning::Side::outside) {
+    r_.diags().error(f.node, f.path, "point lies outside the site boundary");
+    return;
+  }
+  for (const auto& id : initially_present_plus(sc_.site, extra)) {
+    const auto& o = sc_.site.obstacles[static_cast<std::size_t>(sc_.site.obstacle_index(id))];
+    if (planning::locate(p, o.polygon) == planning::Side::inside) {
+      r_.diags().error(f.node, f.path, "point lies inside obstacle '" + o.id + "'");
+      return;
+    }
+  }
+}
+
+void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& route) {
+  // The paper assumes bodies move in free space (section II): a route through
+  // a present obstacle is an error, checked against the initial layout.
+  for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+    const planning::Segment leg{route[i], route[i + 1]};
+    for (const auto& o : sc_.site.obstacles) {
+      if (!o.initially_present) continue;
+      if (planning::crosses_interior(leg, o.polygon)) {
+        r_.diags().error(f.node, f.path,
+                         "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
+      }
+    }
+    if (!sc_.site.boundary.empty() && !planning::covered_by(leg, sc_.site.boundary)) {
+      r_.diags().error(f.node, f.path, "leg " + std::to_string(i) + " of the route leaves the site");
+    }
+  }
+}
+
+void ScenarioParser::equipment(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field e = r_.item(f, i);
+    if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
+    Equipment q;
+    q.mark = mark_of(e.node);
+    bool ok = true;
+    const Field id = r_.child(e, "id");
+    if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
+      if (std::find(ids.begin(), ids.end(), *v) != ids.end()) {
+        r_.diags().error(id.node, id.path, "duplicate equipment id '" + *v + "'");
+        ok = false;
+      }
+      q.id = *v;
+      ids.push_back(*v);
+    } else {
+      ok = false;
+    }
+    for (auto [key, dest] : {std::pair{"radius", &q.radius}, std::pair{"speed", &q.speed}}) {
+      const Field k = r_.child(e, key);
+      auto v = r_.require(k) ? r_.number(k) : std::nullopt;
+      if (v && r_.positive(k, *v)) *dest = *v;
+      else ok = false;
+    }
+    const Field rt = r_.child(e, "route");
+    if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
+      q.route = *pts;
+      for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {});
+      check_route_free(rt, *pts);
+    } else {
+      ok = false;
+    }
+    if (const Field p = r_.child(e, "pattern"); p.present()) {
+      if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
+        q.pattern = *v == "once" ? Pattern::once : *v == "loop" ? Pattern::loop : Pattern::back_and_forth;
+      else ok = false;
+    }
+    if (const Field s = r_.child(e, "start"); s.present()) {
+      if (auto v = r_.duration(s)) q.start = *v;
+      else ok = false;
+    }
+    if (const Field u = r_.child(e, "until"); u.present()) {
+      if (auto v = r_.duration(u)) {
+        if (*v <= q.start) {
+          r_.diags().error(u.node, u.path, "'until' must be after 'start' (" + u.node.Scalar() + " <= start)");
+          ok = false;
+        }
+        q.until = *v;
+      } else {
+        ok = false;
+      }
+    }
+    if (const Field d = r_.child(e, "dwell"); d.present()) {
+      if (auto v = r_.duration(d)) q.dwell = *v;
+      else ok = false;
+    }
+    if (ok) sc_.equipment.push_back(std::move(q));
+  }
+}
+
+void ScenarioParser::resources(const Field& f) {
+  if (!f.node.IsMap()) {
+    r_.diags().error(f.node, f.path, "expected a map of name: {capacity: N}, found " + describe(f.node));
+    return;
+  }
+  for (const auto& kv : f.node) {
+    const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const Field rf{kv.second, f.path + "." + name, f.node};
+    if (!r_.expect_map(rf, {"capacity"})) continue;
+    Resource res{name, 1};
+    if (const Field c = r_.child(rf, "capacity"); c.present()) {
+      auto v = r_.integer(c);
+      if (!v || !r_.positive(c, static_cast<double>(*v))) continue;
+      res.capacity = *v;
+    }
+    sc_.resources.push_back(res);
+  }
+}
+
+std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
+  if (!r_.expect_map(f, {"use", "duration", "travel", "delay"})) return std::nullopt;
+  const Field use = r_.child(f, "use");
+  const Field travel = r_.child(f, "travel");
+  const Field delay = r_.child(f, "delay");
+  const int kinds = int(use.present()) + int(travel.present()) + int(delay.present());
+  if (kinds != 1) {
+    r_.diags().error(f.node, f.path, "a cycle step has exactly one of 'use', 'travel' or 'delay'");
+    return std::nullopt;
+  }
+  CycleStep step;
+  const Field dur = r_.child(f, "duration");
+  if (use.present()) {
+    step.kind = CycleStep::Kind::use;
+    auto name = r_.string(use);
+    std::vector<std::string> ids;
+    for (const auto& res : sc_.resources) ids.push_back(res.id);
+    if (!name || !known(use, *name, ids, "resource")) return std::nullopt;
+    step.resource = *name;
+    auto d = r_.require(dur) ? r_.distribution(dur) : std::nullopt;
+    if (!d) return std::nullopt;
+    step.duration = *d;
+    return step;
+  }
+  if (dur.present()) {
+    r_.diags().error(dur.node, dur.path, "'duration' belongs to a 'use' step");
+    return std::nullopt;
+  }
+  if (delay.present()) {
+    step.kind = CycleStep::Kind::delay;
+    auto d = r_.distribution(delay);
+    if (!d) return std::nullopt;
+    step.duration = *d;
+    return step;
+  }
+  step.kind = CycleStep::Kind::travel;
+  auto pts = route(travel, &step.route_names);
+  if (!pts) return std::nullopt;
+  step.route = *pts;
+  for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(travel, k), (*pts)[k], {});
+  check_route_free(travel, *pts);
+  return step;
+}
+
+void ScenarioParser::fleets(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field e = r_.item(f, i);
+    if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle"})) continue;
+    Fleet fl;
+    fl.mark = mark_of(e.node);
+    bool ok = true;
+    const Field id = r_.child(e, "id");
+    if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
+      if (sc_.fleet(*v)) {
+        r_.diags().error(id.node, id.path, "duplicate fleet id '" + *v + "'");
+        ok = false;
+      }
+      fl.id = *v;
+    } else {
+      ok = false;
+    }
+    const Field count = r_.child(e, "count");
+    if (auto v = r_.require(count) ? r_.integer(count) : std::nullopt) {
+      if (!r_.positive(count, double(*v))) ok = false;
+      else if (*v > 100000) {
+        r_.diags().error(count.node, count.path, "must be at most 100000 (got " + std::to_string(*v) + ")");
+        ok = false;
+      }
+      fl.count = *v;
+    } else {
+      ok = false;
+    }
+    for (auto [key, dest] : {std::pair{"radius", &fl.radius}, std::pair{"speed", &fl.speed}}) {
+      const Field k = r_.child(e, key);
+      auto v = r_.require(k) ? r_.number(k) : std::nullopt;
+      if (v && r_.positive(k, *v)) *dest = *v;
+      else ok = false;
+    }
+    const Field sa = r_.child(e, "start_at");
+    if (auto p = r_.require(sa) ? r_.point(sa, &sc_.site) : std::nullopt) {
+      fl.start_at = *p;
+      check_in_free_space(sa, *p, {});
+    } else {
+      ok = false;
+    }
+    const Field cyc = r_.child(e, "cycle");
+    if (r_.require(cyc) && r_.expect_sequence(cyc, 1)) {
+      for (std::size_t k = 0; k < cyc.node.size(); ++k) {
+        if (auto s = cycle_step(r_.item(cyc, k))) fl.cycle.push_back(*s);
+        else ok = false;
+      }
+    } else {
+      ok = false;
+    }
+    if (ok) sc_.fleets.push_back(std::move(fl));
+  }
+}
+
+}  // namespace sitesim::activities::detail

@@ -1,0 +1,53 @@
+#pragma once
+// The format v1 parser: one method per section, spread over *_reader.cpp files.
+// Sections are read in dependency order (site, resources, equipment, fleets,
+// workers, activities) so that references are checked where they are written.
+
+#include "yaml_reader.h"
+
+namespace sitesim::activities::detail {
+
+class ScenarioParser {
+ public:
+  ScenarioParser(Diagnostics& diags, Scenario& out) : r_(diags), sc_(out) {}
+  /// Parses the document's root map into the scenario.
+  void parse(const YAML::Node& root);
+
+ private:
+  // site_reader.cpp
+  void site(const Field& f);
+  void named_points(const Field& f);
+  void obstacles(const Field& f);
+  std::optional<Obstacle> obstacle(const Field& f);
+  void check_obstacle_overlaps();
+  // motion_reader.cpp
+  void equipment(const Field& f);
+  void resources(const Field& f);
+  void fleets(const Field& f);
+  std::optional<CycleStep> cycle_step(const Field& f);
+  std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
+  void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
+  void check_route_free(const Field& f, const std::vector<Vec2>& route);
+  // schedule_reader.cpp
+  void workers(const Field& f);
+  std::optional<Trip> trip(const Field& f, bool in_activity, const std::vector<std::string>& present);
+  void activities(const Field& f);
+  std::optional<Activity> activity(const Field& f, const std::vector<std::string>& ids);
+  void precedence(const Field& f, const std::vector<std::string>& ids, Activity& a);
+  LayoutEffect layout_effect(const Field& f);
+  void check_cycles(const Field& f);
+  // config_reader.cpp
+  void header(const Field& root);
+  void planning(const Field& f);
+  void run(const Field& f);
+  void expect(const Field& f);
+
+  /// The reference `name` exists among `ids`; records an error with a hint otherwise.
+  bool known(const Field& f, const std::string& name, const std::vector<std::string>& ids, const char* what);
+
+  Reader r_;
+  Scenario& sc_;
+  std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
+};
+
+}  // namespace sitesim::activities::detail

@@ -1,0 +1,288 @@
+// workers, their trips, and the activities of the project schedule.
+#include "scenario_parser.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/depth_first_search.hpp>
+
+#include <algorithm>
+
+namespace sitesim::activities::detail {
+
+std::optional<Trip> ScenarioParser::trip(const Field& f, bool in_activity, const std::vector<std::string>& present) {
+  Trip t;
+  t.mark = mark_of(f.node);
+  bool ok = true;
+  const Field from = r_.child(f, "from"), to = r_.child(f, "to"), path = r_.child(f, "path");
+  if (path.present() && (from.present() || to.present())) {
+    r_.diags().error(f.node, f.path, "a trip has either 'from' and 'to' or a 'path', not both");
+    return std::nullopt;
+  }
+  if (path.present()) {
+    auto pts = route(path);
+    if (!pts) return std::nullopt;
+    t.path = *pts;
+    for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(path, k), (*pts)[k], present);
+    check_route_free(path, *pts);
+  } else if (!from.present() && !to.present()) {
+    r_.diags().error(f.node, f.path, "a trip needs 'from' and 'to', or a 'path'");
+    return std::nullopt;
+  } else {
+    for (auto [field, dest, name] : {std::tuple{&from, &t.from, &t.from_name}, std::tuple{&to, &t.to, &t.to_name}}) {
+      auto p = r_.require(*field) ? r_.point(*field, &sc_.site) : std::nullopt;
+      if (!p) {
+        ok = false;
+        continue;
+      }
+      *dest = *p;
+      *name = field->node.IsScalar() ? field->node.Scalar() : "";
+      check_in_free_space(*field, *p, present);
+    }
+  }
+  const Field depart = r_.child(f, "depart"), every = r_.child(f, "every");
+  const Field start = r_.child(f, "start"), until = r_.child(f, "until");
+  if (every.present()) {
+    if (depart.present()) {
+      r_.diags().error(depart.node, depart.path, "a recurring trip ('every') uses 'start', not 'depart'");
+      ok = false;
+    }
+    auto e = r_.duration(every);
+    if (e && r_.positive(every, *e)) t.every = *e;
+    else ok = false;
+    if (start.present()) {
+      if (auto v = r_.duration(start)) t.start = *v;
+      else ok = false;
+    }
+    if (until.present()) {
+      auto v = r_.duration(until);
+      if (v && *v <= t.start) {
+        r_.diags().error(until.node, until.path, "'until' must be after 'start' (" + until.node.Scalar() + " <= start)");
+        ok = false;
+      }
+      if (v) t.until = *v;
+      else ok = false;
+    }
+  } else {
+    for (const Field* only_recurring : {&start, &until}) {
+      if (only_recurring->present()) {
+        r_.diags().error(only_recurring->node, only_recurring->path, "only a recurring trip (with 'every') has this key");
+        ok = false;
+      }
+    }
+    if (depart.present()) {
+      if (auto v = r_.duration(depart)) t.depart = *v;
+      else ok = false;
+    }
+  }
+  (void)in_activity;
+  if (!ok) return std::nullopt;
+  return t;
+}
+
+void ScenarioParser::workers(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field w = r_.item(f, i);
+    if (!r_.expect_map(w, {"id", "radius", "speed", "trips"})) continue;
+    Worker wk;
+    wk.mark = mark_of(w.node);
+    bool ok = true;
+    const Field id = r_.child(w, "id");
+    if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
+      if (sc_.worker(*v)) {
+        r_.diags().error(id.node, id.path, "duplicate worker id '" + *v + "'");
+        ok = false;
+      }
+      wk.id = *v;
+    } else {
+      ok = false;
+    }
+    for (auto [key, dest] : {std::pair{"radius", &wk.radius}, std::pair{"speed", &wk.speed}}) {
+      const Field k = r_.child(w, key);
+      auto v = r_.require(k) ? r_.number(k) : std::nullopt;
+      if (v && r_.positive(k, *v)) *dest = *v;
+      else ok = false;
+    }
+    if (const Field trips = r_.child(w, "trips"); trips.present() && r_.expect_sequence(trips)) {
+      for (std::size_t k = 0; k < trips.node.size(); ++k) {
+        const Field tf = r_.item(trips, k);
+        if (!r_.expect_map(tf, {"from", "to", "path", "depart", "every", "start", "until"})) {
+          ok = false;
+          continue;
+        }
+        if (auto t = trip(tf, false, {})) wk.trips.push_back(*t);
+        else ok = false;
+      }
+    }
+    if (ok) sc_.workers.push_back(std::move(wk));
+  }
+}
+
+LayoutEffect ScenarioParser::layout_effect(const Field& f) {
+  LayoutEffect out;
+  if (!r_.expect_map(f, {"add", "remove"})) return out;
+  std::vector<std::string> ids;
+  for (const auto& o : sc_.site.obstacles) ids.push_back(o.id);
+  for (auto [key, dest] : {std::pair{"add", &out.add}, std::pair{"remove", &out.remove}}) {
+    const Field list = r_.child(f, key);
+    if (!list.present() || !r_.expect_sequence(list)) continue;
+    for (std::size_t i = 0; i < list.node.size(); ++i) {
+      const Field item = r_.item(list, i);
+      if (auto id = r_.string(item); id && known(item, *id, ids, "obstacle")) dest->push_back(*id);
+    }
+  }
+  return out;
+}
+
+void ScenarioParser::precedence(const Field& f, const std::vector<std::string>& ids, Activity& a) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field p = r_.item(f, i);
+    Precedence pr;
+    Field idf = p;
+    if (p.node.IsMap()) {
+      if (!r_.expect_map(p, {"id", "lag"})) continue;
+      idf = r_.child(p, "id");
+      if (!r_.require(idf)) continue;
+      if (const Field lag = r_.child(p, "lag"); lag.present()) {
+        auto v = r_.duration(lag);
+        if (!v) continue;
+        pr.lag = *v;
+      }
+    }
+    auto id = r_.string(idf);
+    if (!id || !known(idf, *id, ids, "activity")) continue;
+    if (*id == a.id) {
+      r_.diags().error(idf.node, idf.path, "activity '" + a.id + "' cannot come after itself");
+      continue;
+    }
+    pr.id = *id;
+    a.after.push_back(pr);
+  }
+}
+
+std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vector<std::string>& ids) {
+  if (!r_.expect_map(f, {"id", "after", "duration", "work", "layout", "on_finish", "trips"})) return std::nullopt;
+  Activity a;
+  a.mark = mark_of(f.node);
+  bool ok = true;
+  const Field id = r_.child(f, "id");
+  if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) a.id = *v;
+  else return std::nullopt;
+  if (const Field after = r_.child(f, "after"); after.present()) precedence(after, ids, a);
+  const Field dur = r_.child(f, "duration"), work = r_.child(f, "work");
+  if (dur.present() == work.present()) {
+    r_.diags().error(f.node, f.path, "an activity needs exactly one of 'duration' or 'work'");
+    ok = false;
+  } else if (dur.present()) {
+    a.duration = r_.distribution(dur);
+    ok = ok && a.duration.has_value();
+  } else if (r_.expect_map(work, {"fleet", "cycles"})) {
+    Work w;
+    const Field fl = r_.child(work, "fleet"), cy = r_.child(work, "cycles");
+    std::vector<std::string> fleet_ids;
+    for (const auto& x : sc_.fleets) fleet_ids.push_back(x.id);
+    auto name = r_.require(fl) ? r_.string(fl) : std::nullopt;
+    auto cycles = r_.require(cy) ? r_.integer(cy) : std::nullopt;
+    if (name && known(fl, *name, fleet_ids, "fleet") && cycles && r_.positive(cy, double(*cycles))) {
+      a.work = Work{*name, *cycles};
+    } else {
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  if (const Field lay = r_.child(f, "layout"); lay.present()) a.layout = layout_effect(lay);
+  if (const Field fin = r_.child(f, "on_finish"); fin.present()) a.on_finish = layout_effect(fin);
+  if (const Field trips = r_.child(f, "trips"); trips.present() && r_.expect_sequence(trips)) {
+    std::vector<std::string> worker_ids;
+    for (const auto& w : sc_.workers) worker_ids.push_back(w.id);
+    for (std::size_t k = 0; k < trips.node.size(); ++k) {
+      const Field tf = r_.item(trips, k);
+      if (!r_.expect_map(tf, {"worker", "from", "to", "path", "depart", "every", "start", "until"})) {
+        ok = false;
+        continue;
+      }
+      const Field wf = r_.child(tf, "worker");
+      auto wname = r_.require(wf) ? r_.string(wf) : std::nullopt;
+      bool wok = wname && known(wf, *wname, worker_ids, "worker");
+      auto t = trip(tf, true, a.layout.add);
+      if (wok && t) a.trips.push_back({*wname, *t});
+      else ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return a;
+}
+
+void ScenarioParser::activities(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field idf = r_.child(r_.item(f, i), "id");
+    if (!idf.node.IsScalar()) continue;
+    const std::string id = idf.node.Scalar();
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) {
+      r_.diags().error(idf.node, idf.path, "duplicate activity id '" + id + "'");
+    }
+    ids.push_back(id);
+  }
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    if (auto a = activity(r_.item(f, i), ids)) {
+      if (!sc_.activity(a->id)) {
+        sc_.activities.push_back(std::move(*a));
+        activity_nodes_.push_back(f.node[i]);
+      }
+    }
+  }
+  check_cycles(f);
+}
+
+namespace {
+// Records the first back edge found by depth-first search: it closes a cycle.
+struct CycleFinder : boost::default_dfs_visitor {
+  std::vector<std::size_t>* parent;
+  std::vector<std::size_t>* cycle;
+  template <class Edge, class Graph>
+  void tree_edge(Edge e, const Graph& g) {
+    (*parent)[boost::target(e, g)] = boost::source(e, g);
+  }
+  template <class Edge, class Graph>
+  void back_edge(Edge e, const Graph& g) {
+    if (!cycle->empty()) return;
+    std::size_t v = boost::source(e, g);
+    const std::size_t top = boost::target(e, g);
+    cycle->push_back(top);
+    for (std::size_t guard = 0; v != top && guard < parent->size(); ++guard) {
+      cycle->push_back(v);
+      v = (*parent)[v];
+    }
+    std::reverse(cycle->begin() + 1, cycle->end());
+  }
+};
+}  // namespace
+
+void ScenarioParser::check_cycles(const Field& f) {
+  // Edge predecessor -> successor; a back edge closes a precedence cycle.
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+  const auto& acts = sc_.activities;
+  Graph g(acts.size());
+  for (std::size_t i = 0; i < acts.size(); ++i) {
+    for (const auto& p : acts[i].after) {
+      for (std::size_t j = 0; j < acts.size(); ++j)
+        if (acts[j].id == p.id) boost::add_edge(j, i, g);
+    }
+  }
+  std::vector<std::size_t> parent(acts.size()), cycle;
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  CycleFinder vis;
+  vis.parent = &parent;
+  vis.cycle = &cycle;
+  boost::depth_first_search(g, boost::visitor(vis));
+  if (cycle.empty()) return;
+  std::string names;
+  for (std::size_t v : cycle) names += acts[v].id + " -> ";
+  names += acts[cycle.front()].id;
+  r_.diags().error_at(acts[cycle.front()].mark, f.path, "precedence cycle (each must finish before the next starts): " + names);
+}
+
+}  // namespace sitesim::activities::detail

@@ -1,0 +1,138 @@
+// site: boundary, named points, obstacles.
+#include "scenario_parser.h"
+
+#include <algorithm>
+
+namespace sitesim::activities::detail {
+
+void ScenarioParser::site(const Field& f) {
+  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "points", "obstacles"})) return;
+  const Field boundary = r_.child(f, "boundary");
+  if (r_.require(boundary)) {
+    if (auto poly = r_.polygon(boundary, nullptr)) sc_.site.boundary = *poly;
+  }
+  if (const Field pts = r_.child(f, "points"); pts.present()) named_points(pts);
+  if (const Field obs = r_.child(f, "obstacles"); obs.present()) obstacles(obs);
+}
+
+void ScenarioParser::named_points(const Field& f) {
+  if (!f.node.IsMap()) {
+    r_.diags().error(f.node, f.path, "expected a map of name: [x, y], found " + describe(f.node));
+    return;
+  }
+  for (const auto& kv : f.node) {
+    const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const Field pf{kv.second, f.path + "." + name, f.node};
+    if (name.empty()) {
+      r_.diags().error(kv.first, f.path, "expected a point name, found " + describe(kv.first));
+      continue;
+    }
+    auto p = r_.point(pf, nullptr);
+    if (!p) continue;
+    if (sc_.site.point(name)) {
+      r_.diags().error(kv.first, pf.path, "duplicate point name '" + name + "'");
+      continue;
+    }
+    if (!sc_.site.boundary.empty() && planning::locate(*p, sc_.site.boundary) == planning::Side::outside) {
+      r_.diags().error(kv.second, pf.path, "point lies outside the site boundary");
+    }
+    sc_.site.points.push_back({name, *p});
+  }
+}
+
+void ScenarioParser::obstacles(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field of = r_.item(f, i);
+    auto o = obstacle(of);
+    if (!o) continue;
+    if (sc_.site.obstacle_index(o->id) >= 0) {
+      r_.diags().error(r_.child(of, "id").node, of.path + ".id", "duplicate obstacle id '" + o->id + "'");
+      continue;
+    }
+    sc_.site.obstacles.push_back(std::move(*o));
+  }
+  check_obstacle_overlaps();
+}
+
+std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
+  if (!r_.expect_map(f, {"id", "polygon", "rect", "initially"})) return std::nullopt;
+  Obstacle o;
+  o.mark = mark_of(f.node);
+  const Field id = r_.child(f, "id");
+  std::optional<std::string> idv = r_.require(id) ? r_.string(id) : std::nullopt;
+  const Field poly = r_.child(f, "polygon");
+  const Field rect = r_.child(f, "rect");
+  std::optional<Polygon> shape;
+  if (poly.present() == rect.present()) {
+    r_.diags().error(f.node, f.path, "needs exactly one of 'polygon' or 'rect'");
+  } else if (poly.present()) {
+    shape = r_.polygon(poly, &sc_.site);
+  } else if (r_.expect_map(rect, {"min", "max"})) {
+    const Field lo = r_.child(rect, "min");
+    const Field hi = r_.child(rect, "max");
+    auto a = r_.require(lo) ? r_.point(lo, &sc_.site) : std::nullopt;
+    auto b = r_.require(hi) ? r_.point(hi, &sc_.site) : std::nullopt;
+    if (a && b) {
+      if (a->x() < b->x() && a->y() < b->y()) {
+        shape = Polygon{*a, {b->x(), a->y()}, *b, {a->x(), b->y()}};
+      } else {
+        r_.diags().error(rect.node, rect.path, "needs min < max in both x and y");
+      }
+    }
+  }
+  if (const Field ini = r_.child(f, "initially"); ini.present()) {
+    if (auto v = r_.choice(ini, {"present", "absent"})) o.initially_present = *v == "present";
+  }
+  if (!idv || !shape) return std::nullopt;
+  o.id = *idv;
+  o.polygon = *shape;
+  if (!sc_.site.boundary.empty() && !planning::within(o.polygon, sc_.site.boundary)) {
+    r_.diags().error(f.node, f.path, "obstacle '" + o.id + "' is not inside the site boundary");
+    return std::nullopt;
+  }
+  return o;
+}
+
+void ScenarioParser::check_obstacle_overlaps() {
+  // Sweep over x-extents so that only obstacles whose boxes overlap are compared.
+  struct Box {
+    double x0, x1, y0, y1;
+    std::size_t index;
+  };
+  std::vector<Box> boxes;
+  for (std::size_t i = 0; i < sc_.site.obstacles.size(); ++i) {
+    Box b{1e300, -1e300, 1e300, -1e300, i};
+    for (const Vec2& p : sc_.site.obstacles[i].polygon) {
+      b.x0 = std::min(b.x0, p.x());
+      b.x1 = std::max(b.x1, p.x());
+      b.y0 = std::min(b.y0, p.y());
+      b.y1 = std::max(b.y1, p.y());
+    }
+    boxes.push_back(b);
+  }
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.x0 < b.x0 || (a.x0 == b.x0 && a.index < b.index); });
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::size_t j = i + 1; j < boxes.size() && boxes[j].x0 < boxes[i].x1; ++j) {
+      if (boxes[j].y0 >= boxes[i].y1 || boxes[i].y0 >= boxes[j].y1) continue;
+      const auto& a = sc_.site.obstacles[std::min(boxes[i].index, boxes[j].index)];
+      const auto& b = sc_.site.obstacles[std::max(boxes[i].index, boxes[j].index)];
+      if (planning::interiors_overlap(a.polygon, b.polygon)) {
+        r_.diags().warning_at(b.mark, "site.obstacles",
+                              "obstacles '" + a.id + "' and '" + b.id + "' overlap; they are merged for planning");
+      }
+    }
+  }
+}
+
+bool ScenarioParser::known(const Field& f, const std::string& name, const std::vector<std::string>& ids,
+                           const char* what) {
+  if (std::find(ids.begin(), ids.end(), name) != ids.end()) return true;
+  std::string msg = std::string("unknown ") + what + " '" + name + "'";
+  if (auto hint = closest_match(name, ids); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
+  else if (ids.empty()) msg += std::string(" (none defined)");
+  r_.diags().error(f.node, f.path, msg);
+  return false;
+}
+
+}  // namespace sitesim::activities::detail

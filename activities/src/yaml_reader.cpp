@@ -1,0 +1,317 @@
+#include "yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace sitesim::activities::detail {
+namespace {
+
+// Magnitudes above this are rejected: no site is a trillion units wide, and
+// such values would overflow the planner's integer quantisation.
+constexpr double kMaxMagnitude = 1e12;
+
+std::string join_choices(std::initializer_list<const char*> choices) {
+  std::string out;
+  for (const char* c : choices) out += std::string(out.empty() ? "" : ", ") + c;
+  return out;
+}
+
+std::string quoted(const std::string& s) {
+  std::string shown = s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  return "'" + shown + "'";
+}
+
+std::optional<double> to_double(const std::string& text) {
+  std::string t = text;
+  if (!t.empty() && t[0] == '+') t.erase(0, 1);
+  double v = 0.0;
+  auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || ptr != t.data() + t.size() || t.empty()) return std::nullopt;
+  return v;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+void Diagnostics::error(const YAML::Node& at, const std::string& path, const std::string& message) {
+  error_at(mark_of(at), path, message);
+}
+void Diagnostics::warning(const YAML::Node& at, const std::string& path, const std::string& message) {
+  warning_at(mark_of(at), path, message);
+}
+void Diagnostics::error_at(SourceMark m, const std::string& path, const std::string& message) {
+  all_.push_back({Diagnostic::Severity::error, file_, m.line, m.column, path, message});
+}
+void Diagnostics::warning_at(SourceMark m, const std::string& path, const std::string& message) {
+  all_.push_back({Diagnostic::Severity::warning, file_, m.line, m.column, path, message});
+}
+bool Diagnostics::has_errors() const { return activities::has_errors(all_); }
+
+SourceMark mark_of(const YAML::Node& node) {
+  if (!node.IsDefined()) return {};
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return {};
+  return {m.line + 1, m.column + 1};  // yaml-cpp marks are 0-based
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "null";
+    case YAML::NodeType::Sequence: return "a list of " + std::to_string(node.size());
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Scalar: return quoted(node.Scalar());
+    default: return "nothing";
+  }
+}
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+// yaml-cpp: looking up a missing key gives an invalid node whose accessors
+// throw, and operator= on a Node assigns through it. Hand out a valid
+// Undefined node instead, rebinding with reset().
+Field Reader::child(const Field& map, const char* key) const {
+  YAML::Node n(YAML::NodeType::Undefined);
+  if (map.node.IsDefined() && map.node.IsMap()) {
+    const YAML::Node& m = map.node;
+    if (const YAML::Node v = m[key]; v.IsDefined()) n.reset(v);
+  }
+  return {n, map.path.empty() ? std::string(key) : map.path + "." + key, map.node};
+}
+
+Field Reader::item(const Field& seq, std::size_t index) const {
+  YAML::Node n(YAML::NodeType::Undefined);
+  if (seq.node.IsDefined() && seq.node.IsSequence() && index < seq.node.size()) {
+    const YAML::Node& s = seq.node;
+    n.reset(s[index]);
+  }
+  return {n, seq.path + "[" + std::to_string(index) + "]", seq.node};
+}
+
+bool Reader::require(const Field& f) {
+  if (f.present()) return true;
+  const auto dot = f.path.find_last_of('.');
+  const std::string key = dot == std::string::npos ? f.path : f.path.substr(dot + 1);
+  d_.error(f.blame(), f.path, "missing required key '" + key + "'");
+  return false;
+}
+
+bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allowed) {
+  if (!f.node.IsDefined() || !f.node.IsMap()) {
+    d_.error(f.blame(), f.path, "expected a map, found " + describe(f.node));
+    return false;
+  }
+  std::vector<std::string> names(allowed.begin(), allowed.end());
+  for (const auto& kv : f.node) {
+    if (!kv.first.IsScalar()) {
+      d_.error(kv.first, f.path, "expected a key name, found " + describe(kv.first));
+      continue;
+    }
+    const std::string key = kv.first.Scalar();
+    if (std::find(names.begin(), names.end(), key) != names.end()) continue;
+    std::string msg = "unknown key '" + key + "'";
+    if (auto hint = closest_match(key, names); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
+    else msg += " (allowed: " + join_choices(allowed) + ")";
+    d_.error(kv.first, f.path.empty() ? key : f.path + "." + key, msg);
+  }
+  return true;
+}
+
+bool Reader::expect_sequence(const Field& f, std::size_t min_size) {
+  if (!f.node.IsDefined() || !f.node.IsSequence()) {
+    d_.error(f.blame(), f.path, "expected a list, found " + describe(f.node));
+    return false;
+  }
+  if (f.node.size() < min_size) {
+    d_.error(f.node, f.path,
+             "expected at least " + std::to_string(min_size) + " entries, found " + std::to_string(f.node.size()));
+    return false;
+  }
+  return true;
+}
+
+std::optional<double> Reader::number(const Field& f) {
+  if (!f.node.IsScalar()) {
+    d_.error(f.blame(), f.path, "expected a number, found " + describe(f.node));
+    return std::nullopt;
+  }
+  const std::string& s = f.node.Scalar();
+  auto v = to_double(s);
+  if (!v) {
+    std::string low = s;
+    std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (low.find("nan") != std::string::npos || low.find("inf") != std::string::npos) {
+      d_.error(f.node, f.path, "expected a finite number, found " + quoted(s));
+    } else if (std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(c) || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+'; })) {
+      d_.error(f.node, f.path, "number out of range: " + quoted(s));
+    } else {
+      d_.error(f.node, f.path, "expected a number, found " + quoted(s));
+    }
+    return std::nullopt;
+  }
+  if (!std::isfinite(*v) || std::abs(*v) > kMaxMagnitude) {
+    d_.error(f.node, f.path, "number out of range (magnitude must not exceed 1e12): " + quoted(s));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<std::int64_t> Reader::integer(const Field& f) {
+  auto v = number(f);
+  if (!v) return std::nullopt;
+  if (std::floor(*v) != *v) {
+    d_.error(f.node, f.path, "expected a whole number, found " + quoted(f.node.Scalar()));
+    return std::nullopt;
+  }
+  return static_cast<std::int64_t>(*v);
+}
+
+std::optional<std::string> Reader::string(const Field& f) {
+  if (!f.node.IsScalar() || f.node.Scalar().empty()) {
+    d_.error(f.blame(), f.path, "expected a non-empty string, found " + describe(f.node));
+    return std::nullopt;
+  }
+  return f.node.Scalar();
+}
+
+std::optional<double> parse_duration(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
+                             text[i] == 'e' || text[i] == 'E' || text[i] == '+' || text[i] == '-')) {
+    ++i;
+  }
+  auto value = to_double(text.substr(0, i));
+  if (!value) return std::nullopt;
+  std::string unit = text.substr(i);
+  unit.erase(0, unit.find_first_not_of(' '));
+  double scale = 0.0;
+  if (unit.empty() || unit == "s") scale = 1.0;
+  else if (unit == "min") scale = 60.0;
+  else if (unit == "h") scale = 3600.0;
+  else if (unit == "d") scale = 86400.0;
+  else return std::nullopt;
+  return *value * scale;
+}
+
+std::optional<double> Reader::duration(const Field& f) {
+  if (!f.node.IsScalar()) {
+    d_.error(f.blame(), f.path, "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
+                                    describe(f.node));
+    return std::nullopt;
+  }
+  const std::string& s = f.node.Scalar();
+  auto v = parse_duration(s);
+  if (!v && s.find_first_not_of("0123456789.eE+-") == std::string::npos) return number(f);  // says why
+  if (!v) {
+    d_.error(f.node, f.path, "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
+                                 quoted(s));
+    return std::nullopt;
+  }
+  if (!std::isfinite(*v) || std::abs(*v) > kMaxMagnitude) {
+    d_.error(f.node, f.path, "duration out of range: " + quoted(s));
+    return std::nullopt;
+  }
+  if (*v < 0.0) {
+    d_.error(f.node, f.path, "duration must not be negative (got " + s + ")");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<Vec2> Reader::point(const Field& f, const Site* site) {
+  if (f.node.IsScalar() && site) {
+    const std::string name = f.node.Scalar();
+    if (const NamedPoint* p = site->point(name)) return p->xy;
+    std::vector<std::string> names;
+    for (const auto& p : site->points) names.push_back(p.name);
+    std::string msg = "unknown point '" + name + "'";
+    if (auto hint = closest_match(name, names); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
+    else msg += names.empty() ? " (site.points is empty)" : " (not in site.points)";
+    d_.error(f.node, f.path, msg);
+    return std::nullopt;
+  }
+  if (!f.node.IsSequence() || f.node.size() != 2) {
+    d_.error(f.blame(), f.path,
+             std::string("expected a point [x, y]") + (site ? " or a name from site.points" : "") + ", found " +
+                 describe(f.node));
+    return std::nullopt;
+  }
+  auto x = number(item(f, 0));
+  auto y = number(item(f, 1));
+  if (!x || !y) return std::nullopt;
+  return Vec2{*x, *y};
+}
+
+std::optional<Polygon> Reader::polygon(const Field& f, const Site* site) {
+  if (!expect_sequence(f, 3)) return std::nullopt;
+  Polygon poly;
+  bool ok = true;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    auto p = point(item(f, i), site);
+    if (p) poly.push_back(*p);
+    else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  if (auto defect = planning::simple_polygon_defect(poly)) {
+    d_.error(f.node, f.path, "expected a simple polygon, but it " + *defect);
+    return std::nullopt;
+  }
+  return poly;
+}
+
+std::optional<std::string> Reader::choice(const Field& f, std::initializer_list<const char*> choices) {
+  auto s = string(f);
+  if (!s) return std::nullopt;
+  for (const char* c : choices)
+    if (*s == c) return s;
+  std::string msg = "expected one of " + join_choices(choices) + ", found " + quoted(*s);
+  if (auto hint = closest_match(*s, std::vector<std::string>(choices.begin(), choices.end())); !hint.empty())
+    msg += " (did you mean '" + hint + "'?)";
+  d_.error(f.node, f.path, msg);
+  return std::nullopt;
+}
+
+bool Reader::positive(const Field& f, double v) {
+  if (v > 0.0) return true;
+  std::ostringstream m;
+  m << "must be positive (got " << v << ")";
+  d_.error(f.node, f.path, m.str());
+  return false;
+}
+
+bool Reader::non_negative(const Field& f, double v) {
+  if (v >= 0.0) return true;
+  std::ostringstream m;
+  m << "must not be negative (got " << v << ")";
+  d_.error(f.node, f.path, m.str());
+  return false;
+}
+
+}  // namespace sitesim::activities::detail

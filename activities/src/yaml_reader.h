@@ -1,0 +1,90 @@
+#pragma once
+// Typed reading of a yaml-cpp node tree with diagnostics: every problem is
+// recorded with file, line, column (1-based) and key path, and reading goes on
+// so that all errors of a file are reported together. Private to activities.
+
+#include "sitesim/activities/diagnostics.h"
+#include "sitesim/activities/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sitesim::activities::detail {
+
+/// Collects diagnostics for one file.
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string file) : file_(std::move(file)) {}
+  void error(const YAML::Node& at, const std::string& path, const std::string& message);
+  void warning(const YAML::Node& at, const std::string& path, const std::string& message);
+  void error_at(SourceMark mark, const std::string& path, const std::string& message);
+  void warning_at(SourceMark mark, const std::string& path, const std::string& message);
+  const std::string& file() const { return file_; }
+  std::vector<Diagnostic>& all() { return all_; }
+  bool has_errors() const;
+
+ private:
+  std::string file_;
+  std::vector<Diagnostic> all_;
+};
+
+/// 1-based mark of a node (0, 0 when the node has none).
+SourceMark mark_of(const YAML::Node& node);
+
+/// A node with its key path and the mark to blame when it is missing.
+struct Field {
+  YAML::Node node;
+  std::string path;
+  YAML::Node parent;  ///< blamed for a missing key
+  bool present() const { return node.IsDefined() && !node.IsNull(); }
+  const YAML::Node& blame() const { return node.IsDefined() ? node : parent; }
+};
+
+/// Short description of what a node is, for "found ..." messages.
+std::string describe(const YAML::Node& node);
+
+/// Reads values from one file, recording diagnostics; a failed read returns nullopt.
+class Reader {
+ public:
+  explicit Reader(Diagnostics& diags) : d_(diags) {}
+  Diagnostics& diags() { return d_; }
+
+  /// A map's child; checks that `map` is a map with only `allowed` keys (did-you-mean for the rest).
+  bool expect_map(const Field& f, std::initializer_list<const char*> allowed);
+  Field child(const Field& map, const char* key) const;
+  Field item(const Field& seq, std::size_t index) const;
+  bool expect_sequence(const Field& f, std::size_t min_size = 0);
+  /// Records "missing required key" against the parent when absent.
+  bool require(const Field& f);
+
+  std::optional<double> number(const Field& f);        ///< finite, |x| <= 1e12
+  std::optional<std::int64_t> integer(const Field& f); ///< whole number
+  std::optional<std::string> string(const Field& f);   ///< non-empty scalar
+  std::optional<double> duration(const Field& f);      ///< seconds, >= 0
+  std::optional<Vec2> point(const Field& f, const Site* site);
+  std::optional<Polygon> polygon(const Field& f, const Site* site);
+  std::optional<Distribution> distribution(const Field& f);
+  /// One of `choices` (did-you-mean otherwise).
+  std::optional<std::string> choice(const Field& f, std::initializer_list<const char*> choices);
+
+  /// Number checks that record an error naming the value.
+  bool positive(const Field& f, double v);
+  bool non_negative(const Field& f, double v);
+
+ private:
+  std::optional<Distribution> distribution_map(const Field& f);
+  Diagnostics& d_;
+};
+
+/// Parses a duration string (`90s`, `15min`, `2h`, `3d`, or a plain number of
+/// seconds); nullopt when malformed.
+std::optional<double> parse_duration(const std::string& text);
+
+/// The closest of `candidates` within a small edit distance, or "".
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace sitesim::activities::detail

@@ -1,0 +1,42 @@
+// sitesim validate FILE...: checks scenarios and prints every diagnostic.
+#include "cli_util.h"
+#include "command.h"
+
+#include "sitesim/activities/loader.h"
+
+#include <iostream>
+
+namespace sitesim::cli {
+namespace {
+
+int run_validate(const std::vector<std::string>& argv) {
+  const Args args(argv, {}, {"quiet"}, {{"-q", "--quiet"}});
+  if (args.positional().empty()) throw UsageError("no scenario file given");
+  int failed = 0;
+  for (const std::string& path : args.positional()) {
+    const activities::LoadResult r = activities::load_scenario_file(path);
+    for (const auto& d : r.diagnostics) std::cerr << d.to_string() << "\n";
+    if (!r.scenario) {
+      ++failed;
+      continue;
+    }
+    if (!args.flag("quiet")) {
+      const auto& s = *r.scenario;
+      std::cout << path << ": ok (" << s.site.obstacles.size() << " obstacles, " << s.equipment.size()
+                << " equipment, " << s.fleets.size() << " fleets, " << s.workers.size() << " workers, "
+                << s.activities.size() << " activities)\n";
+    }
+  }
+  if (failed > 0) {
+    std::cerr << failed << " of " << args.positional().size() << " scenario(s) have errors\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+const CommandRegistrar registrar{{"validate", "sitesim validate FILE... [--quiet]",
+                                  "check scenarios against the format and print every diagnostic (exit 2 on any error)",
+                                  run_validate}};
+
+}  // namespace
+}  // namespace sitesim::cli
