@@ -5,3 +5,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/moving_body.cpp
   src/region_math.cpp
   src/forbidden_region.cpp)
+list(APPEND SITESIM_PLANNING_SOURCES
+  src/safety.cpp
+  src/velocity_exact.cpp
+  src/velocity_plan.cpp)

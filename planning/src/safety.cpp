@@ -1,0 +1,163 @@
+// Closed-form conflict detection per pair of linear pieces (paper Problem 2).
+#include "sitesim/planning/safety.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+namespace sitesim::planning {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Sorted, de-duplicated knot times of both trajectories inside [t0, t1].
+std::vector<double> breakpoints(const Trajectory& a, const Trajectory& b, double t0, double t1) {
+  std::vector<double> ts{t0, t1};
+  for (const Trajectory* tr : {&a, &b}) {
+    auto lo = std::lower_bound(tr->knots.begin(), tr->knots.end(), t0,
+                               [](const Knot& k, double t) { return k.t < t; });
+    for (auto it = lo; it != tr->knots.end() && it->t <= t1; ++it) ts.push_back(it->t);
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  return ts;
+}
+
+/// Positions on a piece [ta, tb]: evaluated just inside the piece so that a
+/// jump at a shared knot time does not leak into the neighbouring piece.
+struct PieceMotion {
+  Vec2 w0, b0, vw, vb;
+};
+
+PieceMotion piece_motion(const Trajectory& w, const Trajectory& b, double ta, double tb) {
+  const double dt = tb - ta;
+  PieceMotion m;
+  m.w0 = w.position(ta);
+  m.b0 = b.position(ta);
+  m.vw = (w.position(tb) - m.w0) / dt;
+  m.vb = (b.position(tb) - m.b0) / dt;
+  return m;
+}
+
+/// Smallest positive root time of |d + v t| = r, or nullopt.
+std::optional<double> first_contact(const Vec2& d, const Vec2& v, double r) {
+  if (d.norm() <= r) return 0.0;
+  const double vv = v.squaredNorm();
+  if (vv <= 0.0 || d.dot(v) >= 0.0) return std::nullopt;
+  const double perp = d.x() * v.y() - d.y() * v.x();
+  const double disc = r * r - perp * perp / vv;
+  if (disc < 0.0) return std::nullopt;
+  return (-d.dot(v) - std::sqrt(disc * vv)) / vv;
+}
+
+/// Passage times at crossings of two timed polylines sampled on [t0, t1].
+std::optional<double> post_encroachment(const Trajectory& w, const Trajectory& b, double t0,
+                                        double t1) {
+  const std::vector<double> ts = breakpoints(w, b, t0, t1);
+  std::optional<double> best;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const Segment sw{w.position(ts[i]), w.position(ts[i + 1])};
+    const Vec2 dw = sw.b - sw.a;
+    if (dw.norm() <= 1e-12) continue;
+    for (std::size_t j = 0; j + 1 < ts.size(); ++j) {
+      const Segment sb{b.position(ts[j]), b.position(ts[j + 1])};
+      const Vec2 db = sb.b - sb.a;
+      const double den = dw.x() * db.y() - dw.y() * db.x();
+      if (std::abs(den) <= 1e-12 * dw.norm() * db.norm() || db.norm() <= 1e-12) continue;
+      const Vec2 r = sb.a - sw.a;
+      const double lw = (r.x() * db.y() - r.y() * db.x()) / den;
+      const double lb = (r.x() * dw.y() - r.y() * dw.x()) / den;
+      if (lw < 0.0 || lw > 1.0 || lb < 0.0 || lb > 1.0) continue;
+      const double tw = ts[i] + lw * (ts[i + 1] - ts[i]);
+      const double tb = ts[j] + lb * (ts[j + 1] - ts[j]);
+      const double pet = std::abs(tb - tw);
+      if (!best || pet < *best) best = pet;
+    }
+  }
+  return best;
+}
+
+/// Conflicts and closest approach of the worker with one body.
+void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
+                   std::size_t index, SafetyReport& out) {
+  BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
+  const double R = (rw + body.radius + buffer) * (1.0 - 1e-9);
+  const std::vector<double> ts =
+      breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+  std::vector<Conflict> found;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const double ta = ts[i], tb = ts[i + 1], T = tb - ta;
+    const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
+    const Vec2 d0 = m.w0 - m.b0, v = m.vw - m.vb;
+    const double vv = v.squaredNorm();
+    const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
+    const double dmin = (d0 + v * tmin).norm();
+    if (dmin < summary.min_separation) {
+      summary.min_separation = dmin;
+      summary.min_time = ta + tmin;
+      summary.at = m.w0 + m.vw * tmin;
+    }
+    if (dmin >= R) continue;
+    // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
+    double lo = 0.0, hi = T;
+    if (vv > 0.0) {
+      const double perp = d0.x() * v.y() - d0.y() * v.x();
+      const double half = std::sqrt(std::max(0.0, R * R - perp * perp / vv) / vv);
+      const double mid = -d0.dot(v) / vv;
+      lo = std::max(0.0, mid - half);
+      hi = std::min(T, mid + half);
+    }
+    if (hi <= lo) continue;
+    const double b = ta + lo, e = ta + hi;
+    if (!found.empty() && b <= found.back().end + 1e-9) {
+      Conflict& c = found.back();
+      c.end = e;
+      if (dmin < c.min_separation) {
+        c.min_separation = dmin, c.min_time = ta + tmin, c.at = m.w0 + m.vw * tmin;
+      }
+      continue;
+    }
+    Conflict c;
+    c.body = index;
+    c.begin = b;
+    c.end = e;
+    c.min_separation = dmin;
+    c.min_time = ta + tmin;
+    c.at = m.w0 + m.vw * tmin;
+    c.ttc = first_contact(d0 + v * lo, v, rw + body.radius);
+    found.push_back(c);
+  }
+  for (Conflict& c : found) {
+    c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
+    summary.exposure += c.end - c.begin;
+  }
+  summary.conflicts = found.size();
+  out.exposure += summary.exposure;
+  out.bodies.push_back(summary);
+  out.conflicts.insert(out.conflicts.end(), found.begin(), found.end());
+}
+
+}  // namespace
+
+SafetyReport evaluate_safety(const Trajectory& worker, double worker_radius,
+                             const std::vector<MovingBody>& bodies, double safety_buffer) {
+  SafetyReport out;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out);
+  }
+  std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
+    return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
+  });
+  return out;
+}
+
+Trajectory naive_trajectory(const WorkerPath& path, double speed, double depart) {
+  Trajectory tr;
+  for (std::size_t i = 0; i < path.points().size(); ++i) {
+    tr.knots.push_back({depart + path.cum()[i] / speed, path.points()[i]});
+  }
+  return tr;
+}
+
+}  // namespace sitesim::planning

@@ -1,0 +1,195 @@
+// Exact earliest-arrival STOP/MOVE planning: reachable arc-length sets per
+// candidate level (docs/spacetime.md, "Exact plans", has the proof that the
+// levels of some optimal plan are the departure level and region tops).
+#include "velocity_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sitesim::planning::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMerge = 1e-9;  // gaps narrower than this (length units) are closed
+
+/// Sorts and merges open blocked intervals; touching ones (a shared clip
+/// boundary between two pieces of one region) merge.
+std::vector<Interval> merged(std::vector<Interval> v) {
+  std::sort(v.begin(), v.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  std::vector<Interval> out;
+  for (const Interval& i : v) {
+    if (!out.empty() && i.lo <= out.back().hi + kMerge) {
+      out.back().hi = std::max(out.back().hi, i.hi);
+    } else {
+      out.push_back(i);
+    }
+  }
+  return out;
+}
+
+/// A piece with its tau = t - s/v range.
+struct Ranged {
+  const RegionPiece* piece;
+  double bot, top;
+};
+
+/// One level's reachable arc lengths: closed components, each reached first
+/// (leftmost) at `lo`, which is where the worker stepped up onto this level.
+using Reach = std::vector<Interval>;
+
+/// Blocked s-intervals of the MOVE line t = c + s / v.
+std::vector<Interval> line_blocks(const std::vector<const Ranged*>& active, double v, double c) {
+  std::vector<Interval> out;
+  for (const Ranged* r : active) {
+    if (r->top <= c || r->bot >= c) continue;
+    if (auto i = r->piece->line_interval(0.0, c, 1.0, 1.0 / v)) out.push_back(*i);
+  }
+  return merged(std::move(out));
+}
+
+/// Blocked s-intervals of the band between levels a < b (the stops a -> b).
+std::vector<Interval> band_blocks(const std::vector<const Ranged*>& active, double v, double a,
+                                  double b) {
+  std::vector<Interval> out;
+  for (const Ranged* r : active) {
+    if (r->top <= a || r->bot >= b) continue;
+    if (auto i = band_projection(*r->piece, v, a, b)) out.push_back(*i);
+  }
+  return merged(std::move(out));
+}
+
+/// Seeds (closed intervals) extended right along the line until its first block.
+Reach extend(const std::vector<Interval>& seeds, const std::vector<Interval>& blocks,
+             double length) {
+  Reach out;
+  std::size_t k = 0;
+  for (const Interval& seed : seeds) {
+    double x = seed.lo;
+    if (!out.empty() && x <= out.back().hi) x = out.back().hi;  // already covered
+    while (k < blocks.size() && blocks[k].hi <= x + kMerge) ++k;
+    if (k < blocks.size() && blocks[k].lo <= x) x = blocks[k].hi;  // rounding: seed on a block
+    if (x > seed.hi) continue;
+    while (k < blocks.size() && blocks[k].hi <= x + kMerge) ++k;
+    const double end = k < blocks.size() ? std::min(blocks[k].lo, length) : length;
+    if (!out.empty() && x <= out.back().hi + kMerge) {
+      out.back().hi = std::max(out.back().hi, end);
+    } else {
+      out.push_back({x, end});
+    }
+  }
+  return out;
+}
+
+/// reach minus the open blocked intervals: the places where the stop is free.
+std::vector<Interval> subtract(const Reach& reach, const std::vector<Interval>& blocks) {
+  std::vector<Interval> out;
+  std::size_t k = 0;
+  for (const Interval& r : reach) {
+    double x = r.lo;
+    while (k < blocks.size() && blocks[k].hi < x) ++k;
+    for (std::size_t i = k; i < blocks.size() && blocks[i].lo < r.hi; ++i) {
+      if (blocks[i].lo >= x) out.push_back({x, blocks[i].lo});
+      x = std::max(x, blocks[i].hi);
+    }
+    if (x <= r.hi) out.push_back({x, r.hi});
+  }
+  return out;
+}
+
+/// Walks back through the levels: each component's `lo` is the stop place.
+LevelPlan backtrack(const std::vector<Reach>& reach, const std::vector<double>& levels,
+                    double length) {
+  LevelPlan plan;
+  double target = length;
+  std::vector<double> stops;
+  for (std::size_t j = reach.size(); j-- > 1;) {
+    for (const Interval& c : reach[j]) {
+      if (target >= c.lo - kMerge && target <= c.hi + kMerge) {
+        target = c.lo;
+        break;
+      }
+    }
+    stops.push_back(target);
+  }
+  std::reverse(stops.begin(), stops.end());
+  plan.levels.assign(levels.begin(), levels.begin() + static_cast<std::ptrdiff_t>(reach.size()));
+  plan.stops = stops;
+  return plan;
+}
+
+}  // namespace
+
+double nudge(double c) { return c + 1e-7 + 1e-10 * std::abs(c); }
+
+std::vector<double> candidate_levels(const std::vector<RegionPiece>& pieces, double v,
+                                     double depart) {
+  std::vector<double> out;
+  for (const RegionPiece& p : pieces) {
+    auto top = piece_max(p, -1.0 / v, 1.0);
+    if (top && std::isfinite(*top) && *top > depart) out.push_back(nudge(*top));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, double length,
+                                      double v, double depart, double horizon) {
+  std::vector<Ranged> ranged;
+  for (const RegionPiece& p : pieces) {
+    auto top = piece_max(p, -1.0 / v, 1.0);
+    auto bot = piece_max(p, 1.0 / v, -1.0);
+    if (top && bot && *top > depart) ranged.push_back({&p, -*bot, *top});
+    if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
+  }
+  std::sort(ranged.begin(), ranged.end(), [](const Ranged& a, const Ranged& b) { return a.bot < b.bot; });
+  std::vector<double> levels{depart};
+  for (double c : candidate_levels(pieces, v, depart)) levels.push_back(c);
+  std::vector<const Ranged*> active;
+  std::size_t next = 0;
+  std::vector<Reach> reach;
+  for (std::size_t j = 0; j < levels.size(); ++j) {
+    const double c = levels[j];
+    if (c + length / v > horizon) return std::nullopt;
+    const double below = j == 0 ? c : levels[j - 1];
+    std::erase_if(active, [below](const Ranged* r) { return r->top <= below; });
+    for (; next < ranged.size() && ranged[next].bot < c; ++next) {
+      if (ranged[next].top > below) active.push_back(&ranged[next]);
+    }
+    const std::vector<Interval> seeds =
+        j == 0 ? std::vector<Interval>{{0.0, 0.0}} : subtract(reach.back(), band_blocks(active, v, below, c));
+    reach.push_back(extend(seeds, line_blocks(active, v, c), length));
+    if (reach.back().empty()) return std::nullopt;  // trapped: every reachable place is swept
+    if (reach.back().back().hi >= length - kMerge) return backtrack(reach, levels, length);
+  }
+  return std::nullopt;  // blocked for good (a body parks on the path)
+}
+
+LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, double v,
+                       double depart) {
+  LevelPlan plan{{depart}, {}};
+  double s = 0.0, t = depart;
+  for (;;) {
+    const StBox* hit = nullptr;
+    double hit_s = kInf;
+    for (const RegionPiece& p : pieces) {
+      const StBox& b = p.box;
+      if (b.s_max <= s || b.t_max <= t) continue;
+      const double s_in = std::max({s, b.s_min, s + v * (b.t_min - t)});
+      if (s_in < b.s_max && s_in < length && t + (s_in - s) / v < b.t_max && s_in < hit_s) {
+        hit = &b;
+        hit_s = s_in;
+      }
+    }
+    if (!hit) return plan;
+    // Algorithm 2 lines 7-11: stop at the box's left side, wait until its upper-left corner.
+    const double stop = std::max(s, hit->s_min);
+    plan.stops.push_back(stop);
+    plan.levels.push_back(hit->t_max - stop / v);
+    s = stop;
+    t = hit->t_max;
+  }
+}
+
+}  // namespace sitesim::planning::detail

@@ -1,0 +1,37 @@
+#pragma once
+// Private to the velocity planners: a plan as its MOVE levels and stop places.
+
+#include "sitesim/planning/forbidden_region.h"
+#include "sitesim/planning/velocity_plan.h"
+
+#include <optional>
+#include <vector>
+
+namespace sitesim::planning::detail {
+
+/// MOVE lines t = level_i + s / v; the worker steps from level i to i+1 at stops[i].
+struct LevelPlan {
+  std::vector<double> levels;
+  std::vector<double> stops;
+};
+
+/// The earliest-arrival STOP/MOVE plan outside every piece (open sets), or
+/// nullopt when none arrives by `horizon` (docs/spacetime.md, "Exact plans").
+std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, double length,
+                                      double v, double depart, double horizon);
+
+/// The paper's Algorithm 2 on the pieces' bounding boxes: walk until the MOVE
+/// line would enter a box, wait at the box's left edge until its top, go on.
+LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, double v,
+                       double depart);
+
+/// Candidate levels: tops (max of t - s/v) of the pieces above `depart`,
+/// nudged up by a rounding margin, sorted and unique.
+std::vector<double> candidate_levels(const std::vector<RegionPiece>& pieces, double v,
+                                     double depart);
+
+/// A level nudged just above c: the MOVE line then clears a region whose top
+/// is c by a margin far above rounding, yet far below any physical time.
+double nudge(double c);
+
+}  // namespace sitesim::planning::detail

@@ -1,0 +1,127 @@
+// plan_velocity: runs the chosen planner, checks the result with the safety
+// evaluator, and falls back to the least-exposure candidate when needed.
+#include "sitesim/planning/velocity_plan.h"
+
+#include "velocity_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sitesim::planning {
+namespace {
+
+void push_move(VelocityPlan& plan, double s0, double s1, double t0, double v) {
+  if (s1 <= s0) return;
+  plan.segments.push_back({PlanAction::move, t0, t0 + (s1 - s0) / v, s0, s1});
+}
+
+void push_stop(VelocityPlan& plan, double s, double t0, double t1) {
+  if (t1 <= t0) return;
+  if (!plan.segments.empty() && plan.segments.back().action == PlanAction::stop) {
+    plan.segments.back().t1 = t1;
+  } else {
+    plan.segments.push_back({PlanAction::stop, t0, t1, s, s});
+  }
+  plan.wait += t1 - t0;
+}
+
+struct Scored {
+  VelocityPlan plan;
+  double exposure;
+};
+
+/// Least-exposure heuristic: the naive walk, "wait at the start until a
+/// candidate level, then walk" for every candidate level, and the paper plan;
+/// the one with the least time in conflict (ties: earlier arrival) wins.
+Scored least_exposure(const WorkerPath& path, const std::vector<MovingBody>& bodies,
+                      const std::vector<RegionPiece>& pieces, double rw, double v, double depart,
+                      double buffer) {
+  std::vector<VelocityPlan> candidates{naive_plan(path, v, depart)};
+  const std::vector<double> levels = detail::candidate_levels(pieces, v, depart);
+  const std::size_t step = levels.size() / 200 + 1;  // bound the work: at most ~200 waits
+  for (std::size_t i = 0; i < levels.size(); i += step) {
+    candidates.push_back(plan_from_levels(path, v, {depart, levels[i]}, {0.0}));
+  }
+  const detail::LevelPlan paper = detail::paper_levels(pieces, path.length(), v, depart);
+  candidates.push_back(plan_from_levels(path, v, paper.levels, paper.stops));
+  Scored best{candidates.front(), std::numeric_limits<double>::infinity()};
+  for (const VelocityPlan& c : candidates) {
+    const double exposure = evaluate_safety(plan_trajectory(path, c), rw, bodies, buffer).exposure;
+    if (exposure < best.exposure - 1e-12 ||
+        (std::abs(exposure - best.exposure) <= 1e-12 && c.arrive < best.plan.arrive)) {
+      best = {c, exposure};
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+VelocityPlan plan_from_levels(const WorkerPath& path, double v, const std::vector<double>& levels,
+                              const std::vector<double>& stops) {
+  VelocityPlan plan;
+  plan.status = PlanStatus::safe;
+  plan.depart = levels.front();
+  double s = 0.0;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const double at = std::clamp(stops[i], s, path.length());
+    push_move(plan, s, at, levels[i] + s / v, v);
+    push_stop(plan, at, levels[i] + at / v, levels[i + 1] + at / v);
+    s = at;
+  }
+  push_move(plan, s, path.length(), levels.back() + s / v, v);
+  plan.arrive = levels.back() + path.length() / v;
+  return plan;
+}
+
+VelocityPlan naive_plan(const WorkerPath& path, double v, double depart) {
+  return plan_from_levels(path, v, {depart}, {});
+}
+
+Trajectory plan_trajectory(const WorkerPath& path, const VelocityPlan& plan) {
+  Trajectory tr;
+  tr.knots.push_back({plan.depart, path.position(0.0)});
+  for (const PlanSegment& seg : plan.segments) {
+    if (seg.action == PlanAction::move) {
+      // A knot at every path vertex passed, so that the motion stays on the path.
+      const double v = (seg.s1 - seg.s0) / (seg.t1 - seg.t0);
+      for (std::size_t i = 0; i < path.cum().size(); ++i) {
+        const double s = path.cum()[i];
+        if (s > seg.s0 && s < seg.s1) tr.knots.push_back({seg.t0 + (s - seg.s0) / v, path.points()[i]});
+      }
+    }
+    tr.knots.push_back({seg.t1, path.position(seg.s1)});
+  }
+  return tr;
+}
+
+VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>& bodies,
+                           double rw, double v, double depart, const PlanOptions& options) {
+  VelocityPlan none;
+  none.depart = none.arrive = depart;
+  if (path.empty()) return none;
+  const RegionQuery query{rw, options.safety_buffer, v, depart, options.horizon};
+  const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, query);
+  std::optional<detail::LevelPlan> levels;
+  if (options.mode == PlanMode::exact) {
+    levels = detail::exact_levels(pieces, path.length(), v, depart, options.horizon);
+  } else {
+    levels = detail::paper_levels(pieces, path.length(), v, depart);
+  }
+  if (levels) {
+    VelocityPlan plan = plan_from_levels(path, v, levels->levels, levels->stops);
+    // The final check: a plan that overlaps a body is never reported safe.
+    const SafetyReport check = evaluate_safety(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
+    if (check.conflicts.empty() && plan.arrive <= options.horizon) return plan;
+    if (options.mode == PlanMode::paper) {  // reproduction: keep the paper's own plan
+      plan.status = PlanStatus::unavoidable;
+      return plan;
+    }
+  }
+  Scored best = least_exposure(path, bodies, pieces, rw, v, depart, options.safety_buffer);
+  best.plan.status = PlanStatus::unavoidable;
+  return best.plan;
+}
+
+}  // namespace sitesim::planning
