@@ -1,6 +1,7 @@
 #include "sitesim/engine/event_queue.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "sitesim/engine/assert.h"
@@ -13,6 +14,17 @@ namespace sitesim::engine {
 // more. Lazy cancellation needs nothing beyond push and pop-min.
 namespace {
 constexpr std::size_t kArity = 4;
+
+// Order-preserving map of a double onto uint64: flip all bits of negatives,
+// set the sign bit of non-negatives (+0.0 and -0.0 are made equal first).
+std::uint64_t time_key(double t) noexcept {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t + 0.0);
+  return (bits >> 63) != 0 ? ~bits : bits | (std::uint64_t{1} << 63);
+}
+
+double key_time(std::uint64_t key) noexcept {
+  return std::bit_cast<double>((key >> 63) != 0 ? key & ~(std::uint64_t{1} << 63) : ~key);
+}
 }  // namespace
 
 EventQueue::EventQueue() = default;
@@ -30,13 +42,16 @@ std::uint32_t EventQueue::allocate_slot() {
 
 EventId EventQueue::push(double time, int priority, Callback callback, const char* label) {
   SITESIM_ENGINE_ASSERT(!std::isnan(time), "event time must not be NaN");
+  SITESIM_ENGINE_ASSERT(priority >= kMinPriority && priority <= kMaxPriority, "priority out of range");
+  SITESIM_ENGINE_ASSERT(next_seq_ <= kSeqMask, "event sequence exhausted");
   const std::uint32_t s = allocate_slot();
   Slot& slot = slot_ref(s);
   slot.callback = std::move(callback);
   slot.label = label;
   slot.seq = next_seq_++;
   heap_.push_back(Entry{});
-  sift_up(heap_.size() - 1, Entry{time, priority, s, slot.seq});
+  const auto biased = static_cast<std::uint64_t>(priority - kMinPriority);
+  sift_up(heap_.size() - 1, Entry{time_key(time), (biased << 48) | slot.seq, s});
   ++live_;
   return EventId{slot.seq, s};
 }
@@ -71,9 +86,7 @@ void EventQueue::sift_down(std::size_t hole, Entry e) noexcept {
     if (first >= n) break;
     const std::size_t last = std::min(first + kArity, n);
     std::size_t best = first;
-    for (std::size_t c = first + 1; c < last; ++c) {
-      if (before(heap_[c], heap_[best])) best = c;
-    }
+    for (std::size_t c = first + 1; c < last; ++c) best = before(heap_[c], heap_[best]) ? c : best;
     if (!before(heap_[best], e)) break;
     heap_[hole] = heap_[best];
     hole = best;
@@ -93,9 +106,10 @@ void EventQueue::drop_stale_front() noexcept {
 
 bool EventQueue::pop_until(double limit, PoppedEvent& out) {
   drop_stale_front();
-  if (heap_.empty() || heap_.front().time > limit) return false;
+  if (heap_.empty() || heap_.front().time_key > time_key(limit)) return false;
   const Entry& e = heap_.front();
-  out = PoppedEvent{e.time, e.priority, e.seq, e.slot};
+  out = PoppedEvent{key_time(e.time_key), static_cast<int>(e.order_key >> 48) + kMinPriority,
+                    seq_of(e), e.slot};
   slot_ref(e.slot).seq = 0;  // no longer cancellable: it is running
   --live_;
   pop_front();
@@ -105,7 +119,7 @@ bool EventQueue::pop_until(double limit, PoppedEvent& out) {
 double EventQueue::next_time() {
   drop_stale_front();
   SITESIM_ENGINE_ASSERT(!heap_.empty(), "next_time() on an empty queue");
-  return heap_.front().time;
+  return key_time(heap_.front().time_key);
 }
 
 const char* EventQueue::label(std::uint32_t slot) const noexcept {
@@ -130,7 +144,7 @@ void EventQueue::compact() {
 void EventQueue::clear() noexcept {
   for (const Entry& e : heap_) {
     Slot& s = slot_ref(e.slot);
-    if (s.seq == e.seq) {
+    if (s.seq == seq_of(e)) {
       s.seq = 0;
       s.callback.reset();
       free_slots_.push_back(e.slot);

@@ -41,7 +41,12 @@ class EventQueue {
   EventQueue(const EventQueue&) = delete;
   EventQueue& operator=(const EventQueue&) = delete;
 
-  /// Inserts an event; `time` must not be NaN. `label` (may be null) must stay
+  /// Lowest and highest accepted priority (16 bits are packed into the key).
+  static constexpr int kMinPriority = -32768;
+  static constexpr int kMaxPriority = 32767;
+
+  /// Inserts an event; `time` must not be NaN; priority in [kMinPriority,
+  /// kMaxPriority]; at most 2^48 - 1 insertions per queue. `label` (may be null) must stay
   /// valid until the event runs or is cancelled; it is only read for tracing.
   EventId push(double time, int priority, Callback callback, const char* label);
 
@@ -73,11 +78,15 @@ class EventQueue {
   void clear() noexcept;
 
  private:
+  // Heap entry with the ordering packed into two integers, so that the
+  // comparison is branch-free (random event times make a branchy
+  // three-level comparison mispredict on almost every sift step):
+  // time_key is the double's bits mapped to an order-preserving unsigned
+  // integer; order_key is (priority + 2^15) << 48 | seq.
   struct Entry {
-    double time;
-    int priority;
+    std::uint64_t time_key;
+    std::uint64_t order_key;
     std::uint32_t slot;
-    std::uint64_t seq;
   };
   struct Slot {
     Callback callback;
@@ -88,15 +97,15 @@ class EventQueue {
   static constexpr std::uint32_t kChunkSize = 1u << kChunkBits;
 
   static bool before(const Entry& a, const Entry& b) noexcept {
-    if (a.time != b.time) return a.time < b.time;
-    if (a.priority != b.priority) return a.priority < b.priority;
-    return a.seq < b.seq;
+    return (a.time_key < b.time_key) | ((a.time_key == b.time_key) & (a.order_key < b.order_key));
   }
+  static constexpr std::uint64_t kSeqMask = (std::uint64_t{1} << 48) - 1;
+  static std::uint64_t seq_of(const Entry& e) noexcept { return e.order_key & kSeqMask; }
   Slot& slot_ref(std::uint32_t i) noexcept { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
   const Slot& slot_ref(std::uint32_t i) const noexcept {
     return chunks_[i >> kChunkBits][i & (kChunkSize - 1)];
   }
-  bool is_stale(const Entry& e) const noexcept { return slot_ref(e.slot).seq != e.seq; }
+  bool is_stale(const Entry& e) const noexcept { return slot_ref(e.slot).seq != seq_of(e); }
   std::uint32_t allocate_slot();
   void sift_up(std::size_t hole, Entry e) noexcept;
   void sift_down(std::size_t hole, Entry e) noexcept;
