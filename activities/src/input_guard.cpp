@@ -71,7 +71,7 @@ bool check_nesting(const std::string& text, Diagnostics& diags) {
     } else {
       line_start = false;
     }
-    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) comment = true;
+    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) comment = true;
     else if (c == '"' || c == '\'') quote = (i == 0 || text[i - 1] == ' ' || text[i - 1] == '[' || text[i - 1] == ',' || text[i - 1] == '{' || text[i - 1] == ':') ? c : 0;
     else if (c == '[' || c == '{') ++flow;
     else if ((c == ']' || c == '}') && flow > 0) --flow;

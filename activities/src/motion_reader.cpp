@@ -111,7 +111,7 @@ void ScenarioParser::equipment(const Field& f) {
     if (const Field u = r_.child(e, "until"); u.present()) {
       if (auto v = r_.duration(u)) {
         if (*v <= q.start) {
-          r_.diags().error(u.node, u.path, "'until' must be after 'start' (" + u.node.Scalar() + " <= start)");
+          r_.diags().error(u.node, u.path, "must be after 'start' (got until " + fmt_seconds(*v) + ", start " + fmt_seconds(q.start) + ")");
           ok = false;
         }
         q.until = *v;

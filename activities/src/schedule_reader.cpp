@@ -55,7 +55,7 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, bool in_activity, const
     if (until.present()) {
       auto v = r_.duration(until);
       if (v && *v <= t.start) {
-        r_.diags().error(until.node, until.path, "'until' must be after 'start' (" + until.node.Scalar() + " <= start)");
+        r_.diags().error(until.node, until.path, "must be after 'start' (got until " + fmt_seconds(*v) + ", start " + fmt_seconds(t.start) + ")");
         ok = false;
       }
       if (v) t.until = *v;

@@ -131,6 +131,11 @@ bool ScenarioParser::known(const Field& f, const std::string& name, const std::v
   std::string msg = std::string("unknown ") + what + " '" + name + "'";
   if (auto hint = closest_match(name, ids); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
   else if (ids.empty()) msg += std::string(" (none defined)");
+  else if (ids.size() <= 8) {
+    std::string list;
+    for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;
+    msg += " (known: " + list + ")";
+  }
   r_.diags().error(f.node, f.path, msg);
   return false;
 }

@@ -81,6 +81,12 @@ std::string describe(const YAML::Node& node) {
   }
 }
 
+std::string fmt_seconds(double seconds) {
+  std::ostringstream o;
+  o << seconds << " s";
+  return o.str();
+}
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;

@@ -37,6 +37,15 @@ SourceMark mark_of(const YAML::Node& node);
 
 /// A node with its key path and the mark to blame when it is missing.
 struct Field {
+  // YAML::Node's operator= assigns through to the document; a Field rebinds.
+  Field(YAML::Node n, std::string p, YAML::Node par) : node(n), path(std::move(p)), parent(par) {}
+  Field(const Field&) = default;
+  Field& operator=(const Field& o) {
+    node.reset(o.node);
+    path = o.path;
+    parent.reset(o.parent);
+    return *this;
+  }
   YAML::Node node;
   std::string path;
   YAML::Node parent;  ///< blamed for a missing key
@@ -83,6 +92,9 @@ class Reader {
 /// Parses a duration string (`90s`, `15min`, `2h`, `3d`, or a plain number of
 /// seconds); nullopt when malformed.
 std::optional<double> parse_duration(const std::string& text);
+
+/// A duration for messages: `1800 s`.
+std::string fmt_seconds(double seconds);
 
 /// The closest of `candidates` within a small edit distance, or "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# One-step set-up for sitesim on Debian 12 (run as root, or with sudo available).
+#
+#   ./setup.sh          install what is missing, build Release into build/,
+#                       and run the earthmoving scenario (the main job)
+#   ./setup.sh --test   the same set-up and build, then the whole test suite
+#
+# Idempotent: packages already installed are not touched, and an unchanged
+# tree rebuilds in seconds. Environment: JOBS (build/test parallelism,
+# default nproc), SITESIM_WERROR (ON by default: the build is warning-clean).
+set -euo pipefail
+cd "$(dirname "$(readlink -f "$0")")"
+
+mode=run
+case "${1:-}" in
+  "" ) ;;
+  --test) mode=test ;;
+  -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+  *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
+esac
+
+packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
+          libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup.sh: installing ${missing[*]}" >&2
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo=sudo; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs=${JOBS:-$(nproc)}
+if [ ! -f build/build.ninja ]; then
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSITESIM_WERROR="${SITESIM_WERROR:-ON}" >/dev/null
+fi
+cmake --build build -j "$jobs"
+
+if [ "$mode" = test ]; then
+  ctest --test-dir build --output-on-failure -j "$jobs"
+else
+  tools/main_job.sh
+fi

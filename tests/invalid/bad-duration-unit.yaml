@@ -1,0 +1,9 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 90], C: [50, 10]}
+  obstacles:
+    - {id: hut, rect: {min: [40, 40], max: [60, 60]}}
+activities:
+  - {id: a, duration: 3 weeks}
+# expect: 8:23: error: activities[0].duration: expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found '3 weeks'

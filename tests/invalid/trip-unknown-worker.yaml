@@ -1,0 +1,11 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 90], C: [50, 10]}
+  obstacles:
+    - {id: hut, rect: {min: [40, 40], max: [60, 60]}}
+activities:
+  - id: a
+    duration: 1h
+    trips: [{worker: bob, from: A, to: B, every: 10min}]
+# expect: 10:22: error: activities[0].trips[0].worker: unknown worker 'bob' (none defined)

@@ -1,0 +1,9 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 90], C: [50, 10]}
+  obstacles:
+    - {id: hut, rect: {min: [40, 40], max: [60, 60]}}
+activities:
+  - {id: a, work: {fleet: trucks, cycles: 2}}
+# expect: 8:27: error: activities[0].work.fleet: unknown fleet 'trucks' (none defined)
