@@ -4,10 +4,13 @@
 
 namespace sitesim::engine {
 
+Holding::Holding(Resource& resource) noexcept : resource_(&resource), sim_(&resource.simulation()) {}
+
 Holding& Holding::operator=(Holding&& other) noexcept {
   if (this != &other) {
     release();
     resource_ = std::exchange(other.resource_, nullptr);
+    sim_ = other.sim_;
   }
   return *this;
 }
@@ -15,7 +18,7 @@ Holding& Holding::operator=(Holding&& other) noexcept {
 void Holding::release() noexcept {
   Resource* r = std::exchange(resource_, nullptr);
   // At teardown the Resource may already be gone; the Simulation is not.
-  if (r == nullptr || r->simulation().tearing_down()) return;
+  if (r == nullptr || sim_->tearing_down()) return;
   r->release();
 }
 

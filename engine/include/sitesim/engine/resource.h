@@ -27,8 +27,9 @@ class [[nodiscard]] Holding {
  public:
   Holding() noexcept = default;
   /// Owns one unit of `resource` that has already been granted.
-  explicit Holding(Resource& resource) noexcept : resource_(&resource) {}
-  Holding(Holding&& other) noexcept : resource_(std::exchange(other.resource_, nullptr)) {}
+  explicit Holding(Resource& resource) noexcept;
+  Holding(Holding&& other) noexcept
+      : resource_(std::exchange(other.resource_, nullptr)), sim_(other.sim_) {}
   Holding& operator=(Holding&& other) noexcept;
   Holding(const Holding&) = delete;
   Holding& operator=(const Holding&) = delete;
@@ -38,6 +39,9 @@ class [[nodiscard]] Holding {
 
  private:
   Resource* resource_ = nullptr;
+  // Kept separately: at teardown the Resource may be destroyed already, so
+  // the guard must learn "tearing down" without touching it.
+  Simulation* sim_ = nullptr;
 };
 
 /// `capacity` >= 1 units; a process does `co_await r.request()` ... `r.release()`,
