@@ -9,4 +9,9 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/motion_reader.cpp
   src/schedule_reader.cpp
   src/config_reader.cpp
+  src/bodies.cpp
+  src/schedule_model.cpp
+  src/trip_requests.cpp
+  src/trip_planner.cpp
+  src/run_scenario.cpp
 )

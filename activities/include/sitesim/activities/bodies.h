@@ -1,0 +1,21 @@
+#pragma once
+/// The scenario's scripted equipment as planning bodies (paper section IV.A:
+/// the dump truck's back-and-forth route).
+
+#include "sitesim/activities/scenario.h"
+#include "sitesim/planning/moving_body.h"
+
+#include <vector>
+
+namespace sitesim::activities {
+
+/// One body per `equipment` entry, its motion covering [0, horizon] s.
+std::vector<planning::MovingBody> scripted_bodies(const Scenario& scenario, double horizon);
+
+/// The obstacle polygons of a layout (indices into site.obstacles).
+std::vector<planning::Polygon> layout_polygons(const Scenario& scenario, const std::vector<int>& present);
+
+/// Indices of the obstacles present at the start (initially: present).
+std::vector<int> initial_layout(const Scenario& scenario);
+
+}  // namespace sitesim::activities

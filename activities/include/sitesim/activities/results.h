@@ -1,0 +1,124 @@
+#pragma once
+/// What one run of a scenario produces: per-replication records (activities,
+/// trips, conflicts, layout epochs) and the figures summarised across
+/// replications. Times in seconds, lengths in the scenario's unit.
+
+#include "sitesim/activities/scenario.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sitesim::activities {
+
+/// When an activity ran in one replication.
+struct ActivityRecord {
+  std::string id;
+  double start = 0.0;
+  double finish = 0.0;
+  std::int64_t cycles = 0;  ///< fleet cycles completed (work-driven activities)
+  bool started = false;     ///< false when the horizon came first
+  bool finished = false;
+};
+
+/// A layout epoch: from `start` the obstacles with these indices (into
+/// Scenario::site.obstacles, ascending) are present.
+struct LayoutEpoch {
+  double start = 0.0;
+  std::vector<int> present;
+};
+
+/// How a trip's plan turned out.
+enum class TripStatus { safe, unavoidable, unreachable };
+
+/// One planned worker trip.
+struct TripRecord {
+  std::int64_t index = 0;  ///< order of departure in the replication
+  std::string worker;
+  std::string source;      ///< "workers[0].trips[1]" or "activities[2].trips[0]"
+  std::string activity;    ///< the activity it belongs to, or ""
+  int epoch = 0;
+  double depart = 0.0;
+  TripStatus status = TripStatus::unreachable;
+  std::string reason;      ///< why unreachable ("goal_blocked", ...), else ""
+  double length = 0.0;
+  double arrive = 0.0;     ///< safe/unavoidable only
+  double wait = 0.0;
+  double naive_arrive = 0.0;
+  int alternatives = 0;    ///< candidate paths ranked
+  int naive_conflicts = 0;
+  int residual_conflicts = 0;
+  double exposure = 0.0;   ///< s in conflict in the executed plan
+  double min_clearance = 0.0;
+};
+
+/// One struck-by conflict (SUMO-SSM-like record).
+struct ConflictRecord {
+  std::int64_t trip = 0;  ///< TripRecord::index
+  std::string worker;
+  std::string body;       ///< equipment id or "fleet#unit"
+  bool residual = false;  ///< true: in the executed plan; false: naive walk
+  double begin = 0.0;
+  double end = 0.0;
+  double min_separation = 0.0;
+  Vec2 at{0.0, 0.0};
+  std::optional<double> ttc;
+  std::optional<double> pet;
+};
+
+/// Fleet figures of one replication.
+struct FleetRecord {
+  std::string id;
+  std::int64_t count = 0;
+  std::int64_t cycles = 0;
+  double utilization = 0.0;  ///< busy unit-time / (count * makespan)
+};
+
+/// Resource figures of one replication (over [0, makespan]).
+struct ResourceRecord {
+  std::string id;
+  double utilization = 0.0;
+  double mean_queue = 0.0;
+  double mean_wait = 0.0;
+};
+
+/// Everything one replication produced.
+struct ReplicationResult {
+  int replication = 0;
+  std::uint64_t seed = 0;
+  bool finished = true;  ///< false when the horizon cut the schedule short
+  double makespan = 0.0;
+  std::vector<ActivityRecord> activities;
+  std::vector<LayoutEpoch> epochs;
+  std::vector<FleetRecord> fleets;
+  std::vector<ResourceRecord> resources;
+  std::vector<TripRecord> trips;
+  std::vector<ConflictRecord> conflicts;
+  std::string trace_csv;  ///< engine trace, when requested
+  std::size_t roadmaps = 0;  ///< distinct layouts planned on
+};
+
+/// Mean and spread of one figure over replications.
+struct Stat {
+  double mean = 0.0;
+  double sd = 0.0;
+  double lo = 0.0;  ///< 95% CI of the mean (= mean with one replication)
+  double hi = 0.0;
+};
+
+/// A whole run.
+struct RunResult {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::vector<ReplicationResult> replications;
+  /// Figures by dotted metric name (`makespan`, `trips.count`,
+  /// `fleets.trucks.utilization`, ...), summarised over replications.
+  std::map<std::string, Stat> metrics;
+};
+
+/// "safe", "unavoidable", "unreachable".
+std::string to_string(TripStatus status);
+
+}  // namespace sitesim::activities

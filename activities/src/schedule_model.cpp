@@ -1,0 +1,254 @@
+#include "schedule_model.h"
+
+#include "sitesim/engine/random.h"
+#include "sitesim/engine/resource.h"
+#include "sitesim/engine/signal.h"
+#include "sitesim/engine/simulation.h"
+#include "sitesim/engine/trace.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+
+namespace sitesim::activities::detail {
+namespace {
+
+using engine::Process;
+
+double sample(engine::RandomStream& rng, const Distribution& d) {
+  using K = Distribution::Kind;
+  switch (d.kind) {
+    case K::fixed: return d.a;
+    case K::exponential: return rng.exponential(d.a);
+    case K::uniform: return rng.uniform(d.a, d.b);
+    case K::triangular: return rng.triangular(d.a, d.b, d.c);
+    case K::normal: return rng.normal(d.a, d.b);
+    case K::lognormal: return rng.lognormal(d.a, d.b);
+    case K::pert: return rng.pert(d.a, d.b, d.c);
+  }
+  return d.a;
+}
+
+// Work of a fleet-driven activity: exactly `target` cycles are started and
+// the activity finishes when the last of them ends (its last step).
+struct WorkState {
+  std::int64_t target = 0;
+  std::int64_t started = 0;
+  std::int64_t completed = 0;
+  std::unique_ptr<engine::Signal> done;
+};
+
+struct Unit {
+  Vec2 pos;
+  planning::Trajectory trajectory;
+  double busy = 0.0;  // s travelling, served or in delays (not queueing)
+  std::unique_ptr<engine::RandomStream> rng;
+};
+
+struct FleetState {
+  std::vector<Unit> units;
+  std::int64_t cycles = 0;
+  double active = 0.0;  // s the fleet spent working for activities
+  std::unique_ptr<engine::Resource> lock;  // one activity at a time uses the fleet
+};
+
+class ScheduleModel {
+ public:
+  ScheduleModel(const Scenario& sc, std::uint64_t seed, int rep) : sc_(sc), seed_(seed), rep_(rep) {
+    for (const auto& r : sc.resources)
+      resources_[r.id] = std::make_unique<engine::Resource>(sim_, static_cast<int>(r.capacity));
+    for (const auto& f : sc.fleets) {
+      FleetState fs;
+      fs.lock = std::make_unique<engine::Resource>(sim_, 1);
+      for (std::int64_t u = 0; u < f.count; ++u) {
+        Unit unit;
+        unit.pos = f.start_at;
+        unit.trajectory.knots.push_back({0.0, f.start_at});
+        unit.rng = std::make_unique<engine::RandomStream>(
+            engine::make_stream(seed, static_cast<std::uint64_t>(rep), "fleet/" + f.id + "/" + std::to_string(u)));
+        fs.units.push_back(std::move(unit));
+      }
+      fleets_.push_back(std::move(fs));
+    }
+    for (std::size_t i = 0; i < sc.activities.size(); ++i) {
+      finished_.push_back(std::make_unique<engine::Signal>(sim_));
+      records_.push_back({sc.activities[i].id, 0.0, 0.0, 0, false, false});
+    }
+    present_.assign(sc.site.obstacles.size(), false);
+    for (std::size_t i = 0; i < sc.site.obstacles.size(); ++i) present_[i] = sc.site.obstacles[i].initially_present;
+    record_epoch();
+  }
+
+  ScheduleOutcome run(bool trace) {
+    engine::TraceRecorder recorder;
+    if (trace) sim_.set_trace(&recorder);
+    for (std::size_t i = 0; i < sc_.activities.size(); ++i)
+      sim_.start(activity(i), "activity:" + sc_.activities[i].id);
+    sim_.run_until(sc_.run.horizon);
+    return outcome(trace ? recorder.csv() : std::string());
+  }
+
+ private:
+  Process activity(std::size_t i) {
+    const Activity& a = sc_.activities[i];
+    double ready = 0.0;
+    for (const auto& p : a.after) {
+      const std::size_t j = index_of(p.id);
+      co_await finished_[j]->wait();
+      ready = std::max(ready, records_[j].finish + p.lag);
+    }
+    if (ready > sim_.now()) co_await sim_.timeout(ready - sim_.now());
+    if (a.work) {
+      FleetState& fleet = fleets_[fleet_index(a.work->fleet)];
+      co_await fleet.lock->request();
+    }
+    records_[i].start = sim_.now();
+    records_[i].started = true;
+    apply(a.layout);
+    if (a.duration) {
+      auto rng = engine::make_stream(seed_, static_cast<std::uint64_t>(rep_), "activity/" + a.id);
+      co_await sim_.timeout(sample(rng, *a.duration));
+    } else {
+      co_await start_work(i, *a.work).wait();
+    }
+    records_[i].finish = sim_.now();
+    records_[i].finished = true;
+    apply(a.on_finish);
+    finished_[i]->fire();
+  }
+
+  // Starts the fleet's units on the activity's work; the signal fires when
+  // the last cycle ends.
+  engine::Signal& start_work(std::size_t i, const Work& w) {
+    const std::size_t f = fleet_index(w.fleet);
+    auto state = std::make_unique<WorkState>();
+    state->target = w.cycles;
+    state->done = std::make_unique<engine::Signal>(sim_);
+    WorkState* ws = state.get();
+    work_.push_back(std::move(state));
+    for (std::size_t u = 0; u < fleets_[f].units.size(); ++u)
+      sim_.start(unit_cycles(f, u, ws, i), sc_.fleets[f].id + "#" + std::to_string(u + 1));
+    return *ws->done;
+  }
+
+  Process unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
+    const Fleet& fleet = sc_.fleets[f];
+    Unit& unit = fleets_[f].units[u];
+    while (ws->started < ws->target) {
+      ++ws->started;
+      for (const CycleStep& step : fleet.cycle) {
+        if (step.kind == CycleStep::Kind::travel) {
+          // A unit that is not at the route's first point drives straight there first.
+          const std::size_t first = unit.pos == step.route.front() ? 1 : 0;
+          for (std::size_t k = first; k < step.route.size(); ++k) {
+            const Vec2 target = step.route[k];
+            const double dt = (target - unit.pos).norm() / fleet.speed;
+            if (dt <= 0.0) continue;
+            add_knot(unit, sim_.now(), unit.pos);
+            unit.busy += dt;
+            co_await sim_.timeout(dt);
+            unit.pos = target;
+            add_knot(unit, sim_.now(), target);
+          }
+          continue;
+        }
+        engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
+        if (r) co_await r->request();
+        const double d = sample(*unit.rng, step.duration);
+        unit.busy += d;
+        co_await sim_.timeout(d);
+        if (r) r->release();
+      }
+      ++ws->completed;
+      ++fleets_[f].cycles;
+      ++records_[activity_index].cycles;
+      if (ws->completed == ws->target) {
+        fleets_[f].active += sim_.now() - records_[activity_index].start;
+        fleets_[f].lock->release();
+        ws->done->fire();
+      }
+    }
+  }
+
+  static void add_knot(Unit& unit, double t, const Vec2& p) {
+    auto& k = unit.trajectory.knots;
+    if (!k.empty() && k.back().t == t && k.back().p == p) return;
+    k.push_back({t, p});
+  }
+
+  void apply(const LayoutEffect& e) {
+    if (e.empty()) return;
+    for (const auto& id : e.add) present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = true;
+    for (const auto& id : e.remove) present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = false;
+    record_epoch();
+  }
+
+  void record_epoch() {
+    LayoutEpoch e{sim_.now(), {}};
+    for (std::size_t i = 0; i < present_.size(); ++i)
+      if (present_[i]) e.present.push_back(static_cast<int>(i));
+    // Changes at one instant collapse into one epoch; an unchanged set is no new epoch.
+    if (!epochs_.empty() && epochs_.back().start == e.start) epochs_.pop_back();
+    if (!epochs_.empty() && epochs_.back().present == e.present) return;
+    epochs_.push_back(std::move(e));
+  }
+
+  ScheduleOutcome outcome(std::string trace) {
+    ScheduleOutcome out;
+    out.finished = std::all_of(finished_.begin(), finished_.end(), [](const auto& s) { return s->fired(); });
+    double makespan = 0.0;
+    for (const auto& r : records_) makespan = std::max(makespan, r.finish);
+    out.makespan = out.finished ? makespan : sc_.run.horizon;
+    out.activities = records_;
+    out.epochs = epochs_;
+    for (std::size_t f = 0; f < sc_.fleets.size(); ++f) {
+      FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fleets_[f].cycles, 0.0};
+      double busy = 0.0;
+      for (std::size_t u = 0; u < fleets_[f].units.size(); ++u) {
+        busy += fleets_[f].units[u].busy;
+        out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius,
+                             fleets_[f].units[u].trajectory});
+      }
+      const double denom = static_cast<double>(fr.count) * fleets_[f].active;
+      fr.utilization = denom > 0.0 ? std::min(1.0, busy / denom) : 0.0;
+      out.fleets.push_back(fr);
+    }
+    for (const auto& r : sc_.resources) {
+      const engine::Resource& res = *resources_.at(r.id);
+      out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait()});
+    }
+    out.trace_csv = std::move(trace);
+    return out;
+  }
+
+  std::size_t index_of(const std::string& id) const {
+    for (std::size_t j = 0; j < sc_.activities.size(); ++j)
+      if (sc_.activities[j].id == id) return j;
+    return 0;  // the loader guarantees the id exists
+  }
+  std::size_t fleet_index(const std::string& id) const {
+    for (std::size_t j = 0; j < sc_.fleets.size(); ++j)
+      if (sc_.fleets[j].id == id) return j;
+    return 0;
+  }
+
+  const Scenario& sc_;
+  std::uint64_t seed_;
+  int rep_;
+  engine::Simulation sim_;
+  std::map<std::string, std::unique_ptr<engine::Resource>> resources_;
+  std::vector<FleetState> fleets_;
+  std::vector<std::unique_ptr<engine::Signal>> finished_;
+  std::vector<std::unique_ptr<WorkState>> work_;
+  std::vector<ActivityRecord> records_;
+  std::vector<bool> present_;
+  std::vector<LayoutEpoch> epochs_;
+};
+
+}  // namespace
+
+ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, int replication, bool trace) {
+  return ScheduleModel(scenario, seed, replication).run(trace);
+}
+
+}  // namespace sitesim::activities::detail

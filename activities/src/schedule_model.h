@@ -1,0 +1,45 @@
+#pragma once
+// The discrete-event model of one replication (ARCHITECTURE.md data flow
+// steps 2-3): activities with precedence, durations or fleet work, layout
+// effects, fleet units cycling through resources and routes. Every unit
+// movement is recorded as trajectory knots for the planner; the worker trips
+// are only listed here (they are planned afterwards, see trip_planner.h).
+
+#include "sitesim/activities/results.h"
+#include "sitesim/activities/scenario.h"
+#include "sitesim/planning/moving_body.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sitesim::activities::detail {
+
+/// A worker trip to plan: which trip template and when it departs.
+struct TripRequest {
+  double depart = 0.0;
+  std::size_t worker = 0;    ///< index into Scenario::workers
+  const Trip* trip = nullptr;
+  std::string source;        ///< key path of the trip template
+  std::string activity;      ///< owning activity id, or ""
+};
+
+/// What the discrete-event model of one replication produced.
+struct ScheduleOutcome {
+  bool finished = true;
+  double makespan = 0.0;
+  std::vector<ActivityRecord> activities;  ///< in scenario order
+  std::vector<LayoutEpoch> epochs;         ///< epochs[0].start == 0
+  std::vector<FleetRecord> fleets;
+  std::vector<ResourceRecord> resources;
+  std::vector<planning::MovingBody> units;  ///< fleet units' motion
+  std::string trace_csv;
+};
+
+/// Runs the schedule of replication `replication` under `seed` up to run.horizon.
+ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, int replication, bool trace);
+
+/// Every trip departing in this replication, sorted by (depart, source order).
+std::vector<TripRequest> list_trips(const Scenario& scenario, const ScheduleOutcome& outcome);
+
+}  // namespace sitesim::activities::detail

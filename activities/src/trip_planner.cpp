@@ -1,0 +1,148 @@
+#include "trip_planner.h"
+
+#include "sitesim/planning/path_search.h"
+#include "sitesim/planning/safety.h"
+#include "sitesim/planning/velocity_plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sitesim::activities::detail {
+namespace {
+
+using planning::WorkerPath;
+
+// How far past departure a trip may take: long enough to wait out any
+// realistic blockage, bounded so that a permanently blocked path ends as
+// `unavoidable` instead of searching the whole horizon.
+double trip_window(double naive_duration) { return std::max(10.0 * naive_duration, naive_duration + 3600.0); }
+
+struct Candidate {
+  WorkerPath path;
+  double min_clearance = 0.0;
+  planning::VelocityPlan plan;
+  planning::SafetyReport naive;
+  planning::SafetyReport executed;
+};
+
+double key_value(const Candidate& c, RankKey key) {
+  switch (key) {
+    case RankKey::conflicts: return static_cast<double>(c.naive.conflicts.size());
+    case RankKey::length: return c.path.length();
+    case RankKey::arrival: return c.plan.arrive;
+    case RankKey::wait: return c.plan.wait;
+    case RankKey::exposure: return c.executed.exposure;
+    case RankKey::clearance: return -c.min_clearance;
+  }
+  return 0.0;
+}
+
+// Safe plans first, then the scenario's rank keys (paper IV.A: conflicts,
+// then length), then candidate order (shortest first) for determinism.
+bool better(const Candidate& a, const Candidate& b, const std::vector<RankKey>& keys) {
+  const bool sa = a.plan.status == planning::PlanStatus::safe, sb = b.plan.status == planning::PlanStatus::safe;
+  if (sa != sb) return sa;
+  for (RankKey k : keys) {
+    const double va = key_value(a, k), vb = key_value(b, k);
+    if (va != vb) return va < vb;
+  }
+  return false;
+}
+
+void add_conflicts(PlannedTrip& out, const planning::SafetyReport& report, const std::vector<planning::MovingBody>& bodies,
+                   bool residual) {
+  for (const auto& c : report.conflicts) {
+    out.conflicts.push_back({out.record.index, out.record.worker, bodies[c.body].id, residual, c.begin, c.end,
+                             c.min_separation, c.at, c.ttc, c.pet});
+  }
+}
+
+}  // namespace
+
+std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) const {
+  std::vector<planning::MovingBody> out;
+  out.reserve(bodies_.size());
+  for (const auto& b : bodies_) {
+    const auto& k = b.trajectory.knots;
+    auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const planning::Knot& x, double t) { return x.t < t; });
+    auto hi = std::upper_bound(k.begin(), k.end(), t1, [](double t, const planning::Knot& x) { return t < x.t; });
+    if (lo != k.begin()) --lo;
+    if (hi != k.end()) ++hi;
+    planning::MovingBody s{b.id, b.radius, {}};
+    s.trajectory.knots.assign(lo, hi);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vector<LayoutEpoch>& epochs,
+                      const BodyTimeline& timeline, planning::RoadmapCache& roadmaps) {
+  const Worker& worker = sc.workers[req.worker];
+  const Trip& trip = *req.trip;
+  PlannedTrip out;
+  TripRecord& r = out.record;
+  r.worker = worker.id;
+  r.source = req.source;
+  r.activity = req.activity;
+  r.depart = req.depart;
+  auto epoch_it = std::upper_bound(epochs.begin(), epochs.end(), req.depart,
+                                   [](double t, const LayoutEpoch& e) { return t < e.start; });
+  r.epoch = static_cast<int>(std::distance(epochs.begin(), epoch_it)) - 1;
+  const LayoutEpoch& epoch = epochs[static_cast<std::size_t>(std::max(0, r.epoch))];
+
+  std::vector<Candidate> candidates;
+  if (!trip.path.empty()) {
+    // A given trajectory (paper Problem 2): evaluated as it is.
+    candidates.push_back({WorkerPath(trip.path), 0.0, {}, {}, {}});
+  } else {
+    const auto roadmap =
+        roadmaps.get(epoch.present, {sc.planning.sample_spacing, sc.planning.convexify});
+    const planning::PathQuery q{*trip.from, *trip.to, worker.radius + sc.planning.margin};
+    const auto paths = planning::k_shortest_paths(*roadmap, q, sc.planning.alternatives);
+    if (paths.empty() || paths.front().status != planning::PathStatus::found) {
+      r.status = TripStatus::unreachable;
+      r.reason = paths.empty() ? "unreachable" : planning::to_string(paths.front().status);
+      return out;
+    }
+    for (const auto& p : paths) candidates.push_back({WorkerPath(p.points), p.min_clearance, {}, {}, {}});
+  }
+
+  const planning::PlanOptions opts{
+      sc.planning.velocity == VelocityMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
+      sc.planning.safety_buffer, 0.0};
+  std::vector<planning::MovingBody> bodies;
+  for (Candidate& c : candidates) {
+    const double naive_duration = c.path.length() / worker.speed;
+    const double t1 = req.depart + trip_window(naive_duration);
+    bodies = timeline.window(req.depart, t1);
+    planning::PlanOptions o = opts;
+    o.horizon = t1;
+    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
+    c.naive = planning::evaluate_safety(planning::naive_trajectory(c.path, worker.speed, req.depart), worker.radius,
+                                        bodies, sc.planning.safety_buffer);
+    if (c.plan.status != planning::PlanStatus::safe) {
+      c.executed = planning::evaluate_safety(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
+                                             sc.planning.safety_buffer);
+    }
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < candidates.size(); ++i)
+    if (better(candidates[i], candidates[best], sc.planning.rank)) best = i;
+  const Candidate& c = candidates[best];
+  r.status = c.plan.status == planning::PlanStatus::safe ? TripStatus::safe : TripStatus::unavoidable;
+  r.length = c.path.length();
+  r.arrive = c.plan.arrive;
+  r.wait = c.plan.wait;
+  r.naive_arrive = req.depart + c.path.length() / worker.speed;
+  r.alternatives = static_cast<int>(candidates.size());
+  r.naive_conflicts = static_cast<int>(c.naive.conflicts.size());
+  r.residual_conflicts = static_cast<int>(c.executed.conflicts.size());
+  r.exposure = c.executed.exposure;
+  r.min_clearance = c.min_clearance;
+  // Windows keep one body per timeline body, in order: report indices match.
+  add_conflicts(out, c.naive, timeline.all(), false);
+  add_conflicts(out, c.executed, timeline.all(), true);
+  return out;
+}
+
+}  // namespace sitesim::activities::detail
