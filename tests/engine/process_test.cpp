@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -123,15 +124,18 @@ TEST(Process, UnfinishedProcessesAreDestroyedWithTheSimulation) {
 
 TEST(Process, ResourcesMayBeDestroyedBeforeTheSimulation) {
   int destroyed = 0;
-  Simulation sim;
+  auto sim = std::make_unique<Simulation>();
   {
-    Resource r(sim, 1);
-    Signal never(sim);
-    sim.start(stuck(r, never, destroyed));
-    sim.run();
+    Resource r(*sim, 1);
+    Signal never(*sim);
+    sim->start(stuck(r, never, destroyed));
+    sim->run();
+    EXPECT_EQ(r.in_use(), 1);
   }
-  // `r` is gone; the frame's Holding must not touch it at teardown (ASan checks).
-  SUCCEED();
+  // `r` is gone; the frame's Holding must not touch it at teardown (ASan
+  // reports a use-after-scope if it does), and the frame's locals must die.
+  sim.reset();
+  EXPECT_EQ(destroyed, 1);
 }
 
 TEST(Process, AProcessNeverStartedIsDestroyedByItsOwner) {
