@@ -84,7 +84,12 @@ class ScheduleModel {
     if (trace) sim_.set_trace(&recorder);
     for (std::size_t i = 0; i < sc_.activities.size(); ++i)
       sim_.start(activity(i), "activity:" + sc_.activities[i].id);
-    sim_.run_until(sc_.run.horizon);
+    // Stop at the horizon, or as soon as the last activity finishes, so that
+    // time-averages (resource utilisation) cover [0, makespan].
+    sim_.schedule_at(sc_.run.horizon, [this] { stopped_ = true; }, engine::kNormalPriority, "horizon");
+    stopped_ = sc_.activities.empty();
+    while (!stopped_ && sim_.step()) {
+    }
     return outcome(trace ? recorder.csv() : std::string());
   }
 
@@ -115,6 +120,7 @@ class ScheduleModel {
     records_[i].finished = true;
     apply(a.on_finish);
     finished_[i]->fire();
+    if (++finished_count_ == sc_.activities.size()) stopped_ = true;
   }
 
   // Starts the fleet's units on the activity's work; the signal fires when
@@ -243,6 +249,8 @@ class ScheduleModel {
   std::vector<ActivityRecord> records_;
   std::vector<bool> present_;
   std::vector<LayoutEpoch> epochs_;
+  std::size_t finished_count_ = 0;
+  bool stopped_ = false;
 };
 
 }  // namespace

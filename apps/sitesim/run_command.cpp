@@ -1,0 +1,47 @@
+// sitesim run FILE: the whole schedule end to end.
+#include "cli_util.h"
+#include "command.h"
+#include "progress.h"
+#include "run_outputs.h"
+
+#include "sitesim/activities/runner.h"
+
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+namespace sitesim::cli {
+namespace {
+
+int run_run(const std::vector<std::string>& argv) {
+  const Args args(argv, {"output", "seed", "replications", "jobs"}, {"trace", "quiet"},
+                  {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
+  if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
+  const bool quiet = args.flag("quiet");
+  const activities::Scenario sc = load_or_exit(args.positional()[0], quiet);
+  activities::RunOptions opts;
+  if (args.value("seed")) opts.seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
+  if (args.value("replications")) opts.replications = static_cast<int>(args.integer("replications", 1, 1));
+  opts.jobs = static_cast<int>(args.integer("jobs", 1, 1));
+  opts.trace = args.flag("trace");
+  const std::string dir =
+      args.value("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
+  Progress bar("planning trips", quiet);
+  opts.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
+  const activities::RunResult result = activities::run_scenario(sc, opts);
+  bar.finish();
+  write_run_outputs(sc, result, dir, opts.trace);
+  if (!quiet) {
+    std::cout << sc.name << " (" << result.replications.size() << " replication"
+              << (result.replications.size() == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
+              << summary_table(result) << "outputs in " << dir << "/\n";
+  }
+  return kExitOk;
+}
+
+const CommandRegistrar registrar{
+    {"run", "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--quiet]",
+     "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs", run_run}};
+
+}  // namespace
+}  // namespace sitesim::cli
