@@ -96,6 +96,7 @@ void ScenarioParser::expect(const Field& f) {
     r_.diags().error(f.node, f.path, "expected a map of metric: expectation, found " + describe(f.node));
     return;
   }
+  r_.check_duplicate_keys(f);
   for (const auto& kv : f.node) {
     const std::string metric = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const Field ef{kv.second, f.path + "." + metric, f.node};

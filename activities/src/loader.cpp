@@ -1,6 +1,7 @@
 #include "sitesim/activities/loader.h"
 
 #include "input_guard.h"
+#include "overrides.h"
 #include "scenario_parser.h"
 
 #include <algorithm>
@@ -46,7 +47,7 @@ std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags
 
 }  // namespace
 
-LoadResult load_scenario_text(const std::string& text, const std::string& name) {
+LoadResult load_scenario_text(const std::string& text, const std::string& name, const std::vector<Override>& overrides) {
   Diagnostics diags(name);
   if (text.size() > detail::kMaxScenarioBytes) {
     diags.error_at({}, "", "the file is too large (" + std::to_string(text.size()) + " bytes; the limit is " +
@@ -60,6 +61,8 @@ LoadResult load_scenario_text(const std::string& text, const std::string& name) 
     diags.error(*root, "", "expected a scenario map starting with 'sitesim: 1', found " + detail::describe(*root));
     return finish(diags, std::nullopt);
   }
+  for (const Override& o : overrides) detail::apply_override(*root, o, diags);
+  if (diags.has_errors()) return finish(diags, std::nullopt);
   Scenario sc;
   sc.file = name;
   sc.name = std::filesystem::path(name).stem().string();
@@ -67,7 +70,9 @@ LoadResult load_scenario_text(const std::string& text, const std::string& name) 
   return finish(diags, std::move(sc));
 }
 
-LoadResult load_scenario_file(const std::string& path) {
+LoadResult load_scenario_file(const std::string& path) { return load_scenario_file(path, {}); }
+
+LoadResult load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
@@ -90,7 +95,7 @@ LoadResult load_scenario_file(const std::string& path) {
   }
   std::ostringstream buf;
   buf << in.rdbuf();
-  return load_scenario_text(buf.str(), path);
+  return load_scenario_text(buf.str(), path, overrides);
 }
 
 Scenario load_scenario_or_throw(const std::string& path) {

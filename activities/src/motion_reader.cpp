@@ -47,13 +47,16 @@ void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const st
   }
 }
 
-void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& route) {
+void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& route,
+                                      const std::vector<std::string>& extra) {
   // The paper assumes bodies move in free space (section II): a route through
-  // a present obstacle is an error, checked against the initial layout.
+  // a present obstacle is an error, checked against the initial layout (plus
+  // `extra`, the obstacles an activity adds).
+  const std::vector<std::string> present = initially_present_plus(sc_.site, extra);
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
     const planning::Segment leg{route[i], route[i + 1]};
-    for (const auto& o : sc_.site.obstacles) {
-      if (!o.initially_present) continue;
+    for (const auto& id : present) {
+      const auto& o = sc_.site.obstacles[static_cast<std::size_t>(sc_.site.obstacle_index(id))];
       if (planning::crosses_interior(leg, o.polygon)) {
         r_.diags().error(f.node, f.path,
                          "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
@@ -95,7 +98,6 @@ void ScenarioParser::equipment(const Field& f) {
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
       q.route = *pts;
       for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {});
-      check_route_free(rt, *pts);
     } else {
       ok = false;
     }
@@ -103,6 +105,11 @@ void ScenarioParser::equipment(const Field& f) {
       if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
         q.pattern = *v == "once" ? Pattern::once : *v == "loop" ? Pattern::loop : Pattern::back_and_forth;
       else ok = false;
+    }
+    if (!q.route.empty()) {
+      std::vector<Vec2> driven = q.route;
+      if (q.pattern == Pattern::loop) driven.push_back(q.route.front());  // the closing leg is driven too
+      check_route_free(rt, driven);
     }
     if (const Field s = r_.child(e, "start"); s.present()) {
       if (auto v = r_.duration(s)) q.start = *v;
@@ -132,6 +139,7 @@ void ScenarioParser::resources(const Field& f) {
     r_.diags().error(f.node, f.path, "expected a map of name: {capacity: N}, found " + describe(f.node));
     return;
   }
+  r_.check_duplicate_keys(f);
   for (const auto& kv : f.node) {
     const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const Field rf{kv.second, f.path + "." + name, f.node};

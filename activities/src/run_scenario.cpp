@@ -173,6 +173,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
     rr.fleets = o.fleets;
     rr.resources = o.resources;
     rr.trace_csv = o.trace_csv;
+    rr.bodies = reps[r].bodies->all();
     for (std::size_t t = 0; t < reps[r].trips.size(); ++t, ++w) {
       rr.trips.push_back(std::move(planned[w].record));
       for (auto& c : planned[w].conflicts) rr.conflicts.push_back(std::move(c));

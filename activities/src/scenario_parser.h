@@ -27,7 +27,7 @@ class ScenarioParser {
   std::optional<CycleStep> cycle_step(const Field& f);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
   void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
-  void check_route_free(const Field& f, const std::vector<Vec2>& route);
+  void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
   // schedule_reader.cpp
   void workers(const Field& f);
   std::optional<Trip> trip(const Field& f, bool in_activity, const std::vector<std::string>& present);

@@ -22,7 +22,7 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, bool in_activity, const
     if (!pts) return std::nullopt;
     t.path = *pts;
     for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(path, k), (*pts)[k], present);
-    check_route_free(path, *pts);
+    check_route_free(path, *pts, present);
   } else if (!from.present() && !to.present()) {
     r_.diags().error(f.node, f.path, "a trip needs 'from' and 'to', or a 'path'");
     return std::nullopt;

@@ -139,6 +139,9 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   r.residual_conflicts = static_cast<int>(c.executed.conflicts.size());
   r.exposure = c.executed.exposure;
   r.min_clearance = c.min_clearance;
+  r.path = c.path.points();
+  for (const auto& seg : c.plan.segments)
+    r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
   // Windows keep one body per timeline body, in order: report indices match.
   add_conflicts(out, c.naive, timeline.all(), false);
   add_conflicts(out, c.executed, timeline.all(), true);

@@ -135,6 +135,7 @@ bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allow
     return false;
   }
   std::vector<std::string> names(allowed.begin(), allowed.end());
+  check_duplicate_keys(f);
   for (const auto& kv : f.node) {
     if (!kv.first.IsScalar()) {
       d_.error(kv.first, f.path, "expected a key name, found " + describe(kv.first));
@@ -148,6 +149,20 @@ bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allow
     d_.error(kv.first, f.path.empty() ? key : f.path + "." + key, msg);
   }
   return true;
+}
+
+void Reader::check_duplicate_keys(const Field& f) {
+  // yaml-cpp keeps every entry of a map, but lookups see only the first:
+  // a repeated key would be silently ignored.
+  std::vector<std::string> seen;
+  for (const auto& kv : f.node) {
+    if (!kv.first.IsScalar()) continue;
+    const std::string key = kv.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+      d_.error(kv.first, f.path.empty() ? key : f.path + "." + key, "duplicate key '" + key + "'");
+    }
+    seen.push_back(key);
+  }
 }
 
 bool Reader::expect_sequence(const Field& f, std::size_t min_size) {

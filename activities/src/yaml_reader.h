@@ -65,6 +65,8 @@ class Reader {
   /// A map's child; checks that `map` is a map with only `allowed` keys (did-you-mean for the rest).
   bool expect_map(const Field& f, std::initializer_list<const char*> allowed);
   Field child(const Field& map, const char* key) const;
+  /// Records an error for every key that appears twice in the map `f`.
+  void check_duplicate_keys(const Field& f);
   Field item(const Field& seq, std::size_t index) const;
   bool expect_sequence(const Field& f, std::size_t min_size = 0);
   /// Records "missing required key" against the parent when absent.

@@ -21,8 +21,23 @@ struct LoadResult {
 /// problems (unreadable file, YAML syntax, schema, geometry) are diagnostics.
 LoadResult load_scenario_file(const std::string& path);
 
+/// A `--set KEY=VALUE` override applied to the YAML tree before validation.
+/// KEY is a dotted path of an existing scalar; a list entry is named by its
+/// `id` (`fleets.trucks.count`) or its index (`activities.2.duration`);
+/// VALUE is YAML text (`4`, `15min`, `[10, 20]`). The result is validated
+/// like the file itself, so a value of the wrong type is a normal diagnostic.
+struct Override {
+  std::string key;
+  std::string value;
+};
+
+/// Loads `path` with `overrides` applied in order. A key that does not exist
+/// is an error naming the override (`--set fleets.truck.count: ...`).
+LoadResult load_scenario_file(const std::string& path, const std::vector<Override>& overrides);
+
 /// Same for text already in memory; `name` is used as the file name in messages.
-LoadResult load_scenario_text(const std::string& text, const std::string& name);
+LoadResult load_scenario_text(const std::string& text, const std::string& name,
+                              const std::vector<Override>& overrides = {});
 
 /// Loads or throws ScenarioError with every diagnostic.
 Scenario load_scenario_or_throw(const std::string& path);

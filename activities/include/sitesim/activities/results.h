@@ -4,6 +4,7 @@
 /// replications. Times in seconds, lengths in the scenario's unit.
 
 #include "sitesim/activities/scenario.h"
+#include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
 #include <map>
@@ -33,6 +34,13 @@ struct LayoutEpoch {
 /// How a trip's plan turned out.
 enum class TripStatus { safe, unavoidable, unreachable };
 
+/// One STOP or MOVE piece of an executed plan, in the path's (s, t) plane.
+struct PlanPiece {
+  bool stop = false;
+  double t0 = 0.0, t1 = 0.0;  ///< s
+  double s0 = 0.0, s1 = 0.0;  ///< arc length along the path
+};
+
 /// One planned worker trip.
 struct TripRecord {
   std::int64_t index = 0;  ///< order of departure in the replication
@@ -52,6 +60,8 @@ struct TripRecord {
   int residual_conflicts = 0;
   double exposure = 0.0;   ///< s in conflict in the executed plan
   double min_clearance = 0.0;
+  std::vector<Vec2> path;         ///< the chosen path (empty when unreachable)
+  std::vector<PlanPiece> plan;    ///< the executed STOP/MOVE plan
 };
 
 /// One struck-by conflict (SUMO-SSM-like record).
@@ -97,6 +107,9 @@ struct ReplicationResult {
   std::vector<TripRecord> trips;
   std::vector<ConflictRecord> conflicts;
   std::string trace_csv;  ///< engine trace, when requested
+  /// Every moving body of the replication (scripted equipment, then fleet
+  /// units) with its motion over the trips' span; conflict `body` ids name these.
+  std::vector<planning::MovingBody> bodies;
   std::size_t roadmaps = 0;  ///< distinct layouts planned on
 };
 

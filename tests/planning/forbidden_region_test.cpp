@@ -1,0 +1,178 @@
+#include "sitesim/planning/forbidden_region.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace sitesim::planning {
+namespace {
+
+/// A body driving straight through (x0, y0) at time tc with velocity vel.
+MovingBody straight(const Vec2& through, const Vec2& vel, double tc, double radius) {
+  return {"b", radius, {{{tc - 100.0, through - vel * 100.0}, {tc + 100.0, through + vel * 100.0}}}};
+}
+
+TEST(ForbiddenRegion, CrossingBlocksTheCrossingPointFor2ROverV) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(0.3, 2.8), speed(0.5, 3.0), rad(0.5, 3.0);
+  for (int i = 0; i < 100; ++i) {
+    const double th = angle(rng), V = speed(rng), rb = rad(rng), rw = 0.5;
+    const WorkerPath path({Vec2(0, 0), Vec2(200, 0)});
+    const auto body = straight(Vec2(100, 0), Vec2(std::cos(th), std::sin(th)) * V, 50.0, rb);
+    const auto pieces = forbidden_regions(path, {body}, {rw, 0.0, 1.0, -1e9, 1e9});
+    ASSERT_EQ(pieces.size(), 1u);
+    const double R = rw + rb;
+    auto window = pieces[0].t_interval(100.0);
+    ASSERT_TRUE(window);
+    EXPECT_NEAR(window->hi - window->lo, 2.0 * R / V, 1e-9);
+    EXPECT_NEAR(pieces[0].box.s_max - pieces[0].box.s_min, 2.0 * R / std::sin(th), 1e-7);
+  }
+}
+
+TEST(ForbiddenRegion, ParallelMotionIsASlantedBand) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const MovingBody body{"b", 1.0, {{{0.0, Vec2(0, 1)}, {50.0, Vec2(100, 1)}}}};  // 2 u/s, offset 1
+  const auto pieces = forbidden_regions(path, {body}, {1.0, 0.0, 1.0, -1e9, 1e9});
+  ASSERT_FALSE(pieces.empty());
+  const RegionPiece& p = pieces[1];  // the moving piece (0 is parked before t = 0)
+  ASSERT_FALSE(p.parked());
+  for (double s : {20.0, 50.0, 80.0}) {
+    auto w = p.t_interval(s);
+    ASSERT_TRUE(w);
+    EXPECT_NEAR(w->hi - w->lo, 2.0 * std::sqrt(3.0) / 2.0, 1e-9);  // 2 sqrt(R^2 - h^2) / V
+    EXPECT_NEAR(0.5 * (w->hi + w->lo), s / 2.0, 1e-9);
+  }
+}
+
+TEST(ForbiddenRegion, AParkedBodyIsAVerticalBand) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const MovingBody body{"b", 2.0, {{{0.0, Vec2(40, 1)}}}};
+  const auto pieces = forbidden_regions(path, {body}, {1.0, 0.0, 1.0, 0.0, 1e9});
+  ASSERT_EQ(pieces.size(), 2u);  // parked before and after its only knot
+  const double half = std::sqrt(9.0 - 1.0);
+  EXPECT_NEAR(pieces[1].box.s_min, 40.0 - half, 1e-9);
+  EXPECT_NEAR(pieces[1].box.s_max, 40.0 + half, 1e-9);
+  EXPECT_TRUE(std::isinf(pieces[1].box.t_max));
+  EXPECT_TRUE(pieces[1].contains(40.0, 1e6));
+}
+
+struct RandomCase {
+  WorkerPath path;
+  std::vector<MovingBody> bodies;
+};
+
+RandomCase random_case(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(0.0, 30.0), sp(0.3, 3.0), rad(0.5, 2.5), st(0.0, 10.0);
+  std::vector<Vec2> pts;
+  for (int k = 0; k < 4; ++k) pts.emplace_back(xy(rng), xy(rng));
+  RandomCase c{WorkerPath(pts), {}};
+  for (int b = 0; b < 3; ++b) {
+    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng),
+                  MotionPattern::back_and_forth, st(rng), std::nullopt, 0.0};
+    c.bodies.push_back({"b" + std::to_string(b), rad(rng), route_trajectory(m, 80.0)});
+  }
+  return c;
+}
+
+TEST(ForbiddenRegion, PiecesAgreeWithDirectDistanceOnRandomSamples) {
+  std::mt19937 rng(11);
+  int inside = 0;
+  for (int i = 0; i < 60; ++i) {
+    const RandomCase c = random_case(rng);
+    const auto pieces = forbidden_regions(c.path, c.bodies, {0.5, 0.2, 1.0, -1e9, 1e9});
+    std::uniform_real_distribution<double> s_of(0.0, c.path.length()), t_of(-5.0, 90.0);
+    for (int k = 0; k < 400; ++k) {
+      const double s = s_of(rng), t = t_of(rng);
+      for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+        const double R = 0.5 + c.bodies[b].radius + 0.2;
+        const double d = (c.path.position(s) - c.bodies[b].trajectory.position(t)).norm();
+        if (std::abs(d - R) < 1e-7) continue;
+        bool in = false, in_box = false;
+        for (const RegionPiece& p : pieces) {
+          if (p.body != b) continue;
+          in = in || p.contains(s, t);
+          in_box = in_box || (s >= p.box.s_min && s <= p.box.s_max && t >= p.box.t_min && t <= p.box.t_max);
+        }
+        EXPECT_EQ(in, d < R) << "case " << i << " s=" << s << " t=" << t;
+        if (d < R) {
+          EXPECT_TRUE(in_box);
+        }
+        inside += d < R;
+      }
+    }
+  }
+  EXPECT_GT(inside, 500);  // the samples do hit regions
+}
+
+TEST(ForbiddenRegion, IndexFindsEveryPieceAnAllPairsLoopFinds) {
+  std::mt19937 rng(12);
+  for (int i = 0; i < 60; ++i) {
+    const RandomCase c = random_case(rng);
+    const double depart = 3.0, v = 1.5;
+    const auto pieces = forbidden_regions(c.path, c.bodies, {0.5, 0.0, v, depart, 1e9});
+    std::size_t brute = 0;
+    for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+      const auto& kn = c.bodies[b].trajectory.knots;
+      const double R = 0.5 + c.bodies[b].radius;
+      for (std::size_t j = 0; j < c.path.segment_count(); ++j) {
+        const double reach = depart + c.path.cum()[j] / v;
+        auto count = [&](const Vec2& pa, const Vec2& w, double ta, double tb) {
+          if (tb >= reach && make_piece(c.path, j, pa, w, ta, tb, R)) ++brute;
+        };
+        count(kn.front().p, Vec2::Zero(), -INFINITY, kn.front().t);
+        for (std::size_t k = 0; k + 1 < kn.size(); ++k) {
+          if (kn[k + 1].t > kn[k].t) count(kn[k].p, (kn[k + 1].p - kn[k].p) / (kn[k + 1].t - kn[k].t), kn[k].t, kn[k + 1].t);
+        }
+        count(kn.back().p, Vec2::Zero(), kn.back().t, INFINITY);
+      }
+    }
+    EXPECT_EQ(pieces.size(), brute) << "case " << i;
+  }
+}
+
+TEST(ForbiddenRegion, BandProjectionMatchesSampling) {
+  std::mt19937 rng(13);
+  int checked = 0;
+  for (int i = 0; i < 40; ++i) {
+    const RandomCase c = random_case(rng);
+    const double v = 1.2;
+    const auto pieces = forbidden_regions(c.path, c.bodies, {0.5, 0.0, v, -1e9, 1e9});
+    for (const RegionPiece& p : pieces) {
+      if (std::isinf(p.box.t_max) || std::isinf(p.box.t_min)) continue;
+      const double a = p.box.t_min - p.box.s_max / v + 2.0, b = a + 3.0;
+      auto proj = band_projection(p, v, a, b);
+      // Sample the band: every sampled inside point lies in the projection.
+      double lo = INFINITY, hi = -INFINITY;
+      for (int x = 0; x <= 300; ++x) {
+        const double s = p.s0 + (p.s1 - p.s0) * x / 300.0;
+        for (int y = 0; y <= 300; ++y) {
+          const double t = a + (b - a) * y / 300.0 + s / v;
+          if (p.contains(s, t)) lo = std::min(lo, s), hi = std::max(hi, s);
+        }
+      }
+      if (lo > hi) continue;
+      ASSERT_TRUE(proj);
+      EXPECT_LE(proj->lo, lo + 1e-9);
+      EXPECT_GE(proj->hi, hi - 1e-9);
+      EXPECT_LT(lo - proj->lo, (p.s1 - p.s0) / 100.0 + 0.05);
+      EXPECT_LT(proj->hi - hi, (p.s1 - p.s0) / 100.0 + 0.05);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(ForbiddenRegion, MergesOverlappingBoxesOfOneBody) {
+  RegionPiece a, b, c;
+  a.box = {0, 2, 0, 2};
+  b.box = {1, 3, 1, 3};
+  c.box = {10, 11, 0, 1};
+  const auto comps = merge_regions({a, b, c});
+  ASSERT_EQ(comps.size(), 2u);
+  EXPECT_DOUBLE_EQ(comps[0].box.s_max, 3.0);
+  EXPECT_DOUBLE_EQ(comps[0].box.t_max, 3.0);
+}
+
+}  // namespace
+}  // namespace sitesim::planning

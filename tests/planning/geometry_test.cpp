@@ -1,0 +1,119 @@
+// geometry.h against brute force: dense sampling of segments and polygons.
+#include "roadmap_test_sites.h"
+#include "sitesim/planning/geometry.h"
+
+#include <gtest/gtest.h>
+
+namespace sitesim::planning {
+namespace {
+
+using test::Rng;
+
+double sampled_segment_distance(const Segment& s, const Segment& t) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 400; ++i) {
+    const Vec2 p = s.a + (i / 400.0) * (s.b - s.a);
+    best = std::min(best, test::point_segment(p, t.a, t.b));
+  }
+  return best;
+}
+
+TEST(Geometry, SegmentDistanceMatchesDenseSampling) {
+  Rng rng(1);
+  for (int k = 0; k < 500; ++k) {
+    const Segment s{{rng.uniform(0, 10), rng.uniform(0, 10)}, {rng.uniform(0, 10), rng.uniform(0, 10)}};
+    const Segment t{{rng.uniform(0, 10), rng.uniform(0, 10)}, {rng.uniform(0, 10), rng.uniform(0, 10)}};
+    const double d = distance(s, t);
+    // Sampling over-estimates by at most half a sample step times the slope.
+    EXPECT_LE(d, sampled_segment_distance(s, t) + 1e-12);
+    EXPECT_GE(d, sampled_segment_distance(s, t) - (s.b - s.a).norm() / 400.0);
+    EXPECT_NEAR(d, test::segment_segment(s.a, s.b, t.a, t.b), 1e-12);
+  }
+}
+
+TEST(Geometry, PointDistanceAndClosestPointAgreeWithProjection) {
+  Rng rng(2);
+  for (int k = 0; k < 500; ++k) {
+    const Segment s{{rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-5, 5), rng.uniform(-5, 5)}};
+    const Vec2 p(rng.uniform(-8, 8), rng.uniform(-8, 8));
+    EXPECT_NEAR(distance(p, s), test::point_segment(p, s.a, s.b), 1e-12);
+    EXPECT_NEAR((closest_point(p, s) - p).norm(), distance(p, s), 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(distance(Vec2(3, 4), Segment{{0, 0}, {0, 0}}), 5.0);
+}
+
+TEST(Geometry, IntersectsIffDistanceIsZero) {
+  Rng rng(3);
+  for (int k = 0; k < 1000; ++k) {
+    const Segment s{{rng.uniform(0, 4), rng.uniform(0, 4)}, {rng.uniform(0, 4), rng.uniform(0, 4)}};
+    const Segment t{{rng.uniform(0, 4), rng.uniform(0, 4)}, {rng.uniform(0, 4), rng.uniform(0, 4)}};
+    const bool apart = test::segment_segment(s.a, s.b, t.a, t.b) > 1e-9;
+    EXPECT_EQ(intersects(s, t), !apart);
+  }
+  EXPECT_TRUE(intersects({{0, 0}, {2, 0}}, {{1, 0}, {3, 0}}));   // collinear overlap
+  EXPECT_TRUE(intersects({{0, 0}, {2, 0}}, {{2, 0}, {2, 5}}));   // touching end
+  EXPECT_FALSE(intersects({{0, 0}, {2, 0}}, {{3, 0}, {4, 0}}));  // collinear apart
+}
+
+TEST(Geometry, LocateMatchesEvenOddRuleOnRandomStars) {
+  Rng rng(4);
+  for (int k = 0; k < 100; ++k) {
+    const Polygon poly = test::star(rng, {0, 0}, 1.0, 5.0, 9);
+    for (int q = 0; q < 50; ++q) {
+      const Vec2 p(rng.uniform(-6, 6), rng.uniform(-6, 6));
+      const Side side = locate(p, poly);
+      if (boundary_distance(p, poly) < 1e-6) continue;
+      EXPECT_EQ(side == Side::inside, test::inside(p, poly));
+    }
+  }
+}
+
+TEST(Geometry, CrossesInteriorMatchesDenseSampling) {
+  Rng rng(5);
+  for (int k = 0; k < 100; ++k) {
+    const Polygon poly = test::star(rng, {0, 0}, 1.0, 5.0, 8);
+    for (int q = 0; q < 20; ++q) {
+      const Segment s{{rng.uniform(-6, 6), rng.uniform(-6, 6)}, {rng.uniform(-6, 6), rng.uniform(-6, 6)}};
+      bool sampled = false;
+      for (int i = 1; i < 2000 && !sampled; ++i) {
+        const Vec2 p = s.a + (i / 2000.0) * (s.b - s.a);
+        sampled = test::inside(p, poly) && boundary_distance(p, poly) > 1e-9;
+      }
+      // Sampling can miss only a tiny corner cut: then the crossing is shallow.
+      if (sampled) {
+        EXPECT_TRUE(crosses_interior(s, poly));
+      }
+    }
+  }
+  const Polygon sq = test::rect(0, 0, 2, 2);
+  EXPECT_FALSE(crosses_interior({{0, 0}, {2, 0}}, sq));  // along an edge
+  EXPECT_FALSE(crosses_interior({{-1, 2}, {3, 2}}, sq));  // along the top edge, beyond it
+  EXPECT_TRUE(crosses_interior({{-1, 1}, {3, 1}}, sq));
+  EXPECT_FALSE(crosses_interior({{-1, -1}, {3, 3}}, test::rect(0, 2.5, 1, 4)));
+}
+
+TEST(Geometry, SignedAreaAndConvexHull) {
+  EXPECT_DOUBLE_EQ(signed_area(test::rect(0, 0, 2, 3)), 6.0);
+  Polygon cw = test::rect(0, 0, 2, 3);
+  std::reverse(cw.begin(), cw.end());
+  EXPECT_DOUBLE_EQ(signed_area(cw), -6.0);
+  EXPECT_GT(signed_area(counter_clockwise(cw)), 0.0);
+  Rng rng(6);
+  for (int k = 0; k < 50; ++k) {
+    const Polygon poly = test::star(rng, {0, 0}, 1.0, 5.0, 12);
+    const Polygon hull = convex_hull(poly);
+    for (const Vec2& p : poly) EXPECT_NE(locate(p, hull, 1e-9), Side::outside);
+    for (std::size_t i = 0; i < hull.size(); ++i)
+      EXPECT_GE(cross(hull[i], hull[(i + 1) % hull.size()], hull[(i + 2) % hull.size()]), -1e-12);
+  }
+}
+
+TEST(Geometry, SimplePolygonDefectsAreNamed) {
+  EXPECT_FALSE(simple_polygon_defect(test::rect(0, 0, 1, 1)).has_value());
+  EXPECT_TRUE(simple_polygon_defect({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).has_value());  // bow tie
+  EXPECT_TRUE(simple_polygon_defect({{0, 0}, {1, 0}, {2, 0}}).has_value());          // collinear
+  EXPECT_TRUE(simple_polygon_defect({{0, 0}, {1, 0}}).has_value());
+}
+
+}  // namespace
+}  // namespace sitesim::planning

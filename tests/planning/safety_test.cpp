@@ -1,0 +1,79 @@
+#include "sitesim/planning/safety.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace sitesim::planning {
+namespace {
+
+TEST(Safety, WorkerPassingAParkedBodyHasTheClosedFormConflict) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const Trajectory worker = naive_trajectory(path, 2.0, 0.0);
+  const MovingBody body{"parked", 2.0, {{{0.0, Vec2(50, 1.5)}}}};
+  const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.5);
+  ASSERT_EQ(r.conflicts.size(), 1u);
+  const Conflict& c = r.conflicts[0];
+  const double half = std::sqrt(9.0 - 2.25);  // R = 3, offset 1.5
+  EXPECT_NEAR(c.begin, (50.0 - half) / 2.0, 1e-6);
+  EXPECT_NEAR(c.end, (50.0 + half) / 2.0, 1e-6);
+  EXPECT_NEAR(c.min_separation, 1.5, 1e-9);
+  EXPECT_NEAR(c.at.x(), 50.0, 1e-9);
+  // TTC: from separation 3 to contact 2.5 along x at 2 u/s.
+  ASSERT_TRUE(c.ttc);
+  EXPECT_NEAR(*c.ttc, (half - std::sqrt(2.5 * 2.5 - 2.25)) / 2.0, 1e-6);
+  EXPECT_FALSE(c.pet);  // a parked body has no path to cross
+  EXPECT_NEAR(r.exposure, half, 1e-6);
+}
+
+TEST(Safety, CrossingPathsGivePostEncroachmentTime) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const Trajectory worker = naive_trajectory(path, 1.0, 0.0);  // at x = 50 at t = 50
+  const MovingBody body{"truck", 2.0, {{{0.0, Vec2(50, -51)}, {102.0, Vec2(50, 51)}}}};  // at y = 0 at t = 51
+  const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.0);
+  ASSERT_EQ(r.conflicts.size(), 1u);
+  ASSERT_TRUE(r.conflicts[0].pet);
+  EXPECT_NEAR(*r.conflicts[0].pet, 1.0, 1e-9);
+}
+
+TEST(Safety, SeparatingBodiesHaveNoTimeToCollision) {
+  const WorkerPath path({Vec2(0, 0), Vec2(10, 0)});
+  const Trajectory worker = naive_trajectory(path, 1.0, 0.0);
+  const MovingBody body{"away", 1.0, {{{0.0, Vec2(0, 1)}, {10.0, Vec2(0, 11)}}}};  // starts in conflict, leaves
+  const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 1.0);
+  ASSERT_EQ(r.conflicts.size(), 1u);
+  EXPECT_NEAR(r.conflicts[0].begin, 0.0, 1e-12);
+  ASSERT_TRUE(r.conflicts[0].ttc);
+  EXPECT_EQ(*r.conflicts[0].ttc, 0.0);  // already touching at onset (separation 1 < 1.5)
+}
+
+TEST(Safety, AgreesWithBruteForceSamplingOnRandomTrajectories) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), rad(0.5, 2.0);
+  int with_conflicts = 0;
+  for (int i = 0; i < 200; ++i) {
+    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
+    const Trajectory worker = naive_trajectory(path, sp(rng), 0.0);
+    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
+                  0.0, std::nullopt, 0.0};
+    const MovingBody body{"b", rad(rng), route_trajectory(m, 100.0)};
+    const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.0);
+    const double R = 0.5 + body.radius;
+    const double dt = 1e-3;
+    double exposure = 0.0, dmin = INFINITY;
+    for (double t = worker.start_time(); t + dt / 2 < worker.end_time(); t += dt) {
+      const double d = (worker.position(t + dt / 2) - body.trajectory.position(t + dt / 2)).norm();
+      exposure += d < R ? dt : 0.0;
+      dmin = std::min(dmin, d);
+    }
+    EXPECT_NEAR(r.exposure, exposure, 0.01 + 2e-3 * static_cast<double>(r.conflicts.size())) << "case " << i;
+    EXPECT_LE(r.bodies[0].min_separation, dmin + 1e-9);
+    EXPECT_GE(r.bodies[0].min_separation, dmin - 5e-3);
+    with_conflicts += !r.conflicts.empty();
+  }
+  EXPECT_GT(with_conflicts, 20);
+}
+
+}  // namespace
+}  // namespace sitesim::planning

@@ -1,0 +1,63 @@
+#include "sitesim/planning/moving_body.h"
+
+#include <gtest/gtest.h>
+
+namespace sitesim::planning {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+TEST(Trajectory, InterpolatesBetweenKnotsAndClampsOutside) {
+  Trajectory tr{{{2.0, Vec2(0, 0)}, {4.0, Vec2(10, 0)}}};
+  EXPECT_NEAR(tr.position(3.0).x(), 5.0, kTol);
+  EXPECT_NEAR(tr.position(-5.0).x(), 0.0, kTol);
+  EXPECT_NEAR(tr.position(100.0).x(), 10.0, kTol);
+  EXPECT_NEAR(tr.velocity(3.0).x(), 5.0, kTol);
+  EXPECT_NEAR(tr.velocity(5.0).norm(), 0.0, kTol);
+}
+
+TEST(WorkerPath, DropsRepeatedPointsAndMeasuresArcLength) {
+  WorkerPath path({Vec2(0, 0), Vec2(3, 0), Vec2(3, 0), Vec2(3, 4)});
+  ASSERT_EQ(path.segment_count(), 2u);
+  EXPECT_NEAR(path.length(), 7.0, kTol);
+  EXPECT_NEAR(path.position(5.0).y(), 2.0, kTol);
+  EXPECT_EQ(path.segment_at(5.0), 1u);
+  EXPECT_NEAR(path.position(99.0).y(), 4.0, kTol);
+}
+
+TEST(RouteTrajectory, BackAndForthStandsAtStartUntilItDeparts) {
+  RouteMotion m{{Vec2(0, 0), Vec2(10, 0)}, 2.0, MotionPattern::back_and_forth, 3.0, std::nullopt, 0.0};
+  const Trajectory tr = route_trajectory(m, 100.0);
+  EXPECT_NEAR(tr.position(1.0).x(), 0.0, kTol);
+  EXPECT_NEAR(tr.position(3.0 + 2.5).x(), 5.0, kTol);   // out
+  EXPECT_NEAR(tr.position(3.0 + 7.5).x(), 5.0, kTol);   // back
+  EXPECT_NEAR(tr.position(3.0 + 10.0).x(), 0.0, kTol);  // home again
+  EXPECT_NEAR(tr.position(3.0 + 12.5).x(), 5.0, kTol);  // and out again
+  EXPECT_NEAR(tr.end_time(), 100.0, kTol);
+}
+
+TEST(RouteTrajectory, DwellsAtEveryWaypointAndStopsAtUntil) {
+  RouteMotion m{{Vec2(0, 0), Vec2(4, 0), Vec2(4, 4)}, 1.0, MotionPattern::once, 0.0, 6.0, 1.0};
+  const Trajectory tr = route_trajectory(m, 100.0);
+  EXPECT_NEAR(tr.position(4.5).x(), 4.0, kTol);  // dwelling at (4, 0)
+  EXPECT_NEAR(tr.position(5.5).y(), 0.5, kTol);
+  EXPECT_NEAR(tr.position(50.0).y(), 1.0, kTol);  // stopped where it was at until = 6
+}
+
+TEST(RouteTrajectory, LoopClosesTheRouteAndSkipsZeroLengthLegs) {
+  RouteMotion m{{Vec2(0, 0), Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)}, 1.0, MotionPattern::loop, 0.0,
+                std::nullopt, 0.0};
+  const Trajectory tr = route_trajectory(m, 30.0);
+  EXPECT_NEAR(tr.position(3.0).x(), 3.0, kTol);
+  EXPECT_NEAR(tr.position(12.0).norm(), 0.0, kTol);  // 3 + 4 + 5: back at the start
+  EXPECT_NEAR(tr.position(13.0).x(), 1.0, kTol);
+}
+
+TEST(RouteTrajectory, ASinglePointRouteStandsStill) {
+  RouteMotion m{{Vec2(1, 2), Vec2(1, 2)}, 1.0, MotionPattern::back_and_forth, 0.0, std::nullopt, 0.0};
+  const Trajectory tr = route_trajectory(m, 30.0);
+  EXPECT_NEAR((tr.position(17.0) - Vec2(1, 2)).norm(), 0.0, kTol);
+}
+
+}  // namespace
+}  // namespace sitesim::planning

@@ -1,0 +1,100 @@
+#include "sitesim/planning/velocity_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sitesim::planning {
+namespace {
+
+/// A body crossing the x axis at (50, 0) at t = 50, driving +y at speed V.
+MovingBody crossing(double V, double radius) {
+  return {"truck", radius, {{{0.0, Vec2(50, -50 * V)}, {100.0, Vec2(50, 50 * V)}}}};
+}
+
+TEST(VelocityPlan, WithoutBodiesWalksStraightThrough) {
+  const WorkerPath path({Vec2(0, 0), Vec2(30, 0), Vec2(30, 40)});
+  const VelocityPlan p = plan_velocity(path, {}, 0.5, 2.0, 5.0);
+  EXPECT_EQ(p.status, PlanStatus::safe);
+  EXPECT_DOUBLE_EQ(p.arrive, 5.0 + 35.0);
+  EXPECT_DOUBLE_EQ(p.wait, 0.0);
+  ASSERT_EQ(p.segments.size(), 1u);
+}
+
+TEST(VelocityPlan, ExactWaitsJustLongEnoughForACrossingBody) {
+  for (double V : {0.5, 1.0, 2.0, 4.0}) {
+    const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+    const double R = 0.5 + 2.0;
+    const VelocityPlan p = plan_velocity(path, {crossing(V, 2.0)}, 0.5, 1.0, 0.0);
+    ASSERT_EQ(p.status, PlanStatus::safe);
+    // The top of the ellipse (s-50)^2 + V^2 (t-50)^2 < R^2 in t - s is R sqrt(1 + 1/V^2).
+    EXPECT_NEAR(p.arrive, 100.0 + R * std::sqrt(1.0 + 1.0 / (V * V)), 1e-5) << "V=" << V;
+    EXPECT_NEAR(p.wait, p.arrive - 100.0, 1e-9);
+  }
+}
+
+TEST(VelocityPlan, PaperProcedureWaitsForTheWholeBoxAndArrivesNoEarlier) {
+  for (double V : {0.5, 1.0, 2.0}) {
+    const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+    const double R = 2.5;
+    PlanOptions paper;
+    paper.mode = PlanMode::paper;
+    const VelocityPlan p = plan_velocity(path, {crossing(V, 2.0)}, 0.5, 1.0, 0.0, paper);
+    const VelocityPlan e = plan_velocity(path, {crossing(V, 2.0)}, 0.5, 1.0, 0.0);
+    ASSERT_EQ(p.status, PlanStatus::safe);
+    EXPECT_NEAR(p.arrive, 100.0 + R + R / V, 1e-9);  // stop at s = 50 - R until t = 50 + R/V
+    EXPECT_LE(e.arrive, p.arrive + 1e-9);
+    ASSERT_EQ(p.segments.size(), 3u);
+    EXPECT_EQ(p.segments[1].action, PlanAction::stop);
+    EXPECT_NEAR(p.segments[1].s0, 50.0 - R, 1e-9);
+  }
+}
+
+TEST(VelocityPlan, WorkerStartingInsideARegionIsUnavoidable) {
+  const WorkerPath path({Vec2(0, 0), Vec2(50, 0)});
+  const MovingBody body{"truck", 2.0, {{{0.0, Vec2(0, 1)}, {20.0, Vec2(0, 41)}}}};  // leaves upwards
+  const VelocityPlan p = plan_velocity(path, {body}, 0.5, 1.0, 0.0);
+  EXPECT_EQ(p.status, PlanStatus::unavoidable);
+  // The least exposure: leave at once (walking away along x beats waiting in place).
+  const SafetyReport r = evaluate_safety(plan_trajectory(path, p), 0.5, {body}, 0.0);
+  EXPECT_GT(r.exposure, 0.0);
+  EXPECT_LT(r.exposure, 2.0);
+}
+
+TEST(VelocityPlan, BodyParkedOnThePathForeverIsUnavoidable) {
+  const WorkerPath path({Vec2(0, 0), Vec2(50, 0)});
+  const MovingBody body{"parked", 2.0, {{{0.0, Vec2(25, 0)}}}};
+  const VelocityPlan p = plan_velocity(path, {body}, 0.5, 1.0, 0.0);
+  EXPECT_EQ(p.status, PlanStatus::unavoidable);
+}
+
+TEST(VelocityPlan, BodyParkedOnThePathUntilLaterMakesTheWorkerWait) {
+  const WorkerPath path({Vec2(0, 0), Vec2(50, 0)});
+  // Parked across the path until t = 40, then drives off upwards at 1 u/s.
+  const MovingBody body{"truck", 2.0, {{{40.0, Vec2(25, 0)}, {80.0, Vec2(25, 40)}}}};
+  const VelocityPlan p = plan_velocity(path, {body}, 0.5, 1.0, 0.0);
+  ASSERT_EQ(p.status, PlanStatus::safe);
+  // In (s, t) the moving part is the disk (s-25)^2 + (t-40)^2 < 2.5^2 above the
+  // band; the MOVE line t = c + s clears it for c >= 15 + 2.5 sqrt(2).
+  EXPECT_NEAR(p.arrive, 50.0 + 15.0 + 2.5 * std::sqrt(2.0), 1e-5);
+  EXPECT_GT(p.wait, 0.0);
+}
+
+TEST(VelocityPlan, PlanTrajectoryHasAKnotAtEveryPathVertex) {
+  const WorkerPath path({Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)});
+  const VelocityPlan p = plan_from_levels(path, 1.0, {0.0, 5.0}, {1.0});
+  const Trajectory tr = plan_trajectory(path, p);
+  EXPECT_NEAR((tr.position(1.0) - Vec2(1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((tr.position(4.0) - Vec2(1, 0)).norm(), 0.0, 1e-12);   // stopped
+  EXPECT_NEAR((tr.position(8.0) - Vec2(3, 0)).norm(), 0.0, 1e-12);   // at the corner
+  EXPECT_NEAR((tr.position(10.0) - Vec2(3, 2)).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(p.wait, 5.0);
+  EXPECT_DOUBLE_EQ(p.arrive, 12.0);
+}
+
+TEST(VelocityPlan, EmptyPathIsUnreachable) {
+  EXPECT_EQ(plan_velocity(WorkerPath{}, {}, 0.5, 1.0, 0.0).status, PlanStatus::unreachable);
+}
+
+}  // namespace
+}  // namespace sitesim::planning
