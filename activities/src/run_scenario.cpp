@@ -129,7 +129,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
       reps.size(), options.jobs,
       [&](std::size_t i) {
         Replication& rep = reps[i];
-        rep.outcome = detail::simulate_schedule(sc, seed, static_cast<int>(i), options.trace);
+        rep.outcome = detail::simulate_schedule(sc, seed, options.first_replication + static_cast<int>(i), options.trace);
         rep.trips = detail::list_trips(sc, rep.outcome);
         double horizon = 0.0;
         for (const auto& t : rep.trips) horizon = std::max(horizon, t.depart);
@@ -163,7 +163,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
   std::size_t w = 0;
   for (std::size_t r = 0; r < reps.size(); ++r) {
     ReplicationResult rr;
-    rr.replication = static_cast<int>(r);
+    rr.replication = options.first_replication + static_cast<int>(r);
     rr.seed = seed;
     const ScheduleOutcome& o = reps[r].outcome;
     rr.finished = o.finished;

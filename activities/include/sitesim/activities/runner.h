@@ -15,6 +15,9 @@ namespace sitesim::activities {
 struct RunOptions {
   std::optional<std::uint64_t> seed;  ///< overrides run.seed
   std::optional<int> replications;    ///< overrides run.replications (>= 1)
+  /// Number of the first replication run: replications first, first + 1, ...
+  /// (a shard of a sweep runs one replication k by itself; its streams are those of k).
+  int first_replication = 0;
   int jobs = 1;                       ///< worker threads (>= 1); output does not depend on it
   bool trace = false;                 ///< keep the engine trace of each replication
   /// Called from the calling thread as work completes: (done, total) units.
