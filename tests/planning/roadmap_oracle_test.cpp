@@ -37,7 +37,7 @@ bool free_by_de9im(const Site& s, const Vec2& a, const Vec2& b) {
   std::vector<BLine> outside;
   bg::difference(line, to_bg(s.boundary), outside);
   double out_len = 0.0;
-  for (const BLine& l : outside) out_len += bg::length(l);
+  for (const BLine& l : outside) out_len += static_cast<double>(bg::length(l));
   if (out_len > 1e-9) return false;
   for (const Polygon& o : s.obstacles) {
     // Interior of the edge meets interior of the obstacle.

@@ -1,0 +1,10 @@
+# Roadmap (GVD) and path search sources of the planning module (issue 3).
+list(APPEND SITESIM_PLANNING_SOURCES
+  src/quantize.cpp
+  src/roadmap_obstacle_index.cpp
+  src/roadmap_samples.cpp
+  src/roadmap_build.cpp)
+list(APPEND SITESIM_PLANNING_SOURCES
+  src/path_join.cpp
+  src/path_search.cpp
+  src/roadmap_cache.cpp)

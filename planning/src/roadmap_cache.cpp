@@ -1,0 +1,53 @@
+#include "sitesim/planning/roadmap_cache.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace sitesim::planning {
+
+RoadmapCache::RoadmapCache(Polygon boundary, std::vector<Polygon> obstacles)
+    : boundary_(std::move(boundary)), obstacles_(std::move(obstacles)) {}
+
+std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const RoadmapOptions& options) {
+  std::sort(present.begin(), present.end());
+  present.erase(std::unique(present.begin(), present.end()), present.end());
+  for (int i : present) {
+    if (i < 0 || static_cast<std::size_t>(i) >= obstacles_.size()) {
+      throw std::out_of_range("RoadmapCache::get: obstacle index " + std::to_string(i) + " out of range");
+    }
+  }
+  Key key{present, options.sample_spacing, options.convexify};
+  std::promise<std::shared_ptr<const Roadmap>> promise;
+  std::shared_future<std::shared_ptr<const Roadmap>> future;
+  bool builder = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto [it, inserted] = built_.try_emplace(key);
+    if (inserted) {
+      it->second = promise.get_future().share();
+      builder = true;
+    }
+    future = it->second;
+  }
+  // Waiting happens outside the lock: another thread may still be building it.
+  if (!builder) return future.get();
+  // Built outside the lock so that different layouts build in parallel.
+  try {
+    std::vector<Polygon> layout;
+    for (int i : present) layout.push_back(obstacles_[static_cast<std::size_t>(i)]);
+    auto roadmap = std::make_shared<const Roadmap>(build_roadmap(boundary_, layout, options));
+    promise.set_value(roadmap);
+    return roadmap;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
+std::size_t RoadmapCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return built_.size();
+}
+
+}  // namespace sitesim::planning
