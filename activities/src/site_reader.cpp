@@ -101,7 +101,11 @@ void ScenarioParser::check_obstacle_overlaps() {
     std::size_t index;
   };
   std::vector<Box> boxes;
+  // Only obstacles present together from the start are compared: one that
+  // an activity adds (a building on its excavation's footprint) may replace
+  // another, and planning merges whatever overlaps at run time anyway.
   for (std::size_t i = 0; i < sc_.site.obstacles.size(); ++i) {
+    if (!sc_.site.obstacles[i].initially_present) continue;
     Box b{1e300, -1e300, 1e300, -1e300, i};
     for (const Vec2& p : sc_.site.obstacles[i].polygon) {
       b.x0 = std::min(b.x0, p.x());
