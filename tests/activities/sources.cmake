@@ -4,4 +4,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/loader_robustness_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/docs_examples_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runner_queueing_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/runner_test.cpp
 )
