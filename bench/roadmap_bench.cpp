@@ -1,0 +1,83 @@
+// Roadmap build and query times (issue 3). Random sites of n non-overlapping
+// rectangles on a grid of cells (one rectangle per cell, jittered), so the
+// site area grows with n and obstacle density stays fixed; spacing 2.
+#include "sitesim/planning/path_search.h"
+#include "sitesim/planning/roadmap.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace {
+
+using sitesim::planning::Polygon;
+using sitesim::planning::Vec2;
+
+struct BenchSite {
+  Polygon boundary;
+  std::vector<Polygon> obstacles;
+  double side = 0.0;
+};
+
+double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+// Cells of 20 x 20 units; each holds one rectangle of 4..12 per side.
+BenchSite random_site(int n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  const int per_row = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  BenchSite s;
+  s.side = 20.0 * per_row;
+  s.boundary = {{0, 0}, {s.side, 0}, {s.side, s.side}, {0, s.side}};
+  for (int i = 0; i < n; ++i) {
+    const double cx = 20.0 * (i % per_row) + 10.0, cy = 20.0 * (i / per_row) + 10.0;
+    const double w = 4 + 8 * unit(g), h = 4 + 8 * unit(g);
+    const double dx = (unit(g) - 0.5) * (16 - w), dy = (unit(g) - 0.5) * (16 - h);
+    const double x0 = cx + dx - w / 2, y0 = cy + dy - h / 2;
+    s.obstacles.push_back({{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}});
+  }
+  return s;
+}
+
+void BM_RoadmapBuild(benchmark::State& state) {
+  const BenchSite s = random_site(static_cast<int>(state.range(0)), 42);
+  std::size_t edges = 0;
+  for (auto _ : state) {
+    const auto r = sitesim::planning::build_roadmap(s.boundary, s.obstacles, {2.0, false});
+    edges = r.edges().size();
+    benchmark::DoNotOptimize(edges);
+  }
+  state.counters["edges"] = static_cast<double>(edges);
+  state.counters["obstacles_per_s"] =
+      benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_RoadmapBuild)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond)->Complexity();
+
+// Corner-to-corner queries on the 1000-obstacle roadmap (the longest routes).
+void BM_RoadmapShortestPath(benchmark::State& state) {
+  const BenchSite s = random_site(1000, 42);
+  const auto r = sitesim::planning::build_roadmap(s.boundary, s.obstacles, {2.0, false});
+  const sitesim::planning::PathQuery q{{1.0, 1.0}, {s.side - 1.0, s.side - 1.0}, 1.0};
+  for (auto _ : state) {
+    auto p = sitesim::planning::shortest_path(r, q);
+    benchmark::DoNotOptimize(p.length);
+  }
+}
+BENCHMARK(BM_RoadmapShortestPath)->Unit(benchmark::kMillisecond);
+
+void BM_RoadmapKShortestPaths(benchmark::State& state) {
+  const BenchSite s = random_site(100, 42);
+  const auto r = sitesim::planning::build_roadmap(s.boundary, s.obstacles, {2.0, false});
+  const sitesim::planning::PathQuery q{{1.0, 1.0}, {s.side - 1.0, s.side - 1.0}, 1.0};
+  for (auto _ : state) {
+    auto p = sitesim::planning::k_shortest_paths(r, q, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(p.size());
+  }
+}
+BENCHMARK(BM_RoadmapKShortestPaths)->Arg(5)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
