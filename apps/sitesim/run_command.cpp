@@ -2,6 +2,7 @@
 #include "cli_util.h"
 #include "command.h"
 #include "progress.h"
+#include "report_html.h"
 #include "run_outputs.h"
 
 #include "sitesim/activities/runner.h"
@@ -14,7 +15,7 @@ namespace sitesim::cli {
 namespace {
 
 int run_run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"output", "seed", "replications", "jobs"}, {"trace", "quiet"},
+  const Args args(argv, {"output", "seed", "replications", "jobs"}, {"trace", "quiet", "no-report"},
                   {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
   if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
   const bool quiet = args.flag("quiet");
@@ -31,6 +32,7 @@ int run_run(const std::vector<std::string>& argv) {
   const activities::RunResult result = activities::run_scenario(sc, opts);
   bar.finish();
   write_run_outputs(sc, result, dir, opts.trace);
+  if (!args.flag("no-report")) write_report(sc, result, dir);
   if (!quiet) {
     std::cout << sc.name << " (" << result.replications.size() << " replication"
               << (result.replications.size() == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
@@ -40,7 +42,7 @@ int run_run(const std::vector<std::string>& argv) {
 }
 
 const CommandRegistrar registrar{
-    {"run", "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--quiet]",
+    {"run", "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--no-report] [--quiet]",
      "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs", run_run}};
 
 }  // namespace

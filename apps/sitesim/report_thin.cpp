@@ -1,0 +1,123 @@
+#include "report_thin.h"
+
+#include "sitesim/planning/geometry.h"
+
+#include <algorithm>
+#include <tuple>
+#include <utility>
+
+namespace sitesim::cli::report {
+namespace {
+
+using planning::Knot;
+
+// Deviation at knot k of the straight motion from knot a to knot b.
+double deviation(const Knot& a, const Knot& b, const Knot& k) {
+  const double span = b.t - a.t;
+  if (span <= 0.0) return planning::distance(k.p, planning::Segment{a.p, b.p});
+  const double f = (k.t - a.t) / span;
+  return (a.p + f * (b.p - a.p) - k.p).norm();
+}
+
+Knot interpolate(const planning::Trajectory& tr, double t) { return Knot{t, tr.position(t)}; }
+
+// Notable first: (residual, unavoidable, naive conflicts, wait) descending.
+bool more_notable(const activities::TripRecord& a, const activities::TripRecord& b) {
+  const auto key = [](const activities::TripRecord& t) {
+    return std::make_tuple(t.residual_conflicts, t.status == activities::TripStatus::unavoidable ? 1 : 0,
+                           t.naive_conflicts, t.wait);
+  };
+  return key(a) > key(b);
+}
+
+bool is_notable(const activities::TripRecord& t) {
+  return t.residual_conflicts > 0 || t.naive_conflicts > 0 || t.wait > 0.0 ||
+         t.status != activities::TripStatus::safe;
+}
+
+}  // namespace
+
+std::vector<Knot> decimate_knots(const std::vector<Knot>& knots, double tolerance) {
+  if (knots.size() <= 2) return knots;
+  std::vector<char> keep(knots.size(), 0);
+  keep.front() = keep.back() = 1;
+  // Explicit stack: a month of truck cycles would overflow recursion.
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, knots.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    std::size_t worst = a;
+    double worst_dev = -1.0;
+    for (std::size_t k = a + 1; k < b; ++k) {
+      const double d = deviation(knots[a], knots[b], knots[k]);
+      if (d > worst_dev) {
+        worst_dev = d;
+        worst = k;
+      }
+    }
+    if (worst_dev <= tolerance) continue;
+    keep[worst] = 1;
+    stack.emplace_back(a, worst);
+    stack.emplace_back(worst, b);
+  }
+  std::vector<Knot> out;
+  for (std::size_t i = 0; i < knots.size(); ++i)
+    if (keep[i]) out.push_back(knots[i]);
+  return out;
+}
+
+std::vector<Window> merge_windows(std::vector<Window> windows) {
+  std::sort(windows.begin(), windows.end(), [](const Window& a, const Window& b) {
+    return a.t0 < b.t0 || (a.t0 == b.t0 && a.t1 < b.t1);
+  });
+  std::vector<Window> out;
+  for (const Window& w : windows) {
+    if (!out.empty() && w.t0 <= out.back().t1)
+      out.back().t1 = std::max(out.back().t1, w.t1);
+    else
+      out.push_back(w);
+  }
+  return out;
+}
+
+std::vector<Knot> replay_knots(const planning::Trajectory& trajectory, const std::vector<Window>& windows,
+                               double tolerance) {
+  std::vector<Knot> out;
+  const auto& ks = trajectory.knots;
+  if (ks.empty()) return out;
+  for (const Window& w : windows) {
+    std::vector<Knot> part{interpolate(trajectory, w.t0)};
+    auto it = std::upper_bound(ks.begin(), ks.end(), w.t0, [](double t, const Knot& k) { return t < k.t; });
+    for (; it != ks.end() && it->t < w.t1; ++it) part.push_back(*it);
+    part.push_back(interpolate(trajectory, w.t1));
+    const std::vector<Knot> thin = decimate_knots(part, tolerance);
+    out.insert(out.end(), thin.begin(), thin.end());
+  }
+  return out;
+}
+
+std::vector<std::size_t> select_trips(const std::vector<activities::TripRecord>& trips, std::size_t max_trips) {
+  std::vector<std::size_t> all(trips.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  if (trips.size() <= max_trips) return all;
+  std::vector<std::size_t> notable;
+  for (std::size_t i : all)
+    if (is_notable(trips[i])) notable.push_back(i);
+  std::stable_sort(notable.begin(), notable.end(),
+                   [&](std::size_t a, std::size_t b) { return more_notable(trips[a], trips[b]); });
+  notable.resize(std::min(notable.size(), max_trips / 2));
+  std::vector<char> chosen(trips.size(), 0);
+  for (std::size_t i : notable) chosen[i] = 1;
+  std::vector<std::size_t> rest;
+  for (std::size_t i : all)
+    if (!chosen[i]) rest.push_back(i);
+  const std::size_t room = max_trips - notable.size();
+  // Evenly spread: the j-th of `room` picks sits at floor(j * n / room).
+  for (std::size_t j = 0; j < room && !rest.empty(); ++j) chosen[rest[j * rest.size() / room]] = 1;
+  std::vector<std::size_t> out;
+  for (std::size_t i : all)
+    if (chosen[i]) out.push_back(i);
+  return out;
+}
+
+}  // namespace sitesim::cli::report
