@@ -1,0 +1,30 @@
+// sitesim merge DIR... -o OUT: combines the shards of one sweep into the
+// sweep.csv and sweep.svg that the single-machine sweep writes.
+#include "cli_util.h"
+#include "command.h"
+#include "merge_runs.h"
+#include "sweep_runner.h"
+
+#include <iostream>
+
+namespace sitesim::cli {
+namespace {
+
+int run_merge(const std::vector<std::string>& argv) {
+  const Args args(argv, {"output"}, {"quiet"}, {{"-o", "--output"}, {"-q", "--quiet"}});
+  if (args.positional().empty()) throw UsageError("expected at least one shard directory");
+  const std::string out = args.required("output");
+  const std::vector<RunRecord> records = collect_runs(args.positional());
+  const std::string table = write_sweep_outputs(records, out);
+  if (!args.flag("quiet"))
+    std::cout << records.front().fingerprint.name << ": " << records.size() << " runs merged from "
+              << args.positional().size() << " director" << (args.positional().size() == 1 ? "y" : "ies") << "\n"
+              << table << "outputs in " << out << "/ (sweep.csv, sweep.svg)\n";
+  return kExitOk;
+}
+
+const CommandRegistrar registrar{{"merge", "sitesim merge DIR... -o OUT [--quiet]",
+                                  "combine the shard outputs of one sweep into sweep.csv and sweep.svg", run_merge}};
+
+}  // namespace
+}  // namespace sitesim::cli

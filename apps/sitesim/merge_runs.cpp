@@ -1,0 +1,102 @@
+#include "merge_runs.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace sitesim::cli {
+namespace fs = std::filesystem;
+namespace {
+
+std::vector<fs::path> run_files(const std::string& dir) {
+  fs::path root(dir);
+  if (!fs::is_directory(root)) throw std::runtime_error(dir + ": not a directory");
+  if (fs::is_directory(root / "runs")) root /= "runs";
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(root)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.rfind("run-", 0) == 0 && e.path().extension() == ".json") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());  // directory order is not portable
+  if (out.empty()) throw std::runtime_error(dir + ": no run files (run-*.json) found");
+  return out;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string missing_list(const std::vector<bool>& have) {
+  std::string out;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < have.size(); ++i) {
+    if (have[i]) continue;
+    if (n++ < 10) out += (out.empty() ? "" : ", ") + std::to_string(i);
+  }
+  if (n > 10) out += ", ... (" + std::to_string(n) + " in all)";
+  return out;
+}
+
+// The record must agree with its own index (a hand-edited or foreign file otherwise).
+void check_consistent(const RunRecord& r, const std::string& origin) {
+  const auto reps = static_cast<std::size_t>(std::max(1, r.fingerprint.replications));
+  if (r.index >= r.fingerprint.runs || r.variant != r.index / reps ||
+      r.replication != static_cast<int>(r.index % reps) || r.values.size() != r.fingerprint.sets.size())
+    throw std::runtime_error(origin + ": run " + std::to_string(r.index) + " does not fit its sweep (" +
+                             std::to_string(r.fingerprint.runs) + " runs, " + std::to_string(reps) + " replications)");
+}
+
+}  // namespace
+
+RunRecord parse_record(const std::string& text, const std::string& origin) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(origin + ": not valid JSON (" + e.what() + ")");
+  }
+  RunRecord r = record_from_json(j, origin);
+  check_consistent(r, origin);
+  return r;
+}
+
+std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw std::runtime_error("no shard directory given");
+  std::map<std::size_t, std::pair<RunRecord, std::string>> by_index;
+  std::string first_origin;
+  SweepFingerprint first;
+  for (const auto& dir : dirs) {
+    for (const fs::path& p : run_files(dir)) {
+      const std::string origin = p.string();
+      RunRecord r = parse_record(read_text(p), origin);
+      if (first_origin.empty()) {
+        first_origin = origin;
+        first = r.fingerprint;
+      } else if (auto why = fingerprint_mismatch(first, first_origin, r.fingerprint, origin); !why.empty()) {
+        throw std::runtime_error("cannot merge: " + why);
+      }
+      auto [it, fresh] = by_index.try_emplace(r.index, r, origin);
+      if (!fresh && to_json(it->second.first).dump() != to_json(r).dump())
+        throw std::runtime_error("cannot merge: run " + std::to_string(r.index) + " has different results in " +
+                                 it->second.second + " and " + origin);
+    }
+  }
+  std::vector<bool> have(first.runs, false);
+  for (const auto& [i, rec] : by_index) have[i] = true;
+  if (by_index.size() != first.runs)
+    throw std::runtime_error("cannot merge: " + std::to_string(first.runs - by_index.size()) + " of " +
+                             std::to_string(first.runs) + " runs are missing (run " + missing_list(have) +
+                             "); merge the directories of all shards");
+  std::vector<RunRecord> out;
+  for (auto& [i, rec] : by_index) out.push_back(std::move(rec.first));
+  return out;
+}
+
+}  // namespace sitesim::cli

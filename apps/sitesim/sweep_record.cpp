@@ -1,0 +1,114 @@
+#include "sweep_record.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace sitesim::cli {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "--set " : " --set ") + s;
+  return out.empty() ? "(none)" : out;
+}
+
+template <class T>
+T field(const json& j, const char* key, const std::string& origin) {
+  if (!j.is_object() || !j.contains(key)) throw std::runtime_error(origin + ": not a sweep run record (no '" + key + "')");
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw std::runtime_error(origin + ": field '" + key + "' has the wrong type");
+  }
+}
+
+ordered_json fingerprint_json(const SweepFingerprint& f) {
+  return {{"scenario", f.scenario}, {"name", f.name}, {"scenario_hash", f.scenario_hash}, {"sets", f.sets},
+          {"replications", f.replications}, {"seed", f.seed}, {"seed_given", f.seed_given},
+          {"version", f.version}, {"runs", f.runs}};
+}
+
+SweepFingerprint fingerprint_from(const json& j, const std::string& origin) {
+  SweepFingerprint f;
+  f.scenario = field<std::string>(j, "scenario", origin);
+  f.name = field<std::string>(j, "name", origin);
+  f.scenario_hash = field<std::string>(j, "scenario_hash", origin);
+  f.sets = field<std::vector<std::string>>(j, "sets", origin);
+  f.replications = field<int>(j, "replications", origin);
+  f.seed = field<std::uint64_t>(j, "seed", origin);
+  f.seed_given = field<bool>(j, "seed_given", origin);
+  f.version = field<std::string>(j, "version", origin);
+  f.runs = field<std::size_t>(j, "runs", origin);
+  return f;
+}
+
+}  // namespace
+
+std::string content_hash(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis and prime (64-bit)
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("fnv1a64:") + buf;
+}
+
+ordered_json to_json(const RunRecord& r) {
+  ordered_json metrics = ordered_json::object();
+  for (const auto& [k, v] : r.metrics) metrics[k] = v;
+  return {{"format", "sitesim-sweep-run/1"}, {"fingerprint", fingerprint_json(r.fingerprint)},
+          {"run", r.index}, {"variant", r.variant}, {"replication", r.replication}, {"seed", r.seed},
+          {"values", r.values}, {"metrics", metrics}};
+}
+
+RunRecord record_from_json(const json& j, const std::string& origin) {
+  if (field<std::string>(j, "format", origin) != "sitesim-sweep-run/1")
+    throw std::runtime_error(origin + ": unknown record format '" + j.at("format").get<std::string>() + "'");
+  RunRecord r;
+  r.fingerprint = fingerprint_from(field<json>(j, "fingerprint", origin), origin);
+  r.index = field<std::size_t>(j, "run", origin);
+  r.variant = field<std::size_t>(j, "variant", origin);
+  r.replication = field<int>(j, "replication", origin);
+  r.seed = field<std::uint64_t>(j, "seed", origin);
+  r.values = field<std::vector<std::string>>(j, "values", origin);
+  r.metrics = field<std::map<std::string, double>>(j, "metrics", origin);
+  return r;
+}
+
+std::vector<std::string> swept_keys(const SweepFingerprint& f) {
+  std::vector<std::string> out;
+  for (const auto& s : f.sets) out.push_back(s.substr(0, s.find('=')));
+  return out;
+}
+
+std::string run_file_name(std::size_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "runs/run-%06zu.json", index);
+  return buf;
+}
+
+std::string fingerprint_mismatch(const SweepFingerprint& a, const std::string& a_from, const SweepFingerprint& b,
+                                 const std::string& b_from) {
+  const std::string where = " (" + a_from + " vs " + b_from + ")";
+  if (a.version != b.version)
+    return "the runs were written by different sitesim versions: " + a.version + " vs " + b.version + where;
+  if (a.scenario_hash != b.scenario_hash)
+    return "the runs come from different versions of the scenario file (content " + a.scenario_hash + " vs " +
+           b.scenario_hash + ")" + where;
+  if (a.sets != b.sets) return "the runs belong to different sweeps: " + joined(a.sets) + " vs " + joined(b.sets) + where;
+  if (a.replications != b.replications)
+    return "the runs belong to different sweeps: --replications " + std::to_string(a.replications) + " vs " +
+           std::to_string(b.replications) + where;
+  if (a.seed != b.seed || a.seed_given != b.seed_given)
+    return "the runs belong to different sweeps: seed " + std::to_string(a.seed) + " vs " + std::to_string(b.seed) + where;
+  if (a.runs != b.runs)
+    return "the runs disagree on the sweep's size: " + std::to_string(a.runs) + " vs " + std::to_string(b.runs) + where;
+  return "";
+}
+
+}  // namespace sitesim::cli

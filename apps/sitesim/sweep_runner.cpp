@@ -1,0 +1,119 @@
+#include "sweep_runner.h"
+
+#include "cli_util.h"
+#include "command.h"
+#include "sweep_svg.h"
+#include "sweep_table.h"
+
+#include "sitesim/activities/loader.h"
+#include "sitesim/activities/runner.h"
+
+#include <atomic>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace sitesim::cli {
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Loads every variant; returns false after printing the diagnostics when any fails.
+bool load_variants(SweepSetup& setup, bool quiet) {
+  std::set<std::string> printed;
+  bool ok = true;
+  for (std::size_t v = 0; v < setup.plan.variants(); ++v) {
+    activities::LoadResult r = activities::load_scenario_file(setup.file, setup.plan.overrides_of(v));
+    for (const auto& d : r.diagnostics) {
+      const bool error = d.severity == activities::Diagnostic::Severity::error;
+      if ((error || !quiet) && printed.insert(d.to_string()).second) std::cerr << d.to_string() << "\n";
+    }
+    if (!r.scenario) {
+      ok = false;
+      continue;
+    }
+    setup.variants.push_back(std::move(*r.scenario));
+  }
+  return ok;
+}
+
+RunRecord run_one(const SweepSetup& s, std::size_t index) {
+  const RunId id = run_id(s.plan, index);
+  const activities::Scenario& sc = s.variants[id.variant];
+  activities::RunOptions opts;
+  opts.seed = s.seed.value_or(sc.run.seed);
+  opts.replications = 1;
+  opts.first_replication = id.replication;
+  const activities::RunResult result = activities::run_scenario(sc, opts);
+  RunRecord r{s.fingerprint, index, id.variant, id.replication, *opts.seed, s.plan.values_of(id.variant), {}};
+  for (const auto& [k, stat] : result.metrics) r.metrics[k] = stat.mean;
+  return r;
+}
+
+}  // namespace
+
+SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>& specs,
+                         std::optional<int> replications, std::optional<std::uint64_t> seed, bool quiet) {
+  const activities::Scenario base = load_or_exit(file, true);
+  SweepSetup s;
+  s.file = file;
+  s.title = base.name;
+  s.seed = seed;
+  s.plan = make_plan(specs, replications.value_or(base.run.replications));
+  if (!load_variants(s, quiet)) {
+    std::cerr << "sitesim sweep: the sweep's variants have errors (see above); nothing was run\n";
+    throw ExitWith{kExitBadInput};
+  }
+  s.fingerprint = {file, base.name, content_hash(read_bytes(file)), s.plan.specs(), s.plan.replications,
+                   seed.value_or(base.run.seed), seed.has_value(), SITESIM_VERSION, s.plan.runs()};
+  return s;
+}
+
+std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices, int jobs,
+                                   const std::function<void(std::size_t, std::size_t)>& progress) {
+  std::vector<RunRecord> out(indices.size());
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex mutex;
+  std::exception_ptr failure;
+  // Each run is single-threaded; parallelism is across runs (they are independent).
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < indices.size();) {
+      try {
+        out[i] = run_one(setup, indices[i]);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = indices.size();
+      }
+      std::lock_guard lock(mutex);
+      if (progress) progress(++done, indices.size());
+    }
+  };
+  std::vector<std::thread> threads;
+  const std::size_t n = std::min<std::size_t>(indices.size(), static_cast<std::size_t>(std::max(1, jobs)));
+  for (std::size_t t = 1; t < n; ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+std::string write_sweep_outputs(const std::vector<RunRecord>& records, const std::string& dir) {
+  const SweepFingerprint& f = records.front().fingerprint;
+  const SweepTable table = aggregate(swept_keys(f), records);
+  write_file_atomic(dir + "/sweep.csv", sweep_csv(table));
+  write_file_atomic(dir + "/sweep.svg", sweep_svg(table, f.name));
+  return sweep_console(table);
+}
+
+}  // namespace sitesim::cli

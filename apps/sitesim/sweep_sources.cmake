@@ -1,0 +1,9 @@
+# Sources of `sitesim sweep`, `merge` and `check` besides their *_command.cpp.
+list(APPEND SITESIM_APP_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_spec.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_record.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_svg.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_runner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/merge_runs.cpp
+)

@@ -1,0 +1,114 @@
+#include "sweep_table.h"
+
+#include "number_format.h"
+
+#include "sitesim/engine/statistics.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+namespace sitesim::cli {
+namespace {
+
+// Headline figures first (the fleet trade-off), then the detail groups.
+int group_rank(const std::string& metric) {
+  const std::string root = metric.substr(0, metric.find('.'));
+  static const std::vector<std::string> order{"makespan", "conflicts", "trips", "fleets", "resources", "activities"};
+  const auto it = std::find(order.begin(), order.end(), root);
+  return static_cast<int>(it - order.begin());
+}
+
+activities::Stat summarise(const std::vector<double>& v) {
+  const engine::Summary s = engine::summarise(v);
+  // Same convention as run_scenario: one replication has no spread.
+  const double half = v.size() > 1 ? s.ci95_halfwidth : 0.0;
+  return {s.mean, s.sd, s.mean - half, s.mean + half};
+}
+
+std::string fixed(double v, int precision) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(precision) << v;
+  return o.str();
+}
+
+}  // namespace
+
+SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<RunRecord>& records) {
+  SweepTable t;
+  t.keys = keys;
+  std::set<std::string> names;
+  std::vector<std::map<std::string, std::vector<double>>> values;
+  for (const RunRecord& r : records) {
+    if (r.variant >= t.rows.size()) {
+      t.rows.resize(r.variant + 1);
+      values.resize(r.variant + 1);
+    }
+    t.rows[r.variant].values = r.values;
+    ++t.rows[r.variant].replications;
+    for (const auto& [k, v] : r.metrics) {
+      values[r.variant][k].push_back(v);
+      names.insert(k);
+    }
+  }
+  for (std::size_t v = 0; v < t.rows.size(); ++v)
+    for (const auto& [k, xs] : values[v]) t.rows[v].stats[k] = summarise(xs);
+  t.metrics.assign(names.begin(), names.end());
+  std::stable_sort(t.metrics.begin(), t.metrics.end(),
+                   [](const std::string& a, const std::string& b) { return group_rank(a) < group_rank(b); });
+  return t;
+}
+
+std::string sweep_csv(const SweepTable& t) {
+  std::string out;
+  for (const auto& k : t.keys) out += csv_cell(k) + ",";
+  for (const auto& m : t.metrics) out += csv_cell(m) + "," + csv_cell(m + "_ci95_lo") + "," + csv_cell(m + "_ci95_hi") + ",";
+  out.back() = '\n';
+  for (const VariantRow& row : t.rows) {
+    std::string line;
+    for (const auto& v : row.values) line += csv_cell(v) + ",";
+    for (const auto& m : t.metrics) {
+      const auto it = row.stats.find(m);
+      if (it == row.stats.end()) {
+        line += ",,,";
+        continue;
+      }
+      line += format_number(it->second.mean) + "," + format_number(it->second.lo) + "," + format_number(it->second.hi) + ",";
+    }
+    line.back() = '\n';
+    out += line;
+  }
+  return out;
+}
+
+std::string sweep_console(const SweepTable& t) {
+  std::ostringstream out;
+  for (const auto& k : t.keys) out << std::left << std::setw(std::max<int>(10, static_cast<int>(k.size()) + 2)) << k;
+  const std::vector<std::pair<std::string, std::string>> cols{{"makespan", "makespan s [95% CI]"},
+                                                              {"conflicts.exposure", "exposure s"},
+                                                              {"trips.mean_wait", "mean wait s"},
+                                                              {"conflicts.naive", "naive"},
+                                                              {"conflicts.residual", "residual"}};
+  out << std::right;
+  for (std::size_t c = 0; c < cols.size(); ++c) out << std::setw(c == 0 ? 32 : 13) << cols[c].second;
+  out << "\n";
+  for (const VariantRow& row : t.rows) {
+    for (std::size_t i = 0; i < row.values.size(); ++i)
+      out << std::left << std::setw(std::max<int>(10, static_cast<int>(t.keys[i].size()) + 2)) << row.values[i];
+    out << std::right;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const auto it = row.stats.find(cols[c].first);
+      std::string cell = "-";
+      if (it != row.stats.end()) {
+        cell = fixed(it->second.mean, c == 0 ? 1 : 2);
+        if (c == 0 && row.replications > 1) cell += " [" + fixed(it->second.lo, 1) + ", " + fixed(it->second.hi, 1) + "]";
+      }
+      out << std::setw(c == 0 ? 32 : 13) << cell;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace sitesim::cli
