@@ -1,1 +1,495 @@
-/* report.js placeholder */
+// report.html's script: draws the site map, the replay, the (s, t) diagram and
+// the charts from the inline JSON (id "sitesim-data"; docs/report.md lists its
+// keys). Vanilla JS, no network. With ?selftest=1 (or #selftest) it exercises
+// the page and writes the outcome into #selftest-result for the browser test.
+(function () {
+  'use strict';
+  const D = JSON.parse(document.getElementById('sitesim-data').textContent);
+  const SVGNS = 'http://www.w3.org/2000/svg';  // the SVG namespace name, never fetched
+  const $ = (id) => document.getElementById(id);
+
+  // ---- small helpers -------------------------------------------------------
+  function el(tag, attrs, parent) {
+    const e = document.createElementNS(SVGNS, tag);
+    for (const k in attrs) e.setAttribute(k, attrs[k]);
+    if (parent) parent.appendChild(e);
+    return e;
+  }
+  function text(parent, x, y, s, attrs) {
+    const t = el('text', Object.assign({ x: x, y: y }, attrs || {}), parent);
+    t.textContent = s;
+    return t;
+  }
+  function clear(node) { while (node.firstChild) node.removeChild(node.firstChild); }
+  function fmtTime(t) {
+    const s = Math.max(0, Math.round(t));
+    const d = Math.floor(s / 86400), h = Math.floor((s % 86400) / 3600);
+    const m = Math.floor((s % 3600) / 60), sec = s % 60;
+    const p2 = (v) => String(v).padStart(2, '0');
+    return (d > 0 ? d + 'd ' : '') + p2(h) + ':' + p2(m) + ':' + p2(sec);
+  }
+  function round(v, k) { const f = Math.pow(10, k || 0); return Math.round(v * f) / f; }
+  // Largest i with a[i * stride] <= t (or -1): binary search on a sorted key.
+  function floorIndex(n, key, t) {
+    let lo = 0, hi = n - 1, ans = -1;
+    while (lo <= hi) {
+      const mid = (lo + hi) >> 1;
+      if (key(mid) <= t) { ans = mid; lo = mid + 1; } else { hi = mid - 1; }
+    }
+    return ans;
+  }
+  function niceTicks(lo, hi, count) {
+    const span = Math.max(hi - lo, 1e-9), raw = span / count;
+    const mag = Math.pow(10, Math.floor(Math.log10(raw)));
+    const step = [1, 2, 5, 10].map((f) => f * mag).find((s) => s >= raw) || raw;
+    const out = [];
+    for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9; v += step) out.push(round(v, 6));
+    return out;
+  }
+  function timeTicks(lo, hi, count) {
+    const steps = [1, 5, 10, 30, 60, 300, 600, 1800, 3600, 7200, 21600, 43200, 86400, 172800, 604800];
+    const raw = Math.max(hi - lo, 1) / count;
+    const step = steps.find((s) => s >= raw) || Math.ceil(raw / 604800) * 604800;
+    const out = [];
+    for (let v = Math.ceil(lo / step) * step; v <= hi; v += step) out.push(v);
+    return out;
+  }
+
+  // ---- geometry of the site map -------------------------------------------
+  const B = D.site.boundary;
+  const minX = Math.min(...B.map((p) => p[0])), maxX = Math.max(...B.map((p) => p[0]));
+  const minY = Math.min(...B.map((p) => p[1])), maxY = Math.max(...B.map((p) => p[1]));
+  const diag = Math.hypot(maxX - minX, maxY - minY) || 1;
+  const margin = diag * 0.03, fontSize = diag / 90, markR = diag / 160;
+  // The site's y axis points up; SVG's points down.
+  const labelAttrs = (scale) => ({ class: 'label', 'font-size': round(fontSize * scale, 3), 'stroke-width': round(fontSize * 0.25, 3) });
+  const X = (x) => round(x, 2), Y = (y) => round(maxY + minY - y, 2);
+  const ptsAttr = (pts) => pts.map((p) => X(p[0]) + ',' + Y(p[1])).join(' ');
+  const pathD = (pts) => pts.map((p, i) => (i ? 'L' : 'M') + X(p[0]) + ' ' + Y(p[1])).join('');
+
+  const endTime = Math.max(D.makespan, ...D.windows.map((w) => w[1]), 1);
+  const trips = D.trips;
+  const tripPathKey = trips.map((t) => JSON.stringify(t.path));
+  const tripCum = trips.map((t) => {
+    const c = [0];
+    for (let i = 1; i < t.path.length; i++) {
+      c.push(c[i - 1] + Math.hypot(t.path[i][0] - t.path[i - 1][0], t.path[i][1] - t.path[i - 1][1]));
+    }
+    return c;
+  });
+
+  const map = $('map');
+  map.setAttribute('viewBox', [minX - margin, minY - margin, maxX - minX + 2 * margin,
+    maxY - minY + 2 * margin].map((v) => round(v, 2)).join(' '));
+  const layer = {};
+  ['boundary', 'roadmap', 'obstacles', 'routes', 'paths', 'conflicts', 'points', 'moving'].forEach((k) => {
+    layer[k] = el('g', { id: 'layer-' + k }, map);
+  });
+  el('polygon', { class: 'boundary', points: ptsAttr(B) }, layer.boundary);
+  D.site.points.forEach((p) => {
+    el('circle', { class: 'point', cx: X(p.xy[0]), cy: Y(p.xy[1]), r: markR * 0.6 }, layer.points);
+    text(layer.points, X(p.xy[0]) + markR, Y(p.xy[1]) - markR, p.name, labelAttrs(0.85));
+  });
+  D.routes.forEach((r) => {
+    const pts = r.closed ? r.points.concat([r.points[0]]) : r.points;
+    const e = el('path', { class: 'route', d: pathD(pts) }, layer.routes);
+    el('title', {}, e).textContent = r.kind + ' ' + r.id;
+  });
+
+  // ---- epochs: obstacles, roadmap, worker paths, conflicts ------------------
+  let currentEpoch = -1;
+  let selectedTrip = -1;
+  const epochSelect = $('epoch-select');
+  D.epochs.forEach((e, i) => {
+    const o = document.createElement('option');
+    o.value = String(i);
+    o.textContent = 'epoch ' + i + ' (from ' + fmtTime(e.start) + ')';
+    epochSelect.appendChild(o);
+  });
+  function epochAt(t) { return Math.max(0, floorIndex(D.epochs.length, (i) => D.epochs[i].start, t)); }
+
+  function drawObstacles(ep) {
+    clear(layer.obstacles);
+    const present = new Set(ep ? ep.present : D.site.obstacles.map((o, i) => i));
+    D.site.obstacles.forEach((o, i) => {
+      const on = present.has(i);
+      const g = el('g', { class: 'obstacle-group' }, layer.obstacles);
+      el('polygon', { class: on ? 'obstacle' : 'obstacle absent', points: ptsAttr(o.polygon), 'data-index': i }, g);
+      const cx = o.polygon.reduce((a, p) => a + p[0], 0) / o.polygon.length;
+      const cy = o.polygon.reduce((a, p) => a + p[1], 0) / o.polygon.length;
+      text(g, X(cx), Y(cy), o.id + (on ? '' : ' (absent)'),
+        Object.assign(labelAttrs(1), { 'text-anchor': 'middle', 'dominant-baseline': 'middle' }));
+    });
+  }
+  function drawRoadmap(ep) {
+    clear(layer.roadmap);
+    const lay = ep ? D.layouts[ep.layout] : null;
+    if (!lay || !lay.roadmap) return;
+    const v = lay.roadmap.vertices;
+    const d = lay.roadmap.edges.map((e) => 'M' + X(v[e[0]][0]) + ' ' + Y(v[e[0]][1]) +
+      'L' + X(v[e[1]][0]) + ' ' + Y(v[e[1]][1])).join('');
+    el('path', { class: 'roadmap', d: d, 'data-edges': lay.roadmap.edges.length }, layer.roadmap);
+  }
+  function drawPaths(index) {
+    clear(layer.paths);
+    const seen = new Map();
+    trips.forEach((t, i) => {
+      if (t.epoch !== index || t.path.length < 2 || seen.has(tripPathKey[i])) return;
+      seen.set(tripPathKey[i], i);
+      const e = el('path', { class: 'path', d: pathD(t.path), 'data-trip': i }, layer.paths);
+      el('title', {}, e).textContent = 'worker path of ' + t.worker + ' (click for the (s, t) diagram)';
+      e.addEventListener('click', () => selectTrip(tripOnPath(i)));
+    });
+    highlightPath();
+  }
+  // The trip on the same path that is under way now, else the clicked one.
+  function tripOnPath(i) {
+    const t = replay.time;
+    const now = trips.findIndex((tr, j) => tripPathKey[j] === tripPathKey[i] && tr.depart <= t && t <= tripEnd(tr));
+    return now >= 0 ? now : i;
+  }
+  const markers = [];
+  function drawConflicts(ep) {
+    clear(layer.conflicts);
+    markers.length = 0;
+    D.conflicts.forEach((c) => {
+      if (ep && (c[3] < ep.start || c[3] >= ep.end) && !(c[3] === ep.end && ep === D.epochs[D.epochs.length - 1])) return;
+      const m = el('circle', { class: c[2] ? 'marker residual' : 'marker', cx: X(c[6]), cy: Y(c[7]), r: markR }, layer.conflicts);
+      const body = c[1] >= 0 ? D.bodies[c[1]].id : '?';
+      el('title', {}, m).textContent = (c[2] ? 'executed plan' : 'naive walk') + ': trip ' + c[0] + ' vs ' + body +
+        ' at ' + fmtTime(c[3]) + ', min separation ' + c[5];
+      markers.push({ c: c, e: m });
+    });
+  }
+  function selectEpoch(index) {
+    if (index === currentEpoch) return;
+    currentEpoch = index;
+    epochSelect.value = String(index);
+    const ep = D.epochs[index];
+    drawObstacles(ep);
+    drawRoadmap(ep);
+    drawPaths(index);
+    drawConflicts(ep);
+    const lay = ep ? D.layouts[ep.layout] : null;
+    $('epoch-info').textContent = ep ? fmtTime(ep.start) + ' to ' + fmtTime(ep.end) + ', ' + ep.present.length +
+      ' obstacles' + (lay && lay.roadmap ? ', roadmap ' + lay.roadmap.edges.length + ' edges' : ', roadmap not embedded') : '';
+  }
+  epochSelect.addEventListener('change', () => selectEpoch(Number(epochSelect.value)));
+  ['roadmap', 'routes', 'paths', 'conflicts'].forEach((k) => {
+    $('show-' + k).addEventListener('change', (ev) => { layer[k].style.display = ev.target.checked ? '' : 'none'; });
+  });
+
+  // ---- replay --------------------------------------------------------------
+  function tripEnd(t) { return Math.max(t.depart, t.arrive, t.naive_arrive); }
+  const bodyDots = D.bodies.map((b) => {
+    const c = el('circle', { class: 'body ' + b.kind, r: round(b.radius, 2), visibility: 'hidden' }, layer.moving);
+    el('title', {}, c).textContent = b.id;
+    return c;
+  });
+  const workerDots = trips.map((t) => {
+    const w = D.workers.find((x) => x.id === t.worker);
+    const c = el('circle', { class: 'worker', r: Math.max(w ? w.radius : 0.5, markR * 0.7), visibility: 'hidden' }, layer.moving);
+    el('title', {}, c).textContent = t.worker + ' (trip ' + t.index + ')';
+    return c;
+  });
+  function windowAt(t) {
+    const i = floorIndex(D.windows.length, (k) => D.windows[k][0], t);
+    return i >= 0 && t <= D.windows[i][1] ? i : -1;
+  }
+  function bodyPosition(b, t) {
+    const k = b.knots, n = k.length / 3;
+    if (n === 0) return null;
+    const i = floorIndex(n, (j) => k[3 * j], t);
+    if (i < 0) return [k[1], k[2]];
+    if (i >= n - 1) return [k[3 * n - 2], k[3 * n - 1]];
+    const t0 = k[3 * i], t1 = k[3 * i + 3];
+    const f = t1 > t0 ? (t - t0) / (t1 - t0) : 1;
+    return [k[3 * i + 1] + f * (k[3 * i + 4] - k[3 * i + 1]), k[3 * i + 2] + f * (k[3 * i + 5] - k[3 * i + 2])];
+  }
+  // Arc length and STOP/MOVE state of a trip's executed plan at time t.
+  function workerState(i, t) {
+    const tr = trips[i];
+    if (tr.path.length < 2 || t < tr.depart || t > tripEnd(tr) || tr.plan.length === 0) return null;
+    const last = tr.plan[tr.plan.length - 1];
+    if (t > last[2]) return null;
+    const j = Math.max(0, floorIndex(tr.plan.length, (k) => tr.plan[k][1], t));
+    const p = tr.plan[j];
+    const f = p[2] > p[1] ? (t - p[1]) / (p[2] - p[1]) : 1;
+    return { s: p[3] + f * (p[4] - p[3]), stop: p[0] === 1 };
+  }
+  function pointAt(i, s) {
+    const pts = trips[i].path, c = tripCum[i];
+    const j = Math.min(Math.max(0, floorIndex(c.length, (k) => c[k], s)), pts.length - 2);
+    const len = c[j + 1] - c[j], f = len > 0 ? Math.min(1, Math.max(0, (s - c[j]) / len)) : 0;
+    return [pts[j][0] + f * (pts[j + 1][0] - pts[j][0]), pts[j][1] + f * (pts[j + 1][1] - pts[j][1])];
+  }
+  const replay = { time: 0, playing: false, last: 0 };
+  const slider = $('slider');
+  slider.max = String(endTime);
+  slider.step = 'any';
+  function setTime(t, fromSlider) {
+    replay.time = Math.min(Math.max(t, 0), endTime);
+    if (!fromSlider) slider.value = String(replay.time);
+    $('clock').textContent = fmtTime(replay.time);
+    selectEpoch(epochAt(replay.time));
+    const w = windowAt(replay.time);
+    D.bodies.forEach((b, i) => {
+      const p = w >= 0 ? bodyPosition(b, replay.time) : null;
+      bodyDots[i].setAttribute('visibility', p ? 'visible' : 'hidden');
+      if (p) { bodyDots[i].setAttribute('cx', X(p[0])); bodyDots[i].setAttribute('cy', Y(p[1])); }
+    });
+    trips.forEach((tr, i) => {
+      const st = workerState(i, replay.time);
+      workerDots[i].setAttribute('visibility', st ? 'visible' : 'hidden');
+      if (!st) return;
+      const p = pointAt(i, st.s);
+      workerDots[i].setAttribute('cx', X(p[0]));
+      workerDots[i].setAttribute('cy', Y(p[1]));
+      workerDots[i].setAttribute('class', st.stop ? 'worker stopped' : 'worker');
+    });
+    markers.forEach((m) => {
+      const on = m.c[3] - 2 <= replay.time && replay.time <= m.c[4] + 2;
+      m.e.setAttribute('class', (m.c[2] ? 'marker residual' : 'marker') + (on ? ' flash' : ''));
+      m.e.setAttribute('r', on ? markR * 2.2 : markR);
+    });
+    $('replay-info').textContent = w >= 0
+      ? 'replay window ' + (w + 1) + ' of ' + D.windows.length + ' (' + fmtTime(D.windows[w][0]) + ' to ' + fmtTime(D.windows[w][1]) + ')'
+      : 'between replay windows: equipment motion is embedded only around the embedded trips (see the note at the top)';
+    drawNowLines();
+  }
+  function nextWindowStart(t) {
+    const w = D.windows.find((x) => x[0] > t + 1e-6);
+    return w ? w[0] : null;
+  }
+  slider.addEventListener('input', () => setTime(Number(slider.value), true));
+  $('next-window').addEventListener('click', () => { const n = nextWindowStart(replay.time); if (n !== null) setTime(n); });
+  function frame(now) {
+    if (!replay.playing) return;
+    const dt = Math.min(0.25, (now - replay.last) / 1000);
+    replay.last = now;
+    let t = replay.time + dt * Number($('speed').value);
+    // Skip the gaps between replay windows so a month-long project stays watchable.
+    if (windowAt(t) < 0) { const n = nextWindowStart(t); t = n === null ? endTime : n; }
+    setTime(t);
+    if (replay.time >= endTime) { togglePlay(false); return; }
+    requestAnimationFrame(frame);
+  }
+  function togglePlay(on) {
+    replay.playing = on;
+    $('play').textContent = on ? 'Pause' : 'Play';
+    if (on) { replay.last = performance.now(); requestAnimationFrame(frame); }
+  }
+  $('play').addEventListener('click', () => togglePlay(!replay.playing));
+
+  // ---- trips: list and (s, t) diagram --------------------------------------
+  const rows = [];
+  const tbody = document.querySelector('#trips tbody');
+  trips.forEach((t, i) => {
+    const tr = document.createElement('tr');
+    tr.setAttribute('data-trip', String(i));
+    [t.index, t.worker, fmtTime(t.depart), t.status, round(t.wait, 1), t.naive_conflicts + ' / ' + t.residual_conflicts]
+      .forEach((v) => { const td = document.createElement('td'); td.textContent = String(v); tr.appendChild(td); });
+    tr.addEventListener('click', () => selectTrip(i));
+    tbody.appendChild(tr);
+    rows.push(tr);
+  });
+  function highlightPath() {
+    const key = selectedTrip >= 0 ? tripPathKey[selectedTrip] : null;
+    layer.paths.querySelectorAll('path').forEach((p) => {
+      p.setAttribute('class', key !== null && tripPathKey[Number(p.getAttribute('data-trip'))] === key ? 'path selected' : 'path');
+    });
+  }
+  function selectTrip(i) {
+    selectedTrip = i;
+    rows.forEach((r, j) => r.classList.toggle('selected', j === i));
+    setTime(trips[i].depart);
+    highlightPath();
+    drawSt(i);
+  }
+  function drawSt(i) {
+    const svg = $('st'), t = trips[i];
+    clear(svg);
+    const W = 820, H = 440, L = 60, R = 20, T = 14, Bm = 40;
+    svg.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
+    $('st-title').textContent = '(s, t) diagram of trip #' + t.index + ': ' + t.worker + ', departs ' + fmtTime(t.depart) +
+      ', ' + t.status + (t.reason ? ' (' + t.reason + ')' : '') + ', waits ' + round(t.wait, 1) + ' s';
+    if (!t.st || t.path.length < 2) { text(svg, L, H / 2, 'no path: nothing to draw', { class: 'tick' }); return; }
+    const sMax = Math.max(t.length, 1e-6), t0 = t.depart, t1 = Math.max(t.st.t_max, t0 + 1);
+    const sx = (s) => round(L + (W - L - R) * s / sMax, 2), ty = (v) => round(H - Bm - (H - T - Bm) * (v - t0) / (t1 - t0), 2);
+    niceTicks(0, sMax, 8).forEach((v) => {
+      el('line', { class: 'grid', x1: sx(v), x2: sx(v), y1: T, y2: H - Bm }, svg);
+      text(svg, sx(v), H - Bm + 14, String(v), { class: 'tick', 'text-anchor': 'middle' });
+    });
+    niceTicks(0, t1 - t0, 6).forEach((v) => {
+      el('line', { class: 'grid', x1: L, x2: W - R, y1: ty(t0 + v), y2: ty(t0 + v) }, svg);
+      text(svg, L - 6, ty(t0 + v) + 4, String(v), { class: 'tick', 'text-anchor': 'end' });
+    });
+    text(svg, (L + W - R) / 2, H - 6, 's: distance along the path (' + D.unit + ')', { class: 'tick', 'text-anchor': 'middle' });
+    text(svg, 14, (T + H - Bm) / 2, 't - depart (s)', { class: 'tick', 'text-anchor': 'middle', transform: 'rotate(-90 14 ' + (T + H - Bm) / 2 + ')' });
+    const regions = el('g', { class: 'regions' }, svg);
+    t.st.pieces.forEach((p) => {
+      const e = el('polygon', { class: 'region', points: p.st.map((v) => sx(v[0]) + ',' + ty(v[1])).join(' ') }, regions);
+      el('title', {}, e).textContent = 'forbidden by ' + (D.bodies[p.body] ? D.bodies[p.body].id : '?');
+    });
+    el('line', { class: 'naive', x1: sx(0), y1: ty(t0), x2: sx(t.length), y2: ty(t0 + t.length / t.st.speed) }, svg);
+    if (t.plan.length) {
+      const pts = [[t.plan[0][3], t.plan[0][1]]].concat(t.plan.map((p) => [p[4], p[2]]));
+      el('polyline', { class: 'plan', points: pts.map((v) => sx(v[0]) + ',' + ty(v[1])).join(' ') }, svg);
+    }
+    el('rect', { class: 'axis', x: L, y: T, width: W - L - R, height: H - T - Bm }, svg);
+  }
+
+  // ---- charts ----------------------------------------------------------------
+  const CW = 1000, CL = 150, CR = 20;
+  const cx = (t) => round(CL + (CW - CL - CR) * t / endTime, 2);
+  function timeAxis(svg, top, bottom) {
+    timeTicks(0, endTime, 8).forEach((v) => {
+      el('line', { class: 'grid', x1: cx(v), x2: cx(v), y1: top, y2: bottom }, svg);
+      text(svg, cx(v), bottom + 14, fmtTime(v), { class: 'tick', 'text-anchor': 'middle' });
+    });
+  }
+  function nowLine(svg, top, bottom) {
+    const l = el('line', { class: 'now', x1: 0, x2: 0, y1: top, y2: bottom }, svg);
+    nowLines.push(l);
+  }
+  const nowLines = [];
+  function drawNowLines() {
+    nowLines.forEach((l) => { l.setAttribute('x1', cx(replay.time)); l.setAttribute('x2', cx(replay.time)); });
+  }
+  function drawGantt() {
+    const svg = $('gantt'), rowH = 22, top = 8, n = D.activities.length, bottom = top + Math.max(n, 1) * rowH;
+    svg.setAttribute('viewBox', '0 0 ' + CW + ' ' + (bottom + 24));
+    timeAxis(svg, top, bottom);
+    D.epochs.forEach((e) => el('line', { class: 'grid', x1: cx(e.start), x2: cx(e.start), y1: top, y2: bottom, 'stroke-dasharray': '3 3' }, svg));
+    D.activities.forEach((a, i) => {
+      const y = top + i * rowH;
+      text(svg, CL - 8, y + rowH * 0.65, a.id, { class: 'tick', 'text-anchor': 'end' });
+      if (!a.started) return;
+      const r = el('rect', { class: a.finished ? 'bar gantt' : 'bar gantt unfinished', x: cx(a.start), y: y + 4,
+        width: Math.max(1, cx(a.finish) - cx(a.start)), height: rowH - 8 }, svg);
+      el('title', {}, r).textContent = a.id + ': ' + fmtTime(a.start) + ' to ' + fmtTime(a.finish) + (a.cycles ? ', ' + a.cycles + ' cycles' : '');
+    });
+    nowLine(svg, top, bottom);
+  }
+  function drawConflictChart() {
+    const svg = $('conflict-chart'), h = D.conflict_histogram, top = 8, bottom = 160;
+    svg.setAttribute('viewBox', '0 0 ' + CW + ' ' + (bottom + 24));
+    const peak = Math.max(1, ...h.naive.map((v, i) => v + h.residual[i]));
+    const y = (v) => round(bottom - (bottom - top) * v / peak, 2);
+    timeAxis(svg, top, bottom);
+    niceTicks(0, peak, 4).filter((v) => Number.isInteger(v)).forEach((v) => text(svg, CL - 8, y(v) + 4, String(v), { class: 'tick', 'text-anchor': 'end' }));
+    text(svg, 8, top + 12, 'conflicts per ' + fmtTime(h.bin_width), { class: 'tick' });
+    h.naive.forEach((v, i) => {
+      const x0 = cx(i * h.bin_width), x1 = cx((i + 1) * h.bin_width), w = Math.max(0.5, x1 - x0 - 1);
+      if (v) el('rect', { class: 'bar naive', x: x0, y: y(v), width: w, height: round(bottom - y(v), 2) }, svg);
+      const r = h.residual[i];
+      if (r) el('rect', { class: 'bar residual', x: x0, y: y(v + r), width: w, height: round(y(v) - y(v + r), 2) }, svg);
+    });
+    el('line', { class: 'axis', x1: CL, x2: CW - CR, y1: bottom, y2: bottom }, svg);
+    nowLine(svg, top, bottom);
+  }
+  function drawWaitChart() {
+    const svg = $('wait-chart'), rowH = 24, top = 8, n = D.workers.length, bottom = top + Math.max(n, 1) * rowH;
+    svg.setAttribute('viewBox', '0 0 ' + CW + ' ' + (bottom + 24));
+    const peak = Math.max(1, ...D.workers.map((w) => w.total_wait));
+    const wx = (v) => round(CL + (CW - CL - CR - 220) * v / peak, 2);
+    niceTicks(0, peak, 6).forEach((v) => {
+      el('line', { class: 'grid', x1: wx(v), x2: wx(v), y1: top, y2: bottom }, svg);
+      text(svg, wx(v), bottom + 14, v + ' s', { class: 'tick', 'text-anchor': 'middle' });
+    });
+    D.workers.forEach((w, i) => {
+      const yy = top + i * rowH;
+      text(svg, CL - 8, yy + rowH * 0.65, w.id, { class: 'tick', 'text-anchor': 'end' });
+      el('rect', { class: 'bar wait', x: CL, y: yy + 4, width: Math.max(0.5, wx(w.total_wait) - CL), height: rowH - 8 }, svg);
+      text(svg, wx(w.total_wait) + 6, yy + rowH * 0.65, round(w.total_wait, 1) + ' s in ' + w.trips + ' trips (mean ' +
+        round(w.mean_wait, 1) + ' s; ' + w.naive_conflicts + ' naive / ' + w.residual_conflicts + ' residual conflicts)', { class: 'tick' });
+    });
+  }
+
+  drawGantt();
+  drawConflictChart();
+  drawWaitChart();
+  selectEpoch(0);
+  setTime(D.windows.length ? D.windows[0][0] : 0);
+
+  // ---- self-test (browser test) ----------------------------------------------
+  function fire(node, type) { node.dispatchEvent(new MouseEvent(type, { bubbles: true, cancelable: true })); }
+  function slideTo(t) { slider.value = String(t); slider.dispatchEvent(new Event('input', { bubbles: true })); }
+  // Two times in one window at which some body stands at different places.
+  function movingSample() {
+    for (let b = 0; b < D.bodies.length; b++) {
+      const k = D.bodies[b].knots;
+      for (let i = 0; i + 5 < k.length; i += 3) {
+        const moved = Math.hypot(k[i + 4] - k[i + 1], k[i + 5] - k[i + 2]);
+        if (k[i + 3] > k[i] && moved > 1e-3 && windowAt(k[i]) >= 0 && windowAt(k[i]) === windowAt(k[i + 3])) {
+          return { body: b, ta: k[i], tb: k[i + 3] };
+        }
+      }
+    }
+    return null;
+  }
+  function selftest() {
+    const r = {};
+    const ep0 = D.epochs[0];
+    r.map = layer.boundary.querySelector('polygon') !== null &&
+      layer.obstacles.querySelectorAll('polygon.obstacle:not(.absent)').length === (ep0 ? ep0.present.length : D.site.obstacles.length) &&
+      layer.obstacles.querySelectorAll('text').length === D.site.obstacles.length &&
+      (!D.layouts.length || !D.layouts[0].roadmap || D.layouts[0].roadmap.edges.length === 0 ||
+        (layer.roadmap.querySelector('path') || { getAttribute: () => '' }).getAttribute('d').length > 0);
+    r.epochs = epochSelect.options.length === D.epochs.length;
+    if (D.epochs.length > 1) {
+      epochSelect.value = '1';
+      epochSelect.dispatchEvent(new Event('change'));
+      r.epoch_switch = layer.obstacles.querySelectorAll('polygon.obstacle:not(.absent)').length === D.epochs[1].present.length;
+      epochSelect.value = '0';
+      epochSelect.dispatchEvent(new Event('change'));
+    }
+    const mv = movingSample();
+    if (mv) {
+      slideTo(mv.ta);
+      const a = [bodyDots[mv.body].getAttribute('cx'), bodyDots[mv.body].getAttribute('cy')];
+      const va = bodyDots[mv.body].getAttribute('visibility');
+      slideTo(mv.tb);
+      const b = [bodyDots[mv.body].getAttribute('cx'), bodyDots[mv.body].getAttribute('cy')];
+      r.replay = va === 'visible' && (a[0] !== b[0] || a[1] !== b[1]) && $('clock').textContent === fmtTime(mv.tb);
+    } else {
+      r.replay = D.bodies.length === 0;
+    }
+    const walker = trips.findIndex((t) => t.path.length >= 2 && t.plan.length > 0);
+    if (walker >= 0) {
+      const t = trips[walker];
+      slideTo(t.depart + 0.25 * (t.plan[t.plan.length - 1][2] - t.depart));
+      const p1 = workerDots[walker].getAttribute('cx') + ',' + workerDots[walker].getAttribute('cy');
+      const vis = workerDots[walker].getAttribute('visibility');
+      slideTo(t.depart + 0.75 * (t.plan[t.plan.length - 1][2] - t.depart));
+      const p2 = workerDots[walker].getAttribute('cx') + ',' + workerDots[walker].getAttribute('cy');
+      r.worker_walks = vis === 'visible' && p1 !== p2;
+      fire(rows[walker], 'click');
+      r.trip_click = $('st').querySelector('polyline.plan') !== null && $('st-title').textContent.indexOf('#' + t.index) >= 0 &&
+        rows[walker].classList.contains('selected');
+      r.st_regions = $('st').querySelectorAll('polygon.region').length === t.st.pieces.length;
+      const onMap = layer.paths.querySelector('path');
+      if (onMap) {
+        $('st').innerHTML = '';
+        fire(onMap, 'click');
+        r.map_click = $('st').querySelector('polyline.plan') !== null;
+      }
+    }
+    r.gantt = $('gantt').querySelectorAll('rect.gantt').length === D.activities.filter((a) => a.started).length;
+    r.charts = $('wait-chart').querySelectorAll('rect.wait').length === D.workers.length &&
+      $('conflict-chart').querySelectorAll('rect.bar').length > 0 === (D.conflict_histogram.naive.concat(D.conflict_histogram.residual).some((v) => v > 0));
+    r.thinning_note = ($('thinning') || { textContent: '' }).textContent.indexOf('tolerance') >= 0;
+    const ok = Object.keys(r).every((k) => r[k] === true);
+    const out = $('selftest-result');
+    out.textContent = 'SELFTEST ' + (ok ? 'PASS' : 'FAIL') + ' ' + JSON.stringify(r);
+    out.hidden = false;
+  }
+  const wanted = /[?&]trip=(\d+)/.exec(location.search);
+  if (wanted) {
+    const i = trips.findIndex((t) => t.index === Number(wanted[1]));
+    if (i >= 0) selectTrip(i);
+  }
+  if (/[?&]selftest=1\b/.test(location.search) || location.hash === '#selftest') {
+    try { selftest(); } catch (e) { $('selftest-result').textContent = 'SELFTEST FAIL exception ' + e; $('selftest-result').hidden = false; }
+  }
+})();
