@@ -7,3 +7,8 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sweep_runner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge_runs.cpp
 )
+list(APPEND SITESIM_APP_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/check_eval.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/junit_xml.cpp
+)

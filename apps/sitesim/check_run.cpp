@@ -1,0 +1,120 @@
+#include "check_run.h"
+
+#include "cli_util.h"
+#include "run_outputs.h"
+
+#include "sitesim/activities/loader.h"
+#include "sitesim/activities/runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace sitesim::cli {
+namespace fs = std::filesystem;
+namespace {
+
+bool is_scenario(const fs::path& p) { return p.extension() == ".yaml" || p.extension() == ".yml"; }
+
+ScenarioCheck check_one(const std::string& file) {
+  ScenarioCheck c;
+  c.file = file;
+  const auto t0 = std::chrono::steady_clock::now();
+  activities::LoadResult r = activities::load_scenario_file(file);
+  for (const auto& d : r.diagnostics)
+    if (d.severity == activities::Diagnostic::Severity::error) c.diagnostics += d.to_string() + "\n";
+  if (!r.scenario) return c;
+  c.loaded = true;
+  c.name = r.scenario->name;
+  if (!r.scenario->expect.empty()) {
+    // One thread per scenario: the suite is parallel across files.
+    const activities::RunResult result = activities::run_scenario(*r.scenario, {});
+    const auto summary = summary_json(*r.scenario, result);
+    for (const auto& e : r.scenario->expect) c.outcomes.push_back(evaluate(e, summary));
+  }
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return c;
+}
+
+std::string cell(const std::string& s, std::size_t width) {
+  return s.size() > width ? s.substr(0, width - 3) + "..." : s;
+}
+
+}  // namespace
+
+bool ScenarioCheck::failed() const {
+  return std::any_of(outcomes.begin(), outcomes.end(), [](const CheckOutcome& o) { return !o.pass; });
+}
+
+std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) {
+    if (!fs::exists(p)) throw UsageError("no such file or directory: " + p);
+    if (!fs::is_directory(p)) {
+      out.push_back(p);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& e : fs::recursive_directory_iterator(p))
+      if (e.is_regular_file() && is_scenario(e.path())) found.push_back(e.path().string());
+    if (found.empty()) throw UsageError("no scenario files (*.yaml, *.yml) under " + p);
+    std::sort(found.begin(), found.end());
+    out.insert(out.end(), found.begin(), found.end());
+  }
+  return out;
+}
+
+std::vector<ScenarioCheck> check_all(const std::vector<std::string>& files, int jobs,
+                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+  std::vector<ScenarioCheck> out(files.size());
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex mutex;
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < files.size();) {
+      try {
+        out[i] = check_one(files[i]);
+      } catch (const std::exception& e) {
+        // An internal failure of one scenario is reported for it, not a crash of the suite.
+        out[i].file = files[i];
+        out[i].diagnostics = files[i] + ": error: " + e.what() + "\n";
+      }
+      std::lock_guard lock(mutex);
+      if (progress) progress(++done, files.size());
+    }
+  };
+  std::vector<std::thread> threads;
+  const std::size_t n = std::min<std::size_t>(files.size(), static_cast<std::size_t>(std::max(1, jobs)));
+  for (std::size_t t = 1; t < n; ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  return out;
+}
+
+std::string check_table(const std::vector<ScenarioCheck>& checks) {
+  std::ostringstream o;
+  o << std::left << std::setw(36) << "scenario" << std::setw(34) << "metric" << std::setw(24) << "expected"
+    << std::setw(16) << "got" << "result\n";
+  for (const ScenarioCheck& c : checks) {
+    const std::string file = cell(fs::path(c.file).filename().string(), 35);
+    if (!c.loaded) {
+      o << std::setw(36) << file << std::setw(74) << "(does not load: see the diagnostics)" << "ERROR\n";
+      continue;
+    }
+    if (c.outcomes.empty()) o << std::setw(36) << file << std::setw(74) << "(no expect: block)" << "none\n";
+    for (const CheckOutcome& r : c.outcomes) {
+      std::ostringstream got;
+      if (r.got) got << std::setprecision(8) << *r.got;
+      o << std::setw(36) << file << std::setw(34) << cell(r.metric, 33) << std::setw(24) << cell(r.expected, 23)
+        << std::setw(16) << (r.got ? got.str() : "?") << (r.pass ? "pass" : "FAIL") << "\n";
+    }
+  }
+  return o.str();
+}
+
+}  // namespace sitesim::cli
