@@ -62,7 +62,7 @@ activities:
 planning:
   sample_spacing: 2.0
   margin: 0.5
-  alternatives: 1
+  alternatives: 3
   velocity: exact
   safety_buffer: 1.0
 
