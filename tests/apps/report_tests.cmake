@@ -1,0 +1,16 @@
+# report.html tests (issue 8): unit tests of the renderer in apps_tests, and a
+# browser test that opens a shipped scenario's report in headless Chromium.
+list(APPEND SITESIM_APPS_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/report_html_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/report_thin_test.cpp)
+# apps_tests is created right after this file is included (same directory
+# scope): link_libraries hands it the renderer library.
+link_libraries(sitesim_report)
+
+# The script exits 77 (skipped) when no Chromium is installed, so builds
+# without it still pass; `ctest -L browser` runs only this test.
+add_test(NAME report_browser
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/browser/report_browser_test.sh
+          $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}/scenarios/earthmoving.yaml
+          ${PROJECT_BINARY_DIR}/test-scratch/report_browser)
+set_tests_properties(report_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)
