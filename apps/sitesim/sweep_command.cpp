@@ -32,6 +32,18 @@ void list_runs(const SweepSetup& s, const std::vector<std::size_t>& runs) {
   }
 }
 
+// A single-machine sweep owns its runs/ folder: stale run files of an earlier
+// sweep into the same directory would otherwise be merged with the new ones.
+// Shards never clear it, since several shards may write into one shared folder.
+void clear_runs(const std::string& dir) {
+  const std::filesystem::path runs = std::filesystem::path(dir) / "runs";
+  if (!std::filesystem::is_directory(runs)) return;
+  for (const auto& e : std::filesystem::directory_iterator(runs)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("run-", 0) == 0 && e.path().extension() == ".json") std::filesystem::remove(e.path());
+  }
+}
+
 // Writes each record's file and reads it back, so that the table is made from
 // exactly what `merge` would read.
 std::vector<RunRecord> store(const std::vector<RunRecord>& records, const std::string& dir) {
@@ -67,6 +79,7 @@ int run_sweep(const std::vector<std::string>& argv) {
   Progress bar("sweep runs", quiet);
   const auto records = run_records(setup, runs, jobs, [&](std::size_t d, std::size_t t) { bar.update(d, t); });
   bar.finish();
+  if (!shard) clear_runs(dir);
   const auto stored = store(records, dir);
   if (shard) {
     if (!quiet)

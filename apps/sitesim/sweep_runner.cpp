@@ -27,10 +27,17 @@ std::string read_bytes(const std::string& path) {
   return s.str();
 }
 
+std::string variant_text(const SweepPlan& plan, std::size_t v) {
+  std::string out;
+  for (const auto& o : plan.overrides_of(v)) out += (out.empty() ? "--set " : " --set ") + o.key + "=" + o.value;
+  return out;
+}
+
 // Loads every variant; returns false after printing the diagnostics when any fails.
 bool load_variants(SweepSetup& setup, bool quiet) {
   std::set<std::string> printed;
   bool ok = true;
+  std::size_t failed = 0;
   for (std::size_t v = 0; v < setup.plan.variants(); ++v) {
     activities::LoadResult r = activities::load_scenario_file(setup.file, setup.plan.overrides_of(v));
     for (const auto& d : r.diagnostics) {
@@ -38,11 +45,14 @@ bool load_variants(SweepSetup& setup, bool quiet) {
       if ((error || !quiet) && printed.insert(d.to_string()).second) std::cerr << d.to_string() << "\n";
     }
     if (!r.scenario) {
+      // Name the variant: the loader's message may point into the file only.
+      if (failed++ < 5) std::cerr << "sitesim sweep: variant " << v << " (" << variant_text(setup.plan, v) << ") has errors\n";
       ok = false;
       continue;
     }
     setup.variants.push_back(std::move(*r.scenario));
   }
+  if (failed > 5) std::cerr << "sitesim sweep: ... and " << failed - 5 << " more variants with errors\n";
   return ok;
 }
 

@@ -1,0 +1,108 @@
+// `sitesim merge`: shards run in separate processes combine into the very
+// bytes of the single-machine sweep; shards that do not belong together are refused.
+#include "cli_helpers.h"
+
+#include <gtest/gtest.h>
+
+namespace sitesim::test {
+namespace {
+
+const std::string kScenario = source_path("scenarios/suites/regression/fleet_finite_source.yaml");
+const std::string kSweep = " --set fleets.trucks.count=1..2 --set resources.loader.capacity=1,2 --replications 2 -q";
+
+void run_shards(const std::filesystem::path& dir, const std::string& scenario, const std::string& sweep, int n) {
+  for (int k = 1; k <= n; ++k) {
+    const auto r = run_sitesim("sweep " + scenario + sweep + " --shard " + std::to_string(k) + "/" + std::to_string(n) +
+                                   " -o " + (dir / ("shard" + std::to_string(k))).string(),
+                               dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+}
+
+TEST(Merge, ThreeShardsGiveTheUnshardedSweepByteForByte) {
+  const auto dir = scratch_dir("merge_bytes");
+  ASSERT_EQ(run_sitesim("sweep " + kScenario + kSweep + " -o " + (dir / "whole").string(), dir.string()).exit_code, 0);
+  run_shards(dir, kScenario, kSweep, 3);
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " " +
+                                 (dir / "shard3").string() + " -o " + (dir / "merged").string(),
+                             dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string whole = read_file(dir / "whole/sweep.csv");
+  ASSERT_FALSE(whole.empty());
+  EXPECT_EQ(read_file(dir / "merged/sweep.csv"), whole);
+  EXPECT_EQ(read_file(dir / "merged/sweep.svg"), read_file(dir / "whole/sweep.svg"));
+  // The shards hold disjoint slices: 3 + 3 + 2 of the 8 runs.
+  std::size_t files = 0;
+  for (int k = 1; k <= 3; ++k)
+    for (const auto& e : std::filesystem::directory_iterator(dir / ("shard" + std::to_string(k)) / "runs")) files += e.is_regular_file();
+  EXPECT_EQ(files, 8u);
+}
+
+TEST(Merge, MissingShardIsAnErrorListingTheRuns) {
+  const auto dir = scratch_dir("merge_missing");
+  run_shards(dir, kScenario, kSweep, 3);
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard3").string() + " -o " +
+                                 (dir / "merged").string(),
+                             dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("3 of 8 runs are missing (run 1, 4, 7)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "merged/sweep.csv"));
+}
+
+TEST(Merge, ShardsOfDifferentSweepsAreRefused) {
+  const auto dir = scratch_dir("merge_sweeps");
+  run_shards(dir, kScenario, kSweep, 2);
+  const std::string other = " --set fleets.trucks.count=1..3 --set resources.loader.capacity=1,2 --replications 2 -q";
+  ASSERT_EQ(run_sitesim("sweep " + kScenario + other + " --shard 2/2 -o " + (dir / "other").string(), dir.string())
+                .exit_code, 0);
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "other").string() + " -o " +
+                                 (dir / "merged").string(),
+                             dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot merge: the runs belong to different sweeps"), std::string::npos) << r.err;
+}
+
+TEST(Merge, ShardsOfDifferentScenarioVersionsAreRefused) {
+  const auto dir = scratch_dir("merge_versions");
+  const auto copy = dir / "scenario.yaml";
+  std::filesystem::copy_file(kScenario, copy);
+  ASSERT_EQ(run_sitesim("sweep " + copy.string() + kSweep + " --shard 1/2 -o " + (dir / "a").string(), dir.string())
+                .exit_code, 0);
+  std::ofstream(copy, std::ios::app) << "# edited after shard 1 ran\n";
+  ASSERT_EQ(run_sitesim("sweep " + copy.string() + kSweep + " --shard 2/2 -o " + (dir / "b").string(), dir.string())
+                .exit_code, 0);
+  const auto r = run_sitesim("merge " + (dir / "a").string() + " " + (dir / "b").string() + " -o " +
+                                 (dir / "merged").string(),
+                             dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("different versions of the scenario file"), std::string::npos) << r.err;
+}
+
+TEST(Merge, RunsOfAnotherSitesimVersionAreRefused) {
+  const auto dir = scratch_dir("merge_sitesim");
+  run_shards(dir, kScenario, kSweep, 2);
+  // Pretend shard 2 was run by another release.
+  for (const auto& e : std::filesystem::directory_iterator(dir / "shard2/runs")) {
+    std::string text = read_file(e.path());
+    const auto at = text.find("\"version\": \"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, std::string("\"version\": \"").size(), "\"version\": \"9.9.9-");
+    std::ofstream(e.path(), std::ios::binary | std::ios::trunc) << text;
+  }
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " -o " +
+                                 (dir / "merged").string(),
+                             dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("different sitesim versions"), std::string::npos) << r.err;
+}
+
+TEST(Merge, DirectoryWithoutRunsIsAnError) {
+  const auto dir = scratch_dir("merge_empty");
+  std::filesystem::create_directories(dir / "nothing");
+  const auto r = run_sitesim("merge " + (dir / "nothing").string() + " -o " + (dir / "merged").string(), dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no run files (run-*.json) found"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace sitesim::test

@@ -1,0 +1,17 @@
+# Tests of `sitesim sweep`, `merge` and `check` (CLI level), unit tests of
+# their pure helpers (compiled in from apps/sitesim), and the regression suite.
+list(APPEND SITESIM_APPS_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_units_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/merge_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_test.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_spec.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_record.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/check_eval.cpp
+)
+# The helpers' private headers live beside them in apps/sitesim.
+include_directories(${PROJECT_SOURCE_DIR}/apps/sitesim)
+# The regression suite: every scenario's expect: block must hold.
+add_test(NAME regression_suite
+  COMMAND $<TARGET_FILE:sitesim> check ${PROJECT_SOURCE_DIR}/scenarios/suites/regression --jobs 2 --quiet
+          --junit ${PROJECT_BINARY_DIR}/test-scratch/regression-junit.xml)
