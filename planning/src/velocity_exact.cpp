@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <utility>
 
 namespace sitesim::planning::detail {
 namespace {
@@ -14,8 +16,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMerge = 1e-9;  // gaps narrower than this (length units) are closed
 
 /// Sorts and merges open blocked intervals; touching ones (a shared clip
-/// boundary between two pieces of one region) merge.
-std::vector<Interval> merged(std::vector<Interval> v) {
+/// boundary between two pieces of one region) merge. A piece clipped at the
+/// path's ends s = 0 or s = length covers that end itself (the clip is closed
+/// there and no neighbour piece closes the gap), so such intervals are pushed
+/// past the end.
+std::vector<Interval> merged(std::vector<Interval> v, double length) {
+  for (Interval& i : v) {
+    if (i.lo <= kMerge) i.lo = -1.0;
+    if (i.hi >= length - kMerge) i.hi = length + 1.0;
+  }
   std::sort(v.begin(), v.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
   std::vector<Interval> out;
   for (const Interval& i : v) {
@@ -39,24 +48,25 @@ struct Ranged {
 using Reach = std::vector<Interval>;
 
 /// Blocked s-intervals of the MOVE line t = c + s / v.
-std::vector<Interval> line_blocks(const std::vector<const Ranged*>& active, double v, double c) {
+std::vector<Interval> line_blocks(const std::vector<const Ranged*>& active, double v, double c,
+                                  double length) {
   std::vector<Interval> out;
   for (const Ranged* r : active) {
     if (r->top <= c || r->bot >= c) continue;
     if (auto i = r->piece->line_interval(0.0, c, 1.0, 1.0 / v)) out.push_back(*i);
   }
-  return merged(std::move(out));
+  return merged(std::move(out), length);
 }
 
 /// Blocked s-intervals of the band between levels a < b (the stops a -> b).
 std::vector<Interval> band_blocks(const std::vector<const Ranged*>& active, double v, double a,
-                                  double b) {
+                                  double b, double length) {
   std::vector<Interval> out;
   for (const Ranged* r : active) {
     if (r->top <= a || r->bot >= b) continue;
     if (auto i = band_projection(*r->piece, v, a, b)) out.push_back(*i);
   }
-  return merged(std::move(out));
+  return merged(std::move(out), length);
 }
 
 /// Seeds (closed intervals) extended right along the line until its first block.
@@ -134,6 +144,32 @@ std::vector<double> candidate_levels(const std::vector<RegionPiece>& pieces, dou
   return out;
 }
 
+/// Derived levels of level c: at each place x where the MOVE line of c leaves
+/// a piece, the highest upper boundary hi_P(x) - x/v below c (and above
+/// `floor`) of the pieces there. A horizontal that passes over P's rising
+/// boundary up to x and then steps up to c cannot be lower than that
+/// (docs/spacetime.md, "Derived levels"). `near` holds the pieces with bot < c.
+std::vector<double> derived_levels(const std::vector<const Ranged*>& near, double v, double c,
+                                   double floor, double length) {
+  std::vector<double> out;
+  for (const Ranged* q : near) {
+    if (q->top <= c) continue;
+    auto exit = q->piece->line_interval(0.0, c, 1.0, 1.0 / v);
+    if (!exit || exit->hi <= 0.0 || exit->hi >= length) continue;
+    const double x = exit->hi;
+    // Every chord top below c at x (the highest is not always the one that
+    // matters: it can belong to the piece glued below q along a clip line).
+    for (const Ranged* p : near) {
+      if (p->top <= floor || x < p->piece->box.s_min || x > p->piece->box.s_max) continue;
+      auto chord = p->piece->t_interval(x);
+      if (!chord) continue;
+      const double hi = chord->hi - x / v;
+      if (hi > floor && hi < c && std::isfinite(hi)) out.push_back(nudge(hi));
+    }
+  }
+  return out;
+}
+
 std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon) {
   std::vector<Ranged> ranged;
@@ -144,26 +180,45 @@ std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, do
     if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
   }
   std::sort(ranged.begin(), ranged.end(), [](const Ranged& a, const Ranged& b) { return a.bot < b.bot; });
+  // Pending levels, smallest first; a top is expanded into its derived levels
+  // (which lie below it) the first time it comes up, then comes up again.
+  using Pending = std::pair<double, bool>;  // (level, still to expand)
+  std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending;
+  for (double c : candidate_levels(pieces, v, depart)) pending.push({c, true});
   std::vector<double> levels{depart};
-  for (double c : candidate_levels(pieces, v, depart)) levels.push_back(c);
   std::vector<const Ranged*> active;
   std::size_t next = 0;
   std::vector<Reach> reach;
-  for (std::size_t j = 0; j < levels.size(); ++j) {
-    const double c = levels[j];
+  for (;;) {
+    const double c = levels.back();
     if (c + length / v > horizon) return std::nullopt;
-    const double below = j == 0 ? c : levels[j - 1];
+    const double below = levels.size() == 1 ? c : levels[levels.size() - 2];
     std::erase_if(active, [below](const Ranged* r) { return r->top <= below; });
     for (; next < ranged.size() && ranged[next].bot < c; ++next) {
       if (ranged[next].top > below) active.push_back(&ranged[next]);
     }
-    const std::vector<Interval> seeds =
-        j == 0 ? std::vector<Interval>{{0.0, 0.0}} : subtract(reach.back(), band_blocks(active, v, below, c));
-    reach.push_back(extend(seeds, line_blocks(active, v, c), length));
+    const std::vector<Interval> seeds = levels.size() == 1
+        ? std::vector<Interval>{{0.0, 0.0}}
+        : subtract(reach.back(), band_blocks(active, v, below, c, length));
+    reach.push_back(extend(seeds, line_blocks(active, v, c, length), length));
     if (reach.back().empty()) return std::nullopt;  // trapped: every reachable place is swept
     if (reach.back().back().hi >= length - kMerge) return backtrack(reach, levels, length);
+    // The next level above c.
+    for (;;) {
+      if (pending.empty()) return std::nullopt;  // blocked for good (a body parks on the path)
+      const auto [level, expand] = pending.top();
+      pending.pop();
+      if (level <= c) continue;
+      if (!expand) {
+        levels.push_back(level);
+        break;
+      }
+      std::vector<const Ranged*> near = active;
+      for (std::size_t k = next; k < ranged.size() && ranged[k].bot < level; ++k) near.push_back(&ranged[k]);
+      for (double d : derived_levels(near, v, level, c, length)) pending.push({d, false});
+      pending.push({level, false});
+    }
   }
-  return std::nullopt;  // blocked for good (a body parks on the path)
 }
 
 LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, double v,

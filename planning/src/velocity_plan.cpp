@@ -109,11 +109,11 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
   } else {
     levels = detail::paper_levels(pieces, path.length(), v, depart);
   }
-  if (levels) {
+  if (levels && std::isfinite(levels->levels.back())) {
     VelocityPlan plan = plan_from_levels(path, v, levels->levels, levels->stops);
     // The final check: a plan that overlaps a body is never reported safe.
     const SafetyReport check = evaluate_safety(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
-    if (check.conflicts.empty() && plan.arrive <= options.horizon) return plan;
+    if (check.conflicts.empty() && plan.arrive <= options.horizon) return plan;  // inf <= inf: finite above
     if (options.mode == PlanMode::paper) {  // reproduction: keep the paper's own plan
       plan.status = PlanStatus::unavoidable;
       return plan;
