@@ -4,4 +4,5 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   forbidden_region_test.cpp
   safety_test.cpp
   velocity_plan_test.cpp
-  velocity_plan_oracle_test.cpp)
+  velocity_plan_oracle_test.cpp
+  ranking_test.cpp)
