@@ -21,6 +21,7 @@ struct ReportOptions {
   double knot_tolerance = 1e-3;    ///< body decimation tolerance as a fraction of the site's diagonal, >= 0
   double window_pad = 60.0;        ///< s of body motion replayed before and after each embedded trip
   std::size_t max_region_pieces = 400;  ///< forbidden pieces drawn per (s, t) diagram
+  int region_samples = 8;          ///< arc-length samples per forbidden piece outline, >= 2
   int histogram_bins = 48;         ///< bins of the conflicts-over-time chart, > 0
 };
 

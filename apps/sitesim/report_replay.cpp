@@ -40,10 +40,14 @@ ordered_json regions_json(const activities::Scenario& sc, const ReplicationResul
   q.t_min = t.depart;
   q.t_max = trip_end(t) + 0.25 * (trip_end(t) - t.depart) + 10.0;
   q.max_pieces = opt.max_region_pieces;
+  q.samples = opt.region_samples;
   ordered_json out = ordered_json::array();
   for (const RegionOutline& r : trip_region_outlines(t.path, rep.bodies, q)) {
-    ordered_json st = ordered_json::array();
-    for (const auto& v : r.st) st.push_back({quantize(v[0]), quantize(v[1])});
+    ordered_json st = ordered_json::array();  // flat [s, t, s, t, ...]: a month of pieces adds up
+    for (const auto& v : r.st) {
+      st.push_back(quantize(v[0]));
+      st.push_back(quantize(v[1]));
+    }
     out.push_back({{"body", r.body}, {"st", st}});
   }
   return {{"t_max", quantize(q.t_max)}, {"speed", q.worker_speed}, {"pieces", out}};

@@ -72,7 +72,8 @@ TEST(ReportHtml, EmbedsEveryEpochTripAndBodyOfTheShippedScenario) {
     EXPECT_EQ(layout["present"].get<std::vector<int>>().size(), rep.epochs[i].present.size());
     EXPECT_GT(layout["roadmap"]["edges"].size(), 0u);
   }
-  ASSERT_EQ(d["trips"].size(), rep.trips.size());  // 23 trips: under the cap, all embedded
+  ASSERT_LE(rep.trips.size(), ReportOptions{}.max_trips);
+  ASSERT_EQ(d["trips"].size(), rep.trips.size());  // under the cap: all embedded
   for (std::size_t i = 0; i < rep.trips.size(); ++i) {
     EXPECT_EQ(d["trips"][i]["index"].get<std::int64_t>(), rep.trips[i].index);
     EXPECT_EQ(d["trips"][i]["path"].size(), rep.trips[i].path.size());
@@ -131,7 +132,8 @@ TEST(ReportHtml, StatesHowTheDataWasThinned) {
   const std::string page = render_report_html(earthmoving().scenario, earthmoving().result);
   EXPECT_NE(page.find("id=\"thinning\""), std::string::npos);
   EXPECT_NE(page.find("decimated with a tolerance of"), std::string::npos);
-  EXPECT_NE(page.find("23 of 23 trips"), std::string::npos);
+  const std::string n = std::to_string(earthmoving().result.replications[0].trips.size());
+  EXPECT_NE(page.find(n + " of " + n + " trips"), std::string::npos);
 }
 
 TEST(ReportHtml, SvgPageInlinesTheSvgWithoutItsProlog) {

@@ -158,7 +158,7 @@
       const body = c[1] >= 0 ? D.bodies[c[1]].id : '?';
       el('title', {}, m).textContent = (c[2] ? 'executed plan' : 'naive walk') + ': trip ' + c[0] + ' vs ' + body +
         ' at ' + fmtTime(c[3]) + ', min separation ' + c[5];
-      markers.push({ c: c, e: m });
+      markers.push({ c: c, e: m, on: false });
     });
   }
   function selectEpoch(index) {
@@ -192,6 +192,7 @@
     el('title', {}, c).textContent = t.worker + ' (trip ' + t.index + ')';
     return c;
   });
+  const workerShown = trips.map(() => false);
   function windowAt(t) {
     const i = floorIndex(D.windows.length, (k) => D.windows[k][0], t);
     return i >= 0 && t <= D.windows[i][1] ? i : -1;
@@ -240,6 +241,8 @@
     });
     trips.forEach((tr, i) => {
       const st = workerState(i, replay.time);
+      if (!st && !workerShown[i]) return;
+      workerShown[i] = !!st;
       workerDots[i].setAttribute('visibility', st ? 'visible' : 'hidden');
       if (!st) return;
       const p = pointAt(i, st.s);
@@ -247,8 +250,11 @@
       workerDots[i].setAttribute('cy', Y(p[1]));
       workerDots[i].setAttribute('class', st.stop ? 'worker stopped' : 'worker');
     });
+    // Touch only the markers whose state changes: a month holds thousands.
     markers.forEach((m) => {
       const on = m.c[3] - 2 <= replay.time && replay.time <= m.c[4] + 2;
+      if (on === m.on) return;
+      m.on = on;
       m.e.setAttribute('class', (m.c[2] ? 'marker residual' : 'marker') + (on ? ' flash' : ''));
       m.e.setAttribute('r', on ? markR * 2.2 : markR);
     });
@@ -328,7 +334,9 @@
     text(svg, 14, (T + H - Bm) / 2, 't - depart (s)', { class: 'tick', 'text-anchor': 'middle', transform: 'rotate(-90 14 ' + (T + H - Bm) / 2 + ')' });
     const regions = el('g', { class: 'regions' }, svg);
     t.st.pieces.forEach((p) => {
-      const e = el('polygon', { class: 'region', points: p.st.map((v) => sx(v[0]) + ',' + ty(v[1])).join(' ') }, regions);
+      const pts = [];
+      for (let k = 0; k + 1 < p.st.length; k += 2) pts.push(sx(p.st[k]) + ',' + ty(p.st[k + 1]));
+      const e = el('polygon', { class: 'region', points: pts.join(' ') }, regions);
       el('title', {}, e).textContent = 'forbidden by ' + (D.bodies[p.body] ? D.bodies[p.body].id : '?');
     });
     el('line', { class: 'naive', x1: sx(0), y1: ty(t0), x2: sx(t.length), y2: ty(t0 + t.length / t.st.speed) }, svg);
@@ -480,8 +488,16 @@
       $('conflict-chart').querySelectorAll('rect.bar').length > 0 === (D.conflict_histogram.naive.concat(D.conflict_histogram.residual).some((v) => v > 0));
     r.thinning_note = ($('thinning') || { textContent: '' }).textContent.indexOf('tolerance') >= 0;
     const ok = Object.keys(r).every((k) => r[k] === true);
+    // Cost of one replay frame (setTime) over the windows: a figure for docs, not a check.
+    const frames = 300, began = performance.now();
+    for (let k = 0; k < frames; k++) {
+      const w = D.windows[k % D.windows.length];
+      setTime(w[0] + (w[1] - w[0]) * ((k * 0.37) % 1));
+    }
+    const info = { frame_ms: round((performance.now() - began) / frames, 3), bodies: D.bodies.length,
+      trips: trips.length, markers: markers.length };
     const out = $('selftest-result');
-    out.textContent = 'SELFTEST ' + (ok ? 'PASS' : 'FAIL') + ' ' + JSON.stringify(r);
+    out.textContent = 'SELFTEST ' + (ok ? 'PASS' : 'FAIL') + ' ' + JSON.stringify(r) + ' info ' + JSON.stringify(info);
     out.hidden = false;
   }
   const wanted = /[?&]trip=(\d+)/.exec(location.search);
