@@ -55,17 +55,22 @@ void BM_RoadmapBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_RoadmapBuild)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond)->Complexity();
 
-// Corner-to-corner queries on the 1000-obstacle roadmap (the longest routes).
+// Corner-to-corner queries on the 1000-obstacle roadmap (the longest routes);
+// argument 1 = simplified path (the default), 0 = raw roadmap polyline.
 void BM_RoadmapShortestPath(benchmark::State& state) {
   const BenchSite s = random_site(1000, 42);
   const auto r = sitesim::planning::build_roadmap(s.boundary, s.obstacles, {2.0, false});
-  const sitesim::planning::PathQuery q{{1.0, 1.0}, {s.side - 1.0, s.side - 1.0}, 1.0};
+  sitesim::planning::PathQuery q{{1.0, 1.0}, {s.side - 1.0, s.side - 1.0}, 1.0};
+  q.simplify = state.range(0) != 0;
+  std::size_t points = 0;
   for (auto _ : state) {
     auto p = sitesim::planning::shortest_path(r, q);
+    points = p.points.size();
     benchmark::DoNotOptimize(p.length);
   }
+  state.counters["points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_RoadmapShortestPath)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RoadmapShortestPath)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_RoadmapKShortestPaths(benchmark::State& state) {
   const BenchSite s = random_site(100, 42);

@@ -6,5 +6,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/roadmap_build.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/path_join.cpp
+  src/path_astar.cpp
+  src/path_simplify.cpp
   src/path_search.cpp
   src/roadmap_cache.cpp)

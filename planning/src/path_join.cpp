@@ -1,6 +1,8 @@
 #include "path_join.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -59,54 +61,53 @@ std::optional<Attachment> attach(const Roadmap::Impl& m, const Vec2& p, double m
   }
 }
 
-namespace {
-
-struct Split {
-  double t;
-  std::size_t vertex;
-};
-
-void add(Graph& g, std::size_t a, std::size_t b, const std::vector<Vec2>& pos, double clearance, bool connector) {
-  boost::add_edge(a, b, GraphEdge{(pos[a] - pos[b]).norm(), clearance, connector}, g);
+void QueryGraph::add_arc(std::size_t a, std::size_t b, double clearance, bool connector) {
+  const double length = (pos(a) - pos(b)).norm();
+  extra_.emplace_back(a, Arc{b, length, clearance, connector});
+  extra_.emplace_back(b, Arc{a, length, clearance, connector});
 }
 
-// Replaces edge i by pieces through its feet, ordered along the edge.
-void split_edge(const Roadmap::Impl& m, QueryGraph& q, int i, std::vector<Split> splits) {
-  const RoadmapEdge& e = m.edges[static_cast<std::size_t>(i)];
-  const auto u = static_cast<std::size_t>(e.a);
-  const auto v = static_cast<std::size_t>(e.b);
-  q.disabled.emplace_back(std::min(u, v), std::max(u, v));
-  std::sort(splits.begin(), splits.end(), [](const Split& a, const Split& b) { return a.t < b.t; });
-  std::size_t prev = u;
-  for (const Split& s : splits) {
-    add(q.g, prev, s.vertex, q.pos, m.walls.clearance(Segment{q.pos[prev], q.pos[s.vertex]}), false);
-    prev = s.vertex;
+// Hides edge `edge` and adds its pieces through the first `count` feet
+// (parameter t along the edge, overlay vertex), ordered along the edge.
+void QueryGraph::split(const Roadmap::Impl& m, int edge, std::array<std::pair<double, std::size_t>, 2> feet,
+                       int count) {
+  const RoadmapEdge& e = m.edges[static_cast<std::size_t>(edge)];
+  hidden_[hidden_[0] == ~0u ? 0 : 1] = static_cast<unsigned>(edge);
+  if (count == 2 && feet[1].first < feet[0].first) std::swap(feet[0], feet[1]);
+  std::size_t prev = static_cast<std::size_t>(e.a);
+  for (int i = 0; i < count; ++i) {
+    const std::size_t v = feet[static_cast<std::size_t>(i)].second;
+    add_arc(prev, v, m.walls.clearance(Segment{pos(prev), pos(v)}), false);
+    prev = v;
   }
-  add(q.g, prev, v, q.pos, m.walls.clearance(Segment{q.pos[prev], q.pos[v]}), false);
+  const auto b = static_cast<std::size_t>(e.b);
+  add_arc(prev, b, m.walls.clearance(Segment{pos(prev), pos(b)}), false);
 }
 
-}  // namespace
-
-QueryGraph join(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start, const Vec2& goal,
-                const Attachment& at_goal) {
-  QueryGraph q{m.graph, m.vertices, 0, 0, {}};
-  auto add_vertex = [&](const Vec2& p) {
-    q.pos.push_back(p);
-    return boost::add_vertex(q.g);
-  };
-  const std::size_t foot_s = add_vertex(at_start.foot);
-  const std::size_t foot_g = add_vertex(at_goal.foot);
-  q.start = add_vertex(start);
-  q.goal = add_vertex(goal);
+QueryGraph::QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start, const Vec2& goal,
+                       const Attachment& at_goal)
+    : m_(&m), n_(m.vertices.size()), extra_pos_{at_start.foot, at_goal.foot, start, goal} {
+  const std::size_t foot_s = n_, foot_g = n_ + 1;
   if (at_start.edge == at_goal.edge) {
-    split_edge(m, q, at_start.edge, {{at_start.t, foot_s}, {at_goal.t, foot_g}});
+    split(m, at_start.edge, {{{at_start.t, foot_s}, {at_goal.t, foot_g}}}, 2);
   } else {
-    split_edge(m, q, at_start.edge, {{at_start.t, foot_s}});
-    split_edge(m, q, at_goal.edge, {{at_goal.t, foot_g}});
+    split(m, at_start.edge, {{{at_start.t, foot_s}, {0.0, 0}}}, 1);
+    split(m, at_goal.edge, {{{at_goal.t, foot_g}, {0.0, 0}}}, 1);
   }
-  add(q.g, q.start, foot_s, q.pos, m.walls.clearance(Segment{start, at_start.foot}), true);
-  add(q.g, foot_g, q.goal, q.pos, m.walls.clearance(Segment{at_goal.foot, goal}), true);
-  return q;
+  add_arc(this->start(), foot_s, m.walls.clearance(Segment{start, at_start.foot}), true);
+  add_arc(foot_g, this->goal(), m.walls.clearance(Segment{at_goal.foot, goal}), true);
+}
+
+Arc QueryGraph::arc(std::size_t a, std::size_t b) const {
+  std::optional<Arc> found;
+  for_each_arc(a, [&](const Arc& x) {
+    if (x.to == b) found = x;
+  });
+  if (!found) {
+    std::fprintf(stderr, "%s:%d: QueryGraph::arc: no arc %zu -> %zu\n", __FILE__, __LINE__, a, b);
+    std::abort();
+  }
+  return *found;
 }
 
 }  // namespace sitesim::planning::detail

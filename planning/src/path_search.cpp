@@ -1,13 +1,14 @@
-// Shortest path (Dijkstra) and Yen's k loopless shortest paths on the joined
+// Shortest path (A*) and Yen's k loopless shortest paths on the joined
 // roadmap (paper Algorithm 1 line 15; Yen replaces the paper's exponential
-// enumeration of all paths by breadth-first search).
+// enumeration of all paths by breadth-first search). Both search the same
+// per-query overlay (path_join.h); returned paths are simplified
+// (path_simplify.h).
 
 #include "sitesim/planning/path_search.h"
 
+#include "path_astar.h"
 #include "path_join.h"
-
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/filtered_graph.hpp>
+#include "path_simplify.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,77 +19,17 @@
 namespace sitesim::planning {
 namespace {
 
-using detail::Graph;
 using detail::QueryGraph;
 using VertexPath = std::vector<std::size_t>;
-using EdgeKey = std::pair<std::size_t, std::size_t>;
-
-EdgeKey key(std::size_t a, std::size_t b) { return {std::min(a, b), std::max(a, b)}; }
-
-// What Yen's spur searches may not use, on top of unusable edges.
-struct Bans {
-  std::set<EdgeKey> edges;
-  std::vector<bool> vertices;
-};
-
-struct UsableEdge {
-  const QueryGraph* q = nullptr;
-  const Bans* bans = nullptr;
-  double min_clearance = 0.0;
-  bool operator()(Graph::edge_descriptor e) const {
-    const detail::GraphEdge& d = q->g[e];
-    if (!d.connector && d.clearance < min_clearance) return false;
-    const EdgeKey k = key(boost::source(e, q->g), boost::target(e, q->g));
-    if (std::find(q->disabled.begin(), q->disabled.end(), k) != q->disabled.end()) return false;
-    return bans->edges.count(k) == 0;
-  }
-};
-
-struct UsableVertex {
-  const Bans* bans = nullptr;
-  bool operator()(std::size_t v) const { return !bans->vertices[v]; }
-};
-
-// Dijkstra from `from`; the vertex sequence to q.goal, or empty when unreachable.
-VertexPath dijkstra(const QueryGraph& q, std::size_t from, const Bans& bans, double min_clearance) {
-  const boost::filtered_graph<Graph, UsableEdge, UsableVertex> fg(q.g, UsableEdge{&q, &bans, min_clearance},
-                                                                   UsableVertex{&bans});
-  const std::size_t n = boost::num_vertices(q.g);
-  std::vector<std::size_t> pred(n);
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  boost::dijkstra_shortest_paths(
-      fg, from,
-      boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, q.g)))
-          .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, q.g)))
-          .weight_map(boost::get(&detail::GraphEdge::length, q.g)));
-  // Boost marks unreached vertices by pred[v] == v (and dist = DBL_MAX, not inf).
-  if (q.goal != from && pred[q.goal] == q.goal) return {};
-  VertexPath path{q.goal};
-  while (path.back() != from) path.push_back(pred[path.back()]);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
-const detail::GraphEdge& edge_data(const QueryGraph& q, std::size_t a, std::size_t b) {
-  // Among parallel a-b edges (a disabled original and nothing else) take an enabled one.
-  typename boost::graph_traits<Graph>::out_edge_iterator it, end;
-  const detail::GraphEdge* found = nullptr;
-  for (std::tie(it, end) = boost::out_edges(a, q.g); it != end; ++it) {
-    if (boost::target(*it, q.g) != b) continue;
-    found = &q.g[*it];
-    if (std::find(q.disabled.begin(), q.disabled.end(), key(a, b)) == q.disabled.end()) break;
-  }
-  return *found;
-}
 
 double path_length(const QueryGraph& q, const VertexPath& p) {
   double len = 0.0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) len += edge_data(q, p[i], p[i + 1]).length;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) len += q.arc(p[i], p[i + 1]).length;
   return len;
 }
 
 // Drops repeated points and interior points where the polyline goes straight on.
-std::vector<Vec2> simplify(const std::vector<Vec2>& pts) {
+std::vector<Vec2> drop_straight(const std::vector<Vec2>& pts) {
   std::vector<Vec2> out;
   for (const Vec2& p : pts) {
     if (!out.empty() && out.back() == p) continue;
@@ -96,37 +37,57 @@ std::vector<Vec2> simplify(const std::vector<Vec2>& pts) {
       const Vec2 u = out.back() - out[out.size() - 2];
       const Vec2 v = p - out.back();
       const bool straight = std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm() && u.dot(v) > 0.0;
-      if (straight) out.back() = p;  // keep exact end points; drop the middle one
-      if (straight) continue;
+      if (straight) {
+        out.back() = p;  // keep exact end points; drop the middle one
+        continue;
+      }
     }
     out.push_back(p);
   }
   return out;
 }
 
-PathResult to_result(const QueryGraph& q, const VertexPath& p) {
+detail::RawPath raw_path(const QueryGraph& q, const VertexPath& p) {
+  detail::RawPath raw;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    raw.points.push_back(q.pos(p[i]));
+    if (i + 1 == p.size()) break;
+    const detail::Arc a = q.arc(p[i], p[i + 1]);
+    raw.clearance.push_back(a.clearance);
+    raw.connector.push_back(a.connector);
+  }
+  return raw;
+}
+
+// Length and clearances are those of the polyline returned (after simplification).
+PathResult to_result(const QueryGraph& q, const VertexPath& p, const PathQuery& query) {
+  detail::RawPath raw = raw_path(q, p);
+  if (query.simplify) {
+    double roadmap_min = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < raw.clearance.size(); ++i)
+      if (!raw.connector[i]) roadmap_min = std::min(roadmap_min, raw.clearance[i]);
+    raw = detail::douglas_peucker(q.roadmap().walls, raw, 0.25 * q.roadmap().options.sample_spacing,
+                                  std::min(roadmap_min, query.min_clearance));
+  }
   PathResult r;
   r.status = PathStatus::found;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.connector_clearance = std::numeric_limits<double>::infinity();
   double weighted = 0.0, roadmap_length = 0.0;
-  std::vector<Vec2> pts;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    pts.push_back(q.pos[p[i]]);
-    if (i + 1 == p.size()) break;
-    const detail::GraphEdge& e = edge_data(q, p[i], p[i + 1]);
-    r.length += e.length;
-    if (e.connector) {
-      r.connector_clearance = std::min(r.connector_clearance, e.clearance);
+  for (std::size_t i = 0; i + 1 < raw.points.size(); ++i) {
+    const double len = (raw.points[i + 1] - raw.points[i]).norm();
+    r.length += len;
+    if (raw.connector[i]) {
+      r.connector_clearance = std::min(r.connector_clearance, raw.clearance[i]);
       continue;
     }
-    r.min_clearance = std::min(r.min_clearance, e.clearance);
-    weighted += e.clearance * e.length;
-    roadmap_length += e.length;
+    r.min_clearance = std::min(r.min_clearance, raw.clearance[i]);
+    weighted += raw.clearance[i] * len;
+    roadmap_length += len;
   }
   if (!std::isfinite(r.min_clearance)) r.min_clearance = r.connector_clearance;
   r.mean_clearance = roadmap_length > 0.0 ? weighted / roadmap_length : r.min_clearance;
-  r.points = simplify(pts);
+  r.points = drop_straight(raw.points);
   return r;
 }
 
@@ -145,7 +106,7 @@ std::variant<QueryGraph, PathStatus> joined(const Roadmap& roadmap, const PathQu
   if (!at_s) return PathStatus::start_unconnected;
   const auto at_g = detail::attach(m, query.goal, query.min_clearance);
   if (!at_g) return PathStatus::goal_unconnected;
-  return detail::join(m, query.start, *at_s, query.goal, *at_g);
+  return QueryGraph(m, query.start, *at_s, query.goal, *at_g);
 }
 
 }  // namespace
@@ -166,31 +127,49 @@ PathResult shortest_path(const Roadmap& roadmap, const PathQuery& query) {
   auto j = joined(roadmap, query);
   if (auto* s = std::get_if<PathStatus>(&j)) return failure(*s);
   const QueryGraph& q = std::get<QueryGraph>(j);
-  Bans bans{{}, std::vector<bool>(boost::num_vertices(q.g), false)};
-  const VertexPath p = dijkstra(q, q.start, bans, query.min_clearance);
+  detail::AStar search(q);
+  const VertexPath p = search.run(q.start(), query.min_clearance, {});
   if (p.empty()) return failure(PathStatus::unreachable);
-  return to_result(q, p);
+  return to_result(q, p, query);
 }
 
 namespace {
 
-// Yen's spur step for A.back(): every deviation from it, added to B.
-void yen_spurs(const QueryGraph& q, const std::vector<VertexPath>& found, double min_clearance,
-               std::set<std::pair<double, VertexPath>>& candidates) {
+// Yen's spur step for found.back(): every deviation from it, added to the candidates.
+void yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<VertexPath>& found,
+               double min_clearance, std::set<std::pair<double, VertexPath>>& candidates) {
   const VertexPath& last = found.back();
+  detail::Bans bans;
   for (std::size_t i = 0; i + 1 < last.size(); ++i) {
-    Bans bans{{}, std::vector<bool>(boost::num_vertices(q.g), false)};
+    bans.edges.clear();
+    bans.vertices.assign(q.num_vertices(), false);
     for (const VertexPath& p : found) {
       if (p.size() > i + 1 && std::equal(last.begin(), last.begin() + static_cast<long>(i) + 1, p.begin()))
-        bans.edges.insert(key(p[i], p[i + 1]));
+        bans.edges.insert(detail::edge_key(p[i], p[i + 1]));
     }
     for (std::size_t r = 0; r < i; ++r) bans.vertices[last[r]] = true;  // keeps paths loopless
-    const VertexPath spur = dijkstra(q, last[i], bans, min_clearance);
+    const VertexPath spur = search.run(last[i], min_clearance, bans);
     if (spur.empty()) continue;
     VertexPath total(last.begin(), last.begin() + static_cast<long>(i));
     total.insert(total.end(), spur.begin(), spur.end());
-    candidates.insert({path_length(q, total), std::move(total)});
+    const double len = path_length(q, total);
+    candidates.insert({len, std::move(total)});
   }
+}
+
+// Simplified results in increasing (simplified) length; a path whose
+// simplified polyline repeats an earlier one's is dropped.
+std::vector<PathResult> simplified_results(const QueryGraph& q, const std::vector<VertexPath>& found,
+                                           const PathQuery& query) {
+  std::vector<PathResult> out;
+  for (const VertexPath& p : found) {
+    PathResult r = to_result(q, p, query);
+    const bool repeat =
+        std::any_of(out.begin(), out.end(), [&](const PathResult& o) { return o.points == r.points; });
+    if (!repeat) out.push_back(std::move(r));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const PathResult& a, const PathResult& b) { return a.length < b.length; });
+  return out;
 }
 
 }  // namespace
@@ -199,12 +178,12 @@ std::vector<PathResult> k_shortest_paths(const Roadmap& roadmap, const PathQuery
   auto j = joined(roadmap, query);
   if (auto* s = std::get_if<PathStatus>(&j)) return {failure(*s)};
   const QueryGraph& q = std::get<QueryGraph>(j);
-  Bans none{{}, std::vector<bool>(boost::num_vertices(q.g), false)};
-  std::vector<VertexPath> found{dijkstra(q, q.start, none, query.min_clearance)};
+  detail::AStar search(q);
+  std::vector<VertexPath> found{search.run(q.start(), query.min_clearance, {})};
   if (found.front().empty()) return {failure(PathStatus::unreachable)};
   std::set<std::pair<double, VertexPath>> candidates;  // ordered: deterministic ties
   while (static_cast<int>(found.size()) < k) {
-    yen_spurs(q, found, query.min_clearance, candidates);
+    yen_spurs(q, search, found, query.min_clearance, candidates);
     while (!candidates.empty() &&
            std::find(found.begin(), found.end(), candidates.begin()->second) != found.end()) {
       candidates.erase(candidates.begin());
@@ -213,9 +192,7 @@ std::vector<PathResult> k_shortest_paths(const Roadmap& roadmap, const PathQuery
     found.push_back(candidates.begin()->second);
     candidates.erase(candidates.begin());
   }
-  std::vector<PathResult> out;
-  for (const VertexPath& p : found) out.push_back(to_result(q, p));
-  return out;
+  return simplified_results(q, found, query);
 }
 
 }  // namespace sitesim::planning

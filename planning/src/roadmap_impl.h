@@ -5,21 +5,21 @@
 #include "roadmap_obstacle_index.h"
 #include "sitesim/planning/roadmap.h"
 
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 
 namespace sitesim::planning::detail {
 
-/// Edge data of the roadmap graph (and of per-query copies of it).
-struct GraphEdge {
-  double length = 0.0;      ///< length units
-  double clearance = 0.0;   ///< length units
-  bool connector = false;   ///< start/goal connector: usable whatever its clearance
+/// Arc data of the roadmap graph; each roadmap edge is stored as two arcs.
+struct GraphArc {
+  double length = 0.0;     ///< length units, == Roadmap::edges()[edge].length
+  double clearance = 0.0;  ///< length units, == Roadmap::edges()[edge].clearance
+  unsigned edge = 0;       ///< index into Roadmap::edges()
 };
 
-/// Undirected graph; vertex i is Roadmap::vertices()[i] (query copies append
-/// start, goal and the feet of their connectors).
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    GraphEdge>;
+/// Compressed sparse row graph (immutable, contiguous arcs: the fastest
+/// Boost.Graph layout for read-only searches); vertex i is Roadmap::vertices()[i].
+/// Queries never copy it: they see it through a QueryGraph overlay (path_join.h).
+using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, GraphArc>;
 
 }  // namespace sitesim::planning::detail
 
