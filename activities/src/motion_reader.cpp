@@ -130,7 +130,10 @@ void ScenarioParser::equipment(const Field& f) {
       if (auto v = r_.duration(d)) q.dwell = *v;
       else ok = false;
     }
-    if (ok) sc_.equipment.push_back(std::move(q));
+    // Kept even when invalid (the scenario is then rejected anyway), so that
+    // references to it do not cascade into "unknown" errors.
+    (void)ok;
+    if (!q.id.empty()) sc_.equipment.push_back(std::move(q));
   }
 }
 
@@ -249,7 +252,10 @@ void ScenarioParser::fleets(const Field& f) {
     } else {
       ok = false;
     }
-    if (ok) sc_.fleets.push_back(std::move(fl));
+    // Kept even when invalid (the scenario is then rejected anyway), so that
+    // references to it do not cascade into "unknown" errors.
+    (void)ok;
+    if (!fl.id.empty()) sc_.fleets.push_back(std::move(fl));
   }
 }
 

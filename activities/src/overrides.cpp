@@ -68,6 +68,9 @@ void apply_override(YAML::Node& root, const Override& o, Diagnostics& diags) {
     // Assign through the node (yaml-cpp assignment writes into the document);
     // the new value keeps the old node's mark for later diagnostics.
     node = value;
+    // The new value has no place in the file: tag it so that a diagnostic
+    // about it names the override instead of a line.
+    node.SetTag(std::string(kOverrideTag) + o.key);
   } catch (const YAML::Exception& e) {
     diags.error_at({}, who, "value '" + o.value + "' is not valid YAML: " + e.msg);
   }

@@ -113,7 +113,10 @@ void ScenarioParser::workers(const Field& f) {
         else ok = false;
       }
     }
-    if (ok) sc_.workers.push_back(std::move(wk));
+    // Kept even when invalid (the scenario is then rejected anyway), so that
+    // references to it do not cascade into "unknown" errors.
+    (void)ok;
+    if (!wk.id.empty()) sc_.workers.push_back(std::move(wk));
   }
 }
 

@@ -12,10 +12,14 @@ namespace {
 
 using planning::WorkerPath;
 
-// How far past departure a trip may take: long enough to wait out any
-// realistic blockage, bounded so that a permanently blocked path ends as
-// `unavoidable` instead of searching the whole horizon.
-double trip_window(double naive_duration) { return std::max(10.0 * naive_duration, naive_duration + 3600.0); }
+// How far past departure a trip may take. Planning cost grows with the body
+// motion inside the window, so a trip is first planned in a short window
+// (waits of a few minutes), and only when that finds no safe plan in the long
+// one: long enough to wait out any realistic blockage, bounded so that a
+// permanently blocked path ends as `unavoidable` instead of searching the
+// whole horizon.
+double short_window(double naive_duration) { return 2.0 * naive_duration + 300.0; }
+double long_window(double naive_duration) { return std::max(10.0 * naive_duration, naive_duration + 3600.0); }
 
 struct Candidate {
   WorkerPath path;
@@ -113,11 +117,14 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   std::vector<planning::MovingBody> bodies;
   for (Candidate& c : candidates) {
     const double naive_duration = c.path.length() / worker.speed;
-    const double t1 = req.depart + trip_window(naive_duration);
-    bodies = timeline.window(req.depart, t1);
-    planning::PlanOptions o = opts;
-    o.horizon = t1;
-    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
+    for (double window : {short_window(naive_duration), long_window(naive_duration)}) {
+      const double t1 = req.depart + window;
+      bodies = timeline.window(req.depart, t1);
+      planning::PlanOptions o = opts;
+      o.horizon = t1;
+      c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
+      if (c.plan.status == planning::PlanStatus::safe) break;
+    }
     c.naive = planning::evaluate_safety(planning::naive_trajectory(c.path, worker.speed, req.depart), worker.radius,
                                         bodies, sc.planning.safety_buffer);
     if (c.plan.status != planning::PlanStatus::safe) {

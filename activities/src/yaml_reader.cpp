@@ -49,7 +49,18 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+namespace {
+// "--set KEY" when the node's value came from an override, else "".
+std::string override_of(const YAML::Node& at) {
+  if (!at.IsDefined()) return {};
+  const std::string& tag = at.Tag();
+  return tag.rfind(kOverrideTag, 0) == 0 ? "--set " + tag.substr(std::string(kOverrideTag).size()) : std::string();
+}
+}  // namespace
+
 void Diagnostics::error(const YAML::Node& at, const std::string& path, const std::string& message) {
+  const std::string set = override_of(at);
+  if (!set.empty()) return error_at({}, path, message + " (from " + set + ")");
   error_at(mark_of(at), path, message);
 }
 void Diagnostics::warning(const YAML::Node& at, const std::string& path, const std::string& message) {

@@ -15,6 +15,9 @@
 
 namespace sitesim::activities::detail {
 
+/// Tag prefix of values replaced by `--set KEY=VALUE` (see overrides.cpp).
+inline constexpr const char* kOverrideTag = "!sitesim-set:";
+
 /// Collects diagnostics for one file.
 class Diagnostics {
  public:

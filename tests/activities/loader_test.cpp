@@ -218,3 +218,53 @@ TEST(Loader, EveryShippedScenarioValidatesClean) {
 
 }  // namespace
 }  // namespace sitesim::activities
+
+namespace sitesim::activities {
+namespace {
+
+const char* kFleetScenario = R"(sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], C: [50, 10]}
+resources: {loader: {capacity: 1}}
+fleets:
+  - {id: trucks, count: 2, radius: 2, speed: 5, start_at: A, cycle: [{use: loader, duration: 60}, {travel: [A, C]}]}
+activities:
+  - {id: dig, work: {fleet: trucks, cycles: 10}}
+)";
+
+TEST(LoaderOverrides, SetsScalarsByIdAndByIndex) {
+  const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml",
+                                          {{"fleets.trucks.count", "7"}, {"activities.0.work.cycles", "25"},
+                                           {"resources.loader.capacity", "3"}});
+  ASSERT_TRUE(r.scenario);
+  EXPECT_EQ(r.scenario->fleets[0].count, 7);
+  EXPECT_EQ(r.scenario->activities[0].work->cycles, 25);
+  EXPECT_EQ(r.scenario->resources[0].capacity, 3);
+}
+
+TEST(LoaderOverrides, MissingKeyNamesTheOverride) {
+  const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.truck.count", "7"}});
+  ASSERT_FALSE(r.scenario);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].to_string(),
+            "o.yaml: error: --set fleets.truck.count: no key 'truck' under 'fleets' in the scenario (only existing "
+            "scalar keys can be set)");
+}
+
+TEST(LoaderOverrides, WrongTypeIsReportedAgainstTheOverrideWithoutCascading) {
+  const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.trucks.count", "many"}});
+  ASSERT_FALSE(r.scenario);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].to_string(),
+            "o.yaml: error: fleets[0].count: expected a number, found 'many' (from --set fleets.trucks.count)");
+}
+
+TEST(LoaderOverrides, NonScalarTargetIsAnError) {
+  const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.trucks.cycle", "3"}});
+  ASSERT_FALSE(r.scenario);
+  EXPECT_NE(r.diagnostics.at(0).message.find("is not a single value (found a list)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sitesim::activities
