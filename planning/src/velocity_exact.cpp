@@ -223,13 +223,17 @@ std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, do
 
 LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, double v,
                        double depart) {
+  // The paper's quadrilateral is drawn around a whole forbidden region (its
+  // Figure 3 box spans two path segments), so the greedy walk uses the
+  // merged components' boxes.
+  std::vector<StBox> boxes;
+  for (const RegionComponent& c : merge_regions(pieces)) boxes.push_back(c.box);
   LevelPlan plan{{depart}, {}};
   double s = 0.0, t = depart;
   for (;;) {
     const StBox* hit = nullptr;
     double hit_s = kInf;
-    for (const RegionPiece& p : pieces) {
-      const StBox& b = p.box;
+    for (const StBox& b : boxes) {
       if (b.s_max <= s || b.t_max <= t) continue;
       const double s_in = std::max({s, b.s_min, s + v * (b.t_min - t)});
       if (s_in < b.s_max && s_in < length && t + (s_in - s) / v < b.t_max && s_in < hit_s) {

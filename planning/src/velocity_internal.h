@@ -20,8 +20,9 @@ struct LevelPlan {
 std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon);
 
-/// The paper's Algorithm 2 on the pieces' bounding boxes: walk until the MOVE
-/// line would enter a box, wait at the box's left edge until its top, go on.
+/// The paper's Algorithm 2 on the bounding boxes of the connected regions:
+/// walk until the MOVE line would enter a box, wait at the box's left edge
+/// until its top (the upper-left corner), go on.
 LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, double v,
                        double depart);
 

@@ -1,0 +1,133 @@
+#pragma once
+// The (s, t) diagram of a worker trip in the style of the paper's Figure 3:
+// exact forbidden regions (polygonised ellipses), their bounding boxes dashed,
+// the STOP/MOVE plan, the naive walk, axes with ticks and labels, a legend.
+
+#include "sitesim/planning/forbidden_region.h"
+#include "sitesim/planning/velocity_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sitesim::cli {
+
+/// What the diagram shows; t_end (s) bounds the time axis.
+struct SpacetimeFigure {
+  const planning::WorkerPath* path = nullptr;
+  const std::vector<planning::RegionPiece>* pieces = nullptr;
+  const std::vector<planning::RegionComponent>* components = nullptr;
+  const planning::VelocityPlan* plan = nullptr;
+  const planning::VelocityPlan* naive = nullptr;
+  std::vector<std::string> body_names;
+  double t_begin = 0.0;
+  double t_end = 100.0;
+};
+
+namespace svg_detail {
+
+inline double nice_step(double span) {
+  const double raw = span / 8.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10.0 * p;
+}
+
+/// Maps (s, t) to SVG pixels (t up).
+struct Frame {
+  double s_max, t0, t1, w = 640.0, h = 480.0, left = 60.0, top = 30.0;
+  double x(double s) const { return left + s / s_max * w; }
+  double y(double t) const { return top + h - (std::clamp(t, t0, t1) - t0) / (t1 - t0) * h; }
+};
+
+inline void region(std::ostringstream& o, const Frame& f, const planning::RegionPiece& p) {
+  std::vector<std::pair<double, double>> lo, hi;
+  const int n = 48;
+  for (int i = 0; i <= n; ++i) {
+    const double s = p.box.s_min + (p.box.s_max - p.box.s_min) * i / n;
+    if (auto w = p.t_interval(std::clamp(s, p.s0, p.s1))) {
+      lo.emplace_back(f.x(s), f.y(w->lo));
+      hi.emplace_back(f.x(s), f.y(w->hi));
+    }
+  }
+  if (lo.empty()) return;
+  o << "<polygon class=\"region\" points=\"";
+  for (const auto& q : lo) o << q.first << ',' << q.second << ' ';
+  for (auto it = hi.rbegin(); it != hi.rend(); ++it) o << it->first << ',' << it->second << ' ';
+  o << "\"/>\n";
+}
+
+inline void plan_line(std::ostringstream& o, const Frame& f, const planning::VelocityPlan& p,
+                      const std::string& cls) {
+  o << "<polyline class=\"" << cls << "\" points=\"" << f.x(0.0) << ',' << f.y(p.depart) << ' ';
+  for (const auto& seg : p.segments) o << f.x(seg.s1) << ',' << f.y(seg.t1) << ' ';
+  o << "\"/>\n";
+}
+
+inline void axes(std::ostringstream& o, const Frame& f) {
+  o << "<rect x=\"" << f.left << "\" y=\"" << f.top << "\" width=\"" << f.w << "\" height=\"" << f.h
+    << "\" fill=\"none\" stroke=\"#333\"/>\n";
+  const double ss = nice_step(f.s_max), ts = nice_step(f.t1 - f.t0);
+  for (double s = 0.0; s <= f.s_max + 1e-9; s += ss) {
+    o << "<line x1=\"" << f.x(s) << "\" y1=\"" << f.top + f.h << "\" x2=\"" << f.x(s) << "\" y2=\""
+      << f.top + f.h + 5 << "\" stroke=\"#333\"/><text x=\"" << f.x(s) << "\" y=\"" << f.top + f.h + 18
+      << "\" text-anchor=\"middle\">" << s << "</text>\n";
+  }
+  for (double t = std::ceil(f.t0 / ts) * ts; t <= f.t1 + 1e-9; t += ts) {
+    o << "<line x1=\"" << f.left - 5 << "\" y1=\"" << f.y(t) << "\" x2=\"" << f.left << "\" y2=\"" << f.y(t)
+      << "\" stroke=\"#333\"/><text x=\"" << f.left - 8 << "\" y=\"" << f.y(t) + 4
+      << "\" text-anchor=\"end\">" << t << "</text>\n";
+  }
+  o << "<text x=\"" << f.left + f.w / 2 << "\" y=\"" << f.top + f.h + 38
+    << "\" text-anchor=\"middle\">s: distance along the path</text>\n"
+    << "<text transform=\"translate(16," << f.top + f.h / 2 << ") rotate(-90)\" text-anchor=\"middle\">t (s)</text>\n";
+}
+
+inline void legend(std::ostringstream& o, const Frame& f) {
+  const double x = f.left + f.w + 15;
+  const char* items[][2] = {{"region", "forbidden region (exact)"}, {"box", "bounding box (paper)"},
+                            {"plan", "STOP/MOVE plan"}, {"naive", "naive walk"}};
+  for (int i = 0; i < 4; ++i) {
+    const double y = f.top + 20 + 22 * i;
+    if (i == 0) {
+      o << "<rect class=\"region\" x=\"" << x << "\" y=\"" << y - 8 << "\" width=\"20\" height=\"10\"/>";
+    } else {
+      o << "<line class=\"" << items[i][0] << "\" x1=\"" << x << "\" y1=\"" << y - 3 << "\" x2=\"" << x + 20
+        << "\" y2=\"" << y - 3 << "\"/>";
+    }
+    o << "<text x=\"" << x + 26 << "\" y=\"" << y << "\">" << items[i][1] << "</text>\n";
+  }
+}
+
+}  // namespace svg_detail
+
+/// The SVG document.
+inline std::string spacetime_svg(const SpacetimeFigure& fig) {
+  using namespace svg_detail;
+  Frame f{std::max(fig.path->length(), 1e-9), fig.t_begin, fig.t_end};
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"560\" font-family=\"sans-serif\" "
+       "font-size=\"11\">\n<style>.region{fill:#d62728;fill-opacity:0.45;stroke:#d62728}"
+       ".box{fill:none;stroke:#555;stroke-dasharray:4 3}.plan{fill:none;stroke:#2ca02c;stroke-width:2.5}"
+       ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}</style>\n"
+    << "<rect width=\"900\" height=\"560\" fill=\"white\"/>\n";
+  for (const auto& p : *fig.pieces) region(o, f, p);
+  for (const auto& c : *fig.components) {
+    o << "<rect class=\"box\" x=\"" << f.x(c.box.s_min) << "\" y=\"" << f.y(c.box.t_max) << "\" width=\""
+      << f.x(c.box.s_max) - f.x(c.box.s_min) << "\" height=\"" << f.y(c.box.t_min) - f.y(c.box.t_max)
+      << "\"/>\n<text x=\"" << f.x(c.box.s_max) + 3 << "\" y=\"" << f.y(c.box.t_max) + 10 << "\">"
+      << fig.body_names[c.body] << "</text>\n";
+  }
+  plan_line(o, f, *fig.naive, "naive");
+  plan_line(o, f, *fig.plan, "plan");
+  axes(o, f);
+  legend(o, f);
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace sitesim::cli
