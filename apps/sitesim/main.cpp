@@ -29,6 +29,12 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   for (const auto& c : commands()) {
     if (c.name != name) continue;
+    for (int i = 2; i < argc; ++i) {
+      if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+        std::cout << "usage: " << c.usage << "\n  " << c.summary << "\n(see docs/cli.md for every option)\n";
+        return kExitOk;
+      }
+    }
     try {
       return c.run(std::vector<std::string>(argv + 2, argv + argc));
     } catch (const ExitWith& e) {
