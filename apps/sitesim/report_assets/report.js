@@ -4,6 +4,7 @@
 // the page and writes the outcome into #selftest-result for the browser test.
 (function () {
   'use strict';
+  const began = performance.now();
   const D = JSON.parse(document.getElementById('sitesim-data').textContent);
   const SVGNS = 'http://www.w3.org/2000/svg';  // the SVG namespace name, never fetched
   const $ = (id) => document.getElementById(id);
@@ -419,6 +420,7 @@
   drawWaitChart();
   selectEpoch(0);
   setTime(D.windows.length ? D.windows[0][0] : 0);
+  const initMs = performance.now() - began;
 
   // ---- self-test (browser test) ----------------------------------------------
   function fire(node, type) { node.dispatchEvent(new MouseEvent(type, { bubbles: true, cancelable: true })); }
@@ -489,12 +491,12 @@
     r.thinning_note = ($('thinning') || { textContent: '' }).textContent.indexOf('tolerance') >= 0;
     const ok = Object.keys(r).every((k) => r[k] === true);
     // Cost of one replay frame (setTime) over the windows: a figure for docs, not a check.
-    const frames = 300, began = performance.now();
+    const frames = 300, t0 = performance.now();
     for (let k = 0; k < frames; k++) {
       const w = D.windows[k % D.windows.length];
       setTime(w[0] + (w[1] - w[0]) * ((k * 0.37) % 1));
     }
-    const info = { frame_ms: round((performance.now() - began) / frames, 3), bodies: D.bodies.length,
+    const info = { init_ms: round(initMs, 1), frame_ms: round((performance.now() - t0) / frames, 3), bodies: D.bodies.length,
       trips: trips.length, markers: markers.length };
     const out = $('selftest-result');
     out.textContent = 'SELFTEST ' + (ok ? 'PASS' : 'FAIL') + ' ' + JSON.stringify(r) + ' info ' + JSON.stringify(info);
