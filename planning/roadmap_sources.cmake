@@ -3,7 +3,8 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/quantize.cpp
   src/roadmap_obstacle_index.cpp
   src/roadmap_samples.cpp
-  src/roadmap_build.cpp)
+  src/roadmap_build.cpp
+  src/roadmap_chains.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/path_join.cpp
   src/path_astar.cpp

@@ -8,7 +8,8 @@
 namespace sitesim::planning::detail {
 
 AStar::AStar(const QueryGraph& q)
-    : q_(&q), dist_(q.num_vertices()), pred_(q.num_vertices()), stamp_(q.num_vertices(), 0) {}
+    : q_(&q), dist_(q.num_vertices()), pred_(q.num_vertices()), pred_arc_(q.num_vertices()),
+      stamp_(q.num_vertices(), 0) {}
 
 double AStar::heuristic(std::size_t v) const {
   // Arc lengths are the Euclidean distances between their ends, so the
@@ -17,7 +18,7 @@ double AStar::heuristic(std::size_t v) const {
   return (q_->pos(v) - q_->pos(q_->goal())).norm() * (1.0 - 1e-9);
 }
 
-std::vector<std::size_t> AStar::run(std::size_t from, double min_clearance, const Bans& bans) {
+Path AStar::run(std::size_t from, double min_clearance, const Bans& bans) {
   if (++generation_ == 0) {  // wrapped: stamps of 2^32 searches ago would look fresh
     std::fill(stamp_.begin(), stamp_.end(), 0u);
     generation_ = 1;
@@ -39,19 +40,24 @@ std::vector<std::size_t> AStar::run(std::size_t from, double min_clearance, cons
     q_->for_each_arc(v, [&](const Arc& a) {
       if (!a.connector && a.clearance < min_clearance) return;
       if (!bans.vertices.empty() && bans.vertices[a.to] && a.to != from) return;
-      if (!bans.edges.empty() && bans.edges.count(edge_key(v, a.to)) != 0) return;
+      if (!bans.arcs.empty() && bans.arcs.count(a.id) != 0) return;
       const double d = dist_[v] + a.length;
       if (reached(a.to) && d >= dist_[a.to]) return;
       stamp_[a.to] = generation_;
       dist_[a.to] = d;
       pred_[a.to] = v;
+      pred_arc_[a.to] = a.id;
       open.push({d + heuristic(a.to), a.to, d});
     });
   }
   if (!reached(goal)) return {};
-  std::vector<std::size_t> path{goal};
-  while (path.back() != from) path.push_back(pred_[path.back()]);
-  std::reverse(path.begin(), path.end());
+  Path path{{goal}, {}};
+  while (path.vertices.back() != from) {
+    path.arcs.push_back(pred_arc_[path.vertices.back()]);
+    path.vertices.push_back(pred_[path.vertices.back()]);
+  }
+  std::reverse(path.vertices.begin(), path.vertices.end());
+  std::reverse(path.arcs.begin(), path.arcs.end());
   return path;
 }
 

@@ -12,6 +12,7 @@
 
 #include "path_join.h"
 
+#include <compare>
 #include <cstdint>
 #include <set>
 #include <utility>
@@ -19,14 +20,20 @@
 
 namespace sitesim::planning::detail {
 
-/// A vertex pair naming an arc of a QueryGraph (smaller vertex first).
-using EdgeKey = std::pair<std::size_t, std::size_t>;
-inline EdgeKey edge_key(std::size_t a, std::size_t b) { return {std::min(a, b), std::max(a, b)}; }
+/// A walk in a QueryGraph: arcs[i] (an Arc::id) leads from vertices[i] to
+/// vertices[i + 1]. Two chains may join the same two junctions, so the arcs
+/// are part of a path's identity.
+struct Path {
+  std::vector<std::size_t> vertices;
+  std::vector<std::size_t> arcs;
+  auto operator<=>(const Path&) const = default;
+  bool operator==(const Path&) const = default;
+};
 
-/// What a search may not use, on top of edges with clearance below the
-/// query's minimum (Yen's spur searches ban root vertices and used edges).
+/// What a search may not use, on top of arcs with clearance below the
+/// query's minimum (Yen's spur searches ban root vertices and used arcs).
 struct Bans {
-  std::set<EdgeKey> edges;
+  std::set<std::size_t> arcs;  ///< Arc::id values
   std::vector<bool> vertices;  ///< empty = none banned, else one flag per vertex
 };
 
@@ -36,11 +43,11 @@ class AStar {
  public:
   explicit AStar(const QueryGraph& q);
 
-  /// Shortest usable vertex path from `from` to q.goal(), or empty when the
+  /// Shortest usable path from `from` to q.goal(), or an empty one when the
   /// goal cannot be reached. Arcs are usable when they are connectors or have
   /// clearance >= min_clearance, and neither they nor their ends are banned
   /// (`from` itself excepted).
-  std::vector<std::size_t> run(std::size_t from, double min_clearance, const Bans& bans);
+  Path run(std::size_t from, double min_clearance, const Bans& bans);
 
  private:
   bool reached(std::size_t v) const { return stamp_[v] == generation_; }
@@ -49,6 +56,7 @@ class AStar {
   const QueryGraph* q_;
   std::vector<double> dist_;
   std::vector<std::size_t> pred_;
+  std::vector<std::size_t> pred_arc_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
 };

@@ -1,10 +1,9 @@
 #include "path_join.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <iterator>
+#include <tuple>
 #include <limits>
 
 namespace sitesim::planning::detail {
@@ -61,53 +60,108 @@ std::optional<Attachment> attach(const Roadmap::Impl& m, const Vec2& p, double m
   }
 }
 
-void QueryGraph::add_arc(std::size_t a, std::size_t b, double clearance, bool connector) {
-  const double length = (pos(a) - pos(b)).norm();
-  extra_.emplace_back(a, Arc{b, length, clearance, connector});
-  extra_.emplace_back(b, Arc{a, length, clearance, connector});
+void QueryGraph::add_piece(Trace trace, bool connector) {
+  Piece p;
+  p.clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < trace.vertices.size(); ++i) {
+    p.length += (pos(trace.vertices[i + 1]) - pos(trace.vertices[i])).norm();
+    p.clearance = std::min(p.clearance, trace.clearance[i]);
+  }
+  trace.connector.assign(trace.clearance.size(), connector);
+  p.trace = std::move(trace);
+  p.connector = connector;
+  p.id = m_->chains.size() + pieces_.size();
+  pieces_.push_back(std::move(p));
 }
 
-// Hides edge `edge` and adds its pieces through the first `count` feet
-// (parameter t along the edge, overlay vertex), ordered along the edge.
-void QueryGraph::split(const Roadmap::Impl& m, int edge, std::array<std::pair<double, std::size_t>, 2> feet,
-                       int count) {
-  const RoadmapEdge& e = m.edges[static_cast<std::size_t>(edge)];
-  hidden_[hidden_[0] == ~0u ? 0 : 1] = static_cast<unsigned>(edge);
-  if (count == 2 && feet[1].first < feet[0].first) std::swap(feet[0], feet[1]);
-  std::size_t prev = static_cast<std::size_t>(e.a);
-  for (int i = 0; i < count; ++i) {
-    const std::size_t v = feet[static_cast<std::size_t>(i)].second;
-    add_arc(prev, v, m.walls.clearance(Segment{pos(prev), pos(v)}), false);
-    prev = v;
+// Hides chain `chain` and adds its pieces between its junctions and the feet
+// (sorted along it). Whole edges keep their clearance; the parts of the edges
+// that hold a foot get their own exact one.
+void QueryGraph::split(int chain, std::vector<Foot> feet) {
+  const Chain& c = m_->chains[static_cast<std::size_t>(chain)];
+  hidden_[hidden_[0] == ~0u ? 0 : 1] = static_cast<unsigned>(chain);
+  std::sort(feet.begin(), feet.end(),
+            [](const Foot& a, const Foot& b) { return std::tie(a.along, a.place) < std::tie(b.along, b.place); });
+  Trace t{{static_cast<std::size_t>(c.vertices.front())}, {}, {}};
+  auto exact_to = [&](std::size_t v) {
+    t.clearance.push_back(m_->walls.clearance(Segment{pos(t.vertices.back()), pos(v)}));
+    t.vertices.push_back(v);
+  };
+  std::size_t place = 0;  // t ends at c.vertices[place] (or at a foot on edge `place`)
+  bool after_foot = false;
+  auto step = [&] {       // on to c.vertices[place + 1]
+    const auto v = static_cast<std::size_t>(c.vertices[place + 1]);
+    if (after_foot) {
+      exact_to(v);
+    } else {
+      t.vertices.push_back(v);
+      t.clearance.push_back(m_->edges[static_cast<std::size_t>(c.edges[place])].clearance);
+    }
+    after_foot = false;
+    ++place;
+  };
+  for (const Foot& f : feet) {
+    while (place < static_cast<std::size_t>(f.place)) step();
+    exact_to(f.vertex);
+    add_piece(std::move(t), false);
+    t = Trace{{f.vertex}, {}, {}};
+    after_foot = true;
   }
-  const auto b = static_cast<std::size_t>(e.b);
-  add_arc(prev, b, m.walls.clearance(Segment{pos(prev), pos(b)}), false);
+  while (place < c.edges.size()) step();
+  add_piece(std::move(t), false);
 }
 
 QueryGraph::QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start, const Vec2& goal,
                        const Attachment& at_goal)
     : m_(&m), n_(m.vertices.size()), extra_pos_{at_start.foot, at_goal.foot, start, goal} {
-  const std::size_t foot_s = n_, foot_g = n_ + 1;
-  if (at_start.edge == at_goal.edge) {
-    split(m, at_start.edge, {{{at_start.t, foot_s}, {at_goal.t, foot_g}}}, 2);
+  auto foot = [&](const Attachment& a, std::size_t vertex) {
+    const auto e = static_cast<std::size_t>(a.edge);
+    const int place = m.place_in_chain[e];
+    const Chain& c = m.chains[static_cast<std::size_t>(m.chain_of_edge[e])];
+    const bool forward = c.vertices[static_cast<std::size_t>(place)] == m.edges[e].a;
+    return Foot{place + (forward ? a.t : 1.0 - a.t), vertex, place};
+  };
+  const Foot fs = foot(at_start, n_), fg = foot(at_goal, n_ + 1);
+  const int cs = m.chain_of_edge[static_cast<std::size_t>(at_start.edge)];
+  const int cg = m.chain_of_edge[static_cast<std::size_t>(at_goal.edge)];
+  if (cs == cg) {
+    split(cs, {fs, fg});
   } else {
-    split(m, at_start.edge, {{{at_start.t, foot_s}, {0.0, 0}}}, 1);
-    split(m, at_goal.edge, {{{at_goal.t, foot_g}, {0.0, 0}}}, 1);
+    split(cs, {fs});
+    split(cg, {fg});
   }
-  add_arc(this->start(), foot_s, m.walls.clearance(Segment{start, at_start.foot}), true);
-  add_arc(foot_g, this->goal(), m.walls.clearance(Segment{at_goal.foot, goal}), true);
+  add_piece(Trace{{this->start(), n_}, {m.walls.clearance(Segment{start, at_start.foot})}, {}}, true);
+  add_piece(Trace{{n_ + 1, this->goal()}, {m.walls.clearance(Segment{at_goal.foot, goal})}, {}}, true);
 }
 
-Arc QueryGraph::arc(std::size_t a, std::size_t b) const {
-  std::optional<Arc> found;
-  for_each_arc(a, [&](const Arc& x) {
-    if (x.to == b) found = x;
-  });
-  if (!found) {
-    std::fprintf(stderr, "%s:%d: QueryGraph::arc: no arc %zu -> %zu\n", __FILE__, __LINE__, a, b);
-    std::abort();
+double QueryGraph::arc_length(std::size_t id) const {
+  return id < m_->chains.size() ? m_->chains[id].length : pieces_[id - m_->chains.size()].length;
+}
+
+void QueryGraph::append(std::size_t from, std::size_t id, Trace& out) const {
+  auto push = [&](std::size_t v, double clearance, bool connector) {
+    out.vertices.push_back(v);
+    out.clearance.push_back(clearance);
+    out.connector.push_back(connector);
+  };
+  if (id < m_->chains.size()) {
+    const Chain& c = m_->chains[id];
+    const std::size_t k = c.edges.size();
+    const bool forward = static_cast<std::size_t>(c.vertices.front()) == from;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::size_t j = forward ? i : k - 1 - i;
+      push(static_cast<std::size_t>(c.vertices[forward ? j + 1 : j]),
+           m_->edges[static_cast<std::size_t>(c.edges[j])].clearance, false);
+    }
+    return;
   }
-  return *found;
+  const Trace& t = pieces_[id - m_->chains.size()].trace;
+  const std::size_t k = t.clearance.size();
+  const bool forward = t.vertices.front() == from;
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t j = forward ? i : k - 1 - i;
+    push(t.vertices[forward ? j + 1 : j], t.clearance[j], t.connector[j]);
+  }
 }
 
 }  // namespace sitesim::planning::detail

@@ -19,12 +19,12 @@
 namespace sitesim::planning {
 namespace {
 
+using detail::Path;
 using detail::QueryGraph;
-using VertexPath = std::vector<std::size_t>;
 
-double path_length(const QueryGraph& q, const VertexPath& p) {
+double path_length(const QueryGraph& q, const Path& p) {
   double len = 0.0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) len += q.arc(p[i], p[i + 1]).length;
+  for (const std::size_t id : p.arcs) len += q.arc_length(id);
   return len;
 }
 
@@ -47,20 +47,17 @@ std::vector<Vec2> drop_straight(const std::vector<Vec2>& pts) {
   return out;
 }
 
-detail::RawPath raw_path(const QueryGraph& q, const VertexPath& p) {
-  detail::RawPath raw;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    raw.points.push_back(q.pos(p[i]));
-    if (i + 1 == p.size()) break;
-    const detail::Arc a = q.arc(p[i], p[i + 1]);
-    raw.clearance.push_back(a.clearance);
-    raw.connector.push_back(a.connector);
-  }
+// The path through the roadmap's own vertices (chains expanded).
+detail::RawPath raw_path(const QueryGraph& q, const Path& p) {
+  detail::Trace t{{p.vertices.front()}, {}, {}};
+  for (std::size_t i = 0; i < p.arcs.size(); ++i) q.append(p.vertices[i], p.arcs[i], t);
+  detail::RawPath raw{{}, std::move(t.clearance), std::move(t.connector)};
+  for (const std::size_t v : t.vertices) raw.points.push_back(q.pos(v));
   return raw;
 }
 
 // Length and clearances are those of the polyline returned (after simplification).
-PathResult to_result(const QueryGraph& q, const VertexPath& p, const PathQuery& query) {
+PathResult to_result(const QueryGraph& q, const Path& p, const PathQuery& query) {
   detail::RawPath raw = raw_path(q, p);
   if (query.simplify) {
     double roadmap_min = std::numeric_limits<double>::infinity();
@@ -128,30 +125,33 @@ PathResult shortest_path(const Roadmap& roadmap, const PathQuery& query) {
   if (auto* s = std::get_if<PathStatus>(&j)) return failure(*s);
   const QueryGraph& q = std::get<QueryGraph>(j);
   detail::AStar search(q);
-  const VertexPath p = search.run(q.start(), query.min_clearance, {});
-  if (p.empty()) return failure(PathStatus::unreachable);
+  const Path p = search.run(q.start(), query.min_clearance, {});
+  if (p.vertices.empty()) return failure(PathStatus::unreachable);
   return to_result(q, p, query);
 }
 
 namespace {
 
 // Yen's spur step for found.back(): every deviation from it, added to the candidates.
-void yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<VertexPath>& found,
-               double min_clearance, std::set<std::pair<double, VertexPath>>& candidates) {
-  const VertexPath& last = found.back();
+void yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Path>& found, double min_clearance,
+               std::set<std::pair<double, Path>>& candidates) {
+  const Path& last = found.back();
   detail::Bans bans;
-  for (std::size_t i = 0; i + 1 < last.size(); ++i) {
-    bans.edges.clear();
+  for (std::size_t i = 0; i < last.arcs.size(); ++i) {
+    bans.arcs.clear();
     bans.vertices.assign(q.num_vertices(), false);
-    for (const VertexPath& p : found) {
-      if (p.size() > i + 1 && std::equal(last.begin(), last.begin() + static_cast<long>(i) + 1, p.begin()))
-        bans.edges.insert(detail::edge_key(p[i], p[i + 1]));
+    const auto root_end = static_cast<long>(i);
+    for (const Path& p : found) {
+      if (p.arcs.size() > i && std::equal(last.vertices.begin(), last.vertices.begin() + root_end + 1, p.vertices.begin()) &&
+          std::equal(last.arcs.begin(), last.arcs.begin() + root_end, p.arcs.begin()))
+        bans.arcs.insert(p.arcs[i]);
     }
-    for (std::size_t r = 0; r < i; ++r) bans.vertices[last[r]] = true;  // keeps paths loopless
-    const VertexPath spur = search.run(last[i], min_clearance, bans);
-    if (spur.empty()) continue;
-    VertexPath total(last.begin(), last.begin() + static_cast<long>(i));
-    total.insert(total.end(), spur.begin(), spur.end());
+    for (std::size_t r = 0; r < i; ++r) bans.vertices[last.vertices[r]] = true;  // keeps paths loopless
+    const Path spur = search.run(last.vertices[i], min_clearance, bans);
+    if (spur.vertices.empty()) continue;
+    Path total{{last.vertices.begin(), last.vertices.begin() + root_end}, {last.arcs.begin(), last.arcs.begin() + root_end}};
+    total.vertices.insert(total.vertices.end(), spur.vertices.begin(), spur.vertices.end());
+    total.arcs.insert(total.arcs.end(), spur.arcs.begin(), spur.arcs.end());
     const double len = path_length(q, total);
     candidates.insert({len, std::move(total)});
   }
@@ -159,10 +159,10 @@ void yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Ver
 
 // Simplified results in increasing (simplified) length; a path whose
 // simplified polyline repeats an earlier one's is dropped.
-std::vector<PathResult> simplified_results(const QueryGraph& q, const std::vector<VertexPath>& found,
+std::vector<PathResult> simplified_results(const QueryGraph& q, const std::vector<Path>& found,
                                            const PathQuery& query) {
   std::vector<PathResult> out;
-  for (const VertexPath& p : found) {
+  for (const Path& p : found) {
     PathResult r = to_result(q, p, query);
     const bool repeat =
         std::any_of(out.begin(), out.end(), [&](const PathResult& o) { return o.points == r.points; });
@@ -179,9 +179,9 @@ std::vector<PathResult> k_shortest_paths(const Roadmap& roadmap, const PathQuery
   if (auto* s = std::get_if<PathStatus>(&j)) return {failure(*s)};
   const QueryGraph& q = std::get<QueryGraph>(j);
   detail::AStar search(q);
-  std::vector<VertexPath> found{search.run(q.start(), query.min_clearance, {})};
-  if (found.front().empty()) return {failure(PathStatus::unreachable)};
-  std::set<std::pair<double, VertexPath>> candidates;  // ordered: deterministic ties
+  std::vector<Path> found{search.run(q.start(), query.min_clearance, {})};
+  if (found.front().vertices.empty()) return {failure(PathStatus::unreachable)};
+  std::set<std::pair<double, Path>> candidates;  // ordered: deterministic ties
   while (static_cast<int>(found.size()) < k) {
     yen_spurs(q, search, found, query.min_clearance, candidates);
     while (!candidates.empty() &&

@@ -112,25 +112,15 @@ void add_edge(Roadmap::Impl& m, detail::VertexSnap& snap, std::set<std::pair<int
 }
 
 void finish_graph(Roadmap::Impl& m) {
-  std::vector<std::pair<std::size_t, std::size_t>> arcs;
-  std::vector<detail::GraphArc> arc_data;
   std::vector<detail::BoxId> boxes;
-  arcs.reserve(2 * m.edges.size());
-  arc_data.reserve(2 * m.edges.size());
   boxes.reserve(m.edges.size());
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
     const RoadmapEdge& e = m.edges[i];
-    const auto a = static_cast<std::size_t>(e.a), b = static_cast<std::size_t>(e.b);
-    const detail::GraphArc d{e.length, e.clearance, static_cast<unsigned>(i)};
-    arcs.emplace_back(a, b);
-    arcs.emplace_back(b, a);
-    arc_data.push_back(d);
-    arc_data.push_back(d);
-    boxes.emplace_back(detail::box_of(Segment{m.vertices[a], m.vertices[b]}), static_cast<unsigned>(i));
+    const Segment s{m.vertices[static_cast<std::size_t>(e.a)], m.vertices[static_cast<std::size_t>(e.b)]};
+    boxes.emplace_back(detail::box_of(s), static_cast<unsigned>(i));
   }
-  m.graph = detail::Graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), arc_data.begin(),
-                          m.vertices.size());
   m.edge_tree = detail::BoxTree(boxes.begin(), boxes.end());
+  detail::build_search_graph(m);
 }
 
 }  // namespace

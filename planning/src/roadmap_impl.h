@@ -9,16 +9,31 @@
 
 namespace sitesim::planning::detail {
 
-/// Arc data of the roadmap graph; each roadmap edge is stored as two arcs.
-struct GraphArc {
-  double length = 0.0;     ///< length units, == Roadmap::edges()[edge].length
-  double clearance = 0.0;  ///< length units, == Roadmap::edges()[edge].clearance
-  unsigned edge = 0;       ///< index into Roadmap::edges()
+/// A maximal run of roadmap edges through vertices of degree 2, between two
+/// junctions (vertices of degree != 2; a cycle without any junction gets its
+/// smallest vertex as one). The sampled medial axis is mostly such runs (one
+/// vertex per sample pair), so searching junction to junction visits about a
+/// tenth of the vertices; a shortest or loopless path crosses a run whole
+/// unless it starts or ends on it, which the query overlay handles.
+struct Chain {
+  std::vector<int> vertices;  ///< from junction to junction, edges.size() + 1 entries
+  std::vector<int> edges;     ///< indices into Roadmap::edges(), in order along the run
+  double length = 0.0;        ///< sum of the edges' lengths
+  double clearance = 0.0;     ///< smallest of the edges' clearances
 };
 
-/// Compressed sparse row graph (immutable, contiguous arcs: the fastest
-/// Boost.Graph layout for read-only searches); vertex i is Roadmap::vertices()[i].
-/// Queries never copy it: they see it through a QueryGraph overlay (path_join.h).
+/// Arc data of the search graph: one arc per direction of each chain whose
+/// ends differ (a chain from a junction back to itself is in no loopless path).
+struct GraphArc {
+  double length = 0.0;     ///< length units, == chains[chain].length
+  double clearance = 0.0;  ///< length units, == chains[chain].clearance
+  unsigned chain = 0;      ///< index into Roadmap::Impl::chains
+};
+
+/// Compressed sparse row graph over the roadmap's vertex numbering (only
+/// junctions have arcs): immutable, contiguous arcs, the fastest Boost.Graph
+/// layout for read-only searches. Queries never copy it: they see it through
+/// a QueryGraph overlay (path_join.h).
 using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, GraphArc>;
 
 }  // namespace sitesim::planning::detail
@@ -30,9 +45,18 @@ struct Roadmap::Impl {
   std::vector<RoadmapEdge> edges;
   RoadmapOptions options;
   detail::ObstacleIndex walls;
+  std::vector<detail::Chain> chains;
+  std::vector<int> chain_of_edge;     ///< edge index -> index into chains
+  std::vector<int> place_in_chain;    ///< edge index -> its position in chains[chain_of_edge[e]].edges
   detail::Graph graph;
   detail::BoxTree edge_tree;  ///< box of edge i -> i
   double extent = 0.0;        ///< larger side of the boundary's bounding box
 };
+
+namespace detail {
+/// Fills m.chains, m.chain_of_edge, m.place_in_chain and m.graph from m.edges
+/// (deterministic: junctions and their edges in index order).
+void build_search_graph(Roadmap::Impl& m);
+}  // namespace detail
 
 }  // namespace sitesim::planning
