@@ -157,6 +157,9 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
       std::vector<Entry> hits;
       tree.query(bgi::intersects(box3(mp.pa, mp.end(), R, mp.ta, mp.tb)), std::back_inserter(hits));
       for (const Entry& h : hits) {
+        // Exact spatial pre-check: the swept segment must come within R of the worker segment.
+        const Segment ws{path.points()[h.second], path.points()[h.second + 1]};
+        if (distance(ws, Segment{mp.pa, mp.end()}) >= R) continue;
         auto piece = make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, R);
         if (!piece) continue;
         piece->body = b;

@@ -1,0 +1,80 @@
+// Space-time planning benchmarks: one worker trip (forbidden regions through the
+// R-tree, exact STOP/MOVE search, final safety check) against many bodies.
+// Target (issue 4): a 100-segment path vs 100 bodies with 50-segment
+// trajectories over a one-hour horizon in <= 1 ms.
+#include "sitesim/planning/velocity_plan.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace sitesim::planning;
+
+/// A 1 km x 1 km site: the worker zig-zags across it in `segments` legs; each
+/// body drives a random walk of 50 legs (up to 150 m each, about 1.5 m/s)
+/// spread over [0, 3600] s.
+struct Scene {
+  WorkerPath path;
+  std::vector<MovingBody> bodies;
+};
+
+Scene make_scene(int segments, int bodies, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> xy(0.0, 1000.0), jitter(-4.0, 4.0);
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= segments; ++i) {
+    const double f = static_cast<double>(i) / segments;
+    pts.emplace_back(50.0 + 900.0 * f + jitter(rng), 500.0 + 60.0 * std::sin(12.0 * f) + jitter(rng));
+  }
+  Scene s{WorkerPath(pts), {}};
+  for (int b = 0; b < bodies; ++b) {
+    Trajectory tr;
+    Vec2 at(xy(rng), xy(rng));
+    std::uniform_real_distribution<double> step(-150.0, 150.0);
+    for (int k = 0; k <= 50; ++k) {
+      tr.knots.push_back({3600.0 * k / 50.0, at});
+      at = (at + Vec2(step(rng), step(rng))).cwiseMax(0.0).cwiseMin(1000.0);
+    }
+    s.bodies.push_back({"b" + std::to_string(b), 3.0, tr});
+  }
+  return s;
+}
+
+void run_plan(benchmark::State& state, int segments, int bodies) {
+  const Scene scene = make_scene(segments, bodies, 42);
+  std::size_t waited = 0;
+  for (auto _ : state) {
+    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
+    waited += p.wait > 0.0;
+    benchmark::DoNotOptimize(p.arrive);
+  }
+  state.counters["waits"] = static_cast<double>(waited) / static_cast<double>(state.iterations());
+  state.counters["plans/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_PlanVelocityBodies(benchmark::State& state) {
+  run_plan(state, 100, static_cast<int>(state.range(0)));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_PlanVelocityBodies)->RangeMultiplier(2)->Range(8, 256)->Complexity()->Unit(benchmark::kMicrosecond);
+
+void BM_PlanVelocitySegments(benchmark::State& state) {
+  run_plan(state, static_cast<int>(state.range(0)), 100);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_PlanVelocitySegments)->RangeMultiplier(2)->Range(8, 256)->Complexity()->Unit(benchmark::kMicrosecond);
+
+void BM_ForbiddenRegions(benchmark::State& state) {
+  const Scene scene = make_scene(100, 100, 42);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(forbidden_regions(scene.path, scene.bodies, {0.5, 1.0, 1.5, 600.0, 3600.0}));
+  }
+}
+BENCHMARK(BM_ForbiddenRegions)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
