@@ -34,13 +34,28 @@ nlohmann::json path_json(const PathResult& p) {
           {"mean_clearance", p.mean_clearance}, {"connector_clearance", p.connector_clearance}};
 }
 
+// Text for XML content and attribute values.
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 // Minimal SVG writer: y axis flipped so that north is up.
 struct Svg {
-  double scale, height, pad = 40.0;
-  Vec2 lo;
+  double scale = 1.0, height = 0.0, pad = 40.0, top = 60.0;  // top: room for the title
+  Vec2 lo{0, 0};
   std::ostringstream out;
   double x(const Vec2& p) const { return pad + (p.x() - lo.x()) * scale; }
-  double y(const Vec2& p) const { return pad + height - (p.y() - lo.y()) * scale; }
+  double y(const Vec2& p) const { return top + height - (p.y() - lo.y()) * scale; }
   void polygon(const planning::Polygon& poly, const std::string& style) {
     out << "<polygon points=\"";
     for (const Vec2& p : poly) out << x(p) << ',' << y(p) << ' ';
@@ -51,9 +66,17 @@ struct Svg {
     for (const Vec2& p : pts) out << x(p) << ',' << y(p) << ' ';
     out << "\" style=\"" << style << "\"/>\n";
   }
-  void text(const Vec2& p, const std::string& s, int size = 12, const char* anchor = "middle") {
-    out << "<text x=\"" << x(p) << "\" y=\"" << y(p) << "\" font-size=\"" << size << "\" text-anchor=\"" << anchor
-        << "\" font-family=\"sans-serif\">" << s << "</text>\n";
+  // Text at pixel position (px, py) with a white halo, readable over lines.
+  void label(double px, double py, const std::string& s, int size, const char* anchor = "middle",
+             const char* weight = "normal") {
+    out << "<text x=\"" << px << "\" y=\"" << py << "\" font-size=\"" << size << "\" text-anchor=\"" << anchor
+        << "\" font-weight=\"" << weight
+        << "\" font-family=\"sans-serif\" style=\"paint-order:stroke;stroke:white;stroke-width:3px\">"
+        << xml_escape(s) << "</text>\n";
+  }
+  void line(double x1, double y1, double x2, double y2, const std::string& style) {
+    out << "<line x1=\"" << x1 << "\" y1=\"" << y1 << "\" x2=\"" << x2 << "\" y2=\"" << y2 << "\" style=\"" << style
+        << "\"/>\n";
   }
 };
 
@@ -65,60 +88,127 @@ std::string ramp(double c, double cmax) {
   return "rgb(" + std::to_string(r) + "," + std::to_string(g) + ",0)";
 }
 
+const char* const kPathStyle = "stroke:#d00000;stroke-width:4;stroke-linejoin:round";
+// Alternatives get distinct colours (they often share long stretches).
+const char* const kAltColours[] = {"#1f5fbf", "#8e44ad", "#00838f", "#8d6e63", "#e67e22"};
+std::string alt_style(std::size_t i) {
+  return std::string("stroke:") + kAltColours[(i - 1) % 5] + ";stroke-width:2.5;stroke-dasharray:8,4;opacity:0.9";
+}
+const char* const kNarrowStyle = "stroke:#9a9a9a;stroke-width:0.8;stroke-dasharray:2,2";
+
+std::string fmt(double v, int digits = 1) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+// The roadmap coloured by clearance (under everything else); returns the largest clearance.
+double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
+  double cmax = 0.0;
+  for (const auto& e : r.edges()) cmax = std::max(cmax, e.clearance);
+  for (const auto& e : r.edges()) {
+    const std::vector<Vec2> seg{r.vertices()[static_cast<std::size_t>(e.a)], r.vertices()[static_cast<std::size_t>(e.b)]};
+    s.polyline(seg, e.clearance >= min_clearance ? "stroke:" + ramp(e.clearance, cmax) + ";stroke-width:2"
+                                                 : std::string(kNarrowStyle));
+  }
+  return cmax;
+}
+
+// Ids in white inside obstacles large enough for them, else in dark text just above.
+void draw_obstacles(Svg& s, const std::vector<planning::Polygon>& obstacles, const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    s.polygon(obstacles[i], "fill:#8a8a8a;stroke:#333;stroke-width:1");
+    Vec2 c(0, 0), lo = obstacles[i].front(), hi = lo;
+    for (const Vec2& p : obstacles[i]) {
+      c += p;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    c /= static_cast<double>(obstacles[i].size());
+    const double text_px = 7.0 * static_cast<double>(names[i].size()) + 8.0;
+    if ((hi.x() - lo.x()) * s.scale >= text_px && (hi.y() - lo.y()) * s.scale >= 20.0) {
+      s.out << "<text x=\"" << s.x(c) << "\" y=\"" << s.y(c) + 4
+            << "\" font-size=\"12\" text-anchor=\"middle\" font-family=\"sans-serif\" fill=\"white\">"
+            << xml_escape(names[i]) << "</text>\n";
+    } else {
+      s.label(s.x(c), s.y(Vec2(c.x(), hi.y())) - 5, names[i], 12);
+    }
+  }
+}
+
+// Paths (alternatives first, so the shortest is on top) and named points.
+void draw_paths_and_points(Svg& s, const activities::Scenario& sc, const std::vector<PathResult>& paths) {
+  for (std::size_t i = paths.size(); i-- > 0;) {
+    if (paths[i].status != planning::PathStatus::found) continue;
+    s.polyline(paths[i].points, i == 0 ? std::string(kPathStyle) : alt_style(i));
+  }
+  for (const auto& p : sc.site.points) {
+    s.out << "<circle cx=\"" << s.x(p.xy) << "\" cy=\"" << s.y(p.xy)
+          << "\" r=\"4.5\" fill=\"black\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+    s.label(s.x(p.xy) + 7, s.y(p.xy) - 7, p.name, 15, "start", "bold");
+  }
+}
+
+// Scale bar: a round length close to a fifth of the site, with end ticks.
+void draw_scale_bar(Svg& s, double site_width, const std::string& unit) {
+  const double bar = std::pow(10.0, std::floor(std::log10(site_width / 5))) * 2;
+  const double bx = s.pad, by = s.top + s.height + 25, bw = bar * s.scale;
+  s.out << "<g id=\"scale-bar\">\n";
+  s.line(bx, by, bx + bw, by, "stroke:black;stroke-width:3");
+  for (const double tx : {bx, bx + bw}) s.line(tx, by - 6, tx, by + 6, "stroke:black;stroke-width:2");
+  s.label(bx + bw + 8, by + 5, fmt(bar, bar < 1 ? 2 : 0) + " " + unit, 13, "start");
+  s.out << "</g>\n";
+}
+
+void draw_legend(Svg& s, double lx, const std::vector<PathResult>& paths, double cmax, double min_clearance,
+                 const std::string& unit) {
+  int row = 0;
+  auto entry = [&](const std::string& style, const std::string& text) {
+    const double ly = s.top + 22.0 * row++;
+    s.line(lx, ly, lx + 32, ly, style);
+    s.label(lx + 40, ly + 4, text, 12, "start");
+  };
+  s.out << "<g id=\"legend\">\n";
+  if (!paths.empty() && paths.front().status == planning::PathStatus::found)
+    entry(kPathStyle, "shortest path, " + fmt(paths.front().length) + " " + unit);
+  for (std::size_t i = 1; i < paths.size(); ++i)
+    entry(alt_style(i), "alternative " + std::to_string(i + 1) + ", " + fmt(paths[i].length) + " " + unit);
+  if (!paths.empty() && paths.front().status != planning::PathStatus::found)
+    entry("stroke:none", "no path: " + planning::to_string(paths.front().status));
+  entry("stroke:" + ramp(0, 1) + ";stroke-width:2", "roadmap, clearance 0 " + unit);
+  entry("stroke:" + ramp(0.5, 1) + ";stroke-width:2", "roadmap, clearance " + fmt(cmax / 2) + " " + unit);
+  entry("stroke:" + ramp(1, 1) + ";stroke-width:2", "roadmap, clearance " + fmt(cmax) + " " + unit);
+  entry(kNarrowStyle, "clearance < " + fmt(min_clearance, 2) + " " + unit + ": too narrow");
+  s.out << "</g>\n";
+}
+
+// The site in the style of the paper's Figure 2: roadmap coloured by
+// clearance, obstacles with their ids, path and alternatives, named points,
+// title, legend and scale bar.
 std::string svg_text(const activities::Scenario& sc, const std::vector<planning::Polygon>& obstacles,
                      const std::vector<std::string>& names, const Roadmap& r, const std::vector<PathResult>& paths,
-                     double min_clearance) {
+                     double min_clearance, const std::string& title) {
   Vec2 lo = sc.site.boundary[0], hi = lo;
   for (const Vec2& p : sc.site.boundary) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  Svg s{700.0 / std::max(hi.x() - lo.x(), hi.y() - lo.y()), 0.0, 40.0, lo, {}};
+  Svg s;
+  s.scale = 700.0 / std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  s.lo = lo;
   s.height = (hi.y() - lo.y()) * s.scale;
-  const double w = (hi.x() - lo.x()) * s.scale + 2 * s.pad + 180, h = s.height + 2 * s.pad + 30;
+  const double w = (hi.x() - lo.x()) * s.scale + 2 * s.pad + 280, h = s.top + s.height + 60;
   s.out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\">\n"
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s.label(s.pad, 30, title, 16, "start", "bold");
   s.polygon(sc.site.boundary, "fill:#f7f7f2;stroke:black;stroke-width:2");
-  double cmax = 0.0;
-  for (const auto& e : r.edges()) cmax = std::max(cmax, e.clearance);
-  for (const auto& e : r.edges()) {
-    const bool usable = e.clearance >= min_clearance;
-    s.polyline({r.vertices()[static_cast<std::size_t>(e.a)], r.vertices()[static_cast<std::size_t>(e.b)]},
-               "stroke:" + ramp(e.clearance, cmax) + ";stroke-width:" + (usable ? "1.5" : "0.6") +
-                   (usable ? "" : ";stroke-dasharray:2,2"));
-  }
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    s.polygon(obstacles[i], "fill:#8a8a8a;stroke:#333;stroke-width:1");
-    Vec2 c(0, 0);
-    for (const Vec2& p : obstacles[i]) c += p;
-    s.text(c / static_cast<double>(obstacles[i].size()), names[i], 12);
-  }
-  for (std::size_t i = paths.size(); i-- > 0;) {
-    if (paths[i].status != planning::PathStatus::found) continue;
-    s.polyline(paths[i].points, i == 0 ? "stroke:#d00000;stroke-width:3.5" : "stroke:#1f5fbf;stroke-width:2;stroke-dasharray:6,3;opacity:0.8");
-  }
-  for (const auto& p : sc.site.points) {
-    s.out << "<circle cx=\"" << s.x(p.xy) << "\" cy=\"" << s.y(p.xy) << "\" r=\"4\" fill=\"black\"/>\n";
-    s.text(p.xy + Vec2(0, 8.0 / s.scale), p.name, 14);
-  }
-  // Scale bar (a round length close to a fifth of the site) and legend.
-  const double bar = std::pow(10.0, std::floor(std::log10((hi.x() - lo.x()) / 5))) * 2;
-  const double bx = s.pad, by = s.pad + s.height + 20;
-  s.out << "<line x1=\"" << bx << "\" y1=\"" << by << "\" x2=\"" << bx + bar * s.scale << "\" y2=\"" << by
-        << "\" stroke=\"black\" stroke-width=\"3\"/>\n<text x=\"" << bx + bar * s.scale + 6 << "\" y=\"" << by + 4
-        << "\" font-size=\"12\" font-family=\"sans-serif\">" << bar << " " << sc.length_unit << "</text>\n";
-  const double lx = s.pad + (hi.x() - lo.x()) * s.scale + 20;
-  auto legend = [&](int row, const std::string& style, const std::string& label) {
-    const double ly = s.pad + 20.0 * row;
-    s.out << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly << "\" style=\""
-          << style << "\"/>\n<text x=\"" << lx + 36 << "\" y=\"" << ly + 4
-          << "\" font-size=\"12\" font-family=\"sans-serif\">" << label << "</text>\n";
-  };
-  legend(0, "stroke:#d00000;stroke-width:3.5", "shortest path");
-  legend(1, "stroke:#1f5fbf;stroke-width:2;stroke-dasharray:6,3", "alternatives");
-  legend(2, "stroke:" + ramp(0, 1) + ";stroke-width:1.5", "roadmap, clearance 0");
-  legend(3, "stroke:" + ramp(1, 1) + ";stroke-width:1.5", "clearance " + std::to_string(static_cast<int>(cmax)));
-  legend(4, "stroke:#888;stroke-width:0.6;stroke-dasharray:2,2", "too narrow for the worker");
+  const double cmax = draw_roadmap(s, r, min_clearance);
+  draw_obstacles(s, obstacles, names);
+  draw_paths_and_points(s, sc, paths);
+  draw_scale_bar(s, hi.x() - lo.x(), sc.length_unit);
+  draw_legend(s, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance, sc.length_unit);
   s.out << "</svg>\n";
   return s.out.str();
 }
@@ -162,11 +252,16 @@ int run_roadmap(const std::vector<std::string>& argv) {
       for (std::size_t i = 1; i < paths.size(); ++i) out["alternatives"].push_back(path_json(paths[i]));
     } else {
       out["path"] = nullptr;
+      out["alternatives"] = nlohmann::json::array();
       out["status"] = planning::to_string(paths.front().status);
     }
   }
   write_file_atomic(json_path, out.dump(1) + "\n");
-  if (auto svg = args.value("svg")) write_file_atomic(*svg, svg_text(sc, r.obstacles(), names, r, paths, min_clearance));
+  if (auto svg = args.value("svg")) {
+    std::string title = sc.name.empty() ? "roadmap" : sc.name;
+    if (args.value("from")) title += ": " + *args.value("from") + " → " + *args.value("to");
+    write_file_atomic(*svg, svg_text(sc, r.obstacles(), names, r, paths, min_clearance, title));
+  }
   std::cout << "roadmap: " << r.vertices().size() << " vertices, " << r.edges().size() << " edges";
   if (!paths.empty()) {
     std::cout << "; path " << planning::to_string(paths.front().status);

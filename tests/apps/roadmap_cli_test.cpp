@@ -1,0 +1,166 @@
+// `sitesim roadmap` against its contract (CLI_AND_OUTPUTS.md "roadmap --json"):
+// JSON fields, exact path ends, unreachable as a status with exit 0, and an
+// SVG that is well-formed XML with a legend and a scale bar.
+#include "cli_helpers.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <regex>
+#include <vector>
+
+namespace sitesim::test {
+namespace {
+
+using nlohmann::json;
+
+json run_roadmap(const std::string& args, const std::filesystem::path& dir, CommandResult* out = nullptr) {
+  const auto r = run_sitesim("roadmap " + args + " --json " + (dir / "r.json").string(), dir.string());
+  if (out) *out = r;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return json::parse(read_file(dir / "r.json"));
+}
+
+void expect_path_contract(const json& p, double x0, double y0, double x1, double y1) {
+  ASSERT_TRUE(p.is_object());
+  for (const char* k : {"length", "points", "min_clearance"}) EXPECT_TRUE(p.contains(k)) << k;
+  const json& pts = p["points"];
+  ASSERT_GE(pts.size(), 2u);
+  EXPECT_EQ(pts.front()[0].get<double>(), x0);  // exactly the start and the goal
+  EXPECT_EQ(pts.front()[1].get<double>(), y0);
+  EXPECT_EQ(pts.back()[0].get<double>(), x1);
+  EXPECT_EQ(pts.back()[1].get<double>(), y1);
+  double len = 0.0;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    len += std::hypot(pts[i + 1][0].get<double>() - pts[i][0].get<double>(),
+                      pts[i + 1][1].get<double>() - pts[i][1].get<double>());
+  EXPECT_NEAR(p["length"].get<double>(), len, 1e-9 * len);
+}
+
+TEST(RoadmapCli, JsonHoldsVerticesEdgesPathAndAlternatives) {
+  const auto dir = scratch_dir("roadmap-json");
+  const json j = run_roadmap(source_path("scenarios/paper/site.yaml") + " --from C --to D", dir);
+  EXPECT_EQ(j["epoch"], 0);
+  ASSERT_GT(j["vertices"].size(), 10u);
+  ASSERT_GT(j["edges"].size(), 10u);
+  const std::size_t nv = j["vertices"].size();
+  for (const json& e : j["edges"]) {
+    for (const char* k : {"a", "b", "length", "clearance"}) ASSERT_TRUE(e.contains(k)) << k;
+    ASSERT_LT(e["a"].get<std::size_t>(), nv);
+    ASSERT_LT(e["b"].get<std::size_t>(), nv);
+    const json &a = j["vertices"][e["a"].get<std::size_t>()], &b = j["vertices"][e["b"].get<std::size_t>()];
+    const double len = std::hypot(a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>());
+    EXPECT_NEAR(e["length"].get<double>(), len, 1e-9 * std::max(1.0, len));
+    EXPECT_GE(e["clearance"].get<double>(), 0.0);
+  }
+  expect_path_contract(j["path"], 71, 42, 95, 115);
+  EXPECT_GE(j["path"]["min_clearance"].get<double>(), 1.0);  // worker radius 0.5 + margin 0.5
+  EXPECT_FALSE(j.contains("status"));
+  ASSERT_TRUE(j["alternatives"].is_array());
+  EXPECT_EQ(j["alternatives"].size(), 4u);  // planning.alternatives = 5, the first is "path"
+  double prev = j["path"]["length"].get<double>();
+  for (const json& a : j["alternatives"]) {
+    expect_path_contract(a, 71, 42, 95, 115);
+    EXPECT_GE(a["length"].get<double>(), prev);
+    prev = a["length"].get<double>();
+  }
+}
+
+TEST(RoadmapCli, WithoutFromAndToThereIsNoPath) {
+  const auto dir = scratch_dir("roadmap-nopath");
+  const json j = run_roadmap(source_path("scenarios/paper/site.yaml"), dir);
+  EXPECT_FALSE(j.contains("path"));
+  EXPECT_FALSE(j.contains("alternatives"));
+  EXPECT_GT(j["edges"].size(), 10u);
+}
+
+TEST(RoadmapCli, CoordinatesAreAcceptedForFromAndTo) {
+  const auto dir = scratch_dir("roadmap-xy");
+  const json j = run_roadmap(source_path("scenarios/paper/site.yaml") + " --from 5,70 --to 135,60", dir);
+  expect_path_contract(j["path"], 5, 70, 135, 60);
+}
+
+TEST(RoadmapCli, UnreachableGoalIsANullPathWithAStatusAndExitZero) {
+  const auto dir = scratch_dir("roadmap-unreachable");
+  // A wall from the south boundary to the north one splits the site in two.
+  const std::string yaml =
+      "sitesim: 1\nname: split site\nsite:\n  boundary: [[0, 0], [100, 0], [100, 50], [0, 50]]\n"
+      "  points: {W: [20, 25], E: [80, 25]}\n  obstacles:\n"
+      "    - id: wall\n      rect: {min: [48, 0], max: [52, 50]}\n";
+  { std::ofstream(dir / "split.yaml") << yaml; }
+  CommandResult r;
+  const json j = run_roadmap((dir / "split.yaml").string() + " --from W --to E --svg " + (dir / "r.svg").string(),
+                             dir, &r);
+  EXPECT_TRUE(j.contains("path"));
+  EXPECT_TRUE(j["path"].is_null());
+  EXPECT_EQ(j["status"], "unreachable");
+  EXPECT_NE(r.out.find("unreachable"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "r.svg"));
+}
+
+TEST(RoadmapCli, BadOptionsAreUsageErrors) {
+  const auto dir = scratch_dir("roadmap-usage");
+  const std::string sc = source_path("scenarios/paper/site.yaml");
+  EXPECT_EQ(run_sitesim("roadmap " + sc, dir.string()).exit_code, 2);  // --json is required
+  const auto r = run_sitesim("roadmap " + sc + " --from C --json " + (dir / "r.json").string(), dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--from and --to go together"), std::string::npos) << r.err;
+}
+
+// Tags balance (a stack of open elements), every attribute is quoted and no
+// text holds a bare '<' or '&': enough of XML well-formedness for our writer.
+std::string xml_problem(const std::string& s) {
+  std::vector<std::string> open;
+  const std::regex tag(R"(<(/?)([A-Za-z][\w:-]*)((?:\s+[\w:-]+="[^"<]*")*)\s*(/?)>)");
+  std::size_t at = 0;
+  if (s.rfind("<svg", 0) != 0 && s.rfind("<?xml", 0) != 0) return "does not start with <svg or <?xml";
+  if (s.rfind("<?xml", 0) == 0) at = s.find("?>") + 2;
+  while (at < s.size()) {
+    const std::size_t lt = s.find('<', at);
+    const std::string text = s.substr(at, (lt == std::string::npos ? s.size() : lt) - at);
+    if (std::regex_search(text, std::regex("&(?!(amp|lt|gt|quot|apos|#[0-9]+);)"))) return "bare & in " + text;
+    if (lt == std::string::npos) break;
+    std::smatch m;
+    const std::string rest = s.substr(lt, std::min<std::size_t>(4096, s.size() - lt));
+    if (!std::regex_search(rest, m, tag, std::regex_constants::match_continuous)) return "bad tag at " + rest.substr(0, 60);
+    if (m[1] == "/") {
+      if (open.empty() || open.back() != m[2]) return "unbalanced </" + m[2].str() + ">";
+      open.pop_back();
+    } else if (m[4] != "/") {
+      open.push_back(m[2]);
+    }
+    at = lt + static_cast<std::size_t>(m.length(0));
+  }
+  return open.empty() ? "" : "unclosed <" + open.back() + ">";
+}
+
+TEST(RoadmapCli, TheXmlCheckRejectsBrokenDocuments) {
+  EXPECT_EQ(xml_problem("<svg a=\"1\"><g><line/></g><text>A &amp; B</text></svg>"), "");
+  EXPECT_NE(xml_problem("<svg><g></svg>"), "");
+  EXPECT_NE(xml_problem("<svg><text>A & B</text></svg>"), "");
+  EXPECT_NE(xml_problem("<svg a=1></svg>"), "");
+  EXPECT_NE(xml_problem("<svg><g>"), "");
+}
+
+TEST(RoadmapCli, SvgIsWellFormedWithLegendScaleBarAndLabels) {
+  const auto dir = scratch_dir("roadmap-svg");
+  run_roadmap(source_path("scenarios/paper/site.yaml") + " --from C --to D --svg " + (dir / "r.svg").string(), dir);
+  const std::string svg = read_file(dir / "r.svg");
+  EXPECT_EQ(xml_problem(svg), "");
+  for (const char* s : {"shortest path", "alternative 2", "clearance", "building-1", "office", ">C<", ">D<",
+                        "id=\"legend\"", "id=\"scale-bar\"", " ft<"})
+    EXPECT_NE(svg.find(s), std::string::npos) << s;
+}
+
+TEST(RoadmapCli, OutputIsByteIdenticalAcrossRuns) {
+  const auto dir = scratch_dir("roadmap-determinism");
+  const std::string args = source_path("scenarios/paper/site.yaml") + " --from C --to D --svg ";
+  run_roadmap(args + (dir / "a.svg").string(), dir);
+  const std::string j1 = read_file(dir / "r.json");
+  run_roadmap(args + (dir / "b.svg").string(), dir);
+  EXPECT_EQ(read_file(dir / "r.json"), j1);
+  EXPECT_EQ(read_file(dir / "a.svg"), read_file(dir / "b.svg"));
+}
+
+}  // namespace
+}  // namespace sitesim::test
