@@ -72,16 +72,17 @@ void BM_RoadmapShortestPath(benchmark::State& state) {
 }
 BENCHMARK(BM_RoadmapShortestPath)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// Yen's k loopless paths, corner to corner; arguments: obstacles, k.
 void BM_RoadmapKShortestPaths(benchmark::State& state) {
-  const BenchSite s = random_site(100, 42);
+  const BenchSite s = random_site(static_cast<int>(state.range(0)), 42);
   const auto r = sitesim::planning::build_roadmap(s.boundary, s.obstacles, {2.0, false});
   const sitesim::planning::PathQuery q{{1.0, 1.0}, {s.side - 1.0, s.side - 1.0}, 1.0};
   for (auto _ : state) {
-    auto p = sitesim::planning::k_shortest_paths(r, q, static_cast<int>(state.range(0)));
+    auto p = sitesim::planning::k_shortest_paths(r, q, static_cast<int>(state.range(1)));
     benchmark::DoNotOptimize(p.size());
   }
 }
-BENCHMARK(BM_RoadmapKShortestPaths)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RoadmapKShortestPaths)->Args({100, 5})->Args({1000, 5})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -50,6 +50,19 @@ TEST(PaperSite, ShortestPathFromCToDFollowsThePrintedTrajectory) {
   EXPECT_GE(p.min_clearance, 1.0);
 }
 
+TEST(PaperSite, SimplifiedPathDropsTheMedialAxisZigZagButKeepsItsShape) {
+  PathQuery q{{71, 42}, {95, 115}, 1.0};
+  const PathResult simple = shortest_path(paper_roadmap(), q);
+  q.simplify = false;
+  const PathResult raw = shortest_path(paper_roadmap(), q);
+  ASSERT_EQ(raw.status, PathStatus::found);
+  EXPECT_LT(simple.points.size() * 4, raw.points.size());  // measured 66 -> 12 (docs/roadmap.md)
+  EXPECT_LE(simple.length, raw.length);
+  EXPECT_GT(simple.length, raw.length - 1.0);
+  EXPECT_LT(hausdorff(simple.points, raw.points), 0.5 + 1e-9);  // Douglas-Peucker tolerance = spacing / 4
+  EXPECT_GE(simple.min_clearance, 1.0);
+}
+
 TEST(PaperSite, AlternativesAreLooplessAndOrderedByLength) {
   const auto paths = k_shortest_paths(paper_roadmap(), {{71, 42}, {95, 115}, 1.0}, 5);
   ASSERT_EQ(paths.size(), 5u);
