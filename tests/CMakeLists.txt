@@ -9,7 +9,9 @@ function(sitesim_add_test_exe name)
     SITESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SITESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   sitesim_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # NO_PRETTY_VALUES: ctest names use the parameter index, not the printed
+  # value (which for structs holding strings shows addresses that change).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
 set(SITESIM_TEST_MODULES engine planning activities apps CACHE STRING
   "Modules whose test executables are built (a subset speeds up a local edit-test loop)")

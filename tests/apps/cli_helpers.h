@@ -2,7 +2,10 @@
 // Running the sitesim executable from tests: exit code, stdout and stderr.
 #include <sys/wait.h>
 
+#include <gtest/gtest.h>
+
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -27,9 +30,17 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// A fresh empty directory under the build tree for one test.
+/// A fresh empty directory under the build tree for one test. The current
+/// test's full name is part of the path, so tests that ctest runs in parallel
+/// processes (each parameter of a TEST_P too) never share a directory.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(SITESIM_BINARY_DIR) / "test-scratch" / name;
+  std::string test = "outside-test";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    test = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : test)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+  }
+  const auto dir = std::filesystem::path(SITESIM_BINARY_DIR) / "test-scratch" / test / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
