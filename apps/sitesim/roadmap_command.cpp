@@ -116,8 +116,17 @@ double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
   return cmax;
 }
 
-// Ids in white inside obstacles large enough for them, else in dark text just above.
-void draw_obstacles(Svg& s, const std::vector<planning::Polygon>& obstacles, const std::vector<std::string>& names) {
+// Ids in white inside obstacles large enough for them, else in dark text just
+// above (below when the obstacle touches the site's top).
+// True when a named point's label would land on a label centred at pixel (px, py).
+bool near_point_label(const Svg& s, const activities::Scenario& sc, double px, double py, double half_width) {
+  return std::any_of(sc.site.points.begin(), sc.site.points.end(), [&](const auto& p) {
+    return std::abs(s.x(p.xy) + 15 - px) < half_width + 20 && std::abs(s.y(p.xy) - 7 - py) < 18;
+  });
+}
+
+void draw_obstacles(Svg& s, const activities::Scenario& sc, const std::vector<planning::Polygon>& obstacles,
+                    const std::vector<std::string>& names) {
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     s.polygon(obstacles[i], "fill:#8a8a8a;stroke:#333;stroke-width:1");
     Vec2 c(0, 0), lo = obstacles[i].front(), hi = lo;
@@ -127,13 +136,19 @@ void draw_obstacles(Svg& s, const std::vector<planning::Polygon>& obstacles, con
       hi = hi.cwiseMax(p);
     }
     c /= static_cast<double>(obstacles[i].size());
-    const double text_px = 7.0 * static_cast<double>(names[i].size()) + 8.0;
-    if ((hi.x() - lo.x()) * s.scale >= text_px && (hi.y() - lo.y()) * s.scale >= 20.0) {
-      s.out << "<text x=\"" << s.x(c) << "\" y=\"" << s.y(c) + 4
-            << "\" font-size=\"12\" text-anchor=\"middle\" font-family=\"sans-serif\" fill=\"white\">"
-            << xml_escape(names[i]) << "</text>\n";
+    // Approximate sans-serif advance: 0.53 em per character.
+    const double w_px = (hi.x() - lo.x()) * s.scale, h_px = (hi.y() - lo.y()) * s.scale;
+    const double chars = static_cast<double>(names[i].size());
+    const int size = 0.53 * 12 * chars + 6 <= w_px ? 12 : 10;
+    const double text_w = 0.53 * size * chars;
+    if (text_w + 4 <= w_px && h_px >= size + 6.0 && !near_point_label(s, sc, s.x(c), s.y(c), text_w / 2)) {
+      s.out << "<text x=\"" << s.x(c) << "\" y=\"" << s.y(c) + size / 3.0 << "\" font-size=\"" << size
+            << "\" text-anchor=\"middle\" font-family=\"sans-serif\" fill=\"white\">" << xml_escape(names[i])
+            << "</text>\n";
+    } else if (s.y(hi) - 18.0 > s.top) {  // room above, inside the site
+      s.label(s.x(c), s.y(hi) - 5, names[i], 12);
     } else {
-      s.label(s.x(c), s.y(Vec2(c.x(), hi.y())) - 5, names[i], 12);
+      s.label(s.x(c), s.y(lo) + 15, names[i], 12);
     }
   }
 }
@@ -205,7 +220,7 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   s.label(s.pad, 30, title, 16, "start", "bold");
   s.polygon(sc.site.boundary, "fill:#f7f7f2;stroke:black;stroke-width:2");
   const double cmax = draw_roadmap(s, r, min_clearance);
-  draw_obstacles(s, obstacles, names);
+  draw_obstacles(s, sc, obstacles, names);
   draw_paths_and_points(s, sc, paths);
   draw_scale_bar(s, hi.x() - lo.x(), sc.length_unit);
   draw_legend(s, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance, sc.length_unit);
