@@ -20,3 +20,9 @@ foreach(module ${SITESIM_TEST_MODULES})
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The installed package works for a downstream CMake project.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/consumer)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "makespan [0-9.]+ s, [0-9]+ trips")
