@@ -8,26 +8,51 @@
 
 namespace sitesim::engine {
 
-// Why a 4-ary heap rather than std::push_heap/pop_heap (binary): the depth
-// halves, and the four children of a node are adjacent in memory, so a
-// sift-down touches about half as many cache lines at queue sizes of 10^4 and
-// more. Lazy cancellation needs nothing beyond push and pop-min.
+// Why a 4-ary heap of 16-byte keys rather than std::push_heap/pop_heap of
+// fat entries: the depth halves, and the four children of a node fill exactly
+// one cache line, so a sift-down level costs one line and three branch-free
+// 128-bit comparisons. Sift-down is Wegener's bottom-up variant: descend along
+// the smaller children to a leaf without comparing against the moving key,
+// then sift it up; the key that refills the root (the last one, or a new
+// event in a hold) almost always belongs near the bottom, so this saves a
+// comparison and a mispredicted exit per level. Lazy cancellation needs
+// nothing beyond push and pop-min.
 namespace {
-constexpr std::size_t kArity = 4;
+__extension__ typedef unsigned __int128 Key;  // same type as EventQueue::Key
+constexpr Key kSentinel = ~Key{0};
 
 // Order-preserving map of a double onto uint64: flip all bits of negatives,
 // set the sign bit of non-negatives (+0.0 and -0.0 are made equal first).
+// +inf maps below all ones, so a sentinel never ties with a real key.
 std::uint64_t time_key(double t) noexcept {
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(t + 0.0);
   return (bits >> 63) != 0 ? ~bits : bits | (std::uint64_t{1} << 63);
 }
 
-double key_time(std::uint64_t key) noexcept {
+double key_time(Key k) noexcept {
+  const auto key = static_cast<std::uint64_t>(k >> 64);
   return std::bit_cast<double>((key >> 63) != 0 ? key & ~(std::uint64_t{1} << 63) : ~key);
+}
+
+// Index (0..3) of the smallest of c[0..3]: two pairs, then the pair winners,
+// combined with masks so that the whole selection compiles to compares and
+// conditional moves (random event times make a branch here mispredict half
+// the time, which cost more than the memory access).
+[[gnu::always_inline]] inline std::size_t smallest_of_four(const Key* c) noexcept {
+  const auto b1 = static_cast<std::size_t>(c[1] < c[0]);
+  const auto b3 = static_cast<std::size_t>(c[3] < c[2]);
+  const Key m01 = c[b1];
+  const Key m23 = c[2 + b3];
+  const auto mask = std::size_t{0} - static_cast<std::size_t>(m23 < m01);
+  return (b1 & ~mask) | ((2 + b3) & mask);
+}
+
+int key_priority(Key k) noexcept {
+  return static_cast<int>(static_cast<std::uint64_t>(k) >> 48) + EventQueue::kMinPriority;
 }
 }  // namespace
 
-EventQueue::EventQueue() = default;
+EventQueue::EventQueue() : keys_(kPad + kArity, kSentinel) {}
 EventQueue::~EventQueue() { clear(); }
 
 std::uint32_t EventQueue::allocate_slot() {
@@ -37,6 +62,8 @@ std::uint32_t EventQueue::allocate_slot() {
     return s;
   }
   if ((slots_used_ & (kChunkSize - 1)) == 0) chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
+  slot_seq_.push_back(0);
+  labels_.push_back(nullptr);
   return slots_used_++;
 }
 
@@ -45,112 +72,172 @@ EventId EventQueue::push(double time, int priority, Callback callback, const cha
   SITESIM_ENGINE_ASSERT(priority >= kMinPriority && priority <= kMaxPriority, "priority out of range");
   SITESIM_ENGINE_ASSERT(next_seq_ <= kSeqMask, "event sequence exhausted");
   const std::uint32_t s = allocate_slot();
-  Slot& slot = slot_ref(s);
-  slot.callback = std::move(callback);
-  slot.label = label;
-  slot.seq = next_seq_++;
-  heap_.push_back(Entry{});
+  const std::uint64_t seq = next_seq_++;
+  slot_ref(s).callback = std::move(callback);
+  labels_[s] = label;
+  slot_seq_[s] = seq;
   const auto biased = static_cast<std::uint64_t>(priority - kMinPriority);
-  sift_up(heap_.size() - 1, Entry{time_key(time), (biased << 48) | slot.seq, s});
+  const Key k = (Key{time_key(time)} << 64) | Key{(biased << 48) | seq};
+  if (vacant_root_) {
+    vacant_root_ = false;
+    sift_down(0, k, s);
+  } else {
+    append(k, s);
+  }
   ++live_;
-  return EventId{slot.seq, s};
+  return EventId{seq, s};
 }
 
 bool EventQueue::cancel(EventId id) noexcept {
-  if (!id.valid() || id.slot >= slots_used_) return false;
-  Slot& slot = slot_ref(id.slot);
-  if (slot.seq != id.seq) return false;
-  slot.seq = 0;
-  slot.callback.reset();
+  if (!id.valid() || id.slot >= slots_used_ || slot_seq_[id.slot] != id.seq) return false;
+  slot_seq_[id.slot] = 0;
+  slot_ref(id.slot).callback.reset();
+  labels_[id.slot] = nullptr;
   free_slots_.push_back(id.slot);
   --live_;
   // Stale entries cost memory and pop time; purge them once they dominate.
-  if (heap_.size() > 4096 && heap_.size() > 2 * live_ + 1) compact();
+  if (size_ > 4096 && size_ > 2 * live_ + 1) compact();
   return true;
 }
 
-void EventQueue::sift_up(std::size_t hole, Entry e) noexcept {
-  while (hole > 0) {
+std::size_t EventQueue::min_child(std::size_t first) const noexcept {
+  return first + smallest_of_four(&keys_[first + kPad]);
+}
+
+void EventQueue::sift_up(std::size_t hole, std::size_t top, Key k, std::uint32_t s) noexcept {
+  while (hole > top) {
     const std::size_t parent = (hole - 1) / kArity;
-    if (!before(e, heap_[parent])) break;
-    heap_[hole] = heap_[parent];
+    if (!(k < key(parent))) break;
+    key(hole) = key(parent);
+    slots_[hole] = slots_[parent];
     hole = parent;
   }
-  heap_[hole] = e;
+  key(hole) = k;
+  slots_[hole] = s;
 }
 
-void EventQueue::sift_down(std::size_t hole, Entry e) noexcept {
-  const std::size_t n = heap_.size();
-  for (;;) {
-    const std::size_t first = hole * kArity + 1;
-    if (first >= n) break;
-    const std::size_t last = std::min(first + kArity, n);
-    std::size_t best = first;
-    for (std::size_t c = first + 1; c < last; ++c) best = before(heap_[c], heap_[best]) ? c : best;
-    if (!before(heap_[best], e)) break;
-    heap_[hole] = heap_[best];
+void EventQueue::sift_down(std::size_t hole, Key k, std::uint32_t s) noexcept {
+  // Locals, so that the stores below are not assumed to alias the members.
+  Key* const keys = keys_.data() + kPad;
+  std::uint32_t* const slots = slots_.data();
+  const std::size_t n = size_;
+  const std::size_t top = hole;
+  for (std::size_t first = hole * kArity + 1; first < n; first = hole * kArity + 1) {
+    // The grandchildren's four lines do not depend on this level's choice:
+    // fetching them now takes the next level's load off the critical path
+    // (the descent is otherwise one L2 latency per level at 10^4 events).
+    const Key* grand = keys + first * kArity + 1;
+    if (first * kArity + 1 < n) {
+      for (std::size_t line = 0; line < kArity; ++line) __builtin_prefetch(grand + line * kArity);
+    }
+    const std::size_t best = first + smallest_of_four(keys + first);
+    keys[hole] = keys[best];
+    slots[hole] = slots[best];
     hole = best;
   }
-  heap_[hole] = e;
+  sift_up(hole, top, k, s);
 }
 
-void EventQueue::pop_front() noexcept {
-  const Entry last = heap_.back();
-  heap_.pop_back();
-  if (!heap_.empty()) sift_down(0, last);
+void EventQueue::append(Key k, std::uint32_t s) {
+  keys_.push_back(kSentinel);  // keeps kArity sentinels past the new last key
+  slots_.push_back(0);
+  ++size_;
+  sift_up(size_ - 1, 0, k, s);
+}
+
+void EventQueue::remove_last() noexcept {
+  --size_;
+  key(size_) = kSentinel;
+  keys_.pop_back();
+  slots_.pop_back();
+}
+
+void EventQueue::settle() noexcept {
+  if (!vacant_root_) return;
+  vacant_root_ = false;
+  const Key last = key(size_ - 1);
+  const std::uint32_t s = slots_[size_ - 1];
+  remove_last();
+  if (size_ > 0) sift_down(0, last, s);
 }
 
 void EventQueue::drop_stale_front() noexcept {
-  while (!heap_.empty() && is_stale(heap_.front())) pop_front();
+  settle();
+  while (size_ > 0 && is_stale(0)) {
+    vacant_root_ = true;
+    settle();
+  }
+}
+
+void EventQueue::prefetch_next() const noexcept {
+  // While the popped callback runs, fetch the slot of the likeliest next
+  // front (the root's smallest child): at 10^4 events and more the slab is
+  // beyond L2, and this hides one miss per event.
+  if (size_ < 2) return;
+  const std::uint32_t s = slots_[min_child(1)];
+  __builtin_prefetch(&chunks_[s >> kChunkBits][s & (kChunkSize - 1)]);
+  __builtin_prefetch(&slot_seq_[s]);
 }
 
 bool EventQueue::pop_until(double limit, PoppedEvent& out) {
   drop_stale_front();
-  if (heap_.empty() || heap_.front().time_key > time_key(limit)) return false;
-  const Entry& e = heap_.front();
-  out = PoppedEvent{key_time(e.time_key), static_cast<int>(e.order_key >> 48) + kMinPriority,
-                    seq_of(e), e.slot};
-  slot_ref(e.slot).seq = 0;  // no longer cancellable: it is running
+  if (size_ == 0 || static_cast<std::uint64_t>(key(0) >> 64) > time_key(limit)) return false;
+  const Key k = key(0);
+  const std::uint32_t s = slots_[0];
+  out = PoppedEvent{key_time(k), key_priority(k), seq_of(k), s};
+  slot_seq_[s] = 0;  // no longer cancellable: it is running
   --live_;
-  pop_front();
+  vacant_root_ = true;
+  prefetch_next();
   return true;
 }
 
 double EventQueue::next_time() {
   drop_stale_front();
-  SITESIM_ENGINE_ASSERT(!heap_.empty(), "next_time() on an empty queue");
-  return key_time(heap_.front().time_key);
+  SITESIM_ENGINE_ASSERT(size_ > 0, "next_time() on an empty queue");
+  return key_time(key(0));
 }
 
 const char* EventQueue::label(std::uint32_t slot) const noexcept {
-  const char* l = slot_ref(slot).label;
+  const char* l = labels_[slot];
   return l != nullptr ? l : "";
 }
 
 void EventQueue::release(std::uint32_t slot) noexcept {
-  Slot& s = slot_ref(slot);
-  s.callback.reset();
-  s.label = nullptr;
+  slot_ref(slot).callback.reset();
+  labels_[slot] = nullptr;
   free_slots_.push_back(slot);
 }
 
-void EventQueue::compact() {
-  std::erase_if(heap_, [this](const Entry& e) { return is_stale(e); });
+void EventQueue::compact() noexcept {
+  settle();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (is_stale(i)) continue;
+    key(kept) = key(i);
+    slots_[kept] = slots_[i];
+    ++kept;
+  }
+  while (size_ > kept) remove_last();
   // Floyd's bottom-up heap construction, O(n).
-  if (heap_.size() < 2) return;
-  for (std::size_t i = (heap_.size() - 2) / kArity + 1; i-- > 0;) sift_down(i, heap_[i]);
+  if (size_ < 2) return;
+  for (std::size_t i = (size_ - 2) / kArity + 1; i-- > 0;) sift_down(i, key(i), slots_[i]);
 }
 
 void EventQueue::clear() noexcept {
-  for (const Entry& e : heap_) {
-    Slot& s = slot_ref(e.slot);
-    if (s.seq == seq_of(e)) {
-      s.seq = 0;
-      s.callback.reset();
-      free_slots_.push_back(e.slot);
+  for (std::size_t i = vacant_root_ ? 1 : 0; i < size_; ++i) {
+    const std::uint32_t s = slots_[i];
+    if (slot_seq_[s] == seq_of(key(i))) {
+      slot_seq_[s] = 0;
+      slot_ref(s).callback.reset();
+      labels_[s] = nullptr;
+      free_slots_.push_back(s);
     }
   }
-  heap_.clear();
+  keys_.assign(kPad + kArity, kSentinel);
+  slots_.clear();
+  size_ = 0;
+  vacant_root_ = false;
   live_ = 0;
 }
 

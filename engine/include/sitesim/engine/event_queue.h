@@ -1,6 +1,7 @@
 #pragma once
-// The future-event list: a 4-ary min-heap of (time, priority, sequence) keys
-// with lazy cancellation. Ordering follows SimPy's
+// The future-event list: a cache-aligned 4-ary min-heap of 16-byte
+// (time, priority, sequence) keys with lazy cancellation; callbacks live in a
+// slab indexed by slot and never move while queued. Ordering follows SimPy's
 // heappush(queue, (now + delay, priority, next(eid), event)): ties in time are
 // broken by priority, then by insertion order, never by addresses.
 
@@ -8,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "sitesim/engine/cache_aligned.h"
 #include "sitesim/engine/callback.h"
 
 namespace sitesim::engine {
@@ -33,7 +35,9 @@ struct PoppedEvent {
 /// event plus possibly stale (cancelled) entries, which are skipped when they
 /// reach the front and purged in bulk when they outnumber the live ones.
 /// Callback storage is chunked so a callback's address is stable while it runs
-/// (it may schedule more events).
+/// (it may schedule more events). A pop leaves the root vacant; the next push
+/// fills it with one sift-down (the DES "hold": pop, then schedule a
+/// successor), any other operation first refills it from the last key.
 class EventQueue {
  public:
   EventQueue();
@@ -69,6 +73,8 @@ class EventQueue {
 
   /// The stored callback of a popped event.
   Callback& callback(std::uint32_t slot) noexcept { return slot_ref(slot).callback; }
+  /// Number of heap entries, live or stale (for tests of the purge policy).
+  std::size_t heap_entries() const noexcept { return size_ - (vacant_root_ ? 1 : 0); }
   /// The label of a popped event ("" when none was given).
   const char* label(std::uint32_t slot) const noexcept;
   /// Frees a popped event's storage (destroys its callback).
@@ -78,44 +84,51 @@ class EventQueue {
   void clear() noexcept;
 
  private:
-  // Heap entry with the ordering packed into two integers, so that the
-  // comparison is branch-free (random event times make a branchy
-  // three-level comparison mispredict on almost every sift step):
-  // time_key is the double's bits mapped to an order-preserving unsigned
-  // integer; order_key is (priority + 2^15) << 48 | seq.
-  struct Entry {
-    std::uint64_t time_key;
-    std::uint64_t order_key;
-    std::uint32_t slot;
-  };
-  struct Slot {
+  // The heap holds only 16-byte keys, so a sift moves keys and never
+  // callbacks: time_key (the double's bits mapped to an order-preserving
+  // unsigned integer) in the high 64 bits, (priority + 2^15) << 48 | seq in the
+  // low 64. One unsigned 128-bit comparison is then the whole (time, priority,
+  // sequence) order, without branches. The slot of key i is slots_[i].
+  __extension__ typedef unsigned __int128 Key;
+  // Callback storage: one cache line per slot, in chunks so that addresses are
+  // stable while a callback runs and schedules more events.
+  struct alignas(kCacheLineBytes) Slot {
     Callback callback;
-    const char* label = nullptr;
-    std::uint64_t seq = 0;  // 0 while free or cancelled
   };
   static constexpr std::uint32_t kChunkBits = 10;
   static constexpr std::uint32_t kChunkSize = 1u << kChunkBits;
-
-  static bool before(const Entry& a, const Entry& b) noexcept {
-    return (a.time_key < b.time_key) | ((a.time_key == b.time_key) & (a.order_key < b.order_key));
-  }
   static constexpr std::uint64_t kSeqMask = (std::uint64_t{1} << 48) - 1;
-  static std::uint64_t seq_of(const Entry& e) noexcept { return e.order_key & kSeqMask; }
-  Slot& slot_ref(std::uint32_t i) noexcept { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
-  const Slot& slot_ref(std::uint32_t i) const noexcept {
-    return chunks_[i >> kChunkBits][i & (kChunkSize - 1)];
-  }
-  bool is_stale(const Entry& e) const noexcept { return slot_ref(e.slot).seq != seq_of(e); }
-  std::uint32_t allocate_slot();
-  void sift_up(std::size_t hole, Entry e) noexcept;
-  void sift_down(std::size_t hole, Entry e) noexcept;
-  void pop_front() noexcept;
-  void drop_stale_front() noexcept;
-  void compact();
 
-  std::vector<Entry> heap_;
+  static std::uint64_t seq_of(Key k) noexcept { return static_cast<std::uint64_t>(k) & kSeqMask; }
+  Slot& slot_ref(std::uint32_t i) noexcept { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
+  Key& key(std::size_t i) noexcept { return keys_[i + kPad]; }
+  bool is_stale(std::size_t i) const noexcept {
+    return slot_seq_[slots_[i]] != seq_of(keys_[i + kPad]);
+  }
+  std::uint32_t allocate_slot();
+  std::size_t min_child(std::size_t first) const noexcept;
+  void sift_up(std::size_t hole, std::size_t top, Key k, std::uint32_t s) noexcept;
+  void sift_down(std::size_t hole, Key k, std::uint32_t s) noexcept;
+  void append(Key k, std::uint32_t s);
+  void remove_last() noexcept;
+  void settle() noexcept;
+  void drop_stale_front() noexcept;
+  void prefetch_next() const noexcept;
+  void compact() noexcept;
+
+  // keys_[kPad + i] is heap key i; kPad = 3 puts the children 4i+1..4i+4 of
+  // node i on one cache line. The kArity keys past the last one are
+  // sentinels (all ones), so every node has four readable children.
+  static constexpr std::size_t kArity = 4;
+  static constexpr std::size_t kPad = kArity - 1;
+  std::vector<Key, CacheAlignedAllocator<Key>> keys_;
+  std::vector<std::uint32_t> slots_;       // slot of heap key i
+  std::size_t size_ = 0;                   // heap keys, including a vacant root
+  bool vacant_root_ = false;               // the front was popped; key(0) is garbage
   std::vector<std::unique_ptr<Slot[]>> chunks_;
-  std::vector<std::uint32_t> free_slots_;
+  std::vector<std::uint64_t> slot_seq_;    // seq of the live event in a slot, 0 if none
+  std::vector<const char*> labels_;        // label of the event in a slot
+  std::vector<std::uint32_t> free_slots_;  // LIFO: a released slot is reused at once
   std::uint32_t slots_used_ = 0;
   std::uint64_t next_seq_ = 1;
   std::size_t live_ = 0;
