@@ -1,6 +1,7 @@
 sitesim_add_test_exe(engine_tests
   SOURCES
     event_queue_test.cpp
+    event_queue_oracle_test.cpp
     simulation_test.cpp
     process_test.cpp
     resource_test.cpp
