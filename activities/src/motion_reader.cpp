@@ -76,35 +76,27 @@ void ScenarioParser::equipment(const Field& f) {
     if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
     Equipment q;
     q.mark = mark_of(e.node);
-    bool ok = true;
     const Field id = r_.child(e, "id");
     if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
       if (std::find(ids.begin(), ids.end(), *v) != ids.end()) {
         r_.diags().error(id.node, id.path, "duplicate equipment id '" + *v + "'");
-        ok = false;
       }
       q.id = *v;
       ids.push_back(*v);
-    } else {
-      ok = false;
     }
     for (auto [key, dest] : {std::pair{"radius", &q.radius}, std::pair{"speed", &q.speed}}) {
       const Field k = r_.child(e, key);
       auto v = r_.require(k) ? r_.number(k) : std::nullopt;
       if (v && r_.positive(k, *v)) *dest = *v;
-      else ok = false;
     }
     const Field rt = r_.child(e, "route");
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
       q.route = *pts;
       for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {});
-    } else {
-      ok = false;
     }
     if (const Field p = r_.child(e, "pattern"); p.present()) {
       if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
         q.pattern = *v == "once" ? Pattern::once : *v == "loop" ? Pattern::loop : Pattern::back_and_forth;
-      else ok = false;
     }
     if (!q.route.empty()) {
       std::vector<Vec2> driven = q.route;
@@ -113,26 +105,20 @@ void ScenarioParser::equipment(const Field& f) {
     }
     if (const Field s = r_.child(e, "start"); s.present()) {
       if (auto v = r_.duration(s)) q.start = *v;
-      else ok = false;
     }
     if (const Field u = r_.child(e, "until"); u.present()) {
       if (auto v = r_.duration(u)) {
         if (*v <= q.start) {
           r_.diags().error(u.node, u.path, "must be after 'start' (got until " + fmt_seconds(*v) + ", start " + fmt_seconds(q.start) + ")");
-          ok = false;
         }
         q.until = *v;
-      } else {
-        ok = false;
       }
     }
     if (const Field d = r_.child(e, "dwell"); d.present()) {
       if (auto v = r_.duration(d)) q.dwell = *v;
-      else ok = false;
     }
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
-    (void)ok;
     if (!q.id.empty()) sc_.equipment.push_back(std::move(q));
   }
 }
@@ -208,53 +194,38 @@ void ScenarioParser::fleets(const Field& f) {
     if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle"})) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
-    bool ok = true;
     const Field id = r_.child(e, "id");
     if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
       if (sc_.fleet(*v)) {
         r_.diags().error(id.node, id.path, "duplicate fleet id '" + *v + "'");
-        ok = false;
       }
       fl.id = *v;
-    } else {
-      ok = false;
     }
     const Field count = r_.child(e, "count");
     if (auto v = r_.require(count) ? r_.integer(count) : std::nullopt) {
-      if (!r_.positive(count, double(*v))) ok = false;
-      else if (*v > 100000) {
+      if (r_.positive(count, double(*v)) && *v > 100000) {
         r_.diags().error(count.node, count.path, "must be at most 100000 (got " + std::to_string(*v) + ")");
-        ok = false;
       }
       fl.count = *v;
-    } else {
-      ok = false;
     }
     for (auto [key, dest] : {std::pair{"radius", &fl.radius}, std::pair{"speed", &fl.speed}}) {
       const Field k = r_.child(e, key);
       auto v = r_.require(k) ? r_.number(k) : std::nullopt;
       if (v && r_.positive(k, *v)) *dest = *v;
-      else ok = false;
     }
     const Field sa = r_.child(e, "start_at");
     if (auto p = r_.require(sa) ? r_.point(sa, &sc_.site) : std::nullopt) {
       fl.start_at = *p;
       check_in_free_space(sa, *p, {});
-    } else {
-      ok = false;
     }
     const Field cyc = r_.child(e, "cycle");
     if (r_.require(cyc) && r_.expect_sequence(cyc, 1)) {
       for (std::size_t k = 0; k < cyc.node.size(); ++k) {
         if (auto s = cycle_step(r_.item(cyc, k))) fl.cycle.push_back(*s);
-        else ok = false;
       }
-    } else {
-      ok = false;
     }
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
-    (void)ok;
     if (!fl.id.empty()) sc_.fleets.push_back(std::move(fl));
   }
 }

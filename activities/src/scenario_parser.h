@@ -30,7 +30,7 @@ class ScenarioParser {
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
   // schedule_reader.cpp
   void workers(const Field& f);
-  std::optional<Trip> trip(const Field& f, bool in_activity, const std::vector<std::string>& present);
+  std::optional<Trip> trip(const Field& f, const std::vector<std::string>& present);
   void activities(const Field& f);
   std::optional<Activity> activity(const Field& f, const std::vector<std::string>& ids);
   void precedence(const Field& f, const std::vector<std::string>& ids, Activity& a);

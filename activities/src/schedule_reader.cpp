@@ -8,7 +8,7 @@
 
 namespace sitesim::activities::detail {
 
-std::optional<Trip> ScenarioParser::trip(const Field& f, bool in_activity, const std::vector<std::string>& present) {
+std::optional<Trip> ScenarioParser::trip(const Field& f, const std::vector<std::string>& present) {
   Trip t;
   t.mark = mark_of(f.node);
   bool ok = true;
@@ -73,7 +73,6 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, bool in_activity, const
       else ok = false;
     }
   }
-  (void)in_activity;
   if (!ok) return std::nullopt;
   return t;
 }
@@ -85,37 +84,29 @@ void ScenarioParser::workers(const Field& f) {
     if (!r_.expect_map(w, {"id", "radius", "speed", "trips"})) continue;
     Worker wk;
     wk.mark = mark_of(w.node);
-    bool ok = true;
     const Field id = r_.child(w, "id");
     if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
       if (sc_.worker(*v)) {
         r_.diags().error(id.node, id.path, "duplicate worker id '" + *v + "'");
-        ok = false;
       }
       wk.id = *v;
-    } else {
-      ok = false;
     }
     for (auto [key, dest] : {std::pair{"radius", &wk.radius}, std::pair{"speed", &wk.speed}}) {
       const Field k = r_.child(w, key);
       auto v = r_.require(k) ? r_.number(k) : std::nullopt;
       if (v && r_.positive(k, *v)) *dest = *v;
-      else ok = false;
     }
     if (const Field trips = r_.child(w, "trips"); trips.present() && r_.expect_sequence(trips)) {
       for (std::size_t k = 0; k < trips.node.size(); ++k) {
         const Field tf = r_.item(trips, k);
         if (!r_.expect_map(tf, {"from", "to", "path", "depart", "every", "start", "until"})) {
-          ok = false;
           continue;
         }
-        if (auto t = trip(tf, false, {})) wk.trips.push_back(*t);
-        else ok = false;
+        if (auto t = trip(tf, {})) wk.trips.push_back(*t);
       }
     }
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
-    (void)ok;
     if (!wk.id.empty()) sc_.workers.push_back(std::move(wk));
   }
 }
@@ -208,7 +199,7 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vect
       const Field wf = r_.child(tf, "worker");
       auto wname = r_.require(wf) ? r_.string(wf) : std::nullopt;
       bool wok = wname && known(wf, *wname, worker_ids, "worker");
-      auto t = trip(tf, true, a.layout.add);
+      auto t = trip(tf, a.layout.add);
       if (wok && t) a.trips.push_back({*wname, *t});
       else ok = false;
     }
