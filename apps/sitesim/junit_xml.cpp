@@ -48,20 +48,6 @@ void suite(std::ostringstream& o, const ScenarioCheck& c) {
 
 }  // namespace
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else if (c == '\'') out += "&apos;";
-    else if (c < 0x20 && c != '\n' && c != '\t') continue;
-    else out += ch;
-  }
-  return out;
-}
 
 std::string junit_xml(const std::vector<ScenarioCheck>& checks) {
   Counts total;

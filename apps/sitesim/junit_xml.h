@@ -1,4 +1,6 @@
 #pragma once
+
+#include "xml_text.h"
 // JUnit XML for CI systems (Jenkins, GitLab, GitHub test reporters): one
 // <testsuite> per scenario file, one <testcase> per expectation.
 
@@ -14,8 +16,5 @@ namespace sitesim::cli {
 /// No timings, so the same suite gives the same bytes.
 std::string junit_xml(const std::vector<ScenarioCheck>& checks);
 
-/// `text` with &, <, >, " and ' escaped, and control characters other than
-/// tab and newline dropped (they are not allowed in XML 1.0).
-std::string xml_escape(const std::string& text);
 
 }  // namespace sitesim::cli

@@ -3,6 +3,7 @@
 // regions, STOP/MOVE plan, conflicts, naive walk and ranked alternatives
 // (CLI_AND_OUTPUTS.md "plan --json"); the SVG is the paper's Figure 3 diagram.
 #include "cli_util.h"
+#include "sitesim/activities/bodies.h"
 #include "command.h"
 #include "svg_spacetime.h"
 
@@ -26,24 +27,6 @@ using nlohmann::json;
 json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 json opt(const std::optional<double>& x) { return x ? num(*x) : json(nullptr); }
-
-MotionPattern motion_pattern(activities::Pattern p) {
-  switch (p) {
-    case activities::Pattern::once: return MotionPattern::once;
-    case activities::Pattern::loop: return MotionPattern::loop;
-    case activities::Pattern::back_and_forth: return MotionPattern::back_and_forth;
-  }
-  return MotionPattern::once;
-}
-
-std::vector<MovingBody> equipment_bodies(const activities::Scenario& sc, double horizon) {
-  std::vector<MovingBody> out;
-  for (const auto& e : sc.equipment) {
-    const RouteMotion m{e.route, e.speed, motion_pattern(e.pattern), e.start, e.until, e.dwell};
-    out.push_back({e.id, e.radius, route_trajectory(m, horizon)});
-  }
-  return out;
-}
 
 std::vector<RankKey> rank_keys(const std::vector<activities::RankKey>& keys) {
   std::vector<RankKey> out;
@@ -141,7 +124,7 @@ int run(const std::vector<std::string>& argv) {
   double longest = 0.0;
   for (const auto& p : found) longest = std::max(longest, p.length);
   options.horizon = std::min(sc.run.horizon, depart + 20.0 * longest / w->speed + 60.0);
-  const std::vector<MovingBody> bodies = equipment_bodies(sc, options.horizon);
+  const std::vector<MovingBody> bodies = activities::scripted_bodies(sc, options.horizon);
   std::vector<WorkerPath> paths;
   for (const auto& p : found) paths.emplace_back(p.points);
   const auto ranked = rank_paths(paths, bodies, w->radius, w->speed, depart, options, rank_keys(sc.planning.rank));

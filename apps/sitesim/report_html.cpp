@@ -1,6 +1,7 @@
 // report.html: the page around the inline data (report_data.h) and the
 // embedded assets (report_assets.h).
 #include "report_html.h"
+#include "xml_text.h"
 
 #include "report_assets.h"
 #include "report_data.h"
@@ -13,20 +14,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // JSON inside <script>: '<', '>' and '&' only occur inside JSON strings, where
 // \u escapes mean the same, so no "</script>" or "<!--" can end the element.
@@ -70,7 +57,7 @@ std::string summary_html(const activities::Scenario& sc, const activities::Repli
   row("conflicts", std::to_string(naive) + " on the naive walks, " + std::to_string(residual) +
                        " in the executed plans");
   row("total waiting", fmt(wait) + " s");
-  row("length unit", escape_html(sc.length_unit));
+  row("length unit", xml_escape(sc.length_unit));
   return s + "</table>";
 }
 
@@ -134,11 +121,11 @@ std::string render_report_html(const activities::Scenario& sc, const activities:
                        {"makespan", report::quantize(rep.makespan)}};
   data.update(report::layout_data(sc, rep, opt));
   report::replay_data(sc, rep, opt, data);
-  const std::string title = "sitesim report: " + escape_html(sc.name);
+  const std::string title = "sitesim report: " + xml_escape(sc.name);
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
                      title + "</title>\n<style>\n" + report::report_css() + "</style>\n</head>\n<body>\n<header><h1>" +
-                     title + "</h1>\n<p class=\"note\">" + escape_html(sc.description) + "</p>\n<p class=\"note\">Seed " +
+                     title + "</h1>\n<p class=\"note\">" + xml_escape(sc.description) + "</p>\n<p class=\"note\">Seed " +
                      std::to_string(result.seed) + ", replication " + std::to_string(rep.replication) + " of " +
                      std::to_string(n) + " shown.</p>\n" + summary_html(sc, rep) + "\n" +
                      thinning_html(data["thinning"]) + "\n</header>\n<main>" + kBody + "</main>\n";
@@ -153,9 +140,9 @@ std::string render_svg_page(const std::string& title, const std::string& svg) {
     const std::size_t end = body.find("?>");
     body.erase(0, end == std::string::npos ? 0 : end + 2);
   }
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escape_html(title) +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + xml_escape(title) +
          "</title>\n<style>\n" + report::report_css() + "</style>\n</head>\n<body>\n<header><h1>" +
-         escape_html(title) + "</h1></header>\n<main><section class=\"figure\">" + body +
+         xml_escape(title) + "</h1></header>\n<main><section class=\"figure\">" + body +
          "</section></main>\n</body>\n</html>\n";
 }
 

@@ -1,4 +1,5 @@
 #include "sweep_svg.h"
+#include "xml_text.h"
 
 #include <algorithm>
 #include <iomanip>
@@ -21,17 +22,6 @@ std::string label(double v) {
   return o.str();
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 // A data range padded so that points and bars never touch the frame.
 struct Range {
@@ -79,7 +69,7 @@ void frame(std::ostringstream& o, double x0, const Range& xr, const Range& yr, c
       << label(fy) << "</text>\n";
   }
   o << "<text x=\"" << num((x0 + x1) / 2) << "\" y=\"" << num(y1 + 36) << "\" text-anchor=\"middle\">makespan (s)</text>\n";
-  o << "<text x=\"" << num(x0) << "\" y=\"" << num(y0 - 8) << "\">" << escape(ylabel) << "</text>\n";
+  o << "<text x=\"" << num(x0) << "\" y=\"" << num(y0 - 8) << "\">" << xml_escape(ylabel) << "</text>\n";
 }
 
 void panel(std::ostringstream& o, const SweepTable& t, double x0, const std::string& metric, const std::string& ylabel) {
@@ -97,7 +87,7 @@ void panel(std::ostringstream& o, const SweepTable& t, double x0, const std::str
     o << "<line x1=\"" << num(px) << "\" y1=\"" << num(yr.map(my->second.lo, y1, y0)) << "\" x2=\"" << num(px)
       << "\" y2=\"" << num(yr.map(my->second.hi, y1, y0)) << "\" stroke=\"#888\"/>\n";
     o << "<circle cx=\"" << num(px) << "\" cy=\"" << num(py) << "\" r=\"4\" fill=\"#c0392b\"/>\n";
-    o << "<text x=\"" << num(px + 6) << "\" y=\"" << num(py - 6) << "\">" << escape(variant_label(t, row)) << "</text>\n";
+    o << "<text x=\"" << num(px + 6) << "\" y=\"" << num(py - 6) << "\">" << xml_escape(variant_label(t, row)) << "</text>\n";
   }
   if (!line.empty())
     o << "<polyline points=\"" << line << "\" fill=\"none\" stroke=\"#c0392b\" stroke-opacity=\"0.4\"/>\n";
@@ -111,7 +101,7 @@ std::string sweep_svg(const SweepTable& t, const std::string& title) {
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height)
     << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << num(kMargin) << "\" y=\"20\" font-size=\"14\">" << escape(title)
+  o << "<text x=\"" << num(kMargin) << "\" y=\"20\" font-size=\"14\">" << xml_escape(title)
     << " (points: means; bars: 95% CI)</text>\n";
   panel(o, t, kMargin, "conflicts.exposure", "exposure in conflict (s)");
   panel(o, t, 2 * kMargin + kPanelW, "trips.mean_wait", "mean worker wait per trip (s)");
