@@ -2,6 +2,7 @@
 set(SITESIM_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/src/assert.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/event_queue.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/event_queue_tiers.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/simulation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/process.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/resource.cpp

@@ -1,9 +1,9 @@
 #include "sitesim/engine/event_queue.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
+#include "event_key.h"
 #include "sitesim/engine/assert.h"
 
 namespace sitesim::engine {
@@ -18,21 +18,11 @@ namespace sitesim::engine {
 // comparison and a mispredicted exit per level. Lazy cancellation needs
 // nothing beyond push and pop-min.
 namespace {
-__extension__ typedef unsigned __int128 Key;  // same type as EventQueue::Key
-constexpr Key kSentinel = ~Key{0};
-
-// Order-preserving map of a double onto uint64: flip all bits of negatives,
-// set the sign bit of non-negatives (+0.0 and -0.0 are made equal first).
-// +inf maps below all ones, so a sentinel never ties with a real key.
-std::uint64_t time_key(double t) noexcept {
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t + 0.0);
-  return (bits >> 63) != 0 ? ~bits : bits | (std::uint64_t{1} << 63);
-}
-
-double key_time(Key k) noexcept {
-  const auto key = static_cast<std::uint64_t>(k >> 64);
-  return std::bit_cast<double>((key >> 63) != 0 ? key & ~(std::uint64_t{1} << 63) : ~key);
-}
+using detail::Key;
+using detail::key_priority;
+using detail::key_time;
+using detail::kSentinel;
+using detail::time_key;
 
 // Index (0..3) of the smallest of c[0..3]: two pairs, then the pair winners,
 // combined with masks so that the whole selection compiles to compares and
@@ -46,13 +36,9 @@ double key_time(Key k) noexcept {
   const auto mask = std::size_t{0} - static_cast<std::size_t>(m23 < m01);
   return (b1 & ~mask) | ((2 + b3) & mask);
 }
-
-int key_priority(Key k) noexcept {
-  return static_cast<int>(static_cast<std::uint64_t>(k) >> 48) + EventQueue::kMinPriority;
-}
 }  // namespace
 
-EventQueue::EventQueue() : keys_(kPad + kArity, kSentinel) {}
+EventQueue::EventQueue() : keys_(kPad + kArity, kSentinel), heap_limit_(detail::kMinBucketed) {}
 EventQueue::~EventQueue() { clear(); }
 
 std::uint32_t EventQueue::allocate_slot() {
@@ -62,6 +48,7 @@ std::uint32_t EventQueue::allocate_slot() {
     return s;
   }
   if ((slots_used_ & (kChunkSize - 1)) == 0) chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
+  slot_key_.push_back(0);
   slot_seq_.push_back(0);
   labels_.push_back(nullptr);
   return slots_used_++;
@@ -77,31 +64,23 @@ EventId EventQueue::push(double time, int priority, Callback callback, const cha
   labels_[s] = label;
   slot_seq_[s] = seq;
   const auto biased = static_cast<std::uint64_t>(priority - kMinPriority);
-  const Key k = (Key{time_key(time)} << 64) | Key{(biased << 48) | seq};
-  if (vacant_root_) {
-    vacant_root_ = false;
-    sift_down(0, k, s);
-  } else {
-    append(k, s);
-  }
+  slot_key_[s] = (Key{time_key(time)} << 64) | Key{(biased << 48) | seq};
+  insert(time + 0.0, s);
   ++live_;
   return EventId{seq, s};
 }
 
 bool EventQueue::cancel(EventId id) noexcept {
   if (!id.valid() || id.slot >= slots_used_ || slot_seq_[id.slot] != id.seq) return false;
+  // The slot stays allocated until its entry is dropped (drop_entry), so it
+  // cannot be reused while a stale entry still names it.
   slot_seq_[id.slot] = 0;
   slot_ref(id.slot).callback.reset();
   labels_[id.slot] = nullptr;
-  free_slots_.push_back(id.slot);
   --live_;
   // Stale entries cost memory and pop time; purge them once they dominate.
-  if (size_ > 4096 && size_ > 2 * live_ + 1) compact();
+  if (heap_entries() > 4096 && heap_entries() > 2 * live_ + 1) compact();
   return true;
-}
-
-std::size_t EventQueue::min_child(std::size_t first) const noexcept {
-  return first + smallest_of_four(&keys_[first + kPad]);
 }
 
 void EventQueue::sift_up(std::size_t hole, std::size_t top, Key k, std::uint32_t s) noexcept {
@@ -124,8 +103,7 @@ void EventQueue::sift_down(std::size_t hole, Key k, std::uint32_t s) noexcept {
   const std::size_t top = hole;
   for (std::size_t first = hole * kArity + 1; first < n; first = hole * kArity + 1) {
     // The grandchildren's four lines do not depend on this level's choice:
-    // fetching them now takes the next level's load off the critical path
-    // (the descent is otherwise one L2 latency per level at 10^4 events).
+    // fetching them now takes the next level's load off the critical path.
     const Key* grand = keys + first * kArity + 1;
     if (first * kArity + 1 < n) {
       for (std::size_t line = 0; line < kArity; ++line) __builtin_prefetch(grand + line * kArity);
@@ -161,11 +139,15 @@ void EventQueue::settle() noexcept {
   if (size_ > 0) sift_down(0, last, s);
 }
 
-void EventQueue::drop_stale_front() noexcept {
+void EventQueue::drop_stale_front() {
   settle();
-  while (size_ > 0 && is_stale(0)) {
-    vacant_root_ = true;
-    settle();
+  for (;;) {
+    while (size_ > 0 && is_stale_slot(slots_[0])) {
+      drop_entry(slots_[0]);
+      vacant_root_ = true;
+      settle();
+    }
+    if (size_ > 0 || !refill()) return;
   }
 }
 
@@ -174,7 +156,7 @@ void EventQueue::prefetch_next() const noexcept {
   // front (the root's smallest child): at 10^4 events and more the slab is
   // beyond L2, and this hides one miss per event.
   if (size_ < 2) return;
-  const std::uint32_t s = slots_[min_child(1)];
+  const std::uint32_t s = slots_[1 + smallest_of_four(&keys_[1 + kPad])];
   __builtin_prefetch(&chunks_[s >> kChunkBits][s & (kChunkSize - 1)]);
   __builtin_prefetch(&slot_seq_[s]);
 }
@@ -209,11 +191,14 @@ void EventQueue::release(std::uint32_t slot) noexcept {
   free_slots_.push_back(slot);
 }
 
-void EventQueue::compact() noexcept {
+void EventQueue::purge_heap() noexcept {
   settle();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < size_; ++i) {
-    if (is_stale(i)) continue;
+    if (is_stale_slot(slots_[i])) {
+      drop_entry(slots_[i]);
+      continue;
+    }
     key(kept) = key(i);
     slots_[kept] = slots_[i];
     ++kept;
@@ -224,20 +209,29 @@ void EventQueue::compact() noexcept {
   for (std::size_t i = (size_ - 2) / kArity + 1; i-- > 0;) sift_down(i, key(i), slots_[i]);
 }
 
-void EventQueue::clear() noexcept {
+void EventQueue::compact() noexcept {
+  purge_heap();
+  purge_tiers();
+}
+
+void EventQueue::clear_heap() noexcept {
+  // The vacant root's event is running; its slot is released by the caller.
   for (std::size_t i = vacant_root_ ? 1 : 0; i < size_; ++i) {
     const std::uint32_t s = slots_[i];
-    if (slot_seq_[s] == seq_of(key(i))) {
-      slot_seq_[s] = 0;
-      slot_ref(s).callback.reset();
-      labels_[s] = nullptr;
-      free_slots_.push_back(s);
-    }
+    slot_seq_[s] = 0;
+    slot_ref(s).callback.reset();
+    labels_[s] = nullptr;
+    drop_entry(s);
   }
   keys_.assign(kPad + kArity, kSentinel);
   slots_.clear();
   size_ = 0;
   vacant_root_ = false;
+}
+
+void EventQueue::clear() noexcept {
+  clear_heap();
+  clear_tiers();
   live_ = 0;
 }
 

@@ -110,6 +110,7 @@ TEST(EventQueue, AStaleIdDoesNotCancelTheEventThatReusedItsSlot) {
   int runs = 0;
   const EventId first = sim.schedule(1.0, [] {});
   ASSERT_TRUE(sim.cancel(first));
+  sim.run();  // drops the cancelled entry, which frees its slot
   const EventId second = sim.schedule(1.0, [&runs] { ++runs; });
   EXPECT_EQ(second.slot, first.slot);  // the slot was reused
   EXPECT_FALSE(sim.cancel(first));

@@ -6,6 +6,7 @@
 // broken by priority, then by insertion order, never by addresses.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -74,7 +75,7 @@ class EventQueue {
   /// The stored callback of a popped event.
   Callback& callback(std::uint32_t slot) noexcept { return slot_ref(slot).callback; }
   /// Number of heap entries, live or stale (for tests of the purge policy).
-  std::size_t heap_entries() const noexcept { return size_ - (vacant_root_ ? 1 : 0); }
+  std::size_t heap_entries() const noexcept { return size_ - (vacant_root_ ? 1 : 0) + far_entries_; }
   /// The label of a popped event ("" when none was given).
   const char* label(std::uint32_t slot) const noexcept;
   /// Frees a popped event's storage (destroys its callback).
@@ -102,19 +103,31 @@ class EventQueue {
   static std::uint64_t seq_of(Key k) noexcept { return static_cast<std::uint64_t>(k) & kSeqMask; }
   Slot& slot_ref(std::uint32_t i) noexcept { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
   Key& key(std::size_t i) noexcept { return keys_[i + kPad]; }
-  bool is_stale(std::size_t i) const noexcept {
-    return slot_seq_[slots_[i]] != seq_of(keys_[i + kPad]);
-  }
+  // A slot keeps its one queue entry until that entry is popped or dropped
+  // (a cancelled slot is freed only then), so "stale" is a property of the
+  // slot: its event was cancelled.
+  bool is_stale_slot(std::uint32_t s) const noexcept { return slot_seq_[s] == 0; }
   std::uint32_t allocate_slot();
-  std::size_t min_child(std::size_t first) const noexcept;
+  void drop_entry(std::uint32_t s) noexcept { free_slots_.push_back(s); }
   void sift_up(std::size_t hole, std::size_t top, Key k, std::uint32_t s) noexcept;
   void sift_down(std::size_t hole, Key k, std::uint32_t s) noexcept;
   void append(Key k, std::uint32_t s);
   void remove_last() noexcept;
   void settle() noexcept;
-  void drop_stale_front() noexcept;
+  void drop_stale_front();
   void prefetch_next() const noexcept;
   void compact() noexcept;
+  void purge_heap() noexcept;
+  void clear_heap() noexcept;
+  // Tiers (event_queue_tiers.cpp).
+  void heap_insert(Key k, std::uint32_t s);
+  void insert(double time, std::uint32_t s);
+  bool refill();
+  void load_heap(const std::vector<std::uint32_t>& items);
+  void spill_heap();
+  void rebuild_from_overflow();
+  void purge_tiers() noexcept;
+  void clear_tiers() noexcept;
 
   // keys_[kPad + i] is heap key i; kPad = 3 puts the children 4i+1..4i+4 of
   // node i on one cache line. The kArity keys past the last one are
@@ -125,7 +138,27 @@ class EventQueue {
   std::vector<std::uint32_t> slots_;       // slot of heap key i
   std::size_t size_ = 0;                   // heap keys, including a vacant root
   bool vacant_root_ = false;               // the front was popped; key(0) is garbage
+  // The far future, in the manner of a calendar/ladder queue (Brown 1988;
+  // Tang et al. 2005) but exact: every time t maps to the bucket
+  // floor((t - base_) * inv_width_), a monotone function, so the tiers are
+  // ordered by time: heap < buckets_[cur_..bucket_count_) < overflow_, and
+  // events of equal time share a tier, where the key decides. The heap
+  // holds about one bucket, so its sifts stay in L1 at any queue size.
+  // Buckets hold slots (4 bytes); the key is in slot_key_. With no active
+  // buckets (small queues) the heap holds every event until it outgrows
+  // heap_limit_ and is spilled into the overflow for bucketing.
+  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::vector<std::uint32_t> overflow_;
+  std::vector<std::uint32_t> scratch_;
+  std::size_t bucket_count_ = 0;
+  std::size_t cur_ = 0;
+  double base_ = 0.0;
+  double inv_width_ = 0.0;
+  double near_max_ = std::numeric_limits<double>::infinity();
+  std::size_t heap_limit_ = 0;   // set by the constructor
+  std::size_t far_entries_ = 0;  // slots in buckets_ and overflow_, live or stale
   std::vector<std::unique_ptr<Slot[]>> chunks_;
+  std::vector<Key> slot_key_;              // key of the event in a slot
   std::vector<std::uint64_t> slot_seq_;    // seq of the live event in a slot, 0 if none
   std::vector<const char*> labels_;        // label of the event in a slot
   std::vector<std::uint32_t> free_slots_;  // LIFO: a released slot is reused at once
