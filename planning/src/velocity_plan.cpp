@@ -31,12 +31,23 @@ struct Scored {
   double exposure;
 };
 
+/// A fallback candidate must end: a region that never ends (a body parked on
+/// the path for good has top +inf) would give a plan that waits forever, whose
+/// trajectory ends at t = inf and so shows no conflict at all (exposure 0) —
+/// an infinite wait is never a plan. Candidates must also arrive by the horizon.
+bool usable(const VelocityPlan& c, double horizon) {
+  return std::isfinite(c.arrive) && (c.wait == 0.0 || c.arrive <= horizon);
+}
+
 /// Least-exposure heuristic: the naive walk, "wait at the start until a
-/// candidate level, then walk" for every candidate level, and the paper plan;
-/// the one with the least time in conflict (ties: earlier arrival) wins.
+/// candidate level, then walk" for every finite candidate level, and the paper
+/// plan when it is finite; the one with the least time in conflict (ties:
+/// earlier arrival) wins. The naive walk is always a candidate, so the result
+/// is finite and its residual conflicts are real (e.g. a body parked on the
+/// path for the whole run: the walk through it, exposure = time within R).
 Scored least_exposure(const WorkerPath& path, const std::vector<MovingBody>& bodies,
                       const std::vector<RegionPiece>& pieces, double rw, double v, double depart,
-                      double buffer) {
+                      double buffer, double horizon) {
   std::vector<VelocityPlan> candidates{naive_plan(path, v, depart)};
   const std::vector<double> levels = detail::candidate_levels(pieces, v, depart);
   const std::size_t step = levels.size() / 200 + 1;  // bound the work: at most ~200 waits
@@ -45,6 +56,7 @@ Scored least_exposure(const WorkerPath& path, const std::vector<MovingBody>& bod
   }
   const detail::LevelPlan paper = detail::paper_levels(pieces, path.length(), v, depart);
   candidates.push_back(plan_from_levels(path, v, paper.levels, paper.stops));
+  std::erase_if(candidates, [horizon](const VelocityPlan& c) { return !usable(c, horizon); });
   Scored best{candidates.front(), std::numeric_limits<double>::infinity()};
   for (const VelocityPlan& c : candidates) {
     const double exposure = evaluate_safety(plan_trajectory(path, c), rw, bodies, buffer).exposure;
@@ -119,7 +131,7 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
       return plan;
     }
   }
-  Scored best = least_exposure(path, bodies, pieces, rw, v, depart, options.safety_buffer);
+  Scored best = least_exposure(path, bodies, pieces, rw, v, depart, options.safety_buffer, options.horizon);
   best.plan.status = PlanStatus::unavoidable;
   return best.plan;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace sitesim::planning {
 namespace {
@@ -66,6 +67,33 @@ TEST(VelocityPlan, BodyParkedOnThePathForeverIsUnavoidable) {
   const MovingBody body{"parked", 2.0, {{{0.0, Vec2(25, 0)}}}};
   const VelocityPlan p = plan_velocity(path, {body}, 0.5, 1.0, 0.0);
   EXPECT_EQ(p.status, PlanStatus::unavoidable);
+  // Waiting never helps, so the least exposure walks through: a finite plan
+  // whose one residual conflict lasts the crossing of the disk, 2 R / v = 5 s.
+  ASSERT_TRUE(std::isfinite(p.arrive));
+  EXPECT_DOUBLE_EQ(p.arrive, 50.0);
+  const SafetyReport r = evaluate_safety(plan_trajectory(path, p), 0.5, {body}, 0.0);
+  ASSERT_EQ(r.conflicts.size(), 1u);
+  EXPECT_NEAR(r.exposure, 5.0, 1e-6);  // the evaluator's threshold is R (1 - 1e-9)
+}
+
+TEST(VelocityPlan, TruckThatDrivesOntoThePathAndParksGivesAFiniteLeastExposurePlan) {
+  // scenarios/suites/regression/parked_truck_unavoidable.yaml: (50, 10) -> (50, 12)
+  // in 1 s, then parked 2 m off the path y = 10; R = 0.5 + 2.5 + 1 = 4, so every
+  // pass is within R for |x - 50| < sqrt(12): exposure 2 sqrt(12) at 1 m/s.
+  const WorkerPath path({Vec2(10, 10), Vec2(90, 10)});
+  const MovingBody truck{"truck", 2.5, {{{0.0, Vec2(50, 10)}, {1.0, Vec2(50, 12)}}}};
+  for (double horizon : {3680.0, std::numeric_limits<double>::infinity()}) {
+    PlanOptions o;
+    o.safety_buffer = 1.0;
+    o.horizon = horizon;
+    const VelocityPlan p = plan_velocity(path, {truck}, 0.5, 1.0, 0.0, o);
+    EXPECT_EQ(p.status, PlanStatus::unavoidable);
+    ASSERT_TRUE(std::isfinite(p.arrive)) << horizon;
+    EXPECT_LE(p.arrive, 3680.0);
+    const SafetyReport r = evaluate_safety(plan_trajectory(path, p), 0.5, {truck}, 1.0);
+    ASSERT_EQ(r.conflicts.size(), 1u);
+    EXPECT_NEAR(r.exposure, 2.0 * std::sqrt(12.0), 1e-6);
+  }
 }
 
 TEST(VelocityPlan, BodyParkedOnThePathUntilLaterMakesTheWorkerWait) {
