@@ -56,7 +56,31 @@ std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
   return out;
 }
 
+/// Fast path of bounding_box for a moving body (cross(u, w) != 0): the
+/// unclipped ellipse |J (z - z0)| <= R, J = [u, -w], spans z0 +- R |row_k(J^-1)|
+/// in coordinate k (the support value R |J^-T e_k|). When that box lies inside
+/// the clip rectangle it is the piece's box; when it misses the rectangle the
+/// piece is empty; otherwise (clipped) nullopt and the exact polygon path runs.
+/// Same values as piece_max, which then takes the ellipse's support points.
+std::optional<std::optional<StBox>> ellipse_box(const RegionPiece& p) {
+  const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();  // det [u, -w]
+  if (std::abs(det) <= 1e-9 * p.w.norm()) return std::nullopt;
+  // J^-1 = [[-w.y, w.x], [-u.y, u.x]] / det; z0 = -J^-1 e.
+  const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
+  const double s_c = -row_s.dot(p.e), t_c = -row_t.dot(p.e);
+  const double hs = p.R * row_s.norm(), ht = p.R * row_t.norm();
+  const StBox e{s_c - hs, s_c + hs, t_c - ht, t_c + ht};
+  if (e.s_max <= p.s0 || e.s_min >= p.s1 || e.t_max <= p.t0 || e.t_min >= p.t1) {
+    return std::optional<StBox>{};  // misses the rectangle: empty (or touching only)
+  }
+  if (e.s_min >= p.s0 && e.s_max <= p.s1 && e.t_min >= p.t0 && e.t_max <= p.t1) return e;
+  return std::nullopt;
+}
+
 std::optional<StBox> bounding_box(const RegionPiece& p) {
+  if (!p.parked()) {
+    if (auto fast = ellipse_box(p)) return *fast;
+  }
   auto s_hi = piece_max(p, 1.0, 0.0);
   auto s_lo = piece_max(p, -1.0, 0.0);
   auto t_hi = piece_max(p, 0.0, 1.0);

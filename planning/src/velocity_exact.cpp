@@ -128,6 +128,25 @@ LevelPlan backtrack(const std::vector<Reach>& reach, const std::vector<double>& 
   return plan;
 }
 
+/// The piece's range of levels tau = t - s/v: [min, max] over its closure
+/// (nullopt when empty). An unclipped ellipse (its box strictly inside the clip
+/// rectangle) has the closed form tau(z0) +- R |J^-T (-1/v, 1)|, J = [u, -w];
+/// otherwise the exact clipped maximum (piece_max).
+std::optional<Interval> level_range(const RegionPiece& p, double v) {
+  const StBox& b = p.box;
+  if (!p.parked() && b.s_min > p.s0 && b.s_max < p.s1 && b.t_min > p.t0 && b.t_max < p.t1) {
+    const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();
+    const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
+    const Vec2 row = row_t - row_s / v;  // tau as a row of J^-1 applied to (n - e)
+    const double mid = -row.dot(p.e), half = p.R * row.norm();
+    return Interval{mid - half, mid + half};
+  }
+  auto top = piece_max(p, -1.0 / v, 1.0);
+  auto bot = piece_max(p, 1.0 / v, -1.0);
+  if (!top || !bot) return std::nullopt;
+  return Interval{-*bot, *top};
+}
+
 }  // namespace
 
 double nudge(double c) { return c + 1e-7 + 1e-10 * std::abs(c); }
@@ -136,8 +155,8 @@ std::vector<double> candidate_levels(const std::vector<RegionPiece>& pieces, dou
                                      double depart) {
   std::vector<double> out;
   for (const RegionPiece& p : pieces) {
-    auto top = piece_max(p, -1.0 / v, 1.0);
-    if (top && std::isfinite(*top) && *top > depart) out.push_back(nudge(*top));
+    auto range = level_range(p, v);
+    if (range && std::isfinite(range->hi) && range->hi > depart) out.push_back(nudge(range->hi));
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -174,9 +193,8 @@ std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, do
                                       double v, double depart, double horizon) {
   std::vector<Ranged> ranged;
   for (const RegionPiece& p : pieces) {
-    auto top = piece_max(p, -1.0 / v, 1.0);
-    auto bot = piece_max(p, 1.0 / v, -1.0);
-    if (top && bot && *top > depart) ranged.push_back({&p, -*bot, *top});
+    auto range = level_range(p, v);
+    if (range && range->hi > depart) ranged.push_back({&p, range->lo, range->hi});
     if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
   }
   std::sort(ranged.begin(), ranged.end(), [](const Ranged& a, const Ranged& b) { return a.bot < b.bot; });

@@ -176,3 +176,33 @@ TEST(ForbiddenRegion, MergesOverlappingBoxesOfOneBody) {
 
 }  // namespace
 }  // namespace sitesim::planning
+
+namespace sitesim::planning {
+namespace {
+
+// The box of an unclipped ellipse comes from a closed form (the support values
+// of the ellipse), a clipped one from the clip polygon: both must equal the
+// exact extremes piece_max computes through the polygon on random pieces.
+TEST(ForbiddenRegion, BoxEqualsTheExactExtremesClippedOrNot) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> xy(-10.0, 10.0), vel(-3.0, 3.0), len(2.0, 40.0), dur(1.0, 30.0);
+  int unclipped = 0, clipped = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const WorkerPath path({Vec2(0, 0), Vec2(len(rng), 0)});
+    const double ta = xy(rng), tb = ta + dur(rng);
+    auto p = make_piece(path, 0, Vec2(xy(rng), xy(rng)), Vec2(vel(rng), vel(rng)), ta, tb, 2.0);
+    if (!p || p->parked()) continue;
+    const bool inside = p->box.s_min > p->s0 && p->box.s_max < p->s1 && p->box.t_min > p->t0 && p->box.t_max < p->t1;
+    (inside ? unclipped : clipped)++;
+    const double tol = 1e-7 * (1.0 + std::abs(p->box.t_max) + std::abs(p->box.s_max));
+    EXPECT_NEAR(p->box.s_max, *piece_max(*p, 1.0, 0.0), tol) << i;
+    EXPECT_NEAR(p->box.s_min, -*piece_max(*p, -1.0, 0.0), tol) << i;
+    EXPECT_NEAR(p->box.t_max, *piece_max(*p, 0.0, 1.0), tol) << i;
+    EXPECT_NEAR(p->box.t_min, -*piece_max(*p, 0.0, -1.0), tol) << i;
+  }
+  EXPECT_GT(unclipped, 50);
+  EXPECT_GT(clipped, 50);
+}
+
+}  // namespace
+}  // namespace sitesim::planning
