@@ -67,6 +67,10 @@ void BM_PlanVelocitySegments(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanVelocitySegments)->RangeMultiplier(2)->Range(8, 256)->Complexity()->Unit(benchmark::kMicrosecond);
 
+/// The target point itself: 100 segments x 100 bodies (<= 1 ms wanted).
+void BM_PlanVelocityTarget(benchmark::State& state) { run_plan(state, 100, 100); }
+BENCHMARK(BM_PlanVelocityTarget)->Unit(benchmark::kMicrosecond);
+
 void BM_ForbiddenRegions(benchmark::State& state) {
   const Scene scene = make_scene(100, 100, 42);
   for (auto _ : state) {
