@@ -5,6 +5,7 @@
 // clearance, path and alternatives, named points, legend and scale bar.
 #include "cli_util.h"
 #include "command.h"
+#include "xml_text.h"
 
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/roadmap.h"
@@ -32,21 +33,6 @@ nlohmann::json points_json(const std::vector<Vec2>& pts) {
 nlohmann::json path_json(const PathResult& p) {
   return {{"length", p.length}, {"points", points_json(p.points)}, {"min_clearance", p.min_clearance},
           {"mean_clearance", p.mean_clearance}, {"connector_clearance", p.connector_clearance}};
-}
-
-// Text for XML content and attribute values.
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // Minimal SVG writer: y axis flipped so that north is up.
