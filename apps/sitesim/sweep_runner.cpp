@@ -3,6 +3,7 @@
 #include "cli_util.h"
 #include "command.h"
 #include "sweep_svg.h"
+#include "report_html.h"
 #include "sweep_table.h"
 
 #include "sitesim/activities/loader.h"
@@ -122,7 +123,10 @@ std::string write_sweep_outputs(const std::vector<RunRecord>& records, const std
   const SweepFingerprint& f = records.front().fingerprint;
   const SweepTable table = aggregate(swept_keys(f), records);
   write_file_atomic(dir + "/sweep.csv", sweep_csv(table));
-  write_file_atomic(dir + "/sweep.svg", sweep_svg(table, f.name));
+  const std::string svg = sweep_svg(table, f.name);
+  write_file_atomic(dir + "/sweep.svg", svg);
+  // The trade-off chart in the report's page style, for the safety manager (issue 8).
+  write_file_atomic(dir + "/report.html", render_svg_page("sitesim sweep: " + f.name, svg));
   return sweep_console(table);
 }
 

@@ -31,6 +31,8 @@ TEST(Merge, ThreeShardsGiveTheUnshardedSweepByteForByte) {
   ASSERT_FALSE(whole.empty());
   EXPECT_EQ(read_file(dir / "merged/sweep.csv"), whole);
   EXPECT_EQ(read_file(dir / "merged/sweep.svg"), read_file(dir / "whole/sweep.svg"));
+  EXPECT_EQ(read_file(dir / "merged/report.html"), read_file(dir / "whole/report.html"));
+  EXPECT_NE(read_file(dir / "whole/report.html").find("<svg"), std::string::npos);
   // The shards hold disjoint slices: 3 + 3 + 2 of the 8 runs.
   std::size_t files = 0;
   for (int k = 1; k <= 3; ++k)
