@@ -125,8 +125,13 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
       c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
       if (c.plan.status == planning::PlanStatus::safe) break;
     }
-    c.naive = planning::evaluate_safety(planning::naive_trajectory(c.path, worker.speed, req.depart), worker.radius,
-                                        bodies, sc.planning.safety_buffer);
+    // A safe plan without stops is the naive walk itself: its (checked) safety
+    // report is empty, so the naive walk need not be evaluated again.
+    const bool walked_through = c.plan.status == planning::PlanStatus::safe && c.plan.wait == 0.0;
+    if (!walked_through) {
+      c.naive = planning::evaluate_safety(planning::naive_trajectory(c.path, worker.speed, req.depart),
+                                          worker.radius, bodies, sc.planning.safety_buffer);
+    }
     if (c.plan.status != planning::PlanStatus::safe) {
       c.executed = planning::evaluate_safety(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
                                              sc.planning.safety_buffer);
