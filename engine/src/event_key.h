@@ -13,9 +13,10 @@ namespace sitesim::engine::detail {
 __extension__ typedef unsigned __int128 Key;  // same type as EventQueue::Key
 inline constexpr Key kSentinel = ~Key{0};
 
-/// Events below which the queue is a plain heap (16 KiB of keys, within L1);
-/// beyond it the calendar tiers take the far future.
-inline constexpr std::size_t kMinBucketed = 1024;
+/// Events below which the queue is a plain heap (4 KiB of keys); beyond it
+/// the calendar tiers take the far future (measured: at 10^3 events the
+/// tiers are ~25% faster than the heap alone, docs/perf/engine.md).
+inline constexpr std::size_t kMinBucketed = 256;
 
 // Order-preserving map of a double onto uint64: flip all bits of negatives,
 // set the sign bit of non-negatives (+0.0 and -0.0 are made equal first).

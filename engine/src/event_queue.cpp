@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "event_key.h"
 #include "sitesim/engine/assert.h"
@@ -116,6 +117,40 @@ void EventQueue::sift_down(std::size_t hole, Key k, std::uint32_t s) noexcept {
   sift_up(hole, top, k, s);
 }
 
+void EventQueue::heap_insert(Key k, std::uint32_t s) {
+  if (vacant_root_) {
+    vacant_root_ = false;
+    sift_down(0, k, s);
+  } else if (bucket_count_ == 0 && size_ >= heap_limit_) {
+    spill_heap();
+    overflow_.push_back(s);
+    ++far_entries_;
+  } else {
+    append(k, s);
+  }
+}
+
+void EventQueue::insert(double time, std::uint32_t s) {
+  // The tier is a monotone function of the time alone (see event_queue.h).
+  if (bucket_count_ != 0) {
+    const double q = (time - base_) * inv_width_;
+    if (q < static_cast<double>(cur_)) {
+      heap_insert(slot_key_[s], s);
+    } else if (q < static_cast<double>(bucket_count_)) {
+      buckets_[static_cast<std::size_t>(q)].push_back(s);
+      ++far_entries_;
+    } else {
+      overflow_.push_back(s);
+      ++far_entries_;
+    }
+  } else if (time <= near_max_) {
+    heap_insert(slot_key_[s], s);
+  } else {
+    overflow_.push_back(s);
+    ++far_entries_;
+  }
+}
+
 void EventQueue::append(Key k, std::uint32_t s) {
   keys_.push_back(kSentinel);  // keeps kArity sentinels past the new last key
   slots_.push_back(0);
@@ -151,16 +186,6 @@ void EventQueue::drop_stale_front() {
   }
 }
 
-void EventQueue::prefetch_next() const noexcept {
-  // While the popped callback runs, fetch the slot of the likeliest next
-  // front (the root's smallest child): at 10^4 events and more the slab is
-  // beyond L2, and this hides one miss per event.
-  if (size_ < 2) return;
-  const std::uint32_t s = slots_[1 + smallest_of_four(&keys_[1 + kPad])];
-  __builtin_prefetch(&chunks_[s >> kChunkBits][s & (kChunkSize - 1)]);
-  __builtin_prefetch(&slot_seq_[s]);
-}
-
 bool EventQueue::pop_until(double limit, PoppedEvent& out) {
   drop_stale_front();
   if (size_ == 0 || static_cast<std::uint64_t>(key(0) >> 64) > time_key(limit)) return false;
@@ -170,7 +195,6 @@ bool EventQueue::pop_until(double limit, PoppedEvent& out) {
   slot_seq_[s] = 0;  // no longer cancellable: it is running
   --live_;
   vacant_root_ = true;
-  prefetch_next();
   return true;
 }
 

@@ -21,40 +21,6 @@ constexpr std::size_t kPerBucket = 4;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-void EventQueue::heap_insert(Key k, std::uint32_t s) {
-  if (vacant_root_) {
-    vacant_root_ = false;
-    sift_down(0, k, s);
-  } else if (bucket_count_ == 0 && size_ >= heap_limit_) {
-    spill_heap();
-    overflow_.push_back(s);
-    ++far_entries_;
-  } else {
-    append(k, s);
-  }
-}
-
-void EventQueue::insert(double time, std::uint32_t s) {
-  // The tier is a monotone function of the time alone (see event_queue.h).
-  if (bucket_count_ != 0) {
-    const double q = (time - base_) * inv_width_;
-    if (q < static_cast<double>(cur_)) {
-      heap_insert(slot_key_[s], s);
-    } else if (q < static_cast<double>(bucket_count_)) {
-      buckets_[static_cast<std::size_t>(q)].push_back(s);
-      ++far_entries_;
-    } else {
-      overflow_.push_back(s);
-      ++far_entries_;
-    }
-  } else if (time <= near_max_) {
-    heap_insert(slot_key_[s], s);
-  } else {
-    overflow_.push_back(s);
-    ++far_entries_;
-  }
-}
-
 void EventQueue::spill_heap() {
   // The heap (no vacant root here) outgrew heap_limit_: everything moves to
   // the overflow, and the next pop distributes it over buckets.

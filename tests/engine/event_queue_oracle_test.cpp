@@ -125,11 +125,11 @@ class Driver {
 
 TEST(EventQueueOracle, MatchesAReferenceMapOnRandomInterleavedWorkloads) {
   // Prefills below and above the size at which the calendar tiers take over
-  // (1024), so that pops, pushes into the heap, into buckets and into the
+  // (256), so that pops, pushes into the heap, into buckets and into the
   // overflow, redistributions and purges all interleave.
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     Driver d(seed);
-    const int prefill = std::array<int, 4>{0, 900, 3000, 12000}[seed % 4];
+    const int prefill = std::array<int, 4>{0, 200, 3000, 12000}[seed % 4];
     for (int i = 0; i < prefill; ++i) d.push_one();
     for (int step = 0; step < 4000; ++step) {
       const std::size_t op = d.pick(10);

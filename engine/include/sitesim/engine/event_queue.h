@@ -115,7 +115,6 @@ class EventQueue {
   void remove_last() noexcept;
   void settle() noexcept;
   void drop_stale_front();
-  void prefetch_next() const noexcept;
   void compact() noexcept;
   void purge_heap() noexcept;
   void clear_heap() noexcept;
