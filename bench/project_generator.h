@@ -39,7 +39,10 @@ inline std::string large_project_yaml(const LargeProject& p) {
   y << "workers:\n";
   for (int w = 0; w < p.workers; ++w) {
     const int i = w % 4, j = (w / 4) % 2;
-    const int x0 = 90 + i * 75, x1 = 90 + ((i + 1 + w % 3) % 4) * 75;
+    // Most workers cross the road to the building opposite; every fourth one
+    // walks to another column, along the road for a stretch (the GVD's
+    // medial axis between the rows is the road itself).
+    const int x0 = 90 + i * 75, x1 = w % 4 == 3 ? 90 + ((i + 1) % 4) * 75 : x0;
     const int y0 = j == 0 ? 105 : 195, y1 = j == 0 ? 195 : 105;  // across the haul road
     y << "  - id: w" << w << "\n    radius: 0.5\n    speed: 1.3\n    trips:\n      - {from: [" << x0 << ", " << y0
       << "], to: [" << x1 << ", " << y1 << "], every: " << p.trip_every_min << "min, start: " << (w * 37) % 3600
