@@ -1,56 +1,22 @@
 // Runs all replications of a scenario: the schedule of each replication, then
-// all trips of all replications planned in parallel. Work items are claimed
-// from an atomic counter and their results stored by index, so the output is
-// identical whatever the number of threads.
+// all trips of all replications planned in parallel (parallel.h: results by
+// index, so the output is identical whatever the number of threads).
 #include "sitesim/activities/runner.h"
 
 #include "sitesim/activities/bodies.h"
+#include "sitesim/activities/parallel.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
 
 #include "sitesim/engine/statistics.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 namespace sitesim::activities {
 namespace {
 
 using detail::ScheduleOutcome;
 using detail::TripRequest;
-
-// Runs fn(i) for i in [0, n) on `jobs` threads; rethrows the first failure.
-template <class Fn>
-void parallel_for(std::size_t n, int jobs, Fn fn, const std::function<void(std::size_t, std::size_t)>& progress,
-                  std::size_t done_before, std::size_t total) {
-  std::atomic<std::size_t> next{0}, done{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  // The calling thread works too, and is the one that reports progress.
-  auto work = [&](bool report) {
-    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-      try {
-        fn(i);
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = n;
-      }
-      done.fetch_add(1);
-      if (report && progress) progress(done_before + done.load(), total);
-    }
-  };
-  std::vector<std::thread> threads;
-  const std::size_t wanted = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, jobs)));
-  for (std::size_t t = 1; t < wanted; ++t) threads.emplace_back(work, false);
-  work(true);
-  for (auto& t : threads) t.join();
-  if (progress && n > 0) progress(done_before + done.load(), total);
-  if (failure) std::rethrow_exception(failure);
-}
 
 struct Replication {
   ScheduleOutcome outcome;
@@ -136,8 +102,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
         auto bodies = scripted_bodies(sc, std::min(sc.run.horizon, horizon + 86400.0));
         for (auto& u : rep.outcome.units) bodies.push_back(std::move(u));
         rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
-      },
-      {}, 0, 0);
+      });
 
   // 2. Every trip of every replication, planned against known motion.
   std::vector<std::pair<std::size_t, std::size_t>> work;
@@ -155,7 +120,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
         planned[i].record.index = static_cast<std::int64_t>(t);
         for (auto& c : planned[i].conflicts) c.trip = static_cast<std::int64_t>(t);
       },
-      options.progress, 0, work.size());
+      options.progress);
 
   RunResult out;
   out.scenario = sc.name;

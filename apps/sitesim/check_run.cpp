@@ -1,5 +1,7 @@
 #include "check_run.h"
 
+#include "sitesim/activities/parallel.h"
+
 #include "cli_util.h"
 #include "run_outputs.h"
 
@@ -7,13 +9,10 @@
 #include "sitesim/activities/runner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 namespace sitesim::cli {
 namespace fs = std::filesystem;
@@ -72,27 +71,18 @@ std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths
 std::vector<ScenarioCheck> check_all(const std::vector<std::string>& files, int jobs,
                                      const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<ScenarioCheck> out(files.size());
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex mutex;
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < files.size();) {
-      try {
-        out[i] = check_one(files[i]);
-      } catch (const std::exception& e) {
-        // An internal failure of one scenario is reported for it, not a crash of the suite.
-        out[i].file = files[i];
-        out[i].diagnostics = files[i] + ": error: " + e.what() + "\n";
-      }
-      std::lock_guard lock(mutex);
-      if (progress) progress(++done, files.size());
-    }
-  };
-  std::vector<std::thread> threads;
-  const std::size_t n = std::min<std::size_t>(files.size(), static_cast<std::size_t>(std::max(1, jobs)));
-  for (std::size_t t = 1; t < n; ++t) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
+  activities::parallel_for(
+      files.size(), jobs,
+      [&](std::size_t i) {
+        try {
+          out[i] = check_one(files[i]);
+        } catch (const std::exception& e) {
+          // An internal failure of one scenario is reported for it, not a crash of the suite.
+          out[i].file = files[i];
+          out[i].diagnostics = files[i] + ": error: " + e.what() + "\n";
+        }
+      },
+      progress);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "sweep_runner.h"
 
+#include "sitesim/activities/parallel.h"
+
 #include "cli_util.h"
 #include "command.h"
 #include "sweep_svg.h"
@@ -9,14 +11,11 @@
 #include "sitesim/activities/loader.h"
 #include "sitesim/activities/runner.h"
 
-#include <atomic>
 #include <exception>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 namespace sitesim::cli {
 namespace {
@@ -92,30 +91,9 @@ SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>
 std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices, int jobs,
                                    const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<RunRecord> out(indices.size());
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex mutex;
-  std::exception_ptr failure;
   // Each run is single-threaded; parallelism is across runs (they are independent).
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < indices.size();) {
-      try {
-        out[i] = run_one(setup, indices[i]);
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = indices.size();
-      }
-      std::lock_guard lock(mutex);
-      if (progress) progress(++done, indices.size());
-    }
-  };
-  std::vector<std::thread> threads;
-  const std::size_t n = std::min<std::size_t>(indices.size(), static_cast<std::size_t>(std::max(1, jobs)));
-  for (std::size_t t = 1; t < n; ++t) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  activities::parallel_for(
+      indices.size(), jobs, [&](std::size_t i) { out[i] = run_one(setup, indices[i]); }, progress);
   return out;
 }
 
