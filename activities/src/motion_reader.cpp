@@ -68,27 +68,24 @@ void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& r
   }
 }
 
+void ScenarioParser::positive_numbers(const Field& entry,
+                                      std::initializer_list<std::pair<const char*, double*>> keys) {
+  for (auto [key, dest] : keys) {
+    const Field k = r_.child(entry, key);
+    auto v = r_.require(k) ? r_.number(k) : std::nullopt;
+    if (v && r_.positive(k, *v)) *dest = *v;
+  }
+}
+
 void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
-  std::vector<std::string> ids;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
     if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
     Equipment q;
     q.mark = mark_of(e.node);
-    const Field id = r_.child(e, "id");
-    if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
-      if (std::find(ids.begin(), ids.end(), *v) != ids.end()) {
-        r_.diags().error(id.node, id.path, "duplicate equipment id '" + *v + "'");
-      }
-      q.id = *v;
-      ids.push_back(*v);
-    }
-    for (auto [key, dest] : {std::pair{"radius", &q.radius}, std::pair{"speed", &q.speed}}) {
-      const Field k = r_.child(e, key);
-      auto v = r_.require(k) ? r_.number(k) : std::nullopt;
-      if (v && r_.positive(k, *v)) *dest = *v;
-    }
+    q.id = entry_id(e, sc_.equipment, "equipment");
+    positive_numbers(e, {{"radius", &q.radius}, {"speed", &q.speed}});
     const Field rt = r_.child(e, "route");
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
       q.route = *pts;
@@ -194,13 +191,7 @@ void ScenarioParser::fleets(const Field& f) {
     if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle"})) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
-    const Field id = r_.child(e, "id");
-    if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
-      if (sc_.fleet(*v)) {
-        r_.diags().error(id.node, id.path, "duplicate fleet id '" + *v + "'");
-      }
-      fl.id = *v;
-    }
+    fl.id = entry_id(e, sc_.fleets, "fleet");
     const Field count = r_.child(e, "count");
     if (auto v = r_.require(count) ? r_.integer(count) : std::nullopt) {
       if (r_.positive(count, double(*v)) && *v > 100000) {
@@ -208,11 +199,7 @@ void ScenarioParser::fleets(const Field& f) {
       }
       fl.count = *v;
     }
-    for (auto [key, dest] : {std::pair{"radius", &fl.radius}, std::pair{"speed", &fl.speed}}) {
-      const Field k = r_.child(e, key);
-      auto v = r_.require(k) ? r_.number(k) : std::nullopt;
-      if (v && r_.positive(k, *v)) *dest = *v;
-    }
+    positive_numbers(e, {{"radius", &fl.radius}, {"speed", &fl.speed}});
     const Field sa = r_.child(e, "start_at");
     if (auto p = r_.require(sa) ? r_.point(sa, &sc_.site) : std::nullopt) {
       fl.start_at = *p;

@@ -5,6 +5,9 @@
 
 #include "yaml_reader.h"
 
+#include <initializer_list>
+#include <utility>
+
 namespace sitesim::activities::detail {
 
 class ScenarioParser {
@@ -41,6 +44,24 @@ class ScenarioParser {
   void planning(const Field& f);
   void run(const Field& f);
   void expect(const Field& f);
+
+  /// The entry's required `id` ("" when missing or not a string); an id that
+  /// `existing` (entries of the same kind read so far) already holds is an error.
+  template <class T>
+  std::string entry_id(const Field& entry, const std::vector<T>& existing, const char* kind) {
+    const Field id = r_.child(entry, "id");
+    auto v = r_.require(id) ? r_.string(id) : std::nullopt;
+    if (!v) return {};
+    for (const T& x : existing) {
+      if (x.id == *v) {
+        r_.diags().error(id.node, id.path, std::string("duplicate ") + kind + " id '" + *v + "'");
+        break;
+      }
+    }
+    return *v;
+  }
+  /// Reads the required, positive numbers `keys` of the map `entry` into their destinations.
+  void positive_numbers(const Field& entry, std::initializer_list<std::pair<const char*, double*>> keys);
 
   /// The reference `name` exists among `ids`; records an error with a hint otherwise.
   bool known(const Field& f, const std::string& name, const std::vector<std::string>& ids, const char* what);

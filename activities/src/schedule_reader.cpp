@@ -84,18 +84,8 @@ void ScenarioParser::workers(const Field& f) {
     if (!r_.expect_map(w, {"id", "radius", "speed", "trips"})) continue;
     Worker wk;
     wk.mark = mark_of(w.node);
-    const Field id = r_.child(w, "id");
-    if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) {
-      if (sc_.worker(*v)) {
-        r_.diags().error(id.node, id.path, "duplicate worker id '" + *v + "'");
-      }
-      wk.id = *v;
-    }
-    for (auto [key, dest] : {std::pair{"radius", &wk.radius}, std::pair{"speed", &wk.speed}}) {
-      const Field k = r_.child(w, key);
-      auto v = r_.require(k) ? r_.number(k) : std::nullopt;
-      if (v && r_.positive(k, *v)) *dest = *v;
-    }
+    wk.id = entry_id(w, sc_.workers, "worker");
+    positive_numbers(w, {{"radius", &wk.radius}, {"speed", &wk.speed}});
     if (const Field trips = r_.child(w, "trips"); trips.present() && r_.expect_sequence(trips)) {
       for (std::size_t k = 0; k < trips.node.size(); ++k) {
         const Field tf = r_.item(trips, k);

@@ -268,3 +268,36 @@ TEST(LoaderOverrides, NonScalarTargetIsAnError) {
 
 }  // namespace
 }  // namespace sitesim::activities
+
+namespace sitesim::activities {
+namespace {
+
+TEST(Loader, DuplicateIdsOfEquipmentFleetsAndWorkersAreErrors) {
+  const LoadResult r = load_scenario_text(R"(sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], C: [50, 10]}
+equipment:
+  - {id: t, radius: 1, speed: 1, route: [A, C]}
+  - {id: t, radius: 1, speed: 1, route: [A, C]}
+fleets:
+  - {id: f, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{delay: 5}]}
+  - {id: f, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{delay: 5}]}
+workers:
+  - {id: w, radius: 0.5, speed: 1}
+  - {id: w, radius: 0, speed: 1}
+)",
+                                          "d.yaml");
+  ASSERT_FALSE(r.scenario);
+  std::vector<std::string> got;
+  for (const auto& d : r.diagnostics) got.push_back(d.to_string());
+  EXPECT_EQ(got, (std::vector<std::string>{
+                     "d.yaml:7:10: error: equipment[1].id: duplicate equipment id 't'",
+                     "d.yaml:10:10: error: fleets[1].id: duplicate fleet id 'f'",
+                     "d.yaml:13:10: error: workers[1].id: duplicate worker id 'w'",
+                     "d.yaml:13:21: error: workers[1].radius: must be positive (got 0)",
+                 }));
+}
+
+}  // namespace
+}  // namespace sitesim::activities
