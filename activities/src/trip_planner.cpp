@@ -129,11 +129,11 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     // report is empty, so the naive walk need not be evaluated again.
     const bool walked_through = c.plan.status == planning::PlanStatus::safe && c.plan.wait == 0.0;
     if (!walked_through) {
-      c.naive = planning::evaluate_safety(planning::naive_trajectory(c.path, worker.speed, req.depart),
+      c.naive = planning::evaluate_conflicts(planning::naive_trajectory(c.path, worker.speed, req.depart),
                                           worker.radius, bodies, sc.planning.safety_buffer);
     }
     if (c.plan.status != planning::PlanStatus::safe) {
-      c.executed = planning::evaluate_safety(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
+      c.executed = planning::evaluate_conflicts(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
                                              sc.planning.safety_buffer);
     }
   }

@@ -81,12 +81,10 @@ std::optional<StBox> bounding_box(const RegionPiece& p) {
   if (!p.parked()) {
     if (auto fast = ellipse_box(p)) return *fast;
   }
-  auto s_hi = piece_max(p, 1.0, 0.0);
-  auto s_lo = piece_max(p, -1.0, 0.0);
-  auto t_hi = piece_max(p, 0.0, 1.0);
-  auto t_lo = piece_max(p, 0.0, -1.0);
-  if (!s_hi || !s_lo || !t_hi || !t_lo) return std::nullopt;
-  StBox b{-*s_lo, *s_hi, -*t_lo, *t_hi};
+  auto s_range = piece_range(p, 1.0, 0.0);
+  auto t_range = piece_range(p, 0.0, 1.0);
+  if (!s_range || !t_range) return std::nullopt;
+  StBox b{s_range->lo, s_range->hi, t_range->lo, t_range->hi};
   if (b.s_min >= b.s_max || b.t_min >= b.t_max) return std::nullopt;  // touching only
   return b;
 }

@@ -5,8 +5,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sitesim::planning {
 namespace {
@@ -20,52 +22,72 @@ bool in_closure(const RegionPiece& p, const Vec2& z) {
   return rel(p, z).squaredNorm() <= p.R * p.R * (1.0 + 1e-12);
 }
 
+/// A convex polygon of at most 8 vertices: a rectangle clipped by at most
+/// four half-planes. Fixed storage: these run millions of times per run.
+struct Poly {
+  std::array<Vec2, 8> v;
+  int n = 0;
+};
+
+Poly rect(double s0, double s1, double t0, double t1) {
+  Poly p;
+  p.v[0] = Vec2(s0, t0), p.v[1] = Vec2(s1, t0), p.v[2] = Vec2(s1, t1), p.v[3] = Vec2(s0, t1);
+  p.n = 4;
+  return p;
+}
+
 /// Sutherland-Hodgman: keeps the part of a convex polygon with n . z <= c.
-std::vector<Vec2> clip_halfplane(const std::vector<Vec2>& poly, const Vec2& n, double c) {
-  std::vector<Vec2> out;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % poly.size()];
+Poly clip_halfplane(const Poly& poly, const Vec2& n, double c) {
+  Poly out;
+  for (int i = 0; i < poly.n; ++i) {
+    const Vec2& a = poly.v[i];
+    const Vec2& b = poly.v[(i + 1) % poly.n];
     const double fa = n.dot(a) - c;
     const double fb = n.dot(b) - c;
-    if (fa <= 0.0) out.push_back(a);
-    if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) out.push_back(a + (b - a) * (fa / (fa - fb)));
+    if (fa <= 0.0 && out.n < 8) out.v[out.n++] = a;
+    if (((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) && out.n < 8) {
+      out.v[out.n++] = a + (b - a) * (fa / (fa - fb));
+    }
   }
   return out;
 }
 
-bool in_convex(const std::vector<Vec2>& poly, const Vec2& z) {
+bool in_convex(const Poly& poly, const Vec2& z) {
   const double scale = 1e-9 * (1.0 + z.cwiseAbs().maxCoeff());
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    if (cross(poly[i], poly[(i + 1) % poly.size()], z) < -scale) return false;
+  for (int i = 0; i < poly.n; ++i) {
+    if (cross(poly.v[i], poly.v[(i + 1) % poly.n], z) < -scale) return false;
   }
   return true;
 }
 
-/// Support point of the ellipse |J (z - z0)| <= R in direction n, J = [u, -w];
-/// nullopt when the conic is degenerate (parallel motion: cross(u, w) = 0).
-std::optional<Vec2> ellipse_support(const RegionPiece& p, const Vec2& n) {
-  Eigen::Matrix2d J;
-  J.col(0) = p.u;
-  J.col(1) = -p.w;
-  if (std::abs(J.determinant()) <= 1e-9 * p.w.norm()) return std::nullopt;
-  const Eigen::Matrix2d Jinv = J.inverse();
+/// Support points of the ellipse |J (z - z0)| <= R in directions +n and -n,
+/// J = [u, -w]; nullopt when the conic is degenerate (parallel motion: cross(u, w) = 0).
+std::optional<std::pair<Vec2, Vec2>> ellipse_support(const RegionPiece& p, const Vec2& n) {
+  const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();  // det [u, -w]
+  if (std::abs(det) <= 1e-9 * p.w.norm()) return std::nullopt;
+  // J^-1 = [[-w.y, w.x], [-u.y, u.x]] / det.
+  Eigen::Matrix2d Jinv;
+  Jinv << -p.w.y() / det, p.w.x() / det, -p.u.y() / det, p.u.x() / det;
   const Vec2 z0 = -Jinv * p.e;
   const Vec2 g = Jinv.transpose() * n;
-  if (g.norm() == 0.0) return z0;
-  return Vec2(z0 + Jinv * (g * (p.R / g.norm())));
+  if (g.norm() == 0.0) return std::make_pair(z0, z0);
+  const Vec2 off = Jinv * (g * (p.R / g.norm()));
+  return std::make_pair(Vec2(z0 + off), Vec2(z0 - off));
 }
 
-/// Max of n . z over closure(E) within a bounded convex polygon.
-std::optional<double> max_over_polygon(const RegionPiece& p, const std::vector<Vec2>& poly,
-                                       const Vec2& n) {
-  if (poly.size() < 3) return std::nullopt;
-  double best = -kInf;
-  bool any = false;
-  auto take = [&](const Vec2& z) { best = std::max(best, n.dot(z)); any = true; };
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % poly.size()];
+/// Min and max of n . z over closure(E) within a bounded convex polygon (one
+/// pass: both share the vertex and edge candidates).
+std::optional<Interval> extremes_over_polygon(const RegionPiece& p, const Poly& poly, const Vec2& n) {
+  if (poly.n < 3) return std::nullopt;
+  Interval out{kInf, -kInf};
+  auto take = [&](const Vec2& z) {
+    const double x = n.dot(z);
+    out.lo = std::min(out.lo, x);
+    out.hi = std::max(out.hi, x);
+  };
+  for (int i = 0; i < poly.n; ++i) {
+    const Vec2& a = poly.v[i];
+    const Vec2& b = poly.v[(i + 1) % poly.n];
     if (in_closure(p, a)) take(a);
     const Vec2 d0 = rel(p, a);
     const Vec2 g = rel(p, b) - d0;
@@ -80,13 +102,12 @@ std::optional<double> max_over_polygon(const RegionPiece& p, const std::vector<V
       if (lam >= 0.0 && lam <= 1.0) take(a + (b - a) * lam);
     }
   }
-  if (auto z = ellipse_support(p, n); z && in_convex(poly, *z)) take(*z);
-  if (!any) return std::nullopt;
-  return best;
-}
-
-std::vector<Vec2> rect(double s0, double s1, double t0, double t1) {
-  return {Vec2(s0, t0), Vec2(s1, t0), Vec2(s1, t1), Vec2(s0, t1)};
+  if (auto z = ellipse_support(p, n)) {
+    if (in_convex(poly, z->first)) take(z->first);
+    if (in_convex(poly, z->second)) take(z->second);
+  }
+  if (out.lo > out.hi) return std::nullopt;
+  return out;
 }
 
 /// The parked piece's s band |e + u s| < R within [s0, s1].
@@ -103,15 +124,21 @@ std::optional<Interval> parked_band(const RegionPiece& p) {
 
 }  // namespace
 
-std::optional<double> piece_max(const RegionPiece& p, double a, double b) {
+std::optional<Interval> piece_range(const RegionPiece& p, double a, double b) {
   if (p.parked()) {
     auto band = parked_band(p);
     if (!band) return std::nullopt;
-    const double t_part = b > 0.0 ? b * p.t1 : (b < 0.0 ? b * p.t0 : 0.0);
-    if (std::isinf(t_part)) return kInf;
-    return std::max(a * band->lo, a * band->hi) + t_part;
+    const double t_lo = b > 0.0 ? b * p.t0 : (b < 0.0 ? b * p.t1 : 0.0);
+    const double t_hi = b > 0.0 ? b * p.t1 : (b < 0.0 ? b * p.t0 : 0.0);
+    return Interval{std::min(a * band->lo, a * band->hi) + t_lo, std::max(a * band->lo, a * band->hi) + t_hi};
   }
-  return max_over_polygon(p, rect(p.s0, p.s1, p.t0, p.t1), Vec2(a, b));
+  return extremes_over_polygon(p, rect(p.s0, p.s1, p.t0, p.t1), Vec2(a, b));
+}
+
+std::optional<double> piece_max(const RegionPiece& p, double a, double b) {
+  auto range = piece_range(p, a, b);
+  if (!range) return std::nullopt;
+  return range->hi;
 }
 
 std::optional<Interval> band_projection(const RegionPiece& p, double v, double c_lo,
@@ -124,14 +151,12 @@ std::optional<Interval> band_projection(const RegionPiece& p, double v, double c
     if (out.lo >= out.hi) return std::nullopt;
     return out;
   }
-  std::vector<Vec2> poly = rect(p.s0, p.s1, p.t0, p.t1);
   // t - s/v <= c_hi and -(t - s/v) <= -c_lo.
-  poly = clip_halfplane(poly, Vec2(-1.0 / v, 1.0), c_hi);
-  poly = clip_halfplane(poly, Vec2(1.0 / v, -1.0), -c_lo);
-  auto hi = max_over_polygon(p, poly, Vec2(1.0, 0.0));
-  auto lo = max_over_polygon(p, poly, Vec2(-1.0, 0.0));
-  if (!hi || !lo || -*lo >= *hi) return std::nullopt;
-  return Interval{-*lo, *hi};
+  const Poly band = clip_halfplane(clip_halfplane(rect(p.s0, p.s1, p.t0, p.t1), Vec2(-1.0 / v, 1.0), c_hi),
+                                   Vec2(1.0 / v, -1.0), -c_lo);
+  auto s_range = extremes_over_polygon(p, band, Vec2(1.0, 0.0));
+  if (!s_range || s_range->lo >= s_range->hi) return std::nullopt;
+  return *s_range;
 }
 
 }  // namespace sitesim::planning

@@ -78,9 +78,29 @@ std::optional<double> post_encroachment(const Trajectory& w, const Trajectory& b
   return best;
 }
 
+/// Axis-aligned bounding box of a trajectory on [t0, t1] (its knots there and
+/// the clamped positions at both ends: the motion is linear in between).
+struct Box2 {
+  Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
+  void add(const Vec2& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
+  double distance(const Box2& o) const {
+    const Vec2 gap = (o.lo - hi).cwiseMax(lo - o.hi).cwiseMax(Vec2::Zero());
+    return gap.norm();
+  }
+};
+
+Box2 span_box(const Trajectory& tr, double t0, double t1) {
+  Box2 box;
+  box.add(tr.position(t0));
+  box.add(tr.position(t1));
+  auto lo = std::lower_bound(tr.knots.begin(), tr.knots.end(), t0, [](const Knot& k, double t) { return k.t < t; });
+  for (auto it = lo; it != tr.knots.end() && it->t <= t1; ++it) box.add(it->p);
+  return box;
+}
+
 /// Conflicts and closest approach of the worker with one body.
 void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
-                   std::size_t index, SafetyReport& out) {
+                   std::size_t index, SafetyReport& out, bool summaries) {
   BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
   const double R = (rw + body.radius + buffer) * (1.0 - 1e-9);
   const std::vector<double> ts =
@@ -134,8 +154,14 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
   }
   summary.conflicts = found.size();
   out.exposure += summary.exposure;
-  out.bodies.push_back(summary);
+  if (summaries) out.bodies.push_back(summary);
   out.conflicts.insert(out.conflicts.end(), found.begin(), found.end());
+}
+
+void sort_conflicts(SafetyReport& out) {
+  std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
+    return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
+  });
 }
 
 }  // namespace
@@ -144,11 +170,24 @@ SafetyReport evaluate_safety(const Trajectory& worker, double worker_radius,
                              const std::vector<MovingBody>& bodies, double safety_buffer) {
   SafetyReport out;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out);
+    evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, true);
   }
-  std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
-    return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
-  });
+  sort_conflicts(out);
+  return out;
+}
+
+SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
+                                const std::vector<MovingBody>& bodies, double safety_buffer) {
+  SafetyReport out;
+  if (worker.knots.empty()) return out;
+  const double t0 = worker.start_time(), t1 = worker.end_time();
+  const Box2 wbox = span_box(worker, t0, t1);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const double R = worker_radius + bodies[b].radius + safety_buffer;
+    if (wbox.distance(span_box(bodies[b].trajectory, t0, t1)) >= R) continue;
+    evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, false);
+  }
+  sort_conflicts(out);
   return out;
 }
 

@@ -47,23 +47,33 @@ struct Ranged {
 /// (leftmost) at `lo`, which is where the worker stepped up onto this level.
 using Reach = std::vector<Interval>;
 
-/// Blocked s-intervals of the MOVE line t = c + s / v.
+/// Blocked s-intervals of the MOVE line t = c + s / v right of `from` (the
+/// extension only walks right from the seeds, so pieces left of them cannot block it).
 std::vector<Interval> line_blocks(const std::vector<const Ranged*>& active, double v, double c,
-                                  double length) {
+                                  double from, double length) {
   std::vector<Interval> out;
   for (const Ranged* r : active) {
-    if (r->top <= c || r->bot >= c) continue;
+    if (r->top <= c || r->bot >= c || r->piece->box.s_max < from) continue;
     if (auto i = r->piece->line_interval(0.0, c, 1.0, 1.0 / v)) out.push_back(*i);
   }
   return merged(std::move(out), length);
 }
 
-/// Blocked s-intervals of the band between levels a < b (the stops a -> b).
+/// True when [lo, hi] meets a component of `reach` (sorted, disjoint).
+bool meets(const std::vector<Interval>& reach, double lo, double hi) {
+  auto it = std::lower_bound(reach.begin(), reach.end(), lo,
+                             [](const Interval& c, double x) { return c.hi < x; });
+  return it != reach.end() && it->lo <= hi;
+}
+
+/// Blocked s-intervals of the band between levels a < b (the stops a -> b),
+/// for the pieces over the reachable places only: a stop elsewhere is not tried.
 std::vector<Interval> band_blocks(const std::vector<const Ranged*>& active, double v, double a,
-                                  double b, double length) {
+                                  double b, const std::vector<Interval>& reach, double length) {
   std::vector<Interval> out;
   for (const Ranged* r : active) {
     if (r->top <= a || r->bot >= b) continue;
+    if (!meets(reach, r->piece->box.s_min - kMerge, r->piece->box.s_max + kMerge)) continue;
     if (auto i = band_projection(*r->piece, v, a, b)) out.push_back(*i);
   }
   return merged(std::move(out), length);
@@ -141,10 +151,7 @@ std::optional<Interval> level_range(const RegionPiece& p, double v) {
     const double mid = -row.dot(p.e), half = p.R * row.norm();
     return Interval{mid - half, mid + half};
   }
-  auto top = piece_max(p, -1.0 / v, 1.0);
-  auto bot = piece_max(p, 1.0 / v, -1.0);
-  if (!top || !bot) return std::nullopt;
-  return Interval{-*bot, *top};
+  return piece_range(p, -1.0 / v, 1.0);
 }
 
 }  // namespace
@@ -217,8 +224,9 @@ std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, do
     }
     const std::vector<Interval> seeds = levels.size() == 1
         ? std::vector<Interval>{{0.0, 0.0}}
-        : subtract(reach.back(), band_blocks(active, v, below, c, length));
-    reach.push_back(extend(seeds, line_blocks(active, v, c, length), length));
+        : subtract(reach.back(), band_blocks(active, v, below, c, reach.back(), length));
+    const double from = seeds.empty() ? length : seeds.front().lo;
+    reach.push_back(extend(seeds, line_blocks(active, v, c, from - kMerge, length), length));
     if (reach.back().empty()) return std::nullopt;  // trapped: every reachable place is swept
     if (reach.back().back().hi >= length - kMerge) return backtrack(reach, levels, length);
     // The next level above c.

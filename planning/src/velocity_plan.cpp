@@ -59,7 +59,7 @@ Scored least_exposure(const WorkerPath& path, const std::vector<MovingBody>& bod
   std::erase_if(candidates, [horizon](const VelocityPlan& c) { return !usable(c, horizon); });
   Scored best{candidates.front(), std::numeric_limits<double>::infinity()};
   for (const VelocityPlan& c : candidates) {
-    const double exposure = evaluate_safety(plan_trajectory(path, c), rw, bodies, buffer).exposure;
+    const double exposure = evaluate_conflicts(plan_trajectory(path, c), rw, bodies, buffer).exposure;
     if (exposure < best.exposure - 1e-12 ||
         (std::abs(exposure - best.exposure) <= 1e-12 && c.arrive < best.plan.arrive)) {
       best = {c, exposure};
@@ -124,7 +124,7 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
   if (levels && std::isfinite(levels->levels.back())) {
     VelocityPlan plan = plan_from_levels(path, v, levels->levels, levels->stops);
     // The final check: a plan that overlaps a body is never reported safe.
-    const SafetyReport check = evaluate_safety(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
+    const SafetyReport check = evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
     if (check.conflicts.empty() && plan.arrive <= options.horizon) return plan;  // inf <= inf: finite above
     if (options.mode == PlanMode::paper) {  // reproduction: keep the paper's own plan
       plan.status = PlanStatus::unavoidable;

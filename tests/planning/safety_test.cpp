@@ -75,5 +75,40 @@ TEST(Safety, AgreesWithBruteForceSamplingOnRandomTrajectories) {
   EXPECT_GT(with_conflicts, 20);
 }
 
+// evaluate_conflicts skips bodies by bounding box; its conflicts and exposure
+// must be those of the full evaluation, on scenes where most bodies are far
+// away and some pass close (several bodies, the culling's both outcomes).
+TEST(Safety, ConflictsOnlyEvaluationEqualsTheFullOne) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> xy(0.0, 60.0), sp(0.5, 2.5), rad(0.5, 2.0);
+  int culled_scenes = 0, conflicts = 0;
+  for (int i = 0; i < 200; ++i) {
+    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
+    const Trajectory worker = naive_trajectory(path, sp(rng), 3.0);
+    std::vector<MovingBody> bodies;
+    for (int b = 0; b < 6; ++b) {
+      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
+                    0.0, std::nullopt, 0.0};
+      bodies.push_back({"b" + std::to_string(b), rad(rng), route_trajectory(m, 200.0)});
+    }
+    const SafetyReport full = evaluate_safety(worker, 0.5, bodies, 0.2);
+    const SafetyReport fast = evaluate_conflicts(worker, 0.5, bodies, 0.2);
+    ASSERT_EQ(fast.conflicts.size(), full.conflicts.size()) << "case " << i;
+    for (std::size_t k = 0; k < full.conflicts.size(); ++k) {
+      EXPECT_EQ(fast.conflicts[k].body, full.conflicts[k].body);
+      EXPECT_EQ(fast.conflicts[k].begin, full.conflicts[k].begin);
+      EXPECT_EQ(fast.conflicts[k].end, full.conflicts[k].end);
+    }
+    EXPECT_EQ(fast.exposure, full.exposure) << "case " << i;
+    EXPECT_TRUE(fast.bodies.empty());
+    std::size_t touched = 0;
+    for (const BodySafety& b : full.bodies) touched += b.conflicts > 0;
+    culled_scenes += touched < bodies.size();
+    conflicts += static_cast<int>(full.conflicts.size());
+  }
+  EXPECT_GT(conflicts, 30);
+  EXPECT_GT(culled_scenes, 100);
+}
+
 }  // namespace
 }  // namespace sitesim::planning

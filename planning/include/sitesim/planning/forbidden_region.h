@@ -86,6 +86,10 @@ std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, con
 /// vertices, clip-edge/conic intersections and the ellipse's support point.
 std::optional<double> piece_max(const RegionPiece& piece, double a, double b);
 
+/// [min, max] over the closed piece of a*s + b*t in one pass (same candidates
+/// as piece_max); nullopt when empty, infinite ends when unbounded.
+std::optional<Interval> piece_range(const RegionPiece& piece, double a, double b);
+
 /// The open s-interval covered by the piece within the band
 /// c_lo <= t - s / v <= c_hi (v > 0), or nullopt when empty.
 std::optional<Interval> band_projection(const RegionPiece& piece, double v, double c_lo,

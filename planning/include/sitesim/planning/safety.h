@@ -56,6 +56,13 @@ struct SafetyReport {
 SafetyReport evaluate_safety(const Trajectory& worker, double worker_radius,
                              const std::vector<MovingBody>& bodies, double safety_buffer);
 
+/// The conflicts and exposure of evaluate_safety only (`bodies` left empty),
+/// cheaper: a body whose bounding box over the worker's time span stays at
+/// least R from the worker's bounding box cannot conflict and is skipped.
+/// Same conflicts, in the same order, as evaluate_safety.
+SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
+                                const std::vector<MovingBody>& bodies, double safety_buffer);
+
 /// The naive trajectory: `path` walked at constant `speed` (> 0) from `depart`
 /// without stopping.
 Trajectory naive_trajectory(const WorkerPath& path, double speed, double depart);
