@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace sitesim::planning {
 namespace {
@@ -39,15 +40,52 @@ bool usable(const VelocityPlan& c, double horizon) {
   return std::isfinite(c.arrive) && (c.wait == 0.0 || c.arrive <= horizon);
 }
 
+/// Time the plan spends inside the pieces, per body (overlapping pieces of one
+/// body counted once), summed: the exposure evaluate_safety reports, computed
+/// from the exact regions (closed-form line intervals) instead of the bodies'
+/// knots, which is much cheaper for scoring many candidate plans.
+double exposure_on_pieces(const std::vector<RegionPiece>& pieces, const VelocityPlan& plan) {
+  struct Hit {
+    std::size_t body;
+    double t0, t1;
+  };
+  std::vector<Hit> hits;
+  for (const PlanSegment& seg : plan.segments) {
+    const double s_lo = std::min(seg.s0, seg.s1), s_hi = std::max(seg.s0, seg.s1);
+    for (const RegionPiece& p : pieces) {
+      if (p.box.s_max < s_lo || p.box.s_min > s_hi || p.box.t_max < seg.t0 || p.box.t_min > seg.t1) continue;
+      auto in = p.line_interval(seg.s0, seg.t0, seg.s1 - seg.s0, seg.t1 - seg.t0);
+      if (!in) continue;
+      const double lo = std::max(0.0, in->lo), hi = std::min(1.0, in->hi);
+      if (hi > lo) hits.push_back({p.body, seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
+    }
+  }
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return std::tie(a.body, a.t0) < std::tie(b.body, b.t0); });
+  double total = 0.0;
+  for (std::size_t i = 0; i < hits.size();) {
+    double lo = hits[i].t0, hi = hits[i].t1;
+    std::size_t j = i + 1;
+    for (; j < hits.size() && hits[j].body == hits[i].body; ++j) {
+      if (hits[j].t0 > hi) {
+        total += hi - lo;
+        lo = hits[j].t0;
+      }
+      hi = std::max(hi, hits[j].t1);
+    }
+    total += hi - lo;
+    i = j;
+  }
+  return total;
+}
+
 /// Least-exposure heuristic: the naive walk, "wait at the start until a
 /// candidate level, then walk" for every finite candidate level, and the paper
 /// plan when it is finite; the one with the least time in conflict (ties:
 /// earlier arrival) wins. The naive walk is always a candidate, so the result
 /// is finite and its residual conflicts are real (e.g. a body parked on the
 /// path for the whole run: the walk through it, exposure = time within R).
-Scored least_exposure(const WorkerPath& path, const std::vector<MovingBody>& bodies,
-                      const std::vector<RegionPiece>& pieces, double rw, double v, double depart,
-                      double buffer, double horizon) {
+Scored least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces, double v,
+                      double depart, double horizon) {
   std::vector<VelocityPlan> candidates{naive_plan(path, v, depart)};
   const std::vector<double> levels = detail::candidate_levels(pieces, v, depart);
   const std::size_t step = levels.size() / 200 + 1;  // bound the work: at most ~200 waits
@@ -59,7 +97,7 @@ Scored least_exposure(const WorkerPath& path, const std::vector<MovingBody>& bod
   std::erase_if(candidates, [horizon](const VelocityPlan& c) { return !usable(c, horizon); });
   Scored best{candidates.front(), std::numeric_limits<double>::infinity()};
   for (const VelocityPlan& c : candidates) {
-    const double exposure = evaluate_conflicts(plan_trajectory(path, c), rw, bodies, buffer).exposure;
+    const double exposure = exposure_on_pieces(pieces, c);
     if (exposure < best.exposure - 1e-12 ||
         (std::abs(exposure - best.exposure) <= 1e-12 && c.arrive < best.plan.arrive)) {
       best = {c, exposure};
@@ -131,7 +169,7 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
       return plan;
     }
   }
-  Scored best = least_exposure(path, bodies, pieces, rw, v, depart, options.safety_buffer, options.horizon);
+  Scored best = least_exposure(path, pieces, v, depart, options.horizon);
   best.plan.status = PlanStatus::unavoidable;
   return best.plan;
 }

@@ -1,9 +1,13 @@
 #include "sitesim/planning/velocity_plan.h"
 
+#include "sitesim/planning/moving_body.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <string>
 
 namespace sitesim::planning {
 namespace {
@@ -122,6 +126,40 @@ TEST(VelocityPlan, PlanTrajectoryHasAKnotAtEveryPathVertex) {
 
 TEST(VelocityPlan, EmptyPathIsUnreachable) {
   EXPECT_EQ(plan_velocity(WorkerPath{}, {}, 0.5, 1.0, 0.0).status, PlanStatus::unreachable);
+}
+
+// Unavoidable trips: the least-exposure plan is scored on the exact regions;
+// its exposure as the independent evaluator measures it must not exceed the
+// naive walk's (always a candidate), and must often be lower (a scorer that
+// got exposure wrong would keep the naive walk or pick a worse plan). Random
+// dense scenes with a horizon so short that most trips are unavoidable.
+TEST(VelocityPlan, LeastExposurePlanIsNoWorseThanTheNaiveWalk) {
+  std::mt19937 rng(91);
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), u(0.0, 1.0);
+  int unavoidable = 0, improved = 0;
+  for (int i = 0; i < 150; ++i) {
+    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
+    std::vector<MovingBody> bodies;
+    for (int b = 0; b < 5; ++b) {
+      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
+                    2.0 * u(rng), std::nullopt, 0.0};
+      bodies.push_back({"b" + std::to_string(b), 1.0 + u(rng), route_trajectory(m, 300.0)});
+    }
+    const double v = 1.2, depart = 1.0;
+    const double horizon = depart + path.length() / v + 15.0;
+    const VelocityPlan p = plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
+    if (p.status != PlanStatus::unavoidable) continue;
+    ++unavoidable;
+    auto exposure = [&](const VelocityPlan& q) {
+      return evaluate_safety(plan_trajectory(path, q), 0.5, bodies, 0.0).exposure;
+    };
+    const double got = exposure(p), naive = exposure(naive_plan(path, v, depart));
+    EXPECT_LE(got, naive + 1e-6) << "instance " << i;
+    improved += got < naive - 1e-6;
+    EXPECT_LE(p.arrive, horizon + 1e-9) << "instance " << i;
+  }
+  EXPECT_GT(unavoidable, 30);
+  EXPECT_GT(improved, 5);
 }
 
 }  // namespace
