@@ -37,10 +37,34 @@ std::vector<Interval> merged(std::vector<Interval> v, double length) {
   return out;
 }
 
-/// A piece with its tau = t - s/v range.
+/// A piece with its tau = t - s/v range, and the coefficients of its chord
+/// along a MOVE line t = c + s/v: d(s) = (e - w c) + g s with g = u - w/v, so
+/// |d| < R is the quadratic a s^2 + 2 b s + (|e - w c|^2 - R^2) < 0, a = |g|^2.
 struct Ranged {
   const RegionPiece* piece;
   double bot, top;
+  Vec2 g;
+  double a;
+
+  Ranged(const RegionPiece* p, double lo, double hi, double v)
+      : piece(p), bot(lo), top(hi), g(p->u - p->w / v), a(g.squaredNorm()) {}
+
+  /// The open s-interval of the MOVE line at level c inside the piece (the
+  /// same as piece->line_interval(0, c, 1, 1/v), in fewer operations).
+  std::optional<Interval> on_line(double c, double v) const {
+    const RegionPiece& p = *piece;
+    if (a <= 1e-12) return p.line_interval(0.0, c, 1.0, 1.0 / v);  // moves with the worker
+    const Vec2 d0 = p.e - p.w * c;
+    const double b = d0.dot(g), c0 = d0.squaredNorm() - p.R * p.R;
+    const double disc = b * b - a * c0;
+    if (disc <= 0.0) return std::nullopt;
+    const double root = std::sqrt(disc);
+    // Clip to s in [s0, s1] and t = c + s/v in [t0, t1].
+    const double lo = std::max({(-b - root) / a, p.s0, v * (p.t0 - c)});
+    const double hi = std::min({(-b + root) / a, p.s1, v * (p.t1 - c)});
+    if (!(lo < hi)) return std::nullopt;
+    return Interval{lo, hi};
+  }
 };
 
 /// One level's reachable arc lengths: closed components, each reached first
@@ -54,7 +78,7 @@ std::vector<Interval> line_blocks(const std::vector<const Ranged*>& active, doub
   std::vector<Interval> out;
   for (const Ranged* r : active) {
     if (r->top <= c || r->bot >= c || r->piece->box.s_max < from) continue;
-    if (auto i = r->piece->line_interval(0.0, c, 1.0, 1.0 / v)) out.push_back(*i);
+    if (auto i = r->on_line(c, v)) out.push_back(*i);
   }
   return merged(std::move(out), length);
 }
@@ -180,7 +204,7 @@ std::vector<double> derived_levels(const std::vector<const Ranged*>& near, doubl
   std::vector<double> out;
   for (const Ranged* q : near) {
     if (q->top <= c) continue;
-    auto exit = q->piece->line_interval(0.0, c, 1.0, 1.0 / v);
+    auto exit = q->on_line(c, v);
     if (!exit || exit->hi <= 0.0 || exit->hi >= length) continue;
     const double x = exit->hi;
     // Every chord top below c at x (the highest is not always the one that
@@ -201,7 +225,7 @@ std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, do
   std::vector<Ranged> ranged;
   for (const RegionPiece& p : pieces) {
     auto range = level_range(p, v);
-    if (range && range->hi > depart) ranged.push_back({&p, range->lo, range->hi});
+    if (range && range->hi > depart) ranged.emplace_back(&p, range->lo, range->hi, v);
     if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
   }
   std::sort(ranged.begin(), ranged.end(), [](const Ranged& a, const Ranged& b) { return a.bot < b.bot; });
