@@ -8,5 +8,6 @@ list(APPEND SITESIM_PLANNING_SOURCES
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
   src/velocity_exact.cpp
+  src/velocity_sweep.cpp
   src/velocity_plan.cpp
   src/ranking.cpp)

@@ -20,6 +20,13 @@ struct LevelPlan {
 std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon);
 
+/// The earliest-arrival STOP/MOVE plan outside every piece by an exact sweep
+/// over arc length (docs/spacetime.md, "Exact sweep (sweep_levels)"): same
+/// contract as exact_levels, optimal by construction (up to a 1e-9 s merge
+/// tolerance for touching chords); nullopt when none arrives by `horizon`.
+std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
+                                      double v, double depart, double horizon);
+
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge
 /// until its top (the upper-left corner), go on.

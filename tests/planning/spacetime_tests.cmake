@@ -5,4 +5,5 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   safety_test.cpp
   velocity_plan_test.cpp
   velocity_plan_oracle_test.cpp
+  velocity_sweep_test.cpp
   ranking_test.cpp)

@@ -1,0 +1,529 @@
+// Exact earliest-arrival STOP/MOVE planning by a sweep over arc length s in
+// the (s, tau = t - s/v) plane (docs/spacetime.md, "Exact sweep (sweep_levels)").
+//
+// Why it is exact (the short argument; the doc has it in full):
+//  * A piece P is convex in (s, t), hence in (s, tau); its vertical chord at s is
+//    the open interval (lo_P(s), hi_P(s)), lo_P convex, hi_P concave on the
+//    piece's s-range [a_P, b_P] and non-empty inside it.
+//  * The reachable set on the vertical at s is a union of intervals [r, C): a
+//    reachable point can always go up until the lowest chord bottom C above it.
+//  * Slabs: between consecutive values of {0, L, a_P, b_P} no piece starts or
+//    ends, so every piece present spans the slab and its chord never vanishes
+//    inside it. An interval's pieces are Below (chord <= r0 at the slab start)
+//    or Above (chord >= C); a right/up path started in the gap stays above every
+//    Below piece (it cannot cross a piece that is present all the way) and below
+//    every Above piece. Hence the lowest reachable tau is
+//    r(s) = max(r0, max_{P Below} runmax_P(s)), runmax_P(s) = max of hi_P on
+//    [slab start, s] (the path that climbs along that curve is free as long as
+//    it stays below every lo_A), and the interval dies exactly when
+//    r(s) >= lo_A(s) for some A Above. As a max of maxima this needs no crossing
+//    detection between Below pieces; per pair, lo_A - runmax_P is convex, so
+//    "does it dip below 0 on the slab" is decided robustly from closed-form
+//    chords (golden section with convexity lower bounds).
+//  * No new gap opens inside a slab that is reachable: a gap opening between two
+//    pieces that separate is bounded below by a piece present since the slab
+//    start, so it is only reachable from above (impossible) or the left (it
+//    does not exist there).
+//  * At a slab boundary s_b: first the pieces starting at s_b are added (their
+//    chords cut the intervals; a part above a new chord is reachable by going up
+//    just before s_b), then the pieces ending at s_b are removed (an interval's
+//    gap extends up to the next chord; intervals in one gap merge, the lower
+//    floor wins). Adding first matters for pieces glued across a path vertex.
+//  * At s = L the lowest surviving floor is tau*. Intervals never cross, so the
+//    lowest one is the answer.
+// The plan follows the winning interval's lineage: a staircase inside the
+// channel between its floor r(s) and ceiling C(s) (go up as high as the
+// channel allows, at most to tau*, move until the floor catches up, repeat);
+// without a ceiling in the way this is "wait where the floor starts rising,
+// until tau*, then move".
+#include "velocity_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace sitesim::planning::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kGap = 1e-9;       // tau gaps (s) narrower than this are closed
+constexpr double kMargin = 2.5e-10;  // plan levels stay this far below a ceiling
+constexpr double kTouch = 1e-12;     // a level may touch a floor by this much
+constexpr double kPhi = 0.6180339887498949;
+
+/// A chord in tau, empty when lo > hi.
+struct Chord {
+  double lo = kInf;
+  double hi = -kInf;
+  bool empty() const { return !(lo <= hi); }
+};
+
+/// A piece with its s-range, level bounds, end chords and argmax of hi.
+struct Piece {
+  const RegionPiece* rp = nullptr;
+  double a = 0.0, b = 0.0;  // s-range (box, clipped to the segment and path)
+  Chord ca, cb;             // closure chords at a and b
+  double m = 0.0;           // argmax of hi on [a, b]
+  bool m_done = false;
+  std::uint32_t ka = 0, kb = 0;  // boundary indices of a and b
+};
+
+Chord raw_chord(const RegionPiece& p, double s, double v) {
+  auto iv = p.t_interval(std::clamp(s, p.s0, p.s1));
+  if (!iv) return {};
+  return {iv->lo - s / v, iv->hi - s / v};
+}
+
+/// The closure chord at an end of the s-range: the open chord when it is not
+/// empty (a clip edge), else the single point where the closure meets the
+/// vertical: at fixed s, |e + u s - w t| is smallest at t = w.(e + u s)/|w|^2,
+/// clamped to [t0, t1] (tangent point or clip corner).
+Chord end_chord(const RegionPiece& p, double s, double v) {
+  Chord c = raw_chord(p, s, v);
+  if (!c.empty()) return c;
+  if (p.parked()) return {p.t0 - s / v, p.t1 - s / v};
+  const Vec2 q = p.e + p.u * s;
+  const double t = std::clamp(p.w.dot(q) / p.w.squaredNorm(), p.t0, p.t1);
+  return {t - s / v, t - s / v};
+}
+
+struct Ctx {
+  double v = 1.0;
+  std::vector<Piece> ps;
+
+  Chord chord(const Piece& P, double s) const {
+    if (s <= P.a) return P.ca;
+    if (s >= P.b) return P.cb;
+    Chord c = raw_chord(*P.rp, s, v);
+    if (c.empty()) return s - P.a < P.b - s ? P.ca : P.cb;  // rounding at an end
+    return c;
+  }
+  double hi(const Piece& P, double s) const { return chord(P, s).hi; }
+  double lo(const Piece& P, double s) const { return chord(P, s).lo; }
+
+  /// argmax of the concave hi_P on [a, b]: the ellipse's support point in
+  /// direction (-1/v, 1) when it lies inside the clip rectangle, else a golden
+  /// section search (concave, exact up to rounding).
+  double argmax(Piece& P) const {
+    if (P.m_done) return P.m;
+    P.m_done = true;
+    const RegionPiece& p = *P.rp;
+    if (p.parked()) return P.m = P.a;  // hi = t1 - s/v decreases
+    const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();
+    if (std::abs(det) > 1e-9 * p.w.norm()) {
+      const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
+      const Vec2 g = row_s * (-1.0 / v) + row_t;  // J^-T n, n = (-1/v, 1)
+      const double gn = g.norm();
+      if (gn > 0.0) {
+        const Vec2 y = g * (p.R / gn);
+        const double s = -row_s.dot(p.e) + row_s.dot(y), t = -row_t.dot(p.e) + row_t.dot(y);
+        if (s > P.a && s < P.b && t > p.t0 && t < p.t1) return P.m = s;
+      }
+    }
+    double lo = P.a, hi = P.b;
+    double x1 = hi - kPhi * (hi - lo), x2 = lo + kPhi * (hi - lo);
+    double f1 = this->hi(P, x1), f2 = this->hi(P, x2);
+    for (int it = 0; it < 200 && hi - lo > 1e-13 * (1.0 + std::abs(lo) + std::abs(hi)); ++it) {
+      if (f1 < f2) {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + kPhi * (hi - lo);
+        f2 = this->hi(P, x2);
+      } else {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - kPhi * (hi - lo);
+        f1 = this->hi(P, x1);
+      }
+    }
+    double best = 0.5 * (lo + hi);
+    const double fb = this->hi(P, best);
+    if (this->hi(P, P.a) >= fb) best = P.a;
+    if (this->hi(P, P.b) > std::max(fb, this->hi(P, P.a))) best = P.b;
+    return P.m = best;
+  }
+  /// max of hi_P on [sa, s] (sa <= s).
+  double runmax(Piece& P, double sa, double s) {
+    return hi(P, std::clamp(argmax(P), sa, s));
+  }
+};
+
+/// Lower bound over [x, y] of the max of two lines (through the given points).
+double min_max_lines(double xa, double fa, double xb, double fb, double xc, double fc, double xd,
+                     double fd, double x, double y) {
+  const double s1 = (fb - fa) / (xb - xa), s2 = (fd - fc) / (xd - xc);
+  auto h = [&](double z) { return std::max(fa + s1 * (z - xa), fc + s2 * (z - xc)); };
+  double best = std::min(h(x), h(y));
+  if (s1 != s2) {
+    const double z = (fc - fa + s1 * xa - s2 * xc) / (s1 - s2);
+    if (z > x && z < y) best = std::min(best, h(z));
+  }
+  return best;
+}
+
+/// True when the convex g dips below th somewhere on [a, b]. Golden section
+/// with early exits: any value below th decides yes; the convexity lower bound
+/// (secant lines through the four bracket points) at or above th decides no.
+template <class G>
+bool dips_below(G&& g, double a, double b, double th) {
+  double fa = g(a);
+  if (fa < th) return true;
+  if (!(b > a)) return false;
+  double fb = g(b);
+  if (fb < th) return true;
+  double x1 = b - kPhi * (b - a), x2 = a + kPhi * (b - a);
+  double f1 = g(x1);
+  if (f1 < th) return true;
+  double f2 = g(x2);
+  if (f2 < th) return true;
+  for (int it = 0; it < 120; ++it) {
+    if (std::isfinite(fa) && std::isfinite(f1) && std::isfinite(f2) && std::isfinite(fb) && x1 > a &&
+        x2 > x1 && b > x2) {
+      const double s12 = (f2 - f1) / (x2 - x1);
+      const double left = std::min(f1, f1 + s12 * (a - x1));
+      const double right = std::min(f2, f2 + s12 * (b - x2));
+      const double mid = min_max_lines(a, fa, x1, f1, x2, f2, b, fb, x1, x2);
+      if (std::min({left, right, mid}) >= th) return false;
+    }
+    if (b - a <= 1e-13 * (1.0 + std::abs(a) + std::abs(b))) break;
+    if (f1 < f2 || (f1 == f2 && !std::isfinite(fa))) {
+      b = x2;
+      fb = f2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - kPhi * (b - a);
+      f1 = g(x1);
+      if (f1 < th) return true;
+    } else {
+      a = x1;
+      fa = f1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + kPhi * (b - a);
+      f2 = g(x2);
+      if (f2 < th) return true;
+    }
+  }
+  return std::min({fa, f1, f2, fb}) < th;
+}
+
+/// Sorted union of chords; chords closer than kGap merge.
+void merge_into(std::vector<Chord>& v, std::vector<Chord>& out) {
+  std::sort(v.begin(), v.end(), [](const Chord& x, const Chord& y) { return x.lo < y.lo; });
+  out.clear();
+  for (const Chord& c : v) {
+    if (c.empty()) continue;
+    if (!out.empty() && c.lo <= out.back().hi + kGap) {
+      out.back().hi = std::max(out.back().hi, c.hi);
+    } else {
+      out.push_back(c);
+    }
+  }
+}
+
+/// One interval in one slab: floor at the slab start, at its end, and the
+/// interval of the previous slab it came from.
+struct Rec {
+  std::int32_t parent = -1;
+  double r0 = 0.0;
+  double r_end = 0.0;
+};
+
+struct Live {
+  double r;           // floor at the current boundary
+  std::int32_t rec;   // record of the slab just finished (or -1 before s = 0)
+};
+
+/// Per lineage slab: floor pieces, ceiling pieces.
+struct Slab {
+  double a, b, r0;
+  std::uint32_t b0, b1, c0, c1;  // ranges into the pools
+};
+
+}  // namespace
+
+std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
+                                      double v, double depart, double horizon) {
+  for (const RegionPiece& p : pieces) {
+    if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
+  }
+  const double top_level = horizon - length / v;  // highest useful floor
+  if (!(depart <= top_level)) return std::nullopt;
+  if (!(length > 0.0)) return LevelPlan{{depart}, {}};
+
+  Ctx cx;
+  cx.v = v;
+  cx.ps.reserve(pieces.size());
+  std::vector<double> bounds{0.0, length};
+  bounds.reserve(2 * pieces.size() + 2);
+  for (const RegionPiece& p : pieces) {
+    Piece P;
+    P.rp = &p;
+    P.a = std::max({p.box.s_min, p.s0, 0.0});
+    P.b = std::min({p.box.s_max, p.s1, length});
+    if (!(P.a < P.b)) continue;
+    const double ub = p.box.t_max - P.a / v, lb = p.box.t_min - P.b / v;
+    if (ub <= depart || lb >= top_level) continue;  // never a floor or ceiling of a useful interval
+    P.ca = end_chord(p, P.a, v);
+    P.cb = end_chord(p, P.b, v);
+    cx.ps.push_back(P);
+    bounds.push_back(P.a);
+    bounds.push_back(P.b);
+  }
+  std::sort(bounds.begin(), bounds.end());
+  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+  const std::size_t nb = bounds.size();  // slabs 0 .. nb-2
+  auto index_of = [&](double s) {
+    return static_cast<std::uint32_t>(std::lower_bound(bounds.begin(), bounds.end(), s) - bounds.begin());
+  };
+  std::vector<std::uint32_t> order(cx.ps.size());
+  for (std::size_t i = 0; i < cx.ps.size(); ++i) {
+    cx.ps[i].ka = index_of(cx.ps[i].a);
+    cx.ps[i].kb = index_of(cx.ps[i].b);
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return cx.ps[x].ka < cx.ps[y].ka; });
+
+  // Scratch, reused across boundaries (no per-step allocation once grown).
+  std::vector<std::uint32_t> active, ending;
+  std::vector<Chord> act_chord, tmp, old_cl, new_cl;
+  std::vector<Live> live, next_live;
+  std::vector<Rec> recs;
+  recs.reserve(4 * nb);
+  std::vector<std::uint32_t> below;
+  std::size_t next_piece = 0;
+
+  // Active-set maintenance shared by the sweep and the reconstruction pass:
+  // at boundary k, pieces with kb == k leave, pieces with ka == k join; the
+  // chords of the new active set at bounds[k] land in act_chord.
+  auto advance = [&](std::size_t k, std::size_t& next, std::vector<std::uint32_t>& act,
+                     std::vector<std::uint32_t>* ended) {
+    if (ended) ended->clear();
+    std::size_t w = 0;
+    for (std::uint32_t i : act) {
+      if (cx.ps[i].kb == k) {
+        if (ended) ended->push_back(i);
+      } else {
+        act[w++] = i;
+      }
+    }
+    act.resize(w);
+    for (; next < order.size() && cx.ps[order[next]].ka == k; ++next) act.push_back(order[next]);
+    act_chord.resize(act.size());
+    for (std::size_t j = 0; j < act.size(); ++j) act_chord[j] = cx.chord(cx.ps[act[j]], bounds[k]);
+  };
+
+  live.push_back({depart, -1});
+  for (std::size_t k = 0; k + 1 < nb; ++k) {
+    const double s = bounds[k];
+    advance(k, next_piece, active, &ending);
+    // Clusters before (spanning + ending) and after (spanning + starting) s.
+    tmp.clear();
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      if (cx.ps[active[j]].ka < k) tmp.push_back(act_chord[j]);
+    }
+    for (std::uint32_t i : ending) tmp.push_back(cx.ps[i].cb);
+    merge_into(tmp, old_cl);
+    tmp.assign(act_chord.begin(), act_chord.end());
+    merge_into(tmp, new_cl);
+
+    // New intervals: each old [r, C_old) minus the new clusters, by new gap.
+    next_live.clear();
+    std::size_t gap_of_last = SIZE_MAX;
+    auto emit = [&](std::size_t gap, double g, std::int32_t parent) {
+      if (g > top_level) return;
+      if (gap == gap_of_last) return;  // same gap: the earlier (lower) floor wins
+      gap_of_last = gap;
+      recs.push_back({parent, g, g});
+      next_live.push_back({g, static_cast<std::int32_t>(recs.size() - 1)});
+    };
+    for (const Live& L : live) {
+      double C_old = kInf;
+      if (k > 0) {
+        bool dead = false;
+        for (const Chord& c : old_cl) {
+          if (c.hi <= L.r + kGap) continue;
+          if (c.lo < L.r - kGap) dead = true;  // floor inside a chord (rounding at a pinch)
+          C_old = c.lo;
+          break;
+        }
+        if (dead) continue;
+      }
+      double x = L.r;
+      std::size_t j = 0;
+      while (j < new_cl.size() && new_cl[j].hi <= x) ++j;
+      for (;;) {
+        const double end = j < new_cl.size() ? std::min(new_cl[j].lo, C_old) : C_old;
+        if (end - x > kGap) emit(j, x, L.rec);
+        if (k == 0) break;  // at s = 0 only the gap holding depart is reachable
+        if (j >= new_cl.size() || new_cl[j].lo >= C_old) break;
+        x = std::max(x, new_cl[j].hi);
+        ++j;
+        while (j < new_cl.size() && new_cl[j].hi <= x) ++j;
+      }
+    }
+    if (next_live.empty()) return std::nullopt;
+
+    // The slab [s, sb]: floors rise along Below pieces, Above pieces may pinch.
+    const double sb = bounds[k + 1];
+    live.clear();
+    for (const Live& L : next_live) {
+      const double r0 = L.r;
+      below.clear();
+      double r_end = r0;
+      for (std::size_t j = 0; j < active.size(); ++j) {
+        const Chord& c = act_chord[j];
+        if (c.lo + c.hi > 2.0 * r0) continue;  // Above (its chord is at or over the ceiling)
+        Piece& P = cx.ps[active[j]];
+        if (P.rp->box.t_max - s / v <= r0) continue;  // can never lift the floor here
+        const double rm = cx.runmax(P, s, sb);
+        if (rm <= r0) continue;
+        below.push_back(active[j]);
+        r_end = std::max(r_end, rm);
+      }
+      if (r_end > top_level) continue;
+      bool dies = false;
+      for (std::size_t j = 0; j < active.size() && !dies; ++j) {
+        const Chord& c = act_chord[j];
+        if (c.lo + c.hi <= 2.0 * r0) continue;  // Below
+        Piece& A = cx.ps[active[j]];
+        if (A.rp->box.t_min - sb / v >= r_end + kGap) continue;
+        auto loA = [&](double z) { return cx.lo(A, z); };
+        if (!dips_below(loA, s, sb, r_end + kGap)) continue;
+        if (dips_below([&](double z) { return loA(z) - r0; }, s, sb, kGap)) {
+          dies = true;
+          break;
+        }
+        for (std::size_t q = 0; q < below.size() && !dies; ++q) {
+          Piece& P = cx.ps[below[q]];
+          dies = dips_below([&](double z) { return loA(z) - cx.runmax(P, s, z); }, s, sb, kGap);
+        }
+      }
+      if (dies) continue;
+      recs[static_cast<std::size_t>(L.rec)].r_end = r_end;
+      live.push_back({r_end, L.rec});
+    }
+    if (live.empty()) return std::nullopt;
+  }
+
+  // The answer: the lowest surviving floor at L (intervals are sorted by floor).
+  const Live win = live.front();
+  const double c_final = win.r;
+
+  // Lineage, slab by slab.
+  std::vector<std::int32_t> lin(nb - 1);
+  {
+    std::int32_t r = win.rec;
+    for (std::size_t k = nb - 1; k-- > 0;) {
+      lin[k] = r;
+      r = recs[static_cast<std::size_t>(r)].parent;
+    }
+  }
+  // Second pass: the floor and ceiling pieces of the lineage's interval per slab.
+  std::vector<Slab> slabs(nb - 1);
+  std::vector<std::uint32_t> floor_pool, ceil_pool;
+  {
+    std::vector<std::uint32_t> act;
+    std::size_t next = 0;
+    for (std::size_t k = 0; k + 1 < nb; ++k) {
+      advance(k, next, act, nullptr);
+      const double s = bounds[k], sb = bounds[k + 1];
+      const double r0 = recs[static_cast<std::size_t>(lin[k])].r0;
+      Slab& S = slabs[k];
+      S.a = s;
+      S.b = sb;
+      S.r0 = r0;
+      S.b0 = static_cast<std::uint32_t>(floor_pool.size());
+      S.c0 = static_cast<std::uint32_t>(ceil_pool.size());
+      for (std::size_t j = 0; j < act.size(); ++j) {
+        const Chord& c = act_chord[j];
+        Piece& P = cx.ps[act[j]];
+        if (c.lo + c.hi > 2.0 * r0) {
+          if (P.rp->box.t_min - sb / v < c_final + kGap) ceil_pool.push_back(act[j]);
+        } else if (P.rp->box.t_max - s / v > r0 && cx.runmax(P, s, sb) > r0) {
+          floor_pool.push_back(act[j]);
+        }
+      }
+      S.b1 = static_cast<std::uint32_t>(floor_pool.size());
+      S.c1 = static_cast<std::uint32_t>(ceil_pool.size());
+    }
+  }
+  const std::size_t ns = slabs.size();
+  auto floor_at = [&](std::size_t k, double s) {
+    const Slab& S = slabs[k];
+    double r = S.r0;
+    for (std::uint32_t q = S.b0; q < S.b1; ++q) r = std::max(r, cx.runmax(cx.ps[floor_pool[q]], S.a, s));
+    return r;
+  };
+  // Where the floor first exceeds level c, from (y, ky); done = reaches L.
+  struct Reach {
+    double y;
+    std::size_t k;
+    bool done;
+  };
+  auto reach = [&](double c, double y, std::size_t ky) -> Reach {
+    for (std::size_t k = ky;; ++k) {
+      const Slab& S = slabs[k];
+      if (floor_at(k, S.b) <= c + kTouch) {
+        if (k + 1 == ns) return {S.b, k, true};
+        if (slabs[k + 1].r0 > c + kTouch) return {S.b, k, false};
+        continue;
+      }
+      double lo = k == ky ? y : S.a, hi = S.b;
+      for (int it = 0; it < 200 && hi - lo > 1e-14 * (1.0 + std::abs(hi)); ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (floor_at(k, mid) <= c + kTouch ? lo : hi) = mid;
+      }
+      return {lo, k, false};
+    }
+  };
+  // Level c from y on stays below every ceiling until the floor catches up.
+  auto fits = [&](double c, double y, std::size_t ky) {
+    const Reach R = reach(c, y, ky);
+    for (std::size_t k = ky; k <= R.k; ++k) {
+      const Slab& S = slabs[k];
+      const double s0 = k == ky ? y : S.a, s1 = k == R.k ? R.y : S.b;
+      for (std::uint32_t q = S.c0; q < S.c1; ++q) {
+        Piece& A = cx.ps[ceil_pool[q]];
+        if (A.rp->box.t_min - s1 / v >= c + kMargin) continue;
+        if (dips_below([&](double z) { return cx.lo(A, z); }, s0, s1, c + kMargin)) return false;
+      }
+    }
+    return true;
+  };
+
+  LevelPlan plan{{depart}, {}};
+  double y = 0.0, c = depart;
+  std::size_t ky = 0;
+  for (int step = 0; step < 100000; ++step) {
+    const Reach R = reach(c, y, ky);
+    if (R.done) return plan;
+    double next = c_final;
+    if (!fits(c_final, R.y, R.k)) {
+      double lo = c, hi = c_final;
+      for (int it = 0; it < 100 && hi - lo > 1e-13 * (1.0 + std::abs(hi)); ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (fits(mid, R.y, R.k) ? lo : hi) = mid;
+      }
+      next = lo;
+    }
+    if (!(next > c)) break;  // no room in the channel (should not happen)
+    plan.stops.push_back(R.y);
+    plan.levels.push_back(next);
+    y = R.y;
+    ky = R.k;
+    c = next;
+  }
+  // Fallback (not expected): step straight to the answer where the staircase stopped.
+  if (plan.levels.back() < c_final) {
+    plan.stops.push_back(y);
+    plan.levels.push_back(c_final);
+  }
+  return plan;
+}
+
+}  // namespace sitesim::planning::detail

@@ -1,0 +1,108 @@
+#pragma once
+// Shared oracles of the velocity-planner tests: random instances, a fine-grid
+// (s, t) reachability search (conservative and optimistic) and a sampled
+// clearance check of a plan.
+#include "sitesim/planning/velocity_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace sitesim::planning::oracle {
+
+struct Instance {
+  WorkerPath path;
+  std::vector<MovingBody> bodies;
+  double rw, v, depart, buffer;
+};
+
+inline Instance random_instance(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), rad(0.5, 2.0), u(0.0, 1.0);
+  std::uniform_int_distribution<int> nseg(1, 3), nbody(2, 4), nroute(2, 3);
+  std::vector<Vec2> pts;
+  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
+  Instance in{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)};
+  const int n = nbody(rng);
+  for (int b = 0; b < n; ++b) {
+    RouteMotion m;
+    for (int k = nroute(rng); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
+    m.speed = sp(rng);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 10.0 * u(rng);
+    m.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    in.bodies.push_back({"b" + std::to_string(b), rad(rng), route_trajectory(m, 400.0)});
+  }
+  return in;
+}
+
+inline double max_body_speed(const std::vector<MovingBody>& bodies) {
+  double vmax = 0.0;
+  for (const auto& b : bodies) {
+    for (std::size_t k = 0; k + 1 < b.trajectory.knots.size(); ++k) {
+      const auto& a = b.trajectory.knots[k];
+      const auto& c = b.trajectory.knots[k + 1];
+      if (c.t > a.t) vmax = std::max(vmax, (c.p - a.p).norm() / (c.t - a.t));
+    }
+  }
+  return vmax;
+}
+
+/// Earliest arrival on the grid s_i = i v dt, t_k = depart + k dt with MOVE
+/// (i, k) -> (i+1, k+1) and STOP (i, k) -> (i, k+1), a cell being free when
+/// every body is at least R + margin away (margin > 0: conservative, < 0:
+/// optimistic). nullopt when the goal is not reached by `until`.
+inline std::optional<double> grid_arrival(const Instance& in, double dt, double margin, bool conservative,
+                                   double until) {
+  const double ds = in.v * dt, L = in.path.length();
+  const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
+  std::vector<Vec2> pos(N + 1);
+  for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
+  std::vector<double> R;
+  for (const auto& b : in.bodies) R.push_back(in.rw + b.radius + in.buffer + margin);
+  std::vector<Vec2> at(in.bodies.size());
+  auto place_bodies = [&](double t) {
+    for (std::size_t b = 0; b < in.bodies.size(); ++b) at[b] = in.bodies[b].trajectory.position(t);
+  };
+  auto free_at = [&](std::size_t i) {
+    for (std::size_t b = 0; b < in.bodies.size(); ++b) {
+      if ((pos[i] - at[b]).squaredNorm() < R[b] * R[b]) return false;
+    }
+    return true;
+  };
+  std::vector<char> cur(N + 1, 0), nxt(N + 1, 0);
+  place_bodies(in.depart);
+  cur[0] = free_at(0);
+  if (cur[0] && N == 0) return in.depart;
+  const auto K = static_cast<std::size_t>(std::ceil((until - in.depart) / dt));
+  for (std::size_t k = 1; k <= K; ++k) {
+    const double t = in.depart + double(k) * dt;
+    place_bodies(t);
+    bool any = false;
+    for (std::size_t i = 0; i <= N; ++i) {
+      nxt[i] = (cur[i] || (i > 0 && cur[i - 1])) && free_at(i);
+      any = any || nxt[i];
+    }
+    if (nxt[N]) return t;
+    if (!any) return std::nullopt;
+    std::swap(cur, nxt);
+  }
+  return std::nullopt;
+}
+
+/// Smallest separation minus threshold over the plan, sampled every 0.01 s.
+inline double sampled_clearance(const Instance& in, const VelocityPlan& p) {
+  const Trajectory tr = plan_trajectory(in.path, p);
+  double worst = INFINITY;
+  for (double t = p.depart; t <= p.arrive; t += 0.01) {
+    for (const auto& b : in.bodies) {
+      const double d = (tr.position(t) - b.trajectory.position(t)).norm();
+      worst = std::min(worst, d - (in.rw + b.radius + in.buffer));
+    }
+  }
+  return worst;
+}
+
+}  // namespace sitesim::planning::oracle

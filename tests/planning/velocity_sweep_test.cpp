@@ -1,0 +1,253 @@
+// The exact s-sweep planner (sweep_levels) against the grid oracles, the
+// level-based exact_levels and closed-form hand-made cases.
+#include "sitesim/planning/forbidden_region.h"
+#include "sitesim/planning/safety.h"
+#include "sitesim/planning/velocity_plan.h"
+#include "velocity_internal.h"
+
+#include "velocity_oracle.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <random>
+
+namespace sitesim::planning {
+namespace {
+
+using namespace oracle;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Planned {
+  std::optional<VelocityPlan> sweep, exact;
+  double sweep_ms = 0.0, exact_ms = 0.0;
+};
+
+Planned plan_both(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw, double v,
+                  double depart, double buffer, double horizon = kInf) {
+  const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, {rw, buffer, v, depart, horizon});
+  Planned out;
+  const auto t0 = Clock::now();
+  const auto s = detail::sweep_levels(pieces, path.length(), v, depart, horizon);
+  const auto t1 = Clock::now();
+  const auto e = detail::exact_levels(pieces, path.length(), v, depart, horizon);
+  const auto t2 = Clock::now();
+  out.sweep_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.exact_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  if (s) out.sweep = plan_from_levels(path, v, s->levels, s->stops);
+  if (e) out.exact = plan_from_levels(path, v, e->levels, e->stops);
+  return out;
+}
+
+bool evaluator_clean(const WorkerPath& path, const VelocityPlan& p, double rw,
+                     const std::vector<MovingBody>& bodies, double buffer) {
+  return evaluate_safety(plan_trajectory(path, p), rw, bodies, buffer).conflicts.empty();
+}
+
+struct Tally {
+  int instances = 0, planned = 0, earlier_than_exact = 0, exact_none_sweep_plan = 0;
+  double sweep_ms = 0.0, exact_ms = 0.0, max_gain = 0.0;
+};
+
+void run_oracle(unsigned seed, int count, Tally& tally) {
+  std::mt19937 rng(seed);
+  const double dt = 0.1;
+  for (int i = 0; i < count; ++i) {
+    const Instance in = random_instance(rng);
+    const Planned r = plan_both(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
+    ++tally.instances;
+    tally.sweep_ms += r.sweep_ms;
+    tally.exact_ms += r.exact_ms;
+    const double until = in.depart + in.path.length() / in.v + 40.0;
+    const double vrel = in.v + max_body_speed(in.bodies);
+    const auto cons = grid_arrival(in, dt, vrel * dt / 2 + 1e-6, true, until);
+    const auto opt = grid_arrival(in, dt, -(in.v * dt + 1e-6), false, until + dt);
+    if (r.sweep) {
+      ++tally.planned;
+      const VelocityPlan& p = *r.sweep;
+      EXPECT_GE(sampled_clearance(in, p), -1e-6) << "seed " << seed << " instance " << i;
+      EXPECT_TRUE(evaluator_clean(in.path, p, in.rw, in.bodies, in.buffer)) << "seed " << seed << " instance " << i;
+      // Every STOP/MOVE plan maps onto the optimistic grid: it cannot be earlier.
+      if (p.arrive <= until) {
+        ASSERT_TRUE(opt) << "seed " << seed << " instance " << i;
+        EXPECT_LE(*opt, p.arrive + dt + 1e-9) << "seed " << seed << " instance " << i;
+      }
+      if (r.exact) {
+        EXPECT_LE(p.arrive, r.exact->arrive + 1e-6) << "seed " << seed << " instance " << i;
+        if (p.arrive < r.exact->arrive - 1e-6) {
+          ++tally.earlier_than_exact;
+          tally.max_gain = std::max(tally.max_gain, r.exact->arrive - p.arrive);
+        }
+      } else {
+        ++tally.exact_none_sweep_plan;
+      }
+    }
+    // A conservative grid path is a collision-free plan: the sweep has one at
+    // least as early (no exception, instance 472 of seed 2024 included).
+    if (cons) {
+      ASSERT_TRUE(r.sweep) << "seed " << seed << " instance " << i;
+      EXPECT_LE(r.sweep->arrive, *cons + 1e-6) << "seed " << seed << " instance " << i;
+    }
+  }
+}
+
+TEST(VelocitySweepOracle, OptimalOnTheOracleInstances) {
+  Tally a, b;
+  run_oracle(2024, 500, a);
+  std::printf("seed 2024: %d instances, %d planned, %d strictly earlier than exact_levels (max %.4f s), "
+              "%d where exact_levels has none; sweep_levels %.2f ms, exact_levels %.2f ms in total\n",
+              a.instances, a.planned, a.earlier_than_exact, a.max_gain, a.exact_none_sweep_plan, a.sweep_ms,
+              a.exact_ms);
+  run_oracle(99, 1000, b);
+  std::printf("seed 99: %d instances, %d planned, %d strictly earlier than exact_levels (max %.4f s), "
+              "%d where exact_levels has none; sweep_levels %.2f ms, exact_levels %.2f ms in total\n",
+              b.instances, b.planned, b.earlier_than_exact, b.max_gain, b.exact_none_sweep_plan, b.sweep_ms,
+              b.exact_ms);
+  EXPECT_GT(a.planned, 200);
+  EXPECT_GE(a.earlier_than_exact, 1);  // instance 472 at least
+}
+
+TEST(VelocitySweepOracle, Instance472ArrivesAsEarlyAsTheGrid) {
+  std::mt19937 rng(2024);
+  Instance in = random_instance(rng);
+  for (int i = 1; i <= 472; ++i) in = random_instance(rng);
+  const Planned r = plan_both(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
+  const double until = in.depart + in.path.length() / in.v + 40.0;
+  const double vrel = in.v + max_body_speed(in.bodies);
+  const auto cons = grid_arrival(in, 0.1, vrel * 0.1 / 2 + 1e-6, true, until);
+  ASSERT_TRUE(cons);
+  ASSERT_TRUE(r.sweep);
+  EXPECT_LE(r.sweep->arrive, *cons + 1e-6);
+  EXPECT_GE(sampled_clearance(in, *r.sweep), -1e-6);
+  std::printf("instance 472: sweep %.4f, exact_levels %.4f, conservative grid %.4f\n", r.sweep->arrive,
+              r.exact ? r.exact->arrive : -1.0, *cons);
+}
+
+/// A body crossing the x axis at (50, 0) at t = 50, driving +y at speed V.
+MovingBody crossing(double V, double radius, double at = 50.0, double x = 50.0) {
+  return {"truck", radius, {{{0.0, Vec2(x, -at * V)}, {2.0 * at, Vec2(x, at * V)}}}};
+}
+
+TEST(VelocitySweep, SingleCrossingEllipseWaitsForItsTop) {
+  for (double V : {0.5, 1.0, 2.0, 4.0}) {
+    const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+    const double R = 2.5;
+    const Planned r = plan_both(path, {crossing(V, 2.0)}, 0.5, 1.0, 0.0, 0.0);
+    ASSERT_TRUE(r.sweep);
+    // The top of (s-50)^2 + V^2 (t-50)^2 < R^2 in tau = t - s is R sqrt(1 + 1/V^2):
+    // the wait (the box's 2R/V height would be the paper's bound, not the optimum).
+    EXPECT_NEAR(r.sweep->arrive, 100.0 + R * std::sqrt(1.0 + 1.0 / (V * V)), 1e-6) << "V=" << V;
+    EXPECT_NEAR(r.sweep->wait, r.sweep->arrive - 100.0, 1e-9);
+    EXPECT_LT(r.sweep->wait, 2.0 * R / V + R + 1e-9);
+    EXPECT_TRUE(evaluator_clean(path, *r.sweep, 0.5, {crossing(V, 2.0)}, 0.0));
+  }
+}
+
+TEST(VelocitySweep, ParkedBandWaitsUntilTheBodyLeaves) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  // Parked on the path until t = 80, then gone upwards almost at once.
+  const MovingBody truck{"truck", 2.0, {{{0.0, Vec2(50, 0)}, {80.0, Vec2(50, 0)}, {80.001, Vec2(50, 1000)}}}};
+  const Planned r = plan_both(path, {truck}, 0.5, 1.0, 0.0, 0.0);
+  ASSERT_TRUE(r.sweep);
+  // Reach s = 50 - R at t = 80 (within the 1 ms it takes the truck to clear).
+  EXPECT_NEAR(r.sweep->arrive, 80.0 - 47.5 + 100.0, 2e-3);
+  EXPECT_GE(r.sweep->arrive, 132.5 - 1e-9);
+  EXPECT_TRUE(evaluator_clean(path, *r.sweep, 0.5, {truck}, 0.0));
+  ASSERT_TRUE(r.exact);
+  EXPECT_LE(r.sweep->arrive, r.exact->arrive + 1e-6);
+  // Parked on the path for good: no plan.
+  const MovingBody parked{"parked", 2.0, {{{0.0, Vec2(50, 1)}}}};
+  EXPECT_FALSE(plan_both(path, {parked}, 0.5, 1.0, 0.0, 0.0).sweep);
+  // With a horizon before the truck leaves: no plan either.
+  EXPECT_FALSE(plan_both(path, {truck}, 0.5, 1.0, 0.0, 0.0, 130.0).sweep);
+}
+
+TEST(VelocitySweep, WorkerStartingInsideARegionHasNoPlan) {
+  const WorkerPath path({Vec2(0, 0), Vec2(50, 0)});
+  const MovingBody body{"truck", 2.0, {{{0.0, Vec2(0, 1)}, {20.0, Vec2(0, 41)}}}};
+  EXPECT_FALSE(plan_both(path, {body}, 0.5, 1.0, 0.0, 0.0).sweep);
+  // Departing after it has gone is fine.
+  const Planned later = plan_both(path, {body}, 0.5, 1.0, 5.0, 0.0);
+  ASSERT_TRUE(later.sweep);
+  EXPECT_NEAR(later.sweep->arrive, 55.0, 1e-9);
+}
+
+/// The instance as an oracle Instance (for the grid and the sampled clearance).
+Instance instance(const WorkerPath& path, std::vector<MovingBody> bodies, double rw, double v, double depart) {
+  return Instance{path, std::move(bodies), rw, v, depart, 0.0};
+}
+
+void expect_optimal(const Instance& in, const char* what) {
+  const Planned r = plan_both(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
+  const double until = in.depart + in.path.length() / in.v + 80.0;
+  const double vrel = in.v + max_body_speed(in.bodies);
+  const double dt = 0.05;
+  const auto cons = grid_arrival(in, dt, vrel * dt / 2 + 1e-6, true, until);
+  const auto opt = grid_arrival(in, dt, -(in.v * dt + 1e-6), false, until + dt);
+  ASSERT_TRUE(cons) << what;
+  ASSERT_TRUE(r.sweep) << what;
+  EXPECT_LE(r.sweep->arrive, *cons + 1e-6) << what;
+  ASSERT_TRUE(opt) << what;
+  EXPECT_LE(*opt, r.sweep->arrive + dt + 1e-9) << what;
+  EXPECT_GE(sampled_clearance(in, *r.sweep), -1e-6) << what;
+  EXPECT_TRUE(evaluator_clean(in.path, *r.sweep, in.rw, in.bodies, in.buffer)) << what;
+  if (r.exact) {
+    EXPECT_LE(r.sweep->arrive, r.exact->arrive + 1e-6) << what;
+  }
+  std::printf("%s: sweep %.4f, exact_levels %.4f, grid [%.4f, %.4f]\n", what, r.sweep->arrive,
+              r.exact ? r.exact->arrive : -1.0, *opt, *cons);
+}
+
+TEST(VelocitySweep, TwoOverlappingEllipsesFormingAPinch) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  // Two trucks crossing near s = 50, the second a little later and further on:
+  // their regions overlap and leave a narrowing channel between them.
+  for (double shift : {3.0, 4.5, 6.0}) {
+    const Instance in = instance(path, {crossing(1.0, 2.0, 50.0, 50.0), crossing(1.5, 2.0, 50.0 + shift, 50.0 + shift)},
+                                 0.5, 1.0, 0.0);
+    char what[64];
+    std::snprintf(what, sizeof what, "pinch shift %.1f", shift);
+    expect_optimal(in, what);
+  }
+}
+
+TEST(VelocitySweep, SlidesBehindABodyDrivingAheadAlongThePath) {
+  // A body drives along the path at 0.8 (the worker walks at 1), 10 m behind
+  // the start at t = 0; the worker departs at 20, when the body is 6 m ahead.
+  // Catching up is forbidden, so the floor climbs along the band's upper edge
+  // tau = (s + 10 + R) / 0.8 - s and the arrival is (L + 10 + R) / 0.8.
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const MovingBody body{"follower", 2.0, {{{0.0, Vec2(-10, 0)}, {262.5, Vec2(200, 0)}}}};
+  const Planned r = plan_both(path, {body}, 0.5, 1.0, 20.0, 0.0);
+  ASSERT_TRUE(r.sweep);
+  EXPECT_NEAR(r.sweep->arrive, (100.0 + 12.5) / 0.8, 1e-6);
+  EXPECT_TRUE(evaluator_clean(path, *r.sweep, 0.5, {body}, 0.0));
+  if (r.exact) {
+    EXPECT_LE(r.sweep->arrive, r.exact->arrive + 1e-6);
+  }
+  // The same with a second body crossing in front: the climb is capped by a ceiling.
+  expect_optimal(instance(path, {body, crossing(1.0, 1.0, 90.0, 70.0)}, 0.5, 1.0, 20.0), "slide under a crossing");
+}
+
+TEST(VelocitySweep, GluedPiecesAcrossPathVertices) {
+  // The region of one crossing spans two and three path segments.
+  const WorkerPath bend({Vec2(0, 0), Vec2(50, 0), Vec2(50, 50)});
+  const MovingBody diag{"diag", 2.0, {{{0.0, Vec2(0, 50)}, {100.0, Vec2(100, -50)}}}};
+  expect_optimal(instance(bend, {diag}, 0.5, 1.0, 0.0), "bend");
+  const WorkerPath zig({Vec2(0, 0), Vec2(48, 0), Vec2(50, 1), Vec2(52, 0), Vec2(100, 0)});
+  expect_optimal(instance(zig, {crossing(1.0, 2.0)}, 0.5, 1.0, 0.0), "zigzag");
+  // Collinear segments: the pieces meet at the vertices with identical chords.
+  const WorkerPath straight({Vec2(0, 0), Vec2(49, 0), Vec2(50, 0), Vec2(51, 0), Vec2(100, 0)});
+  const Planned r = plan_both(straight, {crossing(1.0, 2.0)}, 0.5, 1.0, 0.0, 0.0);
+  ASSERT_TRUE(r.sweep);
+  EXPECT_NEAR(r.sweep->arrive, 100.0 + 2.5 * std::sqrt(2.0), 1e-6);
+}
+
+}  // namespace
+}  // namespace sitesim::planning
