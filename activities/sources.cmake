@@ -15,4 +15,5 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/trip_requests.cpp
   src/trip_planner.cpp
   src/run_scenario.cpp
+  src/allocator.cpp
 )

@@ -4,6 +4,8 @@
 // trajectories over a one-hour horizon in <= 1 ms.
 #include "sitesim/planning/velocity_plan.h"
 
+#include "sitesim/activities/allocator.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -81,4 +83,13 @@ BENCHMARK(BM_ForbiddenRegions)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The CLI's allocator settings (activities/allocator.h), so that the figures
+// are those of `sitesim run`.
+int main(int argc, char** argv) {
+  sitesim::activities::keep_freed_memory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

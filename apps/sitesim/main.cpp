@@ -2,6 +2,8 @@
 #include "cli_util.h"
 #include "command.h"
 
+#include "sitesim/activities/allocator.h"
+
 #include <exception>
 #include <iostream>
 
@@ -18,6 +20,7 @@ void print_help(std::ostream& out) {
 
 int main(int argc, char** argv) {
   using namespace sitesim::cli;
+  sitesim::activities::keep_freed_memory();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     print_help(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? kExitBadInput : kExitOk;
