@@ -103,47 +103,47 @@ struct Ctx {
   double hi(const Piece& P, double s) const { return chord(P, s).hi; }
   double lo(const Piece& P, double s) const { return chord(P, s).lo; }
 
-  /// argmax of the concave hi_P on [a, b]: the ellipse's support point in
-  /// direction (-1/v, 1) when it lies inside the clip rectangle, else a golden
-  /// section search (concave, exact up to rounding).
+  /// argmax of the concave hi_P on [a, b], from closed-form candidates:
+  /// between them hi_P is smooth (the ellipse's upper arc minus s/v, or the
+  /// clip line t1 - s/v) without a stationary point, hence monotone, so the
+  /// maximum is at one of them: the ends a, b, the ellipse's support point in
+  /// direction (-1/v, 1) (the only stationary point of the arc), and the two
+  /// places where the ellipse (or slanted band) meets the clip line t = t1
+  /// (where hi switches between arc and clip line).
   double argmax(Piece& P) const {
     if (P.m_done) return P.m;
     P.m_done = true;
     const RegionPiece& p = *P.rp;
     if (p.parked()) return P.m = P.a;  // hi = t1 - s/v decreases
+    double cand[5];
+    int n = 0;
+    cand[n++] = P.a;
+    cand[n++] = P.b;
     const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();
     if (std::abs(det) > 1e-9 * p.w.norm()) {
       const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
       const Vec2 g = row_s * (-1.0 / v) + row_t;  // J^-T n, n = (-1/v, 1)
       const double gn = g.norm();
-      if (gn > 0.0) {
-        const Vec2 y = g * (p.R / gn);
-        const double s = -row_s.dot(p.e) + row_s.dot(y), t = -row_t.dot(p.e) + row_t.dot(y);
-        if (s > P.a && s < P.b && t > p.t0 && t < p.t1) return P.m = s;
+      if (gn > 0.0) cand[n++] = -row_s.dot(p.e) + row_s.dot(g * (p.R / gn));
+    }
+    if (std::isfinite(p.t1)) {
+      // |q + u s| = R with q = e - w t1 (u is a unit vector).
+      const Vec2 q = p.e - p.w * p.t1;
+      const double uq = p.u.dot(q), disc = uq * uq - q.squaredNorm() + p.R * p.R;
+      if (disc >= 0.0) {
+        cand[n++] = -uq - std::sqrt(disc);
+        cand[n++] = -uq + std::sqrt(disc);
       }
     }
-    double lo = P.a, hi = P.b;
-    double x1 = hi - kPhi * (hi - lo), x2 = lo + kPhi * (hi - lo);
-    double f1 = this->hi(P, x1), f2 = this->hi(P, x2);
-    for (int it = 0; it < 200 && hi - lo > 1e-13 * (1.0 + std::abs(lo) + std::abs(hi)); ++it) {
-      if (f1 < f2) {
-        lo = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = lo + kPhi * (hi - lo);
-        f2 = this->hi(P, x2);
-      } else {
-        hi = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = hi - kPhi * (hi - lo);
-        f1 = this->hi(P, x1);
+    double best = P.a, fbest = -kInf;
+    for (int i = 0; i < n; ++i) {
+      const double x = std::clamp(cand[i], P.a, P.b);
+      const double f = hi(P, x);
+      if (f > fbest) {
+        fbest = f;
+        best = x;
       }
     }
-    double best = 0.5 * (lo + hi);
-    const double fb = this->hi(P, best);
-    if (this->hi(P, P.a) >= fb) best = P.a;
-    if (this->hi(P, P.b) > std::max(fb, this->hi(P, P.a))) best = P.b;
     return P.m = best;
   }
   /// max of hi_P on [sa, s] (sa <= s).
@@ -246,15 +246,16 @@ struct Slab {
 
 }  // namespace
 
-std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
-                                      double v, double depart, double horizon) {
-  for (const RegionPiece& p : pieces) {
-    if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
-  }
-  const double top_level = horizon - length / v;  // highest useful floor
-  if (!(depart <= top_level)) return std::nullopt;
-  if (!(length > 0.0)) return LevelPlan{{depart}, {}};
+/// The sweep with every level above `top_level` out of play: pieces entirely
+/// above it are ignored and intervals whose floor exceeds it are dropped
+/// (`cut` is set then). A plan found is optimal for the full problem too
+/// (ignored pieces lie above every level of it); nullopt without `cut` means
+/// no plan at all.
+namespace {
 
+std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, double length, double v,
+                                    double depart, double top_level, bool& cut) {
+  cut = false;
   Ctx cx;
   cx.v = v;
   cx.ps.reserve(pieces.size());
@@ -291,6 +292,7 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
   // Scratch, reused across boundaries (no per-step allocation once grown).
   std::vector<std::uint32_t> active, ending;
   std::vector<Chord> act_chord, tmp, old_cl, new_cl;
+  std::vector<double> act_mid2, act_up, act_dn, act_rm;
   std::vector<Live> live, next_live;
   std::vector<Rec> recs;
   recs.reserve(4 * nb);
@@ -335,7 +337,11 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
     next_live.clear();
     std::size_t gap_of_last = SIZE_MAX;
     auto emit = [&](std::size_t gap, double g, std::int32_t parent) {
-      if (g > top_level) return;
+      if (!std::isfinite(g)) return;  // blocked for good (a body parks on the path)
+      if (g > top_level) {
+        cut = true;
+        return;
+      }
       if (gap == gap_of_last) return;  // same gap: the earlier (lower) floor wins
       gap_of_last = gap;
       recs.push_back({parent, g, g});
@@ -370,28 +376,43 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
 
     // The slab [s, sb]: floors rise along Below pieces, Above pieces may pinch.
     const double sb = bounds[k + 1];
+    // Per active piece: twice its chord's midpoint (Below / Above test), the
+    // box bounds of hi and lo over the slab, and its runmax at sb (lazily).
+    const std::size_t na = active.size();
+    act_mid2.resize(na);
+    act_up.resize(na);
+    act_dn.resize(na);
+    act_rm.assign(na, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t j = 0; j < na; ++j) {
+      const StBox& box = cx.ps[active[j]].rp->box;
+      act_mid2[j] = act_chord[j].lo + act_chord[j].hi;
+      act_up[j] = box.t_max - s / v;
+      act_dn[j] = box.t_min - sb / v;
+    }
     live.clear();
     for (const Live& L : next_live) {
       const double r0 = L.r;
       below.clear();
       double r_end = r0;
-      for (std::size_t j = 0; j < active.size(); ++j) {
-        const Chord& c = act_chord[j];
-        if (c.lo + c.hi > 2.0 * r0) continue;  // Above (its chord is at or over the ceiling)
-        Piece& P = cx.ps[active[j]];
-        if (P.rp->box.t_max - s / v <= r0) continue;  // can never lift the floor here
-        const double rm = cx.runmax(P, s, sb);
+      for (std::size_t j = 0; j < na; ++j) {
+        if (act_mid2[j] > 2.0 * r0) continue;  // Above (its chord is at or over the ceiling)
+        if (act_up[j] <= r0) continue;         // can never lift the floor here
+        if (std::isnan(act_rm[j])) act_rm[j] = cx.runmax(cx.ps[active[j]], s, sb);
+        const double rm = act_rm[j];
         if (rm <= r0) continue;
         below.push_back(active[j]);
         r_end = std::max(r_end, rm);
       }
-      if (r_end > top_level) continue;
+      if (!std::isfinite(r_end)) continue;  // blocked for good
+      if (r_end > top_level) {
+        cut = true;
+        continue;
+      }
       bool dies = false;
-      for (std::size_t j = 0; j < active.size() && !dies; ++j) {
-        const Chord& c = act_chord[j];
-        if (c.lo + c.hi <= 2.0 * r0) continue;  // Below
+      for (std::size_t j = 0; j < na && !dies; ++j) {
+        if (act_mid2[j] <= 2.0 * r0) continue;     // Below
+        if (act_dn[j] >= r_end + kGap) continue;  // stays above the floor
         Piece& A = cx.ps[active[j]];
-        if (A.rp->box.t_min - sb / v >= r_end + kGap) continue;
         auto loA = [&](double z) { return cx.lo(A, z); };
         if (!dips_below(loA, s, sb, r_end + kGap)) continue;
         if (dips_below([&](double z) { return loA(z) - r0; }, s, sb, kGap)) {
@@ -504,8 +525,10 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
     if (R.done) return plan;
     double next = c_final;
     if (!fits(c_final, R.y, R.k)) {
+      // The highest level that fits, to 2 % of the climb (a slightly lower
+      // step only costs another step; the bracket keeps lo feasible).
       double lo = c, hi = c_final;
-      for (int it = 0; it < 100 && hi - lo > 1e-13 * (1.0 + std::abs(hi)); ++it) {
+      for (int it = 0; it < 100 && hi - lo > 0.02 * (hi - c) + 1e-13 * (1.0 + std::abs(hi)); ++it) {
         const double mid = 0.5 * (lo + hi);
         (fits(mid, R.y, R.k) ? lo : hi) = mid;
       }
@@ -524,6 +547,32 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
     plan.levels.push_back(c_final);
   }
   return plan;
+}
+
+}  // namespace
+
+std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
+                                      double v, double depart, double horizon) {
+  for (const RegionPiece& p : pieces) {
+    if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
+  }
+  const double top_level = horizon - length / v;  // highest useful floor
+  if (!(depart <= top_level)) return std::nullopt;
+  if (!(length > 0.0)) return LevelPlan{{depart}, {}};
+  // Iterative deepening on the level: most plans wait little, and a cutoff
+  // drops every piece and interval above it (the pieces of a long horizon).
+  // Past the highest piece bottom a cutoff ignores nothing: then top_level.
+  double max_bottom = depart;
+  for (const RegionPiece& p : pieces) {
+    const double lb = p.box.t_min - p.box.s_max / v;
+    if (std::isfinite(lb)) max_bottom = std::max(max_bottom, lb);
+  }
+  for (double span = 30.0;; span *= 4.0) {
+    const double cutoff = depart + span >= max_bottom ? top_level : depart + span;
+    bool cut = false;
+    auto plan = sweep_core(pieces, length, v, depart, cutoff, cut);
+    if (plan || !cut || cutoff >= top_level) return plan;
+  }
 }
 
 }  // namespace sitesim::planning::detail

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <functional>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -247,6 +249,85 @@ TEST(VelocitySweep, GluedPiecesAcrossPathVertices) {
   const Planned r = plan_both(straight, {crossing(1.0, 2.0)}, 0.5, 1.0, 0.0, 0.0);
   ASSERT_TRUE(r.sweep);
   EXPECT_NEAR(r.sweep->arrive, 100.0 + 2.5 * std::sqrt(2.0), 1e-6);
+}
+
+/// The benchmark's target scene (bench/spacetime_bench.cpp): a 1 km site, the
+/// worker zig-zags across it in `segments` legs, each body a 50-leg random walk
+/// over [0, 3600] s.
+std::pair<WorkerPath, std::vector<MovingBody>> bench_scene(int segments, int bodies, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> xy(0.0, 1000.0), jitter(-4.0, 4.0);
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= segments; ++i) {
+    const double f = static_cast<double>(i) / segments;
+    pts.emplace_back(50.0 + 900.0 * f + jitter(rng), 500.0 + 60.0 * std::sin(12.0 * f) + jitter(rng));
+  }
+  std::vector<MovingBody> out;
+  for (int b = 0; b < bodies; ++b) {
+    Trajectory tr;
+    Vec2 at(xy(rng), xy(rng));
+    std::uniform_real_distribution<double> step(-150.0, 150.0);
+    for (int k = 0; k <= 50; ++k) {
+      tr.knots.push_back({3600.0 * k / 50.0, at});
+      at = (at + Vec2(step(rng), step(rng))).cwiseMax(0.0).cwiseMin(1000.0);
+    }
+    out.push_back({"b" + std::to_string(b), 3.0, tr});
+  }
+  return {WorkerPath(pts), out};
+}
+
+/// A haul road: 50 trucks driving back and forth along it over an hour; the
+/// worker walks 75 m along the road (no safe plan).
+std::pair<WorkerPath, std::vector<MovingBody>> haul_road(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<MovingBody> out;
+  for (int b = 0; b < 50; ++b) {
+    RouteMotion m;
+    m.route = {Vec2(0, 0.5 * u(rng)), Vec2(400, 0.5 * u(rng))};
+    m.speed = 5.0 + 10.0 * u(rng);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 600.0 * u(rng);
+    m.dwell = 30.0 * u(rng);
+    out.push_back({"truck" + std::to_string(b), 2.5, route_trajectory(m, 3600.0)});
+  }
+  return {WorkerPath({Vec2(100, 3), Vec2(175, 3)}), out};
+}
+
+double time_ms(const std::function<void()>& f, int reps) {
+  const auto t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) f();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / reps;
+}
+
+TEST(VelocitySweepTiming, BenchmarkScenesAgainstExactLevels) {
+  struct Case {
+    const char* name;
+    std::pair<WorkerPath, std::vector<MovingBody>> scene;
+    double v, depart;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"target 100 segments x 100 bodies", bench_scene(100, 100, 42), 1.5, 600.0});
+  cases.push_back({"haul road 75 m x 50 trucks", haul_road(7), 1.5, 600.0});
+  for (const Case& c : cases) {
+    const auto& [path, bodies] = c.scene;
+    const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, {0.5, 1.0, c.v, c.depart, 3600.0});
+    std::optional<detail::LevelPlan> s, e;
+    const double ts = time_ms([&] { s = detail::sweep_levels(pieces, path.length(), c.v, c.depart, 3600.0); }, 20);
+    const double te = time_ms([&] { e = detail::exact_levels(pieces, path.length(), c.v, c.depart, 3600.0); }, 20);
+    const double tp = time_ms([&] { plan_velocity(path, bodies, 0.5, c.v, c.depart, {PlanMode::exact, 1.0, 3600.0}); }, 20);
+    std::printf("%s: %zu pieces; sweep_levels %.3f ms (%s), exact_levels %.3f ms (%s), plan_velocity %.3f ms\n",
+                c.name, pieces.size(), ts, s ? "plan" : "none", te, e ? "plan" : "none", tp);
+    if (s && e) {
+      const double as = s->levels.back() + path.length() / c.v, ae = e->levels.back() + path.length() / c.v;
+      EXPECT_LE(as, ae + 1e-6) << c.name;
+      const VelocityPlan p = plan_from_levels(path, c.v, s->levels, s->stops);
+      EXPECT_TRUE(evaluator_clean(path, p, 0.5, bodies, 1.0)) << c.name;
+    }
+    if (e) {
+      EXPECT_TRUE(s) << c.name;
+    }
+  }
 }
 
 }  // namespace
