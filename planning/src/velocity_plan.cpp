@@ -155,7 +155,7 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
   const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, query);
   std::optional<detail::LevelPlan> levels;
   if (options.mode == PlanMode::exact) {
-    levels = detail::exact_levels(pieces, path.length(), v, depart, options.horizon);
+    levels = detail::sweep_levels(pieces, path.length(), v, depart, options.horizon);
   } else {
     levels = detail::paper_levels(pieces, path.length(), v, depart);
   }
