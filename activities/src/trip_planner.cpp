@@ -117,11 +117,13 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   std::vector<planning::MovingBody> bodies;
   for (Candidate& c : candidates) {
     const double naive_duration = c.path.length() / worker.speed;
-    for (double window : {short_window(naive_duration), long_window(naive_duration)}) {
-      const double t1 = req.depart + window;
+    const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
+    for (int w = 0; w < 2; ++w) {
+      const double t1 = req.depart + windows[w];
       bodies = timeline.window(req.depart, t1);
       planning::PlanOptions o = opts;
       o.horizon = t1;
+      o.least_exposure = w == 1;  // a short window without a safe plan is planned again
       c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
       if (c.plan.status == planning::PlanStatus::safe) break;
     }

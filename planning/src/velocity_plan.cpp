@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 namespace sitesim::planning {
 namespace {
@@ -40,11 +41,58 @@ bool usable(const VelocityPlan& c, double horizon) {
   return std::isfinite(c.arrive) && (c.wait == 0.0 || c.arrive <= horizon);
 }
 
+/// The pieces a plan segment can meet, found without scanning them all: a
+/// MOVE line keeps tau = t - s/v fixed, and a piece spans tau in
+/// [t_min - s_max/v, t_max - s_min/v] (its box), so pieces sorted by that lower
+/// bound are scanned only over [tau - widest span, tau]; spans over an hour
+/// (bodies parked for good) are kept aside and always checked. STOP segments
+/// at the start (the waits of the least-exposure candidates) use the pieces
+/// touching s = 0; other STOP segments scan every piece.
+class PieceIndex {
+ public:
+  PieceIndex(const std::vector<RegionPiece>& pieces, double v) : pieces_(pieces), v_(v) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      const StBox& b = pieces[i].box;
+      const double lo = b.t_min - b.s_max / v, hi = b.t_max - b.s_min / v;
+      if (!(hi - lo <= 3600.0)) {
+        wide_.push_back(i);
+      } else {
+        by_lo_.push_back({lo, i});
+        span_ = std::max(span_, hi - lo);
+      }
+      if (b.s_min <= 1e-9) at_start_.push_back(i);
+    }
+    std::sort(by_lo_.begin(), by_lo_.end());
+  }
+
+  /// Calls fn(piece) for every piece the segment can meet (a superset).
+  template <class Fn>
+  void for_each(const PlanSegment& seg, Fn&& fn) const {
+    if (seg.action == PlanAction::move) {
+      const double tau = seg.t0 - seg.s0 / v_;
+      auto it = std::lower_bound(by_lo_.begin(), by_lo_.end(), std::make_pair(tau - span_, std::size_t{0}));
+      for (; it != by_lo_.end() && it->first <= tau; ++it) fn(pieces_[it->second]);
+      for (std::size_t i : wide_) fn(pieces_[i]);
+    } else if (seg.s0 <= 1e-9) {
+      for (std::size_t i : at_start_) fn(pieces_[i]);
+    } else {
+      for (const RegionPiece& p : pieces_) fn(p);
+    }
+  }
+
+ private:
+  const std::vector<RegionPiece>& pieces_;
+  double v_;
+  double span_ = 0.0;
+  std::vector<std::pair<double, std::size_t>> by_lo_;
+  std::vector<std::size_t> wide_, at_start_;
+};
+
 /// Time the plan spends inside the pieces, per body (overlapping pieces of one
 /// body counted once), summed: the exposure evaluate_safety reports, computed
 /// from the exact regions (closed-form line intervals) instead of the bodies'
 /// knots, which is much cheaper for scoring many candidate plans.
-double exposure_on_pieces(const std::vector<RegionPiece>& pieces, const VelocityPlan& plan) {
+double exposure_on_pieces(const PieceIndex& index, const VelocityPlan& plan) {
   struct Hit {
     std::size_t body;
     double t0, t1;
@@ -52,13 +100,13 @@ double exposure_on_pieces(const std::vector<RegionPiece>& pieces, const Velocity
   std::vector<Hit> hits;
   for (const PlanSegment& seg : plan.segments) {
     const double s_lo = std::min(seg.s0, seg.s1), s_hi = std::max(seg.s0, seg.s1);
-    for (const RegionPiece& p : pieces) {
-      if (p.box.s_max < s_lo || p.box.s_min > s_hi || p.box.t_max < seg.t0 || p.box.t_min > seg.t1) continue;
+    index.for_each(seg, [&](const RegionPiece& p) {
+      if (p.box.s_max < s_lo || p.box.s_min > s_hi || p.box.t_max < seg.t0 || p.box.t_min > seg.t1) return;
       auto in = p.line_interval(seg.s0, seg.t0, seg.s1 - seg.s0, seg.t1 - seg.t0);
-      if (!in) continue;
+      if (!in) return;
       const double lo = std::max(0.0, in->lo), hi = std::min(1.0, in->hi);
       if (hi > lo) hits.push_back({p.body, seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
-    }
+    });
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return std::tie(a.body, a.t0) < std::tie(b.body, b.t0); });
   double total = 0.0;
@@ -95,9 +143,10 @@ Scored least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pi
   const detail::LevelPlan paper = detail::paper_levels(pieces, path.length(), v, depart);
   candidates.push_back(plan_from_levels(path, v, paper.levels, paper.stops));
   std::erase_if(candidates, [horizon](const VelocityPlan& c) { return !usable(c, horizon); });
+  const PieceIndex index(pieces, v);
   Scored best{candidates.front(), std::numeric_limits<double>::infinity()};
   for (const VelocityPlan& c : candidates) {
-    const double exposure = exposure_on_pieces(pieces, c);
+    const double exposure = exposure_on_pieces(index, c);
     if (exposure < best.exposure - 1e-12 ||
         (std::abs(exposure - best.exposure) <= 1e-12 && c.arrive < best.plan.arrive)) {
       best = {c, exposure};
@@ -168,6 +217,11 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
       plan.status = PlanStatus::unavoidable;
       return plan;
     }
+  }
+  if (!options.least_exposure) {
+    VelocityPlan walk = naive_plan(path, v, depart);
+    walk.status = PlanStatus::unavoidable;
+    return walk;
   }
   Scored best = least_exposure(path, pieces, v, depart, options.horizon);
   best.plan.status = PlanStatus::unavoidable;

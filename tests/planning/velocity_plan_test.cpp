@@ -80,6 +80,29 @@ TEST(VelocityPlan, BodyParkedOnThePathForeverIsUnavoidable) {
   EXPECT_NEAR(r.exposure, 5.0, 1e-6);  // the evaluator's threshold is R (1 - 1e-9)
 }
 
+// Without the fallback search (a caller that will plan again with a longer
+// horizon) an unavoidable trip comes back as the naive walk. Here a truck
+// crosses the path early (waiting for it lowers the exposure) and another is
+// parked on it for good (no safe plan): the fallback waits, the option does not.
+TEST(VelocityPlan, WithoutTheFallbackAnUnavoidableTripIsTheNaiveWalk) {
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const MovingBody crossing_truck{"crossing", 2.0, {{{0.0, Vec2(20, -20)}, {40.0, Vec2(20, 20)}}}};
+  const MovingBody parked{"parked", 2.0, {{{0.0, Vec2(90, 0)}}}};
+  PlanOptions no_fallback;
+  no_fallback.least_exposure = false;
+  const VelocityPlan p = plan_velocity(path, {crossing_truck, parked}, 0.5, 1.0, 0.0, no_fallback);
+  EXPECT_EQ(p.status, PlanStatus::unavoidable);
+  EXPECT_DOUBLE_EQ(p.wait, 0.0);
+  EXPECT_DOUBLE_EQ(p.arrive, 100.0);
+  const VelocityPlan f = plan_velocity(path, {crossing_truck, parked}, 0.5, 1.0, 0.0);
+  EXPECT_EQ(f.status, PlanStatus::unavoidable);
+  EXPECT_GT(f.wait, 0.0);
+  // A safe trip is unaffected by the option.
+  const VelocityPlan q = plan_velocity(path, {crossing_truck}, 0.5, 1.0, 0.0, no_fallback);
+  EXPECT_EQ(q.status, PlanStatus::safe);
+  EXPECT_GT(q.wait, 0.0);
+}
+
 TEST(VelocityPlan, TruckThatDrivesOntoThePathAndParksGivesAFiniteLeastExposurePlan) {
   // scenarios/suites/regression/parked_truck_unavoidable.yaml: (50, 10) -> (50, 12)
   // in 1 s, then parked 2 m off the path y = 10; R = 0.5 + 2.5 + 1 = 4, so every

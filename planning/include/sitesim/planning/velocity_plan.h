@@ -48,6 +48,10 @@ struct PlanOptions {
   PlanMode mode = PlanMode::exact;
   double safety_buffer = 0.0;  ///< length units, >= 0, added to the sum of radii
   double horizon = std::numeric_limits<double>::infinity();  ///< s: a safe plan must arrive by then
+  /// When no safe plan exists: search the least-exposure plan (true), or just
+  /// return the naive walk as `unavoidable` (false: for a caller that will
+  /// plan again with a longer horizon and would discard the fallback).
+  bool least_exposure = true;
 };
 
 /// Plans the worker (disk of radius worker_radius > 0, speed worker_speed > 0)
