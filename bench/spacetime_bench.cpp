@@ -2,6 +2,7 @@
 // R-tree, exact STOP/MOVE search, final safety check) against many bodies.
 // Target (issue 4): a 100-segment path vs 100 bodies with 50-segment
 // trajectories over a one-hour horizon in <= 1 ms.
+#include "sitesim/planning/moving_body.h"
 #include "sitesim/planning/velocity_plan.h"
 
 #include "sitesim/activities/allocator.h"
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 namespace {
 
@@ -80,6 +82,37 @@ void BM_ForbiddenRegions(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForbiddenRegions)->Unit(benchmark::kMicrosecond);
+
+/// A haul road: 50 trucks driving back and forth along 400 m at 5-15 m/s with
+/// dwells, over an hour; the worker walks 75 m along the road (there is no
+/// safe plan: the exact search proves it, then the least-exposure fallback runs).
+Scene haul_road(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scene s{WorkerPath({Vec2(100, 3), Vec2(175, 3)}), {}};
+  for (int b = 0; b < 50; ++b) {
+    RouteMotion m;
+    m.route = {Vec2(0, 0.5 * u(rng)), Vec2(400, 0.5 * u(rng))};
+    m.speed = 5.0 + 10.0 * u(rng);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 600.0 * u(rng);
+    m.dwell = 30.0 * u(rng);
+    s.bodies.push_back({"truck" + std::to_string(b), 2.5, route_trajectory(m, 3600.0)});
+  }
+  return s;
+}
+
+void BM_PlanVelocityHaulRoad(benchmark::State& state) {
+  const Scene scene = haul_road(7);
+  std::size_t unavoidable = 0;
+  for (auto _ : state) {
+    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
+    unavoidable += p.status == PlanStatus::unavoidable;
+    benchmark::DoNotOptimize(p.arrive);
+  }
+  state.counters["unavoidable"] = static_cast<double>(unavoidable) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PlanVelocityHaulRoad)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

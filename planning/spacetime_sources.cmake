@@ -7,7 +7,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/forbidden_region.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
-  src/velocity_exact.cpp
+  src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp
   src/ranking.cpp)

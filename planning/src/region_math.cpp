@@ -22,8 +22,8 @@ bool in_closure(const RegionPiece& p, const Vec2& z) {
   return rel(p, z).squaredNorm() <= p.R * p.R * (1.0 + 1e-12);
 }
 
-/// A convex polygon of at most 8 vertices: a rectangle clipped by at most
-/// four half-planes. Fixed storage: these run millions of times per run.
+/// A convex clip polygon (today the piece's rectangle), in fixed storage:
+/// this runs for every piece of every trip.
 struct Poly {
   std::array<Vec2, 8> v;
   int n = 0;
@@ -34,22 +34,6 @@ Poly rect(double s0, double s1, double t0, double t1) {
   p.v[0] = Vec2(s0, t0), p.v[1] = Vec2(s1, t0), p.v[2] = Vec2(s1, t1), p.v[3] = Vec2(s0, t1);
   p.n = 4;
   return p;
-}
-
-/// Sutherland-Hodgman: keeps the part of a convex polygon with n . z <= c.
-Poly clip_halfplane(const Poly& poly, const Vec2& n, double c) {
-  Poly out;
-  for (int i = 0; i < poly.n; ++i) {
-    const Vec2& a = poly.v[i];
-    const Vec2& b = poly.v[(i + 1) % poly.n];
-    const double fa = n.dot(a) - c;
-    const double fb = n.dot(b) - c;
-    if (fa <= 0.0 && out.n < 8) out.v[out.n++] = a;
-    if (((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) && out.n < 8) {
-      out.v[out.n++] = a + (b - a) * (fa / (fa - fb));
-    }
-  }
-  return out;
 }
 
 bool in_convex(const Poly& poly, const Vec2& z) {
@@ -139,24 +123,6 @@ std::optional<double> piece_max(const RegionPiece& p, double a, double b) {
   auto range = piece_range(p, a, b);
   if (!range) return std::nullopt;
   return range->hi;
-}
-
-std::optional<Interval> band_projection(const RegionPiece& p, double v, double c_lo,
-                                        double c_hi) {
-  if (p.parked()) {
-    auto band = parked_band(p);
-    if (!band) return std::nullopt;
-    // t in [t0, t1] meets [c_lo + s/v, c_hi + s/v] iff v (t0 - c_hi) <= s <= v (t1 - c_lo).
-    const Interval out{std::max(band->lo, v * (p.t0 - c_hi)), std::min(band->hi, v * (p.t1 - c_lo))};
-    if (out.lo >= out.hi) return std::nullopt;
-    return out;
-  }
-  // t - s/v <= c_hi and -(t - s/v) <= -c_lo.
-  const Poly band = clip_halfplane(clip_halfplane(rect(p.s0, p.s1, p.t0, p.t1), Vec2(-1.0 / v, 1.0), c_hi),
-                                   Vec2(1.0 / v, -1.0), -c_lo);
-  auto s_range = extremes_over_polygon(p, band, Vec2(1.0, 0.0));
-  if (!s_range || s_range->lo >= s_range->hi) return std::nullopt;
-  return *s_range;
 }
 
 }  // namespace sitesim::planning

@@ -15,15 +15,10 @@ struct LevelPlan {
   std::vector<double> stops;
 };
 
-/// The earliest-arrival STOP/MOVE plan outside every piece (open sets), or
-/// nullopt when none arrives by `horizon` (docs/spacetime.md, "Exact plans").
-std::optional<LevelPlan> exact_levels(const std::vector<RegionPiece>& pieces, double length,
-                                      double v, double depart, double horizon);
-
-/// The earliest-arrival STOP/MOVE plan outside every piece by an exact sweep
-/// over arc length (docs/spacetime.md, "Exact sweep (sweep_levels)"): same
-/// contract as exact_levels, optimal by construction (up to a 1e-9 s merge
-/// tolerance for touching chords); nullopt when none arrives by `horizon`.
+/// The earliest-arrival STOP/MOVE plan outside every piece (open sets) by an
+/// exact sweep over arc length (docs/spacetime.md, "Exact plans"): optimal by
+/// construction up to a 1e-9 s tolerance for touching chords; nullopt when
+/// none arrives by `horizon` (or the worker starts inside a region).
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon);
 
@@ -37,9 +32,5 @@ LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, do
 /// nudged up by a rounding margin, sorted and unique.
 std::vector<double> candidate_levels(const std::vector<RegionPiece>& pieces, double v,
                                      double depart);
-
-/// A level nudged just above c: the MOVE line then clears a region whose top
-/// is c by a margin far above rounding, yet far below any physical time.
-double nudge(double c);
 
 }  // namespace sitesim::planning::detail

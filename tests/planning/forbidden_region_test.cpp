@@ -131,7 +131,9 @@ TEST(ForbiddenRegion, IndexFindsEveryPieceAnAllPairsLoopFinds) {
   }
 }
 
-TEST(ForbiddenRegion, BandProjectionMatchesSampling) {
+// piece_range in a slanted direction: the level range [min, max] of
+// tau = t - s/v, which gives the least-exposure fallback its candidate waits.
+TEST(ForbiddenRegion, LevelRangeMatchesSampling) {
   std::mt19937 rng(13);
   int checked = 0;
   for (int i = 0; i < 40; ++i) {
@@ -140,23 +142,22 @@ TEST(ForbiddenRegion, BandProjectionMatchesSampling) {
     const auto pieces = forbidden_regions(c.path, c.bodies, {0.5, 0.0, v, -1e9, 1e9});
     for (const RegionPiece& p : pieces) {
       if (std::isinf(p.box.t_max) || std::isinf(p.box.t_min)) continue;
-      const double a = p.box.t_min - p.box.s_max / v + 2.0, b = a + 3.0;
-      auto proj = band_projection(p, v, a, b);
-      // Sample the band: every sampled inside point lies in the projection.
+      auto range = piece_range(p, -1.0 / v, 1.0);
       double lo = INFINITY, hi = -INFINITY;
       for (int x = 0; x <= 300; ++x) {
-        const double s = p.s0 + (p.s1 - p.s0) * x / 300.0;
+        const double s = p.box.s_min + (p.box.s_max - p.box.s_min) * x / 300.0;
         for (int y = 0; y <= 300; ++y) {
-          const double t = a + (b - a) * y / 300.0 + s / v;
-          if (p.contains(s, t)) lo = std::min(lo, s), hi = std::max(hi, s);
+          const double t = p.box.t_min + (p.box.t_max - p.box.t_min) * y / 300.0;
+          if (p.contains(s, t)) lo = std::min(lo, t - s / v), hi = std::max(hi, t - s / v);
         }
       }
       if (lo > hi) continue;
-      ASSERT_TRUE(proj);
-      EXPECT_LE(proj->lo, lo + 1e-9);
-      EXPECT_GE(proj->hi, hi - 1e-9);
-      EXPECT_LT(lo - proj->lo, (p.s1 - p.s0) / 100.0 + 0.05);
-      EXPECT_LT(proj->hi - hi, (p.s1 - p.s0) / 100.0 + 0.05);
+      ASSERT_TRUE(range);
+      EXPECT_LE(range->lo, lo + 1e-9);
+      EXPECT_GE(range->hi, hi - 1e-9);
+      const double cell = (p.box.t_max - p.box.t_min) / 150.0 + (p.box.s_max - p.box.s_min) / (150.0 * v);
+      EXPECT_LT(lo - range->lo, cell + 1e-9);
+      EXPECT_LT(range->hi - hi, cell + 1e-9);
       ++checked;
     }
   }

@@ -49,19 +49,14 @@ TEST(VelocityPlanOracle, ExactPlansAreSafeAndAsEarlyAsTheGridAllows) {
     // exact planner finds one at least as early (and never says unavoidable).
     if (cons) {
       ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
-      if (e.arrive > *cons + 1e-6) {
-        // Known gap (docs/spacetime.md, "Limits"): the candidate levels miss a
-        // plan that threads between a rising boundary and a piece glued below
-        // another along a clip line. Counted and bounded, not hidden.
-        ++later_than_grid;
-        std::printf("instance %d: exact %.4f > conservative grid %.4f\n", i, e.arrive, *cons);
-      }
+      EXPECT_LE(e.arrive, *cons + 1e-6) << "instance " << i;
+      later_than_grid += e.arrive > *cons + 1e-6;
     }
     if (p.status == PlanStatus::safe) {
       EXPECT_GE(sampled_clearance(in, p), -1e-6);
     }
   }
-  EXPECT_LE(later_than_grid, 1);  // 1 of 500 today (instance 472)
+  EXPECT_EQ(later_than_grid, 0);  // instance 472 included (37.3 s with the old level search)
   EXPECT_GT(safe, 200);
   EXPECT_GT(waited, 50);
   EXPECT_GT(unavoidable, 5);

@@ -1,5 +1,5 @@
-// The exact s-sweep planner (sweep_levels) against the grid oracles, the
-// level-based exact_levels and closed-form hand-made cases.
+// The exact s-sweep planner (sweep_levels) against the grid oracles and
+// closed-form hand-made cases.
 #include "sitesim/planning/forbidden_region.h"
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/velocity_plan.h"
@@ -9,41 +9,31 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <functional>
-#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
+#include <utility>
 
 namespace sitesim::planning {
 namespace {
 
 using namespace oracle;
-using Clock = std::chrono::steady_clock;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Planned {
-  std::optional<VelocityPlan> sweep, exact;
-  double sweep_ms = 0.0, exact_ms = 0.0;
+  std::optional<VelocityPlan> sweep;
 };
 
-Planned plan_both(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw, double v,
-                  double depart, double buffer, double horizon = kInf) {
+Planned plan_sweep(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw, double v,
+                   double depart, double buffer, double horizon = kInf) {
   const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, {rw, buffer, v, depart, horizon});
   Planned out;
-  const auto t0 = Clock::now();
-  const auto s = detail::sweep_levels(pieces, path.length(), v, depart, horizon);
-  const auto t1 = Clock::now();
-  const auto e = detail::exact_levels(pieces, path.length(), v, depart, horizon);
-  const auto t2 = Clock::now();
-  out.sweep_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  out.exact_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
-  if (s) out.sweep = plan_from_levels(path, v, s->levels, s->stops);
-  if (e) out.exact = plan_from_levels(path, v, e->levels, e->stops);
+  if (const auto s = detail::sweep_levels(pieces, path.length(), v, depart, horizon)) {
+    out.sweep = plan_from_levels(path, v, s->levels, s->stops);
+  }
   return out;
 }
 
@@ -53,8 +43,7 @@ bool evaluator_clean(const WorkerPath& path, const VelocityPlan& p, double rw,
 }
 
 struct Tally {
-  int instances = 0, planned = 0, earlier_than_exact = 0, exact_none_sweep_plan = 0;
-  double sweep_ms = 0.0, exact_ms = 0.0, max_gain = 0.0;
+  int instances = 0, planned = 0, waited = 0;
 };
 
 void run_oracle(unsigned seed, int count, Tally& tally) {
@@ -62,10 +51,8 @@ void run_oracle(unsigned seed, int count, Tally& tally) {
   const double dt = 0.1;
   for (int i = 0; i < count; ++i) {
     const Instance in = random_instance(rng);
-    const Planned r = plan_both(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
+    const Planned r = plan_sweep(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
     ++tally.instances;
-    tally.sweep_ms += r.sweep_ms;
-    tally.exact_ms += r.exact_ms;
     const double until = in.depart + in.path.length() / in.v + 40.0;
     const double vrel = in.v + max_body_speed(in.bodies);
     const auto cons = grid_arrival(in, dt, vrel * dt / 2 + 1e-6, true, until);
@@ -80,15 +67,7 @@ void run_oracle(unsigned seed, int count, Tally& tally) {
         ASSERT_TRUE(opt) << "seed " << seed << " instance " << i;
         EXPECT_LE(*opt, p.arrive + dt + 1e-9) << "seed " << seed << " instance " << i;
       }
-      if (r.exact) {
-        EXPECT_LE(p.arrive, r.exact->arrive + 1e-6) << "seed " << seed << " instance " << i;
-        if (p.arrive < r.exact->arrive - 1e-6) {
-          ++tally.earlier_than_exact;
-          tally.max_gain = std::max(tally.max_gain, r.exact->arrive - p.arrive);
-        }
-      } else {
-        ++tally.exact_none_sweep_plan;
-      }
+      tally.waited += p.wait > 0.0;
     }
     // A conservative grid path is a collision-free plan: the sweep has one at
     // least as early (no exception, instance 472 of seed 2024 included).
@@ -102,24 +81,19 @@ void run_oracle(unsigned seed, int count, Tally& tally) {
 TEST(VelocitySweepOracle, OptimalOnTheOracleInstances) {
   Tally a, b;
   run_oracle(2024, 500, a);
-  std::printf("seed 2024: %d instances, %d planned, %d strictly earlier than exact_levels (max %.4f s), "
-              "%d where exact_levels has none; sweep_levels %.2f ms, exact_levels %.2f ms in total\n",
-              a.instances, a.planned, a.earlier_than_exact, a.max_gain, a.exact_none_sweep_plan, a.sweep_ms,
-              a.exact_ms);
   run_oracle(99, 1000, b);
-  std::printf("seed 99: %d instances, %d planned, %d strictly earlier than exact_levels (max %.4f s), "
-              "%d where exact_levels has none; sweep_levels %.2f ms, exact_levels %.2f ms in total\n",
-              b.instances, b.planned, b.earlier_than_exact, b.max_gain, b.exact_none_sweep_plan, b.sweep_ms,
-              b.exact_ms);
+  std::printf("seed 2024: %d of %d planned (%d wait); seed 99: %d of %d planned (%d wait)\n", a.planned,
+              a.instances, a.waited, b.planned, b.instances, b.waited);
   EXPECT_GT(a.planned, 200);
-  EXPECT_GE(a.earlier_than_exact, 1);  // instance 472 at least
+  EXPECT_GT(a.waited, 50);
+  EXPECT_GT(b.planned, 400);
 }
 
 TEST(VelocitySweepOracle, Instance472ArrivesAsEarlyAsTheGrid) {
   std::mt19937 rng(2024);
   Instance in = random_instance(rng);
   for (int i = 1; i <= 472; ++i) in = random_instance(rng);
-  const Planned r = plan_both(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
+  const Planned r = plan_sweep(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
   const double until = in.depart + in.path.length() / in.v + 40.0;
   const double vrel = in.v + max_body_speed(in.bodies);
   const auto cons = grid_arrival(in, 0.1, vrel * 0.1 / 2 + 1e-6, true, until);
@@ -127,8 +101,9 @@ TEST(VelocitySweepOracle, Instance472ArrivesAsEarlyAsTheGrid) {
   ASSERT_TRUE(r.sweep);
   EXPECT_LE(r.sweep->arrive, *cons + 1e-6);
   EXPECT_GE(sampled_clearance(in, *r.sweep), -1e-6);
-  std::printf("instance 472: sweep %.4f, exact_levels %.4f, conservative grid %.4f\n", r.sweep->arrive,
-              r.exact ? r.exact->arrive : -1.0, *cons);
+  // The level search this sweep replaced arrived at 37.26 s here.
+  EXPECT_LT(r.sweep->arrive, 37.0);
+  std::printf("instance 472: sweep %.4f, conservative grid %.4f\n", r.sweep->arrive, *cons);
 }
 
 /// A body crossing the x axis at (50, 0) at t = 50, driving +y at speed V.
@@ -140,7 +115,7 @@ TEST(VelocitySweep, SingleCrossingEllipseWaitsForItsTop) {
   for (double V : {0.5, 1.0, 2.0, 4.0}) {
     const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
     const double R = 2.5;
-    const Planned r = plan_both(path, {crossing(V, 2.0)}, 0.5, 1.0, 0.0, 0.0);
+    const Planned r = plan_sweep(path, {crossing(V, 2.0)}, 0.5, 1.0, 0.0, 0.0);
     ASSERT_TRUE(r.sweep);
     // The top of (s-50)^2 + V^2 (t-50)^2 < R^2 in tau = t - s is R sqrt(1 + 1/V^2):
     // the wait (the box's 2R/V height would be the paper's bound, not the optimum).
@@ -155,27 +130,25 @@ TEST(VelocitySweep, ParkedBandWaitsUntilTheBodyLeaves) {
   const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
   // Parked on the path until t = 80, then gone upwards almost at once.
   const MovingBody truck{"truck", 2.0, {{{0.0, Vec2(50, 0)}, {80.0, Vec2(50, 0)}, {80.001, Vec2(50, 1000)}}}};
-  const Planned r = plan_both(path, {truck}, 0.5, 1.0, 0.0, 0.0);
+  const Planned r = plan_sweep(path, {truck}, 0.5, 1.0, 0.0, 0.0);
   ASSERT_TRUE(r.sweep);
   // Reach s = 50 - R at t = 80 (within the 1 ms it takes the truck to clear).
   EXPECT_NEAR(r.sweep->arrive, 80.0 - 47.5 + 100.0, 2e-3);
   EXPECT_GE(r.sweep->arrive, 132.5 - 1e-9);
   EXPECT_TRUE(evaluator_clean(path, *r.sweep, 0.5, {truck}, 0.0));
-  ASSERT_TRUE(r.exact);
-  EXPECT_LE(r.sweep->arrive, r.exact->arrive + 1e-6);
   // Parked on the path for good: no plan.
   const MovingBody parked{"parked", 2.0, {{{0.0, Vec2(50, 1)}}}};
-  EXPECT_FALSE(plan_both(path, {parked}, 0.5, 1.0, 0.0, 0.0).sweep);
+  EXPECT_FALSE(plan_sweep(path, {parked}, 0.5, 1.0, 0.0, 0.0).sweep);
   // With a horizon before the truck leaves: no plan either.
-  EXPECT_FALSE(plan_both(path, {truck}, 0.5, 1.0, 0.0, 0.0, 130.0).sweep);
+  EXPECT_FALSE(plan_sweep(path, {truck}, 0.5, 1.0, 0.0, 0.0, 130.0).sweep);
 }
 
 TEST(VelocitySweep, WorkerStartingInsideARegionHasNoPlan) {
   const WorkerPath path({Vec2(0, 0), Vec2(50, 0)});
   const MovingBody body{"truck", 2.0, {{{0.0, Vec2(0, 1)}, {20.0, Vec2(0, 41)}}}};
-  EXPECT_FALSE(plan_both(path, {body}, 0.5, 1.0, 0.0, 0.0).sweep);
+  EXPECT_FALSE(plan_sweep(path, {body}, 0.5, 1.0, 0.0, 0.0).sweep);
   // Departing after it has gone is fine.
-  const Planned later = plan_both(path, {body}, 0.5, 1.0, 5.0, 0.0);
+  const Planned later = plan_sweep(path, {body}, 0.5, 1.0, 5.0, 0.0);
   ASSERT_TRUE(later.sweep);
   EXPECT_NEAR(later.sweep->arrive, 55.0, 1e-9);
 }
@@ -186,7 +159,7 @@ Instance instance(const WorkerPath& path, std::vector<MovingBody> bodies, double
 }
 
 void expect_optimal(const Instance& in, const char* what) {
-  const Planned r = plan_both(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
+  const Planned r = plan_sweep(in.path, in.bodies, in.rw, in.v, in.depart, in.buffer);
   const double until = in.depart + in.path.length() / in.v + 80.0;
   const double vrel = in.v + max_body_speed(in.bodies);
   const double dt = 0.05;
@@ -199,11 +172,7 @@ void expect_optimal(const Instance& in, const char* what) {
   EXPECT_LE(*opt, r.sweep->arrive + dt + 1e-9) << what;
   EXPECT_GE(sampled_clearance(in, *r.sweep), -1e-6) << what;
   EXPECT_TRUE(evaluator_clean(in.path, *r.sweep, in.rw, in.bodies, in.buffer)) << what;
-  if (r.exact) {
-    EXPECT_LE(r.sweep->arrive, r.exact->arrive + 1e-6) << what;
-  }
-  std::printf("%s: sweep %.4f, exact_levels %.4f, grid [%.4f, %.4f]\n", what, r.sweep->arrive,
-              r.exact ? r.exact->arrive : -1.0, *opt, *cons);
+  std::printf("%s: sweep %.4f, grid [%.4f, %.4f]\n", what, r.sweep->arrive, *opt, *cons);
 }
 
 TEST(VelocitySweep, TwoOverlappingEllipsesFormingAPinch) {
@@ -226,13 +195,10 @@ TEST(VelocitySweep, SlidesBehindABodyDrivingAheadAlongThePath) {
   // tau = (s + 10 + R) / 0.8 - s and the arrival is (L + 10 + R) / 0.8.
   const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
   const MovingBody body{"follower", 2.0, {{{0.0, Vec2(-10, 0)}, {262.5, Vec2(200, 0)}}}};
-  const Planned r = plan_both(path, {body}, 0.5, 1.0, 20.0, 0.0);
+  const Planned r = plan_sweep(path, {body}, 0.5, 1.0, 20.0, 0.0);
   ASSERT_TRUE(r.sweep);
   EXPECT_NEAR(r.sweep->arrive, (100.0 + 12.5) / 0.8, 1e-6);
   EXPECT_TRUE(evaluator_clean(path, *r.sweep, 0.5, {body}, 0.0));
-  if (r.exact) {
-    EXPECT_LE(r.sweep->arrive, r.exact->arrive + 1e-6);
-  }
   // The same with a second body crossing in front: the climb is capped by a ceiling.
   expect_optimal(instance(path, {body, crossing(1.0, 1.0, 90.0, 70.0)}, 0.5, 1.0, 20.0), "slide under a crossing");
 }
@@ -246,88 +212,9 @@ TEST(VelocitySweep, GluedPiecesAcrossPathVertices) {
   expect_optimal(instance(zig, {crossing(1.0, 2.0)}, 0.5, 1.0, 0.0), "zigzag");
   // Collinear segments: the pieces meet at the vertices with identical chords.
   const WorkerPath straight({Vec2(0, 0), Vec2(49, 0), Vec2(50, 0), Vec2(51, 0), Vec2(100, 0)});
-  const Planned r = plan_both(straight, {crossing(1.0, 2.0)}, 0.5, 1.0, 0.0, 0.0);
+  const Planned r = plan_sweep(straight, {crossing(1.0, 2.0)}, 0.5, 1.0, 0.0, 0.0);
   ASSERT_TRUE(r.sweep);
   EXPECT_NEAR(r.sweep->arrive, 100.0 + 2.5 * std::sqrt(2.0), 1e-6);
-}
-
-/// The benchmark's target scene (bench/spacetime_bench.cpp): a 1 km site, the
-/// worker zig-zags across it in `segments` legs, each body a 50-leg random walk
-/// over [0, 3600] s.
-std::pair<WorkerPath, std::vector<MovingBody>> bench_scene(int segments, int bodies, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> xy(0.0, 1000.0), jitter(-4.0, 4.0);
-  std::vector<Vec2> pts;
-  for (int i = 0; i <= segments; ++i) {
-    const double f = static_cast<double>(i) / segments;
-    pts.emplace_back(50.0 + 900.0 * f + jitter(rng), 500.0 + 60.0 * std::sin(12.0 * f) + jitter(rng));
-  }
-  std::vector<MovingBody> out;
-  for (int b = 0; b < bodies; ++b) {
-    Trajectory tr;
-    Vec2 at(xy(rng), xy(rng));
-    std::uniform_real_distribution<double> step(-150.0, 150.0);
-    for (int k = 0; k <= 50; ++k) {
-      tr.knots.push_back({3600.0 * k / 50.0, at});
-      at = (at + Vec2(step(rng), step(rng))).cwiseMax(0.0).cwiseMin(1000.0);
-    }
-    out.push_back({"b" + std::to_string(b), 3.0, tr});
-  }
-  return {WorkerPath(pts), out};
-}
-
-/// A haul road: 50 trucks driving back and forth along it over an hour; the
-/// worker walks 75 m along the road (no safe plan).
-std::pair<WorkerPath, std::vector<MovingBody>> haul_road(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<MovingBody> out;
-  for (int b = 0; b < 50; ++b) {
-    RouteMotion m;
-    m.route = {Vec2(0, 0.5 * u(rng)), Vec2(400, 0.5 * u(rng))};
-    m.speed = 5.0 + 10.0 * u(rng);
-    m.pattern = MotionPattern::back_and_forth;
-    m.start = 600.0 * u(rng);
-    m.dwell = 30.0 * u(rng);
-    out.push_back({"truck" + std::to_string(b), 2.5, route_trajectory(m, 3600.0)});
-  }
-  return {WorkerPath({Vec2(100, 3), Vec2(175, 3)}), out};
-}
-
-double time_ms(const std::function<void()>& f, int reps) {
-  const auto t0 = Clock::now();
-  for (int i = 0; i < reps; ++i) f();
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / reps;
-}
-
-TEST(VelocitySweepTiming, BenchmarkScenesAgainstExactLevels) {
-  struct Case {
-    const char* name;
-    std::pair<WorkerPath, std::vector<MovingBody>> scene;
-    double v, depart;
-  };
-  std::vector<Case> cases;
-  cases.push_back({"target 100 segments x 100 bodies", bench_scene(100, 100, 42), 1.5, 600.0});
-  cases.push_back({"haul road 75 m x 50 trucks", haul_road(7), 1.5, 600.0});
-  for (const Case& c : cases) {
-    const auto& [path, bodies] = c.scene;
-    const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, {0.5, 1.0, c.v, c.depart, 3600.0});
-    std::optional<detail::LevelPlan> s, e;
-    const double ts = time_ms([&] { s = detail::sweep_levels(pieces, path.length(), c.v, c.depart, 3600.0); }, 20);
-    const double te = time_ms([&] { e = detail::exact_levels(pieces, path.length(), c.v, c.depart, 3600.0); }, 20);
-    const double tp = time_ms([&] { plan_velocity(path, bodies, 0.5, c.v, c.depart, {PlanMode::exact, 1.0, 3600.0}); }, 20);
-    std::printf("%s: %zu pieces; sweep_levels %.3f ms (%s), exact_levels %.3f ms (%s), plan_velocity %.3f ms\n",
-                c.name, pieces.size(), ts, s ? "plan" : "none", te, e ? "plan" : "none", tp);
-    if (s && e) {
-      const double as = s->levels.back() + path.length() / c.v, ae = e->levels.back() + path.length() / c.v;
-      EXPECT_LE(as, ae + 1e-6) << c.name;
-      const VelocityPlan p = plan_from_levels(path, c.v, s->levels, s->stops);
-      EXPECT_TRUE(evaluator_clean(path, p, 0.5, bodies, 1.0)) << c.name;
-    }
-    if (e) {
-      EXPECT_TRUE(s) << c.name;
-    }
-  }
 }
 
 }  // namespace

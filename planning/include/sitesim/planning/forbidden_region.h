@@ -90,11 +90,6 @@ std::optional<double> piece_max(const RegionPiece& piece, double a, double b);
 /// as piece_max); nullopt when empty, infinite ends when unbounded.
 std::optional<Interval> piece_range(const RegionPiece& piece, double a, double b);
 
-/// The open s-interval covered by the piece within the band
-/// c_lo <= t - s / v <= c_hi (v > 0), or nullopt when empty.
-std::optional<Interval> band_projection(const RegionPiece& piece, double v, double c_lo,
-                                        double c_hi);
-
 /// A connected forbidden region of one body as its (s, t) bounding box.
 struct RegionComponent {
   std::size_t body = 0;
