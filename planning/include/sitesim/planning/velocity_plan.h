@@ -56,14 +56,14 @@ struct PlanOptions {
 
 /// Plans the worker (disk of radius worker_radius > 0, speed worker_speed > 0)
 /// along `path` from `depart` against `bodies`. `exact`: the earliest arrival
-/// over candidate waiting levels (region tops and derived levels) of STOP/MOVE
-/// plans that never enter an exact region; sound, but not proven optimal in
-/// every configuration (docs/spacetime.md, "Limits": 1 of 500 random
-/// instances arrives later than a grid plan). When none is found, or the paper
+/// among all STOP/MOVE plans that never enter an exact region, by a sweep over
+/// arc length (docs/spacetime.md, "The sweep"; exact up to a 1e-9 s tolerance
+/// for touching chords). When none arrives by the horizon, or the paper
 /// procedure's plan fails the final check, the status is `unavoidable` and the
 /// plan is the least-exposure candidate (a heuristic, always finite: the naive
-/// walk is a candidate). Every plan reported `safe` has passed evaluate_safety
-/// with no conflict.
+/// walk is a candidate; skipped when options.least_exposure is false). Every
+/// plan reported `safe` has passed the independent safety evaluator with no
+/// conflict.
 VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>& bodies,
                            double worker_radius, double worker_speed, double depart,
                            const PlanOptions& options = {});
