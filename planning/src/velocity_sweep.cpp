@@ -292,7 +292,8 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
   // Scratch, reused across boundaries (no per-step allocation once grown).
   std::vector<std::uint32_t> active, ending;
   std::vector<Chord> act_chord, tmp, old_cl, new_cl;
-  std::vector<double> act_mid2, act_up, act_dn, act_rm;
+  std::vector<double> act_mid2, act_up, act_dn, act_rm, up_max, dn_min;
+  std::vector<std::uint32_t> by_mid;
   std::vector<Live> live, next_live;
   std::vector<Rec> recs;
   recs.reserve(4 * nb);
@@ -385,18 +386,37 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
     act_rm.assign(na, std::numeric_limits<double>::quiet_NaN());
     for (std::size_t j = 0; j < na; ++j) {
       const StBox& box = cx.ps[active[j]].rp->box;
-      act_mid2[j] = act_chord[j].lo + act_chord[j].hi;
+      const double mid2 = act_chord[j].lo + act_chord[j].hi;
+      act_mid2[j] = std::isnan(mid2) ? -kInf : mid2;  // a chord over all tau counts as Below (it lifts to +inf)
       act_up[j] = box.t_max - s / v;
       act_dn[j] = box.t_min - sb / v;
     }
+    // The pieces by midpoint, with the running max of their upper bounds from
+    // below and min of their lower bounds from above: an interval scans only
+    // the Below pieces that can still lift it and the Above pieces that can
+    // still come down to it, not every piece of a tall stack of gaps.
+    by_mid.resize(na);
+    for (std::size_t j = 0; j < na; ++j) by_mid[j] = static_cast<std::uint32_t>(j);
+    std::sort(by_mid.begin(), by_mid.end(), [&](std::uint32_t x, std::uint32_t y) {
+      return act_mid2[x] < act_mid2[y] || (act_mid2[x] == act_mid2[y] && x < y);
+    });
+    up_max.resize(na);
+    dn_min.resize(na);
+    for (std::size_t i = 0; i < na; ++i) up_max[i] = std::max(i ? up_max[i - 1] : -kInf, act_up[by_mid[i]]);
+    for (std::size_t i = na; i-- > 0;) dn_min[i] = std::min(i + 1 < na ? dn_min[i + 1] : kInf, act_dn[by_mid[i]]);
     live.clear();
     for (const Live& L : next_live) {
       const double r0 = L.r;
       below.clear();
       double r_end = r0;
-      for (std::size_t j = 0; j < na; ++j) {
-        if (act_mid2[j] > 2.0 * r0) continue;  // Above (its chord is at or over the ceiling)
-        if (act_up[j] <= r0) continue;         // can never lift the floor here
+      // Above: midpoint over r0 (the chord is at or over the ceiling).
+      const std::size_t first_above = static_cast<std::size_t>(
+          std::upper_bound(by_mid.begin(), by_mid.end(), 2.0 * r0,
+                           [&](double x, std::uint32_t j) { return x < act_mid2[j]; }) -
+          by_mid.begin());
+      for (std::size_t i = first_above; i-- > 0 && up_max[i] > r0;) {
+        const std::uint32_t j = by_mid[i];
+        if (act_up[j] <= r0) continue;  // can never lift the floor here
         if (std::isnan(act_rm[j])) act_rm[j] = cx.runmax(cx.ps[active[j]], s, sb);
         const double rm = act_rm[j];
         if (rm <= r0) continue;
@@ -409,8 +429,8 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
         continue;
       }
       bool dies = false;
-      for (std::size_t j = 0; j < na && !dies; ++j) {
-        if (act_mid2[j] <= 2.0 * r0) continue;     // Below
+      for (std::size_t i = first_above; i < na && dn_min[i] < r_end + kGap && !dies; ++i) {
+        const std::uint32_t j = by_mid[i];
         if (act_dn[j] >= r_end + kGap) continue;  // stays above the floor
         Piece& A = cx.ps[active[j]];
         auto loA = [&](double z) { return cx.lo(A, z); };
