@@ -24,19 +24,24 @@ std::vector<double> breakpoints(const Trajectory& a, const Trajectory& b, double
   return ts;
 }
 
-/// Positions on a piece [ta, tb]: evaluated just inside the piece so that a
-/// jump at a shared knot time does not leak into the neighbouring piece.
+/// The linear motion of both on one breakpoint interval [ta, tb]: positions
+/// at ta (as the limit from inside) and velocities.
 struct PieceMotion {
   Vec2 w0, b0, vw, vb;
 };
 
+/// No knot of either lies strictly inside (ta, tb), so each motion is linear
+/// there: read it at the midpoint (position and the velocity of the piece
+/// holding it). Reading the ends instead would take the far side of a jump
+/// (two knots at one time: position() returns the later one) for the motion
+/// leading up to it.
 PieceMotion piece_motion(const Trajectory& w, const Trajectory& b, double ta, double tb) {
-  const double dt = tb - ta;
+  const double tm = 0.5 * (ta + tb), back = tm - ta;
   PieceMotion m;
-  m.w0 = w.position(ta);
-  m.b0 = b.position(ta);
-  m.vw = (w.position(tb) - m.w0) / dt;
-  m.vb = (b.position(tb) - m.b0) / dt;
+  m.vw = w.velocity(tm);
+  m.vb = b.velocity(tm);
+  m.w0 = w.position(tm) - m.vw * back;
+  m.b0 = b.position(tm) - m.vb * back;
   return m;
 }
 
@@ -51,17 +56,25 @@ std::optional<double> first_contact(const Vec2& d, const Vec2& v, double r) {
   return (-d.dot(v) - std::sqrt(disc * vv)) / vv;
 }
 
+/// Where the trajectory goes on [ta, tb] (no knot strictly inside): the ends
+/// as limits from inside, so that a jump at ta or tb stays out.
+Segment inside_segment(const Trajectory& tr, double ta, double tb) {
+  const double tm = 0.5 * (ta + tb);
+  const Vec2 p = tr.position(tm), vel = tr.velocity(tm);
+  return {p - vel * (tm - ta), p + vel * (tb - tm)};
+}
+
 /// Passage times at crossings of two timed polylines sampled on [t0, t1].
 std::optional<double> post_encroachment(const Trajectory& w, const Trajectory& b, double t0,
                                         double t1) {
   const std::vector<double> ts = breakpoints(w, b, t0, t1);
   std::optional<double> best;
   for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-    const Segment sw{w.position(ts[i]), w.position(ts[i + 1])};
+    const Segment sw = inside_segment(w, ts[i], ts[i + 1]);
     const Vec2 dw = sw.b - sw.a;
     if (dw.norm() <= 1e-12) continue;
     for (std::size_t j = 0; j + 1 < ts.size(); ++j) {
-      const Segment sb{b.position(ts[j]), b.position(ts[j + 1])};
+      const Segment sb = inside_segment(b, ts[j], ts[j + 1]);
       const Vec2 db = sb.b - sb.a;
       const double den = dw.x() * db.y() - dw.y() * db.x();
       if (std::abs(den) <= 1e-12 * dw.norm() * db.norm() || db.norm() <= 1e-12) continue;

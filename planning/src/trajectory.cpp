@@ -17,7 +17,9 @@ std::size_t piece_index(const std::vector<Knot>& knots, double t) {
 
 Vec2 Trajectory::position(double t) const {
   if (knots.empty()) return Vec2::Zero();
-  if (t <= knots.front().t) return knots.front().p;
+  // Strictly before: at the first knot's own time a jump there (several knots
+  // at that time) has already happened, as at every other knot time.
+  if (t < knots.front().t) return knots.front().p;
   if (t >= knots.back().t) return knots.back().p;
   const std::size_t k = piece_index(knots, t);
   const Knot& a = knots[k];

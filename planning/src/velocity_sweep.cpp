@@ -573,9 +573,10 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
 
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon) {
-  for (const RegionPiece& p : pieces) {
-    if (p.contains(0.0, depart)) return std::nullopt;  // the worker starts inside a region
-  }
+  // A worker that starts inside a region has no plan: at s = 0 only the gap
+  // holding depart is reachable, and there is none when depart lies inside an
+  // open chord (a chord that merely ends at depart, a body that jumps away at
+  // that instant, does not block it).
   const double top_level = horizon - length / v;  // highest useful floor
   if (!(depart <= top_level)) return std::nullopt;
   if (!(length > 0.0)) return LevelPlan{{depart}, {}};

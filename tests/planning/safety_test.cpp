@@ -110,5 +110,29 @@ TEST(Safety, ConflictsOnlyEvaluationEqualsTheFullOne) {
   EXPECT_GT(culled_scenes, 100);
 }
 
+// A body that jumps (two knots at one time): the motion up to the jump is that
+// of the piece before it, and the evaluator agrees with sampling. Here the
+// body walks beside the worker (separation 1 < R = 2) until t = 5, then jumps
+// far away, then jumps back onto the path at t = 8, in the worker's way.
+TEST(Safety, JumpsSplitTheMotionAtTheirTime) {
+  const WorkerPath path({Vec2(0, 4), Vec2(12, 4)});
+  const Trajectory worker = naive_trajectory(path, 1.0, 0.0);
+  const MovingBody body{"jumper", 1.5,
+                        {{{0.0, Vec2(0, 5)}, {5.0, Vec2(5, 5)}, {5.0, Vec2(50, -20)}, {8.0, Vec2(50, -20)},
+                          {8.0, Vec2(9, 4)}, {20.0, Vec2(9, 4)}}}};
+  const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.0);
+  ASSERT_EQ(r.conflicts.size(), 2u);
+  EXPECT_NEAR(r.conflicts[0].begin, 0.0, 1e-9);
+  EXPECT_NEAR(r.conflicts[0].end, 5.0, 1e-9);
+  EXPECT_NEAR(r.conflicts[1].begin, 8.0, 1e-9);  // it lands 1 m ahead of the worker
+  EXPECT_NEAR(r.conflicts[1].end, 11.0, 1e-6);   // and the worker walks through: |x - 9| < 2
+  EXPECT_NEAR(r.exposure, 8.0, 1e-6);
+  double sampled = 0.0;
+  for (double t = 0.0005; t < 12.0; t += 0.001) {
+    sampled += (worker.position(t) - body.trajectory.position(t)).norm() < 2.0 ? 0.001 : 0.0;
+  }
+  EXPECT_NEAR(r.exposure, sampled, 0.01);
+}
+
 }  // namespace
 }  // namespace sitesim::planning

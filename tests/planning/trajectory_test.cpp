@@ -16,6 +16,19 @@ TEST(Trajectory, InterpolatesBetweenKnotsAndClampsOutside) {
   EXPECT_NEAR(tr.velocity(5.0).norm(), 0.0, kTol);
 }
 
+TEST(Trajectory, AJumpHasHappenedAtItsOwnTimeAlsoAtTheFirstKnot) {
+  // Two knots at one time are a jump; at that time the later position holds,
+  // at the first knot's time as at any other, and the motion leading up to a
+  // jump is that of the piece before it.
+  const Trajectory tr{{{0.0, Vec2(0, 0)}, {0.0, Vec2(5, 5)}, {2.0, Vec2(7, 5)}, {2.0, Vec2(0, 9)}, {4.0, Vec2(0, 9)}}};
+  EXPECT_EQ(tr.position(-1.0), Vec2(0, 0));
+  EXPECT_EQ(tr.position(0.0), Vec2(5, 5));
+  EXPECT_EQ(tr.position(1.0), Vec2(6, 5));
+  EXPECT_EQ(tr.position(2.0), Vec2(0, 9));
+  EXPECT_EQ(tr.velocity(1.999), Vec2(1, 0));
+  EXPECT_EQ(tr.velocity(2.0), Vec2(0, 0));
+}
+
 TEST(WorkerPath, DropsRepeatedPointsAndMeasuresArcLength) {
   WorkerPath path({Vec2(0, 0), Vec2(3, 0), Vec2(3, 0), Vec2(3, 4)});
   ASSERT_EQ(path.segment_count(), 2u);

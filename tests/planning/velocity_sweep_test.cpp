@@ -217,5 +217,81 @@ TEST(VelocitySweep, GluedPiecesAcrossPathVertices) {
   EXPECT_NEAR(r.sweep->arrive, 100.0 + 2.5 * std::sqrt(2.0), 1e-6);
 }
 
+/// Degenerate scenes on an integer grid: worker paths with repeated and
+/// collinear points, axis-parallel motion (bodies driving along the path,
+/// parallel bands), bodies parked exactly on path vertices, zero-duration
+/// knots (jumps), dwells, and integer radii so that separations equal the
+/// threshold exactly.
+Instance degenerate_instance(std::mt19937& rng) {
+  std::uniform_int_distribution<int> grid(0, 12), nseg(1, 4), nbody(1, 4), coin(0, 3);
+  std::vector<Vec2> pts{Vec2(grid(rng), grid(rng))};
+  for (int k = nseg(rng); k > 0; --k) {
+    const Vec2& last = pts.back();
+    switch (coin(rng)) {
+      case 0: pts.push_back(last); break;                               // repeated point
+      case 1: pts.emplace_back(last.x() + grid(rng) % 4 + 1, last.y()); break;  // collinear runs
+      default: pts.emplace_back(grid(rng), grid(rng));
+    }
+  }
+  if ((pts.back() - pts.front()).norm() == 0.0) pts.emplace_back(pts.front().x() + 5.0, pts.front().y());
+  Instance in{WorkerPath(pts), {}, 0.5, 1.0, static_cast<double>(grid(rng) % 3), 0.0};
+  const int n = nbody(rng);
+  for (int b = 0; b < n; ++b) {
+    Trajectory tr;
+    double t = 0.0;
+    Vec2 at = coin(rng) == 0 ? pts[static_cast<std::size_t>(grid(rng)) % pts.size()] : Vec2(grid(rng), grid(rng));
+    for (int k = 0; k < 6; ++k) {
+      tr.knots.push_back({t, at});
+      switch (coin(rng)) {
+        case 0: t += 2.0; break;                                         // dwell
+        case 1: tr.knots.push_back({t, Vec2(grid(rng), grid(rng))}); at = tr.knots.back().p; t += 1.0; break;  // jump
+        case 2: at = Vec2(at.x() + grid(rng) % 5 - 2, at.y()); t += 1.0 + grid(rng) % 4; break;  // along x
+        default: at = Vec2(grid(rng), grid(rng)); t += 1.0 + grid(rng) % 6;
+      }
+    }
+    tr.knots.push_back({t, at});
+    in.bodies.push_back({"d" + std::to_string(b), static_cast<double>(1 + coin(rng) % 2) - 0.5, tr});
+  }
+  return in;
+}
+
+// The planner on degenerate scenes: never a plan that the independent
+// evaluator or dense sampling finds in conflict, never later than the
+// conservative grid, never earlier than the optimistic one.
+TEST(VelocitySweepOracle, DegenerateScenesAreHandled) {
+  std::mt19937 rng(7);
+  const double dt = 0.05;
+  int planned = 0, waited = 0, none = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Instance in = degenerate_instance(rng);
+    const VelocityPlan p = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const double until = in.depart + in.path.length() / in.v + 40.0;
+    const double vrel = in.v + max_body_speed(in.bodies);
+    const auto cons = grid_arrival(in, dt, vrel * dt / 2 + 1e-6, true, until);
+    const auto opt = grid_arrival(in, dt, -(in.v * dt + 1e-6), false, until + dt);
+    if (p.status == PlanStatus::safe) {
+      ++planned;
+      waited += p.wait > 0.0;
+      EXPECT_GE(sampled_clearance(in, p), -1e-6) << "instance " << i;
+      EXPECT_TRUE(evaluator_clean(in.path, p, in.rw, in.bodies, in.buffer)) << "instance " << i;
+      if (p.arrive <= until) {
+        ASSERT_TRUE(opt) << "instance " << i;
+        EXPECT_LE(*opt, p.arrive + dt + 1e-9) << "instance " << i;
+      }
+    } else {
+      ++none;
+      EXPECT_EQ(p.status, PlanStatus::unavoidable) << "instance " << i;
+    }
+    if (cons) {
+      ASSERT_EQ(p.status, PlanStatus::safe) << "instance " << i;
+      EXPECT_LE(p.arrive, *cons + 1e-6) << "instance " << i;
+    }
+  }
+  std::printf("degenerate: %d safe (%d wait), %d unavoidable\n", planned, waited, none);
+  EXPECT_GT(planned, 100);
+  EXPECT_GT(waited, 20);
+  EXPECT_GT(none, 10);
+}
+
 }  // namespace
 }  // namespace sitesim::planning
