@@ -10,4 +10,5 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp
+  src/velocity_fallback.cpp
   src/ranking.cpp)

@@ -28,6 +28,14 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
 LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, double v,
                        double depart);
 
+/// The least-exposure plan of an unavoidable trip: among the naive walk,
+/// "wait at the start until a candidate level, then walk" (at most ~200) and
+/// the paper plan, the one with the least time inside the pieces (ties: the
+/// earlier arrival); waiting candidates must arrive by `horizon`. Always
+/// finite (the naive walk is a candidate). Status left as plan_from_levels sets it.
+VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces, double v,
+                            double depart, double horizon);
+
 /// Candidate levels: tops (max of t - s/v) of the pieces above `depart`,
 /// nudged up by a rounding margin, sorted and unique.
 std::vector<double> candidate_levels(const std::vector<RegionPiece>& pieces, double v,

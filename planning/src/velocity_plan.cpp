@@ -6,9 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <tuple>
-#include <utility>
 
 namespace sitesim::planning {
 namespace {
@@ -26,180 +23,6 @@ void push_stop(VelocityPlan& plan, double s, double t0, double t1) {
     plan.segments.push_back({PlanAction::stop, t0, t1, s, s});
   }
   plan.wait += t1 - t0;
-}
-
-struct Scored {
-  VelocityPlan plan;
-  double exposure;
-};
-
-/// A fallback candidate must end: a region that never ends (a body parked on
-/// the path for good has top +inf) would give a plan that waits forever, whose
-/// trajectory ends at t = inf and so shows no conflict at all (exposure 0) —
-/// an infinite wait is never a plan. Candidates must also arrive by the horizon.
-bool usable(const VelocityPlan& c, double horizon) {
-  return std::isfinite(c.arrive) && (c.wait == 0.0 || c.arrive <= horizon);
-}
-
-/// The pieces a plan segment can meet, found without scanning them all: a
-/// segment spans levels tau = t - s/v in [t0 - s1/v, t1 - s0/v] (a single
-/// level for a MOVE line), and a piece spans [t_min - s_max/v, t_max - s_min/v]
-/// (its box), so pieces sorted by that lower bound are scanned only from the
-/// segment's lowest level minus the widest piece span; spans over an hour
-/// (bodies parked for good) are kept aside and always checked.
-class PieceIndex {
- public:
-  PieceIndex(const std::vector<RegionPiece>& pieces, double v) : pieces_(pieces), v_(v) {
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      const StBox& b = pieces[i].box;
-      const double lo = b.t_min - b.s_max / v, hi = b.t_max - b.s_min / v;
-      if (!(hi - lo <= 3600.0)) {
-        wide_.push_back(i);
-      } else {
-        by_lo_.push_back({lo, i});
-        span_ = std::max(span_, hi - lo);
-      }
-    }
-    std::sort(by_lo_.begin(), by_lo_.end());
-  }
-
-  /// Calls fn(piece) for every piece the segment can meet (a superset).
-  template <class Fn>
-  void for_each(const PlanSegment& seg, Fn&& fn) const {
-    const double lo = seg.t0 - std::max(seg.s0, seg.s1) / v_, hi = seg.t1 - std::min(seg.s0, seg.s1) / v_;
-    auto it = std::lower_bound(by_lo_.begin(), by_lo_.end(), std::make_pair(lo - span_, std::size_t{0}));
-    for (; it != by_lo_.end() && it->first <= hi; ++it) fn(pieces_[it->second]);
-    for (std::size_t i : wide_) fn(pieces_[i]);
-  }
-
- private:
-  const std::vector<RegionPiece>& pieces_;
-  double v_;
-  double span_ = 0.0;
-  std::vector<std::pair<double, std::size_t>> by_lo_;
-  std::vector<std::size_t> wide_;
-};
-
-/// Time inside one body's region along a plan segment.
-struct Hit {
-  std::size_t body;
-  double t0, t1;
-};
-
-/// The hits of a plan segment against the pieces it can meet.
-void segment_hits(const PieceIndex& index, const PlanSegment& seg, std::vector<Hit>& hits) {
-  const double s_lo = std::min(seg.s0, seg.s1), s_hi = std::max(seg.s0, seg.s1);
-  index.for_each(seg, [&](const RegionPiece& p) {
-    if (p.box.s_max < s_lo || p.box.s_min > s_hi || p.box.t_max < seg.t0 || p.box.t_min > seg.t1) return;
-    auto in = p.line_interval(seg.s0, seg.t0, seg.s1 - seg.s0, seg.t1 - seg.t0);
-    if (!in) return;
-    const double lo = std::max(0.0, in->lo), hi = std::min(1.0, in->hi);
-    if (hi > lo) hits.push_back({p.body, seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
-  });
-}
-
-/// Hits sorted by (body, t0) and merged per body (overlapping pieces of one
-/// body count once).
-std::vector<Hit> merged_hits(std::vector<Hit> hits) {
-  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return std::tie(a.body, a.t0) < std::tie(b.body, b.t0); });
-  std::vector<Hit> out;
-  for (const Hit& h : hits) {
-    if (!out.empty() && out.back().body == h.body && h.t0 <= out.back().t1) {
-      out.back().t1 = std::max(out.back().t1, h.t1);
-    } else {
-      out.push_back(h);
-    }
-  }
-  return out;
-}
-
-/// Time the plan spends inside the pieces, per body, summed: the exposure
-/// evaluate_safety reports, computed from the exact regions (closed-form line
-/// intervals) instead of the bodies' knots, which is much cheaper for scoring
-/// many candidate plans.
-double exposure_on_pieces(const PieceIndex& index, const VelocityPlan& plan) {
-  std::vector<Hit> hits;
-  for (const PlanSegment& seg : plan.segments) segment_hits(index, seg, hits);
-  double total = 0.0;
-  for (const Hit& h : merged_hits(std::move(hits))) total += h.t1 - h.t0;
-  return total;
-}
-
-/// Exposure of waiting at the start from `depart` until any c <= until: the
-/// merged hits of the whole wait, per body, with running sums, so that each
-/// "wait until c, then walk" candidate costs a binary search per body
-/// instead of re-scanning thousands of pieces a long wait passes.
-class StartWait {
- public:
-  StartWait(const PieceIndex& index, double depart, double until) {
-    std::vector<Hit> hits;
-    if (until > depart) segment_hits(index, {PlanAction::stop, depart, until, 0.0, 0.0}, hits);
-    const std::vector<Hit> merged = merged_hits(std::move(hits));
-    for (std::size_t i = 0; i < merged.size();) {
-      Body b;
-      for (; i < merged.size() && (b.hits.empty() || merged[i].body == b.hits.front().body); ++i) {
-        b.cum.push_back(b.cum.empty() ? 0.0 : b.cum.back() + (b.hits.back().t1 - b.hits.back().t0));
-        b.hits.push_back(merged[i]);
-      }
-      bodies_.push_back(std::move(b));
-    }
-  }
-
-  /// Time in conflict while waiting from depart to c.
-  double until(double c) const {
-    double total = 0.0;
-    for (const Body& b : bodies_) {
-      auto it = std::lower_bound(b.hits.begin(), b.hits.end(), c, [](const Hit& h, double x) { return h.t0 < x; });
-      if (it == b.hits.begin()) continue;
-      const std::size_t k = static_cast<std::size_t>(it - b.hits.begin()) - 1;  // last hit starting before c
-      total += b.cum[k] + std::min(b.hits[k].t1, c) - b.hits[k].t0;
-    }
-    return total;
-  }
-
- private:
-  struct Body {
-    std::vector<Hit> hits;  // disjoint, sorted
-    std::vector<double> cum;  // time in the hits before each
-  };
-  std::vector<Body> bodies_;
-};
-
-/// Least-exposure heuristic: the naive walk, "wait at the start until a
-/// candidate level, then walk" for every finite candidate level, and the paper
-/// plan when it is finite; the one with the least time in conflict (ties:
-/// earlier arrival) wins. The naive walk is always a candidate, so the result
-/// is finite and its residual conflicts are real (e.g. a body parked on the
-/// path for the whole run: the walk through it, exposure = time within R).
-Scored least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces, double v,
-                      double depart, double horizon) {
-  const PieceIndex index(pieces, v);
-  Scored best{naive_plan(path, v, depart), std::numeric_limits<double>::infinity()};
-  auto consider = [&](const VelocityPlan& c, double exposure) {
-    if (!usable(c, horizon)) return;
-    if (exposure < best.exposure - 1e-12 ||
-        (std::abs(exposure - best.exposure) <= 1e-12 && c.arrive < best.plan.arrive)) {
-      best = {c, exposure};
-    }
-  };
-  const VelocityPlan naive = naive_plan(path, v, depart);
-  consider(naive, exposure_on_pieces(index, naive));
-  // "Wait at the start until c, then walk": the wait's exposure from the
-  // running sums, the walk's from its MOVE line (they meet only at t = c).
-  const std::vector<double> levels = detail::candidate_levels(pieces, v, depart);
-  const std::size_t step = levels.size() / 200 + 1;  // bound the work: at most ~200 waits
-  const StartWait wait(index, depart, levels.empty() ? depart : levels.back());
-  for (std::size_t i = 0; i < levels.size(); i += step) {
-    const VelocityPlan c = plan_from_levels(path, v, {depart, levels[i]}, {0.0});
-    if (!usable(c, horizon)) continue;
-    VelocityPlan walk;  // the MOVE after the stop (none on a path of length 0)
-    if (c.segments.back().action == PlanAction::move) walk.segments.push_back(c.segments.back());
-    consider(c, wait.until(levels[i]) + exposure_on_pieces(index, walk));
-  }
-  const detail::LevelPlan paper = detail::paper_levels(pieces, path.length(), v, depart);
-  const VelocityPlan paper_plan = plan_from_levels(path, v, paper.levels, paper.stops);
-  if (usable(paper_plan, horizon)) consider(paper_plan, exposure_on_pieces(index, paper_plan));
-  return best;
 }
 
 }  // namespace
@@ -270,9 +93,9 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
     walk.status = PlanStatus::unavoidable;
     return walk;
   }
-  Scored best = least_exposure(path, pieces, v, depart, options.horizon);
-  best.plan.status = PlanStatus::unavoidable;
-  return best.plan;
+  VelocityPlan best = detail::least_exposure(path, pieces, v, depart, options.horizon);
+  best.status = PlanStatus::unavoidable;
+  return best;
 }
 
 }  // namespace sitesim::planning
