@@ -180,6 +180,25 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
     if (c.segments.back().action == PlanAction::move) walk.segments.push_back(c.segments.back());
     consider(c, wait.until(levels[i]) + exposure_on_pieces(index, walk));
   }
+  // One blocking body at a time allowed: the earliest plan that avoids every
+  // other body exactly (the sweep without that body). When a single body
+  // makes the trip unavoidable (parked on the path past the horizon, or the
+  // worker starts in its way) this keeps every other conflict out, stopping
+  // mid-path where needed, which no start wait can do. At most 8 such bodies;
+  // moving traffic is not relaxed (a sweep per truck would rarely pay off).
+  std::vector<std::size_t> blockers;
+  for (const RegionPiece& p : pieces) {
+    const bool blocks = (p.parked() && p.box.t_max >= horizon) || p.contains(0.0, depart);
+    if (blocks && std::find(blockers.begin(), blockers.end(), p.body) == blockers.end()) blockers.push_back(p.body);
+  }
+  std::sort(blockers.begin(), blockers.end());
+  if (blockers.size() > 8) blockers.resize(8);
+  for (std::size_t body : blockers) {
+    if (auto lv = sweep_levels(pieces, path.length(), v, depart, horizon, body)) {
+      const VelocityPlan c = plan_from_levels(path, v, lv->levels, lv->stops);
+      consider(c, exposure_on_pieces(index, c));
+    }
+  }
   const LevelPlan paper = paper_levels(pieces, path.length(), v, depart);
   const VelocityPlan paper_plan = plan_from_levels(path, v, paper.levels, paper.stops);
   if (usable(paper_plan, horizon)) consider(paper_plan, exposure_on_pieces(index, paper_plan));

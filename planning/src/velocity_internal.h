@@ -18,9 +18,11 @@ struct LevelPlan {
 /// The earliest-arrival STOP/MOVE plan outside every piece (open sets) by an
 /// exact sweep over arc length (docs/spacetime.md, "Exact plans"): optimal by
 /// construction up to a 1e-9 s tolerance for touching chords; nullopt when
-/// none arrives by `horizon` (or the worker starts inside a region).
+/// none arrives by `horizon` (or the worker starts inside a region). Pieces
+/// of body `ignore_body` are left out (the fallback's relaxed plans).
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
-                                      double v, double depart, double horizon);
+                                      double v, double depart, double horizon,
+                                      std::size_t ignore_body = static_cast<std::size_t>(-1));
 
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge
@@ -29,10 +31,12 @@ LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, do
                        double depart);
 
 /// The least-exposure plan of an unavoidable trip: among the naive walk,
-/// "wait at the start until a candidate level, then walk" (at most ~200) and
-/// the paper plan, the one with the least time inside the pieces (ties: the
-/// earlier arrival); waiting candidates must arrive by `horizon`. Always
-/// finite (the naive walk is a candidate). Status left as plan_from_levels sets it.
+/// "wait at the start until a candidate level, then walk" (at most ~200),
+/// the earliest plan avoiding every body but one that blocks past the horizon
+/// or at the start (at most 8), and the paper plan, the one with the least
+/// time inside the pieces (ties: the earlier arrival); waiting candidates must
+/// arrive by `horizon`. A heuristic, not the global minimum. Always finite
+/// (the naive walk is a candidate). Status left as plan_from_levels sets it.
 VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces, double v,
                             double depart, double horizon);
 

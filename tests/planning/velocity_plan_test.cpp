@@ -103,6 +103,30 @@ TEST(VelocityPlan, WithoutTheFallbackAnUnavoidableTripIsTheNaiveWalk) {
   EXPECT_GT(q.wait, 0.0);
 }
 
+// A truck parked on the path for good makes the trip unavoidable; two shuttles
+// crossing the path at s = 10 and s = 80, out of phase, leave no single start
+// wait that misses both. The least-exposure plan avoids both shuttles (it stops
+// before each) and only walks past the parked truck: exposure 2 sqrt(R^2 - 0.5^2).
+TEST(VelocityPlan, LeastExposurePlanStopsMidPathToAvoidAllButTheBlockingBody) {
+  auto shuttle = [](double x, double start, const char* id) {
+    RouteMotion m{{Vec2(x, -20), Vec2(x, 20)}, 10.0, MotionPattern::back_and_forth, start, std::nullopt, 0.0};
+    return MovingBody{id, 1.0, route_trajectory(m, 600.0)};
+  };
+  const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
+  const std::vector<MovingBody> bodies{
+      {"parked", 1.0, {{{0.0, Vec2(50, 0.5)}}}}, shuttle(10.0, 0.0, "a"), shuttle(80.0, 0.5, "b")};
+  const VelocityPlan p = plan_velocity(path, bodies, 0.5, 1.0, 0.0, {PlanMode::exact, 0.0, 200.0});
+  EXPECT_EQ(p.status, PlanStatus::unavoidable);
+  const SafetyReport r = evaluate_safety(plan_trajectory(path, p), 0.5, bodies, 0.0);
+  ASSERT_EQ(r.conflicts.size(), 1u);
+  EXPECT_EQ(r.conflicts[0].body, 0u);
+  EXPECT_NEAR(r.exposure, 2.0 * std::sqrt(1.5 * 1.5 - 0.25), 1e-6);
+  int mid_path_stops = 0;
+  for (const PlanSegment& seg : p.segments) mid_path_stops += seg.action == PlanAction::stop && seg.s0 > 20.0;
+  EXPECT_GE(mid_path_stops, 1);
+  EXPECT_LE(p.arrive, 200.0);
+}
+
 TEST(VelocityPlan, TruckThatDrivesOntoThePathAndParksGivesAFiniteLeastExposurePlan) {
   // scenarios/suites/regression/parked_truck_unavoidable.yaml: (50, 10) -> (50, 12)
   // in 1 s, then parked 2 m off the path y = 10; R = 0.5 + 2.5 + 1 = 4, so every
