@@ -105,4 +105,39 @@ inline double sampled_clearance(const Instance& in, const VelocityPlan& p) {
   return worst;
 }
 
+/// Least exposure on the same grid (MOVE or STOP per step of dt; a step costs
+/// dt per body within R of the worker at the step's end), reaching the end of
+/// the path by `until`: a near-optimum (to the grid's resolution) of the time
+/// in conflict over all STOP/MOVE plans, against which the fallback heuristic
+/// is measured.
+inline double grid_min_exposure(const Instance& in, double dt, double until) {
+  const double ds = in.v * dt, L = in.path.length();
+  const auto N = static_cast<std::size_t>(std::ceil(L / ds));
+  std::vector<Vec2> pos(N + 1);
+  for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
+  const auto K = static_cast<std::size_t>(std::ceil((until - in.depart) / dt));
+  constexpr double kNone = 1e300;
+  std::vector<double> cur(N + 1, kNone), nxt(N + 1);
+  auto inside = [&](std::size_t i, double t) {
+    int c = 0;
+    for (const auto& b : in.bodies) {
+      const double R = in.rw + b.radius + in.buffer;
+      c += (pos[i] - b.trajectory.position(t)).squaredNorm() < R * R;
+    }
+    return c;
+  };
+  cur[0] = 0.0;
+  double best = kNone;
+  for (std::size_t k = 1; k <= K; ++k) {
+    const double t = in.depart + double(k) * dt;
+    for (std::size_t i = 0; i <= N; ++i) {
+      const double from = std::min(cur[i], i > 0 ? cur[i - 1] : kNone);
+      nxt[i] = from >= kNone ? kNone : from + dt * inside(i, t);
+    }
+    best = std::min(best, nxt[N]);
+    std::swap(cur, nxt);
+  }
+  return best;
+}
+
 }  // namespace sitesim::planning::oracle

@@ -2,9 +2,13 @@
 
 #include "sitesim/planning/moving_body.h"
 
+#include "velocity_oracle.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -207,6 +211,44 @@ TEST(VelocityPlan, LeastExposurePlanIsNoWorseThanTheNaiveWalk) {
   }
   EXPECT_GT(unavoidable, 30);
   EXPECT_GT(improved, 5);
+}
+
+// How far the fallback heuristic is from the least exposure over all plans
+// (measured by the grid oracle, dt = 0.05 s) on the same kind of dense scenes:
+// a quality guard, not an optimality proof. Measured when written: 92
+// unavoidable trips, 49 within 0.1 s of the grid minimum, mean gap 0.38 s,
+// worst 2.34 s.
+TEST(VelocityPlan, LeastExposureHeuristicStaysNearTheGridMinimum) {
+  std::mt19937 rng(91);
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), u(0.0, 1.0);
+  int unavoidable = 0, close = 0;
+  double worst = 0.0, total = 0.0;
+  for (int i = 0; i < 150; ++i) {
+    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
+    std::vector<MovingBody> bodies;
+    for (int b = 0; b < 5; ++b) {
+      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
+                    2.0 * u(rng), std::nullopt, 0.0};
+      bodies.push_back({"b" + std::to_string(b), 1.0 + u(rng), route_trajectory(m, 300.0)});
+    }
+    const double v = 1.2, depart = 1.0;
+    const double horizon = depart + path.length() / v + 15.0;
+    const VelocityPlan p = plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
+    if (p.status != PlanStatus::unavoidable) continue;
+    ++unavoidable;
+    const double got = evaluate_safety(plan_trajectory(path, p), 0.5, bodies, 0.0).exposure;
+    const double grid = oracle::grid_min_exposure({path, bodies, 0.5, v, depart, 0.0}, 0.05, horizon);
+    const double gap = std::max(0.0, got - grid);
+    worst = std::max(worst, gap);
+    total += gap;
+    close += gap <= 0.1;
+  }
+  std::printf("least exposure vs grid minimum: %d trips, %d within 0.1 s, mean gap %.3f s, worst %.3f s\n",
+              unavoidable, close, total / unavoidable, worst);
+  ASSERT_GT(unavoidable, 50);
+  EXPECT_LE(worst, 3.0);
+  EXPECT_LE(total / unavoidable, 0.5);
+  EXPECT_GE(close, unavoidable * 45 / 100);
 }
 
 }  // namespace
