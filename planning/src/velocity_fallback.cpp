@@ -180,17 +180,20 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
     if (c.segments.back().action == PlanAction::move) walk.segments.push_back(c.segments.back());
     consider(c, wait.until(levels[i]) + exposure_on_pieces(index, walk));
   }
-  // One blocking body at a time allowed: the earliest plan that avoids every
-  // other body exactly (the sweep without that body). When a single body
-  // makes the trip unavoidable (parked on the path past the horizon, or the
-  // worker starts in its way) this keeps every other conflict out, stopping
-  // mid-path where needed, which no start wait can do. At most 8 such bodies;
-  // moving traffic is not relaxed (a sweep per truck would rarely pay off).
-  std::vector<std::size_t> blockers;
+  // One body at a time allowed: the earliest plan that avoids every other
+  // body exactly (the sweep without that body). When a single body makes the
+  // trip unavoidable (parked on the path past the horizon, or the worker
+  // starts in its way) this keeps every other conflict out, stopping mid-path
+  // where needed, which no start wait can do. Every body is tried when at
+  // most 8 have regions on the path; otherwise only such blockers (at most 8):
+  // relaxing each truck of a busy road would rarely pay off.
+  std::vector<std::size_t> bodies, blockers;
   for (const RegionPiece& p : pieces) {
+    if (std::find(bodies.begin(), bodies.end(), p.body) == bodies.end()) bodies.push_back(p.body);
     const bool blocks = (p.parked() && p.box.t_max >= horizon) || p.contains(0.0, depart);
     if (blocks && std::find(blockers.begin(), blockers.end(), p.body) == blockers.end()) blockers.push_back(p.body);
   }
+  if (bodies.size() <= 8) blockers = bodies;
   std::sort(blockers.begin(), blockers.end());
   if (blockers.size() > 8) blockers.resize(8);
   for (std::size_t body : blockers) {

@@ -32,8 +32,9 @@ LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, do
 
 /// The least-exposure plan of an unavoidable trip: among the naive walk,
 /// "wait at the start until a candidate level, then walk" (at most ~200),
-/// the earliest plan avoiding every body but one that blocks past the horizon
-/// or at the start (at most 8), and the paper plan, the one with the least
+/// the earliest plan avoiding every body but one (a body that blocks past the
+/// horizon or at the start; any body when at most 8 have pieces; at most 8),
+/// and the paper plan, the one with the least
 /// time inside the pieces (ties: the earlier arrival); waiting candidates must
 /// arrive by `horizon`. A heuristic, not the global minimum. Always finite
 /// (the naive walk is a candidate). Status left as plan_from_levels sets it.

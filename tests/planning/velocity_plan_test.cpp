@@ -216,7 +216,7 @@ TEST(VelocityPlan, LeastExposurePlanIsNoWorseThanTheNaiveWalk) {
 // How far the fallback heuristic is from the least exposure over all plans
 // (measured by the grid oracle, dt = 0.05 s) on the same kind of dense scenes:
 // a quality guard, not an optimality proof. Measured when written: 92
-// unavoidable trips, 49 within 0.1 s of the grid minimum, mean gap 0.38 s,
+// unavoidable trips, 51 within 0.1 s of the grid minimum, mean gap 0.32 s,
 // worst 2.34 s.
 TEST(VelocityPlan, LeastExposureHeuristicStaysNearTheGridMinimum) {
   std::mt19937 rng(91);
