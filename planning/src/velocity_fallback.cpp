@@ -196,12 +196,13 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
   if (bodies.size() <= 8) blockers = bodies;
   std::sort(blockers.begin(), blockers.end());
   if (blockers.size() > 8) blockers.resize(8);
-  for (std::size_t body : blockers) {
-    if (auto lv = sweep_levels(pieces, path.length(), v, depart, horizon, body)) {
+  auto relaxed = [&](const std::vector<std::size_t>& ignore) {
+    if (auto lv = sweep_levels(pieces, path.length(), v, depart, horizon, ignore)) {
       const VelocityPlan c = plan_from_levels(path, v, lv->levels, lv->stops);
       consider(c, exposure_on_pieces(index, c));
     }
-  }
+  };
+  for (std::size_t body : blockers) relaxed({body});
   const LevelPlan paper = paper_levels(pieces, path.length(), v, depart);
   const VelocityPlan paper_plan = plan_from_levels(path, v, paper.levels, paper.stops);
   if (usable(paper_plan, horizon)) consider(paper_plan, exposure_on_pieces(index, paper_plan));

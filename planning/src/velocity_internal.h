@@ -19,10 +19,10 @@ struct LevelPlan {
 /// exact sweep over arc length (docs/spacetime.md, "Exact plans"): optimal by
 /// construction up to a 1e-9 s tolerance for touching chords; nullopt when
 /// none arrives by `horizon` (or the worker starts inside a region). Pieces
-/// of body `ignore_body` are left out (the fallback's relaxed plans).
+/// of the bodies in `ignore` are left out (the fallback's relaxed plans).
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon,
-                                      std::size_t ignore_body = static_cast<std::size_t>(-1));
+                                      const std::vector<std::size_t>& ignore = {});
 
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge

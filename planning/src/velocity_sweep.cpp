@@ -254,7 +254,7 @@ struct Slab {
 namespace {
 
 std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, double length, double v,
-                                    double depart, double top_level, std::size_t ignore_body, bool& cut) {
+                                    double depart, double top_level, const std::vector<std::size_t>& ignore, bool& cut) {
   cut = false;
   Ctx cx;
   cx.v = v;
@@ -262,7 +262,7 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
   std::vector<double> bounds{0.0, length};
   bounds.reserve(2 * pieces.size() + 2);
   for (const RegionPiece& p : pieces) {
-    if (p.body == ignore_body) continue;
+    if (std::find(ignore.begin(), ignore.end(), p.body) != ignore.end()) continue;
     Piece P;
     P.rp = &p;
     P.a = std::max({p.box.s_min, p.s0, 0.0});
@@ -573,7 +573,8 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
 }  // namespace
 
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
-                                      double v, double depart, double horizon, std::size_t ignore_body) {
+                                      double v, double depart, double horizon,
+                                      const std::vector<std::size_t>& ignore) {
   // A worker that starts inside a region has no plan: at s = 0 only the gap
   // holding depart is reachable, and there is none when depart lies inside an
   // open chord (a chord that merely ends at depart, a body that jumps away at
@@ -592,7 +593,7 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
   for (double span = 30.0;; span *= 4.0) {
     const double cutoff = depart + span >= max_bottom ? top_level : depart + span;
     bool cut = false;
-    auto plan = sweep_core(pieces, length, v, depart, cutoff, ignore_body, cut);
+    auto plan = sweep_core(pieces, length, v, depart, cutoff, ignore, cut);
     if (plan || !cut || cutoff >= top_level) return plan;
   }
 }
