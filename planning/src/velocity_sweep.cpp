@@ -244,15 +244,11 @@ struct Slab {
   std::uint32_t b0, b1, c0, c1;  // ranges into the pools
 };
 
-}  // namespace
-
 /// The sweep with every level above `top_level` out of play: pieces entirely
 /// above it are ignored and intervals whose floor exceeds it are dropped
 /// (`cut` is set then). A plan found is optimal for the full problem too
 /// (ignored pieces lie above every level of it); nullopt without `cut` means
-/// no plan at all.
-namespace {
-
+/// no plan at all. Pieces of the bodies in `ignore` are left out.
 std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, double length, double v,
                                     double depart, double top_level, const std::vector<std::size_t>& ignore, bool& cut) {
   cut = false;
