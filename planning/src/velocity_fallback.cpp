@@ -159,10 +159,13 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
                             double depart, double horizon) {
   const PieceIndex index(pieces, v);
   Scored best{naive_plan(path, v, depart), std::numeric_limits<double>::infinity()};
+  // Exposures within 1e-9 s (relative) are ties, which the earlier arrival
+  // wins: the same conflict time summed over different segments differs in
+  // the last bits, and that must not buy a much longer wait.
   auto consider = [&](const VelocityPlan& c, double exposure) {
     if (!usable(c, horizon)) return;
-    if (exposure < best.exposure - 1e-12 ||
-        (std::abs(exposure - best.exposure) <= 1e-12 && c.arrive < best.plan.arrive)) {
+    const double tie = 1e-9 * (1.0 + std::min(exposure, best.exposure));
+    if (exposure < best.exposure - tie || (std::abs(exposure - best.exposure) <= tie && c.arrive < best.plan.arrive)) {
       best = {c, exposure};
     }
   };
