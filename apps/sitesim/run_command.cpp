@@ -15,8 +15,8 @@ namespace sitesim::cli {
 namespace {
 
 int run_run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"output", "seed", "replications", "jobs"}, {"trace", "quiet", "no-report"},
-                  {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
+  const Args args(argv, {"output", "seed", "replications", "jobs", "report-replication"},
+                  {"trace", "quiet", "no-report"}, {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
   if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
   const bool quiet = args.flag("quiet");
   const activities::Scenario sc = load_or_exit(args.positional()[0], quiet);
@@ -25,6 +25,15 @@ int run_run(const std::vector<std::string>& argv) {
   if (args.value("replications")) opts.replications = static_cast<int>(args.integer("replications", 1, 1));
   opts.jobs = static_cast<int>(args.integer("jobs", 1, 1));
   opts.trace = args.flag("trace");
+  // Which replication report.html shows (0 = the first); checked before the run.
+  ReportOptions report;
+  report.replication = static_cast<int>(args.integer("report-replication", 0, 0));
+  const int replications = opts.replications.value_or(sc.run.replications);
+  if (report.replication >= replications) {
+    throw UsageError("--report-replication " + std::to_string(report.replication) + ": the run has " +
+                     std::to_string(replications) + " replication" + (replications == 1 ? "" : "s") +
+                     " (0.." + std::to_string(replications - 1) + ")");
+  }
   const std::string dir =
       args.value("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
   Progress bar("planning trips", quiet);
@@ -32,7 +41,7 @@ int run_run(const std::vector<std::string>& argv) {
   const activities::RunResult result = activities::run_scenario(sc, opts);
   bar.finish();
   write_run_outputs(sc, result, dir, opts.trace);
-  if (!args.flag("no-report")) write_report(sc, result, dir);
+  if (!args.flag("no-report")) write_report(sc, result, dir, report);
   if (!quiet) {
     std::cout << sc.name << " (" << result.replications.size() << " replication"
               << (result.replications.size() == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
@@ -42,7 +51,9 @@ int run_run(const std::vector<std::string>& argv) {
 }
 
 const CommandRegistrar registrar{
-    {"run", "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--no-report] [--quiet]",
+    {"run",
+     "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--no-report] "
+     "[--report-replication K] [--quiet]",
      "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs", run_run}};
 
 }  // namespace

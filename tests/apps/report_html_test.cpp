@@ -156,5 +156,23 @@ TEST(ReportCli, RunWritesReportUnlessAskedNot) {
   EXPECT_FALSE(std::filesystem::exists(dir / "without" / "report.html"));
 }
 
+TEST(ReportCli, ReportShowsTheReplicationAskedFor) {
+  const auto dir = test::scratch_dir("report_replication");
+  const std::string scenario = test::source_path("scenarios/earthmoving.yaml");
+  auto r = test::run_sitesim("run " + scenario + " -o " + (dir / "r1").string() +
+                                 " -q --replications 2 --report-replication 1",
+                             dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string page = test::read_file(dir / "r1" / "report.html");
+  EXPECT_NE(page.find("replication 1 of 2"), std::string::npos);
+  EXPECT_EQ(page.find("replication 0 of 2"), std::string::npos);
+  // Out of range: a usage error before anything runs, naming the valid range.
+  r = test::run_sitesim("run " + scenario + " -o " + (dir / "bad").string() + " -q --replications 2 --report-replication 2",
+                        dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--report-replication 2: the run has 2 replications (0..1)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "summary.json"));
+}
+
 }  // namespace
 }  // namespace sitesim::cli
