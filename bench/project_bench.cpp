@@ -3,7 +3,6 @@
 // time per trip and peak memory (ru_maxrss).
 #include "project_generator.h"
 
-#include "sitesim/activities/allocator.h"
 #include "sitesim/activities/loader.h"
 #include "sitesim/activities/runner.h"
 
@@ -41,14 +40,3 @@ void BM_LargeProjectRun(benchmark::State& state) {
 BENCHMARK(BM_LargeProjectRun)->Args({1, 1})->Args({3, 2})->Args({30, 1})->Args({30, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
-
-// The CLI's allocator settings (activities/allocator.h), so that the figures
-// are those of `sitesim run`.
-int main(int argc, char** argv) {
-  sitesim::activities::keep_freed_memory();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

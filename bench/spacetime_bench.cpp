@@ -5,8 +5,6 @@
 #include "sitesim/planning/moving_body.h"
 #include "sitesim/planning/velocity_plan.h"
 
-#include "sitesim/activities/allocator.h"
-
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -115,14 +113,3 @@ void BM_PlanVelocityHaulRoad(benchmark::State& state) {
 BENCHMARK(BM_PlanVelocityHaulRoad)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-// The CLI's allocator settings (activities/allocator.h), so that the figures
-// are those of `sitesim run`.
-int main(int argc, char** argv) {
-  sitesim::activities::keep_freed_memory();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
