@@ -179,6 +179,27 @@ TEST(VelocityPlan, EmptyPathIsUnreachable) {
   EXPECT_EQ(plan_velocity(WorkerPath{}, {}, 0.5, 1.0, 0.0).status, PlanStatus::unreachable);
 }
 
+/// A dense random scene for the fallback tests: a 2-segment path among five
+/// back-and-forth bodies on a 20 x 20 site, with a horizon only 15 s past
+/// the naive arrival, so that most trips are unavoidable.
+struct DenseScene {
+  WorkerPath path;
+  std::vector<MovingBody> bodies;
+  double v = 1.2, depart = 1.0, horizon = 0.0;
+};
+
+DenseScene dense_scene(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), u(0.0, 1.0);
+  DenseScene sc{WorkerPath({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}), {}};
+  for (int b = 0; b < 5; ++b) {
+    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
+                  2.0 * u(rng), std::nullopt, 0.0};
+    sc.bodies.push_back({"b" + std::to_string(b), 1.0 + u(rng), route_trajectory(m, 300.0)});
+  }
+  sc.horizon = sc.depart + sc.path.length() / sc.v + 15.0;
+  return sc;
+}
+
 // Unavoidable trips: the least-exposure plan is scored on the exact regions;
 // its exposure as the independent evaluator measures it must not exceed the
 // naive walk's (always a candidate), and must often be lower (a scorer that
@@ -186,18 +207,12 @@ TEST(VelocityPlan, EmptyPathIsUnreachable) {
 // dense scenes with a horizon so short that most trips are unavoidable.
 TEST(VelocityPlan, LeastExposurePlanIsNoWorseThanTheNaiveWalk) {
   std::mt19937 rng(91);
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), u(0.0, 1.0);
   int unavoidable = 0, improved = 0;
   for (int i = 0; i < 150; ++i) {
-    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
-    std::vector<MovingBody> bodies;
-    for (int b = 0; b < 5; ++b) {
-      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
-                    2.0 * u(rng), std::nullopt, 0.0};
-      bodies.push_back({"b" + std::to_string(b), 1.0 + u(rng), route_trajectory(m, 300.0)});
-    }
-    const double v = 1.2, depart = 1.0;
-    const double horizon = depart + path.length() / v + 15.0;
+    const DenseScene sc = dense_scene(rng);
+    const WorkerPath& path = sc.path;
+    const std::vector<MovingBody>& bodies = sc.bodies;
+    const double v = sc.v, depart = sc.depart, horizon = sc.horizon;
     const VelocityPlan p = plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
     if (p.status != PlanStatus::unavoidable) continue;
     ++unavoidable;
@@ -220,19 +235,13 @@ TEST(VelocityPlan, LeastExposurePlanIsNoWorseThanTheNaiveWalk) {
 // worst 2.34 s.
 TEST(VelocityPlan, LeastExposureHeuristicStaysNearTheGridMinimum) {
   std::mt19937 rng(91);
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), u(0.0, 1.0);
   int unavoidable = 0, close = 0;
   double worst = 0.0, total = 0.0;
   for (int i = 0; i < 150; ++i) {
-    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
-    std::vector<MovingBody> bodies;
-    for (int b = 0; b < 5; ++b) {
-      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
-                    2.0 * u(rng), std::nullopt, 0.0};
-      bodies.push_back({"b" + std::to_string(b), 1.0 + u(rng), route_trajectory(m, 300.0)});
-    }
-    const double v = 1.2, depart = 1.0;
-    const double horizon = depart + path.length() / v + 15.0;
+    const DenseScene sc = dense_scene(rng);
+    const WorkerPath& path = sc.path;
+    const std::vector<MovingBody>& bodies = sc.bodies;
+    const double v = sc.v, depart = sc.depart, horizon = sc.horizon;
     const VelocityPlan p = plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
     if (p.status != PlanStatus::unavoidable) continue;
     ++unavoidable;
