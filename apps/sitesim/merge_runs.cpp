@@ -44,6 +44,34 @@ std::string missing_list(const std::vector<bool>& have) {
   return out;
 }
 
+// nlohmann's what() starts with "[json.exception.parse_error.101] "; the
+// user needs only the reason after it.
+std::string json_reason(const nlohmann::json::exception& e) {
+  const std::string what = e.what();
+  const auto close = what.find("] ");
+  return close == std::string::npos ? what : what.substr(close + 2);
+}
+
+// Every run of one sweep reports the same metrics (they are named after the
+// scenario's ids, which --set cannot change); a record with one missing or
+// added would shrink or skew that metric's replications silently.
+void check_same_metrics(const RunRecord& r, const std::string& origin, const RunRecord& first,
+                        const std::string& first_origin) {
+  if (r.metrics.size() == first.metrics.size() &&
+      std::equal(r.metrics.begin(), r.metrics.end(), first.metrics.begin(),
+                 [](const auto& a, const auto& b) { return a.first == b.first; }))
+    return;
+  std::string missing, extra;
+  for (const auto& [k, v] : first.metrics)
+    if (!r.metrics.count(k)) missing += (missing.empty() ? "'" : ", '") + k + "'";
+  for (const auto& [k, v] : r.metrics)
+    if (!first.metrics.count(k)) extra += (extra.empty() ? "'" : ", '") + k + "'";
+  throw std::runtime_error("cannot merge: " + origin + " does not report the metrics of " + first_origin + " (" +
+                           (missing.empty() ? "" : "missing " + missing) +
+                           (missing.empty() || extra.empty() ? "" : "; ") + (extra.empty() ? "" : "extra " + extra) +
+                           ")");
+}
+
 // The record must agree with its own index (a hand-edited or foreign file otherwise).
 void check_consistent(const RunRecord& r, const std::string& origin) {
   const auto reps = static_cast<std::size_t>(std::max(1, r.fingerprint.replications));
@@ -59,8 +87,9 @@ RunRecord parse_record(const std::string& text, const std::string& origin) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(origin + ": not valid JSON (" + e.what() + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // Also out_of_range (a number such as 1e400 that no double holds).
+    throw std::runtime_error(origin + ": not a valid run record (" + json_reason(e) + ")");
   }
   RunRecord r = record_from_json(j, origin);
   check_consistent(r, origin);
@@ -71,6 +100,7 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw std::runtime_error("no shard directory given");
   std::map<std::size_t, std::pair<RunRecord, std::string>> by_index;
   std::string first_origin;
+  RunRecord first_record;
   SweepFingerprint first;
   for (const auto& dir : dirs) {
     for (const fs::path& p : run_files(dir)) {
@@ -78,10 +108,12 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
       RunRecord r = parse_record(read_text(p), origin);
       if (first_origin.empty()) {
         first_origin = origin;
+        first_record = r;
         first = r.fingerprint;
       } else if (auto why = fingerprint_mismatch(first, first_origin, r.fingerprint, origin); !why.empty()) {
         throw std::runtime_error("cannot merge: " + why);
       }
+      check_same_metrics(r, origin, first_record, first_origin);
       auto [it, fresh] = by_index.try_emplace(r.index, r, origin);
       if (!fresh && to_json(it->second.first).dump() != to_json(r).dump())
         throw std::runtime_error("cannot merge: run " + std::to_string(r.index) + " has different results in " +

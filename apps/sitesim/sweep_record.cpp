@@ -1,5 +1,6 @@
 #include "sweep_record.h"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -13,6 +14,12 @@ std::string joined(const std::vector<std::string>& v) {
   std::string out;
   for (const auto& s : v) out += (out.empty() ? "--set " : " --set ") + s;
   return out.empty() ? "(none)" : out;
+}
+
+// "seed 42 (--seed)" or "seed 42 (run.seed)": two sweeps may share the number
+// and still differ in where it came from (a swept run.seed is ignored under --seed).
+std::string seed_origin(const SweepFingerprint& f) {
+  return "seed " + std::to_string(f.seed) + (f.seed_given ? " (--seed)" : " (run.seed of the scenario)");
 }
 
 template <class T>
@@ -45,6 +52,28 @@ SweepFingerprint fingerprint_from(const json& j, const std::string& origin) {
   return f;
 }
 
+// The figures a record's checksum covers: everything but the fingerprint
+// (whose fields are compared across records and checked against the run index).
+ordered_json figures_json(const RunRecord& r) {
+  ordered_json metrics = ordered_json::object();
+  for (const auto& [k, v] : r.metrics) metrics[k] = v;
+  return {{"run", r.index}, {"variant", r.variant}, {"replication", r.replication}, {"seed", r.seed},
+          {"values", r.values}, {"metrics", metrics}};
+}
+
+std::map<std::string, double> metrics_from(const json& j, const std::string& origin) {
+  if (!j.is_object()) throw std::runtime_error(origin + ": field 'metrics' has the wrong type");
+  std::map<std::string, double> out;
+  for (const auto& [name, value] : j.items()) {
+    if (!value.is_number())
+      throw std::runtime_error(origin + ": metric '" + name + "' is not a number (got " + value.dump() + ")");
+    const double v = value.get<double>();
+    if (!std::isfinite(v)) throw std::runtime_error(origin + ": metric '" + name + "' is not finite");
+    out[name] = v;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string content_hash(const std::string& bytes) {
@@ -58,17 +87,20 @@ std::string content_hash(const std::string& bytes) {
   return std::string("fnv1a64:") + buf;
 }
 
+std::string record_checksum(const RunRecord& r) { return content_hash(figures_json(r).dump()); }
+
 ordered_json to_json(const RunRecord& r) {
-  ordered_json metrics = ordered_json::object();
-  for (const auto& [k, v] : r.metrics) metrics[k] = v;
-  return {{"format", "sitesim-sweep-run/1"}, {"fingerprint", fingerprint_json(r.fingerprint)},
-          {"run", r.index}, {"variant", r.variant}, {"replication", r.replication}, {"seed", r.seed},
-          {"values", r.values}, {"metrics", metrics}};
+  ordered_json out{{"format", kRecordFormat}, {"fingerprint", fingerprint_json(r.fingerprint)}};
+  const ordered_json figures = figures_json(r);
+  for (const auto& [k, v] : figures.items()) out[k] = v;
+  out["checksum"] = record_checksum(r);
+  return out;
 }
 
 RunRecord record_from_json(const json& j, const std::string& origin) {
-  if (field<std::string>(j, "format", origin) != "sitesim-sweep-run/1")
-    throw std::runtime_error(origin + ": unknown record format '" + j.at("format").get<std::string>() + "'");
+  if (const auto format = field<std::string>(j, "format", origin); format != kRecordFormat)
+    throw std::runtime_error(origin + ": unknown record format '" + format + "' (this sitesim reads " + kRecordFormat +
+                             "; run the sweep again with this version)");
   RunRecord r;
   r.fingerprint = fingerprint_from(field<json>(j, "fingerprint", origin), origin);
   r.index = field<std::size_t>(j, "run", origin);
@@ -76,7 +108,10 @@ RunRecord record_from_json(const json& j, const std::string& origin) {
   r.replication = field<int>(j, "replication", origin);
   r.seed = field<std::uint64_t>(j, "seed", origin);
   r.values = field<std::vector<std::string>>(j, "values", origin);
-  r.metrics = field<std::map<std::string, double>>(j, "metrics", origin);
+  r.metrics = metrics_from(field<json>(j, "metrics", origin), origin);
+  if (field<std::string>(j, "checksum", origin) != record_checksum(r))
+    throw std::runtime_error(origin + ": the record's figures do not match its checksum (the file was edited or "
+                             "damaged; run this run again with --shard or a fresh sweep)");
   return r;
 }
 
@@ -105,7 +140,7 @@ std::string fingerprint_mismatch(const SweepFingerprint& a, const std::string& a
     return "the runs belong to different sweeps: --replications " + std::to_string(a.replications) + " vs " +
            std::to_string(b.replications) + where;
   if (a.seed != b.seed || a.seed_given != b.seed_given)
-    return "the runs belong to different sweeps: seed " + std::to_string(a.seed) + " vs " + std::to_string(b.seed) + where;
+    return "the runs belong to different sweeps: " + seed_origin(a) + " vs " + seed_origin(b) + where;
   if (a.runs != b.runs)
     return "the runs disagree on the sweep's size: " + std::to_string(a.runs) + " vs " + std::to_string(b.runs) + where;
   return "";

@@ -40,10 +40,21 @@ struct RunRecord {
   std::map<std::string, double> metrics;  ///< dotted name (as in summary.json) -> value of this replication
 };
 
+/// The record file format this sitesim writes and reads. Version 2 added the
+/// checksum of a record's figures.
+inline constexpr const char* kRecordFormat = "sitesim-sweep-run/2";
+
+/// The checksum of a record's figures (run, variant, replication, seed,
+/// values, metrics) as content_hash of their compact JSON: an edited or
+/// damaged number is detected. It guards against accidents, not forgery.
+std::string record_checksum(const RunRecord& record);
+
 /// The record as JSON; doubles are written in shortest round-trip form, so
 /// from_json(to_json(r)) == r exactly.
 nlohmann::ordered_json to_json(const RunRecord& record);
-/// Reads a record; throws std::runtime_error naming `origin` when a field is missing or mistyped.
+/// Reads a record; throws std::runtime_error naming `origin` when a field is
+/// missing or mistyped, a metric is not a finite number, or the checksum
+/// does not match the figures.
 RunRecord record_from_json(const nlohmann::json& j, const std::string& origin);
 
 /// The swept keys of a fingerprint (each --set spec up to its '=').

@@ -5,6 +5,8 @@
 #include "sitesim/engine/statistics.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -53,7 +55,14 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
     }
   }
   for (std::size_t v = 0; v < t.rows.size(); ++v)
-    for (const auto& [k, xs] : values[v]) t.rows[v].stats[k] = summarise(xs);
+    for (const auto& [k, xs] : values[v]) {
+      const activities::Stat s = summarise(xs);
+      // Finite figures can still overflow in a sum; no interval may read inf.
+      if (!std::isfinite(s.mean) || !std::isfinite(s.lo) || !std::isfinite(s.hi))
+        throw std::runtime_error("metric '" + k + "' of variant " + std::to_string(v) +
+                                 " overflows: its mean or 95% interval is not a finite number");
+      t.rows[v].stats[k] = s;
+    }
   t.metrics.assign(names.begin(), names.end());
   std::stable_sort(t.metrics.begin(), t.metrics.end(),
                    [](const std::string& a, const std::string& b) { return group_rank(a) < group_rank(b); });

@@ -1,6 +1,9 @@
 // `sitesim merge`: shards run in separate processes combine into the very
 // bytes of the single-machine sweep; shards that do not belong together are refused.
 #include "cli_helpers.h"
+#include "sweep_record.h"
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -96,6 +99,80 @@ TEST(Merge, RunsOfAnotherSitesimVersionAreRefused) {
                              dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("different sitesim versions"), std::string::npos) << r.err;
+}
+
+// Rewrites the first record of shard 2 through `edit`: an edit of the parsed
+// record keeps its checksum valid (a record written so by a tool, not a typo
+// in an editor); an edit of the JSON does not.
+template <class Edit>
+std::filesystem::path edit_first_record(const std::filesystem::path& dir, Edit edit) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "shard2/runs")) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  const auto file = files.front();
+  nlohmann::json j = nlohmann::json::parse(read_file(file));
+  if constexpr (std::is_invocable_v<Edit, cli::RunRecord&>) {
+    cli::RunRecord r = cli::record_from_json(j, file.string());
+    edit(r);
+    j = nlohmann::json::parse(cli::to_json(r).dump());
+  } else {
+    edit(j);
+  }
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << j.dump(1);
+  return file;
+}
+
+CommandResult merge_two(const std::filesystem::path& dir) {
+  return run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " -o " +
+                         (dir / "merged").string(),
+                     dir.string());
+}
+
+TEST(Merge, RecordWithAMetricMissingIsRefused) {
+  const auto dir = scratch_dir("merge_metric_missing");
+  run_shards(dir, kScenario, kSweep, 2);
+  const auto file = edit_first_record(dir, [](cli::RunRecord& r) { r.metrics.erase("makespan"); });
+  const auto r = merge_two(dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(file.string() + " does not report the metrics of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(missing 'makespan')"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "merged/sweep.csv"));
+}
+
+TEST(Merge, RecordWithAMetricAddedIsRefused) {
+  const auto dir = scratch_dir("merge_metric_added");
+  run_shards(dir, kScenario, kSweep, 2);
+  edit_first_record(dir, [](cli::RunRecord& r) { r.metrics["conflicts.invented"] = 3; });
+  const auto r = merge_two(dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("(extra 'conflicts.invented')"), std::string::npos) << r.err;
+}
+
+TEST(Merge, HandEditedNumberIsCaughtByTheChecksum) {
+  const auto dir = scratch_dir("merge_edited_number");
+  run_shards(dir, kScenario, kSweep, 2);
+  const auto file = edit_first_record(dir, [](nlohmann::json& j) {
+    j["metrics"]["makespan"] = j["metrics"]["makespan"].get<double>() * 0.5;
+  });
+  const auto r = merge_two(dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(file.string() + ": the record's figures do not match its checksum"), std::string::npos) << r.err;
+}
+
+TEST(Merge, NumberNoDoubleHoldsNamesTheFileNotTheJsonLibrary) {
+  const auto dir = scratch_dir("merge_1e400");
+  run_shards(dir, kScenario, kSweep, 2);
+  const auto file = edit_first_record(dir, [](nlohmann::json&) {});
+  std::string text = read_file(file);
+  const auto at = text.find("\"makespan\": ");
+  ASSERT_NE(at, std::string::npos);
+  const auto end = text.find_first_of(",\n}", at + 12);
+  text.replace(at, end - at, "\"makespan\": 1e400");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+  const auto r = merge_two(dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(file.string() + ": not a valid run record (number overflow"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
 }
 
 TEST(Merge, DirectoryWithoutRunsIsAnError) {

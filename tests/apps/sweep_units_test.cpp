@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -122,6 +123,63 @@ TEST(RunRecord, MissingFieldIsAnErrorNamingTheFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "runs/run-000003.json: not a sweep run record (no 'metrics')");
   }
+}
+
+std::string error_of(const nlohmann::json& j) {
+  try {
+    record_from_json(j, "runs/run-000003.json");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Any one figure changed by hand — a metric nudged in its last digit, a
+// replication index, a swept value — is caught; the unedited record passes.
+TEST(RunRecord, ChecksumDetectsEveryEditedFigureOnRandomEdits) {
+  std::mt19937_64 rng(12);
+  for (int trial = 0; trial < 300; ++trial) {
+    RunRecord r = sample_record();
+    std::uniform_real_distribution<double> value(-1e6, 1e6);
+    for (int m = 0; m < 8; ++m) r.metrics["m" + std::to_string(m)] = value(rng);
+    nlohmann::json j = nlohmann::json::parse(to_json(r).dump());
+    ASSERT_EQ(error_of(j), "");
+    switch (trial % 4) {
+      case 0: {  // a metric's value, by one ulp
+        auto it = std::next(r.metrics.begin(), static_cast<long>(rng() % r.metrics.size()));
+        j["metrics"][it->first] = std::nextafter(it->second, 1e300);
+        break;
+      }
+      case 1: j["metrics"].erase(std::next(r.metrics.begin(), static_cast<long>(rng() % r.metrics.size()))->first); break;
+      case 2: j["metrics"]["added"] = 0.0; break;
+      default: j["seed"] = r.seed + 1 + rng() % 1000; break;
+    }
+    EXPECT_NE(error_of(j).find("do not match its checksum"), std::string::npos) << "trial " << trial << ": " << error_of(j);
+  }
+}
+
+TEST(RunRecord, MetricThatIsNotAFiniteNumberIsNamed) {
+  nlohmann::json j = nlohmann::json::parse(to_json(sample_record()).dump());
+  j["metrics"]["makespan"] = nullptr;  // what a non-finite double becomes in JSON
+  EXPECT_EQ(error_of(j), "runs/run-000003.json: metric 'makespan' is not a number (got null)");
+  j["metrics"]["makespan"] = "12";
+  EXPECT_EQ(error_of(j), "runs/run-000003.json: metric 'makespan' is not a number (got \"12\")");
+}
+
+TEST(RunRecord, RecordOfAnOlderFormatSaysToRunAgain) {
+  nlohmann::json j = nlohmann::json::parse(to_json(sample_record()).dump());
+  j["format"] = "sitesim-sweep-run/1";
+  EXPECT_NE(error_of(j).find("unknown record format 'sitesim-sweep-run/1' (this sitesim reads sitesim-sweep-run/2"),
+            std::string::npos)
+      << error_of(j);
+}
+
+TEST(Fingerprint, SeedsThatDifferOnlyInWhereTheyCameFromSaySo) {
+  const SweepFingerprint a = sample_record().fingerprint;
+  SweepFingerprint b = a;
+  b.seed_given = !a.seed_given;
+  const std::string why = fingerprint_mismatch(a, "x", b, "y");
+  EXPECT_NE(why.find("seed 42 (run.seed of the scenario) vs seed 42 (--seed)"), std::string::npos) << why;
 }
 
 TEST(Fingerprint, TellsScenarioVersionsSweepsAndSitesimVersionsApart) {
