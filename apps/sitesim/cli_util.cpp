@@ -1,3 +1,4 @@
+#include "console_text.h"
 #include "cli_util.h"
 
 #include "command.h"
@@ -6,13 +7,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 namespace sitesim::cli {
-namespace fs = std::filesystem;
 
 Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
            const std::vector<std::string>& flags, const std::map<std::string, std::string>& aliases) {
@@ -69,6 +66,18 @@ std::string Args::required(const std::string& name) const {
   return *v;
 }
 
+std::optional<std::string> Args::output(const std::string& name) const {
+  auto v = value(name);
+  // An empty path would resolve against the current directory (or "/" for "DIR/file" forms).
+  if (v && v->empty()) throw UsageError("--" + name + " expects a path (got an empty one)");
+  return v;
+}
+
+std::string Args::required_output(const std::string& name) const {
+  if (!value(name)) throw UsageError("missing required option --" + name);
+  return *output(name);
+}
+
 long long Args::integer(const std::string& name, long long fallback, long long min_value) const {
   auto v = value(name);
   if (!v) return fallback;
@@ -97,33 +106,10 @@ double Args::number(const std::string& name, double fallback) const {
 activities::Scenario load_or_exit(const std::string& path, bool quiet) {
   activities::LoadResult result = activities::load_scenario_file(path);
   for (const auto& d : result.diagnostics) {
-    if (d.severity == activities::Diagnostic::Severity::error || !quiet) std::cerr << d.to_string() << "\n";
+    if (d.severity == activities::Diagnostic::Severity::error || !quiet) std::cerr << console_text(d.to_string()) << "\n";
   }
   if (!result.scenario) throw ExitWith{kExitBadInput};
   return std::move(*result.scenario);
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot rename onto " + path + ": " + ec.message());
-  }
 }
 
 planning::Vec2 parse_point(const activities::Scenario& scenario, const std::string& text,

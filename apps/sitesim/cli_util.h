@@ -32,6 +32,10 @@ class Args {
   std::optional<std::string> value(const std::string& name) const;  ///< last occurrence
   std::vector<std::string> values(const std::string& name) const;   ///< all occurrences
   std::string required(const std::string& name) const;              ///< UsageError if absent
+  /// An output path option: like value(), but an empty path is a UsageError.
+  std::optional<std::string> output(const std::string& name) const;
+  /// An output path option that must be given (UsageError if absent or empty).
+  std::string required_output(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
 
   /// Parse helpers that throw UsageError naming the option on bad values.
@@ -53,9 +57,13 @@ struct ExitWith {
   int code;
 };
 
-/// Writes `content` to a temporary file beside `path`, then renames it over
-/// `path`, so that an interrupted run never leaves a half-written file.
-/// Creates missing parent directories. Throws std::runtime_error on failure.
+/// Writes `content` to a fresh temporary file beside `path` (mkstemp, so never
+/// through a planted name), fsyncs it and renames it over `path`, so that an
+/// interrupted run never leaves a half-written file; a replaced file keeps its
+/// permissions. A character device (/dev/null) is written into, never
+/// replaced; a directory, FIFO, socket or block device at `path` is refused.
+/// Creates missing parent directories. Throws std::runtime_error "cannot write
+/// PATH: <OS reason>" on failure (atomic_file.cpp), UsageError for an empty path.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 /// Resolves a point given as a name from site.points or as `x,y`.

@@ -4,3 +4,11 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_outputs.cpp
 )
+# Output files: one atomic file (atomic_file.cpp), an atomic set of files in a
+# directory (output_set.cpp), text for the console (console_text.cpp).
+list(APPEND SITESIM_APP_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/output_set.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/staging_cleanup.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/console_text.cpp
+)

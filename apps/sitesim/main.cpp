@@ -1,4 +1,5 @@
 // sitesim: struck-by hazard simulation for construction sites.
+#include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
 
@@ -43,14 +44,14 @@ int main(int argc, char** argv) {
     } catch (const ExitWith& e) {
       return e.code;
     } catch (const UsageError& e) {
-      std::cerr << "sitesim " << name << ": " << e.what() << "\nusage: " << c.usage << "\n";
+      std::cerr << "sitesim " << name << ": " << console_text(e.what(), true) << "\nusage: " << c.usage << "\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "sitesim " << name << ": error: " << e.what() << "\n";
+      std::cerr << "sitesim " << name << ": error: " << console_text(e.what(), true) << "\n";
       return kExitBadInput;
     }
   }
-  std::cerr << "sitesim: unknown command '" << name << "'\n\n";
+  std::cerr << "sitesim: unknown command '" << console_text(name) << "'\n\n";
   print_help(std::cerr);
   return kExitBadInput;
 }

@@ -1,8 +1,10 @@
 // sitesim merge DIR... -o OUT: combines the shards of one sweep into the
 // sweep.csv and sweep.svg that the single-machine sweep writes.
+#include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
 #include "merge_runs.h"
+#include "output_set.h"
 #include "sweep_runner.h"
 
 #include <iostream>
@@ -13,13 +15,16 @@ namespace {
 int run_merge(const std::vector<std::string>& argv) {
   const Args args(argv, {"output"}, {"quiet"}, {{"-o", "--output"}, {"-q", "--quiet"}});
   if (args.positional().empty()) throw UsageError("expected at least one shard directory");
-  const std::string out = args.required("output");
+  const std::string out = args.required_output("output");
+  // OUT may be a shard directory itself: its runs/ is kept across the swap.
+  OutputSet outputs(out, kSweepSummaryFiles, {"runs"});
   const std::vector<RunRecord> records = collect_runs(args.positional());
-  const std::string table = write_sweep_outputs(records, out);
+  const std::string table = write_sweep_outputs(records, outputs.staging());
+  outputs.commit();
   if (!args.flag("quiet"))
-    std::cout << records.front().fingerprint.name << ": " << records.size() << " runs merged from "
+    std::cout << console_text(records.front().fingerprint.name) << ": " << records.size() << " runs merged from "
               << args.positional().size() << " director" << (args.positional().size() == 1 ? "y" : "ies") << "\n"
-              << table << "outputs in " << out << "/ (sweep.csv, sweep.svg)\n";
+              << console_text(table, true) << "outputs in " << console_text(out) << "/ (sweep.csv, sweep.svg)\n";
   return kExitOk;
 }
 

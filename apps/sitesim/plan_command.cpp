@@ -2,6 +2,7 @@
 // One worker trip against the scenario's scripted equipment: path, forbidden
 // regions, STOP/MOVE plan, conflicts, naive walk and ranked alternatives
 // (CLI_AND_OUTPUTS.md "plan --json"); the SVG is the paper's Figure 3 diagram.
+#include "console_text.h"
 #include "cli_util.h"
 #include "sitesim/activities/bodies.h"
 #include "command.h"
@@ -93,7 +94,8 @@ json points_json(const std::vector<Vec2>& pts) {
 int run(const std::vector<std::string>& argv) {
   const Args args(argv, {"worker", "trip", "mode", "json", "svg"}, {"quiet"});
   if (args.positional().size() != 1) throw UsageError("expected one scenario FILE");
-  const std::string out_json = args.required("json");
+  const std::string out_json = args.required_output("json");
+  const std::optional<std::string> svg_path = args.output("svg");
   const activities::Scenario sc = load_or_exit(args.positional()[0], args.flag("quiet"));
   if (sc.workers.empty()) throw UsageError("the scenario has no workers");
   const activities::Worker* w = args.value("worker") ? sc.worker(*args.value("worker")) : &sc.workers.front();
@@ -117,7 +119,7 @@ int run(const std::vector<std::string>& argv) {
     doc["status"] = "unreachable";
     doc["plan"] = {{"status", "unreachable"}, {"arrive", nullptr}, {"wait", 0.0}, {"segments", json::array()}};
     write_file_atomic(out_json, doc.dump(2) + "\n");
-    std::cout << w->id << " trip " << ti << ": unreachable\n";
+    std::cout << console_text(w->id) << " trip " << ti << ": unreachable\n";
     return kExitOk;
   }
   // A one-off trip's horizon: 20 naive walks of the longest candidate, capped by run.horizon.
@@ -155,13 +157,13 @@ int run(const std::vector<std::string>& argv) {
   }
   doc["alternatives"] = alts;
   write_file_atomic(out_json, doc.dump(2) + "\n");
-  if (auto svg = args.value("svg")) {
+  if (const auto& svg = svg_path) {
     SpacetimeFigure fig{&path, &pieces, &comps, &best.plan, &naive, {}, depart,
                         std::max(best.plan.arrive, naive.arrive) * 1.15 + 1.0};
     for (const auto& b : bodies) fig.body_names.push_back(b.id);
     write_file_atomic(*svg, spacetime_svg(fig));
   }
-  std::cout << w->id << " trip " << ti << ": " << plan_json(best.plan)["status"].get<std::string>()
+  std::cout << console_text(w->id) << " trip " << ti << ": " << plan_json(best.plan)["status"].get<std::string>()
             << ", length " << path.length() << ", arrive " << best.plan.arrive << " (naive " << naive.arrive
             << ", " << best.naive_conflicts << " naive conflicts), wait " << best.plan.wait << "\n";
   return kExitOk;

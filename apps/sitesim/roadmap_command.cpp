@@ -218,7 +218,8 @@ int run_roadmap(const std::vector<std::string>& argv) {
   const Args args(argv, {"epoch", "from", "to", "json", "svg"}, {"quiet"}, {{"-q", "--quiet"}});
   if (args.positional().size() != 1) throw UsageError("expects exactly one scenario file");
   const long long epoch = args.integer("epoch", 0, 0);
-  const std::string json_path = args.required("json");
+  const std::string json_path = args.required_output("json");
+  const std::optional<std::string> svg_path = args.output("svg");
   if (args.value("from").has_value() != args.value("to").has_value())
     throw UsageError("--from and --to go together");
   const activities::Scenario sc = load_or_exit(args.positional()[0], args.flag("quiet"));
@@ -258,7 +259,7 @@ int run_roadmap(const std::vector<std::string>& argv) {
     }
   }
   write_file_atomic(json_path, out.dump(1) + "\n");
-  if (auto svg = args.value("svg")) {
+  if (const auto& svg = svg_path) {
     std::string title = sc.name.empty() ? "roadmap" : sc.name;
     if (args.value("from")) title += ": " + *args.value("from") + " → " + *args.value("to");
     write_file_atomic(*svg, svg_text(sc, r.obstacles(), names, r, paths, min_clearance, title));

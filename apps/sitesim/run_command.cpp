@@ -1,6 +1,8 @@
 // sitesim run FILE: the whole schedule end to end.
+#include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
+#include "output_set.h"
 #include "progress.h"
 #include "report_html.h"
 #include "run_outputs.h"
@@ -13,6 +15,10 @@
 
 namespace sitesim::cli {
 namespace {
+
+// Every file `run` may write: -o DIR is replaced as a whole, so it may hold only these.
+const std::vector<std::string> kRunFiles{"summary.json", "activities.csv", "trips.csv", "conflicts.csv",
+                                         "epochs.csv",   "events.csv",     "report.html"};
 
 int run_run(const std::vector<std::string>& argv) {
   const Args args(argv, {"output", "seed", "replications", "jobs", "report-replication"},
@@ -35,17 +41,19 @@ int run_run(const std::vector<std::string>& argv) {
                      " (0.." + std::to_string(replications - 1) + ")");
   }
   const std::string dir =
-      args.value("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
+      args.output("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
+  OutputSet outputs(dir, kRunFiles);  // before the run: a refused directory costs nothing
   Progress bar("planning trips", quiet);
   opts.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
   const activities::RunResult result = activities::run_scenario(sc, opts);
   bar.finish();
-  write_run_outputs(sc, result, dir, opts.trace);
-  if (!args.flag("no-report")) write_report(sc, result, dir, report);
+  write_run_outputs(sc, result, outputs.staging(), opts.trace);
+  if (!args.flag("no-report")) write_report(sc, result, outputs.staging(), report);
+  outputs.commit();
   if (!quiet) {
-    std::cout << sc.name << " (" << result.replications.size() << " replication"
+    std::cout << console_text(sc.name) << " (" << result.replications.size() << " replication"
               << (result.replications.size() == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
-              << summary_table(result) << "outputs in " << dir << "/\n";
+              << summary_table(result) << "outputs in " << console_text(dir) << "/\n";
   }
   return kExitOk;
 }

@@ -5,6 +5,7 @@
 
 #include "sitesim/planning/forbidden_region.h"
 #include "sitesim/planning/velocity_plan.h"
+#include "xml_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -120,7 +121,7 @@ inline std::string spacetime_svg(const SpacetimeFigure& fig) {
     o << "<rect class=\"box\" x=\"" << f.x(c.box.s_min) << "\" y=\"" << f.y(c.box.t_max) << "\" width=\""
       << f.x(c.box.s_max) - f.x(c.box.s_min) << "\" height=\"" << f.y(c.box.t_min) - f.y(c.box.t_max)
       << "\"/>\n<text x=\"" << f.x(c.box.s_max) + 3 << "\" y=\"" << f.y(c.box.t_max) + 10 << "\">"
-      << fig.body_names[c.body] << "</text>\n";
+      << xml_escape(fig.body_names[c.body]) << "</text>\n";
   }
   plan_line(o, f, *fig.naive, "naive");
   plan_line(o, f, *fig.plan, "plan");

@@ -1,8 +1,10 @@
 // sitesim sweep FILE --set KEY=VALUES...: every variant x replications, on
 // all cores or as one shard of a cluster job (docs/sweeps.md).
+#include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
 #include "merge_runs.h"
+#include "output_set.h"
 #include "progress.h"
 #include "sweep_runner.h"
 
@@ -21,26 +23,14 @@ std::vector<std::size_t> selected_runs(const SweepPlan& plan, const std::optiona
 
 void list_runs(const SweepSetup& s, const std::vector<std::size_t>& runs) {
   std::cout << "run,variant,replication,seed";
-  for (const auto& k : s.plan.keys()) std::cout << "," << k;
+  for (const auto& k : s.plan.keys()) std::cout << "," << console_text(k);
   std::cout << "\n";
   for (std::size_t i : runs) {
     const RunId id = run_id(s.plan, i);
     std::cout << i << "," << id.variant << "," << id.replication << ","
               << s.seed.value_or(s.variants[id.variant].run.seed);
-    for (const auto& v : s.plan.values_of(id.variant)) std::cout << "," << v;
+    for (const auto& v : s.plan.values_of(id.variant)) std::cout << "," << console_text(v);
     std::cout << "\n";
-  }
-}
-
-// A single-machine sweep owns its runs/ folder: stale run files of an earlier
-// sweep into the same directory would otherwise be merged with the new ones.
-// Shards never clear it, since several shards may write into one shared folder.
-void clear_runs(const std::string& dir) {
-  const std::filesystem::path runs = std::filesystem::path(dir) / "runs";
-  if (!std::filesystem::is_directory(runs)) return;
-  for (const auto& e : std::filesystem::directory_iterator(runs)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("run-", 0) == 0 && e.path().extension() == ".json") std::filesystem::remove(e.path());
   }
 }
 
@@ -75,22 +65,32 @@ int run_sweep(const std::vector<std::string>& argv) {
     list_runs(setup, runs);
     return kExitOk;
   }
-  const std::string dir = args.value("output").value_or("out/" + std::filesystem::path(file).stem().string() + "-sweep");
+  const std::string dir = args.output("output").value_or("out/" + std::filesystem::path(file).stem().string() + "-sweep");
+  // A single-machine sweep owns DIR: its runs/ and summary files are one set,
+  // replaced as a whole (so no stale run file of an earlier sweep survives).
+  // Shards write their run files straight into DIR/runs/, one atomic file
+  // each, since several shards may share one directory.
+  std::optional<OutputSet> outputs;
+  if (!shard) {
+    std::vector<std::string> owned = kSweepSummaryFiles;
+    owned.push_back("runs");
+    outputs.emplace(dir, owned);
+  }
   Progress bar("sweep runs", quiet);
   const auto records = run_records(setup, runs, jobs, [&](std::size_t d, std::size_t t) { bar.update(d, t); });
   bar.finish();
-  if (!shard) clear_runs(dir);
-  const auto stored = store(records, dir);
+  const auto stored = store(records, outputs ? outputs->staging() : dir);
   if (shard) {
     if (!quiet)
       std::cout << "shard " << shard->k << "/" << shard->n << ": " << stored.size() << " of " << setup.plan.runs()
-                << " runs written to " << dir << "/runs/ (combine with: sitesim merge DIR... -o OUT)\n";
+                << " runs written to " << console_text(dir) << "/runs/ (combine with: sitesim merge DIR... -o OUT)\n";
     return kExitOk;
   }
-  const std::string table = write_sweep_outputs(stored, dir);
+  const std::string table = write_sweep_outputs(stored, outputs->staging());
+  outputs->commit();
   if (!quiet)
-    std::cout << setup.title << ": " << setup.plan.variants() << " variants x " << setup.plan.replications
-              << " replications\n" << table << "outputs in " << dir << "/ (sweep.csv, sweep.svg, runs/)\n";
+    std::cout << console_text(setup.title) << ": " << setup.plan.variants() << " variants x " << setup.plan.replications
+              << " replications\n" << console_text(table, true) << "outputs in " << console_text(dir) << "/ (sweep.csv, sweep.svg, runs/)\n";
   return kExitOk;
 }
 

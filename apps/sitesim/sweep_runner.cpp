@@ -2,6 +2,7 @@
 
 #include "sitesim/activities/parallel.h"
 
+#include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
 #include "sweep_svg.h"
@@ -42,11 +43,11 @@ bool load_variants(SweepSetup& setup, bool quiet) {
     activities::LoadResult r = activities::load_scenario_file(setup.file, setup.plan.overrides_of(v));
     for (const auto& d : r.diagnostics) {
       const bool error = d.severity == activities::Diagnostic::Severity::error;
-      if ((error || !quiet) && printed.insert(d.to_string()).second) std::cerr << d.to_string() << "\n";
+      if ((error || !quiet) && printed.insert(d.to_string()).second) std::cerr << console_text(d.to_string()) << "\n";
     }
     if (!r.scenario) {
       // Name the variant: the loader's message may point into the file only.
-      if (failed++ < 5) std::cerr << "sitesim sweep: variant " << v << " (" << variant_text(setup.plan, v) << ") has errors\n";
+      if (failed++ < 5) std::cerr << "sitesim sweep: variant " << v << " (" << console_text(variant_text(setup.plan, v)) << ") has errors\n";
       ok = false;
       continue;
     }

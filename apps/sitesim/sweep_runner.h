@@ -38,6 +38,9 @@ SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>
 std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices, int jobs,
                                    const std::function<void(std::size_t, std::size_t)>& progress);
 
+/// The summary files write_sweep_outputs writes.
+inline const std::vector<std::string> kSweepSummaryFiles{"sweep.csv", "sweep.svg", "report.html"};
+
 /// Writes sweep.csv and sweep.svg into `dir` from complete records (sorted by
 /// run index, one fingerprint, non-empty) and returns the console table: the
 /// one code path shared by `sweep` and `merge`, so both write the same bytes.

@@ -1,4 +1,5 @@
 // sitesim validate FILE...: checks scenarios and prints every diagnostic.
+#include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
 
@@ -15,14 +16,14 @@ int run_validate(const std::vector<std::string>& argv) {
   int failed = 0;
   for (const std::string& path : args.positional()) {
     const activities::LoadResult r = activities::load_scenario_file(path);
-    for (const auto& d : r.diagnostics) std::cerr << d.to_string() << "\n";
+    for (const auto& d : r.diagnostics) std::cerr << console_text(d.to_string()) << "\n";
     if (!r.scenario) {
       ++failed;
       continue;
     }
     if (!args.flag("quiet")) {
       const auto& s = *r.scenario;
-      std::cout << path << ": ok (" << s.site.obstacles.size() << " obstacles, " << s.equipment.size()
+      std::cout << console_text(path) << ": ok (" << s.site.obstacles.size() << " obstacles, " << s.equipment.size()
                 << " equipment, " << s.fleets.size() << " fleets, " << s.workers.size() << " workers, "
                 << s.activities.size() << " activities)\n";
     }

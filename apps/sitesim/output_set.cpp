@@ -1,0 +1,234 @@
+#include "output_set.h"
+
+#include "atomic_file.h"
+#include "cli_util.h"
+#include "staging_cleanup.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <system_error>
+
+namespace sitesim::cli {
+namespace fs = std::filesystem;
+namespace {
+
+std::string os_reason(int error) { return std::generic_category().message(error); }
+
+// DIR absolute and without a trailing separator; a symbolic link naming the
+// directory is resolved, so the swap happens beside the real directory and
+// the link stays.
+std::string absolute_dir(const std::string& dir) {
+  fs::path p = fs::absolute(fs::path(dir)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  std::error_code ec;
+  if (fs::is_symlink(p, ec) && fs::is_directory(p, ec)) p = fs::canonical(p, ec);
+  if (p == p.root_path()) throw std::runtime_error("cannot write into " + dir + ": it is the root directory");
+  return p.string();
+}
+
+bool in(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Temporary files of write_file_atomic (".NAME.tmp-XXXXXX") or of older
+// versions ("NAME.tmp.PID") for an owned NAME are the set's own leftovers.
+bool own_leftover(const std::vector<std::string>& owned, const std::string& name) {
+  return std::any_of(owned.begin(), owned.end(), [&](const std::string& o) {
+    return name.rfind("." + o + ".tmp-", 0) == 0 || name.rfind(o + ".tmp.", 0) == 0;
+  });
+}
+
+// `DIR.tmp-XXXXXX` / `DIR.old-XXXXXX`: the names mkdtemp gives this class's directories.
+bool staging_name(const std::string& name, const std::string& base) {
+  if (name.size() != base.size() + 11 || name.rfind(base, 0) != 0) return false;
+  const std::string tag = name.substr(base.size(), 5);
+  return tag == ".tmp-" || tag == ".old-";
+}
+
+// Copies a tree by hard links (a plain copy where the file system has none).
+void link_tree(const fs::path& from, const fs::path& to) {
+  if (!fs::is_directory(fs::symlink_status(from))) {
+    std::error_code ec;
+    fs::create_hard_link(from, to, ec);
+    if (ec) fs::copy(from, to, fs::copy_options::copy_symlinks);
+    return;
+  }
+  fs::create_directory(to, from);
+  for (const auto& e : fs::directory_iterator(from)) link_tree(e.path(), to / e.path().filename());
+}
+
+std::string make_temp_dir(const std::string& pattern, const std::string& user_dir) {
+  std::string name = pattern;
+  if (::mkdtemp(name.data()) == nullptr)
+    throw std::runtime_error("cannot write " + user_dir + ": cannot create " + pattern + ": " + os_reason(errno));
+  return name;
+}
+
+}  // namespace
+
+OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std::vector<std::string> carried)
+    : user_dir_(dir), dir_(absolute_dir(dir)), lock_path_(dir_ + ".lock"), owned_(std::move(owned)),
+      carried_(std::move(carried)) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir_).parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot write " + user_dir_ + ": " + ec.message());
+  lock();
+  try {
+    cleanup::arm("", lock_fd_ >= 0 ? lock_path_ : "");
+    check_existing();
+    remove_leftovers();
+    staging_ = make_temp_dir(dir_ + ".tmp-XXXXXX", user_dir_);
+    cleanup::arm(staging_, lock_fd_ >= 0 ? lock_path_ : "");
+    // mkdtemp makes 0700: give the set the old DIR's permissions, or the usual ones.
+    struct stat st {};
+    const mode_t mode = ::stat(dir_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0777 & ~process_umask());
+    ::chmod(staging_.c_str(), mode);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+OutputSet::~OutputSet() {
+  std::error_code ignored;
+  if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ignored);
+  release();
+}
+
+void OutputSet::write(const std::string& name, const std::string& content) const {
+  write_file_atomic(staging_ + "/" + name, content);
+}
+
+// flock, not O_EXCL: the kernel drops it when the holder dies, so a stale
+// lock file never blocks. The lock file is removed on release; whoever
+// opened it just before must find that its inode is no longer the one at
+// the path, and tries again.
+void OutputSet::lock() {
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666 & ~process_umask());
+    if (fd < 0) throw std::runtime_error("cannot write " + user_dir_ + ": cannot open the lock " + lock_path_ + ": " +
+                                         os_reason(errno));
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      ::close(fd);
+      if (error == EWOULDBLOCK)
+        throw std::runtime_error(user_dir_ + " is being written by another sitesim process (it holds " +
+                                 lock_path_ + "); wait for it to finish or choose another output directory");
+      // A file system without flock: go on without the guard, but say so.
+      ::unlink(lock_path_.c_str());
+      std::cerr << "sitesim: warning: cannot lock " << lock_path_ << " (" << os_reason(error)
+                << "); a concurrent run into " << user_dir_ << " would not be detected\n";
+      return;
+    }
+    struct stat held {}, now {};
+    if (::fstat(fd, &held) == 0 && ::stat(lock_path_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
+        held.st_dev == now.st_dev) {
+      lock_fd_ = fd;
+      return;
+    }
+    ::close(fd);
+  }
+  throw std::runtime_error("cannot write " + user_dir_ + ": the lock " + lock_path_ + " keeps changing");
+}
+
+// Replacing DIR removes what it held: only what this command writes may be there.
+void OutputSet::check_existing() const {
+  std::error_code ec;
+  const auto st = fs::symlink_status(dir_, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st))
+    throw std::runtime_error("cannot write into " + user_dir_ + ": it exists and is not a directory");
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    const std::string name = e.path().filename().string();
+    if (in(carried_, name) || own_leftover(owned_, name)) continue;
+    const bool dir_entry = e.is_directory() && !e.is_symlink();
+    if (in(owned_, name) && (dir_entry || (e.is_regular_file() && !e.is_symlink()))) continue;
+    throw std::runtime_error("cannot write into " + user_dir_ + ": it holds '" + name +
+                             "', which this command does not write (outputs replace the whole directory); "
+                             "choose a new or empty directory");
+  }
+}
+
+// Under the lock, any staging or set-aside directory of DIR belongs to a dead process.
+void OutputSet::remove_leftovers() const {
+  if (lock_fd_ < 0) return;
+  const fs::path parent = fs::path(dir_).parent_path();
+  const std::string base = fs::path(dir_).filename().string();
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    std::error_code ignored;
+    if (staging_name(e.path().filename().string(), base) && e.is_directory() && !e.is_symlink())
+      fs::remove_all(e.path(), ignored);
+  }
+}
+
+void OutputSet::carry_over() const {
+  for (const auto& name : carried_) {
+    const fs::path from = fs::path(dir_) / name;
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(from, ec))) continue;
+    try {
+      link_tree(from, fs::path(staging_) / name);
+    } catch (const fs::filesystem_error& e) {
+      throw std::runtime_error("cannot write " + user_dir_ + ": cannot keep " + from.string() + ": " +
+                               e.code().message());
+    }
+  }
+}
+
+void OutputSet::commit() {
+  carry_over();
+  sync_directory(staging_);
+  cleanup::hold();
+  try {
+    swap_in();
+  } catch (...) {
+    cleanup::release_hold();
+    throw;
+  }
+  committed_ = true;
+  release();
+  cleanup::release_hold();
+}
+
+// With RENAME_EXCHANGE there is no instant without DIR. Otherwise DIR is
+// absent between the two renames; a crash there leaves the old set complete
+// in DIR.old-XXXXXX and the new one complete in DIR.tmp-XXXXXX.
+void OutputSet::swap_in() {
+  const std::string parent = fs::path(dir_).parent_path().string();
+  std::error_code ignored;
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(staging_, ignored);  // now the old set
+  } else if (errno == ENOENT && ::rename(staging_.c_str(), dir_.c_str()) == 0) {
+    // no old set
+  } else {
+    const std::string old = make_temp_dir(dir_ + ".old-XXXXXX", user_dir_);
+    if (::rename(dir_.c_str(), old.c_str()) != 0 && errno != ENOENT) throw_os_error(user_dir_, errno);
+    if (::rename(staging_.c_str(), dir_.c_str()) != 0) {
+      const int error = errno;
+      ::rename(old.c_str(), dir_.c_str());
+      throw_os_error(user_dir_, error);
+    }
+    fs::remove_all(old, ignored);
+  }
+  sync_directory(parent);
+}
+
+void OutputSet::release() {
+  cleanup::disarm();
+  if (lock_fd_ < 0) return;
+  ::unlink(lock_path_.c_str());  // before unlocking: see lock()
+  ::close(lock_fd_);
+  lock_fd_ = -1;
+}
+
+}  // namespace sitesim::cli

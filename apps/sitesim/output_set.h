@@ -1,0 +1,56 @@
+#pragma once
+// A directory of output files replaced as a whole (docs/cli.md "Output
+// files"): every file is written into a fresh staging directory beside DIR,
+// which is swapped in by commit(). A reader of DIR sees the complete old set
+// or the complete new set, never a mix; a second sitesim writing into the
+// same DIR at the same time is refused.
+
+#include <string>
+#include <vector>
+
+namespace sitesim::cli {
+
+class OutputSet {
+ public:
+  /// Prepares the set for `dir`: takes the lock `DIR.lock` beside it (flock:
+  /// the kernel releases it when the process dies, so a killed run never
+  /// blocks the next one), checks that an existing DIR holds only entries
+  /// named in `owned` (what this command writes; replaced) or `carried`
+  /// (kept: hard-linked into the new set), removes staging leftovers of a
+  /// killed earlier run, and creates the staging directory `DIR.tmp-XXXXXX`.
+  /// Until commit(), SIGTERM, SIGINT and SIGHUP remove the staging directory
+  /// and the lock file before the process ends. Throws std::runtime_error
+  /// naming `dir` (another process holds the lock, a foreign entry in DIR, an
+  /// OS error with its reason).
+  OutputSet(const std::string& dir, std::vector<std::string> owned, std::vector<std::string> carried = {});
+  ~OutputSet();  ///< removes the staging directory unless committed; releases the lock
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  /// The staging directory: write the set's files here (or with write()).
+  const std::string& staging() const { return staging_; }
+  /// Writes `name` (a path relative to the set, e.g. "summary.json") into the staging directory.
+  void write(const std::string& name, const std::string& content) const;
+  /// Swaps the staging directory in as DIR (atomically with
+  /// renameat2(RENAME_EXCHANGE) where the file system has it, else by two
+  /// renames) and removes the old set. Signals wait until it is done.
+  void commit();
+
+ private:
+  std::string user_dir_;  ///< DIR as the user gave it, for messages
+  std::string dir_;       ///< DIR made absolute (symbolic links of DIR itself resolved)
+  std::string staging_;
+  std::string lock_path_;
+  std::vector<std::string> owned_, carried_;
+  int lock_fd_ = -1;
+  bool committed_ = false;
+
+  void lock();
+  void check_existing() const;
+  void remove_leftovers() const;
+  void carry_over() const;
+  void swap_in();
+  void release();
+};
+
+}  // namespace sitesim::cli
