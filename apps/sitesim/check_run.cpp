@@ -3,6 +3,7 @@
 #include "sitesim/activities/parallel.h"
 
 #include "cli_util.h"
+#include "console_text.h"
 #include "run_outputs.h"
 
 #include "sitesim/activities/loader.h"
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 namespace sitesim::cli {
@@ -20,9 +22,28 @@ namespace {
 
 bool is_scenario(const fs::path& p) { return p.extension() == ".yaml" || p.extension() == ".yml"; }
 
+// What a path is when it is not a regular file ("" when it is one); opening a
+// FIFO would block the suite, so such entries are reported, never read.
+std::string special_kind(const fs::path& p) {
+  std::error_code ec;
+  const auto link = fs::symlink_status(p, ec);
+  const auto st = fs::status(p, ec);
+  if (fs::is_regular_file(st)) return "";
+  if (fs::is_symlink(link) && !fs::exists(st)) return "a dangling symbolic link";
+  if (fs::is_directory(st)) return fs::is_symlink(link) ? "a symbolic link to a directory (not followed)" : "a directory";
+  if (fs::is_fifo(st)) return "a FIFO (named pipe)";
+  if (fs::is_socket(st)) return "a socket";
+  if (fs::is_block_file(st) || fs::is_character_file(st)) return "a device";
+  return "not a regular file";
+}
+
 ScenarioCheck check_one(const std::string& file) {
   ScenarioCheck c;
   c.file = file;
+  if (const std::string kind = special_kind(file); !kind.empty()) {
+    c.diagnostics = file + ": error: not a scenario file: it is " + kind + "\n";
+    return c;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   activities::LoadResult r = activities::load_scenario_file(file);
   for (const auto& d : r.diagnostics)
@@ -53,14 +74,22 @@ bool ScenarioCheck::failed() const {
 std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths) {
   std::vector<std::string> out;
   for (const auto& p : paths) {
-    if (!fs::exists(p)) throw UsageError("no such file or directory: " + p);
+    std::error_code ec;
+    if (!fs::exists(p) && !fs::is_symlink(fs::symlink_status(p, ec))) throw UsageError("no such file or directory: " + p);
     if (!fs::is_directory(p)) {
       out.push_back(p);
       continue;
     }
     std::vector<std::string> found;
-    for (const auto& e : fs::recursive_directory_iterator(p))
-      if (e.is_regular_file() && is_scenario(e.path())) found.push_back(e.path().string());
+    for (const auto& e : fs::recursive_directory_iterator(p)) {
+      if (e.is_directory() && !e.is_symlink()) continue;
+      const std::string kind = special_kind(e.path());
+      // A *.yaml that is not a regular file is an error of the suite (check_one
+      // reports it); any other special entry gets a warning line.
+      if (is_scenario(e.path())) found.push_back(e.path().string());
+      else if (!kind.empty())
+        std::cerr << "sitesim check: warning: " << console_text(e.path().string()) << ": skipped: it is " << kind << "\n";
+    }
     if (found.empty()) throw UsageError("no scenario files (*.yaml, *.yml) under " + p);
     std::sort(found.begin(), found.end());
     out.insert(out.end(), found.begin(), found.end());

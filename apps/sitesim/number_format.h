@@ -11,7 +11,9 @@ namespace sitesim::cli {
 std::string format_number(double v);
 /// format_number, or "" for nullopt (an empty CSV cell).
 std::string format_optional(const std::optional<double>& v);
-/// A CSV cell: quoted when it contains a comma, quote or newline.
+/// A CSV cell of text (ids, names): quoted when it contains a comma, quote or
+/// newline; text starting with = + - @ tab or CR (a formula to a spreadsheet)
+/// gets a leading ' unless it is a number.
 std::string csv_cell(const std::string& text);
 
 }  // namespace sitesim::cli
