@@ -185,12 +185,12 @@ void OutputSet::carry_over() const {
   }
 }
 
-void OutputSet::commit() {
+void OutputSet::commit(Swap how) {
   carry_over();
   sync_directory(staging_);
   cleanup::hold();
   try {
-    swap_in();
+    swap_in(how);
   } catch (...) {
     cleanup::release_hold();
     throw;
@@ -203,16 +203,21 @@ void OutputSet::commit() {
 // With RENAME_EXCHANGE there is no instant without DIR. Otherwise DIR is
 // absent between the two renames; a crash there leaves the old set complete
 // in DIR.old-XXXXXX and the new one complete in DIR.tmp-XXXXXX.
-void OutputSet::swap_in() {
+void OutputSet::swap_in(Swap how) {
   const std::string parent = fs::path(dir_).parent_path().string();
   std::error_code ignored;
-  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
+  if (how == Swap::exchange &&
+      ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
     fs::remove_all(staging_, ignored);  // now the old set
-  } else if (errno == ENOENT && ::rename(staging_.c_str(), dir_.c_str()) == 0) {
+  } else if (!fs::exists(fs::symlink_status(dir_, ignored)) && ::rename(staging_.c_str(), dir_.c_str()) == 0) {
     // no old set
   } else {
     const std::string old = make_temp_dir(dir_ + ".old-XXXXXX", user_dir_);
-    if (::rename(dir_.c_str(), old.c_str()) != 0 && errno != ENOENT) throw_os_error(user_dir_, errno);
+    if (::rename(dir_.c_str(), old.c_str()) != 0 && errno != ENOENT) {
+      const int error = errno;
+      fs::remove(old, ignored);
+      throw_os_error(user_dir_, error);
+    }
     if (::rename(staging_.c_str(), dir_.c_str()) != 0) {
       const int error = errno;
       ::rename(old.c_str(), dir_.c_str());

@@ -21,7 +21,8 @@ class OutputSet {
   /// Until commit(), SIGTERM, SIGINT and SIGHUP remove the staging directory
   /// and the lock file before the process ends. Throws std::runtime_error
   /// naming `dir` (another process holds the lock, a foreign entry in DIR, an
-  /// OS error with its reason).
+  /// OS error with its reason). One set at a time per process: the signal
+  /// cleanup names one staging directory.
   OutputSet(const std::string& dir, std::vector<std::string> owned, std::vector<std::string> carried = {});
   ~OutputSet();  ///< removes the staging directory unless committed; releases the lock
   OutputSet(const OutputSet&) = delete;
@@ -31,10 +32,13 @@ class OutputSet {
   const std::string& staging() const { return staging_; }
   /// Writes `name` (a path relative to the set, e.g. "summary.json") into the staging directory.
   void write(const std::string& name, const std::string& content) const;
+  /// How commit() swaps: `exchange` tries renameat2(RENAME_EXCHANGE) first;
+  /// `renames` always uses the fallback (for tests of that path).
+  enum class Swap { exchange, renames };
   /// Swaps the staging directory in as DIR (atomically with
   /// renameat2(RENAME_EXCHANGE) where the file system has it, else by two
   /// renames) and removes the old set. Signals wait until it is done.
-  void commit();
+  void commit(Swap how = Swap::exchange);
 
  private:
   std::string user_dir_;  ///< DIR as the user gave it, for messages
@@ -49,7 +53,7 @@ class OutputSet {
   void check_existing() const;
   void remove_leftovers() const;
   void carry_over() const;
-  void swap_in();
+  void swap_in(Swap how);
   void release();
 };
 
