@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 #include <system_error>
 
@@ -52,7 +53,7 @@ Inspected inspect(const std::string& path) {
   }
   if (S_ISREG(st.st_mode)) return {Target::replace, static_cast<mode_t>(st.st_mode & 07777)};
   if (S_ISCHR(st.st_mode)) return {Target::write_through, 0};
-  throw std::runtime_error("cannot write " + path + ": it is " + special_kind(st.st_mode) +
+  throw std::runtime_error("cannot write " + shown_path(path) + ": it is " + special_kind(st.st_mode) +
                            "; sitesim writes regular files (and character devices such as /dev/null) only");
 }
 
@@ -100,8 +101,8 @@ void replace(const std::string& path, const std::string& content, mode_t mode) {
   const fs::path target(path), dir = parent_of(target);
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": cannot create directory " + dir.string() + ": " +
-                                   ec.message());
+  if (ec) throw std::runtime_error("cannot write " + shown_path(path) + ": cannot create directory " +
+                                   shown_path(dir.string()) + ": " + ec.message());
   TempFile tmp;
   std::string name = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   tmp.fd = ::mkostemp(name.data(), O_CLOEXEC);
@@ -119,7 +120,24 @@ void replace(const std::string& path, const std::string& content, mode_t mode) {
   sync_directory(dir.string());
 }
 
+std::mutex g_staging_mutex;
+std::string g_staging, g_user_dir;
+
 }  // namespace
+
+void name_staging(const std::string& staging, const std::string& user_dir) {
+  const std::lock_guard<std::mutex> lock(g_staging_mutex);
+  g_staging = staging;
+  g_user_dir = user_dir;
+}
+
+std::string shown_path(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(g_staging_mutex);
+  if (g_staging.empty() || path.rfind(g_staging, 0) != 0) return path;
+  const std::string rest = path.substr(g_staging.size());
+  if (!rest.empty() && rest.front() != '/') return path;
+  return g_user_dir + rest;
+}
 
 mode_t process_umask() {
   static const mode_t mask = [] {
@@ -138,7 +156,7 @@ mode_t process_umask() {
 }
 
 void throw_os_error(const std::string& path, int error) {
-  throw std::runtime_error("cannot write " + path + ": " + std::generic_category().message(error));
+  throw std::runtime_error("cannot write " + shown_path(path) + ": " + std::generic_category().message(error));
 }
 
 void sync_directory(const std::string& dir) {

@@ -13,7 +13,15 @@ namespace sitesim::cli {
 /// permissions an ordinary open() would have given them.
 mode_t process_umask();
 
-/// Throws std::runtime_error "cannot write PATH: <OS reason>" (strerror text of `error`).
+/// Messages name the user's path: while an output set stages `user_dir` in
+/// `staging`, a path under `staging` is shown under `user_dir` ("" ends it).
+void name_staging(const std::string& staging, const std::string& user_dir);
+
+/// `path` as the user knows it (see name_staging).
+std::string shown_path(const std::string& path);
+
+/// Throws std::runtime_error "cannot write PATH: <OS reason>" (strerror text
+/// of `error`), PATH as shown_path() gives it.
 [[noreturn]] void throw_os_error(const std::string& path, int error);
 
 /// fsync of a directory, so that renames in it survive a crash (best effort).

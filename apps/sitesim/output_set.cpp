@@ -88,6 +88,7 @@ OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std
     remove_leftovers();
     staging_ = make_temp_dir(dir_ + ".tmp-XXXXXX", user_dir_);
     cleanup::arm(staging_, lock_fd_ >= 0 ? lock_path_ : "");
+    name_staging(staging_, user_dir_);
     // mkdtemp makes 0700: give the set the old DIR's permissions, or the usual ones.
     struct stat st {};
     const mode_t mode = ::stat(dir_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0777 & ~process_umask());
@@ -230,6 +231,7 @@ void OutputSet::swap_in(Swap how) {
 
 void OutputSet::release() {
   cleanup::disarm();
+  if (!staging_.empty()) name_staging("", "");
   if (lock_fd_ < 0) return;
   ::unlink(lock_path_.c_str());  // before unlocking: see lock()
   ::close(lock_fd_);

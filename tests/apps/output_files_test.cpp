@@ -151,6 +151,15 @@ TEST(OutputFiles, UnwritableDirSaysPermissionDenied) {
   EXPECT_EQ(err.find(".tmp"), std::string::npos) << err;
 }
 
+TEST(OutputFiles, FullDeviceSaysNoSpaceLeft) {
+  const auto dir = scratch_dir("full");
+  if (!fs::is_character_file("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const auto r = run_sitesim("plan " + kCrossing + " --json /dev/full", dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot write /dev/full: No space left on device"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+}
+
 TEST(OutputFiles, PathUnderARegularFileSaysNotADirectory) {
   const auto dir = scratch_dir("under-file");
   std::ofstream(dir / "file.txt") << "x";

@@ -68,6 +68,21 @@ TEST(OutputSetUnit, AbandonedSetLeavesTheOldSetAndNoStaging) {
   EXPECT_EQ(names_in(root), std::vector<std::string>{"out"});
 }
 
+TEST(OutputSetUnit, WriteErrorsNameTheUsersPathNotTheStagingDir) {
+  const auto root = scratch_dir("errors");
+  OutputSet set((root / "out").string(), {"a.csv"});
+  fs::create_directories(fs::path(set.staging()) / "a.csv");  // a directory where the file goes
+  try {
+    set.write("a.csv", "x");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot write " + (root / "out" / "a.csv").string() + ": it is a directory", 0),
+              0u)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find(".tmp-"), std::string::npos) << e.what();
+  }
+}
+
 TEST(OutputSetUnit, CarriedEntriesSurviveTheSwap) {
   const auto root = scratch_dir("carried");
   fs::create_directories(root / "out" / "runs");
