@@ -69,7 +69,7 @@ void link_tree(const fs::path& from, const fs::path& to) {
 std::string make_temp_dir(const std::string& pattern, const std::string& user_dir) {
   std::string name = pattern;
   if (::mkdtemp(name.data()) == nullptr)
-    throw std::runtime_error("cannot write " + user_dir + ": cannot create " + pattern + ": " + os_reason(errno));
+    throw std::runtime_error("cannot write " + user_dir + ": cannot create a directory beside it: " + os_reason(errno));
   return name;
 }
 
@@ -116,8 +116,9 @@ void OutputSet::write(const std::string& name, const std::string& content) const
 void OutputSet::lock() {
   for (int attempt = 0; attempt < 20; ++attempt) {
     const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666 & ~process_umask());
-    if (fd < 0) throw std::runtime_error("cannot write " + user_dir_ + ": cannot open the lock " + lock_path_ + ": " +
-                                         os_reason(errno));
+    if (fd < 0)
+      throw std::runtime_error("cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(errno) +
+                               " (the lock and the staging directory live beside DIR: its parent must be writable)");
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       ::close(fd);

@@ -82,6 +82,26 @@ TEST(OutputSet, StaleLockAndStagingLeftoversOfAKilledRunDoNotBlock) {
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"out", "stderr.txt", "stdout.txt"}));
 }
 
+TEST(OutputSet, UnwritableParentOfDirSaysPermissionDeniedAndWhy) {
+  const auto dir = scratch_dir("ro-parent");
+  fs::create_directories(dir / "ro" / "out");
+  fs::permissions(dir / "ro", fs::perms(0555));
+  fs::permissions(dir / "ro" / "out", fs::perms(0777));
+  fs::permissions(dir, fs::perms(0777));
+  // As root permissions do not bind: run as nobody (setpriv).
+  const std::string as = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  if (!as.empty() && std::system((as + "true").c_str()) != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
+  const std::string out = (dir / "ro" / "out").string(), err = (dir / "err.txt").string();
+  const int status = std::system((as + sitesim_binary() + " run " + kScenario + " -o " + out + " --quiet 2>" + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string text = read_file(err);
+  EXPECT_NE(text.find("cannot write " + out + ": cannot create " + out + ".lock: Permission denied (the lock and the "
+                      "staging directory live beside DIR: its parent must be writable)"),
+            std::string::npos)
+      << text;
+  fs::permissions(dir / "ro", fs::perms(0755));  // so that the next run's scratch_dir can remove it
+}
+
 TEST(OutputSet, SymlinkedOutputDirStaysALink) {
   const auto dir = scratch_dir("linked");
   fs::create_directories(dir / "real");
