@@ -169,6 +169,7 @@ void sync_directory(const std::string& dir) {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   if (path.empty()) throw UsageError("an output path is empty");
+  if (path.back() == '/') throw std::runtime_error("cannot write " + path + ": expected a file name, not a directory");
   const Inspected what = inspect(path);
   if (what.how == Target::write_through) write_through(path, content);
   else replace(path, content, what.mode);

@@ -74,6 +74,15 @@ TEST(OutputFiles, DirectoryTargetRefused) {
       << r.err;
 }
 
+TEST(OutputFiles, PathEndingInSlashIsRefusedWithoutCreatingIt) {
+  const auto dir = scratch_dir("slash");
+  const std::string target = (dir / "new").string() + "/";
+  const auto r = run_sitesim("plan " + kCrossing + " --json " + target, dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot write " + target + ": expected a file name, not a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "new"));
+}
+
 TEST(OutputFiles, EmptyOutputDirRejected) {
   const auto dir = scratch_dir("empty-path");
   const std::string sweep = " --set run.seed=1,2 --replications 1";
