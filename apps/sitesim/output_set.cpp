@@ -116,9 +116,14 @@ void OutputSet::write(const std::string& name, const std::string& content) const
 void OutputSet::lock() {
   for (int attempt = 0; attempt < 20; ++attempt) {
     const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666 & ~process_umask());
-    if (fd < 0)
-      throw std::runtime_error("cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(errno) +
-                               " (the lock and the staging directory live beside DIR: its parent must be writable)");
+    if (fd < 0) {
+      const int error = errno;
+      const bool denied = error == EACCES || error == EPERM || error == EROFS;
+      throw std::runtime_error("cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(error) +
+                               (denied ? " (the lock and the staging directory live beside DIR: its parent must be "
+                                         "writable)"
+                                       : ""));
+    }
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       ::close(fd);
