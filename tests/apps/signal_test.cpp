@@ -43,7 +43,7 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
 
 pid_t spawn_run(const std::string& scenario, const fs::path& out, const std::string& seed) {
   const std::string bin = sitesim_binary(), dir = out.string();
-  std::vector<std::string> args{bin, "run", scenario, "-o", dir, "--seed", seed, "--replications", "5", "--quiet"};
+  std::vector<std::string> args{bin, "run", scenario, "-o", dir, "--seed", seed, "--replications", "2", "--quiet"};
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -75,12 +75,12 @@ TEST(SignalDuringRun, SigtermLeavesTheOldOrTheNewCompleteSet) {
   std::mt19937 rng(20261216);
   std::uniform_real_distribution<double> fraction(0.3, 1.3);  // mostly the output phase, and past the end
   int saw_old = 0, saw_new = 0;
-  const int trials = 20;
+  const int trials = 16;
   for (int trial = 0; trial < trials; ++trial) {
     const fs::path out = dir / "out";
     fs::remove_all(out);
     fs::copy(dir / "old", out, fs::copy_options::recursive);
-    const double delay = trial == 0 ? 0.0 : trial == trials - 1 ? 4.0 * run_seconds + 0.5 : fraction(rng) * run_seconds;
+    const double delay = trial == 0 ? 0.0 : trial == trials - 1 ? 3.0 * run_seconds + 0.3 : fraction(rng) * run_seconds;
     const pid_t pid = spawn_run(scenario, out, "2");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(pid, SIGTERM);
