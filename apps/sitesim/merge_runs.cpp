@@ -1,6 +1,8 @@
 #include "merge_runs.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +13,17 @@ namespace sitesim::cli {
 namespace fs = std::filesystem;
 namespace {
 
+std::string file_kind(const fs::file_status& st) {
+  switch (st.type()) {
+    case fs::file_type::directory: return "a directory";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    default: return "not a regular file";
+  }
+}
+
 std::vector<fs::path> run_files(const std::string& dir) {
   fs::path root(dir);
   if (!fs::is_directory(root)) throw std::runtime_error(dir + ": not a directory");
@@ -18,7 +31,15 @@ std::vector<fs::path> run_files(const std::string& dir) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(root)) {
     const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.rfind("run-", 0) == 0 && e.path().extension() == ".json") out.push_back(e.path());
+    if (name.rfind("run-", 0) != 0 || e.path().extension() != ".json") continue;
+    // A record that is a FIFO, a device or a dangling link is never skipped
+    // (its run would then read as missing) nor opened (a FIFO would block).
+    std::error_code ec;
+    const fs::file_status st = fs::status(e.path(), ec);
+    if (!fs::is_regular_file(st))
+      throw std::runtime_error(e.path().string() + ": a run record must be a regular file (this is " +
+                               (ec ? "a dangling link" : file_kind(st)) + ")");
+    out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());  // directory order is not portable
   if (out.empty()) throw std::runtime_error(dir + ": no run files (run-*.json) found");
@@ -26,8 +47,14 @@ std::vector<fs::path> run_files(const std::string& dir) {
 }
 
 std::string read_text(const fs::path& p) {
+  // A record is a few KiB; a huge file in runs/ is not one, and is not read.
+  constexpr std::uintmax_t kMaxRecordBytes = 16u << 20;
+  std::error_code ec;
+  if (const auto size = fs::file_size(p, ec); !ec && size > kMaxRecordBytes)
+    throw std::runtime_error(p.string() + ": too large for a run record (" + std::to_string(size) +
+                             " bytes; the limit is 16 MiB)");
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read");
+  if (!in) throw std::runtime_error(p.string() + ": cannot read (" + std::strerror(errno) + ")");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

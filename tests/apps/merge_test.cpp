@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 namespace sitesim::test {
@@ -173,6 +175,23 @@ TEST(Merge, NumberNoDoubleHoldsNamesTheFileNotTheJsonLibrary) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(file.string() + ": not a valid run record (number overflow"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+}
+
+// A FIFO among the records must neither hang merge nor be skipped as if the run were missing.
+TEST(Merge, FifoOrDanglingLinkNamedLikeARecordIsReported) {
+  const auto dir = scratch_dir("merge_fifo");
+  run_shards(dir, kScenario, kSweep, 2);
+  const auto fifo = dir / "shard2/runs/run-000100.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  auto r = merge_two(dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(fifo.string() + ": a run record must be a regular file (this is a FIFO)"), std::string::npos)
+      << r.err;
+  std::filesystem::remove(fifo);
+  std::filesystem::create_symlink(dir / "nowhere.json", fifo);
+  r = merge_two(dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("(this is a dangling link)"), std::string::npos) << r.err;
 }
 
 TEST(Merge, DirectoryWithoutRunsIsAnError) {
