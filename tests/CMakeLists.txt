@@ -21,6 +21,9 @@ foreach(module ${SITESIM_TEST_MODULES})
   endif()
 endforeach()
 
+# Hostile inputs against the CLI: exit code, message, no crash (tests/hostile/README.md).
+add_subdirectory(hostile)
+
 # The installed package works for a downstream CMake project.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}
