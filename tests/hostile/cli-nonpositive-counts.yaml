@@ -1,0 +1,21 @@
+# attack: zero and negative --replications, --jobs and --seed
+# args: run {file} -o {out} --replications 0
+# args: run {file} -o {out} --replications -1
+# args: run {file} -o {out} --jobs 0
+# args: run {file} -o {out} --jobs -3
+# args: run {file} -o {out} --seed -1
+# exit: 2
+# message: must be at least
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 50], B: [90, 50]}
+equipment:
+  - {id: truck, radius: 2, speed: 2, route: [[50, 10], [50, 90]], pattern: back-and-forth}
+workers:
+  - id: w
+    radius: 0.5
+    speed: 1
+    trips:
+      - {from: A, to: B, depart: 0}
+run: {horizon: 10min, seed: 1}

@@ -1,0 +1,19 @@
+# attack: a record deleted and a directory planted in its name
+# setup: {sitesim} sweep {file} --set workers.w.speed=1,2 --replications 2 --quiet --shard 1/1 -o {work}/shard
+# setup: rm {work}/shard/runs/run-000002.json && mkdir {work}/shard/runs/run-000002.json
+# args: merge {work}/shard -o {out}
+# exit: 2
+# message: cannot merge: 1 of 4 runs are missing (run 2)
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 50], B: [90, 50]}
+equipment:
+  - {id: truck, radius: 2, speed: 2, route: [[50, 10], [50, 90]], pattern: back-and-forth}
+workers:
+  - id: w
+    radius: 0.5
+    speed: 1
+    trips:
+      - {from: A, to: B, depart: 0}
+run: {horizon: 10min, seed: 1}

@@ -1,0 +1,19 @@
+# attack: a record of a future format version
+# setup: {sitesim} sweep {file} --set workers.w.speed=1,2 --replications 2 --quiet --shard 1/1 -o {work}/shard
+# setup: sed -i 's|sitesim-sweep-run/1|sitesim-sweep-run/2|' {work}/shard/runs/run-000001.json
+# args: merge {work}/shard -o {out}
+# exit: 2
+# message: run-000001.json: unknown record format 'sitesim-sweep-run/2'
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 50], B: [90, 50]}
+equipment:
+  - {id: truck, radius: 2, speed: 2, route: [[50, 10], [50, 90]], pattern: back-and-forth}
+workers:
+  - id: w
+    radius: 0.5
+    speed: 1
+    trips:
+      - {from: A, to: B, depart: 0}
+run: {horizon: 10min, seed: 1}

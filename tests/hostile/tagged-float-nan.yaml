@@ -1,0 +1,16 @@
+# attack: !!float nan: NaN spelled through an explicit YAML tag
+# args: validate {file}
+# args: run {file} -o {out}
+# args: plan {file} --json {out}
+# exit: 2
+# message: workers[0].speed: number out of range
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 50], B: [90, 50]}
+workers:
+  - id: w
+    radius: 0.5
+    speed: !!float nan
+    trips:
+      - {from: A, to: B, depart: 0}
