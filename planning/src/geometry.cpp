@@ -76,9 +76,11 @@ bool intersects(const Segment& s, const Segment& t) {
   const int o2 = orientation(s.a, s.b, t.b);
   const int o3 = orientation(t.a, t.b, s.a);
   const int o4 = orientation(t.a, t.b, s.b);
-  if (o1 != o2 && o3 != o4 && o1 * o2 <= 0 && o3 * o4 <= 0) {
-    if (o1 != 0 || o2 != 0) return true;
-  }
+  // A proper crossing needs strict sides. An endpoint called collinear (within
+  // the rounding bound) touches only when it also lies on the other segment:
+  // for nearly collinear segments the four tests need not agree, and "one
+  // collinear, one not" must not count as a crossing of disjoint pieces.
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   if (o1 == 0 && on_segment(t.a, s)) return true;
   if (o2 == 0 && on_segment(t.b, s)) return true;
   if (o3 == 0 && on_segment(s.a, t)) return true;

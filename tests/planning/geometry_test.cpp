@@ -55,6 +55,33 @@ TEST(Geometry, IntersectsIffDistanceIsZero) {
   EXPECT_FALSE(intersects({{0, 0}, {2, 0}}, {{3, 0}, {4, 0}}));  // collinear apart
 }
 
+// Found by fuzzing the planner: a roadmap edge on the diagonal of a square
+// site, beyond the end of an obstacle edge that is almost on the same line.
+// The rounding tolerance of the orientation test called one endpoint
+// collinear and the other not, and the segments were reported touching, so
+// the roadmap edge got clearance 0 (and was unusable) 3.2 length units away
+// from the obstacle.
+TEST(Geometry, NearlyCollinearSegmentsApartDoNotIntersect) {
+  const Segment edge{{7.528428865783706, 7.528428865783706}, {7.5706049349452176, 7.5706049349452176}};
+  const Segment wall{{0, 0}, {5.2926835536561407, 5.2926835536561505}};
+  EXPECT_FALSE(intersects(edge, wall));
+  EXPECT_FALSE(intersects(wall, edge));
+  EXPECT_NEAR(distance(edge, wall), test::segment_segment(edge.a, edge.b, wall.a, wall.b), 1e-12);
+  // The same on random lines: disjoint pieces of one line, endpoints moved by
+  // a few ulps off it, never intersect and are as far apart as sampled.
+  Rng rng(31);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 o(rng.uniform(-10, 10), rng.uniform(-10, 10));
+    const Vec2 d = Vec2(rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized() * rng.uniform(0.1, 10);
+    auto at = [&](double u) -> Vec2 { return o + u * d + Vec2(rng.uniform(-1e-14, 1e-14), rng.uniform(-1e-14, 1e-14)); };
+    const Segment s{at(0.0), at(rng.uniform(0.1, 1.0))};
+    const Segment t{at(rng.uniform(1.2, 2.0)), at(rng.uniform(2.1, 3.0))};
+    const double apart = test::segment_segment(s.a, s.b, t.a, t.b);
+    ASSERT_FALSE(intersects(s, t)) << k;
+    ASSERT_NEAR(distance(s, t), apart, 1e-9 * (1.0 + apart)) << k;
+  }
+}
+
 TEST(Geometry, LocateMatchesEvenOddRuleOnRandomStars) {
   Rng rng(4);
   for (int k = 0; k < 100; ++k) {
