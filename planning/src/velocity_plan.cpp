@@ -25,6 +25,14 @@ void push_stop(VelocityPlan& plan, double s, double t0, double t1) {
   plan.wait += t1 - t0;
 }
 
+// True when walking from s0 to s1 on level tau takes no representable time
+// (computed as push_move and push_stop do): late in a trip, a sliver of 1e-14
+// between two stops rounds to t0 + 0.
+bool no_time(double tau, double s0, double s1, double v) {
+  const double t0 = tau + s0 / v;
+  return t0 + (s1 - s0) / v <= t0 || tau + s1 / v <= t0;
+}
+
 }  // namespace
 
 VelocityPlan plan_from_levels(const WorkerPath& path, double v, const std::vector<double>& levels,
@@ -32,15 +40,20 @@ VelocityPlan plan_from_levels(const WorkerPath& path, double v, const std::vecto
   VelocityPlan plan;
   plan.status = PlanStatus::safe;
   plan.depart = levels.front();
+  const double length = path.length();
   double s = 0.0;
   for (std::size_t i = 0; i < stops.size(); ++i) {
-    const double at = std::clamp(stops[i], s, path.length());
+    double at = std::clamp(stops[i], s, length);
+    // A MOVE without duration is no segment: a sliver before the goal is
+    // walked before this stop, one before this stop is not walked at all.
+    if (i + 1 == stops.size() && no_time(levels.back(), at, length, v)) at = length;
+    if (no_time(levels[i], s, at, v)) at = s;
     push_move(plan, s, at, levels[i] + s / v, v);
     push_stop(plan, at, levels[i] + at / v, levels[i + 1] + at / v);
     s = at;
   }
-  push_move(plan, s, path.length(), levels.back() + s / v, v);
-  plan.arrive = levels.back() + path.length() / v;
+  if (!no_time(levels.back(), s, length, v)) push_move(plan, s, length, levels.back() + s / v, v);
+  plan.arrive = levels.back() + length / v;
   return plan;
 }
 

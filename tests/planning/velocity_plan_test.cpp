@@ -175,6 +175,38 @@ TEST(VelocityPlan, PlanTrajectoryHasAKnotAtEveryPathVertex) {
   EXPECT_DOUBLE_EQ(p.arrive, 12.0);
 }
 
+// Found by fuzzing the planner: two stops 2e-14 apart late in a trip left a
+// MOVE between them too short to take representable time (t0 + ds / v == t0),
+// a segment without duration against the plan's contract. Each case: the
+// sliver between two stops, and the sliver between the last stop and the goal.
+TEST(VelocityPlan, MovesTooShortForTheClockAreNotSegments) {
+  const WorkerPath path({Vec2(0, 0), Vec2(4, 0)});
+  const double v = 3.0;
+  const std::vector<std::vector<double>> stop_sets{{1.0, 1.0 + 2e-14}, {1.0, 4.0 - 2e-14}, {4.0 - 2e-14}};
+  for (const auto& stops : stop_sets) {
+    std::vector<double> levels{350.0};
+    for (std::size_t i = 0; i < stops.size(); ++i) levels.push_back(levels.back() + 7.0);
+    const VelocityPlan p = plan_from_levels(path, v, levels, stops);
+    ASSERT_FALSE(p.segments.empty());
+    double s = 0.0, t = p.depart;
+    for (const PlanSegment& seg : p.segments) {
+      EXPECT_GT(seg.t1, seg.t0) << stops.back();
+      EXPECT_EQ(seg.s0, s);
+      EXPECT_EQ(seg.t0, t);
+      if (seg.action == PlanAction::move) {
+        EXPECT_NEAR(seg.s1 - seg.s0, v * (seg.t1 - seg.t0), 1e-9);
+      } else {
+        EXPECT_EQ(seg.s1, seg.s0);
+      }
+      s = seg.s1;
+      t = seg.t1;
+    }
+    EXPECT_EQ(s, path.length());
+    EXPECT_NEAR(t, p.arrive, 1e-9);
+    EXPECT_NEAR(p.arrive, levels.back() + path.length() / v, 1e-9);
+  }
+}
+
 TEST(VelocityPlan, EmptyPathIsUnreachable) {
   EXPECT_EQ(plan_velocity(WorkerPath{}, {}, 0.5, 1.0, 0.0).status, PlanStatus::unreachable);
 }
