@@ -3,11 +3,13 @@
 #
 #   ./setup.sh          install what is missing, build Release into build/,
 #                       and run the earthmoving scenario (the main job)
-#   ./setup.sh --test   the same set-up and build, then the whole test suite
+#   ./setup.sh --test   the same set-up and build, then the whole test suite and
+#                       a bounded fuzzing run (tools/fuzz.sh, 60 s per target)
 #
 # Idempotent: packages already installed are not touched, and an unchanged
 # tree rebuilds in seconds. Environment: JOBS (build/test parallelism,
-# default nproc), SITESIM_WERROR (ON by default: the build is warning-clean).
+# default nproc), SITESIM_WERROR (ON by default: the build is warning-clean),
+# SITESIM_FUZZ_SECONDS (per fuzz target with --test, default 60; 0 builds only).
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
 
@@ -15,13 +17,14 @@ mode=run
 case "${1:-}" in
   "" ) ;;
   --test) mode=test ;;
-  -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
   *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
 esac
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          chromium)  # chromium: the report's browser test (tests/browser)
+          chromium   # chromium: the report's browser test (tests/browser)
+          clang libfuzzer-14-dev)  # the fuzz targets (fuzz/, tools/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -42,6 +45,7 @@ cmake --build build -j "$jobs"
 
 if [ "$mode" = test ]; then
   ctest --test-dir build --output-on-failure -j "$jobs"
+  JOBS="$jobs" tools/fuzz.sh "${SITESIM_FUZZ_SECONDS:-60}"
 else
   tools/main_job.sh
 fi
