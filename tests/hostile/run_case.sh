@@ -26,7 +26,10 @@ failures=0
 fail() { echo "hostile case $name: FAIL: $*" >&2; failures=$((failures + 1)); }
 
 # --- header: the leading block of '#' lines -------------------------------
-args_lines=(); exits=(); messages=(); setups=(); timeout_s=60; memory_mib=2048
+# exit:/message: lines are recorded with the group they follow: group k is
+# the k-th args: line (0 = before any args: line).
+args_lines=(); exits=(); exit_groups=(); messages=(); message_groups=(); setups=()
+timeout_s=60; memory_mib=2048
 [ -f "$casefile" ] || malformed "no such file: $2"
 while IFS= read -r line || [ -n "$line" ]; do
   line=${line%$'\r'}
@@ -39,8 +42,8 @@ while IFS= read -r line || [ -n "$line" ]; do
   [ "$key" = "$body" ] && continue  # a comment line without 'key:'
   case "$key" in
     args) args_lines+=("$value") ;;
-    exit) exits+=("$value") ;;
-    message) messages+=("$value") ;;
+    exit) exits+=("$value"); exit_groups+=("${#args_lines[@]}") ;;
+    message) messages+=("$value"); message_groups+=("${#args_lines[@]}") ;;
     setup) setups+=("$value") ;;
     timeout) timeout_s=$value ;;
     memory) memory_mib=$value ;;
@@ -48,13 +51,46 @@ while IFS= read -r line || [ -n "$line" ]; do
   esac
 done < "$casefile"
 
-((${#args_lines[@]})) || malformed "no '# args:' line in the leading comment block"
+runs=${#args_lines[@]}
+((runs)) || malformed "no '# args:' line in the leading comment block"
 ((${#exits[@]})) || malformed "no '# exit:' line"
-if ((${#exits[@]} != 1 && ${#exits[@]} != ${#args_lines[@]})); then
-  malformed "${#exits[@]} '# exit:' lines for ${#args_lines[@]} '# args:' lines (give one, or one per args line)"
-fi
 for v in "${exits[@]}" "$timeout_s" "$memory_mib"; do
   [[ "$v" =~ ^[0-9]+$ ]] || malformed "'$v' is not a whole number (exit, timeout, memory)"
+done
+
+# Two layouts. Interleaved: each args: line is followed by its own exit: (and
+# message: lines), as soon as any args: line but the last has one. Shared: all
+# args: lines first, then one exit: for all runs (or one per run, in order)
+# and message: lines that every run must print. Lines before the first args:
+# apply to every run in both layouts.
+interleaved=0
+for g in "${exit_groups[@]}" "${message_groups[@]}"; do
+  if ((g > 0 && g < runs)); then interleaved=1; fi
+done
+run_exit=(); run_messages=()
+for ((r = 1; r <= runs; r++)); do
+  mine=(); global=(); msgs=""
+  for k in "${!exits[@]}"; do
+    g=${exit_groups[$k]}
+    if ((g == 0)); then global+=("${exits[$k]}")
+    elif ((interleaved ? g == r : 1)); then mine+=("${exits[$k]}"); fi
+  done
+  if ((interleaved)); then
+    ((${#mine[@]} <= 1)) || malformed "args line $r has ${#mine[@]} '# exit:' lines"
+    ((${#mine[@]})) || mine=("${global[@]}")
+    ((${#mine[@]} == 1)) || malformed "args line $r has no '# exit:' line (put one after it)"
+    run_exit+=("${mine[0]}")
+  else
+    mine+=("${global[@]}")
+    if ((${#mine[@]} == 1)); then run_exit+=("${mine[0]}")
+    elif ((${#mine[@]} == runs)); then run_exit+=("${mine[$((r - 1))]}")
+    else malformed "${#mine[@]} '# exit:' lines for $runs '# args:' lines (give one, or one per args line)"; fi
+  fi
+  for k in "${!messages[@]}"; do
+    g=${message_groups[$k]}
+    if ((g == 0 || !interleaved || g == r)); then msgs+="${messages[$k]}"$'\n'; fi
+  done
+  run_messages+=("$msgs")
 done
 
 # --- scratch directory ----------------------------------------------------
@@ -106,7 +142,7 @@ signal_name() { kill -l "$1" 2>/dev/null | sed 's/^/SIG/' || echo "signal $1"; }
 i=0
 for spec in "${args_lines[@]}"; do
   i=$((i + 1))
-  want=${exits[0]}; ((${#exits[@]} > 1)) && want=${exits[$((i - 1))]}
+  want=${run_exit[$((i - 1))]}
   out="$work/out.$i"; log="$work/run.$i.log"
   # Split like a shell command line (quotes work; no variables, no globbing).
   words=()
@@ -129,9 +165,9 @@ for spec in "${args_lines[@]}"; do
   elif [ "$rc" -ne "$want" ]; then
     fail "$label: exit code $rc, expected $want"
   fi
-  for m in "${messages[@]}"; do
-    grep -qF -- "$m" "$log" || fail "$label: message fragment not in stdout+stderr: '$m'"
-  done
+  while IFS= read -r m; do
+    [ -z "$m" ] || grep -qF -- "$m" "$log" || fail "$label: message fragment not in stdout+stderr: '$m'"
+  done <<< "${run_messages[$((i - 1))]}"
   for m in "${internal_markers[@]}"; do
     grep -qF -- "$m" "$log" && fail "$label: output contains the internal marker '$m'"
   done
@@ -150,4 +186,4 @@ for spec in "${args_lines[@]}"; do
     exit 1
   fi
 done
-echo "hostile case $name: ok (${#args_lines[@]} run(s))"
+echo "hostile case $name: ok ($runs run(s))"

@@ -38,6 +38,12 @@ expect placeholders 0 "ok" "# args: args {dir} {work}" "# exit: 0" \
 expect setup 0 "ok" "# setup: mkfifo {work}/fifo && {sitesim} ok0 > {work}/made" "# args: ok0 {work}/fifo" \
   "# args: args {work}/made" "# exit: 0"
 
+# Interleaved layout: each args: line followed by its own exit: and message: lines.
+expect interleaved 0 "ok (2 run(s))" "# args: ok0 {file}" "# exit: 0" "# message: done" \
+  "# args: ok {file}" "# exit: 2" "# message: a clear message"
+expect interleaved-global-message 0 "ok (2 run(s))" "# message: e" "# args: ok0 {file}" "# exit: 0" \
+  "# args: ok {file}" "# exit: 2"
+
 # Every failure kind fails.
 expect segfault 1 "ended by SIGSEGV" "# args: segv {file}" "# exit: 2"
 expect abort 1 "ended by SIGABRT" "# args: abort {file}" "# exit: 2"
@@ -56,10 +62,18 @@ expect clobbered-fifo 1 "was a fifo and is now regular file" "# setup: mkfifo {w
 expect clobbered-via-option 1 "was a fifo and is now regular file" "# setup: mkfifo {work}/fifo" \
   "# args: clobber --json={work}/fifo" "# exit: 0"
 
+expect interleaved-wrong-exit 1 "run 2 (sitesim ok0 {file}): exit code 0, expected 2" \
+  "# args: ok0 {file}" "# exit: 0" "# args: ok0 {file}" "# exit: 2"
+expect interleaved-own-message 1 "run 1 (sitesim ok0 {file}): message fragment not in stdout+stderr: 'a clear message'" \
+  "# args: ok0 {file}" "# exit: 0" "# message: a clear message" "# args: ok {file}" "# exit: 2"
+
 # Malformed cases are reported, not passed.
 expect no-args 2 "no '# args:' line" "# exit: 2"
 expect no-exit 2 "no '# exit:' line" "# args: ok {file}"
 expect bad-exit-count 2 "2 '# exit:' lines for 3" "# args: ok" "# args: ok" "# args: ok" "# exit: 2" "# exit: 2"
+expect interleaved-global-missing 1 "run 1 (sitesim ok0 {file}): message fragment not in stdout+stderr: 'clear'" "# message: clear" \
+  "# args: ok0 {file}" "# exit: 0" "# args: ok {file}" "# exit: 2"
+expect interleaved-no-exit 2 "args line 2 has no '# exit:' line" "# args: ok0" "# exit: 0" "# message: done" "# args: ok"
 expect setup-fails 2 "setup line failed" "# setup: false" "# args: ok" "# exit: 2"
 
 if ((errors)); then echo "run_case.sh selftest: $errors case(s) wrong"; exit 1; fi
