@@ -82,6 +82,9 @@ for t in $targets; do
     "$dir/logs/$t.log" | sed "s/^/fuzz.sh: $t: /" >&2 || true
   if [ "$rc" -ne 0 ] || [ "$after" -gt "$before" ]; then
     echo "fuzz.sh: $t: FINDING (exit $rc); the input is in $dir/findings/, the report:" >&2
+    if compgen -G "fuzz/findings/open/$t-*" >/dev/null; then
+      echo "fuzz.sh: $t: (known open findings, maybe this one: $(echo fuzz/findings/open/$t-*))" >&2
+    fi
     grep -E -m1 -A30 'ERROR: |invariant violated|runtime error|==[0-9]+==' "$dir/logs/$t.log" >&2 || tail -n 40 "$dir/logs/$t.log" >&2
     failed=1
   fi
