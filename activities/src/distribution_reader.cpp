@@ -2,6 +2,7 @@
 // {exponential|uniform|triangular|normal|lognormal|pert: {parameters}}.
 #include "yaml_reader.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace sitesim::activities::detail {
@@ -33,7 +34,23 @@ std::string fmt(double v) {
   return o.str();
 }
 
+// The lognormal's underlying mu and sigma as the engine derives them
+// (engine/src/distributions.cpp): a tiny mean squared underflows and a huge
+// sd / mean overflows, which would make every sample NaN. Standard normal
+// draws stay within 13 in magnitude, so the extreme samples are checked too.
+bool lognormal_representable(double mean, double sd) {
+  if (sd == 0.0) return true;
+  const double mean2 = mean * mean;
+  const double sigma2 = std::log(1.0 + (sd * sd) / mean2);
+  const double mu = std::log(mean) - 0.5 * sigma2;
+  if (!std::isnormal(mean2) || !std::isfinite(sigma2) || !std::isfinite(mu)) return false;
+  const double spread = 13.0 * std::sqrt(sigma2);
+  return std::isfinite(std::exp(mu + spread)) && std::isnormal(std::exp(mu - spread));
+}
+
 // Parameter constraints per kind; records an error and returns false when violated.
+// With every parameter a duration (0 or 1e-12 .. 1e12 s) the samples of the
+// other kinds are finite: at most about 40 * 1e12 (exponential, normal).
 bool check(Diagnostics& d, const Field& f, const KindSpec& spec, const double* p) {
   auto fail = [&](const std::string& m) {
     d.error(f.node, f.path + "." + spec.name, m);
@@ -53,7 +70,9 @@ bool check(Diagnostics& d, const Field& f, const KindSpec& spec, const double* p
       return p[1] >= 0.0 || fail("sd must not be negative (got " + fmt(p[1]) + ")");
     case Kind::lognormal:
       if (!(p[0] > 0.0)) return fail("mean must be positive (got " + fmt(p[0]) + ")");
-      return p[1] >= 0.0 || fail("sd must not be negative (got " + fmt(p[1]) + ")");
+      if (!(p[1] >= 0.0)) return fail("sd must not be negative (got " + fmt(p[1]) + ")");
+      return lognormal_representable(p[0], p[1]) ||
+             fail("mean " + fmt(p[0]) + " and sd " + fmt(p[1]) + " give samples a double cannot hold");
     case Kind::fixed:
       return true;
   }

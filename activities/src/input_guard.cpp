@@ -8,23 +8,20 @@ struct Cursor {
   int column = 1;
 };
 
-// Length of the UTF-8 sequence starting at s[i], or 0 when invalid.
-std::size_t utf8_length(const std::string& s, std::size_t i) {
-  const auto c = static_cast<unsigned char>(s[i]);
-  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
-  return n;
-}
-
 bool check_encoding(const std::string& text, Diagnostics& diags) {
   Cursor at;
   for (std::size_t i = 0; i < text.size();) {
     const char c = text[i];
-    const std::size_t n = utf8_length(text, i);
+    char32_t cp = 0;
+    const std::size_t n = utf8_decode(text, i, cp);
     const bool control = c != '\n' && c != '\r' && c != '\t' && static_cast<unsigned char>(c) < 0x20;
-    if (n == 0 || control) {
+    if (n == 0) {
+      diags.error_at({at.line, at.column}, "",
+                     "the file is not a YAML text file (invalid UTF-8 here: overlong, surrogate, "
+                     "truncated or out-of-range sequence)");
+      return false;
+    }
+    if (control) {
       diags.error_at({at.line, at.column}, "", "the file is not a YAML text file (binary or non-UTF-8 data here)");
       return false;
     }
@@ -85,6 +82,37 @@ bool check_nesting(const std::string& text, Diagnostics& diags) {
 }
 
 }  // namespace
+
+std::size_t utf8_decode(const std::string& s, std::size_t i, char32_t& cp) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned c = byte(i);
+  if (c < 0x80) {
+    cp = c;
+    return 1;
+  }
+  // Lead byte: sequence length, payload bits, smallest code point of that length.
+  const std::size_t n = (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  char32_t v = c & (n == 2 ? 0x1Fu : n == 3 ? 0x0Fu : 0x07u);
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) >> 6) != 0x2) return 0;
+    v = (v << 6) | (byte(i + k) & 0x3Fu);
+  }
+  constexpr char32_t kMin[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (v < kMin[n] || v > 0x10FFFF || (v >= 0xD800 && v <= 0xDFFF)) return 0;
+  cp = v;
+  return n;
+}
+
+bool valid_utf8(const std::string& s) {
+  char32_t cp = 0;
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_decode(s, i, cp);
+    if (n == 0) return false;
+    i += n;
+  }
+  return true;
+}
 
 bool check_scenario_text(const std::string& text, Diagnostics& diags) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {

@@ -16,13 +16,10 @@ using detail::Diagnostics;
 using detail::Field;
 
 LoadResult finish(Diagnostics& diags, std::optional<Scenario> scenario) {
-  auto& all = diags.all();
-  std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return a.line != b.line ? a.line < b.line : a.column < b.column;
-  });
   LoadResult out;
-  out.diagnostics = std::move(all);
-  if (!has_errors(out.diagnostics)) out.scenario = std::move(scenario);
+  const bool ok = !diags.has_errors();
+  out.diagnostics = diags.take();  // in file order, at most kMaxDiagnostics and a count of the rest
+  if (ok) out.scenario = std::move(scenario);
   return out;
 }
 

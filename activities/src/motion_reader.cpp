@@ -2,18 +2,17 @@
 #include "scenario_parser.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace sitesim::activities::detail {
-namespace {
-
-std::vector<std::string> initially_present_plus(const Site& site, const std::vector<std::string>& extra) {
-  std::vector<std::string> out = extra;
-  for (const auto& o : site.obstacles)
-    if (o.initially_present) out.push_back(o.id);
+std::vector<std::size_t> ScenarioParser::initially_present_plus(const std::vector<std::string>& extra) const {
+  std::vector<std::size_t> out;
+  for (const auto& id : extra)
+    if (auto it = obstacle_index_.find(id); it != obstacle_index_.end()) out.push_back(it->second);
+  for (std::size_t i = 0; i < sc_.site.obstacles.size(); ++i)
+    if (sc_.site.obstacles[i].initially_present) out.push_back(i);
   return out;
 }
-
-}  // namespace
 
 std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names) {
   if (!r_.expect_sequence(f, 2)) return std::nullopt;
@@ -38,8 +37,8 @@ void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const st
     r_.diags().error(f.node, f.path, "point lies outside the site boundary");
     return;
   }
-  for (const auto& id : initially_present_plus(sc_.site, extra)) {
-    const auto& o = sc_.site.obstacles[static_cast<std::size_t>(sc_.site.obstacle_index(id))];
+  for (const std::size_t k : initially_present_plus(extra)) {
+    const auto& o = sc_.site.obstacles[k];
     if (planning::locate(p, o.polygon) == planning::Side::inside) {
       r_.diags().error(f.node, f.path, "point lies inside obstacle '" + o.id + "'");
       return;
@@ -52,11 +51,11 @@ void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& r
   // The paper assumes bodies move in free space (section II): a route through
   // a present obstacle is an error, checked against the initial layout (plus
   // `extra`, the obstacles an activity adds).
-  const std::vector<std::string> present = initially_present_plus(sc_.site, extra);
+  const std::vector<std::size_t> present = initially_present_plus(extra);
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
     const planning::Segment leg{route[i], route[i + 1]};
-    for (const auto& id : present) {
-      const auto& o = sc_.site.obstacles[static_cast<std::size_t>(sc_.site.obstacle_index(id))];
+    for (const std::size_t k : present) {
+      const auto& o = sc_.site.obstacles[k];
       if (planning::crosses_interior(leg, o.polygon)) {
         r_.diags().error(f.node, f.path,
                          "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
@@ -84,7 +83,7 @@ void ScenarioParser::equipment(const Field& f) {
     if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
     Equipment q;
     q.mark = mark_of(e.node);
-    q.id = entry_id(e, sc_.equipment, "equipment");
+    q.id = entry_id(e, "equipment");
     positive_numbers(e, {{"radius", &q.radius}, {"speed", &q.speed}});
     const Field rt = r_.child(e, "route");
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
@@ -129,11 +128,14 @@ void ScenarioParser::resources(const Field& f) {
   for (const auto& kv : f.node) {
     const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const Field rf{kv.second, f.path + "." + name, f.node};
+    if (!r_.check_id(kv.first, rf.path, name)) continue;
+    ids_["resource"].add(name);  // defined even when its settings have errors
     if (!r_.expect_map(rf, {"capacity"})) continue;
     Resource res{name, 1};
     if (const Field c = r_.child(rf, "capacity"); c.present()) {
-      auto v = r_.integer(c);
-      if (!v || !r_.positive(c, static_cast<double>(*v))) continue;
+      // engine::Resource holds its capacity in an int.
+      auto v = r_.integer(c, 1, std::numeric_limits<int>::max());
+      if (!v) continue;
       res.capacity = *v;
     }
     sc_.resources.push_back(res);
@@ -155,9 +157,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   if (use.present()) {
     step.kind = CycleStep::Kind::use;
     auto name = r_.string(use);
-    std::vector<std::string> ids;
-    for (const auto& res : sc_.resources) ids.push_back(res.id);
-    if (!name || !known(use, *name, ids, "resource")) return std::nullopt;
+    if (!name || !known(use, *name, ids_["resource"], "resource")) return std::nullopt;
     step.resource = *name;
     auto d = r_.require(dur) ? r_.distribution(dur) : std::nullopt;
     if (!d) return std::nullopt;
@@ -191,7 +191,7 @@ void ScenarioParser::fleets(const Field& f) {
     if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle"})) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
-    fl.id = entry_id(e, sc_.fleets, "fleet");
+    fl.id = entry_id(e, "fleet");
     const Field count = r_.child(e, "count");
     if (auto v = r_.require(count) ? r_.integer(count) : std::nullopt) {
       if (r_.positive(count, double(*v)) && *v > 100000) {

@@ -6,9 +6,24 @@
 #include "yaml_reader.h"
 
 #include <initializer_list>
+#include <map>
+#include <unordered_set>
 #include <utility>
 
 namespace sitesim::activities::detail {
+
+/// The ids of one kind in file order, with constant-time membership.
+struct IdList {
+  std::vector<std::string> names;
+  std::unordered_set<std::string> set;
+  /// False when `id` was already there.
+  bool add(const std::string& id) {
+    if (!set.insert(id).second) return false;
+    names.push_back(id);
+    return true;
+  }
+  bool has(const std::string& id) const { return set.count(id) > 0; }
+};
 
 class ScenarioParser {
  public:
@@ -35,8 +50,8 @@ class ScenarioParser {
   void workers(const Field& f);
   std::optional<Trip> trip(const Field& f, const std::vector<std::string>& present);
   void activities(const Field& f);
-  std::optional<Activity> activity(const Field& f, const std::vector<std::string>& ids);
-  void precedence(const Field& f, const std::vector<std::string>& ids, Activity& a);
+  std::optional<Activity> activity(const Field& f, const IdList& ids);
+  void precedence(const Field& f, const IdList& ids, Activity& a);
   LayoutEffect layout_effect(const Field& f);
   void check_cycles(const Field& f);
   // config_reader.cpp
@@ -45,29 +60,28 @@ class ScenarioParser {
   void run(const Field& f);
   void expect(const Field& f);
 
-  /// The entry's required `id` ("" when missing or not a string); an id that
-  /// `existing` (entries of the same kind read so far) already holds is an error.
-  template <class T>
-  std::string entry_id(const Field& entry, const std::vector<T>& existing, const char* kind) {
+  /// The entry's required `id` ("" when missing, not a string or breaking the
+  /// id rule); an id already read for entries of the same `kind` is an error.
+  std::string entry_id(const Field& entry, const char* kind) {
     const Field id = r_.child(entry, "id");
-    auto v = r_.require(id) ? r_.string(id) : std::nullopt;
+    auto v = r_.require(id) ? r_.id(id) : std::nullopt;
     if (!v) return {};
-    for (const T& x : existing) {
-      if (x.id == *v) {
-        r_.diags().error(id.node, id.path, std::string("duplicate ") + kind + " id '" + *v + "'");
-        break;
-      }
-    }
+    if (!ids_[kind].add(*v)) r_.diags().error(id.node, id.path, std::string("duplicate ") + kind + " id '" + *v + "'");
     return *v;
   }
   /// Reads the required, positive numbers `keys` of the map `entry` into their destinations.
   void positive_numbers(const Field& entry, std::initializer_list<std::pair<const char*, double*>> keys);
 
   /// The reference `name` exists among `ids`; records an error with a hint otherwise.
-  bool known(const Field& f, const std::string& name, const std::vector<std::string>& ids, const char* what);
+  bool known(const Field& f, const std::string& name, const IdList& ids, const char* what);
+  /// Indices of the obstacles present initially, then those named in `extra`.
+  std::vector<std::size_t> initially_present_plus(const std::vector<std::string>& extra) const;
 
   Reader r_;
   Scenario& sc_;
+  /// Ids read so far, by kind ("obstacle", "resource", "equipment", "fleet", "worker", "activity").
+  std::map<std::string, IdList> ids_;
+  std::unordered_map<std::string, std::size_t> obstacle_index_;  ///< id -> index into site.obstacles
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
 };
 

@@ -5,6 +5,8 @@
 #include <boost/graph/depth_first_search.hpp>
 
 #include <algorithm>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace sitesim::activities::detail {
 
@@ -84,7 +86,7 @@ void ScenarioParser::workers(const Field& f) {
     if (!r_.expect_map(w, {"id", "radius", "speed", "trips"})) continue;
     Worker wk;
     wk.mark = mark_of(w.node);
-    wk.id = entry_id(w, sc_.workers, "worker");
+    wk.id = entry_id(w, "worker");
     positive_numbers(w, {{"radius", &wk.radius}, {"speed", &wk.speed}});
     if (const Field trips = r_.child(w, "trips"); trips.present() && r_.expect_sequence(trips)) {
       for (std::size_t k = 0; k < trips.node.size(); ++k) {
@@ -104,8 +106,7 @@ void ScenarioParser::workers(const Field& f) {
 LayoutEffect ScenarioParser::layout_effect(const Field& f) {
   LayoutEffect out;
   if (!r_.expect_map(f, {"add", "remove"})) return out;
-  std::vector<std::string> ids;
-  for (const auto& o : sc_.site.obstacles) ids.push_back(o.id);
+  const IdList& ids = ids_["obstacle"];
   for (auto [key, dest] : {std::pair{"add", &out.add}, std::pair{"remove", &out.remove}}) {
     const Field list = r_.child(f, key);
     if (!list.present() || !r_.expect_sequence(list)) continue;
@@ -117,7 +118,7 @@ LayoutEffect ScenarioParser::layout_effect(const Field& f) {
   return out;
 }
 
-void ScenarioParser::precedence(const Field& f, const std::vector<std::string>& ids, Activity& a) {
+void ScenarioParser::precedence(const Field& f, const IdList& ids, Activity& a) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field p = r_.item(f, i);
@@ -144,13 +145,13 @@ void ScenarioParser::precedence(const Field& f, const std::vector<std::string>& 
   }
 }
 
-std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vector<std::string>& ids) {
+std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& ids) {
   if (!r_.expect_map(f, {"id", "after", "duration", "work", "layout", "on_finish", "trips"})) return std::nullopt;
   Activity a;
   a.mark = mark_of(f.node);
   bool ok = true;
   const Field id = r_.child(f, "id");
-  if (auto v = r_.require(id) ? r_.string(id) : std::nullopt) a.id = *v;
+  if (auto v = r_.require(id) ? r_.id(id) : std::nullopt) a.id = *v;
   else return std::nullopt;
   if (const Field after = r_.child(f, "after"); after.present()) precedence(after, ids, a);
   const Field dur = r_.child(f, "duration"), work = r_.child(f, "work");
@@ -163,11 +164,9 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vect
   } else if (r_.expect_map(work, {"fleet", "cycles"})) {
     Work w;
     const Field fl = r_.child(work, "fleet"), cy = r_.child(work, "cycles");
-    std::vector<std::string> fleet_ids;
-    for (const auto& x : sc_.fleets) fleet_ids.push_back(x.id);
     auto name = r_.require(fl) ? r_.string(fl) : std::nullopt;
     auto cycles = r_.require(cy) ? r_.integer(cy) : std::nullopt;
-    if (name && known(fl, *name, fleet_ids, "fleet") && cycles && r_.positive(cy, double(*cycles))) {
+    if (name && known(fl, *name, ids_["fleet"], "fleet") && cycles && r_.positive(cy, double(*cycles))) {
       a.work = Work{*name, *cycles};
     } else {
       ok = false;
@@ -178,8 +177,6 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vect
   if (const Field lay = r_.child(f, "layout"); lay.present()) a.layout = layout_effect(lay);
   if (const Field fin = r_.child(f, "on_finish"); fin.present()) a.on_finish = layout_effect(fin);
   if (const Field trips = r_.child(f, "trips"); trips.present() && r_.expect_sequence(trips)) {
-    std::vector<std::string> worker_ids;
-    for (const auto& w : sc_.workers) worker_ids.push_back(w.id);
     for (std::size_t k = 0; k < trips.node.size(); ++k) {
       const Field tf = r_.item(trips, k);
       if (!r_.expect_map(tf, {"worker", "from", "to", "path", "depart", "every", "start", "until"})) {
@@ -188,7 +185,7 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vect
       }
       const Field wf = r_.child(tf, "worker");
       auto wname = r_.require(wf) ? r_.string(wf) : std::nullopt;
-      bool wok = wname && known(wf, *wname, worker_ids, "worker");
+      bool wok = wname && known(wf, *wname, ids_["worker"], "worker");
       auto t = trip(tf, a.layout.add);
       if (wok && t) a.trips.push_back({*wname, *t});
       else ok = false;
@@ -200,19 +197,17 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const std::vect
 
 void ScenarioParser::activities(const Field& f) {
   if (!r_.expect_sequence(f)) return;
-  std::vector<std::string> ids;
+  IdList& ids = ids_["activity"];  // collected first: `after` may name a later activity
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field idf = r_.child(r_.item(f, i), "id");
     if (!idf.node.IsScalar()) continue;
-    const std::string id = idf.node.Scalar();
-    if (std::find(ids.begin(), ids.end(), id) != ids.end()) {
-      r_.diags().error(idf.node, idf.path, "duplicate activity id '" + id + "'");
-    }
-    ids.push_back(id);
+    const std::string& id = idf.node.Scalar();
+    if (!ids.add(id)) r_.diags().error(idf.node, idf.path, "duplicate activity id '" + id + "'");
   }
+  std::unordered_set<std::string> kept;  // the first of duplicate ids
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     if (auto a = activity(r_.item(f, i), ids)) {
-      if (!sc_.activity(a->id)) {
+      if (kept.insert(a->id).second) {
         sc_.activities.push_back(std::move(*a));
         activity_nodes_.push_back(f.node[i]);
       }
@@ -250,11 +245,11 @@ void ScenarioParser::check_cycles(const Field& f) {
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
   const auto& acts = sc_.activities;
   Graph g(acts.size());
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < acts.size(); ++i) index.emplace(acts[i].id, i);
   for (std::size_t i = 0; i < acts.size(); ++i) {
-    for (const auto& p : acts[i].after) {
-      for (std::size_t j = 0; j < acts.size(); ++j)
-        if (acts[j].id == p.id) boost::add_edge(j, i, g);
-    }
+    for (const auto& p : acts[i].after)
+      if (auto it = index.find(p.id); it != index.end()) boost::add_edge(it->second, i, g);
   }
   std::vector<std::size_t> parent(acts.size()), cycle;
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;

@@ -2,6 +2,7 @@
 #include "scenario_parser.h"
 
 #include <algorithm>
+#include <unordered_set>
 
 namespace sitesim::activities::detail {
 
@@ -20,6 +21,7 @@ void ScenarioParser::named_points(const Field& f) {
     r_.diags().error(f.node, f.path, "expected a map of name: [x, y], found " + describe(f.node));
     return;
   }
+  std::unordered_set<std::string> names;
   for (const auto& kv : f.node) {
     const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const Field pf{kv.second, f.path + "." + name, f.node};
@@ -27,9 +29,10 @@ void ScenarioParser::named_points(const Field& f) {
       r_.diags().error(kv.first, f.path, "expected a point name, found " + describe(kv.first));
       continue;
     }
+    if (!r_.check_id(kv.first, pf.path, name)) continue;
     auto p = r_.point(pf, nullptr);
     if (!p) continue;
-    if (sc_.site.point(name)) {
+    if (!names.insert(name).second) {
       r_.diags().error(kv.first, pf.path, "duplicate point name '" + name + "'");
       continue;
     }
@@ -46,10 +49,11 @@ void ScenarioParser::obstacles(const Field& f) {
     const Field of = r_.item(f, i);
     auto o = obstacle(of);
     if (!o) continue;
-    if (sc_.site.obstacle_index(o->id) >= 0) {
+    if (!ids_["obstacle"].add(o->id)) {
       r_.diags().error(r_.child(of, "id").node, of.path + ".id", "duplicate obstacle id '" + o->id + "'");
       continue;
     }
+    obstacle_index_.emplace(o->id, sc_.site.obstacles.size());
     sc_.site.obstacles.push_back(std::move(*o));
   }
   check_obstacle_overlaps();
@@ -60,7 +64,7 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   Obstacle o;
   o.mark = mark_of(f.node);
   const Field id = r_.child(f, "id");
-  std::optional<std::string> idv = r_.require(id) ? r_.string(id) : std::nullopt;
+  std::optional<std::string> idv = r_.require(id) ? r_.id(id) : std::nullopt;
   const Field poly = r_.child(f, "polygon");
   const Field rect = r_.child(f, "rect");
   std::optional<Polygon> shape;
@@ -129,11 +133,11 @@ void ScenarioParser::check_obstacle_overlaps() {
   }
 }
 
-bool ScenarioParser::known(const Field& f, const std::string& name, const std::vector<std::string>& ids,
-                           const char* what) {
-  if (std::find(ids.begin(), ids.end(), name) != ids.end()) return true;
+bool ScenarioParser::known(const Field& f, const std::string& name, const IdList& defined, const char* what) {
+  if (defined.has(name)) return true;
+  const std::vector<std::string>& ids = defined.names;
   std::string msg = std::string("unknown ") + what + " '" + name + "'";
-  if (auto hint = closest_match(name, ids); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
+  if (auto hint = r_.hint(name, ids); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
   else if (ids.empty()) msg += std::string(" (none defined)");
   else if (ids.size() <= 8) {
     std::string list;

@@ -1,9 +1,13 @@
 #include "yaml_reader.h"
 
+#include "input_guard.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <unordered_set>
 
 namespace sitesim::activities::detail {
 namespace {
@@ -11,6 +15,12 @@ namespace {
 // Magnitudes above this are rejected: no site is a trillion units wide, and
 // such values would overflow the planner's integer quantisation.
 constexpr double kMaxMagnitude = 1e12;
+// Nonzero magnitudes below this are rejected: no length or duration is that
+// small, and products and means of such values would leave the normal range
+// of doubles (subnormals do not survive the outputs' text round trip).
+constexpr double kMinMagnitude = 1e-12;
+
+bool too_small(double v) { return v != 0.0 && std::abs(v) < kMinMagnitude; }
 
 std::string join_choices(std::initializer_list<const char*> choices) {
   std::string out;
@@ -67,12 +77,47 @@ void Diagnostics::warning(const YAML::Node& at, const std::string& path, const s
   warning_at(mark_of(at), path, message);
 }
 void Diagnostics::error_at(SourceMark m, const std::string& path, const std::string& message) {
-  all_.push_back({Diagnostic::Severity::error, file_, m.line, m.column, path, message});
+  add({Diagnostic::Severity::error, file_, m.line, m.column, path, message});
 }
 void Diagnostics::warning_at(SourceMark m, const std::string& path, const std::string& message) {
-  all_.push_back({Diagnostic::Severity::warning, file_, m.line, m.column, path, message});
+  add({Diagnostic::Severity::warning, file_, m.line, m.column, path, message});
 }
-bool Diagnostics::has_errors() const { return activities::has_errors(all_); }
+
+void Diagnostics::add(Diagnostic d) {
+  if (d.severity == Diagnostic::Severity::error) ++errors_;
+  kept_.push_back({seq_++, std::move(d)});
+  // Memory stays bounded however many problems a file has.
+  if (kept_.size() >= 4 * kMaxDiagnostics) keep_first(kMaxDiagnostics);
+}
+
+void Diagnostics::keep_first(std::size_t n) {
+  std::sort(kept_.begin(), kept_.end(), [](const Entry& a, const Entry& b) {
+    return std::tie(a.d.line, a.d.column, a.seq) < std::tie(b.d.line, b.d.column, b.seq);
+  });
+  for (std::size_t i = n; i < kept_.size(); ++i)
+    ++(kept_[i].d.severity == Diagnostic::Severity::error ? dropped_errors_ : dropped_warnings_);
+  if (kept_.size() > n) kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(n), kept_.end());
+}
+
+std::vector<Diagnostic> Diagnostics::take() {
+  keep_first(kMaxDiagnostics);
+  std::vector<Diagnostic> out;
+  for (Entry& e : kept_) out.push_back(std::move(e.d));
+  kept_.clear();
+  if (dropped_errors_ + dropped_warnings_ > 0) {
+    const auto count = [](std::size_t k, const char* what) {
+      return std::to_string(k) + " more " + what + (k == 1 ? "" : "s");
+    };
+    std::string msg = "... and ";
+    if (dropped_errors_ > 0) msg += count(dropped_errors_, "error");
+    if (dropped_errors_ > 0 && dropped_warnings_ > 0) msg += " and ";
+    if (dropped_warnings_ > 0) msg += count(dropped_warnings_, "warning");
+    msg += " (only the first " + std::to_string(kMaxDiagnostics) + " diagnostics of a file are reported)";
+    out.push_back({dropped_errors_ > 0 ? Diagnostic::Severity::error : Diagnostic::Severity::warning, file_, 0, 0,
+                   "", msg});
+  }
+  return out;
+}
 
 SourceMark mark_of(const YAML::Node& node) {
   if (!node.IsDefined()) return {};
@@ -102,6 +147,8 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
+    const std::size_t gap = c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    if (gap >= best_d) continue;  // the edit distance is at least the length difference
     const std::size_t d = edit_distance(word, c);
     if (d < best_d) {
       best_d = d;
@@ -109,6 +156,12 @@ std::string closest_match(const std::string& word, const std::vector<std::string
     }
   }
   return best;
+}
+
+std::string Reader::hint(const std::string& word, const std::vector<std::string>& candidates) {
+  if (candidates.size() > hint_budget_) return {};
+  hint_budget_ -= candidates.size();
+  return closest_match(word, candidates);
 }
 
 // yaml-cpp: looking up a missing key gives an invalid node whose accessors
@@ -165,14 +218,13 @@ bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allow
 void Reader::check_duplicate_keys(const Field& f) {
   // yaml-cpp keeps every entry of a map, but lookups see only the first:
   // a repeated key would be silently ignored.
-  std::vector<std::string> seen;
+  std::unordered_set<std::string> seen;
   for (const auto& kv : f.node) {
     if (!kv.first.IsScalar()) continue;
-    const std::string key = kv.first.Scalar();
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+    const std::string& key = kv.first.Scalar();
+    if (!seen.insert(key).second) {
       d_.error(kv.first, f.path.empty() ? key : f.path + "." + key, "duplicate key '" + key + "'");
     }
-    seen.push_back(key);
   }
 }
 
@@ -212,6 +264,10 @@ std::optional<double> Reader::number(const Field& f) {
     d_.error(f.node, f.path, "number out of range (magnitude must not exceed 1e12): " + quoted(s));
     return std::nullopt;
   }
+  if (too_small(*v)) {
+    d_.error(f.node, f.path, "number out of range (a nonzero magnitude must be at least 1e-12; write 0 for zero): " + quoted(s));
+    return std::nullopt;
+  }
   return v;
 }
 
@@ -225,12 +281,83 @@ std::optional<std::int64_t> Reader::integer(const Field& f) {
   return static_cast<std::int64_t>(*v);
 }
 
+std::optional<std::int64_t> Reader::integer(const Field& f, std::int64_t lo, std::int64_t hi) {
+  auto v = integer(f);
+  if (!v) return std::nullopt;
+  if (*v < lo) {
+    const std::string got = " (got " + std::to_string(*v) + ")";
+    d_.error(f.node, f.path, lo == 1 ? "must be positive" + got
+                             : lo == 0 ? "must not be negative" + got
+                                       : "must be at least " + std::to_string(lo) + got);
+    return std::nullopt;
+  }
+  if (*v > hi) {
+    d_.error(f.node, f.path, "must be at most " + std::to_string(hi) + " (got " + std::to_string(*v) + ")");
+    return std::nullopt;
+  }
+  return v;
+}
+
 std::optional<std::string> Reader::string(const Field& f) {
   if (!f.node.IsScalar() || f.node.Scalar().empty()) {
     d_.error(f.blame(), f.path, "expected a non-empty string, found " + describe(f.node));
     return std::nullopt;
   }
+  if (!valid_utf8(f.node.Scalar())) {  // a --set value; the file itself was checked as a whole
+    d_.error(f.node, f.path, "expected UTF-8 text, found invalid UTF-8 bytes");
+    return std::nullopt;
+  }
   return f.node.Scalar();
+}
+
+std::optional<std::string> Reader::id(const Field& f) {
+  auto v = string(f);
+  if (!v || !check_id(f.node, f.path, *v)) return std::nullopt;
+  return v;
+}
+
+bool Reader::check_id(const YAML::Node& at, const std::string& path, const std::string& name) {
+  const std::string defect = id_defect(name);
+  if (defect.empty()) return true;
+  d_.error(at, path, defect);
+  return false;
+}
+
+namespace {
+bool is_space(char32_t c) {
+  return c == 0x20 || c == 0xA0 || c == 0x1680 || (c >= 0x2000 && c <= 0x200B) || c == 0x2028 || c == 0x2029 ||
+         c == 0x202F || c == 0x205F || c == 0x3000 || c == 0xFEFF;
+}
+// C0 and C1 controls, DEL, and the bidirectional overrides that reorder text on a terminal.
+bool is_control(char32_t c) {
+  return c < 0x20 || (c >= 0x7F && c <= 0x9F) || (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
+}
+}  // namespace
+
+std::string id_defect(const std::string& name) {
+  if (name.empty()) return "an id must not be empty";
+  const std::string rule = " (ids must not contain '.', ';', ',', '=' or control characters; see the id rule)";
+  char32_t first = 0, last = 0;
+  for (std::size_t i = 0; i < name.size();) {
+    char32_t cp = 0;
+    const std::size_t n = utf8_decode(name, i, cp);
+    if (n == 0) return "an id must be UTF-8 text, found invalid UTF-8 bytes";
+    if (is_control(cp)) {
+      std::ostringstream m;
+      m << "an id must not contain control characters (found U+" << std::hex << std::uppercase;
+      m.width(4);
+      m.fill('0');
+      m << static_cast<std::uint32_t>(cp) << ")";
+      return m.str();
+    }
+    if (cp == '.' || cp == ';' || cp == ',' || cp == '=')
+      return "id " + quoted(name) + " must not contain '" + char(cp) + "'" + rule;
+    if (i == 0) first = cp;
+    last = cp;
+    i += n;
+  }
+  if (is_space(first) || is_space(last)) return "id " + quoted(name) + " must not start or end with whitespace";
+  return {};
 }
 
 std::optional<double> parse_duration(const std::string& text) {
@@ -270,6 +397,10 @@ std::optional<double> Reader::duration(const Field& f) {
     d_.error(f.node, f.path, "duration out of range: " + quoted(s));
     return std::nullopt;
   }
+  if (too_small(*v)) {
+    d_.error(f.node, f.path, "duration out of range (a nonzero duration must be at least 1e-12 s; write 0 for zero): " + quoted(s));
+    return std::nullopt;
+  }
   if (*v < 0.0) {
     d_.error(f.node, f.path, "duration must not be negative (got " + s + ")");
     return std::nullopt;
@@ -279,13 +410,21 @@ std::optional<double> Reader::duration(const Field& f) {
 
 std::optional<Vec2> Reader::point(const Field& f, const Site* site) {
   if (f.node.IsScalar() && site) {
-    const std::string name = f.node.Scalar();
-    if (const NamedPoint* p = site->point(name)) return p->xy;
-    std::vector<std::string> names;
-    for (const auto& p : site->points) names.push_back(p.name);
+    const std::string& name = f.node.Scalar();
+    if (indexed_site_ != site || indexed_points_ != site->points.size()) {
+      indexed_site_ = site;
+      indexed_points_ = site->points.size();
+      point_index_.clear();
+      point_names_.clear();
+      for (const auto& p : site->points) {
+        point_index_.emplace(p.name, p.xy);
+        point_names_.push_back(p.name);
+      }
+    }
+    if (auto it = point_index_.find(name); it != point_index_.end()) return it->second;
     std::string msg = "unknown point '" + name + "'";
-    if (auto hint = closest_match(name, names); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
-    else msg += names.empty() ? " (site.points is empty)" : " (not in site.points)";
+    if (auto h = hint(name, point_names_); !h.empty()) msg += " (did you mean '" + h + "'?)";
+    else msg += point_names_.empty() ? " (site.points is empty)" : " (not in site.points)";
     d_.error(f.node, f.path, msg);
     return std::nullopt;
   }

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,12 +28,24 @@ class Diagnostics {
   void error_at(SourceMark mark, const std::string& path, const std::string& message);
   void warning_at(SourceMark mark, const std::string& path, const std::string& message);
   const std::string& file() const { return file_; }
-  std::vector<Diagnostic>& all() { return all_; }
-  bool has_errors() const;
+  /// The first kMaxDiagnostics in file order (line, column, then the order
+  /// recorded), followed by "... and N more errors" when some were dropped.
+  std::vector<Diagnostic> take();
+  bool has_errors() const { return errors_ > 0; }
 
  private:
+  struct Entry {
+    std::size_t seq;
+    Diagnostic d;
+  };
+  void add(Diagnostic d);
+  void keep_first(std::size_t n);  ///< drops all but the first n in file order, counting them
   std::string file_;
-  std::vector<Diagnostic> all_;
+  std::vector<Entry> kept_;
+  std::size_t seq_ = 0;
+  std::size_t errors_ = 0;
+  std::size_t dropped_errors_ = 0;
+  std::size_t dropped_warnings_ = 0;
 };
 
 /// 1-based mark of a node (0, 0 when the node has none).
@@ -75,9 +88,18 @@ class Reader {
   /// Records "missing required key" against the parent when absent.
   bool require(const Field& f);
 
-  std::optional<double> number(const Field& f);        ///< finite, |x| <= 1e12
+  std::optional<double> number(const Field& f);        ///< finite; 0 or 1e-12 <= |x| <= 1e12
   std::optional<std::int64_t> integer(const Field& f); ///< whole number
-  std::optional<std::string> string(const Field& f);   ///< non-empty scalar
+  /// A whole number in [lo, hi] (the range of what it becomes: an int, a count, ...).
+  std::optional<std::int64_t> integer(const Field& f, std::int64_t lo, std::int64_t hi);
+  std::optional<std::string> string(const Field& f);   ///< non-empty scalar, valid UTF-8
+  /// A string that follows the id rule (see id_defect).
+  std::optional<std::string> id(const Field& f);
+  /// Records an error at `at` when `name` breaks the id rule; false then.
+  bool check_id(const YAML::Node& at, const std::string& path, const std::string& name);
+  /// The closest of `candidates` (see closest_match), within a per-file budget
+  /// of comparisons so that many unknown references against many ids stay linear.
+  std::string hint(const std::string& word, const std::vector<std::string>& candidates);
   std::optional<double> duration(const Field& f);      ///< seconds, >= 0
   std::optional<Vec2> point(const Field& f, const Site* site);
   std::optional<Polygon> polygon(const Field& f, const Site* site);
@@ -92,6 +114,12 @@ class Reader {
  private:
   std::optional<Distribution> distribution_map(const Field& f);
   Diagnostics& d_;
+  std::size_t hint_budget_ = 2'000'000;  ///< candidates left to compare for hints
+  // Name -> position of site.points, built on first use (lookups are per reference).
+  const Site* indexed_site_ = nullptr;
+  std::size_t indexed_points_ = 0;
+  std::unordered_map<std::string, Vec2> point_index_;
+  std::vector<std::string> point_names_;
 };
 
 /// Parses a duration string (`90s`, `15min`, `2h`, `3d`, or a plain number of
@@ -100,6 +128,12 @@ std::optional<double> parse_duration(const std::string& text);
 
 /// A duration for messages: `1800 s`.
 std::string fmt_seconds(double seconds);
+
+/// Why `name` cannot be an id, or "" when it can: an id is valid UTF-8 without
+/// control characters, does not start or end with whitespace, and holds none
+/// of `.` `;` `,` `=`, which separate the parts of metric paths, the obstacle
+/// lists of epochs.csv and the keys and values of `--set KEY=V1,V2`.
+std::string id_defect(const std::string& name);
 
 /// The closest of `candidates` within a small edit distance, or "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 namespace sitesim::planning {
@@ -156,44 +157,137 @@ bool crosses_interior(const Segment& s, const Polygon& poly) {
   return false;
 }
 
-std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
-  std::vector<Vec2> distinct;
-  for (const Vec2& p : poly) {
-    if (std::none_of(distinct.begin(), distinct.end(), [&](const Vec2& q) { return q == p; }))
-      distinct.push_back(p);
+namespace {
+
+bool lex_less(const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
+
+std::string crossing(std::size_t i, std::size_t j) {
+  return "is self-intersecting: edge " + std::to_string(std::min(i, j)) + " crosses edge " +
+         std::to_string(std::max(i, j));
+}
+
+// A vertex that occurs twice (not consecutively): the edges leaving both copies touch.
+std::optional<std::string> repeated_vertex(const Polygon& poly) {
+  std::vector<std::size_t> order(poly.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return lex_less(poly[a], poly[b]) || (poly[a] == poly[b] && a < b);
+  });
+  for (std::size_t k = 0; k + 1 < order.size(); ++k)
+    if (poly[order[k]] == poly[order[k + 1]]) return crossing(order[k], order[k + 1]);
+  return std::nullopt;
+}
+
+std::size_t distinct_points(const Polygon& poly) {
+  std::vector<Vec2> pts(poly.begin(), poly.end());
+  std::sort(pts.begin(), pts.end(), lex_less);
+  return static_cast<std::size_t>(std::unique(pts.begin(), pts.end()) - pts.begin());
+}
+
+// Adjacent edges share one vertex; they must not fold back onto each other.
+std::optional<std::string> fold_back(const Polygon& poly) {
+  for (std::size_t k = 0, n = poly.size(); k < n; ++k) {
+    const Vec2& p = poly[(k + n - 1) % n];
+    const Vec2& q = poly[(k + 1) % n];
+    if (orientation(p, poly[k], q) == 0 && (p - poly[k]).dot(q - poly[k]) > 0.0)
+      return "folds back on itself at vertex " + std::to_string(k);
   }
-  if (distinct.size() < 3) {
-    return "needs at least 3 distinct points (got " + std::to_string(distinct.size()) + ")";
+  return std::nullopt;
+}
+
+// Shamos-Hoey sweep: some two non-adjacent edges share a point exactly when
+// two of them do that are neighbours in the sweep order at some event, so
+// O(n log n) instead of testing all pairs. Needs distinct vertices and no
+// fold-back (adjacent edges then share only their common vertex).
+class EdgeSweep {
+ public:
+  explicit EdgeSweep(const Polygon& poly) : n_(poly.size()) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      const Vec2& a = poly[i];
+      const Vec2& b = poly[(i + 1) % n_];
+      edges_.push_back(lex_less(a, b) ? Segment{a, b} : Segment{b, a});
+    }
+  }
+  std::optional<std::pair<std::size_t, std::size_t>> first_crossing() {
+    struct Event {
+      Vec2 at;
+      bool insert;
+      std::size_t edge;
+    };
+    std::vector<Event> events;
+    for (std::size_t i = 0; i < n_; ++i) {
+      events.push_back({edges_[i].a, true, i});
+      events.push_back({edges_[i].b, false, i});
+    }
+    std::sort(events.begin(), events.end(), [](const Event& x, const Event& y) {
+      if (x.at != y.at) return lex_less(x.at, y.at);
+      if (x.insert != y.insert) return !x.insert;  // removals first
+      return x.edge < y.edge;
+    });
+    Active active(Below{&edges_});
+    std::vector<Active::iterator> where(n_);
+    std::vector<char> placed(n_, 0);
+    for (const Event& ev : events) {
+      if (ev.insert) {
+        auto [it, fresh] = active.insert(ev.edge);
+        if (!fresh) {  // collinear with an active edge: they overlap unless rounding hid a gap
+          if (intersects(edges_[ev.edge], edges_[*it])) return std::pair{ev.edge, *it};
+          continue;
+        }
+        where[ev.edge] = it;
+        placed[ev.edge] = 1;
+        if (it != active.begin() && hit(*std::prev(it), ev.edge)) return std::pair{*std::prev(it), ev.edge};
+        if (std::next(it) != active.end() && hit(*std::next(it), ev.edge)) return std::pair{*std::next(it), ev.edge};
+      } else {
+        if (!placed[ev.edge]) continue;
+        auto next = active.erase(where[ev.edge]);
+        if (next != active.begin() && next != active.end() && hit(*std::prev(next), *next))
+          return std::pair{*std::prev(next), *next};
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  // Strict order of two edges active at the same sweep position: `a` below `b`.
+  struct Below {
+    const std::vector<Segment>* e;
+    bool operator()(std::size_t a, std::size_t b) const {
+      if (a == b) return false;
+      const Segment& s = (*e)[a];
+      const Segment& t = (*e)[b];
+      if (!lex_less(t.a, s.a)) {
+        int o = orientation(s.a, s.b, t.a);
+        if (o == 0) o = orientation(s.a, s.b, t.b);
+        return o > 0;
+      }
+      int o = orientation(t.a, t.b, s.a);
+      if (o == 0) o = orientation(t.a, t.b, s.b);
+      return o < 0;
+    }
+  };
+  using Active = std::set<std::size_t, Below>;
+  bool adjacent(std::size_t i, std::size_t j) const { return (i + 1) % n_ == j || (j + 1) % n_ == i; }
+  bool hit(std::size_t i, std::size_t j) const { return !adjacent(i, j) && intersects(edges_[i], edges_[j]); }
+
+  std::size_t n_;
+  std::vector<Segment> edges_;
+};
+
+}  // namespace
+
+std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
+  if (const std::size_t d = distinct_points(poly); d < 3) {
+    return "needs at least 3 distinct points (got " + std::to_string(d) + ")";
   }
   for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
     if (poly[i] == poly[(i + 1) % n]) {
       return "has a repeated consecutive point at index " + std::to_string((i + 1) % n);
     }
   }
-  const std::vector<Segment> es = edges(poly);
-  const std::size_t n = es.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
-      if (adjacent) {
-        // Adjacent edges share one vertex; they must not fold back onto each other.
-        const Vec2& shared = (j == i + 1) ? es[i].b : es[i].a;
-        const Vec2& p = (j == i + 1) ? es[i].a : es[i].b;
-        const Vec2& q = (j == i + 1) ? es[j].b : es[j].a;
-        if (orientation(p, shared, q) == 0 && (p - shared).dot(q - shared) > 0.0) {
-          std::ostringstream m;
-          m << "folds back on itself at vertex " << ((j == i + 1) ? j : 0);
-          return m.str();
-        }
-        continue;
-      }
-      if (intersects(es[i], es[j])) {
-        std::ostringstream m;
-        m << "is self-intersecting: edge " << i << " crosses edge " << j;
-        return m.str();
-      }
-    }
-  }
+  if (auto f = fold_back(poly)) return f;
+  if (auto r = repeated_vertex(poly)) return r;
+  if (auto c = EdgeSweep(poly).first_crossing()) return crossing(c->first, c->second);
   if (std::abs(signed_area(poly)) <= 1e-12) return std::string("has zero area (all points collinear)");
   return std::nullopt;
 }
