@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace sitesim::planning {
 namespace {
 
@@ -113,6 +117,63 @@ TEST(Geometry, SimplePolygonDefectsAreNamed) {
   EXPECT_TRUE(simple_polygon_defect({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).has_value());  // bow tie
   EXPECT_TRUE(simple_polygon_defect({{0, 0}, {1, 0}, {2, 0}}).has_value());          // collinear
   EXPECT_TRUE(simple_polygon_defect({{0, 0}, {1, 0}}).has_value());
+}
+
+// All-pairs reference for simple_polygon_defect's sweep: the same predicate
+// (closed-segment intersection), tested on every pair of non-adjacent edges.
+bool simple_by_all_pairs(const Polygon& poly) {
+  const std::size_t n = poly.size();
+  std::vector<Vec2> distinct;
+  for (const Vec2& p : poly)
+    if (std::find(distinct.begin(), distinct.end(), p) == distinct.end()) distinct.push_back(p);
+  if (distinct.size() < 3) return false;
+  const std::vector<Segment> es = edges(poly);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (poly[i] == poly[(i + 1) % n]) return false;
+    const Vec2 u = poly[(i + n - 1) % n] - poly[i], w = poly[(i + 1) % n] - poly[i];
+    if (u.x() * w.y() - u.y() * w.x() == 0.0 && u.dot(w) > 0.0) return false;  // folds back
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;
+      if (intersects(es[i], es[j])) return false;
+    }
+  }
+  return std::abs(signed_area(poly)) > 1e-12;
+}
+
+TEST(Geometry, SimplePolygonSweepAgreesWithAllPairsOnDegenerateRandomPolygons) {
+  Rng rng(12);
+  int simple = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Vertices on a 5 x 5 grid: collinear edges, touching vertices and
+    // vertical edges are common.
+    Polygon poly(static_cast<std::size_t>(4 + rng.index(6)));
+    for (Vec2& p : poly) p = Vec2(rng.index(5), rng.index(5));
+    const auto defect = simple_polygon_defect(poly);
+    ASSERT_EQ(!defect.has_value(), simple_by_all_pairs(poly)) << k << ": " << defect.value_or("simple");
+    simple += defect ? 0 : 1;
+    if (defect && defect->rfind("is self-intersecting: edge ", 0) == 0) {
+      std::size_t i = 0, j = 0;
+      ASSERT_EQ(std::sscanf(defect->c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j), 2);
+      EXPECT_TRUE(intersects(edges(poly)[i], edges(poly)[j])) << *defect;
+    }
+  }
+  EXPECT_GT(simple, 500);  // both verdicts are exercised
+}
+
+TEST(Geometry, SimplePolygonCheckOfALargeStarFindsTheOneCrossing) {
+  Polygon star;
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n, r = i % 2 == 0 ? 3.0 : 2.5;
+    star.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  EXPECT_FALSE(simple_polygon_defect(star).has_value());
+  std::swap(star[100], star[102]);  // edges 99 .. 102 now cross each other
+  const std::string defect = simple_polygon_defect(star).value_or("simple");
+  std::size_t i = 0, j = 0;
+  ASSERT_EQ(std::sscanf(defect.c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j), 2) << defect;
+  EXPECT_TRUE(i >= 99 && i < j && j <= 102) << defect;
+  EXPECT_TRUE(intersects(edges(star)[i], edges(star)[j])) << defect;
 }
 
 }  // namespace

@@ -1,0 +1,6 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 90], C: [50, 10]}
+run: {horizon: 1e-320}
+# expect: 5:16: error: run.horizon: duration out of range (a nonzero duration must be at least 1e-12 s; write 0 for zero): '1e-320'
