@@ -1,0 +1,10011 @@
+# attack: 5,000 activities naming unknown predecessors and workers among 5,000 ids: each did-you-mean hint compared against every id
+# args: validate {file}
+# exit: 2
+# message: activities[0].after[0]: unknown activity 'x0' (did you mean 'a0'?)
+# message: ... and 9900 more errors
+# timeout: 20
+sitesim: 1
+site:
+  boundary: [[0, 0], [1000, 0], [1000, 1000], [0, 1000]]
+workers:
+  - {id: w0, radius: 0.5, speed: 1}
+  - {id: w1, radius: 0.5, speed: 1}
+  - {id: w2, radius: 0.5, speed: 1}
+  - {id: w3, radius: 0.5, speed: 1}
+  - {id: w4, radius: 0.5, speed: 1}
+  - {id: w5, radius: 0.5, speed: 1}
+  - {id: w6, radius: 0.5, speed: 1}
+  - {id: w7, radius: 0.5, speed: 1}
+  - {id: w8, radius: 0.5, speed: 1}
+  - {id: w9, radius: 0.5, speed: 1}
+  - {id: w10, radius: 0.5, speed: 1}
+  - {id: w11, radius: 0.5, speed: 1}
+  - {id: w12, radius: 0.5, speed: 1}
+  - {id: w13, radius: 0.5, speed: 1}
+  - {id: w14, radius: 0.5, speed: 1}
+  - {id: w15, radius: 0.5, speed: 1}
+  - {id: w16, radius: 0.5, speed: 1}
+  - {id: w17, radius: 0.5, speed: 1}
+  - {id: w18, radius: 0.5, speed: 1}
+  - {id: w19, radius: 0.5, speed: 1}
+  - {id: w20, radius: 0.5, speed: 1}
+  - {id: w21, radius: 0.5, speed: 1}
+  - {id: w22, radius: 0.5, speed: 1}
+  - {id: w23, radius: 0.5, speed: 1}
+  - {id: w24, radius: 0.5, speed: 1}
+  - {id: w25, radius: 0.5, speed: 1}
+  - {id: w26, radius: 0.5, speed: 1}
+  - {id: w27, radius: 0.5, speed: 1}
+  - {id: w28, radius: 0.5, speed: 1}
+  - {id: w29, radius: 0.5, speed: 1}
+  - {id: w30, radius: 0.5, speed: 1}
+  - {id: w31, radius: 0.5, speed: 1}
+  - {id: w32, radius: 0.5, speed: 1}
+  - {id: w33, radius: 0.5, speed: 1}
+  - {id: w34, radius: 0.5, speed: 1}
+  - {id: w35, radius: 0.5, speed: 1}
+  - {id: w36, radius: 0.5, speed: 1}
+  - {id: w37, radius: 0.5, speed: 1}
+  - {id: w38, radius: 0.5, speed: 1}
+  - {id: w39, radius: 0.5, speed: 1}
+  - {id: w40, radius: 0.5, speed: 1}
+  - {id: w41, radius: 0.5, speed: 1}
+  - {id: w42, radius: 0.5, speed: 1}
+  - {id: w43, radius: 0.5, speed: 1}
+  - {id: w44, radius: 0.5, speed: 1}
+  - {id: w45, radius: 0.5, speed: 1}
+  - {id: w46, radius: 0.5, speed: 1}
+  - {id: w47, radius: 0.5, speed: 1}
+  - {id: w48, radius: 0.5, speed: 1}
+  - {id: w49, radius: 0.5, speed: 1}
+  - {id: w50, radius: 0.5, speed: 1}
+  - {id: w51, radius: 0.5, speed: 1}
+  - {id: w52, radius: 0.5, speed: 1}
+  - {id: w53, radius: 0.5, speed: 1}
+  - {id: w54, radius: 0.5, speed: 1}
+  - {id: w55, radius: 0.5, speed: 1}
+  - {id: w56, radius: 0.5, speed: 1}
+  - {id: w57, radius: 0.5, speed: 1}
+  - {id: w58, radius: 0.5, speed: 1}
+  - {id: w59, radius: 0.5, speed: 1}
+  - {id: w60, radius: 0.5, speed: 1}
+  - {id: w61, radius: 0.5, speed: 1}
+  - {id: w62, radius: 0.5, speed: 1}
+  - {id: w63, radius: 0.5, speed: 1}
+  - {id: w64, radius: 0.5, speed: 1}
+  - {id: w65, radius: 0.5, speed: 1}
+  - {id: w66, radius: 0.5, speed: 1}
+  - {id: w67, radius: 0.5, speed: 1}
+  - {id: w68, radius: 0.5, speed: 1}
+  - {id: w69, radius: 0.5, speed: 1}
+  - {id: w70, radius: 0.5, speed: 1}
+  - {id: w71, radius: 0.5, speed: 1}
+  - {id: w72, radius: 0.5, speed: 1}
+  - {id: w73, radius: 0.5, speed: 1}
+  - {id: w74, radius: 0.5, speed: 1}
+  - {id: w75, radius: 0.5, speed: 1}
+  - {id: w76, radius: 0.5, speed: 1}
+  - {id: w77, radius: 0.5, speed: 1}
+  - {id: w78, radius: 0.5, speed: 1}
+  - {id: w79, radius: 0.5, speed: 1}
+  - {id: w80, radius: 0.5, speed: 1}
+  - {id: w81, radius: 0.5, speed: 1}
+  - {id: w82, radius: 0.5, speed: 1}
+  - {id: w83, radius: 0.5, speed: 1}
+  - {id: w84, radius: 0.5, speed: 1}
+  - {id: w85, radius: 0.5, speed: 1}
+  - {id: w86, radius: 0.5, speed: 1}
+  - {id: w87, radius: 0.5, speed: 1}
+  - {id: w88, radius: 0.5, speed: 1}
+  - {id: w89, radius: 0.5, speed: 1}
+  - {id: w90, radius: 0.5, speed: 1}
+  - {id: w91, radius: 0.5, speed: 1}
+  - {id: w92, radius: 0.5, speed: 1}
+  - {id: w93, radius: 0.5, speed: 1}
+  - {id: w94, radius: 0.5, speed: 1}
+  - {id: w95, radius: 0.5, speed: 1}
+  - {id: w96, radius: 0.5, speed: 1}
+  - {id: w97, radius: 0.5, speed: 1}
+  - {id: w98, radius: 0.5, speed: 1}
+  - {id: w99, radius: 0.5, speed: 1}
+  - {id: w100, radius: 0.5, speed: 1}
+  - {id: w101, radius: 0.5, speed: 1}
+  - {id: w102, radius: 0.5, speed: 1}
+  - {id: w103, radius: 0.5, speed: 1}
+  - {id: w104, radius: 0.5, speed: 1}
+  - {id: w105, radius: 0.5, speed: 1}
+  - {id: w106, radius: 0.5, speed: 1}
+  - {id: w107, radius: 0.5, speed: 1}
+  - {id: w108, radius: 0.5, speed: 1}
+  - {id: w109, radius: 0.5, speed: 1}
+  - {id: w110, radius: 0.5, speed: 1}
+  - {id: w111, radius: 0.5, speed: 1}
+  - {id: w112, radius: 0.5, speed: 1}
+  - {id: w113, radius: 0.5, speed: 1}
+  - {id: w114, radius: 0.5, speed: 1}
+  - {id: w115, radius: 0.5, speed: 1}
+  - {id: w116, radius: 0.5, speed: 1}
+  - {id: w117, radius: 0.5, speed: 1}
+  - {id: w118, radius: 0.5, speed: 1}
+  - {id: w119, radius: 0.5, speed: 1}
+  - {id: w120, radius: 0.5, speed: 1}
+  - {id: w121, radius: 0.5, speed: 1}
+  - {id: w122, radius: 0.5, speed: 1}
+  - {id: w123, radius: 0.5, speed: 1}
+  - {id: w124, radius: 0.5, speed: 1}
+  - {id: w125, radius: 0.5, speed: 1}
+  - {id: w126, radius: 0.5, speed: 1}
+  - {id: w127, radius: 0.5, speed: 1}
+  - {id: w128, radius: 0.5, speed: 1}
+  - {id: w129, radius: 0.5, speed: 1}
+  - {id: w130, radius: 0.5, speed: 1}
+  - {id: w131, radius: 0.5, speed: 1}
+  - {id: w132, radius: 0.5, speed: 1}
+  - {id: w133, radius: 0.5, speed: 1}
+  - {id: w134, radius: 0.5, speed: 1}
+  - {id: w135, radius: 0.5, speed: 1}
+  - {id: w136, radius: 0.5, speed: 1}
+  - {id: w137, radius: 0.5, speed: 1}
+  - {id: w138, radius: 0.5, speed: 1}
+  - {id: w139, radius: 0.5, speed: 1}
+  - {id: w140, radius: 0.5, speed: 1}
+  - {id: w141, radius: 0.5, speed: 1}
+  - {id: w142, radius: 0.5, speed: 1}
+  - {id: w143, radius: 0.5, speed: 1}
+  - {id: w144, radius: 0.5, speed: 1}
+  - {id: w145, radius: 0.5, speed: 1}
+  - {id: w146, radius: 0.5, speed: 1}
+  - {id: w147, radius: 0.5, speed: 1}
+  - {id: w148, radius: 0.5, speed: 1}
+  - {id: w149, radius: 0.5, speed: 1}
+  - {id: w150, radius: 0.5, speed: 1}
+  - {id: w151, radius: 0.5, speed: 1}
+  - {id: w152, radius: 0.5, speed: 1}
+  - {id: w153, radius: 0.5, speed: 1}
+  - {id: w154, radius: 0.5, speed: 1}
+  - {id: w155, radius: 0.5, speed: 1}
+  - {id: w156, radius: 0.5, speed: 1}
+  - {id: w157, radius: 0.5, speed: 1}
+  - {id: w158, radius: 0.5, speed: 1}
+  - {id: w159, radius: 0.5, speed: 1}
+  - {id: w160, radius: 0.5, speed: 1}
+  - {id: w161, radius: 0.5, speed: 1}
+  - {id: w162, radius: 0.5, speed: 1}
+  - {id: w163, radius: 0.5, speed: 1}
+  - {id: w164, radius: 0.5, speed: 1}
+  - {id: w165, radius: 0.5, speed: 1}
+  - {id: w166, radius: 0.5, speed: 1}
+  - {id: w167, radius: 0.5, speed: 1}
+  - {id: w168, radius: 0.5, speed: 1}
+  - {id: w169, radius: 0.5, speed: 1}
+  - {id: w170, radius: 0.5, speed: 1}
+  - {id: w171, radius: 0.5, speed: 1}
+  - {id: w172, radius: 0.5, speed: 1}
+  - {id: w173, radius: 0.5, speed: 1}
+  - {id: w174, radius: 0.5, speed: 1}
+  - {id: w175, radius: 0.5, speed: 1}
+  - {id: w176, radius: 0.5, speed: 1}
+  - {id: w177, radius: 0.5, speed: 1}
+  - {id: w178, radius: 0.5, speed: 1}
+  - {id: w179, radius: 0.5, speed: 1}
+  - {id: w180, radius: 0.5, speed: 1}
+  - {id: w181, radius: 0.5, speed: 1}
+  - {id: w182, radius: 0.5, speed: 1}
+  - {id: w183, radius: 0.5, speed: 1}
+  - {id: w184, radius: 0.5, speed: 1}
+  - {id: w185, radius: 0.5, speed: 1}
+  - {id: w186, radius: 0.5, speed: 1}
+  - {id: w187, radius: 0.5, speed: 1}
+  - {id: w188, radius: 0.5, speed: 1}
+  - {id: w189, radius: 0.5, speed: 1}
+  - {id: w190, radius: 0.5, speed: 1}
+  - {id: w191, radius: 0.5, speed: 1}
+  - {id: w192, radius: 0.5, speed: 1}
+  - {id: w193, radius: 0.5, speed: 1}
+  - {id: w194, radius: 0.5, speed: 1}
+  - {id: w195, radius: 0.5, speed: 1}
+  - {id: w196, radius: 0.5, speed: 1}
+  - {id: w197, radius: 0.5, speed: 1}
+  - {id: w198, radius: 0.5, speed: 1}
+  - {id: w199, radius: 0.5, speed: 1}
+  - {id: w200, radius: 0.5, speed: 1}
+  - {id: w201, radius: 0.5, speed: 1}
+  - {id: w202, radius: 0.5, speed: 1}
+  - {id: w203, radius: 0.5, speed: 1}
+  - {id: w204, radius: 0.5, speed: 1}
+  - {id: w205, radius: 0.5, speed: 1}
+  - {id: w206, radius: 0.5, speed: 1}
+  - {id: w207, radius: 0.5, speed: 1}
+  - {id: w208, radius: 0.5, speed: 1}
+  - {id: w209, radius: 0.5, speed: 1}
+  - {id: w210, radius: 0.5, speed: 1}
+  - {id: w211, radius: 0.5, speed: 1}
+  - {id: w212, radius: 0.5, speed: 1}
+  - {id: w213, radius: 0.5, speed: 1}
+  - {id: w214, radius: 0.5, speed: 1}
+  - {id: w215, radius: 0.5, speed: 1}
+  - {id: w216, radius: 0.5, speed: 1}
+  - {id: w217, radius: 0.5, speed: 1}
+  - {id: w218, radius: 0.5, speed: 1}
+  - {id: w219, radius: 0.5, speed: 1}
+  - {id: w220, radius: 0.5, speed: 1}
+  - {id: w221, radius: 0.5, speed: 1}
+  - {id: w222, radius: 0.5, speed: 1}
+  - {id: w223, radius: 0.5, speed: 1}
+  - {id: w224, radius: 0.5, speed: 1}
+  - {id: w225, radius: 0.5, speed: 1}
+  - {id: w226, radius: 0.5, speed: 1}
+  - {id: w227, radius: 0.5, speed: 1}
+  - {id: w228, radius: 0.5, speed: 1}
+  - {id: w229, radius: 0.5, speed: 1}
+  - {id: w230, radius: 0.5, speed: 1}
+  - {id: w231, radius: 0.5, speed: 1}
+  - {id: w232, radius: 0.5, speed: 1}
+  - {id: w233, radius: 0.5, speed: 1}
+  - {id: w234, radius: 0.5, speed: 1}
+  - {id: w235, radius: 0.5, speed: 1}
+  - {id: w236, radius: 0.5, speed: 1}
+  - {id: w237, radius: 0.5, speed: 1}
+  - {id: w238, radius: 0.5, speed: 1}
+  - {id: w239, radius: 0.5, speed: 1}
+  - {id: w240, radius: 0.5, speed: 1}
+  - {id: w241, radius: 0.5, speed: 1}
+  - {id: w242, radius: 0.5, speed: 1}
+  - {id: w243, radius: 0.5, speed: 1}
+  - {id: w244, radius: 0.5, speed: 1}
+  - {id: w245, radius: 0.5, speed: 1}
+  - {id: w246, radius: 0.5, speed: 1}
+  - {id: w247, radius: 0.5, speed: 1}
+  - {id: w248, radius: 0.5, speed: 1}
+  - {id: w249, radius: 0.5, speed: 1}
+  - {id: w250, radius: 0.5, speed: 1}
+  - {id: w251, radius: 0.5, speed: 1}
+  - {id: w252, radius: 0.5, speed: 1}
+  - {id: w253, radius: 0.5, speed: 1}
+  - {id: w254, radius: 0.5, speed: 1}
+  - {id: w255, radius: 0.5, speed: 1}
+  - {id: w256, radius: 0.5, speed: 1}
+  - {id: w257, radius: 0.5, speed: 1}
+  - {id: w258, radius: 0.5, speed: 1}
+  - {id: w259, radius: 0.5, speed: 1}
+  - {id: w260, radius: 0.5, speed: 1}
+  - {id: w261, radius: 0.5, speed: 1}
+  - {id: w262, radius: 0.5, speed: 1}
+  - {id: w263, radius: 0.5, speed: 1}
+  - {id: w264, radius: 0.5, speed: 1}
+  - {id: w265, radius: 0.5, speed: 1}
+  - {id: w266, radius: 0.5, speed: 1}
+  - {id: w267, radius: 0.5, speed: 1}
+  - {id: w268, radius: 0.5, speed: 1}
+  - {id: w269, radius: 0.5, speed: 1}
+  - {id: w270, radius: 0.5, speed: 1}
+  - {id: w271, radius: 0.5, speed: 1}
+  - {id: w272, radius: 0.5, speed: 1}
+  - {id: w273, radius: 0.5, speed: 1}
+  - {id: w274, radius: 0.5, speed: 1}
+  - {id: w275, radius: 0.5, speed: 1}
+  - {id: w276, radius: 0.5, speed: 1}
+  - {id: w277, radius: 0.5, speed: 1}
+  - {id: w278, radius: 0.5, speed: 1}
+  - {id: w279, radius: 0.5, speed: 1}
+  - {id: w280, radius: 0.5, speed: 1}
+  - {id: w281, radius: 0.5, speed: 1}
+  - {id: w282, radius: 0.5, speed: 1}
+  - {id: w283, radius: 0.5, speed: 1}
+  - {id: w284, radius: 0.5, speed: 1}
+  - {id: w285, radius: 0.5, speed: 1}
+  - {id: w286, radius: 0.5, speed: 1}
+  - {id: w287, radius: 0.5, speed: 1}
+  - {id: w288, radius: 0.5, speed: 1}
+  - {id: w289, radius: 0.5, speed: 1}
+  - {id: w290, radius: 0.5, speed: 1}
+  - {id: w291, radius: 0.5, speed: 1}
+  - {id: w292, radius: 0.5, speed: 1}
+  - {id: w293, radius: 0.5, speed: 1}
+  - {id: w294, radius: 0.5, speed: 1}
+  - {id: w295, radius: 0.5, speed: 1}
+  - {id: w296, radius: 0.5, speed: 1}
+  - {id: w297, radius: 0.5, speed: 1}
+  - {id: w298, radius: 0.5, speed: 1}
+  - {id: w299, radius: 0.5, speed: 1}
+  - {id: w300, radius: 0.5, speed: 1}
+  - {id: w301, radius: 0.5, speed: 1}
+  - {id: w302, radius: 0.5, speed: 1}
+  - {id: w303, radius: 0.5, speed: 1}
+  - {id: w304, radius: 0.5, speed: 1}
+  - {id: w305, radius: 0.5, speed: 1}
+  - {id: w306, radius: 0.5, speed: 1}
+  - {id: w307, radius: 0.5, speed: 1}
+  - {id: w308, radius: 0.5, speed: 1}
+  - {id: w309, radius: 0.5, speed: 1}
+  - {id: w310, radius: 0.5, speed: 1}
+  - {id: w311, radius: 0.5, speed: 1}
+  - {id: w312, radius: 0.5, speed: 1}
+  - {id: w313, radius: 0.5, speed: 1}
+  - {id: w314, radius: 0.5, speed: 1}
+  - {id: w315, radius: 0.5, speed: 1}
+  - {id: w316, radius: 0.5, speed: 1}
+  - {id: w317, radius: 0.5, speed: 1}
+  - {id: w318, radius: 0.5, speed: 1}
+  - {id: w319, radius: 0.5, speed: 1}
+  - {id: w320, radius: 0.5, speed: 1}
+  - {id: w321, radius: 0.5, speed: 1}
+  - {id: w322, radius: 0.5, speed: 1}
+  - {id: w323, radius: 0.5, speed: 1}
+  - {id: w324, radius: 0.5, speed: 1}
+  - {id: w325, radius: 0.5, speed: 1}
+  - {id: w326, radius: 0.5, speed: 1}
+  - {id: w327, radius: 0.5, speed: 1}
+  - {id: w328, radius: 0.5, speed: 1}
+  - {id: w329, radius: 0.5, speed: 1}
+  - {id: w330, radius: 0.5, speed: 1}
+  - {id: w331, radius: 0.5, speed: 1}
+  - {id: w332, radius: 0.5, speed: 1}
+  - {id: w333, radius: 0.5, speed: 1}
+  - {id: w334, radius: 0.5, speed: 1}
+  - {id: w335, radius: 0.5, speed: 1}
+  - {id: w336, radius: 0.5, speed: 1}
+  - {id: w337, radius: 0.5, speed: 1}
+  - {id: w338, radius: 0.5, speed: 1}
+  - {id: w339, radius: 0.5, speed: 1}
+  - {id: w340, radius: 0.5, speed: 1}
+  - {id: w341, radius: 0.5, speed: 1}
+  - {id: w342, radius: 0.5, speed: 1}
+  - {id: w343, radius: 0.5, speed: 1}
+  - {id: w344, radius: 0.5, speed: 1}
+  - {id: w345, radius: 0.5, speed: 1}
+  - {id: w346, radius: 0.5, speed: 1}
+  - {id: w347, radius: 0.5, speed: 1}
+  - {id: w348, radius: 0.5, speed: 1}
+  - {id: w349, radius: 0.5, speed: 1}
+  - {id: w350, radius: 0.5, speed: 1}
+  - {id: w351, radius: 0.5, speed: 1}
+  - {id: w352, radius: 0.5, speed: 1}
+  - {id: w353, radius: 0.5, speed: 1}
+  - {id: w354, radius: 0.5, speed: 1}
+  - {id: w355, radius: 0.5, speed: 1}
+  - {id: w356, radius: 0.5, speed: 1}
+  - {id: w357, radius: 0.5, speed: 1}
+  - {id: w358, radius: 0.5, speed: 1}
+  - {id: w359, radius: 0.5, speed: 1}
+  - {id: w360, radius: 0.5, speed: 1}
+  - {id: w361, radius: 0.5, speed: 1}
+  - {id: w362, radius: 0.5, speed: 1}
+  - {id: w363, radius: 0.5, speed: 1}
+  - {id: w364, radius: 0.5, speed: 1}
+  - {id: w365, radius: 0.5, speed: 1}
+  - {id: w366, radius: 0.5, speed: 1}
+  - {id: w367, radius: 0.5, speed: 1}
+  - {id: w368, radius: 0.5, speed: 1}
+  - {id: w369, radius: 0.5, speed: 1}
+  - {id: w370, radius: 0.5, speed: 1}
+  - {id: w371, radius: 0.5, speed: 1}
+  - {id: w372, radius: 0.5, speed: 1}
+  - {id: w373, radius: 0.5, speed: 1}
+  - {id: w374, radius: 0.5, speed: 1}
+  - {id: w375, radius: 0.5, speed: 1}
+  - {id: w376, radius: 0.5, speed: 1}
+  - {id: w377, radius: 0.5, speed: 1}
+  - {id: w378, radius: 0.5, speed: 1}
+  - {id: w379, radius: 0.5, speed: 1}
+  - {id: w380, radius: 0.5, speed: 1}
+  - {id: w381, radius: 0.5, speed: 1}
+  - {id: w382, radius: 0.5, speed: 1}
+  - {id: w383, radius: 0.5, speed: 1}
+  - {id: w384, radius: 0.5, speed: 1}
+  - {id: w385, radius: 0.5, speed: 1}
+  - {id: w386, radius: 0.5, speed: 1}
+  - {id: w387, radius: 0.5, speed: 1}
+  - {id: w388, radius: 0.5, speed: 1}
+  - {id: w389, radius: 0.5, speed: 1}
+  - {id: w390, radius: 0.5, speed: 1}
+  - {id: w391, radius: 0.5, speed: 1}
+  - {id: w392, radius: 0.5, speed: 1}
+  - {id: w393, radius: 0.5, speed: 1}
+  - {id: w394, radius: 0.5, speed: 1}
+  - {id: w395, radius: 0.5, speed: 1}
+  - {id: w396, radius: 0.5, speed: 1}
+  - {id: w397, radius: 0.5, speed: 1}
+  - {id: w398, radius: 0.5, speed: 1}
+  - {id: w399, radius: 0.5, speed: 1}
+  - {id: w400, radius: 0.5, speed: 1}
+  - {id: w401, radius: 0.5, speed: 1}
+  - {id: w402, radius: 0.5, speed: 1}
+  - {id: w403, radius: 0.5, speed: 1}
+  - {id: w404, radius: 0.5, speed: 1}
+  - {id: w405, radius: 0.5, speed: 1}
+  - {id: w406, radius: 0.5, speed: 1}
+  - {id: w407, radius: 0.5, speed: 1}
+  - {id: w408, radius: 0.5, speed: 1}
+  - {id: w409, radius: 0.5, speed: 1}
+  - {id: w410, radius: 0.5, speed: 1}
+  - {id: w411, radius: 0.5, speed: 1}
+  - {id: w412, radius: 0.5, speed: 1}
+  - {id: w413, radius: 0.5, speed: 1}
+  - {id: w414, radius: 0.5, speed: 1}
+  - {id: w415, radius: 0.5, speed: 1}
+  - {id: w416, radius: 0.5, speed: 1}
+  - {id: w417, radius: 0.5, speed: 1}
+  - {id: w418, radius: 0.5, speed: 1}
+  - {id: w419, radius: 0.5, speed: 1}
+  - {id: w420, radius: 0.5, speed: 1}
+  - {id: w421, radius: 0.5, speed: 1}
+  - {id: w422, radius: 0.5, speed: 1}
+  - {id: w423, radius: 0.5, speed: 1}
+  - {id: w424, radius: 0.5, speed: 1}
+  - {id: w425, radius: 0.5, speed: 1}
+  - {id: w426, radius: 0.5, speed: 1}
+  - {id: w427, radius: 0.5, speed: 1}
+  - {id: w428, radius: 0.5, speed: 1}
+  - {id: w429, radius: 0.5, speed: 1}
+  - {id: w430, radius: 0.5, speed: 1}
+  - {id: w431, radius: 0.5, speed: 1}
+  - {id: w432, radius: 0.5, speed: 1}
+  - {id: w433, radius: 0.5, speed: 1}
+  - {id: w434, radius: 0.5, speed: 1}
+  - {id: w435, radius: 0.5, speed: 1}
+  - {id: w436, radius: 0.5, speed: 1}
+  - {id: w437, radius: 0.5, speed: 1}
+  - {id: w438, radius: 0.5, speed: 1}
+  - {id: w439, radius: 0.5, speed: 1}
+  - {id: w440, radius: 0.5, speed: 1}
+  - {id: w441, radius: 0.5, speed: 1}
+  - {id: w442, radius: 0.5, speed: 1}
+  - {id: w443, radius: 0.5, speed: 1}
+  - {id: w444, radius: 0.5, speed: 1}
+  - {id: w445, radius: 0.5, speed: 1}
+  - {id: w446, radius: 0.5, speed: 1}
+  - {id: w447, radius: 0.5, speed: 1}
+  - {id: w448, radius: 0.5, speed: 1}
+  - {id: w449, radius: 0.5, speed: 1}
+  - {id: w450, radius: 0.5, speed: 1}
+  - {id: w451, radius: 0.5, speed: 1}
+  - {id: w452, radius: 0.5, speed: 1}
+  - {id: w453, radius: 0.5, speed: 1}
+  - {id: w454, radius: 0.5, speed: 1}
+  - {id: w455, radius: 0.5, speed: 1}
+  - {id: w456, radius: 0.5, speed: 1}
+  - {id: w457, radius: 0.5, speed: 1}
+  - {id: w458, radius: 0.5, speed: 1}
+  - {id: w459, radius: 0.5, speed: 1}
+  - {id: w460, radius: 0.5, speed: 1}
+  - {id: w461, radius: 0.5, speed: 1}
+  - {id: w462, radius: 0.5, speed: 1}
+  - {id: w463, radius: 0.5, speed: 1}
+  - {id: w464, radius: 0.5, speed: 1}
+  - {id: w465, radius: 0.5, speed: 1}
+  - {id: w466, radius: 0.5, speed: 1}
+  - {id: w467, radius: 0.5, speed: 1}
+  - {id: w468, radius: 0.5, speed: 1}
+  - {id: w469, radius: 0.5, speed: 1}
+  - {id: w470, radius: 0.5, speed: 1}
+  - {id: w471, radius: 0.5, speed: 1}
+  - {id: w472, radius: 0.5, speed: 1}
+  - {id: w473, radius: 0.5, speed: 1}
+  - {id: w474, radius: 0.5, speed: 1}
+  - {id: w475, radius: 0.5, speed: 1}
+  - {id: w476, radius: 0.5, speed: 1}
+  - {id: w477, radius: 0.5, speed: 1}
+  - {id: w478, radius: 0.5, speed: 1}
+  - {id: w479, radius: 0.5, speed: 1}
+  - {id: w480, radius: 0.5, speed: 1}
+  - {id: w481, radius: 0.5, speed: 1}
+  - {id: w482, radius: 0.5, speed: 1}
+  - {id: w483, radius: 0.5, speed: 1}
+  - {id: w484, radius: 0.5, speed: 1}
+  - {id: w485, radius: 0.5, speed: 1}
+  - {id: w486, radius: 0.5, speed: 1}
+  - {id: w487, radius: 0.5, speed: 1}
+  - {id: w488, radius: 0.5, speed: 1}
+  - {id: w489, radius: 0.5, speed: 1}
+  - {id: w490, radius: 0.5, speed: 1}
+  - {id: w491, radius: 0.5, speed: 1}
+  - {id: w492, radius: 0.5, speed: 1}
+  - {id: w493, radius: 0.5, speed: 1}
+  - {id: w494, radius: 0.5, speed: 1}
+  - {id: w495, radius: 0.5, speed: 1}
+  - {id: w496, radius: 0.5, speed: 1}
+  - {id: w497, radius: 0.5, speed: 1}
+  - {id: w498, radius: 0.5, speed: 1}
+  - {id: w499, radius: 0.5, speed: 1}
+  - {id: w500, radius: 0.5, speed: 1}
+  - {id: w501, radius: 0.5, speed: 1}
+  - {id: w502, radius: 0.5, speed: 1}
+  - {id: w503, radius: 0.5, speed: 1}
+  - {id: w504, radius: 0.5, speed: 1}
+  - {id: w505, radius: 0.5, speed: 1}
+  - {id: w506, radius: 0.5, speed: 1}
+  - {id: w507, radius: 0.5, speed: 1}
+  - {id: w508, radius: 0.5, speed: 1}
+  - {id: w509, radius: 0.5, speed: 1}
+  - {id: w510, radius: 0.5, speed: 1}
+  - {id: w511, radius: 0.5, speed: 1}
+  - {id: w512, radius: 0.5, speed: 1}
+  - {id: w513, radius: 0.5, speed: 1}
+  - {id: w514, radius: 0.5, speed: 1}
+  - {id: w515, radius: 0.5, speed: 1}
+  - {id: w516, radius: 0.5, speed: 1}
+  - {id: w517, radius: 0.5, speed: 1}
+  - {id: w518, radius: 0.5, speed: 1}
+  - {id: w519, radius: 0.5, speed: 1}
+  - {id: w520, radius: 0.5, speed: 1}
+  - {id: w521, radius: 0.5, speed: 1}
+  - {id: w522, radius: 0.5, speed: 1}
+  - {id: w523, radius: 0.5, speed: 1}
+  - {id: w524, radius: 0.5, speed: 1}
+  - {id: w525, radius: 0.5, speed: 1}
+  - {id: w526, radius: 0.5, speed: 1}
+  - {id: w527, radius: 0.5, speed: 1}
+  - {id: w528, radius: 0.5, speed: 1}
+  - {id: w529, radius: 0.5, speed: 1}
+  - {id: w530, radius: 0.5, speed: 1}
+  - {id: w531, radius: 0.5, speed: 1}
+  - {id: w532, radius: 0.5, speed: 1}
+  - {id: w533, radius: 0.5, speed: 1}
+  - {id: w534, radius: 0.5, speed: 1}
+  - {id: w535, radius: 0.5, speed: 1}
+  - {id: w536, radius: 0.5, speed: 1}
+  - {id: w537, radius: 0.5, speed: 1}
+  - {id: w538, radius: 0.5, speed: 1}
+  - {id: w539, radius: 0.5, speed: 1}
+  - {id: w540, radius: 0.5, speed: 1}
+  - {id: w541, radius: 0.5, speed: 1}
+  - {id: w542, radius: 0.5, speed: 1}
+  - {id: w543, radius: 0.5, speed: 1}
+  - {id: w544, radius: 0.5, speed: 1}
+  - {id: w545, radius: 0.5, speed: 1}
+  - {id: w546, radius: 0.5, speed: 1}
+  - {id: w547, radius: 0.5, speed: 1}
+  - {id: w548, radius: 0.5, speed: 1}
+  - {id: w549, radius: 0.5, speed: 1}
+  - {id: w550, radius: 0.5, speed: 1}
+  - {id: w551, radius: 0.5, speed: 1}
+  - {id: w552, radius: 0.5, speed: 1}
+  - {id: w553, radius: 0.5, speed: 1}
+  - {id: w554, radius: 0.5, speed: 1}
+  - {id: w555, radius: 0.5, speed: 1}
+  - {id: w556, radius: 0.5, speed: 1}
+  - {id: w557, radius: 0.5, speed: 1}
+  - {id: w558, radius: 0.5, speed: 1}
+  - {id: w559, radius: 0.5, speed: 1}
+  - {id: w560, radius: 0.5, speed: 1}
+  - {id: w561, radius: 0.5, speed: 1}
+  - {id: w562, radius: 0.5, speed: 1}
+  - {id: w563, radius: 0.5, speed: 1}
+  - {id: w564, radius: 0.5, speed: 1}
+  - {id: w565, radius: 0.5, speed: 1}
+  - {id: w566, radius: 0.5, speed: 1}
+  - {id: w567, radius: 0.5, speed: 1}
+  - {id: w568, radius: 0.5, speed: 1}
+  - {id: w569, radius: 0.5, speed: 1}
+  - {id: w570, radius: 0.5, speed: 1}
+  - {id: w571, radius: 0.5, speed: 1}
+  - {id: w572, radius: 0.5, speed: 1}
+  - {id: w573, radius: 0.5, speed: 1}
+  - {id: w574, radius: 0.5, speed: 1}
+  - {id: w575, radius: 0.5, speed: 1}
+  - {id: w576, radius: 0.5, speed: 1}
+  - {id: w577, radius: 0.5, speed: 1}
+  - {id: w578, radius: 0.5, speed: 1}
+  - {id: w579, radius: 0.5, speed: 1}
+  - {id: w580, radius: 0.5, speed: 1}
+  - {id: w581, radius: 0.5, speed: 1}
+  - {id: w582, radius: 0.5, speed: 1}
+  - {id: w583, radius: 0.5, speed: 1}
+  - {id: w584, radius: 0.5, speed: 1}
+  - {id: w585, radius: 0.5, speed: 1}
+  - {id: w586, radius: 0.5, speed: 1}
+  - {id: w587, radius: 0.5, speed: 1}
+  - {id: w588, radius: 0.5, speed: 1}
+  - {id: w589, radius: 0.5, speed: 1}
+  - {id: w590, radius: 0.5, speed: 1}
+  - {id: w591, radius: 0.5, speed: 1}
+  - {id: w592, radius: 0.5, speed: 1}
+  - {id: w593, radius: 0.5, speed: 1}
+  - {id: w594, radius: 0.5, speed: 1}
+  - {id: w595, radius: 0.5, speed: 1}
+  - {id: w596, radius: 0.5, speed: 1}
+  - {id: w597, radius: 0.5, speed: 1}
+  - {id: w598, radius: 0.5, speed: 1}
+  - {id: w599, radius: 0.5, speed: 1}
+  - {id: w600, radius: 0.5, speed: 1}
+  - {id: w601, radius: 0.5, speed: 1}
+  - {id: w602, radius: 0.5, speed: 1}
+  - {id: w603, radius: 0.5, speed: 1}
+  - {id: w604, radius: 0.5, speed: 1}
+  - {id: w605, radius: 0.5, speed: 1}
+  - {id: w606, radius: 0.5, speed: 1}
+  - {id: w607, radius: 0.5, speed: 1}
+  - {id: w608, radius: 0.5, speed: 1}
+  - {id: w609, radius: 0.5, speed: 1}
+  - {id: w610, radius: 0.5, speed: 1}
+  - {id: w611, radius: 0.5, speed: 1}
+  - {id: w612, radius: 0.5, speed: 1}
+  - {id: w613, radius: 0.5, speed: 1}
+  - {id: w614, radius: 0.5, speed: 1}
+  - {id: w615, radius: 0.5, speed: 1}
+  - {id: w616, radius: 0.5, speed: 1}
+  - {id: w617, radius: 0.5, speed: 1}
+  - {id: w618, radius: 0.5, speed: 1}
+  - {id: w619, radius: 0.5, speed: 1}
+  - {id: w620, radius: 0.5, speed: 1}
+  - {id: w621, radius: 0.5, speed: 1}
+  - {id: w622, radius: 0.5, speed: 1}
+  - {id: w623, radius: 0.5, speed: 1}
+  - {id: w624, radius: 0.5, speed: 1}
+  - {id: w625, radius: 0.5, speed: 1}
+  - {id: w626, radius: 0.5, speed: 1}
+  - {id: w627, radius: 0.5, speed: 1}
+  - {id: w628, radius: 0.5, speed: 1}
+  - {id: w629, radius: 0.5, speed: 1}
+  - {id: w630, radius: 0.5, speed: 1}
+  - {id: w631, radius: 0.5, speed: 1}
+  - {id: w632, radius: 0.5, speed: 1}
+  - {id: w633, radius: 0.5, speed: 1}
+  - {id: w634, radius: 0.5, speed: 1}
+  - {id: w635, radius: 0.5, speed: 1}
+  - {id: w636, radius: 0.5, speed: 1}
+  - {id: w637, radius: 0.5, speed: 1}
+  - {id: w638, radius: 0.5, speed: 1}
+  - {id: w639, radius: 0.5, speed: 1}
+  - {id: w640, radius: 0.5, speed: 1}
+  - {id: w641, radius: 0.5, speed: 1}
+  - {id: w642, radius: 0.5, speed: 1}
+  - {id: w643, radius: 0.5, speed: 1}
+  - {id: w644, radius: 0.5, speed: 1}
+  - {id: w645, radius: 0.5, speed: 1}
+  - {id: w646, radius: 0.5, speed: 1}
+  - {id: w647, radius: 0.5, speed: 1}
+  - {id: w648, radius: 0.5, speed: 1}
+  - {id: w649, radius: 0.5, speed: 1}
+  - {id: w650, radius: 0.5, speed: 1}
+  - {id: w651, radius: 0.5, speed: 1}
+  - {id: w652, radius: 0.5, speed: 1}
+  - {id: w653, radius: 0.5, speed: 1}
+  - {id: w654, radius: 0.5, speed: 1}
+  - {id: w655, radius: 0.5, speed: 1}
+  - {id: w656, radius: 0.5, speed: 1}
+  - {id: w657, radius: 0.5, speed: 1}
+  - {id: w658, radius: 0.5, speed: 1}
+  - {id: w659, radius: 0.5, speed: 1}
+  - {id: w660, radius: 0.5, speed: 1}
+  - {id: w661, radius: 0.5, speed: 1}
+  - {id: w662, radius: 0.5, speed: 1}
+  - {id: w663, radius: 0.5, speed: 1}
+  - {id: w664, radius: 0.5, speed: 1}
+  - {id: w665, radius: 0.5, speed: 1}
+  - {id: w666, radius: 0.5, speed: 1}
+  - {id: w667, radius: 0.5, speed: 1}
+  - {id: w668, radius: 0.5, speed: 1}
+  - {id: w669, radius: 0.5, speed: 1}
+  - {id: w670, radius: 0.5, speed: 1}
+  - {id: w671, radius: 0.5, speed: 1}
+  - {id: w672, radius: 0.5, speed: 1}
+  - {id: w673, radius: 0.5, speed: 1}
+  - {id: w674, radius: 0.5, speed: 1}
+  - {id: w675, radius: 0.5, speed: 1}
+  - {id: w676, radius: 0.5, speed: 1}
+  - {id: w677, radius: 0.5, speed: 1}
+  - {id: w678, radius: 0.5, speed: 1}
+  - {id: w679, radius: 0.5, speed: 1}
+  - {id: w680, radius: 0.5, speed: 1}
+  - {id: w681, radius: 0.5, speed: 1}
+  - {id: w682, radius: 0.5, speed: 1}
+  - {id: w683, radius: 0.5, speed: 1}
+  - {id: w684, radius: 0.5, speed: 1}
+  - {id: w685, radius: 0.5, speed: 1}
+  - {id: w686, radius: 0.5, speed: 1}
+  - {id: w687, radius: 0.5, speed: 1}
+  - {id: w688, radius: 0.5, speed: 1}
+  - {id: w689, radius: 0.5, speed: 1}
+  - {id: w690, radius: 0.5, speed: 1}
+  - {id: w691, radius: 0.5, speed: 1}
+  - {id: w692, radius: 0.5, speed: 1}
+  - {id: w693, radius: 0.5, speed: 1}
+  - {id: w694, radius: 0.5, speed: 1}
+  - {id: w695, radius: 0.5, speed: 1}
+  - {id: w696, radius: 0.5, speed: 1}
+  - {id: w697, radius: 0.5, speed: 1}
+  - {id: w698, radius: 0.5, speed: 1}
+  - {id: w699, radius: 0.5, speed: 1}
+  - {id: w700, radius: 0.5, speed: 1}
+  - {id: w701, radius: 0.5, speed: 1}
+  - {id: w702, radius: 0.5, speed: 1}
+  - {id: w703, radius: 0.5, speed: 1}
+  - {id: w704, radius: 0.5, speed: 1}
+  - {id: w705, radius: 0.5, speed: 1}
+  - {id: w706, radius: 0.5, speed: 1}
+  - {id: w707, radius: 0.5, speed: 1}
+  - {id: w708, radius: 0.5, speed: 1}
+  - {id: w709, radius: 0.5, speed: 1}
+  - {id: w710, radius: 0.5, speed: 1}
+  - {id: w711, radius: 0.5, speed: 1}
+  - {id: w712, radius: 0.5, speed: 1}
+  - {id: w713, radius: 0.5, speed: 1}
+  - {id: w714, radius: 0.5, speed: 1}
+  - {id: w715, radius: 0.5, speed: 1}
+  - {id: w716, radius: 0.5, speed: 1}
+  - {id: w717, radius: 0.5, speed: 1}
+  - {id: w718, radius: 0.5, speed: 1}
+  - {id: w719, radius: 0.5, speed: 1}
+  - {id: w720, radius: 0.5, speed: 1}
+  - {id: w721, radius: 0.5, speed: 1}
+  - {id: w722, radius: 0.5, speed: 1}
+  - {id: w723, radius: 0.5, speed: 1}
+  - {id: w724, radius: 0.5, speed: 1}
+  - {id: w725, radius: 0.5, speed: 1}
+  - {id: w726, radius: 0.5, speed: 1}
+  - {id: w727, radius: 0.5, speed: 1}
+  - {id: w728, radius: 0.5, speed: 1}
+  - {id: w729, radius: 0.5, speed: 1}
+  - {id: w730, radius: 0.5, speed: 1}
+  - {id: w731, radius: 0.5, speed: 1}
+  - {id: w732, radius: 0.5, speed: 1}
+  - {id: w733, radius: 0.5, speed: 1}
+  - {id: w734, radius: 0.5, speed: 1}
+  - {id: w735, radius: 0.5, speed: 1}
+  - {id: w736, radius: 0.5, speed: 1}
+  - {id: w737, radius: 0.5, speed: 1}
+  - {id: w738, radius: 0.5, speed: 1}
+  - {id: w739, radius: 0.5, speed: 1}
+  - {id: w740, radius: 0.5, speed: 1}
+  - {id: w741, radius: 0.5, speed: 1}
+  - {id: w742, radius: 0.5, speed: 1}
+  - {id: w743, radius: 0.5, speed: 1}
+  - {id: w744, radius: 0.5, speed: 1}
+  - {id: w745, radius: 0.5, speed: 1}
+  - {id: w746, radius: 0.5, speed: 1}
+  - {id: w747, radius: 0.5, speed: 1}
+  - {id: w748, radius: 0.5, speed: 1}
+  - {id: w749, radius: 0.5, speed: 1}
+  - {id: w750, radius: 0.5, speed: 1}
+  - {id: w751, radius: 0.5, speed: 1}
+  - {id: w752, radius: 0.5, speed: 1}
+  - {id: w753, radius: 0.5, speed: 1}
+  - {id: w754, radius: 0.5, speed: 1}
+  - {id: w755, radius: 0.5, speed: 1}
+  - {id: w756, radius: 0.5, speed: 1}
+  - {id: w757, radius: 0.5, speed: 1}
+  - {id: w758, radius: 0.5, speed: 1}
+  - {id: w759, radius: 0.5, speed: 1}
+  - {id: w760, radius: 0.5, speed: 1}
+  - {id: w761, radius: 0.5, speed: 1}
+  - {id: w762, radius: 0.5, speed: 1}
+  - {id: w763, radius: 0.5, speed: 1}
+  - {id: w764, radius: 0.5, speed: 1}
+  - {id: w765, radius: 0.5, speed: 1}
+  - {id: w766, radius: 0.5, speed: 1}
+  - {id: w767, radius: 0.5, speed: 1}
+  - {id: w768, radius: 0.5, speed: 1}
+  - {id: w769, radius: 0.5, speed: 1}
+  - {id: w770, radius: 0.5, speed: 1}
+  - {id: w771, radius: 0.5, speed: 1}
+  - {id: w772, radius: 0.5, speed: 1}
+  - {id: w773, radius: 0.5, speed: 1}
+  - {id: w774, radius: 0.5, speed: 1}
+  - {id: w775, radius: 0.5, speed: 1}
+  - {id: w776, radius: 0.5, speed: 1}
+  - {id: w777, radius: 0.5, speed: 1}
+  - {id: w778, radius: 0.5, speed: 1}
+  - {id: w779, radius: 0.5, speed: 1}
+  - {id: w780, radius: 0.5, speed: 1}
+  - {id: w781, radius: 0.5, speed: 1}
+  - {id: w782, radius: 0.5, speed: 1}
+  - {id: w783, radius: 0.5, speed: 1}
+  - {id: w784, radius: 0.5, speed: 1}
+  - {id: w785, radius: 0.5, speed: 1}
+  - {id: w786, radius: 0.5, speed: 1}
+  - {id: w787, radius: 0.5, speed: 1}
+  - {id: w788, radius: 0.5, speed: 1}
+  - {id: w789, radius: 0.5, speed: 1}
+  - {id: w790, radius: 0.5, speed: 1}
+  - {id: w791, radius: 0.5, speed: 1}
+  - {id: w792, radius: 0.5, speed: 1}
+  - {id: w793, radius: 0.5, speed: 1}
+  - {id: w794, radius: 0.5, speed: 1}
+  - {id: w795, radius: 0.5, speed: 1}
+  - {id: w796, radius: 0.5, speed: 1}
+  - {id: w797, radius: 0.5, speed: 1}
+  - {id: w798, radius: 0.5, speed: 1}
+  - {id: w799, radius: 0.5, speed: 1}
+  - {id: w800, radius: 0.5, speed: 1}
+  - {id: w801, radius: 0.5, speed: 1}
+  - {id: w802, radius: 0.5, speed: 1}
+  - {id: w803, radius: 0.5, speed: 1}
+  - {id: w804, radius: 0.5, speed: 1}
+  - {id: w805, radius: 0.5, speed: 1}
+  - {id: w806, radius: 0.5, speed: 1}
+  - {id: w807, radius: 0.5, speed: 1}
+  - {id: w808, radius: 0.5, speed: 1}
+  - {id: w809, radius: 0.5, speed: 1}
+  - {id: w810, radius: 0.5, speed: 1}
+  - {id: w811, radius: 0.5, speed: 1}
+  - {id: w812, radius: 0.5, speed: 1}
+  - {id: w813, radius: 0.5, speed: 1}
+  - {id: w814, radius: 0.5, speed: 1}
+  - {id: w815, radius: 0.5, speed: 1}
+  - {id: w816, radius: 0.5, speed: 1}
+  - {id: w817, radius: 0.5, speed: 1}
+  - {id: w818, radius: 0.5, speed: 1}
+  - {id: w819, radius: 0.5, speed: 1}
+  - {id: w820, radius: 0.5, speed: 1}
+  - {id: w821, radius: 0.5, speed: 1}
+  - {id: w822, radius: 0.5, speed: 1}
+  - {id: w823, radius: 0.5, speed: 1}
+  - {id: w824, radius: 0.5, speed: 1}
+  - {id: w825, radius: 0.5, speed: 1}
+  - {id: w826, radius: 0.5, speed: 1}
+  - {id: w827, radius: 0.5, speed: 1}
+  - {id: w828, radius: 0.5, speed: 1}
+  - {id: w829, radius: 0.5, speed: 1}
+  - {id: w830, radius: 0.5, speed: 1}
+  - {id: w831, radius: 0.5, speed: 1}
+  - {id: w832, radius: 0.5, speed: 1}
+  - {id: w833, radius: 0.5, speed: 1}
+  - {id: w834, radius: 0.5, speed: 1}
+  - {id: w835, radius: 0.5, speed: 1}
+  - {id: w836, radius: 0.5, speed: 1}
+  - {id: w837, radius: 0.5, speed: 1}
+  - {id: w838, radius: 0.5, speed: 1}
+  - {id: w839, radius: 0.5, speed: 1}
+  - {id: w840, radius: 0.5, speed: 1}
+  - {id: w841, radius: 0.5, speed: 1}
+  - {id: w842, radius: 0.5, speed: 1}
+  - {id: w843, radius: 0.5, speed: 1}
+  - {id: w844, radius: 0.5, speed: 1}
+  - {id: w845, radius: 0.5, speed: 1}
+  - {id: w846, radius: 0.5, speed: 1}
+  - {id: w847, radius: 0.5, speed: 1}
+  - {id: w848, radius: 0.5, speed: 1}
+  - {id: w849, radius: 0.5, speed: 1}
+  - {id: w850, radius: 0.5, speed: 1}
+  - {id: w851, radius: 0.5, speed: 1}
+  - {id: w852, radius: 0.5, speed: 1}
+  - {id: w853, radius: 0.5, speed: 1}
+  - {id: w854, radius: 0.5, speed: 1}
+  - {id: w855, radius: 0.5, speed: 1}
+  - {id: w856, radius: 0.5, speed: 1}
+  - {id: w857, radius: 0.5, speed: 1}
+  - {id: w858, radius: 0.5, speed: 1}
+  - {id: w859, radius: 0.5, speed: 1}
+  - {id: w860, radius: 0.5, speed: 1}
+  - {id: w861, radius: 0.5, speed: 1}
+  - {id: w862, radius: 0.5, speed: 1}
+  - {id: w863, radius: 0.5, speed: 1}
+  - {id: w864, radius: 0.5, speed: 1}
+  - {id: w865, radius: 0.5, speed: 1}
+  - {id: w866, radius: 0.5, speed: 1}
+  - {id: w867, radius: 0.5, speed: 1}
+  - {id: w868, radius: 0.5, speed: 1}
+  - {id: w869, radius: 0.5, speed: 1}
+  - {id: w870, radius: 0.5, speed: 1}
+  - {id: w871, radius: 0.5, speed: 1}
+  - {id: w872, radius: 0.5, speed: 1}
+  - {id: w873, radius: 0.5, speed: 1}
+  - {id: w874, radius: 0.5, speed: 1}
+  - {id: w875, radius: 0.5, speed: 1}
+  - {id: w876, radius: 0.5, speed: 1}
+  - {id: w877, radius: 0.5, speed: 1}
+  - {id: w878, radius: 0.5, speed: 1}
+  - {id: w879, radius: 0.5, speed: 1}
+  - {id: w880, radius: 0.5, speed: 1}
+  - {id: w881, radius: 0.5, speed: 1}
+  - {id: w882, radius: 0.5, speed: 1}
+  - {id: w883, radius: 0.5, speed: 1}
+  - {id: w884, radius: 0.5, speed: 1}
+  - {id: w885, radius: 0.5, speed: 1}
+  - {id: w886, radius: 0.5, speed: 1}
+  - {id: w887, radius: 0.5, speed: 1}
+  - {id: w888, radius: 0.5, speed: 1}
+  - {id: w889, radius: 0.5, speed: 1}
+  - {id: w890, radius: 0.5, speed: 1}
+  - {id: w891, radius: 0.5, speed: 1}
+  - {id: w892, radius: 0.5, speed: 1}
+  - {id: w893, radius: 0.5, speed: 1}
+  - {id: w894, radius: 0.5, speed: 1}
+  - {id: w895, radius: 0.5, speed: 1}
+  - {id: w896, radius: 0.5, speed: 1}
+  - {id: w897, radius: 0.5, speed: 1}
+  - {id: w898, radius: 0.5, speed: 1}
+  - {id: w899, radius: 0.5, speed: 1}
+  - {id: w900, radius: 0.5, speed: 1}
+  - {id: w901, radius: 0.5, speed: 1}
+  - {id: w902, radius: 0.5, speed: 1}
+  - {id: w903, radius: 0.5, speed: 1}
+  - {id: w904, radius: 0.5, speed: 1}
+  - {id: w905, radius: 0.5, speed: 1}
+  - {id: w906, radius: 0.5, speed: 1}
+  - {id: w907, radius: 0.5, speed: 1}
+  - {id: w908, radius: 0.5, speed: 1}
+  - {id: w909, radius: 0.5, speed: 1}
+  - {id: w910, radius: 0.5, speed: 1}
+  - {id: w911, radius: 0.5, speed: 1}
+  - {id: w912, radius: 0.5, speed: 1}
+  - {id: w913, radius: 0.5, speed: 1}
+  - {id: w914, radius: 0.5, speed: 1}
+  - {id: w915, radius: 0.5, speed: 1}
+  - {id: w916, radius: 0.5, speed: 1}
+  - {id: w917, radius: 0.5, speed: 1}
+  - {id: w918, radius: 0.5, speed: 1}
+  - {id: w919, radius: 0.5, speed: 1}
+  - {id: w920, radius: 0.5, speed: 1}
+  - {id: w921, radius: 0.5, speed: 1}
+  - {id: w922, radius: 0.5, speed: 1}
+  - {id: w923, radius: 0.5, speed: 1}
+  - {id: w924, radius: 0.5, speed: 1}
+  - {id: w925, radius: 0.5, speed: 1}
+  - {id: w926, radius: 0.5, speed: 1}
+  - {id: w927, radius: 0.5, speed: 1}
+  - {id: w928, radius: 0.5, speed: 1}
+  - {id: w929, radius: 0.5, speed: 1}
+  - {id: w930, radius: 0.5, speed: 1}
+  - {id: w931, radius: 0.5, speed: 1}
+  - {id: w932, radius: 0.5, speed: 1}
+  - {id: w933, radius: 0.5, speed: 1}
+  - {id: w934, radius: 0.5, speed: 1}
+  - {id: w935, radius: 0.5, speed: 1}
+  - {id: w936, radius: 0.5, speed: 1}
+  - {id: w937, radius: 0.5, speed: 1}
+  - {id: w938, radius: 0.5, speed: 1}
+  - {id: w939, radius: 0.5, speed: 1}
+  - {id: w940, radius: 0.5, speed: 1}
+  - {id: w941, radius: 0.5, speed: 1}
+  - {id: w942, radius: 0.5, speed: 1}
+  - {id: w943, radius: 0.5, speed: 1}
+  - {id: w944, radius: 0.5, speed: 1}
+  - {id: w945, radius: 0.5, speed: 1}
+  - {id: w946, radius: 0.5, speed: 1}
+  - {id: w947, radius: 0.5, speed: 1}
+  - {id: w948, radius: 0.5, speed: 1}
+  - {id: w949, radius: 0.5, speed: 1}
+  - {id: w950, radius: 0.5, speed: 1}
+  - {id: w951, radius: 0.5, speed: 1}
+  - {id: w952, radius: 0.5, speed: 1}
+  - {id: w953, radius: 0.5, speed: 1}
+  - {id: w954, radius: 0.5, speed: 1}
+  - {id: w955, radius: 0.5, speed: 1}
+  - {id: w956, radius: 0.5, speed: 1}
+  - {id: w957, radius: 0.5, speed: 1}
+  - {id: w958, radius: 0.5, speed: 1}
+  - {id: w959, radius: 0.5, speed: 1}
+  - {id: w960, radius: 0.5, speed: 1}
+  - {id: w961, radius: 0.5, speed: 1}
+  - {id: w962, radius: 0.5, speed: 1}
+  - {id: w963, radius: 0.5, speed: 1}
+  - {id: w964, radius: 0.5, speed: 1}
+  - {id: w965, radius: 0.5, speed: 1}
+  - {id: w966, radius: 0.5, speed: 1}
+  - {id: w967, radius: 0.5, speed: 1}
+  - {id: w968, radius: 0.5, speed: 1}
+  - {id: w969, radius: 0.5, speed: 1}
+  - {id: w970, radius: 0.5, speed: 1}
+  - {id: w971, radius: 0.5, speed: 1}
+  - {id: w972, radius: 0.5, speed: 1}
+  - {id: w973, radius: 0.5, speed: 1}
+  - {id: w974, radius: 0.5, speed: 1}
+  - {id: w975, radius: 0.5, speed: 1}
+  - {id: w976, radius: 0.5, speed: 1}
+  - {id: w977, radius: 0.5, speed: 1}
+  - {id: w978, radius: 0.5, speed: 1}
+  - {id: w979, radius: 0.5, speed: 1}
+  - {id: w980, radius: 0.5, speed: 1}
+  - {id: w981, radius: 0.5, speed: 1}
+  - {id: w982, radius: 0.5, speed: 1}
+  - {id: w983, radius: 0.5, speed: 1}
+  - {id: w984, radius: 0.5, speed: 1}
+  - {id: w985, radius: 0.5, speed: 1}
+  - {id: w986, radius: 0.5, speed: 1}
+  - {id: w987, radius: 0.5, speed: 1}
+  - {id: w988, radius: 0.5, speed: 1}
+  - {id: w989, radius: 0.5, speed: 1}
+  - {id: w990, radius: 0.5, speed: 1}
+  - {id: w991, radius: 0.5, speed: 1}
+  - {id: w992, radius: 0.5, speed: 1}
+  - {id: w993, radius: 0.5, speed: 1}
+  - {id: w994, radius: 0.5, speed: 1}
+  - {id: w995, radius: 0.5, speed: 1}
+  - {id: w996, radius: 0.5, speed: 1}
+  - {id: w997, radius: 0.5, speed: 1}
+  - {id: w998, radius: 0.5, speed: 1}
+  - {id: w999, radius: 0.5, speed: 1}
+  - {id: w1000, radius: 0.5, speed: 1}
+  - {id: w1001, radius: 0.5, speed: 1}
+  - {id: w1002, radius: 0.5, speed: 1}
+  - {id: w1003, radius: 0.5, speed: 1}
+  - {id: w1004, radius: 0.5, speed: 1}
+  - {id: w1005, radius: 0.5, speed: 1}
+  - {id: w1006, radius: 0.5, speed: 1}
+  - {id: w1007, radius: 0.5, speed: 1}
+  - {id: w1008, radius: 0.5, speed: 1}
+  - {id: w1009, radius: 0.5, speed: 1}
+  - {id: w1010, radius: 0.5, speed: 1}
+  - {id: w1011, radius: 0.5, speed: 1}
+  - {id: w1012, radius: 0.5, speed: 1}
+  - {id: w1013, radius: 0.5, speed: 1}
+  - {id: w1014, radius: 0.5, speed: 1}
+  - {id: w1015, radius: 0.5, speed: 1}
+  - {id: w1016, radius: 0.5, speed: 1}
+  - {id: w1017, radius: 0.5, speed: 1}
+  - {id: w1018, radius: 0.5, speed: 1}
+  - {id: w1019, radius: 0.5, speed: 1}
+  - {id: w1020, radius: 0.5, speed: 1}
+  - {id: w1021, radius: 0.5, speed: 1}
+  - {id: w1022, radius: 0.5, speed: 1}
+  - {id: w1023, radius: 0.5, speed: 1}
+  - {id: w1024, radius: 0.5, speed: 1}
+  - {id: w1025, radius: 0.5, speed: 1}
+  - {id: w1026, radius: 0.5, speed: 1}
+  - {id: w1027, radius: 0.5, speed: 1}
+  - {id: w1028, radius: 0.5, speed: 1}
+  - {id: w1029, radius: 0.5, speed: 1}
+  - {id: w1030, radius: 0.5, speed: 1}
+  - {id: w1031, radius: 0.5, speed: 1}
+  - {id: w1032, radius: 0.5, speed: 1}
+  - {id: w1033, radius: 0.5, speed: 1}
+  - {id: w1034, radius: 0.5, speed: 1}
+  - {id: w1035, radius: 0.5, speed: 1}
+  - {id: w1036, radius: 0.5, speed: 1}
+  - {id: w1037, radius: 0.5, speed: 1}
+  - {id: w1038, radius: 0.5, speed: 1}
+  - {id: w1039, radius: 0.5, speed: 1}
+  - {id: w1040, radius: 0.5, speed: 1}
+  - {id: w1041, radius: 0.5, speed: 1}
+  - {id: w1042, radius: 0.5, speed: 1}
+  - {id: w1043, radius: 0.5, speed: 1}
+  - {id: w1044, radius: 0.5, speed: 1}
+  - {id: w1045, radius: 0.5, speed: 1}
+  - {id: w1046, radius: 0.5, speed: 1}
+  - {id: w1047, radius: 0.5, speed: 1}
+  - {id: w1048, radius: 0.5, speed: 1}
+  - {id: w1049, radius: 0.5, speed: 1}
+  - {id: w1050, radius: 0.5, speed: 1}
+  - {id: w1051, radius: 0.5, speed: 1}
+  - {id: w1052, radius: 0.5, speed: 1}
+  - {id: w1053, radius: 0.5, speed: 1}
+  - {id: w1054, radius: 0.5, speed: 1}
+  - {id: w1055, radius: 0.5, speed: 1}
+  - {id: w1056, radius: 0.5, speed: 1}
+  - {id: w1057, radius: 0.5, speed: 1}
+  - {id: w1058, radius: 0.5, speed: 1}
+  - {id: w1059, radius: 0.5, speed: 1}
+  - {id: w1060, radius: 0.5, speed: 1}
+  - {id: w1061, radius: 0.5, speed: 1}
+  - {id: w1062, radius: 0.5, speed: 1}
+  - {id: w1063, radius: 0.5, speed: 1}
+  - {id: w1064, radius: 0.5, speed: 1}
+  - {id: w1065, radius: 0.5, speed: 1}
+  - {id: w1066, radius: 0.5, speed: 1}
+  - {id: w1067, radius: 0.5, speed: 1}
+  - {id: w1068, radius: 0.5, speed: 1}
+  - {id: w1069, radius: 0.5, speed: 1}
+  - {id: w1070, radius: 0.5, speed: 1}
+  - {id: w1071, radius: 0.5, speed: 1}
+  - {id: w1072, radius: 0.5, speed: 1}
+  - {id: w1073, radius: 0.5, speed: 1}
+  - {id: w1074, radius: 0.5, speed: 1}
+  - {id: w1075, radius: 0.5, speed: 1}
+  - {id: w1076, radius: 0.5, speed: 1}
+  - {id: w1077, radius: 0.5, speed: 1}
+  - {id: w1078, radius: 0.5, speed: 1}
+  - {id: w1079, radius: 0.5, speed: 1}
+  - {id: w1080, radius: 0.5, speed: 1}
+  - {id: w1081, radius: 0.5, speed: 1}
+  - {id: w1082, radius: 0.5, speed: 1}
+  - {id: w1083, radius: 0.5, speed: 1}
+  - {id: w1084, radius: 0.5, speed: 1}
+  - {id: w1085, radius: 0.5, speed: 1}
+  - {id: w1086, radius: 0.5, speed: 1}
+  - {id: w1087, radius: 0.5, speed: 1}
+  - {id: w1088, radius: 0.5, speed: 1}
+  - {id: w1089, radius: 0.5, speed: 1}
+  - {id: w1090, radius: 0.5, speed: 1}
+  - {id: w1091, radius: 0.5, speed: 1}
+  - {id: w1092, radius: 0.5, speed: 1}
+  - {id: w1093, radius: 0.5, speed: 1}
+  - {id: w1094, radius: 0.5, speed: 1}
+  - {id: w1095, radius: 0.5, speed: 1}
+  - {id: w1096, radius: 0.5, speed: 1}
+  - {id: w1097, radius: 0.5, speed: 1}
+  - {id: w1098, radius: 0.5, speed: 1}
+  - {id: w1099, radius: 0.5, speed: 1}
+  - {id: w1100, radius: 0.5, speed: 1}
+  - {id: w1101, radius: 0.5, speed: 1}
+  - {id: w1102, radius: 0.5, speed: 1}
+  - {id: w1103, radius: 0.5, speed: 1}
+  - {id: w1104, radius: 0.5, speed: 1}
+  - {id: w1105, radius: 0.5, speed: 1}
+  - {id: w1106, radius: 0.5, speed: 1}
+  - {id: w1107, radius: 0.5, speed: 1}
+  - {id: w1108, radius: 0.5, speed: 1}
+  - {id: w1109, radius: 0.5, speed: 1}
+  - {id: w1110, radius: 0.5, speed: 1}
+  - {id: w1111, radius: 0.5, speed: 1}
+  - {id: w1112, radius: 0.5, speed: 1}
+  - {id: w1113, radius: 0.5, speed: 1}
+  - {id: w1114, radius: 0.5, speed: 1}
+  - {id: w1115, radius: 0.5, speed: 1}
+  - {id: w1116, radius: 0.5, speed: 1}
+  - {id: w1117, radius: 0.5, speed: 1}
+  - {id: w1118, radius: 0.5, speed: 1}
+  - {id: w1119, radius: 0.5, speed: 1}
+  - {id: w1120, radius: 0.5, speed: 1}
+  - {id: w1121, radius: 0.5, speed: 1}
+  - {id: w1122, radius: 0.5, speed: 1}
+  - {id: w1123, radius: 0.5, speed: 1}
+  - {id: w1124, radius: 0.5, speed: 1}
+  - {id: w1125, radius: 0.5, speed: 1}
+  - {id: w1126, radius: 0.5, speed: 1}
+  - {id: w1127, radius: 0.5, speed: 1}
+  - {id: w1128, radius: 0.5, speed: 1}
+  - {id: w1129, radius: 0.5, speed: 1}
+  - {id: w1130, radius: 0.5, speed: 1}
+  - {id: w1131, radius: 0.5, speed: 1}
+  - {id: w1132, radius: 0.5, speed: 1}
+  - {id: w1133, radius: 0.5, speed: 1}
+  - {id: w1134, radius: 0.5, speed: 1}
+  - {id: w1135, radius: 0.5, speed: 1}
+  - {id: w1136, radius: 0.5, speed: 1}
+  - {id: w1137, radius: 0.5, speed: 1}
+  - {id: w1138, radius: 0.5, speed: 1}
+  - {id: w1139, radius: 0.5, speed: 1}
+  - {id: w1140, radius: 0.5, speed: 1}
+  - {id: w1141, radius: 0.5, speed: 1}
+  - {id: w1142, radius: 0.5, speed: 1}
+  - {id: w1143, radius: 0.5, speed: 1}
+  - {id: w1144, radius: 0.5, speed: 1}
+  - {id: w1145, radius: 0.5, speed: 1}
+  - {id: w1146, radius: 0.5, speed: 1}
+  - {id: w1147, radius: 0.5, speed: 1}
+  - {id: w1148, radius: 0.5, speed: 1}
+  - {id: w1149, radius: 0.5, speed: 1}
+  - {id: w1150, radius: 0.5, speed: 1}
+  - {id: w1151, radius: 0.5, speed: 1}
+  - {id: w1152, radius: 0.5, speed: 1}
+  - {id: w1153, radius: 0.5, speed: 1}
+  - {id: w1154, radius: 0.5, speed: 1}
+  - {id: w1155, radius: 0.5, speed: 1}
+  - {id: w1156, radius: 0.5, speed: 1}
+  - {id: w1157, radius: 0.5, speed: 1}
+  - {id: w1158, radius: 0.5, speed: 1}
+  - {id: w1159, radius: 0.5, speed: 1}
+  - {id: w1160, radius: 0.5, speed: 1}
+  - {id: w1161, radius: 0.5, speed: 1}
+  - {id: w1162, radius: 0.5, speed: 1}
+  - {id: w1163, radius: 0.5, speed: 1}
+  - {id: w1164, radius: 0.5, speed: 1}
+  - {id: w1165, radius: 0.5, speed: 1}
+  - {id: w1166, radius: 0.5, speed: 1}
+  - {id: w1167, radius: 0.5, speed: 1}
+  - {id: w1168, radius: 0.5, speed: 1}
+  - {id: w1169, radius: 0.5, speed: 1}
+  - {id: w1170, radius: 0.5, speed: 1}
+  - {id: w1171, radius: 0.5, speed: 1}
+  - {id: w1172, radius: 0.5, speed: 1}
+  - {id: w1173, radius: 0.5, speed: 1}
+  - {id: w1174, radius: 0.5, speed: 1}
+  - {id: w1175, radius: 0.5, speed: 1}
+  - {id: w1176, radius: 0.5, speed: 1}
+  - {id: w1177, radius: 0.5, speed: 1}
+  - {id: w1178, radius: 0.5, speed: 1}
+  - {id: w1179, radius: 0.5, speed: 1}
+  - {id: w1180, radius: 0.5, speed: 1}
+  - {id: w1181, radius: 0.5, speed: 1}
+  - {id: w1182, radius: 0.5, speed: 1}
+  - {id: w1183, radius: 0.5, speed: 1}
+  - {id: w1184, radius: 0.5, speed: 1}
+  - {id: w1185, radius: 0.5, speed: 1}
+  - {id: w1186, radius: 0.5, speed: 1}
+  - {id: w1187, radius: 0.5, speed: 1}
+  - {id: w1188, radius: 0.5, speed: 1}
+  - {id: w1189, radius: 0.5, speed: 1}
+  - {id: w1190, radius: 0.5, speed: 1}
+  - {id: w1191, radius: 0.5, speed: 1}
+  - {id: w1192, radius: 0.5, speed: 1}
+  - {id: w1193, radius: 0.5, speed: 1}
+  - {id: w1194, radius: 0.5, speed: 1}
+  - {id: w1195, radius: 0.5, speed: 1}
+  - {id: w1196, radius: 0.5, speed: 1}
+  - {id: w1197, radius: 0.5, speed: 1}
+  - {id: w1198, radius: 0.5, speed: 1}
+  - {id: w1199, radius: 0.5, speed: 1}
+  - {id: w1200, radius: 0.5, speed: 1}
+  - {id: w1201, radius: 0.5, speed: 1}
+  - {id: w1202, radius: 0.5, speed: 1}
+  - {id: w1203, radius: 0.5, speed: 1}
+  - {id: w1204, radius: 0.5, speed: 1}
+  - {id: w1205, radius: 0.5, speed: 1}
+  - {id: w1206, radius: 0.5, speed: 1}
+  - {id: w1207, radius: 0.5, speed: 1}
+  - {id: w1208, radius: 0.5, speed: 1}
+  - {id: w1209, radius: 0.5, speed: 1}
+  - {id: w1210, radius: 0.5, speed: 1}
+  - {id: w1211, radius: 0.5, speed: 1}
+  - {id: w1212, radius: 0.5, speed: 1}
+  - {id: w1213, radius: 0.5, speed: 1}
+  - {id: w1214, radius: 0.5, speed: 1}
+  - {id: w1215, radius: 0.5, speed: 1}
+  - {id: w1216, radius: 0.5, speed: 1}
+  - {id: w1217, radius: 0.5, speed: 1}
+  - {id: w1218, radius: 0.5, speed: 1}
+  - {id: w1219, radius: 0.5, speed: 1}
+  - {id: w1220, radius: 0.5, speed: 1}
+  - {id: w1221, radius: 0.5, speed: 1}
+  - {id: w1222, radius: 0.5, speed: 1}
+  - {id: w1223, radius: 0.5, speed: 1}
+  - {id: w1224, radius: 0.5, speed: 1}
+  - {id: w1225, radius: 0.5, speed: 1}
+  - {id: w1226, radius: 0.5, speed: 1}
+  - {id: w1227, radius: 0.5, speed: 1}
+  - {id: w1228, radius: 0.5, speed: 1}
+  - {id: w1229, radius: 0.5, speed: 1}
+  - {id: w1230, radius: 0.5, speed: 1}
+  - {id: w1231, radius: 0.5, speed: 1}
+  - {id: w1232, radius: 0.5, speed: 1}
+  - {id: w1233, radius: 0.5, speed: 1}
+  - {id: w1234, radius: 0.5, speed: 1}
+  - {id: w1235, radius: 0.5, speed: 1}
+  - {id: w1236, radius: 0.5, speed: 1}
+  - {id: w1237, radius: 0.5, speed: 1}
+  - {id: w1238, radius: 0.5, speed: 1}
+  - {id: w1239, radius: 0.5, speed: 1}
+  - {id: w1240, radius: 0.5, speed: 1}
+  - {id: w1241, radius: 0.5, speed: 1}
+  - {id: w1242, radius: 0.5, speed: 1}
+  - {id: w1243, radius: 0.5, speed: 1}
+  - {id: w1244, radius: 0.5, speed: 1}
+  - {id: w1245, radius: 0.5, speed: 1}
+  - {id: w1246, radius: 0.5, speed: 1}
+  - {id: w1247, radius: 0.5, speed: 1}
+  - {id: w1248, radius: 0.5, speed: 1}
+  - {id: w1249, radius: 0.5, speed: 1}
+  - {id: w1250, radius: 0.5, speed: 1}
+  - {id: w1251, radius: 0.5, speed: 1}
+  - {id: w1252, radius: 0.5, speed: 1}
+  - {id: w1253, radius: 0.5, speed: 1}
+  - {id: w1254, radius: 0.5, speed: 1}
+  - {id: w1255, radius: 0.5, speed: 1}
+  - {id: w1256, radius: 0.5, speed: 1}
+  - {id: w1257, radius: 0.5, speed: 1}
+  - {id: w1258, radius: 0.5, speed: 1}
+  - {id: w1259, radius: 0.5, speed: 1}
+  - {id: w1260, radius: 0.5, speed: 1}
+  - {id: w1261, radius: 0.5, speed: 1}
+  - {id: w1262, radius: 0.5, speed: 1}
+  - {id: w1263, radius: 0.5, speed: 1}
+  - {id: w1264, radius: 0.5, speed: 1}
+  - {id: w1265, radius: 0.5, speed: 1}
+  - {id: w1266, radius: 0.5, speed: 1}
+  - {id: w1267, radius: 0.5, speed: 1}
+  - {id: w1268, radius: 0.5, speed: 1}
+  - {id: w1269, radius: 0.5, speed: 1}
+  - {id: w1270, radius: 0.5, speed: 1}
+  - {id: w1271, radius: 0.5, speed: 1}
+  - {id: w1272, radius: 0.5, speed: 1}
+  - {id: w1273, radius: 0.5, speed: 1}
+  - {id: w1274, radius: 0.5, speed: 1}
+  - {id: w1275, radius: 0.5, speed: 1}
+  - {id: w1276, radius: 0.5, speed: 1}
+  - {id: w1277, radius: 0.5, speed: 1}
+  - {id: w1278, radius: 0.5, speed: 1}
+  - {id: w1279, radius: 0.5, speed: 1}
+  - {id: w1280, radius: 0.5, speed: 1}
+  - {id: w1281, radius: 0.5, speed: 1}
+  - {id: w1282, radius: 0.5, speed: 1}
+  - {id: w1283, radius: 0.5, speed: 1}
+  - {id: w1284, radius: 0.5, speed: 1}
+  - {id: w1285, radius: 0.5, speed: 1}
+  - {id: w1286, radius: 0.5, speed: 1}
+  - {id: w1287, radius: 0.5, speed: 1}
+  - {id: w1288, radius: 0.5, speed: 1}
+  - {id: w1289, radius: 0.5, speed: 1}
+  - {id: w1290, radius: 0.5, speed: 1}
+  - {id: w1291, radius: 0.5, speed: 1}
+  - {id: w1292, radius: 0.5, speed: 1}
+  - {id: w1293, radius: 0.5, speed: 1}
+  - {id: w1294, radius: 0.5, speed: 1}
+  - {id: w1295, radius: 0.5, speed: 1}
+  - {id: w1296, radius: 0.5, speed: 1}
+  - {id: w1297, radius: 0.5, speed: 1}
+  - {id: w1298, radius: 0.5, speed: 1}
+  - {id: w1299, radius: 0.5, speed: 1}
+  - {id: w1300, radius: 0.5, speed: 1}
+  - {id: w1301, radius: 0.5, speed: 1}
+  - {id: w1302, radius: 0.5, speed: 1}
+  - {id: w1303, radius: 0.5, speed: 1}
+  - {id: w1304, radius: 0.5, speed: 1}
+  - {id: w1305, radius: 0.5, speed: 1}
+  - {id: w1306, radius: 0.5, speed: 1}
+  - {id: w1307, radius: 0.5, speed: 1}
+  - {id: w1308, radius: 0.5, speed: 1}
+  - {id: w1309, radius: 0.5, speed: 1}
+  - {id: w1310, radius: 0.5, speed: 1}
+  - {id: w1311, radius: 0.5, speed: 1}
+  - {id: w1312, radius: 0.5, speed: 1}
+  - {id: w1313, radius: 0.5, speed: 1}
+  - {id: w1314, radius: 0.5, speed: 1}
+  - {id: w1315, radius: 0.5, speed: 1}
+  - {id: w1316, radius: 0.5, speed: 1}
+  - {id: w1317, radius: 0.5, speed: 1}
+  - {id: w1318, radius: 0.5, speed: 1}
+  - {id: w1319, radius: 0.5, speed: 1}
+  - {id: w1320, radius: 0.5, speed: 1}
+  - {id: w1321, radius: 0.5, speed: 1}
+  - {id: w1322, radius: 0.5, speed: 1}
+  - {id: w1323, radius: 0.5, speed: 1}
+  - {id: w1324, radius: 0.5, speed: 1}
+  - {id: w1325, radius: 0.5, speed: 1}
+  - {id: w1326, radius: 0.5, speed: 1}
+  - {id: w1327, radius: 0.5, speed: 1}
+  - {id: w1328, radius: 0.5, speed: 1}
+  - {id: w1329, radius: 0.5, speed: 1}
+  - {id: w1330, radius: 0.5, speed: 1}
+  - {id: w1331, radius: 0.5, speed: 1}
+  - {id: w1332, radius: 0.5, speed: 1}
+  - {id: w1333, radius: 0.5, speed: 1}
+  - {id: w1334, radius: 0.5, speed: 1}
+  - {id: w1335, radius: 0.5, speed: 1}
+  - {id: w1336, radius: 0.5, speed: 1}
+  - {id: w1337, radius: 0.5, speed: 1}
+  - {id: w1338, radius: 0.5, speed: 1}
+  - {id: w1339, radius: 0.5, speed: 1}
+  - {id: w1340, radius: 0.5, speed: 1}
+  - {id: w1341, radius: 0.5, speed: 1}
+  - {id: w1342, radius: 0.5, speed: 1}
+  - {id: w1343, radius: 0.5, speed: 1}
+  - {id: w1344, radius: 0.5, speed: 1}
+  - {id: w1345, radius: 0.5, speed: 1}
+  - {id: w1346, radius: 0.5, speed: 1}
+  - {id: w1347, radius: 0.5, speed: 1}
+  - {id: w1348, radius: 0.5, speed: 1}
+  - {id: w1349, radius: 0.5, speed: 1}
+  - {id: w1350, radius: 0.5, speed: 1}
+  - {id: w1351, radius: 0.5, speed: 1}
+  - {id: w1352, radius: 0.5, speed: 1}
+  - {id: w1353, radius: 0.5, speed: 1}
+  - {id: w1354, radius: 0.5, speed: 1}
+  - {id: w1355, radius: 0.5, speed: 1}
+  - {id: w1356, radius: 0.5, speed: 1}
+  - {id: w1357, radius: 0.5, speed: 1}
+  - {id: w1358, radius: 0.5, speed: 1}
+  - {id: w1359, radius: 0.5, speed: 1}
+  - {id: w1360, radius: 0.5, speed: 1}
+  - {id: w1361, radius: 0.5, speed: 1}
+  - {id: w1362, radius: 0.5, speed: 1}
+  - {id: w1363, radius: 0.5, speed: 1}
+  - {id: w1364, radius: 0.5, speed: 1}
+  - {id: w1365, radius: 0.5, speed: 1}
+  - {id: w1366, radius: 0.5, speed: 1}
+  - {id: w1367, radius: 0.5, speed: 1}
+  - {id: w1368, radius: 0.5, speed: 1}
+  - {id: w1369, radius: 0.5, speed: 1}
+  - {id: w1370, radius: 0.5, speed: 1}
+  - {id: w1371, radius: 0.5, speed: 1}
+  - {id: w1372, radius: 0.5, speed: 1}
+  - {id: w1373, radius: 0.5, speed: 1}
+  - {id: w1374, radius: 0.5, speed: 1}
+  - {id: w1375, radius: 0.5, speed: 1}
+  - {id: w1376, radius: 0.5, speed: 1}
+  - {id: w1377, radius: 0.5, speed: 1}
+  - {id: w1378, radius: 0.5, speed: 1}
+  - {id: w1379, radius: 0.5, speed: 1}
+  - {id: w1380, radius: 0.5, speed: 1}
+  - {id: w1381, radius: 0.5, speed: 1}
+  - {id: w1382, radius: 0.5, speed: 1}
+  - {id: w1383, radius: 0.5, speed: 1}
+  - {id: w1384, radius: 0.5, speed: 1}
+  - {id: w1385, radius: 0.5, speed: 1}
+  - {id: w1386, radius: 0.5, speed: 1}
+  - {id: w1387, radius: 0.5, speed: 1}
+  - {id: w1388, radius: 0.5, speed: 1}
+  - {id: w1389, radius: 0.5, speed: 1}
+  - {id: w1390, radius: 0.5, speed: 1}
+  - {id: w1391, radius: 0.5, speed: 1}
+  - {id: w1392, radius: 0.5, speed: 1}
+  - {id: w1393, radius: 0.5, speed: 1}
+  - {id: w1394, radius: 0.5, speed: 1}
+  - {id: w1395, radius: 0.5, speed: 1}
+  - {id: w1396, radius: 0.5, speed: 1}
+  - {id: w1397, radius: 0.5, speed: 1}
+  - {id: w1398, radius: 0.5, speed: 1}
+  - {id: w1399, radius: 0.5, speed: 1}
+  - {id: w1400, radius: 0.5, speed: 1}
+  - {id: w1401, radius: 0.5, speed: 1}
+  - {id: w1402, radius: 0.5, speed: 1}
+  - {id: w1403, radius: 0.5, speed: 1}
+  - {id: w1404, radius: 0.5, speed: 1}
+  - {id: w1405, radius: 0.5, speed: 1}
+  - {id: w1406, radius: 0.5, speed: 1}
+  - {id: w1407, radius: 0.5, speed: 1}
+  - {id: w1408, radius: 0.5, speed: 1}
+  - {id: w1409, radius: 0.5, speed: 1}
+  - {id: w1410, radius: 0.5, speed: 1}
+  - {id: w1411, radius: 0.5, speed: 1}
+  - {id: w1412, radius: 0.5, speed: 1}
+  - {id: w1413, radius: 0.5, speed: 1}
+  - {id: w1414, radius: 0.5, speed: 1}
+  - {id: w1415, radius: 0.5, speed: 1}
+  - {id: w1416, radius: 0.5, speed: 1}
+  - {id: w1417, radius: 0.5, speed: 1}
+  - {id: w1418, radius: 0.5, speed: 1}
+  - {id: w1419, radius: 0.5, speed: 1}
+  - {id: w1420, radius: 0.5, speed: 1}
+  - {id: w1421, radius: 0.5, speed: 1}
+  - {id: w1422, radius: 0.5, speed: 1}
+  - {id: w1423, radius: 0.5, speed: 1}
+  - {id: w1424, radius: 0.5, speed: 1}
+  - {id: w1425, radius: 0.5, speed: 1}
+  - {id: w1426, radius: 0.5, speed: 1}
+  - {id: w1427, radius: 0.5, speed: 1}
+  - {id: w1428, radius: 0.5, speed: 1}
+  - {id: w1429, radius: 0.5, speed: 1}
+  - {id: w1430, radius: 0.5, speed: 1}
+  - {id: w1431, radius: 0.5, speed: 1}
+  - {id: w1432, radius: 0.5, speed: 1}
+  - {id: w1433, radius: 0.5, speed: 1}
+  - {id: w1434, radius: 0.5, speed: 1}
+  - {id: w1435, radius: 0.5, speed: 1}
+  - {id: w1436, radius: 0.5, speed: 1}
+  - {id: w1437, radius: 0.5, speed: 1}
+  - {id: w1438, radius: 0.5, speed: 1}
+  - {id: w1439, radius: 0.5, speed: 1}
+  - {id: w1440, radius: 0.5, speed: 1}
+  - {id: w1441, radius: 0.5, speed: 1}
+  - {id: w1442, radius: 0.5, speed: 1}
+  - {id: w1443, radius: 0.5, speed: 1}
+  - {id: w1444, radius: 0.5, speed: 1}
+  - {id: w1445, radius: 0.5, speed: 1}
+  - {id: w1446, radius: 0.5, speed: 1}
+  - {id: w1447, radius: 0.5, speed: 1}
+  - {id: w1448, radius: 0.5, speed: 1}
+  - {id: w1449, radius: 0.5, speed: 1}
+  - {id: w1450, radius: 0.5, speed: 1}
+  - {id: w1451, radius: 0.5, speed: 1}
+  - {id: w1452, radius: 0.5, speed: 1}
+  - {id: w1453, radius: 0.5, speed: 1}
+  - {id: w1454, radius: 0.5, speed: 1}
+  - {id: w1455, radius: 0.5, speed: 1}
+  - {id: w1456, radius: 0.5, speed: 1}
+  - {id: w1457, radius: 0.5, speed: 1}
+  - {id: w1458, radius: 0.5, speed: 1}
+  - {id: w1459, radius: 0.5, speed: 1}
+  - {id: w1460, radius: 0.5, speed: 1}
+  - {id: w1461, radius: 0.5, speed: 1}
+  - {id: w1462, radius: 0.5, speed: 1}
+  - {id: w1463, radius: 0.5, speed: 1}
+  - {id: w1464, radius: 0.5, speed: 1}
+  - {id: w1465, radius: 0.5, speed: 1}
+  - {id: w1466, radius: 0.5, speed: 1}
+  - {id: w1467, radius: 0.5, speed: 1}
+  - {id: w1468, radius: 0.5, speed: 1}
+  - {id: w1469, radius: 0.5, speed: 1}
+  - {id: w1470, radius: 0.5, speed: 1}
+  - {id: w1471, radius: 0.5, speed: 1}
+  - {id: w1472, radius: 0.5, speed: 1}
+  - {id: w1473, radius: 0.5, speed: 1}
+  - {id: w1474, radius: 0.5, speed: 1}
+  - {id: w1475, radius: 0.5, speed: 1}
+  - {id: w1476, radius: 0.5, speed: 1}
+  - {id: w1477, radius: 0.5, speed: 1}
+  - {id: w1478, radius: 0.5, speed: 1}
+  - {id: w1479, radius: 0.5, speed: 1}
+  - {id: w1480, radius: 0.5, speed: 1}
+  - {id: w1481, radius: 0.5, speed: 1}
+  - {id: w1482, radius: 0.5, speed: 1}
+  - {id: w1483, radius: 0.5, speed: 1}
+  - {id: w1484, radius: 0.5, speed: 1}
+  - {id: w1485, radius: 0.5, speed: 1}
+  - {id: w1486, radius: 0.5, speed: 1}
+  - {id: w1487, radius: 0.5, speed: 1}
+  - {id: w1488, radius: 0.5, speed: 1}
+  - {id: w1489, radius: 0.5, speed: 1}
+  - {id: w1490, radius: 0.5, speed: 1}
+  - {id: w1491, radius: 0.5, speed: 1}
+  - {id: w1492, radius: 0.5, speed: 1}
+  - {id: w1493, radius: 0.5, speed: 1}
+  - {id: w1494, radius: 0.5, speed: 1}
+  - {id: w1495, radius: 0.5, speed: 1}
+  - {id: w1496, radius: 0.5, speed: 1}
+  - {id: w1497, radius: 0.5, speed: 1}
+  - {id: w1498, radius: 0.5, speed: 1}
+  - {id: w1499, radius: 0.5, speed: 1}
+  - {id: w1500, radius: 0.5, speed: 1}
+  - {id: w1501, radius: 0.5, speed: 1}
+  - {id: w1502, radius: 0.5, speed: 1}
+  - {id: w1503, radius: 0.5, speed: 1}
+  - {id: w1504, radius: 0.5, speed: 1}
+  - {id: w1505, radius: 0.5, speed: 1}
+  - {id: w1506, radius: 0.5, speed: 1}
+  - {id: w1507, radius: 0.5, speed: 1}
+  - {id: w1508, radius: 0.5, speed: 1}
+  - {id: w1509, radius: 0.5, speed: 1}
+  - {id: w1510, radius: 0.5, speed: 1}
+  - {id: w1511, radius: 0.5, speed: 1}
+  - {id: w1512, radius: 0.5, speed: 1}
+  - {id: w1513, radius: 0.5, speed: 1}
+  - {id: w1514, radius: 0.5, speed: 1}
+  - {id: w1515, radius: 0.5, speed: 1}
+  - {id: w1516, radius: 0.5, speed: 1}
+  - {id: w1517, radius: 0.5, speed: 1}
+  - {id: w1518, radius: 0.5, speed: 1}
+  - {id: w1519, radius: 0.5, speed: 1}
+  - {id: w1520, radius: 0.5, speed: 1}
+  - {id: w1521, radius: 0.5, speed: 1}
+  - {id: w1522, radius: 0.5, speed: 1}
+  - {id: w1523, radius: 0.5, speed: 1}
+  - {id: w1524, radius: 0.5, speed: 1}
+  - {id: w1525, radius: 0.5, speed: 1}
+  - {id: w1526, radius: 0.5, speed: 1}
+  - {id: w1527, radius: 0.5, speed: 1}
+  - {id: w1528, radius: 0.5, speed: 1}
+  - {id: w1529, radius: 0.5, speed: 1}
+  - {id: w1530, radius: 0.5, speed: 1}
+  - {id: w1531, radius: 0.5, speed: 1}
+  - {id: w1532, radius: 0.5, speed: 1}
+  - {id: w1533, radius: 0.5, speed: 1}
+  - {id: w1534, radius: 0.5, speed: 1}
+  - {id: w1535, radius: 0.5, speed: 1}
+  - {id: w1536, radius: 0.5, speed: 1}
+  - {id: w1537, radius: 0.5, speed: 1}
+  - {id: w1538, radius: 0.5, speed: 1}
+  - {id: w1539, radius: 0.5, speed: 1}
+  - {id: w1540, radius: 0.5, speed: 1}
+  - {id: w1541, radius: 0.5, speed: 1}
+  - {id: w1542, radius: 0.5, speed: 1}
+  - {id: w1543, radius: 0.5, speed: 1}
+  - {id: w1544, radius: 0.5, speed: 1}
+  - {id: w1545, radius: 0.5, speed: 1}
+  - {id: w1546, radius: 0.5, speed: 1}
+  - {id: w1547, radius: 0.5, speed: 1}
+  - {id: w1548, radius: 0.5, speed: 1}
+  - {id: w1549, radius: 0.5, speed: 1}
+  - {id: w1550, radius: 0.5, speed: 1}
+  - {id: w1551, radius: 0.5, speed: 1}
+  - {id: w1552, radius: 0.5, speed: 1}
+  - {id: w1553, radius: 0.5, speed: 1}
+  - {id: w1554, radius: 0.5, speed: 1}
+  - {id: w1555, radius: 0.5, speed: 1}
+  - {id: w1556, radius: 0.5, speed: 1}
+  - {id: w1557, radius: 0.5, speed: 1}
+  - {id: w1558, radius: 0.5, speed: 1}
+  - {id: w1559, radius: 0.5, speed: 1}
+  - {id: w1560, radius: 0.5, speed: 1}
+  - {id: w1561, radius: 0.5, speed: 1}
+  - {id: w1562, radius: 0.5, speed: 1}
+  - {id: w1563, radius: 0.5, speed: 1}
+  - {id: w1564, radius: 0.5, speed: 1}
+  - {id: w1565, radius: 0.5, speed: 1}
+  - {id: w1566, radius: 0.5, speed: 1}
+  - {id: w1567, radius: 0.5, speed: 1}
+  - {id: w1568, radius: 0.5, speed: 1}
+  - {id: w1569, radius: 0.5, speed: 1}
+  - {id: w1570, radius: 0.5, speed: 1}
+  - {id: w1571, radius: 0.5, speed: 1}
+  - {id: w1572, radius: 0.5, speed: 1}
+  - {id: w1573, radius: 0.5, speed: 1}
+  - {id: w1574, radius: 0.5, speed: 1}
+  - {id: w1575, radius: 0.5, speed: 1}
+  - {id: w1576, radius: 0.5, speed: 1}
+  - {id: w1577, radius: 0.5, speed: 1}
+  - {id: w1578, radius: 0.5, speed: 1}
+  - {id: w1579, radius: 0.5, speed: 1}
+  - {id: w1580, radius: 0.5, speed: 1}
+  - {id: w1581, radius: 0.5, speed: 1}
+  - {id: w1582, radius: 0.5, speed: 1}
+  - {id: w1583, radius: 0.5, speed: 1}
+  - {id: w1584, radius: 0.5, speed: 1}
+  - {id: w1585, radius: 0.5, speed: 1}
+  - {id: w1586, radius: 0.5, speed: 1}
+  - {id: w1587, radius: 0.5, speed: 1}
+  - {id: w1588, radius: 0.5, speed: 1}
+  - {id: w1589, radius: 0.5, speed: 1}
+  - {id: w1590, radius: 0.5, speed: 1}
+  - {id: w1591, radius: 0.5, speed: 1}
+  - {id: w1592, radius: 0.5, speed: 1}
+  - {id: w1593, radius: 0.5, speed: 1}
+  - {id: w1594, radius: 0.5, speed: 1}
+  - {id: w1595, radius: 0.5, speed: 1}
+  - {id: w1596, radius: 0.5, speed: 1}
+  - {id: w1597, radius: 0.5, speed: 1}
+  - {id: w1598, radius: 0.5, speed: 1}
+  - {id: w1599, radius: 0.5, speed: 1}
+  - {id: w1600, radius: 0.5, speed: 1}
+  - {id: w1601, radius: 0.5, speed: 1}
+  - {id: w1602, radius: 0.5, speed: 1}
+  - {id: w1603, radius: 0.5, speed: 1}
+  - {id: w1604, radius: 0.5, speed: 1}
+  - {id: w1605, radius: 0.5, speed: 1}
+  - {id: w1606, radius: 0.5, speed: 1}
+  - {id: w1607, radius: 0.5, speed: 1}
+  - {id: w1608, radius: 0.5, speed: 1}
+  - {id: w1609, radius: 0.5, speed: 1}
+  - {id: w1610, radius: 0.5, speed: 1}
+  - {id: w1611, radius: 0.5, speed: 1}
+  - {id: w1612, radius: 0.5, speed: 1}
+  - {id: w1613, radius: 0.5, speed: 1}
+  - {id: w1614, radius: 0.5, speed: 1}
+  - {id: w1615, radius: 0.5, speed: 1}
+  - {id: w1616, radius: 0.5, speed: 1}
+  - {id: w1617, radius: 0.5, speed: 1}
+  - {id: w1618, radius: 0.5, speed: 1}
+  - {id: w1619, radius: 0.5, speed: 1}
+  - {id: w1620, radius: 0.5, speed: 1}
+  - {id: w1621, radius: 0.5, speed: 1}
+  - {id: w1622, radius: 0.5, speed: 1}
+  - {id: w1623, radius: 0.5, speed: 1}
+  - {id: w1624, radius: 0.5, speed: 1}
+  - {id: w1625, radius: 0.5, speed: 1}
+  - {id: w1626, radius: 0.5, speed: 1}
+  - {id: w1627, radius: 0.5, speed: 1}
+  - {id: w1628, radius: 0.5, speed: 1}
+  - {id: w1629, radius: 0.5, speed: 1}
+  - {id: w1630, radius: 0.5, speed: 1}
+  - {id: w1631, radius: 0.5, speed: 1}
+  - {id: w1632, radius: 0.5, speed: 1}
+  - {id: w1633, radius: 0.5, speed: 1}
+  - {id: w1634, radius: 0.5, speed: 1}
+  - {id: w1635, radius: 0.5, speed: 1}
+  - {id: w1636, radius: 0.5, speed: 1}
+  - {id: w1637, radius: 0.5, speed: 1}
+  - {id: w1638, radius: 0.5, speed: 1}
+  - {id: w1639, radius: 0.5, speed: 1}
+  - {id: w1640, radius: 0.5, speed: 1}
+  - {id: w1641, radius: 0.5, speed: 1}
+  - {id: w1642, radius: 0.5, speed: 1}
+  - {id: w1643, radius: 0.5, speed: 1}
+  - {id: w1644, radius: 0.5, speed: 1}
+  - {id: w1645, radius: 0.5, speed: 1}
+  - {id: w1646, radius: 0.5, speed: 1}
+  - {id: w1647, radius: 0.5, speed: 1}
+  - {id: w1648, radius: 0.5, speed: 1}
+  - {id: w1649, radius: 0.5, speed: 1}
+  - {id: w1650, radius: 0.5, speed: 1}
+  - {id: w1651, radius: 0.5, speed: 1}
+  - {id: w1652, radius: 0.5, speed: 1}
+  - {id: w1653, radius: 0.5, speed: 1}
+  - {id: w1654, radius: 0.5, speed: 1}
+  - {id: w1655, radius: 0.5, speed: 1}
+  - {id: w1656, radius: 0.5, speed: 1}
+  - {id: w1657, radius: 0.5, speed: 1}
+  - {id: w1658, radius: 0.5, speed: 1}
+  - {id: w1659, radius: 0.5, speed: 1}
+  - {id: w1660, radius: 0.5, speed: 1}
+  - {id: w1661, radius: 0.5, speed: 1}
+  - {id: w1662, radius: 0.5, speed: 1}
+  - {id: w1663, radius: 0.5, speed: 1}
+  - {id: w1664, radius: 0.5, speed: 1}
+  - {id: w1665, radius: 0.5, speed: 1}
+  - {id: w1666, radius: 0.5, speed: 1}
+  - {id: w1667, radius: 0.5, speed: 1}
+  - {id: w1668, radius: 0.5, speed: 1}
+  - {id: w1669, radius: 0.5, speed: 1}
+  - {id: w1670, radius: 0.5, speed: 1}
+  - {id: w1671, radius: 0.5, speed: 1}
+  - {id: w1672, radius: 0.5, speed: 1}
+  - {id: w1673, radius: 0.5, speed: 1}
+  - {id: w1674, radius: 0.5, speed: 1}
+  - {id: w1675, radius: 0.5, speed: 1}
+  - {id: w1676, radius: 0.5, speed: 1}
+  - {id: w1677, radius: 0.5, speed: 1}
+  - {id: w1678, radius: 0.5, speed: 1}
+  - {id: w1679, radius: 0.5, speed: 1}
+  - {id: w1680, radius: 0.5, speed: 1}
+  - {id: w1681, radius: 0.5, speed: 1}
+  - {id: w1682, radius: 0.5, speed: 1}
+  - {id: w1683, radius: 0.5, speed: 1}
+  - {id: w1684, radius: 0.5, speed: 1}
+  - {id: w1685, radius: 0.5, speed: 1}
+  - {id: w1686, radius: 0.5, speed: 1}
+  - {id: w1687, radius: 0.5, speed: 1}
+  - {id: w1688, radius: 0.5, speed: 1}
+  - {id: w1689, radius: 0.5, speed: 1}
+  - {id: w1690, radius: 0.5, speed: 1}
+  - {id: w1691, radius: 0.5, speed: 1}
+  - {id: w1692, radius: 0.5, speed: 1}
+  - {id: w1693, radius: 0.5, speed: 1}
+  - {id: w1694, radius: 0.5, speed: 1}
+  - {id: w1695, radius: 0.5, speed: 1}
+  - {id: w1696, radius: 0.5, speed: 1}
+  - {id: w1697, radius: 0.5, speed: 1}
+  - {id: w1698, radius: 0.5, speed: 1}
+  - {id: w1699, radius: 0.5, speed: 1}
+  - {id: w1700, radius: 0.5, speed: 1}
+  - {id: w1701, radius: 0.5, speed: 1}
+  - {id: w1702, radius: 0.5, speed: 1}
+  - {id: w1703, radius: 0.5, speed: 1}
+  - {id: w1704, radius: 0.5, speed: 1}
+  - {id: w1705, radius: 0.5, speed: 1}
+  - {id: w1706, radius: 0.5, speed: 1}
+  - {id: w1707, radius: 0.5, speed: 1}
+  - {id: w1708, radius: 0.5, speed: 1}
+  - {id: w1709, radius: 0.5, speed: 1}
+  - {id: w1710, radius: 0.5, speed: 1}
+  - {id: w1711, radius: 0.5, speed: 1}
+  - {id: w1712, radius: 0.5, speed: 1}
+  - {id: w1713, radius: 0.5, speed: 1}
+  - {id: w1714, radius: 0.5, speed: 1}
+  - {id: w1715, radius: 0.5, speed: 1}
+  - {id: w1716, radius: 0.5, speed: 1}
+  - {id: w1717, radius: 0.5, speed: 1}
+  - {id: w1718, radius: 0.5, speed: 1}
+  - {id: w1719, radius: 0.5, speed: 1}
+  - {id: w1720, radius: 0.5, speed: 1}
+  - {id: w1721, radius: 0.5, speed: 1}
+  - {id: w1722, radius: 0.5, speed: 1}
+  - {id: w1723, radius: 0.5, speed: 1}
+  - {id: w1724, radius: 0.5, speed: 1}
+  - {id: w1725, radius: 0.5, speed: 1}
+  - {id: w1726, radius: 0.5, speed: 1}
+  - {id: w1727, radius: 0.5, speed: 1}
+  - {id: w1728, radius: 0.5, speed: 1}
+  - {id: w1729, radius: 0.5, speed: 1}
+  - {id: w1730, radius: 0.5, speed: 1}
+  - {id: w1731, radius: 0.5, speed: 1}
+  - {id: w1732, radius: 0.5, speed: 1}
+  - {id: w1733, radius: 0.5, speed: 1}
+  - {id: w1734, radius: 0.5, speed: 1}
+  - {id: w1735, radius: 0.5, speed: 1}
+  - {id: w1736, radius: 0.5, speed: 1}
+  - {id: w1737, radius: 0.5, speed: 1}
+  - {id: w1738, radius: 0.5, speed: 1}
+  - {id: w1739, radius: 0.5, speed: 1}
+  - {id: w1740, radius: 0.5, speed: 1}
+  - {id: w1741, radius: 0.5, speed: 1}
+  - {id: w1742, radius: 0.5, speed: 1}
+  - {id: w1743, radius: 0.5, speed: 1}
+  - {id: w1744, radius: 0.5, speed: 1}
+  - {id: w1745, radius: 0.5, speed: 1}
+  - {id: w1746, radius: 0.5, speed: 1}
+  - {id: w1747, radius: 0.5, speed: 1}
+  - {id: w1748, radius: 0.5, speed: 1}
+  - {id: w1749, radius: 0.5, speed: 1}
+  - {id: w1750, radius: 0.5, speed: 1}
+  - {id: w1751, radius: 0.5, speed: 1}
+  - {id: w1752, radius: 0.5, speed: 1}
+  - {id: w1753, radius: 0.5, speed: 1}
+  - {id: w1754, radius: 0.5, speed: 1}
+  - {id: w1755, radius: 0.5, speed: 1}
+  - {id: w1756, radius: 0.5, speed: 1}
+  - {id: w1757, radius: 0.5, speed: 1}
+  - {id: w1758, radius: 0.5, speed: 1}
+  - {id: w1759, radius: 0.5, speed: 1}
+  - {id: w1760, radius: 0.5, speed: 1}
+  - {id: w1761, radius: 0.5, speed: 1}
+  - {id: w1762, radius: 0.5, speed: 1}
+  - {id: w1763, radius: 0.5, speed: 1}
+  - {id: w1764, radius: 0.5, speed: 1}
+  - {id: w1765, radius: 0.5, speed: 1}
+  - {id: w1766, radius: 0.5, speed: 1}
+  - {id: w1767, radius: 0.5, speed: 1}
+  - {id: w1768, radius: 0.5, speed: 1}
+  - {id: w1769, radius: 0.5, speed: 1}
+  - {id: w1770, radius: 0.5, speed: 1}
+  - {id: w1771, radius: 0.5, speed: 1}
+  - {id: w1772, radius: 0.5, speed: 1}
+  - {id: w1773, radius: 0.5, speed: 1}
+  - {id: w1774, radius: 0.5, speed: 1}
+  - {id: w1775, radius: 0.5, speed: 1}
+  - {id: w1776, radius: 0.5, speed: 1}
+  - {id: w1777, radius: 0.5, speed: 1}
+  - {id: w1778, radius: 0.5, speed: 1}
+  - {id: w1779, radius: 0.5, speed: 1}
+  - {id: w1780, radius: 0.5, speed: 1}
+  - {id: w1781, radius: 0.5, speed: 1}
+  - {id: w1782, radius: 0.5, speed: 1}
+  - {id: w1783, radius: 0.5, speed: 1}
+  - {id: w1784, radius: 0.5, speed: 1}
+  - {id: w1785, radius: 0.5, speed: 1}
+  - {id: w1786, radius: 0.5, speed: 1}
+  - {id: w1787, radius: 0.5, speed: 1}
+  - {id: w1788, radius: 0.5, speed: 1}
+  - {id: w1789, radius: 0.5, speed: 1}
+  - {id: w1790, radius: 0.5, speed: 1}
+  - {id: w1791, radius: 0.5, speed: 1}
+  - {id: w1792, radius: 0.5, speed: 1}
+  - {id: w1793, radius: 0.5, speed: 1}
+  - {id: w1794, radius: 0.5, speed: 1}
+  - {id: w1795, radius: 0.5, speed: 1}
+  - {id: w1796, radius: 0.5, speed: 1}
+  - {id: w1797, radius: 0.5, speed: 1}
+  - {id: w1798, radius: 0.5, speed: 1}
+  - {id: w1799, radius: 0.5, speed: 1}
+  - {id: w1800, radius: 0.5, speed: 1}
+  - {id: w1801, radius: 0.5, speed: 1}
+  - {id: w1802, radius: 0.5, speed: 1}
+  - {id: w1803, radius: 0.5, speed: 1}
+  - {id: w1804, radius: 0.5, speed: 1}
+  - {id: w1805, radius: 0.5, speed: 1}
+  - {id: w1806, radius: 0.5, speed: 1}
+  - {id: w1807, radius: 0.5, speed: 1}
+  - {id: w1808, radius: 0.5, speed: 1}
+  - {id: w1809, radius: 0.5, speed: 1}
+  - {id: w1810, radius: 0.5, speed: 1}
+  - {id: w1811, radius: 0.5, speed: 1}
+  - {id: w1812, radius: 0.5, speed: 1}
+  - {id: w1813, radius: 0.5, speed: 1}
+  - {id: w1814, radius: 0.5, speed: 1}
+  - {id: w1815, radius: 0.5, speed: 1}
+  - {id: w1816, radius: 0.5, speed: 1}
+  - {id: w1817, radius: 0.5, speed: 1}
+  - {id: w1818, radius: 0.5, speed: 1}
+  - {id: w1819, radius: 0.5, speed: 1}
+  - {id: w1820, radius: 0.5, speed: 1}
+  - {id: w1821, radius: 0.5, speed: 1}
+  - {id: w1822, radius: 0.5, speed: 1}
+  - {id: w1823, radius: 0.5, speed: 1}
+  - {id: w1824, radius: 0.5, speed: 1}
+  - {id: w1825, radius: 0.5, speed: 1}
+  - {id: w1826, radius: 0.5, speed: 1}
+  - {id: w1827, radius: 0.5, speed: 1}
+  - {id: w1828, radius: 0.5, speed: 1}
+  - {id: w1829, radius: 0.5, speed: 1}
+  - {id: w1830, radius: 0.5, speed: 1}
+  - {id: w1831, radius: 0.5, speed: 1}
+  - {id: w1832, radius: 0.5, speed: 1}
+  - {id: w1833, radius: 0.5, speed: 1}
+  - {id: w1834, radius: 0.5, speed: 1}
+  - {id: w1835, radius: 0.5, speed: 1}
+  - {id: w1836, radius: 0.5, speed: 1}
+  - {id: w1837, radius: 0.5, speed: 1}
+  - {id: w1838, radius: 0.5, speed: 1}
+  - {id: w1839, radius: 0.5, speed: 1}
+  - {id: w1840, radius: 0.5, speed: 1}
+  - {id: w1841, radius: 0.5, speed: 1}
+  - {id: w1842, radius: 0.5, speed: 1}
+  - {id: w1843, radius: 0.5, speed: 1}
+  - {id: w1844, radius: 0.5, speed: 1}
+  - {id: w1845, radius: 0.5, speed: 1}
+  - {id: w1846, radius: 0.5, speed: 1}
+  - {id: w1847, radius: 0.5, speed: 1}
+  - {id: w1848, radius: 0.5, speed: 1}
+  - {id: w1849, radius: 0.5, speed: 1}
+  - {id: w1850, radius: 0.5, speed: 1}
+  - {id: w1851, radius: 0.5, speed: 1}
+  - {id: w1852, radius: 0.5, speed: 1}
+  - {id: w1853, radius: 0.5, speed: 1}
+  - {id: w1854, radius: 0.5, speed: 1}
+  - {id: w1855, radius: 0.5, speed: 1}
+  - {id: w1856, radius: 0.5, speed: 1}
+  - {id: w1857, radius: 0.5, speed: 1}
+  - {id: w1858, radius: 0.5, speed: 1}
+  - {id: w1859, radius: 0.5, speed: 1}
+  - {id: w1860, radius: 0.5, speed: 1}
+  - {id: w1861, radius: 0.5, speed: 1}
+  - {id: w1862, radius: 0.5, speed: 1}
+  - {id: w1863, radius: 0.5, speed: 1}
+  - {id: w1864, radius: 0.5, speed: 1}
+  - {id: w1865, radius: 0.5, speed: 1}
+  - {id: w1866, radius: 0.5, speed: 1}
+  - {id: w1867, radius: 0.5, speed: 1}
+  - {id: w1868, radius: 0.5, speed: 1}
+  - {id: w1869, radius: 0.5, speed: 1}
+  - {id: w1870, radius: 0.5, speed: 1}
+  - {id: w1871, radius: 0.5, speed: 1}
+  - {id: w1872, radius: 0.5, speed: 1}
+  - {id: w1873, radius: 0.5, speed: 1}
+  - {id: w1874, radius: 0.5, speed: 1}
+  - {id: w1875, radius: 0.5, speed: 1}
+  - {id: w1876, radius: 0.5, speed: 1}
+  - {id: w1877, radius: 0.5, speed: 1}
+  - {id: w1878, radius: 0.5, speed: 1}
+  - {id: w1879, radius: 0.5, speed: 1}
+  - {id: w1880, radius: 0.5, speed: 1}
+  - {id: w1881, radius: 0.5, speed: 1}
+  - {id: w1882, radius: 0.5, speed: 1}
+  - {id: w1883, radius: 0.5, speed: 1}
+  - {id: w1884, radius: 0.5, speed: 1}
+  - {id: w1885, radius: 0.5, speed: 1}
+  - {id: w1886, radius: 0.5, speed: 1}
+  - {id: w1887, radius: 0.5, speed: 1}
+  - {id: w1888, radius: 0.5, speed: 1}
+  - {id: w1889, radius: 0.5, speed: 1}
+  - {id: w1890, radius: 0.5, speed: 1}
+  - {id: w1891, radius: 0.5, speed: 1}
+  - {id: w1892, radius: 0.5, speed: 1}
+  - {id: w1893, radius: 0.5, speed: 1}
+  - {id: w1894, radius: 0.5, speed: 1}
+  - {id: w1895, radius: 0.5, speed: 1}
+  - {id: w1896, radius: 0.5, speed: 1}
+  - {id: w1897, radius: 0.5, speed: 1}
+  - {id: w1898, radius: 0.5, speed: 1}
+  - {id: w1899, radius: 0.5, speed: 1}
+  - {id: w1900, radius: 0.5, speed: 1}
+  - {id: w1901, radius: 0.5, speed: 1}
+  - {id: w1902, radius: 0.5, speed: 1}
+  - {id: w1903, radius: 0.5, speed: 1}
+  - {id: w1904, radius: 0.5, speed: 1}
+  - {id: w1905, radius: 0.5, speed: 1}
+  - {id: w1906, radius: 0.5, speed: 1}
+  - {id: w1907, radius: 0.5, speed: 1}
+  - {id: w1908, radius: 0.5, speed: 1}
+  - {id: w1909, radius: 0.5, speed: 1}
+  - {id: w1910, radius: 0.5, speed: 1}
+  - {id: w1911, radius: 0.5, speed: 1}
+  - {id: w1912, radius: 0.5, speed: 1}
+  - {id: w1913, radius: 0.5, speed: 1}
+  - {id: w1914, radius: 0.5, speed: 1}
+  - {id: w1915, radius: 0.5, speed: 1}
+  - {id: w1916, radius: 0.5, speed: 1}
+  - {id: w1917, radius: 0.5, speed: 1}
+  - {id: w1918, radius: 0.5, speed: 1}
+  - {id: w1919, radius: 0.5, speed: 1}
+  - {id: w1920, radius: 0.5, speed: 1}
+  - {id: w1921, radius: 0.5, speed: 1}
+  - {id: w1922, radius: 0.5, speed: 1}
+  - {id: w1923, radius: 0.5, speed: 1}
+  - {id: w1924, radius: 0.5, speed: 1}
+  - {id: w1925, radius: 0.5, speed: 1}
+  - {id: w1926, radius: 0.5, speed: 1}
+  - {id: w1927, radius: 0.5, speed: 1}
+  - {id: w1928, radius: 0.5, speed: 1}
+  - {id: w1929, radius: 0.5, speed: 1}
+  - {id: w1930, radius: 0.5, speed: 1}
+  - {id: w1931, radius: 0.5, speed: 1}
+  - {id: w1932, radius: 0.5, speed: 1}
+  - {id: w1933, radius: 0.5, speed: 1}
+  - {id: w1934, radius: 0.5, speed: 1}
+  - {id: w1935, radius: 0.5, speed: 1}
+  - {id: w1936, radius: 0.5, speed: 1}
+  - {id: w1937, radius: 0.5, speed: 1}
+  - {id: w1938, radius: 0.5, speed: 1}
+  - {id: w1939, radius: 0.5, speed: 1}
+  - {id: w1940, radius: 0.5, speed: 1}
+  - {id: w1941, radius: 0.5, speed: 1}
+  - {id: w1942, radius: 0.5, speed: 1}
+  - {id: w1943, radius: 0.5, speed: 1}
+  - {id: w1944, radius: 0.5, speed: 1}
+  - {id: w1945, radius: 0.5, speed: 1}
+  - {id: w1946, radius: 0.5, speed: 1}
+  - {id: w1947, radius: 0.5, speed: 1}
+  - {id: w1948, radius: 0.5, speed: 1}
+  - {id: w1949, radius: 0.5, speed: 1}
+  - {id: w1950, radius: 0.5, speed: 1}
+  - {id: w1951, radius: 0.5, speed: 1}
+  - {id: w1952, radius: 0.5, speed: 1}
+  - {id: w1953, radius: 0.5, speed: 1}
+  - {id: w1954, radius: 0.5, speed: 1}
+  - {id: w1955, radius: 0.5, speed: 1}
+  - {id: w1956, radius: 0.5, speed: 1}
+  - {id: w1957, radius: 0.5, speed: 1}
+  - {id: w1958, radius: 0.5, speed: 1}
+  - {id: w1959, radius: 0.5, speed: 1}
+  - {id: w1960, radius: 0.5, speed: 1}
+  - {id: w1961, radius: 0.5, speed: 1}
+  - {id: w1962, radius: 0.5, speed: 1}
+  - {id: w1963, radius: 0.5, speed: 1}
+  - {id: w1964, radius: 0.5, speed: 1}
+  - {id: w1965, radius: 0.5, speed: 1}
+  - {id: w1966, radius: 0.5, speed: 1}
+  - {id: w1967, radius: 0.5, speed: 1}
+  - {id: w1968, radius: 0.5, speed: 1}
+  - {id: w1969, radius: 0.5, speed: 1}
+  - {id: w1970, radius: 0.5, speed: 1}
+  - {id: w1971, radius: 0.5, speed: 1}
+  - {id: w1972, radius: 0.5, speed: 1}
+  - {id: w1973, radius: 0.5, speed: 1}
+  - {id: w1974, radius: 0.5, speed: 1}
+  - {id: w1975, radius: 0.5, speed: 1}
+  - {id: w1976, radius: 0.5, speed: 1}
+  - {id: w1977, radius: 0.5, speed: 1}
+  - {id: w1978, radius: 0.5, speed: 1}
+  - {id: w1979, radius: 0.5, speed: 1}
+  - {id: w1980, radius: 0.5, speed: 1}
+  - {id: w1981, radius: 0.5, speed: 1}
+  - {id: w1982, radius: 0.5, speed: 1}
+  - {id: w1983, radius: 0.5, speed: 1}
+  - {id: w1984, radius: 0.5, speed: 1}
+  - {id: w1985, radius: 0.5, speed: 1}
+  - {id: w1986, radius: 0.5, speed: 1}
+  - {id: w1987, radius: 0.5, speed: 1}
+  - {id: w1988, radius: 0.5, speed: 1}
+  - {id: w1989, radius: 0.5, speed: 1}
+  - {id: w1990, radius: 0.5, speed: 1}
+  - {id: w1991, radius: 0.5, speed: 1}
+  - {id: w1992, radius: 0.5, speed: 1}
+  - {id: w1993, radius: 0.5, speed: 1}
+  - {id: w1994, radius: 0.5, speed: 1}
+  - {id: w1995, radius: 0.5, speed: 1}
+  - {id: w1996, radius: 0.5, speed: 1}
+  - {id: w1997, radius: 0.5, speed: 1}
+  - {id: w1998, radius: 0.5, speed: 1}
+  - {id: w1999, radius: 0.5, speed: 1}
+  - {id: w2000, radius: 0.5, speed: 1}
+  - {id: w2001, radius: 0.5, speed: 1}
+  - {id: w2002, radius: 0.5, speed: 1}
+  - {id: w2003, radius: 0.5, speed: 1}
+  - {id: w2004, radius: 0.5, speed: 1}
+  - {id: w2005, radius: 0.5, speed: 1}
+  - {id: w2006, radius: 0.5, speed: 1}
+  - {id: w2007, radius: 0.5, speed: 1}
+  - {id: w2008, radius: 0.5, speed: 1}
+  - {id: w2009, radius: 0.5, speed: 1}
+  - {id: w2010, radius: 0.5, speed: 1}
+  - {id: w2011, radius: 0.5, speed: 1}
+  - {id: w2012, radius: 0.5, speed: 1}
+  - {id: w2013, radius: 0.5, speed: 1}
+  - {id: w2014, radius: 0.5, speed: 1}
+  - {id: w2015, radius: 0.5, speed: 1}
+  - {id: w2016, radius: 0.5, speed: 1}
+  - {id: w2017, radius: 0.5, speed: 1}
+  - {id: w2018, radius: 0.5, speed: 1}
+  - {id: w2019, radius: 0.5, speed: 1}
+  - {id: w2020, radius: 0.5, speed: 1}
+  - {id: w2021, radius: 0.5, speed: 1}
+  - {id: w2022, radius: 0.5, speed: 1}
+  - {id: w2023, radius: 0.5, speed: 1}
+  - {id: w2024, radius: 0.5, speed: 1}
+  - {id: w2025, radius: 0.5, speed: 1}
+  - {id: w2026, radius: 0.5, speed: 1}
+  - {id: w2027, radius: 0.5, speed: 1}
+  - {id: w2028, radius: 0.5, speed: 1}
+  - {id: w2029, radius: 0.5, speed: 1}
+  - {id: w2030, radius: 0.5, speed: 1}
+  - {id: w2031, radius: 0.5, speed: 1}
+  - {id: w2032, radius: 0.5, speed: 1}
+  - {id: w2033, radius: 0.5, speed: 1}
+  - {id: w2034, radius: 0.5, speed: 1}
+  - {id: w2035, radius: 0.5, speed: 1}
+  - {id: w2036, radius: 0.5, speed: 1}
+  - {id: w2037, radius: 0.5, speed: 1}
+  - {id: w2038, radius: 0.5, speed: 1}
+  - {id: w2039, radius: 0.5, speed: 1}
+  - {id: w2040, radius: 0.5, speed: 1}
+  - {id: w2041, radius: 0.5, speed: 1}
+  - {id: w2042, radius: 0.5, speed: 1}
+  - {id: w2043, radius: 0.5, speed: 1}
+  - {id: w2044, radius: 0.5, speed: 1}
+  - {id: w2045, radius: 0.5, speed: 1}
+  - {id: w2046, radius: 0.5, speed: 1}
+  - {id: w2047, radius: 0.5, speed: 1}
+  - {id: w2048, radius: 0.5, speed: 1}
+  - {id: w2049, radius: 0.5, speed: 1}
+  - {id: w2050, radius: 0.5, speed: 1}
+  - {id: w2051, radius: 0.5, speed: 1}
+  - {id: w2052, radius: 0.5, speed: 1}
+  - {id: w2053, radius: 0.5, speed: 1}
+  - {id: w2054, radius: 0.5, speed: 1}
+  - {id: w2055, radius: 0.5, speed: 1}
+  - {id: w2056, radius: 0.5, speed: 1}
+  - {id: w2057, radius: 0.5, speed: 1}
+  - {id: w2058, radius: 0.5, speed: 1}
+  - {id: w2059, radius: 0.5, speed: 1}
+  - {id: w2060, radius: 0.5, speed: 1}
+  - {id: w2061, radius: 0.5, speed: 1}
+  - {id: w2062, radius: 0.5, speed: 1}
+  - {id: w2063, radius: 0.5, speed: 1}
+  - {id: w2064, radius: 0.5, speed: 1}
+  - {id: w2065, radius: 0.5, speed: 1}
+  - {id: w2066, radius: 0.5, speed: 1}
+  - {id: w2067, radius: 0.5, speed: 1}
+  - {id: w2068, radius: 0.5, speed: 1}
+  - {id: w2069, radius: 0.5, speed: 1}
+  - {id: w2070, radius: 0.5, speed: 1}
+  - {id: w2071, radius: 0.5, speed: 1}
+  - {id: w2072, radius: 0.5, speed: 1}
+  - {id: w2073, radius: 0.5, speed: 1}
+  - {id: w2074, radius: 0.5, speed: 1}
+  - {id: w2075, radius: 0.5, speed: 1}
+  - {id: w2076, radius: 0.5, speed: 1}
+  - {id: w2077, radius: 0.5, speed: 1}
+  - {id: w2078, radius: 0.5, speed: 1}
+  - {id: w2079, radius: 0.5, speed: 1}
+  - {id: w2080, radius: 0.5, speed: 1}
+  - {id: w2081, radius: 0.5, speed: 1}
+  - {id: w2082, radius: 0.5, speed: 1}
+  - {id: w2083, radius: 0.5, speed: 1}
+  - {id: w2084, radius: 0.5, speed: 1}
+  - {id: w2085, radius: 0.5, speed: 1}
+  - {id: w2086, radius: 0.5, speed: 1}
+  - {id: w2087, radius: 0.5, speed: 1}
+  - {id: w2088, radius: 0.5, speed: 1}
+  - {id: w2089, radius: 0.5, speed: 1}
+  - {id: w2090, radius: 0.5, speed: 1}
+  - {id: w2091, radius: 0.5, speed: 1}
+  - {id: w2092, radius: 0.5, speed: 1}
+  - {id: w2093, radius: 0.5, speed: 1}
+  - {id: w2094, radius: 0.5, speed: 1}
+  - {id: w2095, radius: 0.5, speed: 1}
+  - {id: w2096, radius: 0.5, speed: 1}
+  - {id: w2097, radius: 0.5, speed: 1}
+  - {id: w2098, radius: 0.5, speed: 1}
+  - {id: w2099, radius: 0.5, speed: 1}
+  - {id: w2100, radius: 0.5, speed: 1}
+  - {id: w2101, radius: 0.5, speed: 1}
+  - {id: w2102, radius: 0.5, speed: 1}
+  - {id: w2103, radius: 0.5, speed: 1}
+  - {id: w2104, radius: 0.5, speed: 1}
+  - {id: w2105, radius: 0.5, speed: 1}
+  - {id: w2106, radius: 0.5, speed: 1}
+  - {id: w2107, radius: 0.5, speed: 1}
+  - {id: w2108, radius: 0.5, speed: 1}
+  - {id: w2109, radius: 0.5, speed: 1}
+  - {id: w2110, radius: 0.5, speed: 1}
+  - {id: w2111, radius: 0.5, speed: 1}
+  - {id: w2112, radius: 0.5, speed: 1}
+  - {id: w2113, radius: 0.5, speed: 1}
+  - {id: w2114, radius: 0.5, speed: 1}
+  - {id: w2115, radius: 0.5, speed: 1}
+  - {id: w2116, radius: 0.5, speed: 1}
+  - {id: w2117, radius: 0.5, speed: 1}
+  - {id: w2118, radius: 0.5, speed: 1}
+  - {id: w2119, radius: 0.5, speed: 1}
+  - {id: w2120, radius: 0.5, speed: 1}
+  - {id: w2121, radius: 0.5, speed: 1}
+  - {id: w2122, radius: 0.5, speed: 1}
+  - {id: w2123, radius: 0.5, speed: 1}
+  - {id: w2124, radius: 0.5, speed: 1}
+  - {id: w2125, radius: 0.5, speed: 1}
+  - {id: w2126, radius: 0.5, speed: 1}
+  - {id: w2127, radius: 0.5, speed: 1}
+  - {id: w2128, radius: 0.5, speed: 1}
+  - {id: w2129, radius: 0.5, speed: 1}
+  - {id: w2130, radius: 0.5, speed: 1}
+  - {id: w2131, radius: 0.5, speed: 1}
+  - {id: w2132, radius: 0.5, speed: 1}
+  - {id: w2133, radius: 0.5, speed: 1}
+  - {id: w2134, radius: 0.5, speed: 1}
+  - {id: w2135, radius: 0.5, speed: 1}
+  - {id: w2136, radius: 0.5, speed: 1}
+  - {id: w2137, radius: 0.5, speed: 1}
+  - {id: w2138, radius: 0.5, speed: 1}
+  - {id: w2139, radius: 0.5, speed: 1}
+  - {id: w2140, radius: 0.5, speed: 1}
+  - {id: w2141, radius: 0.5, speed: 1}
+  - {id: w2142, radius: 0.5, speed: 1}
+  - {id: w2143, radius: 0.5, speed: 1}
+  - {id: w2144, radius: 0.5, speed: 1}
+  - {id: w2145, radius: 0.5, speed: 1}
+  - {id: w2146, radius: 0.5, speed: 1}
+  - {id: w2147, radius: 0.5, speed: 1}
+  - {id: w2148, radius: 0.5, speed: 1}
+  - {id: w2149, radius: 0.5, speed: 1}
+  - {id: w2150, radius: 0.5, speed: 1}
+  - {id: w2151, radius: 0.5, speed: 1}
+  - {id: w2152, radius: 0.5, speed: 1}
+  - {id: w2153, radius: 0.5, speed: 1}
+  - {id: w2154, radius: 0.5, speed: 1}
+  - {id: w2155, radius: 0.5, speed: 1}
+  - {id: w2156, radius: 0.5, speed: 1}
+  - {id: w2157, radius: 0.5, speed: 1}
+  - {id: w2158, radius: 0.5, speed: 1}
+  - {id: w2159, radius: 0.5, speed: 1}
+  - {id: w2160, radius: 0.5, speed: 1}
+  - {id: w2161, radius: 0.5, speed: 1}
+  - {id: w2162, radius: 0.5, speed: 1}
+  - {id: w2163, radius: 0.5, speed: 1}
+  - {id: w2164, radius: 0.5, speed: 1}
+  - {id: w2165, radius: 0.5, speed: 1}
+  - {id: w2166, radius: 0.5, speed: 1}
+  - {id: w2167, radius: 0.5, speed: 1}
+  - {id: w2168, radius: 0.5, speed: 1}
+  - {id: w2169, radius: 0.5, speed: 1}
+  - {id: w2170, radius: 0.5, speed: 1}
+  - {id: w2171, radius: 0.5, speed: 1}
+  - {id: w2172, radius: 0.5, speed: 1}
+  - {id: w2173, radius: 0.5, speed: 1}
+  - {id: w2174, radius: 0.5, speed: 1}
+  - {id: w2175, radius: 0.5, speed: 1}
+  - {id: w2176, radius: 0.5, speed: 1}
+  - {id: w2177, radius: 0.5, speed: 1}
+  - {id: w2178, radius: 0.5, speed: 1}
+  - {id: w2179, radius: 0.5, speed: 1}
+  - {id: w2180, radius: 0.5, speed: 1}
+  - {id: w2181, radius: 0.5, speed: 1}
+  - {id: w2182, radius: 0.5, speed: 1}
+  - {id: w2183, radius: 0.5, speed: 1}
+  - {id: w2184, radius: 0.5, speed: 1}
+  - {id: w2185, radius: 0.5, speed: 1}
+  - {id: w2186, radius: 0.5, speed: 1}
+  - {id: w2187, radius: 0.5, speed: 1}
+  - {id: w2188, radius: 0.5, speed: 1}
+  - {id: w2189, radius: 0.5, speed: 1}
+  - {id: w2190, radius: 0.5, speed: 1}
+  - {id: w2191, radius: 0.5, speed: 1}
+  - {id: w2192, radius: 0.5, speed: 1}
+  - {id: w2193, radius: 0.5, speed: 1}
+  - {id: w2194, radius: 0.5, speed: 1}
+  - {id: w2195, radius: 0.5, speed: 1}
+  - {id: w2196, radius: 0.5, speed: 1}
+  - {id: w2197, radius: 0.5, speed: 1}
+  - {id: w2198, radius: 0.5, speed: 1}
+  - {id: w2199, radius: 0.5, speed: 1}
+  - {id: w2200, radius: 0.5, speed: 1}
+  - {id: w2201, radius: 0.5, speed: 1}
+  - {id: w2202, radius: 0.5, speed: 1}
+  - {id: w2203, radius: 0.5, speed: 1}
+  - {id: w2204, radius: 0.5, speed: 1}
+  - {id: w2205, radius: 0.5, speed: 1}
+  - {id: w2206, radius: 0.5, speed: 1}
+  - {id: w2207, radius: 0.5, speed: 1}
+  - {id: w2208, radius: 0.5, speed: 1}
+  - {id: w2209, radius: 0.5, speed: 1}
+  - {id: w2210, radius: 0.5, speed: 1}
+  - {id: w2211, radius: 0.5, speed: 1}
+  - {id: w2212, radius: 0.5, speed: 1}
+  - {id: w2213, radius: 0.5, speed: 1}
+  - {id: w2214, radius: 0.5, speed: 1}
+  - {id: w2215, radius: 0.5, speed: 1}
+  - {id: w2216, radius: 0.5, speed: 1}
+  - {id: w2217, radius: 0.5, speed: 1}
+  - {id: w2218, radius: 0.5, speed: 1}
+  - {id: w2219, radius: 0.5, speed: 1}
+  - {id: w2220, radius: 0.5, speed: 1}
+  - {id: w2221, radius: 0.5, speed: 1}
+  - {id: w2222, radius: 0.5, speed: 1}
+  - {id: w2223, radius: 0.5, speed: 1}
+  - {id: w2224, radius: 0.5, speed: 1}
+  - {id: w2225, radius: 0.5, speed: 1}
+  - {id: w2226, radius: 0.5, speed: 1}
+  - {id: w2227, radius: 0.5, speed: 1}
+  - {id: w2228, radius: 0.5, speed: 1}
+  - {id: w2229, radius: 0.5, speed: 1}
+  - {id: w2230, radius: 0.5, speed: 1}
+  - {id: w2231, radius: 0.5, speed: 1}
+  - {id: w2232, radius: 0.5, speed: 1}
+  - {id: w2233, radius: 0.5, speed: 1}
+  - {id: w2234, radius: 0.5, speed: 1}
+  - {id: w2235, radius: 0.5, speed: 1}
+  - {id: w2236, radius: 0.5, speed: 1}
+  - {id: w2237, radius: 0.5, speed: 1}
+  - {id: w2238, radius: 0.5, speed: 1}
+  - {id: w2239, radius: 0.5, speed: 1}
+  - {id: w2240, radius: 0.5, speed: 1}
+  - {id: w2241, radius: 0.5, speed: 1}
+  - {id: w2242, radius: 0.5, speed: 1}
+  - {id: w2243, radius: 0.5, speed: 1}
+  - {id: w2244, radius: 0.5, speed: 1}
+  - {id: w2245, radius: 0.5, speed: 1}
+  - {id: w2246, radius: 0.5, speed: 1}
+  - {id: w2247, radius: 0.5, speed: 1}
+  - {id: w2248, radius: 0.5, speed: 1}
+  - {id: w2249, radius: 0.5, speed: 1}
+  - {id: w2250, radius: 0.5, speed: 1}
+  - {id: w2251, radius: 0.5, speed: 1}
+  - {id: w2252, radius: 0.5, speed: 1}
+  - {id: w2253, radius: 0.5, speed: 1}
+  - {id: w2254, radius: 0.5, speed: 1}
+  - {id: w2255, radius: 0.5, speed: 1}
+  - {id: w2256, radius: 0.5, speed: 1}
+  - {id: w2257, radius: 0.5, speed: 1}
+  - {id: w2258, radius: 0.5, speed: 1}
+  - {id: w2259, radius: 0.5, speed: 1}
+  - {id: w2260, radius: 0.5, speed: 1}
+  - {id: w2261, radius: 0.5, speed: 1}
+  - {id: w2262, radius: 0.5, speed: 1}
+  - {id: w2263, radius: 0.5, speed: 1}
+  - {id: w2264, radius: 0.5, speed: 1}
+  - {id: w2265, radius: 0.5, speed: 1}
+  - {id: w2266, radius: 0.5, speed: 1}
+  - {id: w2267, radius: 0.5, speed: 1}
+  - {id: w2268, radius: 0.5, speed: 1}
+  - {id: w2269, radius: 0.5, speed: 1}
+  - {id: w2270, radius: 0.5, speed: 1}
+  - {id: w2271, radius: 0.5, speed: 1}
+  - {id: w2272, radius: 0.5, speed: 1}
+  - {id: w2273, radius: 0.5, speed: 1}
+  - {id: w2274, radius: 0.5, speed: 1}
+  - {id: w2275, radius: 0.5, speed: 1}
+  - {id: w2276, radius: 0.5, speed: 1}
+  - {id: w2277, radius: 0.5, speed: 1}
+  - {id: w2278, radius: 0.5, speed: 1}
+  - {id: w2279, radius: 0.5, speed: 1}
+  - {id: w2280, radius: 0.5, speed: 1}
+  - {id: w2281, radius: 0.5, speed: 1}
+  - {id: w2282, radius: 0.5, speed: 1}
+  - {id: w2283, radius: 0.5, speed: 1}
+  - {id: w2284, radius: 0.5, speed: 1}
+  - {id: w2285, radius: 0.5, speed: 1}
+  - {id: w2286, radius: 0.5, speed: 1}
+  - {id: w2287, radius: 0.5, speed: 1}
+  - {id: w2288, radius: 0.5, speed: 1}
+  - {id: w2289, radius: 0.5, speed: 1}
+  - {id: w2290, radius: 0.5, speed: 1}
+  - {id: w2291, radius: 0.5, speed: 1}
+  - {id: w2292, radius: 0.5, speed: 1}
+  - {id: w2293, radius: 0.5, speed: 1}
+  - {id: w2294, radius: 0.5, speed: 1}
+  - {id: w2295, radius: 0.5, speed: 1}
+  - {id: w2296, radius: 0.5, speed: 1}
+  - {id: w2297, radius: 0.5, speed: 1}
+  - {id: w2298, radius: 0.5, speed: 1}
+  - {id: w2299, radius: 0.5, speed: 1}
+  - {id: w2300, radius: 0.5, speed: 1}
+  - {id: w2301, radius: 0.5, speed: 1}
+  - {id: w2302, radius: 0.5, speed: 1}
+  - {id: w2303, radius: 0.5, speed: 1}
+  - {id: w2304, radius: 0.5, speed: 1}
+  - {id: w2305, radius: 0.5, speed: 1}
+  - {id: w2306, radius: 0.5, speed: 1}
+  - {id: w2307, radius: 0.5, speed: 1}
+  - {id: w2308, radius: 0.5, speed: 1}
+  - {id: w2309, radius: 0.5, speed: 1}
+  - {id: w2310, radius: 0.5, speed: 1}
+  - {id: w2311, radius: 0.5, speed: 1}
+  - {id: w2312, radius: 0.5, speed: 1}
+  - {id: w2313, radius: 0.5, speed: 1}
+  - {id: w2314, radius: 0.5, speed: 1}
+  - {id: w2315, radius: 0.5, speed: 1}
+  - {id: w2316, radius: 0.5, speed: 1}
+  - {id: w2317, radius: 0.5, speed: 1}
+  - {id: w2318, radius: 0.5, speed: 1}
+  - {id: w2319, radius: 0.5, speed: 1}
+  - {id: w2320, radius: 0.5, speed: 1}
+  - {id: w2321, radius: 0.5, speed: 1}
+  - {id: w2322, radius: 0.5, speed: 1}
+  - {id: w2323, radius: 0.5, speed: 1}
+  - {id: w2324, radius: 0.5, speed: 1}
+  - {id: w2325, radius: 0.5, speed: 1}
+  - {id: w2326, radius: 0.5, speed: 1}
+  - {id: w2327, radius: 0.5, speed: 1}
+  - {id: w2328, radius: 0.5, speed: 1}
+  - {id: w2329, radius: 0.5, speed: 1}
+  - {id: w2330, radius: 0.5, speed: 1}
+  - {id: w2331, radius: 0.5, speed: 1}
+  - {id: w2332, radius: 0.5, speed: 1}
+  - {id: w2333, radius: 0.5, speed: 1}
+  - {id: w2334, radius: 0.5, speed: 1}
+  - {id: w2335, radius: 0.5, speed: 1}
+  - {id: w2336, radius: 0.5, speed: 1}
+  - {id: w2337, radius: 0.5, speed: 1}
+  - {id: w2338, radius: 0.5, speed: 1}
+  - {id: w2339, radius: 0.5, speed: 1}
+  - {id: w2340, radius: 0.5, speed: 1}
+  - {id: w2341, radius: 0.5, speed: 1}
+  - {id: w2342, radius: 0.5, speed: 1}
+  - {id: w2343, radius: 0.5, speed: 1}
+  - {id: w2344, radius: 0.5, speed: 1}
+  - {id: w2345, radius: 0.5, speed: 1}
+  - {id: w2346, radius: 0.5, speed: 1}
+  - {id: w2347, radius: 0.5, speed: 1}
+  - {id: w2348, radius: 0.5, speed: 1}
+  - {id: w2349, radius: 0.5, speed: 1}
+  - {id: w2350, radius: 0.5, speed: 1}
+  - {id: w2351, radius: 0.5, speed: 1}
+  - {id: w2352, radius: 0.5, speed: 1}
+  - {id: w2353, radius: 0.5, speed: 1}
+  - {id: w2354, radius: 0.5, speed: 1}
+  - {id: w2355, radius: 0.5, speed: 1}
+  - {id: w2356, radius: 0.5, speed: 1}
+  - {id: w2357, radius: 0.5, speed: 1}
+  - {id: w2358, radius: 0.5, speed: 1}
+  - {id: w2359, radius: 0.5, speed: 1}
+  - {id: w2360, radius: 0.5, speed: 1}
+  - {id: w2361, radius: 0.5, speed: 1}
+  - {id: w2362, radius: 0.5, speed: 1}
+  - {id: w2363, radius: 0.5, speed: 1}
+  - {id: w2364, radius: 0.5, speed: 1}
+  - {id: w2365, radius: 0.5, speed: 1}
+  - {id: w2366, radius: 0.5, speed: 1}
+  - {id: w2367, radius: 0.5, speed: 1}
+  - {id: w2368, radius: 0.5, speed: 1}
+  - {id: w2369, radius: 0.5, speed: 1}
+  - {id: w2370, radius: 0.5, speed: 1}
+  - {id: w2371, radius: 0.5, speed: 1}
+  - {id: w2372, radius: 0.5, speed: 1}
+  - {id: w2373, radius: 0.5, speed: 1}
+  - {id: w2374, radius: 0.5, speed: 1}
+  - {id: w2375, radius: 0.5, speed: 1}
+  - {id: w2376, radius: 0.5, speed: 1}
+  - {id: w2377, radius: 0.5, speed: 1}
+  - {id: w2378, radius: 0.5, speed: 1}
+  - {id: w2379, radius: 0.5, speed: 1}
+  - {id: w2380, radius: 0.5, speed: 1}
+  - {id: w2381, radius: 0.5, speed: 1}
+  - {id: w2382, radius: 0.5, speed: 1}
+  - {id: w2383, radius: 0.5, speed: 1}
+  - {id: w2384, radius: 0.5, speed: 1}
+  - {id: w2385, radius: 0.5, speed: 1}
+  - {id: w2386, radius: 0.5, speed: 1}
+  - {id: w2387, radius: 0.5, speed: 1}
+  - {id: w2388, radius: 0.5, speed: 1}
+  - {id: w2389, radius: 0.5, speed: 1}
+  - {id: w2390, radius: 0.5, speed: 1}
+  - {id: w2391, radius: 0.5, speed: 1}
+  - {id: w2392, radius: 0.5, speed: 1}
+  - {id: w2393, radius: 0.5, speed: 1}
+  - {id: w2394, radius: 0.5, speed: 1}
+  - {id: w2395, radius: 0.5, speed: 1}
+  - {id: w2396, radius: 0.5, speed: 1}
+  - {id: w2397, radius: 0.5, speed: 1}
+  - {id: w2398, radius: 0.5, speed: 1}
+  - {id: w2399, radius: 0.5, speed: 1}
+  - {id: w2400, radius: 0.5, speed: 1}
+  - {id: w2401, radius: 0.5, speed: 1}
+  - {id: w2402, radius: 0.5, speed: 1}
+  - {id: w2403, radius: 0.5, speed: 1}
+  - {id: w2404, radius: 0.5, speed: 1}
+  - {id: w2405, radius: 0.5, speed: 1}
+  - {id: w2406, radius: 0.5, speed: 1}
+  - {id: w2407, radius: 0.5, speed: 1}
+  - {id: w2408, radius: 0.5, speed: 1}
+  - {id: w2409, radius: 0.5, speed: 1}
+  - {id: w2410, radius: 0.5, speed: 1}
+  - {id: w2411, radius: 0.5, speed: 1}
+  - {id: w2412, radius: 0.5, speed: 1}
+  - {id: w2413, radius: 0.5, speed: 1}
+  - {id: w2414, radius: 0.5, speed: 1}
+  - {id: w2415, radius: 0.5, speed: 1}
+  - {id: w2416, radius: 0.5, speed: 1}
+  - {id: w2417, radius: 0.5, speed: 1}
+  - {id: w2418, radius: 0.5, speed: 1}
+  - {id: w2419, radius: 0.5, speed: 1}
+  - {id: w2420, radius: 0.5, speed: 1}
+  - {id: w2421, radius: 0.5, speed: 1}
+  - {id: w2422, radius: 0.5, speed: 1}
+  - {id: w2423, radius: 0.5, speed: 1}
+  - {id: w2424, radius: 0.5, speed: 1}
+  - {id: w2425, radius: 0.5, speed: 1}
+  - {id: w2426, radius: 0.5, speed: 1}
+  - {id: w2427, radius: 0.5, speed: 1}
+  - {id: w2428, radius: 0.5, speed: 1}
+  - {id: w2429, radius: 0.5, speed: 1}
+  - {id: w2430, radius: 0.5, speed: 1}
+  - {id: w2431, radius: 0.5, speed: 1}
+  - {id: w2432, radius: 0.5, speed: 1}
+  - {id: w2433, radius: 0.5, speed: 1}
+  - {id: w2434, radius: 0.5, speed: 1}
+  - {id: w2435, radius: 0.5, speed: 1}
+  - {id: w2436, radius: 0.5, speed: 1}
+  - {id: w2437, radius: 0.5, speed: 1}
+  - {id: w2438, radius: 0.5, speed: 1}
+  - {id: w2439, radius: 0.5, speed: 1}
+  - {id: w2440, radius: 0.5, speed: 1}
+  - {id: w2441, radius: 0.5, speed: 1}
+  - {id: w2442, radius: 0.5, speed: 1}
+  - {id: w2443, radius: 0.5, speed: 1}
+  - {id: w2444, radius: 0.5, speed: 1}
+  - {id: w2445, radius: 0.5, speed: 1}
+  - {id: w2446, radius: 0.5, speed: 1}
+  - {id: w2447, radius: 0.5, speed: 1}
+  - {id: w2448, radius: 0.5, speed: 1}
+  - {id: w2449, radius: 0.5, speed: 1}
+  - {id: w2450, radius: 0.5, speed: 1}
+  - {id: w2451, radius: 0.5, speed: 1}
+  - {id: w2452, radius: 0.5, speed: 1}
+  - {id: w2453, radius: 0.5, speed: 1}
+  - {id: w2454, radius: 0.5, speed: 1}
+  - {id: w2455, radius: 0.5, speed: 1}
+  - {id: w2456, radius: 0.5, speed: 1}
+  - {id: w2457, radius: 0.5, speed: 1}
+  - {id: w2458, radius: 0.5, speed: 1}
+  - {id: w2459, radius: 0.5, speed: 1}
+  - {id: w2460, radius: 0.5, speed: 1}
+  - {id: w2461, radius: 0.5, speed: 1}
+  - {id: w2462, radius: 0.5, speed: 1}
+  - {id: w2463, radius: 0.5, speed: 1}
+  - {id: w2464, radius: 0.5, speed: 1}
+  - {id: w2465, radius: 0.5, speed: 1}
+  - {id: w2466, radius: 0.5, speed: 1}
+  - {id: w2467, radius: 0.5, speed: 1}
+  - {id: w2468, radius: 0.5, speed: 1}
+  - {id: w2469, radius: 0.5, speed: 1}
+  - {id: w2470, radius: 0.5, speed: 1}
+  - {id: w2471, radius: 0.5, speed: 1}
+  - {id: w2472, radius: 0.5, speed: 1}
+  - {id: w2473, radius: 0.5, speed: 1}
+  - {id: w2474, radius: 0.5, speed: 1}
+  - {id: w2475, radius: 0.5, speed: 1}
+  - {id: w2476, radius: 0.5, speed: 1}
+  - {id: w2477, radius: 0.5, speed: 1}
+  - {id: w2478, radius: 0.5, speed: 1}
+  - {id: w2479, radius: 0.5, speed: 1}
+  - {id: w2480, radius: 0.5, speed: 1}
+  - {id: w2481, radius: 0.5, speed: 1}
+  - {id: w2482, radius: 0.5, speed: 1}
+  - {id: w2483, radius: 0.5, speed: 1}
+  - {id: w2484, radius: 0.5, speed: 1}
+  - {id: w2485, radius: 0.5, speed: 1}
+  - {id: w2486, radius: 0.5, speed: 1}
+  - {id: w2487, radius: 0.5, speed: 1}
+  - {id: w2488, radius: 0.5, speed: 1}
+  - {id: w2489, radius: 0.5, speed: 1}
+  - {id: w2490, radius: 0.5, speed: 1}
+  - {id: w2491, radius: 0.5, speed: 1}
+  - {id: w2492, radius: 0.5, speed: 1}
+  - {id: w2493, radius: 0.5, speed: 1}
+  - {id: w2494, radius: 0.5, speed: 1}
+  - {id: w2495, radius: 0.5, speed: 1}
+  - {id: w2496, radius: 0.5, speed: 1}
+  - {id: w2497, radius: 0.5, speed: 1}
+  - {id: w2498, radius: 0.5, speed: 1}
+  - {id: w2499, radius: 0.5, speed: 1}
+  - {id: w2500, radius: 0.5, speed: 1}
+  - {id: w2501, radius: 0.5, speed: 1}
+  - {id: w2502, radius: 0.5, speed: 1}
+  - {id: w2503, radius: 0.5, speed: 1}
+  - {id: w2504, radius: 0.5, speed: 1}
+  - {id: w2505, radius: 0.5, speed: 1}
+  - {id: w2506, radius: 0.5, speed: 1}
+  - {id: w2507, radius: 0.5, speed: 1}
+  - {id: w2508, radius: 0.5, speed: 1}
+  - {id: w2509, radius: 0.5, speed: 1}
+  - {id: w2510, radius: 0.5, speed: 1}
+  - {id: w2511, radius: 0.5, speed: 1}
+  - {id: w2512, radius: 0.5, speed: 1}
+  - {id: w2513, radius: 0.5, speed: 1}
+  - {id: w2514, radius: 0.5, speed: 1}
+  - {id: w2515, radius: 0.5, speed: 1}
+  - {id: w2516, radius: 0.5, speed: 1}
+  - {id: w2517, radius: 0.5, speed: 1}
+  - {id: w2518, radius: 0.5, speed: 1}
+  - {id: w2519, radius: 0.5, speed: 1}
+  - {id: w2520, radius: 0.5, speed: 1}
+  - {id: w2521, radius: 0.5, speed: 1}
+  - {id: w2522, radius: 0.5, speed: 1}
+  - {id: w2523, radius: 0.5, speed: 1}
+  - {id: w2524, radius: 0.5, speed: 1}
+  - {id: w2525, radius: 0.5, speed: 1}
+  - {id: w2526, radius: 0.5, speed: 1}
+  - {id: w2527, radius: 0.5, speed: 1}
+  - {id: w2528, radius: 0.5, speed: 1}
+  - {id: w2529, radius: 0.5, speed: 1}
+  - {id: w2530, radius: 0.5, speed: 1}
+  - {id: w2531, radius: 0.5, speed: 1}
+  - {id: w2532, radius: 0.5, speed: 1}
+  - {id: w2533, radius: 0.5, speed: 1}
+  - {id: w2534, radius: 0.5, speed: 1}
+  - {id: w2535, radius: 0.5, speed: 1}
+  - {id: w2536, radius: 0.5, speed: 1}
+  - {id: w2537, radius: 0.5, speed: 1}
+  - {id: w2538, radius: 0.5, speed: 1}
+  - {id: w2539, radius: 0.5, speed: 1}
+  - {id: w2540, radius: 0.5, speed: 1}
+  - {id: w2541, radius: 0.5, speed: 1}
+  - {id: w2542, radius: 0.5, speed: 1}
+  - {id: w2543, radius: 0.5, speed: 1}
+  - {id: w2544, radius: 0.5, speed: 1}
+  - {id: w2545, radius: 0.5, speed: 1}
+  - {id: w2546, radius: 0.5, speed: 1}
+  - {id: w2547, radius: 0.5, speed: 1}
+  - {id: w2548, radius: 0.5, speed: 1}
+  - {id: w2549, radius: 0.5, speed: 1}
+  - {id: w2550, radius: 0.5, speed: 1}
+  - {id: w2551, radius: 0.5, speed: 1}
+  - {id: w2552, radius: 0.5, speed: 1}
+  - {id: w2553, radius: 0.5, speed: 1}
+  - {id: w2554, radius: 0.5, speed: 1}
+  - {id: w2555, radius: 0.5, speed: 1}
+  - {id: w2556, radius: 0.5, speed: 1}
+  - {id: w2557, radius: 0.5, speed: 1}
+  - {id: w2558, radius: 0.5, speed: 1}
+  - {id: w2559, radius: 0.5, speed: 1}
+  - {id: w2560, radius: 0.5, speed: 1}
+  - {id: w2561, radius: 0.5, speed: 1}
+  - {id: w2562, radius: 0.5, speed: 1}
+  - {id: w2563, radius: 0.5, speed: 1}
+  - {id: w2564, radius: 0.5, speed: 1}
+  - {id: w2565, radius: 0.5, speed: 1}
+  - {id: w2566, radius: 0.5, speed: 1}
+  - {id: w2567, radius: 0.5, speed: 1}
+  - {id: w2568, radius: 0.5, speed: 1}
+  - {id: w2569, radius: 0.5, speed: 1}
+  - {id: w2570, radius: 0.5, speed: 1}
+  - {id: w2571, radius: 0.5, speed: 1}
+  - {id: w2572, radius: 0.5, speed: 1}
+  - {id: w2573, radius: 0.5, speed: 1}
+  - {id: w2574, radius: 0.5, speed: 1}
+  - {id: w2575, radius: 0.5, speed: 1}
+  - {id: w2576, radius: 0.5, speed: 1}
+  - {id: w2577, radius: 0.5, speed: 1}
+  - {id: w2578, radius: 0.5, speed: 1}
+  - {id: w2579, radius: 0.5, speed: 1}
+  - {id: w2580, radius: 0.5, speed: 1}
+  - {id: w2581, radius: 0.5, speed: 1}
+  - {id: w2582, radius: 0.5, speed: 1}
+  - {id: w2583, radius: 0.5, speed: 1}
+  - {id: w2584, radius: 0.5, speed: 1}
+  - {id: w2585, radius: 0.5, speed: 1}
+  - {id: w2586, radius: 0.5, speed: 1}
+  - {id: w2587, radius: 0.5, speed: 1}
+  - {id: w2588, radius: 0.5, speed: 1}
+  - {id: w2589, radius: 0.5, speed: 1}
+  - {id: w2590, radius: 0.5, speed: 1}
+  - {id: w2591, radius: 0.5, speed: 1}
+  - {id: w2592, radius: 0.5, speed: 1}
+  - {id: w2593, radius: 0.5, speed: 1}
+  - {id: w2594, radius: 0.5, speed: 1}
+  - {id: w2595, radius: 0.5, speed: 1}
+  - {id: w2596, radius: 0.5, speed: 1}
+  - {id: w2597, radius: 0.5, speed: 1}
+  - {id: w2598, radius: 0.5, speed: 1}
+  - {id: w2599, radius: 0.5, speed: 1}
+  - {id: w2600, radius: 0.5, speed: 1}
+  - {id: w2601, radius: 0.5, speed: 1}
+  - {id: w2602, radius: 0.5, speed: 1}
+  - {id: w2603, radius: 0.5, speed: 1}
+  - {id: w2604, radius: 0.5, speed: 1}
+  - {id: w2605, radius: 0.5, speed: 1}
+  - {id: w2606, radius: 0.5, speed: 1}
+  - {id: w2607, radius: 0.5, speed: 1}
+  - {id: w2608, radius: 0.5, speed: 1}
+  - {id: w2609, radius: 0.5, speed: 1}
+  - {id: w2610, radius: 0.5, speed: 1}
+  - {id: w2611, radius: 0.5, speed: 1}
+  - {id: w2612, radius: 0.5, speed: 1}
+  - {id: w2613, radius: 0.5, speed: 1}
+  - {id: w2614, radius: 0.5, speed: 1}
+  - {id: w2615, radius: 0.5, speed: 1}
+  - {id: w2616, radius: 0.5, speed: 1}
+  - {id: w2617, radius: 0.5, speed: 1}
+  - {id: w2618, radius: 0.5, speed: 1}
+  - {id: w2619, radius: 0.5, speed: 1}
+  - {id: w2620, radius: 0.5, speed: 1}
+  - {id: w2621, radius: 0.5, speed: 1}
+  - {id: w2622, radius: 0.5, speed: 1}
+  - {id: w2623, radius: 0.5, speed: 1}
+  - {id: w2624, radius: 0.5, speed: 1}
+  - {id: w2625, radius: 0.5, speed: 1}
+  - {id: w2626, radius: 0.5, speed: 1}
+  - {id: w2627, radius: 0.5, speed: 1}
+  - {id: w2628, radius: 0.5, speed: 1}
+  - {id: w2629, radius: 0.5, speed: 1}
+  - {id: w2630, radius: 0.5, speed: 1}
+  - {id: w2631, radius: 0.5, speed: 1}
+  - {id: w2632, radius: 0.5, speed: 1}
+  - {id: w2633, radius: 0.5, speed: 1}
+  - {id: w2634, radius: 0.5, speed: 1}
+  - {id: w2635, radius: 0.5, speed: 1}
+  - {id: w2636, radius: 0.5, speed: 1}
+  - {id: w2637, radius: 0.5, speed: 1}
+  - {id: w2638, radius: 0.5, speed: 1}
+  - {id: w2639, radius: 0.5, speed: 1}
+  - {id: w2640, radius: 0.5, speed: 1}
+  - {id: w2641, radius: 0.5, speed: 1}
+  - {id: w2642, radius: 0.5, speed: 1}
+  - {id: w2643, radius: 0.5, speed: 1}
+  - {id: w2644, radius: 0.5, speed: 1}
+  - {id: w2645, radius: 0.5, speed: 1}
+  - {id: w2646, radius: 0.5, speed: 1}
+  - {id: w2647, radius: 0.5, speed: 1}
+  - {id: w2648, radius: 0.5, speed: 1}
+  - {id: w2649, radius: 0.5, speed: 1}
+  - {id: w2650, radius: 0.5, speed: 1}
+  - {id: w2651, radius: 0.5, speed: 1}
+  - {id: w2652, radius: 0.5, speed: 1}
+  - {id: w2653, radius: 0.5, speed: 1}
+  - {id: w2654, radius: 0.5, speed: 1}
+  - {id: w2655, radius: 0.5, speed: 1}
+  - {id: w2656, radius: 0.5, speed: 1}
+  - {id: w2657, radius: 0.5, speed: 1}
+  - {id: w2658, radius: 0.5, speed: 1}
+  - {id: w2659, radius: 0.5, speed: 1}
+  - {id: w2660, radius: 0.5, speed: 1}
+  - {id: w2661, radius: 0.5, speed: 1}
+  - {id: w2662, radius: 0.5, speed: 1}
+  - {id: w2663, radius: 0.5, speed: 1}
+  - {id: w2664, radius: 0.5, speed: 1}
+  - {id: w2665, radius: 0.5, speed: 1}
+  - {id: w2666, radius: 0.5, speed: 1}
+  - {id: w2667, radius: 0.5, speed: 1}
+  - {id: w2668, radius: 0.5, speed: 1}
+  - {id: w2669, radius: 0.5, speed: 1}
+  - {id: w2670, radius: 0.5, speed: 1}
+  - {id: w2671, radius: 0.5, speed: 1}
+  - {id: w2672, radius: 0.5, speed: 1}
+  - {id: w2673, radius: 0.5, speed: 1}
+  - {id: w2674, radius: 0.5, speed: 1}
+  - {id: w2675, radius: 0.5, speed: 1}
+  - {id: w2676, radius: 0.5, speed: 1}
+  - {id: w2677, radius: 0.5, speed: 1}
+  - {id: w2678, radius: 0.5, speed: 1}
+  - {id: w2679, radius: 0.5, speed: 1}
+  - {id: w2680, radius: 0.5, speed: 1}
+  - {id: w2681, radius: 0.5, speed: 1}
+  - {id: w2682, radius: 0.5, speed: 1}
+  - {id: w2683, radius: 0.5, speed: 1}
+  - {id: w2684, radius: 0.5, speed: 1}
+  - {id: w2685, radius: 0.5, speed: 1}
+  - {id: w2686, radius: 0.5, speed: 1}
+  - {id: w2687, radius: 0.5, speed: 1}
+  - {id: w2688, radius: 0.5, speed: 1}
+  - {id: w2689, radius: 0.5, speed: 1}
+  - {id: w2690, radius: 0.5, speed: 1}
+  - {id: w2691, radius: 0.5, speed: 1}
+  - {id: w2692, radius: 0.5, speed: 1}
+  - {id: w2693, radius: 0.5, speed: 1}
+  - {id: w2694, radius: 0.5, speed: 1}
+  - {id: w2695, radius: 0.5, speed: 1}
+  - {id: w2696, radius: 0.5, speed: 1}
+  - {id: w2697, radius: 0.5, speed: 1}
+  - {id: w2698, radius: 0.5, speed: 1}
+  - {id: w2699, radius: 0.5, speed: 1}
+  - {id: w2700, radius: 0.5, speed: 1}
+  - {id: w2701, radius: 0.5, speed: 1}
+  - {id: w2702, radius: 0.5, speed: 1}
+  - {id: w2703, radius: 0.5, speed: 1}
+  - {id: w2704, radius: 0.5, speed: 1}
+  - {id: w2705, radius: 0.5, speed: 1}
+  - {id: w2706, radius: 0.5, speed: 1}
+  - {id: w2707, radius: 0.5, speed: 1}
+  - {id: w2708, radius: 0.5, speed: 1}
+  - {id: w2709, radius: 0.5, speed: 1}
+  - {id: w2710, radius: 0.5, speed: 1}
+  - {id: w2711, radius: 0.5, speed: 1}
+  - {id: w2712, radius: 0.5, speed: 1}
+  - {id: w2713, radius: 0.5, speed: 1}
+  - {id: w2714, radius: 0.5, speed: 1}
+  - {id: w2715, radius: 0.5, speed: 1}
+  - {id: w2716, radius: 0.5, speed: 1}
+  - {id: w2717, radius: 0.5, speed: 1}
+  - {id: w2718, radius: 0.5, speed: 1}
+  - {id: w2719, radius: 0.5, speed: 1}
+  - {id: w2720, radius: 0.5, speed: 1}
+  - {id: w2721, radius: 0.5, speed: 1}
+  - {id: w2722, radius: 0.5, speed: 1}
+  - {id: w2723, radius: 0.5, speed: 1}
+  - {id: w2724, radius: 0.5, speed: 1}
+  - {id: w2725, radius: 0.5, speed: 1}
+  - {id: w2726, radius: 0.5, speed: 1}
+  - {id: w2727, radius: 0.5, speed: 1}
+  - {id: w2728, radius: 0.5, speed: 1}
+  - {id: w2729, radius: 0.5, speed: 1}
+  - {id: w2730, radius: 0.5, speed: 1}
+  - {id: w2731, radius: 0.5, speed: 1}
+  - {id: w2732, radius: 0.5, speed: 1}
+  - {id: w2733, radius: 0.5, speed: 1}
+  - {id: w2734, radius: 0.5, speed: 1}
+  - {id: w2735, radius: 0.5, speed: 1}
+  - {id: w2736, radius: 0.5, speed: 1}
+  - {id: w2737, radius: 0.5, speed: 1}
+  - {id: w2738, radius: 0.5, speed: 1}
+  - {id: w2739, radius: 0.5, speed: 1}
+  - {id: w2740, radius: 0.5, speed: 1}
+  - {id: w2741, radius: 0.5, speed: 1}
+  - {id: w2742, radius: 0.5, speed: 1}
+  - {id: w2743, radius: 0.5, speed: 1}
+  - {id: w2744, radius: 0.5, speed: 1}
+  - {id: w2745, radius: 0.5, speed: 1}
+  - {id: w2746, radius: 0.5, speed: 1}
+  - {id: w2747, radius: 0.5, speed: 1}
+  - {id: w2748, radius: 0.5, speed: 1}
+  - {id: w2749, radius: 0.5, speed: 1}
+  - {id: w2750, radius: 0.5, speed: 1}
+  - {id: w2751, radius: 0.5, speed: 1}
+  - {id: w2752, radius: 0.5, speed: 1}
+  - {id: w2753, radius: 0.5, speed: 1}
+  - {id: w2754, radius: 0.5, speed: 1}
+  - {id: w2755, radius: 0.5, speed: 1}
+  - {id: w2756, radius: 0.5, speed: 1}
+  - {id: w2757, radius: 0.5, speed: 1}
+  - {id: w2758, radius: 0.5, speed: 1}
+  - {id: w2759, radius: 0.5, speed: 1}
+  - {id: w2760, radius: 0.5, speed: 1}
+  - {id: w2761, radius: 0.5, speed: 1}
+  - {id: w2762, radius: 0.5, speed: 1}
+  - {id: w2763, radius: 0.5, speed: 1}
+  - {id: w2764, radius: 0.5, speed: 1}
+  - {id: w2765, radius: 0.5, speed: 1}
+  - {id: w2766, radius: 0.5, speed: 1}
+  - {id: w2767, radius: 0.5, speed: 1}
+  - {id: w2768, radius: 0.5, speed: 1}
+  - {id: w2769, radius: 0.5, speed: 1}
+  - {id: w2770, radius: 0.5, speed: 1}
+  - {id: w2771, radius: 0.5, speed: 1}
+  - {id: w2772, radius: 0.5, speed: 1}
+  - {id: w2773, radius: 0.5, speed: 1}
+  - {id: w2774, radius: 0.5, speed: 1}
+  - {id: w2775, radius: 0.5, speed: 1}
+  - {id: w2776, radius: 0.5, speed: 1}
+  - {id: w2777, radius: 0.5, speed: 1}
+  - {id: w2778, radius: 0.5, speed: 1}
+  - {id: w2779, radius: 0.5, speed: 1}
+  - {id: w2780, radius: 0.5, speed: 1}
+  - {id: w2781, radius: 0.5, speed: 1}
+  - {id: w2782, radius: 0.5, speed: 1}
+  - {id: w2783, radius: 0.5, speed: 1}
+  - {id: w2784, radius: 0.5, speed: 1}
+  - {id: w2785, radius: 0.5, speed: 1}
+  - {id: w2786, radius: 0.5, speed: 1}
+  - {id: w2787, radius: 0.5, speed: 1}
+  - {id: w2788, radius: 0.5, speed: 1}
+  - {id: w2789, radius: 0.5, speed: 1}
+  - {id: w2790, radius: 0.5, speed: 1}
+  - {id: w2791, radius: 0.5, speed: 1}
+  - {id: w2792, radius: 0.5, speed: 1}
+  - {id: w2793, radius: 0.5, speed: 1}
+  - {id: w2794, radius: 0.5, speed: 1}
+  - {id: w2795, radius: 0.5, speed: 1}
+  - {id: w2796, radius: 0.5, speed: 1}
+  - {id: w2797, radius: 0.5, speed: 1}
+  - {id: w2798, radius: 0.5, speed: 1}
+  - {id: w2799, radius: 0.5, speed: 1}
+  - {id: w2800, radius: 0.5, speed: 1}
+  - {id: w2801, radius: 0.5, speed: 1}
+  - {id: w2802, radius: 0.5, speed: 1}
+  - {id: w2803, radius: 0.5, speed: 1}
+  - {id: w2804, radius: 0.5, speed: 1}
+  - {id: w2805, radius: 0.5, speed: 1}
+  - {id: w2806, radius: 0.5, speed: 1}
+  - {id: w2807, radius: 0.5, speed: 1}
+  - {id: w2808, radius: 0.5, speed: 1}
+  - {id: w2809, radius: 0.5, speed: 1}
+  - {id: w2810, radius: 0.5, speed: 1}
+  - {id: w2811, radius: 0.5, speed: 1}
+  - {id: w2812, radius: 0.5, speed: 1}
+  - {id: w2813, radius: 0.5, speed: 1}
+  - {id: w2814, radius: 0.5, speed: 1}
+  - {id: w2815, radius: 0.5, speed: 1}
+  - {id: w2816, radius: 0.5, speed: 1}
+  - {id: w2817, radius: 0.5, speed: 1}
+  - {id: w2818, radius: 0.5, speed: 1}
+  - {id: w2819, radius: 0.5, speed: 1}
+  - {id: w2820, radius: 0.5, speed: 1}
+  - {id: w2821, radius: 0.5, speed: 1}
+  - {id: w2822, radius: 0.5, speed: 1}
+  - {id: w2823, radius: 0.5, speed: 1}
+  - {id: w2824, radius: 0.5, speed: 1}
+  - {id: w2825, radius: 0.5, speed: 1}
+  - {id: w2826, radius: 0.5, speed: 1}
+  - {id: w2827, radius: 0.5, speed: 1}
+  - {id: w2828, radius: 0.5, speed: 1}
+  - {id: w2829, radius: 0.5, speed: 1}
+  - {id: w2830, radius: 0.5, speed: 1}
+  - {id: w2831, radius: 0.5, speed: 1}
+  - {id: w2832, radius: 0.5, speed: 1}
+  - {id: w2833, radius: 0.5, speed: 1}
+  - {id: w2834, radius: 0.5, speed: 1}
+  - {id: w2835, radius: 0.5, speed: 1}
+  - {id: w2836, radius: 0.5, speed: 1}
+  - {id: w2837, radius: 0.5, speed: 1}
+  - {id: w2838, radius: 0.5, speed: 1}
+  - {id: w2839, radius: 0.5, speed: 1}
+  - {id: w2840, radius: 0.5, speed: 1}
+  - {id: w2841, radius: 0.5, speed: 1}
+  - {id: w2842, radius: 0.5, speed: 1}
+  - {id: w2843, radius: 0.5, speed: 1}
+  - {id: w2844, radius: 0.5, speed: 1}
+  - {id: w2845, radius: 0.5, speed: 1}
+  - {id: w2846, radius: 0.5, speed: 1}
+  - {id: w2847, radius: 0.5, speed: 1}
+  - {id: w2848, radius: 0.5, speed: 1}
+  - {id: w2849, radius: 0.5, speed: 1}
+  - {id: w2850, radius: 0.5, speed: 1}
+  - {id: w2851, radius: 0.5, speed: 1}
+  - {id: w2852, radius: 0.5, speed: 1}
+  - {id: w2853, radius: 0.5, speed: 1}
+  - {id: w2854, radius: 0.5, speed: 1}
+  - {id: w2855, radius: 0.5, speed: 1}
+  - {id: w2856, radius: 0.5, speed: 1}
+  - {id: w2857, radius: 0.5, speed: 1}
+  - {id: w2858, radius: 0.5, speed: 1}
+  - {id: w2859, radius: 0.5, speed: 1}
+  - {id: w2860, radius: 0.5, speed: 1}
+  - {id: w2861, radius: 0.5, speed: 1}
+  - {id: w2862, radius: 0.5, speed: 1}
+  - {id: w2863, radius: 0.5, speed: 1}
+  - {id: w2864, radius: 0.5, speed: 1}
+  - {id: w2865, radius: 0.5, speed: 1}
+  - {id: w2866, radius: 0.5, speed: 1}
+  - {id: w2867, radius: 0.5, speed: 1}
+  - {id: w2868, radius: 0.5, speed: 1}
+  - {id: w2869, radius: 0.5, speed: 1}
+  - {id: w2870, radius: 0.5, speed: 1}
+  - {id: w2871, radius: 0.5, speed: 1}
+  - {id: w2872, radius: 0.5, speed: 1}
+  - {id: w2873, radius: 0.5, speed: 1}
+  - {id: w2874, radius: 0.5, speed: 1}
+  - {id: w2875, radius: 0.5, speed: 1}
+  - {id: w2876, radius: 0.5, speed: 1}
+  - {id: w2877, radius: 0.5, speed: 1}
+  - {id: w2878, radius: 0.5, speed: 1}
+  - {id: w2879, radius: 0.5, speed: 1}
+  - {id: w2880, radius: 0.5, speed: 1}
+  - {id: w2881, radius: 0.5, speed: 1}
+  - {id: w2882, radius: 0.5, speed: 1}
+  - {id: w2883, radius: 0.5, speed: 1}
+  - {id: w2884, radius: 0.5, speed: 1}
+  - {id: w2885, radius: 0.5, speed: 1}
+  - {id: w2886, radius: 0.5, speed: 1}
+  - {id: w2887, radius: 0.5, speed: 1}
+  - {id: w2888, radius: 0.5, speed: 1}
+  - {id: w2889, radius: 0.5, speed: 1}
+  - {id: w2890, radius: 0.5, speed: 1}
+  - {id: w2891, radius: 0.5, speed: 1}
+  - {id: w2892, radius: 0.5, speed: 1}
+  - {id: w2893, radius: 0.5, speed: 1}
+  - {id: w2894, radius: 0.5, speed: 1}
+  - {id: w2895, radius: 0.5, speed: 1}
+  - {id: w2896, radius: 0.5, speed: 1}
+  - {id: w2897, radius: 0.5, speed: 1}
+  - {id: w2898, radius: 0.5, speed: 1}
+  - {id: w2899, radius: 0.5, speed: 1}
+  - {id: w2900, radius: 0.5, speed: 1}
+  - {id: w2901, radius: 0.5, speed: 1}
+  - {id: w2902, radius: 0.5, speed: 1}
+  - {id: w2903, radius: 0.5, speed: 1}
+  - {id: w2904, radius: 0.5, speed: 1}
+  - {id: w2905, radius: 0.5, speed: 1}
+  - {id: w2906, radius: 0.5, speed: 1}
+  - {id: w2907, radius: 0.5, speed: 1}
+  - {id: w2908, radius: 0.5, speed: 1}
+  - {id: w2909, radius: 0.5, speed: 1}
+  - {id: w2910, radius: 0.5, speed: 1}
+  - {id: w2911, radius: 0.5, speed: 1}
+  - {id: w2912, radius: 0.5, speed: 1}
+  - {id: w2913, radius: 0.5, speed: 1}
+  - {id: w2914, radius: 0.5, speed: 1}
+  - {id: w2915, radius: 0.5, speed: 1}
+  - {id: w2916, radius: 0.5, speed: 1}
+  - {id: w2917, radius: 0.5, speed: 1}
+  - {id: w2918, radius: 0.5, speed: 1}
+  - {id: w2919, radius: 0.5, speed: 1}
+  - {id: w2920, radius: 0.5, speed: 1}
+  - {id: w2921, radius: 0.5, speed: 1}
+  - {id: w2922, radius: 0.5, speed: 1}
+  - {id: w2923, radius: 0.5, speed: 1}
+  - {id: w2924, radius: 0.5, speed: 1}
+  - {id: w2925, radius: 0.5, speed: 1}
+  - {id: w2926, radius: 0.5, speed: 1}
+  - {id: w2927, radius: 0.5, speed: 1}
+  - {id: w2928, radius: 0.5, speed: 1}
+  - {id: w2929, radius: 0.5, speed: 1}
+  - {id: w2930, radius: 0.5, speed: 1}
+  - {id: w2931, radius: 0.5, speed: 1}
+  - {id: w2932, radius: 0.5, speed: 1}
+  - {id: w2933, radius: 0.5, speed: 1}
+  - {id: w2934, radius: 0.5, speed: 1}
+  - {id: w2935, radius: 0.5, speed: 1}
+  - {id: w2936, radius: 0.5, speed: 1}
+  - {id: w2937, radius: 0.5, speed: 1}
+  - {id: w2938, radius: 0.5, speed: 1}
+  - {id: w2939, radius: 0.5, speed: 1}
+  - {id: w2940, radius: 0.5, speed: 1}
+  - {id: w2941, radius: 0.5, speed: 1}
+  - {id: w2942, radius: 0.5, speed: 1}
+  - {id: w2943, radius: 0.5, speed: 1}
+  - {id: w2944, radius: 0.5, speed: 1}
+  - {id: w2945, radius: 0.5, speed: 1}
+  - {id: w2946, radius: 0.5, speed: 1}
+  - {id: w2947, radius: 0.5, speed: 1}
+  - {id: w2948, radius: 0.5, speed: 1}
+  - {id: w2949, radius: 0.5, speed: 1}
+  - {id: w2950, radius: 0.5, speed: 1}
+  - {id: w2951, radius: 0.5, speed: 1}
+  - {id: w2952, radius: 0.5, speed: 1}
+  - {id: w2953, radius: 0.5, speed: 1}
+  - {id: w2954, radius: 0.5, speed: 1}
+  - {id: w2955, radius: 0.5, speed: 1}
+  - {id: w2956, radius: 0.5, speed: 1}
+  - {id: w2957, radius: 0.5, speed: 1}
+  - {id: w2958, radius: 0.5, speed: 1}
+  - {id: w2959, radius: 0.5, speed: 1}
+  - {id: w2960, radius: 0.5, speed: 1}
+  - {id: w2961, radius: 0.5, speed: 1}
+  - {id: w2962, radius: 0.5, speed: 1}
+  - {id: w2963, radius: 0.5, speed: 1}
+  - {id: w2964, radius: 0.5, speed: 1}
+  - {id: w2965, radius: 0.5, speed: 1}
+  - {id: w2966, radius: 0.5, speed: 1}
+  - {id: w2967, radius: 0.5, speed: 1}
+  - {id: w2968, radius: 0.5, speed: 1}
+  - {id: w2969, radius: 0.5, speed: 1}
+  - {id: w2970, radius: 0.5, speed: 1}
+  - {id: w2971, radius: 0.5, speed: 1}
+  - {id: w2972, radius: 0.5, speed: 1}
+  - {id: w2973, radius: 0.5, speed: 1}
+  - {id: w2974, radius: 0.5, speed: 1}
+  - {id: w2975, radius: 0.5, speed: 1}
+  - {id: w2976, radius: 0.5, speed: 1}
+  - {id: w2977, radius: 0.5, speed: 1}
+  - {id: w2978, radius: 0.5, speed: 1}
+  - {id: w2979, radius: 0.5, speed: 1}
+  - {id: w2980, radius: 0.5, speed: 1}
+  - {id: w2981, radius: 0.5, speed: 1}
+  - {id: w2982, radius: 0.5, speed: 1}
+  - {id: w2983, radius: 0.5, speed: 1}
+  - {id: w2984, radius: 0.5, speed: 1}
+  - {id: w2985, radius: 0.5, speed: 1}
+  - {id: w2986, radius: 0.5, speed: 1}
+  - {id: w2987, radius: 0.5, speed: 1}
+  - {id: w2988, radius: 0.5, speed: 1}
+  - {id: w2989, radius: 0.5, speed: 1}
+  - {id: w2990, radius: 0.5, speed: 1}
+  - {id: w2991, radius: 0.5, speed: 1}
+  - {id: w2992, radius: 0.5, speed: 1}
+  - {id: w2993, radius: 0.5, speed: 1}
+  - {id: w2994, radius: 0.5, speed: 1}
+  - {id: w2995, radius: 0.5, speed: 1}
+  - {id: w2996, radius: 0.5, speed: 1}
+  - {id: w2997, radius: 0.5, speed: 1}
+  - {id: w2998, radius: 0.5, speed: 1}
+  - {id: w2999, radius: 0.5, speed: 1}
+  - {id: w3000, radius: 0.5, speed: 1}
+  - {id: w3001, radius: 0.5, speed: 1}
+  - {id: w3002, radius: 0.5, speed: 1}
+  - {id: w3003, radius: 0.5, speed: 1}
+  - {id: w3004, radius: 0.5, speed: 1}
+  - {id: w3005, radius: 0.5, speed: 1}
+  - {id: w3006, radius: 0.5, speed: 1}
+  - {id: w3007, radius: 0.5, speed: 1}
+  - {id: w3008, radius: 0.5, speed: 1}
+  - {id: w3009, radius: 0.5, speed: 1}
+  - {id: w3010, radius: 0.5, speed: 1}
+  - {id: w3011, radius: 0.5, speed: 1}
+  - {id: w3012, radius: 0.5, speed: 1}
+  - {id: w3013, radius: 0.5, speed: 1}
+  - {id: w3014, radius: 0.5, speed: 1}
+  - {id: w3015, radius: 0.5, speed: 1}
+  - {id: w3016, radius: 0.5, speed: 1}
+  - {id: w3017, radius: 0.5, speed: 1}
+  - {id: w3018, radius: 0.5, speed: 1}
+  - {id: w3019, radius: 0.5, speed: 1}
+  - {id: w3020, radius: 0.5, speed: 1}
+  - {id: w3021, radius: 0.5, speed: 1}
+  - {id: w3022, radius: 0.5, speed: 1}
+  - {id: w3023, radius: 0.5, speed: 1}
+  - {id: w3024, radius: 0.5, speed: 1}
+  - {id: w3025, radius: 0.5, speed: 1}
+  - {id: w3026, radius: 0.5, speed: 1}
+  - {id: w3027, radius: 0.5, speed: 1}
+  - {id: w3028, radius: 0.5, speed: 1}
+  - {id: w3029, radius: 0.5, speed: 1}
+  - {id: w3030, radius: 0.5, speed: 1}
+  - {id: w3031, radius: 0.5, speed: 1}
+  - {id: w3032, radius: 0.5, speed: 1}
+  - {id: w3033, radius: 0.5, speed: 1}
+  - {id: w3034, radius: 0.5, speed: 1}
+  - {id: w3035, radius: 0.5, speed: 1}
+  - {id: w3036, radius: 0.5, speed: 1}
+  - {id: w3037, radius: 0.5, speed: 1}
+  - {id: w3038, radius: 0.5, speed: 1}
+  - {id: w3039, radius: 0.5, speed: 1}
+  - {id: w3040, radius: 0.5, speed: 1}
+  - {id: w3041, radius: 0.5, speed: 1}
+  - {id: w3042, radius: 0.5, speed: 1}
+  - {id: w3043, radius: 0.5, speed: 1}
+  - {id: w3044, radius: 0.5, speed: 1}
+  - {id: w3045, radius: 0.5, speed: 1}
+  - {id: w3046, radius: 0.5, speed: 1}
+  - {id: w3047, radius: 0.5, speed: 1}
+  - {id: w3048, radius: 0.5, speed: 1}
+  - {id: w3049, radius: 0.5, speed: 1}
+  - {id: w3050, radius: 0.5, speed: 1}
+  - {id: w3051, radius: 0.5, speed: 1}
+  - {id: w3052, radius: 0.5, speed: 1}
+  - {id: w3053, radius: 0.5, speed: 1}
+  - {id: w3054, radius: 0.5, speed: 1}
+  - {id: w3055, radius: 0.5, speed: 1}
+  - {id: w3056, radius: 0.5, speed: 1}
+  - {id: w3057, radius: 0.5, speed: 1}
+  - {id: w3058, radius: 0.5, speed: 1}
+  - {id: w3059, radius: 0.5, speed: 1}
+  - {id: w3060, radius: 0.5, speed: 1}
+  - {id: w3061, radius: 0.5, speed: 1}
+  - {id: w3062, radius: 0.5, speed: 1}
+  - {id: w3063, radius: 0.5, speed: 1}
+  - {id: w3064, radius: 0.5, speed: 1}
+  - {id: w3065, radius: 0.5, speed: 1}
+  - {id: w3066, radius: 0.5, speed: 1}
+  - {id: w3067, radius: 0.5, speed: 1}
+  - {id: w3068, radius: 0.5, speed: 1}
+  - {id: w3069, radius: 0.5, speed: 1}
+  - {id: w3070, radius: 0.5, speed: 1}
+  - {id: w3071, radius: 0.5, speed: 1}
+  - {id: w3072, radius: 0.5, speed: 1}
+  - {id: w3073, radius: 0.5, speed: 1}
+  - {id: w3074, radius: 0.5, speed: 1}
+  - {id: w3075, radius: 0.5, speed: 1}
+  - {id: w3076, radius: 0.5, speed: 1}
+  - {id: w3077, radius: 0.5, speed: 1}
+  - {id: w3078, radius: 0.5, speed: 1}
+  - {id: w3079, radius: 0.5, speed: 1}
+  - {id: w3080, radius: 0.5, speed: 1}
+  - {id: w3081, radius: 0.5, speed: 1}
+  - {id: w3082, radius: 0.5, speed: 1}
+  - {id: w3083, radius: 0.5, speed: 1}
+  - {id: w3084, radius: 0.5, speed: 1}
+  - {id: w3085, radius: 0.5, speed: 1}
+  - {id: w3086, radius: 0.5, speed: 1}
+  - {id: w3087, radius: 0.5, speed: 1}
+  - {id: w3088, radius: 0.5, speed: 1}
+  - {id: w3089, radius: 0.5, speed: 1}
+  - {id: w3090, radius: 0.5, speed: 1}
+  - {id: w3091, radius: 0.5, speed: 1}
+  - {id: w3092, radius: 0.5, speed: 1}
+  - {id: w3093, radius: 0.5, speed: 1}
+  - {id: w3094, radius: 0.5, speed: 1}
+  - {id: w3095, radius: 0.5, speed: 1}
+  - {id: w3096, radius: 0.5, speed: 1}
+  - {id: w3097, radius: 0.5, speed: 1}
+  - {id: w3098, radius: 0.5, speed: 1}
+  - {id: w3099, radius: 0.5, speed: 1}
+  - {id: w3100, radius: 0.5, speed: 1}
+  - {id: w3101, radius: 0.5, speed: 1}
+  - {id: w3102, radius: 0.5, speed: 1}
+  - {id: w3103, radius: 0.5, speed: 1}
+  - {id: w3104, radius: 0.5, speed: 1}
+  - {id: w3105, radius: 0.5, speed: 1}
+  - {id: w3106, radius: 0.5, speed: 1}
+  - {id: w3107, radius: 0.5, speed: 1}
+  - {id: w3108, radius: 0.5, speed: 1}
+  - {id: w3109, radius: 0.5, speed: 1}
+  - {id: w3110, radius: 0.5, speed: 1}
+  - {id: w3111, radius: 0.5, speed: 1}
+  - {id: w3112, radius: 0.5, speed: 1}
+  - {id: w3113, radius: 0.5, speed: 1}
+  - {id: w3114, radius: 0.5, speed: 1}
+  - {id: w3115, radius: 0.5, speed: 1}
+  - {id: w3116, radius: 0.5, speed: 1}
+  - {id: w3117, radius: 0.5, speed: 1}
+  - {id: w3118, radius: 0.5, speed: 1}
+  - {id: w3119, radius: 0.5, speed: 1}
+  - {id: w3120, radius: 0.5, speed: 1}
+  - {id: w3121, radius: 0.5, speed: 1}
+  - {id: w3122, radius: 0.5, speed: 1}
+  - {id: w3123, radius: 0.5, speed: 1}
+  - {id: w3124, radius: 0.5, speed: 1}
+  - {id: w3125, radius: 0.5, speed: 1}
+  - {id: w3126, radius: 0.5, speed: 1}
+  - {id: w3127, radius: 0.5, speed: 1}
+  - {id: w3128, radius: 0.5, speed: 1}
+  - {id: w3129, radius: 0.5, speed: 1}
+  - {id: w3130, radius: 0.5, speed: 1}
+  - {id: w3131, radius: 0.5, speed: 1}
+  - {id: w3132, radius: 0.5, speed: 1}
+  - {id: w3133, radius: 0.5, speed: 1}
+  - {id: w3134, radius: 0.5, speed: 1}
+  - {id: w3135, radius: 0.5, speed: 1}
+  - {id: w3136, radius: 0.5, speed: 1}
+  - {id: w3137, radius: 0.5, speed: 1}
+  - {id: w3138, radius: 0.5, speed: 1}
+  - {id: w3139, radius: 0.5, speed: 1}
+  - {id: w3140, radius: 0.5, speed: 1}
+  - {id: w3141, radius: 0.5, speed: 1}
+  - {id: w3142, radius: 0.5, speed: 1}
+  - {id: w3143, radius: 0.5, speed: 1}
+  - {id: w3144, radius: 0.5, speed: 1}
+  - {id: w3145, radius: 0.5, speed: 1}
+  - {id: w3146, radius: 0.5, speed: 1}
+  - {id: w3147, radius: 0.5, speed: 1}
+  - {id: w3148, radius: 0.5, speed: 1}
+  - {id: w3149, radius: 0.5, speed: 1}
+  - {id: w3150, radius: 0.5, speed: 1}
+  - {id: w3151, radius: 0.5, speed: 1}
+  - {id: w3152, radius: 0.5, speed: 1}
+  - {id: w3153, radius: 0.5, speed: 1}
+  - {id: w3154, radius: 0.5, speed: 1}
+  - {id: w3155, radius: 0.5, speed: 1}
+  - {id: w3156, radius: 0.5, speed: 1}
+  - {id: w3157, radius: 0.5, speed: 1}
+  - {id: w3158, radius: 0.5, speed: 1}
+  - {id: w3159, radius: 0.5, speed: 1}
+  - {id: w3160, radius: 0.5, speed: 1}
+  - {id: w3161, radius: 0.5, speed: 1}
+  - {id: w3162, radius: 0.5, speed: 1}
+  - {id: w3163, radius: 0.5, speed: 1}
+  - {id: w3164, radius: 0.5, speed: 1}
+  - {id: w3165, radius: 0.5, speed: 1}
+  - {id: w3166, radius: 0.5, speed: 1}
+  - {id: w3167, radius: 0.5, speed: 1}
+  - {id: w3168, radius: 0.5, speed: 1}
+  - {id: w3169, radius: 0.5, speed: 1}
+  - {id: w3170, radius: 0.5, speed: 1}
+  - {id: w3171, radius: 0.5, speed: 1}
+  - {id: w3172, radius: 0.5, speed: 1}
+  - {id: w3173, radius: 0.5, speed: 1}
+  - {id: w3174, radius: 0.5, speed: 1}
+  - {id: w3175, radius: 0.5, speed: 1}
+  - {id: w3176, radius: 0.5, speed: 1}
+  - {id: w3177, radius: 0.5, speed: 1}
+  - {id: w3178, radius: 0.5, speed: 1}
+  - {id: w3179, radius: 0.5, speed: 1}
+  - {id: w3180, radius: 0.5, speed: 1}
+  - {id: w3181, radius: 0.5, speed: 1}
+  - {id: w3182, radius: 0.5, speed: 1}
+  - {id: w3183, radius: 0.5, speed: 1}
+  - {id: w3184, radius: 0.5, speed: 1}
+  - {id: w3185, radius: 0.5, speed: 1}
+  - {id: w3186, radius: 0.5, speed: 1}
+  - {id: w3187, radius: 0.5, speed: 1}
+  - {id: w3188, radius: 0.5, speed: 1}
+  - {id: w3189, radius: 0.5, speed: 1}
+  - {id: w3190, radius: 0.5, speed: 1}
+  - {id: w3191, radius: 0.5, speed: 1}
+  - {id: w3192, radius: 0.5, speed: 1}
+  - {id: w3193, radius: 0.5, speed: 1}
+  - {id: w3194, radius: 0.5, speed: 1}
+  - {id: w3195, radius: 0.5, speed: 1}
+  - {id: w3196, radius: 0.5, speed: 1}
+  - {id: w3197, radius: 0.5, speed: 1}
+  - {id: w3198, radius: 0.5, speed: 1}
+  - {id: w3199, radius: 0.5, speed: 1}
+  - {id: w3200, radius: 0.5, speed: 1}
+  - {id: w3201, radius: 0.5, speed: 1}
+  - {id: w3202, radius: 0.5, speed: 1}
+  - {id: w3203, radius: 0.5, speed: 1}
+  - {id: w3204, radius: 0.5, speed: 1}
+  - {id: w3205, radius: 0.5, speed: 1}
+  - {id: w3206, radius: 0.5, speed: 1}
+  - {id: w3207, radius: 0.5, speed: 1}
+  - {id: w3208, radius: 0.5, speed: 1}
+  - {id: w3209, radius: 0.5, speed: 1}
+  - {id: w3210, radius: 0.5, speed: 1}
+  - {id: w3211, radius: 0.5, speed: 1}
+  - {id: w3212, radius: 0.5, speed: 1}
+  - {id: w3213, radius: 0.5, speed: 1}
+  - {id: w3214, radius: 0.5, speed: 1}
+  - {id: w3215, radius: 0.5, speed: 1}
+  - {id: w3216, radius: 0.5, speed: 1}
+  - {id: w3217, radius: 0.5, speed: 1}
+  - {id: w3218, radius: 0.5, speed: 1}
+  - {id: w3219, radius: 0.5, speed: 1}
+  - {id: w3220, radius: 0.5, speed: 1}
+  - {id: w3221, radius: 0.5, speed: 1}
+  - {id: w3222, radius: 0.5, speed: 1}
+  - {id: w3223, radius: 0.5, speed: 1}
+  - {id: w3224, radius: 0.5, speed: 1}
+  - {id: w3225, radius: 0.5, speed: 1}
+  - {id: w3226, radius: 0.5, speed: 1}
+  - {id: w3227, radius: 0.5, speed: 1}
+  - {id: w3228, radius: 0.5, speed: 1}
+  - {id: w3229, radius: 0.5, speed: 1}
+  - {id: w3230, radius: 0.5, speed: 1}
+  - {id: w3231, radius: 0.5, speed: 1}
+  - {id: w3232, radius: 0.5, speed: 1}
+  - {id: w3233, radius: 0.5, speed: 1}
+  - {id: w3234, radius: 0.5, speed: 1}
+  - {id: w3235, radius: 0.5, speed: 1}
+  - {id: w3236, radius: 0.5, speed: 1}
+  - {id: w3237, radius: 0.5, speed: 1}
+  - {id: w3238, radius: 0.5, speed: 1}
+  - {id: w3239, radius: 0.5, speed: 1}
+  - {id: w3240, radius: 0.5, speed: 1}
+  - {id: w3241, radius: 0.5, speed: 1}
+  - {id: w3242, radius: 0.5, speed: 1}
+  - {id: w3243, radius: 0.5, speed: 1}
+  - {id: w3244, radius: 0.5, speed: 1}
+  - {id: w3245, radius: 0.5, speed: 1}
+  - {id: w3246, radius: 0.5, speed: 1}
+  - {id: w3247, radius: 0.5, speed: 1}
+  - {id: w3248, radius: 0.5, speed: 1}
+  - {id: w3249, radius: 0.5, speed: 1}
+  - {id: w3250, radius: 0.5, speed: 1}
+  - {id: w3251, radius: 0.5, speed: 1}
+  - {id: w3252, radius: 0.5, speed: 1}
+  - {id: w3253, radius: 0.5, speed: 1}
+  - {id: w3254, radius: 0.5, speed: 1}
+  - {id: w3255, radius: 0.5, speed: 1}
+  - {id: w3256, radius: 0.5, speed: 1}
+  - {id: w3257, radius: 0.5, speed: 1}
+  - {id: w3258, radius: 0.5, speed: 1}
+  - {id: w3259, radius: 0.5, speed: 1}
+  - {id: w3260, radius: 0.5, speed: 1}
+  - {id: w3261, radius: 0.5, speed: 1}
+  - {id: w3262, radius: 0.5, speed: 1}
+  - {id: w3263, radius: 0.5, speed: 1}
+  - {id: w3264, radius: 0.5, speed: 1}
+  - {id: w3265, radius: 0.5, speed: 1}
+  - {id: w3266, radius: 0.5, speed: 1}
+  - {id: w3267, radius: 0.5, speed: 1}
+  - {id: w3268, radius: 0.5, speed: 1}
+  - {id: w3269, radius: 0.5, speed: 1}
+  - {id: w3270, radius: 0.5, speed: 1}
+  - {id: w3271, radius: 0.5, speed: 1}
+  - {id: w3272, radius: 0.5, speed: 1}
+  - {id: w3273, radius: 0.5, speed: 1}
+  - {id: w3274, radius: 0.5, speed: 1}
+  - {id: w3275, radius: 0.5, speed: 1}
+  - {id: w3276, radius: 0.5, speed: 1}
+  - {id: w3277, radius: 0.5, speed: 1}
+  - {id: w3278, radius: 0.5, speed: 1}
+  - {id: w3279, radius: 0.5, speed: 1}
+  - {id: w3280, radius: 0.5, speed: 1}
+  - {id: w3281, radius: 0.5, speed: 1}
+  - {id: w3282, radius: 0.5, speed: 1}
+  - {id: w3283, radius: 0.5, speed: 1}
+  - {id: w3284, radius: 0.5, speed: 1}
+  - {id: w3285, radius: 0.5, speed: 1}
+  - {id: w3286, radius: 0.5, speed: 1}
+  - {id: w3287, radius: 0.5, speed: 1}
+  - {id: w3288, radius: 0.5, speed: 1}
+  - {id: w3289, radius: 0.5, speed: 1}
+  - {id: w3290, radius: 0.5, speed: 1}
+  - {id: w3291, radius: 0.5, speed: 1}
+  - {id: w3292, radius: 0.5, speed: 1}
+  - {id: w3293, radius: 0.5, speed: 1}
+  - {id: w3294, radius: 0.5, speed: 1}
+  - {id: w3295, radius: 0.5, speed: 1}
+  - {id: w3296, radius: 0.5, speed: 1}
+  - {id: w3297, radius: 0.5, speed: 1}
+  - {id: w3298, radius: 0.5, speed: 1}
+  - {id: w3299, radius: 0.5, speed: 1}
+  - {id: w3300, radius: 0.5, speed: 1}
+  - {id: w3301, radius: 0.5, speed: 1}
+  - {id: w3302, radius: 0.5, speed: 1}
+  - {id: w3303, radius: 0.5, speed: 1}
+  - {id: w3304, radius: 0.5, speed: 1}
+  - {id: w3305, radius: 0.5, speed: 1}
+  - {id: w3306, radius: 0.5, speed: 1}
+  - {id: w3307, radius: 0.5, speed: 1}
+  - {id: w3308, radius: 0.5, speed: 1}
+  - {id: w3309, radius: 0.5, speed: 1}
+  - {id: w3310, radius: 0.5, speed: 1}
+  - {id: w3311, radius: 0.5, speed: 1}
+  - {id: w3312, radius: 0.5, speed: 1}
+  - {id: w3313, radius: 0.5, speed: 1}
+  - {id: w3314, radius: 0.5, speed: 1}
+  - {id: w3315, radius: 0.5, speed: 1}
+  - {id: w3316, radius: 0.5, speed: 1}
+  - {id: w3317, radius: 0.5, speed: 1}
+  - {id: w3318, radius: 0.5, speed: 1}
+  - {id: w3319, radius: 0.5, speed: 1}
+  - {id: w3320, radius: 0.5, speed: 1}
+  - {id: w3321, radius: 0.5, speed: 1}
+  - {id: w3322, radius: 0.5, speed: 1}
+  - {id: w3323, radius: 0.5, speed: 1}
+  - {id: w3324, radius: 0.5, speed: 1}
+  - {id: w3325, radius: 0.5, speed: 1}
+  - {id: w3326, radius: 0.5, speed: 1}
+  - {id: w3327, radius: 0.5, speed: 1}
+  - {id: w3328, radius: 0.5, speed: 1}
+  - {id: w3329, radius: 0.5, speed: 1}
+  - {id: w3330, radius: 0.5, speed: 1}
+  - {id: w3331, radius: 0.5, speed: 1}
+  - {id: w3332, radius: 0.5, speed: 1}
+  - {id: w3333, radius: 0.5, speed: 1}
+  - {id: w3334, radius: 0.5, speed: 1}
+  - {id: w3335, radius: 0.5, speed: 1}
+  - {id: w3336, radius: 0.5, speed: 1}
+  - {id: w3337, radius: 0.5, speed: 1}
+  - {id: w3338, radius: 0.5, speed: 1}
+  - {id: w3339, radius: 0.5, speed: 1}
+  - {id: w3340, radius: 0.5, speed: 1}
+  - {id: w3341, radius: 0.5, speed: 1}
+  - {id: w3342, radius: 0.5, speed: 1}
+  - {id: w3343, radius: 0.5, speed: 1}
+  - {id: w3344, radius: 0.5, speed: 1}
+  - {id: w3345, radius: 0.5, speed: 1}
+  - {id: w3346, radius: 0.5, speed: 1}
+  - {id: w3347, radius: 0.5, speed: 1}
+  - {id: w3348, radius: 0.5, speed: 1}
+  - {id: w3349, radius: 0.5, speed: 1}
+  - {id: w3350, radius: 0.5, speed: 1}
+  - {id: w3351, radius: 0.5, speed: 1}
+  - {id: w3352, radius: 0.5, speed: 1}
+  - {id: w3353, radius: 0.5, speed: 1}
+  - {id: w3354, radius: 0.5, speed: 1}
+  - {id: w3355, radius: 0.5, speed: 1}
+  - {id: w3356, radius: 0.5, speed: 1}
+  - {id: w3357, radius: 0.5, speed: 1}
+  - {id: w3358, radius: 0.5, speed: 1}
+  - {id: w3359, radius: 0.5, speed: 1}
+  - {id: w3360, radius: 0.5, speed: 1}
+  - {id: w3361, radius: 0.5, speed: 1}
+  - {id: w3362, radius: 0.5, speed: 1}
+  - {id: w3363, radius: 0.5, speed: 1}
+  - {id: w3364, radius: 0.5, speed: 1}
+  - {id: w3365, radius: 0.5, speed: 1}
+  - {id: w3366, radius: 0.5, speed: 1}
+  - {id: w3367, radius: 0.5, speed: 1}
+  - {id: w3368, radius: 0.5, speed: 1}
+  - {id: w3369, radius: 0.5, speed: 1}
+  - {id: w3370, radius: 0.5, speed: 1}
+  - {id: w3371, radius: 0.5, speed: 1}
+  - {id: w3372, radius: 0.5, speed: 1}
+  - {id: w3373, radius: 0.5, speed: 1}
+  - {id: w3374, radius: 0.5, speed: 1}
+  - {id: w3375, radius: 0.5, speed: 1}
+  - {id: w3376, radius: 0.5, speed: 1}
+  - {id: w3377, radius: 0.5, speed: 1}
+  - {id: w3378, radius: 0.5, speed: 1}
+  - {id: w3379, radius: 0.5, speed: 1}
+  - {id: w3380, radius: 0.5, speed: 1}
+  - {id: w3381, radius: 0.5, speed: 1}
+  - {id: w3382, radius: 0.5, speed: 1}
+  - {id: w3383, radius: 0.5, speed: 1}
+  - {id: w3384, radius: 0.5, speed: 1}
+  - {id: w3385, radius: 0.5, speed: 1}
+  - {id: w3386, radius: 0.5, speed: 1}
+  - {id: w3387, radius: 0.5, speed: 1}
+  - {id: w3388, radius: 0.5, speed: 1}
+  - {id: w3389, radius: 0.5, speed: 1}
+  - {id: w3390, radius: 0.5, speed: 1}
+  - {id: w3391, radius: 0.5, speed: 1}
+  - {id: w3392, radius: 0.5, speed: 1}
+  - {id: w3393, radius: 0.5, speed: 1}
+  - {id: w3394, radius: 0.5, speed: 1}
+  - {id: w3395, radius: 0.5, speed: 1}
+  - {id: w3396, radius: 0.5, speed: 1}
+  - {id: w3397, radius: 0.5, speed: 1}
+  - {id: w3398, radius: 0.5, speed: 1}
+  - {id: w3399, radius: 0.5, speed: 1}
+  - {id: w3400, radius: 0.5, speed: 1}
+  - {id: w3401, radius: 0.5, speed: 1}
+  - {id: w3402, radius: 0.5, speed: 1}
+  - {id: w3403, radius: 0.5, speed: 1}
+  - {id: w3404, radius: 0.5, speed: 1}
+  - {id: w3405, radius: 0.5, speed: 1}
+  - {id: w3406, radius: 0.5, speed: 1}
+  - {id: w3407, radius: 0.5, speed: 1}
+  - {id: w3408, radius: 0.5, speed: 1}
+  - {id: w3409, radius: 0.5, speed: 1}
+  - {id: w3410, radius: 0.5, speed: 1}
+  - {id: w3411, radius: 0.5, speed: 1}
+  - {id: w3412, radius: 0.5, speed: 1}
+  - {id: w3413, radius: 0.5, speed: 1}
+  - {id: w3414, radius: 0.5, speed: 1}
+  - {id: w3415, radius: 0.5, speed: 1}
+  - {id: w3416, radius: 0.5, speed: 1}
+  - {id: w3417, radius: 0.5, speed: 1}
+  - {id: w3418, radius: 0.5, speed: 1}
+  - {id: w3419, radius: 0.5, speed: 1}
+  - {id: w3420, radius: 0.5, speed: 1}
+  - {id: w3421, radius: 0.5, speed: 1}
+  - {id: w3422, radius: 0.5, speed: 1}
+  - {id: w3423, radius: 0.5, speed: 1}
+  - {id: w3424, radius: 0.5, speed: 1}
+  - {id: w3425, radius: 0.5, speed: 1}
+  - {id: w3426, radius: 0.5, speed: 1}
+  - {id: w3427, radius: 0.5, speed: 1}
+  - {id: w3428, radius: 0.5, speed: 1}
+  - {id: w3429, radius: 0.5, speed: 1}
+  - {id: w3430, radius: 0.5, speed: 1}
+  - {id: w3431, radius: 0.5, speed: 1}
+  - {id: w3432, radius: 0.5, speed: 1}
+  - {id: w3433, radius: 0.5, speed: 1}
+  - {id: w3434, radius: 0.5, speed: 1}
+  - {id: w3435, radius: 0.5, speed: 1}
+  - {id: w3436, radius: 0.5, speed: 1}
+  - {id: w3437, radius: 0.5, speed: 1}
+  - {id: w3438, radius: 0.5, speed: 1}
+  - {id: w3439, radius: 0.5, speed: 1}
+  - {id: w3440, radius: 0.5, speed: 1}
+  - {id: w3441, radius: 0.5, speed: 1}
+  - {id: w3442, radius: 0.5, speed: 1}
+  - {id: w3443, radius: 0.5, speed: 1}
+  - {id: w3444, radius: 0.5, speed: 1}
+  - {id: w3445, radius: 0.5, speed: 1}
+  - {id: w3446, radius: 0.5, speed: 1}
+  - {id: w3447, radius: 0.5, speed: 1}
+  - {id: w3448, radius: 0.5, speed: 1}
+  - {id: w3449, radius: 0.5, speed: 1}
+  - {id: w3450, radius: 0.5, speed: 1}
+  - {id: w3451, radius: 0.5, speed: 1}
+  - {id: w3452, radius: 0.5, speed: 1}
+  - {id: w3453, radius: 0.5, speed: 1}
+  - {id: w3454, radius: 0.5, speed: 1}
+  - {id: w3455, radius: 0.5, speed: 1}
+  - {id: w3456, radius: 0.5, speed: 1}
+  - {id: w3457, radius: 0.5, speed: 1}
+  - {id: w3458, radius: 0.5, speed: 1}
+  - {id: w3459, radius: 0.5, speed: 1}
+  - {id: w3460, radius: 0.5, speed: 1}
+  - {id: w3461, radius: 0.5, speed: 1}
+  - {id: w3462, radius: 0.5, speed: 1}
+  - {id: w3463, radius: 0.5, speed: 1}
+  - {id: w3464, radius: 0.5, speed: 1}
+  - {id: w3465, radius: 0.5, speed: 1}
+  - {id: w3466, radius: 0.5, speed: 1}
+  - {id: w3467, radius: 0.5, speed: 1}
+  - {id: w3468, radius: 0.5, speed: 1}
+  - {id: w3469, radius: 0.5, speed: 1}
+  - {id: w3470, radius: 0.5, speed: 1}
+  - {id: w3471, radius: 0.5, speed: 1}
+  - {id: w3472, radius: 0.5, speed: 1}
+  - {id: w3473, radius: 0.5, speed: 1}
+  - {id: w3474, radius: 0.5, speed: 1}
+  - {id: w3475, radius: 0.5, speed: 1}
+  - {id: w3476, radius: 0.5, speed: 1}
+  - {id: w3477, radius: 0.5, speed: 1}
+  - {id: w3478, radius: 0.5, speed: 1}
+  - {id: w3479, radius: 0.5, speed: 1}
+  - {id: w3480, radius: 0.5, speed: 1}
+  - {id: w3481, radius: 0.5, speed: 1}
+  - {id: w3482, radius: 0.5, speed: 1}
+  - {id: w3483, radius: 0.5, speed: 1}
+  - {id: w3484, radius: 0.5, speed: 1}
+  - {id: w3485, radius: 0.5, speed: 1}
+  - {id: w3486, radius: 0.5, speed: 1}
+  - {id: w3487, radius: 0.5, speed: 1}
+  - {id: w3488, radius: 0.5, speed: 1}
+  - {id: w3489, radius: 0.5, speed: 1}
+  - {id: w3490, radius: 0.5, speed: 1}
+  - {id: w3491, radius: 0.5, speed: 1}
+  - {id: w3492, radius: 0.5, speed: 1}
+  - {id: w3493, radius: 0.5, speed: 1}
+  - {id: w3494, radius: 0.5, speed: 1}
+  - {id: w3495, radius: 0.5, speed: 1}
+  - {id: w3496, radius: 0.5, speed: 1}
+  - {id: w3497, radius: 0.5, speed: 1}
+  - {id: w3498, radius: 0.5, speed: 1}
+  - {id: w3499, radius: 0.5, speed: 1}
+  - {id: w3500, radius: 0.5, speed: 1}
+  - {id: w3501, radius: 0.5, speed: 1}
+  - {id: w3502, radius: 0.5, speed: 1}
+  - {id: w3503, radius: 0.5, speed: 1}
+  - {id: w3504, radius: 0.5, speed: 1}
+  - {id: w3505, radius: 0.5, speed: 1}
+  - {id: w3506, radius: 0.5, speed: 1}
+  - {id: w3507, radius: 0.5, speed: 1}
+  - {id: w3508, radius: 0.5, speed: 1}
+  - {id: w3509, radius: 0.5, speed: 1}
+  - {id: w3510, radius: 0.5, speed: 1}
+  - {id: w3511, radius: 0.5, speed: 1}
+  - {id: w3512, radius: 0.5, speed: 1}
+  - {id: w3513, radius: 0.5, speed: 1}
+  - {id: w3514, radius: 0.5, speed: 1}
+  - {id: w3515, radius: 0.5, speed: 1}
+  - {id: w3516, radius: 0.5, speed: 1}
+  - {id: w3517, radius: 0.5, speed: 1}
+  - {id: w3518, radius: 0.5, speed: 1}
+  - {id: w3519, radius: 0.5, speed: 1}
+  - {id: w3520, radius: 0.5, speed: 1}
+  - {id: w3521, radius: 0.5, speed: 1}
+  - {id: w3522, radius: 0.5, speed: 1}
+  - {id: w3523, radius: 0.5, speed: 1}
+  - {id: w3524, radius: 0.5, speed: 1}
+  - {id: w3525, radius: 0.5, speed: 1}
+  - {id: w3526, radius: 0.5, speed: 1}
+  - {id: w3527, radius: 0.5, speed: 1}
+  - {id: w3528, radius: 0.5, speed: 1}
+  - {id: w3529, radius: 0.5, speed: 1}
+  - {id: w3530, radius: 0.5, speed: 1}
+  - {id: w3531, radius: 0.5, speed: 1}
+  - {id: w3532, radius: 0.5, speed: 1}
+  - {id: w3533, radius: 0.5, speed: 1}
+  - {id: w3534, radius: 0.5, speed: 1}
+  - {id: w3535, radius: 0.5, speed: 1}
+  - {id: w3536, radius: 0.5, speed: 1}
+  - {id: w3537, radius: 0.5, speed: 1}
+  - {id: w3538, radius: 0.5, speed: 1}
+  - {id: w3539, radius: 0.5, speed: 1}
+  - {id: w3540, radius: 0.5, speed: 1}
+  - {id: w3541, radius: 0.5, speed: 1}
+  - {id: w3542, radius: 0.5, speed: 1}
+  - {id: w3543, radius: 0.5, speed: 1}
+  - {id: w3544, radius: 0.5, speed: 1}
+  - {id: w3545, radius: 0.5, speed: 1}
+  - {id: w3546, radius: 0.5, speed: 1}
+  - {id: w3547, radius: 0.5, speed: 1}
+  - {id: w3548, radius: 0.5, speed: 1}
+  - {id: w3549, radius: 0.5, speed: 1}
+  - {id: w3550, radius: 0.5, speed: 1}
+  - {id: w3551, radius: 0.5, speed: 1}
+  - {id: w3552, radius: 0.5, speed: 1}
+  - {id: w3553, radius: 0.5, speed: 1}
+  - {id: w3554, radius: 0.5, speed: 1}
+  - {id: w3555, radius: 0.5, speed: 1}
+  - {id: w3556, radius: 0.5, speed: 1}
+  - {id: w3557, radius: 0.5, speed: 1}
+  - {id: w3558, radius: 0.5, speed: 1}
+  - {id: w3559, radius: 0.5, speed: 1}
+  - {id: w3560, radius: 0.5, speed: 1}
+  - {id: w3561, radius: 0.5, speed: 1}
+  - {id: w3562, radius: 0.5, speed: 1}
+  - {id: w3563, radius: 0.5, speed: 1}
+  - {id: w3564, radius: 0.5, speed: 1}
+  - {id: w3565, radius: 0.5, speed: 1}
+  - {id: w3566, radius: 0.5, speed: 1}
+  - {id: w3567, radius: 0.5, speed: 1}
+  - {id: w3568, radius: 0.5, speed: 1}
+  - {id: w3569, radius: 0.5, speed: 1}
+  - {id: w3570, radius: 0.5, speed: 1}
+  - {id: w3571, radius: 0.5, speed: 1}
+  - {id: w3572, radius: 0.5, speed: 1}
+  - {id: w3573, radius: 0.5, speed: 1}
+  - {id: w3574, radius: 0.5, speed: 1}
+  - {id: w3575, radius: 0.5, speed: 1}
+  - {id: w3576, radius: 0.5, speed: 1}
+  - {id: w3577, radius: 0.5, speed: 1}
+  - {id: w3578, radius: 0.5, speed: 1}
+  - {id: w3579, radius: 0.5, speed: 1}
+  - {id: w3580, radius: 0.5, speed: 1}
+  - {id: w3581, radius: 0.5, speed: 1}
+  - {id: w3582, radius: 0.5, speed: 1}
+  - {id: w3583, radius: 0.5, speed: 1}
+  - {id: w3584, radius: 0.5, speed: 1}
+  - {id: w3585, radius: 0.5, speed: 1}
+  - {id: w3586, radius: 0.5, speed: 1}
+  - {id: w3587, radius: 0.5, speed: 1}
+  - {id: w3588, radius: 0.5, speed: 1}
+  - {id: w3589, radius: 0.5, speed: 1}
+  - {id: w3590, radius: 0.5, speed: 1}
+  - {id: w3591, radius: 0.5, speed: 1}
+  - {id: w3592, radius: 0.5, speed: 1}
+  - {id: w3593, radius: 0.5, speed: 1}
+  - {id: w3594, radius: 0.5, speed: 1}
+  - {id: w3595, radius: 0.5, speed: 1}
+  - {id: w3596, radius: 0.5, speed: 1}
+  - {id: w3597, radius: 0.5, speed: 1}
+  - {id: w3598, radius: 0.5, speed: 1}
+  - {id: w3599, radius: 0.5, speed: 1}
+  - {id: w3600, radius: 0.5, speed: 1}
+  - {id: w3601, radius: 0.5, speed: 1}
+  - {id: w3602, radius: 0.5, speed: 1}
+  - {id: w3603, radius: 0.5, speed: 1}
+  - {id: w3604, radius: 0.5, speed: 1}
+  - {id: w3605, radius: 0.5, speed: 1}
+  - {id: w3606, radius: 0.5, speed: 1}
+  - {id: w3607, radius: 0.5, speed: 1}
+  - {id: w3608, radius: 0.5, speed: 1}
+  - {id: w3609, radius: 0.5, speed: 1}
+  - {id: w3610, radius: 0.5, speed: 1}
+  - {id: w3611, radius: 0.5, speed: 1}
+  - {id: w3612, radius: 0.5, speed: 1}
+  - {id: w3613, radius: 0.5, speed: 1}
+  - {id: w3614, radius: 0.5, speed: 1}
+  - {id: w3615, radius: 0.5, speed: 1}
+  - {id: w3616, radius: 0.5, speed: 1}
+  - {id: w3617, radius: 0.5, speed: 1}
+  - {id: w3618, radius: 0.5, speed: 1}
+  - {id: w3619, radius: 0.5, speed: 1}
+  - {id: w3620, radius: 0.5, speed: 1}
+  - {id: w3621, radius: 0.5, speed: 1}
+  - {id: w3622, radius: 0.5, speed: 1}
+  - {id: w3623, radius: 0.5, speed: 1}
+  - {id: w3624, radius: 0.5, speed: 1}
+  - {id: w3625, radius: 0.5, speed: 1}
+  - {id: w3626, radius: 0.5, speed: 1}
+  - {id: w3627, radius: 0.5, speed: 1}
+  - {id: w3628, radius: 0.5, speed: 1}
+  - {id: w3629, radius: 0.5, speed: 1}
+  - {id: w3630, radius: 0.5, speed: 1}
+  - {id: w3631, radius: 0.5, speed: 1}
+  - {id: w3632, radius: 0.5, speed: 1}
+  - {id: w3633, radius: 0.5, speed: 1}
+  - {id: w3634, radius: 0.5, speed: 1}
+  - {id: w3635, radius: 0.5, speed: 1}
+  - {id: w3636, radius: 0.5, speed: 1}
+  - {id: w3637, radius: 0.5, speed: 1}
+  - {id: w3638, radius: 0.5, speed: 1}
+  - {id: w3639, radius: 0.5, speed: 1}
+  - {id: w3640, radius: 0.5, speed: 1}
+  - {id: w3641, radius: 0.5, speed: 1}
+  - {id: w3642, radius: 0.5, speed: 1}
+  - {id: w3643, radius: 0.5, speed: 1}
+  - {id: w3644, radius: 0.5, speed: 1}
+  - {id: w3645, radius: 0.5, speed: 1}
+  - {id: w3646, radius: 0.5, speed: 1}
+  - {id: w3647, radius: 0.5, speed: 1}
+  - {id: w3648, radius: 0.5, speed: 1}
+  - {id: w3649, radius: 0.5, speed: 1}
+  - {id: w3650, radius: 0.5, speed: 1}
+  - {id: w3651, radius: 0.5, speed: 1}
+  - {id: w3652, radius: 0.5, speed: 1}
+  - {id: w3653, radius: 0.5, speed: 1}
+  - {id: w3654, radius: 0.5, speed: 1}
+  - {id: w3655, radius: 0.5, speed: 1}
+  - {id: w3656, radius: 0.5, speed: 1}
+  - {id: w3657, radius: 0.5, speed: 1}
+  - {id: w3658, radius: 0.5, speed: 1}
+  - {id: w3659, radius: 0.5, speed: 1}
+  - {id: w3660, radius: 0.5, speed: 1}
+  - {id: w3661, radius: 0.5, speed: 1}
+  - {id: w3662, radius: 0.5, speed: 1}
+  - {id: w3663, radius: 0.5, speed: 1}
+  - {id: w3664, radius: 0.5, speed: 1}
+  - {id: w3665, radius: 0.5, speed: 1}
+  - {id: w3666, radius: 0.5, speed: 1}
+  - {id: w3667, radius: 0.5, speed: 1}
+  - {id: w3668, radius: 0.5, speed: 1}
+  - {id: w3669, radius: 0.5, speed: 1}
+  - {id: w3670, radius: 0.5, speed: 1}
+  - {id: w3671, radius: 0.5, speed: 1}
+  - {id: w3672, radius: 0.5, speed: 1}
+  - {id: w3673, radius: 0.5, speed: 1}
+  - {id: w3674, radius: 0.5, speed: 1}
+  - {id: w3675, radius: 0.5, speed: 1}
+  - {id: w3676, radius: 0.5, speed: 1}
+  - {id: w3677, radius: 0.5, speed: 1}
+  - {id: w3678, radius: 0.5, speed: 1}
+  - {id: w3679, radius: 0.5, speed: 1}
+  - {id: w3680, radius: 0.5, speed: 1}
+  - {id: w3681, radius: 0.5, speed: 1}
+  - {id: w3682, radius: 0.5, speed: 1}
+  - {id: w3683, radius: 0.5, speed: 1}
+  - {id: w3684, radius: 0.5, speed: 1}
+  - {id: w3685, radius: 0.5, speed: 1}
+  - {id: w3686, radius: 0.5, speed: 1}
+  - {id: w3687, radius: 0.5, speed: 1}
+  - {id: w3688, radius: 0.5, speed: 1}
+  - {id: w3689, radius: 0.5, speed: 1}
+  - {id: w3690, radius: 0.5, speed: 1}
+  - {id: w3691, radius: 0.5, speed: 1}
+  - {id: w3692, radius: 0.5, speed: 1}
+  - {id: w3693, radius: 0.5, speed: 1}
+  - {id: w3694, radius: 0.5, speed: 1}
+  - {id: w3695, radius: 0.5, speed: 1}
+  - {id: w3696, radius: 0.5, speed: 1}
+  - {id: w3697, radius: 0.5, speed: 1}
+  - {id: w3698, radius: 0.5, speed: 1}
+  - {id: w3699, radius: 0.5, speed: 1}
+  - {id: w3700, radius: 0.5, speed: 1}
+  - {id: w3701, radius: 0.5, speed: 1}
+  - {id: w3702, radius: 0.5, speed: 1}
+  - {id: w3703, radius: 0.5, speed: 1}
+  - {id: w3704, radius: 0.5, speed: 1}
+  - {id: w3705, radius: 0.5, speed: 1}
+  - {id: w3706, radius: 0.5, speed: 1}
+  - {id: w3707, radius: 0.5, speed: 1}
+  - {id: w3708, radius: 0.5, speed: 1}
+  - {id: w3709, radius: 0.5, speed: 1}
+  - {id: w3710, radius: 0.5, speed: 1}
+  - {id: w3711, radius: 0.5, speed: 1}
+  - {id: w3712, radius: 0.5, speed: 1}
+  - {id: w3713, radius: 0.5, speed: 1}
+  - {id: w3714, radius: 0.5, speed: 1}
+  - {id: w3715, radius: 0.5, speed: 1}
+  - {id: w3716, radius: 0.5, speed: 1}
+  - {id: w3717, radius: 0.5, speed: 1}
+  - {id: w3718, radius: 0.5, speed: 1}
+  - {id: w3719, radius: 0.5, speed: 1}
+  - {id: w3720, radius: 0.5, speed: 1}
+  - {id: w3721, radius: 0.5, speed: 1}
+  - {id: w3722, radius: 0.5, speed: 1}
+  - {id: w3723, radius: 0.5, speed: 1}
+  - {id: w3724, radius: 0.5, speed: 1}
+  - {id: w3725, radius: 0.5, speed: 1}
+  - {id: w3726, radius: 0.5, speed: 1}
+  - {id: w3727, radius: 0.5, speed: 1}
+  - {id: w3728, radius: 0.5, speed: 1}
+  - {id: w3729, radius: 0.5, speed: 1}
+  - {id: w3730, radius: 0.5, speed: 1}
+  - {id: w3731, radius: 0.5, speed: 1}
+  - {id: w3732, radius: 0.5, speed: 1}
+  - {id: w3733, radius: 0.5, speed: 1}
+  - {id: w3734, radius: 0.5, speed: 1}
+  - {id: w3735, radius: 0.5, speed: 1}
+  - {id: w3736, radius: 0.5, speed: 1}
+  - {id: w3737, radius: 0.5, speed: 1}
+  - {id: w3738, radius: 0.5, speed: 1}
+  - {id: w3739, radius: 0.5, speed: 1}
+  - {id: w3740, radius: 0.5, speed: 1}
+  - {id: w3741, radius: 0.5, speed: 1}
+  - {id: w3742, radius: 0.5, speed: 1}
+  - {id: w3743, radius: 0.5, speed: 1}
+  - {id: w3744, radius: 0.5, speed: 1}
+  - {id: w3745, radius: 0.5, speed: 1}
+  - {id: w3746, radius: 0.5, speed: 1}
+  - {id: w3747, radius: 0.5, speed: 1}
+  - {id: w3748, radius: 0.5, speed: 1}
+  - {id: w3749, radius: 0.5, speed: 1}
+  - {id: w3750, radius: 0.5, speed: 1}
+  - {id: w3751, radius: 0.5, speed: 1}
+  - {id: w3752, radius: 0.5, speed: 1}
+  - {id: w3753, radius: 0.5, speed: 1}
+  - {id: w3754, radius: 0.5, speed: 1}
+  - {id: w3755, radius: 0.5, speed: 1}
+  - {id: w3756, radius: 0.5, speed: 1}
+  - {id: w3757, radius: 0.5, speed: 1}
+  - {id: w3758, radius: 0.5, speed: 1}
+  - {id: w3759, radius: 0.5, speed: 1}
+  - {id: w3760, radius: 0.5, speed: 1}
+  - {id: w3761, radius: 0.5, speed: 1}
+  - {id: w3762, radius: 0.5, speed: 1}
+  - {id: w3763, radius: 0.5, speed: 1}
+  - {id: w3764, radius: 0.5, speed: 1}
+  - {id: w3765, radius: 0.5, speed: 1}
+  - {id: w3766, radius: 0.5, speed: 1}
+  - {id: w3767, radius: 0.5, speed: 1}
+  - {id: w3768, radius: 0.5, speed: 1}
+  - {id: w3769, radius: 0.5, speed: 1}
+  - {id: w3770, radius: 0.5, speed: 1}
+  - {id: w3771, radius: 0.5, speed: 1}
+  - {id: w3772, radius: 0.5, speed: 1}
+  - {id: w3773, radius: 0.5, speed: 1}
+  - {id: w3774, radius: 0.5, speed: 1}
+  - {id: w3775, radius: 0.5, speed: 1}
+  - {id: w3776, radius: 0.5, speed: 1}
+  - {id: w3777, radius: 0.5, speed: 1}
+  - {id: w3778, radius: 0.5, speed: 1}
+  - {id: w3779, radius: 0.5, speed: 1}
+  - {id: w3780, radius: 0.5, speed: 1}
+  - {id: w3781, radius: 0.5, speed: 1}
+  - {id: w3782, radius: 0.5, speed: 1}
+  - {id: w3783, radius: 0.5, speed: 1}
+  - {id: w3784, radius: 0.5, speed: 1}
+  - {id: w3785, radius: 0.5, speed: 1}
+  - {id: w3786, radius: 0.5, speed: 1}
+  - {id: w3787, radius: 0.5, speed: 1}
+  - {id: w3788, radius: 0.5, speed: 1}
+  - {id: w3789, radius: 0.5, speed: 1}
+  - {id: w3790, radius: 0.5, speed: 1}
+  - {id: w3791, radius: 0.5, speed: 1}
+  - {id: w3792, radius: 0.5, speed: 1}
+  - {id: w3793, radius: 0.5, speed: 1}
+  - {id: w3794, radius: 0.5, speed: 1}
+  - {id: w3795, radius: 0.5, speed: 1}
+  - {id: w3796, radius: 0.5, speed: 1}
+  - {id: w3797, radius: 0.5, speed: 1}
+  - {id: w3798, radius: 0.5, speed: 1}
+  - {id: w3799, radius: 0.5, speed: 1}
+  - {id: w3800, radius: 0.5, speed: 1}
+  - {id: w3801, radius: 0.5, speed: 1}
+  - {id: w3802, radius: 0.5, speed: 1}
+  - {id: w3803, radius: 0.5, speed: 1}
+  - {id: w3804, radius: 0.5, speed: 1}
+  - {id: w3805, radius: 0.5, speed: 1}
+  - {id: w3806, radius: 0.5, speed: 1}
+  - {id: w3807, radius: 0.5, speed: 1}
+  - {id: w3808, radius: 0.5, speed: 1}
+  - {id: w3809, radius: 0.5, speed: 1}
+  - {id: w3810, radius: 0.5, speed: 1}
+  - {id: w3811, radius: 0.5, speed: 1}
+  - {id: w3812, radius: 0.5, speed: 1}
+  - {id: w3813, radius: 0.5, speed: 1}
+  - {id: w3814, radius: 0.5, speed: 1}
+  - {id: w3815, radius: 0.5, speed: 1}
+  - {id: w3816, radius: 0.5, speed: 1}
+  - {id: w3817, radius: 0.5, speed: 1}
+  - {id: w3818, radius: 0.5, speed: 1}
+  - {id: w3819, radius: 0.5, speed: 1}
+  - {id: w3820, radius: 0.5, speed: 1}
+  - {id: w3821, radius: 0.5, speed: 1}
+  - {id: w3822, radius: 0.5, speed: 1}
+  - {id: w3823, radius: 0.5, speed: 1}
+  - {id: w3824, radius: 0.5, speed: 1}
+  - {id: w3825, radius: 0.5, speed: 1}
+  - {id: w3826, radius: 0.5, speed: 1}
+  - {id: w3827, radius: 0.5, speed: 1}
+  - {id: w3828, radius: 0.5, speed: 1}
+  - {id: w3829, radius: 0.5, speed: 1}
+  - {id: w3830, radius: 0.5, speed: 1}
+  - {id: w3831, radius: 0.5, speed: 1}
+  - {id: w3832, radius: 0.5, speed: 1}
+  - {id: w3833, radius: 0.5, speed: 1}
+  - {id: w3834, radius: 0.5, speed: 1}
+  - {id: w3835, radius: 0.5, speed: 1}
+  - {id: w3836, radius: 0.5, speed: 1}
+  - {id: w3837, radius: 0.5, speed: 1}
+  - {id: w3838, radius: 0.5, speed: 1}
+  - {id: w3839, radius: 0.5, speed: 1}
+  - {id: w3840, radius: 0.5, speed: 1}
+  - {id: w3841, radius: 0.5, speed: 1}
+  - {id: w3842, radius: 0.5, speed: 1}
+  - {id: w3843, radius: 0.5, speed: 1}
+  - {id: w3844, radius: 0.5, speed: 1}
+  - {id: w3845, radius: 0.5, speed: 1}
+  - {id: w3846, radius: 0.5, speed: 1}
+  - {id: w3847, radius: 0.5, speed: 1}
+  - {id: w3848, radius: 0.5, speed: 1}
+  - {id: w3849, radius: 0.5, speed: 1}
+  - {id: w3850, radius: 0.5, speed: 1}
+  - {id: w3851, radius: 0.5, speed: 1}
+  - {id: w3852, radius: 0.5, speed: 1}
+  - {id: w3853, radius: 0.5, speed: 1}
+  - {id: w3854, radius: 0.5, speed: 1}
+  - {id: w3855, radius: 0.5, speed: 1}
+  - {id: w3856, radius: 0.5, speed: 1}
+  - {id: w3857, radius: 0.5, speed: 1}
+  - {id: w3858, radius: 0.5, speed: 1}
+  - {id: w3859, radius: 0.5, speed: 1}
+  - {id: w3860, radius: 0.5, speed: 1}
+  - {id: w3861, radius: 0.5, speed: 1}
+  - {id: w3862, radius: 0.5, speed: 1}
+  - {id: w3863, radius: 0.5, speed: 1}
+  - {id: w3864, radius: 0.5, speed: 1}
+  - {id: w3865, radius: 0.5, speed: 1}
+  - {id: w3866, radius: 0.5, speed: 1}
+  - {id: w3867, radius: 0.5, speed: 1}
+  - {id: w3868, radius: 0.5, speed: 1}
+  - {id: w3869, radius: 0.5, speed: 1}
+  - {id: w3870, radius: 0.5, speed: 1}
+  - {id: w3871, radius: 0.5, speed: 1}
+  - {id: w3872, radius: 0.5, speed: 1}
+  - {id: w3873, radius: 0.5, speed: 1}
+  - {id: w3874, radius: 0.5, speed: 1}
+  - {id: w3875, radius: 0.5, speed: 1}
+  - {id: w3876, radius: 0.5, speed: 1}
+  - {id: w3877, radius: 0.5, speed: 1}
+  - {id: w3878, radius: 0.5, speed: 1}
+  - {id: w3879, radius: 0.5, speed: 1}
+  - {id: w3880, radius: 0.5, speed: 1}
+  - {id: w3881, radius: 0.5, speed: 1}
+  - {id: w3882, radius: 0.5, speed: 1}
+  - {id: w3883, radius: 0.5, speed: 1}
+  - {id: w3884, radius: 0.5, speed: 1}
+  - {id: w3885, radius: 0.5, speed: 1}
+  - {id: w3886, radius: 0.5, speed: 1}
+  - {id: w3887, radius: 0.5, speed: 1}
+  - {id: w3888, radius: 0.5, speed: 1}
+  - {id: w3889, radius: 0.5, speed: 1}
+  - {id: w3890, radius: 0.5, speed: 1}
+  - {id: w3891, radius: 0.5, speed: 1}
+  - {id: w3892, radius: 0.5, speed: 1}
+  - {id: w3893, radius: 0.5, speed: 1}
+  - {id: w3894, radius: 0.5, speed: 1}
+  - {id: w3895, radius: 0.5, speed: 1}
+  - {id: w3896, radius: 0.5, speed: 1}
+  - {id: w3897, radius: 0.5, speed: 1}
+  - {id: w3898, radius: 0.5, speed: 1}
+  - {id: w3899, radius: 0.5, speed: 1}
+  - {id: w3900, radius: 0.5, speed: 1}
+  - {id: w3901, radius: 0.5, speed: 1}
+  - {id: w3902, radius: 0.5, speed: 1}
+  - {id: w3903, radius: 0.5, speed: 1}
+  - {id: w3904, radius: 0.5, speed: 1}
+  - {id: w3905, radius: 0.5, speed: 1}
+  - {id: w3906, radius: 0.5, speed: 1}
+  - {id: w3907, radius: 0.5, speed: 1}
+  - {id: w3908, radius: 0.5, speed: 1}
+  - {id: w3909, radius: 0.5, speed: 1}
+  - {id: w3910, radius: 0.5, speed: 1}
+  - {id: w3911, radius: 0.5, speed: 1}
+  - {id: w3912, radius: 0.5, speed: 1}
+  - {id: w3913, radius: 0.5, speed: 1}
+  - {id: w3914, radius: 0.5, speed: 1}
+  - {id: w3915, radius: 0.5, speed: 1}
+  - {id: w3916, radius: 0.5, speed: 1}
+  - {id: w3917, radius: 0.5, speed: 1}
+  - {id: w3918, radius: 0.5, speed: 1}
+  - {id: w3919, radius: 0.5, speed: 1}
+  - {id: w3920, radius: 0.5, speed: 1}
+  - {id: w3921, radius: 0.5, speed: 1}
+  - {id: w3922, radius: 0.5, speed: 1}
+  - {id: w3923, radius: 0.5, speed: 1}
+  - {id: w3924, radius: 0.5, speed: 1}
+  - {id: w3925, radius: 0.5, speed: 1}
+  - {id: w3926, radius: 0.5, speed: 1}
+  - {id: w3927, radius: 0.5, speed: 1}
+  - {id: w3928, radius: 0.5, speed: 1}
+  - {id: w3929, radius: 0.5, speed: 1}
+  - {id: w3930, radius: 0.5, speed: 1}
+  - {id: w3931, radius: 0.5, speed: 1}
+  - {id: w3932, radius: 0.5, speed: 1}
+  - {id: w3933, radius: 0.5, speed: 1}
+  - {id: w3934, radius: 0.5, speed: 1}
+  - {id: w3935, radius: 0.5, speed: 1}
+  - {id: w3936, radius: 0.5, speed: 1}
+  - {id: w3937, radius: 0.5, speed: 1}
+  - {id: w3938, radius: 0.5, speed: 1}
+  - {id: w3939, radius: 0.5, speed: 1}
+  - {id: w3940, radius: 0.5, speed: 1}
+  - {id: w3941, radius: 0.5, speed: 1}
+  - {id: w3942, radius: 0.5, speed: 1}
+  - {id: w3943, radius: 0.5, speed: 1}
+  - {id: w3944, radius: 0.5, speed: 1}
+  - {id: w3945, radius: 0.5, speed: 1}
+  - {id: w3946, radius: 0.5, speed: 1}
+  - {id: w3947, radius: 0.5, speed: 1}
+  - {id: w3948, radius: 0.5, speed: 1}
+  - {id: w3949, radius: 0.5, speed: 1}
+  - {id: w3950, radius: 0.5, speed: 1}
+  - {id: w3951, radius: 0.5, speed: 1}
+  - {id: w3952, radius: 0.5, speed: 1}
+  - {id: w3953, radius: 0.5, speed: 1}
+  - {id: w3954, radius: 0.5, speed: 1}
+  - {id: w3955, radius: 0.5, speed: 1}
+  - {id: w3956, radius: 0.5, speed: 1}
+  - {id: w3957, radius: 0.5, speed: 1}
+  - {id: w3958, radius: 0.5, speed: 1}
+  - {id: w3959, radius: 0.5, speed: 1}
+  - {id: w3960, radius: 0.5, speed: 1}
+  - {id: w3961, radius: 0.5, speed: 1}
+  - {id: w3962, radius: 0.5, speed: 1}
+  - {id: w3963, radius: 0.5, speed: 1}
+  - {id: w3964, radius: 0.5, speed: 1}
+  - {id: w3965, radius: 0.5, speed: 1}
+  - {id: w3966, radius: 0.5, speed: 1}
+  - {id: w3967, radius: 0.5, speed: 1}
+  - {id: w3968, radius: 0.5, speed: 1}
+  - {id: w3969, radius: 0.5, speed: 1}
+  - {id: w3970, radius: 0.5, speed: 1}
+  - {id: w3971, radius: 0.5, speed: 1}
+  - {id: w3972, radius: 0.5, speed: 1}
+  - {id: w3973, radius: 0.5, speed: 1}
+  - {id: w3974, radius: 0.5, speed: 1}
+  - {id: w3975, radius: 0.5, speed: 1}
+  - {id: w3976, radius: 0.5, speed: 1}
+  - {id: w3977, radius: 0.5, speed: 1}
+  - {id: w3978, radius: 0.5, speed: 1}
+  - {id: w3979, radius: 0.5, speed: 1}
+  - {id: w3980, radius: 0.5, speed: 1}
+  - {id: w3981, radius: 0.5, speed: 1}
+  - {id: w3982, radius: 0.5, speed: 1}
+  - {id: w3983, radius: 0.5, speed: 1}
+  - {id: w3984, radius: 0.5, speed: 1}
+  - {id: w3985, radius: 0.5, speed: 1}
+  - {id: w3986, radius: 0.5, speed: 1}
+  - {id: w3987, radius: 0.5, speed: 1}
+  - {id: w3988, radius: 0.5, speed: 1}
+  - {id: w3989, radius: 0.5, speed: 1}
+  - {id: w3990, radius: 0.5, speed: 1}
+  - {id: w3991, radius: 0.5, speed: 1}
+  - {id: w3992, radius: 0.5, speed: 1}
+  - {id: w3993, radius: 0.5, speed: 1}
+  - {id: w3994, radius: 0.5, speed: 1}
+  - {id: w3995, radius: 0.5, speed: 1}
+  - {id: w3996, radius: 0.5, speed: 1}
+  - {id: w3997, radius: 0.5, speed: 1}
+  - {id: w3998, radius: 0.5, speed: 1}
+  - {id: w3999, radius: 0.5, speed: 1}
+  - {id: w4000, radius: 0.5, speed: 1}
+  - {id: w4001, radius: 0.5, speed: 1}
+  - {id: w4002, radius: 0.5, speed: 1}
+  - {id: w4003, radius: 0.5, speed: 1}
+  - {id: w4004, radius: 0.5, speed: 1}
+  - {id: w4005, radius: 0.5, speed: 1}
+  - {id: w4006, radius: 0.5, speed: 1}
+  - {id: w4007, radius: 0.5, speed: 1}
+  - {id: w4008, radius: 0.5, speed: 1}
+  - {id: w4009, radius: 0.5, speed: 1}
+  - {id: w4010, radius: 0.5, speed: 1}
+  - {id: w4011, radius: 0.5, speed: 1}
+  - {id: w4012, radius: 0.5, speed: 1}
+  - {id: w4013, radius: 0.5, speed: 1}
+  - {id: w4014, radius: 0.5, speed: 1}
+  - {id: w4015, radius: 0.5, speed: 1}
+  - {id: w4016, radius: 0.5, speed: 1}
+  - {id: w4017, radius: 0.5, speed: 1}
+  - {id: w4018, radius: 0.5, speed: 1}
+  - {id: w4019, radius: 0.5, speed: 1}
+  - {id: w4020, radius: 0.5, speed: 1}
+  - {id: w4021, radius: 0.5, speed: 1}
+  - {id: w4022, radius: 0.5, speed: 1}
+  - {id: w4023, radius: 0.5, speed: 1}
+  - {id: w4024, radius: 0.5, speed: 1}
+  - {id: w4025, radius: 0.5, speed: 1}
+  - {id: w4026, radius: 0.5, speed: 1}
+  - {id: w4027, radius: 0.5, speed: 1}
+  - {id: w4028, radius: 0.5, speed: 1}
+  - {id: w4029, radius: 0.5, speed: 1}
+  - {id: w4030, radius: 0.5, speed: 1}
+  - {id: w4031, radius: 0.5, speed: 1}
+  - {id: w4032, radius: 0.5, speed: 1}
+  - {id: w4033, radius: 0.5, speed: 1}
+  - {id: w4034, radius: 0.5, speed: 1}
+  - {id: w4035, radius: 0.5, speed: 1}
+  - {id: w4036, radius: 0.5, speed: 1}
+  - {id: w4037, radius: 0.5, speed: 1}
+  - {id: w4038, radius: 0.5, speed: 1}
+  - {id: w4039, radius: 0.5, speed: 1}
+  - {id: w4040, radius: 0.5, speed: 1}
+  - {id: w4041, radius: 0.5, speed: 1}
+  - {id: w4042, radius: 0.5, speed: 1}
+  - {id: w4043, radius: 0.5, speed: 1}
+  - {id: w4044, radius: 0.5, speed: 1}
+  - {id: w4045, radius: 0.5, speed: 1}
+  - {id: w4046, radius: 0.5, speed: 1}
+  - {id: w4047, radius: 0.5, speed: 1}
+  - {id: w4048, radius: 0.5, speed: 1}
+  - {id: w4049, radius: 0.5, speed: 1}
+  - {id: w4050, radius: 0.5, speed: 1}
+  - {id: w4051, radius: 0.5, speed: 1}
+  - {id: w4052, radius: 0.5, speed: 1}
+  - {id: w4053, radius: 0.5, speed: 1}
+  - {id: w4054, radius: 0.5, speed: 1}
+  - {id: w4055, radius: 0.5, speed: 1}
+  - {id: w4056, radius: 0.5, speed: 1}
+  - {id: w4057, radius: 0.5, speed: 1}
+  - {id: w4058, radius: 0.5, speed: 1}
+  - {id: w4059, radius: 0.5, speed: 1}
+  - {id: w4060, radius: 0.5, speed: 1}
+  - {id: w4061, radius: 0.5, speed: 1}
+  - {id: w4062, radius: 0.5, speed: 1}
+  - {id: w4063, radius: 0.5, speed: 1}
+  - {id: w4064, radius: 0.5, speed: 1}
+  - {id: w4065, radius: 0.5, speed: 1}
+  - {id: w4066, radius: 0.5, speed: 1}
+  - {id: w4067, radius: 0.5, speed: 1}
+  - {id: w4068, radius: 0.5, speed: 1}
+  - {id: w4069, radius: 0.5, speed: 1}
+  - {id: w4070, radius: 0.5, speed: 1}
+  - {id: w4071, radius: 0.5, speed: 1}
+  - {id: w4072, radius: 0.5, speed: 1}
+  - {id: w4073, radius: 0.5, speed: 1}
+  - {id: w4074, radius: 0.5, speed: 1}
+  - {id: w4075, radius: 0.5, speed: 1}
+  - {id: w4076, radius: 0.5, speed: 1}
+  - {id: w4077, radius: 0.5, speed: 1}
+  - {id: w4078, radius: 0.5, speed: 1}
+  - {id: w4079, radius: 0.5, speed: 1}
+  - {id: w4080, radius: 0.5, speed: 1}
+  - {id: w4081, radius: 0.5, speed: 1}
+  - {id: w4082, radius: 0.5, speed: 1}
+  - {id: w4083, radius: 0.5, speed: 1}
+  - {id: w4084, radius: 0.5, speed: 1}
+  - {id: w4085, radius: 0.5, speed: 1}
+  - {id: w4086, radius: 0.5, speed: 1}
+  - {id: w4087, radius: 0.5, speed: 1}
+  - {id: w4088, radius: 0.5, speed: 1}
+  - {id: w4089, radius: 0.5, speed: 1}
+  - {id: w4090, radius: 0.5, speed: 1}
+  - {id: w4091, radius: 0.5, speed: 1}
+  - {id: w4092, radius: 0.5, speed: 1}
+  - {id: w4093, radius: 0.5, speed: 1}
+  - {id: w4094, radius: 0.5, speed: 1}
+  - {id: w4095, radius: 0.5, speed: 1}
+  - {id: w4096, radius: 0.5, speed: 1}
+  - {id: w4097, radius: 0.5, speed: 1}
+  - {id: w4098, radius: 0.5, speed: 1}
+  - {id: w4099, radius: 0.5, speed: 1}
+  - {id: w4100, radius: 0.5, speed: 1}
+  - {id: w4101, radius: 0.5, speed: 1}
+  - {id: w4102, radius: 0.5, speed: 1}
+  - {id: w4103, radius: 0.5, speed: 1}
+  - {id: w4104, radius: 0.5, speed: 1}
+  - {id: w4105, radius: 0.5, speed: 1}
+  - {id: w4106, radius: 0.5, speed: 1}
+  - {id: w4107, radius: 0.5, speed: 1}
+  - {id: w4108, radius: 0.5, speed: 1}
+  - {id: w4109, radius: 0.5, speed: 1}
+  - {id: w4110, radius: 0.5, speed: 1}
+  - {id: w4111, radius: 0.5, speed: 1}
+  - {id: w4112, radius: 0.5, speed: 1}
+  - {id: w4113, radius: 0.5, speed: 1}
+  - {id: w4114, radius: 0.5, speed: 1}
+  - {id: w4115, radius: 0.5, speed: 1}
+  - {id: w4116, radius: 0.5, speed: 1}
+  - {id: w4117, radius: 0.5, speed: 1}
+  - {id: w4118, radius: 0.5, speed: 1}
+  - {id: w4119, radius: 0.5, speed: 1}
+  - {id: w4120, radius: 0.5, speed: 1}
+  - {id: w4121, radius: 0.5, speed: 1}
+  - {id: w4122, radius: 0.5, speed: 1}
+  - {id: w4123, radius: 0.5, speed: 1}
+  - {id: w4124, radius: 0.5, speed: 1}
+  - {id: w4125, radius: 0.5, speed: 1}
+  - {id: w4126, radius: 0.5, speed: 1}
+  - {id: w4127, radius: 0.5, speed: 1}
+  - {id: w4128, radius: 0.5, speed: 1}
+  - {id: w4129, radius: 0.5, speed: 1}
+  - {id: w4130, radius: 0.5, speed: 1}
+  - {id: w4131, radius: 0.5, speed: 1}
+  - {id: w4132, radius: 0.5, speed: 1}
+  - {id: w4133, radius: 0.5, speed: 1}
+  - {id: w4134, radius: 0.5, speed: 1}
+  - {id: w4135, radius: 0.5, speed: 1}
+  - {id: w4136, radius: 0.5, speed: 1}
+  - {id: w4137, radius: 0.5, speed: 1}
+  - {id: w4138, radius: 0.5, speed: 1}
+  - {id: w4139, radius: 0.5, speed: 1}
+  - {id: w4140, radius: 0.5, speed: 1}
+  - {id: w4141, radius: 0.5, speed: 1}
+  - {id: w4142, radius: 0.5, speed: 1}
+  - {id: w4143, radius: 0.5, speed: 1}
+  - {id: w4144, radius: 0.5, speed: 1}
+  - {id: w4145, radius: 0.5, speed: 1}
+  - {id: w4146, radius: 0.5, speed: 1}
+  - {id: w4147, radius: 0.5, speed: 1}
+  - {id: w4148, radius: 0.5, speed: 1}
+  - {id: w4149, radius: 0.5, speed: 1}
+  - {id: w4150, radius: 0.5, speed: 1}
+  - {id: w4151, radius: 0.5, speed: 1}
+  - {id: w4152, radius: 0.5, speed: 1}
+  - {id: w4153, radius: 0.5, speed: 1}
+  - {id: w4154, radius: 0.5, speed: 1}
+  - {id: w4155, radius: 0.5, speed: 1}
+  - {id: w4156, radius: 0.5, speed: 1}
+  - {id: w4157, radius: 0.5, speed: 1}
+  - {id: w4158, radius: 0.5, speed: 1}
+  - {id: w4159, radius: 0.5, speed: 1}
+  - {id: w4160, radius: 0.5, speed: 1}
+  - {id: w4161, radius: 0.5, speed: 1}
+  - {id: w4162, radius: 0.5, speed: 1}
+  - {id: w4163, radius: 0.5, speed: 1}
+  - {id: w4164, radius: 0.5, speed: 1}
+  - {id: w4165, radius: 0.5, speed: 1}
+  - {id: w4166, radius: 0.5, speed: 1}
+  - {id: w4167, radius: 0.5, speed: 1}
+  - {id: w4168, radius: 0.5, speed: 1}
+  - {id: w4169, radius: 0.5, speed: 1}
+  - {id: w4170, radius: 0.5, speed: 1}
+  - {id: w4171, radius: 0.5, speed: 1}
+  - {id: w4172, radius: 0.5, speed: 1}
+  - {id: w4173, radius: 0.5, speed: 1}
+  - {id: w4174, radius: 0.5, speed: 1}
+  - {id: w4175, radius: 0.5, speed: 1}
+  - {id: w4176, radius: 0.5, speed: 1}
+  - {id: w4177, radius: 0.5, speed: 1}
+  - {id: w4178, radius: 0.5, speed: 1}
+  - {id: w4179, radius: 0.5, speed: 1}
+  - {id: w4180, radius: 0.5, speed: 1}
+  - {id: w4181, radius: 0.5, speed: 1}
+  - {id: w4182, radius: 0.5, speed: 1}
+  - {id: w4183, radius: 0.5, speed: 1}
+  - {id: w4184, radius: 0.5, speed: 1}
+  - {id: w4185, radius: 0.5, speed: 1}
+  - {id: w4186, radius: 0.5, speed: 1}
+  - {id: w4187, radius: 0.5, speed: 1}
+  - {id: w4188, radius: 0.5, speed: 1}
+  - {id: w4189, radius: 0.5, speed: 1}
+  - {id: w4190, radius: 0.5, speed: 1}
+  - {id: w4191, radius: 0.5, speed: 1}
+  - {id: w4192, radius: 0.5, speed: 1}
+  - {id: w4193, radius: 0.5, speed: 1}
+  - {id: w4194, radius: 0.5, speed: 1}
+  - {id: w4195, radius: 0.5, speed: 1}
+  - {id: w4196, radius: 0.5, speed: 1}
+  - {id: w4197, radius: 0.5, speed: 1}
+  - {id: w4198, radius: 0.5, speed: 1}
+  - {id: w4199, radius: 0.5, speed: 1}
+  - {id: w4200, radius: 0.5, speed: 1}
+  - {id: w4201, radius: 0.5, speed: 1}
+  - {id: w4202, radius: 0.5, speed: 1}
+  - {id: w4203, radius: 0.5, speed: 1}
+  - {id: w4204, radius: 0.5, speed: 1}
+  - {id: w4205, radius: 0.5, speed: 1}
+  - {id: w4206, radius: 0.5, speed: 1}
+  - {id: w4207, radius: 0.5, speed: 1}
+  - {id: w4208, radius: 0.5, speed: 1}
+  - {id: w4209, radius: 0.5, speed: 1}
+  - {id: w4210, radius: 0.5, speed: 1}
+  - {id: w4211, radius: 0.5, speed: 1}
+  - {id: w4212, radius: 0.5, speed: 1}
+  - {id: w4213, radius: 0.5, speed: 1}
+  - {id: w4214, radius: 0.5, speed: 1}
+  - {id: w4215, radius: 0.5, speed: 1}
+  - {id: w4216, radius: 0.5, speed: 1}
+  - {id: w4217, radius: 0.5, speed: 1}
+  - {id: w4218, radius: 0.5, speed: 1}
+  - {id: w4219, radius: 0.5, speed: 1}
+  - {id: w4220, radius: 0.5, speed: 1}
+  - {id: w4221, radius: 0.5, speed: 1}
+  - {id: w4222, radius: 0.5, speed: 1}
+  - {id: w4223, radius: 0.5, speed: 1}
+  - {id: w4224, radius: 0.5, speed: 1}
+  - {id: w4225, radius: 0.5, speed: 1}
+  - {id: w4226, radius: 0.5, speed: 1}
+  - {id: w4227, radius: 0.5, speed: 1}
+  - {id: w4228, radius: 0.5, speed: 1}
+  - {id: w4229, radius: 0.5, speed: 1}
+  - {id: w4230, radius: 0.5, speed: 1}
+  - {id: w4231, radius: 0.5, speed: 1}
+  - {id: w4232, radius: 0.5, speed: 1}
+  - {id: w4233, radius: 0.5, speed: 1}
+  - {id: w4234, radius: 0.5, speed: 1}
+  - {id: w4235, radius: 0.5, speed: 1}
+  - {id: w4236, radius: 0.5, speed: 1}
+  - {id: w4237, radius: 0.5, speed: 1}
+  - {id: w4238, radius: 0.5, speed: 1}
+  - {id: w4239, radius: 0.5, speed: 1}
+  - {id: w4240, radius: 0.5, speed: 1}
+  - {id: w4241, radius: 0.5, speed: 1}
+  - {id: w4242, radius: 0.5, speed: 1}
+  - {id: w4243, radius: 0.5, speed: 1}
+  - {id: w4244, radius: 0.5, speed: 1}
+  - {id: w4245, radius: 0.5, speed: 1}
+  - {id: w4246, radius: 0.5, speed: 1}
+  - {id: w4247, radius: 0.5, speed: 1}
+  - {id: w4248, radius: 0.5, speed: 1}
+  - {id: w4249, radius: 0.5, speed: 1}
+  - {id: w4250, radius: 0.5, speed: 1}
+  - {id: w4251, radius: 0.5, speed: 1}
+  - {id: w4252, radius: 0.5, speed: 1}
+  - {id: w4253, radius: 0.5, speed: 1}
+  - {id: w4254, radius: 0.5, speed: 1}
+  - {id: w4255, radius: 0.5, speed: 1}
+  - {id: w4256, radius: 0.5, speed: 1}
+  - {id: w4257, radius: 0.5, speed: 1}
+  - {id: w4258, radius: 0.5, speed: 1}
+  - {id: w4259, radius: 0.5, speed: 1}
+  - {id: w4260, radius: 0.5, speed: 1}
+  - {id: w4261, radius: 0.5, speed: 1}
+  - {id: w4262, radius: 0.5, speed: 1}
+  - {id: w4263, radius: 0.5, speed: 1}
+  - {id: w4264, radius: 0.5, speed: 1}
+  - {id: w4265, radius: 0.5, speed: 1}
+  - {id: w4266, radius: 0.5, speed: 1}
+  - {id: w4267, radius: 0.5, speed: 1}
+  - {id: w4268, radius: 0.5, speed: 1}
+  - {id: w4269, radius: 0.5, speed: 1}
+  - {id: w4270, radius: 0.5, speed: 1}
+  - {id: w4271, radius: 0.5, speed: 1}
+  - {id: w4272, radius: 0.5, speed: 1}
+  - {id: w4273, radius: 0.5, speed: 1}
+  - {id: w4274, radius: 0.5, speed: 1}
+  - {id: w4275, radius: 0.5, speed: 1}
+  - {id: w4276, radius: 0.5, speed: 1}
+  - {id: w4277, radius: 0.5, speed: 1}
+  - {id: w4278, radius: 0.5, speed: 1}
+  - {id: w4279, radius: 0.5, speed: 1}
+  - {id: w4280, radius: 0.5, speed: 1}
+  - {id: w4281, radius: 0.5, speed: 1}
+  - {id: w4282, radius: 0.5, speed: 1}
+  - {id: w4283, radius: 0.5, speed: 1}
+  - {id: w4284, radius: 0.5, speed: 1}
+  - {id: w4285, radius: 0.5, speed: 1}
+  - {id: w4286, radius: 0.5, speed: 1}
+  - {id: w4287, radius: 0.5, speed: 1}
+  - {id: w4288, radius: 0.5, speed: 1}
+  - {id: w4289, radius: 0.5, speed: 1}
+  - {id: w4290, radius: 0.5, speed: 1}
+  - {id: w4291, radius: 0.5, speed: 1}
+  - {id: w4292, radius: 0.5, speed: 1}
+  - {id: w4293, radius: 0.5, speed: 1}
+  - {id: w4294, radius: 0.5, speed: 1}
+  - {id: w4295, radius: 0.5, speed: 1}
+  - {id: w4296, radius: 0.5, speed: 1}
+  - {id: w4297, radius: 0.5, speed: 1}
+  - {id: w4298, radius: 0.5, speed: 1}
+  - {id: w4299, radius: 0.5, speed: 1}
+  - {id: w4300, radius: 0.5, speed: 1}
+  - {id: w4301, radius: 0.5, speed: 1}
+  - {id: w4302, radius: 0.5, speed: 1}
+  - {id: w4303, radius: 0.5, speed: 1}
+  - {id: w4304, radius: 0.5, speed: 1}
+  - {id: w4305, radius: 0.5, speed: 1}
+  - {id: w4306, radius: 0.5, speed: 1}
+  - {id: w4307, radius: 0.5, speed: 1}
+  - {id: w4308, radius: 0.5, speed: 1}
+  - {id: w4309, radius: 0.5, speed: 1}
+  - {id: w4310, radius: 0.5, speed: 1}
+  - {id: w4311, radius: 0.5, speed: 1}
+  - {id: w4312, radius: 0.5, speed: 1}
+  - {id: w4313, radius: 0.5, speed: 1}
+  - {id: w4314, radius: 0.5, speed: 1}
+  - {id: w4315, radius: 0.5, speed: 1}
+  - {id: w4316, radius: 0.5, speed: 1}
+  - {id: w4317, radius: 0.5, speed: 1}
+  - {id: w4318, radius: 0.5, speed: 1}
+  - {id: w4319, radius: 0.5, speed: 1}
+  - {id: w4320, radius: 0.5, speed: 1}
+  - {id: w4321, radius: 0.5, speed: 1}
+  - {id: w4322, radius: 0.5, speed: 1}
+  - {id: w4323, radius: 0.5, speed: 1}
+  - {id: w4324, radius: 0.5, speed: 1}
+  - {id: w4325, radius: 0.5, speed: 1}
+  - {id: w4326, radius: 0.5, speed: 1}
+  - {id: w4327, radius: 0.5, speed: 1}
+  - {id: w4328, radius: 0.5, speed: 1}
+  - {id: w4329, radius: 0.5, speed: 1}
+  - {id: w4330, radius: 0.5, speed: 1}
+  - {id: w4331, radius: 0.5, speed: 1}
+  - {id: w4332, radius: 0.5, speed: 1}
+  - {id: w4333, radius: 0.5, speed: 1}
+  - {id: w4334, radius: 0.5, speed: 1}
+  - {id: w4335, radius: 0.5, speed: 1}
+  - {id: w4336, radius: 0.5, speed: 1}
+  - {id: w4337, radius: 0.5, speed: 1}
+  - {id: w4338, radius: 0.5, speed: 1}
+  - {id: w4339, radius: 0.5, speed: 1}
+  - {id: w4340, radius: 0.5, speed: 1}
+  - {id: w4341, radius: 0.5, speed: 1}
+  - {id: w4342, radius: 0.5, speed: 1}
+  - {id: w4343, radius: 0.5, speed: 1}
+  - {id: w4344, radius: 0.5, speed: 1}
+  - {id: w4345, radius: 0.5, speed: 1}
+  - {id: w4346, radius: 0.5, speed: 1}
+  - {id: w4347, radius: 0.5, speed: 1}
+  - {id: w4348, radius: 0.5, speed: 1}
+  - {id: w4349, radius: 0.5, speed: 1}
+  - {id: w4350, radius: 0.5, speed: 1}
+  - {id: w4351, radius: 0.5, speed: 1}
+  - {id: w4352, radius: 0.5, speed: 1}
+  - {id: w4353, radius: 0.5, speed: 1}
+  - {id: w4354, radius: 0.5, speed: 1}
+  - {id: w4355, radius: 0.5, speed: 1}
+  - {id: w4356, radius: 0.5, speed: 1}
+  - {id: w4357, radius: 0.5, speed: 1}
+  - {id: w4358, radius: 0.5, speed: 1}
+  - {id: w4359, radius: 0.5, speed: 1}
+  - {id: w4360, radius: 0.5, speed: 1}
+  - {id: w4361, radius: 0.5, speed: 1}
+  - {id: w4362, radius: 0.5, speed: 1}
+  - {id: w4363, radius: 0.5, speed: 1}
+  - {id: w4364, radius: 0.5, speed: 1}
+  - {id: w4365, radius: 0.5, speed: 1}
+  - {id: w4366, radius: 0.5, speed: 1}
+  - {id: w4367, radius: 0.5, speed: 1}
+  - {id: w4368, radius: 0.5, speed: 1}
+  - {id: w4369, radius: 0.5, speed: 1}
+  - {id: w4370, radius: 0.5, speed: 1}
+  - {id: w4371, radius: 0.5, speed: 1}
+  - {id: w4372, radius: 0.5, speed: 1}
+  - {id: w4373, radius: 0.5, speed: 1}
+  - {id: w4374, radius: 0.5, speed: 1}
+  - {id: w4375, radius: 0.5, speed: 1}
+  - {id: w4376, radius: 0.5, speed: 1}
+  - {id: w4377, radius: 0.5, speed: 1}
+  - {id: w4378, radius: 0.5, speed: 1}
+  - {id: w4379, radius: 0.5, speed: 1}
+  - {id: w4380, radius: 0.5, speed: 1}
+  - {id: w4381, radius: 0.5, speed: 1}
+  - {id: w4382, radius: 0.5, speed: 1}
+  - {id: w4383, radius: 0.5, speed: 1}
+  - {id: w4384, radius: 0.5, speed: 1}
+  - {id: w4385, radius: 0.5, speed: 1}
+  - {id: w4386, radius: 0.5, speed: 1}
+  - {id: w4387, radius: 0.5, speed: 1}
+  - {id: w4388, radius: 0.5, speed: 1}
+  - {id: w4389, radius: 0.5, speed: 1}
+  - {id: w4390, radius: 0.5, speed: 1}
+  - {id: w4391, radius: 0.5, speed: 1}
+  - {id: w4392, radius: 0.5, speed: 1}
+  - {id: w4393, radius: 0.5, speed: 1}
+  - {id: w4394, radius: 0.5, speed: 1}
+  - {id: w4395, radius: 0.5, speed: 1}
+  - {id: w4396, radius: 0.5, speed: 1}
+  - {id: w4397, radius: 0.5, speed: 1}
+  - {id: w4398, radius: 0.5, speed: 1}
+  - {id: w4399, radius: 0.5, speed: 1}
+  - {id: w4400, radius: 0.5, speed: 1}
+  - {id: w4401, radius: 0.5, speed: 1}
+  - {id: w4402, radius: 0.5, speed: 1}
+  - {id: w4403, radius: 0.5, speed: 1}
+  - {id: w4404, radius: 0.5, speed: 1}
+  - {id: w4405, radius: 0.5, speed: 1}
+  - {id: w4406, radius: 0.5, speed: 1}
+  - {id: w4407, radius: 0.5, speed: 1}
+  - {id: w4408, radius: 0.5, speed: 1}
+  - {id: w4409, radius: 0.5, speed: 1}
+  - {id: w4410, radius: 0.5, speed: 1}
+  - {id: w4411, radius: 0.5, speed: 1}
+  - {id: w4412, radius: 0.5, speed: 1}
+  - {id: w4413, radius: 0.5, speed: 1}
+  - {id: w4414, radius: 0.5, speed: 1}
+  - {id: w4415, radius: 0.5, speed: 1}
+  - {id: w4416, radius: 0.5, speed: 1}
+  - {id: w4417, radius: 0.5, speed: 1}
+  - {id: w4418, radius: 0.5, speed: 1}
+  - {id: w4419, radius: 0.5, speed: 1}
+  - {id: w4420, radius: 0.5, speed: 1}
+  - {id: w4421, radius: 0.5, speed: 1}
+  - {id: w4422, radius: 0.5, speed: 1}
+  - {id: w4423, radius: 0.5, speed: 1}
+  - {id: w4424, radius: 0.5, speed: 1}
+  - {id: w4425, radius: 0.5, speed: 1}
+  - {id: w4426, radius: 0.5, speed: 1}
+  - {id: w4427, radius: 0.5, speed: 1}
+  - {id: w4428, radius: 0.5, speed: 1}
+  - {id: w4429, radius: 0.5, speed: 1}
+  - {id: w4430, radius: 0.5, speed: 1}
+  - {id: w4431, radius: 0.5, speed: 1}
+  - {id: w4432, radius: 0.5, speed: 1}
+  - {id: w4433, radius: 0.5, speed: 1}
+  - {id: w4434, radius: 0.5, speed: 1}
+  - {id: w4435, radius: 0.5, speed: 1}
+  - {id: w4436, radius: 0.5, speed: 1}
+  - {id: w4437, radius: 0.5, speed: 1}
+  - {id: w4438, radius: 0.5, speed: 1}
+  - {id: w4439, radius: 0.5, speed: 1}
+  - {id: w4440, radius: 0.5, speed: 1}
+  - {id: w4441, radius: 0.5, speed: 1}
+  - {id: w4442, radius: 0.5, speed: 1}
+  - {id: w4443, radius: 0.5, speed: 1}
+  - {id: w4444, radius: 0.5, speed: 1}
+  - {id: w4445, radius: 0.5, speed: 1}
+  - {id: w4446, radius: 0.5, speed: 1}
+  - {id: w4447, radius: 0.5, speed: 1}
+  - {id: w4448, radius: 0.5, speed: 1}
+  - {id: w4449, radius: 0.5, speed: 1}
+  - {id: w4450, radius: 0.5, speed: 1}
+  - {id: w4451, radius: 0.5, speed: 1}
+  - {id: w4452, radius: 0.5, speed: 1}
+  - {id: w4453, radius: 0.5, speed: 1}
+  - {id: w4454, radius: 0.5, speed: 1}
+  - {id: w4455, radius: 0.5, speed: 1}
+  - {id: w4456, radius: 0.5, speed: 1}
+  - {id: w4457, radius: 0.5, speed: 1}
+  - {id: w4458, radius: 0.5, speed: 1}
+  - {id: w4459, radius: 0.5, speed: 1}
+  - {id: w4460, radius: 0.5, speed: 1}
+  - {id: w4461, radius: 0.5, speed: 1}
+  - {id: w4462, radius: 0.5, speed: 1}
+  - {id: w4463, radius: 0.5, speed: 1}
+  - {id: w4464, radius: 0.5, speed: 1}
+  - {id: w4465, radius: 0.5, speed: 1}
+  - {id: w4466, radius: 0.5, speed: 1}
+  - {id: w4467, radius: 0.5, speed: 1}
+  - {id: w4468, radius: 0.5, speed: 1}
+  - {id: w4469, radius: 0.5, speed: 1}
+  - {id: w4470, radius: 0.5, speed: 1}
+  - {id: w4471, radius: 0.5, speed: 1}
+  - {id: w4472, radius: 0.5, speed: 1}
+  - {id: w4473, radius: 0.5, speed: 1}
+  - {id: w4474, radius: 0.5, speed: 1}
+  - {id: w4475, radius: 0.5, speed: 1}
+  - {id: w4476, radius: 0.5, speed: 1}
+  - {id: w4477, radius: 0.5, speed: 1}
+  - {id: w4478, radius: 0.5, speed: 1}
+  - {id: w4479, radius: 0.5, speed: 1}
+  - {id: w4480, radius: 0.5, speed: 1}
+  - {id: w4481, radius: 0.5, speed: 1}
+  - {id: w4482, radius: 0.5, speed: 1}
+  - {id: w4483, radius: 0.5, speed: 1}
+  - {id: w4484, radius: 0.5, speed: 1}
+  - {id: w4485, radius: 0.5, speed: 1}
+  - {id: w4486, radius: 0.5, speed: 1}
+  - {id: w4487, radius: 0.5, speed: 1}
+  - {id: w4488, radius: 0.5, speed: 1}
+  - {id: w4489, radius: 0.5, speed: 1}
+  - {id: w4490, radius: 0.5, speed: 1}
+  - {id: w4491, radius: 0.5, speed: 1}
+  - {id: w4492, radius: 0.5, speed: 1}
+  - {id: w4493, radius: 0.5, speed: 1}
+  - {id: w4494, radius: 0.5, speed: 1}
+  - {id: w4495, radius: 0.5, speed: 1}
+  - {id: w4496, radius: 0.5, speed: 1}
+  - {id: w4497, radius: 0.5, speed: 1}
+  - {id: w4498, radius: 0.5, speed: 1}
+  - {id: w4499, radius: 0.5, speed: 1}
+  - {id: w4500, radius: 0.5, speed: 1}
+  - {id: w4501, radius: 0.5, speed: 1}
+  - {id: w4502, radius: 0.5, speed: 1}
+  - {id: w4503, radius: 0.5, speed: 1}
+  - {id: w4504, radius: 0.5, speed: 1}
+  - {id: w4505, radius: 0.5, speed: 1}
+  - {id: w4506, radius: 0.5, speed: 1}
+  - {id: w4507, radius: 0.5, speed: 1}
+  - {id: w4508, radius: 0.5, speed: 1}
+  - {id: w4509, radius: 0.5, speed: 1}
+  - {id: w4510, radius: 0.5, speed: 1}
+  - {id: w4511, radius: 0.5, speed: 1}
+  - {id: w4512, radius: 0.5, speed: 1}
+  - {id: w4513, radius: 0.5, speed: 1}
+  - {id: w4514, radius: 0.5, speed: 1}
+  - {id: w4515, radius: 0.5, speed: 1}
+  - {id: w4516, radius: 0.5, speed: 1}
+  - {id: w4517, radius: 0.5, speed: 1}
+  - {id: w4518, radius: 0.5, speed: 1}
+  - {id: w4519, radius: 0.5, speed: 1}
+  - {id: w4520, radius: 0.5, speed: 1}
+  - {id: w4521, radius: 0.5, speed: 1}
+  - {id: w4522, radius: 0.5, speed: 1}
+  - {id: w4523, radius: 0.5, speed: 1}
+  - {id: w4524, radius: 0.5, speed: 1}
+  - {id: w4525, radius: 0.5, speed: 1}
+  - {id: w4526, radius: 0.5, speed: 1}
+  - {id: w4527, radius: 0.5, speed: 1}
+  - {id: w4528, radius: 0.5, speed: 1}
+  - {id: w4529, radius: 0.5, speed: 1}
+  - {id: w4530, radius: 0.5, speed: 1}
+  - {id: w4531, radius: 0.5, speed: 1}
+  - {id: w4532, radius: 0.5, speed: 1}
+  - {id: w4533, radius: 0.5, speed: 1}
+  - {id: w4534, radius: 0.5, speed: 1}
+  - {id: w4535, radius: 0.5, speed: 1}
+  - {id: w4536, radius: 0.5, speed: 1}
+  - {id: w4537, radius: 0.5, speed: 1}
+  - {id: w4538, radius: 0.5, speed: 1}
+  - {id: w4539, radius: 0.5, speed: 1}
+  - {id: w4540, radius: 0.5, speed: 1}
+  - {id: w4541, radius: 0.5, speed: 1}
+  - {id: w4542, radius: 0.5, speed: 1}
+  - {id: w4543, radius: 0.5, speed: 1}
+  - {id: w4544, radius: 0.5, speed: 1}
+  - {id: w4545, radius: 0.5, speed: 1}
+  - {id: w4546, radius: 0.5, speed: 1}
+  - {id: w4547, radius: 0.5, speed: 1}
+  - {id: w4548, radius: 0.5, speed: 1}
+  - {id: w4549, radius: 0.5, speed: 1}
+  - {id: w4550, radius: 0.5, speed: 1}
+  - {id: w4551, radius: 0.5, speed: 1}
+  - {id: w4552, radius: 0.5, speed: 1}
+  - {id: w4553, radius: 0.5, speed: 1}
+  - {id: w4554, radius: 0.5, speed: 1}
+  - {id: w4555, radius: 0.5, speed: 1}
+  - {id: w4556, radius: 0.5, speed: 1}
+  - {id: w4557, radius: 0.5, speed: 1}
+  - {id: w4558, radius: 0.5, speed: 1}
+  - {id: w4559, radius: 0.5, speed: 1}
+  - {id: w4560, radius: 0.5, speed: 1}
+  - {id: w4561, radius: 0.5, speed: 1}
+  - {id: w4562, radius: 0.5, speed: 1}
+  - {id: w4563, radius: 0.5, speed: 1}
+  - {id: w4564, radius: 0.5, speed: 1}
+  - {id: w4565, radius: 0.5, speed: 1}
+  - {id: w4566, radius: 0.5, speed: 1}
+  - {id: w4567, radius: 0.5, speed: 1}
+  - {id: w4568, radius: 0.5, speed: 1}
+  - {id: w4569, radius: 0.5, speed: 1}
+  - {id: w4570, radius: 0.5, speed: 1}
+  - {id: w4571, radius: 0.5, speed: 1}
+  - {id: w4572, radius: 0.5, speed: 1}
+  - {id: w4573, radius: 0.5, speed: 1}
+  - {id: w4574, radius: 0.5, speed: 1}
+  - {id: w4575, radius: 0.5, speed: 1}
+  - {id: w4576, radius: 0.5, speed: 1}
+  - {id: w4577, radius: 0.5, speed: 1}
+  - {id: w4578, radius: 0.5, speed: 1}
+  - {id: w4579, radius: 0.5, speed: 1}
+  - {id: w4580, radius: 0.5, speed: 1}
+  - {id: w4581, radius: 0.5, speed: 1}
+  - {id: w4582, radius: 0.5, speed: 1}
+  - {id: w4583, radius: 0.5, speed: 1}
+  - {id: w4584, radius: 0.5, speed: 1}
+  - {id: w4585, radius: 0.5, speed: 1}
+  - {id: w4586, radius: 0.5, speed: 1}
+  - {id: w4587, radius: 0.5, speed: 1}
+  - {id: w4588, radius: 0.5, speed: 1}
+  - {id: w4589, radius: 0.5, speed: 1}
+  - {id: w4590, radius: 0.5, speed: 1}
+  - {id: w4591, radius: 0.5, speed: 1}
+  - {id: w4592, radius: 0.5, speed: 1}
+  - {id: w4593, radius: 0.5, speed: 1}
+  - {id: w4594, radius: 0.5, speed: 1}
+  - {id: w4595, radius: 0.5, speed: 1}
+  - {id: w4596, radius: 0.5, speed: 1}
+  - {id: w4597, radius: 0.5, speed: 1}
+  - {id: w4598, radius: 0.5, speed: 1}
+  - {id: w4599, radius: 0.5, speed: 1}
+  - {id: w4600, radius: 0.5, speed: 1}
+  - {id: w4601, radius: 0.5, speed: 1}
+  - {id: w4602, radius: 0.5, speed: 1}
+  - {id: w4603, radius: 0.5, speed: 1}
+  - {id: w4604, radius: 0.5, speed: 1}
+  - {id: w4605, radius: 0.5, speed: 1}
+  - {id: w4606, radius: 0.5, speed: 1}
+  - {id: w4607, radius: 0.5, speed: 1}
+  - {id: w4608, radius: 0.5, speed: 1}
+  - {id: w4609, radius: 0.5, speed: 1}
+  - {id: w4610, radius: 0.5, speed: 1}
+  - {id: w4611, radius: 0.5, speed: 1}
+  - {id: w4612, radius: 0.5, speed: 1}
+  - {id: w4613, radius: 0.5, speed: 1}
+  - {id: w4614, radius: 0.5, speed: 1}
+  - {id: w4615, radius: 0.5, speed: 1}
+  - {id: w4616, radius: 0.5, speed: 1}
+  - {id: w4617, radius: 0.5, speed: 1}
+  - {id: w4618, radius: 0.5, speed: 1}
+  - {id: w4619, radius: 0.5, speed: 1}
+  - {id: w4620, radius: 0.5, speed: 1}
+  - {id: w4621, radius: 0.5, speed: 1}
+  - {id: w4622, radius: 0.5, speed: 1}
+  - {id: w4623, radius: 0.5, speed: 1}
+  - {id: w4624, radius: 0.5, speed: 1}
+  - {id: w4625, radius: 0.5, speed: 1}
+  - {id: w4626, radius: 0.5, speed: 1}
+  - {id: w4627, radius: 0.5, speed: 1}
+  - {id: w4628, radius: 0.5, speed: 1}
+  - {id: w4629, radius: 0.5, speed: 1}
+  - {id: w4630, radius: 0.5, speed: 1}
+  - {id: w4631, radius: 0.5, speed: 1}
+  - {id: w4632, radius: 0.5, speed: 1}
+  - {id: w4633, radius: 0.5, speed: 1}
+  - {id: w4634, radius: 0.5, speed: 1}
+  - {id: w4635, radius: 0.5, speed: 1}
+  - {id: w4636, radius: 0.5, speed: 1}
+  - {id: w4637, radius: 0.5, speed: 1}
+  - {id: w4638, radius: 0.5, speed: 1}
+  - {id: w4639, radius: 0.5, speed: 1}
+  - {id: w4640, radius: 0.5, speed: 1}
+  - {id: w4641, radius: 0.5, speed: 1}
+  - {id: w4642, radius: 0.5, speed: 1}
+  - {id: w4643, radius: 0.5, speed: 1}
+  - {id: w4644, radius: 0.5, speed: 1}
+  - {id: w4645, radius: 0.5, speed: 1}
+  - {id: w4646, radius: 0.5, speed: 1}
+  - {id: w4647, radius: 0.5, speed: 1}
+  - {id: w4648, radius: 0.5, speed: 1}
+  - {id: w4649, radius: 0.5, speed: 1}
+  - {id: w4650, radius: 0.5, speed: 1}
+  - {id: w4651, radius: 0.5, speed: 1}
+  - {id: w4652, radius: 0.5, speed: 1}
+  - {id: w4653, radius: 0.5, speed: 1}
+  - {id: w4654, radius: 0.5, speed: 1}
+  - {id: w4655, radius: 0.5, speed: 1}
+  - {id: w4656, radius: 0.5, speed: 1}
+  - {id: w4657, radius: 0.5, speed: 1}
+  - {id: w4658, radius: 0.5, speed: 1}
+  - {id: w4659, radius: 0.5, speed: 1}
+  - {id: w4660, radius: 0.5, speed: 1}
+  - {id: w4661, radius: 0.5, speed: 1}
+  - {id: w4662, radius: 0.5, speed: 1}
+  - {id: w4663, radius: 0.5, speed: 1}
+  - {id: w4664, radius: 0.5, speed: 1}
+  - {id: w4665, radius: 0.5, speed: 1}
+  - {id: w4666, radius: 0.5, speed: 1}
+  - {id: w4667, radius: 0.5, speed: 1}
+  - {id: w4668, radius: 0.5, speed: 1}
+  - {id: w4669, radius: 0.5, speed: 1}
+  - {id: w4670, radius: 0.5, speed: 1}
+  - {id: w4671, radius: 0.5, speed: 1}
+  - {id: w4672, radius: 0.5, speed: 1}
+  - {id: w4673, radius: 0.5, speed: 1}
+  - {id: w4674, radius: 0.5, speed: 1}
+  - {id: w4675, radius: 0.5, speed: 1}
+  - {id: w4676, radius: 0.5, speed: 1}
+  - {id: w4677, radius: 0.5, speed: 1}
+  - {id: w4678, radius: 0.5, speed: 1}
+  - {id: w4679, radius: 0.5, speed: 1}
+  - {id: w4680, radius: 0.5, speed: 1}
+  - {id: w4681, radius: 0.5, speed: 1}
+  - {id: w4682, radius: 0.5, speed: 1}
+  - {id: w4683, radius: 0.5, speed: 1}
+  - {id: w4684, radius: 0.5, speed: 1}
+  - {id: w4685, radius: 0.5, speed: 1}
+  - {id: w4686, radius: 0.5, speed: 1}
+  - {id: w4687, radius: 0.5, speed: 1}
+  - {id: w4688, radius: 0.5, speed: 1}
+  - {id: w4689, radius: 0.5, speed: 1}
+  - {id: w4690, radius: 0.5, speed: 1}
+  - {id: w4691, radius: 0.5, speed: 1}
+  - {id: w4692, radius: 0.5, speed: 1}
+  - {id: w4693, radius: 0.5, speed: 1}
+  - {id: w4694, radius: 0.5, speed: 1}
+  - {id: w4695, radius: 0.5, speed: 1}
+  - {id: w4696, radius: 0.5, speed: 1}
+  - {id: w4697, radius: 0.5, speed: 1}
+  - {id: w4698, radius: 0.5, speed: 1}
+  - {id: w4699, radius: 0.5, speed: 1}
+  - {id: w4700, radius: 0.5, speed: 1}
+  - {id: w4701, radius: 0.5, speed: 1}
+  - {id: w4702, radius: 0.5, speed: 1}
+  - {id: w4703, radius: 0.5, speed: 1}
+  - {id: w4704, radius: 0.5, speed: 1}
+  - {id: w4705, radius: 0.5, speed: 1}
+  - {id: w4706, radius: 0.5, speed: 1}
+  - {id: w4707, radius: 0.5, speed: 1}
+  - {id: w4708, radius: 0.5, speed: 1}
+  - {id: w4709, radius: 0.5, speed: 1}
+  - {id: w4710, radius: 0.5, speed: 1}
+  - {id: w4711, radius: 0.5, speed: 1}
+  - {id: w4712, radius: 0.5, speed: 1}
+  - {id: w4713, radius: 0.5, speed: 1}
+  - {id: w4714, radius: 0.5, speed: 1}
+  - {id: w4715, radius: 0.5, speed: 1}
+  - {id: w4716, radius: 0.5, speed: 1}
+  - {id: w4717, radius: 0.5, speed: 1}
+  - {id: w4718, radius: 0.5, speed: 1}
+  - {id: w4719, radius: 0.5, speed: 1}
+  - {id: w4720, radius: 0.5, speed: 1}
+  - {id: w4721, radius: 0.5, speed: 1}
+  - {id: w4722, radius: 0.5, speed: 1}
+  - {id: w4723, radius: 0.5, speed: 1}
+  - {id: w4724, radius: 0.5, speed: 1}
+  - {id: w4725, radius: 0.5, speed: 1}
+  - {id: w4726, radius: 0.5, speed: 1}
+  - {id: w4727, radius: 0.5, speed: 1}
+  - {id: w4728, radius: 0.5, speed: 1}
+  - {id: w4729, radius: 0.5, speed: 1}
+  - {id: w4730, radius: 0.5, speed: 1}
+  - {id: w4731, radius: 0.5, speed: 1}
+  - {id: w4732, radius: 0.5, speed: 1}
+  - {id: w4733, radius: 0.5, speed: 1}
+  - {id: w4734, radius: 0.5, speed: 1}
+  - {id: w4735, radius: 0.5, speed: 1}
+  - {id: w4736, radius: 0.5, speed: 1}
+  - {id: w4737, radius: 0.5, speed: 1}
+  - {id: w4738, radius: 0.5, speed: 1}
+  - {id: w4739, radius: 0.5, speed: 1}
+  - {id: w4740, radius: 0.5, speed: 1}
+  - {id: w4741, radius: 0.5, speed: 1}
+  - {id: w4742, radius: 0.5, speed: 1}
+  - {id: w4743, radius: 0.5, speed: 1}
+  - {id: w4744, radius: 0.5, speed: 1}
+  - {id: w4745, radius: 0.5, speed: 1}
+  - {id: w4746, radius: 0.5, speed: 1}
+  - {id: w4747, radius: 0.5, speed: 1}
+  - {id: w4748, radius: 0.5, speed: 1}
+  - {id: w4749, radius: 0.5, speed: 1}
+  - {id: w4750, radius: 0.5, speed: 1}
+  - {id: w4751, radius: 0.5, speed: 1}
+  - {id: w4752, radius: 0.5, speed: 1}
+  - {id: w4753, radius: 0.5, speed: 1}
+  - {id: w4754, radius: 0.5, speed: 1}
+  - {id: w4755, radius: 0.5, speed: 1}
+  - {id: w4756, radius: 0.5, speed: 1}
+  - {id: w4757, radius: 0.5, speed: 1}
+  - {id: w4758, radius: 0.5, speed: 1}
+  - {id: w4759, radius: 0.5, speed: 1}
+  - {id: w4760, radius: 0.5, speed: 1}
+  - {id: w4761, radius: 0.5, speed: 1}
+  - {id: w4762, radius: 0.5, speed: 1}
+  - {id: w4763, radius: 0.5, speed: 1}
+  - {id: w4764, radius: 0.5, speed: 1}
+  - {id: w4765, radius: 0.5, speed: 1}
+  - {id: w4766, radius: 0.5, speed: 1}
+  - {id: w4767, radius: 0.5, speed: 1}
+  - {id: w4768, radius: 0.5, speed: 1}
+  - {id: w4769, radius: 0.5, speed: 1}
+  - {id: w4770, radius: 0.5, speed: 1}
+  - {id: w4771, radius: 0.5, speed: 1}
+  - {id: w4772, radius: 0.5, speed: 1}
+  - {id: w4773, radius: 0.5, speed: 1}
+  - {id: w4774, radius: 0.5, speed: 1}
+  - {id: w4775, radius: 0.5, speed: 1}
+  - {id: w4776, radius: 0.5, speed: 1}
+  - {id: w4777, radius: 0.5, speed: 1}
+  - {id: w4778, radius: 0.5, speed: 1}
+  - {id: w4779, radius: 0.5, speed: 1}
+  - {id: w4780, radius: 0.5, speed: 1}
+  - {id: w4781, radius: 0.5, speed: 1}
+  - {id: w4782, radius: 0.5, speed: 1}
+  - {id: w4783, radius: 0.5, speed: 1}
+  - {id: w4784, radius: 0.5, speed: 1}
+  - {id: w4785, radius: 0.5, speed: 1}
+  - {id: w4786, radius: 0.5, speed: 1}
+  - {id: w4787, radius: 0.5, speed: 1}
+  - {id: w4788, radius: 0.5, speed: 1}
+  - {id: w4789, radius: 0.5, speed: 1}
+  - {id: w4790, radius: 0.5, speed: 1}
+  - {id: w4791, radius: 0.5, speed: 1}
+  - {id: w4792, radius: 0.5, speed: 1}
+  - {id: w4793, radius: 0.5, speed: 1}
+  - {id: w4794, radius: 0.5, speed: 1}
+  - {id: w4795, radius: 0.5, speed: 1}
+  - {id: w4796, radius: 0.5, speed: 1}
+  - {id: w4797, radius: 0.5, speed: 1}
+  - {id: w4798, radius: 0.5, speed: 1}
+  - {id: w4799, radius: 0.5, speed: 1}
+  - {id: w4800, radius: 0.5, speed: 1}
+  - {id: w4801, radius: 0.5, speed: 1}
+  - {id: w4802, radius: 0.5, speed: 1}
+  - {id: w4803, radius: 0.5, speed: 1}
+  - {id: w4804, radius: 0.5, speed: 1}
+  - {id: w4805, radius: 0.5, speed: 1}
+  - {id: w4806, radius: 0.5, speed: 1}
+  - {id: w4807, radius: 0.5, speed: 1}
+  - {id: w4808, radius: 0.5, speed: 1}
+  - {id: w4809, radius: 0.5, speed: 1}
+  - {id: w4810, radius: 0.5, speed: 1}
+  - {id: w4811, radius: 0.5, speed: 1}
+  - {id: w4812, radius: 0.5, speed: 1}
+  - {id: w4813, radius: 0.5, speed: 1}
+  - {id: w4814, radius: 0.5, speed: 1}
+  - {id: w4815, radius: 0.5, speed: 1}
+  - {id: w4816, radius: 0.5, speed: 1}
+  - {id: w4817, radius: 0.5, speed: 1}
+  - {id: w4818, radius: 0.5, speed: 1}
+  - {id: w4819, radius: 0.5, speed: 1}
+  - {id: w4820, radius: 0.5, speed: 1}
+  - {id: w4821, radius: 0.5, speed: 1}
+  - {id: w4822, radius: 0.5, speed: 1}
+  - {id: w4823, radius: 0.5, speed: 1}
+  - {id: w4824, radius: 0.5, speed: 1}
+  - {id: w4825, radius: 0.5, speed: 1}
+  - {id: w4826, radius: 0.5, speed: 1}
+  - {id: w4827, radius: 0.5, speed: 1}
+  - {id: w4828, radius: 0.5, speed: 1}
+  - {id: w4829, radius: 0.5, speed: 1}
+  - {id: w4830, radius: 0.5, speed: 1}
+  - {id: w4831, radius: 0.5, speed: 1}
+  - {id: w4832, radius: 0.5, speed: 1}
+  - {id: w4833, radius: 0.5, speed: 1}
+  - {id: w4834, radius: 0.5, speed: 1}
+  - {id: w4835, radius: 0.5, speed: 1}
+  - {id: w4836, radius: 0.5, speed: 1}
+  - {id: w4837, radius: 0.5, speed: 1}
+  - {id: w4838, radius: 0.5, speed: 1}
+  - {id: w4839, radius: 0.5, speed: 1}
+  - {id: w4840, radius: 0.5, speed: 1}
+  - {id: w4841, radius: 0.5, speed: 1}
+  - {id: w4842, radius: 0.5, speed: 1}
+  - {id: w4843, radius: 0.5, speed: 1}
+  - {id: w4844, radius: 0.5, speed: 1}
+  - {id: w4845, radius: 0.5, speed: 1}
+  - {id: w4846, radius: 0.5, speed: 1}
+  - {id: w4847, radius: 0.5, speed: 1}
+  - {id: w4848, radius: 0.5, speed: 1}
+  - {id: w4849, radius: 0.5, speed: 1}
+  - {id: w4850, radius: 0.5, speed: 1}
+  - {id: w4851, radius: 0.5, speed: 1}
+  - {id: w4852, radius: 0.5, speed: 1}
+  - {id: w4853, radius: 0.5, speed: 1}
+  - {id: w4854, radius: 0.5, speed: 1}
+  - {id: w4855, radius: 0.5, speed: 1}
+  - {id: w4856, radius: 0.5, speed: 1}
+  - {id: w4857, radius: 0.5, speed: 1}
+  - {id: w4858, radius: 0.5, speed: 1}
+  - {id: w4859, radius: 0.5, speed: 1}
+  - {id: w4860, radius: 0.5, speed: 1}
+  - {id: w4861, radius: 0.5, speed: 1}
+  - {id: w4862, radius: 0.5, speed: 1}
+  - {id: w4863, radius: 0.5, speed: 1}
+  - {id: w4864, radius: 0.5, speed: 1}
+  - {id: w4865, radius: 0.5, speed: 1}
+  - {id: w4866, radius: 0.5, speed: 1}
+  - {id: w4867, radius: 0.5, speed: 1}
+  - {id: w4868, radius: 0.5, speed: 1}
+  - {id: w4869, radius: 0.5, speed: 1}
+  - {id: w4870, radius: 0.5, speed: 1}
+  - {id: w4871, radius: 0.5, speed: 1}
+  - {id: w4872, radius: 0.5, speed: 1}
+  - {id: w4873, radius: 0.5, speed: 1}
+  - {id: w4874, radius: 0.5, speed: 1}
+  - {id: w4875, radius: 0.5, speed: 1}
+  - {id: w4876, radius: 0.5, speed: 1}
+  - {id: w4877, radius: 0.5, speed: 1}
+  - {id: w4878, radius: 0.5, speed: 1}
+  - {id: w4879, radius: 0.5, speed: 1}
+  - {id: w4880, radius: 0.5, speed: 1}
+  - {id: w4881, radius: 0.5, speed: 1}
+  - {id: w4882, radius: 0.5, speed: 1}
+  - {id: w4883, radius: 0.5, speed: 1}
+  - {id: w4884, radius: 0.5, speed: 1}
+  - {id: w4885, radius: 0.5, speed: 1}
+  - {id: w4886, radius: 0.5, speed: 1}
+  - {id: w4887, radius: 0.5, speed: 1}
+  - {id: w4888, radius: 0.5, speed: 1}
+  - {id: w4889, radius: 0.5, speed: 1}
+  - {id: w4890, radius: 0.5, speed: 1}
+  - {id: w4891, radius: 0.5, speed: 1}
+  - {id: w4892, radius: 0.5, speed: 1}
+  - {id: w4893, radius: 0.5, speed: 1}
+  - {id: w4894, radius: 0.5, speed: 1}
+  - {id: w4895, radius: 0.5, speed: 1}
+  - {id: w4896, radius: 0.5, speed: 1}
+  - {id: w4897, radius: 0.5, speed: 1}
+  - {id: w4898, radius: 0.5, speed: 1}
+  - {id: w4899, radius: 0.5, speed: 1}
+  - {id: w4900, radius: 0.5, speed: 1}
+  - {id: w4901, radius: 0.5, speed: 1}
+  - {id: w4902, radius: 0.5, speed: 1}
+  - {id: w4903, radius: 0.5, speed: 1}
+  - {id: w4904, radius: 0.5, speed: 1}
+  - {id: w4905, radius: 0.5, speed: 1}
+  - {id: w4906, radius: 0.5, speed: 1}
+  - {id: w4907, radius: 0.5, speed: 1}
+  - {id: w4908, radius: 0.5, speed: 1}
+  - {id: w4909, radius: 0.5, speed: 1}
+  - {id: w4910, radius: 0.5, speed: 1}
+  - {id: w4911, radius: 0.5, speed: 1}
+  - {id: w4912, radius: 0.5, speed: 1}
+  - {id: w4913, radius: 0.5, speed: 1}
+  - {id: w4914, radius: 0.5, speed: 1}
+  - {id: w4915, radius: 0.5, speed: 1}
+  - {id: w4916, radius: 0.5, speed: 1}
+  - {id: w4917, radius: 0.5, speed: 1}
+  - {id: w4918, radius: 0.5, speed: 1}
+  - {id: w4919, radius: 0.5, speed: 1}
+  - {id: w4920, radius: 0.5, speed: 1}
+  - {id: w4921, radius: 0.5, speed: 1}
+  - {id: w4922, radius: 0.5, speed: 1}
+  - {id: w4923, radius: 0.5, speed: 1}
+  - {id: w4924, radius: 0.5, speed: 1}
+  - {id: w4925, radius: 0.5, speed: 1}
+  - {id: w4926, radius: 0.5, speed: 1}
+  - {id: w4927, radius: 0.5, speed: 1}
+  - {id: w4928, radius: 0.5, speed: 1}
+  - {id: w4929, radius: 0.5, speed: 1}
+  - {id: w4930, radius: 0.5, speed: 1}
+  - {id: w4931, radius: 0.5, speed: 1}
+  - {id: w4932, radius: 0.5, speed: 1}
+  - {id: w4933, radius: 0.5, speed: 1}
+  - {id: w4934, radius: 0.5, speed: 1}
+  - {id: w4935, radius: 0.5, speed: 1}
+  - {id: w4936, radius: 0.5, speed: 1}
+  - {id: w4937, radius: 0.5, speed: 1}
+  - {id: w4938, radius: 0.5, speed: 1}
+  - {id: w4939, radius: 0.5, speed: 1}
+  - {id: w4940, radius: 0.5, speed: 1}
+  - {id: w4941, radius: 0.5, speed: 1}
+  - {id: w4942, radius: 0.5, speed: 1}
+  - {id: w4943, radius: 0.5, speed: 1}
+  - {id: w4944, radius: 0.5, speed: 1}
+  - {id: w4945, radius: 0.5, speed: 1}
+  - {id: w4946, radius: 0.5, speed: 1}
+  - {id: w4947, radius: 0.5, speed: 1}
+  - {id: w4948, radius: 0.5, speed: 1}
+  - {id: w4949, radius: 0.5, speed: 1}
+  - {id: w4950, radius: 0.5, speed: 1}
+  - {id: w4951, radius: 0.5, speed: 1}
+  - {id: w4952, radius: 0.5, speed: 1}
+  - {id: w4953, radius: 0.5, speed: 1}
+  - {id: w4954, radius: 0.5, speed: 1}
+  - {id: w4955, radius: 0.5, speed: 1}
+  - {id: w4956, radius: 0.5, speed: 1}
+  - {id: w4957, radius: 0.5, speed: 1}
+  - {id: w4958, radius: 0.5, speed: 1}
+  - {id: w4959, radius: 0.5, speed: 1}
+  - {id: w4960, radius: 0.5, speed: 1}
+  - {id: w4961, radius: 0.5, speed: 1}
+  - {id: w4962, radius: 0.5, speed: 1}
+  - {id: w4963, radius: 0.5, speed: 1}
+  - {id: w4964, radius: 0.5, speed: 1}
+  - {id: w4965, radius: 0.5, speed: 1}
+  - {id: w4966, radius: 0.5, speed: 1}
+  - {id: w4967, radius: 0.5, speed: 1}
+  - {id: w4968, radius: 0.5, speed: 1}
+  - {id: w4969, radius: 0.5, speed: 1}
+  - {id: w4970, radius: 0.5, speed: 1}
+  - {id: w4971, radius: 0.5, speed: 1}
+  - {id: w4972, radius: 0.5, speed: 1}
+  - {id: w4973, radius: 0.5, speed: 1}
+  - {id: w4974, radius: 0.5, speed: 1}
+  - {id: w4975, radius: 0.5, speed: 1}
+  - {id: w4976, radius: 0.5, speed: 1}
+  - {id: w4977, radius: 0.5, speed: 1}
+  - {id: w4978, radius: 0.5, speed: 1}
+  - {id: w4979, radius: 0.5, speed: 1}
+  - {id: w4980, radius: 0.5, speed: 1}
+  - {id: w4981, radius: 0.5, speed: 1}
+  - {id: w4982, radius: 0.5, speed: 1}
+  - {id: w4983, radius: 0.5, speed: 1}
+  - {id: w4984, radius: 0.5, speed: 1}
+  - {id: w4985, radius: 0.5, speed: 1}
+  - {id: w4986, radius: 0.5, speed: 1}
+  - {id: w4987, radius: 0.5, speed: 1}
+  - {id: w4988, radius: 0.5, speed: 1}
+  - {id: w4989, radius: 0.5, speed: 1}
+  - {id: w4990, radius: 0.5, speed: 1}
+  - {id: w4991, radius: 0.5, speed: 1}
+  - {id: w4992, radius: 0.5, speed: 1}
+  - {id: w4993, radius: 0.5, speed: 1}
+  - {id: w4994, radius: 0.5, speed: 1}
+  - {id: w4995, radius: 0.5, speed: 1}
+  - {id: w4996, radius: 0.5, speed: 1}
+  - {id: w4997, radius: 0.5, speed: 1}
+  - {id: w4998, radius: 0.5, speed: 1}
+  - {id: w4999, radius: 0.5, speed: 1}
+activities:
+  - {id: a0, duration: 1, after: [x0], trips: [{worker: v0, from: [1, 1], to: [2, 2]}]}
+  - {id: a1, duration: 1, after: [x1], trips: [{worker: v1, from: [1, 1], to: [2, 2]}]}
+  - {id: a2, duration: 1, after: [x2], trips: [{worker: v2, from: [1, 1], to: [2, 2]}]}
+  - {id: a3, duration: 1, after: [x3], trips: [{worker: v3, from: [1, 1], to: [2, 2]}]}
+  - {id: a4, duration: 1, after: [x4], trips: [{worker: v4, from: [1, 1], to: [2, 2]}]}
+  - {id: a5, duration: 1, after: [x5], trips: [{worker: v5, from: [1, 1], to: [2, 2]}]}
+  - {id: a6, duration: 1, after: [x6], trips: [{worker: v6, from: [1, 1], to: [2, 2]}]}
+  - {id: a7, duration: 1, after: [x7], trips: [{worker: v7, from: [1, 1], to: [2, 2]}]}
+  - {id: a8, duration: 1, after: [x8], trips: [{worker: v8, from: [1, 1], to: [2, 2]}]}
+  - {id: a9, duration: 1, after: [x9], trips: [{worker: v9, from: [1, 1], to: [2, 2]}]}
+  - {id: a10, duration: 1, after: [x10], trips: [{worker: v10, from: [1, 1], to: [2, 2]}]}
+  - {id: a11, duration: 1, after: [x11], trips: [{worker: v11, from: [1, 1], to: [2, 2]}]}
+  - {id: a12, duration: 1, after: [x12], trips: [{worker: v12, from: [1, 1], to: [2, 2]}]}
+  - {id: a13, duration: 1, after: [x13], trips: [{worker: v13, from: [1, 1], to: [2, 2]}]}
+  - {id: a14, duration: 1, after: [x14], trips: [{worker: v14, from: [1, 1], to: [2, 2]}]}
+  - {id: a15, duration: 1, after: [x15], trips: [{worker: v15, from: [1, 1], to: [2, 2]}]}
+  - {id: a16, duration: 1, after: [x16], trips: [{worker: v16, from: [1, 1], to: [2, 2]}]}
+  - {id: a17, duration: 1, after: [x17], trips: [{worker: v17, from: [1, 1], to: [2, 2]}]}
+  - {id: a18, duration: 1, after: [x18], trips: [{worker: v18, from: [1, 1], to: [2, 2]}]}
+  - {id: a19, duration: 1, after: [x19], trips: [{worker: v19, from: [1, 1], to: [2, 2]}]}
+  - {id: a20, duration: 1, after: [x20], trips: [{worker: v20, from: [1, 1], to: [2, 2]}]}
+  - {id: a21, duration: 1, after: [x21], trips: [{worker: v21, from: [1, 1], to: [2, 2]}]}
+  - {id: a22, duration: 1, after: [x22], trips: [{worker: v22, from: [1, 1], to: [2, 2]}]}
+  - {id: a23, duration: 1, after: [x23], trips: [{worker: v23, from: [1, 1], to: [2, 2]}]}
+  - {id: a24, duration: 1, after: [x24], trips: [{worker: v24, from: [1, 1], to: [2, 2]}]}
+  - {id: a25, duration: 1, after: [x25], trips: [{worker: v25, from: [1, 1], to: [2, 2]}]}
+  - {id: a26, duration: 1, after: [x26], trips: [{worker: v26, from: [1, 1], to: [2, 2]}]}
+  - {id: a27, duration: 1, after: [x27], trips: [{worker: v27, from: [1, 1], to: [2, 2]}]}
+  - {id: a28, duration: 1, after: [x28], trips: [{worker: v28, from: [1, 1], to: [2, 2]}]}
+  - {id: a29, duration: 1, after: [x29], trips: [{worker: v29, from: [1, 1], to: [2, 2]}]}
+  - {id: a30, duration: 1, after: [x30], trips: [{worker: v30, from: [1, 1], to: [2, 2]}]}
+  - {id: a31, duration: 1, after: [x31], trips: [{worker: v31, from: [1, 1], to: [2, 2]}]}
+  - {id: a32, duration: 1, after: [x32], trips: [{worker: v32, from: [1, 1], to: [2, 2]}]}
+  - {id: a33, duration: 1, after: [x33], trips: [{worker: v33, from: [1, 1], to: [2, 2]}]}
+  - {id: a34, duration: 1, after: [x34], trips: [{worker: v34, from: [1, 1], to: [2, 2]}]}
+  - {id: a35, duration: 1, after: [x35], trips: [{worker: v35, from: [1, 1], to: [2, 2]}]}
+  - {id: a36, duration: 1, after: [x36], trips: [{worker: v36, from: [1, 1], to: [2, 2]}]}
+  - {id: a37, duration: 1, after: [x37], trips: [{worker: v37, from: [1, 1], to: [2, 2]}]}
+  - {id: a38, duration: 1, after: [x38], trips: [{worker: v38, from: [1, 1], to: [2, 2]}]}
+  - {id: a39, duration: 1, after: [x39], trips: [{worker: v39, from: [1, 1], to: [2, 2]}]}
+  - {id: a40, duration: 1, after: [x40], trips: [{worker: v40, from: [1, 1], to: [2, 2]}]}
+  - {id: a41, duration: 1, after: [x41], trips: [{worker: v41, from: [1, 1], to: [2, 2]}]}
+  - {id: a42, duration: 1, after: [x42], trips: [{worker: v42, from: [1, 1], to: [2, 2]}]}
+  - {id: a43, duration: 1, after: [x43], trips: [{worker: v43, from: [1, 1], to: [2, 2]}]}
+  - {id: a44, duration: 1, after: [x44], trips: [{worker: v44, from: [1, 1], to: [2, 2]}]}
+  - {id: a45, duration: 1, after: [x45], trips: [{worker: v45, from: [1, 1], to: [2, 2]}]}
+  - {id: a46, duration: 1, after: [x46], trips: [{worker: v46, from: [1, 1], to: [2, 2]}]}
+  - {id: a47, duration: 1, after: [x47], trips: [{worker: v47, from: [1, 1], to: [2, 2]}]}
+  - {id: a48, duration: 1, after: [x48], trips: [{worker: v48, from: [1, 1], to: [2, 2]}]}
+  - {id: a49, duration: 1, after: [x49], trips: [{worker: v49, from: [1, 1], to: [2, 2]}]}
+  - {id: a50, duration: 1, after: [x50], trips: [{worker: v50, from: [1, 1], to: [2, 2]}]}
+  - {id: a51, duration: 1, after: [x51], trips: [{worker: v51, from: [1, 1], to: [2, 2]}]}
+  - {id: a52, duration: 1, after: [x52], trips: [{worker: v52, from: [1, 1], to: [2, 2]}]}
+  - {id: a53, duration: 1, after: [x53], trips: [{worker: v53, from: [1, 1], to: [2, 2]}]}
+  - {id: a54, duration: 1, after: [x54], trips: [{worker: v54, from: [1, 1], to: [2, 2]}]}
+  - {id: a55, duration: 1, after: [x55], trips: [{worker: v55, from: [1, 1], to: [2, 2]}]}
+  - {id: a56, duration: 1, after: [x56], trips: [{worker: v56, from: [1, 1], to: [2, 2]}]}
+  - {id: a57, duration: 1, after: [x57], trips: [{worker: v57, from: [1, 1], to: [2, 2]}]}
+  - {id: a58, duration: 1, after: [x58], trips: [{worker: v58, from: [1, 1], to: [2, 2]}]}
+  - {id: a59, duration: 1, after: [x59], trips: [{worker: v59, from: [1, 1], to: [2, 2]}]}
+  - {id: a60, duration: 1, after: [x60], trips: [{worker: v60, from: [1, 1], to: [2, 2]}]}
+  - {id: a61, duration: 1, after: [x61], trips: [{worker: v61, from: [1, 1], to: [2, 2]}]}
+  - {id: a62, duration: 1, after: [x62], trips: [{worker: v62, from: [1, 1], to: [2, 2]}]}
+  - {id: a63, duration: 1, after: [x63], trips: [{worker: v63, from: [1, 1], to: [2, 2]}]}
+  - {id: a64, duration: 1, after: [x64], trips: [{worker: v64, from: [1, 1], to: [2, 2]}]}
+  - {id: a65, duration: 1, after: [x65], trips: [{worker: v65, from: [1, 1], to: [2, 2]}]}
+  - {id: a66, duration: 1, after: [x66], trips: [{worker: v66, from: [1, 1], to: [2, 2]}]}
+  - {id: a67, duration: 1, after: [x67], trips: [{worker: v67, from: [1, 1], to: [2, 2]}]}
+  - {id: a68, duration: 1, after: [x68], trips: [{worker: v68, from: [1, 1], to: [2, 2]}]}
+  - {id: a69, duration: 1, after: [x69], trips: [{worker: v69, from: [1, 1], to: [2, 2]}]}
+  - {id: a70, duration: 1, after: [x70], trips: [{worker: v70, from: [1, 1], to: [2, 2]}]}
+  - {id: a71, duration: 1, after: [x71], trips: [{worker: v71, from: [1, 1], to: [2, 2]}]}
+  - {id: a72, duration: 1, after: [x72], trips: [{worker: v72, from: [1, 1], to: [2, 2]}]}
+  - {id: a73, duration: 1, after: [x73], trips: [{worker: v73, from: [1, 1], to: [2, 2]}]}
+  - {id: a74, duration: 1, after: [x74], trips: [{worker: v74, from: [1, 1], to: [2, 2]}]}
+  - {id: a75, duration: 1, after: [x75], trips: [{worker: v75, from: [1, 1], to: [2, 2]}]}
+  - {id: a76, duration: 1, after: [x76], trips: [{worker: v76, from: [1, 1], to: [2, 2]}]}
+  - {id: a77, duration: 1, after: [x77], trips: [{worker: v77, from: [1, 1], to: [2, 2]}]}
+  - {id: a78, duration: 1, after: [x78], trips: [{worker: v78, from: [1, 1], to: [2, 2]}]}
+  - {id: a79, duration: 1, after: [x79], trips: [{worker: v79, from: [1, 1], to: [2, 2]}]}
+  - {id: a80, duration: 1, after: [x80], trips: [{worker: v80, from: [1, 1], to: [2, 2]}]}
+  - {id: a81, duration: 1, after: [x81], trips: [{worker: v81, from: [1, 1], to: [2, 2]}]}
+  - {id: a82, duration: 1, after: [x82], trips: [{worker: v82, from: [1, 1], to: [2, 2]}]}
+  - {id: a83, duration: 1, after: [x83], trips: [{worker: v83, from: [1, 1], to: [2, 2]}]}
+  - {id: a84, duration: 1, after: [x84], trips: [{worker: v84, from: [1, 1], to: [2, 2]}]}
+  - {id: a85, duration: 1, after: [x85], trips: [{worker: v85, from: [1, 1], to: [2, 2]}]}
+  - {id: a86, duration: 1, after: [x86], trips: [{worker: v86, from: [1, 1], to: [2, 2]}]}
+  - {id: a87, duration: 1, after: [x87], trips: [{worker: v87, from: [1, 1], to: [2, 2]}]}
+  - {id: a88, duration: 1, after: [x88], trips: [{worker: v88, from: [1, 1], to: [2, 2]}]}
+  - {id: a89, duration: 1, after: [x89], trips: [{worker: v89, from: [1, 1], to: [2, 2]}]}
+  - {id: a90, duration: 1, after: [x90], trips: [{worker: v90, from: [1, 1], to: [2, 2]}]}
+  - {id: a91, duration: 1, after: [x91], trips: [{worker: v91, from: [1, 1], to: [2, 2]}]}
+  - {id: a92, duration: 1, after: [x92], trips: [{worker: v92, from: [1, 1], to: [2, 2]}]}
+  - {id: a93, duration: 1, after: [x93], trips: [{worker: v93, from: [1, 1], to: [2, 2]}]}
+  - {id: a94, duration: 1, after: [x94], trips: [{worker: v94, from: [1, 1], to: [2, 2]}]}
+  - {id: a95, duration: 1, after: [x95], trips: [{worker: v95, from: [1, 1], to: [2, 2]}]}
+  - {id: a96, duration: 1, after: [x96], trips: [{worker: v96, from: [1, 1], to: [2, 2]}]}
+  - {id: a97, duration: 1, after: [x97], trips: [{worker: v97, from: [1, 1], to: [2, 2]}]}
+  - {id: a98, duration: 1, after: [x98], trips: [{worker: v98, from: [1, 1], to: [2, 2]}]}
+  - {id: a99, duration: 1, after: [x99], trips: [{worker: v99, from: [1, 1], to: [2, 2]}]}
+  - {id: a100, duration: 1, after: [x100], trips: [{worker: v100, from: [1, 1], to: [2, 2]}]}
+  - {id: a101, duration: 1, after: [x101], trips: [{worker: v101, from: [1, 1], to: [2, 2]}]}
+  - {id: a102, duration: 1, after: [x102], trips: [{worker: v102, from: [1, 1], to: [2, 2]}]}
+  - {id: a103, duration: 1, after: [x103], trips: [{worker: v103, from: [1, 1], to: [2, 2]}]}
+  - {id: a104, duration: 1, after: [x104], trips: [{worker: v104, from: [1, 1], to: [2, 2]}]}
+  - {id: a105, duration: 1, after: [x105], trips: [{worker: v105, from: [1, 1], to: [2, 2]}]}
+  - {id: a106, duration: 1, after: [x106], trips: [{worker: v106, from: [1, 1], to: [2, 2]}]}
+  - {id: a107, duration: 1, after: [x107], trips: [{worker: v107, from: [1, 1], to: [2, 2]}]}
+  - {id: a108, duration: 1, after: [x108], trips: [{worker: v108, from: [1, 1], to: [2, 2]}]}
+  - {id: a109, duration: 1, after: [x109], trips: [{worker: v109, from: [1, 1], to: [2, 2]}]}
+  - {id: a110, duration: 1, after: [x110], trips: [{worker: v110, from: [1, 1], to: [2, 2]}]}
+  - {id: a111, duration: 1, after: [x111], trips: [{worker: v111, from: [1, 1], to: [2, 2]}]}
+  - {id: a112, duration: 1, after: [x112], trips: [{worker: v112, from: [1, 1], to: [2, 2]}]}
+  - {id: a113, duration: 1, after: [x113], trips: [{worker: v113, from: [1, 1], to: [2, 2]}]}
+  - {id: a114, duration: 1, after: [x114], trips: [{worker: v114, from: [1, 1], to: [2, 2]}]}
+  - {id: a115, duration: 1, after: [x115], trips: [{worker: v115, from: [1, 1], to: [2, 2]}]}
+  - {id: a116, duration: 1, after: [x116], trips: [{worker: v116, from: [1, 1], to: [2, 2]}]}
+  - {id: a117, duration: 1, after: [x117], trips: [{worker: v117, from: [1, 1], to: [2, 2]}]}
+  - {id: a118, duration: 1, after: [x118], trips: [{worker: v118, from: [1, 1], to: [2, 2]}]}
+  - {id: a119, duration: 1, after: [x119], trips: [{worker: v119, from: [1, 1], to: [2, 2]}]}
+  - {id: a120, duration: 1, after: [x120], trips: [{worker: v120, from: [1, 1], to: [2, 2]}]}
+  - {id: a121, duration: 1, after: [x121], trips: [{worker: v121, from: [1, 1], to: [2, 2]}]}
+  - {id: a122, duration: 1, after: [x122], trips: [{worker: v122, from: [1, 1], to: [2, 2]}]}
+  - {id: a123, duration: 1, after: [x123], trips: [{worker: v123, from: [1, 1], to: [2, 2]}]}
+  - {id: a124, duration: 1, after: [x124], trips: [{worker: v124, from: [1, 1], to: [2, 2]}]}
+  - {id: a125, duration: 1, after: [x125], trips: [{worker: v125, from: [1, 1], to: [2, 2]}]}
+  - {id: a126, duration: 1, after: [x126], trips: [{worker: v126, from: [1, 1], to: [2, 2]}]}
+  - {id: a127, duration: 1, after: [x127], trips: [{worker: v127, from: [1, 1], to: [2, 2]}]}
+  - {id: a128, duration: 1, after: [x128], trips: [{worker: v128, from: [1, 1], to: [2, 2]}]}
+  - {id: a129, duration: 1, after: [x129], trips: [{worker: v129, from: [1, 1], to: [2, 2]}]}
+  - {id: a130, duration: 1, after: [x130], trips: [{worker: v130, from: [1, 1], to: [2, 2]}]}
+  - {id: a131, duration: 1, after: [x131], trips: [{worker: v131, from: [1, 1], to: [2, 2]}]}
+  - {id: a132, duration: 1, after: [x132], trips: [{worker: v132, from: [1, 1], to: [2, 2]}]}
+  - {id: a133, duration: 1, after: [x133], trips: [{worker: v133, from: [1, 1], to: [2, 2]}]}
+  - {id: a134, duration: 1, after: [x134], trips: [{worker: v134, from: [1, 1], to: [2, 2]}]}
+  - {id: a135, duration: 1, after: [x135], trips: [{worker: v135, from: [1, 1], to: [2, 2]}]}
+  - {id: a136, duration: 1, after: [x136], trips: [{worker: v136, from: [1, 1], to: [2, 2]}]}
+  - {id: a137, duration: 1, after: [x137], trips: [{worker: v137, from: [1, 1], to: [2, 2]}]}
+  - {id: a138, duration: 1, after: [x138], trips: [{worker: v138, from: [1, 1], to: [2, 2]}]}
+  - {id: a139, duration: 1, after: [x139], trips: [{worker: v139, from: [1, 1], to: [2, 2]}]}
+  - {id: a140, duration: 1, after: [x140], trips: [{worker: v140, from: [1, 1], to: [2, 2]}]}
+  - {id: a141, duration: 1, after: [x141], trips: [{worker: v141, from: [1, 1], to: [2, 2]}]}
+  - {id: a142, duration: 1, after: [x142], trips: [{worker: v142, from: [1, 1], to: [2, 2]}]}
+  - {id: a143, duration: 1, after: [x143], trips: [{worker: v143, from: [1, 1], to: [2, 2]}]}
+  - {id: a144, duration: 1, after: [x144], trips: [{worker: v144, from: [1, 1], to: [2, 2]}]}
+  - {id: a145, duration: 1, after: [x145], trips: [{worker: v145, from: [1, 1], to: [2, 2]}]}
+  - {id: a146, duration: 1, after: [x146], trips: [{worker: v146, from: [1, 1], to: [2, 2]}]}
+  - {id: a147, duration: 1, after: [x147], trips: [{worker: v147, from: [1, 1], to: [2, 2]}]}
+  - {id: a148, duration: 1, after: [x148], trips: [{worker: v148, from: [1, 1], to: [2, 2]}]}
+  - {id: a149, duration: 1, after: [x149], trips: [{worker: v149, from: [1, 1], to: [2, 2]}]}
+  - {id: a150, duration: 1, after: [x150], trips: [{worker: v150, from: [1, 1], to: [2, 2]}]}
+  - {id: a151, duration: 1, after: [x151], trips: [{worker: v151, from: [1, 1], to: [2, 2]}]}
+  - {id: a152, duration: 1, after: [x152], trips: [{worker: v152, from: [1, 1], to: [2, 2]}]}
+  - {id: a153, duration: 1, after: [x153], trips: [{worker: v153, from: [1, 1], to: [2, 2]}]}
+  - {id: a154, duration: 1, after: [x154], trips: [{worker: v154, from: [1, 1], to: [2, 2]}]}
+  - {id: a155, duration: 1, after: [x155], trips: [{worker: v155, from: [1, 1], to: [2, 2]}]}
+  - {id: a156, duration: 1, after: [x156], trips: [{worker: v156, from: [1, 1], to: [2, 2]}]}
+  - {id: a157, duration: 1, after: [x157], trips: [{worker: v157, from: [1, 1], to: [2, 2]}]}
+  - {id: a158, duration: 1, after: [x158], trips: [{worker: v158, from: [1, 1], to: [2, 2]}]}
+  - {id: a159, duration: 1, after: [x159], trips: [{worker: v159, from: [1, 1], to: [2, 2]}]}
+  - {id: a160, duration: 1, after: [x160], trips: [{worker: v160, from: [1, 1], to: [2, 2]}]}
+  - {id: a161, duration: 1, after: [x161], trips: [{worker: v161, from: [1, 1], to: [2, 2]}]}
+  - {id: a162, duration: 1, after: [x162], trips: [{worker: v162, from: [1, 1], to: [2, 2]}]}
+  - {id: a163, duration: 1, after: [x163], trips: [{worker: v163, from: [1, 1], to: [2, 2]}]}
+  - {id: a164, duration: 1, after: [x164], trips: [{worker: v164, from: [1, 1], to: [2, 2]}]}
+  - {id: a165, duration: 1, after: [x165], trips: [{worker: v165, from: [1, 1], to: [2, 2]}]}
+  - {id: a166, duration: 1, after: [x166], trips: [{worker: v166, from: [1, 1], to: [2, 2]}]}
+  - {id: a167, duration: 1, after: [x167], trips: [{worker: v167, from: [1, 1], to: [2, 2]}]}
+  - {id: a168, duration: 1, after: [x168], trips: [{worker: v168, from: [1, 1], to: [2, 2]}]}
+  - {id: a169, duration: 1, after: [x169], trips: [{worker: v169, from: [1, 1], to: [2, 2]}]}
+  - {id: a170, duration: 1, after: [x170], trips: [{worker: v170, from: [1, 1], to: [2, 2]}]}
+  - {id: a171, duration: 1, after: [x171], trips: [{worker: v171, from: [1, 1], to: [2, 2]}]}
+  - {id: a172, duration: 1, after: [x172], trips: [{worker: v172, from: [1, 1], to: [2, 2]}]}
+  - {id: a173, duration: 1, after: [x173], trips: [{worker: v173, from: [1, 1], to: [2, 2]}]}
+  - {id: a174, duration: 1, after: [x174], trips: [{worker: v174, from: [1, 1], to: [2, 2]}]}
+  - {id: a175, duration: 1, after: [x175], trips: [{worker: v175, from: [1, 1], to: [2, 2]}]}
+  - {id: a176, duration: 1, after: [x176], trips: [{worker: v176, from: [1, 1], to: [2, 2]}]}
+  - {id: a177, duration: 1, after: [x177], trips: [{worker: v177, from: [1, 1], to: [2, 2]}]}
+  - {id: a178, duration: 1, after: [x178], trips: [{worker: v178, from: [1, 1], to: [2, 2]}]}
+  - {id: a179, duration: 1, after: [x179], trips: [{worker: v179, from: [1, 1], to: [2, 2]}]}
+  - {id: a180, duration: 1, after: [x180], trips: [{worker: v180, from: [1, 1], to: [2, 2]}]}
+  - {id: a181, duration: 1, after: [x181], trips: [{worker: v181, from: [1, 1], to: [2, 2]}]}
+  - {id: a182, duration: 1, after: [x182], trips: [{worker: v182, from: [1, 1], to: [2, 2]}]}
+  - {id: a183, duration: 1, after: [x183], trips: [{worker: v183, from: [1, 1], to: [2, 2]}]}
+  - {id: a184, duration: 1, after: [x184], trips: [{worker: v184, from: [1, 1], to: [2, 2]}]}
+  - {id: a185, duration: 1, after: [x185], trips: [{worker: v185, from: [1, 1], to: [2, 2]}]}
+  - {id: a186, duration: 1, after: [x186], trips: [{worker: v186, from: [1, 1], to: [2, 2]}]}
+  - {id: a187, duration: 1, after: [x187], trips: [{worker: v187, from: [1, 1], to: [2, 2]}]}
+  - {id: a188, duration: 1, after: [x188], trips: [{worker: v188, from: [1, 1], to: [2, 2]}]}
+  - {id: a189, duration: 1, after: [x189], trips: [{worker: v189, from: [1, 1], to: [2, 2]}]}
+  - {id: a190, duration: 1, after: [x190], trips: [{worker: v190, from: [1, 1], to: [2, 2]}]}
+  - {id: a191, duration: 1, after: [x191], trips: [{worker: v191, from: [1, 1], to: [2, 2]}]}
+  - {id: a192, duration: 1, after: [x192], trips: [{worker: v192, from: [1, 1], to: [2, 2]}]}
+  - {id: a193, duration: 1, after: [x193], trips: [{worker: v193, from: [1, 1], to: [2, 2]}]}
+  - {id: a194, duration: 1, after: [x194], trips: [{worker: v194, from: [1, 1], to: [2, 2]}]}
+  - {id: a195, duration: 1, after: [x195], trips: [{worker: v195, from: [1, 1], to: [2, 2]}]}
+  - {id: a196, duration: 1, after: [x196], trips: [{worker: v196, from: [1, 1], to: [2, 2]}]}
+  - {id: a197, duration: 1, after: [x197], trips: [{worker: v197, from: [1, 1], to: [2, 2]}]}
+  - {id: a198, duration: 1, after: [x198], trips: [{worker: v198, from: [1, 1], to: [2, 2]}]}
+  - {id: a199, duration: 1, after: [x199], trips: [{worker: v199, from: [1, 1], to: [2, 2]}]}
+  - {id: a200, duration: 1, after: [x200], trips: [{worker: v200, from: [1, 1], to: [2, 2]}]}
+  - {id: a201, duration: 1, after: [x201], trips: [{worker: v201, from: [1, 1], to: [2, 2]}]}
+  - {id: a202, duration: 1, after: [x202], trips: [{worker: v202, from: [1, 1], to: [2, 2]}]}
+  - {id: a203, duration: 1, after: [x203], trips: [{worker: v203, from: [1, 1], to: [2, 2]}]}
+  - {id: a204, duration: 1, after: [x204], trips: [{worker: v204, from: [1, 1], to: [2, 2]}]}
+  - {id: a205, duration: 1, after: [x205], trips: [{worker: v205, from: [1, 1], to: [2, 2]}]}
+  - {id: a206, duration: 1, after: [x206], trips: [{worker: v206, from: [1, 1], to: [2, 2]}]}
+  - {id: a207, duration: 1, after: [x207], trips: [{worker: v207, from: [1, 1], to: [2, 2]}]}
+  - {id: a208, duration: 1, after: [x208], trips: [{worker: v208, from: [1, 1], to: [2, 2]}]}
+  - {id: a209, duration: 1, after: [x209], trips: [{worker: v209, from: [1, 1], to: [2, 2]}]}
+  - {id: a210, duration: 1, after: [x210], trips: [{worker: v210, from: [1, 1], to: [2, 2]}]}
+  - {id: a211, duration: 1, after: [x211], trips: [{worker: v211, from: [1, 1], to: [2, 2]}]}
+  - {id: a212, duration: 1, after: [x212], trips: [{worker: v212, from: [1, 1], to: [2, 2]}]}
+  - {id: a213, duration: 1, after: [x213], trips: [{worker: v213, from: [1, 1], to: [2, 2]}]}
+  - {id: a214, duration: 1, after: [x214], trips: [{worker: v214, from: [1, 1], to: [2, 2]}]}
+  - {id: a215, duration: 1, after: [x215], trips: [{worker: v215, from: [1, 1], to: [2, 2]}]}
+  - {id: a216, duration: 1, after: [x216], trips: [{worker: v216, from: [1, 1], to: [2, 2]}]}
+  - {id: a217, duration: 1, after: [x217], trips: [{worker: v217, from: [1, 1], to: [2, 2]}]}
+  - {id: a218, duration: 1, after: [x218], trips: [{worker: v218, from: [1, 1], to: [2, 2]}]}
+  - {id: a219, duration: 1, after: [x219], trips: [{worker: v219, from: [1, 1], to: [2, 2]}]}
+  - {id: a220, duration: 1, after: [x220], trips: [{worker: v220, from: [1, 1], to: [2, 2]}]}
+  - {id: a221, duration: 1, after: [x221], trips: [{worker: v221, from: [1, 1], to: [2, 2]}]}
+  - {id: a222, duration: 1, after: [x222], trips: [{worker: v222, from: [1, 1], to: [2, 2]}]}
+  - {id: a223, duration: 1, after: [x223], trips: [{worker: v223, from: [1, 1], to: [2, 2]}]}
+  - {id: a224, duration: 1, after: [x224], trips: [{worker: v224, from: [1, 1], to: [2, 2]}]}
+  - {id: a225, duration: 1, after: [x225], trips: [{worker: v225, from: [1, 1], to: [2, 2]}]}
+  - {id: a226, duration: 1, after: [x226], trips: [{worker: v226, from: [1, 1], to: [2, 2]}]}
+  - {id: a227, duration: 1, after: [x227], trips: [{worker: v227, from: [1, 1], to: [2, 2]}]}
+  - {id: a228, duration: 1, after: [x228], trips: [{worker: v228, from: [1, 1], to: [2, 2]}]}
+  - {id: a229, duration: 1, after: [x229], trips: [{worker: v229, from: [1, 1], to: [2, 2]}]}
+  - {id: a230, duration: 1, after: [x230], trips: [{worker: v230, from: [1, 1], to: [2, 2]}]}
+  - {id: a231, duration: 1, after: [x231], trips: [{worker: v231, from: [1, 1], to: [2, 2]}]}
+  - {id: a232, duration: 1, after: [x232], trips: [{worker: v232, from: [1, 1], to: [2, 2]}]}
+  - {id: a233, duration: 1, after: [x233], trips: [{worker: v233, from: [1, 1], to: [2, 2]}]}
+  - {id: a234, duration: 1, after: [x234], trips: [{worker: v234, from: [1, 1], to: [2, 2]}]}
+  - {id: a235, duration: 1, after: [x235], trips: [{worker: v235, from: [1, 1], to: [2, 2]}]}
+  - {id: a236, duration: 1, after: [x236], trips: [{worker: v236, from: [1, 1], to: [2, 2]}]}
+  - {id: a237, duration: 1, after: [x237], trips: [{worker: v237, from: [1, 1], to: [2, 2]}]}
+  - {id: a238, duration: 1, after: [x238], trips: [{worker: v238, from: [1, 1], to: [2, 2]}]}
+  - {id: a239, duration: 1, after: [x239], trips: [{worker: v239, from: [1, 1], to: [2, 2]}]}
+  - {id: a240, duration: 1, after: [x240], trips: [{worker: v240, from: [1, 1], to: [2, 2]}]}
+  - {id: a241, duration: 1, after: [x241], trips: [{worker: v241, from: [1, 1], to: [2, 2]}]}
+  - {id: a242, duration: 1, after: [x242], trips: [{worker: v242, from: [1, 1], to: [2, 2]}]}
+  - {id: a243, duration: 1, after: [x243], trips: [{worker: v243, from: [1, 1], to: [2, 2]}]}
+  - {id: a244, duration: 1, after: [x244], trips: [{worker: v244, from: [1, 1], to: [2, 2]}]}
+  - {id: a245, duration: 1, after: [x245], trips: [{worker: v245, from: [1, 1], to: [2, 2]}]}
+  - {id: a246, duration: 1, after: [x246], trips: [{worker: v246, from: [1, 1], to: [2, 2]}]}
+  - {id: a247, duration: 1, after: [x247], trips: [{worker: v247, from: [1, 1], to: [2, 2]}]}
+  - {id: a248, duration: 1, after: [x248], trips: [{worker: v248, from: [1, 1], to: [2, 2]}]}
+  - {id: a249, duration: 1, after: [x249], trips: [{worker: v249, from: [1, 1], to: [2, 2]}]}
+  - {id: a250, duration: 1, after: [x250], trips: [{worker: v250, from: [1, 1], to: [2, 2]}]}
+  - {id: a251, duration: 1, after: [x251], trips: [{worker: v251, from: [1, 1], to: [2, 2]}]}
+  - {id: a252, duration: 1, after: [x252], trips: [{worker: v252, from: [1, 1], to: [2, 2]}]}
+  - {id: a253, duration: 1, after: [x253], trips: [{worker: v253, from: [1, 1], to: [2, 2]}]}
+  - {id: a254, duration: 1, after: [x254], trips: [{worker: v254, from: [1, 1], to: [2, 2]}]}
+  - {id: a255, duration: 1, after: [x255], trips: [{worker: v255, from: [1, 1], to: [2, 2]}]}
+  - {id: a256, duration: 1, after: [x256], trips: [{worker: v256, from: [1, 1], to: [2, 2]}]}
+  - {id: a257, duration: 1, after: [x257], trips: [{worker: v257, from: [1, 1], to: [2, 2]}]}
+  - {id: a258, duration: 1, after: [x258], trips: [{worker: v258, from: [1, 1], to: [2, 2]}]}
+  - {id: a259, duration: 1, after: [x259], trips: [{worker: v259, from: [1, 1], to: [2, 2]}]}
+  - {id: a260, duration: 1, after: [x260], trips: [{worker: v260, from: [1, 1], to: [2, 2]}]}
+  - {id: a261, duration: 1, after: [x261], trips: [{worker: v261, from: [1, 1], to: [2, 2]}]}
+  - {id: a262, duration: 1, after: [x262], trips: [{worker: v262, from: [1, 1], to: [2, 2]}]}
+  - {id: a263, duration: 1, after: [x263], trips: [{worker: v263, from: [1, 1], to: [2, 2]}]}
+  - {id: a264, duration: 1, after: [x264], trips: [{worker: v264, from: [1, 1], to: [2, 2]}]}
+  - {id: a265, duration: 1, after: [x265], trips: [{worker: v265, from: [1, 1], to: [2, 2]}]}
+  - {id: a266, duration: 1, after: [x266], trips: [{worker: v266, from: [1, 1], to: [2, 2]}]}
+  - {id: a267, duration: 1, after: [x267], trips: [{worker: v267, from: [1, 1], to: [2, 2]}]}
+  - {id: a268, duration: 1, after: [x268], trips: [{worker: v268, from: [1, 1], to: [2, 2]}]}
+  - {id: a269, duration: 1, after: [x269], trips: [{worker: v269, from: [1, 1], to: [2, 2]}]}
+  - {id: a270, duration: 1, after: [x270], trips: [{worker: v270, from: [1, 1], to: [2, 2]}]}
+  - {id: a271, duration: 1, after: [x271], trips: [{worker: v271, from: [1, 1], to: [2, 2]}]}
+  - {id: a272, duration: 1, after: [x272], trips: [{worker: v272, from: [1, 1], to: [2, 2]}]}
+  - {id: a273, duration: 1, after: [x273], trips: [{worker: v273, from: [1, 1], to: [2, 2]}]}
+  - {id: a274, duration: 1, after: [x274], trips: [{worker: v274, from: [1, 1], to: [2, 2]}]}
+  - {id: a275, duration: 1, after: [x275], trips: [{worker: v275, from: [1, 1], to: [2, 2]}]}
+  - {id: a276, duration: 1, after: [x276], trips: [{worker: v276, from: [1, 1], to: [2, 2]}]}
+  - {id: a277, duration: 1, after: [x277], trips: [{worker: v277, from: [1, 1], to: [2, 2]}]}
+  - {id: a278, duration: 1, after: [x278], trips: [{worker: v278, from: [1, 1], to: [2, 2]}]}
+  - {id: a279, duration: 1, after: [x279], trips: [{worker: v279, from: [1, 1], to: [2, 2]}]}
+  - {id: a280, duration: 1, after: [x280], trips: [{worker: v280, from: [1, 1], to: [2, 2]}]}
+  - {id: a281, duration: 1, after: [x281], trips: [{worker: v281, from: [1, 1], to: [2, 2]}]}
+  - {id: a282, duration: 1, after: [x282], trips: [{worker: v282, from: [1, 1], to: [2, 2]}]}
+  - {id: a283, duration: 1, after: [x283], trips: [{worker: v283, from: [1, 1], to: [2, 2]}]}
+  - {id: a284, duration: 1, after: [x284], trips: [{worker: v284, from: [1, 1], to: [2, 2]}]}
+  - {id: a285, duration: 1, after: [x285], trips: [{worker: v285, from: [1, 1], to: [2, 2]}]}
+  - {id: a286, duration: 1, after: [x286], trips: [{worker: v286, from: [1, 1], to: [2, 2]}]}
+  - {id: a287, duration: 1, after: [x287], trips: [{worker: v287, from: [1, 1], to: [2, 2]}]}
+  - {id: a288, duration: 1, after: [x288], trips: [{worker: v288, from: [1, 1], to: [2, 2]}]}
+  - {id: a289, duration: 1, after: [x289], trips: [{worker: v289, from: [1, 1], to: [2, 2]}]}
+  - {id: a290, duration: 1, after: [x290], trips: [{worker: v290, from: [1, 1], to: [2, 2]}]}
+  - {id: a291, duration: 1, after: [x291], trips: [{worker: v291, from: [1, 1], to: [2, 2]}]}
+  - {id: a292, duration: 1, after: [x292], trips: [{worker: v292, from: [1, 1], to: [2, 2]}]}
+  - {id: a293, duration: 1, after: [x293], trips: [{worker: v293, from: [1, 1], to: [2, 2]}]}
+  - {id: a294, duration: 1, after: [x294], trips: [{worker: v294, from: [1, 1], to: [2, 2]}]}
+  - {id: a295, duration: 1, after: [x295], trips: [{worker: v295, from: [1, 1], to: [2, 2]}]}
+  - {id: a296, duration: 1, after: [x296], trips: [{worker: v296, from: [1, 1], to: [2, 2]}]}
+  - {id: a297, duration: 1, after: [x297], trips: [{worker: v297, from: [1, 1], to: [2, 2]}]}
+  - {id: a298, duration: 1, after: [x298], trips: [{worker: v298, from: [1, 1], to: [2, 2]}]}
+  - {id: a299, duration: 1, after: [x299], trips: [{worker: v299, from: [1, 1], to: [2, 2]}]}
+  - {id: a300, duration: 1, after: [x300], trips: [{worker: v300, from: [1, 1], to: [2, 2]}]}
+  - {id: a301, duration: 1, after: [x301], trips: [{worker: v301, from: [1, 1], to: [2, 2]}]}
+  - {id: a302, duration: 1, after: [x302], trips: [{worker: v302, from: [1, 1], to: [2, 2]}]}
+  - {id: a303, duration: 1, after: [x303], trips: [{worker: v303, from: [1, 1], to: [2, 2]}]}
+  - {id: a304, duration: 1, after: [x304], trips: [{worker: v304, from: [1, 1], to: [2, 2]}]}
+  - {id: a305, duration: 1, after: [x305], trips: [{worker: v305, from: [1, 1], to: [2, 2]}]}
+  - {id: a306, duration: 1, after: [x306], trips: [{worker: v306, from: [1, 1], to: [2, 2]}]}
+  - {id: a307, duration: 1, after: [x307], trips: [{worker: v307, from: [1, 1], to: [2, 2]}]}
+  - {id: a308, duration: 1, after: [x308], trips: [{worker: v308, from: [1, 1], to: [2, 2]}]}
+  - {id: a309, duration: 1, after: [x309], trips: [{worker: v309, from: [1, 1], to: [2, 2]}]}
+  - {id: a310, duration: 1, after: [x310], trips: [{worker: v310, from: [1, 1], to: [2, 2]}]}
+  - {id: a311, duration: 1, after: [x311], trips: [{worker: v311, from: [1, 1], to: [2, 2]}]}
+  - {id: a312, duration: 1, after: [x312], trips: [{worker: v312, from: [1, 1], to: [2, 2]}]}
+  - {id: a313, duration: 1, after: [x313], trips: [{worker: v313, from: [1, 1], to: [2, 2]}]}
+  - {id: a314, duration: 1, after: [x314], trips: [{worker: v314, from: [1, 1], to: [2, 2]}]}
+  - {id: a315, duration: 1, after: [x315], trips: [{worker: v315, from: [1, 1], to: [2, 2]}]}
+  - {id: a316, duration: 1, after: [x316], trips: [{worker: v316, from: [1, 1], to: [2, 2]}]}
+  - {id: a317, duration: 1, after: [x317], trips: [{worker: v317, from: [1, 1], to: [2, 2]}]}
+  - {id: a318, duration: 1, after: [x318], trips: [{worker: v318, from: [1, 1], to: [2, 2]}]}
+  - {id: a319, duration: 1, after: [x319], trips: [{worker: v319, from: [1, 1], to: [2, 2]}]}
+  - {id: a320, duration: 1, after: [x320], trips: [{worker: v320, from: [1, 1], to: [2, 2]}]}
+  - {id: a321, duration: 1, after: [x321], trips: [{worker: v321, from: [1, 1], to: [2, 2]}]}
+  - {id: a322, duration: 1, after: [x322], trips: [{worker: v322, from: [1, 1], to: [2, 2]}]}
+  - {id: a323, duration: 1, after: [x323], trips: [{worker: v323, from: [1, 1], to: [2, 2]}]}
+  - {id: a324, duration: 1, after: [x324], trips: [{worker: v324, from: [1, 1], to: [2, 2]}]}
+  - {id: a325, duration: 1, after: [x325], trips: [{worker: v325, from: [1, 1], to: [2, 2]}]}
+  - {id: a326, duration: 1, after: [x326], trips: [{worker: v326, from: [1, 1], to: [2, 2]}]}
+  - {id: a327, duration: 1, after: [x327], trips: [{worker: v327, from: [1, 1], to: [2, 2]}]}
+  - {id: a328, duration: 1, after: [x328], trips: [{worker: v328, from: [1, 1], to: [2, 2]}]}
+  - {id: a329, duration: 1, after: [x329], trips: [{worker: v329, from: [1, 1], to: [2, 2]}]}
+  - {id: a330, duration: 1, after: [x330], trips: [{worker: v330, from: [1, 1], to: [2, 2]}]}
+  - {id: a331, duration: 1, after: [x331], trips: [{worker: v331, from: [1, 1], to: [2, 2]}]}
+  - {id: a332, duration: 1, after: [x332], trips: [{worker: v332, from: [1, 1], to: [2, 2]}]}
+  - {id: a333, duration: 1, after: [x333], trips: [{worker: v333, from: [1, 1], to: [2, 2]}]}
+  - {id: a334, duration: 1, after: [x334], trips: [{worker: v334, from: [1, 1], to: [2, 2]}]}
+  - {id: a335, duration: 1, after: [x335], trips: [{worker: v335, from: [1, 1], to: [2, 2]}]}
+  - {id: a336, duration: 1, after: [x336], trips: [{worker: v336, from: [1, 1], to: [2, 2]}]}
+  - {id: a337, duration: 1, after: [x337], trips: [{worker: v337, from: [1, 1], to: [2, 2]}]}
+  - {id: a338, duration: 1, after: [x338], trips: [{worker: v338, from: [1, 1], to: [2, 2]}]}
+  - {id: a339, duration: 1, after: [x339], trips: [{worker: v339, from: [1, 1], to: [2, 2]}]}
+  - {id: a340, duration: 1, after: [x340], trips: [{worker: v340, from: [1, 1], to: [2, 2]}]}
+  - {id: a341, duration: 1, after: [x341], trips: [{worker: v341, from: [1, 1], to: [2, 2]}]}
+  - {id: a342, duration: 1, after: [x342], trips: [{worker: v342, from: [1, 1], to: [2, 2]}]}
+  - {id: a343, duration: 1, after: [x343], trips: [{worker: v343, from: [1, 1], to: [2, 2]}]}
+  - {id: a344, duration: 1, after: [x344], trips: [{worker: v344, from: [1, 1], to: [2, 2]}]}
+  - {id: a345, duration: 1, after: [x345], trips: [{worker: v345, from: [1, 1], to: [2, 2]}]}
+  - {id: a346, duration: 1, after: [x346], trips: [{worker: v346, from: [1, 1], to: [2, 2]}]}
+  - {id: a347, duration: 1, after: [x347], trips: [{worker: v347, from: [1, 1], to: [2, 2]}]}
+  - {id: a348, duration: 1, after: [x348], trips: [{worker: v348, from: [1, 1], to: [2, 2]}]}
+  - {id: a349, duration: 1, after: [x349], trips: [{worker: v349, from: [1, 1], to: [2, 2]}]}
+  - {id: a350, duration: 1, after: [x350], trips: [{worker: v350, from: [1, 1], to: [2, 2]}]}
+  - {id: a351, duration: 1, after: [x351], trips: [{worker: v351, from: [1, 1], to: [2, 2]}]}
+  - {id: a352, duration: 1, after: [x352], trips: [{worker: v352, from: [1, 1], to: [2, 2]}]}
+  - {id: a353, duration: 1, after: [x353], trips: [{worker: v353, from: [1, 1], to: [2, 2]}]}
+  - {id: a354, duration: 1, after: [x354], trips: [{worker: v354, from: [1, 1], to: [2, 2]}]}
+  - {id: a355, duration: 1, after: [x355], trips: [{worker: v355, from: [1, 1], to: [2, 2]}]}
+  - {id: a356, duration: 1, after: [x356], trips: [{worker: v356, from: [1, 1], to: [2, 2]}]}
+  - {id: a357, duration: 1, after: [x357], trips: [{worker: v357, from: [1, 1], to: [2, 2]}]}
+  - {id: a358, duration: 1, after: [x358], trips: [{worker: v358, from: [1, 1], to: [2, 2]}]}
+  - {id: a359, duration: 1, after: [x359], trips: [{worker: v359, from: [1, 1], to: [2, 2]}]}
+  - {id: a360, duration: 1, after: [x360], trips: [{worker: v360, from: [1, 1], to: [2, 2]}]}
+  - {id: a361, duration: 1, after: [x361], trips: [{worker: v361, from: [1, 1], to: [2, 2]}]}
+  - {id: a362, duration: 1, after: [x362], trips: [{worker: v362, from: [1, 1], to: [2, 2]}]}
+  - {id: a363, duration: 1, after: [x363], trips: [{worker: v363, from: [1, 1], to: [2, 2]}]}
+  - {id: a364, duration: 1, after: [x364], trips: [{worker: v364, from: [1, 1], to: [2, 2]}]}
+  - {id: a365, duration: 1, after: [x365], trips: [{worker: v365, from: [1, 1], to: [2, 2]}]}
+  - {id: a366, duration: 1, after: [x366], trips: [{worker: v366, from: [1, 1], to: [2, 2]}]}
+  - {id: a367, duration: 1, after: [x367], trips: [{worker: v367, from: [1, 1], to: [2, 2]}]}
+  - {id: a368, duration: 1, after: [x368], trips: [{worker: v368, from: [1, 1], to: [2, 2]}]}
+  - {id: a369, duration: 1, after: [x369], trips: [{worker: v369, from: [1, 1], to: [2, 2]}]}
+  - {id: a370, duration: 1, after: [x370], trips: [{worker: v370, from: [1, 1], to: [2, 2]}]}
+  - {id: a371, duration: 1, after: [x371], trips: [{worker: v371, from: [1, 1], to: [2, 2]}]}
+  - {id: a372, duration: 1, after: [x372], trips: [{worker: v372, from: [1, 1], to: [2, 2]}]}
+  - {id: a373, duration: 1, after: [x373], trips: [{worker: v373, from: [1, 1], to: [2, 2]}]}
+  - {id: a374, duration: 1, after: [x374], trips: [{worker: v374, from: [1, 1], to: [2, 2]}]}
+  - {id: a375, duration: 1, after: [x375], trips: [{worker: v375, from: [1, 1], to: [2, 2]}]}
+  - {id: a376, duration: 1, after: [x376], trips: [{worker: v376, from: [1, 1], to: [2, 2]}]}
+  - {id: a377, duration: 1, after: [x377], trips: [{worker: v377, from: [1, 1], to: [2, 2]}]}
+  - {id: a378, duration: 1, after: [x378], trips: [{worker: v378, from: [1, 1], to: [2, 2]}]}
+  - {id: a379, duration: 1, after: [x379], trips: [{worker: v379, from: [1, 1], to: [2, 2]}]}
+  - {id: a380, duration: 1, after: [x380], trips: [{worker: v380, from: [1, 1], to: [2, 2]}]}
+  - {id: a381, duration: 1, after: [x381], trips: [{worker: v381, from: [1, 1], to: [2, 2]}]}
+  - {id: a382, duration: 1, after: [x382], trips: [{worker: v382, from: [1, 1], to: [2, 2]}]}
+  - {id: a383, duration: 1, after: [x383], trips: [{worker: v383, from: [1, 1], to: [2, 2]}]}
+  - {id: a384, duration: 1, after: [x384], trips: [{worker: v384, from: [1, 1], to: [2, 2]}]}
+  - {id: a385, duration: 1, after: [x385], trips: [{worker: v385, from: [1, 1], to: [2, 2]}]}
+  - {id: a386, duration: 1, after: [x386], trips: [{worker: v386, from: [1, 1], to: [2, 2]}]}
+  - {id: a387, duration: 1, after: [x387], trips: [{worker: v387, from: [1, 1], to: [2, 2]}]}
+  - {id: a388, duration: 1, after: [x388], trips: [{worker: v388, from: [1, 1], to: [2, 2]}]}
+  - {id: a389, duration: 1, after: [x389], trips: [{worker: v389, from: [1, 1], to: [2, 2]}]}
+  - {id: a390, duration: 1, after: [x390], trips: [{worker: v390, from: [1, 1], to: [2, 2]}]}
+  - {id: a391, duration: 1, after: [x391], trips: [{worker: v391, from: [1, 1], to: [2, 2]}]}
+  - {id: a392, duration: 1, after: [x392], trips: [{worker: v392, from: [1, 1], to: [2, 2]}]}
+  - {id: a393, duration: 1, after: [x393], trips: [{worker: v393, from: [1, 1], to: [2, 2]}]}
+  - {id: a394, duration: 1, after: [x394], trips: [{worker: v394, from: [1, 1], to: [2, 2]}]}
+  - {id: a395, duration: 1, after: [x395], trips: [{worker: v395, from: [1, 1], to: [2, 2]}]}
+  - {id: a396, duration: 1, after: [x396], trips: [{worker: v396, from: [1, 1], to: [2, 2]}]}
+  - {id: a397, duration: 1, after: [x397], trips: [{worker: v397, from: [1, 1], to: [2, 2]}]}
+  - {id: a398, duration: 1, after: [x398], trips: [{worker: v398, from: [1, 1], to: [2, 2]}]}
+  - {id: a399, duration: 1, after: [x399], trips: [{worker: v399, from: [1, 1], to: [2, 2]}]}
+  - {id: a400, duration: 1, after: [x400], trips: [{worker: v400, from: [1, 1], to: [2, 2]}]}
+  - {id: a401, duration: 1, after: [x401], trips: [{worker: v401, from: [1, 1], to: [2, 2]}]}
+  - {id: a402, duration: 1, after: [x402], trips: [{worker: v402, from: [1, 1], to: [2, 2]}]}
+  - {id: a403, duration: 1, after: [x403], trips: [{worker: v403, from: [1, 1], to: [2, 2]}]}
+  - {id: a404, duration: 1, after: [x404], trips: [{worker: v404, from: [1, 1], to: [2, 2]}]}
+  - {id: a405, duration: 1, after: [x405], trips: [{worker: v405, from: [1, 1], to: [2, 2]}]}
+  - {id: a406, duration: 1, after: [x406], trips: [{worker: v406, from: [1, 1], to: [2, 2]}]}
+  - {id: a407, duration: 1, after: [x407], trips: [{worker: v407, from: [1, 1], to: [2, 2]}]}
+  - {id: a408, duration: 1, after: [x408], trips: [{worker: v408, from: [1, 1], to: [2, 2]}]}
+  - {id: a409, duration: 1, after: [x409], trips: [{worker: v409, from: [1, 1], to: [2, 2]}]}
+  - {id: a410, duration: 1, after: [x410], trips: [{worker: v410, from: [1, 1], to: [2, 2]}]}
+  - {id: a411, duration: 1, after: [x411], trips: [{worker: v411, from: [1, 1], to: [2, 2]}]}
+  - {id: a412, duration: 1, after: [x412], trips: [{worker: v412, from: [1, 1], to: [2, 2]}]}
+  - {id: a413, duration: 1, after: [x413], trips: [{worker: v413, from: [1, 1], to: [2, 2]}]}
+  - {id: a414, duration: 1, after: [x414], trips: [{worker: v414, from: [1, 1], to: [2, 2]}]}
+  - {id: a415, duration: 1, after: [x415], trips: [{worker: v415, from: [1, 1], to: [2, 2]}]}
+  - {id: a416, duration: 1, after: [x416], trips: [{worker: v416, from: [1, 1], to: [2, 2]}]}
+  - {id: a417, duration: 1, after: [x417], trips: [{worker: v417, from: [1, 1], to: [2, 2]}]}
+  - {id: a418, duration: 1, after: [x418], trips: [{worker: v418, from: [1, 1], to: [2, 2]}]}
+  - {id: a419, duration: 1, after: [x419], trips: [{worker: v419, from: [1, 1], to: [2, 2]}]}
+  - {id: a420, duration: 1, after: [x420], trips: [{worker: v420, from: [1, 1], to: [2, 2]}]}
+  - {id: a421, duration: 1, after: [x421], trips: [{worker: v421, from: [1, 1], to: [2, 2]}]}
+  - {id: a422, duration: 1, after: [x422], trips: [{worker: v422, from: [1, 1], to: [2, 2]}]}
+  - {id: a423, duration: 1, after: [x423], trips: [{worker: v423, from: [1, 1], to: [2, 2]}]}
+  - {id: a424, duration: 1, after: [x424], trips: [{worker: v424, from: [1, 1], to: [2, 2]}]}
+  - {id: a425, duration: 1, after: [x425], trips: [{worker: v425, from: [1, 1], to: [2, 2]}]}
+  - {id: a426, duration: 1, after: [x426], trips: [{worker: v426, from: [1, 1], to: [2, 2]}]}
+  - {id: a427, duration: 1, after: [x427], trips: [{worker: v427, from: [1, 1], to: [2, 2]}]}
+  - {id: a428, duration: 1, after: [x428], trips: [{worker: v428, from: [1, 1], to: [2, 2]}]}
+  - {id: a429, duration: 1, after: [x429], trips: [{worker: v429, from: [1, 1], to: [2, 2]}]}
+  - {id: a430, duration: 1, after: [x430], trips: [{worker: v430, from: [1, 1], to: [2, 2]}]}
+  - {id: a431, duration: 1, after: [x431], trips: [{worker: v431, from: [1, 1], to: [2, 2]}]}
+  - {id: a432, duration: 1, after: [x432], trips: [{worker: v432, from: [1, 1], to: [2, 2]}]}
+  - {id: a433, duration: 1, after: [x433], trips: [{worker: v433, from: [1, 1], to: [2, 2]}]}
+  - {id: a434, duration: 1, after: [x434], trips: [{worker: v434, from: [1, 1], to: [2, 2]}]}
+  - {id: a435, duration: 1, after: [x435], trips: [{worker: v435, from: [1, 1], to: [2, 2]}]}
+  - {id: a436, duration: 1, after: [x436], trips: [{worker: v436, from: [1, 1], to: [2, 2]}]}
+  - {id: a437, duration: 1, after: [x437], trips: [{worker: v437, from: [1, 1], to: [2, 2]}]}
+  - {id: a438, duration: 1, after: [x438], trips: [{worker: v438, from: [1, 1], to: [2, 2]}]}
+  - {id: a439, duration: 1, after: [x439], trips: [{worker: v439, from: [1, 1], to: [2, 2]}]}
+  - {id: a440, duration: 1, after: [x440], trips: [{worker: v440, from: [1, 1], to: [2, 2]}]}
+  - {id: a441, duration: 1, after: [x441], trips: [{worker: v441, from: [1, 1], to: [2, 2]}]}
+  - {id: a442, duration: 1, after: [x442], trips: [{worker: v442, from: [1, 1], to: [2, 2]}]}
+  - {id: a443, duration: 1, after: [x443], trips: [{worker: v443, from: [1, 1], to: [2, 2]}]}
+  - {id: a444, duration: 1, after: [x444], trips: [{worker: v444, from: [1, 1], to: [2, 2]}]}
+  - {id: a445, duration: 1, after: [x445], trips: [{worker: v445, from: [1, 1], to: [2, 2]}]}
+  - {id: a446, duration: 1, after: [x446], trips: [{worker: v446, from: [1, 1], to: [2, 2]}]}
+  - {id: a447, duration: 1, after: [x447], trips: [{worker: v447, from: [1, 1], to: [2, 2]}]}
+  - {id: a448, duration: 1, after: [x448], trips: [{worker: v448, from: [1, 1], to: [2, 2]}]}
+  - {id: a449, duration: 1, after: [x449], trips: [{worker: v449, from: [1, 1], to: [2, 2]}]}
+  - {id: a450, duration: 1, after: [x450], trips: [{worker: v450, from: [1, 1], to: [2, 2]}]}
+  - {id: a451, duration: 1, after: [x451], trips: [{worker: v451, from: [1, 1], to: [2, 2]}]}
+  - {id: a452, duration: 1, after: [x452], trips: [{worker: v452, from: [1, 1], to: [2, 2]}]}
+  - {id: a453, duration: 1, after: [x453], trips: [{worker: v453, from: [1, 1], to: [2, 2]}]}
+  - {id: a454, duration: 1, after: [x454], trips: [{worker: v454, from: [1, 1], to: [2, 2]}]}
+  - {id: a455, duration: 1, after: [x455], trips: [{worker: v455, from: [1, 1], to: [2, 2]}]}
+  - {id: a456, duration: 1, after: [x456], trips: [{worker: v456, from: [1, 1], to: [2, 2]}]}
+  - {id: a457, duration: 1, after: [x457], trips: [{worker: v457, from: [1, 1], to: [2, 2]}]}
+  - {id: a458, duration: 1, after: [x458], trips: [{worker: v458, from: [1, 1], to: [2, 2]}]}
+  - {id: a459, duration: 1, after: [x459], trips: [{worker: v459, from: [1, 1], to: [2, 2]}]}
+  - {id: a460, duration: 1, after: [x460], trips: [{worker: v460, from: [1, 1], to: [2, 2]}]}
+  - {id: a461, duration: 1, after: [x461], trips: [{worker: v461, from: [1, 1], to: [2, 2]}]}
+  - {id: a462, duration: 1, after: [x462], trips: [{worker: v462, from: [1, 1], to: [2, 2]}]}
+  - {id: a463, duration: 1, after: [x463], trips: [{worker: v463, from: [1, 1], to: [2, 2]}]}
+  - {id: a464, duration: 1, after: [x464], trips: [{worker: v464, from: [1, 1], to: [2, 2]}]}
+  - {id: a465, duration: 1, after: [x465], trips: [{worker: v465, from: [1, 1], to: [2, 2]}]}
+  - {id: a466, duration: 1, after: [x466], trips: [{worker: v466, from: [1, 1], to: [2, 2]}]}
+  - {id: a467, duration: 1, after: [x467], trips: [{worker: v467, from: [1, 1], to: [2, 2]}]}
+  - {id: a468, duration: 1, after: [x468], trips: [{worker: v468, from: [1, 1], to: [2, 2]}]}
+  - {id: a469, duration: 1, after: [x469], trips: [{worker: v469, from: [1, 1], to: [2, 2]}]}
+  - {id: a470, duration: 1, after: [x470], trips: [{worker: v470, from: [1, 1], to: [2, 2]}]}
+  - {id: a471, duration: 1, after: [x471], trips: [{worker: v471, from: [1, 1], to: [2, 2]}]}
+  - {id: a472, duration: 1, after: [x472], trips: [{worker: v472, from: [1, 1], to: [2, 2]}]}
+  - {id: a473, duration: 1, after: [x473], trips: [{worker: v473, from: [1, 1], to: [2, 2]}]}
+  - {id: a474, duration: 1, after: [x474], trips: [{worker: v474, from: [1, 1], to: [2, 2]}]}
+  - {id: a475, duration: 1, after: [x475], trips: [{worker: v475, from: [1, 1], to: [2, 2]}]}
+  - {id: a476, duration: 1, after: [x476], trips: [{worker: v476, from: [1, 1], to: [2, 2]}]}
+  - {id: a477, duration: 1, after: [x477], trips: [{worker: v477, from: [1, 1], to: [2, 2]}]}
+  - {id: a478, duration: 1, after: [x478], trips: [{worker: v478, from: [1, 1], to: [2, 2]}]}
+  - {id: a479, duration: 1, after: [x479], trips: [{worker: v479, from: [1, 1], to: [2, 2]}]}
+  - {id: a480, duration: 1, after: [x480], trips: [{worker: v480, from: [1, 1], to: [2, 2]}]}
+  - {id: a481, duration: 1, after: [x481], trips: [{worker: v481, from: [1, 1], to: [2, 2]}]}
+  - {id: a482, duration: 1, after: [x482], trips: [{worker: v482, from: [1, 1], to: [2, 2]}]}
+  - {id: a483, duration: 1, after: [x483], trips: [{worker: v483, from: [1, 1], to: [2, 2]}]}
+  - {id: a484, duration: 1, after: [x484], trips: [{worker: v484, from: [1, 1], to: [2, 2]}]}
+  - {id: a485, duration: 1, after: [x485], trips: [{worker: v485, from: [1, 1], to: [2, 2]}]}
+  - {id: a486, duration: 1, after: [x486], trips: [{worker: v486, from: [1, 1], to: [2, 2]}]}
+  - {id: a487, duration: 1, after: [x487], trips: [{worker: v487, from: [1, 1], to: [2, 2]}]}
+  - {id: a488, duration: 1, after: [x488], trips: [{worker: v488, from: [1, 1], to: [2, 2]}]}
+  - {id: a489, duration: 1, after: [x489], trips: [{worker: v489, from: [1, 1], to: [2, 2]}]}
+  - {id: a490, duration: 1, after: [x490], trips: [{worker: v490, from: [1, 1], to: [2, 2]}]}
+  - {id: a491, duration: 1, after: [x491], trips: [{worker: v491, from: [1, 1], to: [2, 2]}]}
+  - {id: a492, duration: 1, after: [x492], trips: [{worker: v492, from: [1, 1], to: [2, 2]}]}
+  - {id: a493, duration: 1, after: [x493], trips: [{worker: v493, from: [1, 1], to: [2, 2]}]}
+  - {id: a494, duration: 1, after: [x494], trips: [{worker: v494, from: [1, 1], to: [2, 2]}]}
+  - {id: a495, duration: 1, after: [x495], trips: [{worker: v495, from: [1, 1], to: [2, 2]}]}
+  - {id: a496, duration: 1, after: [x496], trips: [{worker: v496, from: [1, 1], to: [2, 2]}]}
+  - {id: a497, duration: 1, after: [x497], trips: [{worker: v497, from: [1, 1], to: [2, 2]}]}
+  - {id: a498, duration: 1, after: [x498], trips: [{worker: v498, from: [1, 1], to: [2, 2]}]}
+  - {id: a499, duration: 1, after: [x499], trips: [{worker: v499, from: [1, 1], to: [2, 2]}]}
+  - {id: a500, duration: 1, after: [x500], trips: [{worker: v500, from: [1, 1], to: [2, 2]}]}
+  - {id: a501, duration: 1, after: [x501], trips: [{worker: v501, from: [1, 1], to: [2, 2]}]}
+  - {id: a502, duration: 1, after: [x502], trips: [{worker: v502, from: [1, 1], to: [2, 2]}]}
+  - {id: a503, duration: 1, after: [x503], trips: [{worker: v503, from: [1, 1], to: [2, 2]}]}
+  - {id: a504, duration: 1, after: [x504], trips: [{worker: v504, from: [1, 1], to: [2, 2]}]}
+  - {id: a505, duration: 1, after: [x505], trips: [{worker: v505, from: [1, 1], to: [2, 2]}]}
+  - {id: a506, duration: 1, after: [x506], trips: [{worker: v506, from: [1, 1], to: [2, 2]}]}
+  - {id: a507, duration: 1, after: [x507], trips: [{worker: v507, from: [1, 1], to: [2, 2]}]}
+  - {id: a508, duration: 1, after: [x508], trips: [{worker: v508, from: [1, 1], to: [2, 2]}]}
+  - {id: a509, duration: 1, after: [x509], trips: [{worker: v509, from: [1, 1], to: [2, 2]}]}
+  - {id: a510, duration: 1, after: [x510], trips: [{worker: v510, from: [1, 1], to: [2, 2]}]}
+  - {id: a511, duration: 1, after: [x511], trips: [{worker: v511, from: [1, 1], to: [2, 2]}]}
+  - {id: a512, duration: 1, after: [x512], trips: [{worker: v512, from: [1, 1], to: [2, 2]}]}
+  - {id: a513, duration: 1, after: [x513], trips: [{worker: v513, from: [1, 1], to: [2, 2]}]}
+  - {id: a514, duration: 1, after: [x514], trips: [{worker: v514, from: [1, 1], to: [2, 2]}]}
+  - {id: a515, duration: 1, after: [x515], trips: [{worker: v515, from: [1, 1], to: [2, 2]}]}
+  - {id: a516, duration: 1, after: [x516], trips: [{worker: v516, from: [1, 1], to: [2, 2]}]}
+  - {id: a517, duration: 1, after: [x517], trips: [{worker: v517, from: [1, 1], to: [2, 2]}]}
+  - {id: a518, duration: 1, after: [x518], trips: [{worker: v518, from: [1, 1], to: [2, 2]}]}
+  - {id: a519, duration: 1, after: [x519], trips: [{worker: v519, from: [1, 1], to: [2, 2]}]}
+  - {id: a520, duration: 1, after: [x520], trips: [{worker: v520, from: [1, 1], to: [2, 2]}]}
+  - {id: a521, duration: 1, after: [x521], trips: [{worker: v521, from: [1, 1], to: [2, 2]}]}
+  - {id: a522, duration: 1, after: [x522], trips: [{worker: v522, from: [1, 1], to: [2, 2]}]}
+  - {id: a523, duration: 1, after: [x523], trips: [{worker: v523, from: [1, 1], to: [2, 2]}]}
+  - {id: a524, duration: 1, after: [x524], trips: [{worker: v524, from: [1, 1], to: [2, 2]}]}
+  - {id: a525, duration: 1, after: [x525], trips: [{worker: v525, from: [1, 1], to: [2, 2]}]}
+  - {id: a526, duration: 1, after: [x526], trips: [{worker: v526, from: [1, 1], to: [2, 2]}]}
+  - {id: a527, duration: 1, after: [x527], trips: [{worker: v527, from: [1, 1], to: [2, 2]}]}
+  - {id: a528, duration: 1, after: [x528], trips: [{worker: v528, from: [1, 1], to: [2, 2]}]}
+  - {id: a529, duration: 1, after: [x529], trips: [{worker: v529, from: [1, 1], to: [2, 2]}]}
+  - {id: a530, duration: 1, after: [x530], trips: [{worker: v530, from: [1, 1], to: [2, 2]}]}
+  - {id: a531, duration: 1, after: [x531], trips: [{worker: v531, from: [1, 1], to: [2, 2]}]}
+  - {id: a532, duration: 1, after: [x532], trips: [{worker: v532, from: [1, 1], to: [2, 2]}]}
+  - {id: a533, duration: 1, after: [x533], trips: [{worker: v533, from: [1, 1], to: [2, 2]}]}
+  - {id: a534, duration: 1, after: [x534], trips: [{worker: v534, from: [1, 1], to: [2, 2]}]}
+  - {id: a535, duration: 1, after: [x535], trips: [{worker: v535, from: [1, 1], to: [2, 2]}]}
+  - {id: a536, duration: 1, after: [x536], trips: [{worker: v536, from: [1, 1], to: [2, 2]}]}
+  - {id: a537, duration: 1, after: [x537], trips: [{worker: v537, from: [1, 1], to: [2, 2]}]}
+  - {id: a538, duration: 1, after: [x538], trips: [{worker: v538, from: [1, 1], to: [2, 2]}]}
+  - {id: a539, duration: 1, after: [x539], trips: [{worker: v539, from: [1, 1], to: [2, 2]}]}
+  - {id: a540, duration: 1, after: [x540], trips: [{worker: v540, from: [1, 1], to: [2, 2]}]}
+  - {id: a541, duration: 1, after: [x541], trips: [{worker: v541, from: [1, 1], to: [2, 2]}]}
+  - {id: a542, duration: 1, after: [x542], trips: [{worker: v542, from: [1, 1], to: [2, 2]}]}
+  - {id: a543, duration: 1, after: [x543], trips: [{worker: v543, from: [1, 1], to: [2, 2]}]}
+  - {id: a544, duration: 1, after: [x544], trips: [{worker: v544, from: [1, 1], to: [2, 2]}]}
+  - {id: a545, duration: 1, after: [x545], trips: [{worker: v545, from: [1, 1], to: [2, 2]}]}
+  - {id: a546, duration: 1, after: [x546], trips: [{worker: v546, from: [1, 1], to: [2, 2]}]}
+  - {id: a547, duration: 1, after: [x547], trips: [{worker: v547, from: [1, 1], to: [2, 2]}]}
+  - {id: a548, duration: 1, after: [x548], trips: [{worker: v548, from: [1, 1], to: [2, 2]}]}
+  - {id: a549, duration: 1, after: [x549], trips: [{worker: v549, from: [1, 1], to: [2, 2]}]}
+  - {id: a550, duration: 1, after: [x550], trips: [{worker: v550, from: [1, 1], to: [2, 2]}]}
+  - {id: a551, duration: 1, after: [x551], trips: [{worker: v551, from: [1, 1], to: [2, 2]}]}
+  - {id: a552, duration: 1, after: [x552], trips: [{worker: v552, from: [1, 1], to: [2, 2]}]}
+  - {id: a553, duration: 1, after: [x553], trips: [{worker: v553, from: [1, 1], to: [2, 2]}]}
+  - {id: a554, duration: 1, after: [x554], trips: [{worker: v554, from: [1, 1], to: [2, 2]}]}
+  - {id: a555, duration: 1, after: [x555], trips: [{worker: v555, from: [1, 1], to: [2, 2]}]}
+  - {id: a556, duration: 1, after: [x556], trips: [{worker: v556, from: [1, 1], to: [2, 2]}]}
+  - {id: a557, duration: 1, after: [x557], trips: [{worker: v557, from: [1, 1], to: [2, 2]}]}
+  - {id: a558, duration: 1, after: [x558], trips: [{worker: v558, from: [1, 1], to: [2, 2]}]}
+  - {id: a559, duration: 1, after: [x559], trips: [{worker: v559, from: [1, 1], to: [2, 2]}]}
+  - {id: a560, duration: 1, after: [x560], trips: [{worker: v560, from: [1, 1], to: [2, 2]}]}
+  - {id: a561, duration: 1, after: [x561], trips: [{worker: v561, from: [1, 1], to: [2, 2]}]}
+  - {id: a562, duration: 1, after: [x562], trips: [{worker: v562, from: [1, 1], to: [2, 2]}]}
+  - {id: a563, duration: 1, after: [x563], trips: [{worker: v563, from: [1, 1], to: [2, 2]}]}
+  - {id: a564, duration: 1, after: [x564], trips: [{worker: v564, from: [1, 1], to: [2, 2]}]}
+  - {id: a565, duration: 1, after: [x565], trips: [{worker: v565, from: [1, 1], to: [2, 2]}]}
+  - {id: a566, duration: 1, after: [x566], trips: [{worker: v566, from: [1, 1], to: [2, 2]}]}
+  - {id: a567, duration: 1, after: [x567], trips: [{worker: v567, from: [1, 1], to: [2, 2]}]}
+  - {id: a568, duration: 1, after: [x568], trips: [{worker: v568, from: [1, 1], to: [2, 2]}]}
+  - {id: a569, duration: 1, after: [x569], trips: [{worker: v569, from: [1, 1], to: [2, 2]}]}
+  - {id: a570, duration: 1, after: [x570], trips: [{worker: v570, from: [1, 1], to: [2, 2]}]}
+  - {id: a571, duration: 1, after: [x571], trips: [{worker: v571, from: [1, 1], to: [2, 2]}]}
+  - {id: a572, duration: 1, after: [x572], trips: [{worker: v572, from: [1, 1], to: [2, 2]}]}
+  - {id: a573, duration: 1, after: [x573], trips: [{worker: v573, from: [1, 1], to: [2, 2]}]}
+  - {id: a574, duration: 1, after: [x574], trips: [{worker: v574, from: [1, 1], to: [2, 2]}]}
+  - {id: a575, duration: 1, after: [x575], trips: [{worker: v575, from: [1, 1], to: [2, 2]}]}
+  - {id: a576, duration: 1, after: [x576], trips: [{worker: v576, from: [1, 1], to: [2, 2]}]}
+  - {id: a577, duration: 1, after: [x577], trips: [{worker: v577, from: [1, 1], to: [2, 2]}]}
+  - {id: a578, duration: 1, after: [x578], trips: [{worker: v578, from: [1, 1], to: [2, 2]}]}
+  - {id: a579, duration: 1, after: [x579], trips: [{worker: v579, from: [1, 1], to: [2, 2]}]}
+  - {id: a580, duration: 1, after: [x580], trips: [{worker: v580, from: [1, 1], to: [2, 2]}]}
+  - {id: a581, duration: 1, after: [x581], trips: [{worker: v581, from: [1, 1], to: [2, 2]}]}
+  - {id: a582, duration: 1, after: [x582], trips: [{worker: v582, from: [1, 1], to: [2, 2]}]}
+  - {id: a583, duration: 1, after: [x583], trips: [{worker: v583, from: [1, 1], to: [2, 2]}]}
+  - {id: a584, duration: 1, after: [x584], trips: [{worker: v584, from: [1, 1], to: [2, 2]}]}
+  - {id: a585, duration: 1, after: [x585], trips: [{worker: v585, from: [1, 1], to: [2, 2]}]}
+  - {id: a586, duration: 1, after: [x586], trips: [{worker: v586, from: [1, 1], to: [2, 2]}]}
+  - {id: a587, duration: 1, after: [x587], trips: [{worker: v587, from: [1, 1], to: [2, 2]}]}
+  - {id: a588, duration: 1, after: [x588], trips: [{worker: v588, from: [1, 1], to: [2, 2]}]}
+  - {id: a589, duration: 1, after: [x589], trips: [{worker: v589, from: [1, 1], to: [2, 2]}]}
+  - {id: a590, duration: 1, after: [x590], trips: [{worker: v590, from: [1, 1], to: [2, 2]}]}
+  - {id: a591, duration: 1, after: [x591], trips: [{worker: v591, from: [1, 1], to: [2, 2]}]}
+  - {id: a592, duration: 1, after: [x592], trips: [{worker: v592, from: [1, 1], to: [2, 2]}]}
+  - {id: a593, duration: 1, after: [x593], trips: [{worker: v593, from: [1, 1], to: [2, 2]}]}
+  - {id: a594, duration: 1, after: [x594], trips: [{worker: v594, from: [1, 1], to: [2, 2]}]}
+  - {id: a595, duration: 1, after: [x595], trips: [{worker: v595, from: [1, 1], to: [2, 2]}]}
+  - {id: a596, duration: 1, after: [x596], trips: [{worker: v596, from: [1, 1], to: [2, 2]}]}
+  - {id: a597, duration: 1, after: [x597], trips: [{worker: v597, from: [1, 1], to: [2, 2]}]}
+  - {id: a598, duration: 1, after: [x598], trips: [{worker: v598, from: [1, 1], to: [2, 2]}]}
+  - {id: a599, duration: 1, after: [x599], trips: [{worker: v599, from: [1, 1], to: [2, 2]}]}
+  - {id: a600, duration: 1, after: [x600], trips: [{worker: v600, from: [1, 1], to: [2, 2]}]}
+  - {id: a601, duration: 1, after: [x601], trips: [{worker: v601, from: [1, 1], to: [2, 2]}]}
+  - {id: a602, duration: 1, after: [x602], trips: [{worker: v602, from: [1, 1], to: [2, 2]}]}
+  - {id: a603, duration: 1, after: [x603], trips: [{worker: v603, from: [1, 1], to: [2, 2]}]}
+  - {id: a604, duration: 1, after: [x604], trips: [{worker: v604, from: [1, 1], to: [2, 2]}]}
+  - {id: a605, duration: 1, after: [x605], trips: [{worker: v605, from: [1, 1], to: [2, 2]}]}
+  - {id: a606, duration: 1, after: [x606], trips: [{worker: v606, from: [1, 1], to: [2, 2]}]}
+  - {id: a607, duration: 1, after: [x607], trips: [{worker: v607, from: [1, 1], to: [2, 2]}]}
+  - {id: a608, duration: 1, after: [x608], trips: [{worker: v608, from: [1, 1], to: [2, 2]}]}
+  - {id: a609, duration: 1, after: [x609], trips: [{worker: v609, from: [1, 1], to: [2, 2]}]}
+  - {id: a610, duration: 1, after: [x610], trips: [{worker: v610, from: [1, 1], to: [2, 2]}]}
+  - {id: a611, duration: 1, after: [x611], trips: [{worker: v611, from: [1, 1], to: [2, 2]}]}
+  - {id: a612, duration: 1, after: [x612], trips: [{worker: v612, from: [1, 1], to: [2, 2]}]}
+  - {id: a613, duration: 1, after: [x613], trips: [{worker: v613, from: [1, 1], to: [2, 2]}]}
+  - {id: a614, duration: 1, after: [x614], trips: [{worker: v614, from: [1, 1], to: [2, 2]}]}
+  - {id: a615, duration: 1, after: [x615], trips: [{worker: v615, from: [1, 1], to: [2, 2]}]}
+  - {id: a616, duration: 1, after: [x616], trips: [{worker: v616, from: [1, 1], to: [2, 2]}]}
+  - {id: a617, duration: 1, after: [x617], trips: [{worker: v617, from: [1, 1], to: [2, 2]}]}
+  - {id: a618, duration: 1, after: [x618], trips: [{worker: v618, from: [1, 1], to: [2, 2]}]}
+  - {id: a619, duration: 1, after: [x619], trips: [{worker: v619, from: [1, 1], to: [2, 2]}]}
+  - {id: a620, duration: 1, after: [x620], trips: [{worker: v620, from: [1, 1], to: [2, 2]}]}
+  - {id: a621, duration: 1, after: [x621], trips: [{worker: v621, from: [1, 1], to: [2, 2]}]}
+  - {id: a622, duration: 1, after: [x622], trips: [{worker: v622, from: [1, 1], to: [2, 2]}]}
+  - {id: a623, duration: 1, after: [x623], trips: [{worker: v623, from: [1, 1], to: [2, 2]}]}
+  - {id: a624, duration: 1, after: [x624], trips: [{worker: v624, from: [1, 1], to: [2, 2]}]}
+  - {id: a625, duration: 1, after: [x625], trips: [{worker: v625, from: [1, 1], to: [2, 2]}]}
+  - {id: a626, duration: 1, after: [x626], trips: [{worker: v626, from: [1, 1], to: [2, 2]}]}
+  - {id: a627, duration: 1, after: [x627], trips: [{worker: v627, from: [1, 1], to: [2, 2]}]}
+  - {id: a628, duration: 1, after: [x628], trips: [{worker: v628, from: [1, 1], to: [2, 2]}]}
+  - {id: a629, duration: 1, after: [x629], trips: [{worker: v629, from: [1, 1], to: [2, 2]}]}
+  - {id: a630, duration: 1, after: [x630], trips: [{worker: v630, from: [1, 1], to: [2, 2]}]}
+  - {id: a631, duration: 1, after: [x631], trips: [{worker: v631, from: [1, 1], to: [2, 2]}]}
+  - {id: a632, duration: 1, after: [x632], trips: [{worker: v632, from: [1, 1], to: [2, 2]}]}
+  - {id: a633, duration: 1, after: [x633], trips: [{worker: v633, from: [1, 1], to: [2, 2]}]}
+  - {id: a634, duration: 1, after: [x634], trips: [{worker: v634, from: [1, 1], to: [2, 2]}]}
+  - {id: a635, duration: 1, after: [x635], trips: [{worker: v635, from: [1, 1], to: [2, 2]}]}
+  - {id: a636, duration: 1, after: [x636], trips: [{worker: v636, from: [1, 1], to: [2, 2]}]}
+  - {id: a637, duration: 1, after: [x637], trips: [{worker: v637, from: [1, 1], to: [2, 2]}]}
+  - {id: a638, duration: 1, after: [x638], trips: [{worker: v638, from: [1, 1], to: [2, 2]}]}
+  - {id: a639, duration: 1, after: [x639], trips: [{worker: v639, from: [1, 1], to: [2, 2]}]}
+  - {id: a640, duration: 1, after: [x640], trips: [{worker: v640, from: [1, 1], to: [2, 2]}]}
+  - {id: a641, duration: 1, after: [x641], trips: [{worker: v641, from: [1, 1], to: [2, 2]}]}
+  - {id: a642, duration: 1, after: [x642], trips: [{worker: v642, from: [1, 1], to: [2, 2]}]}
+  - {id: a643, duration: 1, after: [x643], trips: [{worker: v643, from: [1, 1], to: [2, 2]}]}
+  - {id: a644, duration: 1, after: [x644], trips: [{worker: v644, from: [1, 1], to: [2, 2]}]}
+  - {id: a645, duration: 1, after: [x645], trips: [{worker: v645, from: [1, 1], to: [2, 2]}]}
+  - {id: a646, duration: 1, after: [x646], trips: [{worker: v646, from: [1, 1], to: [2, 2]}]}
+  - {id: a647, duration: 1, after: [x647], trips: [{worker: v647, from: [1, 1], to: [2, 2]}]}
+  - {id: a648, duration: 1, after: [x648], trips: [{worker: v648, from: [1, 1], to: [2, 2]}]}
+  - {id: a649, duration: 1, after: [x649], trips: [{worker: v649, from: [1, 1], to: [2, 2]}]}
+  - {id: a650, duration: 1, after: [x650], trips: [{worker: v650, from: [1, 1], to: [2, 2]}]}
+  - {id: a651, duration: 1, after: [x651], trips: [{worker: v651, from: [1, 1], to: [2, 2]}]}
+  - {id: a652, duration: 1, after: [x652], trips: [{worker: v652, from: [1, 1], to: [2, 2]}]}
+  - {id: a653, duration: 1, after: [x653], trips: [{worker: v653, from: [1, 1], to: [2, 2]}]}
+  - {id: a654, duration: 1, after: [x654], trips: [{worker: v654, from: [1, 1], to: [2, 2]}]}
+  - {id: a655, duration: 1, after: [x655], trips: [{worker: v655, from: [1, 1], to: [2, 2]}]}
+  - {id: a656, duration: 1, after: [x656], trips: [{worker: v656, from: [1, 1], to: [2, 2]}]}
+  - {id: a657, duration: 1, after: [x657], trips: [{worker: v657, from: [1, 1], to: [2, 2]}]}
+  - {id: a658, duration: 1, after: [x658], trips: [{worker: v658, from: [1, 1], to: [2, 2]}]}
+  - {id: a659, duration: 1, after: [x659], trips: [{worker: v659, from: [1, 1], to: [2, 2]}]}
+  - {id: a660, duration: 1, after: [x660], trips: [{worker: v660, from: [1, 1], to: [2, 2]}]}
+  - {id: a661, duration: 1, after: [x661], trips: [{worker: v661, from: [1, 1], to: [2, 2]}]}
+  - {id: a662, duration: 1, after: [x662], trips: [{worker: v662, from: [1, 1], to: [2, 2]}]}
+  - {id: a663, duration: 1, after: [x663], trips: [{worker: v663, from: [1, 1], to: [2, 2]}]}
+  - {id: a664, duration: 1, after: [x664], trips: [{worker: v664, from: [1, 1], to: [2, 2]}]}
+  - {id: a665, duration: 1, after: [x665], trips: [{worker: v665, from: [1, 1], to: [2, 2]}]}
+  - {id: a666, duration: 1, after: [x666], trips: [{worker: v666, from: [1, 1], to: [2, 2]}]}
+  - {id: a667, duration: 1, after: [x667], trips: [{worker: v667, from: [1, 1], to: [2, 2]}]}
+  - {id: a668, duration: 1, after: [x668], trips: [{worker: v668, from: [1, 1], to: [2, 2]}]}
+  - {id: a669, duration: 1, after: [x669], trips: [{worker: v669, from: [1, 1], to: [2, 2]}]}
+  - {id: a670, duration: 1, after: [x670], trips: [{worker: v670, from: [1, 1], to: [2, 2]}]}
+  - {id: a671, duration: 1, after: [x671], trips: [{worker: v671, from: [1, 1], to: [2, 2]}]}
+  - {id: a672, duration: 1, after: [x672], trips: [{worker: v672, from: [1, 1], to: [2, 2]}]}
+  - {id: a673, duration: 1, after: [x673], trips: [{worker: v673, from: [1, 1], to: [2, 2]}]}
+  - {id: a674, duration: 1, after: [x674], trips: [{worker: v674, from: [1, 1], to: [2, 2]}]}
+  - {id: a675, duration: 1, after: [x675], trips: [{worker: v675, from: [1, 1], to: [2, 2]}]}
+  - {id: a676, duration: 1, after: [x676], trips: [{worker: v676, from: [1, 1], to: [2, 2]}]}
+  - {id: a677, duration: 1, after: [x677], trips: [{worker: v677, from: [1, 1], to: [2, 2]}]}
+  - {id: a678, duration: 1, after: [x678], trips: [{worker: v678, from: [1, 1], to: [2, 2]}]}
+  - {id: a679, duration: 1, after: [x679], trips: [{worker: v679, from: [1, 1], to: [2, 2]}]}
+  - {id: a680, duration: 1, after: [x680], trips: [{worker: v680, from: [1, 1], to: [2, 2]}]}
+  - {id: a681, duration: 1, after: [x681], trips: [{worker: v681, from: [1, 1], to: [2, 2]}]}
+  - {id: a682, duration: 1, after: [x682], trips: [{worker: v682, from: [1, 1], to: [2, 2]}]}
+  - {id: a683, duration: 1, after: [x683], trips: [{worker: v683, from: [1, 1], to: [2, 2]}]}
+  - {id: a684, duration: 1, after: [x684], trips: [{worker: v684, from: [1, 1], to: [2, 2]}]}
+  - {id: a685, duration: 1, after: [x685], trips: [{worker: v685, from: [1, 1], to: [2, 2]}]}
+  - {id: a686, duration: 1, after: [x686], trips: [{worker: v686, from: [1, 1], to: [2, 2]}]}
+  - {id: a687, duration: 1, after: [x687], trips: [{worker: v687, from: [1, 1], to: [2, 2]}]}
+  - {id: a688, duration: 1, after: [x688], trips: [{worker: v688, from: [1, 1], to: [2, 2]}]}
+  - {id: a689, duration: 1, after: [x689], trips: [{worker: v689, from: [1, 1], to: [2, 2]}]}
+  - {id: a690, duration: 1, after: [x690], trips: [{worker: v690, from: [1, 1], to: [2, 2]}]}
+  - {id: a691, duration: 1, after: [x691], trips: [{worker: v691, from: [1, 1], to: [2, 2]}]}
+  - {id: a692, duration: 1, after: [x692], trips: [{worker: v692, from: [1, 1], to: [2, 2]}]}
+  - {id: a693, duration: 1, after: [x693], trips: [{worker: v693, from: [1, 1], to: [2, 2]}]}
+  - {id: a694, duration: 1, after: [x694], trips: [{worker: v694, from: [1, 1], to: [2, 2]}]}
+  - {id: a695, duration: 1, after: [x695], trips: [{worker: v695, from: [1, 1], to: [2, 2]}]}
+  - {id: a696, duration: 1, after: [x696], trips: [{worker: v696, from: [1, 1], to: [2, 2]}]}
+  - {id: a697, duration: 1, after: [x697], trips: [{worker: v697, from: [1, 1], to: [2, 2]}]}
+  - {id: a698, duration: 1, after: [x698], trips: [{worker: v698, from: [1, 1], to: [2, 2]}]}
+  - {id: a699, duration: 1, after: [x699], trips: [{worker: v699, from: [1, 1], to: [2, 2]}]}
+  - {id: a700, duration: 1, after: [x700], trips: [{worker: v700, from: [1, 1], to: [2, 2]}]}
+  - {id: a701, duration: 1, after: [x701], trips: [{worker: v701, from: [1, 1], to: [2, 2]}]}
+  - {id: a702, duration: 1, after: [x702], trips: [{worker: v702, from: [1, 1], to: [2, 2]}]}
+  - {id: a703, duration: 1, after: [x703], trips: [{worker: v703, from: [1, 1], to: [2, 2]}]}
+  - {id: a704, duration: 1, after: [x704], trips: [{worker: v704, from: [1, 1], to: [2, 2]}]}
+  - {id: a705, duration: 1, after: [x705], trips: [{worker: v705, from: [1, 1], to: [2, 2]}]}
+  - {id: a706, duration: 1, after: [x706], trips: [{worker: v706, from: [1, 1], to: [2, 2]}]}
+  - {id: a707, duration: 1, after: [x707], trips: [{worker: v707, from: [1, 1], to: [2, 2]}]}
+  - {id: a708, duration: 1, after: [x708], trips: [{worker: v708, from: [1, 1], to: [2, 2]}]}
+  - {id: a709, duration: 1, after: [x709], trips: [{worker: v709, from: [1, 1], to: [2, 2]}]}
+  - {id: a710, duration: 1, after: [x710], trips: [{worker: v710, from: [1, 1], to: [2, 2]}]}
+  - {id: a711, duration: 1, after: [x711], trips: [{worker: v711, from: [1, 1], to: [2, 2]}]}
+  - {id: a712, duration: 1, after: [x712], trips: [{worker: v712, from: [1, 1], to: [2, 2]}]}
+  - {id: a713, duration: 1, after: [x713], trips: [{worker: v713, from: [1, 1], to: [2, 2]}]}
+  - {id: a714, duration: 1, after: [x714], trips: [{worker: v714, from: [1, 1], to: [2, 2]}]}
+  - {id: a715, duration: 1, after: [x715], trips: [{worker: v715, from: [1, 1], to: [2, 2]}]}
+  - {id: a716, duration: 1, after: [x716], trips: [{worker: v716, from: [1, 1], to: [2, 2]}]}
+  - {id: a717, duration: 1, after: [x717], trips: [{worker: v717, from: [1, 1], to: [2, 2]}]}
+  - {id: a718, duration: 1, after: [x718], trips: [{worker: v718, from: [1, 1], to: [2, 2]}]}
+  - {id: a719, duration: 1, after: [x719], trips: [{worker: v719, from: [1, 1], to: [2, 2]}]}
+  - {id: a720, duration: 1, after: [x720], trips: [{worker: v720, from: [1, 1], to: [2, 2]}]}
+  - {id: a721, duration: 1, after: [x721], trips: [{worker: v721, from: [1, 1], to: [2, 2]}]}
+  - {id: a722, duration: 1, after: [x722], trips: [{worker: v722, from: [1, 1], to: [2, 2]}]}
+  - {id: a723, duration: 1, after: [x723], trips: [{worker: v723, from: [1, 1], to: [2, 2]}]}
+  - {id: a724, duration: 1, after: [x724], trips: [{worker: v724, from: [1, 1], to: [2, 2]}]}
+  - {id: a725, duration: 1, after: [x725], trips: [{worker: v725, from: [1, 1], to: [2, 2]}]}
+  - {id: a726, duration: 1, after: [x726], trips: [{worker: v726, from: [1, 1], to: [2, 2]}]}
+  - {id: a727, duration: 1, after: [x727], trips: [{worker: v727, from: [1, 1], to: [2, 2]}]}
+  - {id: a728, duration: 1, after: [x728], trips: [{worker: v728, from: [1, 1], to: [2, 2]}]}
+  - {id: a729, duration: 1, after: [x729], trips: [{worker: v729, from: [1, 1], to: [2, 2]}]}
+  - {id: a730, duration: 1, after: [x730], trips: [{worker: v730, from: [1, 1], to: [2, 2]}]}
+  - {id: a731, duration: 1, after: [x731], trips: [{worker: v731, from: [1, 1], to: [2, 2]}]}
+  - {id: a732, duration: 1, after: [x732], trips: [{worker: v732, from: [1, 1], to: [2, 2]}]}
+  - {id: a733, duration: 1, after: [x733], trips: [{worker: v733, from: [1, 1], to: [2, 2]}]}
+  - {id: a734, duration: 1, after: [x734], trips: [{worker: v734, from: [1, 1], to: [2, 2]}]}
+  - {id: a735, duration: 1, after: [x735], trips: [{worker: v735, from: [1, 1], to: [2, 2]}]}
+  - {id: a736, duration: 1, after: [x736], trips: [{worker: v736, from: [1, 1], to: [2, 2]}]}
+  - {id: a737, duration: 1, after: [x737], trips: [{worker: v737, from: [1, 1], to: [2, 2]}]}
+  - {id: a738, duration: 1, after: [x738], trips: [{worker: v738, from: [1, 1], to: [2, 2]}]}
+  - {id: a739, duration: 1, after: [x739], trips: [{worker: v739, from: [1, 1], to: [2, 2]}]}
+  - {id: a740, duration: 1, after: [x740], trips: [{worker: v740, from: [1, 1], to: [2, 2]}]}
+  - {id: a741, duration: 1, after: [x741], trips: [{worker: v741, from: [1, 1], to: [2, 2]}]}
+  - {id: a742, duration: 1, after: [x742], trips: [{worker: v742, from: [1, 1], to: [2, 2]}]}
+  - {id: a743, duration: 1, after: [x743], trips: [{worker: v743, from: [1, 1], to: [2, 2]}]}
+  - {id: a744, duration: 1, after: [x744], trips: [{worker: v744, from: [1, 1], to: [2, 2]}]}
+  - {id: a745, duration: 1, after: [x745], trips: [{worker: v745, from: [1, 1], to: [2, 2]}]}
+  - {id: a746, duration: 1, after: [x746], trips: [{worker: v746, from: [1, 1], to: [2, 2]}]}
+  - {id: a747, duration: 1, after: [x747], trips: [{worker: v747, from: [1, 1], to: [2, 2]}]}
+  - {id: a748, duration: 1, after: [x748], trips: [{worker: v748, from: [1, 1], to: [2, 2]}]}
+  - {id: a749, duration: 1, after: [x749], trips: [{worker: v749, from: [1, 1], to: [2, 2]}]}
+  - {id: a750, duration: 1, after: [x750], trips: [{worker: v750, from: [1, 1], to: [2, 2]}]}
+  - {id: a751, duration: 1, after: [x751], trips: [{worker: v751, from: [1, 1], to: [2, 2]}]}
+  - {id: a752, duration: 1, after: [x752], trips: [{worker: v752, from: [1, 1], to: [2, 2]}]}
+  - {id: a753, duration: 1, after: [x753], trips: [{worker: v753, from: [1, 1], to: [2, 2]}]}
+  - {id: a754, duration: 1, after: [x754], trips: [{worker: v754, from: [1, 1], to: [2, 2]}]}
+  - {id: a755, duration: 1, after: [x755], trips: [{worker: v755, from: [1, 1], to: [2, 2]}]}
+  - {id: a756, duration: 1, after: [x756], trips: [{worker: v756, from: [1, 1], to: [2, 2]}]}
+  - {id: a757, duration: 1, after: [x757], trips: [{worker: v757, from: [1, 1], to: [2, 2]}]}
+  - {id: a758, duration: 1, after: [x758], trips: [{worker: v758, from: [1, 1], to: [2, 2]}]}
+  - {id: a759, duration: 1, after: [x759], trips: [{worker: v759, from: [1, 1], to: [2, 2]}]}
+  - {id: a760, duration: 1, after: [x760], trips: [{worker: v760, from: [1, 1], to: [2, 2]}]}
+  - {id: a761, duration: 1, after: [x761], trips: [{worker: v761, from: [1, 1], to: [2, 2]}]}
+  - {id: a762, duration: 1, after: [x762], trips: [{worker: v762, from: [1, 1], to: [2, 2]}]}
+  - {id: a763, duration: 1, after: [x763], trips: [{worker: v763, from: [1, 1], to: [2, 2]}]}
+  - {id: a764, duration: 1, after: [x764], trips: [{worker: v764, from: [1, 1], to: [2, 2]}]}
+  - {id: a765, duration: 1, after: [x765], trips: [{worker: v765, from: [1, 1], to: [2, 2]}]}
+  - {id: a766, duration: 1, after: [x766], trips: [{worker: v766, from: [1, 1], to: [2, 2]}]}
+  - {id: a767, duration: 1, after: [x767], trips: [{worker: v767, from: [1, 1], to: [2, 2]}]}
+  - {id: a768, duration: 1, after: [x768], trips: [{worker: v768, from: [1, 1], to: [2, 2]}]}
+  - {id: a769, duration: 1, after: [x769], trips: [{worker: v769, from: [1, 1], to: [2, 2]}]}
+  - {id: a770, duration: 1, after: [x770], trips: [{worker: v770, from: [1, 1], to: [2, 2]}]}
+  - {id: a771, duration: 1, after: [x771], trips: [{worker: v771, from: [1, 1], to: [2, 2]}]}
+  - {id: a772, duration: 1, after: [x772], trips: [{worker: v772, from: [1, 1], to: [2, 2]}]}
+  - {id: a773, duration: 1, after: [x773], trips: [{worker: v773, from: [1, 1], to: [2, 2]}]}
+  - {id: a774, duration: 1, after: [x774], trips: [{worker: v774, from: [1, 1], to: [2, 2]}]}
+  - {id: a775, duration: 1, after: [x775], trips: [{worker: v775, from: [1, 1], to: [2, 2]}]}
+  - {id: a776, duration: 1, after: [x776], trips: [{worker: v776, from: [1, 1], to: [2, 2]}]}
+  - {id: a777, duration: 1, after: [x777], trips: [{worker: v777, from: [1, 1], to: [2, 2]}]}
+  - {id: a778, duration: 1, after: [x778], trips: [{worker: v778, from: [1, 1], to: [2, 2]}]}
+  - {id: a779, duration: 1, after: [x779], trips: [{worker: v779, from: [1, 1], to: [2, 2]}]}
+  - {id: a780, duration: 1, after: [x780], trips: [{worker: v780, from: [1, 1], to: [2, 2]}]}
+  - {id: a781, duration: 1, after: [x781], trips: [{worker: v781, from: [1, 1], to: [2, 2]}]}
+  - {id: a782, duration: 1, after: [x782], trips: [{worker: v782, from: [1, 1], to: [2, 2]}]}
+  - {id: a783, duration: 1, after: [x783], trips: [{worker: v783, from: [1, 1], to: [2, 2]}]}
+  - {id: a784, duration: 1, after: [x784], trips: [{worker: v784, from: [1, 1], to: [2, 2]}]}
+  - {id: a785, duration: 1, after: [x785], trips: [{worker: v785, from: [1, 1], to: [2, 2]}]}
+  - {id: a786, duration: 1, after: [x786], trips: [{worker: v786, from: [1, 1], to: [2, 2]}]}
+  - {id: a787, duration: 1, after: [x787], trips: [{worker: v787, from: [1, 1], to: [2, 2]}]}
+  - {id: a788, duration: 1, after: [x788], trips: [{worker: v788, from: [1, 1], to: [2, 2]}]}
+  - {id: a789, duration: 1, after: [x789], trips: [{worker: v789, from: [1, 1], to: [2, 2]}]}
+  - {id: a790, duration: 1, after: [x790], trips: [{worker: v790, from: [1, 1], to: [2, 2]}]}
+  - {id: a791, duration: 1, after: [x791], trips: [{worker: v791, from: [1, 1], to: [2, 2]}]}
+  - {id: a792, duration: 1, after: [x792], trips: [{worker: v792, from: [1, 1], to: [2, 2]}]}
+  - {id: a793, duration: 1, after: [x793], trips: [{worker: v793, from: [1, 1], to: [2, 2]}]}
+  - {id: a794, duration: 1, after: [x794], trips: [{worker: v794, from: [1, 1], to: [2, 2]}]}
+  - {id: a795, duration: 1, after: [x795], trips: [{worker: v795, from: [1, 1], to: [2, 2]}]}
+  - {id: a796, duration: 1, after: [x796], trips: [{worker: v796, from: [1, 1], to: [2, 2]}]}
+  - {id: a797, duration: 1, after: [x797], trips: [{worker: v797, from: [1, 1], to: [2, 2]}]}
+  - {id: a798, duration: 1, after: [x798], trips: [{worker: v798, from: [1, 1], to: [2, 2]}]}
+  - {id: a799, duration: 1, after: [x799], trips: [{worker: v799, from: [1, 1], to: [2, 2]}]}
+  - {id: a800, duration: 1, after: [x800], trips: [{worker: v800, from: [1, 1], to: [2, 2]}]}
+  - {id: a801, duration: 1, after: [x801], trips: [{worker: v801, from: [1, 1], to: [2, 2]}]}
+  - {id: a802, duration: 1, after: [x802], trips: [{worker: v802, from: [1, 1], to: [2, 2]}]}
+  - {id: a803, duration: 1, after: [x803], trips: [{worker: v803, from: [1, 1], to: [2, 2]}]}
+  - {id: a804, duration: 1, after: [x804], trips: [{worker: v804, from: [1, 1], to: [2, 2]}]}
+  - {id: a805, duration: 1, after: [x805], trips: [{worker: v805, from: [1, 1], to: [2, 2]}]}
+  - {id: a806, duration: 1, after: [x806], trips: [{worker: v806, from: [1, 1], to: [2, 2]}]}
+  - {id: a807, duration: 1, after: [x807], trips: [{worker: v807, from: [1, 1], to: [2, 2]}]}
+  - {id: a808, duration: 1, after: [x808], trips: [{worker: v808, from: [1, 1], to: [2, 2]}]}
+  - {id: a809, duration: 1, after: [x809], trips: [{worker: v809, from: [1, 1], to: [2, 2]}]}
+  - {id: a810, duration: 1, after: [x810], trips: [{worker: v810, from: [1, 1], to: [2, 2]}]}
+  - {id: a811, duration: 1, after: [x811], trips: [{worker: v811, from: [1, 1], to: [2, 2]}]}
+  - {id: a812, duration: 1, after: [x812], trips: [{worker: v812, from: [1, 1], to: [2, 2]}]}
+  - {id: a813, duration: 1, after: [x813], trips: [{worker: v813, from: [1, 1], to: [2, 2]}]}
+  - {id: a814, duration: 1, after: [x814], trips: [{worker: v814, from: [1, 1], to: [2, 2]}]}
+  - {id: a815, duration: 1, after: [x815], trips: [{worker: v815, from: [1, 1], to: [2, 2]}]}
+  - {id: a816, duration: 1, after: [x816], trips: [{worker: v816, from: [1, 1], to: [2, 2]}]}
+  - {id: a817, duration: 1, after: [x817], trips: [{worker: v817, from: [1, 1], to: [2, 2]}]}
+  - {id: a818, duration: 1, after: [x818], trips: [{worker: v818, from: [1, 1], to: [2, 2]}]}
+  - {id: a819, duration: 1, after: [x819], trips: [{worker: v819, from: [1, 1], to: [2, 2]}]}
+  - {id: a820, duration: 1, after: [x820], trips: [{worker: v820, from: [1, 1], to: [2, 2]}]}
+  - {id: a821, duration: 1, after: [x821], trips: [{worker: v821, from: [1, 1], to: [2, 2]}]}
+  - {id: a822, duration: 1, after: [x822], trips: [{worker: v822, from: [1, 1], to: [2, 2]}]}
+  - {id: a823, duration: 1, after: [x823], trips: [{worker: v823, from: [1, 1], to: [2, 2]}]}
+  - {id: a824, duration: 1, after: [x824], trips: [{worker: v824, from: [1, 1], to: [2, 2]}]}
+  - {id: a825, duration: 1, after: [x825], trips: [{worker: v825, from: [1, 1], to: [2, 2]}]}
+  - {id: a826, duration: 1, after: [x826], trips: [{worker: v826, from: [1, 1], to: [2, 2]}]}
+  - {id: a827, duration: 1, after: [x827], trips: [{worker: v827, from: [1, 1], to: [2, 2]}]}
+  - {id: a828, duration: 1, after: [x828], trips: [{worker: v828, from: [1, 1], to: [2, 2]}]}
+  - {id: a829, duration: 1, after: [x829], trips: [{worker: v829, from: [1, 1], to: [2, 2]}]}
+  - {id: a830, duration: 1, after: [x830], trips: [{worker: v830, from: [1, 1], to: [2, 2]}]}
+  - {id: a831, duration: 1, after: [x831], trips: [{worker: v831, from: [1, 1], to: [2, 2]}]}
+  - {id: a832, duration: 1, after: [x832], trips: [{worker: v832, from: [1, 1], to: [2, 2]}]}
+  - {id: a833, duration: 1, after: [x833], trips: [{worker: v833, from: [1, 1], to: [2, 2]}]}
+  - {id: a834, duration: 1, after: [x834], trips: [{worker: v834, from: [1, 1], to: [2, 2]}]}
+  - {id: a835, duration: 1, after: [x835], trips: [{worker: v835, from: [1, 1], to: [2, 2]}]}
+  - {id: a836, duration: 1, after: [x836], trips: [{worker: v836, from: [1, 1], to: [2, 2]}]}
+  - {id: a837, duration: 1, after: [x837], trips: [{worker: v837, from: [1, 1], to: [2, 2]}]}
+  - {id: a838, duration: 1, after: [x838], trips: [{worker: v838, from: [1, 1], to: [2, 2]}]}
+  - {id: a839, duration: 1, after: [x839], trips: [{worker: v839, from: [1, 1], to: [2, 2]}]}
+  - {id: a840, duration: 1, after: [x840], trips: [{worker: v840, from: [1, 1], to: [2, 2]}]}
+  - {id: a841, duration: 1, after: [x841], trips: [{worker: v841, from: [1, 1], to: [2, 2]}]}
+  - {id: a842, duration: 1, after: [x842], trips: [{worker: v842, from: [1, 1], to: [2, 2]}]}
+  - {id: a843, duration: 1, after: [x843], trips: [{worker: v843, from: [1, 1], to: [2, 2]}]}
+  - {id: a844, duration: 1, after: [x844], trips: [{worker: v844, from: [1, 1], to: [2, 2]}]}
+  - {id: a845, duration: 1, after: [x845], trips: [{worker: v845, from: [1, 1], to: [2, 2]}]}
+  - {id: a846, duration: 1, after: [x846], trips: [{worker: v846, from: [1, 1], to: [2, 2]}]}
+  - {id: a847, duration: 1, after: [x847], trips: [{worker: v847, from: [1, 1], to: [2, 2]}]}
+  - {id: a848, duration: 1, after: [x848], trips: [{worker: v848, from: [1, 1], to: [2, 2]}]}
+  - {id: a849, duration: 1, after: [x849], trips: [{worker: v849, from: [1, 1], to: [2, 2]}]}
+  - {id: a850, duration: 1, after: [x850], trips: [{worker: v850, from: [1, 1], to: [2, 2]}]}
+  - {id: a851, duration: 1, after: [x851], trips: [{worker: v851, from: [1, 1], to: [2, 2]}]}
+  - {id: a852, duration: 1, after: [x852], trips: [{worker: v852, from: [1, 1], to: [2, 2]}]}
+  - {id: a853, duration: 1, after: [x853], trips: [{worker: v853, from: [1, 1], to: [2, 2]}]}
+  - {id: a854, duration: 1, after: [x854], trips: [{worker: v854, from: [1, 1], to: [2, 2]}]}
+  - {id: a855, duration: 1, after: [x855], trips: [{worker: v855, from: [1, 1], to: [2, 2]}]}
+  - {id: a856, duration: 1, after: [x856], trips: [{worker: v856, from: [1, 1], to: [2, 2]}]}
+  - {id: a857, duration: 1, after: [x857], trips: [{worker: v857, from: [1, 1], to: [2, 2]}]}
+  - {id: a858, duration: 1, after: [x858], trips: [{worker: v858, from: [1, 1], to: [2, 2]}]}
+  - {id: a859, duration: 1, after: [x859], trips: [{worker: v859, from: [1, 1], to: [2, 2]}]}
+  - {id: a860, duration: 1, after: [x860], trips: [{worker: v860, from: [1, 1], to: [2, 2]}]}
+  - {id: a861, duration: 1, after: [x861], trips: [{worker: v861, from: [1, 1], to: [2, 2]}]}
+  - {id: a862, duration: 1, after: [x862], trips: [{worker: v862, from: [1, 1], to: [2, 2]}]}
+  - {id: a863, duration: 1, after: [x863], trips: [{worker: v863, from: [1, 1], to: [2, 2]}]}
+  - {id: a864, duration: 1, after: [x864], trips: [{worker: v864, from: [1, 1], to: [2, 2]}]}
+  - {id: a865, duration: 1, after: [x865], trips: [{worker: v865, from: [1, 1], to: [2, 2]}]}
+  - {id: a866, duration: 1, after: [x866], trips: [{worker: v866, from: [1, 1], to: [2, 2]}]}
+  - {id: a867, duration: 1, after: [x867], trips: [{worker: v867, from: [1, 1], to: [2, 2]}]}
+  - {id: a868, duration: 1, after: [x868], trips: [{worker: v868, from: [1, 1], to: [2, 2]}]}
+  - {id: a869, duration: 1, after: [x869], trips: [{worker: v869, from: [1, 1], to: [2, 2]}]}
+  - {id: a870, duration: 1, after: [x870], trips: [{worker: v870, from: [1, 1], to: [2, 2]}]}
+  - {id: a871, duration: 1, after: [x871], trips: [{worker: v871, from: [1, 1], to: [2, 2]}]}
+  - {id: a872, duration: 1, after: [x872], trips: [{worker: v872, from: [1, 1], to: [2, 2]}]}
+  - {id: a873, duration: 1, after: [x873], trips: [{worker: v873, from: [1, 1], to: [2, 2]}]}
+  - {id: a874, duration: 1, after: [x874], trips: [{worker: v874, from: [1, 1], to: [2, 2]}]}
+  - {id: a875, duration: 1, after: [x875], trips: [{worker: v875, from: [1, 1], to: [2, 2]}]}
+  - {id: a876, duration: 1, after: [x876], trips: [{worker: v876, from: [1, 1], to: [2, 2]}]}
+  - {id: a877, duration: 1, after: [x877], trips: [{worker: v877, from: [1, 1], to: [2, 2]}]}
+  - {id: a878, duration: 1, after: [x878], trips: [{worker: v878, from: [1, 1], to: [2, 2]}]}
+  - {id: a879, duration: 1, after: [x879], trips: [{worker: v879, from: [1, 1], to: [2, 2]}]}
+  - {id: a880, duration: 1, after: [x880], trips: [{worker: v880, from: [1, 1], to: [2, 2]}]}
+  - {id: a881, duration: 1, after: [x881], trips: [{worker: v881, from: [1, 1], to: [2, 2]}]}
+  - {id: a882, duration: 1, after: [x882], trips: [{worker: v882, from: [1, 1], to: [2, 2]}]}
+  - {id: a883, duration: 1, after: [x883], trips: [{worker: v883, from: [1, 1], to: [2, 2]}]}
+  - {id: a884, duration: 1, after: [x884], trips: [{worker: v884, from: [1, 1], to: [2, 2]}]}
+  - {id: a885, duration: 1, after: [x885], trips: [{worker: v885, from: [1, 1], to: [2, 2]}]}
+  - {id: a886, duration: 1, after: [x886], trips: [{worker: v886, from: [1, 1], to: [2, 2]}]}
+  - {id: a887, duration: 1, after: [x887], trips: [{worker: v887, from: [1, 1], to: [2, 2]}]}
+  - {id: a888, duration: 1, after: [x888], trips: [{worker: v888, from: [1, 1], to: [2, 2]}]}
+  - {id: a889, duration: 1, after: [x889], trips: [{worker: v889, from: [1, 1], to: [2, 2]}]}
+  - {id: a890, duration: 1, after: [x890], trips: [{worker: v890, from: [1, 1], to: [2, 2]}]}
+  - {id: a891, duration: 1, after: [x891], trips: [{worker: v891, from: [1, 1], to: [2, 2]}]}
+  - {id: a892, duration: 1, after: [x892], trips: [{worker: v892, from: [1, 1], to: [2, 2]}]}
+  - {id: a893, duration: 1, after: [x893], trips: [{worker: v893, from: [1, 1], to: [2, 2]}]}
+  - {id: a894, duration: 1, after: [x894], trips: [{worker: v894, from: [1, 1], to: [2, 2]}]}
+  - {id: a895, duration: 1, after: [x895], trips: [{worker: v895, from: [1, 1], to: [2, 2]}]}
+  - {id: a896, duration: 1, after: [x896], trips: [{worker: v896, from: [1, 1], to: [2, 2]}]}
+  - {id: a897, duration: 1, after: [x897], trips: [{worker: v897, from: [1, 1], to: [2, 2]}]}
+  - {id: a898, duration: 1, after: [x898], trips: [{worker: v898, from: [1, 1], to: [2, 2]}]}
+  - {id: a899, duration: 1, after: [x899], trips: [{worker: v899, from: [1, 1], to: [2, 2]}]}
+  - {id: a900, duration: 1, after: [x900], trips: [{worker: v900, from: [1, 1], to: [2, 2]}]}
+  - {id: a901, duration: 1, after: [x901], trips: [{worker: v901, from: [1, 1], to: [2, 2]}]}
+  - {id: a902, duration: 1, after: [x902], trips: [{worker: v902, from: [1, 1], to: [2, 2]}]}
+  - {id: a903, duration: 1, after: [x903], trips: [{worker: v903, from: [1, 1], to: [2, 2]}]}
+  - {id: a904, duration: 1, after: [x904], trips: [{worker: v904, from: [1, 1], to: [2, 2]}]}
+  - {id: a905, duration: 1, after: [x905], trips: [{worker: v905, from: [1, 1], to: [2, 2]}]}
+  - {id: a906, duration: 1, after: [x906], trips: [{worker: v906, from: [1, 1], to: [2, 2]}]}
+  - {id: a907, duration: 1, after: [x907], trips: [{worker: v907, from: [1, 1], to: [2, 2]}]}
+  - {id: a908, duration: 1, after: [x908], trips: [{worker: v908, from: [1, 1], to: [2, 2]}]}
+  - {id: a909, duration: 1, after: [x909], trips: [{worker: v909, from: [1, 1], to: [2, 2]}]}
+  - {id: a910, duration: 1, after: [x910], trips: [{worker: v910, from: [1, 1], to: [2, 2]}]}
+  - {id: a911, duration: 1, after: [x911], trips: [{worker: v911, from: [1, 1], to: [2, 2]}]}
+  - {id: a912, duration: 1, after: [x912], trips: [{worker: v912, from: [1, 1], to: [2, 2]}]}
+  - {id: a913, duration: 1, after: [x913], trips: [{worker: v913, from: [1, 1], to: [2, 2]}]}
+  - {id: a914, duration: 1, after: [x914], trips: [{worker: v914, from: [1, 1], to: [2, 2]}]}
+  - {id: a915, duration: 1, after: [x915], trips: [{worker: v915, from: [1, 1], to: [2, 2]}]}
+  - {id: a916, duration: 1, after: [x916], trips: [{worker: v916, from: [1, 1], to: [2, 2]}]}
+  - {id: a917, duration: 1, after: [x917], trips: [{worker: v917, from: [1, 1], to: [2, 2]}]}
+  - {id: a918, duration: 1, after: [x918], trips: [{worker: v918, from: [1, 1], to: [2, 2]}]}
+  - {id: a919, duration: 1, after: [x919], trips: [{worker: v919, from: [1, 1], to: [2, 2]}]}
+  - {id: a920, duration: 1, after: [x920], trips: [{worker: v920, from: [1, 1], to: [2, 2]}]}
+  - {id: a921, duration: 1, after: [x921], trips: [{worker: v921, from: [1, 1], to: [2, 2]}]}
+  - {id: a922, duration: 1, after: [x922], trips: [{worker: v922, from: [1, 1], to: [2, 2]}]}
+  - {id: a923, duration: 1, after: [x923], trips: [{worker: v923, from: [1, 1], to: [2, 2]}]}
+  - {id: a924, duration: 1, after: [x924], trips: [{worker: v924, from: [1, 1], to: [2, 2]}]}
+  - {id: a925, duration: 1, after: [x925], trips: [{worker: v925, from: [1, 1], to: [2, 2]}]}
+  - {id: a926, duration: 1, after: [x926], trips: [{worker: v926, from: [1, 1], to: [2, 2]}]}
+  - {id: a927, duration: 1, after: [x927], trips: [{worker: v927, from: [1, 1], to: [2, 2]}]}
+  - {id: a928, duration: 1, after: [x928], trips: [{worker: v928, from: [1, 1], to: [2, 2]}]}
+  - {id: a929, duration: 1, after: [x929], trips: [{worker: v929, from: [1, 1], to: [2, 2]}]}
+  - {id: a930, duration: 1, after: [x930], trips: [{worker: v930, from: [1, 1], to: [2, 2]}]}
+  - {id: a931, duration: 1, after: [x931], trips: [{worker: v931, from: [1, 1], to: [2, 2]}]}
+  - {id: a932, duration: 1, after: [x932], trips: [{worker: v932, from: [1, 1], to: [2, 2]}]}
+  - {id: a933, duration: 1, after: [x933], trips: [{worker: v933, from: [1, 1], to: [2, 2]}]}
+  - {id: a934, duration: 1, after: [x934], trips: [{worker: v934, from: [1, 1], to: [2, 2]}]}
+  - {id: a935, duration: 1, after: [x935], trips: [{worker: v935, from: [1, 1], to: [2, 2]}]}
+  - {id: a936, duration: 1, after: [x936], trips: [{worker: v936, from: [1, 1], to: [2, 2]}]}
+  - {id: a937, duration: 1, after: [x937], trips: [{worker: v937, from: [1, 1], to: [2, 2]}]}
+  - {id: a938, duration: 1, after: [x938], trips: [{worker: v938, from: [1, 1], to: [2, 2]}]}
+  - {id: a939, duration: 1, after: [x939], trips: [{worker: v939, from: [1, 1], to: [2, 2]}]}
+  - {id: a940, duration: 1, after: [x940], trips: [{worker: v940, from: [1, 1], to: [2, 2]}]}
+  - {id: a941, duration: 1, after: [x941], trips: [{worker: v941, from: [1, 1], to: [2, 2]}]}
+  - {id: a942, duration: 1, after: [x942], trips: [{worker: v942, from: [1, 1], to: [2, 2]}]}
+  - {id: a943, duration: 1, after: [x943], trips: [{worker: v943, from: [1, 1], to: [2, 2]}]}
+  - {id: a944, duration: 1, after: [x944], trips: [{worker: v944, from: [1, 1], to: [2, 2]}]}
+  - {id: a945, duration: 1, after: [x945], trips: [{worker: v945, from: [1, 1], to: [2, 2]}]}
+  - {id: a946, duration: 1, after: [x946], trips: [{worker: v946, from: [1, 1], to: [2, 2]}]}
+  - {id: a947, duration: 1, after: [x947], trips: [{worker: v947, from: [1, 1], to: [2, 2]}]}
+  - {id: a948, duration: 1, after: [x948], trips: [{worker: v948, from: [1, 1], to: [2, 2]}]}
+  - {id: a949, duration: 1, after: [x949], trips: [{worker: v949, from: [1, 1], to: [2, 2]}]}
+  - {id: a950, duration: 1, after: [x950], trips: [{worker: v950, from: [1, 1], to: [2, 2]}]}
+  - {id: a951, duration: 1, after: [x951], trips: [{worker: v951, from: [1, 1], to: [2, 2]}]}
+  - {id: a952, duration: 1, after: [x952], trips: [{worker: v952, from: [1, 1], to: [2, 2]}]}
+  - {id: a953, duration: 1, after: [x953], trips: [{worker: v953, from: [1, 1], to: [2, 2]}]}
+  - {id: a954, duration: 1, after: [x954], trips: [{worker: v954, from: [1, 1], to: [2, 2]}]}
+  - {id: a955, duration: 1, after: [x955], trips: [{worker: v955, from: [1, 1], to: [2, 2]}]}
+  - {id: a956, duration: 1, after: [x956], trips: [{worker: v956, from: [1, 1], to: [2, 2]}]}
+  - {id: a957, duration: 1, after: [x957], trips: [{worker: v957, from: [1, 1], to: [2, 2]}]}
+  - {id: a958, duration: 1, after: [x958], trips: [{worker: v958, from: [1, 1], to: [2, 2]}]}
+  - {id: a959, duration: 1, after: [x959], trips: [{worker: v959, from: [1, 1], to: [2, 2]}]}
+  - {id: a960, duration: 1, after: [x960], trips: [{worker: v960, from: [1, 1], to: [2, 2]}]}
+  - {id: a961, duration: 1, after: [x961], trips: [{worker: v961, from: [1, 1], to: [2, 2]}]}
+  - {id: a962, duration: 1, after: [x962], trips: [{worker: v962, from: [1, 1], to: [2, 2]}]}
+  - {id: a963, duration: 1, after: [x963], trips: [{worker: v963, from: [1, 1], to: [2, 2]}]}
+  - {id: a964, duration: 1, after: [x964], trips: [{worker: v964, from: [1, 1], to: [2, 2]}]}
+  - {id: a965, duration: 1, after: [x965], trips: [{worker: v965, from: [1, 1], to: [2, 2]}]}
+  - {id: a966, duration: 1, after: [x966], trips: [{worker: v966, from: [1, 1], to: [2, 2]}]}
+  - {id: a967, duration: 1, after: [x967], trips: [{worker: v967, from: [1, 1], to: [2, 2]}]}
+  - {id: a968, duration: 1, after: [x968], trips: [{worker: v968, from: [1, 1], to: [2, 2]}]}
+  - {id: a969, duration: 1, after: [x969], trips: [{worker: v969, from: [1, 1], to: [2, 2]}]}
+  - {id: a970, duration: 1, after: [x970], trips: [{worker: v970, from: [1, 1], to: [2, 2]}]}
+  - {id: a971, duration: 1, after: [x971], trips: [{worker: v971, from: [1, 1], to: [2, 2]}]}
+  - {id: a972, duration: 1, after: [x972], trips: [{worker: v972, from: [1, 1], to: [2, 2]}]}
+  - {id: a973, duration: 1, after: [x973], trips: [{worker: v973, from: [1, 1], to: [2, 2]}]}
+  - {id: a974, duration: 1, after: [x974], trips: [{worker: v974, from: [1, 1], to: [2, 2]}]}
+  - {id: a975, duration: 1, after: [x975], trips: [{worker: v975, from: [1, 1], to: [2, 2]}]}
+  - {id: a976, duration: 1, after: [x976], trips: [{worker: v976, from: [1, 1], to: [2, 2]}]}
+  - {id: a977, duration: 1, after: [x977], trips: [{worker: v977, from: [1, 1], to: [2, 2]}]}
+  - {id: a978, duration: 1, after: [x978], trips: [{worker: v978, from: [1, 1], to: [2, 2]}]}
+  - {id: a979, duration: 1, after: [x979], trips: [{worker: v979, from: [1, 1], to: [2, 2]}]}
+  - {id: a980, duration: 1, after: [x980], trips: [{worker: v980, from: [1, 1], to: [2, 2]}]}
+  - {id: a981, duration: 1, after: [x981], trips: [{worker: v981, from: [1, 1], to: [2, 2]}]}
+  - {id: a982, duration: 1, after: [x982], trips: [{worker: v982, from: [1, 1], to: [2, 2]}]}
+  - {id: a983, duration: 1, after: [x983], trips: [{worker: v983, from: [1, 1], to: [2, 2]}]}
+  - {id: a984, duration: 1, after: [x984], trips: [{worker: v984, from: [1, 1], to: [2, 2]}]}
+  - {id: a985, duration: 1, after: [x985], trips: [{worker: v985, from: [1, 1], to: [2, 2]}]}
+  - {id: a986, duration: 1, after: [x986], trips: [{worker: v986, from: [1, 1], to: [2, 2]}]}
+  - {id: a987, duration: 1, after: [x987], trips: [{worker: v987, from: [1, 1], to: [2, 2]}]}
+  - {id: a988, duration: 1, after: [x988], trips: [{worker: v988, from: [1, 1], to: [2, 2]}]}
+  - {id: a989, duration: 1, after: [x989], trips: [{worker: v989, from: [1, 1], to: [2, 2]}]}
+  - {id: a990, duration: 1, after: [x990], trips: [{worker: v990, from: [1, 1], to: [2, 2]}]}
+  - {id: a991, duration: 1, after: [x991], trips: [{worker: v991, from: [1, 1], to: [2, 2]}]}
+  - {id: a992, duration: 1, after: [x992], trips: [{worker: v992, from: [1, 1], to: [2, 2]}]}
+  - {id: a993, duration: 1, after: [x993], trips: [{worker: v993, from: [1, 1], to: [2, 2]}]}
+  - {id: a994, duration: 1, after: [x994], trips: [{worker: v994, from: [1, 1], to: [2, 2]}]}
+  - {id: a995, duration: 1, after: [x995], trips: [{worker: v995, from: [1, 1], to: [2, 2]}]}
+  - {id: a996, duration: 1, after: [x996], trips: [{worker: v996, from: [1, 1], to: [2, 2]}]}
+  - {id: a997, duration: 1, after: [x997], trips: [{worker: v997, from: [1, 1], to: [2, 2]}]}
+  - {id: a998, duration: 1, after: [x998], trips: [{worker: v998, from: [1, 1], to: [2, 2]}]}
+  - {id: a999, duration: 1, after: [x999], trips: [{worker: v999, from: [1, 1], to: [2, 2]}]}
+  - {id: a1000, duration: 1, after: [x1000], trips: [{worker: v1000, from: [1, 1], to: [2, 2]}]}
+  - {id: a1001, duration: 1, after: [x1001], trips: [{worker: v1001, from: [1, 1], to: [2, 2]}]}
+  - {id: a1002, duration: 1, after: [x1002], trips: [{worker: v1002, from: [1, 1], to: [2, 2]}]}
+  - {id: a1003, duration: 1, after: [x1003], trips: [{worker: v1003, from: [1, 1], to: [2, 2]}]}
+  - {id: a1004, duration: 1, after: [x1004], trips: [{worker: v1004, from: [1, 1], to: [2, 2]}]}
+  - {id: a1005, duration: 1, after: [x1005], trips: [{worker: v1005, from: [1, 1], to: [2, 2]}]}
+  - {id: a1006, duration: 1, after: [x1006], trips: [{worker: v1006, from: [1, 1], to: [2, 2]}]}
+  - {id: a1007, duration: 1, after: [x1007], trips: [{worker: v1007, from: [1, 1], to: [2, 2]}]}
+  - {id: a1008, duration: 1, after: [x1008], trips: [{worker: v1008, from: [1, 1], to: [2, 2]}]}
+  - {id: a1009, duration: 1, after: [x1009], trips: [{worker: v1009, from: [1, 1], to: [2, 2]}]}
+  - {id: a1010, duration: 1, after: [x1010], trips: [{worker: v1010, from: [1, 1], to: [2, 2]}]}
+  - {id: a1011, duration: 1, after: [x1011], trips: [{worker: v1011, from: [1, 1], to: [2, 2]}]}
+  - {id: a1012, duration: 1, after: [x1012], trips: [{worker: v1012, from: [1, 1], to: [2, 2]}]}
+  - {id: a1013, duration: 1, after: [x1013], trips: [{worker: v1013, from: [1, 1], to: [2, 2]}]}
+  - {id: a1014, duration: 1, after: [x1014], trips: [{worker: v1014, from: [1, 1], to: [2, 2]}]}
+  - {id: a1015, duration: 1, after: [x1015], trips: [{worker: v1015, from: [1, 1], to: [2, 2]}]}
+  - {id: a1016, duration: 1, after: [x1016], trips: [{worker: v1016, from: [1, 1], to: [2, 2]}]}
+  - {id: a1017, duration: 1, after: [x1017], trips: [{worker: v1017, from: [1, 1], to: [2, 2]}]}
+  - {id: a1018, duration: 1, after: [x1018], trips: [{worker: v1018, from: [1, 1], to: [2, 2]}]}
+  - {id: a1019, duration: 1, after: [x1019], trips: [{worker: v1019, from: [1, 1], to: [2, 2]}]}
+  - {id: a1020, duration: 1, after: [x1020], trips: [{worker: v1020, from: [1, 1], to: [2, 2]}]}
+  - {id: a1021, duration: 1, after: [x1021], trips: [{worker: v1021, from: [1, 1], to: [2, 2]}]}
+  - {id: a1022, duration: 1, after: [x1022], trips: [{worker: v1022, from: [1, 1], to: [2, 2]}]}
+  - {id: a1023, duration: 1, after: [x1023], trips: [{worker: v1023, from: [1, 1], to: [2, 2]}]}
+  - {id: a1024, duration: 1, after: [x1024], trips: [{worker: v1024, from: [1, 1], to: [2, 2]}]}
+  - {id: a1025, duration: 1, after: [x1025], trips: [{worker: v1025, from: [1, 1], to: [2, 2]}]}
+  - {id: a1026, duration: 1, after: [x1026], trips: [{worker: v1026, from: [1, 1], to: [2, 2]}]}
+  - {id: a1027, duration: 1, after: [x1027], trips: [{worker: v1027, from: [1, 1], to: [2, 2]}]}
+  - {id: a1028, duration: 1, after: [x1028], trips: [{worker: v1028, from: [1, 1], to: [2, 2]}]}
+  - {id: a1029, duration: 1, after: [x1029], trips: [{worker: v1029, from: [1, 1], to: [2, 2]}]}
+  - {id: a1030, duration: 1, after: [x1030], trips: [{worker: v1030, from: [1, 1], to: [2, 2]}]}
+  - {id: a1031, duration: 1, after: [x1031], trips: [{worker: v1031, from: [1, 1], to: [2, 2]}]}
+  - {id: a1032, duration: 1, after: [x1032], trips: [{worker: v1032, from: [1, 1], to: [2, 2]}]}
+  - {id: a1033, duration: 1, after: [x1033], trips: [{worker: v1033, from: [1, 1], to: [2, 2]}]}
+  - {id: a1034, duration: 1, after: [x1034], trips: [{worker: v1034, from: [1, 1], to: [2, 2]}]}
+  - {id: a1035, duration: 1, after: [x1035], trips: [{worker: v1035, from: [1, 1], to: [2, 2]}]}
+  - {id: a1036, duration: 1, after: [x1036], trips: [{worker: v1036, from: [1, 1], to: [2, 2]}]}
+  - {id: a1037, duration: 1, after: [x1037], trips: [{worker: v1037, from: [1, 1], to: [2, 2]}]}
+  - {id: a1038, duration: 1, after: [x1038], trips: [{worker: v1038, from: [1, 1], to: [2, 2]}]}
+  - {id: a1039, duration: 1, after: [x1039], trips: [{worker: v1039, from: [1, 1], to: [2, 2]}]}
+  - {id: a1040, duration: 1, after: [x1040], trips: [{worker: v1040, from: [1, 1], to: [2, 2]}]}
+  - {id: a1041, duration: 1, after: [x1041], trips: [{worker: v1041, from: [1, 1], to: [2, 2]}]}
+  - {id: a1042, duration: 1, after: [x1042], trips: [{worker: v1042, from: [1, 1], to: [2, 2]}]}
+  - {id: a1043, duration: 1, after: [x1043], trips: [{worker: v1043, from: [1, 1], to: [2, 2]}]}
+  - {id: a1044, duration: 1, after: [x1044], trips: [{worker: v1044, from: [1, 1], to: [2, 2]}]}
+  - {id: a1045, duration: 1, after: [x1045], trips: [{worker: v1045, from: [1, 1], to: [2, 2]}]}
+  - {id: a1046, duration: 1, after: [x1046], trips: [{worker: v1046, from: [1, 1], to: [2, 2]}]}
+  - {id: a1047, duration: 1, after: [x1047], trips: [{worker: v1047, from: [1, 1], to: [2, 2]}]}
+  - {id: a1048, duration: 1, after: [x1048], trips: [{worker: v1048, from: [1, 1], to: [2, 2]}]}
+  - {id: a1049, duration: 1, after: [x1049], trips: [{worker: v1049, from: [1, 1], to: [2, 2]}]}
+  - {id: a1050, duration: 1, after: [x1050], trips: [{worker: v1050, from: [1, 1], to: [2, 2]}]}
+  - {id: a1051, duration: 1, after: [x1051], trips: [{worker: v1051, from: [1, 1], to: [2, 2]}]}
+  - {id: a1052, duration: 1, after: [x1052], trips: [{worker: v1052, from: [1, 1], to: [2, 2]}]}
+  - {id: a1053, duration: 1, after: [x1053], trips: [{worker: v1053, from: [1, 1], to: [2, 2]}]}
+  - {id: a1054, duration: 1, after: [x1054], trips: [{worker: v1054, from: [1, 1], to: [2, 2]}]}
+  - {id: a1055, duration: 1, after: [x1055], trips: [{worker: v1055, from: [1, 1], to: [2, 2]}]}
+  - {id: a1056, duration: 1, after: [x1056], trips: [{worker: v1056, from: [1, 1], to: [2, 2]}]}
+  - {id: a1057, duration: 1, after: [x1057], trips: [{worker: v1057, from: [1, 1], to: [2, 2]}]}
+  - {id: a1058, duration: 1, after: [x1058], trips: [{worker: v1058, from: [1, 1], to: [2, 2]}]}
+  - {id: a1059, duration: 1, after: [x1059], trips: [{worker: v1059, from: [1, 1], to: [2, 2]}]}
+  - {id: a1060, duration: 1, after: [x1060], trips: [{worker: v1060, from: [1, 1], to: [2, 2]}]}
+  - {id: a1061, duration: 1, after: [x1061], trips: [{worker: v1061, from: [1, 1], to: [2, 2]}]}
+  - {id: a1062, duration: 1, after: [x1062], trips: [{worker: v1062, from: [1, 1], to: [2, 2]}]}
+  - {id: a1063, duration: 1, after: [x1063], trips: [{worker: v1063, from: [1, 1], to: [2, 2]}]}
+  - {id: a1064, duration: 1, after: [x1064], trips: [{worker: v1064, from: [1, 1], to: [2, 2]}]}
+  - {id: a1065, duration: 1, after: [x1065], trips: [{worker: v1065, from: [1, 1], to: [2, 2]}]}
+  - {id: a1066, duration: 1, after: [x1066], trips: [{worker: v1066, from: [1, 1], to: [2, 2]}]}
+  - {id: a1067, duration: 1, after: [x1067], trips: [{worker: v1067, from: [1, 1], to: [2, 2]}]}
+  - {id: a1068, duration: 1, after: [x1068], trips: [{worker: v1068, from: [1, 1], to: [2, 2]}]}
+  - {id: a1069, duration: 1, after: [x1069], trips: [{worker: v1069, from: [1, 1], to: [2, 2]}]}
+  - {id: a1070, duration: 1, after: [x1070], trips: [{worker: v1070, from: [1, 1], to: [2, 2]}]}
+  - {id: a1071, duration: 1, after: [x1071], trips: [{worker: v1071, from: [1, 1], to: [2, 2]}]}
+  - {id: a1072, duration: 1, after: [x1072], trips: [{worker: v1072, from: [1, 1], to: [2, 2]}]}
+  - {id: a1073, duration: 1, after: [x1073], trips: [{worker: v1073, from: [1, 1], to: [2, 2]}]}
+  - {id: a1074, duration: 1, after: [x1074], trips: [{worker: v1074, from: [1, 1], to: [2, 2]}]}
+  - {id: a1075, duration: 1, after: [x1075], trips: [{worker: v1075, from: [1, 1], to: [2, 2]}]}
+  - {id: a1076, duration: 1, after: [x1076], trips: [{worker: v1076, from: [1, 1], to: [2, 2]}]}
+  - {id: a1077, duration: 1, after: [x1077], trips: [{worker: v1077, from: [1, 1], to: [2, 2]}]}
+  - {id: a1078, duration: 1, after: [x1078], trips: [{worker: v1078, from: [1, 1], to: [2, 2]}]}
+  - {id: a1079, duration: 1, after: [x1079], trips: [{worker: v1079, from: [1, 1], to: [2, 2]}]}
+  - {id: a1080, duration: 1, after: [x1080], trips: [{worker: v1080, from: [1, 1], to: [2, 2]}]}
+  - {id: a1081, duration: 1, after: [x1081], trips: [{worker: v1081, from: [1, 1], to: [2, 2]}]}
+  - {id: a1082, duration: 1, after: [x1082], trips: [{worker: v1082, from: [1, 1], to: [2, 2]}]}
+  - {id: a1083, duration: 1, after: [x1083], trips: [{worker: v1083, from: [1, 1], to: [2, 2]}]}
+  - {id: a1084, duration: 1, after: [x1084], trips: [{worker: v1084, from: [1, 1], to: [2, 2]}]}
+  - {id: a1085, duration: 1, after: [x1085], trips: [{worker: v1085, from: [1, 1], to: [2, 2]}]}
+  - {id: a1086, duration: 1, after: [x1086], trips: [{worker: v1086, from: [1, 1], to: [2, 2]}]}
+  - {id: a1087, duration: 1, after: [x1087], trips: [{worker: v1087, from: [1, 1], to: [2, 2]}]}
+  - {id: a1088, duration: 1, after: [x1088], trips: [{worker: v1088, from: [1, 1], to: [2, 2]}]}
+  - {id: a1089, duration: 1, after: [x1089], trips: [{worker: v1089, from: [1, 1], to: [2, 2]}]}
+  - {id: a1090, duration: 1, after: [x1090], trips: [{worker: v1090, from: [1, 1], to: [2, 2]}]}
+  - {id: a1091, duration: 1, after: [x1091], trips: [{worker: v1091, from: [1, 1], to: [2, 2]}]}
+  - {id: a1092, duration: 1, after: [x1092], trips: [{worker: v1092, from: [1, 1], to: [2, 2]}]}
+  - {id: a1093, duration: 1, after: [x1093], trips: [{worker: v1093, from: [1, 1], to: [2, 2]}]}
+  - {id: a1094, duration: 1, after: [x1094], trips: [{worker: v1094, from: [1, 1], to: [2, 2]}]}
+  - {id: a1095, duration: 1, after: [x1095], trips: [{worker: v1095, from: [1, 1], to: [2, 2]}]}
+  - {id: a1096, duration: 1, after: [x1096], trips: [{worker: v1096, from: [1, 1], to: [2, 2]}]}
+  - {id: a1097, duration: 1, after: [x1097], trips: [{worker: v1097, from: [1, 1], to: [2, 2]}]}
+  - {id: a1098, duration: 1, after: [x1098], trips: [{worker: v1098, from: [1, 1], to: [2, 2]}]}
+  - {id: a1099, duration: 1, after: [x1099], trips: [{worker: v1099, from: [1, 1], to: [2, 2]}]}
+  - {id: a1100, duration: 1, after: [x1100], trips: [{worker: v1100, from: [1, 1], to: [2, 2]}]}
+  - {id: a1101, duration: 1, after: [x1101], trips: [{worker: v1101, from: [1, 1], to: [2, 2]}]}
+  - {id: a1102, duration: 1, after: [x1102], trips: [{worker: v1102, from: [1, 1], to: [2, 2]}]}
+  - {id: a1103, duration: 1, after: [x1103], trips: [{worker: v1103, from: [1, 1], to: [2, 2]}]}
+  - {id: a1104, duration: 1, after: [x1104], trips: [{worker: v1104, from: [1, 1], to: [2, 2]}]}
+  - {id: a1105, duration: 1, after: [x1105], trips: [{worker: v1105, from: [1, 1], to: [2, 2]}]}
+  - {id: a1106, duration: 1, after: [x1106], trips: [{worker: v1106, from: [1, 1], to: [2, 2]}]}
+  - {id: a1107, duration: 1, after: [x1107], trips: [{worker: v1107, from: [1, 1], to: [2, 2]}]}
+  - {id: a1108, duration: 1, after: [x1108], trips: [{worker: v1108, from: [1, 1], to: [2, 2]}]}
+  - {id: a1109, duration: 1, after: [x1109], trips: [{worker: v1109, from: [1, 1], to: [2, 2]}]}
+  - {id: a1110, duration: 1, after: [x1110], trips: [{worker: v1110, from: [1, 1], to: [2, 2]}]}
+  - {id: a1111, duration: 1, after: [x1111], trips: [{worker: v1111, from: [1, 1], to: [2, 2]}]}
+  - {id: a1112, duration: 1, after: [x1112], trips: [{worker: v1112, from: [1, 1], to: [2, 2]}]}
+  - {id: a1113, duration: 1, after: [x1113], trips: [{worker: v1113, from: [1, 1], to: [2, 2]}]}
+  - {id: a1114, duration: 1, after: [x1114], trips: [{worker: v1114, from: [1, 1], to: [2, 2]}]}
+  - {id: a1115, duration: 1, after: [x1115], trips: [{worker: v1115, from: [1, 1], to: [2, 2]}]}
+  - {id: a1116, duration: 1, after: [x1116], trips: [{worker: v1116, from: [1, 1], to: [2, 2]}]}
+  - {id: a1117, duration: 1, after: [x1117], trips: [{worker: v1117, from: [1, 1], to: [2, 2]}]}
+  - {id: a1118, duration: 1, after: [x1118], trips: [{worker: v1118, from: [1, 1], to: [2, 2]}]}
+  - {id: a1119, duration: 1, after: [x1119], trips: [{worker: v1119, from: [1, 1], to: [2, 2]}]}
+  - {id: a1120, duration: 1, after: [x1120], trips: [{worker: v1120, from: [1, 1], to: [2, 2]}]}
+  - {id: a1121, duration: 1, after: [x1121], trips: [{worker: v1121, from: [1, 1], to: [2, 2]}]}
+  - {id: a1122, duration: 1, after: [x1122], trips: [{worker: v1122, from: [1, 1], to: [2, 2]}]}
+  - {id: a1123, duration: 1, after: [x1123], trips: [{worker: v1123, from: [1, 1], to: [2, 2]}]}
+  - {id: a1124, duration: 1, after: [x1124], trips: [{worker: v1124, from: [1, 1], to: [2, 2]}]}
+  - {id: a1125, duration: 1, after: [x1125], trips: [{worker: v1125, from: [1, 1], to: [2, 2]}]}
+  - {id: a1126, duration: 1, after: [x1126], trips: [{worker: v1126, from: [1, 1], to: [2, 2]}]}
+  - {id: a1127, duration: 1, after: [x1127], trips: [{worker: v1127, from: [1, 1], to: [2, 2]}]}
+  - {id: a1128, duration: 1, after: [x1128], trips: [{worker: v1128, from: [1, 1], to: [2, 2]}]}
+  - {id: a1129, duration: 1, after: [x1129], trips: [{worker: v1129, from: [1, 1], to: [2, 2]}]}
+  - {id: a1130, duration: 1, after: [x1130], trips: [{worker: v1130, from: [1, 1], to: [2, 2]}]}
+  - {id: a1131, duration: 1, after: [x1131], trips: [{worker: v1131, from: [1, 1], to: [2, 2]}]}
+  - {id: a1132, duration: 1, after: [x1132], trips: [{worker: v1132, from: [1, 1], to: [2, 2]}]}
+  - {id: a1133, duration: 1, after: [x1133], trips: [{worker: v1133, from: [1, 1], to: [2, 2]}]}
+  - {id: a1134, duration: 1, after: [x1134], trips: [{worker: v1134, from: [1, 1], to: [2, 2]}]}
+  - {id: a1135, duration: 1, after: [x1135], trips: [{worker: v1135, from: [1, 1], to: [2, 2]}]}
+  - {id: a1136, duration: 1, after: [x1136], trips: [{worker: v1136, from: [1, 1], to: [2, 2]}]}
+  - {id: a1137, duration: 1, after: [x1137], trips: [{worker: v1137, from: [1, 1], to: [2, 2]}]}
+  - {id: a1138, duration: 1, after: [x1138], trips: [{worker: v1138, from: [1, 1], to: [2, 2]}]}
+  - {id: a1139, duration: 1, after: [x1139], trips: [{worker: v1139, from: [1, 1], to: [2, 2]}]}
+  - {id: a1140, duration: 1, after: [x1140], trips: [{worker: v1140, from: [1, 1], to: [2, 2]}]}
+  - {id: a1141, duration: 1, after: [x1141], trips: [{worker: v1141, from: [1, 1], to: [2, 2]}]}
+  - {id: a1142, duration: 1, after: [x1142], trips: [{worker: v1142, from: [1, 1], to: [2, 2]}]}
+  - {id: a1143, duration: 1, after: [x1143], trips: [{worker: v1143, from: [1, 1], to: [2, 2]}]}
+  - {id: a1144, duration: 1, after: [x1144], trips: [{worker: v1144, from: [1, 1], to: [2, 2]}]}
+  - {id: a1145, duration: 1, after: [x1145], trips: [{worker: v1145, from: [1, 1], to: [2, 2]}]}
+  - {id: a1146, duration: 1, after: [x1146], trips: [{worker: v1146, from: [1, 1], to: [2, 2]}]}
+  - {id: a1147, duration: 1, after: [x1147], trips: [{worker: v1147, from: [1, 1], to: [2, 2]}]}
+  - {id: a1148, duration: 1, after: [x1148], trips: [{worker: v1148, from: [1, 1], to: [2, 2]}]}
+  - {id: a1149, duration: 1, after: [x1149], trips: [{worker: v1149, from: [1, 1], to: [2, 2]}]}
+  - {id: a1150, duration: 1, after: [x1150], trips: [{worker: v1150, from: [1, 1], to: [2, 2]}]}
+  - {id: a1151, duration: 1, after: [x1151], trips: [{worker: v1151, from: [1, 1], to: [2, 2]}]}
+  - {id: a1152, duration: 1, after: [x1152], trips: [{worker: v1152, from: [1, 1], to: [2, 2]}]}
+  - {id: a1153, duration: 1, after: [x1153], trips: [{worker: v1153, from: [1, 1], to: [2, 2]}]}
+  - {id: a1154, duration: 1, after: [x1154], trips: [{worker: v1154, from: [1, 1], to: [2, 2]}]}
+  - {id: a1155, duration: 1, after: [x1155], trips: [{worker: v1155, from: [1, 1], to: [2, 2]}]}
+  - {id: a1156, duration: 1, after: [x1156], trips: [{worker: v1156, from: [1, 1], to: [2, 2]}]}
+  - {id: a1157, duration: 1, after: [x1157], trips: [{worker: v1157, from: [1, 1], to: [2, 2]}]}
+  - {id: a1158, duration: 1, after: [x1158], trips: [{worker: v1158, from: [1, 1], to: [2, 2]}]}
+  - {id: a1159, duration: 1, after: [x1159], trips: [{worker: v1159, from: [1, 1], to: [2, 2]}]}
+  - {id: a1160, duration: 1, after: [x1160], trips: [{worker: v1160, from: [1, 1], to: [2, 2]}]}
+  - {id: a1161, duration: 1, after: [x1161], trips: [{worker: v1161, from: [1, 1], to: [2, 2]}]}
+  - {id: a1162, duration: 1, after: [x1162], trips: [{worker: v1162, from: [1, 1], to: [2, 2]}]}
+  - {id: a1163, duration: 1, after: [x1163], trips: [{worker: v1163, from: [1, 1], to: [2, 2]}]}
+  - {id: a1164, duration: 1, after: [x1164], trips: [{worker: v1164, from: [1, 1], to: [2, 2]}]}
+  - {id: a1165, duration: 1, after: [x1165], trips: [{worker: v1165, from: [1, 1], to: [2, 2]}]}
+  - {id: a1166, duration: 1, after: [x1166], trips: [{worker: v1166, from: [1, 1], to: [2, 2]}]}
+  - {id: a1167, duration: 1, after: [x1167], trips: [{worker: v1167, from: [1, 1], to: [2, 2]}]}
+  - {id: a1168, duration: 1, after: [x1168], trips: [{worker: v1168, from: [1, 1], to: [2, 2]}]}
+  - {id: a1169, duration: 1, after: [x1169], trips: [{worker: v1169, from: [1, 1], to: [2, 2]}]}
+  - {id: a1170, duration: 1, after: [x1170], trips: [{worker: v1170, from: [1, 1], to: [2, 2]}]}
+  - {id: a1171, duration: 1, after: [x1171], trips: [{worker: v1171, from: [1, 1], to: [2, 2]}]}
+  - {id: a1172, duration: 1, after: [x1172], trips: [{worker: v1172, from: [1, 1], to: [2, 2]}]}
+  - {id: a1173, duration: 1, after: [x1173], trips: [{worker: v1173, from: [1, 1], to: [2, 2]}]}
+  - {id: a1174, duration: 1, after: [x1174], trips: [{worker: v1174, from: [1, 1], to: [2, 2]}]}
+  - {id: a1175, duration: 1, after: [x1175], trips: [{worker: v1175, from: [1, 1], to: [2, 2]}]}
+  - {id: a1176, duration: 1, after: [x1176], trips: [{worker: v1176, from: [1, 1], to: [2, 2]}]}
+  - {id: a1177, duration: 1, after: [x1177], trips: [{worker: v1177, from: [1, 1], to: [2, 2]}]}
+  - {id: a1178, duration: 1, after: [x1178], trips: [{worker: v1178, from: [1, 1], to: [2, 2]}]}
+  - {id: a1179, duration: 1, after: [x1179], trips: [{worker: v1179, from: [1, 1], to: [2, 2]}]}
+  - {id: a1180, duration: 1, after: [x1180], trips: [{worker: v1180, from: [1, 1], to: [2, 2]}]}
+  - {id: a1181, duration: 1, after: [x1181], trips: [{worker: v1181, from: [1, 1], to: [2, 2]}]}
+  - {id: a1182, duration: 1, after: [x1182], trips: [{worker: v1182, from: [1, 1], to: [2, 2]}]}
+  - {id: a1183, duration: 1, after: [x1183], trips: [{worker: v1183, from: [1, 1], to: [2, 2]}]}
+  - {id: a1184, duration: 1, after: [x1184], trips: [{worker: v1184, from: [1, 1], to: [2, 2]}]}
+  - {id: a1185, duration: 1, after: [x1185], trips: [{worker: v1185, from: [1, 1], to: [2, 2]}]}
+  - {id: a1186, duration: 1, after: [x1186], trips: [{worker: v1186, from: [1, 1], to: [2, 2]}]}
+  - {id: a1187, duration: 1, after: [x1187], trips: [{worker: v1187, from: [1, 1], to: [2, 2]}]}
+  - {id: a1188, duration: 1, after: [x1188], trips: [{worker: v1188, from: [1, 1], to: [2, 2]}]}
+  - {id: a1189, duration: 1, after: [x1189], trips: [{worker: v1189, from: [1, 1], to: [2, 2]}]}
+  - {id: a1190, duration: 1, after: [x1190], trips: [{worker: v1190, from: [1, 1], to: [2, 2]}]}
+  - {id: a1191, duration: 1, after: [x1191], trips: [{worker: v1191, from: [1, 1], to: [2, 2]}]}
+  - {id: a1192, duration: 1, after: [x1192], trips: [{worker: v1192, from: [1, 1], to: [2, 2]}]}
+  - {id: a1193, duration: 1, after: [x1193], trips: [{worker: v1193, from: [1, 1], to: [2, 2]}]}
+  - {id: a1194, duration: 1, after: [x1194], trips: [{worker: v1194, from: [1, 1], to: [2, 2]}]}
+  - {id: a1195, duration: 1, after: [x1195], trips: [{worker: v1195, from: [1, 1], to: [2, 2]}]}
+  - {id: a1196, duration: 1, after: [x1196], trips: [{worker: v1196, from: [1, 1], to: [2, 2]}]}
+  - {id: a1197, duration: 1, after: [x1197], trips: [{worker: v1197, from: [1, 1], to: [2, 2]}]}
+  - {id: a1198, duration: 1, after: [x1198], trips: [{worker: v1198, from: [1, 1], to: [2, 2]}]}
+  - {id: a1199, duration: 1, after: [x1199], trips: [{worker: v1199, from: [1, 1], to: [2, 2]}]}
+  - {id: a1200, duration: 1, after: [x1200], trips: [{worker: v1200, from: [1, 1], to: [2, 2]}]}
+  - {id: a1201, duration: 1, after: [x1201], trips: [{worker: v1201, from: [1, 1], to: [2, 2]}]}
+  - {id: a1202, duration: 1, after: [x1202], trips: [{worker: v1202, from: [1, 1], to: [2, 2]}]}
+  - {id: a1203, duration: 1, after: [x1203], trips: [{worker: v1203, from: [1, 1], to: [2, 2]}]}
+  - {id: a1204, duration: 1, after: [x1204], trips: [{worker: v1204, from: [1, 1], to: [2, 2]}]}
+  - {id: a1205, duration: 1, after: [x1205], trips: [{worker: v1205, from: [1, 1], to: [2, 2]}]}
+  - {id: a1206, duration: 1, after: [x1206], trips: [{worker: v1206, from: [1, 1], to: [2, 2]}]}
+  - {id: a1207, duration: 1, after: [x1207], trips: [{worker: v1207, from: [1, 1], to: [2, 2]}]}
+  - {id: a1208, duration: 1, after: [x1208], trips: [{worker: v1208, from: [1, 1], to: [2, 2]}]}
+  - {id: a1209, duration: 1, after: [x1209], trips: [{worker: v1209, from: [1, 1], to: [2, 2]}]}
+  - {id: a1210, duration: 1, after: [x1210], trips: [{worker: v1210, from: [1, 1], to: [2, 2]}]}
+  - {id: a1211, duration: 1, after: [x1211], trips: [{worker: v1211, from: [1, 1], to: [2, 2]}]}
+  - {id: a1212, duration: 1, after: [x1212], trips: [{worker: v1212, from: [1, 1], to: [2, 2]}]}
+  - {id: a1213, duration: 1, after: [x1213], trips: [{worker: v1213, from: [1, 1], to: [2, 2]}]}
+  - {id: a1214, duration: 1, after: [x1214], trips: [{worker: v1214, from: [1, 1], to: [2, 2]}]}
+  - {id: a1215, duration: 1, after: [x1215], trips: [{worker: v1215, from: [1, 1], to: [2, 2]}]}
+  - {id: a1216, duration: 1, after: [x1216], trips: [{worker: v1216, from: [1, 1], to: [2, 2]}]}
+  - {id: a1217, duration: 1, after: [x1217], trips: [{worker: v1217, from: [1, 1], to: [2, 2]}]}
+  - {id: a1218, duration: 1, after: [x1218], trips: [{worker: v1218, from: [1, 1], to: [2, 2]}]}
+  - {id: a1219, duration: 1, after: [x1219], trips: [{worker: v1219, from: [1, 1], to: [2, 2]}]}
+  - {id: a1220, duration: 1, after: [x1220], trips: [{worker: v1220, from: [1, 1], to: [2, 2]}]}
+  - {id: a1221, duration: 1, after: [x1221], trips: [{worker: v1221, from: [1, 1], to: [2, 2]}]}
+  - {id: a1222, duration: 1, after: [x1222], trips: [{worker: v1222, from: [1, 1], to: [2, 2]}]}
+  - {id: a1223, duration: 1, after: [x1223], trips: [{worker: v1223, from: [1, 1], to: [2, 2]}]}
+  - {id: a1224, duration: 1, after: [x1224], trips: [{worker: v1224, from: [1, 1], to: [2, 2]}]}
+  - {id: a1225, duration: 1, after: [x1225], trips: [{worker: v1225, from: [1, 1], to: [2, 2]}]}
+  - {id: a1226, duration: 1, after: [x1226], trips: [{worker: v1226, from: [1, 1], to: [2, 2]}]}
+  - {id: a1227, duration: 1, after: [x1227], trips: [{worker: v1227, from: [1, 1], to: [2, 2]}]}
+  - {id: a1228, duration: 1, after: [x1228], trips: [{worker: v1228, from: [1, 1], to: [2, 2]}]}
+  - {id: a1229, duration: 1, after: [x1229], trips: [{worker: v1229, from: [1, 1], to: [2, 2]}]}
+  - {id: a1230, duration: 1, after: [x1230], trips: [{worker: v1230, from: [1, 1], to: [2, 2]}]}
+  - {id: a1231, duration: 1, after: [x1231], trips: [{worker: v1231, from: [1, 1], to: [2, 2]}]}
+  - {id: a1232, duration: 1, after: [x1232], trips: [{worker: v1232, from: [1, 1], to: [2, 2]}]}
+  - {id: a1233, duration: 1, after: [x1233], trips: [{worker: v1233, from: [1, 1], to: [2, 2]}]}
+  - {id: a1234, duration: 1, after: [x1234], trips: [{worker: v1234, from: [1, 1], to: [2, 2]}]}
+  - {id: a1235, duration: 1, after: [x1235], trips: [{worker: v1235, from: [1, 1], to: [2, 2]}]}
+  - {id: a1236, duration: 1, after: [x1236], trips: [{worker: v1236, from: [1, 1], to: [2, 2]}]}
+  - {id: a1237, duration: 1, after: [x1237], trips: [{worker: v1237, from: [1, 1], to: [2, 2]}]}
+  - {id: a1238, duration: 1, after: [x1238], trips: [{worker: v1238, from: [1, 1], to: [2, 2]}]}
+  - {id: a1239, duration: 1, after: [x1239], trips: [{worker: v1239, from: [1, 1], to: [2, 2]}]}
+  - {id: a1240, duration: 1, after: [x1240], trips: [{worker: v1240, from: [1, 1], to: [2, 2]}]}
+  - {id: a1241, duration: 1, after: [x1241], trips: [{worker: v1241, from: [1, 1], to: [2, 2]}]}
+  - {id: a1242, duration: 1, after: [x1242], trips: [{worker: v1242, from: [1, 1], to: [2, 2]}]}
+  - {id: a1243, duration: 1, after: [x1243], trips: [{worker: v1243, from: [1, 1], to: [2, 2]}]}
+  - {id: a1244, duration: 1, after: [x1244], trips: [{worker: v1244, from: [1, 1], to: [2, 2]}]}
+  - {id: a1245, duration: 1, after: [x1245], trips: [{worker: v1245, from: [1, 1], to: [2, 2]}]}
+  - {id: a1246, duration: 1, after: [x1246], trips: [{worker: v1246, from: [1, 1], to: [2, 2]}]}
+  - {id: a1247, duration: 1, after: [x1247], trips: [{worker: v1247, from: [1, 1], to: [2, 2]}]}
+  - {id: a1248, duration: 1, after: [x1248], trips: [{worker: v1248, from: [1, 1], to: [2, 2]}]}
+  - {id: a1249, duration: 1, after: [x1249], trips: [{worker: v1249, from: [1, 1], to: [2, 2]}]}
+  - {id: a1250, duration: 1, after: [x1250], trips: [{worker: v1250, from: [1, 1], to: [2, 2]}]}
+  - {id: a1251, duration: 1, after: [x1251], trips: [{worker: v1251, from: [1, 1], to: [2, 2]}]}
+  - {id: a1252, duration: 1, after: [x1252], trips: [{worker: v1252, from: [1, 1], to: [2, 2]}]}
+  - {id: a1253, duration: 1, after: [x1253], trips: [{worker: v1253, from: [1, 1], to: [2, 2]}]}
+  - {id: a1254, duration: 1, after: [x1254], trips: [{worker: v1254, from: [1, 1], to: [2, 2]}]}
+  - {id: a1255, duration: 1, after: [x1255], trips: [{worker: v1255, from: [1, 1], to: [2, 2]}]}
+  - {id: a1256, duration: 1, after: [x1256], trips: [{worker: v1256, from: [1, 1], to: [2, 2]}]}
+  - {id: a1257, duration: 1, after: [x1257], trips: [{worker: v1257, from: [1, 1], to: [2, 2]}]}
+  - {id: a1258, duration: 1, after: [x1258], trips: [{worker: v1258, from: [1, 1], to: [2, 2]}]}
+  - {id: a1259, duration: 1, after: [x1259], trips: [{worker: v1259, from: [1, 1], to: [2, 2]}]}
+  - {id: a1260, duration: 1, after: [x1260], trips: [{worker: v1260, from: [1, 1], to: [2, 2]}]}
+  - {id: a1261, duration: 1, after: [x1261], trips: [{worker: v1261, from: [1, 1], to: [2, 2]}]}
+  - {id: a1262, duration: 1, after: [x1262], trips: [{worker: v1262, from: [1, 1], to: [2, 2]}]}
+  - {id: a1263, duration: 1, after: [x1263], trips: [{worker: v1263, from: [1, 1], to: [2, 2]}]}
+  - {id: a1264, duration: 1, after: [x1264], trips: [{worker: v1264, from: [1, 1], to: [2, 2]}]}
+  - {id: a1265, duration: 1, after: [x1265], trips: [{worker: v1265, from: [1, 1], to: [2, 2]}]}
+  - {id: a1266, duration: 1, after: [x1266], trips: [{worker: v1266, from: [1, 1], to: [2, 2]}]}
+  - {id: a1267, duration: 1, after: [x1267], trips: [{worker: v1267, from: [1, 1], to: [2, 2]}]}
+  - {id: a1268, duration: 1, after: [x1268], trips: [{worker: v1268, from: [1, 1], to: [2, 2]}]}
+  - {id: a1269, duration: 1, after: [x1269], trips: [{worker: v1269, from: [1, 1], to: [2, 2]}]}
+  - {id: a1270, duration: 1, after: [x1270], trips: [{worker: v1270, from: [1, 1], to: [2, 2]}]}
+  - {id: a1271, duration: 1, after: [x1271], trips: [{worker: v1271, from: [1, 1], to: [2, 2]}]}
+  - {id: a1272, duration: 1, after: [x1272], trips: [{worker: v1272, from: [1, 1], to: [2, 2]}]}
+  - {id: a1273, duration: 1, after: [x1273], trips: [{worker: v1273, from: [1, 1], to: [2, 2]}]}
+  - {id: a1274, duration: 1, after: [x1274], trips: [{worker: v1274, from: [1, 1], to: [2, 2]}]}
+  - {id: a1275, duration: 1, after: [x1275], trips: [{worker: v1275, from: [1, 1], to: [2, 2]}]}
+  - {id: a1276, duration: 1, after: [x1276], trips: [{worker: v1276, from: [1, 1], to: [2, 2]}]}
+  - {id: a1277, duration: 1, after: [x1277], trips: [{worker: v1277, from: [1, 1], to: [2, 2]}]}
+  - {id: a1278, duration: 1, after: [x1278], trips: [{worker: v1278, from: [1, 1], to: [2, 2]}]}
+  - {id: a1279, duration: 1, after: [x1279], trips: [{worker: v1279, from: [1, 1], to: [2, 2]}]}
+  - {id: a1280, duration: 1, after: [x1280], trips: [{worker: v1280, from: [1, 1], to: [2, 2]}]}
+  - {id: a1281, duration: 1, after: [x1281], trips: [{worker: v1281, from: [1, 1], to: [2, 2]}]}
+  - {id: a1282, duration: 1, after: [x1282], trips: [{worker: v1282, from: [1, 1], to: [2, 2]}]}
+  - {id: a1283, duration: 1, after: [x1283], trips: [{worker: v1283, from: [1, 1], to: [2, 2]}]}
+  - {id: a1284, duration: 1, after: [x1284], trips: [{worker: v1284, from: [1, 1], to: [2, 2]}]}
+  - {id: a1285, duration: 1, after: [x1285], trips: [{worker: v1285, from: [1, 1], to: [2, 2]}]}
+  - {id: a1286, duration: 1, after: [x1286], trips: [{worker: v1286, from: [1, 1], to: [2, 2]}]}
+  - {id: a1287, duration: 1, after: [x1287], trips: [{worker: v1287, from: [1, 1], to: [2, 2]}]}
+  - {id: a1288, duration: 1, after: [x1288], trips: [{worker: v1288, from: [1, 1], to: [2, 2]}]}
+  - {id: a1289, duration: 1, after: [x1289], trips: [{worker: v1289, from: [1, 1], to: [2, 2]}]}
+  - {id: a1290, duration: 1, after: [x1290], trips: [{worker: v1290, from: [1, 1], to: [2, 2]}]}
+  - {id: a1291, duration: 1, after: [x1291], trips: [{worker: v1291, from: [1, 1], to: [2, 2]}]}
+  - {id: a1292, duration: 1, after: [x1292], trips: [{worker: v1292, from: [1, 1], to: [2, 2]}]}
+  - {id: a1293, duration: 1, after: [x1293], trips: [{worker: v1293, from: [1, 1], to: [2, 2]}]}
+  - {id: a1294, duration: 1, after: [x1294], trips: [{worker: v1294, from: [1, 1], to: [2, 2]}]}
+  - {id: a1295, duration: 1, after: [x1295], trips: [{worker: v1295, from: [1, 1], to: [2, 2]}]}
+  - {id: a1296, duration: 1, after: [x1296], trips: [{worker: v1296, from: [1, 1], to: [2, 2]}]}
+  - {id: a1297, duration: 1, after: [x1297], trips: [{worker: v1297, from: [1, 1], to: [2, 2]}]}
+  - {id: a1298, duration: 1, after: [x1298], trips: [{worker: v1298, from: [1, 1], to: [2, 2]}]}
+  - {id: a1299, duration: 1, after: [x1299], trips: [{worker: v1299, from: [1, 1], to: [2, 2]}]}
+  - {id: a1300, duration: 1, after: [x1300], trips: [{worker: v1300, from: [1, 1], to: [2, 2]}]}
+  - {id: a1301, duration: 1, after: [x1301], trips: [{worker: v1301, from: [1, 1], to: [2, 2]}]}
+  - {id: a1302, duration: 1, after: [x1302], trips: [{worker: v1302, from: [1, 1], to: [2, 2]}]}
+  - {id: a1303, duration: 1, after: [x1303], trips: [{worker: v1303, from: [1, 1], to: [2, 2]}]}
+  - {id: a1304, duration: 1, after: [x1304], trips: [{worker: v1304, from: [1, 1], to: [2, 2]}]}
+  - {id: a1305, duration: 1, after: [x1305], trips: [{worker: v1305, from: [1, 1], to: [2, 2]}]}
+  - {id: a1306, duration: 1, after: [x1306], trips: [{worker: v1306, from: [1, 1], to: [2, 2]}]}
+  - {id: a1307, duration: 1, after: [x1307], trips: [{worker: v1307, from: [1, 1], to: [2, 2]}]}
+  - {id: a1308, duration: 1, after: [x1308], trips: [{worker: v1308, from: [1, 1], to: [2, 2]}]}
+  - {id: a1309, duration: 1, after: [x1309], trips: [{worker: v1309, from: [1, 1], to: [2, 2]}]}
+  - {id: a1310, duration: 1, after: [x1310], trips: [{worker: v1310, from: [1, 1], to: [2, 2]}]}
+  - {id: a1311, duration: 1, after: [x1311], trips: [{worker: v1311, from: [1, 1], to: [2, 2]}]}
+  - {id: a1312, duration: 1, after: [x1312], trips: [{worker: v1312, from: [1, 1], to: [2, 2]}]}
+  - {id: a1313, duration: 1, after: [x1313], trips: [{worker: v1313, from: [1, 1], to: [2, 2]}]}
+  - {id: a1314, duration: 1, after: [x1314], trips: [{worker: v1314, from: [1, 1], to: [2, 2]}]}
+  - {id: a1315, duration: 1, after: [x1315], trips: [{worker: v1315, from: [1, 1], to: [2, 2]}]}
+  - {id: a1316, duration: 1, after: [x1316], trips: [{worker: v1316, from: [1, 1], to: [2, 2]}]}
+  - {id: a1317, duration: 1, after: [x1317], trips: [{worker: v1317, from: [1, 1], to: [2, 2]}]}
+  - {id: a1318, duration: 1, after: [x1318], trips: [{worker: v1318, from: [1, 1], to: [2, 2]}]}
+  - {id: a1319, duration: 1, after: [x1319], trips: [{worker: v1319, from: [1, 1], to: [2, 2]}]}
+  - {id: a1320, duration: 1, after: [x1320], trips: [{worker: v1320, from: [1, 1], to: [2, 2]}]}
+  - {id: a1321, duration: 1, after: [x1321], trips: [{worker: v1321, from: [1, 1], to: [2, 2]}]}
+  - {id: a1322, duration: 1, after: [x1322], trips: [{worker: v1322, from: [1, 1], to: [2, 2]}]}
+  - {id: a1323, duration: 1, after: [x1323], trips: [{worker: v1323, from: [1, 1], to: [2, 2]}]}
+  - {id: a1324, duration: 1, after: [x1324], trips: [{worker: v1324, from: [1, 1], to: [2, 2]}]}
+  - {id: a1325, duration: 1, after: [x1325], trips: [{worker: v1325, from: [1, 1], to: [2, 2]}]}
+  - {id: a1326, duration: 1, after: [x1326], trips: [{worker: v1326, from: [1, 1], to: [2, 2]}]}
+  - {id: a1327, duration: 1, after: [x1327], trips: [{worker: v1327, from: [1, 1], to: [2, 2]}]}
+  - {id: a1328, duration: 1, after: [x1328], trips: [{worker: v1328, from: [1, 1], to: [2, 2]}]}
+  - {id: a1329, duration: 1, after: [x1329], trips: [{worker: v1329, from: [1, 1], to: [2, 2]}]}
+  - {id: a1330, duration: 1, after: [x1330], trips: [{worker: v1330, from: [1, 1], to: [2, 2]}]}
+  - {id: a1331, duration: 1, after: [x1331], trips: [{worker: v1331, from: [1, 1], to: [2, 2]}]}
+  - {id: a1332, duration: 1, after: [x1332], trips: [{worker: v1332, from: [1, 1], to: [2, 2]}]}
+  - {id: a1333, duration: 1, after: [x1333], trips: [{worker: v1333, from: [1, 1], to: [2, 2]}]}
+  - {id: a1334, duration: 1, after: [x1334], trips: [{worker: v1334, from: [1, 1], to: [2, 2]}]}
+  - {id: a1335, duration: 1, after: [x1335], trips: [{worker: v1335, from: [1, 1], to: [2, 2]}]}
+  - {id: a1336, duration: 1, after: [x1336], trips: [{worker: v1336, from: [1, 1], to: [2, 2]}]}
+  - {id: a1337, duration: 1, after: [x1337], trips: [{worker: v1337, from: [1, 1], to: [2, 2]}]}
+  - {id: a1338, duration: 1, after: [x1338], trips: [{worker: v1338, from: [1, 1], to: [2, 2]}]}
+  - {id: a1339, duration: 1, after: [x1339], trips: [{worker: v1339, from: [1, 1], to: [2, 2]}]}
+  - {id: a1340, duration: 1, after: [x1340], trips: [{worker: v1340, from: [1, 1], to: [2, 2]}]}
+  - {id: a1341, duration: 1, after: [x1341], trips: [{worker: v1341, from: [1, 1], to: [2, 2]}]}
+  - {id: a1342, duration: 1, after: [x1342], trips: [{worker: v1342, from: [1, 1], to: [2, 2]}]}
+  - {id: a1343, duration: 1, after: [x1343], trips: [{worker: v1343, from: [1, 1], to: [2, 2]}]}
+  - {id: a1344, duration: 1, after: [x1344], trips: [{worker: v1344, from: [1, 1], to: [2, 2]}]}
+  - {id: a1345, duration: 1, after: [x1345], trips: [{worker: v1345, from: [1, 1], to: [2, 2]}]}
+  - {id: a1346, duration: 1, after: [x1346], trips: [{worker: v1346, from: [1, 1], to: [2, 2]}]}
+  - {id: a1347, duration: 1, after: [x1347], trips: [{worker: v1347, from: [1, 1], to: [2, 2]}]}
+  - {id: a1348, duration: 1, after: [x1348], trips: [{worker: v1348, from: [1, 1], to: [2, 2]}]}
+  - {id: a1349, duration: 1, after: [x1349], trips: [{worker: v1349, from: [1, 1], to: [2, 2]}]}
+  - {id: a1350, duration: 1, after: [x1350], trips: [{worker: v1350, from: [1, 1], to: [2, 2]}]}
+  - {id: a1351, duration: 1, after: [x1351], trips: [{worker: v1351, from: [1, 1], to: [2, 2]}]}
+  - {id: a1352, duration: 1, after: [x1352], trips: [{worker: v1352, from: [1, 1], to: [2, 2]}]}
+  - {id: a1353, duration: 1, after: [x1353], trips: [{worker: v1353, from: [1, 1], to: [2, 2]}]}
+  - {id: a1354, duration: 1, after: [x1354], trips: [{worker: v1354, from: [1, 1], to: [2, 2]}]}
+  - {id: a1355, duration: 1, after: [x1355], trips: [{worker: v1355, from: [1, 1], to: [2, 2]}]}
+  - {id: a1356, duration: 1, after: [x1356], trips: [{worker: v1356, from: [1, 1], to: [2, 2]}]}
+  - {id: a1357, duration: 1, after: [x1357], trips: [{worker: v1357, from: [1, 1], to: [2, 2]}]}
+  - {id: a1358, duration: 1, after: [x1358], trips: [{worker: v1358, from: [1, 1], to: [2, 2]}]}
+  - {id: a1359, duration: 1, after: [x1359], trips: [{worker: v1359, from: [1, 1], to: [2, 2]}]}
+  - {id: a1360, duration: 1, after: [x1360], trips: [{worker: v1360, from: [1, 1], to: [2, 2]}]}
+  - {id: a1361, duration: 1, after: [x1361], trips: [{worker: v1361, from: [1, 1], to: [2, 2]}]}
+  - {id: a1362, duration: 1, after: [x1362], trips: [{worker: v1362, from: [1, 1], to: [2, 2]}]}
+  - {id: a1363, duration: 1, after: [x1363], trips: [{worker: v1363, from: [1, 1], to: [2, 2]}]}
+  - {id: a1364, duration: 1, after: [x1364], trips: [{worker: v1364, from: [1, 1], to: [2, 2]}]}
+  - {id: a1365, duration: 1, after: [x1365], trips: [{worker: v1365, from: [1, 1], to: [2, 2]}]}
+  - {id: a1366, duration: 1, after: [x1366], trips: [{worker: v1366, from: [1, 1], to: [2, 2]}]}
+  - {id: a1367, duration: 1, after: [x1367], trips: [{worker: v1367, from: [1, 1], to: [2, 2]}]}
+  - {id: a1368, duration: 1, after: [x1368], trips: [{worker: v1368, from: [1, 1], to: [2, 2]}]}
+  - {id: a1369, duration: 1, after: [x1369], trips: [{worker: v1369, from: [1, 1], to: [2, 2]}]}
+  - {id: a1370, duration: 1, after: [x1370], trips: [{worker: v1370, from: [1, 1], to: [2, 2]}]}
+  - {id: a1371, duration: 1, after: [x1371], trips: [{worker: v1371, from: [1, 1], to: [2, 2]}]}
+  - {id: a1372, duration: 1, after: [x1372], trips: [{worker: v1372, from: [1, 1], to: [2, 2]}]}
+  - {id: a1373, duration: 1, after: [x1373], trips: [{worker: v1373, from: [1, 1], to: [2, 2]}]}
+  - {id: a1374, duration: 1, after: [x1374], trips: [{worker: v1374, from: [1, 1], to: [2, 2]}]}
+  - {id: a1375, duration: 1, after: [x1375], trips: [{worker: v1375, from: [1, 1], to: [2, 2]}]}
+  - {id: a1376, duration: 1, after: [x1376], trips: [{worker: v1376, from: [1, 1], to: [2, 2]}]}
+  - {id: a1377, duration: 1, after: [x1377], trips: [{worker: v1377, from: [1, 1], to: [2, 2]}]}
+  - {id: a1378, duration: 1, after: [x1378], trips: [{worker: v1378, from: [1, 1], to: [2, 2]}]}
+  - {id: a1379, duration: 1, after: [x1379], trips: [{worker: v1379, from: [1, 1], to: [2, 2]}]}
+  - {id: a1380, duration: 1, after: [x1380], trips: [{worker: v1380, from: [1, 1], to: [2, 2]}]}
+  - {id: a1381, duration: 1, after: [x1381], trips: [{worker: v1381, from: [1, 1], to: [2, 2]}]}
+  - {id: a1382, duration: 1, after: [x1382], trips: [{worker: v1382, from: [1, 1], to: [2, 2]}]}
+  - {id: a1383, duration: 1, after: [x1383], trips: [{worker: v1383, from: [1, 1], to: [2, 2]}]}
+  - {id: a1384, duration: 1, after: [x1384], trips: [{worker: v1384, from: [1, 1], to: [2, 2]}]}
+  - {id: a1385, duration: 1, after: [x1385], trips: [{worker: v1385, from: [1, 1], to: [2, 2]}]}
+  - {id: a1386, duration: 1, after: [x1386], trips: [{worker: v1386, from: [1, 1], to: [2, 2]}]}
+  - {id: a1387, duration: 1, after: [x1387], trips: [{worker: v1387, from: [1, 1], to: [2, 2]}]}
+  - {id: a1388, duration: 1, after: [x1388], trips: [{worker: v1388, from: [1, 1], to: [2, 2]}]}
+  - {id: a1389, duration: 1, after: [x1389], trips: [{worker: v1389, from: [1, 1], to: [2, 2]}]}
+  - {id: a1390, duration: 1, after: [x1390], trips: [{worker: v1390, from: [1, 1], to: [2, 2]}]}
+  - {id: a1391, duration: 1, after: [x1391], trips: [{worker: v1391, from: [1, 1], to: [2, 2]}]}
+  - {id: a1392, duration: 1, after: [x1392], trips: [{worker: v1392, from: [1, 1], to: [2, 2]}]}
+  - {id: a1393, duration: 1, after: [x1393], trips: [{worker: v1393, from: [1, 1], to: [2, 2]}]}
+  - {id: a1394, duration: 1, after: [x1394], trips: [{worker: v1394, from: [1, 1], to: [2, 2]}]}
+  - {id: a1395, duration: 1, after: [x1395], trips: [{worker: v1395, from: [1, 1], to: [2, 2]}]}
+  - {id: a1396, duration: 1, after: [x1396], trips: [{worker: v1396, from: [1, 1], to: [2, 2]}]}
+  - {id: a1397, duration: 1, after: [x1397], trips: [{worker: v1397, from: [1, 1], to: [2, 2]}]}
+  - {id: a1398, duration: 1, after: [x1398], trips: [{worker: v1398, from: [1, 1], to: [2, 2]}]}
+  - {id: a1399, duration: 1, after: [x1399], trips: [{worker: v1399, from: [1, 1], to: [2, 2]}]}
+  - {id: a1400, duration: 1, after: [x1400], trips: [{worker: v1400, from: [1, 1], to: [2, 2]}]}
+  - {id: a1401, duration: 1, after: [x1401], trips: [{worker: v1401, from: [1, 1], to: [2, 2]}]}
+  - {id: a1402, duration: 1, after: [x1402], trips: [{worker: v1402, from: [1, 1], to: [2, 2]}]}
+  - {id: a1403, duration: 1, after: [x1403], trips: [{worker: v1403, from: [1, 1], to: [2, 2]}]}
+  - {id: a1404, duration: 1, after: [x1404], trips: [{worker: v1404, from: [1, 1], to: [2, 2]}]}
+  - {id: a1405, duration: 1, after: [x1405], trips: [{worker: v1405, from: [1, 1], to: [2, 2]}]}
+  - {id: a1406, duration: 1, after: [x1406], trips: [{worker: v1406, from: [1, 1], to: [2, 2]}]}
+  - {id: a1407, duration: 1, after: [x1407], trips: [{worker: v1407, from: [1, 1], to: [2, 2]}]}
+  - {id: a1408, duration: 1, after: [x1408], trips: [{worker: v1408, from: [1, 1], to: [2, 2]}]}
+  - {id: a1409, duration: 1, after: [x1409], trips: [{worker: v1409, from: [1, 1], to: [2, 2]}]}
+  - {id: a1410, duration: 1, after: [x1410], trips: [{worker: v1410, from: [1, 1], to: [2, 2]}]}
+  - {id: a1411, duration: 1, after: [x1411], trips: [{worker: v1411, from: [1, 1], to: [2, 2]}]}
+  - {id: a1412, duration: 1, after: [x1412], trips: [{worker: v1412, from: [1, 1], to: [2, 2]}]}
+  - {id: a1413, duration: 1, after: [x1413], trips: [{worker: v1413, from: [1, 1], to: [2, 2]}]}
+  - {id: a1414, duration: 1, after: [x1414], trips: [{worker: v1414, from: [1, 1], to: [2, 2]}]}
+  - {id: a1415, duration: 1, after: [x1415], trips: [{worker: v1415, from: [1, 1], to: [2, 2]}]}
+  - {id: a1416, duration: 1, after: [x1416], trips: [{worker: v1416, from: [1, 1], to: [2, 2]}]}
+  - {id: a1417, duration: 1, after: [x1417], trips: [{worker: v1417, from: [1, 1], to: [2, 2]}]}
+  - {id: a1418, duration: 1, after: [x1418], trips: [{worker: v1418, from: [1, 1], to: [2, 2]}]}
+  - {id: a1419, duration: 1, after: [x1419], trips: [{worker: v1419, from: [1, 1], to: [2, 2]}]}
+  - {id: a1420, duration: 1, after: [x1420], trips: [{worker: v1420, from: [1, 1], to: [2, 2]}]}
+  - {id: a1421, duration: 1, after: [x1421], trips: [{worker: v1421, from: [1, 1], to: [2, 2]}]}
+  - {id: a1422, duration: 1, after: [x1422], trips: [{worker: v1422, from: [1, 1], to: [2, 2]}]}
+  - {id: a1423, duration: 1, after: [x1423], trips: [{worker: v1423, from: [1, 1], to: [2, 2]}]}
+  - {id: a1424, duration: 1, after: [x1424], trips: [{worker: v1424, from: [1, 1], to: [2, 2]}]}
+  - {id: a1425, duration: 1, after: [x1425], trips: [{worker: v1425, from: [1, 1], to: [2, 2]}]}
+  - {id: a1426, duration: 1, after: [x1426], trips: [{worker: v1426, from: [1, 1], to: [2, 2]}]}
+  - {id: a1427, duration: 1, after: [x1427], trips: [{worker: v1427, from: [1, 1], to: [2, 2]}]}
+  - {id: a1428, duration: 1, after: [x1428], trips: [{worker: v1428, from: [1, 1], to: [2, 2]}]}
+  - {id: a1429, duration: 1, after: [x1429], trips: [{worker: v1429, from: [1, 1], to: [2, 2]}]}
+  - {id: a1430, duration: 1, after: [x1430], trips: [{worker: v1430, from: [1, 1], to: [2, 2]}]}
+  - {id: a1431, duration: 1, after: [x1431], trips: [{worker: v1431, from: [1, 1], to: [2, 2]}]}
+  - {id: a1432, duration: 1, after: [x1432], trips: [{worker: v1432, from: [1, 1], to: [2, 2]}]}
+  - {id: a1433, duration: 1, after: [x1433], trips: [{worker: v1433, from: [1, 1], to: [2, 2]}]}
+  - {id: a1434, duration: 1, after: [x1434], trips: [{worker: v1434, from: [1, 1], to: [2, 2]}]}
+  - {id: a1435, duration: 1, after: [x1435], trips: [{worker: v1435, from: [1, 1], to: [2, 2]}]}
+  - {id: a1436, duration: 1, after: [x1436], trips: [{worker: v1436, from: [1, 1], to: [2, 2]}]}
+  - {id: a1437, duration: 1, after: [x1437], trips: [{worker: v1437, from: [1, 1], to: [2, 2]}]}
+  - {id: a1438, duration: 1, after: [x1438], trips: [{worker: v1438, from: [1, 1], to: [2, 2]}]}
+  - {id: a1439, duration: 1, after: [x1439], trips: [{worker: v1439, from: [1, 1], to: [2, 2]}]}
+  - {id: a1440, duration: 1, after: [x1440], trips: [{worker: v1440, from: [1, 1], to: [2, 2]}]}
+  - {id: a1441, duration: 1, after: [x1441], trips: [{worker: v1441, from: [1, 1], to: [2, 2]}]}
+  - {id: a1442, duration: 1, after: [x1442], trips: [{worker: v1442, from: [1, 1], to: [2, 2]}]}
+  - {id: a1443, duration: 1, after: [x1443], trips: [{worker: v1443, from: [1, 1], to: [2, 2]}]}
+  - {id: a1444, duration: 1, after: [x1444], trips: [{worker: v1444, from: [1, 1], to: [2, 2]}]}
+  - {id: a1445, duration: 1, after: [x1445], trips: [{worker: v1445, from: [1, 1], to: [2, 2]}]}
+  - {id: a1446, duration: 1, after: [x1446], trips: [{worker: v1446, from: [1, 1], to: [2, 2]}]}
+  - {id: a1447, duration: 1, after: [x1447], trips: [{worker: v1447, from: [1, 1], to: [2, 2]}]}
+  - {id: a1448, duration: 1, after: [x1448], trips: [{worker: v1448, from: [1, 1], to: [2, 2]}]}
+  - {id: a1449, duration: 1, after: [x1449], trips: [{worker: v1449, from: [1, 1], to: [2, 2]}]}
+  - {id: a1450, duration: 1, after: [x1450], trips: [{worker: v1450, from: [1, 1], to: [2, 2]}]}
+  - {id: a1451, duration: 1, after: [x1451], trips: [{worker: v1451, from: [1, 1], to: [2, 2]}]}
+  - {id: a1452, duration: 1, after: [x1452], trips: [{worker: v1452, from: [1, 1], to: [2, 2]}]}
+  - {id: a1453, duration: 1, after: [x1453], trips: [{worker: v1453, from: [1, 1], to: [2, 2]}]}
+  - {id: a1454, duration: 1, after: [x1454], trips: [{worker: v1454, from: [1, 1], to: [2, 2]}]}
+  - {id: a1455, duration: 1, after: [x1455], trips: [{worker: v1455, from: [1, 1], to: [2, 2]}]}
+  - {id: a1456, duration: 1, after: [x1456], trips: [{worker: v1456, from: [1, 1], to: [2, 2]}]}
+  - {id: a1457, duration: 1, after: [x1457], trips: [{worker: v1457, from: [1, 1], to: [2, 2]}]}
+  - {id: a1458, duration: 1, after: [x1458], trips: [{worker: v1458, from: [1, 1], to: [2, 2]}]}
+  - {id: a1459, duration: 1, after: [x1459], trips: [{worker: v1459, from: [1, 1], to: [2, 2]}]}
+  - {id: a1460, duration: 1, after: [x1460], trips: [{worker: v1460, from: [1, 1], to: [2, 2]}]}
+  - {id: a1461, duration: 1, after: [x1461], trips: [{worker: v1461, from: [1, 1], to: [2, 2]}]}
+  - {id: a1462, duration: 1, after: [x1462], trips: [{worker: v1462, from: [1, 1], to: [2, 2]}]}
+  - {id: a1463, duration: 1, after: [x1463], trips: [{worker: v1463, from: [1, 1], to: [2, 2]}]}
+  - {id: a1464, duration: 1, after: [x1464], trips: [{worker: v1464, from: [1, 1], to: [2, 2]}]}
+  - {id: a1465, duration: 1, after: [x1465], trips: [{worker: v1465, from: [1, 1], to: [2, 2]}]}
+  - {id: a1466, duration: 1, after: [x1466], trips: [{worker: v1466, from: [1, 1], to: [2, 2]}]}
+  - {id: a1467, duration: 1, after: [x1467], trips: [{worker: v1467, from: [1, 1], to: [2, 2]}]}
+  - {id: a1468, duration: 1, after: [x1468], trips: [{worker: v1468, from: [1, 1], to: [2, 2]}]}
+  - {id: a1469, duration: 1, after: [x1469], trips: [{worker: v1469, from: [1, 1], to: [2, 2]}]}
+  - {id: a1470, duration: 1, after: [x1470], trips: [{worker: v1470, from: [1, 1], to: [2, 2]}]}
+  - {id: a1471, duration: 1, after: [x1471], trips: [{worker: v1471, from: [1, 1], to: [2, 2]}]}
+  - {id: a1472, duration: 1, after: [x1472], trips: [{worker: v1472, from: [1, 1], to: [2, 2]}]}
+  - {id: a1473, duration: 1, after: [x1473], trips: [{worker: v1473, from: [1, 1], to: [2, 2]}]}
+  - {id: a1474, duration: 1, after: [x1474], trips: [{worker: v1474, from: [1, 1], to: [2, 2]}]}
+  - {id: a1475, duration: 1, after: [x1475], trips: [{worker: v1475, from: [1, 1], to: [2, 2]}]}
+  - {id: a1476, duration: 1, after: [x1476], trips: [{worker: v1476, from: [1, 1], to: [2, 2]}]}
+  - {id: a1477, duration: 1, after: [x1477], trips: [{worker: v1477, from: [1, 1], to: [2, 2]}]}
+  - {id: a1478, duration: 1, after: [x1478], trips: [{worker: v1478, from: [1, 1], to: [2, 2]}]}
+  - {id: a1479, duration: 1, after: [x1479], trips: [{worker: v1479, from: [1, 1], to: [2, 2]}]}
+  - {id: a1480, duration: 1, after: [x1480], trips: [{worker: v1480, from: [1, 1], to: [2, 2]}]}
+  - {id: a1481, duration: 1, after: [x1481], trips: [{worker: v1481, from: [1, 1], to: [2, 2]}]}
+  - {id: a1482, duration: 1, after: [x1482], trips: [{worker: v1482, from: [1, 1], to: [2, 2]}]}
+  - {id: a1483, duration: 1, after: [x1483], trips: [{worker: v1483, from: [1, 1], to: [2, 2]}]}
+  - {id: a1484, duration: 1, after: [x1484], trips: [{worker: v1484, from: [1, 1], to: [2, 2]}]}
+  - {id: a1485, duration: 1, after: [x1485], trips: [{worker: v1485, from: [1, 1], to: [2, 2]}]}
+  - {id: a1486, duration: 1, after: [x1486], trips: [{worker: v1486, from: [1, 1], to: [2, 2]}]}
+  - {id: a1487, duration: 1, after: [x1487], trips: [{worker: v1487, from: [1, 1], to: [2, 2]}]}
+  - {id: a1488, duration: 1, after: [x1488], trips: [{worker: v1488, from: [1, 1], to: [2, 2]}]}
+  - {id: a1489, duration: 1, after: [x1489], trips: [{worker: v1489, from: [1, 1], to: [2, 2]}]}
+  - {id: a1490, duration: 1, after: [x1490], trips: [{worker: v1490, from: [1, 1], to: [2, 2]}]}
+  - {id: a1491, duration: 1, after: [x1491], trips: [{worker: v1491, from: [1, 1], to: [2, 2]}]}
+  - {id: a1492, duration: 1, after: [x1492], trips: [{worker: v1492, from: [1, 1], to: [2, 2]}]}
+  - {id: a1493, duration: 1, after: [x1493], trips: [{worker: v1493, from: [1, 1], to: [2, 2]}]}
+  - {id: a1494, duration: 1, after: [x1494], trips: [{worker: v1494, from: [1, 1], to: [2, 2]}]}
+  - {id: a1495, duration: 1, after: [x1495], trips: [{worker: v1495, from: [1, 1], to: [2, 2]}]}
+  - {id: a1496, duration: 1, after: [x1496], trips: [{worker: v1496, from: [1, 1], to: [2, 2]}]}
+  - {id: a1497, duration: 1, after: [x1497], trips: [{worker: v1497, from: [1, 1], to: [2, 2]}]}
+  - {id: a1498, duration: 1, after: [x1498], trips: [{worker: v1498, from: [1, 1], to: [2, 2]}]}
+  - {id: a1499, duration: 1, after: [x1499], trips: [{worker: v1499, from: [1, 1], to: [2, 2]}]}
+  - {id: a1500, duration: 1, after: [x1500], trips: [{worker: v1500, from: [1, 1], to: [2, 2]}]}
+  - {id: a1501, duration: 1, after: [x1501], trips: [{worker: v1501, from: [1, 1], to: [2, 2]}]}
+  - {id: a1502, duration: 1, after: [x1502], trips: [{worker: v1502, from: [1, 1], to: [2, 2]}]}
+  - {id: a1503, duration: 1, after: [x1503], trips: [{worker: v1503, from: [1, 1], to: [2, 2]}]}
+  - {id: a1504, duration: 1, after: [x1504], trips: [{worker: v1504, from: [1, 1], to: [2, 2]}]}
+  - {id: a1505, duration: 1, after: [x1505], trips: [{worker: v1505, from: [1, 1], to: [2, 2]}]}
+  - {id: a1506, duration: 1, after: [x1506], trips: [{worker: v1506, from: [1, 1], to: [2, 2]}]}
+  - {id: a1507, duration: 1, after: [x1507], trips: [{worker: v1507, from: [1, 1], to: [2, 2]}]}
+  - {id: a1508, duration: 1, after: [x1508], trips: [{worker: v1508, from: [1, 1], to: [2, 2]}]}
+  - {id: a1509, duration: 1, after: [x1509], trips: [{worker: v1509, from: [1, 1], to: [2, 2]}]}
+  - {id: a1510, duration: 1, after: [x1510], trips: [{worker: v1510, from: [1, 1], to: [2, 2]}]}
+  - {id: a1511, duration: 1, after: [x1511], trips: [{worker: v1511, from: [1, 1], to: [2, 2]}]}
+  - {id: a1512, duration: 1, after: [x1512], trips: [{worker: v1512, from: [1, 1], to: [2, 2]}]}
+  - {id: a1513, duration: 1, after: [x1513], trips: [{worker: v1513, from: [1, 1], to: [2, 2]}]}
+  - {id: a1514, duration: 1, after: [x1514], trips: [{worker: v1514, from: [1, 1], to: [2, 2]}]}
+  - {id: a1515, duration: 1, after: [x1515], trips: [{worker: v1515, from: [1, 1], to: [2, 2]}]}
+  - {id: a1516, duration: 1, after: [x1516], trips: [{worker: v1516, from: [1, 1], to: [2, 2]}]}
+  - {id: a1517, duration: 1, after: [x1517], trips: [{worker: v1517, from: [1, 1], to: [2, 2]}]}
+  - {id: a1518, duration: 1, after: [x1518], trips: [{worker: v1518, from: [1, 1], to: [2, 2]}]}
+  - {id: a1519, duration: 1, after: [x1519], trips: [{worker: v1519, from: [1, 1], to: [2, 2]}]}
+  - {id: a1520, duration: 1, after: [x1520], trips: [{worker: v1520, from: [1, 1], to: [2, 2]}]}
+  - {id: a1521, duration: 1, after: [x1521], trips: [{worker: v1521, from: [1, 1], to: [2, 2]}]}
+  - {id: a1522, duration: 1, after: [x1522], trips: [{worker: v1522, from: [1, 1], to: [2, 2]}]}
+  - {id: a1523, duration: 1, after: [x1523], trips: [{worker: v1523, from: [1, 1], to: [2, 2]}]}
+  - {id: a1524, duration: 1, after: [x1524], trips: [{worker: v1524, from: [1, 1], to: [2, 2]}]}
+  - {id: a1525, duration: 1, after: [x1525], trips: [{worker: v1525, from: [1, 1], to: [2, 2]}]}
+  - {id: a1526, duration: 1, after: [x1526], trips: [{worker: v1526, from: [1, 1], to: [2, 2]}]}
+  - {id: a1527, duration: 1, after: [x1527], trips: [{worker: v1527, from: [1, 1], to: [2, 2]}]}
+  - {id: a1528, duration: 1, after: [x1528], trips: [{worker: v1528, from: [1, 1], to: [2, 2]}]}
+  - {id: a1529, duration: 1, after: [x1529], trips: [{worker: v1529, from: [1, 1], to: [2, 2]}]}
+  - {id: a1530, duration: 1, after: [x1530], trips: [{worker: v1530, from: [1, 1], to: [2, 2]}]}
+  - {id: a1531, duration: 1, after: [x1531], trips: [{worker: v1531, from: [1, 1], to: [2, 2]}]}
+  - {id: a1532, duration: 1, after: [x1532], trips: [{worker: v1532, from: [1, 1], to: [2, 2]}]}
+  - {id: a1533, duration: 1, after: [x1533], trips: [{worker: v1533, from: [1, 1], to: [2, 2]}]}
+  - {id: a1534, duration: 1, after: [x1534], trips: [{worker: v1534, from: [1, 1], to: [2, 2]}]}
+  - {id: a1535, duration: 1, after: [x1535], trips: [{worker: v1535, from: [1, 1], to: [2, 2]}]}
+  - {id: a1536, duration: 1, after: [x1536], trips: [{worker: v1536, from: [1, 1], to: [2, 2]}]}
+  - {id: a1537, duration: 1, after: [x1537], trips: [{worker: v1537, from: [1, 1], to: [2, 2]}]}
+  - {id: a1538, duration: 1, after: [x1538], trips: [{worker: v1538, from: [1, 1], to: [2, 2]}]}
+  - {id: a1539, duration: 1, after: [x1539], trips: [{worker: v1539, from: [1, 1], to: [2, 2]}]}
+  - {id: a1540, duration: 1, after: [x1540], trips: [{worker: v1540, from: [1, 1], to: [2, 2]}]}
+  - {id: a1541, duration: 1, after: [x1541], trips: [{worker: v1541, from: [1, 1], to: [2, 2]}]}
+  - {id: a1542, duration: 1, after: [x1542], trips: [{worker: v1542, from: [1, 1], to: [2, 2]}]}
+  - {id: a1543, duration: 1, after: [x1543], trips: [{worker: v1543, from: [1, 1], to: [2, 2]}]}
+  - {id: a1544, duration: 1, after: [x1544], trips: [{worker: v1544, from: [1, 1], to: [2, 2]}]}
+  - {id: a1545, duration: 1, after: [x1545], trips: [{worker: v1545, from: [1, 1], to: [2, 2]}]}
+  - {id: a1546, duration: 1, after: [x1546], trips: [{worker: v1546, from: [1, 1], to: [2, 2]}]}
+  - {id: a1547, duration: 1, after: [x1547], trips: [{worker: v1547, from: [1, 1], to: [2, 2]}]}
+  - {id: a1548, duration: 1, after: [x1548], trips: [{worker: v1548, from: [1, 1], to: [2, 2]}]}
+  - {id: a1549, duration: 1, after: [x1549], trips: [{worker: v1549, from: [1, 1], to: [2, 2]}]}
+  - {id: a1550, duration: 1, after: [x1550], trips: [{worker: v1550, from: [1, 1], to: [2, 2]}]}
+  - {id: a1551, duration: 1, after: [x1551], trips: [{worker: v1551, from: [1, 1], to: [2, 2]}]}
+  - {id: a1552, duration: 1, after: [x1552], trips: [{worker: v1552, from: [1, 1], to: [2, 2]}]}
+  - {id: a1553, duration: 1, after: [x1553], trips: [{worker: v1553, from: [1, 1], to: [2, 2]}]}
+  - {id: a1554, duration: 1, after: [x1554], trips: [{worker: v1554, from: [1, 1], to: [2, 2]}]}
+  - {id: a1555, duration: 1, after: [x1555], trips: [{worker: v1555, from: [1, 1], to: [2, 2]}]}
+  - {id: a1556, duration: 1, after: [x1556], trips: [{worker: v1556, from: [1, 1], to: [2, 2]}]}
+  - {id: a1557, duration: 1, after: [x1557], trips: [{worker: v1557, from: [1, 1], to: [2, 2]}]}
+  - {id: a1558, duration: 1, after: [x1558], trips: [{worker: v1558, from: [1, 1], to: [2, 2]}]}
+  - {id: a1559, duration: 1, after: [x1559], trips: [{worker: v1559, from: [1, 1], to: [2, 2]}]}
+  - {id: a1560, duration: 1, after: [x1560], trips: [{worker: v1560, from: [1, 1], to: [2, 2]}]}
+  - {id: a1561, duration: 1, after: [x1561], trips: [{worker: v1561, from: [1, 1], to: [2, 2]}]}
+  - {id: a1562, duration: 1, after: [x1562], trips: [{worker: v1562, from: [1, 1], to: [2, 2]}]}
+  - {id: a1563, duration: 1, after: [x1563], trips: [{worker: v1563, from: [1, 1], to: [2, 2]}]}
+  - {id: a1564, duration: 1, after: [x1564], trips: [{worker: v1564, from: [1, 1], to: [2, 2]}]}
+  - {id: a1565, duration: 1, after: [x1565], trips: [{worker: v1565, from: [1, 1], to: [2, 2]}]}
+  - {id: a1566, duration: 1, after: [x1566], trips: [{worker: v1566, from: [1, 1], to: [2, 2]}]}
+  - {id: a1567, duration: 1, after: [x1567], trips: [{worker: v1567, from: [1, 1], to: [2, 2]}]}
+  - {id: a1568, duration: 1, after: [x1568], trips: [{worker: v1568, from: [1, 1], to: [2, 2]}]}
+  - {id: a1569, duration: 1, after: [x1569], trips: [{worker: v1569, from: [1, 1], to: [2, 2]}]}
+  - {id: a1570, duration: 1, after: [x1570], trips: [{worker: v1570, from: [1, 1], to: [2, 2]}]}
+  - {id: a1571, duration: 1, after: [x1571], trips: [{worker: v1571, from: [1, 1], to: [2, 2]}]}
+  - {id: a1572, duration: 1, after: [x1572], trips: [{worker: v1572, from: [1, 1], to: [2, 2]}]}
+  - {id: a1573, duration: 1, after: [x1573], trips: [{worker: v1573, from: [1, 1], to: [2, 2]}]}
+  - {id: a1574, duration: 1, after: [x1574], trips: [{worker: v1574, from: [1, 1], to: [2, 2]}]}
+  - {id: a1575, duration: 1, after: [x1575], trips: [{worker: v1575, from: [1, 1], to: [2, 2]}]}
+  - {id: a1576, duration: 1, after: [x1576], trips: [{worker: v1576, from: [1, 1], to: [2, 2]}]}
+  - {id: a1577, duration: 1, after: [x1577], trips: [{worker: v1577, from: [1, 1], to: [2, 2]}]}
+  - {id: a1578, duration: 1, after: [x1578], trips: [{worker: v1578, from: [1, 1], to: [2, 2]}]}
+  - {id: a1579, duration: 1, after: [x1579], trips: [{worker: v1579, from: [1, 1], to: [2, 2]}]}
+  - {id: a1580, duration: 1, after: [x1580], trips: [{worker: v1580, from: [1, 1], to: [2, 2]}]}
+  - {id: a1581, duration: 1, after: [x1581], trips: [{worker: v1581, from: [1, 1], to: [2, 2]}]}
+  - {id: a1582, duration: 1, after: [x1582], trips: [{worker: v1582, from: [1, 1], to: [2, 2]}]}
+  - {id: a1583, duration: 1, after: [x1583], trips: [{worker: v1583, from: [1, 1], to: [2, 2]}]}
+  - {id: a1584, duration: 1, after: [x1584], trips: [{worker: v1584, from: [1, 1], to: [2, 2]}]}
+  - {id: a1585, duration: 1, after: [x1585], trips: [{worker: v1585, from: [1, 1], to: [2, 2]}]}
+  - {id: a1586, duration: 1, after: [x1586], trips: [{worker: v1586, from: [1, 1], to: [2, 2]}]}
+  - {id: a1587, duration: 1, after: [x1587], trips: [{worker: v1587, from: [1, 1], to: [2, 2]}]}
+  - {id: a1588, duration: 1, after: [x1588], trips: [{worker: v1588, from: [1, 1], to: [2, 2]}]}
+  - {id: a1589, duration: 1, after: [x1589], trips: [{worker: v1589, from: [1, 1], to: [2, 2]}]}
+  - {id: a1590, duration: 1, after: [x1590], trips: [{worker: v1590, from: [1, 1], to: [2, 2]}]}
+  - {id: a1591, duration: 1, after: [x1591], trips: [{worker: v1591, from: [1, 1], to: [2, 2]}]}
+  - {id: a1592, duration: 1, after: [x1592], trips: [{worker: v1592, from: [1, 1], to: [2, 2]}]}
+  - {id: a1593, duration: 1, after: [x1593], trips: [{worker: v1593, from: [1, 1], to: [2, 2]}]}
+  - {id: a1594, duration: 1, after: [x1594], trips: [{worker: v1594, from: [1, 1], to: [2, 2]}]}
+  - {id: a1595, duration: 1, after: [x1595], trips: [{worker: v1595, from: [1, 1], to: [2, 2]}]}
+  - {id: a1596, duration: 1, after: [x1596], trips: [{worker: v1596, from: [1, 1], to: [2, 2]}]}
+  - {id: a1597, duration: 1, after: [x1597], trips: [{worker: v1597, from: [1, 1], to: [2, 2]}]}
+  - {id: a1598, duration: 1, after: [x1598], trips: [{worker: v1598, from: [1, 1], to: [2, 2]}]}
+  - {id: a1599, duration: 1, after: [x1599], trips: [{worker: v1599, from: [1, 1], to: [2, 2]}]}
+  - {id: a1600, duration: 1, after: [x1600], trips: [{worker: v1600, from: [1, 1], to: [2, 2]}]}
+  - {id: a1601, duration: 1, after: [x1601], trips: [{worker: v1601, from: [1, 1], to: [2, 2]}]}
+  - {id: a1602, duration: 1, after: [x1602], trips: [{worker: v1602, from: [1, 1], to: [2, 2]}]}
+  - {id: a1603, duration: 1, after: [x1603], trips: [{worker: v1603, from: [1, 1], to: [2, 2]}]}
+  - {id: a1604, duration: 1, after: [x1604], trips: [{worker: v1604, from: [1, 1], to: [2, 2]}]}
+  - {id: a1605, duration: 1, after: [x1605], trips: [{worker: v1605, from: [1, 1], to: [2, 2]}]}
+  - {id: a1606, duration: 1, after: [x1606], trips: [{worker: v1606, from: [1, 1], to: [2, 2]}]}
+  - {id: a1607, duration: 1, after: [x1607], trips: [{worker: v1607, from: [1, 1], to: [2, 2]}]}
+  - {id: a1608, duration: 1, after: [x1608], trips: [{worker: v1608, from: [1, 1], to: [2, 2]}]}
+  - {id: a1609, duration: 1, after: [x1609], trips: [{worker: v1609, from: [1, 1], to: [2, 2]}]}
+  - {id: a1610, duration: 1, after: [x1610], trips: [{worker: v1610, from: [1, 1], to: [2, 2]}]}
+  - {id: a1611, duration: 1, after: [x1611], trips: [{worker: v1611, from: [1, 1], to: [2, 2]}]}
+  - {id: a1612, duration: 1, after: [x1612], trips: [{worker: v1612, from: [1, 1], to: [2, 2]}]}
+  - {id: a1613, duration: 1, after: [x1613], trips: [{worker: v1613, from: [1, 1], to: [2, 2]}]}
+  - {id: a1614, duration: 1, after: [x1614], trips: [{worker: v1614, from: [1, 1], to: [2, 2]}]}
+  - {id: a1615, duration: 1, after: [x1615], trips: [{worker: v1615, from: [1, 1], to: [2, 2]}]}
+  - {id: a1616, duration: 1, after: [x1616], trips: [{worker: v1616, from: [1, 1], to: [2, 2]}]}
+  - {id: a1617, duration: 1, after: [x1617], trips: [{worker: v1617, from: [1, 1], to: [2, 2]}]}
+  - {id: a1618, duration: 1, after: [x1618], trips: [{worker: v1618, from: [1, 1], to: [2, 2]}]}
+  - {id: a1619, duration: 1, after: [x1619], trips: [{worker: v1619, from: [1, 1], to: [2, 2]}]}
+  - {id: a1620, duration: 1, after: [x1620], trips: [{worker: v1620, from: [1, 1], to: [2, 2]}]}
+  - {id: a1621, duration: 1, after: [x1621], trips: [{worker: v1621, from: [1, 1], to: [2, 2]}]}
+  - {id: a1622, duration: 1, after: [x1622], trips: [{worker: v1622, from: [1, 1], to: [2, 2]}]}
+  - {id: a1623, duration: 1, after: [x1623], trips: [{worker: v1623, from: [1, 1], to: [2, 2]}]}
+  - {id: a1624, duration: 1, after: [x1624], trips: [{worker: v1624, from: [1, 1], to: [2, 2]}]}
+  - {id: a1625, duration: 1, after: [x1625], trips: [{worker: v1625, from: [1, 1], to: [2, 2]}]}
+  - {id: a1626, duration: 1, after: [x1626], trips: [{worker: v1626, from: [1, 1], to: [2, 2]}]}
+  - {id: a1627, duration: 1, after: [x1627], trips: [{worker: v1627, from: [1, 1], to: [2, 2]}]}
+  - {id: a1628, duration: 1, after: [x1628], trips: [{worker: v1628, from: [1, 1], to: [2, 2]}]}
+  - {id: a1629, duration: 1, after: [x1629], trips: [{worker: v1629, from: [1, 1], to: [2, 2]}]}
+  - {id: a1630, duration: 1, after: [x1630], trips: [{worker: v1630, from: [1, 1], to: [2, 2]}]}
+  - {id: a1631, duration: 1, after: [x1631], trips: [{worker: v1631, from: [1, 1], to: [2, 2]}]}
+  - {id: a1632, duration: 1, after: [x1632], trips: [{worker: v1632, from: [1, 1], to: [2, 2]}]}
+  - {id: a1633, duration: 1, after: [x1633], trips: [{worker: v1633, from: [1, 1], to: [2, 2]}]}
+  - {id: a1634, duration: 1, after: [x1634], trips: [{worker: v1634, from: [1, 1], to: [2, 2]}]}
+  - {id: a1635, duration: 1, after: [x1635], trips: [{worker: v1635, from: [1, 1], to: [2, 2]}]}
+  - {id: a1636, duration: 1, after: [x1636], trips: [{worker: v1636, from: [1, 1], to: [2, 2]}]}
+  - {id: a1637, duration: 1, after: [x1637], trips: [{worker: v1637, from: [1, 1], to: [2, 2]}]}
+  - {id: a1638, duration: 1, after: [x1638], trips: [{worker: v1638, from: [1, 1], to: [2, 2]}]}
+  - {id: a1639, duration: 1, after: [x1639], trips: [{worker: v1639, from: [1, 1], to: [2, 2]}]}
+  - {id: a1640, duration: 1, after: [x1640], trips: [{worker: v1640, from: [1, 1], to: [2, 2]}]}
+  - {id: a1641, duration: 1, after: [x1641], trips: [{worker: v1641, from: [1, 1], to: [2, 2]}]}
+  - {id: a1642, duration: 1, after: [x1642], trips: [{worker: v1642, from: [1, 1], to: [2, 2]}]}
+  - {id: a1643, duration: 1, after: [x1643], trips: [{worker: v1643, from: [1, 1], to: [2, 2]}]}
+  - {id: a1644, duration: 1, after: [x1644], trips: [{worker: v1644, from: [1, 1], to: [2, 2]}]}
+  - {id: a1645, duration: 1, after: [x1645], trips: [{worker: v1645, from: [1, 1], to: [2, 2]}]}
+  - {id: a1646, duration: 1, after: [x1646], trips: [{worker: v1646, from: [1, 1], to: [2, 2]}]}
+  - {id: a1647, duration: 1, after: [x1647], trips: [{worker: v1647, from: [1, 1], to: [2, 2]}]}
+  - {id: a1648, duration: 1, after: [x1648], trips: [{worker: v1648, from: [1, 1], to: [2, 2]}]}
+  - {id: a1649, duration: 1, after: [x1649], trips: [{worker: v1649, from: [1, 1], to: [2, 2]}]}
+  - {id: a1650, duration: 1, after: [x1650], trips: [{worker: v1650, from: [1, 1], to: [2, 2]}]}
+  - {id: a1651, duration: 1, after: [x1651], trips: [{worker: v1651, from: [1, 1], to: [2, 2]}]}
+  - {id: a1652, duration: 1, after: [x1652], trips: [{worker: v1652, from: [1, 1], to: [2, 2]}]}
+  - {id: a1653, duration: 1, after: [x1653], trips: [{worker: v1653, from: [1, 1], to: [2, 2]}]}
+  - {id: a1654, duration: 1, after: [x1654], trips: [{worker: v1654, from: [1, 1], to: [2, 2]}]}
+  - {id: a1655, duration: 1, after: [x1655], trips: [{worker: v1655, from: [1, 1], to: [2, 2]}]}
+  - {id: a1656, duration: 1, after: [x1656], trips: [{worker: v1656, from: [1, 1], to: [2, 2]}]}
+  - {id: a1657, duration: 1, after: [x1657], trips: [{worker: v1657, from: [1, 1], to: [2, 2]}]}
+  - {id: a1658, duration: 1, after: [x1658], trips: [{worker: v1658, from: [1, 1], to: [2, 2]}]}
+  - {id: a1659, duration: 1, after: [x1659], trips: [{worker: v1659, from: [1, 1], to: [2, 2]}]}
+  - {id: a1660, duration: 1, after: [x1660], trips: [{worker: v1660, from: [1, 1], to: [2, 2]}]}
+  - {id: a1661, duration: 1, after: [x1661], trips: [{worker: v1661, from: [1, 1], to: [2, 2]}]}
+  - {id: a1662, duration: 1, after: [x1662], trips: [{worker: v1662, from: [1, 1], to: [2, 2]}]}
+  - {id: a1663, duration: 1, after: [x1663], trips: [{worker: v1663, from: [1, 1], to: [2, 2]}]}
+  - {id: a1664, duration: 1, after: [x1664], trips: [{worker: v1664, from: [1, 1], to: [2, 2]}]}
+  - {id: a1665, duration: 1, after: [x1665], trips: [{worker: v1665, from: [1, 1], to: [2, 2]}]}
+  - {id: a1666, duration: 1, after: [x1666], trips: [{worker: v1666, from: [1, 1], to: [2, 2]}]}
+  - {id: a1667, duration: 1, after: [x1667], trips: [{worker: v1667, from: [1, 1], to: [2, 2]}]}
+  - {id: a1668, duration: 1, after: [x1668], trips: [{worker: v1668, from: [1, 1], to: [2, 2]}]}
+  - {id: a1669, duration: 1, after: [x1669], trips: [{worker: v1669, from: [1, 1], to: [2, 2]}]}
+  - {id: a1670, duration: 1, after: [x1670], trips: [{worker: v1670, from: [1, 1], to: [2, 2]}]}
+  - {id: a1671, duration: 1, after: [x1671], trips: [{worker: v1671, from: [1, 1], to: [2, 2]}]}
+  - {id: a1672, duration: 1, after: [x1672], trips: [{worker: v1672, from: [1, 1], to: [2, 2]}]}
+  - {id: a1673, duration: 1, after: [x1673], trips: [{worker: v1673, from: [1, 1], to: [2, 2]}]}
+  - {id: a1674, duration: 1, after: [x1674], trips: [{worker: v1674, from: [1, 1], to: [2, 2]}]}
+  - {id: a1675, duration: 1, after: [x1675], trips: [{worker: v1675, from: [1, 1], to: [2, 2]}]}
+  - {id: a1676, duration: 1, after: [x1676], trips: [{worker: v1676, from: [1, 1], to: [2, 2]}]}
+  - {id: a1677, duration: 1, after: [x1677], trips: [{worker: v1677, from: [1, 1], to: [2, 2]}]}
+  - {id: a1678, duration: 1, after: [x1678], trips: [{worker: v1678, from: [1, 1], to: [2, 2]}]}
+  - {id: a1679, duration: 1, after: [x1679], trips: [{worker: v1679, from: [1, 1], to: [2, 2]}]}
+  - {id: a1680, duration: 1, after: [x1680], trips: [{worker: v1680, from: [1, 1], to: [2, 2]}]}
+  - {id: a1681, duration: 1, after: [x1681], trips: [{worker: v1681, from: [1, 1], to: [2, 2]}]}
+  - {id: a1682, duration: 1, after: [x1682], trips: [{worker: v1682, from: [1, 1], to: [2, 2]}]}
+  - {id: a1683, duration: 1, after: [x1683], trips: [{worker: v1683, from: [1, 1], to: [2, 2]}]}
+  - {id: a1684, duration: 1, after: [x1684], trips: [{worker: v1684, from: [1, 1], to: [2, 2]}]}
+  - {id: a1685, duration: 1, after: [x1685], trips: [{worker: v1685, from: [1, 1], to: [2, 2]}]}
+  - {id: a1686, duration: 1, after: [x1686], trips: [{worker: v1686, from: [1, 1], to: [2, 2]}]}
+  - {id: a1687, duration: 1, after: [x1687], trips: [{worker: v1687, from: [1, 1], to: [2, 2]}]}
+  - {id: a1688, duration: 1, after: [x1688], trips: [{worker: v1688, from: [1, 1], to: [2, 2]}]}
+  - {id: a1689, duration: 1, after: [x1689], trips: [{worker: v1689, from: [1, 1], to: [2, 2]}]}
+  - {id: a1690, duration: 1, after: [x1690], trips: [{worker: v1690, from: [1, 1], to: [2, 2]}]}
+  - {id: a1691, duration: 1, after: [x1691], trips: [{worker: v1691, from: [1, 1], to: [2, 2]}]}
+  - {id: a1692, duration: 1, after: [x1692], trips: [{worker: v1692, from: [1, 1], to: [2, 2]}]}
+  - {id: a1693, duration: 1, after: [x1693], trips: [{worker: v1693, from: [1, 1], to: [2, 2]}]}
+  - {id: a1694, duration: 1, after: [x1694], trips: [{worker: v1694, from: [1, 1], to: [2, 2]}]}
+  - {id: a1695, duration: 1, after: [x1695], trips: [{worker: v1695, from: [1, 1], to: [2, 2]}]}
+  - {id: a1696, duration: 1, after: [x1696], trips: [{worker: v1696, from: [1, 1], to: [2, 2]}]}
+  - {id: a1697, duration: 1, after: [x1697], trips: [{worker: v1697, from: [1, 1], to: [2, 2]}]}
+  - {id: a1698, duration: 1, after: [x1698], trips: [{worker: v1698, from: [1, 1], to: [2, 2]}]}
+  - {id: a1699, duration: 1, after: [x1699], trips: [{worker: v1699, from: [1, 1], to: [2, 2]}]}
+  - {id: a1700, duration: 1, after: [x1700], trips: [{worker: v1700, from: [1, 1], to: [2, 2]}]}
+  - {id: a1701, duration: 1, after: [x1701], trips: [{worker: v1701, from: [1, 1], to: [2, 2]}]}
+  - {id: a1702, duration: 1, after: [x1702], trips: [{worker: v1702, from: [1, 1], to: [2, 2]}]}
+  - {id: a1703, duration: 1, after: [x1703], trips: [{worker: v1703, from: [1, 1], to: [2, 2]}]}
+  - {id: a1704, duration: 1, after: [x1704], trips: [{worker: v1704, from: [1, 1], to: [2, 2]}]}
+  - {id: a1705, duration: 1, after: [x1705], trips: [{worker: v1705, from: [1, 1], to: [2, 2]}]}
+  - {id: a1706, duration: 1, after: [x1706], trips: [{worker: v1706, from: [1, 1], to: [2, 2]}]}
+  - {id: a1707, duration: 1, after: [x1707], trips: [{worker: v1707, from: [1, 1], to: [2, 2]}]}
+  - {id: a1708, duration: 1, after: [x1708], trips: [{worker: v1708, from: [1, 1], to: [2, 2]}]}
+  - {id: a1709, duration: 1, after: [x1709], trips: [{worker: v1709, from: [1, 1], to: [2, 2]}]}
+  - {id: a1710, duration: 1, after: [x1710], trips: [{worker: v1710, from: [1, 1], to: [2, 2]}]}
+  - {id: a1711, duration: 1, after: [x1711], trips: [{worker: v1711, from: [1, 1], to: [2, 2]}]}
+  - {id: a1712, duration: 1, after: [x1712], trips: [{worker: v1712, from: [1, 1], to: [2, 2]}]}
+  - {id: a1713, duration: 1, after: [x1713], trips: [{worker: v1713, from: [1, 1], to: [2, 2]}]}
+  - {id: a1714, duration: 1, after: [x1714], trips: [{worker: v1714, from: [1, 1], to: [2, 2]}]}
+  - {id: a1715, duration: 1, after: [x1715], trips: [{worker: v1715, from: [1, 1], to: [2, 2]}]}
+  - {id: a1716, duration: 1, after: [x1716], trips: [{worker: v1716, from: [1, 1], to: [2, 2]}]}
+  - {id: a1717, duration: 1, after: [x1717], trips: [{worker: v1717, from: [1, 1], to: [2, 2]}]}
+  - {id: a1718, duration: 1, after: [x1718], trips: [{worker: v1718, from: [1, 1], to: [2, 2]}]}
+  - {id: a1719, duration: 1, after: [x1719], trips: [{worker: v1719, from: [1, 1], to: [2, 2]}]}
+  - {id: a1720, duration: 1, after: [x1720], trips: [{worker: v1720, from: [1, 1], to: [2, 2]}]}
+  - {id: a1721, duration: 1, after: [x1721], trips: [{worker: v1721, from: [1, 1], to: [2, 2]}]}
+  - {id: a1722, duration: 1, after: [x1722], trips: [{worker: v1722, from: [1, 1], to: [2, 2]}]}
+  - {id: a1723, duration: 1, after: [x1723], trips: [{worker: v1723, from: [1, 1], to: [2, 2]}]}
+  - {id: a1724, duration: 1, after: [x1724], trips: [{worker: v1724, from: [1, 1], to: [2, 2]}]}
+  - {id: a1725, duration: 1, after: [x1725], trips: [{worker: v1725, from: [1, 1], to: [2, 2]}]}
+  - {id: a1726, duration: 1, after: [x1726], trips: [{worker: v1726, from: [1, 1], to: [2, 2]}]}
+  - {id: a1727, duration: 1, after: [x1727], trips: [{worker: v1727, from: [1, 1], to: [2, 2]}]}
+  - {id: a1728, duration: 1, after: [x1728], trips: [{worker: v1728, from: [1, 1], to: [2, 2]}]}
+  - {id: a1729, duration: 1, after: [x1729], trips: [{worker: v1729, from: [1, 1], to: [2, 2]}]}
+  - {id: a1730, duration: 1, after: [x1730], trips: [{worker: v1730, from: [1, 1], to: [2, 2]}]}
+  - {id: a1731, duration: 1, after: [x1731], trips: [{worker: v1731, from: [1, 1], to: [2, 2]}]}
+  - {id: a1732, duration: 1, after: [x1732], trips: [{worker: v1732, from: [1, 1], to: [2, 2]}]}
+  - {id: a1733, duration: 1, after: [x1733], trips: [{worker: v1733, from: [1, 1], to: [2, 2]}]}
+  - {id: a1734, duration: 1, after: [x1734], trips: [{worker: v1734, from: [1, 1], to: [2, 2]}]}
+  - {id: a1735, duration: 1, after: [x1735], trips: [{worker: v1735, from: [1, 1], to: [2, 2]}]}
+  - {id: a1736, duration: 1, after: [x1736], trips: [{worker: v1736, from: [1, 1], to: [2, 2]}]}
+  - {id: a1737, duration: 1, after: [x1737], trips: [{worker: v1737, from: [1, 1], to: [2, 2]}]}
+  - {id: a1738, duration: 1, after: [x1738], trips: [{worker: v1738, from: [1, 1], to: [2, 2]}]}
+  - {id: a1739, duration: 1, after: [x1739], trips: [{worker: v1739, from: [1, 1], to: [2, 2]}]}
+  - {id: a1740, duration: 1, after: [x1740], trips: [{worker: v1740, from: [1, 1], to: [2, 2]}]}
+  - {id: a1741, duration: 1, after: [x1741], trips: [{worker: v1741, from: [1, 1], to: [2, 2]}]}
+  - {id: a1742, duration: 1, after: [x1742], trips: [{worker: v1742, from: [1, 1], to: [2, 2]}]}
+  - {id: a1743, duration: 1, after: [x1743], trips: [{worker: v1743, from: [1, 1], to: [2, 2]}]}
+  - {id: a1744, duration: 1, after: [x1744], trips: [{worker: v1744, from: [1, 1], to: [2, 2]}]}
+  - {id: a1745, duration: 1, after: [x1745], trips: [{worker: v1745, from: [1, 1], to: [2, 2]}]}
+  - {id: a1746, duration: 1, after: [x1746], trips: [{worker: v1746, from: [1, 1], to: [2, 2]}]}
+  - {id: a1747, duration: 1, after: [x1747], trips: [{worker: v1747, from: [1, 1], to: [2, 2]}]}
+  - {id: a1748, duration: 1, after: [x1748], trips: [{worker: v1748, from: [1, 1], to: [2, 2]}]}
+  - {id: a1749, duration: 1, after: [x1749], trips: [{worker: v1749, from: [1, 1], to: [2, 2]}]}
+  - {id: a1750, duration: 1, after: [x1750], trips: [{worker: v1750, from: [1, 1], to: [2, 2]}]}
+  - {id: a1751, duration: 1, after: [x1751], trips: [{worker: v1751, from: [1, 1], to: [2, 2]}]}
+  - {id: a1752, duration: 1, after: [x1752], trips: [{worker: v1752, from: [1, 1], to: [2, 2]}]}
+  - {id: a1753, duration: 1, after: [x1753], trips: [{worker: v1753, from: [1, 1], to: [2, 2]}]}
+  - {id: a1754, duration: 1, after: [x1754], trips: [{worker: v1754, from: [1, 1], to: [2, 2]}]}
+  - {id: a1755, duration: 1, after: [x1755], trips: [{worker: v1755, from: [1, 1], to: [2, 2]}]}
+  - {id: a1756, duration: 1, after: [x1756], trips: [{worker: v1756, from: [1, 1], to: [2, 2]}]}
+  - {id: a1757, duration: 1, after: [x1757], trips: [{worker: v1757, from: [1, 1], to: [2, 2]}]}
+  - {id: a1758, duration: 1, after: [x1758], trips: [{worker: v1758, from: [1, 1], to: [2, 2]}]}
+  - {id: a1759, duration: 1, after: [x1759], trips: [{worker: v1759, from: [1, 1], to: [2, 2]}]}
+  - {id: a1760, duration: 1, after: [x1760], trips: [{worker: v1760, from: [1, 1], to: [2, 2]}]}
+  - {id: a1761, duration: 1, after: [x1761], trips: [{worker: v1761, from: [1, 1], to: [2, 2]}]}
+  - {id: a1762, duration: 1, after: [x1762], trips: [{worker: v1762, from: [1, 1], to: [2, 2]}]}
+  - {id: a1763, duration: 1, after: [x1763], trips: [{worker: v1763, from: [1, 1], to: [2, 2]}]}
+  - {id: a1764, duration: 1, after: [x1764], trips: [{worker: v1764, from: [1, 1], to: [2, 2]}]}
+  - {id: a1765, duration: 1, after: [x1765], trips: [{worker: v1765, from: [1, 1], to: [2, 2]}]}
+  - {id: a1766, duration: 1, after: [x1766], trips: [{worker: v1766, from: [1, 1], to: [2, 2]}]}
+  - {id: a1767, duration: 1, after: [x1767], trips: [{worker: v1767, from: [1, 1], to: [2, 2]}]}
+  - {id: a1768, duration: 1, after: [x1768], trips: [{worker: v1768, from: [1, 1], to: [2, 2]}]}
+  - {id: a1769, duration: 1, after: [x1769], trips: [{worker: v1769, from: [1, 1], to: [2, 2]}]}
+  - {id: a1770, duration: 1, after: [x1770], trips: [{worker: v1770, from: [1, 1], to: [2, 2]}]}
+  - {id: a1771, duration: 1, after: [x1771], trips: [{worker: v1771, from: [1, 1], to: [2, 2]}]}
+  - {id: a1772, duration: 1, after: [x1772], trips: [{worker: v1772, from: [1, 1], to: [2, 2]}]}
+  - {id: a1773, duration: 1, after: [x1773], trips: [{worker: v1773, from: [1, 1], to: [2, 2]}]}
+  - {id: a1774, duration: 1, after: [x1774], trips: [{worker: v1774, from: [1, 1], to: [2, 2]}]}
+  - {id: a1775, duration: 1, after: [x1775], trips: [{worker: v1775, from: [1, 1], to: [2, 2]}]}
+  - {id: a1776, duration: 1, after: [x1776], trips: [{worker: v1776, from: [1, 1], to: [2, 2]}]}
+  - {id: a1777, duration: 1, after: [x1777], trips: [{worker: v1777, from: [1, 1], to: [2, 2]}]}
+  - {id: a1778, duration: 1, after: [x1778], trips: [{worker: v1778, from: [1, 1], to: [2, 2]}]}
+  - {id: a1779, duration: 1, after: [x1779], trips: [{worker: v1779, from: [1, 1], to: [2, 2]}]}
+  - {id: a1780, duration: 1, after: [x1780], trips: [{worker: v1780, from: [1, 1], to: [2, 2]}]}
+  - {id: a1781, duration: 1, after: [x1781], trips: [{worker: v1781, from: [1, 1], to: [2, 2]}]}
+  - {id: a1782, duration: 1, after: [x1782], trips: [{worker: v1782, from: [1, 1], to: [2, 2]}]}
+  - {id: a1783, duration: 1, after: [x1783], trips: [{worker: v1783, from: [1, 1], to: [2, 2]}]}
+  - {id: a1784, duration: 1, after: [x1784], trips: [{worker: v1784, from: [1, 1], to: [2, 2]}]}
+  - {id: a1785, duration: 1, after: [x1785], trips: [{worker: v1785, from: [1, 1], to: [2, 2]}]}
+  - {id: a1786, duration: 1, after: [x1786], trips: [{worker: v1786, from: [1, 1], to: [2, 2]}]}
+  - {id: a1787, duration: 1, after: [x1787], trips: [{worker: v1787, from: [1, 1], to: [2, 2]}]}
+  - {id: a1788, duration: 1, after: [x1788], trips: [{worker: v1788, from: [1, 1], to: [2, 2]}]}
+  - {id: a1789, duration: 1, after: [x1789], trips: [{worker: v1789, from: [1, 1], to: [2, 2]}]}
+  - {id: a1790, duration: 1, after: [x1790], trips: [{worker: v1790, from: [1, 1], to: [2, 2]}]}
+  - {id: a1791, duration: 1, after: [x1791], trips: [{worker: v1791, from: [1, 1], to: [2, 2]}]}
+  - {id: a1792, duration: 1, after: [x1792], trips: [{worker: v1792, from: [1, 1], to: [2, 2]}]}
+  - {id: a1793, duration: 1, after: [x1793], trips: [{worker: v1793, from: [1, 1], to: [2, 2]}]}
+  - {id: a1794, duration: 1, after: [x1794], trips: [{worker: v1794, from: [1, 1], to: [2, 2]}]}
+  - {id: a1795, duration: 1, after: [x1795], trips: [{worker: v1795, from: [1, 1], to: [2, 2]}]}
+  - {id: a1796, duration: 1, after: [x1796], trips: [{worker: v1796, from: [1, 1], to: [2, 2]}]}
+  - {id: a1797, duration: 1, after: [x1797], trips: [{worker: v1797, from: [1, 1], to: [2, 2]}]}
+  - {id: a1798, duration: 1, after: [x1798], trips: [{worker: v1798, from: [1, 1], to: [2, 2]}]}
+  - {id: a1799, duration: 1, after: [x1799], trips: [{worker: v1799, from: [1, 1], to: [2, 2]}]}
+  - {id: a1800, duration: 1, after: [x1800], trips: [{worker: v1800, from: [1, 1], to: [2, 2]}]}
+  - {id: a1801, duration: 1, after: [x1801], trips: [{worker: v1801, from: [1, 1], to: [2, 2]}]}
+  - {id: a1802, duration: 1, after: [x1802], trips: [{worker: v1802, from: [1, 1], to: [2, 2]}]}
+  - {id: a1803, duration: 1, after: [x1803], trips: [{worker: v1803, from: [1, 1], to: [2, 2]}]}
+  - {id: a1804, duration: 1, after: [x1804], trips: [{worker: v1804, from: [1, 1], to: [2, 2]}]}
+  - {id: a1805, duration: 1, after: [x1805], trips: [{worker: v1805, from: [1, 1], to: [2, 2]}]}
+  - {id: a1806, duration: 1, after: [x1806], trips: [{worker: v1806, from: [1, 1], to: [2, 2]}]}
+  - {id: a1807, duration: 1, after: [x1807], trips: [{worker: v1807, from: [1, 1], to: [2, 2]}]}
+  - {id: a1808, duration: 1, after: [x1808], trips: [{worker: v1808, from: [1, 1], to: [2, 2]}]}
+  - {id: a1809, duration: 1, after: [x1809], trips: [{worker: v1809, from: [1, 1], to: [2, 2]}]}
+  - {id: a1810, duration: 1, after: [x1810], trips: [{worker: v1810, from: [1, 1], to: [2, 2]}]}
+  - {id: a1811, duration: 1, after: [x1811], trips: [{worker: v1811, from: [1, 1], to: [2, 2]}]}
+  - {id: a1812, duration: 1, after: [x1812], trips: [{worker: v1812, from: [1, 1], to: [2, 2]}]}
+  - {id: a1813, duration: 1, after: [x1813], trips: [{worker: v1813, from: [1, 1], to: [2, 2]}]}
+  - {id: a1814, duration: 1, after: [x1814], trips: [{worker: v1814, from: [1, 1], to: [2, 2]}]}
+  - {id: a1815, duration: 1, after: [x1815], trips: [{worker: v1815, from: [1, 1], to: [2, 2]}]}
+  - {id: a1816, duration: 1, after: [x1816], trips: [{worker: v1816, from: [1, 1], to: [2, 2]}]}
+  - {id: a1817, duration: 1, after: [x1817], trips: [{worker: v1817, from: [1, 1], to: [2, 2]}]}
+  - {id: a1818, duration: 1, after: [x1818], trips: [{worker: v1818, from: [1, 1], to: [2, 2]}]}
+  - {id: a1819, duration: 1, after: [x1819], trips: [{worker: v1819, from: [1, 1], to: [2, 2]}]}
+  - {id: a1820, duration: 1, after: [x1820], trips: [{worker: v1820, from: [1, 1], to: [2, 2]}]}
+  - {id: a1821, duration: 1, after: [x1821], trips: [{worker: v1821, from: [1, 1], to: [2, 2]}]}
+  - {id: a1822, duration: 1, after: [x1822], trips: [{worker: v1822, from: [1, 1], to: [2, 2]}]}
+  - {id: a1823, duration: 1, after: [x1823], trips: [{worker: v1823, from: [1, 1], to: [2, 2]}]}
+  - {id: a1824, duration: 1, after: [x1824], trips: [{worker: v1824, from: [1, 1], to: [2, 2]}]}
+  - {id: a1825, duration: 1, after: [x1825], trips: [{worker: v1825, from: [1, 1], to: [2, 2]}]}
+  - {id: a1826, duration: 1, after: [x1826], trips: [{worker: v1826, from: [1, 1], to: [2, 2]}]}
+  - {id: a1827, duration: 1, after: [x1827], trips: [{worker: v1827, from: [1, 1], to: [2, 2]}]}
+  - {id: a1828, duration: 1, after: [x1828], trips: [{worker: v1828, from: [1, 1], to: [2, 2]}]}
+  - {id: a1829, duration: 1, after: [x1829], trips: [{worker: v1829, from: [1, 1], to: [2, 2]}]}
+  - {id: a1830, duration: 1, after: [x1830], trips: [{worker: v1830, from: [1, 1], to: [2, 2]}]}
+  - {id: a1831, duration: 1, after: [x1831], trips: [{worker: v1831, from: [1, 1], to: [2, 2]}]}
+  - {id: a1832, duration: 1, after: [x1832], trips: [{worker: v1832, from: [1, 1], to: [2, 2]}]}
+  - {id: a1833, duration: 1, after: [x1833], trips: [{worker: v1833, from: [1, 1], to: [2, 2]}]}
+  - {id: a1834, duration: 1, after: [x1834], trips: [{worker: v1834, from: [1, 1], to: [2, 2]}]}
+  - {id: a1835, duration: 1, after: [x1835], trips: [{worker: v1835, from: [1, 1], to: [2, 2]}]}
+  - {id: a1836, duration: 1, after: [x1836], trips: [{worker: v1836, from: [1, 1], to: [2, 2]}]}
+  - {id: a1837, duration: 1, after: [x1837], trips: [{worker: v1837, from: [1, 1], to: [2, 2]}]}
+  - {id: a1838, duration: 1, after: [x1838], trips: [{worker: v1838, from: [1, 1], to: [2, 2]}]}
+  - {id: a1839, duration: 1, after: [x1839], trips: [{worker: v1839, from: [1, 1], to: [2, 2]}]}
+  - {id: a1840, duration: 1, after: [x1840], trips: [{worker: v1840, from: [1, 1], to: [2, 2]}]}
+  - {id: a1841, duration: 1, after: [x1841], trips: [{worker: v1841, from: [1, 1], to: [2, 2]}]}
+  - {id: a1842, duration: 1, after: [x1842], trips: [{worker: v1842, from: [1, 1], to: [2, 2]}]}
+  - {id: a1843, duration: 1, after: [x1843], trips: [{worker: v1843, from: [1, 1], to: [2, 2]}]}
+  - {id: a1844, duration: 1, after: [x1844], trips: [{worker: v1844, from: [1, 1], to: [2, 2]}]}
+  - {id: a1845, duration: 1, after: [x1845], trips: [{worker: v1845, from: [1, 1], to: [2, 2]}]}
+  - {id: a1846, duration: 1, after: [x1846], trips: [{worker: v1846, from: [1, 1], to: [2, 2]}]}
+  - {id: a1847, duration: 1, after: [x1847], trips: [{worker: v1847, from: [1, 1], to: [2, 2]}]}
+  - {id: a1848, duration: 1, after: [x1848], trips: [{worker: v1848, from: [1, 1], to: [2, 2]}]}
+  - {id: a1849, duration: 1, after: [x1849], trips: [{worker: v1849, from: [1, 1], to: [2, 2]}]}
+  - {id: a1850, duration: 1, after: [x1850], trips: [{worker: v1850, from: [1, 1], to: [2, 2]}]}
+  - {id: a1851, duration: 1, after: [x1851], trips: [{worker: v1851, from: [1, 1], to: [2, 2]}]}
+  - {id: a1852, duration: 1, after: [x1852], trips: [{worker: v1852, from: [1, 1], to: [2, 2]}]}
+  - {id: a1853, duration: 1, after: [x1853], trips: [{worker: v1853, from: [1, 1], to: [2, 2]}]}
+  - {id: a1854, duration: 1, after: [x1854], trips: [{worker: v1854, from: [1, 1], to: [2, 2]}]}
+  - {id: a1855, duration: 1, after: [x1855], trips: [{worker: v1855, from: [1, 1], to: [2, 2]}]}
+  - {id: a1856, duration: 1, after: [x1856], trips: [{worker: v1856, from: [1, 1], to: [2, 2]}]}
+  - {id: a1857, duration: 1, after: [x1857], trips: [{worker: v1857, from: [1, 1], to: [2, 2]}]}
+  - {id: a1858, duration: 1, after: [x1858], trips: [{worker: v1858, from: [1, 1], to: [2, 2]}]}
+  - {id: a1859, duration: 1, after: [x1859], trips: [{worker: v1859, from: [1, 1], to: [2, 2]}]}
+  - {id: a1860, duration: 1, after: [x1860], trips: [{worker: v1860, from: [1, 1], to: [2, 2]}]}
+  - {id: a1861, duration: 1, after: [x1861], trips: [{worker: v1861, from: [1, 1], to: [2, 2]}]}
+  - {id: a1862, duration: 1, after: [x1862], trips: [{worker: v1862, from: [1, 1], to: [2, 2]}]}
+  - {id: a1863, duration: 1, after: [x1863], trips: [{worker: v1863, from: [1, 1], to: [2, 2]}]}
+  - {id: a1864, duration: 1, after: [x1864], trips: [{worker: v1864, from: [1, 1], to: [2, 2]}]}
+  - {id: a1865, duration: 1, after: [x1865], trips: [{worker: v1865, from: [1, 1], to: [2, 2]}]}
+  - {id: a1866, duration: 1, after: [x1866], trips: [{worker: v1866, from: [1, 1], to: [2, 2]}]}
+  - {id: a1867, duration: 1, after: [x1867], trips: [{worker: v1867, from: [1, 1], to: [2, 2]}]}
+  - {id: a1868, duration: 1, after: [x1868], trips: [{worker: v1868, from: [1, 1], to: [2, 2]}]}
+  - {id: a1869, duration: 1, after: [x1869], trips: [{worker: v1869, from: [1, 1], to: [2, 2]}]}
+  - {id: a1870, duration: 1, after: [x1870], trips: [{worker: v1870, from: [1, 1], to: [2, 2]}]}
+  - {id: a1871, duration: 1, after: [x1871], trips: [{worker: v1871, from: [1, 1], to: [2, 2]}]}
+  - {id: a1872, duration: 1, after: [x1872], trips: [{worker: v1872, from: [1, 1], to: [2, 2]}]}
+  - {id: a1873, duration: 1, after: [x1873], trips: [{worker: v1873, from: [1, 1], to: [2, 2]}]}
+  - {id: a1874, duration: 1, after: [x1874], trips: [{worker: v1874, from: [1, 1], to: [2, 2]}]}
+  - {id: a1875, duration: 1, after: [x1875], trips: [{worker: v1875, from: [1, 1], to: [2, 2]}]}
+  - {id: a1876, duration: 1, after: [x1876], trips: [{worker: v1876, from: [1, 1], to: [2, 2]}]}
+  - {id: a1877, duration: 1, after: [x1877], trips: [{worker: v1877, from: [1, 1], to: [2, 2]}]}
+  - {id: a1878, duration: 1, after: [x1878], trips: [{worker: v1878, from: [1, 1], to: [2, 2]}]}
+  - {id: a1879, duration: 1, after: [x1879], trips: [{worker: v1879, from: [1, 1], to: [2, 2]}]}
+  - {id: a1880, duration: 1, after: [x1880], trips: [{worker: v1880, from: [1, 1], to: [2, 2]}]}
+  - {id: a1881, duration: 1, after: [x1881], trips: [{worker: v1881, from: [1, 1], to: [2, 2]}]}
+  - {id: a1882, duration: 1, after: [x1882], trips: [{worker: v1882, from: [1, 1], to: [2, 2]}]}
+  - {id: a1883, duration: 1, after: [x1883], trips: [{worker: v1883, from: [1, 1], to: [2, 2]}]}
+  - {id: a1884, duration: 1, after: [x1884], trips: [{worker: v1884, from: [1, 1], to: [2, 2]}]}
+  - {id: a1885, duration: 1, after: [x1885], trips: [{worker: v1885, from: [1, 1], to: [2, 2]}]}
+  - {id: a1886, duration: 1, after: [x1886], trips: [{worker: v1886, from: [1, 1], to: [2, 2]}]}
+  - {id: a1887, duration: 1, after: [x1887], trips: [{worker: v1887, from: [1, 1], to: [2, 2]}]}
+  - {id: a1888, duration: 1, after: [x1888], trips: [{worker: v1888, from: [1, 1], to: [2, 2]}]}
+  - {id: a1889, duration: 1, after: [x1889], trips: [{worker: v1889, from: [1, 1], to: [2, 2]}]}
+  - {id: a1890, duration: 1, after: [x1890], trips: [{worker: v1890, from: [1, 1], to: [2, 2]}]}
+  - {id: a1891, duration: 1, after: [x1891], trips: [{worker: v1891, from: [1, 1], to: [2, 2]}]}
+  - {id: a1892, duration: 1, after: [x1892], trips: [{worker: v1892, from: [1, 1], to: [2, 2]}]}
+  - {id: a1893, duration: 1, after: [x1893], trips: [{worker: v1893, from: [1, 1], to: [2, 2]}]}
+  - {id: a1894, duration: 1, after: [x1894], trips: [{worker: v1894, from: [1, 1], to: [2, 2]}]}
+  - {id: a1895, duration: 1, after: [x1895], trips: [{worker: v1895, from: [1, 1], to: [2, 2]}]}
+  - {id: a1896, duration: 1, after: [x1896], trips: [{worker: v1896, from: [1, 1], to: [2, 2]}]}
+  - {id: a1897, duration: 1, after: [x1897], trips: [{worker: v1897, from: [1, 1], to: [2, 2]}]}
+  - {id: a1898, duration: 1, after: [x1898], trips: [{worker: v1898, from: [1, 1], to: [2, 2]}]}
+  - {id: a1899, duration: 1, after: [x1899], trips: [{worker: v1899, from: [1, 1], to: [2, 2]}]}
+  - {id: a1900, duration: 1, after: [x1900], trips: [{worker: v1900, from: [1, 1], to: [2, 2]}]}
+  - {id: a1901, duration: 1, after: [x1901], trips: [{worker: v1901, from: [1, 1], to: [2, 2]}]}
+  - {id: a1902, duration: 1, after: [x1902], trips: [{worker: v1902, from: [1, 1], to: [2, 2]}]}
+  - {id: a1903, duration: 1, after: [x1903], trips: [{worker: v1903, from: [1, 1], to: [2, 2]}]}
+  - {id: a1904, duration: 1, after: [x1904], trips: [{worker: v1904, from: [1, 1], to: [2, 2]}]}
+  - {id: a1905, duration: 1, after: [x1905], trips: [{worker: v1905, from: [1, 1], to: [2, 2]}]}
+  - {id: a1906, duration: 1, after: [x1906], trips: [{worker: v1906, from: [1, 1], to: [2, 2]}]}
+  - {id: a1907, duration: 1, after: [x1907], trips: [{worker: v1907, from: [1, 1], to: [2, 2]}]}
+  - {id: a1908, duration: 1, after: [x1908], trips: [{worker: v1908, from: [1, 1], to: [2, 2]}]}
+  - {id: a1909, duration: 1, after: [x1909], trips: [{worker: v1909, from: [1, 1], to: [2, 2]}]}
+  - {id: a1910, duration: 1, after: [x1910], trips: [{worker: v1910, from: [1, 1], to: [2, 2]}]}
+  - {id: a1911, duration: 1, after: [x1911], trips: [{worker: v1911, from: [1, 1], to: [2, 2]}]}
+  - {id: a1912, duration: 1, after: [x1912], trips: [{worker: v1912, from: [1, 1], to: [2, 2]}]}
+  - {id: a1913, duration: 1, after: [x1913], trips: [{worker: v1913, from: [1, 1], to: [2, 2]}]}
+  - {id: a1914, duration: 1, after: [x1914], trips: [{worker: v1914, from: [1, 1], to: [2, 2]}]}
+  - {id: a1915, duration: 1, after: [x1915], trips: [{worker: v1915, from: [1, 1], to: [2, 2]}]}
+  - {id: a1916, duration: 1, after: [x1916], trips: [{worker: v1916, from: [1, 1], to: [2, 2]}]}
+  - {id: a1917, duration: 1, after: [x1917], trips: [{worker: v1917, from: [1, 1], to: [2, 2]}]}
+  - {id: a1918, duration: 1, after: [x1918], trips: [{worker: v1918, from: [1, 1], to: [2, 2]}]}
+  - {id: a1919, duration: 1, after: [x1919], trips: [{worker: v1919, from: [1, 1], to: [2, 2]}]}
+  - {id: a1920, duration: 1, after: [x1920], trips: [{worker: v1920, from: [1, 1], to: [2, 2]}]}
+  - {id: a1921, duration: 1, after: [x1921], trips: [{worker: v1921, from: [1, 1], to: [2, 2]}]}
+  - {id: a1922, duration: 1, after: [x1922], trips: [{worker: v1922, from: [1, 1], to: [2, 2]}]}
+  - {id: a1923, duration: 1, after: [x1923], trips: [{worker: v1923, from: [1, 1], to: [2, 2]}]}
+  - {id: a1924, duration: 1, after: [x1924], trips: [{worker: v1924, from: [1, 1], to: [2, 2]}]}
+  - {id: a1925, duration: 1, after: [x1925], trips: [{worker: v1925, from: [1, 1], to: [2, 2]}]}
+  - {id: a1926, duration: 1, after: [x1926], trips: [{worker: v1926, from: [1, 1], to: [2, 2]}]}
+  - {id: a1927, duration: 1, after: [x1927], trips: [{worker: v1927, from: [1, 1], to: [2, 2]}]}
+  - {id: a1928, duration: 1, after: [x1928], trips: [{worker: v1928, from: [1, 1], to: [2, 2]}]}
+  - {id: a1929, duration: 1, after: [x1929], trips: [{worker: v1929, from: [1, 1], to: [2, 2]}]}
+  - {id: a1930, duration: 1, after: [x1930], trips: [{worker: v1930, from: [1, 1], to: [2, 2]}]}
+  - {id: a1931, duration: 1, after: [x1931], trips: [{worker: v1931, from: [1, 1], to: [2, 2]}]}
+  - {id: a1932, duration: 1, after: [x1932], trips: [{worker: v1932, from: [1, 1], to: [2, 2]}]}
+  - {id: a1933, duration: 1, after: [x1933], trips: [{worker: v1933, from: [1, 1], to: [2, 2]}]}
+  - {id: a1934, duration: 1, after: [x1934], trips: [{worker: v1934, from: [1, 1], to: [2, 2]}]}
+  - {id: a1935, duration: 1, after: [x1935], trips: [{worker: v1935, from: [1, 1], to: [2, 2]}]}
+  - {id: a1936, duration: 1, after: [x1936], trips: [{worker: v1936, from: [1, 1], to: [2, 2]}]}
+  - {id: a1937, duration: 1, after: [x1937], trips: [{worker: v1937, from: [1, 1], to: [2, 2]}]}
+  - {id: a1938, duration: 1, after: [x1938], trips: [{worker: v1938, from: [1, 1], to: [2, 2]}]}
+  - {id: a1939, duration: 1, after: [x1939], trips: [{worker: v1939, from: [1, 1], to: [2, 2]}]}
+  - {id: a1940, duration: 1, after: [x1940], trips: [{worker: v1940, from: [1, 1], to: [2, 2]}]}
+  - {id: a1941, duration: 1, after: [x1941], trips: [{worker: v1941, from: [1, 1], to: [2, 2]}]}
+  - {id: a1942, duration: 1, after: [x1942], trips: [{worker: v1942, from: [1, 1], to: [2, 2]}]}
+  - {id: a1943, duration: 1, after: [x1943], trips: [{worker: v1943, from: [1, 1], to: [2, 2]}]}
+  - {id: a1944, duration: 1, after: [x1944], trips: [{worker: v1944, from: [1, 1], to: [2, 2]}]}
+  - {id: a1945, duration: 1, after: [x1945], trips: [{worker: v1945, from: [1, 1], to: [2, 2]}]}
+  - {id: a1946, duration: 1, after: [x1946], trips: [{worker: v1946, from: [1, 1], to: [2, 2]}]}
+  - {id: a1947, duration: 1, after: [x1947], trips: [{worker: v1947, from: [1, 1], to: [2, 2]}]}
+  - {id: a1948, duration: 1, after: [x1948], trips: [{worker: v1948, from: [1, 1], to: [2, 2]}]}
+  - {id: a1949, duration: 1, after: [x1949], trips: [{worker: v1949, from: [1, 1], to: [2, 2]}]}
+  - {id: a1950, duration: 1, after: [x1950], trips: [{worker: v1950, from: [1, 1], to: [2, 2]}]}
+  - {id: a1951, duration: 1, after: [x1951], trips: [{worker: v1951, from: [1, 1], to: [2, 2]}]}
+  - {id: a1952, duration: 1, after: [x1952], trips: [{worker: v1952, from: [1, 1], to: [2, 2]}]}
+  - {id: a1953, duration: 1, after: [x1953], trips: [{worker: v1953, from: [1, 1], to: [2, 2]}]}
+  - {id: a1954, duration: 1, after: [x1954], trips: [{worker: v1954, from: [1, 1], to: [2, 2]}]}
+  - {id: a1955, duration: 1, after: [x1955], trips: [{worker: v1955, from: [1, 1], to: [2, 2]}]}
+  - {id: a1956, duration: 1, after: [x1956], trips: [{worker: v1956, from: [1, 1], to: [2, 2]}]}
+  - {id: a1957, duration: 1, after: [x1957], trips: [{worker: v1957, from: [1, 1], to: [2, 2]}]}
+  - {id: a1958, duration: 1, after: [x1958], trips: [{worker: v1958, from: [1, 1], to: [2, 2]}]}
+  - {id: a1959, duration: 1, after: [x1959], trips: [{worker: v1959, from: [1, 1], to: [2, 2]}]}
+  - {id: a1960, duration: 1, after: [x1960], trips: [{worker: v1960, from: [1, 1], to: [2, 2]}]}
+  - {id: a1961, duration: 1, after: [x1961], trips: [{worker: v1961, from: [1, 1], to: [2, 2]}]}
+  - {id: a1962, duration: 1, after: [x1962], trips: [{worker: v1962, from: [1, 1], to: [2, 2]}]}
+  - {id: a1963, duration: 1, after: [x1963], trips: [{worker: v1963, from: [1, 1], to: [2, 2]}]}
+  - {id: a1964, duration: 1, after: [x1964], trips: [{worker: v1964, from: [1, 1], to: [2, 2]}]}
+  - {id: a1965, duration: 1, after: [x1965], trips: [{worker: v1965, from: [1, 1], to: [2, 2]}]}
+  - {id: a1966, duration: 1, after: [x1966], trips: [{worker: v1966, from: [1, 1], to: [2, 2]}]}
+  - {id: a1967, duration: 1, after: [x1967], trips: [{worker: v1967, from: [1, 1], to: [2, 2]}]}
+  - {id: a1968, duration: 1, after: [x1968], trips: [{worker: v1968, from: [1, 1], to: [2, 2]}]}
+  - {id: a1969, duration: 1, after: [x1969], trips: [{worker: v1969, from: [1, 1], to: [2, 2]}]}
+  - {id: a1970, duration: 1, after: [x1970], trips: [{worker: v1970, from: [1, 1], to: [2, 2]}]}
+  - {id: a1971, duration: 1, after: [x1971], trips: [{worker: v1971, from: [1, 1], to: [2, 2]}]}
+  - {id: a1972, duration: 1, after: [x1972], trips: [{worker: v1972, from: [1, 1], to: [2, 2]}]}
+  - {id: a1973, duration: 1, after: [x1973], trips: [{worker: v1973, from: [1, 1], to: [2, 2]}]}
+  - {id: a1974, duration: 1, after: [x1974], trips: [{worker: v1974, from: [1, 1], to: [2, 2]}]}
+  - {id: a1975, duration: 1, after: [x1975], trips: [{worker: v1975, from: [1, 1], to: [2, 2]}]}
+  - {id: a1976, duration: 1, after: [x1976], trips: [{worker: v1976, from: [1, 1], to: [2, 2]}]}
+  - {id: a1977, duration: 1, after: [x1977], trips: [{worker: v1977, from: [1, 1], to: [2, 2]}]}
+  - {id: a1978, duration: 1, after: [x1978], trips: [{worker: v1978, from: [1, 1], to: [2, 2]}]}
+  - {id: a1979, duration: 1, after: [x1979], trips: [{worker: v1979, from: [1, 1], to: [2, 2]}]}
+  - {id: a1980, duration: 1, after: [x1980], trips: [{worker: v1980, from: [1, 1], to: [2, 2]}]}
+  - {id: a1981, duration: 1, after: [x1981], trips: [{worker: v1981, from: [1, 1], to: [2, 2]}]}
+  - {id: a1982, duration: 1, after: [x1982], trips: [{worker: v1982, from: [1, 1], to: [2, 2]}]}
+  - {id: a1983, duration: 1, after: [x1983], trips: [{worker: v1983, from: [1, 1], to: [2, 2]}]}
+  - {id: a1984, duration: 1, after: [x1984], trips: [{worker: v1984, from: [1, 1], to: [2, 2]}]}
+  - {id: a1985, duration: 1, after: [x1985], trips: [{worker: v1985, from: [1, 1], to: [2, 2]}]}
+  - {id: a1986, duration: 1, after: [x1986], trips: [{worker: v1986, from: [1, 1], to: [2, 2]}]}
+  - {id: a1987, duration: 1, after: [x1987], trips: [{worker: v1987, from: [1, 1], to: [2, 2]}]}
+  - {id: a1988, duration: 1, after: [x1988], trips: [{worker: v1988, from: [1, 1], to: [2, 2]}]}
+  - {id: a1989, duration: 1, after: [x1989], trips: [{worker: v1989, from: [1, 1], to: [2, 2]}]}
+  - {id: a1990, duration: 1, after: [x1990], trips: [{worker: v1990, from: [1, 1], to: [2, 2]}]}
+  - {id: a1991, duration: 1, after: [x1991], trips: [{worker: v1991, from: [1, 1], to: [2, 2]}]}
+  - {id: a1992, duration: 1, after: [x1992], trips: [{worker: v1992, from: [1, 1], to: [2, 2]}]}
+  - {id: a1993, duration: 1, after: [x1993], trips: [{worker: v1993, from: [1, 1], to: [2, 2]}]}
+  - {id: a1994, duration: 1, after: [x1994], trips: [{worker: v1994, from: [1, 1], to: [2, 2]}]}
+  - {id: a1995, duration: 1, after: [x1995], trips: [{worker: v1995, from: [1, 1], to: [2, 2]}]}
+  - {id: a1996, duration: 1, after: [x1996], trips: [{worker: v1996, from: [1, 1], to: [2, 2]}]}
+  - {id: a1997, duration: 1, after: [x1997], trips: [{worker: v1997, from: [1, 1], to: [2, 2]}]}
+  - {id: a1998, duration: 1, after: [x1998], trips: [{worker: v1998, from: [1, 1], to: [2, 2]}]}
+  - {id: a1999, duration: 1, after: [x1999], trips: [{worker: v1999, from: [1, 1], to: [2, 2]}]}
+  - {id: a2000, duration: 1, after: [x2000], trips: [{worker: v2000, from: [1, 1], to: [2, 2]}]}
+  - {id: a2001, duration: 1, after: [x2001], trips: [{worker: v2001, from: [1, 1], to: [2, 2]}]}
+  - {id: a2002, duration: 1, after: [x2002], trips: [{worker: v2002, from: [1, 1], to: [2, 2]}]}
+  - {id: a2003, duration: 1, after: [x2003], trips: [{worker: v2003, from: [1, 1], to: [2, 2]}]}
+  - {id: a2004, duration: 1, after: [x2004], trips: [{worker: v2004, from: [1, 1], to: [2, 2]}]}
+  - {id: a2005, duration: 1, after: [x2005], trips: [{worker: v2005, from: [1, 1], to: [2, 2]}]}
+  - {id: a2006, duration: 1, after: [x2006], trips: [{worker: v2006, from: [1, 1], to: [2, 2]}]}
+  - {id: a2007, duration: 1, after: [x2007], trips: [{worker: v2007, from: [1, 1], to: [2, 2]}]}
+  - {id: a2008, duration: 1, after: [x2008], trips: [{worker: v2008, from: [1, 1], to: [2, 2]}]}
+  - {id: a2009, duration: 1, after: [x2009], trips: [{worker: v2009, from: [1, 1], to: [2, 2]}]}
+  - {id: a2010, duration: 1, after: [x2010], trips: [{worker: v2010, from: [1, 1], to: [2, 2]}]}
+  - {id: a2011, duration: 1, after: [x2011], trips: [{worker: v2011, from: [1, 1], to: [2, 2]}]}
+  - {id: a2012, duration: 1, after: [x2012], trips: [{worker: v2012, from: [1, 1], to: [2, 2]}]}
+  - {id: a2013, duration: 1, after: [x2013], trips: [{worker: v2013, from: [1, 1], to: [2, 2]}]}
+  - {id: a2014, duration: 1, after: [x2014], trips: [{worker: v2014, from: [1, 1], to: [2, 2]}]}
+  - {id: a2015, duration: 1, after: [x2015], trips: [{worker: v2015, from: [1, 1], to: [2, 2]}]}
+  - {id: a2016, duration: 1, after: [x2016], trips: [{worker: v2016, from: [1, 1], to: [2, 2]}]}
+  - {id: a2017, duration: 1, after: [x2017], trips: [{worker: v2017, from: [1, 1], to: [2, 2]}]}
+  - {id: a2018, duration: 1, after: [x2018], trips: [{worker: v2018, from: [1, 1], to: [2, 2]}]}
+  - {id: a2019, duration: 1, after: [x2019], trips: [{worker: v2019, from: [1, 1], to: [2, 2]}]}
+  - {id: a2020, duration: 1, after: [x2020], trips: [{worker: v2020, from: [1, 1], to: [2, 2]}]}
+  - {id: a2021, duration: 1, after: [x2021], trips: [{worker: v2021, from: [1, 1], to: [2, 2]}]}
+  - {id: a2022, duration: 1, after: [x2022], trips: [{worker: v2022, from: [1, 1], to: [2, 2]}]}
+  - {id: a2023, duration: 1, after: [x2023], trips: [{worker: v2023, from: [1, 1], to: [2, 2]}]}
+  - {id: a2024, duration: 1, after: [x2024], trips: [{worker: v2024, from: [1, 1], to: [2, 2]}]}
+  - {id: a2025, duration: 1, after: [x2025], trips: [{worker: v2025, from: [1, 1], to: [2, 2]}]}
+  - {id: a2026, duration: 1, after: [x2026], trips: [{worker: v2026, from: [1, 1], to: [2, 2]}]}
+  - {id: a2027, duration: 1, after: [x2027], trips: [{worker: v2027, from: [1, 1], to: [2, 2]}]}
+  - {id: a2028, duration: 1, after: [x2028], trips: [{worker: v2028, from: [1, 1], to: [2, 2]}]}
+  - {id: a2029, duration: 1, after: [x2029], trips: [{worker: v2029, from: [1, 1], to: [2, 2]}]}
+  - {id: a2030, duration: 1, after: [x2030], trips: [{worker: v2030, from: [1, 1], to: [2, 2]}]}
+  - {id: a2031, duration: 1, after: [x2031], trips: [{worker: v2031, from: [1, 1], to: [2, 2]}]}
+  - {id: a2032, duration: 1, after: [x2032], trips: [{worker: v2032, from: [1, 1], to: [2, 2]}]}
+  - {id: a2033, duration: 1, after: [x2033], trips: [{worker: v2033, from: [1, 1], to: [2, 2]}]}
+  - {id: a2034, duration: 1, after: [x2034], trips: [{worker: v2034, from: [1, 1], to: [2, 2]}]}
+  - {id: a2035, duration: 1, after: [x2035], trips: [{worker: v2035, from: [1, 1], to: [2, 2]}]}
+  - {id: a2036, duration: 1, after: [x2036], trips: [{worker: v2036, from: [1, 1], to: [2, 2]}]}
+  - {id: a2037, duration: 1, after: [x2037], trips: [{worker: v2037, from: [1, 1], to: [2, 2]}]}
+  - {id: a2038, duration: 1, after: [x2038], trips: [{worker: v2038, from: [1, 1], to: [2, 2]}]}
+  - {id: a2039, duration: 1, after: [x2039], trips: [{worker: v2039, from: [1, 1], to: [2, 2]}]}
+  - {id: a2040, duration: 1, after: [x2040], trips: [{worker: v2040, from: [1, 1], to: [2, 2]}]}
+  - {id: a2041, duration: 1, after: [x2041], trips: [{worker: v2041, from: [1, 1], to: [2, 2]}]}
+  - {id: a2042, duration: 1, after: [x2042], trips: [{worker: v2042, from: [1, 1], to: [2, 2]}]}
+  - {id: a2043, duration: 1, after: [x2043], trips: [{worker: v2043, from: [1, 1], to: [2, 2]}]}
+  - {id: a2044, duration: 1, after: [x2044], trips: [{worker: v2044, from: [1, 1], to: [2, 2]}]}
+  - {id: a2045, duration: 1, after: [x2045], trips: [{worker: v2045, from: [1, 1], to: [2, 2]}]}
+  - {id: a2046, duration: 1, after: [x2046], trips: [{worker: v2046, from: [1, 1], to: [2, 2]}]}
+  - {id: a2047, duration: 1, after: [x2047], trips: [{worker: v2047, from: [1, 1], to: [2, 2]}]}
+  - {id: a2048, duration: 1, after: [x2048], trips: [{worker: v2048, from: [1, 1], to: [2, 2]}]}
+  - {id: a2049, duration: 1, after: [x2049], trips: [{worker: v2049, from: [1, 1], to: [2, 2]}]}
+  - {id: a2050, duration: 1, after: [x2050], trips: [{worker: v2050, from: [1, 1], to: [2, 2]}]}
+  - {id: a2051, duration: 1, after: [x2051], trips: [{worker: v2051, from: [1, 1], to: [2, 2]}]}
+  - {id: a2052, duration: 1, after: [x2052], trips: [{worker: v2052, from: [1, 1], to: [2, 2]}]}
+  - {id: a2053, duration: 1, after: [x2053], trips: [{worker: v2053, from: [1, 1], to: [2, 2]}]}
+  - {id: a2054, duration: 1, after: [x2054], trips: [{worker: v2054, from: [1, 1], to: [2, 2]}]}
+  - {id: a2055, duration: 1, after: [x2055], trips: [{worker: v2055, from: [1, 1], to: [2, 2]}]}
+  - {id: a2056, duration: 1, after: [x2056], trips: [{worker: v2056, from: [1, 1], to: [2, 2]}]}
+  - {id: a2057, duration: 1, after: [x2057], trips: [{worker: v2057, from: [1, 1], to: [2, 2]}]}
+  - {id: a2058, duration: 1, after: [x2058], trips: [{worker: v2058, from: [1, 1], to: [2, 2]}]}
+  - {id: a2059, duration: 1, after: [x2059], trips: [{worker: v2059, from: [1, 1], to: [2, 2]}]}
+  - {id: a2060, duration: 1, after: [x2060], trips: [{worker: v2060, from: [1, 1], to: [2, 2]}]}
+  - {id: a2061, duration: 1, after: [x2061], trips: [{worker: v2061, from: [1, 1], to: [2, 2]}]}
+  - {id: a2062, duration: 1, after: [x2062], trips: [{worker: v2062, from: [1, 1], to: [2, 2]}]}
+  - {id: a2063, duration: 1, after: [x2063], trips: [{worker: v2063, from: [1, 1], to: [2, 2]}]}
+  - {id: a2064, duration: 1, after: [x2064], trips: [{worker: v2064, from: [1, 1], to: [2, 2]}]}
+  - {id: a2065, duration: 1, after: [x2065], trips: [{worker: v2065, from: [1, 1], to: [2, 2]}]}
+  - {id: a2066, duration: 1, after: [x2066], trips: [{worker: v2066, from: [1, 1], to: [2, 2]}]}
+  - {id: a2067, duration: 1, after: [x2067], trips: [{worker: v2067, from: [1, 1], to: [2, 2]}]}
+  - {id: a2068, duration: 1, after: [x2068], trips: [{worker: v2068, from: [1, 1], to: [2, 2]}]}
+  - {id: a2069, duration: 1, after: [x2069], trips: [{worker: v2069, from: [1, 1], to: [2, 2]}]}
+  - {id: a2070, duration: 1, after: [x2070], trips: [{worker: v2070, from: [1, 1], to: [2, 2]}]}
+  - {id: a2071, duration: 1, after: [x2071], trips: [{worker: v2071, from: [1, 1], to: [2, 2]}]}
+  - {id: a2072, duration: 1, after: [x2072], trips: [{worker: v2072, from: [1, 1], to: [2, 2]}]}
+  - {id: a2073, duration: 1, after: [x2073], trips: [{worker: v2073, from: [1, 1], to: [2, 2]}]}
+  - {id: a2074, duration: 1, after: [x2074], trips: [{worker: v2074, from: [1, 1], to: [2, 2]}]}
+  - {id: a2075, duration: 1, after: [x2075], trips: [{worker: v2075, from: [1, 1], to: [2, 2]}]}
+  - {id: a2076, duration: 1, after: [x2076], trips: [{worker: v2076, from: [1, 1], to: [2, 2]}]}
+  - {id: a2077, duration: 1, after: [x2077], trips: [{worker: v2077, from: [1, 1], to: [2, 2]}]}
+  - {id: a2078, duration: 1, after: [x2078], trips: [{worker: v2078, from: [1, 1], to: [2, 2]}]}
+  - {id: a2079, duration: 1, after: [x2079], trips: [{worker: v2079, from: [1, 1], to: [2, 2]}]}
+  - {id: a2080, duration: 1, after: [x2080], trips: [{worker: v2080, from: [1, 1], to: [2, 2]}]}
+  - {id: a2081, duration: 1, after: [x2081], trips: [{worker: v2081, from: [1, 1], to: [2, 2]}]}
+  - {id: a2082, duration: 1, after: [x2082], trips: [{worker: v2082, from: [1, 1], to: [2, 2]}]}
+  - {id: a2083, duration: 1, after: [x2083], trips: [{worker: v2083, from: [1, 1], to: [2, 2]}]}
+  - {id: a2084, duration: 1, after: [x2084], trips: [{worker: v2084, from: [1, 1], to: [2, 2]}]}
+  - {id: a2085, duration: 1, after: [x2085], trips: [{worker: v2085, from: [1, 1], to: [2, 2]}]}
+  - {id: a2086, duration: 1, after: [x2086], trips: [{worker: v2086, from: [1, 1], to: [2, 2]}]}
+  - {id: a2087, duration: 1, after: [x2087], trips: [{worker: v2087, from: [1, 1], to: [2, 2]}]}
+  - {id: a2088, duration: 1, after: [x2088], trips: [{worker: v2088, from: [1, 1], to: [2, 2]}]}
+  - {id: a2089, duration: 1, after: [x2089], trips: [{worker: v2089, from: [1, 1], to: [2, 2]}]}
+  - {id: a2090, duration: 1, after: [x2090], trips: [{worker: v2090, from: [1, 1], to: [2, 2]}]}
+  - {id: a2091, duration: 1, after: [x2091], trips: [{worker: v2091, from: [1, 1], to: [2, 2]}]}
+  - {id: a2092, duration: 1, after: [x2092], trips: [{worker: v2092, from: [1, 1], to: [2, 2]}]}
+  - {id: a2093, duration: 1, after: [x2093], trips: [{worker: v2093, from: [1, 1], to: [2, 2]}]}
+  - {id: a2094, duration: 1, after: [x2094], trips: [{worker: v2094, from: [1, 1], to: [2, 2]}]}
+  - {id: a2095, duration: 1, after: [x2095], trips: [{worker: v2095, from: [1, 1], to: [2, 2]}]}
+  - {id: a2096, duration: 1, after: [x2096], trips: [{worker: v2096, from: [1, 1], to: [2, 2]}]}
+  - {id: a2097, duration: 1, after: [x2097], trips: [{worker: v2097, from: [1, 1], to: [2, 2]}]}
+  - {id: a2098, duration: 1, after: [x2098], trips: [{worker: v2098, from: [1, 1], to: [2, 2]}]}
+  - {id: a2099, duration: 1, after: [x2099], trips: [{worker: v2099, from: [1, 1], to: [2, 2]}]}
+  - {id: a2100, duration: 1, after: [x2100], trips: [{worker: v2100, from: [1, 1], to: [2, 2]}]}
+  - {id: a2101, duration: 1, after: [x2101], trips: [{worker: v2101, from: [1, 1], to: [2, 2]}]}
+  - {id: a2102, duration: 1, after: [x2102], trips: [{worker: v2102, from: [1, 1], to: [2, 2]}]}
+  - {id: a2103, duration: 1, after: [x2103], trips: [{worker: v2103, from: [1, 1], to: [2, 2]}]}
+  - {id: a2104, duration: 1, after: [x2104], trips: [{worker: v2104, from: [1, 1], to: [2, 2]}]}
+  - {id: a2105, duration: 1, after: [x2105], trips: [{worker: v2105, from: [1, 1], to: [2, 2]}]}
+  - {id: a2106, duration: 1, after: [x2106], trips: [{worker: v2106, from: [1, 1], to: [2, 2]}]}
+  - {id: a2107, duration: 1, after: [x2107], trips: [{worker: v2107, from: [1, 1], to: [2, 2]}]}
+  - {id: a2108, duration: 1, after: [x2108], trips: [{worker: v2108, from: [1, 1], to: [2, 2]}]}
+  - {id: a2109, duration: 1, after: [x2109], trips: [{worker: v2109, from: [1, 1], to: [2, 2]}]}
+  - {id: a2110, duration: 1, after: [x2110], trips: [{worker: v2110, from: [1, 1], to: [2, 2]}]}
+  - {id: a2111, duration: 1, after: [x2111], trips: [{worker: v2111, from: [1, 1], to: [2, 2]}]}
+  - {id: a2112, duration: 1, after: [x2112], trips: [{worker: v2112, from: [1, 1], to: [2, 2]}]}
+  - {id: a2113, duration: 1, after: [x2113], trips: [{worker: v2113, from: [1, 1], to: [2, 2]}]}
+  - {id: a2114, duration: 1, after: [x2114], trips: [{worker: v2114, from: [1, 1], to: [2, 2]}]}
+  - {id: a2115, duration: 1, after: [x2115], trips: [{worker: v2115, from: [1, 1], to: [2, 2]}]}
+  - {id: a2116, duration: 1, after: [x2116], trips: [{worker: v2116, from: [1, 1], to: [2, 2]}]}
+  - {id: a2117, duration: 1, after: [x2117], trips: [{worker: v2117, from: [1, 1], to: [2, 2]}]}
+  - {id: a2118, duration: 1, after: [x2118], trips: [{worker: v2118, from: [1, 1], to: [2, 2]}]}
+  - {id: a2119, duration: 1, after: [x2119], trips: [{worker: v2119, from: [1, 1], to: [2, 2]}]}
+  - {id: a2120, duration: 1, after: [x2120], trips: [{worker: v2120, from: [1, 1], to: [2, 2]}]}
+  - {id: a2121, duration: 1, after: [x2121], trips: [{worker: v2121, from: [1, 1], to: [2, 2]}]}
+  - {id: a2122, duration: 1, after: [x2122], trips: [{worker: v2122, from: [1, 1], to: [2, 2]}]}
+  - {id: a2123, duration: 1, after: [x2123], trips: [{worker: v2123, from: [1, 1], to: [2, 2]}]}
+  - {id: a2124, duration: 1, after: [x2124], trips: [{worker: v2124, from: [1, 1], to: [2, 2]}]}
+  - {id: a2125, duration: 1, after: [x2125], trips: [{worker: v2125, from: [1, 1], to: [2, 2]}]}
+  - {id: a2126, duration: 1, after: [x2126], trips: [{worker: v2126, from: [1, 1], to: [2, 2]}]}
+  - {id: a2127, duration: 1, after: [x2127], trips: [{worker: v2127, from: [1, 1], to: [2, 2]}]}
+  - {id: a2128, duration: 1, after: [x2128], trips: [{worker: v2128, from: [1, 1], to: [2, 2]}]}
+  - {id: a2129, duration: 1, after: [x2129], trips: [{worker: v2129, from: [1, 1], to: [2, 2]}]}
+  - {id: a2130, duration: 1, after: [x2130], trips: [{worker: v2130, from: [1, 1], to: [2, 2]}]}
+  - {id: a2131, duration: 1, after: [x2131], trips: [{worker: v2131, from: [1, 1], to: [2, 2]}]}
+  - {id: a2132, duration: 1, after: [x2132], trips: [{worker: v2132, from: [1, 1], to: [2, 2]}]}
+  - {id: a2133, duration: 1, after: [x2133], trips: [{worker: v2133, from: [1, 1], to: [2, 2]}]}
+  - {id: a2134, duration: 1, after: [x2134], trips: [{worker: v2134, from: [1, 1], to: [2, 2]}]}
+  - {id: a2135, duration: 1, after: [x2135], trips: [{worker: v2135, from: [1, 1], to: [2, 2]}]}
+  - {id: a2136, duration: 1, after: [x2136], trips: [{worker: v2136, from: [1, 1], to: [2, 2]}]}
+  - {id: a2137, duration: 1, after: [x2137], trips: [{worker: v2137, from: [1, 1], to: [2, 2]}]}
+  - {id: a2138, duration: 1, after: [x2138], trips: [{worker: v2138, from: [1, 1], to: [2, 2]}]}
+  - {id: a2139, duration: 1, after: [x2139], trips: [{worker: v2139, from: [1, 1], to: [2, 2]}]}
+  - {id: a2140, duration: 1, after: [x2140], trips: [{worker: v2140, from: [1, 1], to: [2, 2]}]}
+  - {id: a2141, duration: 1, after: [x2141], trips: [{worker: v2141, from: [1, 1], to: [2, 2]}]}
+  - {id: a2142, duration: 1, after: [x2142], trips: [{worker: v2142, from: [1, 1], to: [2, 2]}]}
+  - {id: a2143, duration: 1, after: [x2143], trips: [{worker: v2143, from: [1, 1], to: [2, 2]}]}
+  - {id: a2144, duration: 1, after: [x2144], trips: [{worker: v2144, from: [1, 1], to: [2, 2]}]}
+  - {id: a2145, duration: 1, after: [x2145], trips: [{worker: v2145, from: [1, 1], to: [2, 2]}]}
+  - {id: a2146, duration: 1, after: [x2146], trips: [{worker: v2146, from: [1, 1], to: [2, 2]}]}
+  - {id: a2147, duration: 1, after: [x2147], trips: [{worker: v2147, from: [1, 1], to: [2, 2]}]}
+  - {id: a2148, duration: 1, after: [x2148], trips: [{worker: v2148, from: [1, 1], to: [2, 2]}]}
+  - {id: a2149, duration: 1, after: [x2149], trips: [{worker: v2149, from: [1, 1], to: [2, 2]}]}
+  - {id: a2150, duration: 1, after: [x2150], trips: [{worker: v2150, from: [1, 1], to: [2, 2]}]}
+  - {id: a2151, duration: 1, after: [x2151], trips: [{worker: v2151, from: [1, 1], to: [2, 2]}]}
+  - {id: a2152, duration: 1, after: [x2152], trips: [{worker: v2152, from: [1, 1], to: [2, 2]}]}
+  - {id: a2153, duration: 1, after: [x2153], trips: [{worker: v2153, from: [1, 1], to: [2, 2]}]}
+  - {id: a2154, duration: 1, after: [x2154], trips: [{worker: v2154, from: [1, 1], to: [2, 2]}]}
+  - {id: a2155, duration: 1, after: [x2155], trips: [{worker: v2155, from: [1, 1], to: [2, 2]}]}
+  - {id: a2156, duration: 1, after: [x2156], trips: [{worker: v2156, from: [1, 1], to: [2, 2]}]}
+  - {id: a2157, duration: 1, after: [x2157], trips: [{worker: v2157, from: [1, 1], to: [2, 2]}]}
+  - {id: a2158, duration: 1, after: [x2158], trips: [{worker: v2158, from: [1, 1], to: [2, 2]}]}
+  - {id: a2159, duration: 1, after: [x2159], trips: [{worker: v2159, from: [1, 1], to: [2, 2]}]}
+  - {id: a2160, duration: 1, after: [x2160], trips: [{worker: v2160, from: [1, 1], to: [2, 2]}]}
+  - {id: a2161, duration: 1, after: [x2161], trips: [{worker: v2161, from: [1, 1], to: [2, 2]}]}
+  - {id: a2162, duration: 1, after: [x2162], trips: [{worker: v2162, from: [1, 1], to: [2, 2]}]}
+  - {id: a2163, duration: 1, after: [x2163], trips: [{worker: v2163, from: [1, 1], to: [2, 2]}]}
+  - {id: a2164, duration: 1, after: [x2164], trips: [{worker: v2164, from: [1, 1], to: [2, 2]}]}
+  - {id: a2165, duration: 1, after: [x2165], trips: [{worker: v2165, from: [1, 1], to: [2, 2]}]}
+  - {id: a2166, duration: 1, after: [x2166], trips: [{worker: v2166, from: [1, 1], to: [2, 2]}]}
+  - {id: a2167, duration: 1, after: [x2167], trips: [{worker: v2167, from: [1, 1], to: [2, 2]}]}
+  - {id: a2168, duration: 1, after: [x2168], trips: [{worker: v2168, from: [1, 1], to: [2, 2]}]}
+  - {id: a2169, duration: 1, after: [x2169], trips: [{worker: v2169, from: [1, 1], to: [2, 2]}]}
+  - {id: a2170, duration: 1, after: [x2170], trips: [{worker: v2170, from: [1, 1], to: [2, 2]}]}
+  - {id: a2171, duration: 1, after: [x2171], trips: [{worker: v2171, from: [1, 1], to: [2, 2]}]}
+  - {id: a2172, duration: 1, after: [x2172], trips: [{worker: v2172, from: [1, 1], to: [2, 2]}]}
+  - {id: a2173, duration: 1, after: [x2173], trips: [{worker: v2173, from: [1, 1], to: [2, 2]}]}
+  - {id: a2174, duration: 1, after: [x2174], trips: [{worker: v2174, from: [1, 1], to: [2, 2]}]}
+  - {id: a2175, duration: 1, after: [x2175], trips: [{worker: v2175, from: [1, 1], to: [2, 2]}]}
+  - {id: a2176, duration: 1, after: [x2176], trips: [{worker: v2176, from: [1, 1], to: [2, 2]}]}
+  - {id: a2177, duration: 1, after: [x2177], trips: [{worker: v2177, from: [1, 1], to: [2, 2]}]}
+  - {id: a2178, duration: 1, after: [x2178], trips: [{worker: v2178, from: [1, 1], to: [2, 2]}]}
+  - {id: a2179, duration: 1, after: [x2179], trips: [{worker: v2179, from: [1, 1], to: [2, 2]}]}
+  - {id: a2180, duration: 1, after: [x2180], trips: [{worker: v2180, from: [1, 1], to: [2, 2]}]}
+  - {id: a2181, duration: 1, after: [x2181], trips: [{worker: v2181, from: [1, 1], to: [2, 2]}]}
+  - {id: a2182, duration: 1, after: [x2182], trips: [{worker: v2182, from: [1, 1], to: [2, 2]}]}
+  - {id: a2183, duration: 1, after: [x2183], trips: [{worker: v2183, from: [1, 1], to: [2, 2]}]}
+  - {id: a2184, duration: 1, after: [x2184], trips: [{worker: v2184, from: [1, 1], to: [2, 2]}]}
+  - {id: a2185, duration: 1, after: [x2185], trips: [{worker: v2185, from: [1, 1], to: [2, 2]}]}
+  - {id: a2186, duration: 1, after: [x2186], trips: [{worker: v2186, from: [1, 1], to: [2, 2]}]}
+  - {id: a2187, duration: 1, after: [x2187], trips: [{worker: v2187, from: [1, 1], to: [2, 2]}]}
+  - {id: a2188, duration: 1, after: [x2188], trips: [{worker: v2188, from: [1, 1], to: [2, 2]}]}
+  - {id: a2189, duration: 1, after: [x2189], trips: [{worker: v2189, from: [1, 1], to: [2, 2]}]}
+  - {id: a2190, duration: 1, after: [x2190], trips: [{worker: v2190, from: [1, 1], to: [2, 2]}]}
+  - {id: a2191, duration: 1, after: [x2191], trips: [{worker: v2191, from: [1, 1], to: [2, 2]}]}
+  - {id: a2192, duration: 1, after: [x2192], trips: [{worker: v2192, from: [1, 1], to: [2, 2]}]}
+  - {id: a2193, duration: 1, after: [x2193], trips: [{worker: v2193, from: [1, 1], to: [2, 2]}]}
+  - {id: a2194, duration: 1, after: [x2194], trips: [{worker: v2194, from: [1, 1], to: [2, 2]}]}
+  - {id: a2195, duration: 1, after: [x2195], trips: [{worker: v2195, from: [1, 1], to: [2, 2]}]}
+  - {id: a2196, duration: 1, after: [x2196], trips: [{worker: v2196, from: [1, 1], to: [2, 2]}]}
+  - {id: a2197, duration: 1, after: [x2197], trips: [{worker: v2197, from: [1, 1], to: [2, 2]}]}
+  - {id: a2198, duration: 1, after: [x2198], trips: [{worker: v2198, from: [1, 1], to: [2, 2]}]}
+  - {id: a2199, duration: 1, after: [x2199], trips: [{worker: v2199, from: [1, 1], to: [2, 2]}]}
+  - {id: a2200, duration: 1, after: [x2200], trips: [{worker: v2200, from: [1, 1], to: [2, 2]}]}
+  - {id: a2201, duration: 1, after: [x2201], trips: [{worker: v2201, from: [1, 1], to: [2, 2]}]}
+  - {id: a2202, duration: 1, after: [x2202], trips: [{worker: v2202, from: [1, 1], to: [2, 2]}]}
+  - {id: a2203, duration: 1, after: [x2203], trips: [{worker: v2203, from: [1, 1], to: [2, 2]}]}
+  - {id: a2204, duration: 1, after: [x2204], trips: [{worker: v2204, from: [1, 1], to: [2, 2]}]}
+  - {id: a2205, duration: 1, after: [x2205], trips: [{worker: v2205, from: [1, 1], to: [2, 2]}]}
+  - {id: a2206, duration: 1, after: [x2206], trips: [{worker: v2206, from: [1, 1], to: [2, 2]}]}
+  - {id: a2207, duration: 1, after: [x2207], trips: [{worker: v2207, from: [1, 1], to: [2, 2]}]}
+  - {id: a2208, duration: 1, after: [x2208], trips: [{worker: v2208, from: [1, 1], to: [2, 2]}]}
+  - {id: a2209, duration: 1, after: [x2209], trips: [{worker: v2209, from: [1, 1], to: [2, 2]}]}
+  - {id: a2210, duration: 1, after: [x2210], trips: [{worker: v2210, from: [1, 1], to: [2, 2]}]}
+  - {id: a2211, duration: 1, after: [x2211], trips: [{worker: v2211, from: [1, 1], to: [2, 2]}]}
+  - {id: a2212, duration: 1, after: [x2212], trips: [{worker: v2212, from: [1, 1], to: [2, 2]}]}
+  - {id: a2213, duration: 1, after: [x2213], trips: [{worker: v2213, from: [1, 1], to: [2, 2]}]}
+  - {id: a2214, duration: 1, after: [x2214], trips: [{worker: v2214, from: [1, 1], to: [2, 2]}]}
+  - {id: a2215, duration: 1, after: [x2215], trips: [{worker: v2215, from: [1, 1], to: [2, 2]}]}
+  - {id: a2216, duration: 1, after: [x2216], trips: [{worker: v2216, from: [1, 1], to: [2, 2]}]}
+  - {id: a2217, duration: 1, after: [x2217], trips: [{worker: v2217, from: [1, 1], to: [2, 2]}]}
+  - {id: a2218, duration: 1, after: [x2218], trips: [{worker: v2218, from: [1, 1], to: [2, 2]}]}
+  - {id: a2219, duration: 1, after: [x2219], trips: [{worker: v2219, from: [1, 1], to: [2, 2]}]}
+  - {id: a2220, duration: 1, after: [x2220], trips: [{worker: v2220, from: [1, 1], to: [2, 2]}]}
+  - {id: a2221, duration: 1, after: [x2221], trips: [{worker: v2221, from: [1, 1], to: [2, 2]}]}
+  - {id: a2222, duration: 1, after: [x2222], trips: [{worker: v2222, from: [1, 1], to: [2, 2]}]}
+  - {id: a2223, duration: 1, after: [x2223], trips: [{worker: v2223, from: [1, 1], to: [2, 2]}]}
+  - {id: a2224, duration: 1, after: [x2224], trips: [{worker: v2224, from: [1, 1], to: [2, 2]}]}
+  - {id: a2225, duration: 1, after: [x2225], trips: [{worker: v2225, from: [1, 1], to: [2, 2]}]}
+  - {id: a2226, duration: 1, after: [x2226], trips: [{worker: v2226, from: [1, 1], to: [2, 2]}]}
+  - {id: a2227, duration: 1, after: [x2227], trips: [{worker: v2227, from: [1, 1], to: [2, 2]}]}
+  - {id: a2228, duration: 1, after: [x2228], trips: [{worker: v2228, from: [1, 1], to: [2, 2]}]}
+  - {id: a2229, duration: 1, after: [x2229], trips: [{worker: v2229, from: [1, 1], to: [2, 2]}]}
+  - {id: a2230, duration: 1, after: [x2230], trips: [{worker: v2230, from: [1, 1], to: [2, 2]}]}
+  - {id: a2231, duration: 1, after: [x2231], trips: [{worker: v2231, from: [1, 1], to: [2, 2]}]}
+  - {id: a2232, duration: 1, after: [x2232], trips: [{worker: v2232, from: [1, 1], to: [2, 2]}]}
+  - {id: a2233, duration: 1, after: [x2233], trips: [{worker: v2233, from: [1, 1], to: [2, 2]}]}
+  - {id: a2234, duration: 1, after: [x2234], trips: [{worker: v2234, from: [1, 1], to: [2, 2]}]}
+  - {id: a2235, duration: 1, after: [x2235], trips: [{worker: v2235, from: [1, 1], to: [2, 2]}]}
+  - {id: a2236, duration: 1, after: [x2236], trips: [{worker: v2236, from: [1, 1], to: [2, 2]}]}
+  - {id: a2237, duration: 1, after: [x2237], trips: [{worker: v2237, from: [1, 1], to: [2, 2]}]}
+  - {id: a2238, duration: 1, after: [x2238], trips: [{worker: v2238, from: [1, 1], to: [2, 2]}]}
+  - {id: a2239, duration: 1, after: [x2239], trips: [{worker: v2239, from: [1, 1], to: [2, 2]}]}
+  - {id: a2240, duration: 1, after: [x2240], trips: [{worker: v2240, from: [1, 1], to: [2, 2]}]}
+  - {id: a2241, duration: 1, after: [x2241], trips: [{worker: v2241, from: [1, 1], to: [2, 2]}]}
+  - {id: a2242, duration: 1, after: [x2242], trips: [{worker: v2242, from: [1, 1], to: [2, 2]}]}
+  - {id: a2243, duration: 1, after: [x2243], trips: [{worker: v2243, from: [1, 1], to: [2, 2]}]}
+  - {id: a2244, duration: 1, after: [x2244], trips: [{worker: v2244, from: [1, 1], to: [2, 2]}]}
+  - {id: a2245, duration: 1, after: [x2245], trips: [{worker: v2245, from: [1, 1], to: [2, 2]}]}
+  - {id: a2246, duration: 1, after: [x2246], trips: [{worker: v2246, from: [1, 1], to: [2, 2]}]}
+  - {id: a2247, duration: 1, after: [x2247], trips: [{worker: v2247, from: [1, 1], to: [2, 2]}]}
+  - {id: a2248, duration: 1, after: [x2248], trips: [{worker: v2248, from: [1, 1], to: [2, 2]}]}
+  - {id: a2249, duration: 1, after: [x2249], trips: [{worker: v2249, from: [1, 1], to: [2, 2]}]}
+  - {id: a2250, duration: 1, after: [x2250], trips: [{worker: v2250, from: [1, 1], to: [2, 2]}]}
+  - {id: a2251, duration: 1, after: [x2251], trips: [{worker: v2251, from: [1, 1], to: [2, 2]}]}
+  - {id: a2252, duration: 1, after: [x2252], trips: [{worker: v2252, from: [1, 1], to: [2, 2]}]}
+  - {id: a2253, duration: 1, after: [x2253], trips: [{worker: v2253, from: [1, 1], to: [2, 2]}]}
+  - {id: a2254, duration: 1, after: [x2254], trips: [{worker: v2254, from: [1, 1], to: [2, 2]}]}
+  - {id: a2255, duration: 1, after: [x2255], trips: [{worker: v2255, from: [1, 1], to: [2, 2]}]}
+  - {id: a2256, duration: 1, after: [x2256], trips: [{worker: v2256, from: [1, 1], to: [2, 2]}]}
+  - {id: a2257, duration: 1, after: [x2257], trips: [{worker: v2257, from: [1, 1], to: [2, 2]}]}
+  - {id: a2258, duration: 1, after: [x2258], trips: [{worker: v2258, from: [1, 1], to: [2, 2]}]}
+  - {id: a2259, duration: 1, after: [x2259], trips: [{worker: v2259, from: [1, 1], to: [2, 2]}]}
+  - {id: a2260, duration: 1, after: [x2260], trips: [{worker: v2260, from: [1, 1], to: [2, 2]}]}
+  - {id: a2261, duration: 1, after: [x2261], trips: [{worker: v2261, from: [1, 1], to: [2, 2]}]}
+  - {id: a2262, duration: 1, after: [x2262], trips: [{worker: v2262, from: [1, 1], to: [2, 2]}]}
+  - {id: a2263, duration: 1, after: [x2263], trips: [{worker: v2263, from: [1, 1], to: [2, 2]}]}
+  - {id: a2264, duration: 1, after: [x2264], trips: [{worker: v2264, from: [1, 1], to: [2, 2]}]}
+  - {id: a2265, duration: 1, after: [x2265], trips: [{worker: v2265, from: [1, 1], to: [2, 2]}]}
+  - {id: a2266, duration: 1, after: [x2266], trips: [{worker: v2266, from: [1, 1], to: [2, 2]}]}
+  - {id: a2267, duration: 1, after: [x2267], trips: [{worker: v2267, from: [1, 1], to: [2, 2]}]}
+  - {id: a2268, duration: 1, after: [x2268], trips: [{worker: v2268, from: [1, 1], to: [2, 2]}]}
+  - {id: a2269, duration: 1, after: [x2269], trips: [{worker: v2269, from: [1, 1], to: [2, 2]}]}
+  - {id: a2270, duration: 1, after: [x2270], trips: [{worker: v2270, from: [1, 1], to: [2, 2]}]}
+  - {id: a2271, duration: 1, after: [x2271], trips: [{worker: v2271, from: [1, 1], to: [2, 2]}]}
+  - {id: a2272, duration: 1, after: [x2272], trips: [{worker: v2272, from: [1, 1], to: [2, 2]}]}
+  - {id: a2273, duration: 1, after: [x2273], trips: [{worker: v2273, from: [1, 1], to: [2, 2]}]}
+  - {id: a2274, duration: 1, after: [x2274], trips: [{worker: v2274, from: [1, 1], to: [2, 2]}]}
+  - {id: a2275, duration: 1, after: [x2275], trips: [{worker: v2275, from: [1, 1], to: [2, 2]}]}
+  - {id: a2276, duration: 1, after: [x2276], trips: [{worker: v2276, from: [1, 1], to: [2, 2]}]}
+  - {id: a2277, duration: 1, after: [x2277], trips: [{worker: v2277, from: [1, 1], to: [2, 2]}]}
+  - {id: a2278, duration: 1, after: [x2278], trips: [{worker: v2278, from: [1, 1], to: [2, 2]}]}
+  - {id: a2279, duration: 1, after: [x2279], trips: [{worker: v2279, from: [1, 1], to: [2, 2]}]}
+  - {id: a2280, duration: 1, after: [x2280], trips: [{worker: v2280, from: [1, 1], to: [2, 2]}]}
+  - {id: a2281, duration: 1, after: [x2281], trips: [{worker: v2281, from: [1, 1], to: [2, 2]}]}
+  - {id: a2282, duration: 1, after: [x2282], trips: [{worker: v2282, from: [1, 1], to: [2, 2]}]}
+  - {id: a2283, duration: 1, after: [x2283], trips: [{worker: v2283, from: [1, 1], to: [2, 2]}]}
+  - {id: a2284, duration: 1, after: [x2284], trips: [{worker: v2284, from: [1, 1], to: [2, 2]}]}
+  - {id: a2285, duration: 1, after: [x2285], trips: [{worker: v2285, from: [1, 1], to: [2, 2]}]}
+  - {id: a2286, duration: 1, after: [x2286], trips: [{worker: v2286, from: [1, 1], to: [2, 2]}]}
+  - {id: a2287, duration: 1, after: [x2287], trips: [{worker: v2287, from: [1, 1], to: [2, 2]}]}
+  - {id: a2288, duration: 1, after: [x2288], trips: [{worker: v2288, from: [1, 1], to: [2, 2]}]}
+  - {id: a2289, duration: 1, after: [x2289], trips: [{worker: v2289, from: [1, 1], to: [2, 2]}]}
+  - {id: a2290, duration: 1, after: [x2290], trips: [{worker: v2290, from: [1, 1], to: [2, 2]}]}
+  - {id: a2291, duration: 1, after: [x2291], trips: [{worker: v2291, from: [1, 1], to: [2, 2]}]}
+  - {id: a2292, duration: 1, after: [x2292], trips: [{worker: v2292, from: [1, 1], to: [2, 2]}]}
+  - {id: a2293, duration: 1, after: [x2293], trips: [{worker: v2293, from: [1, 1], to: [2, 2]}]}
+  - {id: a2294, duration: 1, after: [x2294], trips: [{worker: v2294, from: [1, 1], to: [2, 2]}]}
+  - {id: a2295, duration: 1, after: [x2295], trips: [{worker: v2295, from: [1, 1], to: [2, 2]}]}
+  - {id: a2296, duration: 1, after: [x2296], trips: [{worker: v2296, from: [1, 1], to: [2, 2]}]}
+  - {id: a2297, duration: 1, after: [x2297], trips: [{worker: v2297, from: [1, 1], to: [2, 2]}]}
+  - {id: a2298, duration: 1, after: [x2298], trips: [{worker: v2298, from: [1, 1], to: [2, 2]}]}
+  - {id: a2299, duration: 1, after: [x2299], trips: [{worker: v2299, from: [1, 1], to: [2, 2]}]}
+  - {id: a2300, duration: 1, after: [x2300], trips: [{worker: v2300, from: [1, 1], to: [2, 2]}]}
+  - {id: a2301, duration: 1, after: [x2301], trips: [{worker: v2301, from: [1, 1], to: [2, 2]}]}
+  - {id: a2302, duration: 1, after: [x2302], trips: [{worker: v2302, from: [1, 1], to: [2, 2]}]}
+  - {id: a2303, duration: 1, after: [x2303], trips: [{worker: v2303, from: [1, 1], to: [2, 2]}]}
+  - {id: a2304, duration: 1, after: [x2304], trips: [{worker: v2304, from: [1, 1], to: [2, 2]}]}
+  - {id: a2305, duration: 1, after: [x2305], trips: [{worker: v2305, from: [1, 1], to: [2, 2]}]}
+  - {id: a2306, duration: 1, after: [x2306], trips: [{worker: v2306, from: [1, 1], to: [2, 2]}]}
+  - {id: a2307, duration: 1, after: [x2307], trips: [{worker: v2307, from: [1, 1], to: [2, 2]}]}
+  - {id: a2308, duration: 1, after: [x2308], trips: [{worker: v2308, from: [1, 1], to: [2, 2]}]}
+  - {id: a2309, duration: 1, after: [x2309], trips: [{worker: v2309, from: [1, 1], to: [2, 2]}]}
+  - {id: a2310, duration: 1, after: [x2310], trips: [{worker: v2310, from: [1, 1], to: [2, 2]}]}
+  - {id: a2311, duration: 1, after: [x2311], trips: [{worker: v2311, from: [1, 1], to: [2, 2]}]}
+  - {id: a2312, duration: 1, after: [x2312], trips: [{worker: v2312, from: [1, 1], to: [2, 2]}]}
+  - {id: a2313, duration: 1, after: [x2313], trips: [{worker: v2313, from: [1, 1], to: [2, 2]}]}
+  - {id: a2314, duration: 1, after: [x2314], trips: [{worker: v2314, from: [1, 1], to: [2, 2]}]}
+  - {id: a2315, duration: 1, after: [x2315], trips: [{worker: v2315, from: [1, 1], to: [2, 2]}]}
+  - {id: a2316, duration: 1, after: [x2316], trips: [{worker: v2316, from: [1, 1], to: [2, 2]}]}
+  - {id: a2317, duration: 1, after: [x2317], trips: [{worker: v2317, from: [1, 1], to: [2, 2]}]}
+  - {id: a2318, duration: 1, after: [x2318], trips: [{worker: v2318, from: [1, 1], to: [2, 2]}]}
+  - {id: a2319, duration: 1, after: [x2319], trips: [{worker: v2319, from: [1, 1], to: [2, 2]}]}
+  - {id: a2320, duration: 1, after: [x2320], trips: [{worker: v2320, from: [1, 1], to: [2, 2]}]}
+  - {id: a2321, duration: 1, after: [x2321], trips: [{worker: v2321, from: [1, 1], to: [2, 2]}]}
+  - {id: a2322, duration: 1, after: [x2322], trips: [{worker: v2322, from: [1, 1], to: [2, 2]}]}
+  - {id: a2323, duration: 1, after: [x2323], trips: [{worker: v2323, from: [1, 1], to: [2, 2]}]}
+  - {id: a2324, duration: 1, after: [x2324], trips: [{worker: v2324, from: [1, 1], to: [2, 2]}]}
+  - {id: a2325, duration: 1, after: [x2325], trips: [{worker: v2325, from: [1, 1], to: [2, 2]}]}
+  - {id: a2326, duration: 1, after: [x2326], trips: [{worker: v2326, from: [1, 1], to: [2, 2]}]}
+  - {id: a2327, duration: 1, after: [x2327], trips: [{worker: v2327, from: [1, 1], to: [2, 2]}]}
+  - {id: a2328, duration: 1, after: [x2328], trips: [{worker: v2328, from: [1, 1], to: [2, 2]}]}
+  - {id: a2329, duration: 1, after: [x2329], trips: [{worker: v2329, from: [1, 1], to: [2, 2]}]}
+  - {id: a2330, duration: 1, after: [x2330], trips: [{worker: v2330, from: [1, 1], to: [2, 2]}]}
+  - {id: a2331, duration: 1, after: [x2331], trips: [{worker: v2331, from: [1, 1], to: [2, 2]}]}
+  - {id: a2332, duration: 1, after: [x2332], trips: [{worker: v2332, from: [1, 1], to: [2, 2]}]}
+  - {id: a2333, duration: 1, after: [x2333], trips: [{worker: v2333, from: [1, 1], to: [2, 2]}]}
+  - {id: a2334, duration: 1, after: [x2334], trips: [{worker: v2334, from: [1, 1], to: [2, 2]}]}
+  - {id: a2335, duration: 1, after: [x2335], trips: [{worker: v2335, from: [1, 1], to: [2, 2]}]}
+  - {id: a2336, duration: 1, after: [x2336], trips: [{worker: v2336, from: [1, 1], to: [2, 2]}]}
+  - {id: a2337, duration: 1, after: [x2337], trips: [{worker: v2337, from: [1, 1], to: [2, 2]}]}
+  - {id: a2338, duration: 1, after: [x2338], trips: [{worker: v2338, from: [1, 1], to: [2, 2]}]}
+  - {id: a2339, duration: 1, after: [x2339], trips: [{worker: v2339, from: [1, 1], to: [2, 2]}]}
+  - {id: a2340, duration: 1, after: [x2340], trips: [{worker: v2340, from: [1, 1], to: [2, 2]}]}
+  - {id: a2341, duration: 1, after: [x2341], trips: [{worker: v2341, from: [1, 1], to: [2, 2]}]}
+  - {id: a2342, duration: 1, after: [x2342], trips: [{worker: v2342, from: [1, 1], to: [2, 2]}]}
+  - {id: a2343, duration: 1, after: [x2343], trips: [{worker: v2343, from: [1, 1], to: [2, 2]}]}
+  - {id: a2344, duration: 1, after: [x2344], trips: [{worker: v2344, from: [1, 1], to: [2, 2]}]}
+  - {id: a2345, duration: 1, after: [x2345], trips: [{worker: v2345, from: [1, 1], to: [2, 2]}]}
+  - {id: a2346, duration: 1, after: [x2346], trips: [{worker: v2346, from: [1, 1], to: [2, 2]}]}
+  - {id: a2347, duration: 1, after: [x2347], trips: [{worker: v2347, from: [1, 1], to: [2, 2]}]}
+  - {id: a2348, duration: 1, after: [x2348], trips: [{worker: v2348, from: [1, 1], to: [2, 2]}]}
+  - {id: a2349, duration: 1, after: [x2349], trips: [{worker: v2349, from: [1, 1], to: [2, 2]}]}
+  - {id: a2350, duration: 1, after: [x2350], trips: [{worker: v2350, from: [1, 1], to: [2, 2]}]}
+  - {id: a2351, duration: 1, after: [x2351], trips: [{worker: v2351, from: [1, 1], to: [2, 2]}]}
+  - {id: a2352, duration: 1, after: [x2352], trips: [{worker: v2352, from: [1, 1], to: [2, 2]}]}
+  - {id: a2353, duration: 1, after: [x2353], trips: [{worker: v2353, from: [1, 1], to: [2, 2]}]}
+  - {id: a2354, duration: 1, after: [x2354], trips: [{worker: v2354, from: [1, 1], to: [2, 2]}]}
+  - {id: a2355, duration: 1, after: [x2355], trips: [{worker: v2355, from: [1, 1], to: [2, 2]}]}
+  - {id: a2356, duration: 1, after: [x2356], trips: [{worker: v2356, from: [1, 1], to: [2, 2]}]}
+  - {id: a2357, duration: 1, after: [x2357], trips: [{worker: v2357, from: [1, 1], to: [2, 2]}]}
+  - {id: a2358, duration: 1, after: [x2358], trips: [{worker: v2358, from: [1, 1], to: [2, 2]}]}
+  - {id: a2359, duration: 1, after: [x2359], trips: [{worker: v2359, from: [1, 1], to: [2, 2]}]}
+  - {id: a2360, duration: 1, after: [x2360], trips: [{worker: v2360, from: [1, 1], to: [2, 2]}]}
+  - {id: a2361, duration: 1, after: [x2361], trips: [{worker: v2361, from: [1, 1], to: [2, 2]}]}
+  - {id: a2362, duration: 1, after: [x2362], trips: [{worker: v2362, from: [1, 1], to: [2, 2]}]}
+  - {id: a2363, duration: 1, after: [x2363], trips: [{worker: v2363, from: [1, 1], to: [2, 2]}]}
+  - {id: a2364, duration: 1, after: [x2364], trips: [{worker: v2364, from: [1, 1], to: [2, 2]}]}
+  - {id: a2365, duration: 1, after: [x2365], trips: [{worker: v2365, from: [1, 1], to: [2, 2]}]}
+  - {id: a2366, duration: 1, after: [x2366], trips: [{worker: v2366, from: [1, 1], to: [2, 2]}]}
+  - {id: a2367, duration: 1, after: [x2367], trips: [{worker: v2367, from: [1, 1], to: [2, 2]}]}
+  - {id: a2368, duration: 1, after: [x2368], trips: [{worker: v2368, from: [1, 1], to: [2, 2]}]}
+  - {id: a2369, duration: 1, after: [x2369], trips: [{worker: v2369, from: [1, 1], to: [2, 2]}]}
+  - {id: a2370, duration: 1, after: [x2370], trips: [{worker: v2370, from: [1, 1], to: [2, 2]}]}
+  - {id: a2371, duration: 1, after: [x2371], trips: [{worker: v2371, from: [1, 1], to: [2, 2]}]}
+  - {id: a2372, duration: 1, after: [x2372], trips: [{worker: v2372, from: [1, 1], to: [2, 2]}]}
+  - {id: a2373, duration: 1, after: [x2373], trips: [{worker: v2373, from: [1, 1], to: [2, 2]}]}
+  - {id: a2374, duration: 1, after: [x2374], trips: [{worker: v2374, from: [1, 1], to: [2, 2]}]}
+  - {id: a2375, duration: 1, after: [x2375], trips: [{worker: v2375, from: [1, 1], to: [2, 2]}]}
+  - {id: a2376, duration: 1, after: [x2376], trips: [{worker: v2376, from: [1, 1], to: [2, 2]}]}
+  - {id: a2377, duration: 1, after: [x2377], trips: [{worker: v2377, from: [1, 1], to: [2, 2]}]}
+  - {id: a2378, duration: 1, after: [x2378], trips: [{worker: v2378, from: [1, 1], to: [2, 2]}]}
+  - {id: a2379, duration: 1, after: [x2379], trips: [{worker: v2379, from: [1, 1], to: [2, 2]}]}
+  - {id: a2380, duration: 1, after: [x2380], trips: [{worker: v2380, from: [1, 1], to: [2, 2]}]}
+  - {id: a2381, duration: 1, after: [x2381], trips: [{worker: v2381, from: [1, 1], to: [2, 2]}]}
+  - {id: a2382, duration: 1, after: [x2382], trips: [{worker: v2382, from: [1, 1], to: [2, 2]}]}
+  - {id: a2383, duration: 1, after: [x2383], trips: [{worker: v2383, from: [1, 1], to: [2, 2]}]}
+  - {id: a2384, duration: 1, after: [x2384], trips: [{worker: v2384, from: [1, 1], to: [2, 2]}]}
+  - {id: a2385, duration: 1, after: [x2385], trips: [{worker: v2385, from: [1, 1], to: [2, 2]}]}
+  - {id: a2386, duration: 1, after: [x2386], trips: [{worker: v2386, from: [1, 1], to: [2, 2]}]}
+  - {id: a2387, duration: 1, after: [x2387], trips: [{worker: v2387, from: [1, 1], to: [2, 2]}]}
+  - {id: a2388, duration: 1, after: [x2388], trips: [{worker: v2388, from: [1, 1], to: [2, 2]}]}
+  - {id: a2389, duration: 1, after: [x2389], trips: [{worker: v2389, from: [1, 1], to: [2, 2]}]}
+  - {id: a2390, duration: 1, after: [x2390], trips: [{worker: v2390, from: [1, 1], to: [2, 2]}]}
+  - {id: a2391, duration: 1, after: [x2391], trips: [{worker: v2391, from: [1, 1], to: [2, 2]}]}
+  - {id: a2392, duration: 1, after: [x2392], trips: [{worker: v2392, from: [1, 1], to: [2, 2]}]}
+  - {id: a2393, duration: 1, after: [x2393], trips: [{worker: v2393, from: [1, 1], to: [2, 2]}]}
+  - {id: a2394, duration: 1, after: [x2394], trips: [{worker: v2394, from: [1, 1], to: [2, 2]}]}
+  - {id: a2395, duration: 1, after: [x2395], trips: [{worker: v2395, from: [1, 1], to: [2, 2]}]}
+  - {id: a2396, duration: 1, after: [x2396], trips: [{worker: v2396, from: [1, 1], to: [2, 2]}]}
+  - {id: a2397, duration: 1, after: [x2397], trips: [{worker: v2397, from: [1, 1], to: [2, 2]}]}
+  - {id: a2398, duration: 1, after: [x2398], trips: [{worker: v2398, from: [1, 1], to: [2, 2]}]}
+  - {id: a2399, duration: 1, after: [x2399], trips: [{worker: v2399, from: [1, 1], to: [2, 2]}]}
+  - {id: a2400, duration: 1, after: [x2400], trips: [{worker: v2400, from: [1, 1], to: [2, 2]}]}
+  - {id: a2401, duration: 1, after: [x2401], trips: [{worker: v2401, from: [1, 1], to: [2, 2]}]}
+  - {id: a2402, duration: 1, after: [x2402], trips: [{worker: v2402, from: [1, 1], to: [2, 2]}]}
+  - {id: a2403, duration: 1, after: [x2403], trips: [{worker: v2403, from: [1, 1], to: [2, 2]}]}
+  - {id: a2404, duration: 1, after: [x2404], trips: [{worker: v2404, from: [1, 1], to: [2, 2]}]}
+  - {id: a2405, duration: 1, after: [x2405], trips: [{worker: v2405, from: [1, 1], to: [2, 2]}]}
+  - {id: a2406, duration: 1, after: [x2406], trips: [{worker: v2406, from: [1, 1], to: [2, 2]}]}
+  - {id: a2407, duration: 1, after: [x2407], trips: [{worker: v2407, from: [1, 1], to: [2, 2]}]}
+  - {id: a2408, duration: 1, after: [x2408], trips: [{worker: v2408, from: [1, 1], to: [2, 2]}]}
+  - {id: a2409, duration: 1, after: [x2409], trips: [{worker: v2409, from: [1, 1], to: [2, 2]}]}
+  - {id: a2410, duration: 1, after: [x2410], trips: [{worker: v2410, from: [1, 1], to: [2, 2]}]}
+  - {id: a2411, duration: 1, after: [x2411], trips: [{worker: v2411, from: [1, 1], to: [2, 2]}]}
+  - {id: a2412, duration: 1, after: [x2412], trips: [{worker: v2412, from: [1, 1], to: [2, 2]}]}
+  - {id: a2413, duration: 1, after: [x2413], trips: [{worker: v2413, from: [1, 1], to: [2, 2]}]}
+  - {id: a2414, duration: 1, after: [x2414], trips: [{worker: v2414, from: [1, 1], to: [2, 2]}]}
+  - {id: a2415, duration: 1, after: [x2415], trips: [{worker: v2415, from: [1, 1], to: [2, 2]}]}
+  - {id: a2416, duration: 1, after: [x2416], trips: [{worker: v2416, from: [1, 1], to: [2, 2]}]}
+  - {id: a2417, duration: 1, after: [x2417], trips: [{worker: v2417, from: [1, 1], to: [2, 2]}]}
+  - {id: a2418, duration: 1, after: [x2418], trips: [{worker: v2418, from: [1, 1], to: [2, 2]}]}
+  - {id: a2419, duration: 1, after: [x2419], trips: [{worker: v2419, from: [1, 1], to: [2, 2]}]}
+  - {id: a2420, duration: 1, after: [x2420], trips: [{worker: v2420, from: [1, 1], to: [2, 2]}]}
+  - {id: a2421, duration: 1, after: [x2421], trips: [{worker: v2421, from: [1, 1], to: [2, 2]}]}
+  - {id: a2422, duration: 1, after: [x2422], trips: [{worker: v2422, from: [1, 1], to: [2, 2]}]}
+  - {id: a2423, duration: 1, after: [x2423], trips: [{worker: v2423, from: [1, 1], to: [2, 2]}]}
+  - {id: a2424, duration: 1, after: [x2424], trips: [{worker: v2424, from: [1, 1], to: [2, 2]}]}
+  - {id: a2425, duration: 1, after: [x2425], trips: [{worker: v2425, from: [1, 1], to: [2, 2]}]}
+  - {id: a2426, duration: 1, after: [x2426], trips: [{worker: v2426, from: [1, 1], to: [2, 2]}]}
+  - {id: a2427, duration: 1, after: [x2427], trips: [{worker: v2427, from: [1, 1], to: [2, 2]}]}
+  - {id: a2428, duration: 1, after: [x2428], trips: [{worker: v2428, from: [1, 1], to: [2, 2]}]}
+  - {id: a2429, duration: 1, after: [x2429], trips: [{worker: v2429, from: [1, 1], to: [2, 2]}]}
+  - {id: a2430, duration: 1, after: [x2430], trips: [{worker: v2430, from: [1, 1], to: [2, 2]}]}
+  - {id: a2431, duration: 1, after: [x2431], trips: [{worker: v2431, from: [1, 1], to: [2, 2]}]}
+  - {id: a2432, duration: 1, after: [x2432], trips: [{worker: v2432, from: [1, 1], to: [2, 2]}]}
+  - {id: a2433, duration: 1, after: [x2433], trips: [{worker: v2433, from: [1, 1], to: [2, 2]}]}
+  - {id: a2434, duration: 1, after: [x2434], trips: [{worker: v2434, from: [1, 1], to: [2, 2]}]}
+  - {id: a2435, duration: 1, after: [x2435], trips: [{worker: v2435, from: [1, 1], to: [2, 2]}]}
+  - {id: a2436, duration: 1, after: [x2436], trips: [{worker: v2436, from: [1, 1], to: [2, 2]}]}
+  - {id: a2437, duration: 1, after: [x2437], trips: [{worker: v2437, from: [1, 1], to: [2, 2]}]}
+  - {id: a2438, duration: 1, after: [x2438], trips: [{worker: v2438, from: [1, 1], to: [2, 2]}]}
+  - {id: a2439, duration: 1, after: [x2439], trips: [{worker: v2439, from: [1, 1], to: [2, 2]}]}
+  - {id: a2440, duration: 1, after: [x2440], trips: [{worker: v2440, from: [1, 1], to: [2, 2]}]}
+  - {id: a2441, duration: 1, after: [x2441], trips: [{worker: v2441, from: [1, 1], to: [2, 2]}]}
+  - {id: a2442, duration: 1, after: [x2442], trips: [{worker: v2442, from: [1, 1], to: [2, 2]}]}
+  - {id: a2443, duration: 1, after: [x2443], trips: [{worker: v2443, from: [1, 1], to: [2, 2]}]}
+  - {id: a2444, duration: 1, after: [x2444], trips: [{worker: v2444, from: [1, 1], to: [2, 2]}]}
+  - {id: a2445, duration: 1, after: [x2445], trips: [{worker: v2445, from: [1, 1], to: [2, 2]}]}
+  - {id: a2446, duration: 1, after: [x2446], trips: [{worker: v2446, from: [1, 1], to: [2, 2]}]}
+  - {id: a2447, duration: 1, after: [x2447], trips: [{worker: v2447, from: [1, 1], to: [2, 2]}]}
+  - {id: a2448, duration: 1, after: [x2448], trips: [{worker: v2448, from: [1, 1], to: [2, 2]}]}
+  - {id: a2449, duration: 1, after: [x2449], trips: [{worker: v2449, from: [1, 1], to: [2, 2]}]}
+  - {id: a2450, duration: 1, after: [x2450], trips: [{worker: v2450, from: [1, 1], to: [2, 2]}]}
+  - {id: a2451, duration: 1, after: [x2451], trips: [{worker: v2451, from: [1, 1], to: [2, 2]}]}
+  - {id: a2452, duration: 1, after: [x2452], trips: [{worker: v2452, from: [1, 1], to: [2, 2]}]}
+  - {id: a2453, duration: 1, after: [x2453], trips: [{worker: v2453, from: [1, 1], to: [2, 2]}]}
+  - {id: a2454, duration: 1, after: [x2454], trips: [{worker: v2454, from: [1, 1], to: [2, 2]}]}
+  - {id: a2455, duration: 1, after: [x2455], trips: [{worker: v2455, from: [1, 1], to: [2, 2]}]}
+  - {id: a2456, duration: 1, after: [x2456], trips: [{worker: v2456, from: [1, 1], to: [2, 2]}]}
+  - {id: a2457, duration: 1, after: [x2457], trips: [{worker: v2457, from: [1, 1], to: [2, 2]}]}
+  - {id: a2458, duration: 1, after: [x2458], trips: [{worker: v2458, from: [1, 1], to: [2, 2]}]}
+  - {id: a2459, duration: 1, after: [x2459], trips: [{worker: v2459, from: [1, 1], to: [2, 2]}]}
+  - {id: a2460, duration: 1, after: [x2460], trips: [{worker: v2460, from: [1, 1], to: [2, 2]}]}
+  - {id: a2461, duration: 1, after: [x2461], trips: [{worker: v2461, from: [1, 1], to: [2, 2]}]}
+  - {id: a2462, duration: 1, after: [x2462], trips: [{worker: v2462, from: [1, 1], to: [2, 2]}]}
+  - {id: a2463, duration: 1, after: [x2463], trips: [{worker: v2463, from: [1, 1], to: [2, 2]}]}
+  - {id: a2464, duration: 1, after: [x2464], trips: [{worker: v2464, from: [1, 1], to: [2, 2]}]}
+  - {id: a2465, duration: 1, after: [x2465], trips: [{worker: v2465, from: [1, 1], to: [2, 2]}]}
+  - {id: a2466, duration: 1, after: [x2466], trips: [{worker: v2466, from: [1, 1], to: [2, 2]}]}
+  - {id: a2467, duration: 1, after: [x2467], trips: [{worker: v2467, from: [1, 1], to: [2, 2]}]}
+  - {id: a2468, duration: 1, after: [x2468], trips: [{worker: v2468, from: [1, 1], to: [2, 2]}]}
+  - {id: a2469, duration: 1, after: [x2469], trips: [{worker: v2469, from: [1, 1], to: [2, 2]}]}
+  - {id: a2470, duration: 1, after: [x2470], trips: [{worker: v2470, from: [1, 1], to: [2, 2]}]}
+  - {id: a2471, duration: 1, after: [x2471], trips: [{worker: v2471, from: [1, 1], to: [2, 2]}]}
+  - {id: a2472, duration: 1, after: [x2472], trips: [{worker: v2472, from: [1, 1], to: [2, 2]}]}
+  - {id: a2473, duration: 1, after: [x2473], trips: [{worker: v2473, from: [1, 1], to: [2, 2]}]}
+  - {id: a2474, duration: 1, after: [x2474], trips: [{worker: v2474, from: [1, 1], to: [2, 2]}]}
+  - {id: a2475, duration: 1, after: [x2475], trips: [{worker: v2475, from: [1, 1], to: [2, 2]}]}
+  - {id: a2476, duration: 1, after: [x2476], trips: [{worker: v2476, from: [1, 1], to: [2, 2]}]}
+  - {id: a2477, duration: 1, after: [x2477], trips: [{worker: v2477, from: [1, 1], to: [2, 2]}]}
+  - {id: a2478, duration: 1, after: [x2478], trips: [{worker: v2478, from: [1, 1], to: [2, 2]}]}
+  - {id: a2479, duration: 1, after: [x2479], trips: [{worker: v2479, from: [1, 1], to: [2, 2]}]}
+  - {id: a2480, duration: 1, after: [x2480], trips: [{worker: v2480, from: [1, 1], to: [2, 2]}]}
+  - {id: a2481, duration: 1, after: [x2481], trips: [{worker: v2481, from: [1, 1], to: [2, 2]}]}
+  - {id: a2482, duration: 1, after: [x2482], trips: [{worker: v2482, from: [1, 1], to: [2, 2]}]}
+  - {id: a2483, duration: 1, after: [x2483], trips: [{worker: v2483, from: [1, 1], to: [2, 2]}]}
+  - {id: a2484, duration: 1, after: [x2484], trips: [{worker: v2484, from: [1, 1], to: [2, 2]}]}
+  - {id: a2485, duration: 1, after: [x2485], trips: [{worker: v2485, from: [1, 1], to: [2, 2]}]}
+  - {id: a2486, duration: 1, after: [x2486], trips: [{worker: v2486, from: [1, 1], to: [2, 2]}]}
+  - {id: a2487, duration: 1, after: [x2487], trips: [{worker: v2487, from: [1, 1], to: [2, 2]}]}
+  - {id: a2488, duration: 1, after: [x2488], trips: [{worker: v2488, from: [1, 1], to: [2, 2]}]}
+  - {id: a2489, duration: 1, after: [x2489], trips: [{worker: v2489, from: [1, 1], to: [2, 2]}]}
+  - {id: a2490, duration: 1, after: [x2490], trips: [{worker: v2490, from: [1, 1], to: [2, 2]}]}
+  - {id: a2491, duration: 1, after: [x2491], trips: [{worker: v2491, from: [1, 1], to: [2, 2]}]}
+  - {id: a2492, duration: 1, after: [x2492], trips: [{worker: v2492, from: [1, 1], to: [2, 2]}]}
+  - {id: a2493, duration: 1, after: [x2493], trips: [{worker: v2493, from: [1, 1], to: [2, 2]}]}
+  - {id: a2494, duration: 1, after: [x2494], trips: [{worker: v2494, from: [1, 1], to: [2, 2]}]}
+  - {id: a2495, duration: 1, after: [x2495], trips: [{worker: v2495, from: [1, 1], to: [2, 2]}]}
+  - {id: a2496, duration: 1, after: [x2496], trips: [{worker: v2496, from: [1, 1], to: [2, 2]}]}
+  - {id: a2497, duration: 1, after: [x2497], trips: [{worker: v2497, from: [1, 1], to: [2, 2]}]}
+  - {id: a2498, duration: 1, after: [x2498], trips: [{worker: v2498, from: [1, 1], to: [2, 2]}]}
+  - {id: a2499, duration: 1, after: [x2499], trips: [{worker: v2499, from: [1, 1], to: [2, 2]}]}
+  - {id: a2500, duration: 1, after: [x2500], trips: [{worker: v2500, from: [1, 1], to: [2, 2]}]}
+  - {id: a2501, duration: 1, after: [x2501], trips: [{worker: v2501, from: [1, 1], to: [2, 2]}]}
+  - {id: a2502, duration: 1, after: [x2502], trips: [{worker: v2502, from: [1, 1], to: [2, 2]}]}
+  - {id: a2503, duration: 1, after: [x2503], trips: [{worker: v2503, from: [1, 1], to: [2, 2]}]}
+  - {id: a2504, duration: 1, after: [x2504], trips: [{worker: v2504, from: [1, 1], to: [2, 2]}]}
+  - {id: a2505, duration: 1, after: [x2505], trips: [{worker: v2505, from: [1, 1], to: [2, 2]}]}
+  - {id: a2506, duration: 1, after: [x2506], trips: [{worker: v2506, from: [1, 1], to: [2, 2]}]}
+  - {id: a2507, duration: 1, after: [x2507], trips: [{worker: v2507, from: [1, 1], to: [2, 2]}]}
+  - {id: a2508, duration: 1, after: [x2508], trips: [{worker: v2508, from: [1, 1], to: [2, 2]}]}
+  - {id: a2509, duration: 1, after: [x2509], trips: [{worker: v2509, from: [1, 1], to: [2, 2]}]}
+  - {id: a2510, duration: 1, after: [x2510], trips: [{worker: v2510, from: [1, 1], to: [2, 2]}]}
+  - {id: a2511, duration: 1, after: [x2511], trips: [{worker: v2511, from: [1, 1], to: [2, 2]}]}
+  - {id: a2512, duration: 1, after: [x2512], trips: [{worker: v2512, from: [1, 1], to: [2, 2]}]}
+  - {id: a2513, duration: 1, after: [x2513], trips: [{worker: v2513, from: [1, 1], to: [2, 2]}]}
+  - {id: a2514, duration: 1, after: [x2514], trips: [{worker: v2514, from: [1, 1], to: [2, 2]}]}
+  - {id: a2515, duration: 1, after: [x2515], trips: [{worker: v2515, from: [1, 1], to: [2, 2]}]}
+  - {id: a2516, duration: 1, after: [x2516], trips: [{worker: v2516, from: [1, 1], to: [2, 2]}]}
+  - {id: a2517, duration: 1, after: [x2517], trips: [{worker: v2517, from: [1, 1], to: [2, 2]}]}
+  - {id: a2518, duration: 1, after: [x2518], trips: [{worker: v2518, from: [1, 1], to: [2, 2]}]}
+  - {id: a2519, duration: 1, after: [x2519], trips: [{worker: v2519, from: [1, 1], to: [2, 2]}]}
+  - {id: a2520, duration: 1, after: [x2520], trips: [{worker: v2520, from: [1, 1], to: [2, 2]}]}
+  - {id: a2521, duration: 1, after: [x2521], trips: [{worker: v2521, from: [1, 1], to: [2, 2]}]}
+  - {id: a2522, duration: 1, after: [x2522], trips: [{worker: v2522, from: [1, 1], to: [2, 2]}]}
+  - {id: a2523, duration: 1, after: [x2523], trips: [{worker: v2523, from: [1, 1], to: [2, 2]}]}
+  - {id: a2524, duration: 1, after: [x2524], trips: [{worker: v2524, from: [1, 1], to: [2, 2]}]}
+  - {id: a2525, duration: 1, after: [x2525], trips: [{worker: v2525, from: [1, 1], to: [2, 2]}]}
+  - {id: a2526, duration: 1, after: [x2526], trips: [{worker: v2526, from: [1, 1], to: [2, 2]}]}
+  - {id: a2527, duration: 1, after: [x2527], trips: [{worker: v2527, from: [1, 1], to: [2, 2]}]}
+  - {id: a2528, duration: 1, after: [x2528], trips: [{worker: v2528, from: [1, 1], to: [2, 2]}]}
+  - {id: a2529, duration: 1, after: [x2529], trips: [{worker: v2529, from: [1, 1], to: [2, 2]}]}
+  - {id: a2530, duration: 1, after: [x2530], trips: [{worker: v2530, from: [1, 1], to: [2, 2]}]}
+  - {id: a2531, duration: 1, after: [x2531], trips: [{worker: v2531, from: [1, 1], to: [2, 2]}]}
+  - {id: a2532, duration: 1, after: [x2532], trips: [{worker: v2532, from: [1, 1], to: [2, 2]}]}
+  - {id: a2533, duration: 1, after: [x2533], trips: [{worker: v2533, from: [1, 1], to: [2, 2]}]}
+  - {id: a2534, duration: 1, after: [x2534], trips: [{worker: v2534, from: [1, 1], to: [2, 2]}]}
+  - {id: a2535, duration: 1, after: [x2535], trips: [{worker: v2535, from: [1, 1], to: [2, 2]}]}
+  - {id: a2536, duration: 1, after: [x2536], trips: [{worker: v2536, from: [1, 1], to: [2, 2]}]}
+  - {id: a2537, duration: 1, after: [x2537], trips: [{worker: v2537, from: [1, 1], to: [2, 2]}]}
+  - {id: a2538, duration: 1, after: [x2538], trips: [{worker: v2538, from: [1, 1], to: [2, 2]}]}
+  - {id: a2539, duration: 1, after: [x2539], trips: [{worker: v2539, from: [1, 1], to: [2, 2]}]}
+  - {id: a2540, duration: 1, after: [x2540], trips: [{worker: v2540, from: [1, 1], to: [2, 2]}]}
+  - {id: a2541, duration: 1, after: [x2541], trips: [{worker: v2541, from: [1, 1], to: [2, 2]}]}
+  - {id: a2542, duration: 1, after: [x2542], trips: [{worker: v2542, from: [1, 1], to: [2, 2]}]}
+  - {id: a2543, duration: 1, after: [x2543], trips: [{worker: v2543, from: [1, 1], to: [2, 2]}]}
+  - {id: a2544, duration: 1, after: [x2544], trips: [{worker: v2544, from: [1, 1], to: [2, 2]}]}
+  - {id: a2545, duration: 1, after: [x2545], trips: [{worker: v2545, from: [1, 1], to: [2, 2]}]}
+  - {id: a2546, duration: 1, after: [x2546], trips: [{worker: v2546, from: [1, 1], to: [2, 2]}]}
+  - {id: a2547, duration: 1, after: [x2547], trips: [{worker: v2547, from: [1, 1], to: [2, 2]}]}
+  - {id: a2548, duration: 1, after: [x2548], trips: [{worker: v2548, from: [1, 1], to: [2, 2]}]}
+  - {id: a2549, duration: 1, after: [x2549], trips: [{worker: v2549, from: [1, 1], to: [2, 2]}]}
+  - {id: a2550, duration: 1, after: [x2550], trips: [{worker: v2550, from: [1, 1], to: [2, 2]}]}
+  - {id: a2551, duration: 1, after: [x2551], trips: [{worker: v2551, from: [1, 1], to: [2, 2]}]}
+  - {id: a2552, duration: 1, after: [x2552], trips: [{worker: v2552, from: [1, 1], to: [2, 2]}]}
+  - {id: a2553, duration: 1, after: [x2553], trips: [{worker: v2553, from: [1, 1], to: [2, 2]}]}
+  - {id: a2554, duration: 1, after: [x2554], trips: [{worker: v2554, from: [1, 1], to: [2, 2]}]}
+  - {id: a2555, duration: 1, after: [x2555], trips: [{worker: v2555, from: [1, 1], to: [2, 2]}]}
+  - {id: a2556, duration: 1, after: [x2556], trips: [{worker: v2556, from: [1, 1], to: [2, 2]}]}
+  - {id: a2557, duration: 1, after: [x2557], trips: [{worker: v2557, from: [1, 1], to: [2, 2]}]}
+  - {id: a2558, duration: 1, after: [x2558], trips: [{worker: v2558, from: [1, 1], to: [2, 2]}]}
+  - {id: a2559, duration: 1, after: [x2559], trips: [{worker: v2559, from: [1, 1], to: [2, 2]}]}
+  - {id: a2560, duration: 1, after: [x2560], trips: [{worker: v2560, from: [1, 1], to: [2, 2]}]}
+  - {id: a2561, duration: 1, after: [x2561], trips: [{worker: v2561, from: [1, 1], to: [2, 2]}]}
+  - {id: a2562, duration: 1, after: [x2562], trips: [{worker: v2562, from: [1, 1], to: [2, 2]}]}
+  - {id: a2563, duration: 1, after: [x2563], trips: [{worker: v2563, from: [1, 1], to: [2, 2]}]}
+  - {id: a2564, duration: 1, after: [x2564], trips: [{worker: v2564, from: [1, 1], to: [2, 2]}]}
+  - {id: a2565, duration: 1, after: [x2565], trips: [{worker: v2565, from: [1, 1], to: [2, 2]}]}
+  - {id: a2566, duration: 1, after: [x2566], trips: [{worker: v2566, from: [1, 1], to: [2, 2]}]}
+  - {id: a2567, duration: 1, after: [x2567], trips: [{worker: v2567, from: [1, 1], to: [2, 2]}]}
+  - {id: a2568, duration: 1, after: [x2568], trips: [{worker: v2568, from: [1, 1], to: [2, 2]}]}
+  - {id: a2569, duration: 1, after: [x2569], trips: [{worker: v2569, from: [1, 1], to: [2, 2]}]}
+  - {id: a2570, duration: 1, after: [x2570], trips: [{worker: v2570, from: [1, 1], to: [2, 2]}]}
+  - {id: a2571, duration: 1, after: [x2571], trips: [{worker: v2571, from: [1, 1], to: [2, 2]}]}
+  - {id: a2572, duration: 1, after: [x2572], trips: [{worker: v2572, from: [1, 1], to: [2, 2]}]}
+  - {id: a2573, duration: 1, after: [x2573], trips: [{worker: v2573, from: [1, 1], to: [2, 2]}]}
+  - {id: a2574, duration: 1, after: [x2574], trips: [{worker: v2574, from: [1, 1], to: [2, 2]}]}
+  - {id: a2575, duration: 1, after: [x2575], trips: [{worker: v2575, from: [1, 1], to: [2, 2]}]}
+  - {id: a2576, duration: 1, after: [x2576], trips: [{worker: v2576, from: [1, 1], to: [2, 2]}]}
+  - {id: a2577, duration: 1, after: [x2577], trips: [{worker: v2577, from: [1, 1], to: [2, 2]}]}
+  - {id: a2578, duration: 1, after: [x2578], trips: [{worker: v2578, from: [1, 1], to: [2, 2]}]}
+  - {id: a2579, duration: 1, after: [x2579], trips: [{worker: v2579, from: [1, 1], to: [2, 2]}]}
+  - {id: a2580, duration: 1, after: [x2580], trips: [{worker: v2580, from: [1, 1], to: [2, 2]}]}
+  - {id: a2581, duration: 1, after: [x2581], trips: [{worker: v2581, from: [1, 1], to: [2, 2]}]}
+  - {id: a2582, duration: 1, after: [x2582], trips: [{worker: v2582, from: [1, 1], to: [2, 2]}]}
+  - {id: a2583, duration: 1, after: [x2583], trips: [{worker: v2583, from: [1, 1], to: [2, 2]}]}
+  - {id: a2584, duration: 1, after: [x2584], trips: [{worker: v2584, from: [1, 1], to: [2, 2]}]}
+  - {id: a2585, duration: 1, after: [x2585], trips: [{worker: v2585, from: [1, 1], to: [2, 2]}]}
+  - {id: a2586, duration: 1, after: [x2586], trips: [{worker: v2586, from: [1, 1], to: [2, 2]}]}
+  - {id: a2587, duration: 1, after: [x2587], trips: [{worker: v2587, from: [1, 1], to: [2, 2]}]}
+  - {id: a2588, duration: 1, after: [x2588], trips: [{worker: v2588, from: [1, 1], to: [2, 2]}]}
+  - {id: a2589, duration: 1, after: [x2589], trips: [{worker: v2589, from: [1, 1], to: [2, 2]}]}
+  - {id: a2590, duration: 1, after: [x2590], trips: [{worker: v2590, from: [1, 1], to: [2, 2]}]}
+  - {id: a2591, duration: 1, after: [x2591], trips: [{worker: v2591, from: [1, 1], to: [2, 2]}]}
+  - {id: a2592, duration: 1, after: [x2592], trips: [{worker: v2592, from: [1, 1], to: [2, 2]}]}
+  - {id: a2593, duration: 1, after: [x2593], trips: [{worker: v2593, from: [1, 1], to: [2, 2]}]}
+  - {id: a2594, duration: 1, after: [x2594], trips: [{worker: v2594, from: [1, 1], to: [2, 2]}]}
+  - {id: a2595, duration: 1, after: [x2595], trips: [{worker: v2595, from: [1, 1], to: [2, 2]}]}
+  - {id: a2596, duration: 1, after: [x2596], trips: [{worker: v2596, from: [1, 1], to: [2, 2]}]}
+  - {id: a2597, duration: 1, after: [x2597], trips: [{worker: v2597, from: [1, 1], to: [2, 2]}]}
+  - {id: a2598, duration: 1, after: [x2598], trips: [{worker: v2598, from: [1, 1], to: [2, 2]}]}
+  - {id: a2599, duration: 1, after: [x2599], trips: [{worker: v2599, from: [1, 1], to: [2, 2]}]}
+  - {id: a2600, duration: 1, after: [x2600], trips: [{worker: v2600, from: [1, 1], to: [2, 2]}]}
+  - {id: a2601, duration: 1, after: [x2601], trips: [{worker: v2601, from: [1, 1], to: [2, 2]}]}
+  - {id: a2602, duration: 1, after: [x2602], trips: [{worker: v2602, from: [1, 1], to: [2, 2]}]}
+  - {id: a2603, duration: 1, after: [x2603], trips: [{worker: v2603, from: [1, 1], to: [2, 2]}]}
+  - {id: a2604, duration: 1, after: [x2604], trips: [{worker: v2604, from: [1, 1], to: [2, 2]}]}
+  - {id: a2605, duration: 1, after: [x2605], trips: [{worker: v2605, from: [1, 1], to: [2, 2]}]}
+  - {id: a2606, duration: 1, after: [x2606], trips: [{worker: v2606, from: [1, 1], to: [2, 2]}]}
+  - {id: a2607, duration: 1, after: [x2607], trips: [{worker: v2607, from: [1, 1], to: [2, 2]}]}
+  - {id: a2608, duration: 1, after: [x2608], trips: [{worker: v2608, from: [1, 1], to: [2, 2]}]}
+  - {id: a2609, duration: 1, after: [x2609], trips: [{worker: v2609, from: [1, 1], to: [2, 2]}]}
+  - {id: a2610, duration: 1, after: [x2610], trips: [{worker: v2610, from: [1, 1], to: [2, 2]}]}
+  - {id: a2611, duration: 1, after: [x2611], trips: [{worker: v2611, from: [1, 1], to: [2, 2]}]}
+  - {id: a2612, duration: 1, after: [x2612], trips: [{worker: v2612, from: [1, 1], to: [2, 2]}]}
+  - {id: a2613, duration: 1, after: [x2613], trips: [{worker: v2613, from: [1, 1], to: [2, 2]}]}
+  - {id: a2614, duration: 1, after: [x2614], trips: [{worker: v2614, from: [1, 1], to: [2, 2]}]}
+  - {id: a2615, duration: 1, after: [x2615], trips: [{worker: v2615, from: [1, 1], to: [2, 2]}]}
+  - {id: a2616, duration: 1, after: [x2616], trips: [{worker: v2616, from: [1, 1], to: [2, 2]}]}
+  - {id: a2617, duration: 1, after: [x2617], trips: [{worker: v2617, from: [1, 1], to: [2, 2]}]}
+  - {id: a2618, duration: 1, after: [x2618], trips: [{worker: v2618, from: [1, 1], to: [2, 2]}]}
+  - {id: a2619, duration: 1, after: [x2619], trips: [{worker: v2619, from: [1, 1], to: [2, 2]}]}
+  - {id: a2620, duration: 1, after: [x2620], trips: [{worker: v2620, from: [1, 1], to: [2, 2]}]}
+  - {id: a2621, duration: 1, after: [x2621], trips: [{worker: v2621, from: [1, 1], to: [2, 2]}]}
+  - {id: a2622, duration: 1, after: [x2622], trips: [{worker: v2622, from: [1, 1], to: [2, 2]}]}
+  - {id: a2623, duration: 1, after: [x2623], trips: [{worker: v2623, from: [1, 1], to: [2, 2]}]}
+  - {id: a2624, duration: 1, after: [x2624], trips: [{worker: v2624, from: [1, 1], to: [2, 2]}]}
+  - {id: a2625, duration: 1, after: [x2625], trips: [{worker: v2625, from: [1, 1], to: [2, 2]}]}
+  - {id: a2626, duration: 1, after: [x2626], trips: [{worker: v2626, from: [1, 1], to: [2, 2]}]}
+  - {id: a2627, duration: 1, after: [x2627], trips: [{worker: v2627, from: [1, 1], to: [2, 2]}]}
+  - {id: a2628, duration: 1, after: [x2628], trips: [{worker: v2628, from: [1, 1], to: [2, 2]}]}
+  - {id: a2629, duration: 1, after: [x2629], trips: [{worker: v2629, from: [1, 1], to: [2, 2]}]}
+  - {id: a2630, duration: 1, after: [x2630], trips: [{worker: v2630, from: [1, 1], to: [2, 2]}]}
+  - {id: a2631, duration: 1, after: [x2631], trips: [{worker: v2631, from: [1, 1], to: [2, 2]}]}
+  - {id: a2632, duration: 1, after: [x2632], trips: [{worker: v2632, from: [1, 1], to: [2, 2]}]}
+  - {id: a2633, duration: 1, after: [x2633], trips: [{worker: v2633, from: [1, 1], to: [2, 2]}]}
+  - {id: a2634, duration: 1, after: [x2634], trips: [{worker: v2634, from: [1, 1], to: [2, 2]}]}
+  - {id: a2635, duration: 1, after: [x2635], trips: [{worker: v2635, from: [1, 1], to: [2, 2]}]}
+  - {id: a2636, duration: 1, after: [x2636], trips: [{worker: v2636, from: [1, 1], to: [2, 2]}]}
+  - {id: a2637, duration: 1, after: [x2637], trips: [{worker: v2637, from: [1, 1], to: [2, 2]}]}
+  - {id: a2638, duration: 1, after: [x2638], trips: [{worker: v2638, from: [1, 1], to: [2, 2]}]}
+  - {id: a2639, duration: 1, after: [x2639], trips: [{worker: v2639, from: [1, 1], to: [2, 2]}]}
+  - {id: a2640, duration: 1, after: [x2640], trips: [{worker: v2640, from: [1, 1], to: [2, 2]}]}
+  - {id: a2641, duration: 1, after: [x2641], trips: [{worker: v2641, from: [1, 1], to: [2, 2]}]}
+  - {id: a2642, duration: 1, after: [x2642], trips: [{worker: v2642, from: [1, 1], to: [2, 2]}]}
+  - {id: a2643, duration: 1, after: [x2643], trips: [{worker: v2643, from: [1, 1], to: [2, 2]}]}
+  - {id: a2644, duration: 1, after: [x2644], trips: [{worker: v2644, from: [1, 1], to: [2, 2]}]}
+  - {id: a2645, duration: 1, after: [x2645], trips: [{worker: v2645, from: [1, 1], to: [2, 2]}]}
+  - {id: a2646, duration: 1, after: [x2646], trips: [{worker: v2646, from: [1, 1], to: [2, 2]}]}
+  - {id: a2647, duration: 1, after: [x2647], trips: [{worker: v2647, from: [1, 1], to: [2, 2]}]}
+  - {id: a2648, duration: 1, after: [x2648], trips: [{worker: v2648, from: [1, 1], to: [2, 2]}]}
+  - {id: a2649, duration: 1, after: [x2649], trips: [{worker: v2649, from: [1, 1], to: [2, 2]}]}
+  - {id: a2650, duration: 1, after: [x2650], trips: [{worker: v2650, from: [1, 1], to: [2, 2]}]}
+  - {id: a2651, duration: 1, after: [x2651], trips: [{worker: v2651, from: [1, 1], to: [2, 2]}]}
+  - {id: a2652, duration: 1, after: [x2652], trips: [{worker: v2652, from: [1, 1], to: [2, 2]}]}
+  - {id: a2653, duration: 1, after: [x2653], trips: [{worker: v2653, from: [1, 1], to: [2, 2]}]}
+  - {id: a2654, duration: 1, after: [x2654], trips: [{worker: v2654, from: [1, 1], to: [2, 2]}]}
+  - {id: a2655, duration: 1, after: [x2655], trips: [{worker: v2655, from: [1, 1], to: [2, 2]}]}
+  - {id: a2656, duration: 1, after: [x2656], trips: [{worker: v2656, from: [1, 1], to: [2, 2]}]}
+  - {id: a2657, duration: 1, after: [x2657], trips: [{worker: v2657, from: [1, 1], to: [2, 2]}]}
+  - {id: a2658, duration: 1, after: [x2658], trips: [{worker: v2658, from: [1, 1], to: [2, 2]}]}
+  - {id: a2659, duration: 1, after: [x2659], trips: [{worker: v2659, from: [1, 1], to: [2, 2]}]}
+  - {id: a2660, duration: 1, after: [x2660], trips: [{worker: v2660, from: [1, 1], to: [2, 2]}]}
+  - {id: a2661, duration: 1, after: [x2661], trips: [{worker: v2661, from: [1, 1], to: [2, 2]}]}
+  - {id: a2662, duration: 1, after: [x2662], trips: [{worker: v2662, from: [1, 1], to: [2, 2]}]}
+  - {id: a2663, duration: 1, after: [x2663], trips: [{worker: v2663, from: [1, 1], to: [2, 2]}]}
+  - {id: a2664, duration: 1, after: [x2664], trips: [{worker: v2664, from: [1, 1], to: [2, 2]}]}
+  - {id: a2665, duration: 1, after: [x2665], trips: [{worker: v2665, from: [1, 1], to: [2, 2]}]}
+  - {id: a2666, duration: 1, after: [x2666], trips: [{worker: v2666, from: [1, 1], to: [2, 2]}]}
+  - {id: a2667, duration: 1, after: [x2667], trips: [{worker: v2667, from: [1, 1], to: [2, 2]}]}
+  - {id: a2668, duration: 1, after: [x2668], trips: [{worker: v2668, from: [1, 1], to: [2, 2]}]}
+  - {id: a2669, duration: 1, after: [x2669], trips: [{worker: v2669, from: [1, 1], to: [2, 2]}]}
+  - {id: a2670, duration: 1, after: [x2670], trips: [{worker: v2670, from: [1, 1], to: [2, 2]}]}
+  - {id: a2671, duration: 1, after: [x2671], trips: [{worker: v2671, from: [1, 1], to: [2, 2]}]}
+  - {id: a2672, duration: 1, after: [x2672], trips: [{worker: v2672, from: [1, 1], to: [2, 2]}]}
+  - {id: a2673, duration: 1, after: [x2673], trips: [{worker: v2673, from: [1, 1], to: [2, 2]}]}
+  - {id: a2674, duration: 1, after: [x2674], trips: [{worker: v2674, from: [1, 1], to: [2, 2]}]}
+  - {id: a2675, duration: 1, after: [x2675], trips: [{worker: v2675, from: [1, 1], to: [2, 2]}]}
+  - {id: a2676, duration: 1, after: [x2676], trips: [{worker: v2676, from: [1, 1], to: [2, 2]}]}
+  - {id: a2677, duration: 1, after: [x2677], trips: [{worker: v2677, from: [1, 1], to: [2, 2]}]}
+  - {id: a2678, duration: 1, after: [x2678], trips: [{worker: v2678, from: [1, 1], to: [2, 2]}]}
+  - {id: a2679, duration: 1, after: [x2679], trips: [{worker: v2679, from: [1, 1], to: [2, 2]}]}
+  - {id: a2680, duration: 1, after: [x2680], trips: [{worker: v2680, from: [1, 1], to: [2, 2]}]}
+  - {id: a2681, duration: 1, after: [x2681], trips: [{worker: v2681, from: [1, 1], to: [2, 2]}]}
+  - {id: a2682, duration: 1, after: [x2682], trips: [{worker: v2682, from: [1, 1], to: [2, 2]}]}
+  - {id: a2683, duration: 1, after: [x2683], trips: [{worker: v2683, from: [1, 1], to: [2, 2]}]}
+  - {id: a2684, duration: 1, after: [x2684], trips: [{worker: v2684, from: [1, 1], to: [2, 2]}]}
+  - {id: a2685, duration: 1, after: [x2685], trips: [{worker: v2685, from: [1, 1], to: [2, 2]}]}
+  - {id: a2686, duration: 1, after: [x2686], trips: [{worker: v2686, from: [1, 1], to: [2, 2]}]}
+  - {id: a2687, duration: 1, after: [x2687], trips: [{worker: v2687, from: [1, 1], to: [2, 2]}]}
+  - {id: a2688, duration: 1, after: [x2688], trips: [{worker: v2688, from: [1, 1], to: [2, 2]}]}
+  - {id: a2689, duration: 1, after: [x2689], trips: [{worker: v2689, from: [1, 1], to: [2, 2]}]}
+  - {id: a2690, duration: 1, after: [x2690], trips: [{worker: v2690, from: [1, 1], to: [2, 2]}]}
+  - {id: a2691, duration: 1, after: [x2691], trips: [{worker: v2691, from: [1, 1], to: [2, 2]}]}
+  - {id: a2692, duration: 1, after: [x2692], trips: [{worker: v2692, from: [1, 1], to: [2, 2]}]}
+  - {id: a2693, duration: 1, after: [x2693], trips: [{worker: v2693, from: [1, 1], to: [2, 2]}]}
+  - {id: a2694, duration: 1, after: [x2694], trips: [{worker: v2694, from: [1, 1], to: [2, 2]}]}
+  - {id: a2695, duration: 1, after: [x2695], trips: [{worker: v2695, from: [1, 1], to: [2, 2]}]}
+  - {id: a2696, duration: 1, after: [x2696], trips: [{worker: v2696, from: [1, 1], to: [2, 2]}]}
+  - {id: a2697, duration: 1, after: [x2697], trips: [{worker: v2697, from: [1, 1], to: [2, 2]}]}
+  - {id: a2698, duration: 1, after: [x2698], trips: [{worker: v2698, from: [1, 1], to: [2, 2]}]}
+  - {id: a2699, duration: 1, after: [x2699], trips: [{worker: v2699, from: [1, 1], to: [2, 2]}]}
+  - {id: a2700, duration: 1, after: [x2700], trips: [{worker: v2700, from: [1, 1], to: [2, 2]}]}
+  - {id: a2701, duration: 1, after: [x2701], trips: [{worker: v2701, from: [1, 1], to: [2, 2]}]}
+  - {id: a2702, duration: 1, after: [x2702], trips: [{worker: v2702, from: [1, 1], to: [2, 2]}]}
+  - {id: a2703, duration: 1, after: [x2703], trips: [{worker: v2703, from: [1, 1], to: [2, 2]}]}
+  - {id: a2704, duration: 1, after: [x2704], trips: [{worker: v2704, from: [1, 1], to: [2, 2]}]}
+  - {id: a2705, duration: 1, after: [x2705], trips: [{worker: v2705, from: [1, 1], to: [2, 2]}]}
+  - {id: a2706, duration: 1, after: [x2706], trips: [{worker: v2706, from: [1, 1], to: [2, 2]}]}
+  - {id: a2707, duration: 1, after: [x2707], trips: [{worker: v2707, from: [1, 1], to: [2, 2]}]}
+  - {id: a2708, duration: 1, after: [x2708], trips: [{worker: v2708, from: [1, 1], to: [2, 2]}]}
+  - {id: a2709, duration: 1, after: [x2709], trips: [{worker: v2709, from: [1, 1], to: [2, 2]}]}
+  - {id: a2710, duration: 1, after: [x2710], trips: [{worker: v2710, from: [1, 1], to: [2, 2]}]}
+  - {id: a2711, duration: 1, after: [x2711], trips: [{worker: v2711, from: [1, 1], to: [2, 2]}]}
+  - {id: a2712, duration: 1, after: [x2712], trips: [{worker: v2712, from: [1, 1], to: [2, 2]}]}
+  - {id: a2713, duration: 1, after: [x2713], trips: [{worker: v2713, from: [1, 1], to: [2, 2]}]}
+  - {id: a2714, duration: 1, after: [x2714], trips: [{worker: v2714, from: [1, 1], to: [2, 2]}]}
+  - {id: a2715, duration: 1, after: [x2715], trips: [{worker: v2715, from: [1, 1], to: [2, 2]}]}
+  - {id: a2716, duration: 1, after: [x2716], trips: [{worker: v2716, from: [1, 1], to: [2, 2]}]}
+  - {id: a2717, duration: 1, after: [x2717], trips: [{worker: v2717, from: [1, 1], to: [2, 2]}]}
+  - {id: a2718, duration: 1, after: [x2718], trips: [{worker: v2718, from: [1, 1], to: [2, 2]}]}
+  - {id: a2719, duration: 1, after: [x2719], trips: [{worker: v2719, from: [1, 1], to: [2, 2]}]}
+  - {id: a2720, duration: 1, after: [x2720], trips: [{worker: v2720, from: [1, 1], to: [2, 2]}]}
+  - {id: a2721, duration: 1, after: [x2721], trips: [{worker: v2721, from: [1, 1], to: [2, 2]}]}
+  - {id: a2722, duration: 1, after: [x2722], trips: [{worker: v2722, from: [1, 1], to: [2, 2]}]}
+  - {id: a2723, duration: 1, after: [x2723], trips: [{worker: v2723, from: [1, 1], to: [2, 2]}]}
+  - {id: a2724, duration: 1, after: [x2724], trips: [{worker: v2724, from: [1, 1], to: [2, 2]}]}
+  - {id: a2725, duration: 1, after: [x2725], trips: [{worker: v2725, from: [1, 1], to: [2, 2]}]}
+  - {id: a2726, duration: 1, after: [x2726], trips: [{worker: v2726, from: [1, 1], to: [2, 2]}]}
+  - {id: a2727, duration: 1, after: [x2727], trips: [{worker: v2727, from: [1, 1], to: [2, 2]}]}
+  - {id: a2728, duration: 1, after: [x2728], trips: [{worker: v2728, from: [1, 1], to: [2, 2]}]}
+  - {id: a2729, duration: 1, after: [x2729], trips: [{worker: v2729, from: [1, 1], to: [2, 2]}]}
+  - {id: a2730, duration: 1, after: [x2730], trips: [{worker: v2730, from: [1, 1], to: [2, 2]}]}
+  - {id: a2731, duration: 1, after: [x2731], trips: [{worker: v2731, from: [1, 1], to: [2, 2]}]}
+  - {id: a2732, duration: 1, after: [x2732], trips: [{worker: v2732, from: [1, 1], to: [2, 2]}]}
+  - {id: a2733, duration: 1, after: [x2733], trips: [{worker: v2733, from: [1, 1], to: [2, 2]}]}
+  - {id: a2734, duration: 1, after: [x2734], trips: [{worker: v2734, from: [1, 1], to: [2, 2]}]}
+  - {id: a2735, duration: 1, after: [x2735], trips: [{worker: v2735, from: [1, 1], to: [2, 2]}]}
+  - {id: a2736, duration: 1, after: [x2736], trips: [{worker: v2736, from: [1, 1], to: [2, 2]}]}
+  - {id: a2737, duration: 1, after: [x2737], trips: [{worker: v2737, from: [1, 1], to: [2, 2]}]}
+  - {id: a2738, duration: 1, after: [x2738], trips: [{worker: v2738, from: [1, 1], to: [2, 2]}]}
+  - {id: a2739, duration: 1, after: [x2739], trips: [{worker: v2739, from: [1, 1], to: [2, 2]}]}
+  - {id: a2740, duration: 1, after: [x2740], trips: [{worker: v2740, from: [1, 1], to: [2, 2]}]}
+  - {id: a2741, duration: 1, after: [x2741], trips: [{worker: v2741, from: [1, 1], to: [2, 2]}]}
+  - {id: a2742, duration: 1, after: [x2742], trips: [{worker: v2742, from: [1, 1], to: [2, 2]}]}
+  - {id: a2743, duration: 1, after: [x2743], trips: [{worker: v2743, from: [1, 1], to: [2, 2]}]}
+  - {id: a2744, duration: 1, after: [x2744], trips: [{worker: v2744, from: [1, 1], to: [2, 2]}]}
+  - {id: a2745, duration: 1, after: [x2745], trips: [{worker: v2745, from: [1, 1], to: [2, 2]}]}
+  - {id: a2746, duration: 1, after: [x2746], trips: [{worker: v2746, from: [1, 1], to: [2, 2]}]}
+  - {id: a2747, duration: 1, after: [x2747], trips: [{worker: v2747, from: [1, 1], to: [2, 2]}]}
+  - {id: a2748, duration: 1, after: [x2748], trips: [{worker: v2748, from: [1, 1], to: [2, 2]}]}
+  - {id: a2749, duration: 1, after: [x2749], trips: [{worker: v2749, from: [1, 1], to: [2, 2]}]}
+  - {id: a2750, duration: 1, after: [x2750], trips: [{worker: v2750, from: [1, 1], to: [2, 2]}]}
+  - {id: a2751, duration: 1, after: [x2751], trips: [{worker: v2751, from: [1, 1], to: [2, 2]}]}
+  - {id: a2752, duration: 1, after: [x2752], trips: [{worker: v2752, from: [1, 1], to: [2, 2]}]}
+  - {id: a2753, duration: 1, after: [x2753], trips: [{worker: v2753, from: [1, 1], to: [2, 2]}]}
+  - {id: a2754, duration: 1, after: [x2754], trips: [{worker: v2754, from: [1, 1], to: [2, 2]}]}
+  - {id: a2755, duration: 1, after: [x2755], trips: [{worker: v2755, from: [1, 1], to: [2, 2]}]}
+  - {id: a2756, duration: 1, after: [x2756], trips: [{worker: v2756, from: [1, 1], to: [2, 2]}]}
+  - {id: a2757, duration: 1, after: [x2757], trips: [{worker: v2757, from: [1, 1], to: [2, 2]}]}
+  - {id: a2758, duration: 1, after: [x2758], trips: [{worker: v2758, from: [1, 1], to: [2, 2]}]}
+  - {id: a2759, duration: 1, after: [x2759], trips: [{worker: v2759, from: [1, 1], to: [2, 2]}]}
+  - {id: a2760, duration: 1, after: [x2760], trips: [{worker: v2760, from: [1, 1], to: [2, 2]}]}
+  - {id: a2761, duration: 1, after: [x2761], trips: [{worker: v2761, from: [1, 1], to: [2, 2]}]}
+  - {id: a2762, duration: 1, after: [x2762], trips: [{worker: v2762, from: [1, 1], to: [2, 2]}]}
+  - {id: a2763, duration: 1, after: [x2763], trips: [{worker: v2763, from: [1, 1], to: [2, 2]}]}
+  - {id: a2764, duration: 1, after: [x2764], trips: [{worker: v2764, from: [1, 1], to: [2, 2]}]}
+  - {id: a2765, duration: 1, after: [x2765], trips: [{worker: v2765, from: [1, 1], to: [2, 2]}]}
+  - {id: a2766, duration: 1, after: [x2766], trips: [{worker: v2766, from: [1, 1], to: [2, 2]}]}
+  - {id: a2767, duration: 1, after: [x2767], trips: [{worker: v2767, from: [1, 1], to: [2, 2]}]}
+  - {id: a2768, duration: 1, after: [x2768], trips: [{worker: v2768, from: [1, 1], to: [2, 2]}]}
+  - {id: a2769, duration: 1, after: [x2769], trips: [{worker: v2769, from: [1, 1], to: [2, 2]}]}
+  - {id: a2770, duration: 1, after: [x2770], trips: [{worker: v2770, from: [1, 1], to: [2, 2]}]}
+  - {id: a2771, duration: 1, after: [x2771], trips: [{worker: v2771, from: [1, 1], to: [2, 2]}]}
+  - {id: a2772, duration: 1, after: [x2772], trips: [{worker: v2772, from: [1, 1], to: [2, 2]}]}
+  - {id: a2773, duration: 1, after: [x2773], trips: [{worker: v2773, from: [1, 1], to: [2, 2]}]}
+  - {id: a2774, duration: 1, after: [x2774], trips: [{worker: v2774, from: [1, 1], to: [2, 2]}]}
+  - {id: a2775, duration: 1, after: [x2775], trips: [{worker: v2775, from: [1, 1], to: [2, 2]}]}
+  - {id: a2776, duration: 1, after: [x2776], trips: [{worker: v2776, from: [1, 1], to: [2, 2]}]}
+  - {id: a2777, duration: 1, after: [x2777], trips: [{worker: v2777, from: [1, 1], to: [2, 2]}]}
+  - {id: a2778, duration: 1, after: [x2778], trips: [{worker: v2778, from: [1, 1], to: [2, 2]}]}
+  - {id: a2779, duration: 1, after: [x2779], trips: [{worker: v2779, from: [1, 1], to: [2, 2]}]}
+  - {id: a2780, duration: 1, after: [x2780], trips: [{worker: v2780, from: [1, 1], to: [2, 2]}]}
+  - {id: a2781, duration: 1, after: [x2781], trips: [{worker: v2781, from: [1, 1], to: [2, 2]}]}
+  - {id: a2782, duration: 1, after: [x2782], trips: [{worker: v2782, from: [1, 1], to: [2, 2]}]}
+  - {id: a2783, duration: 1, after: [x2783], trips: [{worker: v2783, from: [1, 1], to: [2, 2]}]}
+  - {id: a2784, duration: 1, after: [x2784], trips: [{worker: v2784, from: [1, 1], to: [2, 2]}]}
+  - {id: a2785, duration: 1, after: [x2785], trips: [{worker: v2785, from: [1, 1], to: [2, 2]}]}
+  - {id: a2786, duration: 1, after: [x2786], trips: [{worker: v2786, from: [1, 1], to: [2, 2]}]}
+  - {id: a2787, duration: 1, after: [x2787], trips: [{worker: v2787, from: [1, 1], to: [2, 2]}]}
+  - {id: a2788, duration: 1, after: [x2788], trips: [{worker: v2788, from: [1, 1], to: [2, 2]}]}
+  - {id: a2789, duration: 1, after: [x2789], trips: [{worker: v2789, from: [1, 1], to: [2, 2]}]}
+  - {id: a2790, duration: 1, after: [x2790], trips: [{worker: v2790, from: [1, 1], to: [2, 2]}]}
+  - {id: a2791, duration: 1, after: [x2791], trips: [{worker: v2791, from: [1, 1], to: [2, 2]}]}
+  - {id: a2792, duration: 1, after: [x2792], trips: [{worker: v2792, from: [1, 1], to: [2, 2]}]}
+  - {id: a2793, duration: 1, after: [x2793], trips: [{worker: v2793, from: [1, 1], to: [2, 2]}]}
+  - {id: a2794, duration: 1, after: [x2794], trips: [{worker: v2794, from: [1, 1], to: [2, 2]}]}
+  - {id: a2795, duration: 1, after: [x2795], trips: [{worker: v2795, from: [1, 1], to: [2, 2]}]}
+  - {id: a2796, duration: 1, after: [x2796], trips: [{worker: v2796, from: [1, 1], to: [2, 2]}]}
+  - {id: a2797, duration: 1, after: [x2797], trips: [{worker: v2797, from: [1, 1], to: [2, 2]}]}
+  - {id: a2798, duration: 1, after: [x2798], trips: [{worker: v2798, from: [1, 1], to: [2, 2]}]}
+  - {id: a2799, duration: 1, after: [x2799], trips: [{worker: v2799, from: [1, 1], to: [2, 2]}]}
+  - {id: a2800, duration: 1, after: [x2800], trips: [{worker: v2800, from: [1, 1], to: [2, 2]}]}
+  - {id: a2801, duration: 1, after: [x2801], trips: [{worker: v2801, from: [1, 1], to: [2, 2]}]}
+  - {id: a2802, duration: 1, after: [x2802], trips: [{worker: v2802, from: [1, 1], to: [2, 2]}]}
+  - {id: a2803, duration: 1, after: [x2803], trips: [{worker: v2803, from: [1, 1], to: [2, 2]}]}
+  - {id: a2804, duration: 1, after: [x2804], trips: [{worker: v2804, from: [1, 1], to: [2, 2]}]}
+  - {id: a2805, duration: 1, after: [x2805], trips: [{worker: v2805, from: [1, 1], to: [2, 2]}]}
+  - {id: a2806, duration: 1, after: [x2806], trips: [{worker: v2806, from: [1, 1], to: [2, 2]}]}
+  - {id: a2807, duration: 1, after: [x2807], trips: [{worker: v2807, from: [1, 1], to: [2, 2]}]}
+  - {id: a2808, duration: 1, after: [x2808], trips: [{worker: v2808, from: [1, 1], to: [2, 2]}]}
+  - {id: a2809, duration: 1, after: [x2809], trips: [{worker: v2809, from: [1, 1], to: [2, 2]}]}
+  - {id: a2810, duration: 1, after: [x2810], trips: [{worker: v2810, from: [1, 1], to: [2, 2]}]}
+  - {id: a2811, duration: 1, after: [x2811], trips: [{worker: v2811, from: [1, 1], to: [2, 2]}]}
+  - {id: a2812, duration: 1, after: [x2812], trips: [{worker: v2812, from: [1, 1], to: [2, 2]}]}
+  - {id: a2813, duration: 1, after: [x2813], trips: [{worker: v2813, from: [1, 1], to: [2, 2]}]}
+  - {id: a2814, duration: 1, after: [x2814], trips: [{worker: v2814, from: [1, 1], to: [2, 2]}]}
+  - {id: a2815, duration: 1, after: [x2815], trips: [{worker: v2815, from: [1, 1], to: [2, 2]}]}
+  - {id: a2816, duration: 1, after: [x2816], trips: [{worker: v2816, from: [1, 1], to: [2, 2]}]}
+  - {id: a2817, duration: 1, after: [x2817], trips: [{worker: v2817, from: [1, 1], to: [2, 2]}]}
+  - {id: a2818, duration: 1, after: [x2818], trips: [{worker: v2818, from: [1, 1], to: [2, 2]}]}
+  - {id: a2819, duration: 1, after: [x2819], trips: [{worker: v2819, from: [1, 1], to: [2, 2]}]}
+  - {id: a2820, duration: 1, after: [x2820], trips: [{worker: v2820, from: [1, 1], to: [2, 2]}]}
+  - {id: a2821, duration: 1, after: [x2821], trips: [{worker: v2821, from: [1, 1], to: [2, 2]}]}
+  - {id: a2822, duration: 1, after: [x2822], trips: [{worker: v2822, from: [1, 1], to: [2, 2]}]}
+  - {id: a2823, duration: 1, after: [x2823], trips: [{worker: v2823, from: [1, 1], to: [2, 2]}]}
+  - {id: a2824, duration: 1, after: [x2824], trips: [{worker: v2824, from: [1, 1], to: [2, 2]}]}
+  - {id: a2825, duration: 1, after: [x2825], trips: [{worker: v2825, from: [1, 1], to: [2, 2]}]}
+  - {id: a2826, duration: 1, after: [x2826], trips: [{worker: v2826, from: [1, 1], to: [2, 2]}]}
+  - {id: a2827, duration: 1, after: [x2827], trips: [{worker: v2827, from: [1, 1], to: [2, 2]}]}
+  - {id: a2828, duration: 1, after: [x2828], trips: [{worker: v2828, from: [1, 1], to: [2, 2]}]}
+  - {id: a2829, duration: 1, after: [x2829], trips: [{worker: v2829, from: [1, 1], to: [2, 2]}]}
+  - {id: a2830, duration: 1, after: [x2830], trips: [{worker: v2830, from: [1, 1], to: [2, 2]}]}
+  - {id: a2831, duration: 1, after: [x2831], trips: [{worker: v2831, from: [1, 1], to: [2, 2]}]}
+  - {id: a2832, duration: 1, after: [x2832], trips: [{worker: v2832, from: [1, 1], to: [2, 2]}]}
+  - {id: a2833, duration: 1, after: [x2833], trips: [{worker: v2833, from: [1, 1], to: [2, 2]}]}
+  - {id: a2834, duration: 1, after: [x2834], trips: [{worker: v2834, from: [1, 1], to: [2, 2]}]}
+  - {id: a2835, duration: 1, after: [x2835], trips: [{worker: v2835, from: [1, 1], to: [2, 2]}]}
+  - {id: a2836, duration: 1, after: [x2836], trips: [{worker: v2836, from: [1, 1], to: [2, 2]}]}
+  - {id: a2837, duration: 1, after: [x2837], trips: [{worker: v2837, from: [1, 1], to: [2, 2]}]}
+  - {id: a2838, duration: 1, after: [x2838], trips: [{worker: v2838, from: [1, 1], to: [2, 2]}]}
+  - {id: a2839, duration: 1, after: [x2839], trips: [{worker: v2839, from: [1, 1], to: [2, 2]}]}
+  - {id: a2840, duration: 1, after: [x2840], trips: [{worker: v2840, from: [1, 1], to: [2, 2]}]}
+  - {id: a2841, duration: 1, after: [x2841], trips: [{worker: v2841, from: [1, 1], to: [2, 2]}]}
+  - {id: a2842, duration: 1, after: [x2842], trips: [{worker: v2842, from: [1, 1], to: [2, 2]}]}
+  - {id: a2843, duration: 1, after: [x2843], trips: [{worker: v2843, from: [1, 1], to: [2, 2]}]}
+  - {id: a2844, duration: 1, after: [x2844], trips: [{worker: v2844, from: [1, 1], to: [2, 2]}]}
+  - {id: a2845, duration: 1, after: [x2845], trips: [{worker: v2845, from: [1, 1], to: [2, 2]}]}
+  - {id: a2846, duration: 1, after: [x2846], trips: [{worker: v2846, from: [1, 1], to: [2, 2]}]}
+  - {id: a2847, duration: 1, after: [x2847], trips: [{worker: v2847, from: [1, 1], to: [2, 2]}]}
+  - {id: a2848, duration: 1, after: [x2848], trips: [{worker: v2848, from: [1, 1], to: [2, 2]}]}
+  - {id: a2849, duration: 1, after: [x2849], trips: [{worker: v2849, from: [1, 1], to: [2, 2]}]}
+  - {id: a2850, duration: 1, after: [x2850], trips: [{worker: v2850, from: [1, 1], to: [2, 2]}]}
+  - {id: a2851, duration: 1, after: [x2851], trips: [{worker: v2851, from: [1, 1], to: [2, 2]}]}
+  - {id: a2852, duration: 1, after: [x2852], trips: [{worker: v2852, from: [1, 1], to: [2, 2]}]}
+  - {id: a2853, duration: 1, after: [x2853], trips: [{worker: v2853, from: [1, 1], to: [2, 2]}]}
+  - {id: a2854, duration: 1, after: [x2854], trips: [{worker: v2854, from: [1, 1], to: [2, 2]}]}
+  - {id: a2855, duration: 1, after: [x2855], trips: [{worker: v2855, from: [1, 1], to: [2, 2]}]}
+  - {id: a2856, duration: 1, after: [x2856], trips: [{worker: v2856, from: [1, 1], to: [2, 2]}]}
+  - {id: a2857, duration: 1, after: [x2857], trips: [{worker: v2857, from: [1, 1], to: [2, 2]}]}
+  - {id: a2858, duration: 1, after: [x2858], trips: [{worker: v2858, from: [1, 1], to: [2, 2]}]}
+  - {id: a2859, duration: 1, after: [x2859], trips: [{worker: v2859, from: [1, 1], to: [2, 2]}]}
+  - {id: a2860, duration: 1, after: [x2860], trips: [{worker: v2860, from: [1, 1], to: [2, 2]}]}
+  - {id: a2861, duration: 1, after: [x2861], trips: [{worker: v2861, from: [1, 1], to: [2, 2]}]}
+  - {id: a2862, duration: 1, after: [x2862], trips: [{worker: v2862, from: [1, 1], to: [2, 2]}]}
+  - {id: a2863, duration: 1, after: [x2863], trips: [{worker: v2863, from: [1, 1], to: [2, 2]}]}
+  - {id: a2864, duration: 1, after: [x2864], trips: [{worker: v2864, from: [1, 1], to: [2, 2]}]}
+  - {id: a2865, duration: 1, after: [x2865], trips: [{worker: v2865, from: [1, 1], to: [2, 2]}]}
+  - {id: a2866, duration: 1, after: [x2866], trips: [{worker: v2866, from: [1, 1], to: [2, 2]}]}
+  - {id: a2867, duration: 1, after: [x2867], trips: [{worker: v2867, from: [1, 1], to: [2, 2]}]}
+  - {id: a2868, duration: 1, after: [x2868], trips: [{worker: v2868, from: [1, 1], to: [2, 2]}]}
+  - {id: a2869, duration: 1, after: [x2869], trips: [{worker: v2869, from: [1, 1], to: [2, 2]}]}
+  - {id: a2870, duration: 1, after: [x2870], trips: [{worker: v2870, from: [1, 1], to: [2, 2]}]}
+  - {id: a2871, duration: 1, after: [x2871], trips: [{worker: v2871, from: [1, 1], to: [2, 2]}]}
+  - {id: a2872, duration: 1, after: [x2872], trips: [{worker: v2872, from: [1, 1], to: [2, 2]}]}
+  - {id: a2873, duration: 1, after: [x2873], trips: [{worker: v2873, from: [1, 1], to: [2, 2]}]}
+  - {id: a2874, duration: 1, after: [x2874], trips: [{worker: v2874, from: [1, 1], to: [2, 2]}]}
+  - {id: a2875, duration: 1, after: [x2875], trips: [{worker: v2875, from: [1, 1], to: [2, 2]}]}
+  - {id: a2876, duration: 1, after: [x2876], trips: [{worker: v2876, from: [1, 1], to: [2, 2]}]}
+  - {id: a2877, duration: 1, after: [x2877], trips: [{worker: v2877, from: [1, 1], to: [2, 2]}]}
+  - {id: a2878, duration: 1, after: [x2878], trips: [{worker: v2878, from: [1, 1], to: [2, 2]}]}
+  - {id: a2879, duration: 1, after: [x2879], trips: [{worker: v2879, from: [1, 1], to: [2, 2]}]}
+  - {id: a2880, duration: 1, after: [x2880], trips: [{worker: v2880, from: [1, 1], to: [2, 2]}]}
+  - {id: a2881, duration: 1, after: [x2881], trips: [{worker: v2881, from: [1, 1], to: [2, 2]}]}
+  - {id: a2882, duration: 1, after: [x2882], trips: [{worker: v2882, from: [1, 1], to: [2, 2]}]}
+  - {id: a2883, duration: 1, after: [x2883], trips: [{worker: v2883, from: [1, 1], to: [2, 2]}]}
+  - {id: a2884, duration: 1, after: [x2884], trips: [{worker: v2884, from: [1, 1], to: [2, 2]}]}
+  - {id: a2885, duration: 1, after: [x2885], trips: [{worker: v2885, from: [1, 1], to: [2, 2]}]}
+  - {id: a2886, duration: 1, after: [x2886], trips: [{worker: v2886, from: [1, 1], to: [2, 2]}]}
+  - {id: a2887, duration: 1, after: [x2887], trips: [{worker: v2887, from: [1, 1], to: [2, 2]}]}
+  - {id: a2888, duration: 1, after: [x2888], trips: [{worker: v2888, from: [1, 1], to: [2, 2]}]}
+  - {id: a2889, duration: 1, after: [x2889], trips: [{worker: v2889, from: [1, 1], to: [2, 2]}]}
+  - {id: a2890, duration: 1, after: [x2890], trips: [{worker: v2890, from: [1, 1], to: [2, 2]}]}
+  - {id: a2891, duration: 1, after: [x2891], trips: [{worker: v2891, from: [1, 1], to: [2, 2]}]}
+  - {id: a2892, duration: 1, after: [x2892], trips: [{worker: v2892, from: [1, 1], to: [2, 2]}]}
+  - {id: a2893, duration: 1, after: [x2893], trips: [{worker: v2893, from: [1, 1], to: [2, 2]}]}
+  - {id: a2894, duration: 1, after: [x2894], trips: [{worker: v2894, from: [1, 1], to: [2, 2]}]}
+  - {id: a2895, duration: 1, after: [x2895], trips: [{worker: v2895, from: [1, 1], to: [2, 2]}]}
+  - {id: a2896, duration: 1, after: [x2896], trips: [{worker: v2896, from: [1, 1], to: [2, 2]}]}
+  - {id: a2897, duration: 1, after: [x2897], trips: [{worker: v2897, from: [1, 1], to: [2, 2]}]}
+  - {id: a2898, duration: 1, after: [x2898], trips: [{worker: v2898, from: [1, 1], to: [2, 2]}]}
+  - {id: a2899, duration: 1, after: [x2899], trips: [{worker: v2899, from: [1, 1], to: [2, 2]}]}
+  - {id: a2900, duration: 1, after: [x2900], trips: [{worker: v2900, from: [1, 1], to: [2, 2]}]}
+  - {id: a2901, duration: 1, after: [x2901], trips: [{worker: v2901, from: [1, 1], to: [2, 2]}]}
+  - {id: a2902, duration: 1, after: [x2902], trips: [{worker: v2902, from: [1, 1], to: [2, 2]}]}
+  - {id: a2903, duration: 1, after: [x2903], trips: [{worker: v2903, from: [1, 1], to: [2, 2]}]}
+  - {id: a2904, duration: 1, after: [x2904], trips: [{worker: v2904, from: [1, 1], to: [2, 2]}]}
+  - {id: a2905, duration: 1, after: [x2905], trips: [{worker: v2905, from: [1, 1], to: [2, 2]}]}
+  - {id: a2906, duration: 1, after: [x2906], trips: [{worker: v2906, from: [1, 1], to: [2, 2]}]}
+  - {id: a2907, duration: 1, after: [x2907], trips: [{worker: v2907, from: [1, 1], to: [2, 2]}]}
+  - {id: a2908, duration: 1, after: [x2908], trips: [{worker: v2908, from: [1, 1], to: [2, 2]}]}
+  - {id: a2909, duration: 1, after: [x2909], trips: [{worker: v2909, from: [1, 1], to: [2, 2]}]}
+  - {id: a2910, duration: 1, after: [x2910], trips: [{worker: v2910, from: [1, 1], to: [2, 2]}]}
+  - {id: a2911, duration: 1, after: [x2911], trips: [{worker: v2911, from: [1, 1], to: [2, 2]}]}
+  - {id: a2912, duration: 1, after: [x2912], trips: [{worker: v2912, from: [1, 1], to: [2, 2]}]}
+  - {id: a2913, duration: 1, after: [x2913], trips: [{worker: v2913, from: [1, 1], to: [2, 2]}]}
+  - {id: a2914, duration: 1, after: [x2914], trips: [{worker: v2914, from: [1, 1], to: [2, 2]}]}
+  - {id: a2915, duration: 1, after: [x2915], trips: [{worker: v2915, from: [1, 1], to: [2, 2]}]}
+  - {id: a2916, duration: 1, after: [x2916], trips: [{worker: v2916, from: [1, 1], to: [2, 2]}]}
+  - {id: a2917, duration: 1, after: [x2917], trips: [{worker: v2917, from: [1, 1], to: [2, 2]}]}
+  - {id: a2918, duration: 1, after: [x2918], trips: [{worker: v2918, from: [1, 1], to: [2, 2]}]}
+  - {id: a2919, duration: 1, after: [x2919], trips: [{worker: v2919, from: [1, 1], to: [2, 2]}]}
+  - {id: a2920, duration: 1, after: [x2920], trips: [{worker: v2920, from: [1, 1], to: [2, 2]}]}
+  - {id: a2921, duration: 1, after: [x2921], trips: [{worker: v2921, from: [1, 1], to: [2, 2]}]}
+  - {id: a2922, duration: 1, after: [x2922], trips: [{worker: v2922, from: [1, 1], to: [2, 2]}]}
+  - {id: a2923, duration: 1, after: [x2923], trips: [{worker: v2923, from: [1, 1], to: [2, 2]}]}
+  - {id: a2924, duration: 1, after: [x2924], trips: [{worker: v2924, from: [1, 1], to: [2, 2]}]}
+  - {id: a2925, duration: 1, after: [x2925], trips: [{worker: v2925, from: [1, 1], to: [2, 2]}]}
+  - {id: a2926, duration: 1, after: [x2926], trips: [{worker: v2926, from: [1, 1], to: [2, 2]}]}
+  - {id: a2927, duration: 1, after: [x2927], trips: [{worker: v2927, from: [1, 1], to: [2, 2]}]}
+  - {id: a2928, duration: 1, after: [x2928], trips: [{worker: v2928, from: [1, 1], to: [2, 2]}]}
+  - {id: a2929, duration: 1, after: [x2929], trips: [{worker: v2929, from: [1, 1], to: [2, 2]}]}
+  - {id: a2930, duration: 1, after: [x2930], trips: [{worker: v2930, from: [1, 1], to: [2, 2]}]}
+  - {id: a2931, duration: 1, after: [x2931], trips: [{worker: v2931, from: [1, 1], to: [2, 2]}]}
+  - {id: a2932, duration: 1, after: [x2932], trips: [{worker: v2932, from: [1, 1], to: [2, 2]}]}
+  - {id: a2933, duration: 1, after: [x2933], trips: [{worker: v2933, from: [1, 1], to: [2, 2]}]}
+  - {id: a2934, duration: 1, after: [x2934], trips: [{worker: v2934, from: [1, 1], to: [2, 2]}]}
+  - {id: a2935, duration: 1, after: [x2935], trips: [{worker: v2935, from: [1, 1], to: [2, 2]}]}
+  - {id: a2936, duration: 1, after: [x2936], trips: [{worker: v2936, from: [1, 1], to: [2, 2]}]}
+  - {id: a2937, duration: 1, after: [x2937], trips: [{worker: v2937, from: [1, 1], to: [2, 2]}]}
+  - {id: a2938, duration: 1, after: [x2938], trips: [{worker: v2938, from: [1, 1], to: [2, 2]}]}
+  - {id: a2939, duration: 1, after: [x2939], trips: [{worker: v2939, from: [1, 1], to: [2, 2]}]}
+  - {id: a2940, duration: 1, after: [x2940], trips: [{worker: v2940, from: [1, 1], to: [2, 2]}]}
+  - {id: a2941, duration: 1, after: [x2941], trips: [{worker: v2941, from: [1, 1], to: [2, 2]}]}
+  - {id: a2942, duration: 1, after: [x2942], trips: [{worker: v2942, from: [1, 1], to: [2, 2]}]}
+  - {id: a2943, duration: 1, after: [x2943], trips: [{worker: v2943, from: [1, 1], to: [2, 2]}]}
+  - {id: a2944, duration: 1, after: [x2944], trips: [{worker: v2944, from: [1, 1], to: [2, 2]}]}
+  - {id: a2945, duration: 1, after: [x2945], trips: [{worker: v2945, from: [1, 1], to: [2, 2]}]}
+  - {id: a2946, duration: 1, after: [x2946], trips: [{worker: v2946, from: [1, 1], to: [2, 2]}]}
+  - {id: a2947, duration: 1, after: [x2947], trips: [{worker: v2947, from: [1, 1], to: [2, 2]}]}
+  - {id: a2948, duration: 1, after: [x2948], trips: [{worker: v2948, from: [1, 1], to: [2, 2]}]}
+  - {id: a2949, duration: 1, after: [x2949], trips: [{worker: v2949, from: [1, 1], to: [2, 2]}]}
+  - {id: a2950, duration: 1, after: [x2950], trips: [{worker: v2950, from: [1, 1], to: [2, 2]}]}
+  - {id: a2951, duration: 1, after: [x2951], trips: [{worker: v2951, from: [1, 1], to: [2, 2]}]}
+  - {id: a2952, duration: 1, after: [x2952], trips: [{worker: v2952, from: [1, 1], to: [2, 2]}]}
+  - {id: a2953, duration: 1, after: [x2953], trips: [{worker: v2953, from: [1, 1], to: [2, 2]}]}
+  - {id: a2954, duration: 1, after: [x2954], trips: [{worker: v2954, from: [1, 1], to: [2, 2]}]}
+  - {id: a2955, duration: 1, after: [x2955], trips: [{worker: v2955, from: [1, 1], to: [2, 2]}]}
+  - {id: a2956, duration: 1, after: [x2956], trips: [{worker: v2956, from: [1, 1], to: [2, 2]}]}
+  - {id: a2957, duration: 1, after: [x2957], trips: [{worker: v2957, from: [1, 1], to: [2, 2]}]}
+  - {id: a2958, duration: 1, after: [x2958], trips: [{worker: v2958, from: [1, 1], to: [2, 2]}]}
+  - {id: a2959, duration: 1, after: [x2959], trips: [{worker: v2959, from: [1, 1], to: [2, 2]}]}
+  - {id: a2960, duration: 1, after: [x2960], trips: [{worker: v2960, from: [1, 1], to: [2, 2]}]}
+  - {id: a2961, duration: 1, after: [x2961], trips: [{worker: v2961, from: [1, 1], to: [2, 2]}]}
+  - {id: a2962, duration: 1, after: [x2962], trips: [{worker: v2962, from: [1, 1], to: [2, 2]}]}
+  - {id: a2963, duration: 1, after: [x2963], trips: [{worker: v2963, from: [1, 1], to: [2, 2]}]}
+  - {id: a2964, duration: 1, after: [x2964], trips: [{worker: v2964, from: [1, 1], to: [2, 2]}]}
+  - {id: a2965, duration: 1, after: [x2965], trips: [{worker: v2965, from: [1, 1], to: [2, 2]}]}
+  - {id: a2966, duration: 1, after: [x2966], trips: [{worker: v2966, from: [1, 1], to: [2, 2]}]}
+  - {id: a2967, duration: 1, after: [x2967], trips: [{worker: v2967, from: [1, 1], to: [2, 2]}]}
+  - {id: a2968, duration: 1, after: [x2968], trips: [{worker: v2968, from: [1, 1], to: [2, 2]}]}
+  - {id: a2969, duration: 1, after: [x2969], trips: [{worker: v2969, from: [1, 1], to: [2, 2]}]}
+  - {id: a2970, duration: 1, after: [x2970], trips: [{worker: v2970, from: [1, 1], to: [2, 2]}]}
+  - {id: a2971, duration: 1, after: [x2971], trips: [{worker: v2971, from: [1, 1], to: [2, 2]}]}
+  - {id: a2972, duration: 1, after: [x2972], trips: [{worker: v2972, from: [1, 1], to: [2, 2]}]}
+  - {id: a2973, duration: 1, after: [x2973], trips: [{worker: v2973, from: [1, 1], to: [2, 2]}]}
+  - {id: a2974, duration: 1, after: [x2974], trips: [{worker: v2974, from: [1, 1], to: [2, 2]}]}
+  - {id: a2975, duration: 1, after: [x2975], trips: [{worker: v2975, from: [1, 1], to: [2, 2]}]}
+  - {id: a2976, duration: 1, after: [x2976], trips: [{worker: v2976, from: [1, 1], to: [2, 2]}]}
+  - {id: a2977, duration: 1, after: [x2977], trips: [{worker: v2977, from: [1, 1], to: [2, 2]}]}
+  - {id: a2978, duration: 1, after: [x2978], trips: [{worker: v2978, from: [1, 1], to: [2, 2]}]}
+  - {id: a2979, duration: 1, after: [x2979], trips: [{worker: v2979, from: [1, 1], to: [2, 2]}]}
+  - {id: a2980, duration: 1, after: [x2980], trips: [{worker: v2980, from: [1, 1], to: [2, 2]}]}
+  - {id: a2981, duration: 1, after: [x2981], trips: [{worker: v2981, from: [1, 1], to: [2, 2]}]}
+  - {id: a2982, duration: 1, after: [x2982], trips: [{worker: v2982, from: [1, 1], to: [2, 2]}]}
+  - {id: a2983, duration: 1, after: [x2983], trips: [{worker: v2983, from: [1, 1], to: [2, 2]}]}
+  - {id: a2984, duration: 1, after: [x2984], trips: [{worker: v2984, from: [1, 1], to: [2, 2]}]}
+  - {id: a2985, duration: 1, after: [x2985], trips: [{worker: v2985, from: [1, 1], to: [2, 2]}]}
+  - {id: a2986, duration: 1, after: [x2986], trips: [{worker: v2986, from: [1, 1], to: [2, 2]}]}
+  - {id: a2987, duration: 1, after: [x2987], trips: [{worker: v2987, from: [1, 1], to: [2, 2]}]}
+  - {id: a2988, duration: 1, after: [x2988], trips: [{worker: v2988, from: [1, 1], to: [2, 2]}]}
+  - {id: a2989, duration: 1, after: [x2989], trips: [{worker: v2989, from: [1, 1], to: [2, 2]}]}
+  - {id: a2990, duration: 1, after: [x2990], trips: [{worker: v2990, from: [1, 1], to: [2, 2]}]}
+  - {id: a2991, duration: 1, after: [x2991], trips: [{worker: v2991, from: [1, 1], to: [2, 2]}]}
+  - {id: a2992, duration: 1, after: [x2992], trips: [{worker: v2992, from: [1, 1], to: [2, 2]}]}
+  - {id: a2993, duration: 1, after: [x2993], trips: [{worker: v2993, from: [1, 1], to: [2, 2]}]}
+  - {id: a2994, duration: 1, after: [x2994], trips: [{worker: v2994, from: [1, 1], to: [2, 2]}]}
+  - {id: a2995, duration: 1, after: [x2995], trips: [{worker: v2995, from: [1, 1], to: [2, 2]}]}
+  - {id: a2996, duration: 1, after: [x2996], trips: [{worker: v2996, from: [1, 1], to: [2, 2]}]}
+  - {id: a2997, duration: 1, after: [x2997], trips: [{worker: v2997, from: [1, 1], to: [2, 2]}]}
+  - {id: a2998, duration: 1, after: [x2998], trips: [{worker: v2998, from: [1, 1], to: [2, 2]}]}
+  - {id: a2999, duration: 1, after: [x2999], trips: [{worker: v2999, from: [1, 1], to: [2, 2]}]}
+  - {id: a3000, duration: 1, after: [x3000], trips: [{worker: v3000, from: [1, 1], to: [2, 2]}]}
+  - {id: a3001, duration: 1, after: [x3001], trips: [{worker: v3001, from: [1, 1], to: [2, 2]}]}
+  - {id: a3002, duration: 1, after: [x3002], trips: [{worker: v3002, from: [1, 1], to: [2, 2]}]}
+  - {id: a3003, duration: 1, after: [x3003], trips: [{worker: v3003, from: [1, 1], to: [2, 2]}]}
+  - {id: a3004, duration: 1, after: [x3004], trips: [{worker: v3004, from: [1, 1], to: [2, 2]}]}
+  - {id: a3005, duration: 1, after: [x3005], trips: [{worker: v3005, from: [1, 1], to: [2, 2]}]}
+  - {id: a3006, duration: 1, after: [x3006], trips: [{worker: v3006, from: [1, 1], to: [2, 2]}]}
+  - {id: a3007, duration: 1, after: [x3007], trips: [{worker: v3007, from: [1, 1], to: [2, 2]}]}
+  - {id: a3008, duration: 1, after: [x3008], trips: [{worker: v3008, from: [1, 1], to: [2, 2]}]}
+  - {id: a3009, duration: 1, after: [x3009], trips: [{worker: v3009, from: [1, 1], to: [2, 2]}]}
+  - {id: a3010, duration: 1, after: [x3010], trips: [{worker: v3010, from: [1, 1], to: [2, 2]}]}
+  - {id: a3011, duration: 1, after: [x3011], trips: [{worker: v3011, from: [1, 1], to: [2, 2]}]}
+  - {id: a3012, duration: 1, after: [x3012], trips: [{worker: v3012, from: [1, 1], to: [2, 2]}]}
+  - {id: a3013, duration: 1, after: [x3013], trips: [{worker: v3013, from: [1, 1], to: [2, 2]}]}
+  - {id: a3014, duration: 1, after: [x3014], trips: [{worker: v3014, from: [1, 1], to: [2, 2]}]}
+  - {id: a3015, duration: 1, after: [x3015], trips: [{worker: v3015, from: [1, 1], to: [2, 2]}]}
+  - {id: a3016, duration: 1, after: [x3016], trips: [{worker: v3016, from: [1, 1], to: [2, 2]}]}
+  - {id: a3017, duration: 1, after: [x3017], trips: [{worker: v3017, from: [1, 1], to: [2, 2]}]}
+  - {id: a3018, duration: 1, after: [x3018], trips: [{worker: v3018, from: [1, 1], to: [2, 2]}]}
+  - {id: a3019, duration: 1, after: [x3019], trips: [{worker: v3019, from: [1, 1], to: [2, 2]}]}
+  - {id: a3020, duration: 1, after: [x3020], trips: [{worker: v3020, from: [1, 1], to: [2, 2]}]}
+  - {id: a3021, duration: 1, after: [x3021], trips: [{worker: v3021, from: [1, 1], to: [2, 2]}]}
+  - {id: a3022, duration: 1, after: [x3022], trips: [{worker: v3022, from: [1, 1], to: [2, 2]}]}
+  - {id: a3023, duration: 1, after: [x3023], trips: [{worker: v3023, from: [1, 1], to: [2, 2]}]}
+  - {id: a3024, duration: 1, after: [x3024], trips: [{worker: v3024, from: [1, 1], to: [2, 2]}]}
+  - {id: a3025, duration: 1, after: [x3025], trips: [{worker: v3025, from: [1, 1], to: [2, 2]}]}
+  - {id: a3026, duration: 1, after: [x3026], trips: [{worker: v3026, from: [1, 1], to: [2, 2]}]}
+  - {id: a3027, duration: 1, after: [x3027], trips: [{worker: v3027, from: [1, 1], to: [2, 2]}]}
+  - {id: a3028, duration: 1, after: [x3028], trips: [{worker: v3028, from: [1, 1], to: [2, 2]}]}
+  - {id: a3029, duration: 1, after: [x3029], trips: [{worker: v3029, from: [1, 1], to: [2, 2]}]}
+  - {id: a3030, duration: 1, after: [x3030], trips: [{worker: v3030, from: [1, 1], to: [2, 2]}]}
+  - {id: a3031, duration: 1, after: [x3031], trips: [{worker: v3031, from: [1, 1], to: [2, 2]}]}
+  - {id: a3032, duration: 1, after: [x3032], trips: [{worker: v3032, from: [1, 1], to: [2, 2]}]}
+  - {id: a3033, duration: 1, after: [x3033], trips: [{worker: v3033, from: [1, 1], to: [2, 2]}]}
+  - {id: a3034, duration: 1, after: [x3034], trips: [{worker: v3034, from: [1, 1], to: [2, 2]}]}
+  - {id: a3035, duration: 1, after: [x3035], trips: [{worker: v3035, from: [1, 1], to: [2, 2]}]}
+  - {id: a3036, duration: 1, after: [x3036], trips: [{worker: v3036, from: [1, 1], to: [2, 2]}]}
+  - {id: a3037, duration: 1, after: [x3037], trips: [{worker: v3037, from: [1, 1], to: [2, 2]}]}
+  - {id: a3038, duration: 1, after: [x3038], trips: [{worker: v3038, from: [1, 1], to: [2, 2]}]}
+  - {id: a3039, duration: 1, after: [x3039], trips: [{worker: v3039, from: [1, 1], to: [2, 2]}]}
+  - {id: a3040, duration: 1, after: [x3040], trips: [{worker: v3040, from: [1, 1], to: [2, 2]}]}
+  - {id: a3041, duration: 1, after: [x3041], trips: [{worker: v3041, from: [1, 1], to: [2, 2]}]}
+  - {id: a3042, duration: 1, after: [x3042], trips: [{worker: v3042, from: [1, 1], to: [2, 2]}]}
+  - {id: a3043, duration: 1, after: [x3043], trips: [{worker: v3043, from: [1, 1], to: [2, 2]}]}
+  - {id: a3044, duration: 1, after: [x3044], trips: [{worker: v3044, from: [1, 1], to: [2, 2]}]}
+  - {id: a3045, duration: 1, after: [x3045], trips: [{worker: v3045, from: [1, 1], to: [2, 2]}]}
+  - {id: a3046, duration: 1, after: [x3046], trips: [{worker: v3046, from: [1, 1], to: [2, 2]}]}
+  - {id: a3047, duration: 1, after: [x3047], trips: [{worker: v3047, from: [1, 1], to: [2, 2]}]}
+  - {id: a3048, duration: 1, after: [x3048], trips: [{worker: v3048, from: [1, 1], to: [2, 2]}]}
+  - {id: a3049, duration: 1, after: [x3049], trips: [{worker: v3049, from: [1, 1], to: [2, 2]}]}
+  - {id: a3050, duration: 1, after: [x3050], trips: [{worker: v3050, from: [1, 1], to: [2, 2]}]}
+  - {id: a3051, duration: 1, after: [x3051], trips: [{worker: v3051, from: [1, 1], to: [2, 2]}]}
+  - {id: a3052, duration: 1, after: [x3052], trips: [{worker: v3052, from: [1, 1], to: [2, 2]}]}
+  - {id: a3053, duration: 1, after: [x3053], trips: [{worker: v3053, from: [1, 1], to: [2, 2]}]}
+  - {id: a3054, duration: 1, after: [x3054], trips: [{worker: v3054, from: [1, 1], to: [2, 2]}]}
+  - {id: a3055, duration: 1, after: [x3055], trips: [{worker: v3055, from: [1, 1], to: [2, 2]}]}
+  - {id: a3056, duration: 1, after: [x3056], trips: [{worker: v3056, from: [1, 1], to: [2, 2]}]}
+  - {id: a3057, duration: 1, after: [x3057], trips: [{worker: v3057, from: [1, 1], to: [2, 2]}]}
+  - {id: a3058, duration: 1, after: [x3058], trips: [{worker: v3058, from: [1, 1], to: [2, 2]}]}
+  - {id: a3059, duration: 1, after: [x3059], trips: [{worker: v3059, from: [1, 1], to: [2, 2]}]}
+  - {id: a3060, duration: 1, after: [x3060], trips: [{worker: v3060, from: [1, 1], to: [2, 2]}]}
+  - {id: a3061, duration: 1, after: [x3061], trips: [{worker: v3061, from: [1, 1], to: [2, 2]}]}
+  - {id: a3062, duration: 1, after: [x3062], trips: [{worker: v3062, from: [1, 1], to: [2, 2]}]}
+  - {id: a3063, duration: 1, after: [x3063], trips: [{worker: v3063, from: [1, 1], to: [2, 2]}]}
+  - {id: a3064, duration: 1, after: [x3064], trips: [{worker: v3064, from: [1, 1], to: [2, 2]}]}
+  - {id: a3065, duration: 1, after: [x3065], trips: [{worker: v3065, from: [1, 1], to: [2, 2]}]}
+  - {id: a3066, duration: 1, after: [x3066], trips: [{worker: v3066, from: [1, 1], to: [2, 2]}]}
+  - {id: a3067, duration: 1, after: [x3067], trips: [{worker: v3067, from: [1, 1], to: [2, 2]}]}
+  - {id: a3068, duration: 1, after: [x3068], trips: [{worker: v3068, from: [1, 1], to: [2, 2]}]}
+  - {id: a3069, duration: 1, after: [x3069], trips: [{worker: v3069, from: [1, 1], to: [2, 2]}]}
+  - {id: a3070, duration: 1, after: [x3070], trips: [{worker: v3070, from: [1, 1], to: [2, 2]}]}
+  - {id: a3071, duration: 1, after: [x3071], trips: [{worker: v3071, from: [1, 1], to: [2, 2]}]}
+  - {id: a3072, duration: 1, after: [x3072], trips: [{worker: v3072, from: [1, 1], to: [2, 2]}]}
+  - {id: a3073, duration: 1, after: [x3073], trips: [{worker: v3073, from: [1, 1], to: [2, 2]}]}
+  - {id: a3074, duration: 1, after: [x3074], trips: [{worker: v3074, from: [1, 1], to: [2, 2]}]}
+  - {id: a3075, duration: 1, after: [x3075], trips: [{worker: v3075, from: [1, 1], to: [2, 2]}]}
+  - {id: a3076, duration: 1, after: [x3076], trips: [{worker: v3076, from: [1, 1], to: [2, 2]}]}
+  - {id: a3077, duration: 1, after: [x3077], trips: [{worker: v3077, from: [1, 1], to: [2, 2]}]}
+  - {id: a3078, duration: 1, after: [x3078], trips: [{worker: v3078, from: [1, 1], to: [2, 2]}]}
+  - {id: a3079, duration: 1, after: [x3079], trips: [{worker: v3079, from: [1, 1], to: [2, 2]}]}
+  - {id: a3080, duration: 1, after: [x3080], trips: [{worker: v3080, from: [1, 1], to: [2, 2]}]}
+  - {id: a3081, duration: 1, after: [x3081], trips: [{worker: v3081, from: [1, 1], to: [2, 2]}]}
+  - {id: a3082, duration: 1, after: [x3082], trips: [{worker: v3082, from: [1, 1], to: [2, 2]}]}
+  - {id: a3083, duration: 1, after: [x3083], trips: [{worker: v3083, from: [1, 1], to: [2, 2]}]}
+  - {id: a3084, duration: 1, after: [x3084], trips: [{worker: v3084, from: [1, 1], to: [2, 2]}]}
+  - {id: a3085, duration: 1, after: [x3085], trips: [{worker: v3085, from: [1, 1], to: [2, 2]}]}
+  - {id: a3086, duration: 1, after: [x3086], trips: [{worker: v3086, from: [1, 1], to: [2, 2]}]}
+  - {id: a3087, duration: 1, after: [x3087], trips: [{worker: v3087, from: [1, 1], to: [2, 2]}]}
+  - {id: a3088, duration: 1, after: [x3088], trips: [{worker: v3088, from: [1, 1], to: [2, 2]}]}
+  - {id: a3089, duration: 1, after: [x3089], trips: [{worker: v3089, from: [1, 1], to: [2, 2]}]}
+  - {id: a3090, duration: 1, after: [x3090], trips: [{worker: v3090, from: [1, 1], to: [2, 2]}]}
+  - {id: a3091, duration: 1, after: [x3091], trips: [{worker: v3091, from: [1, 1], to: [2, 2]}]}
+  - {id: a3092, duration: 1, after: [x3092], trips: [{worker: v3092, from: [1, 1], to: [2, 2]}]}
+  - {id: a3093, duration: 1, after: [x3093], trips: [{worker: v3093, from: [1, 1], to: [2, 2]}]}
+  - {id: a3094, duration: 1, after: [x3094], trips: [{worker: v3094, from: [1, 1], to: [2, 2]}]}
+  - {id: a3095, duration: 1, after: [x3095], trips: [{worker: v3095, from: [1, 1], to: [2, 2]}]}
+  - {id: a3096, duration: 1, after: [x3096], trips: [{worker: v3096, from: [1, 1], to: [2, 2]}]}
+  - {id: a3097, duration: 1, after: [x3097], trips: [{worker: v3097, from: [1, 1], to: [2, 2]}]}
+  - {id: a3098, duration: 1, after: [x3098], trips: [{worker: v3098, from: [1, 1], to: [2, 2]}]}
+  - {id: a3099, duration: 1, after: [x3099], trips: [{worker: v3099, from: [1, 1], to: [2, 2]}]}
+  - {id: a3100, duration: 1, after: [x3100], trips: [{worker: v3100, from: [1, 1], to: [2, 2]}]}
+  - {id: a3101, duration: 1, after: [x3101], trips: [{worker: v3101, from: [1, 1], to: [2, 2]}]}
+  - {id: a3102, duration: 1, after: [x3102], trips: [{worker: v3102, from: [1, 1], to: [2, 2]}]}
+  - {id: a3103, duration: 1, after: [x3103], trips: [{worker: v3103, from: [1, 1], to: [2, 2]}]}
+  - {id: a3104, duration: 1, after: [x3104], trips: [{worker: v3104, from: [1, 1], to: [2, 2]}]}
+  - {id: a3105, duration: 1, after: [x3105], trips: [{worker: v3105, from: [1, 1], to: [2, 2]}]}
+  - {id: a3106, duration: 1, after: [x3106], trips: [{worker: v3106, from: [1, 1], to: [2, 2]}]}
+  - {id: a3107, duration: 1, after: [x3107], trips: [{worker: v3107, from: [1, 1], to: [2, 2]}]}
+  - {id: a3108, duration: 1, after: [x3108], trips: [{worker: v3108, from: [1, 1], to: [2, 2]}]}
+  - {id: a3109, duration: 1, after: [x3109], trips: [{worker: v3109, from: [1, 1], to: [2, 2]}]}
+  - {id: a3110, duration: 1, after: [x3110], trips: [{worker: v3110, from: [1, 1], to: [2, 2]}]}
+  - {id: a3111, duration: 1, after: [x3111], trips: [{worker: v3111, from: [1, 1], to: [2, 2]}]}
+  - {id: a3112, duration: 1, after: [x3112], trips: [{worker: v3112, from: [1, 1], to: [2, 2]}]}
+  - {id: a3113, duration: 1, after: [x3113], trips: [{worker: v3113, from: [1, 1], to: [2, 2]}]}
+  - {id: a3114, duration: 1, after: [x3114], trips: [{worker: v3114, from: [1, 1], to: [2, 2]}]}
+  - {id: a3115, duration: 1, after: [x3115], trips: [{worker: v3115, from: [1, 1], to: [2, 2]}]}
+  - {id: a3116, duration: 1, after: [x3116], trips: [{worker: v3116, from: [1, 1], to: [2, 2]}]}
+  - {id: a3117, duration: 1, after: [x3117], trips: [{worker: v3117, from: [1, 1], to: [2, 2]}]}
+  - {id: a3118, duration: 1, after: [x3118], trips: [{worker: v3118, from: [1, 1], to: [2, 2]}]}
+  - {id: a3119, duration: 1, after: [x3119], trips: [{worker: v3119, from: [1, 1], to: [2, 2]}]}
+  - {id: a3120, duration: 1, after: [x3120], trips: [{worker: v3120, from: [1, 1], to: [2, 2]}]}
+  - {id: a3121, duration: 1, after: [x3121], trips: [{worker: v3121, from: [1, 1], to: [2, 2]}]}
+  - {id: a3122, duration: 1, after: [x3122], trips: [{worker: v3122, from: [1, 1], to: [2, 2]}]}
+  - {id: a3123, duration: 1, after: [x3123], trips: [{worker: v3123, from: [1, 1], to: [2, 2]}]}
+  - {id: a3124, duration: 1, after: [x3124], trips: [{worker: v3124, from: [1, 1], to: [2, 2]}]}
+  - {id: a3125, duration: 1, after: [x3125], trips: [{worker: v3125, from: [1, 1], to: [2, 2]}]}
+  - {id: a3126, duration: 1, after: [x3126], trips: [{worker: v3126, from: [1, 1], to: [2, 2]}]}
+  - {id: a3127, duration: 1, after: [x3127], trips: [{worker: v3127, from: [1, 1], to: [2, 2]}]}
+  - {id: a3128, duration: 1, after: [x3128], trips: [{worker: v3128, from: [1, 1], to: [2, 2]}]}
+  - {id: a3129, duration: 1, after: [x3129], trips: [{worker: v3129, from: [1, 1], to: [2, 2]}]}
+  - {id: a3130, duration: 1, after: [x3130], trips: [{worker: v3130, from: [1, 1], to: [2, 2]}]}
+  - {id: a3131, duration: 1, after: [x3131], trips: [{worker: v3131, from: [1, 1], to: [2, 2]}]}
+  - {id: a3132, duration: 1, after: [x3132], trips: [{worker: v3132, from: [1, 1], to: [2, 2]}]}
+  - {id: a3133, duration: 1, after: [x3133], trips: [{worker: v3133, from: [1, 1], to: [2, 2]}]}
+  - {id: a3134, duration: 1, after: [x3134], trips: [{worker: v3134, from: [1, 1], to: [2, 2]}]}
+  - {id: a3135, duration: 1, after: [x3135], trips: [{worker: v3135, from: [1, 1], to: [2, 2]}]}
+  - {id: a3136, duration: 1, after: [x3136], trips: [{worker: v3136, from: [1, 1], to: [2, 2]}]}
+  - {id: a3137, duration: 1, after: [x3137], trips: [{worker: v3137, from: [1, 1], to: [2, 2]}]}
+  - {id: a3138, duration: 1, after: [x3138], trips: [{worker: v3138, from: [1, 1], to: [2, 2]}]}
+  - {id: a3139, duration: 1, after: [x3139], trips: [{worker: v3139, from: [1, 1], to: [2, 2]}]}
+  - {id: a3140, duration: 1, after: [x3140], trips: [{worker: v3140, from: [1, 1], to: [2, 2]}]}
+  - {id: a3141, duration: 1, after: [x3141], trips: [{worker: v3141, from: [1, 1], to: [2, 2]}]}
+  - {id: a3142, duration: 1, after: [x3142], trips: [{worker: v3142, from: [1, 1], to: [2, 2]}]}
+  - {id: a3143, duration: 1, after: [x3143], trips: [{worker: v3143, from: [1, 1], to: [2, 2]}]}
+  - {id: a3144, duration: 1, after: [x3144], trips: [{worker: v3144, from: [1, 1], to: [2, 2]}]}
+  - {id: a3145, duration: 1, after: [x3145], trips: [{worker: v3145, from: [1, 1], to: [2, 2]}]}
+  - {id: a3146, duration: 1, after: [x3146], trips: [{worker: v3146, from: [1, 1], to: [2, 2]}]}
+  - {id: a3147, duration: 1, after: [x3147], trips: [{worker: v3147, from: [1, 1], to: [2, 2]}]}
+  - {id: a3148, duration: 1, after: [x3148], trips: [{worker: v3148, from: [1, 1], to: [2, 2]}]}
+  - {id: a3149, duration: 1, after: [x3149], trips: [{worker: v3149, from: [1, 1], to: [2, 2]}]}
+  - {id: a3150, duration: 1, after: [x3150], trips: [{worker: v3150, from: [1, 1], to: [2, 2]}]}
+  - {id: a3151, duration: 1, after: [x3151], trips: [{worker: v3151, from: [1, 1], to: [2, 2]}]}
+  - {id: a3152, duration: 1, after: [x3152], trips: [{worker: v3152, from: [1, 1], to: [2, 2]}]}
+  - {id: a3153, duration: 1, after: [x3153], trips: [{worker: v3153, from: [1, 1], to: [2, 2]}]}
+  - {id: a3154, duration: 1, after: [x3154], trips: [{worker: v3154, from: [1, 1], to: [2, 2]}]}
+  - {id: a3155, duration: 1, after: [x3155], trips: [{worker: v3155, from: [1, 1], to: [2, 2]}]}
+  - {id: a3156, duration: 1, after: [x3156], trips: [{worker: v3156, from: [1, 1], to: [2, 2]}]}
+  - {id: a3157, duration: 1, after: [x3157], trips: [{worker: v3157, from: [1, 1], to: [2, 2]}]}
+  - {id: a3158, duration: 1, after: [x3158], trips: [{worker: v3158, from: [1, 1], to: [2, 2]}]}
+  - {id: a3159, duration: 1, after: [x3159], trips: [{worker: v3159, from: [1, 1], to: [2, 2]}]}
+  - {id: a3160, duration: 1, after: [x3160], trips: [{worker: v3160, from: [1, 1], to: [2, 2]}]}
+  - {id: a3161, duration: 1, after: [x3161], trips: [{worker: v3161, from: [1, 1], to: [2, 2]}]}
+  - {id: a3162, duration: 1, after: [x3162], trips: [{worker: v3162, from: [1, 1], to: [2, 2]}]}
+  - {id: a3163, duration: 1, after: [x3163], trips: [{worker: v3163, from: [1, 1], to: [2, 2]}]}
+  - {id: a3164, duration: 1, after: [x3164], trips: [{worker: v3164, from: [1, 1], to: [2, 2]}]}
+  - {id: a3165, duration: 1, after: [x3165], trips: [{worker: v3165, from: [1, 1], to: [2, 2]}]}
+  - {id: a3166, duration: 1, after: [x3166], trips: [{worker: v3166, from: [1, 1], to: [2, 2]}]}
+  - {id: a3167, duration: 1, after: [x3167], trips: [{worker: v3167, from: [1, 1], to: [2, 2]}]}
+  - {id: a3168, duration: 1, after: [x3168], trips: [{worker: v3168, from: [1, 1], to: [2, 2]}]}
+  - {id: a3169, duration: 1, after: [x3169], trips: [{worker: v3169, from: [1, 1], to: [2, 2]}]}
+  - {id: a3170, duration: 1, after: [x3170], trips: [{worker: v3170, from: [1, 1], to: [2, 2]}]}
+  - {id: a3171, duration: 1, after: [x3171], trips: [{worker: v3171, from: [1, 1], to: [2, 2]}]}
+  - {id: a3172, duration: 1, after: [x3172], trips: [{worker: v3172, from: [1, 1], to: [2, 2]}]}
+  - {id: a3173, duration: 1, after: [x3173], trips: [{worker: v3173, from: [1, 1], to: [2, 2]}]}
+  - {id: a3174, duration: 1, after: [x3174], trips: [{worker: v3174, from: [1, 1], to: [2, 2]}]}
+  - {id: a3175, duration: 1, after: [x3175], trips: [{worker: v3175, from: [1, 1], to: [2, 2]}]}
+  - {id: a3176, duration: 1, after: [x3176], trips: [{worker: v3176, from: [1, 1], to: [2, 2]}]}
+  - {id: a3177, duration: 1, after: [x3177], trips: [{worker: v3177, from: [1, 1], to: [2, 2]}]}
+  - {id: a3178, duration: 1, after: [x3178], trips: [{worker: v3178, from: [1, 1], to: [2, 2]}]}
+  - {id: a3179, duration: 1, after: [x3179], trips: [{worker: v3179, from: [1, 1], to: [2, 2]}]}
+  - {id: a3180, duration: 1, after: [x3180], trips: [{worker: v3180, from: [1, 1], to: [2, 2]}]}
+  - {id: a3181, duration: 1, after: [x3181], trips: [{worker: v3181, from: [1, 1], to: [2, 2]}]}
+  - {id: a3182, duration: 1, after: [x3182], trips: [{worker: v3182, from: [1, 1], to: [2, 2]}]}
+  - {id: a3183, duration: 1, after: [x3183], trips: [{worker: v3183, from: [1, 1], to: [2, 2]}]}
+  - {id: a3184, duration: 1, after: [x3184], trips: [{worker: v3184, from: [1, 1], to: [2, 2]}]}
+  - {id: a3185, duration: 1, after: [x3185], trips: [{worker: v3185, from: [1, 1], to: [2, 2]}]}
+  - {id: a3186, duration: 1, after: [x3186], trips: [{worker: v3186, from: [1, 1], to: [2, 2]}]}
+  - {id: a3187, duration: 1, after: [x3187], trips: [{worker: v3187, from: [1, 1], to: [2, 2]}]}
+  - {id: a3188, duration: 1, after: [x3188], trips: [{worker: v3188, from: [1, 1], to: [2, 2]}]}
+  - {id: a3189, duration: 1, after: [x3189], trips: [{worker: v3189, from: [1, 1], to: [2, 2]}]}
+  - {id: a3190, duration: 1, after: [x3190], trips: [{worker: v3190, from: [1, 1], to: [2, 2]}]}
+  - {id: a3191, duration: 1, after: [x3191], trips: [{worker: v3191, from: [1, 1], to: [2, 2]}]}
+  - {id: a3192, duration: 1, after: [x3192], trips: [{worker: v3192, from: [1, 1], to: [2, 2]}]}
+  - {id: a3193, duration: 1, after: [x3193], trips: [{worker: v3193, from: [1, 1], to: [2, 2]}]}
+  - {id: a3194, duration: 1, after: [x3194], trips: [{worker: v3194, from: [1, 1], to: [2, 2]}]}
+  - {id: a3195, duration: 1, after: [x3195], trips: [{worker: v3195, from: [1, 1], to: [2, 2]}]}
+  - {id: a3196, duration: 1, after: [x3196], trips: [{worker: v3196, from: [1, 1], to: [2, 2]}]}
+  - {id: a3197, duration: 1, after: [x3197], trips: [{worker: v3197, from: [1, 1], to: [2, 2]}]}
+  - {id: a3198, duration: 1, after: [x3198], trips: [{worker: v3198, from: [1, 1], to: [2, 2]}]}
+  - {id: a3199, duration: 1, after: [x3199], trips: [{worker: v3199, from: [1, 1], to: [2, 2]}]}
+  - {id: a3200, duration: 1, after: [x3200], trips: [{worker: v3200, from: [1, 1], to: [2, 2]}]}
+  - {id: a3201, duration: 1, after: [x3201], trips: [{worker: v3201, from: [1, 1], to: [2, 2]}]}
+  - {id: a3202, duration: 1, after: [x3202], trips: [{worker: v3202, from: [1, 1], to: [2, 2]}]}
+  - {id: a3203, duration: 1, after: [x3203], trips: [{worker: v3203, from: [1, 1], to: [2, 2]}]}
+  - {id: a3204, duration: 1, after: [x3204], trips: [{worker: v3204, from: [1, 1], to: [2, 2]}]}
+  - {id: a3205, duration: 1, after: [x3205], trips: [{worker: v3205, from: [1, 1], to: [2, 2]}]}
+  - {id: a3206, duration: 1, after: [x3206], trips: [{worker: v3206, from: [1, 1], to: [2, 2]}]}
+  - {id: a3207, duration: 1, after: [x3207], trips: [{worker: v3207, from: [1, 1], to: [2, 2]}]}
+  - {id: a3208, duration: 1, after: [x3208], trips: [{worker: v3208, from: [1, 1], to: [2, 2]}]}
+  - {id: a3209, duration: 1, after: [x3209], trips: [{worker: v3209, from: [1, 1], to: [2, 2]}]}
+  - {id: a3210, duration: 1, after: [x3210], trips: [{worker: v3210, from: [1, 1], to: [2, 2]}]}
+  - {id: a3211, duration: 1, after: [x3211], trips: [{worker: v3211, from: [1, 1], to: [2, 2]}]}
+  - {id: a3212, duration: 1, after: [x3212], trips: [{worker: v3212, from: [1, 1], to: [2, 2]}]}
+  - {id: a3213, duration: 1, after: [x3213], trips: [{worker: v3213, from: [1, 1], to: [2, 2]}]}
+  - {id: a3214, duration: 1, after: [x3214], trips: [{worker: v3214, from: [1, 1], to: [2, 2]}]}
+  - {id: a3215, duration: 1, after: [x3215], trips: [{worker: v3215, from: [1, 1], to: [2, 2]}]}
+  - {id: a3216, duration: 1, after: [x3216], trips: [{worker: v3216, from: [1, 1], to: [2, 2]}]}
+  - {id: a3217, duration: 1, after: [x3217], trips: [{worker: v3217, from: [1, 1], to: [2, 2]}]}
+  - {id: a3218, duration: 1, after: [x3218], trips: [{worker: v3218, from: [1, 1], to: [2, 2]}]}
+  - {id: a3219, duration: 1, after: [x3219], trips: [{worker: v3219, from: [1, 1], to: [2, 2]}]}
+  - {id: a3220, duration: 1, after: [x3220], trips: [{worker: v3220, from: [1, 1], to: [2, 2]}]}
+  - {id: a3221, duration: 1, after: [x3221], trips: [{worker: v3221, from: [1, 1], to: [2, 2]}]}
+  - {id: a3222, duration: 1, after: [x3222], trips: [{worker: v3222, from: [1, 1], to: [2, 2]}]}
+  - {id: a3223, duration: 1, after: [x3223], trips: [{worker: v3223, from: [1, 1], to: [2, 2]}]}
+  - {id: a3224, duration: 1, after: [x3224], trips: [{worker: v3224, from: [1, 1], to: [2, 2]}]}
+  - {id: a3225, duration: 1, after: [x3225], trips: [{worker: v3225, from: [1, 1], to: [2, 2]}]}
+  - {id: a3226, duration: 1, after: [x3226], trips: [{worker: v3226, from: [1, 1], to: [2, 2]}]}
+  - {id: a3227, duration: 1, after: [x3227], trips: [{worker: v3227, from: [1, 1], to: [2, 2]}]}
+  - {id: a3228, duration: 1, after: [x3228], trips: [{worker: v3228, from: [1, 1], to: [2, 2]}]}
+  - {id: a3229, duration: 1, after: [x3229], trips: [{worker: v3229, from: [1, 1], to: [2, 2]}]}
+  - {id: a3230, duration: 1, after: [x3230], trips: [{worker: v3230, from: [1, 1], to: [2, 2]}]}
+  - {id: a3231, duration: 1, after: [x3231], trips: [{worker: v3231, from: [1, 1], to: [2, 2]}]}
+  - {id: a3232, duration: 1, after: [x3232], trips: [{worker: v3232, from: [1, 1], to: [2, 2]}]}
+  - {id: a3233, duration: 1, after: [x3233], trips: [{worker: v3233, from: [1, 1], to: [2, 2]}]}
+  - {id: a3234, duration: 1, after: [x3234], trips: [{worker: v3234, from: [1, 1], to: [2, 2]}]}
+  - {id: a3235, duration: 1, after: [x3235], trips: [{worker: v3235, from: [1, 1], to: [2, 2]}]}
+  - {id: a3236, duration: 1, after: [x3236], trips: [{worker: v3236, from: [1, 1], to: [2, 2]}]}
+  - {id: a3237, duration: 1, after: [x3237], trips: [{worker: v3237, from: [1, 1], to: [2, 2]}]}
+  - {id: a3238, duration: 1, after: [x3238], trips: [{worker: v3238, from: [1, 1], to: [2, 2]}]}
+  - {id: a3239, duration: 1, after: [x3239], trips: [{worker: v3239, from: [1, 1], to: [2, 2]}]}
+  - {id: a3240, duration: 1, after: [x3240], trips: [{worker: v3240, from: [1, 1], to: [2, 2]}]}
+  - {id: a3241, duration: 1, after: [x3241], trips: [{worker: v3241, from: [1, 1], to: [2, 2]}]}
+  - {id: a3242, duration: 1, after: [x3242], trips: [{worker: v3242, from: [1, 1], to: [2, 2]}]}
+  - {id: a3243, duration: 1, after: [x3243], trips: [{worker: v3243, from: [1, 1], to: [2, 2]}]}
+  - {id: a3244, duration: 1, after: [x3244], trips: [{worker: v3244, from: [1, 1], to: [2, 2]}]}
+  - {id: a3245, duration: 1, after: [x3245], trips: [{worker: v3245, from: [1, 1], to: [2, 2]}]}
+  - {id: a3246, duration: 1, after: [x3246], trips: [{worker: v3246, from: [1, 1], to: [2, 2]}]}
+  - {id: a3247, duration: 1, after: [x3247], trips: [{worker: v3247, from: [1, 1], to: [2, 2]}]}
+  - {id: a3248, duration: 1, after: [x3248], trips: [{worker: v3248, from: [1, 1], to: [2, 2]}]}
+  - {id: a3249, duration: 1, after: [x3249], trips: [{worker: v3249, from: [1, 1], to: [2, 2]}]}
+  - {id: a3250, duration: 1, after: [x3250], trips: [{worker: v3250, from: [1, 1], to: [2, 2]}]}
+  - {id: a3251, duration: 1, after: [x3251], trips: [{worker: v3251, from: [1, 1], to: [2, 2]}]}
+  - {id: a3252, duration: 1, after: [x3252], trips: [{worker: v3252, from: [1, 1], to: [2, 2]}]}
+  - {id: a3253, duration: 1, after: [x3253], trips: [{worker: v3253, from: [1, 1], to: [2, 2]}]}
+  - {id: a3254, duration: 1, after: [x3254], trips: [{worker: v3254, from: [1, 1], to: [2, 2]}]}
+  - {id: a3255, duration: 1, after: [x3255], trips: [{worker: v3255, from: [1, 1], to: [2, 2]}]}
+  - {id: a3256, duration: 1, after: [x3256], trips: [{worker: v3256, from: [1, 1], to: [2, 2]}]}
+  - {id: a3257, duration: 1, after: [x3257], trips: [{worker: v3257, from: [1, 1], to: [2, 2]}]}
+  - {id: a3258, duration: 1, after: [x3258], trips: [{worker: v3258, from: [1, 1], to: [2, 2]}]}
+  - {id: a3259, duration: 1, after: [x3259], trips: [{worker: v3259, from: [1, 1], to: [2, 2]}]}
+  - {id: a3260, duration: 1, after: [x3260], trips: [{worker: v3260, from: [1, 1], to: [2, 2]}]}
+  - {id: a3261, duration: 1, after: [x3261], trips: [{worker: v3261, from: [1, 1], to: [2, 2]}]}
+  - {id: a3262, duration: 1, after: [x3262], trips: [{worker: v3262, from: [1, 1], to: [2, 2]}]}
+  - {id: a3263, duration: 1, after: [x3263], trips: [{worker: v3263, from: [1, 1], to: [2, 2]}]}
+  - {id: a3264, duration: 1, after: [x3264], trips: [{worker: v3264, from: [1, 1], to: [2, 2]}]}
+  - {id: a3265, duration: 1, after: [x3265], trips: [{worker: v3265, from: [1, 1], to: [2, 2]}]}
+  - {id: a3266, duration: 1, after: [x3266], trips: [{worker: v3266, from: [1, 1], to: [2, 2]}]}
+  - {id: a3267, duration: 1, after: [x3267], trips: [{worker: v3267, from: [1, 1], to: [2, 2]}]}
+  - {id: a3268, duration: 1, after: [x3268], trips: [{worker: v3268, from: [1, 1], to: [2, 2]}]}
+  - {id: a3269, duration: 1, after: [x3269], trips: [{worker: v3269, from: [1, 1], to: [2, 2]}]}
+  - {id: a3270, duration: 1, after: [x3270], trips: [{worker: v3270, from: [1, 1], to: [2, 2]}]}
+  - {id: a3271, duration: 1, after: [x3271], trips: [{worker: v3271, from: [1, 1], to: [2, 2]}]}
+  - {id: a3272, duration: 1, after: [x3272], trips: [{worker: v3272, from: [1, 1], to: [2, 2]}]}
+  - {id: a3273, duration: 1, after: [x3273], trips: [{worker: v3273, from: [1, 1], to: [2, 2]}]}
+  - {id: a3274, duration: 1, after: [x3274], trips: [{worker: v3274, from: [1, 1], to: [2, 2]}]}
+  - {id: a3275, duration: 1, after: [x3275], trips: [{worker: v3275, from: [1, 1], to: [2, 2]}]}
+  - {id: a3276, duration: 1, after: [x3276], trips: [{worker: v3276, from: [1, 1], to: [2, 2]}]}
+  - {id: a3277, duration: 1, after: [x3277], trips: [{worker: v3277, from: [1, 1], to: [2, 2]}]}
+  - {id: a3278, duration: 1, after: [x3278], trips: [{worker: v3278, from: [1, 1], to: [2, 2]}]}
+  - {id: a3279, duration: 1, after: [x3279], trips: [{worker: v3279, from: [1, 1], to: [2, 2]}]}
+  - {id: a3280, duration: 1, after: [x3280], trips: [{worker: v3280, from: [1, 1], to: [2, 2]}]}
+  - {id: a3281, duration: 1, after: [x3281], trips: [{worker: v3281, from: [1, 1], to: [2, 2]}]}
+  - {id: a3282, duration: 1, after: [x3282], trips: [{worker: v3282, from: [1, 1], to: [2, 2]}]}
+  - {id: a3283, duration: 1, after: [x3283], trips: [{worker: v3283, from: [1, 1], to: [2, 2]}]}
+  - {id: a3284, duration: 1, after: [x3284], trips: [{worker: v3284, from: [1, 1], to: [2, 2]}]}
+  - {id: a3285, duration: 1, after: [x3285], trips: [{worker: v3285, from: [1, 1], to: [2, 2]}]}
+  - {id: a3286, duration: 1, after: [x3286], trips: [{worker: v3286, from: [1, 1], to: [2, 2]}]}
+  - {id: a3287, duration: 1, after: [x3287], trips: [{worker: v3287, from: [1, 1], to: [2, 2]}]}
+  - {id: a3288, duration: 1, after: [x3288], trips: [{worker: v3288, from: [1, 1], to: [2, 2]}]}
+  - {id: a3289, duration: 1, after: [x3289], trips: [{worker: v3289, from: [1, 1], to: [2, 2]}]}
+  - {id: a3290, duration: 1, after: [x3290], trips: [{worker: v3290, from: [1, 1], to: [2, 2]}]}
+  - {id: a3291, duration: 1, after: [x3291], trips: [{worker: v3291, from: [1, 1], to: [2, 2]}]}
+  - {id: a3292, duration: 1, after: [x3292], trips: [{worker: v3292, from: [1, 1], to: [2, 2]}]}
+  - {id: a3293, duration: 1, after: [x3293], trips: [{worker: v3293, from: [1, 1], to: [2, 2]}]}
+  - {id: a3294, duration: 1, after: [x3294], trips: [{worker: v3294, from: [1, 1], to: [2, 2]}]}
+  - {id: a3295, duration: 1, after: [x3295], trips: [{worker: v3295, from: [1, 1], to: [2, 2]}]}
+  - {id: a3296, duration: 1, after: [x3296], trips: [{worker: v3296, from: [1, 1], to: [2, 2]}]}
+  - {id: a3297, duration: 1, after: [x3297], trips: [{worker: v3297, from: [1, 1], to: [2, 2]}]}
+  - {id: a3298, duration: 1, after: [x3298], trips: [{worker: v3298, from: [1, 1], to: [2, 2]}]}
+  - {id: a3299, duration: 1, after: [x3299], trips: [{worker: v3299, from: [1, 1], to: [2, 2]}]}
+  - {id: a3300, duration: 1, after: [x3300], trips: [{worker: v3300, from: [1, 1], to: [2, 2]}]}
+  - {id: a3301, duration: 1, after: [x3301], trips: [{worker: v3301, from: [1, 1], to: [2, 2]}]}
+  - {id: a3302, duration: 1, after: [x3302], trips: [{worker: v3302, from: [1, 1], to: [2, 2]}]}
+  - {id: a3303, duration: 1, after: [x3303], trips: [{worker: v3303, from: [1, 1], to: [2, 2]}]}
+  - {id: a3304, duration: 1, after: [x3304], trips: [{worker: v3304, from: [1, 1], to: [2, 2]}]}
+  - {id: a3305, duration: 1, after: [x3305], trips: [{worker: v3305, from: [1, 1], to: [2, 2]}]}
+  - {id: a3306, duration: 1, after: [x3306], trips: [{worker: v3306, from: [1, 1], to: [2, 2]}]}
+  - {id: a3307, duration: 1, after: [x3307], trips: [{worker: v3307, from: [1, 1], to: [2, 2]}]}
+  - {id: a3308, duration: 1, after: [x3308], trips: [{worker: v3308, from: [1, 1], to: [2, 2]}]}
+  - {id: a3309, duration: 1, after: [x3309], trips: [{worker: v3309, from: [1, 1], to: [2, 2]}]}
+  - {id: a3310, duration: 1, after: [x3310], trips: [{worker: v3310, from: [1, 1], to: [2, 2]}]}
+  - {id: a3311, duration: 1, after: [x3311], trips: [{worker: v3311, from: [1, 1], to: [2, 2]}]}
+  - {id: a3312, duration: 1, after: [x3312], trips: [{worker: v3312, from: [1, 1], to: [2, 2]}]}
+  - {id: a3313, duration: 1, after: [x3313], trips: [{worker: v3313, from: [1, 1], to: [2, 2]}]}
+  - {id: a3314, duration: 1, after: [x3314], trips: [{worker: v3314, from: [1, 1], to: [2, 2]}]}
+  - {id: a3315, duration: 1, after: [x3315], trips: [{worker: v3315, from: [1, 1], to: [2, 2]}]}
+  - {id: a3316, duration: 1, after: [x3316], trips: [{worker: v3316, from: [1, 1], to: [2, 2]}]}
+  - {id: a3317, duration: 1, after: [x3317], trips: [{worker: v3317, from: [1, 1], to: [2, 2]}]}
+  - {id: a3318, duration: 1, after: [x3318], trips: [{worker: v3318, from: [1, 1], to: [2, 2]}]}
+  - {id: a3319, duration: 1, after: [x3319], trips: [{worker: v3319, from: [1, 1], to: [2, 2]}]}
+  - {id: a3320, duration: 1, after: [x3320], trips: [{worker: v3320, from: [1, 1], to: [2, 2]}]}
+  - {id: a3321, duration: 1, after: [x3321], trips: [{worker: v3321, from: [1, 1], to: [2, 2]}]}
+  - {id: a3322, duration: 1, after: [x3322], trips: [{worker: v3322, from: [1, 1], to: [2, 2]}]}
+  - {id: a3323, duration: 1, after: [x3323], trips: [{worker: v3323, from: [1, 1], to: [2, 2]}]}
+  - {id: a3324, duration: 1, after: [x3324], trips: [{worker: v3324, from: [1, 1], to: [2, 2]}]}
+  - {id: a3325, duration: 1, after: [x3325], trips: [{worker: v3325, from: [1, 1], to: [2, 2]}]}
+  - {id: a3326, duration: 1, after: [x3326], trips: [{worker: v3326, from: [1, 1], to: [2, 2]}]}
+  - {id: a3327, duration: 1, after: [x3327], trips: [{worker: v3327, from: [1, 1], to: [2, 2]}]}
+  - {id: a3328, duration: 1, after: [x3328], trips: [{worker: v3328, from: [1, 1], to: [2, 2]}]}
+  - {id: a3329, duration: 1, after: [x3329], trips: [{worker: v3329, from: [1, 1], to: [2, 2]}]}
+  - {id: a3330, duration: 1, after: [x3330], trips: [{worker: v3330, from: [1, 1], to: [2, 2]}]}
+  - {id: a3331, duration: 1, after: [x3331], trips: [{worker: v3331, from: [1, 1], to: [2, 2]}]}
+  - {id: a3332, duration: 1, after: [x3332], trips: [{worker: v3332, from: [1, 1], to: [2, 2]}]}
+  - {id: a3333, duration: 1, after: [x3333], trips: [{worker: v3333, from: [1, 1], to: [2, 2]}]}
+  - {id: a3334, duration: 1, after: [x3334], trips: [{worker: v3334, from: [1, 1], to: [2, 2]}]}
+  - {id: a3335, duration: 1, after: [x3335], trips: [{worker: v3335, from: [1, 1], to: [2, 2]}]}
+  - {id: a3336, duration: 1, after: [x3336], trips: [{worker: v3336, from: [1, 1], to: [2, 2]}]}
+  - {id: a3337, duration: 1, after: [x3337], trips: [{worker: v3337, from: [1, 1], to: [2, 2]}]}
+  - {id: a3338, duration: 1, after: [x3338], trips: [{worker: v3338, from: [1, 1], to: [2, 2]}]}
+  - {id: a3339, duration: 1, after: [x3339], trips: [{worker: v3339, from: [1, 1], to: [2, 2]}]}
+  - {id: a3340, duration: 1, after: [x3340], trips: [{worker: v3340, from: [1, 1], to: [2, 2]}]}
+  - {id: a3341, duration: 1, after: [x3341], trips: [{worker: v3341, from: [1, 1], to: [2, 2]}]}
+  - {id: a3342, duration: 1, after: [x3342], trips: [{worker: v3342, from: [1, 1], to: [2, 2]}]}
+  - {id: a3343, duration: 1, after: [x3343], trips: [{worker: v3343, from: [1, 1], to: [2, 2]}]}
+  - {id: a3344, duration: 1, after: [x3344], trips: [{worker: v3344, from: [1, 1], to: [2, 2]}]}
+  - {id: a3345, duration: 1, after: [x3345], trips: [{worker: v3345, from: [1, 1], to: [2, 2]}]}
+  - {id: a3346, duration: 1, after: [x3346], trips: [{worker: v3346, from: [1, 1], to: [2, 2]}]}
+  - {id: a3347, duration: 1, after: [x3347], trips: [{worker: v3347, from: [1, 1], to: [2, 2]}]}
+  - {id: a3348, duration: 1, after: [x3348], trips: [{worker: v3348, from: [1, 1], to: [2, 2]}]}
+  - {id: a3349, duration: 1, after: [x3349], trips: [{worker: v3349, from: [1, 1], to: [2, 2]}]}
+  - {id: a3350, duration: 1, after: [x3350], trips: [{worker: v3350, from: [1, 1], to: [2, 2]}]}
+  - {id: a3351, duration: 1, after: [x3351], trips: [{worker: v3351, from: [1, 1], to: [2, 2]}]}
+  - {id: a3352, duration: 1, after: [x3352], trips: [{worker: v3352, from: [1, 1], to: [2, 2]}]}
+  - {id: a3353, duration: 1, after: [x3353], trips: [{worker: v3353, from: [1, 1], to: [2, 2]}]}
+  - {id: a3354, duration: 1, after: [x3354], trips: [{worker: v3354, from: [1, 1], to: [2, 2]}]}
+  - {id: a3355, duration: 1, after: [x3355], trips: [{worker: v3355, from: [1, 1], to: [2, 2]}]}
+  - {id: a3356, duration: 1, after: [x3356], trips: [{worker: v3356, from: [1, 1], to: [2, 2]}]}
+  - {id: a3357, duration: 1, after: [x3357], trips: [{worker: v3357, from: [1, 1], to: [2, 2]}]}
+  - {id: a3358, duration: 1, after: [x3358], trips: [{worker: v3358, from: [1, 1], to: [2, 2]}]}
+  - {id: a3359, duration: 1, after: [x3359], trips: [{worker: v3359, from: [1, 1], to: [2, 2]}]}
+  - {id: a3360, duration: 1, after: [x3360], trips: [{worker: v3360, from: [1, 1], to: [2, 2]}]}
+  - {id: a3361, duration: 1, after: [x3361], trips: [{worker: v3361, from: [1, 1], to: [2, 2]}]}
+  - {id: a3362, duration: 1, after: [x3362], trips: [{worker: v3362, from: [1, 1], to: [2, 2]}]}
+  - {id: a3363, duration: 1, after: [x3363], trips: [{worker: v3363, from: [1, 1], to: [2, 2]}]}
+  - {id: a3364, duration: 1, after: [x3364], trips: [{worker: v3364, from: [1, 1], to: [2, 2]}]}
+  - {id: a3365, duration: 1, after: [x3365], trips: [{worker: v3365, from: [1, 1], to: [2, 2]}]}
+  - {id: a3366, duration: 1, after: [x3366], trips: [{worker: v3366, from: [1, 1], to: [2, 2]}]}
+  - {id: a3367, duration: 1, after: [x3367], trips: [{worker: v3367, from: [1, 1], to: [2, 2]}]}
+  - {id: a3368, duration: 1, after: [x3368], trips: [{worker: v3368, from: [1, 1], to: [2, 2]}]}
+  - {id: a3369, duration: 1, after: [x3369], trips: [{worker: v3369, from: [1, 1], to: [2, 2]}]}
+  - {id: a3370, duration: 1, after: [x3370], trips: [{worker: v3370, from: [1, 1], to: [2, 2]}]}
+  - {id: a3371, duration: 1, after: [x3371], trips: [{worker: v3371, from: [1, 1], to: [2, 2]}]}
+  - {id: a3372, duration: 1, after: [x3372], trips: [{worker: v3372, from: [1, 1], to: [2, 2]}]}
+  - {id: a3373, duration: 1, after: [x3373], trips: [{worker: v3373, from: [1, 1], to: [2, 2]}]}
+  - {id: a3374, duration: 1, after: [x3374], trips: [{worker: v3374, from: [1, 1], to: [2, 2]}]}
+  - {id: a3375, duration: 1, after: [x3375], trips: [{worker: v3375, from: [1, 1], to: [2, 2]}]}
+  - {id: a3376, duration: 1, after: [x3376], trips: [{worker: v3376, from: [1, 1], to: [2, 2]}]}
+  - {id: a3377, duration: 1, after: [x3377], trips: [{worker: v3377, from: [1, 1], to: [2, 2]}]}
+  - {id: a3378, duration: 1, after: [x3378], trips: [{worker: v3378, from: [1, 1], to: [2, 2]}]}
+  - {id: a3379, duration: 1, after: [x3379], trips: [{worker: v3379, from: [1, 1], to: [2, 2]}]}
+  - {id: a3380, duration: 1, after: [x3380], trips: [{worker: v3380, from: [1, 1], to: [2, 2]}]}
+  - {id: a3381, duration: 1, after: [x3381], trips: [{worker: v3381, from: [1, 1], to: [2, 2]}]}
+  - {id: a3382, duration: 1, after: [x3382], trips: [{worker: v3382, from: [1, 1], to: [2, 2]}]}
+  - {id: a3383, duration: 1, after: [x3383], trips: [{worker: v3383, from: [1, 1], to: [2, 2]}]}
+  - {id: a3384, duration: 1, after: [x3384], trips: [{worker: v3384, from: [1, 1], to: [2, 2]}]}
+  - {id: a3385, duration: 1, after: [x3385], trips: [{worker: v3385, from: [1, 1], to: [2, 2]}]}
+  - {id: a3386, duration: 1, after: [x3386], trips: [{worker: v3386, from: [1, 1], to: [2, 2]}]}
+  - {id: a3387, duration: 1, after: [x3387], trips: [{worker: v3387, from: [1, 1], to: [2, 2]}]}
+  - {id: a3388, duration: 1, after: [x3388], trips: [{worker: v3388, from: [1, 1], to: [2, 2]}]}
+  - {id: a3389, duration: 1, after: [x3389], trips: [{worker: v3389, from: [1, 1], to: [2, 2]}]}
+  - {id: a3390, duration: 1, after: [x3390], trips: [{worker: v3390, from: [1, 1], to: [2, 2]}]}
+  - {id: a3391, duration: 1, after: [x3391], trips: [{worker: v3391, from: [1, 1], to: [2, 2]}]}
+  - {id: a3392, duration: 1, after: [x3392], trips: [{worker: v3392, from: [1, 1], to: [2, 2]}]}
+  - {id: a3393, duration: 1, after: [x3393], trips: [{worker: v3393, from: [1, 1], to: [2, 2]}]}
+  - {id: a3394, duration: 1, after: [x3394], trips: [{worker: v3394, from: [1, 1], to: [2, 2]}]}
+  - {id: a3395, duration: 1, after: [x3395], trips: [{worker: v3395, from: [1, 1], to: [2, 2]}]}
+  - {id: a3396, duration: 1, after: [x3396], trips: [{worker: v3396, from: [1, 1], to: [2, 2]}]}
+  - {id: a3397, duration: 1, after: [x3397], trips: [{worker: v3397, from: [1, 1], to: [2, 2]}]}
+  - {id: a3398, duration: 1, after: [x3398], trips: [{worker: v3398, from: [1, 1], to: [2, 2]}]}
+  - {id: a3399, duration: 1, after: [x3399], trips: [{worker: v3399, from: [1, 1], to: [2, 2]}]}
+  - {id: a3400, duration: 1, after: [x3400], trips: [{worker: v3400, from: [1, 1], to: [2, 2]}]}
+  - {id: a3401, duration: 1, after: [x3401], trips: [{worker: v3401, from: [1, 1], to: [2, 2]}]}
+  - {id: a3402, duration: 1, after: [x3402], trips: [{worker: v3402, from: [1, 1], to: [2, 2]}]}
+  - {id: a3403, duration: 1, after: [x3403], trips: [{worker: v3403, from: [1, 1], to: [2, 2]}]}
+  - {id: a3404, duration: 1, after: [x3404], trips: [{worker: v3404, from: [1, 1], to: [2, 2]}]}
+  - {id: a3405, duration: 1, after: [x3405], trips: [{worker: v3405, from: [1, 1], to: [2, 2]}]}
+  - {id: a3406, duration: 1, after: [x3406], trips: [{worker: v3406, from: [1, 1], to: [2, 2]}]}
+  - {id: a3407, duration: 1, after: [x3407], trips: [{worker: v3407, from: [1, 1], to: [2, 2]}]}
+  - {id: a3408, duration: 1, after: [x3408], trips: [{worker: v3408, from: [1, 1], to: [2, 2]}]}
+  - {id: a3409, duration: 1, after: [x3409], trips: [{worker: v3409, from: [1, 1], to: [2, 2]}]}
+  - {id: a3410, duration: 1, after: [x3410], trips: [{worker: v3410, from: [1, 1], to: [2, 2]}]}
+  - {id: a3411, duration: 1, after: [x3411], trips: [{worker: v3411, from: [1, 1], to: [2, 2]}]}
+  - {id: a3412, duration: 1, after: [x3412], trips: [{worker: v3412, from: [1, 1], to: [2, 2]}]}
+  - {id: a3413, duration: 1, after: [x3413], trips: [{worker: v3413, from: [1, 1], to: [2, 2]}]}
+  - {id: a3414, duration: 1, after: [x3414], trips: [{worker: v3414, from: [1, 1], to: [2, 2]}]}
+  - {id: a3415, duration: 1, after: [x3415], trips: [{worker: v3415, from: [1, 1], to: [2, 2]}]}
+  - {id: a3416, duration: 1, after: [x3416], trips: [{worker: v3416, from: [1, 1], to: [2, 2]}]}
+  - {id: a3417, duration: 1, after: [x3417], trips: [{worker: v3417, from: [1, 1], to: [2, 2]}]}
+  - {id: a3418, duration: 1, after: [x3418], trips: [{worker: v3418, from: [1, 1], to: [2, 2]}]}
+  - {id: a3419, duration: 1, after: [x3419], trips: [{worker: v3419, from: [1, 1], to: [2, 2]}]}
+  - {id: a3420, duration: 1, after: [x3420], trips: [{worker: v3420, from: [1, 1], to: [2, 2]}]}
+  - {id: a3421, duration: 1, after: [x3421], trips: [{worker: v3421, from: [1, 1], to: [2, 2]}]}
+  - {id: a3422, duration: 1, after: [x3422], trips: [{worker: v3422, from: [1, 1], to: [2, 2]}]}
+  - {id: a3423, duration: 1, after: [x3423], trips: [{worker: v3423, from: [1, 1], to: [2, 2]}]}
+  - {id: a3424, duration: 1, after: [x3424], trips: [{worker: v3424, from: [1, 1], to: [2, 2]}]}
+  - {id: a3425, duration: 1, after: [x3425], trips: [{worker: v3425, from: [1, 1], to: [2, 2]}]}
+  - {id: a3426, duration: 1, after: [x3426], trips: [{worker: v3426, from: [1, 1], to: [2, 2]}]}
+  - {id: a3427, duration: 1, after: [x3427], trips: [{worker: v3427, from: [1, 1], to: [2, 2]}]}
+  - {id: a3428, duration: 1, after: [x3428], trips: [{worker: v3428, from: [1, 1], to: [2, 2]}]}
+  - {id: a3429, duration: 1, after: [x3429], trips: [{worker: v3429, from: [1, 1], to: [2, 2]}]}
+  - {id: a3430, duration: 1, after: [x3430], trips: [{worker: v3430, from: [1, 1], to: [2, 2]}]}
+  - {id: a3431, duration: 1, after: [x3431], trips: [{worker: v3431, from: [1, 1], to: [2, 2]}]}
+  - {id: a3432, duration: 1, after: [x3432], trips: [{worker: v3432, from: [1, 1], to: [2, 2]}]}
+  - {id: a3433, duration: 1, after: [x3433], trips: [{worker: v3433, from: [1, 1], to: [2, 2]}]}
+  - {id: a3434, duration: 1, after: [x3434], trips: [{worker: v3434, from: [1, 1], to: [2, 2]}]}
+  - {id: a3435, duration: 1, after: [x3435], trips: [{worker: v3435, from: [1, 1], to: [2, 2]}]}
+  - {id: a3436, duration: 1, after: [x3436], trips: [{worker: v3436, from: [1, 1], to: [2, 2]}]}
+  - {id: a3437, duration: 1, after: [x3437], trips: [{worker: v3437, from: [1, 1], to: [2, 2]}]}
+  - {id: a3438, duration: 1, after: [x3438], trips: [{worker: v3438, from: [1, 1], to: [2, 2]}]}
+  - {id: a3439, duration: 1, after: [x3439], trips: [{worker: v3439, from: [1, 1], to: [2, 2]}]}
+  - {id: a3440, duration: 1, after: [x3440], trips: [{worker: v3440, from: [1, 1], to: [2, 2]}]}
+  - {id: a3441, duration: 1, after: [x3441], trips: [{worker: v3441, from: [1, 1], to: [2, 2]}]}
+  - {id: a3442, duration: 1, after: [x3442], trips: [{worker: v3442, from: [1, 1], to: [2, 2]}]}
+  - {id: a3443, duration: 1, after: [x3443], trips: [{worker: v3443, from: [1, 1], to: [2, 2]}]}
+  - {id: a3444, duration: 1, after: [x3444], trips: [{worker: v3444, from: [1, 1], to: [2, 2]}]}
+  - {id: a3445, duration: 1, after: [x3445], trips: [{worker: v3445, from: [1, 1], to: [2, 2]}]}
+  - {id: a3446, duration: 1, after: [x3446], trips: [{worker: v3446, from: [1, 1], to: [2, 2]}]}
+  - {id: a3447, duration: 1, after: [x3447], trips: [{worker: v3447, from: [1, 1], to: [2, 2]}]}
+  - {id: a3448, duration: 1, after: [x3448], trips: [{worker: v3448, from: [1, 1], to: [2, 2]}]}
+  - {id: a3449, duration: 1, after: [x3449], trips: [{worker: v3449, from: [1, 1], to: [2, 2]}]}
+  - {id: a3450, duration: 1, after: [x3450], trips: [{worker: v3450, from: [1, 1], to: [2, 2]}]}
+  - {id: a3451, duration: 1, after: [x3451], trips: [{worker: v3451, from: [1, 1], to: [2, 2]}]}
+  - {id: a3452, duration: 1, after: [x3452], trips: [{worker: v3452, from: [1, 1], to: [2, 2]}]}
+  - {id: a3453, duration: 1, after: [x3453], trips: [{worker: v3453, from: [1, 1], to: [2, 2]}]}
+  - {id: a3454, duration: 1, after: [x3454], trips: [{worker: v3454, from: [1, 1], to: [2, 2]}]}
+  - {id: a3455, duration: 1, after: [x3455], trips: [{worker: v3455, from: [1, 1], to: [2, 2]}]}
+  - {id: a3456, duration: 1, after: [x3456], trips: [{worker: v3456, from: [1, 1], to: [2, 2]}]}
+  - {id: a3457, duration: 1, after: [x3457], trips: [{worker: v3457, from: [1, 1], to: [2, 2]}]}
+  - {id: a3458, duration: 1, after: [x3458], trips: [{worker: v3458, from: [1, 1], to: [2, 2]}]}
+  - {id: a3459, duration: 1, after: [x3459], trips: [{worker: v3459, from: [1, 1], to: [2, 2]}]}
+  - {id: a3460, duration: 1, after: [x3460], trips: [{worker: v3460, from: [1, 1], to: [2, 2]}]}
+  - {id: a3461, duration: 1, after: [x3461], trips: [{worker: v3461, from: [1, 1], to: [2, 2]}]}
+  - {id: a3462, duration: 1, after: [x3462], trips: [{worker: v3462, from: [1, 1], to: [2, 2]}]}
+  - {id: a3463, duration: 1, after: [x3463], trips: [{worker: v3463, from: [1, 1], to: [2, 2]}]}
+  - {id: a3464, duration: 1, after: [x3464], trips: [{worker: v3464, from: [1, 1], to: [2, 2]}]}
+  - {id: a3465, duration: 1, after: [x3465], trips: [{worker: v3465, from: [1, 1], to: [2, 2]}]}
+  - {id: a3466, duration: 1, after: [x3466], trips: [{worker: v3466, from: [1, 1], to: [2, 2]}]}
+  - {id: a3467, duration: 1, after: [x3467], trips: [{worker: v3467, from: [1, 1], to: [2, 2]}]}
+  - {id: a3468, duration: 1, after: [x3468], trips: [{worker: v3468, from: [1, 1], to: [2, 2]}]}
+  - {id: a3469, duration: 1, after: [x3469], trips: [{worker: v3469, from: [1, 1], to: [2, 2]}]}
+  - {id: a3470, duration: 1, after: [x3470], trips: [{worker: v3470, from: [1, 1], to: [2, 2]}]}
+  - {id: a3471, duration: 1, after: [x3471], trips: [{worker: v3471, from: [1, 1], to: [2, 2]}]}
+  - {id: a3472, duration: 1, after: [x3472], trips: [{worker: v3472, from: [1, 1], to: [2, 2]}]}
+  - {id: a3473, duration: 1, after: [x3473], trips: [{worker: v3473, from: [1, 1], to: [2, 2]}]}
+  - {id: a3474, duration: 1, after: [x3474], trips: [{worker: v3474, from: [1, 1], to: [2, 2]}]}
+  - {id: a3475, duration: 1, after: [x3475], trips: [{worker: v3475, from: [1, 1], to: [2, 2]}]}
+  - {id: a3476, duration: 1, after: [x3476], trips: [{worker: v3476, from: [1, 1], to: [2, 2]}]}
+  - {id: a3477, duration: 1, after: [x3477], trips: [{worker: v3477, from: [1, 1], to: [2, 2]}]}
+  - {id: a3478, duration: 1, after: [x3478], trips: [{worker: v3478, from: [1, 1], to: [2, 2]}]}
+  - {id: a3479, duration: 1, after: [x3479], trips: [{worker: v3479, from: [1, 1], to: [2, 2]}]}
+  - {id: a3480, duration: 1, after: [x3480], trips: [{worker: v3480, from: [1, 1], to: [2, 2]}]}
+  - {id: a3481, duration: 1, after: [x3481], trips: [{worker: v3481, from: [1, 1], to: [2, 2]}]}
+  - {id: a3482, duration: 1, after: [x3482], trips: [{worker: v3482, from: [1, 1], to: [2, 2]}]}
+  - {id: a3483, duration: 1, after: [x3483], trips: [{worker: v3483, from: [1, 1], to: [2, 2]}]}
+  - {id: a3484, duration: 1, after: [x3484], trips: [{worker: v3484, from: [1, 1], to: [2, 2]}]}
+  - {id: a3485, duration: 1, after: [x3485], trips: [{worker: v3485, from: [1, 1], to: [2, 2]}]}
+  - {id: a3486, duration: 1, after: [x3486], trips: [{worker: v3486, from: [1, 1], to: [2, 2]}]}
+  - {id: a3487, duration: 1, after: [x3487], trips: [{worker: v3487, from: [1, 1], to: [2, 2]}]}
+  - {id: a3488, duration: 1, after: [x3488], trips: [{worker: v3488, from: [1, 1], to: [2, 2]}]}
+  - {id: a3489, duration: 1, after: [x3489], trips: [{worker: v3489, from: [1, 1], to: [2, 2]}]}
+  - {id: a3490, duration: 1, after: [x3490], trips: [{worker: v3490, from: [1, 1], to: [2, 2]}]}
+  - {id: a3491, duration: 1, after: [x3491], trips: [{worker: v3491, from: [1, 1], to: [2, 2]}]}
+  - {id: a3492, duration: 1, after: [x3492], trips: [{worker: v3492, from: [1, 1], to: [2, 2]}]}
+  - {id: a3493, duration: 1, after: [x3493], trips: [{worker: v3493, from: [1, 1], to: [2, 2]}]}
+  - {id: a3494, duration: 1, after: [x3494], trips: [{worker: v3494, from: [1, 1], to: [2, 2]}]}
+  - {id: a3495, duration: 1, after: [x3495], trips: [{worker: v3495, from: [1, 1], to: [2, 2]}]}
+  - {id: a3496, duration: 1, after: [x3496], trips: [{worker: v3496, from: [1, 1], to: [2, 2]}]}
+  - {id: a3497, duration: 1, after: [x3497], trips: [{worker: v3497, from: [1, 1], to: [2, 2]}]}
+  - {id: a3498, duration: 1, after: [x3498], trips: [{worker: v3498, from: [1, 1], to: [2, 2]}]}
+  - {id: a3499, duration: 1, after: [x3499], trips: [{worker: v3499, from: [1, 1], to: [2, 2]}]}
+  - {id: a3500, duration: 1, after: [x3500], trips: [{worker: v3500, from: [1, 1], to: [2, 2]}]}
+  - {id: a3501, duration: 1, after: [x3501], trips: [{worker: v3501, from: [1, 1], to: [2, 2]}]}
+  - {id: a3502, duration: 1, after: [x3502], trips: [{worker: v3502, from: [1, 1], to: [2, 2]}]}
+  - {id: a3503, duration: 1, after: [x3503], trips: [{worker: v3503, from: [1, 1], to: [2, 2]}]}
+  - {id: a3504, duration: 1, after: [x3504], trips: [{worker: v3504, from: [1, 1], to: [2, 2]}]}
+  - {id: a3505, duration: 1, after: [x3505], trips: [{worker: v3505, from: [1, 1], to: [2, 2]}]}
+  - {id: a3506, duration: 1, after: [x3506], trips: [{worker: v3506, from: [1, 1], to: [2, 2]}]}
+  - {id: a3507, duration: 1, after: [x3507], trips: [{worker: v3507, from: [1, 1], to: [2, 2]}]}
+  - {id: a3508, duration: 1, after: [x3508], trips: [{worker: v3508, from: [1, 1], to: [2, 2]}]}
+  - {id: a3509, duration: 1, after: [x3509], trips: [{worker: v3509, from: [1, 1], to: [2, 2]}]}
+  - {id: a3510, duration: 1, after: [x3510], trips: [{worker: v3510, from: [1, 1], to: [2, 2]}]}
+  - {id: a3511, duration: 1, after: [x3511], trips: [{worker: v3511, from: [1, 1], to: [2, 2]}]}
+  - {id: a3512, duration: 1, after: [x3512], trips: [{worker: v3512, from: [1, 1], to: [2, 2]}]}
+  - {id: a3513, duration: 1, after: [x3513], trips: [{worker: v3513, from: [1, 1], to: [2, 2]}]}
+  - {id: a3514, duration: 1, after: [x3514], trips: [{worker: v3514, from: [1, 1], to: [2, 2]}]}
+  - {id: a3515, duration: 1, after: [x3515], trips: [{worker: v3515, from: [1, 1], to: [2, 2]}]}
+  - {id: a3516, duration: 1, after: [x3516], trips: [{worker: v3516, from: [1, 1], to: [2, 2]}]}
+  - {id: a3517, duration: 1, after: [x3517], trips: [{worker: v3517, from: [1, 1], to: [2, 2]}]}
+  - {id: a3518, duration: 1, after: [x3518], trips: [{worker: v3518, from: [1, 1], to: [2, 2]}]}
+  - {id: a3519, duration: 1, after: [x3519], trips: [{worker: v3519, from: [1, 1], to: [2, 2]}]}
+  - {id: a3520, duration: 1, after: [x3520], trips: [{worker: v3520, from: [1, 1], to: [2, 2]}]}
+  - {id: a3521, duration: 1, after: [x3521], trips: [{worker: v3521, from: [1, 1], to: [2, 2]}]}
+  - {id: a3522, duration: 1, after: [x3522], trips: [{worker: v3522, from: [1, 1], to: [2, 2]}]}
+  - {id: a3523, duration: 1, after: [x3523], trips: [{worker: v3523, from: [1, 1], to: [2, 2]}]}
+  - {id: a3524, duration: 1, after: [x3524], trips: [{worker: v3524, from: [1, 1], to: [2, 2]}]}
+  - {id: a3525, duration: 1, after: [x3525], trips: [{worker: v3525, from: [1, 1], to: [2, 2]}]}
+  - {id: a3526, duration: 1, after: [x3526], trips: [{worker: v3526, from: [1, 1], to: [2, 2]}]}
+  - {id: a3527, duration: 1, after: [x3527], trips: [{worker: v3527, from: [1, 1], to: [2, 2]}]}
+  - {id: a3528, duration: 1, after: [x3528], trips: [{worker: v3528, from: [1, 1], to: [2, 2]}]}
+  - {id: a3529, duration: 1, after: [x3529], trips: [{worker: v3529, from: [1, 1], to: [2, 2]}]}
+  - {id: a3530, duration: 1, after: [x3530], trips: [{worker: v3530, from: [1, 1], to: [2, 2]}]}
+  - {id: a3531, duration: 1, after: [x3531], trips: [{worker: v3531, from: [1, 1], to: [2, 2]}]}
+  - {id: a3532, duration: 1, after: [x3532], trips: [{worker: v3532, from: [1, 1], to: [2, 2]}]}
+  - {id: a3533, duration: 1, after: [x3533], trips: [{worker: v3533, from: [1, 1], to: [2, 2]}]}
+  - {id: a3534, duration: 1, after: [x3534], trips: [{worker: v3534, from: [1, 1], to: [2, 2]}]}
+  - {id: a3535, duration: 1, after: [x3535], trips: [{worker: v3535, from: [1, 1], to: [2, 2]}]}
+  - {id: a3536, duration: 1, after: [x3536], trips: [{worker: v3536, from: [1, 1], to: [2, 2]}]}
+  - {id: a3537, duration: 1, after: [x3537], trips: [{worker: v3537, from: [1, 1], to: [2, 2]}]}
+  - {id: a3538, duration: 1, after: [x3538], trips: [{worker: v3538, from: [1, 1], to: [2, 2]}]}
+  - {id: a3539, duration: 1, after: [x3539], trips: [{worker: v3539, from: [1, 1], to: [2, 2]}]}
+  - {id: a3540, duration: 1, after: [x3540], trips: [{worker: v3540, from: [1, 1], to: [2, 2]}]}
+  - {id: a3541, duration: 1, after: [x3541], trips: [{worker: v3541, from: [1, 1], to: [2, 2]}]}
+  - {id: a3542, duration: 1, after: [x3542], trips: [{worker: v3542, from: [1, 1], to: [2, 2]}]}
+  - {id: a3543, duration: 1, after: [x3543], trips: [{worker: v3543, from: [1, 1], to: [2, 2]}]}
+  - {id: a3544, duration: 1, after: [x3544], trips: [{worker: v3544, from: [1, 1], to: [2, 2]}]}
+  - {id: a3545, duration: 1, after: [x3545], trips: [{worker: v3545, from: [1, 1], to: [2, 2]}]}
+  - {id: a3546, duration: 1, after: [x3546], trips: [{worker: v3546, from: [1, 1], to: [2, 2]}]}
+  - {id: a3547, duration: 1, after: [x3547], trips: [{worker: v3547, from: [1, 1], to: [2, 2]}]}
+  - {id: a3548, duration: 1, after: [x3548], trips: [{worker: v3548, from: [1, 1], to: [2, 2]}]}
+  - {id: a3549, duration: 1, after: [x3549], trips: [{worker: v3549, from: [1, 1], to: [2, 2]}]}
+  - {id: a3550, duration: 1, after: [x3550], trips: [{worker: v3550, from: [1, 1], to: [2, 2]}]}
+  - {id: a3551, duration: 1, after: [x3551], trips: [{worker: v3551, from: [1, 1], to: [2, 2]}]}
+  - {id: a3552, duration: 1, after: [x3552], trips: [{worker: v3552, from: [1, 1], to: [2, 2]}]}
+  - {id: a3553, duration: 1, after: [x3553], trips: [{worker: v3553, from: [1, 1], to: [2, 2]}]}
+  - {id: a3554, duration: 1, after: [x3554], trips: [{worker: v3554, from: [1, 1], to: [2, 2]}]}
+  - {id: a3555, duration: 1, after: [x3555], trips: [{worker: v3555, from: [1, 1], to: [2, 2]}]}
+  - {id: a3556, duration: 1, after: [x3556], trips: [{worker: v3556, from: [1, 1], to: [2, 2]}]}
+  - {id: a3557, duration: 1, after: [x3557], trips: [{worker: v3557, from: [1, 1], to: [2, 2]}]}
+  - {id: a3558, duration: 1, after: [x3558], trips: [{worker: v3558, from: [1, 1], to: [2, 2]}]}
+  - {id: a3559, duration: 1, after: [x3559], trips: [{worker: v3559, from: [1, 1], to: [2, 2]}]}
+  - {id: a3560, duration: 1, after: [x3560], trips: [{worker: v3560, from: [1, 1], to: [2, 2]}]}
+  - {id: a3561, duration: 1, after: [x3561], trips: [{worker: v3561, from: [1, 1], to: [2, 2]}]}
+  - {id: a3562, duration: 1, after: [x3562], trips: [{worker: v3562, from: [1, 1], to: [2, 2]}]}
+  - {id: a3563, duration: 1, after: [x3563], trips: [{worker: v3563, from: [1, 1], to: [2, 2]}]}
+  - {id: a3564, duration: 1, after: [x3564], trips: [{worker: v3564, from: [1, 1], to: [2, 2]}]}
+  - {id: a3565, duration: 1, after: [x3565], trips: [{worker: v3565, from: [1, 1], to: [2, 2]}]}
+  - {id: a3566, duration: 1, after: [x3566], trips: [{worker: v3566, from: [1, 1], to: [2, 2]}]}
+  - {id: a3567, duration: 1, after: [x3567], trips: [{worker: v3567, from: [1, 1], to: [2, 2]}]}
+  - {id: a3568, duration: 1, after: [x3568], trips: [{worker: v3568, from: [1, 1], to: [2, 2]}]}
+  - {id: a3569, duration: 1, after: [x3569], trips: [{worker: v3569, from: [1, 1], to: [2, 2]}]}
+  - {id: a3570, duration: 1, after: [x3570], trips: [{worker: v3570, from: [1, 1], to: [2, 2]}]}
+  - {id: a3571, duration: 1, after: [x3571], trips: [{worker: v3571, from: [1, 1], to: [2, 2]}]}
+  - {id: a3572, duration: 1, after: [x3572], trips: [{worker: v3572, from: [1, 1], to: [2, 2]}]}
+  - {id: a3573, duration: 1, after: [x3573], trips: [{worker: v3573, from: [1, 1], to: [2, 2]}]}
+  - {id: a3574, duration: 1, after: [x3574], trips: [{worker: v3574, from: [1, 1], to: [2, 2]}]}
+  - {id: a3575, duration: 1, after: [x3575], trips: [{worker: v3575, from: [1, 1], to: [2, 2]}]}
+  - {id: a3576, duration: 1, after: [x3576], trips: [{worker: v3576, from: [1, 1], to: [2, 2]}]}
+  - {id: a3577, duration: 1, after: [x3577], trips: [{worker: v3577, from: [1, 1], to: [2, 2]}]}
+  - {id: a3578, duration: 1, after: [x3578], trips: [{worker: v3578, from: [1, 1], to: [2, 2]}]}
+  - {id: a3579, duration: 1, after: [x3579], trips: [{worker: v3579, from: [1, 1], to: [2, 2]}]}
+  - {id: a3580, duration: 1, after: [x3580], trips: [{worker: v3580, from: [1, 1], to: [2, 2]}]}
+  - {id: a3581, duration: 1, after: [x3581], trips: [{worker: v3581, from: [1, 1], to: [2, 2]}]}
+  - {id: a3582, duration: 1, after: [x3582], trips: [{worker: v3582, from: [1, 1], to: [2, 2]}]}
+  - {id: a3583, duration: 1, after: [x3583], trips: [{worker: v3583, from: [1, 1], to: [2, 2]}]}
+  - {id: a3584, duration: 1, after: [x3584], trips: [{worker: v3584, from: [1, 1], to: [2, 2]}]}
+  - {id: a3585, duration: 1, after: [x3585], trips: [{worker: v3585, from: [1, 1], to: [2, 2]}]}
+  - {id: a3586, duration: 1, after: [x3586], trips: [{worker: v3586, from: [1, 1], to: [2, 2]}]}
+  - {id: a3587, duration: 1, after: [x3587], trips: [{worker: v3587, from: [1, 1], to: [2, 2]}]}
+  - {id: a3588, duration: 1, after: [x3588], trips: [{worker: v3588, from: [1, 1], to: [2, 2]}]}
+  - {id: a3589, duration: 1, after: [x3589], trips: [{worker: v3589, from: [1, 1], to: [2, 2]}]}
+  - {id: a3590, duration: 1, after: [x3590], trips: [{worker: v3590, from: [1, 1], to: [2, 2]}]}
+  - {id: a3591, duration: 1, after: [x3591], trips: [{worker: v3591, from: [1, 1], to: [2, 2]}]}
+  - {id: a3592, duration: 1, after: [x3592], trips: [{worker: v3592, from: [1, 1], to: [2, 2]}]}
+  - {id: a3593, duration: 1, after: [x3593], trips: [{worker: v3593, from: [1, 1], to: [2, 2]}]}
+  - {id: a3594, duration: 1, after: [x3594], trips: [{worker: v3594, from: [1, 1], to: [2, 2]}]}
+  - {id: a3595, duration: 1, after: [x3595], trips: [{worker: v3595, from: [1, 1], to: [2, 2]}]}
+  - {id: a3596, duration: 1, after: [x3596], trips: [{worker: v3596, from: [1, 1], to: [2, 2]}]}
+  - {id: a3597, duration: 1, after: [x3597], trips: [{worker: v3597, from: [1, 1], to: [2, 2]}]}
+  - {id: a3598, duration: 1, after: [x3598], trips: [{worker: v3598, from: [1, 1], to: [2, 2]}]}
+  - {id: a3599, duration: 1, after: [x3599], trips: [{worker: v3599, from: [1, 1], to: [2, 2]}]}
+  - {id: a3600, duration: 1, after: [x3600], trips: [{worker: v3600, from: [1, 1], to: [2, 2]}]}
+  - {id: a3601, duration: 1, after: [x3601], trips: [{worker: v3601, from: [1, 1], to: [2, 2]}]}
+  - {id: a3602, duration: 1, after: [x3602], trips: [{worker: v3602, from: [1, 1], to: [2, 2]}]}
+  - {id: a3603, duration: 1, after: [x3603], trips: [{worker: v3603, from: [1, 1], to: [2, 2]}]}
+  - {id: a3604, duration: 1, after: [x3604], trips: [{worker: v3604, from: [1, 1], to: [2, 2]}]}
+  - {id: a3605, duration: 1, after: [x3605], trips: [{worker: v3605, from: [1, 1], to: [2, 2]}]}
+  - {id: a3606, duration: 1, after: [x3606], trips: [{worker: v3606, from: [1, 1], to: [2, 2]}]}
+  - {id: a3607, duration: 1, after: [x3607], trips: [{worker: v3607, from: [1, 1], to: [2, 2]}]}
+  - {id: a3608, duration: 1, after: [x3608], trips: [{worker: v3608, from: [1, 1], to: [2, 2]}]}
+  - {id: a3609, duration: 1, after: [x3609], trips: [{worker: v3609, from: [1, 1], to: [2, 2]}]}
+  - {id: a3610, duration: 1, after: [x3610], trips: [{worker: v3610, from: [1, 1], to: [2, 2]}]}
+  - {id: a3611, duration: 1, after: [x3611], trips: [{worker: v3611, from: [1, 1], to: [2, 2]}]}
+  - {id: a3612, duration: 1, after: [x3612], trips: [{worker: v3612, from: [1, 1], to: [2, 2]}]}
+  - {id: a3613, duration: 1, after: [x3613], trips: [{worker: v3613, from: [1, 1], to: [2, 2]}]}
+  - {id: a3614, duration: 1, after: [x3614], trips: [{worker: v3614, from: [1, 1], to: [2, 2]}]}
+  - {id: a3615, duration: 1, after: [x3615], trips: [{worker: v3615, from: [1, 1], to: [2, 2]}]}
+  - {id: a3616, duration: 1, after: [x3616], trips: [{worker: v3616, from: [1, 1], to: [2, 2]}]}
+  - {id: a3617, duration: 1, after: [x3617], trips: [{worker: v3617, from: [1, 1], to: [2, 2]}]}
+  - {id: a3618, duration: 1, after: [x3618], trips: [{worker: v3618, from: [1, 1], to: [2, 2]}]}
+  - {id: a3619, duration: 1, after: [x3619], trips: [{worker: v3619, from: [1, 1], to: [2, 2]}]}
+  - {id: a3620, duration: 1, after: [x3620], trips: [{worker: v3620, from: [1, 1], to: [2, 2]}]}
+  - {id: a3621, duration: 1, after: [x3621], trips: [{worker: v3621, from: [1, 1], to: [2, 2]}]}
+  - {id: a3622, duration: 1, after: [x3622], trips: [{worker: v3622, from: [1, 1], to: [2, 2]}]}
+  - {id: a3623, duration: 1, after: [x3623], trips: [{worker: v3623, from: [1, 1], to: [2, 2]}]}
+  - {id: a3624, duration: 1, after: [x3624], trips: [{worker: v3624, from: [1, 1], to: [2, 2]}]}
+  - {id: a3625, duration: 1, after: [x3625], trips: [{worker: v3625, from: [1, 1], to: [2, 2]}]}
+  - {id: a3626, duration: 1, after: [x3626], trips: [{worker: v3626, from: [1, 1], to: [2, 2]}]}
+  - {id: a3627, duration: 1, after: [x3627], trips: [{worker: v3627, from: [1, 1], to: [2, 2]}]}
+  - {id: a3628, duration: 1, after: [x3628], trips: [{worker: v3628, from: [1, 1], to: [2, 2]}]}
+  - {id: a3629, duration: 1, after: [x3629], trips: [{worker: v3629, from: [1, 1], to: [2, 2]}]}
+  - {id: a3630, duration: 1, after: [x3630], trips: [{worker: v3630, from: [1, 1], to: [2, 2]}]}
+  - {id: a3631, duration: 1, after: [x3631], trips: [{worker: v3631, from: [1, 1], to: [2, 2]}]}
+  - {id: a3632, duration: 1, after: [x3632], trips: [{worker: v3632, from: [1, 1], to: [2, 2]}]}
+  - {id: a3633, duration: 1, after: [x3633], trips: [{worker: v3633, from: [1, 1], to: [2, 2]}]}
+  - {id: a3634, duration: 1, after: [x3634], trips: [{worker: v3634, from: [1, 1], to: [2, 2]}]}
+  - {id: a3635, duration: 1, after: [x3635], trips: [{worker: v3635, from: [1, 1], to: [2, 2]}]}
+  - {id: a3636, duration: 1, after: [x3636], trips: [{worker: v3636, from: [1, 1], to: [2, 2]}]}
+  - {id: a3637, duration: 1, after: [x3637], trips: [{worker: v3637, from: [1, 1], to: [2, 2]}]}
+  - {id: a3638, duration: 1, after: [x3638], trips: [{worker: v3638, from: [1, 1], to: [2, 2]}]}
+  - {id: a3639, duration: 1, after: [x3639], trips: [{worker: v3639, from: [1, 1], to: [2, 2]}]}
+  - {id: a3640, duration: 1, after: [x3640], trips: [{worker: v3640, from: [1, 1], to: [2, 2]}]}
+  - {id: a3641, duration: 1, after: [x3641], trips: [{worker: v3641, from: [1, 1], to: [2, 2]}]}
+  - {id: a3642, duration: 1, after: [x3642], trips: [{worker: v3642, from: [1, 1], to: [2, 2]}]}
+  - {id: a3643, duration: 1, after: [x3643], trips: [{worker: v3643, from: [1, 1], to: [2, 2]}]}
+  - {id: a3644, duration: 1, after: [x3644], trips: [{worker: v3644, from: [1, 1], to: [2, 2]}]}
+  - {id: a3645, duration: 1, after: [x3645], trips: [{worker: v3645, from: [1, 1], to: [2, 2]}]}
+  - {id: a3646, duration: 1, after: [x3646], trips: [{worker: v3646, from: [1, 1], to: [2, 2]}]}
+  - {id: a3647, duration: 1, after: [x3647], trips: [{worker: v3647, from: [1, 1], to: [2, 2]}]}
+  - {id: a3648, duration: 1, after: [x3648], trips: [{worker: v3648, from: [1, 1], to: [2, 2]}]}
+  - {id: a3649, duration: 1, after: [x3649], trips: [{worker: v3649, from: [1, 1], to: [2, 2]}]}
+  - {id: a3650, duration: 1, after: [x3650], trips: [{worker: v3650, from: [1, 1], to: [2, 2]}]}
+  - {id: a3651, duration: 1, after: [x3651], trips: [{worker: v3651, from: [1, 1], to: [2, 2]}]}
+  - {id: a3652, duration: 1, after: [x3652], trips: [{worker: v3652, from: [1, 1], to: [2, 2]}]}
+  - {id: a3653, duration: 1, after: [x3653], trips: [{worker: v3653, from: [1, 1], to: [2, 2]}]}
+  - {id: a3654, duration: 1, after: [x3654], trips: [{worker: v3654, from: [1, 1], to: [2, 2]}]}
+  - {id: a3655, duration: 1, after: [x3655], trips: [{worker: v3655, from: [1, 1], to: [2, 2]}]}
+  - {id: a3656, duration: 1, after: [x3656], trips: [{worker: v3656, from: [1, 1], to: [2, 2]}]}
+  - {id: a3657, duration: 1, after: [x3657], trips: [{worker: v3657, from: [1, 1], to: [2, 2]}]}
+  - {id: a3658, duration: 1, after: [x3658], trips: [{worker: v3658, from: [1, 1], to: [2, 2]}]}
+  - {id: a3659, duration: 1, after: [x3659], trips: [{worker: v3659, from: [1, 1], to: [2, 2]}]}
+  - {id: a3660, duration: 1, after: [x3660], trips: [{worker: v3660, from: [1, 1], to: [2, 2]}]}
+  - {id: a3661, duration: 1, after: [x3661], trips: [{worker: v3661, from: [1, 1], to: [2, 2]}]}
+  - {id: a3662, duration: 1, after: [x3662], trips: [{worker: v3662, from: [1, 1], to: [2, 2]}]}
+  - {id: a3663, duration: 1, after: [x3663], trips: [{worker: v3663, from: [1, 1], to: [2, 2]}]}
+  - {id: a3664, duration: 1, after: [x3664], trips: [{worker: v3664, from: [1, 1], to: [2, 2]}]}
+  - {id: a3665, duration: 1, after: [x3665], trips: [{worker: v3665, from: [1, 1], to: [2, 2]}]}
+  - {id: a3666, duration: 1, after: [x3666], trips: [{worker: v3666, from: [1, 1], to: [2, 2]}]}
+  - {id: a3667, duration: 1, after: [x3667], trips: [{worker: v3667, from: [1, 1], to: [2, 2]}]}
+  - {id: a3668, duration: 1, after: [x3668], trips: [{worker: v3668, from: [1, 1], to: [2, 2]}]}
+  - {id: a3669, duration: 1, after: [x3669], trips: [{worker: v3669, from: [1, 1], to: [2, 2]}]}
+  - {id: a3670, duration: 1, after: [x3670], trips: [{worker: v3670, from: [1, 1], to: [2, 2]}]}
+  - {id: a3671, duration: 1, after: [x3671], trips: [{worker: v3671, from: [1, 1], to: [2, 2]}]}
+  - {id: a3672, duration: 1, after: [x3672], trips: [{worker: v3672, from: [1, 1], to: [2, 2]}]}
+  - {id: a3673, duration: 1, after: [x3673], trips: [{worker: v3673, from: [1, 1], to: [2, 2]}]}
+  - {id: a3674, duration: 1, after: [x3674], trips: [{worker: v3674, from: [1, 1], to: [2, 2]}]}
+  - {id: a3675, duration: 1, after: [x3675], trips: [{worker: v3675, from: [1, 1], to: [2, 2]}]}
+  - {id: a3676, duration: 1, after: [x3676], trips: [{worker: v3676, from: [1, 1], to: [2, 2]}]}
+  - {id: a3677, duration: 1, after: [x3677], trips: [{worker: v3677, from: [1, 1], to: [2, 2]}]}
+  - {id: a3678, duration: 1, after: [x3678], trips: [{worker: v3678, from: [1, 1], to: [2, 2]}]}
+  - {id: a3679, duration: 1, after: [x3679], trips: [{worker: v3679, from: [1, 1], to: [2, 2]}]}
+  - {id: a3680, duration: 1, after: [x3680], trips: [{worker: v3680, from: [1, 1], to: [2, 2]}]}
+  - {id: a3681, duration: 1, after: [x3681], trips: [{worker: v3681, from: [1, 1], to: [2, 2]}]}
+  - {id: a3682, duration: 1, after: [x3682], trips: [{worker: v3682, from: [1, 1], to: [2, 2]}]}
+  - {id: a3683, duration: 1, after: [x3683], trips: [{worker: v3683, from: [1, 1], to: [2, 2]}]}
+  - {id: a3684, duration: 1, after: [x3684], trips: [{worker: v3684, from: [1, 1], to: [2, 2]}]}
+  - {id: a3685, duration: 1, after: [x3685], trips: [{worker: v3685, from: [1, 1], to: [2, 2]}]}
+  - {id: a3686, duration: 1, after: [x3686], trips: [{worker: v3686, from: [1, 1], to: [2, 2]}]}
+  - {id: a3687, duration: 1, after: [x3687], trips: [{worker: v3687, from: [1, 1], to: [2, 2]}]}
+  - {id: a3688, duration: 1, after: [x3688], trips: [{worker: v3688, from: [1, 1], to: [2, 2]}]}
+  - {id: a3689, duration: 1, after: [x3689], trips: [{worker: v3689, from: [1, 1], to: [2, 2]}]}
+  - {id: a3690, duration: 1, after: [x3690], trips: [{worker: v3690, from: [1, 1], to: [2, 2]}]}
+  - {id: a3691, duration: 1, after: [x3691], trips: [{worker: v3691, from: [1, 1], to: [2, 2]}]}
+  - {id: a3692, duration: 1, after: [x3692], trips: [{worker: v3692, from: [1, 1], to: [2, 2]}]}
+  - {id: a3693, duration: 1, after: [x3693], trips: [{worker: v3693, from: [1, 1], to: [2, 2]}]}
+  - {id: a3694, duration: 1, after: [x3694], trips: [{worker: v3694, from: [1, 1], to: [2, 2]}]}
+  - {id: a3695, duration: 1, after: [x3695], trips: [{worker: v3695, from: [1, 1], to: [2, 2]}]}
+  - {id: a3696, duration: 1, after: [x3696], trips: [{worker: v3696, from: [1, 1], to: [2, 2]}]}
+  - {id: a3697, duration: 1, after: [x3697], trips: [{worker: v3697, from: [1, 1], to: [2, 2]}]}
+  - {id: a3698, duration: 1, after: [x3698], trips: [{worker: v3698, from: [1, 1], to: [2, 2]}]}
+  - {id: a3699, duration: 1, after: [x3699], trips: [{worker: v3699, from: [1, 1], to: [2, 2]}]}
+  - {id: a3700, duration: 1, after: [x3700], trips: [{worker: v3700, from: [1, 1], to: [2, 2]}]}
+  - {id: a3701, duration: 1, after: [x3701], trips: [{worker: v3701, from: [1, 1], to: [2, 2]}]}
+  - {id: a3702, duration: 1, after: [x3702], trips: [{worker: v3702, from: [1, 1], to: [2, 2]}]}
+  - {id: a3703, duration: 1, after: [x3703], trips: [{worker: v3703, from: [1, 1], to: [2, 2]}]}
+  - {id: a3704, duration: 1, after: [x3704], trips: [{worker: v3704, from: [1, 1], to: [2, 2]}]}
+  - {id: a3705, duration: 1, after: [x3705], trips: [{worker: v3705, from: [1, 1], to: [2, 2]}]}
+  - {id: a3706, duration: 1, after: [x3706], trips: [{worker: v3706, from: [1, 1], to: [2, 2]}]}
+  - {id: a3707, duration: 1, after: [x3707], trips: [{worker: v3707, from: [1, 1], to: [2, 2]}]}
+  - {id: a3708, duration: 1, after: [x3708], trips: [{worker: v3708, from: [1, 1], to: [2, 2]}]}
+  - {id: a3709, duration: 1, after: [x3709], trips: [{worker: v3709, from: [1, 1], to: [2, 2]}]}
+  - {id: a3710, duration: 1, after: [x3710], trips: [{worker: v3710, from: [1, 1], to: [2, 2]}]}
+  - {id: a3711, duration: 1, after: [x3711], trips: [{worker: v3711, from: [1, 1], to: [2, 2]}]}
+  - {id: a3712, duration: 1, after: [x3712], trips: [{worker: v3712, from: [1, 1], to: [2, 2]}]}
+  - {id: a3713, duration: 1, after: [x3713], trips: [{worker: v3713, from: [1, 1], to: [2, 2]}]}
+  - {id: a3714, duration: 1, after: [x3714], trips: [{worker: v3714, from: [1, 1], to: [2, 2]}]}
+  - {id: a3715, duration: 1, after: [x3715], trips: [{worker: v3715, from: [1, 1], to: [2, 2]}]}
+  - {id: a3716, duration: 1, after: [x3716], trips: [{worker: v3716, from: [1, 1], to: [2, 2]}]}
+  - {id: a3717, duration: 1, after: [x3717], trips: [{worker: v3717, from: [1, 1], to: [2, 2]}]}
+  - {id: a3718, duration: 1, after: [x3718], trips: [{worker: v3718, from: [1, 1], to: [2, 2]}]}
+  - {id: a3719, duration: 1, after: [x3719], trips: [{worker: v3719, from: [1, 1], to: [2, 2]}]}
+  - {id: a3720, duration: 1, after: [x3720], trips: [{worker: v3720, from: [1, 1], to: [2, 2]}]}
+  - {id: a3721, duration: 1, after: [x3721], trips: [{worker: v3721, from: [1, 1], to: [2, 2]}]}
+  - {id: a3722, duration: 1, after: [x3722], trips: [{worker: v3722, from: [1, 1], to: [2, 2]}]}
+  - {id: a3723, duration: 1, after: [x3723], trips: [{worker: v3723, from: [1, 1], to: [2, 2]}]}
+  - {id: a3724, duration: 1, after: [x3724], trips: [{worker: v3724, from: [1, 1], to: [2, 2]}]}
+  - {id: a3725, duration: 1, after: [x3725], trips: [{worker: v3725, from: [1, 1], to: [2, 2]}]}
+  - {id: a3726, duration: 1, after: [x3726], trips: [{worker: v3726, from: [1, 1], to: [2, 2]}]}
+  - {id: a3727, duration: 1, after: [x3727], trips: [{worker: v3727, from: [1, 1], to: [2, 2]}]}
+  - {id: a3728, duration: 1, after: [x3728], trips: [{worker: v3728, from: [1, 1], to: [2, 2]}]}
+  - {id: a3729, duration: 1, after: [x3729], trips: [{worker: v3729, from: [1, 1], to: [2, 2]}]}
+  - {id: a3730, duration: 1, after: [x3730], trips: [{worker: v3730, from: [1, 1], to: [2, 2]}]}
+  - {id: a3731, duration: 1, after: [x3731], trips: [{worker: v3731, from: [1, 1], to: [2, 2]}]}
+  - {id: a3732, duration: 1, after: [x3732], trips: [{worker: v3732, from: [1, 1], to: [2, 2]}]}
+  - {id: a3733, duration: 1, after: [x3733], trips: [{worker: v3733, from: [1, 1], to: [2, 2]}]}
+  - {id: a3734, duration: 1, after: [x3734], trips: [{worker: v3734, from: [1, 1], to: [2, 2]}]}
+  - {id: a3735, duration: 1, after: [x3735], trips: [{worker: v3735, from: [1, 1], to: [2, 2]}]}
+  - {id: a3736, duration: 1, after: [x3736], trips: [{worker: v3736, from: [1, 1], to: [2, 2]}]}
+  - {id: a3737, duration: 1, after: [x3737], trips: [{worker: v3737, from: [1, 1], to: [2, 2]}]}
+  - {id: a3738, duration: 1, after: [x3738], trips: [{worker: v3738, from: [1, 1], to: [2, 2]}]}
+  - {id: a3739, duration: 1, after: [x3739], trips: [{worker: v3739, from: [1, 1], to: [2, 2]}]}
+  - {id: a3740, duration: 1, after: [x3740], trips: [{worker: v3740, from: [1, 1], to: [2, 2]}]}
+  - {id: a3741, duration: 1, after: [x3741], trips: [{worker: v3741, from: [1, 1], to: [2, 2]}]}
+  - {id: a3742, duration: 1, after: [x3742], trips: [{worker: v3742, from: [1, 1], to: [2, 2]}]}
+  - {id: a3743, duration: 1, after: [x3743], trips: [{worker: v3743, from: [1, 1], to: [2, 2]}]}
+  - {id: a3744, duration: 1, after: [x3744], trips: [{worker: v3744, from: [1, 1], to: [2, 2]}]}
+  - {id: a3745, duration: 1, after: [x3745], trips: [{worker: v3745, from: [1, 1], to: [2, 2]}]}
+  - {id: a3746, duration: 1, after: [x3746], trips: [{worker: v3746, from: [1, 1], to: [2, 2]}]}
+  - {id: a3747, duration: 1, after: [x3747], trips: [{worker: v3747, from: [1, 1], to: [2, 2]}]}
+  - {id: a3748, duration: 1, after: [x3748], trips: [{worker: v3748, from: [1, 1], to: [2, 2]}]}
+  - {id: a3749, duration: 1, after: [x3749], trips: [{worker: v3749, from: [1, 1], to: [2, 2]}]}
+  - {id: a3750, duration: 1, after: [x3750], trips: [{worker: v3750, from: [1, 1], to: [2, 2]}]}
+  - {id: a3751, duration: 1, after: [x3751], trips: [{worker: v3751, from: [1, 1], to: [2, 2]}]}
+  - {id: a3752, duration: 1, after: [x3752], trips: [{worker: v3752, from: [1, 1], to: [2, 2]}]}
+  - {id: a3753, duration: 1, after: [x3753], trips: [{worker: v3753, from: [1, 1], to: [2, 2]}]}
+  - {id: a3754, duration: 1, after: [x3754], trips: [{worker: v3754, from: [1, 1], to: [2, 2]}]}
+  - {id: a3755, duration: 1, after: [x3755], trips: [{worker: v3755, from: [1, 1], to: [2, 2]}]}
+  - {id: a3756, duration: 1, after: [x3756], trips: [{worker: v3756, from: [1, 1], to: [2, 2]}]}
+  - {id: a3757, duration: 1, after: [x3757], trips: [{worker: v3757, from: [1, 1], to: [2, 2]}]}
+  - {id: a3758, duration: 1, after: [x3758], trips: [{worker: v3758, from: [1, 1], to: [2, 2]}]}
+  - {id: a3759, duration: 1, after: [x3759], trips: [{worker: v3759, from: [1, 1], to: [2, 2]}]}
+  - {id: a3760, duration: 1, after: [x3760], trips: [{worker: v3760, from: [1, 1], to: [2, 2]}]}
+  - {id: a3761, duration: 1, after: [x3761], trips: [{worker: v3761, from: [1, 1], to: [2, 2]}]}
+  - {id: a3762, duration: 1, after: [x3762], trips: [{worker: v3762, from: [1, 1], to: [2, 2]}]}
+  - {id: a3763, duration: 1, after: [x3763], trips: [{worker: v3763, from: [1, 1], to: [2, 2]}]}
+  - {id: a3764, duration: 1, after: [x3764], trips: [{worker: v3764, from: [1, 1], to: [2, 2]}]}
+  - {id: a3765, duration: 1, after: [x3765], trips: [{worker: v3765, from: [1, 1], to: [2, 2]}]}
+  - {id: a3766, duration: 1, after: [x3766], trips: [{worker: v3766, from: [1, 1], to: [2, 2]}]}
+  - {id: a3767, duration: 1, after: [x3767], trips: [{worker: v3767, from: [1, 1], to: [2, 2]}]}
+  - {id: a3768, duration: 1, after: [x3768], trips: [{worker: v3768, from: [1, 1], to: [2, 2]}]}
+  - {id: a3769, duration: 1, after: [x3769], trips: [{worker: v3769, from: [1, 1], to: [2, 2]}]}
+  - {id: a3770, duration: 1, after: [x3770], trips: [{worker: v3770, from: [1, 1], to: [2, 2]}]}
+  - {id: a3771, duration: 1, after: [x3771], trips: [{worker: v3771, from: [1, 1], to: [2, 2]}]}
+  - {id: a3772, duration: 1, after: [x3772], trips: [{worker: v3772, from: [1, 1], to: [2, 2]}]}
+  - {id: a3773, duration: 1, after: [x3773], trips: [{worker: v3773, from: [1, 1], to: [2, 2]}]}
+  - {id: a3774, duration: 1, after: [x3774], trips: [{worker: v3774, from: [1, 1], to: [2, 2]}]}
+  - {id: a3775, duration: 1, after: [x3775], trips: [{worker: v3775, from: [1, 1], to: [2, 2]}]}
+  - {id: a3776, duration: 1, after: [x3776], trips: [{worker: v3776, from: [1, 1], to: [2, 2]}]}
+  - {id: a3777, duration: 1, after: [x3777], trips: [{worker: v3777, from: [1, 1], to: [2, 2]}]}
+  - {id: a3778, duration: 1, after: [x3778], trips: [{worker: v3778, from: [1, 1], to: [2, 2]}]}
+  - {id: a3779, duration: 1, after: [x3779], trips: [{worker: v3779, from: [1, 1], to: [2, 2]}]}
+  - {id: a3780, duration: 1, after: [x3780], trips: [{worker: v3780, from: [1, 1], to: [2, 2]}]}
+  - {id: a3781, duration: 1, after: [x3781], trips: [{worker: v3781, from: [1, 1], to: [2, 2]}]}
+  - {id: a3782, duration: 1, after: [x3782], trips: [{worker: v3782, from: [1, 1], to: [2, 2]}]}
+  - {id: a3783, duration: 1, after: [x3783], trips: [{worker: v3783, from: [1, 1], to: [2, 2]}]}
+  - {id: a3784, duration: 1, after: [x3784], trips: [{worker: v3784, from: [1, 1], to: [2, 2]}]}
+  - {id: a3785, duration: 1, after: [x3785], trips: [{worker: v3785, from: [1, 1], to: [2, 2]}]}
+  - {id: a3786, duration: 1, after: [x3786], trips: [{worker: v3786, from: [1, 1], to: [2, 2]}]}
+  - {id: a3787, duration: 1, after: [x3787], trips: [{worker: v3787, from: [1, 1], to: [2, 2]}]}
+  - {id: a3788, duration: 1, after: [x3788], trips: [{worker: v3788, from: [1, 1], to: [2, 2]}]}
+  - {id: a3789, duration: 1, after: [x3789], trips: [{worker: v3789, from: [1, 1], to: [2, 2]}]}
+  - {id: a3790, duration: 1, after: [x3790], trips: [{worker: v3790, from: [1, 1], to: [2, 2]}]}
+  - {id: a3791, duration: 1, after: [x3791], trips: [{worker: v3791, from: [1, 1], to: [2, 2]}]}
+  - {id: a3792, duration: 1, after: [x3792], trips: [{worker: v3792, from: [1, 1], to: [2, 2]}]}
+  - {id: a3793, duration: 1, after: [x3793], trips: [{worker: v3793, from: [1, 1], to: [2, 2]}]}
+  - {id: a3794, duration: 1, after: [x3794], trips: [{worker: v3794, from: [1, 1], to: [2, 2]}]}
+  - {id: a3795, duration: 1, after: [x3795], trips: [{worker: v3795, from: [1, 1], to: [2, 2]}]}
+  - {id: a3796, duration: 1, after: [x3796], trips: [{worker: v3796, from: [1, 1], to: [2, 2]}]}
+  - {id: a3797, duration: 1, after: [x3797], trips: [{worker: v3797, from: [1, 1], to: [2, 2]}]}
+  - {id: a3798, duration: 1, after: [x3798], trips: [{worker: v3798, from: [1, 1], to: [2, 2]}]}
+  - {id: a3799, duration: 1, after: [x3799], trips: [{worker: v3799, from: [1, 1], to: [2, 2]}]}
+  - {id: a3800, duration: 1, after: [x3800], trips: [{worker: v3800, from: [1, 1], to: [2, 2]}]}
+  - {id: a3801, duration: 1, after: [x3801], trips: [{worker: v3801, from: [1, 1], to: [2, 2]}]}
+  - {id: a3802, duration: 1, after: [x3802], trips: [{worker: v3802, from: [1, 1], to: [2, 2]}]}
+  - {id: a3803, duration: 1, after: [x3803], trips: [{worker: v3803, from: [1, 1], to: [2, 2]}]}
+  - {id: a3804, duration: 1, after: [x3804], trips: [{worker: v3804, from: [1, 1], to: [2, 2]}]}
+  - {id: a3805, duration: 1, after: [x3805], trips: [{worker: v3805, from: [1, 1], to: [2, 2]}]}
+  - {id: a3806, duration: 1, after: [x3806], trips: [{worker: v3806, from: [1, 1], to: [2, 2]}]}
+  - {id: a3807, duration: 1, after: [x3807], trips: [{worker: v3807, from: [1, 1], to: [2, 2]}]}
+  - {id: a3808, duration: 1, after: [x3808], trips: [{worker: v3808, from: [1, 1], to: [2, 2]}]}
+  - {id: a3809, duration: 1, after: [x3809], trips: [{worker: v3809, from: [1, 1], to: [2, 2]}]}
+  - {id: a3810, duration: 1, after: [x3810], trips: [{worker: v3810, from: [1, 1], to: [2, 2]}]}
+  - {id: a3811, duration: 1, after: [x3811], trips: [{worker: v3811, from: [1, 1], to: [2, 2]}]}
+  - {id: a3812, duration: 1, after: [x3812], trips: [{worker: v3812, from: [1, 1], to: [2, 2]}]}
+  - {id: a3813, duration: 1, after: [x3813], trips: [{worker: v3813, from: [1, 1], to: [2, 2]}]}
+  - {id: a3814, duration: 1, after: [x3814], trips: [{worker: v3814, from: [1, 1], to: [2, 2]}]}
+  - {id: a3815, duration: 1, after: [x3815], trips: [{worker: v3815, from: [1, 1], to: [2, 2]}]}
+  - {id: a3816, duration: 1, after: [x3816], trips: [{worker: v3816, from: [1, 1], to: [2, 2]}]}
+  - {id: a3817, duration: 1, after: [x3817], trips: [{worker: v3817, from: [1, 1], to: [2, 2]}]}
+  - {id: a3818, duration: 1, after: [x3818], trips: [{worker: v3818, from: [1, 1], to: [2, 2]}]}
+  - {id: a3819, duration: 1, after: [x3819], trips: [{worker: v3819, from: [1, 1], to: [2, 2]}]}
+  - {id: a3820, duration: 1, after: [x3820], trips: [{worker: v3820, from: [1, 1], to: [2, 2]}]}
+  - {id: a3821, duration: 1, after: [x3821], trips: [{worker: v3821, from: [1, 1], to: [2, 2]}]}
+  - {id: a3822, duration: 1, after: [x3822], trips: [{worker: v3822, from: [1, 1], to: [2, 2]}]}
+  - {id: a3823, duration: 1, after: [x3823], trips: [{worker: v3823, from: [1, 1], to: [2, 2]}]}
+  - {id: a3824, duration: 1, after: [x3824], trips: [{worker: v3824, from: [1, 1], to: [2, 2]}]}
+  - {id: a3825, duration: 1, after: [x3825], trips: [{worker: v3825, from: [1, 1], to: [2, 2]}]}
+  - {id: a3826, duration: 1, after: [x3826], trips: [{worker: v3826, from: [1, 1], to: [2, 2]}]}
+  - {id: a3827, duration: 1, after: [x3827], trips: [{worker: v3827, from: [1, 1], to: [2, 2]}]}
+  - {id: a3828, duration: 1, after: [x3828], trips: [{worker: v3828, from: [1, 1], to: [2, 2]}]}
+  - {id: a3829, duration: 1, after: [x3829], trips: [{worker: v3829, from: [1, 1], to: [2, 2]}]}
+  - {id: a3830, duration: 1, after: [x3830], trips: [{worker: v3830, from: [1, 1], to: [2, 2]}]}
+  - {id: a3831, duration: 1, after: [x3831], trips: [{worker: v3831, from: [1, 1], to: [2, 2]}]}
+  - {id: a3832, duration: 1, after: [x3832], trips: [{worker: v3832, from: [1, 1], to: [2, 2]}]}
+  - {id: a3833, duration: 1, after: [x3833], trips: [{worker: v3833, from: [1, 1], to: [2, 2]}]}
+  - {id: a3834, duration: 1, after: [x3834], trips: [{worker: v3834, from: [1, 1], to: [2, 2]}]}
+  - {id: a3835, duration: 1, after: [x3835], trips: [{worker: v3835, from: [1, 1], to: [2, 2]}]}
+  - {id: a3836, duration: 1, after: [x3836], trips: [{worker: v3836, from: [1, 1], to: [2, 2]}]}
+  - {id: a3837, duration: 1, after: [x3837], trips: [{worker: v3837, from: [1, 1], to: [2, 2]}]}
+  - {id: a3838, duration: 1, after: [x3838], trips: [{worker: v3838, from: [1, 1], to: [2, 2]}]}
+  - {id: a3839, duration: 1, after: [x3839], trips: [{worker: v3839, from: [1, 1], to: [2, 2]}]}
+  - {id: a3840, duration: 1, after: [x3840], trips: [{worker: v3840, from: [1, 1], to: [2, 2]}]}
+  - {id: a3841, duration: 1, after: [x3841], trips: [{worker: v3841, from: [1, 1], to: [2, 2]}]}
+  - {id: a3842, duration: 1, after: [x3842], trips: [{worker: v3842, from: [1, 1], to: [2, 2]}]}
+  - {id: a3843, duration: 1, after: [x3843], trips: [{worker: v3843, from: [1, 1], to: [2, 2]}]}
+  - {id: a3844, duration: 1, after: [x3844], trips: [{worker: v3844, from: [1, 1], to: [2, 2]}]}
+  - {id: a3845, duration: 1, after: [x3845], trips: [{worker: v3845, from: [1, 1], to: [2, 2]}]}
+  - {id: a3846, duration: 1, after: [x3846], trips: [{worker: v3846, from: [1, 1], to: [2, 2]}]}
+  - {id: a3847, duration: 1, after: [x3847], trips: [{worker: v3847, from: [1, 1], to: [2, 2]}]}
+  - {id: a3848, duration: 1, after: [x3848], trips: [{worker: v3848, from: [1, 1], to: [2, 2]}]}
+  - {id: a3849, duration: 1, after: [x3849], trips: [{worker: v3849, from: [1, 1], to: [2, 2]}]}
+  - {id: a3850, duration: 1, after: [x3850], trips: [{worker: v3850, from: [1, 1], to: [2, 2]}]}
+  - {id: a3851, duration: 1, after: [x3851], trips: [{worker: v3851, from: [1, 1], to: [2, 2]}]}
+  - {id: a3852, duration: 1, after: [x3852], trips: [{worker: v3852, from: [1, 1], to: [2, 2]}]}
+  - {id: a3853, duration: 1, after: [x3853], trips: [{worker: v3853, from: [1, 1], to: [2, 2]}]}
+  - {id: a3854, duration: 1, after: [x3854], trips: [{worker: v3854, from: [1, 1], to: [2, 2]}]}
+  - {id: a3855, duration: 1, after: [x3855], trips: [{worker: v3855, from: [1, 1], to: [2, 2]}]}
+  - {id: a3856, duration: 1, after: [x3856], trips: [{worker: v3856, from: [1, 1], to: [2, 2]}]}
+  - {id: a3857, duration: 1, after: [x3857], trips: [{worker: v3857, from: [1, 1], to: [2, 2]}]}
+  - {id: a3858, duration: 1, after: [x3858], trips: [{worker: v3858, from: [1, 1], to: [2, 2]}]}
+  - {id: a3859, duration: 1, after: [x3859], trips: [{worker: v3859, from: [1, 1], to: [2, 2]}]}
+  - {id: a3860, duration: 1, after: [x3860], trips: [{worker: v3860, from: [1, 1], to: [2, 2]}]}
+  - {id: a3861, duration: 1, after: [x3861], trips: [{worker: v3861, from: [1, 1], to: [2, 2]}]}
+  - {id: a3862, duration: 1, after: [x3862], trips: [{worker: v3862, from: [1, 1], to: [2, 2]}]}
+  - {id: a3863, duration: 1, after: [x3863], trips: [{worker: v3863, from: [1, 1], to: [2, 2]}]}
+  - {id: a3864, duration: 1, after: [x3864], trips: [{worker: v3864, from: [1, 1], to: [2, 2]}]}
+  - {id: a3865, duration: 1, after: [x3865], trips: [{worker: v3865, from: [1, 1], to: [2, 2]}]}
+  - {id: a3866, duration: 1, after: [x3866], trips: [{worker: v3866, from: [1, 1], to: [2, 2]}]}
+  - {id: a3867, duration: 1, after: [x3867], trips: [{worker: v3867, from: [1, 1], to: [2, 2]}]}
+  - {id: a3868, duration: 1, after: [x3868], trips: [{worker: v3868, from: [1, 1], to: [2, 2]}]}
+  - {id: a3869, duration: 1, after: [x3869], trips: [{worker: v3869, from: [1, 1], to: [2, 2]}]}
+  - {id: a3870, duration: 1, after: [x3870], trips: [{worker: v3870, from: [1, 1], to: [2, 2]}]}
+  - {id: a3871, duration: 1, after: [x3871], trips: [{worker: v3871, from: [1, 1], to: [2, 2]}]}
+  - {id: a3872, duration: 1, after: [x3872], trips: [{worker: v3872, from: [1, 1], to: [2, 2]}]}
+  - {id: a3873, duration: 1, after: [x3873], trips: [{worker: v3873, from: [1, 1], to: [2, 2]}]}
+  - {id: a3874, duration: 1, after: [x3874], trips: [{worker: v3874, from: [1, 1], to: [2, 2]}]}
+  - {id: a3875, duration: 1, after: [x3875], trips: [{worker: v3875, from: [1, 1], to: [2, 2]}]}
+  - {id: a3876, duration: 1, after: [x3876], trips: [{worker: v3876, from: [1, 1], to: [2, 2]}]}
+  - {id: a3877, duration: 1, after: [x3877], trips: [{worker: v3877, from: [1, 1], to: [2, 2]}]}
+  - {id: a3878, duration: 1, after: [x3878], trips: [{worker: v3878, from: [1, 1], to: [2, 2]}]}
+  - {id: a3879, duration: 1, after: [x3879], trips: [{worker: v3879, from: [1, 1], to: [2, 2]}]}
+  - {id: a3880, duration: 1, after: [x3880], trips: [{worker: v3880, from: [1, 1], to: [2, 2]}]}
+  - {id: a3881, duration: 1, after: [x3881], trips: [{worker: v3881, from: [1, 1], to: [2, 2]}]}
+  - {id: a3882, duration: 1, after: [x3882], trips: [{worker: v3882, from: [1, 1], to: [2, 2]}]}
+  - {id: a3883, duration: 1, after: [x3883], trips: [{worker: v3883, from: [1, 1], to: [2, 2]}]}
+  - {id: a3884, duration: 1, after: [x3884], trips: [{worker: v3884, from: [1, 1], to: [2, 2]}]}
+  - {id: a3885, duration: 1, after: [x3885], trips: [{worker: v3885, from: [1, 1], to: [2, 2]}]}
+  - {id: a3886, duration: 1, after: [x3886], trips: [{worker: v3886, from: [1, 1], to: [2, 2]}]}
+  - {id: a3887, duration: 1, after: [x3887], trips: [{worker: v3887, from: [1, 1], to: [2, 2]}]}
+  - {id: a3888, duration: 1, after: [x3888], trips: [{worker: v3888, from: [1, 1], to: [2, 2]}]}
+  - {id: a3889, duration: 1, after: [x3889], trips: [{worker: v3889, from: [1, 1], to: [2, 2]}]}
+  - {id: a3890, duration: 1, after: [x3890], trips: [{worker: v3890, from: [1, 1], to: [2, 2]}]}
+  - {id: a3891, duration: 1, after: [x3891], trips: [{worker: v3891, from: [1, 1], to: [2, 2]}]}
+  - {id: a3892, duration: 1, after: [x3892], trips: [{worker: v3892, from: [1, 1], to: [2, 2]}]}
+  - {id: a3893, duration: 1, after: [x3893], trips: [{worker: v3893, from: [1, 1], to: [2, 2]}]}
+  - {id: a3894, duration: 1, after: [x3894], trips: [{worker: v3894, from: [1, 1], to: [2, 2]}]}
+  - {id: a3895, duration: 1, after: [x3895], trips: [{worker: v3895, from: [1, 1], to: [2, 2]}]}
+  - {id: a3896, duration: 1, after: [x3896], trips: [{worker: v3896, from: [1, 1], to: [2, 2]}]}
+  - {id: a3897, duration: 1, after: [x3897], trips: [{worker: v3897, from: [1, 1], to: [2, 2]}]}
+  - {id: a3898, duration: 1, after: [x3898], trips: [{worker: v3898, from: [1, 1], to: [2, 2]}]}
+  - {id: a3899, duration: 1, after: [x3899], trips: [{worker: v3899, from: [1, 1], to: [2, 2]}]}
+  - {id: a3900, duration: 1, after: [x3900], trips: [{worker: v3900, from: [1, 1], to: [2, 2]}]}
+  - {id: a3901, duration: 1, after: [x3901], trips: [{worker: v3901, from: [1, 1], to: [2, 2]}]}
+  - {id: a3902, duration: 1, after: [x3902], trips: [{worker: v3902, from: [1, 1], to: [2, 2]}]}
+  - {id: a3903, duration: 1, after: [x3903], trips: [{worker: v3903, from: [1, 1], to: [2, 2]}]}
+  - {id: a3904, duration: 1, after: [x3904], trips: [{worker: v3904, from: [1, 1], to: [2, 2]}]}
+  - {id: a3905, duration: 1, after: [x3905], trips: [{worker: v3905, from: [1, 1], to: [2, 2]}]}
+  - {id: a3906, duration: 1, after: [x3906], trips: [{worker: v3906, from: [1, 1], to: [2, 2]}]}
+  - {id: a3907, duration: 1, after: [x3907], trips: [{worker: v3907, from: [1, 1], to: [2, 2]}]}
+  - {id: a3908, duration: 1, after: [x3908], trips: [{worker: v3908, from: [1, 1], to: [2, 2]}]}
+  - {id: a3909, duration: 1, after: [x3909], trips: [{worker: v3909, from: [1, 1], to: [2, 2]}]}
+  - {id: a3910, duration: 1, after: [x3910], trips: [{worker: v3910, from: [1, 1], to: [2, 2]}]}
+  - {id: a3911, duration: 1, after: [x3911], trips: [{worker: v3911, from: [1, 1], to: [2, 2]}]}
+  - {id: a3912, duration: 1, after: [x3912], trips: [{worker: v3912, from: [1, 1], to: [2, 2]}]}
+  - {id: a3913, duration: 1, after: [x3913], trips: [{worker: v3913, from: [1, 1], to: [2, 2]}]}
+  - {id: a3914, duration: 1, after: [x3914], trips: [{worker: v3914, from: [1, 1], to: [2, 2]}]}
+  - {id: a3915, duration: 1, after: [x3915], trips: [{worker: v3915, from: [1, 1], to: [2, 2]}]}
+  - {id: a3916, duration: 1, after: [x3916], trips: [{worker: v3916, from: [1, 1], to: [2, 2]}]}
+  - {id: a3917, duration: 1, after: [x3917], trips: [{worker: v3917, from: [1, 1], to: [2, 2]}]}
+  - {id: a3918, duration: 1, after: [x3918], trips: [{worker: v3918, from: [1, 1], to: [2, 2]}]}
+  - {id: a3919, duration: 1, after: [x3919], trips: [{worker: v3919, from: [1, 1], to: [2, 2]}]}
+  - {id: a3920, duration: 1, after: [x3920], trips: [{worker: v3920, from: [1, 1], to: [2, 2]}]}
+  - {id: a3921, duration: 1, after: [x3921], trips: [{worker: v3921, from: [1, 1], to: [2, 2]}]}
+  - {id: a3922, duration: 1, after: [x3922], trips: [{worker: v3922, from: [1, 1], to: [2, 2]}]}
+  - {id: a3923, duration: 1, after: [x3923], trips: [{worker: v3923, from: [1, 1], to: [2, 2]}]}
+  - {id: a3924, duration: 1, after: [x3924], trips: [{worker: v3924, from: [1, 1], to: [2, 2]}]}
+  - {id: a3925, duration: 1, after: [x3925], trips: [{worker: v3925, from: [1, 1], to: [2, 2]}]}
+  - {id: a3926, duration: 1, after: [x3926], trips: [{worker: v3926, from: [1, 1], to: [2, 2]}]}
+  - {id: a3927, duration: 1, after: [x3927], trips: [{worker: v3927, from: [1, 1], to: [2, 2]}]}
+  - {id: a3928, duration: 1, after: [x3928], trips: [{worker: v3928, from: [1, 1], to: [2, 2]}]}
+  - {id: a3929, duration: 1, after: [x3929], trips: [{worker: v3929, from: [1, 1], to: [2, 2]}]}
+  - {id: a3930, duration: 1, after: [x3930], trips: [{worker: v3930, from: [1, 1], to: [2, 2]}]}
+  - {id: a3931, duration: 1, after: [x3931], trips: [{worker: v3931, from: [1, 1], to: [2, 2]}]}
+  - {id: a3932, duration: 1, after: [x3932], trips: [{worker: v3932, from: [1, 1], to: [2, 2]}]}
+  - {id: a3933, duration: 1, after: [x3933], trips: [{worker: v3933, from: [1, 1], to: [2, 2]}]}
+  - {id: a3934, duration: 1, after: [x3934], trips: [{worker: v3934, from: [1, 1], to: [2, 2]}]}
+  - {id: a3935, duration: 1, after: [x3935], trips: [{worker: v3935, from: [1, 1], to: [2, 2]}]}
+  - {id: a3936, duration: 1, after: [x3936], trips: [{worker: v3936, from: [1, 1], to: [2, 2]}]}
+  - {id: a3937, duration: 1, after: [x3937], trips: [{worker: v3937, from: [1, 1], to: [2, 2]}]}
+  - {id: a3938, duration: 1, after: [x3938], trips: [{worker: v3938, from: [1, 1], to: [2, 2]}]}
+  - {id: a3939, duration: 1, after: [x3939], trips: [{worker: v3939, from: [1, 1], to: [2, 2]}]}
+  - {id: a3940, duration: 1, after: [x3940], trips: [{worker: v3940, from: [1, 1], to: [2, 2]}]}
+  - {id: a3941, duration: 1, after: [x3941], trips: [{worker: v3941, from: [1, 1], to: [2, 2]}]}
+  - {id: a3942, duration: 1, after: [x3942], trips: [{worker: v3942, from: [1, 1], to: [2, 2]}]}
+  - {id: a3943, duration: 1, after: [x3943], trips: [{worker: v3943, from: [1, 1], to: [2, 2]}]}
+  - {id: a3944, duration: 1, after: [x3944], trips: [{worker: v3944, from: [1, 1], to: [2, 2]}]}
+  - {id: a3945, duration: 1, after: [x3945], trips: [{worker: v3945, from: [1, 1], to: [2, 2]}]}
+  - {id: a3946, duration: 1, after: [x3946], trips: [{worker: v3946, from: [1, 1], to: [2, 2]}]}
+  - {id: a3947, duration: 1, after: [x3947], trips: [{worker: v3947, from: [1, 1], to: [2, 2]}]}
+  - {id: a3948, duration: 1, after: [x3948], trips: [{worker: v3948, from: [1, 1], to: [2, 2]}]}
+  - {id: a3949, duration: 1, after: [x3949], trips: [{worker: v3949, from: [1, 1], to: [2, 2]}]}
+  - {id: a3950, duration: 1, after: [x3950], trips: [{worker: v3950, from: [1, 1], to: [2, 2]}]}
+  - {id: a3951, duration: 1, after: [x3951], trips: [{worker: v3951, from: [1, 1], to: [2, 2]}]}
+  - {id: a3952, duration: 1, after: [x3952], trips: [{worker: v3952, from: [1, 1], to: [2, 2]}]}
+  - {id: a3953, duration: 1, after: [x3953], trips: [{worker: v3953, from: [1, 1], to: [2, 2]}]}
+  - {id: a3954, duration: 1, after: [x3954], trips: [{worker: v3954, from: [1, 1], to: [2, 2]}]}
+  - {id: a3955, duration: 1, after: [x3955], trips: [{worker: v3955, from: [1, 1], to: [2, 2]}]}
+  - {id: a3956, duration: 1, after: [x3956], trips: [{worker: v3956, from: [1, 1], to: [2, 2]}]}
+  - {id: a3957, duration: 1, after: [x3957], trips: [{worker: v3957, from: [1, 1], to: [2, 2]}]}
+  - {id: a3958, duration: 1, after: [x3958], trips: [{worker: v3958, from: [1, 1], to: [2, 2]}]}
+  - {id: a3959, duration: 1, after: [x3959], trips: [{worker: v3959, from: [1, 1], to: [2, 2]}]}
+  - {id: a3960, duration: 1, after: [x3960], trips: [{worker: v3960, from: [1, 1], to: [2, 2]}]}
+  - {id: a3961, duration: 1, after: [x3961], trips: [{worker: v3961, from: [1, 1], to: [2, 2]}]}
+  - {id: a3962, duration: 1, after: [x3962], trips: [{worker: v3962, from: [1, 1], to: [2, 2]}]}
+  - {id: a3963, duration: 1, after: [x3963], trips: [{worker: v3963, from: [1, 1], to: [2, 2]}]}
+  - {id: a3964, duration: 1, after: [x3964], trips: [{worker: v3964, from: [1, 1], to: [2, 2]}]}
+  - {id: a3965, duration: 1, after: [x3965], trips: [{worker: v3965, from: [1, 1], to: [2, 2]}]}
+  - {id: a3966, duration: 1, after: [x3966], trips: [{worker: v3966, from: [1, 1], to: [2, 2]}]}
+  - {id: a3967, duration: 1, after: [x3967], trips: [{worker: v3967, from: [1, 1], to: [2, 2]}]}
+  - {id: a3968, duration: 1, after: [x3968], trips: [{worker: v3968, from: [1, 1], to: [2, 2]}]}
+  - {id: a3969, duration: 1, after: [x3969], trips: [{worker: v3969, from: [1, 1], to: [2, 2]}]}
+  - {id: a3970, duration: 1, after: [x3970], trips: [{worker: v3970, from: [1, 1], to: [2, 2]}]}
+  - {id: a3971, duration: 1, after: [x3971], trips: [{worker: v3971, from: [1, 1], to: [2, 2]}]}
+  - {id: a3972, duration: 1, after: [x3972], trips: [{worker: v3972, from: [1, 1], to: [2, 2]}]}
+  - {id: a3973, duration: 1, after: [x3973], trips: [{worker: v3973, from: [1, 1], to: [2, 2]}]}
+  - {id: a3974, duration: 1, after: [x3974], trips: [{worker: v3974, from: [1, 1], to: [2, 2]}]}
+  - {id: a3975, duration: 1, after: [x3975], trips: [{worker: v3975, from: [1, 1], to: [2, 2]}]}
+  - {id: a3976, duration: 1, after: [x3976], trips: [{worker: v3976, from: [1, 1], to: [2, 2]}]}
+  - {id: a3977, duration: 1, after: [x3977], trips: [{worker: v3977, from: [1, 1], to: [2, 2]}]}
+  - {id: a3978, duration: 1, after: [x3978], trips: [{worker: v3978, from: [1, 1], to: [2, 2]}]}
+  - {id: a3979, duration: 1, after: [x3979], trips: [{worker: v3979, from: [1, 1], to: [2, 2]}]}
+  - {id: a3980, duration: 1, after: [x3980], trips: [{worker: v3980, from: [1, 1], to: [2, 2]}]}
+  - {id: a3981, duration: 1, after: [x3981], trips: [{worker: v3981, from: [1, 1], to: [2, 2]}]}
+  - {id: a3982, duration: 1, after: [x3982], trips: [{worker: v3982, from: [1, 1], to: [2, 2]}]}
+  - {id: a3983, duration: 1, after: [x3983], trips: [{worker: v3983, from: [1, 1], to: [2, 2]}]}
+  - {id: a3984, duration: 1, after: [x3984], trips: [{worker: v3984, from: [1, 1], to: [2, 2]}]}
+  - {id: a3985, duration: 1, after: [x3985], trips: [{worker: v3985, from: [1, 1], to: [2, 2]}]}
+  - {id: a3986, duration: 1, after: [x3986], trips: [{worker: v3986, from: [1, 1], to: [2, 2]}]}
+  - {id: a3987, duration: 1, after: [x3987], trips: [{worker: v3987, from: [1, 1], to: [2, 2]}]}
+  - {id: a3988, duration: 1, after: [x3988], trips: [{worker: v3988, from: [1, 1], to: [2, 2]}]}
+  - {id: a3989, duration: 1, after: [x3989], trips: [{worker: v3989, from: [1, 1], to: [2, 2]}]}
+  - {id: a3990, duration: 1, after: [x3990], trips: [{worker: v3990, from: [1, 1], to: [2, 2]}]}
+  - {id: a3991, duration: 1, after: [x3991], trips: [{worker: v3991, from: [1, 1], to: [2, 2]}]}
+  - {id: a3992, duration: 1, after: [x3992], trips: [{worker: v3992, from: [1, 1], to: [2, 2]}]}
+  - {id: a3993, duration: 1, after: [x3993], trips: [{worker: v3993, from: [1, 1], to: [2, 2]}]}
+  - {id: a3994, duration: 1, after: [x3994], trips: [{worker: v3994, from: [1, 1], to: [2, 2]}]}
+  - {id: a3995, duration: 1, after: [x3995], trips: [{worker: v3995, from: [1, 1], to: [2, 2]}]}
+  - {id: a3996, duration: 1, after: [x3996], trips: [{worker: v3996, from: [1, 1], to: [2, 2]}]}
+  - {id: a3997, duration: 1, after: [x3997], trips: [{worker: v3997, from: [1, 1], to: [2, 2]}]}
+  - {id: a3998, duration: 1, after: [x3998], trips: [{worker: v3998, from: [1, 1], to: [2, 2]}]}
+  - {id: a3999, duration: 1, after: [x3999], trips: [{worker: v3999, from: [1, 1], to: [2, 2]}]}
+  - {id: a4000, duration: 1, after: [x4000], trips: [{worker: v4000, from: [1, 1], to: [2, 2]}]}
+  - {id: a4001, duration: 1, after: [x4001], trips: [{worker: v4001, from: [1, 1], to: [2, 2]}]}
+  - {id: a4002, duration: 1, after: [x4002], trips: [{worker: v4002, from: [1, 1], to: [2, 2]}]}
+  - {id: a4003, duration: 1, after: [x4003], trips: [{worker: v4003, from: [1, 1], to: [2, 2]}]}
+  - {id: a4004, duration: 1, after: [x4004], trips: [{worker: v4004, from: [1, 1], to: [2, 2]}]}
+  - {id: a4005, duration: 1, after: [x4005], trips: [{worker: v4005, from: [1, 1], to: [2, 2]}]}
+  - {id: a4006, duration: 1, after: [x4006], trips: [{worker: v4006, from: [1, 1], to: [2, 2]}]}
+  - {id: a4007, duration: 1, after: [x4007], trips: [{worker: v4007, from: [1, 1], to: [2, 2]}]}
+  - {id: a4008, duration: 1, after: [x4008], trips: [{worker: v4008, from: [1, 1], to: [2, 2]}]}
+  - {id: a4009, duration: 1, after: [x4009], trips: [{worker: v4009, from: [1, 1], to: [2, 2]}]}
+  - {id: a4010, duration: 1, after: [x4010], trips: [{worker: v4010, from: [1, 1], to: [2, 2]}]}
+  - {id: a4011, duration: 1, after: [x4011], trips: [{worker: v4011, from: [1, 1], to: [2, 2]}]}
+  - {id: a4012, duration: 1, after: [x4012], trips: [{worker: v4012, from: [1, 1], to: [2, 2]}]}
+  - {id: a4013, duration: 1, after: [x4013], trips: [{worker: v4013, from: [1, 1], to: [2, 2]}]}
+  - {id: a4014, duration: 1, after: [x4014], trips: [{worker: v4014, from: [1, 1], to: [2, 2]}]}
+  - {id: a4015, duration: 1, after: [x4015], trips: [{worker: v4015, from: [1, 1], to: [2, 2]}]}
+  - {id: a4016, duration: 1, after: [x4016], trips: [{worker: v4016, from: [1, 1], to: [2, 2]}]}
+  - {id: a4017, duration: 1, after: [x4017], trips: [{worker: v4017, from: [1, 1], to: [2, 2]}]}
+  - {id: a4018, duration: 1, after: [x4018], trips: [{worker: v4018, from: [1, 1], to: [2, 2]}]}
+  - {id: a4019, duration: 1, after: [x4019], trips: [{worker: v4019, from: [1, 1], to: [2, 2]}]}
+  - {id: a4020, duration: 1, after: [x4020], trips: [{worker: v4020, from: [1, 1], to: [2, 2]}]}
+  - {id: a4021, duration: 1, after: [x4021], trips: [{worker: v4021, from: [1, 1], to: [2, 2]}]}
+  - {id: a4022, duration: 1, after: [x4022], trips: [{worker: v4022, from: [1, 1], to: [2, 2]}]}
+  - {id: a4023, duration: 1, after: [x4023], trips: [{worker: v4023, from: [1, 1], to: [2, 2]}]}
+  - {id: a4024, duration: 1, after: [x4024], trips: [{worker: v4024, from: [1, 1], to: [2, 2]}]}
+  - {id: a4025, duration: 1, after: [x4025], trips: [{worker: v4025, from: [1, 1], to: [2, 2]}]}
+  - {id: a4026, duration: 1, after: [x4026], trips: [{worker: v4026, from: [1, 1], to: [2, 2]}]}
+  - {id: a4027, duration: 1, after: [x4027], trips: [{worker: v4027, from: [1, 1], to: [2, 2]}]}
+  - {id: a4028, duration: 1, after: [x4028], trips: [{worker: v4028, from: [1, 1], to: [2, 2]}]}
+  - {id: a4029, duration: 1, after: [x4029], trips: [{worker: v4029, from: [1, 1], to: [2, 2]}]}
+  - {id: a4030, duration: 1, after: [x4030], trips: [{worker: v4030, from: [1, 1], to: [2, 2]}]}
+  - {id: a4031, duration: 1, after: [x4031], trips: [{worker: v4031, from: [1, 1], to: [2, 2]}]}
+  - {id: a4032, duration: 1, after: [x4032], trips: [{worker: v4032, from: [1, 1], to: [2, 2]}]}
+  - {id: a4033, duration: 1, after: [x4033], trips: [{worker: v4033, from: [1, 1], to: [2, 2]}]}
+  - {id: a4034, duration: 1, after: [x4034], trips: [{worker: v4034, from: [1, 1], to: [2, 2]}]}
+  - {id: a4035, duration: 1, after: [x4035], trips: [{worker: v4035, from: [1, 1], to: [2, 2]}]}
+  - {id: a4036, duration: 1, after: [x4036], trips: [{worker: v4036, from: [1, 1], to: [2, 2]}]}
+  - {id: a4037, duration: 1, after: [x4037], trips: [{worker: v4037, from: [1, 1], to: [2, 2]}]}
+  - {id: a4038, duration: 1, after: [x4038], trips: [{worker: v4038, from: [1, 1], to: [2, 2]}]}
+  - {id: a4039, duration: 1, after: [x4039], trips: [{worker: v4039, from: [1, 1], to: [2, 2]}]}
+  - {id: a4040, duration: 1, after: [x4040], trips: [{worker: v4040, from: [1, 1], to: [2, 2]}]}
+  - {id: a4041, duration: 1, after: [x4041], trips: [{worker: v4041, from: [1, 1], to: [2, 2]}]}
+  - {id: a4042, duration: 1, after: [x4042], trips: [{worker: v4042, from: [1, 1], to: [2, 2]}]}
+  - {id: a4043, duration: 1, after: [x4043], trips: [{worker: v4043, from: [1, 1], to: [2, 2]}]}
+  - {id: a4044, duration: 1, after: [x4044], trips: [{worker: v4044, from: [1, 1], to: [2, 2]}]}
+  - {id: a4045, duration: 1, after: [x4045], trips: [{worker: v4045, from: [1, 1], to: [2, 2]}]}
+  - {id: a4046, duration: 1, after: [x4046], trips: [{worker: v4046, from: [1, 1], to: [2, 2]}]}
+  - {id: a4047, duration: 1, after: [x4047], trips: [{worker: v4047, from: [1, 1], to: [2, 2]}]}
+  - {id: a4048, duration: 1, after: [x4048], trips: [{worker: v4048, from: [1, 1], to: [2, 2]}]}
+  - {id: a4049, duration: 1, after: [x4049], trips: [{worker: v4049, from: [1, 1], to: [2, 2]}]}
+  - {id: a4050, duration: 1, after: [x4050], trips: [{worker: v4050, from: [1, 1], to: [2, 2]}]}
+  - {id: a4051, duration: 1, after: [x4051], trips: [{worker: v4051, from: [1, 1], to: [2, 2]}]}
+  - {id: a4052, duration: 1, after: [x4052], trips: [{worker: v4052, from: [1, 1], to: [2, 2]}]}
+  - {id: a4053, duration: 1, after: [x4053], trips: [{worker: v4053, from: [1, 1], to: [2, 2]}]}
+  - {id: a4054, duration: 1, after: [x4054], trips: [{worker: v4054, from: [1, 1], to: [2, 2]}]}
+  - {id: a4055, duration: 1, after: [x4055], trips: [{worker: v4055, from: [1, 1], to: [2, 2]}]}
+  - {id: a4056, duration: 1, after: [x4056], trips: [{worker: v4056, from: [1, 1], to: [2, 2]}]}
+  - {id: a4057, duration: 1, after: [x4057], trips: [{worker: v4057, from: [1, 1], to: [2, 2]}]}
+  - {id: a4058, duration: 1, after: [x4058], trips: [{worker: v4058, from: [1, 1], to: [2, 2]}]}
+  - {id: a4059, duration: 1, after: [x4059], trips: [{worker: v4059, from: [1, 1], to: [2, 2]}]}
+  - {id: a4060, duration: 1, after: [x4060], trips: [{worker: v4060, from: [1, 1], to: [2, 2]}]}
+  - {id: a4061, duration: 1, after: [x4061], trips: [{worker: v4061, from: [1, 1], to: [2, 2]}]}
+  - {id: a4062, duration: 1, after: [x4062], trips: [{worker: v4062, from: [1, 1], to: [2, 2]}]}
+  - {id: a4063, duration: 1, after: [x4063], trips: [{worker: v4063, from: [1, 1], to: [2, 2]}]}
+  - {id: a4064, duration: 1, after: [x4064], trips: [{worker: v4064, from: [1, 1], to: [2, 2]}]}
+  - {id: a4065, duration: 1, after: [x4065], trips: [{worker: v4065, from: [1, 1], to: [2, 2]}]}
+  - {id: a4066, duration: 1, after: [x4066], trips: [{worker: v4066, from: [1, 1], to: [2, 2]}]}
+  - {id: a4067, duration: 1, after: [x4067], trips: [{worker: v4067, from: [1, 1], to: [2, 2]}]}
+  - {id: a4068, duration: 1, after: [x4068], trips: [{worker: v4068, from: [1, 1], to: [2, 2]}]}
+  - {id: a4069, duration: 1, after: [x4069], trips: [{worker: v4069, from: [1, 1], to: [2, 2]}]}
+  - {id: a4070, duration: 1, after: [x4070], trips: [{worker: v4070, from: [1, 1], to: [2, 2]}]}
+  - {id: a4071, duration: 1, after: [x4071], trips: [{worker: v4071, from: [1, 1], to: [2, 2]}]}
+  - {id: a4072, duration: 1, after: [x4072], trips: [{worker: v4072, from: [1, 1], to: [2, 2]}]}
+  - {id: a4073, duration: 1, after: [x4073], trips: [{worker: v4073, from: [1, 1], to: [2, 2]}]}
+  - {id: a4074, duration: 1, after: [x4074], trips: [{worker: v4074, from: [1, 1], to: [2, 2]}]}
+  - {id: a4075, duration: 1, after: [x4075], trips: [{worker: v4075, from: [1, 1], to: [2, 2]}]}
+  - {id: a4076, duration: 1, after: [x4076], trips: [{worker: v4076, from: [1, 1], to: [2, 2]}]}
+  - {id: a4077, duration: 1, after: [x4077], trips: [{worker: v4077, from: [1, 1], to: [2, 2]}]}
+  - {id: a4078, duration: 1, after: [x4078], trips: [{worker: v4078, from: [1, 1], to: [2, 2]}]}
+  - {id: a4079, duration: 1, after: [x4079], trips: [{worker: v4079, from: [1, 1], to: [2, 2]}]}
+  - {id: a4080, duration: 1, after: [x4080], trips: [{worker: v4080, from: [1, 1], to: [2, 2]}]}
+  - {id: a4081, duration: 1, after: [x4081], trips: [{worker: v4081, from: [1, 1], to: [2, 2]}]}
+  - {id: a4082, duration: 1, after: [x4082], trips: [{worker: v4082, from: [1, 1], to: [2, 2]}]}
+  - {id: a4083, duration: 1, after: [x4083], trips: [{worker: v4083, from: [1, 1], to: [2, 2]}]}
+  - {id: a4084, duration: 1, after: [x4084], trips: [{worker: v4084, from: [1, 1], to: [2, 2]}]}
+  - {id: a4085, duration: 1, after: [x4085], trips: [{worker: v4085, from: [1, 1], to: [2, 2]}]}
+  - {id: a4086, duration: 1, after: [x4086], trips: [{worker: v4086, from: [1, 1], to: [2, 2]}]}
+  - {id: a4087, duration: 1, after: [x4087], trips: [{worker: v4087, from: [1, 1], to: [2, 2]}]}
+  - {id: a4088, duration: 1, after: [x4088], trips: [{worker: v4088, from: [1, 1], to: [2, 2]}]}
+  - {id: a4089, duration: 1, after: [x4089], trips: [{worker: v4089, from: [1, 1], to: [2, 2]}]}
+  - {id: a4090, duration: 1, after: [x4090], trips: [{worker: v4090, from: [1, 1], to: [2, 2]}]}
+  - {id: a4091, duration: 1, after: [x4091], trips: [{worker: v4091, from: [1, 1], to: [2, 2]}]}
+  - {id: a4092, duration: 1, after: [x4092], trips: [{worker: v4092, from: [1, 1], to: [2, 2]}]}
+  - {id: a4093, duration: 1, after: [x4093], trips: [{worker: v4093, from: [1, 1], to: [2, 2]}]}
+  - {id: a4094, duration: 1, after: [x4094], trips: [{worker: v4094, from: [1, 1], to: [2, 2]}]}
+  - {id: a4095, duration: 1, after: [x4095], trips: [{worker: v4095, from: [1, 1], to: [2, 2]}]}
+  - {id: a4096, duration: 1, after: [x4096], trips: [{worker: v4096, from: [1, 1], to: [2, 2]}]}
+  - {id: a4097, duration: 1, after: [x4097], trips: [{worker: v4097, from: [1, 1], to: [2, 2]}]}
+  - {id: a4098, duration: 1, after: [x4098], trips: [{worker: v4098, from: [1, 1], to: [2, 2]}]}
+  - {id: a4099, duration: 1, after: [x4099], trips: [{worker: v4099, from: [1, 1], to: [2, 2]}]}
+  - {id: a4100, duration: 1, after: [x4100], trips: [{worker: v4100, from: [1, 1], to: [2, 2]}]}
+  - {id: a4101, duration: 1, after: [x4101], trips: [{worker: v4101, from: [1, 1], to: [2, 2]}]}
+  - {id: a4102, duration: 1, after: [x4102], trips: [{worker: v4102, from: [1, 1], to: [2, 2]}]}
+  - {id: a4103, duration: 1, after: [x4103], trips: [{worker: v4103, from: [1, 1], to: [2, 2]}]}
+  - {id: a4104, duration: 1, after: [x4104], trips: [{worker: v4104, from: [1, 1], to: [2, 2]}]}
+  - {id: a4105, duration: 1, after: [x4105], trips: [{worker: v4105, from: [1, 1], to: [2, 2]}]}
+  - {id: a4106, duration: 1, after: [x4106], trips: [{worker: v4106, from: [1, 1], to: [2, 2]}]}
+  - {id: a4107, duration: 1, after: [x4107], trips: [{worker: v4107, from: [1, 1], to: [2, 2]}]}
+  - {id: a4108, duration: 1, after: [x4108], trips: [{worker: v4108, from: [1, 1], to: [2, 2]}]}
+  - {id: a4109, duration: 1, after: [x4109], trips: [{worker: v4109, from: [1, 1], to: [2, 2]}]}
+  - {id: a4110, duration: 1, after: [x4110], trips: [{worker: v4110, from: [1, 1], to: [2, 2]}]}
+  - {id: a4111, duration: 1, after: [x4111], trips: [{worker: v4111, from: [1, 1], to: [2, 2]}]}
+  - {id: a4112, duration: 1, after: [x4112], trips: [{worker: v4112, from: [1, 1], to: [2, 2]}]}
+  - {id: a4113, duration: 1, after: [x4113], trips: [{worker: v4113, from: [1, 1], to: [2, 2]}]}
+  - {id: a4114, duration: 1, after: [x4114], trips: [{worker: v4114, from: [1, 1], to: [2, 2]}]}
+  - {id: a4115, duration: 1, after: [x4115], trips: [{worker: v4115, from: [1, 1], to: [2, 2]}]}
+  - {id: a4116, duration: 1, after: [x4116], trips: [{worker: v4116, from: [1, 1], to: [2, 2]}]}
+  - {id: a4117, duration: 1, after: [x4117], trips: [{worker: v4117, from: [1, 1], to: [2, 2]}]}
+  - {id: a4118, duration: 1, after: [x4118], trips: [{worker: v4118, from: [1, 1], to: [2, 2]}]}
+  - {id: a4119, duration: 1, after: [x4119], trips: [{worker: v4119, from: [1, 1], to: [2, 2]}]}
+  - {id: a4120, duration: 1, after: [x4120], trips: [{worker: v4120, from: [1, 1], to: [2, 2]}]}
+  - {id: a4121, duration: 1, after: [x4121], trips: [{worker: v4121, from: [1, 1], to: [2, 2]}]}
+  - {id: a4122, duration: 1, after: [x4122], trips: [{worker: v4122, from: [1, 1], to: [2, 2]}]}
+  - {id: a4123, duration: 1, after: [x4123], trips: [{worker: v4123, from: [1, 1], to: [2, 2]}]}
+  - {id: a4124, duration: 1, after: [x4124], trips: [{worker: v4124, from: [1, 1], to: [2, 2]}]}
+  - {id: a4125, duration: 1, after: [x4125], trips: [{worker: v4125, from: [1, 1], to: [2, 2]}]}
+  - {id: a4126, duration: 1, after: [x4126], trips: [{worker: v4126, from: [1, 1], to: [2, 2]}]}
+  - {id: a4127, duration: 1, after: [x4127], trips: [{worker: v4127, from: [1, 1], to: [2, 2]}]}
+  - {id: a4128, duration: 1, after: [x4128], trips: [{worker: v4128, from: [1, 1], to: [2, 2]}]}
+  - {id: a4129, duration: 1, after: [x4129], trips: [{worker: v4129, from: [1, 1], to: [2, 2]}]}
+  - {id: a4130, duration: 1, after: [x4130], trips: [{worker: v4130, from: [1, 1], to: [2, 2]}]}
+  - {id: a4131, duration: 1, after: [x4131], trips: [{worker: v4131, from: [1, 1], to: [2, 2]}]}
+  - {id: a4132, duration: 1, after: [x4132], trips: [{worker: v4132, from: [1, 1], to: [2, 2]}]}
+  - {id: a4133, duration: 1, after: [x4133], trips: [{worker: v4133, from: [1, 1], to: [2, 2]}]}
+  - {id: a4134, duration: 1, after: [x4134], trips: [{worker: v4134, from: [1, 1], to: [2, 2]}]}
+  - {id: a4135, duration: 1, after: [x4135], trips: [{worker: v4135, from: [1, 1], to: [2, 2]}]}
+  - {id: a4136, duration: 1, after: [x4136], trips: [{worker: v4136, from: [1, 1], to: [2, 2]}]}
+  - {id: a4137, duration: 1, after: [x4137], trips: [{worker: v4137, from: [1, 1], to: [2, 2]}]}
+  - {id: a4138, duration: 1, after: [x4138], trips: [{worker: v4138, from: [1, 1], to: [2, 2]}]}
+  - {id: a4139, duration: 1, after: [x4139], trips: [{worker: v4139, from: [1, 1], to: [2, 2]}]}
+  - {id: a4140, duration: 1, after: [x4140], trips: [{worker: v4140, from: [1, 1], to: [2, 2]}]}
+  - {id: a4141, duration: 1, after: [x4141], trips: [{worker: v4141, from: [1, 1], to: [2, 2]}]}
+  - {id: a4142, duration: 1, after: [x4142], trips: [{worker: v4142, from: [1, 1], to: [2, 2]}]}
+  - {id: a4143, duration: 1, after: [x4143], trips: [{worker: v4143, from: [1, 1], to: [2, 2]}]}
+  - {id: a4144, duration: 1, after: [x4144], trips: [{worker: v4144, from: [1, 1], to: [2, 2]}]}
+  - {id: a4145, duration: 1, after: [x4145], trips: [{worker: v4145, from: [1, 1], to: [2, 2]}]}
+  - {id: a4146, duration: 1, after: [x4146], trips: [{worker: v4146, from: [1, 1], to: [2, 2]}]}
+  - {id: a4147, duration: 1, after: [x4147], trips: [{worker: v4147, from: [1, 1], to: [2, 2]}]}
+  - {id: a4148, duration: 1, after: [x4148], trips: [{worker: v4148, from: [1, 1], to: [2, 2]}]}
+  - {id: a4149, duration: 1, after: [x4149], trips: [{worker: v4149, from: [1, 1], to: [2, 2]}]}
+  - {id: a4150, duration: 1, after: [x4150], trips: [{worker: v4150, from: [1, 1], to: [2, 2]}]}
+  - {id: a4151, duration: 1, after: [x4151], trips: [{worker: v4151, from: [1, 1], to: [2, 2]}]}
+  - {id: a4152, duration: 1, after: [x4152], trips: [{worker: v4152, from: [1, 1], to: [2, 2]}]}
+  - {id: a4153, duration: 1, after: [x4153], trips: [{worker: v4153, from: [1, 1], to: [2, 2]}]}
+  - {id: a4154, duration: 1, after: [x4154], trips: [{worker: v4154, from: [1, 1], to: [2, 2]}]}
+  - {id: a4155, duration: 1, after: [x4155], trips: [{worker: v4155, from: [1, 1], to: [2, 2]}]}
+  - {id: a4156, duration: 1, after: [x4156], trips: [{worker: v4156, from: [1, 1], to: [2, 2]}]}
+  - {id: a4157, duration: 1, after: [x4157], trips: [{worker: v4157, from: [1, 1], to: [2, 2]}]}
+  - {id: a4158, duration: 1, after: [x4158], trips: [{worker: v4158, from: [1, 1], to: [2, 2]}]}
+  - {id: a4159, duration: 1, after: [x4159], trips: [{worker: v4159, from: [1, 1], to: [2, 2]}]}
+  - {id: a4160, duration: 1, after: [x4160], trips: [{worker: v4160, from: [1, 1], to: [2, 2]}]}
+  - {id: a4161, duration: 1, after: [x4161], trips: [{worker: v4161, from: [1, 1], to: [2, 2]}]}
+  - {id: a4162, duration: 1, after: [x4162], trips: [{worker: v4162, from: [1, 1], to: [2, 2]}]}
+  - {id: a4163, duration: 1, after: [x4163], trips: [{worker: v4163, from: [1, 1], to: [2, 2]}]}
+  - {id: a4164, duration: 1, after: [x4164], trips: [{worker: v4164, from: [1, 1], to: [2, 2]}]}
+  - {id: a4165, duration: 1, after: [x4165], trips: [{worker: v4165, from: [1, 1], to: [2, 2]}]}
+  - {id: a4166, duration: 1, after: [x4166], trips: [{worker: v4166, from: [1, 1], to: [2, 2]}]}
+  - {id: a4167, duration: 1, after: [x4167], trips: [{worker: v4167, from: [1, 1], to: [2, 2]}]}
+  - {id: a4168, duration: 1, after: [x4168], trips: [{worker: v4168, from: [1, 1], to: [2, 2]}]}
+  - {id: a4169, duration: 1, after: [x4169], trips: [{worker: v4169, from: [1, 1], to: [2, 2]}]}
+  - {id: a4170, duration: 1, after: [x4170], trips: [{worker: v4170, from: [1, 1], to: [2, 2]}]}
+  - {id: a4171, duration: 1, after: [x4171], trips: [{worker: v4171, from: [1, 1], to: [2, 2]}]}
+  - {id: a4172, duration: 1, after: [x4172], trips: [{worker: v4172, from: [1, 1], to: [2, 2]}]}
+  - {id: a4173, duration: 1, after: [x4173], trips: [{worker: v4173, from: [1, 1], to: [2, 2]}]}
+  - {id: a4174, duration: 1, after: [x4174], trips: [{worker: v4174, from: [1, 1], to: [2, 2]}]}
+  - {id: a4175, duration: 1, after: [x4175], trips: [{worker: v4175, from: [1, 1], to: [2, 2]}]}
+  - {id: a4176, duration: 1, after: [x4176], trips: [{worker: v4176, from: [1, 1], to: [2, 2]}]}
+  - {id: a4177, duration: 1, after: [x4177], trips: [{worker: v4177, from: [1, 1], to: [2, 2]}]}
+  - {id: a4178, duration: 1, after: [x4178], trips: [{worker: v4178, from: [1, 1], to: [2, 2]}]}
+  - {id: a4179, duration: 1, after: [x4179], trips: [{worker: v4179, from: [1, 1], to: [2, 2]}]}
+  - {id: a4180, duration: 1, after: [x4180], trips: [{worker: v4180, from: [1, 1], to: [2, 2]}]}
+  - {id: a4181, duration: 1, after: [x4181], trips: [{worker: v4181, from: [1, 1], to: [2, 2]}]}
+  - {id: a4182, duration: 1, after: [x4182], trips: [{worker: v4182, from: [1, 1], to: [2, 2]}]}
+  - {id: a4183, duration: 1, after: [x4183], trips: [{worker: v4183, from: [1, 1], to: [2, 2]}]}
+  - {id: a4184, duration: 1, after: [x4184], trips: [{worker: v4184, from: [1, 1], to: [2, 2]}]}
+  - {id: a4185, duration: 1, after: [x4185], trips: [{worker: v4185, from: [1, 1], to: [2, 2]}]}
+  - {id: a4186, duration: 1, after: [x4186], trips: [{worker: v4186, from: [1, 1], to: [2, 2]}]}
+  - {id: a4187, duration: 1, after: [x4187], trips: [{worker: v4187, from: [1, 1], to: [2, 2]}]}
+  - {id: a4188, duration: 1, after: [x4188], trips: [{worker: v4188, from: [1, 1], to: [2, 2]}]}
+  - {id: a4189, duration: 1, after: [x4189], trips: [{worker: v4189, from: [1, 1], to: [2, 2]}]}
+  - {id: a4190, duration: 1, after: [x4190], trips: [{worker: v4190, from: [1, 1], to: [2, 2]}]}
+  - {id: a4191, duration: 1, after: [x4191], trips: [{worker: v4191, from: [1, 1], to: [2, 2]}]}
+  - {id: a4192, duration: 1, after: [x4192], trips: [{worker: v4192, from: [1, 1], to: [2, 2]}]}
+  - {id: a4193, duration: 1, after: [x4193], trips: [{worker: v4193, from: [1, 1], to: [2, 2]}]}
+  - {id: a4194, duration: 1, after: [x4194], trips: [{worker: v4194, from: [1, 1], to: [2, 2]}]}
+  - {id: a4195, duration: 1, after: [x4195], trips: [{worker: v4195, from: [1, 1], to: [2, 2]}]}
+  - {id: a4196, duration: 1, after: [x4196], trips: [{worker: v4196, from: [1, 1], to: [2, 2]}]}
+  - {id: a4197, duration: 1, after: [x4197], trips: [{worker: v4197, from: [1, 1], to: [2, 2]}]}
+  - {id: a4198, duration: 1, after: [x4198], trips: [{worker: v4198, from: [1, 1], to: [2, 2]}]}
+  - {id: a4199, duration: 1, after: [x4199], trips: [{worker: v4199, from: [1, 1], to: [2, 2]}]}
+  - {id: a4200, duration: 1, after: [x4200], trips: [{worker: v4200, from: [1, 1], to: [2, 2]}]}
+  - {id: a4201, duration: 1, after: [x4201], trips: [{worker: v4201, from: [1, 1], to: [2, 2]}]}
+  - {id: a4202, duration: 1, after: [x4202], trips: [{worker: v4202, from: [1, 1], to: [2, 2]}]}
+  - {id: a4203, duration: 1, after: [x4203], trips: [{worker: v4203, from: [1, 1], to: [2, 2]}]}
+  - {id: a4204, duration: 1, after: [x4204], trips: [{worker: v4204, from: [1, 1], to: [2, 2]}]}
+  - {id: a4205, duration: 1, after: [x4205], trips: [{worker: v4205, from: [1, 1], to: [2, 2]}]}
+  - {id: a4206, duration: 1, after: [x4206], trips: [{worker: v4206, from: [1, 1], to: [2, 2]}]}
+  - {id: a4207, duration: 1, after: [x4207], trips: [{worker: v4207, from: [1, 1], to: [2, 2]}]}
+  - {id: a4208, duration: 1, after: [x4208], trips: [{worker: v4208, from: [1, 1], to: [2, 2]}]}
+  - {id: a4209, duration: 1, after: [x4209], trips: [{worker: v4209, from: [1, 1], to: [2, 2]}]}
+  - {id: a4210, duration: 1, after: [x4210], trips: [{worker: v4210, from: [1, 1], to: [2, 2]}]}
+  - {id: a4211, duration: 1, after: [x4211], trips: [{worker: v4211, from: [1, 1], to: [2, 2]}]}
+  - {id: a4212, duration: 1, after: [x4212], trips: [{worker: v4212, from: [1, 1], to: [2, 2]}]}
+  - {id: a4213, duration: 1, after: [x4213], trips: [{worker: v4213, from: [1, 1], to: [2, 2]}]}
+  - {id: a4214, duration: 1, after: [x4214], trips: [{worker: v4214, from: [1, 1], to: [2, 2]}]}
+  - {id: a4215, duration: 1, after: [x4215], trips: [{worker: v4215, from: [1, 1], to: [2, 2]}]}
+  - {id: a4216, duration: 1, after: [x4216], trips: [{worker: v4216, from: [1, 1], to: [2, 2]}]}
+  - {id: a4217, duration: 1, after: [x4217], trips: [{worker: v4217, from: [1, 1], to: [2, 2]}]}
+  - {id: a4218, duration: 1, after: [x4218], trips: [{worker: v4218, from: [1, 1], to: [2, 2]}]}
+  - {id: a4219, duration: 1, after: [x4219], trips: [{worker: v4219, from: [1, 1], to: [2, 2]}]}
+  - {id: a4220, duration: 1, after: [x4220], trips: [{worker: v4220, from: [1, 1], to: [2, 2]}]}
+  - {id: a4221, duration: 1, after: [x4221], trips: [{worker: v4221, from: [1, 1], to: [2, 2]}]}
+  - {id: a4222, duration: 1, after: [x4222], trips: [{worker: v4222, from: [1, 1], to: [2, 2]}]}
+  - {id: a4223, duration: 1, after: [x4223], trips: [{worker: v4223, from: [1, 1], to: [2, 2]}]}
+  - {id: a4224, duration: 1, after: [x4224], trips: [{worker: v4224, from: [1, 1], to: [2, 2]}]}
+  - {id: a4225, duration: 1, after: [x4225], trips: [{worker: v4225, from: [1, 1], to: [2, 2]}]}
+  - {id: a4226, duration: 1, after: [x4226], trips: [{worker: v4226, from: [1, 1], to: [2, 2]}]}
+  - {id: a4227, duration: 1, after: [x4227], trips: [{worker: v4227, from: [1, 1], to: [2, 2]}]}
+  - {id: a4228, duration: 1, after: [x4228], trips: [{worker: v4228, from: [1, 1], to: [2, 2]}]}
+  - {id: a4229, duration: 1, after: [x4229], trips: [{worker: v4229, from: [1, 1], to: [2, 2]}]}
+  - {id: a4230, duration: 1, after: [x4230], trips: [{worker: v4230, from: [1, 1], to: [2, 2]}]}
+  - {id: a4231, duration: 1, after: [x4231], trips: [{worker: v4231, from: [1, 1], to: [2, 2]}]}
+  - {id: a4232, duration: 1, after: [x4232], trips: [{worker: v4232, from: [1, 1], to: [2, 2]}]}
+  - {id: a4233, duration: 1, after: [x4233], trips: [{worker: v4233, from: [1, 1], to: [2, 2]}]}
+  - {id: a4234, duration: 1, after: [x4234], trips: [{worker: v4234, from: [1, 1], to: [2, 2]}]}
+  - {id: a4235, duration: 1, after: [x4235], trips: [{worker: v4235, from: [1, 1], to: [2, 2]}]}
+  - {id: a4236, duration: 1, after: [x4236], trips: [{worker: v4236, from: [1, 1], to: [2, 2]}]}
+  - {id: a4237, duration: 1, after: [x4237], trips: [{worker: v4237, from: [1, 1], to: [2, 2]}]}
+  - {id: a4238, duration: 1, after: [x4238], trips: [{worker: v4238, from: [1, 1], to: [2, 2]}]}
+  - {id: a4239, duration: 1, after: [x4239], trips: [{worker: v4239, from: [1, 1], to: [2, 2]}]}
+  - {id: a4240, duration: 1, after: [x4240], trips: [{worker: v4240, from: [1, 1], to: [2, 2]}]}
+  - {id: a4241, duration: 1, after: [x4241], trips: [{worker: v4241, from: [1, 1], to: [2, 2]}]}
+  - {id: a4242, duration: 1, after: [x4242], trips: [{worker: v4242, from: [1, 1], to: [2, 2]}]}
+  - {id: a4243, duration: 1, after: [x4243], trips: [{worker: v4243, from: [1, 1], to: [2, 2]}]}
+  - {id: a4244, duration: 1, after: [x4244], trips: [{worker: v4244, from: [1, 1], to: [2, 2]}]}
+  - {id: a4245, duration: 1, after: [x4245], trips: [{worker: v4245, from: [1, 1], to: [2, 2]}]}
+  - {id: a4246, duration: 1, after: [x4246], trips: [{worker: v4246, from: [1, 1], to: [2, 2]}]}
+  - {id: a4247, duration: 1, after: [x4247], trips: [{worker: v4247, from: [1, 1], to: [2, 2]}]}
+  - {id: a4248, duration: 1, after: [x4248], trips: [{worker: v4248, from: [1, 1], to: [2, 2]}]}
+  - {id: a4249, duration: 1, after: [x4249], trips: [{worker: v4249, from: [1, 1], to: [2, 2]}]}
+  - {id: a4250, duration: 1, after: [x4250], trips: [{worker: v4250, from: [1, 1], to: [2, 2]}]}
+  - {id: a4251, duration: 1, after: [x4251], trips: [{worker: v4251, from: [1, 1], to: [2, 2]}]}
+  - {id: a4252, duration: 1, after: [x4252], trips: [{worker: v4252, from: [1, 1], to: [2, 2]}]}
+  - {id: a4253, duration: 1, after: [x4253], trips: [{worker: v4253, from: [1, 1], to: [2, 2]}]}
+  - {id: a4254, duration: 1, after: [x4254], trips: [{worker: v4254, from: [1, 1], to: [2, 2]}]}
+  - {id: a4255, duration: 1, after: [x4255], trips: [{worker: v4255, from: [1, 1], to: [2, 2]}]}
+  - {id: a4256, duration: 1, after: [x4256], trips: [{worker: v4256, from: [1, 1], to: [2, 2]}]}
+  - {id: a4257, duration: 1, after: [x4257], trips: [{worker: v4257, from: [1, 1], to: [2, 2]}]}
+  - {id: a4258, duration: 1, after: [x4258], trips: [{worker: v4258, from: [1, 1], to: [2, 2]}]}
+  - {id: a4259, duration: 1, after: [x4259], trips: [{worker: v4259, from: [1, 1], to: [2, 2]}]}
+  - {id: a4260, duration: 1, after: [x4260], trips: [{worker: v4260, from: [1, 1], to: [2, 2]}]}
+  - {id: a4261, duration: 1, after: [x4261], trips: [{worker: v4261, from: [1, 1], to: [2, 2]}]}
+  - {id: a4262, duration: 1, after: [x4262], trips: [{worker: v4262, from: [1, 1], to: [2, 2]}]}
+  - {id: a4263, duration: 1, after: [x4263], trips: [{worker: v4263, from: [1, 1], to: [2, 2]}]}
+  - {id: a4264, duration: 1, after: [x4264], trips: [{worker: v4264, from: [1, 1], to: [2, 2]}]}
+  - {id: a4265, duration: 1, after: [x4265], trips: [{worker: v4265, from: [1, 1], to: [2, 2]}]}
+  - {id: a4266, duration: 1, after: [x4266], trips: [{worker: v4266, from: [1, 1], to: [2, 2]}]}
+  - {id: a4267, duration: 1, after: [x4267], trips: [{worker: v4267, from: [1, 1], to: [2, 2]}]}
+  - {id: a4268, duration: 1, after: [x4268], trips: [{worker: v4268, from: [1, 1], to: [2, 2]}]}
+  - {id: a4269, duration: 1, after: [x4269], trips: [{worker: v4269, from: [1, 1], to: [2, 2]}]}
+  - {id: a4270, duration: 1, after: [x4270], trips: [{worker: v4270, from: [1, 1], to: [2, 2]}]}
+  - {id: a4271, duration: 1, after: [x4271], trips: [{worker: v4271, from: [1, 1], to: [2, 2]}]}
+  - {id: a4272, duration: 1, after: [x4272], trips: [{worker: v4272, from: [1, 1], to: [2, 2]}]}
+  - {id: a4273, duration: 1, after: [x4273], trips: [{worker: v4273, from: [1, 1], to: [2, 2]}]}
+  - {id: a4274, duration: 1, after: [x4274], trips: [{worker: v4274, from: [1, 1], to: [2, 2]}]}
+  - {id: a4275, duration: 1, after: [x4275], trips: [{worker: v4275, from: [1, 1], to: [2, 2]}]}
+  - {id: a4276, duration: 1, after: [x4276], trips: [{worker: v4276, from: [1, 1], to: [2, 2]}]}
+  - {id: a4277, duration: 1, after: [x4277], trips: [{worker: v4277, from: [1, 1], to: [2, 2]}]}
+  - {id: a4278, duration: 1, after: [x4278], trips: [{worker: v4278, from: [1, 1], to: [2, 2]}]}
+  - {id: a4279, duration: 1, after: [x4279], trips: [{worker: v4279, from: [1, 1], to: [2, 2]}]}
+  - {id: a4280, duration: 1, after: [x4280], trips: [{worker: v4280, from: [1, 1], to: [2, 2]}]}
+  - {id: a4281, duration: 1, after: [x4281], trips: [{worker: v4281, from: [1, 1], to: [2, 2]}]}
+  - {id: a4282, duration: 1, after: [x4282], trips: [{worker: v4282, from: [1, 1], to: [2, 2]}]}
+  - {id: a4283, duration: 1, after: [x4283], trips: [{worker: v4283, from: [1, 1], to: [2, 2]}]}
+  - {id: a4284, duration: 1, after: [x4284], trips: [{worker: v4284, from: [1, 1], to: [2, 2]}]}
+  - {id: a4285, duration: 1, after: [x4285], trips: [{worker: v4285, from: [1, 1], to: [2, 2]}]}
+  - {id: a4286, duration: 1, after: [x4286], trips: [{worker: v4286, from: [1, 1], to: [2, 2]}]}
+  - {id: a4287, duration: 1, after: [x4287], trips: [{worker: v4287, from: [1, 1], to: [2, 2]}]}
+  - {id: a4288, duration: 1, after: [x4288], trips: [{worker: v4288, from: [1, 1], to: [2, 2]}]}
+  - {id: a4289, duration: 1, after: [x4289], trips: [{worker: v4289, from: [1, 1], to: [2, 2]}]}
+  - {id: a4290, duration: 1, after: [x4290], trips: [{worker: v4290, from: [1, 1], to: [2, 2]}]}
+  - {id: a4291, duration: 1, after: [x4291], trips: [{worker: v4291, from: [1, 1], to: [2, 2]}]}
+  - {id: a4292, duration: 1, after: [x4292], trips: [{worker: v4292, from: [1, 1], to: [2, 2]}]}
+  - {id: a4293, duration: 1, after: [x4293], trips: [{worker: v4293, from: [1, 1], to: [2, 2]}]}
+  - {id: a4294, duration: 1, after: [x4294], trips: [{worker: v4294, from: [1, 1], to: [2, 2]}]}
+  - {id: a4295, duration: 1, after: [x4295], trips: [{worker: v4295, from: [1, 1], to: [2, 2]}]}
+  - {id: a4296, duration: 1, after: [x4296], trips: [{worker: v4296, from: [1, 1], to: [2, 2]}]}
+  - {id: a4297, duration: 1, after: [x4297], trips: [{worker: v4297, from: [1, 1], to: [2, 2]}]}
+  - {id: a4298, duration: 1, after: [x4298], trips: [{worker: v4298, from: [1, 1], to: [2, 2]}]}
+  - {id: a4299, duration: 1, after: [x4299], trips: [{worker: v4299, from: [1, 1], to: [2, 2]}]}
+  - {id: a4300, duration: 1, after: [x4300], trips: [{worker: v4300, from: [1, 1], to: [2, 2]}]}
+  - {id: a4301, duration: 1, after: [x4301], trips: [{worker: v4301, from: [1, 1], to: [2, 2]}]}
+  - {id: a4302, duration: 1, after: [x4302], trips: [{worker: v4302, from: [1, 1], to: [2, 2]}]}
+  - {id: a4303, duration: 1, after: [x4303], trips: [{worker: v4303, from: [1, 1], to: [2, 2]}]}
+  - {id: a4304, duration: 1, after: [x4304], trips: [{worker: v4304, from: [1, 1], to: [2, 2]}]}
+  - {id: a4305, duration: 1, after: [x4305], trips: [{worker: v4305, from: [1, 1], to: [2, 2]}]}
+  - {id: a4306, duration: 1, after: [x4306], trips: [{worker: v4306, from: [1, 1], to: [2, 2]}]}
+  - {id: a4307, duration: 1, after: [x4307], trips: [{worker: v4307, from: [1, 1], to: [2, 2]}]}
+  - {id: a4308, duration: 1, after: [x4308], trips: [{worker: v4308, from: [1, 1], to: [2, 2]}]}
+  - {id: a4309, duration: 1, after: [x4309], trips: [{worker: v4309, from: [1, 1], to: [2, 2]}]}
+  - {id: a4310, duration: 1, after: [x4310], trips: [{worker: v4310, from: [1, 1], to: [2, 2]}]}
+  - {id: a4311, duration: 1, after: [x4311], trips: [{worker: v4311, from: [1, 1], to: [2, 2]}]}
+  - {id: a4312, duration: 1, after: [x4312], trips: [{worker: v4312, from: [1, 1], to: [2, 2]}]}
+  - {id: a4313, duration: 1, after: [x4313], trips: [{worker: v4313, from: [1, 1], to: [2, 2]}]}
+  - {id: a4314, duration: 1, after: [x4314], trips: [{worker: v4314, from: [1, 1], to: [2, 2]}]}
+  - {id: a4315, duration: 1, after: [x4315], trips: [{worker: v4315, from: [1, 1], to: [2, 2]}]}
+  - {id: a4316, duration: 1, after: [x4316], trips: [{worker: v4316, from: [1, 1], to: [2, 2]}]}
+  - {id: a4317, duration: 1, after: [x4317], trips: [{worker: v4317, from: [1, 1], to: [2, 2]}]}
+  - {id: a4318, duration: 1, after: [x4318], trips: [{worker: v4318, from: [1, 1], to: [2, 2]}]}
+  - {id: a4319, duration: 1, after: [x4319], trips: [{worker: v4319, from: [1, 1], to: [2, 2]}]}
+  - {id: a4320, duration: 1, after: [x4320], trips: [{worker: v4320, from: [1, 1], to: [2, 2]}]}
+  - {id: a4321, duration: 1, after: [x4321], trips: [{worker: v4321, from: [1, 1], to: [2, 2]}]}
+  - {id: a4322, duration: 1, after: [x4322], trips: [{worker: v4322, from: [1, 1], to: [2, 2]}]}
+  - {id: a4323, duration: 1, after: [x4323], trips: [{worker: v4323, from: [1, 1], to: [2, 2]}]}
+  - {id: a4324, duration: 1, after: [x4324], trips: [{worker: v4324, from: [1, 1], to: [2, 2]}]}
+  - {id: a4325, duration: 1, after: [x4325], trips: [{worker: v4325, from: [1, 1], to: [2, 2]}]}
+  - {id: a4326, duration: 1, after: [x4326], trips: [{worker: v4326, from: [1, 1], to: [2, 2]}]}
+  - {id: a4327, duration: 1, after: [x4327], trips: [{worker: v4327, from: [1, 1], to: [2, 2]}]}
+  - {id: a4328, duration: 1, after: [x4328], trips: [{worker: v4328, from: [1, 1], to: [2, 2]}]}
+  - {id: a4329, duration: 1, after: [x4329], trips: [{worker: v4329, from: [1, 1], to: [2, 2]}]}
+  - {id: a4330, duration: 1, after: [x4330], trips: [{worker: v4330, from: [1, 1], to: [2, 2]}]}
+  - {id: a4331, duration: 1, after: [x4331], trips: [{worker: v4331, from: [1, 1], to: [2, 2]}]}
+  - {id: a4332, duration: 1, after: [x4332], trips: [{worker: v4332, from: [1, 1], to: [2, 2]}]}
+  - {id: a4333, duration: 1, after: [x4333], trips: [{worker: v4333, from: [1, 1], to: [2, 2]}]}
+  - {id: a4334, duration: 1, after: [x4334], trips: [{worker: v4334, from: [1, 1], to: [2, 2]}]}
+  - {id: a4335, duration: 1, after: [x4335], trips: [{worker: v4335, from: [1, 1], to: [2, 2]}]}
+  - {id: a4336, duration: 1, after: [x4336], trips: [{worker: v4336, from: [1, 1], to: [2, 2]}]}
+  - {id: a4337, duration: 1, after: [x4337], trips: [{worker: v4337, from: [1, 1], to: [2, 2]}]}
+  - {id: a4338, duration: 1, after: [x4338], trips: [{worker: v4338, from: [1, 1], to: [2, 2]}]}
+  - {id: a4339, duration: 1, after: [x4339], trips: [{worker: v4339, from: [1, 1], to: [2, 2]}]}
+  - {id: a4340, duration: 1, after: [x4340], trips: [{worker: v4340, from: [1, 1], to: [2, 2]}]}
+  - {id: a4341, duration: 1, after: [x4341], trips: [{worker: v4341, from: [1, 1], to: [2, 2]}]}
+  - {id: a4342, duration: 1, after: [x4342], trips: [{worker: v4342, from: [1, 1], to: [2, 2]}]}
+  - {id: a4343, duration: 1, after: [x4343], trips: [{worker: v4343, from: [1, 1], to: [2, 2]}]}
+  - {id: a4344, duration: 1, after: [x4344], trips: [{worker: v4344, from: [1, 1], to: [2, 2]}]}
+  - {id: a4345, duration: 1, after: [x4345], trips: [{worker: v4345, from: [1, 1], to: [2, 2]}]}
+  - {id: a4346, duration: 1, after: [x4346], trips: [{worker: v4346, from: [1, 1], to: [2, 2]}]}
+  - {id: a4347, duration: 1, after: [x4347], trips: [{worker: v4347, from: [1, 1], to: [2, 2]}]}
+  - {id: a4348, duration: 1, after: [x4348], trips: [{worker: v4348, from: [1, 1], to: [2, 2]}]}
+  - {id: a4349, duration: 1, after: [x4349], trips: [{worker: v4349, from: [1, 1], to: [2, 2]}]}
+  - {id: a4350, duration: 1, after: [x4350], trips: [{worker: v4350, from: [1, 1], to: [2, 2]}]}
+  - {id: a4351, duration: 1, after: [x4351], trips: [{worker: v4351, from: [1, 1], to: [2, 2]}]}
+  - {id: a4352, duration: 1, after: [x4352], trips: [{worker: v4352, from: [1, 1], to: [2, 2]}]}
+  - {id: a4353, duration: 1, after: [x4353], trips: [{worker: v4353, from: [1, 1], to: [2, 2]}]}
+  - {id: a4354, duration: 1, after: [x4354], trips: [{worker: v4354, from: [1, 1], to: [2, 2]}]}
+  - {id: a4355, duration: 1, after: [x4355], trips: [{worker: v4355, from: [1, 1], to: [2, 2]}]}
+  - {id: a4356, duration: 1, after: [x4356], trips: [{worker: v4356, from: [1, 1], to: [2, 2]}]}
+  - {id: a4357, duration: 1, after: [x4357], trips: [{worker: v4357, from: [1, 1], to: [2, 2]}]}
+  - {id: a4358, duration: 1, after: [x4358], trips: [{worker: v4358, from: [1, 1], to: [2, 2]}]}
+  - {id: a4359, duration: 1, after: [x4359], trips: [{worker: v4359, from: [1, 1], to: [2, 2]}]}
+  - {id: a4360, duration: 1, after: [x4360], trips: [{worker: v4360, from: [1, 1], to: [2, 2]}]}
+  - {id: a4361, duration: 1, after: [x4361], trips: [{worker: v4361, from: [1, 1], to: [2, 2]}]}
+  - {id: a4362, duration: 1, after: [x4362], trips: [{worker: v4362, from: [1, 1], to: [2, 2]}]}
+  - {id: a4363, duration: 1, after: [x4363], trips: [{worker: v4363, from: [1, 1], to: [2, 2]}]}
+  - {id: a4364, duration: 1, after: [x4364], trips: [{worker: v4364, from: [1, 1], to: [2, 2]}]}
+  - {id: a4365, duration: 1, after: [x4365], trips: [{worker: v4365, from: [1, 1], to: [2, 2]}]}
+  - {id: a4366, duration: 1, after: [x4366], trips: [{worker: v4366, from: [1, 1], to: [2, 2]}]}
+  - {id: a4367, duration: 1, after: [x4367], trips: [{worker: v4367, from: [1, 1], to: [2, 2]}]}
+  - {id: a4368, duration: 1, after: [x4368], trips: [{worker: v4368, from: [1, 1], to: [2, 2]}]}
+  - {id: a4369, duration: 1, after: [x4369], trips: [{worker: v4369, from: [1, 1], to: [2, 2]}]}
+  - {id: a4370, duration: 1, after: [x4370], trips: [{worker: v4370, from: [1, 1], to: [2, 2]}]}
+  - {id: a4371, duration: 1, after: [x4371], trips: [{worker: v4371, from: [1, 1], to: [2, 2]}]}
+  - {id: a4372, duration: 1, after: [x4372], trips: [{worker: v4372, from: [1, 1], to: [2, 2]}]}
+  - {id: a4373, duration: 1, after: [x4373], trips: [{worker: v4373, from: [1, 1], to: [2, 2]}]}
+  - {id: a4374, duration: 1, after: [x4374], trips: [{worker: v4374, from: [1, 1], to: [2, 2]}]}
+  - {id: a4375, duration: 1, after: [x4375], trips: [{worker: v4375, from: [1, 1], to: [2, 2]}]}
+  - {id: a4376, duration: 1, after: [x4376], trips: [{worker: v4376, from: [1, 1], to: [2, 2]}]}
+  - {id: a4377, duration: 1, after: [x4377], trips: [{worker: v4377, from: [1, 1], to: [2, 2]}]}
+  - {id: a4378, duration: 1, after: [x4378], trips: [{worker: v4378, from: [1, 1], to: [2, 2]}]}
+  - {id: a4379, duration: 1, after: [x4379], trips: [{worker: v4379, from: [1, 1], to: [2, 2]}]}
+  - {id: a4380, duration: 1, after: [x4380], trips: [{worker: v4380, from: [1, 1], to: [2, 2]}]}
+  - {id: a4381, duration: 1, after: [x4381], trips: [{worker: v4381, from: [1, 1], to: [2, 2]}]}
+  - {id: a4382, duration: 1, after: [x4382], trips: [{worker: v4382, from: [1, 1], to: [2, 2]}]}
+  - {id: a4383, duration: 1, after: [x4383], trips: [{worker: v4383, from: [1, 1], to: [2, 2]}]}
+  - {id: a4384, duration: 1, after: [x4384], trips: [{worker: v4384, from: [1, 1], to: [2, 2]}]}
+  - {id: a4385, duration: 1, after: [x4385], trips: [{worker: v4385, from: [1, 1], to: [2, 2]}]}
+  - {id: a4386, duration: 1, after: [x4386], trips: [{worker: v4386, from: [1, 1], to: [2, 2]}]}
+  - {id: a4387, duration: 1, after: [x4387], trips: [{worker: v4387, from: [1, 1], to: [2, 2]}]}
+  - {id: a4388, duration: 1, after: [x4388], trips: [{worker: v4388, from: [1, 1], to: [2, 2]}]}
+  - {id: a4389, duration: 1, after: [x4389], trips: [{worker: v4389, from: [1, 1], to: [2, 2]}]}
+  - {id: a4390, duration: 1, after: [x4390], trips: [{worker: v4390, from: [1, 1], to: [2, 2]}]}
+  - {id: a4391, duration: 1, after: [x4391], trips: [{worker: v4391, from: [1, 1], to: [2, 2]}]}
+  - {id: a4392, duration: 1, after: [x4392], trips: [{worker: v4392, from: [1, 1], to: [2, 2]}]}
+  - {id: a4393, duration: 1, after: [x4393], trips: [{worker: v4393, from: [1, 1], to: [2, 2]}]}
+  - {id: a4394, duration: 1, after: [x4394], trips: [{worker: v4394, from: [1, 1], to: [2, 2]}]}
+  - {id: a4395, duration: 1, after: [x4395], trips: [{worker: v4395, from: [1, 1], to: [2, 2]}]}
+  - {id: a4396, duration: 1, after: [x4396], trips: [{worker: v4396, from: [1, 1], to: [2, 2]}]}
+  - {id: a4397, duration: 1, after: [x4397], trips: [{worker: v4397, from: [1, 1], to: [2, 2]}]}
+  - {id: a4398, duration: 1, after: [x4398], trips: [{worker: v4398, from: [1, 1], to: [2, 2]}]}
+  - {id: a4399, duration: 1, after: [x4399], trips: [{worker: v4399, from: [1, 1], to: [2, 2]}]}
+  - {id: a4400, duration: 1, after: [x4400], trips: [{worker: v4400, from: [1, 1], to: [2, 2]}]}
+  - {id: a4401, duration: 1, after: [x4401], trips: [{worker: v4401, from: [1, 1], to: [2, 2]}]}
+  - {id: a4402, duration: 1, after: [x4402], trips: [{worker: v4402, from: [1, 1], to: [2, 2]}]}
+  - {id: a4403, duration: 1, after: [x4403], trips: [{worker: v4403, from: [1, 1], to: [2, 2]}]}
+  - {id: a4404, duration: 1, after: [x4404], trips: [{worker: v4404, from: [1, 1], to: [2, 2]}]}
+  - {id: a4405, duration: 1, after: [x4405], trips: [{worker: v4405, from: [1, 1], to: [2, 2]}]}
+  - {id: a4406, duration: 1, after: [x4406], trips: [{worker: v4406, from: [1, 1], to: [2, 2]}]}
+  - {id: a4407, duration: 1, after: [x4407], trips: [{worker: v4407, from: [1, 1], to: [2, 2]}]}
+  - {id: a4408, duration: 1, after: [x4408], trips: [{worker: v4408, from: [1, 1], to: [2, 2]}]}
+  - {id: a4409, duration: 1, after: [x4409], trips: [{worker: v4409, from: [1, 1], to: [2, 2]}]}
+  - {id: a4410, duration: 1, after: [x4410], trips: [{worker: v4410, from: [1, 1], to: [2, 2]}]}
+  - {id: a4411, duration: 1, after: [x4411], trips: [{worker: v4411, from: [1, 1], to: [2, 2]}]}
+  - {id: a4412, duration: 1, after: [x4412], trips: [{worker: v4412, from: [1, 1], to: [2, 2]}]}
+  - {id: a4413, duration: 1, after: [x4413], trips: [{worker: v4413, from: [1, 1], to: [2, 2]}]}
+  - {id: a4414, duration: 1, after: [x4414], trips: [{worker: v4414, from: [1, 1], to: [2, 2]}]}
+  - {id: a4415, duration: 1, after: [x4415], trips: [{worker: v4415, from: [1, 1], to: [2, 2]}]}
+  - {id: a4416, duration: 1, after: [x4416], trips: [{worker: v4416, from: [1, 1], to: [2, 2]}]}
+  - {id: a4417, duration: 1, after: [x4417], trips: [{worker: v4417, from: [1, 1], to: [2, 2]}]}
+  - {id: a4418, duration: 1, after: [x4418], trips: [{worker: v4418, from: [1, 1], to: [2, 2]}]}
+  - {id: a4419, duration: 1, after: [x4419], trips: [{worker: v4419, from: [1, 1], to: [2, 2]}]}
+  - {id: a4420, duration: 1, after: [x4420], trips: [{worker: v4420, from: [1, 1], to: [2, 2]}]}
+  - {id: a4421, duration: 1, after: [x4421], trips: [{worker: v4421, from: [1, 1], to: [2, 2]}]}
+  - {id: a4422, duration: 1, after: [x4422], trips: [{worker: v4422, from: [1, 1], to: [2, 2]}]}
+  - {id: a4423, duration: 1, after: [x4423], trips: [{worker: v4423, from: [1, 1], to: [2, 2]}]}
+  - {id: a4424, duration: 1, after: [x4424], trips: [{worker: v4424, from: [1, 1], to: [2, 2]}]}
+  - {id: a4425, duration: 1, after: [x4425], trips: [{worker: v4425, from: [1, 1], to: [2, 2]}]}
+  - {id: a4426, duration: 1, after: [x4426], trips: [{worker: v4426, from: [1, 1], to: [2, 2]}]}
+  - {id: a4427, duration: 1, after: [x4427], trips: [{worker: v4427, from: [1, 1], to: [2, 2]}]}
+  - {id: a4428, duration: 1, after: [x4428], trips: [{worker: v4428, from: [1, 1], to: [2, 2]}]}
+  - {id: a4429, duration: 1, after: [x4429], trips: [{worker: v4429, from: [1, 1], to: [2, 2]}]}
+  - {id: a4430, duration: 1, after: [x4430], trips: [{worker: v4430, from: [1, 1], to: [2, 2]}]}
+  - {id: a4431, duration: 1, after: [x4431], trips: [{worker: v4431, from: [1, 1], to: [2, 2]}]}
+  - {id: a4432, duration: 1, after: [x4432], trips: [{worker: v4432, from: [1, 1], to: [2, 2]}]}
+  - {id: a4433, duration: 1, after: [x4433], trips: [{worker: v4433, from: [1, 1], to: [2, 2]}]}
+  - {id: a4434, duration: 1, after: [x4434], trips: [{worker: v4434, from: [1, 1], to: [2, 2]}]}
+  - {id: a4435, duration: 1, after: [x4435], trips: [{worker: v4435, from: [1, 1], to: [2, 2]}]}
+  - {id: a4436, duration: 1, after: [x4436], trips: [{worker: v4436, from: [1, 1], to: [2, 2]}]}
+  - {id: a4437, duration: 1, after: [x4437], trips: [{worker: v4437, from: [1, 1], to: [2, 2]}]}
+  - {id: a4438, duration: 1, after: [x4438], trips: [{worker: v4438, from: [1, 1], to: [2, 2]}]}
+  - {id: a4439, duration: 1, after: [x4439], trips: [{worker: v4439, from: [1, 1], to: [2, 2]}]}
+  - {id: a4440, duration: 1, after: [x4440], trips: [{worker: v4440, from: [1, 1], to: [2, 2]}]}
+  - {id: a4441, duration: 1, after: [x4441], trips: [{worker: v4441, from: [1, 1], to: [2, 2]}]}
+  - {id: a4442, duration: 1, after: [x4442], trips: [{worker: v4442, from: [1, 1], to: [2, 2]}]}
+  - {id: a4443, duration: 1, after: [x4443], trips: [{worker: v4443, from: [1, 1], to: [2, 2]}]}
+  - {id: a4444, duration: 1, after: [x4444], trips: [{worker: v4444, from: [1, 1], to: [2, 2]}]}
+  - {id: a4445, duration: 1, after: [x4445], trips: [{worker: v4445, from: [1, 1], to: [2, 2]}]}
+  - {id: a4446, duration: 1, after: [x4446], trips: [{worker: v4446, from: [1, 1], to: [2, 2]}]}
+  - {id: a4447, duration: 1, after: [x4447], trips: [{worker: v4447, from: [1, 1], to: [2, 2]}]}
+  - {id: a4448, duration: 1, after: [x4448], trips: [{worker: v4448, from: [1, 1], to: [2, 2]}]}
+  - {id: a4449, duration: 1, after: [x4449], trips: [{worker: v4449, from: [1, 1], to: [2, 2]}]}
+  - {id: a4450, duration: 1, after: [x4450], trips: [{worker: v4450, from: [1, 1], to: [2, 2]}]}
+  - {id: a4451, duration: 1, after: [x4451], trips: [{worker: v4451, from: [1, 1], to: [2, 2]}]}
+  - {id: a4452, duration: 1, after: [x4452], trips: [{worker: v4452, from: [1, 1], to: [2, 2]}]}
+  - {id: a4453, duration: 1, after: [x4453], trips: [{worker: v4453, from: [1, 1], to: [2, 2]}]}
+  - {id: a4454, duration: 1, after: [x4454], trips: [{worker: v4454, from: [1, 1], to: [2, 2]}]}
+  - {id: a4455, duration: 1, after: [x4455], trips: [{worker: v4455, from: [1, 1], to: [2, 2]}]}
+  - {id: a4456, duration: 1, after: [x4456], trips: [{worker: v4456, from: [1, 1], to: [2, 2]}]}
+  - {id: a4457, duration: 1, after: [x4457], trips: [{worker: v4457, from: [1, 1], to: [2, 2]}]}
+  - {id: a4458, duration: 1, after: [x4458], trips: [{worker: v4458, from: [1, 1], to: [2, 2]}]}
+  - {id: a4459, duration: 1, after: [x4459], trips: [{worker: v4459, from: [1, 1], to: [2, 2]}]}
+  - {id: a4460, duration: 1, after: [x4460], trips: [{worker: v4460, from: [1, 1], to: [2, 2]}]}
+  - {id: a4461, duration: 1, after: [x4461], trips: [{worker: v4461, from: [1, 1], to: [2, 2]}]}
+  - {id: a4462, duration: 1, after: [x4462], trips: [{worker: v4462, from: [1, 1], to: [2, 2]}]}
+  - {id: a4463, duration: 1, after: [x4463], trips: [{worker: v4463, from: [1, 1], to: [2, 2]}]}
+  - {id: a4464, duration: 1, after: [x4464], trips: [{worker: v4464, from: [1, 1], to: [2, 2]}]}
+  - {id: a4465, duration: 1, after: [x4465], trips: [{worker: v4465, from: [1, 1], to: [2, 2]}]}
+  - {id: a4466, duration: 1, after: [x4466], trips: [{worker: v4466, from: [1, 1], to: [2, 2]}]}
+  - {id: a4467, duration: 1, after: [x4467], trips: [{worker: v4467, from: [1, 1], to: [2, 2]}]}
+  - {id: a4468, duration: 1, after: [x4468], trips: [{worker: v4468, from: [1, 1], to: [2, 2]}]}
+  - {id: a4469, duration: 1, after: [x4469], trips: [{worker: v4469, from: [1, 1], to: [2, 2]}]}
+  - {id: a4470, duration: 1, after: [x4470], trips: [{worker: v4470, from: [1, 1], to: [2, 2]}]}
+  - {id: a4471, duration: 1, after: [x4471], trips: [{worker: v4471, from: [1, 1], to: [2, 2]}]}
+  - {id: a4472, duration: 1, after: [x4472], trips: [{worker: v4472, from: [1, 1], to: [2, 2]}]}
+  - {id: a4473, duration: 1, after: [x4473], trips: [{worker: v4473, from: [1, 1], to: [2, 2]}]}
+  - {id: a4474, duration: 1, after: [x4474], trips: [{worker: v4474, from: [1, 1], to: [2, 2]}]}
+  - {id: a4475, duration: 1, after: [x4475], trips: [{worker: v4475, from: [1, 1], to: [2, 2]}]}
+  - {id: a4476, duration: 1, after: [x4476], trips: [{worker: v4476, from: [1, 1], to: [2, 2]}]}
+  - {id: a4477, duration: 1, after: [x4477], trips: [{worker: v4477, from: [1, 1], to: [2, 2]}]}
+  - {id: a4478, duration: 1, after: [x4478], trips: [{worker: v4478, from: [1, 1], to: [2, 2]}]}
+  - {id: a4479, duration: 1, after: [x4479], trips: [{worker: v4479, from: [1, 1], to: [2, 2]}]}
+  - {id: a4480, duration: 1, after: [x4480], trips: [{worker: v4480, from: [1, 1], to: [2, 2]}]}
+  - {id: a4481, duration: 1, after: [x4481], trips: [{worker: v4481, from: [1, 1], to: [2, 2]}]}
+  - {id: a4482, duration: 1, after: [x4482], trips: [{worker: v4482, from: [1, 1], to: [2, 2]}]}
+  - {id: a4483, duration: 1, after: [x4483], trips: [{worker: v4483, from: [1, 1], to: [2, 2]}]}
+  - {id: a4484, duration: 1, after: [x4484], trips: [{worker: v4484, from: [1, 1], to: [2, 2]}]}
+  - {id: a4485, duration: 1, after: [x4485], trips: [{worker: v4485, from: [1, 1], to: [2, 2]}]}
+  - {id: a4486, duration: 1, after: [x4486], trips: [{worker: v4486, from: [1, 1], to: [2, 2]}]}
+  - {id: a4487, duration: 1, after: [x4487], trips: [{worker: v4487, from: [1, 1], to: [2, 2]}]}
+  - {id: a4488, duration: 1, after: [x4488], trips: [{worker: v4488, from: [1, 1], to: [2, 2]}]}
+  - {id: a4489, duration: 1, after: [x4489], trips: [{worker: v4489, from: [1, 1], to: [2, 2]}]}
+  - {id: a4490, duration: 1, after: [x4490], trips: [{worker: v4490, from: [1, 1], to: [2, 2]}]}
+  - {id: a4491, duration: 1, after: [x4491], trips: [{worker: v4491, from: [1, 1], to: [2, 2]}]}
+  - {id: a4492, duration: 1, after: [x4492], trips: [{worker: v4492, from: [1, 1], to: [2, 2]}]}
+  - {id: a4493, duration: 1, after: [x4493], trips: [{worker: v4493, from: [1, 1], to: [2, 2]}]}
+  - {id: a4494, duration: 1, after: [x4494], trips: [{worker: v4494, from: [1, 1], to: [2, 2]}]}
+  - {id: a4495, duration: 1, after: [x4495], trips: [{worker: v4495, from: [1, 1], to: [2, 2]}]}
+  - {id: a4496, duration: 1, after: [x4496], trips: [{worker: v4496, from: [1, 1], to: [2, 2]}]}
+  - {id: a4497, duration: 1, after: [x4497], trips: [{worker: v4497, from: [1, 1], to: [2, 2]}]}
+  - {id: a4498, duration: 1, after: [x4498], trips: [{worker: v4498, from: [1, 1], to: [2, 2]}]}
+  - {id: a4499, duration: 1, after: [x4499], trips: [{worker: v4499, from: [1, 1], to: [2, 2]}]}
+  - {id: a4500, duration: 1, after: [x4500], trips: [{worker: v4500, from: [1, 1], to: [2, 2]}]}
+  - {id: a4501, duration: 1, after: [x4501], trips: [{worker: v4501, from: [1, 1], to: [2, 2]}]}
+  - {id: a4502, duration: 1, after: [x4502], trips: [{worker: v4502, from: [1, 1], to: [2, 2]}]}
+  - {id: a4503, duration: 1, after: [x4503], trips: [{worker: v4503, from: [1, 1], to: [2, 2]}]}
+  - {id: a4504, duration: 1, after: [x4504], trips: [{worker: v4504, from: [1, 1], to: [2, 2]}]}
+  - {id: a4505, duration: 1, after: [x4505], trips: [{worker: v4505, from: [1, 1], to: [2, 2]}]}
+  - {id: a4506, duration: 1, after: [x4506], trips: [{worker: v4506, from: [1, 1], to: [2, 2]}]}
+  - {id: a4507, duration: 1, after: [x4507], trips: [{worker: v4507, from: [1, 1], to: [2, 2]}]}
+  - {id: a4508, duration: 1, after: [x4508], trips: [{worker: v4508, from: [1, 1], to: [2, 2]}]}
+  - {id: a4509, duration: 1, after: [x4509], trips: [{worker: v4509, from: [1, 1], to: [2, 2]}]}
+  - {id: a4510, duration: 1, after: [x4510], trips: [{worker: v4510, from: [1, 1], to: [2, 2]}]}
+  - {id: a4511, duration: 1, after: [x4511], trips: [{worker: v4511, from: [1, 1], to: [2, 2]}]}
+  - {id: a4512, duration: 1, after: [x4512], trips: [{worker: v4512, from: [1, 1], to: [2, 2]}]}
+  - {id: a4513, duration: 1, after: [x4513], trips: [{worker: v4513, from: [1, 1], to: [2, 2]}]}
+  - {id: a4514, duration: 1, after: [x4514], trips: [{worker: v4514, from: [1, 1], to: [2, 2]}]}
+  - {id: a4515, duration: 1, after: [x4515], trips: [{worker: v4515, from: [1, 1], to: [2, 2]}]}
+  - {id: a4516, duration: 1, after: [x4516], trips: [{worker: v4516, from: [1, 1], to: [2, 2]}]}
+  - {id: a4517, duration: 1, after: [x4517], trips: [{worker: v4517, from: [1, 1], to: [2, 2]}]}
+  - {id: a4518, duration: 1, after: [x4518], trips: [{worker: v4518, from: [1, 1], to: [2, 2]}]}
+  - {id: a4519, duration: 1, after: [x4519], trips: [{worker: v4519, from: [1, 1], to: [2, 2]}]}
+  - {id: a4520, duration: 1, after: [x4520], trips: [{worker: v4520, from: [1, 1], to: [2, 2]}]}
+  - {id: a4521, duration: 1, after: [x4521], trips: [{worker: v4521, from: [1, 1], to: [2, 2]}]}
+  - {id: a4522, duration: 1, after: [x4522], trips: [{worker: v4522, from: [1, 1], to: [2, 2]}]}
+  - {id: a4523, duration: 1, after: [x4523], trips: [{worker: v4523, from: [1, 1], to: [2, 2]}]}
+  - {id: a4524, duration: 1, after: [x4524], trips: [{worker: v4524, from: [1, 1], to: [2, 2]}]}
+  - {id: a4525, duration: 1, after: [x4525], trips: [{worker: v4525, from: [1, 1], to: [2, 2]}]}
+  - {id: a4526, duration: 1, after: [x4526], trips: [{worker: v4526, from: [1, 1], to: [2, 2]}]}
+  - {id: a4527, duration: 1, after: [x4527], trips: [{worker: v4527, from: [1, 1], to: [2, 2]}]}
+  - {id: a4528, duration: 1, after: [x4528], trips: [{worker: v4528, from: [1, 1], to: [2, 2]}]}
+  - {id: a4529, duration: 1, after: [x4529], trips: [{worker: v4529, from: [1, 1], to: [2, 2]}]}
+  - {id: a4530, duration: 1, after: [x4530], trips: [{worker: v4530, from: [1, 1], to: [2, 2]}]}
+  - {id: a4531, duration: 1, after: [x4531], trips: [{worker: v4531, from: [1, 1], to: [2, 2]}]}
+  - {id: a4532, duration: 1, after: [x4532], trips: [{worker: v4532, from: [1, 1], to: [2, 2]}]}
+  - {id: a4533, duration: 1, after: [x4533], trips: [{worker: v4533, from: [1, 1], to: [2, 2]}]}
+  - {id: a4534, duration: 1, after: [x4534], trips: [{worker: v4534, from: [1, 1], to: [2, 2]}]}
+  - {id: a4535, duration: 1, after: [x4535], trips: [{worker: v4535, from: [1, 1], to: [2, 2]}]}
+  - {id: a4536, duration: 1, after: [x4536], trips: [{worker: v4536, from: [1, 1], to: [2, 2]}]}
+  - {id: a4537, duration: 1, after: [x4537], trips: [{worker: v4537, from: [1, 1], to: [2, 2]}]}
+  - {id: a4538, duration: 1, after: [x4538], trips: [{worker: v4538, from: [1, 1], to: [2, 2]}]}
+  - {id: a4539, duration: 1, after: [x4539], trips: [{worker: v4539, from: [1, 1], to: [2, 2]}]}
+  - {id: a4540, duration: 1, after: [x4540], trips: [{worker: v4540, from: [1, 1], to: [2, 2]}]}
+  - {id: a4541, duration: 1, after: [x4541], trips: [{worker: v4541, from: [1, 1], to: [2, 2]}]}
+  - {id: a4542, duration: 1, after: [x4542], trips: [{worker: v4542, from: [1, 1], to: [2, 2]}]}
+  - {id: a4543, duration: 1, after: [x4543], trips: [{worker: v4543, from: [1, 1], to: [2, 2]}]}
+  - {id: a4544, duration: 1, after: [x4544], trips: [{worker: v4544, from: [1, 1], to: [2, 2]}]}
+  - {id: a4545, duration: 1, after: [x4545], trips: [{worker: v4545, from: [1, 1], to: [2, 2]}]}
+  - {id: a4546, duration: 1, after: [x4546], trips: [{worker: v4546, from: [1, 1], to: [2, 2]}]}
+  - {id: a4547, duration: 1, after: [x4547], trips: [{worker: v4547, from: [1, 1], to: [2, 2]}]}
+  - {id: a4548, duration: 1, after: [x4548], trips: [{worker: v4548, from: [1, 1], to: [2, 2]}]}
+  - {id: a4549, duration: 1, after: [x4549], trips: [{worker: v4549, from: [1, 1], to: [2, 2]}]}
+  - {id: a4550, duration: 1, after: [x4550], trips: [{worker: v4550, from: [1, 1], to: [2, 2]}]}
+  - {id: a4551, duration: 1, after: [x4551], trips: [{worker: v4551, from: [1, 1], to: [2, 2]}]}
+  - {id: a4552, duration: 1, after: [x4552], trips: [{worker: v4552, from: [1, 1], to: [2, 2]}]}
+  - {id: a4553, duration: 1, after: [x4553], trips: [{worker: v4553, from: [1, 1], to: [2, 2]}]}
+  - {id: a4554, duration: 1, after: [x4554], trips: [{worker: v4554, from: [1, 1], to: [2, 2]}]}
+  - {id: a4555, duration: 1, after: [x4555], trips: [{worker: v4555, from: [1, 1], to: [2, 2]}]}
+  - {id: a4556, duration: 1, after: [x4556], trips: [{worker: v4556, from: [1, 1], to: [2, 2]}]}
+  - {id: a4557, duration: 1, after: [x4557], trips: [{worker: v4557, from: [1, 1], to: [2, 2]}]}
+  - {id: a4558, duration: 1, after: [x4558], trips: [{worker: v4558, from: [1, 1], to: [2, 2]}]}
+  - {id: a4559, duration: 1, after: [x4559], trips: [{worker: v4559, from: [1, 1], to: [2, 2]}]}
+  - {id: a4560, duration: 1, after: [x4560], trips: [{worker: v4560, from: [1, 1], to: [2, 2]}]}
+  - {id: a4561, duration: 1, after: [x4561], trips: [{worker: v4561, from: [1, 1], to: [2, 2]}]}
+  - {id: a4562, duration: 1, after: [x4562], trips: [{worker: v4562, from: [1, 1], to: [2, 2]}]}
+  - {id: a4563, duration: 1, after: [x4563], trips: [{worker: v4563, from: [1, 1], to: [2, 2]}]}
+  - {id: a4564, duration: 1, after: [x4564], trips: [{worker: v4564, from: [1, 1], to: [2, 2]}]}
+  - {id: a4565, duration: 1, after: [x4565], trips: [{worker: v4565, from: [1, 1], to: [2, 2]}]}
+  - {id: a4566, duration: 1, after: [x4566], trips: [{worker: v4566, from: [1, 1], to: [2, 2]}]}
+  - {id: a4567, duration: 1, after: [x4567], trips: [{worker: v4567, from: [1, 1], to: [2, 2]}]}
+  - {id: a4568, duration: 1, after: [x4568], trips: [{worker: v4568, from: [1, 1], to: [2, 2]}]}
+  - {id: a4569, duration: 1, after: [x4569], trips: [{worker: v4569, from: [1, 1], to: [2, 2]}]}
+  - {id: a4570, duration: 1, after: [x4570], trips: [{worker: v4570, from: [1, 1], to: [2, 2]}]}
+  - {id: a4571, duration: 1, after: [x4571], trips: [{worker: v4571, from: [1, 1], to: [2, 2]}]}
+  - {id: a4572, duration: 1, after: [x4572], trips: [{worker: v4572, from: [1, 1], to: [2, 2]}]}
+  - {id: a4573, duration: 1, after: [x4573], trips: [{worker: v4573, from: [1, 1], to: [2, 2]}]}
+  - {id: a4574, duration: 1, after: [x4574], trips: [{worker: v4574, from: [1, 1], to: [2, 2]}]}
+  - {id: a4575, duration: 1, after: [x4575], trips: [{worker: v4575, from: [1, 1], to: [2, 2]}]}
+  - {id: a4576, duration: 1, after: [x4576], trips: [{worker: v4576, from: [1, 1], to: [2, 2]}]}
+  - {id: a4577, duration: 1, after: [x4577], trips: [{worker: v4577, from: [1, 1], to: [2, 2]}]}
+  - {id: a4578, duration: 1, after: [x4578], trips: [{worker: v4578, from: [1, 1], to: [2, 2]}]}
+  - {id: a4579, duration: 1, after: [x4579], trips: [{worker: v4579, from: [1, 1], to: [2, 2]}]}
+  - {id: a4580, duration: 1, after: [x4580], trips: [{worker: v4580, from: [1, 1], to: [2, 2]}]}
+  - {id: a4581, duration: 1, after: [x4581], trips: [{worker: v4581, from: [1, 1], to: [2, 2]}]}
+  - {id: a4582, duration: 1, after: [x4582], trips: [{worker: v4582, from: [1, 1], to: [2, 2]}]}
+  - {id: a4583, duration: 1, after: [x4583], trips: [{worker: v4583, from: [1, 1], to: [2, 2]}]}
+  - {id: a4584, duration: 1, after: [x4584], trips: [{worker: v4584, from: [1, 1], to: [2, 2]}]}
+  - {id: a4585, duration: 1, after: [x4585], trips: [{worker: v4585, from: [1, 1], to: [2, 2]}]}
+  - {id: a4586, duration: 1, after: [x4586], trips: [{worker: v4586, from: [1, 1], to: [2, 2]}]}
+  - {id: a4587, duration: 1, after: [x4587], trips: [{worker: v4587, from: [1, 1], to: [2, 2]}]}
+  - {id: a4588, duration: 1, after: [x4588], trips: [{worker: v4588, from: [1, 1], to: [2, 2]}]}
+  - {id: a4589, duration: 1, after: [x4589], trips: [{worker: v4589, from: [1, 1], to: [2, 2]}]}
+  - {id: a4590, duration: 1, after: [x4590], trips: [{worker: v4590, from: [1, 1], to: [2, 2]}]}
+  - {id: a4591, duration: 1, after: [x4591], trips: [{worker: v4591, from: [1, 1], to: [2, 2]}]}
+  - {id: a4592, duration: 1, after: [x4592], trips: [{worker: v4592, from: [1, 1], to: [2, 2]}]}
+  - {id: a4593, duration: 1, after: [x4593], trips: [{worker: v4593, from: [1, 1], to: [2, 2]}]}
+  - {id: a4594, duration: 1, after: [x4594], trips: [{worker: v4594, from: [1, 1], to: [2, 2]}]}
+  - {id: a4595, duration: 1, after: [x4595], trips: [{worker: v4595, from: [1, 1], to: [2, 2]}]}
+  - {id: a4596, duration: 1, after: [x4596], trips: [{worker: v4596, from: [1, 1], to: [2, 2]}]}
+  - {id: a4597, duration: 1, after: [x4597], trips: [{worker: v4597, from: [1, 1], to: [2, 2]}]}
+  - {id: a4598, duration: 1, after: [x4598], trips: [{worker: v4598, from: [1, 1], to: [2, 2]}]}
+  - {id: a4599, duration: 1, after: [x4599], trips: [{worker: v4599, from: [1, 1], to: [2, 2]}]}
+  - {id: a4600, duration: 1, after: [x4600], trips: [{worker: v4600, from: [1, 1], to: [2, 2]}]}
+  - {id: a4601, duration: 1, after: [x4601], trips: [{worker: v4601, from: [1, 1], to: [2, 2]}]}
+  - {id: a4602, duration: 1, after: [x4602], trips: [{worker: v4602, from: [1, 1], to: [2, 2]}]}
+  - {id: a4603, duration: 1, after: [x4603], trips: [{worker: v4603, from: [1, 1], to: [2, 2]}]}
+  - {id: a4604, duration: 1, after: [x4604], trips: [{worker: v4604, from: [1, 1], to: [2, 2]}]}
+  - {id: a4605, duration: 1, after: [x4605], trips: [{worker: v4605, from: [1, 1], to: [2, 2]}]}
+  - {id: a4606, duration: 1, after: [x4606], trips: [{worker: v4606, from: [1, 1], to: [2, 2]}]}
+  - {id: a4607, duration: 1, after: [x4607], trips: [{worker: v4607, from: [1, 1], to: [2, 2]}]}
+  - {id: a4608, duration: 1, after: [x4608], trips: [{worker: v4608, from: [1, 1], to: [2, 2]}]}
+  - {id: a4609, duration: 1, after: [x4609], trips: [{worker: v4609, from: [1, 1], to: [2, 2]}]}
+  - {id: a4610, duration: 1, after: [x4610], trips: [{worker: v4610, from: [1, 1], to: [2, 2]}]}
+  - {id: a4611, duration: 1, after: [x4611], trips: [{worker: v4611, from: [1, 1], to: [2, 2]}]}
+  - {id: a4612, duration: 1, after: [x4612], trips: [{worker: v4612, from: [1, 1], to: [2, 2]}]}
+  - {id: a4613, duration: 1, after: [x4613], trips: [{worker: v4613, from: [1, 1], to: [2, 2]}]}
+  - {id: a4614, duration: 1, after: [x4614], trips: [{worker: v4614, from: [1, 1], to: [2, 2]}]}
+  - {id: a4615, duration: 1, after: [x4615], trips: [{worker: v4615, from: [1, 1], to: [2, 2]}]}
+  - {id: a4616, duration: 1, after: [x4616], trips: [{worker: v4616, from: [1, 1], to: [2, 2]}]}
+  - {id: a4617, duration: 1, after: [x4617], trips: [{worker: v4617, from: [1, 1], to: [2, 2]}]}
+  - {id: a4618, duration: 1, after: [x4618], trips: [{worker: v4618, from: [1, 1], to: [2, 2]}]}
+  - {id: a4619, duration: 1, after: [x4619], trips: [{worker: v4619, from: [1, 1], to: [2, 2]}]}
+  - {id: a4620, duration: 1, after: [x4620], trips: [{worker: v4620, from: [1, 1], to: [2, 2]}]}
+  - {id: a4621, duration: 1, after: [x4621], trips: [{worker: v4621, from: [1, 1], to: [2, 2]}]}
+  - {id: a4622, duration: 1, after: [x4622], trips: [{worker: v4622, from: [1, 1], to: [2, 2]}]}
+  - {id: a4623, duration: 1, after: [x4623], trips: [{worker: v4623, from: [1, 1], to: [2, 2]}]}
+  - {id: a4624, duration: 1, after: [x4624], trips: [{worker: v4624, from: [1, 1], to: [2, 2]}]}
+  - {id: a4625, duration: 1, after: [x4625], trips: [{worker: v4625, from: [1, 1], to: [2, 2]}]}
+  - {id: a4626, duration: 1, after: [x4626], trips: [{worker: v4626, from: [1, 1], to: [2, 2]}]}
+  - {id: a4627, duration: 1, after: [x4627], trips: [{worker: v4627, from: [1, 1], to: [2, 2]}]}
+  - {id: a4628, duration: 1, after: [x4628], trips: [{worker: v4628, from: [1, 1], to: [2, 2]}]}
+  - {id: a4629, duration: 1, after: [x4629], trips: [{worker: v4629, from: [1, 1], to: [2, 2]}]}
+  - {id: a4630, duration: 1, after: [x4630], trips: [{worker: v4630, from: [1, 1], to: [2, 2]}]}
+  - {id: a4631, duration: 1, after: [x4631], trips: [{worker: v4631, from: [1, 1], to: [2, 2]}]}
+  - {id: a4632, duration: 1, after: [x4632], trips: [{worker: v4632, from: [1, 1], to: [2, 2]}]}
+  - {id: a4633, duration: 1, after: [x4633], trips: [{worker: v4633, from: [1, 1], to: [2, 2]}]}
+  - {id: a4634, duration: 1, after: [x4634], trips: [{worker: v4634, from: [1, 1], to: [2, 2]}]}
+  - {id: a4635, duration: 1, after: [x4635], trips: [{worker: v4635, from: [1, 1], to: [2, 2]}]}
+  - {id: a4636, duration: 1, after: [x4636], trips: [{worker: v4636, from: [1, 1], to: [2, 2]}]}
+  - {id: a4637, duration: 1, after: [x4637], trips: [{worker: v4637, from: [1, 1], to: [2, 2]}]}
+  - {id: a4638, duration: 1, after: [x4638], trips: [{worker: v4638, from: [1, 1], to: [2, 2]}]}
+  - {id: a4639, duration: 1, after: [x4639], trips: [{worker: v4639, from: [1, 1], to: [2, 2]}]}
+  - {id: a4640, duration: 1, after: [x4640], trips: [{worker: v4640, from: [1, 1], to: [2, 2]}]}
+  - {id: a4641, duration: 1, after: [x4641], trips: [{worker: v4641, from: [1, 1], to: [2, 2]}]}
+  - {id: a4642, duration: 1, after: [x4642], trips: [{worker: v4642, from: [1, 1], to: [2, 2]}]}
+  - {id: a4643, duration: 1, after: [x4643], trips: [{worker: v4643, from: [1, 1], to: [2, 2]}]}
+  - {id: a4644, duration: 1, after: [x4644], trips: [{worker: v4644, from: [1, 1], to: [2, 2]}]}
+  - {id: a4645, duration: 1, after: [x4645], trips: [{worker: v4645, from: [1, 1], to: [2, 2]}]}
+  - {id: a4646, duration: 1, after: [x4646], trips: [{worker: v4646, from: [1, 1], to: [2, 2]}]}
+  - {id: a4647, duration: 1, after: [x4647], trips: [{worker: v4647, from: [1, 1], to: [2, 2]}]}
+  - {id: a4648, duration: 1, after: [x4648], trips: [{worker: v4648, from: [1, 1], to: [2, 2]}]}
+  - {id: a4649, duration: 1, after: [x4649], trips: [{worker: v4649, from: [1, 1], to: [2, 2]}]}
+  - {id: a4650, duration: 1, after: [x4650], trips: [{worker: v4650, from: [1, 1], to: [2, 2]}]}
+  - {id: a4651, duration: 1, after: [x4651], trips: [{worker: v4651, from: [1, 1], to: [2, 2]}]}
+  - {id: a4652, duration: 1, after: [x4652], trips: [{worker: v4652, from: [1, 1], to: [2, 2]}]}
+  - {id: a4653, duration: 1, after: [x4653], trips: [{worker: v4653, from: [1, 1], to: [2, 2]}]}
+  - {id: a4654, duration: 1, after: [x4654], trips: [{worker: v4654, from: [1, 1], to: [2, 2]}]}
+  - {id: a4655, duration: 1, after: [x4655], trips: [{worker: v4655, from: [1, 1], to: [2, 2]}]}
+  - {id: a4656, duration: 1, after: [x4656], trips: [{worker: v4656, from: [1, 1], to: [2, 2]}]}
+  - {id: a4657, duration: 1, after: [x4657], trips: [{worker: v4657, from: [1, 1], to: [2, 2]}]}
+  - {id: a4658, duration: 1, after: [x4658], trips: [{worker: v4658, from: [1, 1], to: [2, 2]}]}
+  - {id: a4659, duration: 1, after: [x4659], trips: [{worker: v4659, from: [1, 1], to: [2, 2]}]}
+  - {id: a4660, duration: 1, after: [x4660], trips: [{worker: v4660, from: [1, 1], to: [2, 2]}]}
+  - {id: a4661, duration: 1, after: [x4661], trips: [{worker: v4661, from: [1, 1], to: [2, 2]}]}
+  - {id: a4662, duration: 1, after: [x4662], trips: [{worker: v4662, from: [1, 1], to: [2, 2]}]}
+  - {id: a4663, duration: 1, after: [x4663], trips: [{worker: v4663, from: [1, 1], to: [2, 2]}]}
+  - {id: a4664, duration: 1, after: [x4664], trips: [{worker: v4664, from: [1, 1], to: [2, 2]}]}
+  - {id: a4665, duration: 1, after: [x4665], trips: [{worker: v4665, from: [1, 1], to: [2, 2]}]}
+  - {id: a4666, duration: 1, after: [x4666], trips: [{worker: v4666, from: [1, 1], to: [2, 2]}]}
+  - {id: a4667, duration: 1, after: [x4667], trips: [{worker: v4667, from: [1, 1], to: [2, 2]}]}
+  - {id: a4668, duration: 1, after: [x4668], trips: [{worker: v4668, from: [1, 1], to: [2, 2]}]}
+  - {id: a4669, duration: 1, after: [x4669], trips: [{worker: v4669, from: [1, 1], to: [2, 2]}]}
+  - {id: a4670, duration: 1, after: [x4670], trips: [{worker: v4670, from: [1, 1], to: [2, 2]}]}
+  - {id: a4671, duration: 1, after: [x4671], trips: [{worker: v4671, from: [1, 1], to: [2, 2]}]}
+  - {id: a4672, duration: 1, after: [x4672], trips: [{worker: v4672, from: [1, 1], to: [2, 2]}]}
+  - {id: a4673, duration: 1, after: [x4673], trips: [{worker: v4673, from: [1, 1], to: [2, 2]}]}
+  - {id: a4674, duration: 1, after: [x4674], trips: [{worker: v4674, from: [1, 1], to: [2, 2]}]}
+  - {id: a4675, duration: 1, after: [x4675], trips: [{worker: v4675, from: [1, 1], to: [2, 2]}]}
+  - {id: a4676, duration: 1, after: [x4676], trips: [{worker: v4676, from: [1, 1], to: [2, 2]}]}
+  - {id: a4677, duration: 1, after: [x4677], trips: [{worker: v4677, from: [1, 1], to: [2, 2]}]}
+  - {id: a4678, duration: 1, after: [x4678], trips: [{worker: v4678, from: [1, 1], to: [2, 2]}]}
+  - {id: a4679, duration: 1, after: [x4679], trips: [{worker: v4679, from: [1, 1], to: [2, 2]}]}
+  - {id: a4680, duration: 1, after: [x4680], trips: [{worker: v4680, from: [1, 1], to: [2, 2]}]}
+  - {id: a4681, duration: 1, after: [x4681], trips: [{worker: v4681, from: [1, 1], to: [2, 2]}]}
+  - {id: a4682, duration: 1, after: [x4682], trips: [{worker: v4682, from: [1, 1], to: [2, 2]}]}
+  - {id: a4683, duration: 1, after: [x4683], trips: [{worker: v4683, from: [1, 1], to: [2, 2]}]}
+  - {id: a4684, duration: 1, after: [x4684], trips: [{worker: v4684, from: [1, 1], to: [2, 2]}]}
+  - {id: a4685, duration: 1, after: [x4685], trips: [{worker: v4685, from: [1, 1], to: [2, 2]}]}
+  - {id: a4686, duration: 1, after: [x4686], trips: [{worker: v4686, from: [1, 1], to: [2, 2]}]}
+  - {id: a4687, duration: 1, after: [x4687], trips: [{worker: v4687, from: [1, 1], to: [2, 2]}]}
+  - {id: a4688, duration: 1, after: [x4688], trips: [{worker: v4688, from: [1, 1], to: [2, 2]}]}
+  - {id: a4689, duration: 1, after: [x4689], trips: [{worker: v4689, from: [1, 1], to: [2, 2]}]}
+  - {id: a4690, duration: 1, after: [x4690], trips: [{worker: v4690, from: [1, 1], to: [2, 2]}]}
+  - {id: a4691, duration: 1, after: [x4691], trips: [{worker: v4691, from: [1, 1], to: [2, 2]}]}
+  - {id: a4692, duration: 1, after: [x4692], trips: [{worker: v4692, from: [1, 1], to: [2, 2]}]}
+  - {id: a4693, duration: 1, after: [x4693], trips: [{worker: v4693, from: [1, 1], to: [2, 2]}]}
+  - {id: a4694, duration: 1, after: [x4694], trips: [{worker: v4694, from: [1, 1], to: [2, 2]}]}
+  - {id: a4695, duration: 1, after: [x4695], trips: [{worker: v4695, from: [1, 1], to: [2, 2]}]}
+  - {id: a4696, duration: 1, after: [x4696], trips: [{worker: v4696, from: [1, 1], to: [2, 2]}]}
+  - {id: a4697, duration: 1, after: [x4697], trips: [{worker: v4697, from: [1, 1], to: [2, 2]}]}
+  - {id: a4698, duration: 1, after: [x4698], trips: [{worker: v4698, from: [1, 1], to: [2, 2]}]}
+  - {id: a4699, duration: 1, after: [x4699], trips: [{worker: v4699, from: [1, 1], to: [2, 2]}]}
+  - {id: a4700, duration: 1, after: [x4700], trips: [{worker: v4700, from: [1, 1], to: [2, 2]}]}
+  - {id: a4701, duration: 1, after: [x4701], trips: [{worker: v4701, from: [1, 1], to: [2, 2]}]}
+  - {id: a4702, duration: 1, after: [x4702], trips: [{worker: v4702, from: [1, 1], to: [2, 2]}]}
+  - {id: a4703, duration: 1, after: [x4703], trips: [{worker: v4703, from: [1, 1], to: [2, 2]}]}
+  - {id: a4704, duration: 1, after: [x4704], trips: [{worker: v4704, from: [1, 1], to: [2, 2]}]}
+  - {id: a4705, duration: 1, after: [x4705], trips: [{worker: v4705, from: [1, 1], to: [2, 2]}]}
+  - {id: a4706, duration: 1, after: [x4706], trips: [{worker: v4706, from: [1, 1], to: [2, 2]}]}
+  - {id: a4707, duration: 1, after: [x4707], trips: [{worker: v4707, from: [1, 1], to: [2, 2]}]}
+  - {id: a4708, duration: 1, after: [x4708], trips: [{worker: v4708, from: [1, 1], to: [2, 2]}]}
+  - {id: a4709, duration: 1, after: [x4709], trips: [{worker: v4709, from: [1, 1], to: [2, 2]}]}
+  - {id: a4710, duration: 1, after: [x4710], trips: [{worker: v4710, from: [1, 1], to: [2, 2]}]}
+  - {id: a4711, duration: 1, after: [x4711], trips: [{worker: v4711, from: [1, 1], to: [2, 2]}]}
+  - {id: a4712, duration: 1, after: [x4712], trips: [{worker: v4712, from: [1, 1], to: [2, 2]}]}
+  - {id: a4713, duration: 1, after: [x4713], trips: [{worker: v4713, from: [1, 1], to: [2, 2]}]}
+  - {id: a4714, duration: 1, after: [x4714], trips: [{worker: v4714, from: [1, 1], to: [2, 2]}]}
+  - {id: a4715, duration: 1, after: [x4715], trips: [{worker: v4715, from: [1, 1], to: [2, 2]}]}
+  - {id: a4716, duration: 1, after: [x4716], trips: [{worker: v4716, from: [1, 1], to: [2, 2]}]}
+  - {id: a4717, duration: 1, after: [x4717], trips: [{worker: v4717, from: [1, 1], to: [2, 2]}]}
+  - {id: a4718, duration: 1, after: [x4718], trips: [{worker: v4718, from: [1, 1], to: [2, 2]}]}
+  - {id: a4719, duration: 1, after: [x4719], trips: [{worker: v4719, from: [1, 1], to: [2, 2]}]}
+  - {id: a4720, duration: 1, after: [x4720], trips: [{worker: v4720, from: [1, 1], to: [2, 2]}]}
+  - {id: a4721, duration: 1, after: [x4721], trips: [{worker: v4721, from: [1, 1], to: [2, 2]}]}
+  - {id: a4722, duration: 1, after: [x4722], trips: [{worker: v4722, from: [1, 1], to: [2, 2]}]}
+  - {id: a4723, duration: 1, after: [x4723], trips: [{worker: v4723, from: [1, 1], to: [2, 2]}]}
+  - {id: a4724, duration: 1, after: [x4724], trips: [{worker: v4724, from: [1, 1], to: [2, 2]}]}
+  - {id: a4725, duration: 1, after: [x4725], trips: [{worker: v4725, from: [1, 1], to: [2, 2]}]}
+  - {id: a4726, duration: 1, after: [x4726], trips: [{worker: v4726, from: [1, 1], to: [2, 2]}]}
+  - {id: a4727, duration: 1, after: [x4727], trips: [{worker: v4727, from: [1, 1], to: [2, 2]}]}
+  - {id: a4728, duration: 1, after: [x4728], trips: [{worker: v4728, from: [1, 1], to: [2, 2]}]}
+  - {id: a4729, duration: 1, after: [x4729], trips: [{worker: v4729, from: [1, 1], to: [2, 2]}]}
+  - {id: a4730, duration: 1, after: [x4730], trips: [{worker: v4730, from: [1, 1], to: [2, 2]}]}
+  - {id: a4731, duration: 1, after: [x4731], trips: [{worker: v4731, from: [1, 1], to: [2, 2]}]}
+  - {id: a4732, duration: 1, after: [x4732], trips: [{worker: v4732, from: [1, 1], to: [2, 2]}]}
+  - {id: a4733, duration: 1, after: [x4733], trips: [{worker: v4733, from: [1, 1], to: [2, 2]}]}
+  - {id: a4734, duration: 1, after: [x4734], trips: [{worker: v4734, from: [1, 1], to: [2, 2]}]}
+  - {id: a4735, duration: 1, after: [x4735], trips: [{worker: v4735, from: [1, 1], to: [2, 2]}]}
+  - {id: a4736, duration: 1, after: [x4736], trips: [{worker: v4736, from: [1, 1], to: [2, 2]}]}
+  - {id: a4737, duration: 1, after: [x4737], trips: [{worker: v4737, from: [1, 1], to: [2, 2]}]}
+  - {id: a4738, duration: 1, after: [x4738], trips: [{worker: v4738, from: [1, 1], to: [2, 2]}]}
+  - {id: a4739, duration: 1, after: [x4739], trips: [{worker: v4739, from: [1, 1], to: [2, 2]}]}
+  - {id: a4740, duration: 1, after: [x4740], trips: [{worker: v4740, from: [1, 1], to: [2, 2]}]}
+  - {id: a4741, duration: 1, after: [x4741], trips: [{worker: v4741, from: [1, 1], to: [2, 2]}]}
+  - {id: a4742, duration: 1, after: [x4742], trips: [{worker: v4742, from: [1, 1], to: [2, 2]}]}
+  - {id: a4743, duration: 1, after: [x4743], trips: [{worker: v4743, from: [1, 1], to: [2, 2]}]}
+  - {id: a4744, duration: 1, after: [x4744], trips: [{worker: v4744, from: [1, 1], to: [2, 2]}]}
+  - {id: a4745, duration: 1, after: [x4745], trips: [{worker: v4745, from: [1, 1], to: [2, 2]}]}
+  - {id: a4746, duration: 1, after: [x4746], trips: [{worker: v4746, from: [1, 1], to: [2, 2]}]}
+  - {id: a4747, duration: 1, after: [x4747], trips: [{worker: v4747, from: [1, 1], to: [2, 2]}]}
+  - {id: a4748, duration: 1, after: [x4748], trips: [{worker: v4748, from: [1, 1], to: [2, 2]}]}
+  - {id: a4749, duration: 1, after: [x4749], trips: [{worker: v4749, from: [1, 1], to: [2, 2]}]}
+  - {id: a4750, duration: 1, after: [x4750], trips: [{worker: v4750, from: [1, 1], to: [2, 2]}]}
+  - {id: a4751, duration: 1, after: [x4751], trips: [{worker: v4751, from: [1, 1], to: [2, 2]}]}
+  - {id: a4752, duration: 1, after: [x4752], trips: [{worker: v4752, from: [1, 1], to: [2, 2]}]}
+  - {id: a4753, duration: 1, after: [x4753], trips: [{worker: v4753, from: [1, 1], to: [2, 2]}]}
+  - {id: a4754, duration: 1, after: [x4754], trips: [{worker: v4754, from: [1, 1], to: [2, 2]}]}
+  - {id: a4755, duration: 1, after: [x4755], trips: [{worker: v4755, from: [1, 1], to: [2, 2]}]}
+  - {id: a4756, duration: 1, after: [x4756], trips: [{worker: v4756, from: [1, 1], to: [2, 2]}]}
+  - {id: a4757, duration: 1, after: [x4757], trips: [{worker: v4757, from: [1, 1], to: [2, 2]}]}
+  - {id: a4758, duration: 1, after: [x4758], trips: [{worker: v4758, from: [1, 1], to: [2, 2]}]}
+  - {id: a4759, duration: 1, after: [x4759], trips: [{worker: v4759, from: [1, 1], to: [2, 2]}]}
+  - {id: a4760, duration: 1, after: [x4760], trips: [{worker: v4760, from: [1, 1], to: [2, 2]}]}
+  - {id: a4761, duration: 1, after: [x4761], trips: [{worker: v4761, from: [1, 1], to: [2, 2]}]}
+  - {id: a4762, duration: 1, after: [x4762], trips: [{worker: v4762, from: [1, 1], to: [2, 2]}]}
+  - {id: a4763, duration: 1, after: [x4763], trips: [{worker: v4763, from: [1, 1], to: [2, 2]}]}
+  - {id: a4764, duration: 1, after: [x4764], trips: [{worker: v4764, from: [1, 1], to: [2, 2]}]}
+  - {id: a4765, duration: 1, after: [x4765], trips: [{worker: v4765, from: [1, 1], to: [2, 2]}]}
+  - {id: a4766, duration: 1, after: [x4766], trips: [{worker: v4766, from: [1, 1], to: [2, 2]}]}
+  - {id: a4767, duration: 1, after: [x4767], trips: [{worker: v4767, from: [1, 1], to: [2, 2]}]}
+  - {id: a4768, duration: 1, after: [x4768], trips: [{worker: v4768, from: [1, 1], to: [2, 2]}]}
+  - {id: a4769, duration: 1, after: [x4769], trips: [{worker: v4769, from: [1, 1], to: [2, 2]}]}
+  - {id: a4770, duration: 1, after: [x4770], trips: [{worker: v4770, from: [1, 1], to: [2, 2]}]}
+  - {id: a4771, duration: 1, after: [x4771], trips: [{worker: v4771, from: [1, 1], to: [2, 2]}]}
+  - {id: a4772, duration: 1, after: [x4772], trips: [{worker: v4772, from: [1, 1], to: [2, 2]}]}
+  - {id: a4773, duration: 1, after: [x4773], trips: [{worker: v4773, from: [1, 1], to: [2, 2]}]}
+  - {id: a4774, duration: 1, after: [x4774], trips: [{worker: v4774, from: [1, 1], to: [2, 2]}]}
+  - {id: a4775, duration: 1, after: [x4775], trips: [{worker: v4775, from: [1, 1], to: [2, 2]}]}
+  - {id: a4776, duration: 1, after: [x4776], trips: [{worker: v4776, from: [1, 1], to: [2, 2]}]}
+  - {id: a4777, duration: 1, after: [x4777], trips: [{worker: v4777, from: [1, 1], to: [2, 2]}]}
+  - {id: a4778, duration: 1, after: [x4778], trips: [{worker: v4778, from: [1, 1], to: [2, 2]}]}
+  - {id: a4779, duration: 1, after: [x4779], trips: [{worker: v4779, from: [1, 1], to: [2, 2]}]}
+  - {id: a4780, duration: 1, after: [x4780], trips: [{worker: v4780, from: [1, 1], to: [2, 2]}]}
+  - {id: a4781, duration: 1, after: [x4781], trips: [{worker: v4781, from: [1, 1], to: [2, 2]}]}
+  - {id: a4782, duration: 1, after: [x4782], trips: [{worker: v4782, from: [1, 1], to: [2, 2]}]}
+  - {id: a4783, duration: 1, after: [x4783], trips: [{worker: v4783, from: [1, 1], to: [2, 2]}]}
+  - {id: a4784, duration: 1, after: [x4784], trips: [{worker: v4784, from: [1, 1], to: [2, 2]}]}
+  - {id: a4785, duration: 1, after: [x4785], trips: [{worker: v4785, from: [1, 1], to: [2, 2]}]}
+  - {id: a4786, duration: 1, after: [x4786], trips: [{worker: v4786, from: [1, 1], to: [2, 2]}]}
+  - {id: a4787, duration: 1, after: [x4787], trips: [{worker: v4787, from: [1, 1], to: [2, 2]}]}
+  - {id: a4788, duration: 1, after: [x4788], trips: [{worker: v4788, from: [1, 1], to: [2, 2]}]}
+  - {id: a4789, duration: 1, after: [x4789], trips: [{worker: v4789, from: [1, 1], to: [2, 2]}]}
+  - {id: a4790, duration: 1, after: [x4790], trips: [{worker: v4790, from: [1, 1], to: [2, 2]}]}
+  - {id: a4791, duration: 1, after: [x4791], trips: [{worker: v4791, from: [1, 1], to: [2, 2]}]}
+  - {id: a4792, duration: 1, after: [x4792], trips: [{worker: v4792, from: [1, 1], to: [2, 2]}]}
+  - {id: a4793, duration: 1, after: [x4793], trips: [{worker: v4793, from: [1, 1], to: [2, 2]}]}
+  - {id: a4794, duration: 1, after: [x4794], trips: [{worker: v4794, from: [1, 1], to: [2, 2]}]}
+  - {id: a4795, duration: 1, after: [x4795], trips: [{worker: v4795, from: [1, 1], to: [2, 2]}]}
+  - {id: a4796, duration: 1, after: [x4796], trips: [{worker: v4796, from: [1, 1], to: [2, 2]}]}
+  - {id: a4797, duration: 1, after: [x4797], trips: [{worker: v4797, from: [1, 1], to: [2, 2]}]}
+  - {id: a4798, duration: 1, after: [x4798], trips: [{worker: v4798, from: [1, 1], to: [2, 2]}]}
+  - {id: a4799, duration: 1, after: [x4799], trips: [{worker: v4799, from: [1, 1], to: [2, 2]}]}
+  - {id: a4800, duration: 1, after: [x4800], trips: [{worker: v4800, from: [1, 1], to: [2, 2]}]}
+  - {id: a4801, duration: 1, after: [x4801], trips: [{worker: v4801, from: [1, 1], to: [2, 2]}]}
+  - {id: a4802, duration: 1, after: [x4802], trips: [{worker: v4802, from: [1, 1], to: [2, 2]}]}
+  - {id: a4803, duration: 1, after: [x4803], trips: [{worker: v4803, from: [1, 1], to: [2, 2]}]}
+  - {id: a4804, duration: 1, after: [x4804], trips: [{worker: v4804, from: [1, 1], to: [2, 2]}]}
+  - {id: a4805, duration: 1, after: [x4805], trips: [{worker: v4805, from: [1, 1], to: [2, 2]}]}
+  - {id: a4806, duration: 1, after: [x4806], trips: [{worker: v4806, from: [1, 1], to: [2, 2]}]}
+  - {id: a4807, duration: 1, after: [x4807], trips: [{worker: v4807, from: [1, 1], to: [2, 2]}]}
+  - {id: a4808, duration: 1, after: [x4808], trips: [{worker: v4808, from: [1, 1], to: [2, 2]}]}
+  - {id: a4809, duration: 1, after: [x4809], trips: [{worker: v4809, from: [1, 1], to: [2, 2]}]}
+  - {id: a4810, duration: 1, after: [x4810], trips: [{worker: v4810, from: [1, 1], to: [2, 2]}]}
+  - {id: a4811, duration: 1, after: [x4811], trips: [{worker: v4811, from: [1, 1], to: [2, 2]}]}
+  - {id: a4812, duration: 1, after: [x4812], trips: [{worker: v4812, from: [1, 1], to: [2, 2]}]}
+  - {id: a4813, duration: 1, after: [x4813], trips: [{worker: v4813, from: [1, 1], to: [2, 2]}]}
+  - {id: a4814, duration: 1, after: [x4814], trips: [{worker: v4814, from: [1, 1], to: [2, 2]}]}
+  - {id: a4815, duration: 1, after: [x4815], trips: [{worker: v4815, from: [1, 1], to: [2, 2]}]}
+  - {id: a4816, duration: 1, after: [x4816], trips: [{worker: v4816, from: [1, 1], to: [2, 2]}]}
+  - {id: a4817, duration: 1, after: [x4817], trips: [{worker: v4817, from: [1, 1], to: [2, 2]}]}
+  - {id: a4818, duration: 1, after: [x4818], trips: [{worker: v4818, from: [1, 1], to: [2, 2]}]}
+  - {id: a4819, duration: 1, after: [x4819], trips: [{worker: v4819, from: [1, 1], to: [2, 2]}]}
+  - {id: a4820, duration: 1, after: [x4820], trips: [{worker: v4820, from: [1, 1], to: [2, 2]}]}
+  - {id: a4821, duration: 1, after: [x4821], trips: [{worker: v4821, from: [1, 1], to: [2, 2]}]}
+  - {id: a4822, duration: 1, after: [x4822], trips: [{worker: v4822, from: [1, 1], to: [2, 2]}]}
+  - {id: a4823, duration: 1, after: [x4823], trips: [{worker: v4823, from: [1, 1], to: [2, 2]}]}
+  - {id: a4824, duration: 1, after: [x4824], trips: [{worker: v4824, from: [1, 1], to: [2, 2]}]}
+  - {id: a4825, duration: 1, after: [x4825], trips: [{worker: v4825, from: [1, 1], to: [2, 2]}]}
+  - {id: a4826, duration: 1, after: [x4826], trips: [{worker: v4826, from: [1, 1], to: [2, 2]}]}
+  - {id: a4827, duration: 1, after: [x4827], trips: [{worker: v4827, from: [1, 1], to: [2, 2]}]}
+  - {id: a4828, duration: 1, after: [x4828], trips: [{worker: v4828, from: [1, 1], to: [2, 2]}]}
+  - {id: a4829, duration: 1, after: [x4829], trips: [{worker: v4829, from: [1, 1], to: [2, 2]}]}
+  - {id: a4830, duration: 1, after: [x4830], trips: [{worker: v4830, from: [1, 1], to: [2, 2]}]}
+  - {id: a4831, duration: 1, after: [x4831], trips: [{worker: v4831, from: [1, 1], to: [2, 2]}]}
+  - {id: a4832, duration: 1, after: [x4832], trips: [{worker: v4832, from: [1, 1], to: [2, 2]}]}
+  - {id: a4833, duration: 1, after: [x4833], trips: [{worker: v4833, from: [1, 1], to: [2, 2]}]}
+  - {id: a4834, duration: 1, after: [x4834], trips: [{worker: v4834, from: [1, 1], to: [2, 2]}]}
+  - {id: a4835, duration: 1, after: [x4835], trips: [{worker: v4835, from: [1, 1], to: [2, 2]}]}
+  - {id: a4836, duration: 1, after: [x4836], trips: [{worker: v4836, from: [1, 1], to: [2, 2]}]}
+  - {id: a4837, duration: 1, after: [x4837], trips: [{worker: v4837, from: [1, 1], to: [2, 2]}]}
+  - {id: a4838, duration: 1, after: [x4838], trips: [{worker: v4838, from: [1, 1], to: [2, 2]}]}
+  - {id: a4839, duration: 1, after: [x4839], trips: [{worker: v4839, from: [1, 1], to: [2, 2]}]}
+  - {id: a4840, duration: 1, after: [x4840], trips: [{worker: v4840, from: [1, 1], to: [2, 2]}]}
+  - {id: a4841, duration: 1, after: [x4841], trips: [{worker: v4841, from: [1, 1], to: [2, 2]}]}
+  - {id: a4842, duration: 1, after: [x4842], trips: [{worker: v4842, from: [1, 1], to: [2, 2]}]}
+  - {id: a4843, duration: 1, after: [x4843], trips: [{worker: v4843, from: [1, 1], to: [2, 2]}]}
+  - {id: a4844, duration: 1, after: [x4844], trips: [{worker: v4844, from: [1, 1], to: [2, 2]}]}
+  - {id: a4845, duration: 1, after: [x4845], trips: [{worker: v4845, from: [1, 1], to: [2, 2]}]}
+  - {id: a4846, duration: 1, after: [x4846], trips: [{worker: v4846, from: [1, 1], to: [2, 2]}]}
+  - {id: a4847, duration: 1, after: [x4847], trips: [{worker: v4847, from: [1, 1], to: [2, 2]}]}
+  - {id: a4848, duration: 1, after: [x4848], trips: [{worker: v4848, from: [1, 1], to: [2, 2]}]}
+  - {id: a4849, duration: 1, after: [x4849], trips: [{worker: v4849, from: [1, 1], to: [2, 2]}]}
+  - {id: a4850, duration: 1, after: [x4850], trips: [{worker: v4850, from: [1, 1], to: [2, 2]}]}
+  - {id: a4851, duration: 1, after: [x4851], trips: [{worker: v4851, from: [1, 1], to: [2, 2]}]}
+  - {id: a4852, duration: 1, after: [x4852], trips: [{worker: v4852, from: [1, 1], to: [2, 2]}]}
+  - {id: a4853, duration: 1, after: [x4853], trips: [{worker: v4853, from: [1, 1], to: [2, 2]}]}
+  - {id: a4854, duration: 1, after: [x4854], trips: [{worker: v4854, from: [1, 1], to: [2, 2]}]}
+  - {id: a4855, duration: 1, after: [x4855], trips: [{worker: v4855, from: [1, 1], to: [2, 2]}]}
+  - {id: a4856, duration: 1, after: [x4856], trips: [{worker: v4856, from: [1, 1], to: [2, 2]}]}
+  - {id: a4857, duration: 1, after: [x4857], trips: [{worker: v4857, from: [1, 1], to: [2, 2]}]}
+  - {id: a4858, duration: 1, after: [x4858], trips: [{worker: v4858, from: [1, 1], to: [2, 2]}]}
+  - {id: a4859, duration: 1, after: [x4859], trips: [{worker: v4859, from: [1, 1], to: [2, 2]}]}
+  - {id: a4860, duration: 1, after: [x4860], trips: [{worker: v4860, from: [1, 1], to: [2, 2]}]}
+  - {id: a4861, duration: 1, after: [x4861], trips: [{worker: v4861, from: [1, 1], to: [2, 2]}]}
+  - {id: a4862, duration: 1, after: [x4862], trips: [{worker: v4862, from: [1, 1], to: [2, 2]}]}
+  - {id: a4863, duration: 1, after: [x4863], trips: [{worker: v4863, from: [1, 1], to: [2, 2]}]}
+  - {id: a4864, duration: 1, after: [x4864], trips: [{worker: v4864, from: [1, 1], to: [2, 2]}]}
+  - {id: a4865, duration: 1, after: [x4865], trips: [{worker: v4865, from: [1, 1], to: [2, 2]}]}
+  - {id: a4866, duration: 1, after: [x4866], trips: [{worker: v4866, from: [1, 1], to: [2, 2]}]}
+  - {id: a4867, duration: 1, after: [x4867], trips: [{worker: v4867, from: [1, 1], to: [2, 2]}]}
+  - {id: a4868, duration: 1, after: [x4868], trips: [{worker: v4868, from: [1, 1], to: [2, 2]}]}
+  - {id: a4869, duration: 1, after: [x4869], trips: [{worker: v4869, from: [1, 1], to: [2, 2]}]}
+  - {id: a4870, duration: 1, after: [x4870], trips: [{worker: v4870, from: [1, 1], to: [2, 2]}]}
+  - {id: a4871, duration: 1, after: [x4871], trips: [{worker: v4871, from: [1, 1], to: [2, 2]}]}
+  - {id: a4872, duration: 1, after: [x4872], trips: [{worker: v4872, from: [1, 1], to: [2, 2]}]}
+  - {id: a4873, duration: 1, after: [x4873], trips: [{worker: v4873, from: [1, 1], to: [2, 2]}]}
+  - {id: a4874, duration: 1, after: [x4874], trips: [{worker: v4874, from: [1, 1], to: [2, 2]}]}
+  - {id: a4875, duration: 1, after: [x4875], trips: [{worker: v4875, from: [1, 1], to: [2, 2]}]}
+  - {id: a4876, duration: 1, after: [x4876], trips: [{worker: v4876, from: [1, 1], to: [2, 2]}]}
+  - {id: a4877, duration: 1, after: [x4877], trips: [{worker: v4877, from: [1, 1], to: [2, 2]}]}
+  - {id: a4878, duration: 1, after: [x4878], trips: [{worker: v4878, from: [1, 1], to: [2, 2]}]}
+  - {id: a4879, duration: 1, after: [x4879], trips: [{worker: v4879, from: [1, 1], to: [2, 2]}]}
+  - {id: a4880, duration: 1, after: [x4880], trips: [{worker: v4880, from: [1, 1], to: [2, 2]}]}
+  - {id: a4881, duration: 1, after: [x4881], trips: [{worker: v4881, from: [1, 1], to: [2, 2]}]}
+  - {id: a4882, duration: 1, after: [x4882], trips: [{worker: v4882, from: [1, 1], to: [2, 2]}]}
+  - {id: a4883, duration: 1, after: [x4883], trips: [{worker: v4883, from: [1, 1], to: [2, 2]}]}
+  - {id: a4884, duration: 1, after: [x4884], trips: [{worker: v4884, from: [1, 1], to: [2, 2]}]}
+  - {id: a4885, duration: 1, after: [x4885], trips: [{worker: v4885, from: [1, 1], to: [2, 2]}]}
+  - {id: a4886, duration: 1, after: [x4886], trips: [{worker: v4886, from: [1, 1], to: [2, 2]}]}
+  - {id: a4887, duration: 1, after: [x4887], trips: [{worker: v4887, from: [1, 1], to: [2, 2]}]}
+  - {id: a4888, duration: 1, after: [x4888], trips: [{worker: v4888, from: [1, 1], to: [2, 2]}]}
+  - {id: a4889, duration: 1, after: [x4889], trips: [{worker: v4889, from: [1, 1], to: [2, 2]}]}
+  - {id: a4890, duration: 1, after: [x4890], trips: [{worker: v4890, from: [1, 1], to: [2, 2]}]}
+  - {id: a4891, duration: 1, after: [x4891], trips: [{worker: v4891, from: [1, 1], to: [2, 2]}]}
+  - {id: a4892, duration: 1, after: [x4892], trips: [{worker: v4892, from: [1, 1], to: [2, 2]}]}
+  - {id: a4893, duration: 1, after: [x4893], trips: [{worker: v4893, from: [1, 1], to: [2, 2]}]}
+  - {id: a4894, duration: 1, after: [x4894], trips: [{worker: v4894, from: [1, 1], to: [2, 2]}]}
+  - {id: a4895, duration: 1, after: [x4895], trips: [{worker: v4895, from: [1, 1], to: [2, 2]}]}
+  - {id: a4896, duration: 1, after: [x4896], trips: [{worker: v4896, from: [1, 1], to: [2, 2]}]}
+  - {id: a4897, duration: 1, after: [x4897], trips: [{worker: v4897, from: [1, 1], to: [2, 2]}]}
+  - {id: a4898, duration: 1, after: [x4898], trips: [{worker: v4898, from: [1, 1], to: [2, 2]}]}
+  - {id: a4899, duration: 1, after: [x4899], trips: [{worker: v4899, from: [1, 1], to: [2, 2]}]}
+  - {id: a4900, duration: 1, after: [x4900], trips: [{worker: v4900, from: [1, 1], to: [2, 2]}]}
+  - {id: a4901, duration: 1, after: [x4901], trips: [{worker: v4901, from: [1, 1], to: [2, 2]}]}
+  - {id: a4902, duration: 1, after: [x4902], trips: [{worker: v4902, from: [1, 1], to: [2, 2]}]}
+  - {id: a4903, duration: 1, after: [x4903], trips: [{worker: v4903, from: [1, 1], to: [2, 2]}]}
+  - {id: a4904, duration: 1, after: [x4904], trips: [{worker: v4904, from: [1, 1], to: [2, 2]}]}
+  - {id: a4905, duration: 1, after: [x4905], trips: [{worker: v4905, from: [1, 1], to: [2, 2]}]}
+  - {id: a4906, duration: 1, after: [x4906], trips: [{worker: v4906, from: [1, 1], to: [2, 2]}]}
+  - {id: a4907, duration: 1, after: [x4907], trips: [{worker: v4907, from: [1, 1], to: [2, 2]}]}
+  - {id: a4908, duration: 1, after: [x4908], trips: [{worker: v4908, from: [1, 1], to: [2, 2]}]}
+  - {id: a4909, duration: 1, after: [x4909], trips: [{worker: v4909, from: [1, 1], to: [2, 2]}]}
+  - {id: a4910, duration: 1, after: [x4910], trips: [{worker: v4910, from: [1, 1], to: [2, 2]}]}
+  - {id: a4911, duration: 1, after: [x4911], trips: [{worker: v4911, from: [1, 1], to: [2, 2]}]}
+  - {id: a4912, duration: 1, after: [x4912], trips: [{worker: v4912, from: [1, 1], to: [2, 2]}]}
+  - {id: a4913, duration: 1, after: [x4913], trips: [{worker: v4913, from: [1, 1], to: [2, 2]}]}
+  - {id: a4914, duration: 1, after: [x4914], trips: [{worker: v4914, from: [1, 1], to: [2, 2]}]}
+  - {id: a4915, duration: 1, after: [x4915], trips: [{worker: v4915, from: [1, 1], to: [2, 2]}]}
+  - {id: a4916, duration: 1, after: [x4916], trips: [{worker: v4916, from: [1, 1], to: [2, 2]}]}
+  - {id: a4917, duration: 1, after: [x4917], trips: [{worker: v4917, from: [1, 1], to: [2, 2]}]}
+  - {id: a4918, duration: 1, after: [x4918], trips: [{worker: v4918, from: [1, 1], to: [2, 2]}]}
+  - {id: a4919, duration: 1, after: [x4919], trips: [{worker: v4919, from: [1, 1], to: [2, 2]}]}
+  - {id: a4920, duration: 1, after: [x4920], trips: [{worker: v4920, from: [1, 1], to: [2, 2]}]}
+  - {id: a4921, duration: 1, after: [x4921], trips: [{worker: v4921, from: [1, 1], to: [2, 2]}]}
+  - {id: a4922, duration: 1, after: [x4922], trips: [{worker: v4922, from: [1, 1], to: [2, 2]}]}
+  - {id: a4923, duration: 1, after: [x4923], trips: [{worker: v4923, from: [1, 1], to: [2, 2]}]}
+  - {id: a4924, duration: 1, after: [x4924], trips: [{worker: v4924, from: [1, 1], to: [2, 2]}]}
+  - {id: a4925, duration: 1, after: [x4925], trips: [{worker: v4925, from: [1, 1], to: [2, 2]}]}
+  - {id: a4926, duration: 1, after: [x4926], trips: [{worker: v4926, from: [1, 1], to: [2, 2]}]}
+  - {id: a4927, duration: 1, after: [x4927], trips: [{worker: v4927, from: [1, 1], to: [2, 2]}]}
+  - {id: a4928, duration: 1, after: [x4928], trips: [{worker: v4928, from: [1, 1], to: [2, 2]}]}
+  - {id: a4929, duration: 1, after: [x4929], trips: [{worker: v4929, from: [1, 1], to: [2, 2]}]}
+  - {id: a4930, duration: 1, after: [x4930], trips: [{worker: v4930, from: [1, 1], to: [2, 2]}]}
+  - {id: a4931, duration: 1, after: [x4931], trips: [{worker: v4931, from: [1, 1], to: [2, 2]}]}
+  - {id: a4932, duration: 1, after: [x4932], trips: [{worker: v4932, from: [1, 1], to: [2, 2]}]}
+  - {id: a4933, duration: 1, after: [x4933], trips: [{worker: v4933, from: [1, 1], to: [2, 2]}]}
+  - {id: a4934, duration: 1, after: [x4934], trips: [{worker: v4934, from: [1, 1], to: [2, 2]}]}
+  - {id: a4935, duration: 1, after: [x4935], trips: [{worker: v4935, from: [1, 1], to: [2, 2]}]}
+  - {id: a4936, duration: 1, after: [x4936], trips: [{worker: v4936, from: [1, 1], to: [2, 2]}]}
+  - {id: a4937, duration: 1, after: [x4937], trips: [{worker: v4937, from: [1, 1], to: [2, 2]}]}
+  - {id: a4938, duration: 1, after: [x4938], trips: [{worker: v4938, from: [1, 1], to: [2, 2]}]}
+  - {id: a4939, duration: 1, after: [x4939], trips: [{worker: v4939, from: [1, 1], to: [2, 2]}]}
+  - {id: a4940, duration: 1, after: [x4940], trips: [{worker: v4940, from: [1, 1], to: [2, 2]}]}
+  - {id: a4941, duration: 1, after: [x4941], trips: [{worker: v4941, from: [1, 1], to: [2, 2]}]}
+  - {id: a4942, duration: 1, after: [x4942], trips: [{worker: v4942, from: [1, 1], to: [2, 2]}]}
+  - {id: a4943, duration: 1, after: [x4943], trips: [{worker: v4943, from: [1, 1], to: [2, 2]}]}
+  - {id: a4944, duration: 1, after: [x4944], trips: [{worker: v4944, from: [1, 1], to: [2, 2]}]}
+  - {id: a4945, duration: 1, after: [x4945], trips: [{worker: v4945, from: [1, 1], to: [2, 2]}]}
+  - {id: a4946, duration: 1, after: [x4946], trips: [{worker: v4946, from: [1, 1], to: [2, 2]}]}
+  - {id: a4947, duration: 1, after: [x4947], trips: [{worker: v4947, from: [1, 1], to: [2, 2]}]}
+  - {id: a4948, duration: 1, after: [x4948], trips: [{worker: v4948, from: [1, 1], to: [2, 2]}]}
+  - {id: a4949, duration: 1, after: [x4949], trips: [{worker: v4949, from: [1, 1], to: [2, 2]}]}
+  - {id: a4950, duration: 1, after: [x4950], trips: [{worker: v4950, from: [1, 1], to: [2, 2]}]}
+  - {id: a4951, duration: 1, after: [x4951], trips: [{worker: v4951, from: [1, 1], to: [2, 2]}]}
+  - {id: a4952, duration: 1, after: [x4952], trips: [{worker: v4952, from: [1, 1], to: [2, 2]}]}
+  - {id: a4953, duration: 1, after: [x4953], trips: [{worker: v4953, from: [1, 1], to: [2, 2]}]}
+  - {id: a4954, duration: 1, after: [x4954], trips: [{worker: v4954, from: [1, 1], to: [2, 2]}]}
+  - {id: a4955, duration: 1, after: [x4955], trips: [{worker: v4955, from: [1, 1], to: [2, 2]}]}
+  - {id: a4956, duration: 1, after: [x4956], trips: [{worker: v4956, from: [1, 1], to: [2, 2]}]}
+  - {id: a4957, duration: 1, after: [x4957], trips: [{worker: v4957, from: [1, 1], to: [2, 2]}]}
+  - {id: a4958, duration: 1, after: [x4958], trips: [{worker: v4958, from: [1, 1], to: [2, 2]}]}
+  - {id: a4959, duration: 1, after: [x4959], trips: [{worker: v4959, from: [1, 1], to: [2, 2]}]}
+  - {id: a4960, duration: 1, after: [x4960], trips: [{worker: v4960, from: [1, 1], to: [2, 2]}]}
+  - {id: a4961, duration: 1, after: [x4961], trips: [{worker: v4961, from: [1, 1], to: [2, 2]}]}
+  - {id: a4962, duration: 1, after: [x4962], trips: [{worker: v4962, from: [1, 1], to: [2, 2]}]}
+  - {id: a4963, duration: 1, after: [x4963], trips: [{worker: v4963, from: [1, 1], to: [2, 2]}]}
+  - {id: a4964, duration: 1, after: [x4964], trips: [{worker: v4964, from: [1, 1], to: [2, 2]}]}
+  - {id: a4965, duration: 1, after: [x4965], trips: [{worker: v4965, from: [1, 1], to: [2, 2]}]}
+  - {id: a4966, duration: 1, after: [x4966], trips: [{worker: v4966, from: [1, 1], to: [2, 2]}]}
+  - {id: a4967, duration: 1, after: [x4967], trips: [{worker: v4967, from: [1, 1], to: [2, 2]}]}
+  - {id: a4968, duration: 1, after: [x4968], trips: [{worker: v4968, from: [1, 1], to: [2, 2]}]}
+  - {id: a4969, duration: 1, after: [x4969], trips: [{worker: v4969, from: [1, 1], to: [2, 2]}]}
+  - {id: a4970, duration: 1, after: [x4970], trips: [{worker: v4970, from: [1, 1], to: [2, 2]}]}
+  - {id: a4971, duration: 1, after: [x4971], trips: [{worker: v4971, from: [1, 1], to: [2, 2]}]}
+  - {id: a4972, duration: 1, after: [x4972], trips: [{worker: v4972, from: [1, 1], to: [2, 2]}]}
+  - {id: a4973, duration: 1, after: [x4973], trips: [{worker: v4973, from: [1, 1], to: [2, 2]}]}
+  - {id: a4974, duration: 1, after: [x4974], trips: [{worker: v4974, from: [1, 1], to: [2, 2]}]}
+  - {id: a4975, duration: 1, after: [x4975], trips: [{worker: v4975, from: [1, 1], to: [2, 2]}]}
+  - {id: a4976, duration: 1, after: [x4976], trips: [{worker: v4976, from: [1, 1], to: [2, 2]}]}
+  - {id: a4977, duration: 1, after: [x4977], trips: [{worker: v4977, from: [1, 1], to: [2, 2]}]}
+  - {id: a4978, duration: 1, after: [x4978], trips: [{worker: v4978, from: [1, 1], to: [2, 2]}]}
+  - {id: a4979, duration: 1, after: [x4979], trips: [{worker: v4979, from: [1, 1], to: [2, 2]}]}
+  - {id: a4980, duration: 1, after: [x4980], trips: [{worker: v4980, from: [1, 1], to: [2, 2]}]}
+  - {id: a4981, duration: 1, after: [x4981], trips: [{worker: v4981, from: [1, 1], to: [2, 2]}]}
+  - {id: a4982, duration: 1, after: [x4982], trips: [{worker: v4982, from: [1, 1], to: [2, 2]}]}
+  - {id: a4983, duration: 1, after: [x4983], trips: [{worker: v4983, from: [1, 1], to: [2, 2]}]}
+  - {id: a4984, duration: 1, after: [x4984], trips: [{worker: v4984, from: [1, 1], to: [2, 2]}]}
+  - {id: a4985, duration: 1, after: [x4985], trips: [{worker: v4985, from: [1, 1], to: [2, 2]}]}
+  - {id: a4986, duration: 1, after: [x4986], trips: [{worker: v4986, from: [1, 1], to: [2, 2]}]}
+  - {id: a4987, duration: 1, after: [x4987], trips: [{worker: v4987, from: [1, 1], to: [2, 2]}]}
+  - {id: a4988, duration: 1, after: [x4988], trips: [{worker: v4988, from: [1, 1], to: [2, 2]}]}
+  - {id: a4989, duration: 1, after: [x4989], trips: [{worker: v4989, from: [1, 1], to: [2, 2]}]}
+  - {id: a4990, duration: 1, after: [x4990], trips: [{worker: v4990, from: [1, 1], to: [2, 2]}]}
+  - {id: a4991, duration: 1, after: [x4991], trips: [{worker: v4991, from: [1, 1], to: [2, 2]}]}
+  - {id: a4992, duration: 1, after: [x4992], trips: [{worker: v4992, from: [1, 1], to: [2, 2]}]}
+  - {id: a4993, duration: 1, after: [x4993], trips: [{worker: v4993, from: [1, 1], to: [2, 2]}]}
+  - {id: a4994, duration: 1, after: [x4994], trips: [{worker: v4994, from: [1, 1], to: [2, 2]}]}
+  - {id: a4995, duration: 1, after: [x4995], trips: [{worker: v4995, from: [1, 1], to: [2, 2]}]}
+  - {id: a4996, duration: 1, after: [x4996], trips: [{worker: v4996, from: [1, 1], to: [2, 2]}]}
+  - {id: a4997, duration: 1, after: [x4997], trips: [{worker: v4997, from: [1, 1], to: [2, 2]}]}
+  - {id: a4998, duration: 1, after: [x4998], trips: [{worker: v4998, from: [1, 1], to: [2, 2]}]}
+  - {id: a4999, duration: 1, after: [x4999], trips: [{worker: v4999, from: [1, 1], to: [2, 2]}]}
