@@ -1,6 +1,7 @@
 // Static parts of report.html's data: site, routes, epochs and the roadmap of
 // each distinct layout (paper III.A), activities.
 #include "report_data.h"
+#include "report_thin.h"
 
 #include "sitesim/planning/roadmap.h"
 
@@ -12,13 +13,20 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json site_json(const activities::Scenario& sc) {
+ordered_json site_json(const activities::Scenario& sc, double tol) {
+  const auto outline = [&](const planning::Polygon& p) { return points_json(thin_outline(p, tol, kMaxOutlineVertices)); };
   ordered_json obstacles = ordered_json::array();
   for (const auto& o : sc.site.obstacles)
-    obstacles.push_back({{"id", o.id}, {"polygon", points_json(o.polygon)}, {"initially", o.initially_present}});
+    obstacles.push_back({{"id", o.id}, {"polygon", outline(o.polygon)}, {"initially", o.initially_present}});
   ordered_json points = ordered_json::array();
   for (const auto& p : sc.site.points) points.push_back({{"name", p.name}, {"xy", points_json({p.xy})[0]}});
-  return {{"boundary", points_json(sc.site.boundary)}, {"obstacles", obstacles}, {"points", points}};
+  return {{"boundary", outline(sc.site.boundary)}, {"obstacles", obstacles}, {"points", points}};
+}
+
+std::size_t obstacle_vertices(const activities::Scenario& sc, const std::vector<int>& present) {
+  std::size_t n = 0;
+  for (int i : present) n += sc.site.obstacles[static_cast<std::size_t>(i)].polygon.size();
+  return n;
 }
 
 // Equipment routes and fleet travel legs as written in the scenario.
@@ -83,15 +91,16 @@ ordered_json layout_data(const activities::Scenario& sc, const activities::Repli
     if (it == index.end()) {
       const int id = static_cast<int>(layouts.size());
       it = index.emplace(key, id).first;
-      ordered_json lay = {{"present", key}, {"drawn", layouts.size() < opt.max_layouts}};
-      if (layouts.size() < opt.max_layouts) lay["roadmap"] = roadmap_json(sc, key);
+      const bool drawn = layouts.size() < opt.max_layouts && obstacle_vertices(sc, key) <= kMaxRoadmapObstacleVertices;
+      ordered_json lay = {{"present", key}, {"drawn", drawn}};
+      if (drawn) lay["roadmap"] = roadmap_json(sc, key);
       layouts.push_back(std::move(lay));
     }
     const double end = i + 1 < rep.epochs.size() ? rep.epochs[i + 1].start : std::max(rep.makespan, ep.start);
     epochs.push_back({{"start", quantize(ep.start)}, {"end", quantize(end)}, {"layout", it->second},
                       {"present", key}});
   }
-  return {{"site", site_json(sc)},     {"routes", routes_json(sc)},
+  return {{"site", site_json(sc, opt.knot_tolerance * site_diagonal(sc))}, {"routes", routes_json(sc)},
           {"layouts", layouts},        {"epochs", epochs},
           {"activities", activities_json(rep)}};
 }

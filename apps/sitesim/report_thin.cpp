@@ -3,6 +3,8 @@
 #include "sitesim/planning/geometry.h"
 
 #include <algorithm>
+#include <functional>
+#include <queue>
 #include <tuple>
 #include <utility>
 
@@ -93,6 +95,44 @@ std::vector<Knot> replay_knots(const planning::Trajectory& trajectory, const std
     const std::vector<Knot> thin = decimate_knots(part, tolerance);
     out.insert(out.end(), thin.begin(), thin.end());
   }
+  return out;
+}
+
+planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance, std::size_t max_vertices) {
+  const std::size_t n = poly.size();
+  if (n <= 3) return poly;
+  std::vector<std::size_t> prev(n), next(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    prev[i] = (i + n - 1) % n;
+    next[i] = (i + 1) % n;
+  }
+  const auto height = [&](std::size_t i) {
+    return planning::distance(poly[i], planning::Segment{poly[prev[i]], poly[next[i]]});
+  };
+  // Lazy-deletion heap of (height, index, version): a stale entry's version is old.
+  using Entry = std::tuple<double, std::size_t, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  std::vector<std::size_t> version(n, 0);
+  std::vector<char> alive(n, 1);
+  for (std::size_t i = 0; i < n; ++i) heap.emplace(height(i), i, 0);
+  std::size_t left = n;
+  while (left > 3 && !heap.empty()) {
+    const auto [h, i, v] = heap.top();
+    if (!alive[i] || v != version[i]) {
+      heap.pop();
+      continue;
+    }
+    if (h > tolerance && left <= max_vertices) break;
+    heap.pop();
+    alive[i] = 0;
+    --left;
+    next[prev[i]] = next[i];
+    prev[next[i]] = prev[i];
+    for (const std::size_t j : {prev[i], next[i]}) heap.emplace(height(j), j, ++version[j]);
+  }
+  planning::Polygon out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (alive[i]) out.push_back(poly[i]);
   return out;
 }
 

@@ -34,6 +34,20 @@ std::vector<Window> merge_windows(std::vector<Window> windows);
 std::vector<planning::Knot> replay_knots(const planning::Trajectory& trajectory,
                                          const std::vector<Window>& windows, double tolerance);
 
+/// Most vertices an obstacle or boundary outline keeps in the page.
+inline constexpr std::size_t kMaxOutlineVertices = 2000;
+/// Layouts whose obstacles have more vertices than this in all are listed
+/// but their roadmap is not drawn: rebuilding it for the page would cost as
+/// much as the run's planning, for lines too dense to see.
+inline constexpr std::size_t kMaxRoadmapObstacleVertices = 20000;
+
+/// The outline drawn for a polygon: Visvalingam-Whyatt by height, O(n log n).
+/// Repeatedly drops the vertex closest to the chord of its two neighbours
+/// while that distance is at most `tolerance` (length units) or more than
+/// `max_vertices` remain; never fewer than 3. The result is a subsequence of
+/// `poly` (same order, same first vertex kept unless it was dropped).
+planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance, std::size_t max_vertices);
+
 /// The indices (into `trips`, ascending) of at most `max_trips` trips to embed:
 /// first the notable ones (residual conflicts, unavoidable, naive conflicts,
 /// then the longest waits; ties by departure order), up to half the cap,

@@ -214,5 +214,46 @@ TEST(ReportSt, KeepsAtMostTheCapOfPieces) {
   EXPECT_EQ(trip_region_outlines({Vec2(0, 0), Vec2(100, 0)}, {body}, q).size(), 2u);
 }
 
+// A square traced through many collinear points thins to its four corners:
+// every other vertex lies on a chord (height 0).
+TEST(ReportThin, OutlineOfASquareWithCollinearPointsIsItsCorners) {
+  planning::Polygon sq;
+  for (int i = 0; i < 1000; ++i) sq.emplace_back(i * 0.1, 0.0);
+  for (int i = 0; i < 1000; ++i) sq.emplace_back(100.0, i * 0.1);
+  for (int i = 0; i < 1000; ++i) sq.emplace_back(100.0 - i * 0.1, 100.0);
+  for (int i = 0; i < 1000; ++i) sq.emplace_back(0.0, 100.0 - i * 0.1);
+  const planning::Polygon out = thin_outline(sq, 1e-9, kMaxOutlineVertices);
+  EXPECT_EQ(out, (planning::Polygon{{0, 0}, {100, 0}, {100, 100}, {0, 100}}));
+}
+
+// A 100,000-vertex star keeps at most the cap, as an in-order subsequence of
+// its vertices, and no thinned vertex moves: the outline stays between the
+// star's inner and outer radius.
+TEST(ReportThin, OutlineOfAHugeStarIsCappedSubsequence) {
+  planning::Polygon star;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n, r = i % 2 == 0 ? 300.0 : 250.0;
+    star.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  const planning::Polygon out = thin_outline(star, 0.5, kMaxOutlineVertices);
+  EXPECT_LE(out.size(), kMaxOutlineVertices);
+  EXPECT_GE(out.size(), kMaxOutlineVertices / 2);
+  std::size_t k = 0;
+  for (const Vec2& p : out) {
+    while (k < star.size() && star[k] != p) ++k;
+    ASSERT_LT(k, star.size()) << "not an in-order subsequence";
+  }
+  EXPECT_EQ(thin_outline(star, 0.5, kMaxOutlineVertices), out);  // deterministic
+  EXPECT_EQ(thin_outline(star, 0.0, n), star);                   // nothing within 0 of a chord
+}
+
+TEST(ReportThin, OutlineNeverDropsBelowATriangle) {
+  const planning::Polygon tri{{0, 0}, {1, 0}, {0, 1}};
+  EXPECT_EQ(thin_outline(tri, 10.0, 3), tri);
+  const planning::Polygon quad{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_EQ(thin_outline(quad, 10.0, 3).size(), 3u);
+}
+
 }  // namespace
 }  // namespace sitesim::cli::report
