@@ -9,6 +9,8 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/motion_reader.cpp
   src/schedule_reader.cpp
   src/config_reader.cpp
+  src/limits.cpp
+  src/limits_reader.cpp
   src/overrides.cpp
   src/bodies.cpp
   src/schedule_model.cpp

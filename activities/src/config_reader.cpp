@@ -2,6 +2,8 @@
 // expect sections.
 #include "scenario_parser.h"
 
+#include "sitesim/activities/limits.h"
+
 #include <algorithm>
 
 namespace sitesim::activities::detail {
@@ -76,18 +78,26 @@ void ScenarioParser::planning(const Field& f) {
 }
 
 void ScenarioParser::run(const Field& f) {
-  if (!r_.expect_map(f, {"seed", "replications", "horizon"})) return;
+  if (!r_.expect_map(f, {"seed", "replications", "horizon", "max_trips"})) return;
   if (const Field k = r_.child(f, "seed"); k.present()) {
     if (auto v = r_.integer(k); v && r_.non_negative(k, double(*v))) sc_.run.seed = static_cast<std::uint64_t>(*v);
   }
   if (const Field k = r_.child(f, "replications"); k.present()) {
     if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
-      if (*v > 100000) r_.diags().error(k.node, k.path, "must be at most 100000 (got " + std::to_string(*v) + ")");
+      if (*v > limits::kMaxReplications)
+        r_.diags().error(k.node, k.path, "must be at most " + std::to_string(limits::kMaxReplications) + " (got " + std::to_string(*v) + ")");
       else sc_.run.replications = static_cast<int>(*v);
     }
   }
   if (const Field k = r_.child(f, "horizon"); k.present()) {
     if (auto v = r_.duration(k); v && r_.positive(k, *v)) sc_.run.horizon = *v;
+  }
+  if (const Field k = r_.child(f, "max_trips"); k.present()) {
+    if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
+      if (*v > limits::kMaxMaxTrips)
+        r_.diags().error(k.node, k.path, "must be at most " + std::to_string(limits::kMaxMaxTrips) + " (got " + std::to_string(*v) + ")");
+      else sc_.run.max_trips = *v;
+    }
   }
 }
 

@@ -120,6 +120,7 @@ void ScenarioParser::parse(const YAML::Node& root) {
   if (const Field f = r_.child(top, "planning"); f.present()) planning(f);
   if (const Field f = r_.child(top, "run"); f.present()) run(f);
   if (const Field f = r_.child(top, "expect"); f.present()) expect(f);
+  check_limits(top);
 }
 
 }  // namespace detail

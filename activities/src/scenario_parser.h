@@ -44,6 +44,12 @@ class ScenarioParser {
   void planning(const Field& f);
   void run(const Field& f);
   void expect(const Field& f);
+  // limits_reader.cpp: the hard limits, judged once everything parsed cleanly
+  void check_limits(const Field& top);
+  void check_speed_limits(const Field& top);
+  void check_route_limits(const Field& equipment);
+  void check_sample_limit(const Field& top);
+  void check_trip_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing or not a string); an id that
   /// `existing` (entries of the same kind read so far) already holds is an error.

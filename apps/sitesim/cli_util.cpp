@@ -1,6 +1,7 @@
 #include "cli_util.h"
 
 #include "command.h"
+#include "sitesim/activities/limits.h"
 #include "sitesim/activities/loader.h"
 
 #include <algorithm>
@@ -81,6 +82,15 @@ long long Args::integer(const std::string& name, long long fallback, long long m
     throw UsageError("--" + name + " must be at least " + std::to_string(min_value) + " (got " + *v + ")");
   }
   return out;
+}
+
+int replications_option(const Args& args) {
+  const long long r = args.integer("replications", 1, 1);
+  if (r > activities::limits::kMaxReplications) {
+    throw UsageError("--replications must be at most " + std::to_string(activities::limits::kMaxReplications) +
+                     " (got " + std::to_string(r) + "), as run.replications");
+  }
+  return static_cast<int>(r);
 }
 
 double Args::number(const std::string& name, double fallback) const {

@@ -44,6 +44,9 @@ class Args {
   std::vector<std::string> positional_;
 };
 
+/// `--replications R`: 1 to the format's maximum (limits.h), else UsageError.
+int replications_option(const Args& args);
+
 /// Loads a scenario; on any error prints every diagnostic to stderr and throws
 /// ExitWith{2}. Warnings are printed unless `quiet`.
 activities::Scenario load_or_exit(const std::string& path, bool quiet = false);

@@ -22,7 +22,7 @@ int run_run(const std::vector<std::string>& argv) {
   const activities::Scenario sc = load_or_exit(args.positional()[0], quiet);
   activities::RunOptions opts;
   if (args.value("seed")) opts.seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
-  if (args.value("replications")) opts.replications = static_cast<int>(args.integer("replications", 1, 1));
+  if (args.value("replications")) opts.replications = replications_option(args);
   opts.jobs = static_cast<int>(args.integer("jobs", 1, 1));
   opts.trace = args.flag("trace");
   // Which replication report.html shows (0 = the first); checked before the run.

@@ -62,7 +62,7 @@ int run_sweep(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
   const bool quiet = args.flag("quiet");
   std::optional<int> reps;
-  if (args.value("replications")) reps = static_cast<int>(args.integer("replications", 1, 1));
+  if (args.value("replications")) reps = replications_option(args);
   std::optional<std::uint64_t> seed;
   if (args.value("seed")) seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
   const int jobs = static_cast<int>(args.integer("jobs", 1, 1));

@@ -1,6 +1,10 @@
 #include "roadmap_samples.h"
 
+#include "sitesim/planning/roadmap.h"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 namespace sitesim::planning::detail {
@@ -29,10 +33,17 @@ void unite(std::vector<int>& parent, int a, int b) {
 
 // Samples of edge e: its start vertex, then every `spacing` (rounded so the
 // steps are equal); its end vertex is the next edge's start.
+// (The count is capped at kMaxRoadmapSamples before the cast: an uncapped
+// 1e10-long edge would overflow int and silently give no samples at all.)
+std::int64_t edge_sample_count(const Segment& e, double spacing) {
+  const double n = std::ceil((e.b - e.a).norm() / spacing - 1e-9);
+  return static_cast<std::int64_t>(std::clamp(n, 1.0, kMaxRoadmapSamples));
+}
+
 void sample_edge(const Segment& e, int owner, double spacing, std::vector<Sample>& out) {
-  const double len = (e.b - e.a).norm();
-  const auto n = static_cast<int>(std::max(1.0, std::ceil(len / spacing - 1e-9)));
-  for (int i = 0; i < n; ++i) out.push_back({e.a + (static_cast<double>(i) / n) * (e.b - e.a), owner});
+  const std::int64_t n = edge_sample_count(e, spacing);
+  for (std::int64_t i = 0; i < n; ++i)
+    out.push_back({e.a + (static_cast<double>(i) / static_cast<double>(n)) * (e.b - e.a), owner});
 }
 
 // Boundary owners -1, -2, ...: a new owner wherever the boundary turns.
@@ -51,11 +62,7 @@ void sample_boundary(const Polygon& poly, double spacing, std::vector<Sample>& o
 }
 
 void sample_polygon(const Polygon& poly, int owner, double spacing, std::vector<Sample>& out) {
-  for (const Segment& e : edges(poly)) {
-    const double len = (e.b - e.a).norm();
-    const auto n = static_cast<int>(std::max(1.0, std::ceil(len / spacing - 1e-9)));
-    for (int i = 0; i < n; ++i) out.push_back({e.a + (static_cast<double>(i) / n) * (e.b - e.a), owner});
-  }
+  for (const Segment& e : edges(poly)) sample_edge(e, owner, spacing, out);
 }
 
 }  // namespace
@@ -107,3 +114,17 @@ std::vector<Sample> sample_walls(const ObstacleIndex& index, const std::vector<i
 }
 
 }  // namespace sitesim::planning::detail
+
+namespace sitesim::planning {
+
+double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles, double spacing) {
+  double n = 0.0;
+  auto add = [&](const Polygon& poly) {
+    for (const Segment& e : edges(poly)) n += std::max(1.0, std::ceil((e.b - e.a).norm() / spacing - 1e-9));
+  };
+  add(boundary);
+  for (const Polygon& p : obstacles) add(p);
+  return n;
+}
+
+}  // namespace sitesim::planning

@@ -75,4 +75,15 @@ class Roadmap {
 Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obstacles,
                       const RoadmapOptions& options = {});
 
+/// Most wall samples build_roadmap() accepts (memory and time grow with them;
+/// callers check roadmap_sample_count() first). Also keeps the sample spacing
+/// above 1e-6 of the site's extent, well above the Voronoi input's
+/// quantisation step (extent / 2^30), so distinct samples stay distinct.
+inline constexpr double kMaxRoadmapSamples = 250000;
+
+/// How many wall samples build_roadmap() would take at `spacing` (> 0): one per
+/// started `spacing` of every boundary and obstacle edge, as a double (it may
+/// exceed any integer type for absurd inputs).
+double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles, double spacing);
+
 }  // namespace sitesim::planning

@@ -1,0 +1,149 @@
+// The hard limits (limits.h) checked once a scenario has parsed cleanly:
+// these are properties of several values together (a route and a speed, the
+// site and the sample spacing, all trips and the horizon), so they are judged
+// on the finished Scenario and reported at the value that is best changed.
+#include "scenario_parser.h"
+
+#include "sitesim/activities/limits.h"
+#include "sitesim/planning/roadmap.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace sitesim::activities::detail {
+namespace {
+
+// A figure for a message: whole numbers in full (2592000), others as %g.
+std::string fig(double v) {
+  if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(static_cast<std::int64_t>(v));
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// x rounded up to three significant digits (a suggested figure that works).
+double round_up(double x) {
+  const double step = std::pow(10.0, std::floor(std::log10(x)) - 2.0);
+  return std::ceil(x / step) * step;
+}
+
+std::string speed_message(double v) {
+  return "must be at most " + fig(limits::kMaxSpeed) + " length units per second (got " + fig(v) +
+         "); no site vehicle or worker is faster (100 m/s is 360 km/h), so this is most likely a unit slip";
+}
+
+}  // namespace
+
+void ScenarioParser::check_limits(const Field& top) {
+  if (r_.diags().has_errors()) return;  // entries then line up with the file's items
+  check_speed_limits(top);
+  check_route_limits(r_.child(top, "equipment"));
+  check_sample_limit(top);
+  check_trip_limit(top);
+}
+
+void ScenarioParser::check_speed_limits(const Field& top) {
+  auto check = [&](const char* section, std::size_t i, double speed) {
+    if (speed <= limits::kMaxSpeed) return;
+    const Field s = r_.child(r_.item(r_.child(top, section), i), "speed");
+    r_.diags().error(s.node, s.path, speed_message(speed));
+  };
+  for (std::size_t i = 0; i < sc_.equipment.size(); ++i) check("equipment", i, sc_.equipment[i].speed);
+  for (std::size_t i = 0; i < sc_.fleets.size(); ++i) check("fleets", i, sc_.fleets[i].speed);
+  for (std::size_t i = 0; i < sc_.workers.size(); ++i) check("workers", i, sc_.workers[i].speed);
+}
+
+void ScenarioParser::check_route_limits(const Field& f) {
+  const double min_leg = limits::kMinLegFraction * limits::site_extent(sc_);
+  for (std::size_t i = 0; i < sc_.equipment.size(); ++i) {
+    const Equipment& e = sc_.equipment[i];
+    if (e.pattern == Pattern::once) continue;  // drives its route once: a few knots whatever its figures
+    const Field entry = r_.item(f, i);
+    std::vector<Vec2> legs = e.route;
+    if (e.pattern == Pattern::loop) legs.push_back(e.route.front());
+    double length = 0.0, stops = 0.0;
+    bool ok = true;
+    for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
+      const double len = (legs[k + 1] - legs[k]).norm();
+      if (len <= 1e-12) continue;  // a repeated point: the motion skips it
+      if (len < min_leg && ok) {
+        const Field rt = r_.child(entry, "route");
+        r_.diags().error(rt.node, rt.path,
+                         "leg " + std::to_string(k) + " of a repeating route is " + fig(len) +
+                             " long; legs of a loop or back-and-forth route must be at least " + fig(min_leg) +
+                             " (1e-6 of the site's extent " + fig(limits::site_extent(sc_)) +
+                             ", the roadmap's resolution): merge the points or use pattern: once");
+        ok = false;
+      }
+      length += len;
+      stops += e.dwell;
+    }
+    const double there_and_back = e.pattern == Pattern::back_and_forth ? 2.0 : 1.0;
+    const double cycle = there_and_back * (length / e.speed + stops);
+    if (ok && length > 0.0 && cycle < limits::kMinCycleSeconds) {
+      r_.diags().error(entry.node, entry.path,
+                       "one cycle of the repeating route takes " + fig(cycle) + " s (length " + fig(there_and_back * length) +
+                           " at speed " + fig(e.speed) + "); a loop or back-and-forth route must take at least " +
+                           fig(limits::kMinCycleSeconds) +
+                           " s per cycle, or a trip's window would hold a knot for every pass: lower the speed or "
+                           "lengthen the route");
+    }
+  }
+}
+
+void ScenarioParser::check_sample_limit(const Field& top) {
+  std::vector<Polygon> all;
+  double walls = 0.0, edges = static_cast<double>(sc_.site.boundary.size());
+  for (const Obstacle& o : sc_.site.obstacles) {
+    all.push_back(o.polygon);
+    edges += static_cast<double>(o.polygon.size());
+  }
+  const double spacing = sc_.planning.sample_spacing;
+  const double n = planning::roadmap_sample_count(sc_.site.boundary, all, spacing);
+  if (n <= planning::kMaxRoadmapSamples) return;
+  for (const auto& poly : all)
+    for (const auto& e : planning::edges(poly)) walls += (e.b - e.a).norm();
+  for (const auto& e : planning::edges(sc_.site.boundary)) walls += (e.b - e.a).norm();
+  const double room = planning::kMaxRoadmapSamples - edges;
+  const std::string hint = room > 0.0 ? "set planning.sample_spacing to at least " + fig(round_up(walls / room))
+                                      : "the site has more edges than that";
+  const Field k = r_.child(r_.child(top, "planning"), "sample_spacing");
+  const Field at = k.present() ? k : r_.child(r_.child(top, "site"), "boundary");
+  r_.diags().error(at.node, k.present() ? k.path : "planning.sample_spacing",
+                   "the site's walls (" + fig(walls) + " long, the site " + fig(limits::site_extent(sc_)) +
+                       " across) take " + fig(n) + " roadmap samples at spacing " + fig(spacing) +
+                       "; the roadmap takes at most " + fig(planning::kMaxRoadmapSamples) + ": " + hint);
+}
+
+void ScenarioParser::check_trip_limit(const Field& top) {
+  const double n = limits::trip_count_bound(sc_);
+  if (n <= static_cast<double>(sc_.run.max_trips)) return;
+  // Blame the template with the most departures: that is where `until` or `every` goes.
+  Field at = r_.child(top, "workers");
+  double most = -1.0;
+  auto consider = [&](const Trip& t, const Field& trip) {
+    const double k = limits::trip_count_bound(t, sc_.run.horizon);
+    if (k <= most) return;
+    most = k;
+    const Field every = r_.child(trip, "every");
+    at = every.present() ? every : trip;
+  };
+  for (std::size_t w = 0; w < sc_.workers.size(); ++w) {
+    const Field trips = r_.child(r_.item(r_.child(top, "workers"), w), "trips");
+    for (std::size_t k = 0; k < sc_.workers[w].trips.size(); ++k) consider(sc_.workers[w].trips[k], r_.item(trips, k));
+  }
+  for (std::size_t a = 0; a < sc_.activities.size(); ++a) {
+    const Field trips = r_.child(r_.item(r_.child(top, "activities"), a), "trips");
+    for (std::size_t k = 0; k < sc_.activities[a].trips.size(); ++k)
+      consider(sc_.activities[a].trips[k].trip, r_.item(trips, k));
+  }
+  const Field mt = r_.child(r_.child(top, "run"), "max_trips");
+  r_.diags().error(at.node, at.path,
+                   "this scenario has up to " + fig(n) + " trips per replication (this trip " + fig(most) +
+                       ", counted until its 'until' or the horizon " + fig(sc_.run.horizon) + " s" +
+                       "); the limit is run.max_trips = " + std::to_string(sc_.run.max_trips) +
+                       (mt.present() ? "" : " (the default)") + ": raise run.max_trips (at most " +
+                       std::to_string(limits::kMaxMaxTrips) + ") if you mean it, or give the trip an 'until'");
+}
+
+}  // namespace sitesim::activities::detail
