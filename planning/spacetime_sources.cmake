@@ -3,6 +3,7 @@
 list(APPEND SITESIM_PLANNING_SOURCES
   src/trajectory.cpp
   src/moving_body.cpp
+  src/route_timeline.cpp
   src/region_math.cpp
   src/forbidden_region.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES

@@ -2,20 +2,22 @@
 
 namespace sitesim::activities {
 
+planning::RouteMotion route_motion(const Equipment& e) {
+  planning::RouteMotion m;
+  m.route = e.route;
+  m.speed = e.speed;
+  m.pattern = e.pattern == Pattern::once   ? planning::MotionPattern::once
+              : e.pattern == Pattern::loop ? planning::MotionPattern::loop
+                                           : planning::MotionPattern::back_and_forth;
+  m.start = e.start;
+  m.until = e.until;
+  m.dwell = e.dwell;
+  return m;
+}
+
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& sc, double horizon) {
   std::vector<planning::MovingBody> out;
-  for (const Equipment& e : sc.equipment) {
-    planning::RouteMotion m;
-    m.route = e.route;
-    m.speed = e.speed;
-    m.pattern = e.pattern == Pattern::once   ? planning::MotionPattern::once
-                : e.pattern == Pattern::loop ? planning::MotionPattern::loop
-                                             : planning::MotionPattern::back_and_forth;
-    m.start = e.start;
-    m.until = e.until;
-    m.dwell = e.dwell;
-    out.push_back({e.id, e.radius, planning::route_trajectory(m, horizon)});
-  }
+  for (const Equipment& e : sc.equipment) out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(e), horizon)});
   return out;
 }
 

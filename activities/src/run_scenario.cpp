@@ -1,9 +1,12 @@
-// Runs all replications of a scenario: the schedule of each replication, then
-// all trips of all replications planned in parallel (parallel.h: results by
-// index, so the output is identical whatever the number of threads).
+// Runs all replications of a scenario in bounded batches: the schedules of a
+// batch, then all its trips planned in parallel (parallel.h: results by
+// index, so the output is identical whatever the number of threads), then its
+// replications handed on in order. Only the per-replication metric values
+// outlive a batch, so memory follows the batch, not the replication count.
 #include "sitesim/activities/runner.h"
 
 #include "sitesim/activities/bodies.h"
+#include "sitesim/activities/limits.h"
 #include "sitesim/activities/parallel.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
@@ -11,6 +14,7 @@
 #include "sitesim/engine/statistics.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sitesim::activities {
 namespace {
@@ -22,56 +26,120 @@ struct Replication {
   ScheduleOutcome outcome;
   std::vector<TripRequest> trips;
   std::unique_ptr<detail::BodyTimeline> bodies;
+  double body_span = 0.0;  ///< the report's body span (s)
 };
 
-void add_metric(std::map<std::string, std::vector<double>>& m, const std::string& key, double v) { m[key].push_back(v); }
+/// Each metric's value in every replication so far, in replication order.
+class MetricValues {
+ public:
+  void add(const ReplicationResult& r);
+  std::map<std::string, Stat> summarise() const;
 
-std::map<std::string, Stat> summarise(const std::vector<ReplicationResult>& reps) {
-  std::map<std::string, std::vector<double>> values;
-  for (const auto& r : reps) {
-    add_metric(values, "makespan", r.makespan);
-    for (const auto& a : r.activities) {
-      add_metric(values, "activities." + a.id + ".start", a.start);
-      add_metric(values, "activities." + a.id + ".finish", a.finish);
-    }
-    for (const auto& f : r.fleets) {
-      add_metric(values, "fleets." + f.id + ".count", static_cast<double>(f.count));
-      add_metric(values, "fleets." + f.id + ".cycles", static_cast<double>(f.cycles));
-      add_metric(values, "fleets." + f.id + ".utilization", f.utilization);
-    }
-    for (const auto& x : r.resources) {
-      add_metric(values, "resources." + x.id + ".utilization", x.utilization);
-      add_metric(values, "resources." + x.id + ".mean_queue", x.mean_queue);
-      add_metric(values, "resources." + x.id + ".mean_wait", x.mean_wait);
-    }
-    double total_wait = 0.0, exposure = 0.0;
-    int unreachable = 0, naive = 0, residual = 0, planned = 0;
-    for (const auto& t : r.trips) {
-      if (t.status == TripStatus::unreachable) {
-        ++unreachable;
-        continue;
-      }
-      ++planned;
-      total_wait += t.wait;
-      exposure += t.exposure;
-      naive += t.naive_conflicts;
-      residual += t.residual_conflicts;
-    }
-    add_metric(values, "trips.count", static_cast<double>(r.trips.size()));
-    add_metric(values, "trips.unreachable", unreachable);
-    add_metric(values, "trips.total_wait", total_wait);
-    add_metric(values, "trips.mean_wait", planned > 0 ? total_wait / planned : 0.0);
-    add_metric(values, "conflicts.naive", naive);
-    add_metric(values, "conflicts.residual", residual);
-    add_metric(values, "conflicts.exposure", exposure);
+ private:
+  void put(const std::string& key, double v) { values_[key].push_back(v); }
+  std::map<std::string, std::vector<double>> values_;
+};
+
+void MetricValues::add(const ReplicationResult& r) {
+  put("makespan", r.makespan);
+  for (const auto& a : r.activities) {
+    put("activities." + a.id + ".start", a.start);
+    put("activities." + a.id + ".finish", a.finish);
   }
+  for (const auto& f : r.fleets) {
+    put("fleets." + f.id + ".count", static_cast<double>(f.count));
+    put("fleets." + f.id + ".cycles", static_cast<double>(f.cycles));
+    put("fleets." + f.id + ".utilization", f.utilization);
+  }
+  for (const auto& x : r.resources) {
+    put("resources." + x.id + ".utilization", x.utilization);
+    put("resources." + x.id + ".mean_queue", x.mean_queue);
+    put("resources." + x.id + ".mean_wait", x.mean_wait);
+  }
+  double total_wait = 0.0, exposure = 0.0;
+  int unreachable = 0, naive = 0, residual = 0, planned = 0, past = 0;
+  for (const auto& t : r.trips) {
+    if (t.status == TripStatus::unreachable) {
+      ++unreachable;
+      continue;
+    }
+    ++planned;
+    total_wait += t.wait;
+    exposure += t.exposure;
+    naive += t.naive_conflicts;
+    residual += t.residual_conflicts;
+    past += t.reason == "past_horizon" ? 1 : 0;
+  }
+  put("trips.count", static_cast<double>(r.trips.size()));
+  put("trips.unreachable", unreachable);
+  put("trips.past_horizon", past);
+  put("trips.total_wait", total_wait);
+  put("trips.mean_wait", planned > 0 ? total_wait / planned : 0.0);
+  put("conflicts.naive", naive);
+  put("conflicts.residual", residual);
+  put("conflicts.exposure", exposure);
+}
+
+std::map<std::string, Stat> MetricValues::summarise() const {
   std::map<std::string, Stat> out;
-  for (const auto& [key, v] : values) {
+  for (const auto& [key, v] : values_) {
     const engine::Summary s = engine::summarise(v);
     const double half = v.size() > 1 ? s.ci95_halfwidth : 0.0;
     out[key] = {s.mean, s.sd, s.mean - half, s.mean + half};
   }
   return out;
+}
+
+/// Replications per batch: a few per job, fewer when each lists many trips
+/// (about kTripsPerBatch trips in flight at a time).
+int batch_size(const Scenario& sc, int jobs, int n) {
+  constexpr double kTripsPerBatch = 20000.0;
+  const double per_rep = std::max(1.0, limits::trip_count_bound(sc));
+  const double by_trips = std::max(1.0, std::floor(kTripsPerBatch / per_rep));
+  return static_cast<int>(std::min({by_trips, 8.0 * std::max(1, jobs), static_cast<double>(n)}));
+}
+
+/// The schedule, trips and bodies of replication number `number`.
+Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool trace) {
+  Replication rep;
+  rep.outcome = detail::simulate_schedule(sc, seed, number, trace);
+  rep.trips = detail::list_trips(sc, rep.outcome);
+  double last = 0.0;
+  for (const auto& t : rep.trips) last = std::max(last, t.depart);
+  rep.body_span = std::min(sc.run.horizon, last + 86400.0);
+  std::vector<detail::BodyTimeline::Entry> bodies;
+  for (const Equipment& e : sc.equipment)
+    bodies.push_back({{e.id, e.radius, {}}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
+  for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
+  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
+  return rep;
+}
+
+/// The result record of a scheduled and planned replication (takes its parts).
+ReplicationResult finish(const Scenario& sc, Replication& rep, std::vector<detail::PlannedTrip>& planned,
+                         int number, std::uint64_t seed, bool with_bodies) {
+  ReplicationResult rr;
+  rr.replication = number;
+  rr.seed = seed;
+  ScheduleOutcome& o = rep.outcome;
+  rr.finished = o.finished;
+  rr.makespan = o.makespan;
+  rr.activities = std::move(o.activities);
+  rr.epochs = std::move(o.epochs);
+  rr.fleets = std::move(o.fleets);
+  rr.resources = std::move(o.resources);
+  rr.trace_csv = std::move(o.trace_csv);
+  if (with_bodies) {
+    // The report's replay: every knot over the trips' span (as before streaming).
+    rr.bodies = scripted_bodies(sc, rep.body_span);
+    for (const auto& e : rep.bodies->entries())
+      if (!e.route) rr.bodies.push_back(e.body);
+  }
+  for (auto& p : planned) {
+    rr.trips.push_back(std::move(p.record));
+    for (auto& c : p.conflicts) rr.conflicts.push_back(std::move(c));
+  }
+  return rr;
 }
 
 }  // namespace
@@ -85,68 +153,67 @@ std::string to_string(TripStatus status) {
   return "unreachable";
 }
 
-RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
+RunResult run_scenario(const Scenario& sc, const RunOptions& options, const ReplicationSink& sink) {
   const std::uint64_t seed = options.seed.value_or(sc.run.seed);
   const int n = options.replications.value_or(sc.run.replications);
-  std::vector<Replication> reps(static_cast<std::size_t>(n));
-
-  // 1. The schedules (discrete-event model), one per replication.
-  parallel_for(
-      reps.size(), options.jobs,
-      [&](std::size_t i) {
-        Replication& rep = reps[i];
-        rep.outcome = detail::simulate_schedule(sc, seed, options.first_replication + static_cast<int>(i), options.trace);
-        rep.trips = detail::list_trips(sc, rep.outcome);
-        double horizon = 0.0;
-        for (const auto& t : rep.trips) horizon = std::max(horizon, t.depart);
-        auto bodies = scripted_bodies(sc, std::min(sc.run.horizon, horizon + 86400.0));
-        for (auto& u : rep.outcome.units) bodies.push_back(std::move(u));
-        rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
-      });
-
-  // 2. Every trip of every replication, planned against known motion.
-  std::vector<std::pair<std::size_t, std::size_t>> work;
-  for (std::size_t r = 0; r < reps.size(); ++r)
-    for (std::size_t t = 0; t < reps[r].trips.size(); ++t) work.emplace_back(r, t);
-  std::vector<detail::PlannedTrip> planned(work.size());
+  const int batch = batch_size(sc, options.jobs, n);
   std::vector<planning::Polygon> all;
   for (const auto& o : sc.site.obstacles) all.push_back(o.polygon);
   planning::RoadmapCache cache(sc.site.boundary, all);
-  parallel_for(
-      work.size(), options.jobs,
-      [&](std::size_t i) {
-        const auto [r, t] = work[i];
-        planned[i] = detail::plan_trip(sc, reps[r].trips[t], reps[r].outcome.epochs, *reps[r].bodies, cache);
-        planned[i].record.index = static_cast<std::int64_t>(t);
-        for (auto& c : planned[i].conflicts) c.trip = static_cast<std::int64_t>(t);
-      },
-      options.progress);
-
+  MetricValues metrics;
   RunResult out;
   out.scenario = sc.name;
   out.seed = seed;
-  std::size_t w = 0;
-  for (std::size_t r = 0; r < reps.size(); ++r) {
-    ReplicationResult rr;
-    rr.replication = options.first_replication + static_cast<int>(r);
-    rr.seed = seed;
-    const ScheduleOutcome& o = reps[r].outcome;
-    rr.finished = o.finished;
-    rr.makespan = o.makespan;
-    rr.activities = o.activities;
-    rr.epochs = o.epochs;
-    rr.fleets = o.fleets;
-    rr.resources = o.resources;
-    rr.trace_csv = o.trace_csv;
-    rr.bodies = reps[r].bodies->all();
-    for (std::size_t t = 0; t < reps[r].trips.size(); ++t, ++w) {
-      rr.trips.push_back(std::move(planned[w].record));
-      for (auto& c : planned[w].conflicts) rr.conflicts.push_back(std::move(c));
+  out.replication_count = n;
+  for (int first = 0; first < n; first += batch) {
+    const int count = std::min(batch, n - first);
+    // 1. The schedules (discrete-event model), one per replication.
+    std::vector<Replication> reps(static_cast<std::size_t>(count));
+    parallel_for(reps.size(), options.jobs, [&](std::size_t i) {
+      reps[i] = schedule(sc, seed, options.first_replication + first + static_cast<int>(i), options.trace);
+    });
+    // 2. Every trip of the batch, planned against known motion.
+    std::vector<std::pair<std::size_t, std::size_t>> work;
+    for (std::size_t r = 0; r < reps.size(); ++r)
+      for (std::size_t t = 0; t < reps[r].trips.size(); ++t) work.emplace_back(r, t);
+    std::vector<std::vector<detail::PlannedTrip>> planned(reps.size());
+    for (std::size_t r = 0; r < reps.size(); ++r) planned[r].resize(reps[r].trips.size());
+    // One batch: progress in trips, as before; several: in replications.
+    const bool one_batch = count == n;
+    parallel_for(
+        work.size(), options.jobs,
+        [&](std::size_t i) {
+          const auto [r, t] = work[i];
+          detail::PlannedTrip& p = planned[r][t];
+          p = detail::plan_trip(sc, reps[r].trips[t], reps[r].outcome.epochs, *reps[r].bodies, cache);
+          p.record.index = static_cast<std::int64_t>(t);
+          for (auto& c : p.conflicts) c.trip = static_cast<std::int64_t>(t);
+        },
+        one_batch ? options.progress : std::function<void(std::size_t, std::size_t)>{});
+    // 3. Handed on in replication order.
+    for (std::size_t r = 0; r < reps.size(); ++r) {
+      const int index = first + static_cast<int>(r);
+      const bool bodies = !options.bodies_of || *options.bodies_of == index;
+      ReplicationResult rr = finish(sc, reps[r], planned[r], options.first_replication + index, seed, bodies);
+      rr.roadmaps = cache.size();
+      metrics.add(rr);
+      out.finished = out.finished && rr.finished;
+      reps[r] = Replication{};
+      planned[r].clear();
+      sink(std::move(rr));
+      if (!one_batch && options.progress) options.progress(static_cast<std::size_t>(index + 1), static_cast<std::size_t>(n));
     }
-    out.replications.push_back(std::move(rr));
   }
-  for (auto& rr : out.replications) rr.roadmaps = cache.size();
-  out.metrics = summarise(out.replications);
+  out.metrics = metrics.summarise();
+  return out;
+}
+
+RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
+  std::vector<ReplicationResult> reps;
+  RunResult out = run_scenario(sc, options, [&](ReplicationResult&& r) { reps.push_back(std::move(r)); });
+  // Every record names the layouts of the whole run, as the last one does.
+  for (auto& r : reps) r.roadmaps = reps.back().roadmaps;
+  out.replications = std::move(reps);
   return out;
 }
 

@@ -66,14 +66,18 @@ void add_conflicts(PlannedTrip& out, const planning::SafetyReport& report, const
 std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) const {
   std::vector<planning::MovingBody> out;
   out.reserve(bodies_.size());
-  for (const auto& b : bodies_) {
-    const auto& k = b.trajectory.knots;
-    auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const planning::Knot& x, double t) { return x.t < t; });
-    auto hi = std::upper_bound(k.begin(), k.end(), t1, [](double t, const planning::Knot& x) { return t < x.t; });
-    if (lo != k.begin()) --lo;
-    if (hi != k.end()) ++hi;
+  for (const auto& [b, route] : bodies_) {
     planning::MovingBody s{b.id, b.radius, {}};
-    s.trajectory.knots.assign(lo, hi);
+    if (route) {
+      s.trajectory = route->window(t0, t1);
+    } else {
+      const auto& k = b.trajectory.knots;
+      auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const planning::Knot& x, double t) { return x.t < t; });
+      auto hi = std::upper_bound(k.begin(), k.end(), t1, [](double t, const planning::Knot& x) { return t < x.t; });
+      if (lo != k.begin()) --lo;
+      if (hi != k.end()) ++hi;
+      s.trajectory.knots.assign(lo, hi);
+    }
     out.push_back(std::move(s));
   }
   return out;
@@ -154,11 +158,15 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   r.exposure = c.executed.exposure;
   r.min_clearance = c.min_clearance;
   r.path = c.path.points();
+  // Motion is known only up to the run's horizon (after it equipment and
+  // fleet units stand where they are): a plan or naive walk that goes on past
+  // it may miss conflicts there, so it is flagged rather than counted safe.
+  if (std::max(r.arrive, r.naive_arrive) > sc.run.horizon) r.reason = "past_horizon";
   for (const auto& seg : c.plan.segments)
     r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
   // Windows keep one body per timeline body, in order: report indices match.
-  add_conflicts(out, c.naive, timeline.all(), false);
-  add_conflicts(out, c.executed, timeline.all(), true);
+  add_conflicts(out, c.naive, bodies, false);
+  add_conflicts(out, c.executed, bodies, true);
   return out;
 }
 

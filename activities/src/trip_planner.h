@@ -8,22 +8,33 @@
 
 #include "sitesim/planning/moving_body.h"
 #include "sitesim/planning/roadmap_cache.h"
+#include "sitesim/planning/route_timeline.h"
+
+#include <optional>
 
 #include <vector>
 
 namespace sitesim::activities::detail {
 
-/// Bodies with their knots sorted by time, sliced cheaply per trip window.
+/// The bodies of one replication: scripted equipment by its period (its knots
+/// generated per window, so memory does not grow with horizon x frequency),
+/// fleet units by their knots sorted by time; sliced cheaply per trip window.
 class BodyTimeline {
  public:
-  explicit BodyTimeline(std::vector<planning::MovingBody> bodies) : bodies_(std::move(bodies)) {}
+  /// One body: `route` set for scripted equipment (then `body.trajectory` is
+  /// empty), else the body's own knots.
+  struct Entry {
+    planning::MovingBody body;
+    std::optional<planning::RouteTimeline> route;
+  };
+  explicit BodyTimeline(std::vector<Entry> bodies) : bodies_(std::move(bodies)) {}
   /// Each body's motion restricted to [t0, t1] (positions outside are
-  /// clamped, as Trajectory does; exact inside the window).
+  /// clamped, as Trajectory does; exact inside the window), in entry order.
   std::vector<planning::MovingBody> window(double t0, double t1) const;
-  const std::vector<planning::MovingBody>& all() const { return bodies_; }
+  const std::vector<Entry>& entries() const { return bodies_; }
 
  private:
-  std::vector<planning::MovingBody> bodies_;
+  std::vector<Entry> bodies_;
 };
 
 /// A planned trip: its record and its conflicts (naive and residual).

@@ -3,4 +3,5 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/number_format.cpp
   ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/streamed_file.cpp
 )

@@ -113,9 +113,11 @@ const char* const kBody = R"html(
 std::string render_report_html(const activities::Scenario& sc, const activities::RunResult& result,
                                const ReportOptions& opt) {
   const activities::ReplicationResult empty;
-  const std::size_t n = result.replications.size();
-  const std::size_t k = n == 0 ? 0 : std::min(static_cast<std::size_t>(std::max(opt.replication, 0)), n - 1);
-  const activities::ReplicationResult& rep = n == 0 ? empty : result.replications[k];
+  const std::size_t kept = result.replications.size();
+  const std::size_t k = kept == 0 ? 0 : std::min(static_cast<std::size_t>(std::max(opt.replication, 0)), kept - 1);
+  const activities::ReplicationResult& rep = kept == 0 ? empty : result.replications[k];
+  // A streamed run keeps only the replication shown; the count is the run's.
+  const std::size_t n = std::max(kept, static_cast<std::size_t>(std::max(0, result.replication_count)));
   ordered_json data = {{"format", 1}, {"scenario", sc.name}, {"unit", sc.length_unit},
                        {"seed", result.seed}, {"replication", rep.replication}, {"replications", n},
                        {"makespan", report::quantize(rep.makespan)}};

@@ -38,13 +38,23 @@ int run_run(const std::vector<std::string>& argv) {
       args.value("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
   Progress bar("planning trips", quiet);
   opts.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
-  const activities::RunResult result = activities::run_scenario(sc, opts);
+  // Rows are written as replications arrive; only the one the report shows is kept.
+  RunOutputStream outputs(sc, dir, opts.trace);
+  opts.bodies_of = report.replication;
+  activities::ReplicationResult shown;
+  activities::RunResult result = activities::run_scenario(sc, opts, [&](activities::ReplicationResult&& r) {
+    outputs.add(r);
+    if (r.replication == opts.first_replication + report.replication) shown = std::move(r);
+  });
   bar.finish();
-  write_run_outputs(sc, result, dir, opts.trace);
+  outputs.finish(result);
+  result.replications.push_back(std::move(shown));
+  report.replication = 0;
+  if (!quiet) std::cerr << past_horizon_warning(sc, result);
   if (!args.flag("no-report")) write_report(sc, result, dir, report);
   if (!quiet) {
-    std::cout << sc.name << " (" << result.replications.size() << " replication"
-              << (result.replications.size() == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
+    std::cout << sc.name << " (" << result.replication_count << " replication"
+              << (result.replication_count == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
               << summary_table(result) << "outputs in " << dir << "/\n";
   }
   return kExitOk;

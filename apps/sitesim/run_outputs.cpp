@@ -3,15 +3,22 @@
 #include "cli_util.h"
 #include "number_format.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
 namespace sitesim::cli {
 namespace {
 
+using activities::ReplicationResult;
 using activities::RunResult;
 using activities::Stat;
 using nlohmann::ordered_json;
+
+// Replications a result stands for: streamed results hold none of them.
+std::size_t replication_count(const RunResult& r) {
+  return std::max(r.replications.size(), static_cast<std::size_t>(std::max(0, r.replication_count)));
+}
 
 // Rounds to 12 significant digits so that JSON numbers stay short and stable.
 double tidy(double v) {
@@ -24,7 +31,7 @@ void put(ordered_json& obj, const std::string& key, const RunResult& r, const st
   auto it = r.metrics.find(metric);
   const Stat s = it == r.metrics.end() ? Stat{} : it->second;
   obj[key] = tidy(s.mean);
-  if (r.replications.size() > 1) obj[key + "_ci95"] = {tidy(s.lo), tidy(s.hi)};
+  if (replication_count(r) > 1) obj[key + "_ci95"] = {tidy(s.lo), tidy(s.hi)};
 }
 
 ordered_json spread(const RunResult& r, const std::string& metric) {
@@ -33,68 +40,55 @@ ordered_json spread(const RunResult& r, const std::string& metric) {
   return {{"mean", tidy(s.mean)}, {"sd", tidy(s.sd)}, {"ci95", {tidy(s.lo), tidy(s.hi)}}};
 }
 
-std::string activities_csv(const RunResult& r) {
-  std::string out = "replication,activity,start,finish,cycles,finished\n";
-  for (const auto& rep : r.replications)
-    for (const auto& a : rep.activities)
-      out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + format_number(a.start) + "," +
-             format_number(a.finish) + "," + std::to_string(a.cycles) + "," + (a.finished ? "true" : "false") + "\n";
-  return out;
+constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished\n";
+constexpr const char* kTripsHeader =
+    "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
+    "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance\n";
+constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
+constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
+constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
+
+void activity_rows(const ReplicationResult& rep, std::string& out) {
+  for (const auto& a : rep.activities)
+    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + format_number(a.start) + "," +
+           format_number(a.finish) + "," + std::to_string(a.cycles) + "," + (a.finished ? "true" : "false") + "\n";
 }
 
-std::string trips_csv(const RunResult& r) {
-  std::string out =
-      "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
-      "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance\n";
-  for (const auto& rep : r.replications) {
-    for (const auto& t : rep.trips) {
-      out += std::to_string(rep.replication) + "," + std::to_string(t.index) + "," + csv_cell(t.worker) + "," +
-             csv_cell(t.source) + "," + csv_cell(t.activity) + "," + std::to_string(t.epoch) + "," +
-             format_number(t.depart) + "," + activities::to_string(t.status) + "," + csv_cell(t.reason) + "," +
-             format_number(t.length) + "," + format_number(t.arrive) + "," + format_number(t.wait) + "," +
-             format_number(t.naive_arrive) + "," + std::to_string(t.alternatives) + "," +
-             std::to_string(t.naive_conflicts) + "," + std::to_string(t.residual_conflicts) + "," +
-             format_number(t.exposure) + "," + format_number(t.min_clearance) + "\n";
-    }
+void trip_rows(const ReplicationResult& rep, std::string& out) {
+  for (const auto& t : rep.trips) {
+    out += std::to_string(rep.replication) + "," + std::to_string(t.index) + "," + csv_cell(t.worker) + "," +
+           csv_cell(t.source) + "," + csv_cell(t.activity) + "," + std::to_string(t.epoch) + "," +
+           format_number(t.depart) + "," + activities::to_string(t.status) + "," + csv_cell(t.reason) + "," +
+           format_number(t.length) + "," + format_number(t.arrive) + "," + format_number(t.wait) + "," +
+           format_number(t.naive_arrive) + "," + std::to_string(t.alternatives) + "," +
+           std::to_string(t.naive_conflicts) + "," + std::to_string(t.residual_conflicts) + "," +
+           format_number(t.exposure) + "," + format_number(t.min_clearance) + "\n";
   }
-  return out;
 }
 
-std::string conflicts_csv(const RunResult& r) {
-  std::string out = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
-  for (const auto& rep : r.replications) {
-    for (const auto& c : rep.conflicts) {
-      out += std::to_string(rep.replication) + "," + std::to_string(c.trip) + "," + csv_cell(c.worker) + "," +
-             csv_cell(c.body) + "," + (c.residual ? "residual" : "naive") + "," + format_number(c.begin) + "," +
-             format_number(c.end) + "," + format_number(c.min_separation) + "," + format_number(c.at.x()) + "," +
-             format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
-    }
+void conflict_rows(const ReplicationResult& rep, std::string& out) {
+  for (const auto& c : rep.conflicts) {
+    out += std::to_string(rep.replication) + "," + std::to_string(c.trip) + "," + csv_cell(c.worker) + "," +
+           csv_cell(c.body) + "," + (c.residual ? "residual" : "naive") + "," + format_number(c.begin) + "," +
+           format_number(c.end) + "," + format_number(c.min_separation) + "," + format_number(c.at.x()) + "," +
+           format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
   }
-  return out;
 }
 
-std::string epochs_csv(const activities::Scenario& sc, const RunResult& r) {
-  std::string out = "replication,epoch,start,obstacles\n";
-  for (const auto& rep : r.replications) {
-    for (std::size_t e = 0; e < rep.epochs.size(); ++e) {
-      std::string ids;
-      for (int i : rep.epochs[e].present) ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
-      out += std::to_string(rep.replication) + "," + std::to_string(e) + "," + format_number(rep.epochs[e].start) +
-             "," + csv_cell(ids) + "\n";
-    }
+void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
+  for (std::size_t e = 0; e < rep.epochs.size(); ++e) {
+    std::string ids;
+    for (int i : rep.epochs[e].present) ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
+    out += std::to_string(rep.replication) + "," + std::to_string(e) + "," + format_number(rep.epochs[e].start) + "," +
+           csv_cell(ids) + "\n";
   }
-  return out;
 }
 
-std::string events_csv(const RunResult& r) {
-  std::string out = "replication,time,priority,seq,label\n";
-  for (const auto& rep : r.replications) {
-    std::istringstream in(rep.trace_csv);
-    std::string line;
-    std::getline(in, line);  // the engine's own header
-    while (std::getline(in, line)) out += std::to_string(rep.replication) + "," + line + "\n";
-  }
-  return out;
+void event_rows(const ReplicationResult& rep, std::string& out) {
+  std::istringstream in(rep.trace_csv);
+  std::string line;
+  std::getline(in, line);  // the engine's own header
+  while (std::getline(in, line)) out += std::to_string(rep.replication) + "," + line + "\n";
 }
 
 }  // namespace
@@ -103,8 +97,8 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   ordered_json j;
   j["scenario"] = r.scenario;
   j["seed"] = r.seed;
-  j["replications"] = r.replications.size();
-  bool finished = true;
+  j["replications"] = replication_count(r);
+  bool finished = r.finished;
   for (const auto& rep : r.replications) finished = finished && rep.finished;
   j["finished"] = finished;
   j["makespan"] = spread(r, "makespan");
@@ -131,7 +125,7 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   }
   j["resources"] = res;
   ordered_json trips;
-  for (const char* k : {"count", "unreachable", "mean_wait", "total_wait"}) put(trips, k, r, std::string("trips.") + k);
+  for (const char* k : {"count", "unreachable", "past_horizon", "mean_wait", "total_wait"}) put(trips, k, r, std::string("trips.") + k);
   j["trips"] = trips;
   ordered_json conflicts;
   for (const char* k : {"naive", "residual", "exposure"}) put(conflicts, k, r, std::string("conflicts.") + k);
@@ -140,17 +134,48 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
 }
 
 void write_run_outputs(const activities::Scenario& sc, const RunResult& r, const std::string& dir, bool trace) {
-  write_file_atomic(dir + "/summary.json", summary_json(sc, r).dump(2) + "\n");
-  write_file_atomic(dir + "/activities.csv", activities_csv(r));
-  write_file_atomic(dir + "/trips.csv", trips_csv(r));
-  write_file_atomic(dir + "/conflicts.csv", conflicts_csv(r));
-  write_file_atomic(dir + "/epochs.csv", epochs_csv(sc, r));
-  if (trace) write_file_atomic(dir + "/events.csv", events_csv(r));
+  RunOutputStream out(sc, dir, trace);
+  for (const auto& rep : r.replications) out.add(rep);
+  out.finish(r);
+}
+
+RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
+    : scenario_(scenario), dir_(std::move(dir)) {
+  files_.emplace_back(dir_ + "/activities.csv", kActivitiesHeader);
+  files_.emplace_back(dir_ + "/trips.csv", kTripsHeader);
+  files_.emplace_back(dir_ + "/conflicts.csv", kConflictsHeader);
+  files_.emplace_back(dir_ + "/epochs.csv", kEpochsHeader);
+  if (trace) files_.emplace_back(dir_ + "/events.csv", kEventsHeader);
+}
+
+void RunOutputStream::add(const ReplicationResult& rep) {
+  std::string rows;
+  activity_rows(rep, rows);
+  files_[0].write(rows);
+  rows.clear();
+  trip_rows(rep, rows);
+  files_[1].write(rows);
+  rows.clear();
+  conflict_rows(rep, rows);
+  files_[2].write(rows);
+  rows.clear();
+  epoch_rows(scenario_, rep, rows);
+  files_[3].write(rows);
+  if (files_.size() > 4) {
+    rows.clear();
+    event_rows(rep, rows);
+    files_[4].write(rows);
+  }
+}
+
+void RunOutputStream::finish(const RunResult& result) {
+  write_file_atomic(dir_ + "/summary.json", summary_json(scenario_, result).dump(2) + "\n");
+  for (auto& f : files_) f.commit();
 }
 
 std::string summary_table(const RunResult& r) {
   std::ostringstream out;
-  const bool many = r.replications.size() > 1;
+  const bool many = replication_count(r) > 1;
   out << std::left << std::setw(28) << "metric" << std::right << std::setw(14) << "mean";
   if (many) out << std::setw(28) << "95% CI";
   out << "\n";
@@ -166,6 +191,17 @@ std::string summary_table(const RunResult& r) {
     }
     out << "\n";
   }
+  return out.str();
+}
+
+std::string past_horizon_warning(const activities::Scenario& sc, const RunResult& r) {
+  auto it = r.metrics.find("trips.past_horizon");
+  if (it == r.metrics.end() || it->second.mean <= 0.0) return "";
+  std::ostringstream out;
+  out << std::setprecision(6) << "warning: " << it->second.mean * static_cast<double>(replication_count(r))
+      << " trip(s) end after the run's horizon (" << sc.run.horizon
+      << " s); motion past it is not known, so conflicts there are not counted (trips.csv reason past_horizon, "
+         "summary.json trips.past_horizon): raise run.horizon to cover them\n";
   return out.str();
 }
 

@@ -4,9 +4,12 @@
 #include "sitesim/activities/results.h"
 #include "sitesim/activities/scenario.h"
 
+#include "streamed_file.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace sitesim::cli {
 
@@ -18,6 +21,28 @@ nlohmann::ordered_json summary_json(const activities::Scenario& scenario, const 
 /// and, with `trace`, events.csv into `dir` (each atomically).
 void write_run_outputs(const activities::Scenario& scenario, const activities::RunResult& result,
                        const std::string& dir, bool trace);
+
+/// The run's CSVs (activities, trips, conflicts, epochs and, with `trace`,
+/// events) written under `dir` row by row as replications arrive, so a run
+/// never holds more than one batch of them; each file is renamed into place
+/// by finish(), which writes summary.json too. The bytes are those of
+/// write_run_outputs() on the whole result.
+class RunOutputStream {
+ public:
+  RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace);
+  /// Appends one replication's rows (replications in order).
+  void add(const activities::ReplicationResult& replication);
+  /// Writes summary.json and puts every CSV in place.
+  void finish(const activities::RunResult& result);
+
+ private:
+  const activities::Scenario& scenario_;
+  std::string dir_;
+  std::vector<StreamedFile> files_;
+};
+
+/// A warning line when some trips end after the horizon (trips.past_horizon > 0), else "".
+std::string past_horizon_warning(const activities::Scenario& scenario, const activities::RunResult& result);
 
 /// The short summary table printed on stdout.
 std::string summary_table(const activities::RunResult& result);

@@ -152,7 +152,7 @@ void expect_safe_trips_are_safe(const Scenario& sc, const RunResult& r) {
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyEarthmoving) {
   const Scenario sc = load_shipped("earthmoving.yaml");
-  expect_safe_trips_are_safe(sc, run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}}));
+  expect_safe_trips_are_safe(sc, run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}, std::nullopt}));
 }
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyBuildingProject) {
@@ -217,7 +217,7 @@ workers:
 
 TEST(Runner, SameSeedSameResultsWhateverTheThreadCount) {
   const Scenario sc = load_shipped("earthmoving.yaml");
-  RunOptions one{std::nullopt, 3, 0, 1, false, {}}, two = one;
+  RunOptions one{std::nullopt, 3, 0, 1, false, {}, std::nullopt}, two = one;
   two.jobs = 2;
   const RunResult a = run_scenario(sc, one), b = run_scenario(sc, two);
   ASSERT_EQ(a.replications.size(), b.replications.size());
@@ -232,8 +232,8 @@ TEST(Runner, SameSeedSameResultsWhateverTheThreadCount) {
 
 TEST(Runner, ReplicationKIsTheSameWhenRunAlone) {
   const Scenario sc = load_shipped("earthmoving.yaml");
-  const RunResult all = run_scenario(sc, {std::nullopt, 3, 0, 1, false, {}});
-  const RunResult third = run_scenario(sc, {std::nullopt, 1, 2, 1, false, {}});
+  const RunResult all = run_scenario(sc, {std::nullopt, 3, 0, 1, false, {}, std::nullopt});
+  const RunResult third = run_scenario(sc, {std::nullopt, 1, 2, 1, false, {}, std::nullopt});
   EXPECT_EQ(third.replications.at(0).replication, 2);
   EXPECT_EQ(third.replications[0].makespan, all.replications[2].makespan);
 }

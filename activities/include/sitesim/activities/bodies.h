@@ -9,7 +9,11 @@
 
 namespace sitesim::activities {
 
-/// One body per `equipment` entry, its motion covering [0, horizon] s.
+/// The scripted motion of one `equipment` entry.
+planning::RouteMotion route_motion(const Equipment& equipment);
+
+/// One body per `equipment` entry, its motion covering [0, horizon] s (all
+/// knots: O(horizon x frequency); planning::RouteTimeline keeps it by its period).
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& scenario, double horizon);
 
 /// The obstacle polygons of a layout (indices into site.obstacles).

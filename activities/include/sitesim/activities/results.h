@@ -50,7 +50,10 @@ struct TripRecord {
   int epoch = 0;
   double depart = 0.0;
   TripStatus status = TripStatus::unreachable;
-  std::string reason;      ///< why unreachable ("goal_blocked", ...), else ""
+  /// Why unreachable ("goal_blocked", ...); `past_horizon` for a planned trip
+  /// whose plan or naive walk ends after run.horizon (motion past it is not
+  /// known, so conflicts there are missed); else "".
+  std::string reason;
   double length = 0.0;
   double arrive = 0.0;     ///< safe/unavoidable only
   double wait = 0.0;
@@ -125,7 +128,9 @@ struct Stat {
 struct RunResult {
   std::string scenario;
   std::uint64_t seed = 0;
-  std::vector<ReplicationResult> replications;
+  std::vector<ReplicationResult> replications;  ///< empty when streamed (runner.h)
+  int replication_count = 0;  ///< replications run
+  bool finished = true;       ///< every replication's schedule finished before the horizon
   /// Figures by dotted metric name (`makespan`, `trips.count`,
   /// `fleets.trucks.utilization`, ...), summarised over replications.
   std::map<std::string, Stat> metrics;
