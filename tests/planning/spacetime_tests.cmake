@@ -1,6 +1,7 @@
 # Space-time planning tests (issue 4).
 list(APPEND SITESIM_PLANNING_TEST_SOURCES
   trajectory_test.cpp
+  route_timeline_test.cpp
   forbidden_region_test.cpp
   safety_test.cpp
   velocity_plan_test.cpp
