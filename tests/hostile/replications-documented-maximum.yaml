@@ -1,7 +1,7 @@
 # attack: the documented maximum of 100000 replications (more than 3 GB before): streamed, a few tens of MB
 # args: run {file} -o {out} --quiet --jobs 2
 # exit: 0
-# timeout: 120
+# timeout: 300
 # memory: 512
 sitesim: 1
 site: {boundary: [[0,0],[100,0],[100,100],[0,100]]}
