@@ -100,7 +100,10 @@ void ScenarioParser::check_sample_limit(const Field& top) {
   }
   const double spacing = sc_.planning.sample_spacing;
   const double n = planning::roadmap_sample_count(sc_.site.boundary, all, spacing);
-  if (n <= planning::kMaxRoadmapSamples) return;
+  if (n <= planning::kMaxRoadmapSamples) {
+    warn_coarse_spacing(top);
+    return;
+  }
   for (const auto& poly : all)
     for (const auto& e : planning::edges(poly)) walls += (e.b - e.a).norm();
   for (const auto& e : planning::edges(sc_.site.boundary)) walls += (e.b - e.a).norm();
@@ -113,6 +116,19 @@ void ScenarioParser::check_sample_limit(const Field& top) {
                    "the site's walls (" + fig(walls) + " long, the site " + fig(limits::site_extent(sc_)) +
                        " across) take " + fig(n) + " roadmap samples at spacing " + fig(spacing) +
                        "; the roadmap takes at most " + fig(planning::kMaxRoadmapSamples) + ": " + hint);
+}
+
+void ScenarioParser::warn_coarse_spacing(const Field& top) {
+  // With a spacing near the site's size every edge keeps only its end points
+  // and the roadmap can lose whole passages: trips would then read
+  // `unreachable` on a site where they are not.
+  const double extent = limits::site_extent(sc_), spacing = sc_.planning.sample_spacing;
+  if (spacing <= extent / 4.0) return;
+  const Field k = r_.child(r_.child(top, "planning"), "sample_spacing");
+  r_.diags().warning(k.blame(), "planning.sample_spacing",
+                     "spacing " + fig(spacing) + " is more than a quarter of the site's extent (" + fig(extent) +
+                         "): the roadmap keeps about one sample per edge and may miss passages, so trips may be "
+                         "reported unreachable; use at most " + fig(extent / 4.0));
 }
 
 void ScenarioParser::check_trip_limit(const Field& top) {

@@ -49,6 +49,7 @@ class ScenarioParser {
   void check_speed_limits(const Field& top);
   void check_route_limits(const Field& equipment);
   void check_sample_limit(const Field& top);
+  void warn_coarse_spacing(const Field& top);
   void check_trip_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing or not a string); an id that

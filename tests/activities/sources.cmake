@@ -6,4 +6,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/runner_queueing_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runner_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/allocator_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/limits_test.cpp
 )
