@@ -4,7 +4,7 @@
 # message: this scenario has up to 2592000 trips per replication
 # args: run {file} -o {out} --quiet
 # exit: 2
-# message: raise run.max_trips (at most 100000000) if you mean it
+# message: raise run.max_trips (at most 10000000) if you mean it
 sitesim: 1
 site: {boundary: [[0,0],[100,0],[100,100],[0,100]]}
 workers:

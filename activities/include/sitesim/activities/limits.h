@@ -24,7 +24,7 @@ inline constexpr double kMinCycleSeconds = 1.0;
 inline constexpr double kMinLegFraction = 1e-6;
 /// Default and largest `run.max_trips` (trips of one replication).
 inline constexpr std::int64_t kDefaultMaxTrips = 1000000;
-inline constexpr std::int64_t kMaxMaxTrips = 100000000;
+inline constexpr std::int64_t kMaxMaxTrips = 10000000;
 
 /// The larger side of the site boundary's bounding box (length units, >= 0).
 double site_extent(const Scenario& scenario);

@@ -183,7 +183,7 @@ struct RunConfig {
   std::uint64_t seed = 42;
   int replications = 1;          ///< >= 1
   double horizon = 30.0 * 86400; ///< s, > 0
-  std::int64_t max_trips = 1000000;  ///< most trips one replication may list (limits.h), 1 to 1e8
+  std::int64_t max_trips = 1000000;  ///< most trips one replication may list (limits.h), 1 to 1e7
 };
 
 /// One entry of the `expect:` block.
