@@ -102,6 +102,7 @@ void ScenarioParser::check_sample_limit(const Field& top) {
   const double n = planning::roadmap_sample_count(sc_.site.boundary, all, spacing);
   if (n <= planning::kMaxRoadmapSamples) {
     warn_coarse_spacing(top);
+    warn_tiny_obstacles();
     return;
   }
   for (const auto& poly : all)
@@ -129,6 +130,27 @@ void ScenarioParser::warn_coarse_spacing(const Field& top) {
                      "spacing " + fig(spacing) + " is more than a quarter of the site's extent (" + fig(extent) +
                          "): the roadmap keeps about one sample per edge and may miss passages, so trips may be "
                          "reported unreachable; use at most " + fig(extent / 4.0));
+}
+
+void ScenarioParser::warn_tiny_obstacles() {
+  // The roadmap merges vertices closer than 1e-6 of the site's extent and
+  // quantises its input relative to the extent: an obstacle below that size
+  // cannot be routed around, only avoided by the exact edge checks.
+  const double resolution = limits::kMinLegFraction * limits::site_extent(sc_);
+  for (std::size_t i = 0; i < sc_.site.obstacles.size(); ++i) {
+    const Obstacle& o = sc_.site.obstacles[i];
+    Vec2 lo = o.polygon.front(), hi = o.polygon.front();
+    for (const Vec2& p : o.polygon) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const double size = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+    if (size >= resolution) continue;
+    r_.diags().warning_at(o.mark, "site.obstacles[" + std::to_string(i) + "]",
+                          "obstacle '" + o.id + "' is " + fig(size) + " across, below the roadmap's resolution on this site (" +
+                              fig(resolution) + ", 1e-6 of its extent " + fig(limits::site_extent(sc_)) +
+                              "): the roadmap cannot route around it, so trips near it may be reported unreachable");
+  }
 }
 
 void ScenarioParser::check_trip_limit(const Field& top) {

@@ -50,6 +50,7 @@ class ScenarioParser {
   void check_route_limits(const Field& equipment);
   void check_sample_limit(const Field& top);
   void warn_coarse_spacing(const Field& top);
+  void warn_tiny_obstacles();
   void check_trip_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing or not a string); an id that

@@ -107,5 +107,19 @@ TEST(HardLimits, ASpacingAboveAQuarterOfTheSiteIsAWarning) {
   EXPECT_TRUE(load("planning: {sample_spacing: 25}\n").diagnostics.empty());
 }
 
+TEST(HardLimits, AnObstacleBelowTheRoadmapsResolutionIsAWarning) {
+  const auto r = load_scenario_text(
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [1e7, 0], [1e7, 1e7], [0, 1e7]]\n  obstacles:\n"
+      "    - {id: pin, rect: {min: [5e6, 5e6], max: [5000000.5, 5000000.5]}}\n"
+      "    - {id: shed, rect: {min: [1e6, 1e6], max: [1000010, 1000010]}}\nplanning: {sample_spacing: 1000}\n",
+      "t.yaml");
+  ASSERT_TRUE(r.scenario);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].to_string(),
+            "t.yaml:5:7: warning: site.obstacles[0]: obstacle 'pin' is 0.5 across, below the roadmap's resolution on "
+            "this site (10, 1e-6 of its extent 10000000): the roadmap cannot route around it, so trips near it may be "
+            "reported unreachable");
+}
+
 }  // namespace
 }  // namespace sitesim::activities
