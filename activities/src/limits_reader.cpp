@@ -54,40 +54,41 @@ void ScenarioParser::check_speed_limits(const Field& top) {
 }
 
 void ScenarioParser::check_route_limits(const Field& f) {
-  const double min_leg = limits::kMinLegFraction * limits::site_extent(sc_);
   for (std::size_t i = 0; i < sc_.equipment.size(); ++i) {
-    const Equipment& e = sc_.equipment[i];
-    if (e.pattern == Pattern::once) continue;  // drives its route once: a few knots whatever its figures
-    const Field entry = r_.item(f, i);
-    std::vector<Vec2> legs = e.route;
-    if (e.pattern == Pattern::loop) legs.push_back(e.route.front());
-    double length = 0.0, stops = 0.0;
-    bool ok = true;
-    for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
-      const double len = (legs[k + 1] - legs[k]).norm();
-      if (len <= 1e-12) continue;  // a repeated point: the motion skips it
-      if (len < min_leg && ok) {
-        const Field rt = r_.child(entry, "route");
-        r_.diags().error(rt.node, rt.path,
-                         "leg " + std::to_string(k) + " of a repeating route is " + fig(len) +
-                             " long; legs of a loop or back-and-forth route must be at least " + fig(min_leg) +
-                             " (1e-6 of the site's extent " + fig(limits::site_extent(sc_)) +
-                             ", the roadmap's resolution): merge the points or use pattern: once");
-        ok = false;
-      }
-      length += len;
-      stops += e.dwell;
+    // `once` drives its route once: a few knots whatever its figures.
+    if (sc_.equipment[i].pattern != Pattern::once) check_repeating_route(r_.item(f, i), sc_.equipment[i]);
+  }
+}
+
+void ScenarioParser::check_repeating_route(const Field& entry, const Equipment& e) {
+  const double min_leg = limits::kMinLegFraction * limits::site_extent(sc_);
+  std::vector<Vec2> legs = e.route;
+  if (e.pattern == Pattern::loop) legs.push_back(e.route.front());
+  double length = 0.0, stops = 0.0;
+  for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
+    const double len = (legs[k + 1] - legs[k]).norm();
+    if (len <= 1e-12) continue;  // a repeated point: the motion skips it
+    if (len < min_leg) {
+      const Field rt = r_.child(entry, "route");
+      r_.diags().error(rt.node, rt.path,
+                       "leg " + std::to_string(k) + " of a repeating route is " + fig(len) +
+                           " long; legs of a loop or back-and-forth route must be at least " + fig(min_leg) +
+                           " (1e-6 of the site's extent " + fig(limits::site_extent(sc_)) +
+                           ", the roadmap's resolution): merge the points or use pattern: once");
+      return;
     }
-    const double there_and_back = e.pattern == Pattern::back_and_forth ? 2.0 : 1.0;
-    const double cycle = there_and_back * (length / e.speed + stops);
-    if (ok && length > 0.0 && cycle < limits::kMinCycleSeconds) {
-      r_.diags().error(entry.node, entry.path,
-                       "one cycle of the repeating route takes " + fig(cycle) + " s (length " + fig(there_and_back * length) +
-                           " at speed " + fig(e.speed) + "); a loop or back-and-forth route must take at least " +
-                           fig(limits::kMinCycleSeconds) +
-                           " s per cycle, or a trip's window would hold a knot for every pass: lower the speed or "
-                           "lengthen the route");
-    }
+    length += len;
+    stops += e.dwell;
+  }
+  const double there_and_back = e.pattern == Pattern::back_and_forth ? 2.0 : 1.0;
+  const double cycle = there_and_back * (length / e.speed + stops);
+  if (length > 0.0 && cycle < limits::kMinCycleSeconds) {
+    r_.diags().error(entry.node, entry.path,
+                     "one cycle of the repeating route takes " + fig(cycle) + " s (length " + fig(there_and_back * length) +
+                         " at speed " + fig(e.speed) + "); a loop or back-and-forth route must take at least " +
+                         fig(limits::kMinCycleSeconds) +
+                         " s per cycle, or a trip's window would hold a knot for every pass: lower the speed or "
+                         "lengthen the route");
   }
 }
 

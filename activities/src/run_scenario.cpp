@@ -142,6 +142,28 @@ ReplicationResult finish(const Scenario& sc, Replication& rep, std::vector<detai
   return rr;
 }
 
+/// Every trip of a batch planned on `jobs` threads; results by replication and trip index.
+std::vector<std::vector<detail::PlannedTrip>> plan_batch(const Scenario& sc, const std::vector<Replication>& reps,
+                                                         planning::RoadmapCache& cache, int jobs,
+                                                         const std::function<void(std::size_t, std::size_t)>& progress) {
+  std::vector<std::pair<std::size_t, std::size_t>> work;
+  for (std::size_t r = 0; r < reps.size(); ++r)
+    for (std::size_t t = 0; t < reps[r].trips.size(); ++t) work.emplace_back(r, t);
+  std::vector<std::vector<detail::PlannedTrip>> planned(reps.size());
+  for (std::size_t r = 0; r < reps.size(); ++r) planned[r].resize(reps[r].trips.size());
+  parallel_for(
+      work.size(), jobs,
+      [&](std::size_t i) {
+        const auto [r, t] = work[i];
+        detail::PlannedTrip& p = planned[r][t];
+        p = detail::plan_trip(sc, reps[r].trips[t], reps[r].outcome.epochs, *reps[r].bodies, cache);
+        p.record.index = static_cast<std::int64_t>(t);
+        for (auto& c : p.conflicts) c.trip = static_cast<std::int64_t>(t);
+      },
+      progress);
+  return planned;
+}
+
 }  // namespace
 
 std::string to_string(TripStatus status) {
@@ -173,23 +195,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
       reps[i] = schedule(sc, seed, options.first_replication + first + static_cast<int>(i), options.trace);
     });
     // 2. Every trip of the batch, planned against known motion.
-    std::vector<std::pair<std::size_t, std::size_t>> work;
-    for (std::size_t r = 0; r < reps.size(); ++r)
-      for (std::size_t t = 0; t < reps[r].trips.size(); ++t) work.emplace_back(r, t);
-    std::vector<std::vector<detail::PlannedTrip>> planned(reps.size());
-    for (std::size_t r = 0; r < reps.size(); ++r) planned[r].resize(reps[r].trips.size());
     // One batch: progress in trips, as before; several: in replications.
     const bool one_batch = count == n;
-    parallel_for(
-        work.size(), options.jobs,
-        [&](std::size_t i) {
-          const auto [r, t] = work[i];
-          detail::PlannedTrip& p = planned[r][t];
-          p = detail::plan_trip(sc, reps[r].trips[t], reps[r].outcome.epochs, *reps[r].bodies, cache);
-          p.record.index = static_cast<std::int64_t>(t);
-          for (auto& c : p.conflicts) c.trip = static_cast<std::int64_t>(t);
-        },
-        one_batch ? options.progress : std::function<void(std::size_t, std::size_t)>{});
+    auto planned = plan_batch(sc, reps, cache, options.jobs,
+                              one_batch ? options.progress : std::function<void(std::size_t, std::size_t)>{});
     // 3. Handed on in replication order.
     for (std::size_t r = 0; r < reps.size(); ++r) {
       const int index = first + static_cast<int>(r);
@@ -212,7 +221,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
   std::vector<ReplicationResult> reps;
   RunResult out = run_scenario(sc, options, [&](ReplicationResult&& r) { reps.push_back(std::move(r)); });
   // Every record names the layouts of the whole run, as the last one does.
-  for (auto& r : reps) r.roadmaps = reps.back().roadmaps;
+  for (auto& r : reps) r.roadmaps = reps.empty() ? 0 : reps.back().roadmaps;
   out.replications = std::move(reps);
   return out;
 }

@@ -48,6 +48,7 @@ class ScenarioParser {
   void check_limits(const Field& top);
   void check_speed_limits(const Field& top);
   void check_route_limits(const Field& equipment);
+  void check_repeating_route(const Field& entry, const Equipment& equipment);
   void check_sample_limit(const Field& top);
   void warn_coarse_spacing(const Field& top);
   void warn_tiny_obstacles();
