@@ -27,6 +27,13 @@ double round_up(double x) {
   return std::ceil(x / step) * step;
 }
 
+// How a trip template departs, for the trip-count message.
+std::string describe_departures(const Trip& t, double horizon) {
+  if (!t.every) return "a one-off trip";
+  return "every " + fig(*t.every) + " s from " + fig(t.start) + " s until " +
+         (t.until && *t.until < horizon ? fig(*t.until) + " s" : "the horizon " + fig(horizon) + " s");
+}
+
 std::string speed_message(double v) {
   return "must be at most " + fig(limits::kMaxSpeed) + " length units per second (got " + fig(v) +
          "); no site vehicle or worker is faster (100 m/s is 360 km/h), so this is most likely a unit slip";
@@ -160,10 +167,12 @@ void ScenarioParser::check_trip_limit(const Field& top) {
   // Blame the template with the most departures: that is where `until` or `every` goes.
   Field at = r_.child(top, "workers");
   double most = -1.0;
+  const Trip* blamed = nullptr;
   auto consider = [&](const Trip& t, const Field& trip) {
     const double k = limits::trip_count_bound(t, sc_.run.horizon);
     if (k <= most) return;
     most = k;
+    blamed = &t;
     const Field every = r_.child(trip, "every");
     at = every.present() ? every : trip;
   };
@@ -178,11 +187,11 @@ void ScenarioParser::check_trip_limit(const Field& top) {
   }
   const Field mt = r_.child(r_.child(top, "run"), "max_trips");
   r_.diags().error(at.node, at.path,
-                   "this scenario has up to " + fig(n) + " trips per replication (this trip " + fig(most) +
-                       ", counted until its 'until' or the horizon " + fig(sc_.run.horizon) + " s" +
-                       "); the limit is run.max_trips = " + std::to_string(sc_.run.max_trips) +
-                       (mt.present() ? "" : " (the default)") + ": raise run.max_trips (at most " +
-                       std::to_string(limits::kMaxMaxTrips) + ") if you mean it, or give the trip an 'until'");
+                   "this scenario has up to " + fig(n) + " trips per replication (this trip " + fig(most) + ": " +
+                       describe_departures(*blamed, sc_.run.horizon) + "); the limit is run.max_trips = " +
+                       std::to_string(sc_.run.max_trips) + (mt.present() ? "" : " (the default)") +
+                       ": raise run.max_trips (at most " + std::to_string(limits::kMaxMaxTrips) +
+                       ") if you mean it, or give recurring trips a longer 'every' or an 'until'");
 }
 
 }  // namespace sitesim::activities::detail
