@@ -90,13 +90,15 @@ std::map<std::string, Stat> MetricValues::summarise() const {
   return out;
 }
 
-/// Replications per batch: a few per job, fewer when each lists many trips
-/// (about kTripsPerBatch trips in flight at a time).
+/// Replications per batch: a few per job (jobs counted up to 64, so that an
+/// absurd --jobs cannot make one batch of the whole run), fewer when each
+/// lists many trips (about kTripsPerBatch trips in flight at a time).
 int batch_size(const Scenario& sc, int jobs, int n) {
   constexpr double kTripsPerBatch = 20000.0;
   const double per_rep = std::max(1.0, limits::trip_count_bound(sc));
   const double by_trips = std::max(1.0, std::floor(kTripsPerBatch / per_rep));
-  return static_cast<int>(std::min({by_trips, 8.0 * std::max(1, jobs), static_cast<double>(n)}));
+  const double by_jobs = 8.0 * std::clamp(jobs, 1, 64);
+  return static_cast<int>(std::max(1.0, std::min({by_trips, by_jobs, static_cast<double>(n)})));
 }
 
 /// The schedule, trips and bodies of replication number `number`.
