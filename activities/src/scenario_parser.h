@@ -59,6 +59,15 @@ class ScenarioParser {
   void planning(const Field& f);
   void run(const Field& f);
   void expect(const Field& f);
+  // limits_reader.cpp: the hard limits, judged once everything parsed cleanly
+  void check_limits(const Field& top);
+  void check_speed_limits(const Field& top);
+  void check_route_limits(const Field& equipment);
+  void check_repeating_route(const Field& entry, const Equipment& equipment);
+  void check_sample_limit(const Field& top);
+  void warn_coarse_spacing(const Field& top);
+  void warn_tiny_obstacles();
+  void check_trip_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing, not a string or breaking the
   /// id rule); an id already read for entries of the same `kind` is an error.

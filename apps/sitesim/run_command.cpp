@@ -28,7 +28,7 @@ int run_run(const std::vector<std::string>& argv) {
   const activities::Scenario sc = load_or_exit(args.positional()[0], quiet);
   activities::RunOptions opts;
   if (args.value("seed")) opts.seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
-  if (args.value("replications")) opts.replications = static_cast<int>(args.integer("replications", 1, 1));
+  if (args.value("replications")) opts.replications = replications_option(args);
   opts.jobs = static_cast<int>(args.integer("jobs", 1, 1));
   opts.trace = args.flag("trace");
   // Which replication report.html shows (0 = the first); checked before the run.
@@ -42,18 +42,30 @@ int run_run(const std::vector<std::string>& argv) {
   }
   const std::string dir =
       args.output("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
-  OutputSet outputs(dir, kRunFiles);  // before the run: a refused directory costs nothing
+  OutputSet staged(dir, kRunFiles);  // before the run: a refused directory costs nothing
   Progress bar("planning trips", quiet);
   opts.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
-  const activities::RunResult result = activities::run_scenario(sc, opts);
+  // Rows are written as replications arrive; only the one the report shows is kept.
+  RunOutputStream outputs(sc, staged.staging(), opts.trace);
+  opts.bodies_of = report.replication;
+  activities::ReplicationResult shown;
+  activities::RunResult result = activities::run_scenario(sc, opts, [&](activities::ReplicationResult&& r) {
+    outputs.add(r);
+    if (r.replication == opts.first_replication + report.replication) shown = std::move(r);
+  });
   bar.finish();
-  write_run_outputs(sc, result, outputs.staging(), opts.trace);
-  if (!args.flag("no-report")) write_report(sc, result, outputs.staging(), report);
-  outputs.commit();
+  outputs.finish(result);
+  result.replications.push_back(std::move(shown));
+  report.replication = 0;
+  if (!quiet) std::cerr << console_text(past_horizon_warning(sc, result), true);
+  if (!args.flag("no-report")) write_report(sc, result, staged.staging(), report);
+  staged.commit();
   if (!quiet) {
-    std::cout << console_text(sc.name) << " (" << result.replications.size() << " replication"
-              << (result.replications.size() == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
-              << summary_table(result) << "outputs in " << console_text(dir) << "/\n";
+    std::cout << console_text(sc.name) << " (" << result.replication_count << " replication"
+              << (result.replication_count == 1 ? "" : "s") << ", seed " << result.seed << ")
+"
+              << summary_table(result) << "outputs in " << console_text(dir) << "/
+";
   }
   return kExitOk;
 }
