@@ -62,10 +62,8 @@ int run_run(const std::vector<std::string>& argv) {
   staged.commit();
   if (!quiet) {
     std::cout << console_text(sc.name) << " (" << result.replication_count << " replication"
-              << (result.replication_count == 1 ? "" : "s") << ", seed " << result.seed << ")
-"
-              << summary_table(result) << "outputs in " << console_text(dir) << "/
-";
+              << (result.replication_count == 1 ? "" : "s") << ", seed " << result.seed << ")\n"
+              << summary_table(result) << "outputs in " << console_text(dir) << "/\n";
   }
   return kExitOk;
 }
