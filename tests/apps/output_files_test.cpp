@@ -213,7 +213,7 @@ fs::path hostile_text_scenario(const fs::path& dir) {
   std::string text = read_file(kCrossing);
   text.replace(text.find("name: "), text.find('\n', text.find("name: ")) - text.find("name: "),
                "name: \"Bell\\a Esc\\e]0;retitled\\a CSI\\u009b2J end\"");
-  text.replace(text.find("id: crew"), 8, "id: \"=HYPERLINK(\\\"http://x\\\")\"");
+  text.replace(text.find("id: crew"), 8, "id: \"+HYPERLINK(\\\"http://x\\\")\"");
   std::ofstream(dir / "s.yaml") << text;
   return dir / "s.yaml";
 }
@@ -223,8 +223,8 @@ TEST(CsvInjection, FormulaIdsArePrefixedWithAQuote) {
   const auto file = hostile_text_scenario(dir);
   ASSERT_EQ(run_sitesim("run " + file.string() + " -o " + (dir / "out").string() + " --quiet", dir.string()).exit_code, 0);
   const std::string trips = read_file(dir / "out" / "trips.csv");
-  EXPECT_NE(trips.find(",\"'=HYPERLINK(\"\"http://x\"\")\","), std::string::npos) << trips;
-  EXPECT_NE(read_file(dir / "out" / "conflicts.csv").find(",\"'=HYPERLINK("), std::string::npos);
+  EXPECT_NE(trips.find(",\"'+HYPERLINK(\"\"http://x\"\")\","), std::string::npos) << trips;
+  EXPECT_NE(read_file(dir / "out" / "conflicts.csv").find(",\"'+HYPERLINK("), std::string::npos);
 }
 
 TEST(ConsoleControls, EscapeAndBellInANameAreShownEscaped) {

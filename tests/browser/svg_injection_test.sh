@@ -37,6 +37,10 @@ dump() {
 printf '%s\n' '<svg xmlns="http://www.w3.org/2000/svg"><text>x</text><script>document.documentElement.setAttribute("data-pwned","control")</script></svg>' >"$work/control.svg"
 dump "$work/control.svg" "$work/control.dom"
 grep -q 'data-pwned="control"' "$work/control.dom" || fail "the control script did not run: the harness cannot see injections"
+# The form the ids use (they may not hold '.', ',', ';' or '=') is seen too.
+printf '%s\n' "<svg xmlns=\"http://www.w3.org/2000/svg\"><text>x</text><script>document['documentElement']['toggleAttribute']('data-pwned-control')</script></svg>" >"$work/control-id.svg"
+dump "$work/control-id.svg" "$work/control-id.dom"
+grep -qE 'data-pwned-control(="")?' "$work/control-id.dom" || fail "the id-form control script did not run"
 
 "$sitesim" plan "$scenario" --svg "$work/st.svg" --json "$work/plan.json" >/dev/null || fail "sitesim plan"
 "$sitesim" roadmap "$scenario" --from C --to D --svg "$work/roadmap.svg" --json "$work/roadmap.json" >/dev/null ||
@@ -46,8 +50,8 @@ grep -q 'data-pwned="control"' "$work/control.dom" || fail "the control script d
 for file in st.svg roadmap.svg run/report.html; do
   dom="$work/$(echo "$file" | tr / -).dom"
   dump "$work/$file" "$dom"
-  if grep -o 'data-pwned="[^"]*"' "$dom"; then fail "an injected script ran in $file"; fi
-  grep -q '&lt;script&gt;document.documentElement.setAttribute' "$dom" || fail "the payload is not shown as text in $file"
+  if grep -oE 'data-pwned[a-z-]*="[^"]*"' "$dom"; then fail "an injected script ran in $file"; fi
+  grep -q '&lt;script&gt;document' "$dom" || fail "the payload is not shown as text in $file"
   echo "ok: $file"
 done
 echo "PASS"

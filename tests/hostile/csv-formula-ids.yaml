@@ -15,7 +15,7 @@ equipment:
     pattern: once
     start: 0
 workers:
-  - id: "=HYPERLINK(\"http://example.invalid\",\"x\")"
+  - id: "+HYPERLINK(\"http://example\")"
     radius: 0.5
     speed: 1.0
     trips:

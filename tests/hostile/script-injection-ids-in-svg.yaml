@@ -9,7 +9,9 @@
 # exit: 0
 # The escaping itself is asserted by tests/apps/escaping_test.cpp and
 # tests/browser/svg_injection_test.sh (headless Chromium): an injected script
-# would set a data-pwned attribute on the document element.
+# would set a data-pwned attribute on the document element (ids follow the id
+# rule, no '.', ',', ';' or '=', so theirs reach it by subscripts and a
+# one-argument call that adds data-pwned-<field>).
 sitesim: 1
 name: "</script><script>document.documentElement.setAttribute('data-pwned','name')</script>&\"'"
 description: "</p><script>document.documentElement.setAttribute('data-pwned','description')</script>"
@@ -19,19 +21,19 @@ site:
   points:
     C: [10, 10]
     D: [200, 90]
-    "<script>document.documentElement.setAttribute('data-pwned','point')</script>": [30, 80]
+    "<script>document['documentElement']['toggleAttribute']('data-pwned-point')</script>": [30, 80]
   obstacles:
-    - id: "<script>document.documentElement.setAttribute('data-pwned','obstacle')</script>&\"'"
+    - id: "<script>document['documentElement']['toggleAttribute']('data-pwned-obstacle')</script>&\"'"
       rect: {min: [130, 20], max: [170, 40]}
 equipment:
-  - id: "<script>document.documentElement.setAttribute('data-pwned','equipment')</script>&\"'"
+  - id: "<script>document['documentElement']['toggleAttribute']('data-pwned-equipment')</script>&\"'"
     radius: 2.5
     speed: 2.0
     route: [[0, 50], [220, 50]]
     pattern: once
     start: 0
 workers:
-  - id: "<script>document.documentElement.setAttribute('data-pwned','worker')</script>&\"'"
+  - id: "<script>document['documentElement']['toggleAttribute']('data-pwned-worker')</script>&\"'"
     radius: 0.5
     speed: 1.0
     trips:
