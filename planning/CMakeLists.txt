@@ -1,7 +1,7 @@
 # planning: geometry, GVD roadmap, path search, moving bodies, space-time
 # obstacles, STOP/MOVE plans, trajectory safety. Knows nothing of events.
 # Source lists are split by sub-area so that they can be edited independently.
-set(SITESIM_PLANNING_SOURCES src/geometry.cpp)
+set(SITESIM_PLANNING_SOURCES src/geometry.cpp src/polygon_index.cpp)
 foreach(part roadmap spacetime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}_sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_sources.cmake)

@@ -33,13 +33,13 @@ std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vect
 }
 
 void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra) {
-  if (!sc_.site.boundary.empty() && planning::locate(p, sc_.site.boundary) == planning::Side::outside) {
+  if (!sc_.site.boundary.empty() && boundary_shape().locate(p) == planning::Side::outside) {
     r_.diags().error(f.node, f.path, "point lies outside the site boundary");
     return;
   }
   for (const std::size_t k : initially_present_plus(extra)) {
     const auto& o = sc_.site.obstacles[k];
-    if (planning::locate(p, o.polygon) == planning::Side::inside) {
+    if (obstacle_shape(k).locate(p) == planning::Side::inside) {
       r_.diags().error(f.node, f.path, "point lies inside obstacle '" + o.id + "'");
       return;
     }
@@ -56,12 +56,12 @@ void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& r
     const planning::Segment leg{route[i], route[i + 1]};
     for (const std::size_t k : present) {
       const auto& o = sc_.site.obstacles[k];
-      if (planning::crosses_interior(leg, o.polygon)) {
+      if (obstacle_shape(k).crosses_interior(leg)) {
         r_.diags().error(f.node, f.path,
                          "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
       }
     }
-    if (!sc_.site.boundary.empty() && !planning::covered_by(leg, sc_.site.boundary)) {
+    if (!sc_.site.boundary.empty() && !boundary_shape().covers(leg)) {
       r_.diags().error(f.node, f.path, "leg " + std::to_string(i) + " of the route leaves the site");
     }
   }

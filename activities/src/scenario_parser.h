@@ -5,8 +5,11 @@
 
 #include "yaml_reader.h"
 
+#include "sitesim/planning/polygon_index.h"
+
 #include <initializer_list>
 #include <map>
+#include <memory>
 #include <unordered_set>
 #include <utility>
 
@@ -74,6 +77,10 @@ class ScenarioParser {
 
   /// The reference `name` exists among `ids`; records an error with a hint otherwise.
   bool known(const Field& f, const std::string& name, const IdList& ids, const char* what);
+  /// Edge indexes of the boundary and of obstacle k (built on first use): a
+  /// long route around a huge obstacle must not cost routes x vertices.
+  const planning::PolygonIndex& boundary_shape();
+  const planning::PolygonIndex& obstacle_shape(std::size_t k);
   /// Indices of the obstacles present initially, then those named in `extra`.
   std::vector<std::size_t> initially_present_plus(const std::vector<std::string>& extra) const;
 
@@ -82,6 +89,8 @@ class ScenarioParser {
   /// Ids read so far, by kind ("obstacle", "resource", "equipment", "fleet", "worker", "activity").
   std::map<std::string, IdList> ids_;
   std::unordered_map<std::string, std::size_t> obstacle_index_;  ///< id -> index into site.obstacles
+  std::unique_ptr<planning::PolygonIndex> boundary_shape_;
+  std::vector<std::unique_ptr<planning::PolygonIndex>> obstacle_shapes_;
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
 };
 

@@ -36,7 +36,7 @@ void ScenarioParser::named_points(const Field& f) {
       r_.diags().error(kv.first, pf.path, "duplicate point name '" + name + "'");
       continue;
     }
-    if (!sc_.site.boundary.empty() && planning::locate(*p, sc_.site.boundary) == planning::Side::outside) {
+    if (!sc_.site.boundary.empty() && boundary_shape().locate(*p) == planning::Side::outside) {
       r_.diags().error(kv.second, pf.path, "point lies outside the site boundary");
     }
     sc_.site.points.push_back({name, *p});
@@ -131,6 +131,17 @@ void ScenarioParser::check_obstacle_overlaps() {
       }
     }
   }
+}
+
+const planning::PolygonIndex& ScenarioParser::boundary_shape() {
+  if (!boundary_shape_) boundary_shape_ = std::make_unique<planning::PolygonIndex>(sc_.site.boundary);
+  return *boundary_shape_;
+}
+
+const planning::PolygonIndex& ScenarioParser::obstacle_shape(std::size_t k) {
+  if (obstacle_shapes_.size() <= k) obstacle_shapes_.resize(sc_.site.obstacles.size());
+  if (!obstacle_shapes_[k]) obstacle_shapes_[k] = std::make_unique<planning::PolygonIndex>(sc_.site.obstacles[k].polygon);
+  return *obstacle_shapes_[k];
 }
 
 bool ScenarioParser::known(const Field& f, const std::string& name, const IdList& defined, const char* what) {

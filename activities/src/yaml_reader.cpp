@@ -336,7 +336,7 @@ bool is_control(char32_t c) {
 
 std::string id_defect(const std::string& name) {
   if (name.empty()) return "an id must not be empty";
-  const std::string rule = " (ids must not contain '.', ';', ',', '=' or control characters; see the id rule)";
+  const std::string rule = " (ids must not contain '.', ';', ',', '=' or control characters)";
   char32_t first = 0, last = 0;
   for (std::size_t i = 0; i < name.size();) {
     char32_t cp = 0;

@@ -1,4 +1,4 @@
-set(SITESIM_PLANNING_TEST_SOURCES geometry_test.cpp)
+set(SITESIM_PLANNING_TEST_SOURCES geometry_test.cpp polygon_index_test.cpp)
 foreach(part roadmap spacetime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
