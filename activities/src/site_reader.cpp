@@ -91,7 +91,12 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   if (!idv || !shape) return std::nullopt;
   o.id = *idv;
   o.polygon = *shape;
-  if (!sc_.site.boundary.empty() && !planning::within(o.polygon, sc_.site.boundary)) {
+  // Inside the (simply connected) site exactly when every edge is: O(edges log n)
+  // with the boundary's index, however many vertices the boundary has.
+  const auto edges = planning::edges(o.polygon);
+  if (!sc_.site.boundary.empty() && !std::all_of(edges.begin(), edges.end(), [&](const planning::Segment& e) {
+        return boundary_shape().covers(e);
+      })) {
     r_.diags().error(f.node, f.path, "obstacle '" + o.id + "' is not inside the site boundary");
     return std::nullopt;
   }
