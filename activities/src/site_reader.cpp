@@ -1,7 +1,11 @@
 // site: boundary, named points, obstacles.
 #include "scenario_parser.h"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include <algorithm>
+#include <iterator>
 #include <unordered_set>
 
 namespace sitesim::activities::detail {
@@ -103,33 +107,47 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   return o;
 }
 
+namespace {
+constexpr std::size_t kMaxOverlapTests = 200000;  // about half a second of exact tests
+}  // namespace
+
 void ScenarioParser::check_obstacle_overlaps() {
-  // Sweep over x-extents so that only obstacles whose boxes overlap are compared.
-  struct Box {
-    double x0, x1, y0, y1;
-    std::size_t index;
-  };
-  std::vector<Box> boxes;
+  namespace bg = boost::geometry;
+  namespace bgi = boost::geometry::index;
+  using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+  using BBox = bg::model::box<BPoint>;
   // Only obstacles present together from the start are compared: one that
   // an activity adds (a building on its excavation's footprint) may replace
   // another, and planning merges whatever overlaps at run time anyway.
+  std::vector<std::pair<BBox, std::size_t>> boxes;
   for (std::size_t i = 0; i < sc_.site.obstacles.size(); ++i) {
     if (!sc_.site.obstacles[i].initially_present) continue;
-    Box b{1e300, -1e300, 1e300, -1e300, i};
-    for (const Vec2& p : sc_.site.obstacles[i].polygon) {
-      b.x0 = std::min(b.x0, p.x());
-      b.x1 = std::max(b.x1, p.x());
-      b.y0 = std::min(b.y0, p.y());
-      b.y1 = std::max(b.y1, p.y());
-    }
-    boxes.push_back(b);
+    BBox b;
+    bg::assign_inverse(b);
+    for (const Vec2& p : sc_.site.obstacles[i].polygon) bg::expand(b, BPoint(p.x(), p.y()));
+    boxes.emplace_back(b, i);
   }
-  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.x0 < b.x0 || (a.x0 == b.x0 && a.index < b.index); });
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    for (std::size_t j = i + 1; j < boxes.size() && boxes[j].x0 < boxes[i].x1; ++j) {
-      if (boxes[j].y0 >= boxes[i].y1 || boxes[i].y0 >= boxes[j].y1) continue;
-      const auto& a = sc_.site.obstacles[std::min(boxes[i].index, boxes[j].index)];
-      const auto& b = sc_.site.obstacles[std::max(boxes[i].index, boxes[j].index)];
+  // Only obstacles whose boxes overlap are compared (an R-tree query each).
+  // Overlaps are only a warning, so the exact tests are bounded too:
+  // thousands of long slivers all overlap each other's boxes.
+  const bgi::rtree<std::pair<BBox, std::size_t>, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::size_t budget = kMaxOverlapTests;
+  std::vector<std::pair<BBox, std::size_t>> hits;
+  for (const auto& [box, i] : boxes) {
+    hits.clear();
+    tree.query(bgi::intersects(box), std::back_inserter(hits));
+    std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    for (const auto& hit : hits) {
+      const std::size_t j = hit.second;
+      if (j <= i) continue;
+      if (budget-- == 0) {
+        r_.diags().warning_at({}, "site.obstacles",
+                              "stopped checking obstacles for overlaps after " + std::to_string(kMaxOverlapTests) +
+                                  " pairs with overlapping bounding boxes (overlaps are merged for planning anyway)");
+        return;
+      }
+      const auto& a = sc_.site.obstacles[i];
+      const auto& b = sc_.site.obstacles[j];
       if (planning::interiors_overlap(a.polygon, b.polygon)) {
         r_.diags().warning_at(b.mark, "site.obstacles",
                               "obstacles '" + a.id + "' and '" + b.id + "' overlap; they are merged for planning");
