@@ -88,5 +88,31 @@ TEST(LoaderScaling, AFiftyThousandVertexObstacleIsCheckedForSimplicity) {
       << msg;
 }
 
+TEST(LoaderScaling, OverlapChecksOfSliversWithOverlappingBoxesStopWithAWarning) {
+  std::string text = kHeader + "  obstacles:\n";
+  for (int k = 0; k < 800; ++k) {  // 319,600 pairs, all with overlapping boxes, no overlap
+    const double x = 50 + k * 0.4;
+    text += "    - {id: s" + std::to_string(k) + ", polygon: [[" + std::to_string(x) + ", 50], [" +
+            std::to_string(x + 0.2) + ", 50], [" + std::to_string(x + 600.2) + ", 900], [" +
+            std::to_string(x + 600) + ", 900]]}\n";
+  }
+  text += "    - {id: over, rect: {min: [51, 60], max: [52, 61]}}\n";  // overlaps s0, but after the budget
+  const LoadResult r = load_scenario_text(text, "o.yaml");
+  ASSERT_TRUE(r.scenario);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].to_string(),
+            "o.yaml: warning: site.obstacles: stopped checking obstacles for overlaps after 200000 pairs with "
+            "overlapping bounding boxes (overlaps are merged for planning anyway)");
+}
+
+TEST(LoaderScaling, OverlapsWithinTheBudgetAreStillWarned) {
+  const std::string text = kHeader + "  obstacles:\n    - {id: a, rect: {min: [10, 10], max: [20, 20]}}\n"
+                           "    - {id: b, rect: {min: [15, 15], max: [25, 25]}}\n"
+                           "    - {id: c, rect: {min: [30, 30], max: [40, 40]}}\n";
+  const LoadResult r = load_scenario_text(text, "o.yaml");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "obstacles 'a' and 'b' overlap; they are merged for planning");
+}
+
 }  // namespace
 }  // namespace sitesim::activities
