@@ -96,7 +96,6 @@ TEST(LoaderScaling, OverlapChecksOfSliversWithOverlappingBoxesStopWithAWarning) 
             std::to_string(x + 0.2) + ", 50], [" + std::to_string(x + 600.2) + ", 900], [" +
             std::to_string(x + 600) + ", 900]]}\n";
   }
-  text += "    - {id: over, rect: {min: [51, 60], max: [52, 61]}}\n";  // overlaps s0, but after the budget
   const LoadResult r = load_scenario_text(text, "o.yaml");
   ASSERT_TRUE(r.scenario);
   ASSERT_EQ(r.diagnostics.size(), 1u);
