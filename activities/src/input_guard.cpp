@@ -15,13 +15,8 @@ bool check_encoding(const std::string& text, Diagnostics& diags) {
     char32_t cp = 0;
     const std::size_t n = utf8_decode(text, i, cp);
     const bool control = c != '\n' && c != '\r' && c != '\t' && static_cast<unsigned char>(c) < 0x20;
-    if (n == 0) {
-      diags.error_at({at.line, at.column}, "",
-                     "the file is not a YAML text file (invalid UTF-8 here: overlong, surrogate, "
-                     "truncated or out-of-range sequence)");
-      return false;
-    }
-    if (control) {
+    // Invalid UTF-8 (overlong, surrogate, out of range, truncated) or a control character.
+    if (n == 0 || control) {
       diags.error_at({at.line, at.column}, "", "the file is not a YAML text file (binary or non-UTF-8 data here)");
       return false;
     }

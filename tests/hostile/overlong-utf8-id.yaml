@@ -2,7 +2,7 @@
 # args: validate {file}
 # args: run {file} -o {out} --quiet
 # exit: 2
-# message: 11:12: error: the file is not a YAML text file (invalid UTF-8 here
+# message: 11:12: error: the file is not a YAML text file (binary or non-UTF-8 data here)
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]

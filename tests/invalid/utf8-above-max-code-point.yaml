@@ -3,4 +3,4 @@ site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
   points: {A: [10, 10], B: [90, 90], C: [50, 10]}
 name: "xÙêÄÄy"
-# expect: 5:9: error: the file is not a YAML text file (invalid UTF-8 here: overlong, surrogate, truncated or out-of-range sequence)
+# expect: 5:9: error: the file is not a YAML text file (binary or non-UTF-8 data here)
