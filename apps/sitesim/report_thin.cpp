@@ -45,9 +45,18 @@ std::vector<Knot> decimate_knots(const std::vector<Knot>& knots, double toleranc
   keep.front() = keep.back() = 1;
   // Explicit stack: a month of truck cycles would overflow recursion.
   std::vector<std::pair<std::size_t, std::size_t>> stack{{0, knots.size() - 1}};
+  // Douglas-Peucker is quadratic when every split peels off one knot (a
+  // zigzag of growing amplitude); after kDecimateWorkPerKnot deviations per
+  // knot, the intervals still pending keep all their knots: exact, less thin.
+  std::size_t budget = kDecimateWorkPerKnot * knots.size();
   while (!stack.empty()) {
     const auto [a, b] = stack.back();
     stack.pop_back();
+    if (b - a - 1 > budget) {
+      std::fill(keep.begin() + static_cast<std::ptrdiff_t>(a), keep.begin() + static_cast<std::ptrdiff_t>(b), 1);
+      continue;
+    }
+    budget -= b - a - 1;
     std::size_t worst = a;
     double worst_dev = -1.0;
     for (std::size_t k = a + 1; k < b; ++k) {

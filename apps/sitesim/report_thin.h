@@ -17,7 +17,12 @@ struct Window {
   double t1 = 0.0;
 };
 
-/// Douglas-Peucker on a trajectory in time: keeps the first and last knot and
+/// Deviations evaluated per knot, at most, by decimate_knots.
+inline constexpr std::size_t kDecimateWorkPerKnot = 64;
+
+/// Douglas-Peucker on a trajectory in time (at most kDecimateWorkPerKnot
+/// deviations per knot; knots of intervals left when that budget is spent
+/// are all kept): keeps the first and last knot and
 /// drops a knot only when the simplified motion stays within `tolerance`
 /// (length units, >= 0) of the original at every time. Both motions are
 /// piecewise linear with breakpoints among the original knots, so checking the

@@ -58,6 +58,22 @@ TEST(ReportThin, DecimatedMotionStaysWithinToleranceOnRandomTrajectories) {
   }
 }
 
+// A zigzag of growing amplitude: every split of Douglas-Peucker peels off
+// the last knot, which would cost n^2 / 2 deviations; the work budget keeps
+// the rest and the result is still within the tolerance.
+TEST(ReportThin, DecimationOfAGrowingZigzagIsBoundedAndExact) {
+  Trajectory tr;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) tr.knots.push_back({double(i), Vec2(0.0, (i % 2 ? 1.0 : -1.0) * i * 0.01)});
+  const Trajectory thin{decimate_knots(tr.knots, 0.5)};
+  EXPECT_EQ(thin.knots.front().t, 0.0);
+  EXPECT_EQ(thin.knots.back().t, double(n - 1));
+  EXPECT_LE(max_deviation(tr, thin, 0.0, n - 1.0), 0.5 + 1e-9);
+  for (const Knot& k : tr.knots) {  // at every original knot, not only at 4001 samples
+    ASSERT_LE((thin.position(k.t) - k.p).norm(), 0.5 + 1e-9) << k.t;
+  }
+}
+
 TEST(ReportThin, DecimationDropsKnotsOfAConstantVelocityRun) {
   Trajectory tr;
   for (int i = 0; i <= 100; ++i) tr.knots.push_back({i * 0.5, Vec2(i * 1.0, i * 2.0)});
