@@ -8,4 +8,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/allocator_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/distribution_bounds_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/loader_scaling_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/loader_values_test.cpp
 )
