@@ -22,7 +22,8 @@ std::string star_obstacle(int n, bool crossing) {
     if (crossing && i == n / 2) r = -350.0;
     s += (i ? ", [" : "[") + std::to_string(500 + r * std::cos(a)) + ", " + std::to_string(500 + r * std::sin(a)) + "]";
   }
-  return s + "]\n";
+  // Walls this long need a coarser roadmap spacing than the default (the sample budget).
+  return s + "]\nplanning:\n  sample_spacing: 50\n";
 }
 
 TEST(LoaderScaling, TwentyThousandUnknownKeysGiveTheFirstHundredAndACount) {
@@ -96,8 +97,9 @@ TEST(LoaderScaling, OverlapChecksOfSliversWithOverlappingBoxesStopWithAWarning) 
             std::to_string(x + 0.2) + ", 50], [" + std::to_string(x + 600.2) + ", 900], [" +
             std::to_string(x + 600) + ", 900]]}\n";
   }
+  text += "planning:\n  sample_spacing: 50\n";  // within the roadmap's sample budget
   const LoadResult r = load_scenario_text(text, "o.yaml");
-  ASSERT_TRUE(r.scenario);
+  ASSERT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics.front().to_string());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].to_string(),
             "o.yaml: warning: site.obstacles: stopped checking obstacles for overlaps after 200000 pairs with "

@@ -1607,3 +1607,5 @@ site:
     - {id: o1597, rect: {min: [7090, 6870], max: [7140, 6920]}}
     - {id: o1598, rect: {min: [7090, 6980], max: [7140, 7030]}}
     - {id: o1599, rect: {min: [7090, 7090], max: [7140, 7140]}}
+# walls this long need a coarser roadmap spacing (the sample budget of docs/scenario-format.md 14.3)
+planning: {sample_spacing: 50}

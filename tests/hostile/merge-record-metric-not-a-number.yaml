@@ -3,7 +3,7 @@
 # setup: sed -i 's/"makespan": 0.0/"makespan": "x"/' {work}/shard/runs/run-000001.json
 # args: merge {work}/shard -o {out}
 # exit: 2
-# message: run-000001.json: field 'metrics' has the wrong type
+# message: run-000001.json: metric 'makespan' is not a number (got "x")
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]

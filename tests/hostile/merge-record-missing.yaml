@@ -1,9 +1,9 @@
-# attack: a record deleted and a directory planted in its name
+# attack: a record deleted and a directory planted in its name (reported, not skipped)
 # setup: {sitesim} sweep {file} --set workers.w.speed=1,2 --replications 2 --quiet --shard 1/1 -o {work}/shard
 # setup: rm {work}/shard/runs/run-000002.json && mkdir {work}/shard/runs/run-000002.json
 # args: merge {work}/shard -o {out}
 # exit: 2
-# message: cannot merge: 1 of 4 runs are missing (run 2)
+# message: run-000002.json: a run record must be a regular file (this is a directory)
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]

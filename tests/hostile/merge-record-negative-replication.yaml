@@ -1,9 +1,9 @@
-# attack: a record with replication -1
+# attack: a record with replication -1 (a hand edit of a figure: caught by the checksum)
 # setup: {sitesim} sweep {file} --set workers.w.speed=1,2 --replications 2 --quiet --shard 1/1 -o {work}/shard
 # setup: sed -i 's/"replication": 1,/"replication": -1,/' {work}/shard/runs/run-000001.json
 # args: merge {work}/shard -o {out}
 # exit: 2
-# message: run-000001.json: run 1 does not fit its sweep
+# message: run-000001.json: the record's figures do not match its checksum
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]

@@ -1,9 +1,9 @@
 # attack: a record of a future format version
 # setup: {sitesim} sweep {file} --set workers.w.speed=1,2 --replications 2 --quiet --shard 1/1 -o {work}/shard
-# setup: sed -i 's|sitesim-sweep-run/1|sitesim-sweep-run/2|' {work}/shard/runs/run-000001.json
+# setup: sed -i 's|sitesim-sweep-run/2|sitesim-sweep-run/3|' {work}/shard/runs/run-000001.json
 # args: merge {work}/shard -o {out}
 # exit: 2
-# message: run-000001.json: unknown record format 'sitesim-sweep-run/2'
+# message: run-000001.json: unknown record format 'sitesim-sweep-run/3'
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]

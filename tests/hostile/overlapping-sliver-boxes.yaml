@@ -2008,3 +2008,5 @@ site:
     - {id: s1997, polygon: [[848.8, 50], [849.0, 50], [1449.0, 900], [1448.8, 900]]}
     - {id: s1998, polygon: [[849.2, 50], [849.4, 50], [1449.4, 900], [1449.2, 900]]}
     - {id: s1999, polygon: [[849.6, 50], [849.8, 50], [1449.8, 900], [1449.6, 900]]}
+# walls this long need a coarser roadmap spacing (the sample budget of docs/scenario-format.md 14.3)
+planning: {sample_spacing: 50}

@@ -1,10 +1,10 @@
-# attack: an ESC sequence in an obstacle id that the loader quotes in its error message (load_or_exit prints it); shown as \x1b
+# attack: an ESC sequence in an obstacle id that the loader quotes in its error message (load_or_exit prints it); the id rule refuses it and names the character, never echoing it raw
 # args: run {file} -o {out} --quiet
 # exit: 2
-# message: crosses obstacle 'wall\x1b[2J\x1b[31m'
+# message: an id must not contain control characters (found U+001B)
 # args: validate {file}
 # exit: 2
-# message: crosses obstacle 'wall\x1b[2J\x1b[31m'
+# message: an id must not contain control characters (found U+001B)
 sitesim: 1
 name: Worker crossing a truck's path at right angles (exact planner)
 units: {length: m}
