@@ -47,6 +47,28 @@ void ScenarioParser::check_limits(const Field& top) {
   check_route_limits(r_.child(top, "equipment"));
   check_sample_limit(top);
   check_trip_limit(top);
+  check_cycle_limit(top);
+}
+
+void ScenarioParser::check_cycle_limit(const Field& top) {
+  double total = 0.0, most = 0.0;
+  std::size_t blamed = 0;
+  for (std::size_t a = 0; a < sc_.activities.size(); ++a) {
+    if (!sc_.activities[a].work) continue;
+    const double c = static_cast<double>(sc_.activities[a].work->cycles);
+    total += c;
+    if (c > most) {
+      most = c;
+      blamed = a;
+    }
+  }
+  if (total <= static_cast<double>(limits::kMaxWorkCycles)) return;
+  const Field cy = r_.child(r_.child(r_.item(r_.child(top, "activities"), blamed), "work"), "cycles");
+  r_.diags().error(cy.node, cy.path,
+                   "the activities' work adds up to " + fig(total) + " fleet cycles per replication; at most " +
+                       fig(static_cast<double>(limits::kMaxWorkCycles)) +
+                       " (every cycle's events and motion are held while the replication's trips are planned): "
+                       "model larger loads per cycle");
 }
 
 void ScenarioParser::check_speed_limits(const Field& top) {

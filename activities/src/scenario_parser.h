@@ -53,6 +53,7 @@ class ScenarioParser {
   void warn_coarse_spacing(const Field& top);
   void warn_tiny_obstacles();
   void check_trip_limit(const Field& top);
+  void check_cycle_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing or not a string); an id that
   /// `existing` (entries of the same kind read so far) already holds is an error.

@@ -26,6 +26,11 @@ inline constexpr double kMinLegFraction = 1e-6;
 inline constexpr std::int64_t kDefaultMaxTrips = 1000000;
 inline constexpr std::int64_t kMaxMaxTrips = 10000000;
 
+/// Most fleet work cycles one replication may run (the sum of the activities'
+/// `work.cycles`): every cycle adds engine events and trajectory knots that
+/// the replication holds while its trips are planned.
+inline constexpr std::int64_t kMaxWorkCycles = 1000000;
+
 /// The larger side of the site boundary's bounding box (length units, >= 0).
 double site_extent(const Scenario& scenario);
 
