@@ -120,7 +120,7 @@ TEST(RunLimits, ReplicationsOnTheCommandLineAreBoundedByTheFormatsMaximum) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--replications must be at most 100000 (got 10000000)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
-  const auto s = run_sitesim("sweep " + sc + " --set run.seed=1..2 --replications 100001 -o " + (dir / "sw").string(),
+  const auto s = run_sitesim("sweep " + sc + " --set run.horizon=1h,2h --replications 100001 -o " + (dir / "sw").string(),
                              dir.string());
   EXPECT_EQ(s.exit_code, 2);
   EXPECT_NE(s.err.find("--replications must be at most 100000 (got 100001)"), std::string::npos) << s.err;

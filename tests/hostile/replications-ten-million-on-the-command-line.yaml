@@ -9,3 +9,4 @@ sitesim: 1
 site: {boundary: [[0,0],[100,0],[100,100],[0,100]]}
 workers:
   - {id: w, radius: 0.5, speed: 1.5, trips: [{path: [[50,10],[50,90]], depart: 0}]}
+run: {seed: 42}
