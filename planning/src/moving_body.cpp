@@ -1,21 +1,12 @@
 #include "sitesim/planning/moving_body.h"
 
+#include "route_cycle.h"
+
 #include <algorithm>
 #include <cstddef>
 
 namespace sitesim::planning {
 namespace {
-
-/// The waypoint sequence of one cycle after route[0]: for `once` the route
-/// itself, for `loop` closed back to route[0], for back-and-forth there and back.
-std::vector<Vec2> cycle_waypoints(const RouteMotion& m) {
-  std::vector<Vec2> w(m.route.begin() + 1, m.route.end());
-  if (m.pattern == MotionPattern::loop) w.push_back(m.route.front());
-  if (m.pattern == MotionPattern::back_and_forth) {
-    for (std::size_t i = m.route.size() - 1; i-- > 0;) w.push_back(m.route[i]);
-  }
-  return w;
-}
 
 /// Appends knots for one pass over `waypoints`, stopping at `end`; returns false
 /// once the end time is reached.
@@ -49,7 +40,7 @@ Trajectory route_trajectory(const RouteMotion& m, double horizon) {
   out.knots.push_back({t0, m.route.front()});
   if (m.start > t0) out.knots.push_back({std::min(m.start, end), m.route.front()});
   if (m.start >= end || m.speed <= 0.0) return out;
-  const std::vector<Vec2> waypoints = cycle_waypoints(m);
+  const std::vector<Vec2> waypoints = detail::cycle_waypoints(m);
   for (;;) {
     const std::size_t before = out.knots.size();
     if (!append_cycle(waypoints, m, end, out.knots)) break;

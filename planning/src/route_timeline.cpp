@@ -1,5 +1,7 @@
 #include "sitesim/planning/route_timeline.h"
 
+#include "route_cycle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -7,16 +9,6 @@
 
 namespace sitesim::planning {
 namespace {
-
-/// Waypoints of one cycle after route[0] (as route_trajectory drives them).
-std::vector<Vec2> cycle_waypoints(const RouteMotion& m) {
-  std::vector<Vec2> w(m.route.begin() + 1, m.route.end());
-  if (m.pattern == MotionPattern::loop) w.push_back(m.route.front());
-  if (m.pattern == MotionPattern::back_and_forth) {
-    for (std::size_t i = m.route.size() - 1; i-- > 0;) w.push_back(m.route[i]);
-  }
-  return w;
-}
 
 /// Collects the knots of a stream that slicing [t0, t1] keeps (see window()).
 class WindowFilter {
@@ -57,7 +49,7 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
   // One cycle from route[0] at offset 0, zero-length legs skipped (no dwell).
   Vec2 at = m.route.front();
   double t = 0.0;
-  for (const Vec2& target : cycle_waypoints(m)) {
+  for (const Vec2& target : detail::cycle_waypoints(m)) {
     const double len = (target - at).norm();
     if (len <= 1e-12) continue;
     t += len / m.speed;
