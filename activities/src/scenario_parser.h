@@ -71,6 +71,7 @@ class ScenarioParser {
   void warn_coarse_spacing(const Field& top);
   void warn_tiny_obstacles();
   void check_trip_limit(const Field& top);
+  void check_cycle_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing, not a string or breaking the
   /// id rule); an id already read for entries of the same `kind` is an error.
