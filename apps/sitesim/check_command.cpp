@@ -16,7 +16,7 @@ int run_check(const std::vector<std::string>& argv) {
   const Args args(argv, {"junit", "jobs"}, {"quiet"}, {{"-j", "--jobs"}, {"-q", "--quiet"}});
   if (args.positional().empty()) throw UsageError("no scenario file or directory given");
   const bool quiet = args.flag("quiet");
-  const int jobs = static_cast<int>(args.integer("jobs", 1, 1));
+  const int jobs = jobs_option(args);
   const std::optional<std::string> junit = args.output("junit");
   const std::vector<std::string> files = collect_scenarios(args.positional());
   Progress bar("checking scenarios", quiet);

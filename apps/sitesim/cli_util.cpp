@@ -102,6 +102,15 @@ int replications_option(const Args& args) {
   return static_cast<int>(r);
 }
 
+int jobs_option(const Args& args) {
+  const long long j = args.integer("jobs", 1, 1);
+  if (j > kMaxJobs) {
+    throw UsageError("--jobs must be at most " + std::to_string(kMaxJobs) + " (got " + std::to_string(j) +
+                     "): each job is a thread, and more than the machine's cores only adds overhead");
+  }
+  return static_cast<int>(j);
+}
+
 double Args::number(const std::string& name, double fallback) const {
   auto v = value(name);
   if (!v) return fallback;

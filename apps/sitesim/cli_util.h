@@ -51,6 +51,11 @@ class Args {
 /// `--replications R`: 1 to the format's maximum (limits.h), else UsageError.
 int replications_option(const Args& args);
 
+/// The most threads --jobs may ask for (docs/cli.md).
+inline constexpr int kMaxJobs = 256;
+/// --jobs (default 1), 1..kMaxJobs; UsageError outside.
+int jobs_option(const Args& args);
+
 /// Loads a scenario; on any error prints every diagnostic to stderr and throws
 /// ExitWith{2}. Warnings are printed unless `quiet`.
 activities::Scenario load_or_exit(const std::string& path, bool quiet = false);

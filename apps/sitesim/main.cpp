@@ -7,6 +7,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 
 namespace {
 
@@ -45,6 +46,12 @@ int main(int argc, char** argv) {
       return e.code;
     } catch (const UsageError& e) {
       std::cerr << "sitesim " << name << ": " << console_text(e.what(), true) << "\nusage: " << c.usage << "\n";
+      return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      // A scenario within the hard limits can still exceed a tight ulimit;
+      // say so plainly instead of the library's "std::bad_alloc".
+      std::cerr << "sitesim " << name << ": error: out of memory: this run needs more memory than the process "
+                << "may use (ulimit -v, or the machine); docs/runner.md gives a run's memory budget\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
       std::cerr << "sitesim " << name << ": error: " << console_text(e.what(), true) << "\n";

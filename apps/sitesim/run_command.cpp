@@ -29,7 +29,7 @@ int run_run(const std::vector<std::string>& argv) {
   activities::RunOptions opts;
   if (args.value("seed")) opts.seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
   if (args.value("replications")) opts.replications = replications_option(args);
-  opts.jobs = static_cast<int>(args.integer("jobs", 1, 1));
+  opts.jobs = jobs_option(args);
   opts.trace = args.flag("trace");
   // Which replication report.html shows (0 = the first); checked before the run.
   ReportOptions report;

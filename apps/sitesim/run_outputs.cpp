@@ -88,7 +88,16 @@ void event_rows(const ReplicationResult& rep, std::string& out) {
   std::istringstream in(rep.trace_csv);
   std::string line;
   std::getline(in, line);  // the engine's own header
-  while (std::getline(in, line)) out += std::to_string(rep.replication) + "," + line + "\n";
+  // The engine writes time,priority,seq,label raw; the label holds ids (quotes,
+  // a leading '+'), so it goes through the same cell rule as every text cell.
+  while (std::getline(in, line)) {
+    std::size_t cut = 0;  // just after the third comma: where the label starts
+    for (int field = 0; field < 3 && cut < line.size(); ++field) {
+      const std::size_t comma = line.find(',', cut);
+      cut = comma == std::string::npos ? line.size() : comma + 1;
+    }
+    out += std::to_string(rep.replication) + "," + line.substr(0, cut) + csv_cell(line.substr(cut)) + "\n";
+  }
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ int run_sweep(const std::vector<std::string>& argv) {
   if (args.value("replications")) reps = replications_option(args);
   std::optional<std::uint64_t> seed;
   if (args.value("seed")) seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
-  const int jobs = static_cast<int>(args.integer("jobs", 1, 1));
+  const int jobs = jobs_option(args);
   std::optional<Shard> shard;
   if (auto s = args.value("shard")) shard = parse_shard(*s);
   const std::string& file = args.positional()[0];
