@@ -45,7 +45,7 @@ cmake --build build -j "$jobs"
 
 if [ "$mode" = test ]; then
   ctest --test-dir build --output-on-failure -j "$jobs"
-  JOBS="$jobs" tools/fuzz.sh "${SITESIM_FUZZ_SECONDS:-60}"
+  JOBS="$jobs" FUZZ_SEED="${FUZZ_SEED:-1}" tools/fuzz.sh "${SITESIM_FUZZ_SECONDS:-60}"
 else
   tools/main_job.sh
 fi

@@ -11,7 +11,9 @@
 # timeout (> 10 s for one input) or memory blow-up (> 2048 MB) is saved to
 # build-fuzz/findings/ and makes the script exit 1. Logs: build-fuzz/logs/.
 # Committed findings (fuzz/findings/<target>-*, fixed) are replayed first.
-# Environment: FUZZ_TARGETS (default "loader planner"), JOBS (build parallelism).
+# Environment: FUZZ_TARGETS (default "loader planner"), JOBS (build parallelism),
+# FUZZ_SEED (libFuzzer's -seed; unset: a random seed per run. ./setup.sh --test
+# sets 1, so CI explores the same inputs first on every run).
 # docs/fuzzing.md says how to reproduce and minimise a finding.
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")/.."
@@ -56,6 +58,7 @@ for t in $targets; do
   seeds=$(seed_dir "$t")
   opts=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$dir/findings/$t-")
+  if [ -n "${FUZZ_SEED:-}" ]; then opts+=(-seed="$FUZZ_SEED"); fi
   case "$t" in
     loader) opts+=(-dict=fuzz/loader.dict -max_len=8192) ;;
     planner) opts+=(-max_len=512) ;;

@@ -4,6 +4,8 @@
 #include "overrides.h"
 #include "scenario_parser.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -23,20 +25,59 @@ LoadResult finish(Diagnostics& diags, std::optional<Scenario> scenario) {
   return out;
 }
 
+// Counts a stream's documents without building them. yaml-cpp 0.7's parser
+// can return an empty document at the same position forever (a lone ','
+// after or instead of a document), which makes YAML::LoadAll allocate without
+// end; a document that starts where the previous one did is that loop.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int count = 0;
+  bool stuck = false;
+  YAML::Mark second;  ///< where the second document starts
+  YAML::Mark last;    ///< where the last document starts
+  void OnDocumentStart(const YAML::Mark& m) override {
+    stuck = stuck || (count > 0 && m.pos == last.pos);
+    if (++count == 2) second = m;
+    last = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+SourceMark source_mark(const YAML::Mark& m) { return {m.line + 1, m.column + 1}; }
+
+// The one document of the file. The counting pass costs a second parse
+// without nodes; it is what keeps the parser's endless loop out.
 std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty() || docs.front().IsNull()) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter docs;
+    while (!docs.stuck && parser.HandleNextDocument(docs)) {
+    }
+    if (docs.stuck) {
+      diags.error_at(source_mark(docs.last), "", "YAML syntax error: unexpected character (no document starts here)");
+      return std::nullopt;
+    }
+    if (docs.count > 1) {
+      diags.error_at(source_mark(docs.second), "",
+                     "the file holds " + std::to_string(docs.count) + " YAML documents; a scenario is one");
+      return std::nullopt;
+    }
+    YAML::Node root = YAML::Load(text);
+    if (docs.count == 0 || root.IsNull()) {
       diags.error_at({}, "", "the file holds no YAML document (expected a scenario map starting with 'sitesim: 1')");
       return std::nullopt;
     }
-    if (docs.size() > 1) {
-      diags.error(docs[1], "", "the file holds " + std::to_string(docs.size()) + " YAML documents; a scenario is one");
-      return std::nullopt;
-    }
-    return docs.front();
+    return root;
   } catch (const YAML::Exception& e) {
-    const SourceMark m = e.mark.is_null() ? SourceMark{} : SourceMark{e.mark.line + 1, e.mark.column + 1};
+    const SourceMark m = e.mark.is_null() ? SourceMark{} : source_mark(e.mark);
     diags.error_at(m, "", "YAML syntax error: " + e.msg);
     return std::nullopt;
   }

@@ -6,4 +6,4 @@ site:
     - {id: hut, rect: {min: [40, 40], max: [60, 60]}}
 ---
 sitesim: 1
-# expect: 8:1: error: the file holds 2 YAML documents; a scenario is one
+# expect: 7:1: error: the file holds 2 YAML documents; a scenario is one
