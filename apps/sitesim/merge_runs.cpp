@@ -1,5 +1,8 @@
 #include "merge_runs.h"
 
+#include "cli_util.h"
+#include "sweep_spec.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -99,6 +102,21 @@ void check_same_metrics(const RunRecord& r, const std::string& origin, const Run
                            ")");
 }
 
+// The sweep the fingerprint describes: its size and every variant's values
+// follow from the --set specs and R, so a record cannot claim another size
+// (a tampered "runs" of 4e11 would otherwise size the missing-run list).
+SweepPlan plan_of(const SweepFingerprint& f, const std::string& origin) {
+  try {
+    SweepPlan plan = make_plan(f.sets, f.replications);
+    if (plan.runs() != f.runs)
+      throw std::runtime_error(origin + ": the record says the sweep has " + std::to_string(f.runs) +
+                               " runs, but its --set specs and replications make " + std::to_string(plan.runs()));
+    return plan;
+  } catch (const UsageError& e) {
+    throw std::runtime_error(origin + ": the record's sweep cannot be read (" + std::string(e.what()) + ")");
+  }
+}
+
 // The record must agree with its own index (a hand-edited or foreign file otherwise).
 void check_consistent(const RunRecord& r, const std::string& origin) {
   const auto reps = static_cast<std::size_t>(std::max(1, r.fingerprint.replications));
@@ -129,6 +147,7 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
   std::string first_origin;
   RunRecord first_record;
   SweepFingerprint first;
+  SweepPlan plan;
   for (const auto& dir : dirs) {
     for (const fs::path& p : run_files(dir)) {
       const std::string origin = p.string();
@@ -137,10 +156,14 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
         first_origin = origin;
         first_record = r;
         first = r.fingerprint;
+        plan = plan_of(first, origin);
       } else if (auto why = fingerprint_mismatch(first, first_origin, r.fingerprint, origin); !why.empty()) {
         throw std::runtime_error("cannot merge: " + why);
       }
       check_same_metrics(r, origin, first_record, first_origin);
+      if (r.values != plan.values_of(r.variant))
+        throw std::runtime_error("cannot merge: " + origin + ": run " + std::to_string(r.index) +
+                                 " names swept values that are not those of its variant " + std::to_string(r.variant));
       auto [it, fresh] = by_index.try_emplace(r.index, r, origin);
       if (!fresh && to_json(it->second.first).dump() != to_json(r).dump())
         throw std::runtime_error("cannot merge: run " + std::to_string(r.index) + " has different results in " +

@@ -9,6 +9,8 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace sitesim::test {
@@ -225,6 +227,50 @@ TEST(CsvInjection, FormulaIdsArePrefixedWithAQuote) {
   const std::string trips = read_file(dir / "out" / "trips.csv");
   EXPECT_NE(trips.find(",\"'+HYPERLINK(\"\"http://x\"\")\","), std::string::npos) << trips;
   EXPECT_NE(read_file(dir / "out" / "conflicts.csv").find(",\"'+HYPERLINK("), std::string::npos);
+}
+
+// RFC 4180 fields of one CSV line (quotes doubled inside quoted fields).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      out.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+// The engine's trace labels carry activity ids; a quote in an id must not split or shift events.csv's columns.
+TEST(CsvInjection, TraceLabelsWithQuotesStayOneCell) {
+  const auto dir = scratch_dir("csv-trace-label");
+  std::string text = read_file(source_path("scenarios/earthmoving.yaml"));
+  for (auto at = text.find("id: excavate"); at != std::string::npos; at = text.find("id: excavate"))
+    text.replace(at, 12, "id: '+dig\"deep'");
+  std::ofstream(dir / "s.yaml") << text;
+  ASSERT_EQ(run_sitesim("run " + (dir / "s.yaml").string() + " -o " + (dir / "out").string() + " --trace --quiet",
+                        dir.string())
+                .exit_code,
+            0);
+  std::istringstream events(read_file(dir / "out" / "events.csv"));
+  std::string line;
+  std::size_t rows = 0, labelled = 0;
+  while (std::getline(events, line)) {
+    const auto fields = csv_fields(line);
+    ASSERT_EQ(fields.size(), 5u) << line;  // replication,time,priority,seq,label
+    labelled += fields[4] == "activity:+dig\"deep";
+    ++rows;
+  }
+  EXPECT_GT(rows, 10u);
+  EXPECT_GT(labelled, 0u);
 }
 
 TEST(ConsoleControls, EscapeAndBellInANameAreShownEscaped) {
