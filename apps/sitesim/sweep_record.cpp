@@ -1,5 +1,7 @@
 #include "sweep_record.h"
 
+#include "sitesim/activities/limits.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -49,6 +51,13 @@ SweepFingerprint fingerprint_from(const json& j, const std::string& origin) {
   f.seed_given = field<bool>(j, "seed_given", origin);
   f.version = field<std::string>(j, "version", origin);
   f.runs = field<std::size_t>(j, "runs", origin);
+  // Not covered by the checksum (compared across records instead), so range
+  // checked here: a run count or R of 0 must not reach the sweep's arithmetic.
+  if (f.replications < 1 || f.replications > activities::limits::kMaxReplications)
+    throw std::runtime_error(origin + ": field 'replications' is out of range (1 to " +
+                             std::to_string(activities::limits::kMaxReplications) + ", got " +
+                             std::to_string(f.replications) + ")");
+  if (f.runs < 1) throw std::runtime_error(origin + ": field 'runs' is out of range (got 0)");
   return f;
 }
 

@@ -95,6 +95,7 @@ std::vector<std::string> SweepPlan::specs() const {
 
 SweepPlan make_plan(const std::vector<std::string>& specs, int replications, std::size_t max_runs) {
   if (specs.empty()) throw UsageError("a sweep needs at least one --set KEY=VALUES");
+  if (replications < 1) throw UsageError("a sweep needs at least 1 replication (got " + std::to_string(replications) + ")");
   SweepPlan plan;
   plan.replications = replications;
   std::set<std::string> seen;

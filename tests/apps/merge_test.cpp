@@ -7,6 +7,8 @@
 
 #include <sys/stat.h>
 
+#include <functional>
+
 #include <gtest/gtest.h>
 
 namespace sitesim::test {
@@ -148,6 +150,28 @@ TEST(Merge, RecordWithAMetricAddedIsRefused) {
   const auto r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("(extra 'conflicts.invented')"), std::string::npos) << r.err;
+}
+
+// Records rewritten by a tool (checksum valid) that still do not fit the sweep.
+TEST(Merge, ResignedRecordsThatDoNotFitTheSweepAreRefused) {
+  struct Case {
+    std::function<void(cli::RunRecord&)> edit;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {[](cli::RunRecord& r) { r.index = 0; r.variant = 0; r.replication = 0; }, "run 0 has different results in"},
+      {[](cli::RunRecord& r) { r.index = 99; }, "run 99 does not fit its sweep (8 runs, 2 replications)"},
+      {[](cli::RunRecord& r) { r.values.assign(r.values.size(), "7"); },
+       "names swept values that are not those of its variant"},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const auto dir = scratch_dir("merge_resigned_" + std::to_string(k));
+    run_shards(dir, kScenario, kSweep, 2);
+    edit_first_record(dir, cases[k].edit);
+    const auto r = merge_two(dir);
+    EXPECT_EQ(r.exit_code, 2) << k;
+    EXPECT_NE(r.err.find(cases[k].message), std::string::npos) << k << ": " << r.err;
+  }
 }
 
 TEST(Merge, HandEditedNumberIsCaughtByTheChecksum) {
