@@ -26,7 +26,6 @@ struct Replication {
   ScheduleOutcome outcome;
   std::vector<TripRequest> trips;
   std::unique_ptr<detail::BodyTimeline> bodies;
-  double body_span = 0.0;  ///< the report's body span (s)
 };
 
 /// Each metric's value in every replication so far, in replication order.
@@ -106,9 +105,6 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   Replication rep;
   rep.outcome = detail::simulate_schedule(sc, seed, number, trace);
   rep.trips = detail::list_trips(sc, rep.outcome);
-  double last = 0.0;
-  for (const auto& t : rep.trips) last = std::max(last, t.depart);
-  rep.body_span = std::min(sc.run.horizon, last + 86400.0);
   std::vector<detail::BodyTimeline::Entry> bodies;
   for (const Equipment& e : sc.equipment)
     bodies.push_back({{e.id, e.radius, {}}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
@@ -117,9 +113,49 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   return rep;
 }
 
+/// The time windows the report's replay reads: each trip, `pad` s either
+/// side, merged (sorted, disjoint); without trips, the first hour.
+std::vector<std::pair<double, double>> replay_windows(const std::vector<detail::PlannedTrip>& planned,
+                                                      double makespan, double pad) {
+  std::vector<std::pair<double, double>> ws;
+  for (const auto& p : planned) {
+    const TripRecord& t = p.record;
+    ws.emplace_back(std::max(0.0, t.depart - pad), std::max({t.depart, t.arrive, t.naive_arrive}) + pad);
+  }
+  if (ws.empty()) ws.emplace_back(0.0, std::min(std::max(makespan, 1.0), 3600.0));
+  std::sort(ws.begin(), ws.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& w : ws) {
+    if (!merged.empty() && w.first <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, w.second);
+    } else {
+      merged.push_back(w);
+    }
+  }
+  return merged;
+}
+
+/// The knots of `route` that the windows need, in time order: each window's
+/// knots (with the one before and after it); a knot two windows share, or
+/// one older than the last kept, is the same knot of the one motion and is
+/// kept once.
+planning::Trajectory windowed(const planning::RouteTimeline& route, const std::vector<std::pair<double, double>>& ws) {
+  planning::Trajectory out;
+  for (const auto& [t0, t1] : ws) {
+    for (const planning::Knot& k : route.window(t0, t1).knots) {
+      if (!out.knots.empty()) {
+        const planning::Knot& last = out.knots.back();
+        if (k.t < last.t || (k.t == last.t && k.p == last.p)) continue;
+      }
+      out.knots.push_back(k);
+    }
+  }
+  return out;
+}
+
 /// The result record of a scheduled and planned replication (takes its parts).
-ReplicationResult finish(const Scenario& sc, Replication& rep, std::vector<detail::PlannedTrip>& planned,
-                         int number, std::uint64_t seed, bool with_bodies) {
+ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& planned,
+                         int number, std::uint64_t seed, bool with_bodies, double replay_pad) {
   ReplicationResult rr;
   rr.replication = number;
   rr.seed = seed;
@@ -132,10 +168,16 @@ ReplicationResult finish(const Scenario& sc, Replication& rep, std::vector<detai
   rr.resources = std::move(o.resources);
   rr.trace_csv = std::move(o.trace_csv);
   if (with_bodies) {
-    // The report's replay: every knot over the trips' span (as before streaming).
-    rr.bodies = scripted_bodies(sc, rep.body_span);
-    for (const auto& e : rep.bodies->entries())
-      if (!e.route) rr.bodies.push_back(e.body);
+    // The report's replay reads bodies only around trips: scripted equipment
+    // gets the knots of those windows from its period, never the horizon's.
+    const auto windows = replay_windows(planned, o.makespan, replay_pad);
+    for (const auto& e : rep.bodies->entries()) {
+      if (!e.route) {
+        rr.bodies.push_back(e.body);
+        continue;
+      }
+      rr.bodies.push_back({e.body.id, e.body.radius, windowed(*e.route, windows)});
+    }
   }
   for (auto& p : planned) {
     rr.trips.push_back(std::move(p.record));
@@ -205,7 +247,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
     for (std::size_t r = 0; r < reps.size(); ++r) {
       const int index = first + static_cast<int>(r);
       const bool bodies = !options.bodies_of || *options.bodies_of == index;
-      ReplicationResult rr = finish(sc, reps[r], planned[r], options.first_replication + index, seed, bodies);
+      ReplicationResult rr =
+          finish(reps[r], planned[r], options.first_replication + index, seed, bodies, options.replay_pad);
       rr.roadmaps = cache.size();
       metrics.add(rr);
       out.finished = out.finished && rr.finished;

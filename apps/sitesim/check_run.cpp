@@ -54,7 +54,9 @@ ScenarioCheck check_one(const std::string& file) {
   if (!r.scenario->expect.empty()) {
     // One thread per scenario: the suite is parallel across files. Streamed:
     // only the figures are needed, not the replications' records.
-    const activities::RunResult result = activities::run_scenario(*r.scenario, {}, [](activities::ReplicationResult&&) {});
+    activities::RunOptions opts;
+    opts.bodies_of = -1;  // expectations read figures only
+    const activities::RunResult result = activities::run_scenario(*r.scenario, opts, [](activities::ReplicationResult&&) {});
     const auto summary = summary_json(*r.scenario, result);
     for (const auto& e : r.scenario->expect) c.outcomes.push_back(evaluate(e, summary));
   }

@@ -70,7 +70,7 @@ std::string thinning_html(const ordered_json& th) {
          " replay windows (each embedded trip &plusmn; " + n("window_pad") + " s, merged; " + n("replay_seconds") +
          " s in all), decimated with a tolerance of " + n("knot_tolerance") +
          " length units (0.1% of the site diagonal; " + n("knots_embedded") + " of " + n("knots_total") +
-         " knots kept); " + n("conflicts_embedded") + " of " + n("conflicts_total") +
+         " knots of the windows kept); " + n("conflicts_embedded") + " of " + n("conflicts_total") +
          " conflict markers; at most " + n("max_region_pieces") +
          " forbidden pieces per (s, t) diagram. Charts and the summary use every record.</p>";
 }

@@ -47,7 +47,9 @@ int run_run(const std::vector<std::string>& argv) {
   opts.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
   // Rows are written as replications arrive; only the one the report shows is kept.
   RunOutputStream outputs(sc, staged.staging(), opts.trace);
-  opts.bodies_of = report.replication;
+  // Only the replication report.html shows carries its bodies (none without a report).
+  opts.bodies_of = args.flag("no-report") ? -1 : report.replication;
+  opts.replay_pad = report.window_pad;
   activities::ReplicationResult shown;
   activities::RunResult result = activities::run_scenario(sc, opts, [&](activities::ReplicationResult&& r) {
     outputs.add(r);

@@ -64,6 +64,7 @@ RunRecord run_one(const SweepSetup& s, std::size_t index) {
   opts.seed = s.seed.value_or(sc.run.seed);
   opts.replications = 1;
   opts.first_replication = id.replication;
+  opts.bodies_of = -1;  // a record keeps figures only
   const activities::RunResult result = activities::run_scenario(sc, opts);
   RunRecord r{s.fingerprint, index, id.variant, id.replication, *opts.seed, s.plan.values_of(id.variant), {}};
   for (const auto& [k, stat] : result.metrics) r.metrics[k] = stat.mean;

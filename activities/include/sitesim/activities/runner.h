@@ -24,9 +24,12 @@ struct RunOptions {
   /// trips when all replications fit one batch, else replications.
   std::function<void(std::size_t, std::size_t)> progress;
   /// When set, only the replication with this index (0 = the first run)
-  /// carries ReplicationResult::bodies (every knot: the report's replay);
-  /// the others leave it empty. Unset: all carry them.
+  /// carries ReplicationResult::bodies (the report's replay); the others
+  /// leave it empty (-1: none does). Unset: all carry them.
   std::optional<int> bodies_of;
+  /// Seconds of body motion kept before and after each trip in
+  /// ReplicationResult::bodies: scripted equipment is expanded only there.
+  double replay_pad = 60.0;
 };
 
 /// Receives each finished replication, in replication order, on the calling
