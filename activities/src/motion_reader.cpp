@@ -5,15 +5,6 @@
 #include <limits>
 
 namespace sitesim::activities::detail {
-std::vector<std::size_t> ScenarioParser::initially_present_plus(const std::vector<std::string>& extra) const {
-  std::vector<std::size_t> out;
-  for (const auto& id : extra)
-    if (auto it = obstacle_index_.find(id); it != obstacle_index_.end()) out.push_back(it->second);
-  for (std::size_t i = 0; i < sc_.site.obstacles.size(); ++i)
-    if (sc_.site.obstacles[i].initially_present) out.push_back(i);
-  return out;
-}
-
 std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names) {
   if (!r_.expect_sequence(f, 2)) return std::nullopt;
   std::vector<Vec2> pts;
@@ -37,7 +28,7 @@ void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const st
     r_.diags().error(f.node, f.path, "point lies outside the site boundary");
     return;
   }
-  for (const std::size_t k : initially_present_plus(extra)) {
+  for (const std::size_t k : present_near(p, p, extra)) {
     const auto& o = sc_.site.obstacles[k];
     if (obstacle_shape(k).locate(p) == planning::Side::inside) {
       r_.diags().error(f.node, f.path, "point lies inside obstacle '" + o.id + "'");
@@ -51,10 +42,10 @@ void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& r
   // The paper assumes bodies move in free space (section II): a route through
   // a present obstacle is an error, checked against the initial layout (plus
   // `extra`, the obstacles an activity adds).
-  const std::vector<std::size_t> present = initially_present_plus(extra);
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
     const planning::Segment leg{route[i], route[i + 1]};
-    for (const std::size_t k : present) {
+    const Vec2 lo = route[i].cwiseMin(route[i + 1]), hi = route[i].cwiseMax(route[i + 1]);
+    for (const std::size_t k : present_near(lo, hi, extra)) {
       const auto& o = sc_.site.obstacles[k];
       if (obstacle_shape(k).crosses_interior(leg)) {
         r_.diags().error(f.node, f.path,

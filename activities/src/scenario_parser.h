@@ -30,7 +30,8 @@ struct IdList {
 
 class ScenarioParser {
  public:
-  ScenarioParser(Diagnostics& diags, Scenario& out) : r_(diags), sc_(out) {}
+  ScenarioParser(Diagnostics& diags, Scenario& out);
+  ~ScenarioParser();
   /// Parses the document's root map into the scenario.
   void parse(const YAML::Node& root);
 
@@ -91,8 +92,11 @@ class ScenarioParser {
   /// long route around a huge obstacle must not cost routes x vertices.
   const planning::PolygonIndex& boundary_shape();
   const planning::PolygonIndex& obstacle_shape(std::size_t k);
-  /// Indices of the obstacles present initially, then those named in `extra`.
-  std::vector<std::size_t> initially_present_plus(const std::vector<std::string>& extra) const;
+  /// The obstacles present initially or named in `extra` (those first, in
+  /// their order, then the initial ones by index) whose bounding boxes meet
+  /// the box [lo, hi]: the only candidates of a point or leg test (an R-tree of all obstacles' boxes, built on first
+  /// use), so points x obstacles is never scanned.
+  std::vector<std::size_t> present_near(const Vec2& lo, const Vec2& hi, const std::vector<std::string>& extra);
 
   Reader r_;
   Scenario& sc_;
@@ -101,6 +105,8 @@ class ScenarioParser {
   std::unordered_map<std::string, std::size_t> obstacle_index_;  ///< id -> index into site.obstacles
   std::unique_ptr<planning::PolygonIndex> boundary_shape_;
   std::vector<std::unique_ptr<planning::PolygonIndex>> obstacle_shapes_;
+  struct ObstacleBoxes;
+  std::unique_ptr<ObstacleBoxes> obstacle_boxes_;
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
 };
 

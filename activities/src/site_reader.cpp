@@ -156,6 +156,44 @@ void ScenarioParser::check_obstacle_overlaps() {
   }
 }
 
+namespace bg = boost::geometry;
+using BoxPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using Box = bg::model::box<BoxPoint>;
+
+struct ScenarioParser::ObstacleBoxes {
+  bg::index::rtree<std::pair<Box, std::size_t>, bg::index::rstar<16>> tree;
+};
+
+ScenarioParser::ScenarioParser(Diagnostics& diags, Scenario& out) : r_(diags), sc_(out) {}
+ScenarioParser::~ScenarioParser() = default;
+
+std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2& hi,
+                                                      const std::vector<std::string>& extra) {
+  if (!obstacle_boxes_) {
+    std::vector<std::pair<Box, std::size_t>> boxes;
+    for (std::size_t k = 0; k < sc_.site.obstacles.size(); ++k) {
+      Box b;
+      bg::assign_inverse(b);
+      for (const Vec2& v : sc_.site.obstacles[k].polygon) bg::expand(b, BoxPoint(v.x(), v.y()));
+      boxes.emplace_back(b, k);
+    }
+    obstacle_boxes_ = std::make_unique<ObstacleBoxes>(ObstacleBoxes{{boxes.begin(), boxes.end()}});
+  }
+  std::vector<std::size_t> near;
+  const Box query(BoxPoint(lo.x(), lo.y()), BoxPoint(hi.x(), hi.y()));
+  for (auto it = obstacle_boxes_->tree.qbegin(bg::index::intersects(query)); it != obstacle_boxes_->tree.qend(); ++it)
+    near.push_back(it->second);
+  std::sort(near.begin(), near.end());
+  // `extra` first, in its order, then the initial ones by index (message order).
+  std::vector<std::size_t> out;
+  for (const auto& id : extra)
+    if (auto it = obstacle_index_.find(id); it != obstacle_index_.end() && std::binary_search(near.begin(), near.end(), it->second))
+      out.push_back(it->second);
+  for (std::size_t k : near)
+    if (sc_.site.obstacles[k].initially_present) out.push_back(k);
+  return out;
+}
+
 const planning::PolygonIndex& ScenarioParser::boundary_shape() {
   if (!boundary_shape_) boundary_shape_ = std::make_unique<planning::PolygonIndex>(sc_.site.boundary);
   return *boundary_shape_;
