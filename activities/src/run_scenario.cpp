@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sitesim::activities {
 namespace {
@@ -40,11 +41,17 @@ class MetricValues {
   std::map<std::string, std::vector<double>> values_;
 };
 
+// NaN marks a figure that does not exist in a replication (summarise_present
+// leaves it out); no output ever prints it.
+constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
+
 void MetricValues::add(const ReplicationResult& r) {
-  put("makespan", r.makespan);
+  // A cut replication has no makespan: the horizon is not a finish time.
+  put("makespan", r.finished ? r.makespan : kAbsent);
+  put("finished_fraction", r.finished ? 1.0 : 0.0);
   for (const auto& a : r.activities) {
-    put("activities." + a.id + ".start", a.start);
-    put("activities." + a.id + ".finish", a.finish);
+    put("activities." + a.id + ".start", a.started ? a.start : kAbsent);
+    put("activities." + a.id + ".finish", a.finished ? a.finish : kAbsent);
   }
   for (const auto& f : r.fleets) {
     put("fleets." + f.id + ".count", static_cast<double>(f.count));
@@ -82,11 +89,7 @@ void MetricValues::add(const ReplicationResult& r) {
 
 std::map<std::string, Stat> MetricValues::summarise() const {
   std::map<std::string, Stat> out;
-  for (const auto& [key, v] : values_) {
-    const engine::Summary s = engine::summarise(v);
-    const double half = v.size() > 1 ? s.ci95_halfwidth : 0.0;
-    out[key] = {s.mean, s.sd, s.mean - half, s.mean + half};
-  }
+  for (const auto& [key, v] : values_) out[key] = summarise_present(v);
   return out;
 }
 
@@ -167,6 +170,16 @@ std::vector<std::vector<detail::PlannedTrip>> plan_batch(const Scenario& sc, con
 }
 
 }  // namespace
+
+Stat summarise_present(const std::vector<double>& values) {
+  std::vector<double> present;
+  for (double v : values)
+    if (!std::isnan(v)) present.push_back(v);
+  if (present.empty()) return {0.0, 0.0, 0.0, 0.0, 0};
+  const engine::Summary s = engine::summarise(present);
+  const double half = present.size() > 1 ? s.ci95_halfwidth : 0.0;  // one value has no spread
+  return {s.mean, s.sd, s.mean - half, s.mean + half, present.size()};
+}
 
 std::string to_string(TripStatus status) {
   switch (status) {

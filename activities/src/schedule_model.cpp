@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace sitesim::activities::detail {
 namespace {
@@ -42,6 +43,7 @@ struct Unit {
   Vec2 pos;
   planning::Trajectory trajectory;
   double busy = 0.0;  // s travelling, served or in delays (not queueing)
+  double busy_until = 0.0;  // end of the step in progress (busy is counted ahead to it)
   std::unique_ptr<engine::RandomStream> rng;
 };
 
@@ -49,6 +51,7 @@ struct FleetState {
   std::vector<Unit> units;
   std::int64_t cycles = 0;
   double active = 0.0;  // s the fleet spent working for activities
+  std::optional<double> working_since;  // start of the activity using it now
   std::unique_ptr<engine::Resource> lock;  // one activity at a time uses the fleet
 };
 
@@ -132,6 +135,7 @@ class ScheduleModel {
     state->done = std::make_unique<engine::Signal>(sim_);
     WorkState* ws = state.get();
     work_.push_back(std::move(state));
+    fleets_[f].working_since = sim_.now();
     for (std::size_t u = 0; u < fleets_[f].units.size(); ++u)
       sim_.start(unit_cycles(f, u, ws, i), sc_.fleets[f].id + "#" + std::to_string(u + 1));
     return *ws->done;
@@ -152,6 +156,7 @@ class ScheduleModel {
             if (dt <= 0.0) continue;
             add_knot(unit, sim_.now(), unit.pos);
             unit.busy += dt;
+            unit.busy_until = sim_.now() + dt;
             co_await sim_.timeout(dt);
             unit.pos = target;
             add_knot(unit, sim_.now(), target);
@@ -162,6 +167,7 @@ class ScheduleModel {
         if (r) co_await r->request();
         const double d = sample(*unit.rng, step.duration);
         unit.busy += d;
+        unit.busy_until = sim_.now() + d;
         co_await sim_.timeout(d);
         if (r) r->release();
       }
@@ -170,6 +176,7 @@ class ScheduleModel {
       ++records_[activity_index].cycles;
       if (ws->completed == ws->target) {
         fleets_[f].active += sim_.now() - records_[activity_index].start;
+        fleets_[f].working_since.reset();
         fleets_[f].lock->release();
         ws->done->fire();
       }
@@ -207,24 +214,30 @@ class ScheduleModel {
     out.makespan = out.finished ? makespan : sc_.run.horizon;
     out.activities = records_;
     out.epochs = epochs_;
-    for (std::size_t f = 0; f < sc_.fleets.size(); ++f) {
-      FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fleets_[f].cycles, 0.0};
-      double busy = 0.0;
-      for (std::size_t u = 0; u < fleets_[f].units.size(); ++u) {
-        busy += fleets_[f].units[u].busy;
-        out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius,
-                             fleets_[f].units[u].trajectory});
-      }
-      const double denom = static_cast<double>(fr.count) * fleets_[f].active;
-      fr.utilization = denom > 0.0 ? std::min(1.0, busy / denom) : 0.0;
-      out.fleets.push_back(fr);
-    }
+    for (std::size_t f = 0; f < sc_.fleets.size(); ++f) out.fleets.push_back(fleet_record(f, out));
     for (const auto& r : sc_.resources) {
       const engine::Resource& res = *resources_.at(r.id);
       out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait()});
     }
     out.trace_csv = std::move(trace);
     return out;
+  }
+
+  // A fleet's figures up to now (the horizon when it cut the run): a step in
+  // progress counts as busy only up to now, and the activity still using the
+  // fleet as worked time up to now.
+  FleetRecord fleet_record(std::size_t f, ScheduleOutcome& out) const {
+    const FleetState& fs = fleets_[f];
+    FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fs.cycles, 0.0};
+    double busy = 0.0;
+    for (std::size_t u = 0; u < fs.units.size(); ++u) {
+      busy += fs.units[u].busy - std::max(0.0, fs.units[u].busy_until - sim_.now());
+      out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory});
+    }
+    const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);
+    const double denom = static_cast<double>(fr.count) * active;
+    fr.utilization = denom > 0.0 ? std::min(1.0, busy / denom) : 0.0;
+    return fr;
   }
 
   std::size_t index_of(const std::string& id) const {

@@ -64,6 +64,11 @@ std::optional<double> lookup_metric(const ordered_json& summary, const std::stri
   }
   if (node->is_object() && node->contains("mean")) node = &(*node)["mean"];
   if (node->is_boolean()) return node->get<bool>() ? 1.0 : 0.0;
+  if (node->is_null()) {  // absent in every replication (a cut run's makespan, an unfinished activity's finish)
+    why = "metric '" + path + "' does not exist in this run (null: run.horizon cut the schedule short before it; "
+          "raise run.horizon, or expect finished: true / finished_fraction)";
+    return std::nullopt;
+  }
   if (node->is_number()) return node->get<double>();
   why = "metric path '" + path + "' names a " + std::string(node->type_name()) + ", not a number";
   return std::nullopt;

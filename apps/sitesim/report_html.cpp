@@ -50,8 +50,12 @@ std::string summary_html(const activities::Scenario& sc, const activities::Repli
   const auto row = [&s](const std::string& k, const std::string& v) {
     s += "<tr><th>" + k + "</th><td>" + v + "</td></tr>";
   };
-  row("makespan", fmt(rep.makespan) + " s (" + fmt(rep.makespan / 3600.0, 2) + " h)" +
-                      (rep.finished ? "" : ", cut by the horizon"));
+  // A cut replication has no makespan: its end is the horizon, not a finish.
+  if (rep.finished)
+    row("makespan", fmt(rep.makespan) + " s (" + fmt(rep.makespan / 3600.0, 2) + " h)");
+  else
+    row("makespan", "none: run.horizon cut the schedule short at " + fmt(rep.makespan) + " s (" +
+                        fmt(rep.makespan / 3600.0, 2) + " h)");
   row("layout epochs", std::to_string(rep.epochs.size()));
   row("worker trips", std::to_string(rep.trips.size()) + " (" + std::to_string(unreachable) + " unreachable)");
   row("conflicts", std::to_string(naive) + " on the naive walks, " + std::to_string(residual) +

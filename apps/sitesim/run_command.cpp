@@ -57,7 +57,7 @@ int run_run(const std::vector<std::string>& argv) {
   outputs.finish(result);
   result.replications.push_back(std::move(shown));
   report.replication = 0;
-  if (!quiet) std::cerr << console_text(past_horizon_warning(sc, result), true);
+  if (!quiet) std::cerr << console_text(horizon_cut_warning(sc, result) + past_horizon_warning(sc, result), true);
   if (!args.flag("no-report")) write_report(sc, result, staged.staging(), report);
   staged.commit();
   if (!quiet) {

@@ -4,7 +4,9 @@
 #include "number_format.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 namespace sitesim::cli {
@@ -27,17 +29,37 @@ double tidy(double v) {
   return v == 0.0 ? 0.0 : std::stod(o.str());
 }
 
-void put(ordered_json& obj, const std::string& key, const RunResult& r, const std::string& metric) {
+// The figure's summary, or nullopt when it exists in no replication (a cut
+// run's makespan, a never-started activity's start): written as null.
+std::optional<Stat> present(const RunResult& r, const std::string& metric) {
   auto it = r.metrics.find(metric);
-  const Stat s = it == r.metrics.end() ? Stat{} : it->second;
-  obj[key] = tidy(s.mean);
-  if (replication_count(r) > 1) obj[key + "_ci95"] = {tidy(s.lo), tidy(s.hi)};
+  if (it == r.metrics.end() || it->second.n == 0) return std::nullopt;
+  return it->second;
+}
+
+ordered_json number_or_null(const std::optional<Stat>& s, double Stat::*field) {
+  return s ? ordered_json(tidy((*s).*field)) : ordered_json(nullptr);
+}
+
+void put(ordered_json& obj, const std::string& key, const RunResult& r, const std::string& metric) {
+  const auto s = present(r, metric);
+  obj[key] = number_or_null(s, &Stat::mean);
+  if (replication_count(r) > 1)
+    obj[key + "_ci95"] = s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr);
 }
 
 ordered_json spread(const RunResult& r, const std::string& metric) {
-  auto it = r.metrics.find(metric);
-  const Stat s = it == r.metrics.end() ? Stat{} : it->second;
-  return {{"mean", tidy(s.mean)}, {"sd", tidy(s.sd)}, {"ci95", {tidy(s.lo), tidy(s.hi)}}};
+  const auto s = present(r, metric);
+  return {{"mean", number_or_null(s, &Stat::mean)},
+          {"sd", number_or_null(s, &Stat::sd)},
+          {"ci95", s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr)}};
+}
+
+// Cut replications among those run (finished_fraction is 1 or 0 per replication).
+std::size_t cut_count(const RunResult& r) {
+  const auto s = present(r, "finished_fraction");
+  if (!s) return r.finished ? 0 : 1;
+  return static_cast<std::size_t>(std::llround((1.0 - s->mean) * static_cast<double>(replication_count(r))));
 }
 
 constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished\n";
@@ -48,10 +70,12 @@ constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begi
 constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
 constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
 
+// A start or finish the horizon came before is an empty cell, not 0.
 void activity_rows(const ReplicationResult& rep, std::string& out) {
   for (const auto& a : rep.activities)
-    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + format_number(a.start) + "," +
-           format_number(a.finish) + "," + std::to_string(a.cycles) + "," + (a.finished ? "true" : "false") + "\n";
+    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + (a.started ? format_number(a.start) : "") +
+           "," + (a.finished ? format_number(a.finish) : "") + "," + std::to_string(a.cycles) + "," +
+           (a.finished ? "true" : "false") + "\n";
 }
 
 void trip_rows(const ReplicationResult& rep, std::string& out) {
@@ -110,6 +134,7 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   bool finished = r.finished;
   for (const auto& rep : r.replications) finished = finished && rep.finished;
   j["finished"] = finished;
+  if (const auto f = present(r, "finished_fraction")) j["finished_fraction"] = tidy(f->mean);
   j["makespan"] = spread(r, "makespan");
   ordered_json acts = ordered_json::object();
   for (const auto& a : sc.activities) {
@@ -185,14 +210,22 @@ void RunOutputStream::finish(const RunResult& result) {
 std::string summary_table(const RunResult& r) {
   std::ostringstream out;
   const bool many = replication_count(r) > 1;
+  const bool cut = cut_count(r) > 0;
   out << std::left << std::setw(28) << "metric" << std::right << std::setw(14) << "mean";
   if (many) out << std::setw(28) << "95% CI";
   out << "\n";
-  for (const char* key : {"makespan", "trips.count", "trips.unreachable", "trips.mean_wait", "trips.total_wait",
-                          "conflicts.naive", "conflicts.residual", "conflicts.exposure"}) {
+  for (const char* key : {"makespan", "finished_fraction", "trips.count", "trips.unreachable", "trips.mean_wait",
+                          "trips.total_wait", "conflicts.naive", "conflicts.residual", "conflicts.exposure"}) {
     auto it = r.metrics.find(key);
-    if (it == r.metrics.end()) continue;
-    out << std::left << std::setw(28) << key << std::right << std::setw(14) << std::setprecision(6) << it->second.mean;
+    if (it == r.metrics.end() || (!cut && std::string(key) == "finished_fraction")) continue;
+    // A cut run's makespan is over the finished replications ("-": none finished).
+    const std::string name = cut && std::string(key) == "makespan" ? "makespan (finished only)" : key;
+    out << std::left << std::setw(28) << name << std::right << std::setw(14) << std::setprecision(6);
+    if (it->second.n == 0) {
+      out << "-\n";
+      continue;
+    }
+    out << it->second.mean;
     if (many) {
       std::ostringstream ci;
       ci << std::setprecision(6) << "[" << it->second.lo << ", " << it->second.hi << "]";
@@ -200,6 +233,17 @@ std::string summary_table(const RunResult& r) {
     }
     out << "\n";
   }
+  return out.str();
+}
+
+std::string horizon_cut_warning(const activities::Scenario& sc, const RunResult& r) {
+  const std::size_t cut = cut_count(r), n = replication_count(r);
+  if (cut == 0) return "";
+  std::ostringstream out;
+  out << std::setprecision(6) << "warning: run.horizon (" << sc.run.horizon << " s) cut the schedule short in " << cut
+      << " of " << n << " replication(s): unfinished activities have no finish (summary.json null, activities.csv "
+      << "empty cell), the makespan is over the finished replications only (null when none finished), fleet and "
+         "resource figures cover the time up to the horizon; raise run.horizon to see the whole schedule\n";
   return out.str();
 }
 

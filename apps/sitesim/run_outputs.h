@@ -44,6 +44,9 @@ class RunOutputStream {
 /// A warning line when some trips end after the horizon (trips.past_horizon > 0), else "".
 std::string past_horizon_warning(const activities::Scenario& scenario, const activities::RunResult& result);
 
+/// A warning line when run.horizon cut the schedule of some replication short, else "".
+std::string horizon_cut_warning(const activities::Scenario& scenario, const activities::RunResult& result);
+
 /// The short summary table printed on stdout.
 std::string summary_table(const activities::RunResult& result);
 

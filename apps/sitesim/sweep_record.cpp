@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace sitesim::cli {
@@ -56,7 +57,8 @@ SweepFingerprint fingerprint_from(const json& j, const std::string& origin) {
 // (whose fields are compared across records and checked against the run index).
 ordered_json figures_json(const RunRecord& r) {
   ordered_json metrics = ordered_json::object();
-  for (const auto& [k, v] : r.metrics) metrics[k] = v;
+  // NaN (absent in this replication) is JSON null, so the checksum covers it too.
+  for (const auto& [k, v] : r.metrics) metrics[k] = std::isnan(v) ? ordered_json(nullptr) : ordered_json(v);
   return {{"run", r.index}, {"variant", r.variant}, {"replication", r.replication}, {"seed", r.seed},
           {"values", r.values}, {"metrics", metrics}};
 }
@@ -65,6 +67,10 @@ std::map<std::string, double> metrics_from(const json& j, const std::string& ori
   if (!j.is_object()) throw std::runtime_error(origin + ": field 'metrics' has the wrong type");
   std::map<std::string, double> out;
   for (const auto& [name, value] : j.items()) {
+    if (value.is_null()) {  // the figure does not exist in this replication
+      out[name] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
     if (!value.is_number())
       throw std::runtime_error(origin + ": metric '" + name + "' is not a number (got " + value.dump() + ")");
     const double v = value.get<double>();

@@ -37,7 +37,9 @@ struct RunRecord {
   int replication = 0;
   std::uint64_t seed = 0;    ///< the seed the run used
   std::vector<std::string> values;        ///< the swept values, in axis order
-  std::map<std::string, double> metrics;  ///< dotted name (as in summary.json) -> value of this replication
+  /// Dotted name (as in summary.json) -> value of this replication; NaN (JSON
+  /// null in the file) when the figure does not exist in it (a cut run's makespan).
+  std::map<std::string, double> metrics;
 };
 
 /// The record file format this sitesim writes and reads. Version 2 added the

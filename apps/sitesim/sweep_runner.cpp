@@ -14,6 +14,7 @@
 
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -66,7 +67,9 @@ RunRecord run_one(const SweepSetup& s, std::size_t index) {
   opts.first_replication = id.replication;
   const activities::RunResult result = activities::run_scenario(sc, opts);
   RunRecord r{s.fingerprint, index, id.variant, id.replication, *opts.seed, s.plan.values_of(id.variant), {}};
-  for (const auto& [k, stat] : result.metrics) r.metrics[k] = stat.mean;
+  // NaN: the figure does not exist in this replication (a cut run's makespan); written as null.
+  for (const auto& [k, stat] : result.metrics)
+    r.metrics[k] = stat.n > 0 ? stat.mean : std::numeric_limits<double>::quiet_NaN();
   return r;
 }
 

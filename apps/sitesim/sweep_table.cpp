@@ -2,8 +2,6 @@
 
 #include "number_format.h"
 
-#include "sitesim/engine/statistics.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,16 +15,10 @@ namespace {
 // Headline figures first (the fleet trade-off), then the detail groups.
 int group_rank(const std::string& metric) {
   const std::string root = metric.substr(0, metric.find('.'));
-  static const std::vector<std::string> order{"makespan", "conflicts", "trips", "fleets", "resources", "activities"};
+  static const std::vector<std::string> order{"makespan", "finished_fraction", "conflicts", "trips",
+                                                "fleets", "resources", "activities"};
   const auto it = std::find(order.begin(), order.end(), root);
   return static_cast<int>(it - order.begin());
-}
-
-activities::Stat summarise(const std::vector<double>& v) {
-  const engine::Summary s = engine::summarise(v);
-  // Same convention as run_scenario: one replication has no spread.
-  const double half = v.size() > 1 ? s.ci95_halfwidth : 0.0;
-  return {s.mean, s.sd, s.mean - half, s.mean + half};
 }
 
 std::string fixed(double v, int precision) {
@@ -56,7 +48,9 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
   }
   for (std::size_t v = 0; v < t.rows.size(); ++v)
     for (const auto& [k, xs] : values[v]) {
-      const activities::Stat s = summarise(xs);
+      // Over the replications where the figure exists (NaN: absent); none: no entry, empty cells.
+      const activities::Stat s = activities::summarise_present(xs);
+      if (s.n == 0) continue;
       // Finite figures can still overflow in a sum; no interval may read inf.
       if (!std::isfinite(s.mean) || !std::isfinite(s.lo) || !std::isfinite(s.hi))
         throw std::runtime_error("metric '" + k + "' of variant " + std::to_string(v) +
@@ -102,7 +96,11 @@ std::string sweep_console(const SweepTable& t) {
   out << std::right;
   for (std::size_t c = 0; c < cols.size(); ++c) out << std::setw(c == 0 ? 32 : 13) << cols[c].second;
   out << "\n";
+  bool any_cut = false;
   for (const VariantRow& row : t.rows) {
+    const auto done = row.stats.find("finished_fraction");
+    const bool cut = done != row.stats.end() && done->second.mean < 1.0;
+    any_cut = any_cut || cut;
     for (std::size_t i = 0; i < row.values.size(); ++i)
       out << std::left << std::setw(std::max<int>(10, static_cast<int>(t.keys[i].size()) + 2)) << row.values[i];
     out << std::right;
@@ -113,10 +111,14 @@ std::string sweep_console(const SweepTable& t) {
         cell = fixed(it->second.mean, c == 0 ? 1 : 2);
         if (c == 0 && row.replications > 1) cell += " [" + fixed(it->second.lo, 1) + ", " + fixed(it->second.hi, 1) + "]";
       }
+      if (c == 0 && cut) cell += " *";
       out << std::setw(c == 0 ? 32 : 13) << cell;
     }
     out << "\n";
   }
+  if (any_cut)
+    out << "* run.horizon cut some replications of this variant short: its makespan is over the finished ones "
+           "(\"-\": none finished; sweep.csv finished_fraction)\n";
   return out.str();
 }
 

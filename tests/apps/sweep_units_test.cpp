@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <random>
 #include <set>
@@ -158,12 +160,31 @@ TEST(RunRecord, ChecksumDetectsEveryEditedFigureOnRandomEdits) {
   }
 }
 
-TEST(RunRecord, MetricThatIsNotAFiniteNumberIsNamed) {
+TEST(RunRecord, MetricThatIsNotANumberIsNamed) {
   nlohmann::json j = nlohmann::json::parse(to_json(sample_record()).dump());
-  j["metrics"]["makespan"] = nullptr;  // what a non-finite double becomes in JSON
-  EXPECT_EQ(error_of(j), "runs/run-000003.json: metric 'makespan' is not a number (got null)");
   j["metrics"]["makespan"] = "12";
   EXPECT_EQ(error_of(j), "runs/run-000003.json: metric 'makespan' is not a number (got \"12\")");
+  j["metrics"]["makespan"] = nlohmann::json::array({1});
+  EXPECT_EQ(error_of(j), "runs/run-000003.json: metric 'makespan' is not a number (got [1])");
+}
+
+// A figure absent in the replication (a cut run's makespan) is NaN in memory
+// and null in the file; the checksum covers it like any value.
+TEST(RunRecord, AbsentFigureIsNullAndCoveredByTheChecksum) {
+  RunRecord r = sample_record();
+  r.metrics["makespan"] = std::numeric_limits<double>::quiet_NaN();
+  const std::string text = to_json(r).dump();
+  EXPECT_NE(text.find("\"makespan\":null"), std::string::npos) << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  const RunRecord back = record_from_json(nlohmann::json::parse(text), "t");
+  EXPECT_TRUE(std::isnan(back.metrics.at("makespan")));
+  EXPECT_EQ(to_json(back).dump(), text);
+  nlohmann::json edited = nlohmann::json::parse(text);
+  edited["metrics"]["makespan"] = 0.0;  // a null turned into a number by hand
+  EXPECT_NE(error_of(edited).find("do not match its checksum"), std::string::npos) << error_of(edited);
+  nlohmann::json nulled = nlohmann::json::parse(to_json(sample_record()).dump());
+  nulled["metrics"]["trips.count"] = nullptr;  // and a number into null
+  EXPECT_NE(error_of(nulled).find("do not match its checksum"), std::string::npos) << error_of(nulled);
 }
 
 TEST(RunRecord, RecordOfAnOlderFormatSaysToRunAgain) {

@@ -17,8 +17,8 @@ namespace sitesim::activities {
 /// When an activity ran in one replication.
 struct ActivityRecord {
   std::string id;
-  double start = 0.0;
-  double finish = 0.0;
+  double start = 0.0;   ///< meaningful only when `started`
+  double finish = 0.0;  ///< meaningful only when `finished`
   std::int64_t cycles = 0;  ///< fleet cycles completed (work-driven activities)
   bool started = false;     ///< false when the horizon came first
   bool finished = false;
@@ -86,10 +86,14 @@ struct FleetRecord {
   std::string id;
   std::int64_t count = 0;
   std::int64_t cycles = 0;
-  double utilization = 0.0;  ///< busy unit-time / (count * makespan)
+  /// Busy unit-time / (count * time the fleet worked for activities), both
+  /// up to the end of the run (the horizon when it cut the run); 0 when the
+  /// fleet never worked.
+  double utilization = 0.0;
 };
 
-/// Resource figures of one replication (over [0, makespan]).
+/// Resource figures of one replication, time-averaged over the time that ran:
+/// [0, makespan], or [0, run.horizon] when the horizon cut the run.
 struct ResourceRecord {
   std::string id;
   double utilization = 0.0;
@@ -102,6 +106,9 @@ struct ReplicationResult {
   int replication = 0;
   std::uint64_t seed = 0;
   bool finished = true;  ///< false when the horizon cut the schedule short
+  /// The last activity's finish; when the horizon cut the run (`finished`
+  /// false) it is run.horizon, the end of the time that ran, not a finish time
+  /// (the `makespan` metric is then absent).
   double makespan = 0.0;
   std::vector<ActivityRecord> activities;
   std::vector<LayoutEpoch> epochs;
@@ -116,13 +123,19 @@ struct ReplicationResult {
   std::size_t roadmaps = 0;  ///< distinct layouts planned on
 };
 
-/// Mean and spread of one figure over replications.
+/// Mean and spread of one figure over the replications where it exists (a
+/// cut replication has no makespan, an unfinished activity no finish).
 struct Stat {
   double mean = 0.0;
   double sd = 0.0;
-  double lo = 0.0;  ///< 95% CI of the mean (= mean with one replication)
+  double lo = 0.0;  ///< 95% CI of the mean (= mean with one value)
   double hi = 0.0;
+  std::size_t n = 1;  ///< replications where the figure exists; 0: none (mean etc. meaningless)
 };
+
+/// The summary of per-replication values where NaN marks "absent in that
+/// replication": mean, sd and CI over the others, n their number.
+Stat summarise_present(const std::vector<double>& values);
 
 /// A whole run.
 struct RunResult {
@@ -132,7 +145,8 @@ struct RunResult {
   int replication_count = 0;  ///< replications run
   bool finished = true;       ///< every replication's schedule finished before the horizon
   /// Figures by dotted metric name (`makespan`, `trips.count`,
-  /// `fleets.trucks.utilization`, ...), summarised over replications.
+  /// `fleets.trucks.utilization`, `finished_fraction` (1 or 0 per
+  /// replication), ...), summarised over the replications where they exist.
   std::map<std::string, Stat> metrics;
 };
 

@@ -1,0 +1,154 @@
+// Figures of a run cut by run.horizon, against hand-computed closed forms:
+// what ran up to the horizon is counted, what did not happen is absent
+// (NaN per replication, Stat::n == 0 over the run), never 0 or the horizon.
+#include "sitesim/activities/loader.h"
+#include "sitesim/activities/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sitesim::activities {
+namespace {
+
+Scenario load_text(const std::string& text) {
+  LoadResult r = load_scenario_text(text, "cut.yaml");
+  EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
+  return r.scenario ? *r.scenario : Scenario{};
+}
+
+// prep (100 s), then two trucks haul through one loader (load 20 s; return
+// 5 s + 4 s + 5 s = 14 s < 20 s, so the loader never idles and no event
+// ties), then cleanup. The horizon 1110 s cuts the haul: by hand (times from
+// the haul's start at 100), truck A loads [40j, 40j+20], drives back to
+// 40j+34, waits 6 s; truck B waits [0, 20], loads [40j+20, 40j+40], drives
+// back to 40j+54, waits 6 s.
+const char* kCutHaul = R"(sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {pit: [10, 50], dump: [60, 50]}
+resources: {loader: {capacity: 1}}
+fleets:
+  - id: trucks
+    count: 2
+    radius: 2
+    speed: 10
+    start_at: pit
+    cycle:
+      - {use: loader, duration: 20}
+      - {travel: [pit, dump]}
+      - {delay: 4}
+      - {travel: [dump, pit]}
+activities:
+  - {id: prep, duration: 100}
+  - {id: haul, after: [prep], work: {fleet: trucks, cycles: 1000}}
+  - {id: cleanup, after: [haul], duration: 10}
+run: {seed: 1, replications: 1, horizon: 1110}
+)";
+
+constexpr double kH = 1110.0, kWorked = kH - 100.0;
+
+TEST(HorizonCut, ReplicationRecordSaysWhatRanAndWhatDidNot) {
+  const RunResult r = run_scenario(load_text(kCutHaul), {});
+  const ReplicationResult& rep = r.replications.at(0);
+  EXPECT_FALSE(rep.finished);
+  EXPECT_FALSE(r.finished);
+  EXPECT_DOUBLE_EQ(rep.makespan, kH);  // the end of the time that ran, not a finish
+  ASSERT_EQ(rep.activities.size(), 3u);
+  EXPECT_TRUE(rep.activities[0].finished);
+  EXPECT_DOUBLE_EQ(rep.activities[0].finish, 100.0);
+  EXPECT_TRUE(rep.activities[1].started);
+  EXPECT_FALSE(rep.activities[1].finished);
+  EXPECT_FALSE(rep.activities[2].started);
+  // Cycles ending by 1010 s of haul: A at 40j+34 (j = 0..24), B at 40j+54 (j = 0..23).
+  EXPECT_EQ(rep.activities[1].cycles, 49);
+  EXPECT_EQ(rep.fleets.at(0).cycles, 49);
+}
+
+TEST(HorizonCut, FleetUtilisationCoversTheTimeThatRan) {
+  const RunResult r = run_scenario(load_text(kCutHaul), {});
+  // Busy (loading or driving, not queueing) up to the horizon: A 25 * 34 + 10
+  // (its 26th load half done), B 24 * 34 + 30 (its 25th return 30 of 34 s in).
+  const double busy = 25 * 34 + 10 + 24 * 34 + 30;
+  EXPECT_NEAR(r.replications.at(0).fleets.at(0).utilization, busy / (2 * kWorked), 1e-12);
+  EXPECT_NEAR(r.metrics.at("fleets.trucks.utilization").mean, busy / (2 * kWorked), 1e-12);
+  EXPECT_DOUBLE_EQ(r.metrics.at("fleets.trucks.cycles").mean, 49.0);
+}
+
+TEST(HorizonCut, ResourceFiguresAreTimeAveragesUpToTheHorizon) {
+  const RunResult r = run_scenario(load_text(kCutHaul), {});
+  const ResourceRecord& loader = r.replications.at(0).resources.at(0);
+  // Busy without a break from 100 s to the horizon.
+  EXPECT_NEAR(loader.utilization, kWorked / kH, 1e-12);
+  // Waiting: A 6 s before each of its loads 2..26 (25), B 20 s then 6 s before
+  // each of its loads 2..25 (24): 314 s of queue over 1110 s, over 51 grants.
+  EXPECT_NEAR(loader.mean_queue, 314.0 / kH, 1e-12);
+  EXPECT_NEAR(loader.mean_wait, 314.0 / 51.0, 1e-12);
+  EXPECT_NEAR(r.metrics.at("resources.loader.utilization").mean, kWorked / kH, 1e-12);
+}
+
+TEST(HorizonCut, FiguresThatDidNotHappenAreAbsentNotZero) {
+  const RunResult r = run_scenario(load_text(kCutHaul), {});
+  EXPECT_EQ(r.metrics.at("makespan").n, 0u);
+  EXPECT_EQ(r.metrics.at("activities.haul.finish").n, 0u);
+  EXPECT_EQ(r.metrics.at("activities.cleanup.start").n, 0u);
+  EXPECT_EQ(r.metrics.at("activities.cleanup.finish").n, 0u);
+  EXPECT_EQ(r.metrics.at("activities.haul.start").n, 1u);
+  EXPECT_DOUBLE_EQ(r.metrics.at("activities.haul.start").mean, 100.0);
+  EXPECT_DOUBLE_EQ(r.metrics.at("activities.prep.finish").mean, 100.0);
+  EXPECT_DOUBLE_EQ(r.metrics.at("finished_fraction").mean, 0.0);
+}
+
+TEST(HorizonCut, FinishedRunKeepsItsFiguresAndFullFraction) {
+  std::string text = kCutHaul;
+  text.replace(text.find("cycles: 1000"), 12, "cycles: 4");
+  const RunResult r = run_scenario(load_text(text), {});
+  // 4 cycles: A ends at 34 and 74, B at 54 and 94 after the haul's start (100 s);
+  // cleanup 10 s after: makespan 204 s.
+  EXPECT_TRUE(r.finished);
+  EXPECT_DOUBLE_EQ(r.metrics.at("makespan").mean, 204.0);
+  EXPECT_EQ(r.metrics.at("makespan").n, 1u);
+  EXPECT_DOUBLE_EQ(r.metrics.at("finished_fraction").mean, 1.0);
+  EXPECT_DOUBLE_EQ(r.metrics.at("activities.cleanup.start").mean, 194.0);
+}
+
+// A duration uniform on [0, 200] s under a 100 s horizon: a replication
+// finishes exactly when its draw is below 100 (probability 1/2). The mean is
+// over the finished replications only, beside their share.
+TEST(HorizonCut, ReplicationsMixCutAndFinishedAndMeansAreOverFinishedOnes) {
+  const RunResult r = run_scenario(load_text(R"(sitesim: 1
+site: {boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]}
+activities:
+  - {id: a, duration: {uniform: {min: 0, max: 200}}}
+run: {seed: 9, replications: 40, horizon: 100}
+)"),
+                                   {});
+  int finished = 0;
+  double sum = 0.0, sq = 0.0;
+  for (const auto& rep : r.replications) {
+    EXPECT_EQ(rep.finished, rep.activities.at(0).finished);
+    if (!rep.finished) continue;
+    EXPECT_LT(rep.makespan, 100.0);
+    ++finished;
+    sum += rep.makespan;
+    sq += rep.makespan * rep.makespan;
+  }
+  // Binomial(40, 1/2): both kinds occur (P(all one kind) ~ 2e-12).
+  ASSERT_GT(finished, 1);
+  ASSERT_LT(finished, 40);
+  const double mean = sum / finished, sd = std::sqrt((sq - finished * mean * mean) / (finished - 1));
+  const Stat& m = r.metrics.at("makespan");
+  EXPECT_EQ(m.n, static_cast<std::size_t>(finished));
+  EXPECT_NEAR(m.mean, mean, 1e-9);
+  EXPECT_NEAR(m.sd, sd, 1e-9);
+  EXPECT_LT(m.lo, m.mean);
+  EXPECT_GT(m.hi, m.mean);
+  EXPECT_NEAR(r.metrics.at("activities.a.finish").mean, mean, 1e-9);
+  EXPECT_DOUBLE_EQ(r.metrics.at("finished_fraction").mean, finished / 40.0);
+  EXPECT_EQ(r.metrics.at("activities.a.start").n, 40u);
+  // Finished draws are uniform on [0, 100]: mean 50 within 4 standard errors.
+  EXPECT_NEAR(mean, 50.0, 4 * 100.0 / std::sqrt(12.0 * finished));
+}
+
+}  // namespace
+}  // namespace sitesim::activities
