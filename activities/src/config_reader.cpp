@@ -9,7 +9,8 @@
 namespace sitesim::activities::detail {
 namespace {
 const std::vector<std::string> kSummaryRoots{"makespan", "activities", "fleets", "resources", "trips", "conflicts",
-                                             "replications", "seed"};
+                                             "replications", "seed", "finished",
+                                             "finished_fraction"};
 }
 
 void ScenarioParser::header(const Field& root) {
@@ -120,7 +121,9 @@ void ScenarioParser::expect(const Field& f) {
     Expectation e;
     e.metric = metric;
     e.mark = mark_of(kv.first);
-    if (ef.node.IsScalar()) {
+    if (ef.node.IsScalar() && (ef.node.Scalar() == "true" || ef.node.Scalar() == "false")) {
+      e.value = ef.node.Scalar() == "true" ? 1.0 : 0.0;  // `finished: true` (a boolean reads as 1 or 0)
+    } else if (ef.node.IsScalar()) {
       auto v = r_.number(ef);
       if (!v) continue;
       e.value = *v;
