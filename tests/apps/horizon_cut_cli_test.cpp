@@ -147,7 +147,8 @@ TEST(HorizonCutCli, ExpectOnAnAbsentFigureFailsSayingWhyAndFinishedIsExpressible
   EXPECT_EQ(r.err.find("fleets.trucks.cycles:"), std::string::npos) << r.err;
 }
 
-// Uniform [60, 200] s under horizons 50 (every replication cut) and 1000 (none).
+// Uniform [60, 200] s under horizons 50 (every replication cut), 130 (some)
+// and 1000 (none).
 const char* kMix = R"(sitesim: 1
 site: {boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]}
 activities:
@@ -158,15 +159,15 @@ run: {seed: 9, replications: 1, horizon: 100}
 TEST(HorizonCutCli, SweepRecordsNullsAndSweepCsvLeavesCellsEmpty) {
   const auto dir = scratch_dir("cut_sweep");
   const auto f = write(dir, "mix.yaml", kMix);
-  const std::string sweep = "sweep " + f.string() + " --set run.horizon=50,1000 --replications 3 -q";
+  const std::string sweep = "sweep " + f.string() + " --set run.horizon=50,130,1000 --replications 4 -q";
   ASSERT_EQ(run_sitesim(sweep + " -o " + (dir / "whole").string(), dir.string()).exit_code, 0);
   const auto record = nlohmann::json::parse(read_file(dir / "whole/runs/run-000000.json"));
   EXPECT_TRUE(record["metrics"]["makespan"].is_null());
   EXPECT_TRUE(record["metrics"]["activities.a.finish"].is_null());
   EXPECT_EQ(record["metrics"]["finished_fraction"], 0.0);
   const auto rows = lines(read_file(dir / "whole/sweep.csv"));
-  ASSERT_EQ(rows.size(), 3u);
-  const auto head = cells(rows[0]), cut = cells(rows[1]), done = cells(rows[2]);
+  ASSERT_EQ(rows.size(), 4u);
+  const auto head = cells(rows[0]), cut = cells(rows[1]), some = cells(rows[2]), done = cells(rows[3]);
   auto col = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
   };
@@ -178,6 +179,22 @@ TEST(HorizonCutCli, SweepRecordsNullsAndSweepCsvLeavesCellsEmpty) {
   EXPECT_EQ(cut[col("activities.a.start")], "0");
   EXPECT_EQ(done[col("finished_fraction")], "1");
   EXPECT_NE(done[col("makespan")], "");
+  // Horizon 130 (runs 4..7): the mean is over the records with a makespan, beside their share.
+  double sum = 0.0;
+  int finished = 0;
+  for (int run = 4; run < 8; ++run) {
+    const auto rec = nlohmann::json::parse(read_file(dir / ("whole/runs/run-00000" + std::to_string(run) + ".json")));
+    const auto& m = rec["metrics"]["makespan"];
+    EXPECT_EQ(rec["metrics"]["finished_fraction"], m.is_null() ? 0.0 : 1.0);
+    if (m.is_null()) continue;
+    EXPECT_LT(m.get<double>(), 130.0);
+    sum += m.get<double>();
+    ++finished;
+  }
+  ASSERT_GT(finished, 0);  // seed 9 draws a mix (fixed: same numbers every run)
+  ASSERT_LT(finished, 4);
+  EXPECT_NEAR(std::stod(some[col("makespan")]), sum / finished, 1e-12);
+  EXPECT_NEAR(std::stod(some[col("finished_fraction")]), finished / 4.0, 1e-15);
   // Shards merge to the same bytes, nulls and all.
   for (const char* s : {"1/2", "2/2"})
     ASSERT_EQ(run_sitesim(sweep + " --shard " + s + " -o " + (dir / ("shard" + std::string(1, s[0]))).string(),
