@@ -56,12 +56,13 @@ void MetricValues::add(const ReplicationResult& r) {
   for (const auto& f : r.fleets) {
     put("fleets." + f.id + ".count", static_cast<double>(f.count));
     put("fleets." + f.id + ".cycles", static_cast<double>(f.cycles));
-    put("fleets." + f.id + ".utilization", f.utilization);
+    // A fleet that never worked (its activity not reached) has no utilisation.
+    put("fleets." + f.id + ".utilization", f.worked > 0.0 ? f.utilization : kAbsent);
   }
   for (const auto& x : r.resources) {
     put("resources." + x.id + ".utilization", x.utilization);
     put("resources." + x.id + ".mean_queue", x.mean_queue);
-    put("resources." + x.id + ".mean_wait", x.mean_wait);
+    put("resources." + x.id + ".mean_wait", x.grants > 0 ? x.mean_wait : kAbsent);  // no request: no wait
   }
   double total_wait = 0.0, exposure = 0.0;
   int unreachable = 0, naive = 0, residual = 0, planned = 0, past = 0;

@@ -217,7 +217,7 @@ class ScheduleModel {
     for (std::size_t f = 0; f < sc_.fleets.size(); ++f) out.fleets.push_back(fleet_record(f, out));
     for (const auto& r : sc_.resources) {
       const engine::Resource& res = *resources_.at(r.id);
-      out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait()});
+      out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait(), res.grants()});
     }
     out.trace_csv = std::move(trace);
     return out;
@@ -228,13 +228,14 @@ class ScheduleModel {
   // fleet as worked time up to now.
   FleetRecord fleet_record(std::size_t f, ScheduleOutcome& out) const {
     const FleetState& fs = fleets_[f];
-    FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fs.cycles, 0.0};
+    FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fs.cycles, 0.0, 0.0};
     double busy = 0.0;
     for (std::size_t u = 0; u < fs.units.size(); ++u) {
       busy += fs.units[u].busy - std::max(0.0, fs.units[u].busy_until - sim_.now());
       out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory});
     }
     const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);
+    fr.worked = active;
     const double denom = static_cast<double>(fr.count) * active;
     fr.utilization = denom > 0.0 ? std::min(1.0, busy / denom) : 0.0;
     return fr;

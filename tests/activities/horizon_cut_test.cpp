@@ -99,6 +99,24 @@ TEST(HorizonCut, FiguresThatDidNotHappenAreAbsentNotZero) {
   EXPECT_DOUBLE_EQ(r.metrics.at("finished_fraction").mean, 0.0);
 }
 
+// Cut at 50 s, during prep: the fleet never works and nobody asks for the
+// loader. Counts are 0 and the loader idle (utilisation 0 is true), but a
+// utilisation of no working time and a mean of no waits do not exist.
+TEST(HorizonCut, FleetThatNeverWorkedAndResourceNeverRequestedHaveNoRatios) {
+  std::string text = kCutHaul;
+  text.replace(text.find("horizon: 1110"), 13, "horizon: 50");
+  const RunResult r = run_scenario(load_text(text), {});
+  EXPECT_EQ(r.metrics.at("activities.prep.start").n, 1u);
+  EXPECT_EQ(r.metrics.at("activities.prep.finish").n, 0u);
+  EXPECT_EQ(r.metrics.at("activities.haul.start").n, 0u);
+  EXPECT_DOUBLE_EQ(r.metrics.at("fleets.trucks.cycles").mean, 0.0);
+  EXPECT_DOUBLE_EQ(r.metrics.at("fleets.trucks.count").mean, 2.0);
+  EXPECT_EQ(r.metrics.at("fleets.trucks.utilization").n, 0u);
+  EXPECT_DOUBLE_EQ(r.metrics.at("resources.loader.utilization").mean, 0.0);
+  EXPECT_DOUBLE_EQ(r.metrics.at("resources.loader.mean_queue").mean, 0.0);
+  EXPECT_EQ(r.metrics.at("resources.loader.mean_wait").n, 0u);
+}
+
 TEST(HorizonCut, FinishedRunKeepsItsFiguresAndFullFraction) {
   std::string text = kCutHaul;
   text.replace(text.find("cycles: 1000"), 12, "cycles: 4");

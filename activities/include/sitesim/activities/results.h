@@ -86,10 +86,10 @@ struct FleetRecord {
   std::string id;
   std::int64_t count = 0;
   std::int64_t cycles = 0;
-  /// Busy unit-time / (count * time the fleet worked for activities), both
-  /// up to the end of the run (the horizon when it cut the run); 0 when the
-  /// fleet never worked.
+  /// Busy unit-time / (count * `worked`), both up to the end of the run (the
+  /// horizon when it cut the run); 0 (and the metric absent) when `worked` is 0.
   double utilization = 0.0;
+  double worked = 0.0;  ///< s the fleet worked for activities (0: it never did)
 };
 
 /// Resource figures of one replication, time-averaged over the time that ran:
@@ -98,7 +98,8 @@ struct ResourceRecord {
   std::string id;
   double utilization = 0.0;
   double mean_queue = 0.0;
-  double mean_wait = 0.0;
+  double mean_wait = 0.0;        ///< over granted requests (0, and the metric absent, with none)
+  std::uint64_t grants = 0;
 };
 
 /// Everything one replication produced.
