@@ -3,6 +3,7 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/index/rtree.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -208,6 +209,7 @@ class EdgeSweep {
       const Vec2& a = poly[i];
       const Vec2& b = poly[(i + 1) % n_];
       edges_.push_back(lex_less(a, b) ? Segment{a, b} : Segment{b, a});
+      given_.push_back({a, b});
     }
   }
   std::optional<std::pair<std::size_t, std::size_t>> first_crossing() {
@@ -233,7 +235,7 @@ class EdgeSweep {
       if (ev.insert) {
         auto [it, fresh] = active.insert(ev.edge);
         if (!fresh) {  // collinear with an active edge: they overlap unless rounding hid a gap
-          if (intersects(edges_[ev.edge], edges_[*it])) return std::pair{ev.edge, *it};
+          if (hit(ev.edge, *it)) return std::pair{ev.edge, *it};
           continue;
         }
         where[ev.edge] = it;
@@ -270,11 +272,47 @@ class EdgeSweep {
   };
   using Active = std::set<std::size_t, Below>;
   bool adjacent(std::size_t i, std::size_t j) const { return (i + 1) % n_ == j || (j + 1) % n_ == i; }
-  bool hit(std::size_t i, std::size_t j) const { return !adjacent(i, j) && intersects(edges_[i], edges_[j]); }
+  // On the edges as the polygon gives them: intersects() rounds near-collinear
+  // cases by its operands' order, and every other caller (and the all-pairs
+  // reference) sees the edges that way.
+  bool hit(std::size_t i, std::size_t j) const { return !adjacent(i, j) && intersects(given_[i], given_[j]); }
 
   std::size_t n_;
-  std::vector<Segment> edges_;
+  std::vector<Segment> edges_;  ///< endpoints in sweep (lexicographic) order
+  std::vector<Segment> given_;  ///< as the polygon lists them
 };
+
+// The sweep orders edges with orientation()'s tolerance, which is not
+// transitive for edges collinear within a few ulps, so it can miss a touch
+// there. Every pair of non-adjacent edges whose boxes meet is tested with the
+// same predicate (an R-tree of edge boxes), up to a budget of pair tests that
+// keeps pathological combs (every box meets thousands) near-linear; past the
+// budget the sweep's verdict stands.
+std::optional<std::pair<std::size_t, std::size_t>> crossing_among_box_pairs(const Polygon& poly) {
+  using Box = bg::model::box<BPoint>;
+  const std::size_t n = poly.size();
+  std::vector<std::pair<Box, std::size_t>> boxes;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 &a = poly[i], &b = poly[(i + 1) % n];
+    // Padded: intersects() also counts touches within its rounding tolerance.
+    const double pad = 1e-9 * (1.0 + std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())}));
+    boxes.emplace_back(Box(BPoint(std::min(a.x(), b.x()) - pad, std::min(a.y(), b.y()) - pad),
+                           BPoint(std::max(a.x(), b.x()) + pad, std::max(a.y(), b.y()) + pad)),
+                       i);
+  }
+  const bg::index::rtree<std::pair<Box, std::size_t>, bg::index::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::size_t budget = 8 * n + 100000;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment si{poly[i], poly[(i + 1) % n]};
+    for (auto it = tree.qbegin(bg::index::intersects(boxes[i].first)); it != tree.qend(); ++it) {
+      const std::size_t j = it->second;
+      if (j <= i || j == i + 1 || (i == 0 && j == n - 1)) continue;
+      if (budget-- == 0) return std::nullopt;
+      if (intersects(si, Segment{poly[j], poly[(j + 1) % n]})) return std::pair{i, j};
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -290,6 +328,7 @@ std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
   if (auto f = fold_back(poly)) return f;
   if (auto r = repeated_vertex(poly)) return r;
   if (auto c = EdgeSweep(poly).first_crossing()) return crossing(c->first, c->second);
+  if (auto c = crossing_among_box_pairs(poly)) return crossing(c->first, c->second);
   if (std::abs(signed_area(poly)) <= 1e-12) return std::string("has zero area (all points collinear)");
   return std::nullopt;
 }

@@ -187,6 +187,41 @@ TEST(Geometry, SimplePolygonSweepAgreesWithAllPairsOnDegenerateRandomPolygons) {
   EXPECT_GT(simple, 500);  // both verdicts are exercised
 }
 
+// Grid polygons nudged off the grid by an ulp and shifted far from the
+// origin, so edges are collinear within rounding: orientation()'s tolerance is
+// not transitive there and the sweep alone missed touching edges (62 of these
+// 20,000). Every polygon with two non-adjacent edges that intersect (the same
+// predicate, all pairs) must be refused, and a reported crossing must be one.
+TEST(Geometry, SimplePolygonCheckRefusesEveryTouchOnNearlyCollinearFloatPolygons) {
+  Rng rng(13);
+  int touching = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Polygon poly(static_cast<std::size_t>(4 + rng.index(6)));
+    const double offset = k % 2 == 0 ? 0.0 : 1e6;
+    for (Vec2& p : poly) {
+      p = Vec2(offset + 0.1 * static_cast<double>(rng.index(5)), offset + 0.1 * static_cast<double>(rng.index(5)));
+      if (rng.index(3) == 0) p.x() = std::nextafter(p.x(), rng.index(2) ? 1e300 : -1e300);
+      if (rng.index(3) == 0) p.y() = std::nextafter(p.y(), rng.index(2) ? 1e300 : -1e300);
+    }
+    const std::size_t n = poly.size();
+    const std::vector<Segment> es = edges(poly);
+    bool touch = false;
+    for (std::size_t i = 0; i < n && !touch; ++i)
+      for (std::size_t j = i + 2; j < n && !touch; ++j)
+        touch = !(i == 0 && j == n - 1) && intersects(es[i], es[j]);
+    touching += touch;
+    const auto defect = simple_polygon_defect(poly);
+    if (touch) {
+      ASSERT_TRUE(defect.has_value()) << k << ": two edges touch but the polygon is called simple";
+    }
+    std::size_t i = 0, j = 0;
+    if (defect && std::sscanf(defect->c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j) == 2) {
+      EXPECT_TRUE(intersects(es[i], es[j])) << k << ": " << *defect;
+    }
+  }
+  EXPECT_GT(touching, 1000);
+}
+
 TEST(Geometry, SimplePolygonCheckOfALargeStarFindsTheOneCrossing) {
   Polygon star;
   const int n = 40000;
