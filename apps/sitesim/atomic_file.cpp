@@ -155,8 +155,10 @@ mode_t process_umask() {
   return mask;
 }
 
+std::string os_reason(int error) { return std::generic_category().message(error); }
+
 void throw_os_error(const std::string& path, int error) {
-  throw std::runtime_error("cannot write " + shown_path(path) + ": " + std::generic_category().message(error));
+  throw std::runtime_error("cannot write " + shown_path(path) + ": " + os_reason(error));
 }
 
 void sync_directory(const std::string& dir) {

@@ -20,6 +20,10 @@ void name_staging(const std::string& staging, const std::string& user_dir);
 /// `path` as the user knows it (see name_staging).
 std::string shown_path(const std::string& path);
 
+/// The operating system's reason for `error` (its strerror text): the one
+/// way sitesim words an OS error.
+std::string os_reason(int error);
+
 /// Throws std::runtime_error "cannot write PATH: <OS reason>" (strerror text
 /// of `error`), PATH as shown_path() gives it.
 [[noreturn]] void throw_os_error(const std::string& path, int error);

@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "cli_util.h"
+#include "console_text.h"
 #include "staging_cleanup.h"
 
 #include <fcntl.h>
@@ -21,7 +22,9 @@ namespace sitesim::cli {
 namespace fs = std::filesystem;
 namespace {
 
-std::string os_reason(int error) { return std::generic_category().message(error); }
+// Put into every staging and set-aside directory sitesim makes: only a
+// directory holding it is ever removed as a leftover.
+constexpr const char* kMarker = ".sitesim-staging";
 
 // DIR absolute and without a trailing separator; a symbolic link naming the
 // directory is resolved, so the swap happens beside the real directory and
@@ -40,8 +43,10 @@ bool in(const std::vector<std::string>& names, const std::string& name) {
 }
 
 // Temporary files of write_file_atomic (".NAME.tmp-XXXXXX") or of older
-// versions ("NAME.tmp.PID") for an owned NAME are the set's own leftovers.
+// versions ("NAME.tmp.PID") for an owned NAME are the set's own leftovers, as
+// is the marker of a staging directory swapped in just before a crash.
 bool own_leftover(const std::vector<std::string>& owned, const std::string& name) {
+  if (name == kMarker) return true;
   return std::any_of(owned.begin(), owned.end(), [&](const std::string& o) {
     return name.rfind("." + o + ".tmp-", 0) == 0 || name.rfind(o + ".tmp.", 0) == 0;
   });
@@ -52,6 +57,24 @@ bool staging_name(const std::string& name, const std::string& base) {
   if (name.size() != base.size() + 11 || name.rfind(base, 0) != 0) return false;
   const std::string tag = name.substr(base.size(), 5);
   return tag == ".tmp-" || tag == ".old-";
+}
+
+// A real directory (not a link) holding the marker as a regular file.
+bool marked(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(fs::symlink_status(dir, ec)) && fs::is_regular_file(fs::symlink_status(dir / kMarker, ec));
+}
+
+// Best effort: the set-aside old set is about to be removed anyway.
+void mark_quietly(const std::string& dir) {
+  const int fd = ::open((dir + "/" + kMarker).c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0600);
+  if (fd >= 0) ::close(fd);
+}
+
+void mark(const std::string& dir, const std::string& user_dir) {
+  const int fd = ::open((dir + "/" + kMarker).c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+  if (fd < 0) throw_os_error(user_dir, errno);
+  ::close(fd);
 }
 
 // Copies a tree by hard links (a plain copy where the file system has none).
@@ -76,24 +99,28 @@ std::string make_temp_dir(const std::string& pattern, const std::string& user_di
 }  // namespace
 
 OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std::vector<std::string> carried)
-    : user_dir_(dir), dir_(absolute_dir(dir)), lock_path_(dir_ + ".lock"), owned_(std::move(owned)),
+    : user_dir_(dir), dir_(absolute_dir(dir)),
+      lock_path_((fs::path(dir_).parent_path() / ("." + fs::path(dir_).filename().string() + ".sitesim-lock")).string()),
+      owned_(std::move(owned)),
       carried_(std::move(carried)) {
   std::error_code ec;
   fs::create_directories(fs::path(dir_).parent_path(), ec);
   if (ec) throw std::runtime_error("cannot write " + user_dir_ + ": " + ec.message());
   lock();
   try {
-    cleanup::arm("", lock_fd_ >= 0 ? lock_path_ : "");
     check_existing();
     remove_leftovers();
     staging_ = make_temp_dir(dir_ + ".tmp-XXXXXX", user_dir_);
-    cleanup::arm(staging_, lock_fd_ >= 0 ? lock_path_ : "");
+    cleanup::arm(staging_);
+    mark(staging_, user_dir_);
     name_staging(staging_, user_dir_);
     // mkdtemp makes 0700: give the set the old DIR's permissions, or the usual ones.
     struct stat st {};
     const mode_t mode = ::stat(dir_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0777 & ~process_umask());
     ::chmod(staging_.c_str(), mode);
   } catch (...) {
+    std::error_code ignored;
+    if (!staging_.empty()) fs::remove_all(staging_, ignored);
     release();
     throw;
   }
@@ -109,46 +136,42 @@ void OutputSet::write(const std::string& name, const std::string& content) const
   write_file_atomic(staging_ + "/" + name, content);
 }
 
-// flock, not O_EXCL: the kernel drops it when the holder dies, so a stale
-// lock file never blocks. The lock file is removed on release; whoever
-// opened it just before must find that its inode is no longer the one at
-// the path, and tries again.
+// flock on a hidden file beside DIR: the kernel drops the lock when the
+// holder dies, so a stale lock file never blocks. The file is never removed:
+// unlinking it would let a process that has just opened the old inode and a
+// newcomer that creates a new one both hold "the" lock.
 void OutputSet::lock() {
-  for (int attempt = 0; attempt < 20; ++attempt) {
-    const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666 & ~process_umask());
-    if (fd < 0) {
-      const int error = errno;
-      const bool denied = error == EACCES || error == EPERM || error == EROFS;
-      throw std::runtime_error("cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(error) +
-                               (denied ? " (the lock and the staging directory live beside DIR: its parent must be "
-                                         "writable)"
-                                       : ""));
-    }
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      const int error = errno;
-      ::close(fd);
-      if (error == EWOULDBLOCK)
-        throw std::runtime_error(user_dir_ + " is being written by another sitesim process (it holds " +
-                                 lock_path_ + "); wait for it to finish or choose another output directory");
-      // A file system without flock: go on without the guard, but say so.
-      ::unlink(lock_path_.c_str());
-      std::cerr << "sitesim: warning: cannot lock " << lock_path_ << " (" << os_reason(error)
-                << "); a concurrent run into " << user_dir_ << " would not be detected\n";
-      return;
-    }
-    struct stat held {}, now {};
-    if (::fstat(fd, &held) == 0 && ::stat(lock_path_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
-        held.st_dev == now.st_dev) {
-      lock_fd_ = fd;
-      return;
-    }
-    ::close(fd);
+  const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_NONBLOCK | O_CLOEXEC | O_NOFOLLOW | O_NOCTTY,
+                        0666 & ~process_umask());
+  if (fd < 0) {
+    const int error = errno;
+    const bool denied = error == EACCES || error == EPERM || error == EROFS;
+    throw std::runtime_error("cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(error) +
+                             (denied ? " (the lock and the staging directory live beside DIR: its parent must be "
+                                       "writable)"
+                                     : ""));
   }
-  throw std::runtime_error("cannot write " + user_dir_ + ": the lock " + lock_path_ + " keeps changing");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw std::runtime_error("cannot write " + user_dir_ + ": its lock " + lock_path_ + " is not a regular file");
+  }
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd);
+    if (error == EWOULDBLOCK)
+      throw std::runtime_error(user_dir_ + " is being written by another sitesim process (it holds " + lock_path_ +
+                               "); wait for it to finish or choose another output directory");
+    // A file system without flock: go on without the guard, but say so.
+    std::cerr << "sitesim: warning: cannot lock " << console_text(lock_path_) << " (" << os_reason(error)
+              << "); a concurrent run into " << console_text(user_dir_) << " would not be detected\n";
+    return;
+  }
+  lock_fd_ = fd;
 }
 
 // Replacing DIR removes what it held: only what this command writes may be there.
-void OutputSet::check_existing() const {
+void OutputSet::check_existing(bool again) const {
   std::error_code ec;
   const auto st = fs::symlink_status(dir_, ec);
   if (!fs::exists(st)) return;
@@ -160,12 +183,14 @@ void OutputSet::check_existing() const {
     const bool dir_entry = e.is_directory() && !e.is_symlink();
     if (in(owned_, name) && (dir_entry || (e.is_regular_file() && !e.is_symlink()))) continue;
     throw std::runtime_error("cannot write into " + user_dir_ + ": it holds '" + name +
-                             "', which this command does not write (outputs replace the whole directory); "
+                             (again ? "' (added during the run; the new outputs were discarded)" : "'") +
+                             ", which this command does not write (outputs replace the whole directory); "
                              "choose a new or empty directory");
   }
 }
 
-// Under the lock, any staging or set-aside directory of DIR belongs to a dead process.
+// Under the lock, a staging or set-aside directory of DIR belongs to a dead
+// process; only directories with sitesim's marker are taken for one.
 void OutputSet::remove_leftovers() const {
   if (lock_fd_ < 0) return;
   const fs::path parent = fs::path(dir_).parent_path();
@@ -173,7 +198,7 @@ void OutputSet::remove_leftovers() const {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(parent, ec)) {
     std::error_code ignored;
-    if (staging_name(e.path().filename().string(), base) && e.is_directory() && !e.is_symlink())
+    if (staging_name(e.path().filename().string(), base) && marked(e.path()))
       fs::remove_all(e.path(), ignored);
   }
 }
@@ -193,6 +218,7 @@ void OutputSet::carry_over() const {
 }
 
 void OutputSet::commit(Swap how) {
+  check_existing(true);  // again: the swap would delete what a user put into DIR during the run
   carry_over();
   sync_directory(staging_);
   cleanup::hold();
@@ -215,7 +241,8 @@ void OutputSet::swap_in(Swap how) {
   std::error_code ignored;
   if (how == Swap::exchange &&
       ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
-    fs::remove_all(staging_, ignored);  // now the old set
+    mark_quietly(staging_);  // now the old set
+    fs::remove_all(staging_, ignored);
   } else if (!fs::exists(fs::symlink_status(dir_, ignored)) && ::rename(staging_.c_str(), dir_.c_str()) == 0) {
     // no old set
   } else {
@@ -225,6 +252,7 @@ void OutputSet::swap_in(Swap how) {
       fs::remove(old, ignored);
       throw_os_error(user_dir_, error);
     }
+    mark_quietly(old);  // rename needs an empty target: marked only now
     if (::rename(staging_.c_str(), dir_.c_str()) != 0) {
       const int error = errno;
       ::rename(old.c_str(), dir_.c_str());
@@ -232,6 +260,7 @@ void OutputSet::swap_in(Swap how) {
     }
     fs::remove_all(old, ignored);
   }
+  fs::remove(fs::path(dir_) / kMarker, ignored);  // swapped in with the set
   sync_directory(parent);
 }
 
@@ -239,8 +268,7 @@ void OutputSet::release() {
   cleanup::disarm();
   if (!staging_.empty()) name_staging("", "");
   if (lock_fd_ < 0) return;
-  ::unlink(lock_path_.c_str());  // before unlocking: see lock()
-  ::close(lock_fd_);
+  ::close(lock_fd_);  // the file stays: see lock()
   lock_fd_ = -1;
 }
 

@@ -12,14 +12,15 @@ namespace sitesim::cli {
 
 class OutputSet {
  public:
-  /// Prepares the set for `dir`: takes the lock `DIR.lock` beside it (flock:
-  /// the kernel releases it when the process dies, so a killed run never
-  /// blocks the next one), checks that an existing DIR holds only entries
-  /// named in `owned` (what this command writes; replaced) or `carried`
-  /// (kept: hard-linked into the new set), removes staging leftovers of a
-  /// killed earlier run, and creates the staging directory `DIR.tmp-XXXXXX`.
-  /// Until commit(), SIGTERM, SIGINT and SIGHUP remove the staging directory
-  /// and the lock file before the process ends. Throws std::runtime_error
+  /// Prepares the set for `dir`: takes the lock on `.NAME.sitesim-lock`
+  /// beside it (flock: the kernel releases it when the process dies, so a
+  /// killed run never blocks the next one; the file stays), checks that an
+  /// existing DIR holds only entries named in `owned` (what this command
+  /// writes; replaced) or `carried` (kept: hard-linked into the new set),
+  /// removes staging leftovers of a killed earlier run (only directories
+  /// holding the marker `.sitesim-staging`), and creates the marked staging
+  /// directory `DIR.tmp-XXXXXX`. Until commit(), SIGTERM, SIGINT and SIGHUP
+  /// remove the staging directory before the process ends. Throws std::runtime_error
   /// naming `dir` (another process holds the lock, a foreign entry in DIR, an
   /// OS error with its reason). One set at a time per process: the signal
   /// cleanup names one staging directory.
@@ -37,7 +38,9 @@ class OutputSet {
   enum class Swap { exchange, renames };
   /// Swaps the staging directory in as DIR (atomically with
   /// renameat2(RENAME_EXCHANGE) where the file system has it, else by two
-  /// renames) and removes the old set. Signals wait until it is done.
+  /// renames) and removes the old set. Signals wait until it is done. DIR is
+  /// checked again first: an entry added to it during the run makes commit()
+  /// throw, DIR is left as it is and the staged set is removed.
   void commit(Swap how = Swap::exchange);
 
  private:
@@ -50,7 +53,7 @@ class OutputSet {
   bool committed_ = false;
 
   void lock();
-  void check_existing() const;
+  void check_existing(bool again = false) const;
   void remove_leftovers() const;
   void carry_over() const;
   void swap_in(Swap how);

@@ -17,7 +17,6 @@ constexpr int kSignals[] = {SIGTERM, SIGINT, SIGHUP};
 
 // Written by the main thread only while g_armed is false; read by the handler only while it is true.
 char g_staging[kPathMax];
-char g_lock[kPathMax];
 std::atomic<bool> g_armed{false};
 std::atomic<bool> g_hold{false};
 std::atomic<int> g_pending{0};
@@ -67,7 +66,6 @@ void on_signal(int sig) {
   }
   if (g_armed.load()) {
     if (g_staging[0] != '\0') remove_tree(g_staging);
-    if (g_lock[0] != '\0') ::unlink(g_lock);
   }
   end_with(sig);
 }
@@ -98,11 +96,10 @@ void copy_path(char* dst, const std::string& src) {
 
 void remove_tree(const char* path) { remove_at(AT_FDCWD, path, 0); }
 
-void arm(const std::string& staging, const std::string& lock_file) {
+void arm(const std::string& staging) {
   install_once();
   g_armed.store(false);
   copy_path(g_staging, staging);
-  copy_path(g_lock, lock_file);
   g_armed.store(true);
 }
 

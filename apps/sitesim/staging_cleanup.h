@@ -1,6 +1,6 @@
 #pragma once
 // What a terminating signal (SIGTERM, SIGINT, SIGHUP) does while an output set
-// is being written: remove its staging directory and lock file, then end the
+// is being written: remove its staging directory, then end the
 // process as the signal would have. Async-signal-safe: the handler only uses
 // raw system calls on paths prepared in advance.
 
@@ -9,8 +9,9 @@
 namespace sitesim::cli::cleanup {
 
 /// Installs the handlers (once; a signal that is ignored stays ignored) and
-/// names what a signal removes; "" for nothing.
-void arm(const std::string& staging, const std::string& lock_file);
+/// names the staging directory a signal removes ("" for nothing). The lock
+/// file stays: the kernel releases the lock itself.
+void arm(const std::string& staging);
 /// Nothing to remove any more (the handlers then just end the process).
 void disarm();
 /// From now on a signal is remembered instead of acted on (a commit is in progress).

@@ -43,7 +43,9 @@ TEST(OutputSet, SecondRunReplacesTheWholeSet) {
   ASSERT_TRUE(fs::exists(dir / "out" / "events.csv"));
   ASSERT_EQ(run_into(dir / "out", dir).exit_code, 0);
   EXPECT_EQ(contents(dir / "out"), contents(dir / "ref"));  // no events.csv left from the traced run
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"out", "ref", "stderr.txt", "stdout.txt"}));
+  // The lock files stay (removing a flock file races with its next opener).
+  EXPECT_EQ(names_in(dir),
+            (std::vector<std::string>{".out.sitesim-lock", ".ref.sitesim-lock", "out", "ref", "stderr.txt", "stdout.txt"}));
 }
 
 TEST(OutputSet, ForeignEntryInDirIsRefusedBeforeTheRun) {
@@ -58,7 +60,7 @@ TEST(OutputSet, ForeignEntryInDirIsRefusedBeforeTheRun) {
 
 TEST(OutputSet, ConcurrentRunIntoSameDirIsRefused) {
   const auto dir = scratch_dir("concurrent");
-  const std::string lock = (dir / "out.lock").string();
+  const std::string lock = (dir / ".out.sitesim-lock").string();
   const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX), 0);  // as a running sitesim holds it
@@ -73,13 +75,34 @@ TEST(OutputSet, ConcurrentRunIntoSameDirIsRefused) {
 
 TEST(OutputSet, StaleLockAndStagingLeftoversOfAKilledRunDoNotBlock) {
   const auto dir = scratch_dir("stale");
-  std::ofstream(dir / "out.lock") << "";  // a lock file nobody holds (its process was killed)
+  std::ofstream(dir / ".out.sitesim-lock") << "";  // a lock file nobody holds (its process was killed)
   fs::create_directories(dir / "out.tmp-AbC123");
   std::ofstream(dir / "out.tmp-AbC123" / "summary.json") << "{";
+  std::ofstream(dir / "out.tmp-AbC123" / ".sitesim-staging") << "";  // sitesim's marker
   fs::create_directories(dir / "out.old-XyZ789");
+  std::ofstream(dir / "out.old-XyZ789" / ".sitesim-staging") << "";
   const auto r = run_into(dir / "out", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"out", "stderr.txt", "stdout.txt"}));
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{".out.sitesim-lock", "out", "stderr.txt", "stdout.txt"}));
+}
+
+TEST(OutputSet, UsersDirectoryNamedLikeALeftoverIsNotDeleted) {
+  const auto dir = scratch_dir("old-backup");
+  fs::create_directories(dir / "out.old-backup");  // DIR.old-XXXXXX by its name, but the user's
+  std::ofstream(dir / "out.old-backup" / "precious.txt") << "keep";
+  fs::create_directories(dir / "out.tmp-Ab12Cd");
+  const auto r = run_into(dir / "out", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "out.old-backup" / "precious.txt"), "keep");
+  EXPECT_TRUE(fs::is_directory(dir / "out.tmp-Ab12Cd"));
+  EXPECT_FALSE(fs::exists(dir / "out" / ".sitesim-staging"));  // the marker does not stay in the set
+}
+
+TEST(OutputSet, UsersOwnLockNamedFileSurvivesTheRun) {
+  const auto dir = scratch_dir("user-lock");
+  std::ofstream(dir / "out.lock") << "mine";
+  ASSERT_EQ(run_into(dir / "out", dir).exit_code, 0);
+  EXPECT_EQ(read_file(dir / "out.lock"), "mine");
 }
 
 TEST(OutputSet, UnwritableParentOfDirSaysPermissionDeniedAndWhy) {
@@ -95,7 +118,7 @@ TEST(OutputSet, UnwritableParentOfDirSaysPermissionDeniedAndWhy) {
   const int status = std::system((as + sitesim_binary() + " run " + kScenario + " -o " + out + " --quiet 2>" + err).c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
   const std::string text = read_file(err);
-  EXPECT_NE(text.find("cannot write " + out + ": cannot create " + out + ".lock: Permission denied (the lock and the "
+  EXPECT_NE(text.find("cannot write " + out + ": cannot create " + (dir / "ro" / ".out.sitesim-lock").string() + ": Permission denied (the lock and the "
                       "staging directory live beside DIR: its parent must be writable)"),
             std::string::npos)
       << text;

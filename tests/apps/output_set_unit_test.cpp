@@ -39,7 +39,23 @@ TEST_P(OutputSetSwap, CommitReplacesTheOldSetAndLeavesNothingBeside) {
   }
   EXPECT_EQ(names_in(root / "out"), std::vector<std::string>{"a.csv"});
   EXPECT_EQ(read_file(root / "out" / "a.csv"), "new a");
-  EXPECT_EQ(names_in(root), std::vector<std::string>{"out"});
+  EXPECT_EQ(names_in(root), (std::vector<std::string>{".out.sitesim-lock", "out"}));
+}
+
+TEST_P(OutputSetSwap, EntryAddedToDirDuringTheRunIsNotDeletedByTheSwap) {
+  const auto root = scratch_dir("added");
+  old_set(root / "out");
+  OutputSet set((root / "out").string(), {"a.csv", "b.csv"});
+  set.write("a.csv", "new a");
+  std::ofstream(root / "out" / "notes.txt") << "mine";  // the user, during a long run
+  try {
+    set.commit(GetParam());
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("it holds 'notes.txt' (added during the run"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_file(root / "out" / "notes.txt"), "mine");
+  EXPECT_EQ(read_file(root / "out" / "a.csv"), "old a");
 }
 
 TEST_P(OutputSetSwap, CommitIntoAMissingDirCreatesIt) {
@@ -50,7 +66,7 @@ TEST_P(OutputSetSwap, CommitIntoAMissingDirCreatesIt) {
     set.commit(GetParam());
   }
   EXPECT_EQ(read_file(root / "sub" / "out" / "a.csv"), "x");
-  EXPECT_EQ(names_in(root / "sub"), std::vector<std::string>{"out"});
+  EXPECT_EQ(names_in(root / "sub"), (std::vector<std::string>{".out.sitesim-lock", "out"}));
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPaths, OutputSetSwap,
@@ -65,7 +81,7 @@ TEST(OutputSetUnit, AbandonedSetLeavesTheOldSetAndNoStaging) {
     // an exception (disk full, a bad record) ends the command here
   }
   EXPECT_EQ(read_file(root / "out" / "a.csv"), "old a");
-  EXPECT_EQ(names_in(root), std::vector<std::string>{"out"});
+  EXPECT_EQ(names_in(root), (std::vector<std::string>{".out.sitesim-lock", "out"}));
 }
 
 TEST(OutputSetUnit, WriteErrorsNameTheUsersPathNotTheStagingDir) {

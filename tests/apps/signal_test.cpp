@@ -93,9 +93,11 @@ TEST(SignalDuringRun, SigtermLeavesTheOldOrTheNewCompleteSet) {
     saw_old += is_old;
     saw_new += is_new;
     std::vector<std::string> beside;
-    for (const auto& e : fs::directory_iterator(dir)) beside.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename() != ".out.sitesim-lock") beside.push_back(e.path().filename().string());  // killed before locking: none
     std::sort(beside.begin(), beside.end());
-    EXPECT_EQ(beside, (std::vector<std::string>{"new", "old", "out"})) << "trial " << trial << ": leftovers";
+    EXPECT_EQ(beside, (std::vector<std::string>{".new.sitesim-lock", ".old.sitesim-lock", "new", "old", "out"}))
+        << "trial " << trial << ": leftovers (the lock files stay)";
   }
   EXPECT_GE(saw_old, 1);
   EXPECT_GE(saw_new, 1);
