@@ -3,6 +3,7 @@
 // a special file (docs/cli.md "Output files").
 #include "atomic_file.h"
 #include "cli_util.h"
+#include "file_kind.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -27,18 +28,11 @@ struct Inspected {
   mode_t mode = 0;  ///< permission bits to give the new file
 };
 
-const char* special_kind(mode_t m) {
-  if (S_ISDIR(m)) return "a directory";
-  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
-  if (S_ISBLK(m)) return "a block device";
-  if (S_ISSOCK(m)) return "a socket";
-  return "not a regular file";
-}
-
 // A regular file is replaced with its permissions kept; a symbolic link to a
 // regular file, or a dangling one, is replaced as a name (never followed); a
-// character device (/dev/null, a terminal) is written into, never replaced;
-// anything else is refused.
+// character device (/dev/null, a terminal) named directly is written into,
+// never replaced; anything else, a link to a device or FIFO included, is
+// refused: a planted `out.json -> /dev/tty1` must not be written through.
 Inspected inspect(const std::string& path) {
   const mode_t fresh = 0666 & ~process_umask();
   struct stat st {};
@@ -46,20 +40,15 @@ Inspected inspect(const std::string& path) {
     if (errno == ENOENT) return {Target::create, fresh};
     throw_os_error(path, errno);
   }
-  if (S_ISLNK(st.st_mode)) {
-    struct stat to {};
-    if (::stat(path.c_str(), &to) != 0 || S_ISREG(to.st_mode)) return {Target::replace, fresh};
-    st = to;
-  }
   if (S_ISREG(st.st_mode)) return {Target::replace, static_cast<mode_t>(st.st_mode & 07777)};
   if (S_ISCHR(st.st_mode)) return {Target::write_through, 0};
-  throw std::runtime_error("cannot write " + shown_path(path) + ": it is " + special_kind(st.st_mode) +
+  struct stat to {};
+  if (S_ISLNK(st.st_mode) && (::stat(path.c_str(), &to) != 0 || S_ISREG(to.st_mode))) return {Target::replace, fresh};
+  throw std::runtime_error("cannot write " + shown_path(path) + ": it is " + special_file_kind(path) +
                            "; sitesim writes regular files (and character devices such as /dev/null) only");
 }
 
-void write_all(int fd, const std::string& content, const std::string& path) {
-  const char* p = content.data();
-  std::size_t left = content.size();
+void write_all(int fd, const char* p, std::size_t left, const std::string& path) {
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0 && errno == EINTR) continue;
@@ -69,56 +58,83 @@ void write_all(int fd, const std::string& content, const std::string& path) {
   }
 }
 
-void write_through(const std::string& path, const std::string& content) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+// The device named by `path` itself: O_NOFOLLOW and a check of what was
+// opened, so that a link swapped in after inspect() is not followed.
+int open_device(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) throw_os_error(path, errno);
-  try {
-    write_all(fd, content, path);
-  } catch (...) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISCHR(st.st_mode)) {
     ::close(fd);
-    throw;
+    throw std::runtime_error("cannot write " + shown_path(path) + ": it changed while being opened");
   }
-  if (::close(fd) != 0) throw_os_error(path, errno);
+  return fd;
 }
-
-// A temporary file made with O_CREAT|O_EXCL under an unpredictable name;
-// removed again unless renamed into place.
-struct TempFile {
-  std::string name;
-  int fd = -1;
-  bool renamed = false;
-  ~TempFile() {
-    if (fd >= 0) ::close(fd);
-    if (!renamed && !name.empty()) ::unlink(name.c_str());
-  }
-};
 
 fs::path parent_of(const fs::path& target) {
   return target.has_parent_path() ? target.parent_path() : fs::path(".");
 }
 
-void replace(const std::string& path, const std::string& content, mode_t mode) {
-  const fs::path target(path), dir = parent_of(target);
+}  // namespace
+
+AtomicWriter::AtomicWriter(std::string path) : path_(std::move(path)) {
+  if (path_.empty()) throw UsageError("an output path is empty");
+  if (path_.back() == '/') throw std::runtime_error("cannot write " + path_ + ": expected a file name, not a directory");
+  const Inspected what = inspect(path_);
+  if (what.how == Target::write_through) {
+    fd_ = open_device(path_);
+    return;
+  }
+  const fs::path target(path_), dir = parent_of(target);
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot write " + shown_path(path) + ": cannot create directory " +
-                                   shown_path(dir.string()) + ": " + ec.message());
-  TempFile tmp;
+  if (ec) throw std::runtime_error("cannot write " + shown_path(path_) + ": cannot create directory " +
+                                   shown_path(dir.string()) + ": " + os_reason(ec.value()));
+  // mkostemp: O_CREAT|O_EXCL under an unpredictable name, so nothing planted there is followed.
   std::string name = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  tmp.fd = ::mkostemp(name.data(), O_CLOEXEC);
-  if (tmp.fd < 0) throw_os_error(path, errno);
-  tmp.name = name;
-  if (::fchmod(tmp.fd, mode) != 0) throw_os_error(path, errno);
-  write_all(tmp.fd, content, path);
-  // Data on disk before the rename, so that a crash never leaves an empty file under the final name.
-  if (::fsync(tmp.fd) != 0) throw_os_error(path, errno);
-  const int fd = tmp.fd;
-  tmp.fd = -1;
-  if (::close(fd) != 0) throw_os_error(path, errno);
-  if (::rename(tmp.name.c_str(), path.c_str()) != 0) throw_os_error(path, errno);
-  tmp.renamed = true;
-  sync_directory(dir.string());
+  fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd_ < 0) throw_os_error(path_, errno);
+  tmp_ = name;
+  if (::fchmod(fd_, what.mode) != 0) {
+    const int error = errno;
+    discard();
+    throw_os_error(path_, error);
+  }
 }
+
+AtomicWriter::AtomicWriter(AtomicWriter&& o) noexcept
+    : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_) {
+  o.fd_ = -1;
+  o.tmp_.clear();
+}
+
+AtomicWriter::~AtomicWriter() { discard(); }
+
+void AtomicWriter::discard() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+  tmp_.clear();
+}
+
+void AtomicWriter::write(const char* data, std::size_t size) { write_all(fd_, data, size, path_); }
+
+void AtomicWriter::commit() {
+  const int fd = fd_;
+  fd_ = -1;
+  if (tmp_.empty()) {  // a device: nothing to rename
+    if (::close(fd) != 0) throw_os_error(path_, errno);
+    return;
+  }
+  // Data on disk before the rename, so that a crash never leaves an empty file under the final name.
+  const int error = ::fsync(fd) != 0 ? errno : 0;
+  if (::close(fd) != 0 || error != 0) throw_os_error(path_, error != 0 ? error : errno);
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) throw_os_error(path_, errno);
+  tmp_.clear();
+  sync_directory(parent_of(fs::path(path_)).string());
+}
+
+namespace {
 
 std::mutex g_staging_mutex;
 std::string g_staging, g_user_dir;
@@ -170,11 +186,9 @@ void sync_directory(const std::string& dir) {
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  if (path.empty()) throw UsageError("an output path is empty");
-  if (path.back() == '/') throw std::runtime_error("cannot write " + path + ": expected a file name, not a directory");
-  const Inspected what = inspect(path);
-  if (what.how == Target::write_through) write_through(path, content);
-  else replace(path, content, what.mode);
+  AtomicWriter out(path);
+  out.write(content.data(), content.size());
+  out.commit();
 }
 
 }  // namespace sitesim::cli

@@ -4,6 +4,7 @@
 
 #include "cli_util.h"
 #include "console_text.h"
+#include "file_kind.h"
 #include "run_outputs.h"
 
 #include "sitesim/activities/loader.h"
@@ -22,25 +23,11 @@ namespace {
 
 bool is_scenario(const fs::path& p) { return p.extension() == ".yaml" || p.extension() == ".yml"; }
 
-// What a path is when it is not a regular file ("" when it is one); opening a
-// FIFO would block the suite, so such entries are reported, never read.
-std::string special_kind(const fs::path& p) {
-  std::error_code ec;
-  const auto link = fs::symlink_status(p, ec);
-  const auto st = fs::status(p, ec);
-  if (fs::is_regular_file(st)) return "";
-  if (fs::is_symlink(link) && !fs::exists(st)) return "a dangling symbolic link";
-  if (fs::is_directory(st)) return fs::is_symlink(link) ? "a symbolic link to a directory (not followed)" : "a directory";
-  if (fs::is_fifo(st)) return "a FIFO (named pipe)";
-  if (fs::is_socket(st)) return "a socket";
-  if (fs::is_block_file(st) || fs::is_character_file(st)) return "a device";
-  return "not a regular file";
-}
-
 ScenarioCheck check_one(const std::string& file) {
   ScenarioCheck c;
   c.file = file;
-  if (const std::string kind = special_kind(file); !kind.empty()) {
+  // Opening a FIFO would block the suite: such entries are reported, never read.
+  if (const std::string kind = special_file_kind(file); !kind.empty()) {
     c.diagnostics = file + ": error: not a scenario file: it is " + kind + "\n";
     return c;
   }
@@ -84,7 +71,7 @@ std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths
     std::vector<std::string> found;
     for (const auto& e : fs::recursive_directory_iterator(p)) {
       if (e.is_directory() && !e.is_symlink()) continue;
-      const std::string kind = special_kind(e.path());
+      const std::string kind = special_file_kind(e.path().string());
       // A *.yaml that is not a regular file is an error of the suite (check_one
       // reports it); any other special entry gets a warning line.
       if (is_scenario(e.path())) found.push_back(e.path().string());

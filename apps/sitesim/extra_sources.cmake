@@ -9,6 +9,7 @@ list(APPEND SITESIM_APP_SOURCES
 # directory (output_set.cpp), text for the console (console_text.cpp).
 list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/file_kind.cpp
   ${CMAKE_CURRENT_LIST_DIR}/output_set.cpp
   ${CMAKE_CURRENT_LIST_DIR}/staging_cleanup.cpp
   ${CMAKE_CURRENT_LIST_DIR}/console_text.cpp

@@ -1,7 +1,11 @@
 #pragma once
 // An output file written piece by piece (rows as replications arrive) into a
 // temporary file beside it, and renamed into place only by commit(): an
-// interrupted run leaves the previous file, never a half-written one.
+// interrupted run leaves the previous file, never a half-written one. The
+// file itself is an AtomicWriter (atomic_file.h): the same temporary names,
+// permissions, fsync and error messages as every other output file.
+
+#include "atomic_file.h"
 
 #include <string>
 
@@ -9,28 +13,27 @@ namespace sitesim::cli {
 
 class StreamedFile {
  public:
-  /// Creates `path`'s temporary sibling (O_CREAT | O_EXCL, so a planted file or
-  /// symlink there is refused, not followed) and writes `header`. Creates
-  /// missing parent directories. Throws std::runtime_error with the OS reason.
+  /// Creates `path`'s temporary sibling (mkostemp: an unpredictable name, so
+  /// a planted file or symlink is never followed) and writes `header`.
+  /// Creates missing parent directories. Throws std::runtime_error naming
+  /// the user's path with the OS reason.
   StreamedFile(std::string path, const std::string& header);
-  StreamedFile(StreamedFile&& other) noexcept;
+  StreamedFile(StreamedFile&& other) noexcept = default;
   StreamedFile(const StreamedFile&) = delete;
   StreamedFile& operator=(const StreamedFile&) = delete;
   StreamedFile& operator=(StreamedFile&&) = delete;
   /// Removes the temporary file unless committed.
-  ~StreamedFile();
+  ~StreamedFile() = default;
 
   /// Appends `bytes` (buffered; written out in blocks of about 1 MiB).
   void write(const std::string& bytes);
-  /// Flushes, closes and renames the temporary file onto the path.
+  /// Flushes, fsyncs and renames the temporary file onto the path.
   void commit();
 
  private:
   void flush();
-  std::string path_;
-  std::string tmp_;
+  AtomicWriter file_;
   std::string buffer_;
-  int fd_ = -1;
 };
 
 }  // namespace sitesim::cli

@@ -57,6 +57,30 @@ TEST(OutputFiles, JsonToDevNullIsNotReplaced) {
     EXPECT_EQ(e.path().filename().string().find("null.tmp"), std::string::npos) << e.path();
 }
 
+TEST(OutputFiles, PlantedSymlinkToACharacterDeviceIsNotWrittenThrough) {
+  const auto dir = scratch_dir("link-to-tty");
+  const std::string device = dev_null_target(dir);  // stands for a terminal such as /dev/tty1
+  fs::create_symlink(device, dir / "out.json");
+  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "out.json").string(), dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot write " + (dir / "out.json").string() +
+                       ": it is a symbolic link to a character device (not followed)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "out.json"));
+}
+
+TEST(OutputFiles, DevStdoutIntoAPipeIsRefusedAsAFifo) {
+  const auto dir = scratch_dir("dev-stdout");
+  if (!fs::is_symlink("/dev/stdout")) GTEST_SKIP() << "/dev/stdout is not a symbolic link here";
+  const std::string err = (dir / "err.txt").string();
+  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json /dev/stdout 2>" + err + " | cat >/dev/null; exit 0");
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(read_file(err).find("cannot write /dev/stdout: it is a symbolic link to a FIFO (named pipe) (not followed)"),
+            std::string::npos)
+      << read_file(err);
+}
+
 TEST(OutputFiles, FifoTargetRefused) {
   const auto dir = scratch_dir("fifo");
   const std::string fifo = (dir / "plan.json").string();

@@ -8,12 +8,15 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/output_set_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/output_set_unit_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/signal_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/streamed_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/text_cells_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/console_text.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/number_format.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/output_set.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/file_kind.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/staging_cleanup.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/streamed_file.cpp
 )
 # Headless Chromium opens the SVGs and report.html of a scenario whose ids
 # are <script> elements; exits 77 (skipped) without Chromium.
