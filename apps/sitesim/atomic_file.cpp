@@ -28,6 +28,13 @@ struct Inspected {
   mode_t mode = 0;  ///< permission bits to give the new file
 };
 
+// /dev/stdout and the like (a link to /proc/...): replacing such a link as a
+// name would replace the system's /dev/stdout, following it is refused.
+bool fd_link(const std::string& path) {
+  std::error_code ec;
+  return fs::read_symlink(path, ec).string().rfind("/proc/", 0) == 0;
+}
+
 // A regular file is replaced with its permissions kept; a symbolic link to a
 // regular file, or a dangling one, is replaced as a name (never followed); a
 // character device (/dev/null, a terminal) named directly is written into,
@@ -43,6 +50,9 @@ Inspected inspect(const std::string& path) {
   if (S_ISREG(st.st_mode)) return {Target::replace, static_cast<mode_t>(st.st_mode & 07777)};
   if (S_ISCHR(st.st_mode)) return {Target::write_through, 0};
   struct stat to {};
+  if (S_ISLNK(st.st_mode) && fd_link(path))
+    throw std::runtime_error("cannot write " + shown_path(path) + ": it is a symbolic link to an open file descriptor (" +
+                             fs::read_symlink(path).string() + "); write to a file by its own name");
   if (S_ISLNK(st.st_mode) && (::stat(path.c_str(), &to) != 0 || S_ISREG(to.st_mode))) return {Target::replace, fresh};
   throw std::runtime_error("cannot write " + shown_path(path) + ": it is " + special_file_kind(path) +
                            "; sitesim writes regular files (and character devices such as /dev/null) only");

@@ -70,15 +70,27 @@ TEST(OutputFiles, PlantedSymlinkToACharacterDeviceIsNotWrittenThrough) {
   EXPECT_TRUE(fs::is_symlink(dir / "out.json"));
 }
 
-TEST(OutputFiles, DevStdoutIntoAPipeIsRefusedAsAFifo) {
+TEST(OutputFiles, DevStdoutIntoAPipeIsRefused) {
   const auto dir = scratch_dir("dev-stdout");
   if (!fs::is_symlink("/dev/stdout")) GTEST_SKIP() << "/dev/stdout is not a symbolic link here";
   const std::string err = (dir / "err.txt").string();
   const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json /dev/stdout 2>" + err + " | cat >/dev/null; exit 0");
   EXPECT_EQ(rc, 0);
-  EXPECT_NE(read_file(err).find("cannot write /dev/stdout: it is a symbolic link to a FIFO (named pipe) (not followed)"),
+  EXPECT_NE(read_file(err).find("cannot write /dev/stdout: it is a symbolic link to an open file descriptor"),
             std::string::npos)
       << read_file(err);
+}
+
+TEST(OutputFiles, DevStdoutIntoAFileIsRefusedAndTheLinkStays) {
+  const auto dir = scratch_dir("stdout-link");
+  fs::create_symlink("/proc/self/fd/1", dir / "stdout");  // as /dev/stdout is: replacing it would replace /dev/stdout
+  const std::string err = (dir / "err.txt").string(), out = (dir / "out.txt").string();
+  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json " + (dir / "stdout").string() + " >" + out +
+                       " 2>" + err);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(read_file(err).find("it is a symbolic link to an open file descriptor (/proc/self/fd/1)"), std::string::npos)
+      << read_file(err);
+  EXPECT_TRUE(fs::is_symlink(dir / "stdout"));
 }
 
 TEST(OutputFiles, FifoTargetRefused) {
