@@ -1,6 +1,6 @@
-// write_file_atomic: an output file replaced in one step (a fresh temporary
-// file beside it, fsync, rename), never through a planted name and never over
-// a special file (docs/cli.md "Output files").
+// AtomicWriter and write_file_atomic: an output file replaced in one step (a
+// fresh temporary file beside it, fsync, rename), never through a planted
+// name and never over a special file (docs/cli.md "Output files").
 #include "atomic_file.h"
 #include "cli_util.h"
 #include "file_kind.h"
@@ -30,9 +30,11 @@ struct Inspected {
 
 // /dev/stdout and the like (a link to /proc/...): replacing such a link as a
 // name would replace the system's /dev/stdout, following it is refused.
-bool fd_link(const std::string& path) {
+// Returns the link's target when it is such a link, else "".
+std::string fd_link(const std::string& path) {
   std::error_code ec;
-  return fs::read_symlink(path, ec).string().rfind("/proc/", 0) == 0;
+  const std::string to = fs::read_symlink(path, ec).string();
+  return to.rfind("/proc/", 0) == 0 ? to : "";
 }
 
 // A regular file is replaced with its permissions kept; a symbolic link to a
@@ -50,9 +52,9 @@ Inspected inspect(const std::string& path) {
   if (S_ISREG(st.st_mode)) return {Target::replace, static_cast<mode_t>(st.st_mode & 07777)};
   if (S_ISCHR(st.st_mode)) return {Target::write_through, 0};
   struct stat to {};
-  if (S_ISLNK(st.st_mode) && fd_link(path))
+  if (const std::string fd = S_ISLNK(st.st_mode) ? fd_link(path) : ""; !fd.empty())
     throw std::runtime_error("cannot write " + shown_path(path) + ": it is a symbolic link to an open file descriptor (" +
-                             fs::read_symlink(path).string() + "); write to a file by its own name");
+                             fd + "); write to a file by its own name");
   if (S_ISLNK(st.st_mode) && (::stat(path.c_str(), &to) != 0 || S_ISREG(to.st_mode))) return {Target::replace, fresh};
   throw std::runtime_error("cannot write " + shown_path(path) + ": it is " + special_file_kind(path) +
                            "; sitesim writes regular files (and character devices such as /dev/null) only");

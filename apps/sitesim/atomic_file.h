@@ -1,6 +1,7 @@
 #pragma once
-// Helpers of the output writers (atomic_file.cpp, output_set.cpp); the
-// writer itself, write_file_atomic, is declared in cli_util.h.
+// The output-file writer (AtomicWriter; write_file_atomic, declared in
+// cli_util.h, and StreamedFile are built on it) and its helpers, shared with
+// output_set.cpp.
 
 #include <sys/types.h>
 
