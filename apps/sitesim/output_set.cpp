@@ -105,7 +105,8 @@ OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std
       carried_(std::move(carried)) {
   std::error_code ec;
   fs::create_directories(fs::path(dir_).parent_path(), ec);
-  if (ec) throw std::runtime_error("cannot write " + user_dir_ + ": " + ec.message());
+  if (ec) throw std::runtime_error("cannot write " + user_dir_ + ": " + os_reason(ec.value()));
+  refuse_non_directory();  // before the lock: its file stays, and none belongs beside a file such as a scenario
   lock();
   try {
     check_existing();
@@ -170,13 +171,19 @@ void OutputSet::lock() {
   lock_fd_ = fd;
 }
 
+void OutputSet::refuse_non_directory() const {
+  std::error_code ec;
+  const auto st = fs::symlink_status(dir_, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw std::runtime_error("cannot write into " + user_dir_ + ": it exists and is not a directory");
+}
+
 // Replacing DIR removes what it held: only what this command writes may be there.
 void OutputSet::check_existing(bool again) const {
   std::error_code ec;
   const auto st = fs::symlink_status(dir_, ec);
   if (!fs::exists(st)) return;
-  if (!fs::is_directory(st))
-    throw std::runtime_error("cannot write into " + user_dir_ + ": it exists and is not a directory");
+  refuse_non_directory();
   for (const auto& e : fs::directory_iterator(dir_)) {
     const std::string name = e.path().filename().string();
     if (in(carried_, name) || own_leftover(owned_, name)) continue;

@@ -53,6 +53,7 @@ class OutputSet {
   bool committed_ = false;
 
   void lock();
+  void refuse_non_directory() const;
   void check_existing(bool again = false) const;
   void remove_leftovers() const;
   void carry_over() const;

@@ -98,6 +98,15 @@ TEST(OutputSet, UsersDirectoryNamedLikeALeftoverIsNotDeleted) {
   EXPECT_FALSE(fs::exists(dir / "out" / ".sitesim-staging"));  // the marker does not stay in the set
 }
 
+TEST(OutputSet, OutputDirThatIsAFileLeavesNoLockFileBesideIt) {
+  const auto dir = scratch_dir("dir-is-file");
+  std::ofstream(dir / "scenario.yaml") << "x";
+  const auto r = run_into(dir / "scenario.yaml", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("it exists and is not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"scenario.yaml", "stderr.txt", "stdout.txt"}));
+}
+
 TEST(OutputSet, UsersOwnLockNamedFileSurvivesTheRun) {
   const auto dir = scratch_dir("user-lock");
   std::ofstream(dir / "out.lock") << "mine";
