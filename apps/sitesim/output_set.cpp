@@ -219,7 +219,7 @@ void OutputSet::carry_over() const {
       link_tree(from, fs::path(staging_) / name);
     } catch (const fs::filesystem_error& e) {
       throw std::runtime_error("cannot write " + user_dir_ + ": cannot keep " + from.string() + ": " +
-                               e.code().message());
+                               os_reason(e.code().value()));
     }
   }
 }
