@@ -57,6 +57,42 @@ TEST(OutputFiles, JsonToDevNullIsNotReplaced) {
     EXPECT_EQ(e.path().filename().string().find("null.tmp"), std::string::npos) << e.path();
 }
 
+TEST(OutputFiles, PlantedSymlinkToACharacterDeviceIsNotWrittenThrough) {
+  const auto dir = scratch_dir("link-to-tty");
+  const std::string device = dev_null_target(dir);  // stands for a terminal such as /dev/tty1
+  fs::create_symlink(device, dir / "out.json");
+  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "out.json").string(), dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot write " + (dir / "out.json").string() +
+                       ": it is a symbolic link to a character device (not followed)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "out.json"));
+}
+
+TEST(OutputFiles, DevStdoutIntoAPipeIsRefused) {
+  const auto dir = scratch_dir("dev-stdout");
+  if (!fs::is_symlink("/dev/stdout")) GTEST_SKIP() << "/dev/stdout is not a symbolic link here";
+  const std::string err = (dir / "err.txt").string();
+  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json /dev/stdout 2>" + err + " | cat >/dev/null; exit 0");
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(read_file(err).find("cannot write /dev/stdout: it is a symbolic link to an open file descriptor"),
+            std::string::npos)
+      << read_file(err);
+}
+
+TEST(OutputFiles, DevStdoutIntoAFileIsRefusedAndTheLinkStays) {
+  const auto dir = scratch_dir("stdout-link");
+  fs::create_symlink("/proc/self/fd/1", dir / "stdout");  // as /dev/stdout is: replacing it would replace /dev/stdout
+  const std::string err = (dir / "err.txt").string(), out = (dir / "out.txt").string();
+  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json " + (dir / "stdout").string() + " >" + out +
+                       " 2>" + err);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(read_file(err).find("it is a symbolic link to an open file descriptor (/proc/self/fd/1)"), std::string::npos)
+      << read_file(err);
+  EXPECT_TRUE(fs::is_symlink(dir / "stdout"));
+}
+
 TEST(OutputFiles, FifoTargetRefused) {
   const auto dir = scratch_dir("fifo");
   const std::string fifo = (dir / "plan.json").string();
