@@ -1,11 +1,12 @@
 #include "merge_runs.h"
 
+#include "atomic_file.h"
 #include "cli_util.h"
+#include "file_kind.h"
 #include "sweep_spec.h"
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,17 +16,6 @@
 namespace sitesim::cli {
 namespace fs = std::filesystem;
 namespace {
-
-std::string file_kind(const fs::file_status& st) {
-  switch (st.type()) {
-    case fs::file_type::directory: return "a directory";
-    case fs::file_type::fifo: return "a FIFO";
-    case fs::file_type::socket: return "a socket";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    default: return "not a regular file";
-  }
-}
 
 std::vector<fs::path> run_files(const std::string& dir) {
   fs::path root(dir);
@@ -37,11 +27,8 @@ std::vector<fs::path> run_files(const std::string& dir) {
     if (name.rfind("run-", 0) != 0 || e.path().extension() != ".json") continue;
     // A record that is a FIFO, a device or a dangling link is never skipped
     // (its run would then read as missing) nor opened (a FIFO would block).
-    std::error_code ec;
-    const fs::file_status st = fs::status(e.path(), ec);
-    if (!fs::is_regular_file(st))
-      throw std::runtime_error(e.path().string() + ": a run record must be a regular file (this is " +
-                               (ec ? "a dangling link" : file_kind(st)) + ")");
+    if (const std::string kind = special_file_kind(e.path().string()); !kind.empty())
+      throw std::runtime_error(e.path().string() + ": a run record must be a regular file, not " + kind);
     out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());  // directory order is not portable
@@ -57,7 +44,7 @@ std::string read_text(const fs::path& p) {
     throw std::runtime_error(p.string() + ": too large for a run record (" + std::to_string(size) +
                              " bytes; the limit is 16 MiB)");
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read (" + std::strerror(errno) + ")");
+  if (!in) throw std::runtime_error(p.string() + ": cannot read (" + os_reason(errno) + ")");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

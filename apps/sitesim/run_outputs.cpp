@@ -167,12 +167,6 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   return j;
 }
 
-void write_run_outputs(const activities::Scenario& sc, const RunResult& r, const std::string& dir, bool trace) {
-  RunOutputStream out(sc, dir, trace);
-  for (const auto& rep : r.replications) out.add(rep);
-  out.finish(r);
-}
-
 RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
     : scenario_(scenario), dir_(std::move(dir)) {
   files_.emplace_back(dir_ + "/activities.csv", kActivitiesHeader);

@@ -17,10 +17,6 @@ namespace sitesim::cli {
 /// replications a sibling `<key>_ci95` gives each figure's 95% CI.
 nlohmann::ordered_json summary_json(const activities::Scenario& scenario, const activities::RunResult& result);
 
-/// Writes summary.json, activities.csv, trips.csv, conflicts.csv, epochs.csv
-/// and, with `trace`, events.csv into `dir` (each atomically).
-void write_run_outputs(const activities::Scenario& scenario, const activities::RunResult& result,
-                       const std::string& dir, bool trace);
 
 /// The run's CSVs (activities, trips, conflicts, epochs and, with `trace`,
 /// events) written under `dir` row by row as replications arrive, so a run

@@ -209,13 +209,13 @@ TEST(Merge, FifoOrDanglingLinkNamedLikeARecordIsReported) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   auto r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(fifo.string() + ": a run record must be a regular file (this is a FIFO)"), std::string::npos)
+  EXPECT_NE(r.err.find(fifo.string() + ": a run record must be a regular file, not a FIFO (named pipe)"), std::string::npos)
       << r.err;
   std::filesystem::remove(fifo);
   std::filesystem::create_symlink(dir / "nowhere.json", fifo);
   r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("(this is a dangling link)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("must be a regular file, not a dangling symbolic link"), std::string::npos) << r.err;
 }
 
 TEST(Merge, DirectoryWithoutRunsIsAnError) {

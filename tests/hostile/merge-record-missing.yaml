@@ -3,7 +3,7 @@
 # setup: rm {work}/shard/runs/run-000002.json && mkdir {work}/shard/runs/run-000002.json
 # args: merge {work}/shard -o {out}
 # exit: 2
-# message: run-000002.json: a run record must be a regular file (this is a directory)
+# message: run-000002.json: a run record must be a regular file, not a directory
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
