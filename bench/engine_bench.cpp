@@ -1,4 +1,4 @@
-// Throughput of the discrete-event kernel (issue 5 targets: >= 20 M events/s
+// Throughput of the discrete-event kernel (targets: >= 20 M events/s
 // raw at queue size 10^4; >= 5 M events/s for a process-based M/M/1 model).
 // Raw throughput uses the classic "hold" model: the queue is pre-filled with
 // N events and every executed event schedules one more, so the size stays N.

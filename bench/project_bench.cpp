@@ -1,4 +1,4 @@
-// The whole runner on a large generated project (issue 6): >= 50 trucks,
+// The whole runner on a large generated project: >= 50 trucks,
 // 200 workers, 30 simulated days, >= 100,000 worker trips. Reports wall time,
 // time per trip and peak memory (ru_maxrss).
 #include "project_generator.h"

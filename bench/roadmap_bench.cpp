@@ -1,4 +1,4 @@
-// Roadmap build and query times (issue 3). Random sites of n non-overlapping
+// Roadmap build and query times. Random sites of n non-overlapping
 // rectangles on a grid of cells (one rectangle per cell, jittered), so the
 // site area grows with n and obstacle density stays fixed; spacing 2.
 #include "sitesim/planning/path_search.h"

@@ -1,6 +1,6 @@
 // Space-time planning benchmarks: one worker trip (forbidden regions through the
 // R-tree, exact STOP/MOVE search, final safety check) against many bodies.
-// Target (issue 4): a 100-segment path vs 100 bodies with 50-segment
+// Target: a 100-segment path vs 100 bodies with 50-segment
 // trajectories over a one-hour horizon in <= 1 ms.
 #include "sitesim/planning/moving_body.h"
 #include "sitesim/planning/velocity_plan.h"

@@ -1,4 +1,4 @@
-# Roadmap (GVD) and path search sources of the planning module (issue 3).
+# Roadmap (GVD) and path search sources of the planning module.
 list(APPEND SITESIM_PLANNING_SOURCES
   src/quantize.cpp
   src/roadmap_obstacle_index.cpp

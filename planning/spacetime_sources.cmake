@@ -1,4 +1,4 @@
-# Space-time planning (issue 4): trajectories, moving bodies, forbidden regions,
+# Space-time planning: trajectories, moving bodies, forbidden regions,
 # STOP/MOVE velocity plans, trajectory safety and ranking of alternatives.
 list(APPEND SITESIM_PLANNING_SOURCES
   src/trajectory.cpp

@@ -1,4 +1,4 @@
-# report.html writer (issue 8). The renderer is a small static library so that
+# report.html writer. The renderer is a small static library so that
 # tests/apps links the very same code; its CSS/JS stay real files under
 # report_assets/ and are embedded at build time into a generated .cpp.
 set(_report_dir ${CMAKE_CURRENT_LIST_DIR})

@@ -1,5 +1,5 @@
 #pragma once
-// Thinning of the replay data of report.html (issue 8): which trips are
+// Thinning of the replay data of report.html: which trips are
 // embedded, which time windows the replay covers, and how body trajectories
 // are decimated, so that a 30-day project stays a page of a few megabytes.
 

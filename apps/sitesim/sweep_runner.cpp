@@ -108,7 +108,7 @@ std::string write_sweep_outputs(const std::vector<RunRecord>& records, const std
   write_file_atomic(dir + "/sweep.csv", sweep_csv(table));
   const std::string svg = sweep_svg(table, f.name);
   write_file_atomic(dir + "/sweep.svg", svg);
-  // The trade-off chart in the report's page style, for the safety manager (issue 8).
+  // The trade-off chart in the report's page style, for the safety manager.
   write_file_atomic(dir + "/report.html", render_svg_page("sitesim sweep: " + f.name, svg));
   return sweep_console(table);
 }

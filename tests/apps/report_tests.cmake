@@ -1,4 +1,4 @@
-# report.html tests (issue 8): unit tests of the renderer in apps_tests, and a
+# report.html tests: unit tests of the renderer in apps_tests, and a
 # browser test that opens a shipped scenario's report in headless Chromium.
 list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/report_html_test.cpp

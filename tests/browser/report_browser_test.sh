@@ -1,5 +1,5 @@
 #!/bin/sh
-# Browser test of report.html (issue 8): runs a scenario, opens its report from
+# Browser test of report.html: runs a scenario, opens its report from
 # a file URL in headless Chromium with ?selftest=1 (the page's script then
 # checks that the map is drawn, that the slider moves the replay and that a
 # click opens a trip's (s, t) diagram) and asserts the verdict in the DOM.

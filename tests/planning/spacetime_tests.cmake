@@ -1,4 +1,4 @@
-# Space-time planning tests (issue 4).
+# Space-time planning tests.
 list(APPEND SITESIM_PLANNING_TEST_SOURCES
   trajectory_test.cpp
   route_timeline_test.cpp
