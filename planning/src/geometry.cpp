@@ -1,5 +1,7 @@
 #include "sitesim/planning/geometry.h"
 
+#include "segment_cuts.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
@@ -133,23 +135,7 @@ bool crosses_interior(const Segment& s, const Polygon& poly) {
   // interior exactly when the midpoint of some piece is strictly inside.
   const Vec2 d = s.b - s.a;
   std::vector<double> cuts{0.0, 1.0};
-  for (const Segment& e : edges(poly)) {
-    const Vec2 f = e.b - e.a;
-    const double denom = d.x() * f.y() - d.y() * f.x();
-    const Vec2 w = e.a - s.a;
-    if (denom != 0.0) {
-      const double u = (w.x() * f.y() - w.y() * f.x()) / denom;
-      if (u > 0.0 && u < 1.0) cuts.push_back(u);
-    }
-    // Edge endpoints lying on s (covers collinear overlaps and vertex touches).
-    const double len2 = d.squaredNorm();
-    if (len2 > 0.0) {
-      for (const Vec2& q : {e.a, e.b}) {
-        const double u = (q - s.a).dot(d) / len2;
-        if (u > 0.0 && u < 1.0) cuts.push_back(u);
-      }
-    }
-  }
+  for (const Segment& e : edges(poly)) detail::add_segment_cuts(s, e, cuts);
   std::sort(cuts.begin(), cuts.end());
   if (d.squaredNorm() == 0.0) return locate(s.a, poly) == Side::inside;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {

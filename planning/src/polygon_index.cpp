@@ -1,5 +1,7 @@
 #include "sitesim/planning/polygon_index.h"
 
+#include "segment_cuts.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
@@ -58,22 +60,8 @@ struct PolygonIndex::Impl {
 
   // Parameters in (0, 1) where s meets an edge near it (as crosses_interior).
   std::vector<double> cuts(const Segment& s) const {
-    const Vec2 d = s.b - s.a;
-    const double len2 = d.squaredNorm();
     std::vector<double> out{0.0, 1.0};
-    near(box(s.a.x(), s.a.y(), s.b.x(), s.b.y()), [&](const Segment& e) {
-      const Vec2 f = e.b - e.a;
-      const double denom = d.x() * f.y() - d.y() * f.x();
-      const Vec2 w = e.a - s.a;
-      if (denom != 0.0) {
-        const double u = (w.x() * f.y() - w.y() * f.x()) / denom;
-        if (u > 0.0 && u < 1.0) out.push_back(u);
-      }
-      for (const Vec2& q : {e.a, e.b}) {
-        const double u = (q - s.a).dot(d) / len2;
-        if (u > 0.0 && u < 1.0) out.push_back(u);
-      }
-    });
+    near(box(s.a.x(), s.a.y(), s.b.x(), s.b.y()), [&](const Segment& e) { detail::add_segment_cuts(s, e, out); });
     std::sort(out.begin(), out.end());
     return out;
   }
