@@ -77,8 +77,9 @@ Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obsta
 
 /// Most wall samples build_roadmap() accepts (memory and time grow with them;
 /// callers check roadmap_sample_count() first). Also keeps the sample spacing
-/// above 1e-6 of the site's extent, well above the Voronoi input's
-/// quantisation step (extent / 2^30), so distinct samples stay distinct.
+/// above 8e-6 of the site's extent (the boundary alone is at least twice the
+/// extent long), well above the Voronoi input's quantisation step
+/// (extent / 2^30), so distinct samples stay distinct.
 inline constexpr double kMaxRoadmapSamples = 250000;
 
 /// How many wall samples build_roadmap() would take at `spacing` (> 0): one per
