@@ -3,6 +3,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/diagnostics.cpp
   src/yaml_reader.cpp
   src/distribution_reader.cpp
+  src/distribution_sample.cpp
   src/input_guard.cpp
   src/loader.cpp
   src/site_reader.cpp

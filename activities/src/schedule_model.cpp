@@ -1,5 +1,7 @@
 #include "schedule_model.h"
 
+#include "sitesim/activities/distribution_sample.h"
+
 #include "sitesim/engine/random.h"
 #include "sitesim/engine/resource.h"
 #include "sitesim/engine/signal.h"
@@ -15,20 +17,6 @@ namespace sitesim::activities::detail {
 namespace {
 
 using engine::Process;
-
-double sample(engine::RandomStream& rng, const Distribution& d) {
-  using K = Distribution::Kind;
-  switch (d.kind) {
-    case K::fixed: return d.a;
-    case K::exponential: return rng.exponential(d.a);
-    case K::uniform: return rng.uniform(d.a, d.b);
-    case K::triangular: return rng.triangular(d.a, d.b, d.c);
-    case K::normal: return rng.normal(d.a, d.b);
-    case K::lognormal: return rng.lognormal(d.a, d.b);
-    case K::pert: return rng.pert(d.a, d.b, d.c);
-  }
-  return d.a;
-}
 
 // Work of a fleet-driven activity: exactly `target` cycles are started and
 // the activity finishes when the last of them ends (its last step).

@@ -1,6 +1,6 @@
 #pragma once
-// The discrete-event model of one replication (ARCHITECTURE.md data flow
-// steps 2-3): activities with precedence, durations or fleet work, layout
+// The discrete-event model of one replication (docs/runner.md, the
+// schedule pass): activities with precedence, durations or fleet work, layout
 // effects, fleet units cycling through resources and routes. Every unit
 // movement is recorded as trajectory knots for the planner; the worker trips
 // are only listed here (they are planned afterwards, see trip_planner.h).

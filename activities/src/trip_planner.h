@@ -1,6 +1,6 @@
 #pragma once
-// Plans one worker trip after the schedule has run (ARCHITECTURE.md data
-// flow step 4): equipment does not yield to workers, so the motion of every
+// Plans one worker trip after the schedule has run (docs/runner.md, the
+// trip pass): equipment does not yield to workers, so the motion of every
 // body over the trip's window is already known. The trip is planned on the
 // roadmap of the layout epoch in force at its departure.
 

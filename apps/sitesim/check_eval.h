@@ -1,6 +1,6 @@
 #pragma once
 // Evaluating a scenario's `expect:` block against its summary.json
-// (CLI_AND_OUTPUTS.md "run -o DIR").
+// (docs/cli.md).
 
 #include "sitesim/activities/scenario.h"
 

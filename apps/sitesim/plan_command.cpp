@@ -1,7 +1,7 @@
 // sitesim plan FILE [--worker ID] [--trip I] [--mode exact|paper] --json OUT.json [--svg ST.svg]
 // One worker trip against the scenario's scripted equipment: path, forbidden
 // regions, STOP/MOVE plan, conflicts, naive walk and ranked alternatives
-// (CLI_AND_OUTPUTS.md "plan --json"); the SVG is the paper's Figure 3 diagram.
+// (docs/cli.md); the SVG is the paper's Figure 3 diagram.
 #include "console_text.h"
 #include "cli_util.h"
 #include "sitesim/activities/bodies.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Progress on stderr: a redrawn bar on a terminal, a plain line every 10% otherwise,
-// nothing when quiet (CLI_AND_OUTPUTS.md).
+// nothing when quiet (docs/cli.md).
 
 #include <chrono>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// report.html of `sitesim run` (CLI_AND_OUTPUTS.md "run -o DIR"): one
+// report.html of `sitesim run` (docs/cli.md, docs/report.md): one
 // self-contained offline page (inline CSS, SVG drawn by inline vanilla JS, the
 // run's data as inline JSON) with a site map per layout epoch, an animated
 // replay, the (s, t) diagram of a clicked trip and charts.

@@ -80,7 +80,7 @@ double site_diagonal(const activities::Scenario& sc) {
 
 ordered_json layout_data(const activities::Scenario& sc, const activities::ReplicationResult& rep,
                          const ReportOptions& opt) {
-  // One roadmap per distinct layout, as the runner's cache does (ARCHITECTURE.md step 4).
+  // One roadmap per distinct layout, as the runner's cache does (docs/runner.md).
   std::map<std::vector<int>, int> index;
   ordered_json layouts = ordered_json::array(), epochs = ordered_json::array();
   for (std::size_t i = 0; i < rep.epochs.size(); ++i) {

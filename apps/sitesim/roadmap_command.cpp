@@ -1,6 +1,6 @@
 // sitesim roadmap FILE [--epoch N] [--from P --to Q] --json OUT.json [--svg OUT.svg]
 // The GVD roadmap of a layout and, with --from/--to, the shortest path and
-// alternatives (CLI_AND_OUTPUTS.md "roadmap --json"). The SVG is in the style of
+// alternatives (docs/cli.md). The SVG is in the style of
 // the paper's Figure 2: site, labelled obstacles, roadmap coloured by
 // clearance, path and alternatives, named points, legend and scale bar.
 #include "cli_util.h"

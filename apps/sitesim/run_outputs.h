@@ -1,5 +1,5 @@
 #pragma once
-// Writers of `sitesim run` outputs (CLI_AND_OUTPUTS.md "run -o DIR").
+// Writers of `sitesim run` outputs (docs/cli.md).
 
 #include "sitesim/activities/results.h"
 #include "sitesim/activities/scenario.h"

@@ -1,7 +1,7 @@
 #pragma once
 // What a sweep runs: the swept keys and their values, the variants (every
 // combination), and the stable run index -> (variant, replication) mapping
-// that shards and `merge` rely on (ARCHITECTURE.md "Scale").
+// that shards and `merge` rely on (docs/sweeps.md).
 
 #include "sitesim/activities/loader.h"
 

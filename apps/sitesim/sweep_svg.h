@@ -1,5 +1,5 @@
 #pragma once
-// sweep.svg: the fleet-size trade-off (ARCHITECTURE.md "Who uses it"):
+// sweep.svg: the fleet-size trade-off (docs/sweeps.md):
 // makespan against exposure and against worker waiting, one point per
 // variant with 95% CI bars in both directions.
 

@@ -1,6 +1,6 @@
 #pragma once
 // The one place where site coordinates become integers for Boost.Polygon's
-// Voronoi builder (ARCHITECTURE.md "Determinism and numbers"): a fixed scale
+// Voronoi builder (docs/roadmap.md): a fixed scale
 // chosen from the bounding box so that every quantised coordinate fits in 32
 // bits with a margin of 2^2 (the builder's predicates need headroom).
 

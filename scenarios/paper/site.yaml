@@ -36,7 +36,7 @@ site:
 
 equipment:
   - id: dump-truck
-    radius: 7.5        # the paper's "radius 15" read as a diameter (VALIDATION.md)
+    radius: 7.5        # the paper's "radius 15" read as a diameter (docs/spacetime.md)
     speed: 1.8
     route: [A, B]
     pattern: back-and-forth

@@ -1,6 +1,7 @@
 // Distributions at the edges of what the loader accepts (parameters 0 or
 // 1e-12 .. 1e12 s) give finite, non-negative samples: loaded from YAML, then
 // sampled many times with the engine's streams, as the schedule model does.
+#include "sitesim/activities/distribution_sample.h"
 #include "sitesim/activities/loader.h"
 #include "sitesim/engine/random.h"
 
@@ -41,20 +42,6 @@ Distribution load(const std::string& dist) {
   EXPECT_TRUE(r.scenario) << dist << (r.diagnostics.empty() ? "" : ": " + r.diagnostics.front().to_string());
   if (!r.scenario) return {};
   return *r.scenario->activities.at(0).duration;
-}
-
-double sample(engine::RandomStream& rng, const Distribution& d) {
-  using K = Distribution::Kind;
-  switch (d.kind) {
-    case K::fixed: return d.a;
-    case K::exponential: return rng.exponential(d.a);
-    case K::uniform: return rng.uniform(d.a, d.b);
-    case K::triangular: return rng.triangular(d.a, d.b, d.c);
-    case K::normal: return rng.normal(d.a, d.b);
-    case K::lognormal: return rng.lognormal(d.a, d.b);
-    case K::pert: return rng.pert(d.a, d.b, d.c);
-  }
-  return d.a;
 }
 
 TEST(DistributionBounds, AcceptedBoundaryParametersGiveFiniteSamples) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <fstream>
 
 namespace sitesim::activities {
 namespace {
@@ -17,34 +19,14 @@ Scenario load_text(const std::string& text) {
   return r.scenario ? *r.scenario : Scenario{};
 }
 
-// prep (100 s), then two trucks haul through one loader (load 20 s; return
-// 5 s + 4 s + 5 s = 14 s < 20 s, so the loader never idles and no event
-// ties), then cleanup. The horizon 1110 s cuts the haul: by hand (times from
-// the haul's start at 100), truck A loads [40j, 40j+20], drives back to
-// 40j+34, waits 6 s; truck B waits [0, 20], loads [40j+20, 40j+40], drives
-// back to 40j+54, waits 6 s.
-const char* kCutHaul = R"(sitesim: 1
-site:
-  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
-  points: {pit: [10, 50], dump: [60, 50]}
-resources: {loader: {capacity: 1}}
-fleets:
-  - id: trucks
-    count: 2
-    radius: 2
-    speed: 10
-    start_at: pit
-    cycle:
-      - {use: loader, duration: 20}
-      - {travel: [pit, dump]}
-      - {delay: 4}
-      - {travel: [dump, pit]}
-activities:
-  - {id: prep, duration: 100}
-  - {id: haul, after: [prep], work: {fleet: trucks, cycles: 1000}}
-  - {id: cleanup, after: [haul], duration: 10}
-run: {seed: 1, replications: 1, horizon: 1110}
-)";
+// The scenario and its hand derivation: scenarios/suites/regression/horizon_cut_haul.yaml
+// (cut at 1110 s: 49 cycles, fleet busy 1706 s of 2 x 1010 s, loader busy 1010 of 1110 s).
+const std::string kCutHaul = [] {
+  std::ifstream in(std::string(SITESIM_SOURCE_DIR) + "/scenarios/suites/regression/horizon_cut_haul.yaml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}();
 
 constexpr double kH = 1110.0, kWorked = kH - 100.0;
 

@@ -1,4 +1,4 @@
-// Fleet cycles against queueing theory (VALIDATION.md "Queueing"): one loader
+// Fleet cycles against queueing theory (docs/runner.md): one loader
 // and N trucks is a finite-source queue; with fixed times the production is
 // min(N / cycle, 1 / load).
 #include "sitesim/activities/loader.h"

@@ -1,4 +1,4 @@
-// The CLI's contract (CLI_AND_OUTPUTS.md): exit codes, diagnostics on stderr,
+// The CLI's contract (docs/cli.md): exit codes, diagnostics on stderr,
 // run outputs, determinism across --jobs.
 #include "cli_helpers.h"
 

@@ -15,32 +15,9 @@
 namespace sitesim::test {
 namespace {
 
-// prep 100 s, then 2 trucks through one loader (load 20 s, return 14 s),
-// then cleanup; cut at 1110 s: 49 cycles, fleet busy 1706 s of 2 x 1010 s,
-// loader busy 1010 of 1110 s.
-const char* kCutHaul = R"(sitesim: 1
-name: cut haul
-site:
-  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
-  points: {pit: [10, 50], dump: [60, 50]}
-resources: {loader: {capacity: 1}}
-fleets:
-  - id: trucks
-    count: 2
-    radius: 2
-    speed: 10
-    start_at: pit
-    cycle:
-      - {use: loader, duration: 20}
-      - {travel: [pit, dump]}
-      - {delay: 4}
-      - {travel: [dump, pit]}
-activities:
-  - {id: prep, duration: 100}
-  - {id: haul, after: [prep], work: {fleet: trucks, cycles: 1000}}
-  - {id: cleanup, after: [haul], duration: 10}
-run: {seed: 1, replications: 1, horizon: 1110}
-)";
+// The scenario and its hand derivation: scenarios/suites/regression/horizon_cut_haul.yaml
+// (cut at 1110 s: 49 cycles, fleet busy 1706 s of 2 x 1010 s, loader busy 1010 of 1110 s).
+const std::string kCutHaul = read_file(source_path("scenarios/suites/regression/horizon_cut_haul.yaml"));
 
 std::filesystem::path write(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
   std::filesystem::create_directories(dir);
@@ -131,7 +108,7 @@ TEST(HorizonCutCli, FinishedRunHasNoWarningAndItsMakespan) {
 TEST(HorizonCutCli, ExpectOnAnAbsentFigureFailsSayingWhyAndFinishedIsExpressible) {
   const auto dir = scratch_dir("cut_expect");
   const auto f = write(dir, "cut.yaml",
-                       std::string(kCutHaul) +
+                       kCutHaul.substr(0, kCutHaul.find("expect:\n")) +  // this test's own expectations
                            "expect:\n  makespan: 1110\n  finished: true\n  finished_fraction: 0\n"
                            "  fleets.trucks.cycles: 49\n  activities.cleanup.start: 0\n");
   const auto r = run_sitesim("check " + f.string(), dir.string());

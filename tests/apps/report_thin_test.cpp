@@ -160,7 +160,7 @@ double separation(const planning::WorkerPath& path, const MovingBody& body, doub
 }
 
 TEST(ReportSt, PerpendicularCrossingBlocksTwoRadiiOverSpeedClosedForm) {
-  // Worker along x; a body crossing x = 50 upwards at speed V (VALIDATION.md:
+  // Worker along x; a body crossing x = 50 upwards at speed V (docs/spacetime.md:
   // the blocked window at the crossing point is 2R/V, the extent along the path 2R/sin 90).
   const double V = 2.0, R = 0.5 + 1.5 + 1.0;
   MovingBody body{"truck", 1.5, {{{0.0, Vec2(50.0, -100.0)}, {100.0, Vec2(50.0, 100.0)}}}};

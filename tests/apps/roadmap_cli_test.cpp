@@ -1,4 +1,4 @@
-// `sitesim roadmap` against its contract (CLI_AND_OUTPUTS.md "roadmap --json"):
+// `sitesim roadmap` against its contract (docs/cli.md):
 // JSON fields, exact path ends, unreachable as a status with exit 0, and an
 // SVG that is well-formed XML with a legend and a scale bar.
 #include "cli_helpers.h"

@@ -7,13 +7,7 @@
 # Exit: 0 pass, 1 fail, 77 skipped (no Chromium; set CHROMIUM=/path to choose one).
 set -u
 sitesim=$1 scenario=$2 work=$3
-browser=${CHROMIUM:-}
-if [ -z "$browser" ]; then
-  for name in chromium chromium-browser google-chrome; do
-    if command -v "$name" >/dev/null 2>&1; then browser=$(command -v "$name"); break; fi
-  done
-fi
-if [ -z "$browser" ]; then echo "SKIP: no chromium found (apt-get install chromium)"; exit 77; fi
+. "$(dirname "$0")/find_chromium.sh"
 
 rm -rf "$work" && mkdir -p "$work" || exit 1
 "$sitesim" run "$scenario" -o "$work/out" --quiet || { echo "FAIL: sitesim run"; exit 1; }

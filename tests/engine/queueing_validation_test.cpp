@@ -1,4 +1,4 @@
-// Queueing checks from VALIDATION.md, each against its closed form within a
+// Queueing checks (docs/engine.md), each against its closed form within a
 // confidence bound over independent seeded replications.
 
 #include <gtest/gtest.h>

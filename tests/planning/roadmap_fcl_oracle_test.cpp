@@ -1,8 +1,7 @@
 // The roadmap and its paths against FCL's distance queries, an oracle that
 // shares no code with planning/src nor with the brute-force wall scan of
-// roadmap_test_sites.h (VALIDATION.md "Roadmap": "check with FCL or exact
-// segment-polygon distance"; ARCHITECTURE.md: FCL for distance/clearance
-// queries, never its continuous (CCD) checks -- none are used here).
+// roadmap_test_sites.h (docs/roadmap.md). FCL is used for distance/clearance
+// queries only, never its continuous (CCD) checks.
 //
 // The 2-D site is modelled in 3-D with z as a dummy axis:
 //  * every obstacle, and the site boundary, is a triangle mesh

@@ -1,5 +1,5 @@
 // The roadmap against independent oracles on 240 seeded random sites
-// (VALIDATION.md "Roadmap"): Boost.Geometry DE-9IM for freeness, brute-force
+// (docs/roadmap.md): Boost.Geometry DE-9IM for freeness, brute-force
 // segment distances for clearance, grid flood fill for reachability, a grid
 // distance transform for the best bottleneck clearance.
 

@@ -6,7 +6,7 @@ description: >
   y = 90 (80 m), departing at 10 s, so the naive walk reaches the crossing
   (y = 50) at t = 50 s, together with the truck: one naive conflict.
   Combined radius R = 0.5 + 2.5 + 1 (buffer) = 4: at the crossing point the
-  blocked window is 2R/V = 4 s (VALIDATION.md "Space-time geometry").
+  blocked window is 2R/V = 4 s (docs/spacetime.md).
   With s the worker's arc length, the forbidden region is the ellipse
   (2t - 100)^2 + (s - 40)^2 < 16. The earliest safe plan walks, stops, and
   leaves on the line t = s + c tangent to the region's far side:

@@ -3,7 +3,7 @@ name: Finite-source loader queue (exponential loading)
 description: >
   Three trucks, one loader with exponential loading (mean 1/mu = 60 s) and a
   deterministic rest of cycle 1/lambda = 120 s (40 s out, 40 s dump, 40 s back).
-  Closed form (VALIDATION.md "Queueing", insensitive to the travel
+  Closed form (the finite-source queue, insensitive to the travel
   distribution): r = lambda / mu = 0.5,
   P0 = 1 / sum_{n=0..3} 3!/(3-n)! r^n = 1 / (1 + 1.5 + 1.5 + 0.75) = 1 / 4.75,
   loader utilisation U = 1 - P0 = 0.78947, production mu U = 0.013158 loads/s,

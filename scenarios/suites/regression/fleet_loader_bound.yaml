@@ -3,7 +3,7 @@ name: Deterministic fleet, loader-bound
 description: >
   Two trucks, one loader, fixed times. Load L = 60 s; travel 10 s out, dump
   20 s, 10 s back, so the rest of the cycle is T = 40 s.
-  Hand calculation (VALIDATION.md "Deterministic times"): production =
+  Hand calculation (deterministic times): production =
   min(N / (L + T), 1 / L) = min(2/100, 1/60) = 1/60 per s, so the loader is
   the bottleneck and never idles once started. Load k ends at 60 k s; the
   10th (last) load ends at 600 s and its cycle at 600 + 40 = 640 s = makespan.

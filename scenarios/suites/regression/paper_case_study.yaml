@@ -4,7 +4,7 @@ description: >
   The paper's printed worker trajectory C -> D (length 124.25: sum of its 8
   legs), walked at 2 units/s (naive 62.1 s), against the dump truck going
   back and forth between A = (50, 40) and B = (100, 65) at 1.8 units/s with a
-  disk footprint of radius 7.5 (VALIDATION.md: the paper's "radius" 15 is the
+  disk footprint of radius 7.5 (docs/spacetime.md: the paper's "radius" 15 is the
   diameter) and no extra buffer. The paper's Figure 3: one forbidden region
   about s in [18, 33], t in [15, 24]; the worker stops before it (it reaches
   s = 18 at t = 9) and waits until it has passed (t = 24), then walks the

@@ -4,14 +4,14 @@ description: >
   The paper's printed worker trajectory C -> D (length 124.25: sum of its 8
   legs), walked at 2 units/s (naive 62.1 s), against the dump truck going
   back and forth between A = (50, 40) and B = (100, 65) at 1.8 units/s with a
-  disk footprint of radius 7.5 (VALIDATION.md: the paper's "radius" 15 is the
+  disk footprint of radius 7.5 (docs/spacetime.md: the paper's "radius" 15 is the
   diameter) and no extra buffer. The paper's Figure 3: one forbidden region
   about s in [18, 33], t in [15, 24]; the worker stops before it (it reaches
   s = 18 at t = 9) and waits until it has passed (t = 24), then walks the
   remaining 106 units (53 s): arrival about 76-77 s, i.e. a wait of about
   14-15 s. The return crossing (near s = 25, t = 43) is already passed.
   The exact planner arrives no later than the paper's quadrilateral-based
-  procedure (VALIDATION.md), and some wait is needed since the naive walk
+  procedure (docs/spacetime.md), and some wait is needed since the naive walk
   conflicts: 0 < wait <= 17 s, no residual conflict.
 units: {length: ft}
 site:

@@ -1,5 +1,5 @@
 #pragma once
-/// Runs a scenario end to end (ARCHITECTURE.md "Data flow of sitesim run"):
+/// Runs a scenario end to end (docs/runner.md):
 /// the discrete-event model of the schedule and fleets first, then every
 /// worker trip planned against the equipment motion of its time window.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Programmer-error checks for the engine (STYLE.md "Errors": programmer errors
+// Programmer-error checks for the engine (programmer errors
 // abort with file:line; expected outcomes are status values; bad input is the
 // loader's business and never reaches the engine unchecked).
 

@@ -4,7 +4,7 @@
 // and every distribution is implemented here from std::mt19937_64's raw
 // output (which the C++ standard specifies bit for bit) with std::log,
 // std::exp and std::sqrt only: std:: distributions differ between standard
-// libraries (ARCHITECTURE.md "Determinism and numbers").
+// libraries.
 
 #include <cstdint>
 #include <random>

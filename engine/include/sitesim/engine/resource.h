@@ -1,7 +1,7 @@
 #pragma once
 // A resource with `capacity` identical units (loaders, a crane, a gate) and a
 // queue of waiting processes, FIFO or by priority, with the queueing
-// statistics the validation checks use (VALIDATION.md "Queueing").
+// statistics the validation checks use (docs/engine.md).
 
 #include <cstdint>
 #include <queue>

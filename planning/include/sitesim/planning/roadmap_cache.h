@@ -1,6 +1,6 @@
 #pragma once
 /// One roadmap per layout: a layout is the set of obstacles present at a time
-/// (ARCHITECTURE.md data flow step 4: "built once per distinct layout").
+/// (docs/runner.md: built once per distinct layout).
 
 #include "sitesim/planning/roadmap.h"
 
