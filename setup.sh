@@ -24,7 +24,8 @@ esac
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           chromium   # chromium: the report's browser test (tests/browser)
-          clang libfuzzer-14-dev)  # the fuzz targets (fuzz/, tools/fuzz.sh)
+          clang libfuzzer-14-dev   # the fuzz targets (fuzz/, tools/fuzz.sh)
+          slurm-wlm munge parallel)  # the cluster tests: a private Slurm and GNU parallel (tests/cluster)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -24,6 +24,9 @@ endforeach()
 # Hostile inputs against the CLI: exit code, message, no crash (tests/hostile/README.md).
 add_subdirectory(hostile)
 
+# Sweeps on a private single-node Slurm and with GNU parallel (tests/cluster).
+add_subdirectory(cluster)
+
 # The installed package works for a downstream CMake project.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}

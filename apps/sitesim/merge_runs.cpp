@@ -24,30 +24,14 @@ std::vector<fs::path> run_files(const std::string& dir) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(root)) {
     const std::string name = e.path().filename().string();
+    // A record that is a FIFO, a device or a dangling link is listed too, so
+    // that it is reported (read_record_text), not skipped as a missing run.
     if (name.rfind("run-", 0) != 0 || e.path().extension() != ".json") continue;
-    // A record that is a FIFO, a device or a dangling link is never skipped
-    // (its run would then read as missing) nor opened (a FIFO would block).
-    if (const std::string kind = special_file_kind(e.path().string()); !kind.empty())
-      throw std::runtime_error(e.path().string() + ": a run record must be a regular file, not " + kind);
     out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());  // directory order is not portable
   if (out.empty()) throw std::runtime_error(dir + ": no run files (run-*.json) found");
   return out;
-}
-
-std::string read_text(const fs::path& p) {
-  // A record is a few KiB; a huge file in runs/ is not one, and is not read.
-  constexpr std::uintmax_t kMaxRecordBytes = 16u << 20;
-  std::error_code ec;
-  if (const auto size = fs::file_size(p, ec); !ec && size > kMaxRecordBytes)
-    throw std::runtime_error(p.string() + ": too large for a run record (" + std::to_string(size) +
-                             " bytes; the limit is 16 MiB)");
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read (" + os_reason(errno) + ")");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::string missing_list(const std::vector<bool>& have) {
@@ -128,6 +112,22 @@ RunRecord parse_record(const std::string& text, const std::string& origin) {
   return r;
 }
 
+std::string read_record_text(const std::string& path) {
+  if (const std::string kind = special_file_kind(path); !kind.empty())
+    throw std::runtime_error(path + ": a run record must be a regular file, not " + kind);
+  // A record is a few KiB; a huge file in runs/ is not one, and is not read.
+  constexpr std::uintmax_t kMaxRecordBytes = 16u << 20;
+  std::error_code ec;
+  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxRecordBytes)
+    throw std::runtime_error(path + ": too large for a run record (" + std::to_string(size) +
+                             " bytes; the limit is 16 MiB)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read (" + os_reason(errno) + ")");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw std::runtime_error("no shard directory given");
   std::map<std::size_t, std::pair<RunRecord, std::string>> by_index;
@@ -138,7 +138,7 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
   for (const auto& dir : dirs) {
     for (const fs::path& p : run_files(dir)) {
       const std::string origin = p.string();
-      RunRecord r = parse_record(read_text(p), origin);
+      RunRecord r = parse_record(read_record_text(origin), origin);
       if (first_origin.empty()) {
         first_origin = origin;
         first_record = r;

@@ -20,4 +20,8 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs);
 /// Parses one record from JSON text (the form written to run files).
 RunRecord parse_record(const std::string& text, const std::string& origin);
 
+/// The text of the record file `path`, after the checks merge makes: a
+/// regular file (a FIFO would block) of at most 16 MiB. Throws std::runtime_error naming the file.
+std::string read_record_text(const std::string& path);
+
 }  // namespace sitesim::cli

@@ -94,11 +94,17 @@ SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>
 }
 
 std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices, int jobs,
+                                   const std::function<void(const RunRecord&)>& done,
                                    const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<RunRecord> out(indices.size());
   // Each run is single-threaded; parallelism is across runs (they are independent).
   activities::parallel_for(
-      indices.size(), jobs, [&](std::size_t i) { out[i] = run_one(setup, indices[i]); }, progress);
+      indices.size(), jobs,
+      [&](std::size_t i) {
+        out[i] = run_one(setup, indices[i]);
+        if (done) done(out[i]);
+      },
+      progress);
   return out;
 }
 

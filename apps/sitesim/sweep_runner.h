@@ -33,9 +33,12 @@ SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>
                          std::optional<int> replications, std::optional<std::uint64_t> seed, bool quiet);
 
 /// Runs the given run indices on `jobs` threads (>= 1); the records come back
-/// in the order of `indices` whatever `jobs` is. `progress(done, total)` is
-/// called under a lock from the worker threads.
+/// in the order of `indices` whatever `jobs` is. `done(record)` is called from
+/// the worker thread as soon as a run has finished (to store it at once, so a
+/// killed sweep keeps its finished runs); `progress(done, total)` is called
+/// under a lock from the worker threads.
 std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices, int jobs,
+                                   const std::function<void(const RunRecord&)>& done,
                                    const std::function<void(std::size_t, std::size_t)>& progress);
 
 /// The summary files write_sweep_outputs writes.

@@ -12,3 +12,8 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/check_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/junit_xml.cpp
 )
+# `sweep --resume` and `sweep --slurm`.
+list(APPEND SITESIM_APP_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_resume.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_slurm.cpp
+)

@@ -4,6 +4,7 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sweep_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_units_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_resume_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/horizon_cut_cli_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_spec.cpp
