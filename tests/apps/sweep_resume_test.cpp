@@ -154,9 +154,9 @@ TEST(SweepSlurm, ScriptSubmitsOneShardPerTaskAndTheMergeAsADependentJob) {
   EXPECT_NE(script.find(" --resume "), std::string::npos);
   std::ofstream(dir / "submit.sh") << script;
   fs::create_directories(dir / "bin");
-  std::ofstream(dir / "bin/sbatch") << "#!/bin/bash\nn=$(ls " << (dir / "jobs").string()
-                                    << " | wc -l)\ncat > " << (dir / "jobs").string()
-                                    << "/job$n.sh\necho \"$*\" > " << (dir / "jobs").string() << "/args$n\necho $((100 + n))\n";
+  const std::string jobs = (dir / "jobs").string();
+  std::ofstream(dir / "bin/sbatch") << "#!/bin/bash\nn=$(ls " << jobs << " | grep -c '^job')\ncat > " << jobs
+                                    << "/job$n.sh\necho \"$*\" > " << jobs << "/args$n\necho \"$((100 + n));cluster\"\n";
   fs::permissions(dir / "bin/sbatch", fs::perms::owner_all);
   fs::create_directories(dir / "jobs");
   const std::string env = "cd " + dir.string() + " && PATH=" + (dir / "bin").string() + ":$PATH ";
