@@ -41,7 +41,8 @@ RunRecord template_record(const fs::path& root) {
 fs::path make_records(std::size_t runs) {
   const fs::path root = fs::temp_directory_path() / ("sitesim-merge-bench-" + std::to_string(runs));
   fs::remove_all(root);
-  RunRecord r = template_record(root);
+  const RunRecord base = template_record(root);
+  RunRecord r = base;
   const int reps = static_cast<int>(runs / 100);
   r.fingerprint.sets = {"fleets.trucks.count=1..100"};
   r.fingerprint.replications = reps;
@@ -52,7 +53,7 @@ fs::path make_records(std::size_t runs) {
     r.variant = i / static_cast<std::size_t>(reps);
     r.replication = static_cast<int>(i % static_cast<std::size_t>(reps));
     r.values = {std::to_string(r.variant + 1)};
-    for (auto& [name, v] : r.metrics) v = std::isnan(v) ? v : v * (1.0 + 1e-3 * static_cast<double>(i % 97));
+    for (auto& [name, v] : r.metrics) v = base.metrics.at(name) * (1.0 + 1e-3 * static_cast<double>(i % 97));
     std::ofstream(root / "d" / sitesim::cli::run_file_name(i)) << sitesim::cli::to_json(r).dump(1) << "\n";
   }
   return root;
