@@ -23,8 +23,8 @@ first_sweep=$(grep -l -x sweep "$scratch"/shim/calls/* | head -n 1)
 mapfile -t words < <(sweep_words_without_shard <"$first_sweep")
 
 export PATH="$build/bin:$PATH"
-sitesim "${words[@]}" -o "$scratch/reference"
 cd "$scratch/work"
+sitesim "${words[@]}" -o "$scratch/reference"
 bash "$scratch/block.sh" </dev/null
 merged="$scratch/work/$(grep -o -- '-o [^ ]*' "$scratch/block.sh" | tail -n 1 | cut -c4-)"
 for f in sweep.csv sweep.svg; do
