@@ -57,6 +57,8 @@ JobCompType=jobcomp/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 SchedulerType=sched/builtin
+# The main scheduling loop every second (default 60 s): dependent jobs start at once.
+SchedulerParameters=sched_interval=1
 MpiDefault=none
 SwitchType=switch/none
 ReturnToService=2

@@ -12,16 +12,24 @@ here=$(dirname "$(readlink -f "$0")")
 source "$here/slurm_cluster.sh"
 sitesim="$build/bin/sitesim"
 scenario="$src/scenarios/earthmoving.yaml"
-sweep=(--set fleets.trucks.count=1..8 --replications 40)
 tasks=4 victim=3
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 rm -rf "$scratch" && mkdir -p "$scratch"
+# The victim must still be running when scancel reaches it: size the sweep
+# so that a task takes about 2.5 s on this machine (R from 20 to 400).
+t0=$(date +%s%N)
+"$sitesim" sweep "$scenario" --set fleets.trucks.count=1..8 --replications 5 -q --shard 1/1 -o "$scratch/timing"
+per_run_us=$(( ($(date +%s%N) - t0) / 1000 / 40 ))
+reps=$(( 2500000 / (2 * (per_run_us > 1 ? per_run_us : 1)) ))
+reps=$(( reps < 20 ? 20 : reps > 400 ? 400 : reps ))
+echo "a run takes about $per_run_us us here: --replications $reps"
+sweep=(--set fleets.trucks.count=1..8 --replications "$reps")
 "$sitesim" sweep "$scenario" "${sweep[@]}" -o "$scratch/sweep" --slurm --tasks "$tasks" >"$scratch/submit.sh"
 grep -q -- "--array=1-$tasks " "$scratch/submit.sh" || fail "no --array=1-$tasks in the script"
 grep -q -- "--dependency=afterok:" "$scratch/submit.sh" || fail "no dependent merge job in the script"
 runs=$("$sitesim" sweep "$scenario" "${sweep[@]}" --list-runs | tail -n +2 | wc -l)
-"$sitesim" sweep "$scenario" "${sweep[@]}" --quiet -o "$scratch/reference"
+"$sitesim" sweep "$scenario" "${sweep[@]}" --quiet --jobs 2 -o "$scratch/reference"
 
 cluster_start
 cd "$scratch"
