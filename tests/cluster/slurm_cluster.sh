@@ -131,7 +131,7 @@ cluster_stop() {
   stop_pid "${MUNGED_PID:-}"
   if [ "$rc" -ne 0 ] && [ "$rc" -ne 77 ] && [ -n "${CLUSTER:-}" ]; then
     echo "--- cluster logs (test failed) ---" >&2
-    tail -n 20 "$CLUSTER"/log/* >&2 2>/dev/null || true
+    tail -n 20 "$CLUSTER"/log/*.log >&2 2>/dev/null || true
   fi
   [ -n "${CLUSTER:-}" ] && rm -rf "$CLUSTER"
   exit "$rc"
