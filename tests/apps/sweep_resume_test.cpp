@@ -173,6 +173,17 @@ TEST(SweepSlurm, ScriptSubmitsOneShardPerTaskAndTheMergeAsADependentJob) {
   EXPECT_NE(r.out.find("--array=1-3 "), std::string::npos) << r.out;
 }
 
+// A line break in a path could end the script's here-document early and let
+// the rest of the path run as commands: refused.
+TEST(SweepSlurm, PathWithALineBreakIsRefused) {
+  const auto dir = scratch_dir("sweep_slurm_newline");
+  const auto r = run_sitesim("sweep " + kScenario + " --set fleets.trucks.count=1,2 --slurm -o \"" + dir.string() +
+                                 "/a$(printf '\\nSITESIM_SHARD_TASK\\nb')\"", dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--slurm: the output directory holds a line break"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("sbatch"), std::string::npos) << r.out;
+}
+
 struct BadCombination {
   std::string args;
   std::string message;
