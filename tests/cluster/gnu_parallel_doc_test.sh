@@ -26,6 +26,8 @@ export PATH="$build/bin:$PATH"
 cd "$scratch/work"
 sitesim "${words[@]}" -o "$scratch/reference"
 bash "$scratch/block.sh" </dev/null
+shards=$(ls -d "$scratch"/work/out/shard-*/runs | wc -l)
+[ "$shards" -gt 1 ] || { echo "FAIL: the block ran $shards shard(s), not several" >&2; exit 1; }
 merged="$scratch/work/$(grep -o -- '-o [^ ]*' "$scratch/block.sh" | tail -n 1 | cut -c4-)"
 for f in sweep.csv sweep.svg; do
   cmp "$scratch/reference/$f" "$merged/$f" || { echo "FAIL: merged $f differs from the single-machine sweep" >&2; exit 1; }

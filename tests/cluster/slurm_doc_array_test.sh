@@ -31,6 +31,10 @@ cluster_start
 start=$(date +%s)
 sbatch --wait "$scratch/fleet-sweep.sbatch"
 echo "job array finished in $(( $(date +%s) - start )) s"
+# It ran as an array: one task (and its log) per index of its --array line.
+size=$(sed -n 's/^#SBATCH --array=1-\([0-9]*\).*/\1/p' "$scratch/fleet-sweep.sbatch")
+logs=$(ls "$scratch"/submit/slurm-*_*.out | wc -l)
+[ -n "$size" ] && [ "$logs" = "$size" ] || { echo "FAIL: $logs task logs for --array=1-$size" >&2; exit 1; }
 bash "$scratch/merge.sh"
 
 merged="$scratch/submit/$(grep -o -- '-o [^ ]*' "$scratch/merge.sh" | head -n 1 | cut -c4-)"
