@@ -95,9 +95,14 @@ wait_node_idle() {
   return 1
 }
 
-cluster_start() {
+# Skips at once (before the test does any work) where no cluster can start.
+cluster_check() {
   [ "$(id -u)" -eq 0 ] || skip "slurmd must run as root to start jobs as their user (this test is not root)"
   need_commands munged slurmctld slurmd sbatch squeue scancel sinfo scontrol
+}
+
+cluster_start() {
+  cluster_check
   CLUSTER=$(mktemp -d /tmp/sitesim-slurm.XXXXXX)
   mkdir -p "$CLUSTER/state" "$CLUSTER/spool" "$CLUSTER/log"
   trap cluster_stop EXIT

@@ -10,6 +10,7 @@ build=$1 src=$2 scratch=$3
 here=$(dirname "$(readlink -f "$0")")
 source "$here/doc_block.sh"
 source "$here/slurm_cluster.sh"
+cluster_check
 
 rm -rf "$scratch" && mkdir -p "$scratch/submit" "$scratch/scratch"
 doc_block "$src/docs/sweeps.md" slurm-array >"$scratch/fleet-sweep.sbatch"

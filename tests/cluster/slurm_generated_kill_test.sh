@@ -10,6 +10,7 @@ set -euo pipefail
 build=$1 src=$2 scratch=$3
 here=$(dirname "$(readlink -f "$0")")
 source "$here/slurm_cluster.sh"
+cluster_check
 sitesim="$build/bin/sitesim"
 scenario="$src/scenarios/earthmoving.yaml"
 tasks=4 victim=3
