@@ -8,6 +8,7 @@
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/limits.h"
 #include "sitesim/activities/parallel.h"
+#include "body_knots.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
 
@@ -158,8 +159,8 @@ planning::Trajectory windowed(const planning::RouteTimeline& route, const std::v
 }
 
 /// The result record of a scheduled and planned replication (takes its parts).
-ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& planned,
-                         int number, std::uint64_t seed, bool with_bodies, double replay_pad) {
+ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& planned, int number,
+                         std::uint64_t seed, bool with_bodies, const RunOptions& options) {
   ReplicationResult rr;
   rr.replication = number;
   rr.seed = seed;
@@ -171,10 +172,11 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   rr.fleets = std::move(o.fleets);
   rr.resources = std::move(o.resources);
   rr.trace_csv = std::move(o.trace_csv);
+  // The report's replay and equipment.csv read bodies only around trips:
+  // scripted equipment gets the knots of those windows from its period, never the horizon's.
+  const auto windows = replay_windows(planned, o.makespan, options.replay_pad);
+  if (options.body_knots) rr.body_knots = detail::body_knots(*rep.bodies, windows);
   if (with_bodies) {
-    // The report's replay reads bodies only around trips: scripted equipment
-    // gets the knots of those windows from its period, never the horizon's.
-    const auto windows = replay_windows(planned, o.makespan, replay_pad);
     for (const auto& e : rep.bodies->entries()) {
       if (!e.route) {
         rr.bodies.push_back(e.body);
@@ -185,9 +187,26 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   }
   for (auto& p : planned) {
     rr.trips.push_back(std::move(p.record));
+    rr.trajectories.push_back(std::move(p.trajectory));
     for (auto& c : p.conflicts) rr.conflicts.push_back(std::move(c));
   }
   return rr;
+}
+
+/// Trip number `t` of a scheduled replication, as trips.csv numbers it.
+detail::PlannedTrip plan_numbered(const Scenario& sc, const Replication& rep, std::size_t t,
+                                  planning::RoadmapCache& cache) {
+  detail::PlannedTrip p = detail::plan_trip(sc, rep.trips[t], rep.outcome.epochs, *rep.bodies, cache);
+  p.record.index = static_cast<std::int64_t>(t);
+  for (auto& c : p.conflicts) c.trip = static_cast<std::int64_t>(t);
+  return p;
+}
+
+/// The cache of every layout's roadmap (built on first use).
+planning::RoadmapCache layout_cache(const Scenario& sc) {
+  std::vector<planning::Polygon> all;
+  for (const auto& o : sc.site.obstacles) all.push_back(o.polygon);
+  return planning::RoadmapCache(sc.site.boundary, all);
 }
 
 /// Every trip of a batch planned on `jobs` threads; results by replication and trip index.
@@ -203,10 +222,7 @@ std::vector<std::vector<detail::PlannedTrip>> plan_batch(const Scenario& sc, con
       work.size(), jobs,
       [&](std::size_t i) {
         const auto [r, t] = work[i];
-        detail::PlannedTrip& p = planned[r][t];
-        p = detail::plan_trip(sc, reps[r].trips[t], reps[r].outcome.epochs, *reps[r].bodies, cache);
-        p.record.index = static_cast<std::int64_t>(t);
-        for (auto& c : p.conflicts) c.trip = static_cast<std::int64_t>(t);
+        planned[r][t] = plan_numbered(sc, reps[r], t, cache);
       },
       progress);
   return planned;
@@ -237,9 +253,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
   const std::uint64_t seed = options.seed.value_or(sc.run.seed);
   const int n = options.replications.value_or(sc.run.replications);
   const int batch = batch_size(sc, options.jobs, n);
-  std::vector<planning::Polygon> all;
-  for (const auto& o : sc.site.obstacles) all.push_back(o.polygon);
-  planning::RoadmapCache cache(sc.site.boundary, all);
+  planning::RoadmapCache cache = layout_cache(sc);
   MetricValues metrics;
   RunResult out;
   out.scenario = sc.name;
@@ -262,7 +276,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
       const int index = first + static_cast<int>(r);
       const bool bodies = !options.bodies_of || *options.bodies_of == index;
       ReplicationResult rr =
-          finish(reps[r], planned[r], options.first_replication + index, seed, bodies, options.replay_pad);
+          finish(reps[r], planned[r], options.first_replication + index, seed, bodies, options);
       rr.roadmaps = cache.size();
       metrics.add(rr);
       out.finished = out.finished && rr.finished;
@@ -282,6 +296,31 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
   // Every record names the layouts of the whole run, as the last one does.
   for (auto& r : reps) r.roadmaps = reps.empty() ? 0 : reps.back().roadmaps;
   out.replications = std::move(reps);
+  return out;
+}
+
+TripReplay replay_trip(const Scenario& sc, std::uint64_t seed, int replication, std::int64_t trip,
+                       const std::string& source) {
+  TripReplay out;
+  Replication rep = schedule(sc, seed, replication, false);
+  out.trips = rep.trips.size();
+  std::size_t t = 0;
+  if (!source.empty()) {
+    while (t < rep.trips.size() && rep.trips[t].source != source) ++t;
+  } else if (trip >= 0) {
+    t = static_cast<std::size_t>(trip);
+  } else {
+    t = rep.trips.size();
+  }
+  if (t >= rep.trips.size()) return out;
+  planning::RoadmapCache cache = layout_cache(sc);
+  detail::PlannedTrip p = plan_numbered(sc, rep, t, cache);
+  out.found = true;
+  const double end = std::max({p.record.depart, p.record.arrive, p.record.naive_arrive});
+  out.bodies = rep.bodies->window(p.record.depart, end + 0.25 * (end - p.record.depart) + 60.0);
+  out.record = std::move(p.record);
+  out.conflicts = std::move(p.conflicts);
+  out.trajectory = std::move(p.trajectory);
   return out;
 }
 

@@ -162,6 +162,10 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   // fleet units stand where they are): a plan or naive walk that goes on past
   // it may miss conflicts there, so it is flagged rather than counted safe.
   if (std::max(r.arrive, r.naive_arrive) > sc.run.horizon) r.reason = "past_horizon";
+  // The executed knots (trajectories.csv) end at the record's arrival: the
+  // plan's last segment end can differ from `arrive` in the last bit.
+  out.trajectory = planning::plan_trajectory(c.path, c.plan);
+  out.trajectory.knots.back().t = r.arrive;
   for (const auto& seg : c.plan.segments)
     r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
   // Windows keep one body per timeline body, in order: report indices match.

@@ -41,6 +41,8 @@ class BodyTimeline {
 struct PlannedTrip {
   TripRecord record;
   std::vector<ConflictRecord> conflicts;
+  /// The executed plan as timed knots (trajectories.csv); empty when unreachable.
+  planning::Trajectory trajectory;
 };
 
 /// Plans `request` on the roadmap of its epoch, ranking up to

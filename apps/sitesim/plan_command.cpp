@@ -1,16 +1,16 @@
-// sitesim plan FILE [--worker ID] [--trip I] [--mode exact|paper] --json OUT.json [--svg ST.svg]
-// One worker trip against the scenario's scripted equipment: path, forbidden
-// regions, STOP/MOVE plan, conflicts, naive walk and ranked alternatives
-// (docs/cli.md); the SVG is the paper's Figure 3 diagram.
+// sitesim plan FILE [--trip N | --worker W [--nth I]] [--replication R] [--seed S] --json OUT.json [--svg ST.svg]
+// One trip of a run, planned as `sitesim run` plans it (the replication's
+// schedule, then the same planner): its trips.csv row, path, forbidden
+// regions, STOP/MOVE plan, knots and conflicts (docs/cli.md); the SVG is the
+// paper's Figure 3 diagram of the chosen plan.
 #include "console_text.h"
 #include "cli_util.h"
-#include "sitesim/activities/bodies.h"
 #include "command.h"
+#include "number_format.h"
 #include "svg_spacetime.h"
 
-#include "sitesim/planning/path_search.h"
-#include "sitesim/planning/ranking.h"
-#include "sitesim/planning/roadmap.h"
+#include "sitesim/activities/limits.h"
+#include "sitesim/activities/runner.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,157 +22,198 @@ namespace sitesim::cli {
 namespace {
 
 using namespace planning;
-using nlohmann::json;
+using nlohmann::ordered_json;
 
 /// A number for JSON: non-finite values (a body parked for good) become null.
-json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+ordered_json num(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
 
-json opt(const std::optional<double>& x) { return x ? num(*x) : json(nullptr); }
+ordered_json opt(const std::optional<double>& x) { return x ? num(*x) : ordered_json(nullptr); }
 
-std::vector<RankKey> rank_keys(const std::vector<activities::RankKey>& keys) {
-  std::vector<RankKey> out;
-  for (auto k : keys) {
-    switch (k) {
-      case activities::RankKey::conflicts: out.push_back(RankKey::conflicts); break;
-      case activities::RankKey::length: out.push_back(RankKey::length); break;
-      case activities::RankKey::arrival: out.push_back(RankKey::arrival); break;
-      case activities::RankKey::wait: out.push_back(RankKey::wait); break;
-      case activities::RankKey::exposure: out.push_back(RankKey::exposure); break;
-      case activities::RankKey::clearance: break;  // a roadmap property, not ranked here
-    }
-  }
-  return out;
+/// Which trip the options name: a trips.csv number, or a worker's trip template.
+struct Selection {
+  int replication = 0;
+  std::uint64_t seed = 0;
+  std::int64_t trip = 0;  ///< with `source` empty
+  std::string source;     ///< `workers[k].trips[i]`: its first departure
+};
+
+std::string range(long long count) {
+  return count == 0 ? std::string("none") : "0.." + std::to_string(count - 1);
 }
 
-/// Candidate paths of the trip: the given path, or the roadmap's k alternatives.
-std::vector<PathResult> trip_paths(const activities::Scenario& sc, const activities::Worker& w,
-                                   const activities::Trip& trip) {
-  if (!trip.path.empty()) {
-    PathResult given;
-    given.status = PathStatus::found;
-    given.points = trip.path;
-    given.length = WorkerPath(trip.path).length();
-    return {given};
+Selection selection(const Args& args, const activities::Scenario& sc) {
+  Selection s;
+  s.seed = args.value("seed") ? static_cast<std::uint64_t>(args.integer("seed", 0, 0)) : sc.run.seed;
+  const long long last = activities::limits::kMaxReplications - 1;
+  const long long replication = args.integer("replication", 0, 0);
+  if (replication > last)
+    throw UsageError("--replication " + std::to_string(replication) + ": replications are numbered 0.." +
+                     std::to_string(last));
+  s.replication = static_cast<int>(replication);
+  const bool by_worker = args.value("worker") || args.value("nth");
+  if (by_worker && args.value("trip"))
+    throw UsageError("--trip N names a trip of the run; --worker W --nth I a worker's trip: give one of them");
+  if (!by_worker) {
+    s.trip = args.integer("trip", 0, 0);
+    return s;
   }
-  std::vector<Polygon> obstacles;
-  for (const auto& o : sc.site.obstacles) {
-    if (o.initially_present) obstacles.push_back(o.polygon);
+  if (sc.workers.empty()) throw UsageError("--worker: the scenario has no workers");
+  const activities::Worker* w = args.value("worker") ? sc.worker(*args.value("worker")) : &sc.workers.front();
+  if (!w) {
+    std::string names;
+    for (const auto& x : sc.workers) names += (names.empty() ? "" : ", ") + x.id;
+    throw UsageError("--worker: no worker '" + *args.value("worker") + "' (workers: " + names + ")");
   }
-  const Roadmap rm = build_roadmap(sc.site.boundary, obstacles,
-                                   {sc.planning.sample_spacing, sc.planning.convexify});
-  const PathQuery q{*trip.from, *trip.to, w.radius + sc.planning.margin, true};
-  return k_shortest_paths(rm, q, sc.planning.alternatives);
+  const long long nth = args.integer("nth", 0, 0), count = static_cast<long long>(w->trips.size());
+  if (nth >= count)
+    throw UsageError("--nth " + std::to_string(nth) + ": worker '" + w->id + "' has " + std::to_string(count) +
+                     " trip(s) (" + range(count) + ")");
+  s.source = "workers[" + std::to_string(w - sc.workers.data()) + "].trips[" + std::to_string(nth) + "]";
+  return s;
 }
 
-json plan_json(const VelocityPlan& p) {
-  static const char* status[] = {"safe", "unavoidable", "unreachable"};
-  json segs = json::array();
-  for (const auto& s : p.segments) {
-    segs.push_back({{"action", s.action == PlanAction::move ? "MOVE" : "STOP"},
-                    {"t0", s.t0}, {"t1", s.t1}, {"s0", s.s0}, {"s1", s.s1}});
-  }
-  return {{"status", status[static_cast<int>(p.status)]}, {"arrive", p.arrive}, {"wait", p.wait},
-          {"segments", segs}};
+/// The executed plan back in the planner's form (for the SVG).
+VelocityPlan velocity_plan(const activities::TripRecord& t) {
+  VelocityPlan p;
+  p.status = t.status == activities::TripStatus::safe ? PlanStatus::safe : PlanStatus::unavoidable;
+  p.depart = t.depart;
+  p.arrive = t.arrive;
+  p.wait = t.wait;
+  for (const auto& piece : t.plan)
+    p.segments.push_back({piece.stop ? PlanAction::stop : PlanAction::move, piece.t0, piece.t1, piece.s0, piece.s1});
+  return p;
 }
 
-json conflicts_json(const SafetyReport& r, const std::vector<MovingBody>& bodies) {
-  json out = json::array();
-  for (const auto& c : r.conflicts) {
-    out.push_back({{"body", bodies[c.body].id}, {"begin", c.begin}, {"end", c.end},
-                   {"min_separation", c.min_separation}, {"at", {c.at.x(), c.at.y()}},
+/// The trips.csv row's fields, by the same names and values.
+ordered_json record_json(const Selection& s, const activities::TripRecord& t) {
+  return {{"replication", s.replication}, {"seed", s.seed}, {"trip", t.index}, {"worker", t.worker},
+          {"source", t.source}, {"activity", t.activity}, {"epoch", t.epoch}, {"depart", t.depart},
+          {"status", activities::to_string(t.status)}, {"reason", t.reason}, {"length", t.length},
+          {"arrive", t.arrive}, {"wait", t.wait}, {"naive_arrive", t.naive_arrive},
+          {"alternatives", t.alternatives}, {"naive_conflicts", t.naive_conflicts},
+          {"residual_conflicts", t.residual_conflicts}, {"exposure", t.exposure},
+          {"min_clearance", t.min_clearance}};
+}
+
+ordered_json plan_json(const activities::TripRecord& t) {
+  ordered_json segs = ordered_json::array();
+  for (const auto& p : t.plan)
+    segs.push_back({{"action", p.stop ? "STOP" : "MOVE"}, {"t0", p.t0}, {"t1", p.t1}, {"s0", p.s0}, {"s1", p.s1}});
+  return {{"status", activities::to_string(t.status)}, {"arrive", t.arrive}, {"wait", t.wait}, {"segments", segs}};
+}
+
+ordered_json conflicts_json(const std::vector<activities::ConflictRecord>& conflicts) {
+  ordered_json out = ordered_json::array();
+  for (const auto& c : conflicts) {
+    out.push_back({{"kind", c.residual ? "residual" : "naive"}, {"body", c.body}, {"begin", c.begin},
+                   {"end", c.end}, {"min_separation", c.min_separation}, {"at", {c.at.x(), c.at.y()}},
                    {"ttc", opt(c.ttc)}, {"pet", opt(c.pet)}});
   }
   return out;
 }
 
-json points_json(const std::vector<Vec2>& pts) {
-  json a = json::array();
+ordered_json knots_json(const Trajectory& tr) {
+  ordered_json a = ordered_json::array();
+  for (const Knot& k : tr.knots) a.push_back({k.t, k.p.x(), k.p.y()});
+  return a;
+}
+
+ordered_json points_json(const std::vector<Vec2>& pts) {
+  ordered_json a = ordered_json::array();
   for (const Vec2& p : pts) a.push_back({p.x(), p.y()});
   return a;
 }
 
+/// The chosen path's forbidden regions against the bodies of the trip's window.
+struct Regions {
+  std::vector<RegionPiece> pieces;
+  std::vector<RegionComponent> components;
+  double t_end = 0.0;
+};
+
+Regions regions(const activities::Scenario& sc, const activities::TripReplay& r, const WorkerPath& path) {
+  const activities::Worker& w = *sc.worker(r.record.worker);
+  const double end = std::max({r.record.depart, r.record.arrive, r.record.naive_arrive});
+  Regions out;
+  out.t_end = end * 1.15 + 1.0;
+  const RegionQuery rq{w.radius, sc.planning.safety_buffer, w.speed, r.record.depart, out.t_end};
+  out.pieces = forbidden_regions(path, r.bodies, rq);
+  out.components = merge_regions(out.pieces);
+  return out;
+}
+
+ordered_json regions_json(const Regions& g, const activities::TripReplay& r) {
+  ordered_json out = ordered_json::array();
+  for (const auto& c : g.components) {
+    out.push_back({{"body", r.bodies[c.body].id}, {"s_min", c.box.s_min}, {"s_max", c.box.s_max},
+                   {"t_min", num(std::max(c.box.t_min, r.record.depart))}, {"t_max", num(c.box.t_max)}});
+  }
+  return out;
+}
+
+void write_svg(const std::string& svg, const activities::Scenario& sc, const activities::TripReplay& r,
+               const WorkerPath& path, const Regions& g) {
+  const activities::TripRecord& t = r.record;
+  const VelocityPlan plan = velocity_plan(t);
+  const VelocityPlan naive = naive_plan(path, sc.worker(t.worker)->speed, t.depart);
+  SpacetimeFigure fig{&path, &g.pieces, &g.components, &plan, &naive, {}, t.depart, g.t_end};
+  for (const auto& b : r.bodies) fig.body_names.push_back(b.id);
+  write_file_atomic(svg, spacetime_svg(fig));
+}
+
+// The console line: the row's figures in trips.csv's own number form.
+std::string summary_line(const activities::TripRecord& t) {
+  std::string line = console_text(t.worker) + " trip " + std::to_string(t.index) + ": " + activities::to_string(t.status);
+  if (t.status == activities::TripStatus::unreachable) return line + " (" + console_text(t.reason) + ")\n";
+  return line + ", length " + format_number(t.length) + ", arrive " + format_number(t.arrive) + " (naive " +
+         format_number(t.naive_arrive) + ", " + std::to_string(t.naive_conflicts) + " naive conflicts), wait " +
+         format_number(t.wait) + "\n";
+}
+
+activities::TripReplay replay(const activities::Scenario& sc, const Selection& s) {
+  activities::TripReplay r = activities::replay_trip(sc, s.seed, s.replication, s.trip, s.source);
+  if (r.found) return r;
+  const std::string where = " in replication " + std::to_string(s.replication) + " (seed " + std::to_string(s.seed) + ")";
+  if (!s.source.empty()) throw UsageError(s.source + " has no departure" + where);
+  throw UsageError("--trip " + std::to_string(s.trip) + ": replication " + std::to_string(s.replication) +
+                   " (seed " + std::to_string(s.seed) + ") has " + std::to_string(r.trips) + " trip(s) (" +
+                   range(static_cast<long long>(r.trips)) + ")");
+}
+
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"worker", "trip", "mode", "json", "svg"}, {"quiet"});
+  const Args args(argv, {"trip", "worker", "nth", "replication", "seed", "mode", "json", "svg"}, {"quiet"});
   if (args.positional().size() != 1) throw UsageError("expected one scenario FILE");
+  if (args.value("mode"))
+    throw UsageError("--mode is gone: plan plans a trip as run does; set planning.velocity in the scenario instead");
   const std::string out_json = args.required_output("json");
   const std::optional<std::string> svg_path = args.output("svg");
   const activities::Scenario sc = load_or_exit(args.positional()[0], args.flag("quiet"));
-  if (sc.workers.empty()) throw UsageError("the scenario has no workers");
-  const activities::Worker* w = args.value("worker") ? sc.worker(*args.value("worker")) : &sc.workers.front();
-  if (!w) throw UsageError("--worker: no worker '" + *args.value("worker") + "'");
-  const auto ti = static_cast<std::size_t>(args.integer("trip", 0, 0));
-  if (ti >= w->trips.size()) throw UsageError("--trip: worker '" + w->id + "' has " + std::to_string(w->trips.size()) + " trip(s)");
-  const activities::Trip& trip = w->trips[ti];
-  PlanOptions options;
-  options.mode = sc.planning.velocity == activities::VelocityMode::paper ? PlanMode::paper : PlanMode::exact;
-  if (auto m = args.value("mode")) {
-    if (*m != "exact" && *m != "paper") throw UsageError("--mode expects exact or paper (got '" + *m + "')");
-    options.mode = *m == "paper" ? PlanMode::paper : PlanMode::exact;
-  }
-  options.safety_buffer = sc.planning.safety_buffer;
-  const double depart = trip.every ? trip.start : trip.depart;
-  std::vector<PathResult> found = trip_paths(sc, *w, trip);
-  json doc = {{"worker", w->id}, {"trip", ti}, {"mode", options.mode == PlanMode::paper ? "paper" : "exact"},
-              {"depart", depart}};
-  if (found.empty() || found.front().status != PathStatus::found) {
-    doc["path"] = nullptr;
-    doc["status"] = "unreachable";
-    doc["plan"] = {{"status", "unreachable"}, {"arrive", nullptr}, {"wait", 0.0}, {"segments", json::array()}};
-    write_file_atomic(out_json, doc.dump(2) + "\n");
-    std::cout << console_text(w->id) << " trip " << ti << ": unreachable\n";
-    return kExitOk;
-  }
-  // A one-off trip's horizon: 20 naive walks of the longest candidate, capped by run.horizon.
-  double longest = 0.0;
-  for (const auto& p : found) longest = std::max(longest, p.length);
-  options.horizon = std::min(sc.run.horizon, depart + 20.0 * longest / w->speed + 60.0);
-  const std::vector<MovingBody> bodies = activities::scripted_bodies(sc, options.horizon);
-  std::vector<WorkerPath> paths;
-  for (const auto& p : found) paths.emplace_back(p.points);
-  const auto ranked = rank_paths(paths, bodies, w->radius, w->speed, depart, options, rank_keys(sc.planning.rank));
-  const RankedPath& best = ranked.front();
-  const WorkerPath& path = paths[best.index];
-  const PathResult& chosen = found[best.index];
-  doc["path"] = {{"length", path.length()}, {"points", points_json(path.points())},
-                 {"min_clearance", trip.path.empty() ? json(chosen.min_clearance) : json(nullptr)}};
-  const RegionQuery rq{w->radius, options.safety_buffer, w->speed, depart, options.horizon};
-  const auto pieces = forbidden_regions(path, bodies, rq);
-  const auto comps = merge_regions(pieces);
-  json regions = json::array();
-  for (const auto& c : comps) {
-    regions.push_back({{"body", bodies[c.body].id}, {"s_min", c.box.s_min}, {"s_max", c.box.s_max},
-                       {"t_min", num(std::max(c.box.t_min, depart))}, {"t_max", num(c.box.t_max)}});
-  }
-  doc["forbidden_regions"] = regions;
-  doc["plan"] = plan_json(best.plan);
-  const SafetyReport residual = evaluate_safety(plan_trajectory(path, best.plan), w->radius, bodies, options.safety_buffer);
-  doc["conflicts"] = conflicts_json(residual, bodies);
-  const VelocityPlan naive = naive_plan(path, w->speed, depart);
-  doc["naive"] = {{"arrive", naive.arrive}, {"conflicts", best.naive_conflicts}, {"exposure", best.naive_exposure}};
-  json alts = json::array();
-  for (const auto& r : ranked) {
-    alts.push_back({{"rank", r.rank}, {"length", r.length}, {"arrive", r.plan.arrive}, {"wait", r.plan.wait},
-                    {"conflicts", r.naive_conflicts}, {"residual_conflicts", r.plan_conflicts},
-                    {"status", plan_json(r.plan)["status"]}});
-  }
-  doc["alternatives"] = alts;
+  const Selection sel = selection(args, sc);
+  const activities::TripReplay r = replay(sc, sel);
+  const activities::TripRecord& t = r.record;
+  ordered_json doc = record_json(sel, t);
+  const WorkerPath path(t.path);
+  const Regions g = t.path.empty() ? Regions{} : regions(sc, r, path);
+  doc["path"] = t.path.empty() ? ordered_json(nullptr)
+                               : ordered_json{{"length", path.length()}, {"points", points_json(t.path)}};
+  doc["plan"] = plan_json(t);
+  doc["trajectory"] = knots_json(r.trajectory);
+  doc["forbidden_regions"] = regions_json(g, r);
+  doc["conflicts"] = conflicts_json(r.conflicts);
+  doc["naive"] = {{"arrive", t.naive_arrive}, {"conflicts", t.naive_conflicts}};
   write_file_atomic(out_json, doc.dump(2) + "\n");
-  if (const auto& svg = svg_path) {
-    SpacetimeFigure fig{&path, &pieces, &comps, &best.plan, &naive, {}, depart,
-                        std::max(best.plan.arrive, naive.arrive) * 1.15 + 1.0};
-    for (const auto& b : bodies) fig.body_names.push_back(b.id);
-    write_file_atomic(*svg, spacetime_svg(fig));
-  }
-  std::cout << console_text(w->id) << " trip " << ti << ": " << plan_json(best.plan)["status"].get<std::string>()
-            << ", length " << path.length() << ", arrive " << best.plan.arrive << " (naive " << naive.arrive
-            << ", " << best.naive_conflicts << " naive conflicts), wait " << best.plan.wait << "\n";
+  if (svg_path && !t.path.empty()) write_svg(*svg_path, sc, r, path, g);
+  if (svg_path && t.path.empty() && !args.flag("quiet"))
+    std::cerr << "note: no (s, t) diagram written: the trip has no path\n";
+  std::cout << summary_line(t);
   return kExitOk;
 }
 
-const CommandRegistrar registrar{{"plan",
-                                  "sitesim plan FILE [--worker ID] [--trip I] [--mode exact|paper] --json OUT.json [--svg ST.svg]",
-                                  "plans one worker trip in space-time: forbidden regions, STOP/MOVE plan, conflicts",
-                                  run}};
+const CommandRegistrar registrar{
+    {"plan",
+     "sitesim plan FILE [--trip N | --worker W [--nth I]] [--replication R] [--seed S] --json OUT.json [--svg ST.svg]",
+     "plans one trip of a run as run does: its trips.csv row, forbidden regions, STOP/MOVE plan, knots, conflicts",
+     run}};
 
 }  // namespace
 }  // namespace sitesim::cli

@@ -53,8 +53,21 @@ ordered_json regions_json(const activities::Scenario& sc, const ReplicationResul
   return {{"t_max", quantize(q.t_max)}, {"speed", q.worker_speed}, {"pieces", out}};
 }
 
-ordered_json trip_json(const activities::Scenario& sc, const ReplicationResult& rep, const TripRecord& t,
+// The executed plan's knots (trajectories.csv) as a flat [t, x, y, ...] array.
+ordered_json trajectory_json(const ReplicationResult& rep, std::size_t i) {
+  ordered_json flat = ordered_json::array();
+  if (i >= rep.trajectories.size()) return flat;
+  for (const auto& k : rep.trajectories[i].knots) {
+    flat.push_back(quantize(k.t));
+    flat.push_back(quantize(k.p.x()));
+    flat.push_back(quantize(k.p.y()));
+  }
+  return flat;
+}
+
+ordered_json trip_json(const activities::Scenario& sc, const ReplicationResult& rep, std::size_t i,
                        const ReportOptions& opt) {
+  const TripRecord& t = rep.trips[i];
   ordered_json plan = ordered_json::array();
   for (const auto& p : t.plan)
     plan.push_back({p.stop ? 1 : 0, quantize(p.t0), quantize(p.t1), quantize(p.s0), quantize(p.s1)});
@@ -66,7 +79,8 @@ ordered_json trip_json(const activities::Scenario& sc, const ReplicationResult& 
           {"length", quantize(t.length)}, {"wait", quantize(t.wait)},
           {"naive_conflicts", t.naive_conflicts}, {"residual_conflicts", t.residual_conflicts},
           {"exposure", quantize(t.exposure)}, {"min_clearance", quantize(t.min_clearance)},
-          {"path", points_json(t.path)}, {"plan", plan},
+          {"alternatives", t.alternatives},
+          {"path", points_json(t.path)}, {"plan", plan}, {"trajectory", trajectory_json(rep, i)},
           {"st", t.path.size() >= 2 ? regions_json(sc, rep, t, opt) : ordered_json()}};
 }
 
@@ -160,7 +174,7 @@ void replay_data(const activities::Scenario& sc, const ReplicationResult& rep, c
   ordered_json trips = ordered_json::array();
   for (std::size_t i : chosen) {
     embedded[i] = 1;
-    trips.push_back(trip_json(sc, rep, rep.trips[i], opt));
+    trips.push_back(trip_json(sc, rep, i, opt));
   }
   const std::vector<Window> windows = trip_windows(rep, chosen, opt.window_pad);
   const double tol = opt.knot_tolerance * site_diagonal(sc);

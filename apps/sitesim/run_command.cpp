@@ -18,7 +18,8 @@ namespace {
 
 // Every file `run` may write: -o DIR is replaced as a whole, so it may hold only these.
 const std::vector<std::string> kRunFiles{"summary.json", "activities.csv", "trips.csv", "conflicts.csv",
-                                         "epochs.csv",   "events.csv",     "report.html"};
+                                         "epochs.csv",   "events.csv",     "report.html",
+                                         "trajectories.csv", "equipment.csv"};
 
 int run_run(const std::vector<std::string>& argv) {
   const Args args(argv, {"output", "seed", "replications", "jobs", "report-replication"},
@@ -50,6 +51,7 @@ int run_run(const std::vector<std::string>& argv) {
   // Only the replication report.html shows carries its bodies (none without a report).
   opts.bodies_of = args.flag("no-report") ? -1 : report.replication;
   opts.replay_pad = report.window_pad;
+  opts.body_knots = true;  // equipment.csv: every replication's bodies, scripted ones in the same windows
   activities::ReplicationResult shown;
   activities::RunResult result = activities::run_scenario(sc, opts, [&](activities::ReplicationResult&& r) {
     outputs.add(r);

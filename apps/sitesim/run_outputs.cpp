@@ -1,6 +1,7 @@
 #include "run_outputs.h"
 
 #include "cli_util.h"
+#include "motion_rows.h"
 #include "number_format.h"
 
 #include <algorithm>
@@ -174,6 +175,8 @@ RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::stri
   files_.emplace_back(dir_ + "/conflicts.csv", kConflictsHeader);
   files_.emplace_back(dir_ + "/epochs.csv", kEpochsHeader);
   if (trace) files_.emplace_back(dir_ + "/events.csv", kEventsHeader);
+  files_.emplace_back(dir_ + "/trajectories.csv", kTrajectoriesHeader);
+  files_.emplace_back(dir_ + "/equipment.csv", kEquipmentHeader);
 }
 
 void RunOutputStream::add(const ReplicationResult& rep) {
@@ -189,11 +192,13 @@ void RunOutputStream::add(const ReplicationResult& rep) {
   rows.clear();
   epoch_rows(scenario_, rep, rows);
   files_[3].write(rows);
-  if (files_.size() > 4) {
+  if (files_.size() > 6) {
     rows.clear();
     event_rows(rep, rows);
     files_[4].write(rows);
   }
+  trajectory_rows(rep, files_[files_.size() - 2]);
+  equipment_rows(rep, files_[files_.size() - 1]);
 }
 
 void RunOutputStream::finish(const RunResult& result) {

@@ -18,8 +18,8 @@ namespace sitesim::cli {
 nlohmann::ordered_json summary_json(const activities::Scenario& scenario, const activities::RunResult& result);
 
 
-/// The run's CSVs (activities, trips, conflicts, epochs and, with `trace`,
-/// events) written under `dir` row by row as replications arrive, so a run
+/// The run's CSVs (activities, trips, conflicts, epochs, with `trace`
+/// events, then trajectories and equipment) written under `dir` row by row as replications arrive, so a run
 /// never holds more than one batch of them; each file is renamed into place
 /// by finish(), which writes summary.json too. The bytes are those of
 /// write_run_outputs() on the whole result.

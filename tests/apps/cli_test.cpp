@@ -48,7 +48,8 @@ TEST(Cli, RunWritesEveryOutputFileAtomically) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   EXPECT_TRUE(r.err.empty()) << r.err;
-  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv"})
+  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv",
+                        "trajectories.csv", "equipment.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
   for (const auto& e : std::filesystem::directory_iterator(dir / "out"))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
@@ -63,7 +64,8 @@ TEST(Cli, RunOutputIsByteIdenticalWhateverTheJobCount) {
                                dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv"}) {
+  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv",
+                        "trajectories.csv", "equipment.csv"}) {
     const std::string a = read_file(dir / "1" / f), b = read_file(dir / "2" / f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, b) << f;

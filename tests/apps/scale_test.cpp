@@ -68,10 +68,13 @@ TEST(StreamedRun, ManyBatchesGiveTheSameBytesWhateverTheJobs) {
                                dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv"}) {
+  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv",
+                        "trajectories.csv", "equipment.csv"}) {
     EXPECT_EQ(read_file(dir / "1" / f), read_file(dir / "2" / f)) << f;
     EXPECT_EQ(read_file(dir / "1" / f), read_file(dir / "3" / f)) << f;
   }
+  for (const char* f : {"trajectories.csv", "equipment.csv"})  // every replication's rows, not just the first batch
+    EXPECT_NE(read_file(dir / "3" / f).find("\n39,"), std::string::npos) << f << " lacks the last replication";
 }
 
 TEST(StreamedRun, RowsAreThoseOfTheWholeRunInReplicationOrder) {

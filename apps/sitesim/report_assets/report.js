@@ -71,13 +71,6 @@
   const endTime = Math.max(D.makespan, ...D.windows.map((w) => w[1]), 1);
   const trips = D.trips;
   const tripPathKey = trips.map((t) => JSON.stringify(t.path));
-  const tripCum = trips.map((t) => {
-    const c = [0];
-    for (let i = 1; i < t.path.length; i++) {
-      c.push(c[i - 1] + Math.hypot(t.path[i][0] - t.path[i - 1][0], t.path[i][1] - t.path[i - 1][1]));
-    }
-    return c;
-  });
 
   const map = $('map');
   map.setAttribute('viewBox', [minX - margin, minY - margin, maxX - minX + 2 * margin,
@@ -208,22 +201,23 @@
     const f = t1 > t0 ? (t - t0) / (t1 - t0) : 1;
     return [k[3 * i + 1] + f * (k[3 * i + 4] - k[3 * i + 1]), k[3 * i + 2] + f * (k[3 * i + 5] - k[3 * i + 2])];
   }
-  // Arc length and STOP/MOVE state of a trip's executed plan at time t.
+  // Position and STOP/MOVE state of a trip's executed plan at time t, from
+  // its knots (the rows of trajectories.csv): stopped between equal knots.
   function workerState(i, t) {
-    const tr = trips[i];
-    if (tr.path.length < 2 || t < tr.depart || t > tripEnd(tr) || tr.plan.length === 0) return null;
-    const last = tr.plan[tr.plan.length - 1];
-    if (t > last[2]) return null;
-    const j = Math.max(0, floorIndex(tr.plan.length, (k) => tr.plan[k][1], t));
-    const p = tr.plan[j];
-    const f = p[2] > p[1] ? (t - p[1]) / (p[2] - p[1]) : 1;
-    return { s: p[3] + f * (p[4] - p[3]), stop: p[0] === 1 };
+    const k = trips[i].trajectory, n = k.length / 3;
+    if (n < 2 || t < k[0] || t > k[3 * n - 3]) return null;
+    const j = Math.min(Math.max(0, floorIndex(n, (m) => k[3 * m], t)), n - 2);
+    return { p: bodyPosition({ knots: k }, t), stop: k[3 * j + 1] === k[3 * j + 4] && k[3 * j + 2] === k[3 * j + 5] };
   }
-  function pointAt(i, s) {
-    const pts = trips[i].path, c = tripCum[i];
-    const j = Math.min(Math.max(0, floorIndex(c.length, (k) => c[k], s)), pts.length - 2);
-    const len = c[j + 1] - c[j], f = len > 0 ? Math.min(1, Math.max(0, (s - c[j]) / len)) : 0;
-    return [pts[j][0] + f * (pts[j + 1][0] - pts[j][0]), pts[j][1] + f * (pts[j + 1][1] - pts[j][1])];
+  // The executed plan in the (s, t) plane: s is the distance walked along its knots.
+  function trajectorySt(tr) {
+    const k = tr.trajectory, out = [];
+    let s = 0;
+    for (let j = 0; 3 * j < k.length; j++) {
+      if (j) s += Math.hypot(k[3 * j + 1] - k[3 * j - 2], k[3 * j + 2] - k[3 * j - 1]);
+      out.push([s, k[3 * j]]);
+    }
+    return out;
   }
   const replay = { time: 0, playing: false, last: 0 };
   const slider = $('slider');
@@ -246,7 +240,7 @@
       workerShown[i] = !!st;
       workerDots[i].setAttribute('visibility', st ? 'visible' : 'hidden');
       if (!st) return;
-      const p = pointAt(i, st.s);
+      const p = st.p;
       workerDots[i].setAttribute('cx', X(p[0]));
       workerDots[i].setAttribute('cy', Y(p[1]));
       workerDots[i].setAttribute('class', st.stop ? 'worker stopped' : 'worker');
@@ -341,9 +335,10 @@
       el('title', {}, e).textContent = 'forbidden by ' + (D.bodies[p.body] ? D.bodies[p.body].id : '?');
     });
     el('line', { class: 'naive', x1: sx(0), y1: ty(t0), x2: sx(t.length), y2: ty(t0 + t.length / t.st.speed) }, svg);
-    if (t.plan.length) {
-      const pts = [[t.plan[0][3], t.plan[0][1]]].concat(t.plan.map((p) => [p[4], p[2]]));
-      el('polyline', { class: 'plan', points: pts.map((v) => sx(v[0]) + ',' + ty(v[1])).join(' ') }, svg);
+    if (t.trajectory.length >= 6) {
+      const e = el('polyline', { class: 'plan', points: trajectorySt(t).map((v) => sx(v[0]) + ',' + ty(v[1])).join(' ') }, svg);
+      el('title', {}, e).textContent = 'executed plan (chosen of ' + t.alternatives + ' candidate' +
+        (t.alternatives === 1 ? '' : 's') + '), arrives ' + fmtTime(t.arrive);
     }
     el('rect', { class: 'axis', x: L, y: T, width: W - L - R, height: H - T - Bm }, svg);
   }
@@ -465,13 +460,13 @@
     } else {
       r.replay = D.bodies.length === 0;
     }
-    const walker = trips.findIndex((t) => t.path.length >= 2 && t.plan.length > 0);
+    const walker = trips.findIndex((t) => t.path.length >= 2 && t.trajectory.length >= 6);
     if (walker >= 0) {
-      const t = trips[walker];
-      slideTo(t.depart + 0.25 * (t.plan[t.plan.length - 1][2] - t.depart));
+      const t = trips[walker], end = t.trajectory[t.trajectory.length - 3];
+      slideTo(t.depart + 0.25 * (end - t.depart));
       const p1 = workerDots[walker].getAttribute('cx') + ',' + workerDots[walker].getAttribute('cy');
       const vis = workerDots[walker].getAttribute('visibility');
-      slideTo(t.depart + 0.75 * (t.plan[t.plan.length - 1][2] - t.depart));
+      slideTo(t.depart + 0.75 * (end - t.depart));
       const p2 = workerDots[walker].getAttribute('cx') + ',' + workerDots[walker].getAttribute('cy');
       r.worker_walks = vis === 'visible' && p1 !== p2;
       fire(rows[walker], 'click');

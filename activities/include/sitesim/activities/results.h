@@ -81,6 +81,21 @@ struct ConflictRecord {
   std::optional<double> pet;
 };
 
+/// One knot of a body's motion as equipment.csv lists it.
+struct BodyKnot {
+  double t = 0.0;        ///< s
+  Vec2 p{0.0, 0.0};
+  double heading = 0.0;  ///< degrees counter-clockwise from +x, in (-180, 180]: the travel leaving the knot
+  bool on_site = true;   ///< the body is on the site (a standing body stays a body)
+};
+
+/// A body's knots for equipment.csv: every knot of a fleet unit; a scripted
+/// body's knots in the replay windows (generated from its cycle).
+struct BodyKnots {
+  std::string id;
+  std::vector<BodyKnot> knots;
+};
+
 /// Fleet figures of one replication.
 struct FleetRecord {
   std::string id;
@@ -121,6 +136,10 @@ struct ReplicationResult {
   /// Every moving body of the replication (scripted equipment, then fleet
   /// units) with its motion over the trips' span; conflict `body` ids name these.
   std::vector<planning::MovingBody> bodies;
+  /// Each trip's executed plan as timed knots, parallel to `trips` (empty when unreachable).
+  std::vector<planning::Trajectory> trajectories;
+  /// Every body's knots with headings (RunOptions::body_knots), in body order.
+  std::vector<BodyKnots> body_knots;
   std::size_t roadmaps = 0;  ///< distinct layouts planned on
 };
 

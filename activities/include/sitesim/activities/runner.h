@@ -30,6 +30,9 @@ struct RunOptions {
   /// Seconds of body motion kept before and after each trip in
   /// ReplicationResult::bodies: scripted equipment is expanded only there.
   double replay_pad = 60.0;
+  /// Fill ReplicationResult::body_knots (equipment.csv) in every replication:
+  /// fleet units' knots, scripted bodies' knots in the windows of `replay_pad`.
+  bool body_knots = false;
 };
 
 /// Receives each finished replication, in replication order, on the calling
@@ -49,5 +52,23 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {})
 /// values are kept, so memory follows one batch, not the replication count
 /// (docs/runner.md gives the budget). The result's `replications` is empty.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options, const ReplicationSink& sink);
+
+/// One trip of a run planned again by itself (`sitesim plan --trip N`): the
+/// schedule of the replication is run as run_scenario runs it and the trip is
+/// planned by the same planner, so its record is the trips.csv row.
+struct TripReplay {
+  std::size_t trips = 0;  ///< trips the replication lists
+  bool found = false;     ///< the asked trip exists (then the fields below are set)
+  TripRecord record;
+  std::vector<ConflictRecord> conflicts;
+  planning::Trajectory trajectory;           ///< the executed plan's knots
+  std::vector<planning::MovingBody> bodies;  ///< every body over [depart, end of the trip + 60 s]
+};
+
+/// Trip number `trip` (trips.csv's `trip`) of replication `replication` of a
+/// run with `seed`; with a non-empty `source` (`workers[0].trips[1]`), the
+/// first trip of that template instead.
+TripReplay replay_trip(const Scenario& scenario, std::uint64_t seed, int replication, std::int64_t trip,
+                       const std::string& source = "");
 
 }  // namespace sitesim::activities

@@ -1,0 +1,80 @@
+#include "body_knots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace sitesim::activities::detail {
+namespace {
+
+using planning::Knot;
+
+std::vector<BodyKnot> with_headings(const std::vector<Knot>& knots) {
+  const std::vector<double> h = knot_headings(knots);
+  std::vector<BodyKnot> out;
+  out.reserve(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) out.push_back({knots[i].t, knots[i].p, h[i], true});
+  return out;
+}
+
+// A window's knots with the headings of the true motion around them: the
+// window is generated again with a period (+1 s) either side, so the travel
+// before its first knot and after its last is known.
+std::vector<BodyKnot> window_knots(const planning::RouteTimeline& route, double t0, double t1) {
+  const std::vector<Knot> listed = route.window(t0, t1).knots;
+  if (listed.empty()) return {};
+  const double pad = route.period() + 1.0;
+  const std::vector<Knot> wide = route.window(t0 - pad, t1 + pad).knots;
+  const std::vector<BodyKnot> all = with_headings(wide);
+  auto first = std::find_if(all.begin(), all.end(), [&](const BodyKnot& k) {
+    return k.t == listed.front().t && k.p == listed.front().p;
+  });
+  if (first == all.end() || static_cast<std::size_t>(all.end() - first) < listed.size())
+    return with_headings(listed);  // cannot happen: the wider window holds this one
+  return std::vector<BodyKnot>(first, first + static_cast<std::ptrdiff_t>(listed.size()));
+}
+
+}  // namespace
+
+std::vector<double> knot_headings(const std::vector<Knot>& knots) {
+  std::vector<std::optional<double>> leaving(knots.size());
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const planning::Vec2 d = knots[i + 1].p - knots[i].p;
+    if (d.x() != 0.0 || d.y() != 0.0) leaving[i] = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
+  }
+  double kept = 0.0;  // before any travel: the first travel's heading
+  for (const auto& l : leaving)
+    if (l) {
+      kept = *l;
+      break;
+    }
+  std::vector<double> out(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (leaving[i]) kept = *leaving[i];
+    out[i] = kept == -180.0 ? 180.0 : kept;  // one value for due -x
+  }
+  return out;
+}
+
+std::vector<BodyKnots> body_knots(const BodyTimeline& bodies, const std::vector<std::pair<double, double>>& windows) {
+  std::vector<BodyKnots> out;
+  for (const auto& e : bodies.entries()) {
+    BodyKnots b{e.body.id, {}};
+    if (!e.route) {
+      b.knots = with_headings(e.body.trajectory.knots);
+    } else {
+      for (const auto& [t0, t1] : windows) {
+        for (const BodyKnot& k : window_knots(*e.route, t0, t1)) {
+          if (!b.knots.empty() && (k.t < b.knots.back().t || (k.t == b.knots.back().t && k.p == b.knots.back().p)))
+            continue;  // the same knot of the one motion, already listed
+          b.knots.push_back(k);
+        }
+      }
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace sitesim::activities::detail

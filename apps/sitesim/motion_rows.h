@@ -1,0 +1,22 @@
+#pragma once
+// Rows of the motion files `sitesim run` writes so that a run can be audited
+// independently (docs/cli.md): trajectories.csv, the knots of every executed
+// plan, and equipment.csv, the knots of every body.
+
+#include "sitesim/activities/results.h"
+
+#include "streamed_file.h"
+
+namespace sitesim::cli {
+
+inline constexpr const char* kTrajectoriesHeader = "replication,trip,t,x,y\n";
+inline constexpr const char* kEquipmentHeader = "replication,body,t,x,y,heading,on_site\n";
+
+/// One row per knot of each trip's executed plan (none for an unreachable trip).
+void trajectory_rows(const activities::ReplicationResult& replication, StreamedFile& out);
+
+/// One row per knot of each body (ReplicationResult::body_knots), written body
+/// by body so a month of fleet motion is never one string.
+void equipment_rows(const activities::ReplicationResult& replication, StreamedFile& out);
+
+}  // namespace sitesim::cli

@@ -1,0 +1,3 @@
+# `sitesim plan` = `run` on a trip, its selectors; the motion files
+# trajectories.csv and equipment.csv against trips.csv and a recomputation.
+list(APPEND SITESIM_APPS_TEST_SOURCES ${CMAKE_CURRENT_LIST_DIR}/plan_cli_test.cpp)
