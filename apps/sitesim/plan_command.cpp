@@ -175,9 +175,11 @@ activities::TripReplay replay(const activities::Scenario& sc, const Selection& s
   if (r.found) return r;
   const std::string where = " in replication " + std::to_string(s.replication) + " (seed " + std::to_string(s.seed) + ")";
   if (!s.source.empty()) throw UsageError(s.source + " has no departure" + where);
-  throw UsageError("--trip " + std::to_string(s.trip) + ": replication " + std::to_string(s.replication) +
-                   " (seed " + std::to_string(s.seed) + ") has " + std::to_string(r.trips) + " trip(s) (" +
-                   range(static_cast<long long>(r.trips)) + ")");
+  const std::string has = r.trips == 0 ? std::string(" has no trips")
+                                       : " has " + std::to_string(r.trips) + " trip(s) (" +
+                                             range(static_cast<long long>(r.trips)) + ")";
+  throw UsageError("--trip " + std::to_string(s.trip) + ": replication " + std::to_string(s.replication) + " (seed " +
+                   std::to_string(s.seed) + ")" + has);
 }
 
 int run(const std::vector<std::string>& argv) {

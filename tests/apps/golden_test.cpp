@@ -1,6 +1,8 @@
-// Golden summaries of the shipped scenarios: `sitesim run` must reproduce
-// tests/golden/<scenario>.summary.json byte for byte. After an intended
-// change of results, regenerate with SITESIM_UPDATE_GOLDEN=1 and review the diff.
+// Golden outputs of the shipped scenarios: `sitesim run` must reproduce
+// tests/golden/<scenario>.summary.json, .trajectories.csv (every executed
+// plan's knots) and .equipment.csv (every body's knots) byte for byte. After
+// an intended change of results, regenerate with SITESIM_UPDATE_GOLDEN=1 and
+// review the diff.
 #include "cli_helpers.h"
 
 #include <gtest/gtest.h>
@@ -15,10 +17,10 @@ std::vector<std::string> shipped() {
           "paper/case-study-r15.yaml"};
 }
 
-std::string golden_name(std::string rel) {
+std::string golden_name(std::string rel, const std::string& file = "summary.json") {
   for (char& c : rel)
     if (c == '/') c = '_';
-  return rel.substr(0, rel.size() - 5) + ".summary.json";
+  return rel.substr(0, rel.size() - 5) + "." + file;
 }
 
 class Golden : public ::testing::TestWithParam<std::string> {};
@@ -29,14 +31,18 @@ TEST_P(Golden, RunReproducesTheRecordedSummary) {
                                  (dir / "out").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string got = read_file(dir / "out" / "summary.json");
-  const auto golden = std::filesystem::path(source_path("tests/golden")) / golden_name(GetParam());
-  if (const char* update = std::getenv("SITESIM_UPDATE_GOLDEN"); update && std::string(update) == "1") {
-    std::ofstream(golden, std::ios::binary) << got;
-    GTEST_SKIP() << "regenerated " << golden;
+  const char* update = std::getenv("SITESIM_UPDATE_GOLDEN");
+  for (const std::string file : {"summary.json", "trajectories.csv", "equipment.csv"}) {
+    const std::string got = read_file(dir / "out" / file);
+    const auto golden = std::filesystem::path(source_path("tests/golden")) / golden_name(GetParam(), file);
+    if (update && std::string(update) == "1") {
+      std::ofstream(golden, std::ios::binary) << got;
+      continue;
+    }
+    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing; run with SITESIM_UPDATE_GOLDEN=1";
+    EXPECT_EQ(got, read_file(golden)) << file << " of " << GetParam() << " changed";
   }
-  ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing; run with SITESIM_UPDATE_GOLDEN=1";
-  EXPECT_EQ(got, read_file(golden)) << "summary of " << GetParam() << " changed";
+  if (update && std::string(update) == "1") GTEST_SKIP() << "regenerated the goldens of " << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Golden, ::testing::ValuesIn(shipped()),

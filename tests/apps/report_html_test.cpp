@@ -86,6 +86,31 @@ TEST(ReportHtml, EmbedsEveryEpochTripAndBodyOfTheShippedScenario) {
   EXPECT_EQ(d["thinning"]["trips_total"].get<std::size_t>(), rep.trips.size());
 }
 
+TEST(ReportHtml, TripDiagramDrawsTheExecutedPlansKnots) {
+  // The diagram's plan is the chosen plan's knots (trajectories.csv's rows),
+  // to 0.01; a waiting trip shows its stop as two knots at one place.
+  const auto& rep = earthmoving().result.replications.at(0);
+  const json d = embedded_data(render_report_html(earthmoving().scenario, earthmoving().result));
+  ASSERT_EQ(rep.trajectories.size(), rep.trips.size());
+  int stops = 0;
+  for (std::size_t i = 0; i < rep.trips.size(); ++i) {
+    const auto& knots = rep.trajectories[i].knots;
+    const auto flat = d["trips"][i]["trajectory"].get<std::vector<double>>();
+    ASSERT_EQ(flat.size(), 3 * knots.size()) << i;
+    for (std::size_t k = 0; k < knots.size(); ++k) {
+      EXPECT_NEAR(flat[3 * k], knots[k].t, 0.005 + 1e-9);
+      EXPECT_NEAR(flat[3 * k + 1], knots[k].p.x(), 0.005 + 1e-9);
+      EXPECT_NEAR(flat[3 * k + 2], knots[k].p.y(), 0.005 + 1e-9);
+      if (k > 0 && knots[k].p == knots[k - 1].p) ++stops;
+    }
+    EXPECT_EQ(d["trips"][i]["alternatives"].get<int>(), rep.trips[i].alternatives);
+    if (!knots.empty()) {
+      EXPECT_EQ(knots.back().t, rep.trips[i].arrive);
+    }
+  }
+  EXPECT_GT(stops, 0);
+}
+
 TEST(ReportHtml, SameRunGivesTheSameBytes) {
   const auto& s = earthmoving();
   const std::string a = render_report_html(s.scenario, s.result);

@@ -7,7 +7,7 @@ sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
 equipment:
-  - {id: spinner, radius: 1, speed: 100, route: [[40, 40], [60, 40], [60, 60], [40, 60]], pattern: loop}
+  - {id: spinner, radius: 1, speed: 80, route: [[40, 40], [60, 40], [60, 60], [40, 60]], pattern: loop}
 workers:
   - id: w
     radius: 0.5
