@@ -12,11 +12,12 @@ namespace sitesim::cli {
 inline constexpr const char* kTrajectoriesHeader = "replication,trip,t,x,y\n";
 inline constexpr const char* kEquipmentHeader = "replication,body,t,x,y,heading,on_site\n";
 
-/// One row per knot of each trip's executed plan (none for an unreachable trip).
+/// One row per knot of each trip's executed plan (none for an unreachable
+/// trip), handed on in pieces of about 64 KiB.
 void trajectory_rows(const activities::ReplicationResult& replication, StreamedFile& out);
 
-/// One row per knot of each body (ReplicationResult::body_knots), written body
-/// by body so a month of fleet motion is never one string.
+/// One row per knot of each body (ReplicationResult::body_knots), handed on
+/// in pieces of 64 KiB so a month of fleet motion is never one string.
 void equipment_rows(const activities::ReplicationResult& replication, StreamedFile& out);
 
 }  // namespace sitesim::cli

@@ -55,6 +55,7 @@ int run_run(const std::vector<std::string>& argv) {
   activities::ReplicationResult shown;
   activities::RunResult result = activities::run_scenario(sc, opts, [&](activities::ReplicationResult&& r) {
     outputs.add(r);
+    r.body_knots = {};  // written: the report reads its own windowed bodies
     if (r.replication == opts.first_replication + report.replication) shown = std::move(r);
   });
   bar.finish();
