@@ -67,6 +67,23 @@ void expect_same(const TripReplay& got, const ReplicationResult& run, std::size_
   EXPECT_EQ(got.conflicts.size(), conflicts) << where;
 }
 
+// The executed knots start at (depart, start point), end at (arrive, goal)
+// and trace the chosen path: their polyline is as long as the path.
+void expect_knots_trace_the_record(const planning::Trajectory& tr, const TripRecord& t, const std::string& where) {
+  if (t.status == TripStatus::unreachable) {
+    EXPECT_TRUE(tr.knots.empty()) << where;
+    return;
+  }
+  ASSERT_FALSE(tr.knots.empty()) << where;
+  EXPECT_EQ(tr.knots.front().t, t.depart) << where;
+  EXPECT_EQ(tr.knots.back().t, t.arrive) << where;
+  EXPECT_LT((tr.knots.front().p - t.path.front()).norm(), 1e-9) << where;
+  EXPECT_LT((tr.knots.back().p - t.path.back()).norm(), 1e-9) << where;
+  double len = 0.0;
+  for (std::size_t k = 1; k < tr.knots.size(); ++k) len += (tr.knots[k].p - tr.knots[k - 1].p).norm();
+  EXPECT_NEAR(len, t.length, 1e-9 * std::max(1.0, t.length)) << where;
+}
+
 class PlanEqualsRun : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(PlanEqualsRun, EveryCheckedTripOfReplicationZero) {
@@ -79,7 +96,9 @@ TEST_P(PlanEqualsRun, EveryCheckedTripOfReplicationZero) {
   for (std::size_t i : trips_to_check(rep.trips.size(), 13)) {
     const TripReplay got = replay_trip(sc, sc.run.seed, 0, static_cast<std::int64_t>(i));
     EXPECT_EQ(got.trips, rep.trips.size());
-    expect_same(got, rep, i, GetParam().filename().string() + " trip " + std::to_string(i));
+    const std::string where = GetParam().filename().string() + " trip " + std::to_string(i);
+    expect_same(got, rep, i, where);
+    expect_knots_trace_the_record(rep.trajectories[i], rep.trips[i], where);
   }
 }
 
