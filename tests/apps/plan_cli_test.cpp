@@ -266,6 +266,29 @@ TEST(MotionFiles, EquipmentRecomputedForAScriptedRoute) {
   EXPECT_FALSE(std::any_of(times.begin(), times.end(), [](double x) { return x > 400.0 && x < 1800.0; }));
 }
 
+TEST(MotionFiles, EquipmentHeadingIsKeptWhileTheBodyStands) {
+  // The shuttle with a 2 s dwell at each end: cycle 44 s from t = 5; it
+  // arrives at B at phase 20 (still heading +x while it stands), leaves at 22
+  // (heading 180), arrives at A at 42 (still 180), leaves at 44 (0).
+  const auto dir = scratch_dir("equipment-dwell");
+  std::string text = kShuttle;
+  text.replace(text.find("pattern: back-and-forth}"), 24, "pattern: back-and-forth, dwell: 2}");
+  std::ofstream(dir / "s.yaml") << text;
+  const auto rows = read_csv(run_once((dir / "s.yaml").string(), dir) / "equipment.csv");
+  ASSERT_GT(rows.size(), 8u);
+  int standing = 0;
+  for (const auto& r : rows) {
+    const double t = number(r.at("t")), phase = std::fmod(t - 5.0, 44.0);
+    const bool leaving_a = t <= 5.0 || std::abs(phase) < 1e-6 || std::abs(phase - 44.0) < 1e-6;
+    const double x = leaving_a ? 10.0 : phase <= 22.0 ? 90.0 : 10.0;
+    EXPECT_NEAR(number(r.at("x")), x, 1e-6) << t;
+    const bool heading_x = leaving_a || std::abs(phase - 20.0) < 1e-6;
+    EXPECT_EQ(number(r.at("heading")), heading_x ? 0.0 : 180.0) << t << " phase " << phase;
+    standing += std::abs(phase - 20.0) < 1e-6 || std::abs(phase - 42.0) < 1e-6 ? 1 : 0;
+  }
+  EXPECT_GT(standing, 2);  // arrivals before a dwell are listed: the kept heading is checked
+}
+
 TEST(MotionFiles, EquipmentListsEveryFleetUnitKnot) {
   const auto dir = scratch_dir("fleet-knots");
   const auto out = run_once(source_path("scenarios/earthmoving.yaml"), dir);
