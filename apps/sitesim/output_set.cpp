@@ -6,12 +6,14 @@
 #include "staging_cleanup.h"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -89,6 +91,24 @@ void link_tree(const fs::path& from, const fs::path& to) {
   for (const auto& e : fs::directory_iterator(from)) link_tree(e.path(), to / e.path().filename());
 }
 
+// Blocks the terminating signals for its lifetime: between mkdtemp and the
+// marker a signal would leave a staging directory no later run recognises.
+class BlockTermination {
+ public:
+  BlockTermination() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int s : {SIGTERM, SIGINT, SIGHUP}) sigaddset(&set, s);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~BlockTermination() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  BlockTermination(const BlockTermination&) = delete;
+  BlockTermination& operator=(const BlockTermination&) = delete;
+
+ private:
+  sigset_t old_{};
+};
+
 std::string make_temp_dir(const std::string& pattern, const std::string& user_dir) {
   std::string name = pattern;
   if (::mkdtemp(name.data()) == nullptr)
@@ -111,9 +131,12 @@ OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std
   try {
     check_existing();
     remove_leftovers();
-    staging_ = make_temp_dir(dir_ + ".tmp-XXXXXX", user_dir_);
-    cleanup::arm(staging_);
-    mark(staging_, user_dir_);
+    {
+      const BlockTermination blocked;  // a signal now waits until the directory is armed and marked
+      staging_ = make_temp_dir(dir_ + ".tmp-XXXXXX", user_dir_);
+      cleanup::arm(staging_);
+      mark(staging_, user_dir_);
+    }
     name_staging(staging_, user_dir_);
     // mkdtemp makes 0700: give the set the old DIR's permissions, or the usual ones.
     struct stat st {};
