@@ -18,5 +18,6 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/trip_requests.cpp
   src/trip_planner.cpp
   src/run_scenario.cpp
+  src/metric_intervals.cpp
   src/allocator.cpp
 )

@@ -7,6 +7,7 @@
 
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/limits.h"
+#include "sitesim/activities/metric_intervals.h"
 #include "sitesim/activities/parallel.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
@@ -89,7 +90,7 @@ void MetricValues::add(const ReplicationResult& r) {
 
 std::map<std::string, Stat> MetricValues::summarise() const {
   std::map<std::string, Stat> out;
-  for (const auto& [key, v] : values_) out[key] = summarise_present(v);
+  for (const auto& [key, v] : values_) out[key] = summarise_metric(key, v);
   return out;
 }
 

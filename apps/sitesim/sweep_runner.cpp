@@ -106,6 +106,7 @@ std::string write_sweep_outputs(const std::vector<RunRecord>& records, const std
   const SweepFingerprint& f = records.front().fingerprint;
   const SweepTable table = aggregate(swept_keys(f), records);
   write_file_atomic(dir + "/sweep.csv", sweep_csv(table));
+  write_file_atomic(dir + "/intervals.csv", intervals_csv(table));  // how each _ci95 pair was computed
   const std::string svg = sweep_svg(table, f.name);
   write_file_atomic(dir + "/sweep.svg", svg);
   // The trade-off chart in the report's page style, for the safety manager.

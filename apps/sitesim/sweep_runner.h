@@ -39,7 +39,7 @@ std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<st
                                    const std::function<void(std::size_t, std::size_t)>& progress);
 
 /// The summary files write_sweep_outputs writes.
-inline const std::vector<std::string> kSweepSummaryFiles{"sweep.csv", "sweep.svg", "report.html"};
+inline const std::vector<std::string> kSweepSummaryFiles{"sweep.csv", "intervals.csv", "sweep.svg", "report.html"};
 
 /// Writes sweep.csv and sweep.svg into `dir` from complete records (sorted by
 /// run index, one fingerprint, non-empty) and returns the console table: the

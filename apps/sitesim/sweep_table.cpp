@@ -2,6 +2,8 @@
 
 #include "number_format.h"
 
+#include "sitesim/activities/metric_intervals.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -49,7 +51,7 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
   for (std::size_t v = 0; v < t.rows.size(); ++v)
     for (const auto& [k, xs] : values[v]) {
       // Over the replications where the figure exists (NaN: absent); none: no entry, empty cells.
-      const activities::Stat s = activities::summarise_present(xs);
+      const activities::Stat s = activities::summarise_metric(k, xs);
       if (s.n == 0) continue;
       // Finite figures can still overflow in a sum; no interval may read inf.
       if (!std::isfinite(s.mean) || !std::isfinite(s.lo) || !std::isfinite(s.hi))
@@ -81,6 +83,15 @@ std::string sweep_csv(const SweepTable& t) {
     }
     line.back() = '\n';
     out += line;
+  }
+  return out;
+}
+
+std::string intervals_csv(const SweepTable& t) {
+  std::string out = "metric,method,note\n";
+  for (const auto& m : t.metrics) {
+    const activities::IntervalMethod method = activities::interval_method(m);
+    out += csv_cell(m) + "," + activities::method_name(method) + "," + csv_cell(activities::method_note(method)) + "\n";
   }
   return out;
 }

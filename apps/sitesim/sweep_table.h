@@ -34,6 +34,10 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
 /// numbers in shortest round-trip form, a metric a variant lacks is an empty cell.
 std::string sweep_csv(const SweepTable& table);
 
+/// intervals.csv, sweep.csv's companion: `metric,method,note`, one row per
+/// metric in sweep.csv's column order, naming how its 95% interval was computed.
+std::string intervals_csv(const SweepTable& table);
+
 /// The console table: swept values, makespan with its CI, exposure, waiting, conflicts.
 std::string sweep_console(const SweepTable& table);
 

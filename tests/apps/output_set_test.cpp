@@ -157,7 +157,7 @@ TEST(OutputSet, MergeIntoAShardDirectoryKeepsItsRuns) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_EQ(contents(dir / "s" / "runs"), runs);
-  EXPECT_EQ(names_in(dir / "s"), (std::vector<std::string>{"report.html", "runs", "sweep.csv", "sweep.svg"}));
+  EXPECT_EQ(names_in(dir / "s"), (std::vector<std::string>{"intervals.csv", "report.html", "runs", "sweep.csv", "sweep.svg"}));
 }
 
 TEST(OutputSet, UnshardedSweepReplacesItsRunsAsPartOfTheSet) {
