@@ -2,7 +2,8 @@
 # One-step set-up for sitesim on Debian 12 (run as root, or with sudo available).
 #
 #   ./setup.sh          install what is missing, build Release into build/,
-#                       and run the earthmoving scenario (the main job)
+#                       and run the main job: the flagship fleet-size sweep
+#                       (tools/main_job.sh; outputs in out/flagship/)
 #   ./setup.sh --test   the same set-up and build, then the whole test suite and
 #                       a bounded fuzzing run (tools/fuzz.sh, 60 s per target)
 #
@@ -17,13 +18,14 @@ mode=run
 case "${1:-}" in
   "" ) ;;
   --test) mode=test ;;
-  -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
   *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
 esac
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           chromium   # chromium: the report's browser test (tests/browser)
+          python3    # the independent checks of the main job's sweep.csv and the screenshot (tests/flagship, tests/browser)
           clang libfuzzer-14-dev)  # the fuzz targets (fuzz/, tools/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do

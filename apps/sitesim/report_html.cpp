@@ -140,16 +140,19 @@ std::string render_report_html(const activities::Scenario& sc, const activities:
   return page;
 }
 
-std::string render_svg_page(const std::string& title, const std::string& svg) {
+std::string render_svg_page(const std::string& title, const std::string& svg, const std::string& lead,
+                            const std::string& note) {
   std::string body = svg;
   if (body.rfind("<?xml", 0) == 0) {
     const std::size_t end = body.find("?>");
     body.erase(0, end == std::string::npos ? 0 : end + 2);
   }
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + xml_escape(title) +
-         "</title>\n<style>\n" + report::report_css() + "</style>\n</head>\n<body>\n<header><h1>" +
-         xml_escape(title) + "</h1></header>\n<main><section class=\"figure\">" + body +
-         "</section></main>\n</body>\n</html>\n";
+         "</title>\n<style>\n" + report::report_css() +
+         "#reading { font-size: 17px; font-weight: 600; max-width: 1000px; }\n</style>\n</head>\n<body>\n<header><h1>" +
+         xml_escape(title) + "</h1>" + (lead.empty() ? "" : "\n<p id=\"reading\">" + xml_escape(lead) + "</p>") +
+         "</header>\n<main><section class=\"figure\">" + body +
+         (note.empty() ? "" : "<p class=\"note\">" + xml_escape(note) + "</p>") + "</section></main>\n</body>\n</html>\n";
 }
 
 }  // namespace sitesim::cli

@@ -37,7 +37,9 @@ void write_report(const activities::Scenario& scenario, const activities::RunRes
 
 /// A standalone page in the report's style around an SVG document (for
 /// `sweep.svg`'s trade-off chart): `svg` is inlined as is (any XML prolog
-/// dropped), `title` is escaped.
-std::string render_svg_page(const std::string& title, const std::string& svg);
+/// dropped), `title` is escaped; `lead` (a reading of the chart) is shown
+/// above it and `note` under it, both escaped, each left out when empty.
+std::string render_svg_page(const std::string& title, const std::string& svg, const std::string& lead = "",
+                            const std::string& note = "");
 
 }  // namespace sitesim::cli

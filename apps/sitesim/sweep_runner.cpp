@@ -5,6 +5,7 @@
 #include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
+#include "sweep_reading.h"
 #include "sweep_svg.h"
 #include "report_html.h"
 #include "sweep_table.h"
@@ -110,7 +111,7 @@ std::string write_sweep_outputs(const std::vector<RunRecord>& records, const std
   const std::string svg = sweep_svg(table, f.name);
   write_file_atomic(dir + "/sweep.svg", svg);
   // The trade-off chart in the report's page style, for the safety manager.
-  write_file_atomic(dir + "/report.html", render_svg_page("sitesim sweep: " + f.name, svg));
+  write_file_atomic(dir + "/report.html", render_svg_page("sitesim sweep: " + f.name, svg, sweep_reading(table), interval_legend()));
   return sweep_console(table);
 }
 

@@ -4,6 +4,7 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sweep_record.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_svg.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_reading.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_runner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge_runs.cpp
 )

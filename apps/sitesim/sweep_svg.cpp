@@ -2,6 +2,7 @@
 #include "xml_text.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -18,7 +19,8 @@ std::string num(double v) {
 
 std::string label(double v) {
   std::ostringstream o;
-  o << std::setprecision(4) << v;
+  if (std::abs(v) >= 100) o << std::fixed << std::setprecision(0) << v;  // 10050, not 1.005e+04
+  else o << std::setprecision(4) << v;
   return o.str();
 }
 
@@ -26,10 +28,11 @@ std::string label(double v) {
 // A data range padded so that points and bars never touch the frame.
 struct Range {
   double lo = 0, hi = 1;
+  // Every figure charted is non-negative: the padding never takes the axis below 0.
   void pad() {
     if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
     const double p = 0.08 * (hi - lo);
-    lo -= p;
+    lo = lo >= 0.0 ? std::max(0.0, lo - p) : lo - p;
     hi += p;
   }
   double map(double v, double a, double b) const { return a + (v - lo) / (hi - lo) * (b - a); }

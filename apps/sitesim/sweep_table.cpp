@@ -1,6 +1,7 @@
 #include "sweep_table.h"
 
 #include "number_format.h"
+#include "sweep_reading.h"
 
 #include "sitesim/activities/metric_intervals.h"
 
@@ -130,6 +131,7 @@ std::string sweep_console(const SweepTable& t) {
   if (any_cut)
     out << "* run.horizon cut some replications of this variant short: its makespan is over the finished ones "
            "(\"-\": none finished; sweep.csv finished_fraction)\n";
+  if (const std::string reading = sweep_reading(t); !reading.empty()) out << reading << "\n";
   return out.str();
 }
 

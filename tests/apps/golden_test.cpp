@@ -12,7 +12,7 @@ namespace {
 
 std::vector<std::string> shipped() {
   return {"earthmoving.yaml", "building-project.yaml", "paper/site.yaml", "paper/case-study.yaml",
-          "paper/case-study-r15.yaml"};
+          "paper/case-study-r15.yaml", "flagship.yaml"};
 }
 
 std::string golden_name(std::string rel) {

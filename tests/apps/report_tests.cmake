@@ -14,3 +14,10 @@ add_test(NAME report_browser
           $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}/scenarios/earthmoving.yaml
           ${PROJECT_BINARY_DIR}/test-scratch/report_browser)
 set_tests_properties(report_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# The sweep's report.html opens on the trade-off chart (1280x800 screenshot).
+add_test(NAME sweep_report_browser
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/browser/sweep_report_screenshot_test.sh
+          $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}/scenarios/flagship.yaml
+          ${PROJECT_BINARY_DIR}/test-scratch/sweep_report_browser)
+set_tests_properties(sweep_report_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)

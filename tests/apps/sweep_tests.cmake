@@ -16,3 +16,8 @@ include_directories(${PROJECT_SOURCE_DIR}/apps/sitesim)
 add_test(NAME regression_suite
   COMMAND $<TARGET_FILE:sitesim> check ${PROJECT_SOURCE_DIR}/scenarios/suites/regression --jobs 2 --quiet
           --junit ${PROJECT_BINARY_DIR}/test-scratch/regression-junit.xml)
+# The main job end to end, its sweep.csv read by an independent script.
+add_test(NAME main_job_tradeoff
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/flagship/main_job_test.sh $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/test-scratch/main_job)
+set_tests_properties(main_job_tradeoff PROPERTIES TIMEOUT 300)
