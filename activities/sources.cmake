@@ -10,6 +10,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/motion_reader.cpp
   src/schedule_reader.cpp
   src/config_reader.cpp
+  src/sweep_expect_reader.cpp
   src/limits.cpp
   src/limits_reader.cpp
   src/overrides.cpp

@@ -116,3 +116,18 @@ run:
   replications: 1
   horizon: 2d
 
+# The trade-off itself, checked by `sitesim check scenarios/flagship.yaml`:
+# a change that makes extra trucks stop shortening the job, or stop making
+# the crossings more dangerous, fails here.
+expect:
+  sweep:
+    set: fleets.trucks.count=1..8
+    replications: 10
+    trends:
+      # Truck-bound up to about 5 trucks: every truck shortens the job.
+      - {metric: makespan, trend: decreasing, over: [1, 5]}
+      - {metric: makespan, trend: decreasing, spearman: 0.9}
+      # More truck passes per hour at the crossings.
+      - {metric: conflicts.naive, trend: increasing, spearman: 0.8}
+      - {metric: conflicts.exposure, trend: increasing, spearman: 0.8}
+      - {metric: trips.mean_wait, trend: increasing, spearman: 0.8}

@@ -7,11 +7,9 @@
 #include <algorithm>
 
 namespace sitesim::activities::detail {
-namespace {
 const std::vector<std::string> kSummaryRoots{"makespan", "activities", "fleets", "resources", "trips", "conflicts",
                                              "replications", "seed", "finished",
                                              "finished_fraction"};
-}
 
 void ScenarioParser::header(const Field& root) {
   const Field version = r_.child(root, "sitesim");
@@ -111,6 +109,10 @@ void ScenarioParser::expect(const Field& f) {
   for (const auto& kv : f.node) {
     const std::string metric = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const Field ef{kv.second, f.path + "." + metric, f.node};
+    if (metric == "sweep") {  // expectations over a sweep's variants, not a metric
+      sweep_expect(ef);
+      continue;
+    }
     const std::string root = metric.substr(0, metric.find('.'));
     if (std::find(kSummaryRoots.begin(), kSummaryRoots.end(), root) == kSummaryRoots.end()) {
       std::string msg = "unknown metric '" + metric + "' (a path into summary.json";

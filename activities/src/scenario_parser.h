@@ -28,6 +28,9 @@ struct IdList {
   bool has(const std::string& id) const { return set.count(id) > 0; }
 };
 
+/// The first parts a metric path of `expect` may start with (config_reader.cpp).
+extern const std::vector<std::string> kSummaryRoots;
+
 class ScenarioParser {
  public:
   ScenarioParser(Diagnostics& diags, Scenario& out);
@@ -63,6 +66,9 @@ class ScenarioParser {
   void planning(const Field& f);
   void run(const Field& f);
   void expect(const Field& f);
+  // sweep_expect_reader.cpp
+  void sweep_expect(const Field& f);
+  std::optional<SweepTrend> sweep_trend(const Field& f);
   // limits_reader.cpp: the hard limits, judged once everything parsed cleanly
   void check_limits(const Field& top);
   void check_speed_limits(const Field& top);

@@ -1,4 +1,5 @@
 #include "check_run.h"
+#include "check_sweep.h"
 
 #include "sitesim/activities/parallel.h"
 
@@ -38,6 +39,15 @@ ScenarioCheck check_one(const std::string& file) {
   if (!r.scenario) return c;
   c.loaded = true;
   c.name = r.scenario->name;
+  if (r.scenario->expect_sweep) {
+    try {
+      c.outcomes = check_sweep(file, *r.scenario);
+    } catch (const std::runtime_error& e) {  // the sweep cannot be set up: bad input, located
+      c.loaded = false;
+      c.diagnostics = std::string(e.what()) + "\n";
+      return c;
+    }
+  }
   if (!r.scenario->expect.empty()) {
     // One thread per scenario: the suite is parallel across files. Streamed:
     // only the figures are needed, not the replications' records.

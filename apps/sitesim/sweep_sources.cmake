@@ -11,5 +11,7 @@ list(APPEND SITESIM_APP_SOURCES
 list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/check_eval.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_sweep.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_trend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/junit_xml.cpp
 )

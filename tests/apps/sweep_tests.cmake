@@ -9,6 +9,10 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_spec.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_record.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/check_eval.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/check_trend.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_table.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_reading.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_trend_test.cpp
 )
 # The helpers' private headers live beside them in apps/sitesim.
 include_directories(${PROJECT_SOURCE_DIR}/apps/sitesim)
@@ -16,6 +20,9 @@ include_directories(${PROJECT_SOURCE_DIR}/apps/sitesim)
 add_test(NAME regression_suite
   COMMAND $<TARGET_FILE:sitesim> check ${PROJECT_SOURCE_DIR}/scenarios/suites/regression --jobs 2 --quiet
           --junit ${PROJECT_BINARY_DIR}/test-scratch/regression-junit.xml)
+# The flagship's sweep expectations (the fleet-size trade-off) must hold.
+add_test(NAME flagship_sweep_expectations
+  COMMAND $<TARGET_FILE:sitesim> check ${PROJECT_SOURCE_DIR}/scenarios/flagship.yaml --quiet)
 # The main job end to end, its sweep.csv read by an independent script.
 add_test(NAME main_job_tradeoff
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/flagship/main_job_test.sh $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}

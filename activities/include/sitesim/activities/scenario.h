@@ -198,6 +198,26 @@ struct Expectation {
   SourceMark mark;
 };
 
+/// One trend of a sweep expectation: how a metric's mean moves along the
+/// swept values (docs/scenario-format.md section 13.1).
+struct SweepTrend {
+  std::string metric;    ///< a sweep.csv metric (dotted path into summary.json)
+  bool increasing = true;
+  /// Least Spearman rank correlation in the trend's direction; none: every
+  /// step between neighbouring variants must go that way (strictly).
+  std::optional<double> spearman;
+  std::optional<double> over_lo, over_hi;  ///< the swept values the trend covers (inclusive); none: all
+  SourceMark mark;
+};
+
+/// `expect.sweep`: expectations over the variants of a one-key sweep, run by `sitesim check`.
+struct SweepExpectation {
+  std::string set;                  ///< one `--set KEY=VALUES` spec
+  std::optional<int> replications;  ///< none: run.replications
+  std::vector<SweepTrend> trends;   ///< at least one
+  SourceMark mark;                  ///< of `set`: a sweep that cannot be set up is reported there
+};
+
 struct Scenario {
   std::string file;  ///< as given to the loader
   int version = 1;
@@ -213,6 +233,7 @@ struct Scenario {
   PlanningConfig planning;
   RunConfig run;
   std::vector<Expectation> expect;
+  std::optional<SweepExpectation> expect_sweep;
 
   const Worker* worker(const std::string& id) const;
   const Fleet* fleet(const std::string& id) const;
