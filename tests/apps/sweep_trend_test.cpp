@@ -159,5 +159,24 @@ TEST(CheckSweep, SweepThatCannotBeSetUpIsBadInputLocated) {
   EXPECT_NE(r.err.find("s.yaml:13:10: error: expect.sweep.set: "), std::string::npos) << r.err;
 }
 
+TEST(CheckSweep, FlagshipWithoutItsCrossingTrafficLosesItsTradeOffAndFails) {
+  // The flagship with its dump moved next to the pit (x 40, the crossings
+  // begin at x 114): no truck passes a crossing, the safety figures are 0 for
+  // every fleet size, so the expectations that they rise must fail.
+  const auto dir = scratch_dir("flat_flagship");
+  std::string text = read_file(source_path("scenarios/flagship.yaml"));
+  const std::size_t at = text.find("dump: [375, 80]");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 15, "dump: [40, 80]");
+  std::ofstream(dir / "flat.yaml") << text;
+  const auto r = run_sitesim("check " + (dir / "flat.yaml").string(), dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("sweep conflicts.naive: expected increasing, rho >= 0.8 over fleets.trucks.count, got "
+                       "Spearman rho 0"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("1 scenarios, 5 expectations: 0 passed, 1 failed"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace sitesim::test
