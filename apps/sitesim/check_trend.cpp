@@ -101,7 +101,8 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 CheckOutcome evaluate_trend(const activities::SweepTrend& t, const SweepTable& table) {
-  CheckOutcome out{"sweep " + t.metric, describe(t), std::nullopt, false, ""};
+  // "sweep makespan steps" / "... rho": two trends on one metric stay apart in the table and JUnit.
+  CheckOutcome out{"sweep " + t.metric + (t.spearman ? " rho" : " steps"), describe(t), std::nullopt, false, ""};
   std::string why;
   const Series s = series_of(t, table, why);
   if (!why.empty()) {

@@ -143,6 +143,15 @@ TEST(ReportHtml, SvgPageInlinesTheSvgWithoutItsProlog) {
   EXPECT_NE(page.find("Trade-off &lt;sweep&gt;"), std::string::npos);
 }
 
+TEST(ReportHtml, SvgPageLeadsWithItsReadingAndEscapesIt) {
+  const std::string page = render_svg_page("t", "<svg/>", "From 1 to 8 <trucks> & more", "bars: <95%>");
+  const std::size_t lead = page.find("<p id=\"reading\">From 1 to 8 &lt;trucks&gt; &amp; more</p>");
+  ASSERT_NE(lead, std::string::npos) << page;
+  EXPECT_LT(lead, page.find("<section class=\"figure\">"));  // the reading comes first, then the chart
+  EXPECT_NE(page.find("<p class=\"note\">bars: &lt;95%&gt;</p></section>"), std::string::npos);
+  EXPECT_EQ(render_svg_page("t", "<svg/>").find("id=\"reading\""), std::string::npos);  // none without a lead
+}
+
 TEST(ReportCli, RunWritesReportUnlessAskedNot) {
   const auto dir = test::scratch_dir("report_cli");
   const std::string scenario = test::source_path("scenarios/earthmoving.yaml");
