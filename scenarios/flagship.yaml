@@ -2,17 +2,19 @@ sitesim: 1
 name: Haul road with crew crossings (fleet size trade-off)
 description: >
   One loader fills dump trucks at the pit; the trucks haul 60 loads along a
-  fenced haul road to the dump and come back empty. Three crews (material
-  supply, formwork, survey) cross the road through two gaps in the fence, each
-  way every 4 minutes, during the first 40 minutes of the dig, the same
-  40 minutes for every fleet size so that the figures compare like with like.
-  More trucks finish the dig sooner, but only until the loader is busy all the
-  time (about 5 to 6 trucks): after that extra trucks just queue at the pit.
-  Up to that point every extra truck adds truck passes at the crossings per
-  hour, so each crossing is more likely to meet a truck: the crews wait longer
-  at the fence gaps and spend more time inside a truck's safety zone. Sweep
-  fleets.trucks.count over 1..8 to see the job get shorter while the crossings
-  get more dangerous.
+  fenced haul road to the dump and come back empty. Two crews (material
+  supply, formwork) cross the road through gaps in the fence and wait for
+  trucks; a survey crew crosses on a fixed staking line and a drainage crew
+  walks the ditch beside the road, both without stopping for trucks. Each
+  crew goes each way every 4 minutes during the first 40 minutes of the dig,
+  the same 40 minutes for every fleet size, so the figures compare like with
+  like. More trucks finish the dig sooner, but only until the loader is busy
+  all the time (about 6 trucks): after that extra trucks just queue at the
+  pit. Meanwhile every extra truck adds truck passes per hour at the
+  crossings and the ditch, so each walk is more likely to meet a truck: the
+  crews wait longer at the gaps and spend more time inside a truck's safety
+  zone. Sweep fleets.trucks.count over 1..8 to see the job get shorter while
+  the crossings get more dangerous.
 units: {length: m}
 
 site:
