@@ -5,6 +5,7 @@ Reads sweep.csv with the csv module only (no sitesim code) and asserts:
 - makespan strictly decreasing from 1 to 4 trucks;
 - a safety measure (exposure, naive conflicts or mean wait) increasing with
   fleet size, Spearman rank correlation >= 0.8 over 1..8 (computed here);
+- the intervals of 1 and 8 trucks apart, for makespan and a safety measure;
 - no interval of a non-negative figure below zero, no fraction's above one,
   and every interval holds its mean.
 Usage: check_tradeoff.py SWEEP_DIR   (exit 0 pass, 1 fail)
@@ -72,6 +73,12 @@ def main(directory):
         best = rho if best is None else max(best, rho)
     if best < 0.8:
         failures.append("no safety measure rises with Spearman >= 0.8 (best %.3f)" % best)
+    # Enough replications that the ends are told apart: 1 and 8 trucks' intervals do not overlap.
+    one, eight = by_n[1], by_n[8]
+    if not float(eight["makespan_ci95_hi"]) < float(one["makespan_ci95_lo"]):
+        failures.append("the makespan intervals of 1 and 8 trucks overlap")
+    if not any(float(one[m + "_ci95_hi"]) < float(eight[m + "_ci95_lo"]) for m in SAFETY):
+        failures.append("no safety measure's intervals of 1 and 8 trucks are apart")
     for r in rows:
         for m in metrics:
             if r[m] == "":
