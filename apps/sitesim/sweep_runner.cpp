@@ -5,6 +5,7 @@
 #include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
+#include "sweep_reading.h"
 #include "sweep_svg.h"
 #include "report_html.h"
 #include "sweep_table.h"
@@ -112,10 +113,11 @@ std::string write_sweep_outputs(const std::vector<RunRecord>& records, const std
   const SweepFingerprint& f = records.front().fingerprint;
   const SweepTable table = aggregate(swept_keys(f), records);
   write_file_atomic(dir + "/sweep.csv", sweep_csv(table));
+  write_file_atomic(dir + "/intervals.csv", intervals_csv(table));  // how each _ci95 pair was computed
   const std::string svg = sweep_svg(table, f.name);
   write_file_atomic(dir + "/sweep.svg", svg);
   // The trade-off chart in the report's page style, for the safety manager.
-  write_file_atomic(dir + "/report.html", render_svg_page("sitesim sweep: " + f.name, svg));
+  write_file_atomic(dir + "/report.html", render_svg_page("sitesim sweep: " + f.name, svg, sweep_reading(table), interval_legend()));
   return sweep_console(table);
 }
 

@@ -1,6 +1,9 @@
 #include "sweep_table.h"
 
 #include "number_format.h"
+#include "sweep_reading.h"
+
+#include "sitesim/activities/metric_intervals.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,7 +52,7 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
   for (std::size_t v = 0; v < t.rows.size(); ++v)
     for (const auto& [k, xs] : values[v]) {
       // Over the replications where the figure exists (NaN: absent); none: no entry, empty cells.
-      const activities::Stat s = activities::summarise_present(xs);
+      const activities::Stat s = activities::summarise_metric(k, xs);
       if (s.n == 0) continue;
       // Finite figures can still overflow in a sum; no interval may read inf.
       if (!std::isfinite(s.mean) || !std::isfinite(s.lo) || !std::isfinite(s.hi))
@@ -81,6 +84,15 @@ std::string sweep_csv(const SweepTable& t) {
     }
     line.back() = '\n';
     out += line;
+  }
+  return out;
+}
+
+std::string intervals_csv(const SweepTable& t) {
+  std::string out = "metric,method,note\n";
+  for (const auto& m : t.metrics) {
+    const activities::IntervalMethod method = activities::interval_method(m);
+    out += csv_cell(m) + "," + activities::method_name(method) + "," + csv_cell(activities::method_note(method)) + "\n";
   }
   return out;
 }
@@ -119,6 +131,7 @@ std::string sweep_console(const SweepTable& t) {
   if (any_cut)
     out << "* run.horizon cut some replications of this variant short: its makespan is over the finished ones "
            "(\"-\": none finished; sweep.csv finished_fraction)\n";
+  if (const std::string reading = sweep_reading(t); !reading.empty()) out << reading << "\n";
   return out.str();
 }
 
