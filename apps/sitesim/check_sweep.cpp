@@ -25,7 +25,7 @@ std::vector<CheckOutcome> check_sweep(const std::string& file, const activities:
   }
   std::vector<std::size_t> all(setup.plan.runs());
   std::iota(all.begin(), all.end(), 0);
-  const SweepTable table = aggregate(setup.plan.keys(), run_records(setup, all, 1, [](std::size_t, std::size_t) {}));
+  const SweepTable table = aggregate(setup.plan.keys(), run_records(setup, all, 1, [](const RunRecord&) {}, [](std::size_t, std::size_t) {}));
   std::vector<CheckOutcome> out;
   for (const auto& t : sw.trends) out.push_back(evaluate_trend(t, table));
   return out;
