@@ -23,6 +23,8 @@ esac
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+          libdxflib-dev                      # site.dxf: CAD site layouts
+          python3 python3-pytest python3-ezdxf  # the DXF tests: drawings written by ezdxf, run by pytest
           chromium   # chromium: the report's browser test (tests/browser)
           clang libfuzzer-14-dev)  # the fuzz targets (fuzz/, tools/fuzz.sh)
 missing=()

@@ -7,6 +7,11 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/input_guard.cpp
   src/loader.cpp
   src/site_reader.cpp
+  src/dxf_reader.cpp
+  src/dxf_text.cpp
+  src/dxf_explode.cpp
+  src/dxf_site.cpp
+  src/dxf_site_items.cpp
   src/motion_reader.cpp
   src/schedule_reader.cpp
   src/config_reader.cpp

@@ -20,6 +20,16 @@ if(NOT TARGET sitesim_dep::yaml)
   target_link_libraries(sitesim_dep_fcl INTERFACE fcl)
 endif()
 
+# libdxflib (Debian libdxflib-dev) ships no CMake package: site.dxf layouts.
+find_path(SITESIM_DXFLIB_INCLUDE dxflib/dl_dxf.h REQUIRED)
+find_library(SITESIM_DXFLIB_LIBRARY dxflib REQUIRED)
+if(NOT TARGET sitesim_dep::dxflib)
+  add_library(sitesim_dep_dxflib INTERFACE)
+  add_library(sitesim_dep::dxflib ALIAS sitesim_dep_dxflib)
+  target_include_directories(sitesim_dep_dxflib SYSTEM INTERFACE ${SITESIM_DXFLIB_INCLUDE})
+  target_link_libraries(sitesim_dep_dxflib INTERFACE ${SITESIM_DXFLIB_LIBRARY})
+endif()
+
 if(SITESIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -4,7 +4,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 get_property(_sitesim_modules GLOBAL PROPERTY SITESIM_MODULES)
-install(TARGETS ${_sitesim_modules} sitesim_dep_yaml sitesim_dep_fcl EXPORT sitesimTargets
+install(TARGETS ${_sitesim_modules} sitesim_dep_yaml sitesim_dep_fcl sitesim_dep_dxflib EXPORT sitesimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -21,6 +21,9 @@ foreach(module ${SITESIM_TEST_MODULES})
   endif()
 endforeach()
 
+# site.dxf on drawings written by an independent DXF writer (ezdxf).
+add_subdirectory(dxf)
+
 # Hostile inputs against the CLI: exit code, message, no crash (tests/hostile/README.md).
 add_subdirectory(hostile)
 

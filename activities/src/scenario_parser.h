@@ -3,6 +3,7 @@
 // Sections are read in dependency order (site, resources, equipment, fleets,
 // workers, activities) so that references are checked where they are written.
 
+#include "dxf_drawing.h"
 #include "yaml_reader.h"
 
 #include "sitesim/planning/polygon_index.h"
@@ -42,6 +43,31 @@ class ScenarioParser {
   void obstacles(const Field& f);
   std::optional<Obstacle> obstacle(const Field& f);
   void check_obstacle_overlaps();
+  /// Inside the site boundary (touching allowed); true while there is none.
+  bool inside_site(const Polygon& poly);
+  // dxf_site.cpp, dxf_site_items.cpp: site.dxf
+  struct DxfLayers {
+    std::pair<std::string, Field> boundary{"", Field{{}, "", {}}};
+    std::vector<std::pair<std::string, Field>> obstacles;
+    std::optional<std::pair<std::string, Field>> points;
+  };
+  struct DrawnSite {
+    Field dxf;         ///< the site.dxf value: where the drawing's errors are reported
+    std::string name;  ///< the file as written there
+    DxfLayers layers;
+    DxfContent content;
+  };
+  void drawn_site(const Field& site);
+  std::optional<DxfLayers> dxf_layers(const Field& f);
+  std::optional<double> dxf_scale(const Field& site, const Field& dxf, const DxfDrawing& d, const std::string& shown);
+  bool dxf_layers_exist(const DxfLayers& l, const DxfDrawing& d, const std::string& shown);
+  std::optional<Polygon> drawn_polygon(const DrawnSite& s, const DxfShape& shape);
+  bool drawn_boundary(const DrawnSite& s);
+  void drawn_obstacles(const DrawnSite& s);
+  void add_drawn_obstacle(const DrawnSite& s, const std::string& id, const DxfRef& named_by, const Polygon& poly);
+  void drawn_points(const DrawnSite& s);
+  void drawn_ignored(const DrawnSite& s);
+  bool drawn_obstacle_entry(const Field& of);
   // motion_reader.cpp
   void equipment(const Field& f);
   void resources(const Field& f);
@@ -108,6 +134,9 @@ class ScenarioParser {
   struct ObstacleBoxes;
   std::unique_ptr<ObstacleBoxes> obstacle_boxes_;
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
+  /// Obstacles and points drawn in site.dxf: id -> the entity, for messages.
+  std::unordered_map<std::string, std::string> drawn_;
+  std::unordered_map<std::string, std::string> drawn_points_;
 };
 
 }  // namespace sitesim::activities::detail

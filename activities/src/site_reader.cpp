@@ -11,13 +11,30 @@
 namespace sitesim::activities::detail {
 
 void ScenarioParser::site(const Field& f) {
-  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "points", "obstacles"})) return;
-  const Field boundary = r_.child(f, "boundary");
-  if (r_.require(boundary)) {
-    if (auto poly = r_.polygon(boundary, nullptr)) sc_.site.boundary = *poly;
+  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "points", "obstacles", "dxf", "layers", "scale"})) return;
+  if (r_.child(f, "dxf").present()) {
+    drawn_site(f);  // the drawing first: YAML points and obstacles add to it
+  } else {
+    for (const char* key : {"layers", "scale"})
+      if (const Field k = r_.child(f, key); k.present())
+        r_.diags().error(k.node, k.path, std::string("'") + key + "' belongs to a drawn site; it needs 'dxf'");
+    const Field boundary = r_.child(f, "boundary");
+    if (r_.require(boundary)) {
+      if (auto poly = r_.polygon(boundary, nullptr)) sc_.site.boundary = *poly;
+    }
   }
   if (const Field pts = r_.child(f, "points"); pts.present()) named_points(pts);
   if (const Field obs = r_.child(f, "obstacles"); obs.present()) obstacles(obs);
+  check_obstacle_overlaps();
+}
+
+bool ScenarioParser::inside_site(const Polygon& poly) {
+  // Inside the (simply connected) site exactly when every edge is: O(edges log n)
+  // with the boundary's index, however many vertices the boundary has.
+  const auto edges = planning::edges(poly);
+  return sc_.site.boundary.empty() || std::all_of(edges.begin(), edges.end(), [&](const planning::Segment& e) {
+           return boundary_shape().covers(e);
+         });
 }
 
 void ScenarioParser::named_points(const Field& f) {
@@ -40,6 +57,12 @@ void ScenarioParser::named_points(const Field& f) {
       r_.diags().error(kv.first, pf.path, "duplicate point name '" + name + "'");
       continue;
     }
+    if (auto drawn = drawn_points_.find(name); drawn != drawn_points_.end()) {
+      const NamedPoint* same = sc_.site.point(name);
+      if (!same || !(same->xy == *p))  // the same place again adds nothing; another is a conflict
+        r_.diags().error(kv.first, pf.path, "point '" + name + "' is drawn (" + drawn->second + ") at another place");
+      continue;
+    }
     if (!sc_.site.boundary.empty() && boundary_shape().locate(*p) == planning::Side::outside) {
       r_.diags().error(kv.second, pf.path, "point lies outside the site boundary");
     }
@@ -51,6 +74,7 @@ void ScenarioParser::obstacles(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field of = r_.item(f, i);
+    if (drawn_obstacle_entry(of)) continue;
     auto o = obstacle(of);
     if (!o) continue;
     if (!ids_["obstacle"].add(o->id)) {
@@ -60,7 +84,6 @@ void ScenarioParser::obstacles(const Field& f) {
     obstacle_index_.emplace(o->id, sc_.site.obstacles.size());
     sc_.site.obstacles.push_back(std::move(*o));
   }
-  check_obstacle_overlaps();
 }
 
 std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
@@ -95,12 +118,7 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   if (!idv || !shape) return std::nullopt;
   o.id = *idv;
   o.polygon = *shape;
-  // Inside the (simply connected) site exactly when every edge is: O(edges log n)
-  // with the boundary's index, however many vertices the boundary has.
-  const auto edges = planning::edges(o.polygon);
-  if (!sc_.site.boundary.empty() && !std::all_of(edges.begin(), edges.end(), [&](const planning::Segment& e) {
-        return boundary_shape().covers(e);
-      })) {
+  if (!inside_site(o.polygon)) {
     r_.diags().error(f.node, f.path, "obstacle '" + o.id + "' is not inside the site boundary");
     return std::nullopt;
   }

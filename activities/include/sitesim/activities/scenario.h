@@ -200,6 +200,8 @@ struct Expectation {
 
 struct Scenario {
   std::string file;  ///< as given to the loader
+  /// Other files the scenario was read from (the site.dxf drawing), as opened.
+  std::vector<std::string> inputs;
   int version = 1;
   std::string name;
   std::string description;
