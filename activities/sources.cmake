@@ -24,4 +24,5 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/trip_planner.cpp
   src/run_scenario.cpp
   src/allocator.cpp
+  src/version.cpp
 )

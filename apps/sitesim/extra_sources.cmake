@@ -3,6 +3,7 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/number_format.cpp
   ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scenario_hash.cpp
   ${CMAKE_CURRENT_LIST_DIR}/streamed_file.cpp
 )
 # Output files: one atomic file (atomic_file.cpp), an atomic set of files in a

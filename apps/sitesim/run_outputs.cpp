@@ -2,6 +2,9 @@
 
 #include "cli_util.h"
 #include "number_format.h"
+#include "scenario_hash.h"
+
+#include "sitesim/activities/version.h"
 
 #include <algorithm>
 #include <cmath>
@@ -129,6 +132,8 @@ void event_rows(const ReplicationResult& rep, std::string& out) {
 ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   ordered_json j;
   j["scenario"] = r.scenario;
+  j["scenario_hash"] = scenario_hash(sc);  // what was run: the file and its drawing
+  j["sitesim_version"] = activities::version();
   j["seed"] = r.seed;
   j["replications"] = replication_count(r);
   bool finished = r.finished;

@@ -7,6 +7,7 @@
 #include "command.h"
 #include "sweep_svg.h"
 #include "report_html.h"
+#include "scenario_hash.h"
 #include "sweep_table.h"
 
 #include "sitesim/activities/loader.h"
@@ -21,13 +22,6 @@
 
 namespace sitesim::cli {
 namespace {
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string variant_text(const SweepPlan& plan, std::size_t v) {
   std::string out;
@@ -88,7 +82,7 @@ SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>
     std::cerr << "sitesim sweep: the sweep's variants have errors (see above); nothing was run\n";
     throw ExitWith{kExitBadInput};
   }
-  s.fingerprint = {file, base.name, content_hash(read_bytes(file)), s.plan.specs(), s.plan.replications,
+  s.fingerprint = {file, base.name, scenario_hash(base), s.plan.specs(), s.plan.replications,
                    seed.value_or(base.run.seed), seed.has_value(), SITESIM_VERSION, s.plan.runs()};
   return s;
 }
