@@ -25,6 +25,8 @@ packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-de
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           libdxflib-dev                      # site.dxf: CAD site layouts
           python3 python3-pytest python3-ezdxf  # the DXF tests: drawings written by ezdxf, run by pytest
+          pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md)
+          python3-pandas python3-shapely      # its tests and example: pandas tables, shapely geometry
           chromium   # chromium: the report's browser test (tests/browser)
           clang libfuzzer-14-dev)  # the fuzz targets (fuzz/, tools/fuzz.sh)
 missing=()

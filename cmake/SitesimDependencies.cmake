@@ -30,6 +30,17 @@ if(NOT TARGET sitesim_dep::dxflib)
   target_link_libraries(sitesim_dep_dxflib INTERFACE ${SITESIM_DXFLIB_LIBRARY})
 endif()
 
+# The Python module (SITESIM_PYTHON): Debian's interpreter, the one that
+# python3-numpy, -pandas and -pytest install into, before any python3 found
+# first on PATH (pyenv, a venv); -DPython3_EXECUTABLE=... chooses another.
+if(SITESIM_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()
+
 if(SITESIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

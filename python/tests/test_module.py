@@ -1,0 +1,121 @@
+"""The Python module against the CLI's own files: the same scenario run both
+ways gives the same summary and the same rows (pandas reads the CSVs, an
+independent reader), and errors carry the CLI's diagnostics."""
+import json
+import math
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import sitesim
+
+ROOT = Path(__file__).resolve().parents[2]
+SITESIM = os.environ.get("SITESIM", str(ROOT / "build" / "bin" / "sitesim"))
+EARTHMOVING = ROOT / "scenarios" / "earthmoving.yaml"
+
+
+def cli(*args):
+    return subprocess.run([SITESIM, *map(str, args)], capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def cli_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli") / "out"
+    r = cli("run", EARTHMOVING, "-o", out, "--replications", "3", "--quiet", "--no-report")
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+def test_version_is_the_cli_version():
+    assert cli("--version").stdout == "sitesim " + sitesim.__version__ + "\n"
+
+
+def test_summary_and_rows_equal_the_cli_files(cli_run):
+    sc = sitesim.load(EARTHMOVING)
+    res = sitesim.run(sc, replications=3, jobs=2)
+    assert res.summary == json.loads((cli_run / "summary.json").read_text())
+    for name in ("trips", "conflicts", "activities"):
+        want = pd.read_csv(cli_run / f"{name}.csv", float_precision="round_trip", keep_default_na=False, na_values={"start": [""], "finish": [""],
+                                                                                  "ttc": [""], "pet": [""]})
+        got = pd.DataFrame(getattr(res, name))
+        assert list(got.columns) == list(want.columns), name
+        assert len(got) == len(want) and len(got) > 0 or name == "conflicts", name
+        for col in want.columns:
+            if want[col].dtype.kind == "f" or got[col].dtype.kind == "f":
+                np.testing.assert_array_equal(got[col].to_numpy(float), want[col].to_numpy(float), err_msg=col)
+            else:
+                assert got[col].astype(str).tolist() == want[col].astype(str).tolist(), (name, col)
+
+
+def test_results_do_not_depend_on_jobs():
+    sc = sitesim.load(EARTHMOVING)
+    a, b = sitesim.run(sc, replications=2, jobs=1), sitesim.run(sc, replications=2, jobs=2)
+    assert a.summary == b.summary
+    for col in a.trips:
+        np.testing.assert_array_equal(a.trips[col], b.trips[col])
+
+
+def test_errors_are_exceptions_with_the_cli_diagnostics():
+    bad = ROOT / "tests" / "invalid" / "bad-pattern.yaml"
+    with pytest.raises(sitesim.ScenarioError) as e:
+        sitesim.load(bad)
+    r = cli("validate", bad)
+    assert str(e.value).splitlines() == [l for l in r.stderr.splitlines() if l.startswith(str(bad))]
+    d = e.value.diagnostics[0]
+    assert d["severity"] == "error" and d["line"] > 0 and d["path"].startswith("equipment")
+    with pytest.raises(sitesim.ScenarioError, match=r"--set fleets\.truck\.count"):
+        sitesim.load(EARTHMOVING, set={"fleets.truck.count": 3})
+    with pytest.raises(sitesim.ScenarioError, match="must be positive"):
+        sitesim.load(EARTHMOVING, set={"fleets.trucks.count": 0})
+    with pytest.raises(sitesim.ScenarioError, match="no such file"):
+        sitesim.load(ROOT / "no-such.yaml")
+
+
+def test_set_is_the_edited_file(tmp_path):
+    text = EARTHMOVING.read_text()
+    assert "    count: 4\n" in text
+    edited = tmp_path / "earthmoving.yaml"
+    edited.write_text(text.replace("    count: 4\n", "    count: 2\n"))
+    a = sitesim.run(sitesim.load(EARTHMOVING, set={"fleets.trucks.count": 2}), replications=2).summary
+    b = sitesim.run(sitesim.load(edited), replications=2).summary
+    assert a.pop("scenario_hash") != b.pop("scenario_hash")  # the files differ; --set is not hashed
+    assert a == b
+    assert a["fleets"]["trucks"]["count"] == 2
+
+
+def test_plan_is_the_runs_trip(cli_run):
+    sc = sitesim.load(EARTHMOVING)
+    trips = pd.read_csv(cli_run / "trips.csv", float_precision="round_trip")
+    first = trips[trips.replication == 0].iloc[1]
+    p = sitesim.plan(sc, trip=int(first.trip))
+    assert p["status"] == first.status and p["depart"] == first.depart and p["arrive"] == first.arrive
+    path = p["path"]
+    assert path.shape[1] == 2
+    assert math.isclose(np.hypot(*np.diff(path, axis=0).T).sum(), first.length, rel_tol=1e-12)
+    assert p["plan"][0]["t0"] == first.depart and p["plan"][-1]["s1"] == pytest.approx(first.length)
+    with pytest.raises(IndexError):
+        sitesim.plan(sc, trip=10**9)
+
+
+def test_roadmap_is_the_cli_roadmap(tmp_path):
+    sc = sitesim.load(ROOT / "scenarios" / "paper" / "site.yaml")
+    r = cli("roadmap", sc.file, "--json", tmp_path / "rm.json", "--quiet")
+    assert r.returncode == 0, r.stderr
+    want = json.loads((tmp_path / "rm.json").read_text())
+    got = sitesim.roadmap(sc)
+    np.testing.assert_array_equal(got["vertices"], np.asarray(want["vertices"], dtype=float))
+    np.testing.assert_array_equal(got["edges"]["a"], [e["a"] for e in want["edges"]])
+    np.testing.assert_array_equal(got["edges"]["clearance"], [e["clearance"] for e in want["edges"]])
+
+
+def test_site_and_scenario_facts():
+    sc = sitesim.load(EARTHMOVING)
+    assert sc.name == "earthmoving" or sc.name
+    assert sc.hash == json.loads(json.dumps(sitesim.run(sc).summary))["scenario_hash"]
+    site = sc.site
+    assert len(site["boundary"]) >= 3 and all(o["initially"] in ("present", "absent") for o in site["obstacles"])
+    assert "pit" in site["points"]
