@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace sitesim::activities::detail {
 
@@ -209,6 +210,7 @@ std::string Scan::run() {
     if (has_binary(value)) return at(line_) + "binary data in a value (not an ASCII DXF file)" + in_entity();
     value = strip(value);
     if (std::string e = check(code, value); !e.empty()) return at(line_) + e + in_entity();
+    if (code == 999) continue;  // a comment; libdxflib parses "dxflib ..." ones unchecked
     if (code == 0) {
       const bool eof = value == "EOF";
       feed_entity_start(value);
@@ -294,7 +296,11 @@ std::optional<DxfDrawing> read_dxf(const std::string& path, std::string& error) 
   DL_Dxf dxf;
   std::istringstream empty;
   dxf.in(empty, &collector);  // initialises the reader's state; reads nothing
-  error = Scan(in, dxf, collector).run();
+  try {
+    error = Scan(in, dxf, collector).run();
+  } catch (const std::exception&) {  // a defect of the library's own parsing the scan did not foresee
+    error = "the DXF library could not read the file (a malformed group it does not expect)";
+  }
   if (!error.empty()) return std::nullopt;
   return out;
 }
