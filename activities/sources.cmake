@@ -17,6 +17,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/schedule_model.cpp
   src/trip_requests.cpp
   src/trip_planner.cpp
+  src/trip_search.cpp
   src/run_scenario.cpp
   src/allocator.cpp
 )

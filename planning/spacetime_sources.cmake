@@ -5,11 +5,13 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/moving_body.cpp
   src/route_timeline.cpp
   src/region_math.cpp
-  src/forbidden_region.cpp)
+  src/forbidden_region.cpp
+  src/region_index.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
   src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp
   src/velocity_fallback.cpp
-  src/ranking.cpp)
+  src/ranking.cpp
+  src/sipp_search.cpp)

@@ -17,11 +17,15 @@ void ScenarioParser::header(const Field& root) {
   const Field version = r_.child(root, "sitesim");
   if (r_.require(version)) {
     if (auto v = r_.integer(version)) {
-      if (*v != 1) {
+      if (*v != 1 && *v != 2) {
         r_.diags().error(version.node, version.path,
-                         "unsupported format version " + std::to_string(*v) + " (this sitesim reads version 1)");
+                         "unsupported format version " + std::to_string(*v) + " (this sitesim reads versions 1 and 2)");
       }
       sc_.version = static_cast<int>(*v);
+      if (*v == 2) {  // format 2's defaults: route and timing searched together
+        sc_.planning.search = SearchMode::roadmap;
+        sc_.planning.rank = {RankKey::arrival};
+      }
     }
   }
   if (const Field n = r_.child(root, "name"); n.present()) {
@@ -39,7 +43,8 @@ void ScenarioParser::header(const Field& root) {
 }
 
 void ScenarioParser::planning(const Field& f) {
-  if (!r_.expect_map(f, {"sample_spacing", "margin", "alternatives", "velocity", "safety_buffer", "rank", "convexify"}))
+  if (!r_.expect_map(f, {"sample_spacing", "margin", "alternatives", "velocity", "safety_buffer", "rank", "convexify",
+                          "search"}))
     return;
   PlanningConfig& p = sc_.planning;
   if (const Field k = r_.child(f, "sample_spacing"); k.present()) {
@@ -76,6 +81,33 @@ void ScenarioParser::planning(const Field& f) {
       p.rank.push_back(key);
     }
   }
+  search_mode(f);
+}
+
+// `search: roadmap` plans route and timing together; the keys that rank given
+// paths (velocity: paper, alternatives, a rank other than [arrival]) mean
+// `paths`, and combining them with an explicit `search: roadmap` is an error.
+void ScenarioParser::search_mode(const Field& f) {
+  PlanningConfig& p = sc_.planning;
+  std::vector<std::pair<Field, std::string>> path_keys;
+  if (const Field k = r_.child(f, "velocity"); k.present() && p.velocity == VelocityMode::paper)
+    path_keys.emplace_back(k, "velocity: paper plans the given candidate paths");
+  if (const Field k = r_.child(f, "alternatives"); k.present())
+    path_keys.emplace_back(k, "alternatives counts the candidate paths of search: paths");
+  if (const Field k = r_.child(f, "rank"); k.present() && !(p.rank.size() == 1 && p.rank[0] == RankKey::arrival))
+    path_keys.emplace_back(k, "a rank other than [arrival] ranks the candidate paths of search: paths");
+  const Field k = r_.child(f, "search");
+  if (!k.present()) {
+    if (!path_keys.empty()) p.search = SearchMode::paths;
+    return;
+  }
+  const auto v = r_.choice(k, {"roadmap", "paths"});
+  if (!v) return;
+  p.search = *v == "roadmap" ? SearchMode::roadmap : SearchMode::paths;
+  if (p.search != SearchMode::roadmap) return;
+  p.rank = {RankKey::arrival};
+  for (const auto& [key, why] : path_keys)
+    r_.diags().error(key.node, key.path, "conflicts with search: roadmap (" + why + "; use search: paths)");
 }
 
 void ScenarioParser::run(const Field& f) {

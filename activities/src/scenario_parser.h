@@ -61,6 +61,7 @@ class ScenarioParser {
   // config_reader.cpp
   void header(const Field& root);
   void planning(const Field& f);
+  void search_mode(const Field& f);
   void run(const Field& f);
   void expect(const Field& f);
   // limits_reader.cpp: the hard limits, judged once everything parsed cleanly

@@ -1,5 +1,7 @@
 #include "trip_planner.h"
 
+#include "trip_candidate.h"
+
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/velocity_plan.h"
@@ -11,23 +13,6 @@ namespace sitesim::activities::detail {
 namespace {
 
 using planning::WorkerPath;
-
-// How far past departure a trip may take. Planning cost grows with the body
-// motion inside the window, so a trip is first planned in a short window
-// (waits of a few minutes), and only when that finds no safe plan in the long
-// one: long enough to wait out any realistic blockage, bounded so that a
-// permanently blocked path ends as `unavoidable` instead of searching the
-// whole horizon.
-double short_window(double naive_duration) { return 2.0 * naive_duration + 300.0; }
-double long_window(double naive_duration) { return std::max(10.0 * naive_duration, naive_duration + 3600.0); }
-
-struct Candidate {
-  WorkerPath path;
-  double min_clearance = 0.0;
-  planning::VelocityPlan plan;
-  planning::SafetyReport naive;
-  planning::SafetyReport executed;
-};
 
 double key_value(const Candidate& c, RankKey key) {
   switch (key) {
@@ -83,6 +68,46 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
   return out;
 }
 
+void evaluate_candidate(Candidate& c, const Worker& worker, double depart, double safety_buffer,
+                        const std::vector<planning::MovingBody>& bodies) {
+  // A safe plan without stops is the naive walk itself: its (checked) safety
+  // report is empty, so the naive walk need not be evaluated again.
+  const bool walked_through = c.plan.status == planning::PlanStatus::safe && c.plan.wait == 0.0;
+  if (!walked_through) {
+    c.naive = planning::evaluate_conflicts(planning::naive_trajectory(c.path, worker.speed, depart), worker.radius,
+                                           bodies, safety_buffer);
+  }
+  if (c.plan.status != planning::PlanStatus::safe) {
+    c.executed = planning::evaluate_conflicts(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
+                                              safety_buffer);
+  }
+}
+
+void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, const Worker& worker,
+                      const std::vector<planning::MovingBody>& bodies) {
+  TripRecord& r = out.record;
+  r.status = c.plan.status == planning::PlanStatus::safe ? TripStatus::safe : TripStatus::unavoidable;
+  r.length = c.path.length();
+  r.arrive = c.plan.arrive;
+  r.wait = c.plan.wait;
+  r.naive_arrive = r.depart + c.path.length() / worker.speed;
+  r.naive_conflicts = static_cast<int>(c.naive.conflicts.size());
+  r.residual_conflicts = static_cast<int>(c.executed.conflicts.size());
+  r.exposure = c.executed.exposure;
+  r.min_clearance = c.min_clearance;
+  r.detour = r.length - r.shortest_length;
+  r.path = c.path.points();
+  // Motion is known only up to the run's horizon (after it equipment and
+  // fleet units stand where they are): a plan or naive walk that goes on past
+  // it may miss conflicts there, so it is flagged rather than counted safe.
+  if (std::max(r.arrive, r.naive_arrive) > sc.run.horizon) r.reason = "past_horizon";
+  for (const auto& seg : c.plan.segments)
+    r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
+  // Windows keep one body per timeline body, in order: report indices match.
+  add_conflicts(out, c.naive, bodies, false);
+  add_conflicts(out, c.executed, bodies, true);
+}
+
 PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vector<LayoutEpoch>& epochs,
                       const BodyTimeline& timeline, planning::RoadmapCache& roadmaps) {
   const Worker& worker = sc.workers[req.worker];
@@ -105,6 +130,10 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   } else {
     const auto roadmap =
         roadmaps.get(epoch.present, {sc.planning.sample_spacing, sc.planning.convexify});
+    if (sc.planning.search == SearchMode::roadmap) {
+      plan_roadmap_trip(out, sc, req, *roadmap, timeline);
+      return out;
+    }
     const planning::PathQuery q{*trip.from, *trip.to, worker.radius + sc.planning.margin};
     const auto paths = planning::k_shortest_paths(*roadmap, q, sc.planning.alternatives);
     if (paths.empty() || paths.front().status != planning::PathStatus::found) {
@@ -131,42 +160,16 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
       c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
       if (c.plan.status == planning::PlanStatus::safe) break;
     }
-    // A safe plan without stops is the naive walk itself: its (checked) safety
-    // report is empty, so the naive walk need not be evaluated again.
-    const bool walked_through = c.plan.status == planning::PlanStatus::safe && c.plan.wait == 0.0;
-    if (!walked_through) {
-      c.naive = planning::evaluate_conflicts(planning::naive_trajectory(c.path, worker.speed, req.depart),
-                                          worker.radius, bodies, sc.planning.safety_buffer);
-    }
-    if (c.plan.status != planning::PlanStatus::safe) {
-      c.executed = planning::evaluate_conflicts(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
-                                             sc.planning.safety_buffer);
-    }
+    evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies);
   }
   std::size_t best = 0;
   for (std::size_t i = 1; i < candidates.size(); ++i)
     if (better(candidates[i], candidates[best], sc.planning.rank)) best = i;
-  const Candidate& c = candidates[best];
-  r.status = c.plan.status == planning::PlanStatus::safe ? TripStatus::safe : TripStatus::unavoidable;
-  r.length = c.path.length();
-  r.arrive = c.plan.arrive;
-  r.wait = c.plan.wait;
-  r.naive_arrive = req.depart + c.path.length() / worker.speed;
+  // Candidates are in increasing length: the first is the shortest route.
+  r.shortest_length = candidates.front().path.length();
+  if (candidates.front().plan.status == planning::PlanStatus::safe) r.shortest_arrive = candidates.front().plan.arrive;
   r.alternatives = static_cast<int>(candidates.size());
-  r.naive_conflicts = static_cast<int>(c.naive.conflicts.size());
-  r.residual_conflicts = static_cast<int>(c.executed.conflicts.size());
-  r.exposure = c.executed.exposure;
-  r.min_clearance = c.min_clearance;
-  r.path = c.path.points();
-  // Motion is known only up to the run's horizon (after it equipment and
-  // fleet units stand where they are): a plan or naive walk that goes on past
-  // it may miss conflicts there, so it is flagged rather than counted safe.
-  if (std::max(r.arrive, r.naive_arrive) > sc.run.horizon) r.reason = "past_horizon";
-  for (const auto& seg : c.plan.segments)
-    r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
-  // Windows keep one body per timeline body, in order: report indices match.
-  add_conflicts(out, c.naive, bodies, false);
-  add_conflicts(out, c.executed, bodies, true);
+  record_candidate(out, candidates[best], sc, worker, bodies);
   return out;
 }
 

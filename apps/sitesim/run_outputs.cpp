@@ -65,7 +65,7 @@ std::size_t cut_count(const RunResult& r) {
 constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished\n";
 constexpr const char* kTripsHeader =
     "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
-    "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance\n";
+    "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance,shortest_length,shortest_arrive,detour\n";
 constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
 constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
 constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
@@ -86,7 +86,8 @@ void trip_rows(const ReplicationResult& rep, std::string& out) {
            format_number(t.length) + "," + format_number(t.arrive) + "," + format_number(t.wait) + "," +
            format_number(t.naive_arrive) + "," + std::to_string(t.alternatives) + "," +
            std::to_string(t.naive_conflicts) + "," + std::to_string(t.residual_conflicts) + "," +
-           format_number(t.exposure) + "," + format_number(t.min_clearance) + "\n";
+           format_number(t.exposure) + "," + format_number(t.min_clearance) + "," + format_number(t.shortest_length) +
+           "," + format_optional(t.shortest_arrive) + "," + format_number(t.detour) + "\n";
   }
 }
 

@@ -2,6 +2,8 @@
 // segment) and the index that skips pairs that cannot interact.
 #include "sitesim/planning/forbidden_region.h"
 
+#include "motion_pieces.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
@@ -18,43 +20,13 @@ namespace bgi = boost::geometry::index;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kBig = 1e15;  // finite stand-in for +-inf inside the R-tree
+constexpr double kBig = detail::kBigTime;
 
-using Point3 = bg::model::point<double, 3, bg::cs::cartesian>;
-using Box3 = bg::model::box<Point3>;
+using detail::box3;
+using detail::Box3;
+using detail::motion_pieces;
+using detail::MotionPiece;
 using Entry = std::pair<Box3, std::size_t>;
-
-double finite(double x) { return std::clamp(x, -kBig, kBig); }
-
-Box3 box3(const Vec2& a, const Vec2& b, double grow, double t0, double t1) {
-  return Box3(Point3(std::min(a.x(), b.x()) - grow, std::min(a.y(), b.y()) - grow, finite(t0)),
-              Point3(std::max(a.x(), b.x()) + grow, std::max(a.y(), b.y()) + grow, finite(t1)));
-}
-
-/// One motion piece of a body: from (ta, pa) with velocity w until tb.
-struct MotionPiece {
-  double ta, tb;
-  Vec2 pa, w;
-  Vec2 end() const { return std::isinf(tb) || w.isZero() ? pa : Vec2(pa + w * (tb - ta)); }
-};
-
-/// The body's pieces: parked before its first knot, each knot-to-knot piece of
-/// positive duration, parked after its last knot (index = position in list).
-std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
-  std::vector<MotionPiece> out;
-  if (tr.knots.empty()) return out;
-  out.push_back({-kInf, tr.knots.front().t, tr.knots.front().p, Vec2::Zero()});
-  for (std::size_t k = 0; k + 1 < tr.knots.size(); ++k) {
-    const Knot& a = tr.knots[k];
-    const Knot& b = tr.knots[k + 1];
-    const double dt = b.t - a.t;
-    if (dt <= 0.0) continue;
-    const Vec2 w = (b.p - a.p) / dt;
-    out.push_back({a.t, b.t, a.p, w.squaredNorm() < 1e-24 ? Vec2(Vec2::Zero()) : w});
-  }
-  out.push_back({tr.knots.back().t, kInf, tr.knots.back().p, Vec2::Zero()});
-  return out;
-}
 
 /// Fast path of bounding_box for a moving body (cross(u, w) != 0): the
 /// unclipped ellipse |J (z - z0)| <= R, J = [u, -w], spans z0 +- R |row_k(J^-1)|

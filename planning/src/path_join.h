@@ -7,9 +7,11 @@
 // two) split edges, instead of copying a graph of tens of thousands of edges.
 
 #include "roadmap_impl.h"
+#include "sitesim/planning/path_search.h"
 
 #include <array>
 #include <optional>
+#include <variant>
 #include <vector>
 
 namespace sitesim::planning::detail {
@@ -105,5 +107,9 @@ class QueryGraph {
   /// Overlay arcs: at most 5 (three pieces of chains, two connectors).
   std::vector<Piece> pieces_;
 };
+
+/// Joins query.start and query.goal to the roadmap (free ends, usable visible
+/// edges), or says why it cannot.
+std::variant<QueryGraph, PathStatus> join(const Roadmap& roadmap, const PathQuery& query);
 
 }  // namespace sitesim::planning::detail

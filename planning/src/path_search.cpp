@@ -94,19 +94,22 @@ PathResult failure(PathStatus s) {
   return r;
 }
 
-// Joins start and goal, or says why it cannot.
-std::variant<QueryGraph, PathStatus> joined(const Roadmap& roadmap, const PathQuery& query) {
+}  // namespace
+
+namespace detail {
+
+std::variant<QueryGraph, PathStatus> join(const Roadmap& roadmap, const PathQuery& query) {
   const Roadmap::Impl& m = roadmap.impl();
   if (!m.walls.is_free(query.start)) return PathStatus::start_blocked;
   if (!m.walls.is_free(query.goal)) return PathStatus::goal_blocked;
-  const auto at_s = detail::attach(m, query.start, query.min_clearance);
+  const auto at_s = attach(m, query.start, query.min_clearance);
   if (!at_s) return PathStatus::start_unconnected;
-  const auto at_g = detail::attach(m, query.goal, query.min_clearance);
+  const auto at_g = attach(m, query.goal, query.min_clearance);
   if (!at_g) return PathStatus::goal_unconnected;
   return QueryGraph(m, query.start, *at_s, query.goal, *at_g);
 }
 
-}  // namespace
+}  // namespace detail
 
 std::string to_string(PathStatus status) {
   switch (status) {
@@ -121,7 +124,7 @@ std::string to_string(PathStatus status) {
 }
 
 PathResult shortest_path(const Roadmap& roadmap, const PathQuery& query) {
-  auto j = joined(roadmap, query);
+  auto j = detail::join(roadmap, query);
   if (auto* s = std::get_if<PathStatus>(&j)) return failure(*s);
   const QueryGraph& q = std::get<QueryGraph>(j);
   detail::AStar search(q);
@@ -175,7 +178,7 @@ std::vector<PathResult> simplified_results(const QueryGraph& q, const std::vecto
 }  // namespace
 
 std::vector<PathResult> k_shortest_paths(const Roadmap& roadmap, const PathQuery& query, int k) {
-  auto j = joined(roadmap, query);
+  auto j = detail::join(roadmap, query);
   if (auto* s = std::get_if<PathStatus>(&j)) return {failure(*s)};
   const QueryGraph& q = std::get<QueryGraph>(j);
   detail::AStar search(q);

@@ -24,6 +24,19 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
                                       double v, double depart, double horizon,
                                       const std::vector<std::size_t>& ignore = {});
 
+/// Every earliest arrival the sweep reaches at s = length, one per gap of the
+/// vertical there: lo = the gap's lowest reachable level tau (arrival =
+/// tau + length / v), hi = the lowest chord bottom above it (the gap's end,
+/// +inf when nothing blocks the end point later within the pieces given).
+/// Same rules as sweep_levels but without the iterative deepening (a cutoff
+/// would hide the ceilings of the gaps it keeps), except that a depart within
+/// 1e-6 s below the top of a chord at s = 0 waits until that top (a depart
+/// that is another arc's arrival: the same chord computed along another
+/// segment differs by rounding). Empty when the worker starts inside a region,
+/// nothing arrives by `horizon`, or length <= 0.
+std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length, double v, double depart,
+                                     double horizon);
+
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge
 /// until its top (the upper-left corner), go on.

@@ -52,6 +52,7 @@ constexpr double kGap = 1e-9;       // tau gaps (s) narrower than this are close
 constexpr double kMargin = 2.5e-10;  // plan levels stay this far below a ceiling
 constexpr double kTouch = 1e-12;     // a level may touch a floor by this much
 constexpr double kPhi = 0.6180339887498949;
+constexpr double kStartSlack = 1e-6;  // sweep_arrivals: a depart this far inside a chord's top waits it out
 
 /// A chord in tau, empty when lo > hi.
 struct Chord {
@@ -249,8 +250,11 @@ struct Slab {
 /// (`cut` is set then). A plan found is optimal for the full problem too
 /// (ignored pieces lie above every level of it); nullopt without `cut` means
 /// no plan at all. Pieces of the bodies in `ignore` are left out.
+/// With `finals` set, the plan is not built: every surviving interval at L is
+/// stored instead (its floor and the lowest chord bottom above it, in tau).
 std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, double length, double v,
-                                    double depart, double top_level, const std::vector<std::size_t>& ignore, bool& cut) {
+                                    double depart, double top_level, const std::vector<std::size_t>& ignore, bool& cut,
+                                    std::vector<Interval>* finals = nullptr, double start_slack = 0.0) {
   cut = false;
   Ctx cx;
   cx.v = v;
@@ -360,6 +364,10 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
       double x = L.r;
       std::size_t j = 0;
       while (j < new_cl.size() && new_cl[j].hi <= x) ++j;
+      if (k == 0 && j < new_cl.size() && new_cl[j].lo < x && new_cl[j].hi - x <= start_slack) {
+        x = new_cl[j].hi;  // a depart that rounding put just inside a chord's top: wait it out
+        ++j;
+      }
       for (;;) {
         const double end = j < new_cl.size() ? std::min(new_cl[j].lo, C_old) : C_old;
         if (end - x > kGap) emit(j, x, L.rec);
@@ -448,6 +456,18 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
     if (live.empty()) return std::nullopt;
   }
 
+  if (finals) {
+    // Every piece of the last slab ends at L: its closure chord there bounds the gaps.
+    for (const Live& L : live) {
+      double ceiling = kInf;
+      for (std::uint32_t i : active) {
+        const Chord& c = cx.ps[i].cb;
+        if (!c.empty() && c.hi > L.r + kGap) ceiling = std::min(ceiling, c.lo);
+      }
+      finals->push_back({L.r, ceiling});
+    }
+    return std::nullopt;
+  }
   // The answer: the lowest surviving floor at L (intervals are sorted by floor).
   const Live win = live.front();
   const double c_final = win.r;
@@ -592,6 +612,22 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
     auto plan = sweep_core(pieces, length, v, depart, cutoff, ignore, cut);
     if (plan || !cut || cutoff >= top_level) return plan;
   }
+}
+
+}  // namespace sitesim::planning::detail
+
+namespace sitesim::planning::detail {
+
+std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length, double v, double depart,
+                                     double horizon) {
+  std::vector<Interval> finals;
+  const double top_level = horizon - length / v;
+  if (!(depart <= top_level) || !(length > 0.0)) return finals;
+  bool cut = false;
+  // The depart is an arrival computed at the far end of another arc: there the
+  // same chord, computed along another segment, may end a rounding later.
+  sweep_core(pieces, length, v, depart, top_level, {}, cut, &finals, kStartSlack);
+  return finals;
 }
 
 }  // namespace sitesim::planning::detail

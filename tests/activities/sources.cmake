@@ -11,4 +11,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/loader_scaling_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/limits_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/loader_values_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trip_search_test.cpp
 )

@@ -7,4 +7,5 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   velocity_plan_test.cpp
   velocity_plan_oracle_test.cpp
   velocity_sweep_test.cpp
-  ranking_test.cpp)
+  ranking_test.cpp
+  roadmap_search_test.cpp)

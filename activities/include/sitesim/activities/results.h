@@ -63,6 +63,9 @@ struct TripRecord {
   int residual_conflicts = 0;
   double exposure = 0.0;   ///< s in conflict in the executed plan
   double min_clearance = 0.0;
+  double shortest_length = 0.0;           ///< the shortest roadmap route (the given path for a `path` trip)
+  std::optional<double> shortest_arrive;  ///< earliest safe arrival on that route; absent when it has none
+  double detour = 0.0;                    ///< length - shortest_length
   std::vector<Vec2> path;         ///< the chosen path (empty when unreachable)
   std::vector<PlanPiece> plan;    ///< the executed STOP/MOVE plan
 };

@@ -168,6 +168,9 @@ struct Activity {
 
 enum class VelocityMode { exact, paper };
 enum class RankKey { conflicts, length, arrival, wait, exposure, clearance };
+/// roadmap: the earliest safe arrival over the whole roadmap (format 2's
+/// default); paths: the ranked candidate paths of format 1 (the paper's).
+enum class SearchMode { roadmap, paths };
 
 struct PlanningConfig {
   double sample_spacing = 2.0;  ///< > 0
@@ -175,7 +178,8 @@ struct PlanningConfig {
   int alternatives = 5;         ///< >= 1
   VelocityMode velocity = VelocityMode::exact;
   double safety_buffer = 1.0;   ///< >= 0
-  std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};
+  std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};  ///< format 2: {arrival}
+  SearchMode search = SearchMode::paths;                            ///< format 2: roadmap
   bool convexify = false;       ///< replace obstacles by their convex hulls (the paper's approximation)
 };
 

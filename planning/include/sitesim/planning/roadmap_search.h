@@ -1,0 +1,68 @@
+#pragma once
+/// Route and timing chosen together: the earliest safe arrival over every
+/// route of the roadmap and every wait the STOP/MOVE model allows, by a
+/// safe-interval search (SIPP, Phillips & Likhachev 2011) whose arc
+/// traversals are exact sweeps against the exact forbidden regions
+/// (docs/spacetime.md, "The roadmap search").
+
+#include "sitesim/planning/moving_body.h"
+#include "sitesim/planning/path_search.h"
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace sitesim::planning {
+
+/// A route over the joined roadmap as the search walks it: start, connector,
+/// roadmap arcs (each thinned like a path, see PathQuery::simplify),
+/// connector, goal. A route may pass a place twice (stepping aside).
+struct RoadmapRoute {
+  std::vector<Vec2> points;
+  double length = 0.0;         ///< length units
+  double min_clearance = 0.0;  ///< smallest clearance of its roadmap arcs (connectors excluded)
+  double arrive = 0.0;         ///< s: the search's arrival (shortest(): the walk without stopping)
+  int waits = 0;               ///< arcs on which it waits (the tie-break after length)
+};
+
+/// What the worker is and how far ahead bodies are known.
+struct RoadmapTrip {
+  double worker_radius = 0.5;  ///< > 0
+  double worker_speed = 1.0;   ///< > 0
+  double safety_buffer = 0.0;  ///< >= 0
+  double depart = 0.0;         ///< s
+  double horizon = 1e300;      ///< s: a plan must arrive by then
+};
+
+/// One trip's search on one roadmap: the join of start and goal and the
+/// thinned arcs are kept across calls (a short window, then a long one).
+/// Holds a reference to the roadmap, which must outlive it.
+class RoadmapSearch {
+ public:
+  RoadmapSearch(const Roadmap& roadmap, const PathQuery& query);
+  ~RoadmapSearch();
+  RoadmapSearch(RoadmapSearch&&) noexcept;
+  RoadmapSearch& operator=(RoadmapSearch&&) noexcept;
+
+  /// found, or why start and goal cannot be joined or linked.
+  PathStatus status() const;
+  /// The shortest route by roadmap length, walked as the search walks arcs
+  /// (status() == found only).
+  const RoadmapRoute& shortest() const;
+  /// The earliest arrival by trip.horizon over all routes and STOP/MOVE plans
+  /// that never enter an exact region of `bodies` (ties: shorter, then fewer
+  /// waits); nullopt when there is none. Optimal up to the sweep's 1e-9 s
+  /// tolerance and the 1e-7 s within which two safe intervals of one place
+  /// count as the same.
+  std::optional<RoadmapRoute> earliest(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip);
+  /// States (place, safe interval) expanded by the last earliest().
+  std::size_t expanded() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sitesim::planning

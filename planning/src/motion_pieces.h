@@ -1,0 +1,57 @@
+#pragma once
+// Private to the space-time code: a body's trajectory as linear motion pieces
+// and the (x, y, t) boxes that the pair indexes of forbidden_regions and
+// RegionIndex use.
+
+#include "sitesim/planning/trajectory.h"
+
+#include <boost/geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace sitesim::planning::detail {
+namespace bg = boost::geometry;
+
+constexpr double kBigTime = 1e15;  // finite stand-in for +-inf inside an R-tree
+
+using Point3 = bg::model::point<double, 3, bg::cs::cartesian>;
+using Box3 = bg::model::box<Point3>;
+
+inline double finite_time(double x) { return std::clamp(x, -kBigTime, kBigTime); }
+
+/// The box of segment a-b grown by `grow` in x and y, over [t0, t1].
+inline Box3 box3(const Vec2& a, const Vec2& b, double grow, double t0, double t1) {
+  return Box3(Point3(std::min(a.x(), b.x()) - grow, std::min(a.y(), b.y()) - grow, finite_time(t0)),
+              Point3(std::max(a.x(), b.x()) + grow, std::max(a.y(), b.y()) + grow, finite_time(t1)));
+}
+
+/// One motion piece of a body: from (ta, pa) with velocity w until tb.
+struct MotionPiece {
+  double ta, tb;
+  Vec2 pa, w;
+  Vec2 end() const { return std::isinf(tb) || w.isZero() ? pa : Vec2(pa + w * (tb - ta)); }
+};
+
+/// The body's pieces: parked before its first knot, each knot-to-knot piece of
+/// positive duration, parked after its last knot (index = position in list).
+inline std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<MotionPiece> out;
+  if (tr.knots.empty()) return out;
+  out.push_back({-kInf, tr.knots.front().t, tr.knots.front().p, Vec2::Zero()});
+  for (std::size_t k = 0; k + 1 < tr.knots.size(); ++k) {
+    const Knot& a = tr.knots[k];
+    const Knot& b = tr.knots[k + 1];
+    const double dt = b.t - a.t;
+    if (dt <= 0.0) continue;
+    const Vec2 w = (b.p - a.p) / dt;
+    out.push_back({a.t, b.t, a.p, w.squaredNorm() < 1e-24 ? Vec2(Vec2::Zero()) : w});
+  }
+  out.push_back({tr.knots.back().t, kInf, tr.knots.back().p, Vec2::Zero()});
+  return out;
+}
+
+}  // namespace sitesim::planning::detail

@@ -1,0 +1,86 @@
+#include "region_index.h"
+
+#include <algorithm>
+#include <iterator>
+#include <tuple>
+
+namespace sitesim::planning::detail {
+namespace bgi = boost::geometry::index;
+
+RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
+  std::vector<Entry> entries;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const double R = query.worker_radius + bodies[b].radius + query.safety_buffer;
+    R_.push_back(R);
+    pieces_.push_back(motion_pieces(bodies[b].trajectory));
+    for (std::size_t k = 0; k < pieces_[b].size(); ++k) {
+      const MotionPiece& mp = pieces_[b][k];
+      if (mp.ta > query.horizon) continue;
+      entries.emplace_back(box3(mp.pa, mp.end(), R, mp.ta, mp.tb), refs_.size());
+      refs_.push_back({b, k});
+    }
+  }
+  tree_ = decltype(tree_)(entries.begin(), entries.end());
+}
+
+std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart) const {
+  std::vector<RegionPiece> out;
+  std::vector<Entry> hits;
+  for (std::size_t j = 0; j < path.segment_count(); ++j) {
+    const Vec2& a = path.points()[j];
+    const Vec2& b = path.points()[j + 1];
+    const double reach = depart + path.cum()[j] / query_.worker_speed;
+    hits.clear();
+    tree_.query(bgi::intersects(box3(a, b, 0.0, reach, kBigTime)), std::back_inserter(hits));
+    for (const Entry& h : hits) {
+      const Ref& ref = refs_[h.second];
+      const MotionPiece& mp = pieces_[ref.body][ref.piece];
+      const double R = R_[ref.body];
+      if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= R) continue;
+      auto piece = make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, R);
+      if (!piece) continue;
+      piece->body = ref.body;
+      piece->piece = ref.piece;
+      out.push_back(*piece);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const RegionPiece& x, const RegionPiece& y) {
+    return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+  });
+  return out;
+}
+
+bool RegionIndex::blocked_throughout(const Vec2& p, double t0, double t1) const {
+  std::vector<Entry> hits;
+  tree_.query(bgi::intersects(box3(p, p, 0.0, t0, t1)), std::back_inserter(hits));
+  std::vector<std::pair<double, double>> spans;
+  for (const Entry& h : hits) {
+    const Ref& ref = refs_[h.second];
+    const MotionPiece& mp = pieces_[ref.body][ref.piece];
+    const double R = R_[ref.body];
+    // |d0 - w (t - ta)| < R with d0 = p - pa: an open interval of t.
+    const Vec2 d0 = p - mp.pa;
+    double lo = mp.ta, hi = mp.tb;
+    const double ww = mp.w.squaredNorm();
+    if (ww == 0.0) {
+      if (d0.squaredNorm() >= R * R) continue;
+    } else {
+      const double mid = d0.dot(mp.w) / ww, perp2 = d0.squaredNorm() - mid * mid * ww;
+      const double disc = (R * R - perp2) / ww;
+      if (disc <= 0.0) continue;
+      lo = std::max(lo, mp.ta + mid - std::sqrt(disc));
+      hi = std::min(hi, mp.ta + mid + std::sqrt(disc));
+    }
+    if (lo < hi) spans.emplace_back(lo, hi);
+  }
+  std::sort(spans.begin(), spans.end());
+  double covered = t0;
+  for (const auto& [lo, hi] : spans) {
+    if (!(lo < covered)) break;  // a free instant (open sets: touching ends leave one)
+    covered = std::max(covered, hi);
+    if (covered > t1) return true;
+  }
+  return false;
+}
+
+}  // namespace sitesim::planning::detail

@@ -1,0 +1,42 @@
+#pragma once
+// The bodies of one trip window indexed once, so that the forbidden regions
+// of many short paths (the roadmap search's arcs) cost what they meet, not a
+// pass over every body piece per path as forbidden_regions makes.
+
+#include "motion_pieces.h"
+
+#include "sitesim/planning/forbidden_region.h"
+
+#include <boost/geometry/index/rtree.hpp>
+
+#include <utility>
+#include <vector>
+
+namespace sitesim::planning::detail {
+
+class RegionIndex {
+ public:
+  /// `query.depart` is ignored (each call to regions() gives its own).
+  RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query);
+
+  /// forbidden_regions(path, bodies, query with depart) exactly: the same
+  /// pieces in the same (body, segment, piece) order.
+  std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
+
+  /// True when some body comes within its combined radius of p at a time in
+  /// [t0, t1] (closed-form per motion piece).
+  bool blocked_throughout(const Vec2& p, double t0, double t1) const;
+
+ private:
+  struct Ref {
+    std::size_t body, piece;
+  };
+  using Entry = std::pair<Box3, std::size_t>;  // index into refs_
+  std::vector<std::vector<MotionPiece>> pieces_;
+  std::vector<double> R_;
+  std::vector<Ref> refs_;
+  boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>> tree_;
+  RegionQuery query_;
+};
+
+}  // namespace sitesim::planning::detail

@@ -1,0 +1,232 @@
+// The roadmap search (sipp_search.cpp) against independent references: the
+// per-trip region index against forbidden_regions, the sweep's arrivals
+// against sweep_levels, and the search against a brute-force time-expanded
+// search on the same roadmap (roadmap_search_oracle.h), with every plan it
+// calls safe sampled every 0.01 s against every body and obstacle.
+#include "region_index.h"
+#include "roadmap_search_oracle.h"
+#include "velocity_internal.h"
+#include "velocity_oracle.h"
+
+#include "sitesim/planning/roadmap_search.h"
+#include "sitesim/planning/velocity_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+namespace sitesim::planning {
+namespace {
+
+Polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+TEST(RegionIndex, GivesTheRegionsOfForbiddenRegions) {
+  std::mt19937 rng(11);
+  for (int i = 0; i < 200; ++i) {
+    const auto in = oracle::random_instance(rng);
+    const RegionQuery q{in.rw, in.buffer, in.v, in.depart, 200.0};
+    const detail::RegionIndex index(in.bodies, q);
+    const auto want = forbidden_regions(in.path, in.bodies, q);
+    const auto got = index.regions(in.path, in.depart);
+    ASSERT_EQ(got.size(), want.size()) << i;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k].body, want[k].body);
+      EXPECT_EQ(got[k].segment, want[k].segment);
+      EXPECT_EQ(got[k].piece, want[k].piece);
+      EXPECT_EQ(got[k].box.t_min, want[k].box.t_min);
+    }
+  }
+}
+
+TEST(SweepArrivals, LowestArrivalIsTheSweepsAndGapsAreOrderedAndFree) {
+  std::mt19937 rng(2024);
+  int several = 0;
+  for (int i = 0; i < 300; ++i) {
+    const auto in = oracle::random_instance(rng);
+    const double horizon = 400.0, L = in.path.length();
+    const auto pieces = forbidden_regions(in.path, in.bodies, {in.rw, in.buffer, in.v, in.depart, horizon});
+    const auto plan = detail::sweep_levels(pieces, L, in.v, in.depart, horizon);
+    const auto gaps = detail::sweep_arrivals(pieces, L, in.v, in.depart, horizon);
+    ASSERT_EQ(plan.has_value(), !gaps.empty()) << i;
+    if (!plan) continue;
+    EXPECT_NEAR(gaps.front().lo, plan->levels.back(), 1e-9) << i;
+    several += gaps.size() > 1;
+    for (std::size_t k = 0; k < gaps.size(); ++k) {
+      EXPECT_LT(gaps[k].lo, gaps[k].hi) << i;
+      if (k) {
+        EXPECT_GE(gaps[k].lo, gaps[k - 1].hi) << i;
+      }
+      // The end point is free at each gap's earliest arrival.
+      const double t = gaps[k].lo + L / in.v;
+      for (const auto& b : in.bodies) {
+        const double R = in.rw + b.radius + in.buffer;
+        EXPECT_GE((in.path.position(L) - b.trajectory.position(t)).norm(), R * (1 - 1e-6)) << i;
+      }
+    }
+  }
+  EXPECT_GT(several, 30);  // the later gaps are exercised
+}
+
+struct Site {
+  Polygon boundary;
+  std::vector<Polygon> obstacles;
+};
+
+Site random_site(std::mt19937& rng) {
+  std::uniform_real_distribution<double> c(6.0, 24.0), half(1.5, 4.0);
+  Site s{box(0, 0, 30, 30), {}};
+  const int n = 2 + static_cast<int>(rng() % 3);
+  for (int k = 0; k < n; ++k) {
+    const double x = c(rng), y = c(rng), w = half(rng), h = half(rng);
+    s.obstacles.push_back(box(x - w, y - h, x + w, y + h));
+  }
+  return s;
+}
+
+std::vector<MovingBody> random_bodies(std::mt19937& rng, const Site& s) {
+  std::uniform_real_distribution<double> xy(0.0, 30.0), sp(0.5, 2.5), rad(0.5, 1.5), u(0.0, 1.0);
+  std::vector<MovingBody> out;
+  const int moving = 2 + static_cast<int>(rng() % 4), standing = static_cast<int>(rng() % 3);
+  for (int b = 0; b < moving; ++b) {
+    RouteMotion m;
+    for (int k = 2 + static_cast<int>(rng() % 2); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
+    m.speed = sp(rng);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 10.0 * u(rng);
+    m.dwell = u(rng) < 0.3 ? 3.0 * u(rng) : 0.0;
+    out.push_back({"m" + std::to_string(b), rad(rng), route_trajectory(m, 300.0)});
+  }
+  for (int b = 0; b < standing; ++b) {
+    Vec2 p(xy(rng), xy(rng));
+    out.push_back({"s" + std::to_string(b), rad(rng), {{{0.0, p}}}});
+  }
+  (void)s;
+  return out;
+}
+
+// Every 0.01 s of the plan: clear of every body (R (1 - 1e-6)) and of every obstacle.
+void expect_clear(const WorkerPath& path, const VelocityPlan& plan, const std::vector<MovingBody>& bodies,
+                  double rw, double buffer, const Site& site, int instance) {
+  const Trajectory tr = plan_trajectory(path, plan);
+  for (double t = plan.depart; t <= plan.arrive; t += 0.01) {
+    const Vec2 p = tr.position(t);
+    for (const auto& b : bodies) {
+      const double R = rw + b.radius + buffer;
+      ASSERT_GE((p - b.trajectory.position(t)).norm(), R * (1 - 1e-6)) << instance << " body " << b.id << " t " << t;
+    }
+    for (const Polygon& o : site.obstacles) ASSERT_NE(locate(p, o, 0.0), Side::inside) << instance;
+  }
+}
+
+// SITESIM_ORACLE_DEBUG=N prints instance N (bodies, the search's route, the grid's plan).
+TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsClear) {
+  std::mt19937 rng(7);
+  int instances = 0, planned = 0, off_shortest = 0, grid_only_none = 0;
+  std::uniform_real_distribution<double> xy(1.0, 29.0), u(0.0, 1.0);
+  while (instances < 300) {
+    const Site site = random_site(rng);
+    const Roadmap roadmap = build_roadmap(site.boundary, site.obstacles, {2.0, false});
+    const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng), buffer = 0.3 * u(rng), depart = 5.0 * u(rng);
+    const Vec2 start(xy(rng), xy(rng)), goal(xy(rng), xy(rng));
+    PathQuery q{start, goal, rw, false};
+    const PathResult sp = shortest_path(roadmap, q);
+    if (sp.status != PathStatus::found || sp.points.size() < 4) continue;
+    const auto bodies = random_bodies(rng, site);
+    const double horizon = depart + 1.5 * sp.length / v + 40.0;
+    const double dt = 0.1;
+    const auto tg = oracle::time_graph(roadmap, start, sp.points[1], goal, sp.points[sp.points.size() - 2], rw, v * dt);
+    if (!tg) continue;
+    ++instances;
+    RoadmapSearch search(roadmap, q);
+    ASSERT_EQ(search.status(), PathStatus::found);
+    EXPECT_NEAR(search.shortest().length, sp.length, 1e-6 * sp.length) << instances;
+    const auto route = search.earliest(bodies, {rw, v, buffer, depart, horizon});
+    const auto grid = oracle::time_expanded_arrival(*tg, bodies, rw, buffer, v, depart, dt, horizon,
+                                                    oracle::max_body_speed(bodies));
+    if (const char* dbg = std::getenv("SITESIM_ORACLE_DEBUG"); dbg && std::atoi(dbg) == instances) {
+      std::vector<std::pair<double, Vec2>> tr;
+      oracle::time_expanded_arrival(*tg, bodies, rw, buffer, v, depart, dt, horizon, oracle::max_body_speed(bodies), &tr);
+      std::printf("rw %g v %g buffer %g depart %g horizon %g\n", rw, v, buffer, depart, horizon);
+      for (const auto& b : bodies) {
+        std::printf("body %s r %g:", b.id.c_str(), b.radius);
+        for (const auto& k : b.trajectory.knots) std::printf(" (%g %g %g)", k.t, k.p.x(), k.p.y());
+        std::printf("\n");
+      }
+      if (route) {
+        std::printf("search %g:", route->arrive);
+        for (const Vec2& p : route->points) std::printf(" (%g %g)", p.x(), p.y());
+        std::printf("\n");
+      }
+      std::printf("grid:");
+      Vec2 last(1e9, 1e9);
+      for (const auto& [t, p] : tr) {
+        if ((p - last).norm() > 1e-12) std::printf(" [%g (%g %g)]", t, p.x(), p.y());
+        last = p;
+      }
+      std::printf("\n");
+    }
+    if (grid) {
+      ASSERT_TRUE(route) << instances << ": the grid arrives at " << *grid;
+      EXPECT_LE(route->arrive, *grid + 1e-6) << instances;
+    } else if (route) {
+      ++grid_only_none;
+    }
+    if (!route) continue;
+    ++planned;
+    off_shortest += route->points != search.shortest().points;
+    const WorkerPath path(route->points);
+    EXPECT_NEAR(path.length(), route->length, 1e-9 * (1 + route->length)) << instances;
+    PlanOptions o;
+    o.safety_buffer = buffer;
+    o.horizon = horizon;
+    const VelocityPlan plan = plan_velocity(path, bodies, rw, v, depart, o);
+    ASSERT_EQ(plan.status, PlanStatus::safe) << instances;
+    EXPECT_NEAR(plan.arrive, route->arrive, 1e-6) << instances;
+    expect_clear(path, plan, bodies, rw, buffer, site, instances);
+  }
+  EXPECT_GT(planned, 200);
+  EXPECT_GT(off_shortest, 20);  // instances where leaving the shortest route pays
+  RecordProperty("planned", planned);
+  RecordProperty("off_shortest", off_shortest);
+  RecordProperty("grid_none_search_found", grid_only_none);
+}
+
+TEST(RoadmapSearch, WithoutBodiesWalksTheShortestRoute) {
+  const Roadmap roadmap = build_roadmap(box(0, 0, 40, 30), {box(10, 10, 30, 20)}, {2.0, false});
+  RoadmapSearch search(roadmap, {{2, 15}, {38, 15}, 0.5});
+  ASSERT_EQ(search.status(), PathStatus::found);
+  const auto r = search.earliest({}, {0.5, 1.5, 0.0, 10.0, 1e4});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->points, search.shortest().points);
+  EXPECT_NEAR(r->arrive, 10.0 + search.shortest().length / 1.5, 1e-9);
+  EXPECT_EQ(r->waits, 0);
+}
+
+TEST(RoadmapSearch, TakesTheOtherSideOfABlockWhenAStandingBodyBlocksOne) {
+  // A block in the middle: two ways round; a body stands on the southern one.
+  const Roadmap roadmap = build_roadmap(box(0, 0, 40, 30), {box(10, 8, 30, 22)}, {2.0, false});
+  RoadmapSearch search(roadmap, {{2, 14}, {38, 14}, 0.5});
+  ASSERT_EQ(search.status(), PathStatus::found);
+  const bool south = search.shortest().points[2].y() < 15.0;
+  const MovingBody standing{"forklift", 1.5, {{{0.0, Vec2(20, south ? 4 : 26)}}}};
+  const auto r = search.earliest({standing}, {0.5, 1.5, 0.0, 0.0, 1e3});
+  ASSERT_TRUE(r);
+  double y = 0.0;
+  for (const Vec2& p : r->points) y += p.y() - 15.0;
+  EXPECT_EQ(y > 0.0, south);  // round the other side
+  EXPECT_EQ(r->waits, 0);
+}
+
+TEST(RoadmapSearch, UnreachableEndsSaySo) {
+  const Roadmap roadmap = build_roadmap(box(0, 0, 40, 30), {box(10, 10, 30, 20)}, {2.0, false});
+  EXPECT_EQ(RoadmapSearch(roadmap, {{15, 15}, {38, 15}, 0.5}).status(), PathStatus::start_blocked);
+  EXPECT_EQ(RoadmapSearch(roadmap, {{2, 15}, {50, 15}, 0.5}).status(), PathStatus::goal_blocked);
+  RoadmapSearch blocked(roadmap, {{2, 15}, {38, 15}, 0.5});
+  const MovingBody on_goal{"truck", 2.0, {{{0.0, Vec2(38, 15)}}}};
+  EXPECT_FALSE(blocked.earliest({on_goal}, {0.5, 1.5, 0.0, 0.0, 1e3}));
+}
+
+}  // namespace
+}  // namespace sitesim::planning
