@@ -38,7 +38,7 @@ void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, 
                       const std::vector<planning::MovingBody>& bodies);
 
 /// plan_trip's roadmap search (planning.search: roadmap) of a from/to trip.
-void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, const planning::Roadmap& roadmap,
-                       const BodyTimeline& timeline);
+void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
+                       const std::vector<int>& present, const BodyTimeline& timeline);
 
 }  // namespace sitesim::activities::detail

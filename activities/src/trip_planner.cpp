@@ -128,12 +128,12 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     // A given trajectory (paper Problem 2): evaluated as it is.
     candidates.push_back({WorkerPath(trip.path), 0.0, {}, {}, {}});
   } else {
-    const auto roadmap =
-        roadmaps.get(epoch.present, {sc.planning.sample_spacing, sc.planning.convexify});
     if (sc.planning.search == SearchMode::roadmap) {
-      plan_roadmap_trip(out, sc, req, *roadmap, timeline);
+      plan_roadmap_trip(out, sc, req, roadmaps, epoch.present, timeline);
       return out;
     }
+    const auto roadmap =
+        roadmaps.get(epoch.present, {sc.planning.sample_spacing, sc.planning.convexify});
     const planning::PathQuery q{*trip.from, *trip.to, worker.radius + sc.planning.margin};
     const auto paths = planning::k_shortest_paths(*roadmap, q, sc.planning.alternatives);
     if (paths.empty() || paths.front().status != planning::PathStatus::found) {

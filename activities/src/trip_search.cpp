@@ -1,5 +1,6 @@
 // The roadmap search of a from/to trip (planning.search: roadmap): the
-// earliest safe arrival over every route of the epoch's roadmap, in the short
+// earliest safe arrival over every route of the epoch's roadmap (with the
+// bodies that stand still for the whole window as obstacles), in the short
 // window and then the long one; the route found is planned once more by the
 // exact planner along it (same arrival, and its independent final check);
 // without a safe plan the least-exposure plan of the shortest route is
@@ -7,6 +8,11 @@
 #include "trip_candidate.h"
 
 #include "sitesim/planning/roadmap_search.h"
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
 
 namespace sitesim::activities::detail {
 namespace {
@@ -29,19 +35,57 @@ std::optional<double> shortest_arrival(const Candidate& chosen, const planning::
   return plan.arrive;
 }
 
+// Bodies that stand still over the whole window [t0, t1] are obstacles of the
+// trip's roadmap: a regular 16-gon around the disk of radius r_body + buffer
+// (the roadmap keeps the worker's radius + margin from it), deduplicated. A
+// body whose disk of radius R holds the start or goal stays a space-time
+// obstacle only (the trip waits until it leaves, or is unavoidable).
+std::vector<planning::Polygon> standing_footprints(const std::vector<planning::MovingBody>& bodies, double t0,
+                                                   double t1, double buffer, double rw, const planning::Vec2& from,
+                                                   const planning::Vec2& to) {
+  std::vector<std::array<double, 3>> disks;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const planning::Trajectory& tr = bodies[b].trajectory;
+    const planning::Vec2 p = tr.position(t0);
+    bool still = tr.position(t1) == p;
+    for (const planning::Knot& k : tr.knots)
+      if (k.t > t0 && k.t < t1 && k.p != p) still = false;
+    const double rho = bodies[b].radius + buffer, R = rho + rw;
+    if (!still || (from - p).norm() < R || (to - p).norm() < R) continue;
+    disks.push_back({p.x(), p.y(), rho});
+  }
+  std::sort(disks.begin(), disks.end());
+  disks.erase(std::unique(disks.begin(), disks.end()), disks.end());
+  std::vector<planning::Polygon> out;
+  constexpr int kSides = 16;
+  const double pi = std::acos(-1.0), outer = 1.0 / std::cos(pi / kSides);
+  for (const auto& d : disks) {
+    planning::Polygon poly;
+    for (int i = 0; i < kSides; ++i) {
+      const double a = 2.0 * pi * i / kSides;
+      poly.emplace_back(d[0] + d[2] * outer * std::cos(a), d[1] + d[2] * outer * std::sin(a));
+    }
+    out.push_back(std::move(poly));
+  }
+  return out;
+}
+
 }  // namespace
 
-void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, const planning::Roadmap& roadmap,
-                       const BodyTimeline& timeline) {
+void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
+                       const std::vector<int>& present, const BodyTimeline& timeline) {
   const Worker& worker = sc.workers[req.worker];
   TripRecord& r = out.record;
-  planning::RoadmapSearch search(roadmap, {*req.trip->from, *req.trip->to, worker.radius + sc.planning.margin});
-  if (search.status() != planning::PathStatus::found) {
+  const planning::RoadmapOptions options{sc.planning.sample_spacing, sc.planning.convexify};
+  const planning::PathQuery query{*req.trip->from, *req.trip->to, worker.radius + sc.planning.margin};
+  const auto layout = roadmaps.get(present, options);
+  planning::RoadmapSearch plain(*layout, query);
+  if (plain.status() != planning::PathStatus::found) {
     r.status = TripStatus::unreachable;
-    r.reason = planning::to_string(search.status());
+    r.reason = planning::to_string(plain.status());
     return;
   }
-  const planning::RoadmapRoute& shortest = search.shortest();
+  const planning::RoadmapRoute& shortest = plain.shortest();
   const double naive_duration = shortest.length / worker.speed;
   const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
   Candidate c;
@@ -50,7 +94,20 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   for (double window : windows) {
     t1 = req.depart + window;
     bodies = timeline.window(req.depart, t1);
-    const auto route = search.earliest(bodies, {worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1});
+    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
+    // Standing bodies as obstacles: a roadmap of their own (cached per set),
+    // unless it cannot link start and goal (then the layout's, in space-time).
+    const auto feet = standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
+                                          query.start, query.goal);
+    std::shared_ptr<const planning::Roadmap> with_feet;
+    std::optional<planning::RoadmapSearch> standing;
+    if (!feet.empty()) {
+      with_feet = roadmaps.get(present, feet, options);
+      standing.emplace(*with_feet, query);
+    }
+    planning::RoadmapSearch& search =
+        standing && standing->status() == planning::PathStatus::found ? *standing : plain;
+    const auto route = search.earliest(bodies, trip);
     if (!route) continue;
     c.path = planning::WorkerPath(route->points);
     c.min_clearance = route->min_clearance;

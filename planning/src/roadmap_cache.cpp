@@ -10,6 +10,11 @@ RoadmapCache::RoadmapCache(Polygon boundary, std::vector<Polygon> obstacles)
     : boundary_(std::move(boundary)), obstacles_(std::move(obstacles)) {}
 
 std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const RoadmapOptions& options) {
+  return get(std::move(present), {}, options);
+}
+
+std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const std::vector<Polygon>& extra,
+                                                 const RoadmapOptions& options) {
   std::sort(present.begin(), present.end());
   present.erase(std::unique(present.begin(), present.end()), present.end());
   for (int i : present) {
@@ -17,7 +22,12 @@ std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const
       throw std::out_of_range("RoadmapCache::get: obstacle index " + std::to_string(i) + " out of range");
     }
   }
-  Key key{present, options.sample_spacing, options.convexify};
+  std::vector<double> coords;
+  for (const Polygon& p : extra) {
+    for (const Vec2& q : p) coords.insert(coords.end(), {q.x(), q.y()});
+    coords.push_back(-1e300);  // polygon separator (no vertex has it: coordinates are at most 1e12)
+  }
+  Key key{present, std::move(coords), options.sample_spacing, options.convexify};
   std::promise<std::shared_ptr<const Roadmap>> promise;
   std::shared_future<std::shared_ptr<const Roadmap>> future;
   bool builder = false;
@@ -36,6 +46,7 @@ std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const
   try {
     std::vector<Polygon> layout;
     for (int i : present) layout.push_back(obstacles_[static_cast<std::size_t>(i)]);
+    layout.insert(layout.end(), extra.begin(), extra.end());
     auto roadmap = std::make_shared<const Roadmap>(build_roadmap(boundary_, layout, options));
     promise.set_value(roadmap);
     return roadmap;

@@ -4,9 +4,11 @@
 // the new trips.csv figures say why, and a given path is planned as before.
 #include "sitesim/activities/loader.h"
 #include "sitesim/activities/runner.h"
+#include "sitesim/planning/geometry.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -90,6 +92,55 @@ TEST(TripSearch, AGivenPathIsPlannedOnItselfUnderEitherSearch) {
   EXPECT_EQ(t.length, 80.0);
   EXPECT_EQ(t.shortest_length, 80.0);
   EXPECT_EQ(t.detour, 0.0);
+}
+
+// A 12 m aisle between two long buildings (y in [24, 36], x in [20, 180]);
+// the way round the buildings is about 236 m, the aisle 180 m. A forklift
+// stands on the aisle's centre line for the first hour.
+std::string aisle_site(const std::string& forklift_at) {
+  return R"(sitesim: 2
+site:
+  boundary: [[0, 0], [200, 0], [200, 60], [0, 60]]
+  points: {A: [10, 30], B: [190, 30]}
+  obstacles:
+    - {id: south, rect: {min: [20, 4], max: [180, 24]}}
+    - {id: north, rect: {min: [20, 36], max: [180, 56]}}
+equipment:
+  - {id: forklift, radius: 1.5, speed: 1, route: [)" +
+         forklift_at + R"(, [100, 31]], start: 1h}
+workers:
+  - {id: rigger, radius: 0.5, speed: 1.5, trips: [{from: A, to: B, depart: 10}]}
+run: {horizon: 2h}
+)";
+}
+
+TEST(TripSearch, AStandingForkliftInAnAisleIsWalkedPastInsideTheAisle) {
+  const RunResult r = run_scenario(load_text(aisle_site("[100, 30]")), {});
+  const TripRecord& t = r.replications.at(0).trips.at(0);
+  ASSERT_EQ(t.status, TripStatus::safe);
+  EXPECT_EQ(t.wait, 0.0);
+  EXPECT_LT(t.length, 185.0);  // past it, inside the aisle (round the buildings: ~236 m)
+  for (const auto& p : t.path) {
+    if (p.x() > 25.0 && p.x() < 175.0) {
+      EXPECT_TRUE(p.y() > 24.0 && p.y() < 36.0) << p.transpose();
+    }
+  }
+  // Never within R = 0.5 + 1.5 + 1 of the forklift's centre.
+  double closest = 1e9;
+  for (std::size_t i = 0; i + 1 < t.path.size(); ++i) {
+    const planning::Segment seg{t.path[i], t.path[i + 1]};
+    closest = std::min(closest, planning::distance(planning::Vec2(100, 30), seg));
+  }
+  EXPECT_GE(closest, 3.0);
+  EXPECT_GT(t.detour, 0.0);
+}
+
+TEST(TripSearch, AForkliftStandingOnTheGoalIsWaitedFor) {
+  // The forklift stands on B until 1 h, then drives 1 m off: the trip waits
+  // (it is never unreachable for that reason).
+  const RunResult r = run_scenario(load_text(aisle_site("[190, 30]")), {});
+  const TripRecord& t = r.replications.at(0).trips.at(0);
+  EXPECT_NE(t.status, TripStatus::unreachable);
 }
 
 TEST(TripSearch, ThePapersCaseStudyIsUnchangedOnItsPrescribedPathInFormatTwo) {

@@ -25,12 +25,17 @@ class RoadmapCache {
   /// order, duplicates ignored; every index < obstacle count) and `options`.
   std::shared_ptr<const Roadmap> get(std::vector<int> present, const RoadmapOptions& options = {});
 
+  /// The same layout with `extra` obstacles added (the footprints of standing
+  /// bodies), cached by the layout and the extra polygons' vertices (in order).
+  std::shared_ptr<const Roadmap> get(std::vector<int> present, const std::vector<Polygon>& extra,
+                                     const RoadmapOptions& options);
+
   /// Number of distinct layouts built (or being built) so far.
   std::size_t size() const;
 
  private:
-  /// Layout identity: sorted unique obstacle indices, spacing, convexify.
-  using Key = std::tuple<std::vector<int>, double, bool>;
+  /// Layout identity: sorted unique obstacle indices, extra vertices, spacing, convexify.
+  using Key = std::tuple<std::vector<int>, std::vector<double>, double, bool>;
   Polygon boundary_;
   std::vector<Polygon> obstacles_;
   mutable std::mutex mutex_;
