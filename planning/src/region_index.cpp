@@ -24,6 +24,10 @@ RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuer
 }
 
 std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart) const {
+  return regions(path, depart, query_.horizon);
+}
+
+std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart, double until) const {
   std::vector<RegionPiece> out;
   std::vector<Entry> hits;
   for (std::size_t j = 0; j < path.segment_count(); ++j) {
@@ -31,7 +35,8 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
     const Vec2& b = path.points()[j + 1];
     const double reach = depart + path.cum()[j] / query_.worker_speed;
     hits.clear();
-    tree_.query(bgi::intersects(box3(a, b, 0.0, reach, kBigTime)), std::back_inserter(hits));
+    if (reach > until) break;  // no piece that starts by `until` is reached later
+    tree_.query(bgi::intersects(box3(a, b, 0.0, reach, until)), std::back_inserter(hits));
     for (const Entry& h : hits) {
       const Ref& ref = refs_[h.second];
       const MotionPiece& mp = pieces_[ref.body][ref.piece];

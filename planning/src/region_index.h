@@ -19,9 +19,12 @@ class RegionIndex {
   /// `query.depart` is ignored (each call to regions() gives its own).
   RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query);
 
-  /// forbidden_regions(path, bodies, query with depart) exactly: the same
-  /// pieces in the same (body, segment, piece) order.
+  /// forbidden_regions(path, bodies, query with depart and horizon `until`,
+  /// at most the index's) exactly: the same pieces in the same (body,
+  /// segment, piece) order, except that segments first reached after `until`
+  /// get none (no plan arriving by `until` walks them).
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
+  std::vector<RegionPiece> regions(const WorkerPath& path, double depart, double until) const;
 
   /// True when some body comes within its combined radius of p at a time in
   /// [t0, t1] (closed-form per motion piece).

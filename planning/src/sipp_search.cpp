@@ -160,11 +160,21 @@ std::optional<RoadmapRoute> RoadmapSearch::earliest(const std::vector<MovingBody
 std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<MovingBody>& bodies,
                                                         const RoadmapTrip& trip) {
   const QueryGraph& q = *graph;
-  const double v = trip.worker_speed, horizon = trip.horizon;
+  const double v = trip.worker_speed;
   const Vec2 goal = q.pos(q.goal());
-  const detail::RegionIndex index(bodies, {trip.worker_radius, trip.safety_buffer, v, trip.depart, horizon});
+  const detail::RegionIndex index(bodies, {trip.worker_radius, trip.safety_buffer, v, trip.depart, trip.horizon});
   const double earliest_possible = trip.depart + (goal - q.pos(q.start())).norm() / v;
-  if (earliest_possible > horizon || index.blocked_throughout(goal, earliest_possible, horizon)) return std::nullopt;
+  if (earliest_possible > trip.horizon || index.blocked_throughout(goal, earliest_possible, trip.horizon))
+    return std::nullopt;
+  // The shortest route's own earliest arrival bounds the optimum: no state
+  // after it is needed, and every arc's sweep stops there (its gaps below it
+  // keep their exact ends; the one holding it ends at it).
+  double horizon = trip.horizon;
+  {
+    const WorkerPath sp(shortest.points);
+    const auto lv = detail::sweep_levels(index.regions(sp, trip.depart), sp.length(), v, trip.depart, horizon);
+    if (lv) horizon = std::min(horizon, lv->levels.back() + sp.length() / v + 1e-6);
+  }
   auto h = [&](std::size_t x) { return (q.pos(x) - goal).norm() * (1.0 - 1e-9); };
 
   std::vector<State> states;
@@ -223,7 +233,7 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
         relax(a.to, s.arrive, s.ceiling, s.length, s.waits, idx, a.id);
         continue;
       }
-      const auto pieces = index.regions(aw.path, s.arrive);
+      const auto pieces = index.regions(aw.path, s.arrive, horizon);
       for (const Interval& gap : detail::sweep_arrivals(pieces, L, v, s.arrive, horizon)) {
         const double arrive = gap.lo + L / v;
         const bool waited = arrive > s.arrive + L / v + 1e-9 * (1.0 + std::abs(arrive));

@@ -1,0 +1,128 @@
+// One worker trip by the roadmap search (planning.search: roadmap) on the
+// 1000-obstacle site of roadmap_bench (640 x 640, spacing 2) among 100 moving
+// and 20 standing bodies. The standing bodies' roadmap (the layout plus their
+// footprints, as activities/src/trip_search.cpp builds it) is built once
+// outside the timed loop and timed on its own (BM_StandingSetRoadmapBuild):
+// the runner caches it across trips.
+#include "sitesim/planning/roadmap.h"
+#include "sitesim/planning/roadmap_search.h"
+#include "sitesim/planning/velocity_plan.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace {
+
+using namespace sitesim::planning;
+
+struct Scene {
+  Polygon boundary;
+  std::vector<Polygon> obstacles;  // the layout, then the 20 footprints
+  std::vector<MovingBody> bodies;  // 100 moving, then 20 standing
+  double side = 0.0;
+};
+
+double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+Polygon footprint(const Vec2& c, double rho) {
+  Polygon p;
+  const double pi = std::acos(-1.0), outer = rho / std::cos(pi / 16);
+  for (int i = 0; i < 16; ++i) p.emplace_back(c.x() + outer * std::cos(pi * i / 8), c.y() + outer * std::sin(pi * i / 8));
+  return p;
+}
+
+// roadmap_bench's site (cells of 20 x 20, one rectangle each), 100 trucks
+// shuttling between random points at 2-5 m/s, 20 bodies standing in the
+// corridors (cell corners), safety buffer 1.
+Scene make_scene(bool goal_blocked) {
+  std::mt19937_64 g(42);
+  Scene s;
+  const int per_row = 32;
+  s.side = 20.0 * per_row;
+  s.boundary = {{0, 0}, {s.side, 0}, {s.side, s.side}, {0, s.side}};
+  for (int i = 0; i < 1000; ++i) {
+    const double cx = 20.0 * (i % per_row) + 10.0, cy = 20.0 * (i / per_row) + 10.0;
+    const double w = 4 + 8 * unit(g), h = 4 + 8 * unit(g);
+    const double dx = (unit(g) - 0.5) * (16 - w), dy = (unit(g) - 0.5) * (16 - h);
+    const double x0 = cx + dx - w / 2, y0 = cy + dy - h / 2;
+    s.obstacles.push_back({{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}});
+  }
+  for (int b = 0; b < 100; ++b) {
+    RouteMotion m;
+    const Vec2 a(40 + 180 * unit(g), 40 + 180 * unit(g));
+    m.route = {a, a + Vec2(120 * unit(g) - 60, 120 * unit(g) - 60)};
+    m.speed = 2 + 3 * unit(g);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 60 * unit(g);
+    s.bodies.push_back({"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
+  }
+  for (int b = 0; b < 20; ++b) {
+    const Vec2 c = b == 0 && goal_blocked ? Vec2(220, 220) : Vec2(20.0 * static_cast<double>(2 + g() % 10), 20.0 * static_cast<double>(2 + g() % 10));
+    s.bodies.push_back({"parked" + std::to_string(b), 2.0, {{{0.0, c}}}});
+    if (!(b == 0 && goal_blocked)) s.obstacles.push_back(footprint(c, 2.0 + 1.0));
+  }
+  return s;
+}
+
+const RoadmapTrip kTrip{0.5, 1.3, 1.0, 0.0, 0.0};
+
+void run_trip(benchmark::State& state, bool goal_blocked) {
+  const Scene s = make_scene(goal_blocked);
+  const Roadmap roadmap = build_roadmap(s.boundary, s.obstacles, {2.0, false});
+  const PathQuery q{{21, 21}, {220, 220}, 1.0};
+  RoadmapTrip trip = kTrip;
+  std::size_t expanded = 0;
+  int safe = 0;
+  for (auto _ : state) {
+    RoadmapSearch search(roadmap, q);
+    trip.horizon = 2.0 * search.shortest().length / trip.worker_speed + 300.0;  // the short window
+    const auto route = search.earliest(s.bodies, trip);
+    expanded = search.expanded();
+    if (route) {
+      PlanOptions o;
+      o.safety_buffer = trip.safety_buffer;
+      o.horizon = trip.horizon;
+      o.least_exposure = false;
+      const auto plan = plan_velocity(WorkerPath(route->points), s.bodies, trip.worker_radius, trip.worker_speed, 0.0, o);
+      safe = plan.status == PlanStatus::safe;
+      benchmark::DoNotOptimize(plan.arrive);
+    } else {
+      // As the runner: the long window, then the least-exposure plan of the shortest route.
+      const double walk = search.shortest().length / trip.worker_speed;
+      trip.horizon = std::max(10.0 * walk, walk + 3600.0);
+      if (search.earliest(s.bodies, trip)) state.SkipWithError("a plan in the long window");
+      PlanOptions o;
+      o.safety_buffer = trip.safety_buffer;
+      o.horizon = trip.horizon;
+      const auto plan =
+          plan_velocity(WorkerPath(search.shortest().points), s.bodies, trip.worker_radius, trip.worker_speed, 0.0, o);
+      benchmark::DoNotOptimize(plan.arrive);
+    }
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["safe"] = safe;
+}
+
+void BM_TripSearchSafe(benchmark::State& state) { run_trip(state, false); }
+BENCHMARK(BM_TripSearchSafe)->Unit(benchmark::kMillisecond);
+
+// The goal under a parked body for the whole window: no safe plan.
+void BM_TripSearchUnavoidable(benchmark::State& state) { run_trip(state, true); }
+BENCHMARK(BM_TripSearchUnavoidable)->Unit(benchmark::kMillisecond);
+
+void BM_StandingSetRoadmapBuild(benchmark::State& state) {
+  const Scene s = make_scene(false);
+  for (auto _ : state) {
+    const auto r = build_roadmap(s.boundary, s.obstacles, {2.0, false});
+    benchmark::DoNotOptimize(r.edges().size());
+  }
+}
+BENCHMARK(BM_StandingSetRoadmapBuild)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
