@@ -233,11 +233,15 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
         relax(a.to, s.arrive, s.ceiling, s.length, s.waits, idx, a.id);
         continue;
       }
-      const auto pieces = index.regions(aw.path, s.arrive, horizon);
-      for (const Interval& gap : detail::sweep_arrivals(pieces, L, v, s.arrive, horizon)) {
+      // An arrival at a.to after `cap` cannot reach the goal by the horizon;
+      // the cap is one per place, so the intervals it cuts keep one name.
+      const double cap = horizon - h(a.to) / v;
+      if (s.arrive + L / v > cap) continue;
+      const auto pieces = index.regions(aw.path, s.arrive, cap);
+      for (const Interval& gap : detail::sweep_arrivals(pieces, L, v, s.arrive, cap)) {
         const double arrive = gap.lo + L / v;
         const bool waited = arrive > s.arrive + L / v + 1e-9 * (1.0 + std::abs(arrive));
-        relax(a.to, arrive, std::min(gap.hi + L / v, horizon), s.length + L, s.waits + (waited ? 1 : 0), idx, a.id);
+        relax(a.to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0), idx, a.id);
       }
     }
   }
