@@ -13,6 +13,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 namespace sitesim::activities::detail {
 namespace {
@@ -95,19 +96,25 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     t1 = req.depart + window;
     bodies = timeline.window(req.depart, t1);
     const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
-    // Standing bodies as obstacles: a roadmap of their own (cached per set),
-    // unless it cannot link start and goal (then the layout's, in space-time).
-    const auto feet = standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
-                                          query.start, query.goal);
-    std::shared_ptr<const planning::Roadmap> with_feet;
-    std::optional<planning::RoadmapSearch> standing;
+    // The layout's roadmap first (standing bodies in space-time only); when
+    // its best plan waits or there is none, the roadmap with the standing
+    // bodies' footprints too (cached per set): they add ways round standing
+    // bodies but also bend the medial axis where they are not in the way, so
+    // the earlier arrival wins, then the shorter route. The shortest route
+    // walked without waiting is kept as it is.
+    auto route = plain.earliest(bodies, trip);
+    const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
+                       route->length <= shortest.length + 1e-9;
+    const auto feet = walks ? std::vector<planning::Polygon>{}
+                            : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
+                                                  query.start, query.goal);
     if (!feet.empty()) {
-      with_feet = roadmaps.get(present, feet, options);
-      standing.emplace(*with_feet, query);
+      const auto with_feet = roadmaps.get(present, feet, options);
+      planning::RoadmapSearch standing(*with_feet, query);
+      auto round = standing.status() == planning::PathStatus::found ? standing.earliest(bodies, trip) : std::nullopt;
+      if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length)))
+        route = std::move(round);
     }
-    planning::RoadmapSearch& search =
-        standing && standing->status() == planning::PathStatus::found ? *standing : plain;
-    const auto route = search.earliest(bodies, trip);
     if (!route) continue;
     c.path = planning::WorkerPath(route->points);
     c.min_clearance = route->min_clearance;

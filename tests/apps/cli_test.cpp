@@ -70,5 +70,26 @@ TEST(Cli, RunOutputIsByteIdenticalWhateverTheJobCount) {
   }
 }
 
+TEST(Cli, RoadmapSearchOutputIsByteIdenticalWhateverTheJobCount) {
+  // The earthmoving scenario in format 2: fleet units queue and park
+  // (standing footprints), trips take the roadmap search.
+  const auto dir = scratch_dir("run-jobs-roadmap");
+  std::string text = read_file(source_path("scenarios/earthmoving.yaml"));
+  text.replace(text.find("sitesim: 1"), 10, "sitesim: 2");
+  text.replace(text.find("  alternatives: 3\n"), 18, "");
+  const auto sc = dir / "earthmoving-v2.yaml";
+  std::ofstream(sc) << text;
+  for (const char* jobs : {"1", "2"}) {
+    const auto r = run_sitesim("run " + sc.string() + " --replications 3 --quiet --no-report --jobs " +
+                                   std::string(jobs) + " -o " + (dir / jobs).string(),
+                               dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string a = read_file(dir / "1" / "trips.csv"), b = read_file(dir / "2" / "trips.csv");
+  EXPECT_NE(a.find(",safe,"), std::string::npos);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(read_file(dir / "1" / "conflicts.csv"), read_file(dir / "2" / "conflicts.csv"));
+}
+
 }  // namespace
 }  // namespace sitesim::test
