@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -157,6 +158,30 @@ TEST(Runner, NoTripReportedSafeComesTooCloseToABodyEarthmoving) {
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyBuildingProject) {
   const Scenario sc = load_shipped("building-project.yaml");
+  expect_safe_trips_are_safe(sc, run_scenario(sc, {}));
+}
+
+// A shipped scenario in format 2 (the roadmap search): version 2, the
+// `alternatives` line dropped.
+Scenario load_shipped_v2(const std::string& name) {
+  std::ifstream in(std::string(SITESIM_SOURCE_DIR) + "/scenarios/" + name);
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("sitesim: 1", 0) == 0) line = "sitesim: 2";
+    if (line.find("alternatives:") == std::string::npos) text += line + "\n";
+  }
+  Scenario sc = load_text(text);
+  EXPECT_EQ(sc.planning.search, SearchMode::roadmap);
+  return sc;
+}
+
+TEST(Runner, NoTripReportedSafeComesTooCloseToABodyEarthmovingRoadmapSearch) {
+  const Scenario sc = load_shipped_v2("earthmoving.yaml");
+  expect_safe_trips_are_safe(sc, run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}, std::nullopt}));
+}
+
+TEST(Runner, NoTripReportedSafeComesTooCloseToABodyBuildingProjectRoadmapSearch) {
+  const Scenario sc = load_shipped_v2("building-project.yaml");
   expect_safe_trips_are_safe(sc, run_scenario(sc, {}));
 }
 
