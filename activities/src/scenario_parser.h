@@ -90,6 +90,7 @@ class ScenarioParser {
   // config_reader.cpp
   void header(const Field& root);
   void planning(const Field& f);
+  void search_mode(const Field& f);
   void run(const Field& f);
   void expect(const Field& f);
   // sweep_expect_reader.cpp

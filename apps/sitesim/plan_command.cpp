@@ -92,7 +92,9 @@ ordered_json record_json(const Selection& s, const activities::TripRecord& t) {
           {"arrive", t.arrive}, {"wait", t.wait}, {"naive_arrive", t.naive_arrive},
           {"alternatives", t.alternatives}, {"naive_conflicts", t.naive_conflicts},
           {"residual_conflicts", t.residual_conflicts}, {"exposure", t.exposure},
-          {"min_clearance", t.min_clearance}};
+          {"min_clearance", t.min_clearance}, {"shortest_length", t.shortest_length},
+          {"shortest_arrive", t.shortest_arrive ? ordered_json(*t.shortest_arrive) : ordered_json(nullptr)},
+          {"detour", t.detour}};
 }
 
 ordered_json plan_json(const activities::TripRecord& t) {

@@ -1,0 +1,138 @@
+// The roadmap search of a from/to trip (planning.search: roadmap): the
+// earliest safe arrival over every route of the epoch's roadmap (with the
+// bodies that stand still for the whole window as obstacles), in the short
+// window and then the long one; the route found is planned once more by the
+// exact planner along it (same arrival, and its independent final check);
+// without a safe plan the least-exposure plan of the shortest route is
+// executed.
+#include "trip_candidate.h"
+
+#include "sitesim/planning/roadmap_search.h"
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <tuple>
+
+namespace sitesim::activities::detail {
+namespace {
+
+planning::PlanOptions exact_options(const Scenario& sc, double horizon, bool least_exposure) {
+  planning::PlanOptions o{planning::PlanMode::exact, sc.planning.safety_buffer, horizon};
+  o.least_exposure = least_exposure;
+  return o;
+}
+
+// The earliest safe arrival on the shortest route in the window of `bodies`.
+std::optional<double> shortest_arrival(const Candidate& chosen, const planning::RoadmapRoute& shortest,
+                                       const Scenario& sc, const Worker& worker, double depart, double horizon,
+                                       const std::vector<planning::MovingBody>& bodies) {
+  const bool safe = chosen.plan.status == planning::PlanStatus::safe;
+  if (chosen.path.points() == shortest.points) return safe ? std::optional(chosen.plan.arrive) : std::nullopt;
+  const auto plan = planning::plan_velocity(planning::WorkerPath(shortest.points), bodies, worker.radius, worker.speed,
+                                            depart, exact_options(sc, horizon, false));
+  if (plan.status != planning::PlanStatus::safe) return std::nullopt;
+  return plan.arrive;
+}
+
+// Bodies that stand still over the whole window [t0, t1] are obstacles of the
+// trip's roadmap: a regular 16-gon around the disk of radius r_body + buffer
+// (the roadmap keeps the worker's radius + margin from it), deduplicated. A
+// body whose disk of radius R holds the start or goal stays a space-time
+// obstacle only (the trip waits until it leaves, or is unavoidable).
+std::vector<planning::Polygon> standing_footprints(const std::vector<planning::MovingBody>& bodies, double t0,
+                                                   double t1, double buffer, double rw, const planning::Vec2& from,
+                                                   const planning::Vec2& to) {
+  std::vector<std::array<double, 3>> disks;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const planning::Trajectory& tr = bodies[b].trajectory;
+    const planning::Vec2 p = tr.position(t0);
+    bool still = tr.position(t1) == p;
+    for (const planning::Knot& k : tr.knots)
+      if (k.t > t0 && k.t < t1 && k.p != p) still = false;
+    const double rho = bodies[b].radius + buffer, R = rho + rw;
+    if (!still || (from - p).norm() < R || (to - p).norm() < R) continue;
+    disks.push_back({p.x(), p.y(), rho});
+  }
+  std::sort(disks.begin(), disks.end());
+  disks.erase(std::unique(disks.begin(), disks.end()), disks.end());
+  std::vector<planning::Polygon> out;
+  constexpr int kSides = 16;
+  const double pi = std::acos(-1.0), outer = 1.0 / std::cos(pi / kSides);
+  for (const auto& d : disks) {
+    planning::Polygon poly;
+    for (int i = 0; i < kSides; ++i) {
+      const double a = 2.0 * pi * i / kSides;
+      poly.emplace_back(d[0] + d[2] * outer * std::cos(a), d[1] + d[2] * outer * std::sin(a));
+    }
+    out.push_back(std::move(poly));
+  }
+  return out;
+}
+
+}  // namespace
+
+void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
+                       const std::vector<int>& present, const BodyTimeline& timeline) {
+  const Worker& worker = sc.workers[req.worker];
+  TripRecord& r = out.record;
+  const planning::RoadmapOptions options{sc.planning.sample_spacing, sc.planning.convexify};
+  const planning::PathQuery query{*req.trip->from, *req.trip->to, worker.radius + sc.planning.margin};
+  const auto layout = roadmaps.get(present, options);
+  planning::RoadmapSearch plain(*layout, query);
+  if (plain.status() != planning::PathStatus::found) {
+    r.status = TripStatus::unreachable;
+    r.reason = planning::to_string(plain.status());
+    return;
+  }
+  const planning::RoadmapRoute& shortest = plain.shortest();
+  const double naive_duration = shortest.length / worker.speed;
+  const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
+  Candidate c;
+  std::vector<planning::MovingBody> bodies;
+  double t1 = req.depart;
+  for (double window : windows) {
+    t1 = req.depart + window;
+    bodies = timeline.window(req.depart, t1);
+    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
+    // The layout's roadmap first (standing bodies in space-time only); when
+    // its best plan waits or there is none, the roadmap with the standing
+    // bodies' footprints too (cached per set): they add ways round standing
+    // bodies but also bend the medial axis where they are not in the way, so
+    // the earlier arrival wins, then the shorter route. The shortest route
+    // walked without waiting is kept as it is.
+    auto route = plain.earliest(bodies, trip);
+    const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
+                       route->length <= shortest.length + 1e-9;
+    const auto feet = walks ? std::vector<planning::Polygon>{}
+                            : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
+                                                  query.start, query.goal);
+    if (!feet.empty()) {
+      const auto with_feet = roadmaps.get(present, feet, options);
+      planning::RoadmapSearch standing(*with_feet, query);
+      auto round = standing.status() == planning::PathStatus::found ? standing.earliest(bodies, trip) : std::nullopt;
+      if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length)))
+        route = std::move(round);
+    }
+    if (!route) continue;
+    c.path = planning::WorkerPath(route->points);
+    c.min_clearance = route->min_clearance;
+    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
+                                     exact_options(sc, t1, false));
+    if (c.plan.status == planning::PlanStatus::safe) break;
+  }
+  if (c.plan.status != planning::PlanStatus::safe) {
+    c.path = planning::WorkerPath(shortest.points);
+    c.min_clearance = shortest.min_clearance;
+    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
+                                     exact_options(sc, t1, true));
+  }
+  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies);
+  r.shortest_length = shortest.length;
+  r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
+  r.alternatives = 1;
+  record_candidate(out, c, sc, worker, bodies);
+}
+
+}  // namespace sitesim::activities::detail
