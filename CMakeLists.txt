@@ -34,6 +34,7 @@ add_subdirectory(engine)
 add_subdirectory(planning)
 add_subdirectory(activities)
 add_subdirectory(apps/sitesim)
+add_subdirectory(examples)
 
 if(SITESIM_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 
+#include "sitesim/engine/priority_resource.h"
 #include "sitesim/engine/random.h"
 #include "sitesim/engine/resource.h"
 #include "sitesim/engine/simulation.h"
@@ -16,6 +17,7 @@ namespace {
 
 using sitesim::engine::EventQueue;
 using sitesim::engine::PoppedEvent;
+using sitesim::engine::PriorityResource;
 using sitesim::engine::Process;
 using sitesim::engine::RandomStream;
 using sitesim::engine::Resource;
@@ -104,6 +106,39 @@ void BM_ProcessMM1(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(events));
 }
 BENCHMARK(BM_ProcessMM1);
+
+// The same M/M/1 with the SimPy-ordered, event-based resource: each request
+// and release is an event of its own, as in SimPy (docs/engine.md).
+Process event_customer(Simulation& sim, PriorityResource& server, double service) {
+  PriorityResource::Request req = server.request();
+  co_await req;
+  co_await sim.timeout(service);
+}
+
+Process event_source(Simulation& sim, PriorityResource& server, RandomStream& rng) {
+  for (;;) {
+    co_await sim.timeout(rng.exponential(1.0 / 0.9));
+    sim.start(event_customer(sim, server, rng.exponential(1.0)));
+  }
+}
+
+void BM_EventMM1(benchmark::State& state) {
+  Simulation sim;
+  PriorityResource server(sim, 1);
+  RandomStream rng = sitesim::engine::make_stream(7, 0, "mm1");
+  sim.start(event_source(sim, server, rng));
+  const std::uint64_t before = sim.executed();
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 100.0;
+    sim.run_until(t);
+  }
+  const auto events = static_cast<double>(sim.executed() - before);
+  state.counters["events/s"] = benchmark::Counter(events, benchmark::Counter::kIsRate);
+  state.counters["customers/s"] = benchmark::Counter(t * 0.9, benchmark::Counter::kIsRate);
+  state.SetItemsProcessed(static_cast<std::int64_t>(events));
+}
+BENCHMARK(BM_EventMM1);
 
 }  // namespace
 

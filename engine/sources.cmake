@@ -5,6 +5,11 @@ set(SITESIM_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/src/event_queue_tiers.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/simulation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/process.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/event.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/condition.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/queued_resource.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/priority_resource.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/store.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/resource.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/level.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/signal.cpp

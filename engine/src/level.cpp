@@ -1,5 +1,7 @@
 #include "sitesim/engine/level.h"
 
+#include <algorithm>
+
 #include "sitesim/engine/assert.h"
 
 namespace sitesim::engine {
@@ -30,6 +32,20 @@ bool Level::try_move(double amount, bool is_get) {
 
 void Level::enqueue(ProcessHandle handle, double amount, bool is_get) {
   (is_get ? getters_ : putters_).push_back(Waiter{amount, handle});
+  handle.promise().wait = WaitSlot{&withdraw, this, {}};
+}
+
+void Level::withdraw(WaitSlot& slot, ProcessHandle handle) {
+  auto* level = static_cast<Level*>(slot.object);
+  if (slot.event.valid()) {
+    level->sim_->cancel(slot.event);
+    return;
+  }
+  for (std::deque<Waiter>* q : {&level->getters_, &level->putters_}) {
+    auto it = std::find_if(q->begin(), q->end(), [&](const Waiter& w) { return w.handle == handle; });
+    if (it != q->end()) q->erase(it);
+  }
+  level->serve_waiters();  // the withdrawn head may have blocked others
 }
 
 void Level::serve_waiters() {
@@ -42,7 +58,8 @@ void Level::serve_waiters() {
       std::deque<Waiter>& q = is_get ? getters_ : putters_;
       while (!q.empty() && fits(q.front().amount, is_get)) {
         apply(q.front().amount, is_get);
-        sim_->resume_later(q.front().handle, 0.0, kUrgentPriority);
+        const ProcessHandle h = q.front().handle;
+        h.promise().wait.event = sim_->resume_later(h, 0.0, kUrgentPriority);
         q.pop_front();
         progress = true;
       }

@@ -7,12 +7,21 @@
 
 namespace sitesim::engine {
 
-void ProcessPromise::FinalAwaiter::await_suspend(ProcessHandle handle) noexcept {
+void PromiseBase::FinalAwaiter::await_suspend(ProcessHandle handle) noexcept {
   // Destroying the frame here is allowed: the coroutine is suspended.
   handle.promise().sim->finish_process(handle);
 }
 
-void ProcessPromise::unhandled_exception() noexcept { sim->fail_process(std::current_exception()); }
+void PromiseBase::unhandled_exception() noexcept {
+  extras().error = std::current_exception();
+  sim->fail_process(extras().error);
+}
+
+void PromiseBase::throw_interrupt() {
+  interrupted = false;
+  wait = {};
+  throw Interrupt(std::exchange(extras().cause, {}));
+}
 
 namespace {
 
@@ -43,7 +52,7 @@ std::size_t size_class(std::size_t bytes) { return (bytes + kClassBytes - 1) / k
 
 }  // namespace
 
-void* ProcessPromise::operator new(std::size_t bytes) {
+void* PromiseBase::operator new(std::size_t bytes) {
   const std::size_t c = size_class(bytes);
   if (c >= kClasses) return ::operator new(bytes);
   void*& head = pool.heads[c];
@@ -53,7 +62,7 @@ void* ProcessPromise::operator new(std::size_t bytes) {
   return block;
 }
 
-void ProcessPromise::operator delete(void* p, std::size_t bytes) noexcept {
+void PromiseBase::operator delete(void* p, std::size_t bytes) noexcept {
   const std::size_t c = size_class(bytes);
   if (c >= kClasses) {
     ::operator delete(p);

@@ -1,5 +1,7 @@
 #include "sitesim/engine/resource.h"
 
+#include <algorithm>
+
 #include "sitesim/engine/assert.h"
 
 namespace sitesim::engine {
@@ -37,8 +39,25 @@ bool Resource::try_grant() noexcept {
 
 void Resource::enqueue(ProcessHandle handle, int priority) {
   const int key = discipline_ == QueueDiscipline::priority ? priority : 0;
-  waiting_.push(Waiter{key, next_seq_++, sim_->now(), handle});
+  waiting_.push_back(Waiter{key, next_seq_++, sim_->now(), handle});
+  std::push_heap(waiting_.begin(), waiting_.end(), Later{});
   queue_.update(sim_->now(), static_cast<double>(waiting_.size()));
+  handle.promise().wait = WaitSlot{&withdraw, this, {}};
+}
+
+void Resource::withdraw(WaitSlot& slot, ProcessHandle handle) {
+  auto* r = static_cast<Resource*>(slot.object);
+  if (slot.event.valid()) {  // granted at this instant, not yet resumed
+    r->sim_->cancel(slot.event);
+    r->release();
+    return;
+  }
+  auto it = std::find_if(r->waiting_.begin(), r->waiting_.end(),
+                         [&](const Waiter& w) { return w.handle == handle; });
+  if (it == r->waiting_.end()) return;
+  r->waiting_.erase(it);
+  std::make_heap(r->waiting_.begin(), r->waiting_.end(), Later{});
+  r->queue_.update(r->sim_->now(), static_cast<double>(r->waiting_.size()));
 }
 
 void Resource::release() {
@@ -50,11 +69,12 @@ void Resource::release() {
     return;
   }
   // Hand the unit straight to the head of the queue: in_use_ is unchanged.
-  const Waiter next = waiting_.top();
-  waiting_.pop();
+  std::pop_heap(waiting_.begin(), waiting_.end(), Later{});
+  const Waiter next = waiting_.back();
+  waiting_.pop_back();
   queue_.update(now, static_cast<double>(waiting_.size()));
   waits_.add(now - next.since);
-  sim_->resume_later(next.handle, 0.0, kUrgentPriority);
+  next.handle.promise().wait.event = sim_->resume_later(next.handle, 0.0, kUrgentPriority);
 }
 
 double Resource::utilisation() const noexcept {

@@ -1,5 +1,6 @@
 #include "sitesim/engine/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -52,14 +53,21 @@ void Simulation::execute(const PoppedEvent& event) {
 
 void Simulation::run_until(double t) {
   SITESIM_ENGINE_ASSERT(!std::isnan(t), "run_until(NaN)");
+  // stop() lowers the limit, so the loop needs no separate flag test.
+  limit_ = t;
   PoppedEvent event;
-  while (queue_.pop_until(t, event)) execute(event);
+  while (queue_.pop_until(limit_, event)) execute(event);
+  if (limit_ != t) return;  // stopped
   if (std::isfinite(t) && t > now_) now_ = t;
 }
 
-void Simulation::run() {
-  PoppedEvent event;
-  while (queue_.pop_until(std::numeric_limits<double>::infinity(), event)) execute(event);
+void Simulation::run() { run_until(std::numeric_limits<double>::infinity()); }
+
+void Simulation::run_before(double t) {
+  SITESIM_ENGINE_ASSERT(t > now_, "run_before(t) needs t > now()");
+  schedule_at(t, [this] { stop(); }, kUrgentPriority, "stop");
+  run();
+  now_ = t;
 }
 
 bool Simulation::step() {
@@ -73,8 +81,40 @@ EventId Simulation::resume_later(ProcessHandle handle, double delay, int priorit
   return schedule(delay, [handle] { handle.resume(); }, priority, handle.promise().label());
 }
 
-ProcessId Simulation::start(Process process, std::string name) {
-  ProcessHandle handle = process.release();
+void Simulation::cancel_wake(WaitSlot& slot, ProcessHandle handle) noexcept {
+  handle.promise().sim->cancel(slot.event);
+}
+
+void Simulation::interrupt(ProcessId id, std::any cause) {
+  SITESIM_ENGINE_ASSERT(is_alive(id), "interrupt() of a process that has finished");
+  schedule(
+      0.0, [this, id, c = std::move(cause)]() mutable { deliver_interrupt(id, std::move(c)); },
+      kUrgentPriority, "interrupt");
+}
+
+void Simulation::deliver_interrupt(ProcessId id, std::any cause) {
+  if (!is_alive(id)) return;  // finished meanwhile, as in SimPy
+  const ProcessHandle handle = processes_[id.index].handle;
+  PromiseBase& p = handle.promise();
+  if (p.wait.cancel != nullptr) p.wait.cancel(p.wait, handle);
+  p.wait = {};
+  p.interrupted = true;
+  p.extras().cause = std::move(cause);
+  handle.resume();
+}
+
+Event Simulation::completion(ProcessId id) {
+  if (!is_alive(id)) {
+    Event done(*this);
+    done.state()->phase = EventState::Phase::processed;
+    return done;
+  }
+  Event& done = processes_[id.index].done;
+  if (!done) done = Event(*this);
+  return done;
+}
+
+ProcessId Simulation::start_handle(ProcessHandle handle, std::string name) {
   SITESIM_ENGINE_ASSERT(handle, "start() of an empty Process");
   std::uint32_t index = 0;
   if (!free_processes_.empty()) {
@@ -86,9 +126,9 @@ ProcessId Simulation::start(Process process, std::string name) {
   }
   ProcessRecord& record = processes_[index];
   record.handle = handle;
-  ProcessPromise& promise = handle.promise();
+  PromiseBase& promise = handle.promise();
   promise.sim = this;
-  promise.name = std::move(name);
+  if (!name.empty()) promise.extras().name = std::move(name);
   promise.index = index;
   ++live_processes_;
   resume_later(handle, 0.0, kUrgentPriority);
@@ -103,6 +143,23 @@ bool Simulation::is_alive(ProcessId id) const noexcept {
 
 void Simulation::add_joiner(ProcessId id, ProcessHandle handle) {
   processes_[id.index].joiners.push_back(handle);
+  handle.promise().wait = WaitSlot{&cancel_join, nullptr, {}};
+}
+
+void Simulation::cancel_join(WaitSlot& slot, ProcessHandle handle) noexcept {
+  if (slot.event.valid()) {  // already woken: drop the wake-up
+    handle.promise().sim->cancel(slot.event);
+    return;
+  }
+  // The table may have grown since: find the record again by index.
+  Simulation& sim = *handle.promise().sim;
+  for (ProcessRecord& r : sim.processes_) {
+    auto it = std::find(r.joiners.begin(), r.joiners.end(), handle);
+    if (it != r.joiners.end()) {
+      r.joiners.erase(it);
+      return;
+    }
+  }
 }
 
 void Simulation::finish_process(ProcessHandle handle) noexcept {
@@ -111,12 +168,28 @@ void Simulation::finish_process(ProcessHandle handle) noexcept {
   record.handle = {};
   ++record.generation;
   --live_processes_;
+  // The completion event first (SimPy schedules the process event as the
+  // body ends).
+  if (record.done) [[unlikely]] complete(std::exchange(record.done, Event{}), handle.promise());
   // Joiners wake in the order they started waiting. Scheduling can only fail
   // by running out of memory, which terminates (noexcept) as elsewhere.
-  for (ProcessHandle joiner : record.joiners) resume_later(joiner, 0.0, kUrgentPriority);
+  for (ProcessHandle joiner : record.joiners) {
+    joiner.promise().wait = WaitSlot{&cancel_wake, nullptr, resume_later(joiner, 0.0, kUrgentPriority)};
+  }
   record.joiners.clear();
   free_processes_.push_back(handle.promise().index);
   handle.destroy();
+}
+
+void Simulation::complete(Event done, PromiseBase& promise) {
+  if (!promise.has_extras()) {
+    done.succeed();
+  } else if (promise.extras().error) {
+    done.defuse();  // the failure already propagates from run()
+    done.fail(promise.extras().error);
+  } else {
+    done.succeed(std::move(promise.extras().result));
+  }
 }
 
 void Simulation::fail_process(std::exception_ptr error) noexcept {

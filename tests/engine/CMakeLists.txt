@@ -10,4 +10,11 @@ sitesim_add_test_exe(engine_tests
     random_test.cpp
     statistics_test.cpp
     trace_test.cpp
+    interrupt_test.cpp
+    event_test.cpp
+    store_test.cpp
+    process_oracle_test.cpp
   LIBS sitesim::engine)
+sitesim_add_test_exe(engine_simpy_examples_tests
+  SOURCES simpy_examples_test.cpp
+  LIBS sitesim::simpy_examples)

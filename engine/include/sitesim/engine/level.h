@@ -29,9 +29,15 @@ class Level {
     Level* level;
     double amount;
     bool is_get;
+    PromiseBase* promise = nullptr;
     bool await_ready() const noexcept { return level->try_move(amount, is_get); }
-    void await_suspend(ProcessHandle handle) const { level->enqueue(handle, amount, is_get); }
-    void await_resume() const noexcept {}
+    void await_suspend(ProcessHandle handle) {
+      promise = handle.base;
+      level->enqueue(handle, amount, is_get);
+    }
+    void await_resume() const {
+      if (promise != nullptr) promise->rethrow_interrupt();
+    }
   };
   /// `co_await level.get(x)`: take x in [0, capacity] once available.
   Awaiter get(double amount) noexcept { return Awaiter{this, amount, true}; }
@@ -55,6 +61,9 @@ class Level {
   bool try_move(double amount, bool is_get);
   /// Queues a suspended caller (awaiters).
   void enqueue(ProcessHandle handle, double amount, bool is_get);
+  /// Withdraws an interrupted caller from its queue (WaitSlot::cancel); an
+  /// amount already moved for it at this instant stays moved.
+  static void withdraw(WaitSlot& slot, ProcessHandle handle);
 
  private:
   struct Waiter {

@@ -4,7 +4,6 @@
 // statistics the validation checks use (docs/engine.md).
 
 #include <cstdint>
-#include <queue>
 #include <vector>
 
 #include "sitesim/engine/process.h"
@@ -59,13 +58,22 @@ class Resource {
   struct RequestAwaiter {
     Resource* resource;
     int priority;
+    PromiseBase* promise = nullptr;
     bool await_ready() const noexcept { return resource->try_grant(); }
-    void await_suspend(ProcessHandle handle) const { resource->enqueue(handle, priority); }
-    void await_resume() const noexcept {}
+    void await_suspend(ProcessHandle handle) {
+      promise = handle.base;
+      resource->enqueue(handle, priority);
+    }
+    void await_resume() const {
+      if (promise != nullptr) promise->rethrow_interrupt();
+    }
   };
   /// Awaitable of acquire(): like request(), yields a Holding.
   struct AcquireAwaiter : RequestAwaiter {
-    Holding await_resume() const noexcept { return Holding{*resource}; }
+    Holding await_resume() const {
+      RequestAwaiter::await_resume();
+      return Holding{*resource};
+    }
   };
 
   /// `co_await r.request(p)`: wait for one unit; lower p is served first under
@@ -102,6 +110,9 @@ class Resource {
   bool try_grant() noexcept;
   /// Queues a suspended requester (used by awaiters).
   void enqueue(ProcessHandle handle, int priority);
+  /// Withdraws an interrupted requester: it leaves the queue, or gives back
+  /// the unit granted to it but not yet taken (WaitSlot::cancel).
+  static void withdraw(WaitSlot& slot, ProcessHandle handle);
 
  private:
   struct Waiter {
@@ -121,7 +132,7 @@ class Resource {
   QueueDiscipline discipline_;
   int in_use_ = 0;
   std::uint64_t next_seq_ = 0;
-  std::priority_queue<Waiter, std::vector<Waiter>, Later> waiting_;
+  std::vector<Waiter> waiting_;  // a binary heap under Later
   TimeWeighted busy_;
   TimeWeighted queue_;
   Tally waits_;

@@ -23,9 +23,16 @@ class Signal {
   /// Awaitable of wait().
   struct Awaiter {
     Signal* signal;
+    PromiseBase* promise = nullptr;
     bool await_ready() const noexcept { return signal->fired_; }
-    void await_suspend(ProcessHandle handle) const { signal->waiters_.push_back(handle); }
-    void await_resume() const noexcept {}
+    void await_suspend(ProcessHandle handle) {
+      promise = handle.base;
+      signal->waiters_.push_back(handle);
+      promise->wait = WaitSlot{&withdraw, signal, {}};
+    }
+    void await_resume() const {
+      if (promise != nullptr) promise->rethrow_interrupt();
+    }
   };
   /// `co_await signal.wait()`: completes when fired (at once if already fired).
   Awaiter wait() noexcept { return Awaiter{this}; }
@@ -40,6 +47,8 @@ class Signal {
   bool fired() const noexcept { return fired_; }
   /// Number of processes waiting.
   std::size_t waiting() const noexcept { return waiters_.size(); }
+  /// Withdraws an interrupted waiter (WaitSlot::cancel).
+  static void withdraw(WaitSlot& slot, ProcessHandle handle);
 
  private:
   Simulation* sim_;

@@ -1,0 +1,18 @@
+# Ports of SimPy 4's documentation examples to the engine; each prints the
+# same trace as the SimPy program (tests/engine/simpy_examples_test.cpp).
+set(SITESIM_SIMPY_EXAMPLES bank_renege machine_shop carwash gas_station process_communication conditions)
+set(sources)
+foreach(name ${SITESIM_SIMPY_EXAMPLES})
+  list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+endforeach()
+add_library(sitesim_simpy_examples STATIC ${sources})
+target_include_directories(sitesim_simpy_examples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sitesim_simpy_examples PUBLIC sitesim::engine)
+sitesim_set_warnings(sitesim_simpy_examples)
+add_library(sitesim::simpy_examples ALIAS sitesim_simpy_examples)
+foreach(name ${SITESIM_SIMPY_EXAMPLES})
+  add_executable(simpy_${name} example_main.cpp)
+  target_compile_definitions(simpy_${name} PRIVATE SITESIM_EXAMPLE=${name})
+  target_link_libraries(simpy_${name} PRIVATE sitesim_simpy_examples)
+  sitesim_set_warnings(simpy_${name})
+endforeach()
