@@ -114,7 +114,7 @@ Event Simulation::completion(ProcessId id) {
   return done;
 }
 
-ProcessId Simulation::start_handle(ProcessHandle handle, std::string name) {
+ProcessId Simulation::start_handle(ProcessHandle handle, std::string&& name) {
   SITESIM_ENGINE_ASSERT(handle, "start() of an empty Process");
   std::uint32_t index = 0;
   if (!free_processes_.empty()) {

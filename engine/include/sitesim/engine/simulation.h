@@ -106,8 +106,9 @@ class Simulation {
     bool await_ready() const noexcept { return false; }
     void await_suspend(ProcessHandle handle) {
       promise = handle.base;
-      promise->wait =
-          WaitSlot{&cancel_wake, nullptr, promise->sim->resume_later(handle, delay, priority)};
+      // Two words, not the whole slot: cancel_wake needs no object.
+      promise->wait.cancel = &cancel_wake;
+      promise->wait.event = promise->sim->resume_later(handle, delay, priority);
     }
     void await_resume() const { promise->rethrow_interrupt(); }
   };
@@ -157,7 +158,7 @@ class Simulation {
     std::vector<ProcessHandle> joiners;
     Event done;  // the completion event, once asked for
   };
-  ProcessId start_handle(ProcessHandle handle, std::string name);
+  ProcessId start_handle(ProcessHandle handle, std::string&& name);
   void execute(const PoppedEvent& event);
   void add_joiner(ProcessId id, ProcessHandle handle);
   void deliver_interrupt(ProcessId id, std::any cause);
