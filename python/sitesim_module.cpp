@@ -117,6 +117,9 @@ void trip_columns(const act::ReplicationResult& rep, Columns& c) {
     c.add("residual_conflicts", t.residual_conflicts);
     c.add("exposure", t.exposure);
     c.add("min_clearance", t.min_clearance);
+    c.add("shortest_length", t.shortest_length);
+    c.add("shortest_arrive", t.shortest_arrive.value_or(std::numeric_limits<double>::quiet_NaN()));  // empty cell
+    c.add("detour", t.detour);
   }
 }
 
