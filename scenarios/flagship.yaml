@@ -1,11 +1,14 @@
-sitesim: 1
+sitesim: 2
 name: Haul road with crew crossings (fleet size trade-off)
 description: >
   One loader fills dump trucks at the pit; the trucks haul 60 loads along a
   fenced haul road to the dump and come back empty. Two crews (material
-  supply, formwork) cross the road through gaps in the fence and wait for
-  trucks; a survey crew crosses on a fixed staking line and a drainage crew
-  walks the ditch beside the road, both without stopping for trucks. Each
+  supply, formwork) pick their own way across the road through gaps in the
+  fence and wait for trucks where that is quicker; a survey crew crosses on a
+  fixed staking line and a drainage crew walks the ditch beside the road: they
+  keep to their lines, so they can only wait for a gap between trucks, and
+  when trucks come too close together for their walk they cannot avoid them
+  and are exposed. Each
   crew goes each way every 4 minutes during the first 40 minutes of the dig,
   the same 40 minutes for every fleet size, so the figures compare like with
   like. More trucks finish the dig sooner, but only until the loader is busy
@@ -31,7 +34,7 @@ site:
     ditch-west: [290, 77]
     ditch-east: [330, 77]
   obstacles:
-    # The haul road runs along y = 80 between two fences with two gaps
+    # The haul road runs along y = 80 between two fences with three gaps
     # (x 114..126, 194..206 and 254..266) where the crews cross.
     - id: south-fence-west
       rect: {min: [45, 70], max: [114, 71]}
@@ -87,8 +90,8 @@ workers:
     radius: 0.5
     speed: 1.0
     trips:
-      # The survey crew stakes out the road on a fixed line and does not stop
-      # for trucks: its walk is evaluated as given, so it is exposed.
+      # The survey crew stakes out the road on a fixed line: it may wait for
+      # a gap between trucks but not go round, so dense traffic exposes it.
       - {path: [survey-south, survey-north], every: 4min, start: 30s, until: 40min}
       - {path: [survey-north, survey-south], every: 4min, start: 150s, until: 40min}
   - id: drainage
@@ -109,7 +112,6 @@ activities:
 planning:
   sample_spacing: 2.0
   margin: 0.5
-  alternatives: 3
   velocity: exact
   safety_buffer: 1.0
 
