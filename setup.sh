@@ -25,11 +25,10 @@ esac
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           libdxflib-dev                      # site.dxf: CAD site layouts
-          python3 python3-pytest python3-ezdxf  # the DXF tests: drawings written by ezdxf, run by pytest
+          python3 python3-pytest python3-ezdxf  # the DXF tests (ezdxf drawings, pytest); the main job's and browser checks
           pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md)
           python3-pandas python3-shapely      # its tests and example: pandas tables, shapely geometry
           chromium   # chromium: the report's browser test (tests/browser)
-          python3    # the independent checks of the main job's sweep.csv and the screenshot (tests/flagship, tests/browser)
           clang libfuzzer-14-dev   # the fuzz targets (fuzz/, tools/fuzz.sh)
           slurm-wlm munge parallel)  # the cluster tests: a private Slurm and GNU parallel (tests/cluster)
 missing=()

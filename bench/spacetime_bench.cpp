@@ -69,7 +69,7 @@ void BM_PlanVelocitySegments(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanVelocitySegments)->RangeMultiplier(2)->Range(8, 256)->Complexity()->Unit(benchmark::kMicrosecond);
 
-/// The target point itself: 100 segments x 100 bodies (<= 1 ms wanted).
+/// The target point itself: 100 segments x 100 bodies (<= 1 ms wanted).
 void BM_PlanVelocityTarget(benchmark::State& state) { run_plan(state, 100, 100); }
 BENCHMARK(BM_PlanVelocityTarget)->Unit(benchmark::kMicrosecond);
 

@@ -21,7 +21,7 @@ double chi2_quantile(double p, double dof) {
 }  // namespace
 
 IntervalMethod interval_method(const std::string& metric) {
-  // Hazard events: the figures whose interval the issue of "a count below 0" was about.
+  // Hazard events: counts whose t-interval would reach below 0 when they are rare.
   if (metric == "conflicts.naive" || metric == "conflicts.residual" || metric == "trips.unreachable" ||
       metric == "trips.past_horizon")
     return IntervalMethod::poisson;

@@ -101,8 +101,10 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 CheckOutcome evaluate_trend(const activities::SweepTrend& t, const SweepTable& table) {
-  // "sweep makespan steps" / "... rho": two trends on one metric stay apart in the table and JUnit.
-  CheckOutcome out{"sweep " + t.metric + (t.spearman ? " rho" : " steps"), describe(t), std::nullopt, false, ""};
+  // "sweep makespan steps [1, 5]" / "... rho": trends on one metric stay apart in the table and JUnit.
+  std::string name = "sweep " + t.metric + (t.spearman ? " rho" : " steps");
+  if (t.over_lo) name += " [" + show(*t.over_lo) + ", " + show(*t.over_hi) + "]";
+  CheckOutcome out{name, describe(t), std::nullopt, false, ""};
   std::string why;
   const Series s = series_of(t, table, why);
   if (!why.empty()) {

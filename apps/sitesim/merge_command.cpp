@@ -1,5 +1,5 @@
 // sitesim merge DIR... -o OUT: combines the shards of one sweep into the
-// sweep.csv and sweep.svg that the single-machine sweep writes.
+// sweep.csv, intervals.csv, sweep.svg and report.html that the single-machine sweep writes.
 #include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
@@ -24,12 +24,14 @@ int run_merge(const std::vector<std::string>& argv) {
   if (!args.flag("quiet"))
     std::cout << console_text(records.front().fingerprint.name) << ": " << records.size() << " runs merged from "
               << args.positional().size() << " director" << (args.positional().size() == 1 ? "y" : "ies") << "\n"
-              << console_text(table, true) << "outputs in " << console_text(out) << "/ (sweep.csv, sweep.svg)\n";
+              << console_text(table, true) << "outputs in " << console_text(out)
+              << "/ (sweep.csv, intervals.csv, sweep.svg, report.html)\n";
   return kExitOk;
 }
 
-const CommandRegistrar registrar{{"merge", "sitesim merge DIR... -o OUT [--quiet]",
-                                  "combine the shard outputs of one sweep into sweep.csv and sweep.svg", run_merge}};
+const CommandRegistrar registrar{
+    {"merge", "sitesim merge DIR... -o OUT [--quiet]",
+     "combine the shard outputs of one sweep into sweep.csv, intervals.csv, sweep.svg and report.html", run_merge}};
 
 }  // namespace
 }  // namespace sitesim::cli

@@ -98,7 +98,7 @@ int run_whole(const SweepSetup& s, const std::string& dir, int jobs, bool quiet,
   if (!quiet)
     std::cout << console_text(s.title) << ": " << s.plan.variants() << " variants x " << s.plan.replications
               << " replications\n" << console_text(table, true) << "outputs in " << console_text(dir)
-              << "/ (sweep.csv, sweep.svg, runs/)\n";
+              << "/ (sweep.csv, intervals.csv, sweep.svg, report.html, runs/)\n";
   return kExitOk;
 }
 
@@ -164,7 +164,7 @@ const CommandRegistrar registrar{
     {"sweep",
      "sitesim sweep FILE --set KEY=VALUES... [--replications R] [--jobs J] [-o DIR] [--seed S] [--shard K/N] "
      "[--resume] [--list-runs] [--slurm [--tasks T]] [--quiet]",
-     "run every combination of the --set values (a,b,c or lo..hi) x R replications; sweep.csv, sweep.svg", run_sweep}};
+     "run every combination of the --set values (a,b,c or lo..hi) x R replications; sweep.csv, intervals.csv, sweep.svg, report.html", run_sweep}};
 
 }  // namespace
 }  // namespace sitesim::cli
