@@ -1,6 +1,7 @@
 #include "sitesim/planning/roadmap_cache.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -33,12 +34,16 @@ std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const
   bool builder = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const bool standing = !std::get<1>(key).empty();
+    if (standing && standing_sets_ >= kMaxStandingSets && built_.find(key) == built_.end()) evict_standing_set();
     auto [it, inserted] = built_.try_emplace(key);
     if (inserted) {
-      it->second = promise.get_future().share();
+      it->second.roadmap = promise.get_future().share();
       builder = true;
+      if (standing) ++standing_sets_;
     }
-    future = it->second;
+    it->second.last_use = ++uses_;
+    future = it->second.roadmap;
   }
   // Waiting happens outside the lock: another thread may still be building it.
   if (!builder) return future.get();
@@ -54,6 +59,19 @@ std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const
     promise.set_exception(std::current_exception());
     throw;
   }
+}
+
+void RoadmapCache::evict_standing_set() {
+  auto victim = built_.end();
+  for (auto it = built_.begin(); it != built_.end(); ++it) {
+    if (std::get<1>(it->first).empty()) continue;  // layout roadmaps stay
+    // One still being built is in use: its builder and waiters hold the future.
+    if (it->second.roadmap.wait_for(std::chrono::seconds(0)) != std::future_status::ready) continue;
+    if (victim == built_.end() || it->second.last_use < victim->second.last_use) victim = it;
+  }
+  if (victim == built_.end()) return;  // all in construction: allow a few more for now
+  built_.erase(victim);  // callers keep their shared_ptr; a later request rebuilds it
+  --standing_sets_;
 }
 
 std::size_t RoadmapCache::size() const {

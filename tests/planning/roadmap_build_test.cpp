@@ -67,5 +67,33 @@ TEST(RoadmapCache, BuildsEachLayoutOnceWhateverTheOrderAndThreads) {
   EXPECT_EQ(cache.get({0}, {2.0, true}).get() == cache.get({0}).get(), false);
 }
 
+// A tiny square footprint at (x, y): one standing body.
+Polygon footprint(double x, double y) { return {{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}}; }
+
+// Bodies can stand at ever new places: the cache keeps a bounded number of
+// standing-set roadmaps, never evicts layouts, and rebuilds an evicted set
+// to the same roadmap.
+TEST(RoadmapCache, KeepsABoundedNumberOfStandingSetsAndRebuildsEvictedOnesIdentically) {
+  const test::Site s = test::random_site(5);
+  RoadmapCache cache(s.boundary, s.obstacles);
+  const RoadmapOptions options;
+  const auto layout = cache.get({0}, options);
+  const auto first = cache.get({0}, {footprint(1.0, 1.0)}, options);
+  const std::size_t n = RoadmapCache::kMaxStandingSets + 8;
+  for (std::size_t i = 1; i < n; ++i) cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(i), 1.0)}, options);
+  EXPECT_EQ(cache.size(), 1 + RoadmapCache::kMaxStandingSets);
+  EXPECT_EQ(cache.get({0}, options).get(), layout.get());  // the layout stayed
+  const auto again = cache.get({0}, {footprint(1.0, 1.0)}, options);  // the oldest set was evicted
+  EXPECT_NE(again.get(), first.get());
+  ASSERT_EQ(again->vertices().size(), first->vertices().size());
+  for (std::size_t v = 0; v < first->vertices().size(); ++v) {
+    EXPECT_EQ(again->vertices()[v].x(), first->vertices()[v].x());
+    EXPECT_EQ(again->vertices()[v].y(), first->vertices()[v].y());
+  }
+  // The most recently used set is still there.
+  const auto last = cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(n - 1), 1.0)}, options);
+  EXPECT_EQ(cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(n - 1), 1.0)}, options).get(), last.get());
+}
+
 }  // namespace
 }  // namespace sitesim::planning

@@ -5,6 +5,7 @@
 #include "sitesim/planning/roadmap.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <future>
 #include <map>
 #include <memory>
@@ -15,7 +16,10 @@
 namespace sitesim::planning {
 
 /// Thread-safe cache of roadmaps of one site. Concurrent requests for the same
-/// layout build it once; the others wait for that build. Roadmaps are never evicted.
+/// layout build it once; the others wait for that build. Layout roadmaps are
+/// never evicted (a run has few layouts); roadmaps with standing-body
+/// footprints are kept for the kMaxStandingSets most recently used sets, since
+/// bodies can stand at ever new places (an evicted one is rebuilt, identically).
 class RoadmapCache {
  public:
   /// `obstacles`: every obstacle the site can ever hold; layouts name them by index.
@@ -30,16 +34,28 @@ class RoadmapCache {
   std::shared_ptr<const Roadmap> get(std::vector<int> present, const std::vector<Polygon>& extra,
                                      const RoadmapOptions& options);
 
-  /// Number of distinct layouts built (or being built) so far.
+  /// Number of roadmaps held (built or being built).
   std::size_t size() const;
+
+  /// How many roadmaps with standing footprints stay cached (docs/runner.md).
+  static constexpr std::size_t kMaxStandingSets = 32;
 
  private:
   /// Layout identity: sorted unique obstacle indices, extra vertices, spacing, convexify.
   using Key = std::tuple<std::vector<int>, std::vector<double>, double, bool>;
+  struct Entry {
+    std::shared_future<std::shared_ptr<const Roadmap>> roadmap;
+    std::uint64_t last_use = 0;
+  };
+  /// Drops the least recently used finished standing-set roadmap once there are
+  /// kMaxStandingSets of them (caller holds the lock).
+  void evict_standing_set();
   Polygon boundary_;
   std::vector<Polygon> obstacles_;
   mutable std::mutex mutex_;
-  std::map<Key, std::shared_future<std::shared_ptr<const Roadmap>>> built_;
+  std::map<Key, Entry> built_;
+  std::uint64_t uses_ = 0;
+  std::size_t standing_sets_ = 0;
 };
 
 }  // namespace sitesim::planning
