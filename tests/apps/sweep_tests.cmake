@@ -14,6 +14,8 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_table.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_reading.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_trend_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_svg_test.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_svg.cpp
 )
 # The helpers' private headers live beside them in apps/sitesim.
 include_directories(${PROJECT_SOURCE_DIR}/apps/sitesim)
