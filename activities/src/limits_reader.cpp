@@ -48,6 +48,50 @@ void ScenarioParser::check_limits(const Field& top) {
   check_sample_limit(top);
   check_trip_limit(top);
   check_cycle_limit(top);
+  check_breakdown_limit(top);
+}
+
+namespace {
+
+// The mean operating time of one cycle: its travel at speed, delays and service.
+double cycle_operating_mean(const Fleet& f) {
+  double t = 0.0;
+  for (const CycleStep& s : f.cycle) {
+    if (s.kind != CycleStep::Kind::travel) {
+      t += s.duration.mean();
+      continue;
+    }
+    for (std::size_t k = 0; k + 1 < s.route.size(); ++k) t += (s.route[k + 1] - s.route[k]).norm() / f.speed;
+  }
+  return t;
+}
+
+}  // namespace
+
+void ScenarioParser::check_breakdown_limit(const Field& top) {
+  std::vector<double> expected(sc_.fleets.size(), 0.0);
+  for (const Activity& a : sc_.activities) {
+    if (!a.work) continue;
+    for (std::size_t f = 0; f < sc_.fleets.size(); ++f) {
+      const Fleet& fl = sc_.fleets[f];
+      if (fl.id != a.work->fleet || !fl.breakdowns) continue;
+      expected[f] += static_cast<double>(a.work->cycles) * cycle_operating_mean(fl) / fl.breakdowns->every.mean();
+    }
+  }
+  double total = 0.0;
+  std::size_t blamed = 0;
+  for (std::size_t f = 0; f < expected.size(); ++f) {
+    total += expected[f];
+    if (expected[f] > expected[blamed]) blamed = f;
+  }
+  if (total <= limits::kMaxExpectedBreakdowns) return;
+  const Field ev = r_.child(r_.child(r_.item(r_.child(top, "fleets"), blamed), "breakdowns"), "every");
+  r_.diags().error(ev.node, ev.path,
+                   "the fleets' work would expect " + fig(std::round(total)) + " breakdowns per replication (fleet '" +
+                       sc_.fleets[blamed].id + "': " + fig(std::round(expected[blamed])) + "); at most " +
+                       fig(limits::kMaxExpectedBreakdowns) +
+                       " (each failure adds events and motion knots): lengthen 'every' to a realistic time "
+                       "between failures");
 }
 
 void ScenarioParser::check_cycle_limit(const Field& top) {

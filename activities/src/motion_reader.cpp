@@ -175,11 +175,25 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   return step;
 }
 
+std::optional<Breakdowns> ScenarioParser::breakdowns(const Field& f) {
+  if (!r_.expect_map(f, {"every", "repair"})) return std::nullopt;
+  const Field every = r_.child(f, "every"), repair = r_.child(f, "repair");
+  auto e = r_.require(every) ? r_.distribution(every) : std::nullopt;
+  auto r = r_.require(repair) ? r_.distribution(repair) : std::nullopt;
+  if (e && !(e->mean() > 0.0)) {
+    // A unit would fail again and again without ever operating.
+    r_.diags().error(every.node, every.path, "the operating time between failures must have a positive mean");
+    return std::nullopt;
+  }
+  if (!e || !r) return std::nullopt;
+  return Breakdowns{*e, *r};
+}
+
 void ScenarioParser::fleets(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle"})) continue;
+    if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle", "breakdowns"})) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
     fl.id = entry_id(e, "fleet");
@@ -202,6 +216,7 @@ void ScenarioParser::fleets(const Field& f) {
         if (auto s = cycle_step(r_.item(cyc, k))) fl.cycle.push_back(*s);
       }
     }
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (!fl.id.empty()) sc_.fleets.push_back(std::move(fl));

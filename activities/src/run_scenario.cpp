@@ -59,6 +59,10 @@ void MetricValues::add(const ReplicationResult& r) {
     put("fleets." + f.id + ".cycles", static_cast<double>(f.cycles));
     // A fleet that never worked (its activity not reached) has no utilisation.
     put("fleets." + f.id + ".utilization", f.worked > 0.0 ? f.utilization : kAbsent);
+    if (f.breaks_down) {
+      put("fleets." + f.id + ".breakdowns", static_cast<double>(f.breakdowns));
+      put("fleets." + f.id + ".repair_time", f.repair_time);
+    }
   }
   for (const auto& x : r.resources) {
     put("resources." + x.id + ".utilization", x.utilization);

@@ -76,6 +76,7 @@ class ScenarioParser {
   void resources(const Field& f);
   void fleets(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);
+  std::optional<Breakdowns> breakdowns(const Field& f);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
   void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
@@ -106,6 +107,7 @@ class ScenarioParser {
   void warn_tiny_obstacles();
   void check_trip_limit(const Field& top);
   void check_cycle_limit(const Field& top);
+  void check_breakdown_limit(const Field& top);
 
   /// The entry's required `id` ("" when missing, not a string or breaking the
   /// id rule); an id already read for entries of the same `kind` is an error.

@@ -33,6 +33,12 @@ struct Unit {
   double busy = 0.0;  // s travelling, served or in delays (not queueing)
   double busy_until = 0.0;  // end of the step in progress (busy is counted ahead to it)
   std::unique_ptr<engine::RandomStream> rng;
+  // Breakdowns only (the stream stays null without them):
+  std::unique_ptr<engine::RandomStream> failures;  // own stream: `every` and `repair` draws
+  double to_failure = 0.0;    // operating time left before the next failure
+  std::int64_t breakdowns = 0;
+  double repair_time = 0.0;   // counted ahead to repair_until
+  double repair_until = 0.0;
 };
 
 struct FleetState {
@@ -57,6 +63,11 @@ class ScheduleModel {
         unit.trajectory.knots.push_back({0.0, f.start_at});
         unit.rng = std::make_unique<engine::RandomStream>(
             engine::make_stream(seed, static_cast<std::uint64_t>(rep), "fleet/" + f.id + "/" + std::to_string(u)));
+        if (f.breakdowns) {
+          unit.failures = std::make_unique<engine::RandomStream>(engine::make_stream(
+              seed, static_cast<std::uint64_t>(rep), "breakdowns/" + f.id + "/" + std::to_string(u)));
+          unit.to_failure = sample(*unit.failures, f.breakdowns->every);
+        }
         fs.units.push_back(std::move(unit));
       }
       fleets_.push_back(std::move(fs));
@@ -124,9 +135,24 @@ class ScheduleModel {
     WorkState* ws = state.get();
     work_.push_back(std::move(state));
     fleets_[f].working_since = sim_.now();
-    for (std::size_t u = 0; u < fleets_[f].units.size(); ++u)
-      sim_.start(unit_cycles(f, u, ws, i), sc_.fleets[f].id + "#" + std::to_string(u + 1));
+    for (std::size_t u = 0; u < fleets_[f].units.size(); ++u) {
+      const std::string name = sc_.fleets[f].id + "#" + std::to_string(u + 1);
+      if (sc_.fleets[f].breakdowns) sim_.start(failing_unit_cycles(f, u, ws, i), name);
+      else sim_.start(unit_cycles(f, u, ws, i), name);
+    }
     return *ws->done;
+  }
+
+  // A cycle ended: counts it and ends the activity's work after the last one.
+  void cycle_done(std::size_t f, WorkState* ws, std::size_t activity_index) {
+    ++ws->completed;
+    ++fleets_[f].cycles;
+    ++records_[activity_index].cycles;
+    if (ws->completed != ws->target) return;
+    fleets_[f].active += sim_.now() - records_[activity_index].start;
+    fleets_[f].working_since.reset();
+    fleets_[f].lock->release();
+    ws->done->fire();
   }
 
   Process unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
@@ -159,16 +185,82 @@ class ScheduleModel {
         co_await sim_.timeout(d);
         if (r) r->release();
       }
-      ++ws->completed;
-      ++fleets_[f].cycles;
-      ++records_[activity_index].cycles;
-      if (ws->completed == ws->target) {
-        fleets_[f].active += sim_.now() - records_[activity_index].start;
-        fleets_[f].working_since.reset();
-        fleets_[f].lock->release();
-        ws->done->fire();
-      }
+      cycle_done(f, ws, activity_index);
     }
+  }
+
+  // unit_cycles for a fleet with breakdowns (kept apart so that runs without
+  // them keep their hot path): every operating stretch ends at the failure
+  // instant at the latest; a failure falls due there and happens when the
+  // unit next operates (at once within a step, before it queues for a
+  // resource). The unit stands for the repair where it is, then goes on with
+  // what is left of the step. A failure in service releases the resource; the
+  // unit queues again for the rest of its service.
+  Process failing_unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
+    const Fleet& fleet = sc_.fleets[f];
+    Unit& unit = fleets_[f].units[u];
+    while (ws->started < ws->target) {
+      ++ws->started;
+      for (const CycleStep& step : fleet.cycle) {
+        if (step.kind == CycleStep::Kind::travel) {
+          const std::size_t first = unit.pos == step.route.front() ? 1 : 0;
+          for (std::size_t k = first; k < step.route.size(); ++k) {
+            const Vec2 from = unit.pos, target = step.route[k];
+            const double dt = (target - from).norm() / fleet.speed;
+            for (double left = dt; left > 0.0;) {
+              if (unit.to_failure <= 0.0) {
+                co_await sim_.timeout(begin_repair(unit, fleet));
+                add_knot(unit, sim_.now(), unit.pos);
+              }
+              add_knot(unit, sim_.now(), unit.pos);
+              const double run = operate(unit, left);
+              co_await sim_.timeout(run);
+              left -= run;  // exactly 0 after the last stretch
+              unit.pos = left > 0.0 ? Vec2(from + (target - from) * ((dt - left) / dt)) : target;
+              add_knot(unit, sim_.now(), unit.pos);
+            }
+          }
+          continue;
+        }
+        engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
+        double left = sample(*unit.rng, step.duration);
+        do {
+          if (unit.to_failure <= 0.0) {
+            co_await sim_.timeout(begin_repair(unit, fleet));
+            add_knot(unit, sim_.now(), unit.pos);
+          }
+          if (r) co_await r->request();
+          const double run = operate(unit, left);
+          co_await sim_.timeout(run);
+          left -= run;
+          if (r) r->release();
+        } while (left > 0.0);
+      }
+      cycle_done(f, ws, activity_index);
+    }
+  }
+
+  // Books an operating stretch of at most `left` that ends at the next
+  // failure; returns its length.
+  double operate(Unit& unit, double left) const {
+    const double run = std::min(left, unit.to_failure);
+    unit.to_failure -= run;
+    unit.busy += run;
+    unit.busy_until = sim_.now() + run;
+    return run;
+  }
+
+  // A failure now: books the repair (the unit stands where it is: a knot
+  // now and one at its end), draws the next time to failure and returns the
+  // repair's duration.
+  double begin_repair(Unit& unit, const Fleet& fleet) {
+    const double repair = sample(*unit.failures, fleet.breakdowns->repair);
+    add_knot(unit, sim_.now(), unit.pos);
+    ++unit.breakdowns;
+    unit.repair_time += repair;
+    unit.repair_until = sim_.now() + repair;
+    unit.to_failure = sample(*unit.failures, fleet.breakdowns->every);
+    return repair;
   }
 
   static void add_knot(Unit& unit, double t, const Vec2& p) {
@@ -217,9 +309,12 @@ class ScheduleModel {
   FleetRecord fleet_record(std::size_t f, ScheduleOutcome& out) const {
     const FleetState& fs = fleets_[f];
     FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fs.cycles, 0.0, 0.0};
+    fr.breaks_down = sc_.fleets[f].breakdowns.has_value();
     double busy = 0.0;
     for (std::size_t u = 0; u < fs.units.size(); ++u) {
       busy += fs.units[u].busy - std::max(0.0, fs.units[u].busy_until - sim_.now());
+      fr.breakdowns += fs.units[u].breakdowns;
+      fr.repair_time += fs.units[u].repair_time - std::max(0.0, fs.units[u].repair_until - sim_.now());
       out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory});
     }
     const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);

@@ -155,6 +155,8 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   for (const auto& f : sc.fleets) {
     ordered_json o;
     for (const char* k : {"count", "cycles", "utilization"}) put(o, k, r, "fleets." + f.id + "." + k);
+    if (f.breakdowns)
+      for (const char* k : {"breakdowns", "repair_time"}) put(o, k, r, "fleets." + f.id + "." + k);
     fleets[f.id] = o;
   }
   j["fleets"] = fleets;

@@ -31,6 +31,11 @@ inline constexpr std::int64_t kMaxMaxTrips = 10000000;
 /// the replication holds while its trips are planned.
 inline constexpr std::int64_t kMaxWorkCycles = 1000000;
 
+/// Most fleet breakdowns one replication may expect: the sum over
+/// work-driven activities of cycles x the mean operating time of a cycle /
+/// the mean of `breakdowns.every` (each failure adds events and knots).
+inline constexpr double kMaxExpectedBreakdowns = 1000000.0;
+
 /// The larger side of the site boundary's bounding box (length units, >= 0).
 double site_extent(const Scenario& scenario);
 

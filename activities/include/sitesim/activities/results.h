@@ -108,6 +108,9 @@ struct FleetRecord {
   /// horizon when it cut the run); 0 (and the metric absent) when `worked` is 0.
   double utilization = 0.0;
   double worked = 0.0;  ///< s the fleet worked for activities (0: it never did)
+  bool breaks_down = false;     ///< the fleet has `breakdowns` (the two figures below exist)
+  std::int64_t breakdowns = 0;  ///< failures of its units
+  double repair_time = 0.0;     ///< s its units stood in repair (up to the end of the run)
 };
 
 /// Resource figures of one replication, time-averaged over the time that ran:

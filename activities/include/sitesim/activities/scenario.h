@@ -94,6 +94,13 @@ struct CycleStep {
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
 };
 
+/// Failures of a fleet unit: after `every` of operating time (travelling,
+/// being served, in delays) it stands where it is for `repair`.
+struct Breakdowns {
+  Distribution every;   ///< mean > 0
+  Distribution repair;
+};
+
 /// `count` identical units driven by the discrete-event model.
 struct Fleet {
   std::string id;
@@ -102,6 +109,7 @@ struct Fleet {
   double speed = 0.0;      ///< > 0
   Vec2 start_at{0.0, 0.0};
   std::vector<CycleStep> cycle;  ///< non-empty
+  std::optional<Breakdowns> breakdowns;  ///< none: the units never fail
   SourceMark mark;
 };
 

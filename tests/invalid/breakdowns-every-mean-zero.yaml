@@ -1,0 +1,8 @@
+sitesim: 1
+site: {boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]}
+fleets:
+  - {id: t, count: 1, radius: 1, speed: 10, start_at: [10, 10], cycle: [{delay: 60}],
+     breakdowns: {every: {uniform: {min: 0, max: 0}}, repair: 10min}}
+activities:
+  - {id: haul, work: {fleet: t, cycles: 10}}
+# expect: 5:26: error: fleets[0].breakdowns.every: the operating time between failures must have a positive mean
