@@ -17,6 +17,7 @@ target_link_libraries(sitesim_bench_cli_main PRIVATE sitesim::activities benchma
 sitesim_set_warnings(sitesim_bench_cli_main)
 sitesim_add_bench(spacetime_bench sitesim::planning sitesim::activities sitesim_bench_cli_main)
 sitesim_add_bench(project_bench sitesim::activities sitesim_bench_cli_main)
+sitesim_add_bench(fleet_bench sitesim::activities sitesim_bench_cli_main)
 # `sitesim merge` on 1,000 and 10,000 generated run records (the real binary).
 if(TARGET sitesim)
   add_executable(merge_bench merge_bench.cpp ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_record.cpp)
