@@ -94,6 +94,7 @@ void activity_columns(const act::ReplicationResult& rep, Columns& c) {
     c.add("finish", a.finished ? a.finish : kNaN);
     c.add("cycles", a.cycles);
     c.add("finished", a.finished);
+    c.add("down_time", a.down_time);
   }
 }
 

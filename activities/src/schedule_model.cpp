@@ -39,6 +39,7 @@ struct Unit {
   std::int64_t breakdowns = 0;
   double repair_time = 0.0;   // counted ahead to repair_until
   double repair_until = 0.0;
+  std::size_t repair_activity = 0;  // the activity whose work the last repair interrupted
 };
 
 struct FleetState {
@@ -74,7 +75,7 @@ class ScheduleModel {
     }
     for (std::size_t i = 0; i < sc.activities.size(); ++i) {
       finished_.push_back(std::make_unique<engine::Signal>(sim_));
-      records_.push_back({sc.activities[i].id, 0.0, 0.0, 0, false, false});
+      records_.push_back({sc.activities[i].id, 0.0, 0.0, 0, 0.0, false, false});
     }
     present_.assign(sc.site.obstacles.size(), false);
     for (std::size_t i = 0; i < sc.site.obstacles.size(); ++i) present_[i] = sc.site.obstacles[i].initially_present;
@@ -209,7 +210,7 @@ class ScheduleModel {
             const double dt = (target - from).norm() / fleet.speed;
             for (double left = dt; left > 0.0;) {
               if (unit.to_failure <= 0.0) {
-                co_await sim_.timeout(begin_repair(unit, fleet));
+                co_await sim_.timeout(begin_repair(unit, fleet, activity_index));
                 add_knot(unit, sim_.now(), unit.pos);
               }
               add_knot(unit, sim_.now(), unit.pos);
@@ -226,7 +227,7 @@ class ScheduleModel {
         double left = sample(*unit.rng, step.duration);
         do {
           if (unit.to_failure <= 0.0) {
-            co_await sim_.timeout(begin_repair(unit, fleet));
+            co_await sim_.timeout(begin_repair(unit, fleet, activity_index));
             add_knot(unit, sim_.now(), unit.pos);
           }
           if (r) co_await r->request();
@@ -253,12 +254,14 @@ class ScheduleModel {
   // A failure now: books the repair (the unit stands where it is: a knot
   // now and one at its end), draws the next time to failure and returns the
   // repair's duration.
-  double begin_repair(Unit& unit, const Fleet& fleet) {
+  double begin_repair(Unit& unit, const Fleet& fleet, std::size_t activity_index) {
     const double repair = sample(*unit.failures, fleet.breakdowns->repair);
     add_knot(unit, sim_.now(), unit.pos);
     ++unit.breakdowns;
     unit.repair_time += repair;
     unit.repair_until = sim_.now() + repair;
+    unit.repair_activity = activity_index;
+    records_[activity_index].down_time += repair;
     unit.to_failure = sample(*unit.failures, fleet.breakdowns->every);
     return repair;
   }
@@ -293,6 +296,10 @@ class ScheduleModel {
     for (const auto& r : records_) makespan = std::max(makespan, r.finish);
     out.makespan = out.finished ? makespan : sc_.run.horizon;
     out.activities = records_;
+    // A repair still running at the horizon counts up to it.
+    for (const FleetState& fs : fleets_)
+      for (const Unit& u : fs.units)
+        out.activities[u.repair_activity].down_time -= std::max(0.0, u.repair_until - sim_.now());
     out.epochs = epochs_;
     for (std::size_t f = 0; f < sc_.fleets.size(); ++f) out.fleets.push_back(fleet_record(f, out));
     for (const auto& r : sc_.resources) {

@@ -66,7 +66,7 @@ std::size_t cut_count(const RunResult& r) {
   return static_cast<std::size_t>(std::llround((1.0 - s->mean) * static_cast<double>(replication_count(r))));
 }
 
-constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished\n";
+constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished,down_time\n";
 constexpr const char* kTripsHeader =
     "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
     "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance,shortest_length,shortest_arrive,detour\n";
@@ -79,7 +79,7 @@ void activity_rows(const ReplicationResult& rep, std::string& out) {
   for (const auto& a : rep.activities)
     out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + (a.started ? format_number(a.start) : "") +
            "," + (a.finished ? format_number(a.finish) : "") + "," + std::to_string(a.cycles) + "," +
-           (a.finished ? "true" : "false") + "\n";
+           (a.finished ? "true" : "false") + "," + format_number(a.down_time) + "\n";
 }
 
 void trip_rows(const ReplicationResult& rep, std::string& out) {

@@ -46,7 +46,7 @@ class Result:
 # table still has every column.
 _COLUMNS = {
     "activities": [("replication", "i8"), ("activity", "U"), ("start", "f8"), ("finish", "f8"), ("cycles", "i8"),
-                   ("finished", "?")],
+                   ("finished", "?"), ("down_time", "f8")],
     "trips": [("replication", "i8"), ("trip", "i8"), ("worker", "U"), ("source", "U"), ("activity", "U"),
               ("epoch", "i8"), ("depart", "f8"), ("status", "U"), ("reason", "U"), ("length", "f8"),
               ("arrive", "f8"), ("wait", "f8"), ("naive_arrive", "f8"), ("alternatives", "i8"),

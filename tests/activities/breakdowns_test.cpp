@@ -45,6 +45,20 @@ TEST(Breakdowns, DeterministicFailuresGiveTheExactMakespan) {
   EXPECT_DOUBLE_EQ(rep.fleets.at(0).repair_time, 90.0);
   EXPECT_TRUE(rep.fleets.at(0).breaks_down);
   EXPECT_DOUBLE_EQ(rep.fleets.at(0).utilization, 280.0 / 370.0);  // repair is not operating
+  EXPECT_DOUBLE_EQ(rep.activities.at(0).down_time, 90.0);
+}
+
+// Cut by the horizon at 170 s, inside the third repair (165-180): three
+// breakdowns, repair time 15 + 15 + 5 = 35 s, on the fleet and the activity.
+TEST(Breakdowns, ARepairCutByTheHorizonCountsUpToIt) {
+  Scenario sc = scenario(kOneUnit, "", 4, 1);
+  sc.run.horizon = 170.0;
+  const RunResult r = run_scenario(sc);
+  const ReplicationResult& rep = r.replications.at(0);
+  EXPECT_FALSE(rep.finished);
+  EXPECT_EQ(rep.fleets.at(0).breakdowns, 3);
+  EXPECT_DOUBLE_EQ(rep.fleets.at(0).repair_time, 35.0);
+  EXPECT_DOUBLE_EQ(rep.activities.at(0).down_time, 35.0);
 }
 
 TEST(Breakdowns, AUnitInRepairIsAStandingBody) {

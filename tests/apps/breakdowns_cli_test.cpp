@@ -44,6 +44,7 @@ TEST(BreakdownsCli, SummaryGivesBreakdownsAndRepairTimeOfFleetsThatFail) {
   EXPECT_TRUE(j["fleets"]["trucks"].contains("breakdowns_ci95"));
   EXPECT_FALSE(j["fleets"]["spare"].contains("breakdowns"));  // no breakdowns: no such figures
   EXPECT_FALSE(j["fleets"]["spare"].contains("repair_time"));
+  EXPECT_NE(read_file(dir / "out/activities.csv").find("\n0,haul,0,370,4,true,90\n"), std::string::npos);
   // The unit standing in repair on the return leg: two knots at [60, 50].
   const std::string eq = read_file(dir / "out/equipment.csv");
   EXPECT_NE(eq.find("0,trucks#1,165,60,50,"), std::string::npos) << eq;

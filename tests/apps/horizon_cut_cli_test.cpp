@@ -72,9 +72,9 @@ TEST(HorizonCutCli, RunWarnsAndSummaryHasNullsNotTheHorizon) {
   // activities.csv: an empty cell for what the horizon came before.
   const auto rows = lines(read_file(dir / "out/activities.csv"));
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_EQ(rows[1], "0,prep,0,100,0,true");
-  EXPECT_EQ(rows[2], "0,haul,100,,49,false");
-  EXPECT_EQ(rows[3], "0,cleanup,,,0,false");
+  EXPECT_EQ(rows[1], "0,prep,0,100,0,true,0");
+  EXPECT_EQ(rows[2], "0,haul,100,,49,false,0");
+  EXPECT_EQ(rows[3], "0,cleanup,,,0,false,0");
   // The console table: no makespan, and says whose it would be.
   EXPECT_NE(r.out.find("makespan (finished only)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("finished_fraction"), std::string::npos) << r.out;

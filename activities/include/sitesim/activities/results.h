@@ -20,6 +20,7 @@ struct ActivityRecord {
   double start = 0.0;   ///< meaningful only when `started`
   double finish = 0.0;  ///< meaningful only when `finished`
   std::int64_t cycles = 0;  ///< fleet cycles completed (work-driven activities)
+  double down_time = 0.0;   ///< s its fleet's units stood in repair during its work (up to the end of the run)
   bool started = false;     ///< false when the horizon came first
   bool finished = false;
 };
