@@ -54,9 +54,12 @@ ordered_json roadmap_json(const activities::Scenario& sc, const std::vector<int>
 
 ordered_json activities_json(const activities::ReplicationResult& rep) {
   ordered_json out = ordered_json::array();
-  for (const auto& a : rep.activities)
+  for (const auto& a : rep.activities) {
     out.push_back({{"id", a.id}, {"start", quantize(a.start)}, {"finish", quantize(a.finish)},
                    {"started", a.started}, {"finished", a.finished}, {"cycles", a.cycles}});
+    // Only activities whose fleet broke down carry it: other reports keep their data.
+    if (a.down_time > 0.0) out.back()["down_time"] = quantize(a.down_time);
+  }
   return out;
 }
 

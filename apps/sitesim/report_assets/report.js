@@ -371,7 +371,8 @@
       if (!a.started) return;
       const r = el('rect', { class: a.finished ? 'bar gantt' : 'bar gantt unfinished', x: cx(a.start), y: y + 4,
         width: Math.max(1, cx(a.finish) - cx(a.start)), height: rowH - 8 }, svg);
-      el('title', {}, r).textContent = a.id + ': ' + fmtTime(a.start) + ' to ' + fmtTime(a.finish) + (a.cycles ? ', ' + a.cycles + ' cycles' : '');
+      el('title', {}, r).textContent = a.id + ': ' + fmtTime(a.start) + ' to ' + fmtTime(a.finish) + (a.cycles ? ', ' + a.cycles + ' cycles' : '') +
+        (a.down_time ? ', ' + fmtTime(a.down_time) + ' of unit time in repair' : '');
     });
     nowLine(svg, top, bottom);
   }
