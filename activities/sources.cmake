@@ -25,6 +25,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/trip_planner.cpp
   src/body_knots.cpp
   src/trip_search.cpp
+  src/trip_layout.cpp
   src/run_scenario.cpp
   src/metric_intervals.cpp
   src/allocator.cpp

@@ -29,9 +29,15 @@ struct Candidate {
   planning::SafetyReport executed;
 };
 
-/// Fills c.naive and c.executed (each only when it can hold a conflict).
+/// Fills c.naive and c.executed (each only when it can hold a conflict);
+/// bodies from index `timeline_bodies` on are obstacle stand-ins (trip_layout.h).
 void evaluate_candidate(Candidate& c, const Worker& worker, double depart, double safety_buffer,
-                        const std::vector<planning::MovingBody>& bodies);
+                        const std::vector<planning::MovingBody>& bodies, std::size_t timeline_bodies);
+
+/// The timeline's bodies over [t0, t1] followed by `changing` (stand-ins).
+std::vector<planning::MovingBody> window_bodies(const BodyTimeline& timeline,
+                                                const std::vector<planning::MovingBody>& changing, double t0,
+                                                double t1);
 
 /// The record's plan fields and conflicts from the chosen candidate.
 void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, const Worker& worker,
@@ -39,6 +45,7 @@ void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, 
 
 /// plan_trip's roadmap search (planning.search: roadmap) of a from/to trip.
 void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
-                       const std::vector<int>& present, const BodyTimeline& timeline);
+                       const std::vector<LayoutEpoch>& epochs, const std::vector<int>& present,
+                       const BodyTimeline& timeline);
 
 }  // namespace sitesim::activities::detail

@@ -1,6 +1,7 @@
 #include "trip_planner.h"
 
 #include "trip_candidate.h"
+#include "trip_layout.h"
 
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/safety.h"
@@ -46,6 +47,20 @@ void add_conflicts(PlannedTrip& out, const planning::SafetyReport& report, const
   }
 }
 
+// Paths mode plans on the departure layout's roadmap, which holds every
+// obstacle present at departure: only the stand-ins of obstacles absent then
+// are needed (one removed later stays a static obstacle: a conservative rule).
+std::vector<planning::MovingBody> added_during(const Scenario& sc, const std::vector<LayoutEpoch>& epochs,
+                                               const LayoutEpoch& epoch, double t0, double t1) {
+  auto changing = trip_layout(sc.site, epochs, t0, t1).changing;
+  std::erase_if(changing, [&](const planning::MovingBody& b) {
+    for (int i : epoch.present)
+      if (sc.site.obstacles[static_cast<std::size_t>(i)].id == b.id) return true;
+    return false;
+  });
+  return changing;
+}
+
 }  // namespace
 
 std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) const {
@@ -69,18 +84,27 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
 }
 
 void evaluate_candidate(Candidate& c, const Worker& worker, double depart, double safety_buffer,
-                        const std::vector<planning::MovingBody>& bodies) {
+                        const std::vector<planning::MovingBody>& bodies, std::size_t timeline_bodies) {
   // A safe plan without stops is the naive walk itself: its (checked) safety
   // report is empty, so the naive walk need not be evaluated again.
   const bool walked_through = c.plan.status == planning::PlanStatus::safe && c.plan.wait == 0.0;
   if (!walked_through) {
     c.naive = planning::evaluate_conflicts(planning::naive_trajectory(c.path, worker.speed, depart), worker.radius,
                                            bodies, safety_buffer);
+    merge_stand_in_conflicts(c.naive, bodies, timeline_bodies);
   }
   if (c.plan.status != planning::PlanStatus::safe) {
     c.executed = planning::evaluate_conflicts(planning::plan_trajectory(c.path, c.plan), worker.radius, bodies,
                                               safety_buffer);
+    merge_stand_in_conflicts(c.executed, bodies, timeline_bodies);
   }
+}
+
+std::vector<planning::MovingBody> window_bodies(const BodyTimeline& timeline,
+                                                const std::vector<planning::MovingBody>& changing, double t0, double t1) {
+  auto bodies = timeline.window(t0, t1);
+  bodies.insert(bodies.end(), changing.begin(), changing.end());
+  return bodies;
 }
 
 void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, const Worker& worker,
@@ -133,7 +157,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     candidates.push_back({WorkerPath(trip.path), 0.0, {}, {}, {}});
   } else {
     if (sc.planning.search == SearchMode::roadmap) {
-      plan_roadmap_trip(out, sc, req, roadmaps, epoch.present, timeline);
+      plan_roadmap_trip(out, sc, req, roadmaps, epochs, epoch.present, timeline);
       return out;
     }
     const auto roadmap =
@@ -157,14 +181,14 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
     for (int w = 0; w < 2; ++w) {
       const double t1 = req.depart + windows[w];
-      bodies = timeline.window(req.depart, t1);
+      bodies = window_bodies(timeline, added_during(sc, epochs, epoch, req.depart, t1), req.depart, t1);
       planning::PlanOptions o = opts;
       o.horizon = t1;
       o.least_exposure = w == 1;  // a short window without a safe plan is planned again
       c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart, o);
       if (c.plan.status == planning::PlanStatus::safe) break;
     }
-    evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies);
+    evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies, timeline.entries().size());
   }
   std::size_t best = 0;
   for (std::size_t i = 1; i < candidates.size(); ++i)

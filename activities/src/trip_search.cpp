@@ -6,6 +6,7 @@
 // without a safe plan the least-exposure plan of the shortest route is
 // executed.
 #include "trip_candidate.h"
+#include "trip_layout.h"
 
 #include "sitesim/planning/roadmap_search.h"
 
@@ -74,7 +75,8 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
 }  // namespace
 
 void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
-                       const std::vector<int>& present, const BodyTimeline& timeline) {
+                       const std::vector<LayoutEpoch>& epochs, const std::vector<int>& present,
+                       const BodyTimeline& timeline) {
   const Worker& worker = sc.workers[req.worker];
   TripRecord& r = out.record;
   const planning::RoadmapOptions options{sc.planning.sample_spacing, sc.planning.convexify};
@@ -94,7 +96,19 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   double t1 = req.depart;
   for (double window : windows) {
     t1 = req.depart + window;
-    bodies = timeline.window(req.depart, t1);
+    // A layout change inside the window: the roadmap of the obstacles present
+    // all along it (one removed during the window is absent, so the way it
+    // opens is there), the others as space-time stand-ins while present.
+    TripLayout changes = trip_layout(sc.site, epochs, req.depart, t1);
+    bodies = window_bodies(timeline, changes.changing, req.depart, t1);
+    std::shared_ptr<const planning::Roadmap> window_roadmap;
+    std::optional<planning::RoadmapSearch> window_search;
+    if (!changes.changing.empty()) {
+      window_roadmap = roadmaps.get(changes.present, options);
+      window_search.emplace(*window_roadmap, query);
+    }
+    planning::RoadmapSearch& searched = window_search ? *window_search : plain;
+    const std::vector<int>& layout_present = window_search ? changes.present : present;
     const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
     // The layout's roadmap first (standing bodies in space-time only); when
     // its best plan waits or there is none, the roadmap with the standing
@@ -102,14 +116,14 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // bodies but also bend the medial axis where they are not in the way, so
     // the earlier arrival wins, then the shorter route. The shortest route
     // walked without waiting is kept as it is.
-    auto route = plain.earliest(bodies, trip);
+    auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
                        route->length <= shortest.length + 1e-9;
     const auto feet = walks ? std::vector<planning::Polygon>{}
                             : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
                                                   query.start, query.goal);
     if (!feet.empty()) {
-      const auto with_feet = roadmaps.get(present, feet, options);
+      const auto with_feet = roadmaps.get(layout_present, feet, options);
       planning::RoadmapSearch standing(*with_feet, query);
       auto round = standing.status() == planning::PathStatus::found ? standing.earliest(bodies, trip) : std::nullopt;
       if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length)))
@@ -128,7 +142,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
                                      exact_options(sc, t1, true));
   }
-  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies);
+  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies, timeline.entries().size());
   r.shortest_length = shortest.length;
   r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
   r.alternatives = 1;

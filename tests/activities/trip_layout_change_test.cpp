@@ -1,0 +1,188 @@
+// Layout changes during a trip: an obstacle put up after departure is never
+// walked through while it stands (the plan waits or goes round), one taken
+// down opens its way from then on; checked by sampling the executed plans
+// every 0.01 s against the obstacles present at each instant.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "sitesim/activities/loader.h"
+#include "sitesim/activities/runner.h"
+
+namespace sitesim::activities {
+namespace {
+
+Scenario load_text(const std::string& text) {
+  LoadResult r = load_scenario_text(text, "t.yaml");
+  if (!r.scenario) ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
+  return r.scenario ? *r.scenario : Scenario{};
+}
+
+struct Rect {
+  double x0, y0, x1, y1;
+};
+
+double rect_distance(const Vec2& p, const Rect& r) {
+  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}), dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
+  return std::hypot(dx, dy);
+}
+
+// The executed plan's position at t (the record's STOP/MOVE pieces on its path).
+Vec2 position(const TripRecord& trip, double t) {
+  double s = 0.0;
+  for (const PlanPiece& p : trip.plan) {
+    if (t < p.t0) break;
+    s = p.stop || p.t1 <= p.t0 ? p.s1 : p.s0 + (p.s1 - p.s0) * std::min(1.0, (t - p.t0) / (p.t1 - p.t0));
+  }
+  for (std::size_t k = 0; k + 1 < trip.path.size(); ++k) {
+    const double len = (trip.path[k + 1] - trip.path[k]).norm();
+    if (s <= len || k + 2 == trip.path.size())
+      return trip.path[k] + (trip.path[k + 1] - trip.path[k]) * std::min(1.0, s / len);
+    s -= len;
+  }
+  return trip.path.back();
+}
+
+bool present(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
+  const LayoutEpoch* in = &epochs.front();
+  for (const auto& e : epochs)
+    if (e.start <= t) in = &e;
+  return std::find(in->present.begin(), in->present.end(), obstacle) != in->present.end();
+}
+
+// The smallest margin (distance from the rectangle - worker radius) of the
+// executed plan over every obstacle present at each sampled instant.
+double min_margin(const ReplicationResult& rep, const TripRecord& trip, const std::vector<Rect>& rects, double rw) {
+  double worst = 1e300;
+  for (double t = trip.depart; t <= trip.arrive; t += 0.01) {
+    const Vec2 p = position(trip, t);
+    for (std::size_t j = 0; j < rects.size(); ++j)
+      if (present(rep.epochs, static_cast<int>(j), t)) worst = std::min(worst, rect_distance(p, rects[j]) - rw);
+  }
+  return worst;
+}
+
+// A fence at x in [48, 52] from y = 10 to the top goes up at `up` (an
+// activity's start) and comes down at `down` (its finish); the worker walks
+// west (20, 50) -> east (80, 50) at 1 m/s from `depart`.
+std::string fence_site(const std::string& search, bool initially, double up, double down, double depart) {
+  std::ostringstream o;
+  o << "sitesim: 2\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+    << "  points: {west: [20, 50], east: [80, 50]}\n  obstacles:\n"
+    << "    - {id: fence, rect: {min: [48, 10], max: [52, 100]}" << (initially ? "" : ", initially: absent") << "}\n"
+    << "workers:\n  - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: west, to: east, depart: " << depart << "}]}\n"
+    << "activities:\n  - {id: before, duration: " << up << "}\n"
+    << "  - {id: fence-up, after: [before], duration: " << down - up
+    << ", layout: {add: [fence]}, on_finish: {remove: [fence]}}\n"
+    << "planning: {search: " << search << "}\nrun: {horizon: 1h}\n";
+  return o.str();
+}
+
+const std::vector<Rect> kFence{{48, 10, 52, 100}};
+
+TEST(TripLayoutChange, AFencePutUpMidTripIsNeverWalkedThrough) {
+  for (const char* search : {"roadmap", "paths"}) {
+    SCOPED_TRACE(search);
+    // Fence up at 20 s, the naive walk reaches it at about 27.5 s.
+    const RunResult r = run_scenario(load_text(fence_site(search, false, 20, 2000, 0)), {});
+    const ReplicationResult& rep = r.replications.at(0);
+    const TripRecord& t = rep.trips.at(0);
+    EXPECT_EQ(t.epoch, 0);  // departs before the fence
+    ASSERT_NE(t.status, TripStatus::unreachable);
+    ASSERT_EQ(t.status, TripStatus::safe);
+    EXPECT_GT(t.arrive, 60.0 + 1.0);  // not the straight walk through the fence
+    EXPECT_GE(min_margin(rep, t, kFence, 0.5), -1e-6);
+  }
+}
+
+TEST(TripLayoutChange, AWayOpensWhenTheFenceIsTakenDown) {
+  // The fence stands at departure and comes down at 40 s: the route through
+  // its place (the union layout's roadmap, 84.9 m via the site's centre,
+  // waiting for the fence) beats the departure layout's way round (126.5 m).
+  const RunResult r = run_scenario(load_text(fence_site("roadmap", true, 0, 40, 0)), {});
+  const ReplicationResult& rep = r.replications.at(0);
+  const TripRecord& t = rep.trips.at(0);
+  ASSERT_EQ(t.status, TripStatus::safe);
+  EXPECT_GT(t.shortest_length, 120.0);  // the departure layout's shortest route
+  EXPECT_LT(t.length, 90.0);
+  EXPECT_LT(t.detour, -30.0);  // negative: the opened way is shorter
+  EXPECT_GT(t.wait, 0.0);
+  EXPECT_LT(t.arrive, 95.0);
+  EXPECT_GE(min_margin(rep, t, kFence, 0.5), -1e-6);
+}
+
+TEST(TripLayoutChange, PathsModeKeepsARemovedObstacleUntilArrival) {
+  // The documented conservative rule of `paths` mode: the way round.
+  const RunResult r = run_scenario(load_text(fence_site("paths", true, 0, 40, 0)), {});
+  const TripRecord& t = r.replications.at(0).trips.at(0);
+  ASSERT_EQ(t.status, TripStatus::safe);
+  EXPECT_GT(t.arrive, 95.0);
+}
+
+// Random sites: a 3 x 3 grid of cells with corridors between them, a
+// rectangle in some cells, some absent at first and put up at a random time,
+// some taken down at a random time; trips between corridor points.
+std::string random_site(std::mt19937& rng, std::vector<Rect>& rects, const std::string& search) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::ostringstream o, acts;
+  o << "sitesim: 2\nsite:\n  boundary: [[0, 0], [60, 0], [60, 60], [0, 60]]\n  obstacles:\n";
+  int id = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (u(rng) < 0.3) continue;
+      const double x0 = 20 * i + 4 + 4 * u(rng), y0 = 20 * j + 4 + 4 * u(rng);
+      const Rect r{x0, y0, x0 + 2 + 6 * u(rng), y0 + 2 + 6 * u(rng)};
+      rects.push_back(r);
+      const double kind = u(rng), t0 = 40 * u(rng), t1 = t0 + 1 + 40 * u(rng);
+      o << "    - {id: o" << id << ", rect: {min: [" << r.x0 << ", " << r.y0 << "], max: [" << r.x1 << ", " << r.y1
+        << "]}" << (kind < 0.6 ? ", initially: absent" : "") << "}\n";
+      if (kind < 0.6)  // put up at t0, taken down at t1 half the time
+        acts << "  - {id: a" << id << ", after: [{id: root, lag: " << t0 << "}], duration: " << t1 - t0
+             << ", layout: {add: [o" << id << "]}"
+             << (kind < 0.3 ? ", on_finish: {remove: [o" + std::to_string(id) + "]}" : "") << "}\n";
+      else if (kind < 0.8)  // taken down at t0
+        acts << "  - {id: a" << id << ", after: [{id: root, lag: " << t0 << "}], duration: 1, layout: {remove: [o" << id
+             << "]}}\n";
+      ++id;
+    }
+  // Points on the corridor lines x or y in {20, 40}: at least 4 m from every rectangle.
+  auto point = [&] {
+    const std::string line = std::to_string(20 * (1 + rng() % 2)), along = std::to_string(1 + 58 * u(rng));
+    return rng() % 2 ? "[" + line + ", " + along + "]" : "[" + along + ", " + line + "]";
+  };
+  const std::string a = point(), b = point();
+  o << "workers:\n  - {id: w, radius: 0.5, speed: 1.0, trips: [{from: " << a << ", to: " << b
+    << ", every: 9, start: 0, until: 40}]}\n";
+  o << "activities:\n  - {id: root, duration: 0.5}\n" << acts.str();
+  o << "planning: {search: " << search << "}\nrun: {horizon: 1h}\n";
+  return o.str();
+}
+
+TEST(TripLayoutChange, RandomSitesNeverPlanThroughAPresentObstacle) {
+  std::mt19937 rng(2026);
+  int trips = 0, spanning = 0;
+  for (int k = 0; k < 100; ++k) {
+    std::vector<Rect> rects;
+    const std::string text = random_site(rng, rects, k % 4 == 0 ? "paths" : "roadmap");
+    SCOPED_TRACE(text);
+    const RunResult r = run_scenario(load_text(text), {});
+    const ReplicationResult& rep = r.replications.at(0);
+    for (const TripRecord& t : rep.trips) {
+      if (t.status != TripStatus::safe) continue;
+      ++trips;
+      bool spans = false;
+      for (const auto& e : rep.epochs) spans = spans || (e.start > t.depart && e.start < t.arrive);
+      spanning += spans;
+      ASSERT_GE(min_margin(rep, t, rects, 0.5), -1e-6) << "trip " << t.index;
+    }
+  }
+  EXPECT_GT(trips, 300) << spanning;
+  EXPECT_GT(spanning, 100);  // the instances do exercise changes during trips
+}
+
+}  // namespace
+}  // namespace sitesim::activities
