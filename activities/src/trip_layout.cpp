@@ -57,7 +57,10 @@ double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& c
     x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
   }
   const double area = std::abs(planning::signed_area(poly));
-  const double d = std::max(kCoverSpacing, std::sqrt(area / 1500.0));
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < poly.size(); ++k) perimeter += (poly[(k + 1) % poly.size()] - poly[k]).norm();
+  // About 20000 grid points and 8000 edge points at most, whatever the polygon.
+  const double d = std::max({kCoverSpacing, std::sqrt(area / 20000.0), perimeter / 8000.0});
   for (std::size_t k = 0; k < poly.size(); ++k) {
     const planning::Vec2& a = poly[k];
     const planning::Vec2& b = poly[(k + 1) % poly.size()];
@@ -75,6 +78,7 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
   for (int i = 0; i < static_cast<int>(site.obstacles.size()); ++i) {
     const auto parts = presence(epochs, i, t0, t1);
     if (parts.empty()) continue;
+    out.every.push_back(i);
     if (parts.size() == 1 && parts[0].from <= t0 && parts[0].to >= t1) {
       out.present.push_back(i);
       continue;

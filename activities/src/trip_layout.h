@@ -19,6 +19,9 @@ struct TripLayout {
   std::vector<int> present;
   /// Stand-in bodies for the obstacles present in part of the window only.
   std::vector<planning::MovingBody> changing;
+  /// Every obstacle present at some time of the window (a layout whose
+  /// roadmap holds the ways round the obstacles put up in it).
+  std::vector<int> every;
 };
 
 /// Spacing of the stand-in disks (length units): a stand-in reaches at most
@@ -37,7 +40,7 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
 /// spacing (a point of the polygon is within spacing / sqrt 2 of a grid
 /// point, or the way there crosses an edge within spacing / 2 of a boundary
 /// point). The spacing is kCoverSpacing, larger for a polygon whose grid
-/// would exceed about 1500 points.
+/// would exceed about 20000 points or its edges 8000.
 double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& centres);
 
 /// The conflicts with the stand-ins (bodies from index `first` on) merged per

@@ -72,6 +72,23 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
   return out;
 }
 
+// The earliest route on the roadmap of every obstacle present at some time
+// of the window, against the moving bodies only (every obstacle of the
+// window is static there, so its stand-ins are not needed): it holds the
+// ways round an obstacle put up mid-trip that the window's own roadmap
+// (without it) may lack.
+std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, planning::RoadmapCache& roadmaps,
+                                                  const planning::RoadmapOptions& options,
+                                                  const planning::PathQuery& query,
+                                                  const std::vector<planning::MovingBody>& moving,
+                                                  const planning::RoadmapTrip& trip) {
+  if (changes.every.size() == changes.present.size()) return std::nullopt;  // removals only
+  const auto roadmap = roadmaps.get(changes.every, options);
+  planning::RoadmapSearch search(*roadmap, query);
+  if (search.status() != planning::PathStatus::found) return std::nullopt;
+  return search.earliest(moving, trip);
+}
+
 }  // namespace
 
 void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
@@ -92,7 +109,8 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   const double naive_duration = shortest.length / worker.speed;
   const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
   Candidate c;
-  std::vector<planning::MovingBody> bodies;
+  std::vector<planning::MovingBody> bodies, moving;
+  const std::vector<planning::MovingBody>* planned = &bodies;  // what the chosen route was planned against
   double t1 = req.depart;
   for (double window : windows) {
     t1 = req.depart + window;
@@ -129,12 +147,22 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
       if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length)))
         route = std::move(round);
     }
+    moving.assign(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
+    planned = &bodies;
+    if (!changes.changing.empty()) {
+      auto round = round_every(changes, roadmaps, options, query, moving, trip);
+      if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length))) {
+        route = std::move(round);
+        planned = &moving;
+      }
+    }
     if (!route) continue;
     c.path = planning::WorkerPath(route->points);
     c.min_clearance = route->min_clearance;
-    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
+    c.plan = planning::plan_velocity(c.path, *planned, worker.radius, worker.speed, req.depart,
                                      exact_options(sc, t1, false));
     if (c.plan.status == planning::PlanStatus::safe) break;
+    planned = &bodies;
   }
   if (c.plan.status != planning::PlanStatus::safe) {
     c.path = planning::WorkerPath(shortest.points);
@@ -142,11 +170,11 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
                                      exact_options(sc, t1, true));
   }
-  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies, timeline.entries().size());
+  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, *planned, timeline.entries().size());
   r.shortest_length = shortest.length;
   r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
   r.alternatives = 1;
-  record_candidate(out, c, sc, worker, bodies);
+  record_candidate(out, c, sc, worker, *planned);
 }
 
 }  // namespace sitesim::activities::detail

@@ -123,6 +123,31 @@ TEST(TripLayoutChange, PathsModeKeepsARemovedObstacleUntilArrival) {
   EXPECT_GT(t.arrive, 95.0);
 }
 
+TEST(TripLayoutChange, TheWayRoundABlockPutUpMidTripIsFound) {
+  // A block fills the middle of the site from 5 s: the roadmap without it
+  // (the site's diagonals) runs through it, so the way round comes from the
+  // roadmap of every obstacle of the window.
+  const std::string text = R"(sitesim: 2
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {a: [5, 50], b: [95, 50]}
+  obstacles:
+    - {id: block, rect: {min: [10, 10], max: [90, 90]}, initially: absent}
+workers:
+  - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: a, to: b, depart: 0}]}
+activities:
+  - {id: before, duration: 5}
+  - {id: up, after: [before], duration: 1h, layout: {add: [block]}}
+run: {horizon: 3h}
+)";
+  const RunResult r = run_scenario(load_text(text), {});
+  const ReplicationResult& rep = r.replications.at(0);
+  const TripRecord& t = rep.trips.at(0);
+  ASSERT_EQ(t.status, TripStatus::safe);
+  EXPECT_GT(t.length, 90.0 + 40.0);  // round the block
+  EXPECT_GE(min_margin(rep, t, {{10, 10, 90, 90}}, 0.5), -1e-6);
+}
+
 // Random sites: a 3 x 3 grid of cells with corridors between them, a
 // rectangle in some cells, some absent at first and put up at a random time,
 // some taken down at a random time; trips between corridor points.
