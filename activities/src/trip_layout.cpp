@@ -51,27 +51,56 @@ planning::Trajectory stand_in(const planning::Vec2& c, const std::vector<Presenc
 
 }  // namespace
 
+void edge_points(const planning::Polygon& poly, double spacing, std::vector<planning::Vec2>& centres) {
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const planning::Vec2& a = poly[k];
+    const planning::Vec2& b = poly[(k + 1) % poly.size()];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int j = 0; j < n; ++j) centres.push_back(a + (b - a) * (static_cast<double>(j) / n));
+  }
+}
+
 double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& centres) {
   double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
   for (const auto& p : poly) {
     x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
   }
-  const double area = std::abs(planning::signed_area(poly));
-  double perimeter = 0.0;
-  for (std::size_t k = 0; k < poly.size(); ++k) perimeter += (poly[(k + 1) % poly.size()] - poly[k]).norm();
-  // About 20000 grid points and 8000 edge points at most, whatever the polygon.
-  const double d = std::max({kCoverSpacing, std::sqrt(area / 20000.0), perimeter / 8000.0});
-  for (std::size_t k = 0; k < poly.size(); ++k) {
-    const planning::Vec2& a = poly[k];
-    const planning::Vec2& b = poly[(k + 1) % poly.size()];
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / d)));
-    for (int j = 0; j < n; ++j) centres.push_back(a + (b - a) * (static_cast<double>(j) / n));
-  }
-  for (double x = std::floor(x0 / d) * d; x <= x1; x += d)
-    for (double y = std::floor(y0 / d) * d; y <= y1; y += d)
+  const double g = std::max(kRingSpacing, std::sqrt(std::abs(planning::signed_area(poly)) / 200.0));
+  edge_points(poly, g, centres);
+  for (double x = std::floor(x0 / g) * g; x <= x1; x += g)
+    for (double y = std::floor(y0 / g) * g; y <= y1; y += g)
       if (planning::locate({x, y}, poly) == planning::Side::inside) centres.emplace_back(x, y);
-  return kCoverSlack * d;
+  return 1.21 * g;  // > g / sqrt(2) + g / 2
 }
+
+namespace {
+
+// The stand-ins of one obstacle present in `parts` of [t0, t1]. The ring on
+// its edges stands whenever it is present: a worker outside cannot get in
+// without passing within the worker's radius + buffer of an edge, hence of a
+// ring disk. Only at each appearance inside the window could a worker already
+// be inside: the coarse cover of the whole polygon stands for kAppearInstant
+// then.
+void add_stand_ins(const Obstacle& o, const std::vector<Presence>& parts, double t0, double t1,
+                   std::vector<planning::MovingBody>& out) {
+  std::vector<planning::Vec2> ring;
+  // The ring's spacing grows for a very long perimeter (at most about 8000 disks).
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < o.polygon.size(); ++k)
+    perimeter += (o.polygon[(k + 1) % o.polygon.size()] - o.polygon[k]).norm();
+  const double spacing = std::max(kRingSpacing, perimeter / 8000.0);
+  edge_points(o.polygon, spacing, ring);
+  for (const auto& c : ring) out.push_back({o.id, spacing / 2.0, stand_in(c, parts, t0, t1)});
+  std::vector<Presence> instants;
+  for (const Presence& p : parts)
+    if (p.from > t0) instants.push_back({p.from, std::min(p.to, p.from + kAppearInstant)});
+  if (instants.empty()) return;
+  std::vector<planning::Vec2> cover;
+  const double radius = cover_disks(o.polygon, cover);
+  for (const auto& c : cover) out.push_back({o.id, radius, stand_in(c, instants, t0, t1)});
+}
+
+}  // namespace
 
 TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1) {
   TripLayout out;
@@ -83,10 +112,7 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
       out.present.push_back(i);
       continue;
     }
-    std::vector<planning::Vec2> centres;
-    const double radius = cover_disks(site.obstacles[static_cast<std::size_t>(i)].polygon, centres);
-    for (const auto& c : centres)
-      out.changing.push_back({site.obstacles[static_cast<std::size_t>(i)].id, radius, stand_in(c, parts, t0, t1)});
+    add_stand_ins(site.obstacles[static_cast<std::size_t>(i)], parts, t0, t1, out.changing);
   }
   return out;
 }

@@ -24,23 +24,27 @@ struct TripLayout {
   std::vector<int> every;
 };
 
-/// Spacing of the stand-in disks (length units): a stand-in reaches at most
-/// kCoverSlack x this beyond the obstacle, the price of covering a polygon
-/// with disks.
-inline constexpr double kCoverSpacing = 0.2;
-inline constexpr double kCoverSlack = 1.21;  // > 1/sqrt(2) + 1/2
+/// Spacing (length units) of the ring of stand-in disks on an obstacle's
+/// edges (radius half of it) that keeps a worker out while it stands; the
+/// ring reaches at most half a spacing beyond the obstacle.
+inline constexpr double kRingSpacing = 0.3;
+/// How long (s) the coarse cover of the whole polygon stands when the
+/// obstacle appears: a worker inside it then has no plan.
+inline constexpr double kAppearInstant = 1e-3;
 
 /// The layout of the window [t0, t1] given the epochs (sorted by start, the
 /// first at or before t0).
 TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1);
 
+/// Centres (appended to `centres`) every `spacing` or less along each edge.
+void edge_points(const planning::Polygon& poly, double spacing, std::vector<planning::Vec2>& centres);
+
 /// Centres (appended to `centres`) and the one radius (returned) of disks
-/// whose union holds `poly`: boundary points every `spacing` along each edge
-/// and the interior grid points of that spacing, radius kCoverSlack x
-/// spacing (a point of the polygon is within spacing / sqrt 2 of a grid
-/// point, or the way there crosses an edge within spacing / 2 of a boundary
-/// point). The spacing is kCoverSpacing, larger for a polygon whose grid
-/// would exceed about 20000 points or its edges 8000.
+/// whose union holds the whole polygon: edge points and interior grid points
+/// every G, radius 1.21 G (a point of the polygon is within G / sqrt 2 of a
+/// grid point, or the way there crosses an edge within G / 2 of an edge
+/// point); G is the spacing that keeps about 200 grid points, at least
+/// kRingSpacing.
 double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& centres);
 
 /// The conflicts with the stand-ins (bodies from index `first` on) merged per

@@ -148,6 +148,32 @@ run: {horizon: 3h}
   EXPECT_GE(min_margin(rep, t, {{10, 10, 90, 90}}, 0.5), -1e-6);
 }
 
+TEST(TripLayoutChange, AGoalUnderAnObstaclePutUpBeforeArrivalHasNoSafePlan) {
+  // The goal lies where a block appears: the worker can be inside it only if
+  // it is already there when the block appears, which is never safe.
+  auto text = [](double up) {
+    return R"(sitesim: 2
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {a: [10, 50], b: [70, 50]}
+  obstacles:
+    - {id: block, rect: {min: [60, 40], max: [80, 60]}, initially: absent}
+workers:
+  - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: a, to: b, depart: 0}]}
+activities:
+  - {id: before, duration: )" + std::to_string(up) + R"(}
+  - {id: up, after: [before], duration: 1h, layout: {add: [block]}}
+run: {horizon: 3h}
+)";
+  };
+  const RunResult late = run_scenario(load_text(text(100)), {});
+  EXPECT_EQ(late.replications.at(0).trips.at(0).status, TripStatus::safe);  // arrives at 60 s, before the block
+  const RunResult early = run_scenario(load_text(text(30)), {});
+  const TripRecord& t = early.replications.at(0).trips.at(0);
+  EXPECT_EQ(t.status, TripStatus::unavoidable);
+  EXPECT_GE(t.residual_conflicts, 1);
+}
+
 // Random sites: a 3 x 3 grid of cells with corridors between them, a
 // rectangle in some cells, some absent at first and put up at a random time,
 // some taken down at a random time; trips between corridor points.
