@@ -104,6 +104,15 @@ void add_stand_ins(const Obstacle& o, const std::vector<Presence>& parts, double
 
 TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1) {
   TripLayout out;
+  // The common case first: no epoch starts inside the window (one search, no
+  // scan of the obstacles).
+  const auto after = std::upper_bound(epochs.begin(), epochs.end(), t0,
+                                      [](double t, const LayoutEpoch& e) { return t < e.start; });
+  if (after != epochs.begin() && (after == epochs.end() || after->start >= t1)) {
+    out.present = std::prev(after)->present;
+    out.every = out.present;
+    return out;
+  }
   for (int i = 0; i < static_cast<int>(site.obstacles.size()); ++i) {
     const auto parts = presence(epochs, i, t0, t1);
     if (parts.empty()) continue;
