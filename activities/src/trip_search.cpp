@@ -6,6 +6,7 @@
 // without a safe plan the least-exposure plan of the shortest route is
 // executed.
 #include "trip_candidate.h"
+#include "trip_layout.h"
 
 #include "sitesim/planning/roadmap_search.h"
 
@@ -71,10 +72,28 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
   return out;
 }
 
+// The earliest route on the roadmap of every obstacle present at some time
+// of the window, against the moving bodies only (every obstacle of the
+// window is static there, so its stand-ins are not needed): it holds the
+// ways round an obstacle put up mid-trip that the window's own roadmap
+// (without it) may lack.
+std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, planning::RoadmapCache& roadmaps,
+                                                  const planning::RoadmapOptions& options,
+                                                  const planning::PathQuery& query,
+                                                  const std::vector<planning::MovingBody>& moving,
+                                                  const planning::RoadmapTrip& trip) {
+  if (changes.every.size() == changes.present.size()) return std::nullopt;  // removals only
+  const auto roadmap = roadmaps.get(changes.every, options);
+  planning::RoadmapSearch search(*roadmap, query);
+  if (search.status() != planning::PathStatus::found) return std::nullopt;
+  return search.earliest(moving, trip);
+}
+
 }  // namespace
 
 void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
-                       const std::vector<int>& present, const BodyTimeline& timeline) {
+                       const std::vector<LayoutEpoch>& epochs, const std::vector<int>& present,
+                       const BodyTimeline& timeline) {
   const Worker& worker = sc.workers[req.worker];
   TripRecord& r = out.record;
   const planning::RoadmapOptions options{sc.planning.sample_spacing, sc.planning.convexify};
@@ -90,11 +109,24 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   const double naive_duration = shortest.length / worker.speed;
   const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
   Candidate c;
-  std::vector<planning::MovingBody> bodies;
+  std::vector<planning::MovingBody> bodies, moving;
+  const std::vector<planning::MovingBody>* planned = &bodies;  // what the chosen route was planned against
   double t1 = req.depart;
   for (double window : windows) {
     t1 = req.depart + window;
-    bodies = timeline.window(req.depart, t1);
+    // A layout change inside the window: the roadmap of the obstacles present
+    // all along it (one removed during the window is absent, so the way it
+    // opens is there), the others as space-time stand-ins while present.
+    TripLayout changes = trip_layout(sc.site, epochs, req.depart, t1);
+    bodies = window_bodies(timeline, changes.changing, req.depart, t1);
+    std::shared_ptr<const planning::Roadmap> window_roadmap;
+    std::optional<planning::RoadmapSearch> window_search;
+    if (!changes.changing.empty()) {
+      window_roadmap = roadmaps.get(changes.present, options);
+      window_search.emplace(*window_roadmap, query);
+    }
+    planning::RoadmapSearch& searched = window_search ? *window_search : plain;
+    const std::vector<int>& layout_present = window_search ? changes.present : present;
     const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
     // The layout's roadmap first (standing bodies in space-time only); when
     // its best plan waits or there is none, the roadmap with the standing
@@ -102,25 +134,35 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // bodies but also bend the medial axis where they are not in the way, so
     // the earlier arrival wins, then the shorter route. The shortest route
     // walked without waiting is kept as it is.
-    auto route = plain.earliest(bodies, trip);
+    auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
                        route->length <= shortest.length + 1e-9;
     const auto feet = walks ? std::vector<planning::Polygon>{}
                             : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
                                                   query.start, query.goal);
     if (!feet.empty()) {
-      const auto with_feet = roadmaps.get(present, feet, options);
+      const auto with_feet = roadmaps.get(layout_present, feet, options);
       planning::RoadmapSearch standing(*with_feet, query);
       auto round = standing.status() == planning::PathStatus::found ? standing.earliest(bodies, trip) : std::nullopt;
       if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length)))
         route = std::move(round);
     }
+    moving.assign(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
+    planned = &bodies;
+    if (!changes.changing.empty()) {
+      auto round = round_every(changes, roadmaps, options, query, moving, trip);
+      if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length))) {
+        route = std::move(round);
+        planned = &moving;
+      }
+    }
     if (!route) continue;
     c.path = planning::WorkerPath(route->points);
     c.min_clearance = route->min_clearance;
-    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
+    c.plan = planning::plan_velocity(c.path, *planned, worker.radius, worker.speed, req.depart,
                                      exact_options(sc, t1, false));
     if (c.plan.status == planning::PlanStatus::safe) break;
+    planned = &bodies;
   }
   if (c.plan.status != planning::PlanStatus::safe) {
     c.path = planning::WorkerPath(shortest.points);
@@ -128,11 +170,11 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
                                      exact_options(sc, t1, true));
   }
-  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, bodies);
+  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, *planned, timeline.entries().size());
   r.shortest_length = shortest.length;
   r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
   r.alternatives = 1;
-  record_candidate(out, c, sc, worker, bodies);
+  record_candidate(out, c, sc, worker, *planned);
 }
 
 }  // namespace sitesim::activities::detail

@@ -1,0 +1,56 @@
+#pragma once
+// Private to the trip pass: the layout a trip sees over its window. Obstacles
+// present for the whole window are static obstacles of the trip's roadmap;
+// an obstacle added or removed inside the window is a space-time obstacle
+// instead, present exactly while the layout holds it (docs/runner.md,
+// "Layout changes during a trip").
+
+#include <vector>
+
+#include "sitesim/activities/results.h"
+#include "sitesim/activities/scenario.h"
+#include "sitesim/planning/moving_body.h"
+#include "sitesim/planning/safety.h"
+
+namespace sitesim::activities::detail {
+
+struct TripLayout {
+  /// Obstacles present throughout the window (the trip's roadmap layout).
+  std::vector<int> present;
+  /// Stand-in bodies for the obstacles present in part of the window only.
+  std::vector<planning::MovingBody> changing;
+  /// Every obstacle present at some time of the window (a layout whose
+  /// roadmap holds the ways round the obstacles put up in it).
+  std::vector<int> every;
+};
+
+/// Spacing (length units) of the ring of stand-in disks on an obstacle's
+/// edges (radius half of it) that keeps a worker out while it stands; the
+/// ring reaches at most half a spacing beyond the obstacle.
+inline constexpr double kRingSpacing = 0.3;
+/// How long (s) the coarse cover of the whole polygon stands when the
+/// obstacle appears: a worker inside it then has no plan.
+inline constexpr double kAppearInstant = 1e-3;
+
+/// The layout of the window [t0, t1] given the epochs (sorted by start, the
+/// first at or before t0).
+TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1);
+
+/// Centres (appended to `centres`) every `spacing` or less along each edge.
+void edge_points(const planning::Polygon& poly, double spacing, std::vector<planning::Vec2>& centres);
+
+/// Centres (appended to `centres`) and the one radius (returned) of disks
+/// whose union holds the whole polygon: edge points and interior grid points
+/// every G, radius 1.21 G (a point of the polygon is within G / sqrt 2 of a
+/// grid point, or the way there crosses an edge within G / 2 of an edge
+/// point); G is the spacing that keeps about 200 grid points, at least
+/// kRingSpacing.
+double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& centres);
+
+/// The conflicts with the stand-ins (bodies from index `first` on) merged per
+/// obstacle into one conflict per overlapping run (a walk through an obstacle
+/// meets many of its disks); exposure recomputed as the total conflict time.
+void merge_stand_in_conflicts(planning::SafetyReport& report, const std::vector<planning::MovingBody>& bodies,
+                              std::size_t first);
+
+}  // namespace sitesim::activities::detail
