@@ -14,10 +14,14 @@ target_link_libraries(sitesim_python PRIVATE sitesim::activities sitesim::planni
   nlohmann_json::nlohmann_json Threads::Threads)
 sitesim_set_warnings(sitesim_python)
 set_target_properties(sitesim_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${SITESIM_PY_DIR})
-# The pure-Python part, copied next to it at every build.
-add_custom_command(TARGET sitesim_python POST_BUILD
+# The pure-Python part, copied next to it whenever it changes (a file
+# dependency, so an edit of __init__.py alone reaches build/python too).
+add_custom_command(OUTPUT ${SITESIM_PY_DIR}/__init__.py
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/sitesim/__init__.py
-          ${SITESIM_PY_DIR}/__init__.py)
+          ${SITESIM_PY_DIR}/__init__.py
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sitesim/__init__.py)
+add_custom_target(sitesim_python_package ALL DEPENDS ${SITESIM_PY_DIR}/__init__.py)
+add_dependencies(sitesim_python sitesim_python_package)
 
 # lib/python3.X/site-packages (a venv, ~/.local), or dist-packages for Debian's
 # interpreter, whose path holds /usr/local/lib/python3.X/dist-packages: so the
