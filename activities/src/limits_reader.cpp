@@ -53,15 +53,23 @@ void ScenarioParser::check_limits(const Field& top) {
 
 namespace {
 
-// The mean operating time of one cycle: its travel at speed, delays and service.
+// The mean operating time of one cycle: its travel at speed (the drive from
+// where the previous travel step ended to a route's first point included:
+// the unit drives it too), delays and service.
 double cycle_operating_mean(const Fleet& f) {
   double t = 0.0;
+  const Vec2* end = nullptr;  // where the cycle's last travel step ends: the unit is there when a cycle starts
+  for (const CycleStep& s : f.cycle)
+    if (s.kind == CycleStep::Kind::travel && !s.route.empty()) end = &s.route.back();
   for (const CycleStep& s : f.cycle) {
     if (s.kind != CycleStep::Kind::travel) {
       t += s.duration.mean();
       continue;
     }
+    if (s.route.empty()) continue;
+    if (end) t += (s.route.front() - *end).norm() / f.speed;
     for (std::size_t k = 0; k + 1 < s.route.size(); ++k) t += (s.route[k + 1] - s.route[k]).norm() / f.speed;
+    end = &s.route.back();
   }
   return t;
 }

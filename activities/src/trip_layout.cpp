@@ -12,9 +12,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Where a stand-in waits while its obstacle is absent: far outside any site,
-// so it has no region on any worker path.
-const planning::Vec2 kAway{1e9, 1e9};
 
 struct Presence {
   double from, to;
@@ -37,14 +34,27 @@ std::vector<Presence> presence(const std::vector<LayoutEpoch>& epochs, int i, do
   return out;
 }
 
-// A stand-in parked at c while present, away otherwise (jumps: two knots at one time).
-planning::Trajectory stand_in(const planning::Vec2& c, const std::vector<Presence>& parts, double t0, double t1) {
+// Where a stand-in waits while its obstacle is absent: outside the site's
+// bounding box by more than the box's own size, so it has no region on any
+// worker path whatever the site's coordinates.
+planning::Vec2 away_from(const planning::Polygon& boundary) {
+  double x1 = -kInf, y1 = -kInf, x0 = kInf, y0 = kInf;
+  for (const auto& p : boundary) {
+    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+  }
+  const double size = std::max(x1 - x0, y1 - y0) + 1.0;
+  return {x1 + size, y1 + size};
+}
+
+// A stand-in parked at c while present, at `away` otherwise (jumps: two knots at one time).
+planning::Trajectory stand_in(const planning::Vec2& c, const planning::Vec2& away, const std::vector<Presence>& parts,
+                              double t0, double t1) {
   planning::Trajectory tr;
   for (const Presence& p : parts) {
-    if (p.from > t0) tr.knots.push_back({p.from, kAway});
+    if (p.from > t0) tr.knots.push_back({p.from, away});
     tr.knots.push_back({p.from, c});
     tr.knots.push_back({p.to, c});
-    if (p.to < t1) tr.knots.push_back({p.to, kAway});
+    if (p.to < t1) tr.knots.push_back({p.to, away});
   }
   return tr;
 }
@@ -65,7 +75,14 @@ double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& c
   for (const auto& p : poly) {
     x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
   }
-  const double g = std::max(kRingSpacing, std::sqrt(std::abs(planning::signed_area(poly)) / 200.0));
+  // About 200 grid points for a compact polygon; a thin diagonal sliver (small
+  // area, large box) or a long outline gets a coarser grid, so the work stays
+  // at most ~2000 grid and ~4000 edge points (the cover stands only for an
+  // instant, so coarse disks cost a plan little).
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < poly.size(); ++k) perimeter += (poly[(k + 1) % poly.size()] - poly[k]).norm();
+  const double g = std::max({kRingSpacing, std::sqrt(std::abs(planning::signed_area(poly)) / 200.0),
+                             std::sqrt((x1 - x0) * (y1 - y0) / 2000.0), perimeter / 4000.0});
   edge_points(poly, g, centres);
   for (double x = std::floor(x0 / g) * g; x <= x1; x += g)
     for (double y = std::floor(y0 / g) * g; y <= y1; y += g)
@@ -81,8 +98,8 @@ namespace {
 // ring disk. Only at each appearance inside the window could a worker already
 // be inside: the coarse cover of the whole polygon stands for kAppearInstant
 // then.
-void add_stand_ins(const Obstacle& o, const std::vector<Presence>& parts, double t0, double t1,
-                   std::vector<planning::MovingBody>& out) {
+void add_stand_ins(const Obstacle& o, const planning::Vec2& away, const std::vector<Presence>& parts, double t0,
+                   double t1, std::vector<planning::MovingBody>& out) {
   std::vector<planning::Vec2> ring;
   // The ring's spacing grows for a very long perimeter (at most about 8000 disks).
   double perimeter = 0.0;
@@ -90,14 +107,14 @@ void add_stand_ins(const Obstacle& o, const std::vector<Presence>& parts, double
     perimeter += (o.polygon[(k + 1) % o.polygon.size()] - o.polygon[k]).norm();
   const double spacing = std::max(kRingSpacing, perimeter / 8000.0);
   edge_points(o.polygon, spacing, ring);
-  for (const auto& c : ring) out.push_back({o.id, spacing / 2.0, stand_in(c, parts, t0, t1)});
+  for (const auto& c : ring) out.push_back({o.id, spacing / 2.0, stand_in(c, away, parts, t0, t1)});
   std::vector<Presence> instants;
   for (const Presence& p : parts)
     if (p.from > t0) instants.push_back({p.from, std::min(p.to, p.from + kAppearInstant)});
   if (instants.empty()) return;
   std::vector<planning::Vec2> cover;
   const double radius = cover_disks(o.polygon, cover);
-  for (const auto& c : cover) out.push_back({o.id, radius, stand_in(c, instants, t0, t1)});
+  for (const auto& c : cover) out.push_back({o.id, radius, stand_in(c, away, instants, t0, t1)});
 }
 
 }  // namespace
@@ -113,6 +130,7 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
     out.every = out.present;
     return out;
   }
+  const planning::Vec2 away = away_from(site.boundary);
   for (int i = 0; i < static_cast<int>(site.obstacles.size()); ++i) {
     const auto parts = presence(epochs, i, t0, t1);
     if (parts.empty()) continue;
@@ -121,7 +139,7 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
       out.present.push_back(i);
       continue;
     }
-    add_stand_ins(site.obstacles[static_cast<std::size_t>(i)], parts, t0, t1, out.changing);
+    add_stand_ins(site.obstacles[static_cast<std::size_t>(i)], away, parts, t0, t1, out.changing);
   }
   return out;
 }

@@ -131,7 +131,8 @@ void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, 
   out.trajectory.knots.back().t = r.arrive;
   for (const auto& seg : c.plan.segments)
     r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
-  // Windows keep one body per timeline body, in order: report indices match.
+  // `bodies` are the chosen candidate's: one per timeline body, in order (report
+  // indices match), then its window's obstacle stand-ins.
   add_conflicts(out, c.naive, bodies, false);
   add_conflicts(out, c.executed, bodies, true);
 }
@@ -175,8 +176,12 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   const planning::PlanOptions opts{
       sc.planning.velocity == VelocityMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
       sc.planning.safety_buffer, 0.0};
-  std::vector<planning::MovingBody> bodies;
-  for (Candidate& c : candidates) {
+  // Each candidate's own bodies: its window decides which obstacle stand-ins
+  // follow the timeline's bodies, so conflict indices are per candidate.
+  std::vector<std::vector<planning::MovingBody>> bodies_of(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    Candidate& c = candidates[i];
+    std::vector<planning::MovingBody>& bodies = bodies_of[i];
     const double naive_duration = c.path.length() / worker.speed;
     const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
     for (int w = 0; w < 2; ++w) {
@@ -197,7 +202,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   r.shortest_length = candidates.front().path.length();
   if (candidates.front().plan.status == planning::PlanStatus::safe) r.shortest_arrive = candidates.front().plan.arrive;
   r.alternatives = static_cast<int>(candidates.size());
-  record_candidate(out, candidates[best], sc, worker, bodies);
+  record_candidate(out, candidates[best], sc, worker, bodies_of[best]);
   return out;
 }
 

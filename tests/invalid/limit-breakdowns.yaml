@@ -5,4 +5,4 @@ fleets:
      breakdowns: {every: 1e-9, repair: 10min}}
 activities:
   - {id: haul, work: {fleet: t, cycles: 1000}}
-# expect: 5:26: error: fleets[0].breakdowns.every: the fleets' work would expect 68000000000000 breakdowns per replication (fleet 't': 68000000000000); at most 1000000 (each failure adds events and motion knots): lengthen 'every' to a realistic time between failures
+# expect: 5:26: error: fleets[0].breakdowns.every: the fleets' work would expect 76000000000000 breakdowns per replication (fleet 't': 76000000000000); at most 1000000 (each failure adds events and motion knots): lengthen 'every' to a realistic time between failures
