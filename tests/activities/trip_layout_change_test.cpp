@@ -235,5 +235,30 @@ TEST(TripLayoutChange, RandomSitesNeverPlanThroughAPresentObstacle) {
   EXPECT_GT(spanning, 100);  // the instances do exercise changes during trips
 }
 
+// Paths mode with alternatives: the candidates' windows differ, and with them
+// the obstacle stand-ins that follow the timeline's bodies. A conflict with an
+// obstacle must name that obstacle: where it happened lies within the
+// worker's radius + buffer (+ the stand-in disks' size) of its rectangle.
+TEST(TripLayoutChange, ConflictsWithAnObstacleNameThatObstacleWhateverTheCandidateChosen) {
+  std::mt19937 rng(77);
+  int named = 0;
+  for (int k = 0; k < 60; ++k) {
+    std::vector<Rect> rects;
+    std::string text = random_site(rng, rects, "paths");
+    const std::string key = "search: paths}";
+    text.replace(text.find(key), key.size(), "search: paths, alternatives: 3}");
+    SCOPED_TRACE(text);
+    const RunResult r = run_scenario(load_text(text), {});
+    for (const ConflictRecord& c : r.replications.at(0).conflicts) {
+      if (c.body.size() < 2 || c.body[0] != 'o') continue;  // equipment has none here: every body is an obstacle
+      const std::size_t i = std::stoul(c.body.substr(1));
+      ASSERT_LT(i, rects.size()) << c.body;
+      EXPECT_LE(rect_distance(c.at, rects[i]), 0.5 + 1.0 + 1.0) << "trip " << c.trip << " names " << c.body;
+      ++named;
+    }
+  }
+  EXPECT_GT(named, 20);  // the instances do produce obstacle conflicts
+}
+
 }  // namespace
 }  // namespace sitesim::activities
