@@ -161,7 +161,7 @@ void check_config(const Scenario& sc) {
 }
 
 void check_scenario(const Scenario& sc) {
-  require(sc.version == 1, "version");
+  require(sc.version == 1 || sc.version == 2, "version");  // the format versions the loader accepts
   check_texts(sc);
   check_site(sc);
   check_bodies(sc);
