@@ -6,6 +6,8 @@
 #include "sitesim/activities/runner.h"
 #include "sitesim/planning/roadmap.h"
 
+#include "plan_position.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -105,20 +107,7 @@ activities:
   }
 }
 
-// Worker position at time t of an executed plan (independent of the planner's code).
-Vec2 worker_at(const TripRecord& trip, double t) {
-  double s = 0.0;
-  for (const auto& p : trip.plan) {
-    if (t < p.t0) break;
-    s = p.stop || p.t1 <= p.t0 ? p.s1 : p.s0 + (p.s1 - p.s0) * std::min(1.0, (t - p.t0) / (p.t1 - p.t0));
-  }
-  for (std::size_t i = 0; i + 1 < trip.path.size(); ++i) {
-    const double len = (trip.path[i + 1] - trip.path[i]).norm();
-    if (s <= len || i + 2 == trip.path.size()) return trip.path[i] + (trip.path[i + 1] - trip.path[i]) * std::min(1.0, s / len);
-    s -= len;
-  }
-  return trip.path.front();
-}
+using test::worker_at;
 
 void expect_safe_trips_are_safe(const Scenario& sc, const RunResult& r) {
   int checked = 0;

@@ -2,6 +2,8 @@
 // walked through while it stands (the plan waits or goes round), one taken
 // down opens its way from then on; checked by sampling the executed plans
 // every 0.01 s against the obstacles present at each instant.
+#include "plan_position.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,21 +33,6 @@ double rect_distance(const Vec2& p, const Rect& r) {
   return std::hypot(dx, dy);
 }
 
-// The executed plan's position at t (the record's STOP/MOVE pieces on its path).
-Vec2 position(const TripRecord& trip, double t) {
-  double s = 0.0;
-  for (const PlanPiece& p : trip.plan) {
-    if (t < p.t0) break;
-    s = p.stop || p.t1 <= p.t0 ? p.s1 : p.s0 + (p.s1 - p.s0) * std::min(1.0, (t - p.t0) / (p.t1 - p.t0));
-  }
-  for (std::size_t k = 0; k + 1 < trip.path.size(); ++k) {
-    const double len = (trip.path[k + 1] - trip.path[k]).norm();
-    if (s <= len || k + 2 == trip.path.size())
-      return trip.path[k] + (trip.path[k + 1] - trip.path[k]) * std::min(1.0, s / len);
-    s -= len;
-  }
-  return trip.path.back();
-}
 
 bool present(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
   const LayoutEpoch* in = &epochs.front();
@@ -59,7 +46,7 @@ bool present(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
 double min_margin(const ReplicationResult& rep, const TripRecord& trip, const std::vector<Rect>& rects, double rw) {
   double worst = 1e300;
   for (double t = trip.depart; t <= trip.arrive; t += 0.01) {
-    const Vec2 p = position(trip, t);
+    const Vec2 p = test::worker_at(trip, t);
     for (std::size_t j = 0; j < rects.size(); ++j)
       if (present(rep.epochs, static_cast<int>(j), t)) worst = std::min(worst, rect_distance(p, rects[j]) - rw);
   }
