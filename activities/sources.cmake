@@ -13,6 +13,8 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/dxf_site.cpp
   src/dxf_site_items.cpp
   src/motion_reader.cpp
+  src/route_layout_check.cpp
+  src/plausibility_reader.cpp
   src/schedule_reader.cpp
   src/config_reader.cpp
   src/sweep_expect_reader.cpp

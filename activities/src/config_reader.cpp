@@ -9,7 +9,7 @@
 namespace sitesim::activities::detail {
 const std::vector<std::string> kSummaryRoots{"makespan", "activities", "fleets", "resources", "trips", "conflicts",
                                              "replications", "seed", "finished",
-                                             "finished_fraction"};
+                                             "finished_fraction", "workers"};
 
 void ScenarioParser::header(const Field& root) {
   const Field version = r_.child(root, "sitesim");

@@ -155,6 +155,7 @@ void ScenarioParser::parse(const YAML::Node& root) {
   if (const Field f = r_.child(top, "fleets"); f.present()) fleets(f);
   if (const Field f = r_.child(top, "workers"); f.present()) workers(f);
   if (const Field f = r_.child(top, "activities"); f.present()) activities(f);
+  check_driven_routes();
   if (const Field f = r_.child(top, "planning"); f.present()) planning(f);
   if (const Field f = r_.child(top, "run"); f.present()) run(f);
   if (const Field f = r_.child(top, "expect"); f.present()) expect(f);

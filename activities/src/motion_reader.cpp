@@ -52,9 +52,15 @@ void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& r
                          "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
       }
     }
-    if (!sc_.site.boundary.empty() && !boundary_shape().covers(leg)) {
+  }
+  check_route_in_site(f, route);
+}
+
+void ScenarioParser::check_route_in_site(const Field& f, const std::vector<Vec2>& route) {
+  if (sc_.site.boundary.empty()) return;
+  for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+    if (!boundary_shape().covers(planning::Segment{route[i], route[i + 1]}))
       r_.diags().error(f.node, f.path, "leg " + std::to_string(i) + " of the route leaves the site");
-    }
   }
 }
 
@@ -76,6 +82,7 @@ void ScenarioParser::equipment(const Field& f) {
     q.mark = mark_of(e.node);
     q.id = entry_id(e, "equipment");
     positive_numbers(e, {{"radius", &q.radius}, {"speed", &q.speed}});
+    warn_fast(e, q.speed, 40.0, "site equipment drives");
     const Field rt = r_.child(e, "route");
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
       q.route = *pts;
@@ -85,10 +92,10 @@ void ScenarioParser::equipment(const Field& f) {
       if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
         q.pattern = *v == "once" ? Pattern::once : *v == "loop" ? Pattern::loop : Pattern::back_and_forth;
     }
+    std::vector<Vec2> driven = q.route;
     if (!q.route.empty()) {
-      std::vector<Vec2> driven = q.route;
       if (q.pattern == Pattern::loop) driven.push_back(q.route.front());  // the closing leg is driven too
-      check_route_free(rt, driven);
+      check_route_in_site(rt, driven);  // obstacles: check_driven_routes, once the activities are read
     }
     if (const Field s = r_.child(e, "start"); s.present()) {
       if (auto v = r_.duration(s)) q.start = *v;
@@ -106,7 +113,9 @@ void ScenarioParser::equipment(const Field& f) {
     }
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
-    if (!q.id.empty()) sc_.equipment.push_back(std::move(q));
+    if (q.id.empty()) continue;
+    if (!q.route.empty()) driven_routes_.push_back({rt, std::move(driven), sc_.equipment.size()});
+    sc_.equipment.push_back(std::move(q));
   }
 }
 
@@ -171,7 +180,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   if (!pts) return std::nullopt;
   step.route = *pts;
   for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(travel, k), (*pts)[k], {});
-  check_route_free(travel, *pts);
+  check_route_in_site(travel, *pts);  // obstacles: check_driven_routes, once the activities are read
   return step;
 }
 
@@ -205,21 +214,29 @@ void ScenarioParser::fleets(const Field& f) {
       fl.count = *v;
     }
     positive_numbers(e, {{"radius", &fl.radius}, {"speed", &fl.speed}});
+    warn_fast(e, fl.speed, 40.0, "site equipment drives");
     const Field sa = r_.child(e, "start_at");
     if (auto p = r_.require(sa) ? r_.point(sa, &sc_.site) : std::nullopt) {
       fl.start_at = *p;
       check_in_free_space(sa, *p, {});
     }
     const Field cyc = r_.child(e, "cycle");
+    std::vector<DrivenRoute> travels;
     if (r_.require(cyc) && r_.expect_sequence(cyc, 1)) {
       for (std::size_t k = 0; k < cyc.node.size(); ++k) {
-        if (auto s = cycle_step(r_.item(cyc, k))) fl.cycle.push_back(*s);
+        auto s = cycle_step(r_.item(cyc, k));
+        if (!s) continue;
+        if (s->kind == CycleStep::Kind::travel)
+          travels.push_back({r_.child(r_.item(cyc, k), "travel"), s->route, 0, sc_.fleets.size(), fl.cycle.size()});
+        fl.cycle.push_back(*s);
       }
     }
     if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
-    if (!fl.id.empty()) sc_.fleets.push_back(std::move(fl));
+    if (fl.id.empty()) continue;
+    for (auto& t : travels) driven_routes_.push_back(std::move(t));
+    sc_.fleets.push_back(std::move(fl));
   }
 }
 

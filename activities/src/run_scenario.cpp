@@ -34,10 +34,11 @@ struct Replication {
 /// Each metric's value in every replication so far, in replication order.
 class MetricValues {
  public:
-  void add(const ReplicationResult& r);
+  void add(const Scenario& sc, const ReplicationResult& r);
   std::map<std::string, Stat> summarise() const;
 
  private:
+  void add_workers(const Scenario& sc, const ReplicationResult& r);
   void put(const std::string& key, double v) { values_[key].push_back(v); }
   std::map<std::string, std::vector<double>> values_;
 };
@@ -46,7 +47,7 @@ class MetricValues {
 // leaves it out); no output ever prints it.
 constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
 
-void MetricValues::add(const ReplicationResult& r) {
+void MetricValues::add(const Scenario& sc, const ReplicationResult& r) {
   // A cut replication has no makespan: the horizon is not a finish time.
   put("makespan", r.finished ? r.makespan : kAbsent);
   put("finished_fraction", r.finished ? 1.0 : 0.0);
@@ -91,6 +92,47 @@ void MetricValues::add(const ReplicationResult& r) {
   put("conflicts.naive", naive);
   put("conflicts.residual", residual);
   put("conflicts.exposure", exposure);
+  add_workers(sc, r);
+}
+
+// workers.<id>.*: the trip and conflict figures of one worker (docs/cli.md,
+// summary.json); every worker of the scenario has them, with or without trips.
+void MetricValues::add_workers(const Scenario& sc, const ReplicationResult& r) {
+  struct Figures {
+    int trips = 0, unreachable = 0, unavoidable = 0, planned = 0, conflicts = 0;
+    double total_wait = 0.0, exposure = 0.0, min_separation = kAbsent;
+  };
+  std::map<std::string, Figures> by_worker;
+  for (const auto& w : sc.workers) by_worker[w.id];
+  for (const auto& t : r.trips) {
+    Figures& f = by_worker[t.worker];
+    ++f.trips;
+    if (t.status == TripStatus::unreachable) {
+      ++f.unreachable;
+      continue;
+    }
+    ++f.planned;
+    f.unavoidable += t.status == TripStatus::unavoidable ? 1 : 0;
+    f.total_wait += t.wait;
+    f.exposure += t.exposure;
+    f.conflicts += t.residual_conflicts;
+  }
+  for (const auto& c : r.conflicts) {
+    if (!c.residual) continue;
+    double& m = by_worker[c.worker].min_separation;
+    m = std::isnan(m) ? c.min_separation : std::min(m, c.min_separation);
+  }
+  for (const auto& [id, f] : by_worker) {
+    const std::string k = "workers." + id + ".";
+    put(k + "trips", f.trips);
+    put(k + "unreachable", f.unreachable);
+    put(k + "unavoidable", f.unavoidable);
+    put(k + "total_wait", f.total_wait);
+    put(k + "mean_wait", f.planned > 0 ? f.total_wait / f.planned : 0.0);  // as trips.mean_wait
+    put(k + "conflicts", f.conflicts);
+    put(k + "exposure", f.exposure);
+    put(k + "min_separation", f.min_separation);  // absent without a conflict in the executed plans
+  }
 }
 
 std::map<std::string, Stat> MetricValues::summarise() const {
@@ -283,7 +325,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
       ReplicationResult rr =
           finish(reps[r], planned[r], options.first_replication + index, seed, bodies, options);
       rr.roadmaps = cache.size();
-      metrics.add(rr);
+      metrics.add(sc, rr);
       out.finished = out.finished && rr.finished;
       reps[r] = Replication{};
       planned[r].clear();
@@ -302,6 +344,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
   for (auto& r : reps) r.roadmaps = reps.empty() ? 0 : reps.back().roadmaps;
   out.replications = std::move(reps);
   return out;
+}
+
+std::vector<LayoutEpoch> layout_epochs(const Scenario& sc, std::uint64_t seed, int replication) {
+  return detail::simulate_schedule(sc, seed, replication, false).epochs;
 }
 
 TripReplay replay_trip(const Scenario& sc, std::uint64_t seed, int replication, std::int64_t trip,

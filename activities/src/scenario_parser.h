@@ -80,6 +80,25 @@ class ScenarioParser {
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
   void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
+  /// Every leg of `route` inside the site boundary (obstacles aside).
+  void check_route_in_site(const Field& f, const std::vector<Vec2>& route);
+  // route_layout_check.cpp: equipment routes and fleet travel legs against
+  // every obstacle that can be present while they are driven (checked once
+  // the activities, which add and remove obstacles, are read).
+  struct DrivenRoute {
+    Field route;               ///< the `route` or `travel` key; its items are the points
+    std::vector<Vec2> points;  ///< as driven: a loop's closing leg appended
+    std::size_t equipment = 0; ///< index into sc_.equipment (fleet == npos)
+    std::size_t fleet = std::string::npos;  ///< index into sc_.fleets
+    std::size_t step = 0;      ///< fleets: the step's index in the cycle
+  };
+  void check_driven_routes();
+  // plausibility_reader.cpp: warnings for values that are allowed but unlikely
+  /// Warns at the entry's `speed` when it is above `limit` metres per second
+  /// (converted from units.length; an unknown unit label is not judged).
+  void warn_fast(const Field& entry, double speed, double limit, const char* what);
+  /// Warns when a from/to trip starts where it ends.
+  void warn_round_trip(const Field& trip, const Trip& t);
   // schedule_reader.cpp
   void workers(const Field& f);
   std::optional<Trip> trip(const Field& f, const std::vector<std::string>& present);
@@ -132,6 +151,8 @@ class ScenarioParser {
   /// the box [lo, hi]: the only candidates of a point or leg test (an R-tree of all obstacles' boxes, built on first
   /// use), so points x obstacles is never scanned.
   std::vector<std::size_t> present_near(const Vec2& lo, const Vec2& hi, const std::vector<std::string>& extra);
+  /// Every obstacle, present or not, whose bounding box meets [lo, hi], by index.
+  std::vector<std::size_t> obstacles_near(const Vec2& lo, const Vec2& hi);
 
   Reader r_;
   Scenario& sc_;
@@ -143,6 +164,7 @@ class ScenarioParser {
   struct ObstacleBoxes;
   std::unique_ptr<ObstacleBoxes> obstacle_boxes_;
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
+  std::vector<DrivenRoute> driven_routes_;  ///< checked by check_driven_routes
   /// Obstacles and points drawn in site.dxf: id -> the entity, for messages.
   std::unordered_map<std::string, std::string> drawn_;
   std::unordered_map<std::string, std::string> drawn_points_;

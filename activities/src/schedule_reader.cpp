@@ -76,6 +76,7 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, const std::vector<std::
     }
   }
   if (!ok) return std::nullopt;
+  warn_round_trip(f, t);
   return t;
 }
 
@@ -88,6 +89,7 @@ void ScenarioParser::workers(const Field& f) {
     wk.mark = mark_of(w.node);
     wk.id = entry_id(w, "worker");
     positive_numbers(w, {{"radius", &wk.radius}, {"speed", &wk.speed}});
+    warn_fast(w, wk.speed, 3.0, "a worker walks");
     if (const Field trips = r_.child(w, "trips"); trips.present() && r_.expect_sequence(trips)) {
       for (std::size_t k = 0; k < trips.node.size(); ++k) {
         const Field tf = r_.item(trips, k);

@@ -185,8 +185,7 @@ struct ScenarioParser::ObstacleBoxes {
 ScenarioParser::ScenarioParser(Diagnostics& diags, Scenario& out) : r_(diags), sc_(out) {}
 ScenarioParser::~ScenarioParser() = default;
 
-std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2& hi,
-                                                      const std::vector<std::string>& extra) {
+std::vector<std::size_t> ScenarioParser::obstacles_near(const Vec2& lo, const Vec2& hi) {
   if (!obstacle_boxes_) {
     std::vector<std::pair<Box, std::size_t>> boxes;
     for (std::size_t k = 0; k < sc_.site.obstacles.size(); ++k) {
@@ -202,6 +201,12 @@ std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2
   for (auto it = obstacle_boxes_->tree.qbegin(bg::index::intersects(query)); it != obstacle_boxes_->tree.qend(); ++it)
     near.push_back(it->second);
   std::sort(near.begin(), near.end());
+  return near;
+}
+
+std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2& hi,
+                                                      const std::vector<std::string>& extra) {
+  const std::vector<std::size_t> near = obstacles_near(lo, hi);
   // `extra` first, in its order, then the initial ones by index (message order).
   std::vector<std::size_t> out;
   for (const auto& id : extra)

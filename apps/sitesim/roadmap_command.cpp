@@ -1,4 +1,4 @@
-// sitesim roadmap FILE [--epoch N] [--from P --to Q] --json OUT.json [--svg OUT.svg]
+// sitesim roadmap FILE [--epoch N [--replication R] [--seed S] | --list-epochs] [--from P --to Q] --json OUT.json [--svg OUT.svg]
 // The GVD roadmap of a layout and, with --from/--to, the shortest path and
 // alternatives (docs/cli.md). The SVG is in the style of
 // the paper's Figure 2: site, labelled obstacles, roadmap coloured by
@@ -7,6 +7,9 @@
 #include "command.h"
 #include "xml_text.h"
 
+#include "sitesim/activities/bodies.h"
+#include "sitesim/activities/limits.h"
+#include "sitesim/activities/runner.h"
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/roadmap.h"
 
@@ -214,26 +217,80 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   return s.out.str();
 }
 
+// --- Which epoch (--epoch, --replication, --seed, --list-epochs) --------------
+// The epochs of a run come from its schedule (replication R of seed S, as
+// `sitesim plan` takes them); epoch 0 is the initial layout and needs no run.
+
+struct EpochChoice {
+  long long epoch = 0;
+  bool list = false;
+  int replication = 0;
+  std::optional<std::uint64_t> seed;  ///< none: run.seed
+};
+
+EpochChoice epoch_choice(const Args& args) {
+  EpochChoice c;
+  c.epoch = args.integer("epoch", 0, 0);
+  c.list = args.flag("list-epochs");
+  if (args.value("seed")) c.seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
+  const long long replication = args.integer("replication", 0, 0);
+  if (replication >= activities::limits::kMaxReplications)
+    throw UsageError("--replication " + std::to_string(replication) + ": replications are numbered 0.." +
+                     std::to_string(activities::limits::kMaxReplications - 1));
+  c.replication = static_cast<int>(replication);
+  return c;
+}
+
+// One line per epoch: its number, start and the obstacles present.
+std::string epoch_list(const activities::Scenario& sc, const std::vector<activities::LayoutEpoch>& epochs) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < epochs.size(); ++i) {
+    o << "epoch " << i << ": from t = " << epochs[i].start << " s, obstacles:";
+    if (epochs[i].present.empty()) o << " none";
+    for (std::size_t k = 0; k < epochs[i].present.size(); ++k)
+      o << (k ? ", " : " ") << sc.site.obstacles[static_cast<std::size_t>(epochs[i].present[k])].id;
+    o << "\n";
+  }
+  return o.str();
+}
+
+// The obstacles present in the chosen epoch (indices ascending); prints the
+// list and returns nullopt for --list-epochs.
+std::optional<std::vector<int>> epoch_layout(const activities::Scenario& sc, const EpochChoice& c) {
+  if (c.epoch == 0 && !c.list) return activities::initial_layout(sc);
+  const std::uint64_t seed = c.seed.value_or(sc.run.seed);
+  const auto epochs = activities::layout_epochs(sc, seed, c.replication);
+  const std::string run = "replication " + std::to_string(c.replication) + " (seed " + std::to_string(seed) + ")";
+  if (c.list) {
+    std::cout << "layout epochs of " << run << ":\n" << epoch_list(sc, epochs);
+    return std::nullopt;
+  }
+  if (c.epoch >= static_cast<long long>(epochs.size()))
+    throw UsageError("--epoch " + std::to_string(c.epoch) + ": " + run + " has epochs 0.." +
+                     std::to_string(epochs.size() - 1) + ":\n" + epoch_list(sc, epochs));
+  return epochs[static_cast<std::size_t>(c.epoch)].present;
+}
+
+// ---------------------------------------------------------------------------
+
 int run_roadmap(const std::vector<std::string>& argv) {
-  const Args args(argv, {"epoch", "from", "to", "json", "svg"}, {"quiet"}, {{"-q", "--quiet"}});
+  const Args args(argv, {"epoch", "replication", "seed", "from", "to", "json", "svg"}, {"quiet", "list-epochs"},
+                  {{"-q", "--quiet"}});
   if (args.positional().size() != 1) throw UsageError("expects exactly one scenario file");
-  const long long epoch = args.integer("epoch", 0, 0);
-  const std::string json_path = args.required_output("json");
+  const EpochChoice choice = epoch_choice(args);
+  const std::string json_path = choice.list ? std::string() : args.required_output("json");
   const std::optional<std::string> svg_path = args.output("svg");
   if (args.value("from").has_value() != args.value("to").has_value())
     throw UsageError("--from and --to go together");
   const activities::Scenario sc = load_or_exit(args.positional()[0], args.flag("quiet"));
-  if (epoch != 0) {
-    std::cerr << "sitesim roadmap: --epoch " << epoch
-              << ": only epoch 0 (the initial layout) is available here; later epochs come from `sitesim run`\n";
-    return kExitBadInput;
-  }
+  const auto layout = epoch_layout(sc, choice);
+  if (!layout) return kExitOk;  // --list-epochs
+  const long long epoch = choice.epoch;
   std::vector<planning::Polygon> obstacles;
   std::vector<std::string> names;
-  for (const auto& o : sc.site.obstacles) {
-    if (!o.initially_present) continue;
-    obstacles.push_back(o.polygon);
-    names.push_back(o.id);
+  for (const int k : *layout) {
+    obstacles.push_back(sc.site.obstacles[static_cast<std::size_t>(k)].polygon);
+    names.push_back(sc.site.obstacles[static_cast<std::size_t>(k)].id);
   }
   const Roadmap r = planning::build_roadmap(sc.site.boundary, obstacles,
                                             {sc.planning.sample_spacing, sc.planning.convexify});
@@ -274,7 +331,9 @@ int run_roadmap(const std::vector<std::string>& argv) {
 }
 
 const CommandRegistrar registrar{
-    {"roadmap", "sitesim roadmap FILE [--epoch N] [--from P --to Q] --json OUT.json [--svg OUT.svg]",
+    {"roadmap",
+     "sitesim roadmap FILE [--epoch N [--replication R] [--seed S] | --list-epochs] [--from P --to Q] --json OUT.json "
+     "[--svg OUT.svg]",
      "the GVD roadmap of a layout and, with --from/--to, the shortest path and alternatives", run_roadmap}};
 
 }  // namespace

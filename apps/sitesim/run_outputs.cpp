@@ -173,6 +173,15 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   ordered_json conflicts;
   for (const char* k : {"naive", "residual", "exposure"}) put(conflicts, k, r, std::string("conflicts.") + k);
   j["conflicts"] = conflicts;
+  ordered_json workers = ordered_json::object();
+  for (const auto& w : sc.workers) {
+    ordered_json o;
+    for (const char* k : {"trips", "unreachable", "unavoidable", "mean_wait", "total_wait", "conflicts", "exposure",
+                          "min_separation"})
+      put(o, k, r, "workers." + w.id + "." + k);
+    workers[w.id] = o;
+  }
+  j["workers"] = workers;
   return j;
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <regex>
 #include <vector>
 
@@ -160,6 +161,70 @@ TEST(RoadmapCli, OutputIsByteIdenticalAcrossRuns) {
   run_roadmap(args + (dir / "b.svg").string(), dir);
   EXPECT_EQ(read_file(dir / "r.json"), j1);
   EXPECT_EQ(read_file(dir / "a.svg"), read_file(dir / "b.svg"));
+}
+
+// A site whose layout changes twice: the pad goes up at 100 s, the fence
+// comes down at 200 s. The same three layouts written as static sites.
+std::string phased_site(const std::string& pad, const std::string& fence, bool with_activities) {
+  std::string s = "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 60], [0, 60]]\n  obstacles:\n"
+                  "    - {id: hut, rect: {min: [10, 10], max: [25, 30]}}\n"
+                  "    - {id: pad, rect: {min: [40, 20], max: [55, 40]}, initially: " + pad + "}\n"
+                  "    - {id: fence, rect: {min: [70, 0], max: [72, 45]}, initially: " + fence + "}\n";
+  if (with_activities)
+    s += "activities:\n  - {id: wait, duration: 100}\n"
+         "  - {id: pour, after: [wait], duration: 100, layout: {add: [pad]}}\n"
+         "  - {id: open, after: [pour], duration: 50, layout: {remove: [fence]}}\n";
+  return s;
+}
+
+// The roadmap JSON of `file` at `epoch_args`, without its `epoch` field.
+std::string roadmap_without_epoch(const std::filesystem::path& file, const std::string& epoch_args,
+                                  const std::filesystem::path& dir) {
+  json j = run_roadmap(file.string() + epoch_args, dir);
+  j.erase("epoch");
+  return j.dump(1);
+}
+
+TEST(RoadmapCli, EveryEpochOfARunMatchesTheRoadmapOfItsStaticLayout) {
+  const auto dir = scratch_dir("roadmap-epochs");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const auto phased = write("phased.yaml", phased_site("absent", "present", true));
+  const std::vector<std::filesystem::path> statics{write("e0.yaml", phased_site("absent", "present", false)),
+                                                   write("e1.yaml", phased_site("present", "present", false)),
+                                                   write("e2.yaml", phased_site("present", "absent", false))};
+  std::vector<std::string> seen;
+  for (int e = 0; e < 3; ++e) {
+    const json j = run_roadmap(phased.string() + " --epoch " + std::to_string(e), dir);
+    EXPECT_EQ(j["epoch"], e);
+    const std::string got = roadmap_without_epoch(phased, " --epoch " + std::to_string(e), dir);
+    EXPECT_EQ(got, roadmap_without_epoch(statics[static_cast<std::size_t>(e)], "", dir)) << "epoch " << e;
+    seen.push_back(got);
+  }
+  EXPECT_NE(seen[0], seen[1]);  // the layouts differ, so do their roadmaps
+  EXPECT_NE(seen[1], seen[2]);
+  // The seed and replication are accepted (this schedule is deterministic).
+  EXPECT_EQ(roadmap_without_epoch(phased, " --epoch 2 --replication 3 --seed 9", dir), seen[2]);
+}
+
+TEST(RoadmapCli, ListEpochsAndAnEpochOutOfRangeNameTheEpochs) {
+  const auto dir = scratch_dir("roadmap-list-epochs");
+  std::ofstream(dir / "phased.yaml") << phased_site("absent", "present", true);
+  const std::string file = (dir / "phased.yaml").string();
+  const auto list = run_sitesim("roadmap " + file + " --list-epochs", dir.string());
+  EXPECT_EQ(list.exit_code, 0) << list.err;
+  const std::string want = "epoch 0: from t = 0 s, obstacles: hut, fence\n"
+                           "epoch 1: from t = 100 s, obstacles: hut, pad, fence\n"
+                           "epoch 2: from t = 200 s, obstacles: hut, pad\n";
+  EXPECT_NE(list.out.find(want), std::string::npos) << list.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
+  const auto bad = run_sitesim("roadmap " + file + " --epoch 3 --json " + (dir / "r.json").string(), dir.string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--epoch 3: replication 0 (seed 42) has epochs 0..2"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find(want), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
 }
 
 }  // namespace

@@ -71,4 +71,9 @@ struct TripReplay {
 TripReplay replay_trip(const Scenario& scenario, std::uint64_t seed, int replication, std::int64_t trip,
                        const std::string& source = "");
 
+/// The layout epochs of replication `replication` of a run with `seed`: the
+/// schedule model alone, run as run_scenario runs it (the same streams), so
+/// epoch N is epochs.csv's epoch N of that replication.
+std::vector<LayoutEpoch> layout_epochs(const Scenario& scenario, std::uint64_t seed, int replication);
+
 }  // namespace sitesim::activities
