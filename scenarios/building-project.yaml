@@ -52,7 +52,7 @@ fleets:
       - travel: [truck-park, [40, 25], pit-edge]
       - use: excavator
         duration: {triangular: {min: 90, mode: 120, max: 180}}
-      - travel: [pit-edge, [110, 70], spoil-tip]
+      - travel: [pit-edge, [100, 25], [110, 70], spoil-tip]  # round the pit's south-east corner, not through it
       - delay: 60
       - travel: [spoil-tip, [110, 70], [100, 25], [40, 25], truck-park]
   - id: mixers

@@ -6,10 +6,10 @@
 // graph), with the graph's order itself, tell when an obstacle can be there.
 //
 // What counts: the leg's centreline entering the obstacle's interior is an
-// error; running along an edge is not. A body's disk that reaches into an
-// obstacle while its centreline stays out is a warning: the outline is the
-// obstacle's, the footprint the body's, and a drawn lane beside a wall is
-// often meant that way.
+// error; running along an edge is not, nor is the body's disk reaching over
+// an edge. The paper's own case study (section IV) drives its truck, radius
+// 7.5, 0.45 from the office: outlines and footprints are drawn apart, and the
+// planner keeps workers clear of the bodies, not the bodies of the outlines.
 //
 // Timing: scripted equipment has fixed times, so a leg is cleared when the
 // obstacle is provably absent over the whole stretch the leg can be driven
@@ -22,20 +22,12 @@
 #include <algorithm>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <unordered_map>
 
 namespace sitesim::activities::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string fig(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
 
 double least(const Distribution& d) {
   switch (d.kind) {
@@ -94,7 +86,9 @@ class Timing {
       const Activity& a = acts[i];
       double lo = 0.0, hi = 0.0;
       for (const auto& p : a.after) {
-        const When& f = finish_[index_.at(p.id)];
+        const auto it = index_.find(p.id);  // an activity dropped for its errors is not there
+        if (it == index_.end()) continue;
+        const When& f = finish_[it->second];
         lo = std::max(lo, f.lo + p.lag);
         hi = std::max(hi, f.hi + p.lag);
       }
@@ -203,7 +197,6 @@ void ScenarioParser::check_driven_routes() {
   };
 
   for (const DrivenRoute& d : driven_routes_) {
-    double radius = 0.0;
     std::vector<Drives> per_leg(d.points.size() > 0 ? d.points.size() - 1 : 0);
     // Legs (from, to, its drives, where to report, what to call it).
     struct Leg {
@@ -216,7 +209,6 @@ void ScenarioParser::check_driven_routes() {
     Drives fleet_drives;
     if (d.fleet == std::string::npos) {
       const Equipment& e = sc_.equipment[d.equipment];
-      radius = e.radius;
       if (!(e.speed > 0.0)) continue;  // already an error
       const double end = e.until.value_or(kInf);
       double t = e.start;
@@ -229,7 +221,6 @@ void ScenarioParser::check_driven_routes() {
       }
     } else {
       const Fleet& fl = sc_.fleets[d.fleet];
-      radius = fl.radius;
       for (std::size_t i = 0; i < sc_.activities.size(); ++i) {
         const Activity& a = sc_.activities[i];
         if (a.work && a.work->fleet == fl.id && timing.can_happen(timing.start(i)))
@@ -270,21 +261,14 @@ void ScenarioParser::check_driven_routes() {
       const Drives& drives = leg.drives == std::string::npos ? fleet_drives : per_leg[leg.drives];
       if (drives.empty() || leg.a == leg.b) continue;
       const planning::Segment seg{leg.a, leg.b};
-      const Vec2 pad(radius, radius);
-      for (const std::size_t k : obstacles_near(leg.a.cwiseMin(leg.b) - pad, leg.a.cwiseMax(leg.b) + pad)) {
+      for (const std::size_t k : obstacles_near(leg.a.cwiseMin(leg.b), leg.a.cwiseMax(leg.b))) {
         if (!ever_present(k)) continue;
         const bool present = std::any_of(drives.begin(), drives.end(),
                                          [&](const auto& w) { return may_be_present(k, w.first, w.second); });
         if (!present) continue;
-        if (obstacle_shape(k).crosses_interior(seg)) {
+        if (obstacle_shape(k).crosses_interior(seg))
           r_.diags().error(leg.at.node, leg.at.path,
                            leg.name + " crosses " + how_present(k) + " while the leg may be driven");
-        } else if (const double gap = planning::boundary_distance(seg, sc_.site.obstacles[k].polygon); gap < radius) {
-          r_.diags().warning(leg.at.node, leg.at.path,
-                             leg.name + " passes " + fig(gap) + " from " + how_present(k) +
-                                 " while the leg may be driven: closer than the body's radius " + fig(radius) +
-                                 ", so its footprint overlaps the obstacle");
-        }
       }
     }
   }

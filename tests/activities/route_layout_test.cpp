@@ -21,7 +21,6 @@ std::vector<Diagnostic> of(const std::vector<Diagnostic>& all, Diagnostic::Sever
   return out;
 }
 std::vector<Diagnostic> errors(const LoadResult& r) { return of(r.diagnostics, Diagnostic::Severity::error); }
-std::vector<Diagnostic> warnings(const LoadResult& r) { return of(r.diagnostics, Diagnostic::Severity::warning); }
 
 std::string dump(const LoadResult& r) {
   std::string out;
@@ -196,24 +195,24 @@ activities:
   EXPECT_EQ(e[1].path, "equipment[0].route[2]");
 }
 
-TEST(RouteLayout, AFootprintReachingIntoAnObstacleIsAWarning) {
-  // The lane runs 2 below the hut: a radius of 3 reaches in, a radius of 1 does not.
-  auto text = [](const std::string& radius) {
-    return std::string(R"(sitesim: 1
+TEST(RouteLayout, OnlyTheCentrelineCountsNotTheFootprint) {
+  // The lane runs 2 below the hut: a radius of 3 reaches over its edge, which
+  // is allowed (as in the paper's case study); along the edge is allowed too.
+  for (const std::string y : {"50", "52"}) {
+    const std::string text = std::string(R"(sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
   obstacles:
     - {id: hut, rect: {min: [40, 52], max: [60, 70]}}
 equipment:
-  - {id: roller, radius: )") + radius + ", speed: 1, route: [[10, 50], [90, 50]]}\n";
-  };
-  const LoadResult wide = load_scenario_text(text("3"), "wide.yaml");
-  ASSERT_TRUE(wide.scenario) << dump(wide);
-  const auto w = warnings(wide);
-  ASSERT_EQ(w.size(), 1u) << dump(wide);
-  EXPECT_EQ(w[0].path, "equipment[0].route[0]");
-  EXPECT_NE(w[0].message.find("passes 2 from obstacle 'hut'"), std::string::npos) << w[0].message;
-  EXPECT_TRUE(load_scenario_text(text("1"), "narrow.yaml").diagnostics.empty());
+  - {id: roller, radius: 3, speed: 1, route: [[10, Y], [90, Y]]}
+)");
+    std::string t = text;
+    for (std::size_t at; (at = t.find('Y')) != std::string::npos;) t.replace(at, 1, y);
+    const LoadResult r = load_scenario_text(t, "edge.yaml");
+    EXPECT_TRUE(r.scenario) << dump(r);
+    EXPECT_TRUE(r.diagnostics.empty()) << dump(r);
+  }
 }
 
 // Random layouts: obstacle k (a rectangle) is put up by activity a_k from

@@ -133,5 +133,26 @@ TEST(CheckMetric, KindsCompareAsDocumented) {
   EXPECT_FALSE(cli::evaluate(e(K::range, 0, 0, 101, 200), s).pass);
 }
 
+// Per-worker figures (workers.<id>.*): the right-angle crossing waits 2 sqrt 5 s
+// and leaves no residual conflict (its description derives both).
+TEST(Check, ExpectNamesPerWorkerFigures) {
+  const auto dir = scratch_dir("check_workers");
+  std::string text = read_file(source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml"));
+  text = text.substr(0, text.find("expect:"));
+  write(dir, "ok.yaml",
+        text + "expect:\n  workers.crew.trips: 1\n  workers.crew.conflicts: {max: 0}\n"
+               "  workers.crew.mean_wait: {approx: 4.4721, rel: 0.01}\n");
+  const auto ok = run_sitesim("check " + (dir / "ok.yaml").string(), dir.string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("3 expectations: 1 passed, 0 failed"), std::string::npos) << ok.out;
+  write(dir / "bad", "bad.yaml", text + "expect:\n  workers.crew.total_wait: {max: 1}\n  workers.crew.min_separation: 0\n");
+  const auto bad = run_sitesim("check " + (dir / "bad" / "bad.yaml").string(), dir.string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("workers.crew.total_wait: expected <= 1, got 4.47"), std::string::npos) << bad.err;
+  // No residual conflict: its least separation does not exist in this run.
+  EXPECT_NE(bad.err.find("metric 'workers.crew.min_separation' does not exist in this run"), std::string::npos)
+      << bad.err;
+}
+
 }  // namespace
 }  // namespace sitesim::test
