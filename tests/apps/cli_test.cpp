@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 namespace sitesim::test {
 namespace {
 
@@ -21,6 +23,22 @@ TEST(Cli, ValidateReportsEveryFileAndExitsTwoOnAnyError) {
   EXPECT_EQ(v.exit_code, 2);
   EXPECT_NE(v.err.find(bad + ":8:5: error: activities: precedence cycle"), std::string::npos) << v.err;
   EXPECT_NE(v.err.find("1 of 2 scenario(s) have errors"), std::string::npos) << v.err;
+}
+
+TEST(Cli, ValidatePrintsPlausibilityWarningsAndStillPasses) {
+  const auto dir = scratch_dir("validate-warn");
+  const auto f = dir / "fast.yaml";
+  std::ofstream(f) << "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+                      "workers:\n  - {id: runner, radius: 0.5, speed: 12, trips: [{from: [10, 10], to: [10, 10]}]}\n";
+  const auto v = run_sitesim("validate " + f.string(), dir.string());
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.err.find(f.string() + ":5:38: warning: workers[0].speed: 12 m/s is faster than a worker walks"),
+            std::string::npos)
+      << v.err;
+  EXPECT_NE(v.err.find(f.string() + ":5:50: warning: workers[0].trips[0]: the trip starts and ends at the same point"),
+            std::string::npos)
+      << v.err;
+  EXPECT_NE(v.out.find(": ok ("), std::string::npos) << v.out;
 }
 
 TEST(Cli, UnknownCommandAndBadOptionsAreUsageErrors) {
