@@ -219,7 +219,7 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
 
 // --- Which epoch (--epoch, --replication, --seed, --list-epochs) --------------
 // The epochs of a run come from its schedule (replication R of seed S, as
-// `sitesim plan` takes them); epoch 0 is the initial layout and needs no run.
+// `sitesim plan` takes them); a scenario without layout changes needs no run.
 
 struct EpochChoice {
   long long epoch = 0;
@@ -257,7 +257,11 @@ std::string epoch_list(const activities::Scenario& sc, const std::vector<activit
 // The obstacles present in the chosen epoch (indices ascending); prints the
 // list and returns nullopt for --list-epochs.
 std::optional<std::vector<int>> epoch_layout(const activities::Scenario& sc, const EpochChoice& c) {
-  if (c.epoch == 0 && !c.list) return activities::initial_layout(sc);
+  // Without layout effects there is one epoch, the initial layout; with them
+  // epoch 0 may already hold what activities change at t = 0 (one instant, one epoch).
+  const bool changes = std::any_of(sc.activities.begin(), sc.activities.end(),
+                                   [](const auto& a) { return !a.layout.empty() || !a.on_finish.empty(); });
+  if (c.epoch == 0 && !c.list && !changes) return activities::initial_layout(sc);
   const std::uint64_t seed = c.seed.value_or(sc.run.seed);
   const auto epochs = activities::layout_epochs(sc, seed, c.replication);
   const std::string run = "replication " + std::to_string(c.replication) + " (seed " + std::to_string(seed) + ")";

@@ -63,7 +63,7 @@ TEST(WorkerFigures, AWorkerWithoutTripsHasZerosAndNoSeparation) {
 // Every worker's figures, recomputed from the records, for each replication;
 // the run's figure is their mean over the replications.
 TEST(WorkerFigures, AgreeWithTheRecordsOverReplications) {
-  Scenario sc = load("scenarios/paper/case-study.yaml");
+  Scenario sc = load("scenarios/flagship.yaml");  // four workers, waits, unavoidable trips, conflicts
   RunOptions o;
   o.replications = 3;
   o.seed = 7;
@@ -111,8 +111,8 @@ TEST(WorkerFigures, AgreeWithTheRecordsOverReplications) {
   double trips = 0;
   for (const Worker& w : sc.workers) trips += metric(r, "workers." + w.id + ".trips").mean;
   EXPECT_NEAR(trips, metric(r, "trips.count").mean, 1e-9);
-  EXPECT_GE(sc.workers.size(), 1u);
-  (void)conflicts_seen;
+  EXPECT_GE(sc.workers.size(), 2u);
+  EXPECT_GT(conflicts_seen, 0);  // min_separation is exercised
 }
 
 }  // namespace

@@ -209,6 +209,19 @@ TEST(RoadmapCli, EveryEpochOfARunMatchesTheRoadmapOfItsStaticLayout) {
   EXPECT_EQ(roadmap_without_epoch(phased, " --epoch 2 --replication 3 --seed 9", dir), seen[2]);
 }
 
+TEST(RoadmapCli, EpochZeroHoldsWhatChangesAtTimeZero) {
+  // The pad goes up at t = 0: the run's epoch 0 has it, as the planner sees it.
+  const auto dir = scratch_dir("roadmap-epoch-zero");
+  std::string text = phased_site("absent", "present", false) +
+                     "activities:\n  - {id: pour, duration: 100, layout: {add: [pad]}}\n";
+  std::ofstream(dir / "zero.yaml") << text;
+  std::ofstream(dir / "static.yaml") << phased_site("present", "present", false);
+  EXPECT_EQ(roadmap_without_epoch(dir / "zero.yaml", " --epoch 0", dir), roadmap_without_epoch(dir / "static.yaml", "", dir));
+  const auto list = run_sitesim("roadmap " + (dir / "zero.yaml").string() + " --list-epochs", dir.string());
+  EXPECT_NE(list.out.find("epoch 0: from t = 0 s, obstacles: hut, pad, fence\n"), std::string::npos) << list.out;
+  EXPECT_EQ(list.out.find("epoch 1"), std::string::npos) << list.out;  // the pad stays: one epoch
+}
+
 TEST(RoadmapCli, ListEpochsAndAnEpochOutOfRangeNameTheEpochs) {
   const auto dir = scratch_dir("roadmap-list-epochs");
   std::ofstream(dir / "phased.yaml") << phased_site("absent", "present", true);
