@@ -7,6 +7,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/input_guard.cpp
   src/loader.cpp
   src/site_reader.cpp
+  src/site_geo.cpp
   src/dxf_reader.cpp
   src/dxf_text.cpp
   src/dxf_explode.cpp

@@ -6,6 +6,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # JSON outputs (apps) and reading shard results
+# site.geo: the GeoJSON outputs in WGS84 longitude/latitude (apps). PROJ's
+# config accepts only its own major version, so the floor is checked here.
+find_package(PROJ CONFIG REQUIRED)
+if(PROJ_VERSION VERSION_LESS 8)
+  message(FATAL_ERROR "sitesim needs PROJ 8 or later (found ${PROJ_VERSION})")
+endif()
 
 if(NOT TARGET sitesim_dep::yaml)
   add_library(sitesim_dep_yaml INTERFACE)

@@ -24,6 +24,9 @@ endforeach()
 # site.dxf on drawings written by an independent DXF writer (ezdxf).
 add_subdirectory(dxf)
 
+# The GeoJSON outputs read back by an independent reader (json, shapely, pyproj).
+add_subdirectory(geojson)
+
 # Hostile inputs against the CLI: exit code, message, no crash (tests/hostile/README.md).
 add_subdirectory(hostile)
 

@@ -26,7 +26,10 @@ const char* insunits_name(int code) {
   return code >= 0 && code <= 21 ? n[code] : "unknown";
 }
 
-// Metres per scenario length unit, 0 when the label is not a unit we know.
+}  // namespace
+
+// Metres per scenario length unit, 0 when the label is not a unit we know
+// (also site.geo's conversion to metres, site_geo.cpp).
 double label_metres(const std::string& label) {
   static const std::pair<const char*, double> units[] = {
       {"m", 1},      {"meter", 1},    {"meters", 1},     {"metre", 1}, {"metres", 1}, {"mm", 0.001},
@@ -36,6 +39,8 @@ double label_metres(const std::string& label) {
     if (label == name) return metres;
   return 0.0;
 }
+
+namespace {
 
 
 // Coordinates nearer 0 than 1e-12 are rounding noise of the drawing (the

@@ -32,6 +32,9 @@ struct IdList {
 /// The first parts a metric path of `expect` may start with (config_reader.cpp).
 extern const std::vector<std::string> kSummaryRoots;
 
+/// Metres per scenario length unit ("m", "ft", ...), 0 for a label that is no known unit (dxf_site.cpp).
+double label_metres(const std::string& label);
+
 class ScenarioParser {
  public:
   ScenarioParser(Diagnostics& diags, Scenario& out);
@@ -46,6 +49,8 @@ class ScenarioParser {
   void obstacles(const Field& f);
   std::optional<Obstacle> obstacle(const Field& f);
   void check_obstacle_overlaps();
+  // site_geo.cpp
+  void site_geo(const Field& f);
   /// Inside the site boundary (touching allowed); true while there is none.
   bool inside_site(const Polygon& poly);
   // dxf_site.cpp, dxf_site_items.cpp: site.dxf

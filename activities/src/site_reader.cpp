@@ -11,7 +11,7 @@
 namespace sitesim::activities::detail {
 
 void ScenarioParser::site(const Field& f) {
-  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "points", "obstacles", "dxf", "layers", "scale"})) return;
+  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "points", "obstacles", "dxf", "layers", "scale", "geo"})) return;
   if (r_.child(f, "dxf").present()) {
     drawn_site(f);  // the drawing first: YAML points and obstacles add to it
   } else {
@@ -26,6 +26,7 @@ void ScenarioParser::site(const Field& f) {
   if (const Field pts = r_.child(f, "points"); pts.present()) named_points(pts);
   if (const Field obs = r_.child(f, "obstacles"); obs.present()) obstacles(obs);
   check_obstacle_overlaps();
+  if (const Field geo = r_.child(f, "geo"); geo.present()) site_geo(geo);
 }
 
 bool ScenarioParser::inside_site(const Polygon& poly) {

@@ -7,7 +7,7 @@ foreach(cmd validate roadmap plan run sweep merge check)
   endif()
 endforeach()
 # Further sources, listed per area so that areas can be edited independently.
-foreach(part extra sweep report)
+foreach(part extra sweep report geojson)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}_sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_sources.cmake)
   endif()

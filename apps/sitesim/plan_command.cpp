@@ -158,7 +158,10 @@ void write_svg(const std::string& svg, const activities::Scenario& sc, const act
   const activities::TripRecord& t = r.record;
   const VelocityPlan plan = velocity_plan(t);
   const VelocityPlan naive = naive_plan(path, sc.worker(t.worker)->speed, t.depart);
-  SpacetimeFigure fig{&path, &g.pieces, &g.components, &plan, &naive, {}, t.depart, g.t_end};
+  // Which figure this is, as the console line says it.
+  std::string title = (sc.name.empty() ? std::string("plan") : sc.name) + ": trip " + std::to_string(t.index) + " (" +
+                      t.worker + "), " + activities::to_string(t.status);
+  SpacetimeFigure fig{&path, &g.pieces, &g.components, &plan, &naive, {}, t.depart, g.t_end, std::move(title)};
   for (const auto& b : r.bodies) fig.body_names.push_back(b.id);
   write_file_atomic(svg, spacetime_svg(fig));
 }

@@ -81,6 +81,10 @@ std::string alt_style(std::size_t i) {
   return std::string("stroke:") + kAltColours[(i - 1) % 5] + ";stroke-width:2.5;stroke-dasharray:8,4;opacity:0.9";
 }
 const char* const kNarrowStyle = "stroke:#9a9a9a;stroke-width:0.8;stroke-dasharray:2,2";
+// Where the equipment drives: wide translucent bands under the roadmap, so
+// that they read as lanes, unlike the thin path and roadmap lines over them.
+const char* const kEquipmentRouteStyle = "stroke:#f39c12;stroke-width:9;stroke-opacity:0.45;stroke-linecap:round;stroke-linejoin:round";
+const char* const kFleetLegStyle = "stroke:#2980b9;stroke-width:9;stroke-opacity:0.35;stroke-linecap:round;stroke-linejoin:round";
 
 std::string fmt(double v, int digits = 1) {
   std::ostringstream o;
@@ -100,6 +104,28 @@ double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
                                                  : std::string(kNarrowStyle));
   }
   return cmax;
+}
+
+// Equipment routes (closed for `loop`) and fleet travel legs, as written in the scenario.
+void draw_routes(Svg& s, const activities::Scenario& sc) {
+  s.out << "<g id=\"routes\">\n";
+  for (const auto& e : sc.equipment) {
+    std::vector<Vec2> route = e.route;
+    if (e.pattern == activities::Pattern::loop) route.push_back(route.front());
+    s.polyline(route, kEquipmentRouteStyle);
+  }
+  for (const auto& f : sc.fleets)
+    for (const auto& step : f.cycle)
+      if (step.kind == activities::CycleStep::Kind::travel) s.polyline(step.route, kFleetLegStyle);
+  s.out << "</g>\n";
+}
+
+// "a, b, c" or "a, b, c and 4 more": legend text stays one line.
+std::string id_list(const std::vector<std::string>& ids) {
+  std::string out;
+  for (std::size_t i = 0; i < ids.size() && i < 3; ++i) out += (i ? ", " : "") + ids[i];
+  if (ids.size() > 3) out += " and " + std::to_string(ids.size() - 3) + " more";
+  return out;
 }
 
 // Ids in white inside obstacles large enough for them, else in dark text just
@@ -163,8 +189,8 @@ void draw_scale_bar(Svg& s, double site_width, const std::string& unit) {
   s.out << "</g>\n";
 }
 
-void draw_legend(Svg& s, double lx, const std::vector<PathResult>& paths, double cmax, double min_clearance,
-                 const std::string& unit) {
+void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::vector<PathResult>& paths, double cmax,
+                 double min_clearance, const std::string& unit) {
   int row = 0;
   auto entry = [&](const std::string& style, const std::string& text) {
     const double ly = s.top + 22.0 * row++;
@@ -182,12 +208,21 @@ void draw_legend(Svg& s, double lx, const std::vector<PathResult>& paths, double
   entry("stroke:" + ramp(0.5, 1) + ";stroke-width:2", "roadmap, clearance " + fmt(cmax / 2) + " " + unit);
   entry("stroke:" + ramp(1, 1) + ";stroke-width:2", "roadmap, clearance " + fmt(cmax) + " " + unit);
   entry(kNarrowStyle, "clearance < " + fmt(min_clearance, 2) + " " + unit + ": too narrow");
+  std::vector<std::string> equipment, fleets;
+  for (const auto& e : sc.equipment) equipment.push_back(e.id);
+  for (const auto& f : sc.fleets)
+    if (std::any_of(f.cycle.begin(), f.cycle.end(),
+                    [](const auto& c) { return c.kind == activities::CycleStep::Kind::travel; }))
+      fleets.push_back(f.id);
+  if (!equipment.empty()) entry(kEquipmentRouteStyle, "equipment route: " + id_list(equipment));
+  if (!fleets.empty()) entry(kFleetLegStyle, "fleet travel leg: " + id_list(fleets));
   s.out << "</g>\n";
 }
 
 // The site in the style of the paper's Figure 2: roadmap coloured by
 // clearance, obstacles with their ids, path and alternatives, named points,
-// title, legend and scale bar.
+// equipment routes and fleet travel legs as bands under the roadmap, title,
+// legend and scale bar.
 std::string svg_text(const activities::Scenario& sc, const std::vector<planning::Polygon>& obstacles,
                      const std::vector<std::string>& names, const Roadmap& r, const std::vector<PathResult>& paths,
                      double min_clearance, const std::string& title) {
@@ -205,11 +240,12 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s.label(s.pad, 30, title, 16, "start", "bold");
   s.polygon(sc.site.boundary, "fill:#f7f7f2;stroke:black;stroke-width:2");
+  draw_routes(s, sc);
   const double cmax = draw_roadmap(s, r, min_clearance);
   draw_obstacles(s, sc, obstacles, names);
   draw_paths_and_points(s, sc, paths);
   draw_scale_bar(s, hi.x() - lo.x(), sc.length_unit);
-  draw_legend(s, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance, sc.length_unit);
+  draw_legend(s, sc, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance, sc.length_unit);
   s.out << "</svg>\n";
   return s.out.str();
 }

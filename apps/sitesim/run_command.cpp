@@ -2,6 +2,7 @@
 #include "console_text.h"
 #include "cli_util.h"
 #include "command.h"
+#include "geojson_writer.h"
 #include "output_set.h"
 #include "progress.h"
 #include "report_html.h"
@@ -11,19 +12,32 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 namespace sitesim::cli {
 namespace {
 
 // Every file `run` may write: -o DIR is replaced as a whole, so it may hold only these.
-const std::vector<std::string> kRunFiles{"summary.json", "activities.csv", "trips.csv", "conflicts.csv",
-                                         "epochs.csv",   "events.csv",     "report.html",
-                                         "trajectories.csv", "equipment.csv"};
+const std::vector<std::string> kRunFiles{"summary.json",      "activities.csv", "trips.csv",    "conflicts.csv",
+                                         "epochs.csv",        "events.csv",     "report.html",  "trajectories.csv",
+                                         "equipment.csv",     "site.geojson",   "paths.geojson", "conflicts.geojson"};
+
+// --geojson report|all|none (--no-geojson = none): which replications the GeoJSON files hold.
+GeojsonMode geojson_option(const Args& args) {
+  if (args.flag("no-geojson")) {
+    if (args.value("geojson") && *args.value("geojson") != "none")
+      throw UsageError("--no-geojson and --geojson " + *args.value("geojson") + " contradict each other");
+    return GeojsonMode::none;
+  }
+  const std::string v = args.value("geojson").value_or("report");
+  if (const auto m = parse_geojson_mode(v)) return *m;
+  throw UsageError("--geojson: expected report, all or none, found '" + v + "'");
+}
 
 int run_run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"output", "seed", "replications", "jobs", "report-replication"},
-                  {"trace", "quiet", "no-report"}, {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
+  const Args args(argv, {"output", "seed", "replications", "jobs", "report-replication", "geojson"},
+                  {"trace", "quiet", "no-report", "no-geojson"}, {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
   if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
   const bool quiet = args.flag("quiet");
   const activities::Scenario sc = load_or_exit(args.positional()[0], quiet);
@@ -41,6 +55,7 @@ int run_run(const std::vector<std::string>& argv) {
                      std::to_string(replications) + " replication" + (replications == 1 ? "" : "s") +
                      " (0.." + std::to_string(replications - 1) + ")");
   }
+  const GeojsonMode geojson = geojson_option(args);
   const std::string dir =
       args.output("output").value_or("out/" + std::filesystem::path(args.positional()[0]).stem().string());
   OutputSet staged(dir, kRunFiles);  // before the run: a refused directory costs nothing
@@ -48,6 +63,9 @@ int run_run(const std::vector<std::string>& argv) {
   opts.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
   // Rows are written as replications arrive; only the one the report shows is kept.
   RunOutputStream outputs(sc, staged.staging(), opts.trace);
+  std::optional<GeojsonStream> geo;
+  if (geojson != GeojsonMode::none)
+    geo.emplace(sc, staged.staging(), geojson, opts.first_replication + report.replication);
   // Only the replication report.html shows carries its bodies (none without a report).
   opts.bodies_of = args.flag("no-report") ? -1 : report.replication;
   opts.replay_pad = report.window_pad;
@@ -55,11 +73,13 @@ int run_run(const std::vector<std::string>& argv) {
   activities::ReplicationResult shown;
   activities::RunResult result = activities::run_scenario(sc, opts, [&](activities::ReplicationResult&& r) {
     outputs.add(r);
+    if (geo) geo->add(r);
     r.body_knots = {};  // written: the report reads its own windowed bodies
     if (r.replication == opts.first_replication + report.replication) shown = std::move(r);
   });
   bar.finish();
   outputs.finish(result);
+  if (geo) geo->finish();
   result.replications.push_back(std::move(shown));
   report.replication = 0;
   if (!quiet) std::cerr << console_text(horizon_cut_warning(sc, result) + past_horizon_warning(sc, result), true);
@@ -76,8 +96,8 @@ int run_run(const std::vector<std::string>& argv) {
 const CommandRegistrar registrar{
     {"run",
      "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--no-report] "
-     "[--report-replication K] [--quiet]",
-     "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs", run_run}};
+     "[--report-replication K] [--geojson report|all|none] [--no-geojson] [--quiet]",
+     "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs, GeoJSON", run_run}};
 
 }  // namespace
 }  // namespace sitesim::cli

@@ -25,6 +25,7 @@ struct SpacetimeFigure {
   std::vector<std::string> body_names;
   double t_begin = 0.0;
   double t_end = 100.0;
+  std::string title;  ///< the first line (scenario, trip, status); none when empty
 };
 
 namespace svg_detail {
@@ -40,7 +41,7 @@ inline double nice_step(double span) {
 
 /// Maps (s, t) to SVG pixels (t up).
 struct Frame {
-  double s_max, t0, t1, w = 640.0, h = 480.0, left = 60.0, top = 30.0;
+  double s_max, t0, t1, w = 640.0, h = 480.0, left = 60.0, top = 44.0;
   double x(double s) const { return left + s / s_max * w; }
   double y(double t) const { return top + h - (std::clamp(t, t0, t1) - t0) / (t1 - t0) * h; }
 };
@@ -106,16 +107,23 @@ inline void legend(std::ostringstream& o, const Frame& f) {
 
 }  // namespace svg_detail
 
-/// The SVG document.
+/// The SVG document. Regions, boxes and plans are clipped to the plot area
+/// (a region of a body that stays put runs on past t_end).
 inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   using namespace svg_detail;
   Frame f{std::max(fig.path->length(), 1e-9), fig.t_begin, fig.t_end};
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"560\" font-family=\"sans-serif\" "
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"580\" font-family=\"sans-serif\" "
        "font-size=\"11\">\n<style>.region{fill:#d62728;fill-opacity:0.45;stroke:#d62728}"
        ".box{fill:none;stroke:#555;stroke-dasharray:4 3}.plan{fill:none;stroke:#2ca02c;stroke-width:2.5}"
        ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}</style>\n"
-    << "<rect width=\"900\" height=\"560\" fill=\"white\"/>\n";
+    << "<defs><clipPath id=\"plot\"><rect x=\"" << f.left << "\" y=\"" << f.top << "\" width=\"" << f.w
+    << "\" height=\"" << f.h << "\"/></clipPath></defs>\n"
+    << "<rect width=\"900\" height=\"580\" fill=\"white\"/>\n";
+  if (!fig.title.empty())
+    o << "<text id=\"title\" x=\"" << f.left << "\" y=\"24\" font-size=\"15\" font-weight=\"bold\">"
+      << xml_escape(fig.title) << "</text>\n";
+  o << "<g clip-path=\"url(#plot)\">\n";
   for (const auto& p : *fig.pieces) region(o, f, p);
   for (const auto& c : *fig.components) {
     o << "<rect class=\"box\" x=\"" << f.x(c.box.s_min) << "\" y=\"" << f.y(c.box.t_max) << "\" width=\""
@@ -125,6 +133,7 @@ inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   }
   plan_line(o, f, *fig.naive, "naive");
   plan_line(o, f, *fig.plan, "plan");
+  o << "</g>\n";
   axes(o, f);
   legend(o, f);
   o << "</svg>\n";

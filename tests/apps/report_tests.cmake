@@ -21,3 +21,11 @@ add_test(NAME sweep_report_browser
           $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}/scenarios/flagship.yaml
           ${PROJECT_BINARY_DIR}/test-scratch/sweep_report_browser)
 set_tests_properties(sweep_report_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# report.html of a long thin site (8:1): the map spans more than 80% of a
+# 1280 px page in a headless-Chromium screenshot.
+add_test(NAME report_long_site_browser
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/browser/long_site_screenshot_test.sh
+          $<TARGET_FILE:sitesim> ${PROJECT_SOURCE_DIR}/tests/browser/long-thin-site.yaml
+          ${PROJECT_BINARY_DIR}/test-scratch/report_long_site_browser)
+set_tests_properties(report_long_site_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)

@@ -73,6 +73,9 @@
   const tripPathKey = trips.map((t) => JSON.stringify(t.path));
 
   const map = $('map');
+  // A long thin site gets the whole page width (not the text column's), so
+  // that it is drawn large enough to read (2:1 and wider).
+  if (maxX - minX > 2 * (maxY - minY)) $('map-section').classList.add('wide');
   map.setAttribute('viewBox', [minX - margin, minY - margin, maxX - minX + 2 * margin,
     maxY - minY + 2 * margin].map((v) => round(v, 2)).join(' '));
   const layer = {};
@@ -376,19 +379,31 @@
     });
     nowLine(svg, top, bottom);
   }
+  // Naive-walk and executed-plan conflicts side by side in each time bin,
+  // both from the baseline: the two kinds are compared, never summed.
   function drawConflictChart() {
-    const svg = $('conflict-chart'), h = D.conflict_histogram, top = 8, bottom = 160;
+    const svg = $('conflict-chart'), h = D.conflict_histogram, top = 24, bottom = 176;
     svg.setAttribute('viewBox', '0 0 ' + CW + ' ' + (bottom + 24));
-    const peak = Math.max(1, ...h.naive.map((v, i) => v + h.residual[i]));
+    const peak = Math.max(1, ...h.naive, ...h.residual);
     const y = (v) => round(bottom - (bottom - top) * v / peak, 2);
     timeAxis(svg, top, bottom);
     niceTicks(0, peak, 4).filter((v) => Number.isInteger(v)).forEach((v) => text(svg, CL - 8, y(v) + 4, String(v), { class: 'tick', 'text-anchor': 'end' }));
     text(svg, 8, top + 12, 'conflicts per ' + fmtTime(h.bin_width), { class: 'tick' });
+    [['naive', 'naive walk'], ['residual', 'executed plan']].forEach((k, i) => {
+      const lx = CL + 10 + i * 130;
+      el('rect', { class: 'bar ' + k[0] + ' key', x: lx, y: 6, width: 12, height: 10 }, svg);
+      text(svg, lx + 16, 15, k[1], { class: 'tick' });
+    });
     h.naive.forEach((v, i) => {
-      const x0 = cx(i * h.bin_width), x1 = cx((i + 1) * h.bin_width), w = Math.max(0.5, x1 - x0 - 1);
-      if (v) el('rect', { class: 'bar naive', x: x0, y: y(v), width: w, height: round(bottom - y(v), 2) }, svg);
+      const x0 = cx(i * h.bin_width), x1 = cx((i + 1) * h.bin_width), half = Math.max(0.5, (x1 - x0 - 1) / 2);
       const r = h.residual[i];
-      if (r) el('rect', { class: 'bar residual', x: x0, y: y(v + r), width: w, height: round(y(v) - y(v + r), 2) }, svg);
+      const bar = (kind, n, x) => {
+        const b = el('rect', { class: 'bar ' + kind, x: round(x, 2), y: y(n), width: round(half, 2), height: round(bottom - y(n), 2) }, svg);
+        el('title', {}, b).textContent = n + (kind === 'naive' ? ' on naive walks' : ' in executed plans') + ' from ' +
+          fmtTime(i * h.bin_width) + ' to ' + fmtTime((i + 1) * h.bin_width);
+      };
+      if (v) bar('naive', v, x0);
+      if (r) bar('residual', r, x0 + half);
     });
     el('line', { class: 'axis', x1: CL, x2: CW - CR, y1: bottom, y2: bottom }, svg);
     nowLine(svg, top, bottom);
@@ -483,7 +498,10 @@
     }
     r.gantt = $('gantt').querySelectorAll('rect.gantt').length === D.activities.filter((a) => a.started).length;
     r.charts = $('wait-chart').querySelectorAll('rect.wait').length === D.workers.length &&
-      $('conflict-chart').querySelectorAll('rect.bar').length > 0 === (D.conflict_histogram.naive.concat(D.conflict_histogram.residual).some((v) => v > 0));
+      $('conflict-chart').querySelectorAll('rect.bar:not(.key)').length > 0 === (D.conflict_histogram.naive.concat(D.conflict_histogram.residual).some((v) => v > 0));
+    // The two kinds of conflicts stand side by side on the baseline, never stacked.
+    r.conflicts_by_kind = Array.from($('conflict-chart').querySelectorAll('rect.bar:not(.key)')).every((b) =>
+      Math.abs(Number(b.getAttribute('y')) + Number(b.getAttribute('height')) - 176) < 0.01);
     r.thinning_note = ($('thinning') || { textContent: '' }).textContent.indexOf('tolerance') >= 0;
     const ok = Object.keys(r).every((k) => r[k] === true);
     // Cost of one replay frame (setTime) over the windows: a figure for docs, not a check.

@@ -52,10 +52,23 @@ struct Obstacle {
   SourceMark mark;
 };
 
+/// Where the site lies on the earth (`site.geo`, docs/scenario-format.md):
+/// the site's origin (0, 0) at WGS84 latitude/longitude `origin`, its +x axis
+/// pointing along the compass bearing `rotation` (degrees clockwise from
+/// north: 90 = east, the default), +y 90 degrees counter-clockwise from +x.
+struct GeoReference {
+  double lat = 0.0;              ///< degrees, [-90, 90]
+  double lon = 0.0;              ///< degrees, [-180, 180]
+  double rotation = 90.0;        ///< bearing of the site's +x axis, degrees
+  double metres_per_unit = 1.0;  ///< of the scenario's length unit
+  SourceMark mark;
+};
+
 struct Site {
   Polygon boundary;                ///< simple polygon, either orientation
   std::vector<NamedPoint> points;  ///< in file order
   std::vector<Obstacle> obstacles; ///< in file order; ids unique
+  std::optional<GeoReference> geo; ///< none: the site is not placed on the earth
   /// The named point, or nullptr.
   const NamedPoint* point(const std::string& name) const;
   /// Index of the obstacle with this id, or -1.

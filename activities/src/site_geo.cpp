@@ -1,0 +1,66 @@
+// site.geo: where the site lies on the earth (docs/scenario-format.md,
+// "site.geo"), used by the GeoJSON outputs of `sitesim run`.
+#include "scenario_parser.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace sitesim::activities::detail {
+namespace {
+
+std::string fig(double v) {
+  std::ostringstream o;
+  o.precision(15);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+void ScenarioParser::site_geo(const Field& f) {
+  if (!r_.expect_map(f, {"origin", "rotation"})) return;
+  GeoReference g;
+  g.mark = mark_of(f.node);
+  bool ok = true;
+  const Field origin = r_.child(f, "origin");
+  if (!r_.require(origin)) {
+    ok = false;
+  } else if (!origin.node.IsSequence() || origin.node.size() != 2) {
+    r_.diags().error(origin.node, origin.path, "expected [latitude, longitude] in degrees, found " + describe(origin.node));
+    ok = false;
+  } else {
+    const Field lat = r_.item(origin, 0), lon = r_.item(origin, 1);
+    const auto a = r_.number(lat), b = r_.number(lon);
+    if (a && std::abs(*a) > 90.0) {
+      r_.diags().error(lat.node, lat.path, "latitude must be in [-90, 90] degrees (got " + fig(*a) + ")");
+      ok = false;
+    }
+    if (b && std::abs(*b) > 180.0) {
+      r_.diags().error(lon.node, lon.path, "longitude must be in [-180, 180] degrees (got " + fig(*b) + ")");
+      ok = false;
+    }
+    ok = ok && a && b;
+    if (a) g.lat = *a;
+    if (b) g.lon = *b;
+  }
+  if (const Field rot = r_.child(f, "rotation"); rot.present()) {
+    const auto v = r_.number(rot);
+    if (v && std::abs(*v) > 360.0) {
+      r_.diags().error(rot.node, rot.path, "rotation (the compass bearing of the site's +x axis) must be in [-360, 360] degrees (got " + fig(*v) + ")");
+      ok = false;
+    }
+    ok = ok && v;
+    if (v) g.rotation = *v;
+  }
+  // The local projection works in metres: the scenario's unit must be one.
+  g.metres_per_unit = label_metres(sc_.length_unit);
+  if (g.metres_per_unit <= 0.0) {
+    r_.diags().error(f.node, f.path,
+                     "placing the site on the earth needs units.length to be a unit of length (m, cm, mm, km, ft, "
+                     "us-ft, in, yd, mi); got '" + sc_.length_unit + "'");
+    ok = false;
+  }
+  if (ok) sc_.site.geo = g;
+}
+
+}  // namespace sitesim::activities::detail
