@@ -28,25 +28,26 @@ site:
   points:
     a: [20, 100]
     b: [280, 100]
-    c: [150, 15]
-    d: [150, 185]
+    c: [220, 15]
+    d: [220, 185]
     e: [150, 45]
   obstacles:
     - {id: hut, polygon: [[110, 50], [110, 70], [190, 70], [190, 50]]}
     - {id: tri, polygon: [[60, 140], [100, 140], [80, 170]]}
     - {id: pile, rect: {min: [140, 30], max: [160, 48]}, initially: absent}
 equipment:
-  - {id: truck, radius: 4, speed: 6, route: [c, d], pattern: back-and-forth}
+  - {id: truck, radius: 6, speed: 2, route: [c, d], pattern: back-and-forth}
 workers:
   - id: w
     radius: 1
     speed: 4
     trips:
-      - {from: a, to: b, every: 2min, start: 0, until: 30min}
+      - {from: a, to: b, every: 37, start: 0, until: 30min}
       - {from: b, to: e, every: 7min, start: 1min, until: 30min}
 activities:
   - {id: prep, duration: 10min}
   - {id: heap, after: [prep], duration: 20min, layout: {add: [pile]}}
+planning: {alternatives: 1}
 run: {seed: 3, replications: 2, horizon: 2h}
 """
 
@@ -215,7 +216,7 @@ def test_geo_site_matches_the_csvs_within_a_millimetre(geo_site):
         (0, 0), (300, 0), (300, 200), (0, 200), (0, 0)]
     # The site's +x axis at bearing 30 degrees: (300, 0) lies north-north-east of the origin.
     az, _, dist = GEOD.inv(2.3522, 48.8566, *ring[1])
-    assert abs(az - 30.0) < 1e-6 and abs(dist - 300 * FT) < 1e-3
+    assert abs(az - 30.0) < 1e-4 and abs(dist - 300 * FT) < 1e-3  # 1e-9 degree rounding: 0.1 mm
     # 1e-9 degree: no position has more than nine decimals.
     for doc in (site, paths, conflicts):
         for f in doc["features"]:
