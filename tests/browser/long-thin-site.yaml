@@ -19,7 +19,7 @@ site:
 equipment:
   - {id: roller, radius: 2, speed: 2, route: [west, east], pattern: back-and-forth}
 workers:
-  - id: crew
+  - id: road-widening-crew-north-section-with-a-long-id
     radius: 0.5
     speed: 1.2
     trips:
