@@ -163,6 +163,43 @@ TEST(PlanCli, SvgShowsTheChosenPlan) {
   EXPECT_EQ(j["plan"]["segments"].back()["t1"].get<double>(), j["arrive"].get<double>());
 }
 
+TEST(PlanCli, SvgHasATitleAndClipsRegionsToThePlot) {
+  const auto dir = scratch_dir("plan-svg-title");
+  const std::string sc = source_path("scenarios/paper/case-study.yaml");
+  const auto r = run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "p.json").string() + " --svg " +
+                                 (dir / "st.svg").string(),
+                             dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_file(dir / "p.json"));
+  const std::string svg = read_file(dir / "st.svg");
+  // Scenario, trip and status, as the console line names them.
+  const std::string title = "<text id=\"title\"";
+  const std::size_t t = svg.find(title);
+  ASSERT_NE(t, std::string::npos);
+  const std::string line = svg.substr(t, svg.find("</text>", t) - t);
+  for (const std::string part : {std::string("Paper case study"), "trip 0 (" + j["worker"].get<std::string>() + ")",
+                                 j["status"].get<std::string>()})
+    EXPECT_NE(line.find(part), std::string::npos) << part << " in " << line;
+  // The plot rectangle is the clip path; every region, box and plan line is inside the clipped group.
+  ASSERT_NE(svg.find("<clipPath id=\"plot\"><rect x=\"60\" y=\"44\" width=\"640\" height=\"480\"/></clipPath>"),
+            std::string::npos);
+  const std::size_t g0 = svg.find("<g clip-path=\"url(#plot)\">"), g1 = svg.find("</g>", g0);
+  ASSERT_NE(g0, std::string::npos);
+  std::size_t regions = 0;
+  for (const char* cls : {"class=\"region\"", "class=\"box\"", "class=\"plan\"", "class=\"naive\""}) {
+    for (std::size_t at = svg.find(cls); at != std::string::npos; at = svg.find(cls, at + 1)) {
+      if (at > g1) {
+        // Only the legend (after the plot) may draw these classes outside the group.
+        EXPECT_GT(at, svg.rfind("s: distance along the path")) << cls;
+        continue;
+      }
+      EXPECT_GT(at, g0) << cls;
+      regions += std::string(cls) == "class=\"region\"";
+    }
+  }
+  EXPECT_GT(regions, 0u);
+}
+
 double polyline_length(const std::vector<std::array<double, 3>>& knots) {
   double len = 0.0;
   for (std::size_t i = 1; i < knots.size(); ++i)

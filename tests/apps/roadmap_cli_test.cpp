@@ -4,9 +4,11 @@
 #include "cli_helpers.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include <regex>
+#include <sstream>
 #include <vector>
 
 namespace sitesim::test {
@@ -160,6 +162,42 @@ TEST(RoadmapCli, OutputIsByteIdenticalAcrossRuns) {
   run_roadmap(args + (dir / "b.svg").string(), dir);
   EXPECT_EQ(read_file(dir / "r.json"), j1);
   EXPECT_EQ(read_file(dir / "a.svg"), read_file(dir / "b.svg"));
+}
+
+// The <g id="routes"> group: one polyline per equipment route and per fleet
+// travel step, with as many points as the route (one more for a loop).
+std::vector<std::size_t> route_polylines(const std::string& svg) {
+  const std::size_t begin = svg.find("<g id=\"routes\">"), end = svg.find("</g>", begin);
+  std::vector<std::size_t> points;
+  if (begin == std::string::npos || end == std::string::npos) return points;
+  for (std::size_t at = svg.find("<polyline", begin); at < end; at = svg.find("<polyline", at + 1)) {
+    const std::size_t p0 = svg.find("points=\"", at) + 8, p1 = svg.find('"', p0);
+    std::istringstream in(svg.substr(p0, p1 - p0));
+    std::string pair;
+    std::size_t n = 0;
+    while (in >> pair) ++n;
+    points.push_back(n);
+  }
+  return points;
+}
+
+TEST(RoadmapCli, SvgDrawsEquipmentRoutesAndFleetLegsWithALegend) {
+  const auto dir = scratch_dir("roadmap-routes");
+  // The paper's site: one scripted truck going back and forth between A and B, no fleet.
+  run_roadmap(source_path("scenarios/paper/site.yaml") + " --svg " + (dir / "paper.svg").string(), dir);
+  const std::string paper = read_file(dir / "paper.svg");
+  EXPECT_EQ(xml_problem(paper), "");
+  EXPECT_EQ(route_polylines(paper), (std::vector<std::size_t>{2}));
+  EXPECT_NE(paper.find(">equipment route: dump-truck<"), std::string::npos);
+  EXPECT_EQ(paper.find("fleet travel leg"), std::string::npos);
+  // Earthmoving: a truck fleet with two travel steps of three points each, no scripted equipment.
+  run_roadmap(source_path("scenarios/earthmoving.yaml") + " --svg " + (dir / "em.svg").string(), dir);
+  const std::string em = read_file(dir / "em.svg");
+  EXPECT_EQ(route_polylines(em), (std::vector<std::size_t>{3, 3}));
+  EXPECT_NE(em.find(">fleet travel leg: trucks<"), std::string::npos);
+  EXPECT_EQ(em.find("equipment route"), std::string::npos);
+  // The bands lie under the roadmap: the group comes before the first roadmap edge's colour.
+  EXPECT_LT(em.find("<g id=\"routes\">"), em.find("stroke:rgb("));
 }
 
 }  // namespace
