@@ -2,11 +2,14 @@
 // "site.geo"), used by the GeoJSON outputs of `sitesim run`.
 #include "scenario_parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace sitesim::activities::detail {
 namespace {
+
+constexpr double kMaxGeoReach = 100'000.0;  // m
 
 std::string fig(double v) {
   std::ostringstream o;
@@ -59,6 +62,19 @@ void ScenarioParser::site_geo(const Field& f) {
                      "placing the site on the earth needs units.length to be a unit of length (m, cm, mm, km, ft, "
                      "us-ft, in, yd, mi); got '" + sc_.length_unit + "'");
     ok = false;
+  }
+  // A local projection stands for a site, not a country: within 100 km of
+  // the origin the azimuthal equidistant projection's scale error stays
+  // below 0.005%; much farther the site would wrap around the earth.
+  if (ok && !sc_.site.boundary.empty()) {
+    double far = 0.0;
+    for (const Vec2& p : sc_.site.boundary) far = std::max(far, p.norm() * g.metres_per_unit);
+    if (far > kMaxGeoReach) {
+      r_.diags().error(f.node, f.path,
+                       "the site reaches " + fig(std::ceil(far / 100.0) / 10.0) + " km from site.geo.origin (its point (0, 0)); a site "
+                       "placed on the earth must lie within " + fig(kMaxGeoReach / 1000.0) + " km of it");
+      ok = false;
+    }
   }
   if (ok) sc_.site.geo = g;
 }

@@ -39,8 +39,19 @@ struct SiteProjection::Context {
 std::string site_pipeline(const activities::GeoReference& g) {
   // +x along the bearing b (clockwise from north), +y 90 degrees to its left:
   // east = m (x sin b - y cos b), north = m (x cos b + y sin b).
-  const double b = g.rotation * std::numbers::pi / 180.0, m = g.metres_per_unit;
-  const double s = std::sin(b), c = std::cos(b);
+  const double m = g.metres_per_unit;
+  double s = 0.0, c = 0.0;
+  // Whole quarter turns exactly (no 6e-17 in the pipeline for rotation 90).
+  const double quarter = g.rotation / 90.0;
+  if (quarter == std::round(quarter)) {
+    const long q = ((static_cast<long>(quarter) % 4) + 4) % 4;
+    s = q == 1 ? 1.0 : q == 3 ? -1.0 : 0.0;
+    c = q == 0 ? 1.0 : q == 2 ? -1.0 : 0.0;
+  } else {
+    const double b = g.rotation * std::numbers::pi / 180.0;
+    s = std::sin(b);
+    c = std::cos(b);
+  }
   return "+proj=pipeline +step +proj=affine +s11=" + num(m * s) + " +s12=" + num(-m * c) + " +s21=" + num(m * c) +
          " +s22=" + num(m * s) + " +step +inv +proj=aeqd +lat_0=" + num(g.lat) + " +lon_0=" + num(g.lon) +
          " +ellps=WGS84 +step +proj=unitconvert +xy_in=rad +xy_out=deg";

@@ -177,7 +177,7 @@ TEST(PlanCli, SvgHasATitleAndClipsRegionsToThePlot) {
   const std::size_t t = svg.find(title);
   ASSERT_NE(t, std::string::npos);
   const std::string line = svg.substr(t, svg.find("</text>", t) - t);
-  for (const std::string part : {std::string("Paper case study"), "trip 0 (" + j["worker"].get<std::string>() + ")",
+  for (const std::string& part : {std::string("Paper case study"), "trip 0 (" + j["worker"].get<std::string>() + ")",
                                  j["status"].get<std::string>()})
     EXPECT_NE(line.find(part), std::string::npos) << part << " in " << line;
   // The plot rectangle is the clip path; every region, box and plan line is inside the clipped group.
