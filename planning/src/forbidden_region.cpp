@@ -2,6 +2,7 @@
 // segment) and the index that skips pairs that cannot interact.
 #include "sitesim/planning/forbidden_region.h"
 
+#include "box_math.h"
 #include "motion_pieces.h"
 
 #include <boost/geometry.hpp>
@@ -40,7 +41,12 @@ std::optional<std::optional<StBox>> ellipse_box(const RegionPiece& p) {
   // J^-1 = [[-w.y, w.x], [-u.y, u.x]] / det; z0 = -J^-1 e.
   const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
   const double s_c = -row_s.dot(p.e), t_c = -row_t.dot(p.e);
-  const double hs = p.R * row_s.norm(), ht = p.R * row_t.norm();
+  double hs = p.R * row_s.norm(), ht = p.R * row_t.norm();
+  if (p.boxed()) {
+    // The rounded rectangle's support function: R |g| + a |g.h| + b |g.perp(h)|.
+    hs += detail::core_support(detail::core_of(p), row_s);
+    ht += detail::core_support(detail::core_of(p), row_t);
+  }
   const StBox e{s_c - hs, s_c + hs, t_c - ht, t_c + ht};
   if (e.s_max <= p.s0 || e.s_min >= p.s1 || e.t_max <= p.t0 || e.t_min >= p.t1) {
     return std::optional<StBox>{};  // misses the rectangle: empty (or touching only)
@@ -68,7 +74,15 @@ bool RegionPiece::parked() const { return w.isZero(); }
 bool RegionPiece::contains(double s, double t) const {
   if (s < s0 || s > s1 || t < t0 || t > t1) return false;
   const Vec2 d = parked() ? Vec2(e + u * s) : Vec2(e + u * s - w * t);
+  if (boxed()) return detail::core_dist2(detail::core_of(*this), d) < R * R;
   return d.squaredNorm() < R * R;
+}
+
+std::optional<Interval> RegionPiece::closure_t_interval(double s) const {
+  if (s < s0 || s > s1) return std::nullopt;
+  RegionPiece grown = *this;
+  grown.R += 1e-9 * (R + ha + hb);
+  return grown.line_interval(s, 0.0, 0.0, 1.0);
 }
 
 std::optional<Interval> RegionPiece::t_interval(double s) const {
@@ -83,7 +97,11 @@ std::optional<Interval> RegionPiece::line_interval(double sa, double ta, double 
   const Vec2 g = u * ds - w * dt;
   const double gg = g.squaredNorm();
   Interval in{-kInf, kInf};
-  if (gg <= 1e-24) {
+  if (boxed()) {
+    auto c = detail::core_chord(detail::core_of(*this), R, d0, g);
+    if (!c) return std::nullopt;
+    in = *c;
+  } else if (gg <= 1e-24) {
     if (d0.squaredNorm() >= R * R) return std::nullopt;
   } else {
     const double perp = d0.x() * g.y() - d0.y() * g.x();
@@ -112,7 +130,16 @@ std::optional<Interval> RegionPiece::line_interval(double sa, double ta, double 
 
 std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, const Vec2& pa,
                                       const Vec2& w, double ta, double tb, double R) {
+  return make_piece(path, j, pa, w, ta, tb, R, Vec2(1.0, 0.0), 0.0, 0.0);
+}
+
+std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, const Vec2& pa,
+                                      const Vec2& w, double ta, double tb, double R, const Vec2& h,
+                                      double ha, double hb) {
   RegionPiece p;
+  p.h = h;
+  p.ha = ha;
+  p.hb = hb;
   p.segment = j;
   p.s0 = path.cum()[j];
   p.s1 = path.cum()[j + 1];
@@ -143,18 +170,21 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
   }
   const bgi::rtree<Entry, bgi::rstar<16>> tree(entries.begin(), entries.end());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const double R = q.worker_radius + bodies[b].radius + q.safety_buffer;
+    const detail::BodyShape shape = detail::body_shape(bodies[b], q);
     const std::vector<MotionPiece> pieces = motion_pieces(bodies[b].trajectory);
+    const std::vector<Vec2> headings = shape.boxed ? detail::piece_headings(pieces, bodies[b].initial_heading) : std::vector<Vec2>();
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       const MotionPiece& mp = pieces[k];
       if (mp.ta > q.horizon) continue;
       std::vector<Entry> hits;
-      tree.query(bgi::intersects(box3(mp.pa, mp.end(), R, mp.ta, mp.tb)), std::back_inserter(hits));
+      tree.query(bgi::intersects(box3(mp.pa, mp.end(), shape.reach, mp.ta, mp.tb)), std::back_inserter(hits));
       for (const Entry& h : hits) {
-        // Exact spatial pre-check: the swept segment must come within R of the worker segment.
+        // Exact spatial pre-check: the swept segment must come within reach of the worker segment.
         const Segment ws{path.points()[h.second], path.points()[h.second + 1]};
-        if (distance(ws, Segment{mp.pa, mp.end()}) >= R) continue;
-        auto piece = make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, R);
+        if (distance(ws, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
+        auto piece = shape.boxed ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R, headings[k],
+                                              shape.ha, shape.hb)
+                                 : make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
         if (!piece) continue;
         piece->body = b;
         piece->piece = k;

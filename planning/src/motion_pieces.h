@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace sitesim::planning::detail {
@@ -51,6 +52,26 @@ inline std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
     out.push_back({a.t, b.t, a.p, w.squaredNorm() < 1e-24 ? Vec2(Vec2::Zero()) : w});
   }
   out.push_back({tr.knots.back().t, kInf, tr.knots.back().p, Vec2::Zero()});
+  return out;
+}
+
+/// The heading (unit) of a box body on each of its pieces: the direction of
+/// travel on a moving piece; a standing piece keeps the last travel's, and
+/// before any travel takes the first travel's; +x for a body that never moves
+/// (docs/spacetime.md, "Box bodies"), or `before` when given.
+inline std::vector<Vec2> piece_headings(const std::vector<MotionPiece>& pieces,
+                                        const std::optional<Vec2>& before = std::nullopt) {
+  std::vector<Vec2> out(pieces.size(), Vec2(1.0, 0.0));
+  std::size_t first = pieces.size();
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (pieces[k].w.isZero()) {
+      if (k > 0) out[k] = out[k - 1];
+      continue;
+    }
+    out[k] = pieces[k].w.normalized();
+    if (first == pieces.size()) first = k;
+  }
+  for (std::size_t k = 0; k < first && (before || first < pieces.size()); ++k) out[k] = before ? *before : out[first];
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "sitesim/planning/moving_body.h"
 
+#include "motion_pieces.h"
 #include "route_cycle.h"
 
 #include <algorithm>
@@ -48,6 +49,23 @@ Trajectory route_trajectory(const RouteMotion& m, double horizon) {
     if (m.pattern == MotionPattern::once || out.knots.size() == before) break;
   }
   return out;
+}
+
+Vec2 body_heading(const MovingBody& body, double t) {
+  const std::vector<detail::MotionPiece> pieces = detail::motion_pieces(body.trajectory);
+  if (pieces.empty()) return body.initial_heading.value_or(Vec2(1.0, 0.0));
+  const std::vector<Vec2> headings = detail::piece_headings(pieces, body.initial_heading);
+  auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
+                             [](double x, const detail::MotionPiece& p) { return x < p.ta; });
+  return headings[it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1];
+}
+
+std::optional<Vec2> first_leg_heading(const std::vector<Vec2>& route) {
+  for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+    const Vec2 d = route[i + 1] - route[i];
+    if (d.norm() > 1e-12) return Vec2(d.normalized());
+  }
+  return std::nullopt;
 }
 
 }  // namespace sitesim::planning

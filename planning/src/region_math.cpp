@@ -1,6 +1,9 @@
 // Closed-form extremes of linear functionals over one forbidden-region piece:
-// the closure of {|e + u s - w t| <= R} intersected with a convex clip polygon.
+// the closure of {|e + u s - w t| <= R} (a box: {dist(e + u s - w t, core) <= R})
+// intersected with a convex clip polygon.
 #include "sitesim/planning/forbidden_region.h"
+
+#include "box_math.h"
 
 #include <Eigen/Dense>
 
@@ -19,6 +22,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Vec2 rel(const RegionPiece& p, const Vec2& z) { return p.e + p.u * z.x() - p.w * z.y(); }
 
 bool in_closure(const RegionPiece& p, const Vec2& z) {
+  if (p.boxed()) return detail::core_dist2(detail::core_of(p), rel(p, z)) <= p.R * p.R * (1.0 + 1e-12);
   return rel(p, z).squaredNorm() <= p.R * p.R * (1.0 + 1e-12);
 }
 
@@ -55,18 +59,27 @@ std::optional<std::pair<Vec2, Vec2>> ellipse_support(const RegionPiece& p, const
   const Vec2 z0 = -Jinv * p.e;
   const Vec2 g = Jinv.transpose() * n;
   if (g.norm() == 0.0) return std::make_pair(z0, z0);
+  if (p.boxed()) {
+    // n . z = g . (d - e) with d = J z + e: the rounded rectangle's support points.
+    const detail::BoxCore k = detail::core_of(p);
+    const Vec2 hi = detail::rounded_support_point(k, p.R, g), lo = detail::rounded_support_point(k, p.R, -g);
+    return std::make_pair(Vec2(Jinv * (hi - p.e)), Vec2(Jinv * (lo - p.e)));
+  }
   const Vec2 off = Jinv * (g * (p.R / g.norm()));
   return std::make_pair(Vec2(z0 + off), Vec2(z0 - off));
 }
 
 /// Min and max of n . z over closure(E) within a bounded convex polygon (one
-/// pass: both share the vertex and edge candidates).
-std::optional<Interval> extremes_over_polygon(const RegionPiece& p, const Poly& poly, const Vec2& n) {
+/// pass: both share the vertex and edge candidates); `argmax` gets a point
+/// where the max is reached.
+std::optional<Interval> extremes_over_polygon(const RegionPiece& p, const Poly& poly, const Vec2& n,
+                                              Vec2* argmax = nullptr) {
   if (poly.n < 3) return std::nullopt;
   Interval out{kInf, -kInf};
   auto take = [&](const Vec2& z) {
     const double x = n.dot(z);
     out.lo = std::min(out.lo, x);
+    if (x > out.hi && argmax) *argmax = z;
     out.hi = std::max(out.hi, x);
   };
   for (int i = 0; i < poly.n; ++i) {
@@ -75,6 +88,15 @@ std::optional<Interval> extremes_over_polygon(const RegionPiece& p, const Poly& 
     if (in_closure(p, a)) take(a);
     const Vec2 d0 = rel(p, a);
     const Vec2 g = rel(p, b) - d0;
+    if (p.boxed()) {
+      // Where the edge crosses the rounded rectangle's boundary (segment or arc).
+      if (auto c = detail::core_chord(detail::core_of(p), p.R, d0, g)) {
+        for (double lam : {c->lo, c->hi}) {
+          if (lam >= 0.0 && lam <= 1.0) take(a + (b - a) * lam);
+        }
+      }
+      continue;
+    }
     const double gg = g.squaredNorm();
     if (gg <= 0.0) continue;
     const double mid = -g.dot(d0) / gg;
@@ -96,6 +118,13 @@ std::optional<Interval> extremes_over_polygon(const RegionPiece& p, const Poly& 
 
 /// The parked piece's s band |e + u s| < R within [s0, s1].
 std::optional<Interval> parked_band(const RegionPiece& p) {
+  if (p.boxed()) {
+    auto c = detail::core_chord(detail::core_of(p), p.R, p.e, p.u);
+    if (!c) return std::nullopt;
+    const Interval band{std::max(p.s0, c->lo), std::min(p.s1, c->hi)};
+    if (band.lo >= band.hi) return std::nullopt;
+    return band;
+  }
   const double mid = -p.e.dot(p.u);
   const double perp = p.e.x() * p.u.y() - p.e.y() * p.u.x();
   const double disc = p.R * p.R - perp * perp;
@@ -117,6 +146,17 @@ std::optional<Interval> piece_range(const RegionPiece& p, double a, double b) {
     return Interval{std::min(a * band->lo, a * band->hi) + t_lo, std::max(a * band->lo, a * band->hi) + t_hi};
   }
   return extremes_over_polygon(p, rect(p.s0, p.s1, p.t0, p.t1), Vec2(a, b));
+}
+
+std::optional<Vec2> piece_argmax(const RegionPiece& p, double a, double b) {
+  if (p.parked()) {
+    auto band = parked_band(p);
+    if (!band || (b > 0.0 && !std::isfinite(p.t1)) || (b < 0.0 && !std::isfinite(p.t0))) return std::nullopt;
+    return Vec2(a >= 0.0 ? band->hi : band->lo, b > 0.0 ? p.t1 : p.t0);
+  }
+  Vec2 z;
+  if (!extremes_over_polygon(p, rect(p.s0, p.s1, p.t0, p.t1), Vec2(a, b), &z)) return std::nullopt;
+  return z;
 }
 
 std::optional<double> piece_max(const RegionPiece& p, double a, double b) {

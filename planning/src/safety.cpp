@@ -1,6 +1,9 @@
 // Closed-form conflict detection per pair of linear pieces (paper Problem 2).
 #include "sitesim/planning/safety.h"
 
+#include "box_math.h"
+#include "motion_pieces.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -111,11 +114,48 @@ Box2 span_box(const Trajectory& tr, double t0, double t1) {
   return box;
 }
 
-/// Conflicts and closest approach of the worker with one body.
+/// The closest approach of the offset d0 + v tau (tau in [0, T]) to the box
+/// core: (tau, distance), exact. Outside the core the distance from a segment
+/// to a rectangle is reached at a segment end or at the foot of a corner;
+/// crossing the core it is 0 where it enters.
+std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, const Vec2& v, double T) {
+  if (auto c = detail::core_chord(k, 1e-300, d0, v)) {
+    const double tau = std::clamp(c->lo, 0.0, T);
+    if (c->hi > 0.0 && c->lo < T) return {tau, std::sqrt(detail::core_dist2(k, d0 + v * tau))};
+  }
+  std::pair<double, double> best{0.0, std::sqrt(detail::core_dist2(k, d0))};
+  auto take = [&](double tau) {
+    const double d = std::sqrt(detail::core_dist2(k, d0 + v * tau));
+    if (d < best.second) best = {tau, d};
+  };
+  take(T);
+  const double vv = v.squaredNorm();
+  if (vv > 0.0) {
+    const Vec2 perp(-k.h.y(), k.h.x());
+    for (const double sx : {-1.0, 1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        const Vec2 corner = k.h * (sx * k.a) + perp * (sy * k.b);
+        take(std::clamp((corner - d0).dot(v) / vv, 0.0, T));
+      }
+    }
+  }
+  return best;
+}
+
+/// Conflicts and closest approach of the worker with one body. A box body's
+/// separation is the distance from the worker's centre to its rectangle
+/// (the heading of the body's piece at the interval's midpoint).
 void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
                    std::size_t index, SafetyReport& out, bool summaries) {
   BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
-  const double R = (rw + body.radius + buffer) * (1.0 - 1e-9);
+  const detail::BodyShape shape = detail::body_shape(body, rw, buffer);
+  const double R = shape.R * (1.0 - 1e-9);
+  std::vector<detail::MotionPiece> pieces;
+  std::vector<Vec2> headings;
+  if (shape.boxed) {
+    pieces = detail::motion_pieces(body.trajectory);
+    headings = detail::piece_headings(pieces, body.initial_heading);
+  }
   const std::vector<double> ts =
       breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
   std::vector<Conflict> found;
@@ -124,6 +164,49 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
     const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
     const Vec2 d0 = m.w0 - m.b0, v = m.vw - m.vb;
     const double vv = v.squaredNorm();
+    if (shape.boxed) {
+      const double tm = 0.5 * (ta + tb);
+      auto it = std::upper_bound(pieces.begin(), pieces.end(), tm,
+                                 [](double t, const detail::MotionPiece& p) { return t < p.ta; });
+      const std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
+      const detail::BoxCore core{headings.empty() ? Vec2(1.0, 0.0) : headings[k], shape.ha, shape.hb};
+      const auto [tmin, dmin] = box_closest(core, d0, v, T);
+      if (dmin < summary.min_separation) {
+        summary.min_separation = dmin;
+        summary.min_time = ta + tmin;
+        summary.at = m.w0 + m.vw * tmin;
+      }
+      if (dmin >= R) continue;
+      auto c = detail::core_chord(core, R, d0, v);
+      if (!c) continue;
+      const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
+      if (hi <= lo) continue;
+      const double b = ta + lo, e = ta + hi;
+      if (!found.empty() && b <= found.back().end + 1e-9) {
+        Conflict& fc = found.back();
+        fc.end = e;
+        if (dmin < fc.min_separation) {
+          fc.min_separation = dmin, fc.min_time = ta + tmin, fc.at = m.w0 + m.vw * tmin;
+        }
+        continue;
+      }
+      Conflict fc;
+      fc.body = index;
+      fc.begin = b;
+      fc.end = e;
+      fc.min_separation = dmin;
+      fc.min_time = ta + tmin;
+      fc.at = m.w0 + m.vw * tmin;
+      // Time to contact with the box itself (separation r_worker), velocities of the onset kept.
+      const Vec2 dl = d0 + v * lo;
+      if (detail::core_dist2(core, dl) <= rw * rw) {
+        fc.ttc = 0.0;
+      } else if (auto touch = detail::core_chord(core, rw, dl, v); touch && touch->lo >= 0.0) {
+        fc.ttc = touch->lo;
+      }
+      found.push_back(fc);
+      continue;
+    }
     const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
     const double dmin = (d0 + v * tmin).norm();
     if (dmin < summary.min_separation) {
@@ -196,7 +279,7 @@ SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
   const double t0 = worker.start_time(), t1 = worker.end_time();
   const Box2 wbox = span_box(worker, t0, t1);
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const double R = worker_radius + bodies[b].radius + safety_buffer;
+    const double R = detail::body_shape(bodies[b], worker_radius, safety_buffer).reach;
     if (wbox.distance(span_box(bodies[b].trajectory, t0, t1)) >= R) continue;
     evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, false);
   }

@@ -10,6 +10,13 @@
 /// body is parked (w = 0, a band of s for all t) or moves parallel to the
 /// segment (a slanted band). Each `RegionPiece` is that set clipped to the
 /// rectangle [s0, s1] x [t0, t1]; everything here is closed form, no sampling.
+///
+/// A box body (docs/spacetime.md, "Box bodies") is the same affine preimage of
+/// a rounded rectangle instead of a disk: the points within R of its core, the
+/// rectangle of half-length `ha` along the unit heading `h` and half-width `hb`
+/// across it (R = r_worker + buffer). A disk is the core ha = hb = 0. The
+/// preimage is convex, bounded by segments (the images of the box's sides) and
+/// elliptic arcs (the images of its rounded corners).
 
 #include "sitesim/planning/moving_body.h"
 
@@ -45,11 +52,20 @@ struct RegionPiece {
   Vec2 e{0.0, 0.0};  ///< d(s, t) = e + u s - w t (length units)
   Vec2 u{1.0, 0.0};  ///< unit direction of the worker segment
   Vec2 w{0.0, 0.0};  ///< body velocity (length/s)
-  double R = 0.0;    ///< combined radius r_worker + r_body + buffer (> 0)
+  double R = 0.0;    ///< combined radius r_worker + r_body + buffer (> 0); a box: r_worker + buffer
+  Vec2 h{1.0, 0.0};  ///< a box's unit heading (its long axis)
+  double ha = 0.0;   ///< a box's half-length along h (0 for a disk)
+  double hb = 0.0;   ///< a box's half-width across h (0 for a disk)
   StBox box;         ///< bounding box of the piece (the paper's quadrilateral)
 
   /// True when the body parks (w = 0): the piece is a vertical band of s.
   bool parked() const;
+  /// True for a box core (ha or hb > 0), false for a disk.
+  bool boxed() const { return ha > 0.0 || hb > 0.0; }
+  /// The closed chord at s: the open chord of the set grown by a relative
+  /// 1e-9 of its size, so never smaller than the closure (a box's sides map to
+  /// vertical edges, where the open chord at the s-range's end is empty).
+  std::optional<Interval> closure_t_interval(double s) const;
   /// True when (s, t) lies in the open forbidden set of this piece.
   bool contains(double s, double t) const;
   /// The open interval of t blocked at arc length s (clipped to [t0, t1]), if any.
@@ -80,6 +96,16 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
 /// velocity w over [ta, tb], or nullopt when it is empty. Exposed for tests.
 std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, const Vec2& pa,
                                       const Vec2& w, double ta, double tb, double R);
+
+/// make_piece for a box core: heading h (unit), half-length ha, half-width hb;
+/// R is then r_worker + buffer.
+std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, const Vec2& pa,
+                                      const Vec2& w, double ta, double tb, double R, const Vec2& h,
+                                      double ha, double hb);
+
+/// A point of the closed piece where a*s + b*t is largest (nullopt when the
+/// piece is empty or the maximum is unbounded); same candidates as piece_max.
+std::optional<Vec2> piece_argmax(const RegionPiece& piece, double a, double b);
 
 /// The extreme max over the closed piece of a*s + b*t (nullopt when the
 /// piece is empty; +inf when unbounded). Exact: candidates are clip-polygon

@@ -11,13 +11,36 @@
 
 namespace sitesim::planning {
 
-/// A disk of radius `radius` (> 0, length units) whose centre follows
-/// `trajectory` (clamped: it stands at its first knot before, at its last after).
+/// An oriented box footprint (length units): centred on the trajectory
+/// point, `length` along the heading, `width` across it. The heading is the
+/// direction of travel, kept while standing (before any travel: the first
+/// travel's; +x for a body that never moves) — docs/spacetime.md, "Box bodies".
+struct BoxFootprint {
+  double length = 0.0;  ///< > 0
+  double width = 0.0;   ///< > 0
+};
+
+/// A body whose reference point follows `trajectory` (clamped: it stands at
+/// its first knot before, at its last after): a disk of radius `radius` (> 0,
+/// length units), or, when `box` is set, that oriented box (radius 0).
 struct MovingBody {
   std::string id;
   double radius = 0.0;
   Trajectory trajectory;
+  std::optional<BoxFootprint> box{};
+  /// A box's heading (unit) while it stands before the first travel of
+  /// `trajectory`; unset: that travel's. Set when `trajectory` is a window cut
+  /// from a longer motion (the heading of the travel before the window).
+  std::optional<Vec2> initial_heading{};
 };
+
+/// The heading (unit) a box body has at time t by the rule of BoxFootprint
+/// (on the piece that starts at t when t is a knot time); +x for a body that
+/// never moves and has no initial_heading.
+Vec2 body_heading(const MovingBody& body, double t);
+
+/// The direction of the first leg of positive length of `route`, if any.
+std::optional<Vec2> first_leg_heading(const std::vector<Vec2>& route);
 
 /// How a scripted body repeats its route (the planning module's own enum;
 /// activities maps the scenario's Pattern onto it).

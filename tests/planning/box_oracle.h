@@ -1,0 +1,141 @@
+#pragma once
+// Oracles for box bodies, independent of the planner's closed forms: the
+// heading by the format's rule read straight off the knots, the exact
+// point-to-rectangle distance by Boost.Geometry, random box instances and a
+// fine-grid (s, t) reachability search against the true box.
+#include "sitesim/planning/velocity_plan.h"
+
+#include "velocity_oracle.h"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+
+#include <cmath>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace sitesim::planning::box_oracle {
+
+/// Heading at time t: the direction of the knot pair holding t when it moves;
+/// standing, the last travel's before t; before any travel, the first
+/// travel's (or the body's initial heading); +x when it never moves.
+inline Vec2 heading(const MovingBody& b, double t) {
+  const auto& k = b.trajectory.knots;
+  auto moving = [&](std::size_t i) { return k[i + 1].t > k[i].t && (k[i + 1].p - k[i].p).norm() > 1e-12; };
+  std::optional<std::size_t> last, first;
+  for (std::size_t i = 0; i + 1 < k.size(); ++i) {
+    if (!moving(i)) continue;
+    if (!first) first = i;
+    if (k[i].t <= t) last = i;
+  }
+  if (last) return (k[*last + 1].p - k[*last].p).normalized();
+  if (b.initial_heading) return *b.initial_heading;
+  if (first) return (k[*first + 1].p - k[*first].p).normalized();
+  return Vec2(1.0, 0.0);
+}
+
+/// Distance from p to the body at time t: to its rectangle (0 inside) for a
+/// box, to its centre for a disk.
+inline double separation(const MovingBody& b, const Vec2& p, double t) {
+  namespace bg = boost::geometry;
+  using P = bg::model::d2::point_xy<double>;
+  const Vec2 c = b.trajectory.position(t);
+  if (!b.box) return (p - c).norm();
+  const Vec2 h = heading(b, t), n(-h.y(), h.x());
+  const double a = 0.5 * b.box->length, w = 0.5 * b.box->width;
+  bg::model::polygon<P, false> poly;  // counter-clockwise
+  for (const auto& [x, y] : {std::pair(a, -w), std::pair(a, w), std::pair(-a, w), std::pair(-a, -w), std::pair(a, -w)}) {
+    const Vec2 q = c + h * x + n * y;
+    bg::append(poly.outer(), P(q.x(), q.y()));
+  }
+  return bg::distance(P(p.x(), p.y()), poly);
+}
+
+/// The distance below which the worker conflicts with the body.
+inline double threshold(const MovingBody& b, double rw, double buffer) {
+  return rw + buffer + (b.box ? 0.0 : b.radius);
+}
+
+/// A random instance like oracle::random_instance, with box bodies (length
+/// 2..9, width 1..3) driving back and forth between 2-3 random points.
+inline oracle::Instance random_box_instance(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0), u(0.0, 1.0);
+  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3), nroute(2, 3);
+  std::vector<Vec2> pts;
+  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
+  oracle::Instance in{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)};
+  const int n = nbody(rng);
+  for (int b = 0; b < n; ++b) {
+    RouteMotion m;
+    for (int k = nroute(rng); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
+    m.speed = sp(rng);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 10.0 * u(rng);
+    m.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    MovingBody body{"b" + std::to_string(b), 0.0, route_trajectory(m, 400.0)};
+    body.box = BoxFootprint{len(rng), wid(rng)};
+    in.bodies.push_back(body);
+  }
+  return in;
+}
+
+/// The same bodies as disks of the circumscribed radius.
+inline std::vector<MovingBody> circumscribed(const std::vector<MovingBody>& bodies) {
+  std::vector<MovingBody> out;
+  for (const MovingBody& b : bodies) {
+    out.push_back({b.id, b.box ? std::hypot(0.5 * b.box->length, 0.5 * b.box->width) : b.radius, b.trajectory});
+  }
+  return out;
+}
+
+/// oracle::grid_arrival with the true separation (cells free when every body
+/// is at least threshold + margin away at the grid time).
+inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt, double margin, bool conservative,
+                                          double until) {
+  const double ds = in.v * dt, L = in.path.length();
+  const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
+  std::vector<Vec2> pos(N + 1);
+  for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
+  auto free_at = [&](std::size_t i, double t) {
+    for (const auto& b : in.bodies) {
+      // Cheap reject first: the centre farther than the circumradius + threshold.
+      const double reach = threshold(b, in.rw, in.buffer) + margin +
+                           (b.box ? std::hypot(0.5 * b.box->length, 0.5 * b.box->width) : 0.0);
+      if ((pos[i] - b.trajectory.position(t)).norm() >= reach) continue;
+      if (separation(b, pos[i], t) < threshold(b, in.rw, in.buffer) + margin) return false;
+    }
+    return true;
+  };
+  std::vector<char> cur(N + 1, 0), nxt(N + 1, 0);
+  cur[0] = free_at(0, in.depart);
+  if (cur[0] && N == 0) return in.depart;
+  const auto K = static_cast<std::size_t>(std::ceil((until - in.depart) / dt));
+  for (std::size_t k = 1; k <= K; ++k) {
+    const double t = in.depart + double(k) * dt;
+    bool any = false;
+    for (std::size_t i = 0; i <= N; ++i) {
+      nxt[i] = (cur[i] || (i > 0 && cur[i - 1])) && free_at(i, t);
+      any = any || nxt[i];
+    }
+    if (nxt[N]) return t;
+    if (!any) return std::nullopt;
+    std::swap(cur, nxt);
+  }
+  return std::nullopt;
+}
+
+/// Smallest separation minus threshold over the plan, sampled every `step` s.
+inline double sampled_clearance(const oracle::Instance& in, const VelocityPlan& p, double step = 0.01) {
+  const Trajectory tr = plan_trajectory(in.path, p);
+  double worst = INFINITY;
+  for (double t = p.depart; t <= p.arrive; t += step) {
+    for (const auto& b : in.bodies) {
+      worst = std::min(worst, separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
+    }
+  }
+  return worst;
+}
+
+}  // namespace sitesim::planning::box_oracle
