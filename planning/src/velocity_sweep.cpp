@@ -82,6 +82,11 @@ Chord raw_chord(const RegionPiece& p, double s, double v) {
 /// vertical: at fixed s, |e + u s - w t| is smallest at t = w.(e + u s)/|w|^2,
 /// clamped to [t0, t1] (tangent point or clip corner).
 Chord end_chord(const RegionPiece& p, double s, double v) {
+  if (p.boxed()) {
+    // A box's sides map to vertical edges (docs/spacetime.md, "Box bodies"):
+    // at the s-range's end the closure chord is a segment, not a point.
+    if (auto iv = p.closure_t_interval(std::clamp(s, p.s0, p.s1))) return {iv->lo - s / v, iv->hi - s / v};
+  }
   Chord c = raw_chord(p, s, v);
   if (!c.empty()) return c;
   if (p.parked()) return {p.t0 - s / v, p.t1 - s / v};
@@ -116,6 +121,11 @@ struct Ctx {
     P.m_done = true;
     const RegionPiece& p = *P.rp;
     if (p.parked()) return P.m = P.a;  // hi = t1 - s/v decreases
+    if (p.boxed()) {
+      // The rounded rectangle's preimage: its extreme point in direction (-1/v, 1).
+      auto z = piece_argmax(p, -1.0 / v, 1.0);
+      return P.m = z ? std::clamp(z->x(), P.a, P.b) : P.a;
+    }
     double cand[5];
     int n = 0;
     cand[n++] = P.a;
