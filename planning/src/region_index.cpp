@@ -1,5 +1,7 @@
 #include "region_index.h"
 
+#include "box_math.h"
+
 #include <algorithm>
 #include <iterator>
 #include <tuple>
@@ -10,9 +12,11 @@ namespace bgi = boost::geometry::index;
 RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
   std::vector<Entry> entries;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const double R = query.worker_radius + bodies[b].radius + query.safety_buffer;
-    R_.push_back(R);
+    const BodyShape shape = body_shape(bodies[b], query);
+    const double R = shape.reach;
+    shapes_.push_back(shape);
     pieces_.push_back(motion_pieces(bodies[b].trajectory));
+    headings_.push_back(shape.boxed ? piece_headings(pieces_[b], bodies[b].initial_heading) : std::vector<Vec2>());
     for (std::size_t k = 0; k < pieces_[b].size(); ++k) {
       const MotionPiece& mp = pieces_[b][k];
       if (mp.ta > query.horizon) continue;
@@ -40,9 +44,11 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
     for (const Entry& h : hits) {
       const Ref& ref = refs_[h.second];
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
-      const double R = R_[ref.body];
-      if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= R) continue;
-      auto piece = make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, R);
+      const BodyShape& shape = shapes_[ref.body];
+      if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
+      auto piece = shape.boxed ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R,
+                                            headings_[ref.body][ref.piece], shape.ha, shape.hb)
+                               : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
       if (!piece) continue;
       piece->body = ref.body;
       piece->piece = ref.piece;
@@ -62,12 +68,18 @@ bool RegionIndex::blocked_throughout(const Vec2& p, double t0, double t1) const 
   for (const Entry& h : hits) {
     const Ref& ref = refs_[h.second];
     const MotionPiece& mp = pieces_[ref.body][ref.piece];
-    const double R = R_[ref.body];
+    const BodyShape& shape = shapes_[ref.body];
+    const double R = shape.R;
     // |d0 - w (t - ta)| < R with d0 = p - pa: an open interval of t.
     const Vec2 d0 = p - mp.pa;
     double lo = mp.ta, hi = mp.tb;
     const double ww = mp.w.squaredNorm();
-    if (ww == 0.0) {
+    if (shape.boxed) {
+      // dist(d0 - w (t - ta), box) < R: the rounded rectangle's chord.
+      auto c = core_chord({headings_[ref.body][ref.piece], shape.ha, shape.hb}, R, d0, -mp.w);
+      if (!c) continue;
+      if (ww != 0.0) lo = std::max(lo, mp.ta + c->lo), hi = std::min(hi, mp.ta + c->hi);
+    } else if (ww == 0.0) {
       if (d0.squaredNorm() >= R * R) continue;
     } else {
       const double mid = d0.dot(mp.w) / ww, perp2 = d0.squaredNorm() - mid * mid * ww;

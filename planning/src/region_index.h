@@ -3,6 +3,7 @@
 // of many short paths (the roadmap search's arcs) cost what they meet, not a
 // pass over every body piece per path as forbidden_regions makes.
 
+#include "box_math.h"
 #include "motion_pieces.h"
 
 #include "sitesim/planning/forbidden_region.h"
@@ -36,7 +37,8 @@ class RegionIndex {
   };
   using Entry = std::pair<Box3, std::size_t>;  // index into refs_
   std::vector<std::vector<MotionPiece>> pieces_;
-  std::vector<double> R_;
+  std::vector<BodyShape> shapes_;
+  std::vector<std::vector<Vec2>> headings_;  ///< per box body: its pieces' headings
   std::vector<Ref> refs_;
   boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>> tree_;
   RegionQuery query_;
