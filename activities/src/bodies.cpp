@@ -17,7 +17,10 @@ planning::RouteMotion route_motion(const Equipment& e) {
 
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& sc, double horizon) {
   std::vector<planning::MovingBody> out;
-  for (const Equipment& e : sc.equipment) out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(e), horizon)});
+  for (const Equipment& e : sc.equipment) {
+    out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(e), horizon), e.footprint,
+                   planning::first_leg_heading(e.route)});
+  }
   return out;
 }
 

@@ -67,15 +67,33 @@ void ScenarioParser::positive_numbers(const Field& entry,
   }
 }
 
+void ScenarioParser::body_shape(const Field& entry, double& radius, std::optional<planning::BoxFootprint>& box) {
+  // Exactly one of a disk (`radius`) or an oriented box (`footprint`).
+  const Field r = r_.child(entry, "radius"), fp = r_.child(entry, "footprint");
+  if (r.present() && fp.present()) {
+    r_.diags().error(fp.node, fp.path, "give exactly one of 'footprint' or 'radius'");
+    return;
+  }
+  if (!fp.present()) {
+    positive_numbers(entry, {{"radius", &radius}});
+    return;
+  }
+  if (!r_.expect_map(fp, {"length", "width"})) return;
+  planning::BoxFootprint b;
+  positive_numbers(fp, {{"length", &b.length}, {"width", &b.width}});
+  if (b.length > 0.0 && b.width > 0.0) box = b;
+}
+
 void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
+    if (!r_.expect_map(e, {"id", "radius", "footprint", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
     Equipment q;
     q.mark = mark_of(e.node);
     q.id = entry_id(e, "equipment");
-    positive_numbers(e, {{"radius", &q.radius}, {"speed", &q.speed}});
+    body_shape(e, q.radius, q.footprint);
+    positive_numbers(e, {{"speed", &q.speed}});
     const Field rt = r_.child(e, "route");
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
       q.route = *pts;
@@ -193,7 +211,7 @@ void ScenarioParser::fleets(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle", "breakdowns"})) continue;
+    if (!r_.expect_map(e, {"id", "count", "radius", "footprint", "speed", "start_at", "cycle", "breakdowns"})) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
     fl.id = entry_id(e, "fleet");
@@ -204,7 +222,8 @@ void ScenarioParser::fleets(const Field& f) {
       }
       fl.count = *v;
     }
-    positive_numbers(e, {{"radius", &fl.radius}, {"speed", &fl.speed}});
+    body_shape(e, fl.radius, fl.footprint);
+    positive_numbers(e, {{"speed", &fl.speed}});
     const Field sa = r_.child(e, "start_at");
     if (auto p = r_.require(sa) ? r_.point(sa, &sc_.site) : std::nullopt) {
       fl.start_at = *p;

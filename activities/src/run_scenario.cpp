@@ -117,7 +117,8 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   rep.trips = detail::list_trips(sc, rep.outcome);
   std::vector<detail::BodyTimeline::Entry> bodies;
   for (const Equipment& e : sc.equipment)
-    bodies.push_back({{e.id, e.radius, {}}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
+    bodies.push_back({{e.id, e.radius, {}, e.footprint, planning::first_leg_heading(e.route)},
+                      planning::RouteTimeline(route_motion(e), sc.run.horizon)});
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
   return rep;
@@ -187,7 +188,9 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
         rr.bodies.push_back(e.body);
         continue;
       }
-      rr.bodies.push_back({e.body.id, e.body.radius, windowed(*e.route, windows)});
+      rr.bodies.push_back({e.body.id, e.body.radius, windowed(*e.route, windows), e.body.box,
+                           e.body.box && !windows.empty() ? std::optional(detail::heading_before(e.body, &*e.route, windows.front().first))
+                                                          : std::nullopt});
     }
   }
   for (auto& p : planned) {

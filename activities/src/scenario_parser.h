@@ -73,6 +73,8 @@ class ScenarioParser {
   bool drawn_obstacle_entry(const Field& of);
   // motion_reader.cpp
   void equipment(const Field& f);
+  /// `radius` or `footprint` of an equipment or fleet entry (exactly one).
+  void body_shape(const Field& entry, double& radius, std::optional<planning::BoxFootprint>& box);
   void resources(const Field& f);
   void fleets(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);

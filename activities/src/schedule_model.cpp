@@ -322,7 +322,8 @@ class ScheduleModel {
       busy += fs.units[u].busy - std::max(0.0, fs.units[u].busy_until - sim_.now());
       fr.breakdowns += fs.units[u].breakdowns;
       fr.repair_time += fs.units[u].repair_time - std::max(0.0, fs.units[u].repair_until - sim_.now());
-      out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory});
+      out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory,
+                           sc_.fleets[f].footprint});
     }
     const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);
     fr.worked = active;

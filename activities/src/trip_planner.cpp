@@ -63,11 +63,31 @@ std::vector<planning::MovingBody> added_during(const Scenario& sc, const std::ve
 
 }  // namespace
 
+planning::Vec2 heading_before(const planning::MovingBody& body, const planning::RouteTimeline* route, double t0) {
+  planning::MovingBody b{body.id, 0.0, {}, std::nullopt, body.initial_heading};
+  if (route) {
+    // One period back holds a travel of the cycle if the body has started (else: its first leg's).
+    b.trajectory = route->window(route->period() > 0.0 ? t0 - route->period() : t0, t0);
+  } else {
+    // The knots from the last travel that begins before t0 up to t0 (the first travel's when none).
+    const auto& k = body.trajectory.knots;
+    auto hi = std::upper_bound(k.begin(), k.end(), t0, [](double t, const planning::Knot& x) { return t < x.t; });
+    auto lo = hi == k.begin() ? hi : hi - 1;
+    while (lo != k.begin() && (lo - 1)->p == lo->p) --lo;
+    if (lo != k.begin()) --lo;
+    if (lo == k.begin()) return planning::body_heading(body, t0);  // no travel before: the whole motion decides
+    if (hi != k.end()) ++hi;
+    b.trajectory.knots.assign(lo, hi);
+  }
+  return planning::body_heading(b, t0);
+}
+
 std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) const {
   std::vector<planning::MovingBody> out;
   out.reserve(bodies_.size());
   for (const auto& [b, route] : bodies_) {
-    planning::MovingBody s{b.id, b.radius, {}};
+    planning::MovingBody s{b.id, b.radius, {}, b.box};
+    if (b.box) s.initial_heading = heading_before(b, route ? &*route : nullptr, t0);
     if (route) {
       s.trajectory = route->window(t0, t1);
     } else {

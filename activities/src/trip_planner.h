@@ -37,6 +37,9 @@ class BodyTimeline {
   std::vector<Entry> bodies_;
 };
 
+/// A box body's heading at t0 from its whole motion (for a window cut at t0).
+planning::Vec2 heading_before(const planning::MovingBody& body, const planning::RouteTimeline* route, double t0);
+
 /// A planned trip: its record and its conflicts (naive and residual).
 struct PlannedTrip {
   TripRecord record;

@@ -42,16 +42,53 @@ std::optional<double> shortest_arrival(const Candidate& chosen, const planning::
 // (the roadmap keeps the worker's radius + margin from it), deduplicated. A
 // body whose disk of radius R holds the start or goal stays a space-time
 // obstacle only (the trip waits until it leaves, or is unavoidable).
+//
+// A standing box is its rectangle grown by the buffer: the 16-gon turned by
+// half a step (no vertex on the box's axes) with each vertex carried out to the
+// box's corner of its quadrant, which circumscribes the rounded rectangle.
+planning::Polygon standing_box(const planning::MovingBody& body, double t0, double buffer) {
+  constexpr int kSides = 16;
+  const double pi = std::acos(-1.0), outer = buffer / std::cos(pi / kSides);
+  const planning::Vec2 p = body.trajectory.position(t0), h = planning::body_heading(body, t0), n(-h.y(), h.x());
+  const double a = 0.5 * body.box->length, b = 0.5 * body.box->width;
+  planning::Polygon poly;
+  if (!(outer > 0.0)) {  // no buffer: the rectangle itself
+    for (const auto& [x, y] : {std::pair(a, b), std::pair(-a, b), std::pair(-a, -b), std::pair(a, -b)})
+      poly.push_back(p + h * x + n * y);
+    return poly;
+  }
+  for (int i = 0; i < kSides; ++i) {
+    const double ang = 2.0 * pi * (i + 0.5) / kSides, c = std::cos(ang), s = std::sin(ang);
+    poly.push_back(p + h * ((c > 0.0 ? a : -a) + outer * c) + n * ((s > 0.0 ? b : -b) + outer * s));
+  }
+  return poly;
+}
+
+// The distance from q to a standing box body's rectangle at t0.
+double box_distance(const planning::MovingBody& body, double t0, const planning::Vec2& q) {
+  const planning::Vec2 h = planning::body_heading(body, t0), d = q - body.trajectory.position(t0);
+  const double x = std::max(std::abs(d.dot(h)) - 0.5 * body.box->length, 0.0);
+  const double y = std::max(std::abs(h.x() * d.y() - h.y() * d.x()) - 0.5 * body.box->width, 0.0);
+  return std::hypot(x, y);
+}
+
 std::vector<planning::Polygon> standing_footprints(const std::vector<planning::MovingBody>& bodies, double t0,
                                                    double t1, double buffer, double rw, const planning::Vec2& from,
                                                    const planning::Vec2& to) {
   std::vector<std::array<double, 3>> disks;
+  std::vector<planning::Polygon> boxes;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const planning::Trajectory& tr = bodies[b].trajectory;
     const planning::Vec2 p = tr.position(t0);
     bool still = tr.position(t1) == p;
     for (const planning::Knot& k : tr.knots)
       if (k.t > t0 && k.t < t1 && k.p != p) still = false;
+    if (bodies[b].box) {
+      if (!still || box_distance(bodies[b], t0, from) < buffer + rw || box_distance(bodies[b], t0, to) < buffer + rw)
+        continue;
+      boxes.push_back(standing_box(bodies[b], t0, buffer));
+      continue;
+    }
     const double rho = bodies[b].radius + buffer, R = rho + rw;
     if (!still || (from - p).norm() < R || (to - p).norm() < R) continue;
     disks.push_back({p.x(), p.y(), rho});
@@ -69,6 +106,7 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
     }
     out.push_back(std::move(poly));
   }
+  for (auto& poly : boxes) out.push_back(std::move(poly));
   return out;
 }
 

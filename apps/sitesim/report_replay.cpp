@@ -103,6 +103,8 @@ ordered_json bodies_json(const activities::Scenario& sc, const ReplicationResult
     }
     out.push_back({{"id", b.id}, {"radius", b.radius}, {"kind", scripted ? "equipment" : "fleet"},
                    {"knots", flat}});
+    // A box body: drawn as its rectangle turned to its heading (docs/report.md).
+    if (b.box) out.back()["footprint"] = {b.box->length, b.box->width};
   }
   return out;
 }

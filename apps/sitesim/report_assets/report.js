@@ -176,10 +176,29 @@
   // ---- replay --------------------------------------------------------------
   function tripEnd(t) { return Math.max(t.depart, t.arrive, t.naive_arrive); }
   const bodyDots = D.bodies.map((b) => {
-    const c = el('circle', { class: 'body ' + b.kind, r: round(b.radius, 2), visibility: 'hidden' }, layer.moving);
+    const c = b.footprint
+      ? el('polygon', { class: 'body ' + b.kind, visibility: 'hidden' }, layer.moving)
+      : el('circle', { class: 'body ' + b.kind, r: round(b.radius, 2), visibility: 'hidden' }, layer.moving);
     el('title', {}, c).textContent = b.id;
     return c;
   });
+  // A box body's heading at t: the direction of its travel; standing, the
+  // last travel's; before any travel, the first travel's (docs/spacetime.md).
+  function bodyHeading(b, t) {
+    const k = b.knots, n = k.length / 3;
+    const dir = (j) => [k[3 * j + 4] - k[3 * j + 1], k[3 * j + 5] - k[3 * j + 2]];
+    const moving = (j) => k[3 * j + 3] > k[3 * j] && (k[3 * j + 4] !== k[3 * j + 1] || k[3 * j + 5] !== k[3 * j + 2]);
+    let i = Math.min(floorIndex(n, (j) => k[3 * j], t), n - 2);
+    for (let j = i; j >= 0; j--) if (moving(j)) return dir(j);
+    for (let j = Math.max(i, 0); j < n - 1; j++) if (moving(j)) return dir(j);
+    return [1, 0];
+  }
+  function boxPoints(b, p, t) {
+    const d = bodyHeading(b, t), m = Math.hypot(d[0], d[1]) || 1, hx = d[0] / m, hy = d[1] / m;
+    const a = b.footprint[0] / 2, w = b.footprint[1] / 2;
+    return [[a, w], [-a, w], [-a, -w], [a, -w]]
+      .map(([x, y]) => X(p[0] + hx * x - hy * y) + ',' + Y(p[1] + hy * x + hx * y)).join(' ');
+  }
   const workerDots = trips.map((t) => {
     const w = D.workers.find((x) => x.id === t.worker);
     const c = el('circle', { class: 'worker', r: Math.max(w ? w.radius : 0.5, markR * 0.7), visibility: 'hidden' }, layer.moving);
@@ -232,7 +251,8 @@
     D.bodies.forEach((b, i) => {
       const p = w >= 0 ? bodyPosition(b, replay.time) : null;
       bodyDots[i].setAttribute('visibility', p ? 'visible' : 'hidden');
-      if (p) { bodyDots[i].setAttribute('cx', X(p[0])); bodyDots[i].setAttribute('cy', Y(p[1])); }
+      if (p && b.footprint) bodyDots[i].setAttribute('points', boxPoints(b, p, replay.time));
+      else if (p) { bodyDots[i].setAttribute('cx', X(p[0])); bodyDots[i].setAttribute('cy', Y(p[1])); }
     });
     trips.forEach((tr, i) => {
       const st = workerState(i, replay.time);

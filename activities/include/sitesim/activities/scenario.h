@@ -5,6 +5,7 @@
 /// Lengths are in the scenario's length unit, times in seconds.
 
 #include "sitesim/planning/geometry.h"
+#include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
 #include <optional>
@@ -68,7 +69,8 @@ enum class Pattern { once, loop, back_and_forth };
 /// An individually scripted moving body (the paper's dump truck).
 struct Equipment {
   std::string id;
-  double radius = 0.0;          ///< disk footprint, > 0
+  double radius = 0.0;          ///< disk footprint, > 0 (0 with a box footprint)
+  std::optional<planning::BoxFootprint> footprint;  ///< oriented box instead of the disk
   double speed = 0.0;           ///< length units per second, > 0
   std::vector<Vec2> route;      ///< >= 2 points, in free space
   Pattern pattern = Pattern::once;
@@ -105,7 +107,8 @@ struct Breakdowns {
 struct Fleet {
   std::string id;
   std::int64_t count = 1;  ///< > 0
-  double radius = 0.0;     ///< > 0
+  double radius = 0.0;     ///< > 0 (0 with a box footprint)
+  std::optional<planning::BoxFootprint> footprint;  ///< oriented box instead of the disk
   double speed = 0.0;      ///< > 0
   Vec2 start_at{0.0, 0.0};
   std::vector<CycleStep> cycle;  ///< non-empty
