@@ -73,6 +73,25 @@ BENCHMARK(BM_PlanVelocitySegments)->RangeMultiplier(2)->Range(8, 256)->Complexit
 void BM_PlanVelocityTarget(benchmark::State& state) { run_plan(state, 100, 100); }
 BENCHMARK(BM_PlanVelocityTarget)->Unit(benchmark::kMicrosecond);
 
+/// The target scene with every body an oriented box 6 m x 2.5 m instead of a
+/// 3 m disk (same trajectories): the rounded-rectangle regions' cost against
+/// the ellipses' (wanted: <= 2x BM_PlanVelocityTarget).
+void BM_PlanVelocityTargetBoxes(benchmark::State& state) {
+  Scene scene = make_scene(100, 100, 42);
+  for (MovingBody& b : scene.bodies) {
+    b.radius = 0.0;
+    b.box = BoxFootprint{6.0, 2.5};
+  }
+  std::size_t waited = 0;
+  for (auto _ : state) {
+    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
+    waited += p.wait > 0.0;
+    benchmark::DoNotOptimize(p.arrive);
+  }
+  state.counters["waits"] = static_cast<double>(waited) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PlanVelocityTargetBoxes)->Unit(benchmark::kMicrosecond);
+
 void BM_ForbiddenRegions(benchmark::State& state) {
   const Scene scene = make_scene(100, 100, 42);
   for (auto _ : state) {
