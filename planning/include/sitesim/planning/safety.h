@@ -3,6 +3,9 @@
 /// Problem 2), with surrogate safety measures in the style of SUMO's SSM device.
 /// Separation = distance between the disk centres (length units); a conflict
 /// is a maximal time interval with separation < r_worker + r_body + buffer.
+/// A box body's separation is the distance from the worker's centre to its
+/// rectangle (0 inside), its threshold r_worker + buffer (docs/spacetime.md,
+/// "Box bodies").
 
 #include "sitesim/planning/moving_body.h"
 
