@@ -6,6 +6,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # JSON outputs (apps) and reading shard results
+find_package(CLI11 2.1 CONFIG REQUIRED)     # the command line of apps/sitesim (header-only)
 
 if(NOT TARGET sitesim_dep::yaml)
   add_library(sitesim_dep_yaml INTERFACE)

@@ -12,8 +12,7 @@
 namespace sitesim::cli {
 namespace {
 
-int run_check(const std::vector<std::string>& argv) {
-  const Args args(argv, {"junit", "jobs"}, {"quiet"}, {{"-j", "--jobs"}, {"-q", "--quiet"}});
+int run_check(const Args& args) {
   if (args.positional().empty()) throw UsageError("no scenario file or directory given");
   const bool quiet = args.flag("quiet");
   const int jobs = jobs_option(args);
@@ -42,9 +41,17 @@ int run_check(const std::vector<std::string>& argv) {
   return failed > 0 ? kExitFound : kExitOk;
 }
 
-const CommandRegistrar registrar{
-    {"check", "sitesim check FILE|DIR... [--junit OUT.xml] [--jobs J] [--quiet]",
-     "run the scenarios' expect: blocks, print expected against got; exit 1 on any failed expectation", run_check}};
-
 }  // namespace
+
+Command check_command() {
+  return {"check",
+          "sitesim check FILE|DIR... [--junit OUT.xml] [--jobs J] [--quiet]",
+          "run the scenarios' expect: blocks, print expected against got; exit 1 on any failed expectation",
+          "PATH",
+          "scenario files, or directories searched for *.yaml and *.yml",
+          {{"--junit", "OUT.xml", "also write the results as JUnit XML (for CI)"},
+           {"-j,--jobs", "J", "scenarios checked at a time, 1 to 256 (default 1)"},
+           {"-q,--quiet", "", "no progress, table or summary line on stdout"}},
+          run_check};
+}
 }  // namespace sitesim::cli

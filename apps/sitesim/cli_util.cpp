@@ -12,40 +12,6 @@
 
 namespace sitesim::cli {
 
-Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
-           const std::vector<std::string>& flags, const std::map<std::string, std::string>& aliases) {
-  auto is = [](const std::vector<std::string>& v, const std::string& s) {
-    return std::find(v.begin(), v.end(), s) != v.end();
-  };
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    std::string arg = argv[i];
-    if (arg.size() < 2 || arg[0] != '-' || (arg[1] >= '0' && arg[1] <= '9')) {
-      positional_.push_back(arg);
-      continue;
-    }
-    if (auto it = aliases.find(arg); it != aliases.end()) arg = it->second;
-    std::optional<std::string> inline_value;
-    if (auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-      inline_value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-    }
-    const std::string name = arg.rfind("--", 0) == 0 ? arg.substr(2) : arg.substr(1);
-    if (is(flags, name) && !inline_value) {
-      flags_.push_back(name);
-    } else if (is(value_options, name)) {
-      if (inline_value) {
-        values_[name].push_back(*inline_value);
-      } else if (i + 1 < argv.size()) {
-        values_[name].push_back(argv[++i]);
-      } else {
-        throw UsageError("option --" + name + " needs a value");
-      }
-    } else {
-      throw UsageError("unknown option '" + argv[i] + "'");
-    }
-  }
-}
-
 bool Args::flag(const std::string& name) const {
   return std::find(flags_.begin(), flags_.end(), name) != flags_.end();
 }

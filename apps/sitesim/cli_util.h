@@ -1,5 +1,6 @@
 #pragma once
-// Shared CLI plumbing: argument parsing, scenario loading with diagnostics,
+// Shared CLI plumbing: parsed arguments and their value checks, scenario
+// loading with diagnostics,
 // atomic output files.
 
 #include "sitesim/activities/scenario.h"
@@ -18,15 +19,14 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A parsed command line: `--name value` options, `--flag` switches, positionals.
-/// Options may repeat (`--set A=1 --set B=2`).
+/// A parsed command line (filled by parse_command_line() from CLI11's
+/// results, command.h): `--name value` options by long name, switches,
+/// positionals. Options may repeat (`--set A=1 --set B=2`).
 class Args {
  public:
-  /// `value_options` take a value (`--json OUT` or `--json=OUT`); `flags` do not.
-  /// Short aliases map `-o` to `--output` etc. Anything else starting with '-' is an error.
-  Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
-       const std::vector<std::string>& flags,
-       const std::map<std::string, std::string>& aliases = {});
+  void add_value(const std::string& name, const std::string& value) { values_[name].push_back(value); }
+  void add_flag(const std::string& name) { flags_.push_back(name); }
+  void add_positional(const std::string& value) { positional_.push_back(value); }
 
   bool flag(const std::string& name) const;
   std::optional<std::string> value(const std::string& name) const;  ///< last occurrence

@@ -12,8 +12,7 @@
 namespace sitesim::cli {
 namespace {
 
-int run_merge(const std::vector<std::string>& argv) {
-  const Args args(argv, {"output"}, {"quiet"}, {{"-o", "--output"}, {"-q", "--quiet"}});
+int run_merge(const Args& args) {
   if (args.positional().empty()) throw UsageError("expected at least one shard directory");
   const std::string out = args.required_output("output");
   // OUT may be a shard directory itself: its runs/ is kept across the swap.
@@ -29,9 +28,16 @@ int run_merge(const std::vector<std::string>& argv) {
   return kExitOk;
 }
 
-const CommandRegistrar registrar{
-    {"merge", "sitesim merge DIR... -o OUT [--quiet]",
-     "combine the shard outputs of one sweep into sweep.csv, intervals.csv, sweep.svg and report.html", run_merge}};
-
 }  // namespace
+
+Command merge_command() {
+  return {"merge",
+          "sitesim merge DIR... -o OUT [--quiet]",
+          "combine the shard outputs of one sweep into sweep.csv, intervals.csv, sweep.svg and report.html",
+          "DIR",
+          "shard output directories (each holding runs/)",
+          {{"-o,--output", "OUT", "output directory (required); may be one of the shard directories"},
+           {"-q,--quiet", "", "no console table"}},
+          run_merge};
+}
 }  // namespace sitesim::cli

@@ -184,8 +184,7 @@ activities::TripReplay replay(const activities::Scenario& sc, const Selection& s
                    std::to_string(s.seed) + ")" + has);
 }
 
-int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"trip", "worker", "nth", "replication", "seed", "mode", "json", "svg"}, {"quiet"});
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("expected one scenario FILE");
   if (args.value("mode"))
     throw UsageError("--mode is gone: plan plans a trip as run does; set planning.velocity in the scenario instead");
@@ -213,11 +212,24 @@ int run(const std::vector<std::string>& argv) {
   return kExitOk;
 }
 
-const CommandRegistrar registrar{
-    {"plan",
-     "sitesim plan FILE [--trip N | --worker W [--nth I]] [--replication R] [--seed S] --json OUT.json [--svg ST.svg]",
-     "plans one trip of a run as run does: its trips.csv row, forbidden regions, STOP/MOVE plan, knots, conflicts",
-     run}};
-
 }  // namespace
+
+Command plan_command() {
+  return {"plan",
+          "sitesim plan FILE [--trip N | --worker W [--nth I]] [--replication R] [--seed S] --json OUT.json "
+          "[--svg ST.svg] [--quiet]",
+          "plans one trip of a run as run does: its trips.csv row, forbidden regions, STOP/MOVE plan, knots, conflicts",
+          "FILE",
+          "the scenario file (YAML)",
+          {{"--trip", "N", "the trip numbered N in trips.csv (default 0)"},
+           {"--worker", "W", "a worker's trip instead: worker W (default the first worker)"},
+           {"--nth", "I", "with --worker: its I-th trip, counted from 0 (default 0)"},
+           {"--replication", "R", "the replication whose schedule is run (default 0)"},
+           {"--seed", "S", "base seed, as run --seed (default run.seed)"},
+           {"--json", "OUT.json", "the plan as JSON (required)"},
+           {"--svg", "ST.svg", "also draw the (s, t) diagram of the chosen path"},
+           {"-q,--quiet", "", "do not print the loader's warnings and notes"},
+           {"--mode", "M", "gone: set planning.velocity in the scenario", true}},
+          run};
+}
 }  // namespace sitesim::cli

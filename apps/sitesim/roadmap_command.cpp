@@ -214,8 +214,7 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   return s.out.str();
 }
 
-int run_roadmap(const std::vector<std::string>& argv) {
-  const Args args(argv, {"epoch", "from", "to", "json", "svg"}, {"quiet"}, {{"-q", "--quiet"}});
+int run_roadmap(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("expects exactly one scenario file");
   const long long epoch = args.integer("epoch", 0, 0);
   const std::string json_path = args.required_output("json");
@@ -273,9 +272,20 @@ int run_roadmap(const std::vector<std::string>& argv) {
   return kExitOk;
 }
 
-const CommandRegistrar registrar{
-    {"roadmap", "sitesim roadmap FILE [--epoch N] [--from P --to Q] --json OUT.json [--svg OUT.svg]",
-     "the GVD roadmap of a layout and, with --from/--to, the shortest path and alternatives", run_roadmap}};
-
 }  // namespace
+
+Command roadmap_command() {
+  return {"roadmap",
+          "sitesim roadmap FILE [--epoch N] [--from P --to Q] --json OUT.json [--svg OUT.svg] [--quiet]",
+          "the GVD roadmap of a layout and, with --from/--to, the shortest path and alternatives",
+          "FILE",
+          "the scenario file (YAML)",
+          {{"--epoch", "N", "layout epoch; only 0, the initial layout, is available here"},
+           {"--from", "P", "start of a path: a name from site.points or x,y (with --to)"},
+           {"--to", "Q", "goal of the path: a name from site.points or x,y (with --from)"},
+           {"--json", "OUT.json", "the roadmap as JSON (required; docs/roadmap.md)"},
+           {"--svg", "OUT.svg", "also draw the site, the roadmap and the paths"},
+           {"-q,--quiet", "", "do not print the loader's warnings"}},
+          run_roadmap};
+}
 }  // namespace sitesim::cli

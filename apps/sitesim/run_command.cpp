@@ -21,9 +21,7 @@ const std::vector<std::string> kRunFiles{"summary.json", "activities.csv", "trip
                                          "epochs.csv",   "events.csv",     "report.html",
                                          "trajectories.csv", "equipment.csv"};
 
-int run_run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"output", "seed", "replications", "jobs", "report-replication"},
-                  {"trace", "quiet", "no-report"}, {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
+int run_run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
   const bool quiet = args.flag("quiet");
   const activities::Scenario sc = load_or_exit(args.positional()[0], quiet);
@@ -73,11 +71,23 @@ int run_run(const std::vector<std::string>& argv) {
   return kExitOk;
 }
 
-const CommandRegistrar registrar{
-    {"run",
-     "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--no-report] "
-     "[--report-replication K] [--quiet]",
-     "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs", run_run}};
-
 }  // namespace
+
+Command run_command() {
+  return {"run",
+          "sitesim run FILE [-o DIR] [--seed S] [--replications R] [--jobs J] [--trace] [--no-report] "
+          "[--report-replication K] [--quiet]",
+          "run the project schedule end to end and write summary.json, activities/trips/conflicts CSVs",
+          "FILE",
+          "the scenario file (YAML)",
+          {{"-o,--output", "DIR", "output directory, replaced as a whole (default out/<scenario file stem>)"},
+           {"--seed", "S", "base seed of the run (default run.seed)"},
+           {"--replications", "R", "replications to run, 1 to 100000 (default run.replications)"},
+           {"-j,--jobs", "J", "threads, 1 to 256 (default 1); the outputs do not depend on it"},
+           {"--trace", "", "also write events.csv, every engine event"},
+           {"--no-report", "", "do not write report.html"},
+           {"--report-replication", "K", "the replication report.html shows, 0 to R-1 (default 0)"},
+           {"-q,--quiet", "", "no progress, warnings or console table"}},
+          run_run};
+}
 }  // namespace sitesim::cli

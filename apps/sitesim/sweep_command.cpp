@@ -135,9 +135,7 @@ void check_combinations(const Args& args) {
     throw UsageError("--resume runs the missing runs; it cannot be combined with --slurm or --list-runs");
 }
 
-int run_sweep(const std::vector<std::string>& argv) {
-  const Args args(argv, {"set", "replications", "jobs", "output", "shard", "seed", "tasks"},
-                  {"list-runs", "quiet", "resume", "slurm"}, {{"-o", "--output"}, {"-j", "--jobs"}, {"-q", "--quiet"}});
+int run_sweep(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("expected exactly one scenario file");
   check_combinations(args);
   const bool quiet = args.flag("quiet") || args.flag("slurm");
@@ -160,11 +158,27 @@ int run_sweep(const std::vector<std::string>& argv) {
   return run_whole(setup, dir, jobs, quiet, args.flag("resume"));
 }
 
-const CommandRegistrar registrar{
-    {"sweep",
-     "sitesim sweep FILE --set KEY=VALUES... [--replications R] [--jobs J] [-o DIR] [--seed S] [--shard K/N] "
-     "[--resume] [--list-runs] [--slurm [--tasks T]] [--quiet]",
-     "run every combination of the --set values (a,b,c or lo..hi) x R replications; sweep.csv, intervals.csv, sweep.svg, report.html", run_sweep}};
-
 }  // namespace
+
+Command sweep_command() {
+  return {"sweep",
+          "sitesim sweep FILE --set KEY=VALUES... [--replications R] [--jobs J] [-o DIR] [--seed S] [--shard K/N] "
+          "[--resume] [--list-runs] [--slurm [--tasks T]] [--quiet]",
+          "run every combination of the --set values (a,b,c or lo..hi) x R replications; sweep.csv, intervals.csv, "
+          "sweep.svg, report.html",
+          "FILE",
+          "the scenario file (YAML)",
+          {{"--set", "KEY=VALUES", "a swept key and its values a,b,c or lo..hi (repeat for more axes; also --set KEY VALUES)"},
+           {"--replications", "R", "replications of every variant, 1 to 100000 (default run.replications)"},
+           {"-j,--jobs", "J", "threads, 1 to 256 (default 1); the outputs do not depend on it"},
+           {"-o,--output", "DIR", "output directory (default out/<scenario file stem>-sweep)"},
+           {"--seed", "S", "base seed (default run.seed)"},
+           {"--shard", "K/N", "run only slice K of N, writing DIR/runs/ (combine with merge)"},
+           {"--resume", "", "run only the runs without a complete record in DIR/runs/"},
+           {"--list-runs", "", "print the run index (run,variant,replication,seed,KEY...) and exit"},
+           {"--slurm", "", "print a Slurm job-array script for the sweep instead of running it"},
+           {"--tasks", "T", "with --slurm: the number of array tasks (default the runs, at most 1000)"},
+           {"-q,--quiet", "", "no progress or console table"}},
+          run_sweep};
+}
 }  // namespace sitesim::cli

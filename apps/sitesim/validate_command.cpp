@@ -10,8 +10,7 @@
 namespace sitesim::cli {
 namespace {
 
-int run_validate(const std::vector<std::string>& argv) {
-  const Args args(argv, {}, {"quiet"}, {{"-q", "--quiet"}});
+int run_validate(const Args& args) {
   if (args.positional().empty()) throw UsageError("no scenario file given");
   int failed = 0;
   for (const std::string& path : args.positional()) {
@@ -41,9 +40,15 @@ int run_validate(const std::vector<std::string>& argv) {
   return kExitOk;
 }
 
-const CommandRegistrar registrar{{"validate", "sitesim validate FILE... [--quiet]",
-                                  "check scenarios against the format and print every diagnostic (exit 2 on any error)",
-                                  run_validate}};
-
 }  // namespace
+
+Command validate_command() {
+  return {"validate",
+          "sitesim validate FILE... [--quiet]",
+          "check scenarios against the format and print every diagnostic (exit 2 on any error)",
+          "FILE",
+          "scenario files (YAML) to check",
+          {{"-q,--quiet", "", "print only the diagnostics, not the ok lines"}},
+          run_validate};
+}
 }  // namespace sitesim::cli
