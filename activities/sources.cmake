@@ -2,6 +2,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/scenario.cpp
   src/diagnostics.cpp
   src/yaml_reader.cpp
+  src/format_keys.cpp
   src/distribution_reader.cpp
   src/distribution_sample.cpp
   src/input_guard.cpp

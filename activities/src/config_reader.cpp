@@ -33,7 +33,7 @@ void ScenarioParser::header(const Field& root) {
     if (d.node.IsScalar()) sc_.description = d.node.Scalar();
     else r_.diags().error(d.node, d.path, "expected text, found " + describe(d.node));
   }
-  if (const Field u = r_.child(root, "units"); u.present() && r_.expect_map(u, {"length"})) {
+  if (const Field u = r_.child(root, "units"); u.present() && r_.expect_map(u, "units")) {
     if (const Field l = r_.child(u, "length"); l.present()) {
       if (auto v = r_.string(l)) sc_.length_unit = *v;
     }
@@ -41,8 +41,7 @@ void ScenarioParser::header(const Field& root) {
 }
 
 void ScenarioParser::planning(const Field& f) {
-  if (!r_.expect_map(f, {"sample_spacing", "margin", "alternatives", "velocity", "safety_buffer", "rank", "convexify",
-                          "search"}))
+  if (!r_.expect_map(f, "planning"))
     return;
   PlanningConfig& p = sc_.planning;
   if (const Field k = r_.child(f, "sample_spacing"); k.present()) {
@@ -109,7 +108,7 @@ void ScenarioParser::search_mode(const Field& f) {
 }
 
 void ScenarioParser::run(const Field& f) {
-  if (!r_.expect_map(f, {"seed", "replications", "horizon", "max_trips"})) return;
+  if (!r_.expect_map(f, "run")) return;
   if (const Field k = r_.child(f, "seed"); k.present()) {
     if (auto v = r_.integer(k); v && r_.non_negative(k, double(*v))) sc_.run.seed = static_cast<std::uint64_t>(*v);
   }

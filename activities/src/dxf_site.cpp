@@ -51,7 +51,7 @@ bool tidy(Vec2& p) {
 }  // namespace
 
 std::optional<ScenarioParser::DxfLayers> ScenarioParser::dxf_layers(const Field& f) {
-  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "obstacles", "points"})) return std::nullopt;
+  if (!r_.require(f) || !r_.expect_map(f, "site.layers")) return std::nullopt;
   DxfLayers l;
   bool ok = true;
   const Field b = r_.child(f, "boundary");

@@ -125,7 +125,7 @@ bool ScenarioParser::drawn_obstacle_entry(const Field& of) {
       r_.diags().error(g.node, g.path, "obstacle '" + id.node.Scalar() + "' is drawn (" + drawn->second +
                                            "); its entry here may only add attributes ('initially'), not a shape");
   }
-  if (!r_.expect_map(of, {"id", "polygon", "rect", "initially"})) return true;
+  if (!r_.expect_map(of, "site.obstacles.*")) return true;
   if (const Field ini = r_.child(of, "initially"); ini.present()) {
     if (auto v = r_.choice(ini, {"present", "absent"}))
       sc_.site.obstacles[index->second].initially_present = *v == "present";

@@ -7,6 +7,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -78,6 +79,11 @@ std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags
     return root;
   } catch (const YAML::Exception& e) {
     const SourceMark m = e.mark.is_null() ? SourceMark{} : source_mark(e.mark);
+    // A tab in the indentation is the usual cause, and yaml-cpp does not name it.
+    if (const auto tab = detail::tab_in_indentation(text, e.mark.is_null() ? INT32_MAX : m.line)) {
+      diags.error_at(*tab, "", "YAML syntax error: tab character in the indentation (YAML indents with spaces only)");
+      return std::nullopt;
+    }
     diags.error_at(m, "", "YAML syntax error: " + e.msg);
     return std::nullopt;
   }
@@ -146,8 +152,7 @@ namespace detail {
 
 void ScenarioParser::parse(const YAML::Node& root) {
   const Field top{root, "", root};
-  r_.expect_map(top, {"sitesim", "name", "description", "units", "site", "equipment", "resources", "fleets",
-                      "workers", "activities", "planning", "run", "expect"});
+  r_.expect_map(top, "");
   header(top);
   site(r_.child(top, "site"));
   if (const Field f = r_.child(top, "resources"); f.present()) resources(f);

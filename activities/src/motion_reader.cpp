@@ -71,7 +71,7 @@ void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
+    if (!r_.expect_map(e, "equipment.*")) continue;
     Equipment q;
     q.mark = mark_of(e.node);
     q.id = entry_id(e, "equipment");
@@ -121,7 +121,7 @@ void ScenarioParser::resources(const Field& f) {
     const Field rf{kv.second, f.path + "." + name, f.node};
     if (!r_.check_id(kv.first, rf.path, name)) continue;
     ids_["resource"].add(name);  // defined even when its settings have errors
-    if (!r_.expect_map(rf, {"capacity"})) continue;
+    if (!r_.expect_map(rf, "resources.*")) continue;
     Resource res{name, 1};
     if (const Field c = r_.child(rf, "capacity"); c.present()) {
       // engine::Resource holds its capacity in an int.
@@ -134,7 +134,7 @@ void ScenarioParser::resources(const Field& f) {
 }
 
 std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
-  if (!r_.expect_map(f, {"use", "duration", "travel", "delay"})) return std::nullopt;
+  if (!r_.expect_map(f, "fleets.*.cycle.*")) return std::nullopt;
   const Field use = r_.child(f, "use");
   const Field travel = r_.child(f, "travel");
   const Field delay = r_.child(f, "delay");
@@ -176,7 +176,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
 }
 
 std::optional<Breakdowns> ScenarioParser::breakdowns(const Field& f) {
-  if (!r_.expect_map(f, {"every", "repair"})) return std::nullopt;
+  if (!r_.expect_map(f, "fleets.*.breakdowns")) return std::nullopt;
   const Field every = r_.child(f, "every"), repair = r_.child(f, "repair");
   auto e = r_.require(every) ? r_.distribution(every) : std::nullopt;
   auto r = r_.require(repair) ? r_.distribution(repair) : std::nullopt;
@@ -193,7 +193,7 @@ void ScenarioParser::fleets(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "count", "radius", "speed", "start_at", "cycle", "breakdowns"})) continue;
+    if (!r_.expect_map(e, "fleets.*")) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
     fl.id = entry_id(e, "fleet");

@@ -83,7 +83,7 @@ void ScenarioParser::workers(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field w = r_.item(f, i);
-    if (!r_.expect_map(w, {"id", "radius", "speed", "trips"})) continue;
+    if (!r_.expect_map(w, "workers.*")) continue;
     Worker wk;
     wk.mark = mark_of(w.node);
     wk.id = entry_id(w, "worker");
@@ -91,7 +91,7 @@ void ScenarioParser::workers(const Field& f) {
     if (const Field trips = r_.child(w, "trips"); trips.present() && r_.expect_sequence(trips)) {
       for (std::size_t k = 0; k < trips.node.size(); ++k) {
         const Field tf = r_.item(trips, k);
-        if (!r_.expect_map(tf, {"from", "to", "path", "depart", "every", "start", "until"})) {
+        if (!r_.expect_map(tf, "workers.*.trips.*")) {
           continue;
         }
         if (auto t = trip(tf, {})) wk.trips.push_back(*t);
@@ -105,7 +105,7 @@ void ScenarioParser::workers(const Field& f) {
 
 LayoutEffect ScenarioParser::layout_effect(const Field& f) {
   LayoutEffect out;
-  if (!r_.expect_map(f, {"add", "remove"})) return out;
+  if (!r_.expect_map(f, "activities.*.layout")) return out;
   const IdList& ids = ids_["obstacle"];
   for (auto [key, dest] : {std::pair{"add", &out.add}, std::pair{"remove", &out.remove}}) {
     const Field list = r_.child(f, key);
@@ -125,7 +125,7 @@ void ScenarioParser::precedence(const Field& f, const IdList& ids, Activity& a) 
     Precedence pr;
     Field idf = p;
     if (p.node.IsMap()) {
-      if (!r_.expect_map(p, {"id", "lag"})) continue;
+      if (!r_.expect_map(p, "activities.*.after.*")) continue;
       idf = r_.child(p, "id");
       if (!r_.require(idf)) continue;
       if (const Field lag = r_.child(p, "lag"); lag.present()) {
@@ -146,7 +146,7 @@ void ScenarioParser::precedence(const Field& f, const IdList& ids, Activity& a) 
 }
 
 std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& ids) {
-  if (!r_.expect_map(f, {"id", "after", "duration", "work", "layout", "on_finish", "trips"})) return std::nullopt;
+  if (!r_.expect_map(f, "activities.*")) return std::nullopt;
   Activity a;
   a.mark = mark_of(f.node);
   bool ok = true;
@@ -161,7 +161,7 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& i
   } else if (dur.present()) {
     a.duration = r_.distribution(dur);
     ok = ok && a.duration.has_value();
-  } else if (r_.expect_map(work, {"fleet", "cycles"})) {
+  } else if (r_.expect_map(work, "activities.*.work")) {
     Work w;
     const Field fl = r_.child(work, "fleet"), cy = r_.child(work, "cycles");
     auto name = r_.require(fl) ? r_.string(fl) : std::nullopt;
@@ -179,7 +179,7 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& i
   if (const Field trips = r_.child(f, "trips"); trips.present() && r_.expect_sequence(trips)) {
     for (std::size_t k = 0; k < trips.node.size(); ++k) {
       const Field tf = r_.item(trips, k);
-      if (!r_.expect_map(tf, {"worker", "from", "to", "path", "depart", "every", "start", "until"})) {
+      if (!r_.expect_map(tf, "activities.*.trips.*")) {
         ok = false;
         continue;
       }

@@ -11,7 +11,7 @@
 namespace sitesim::activities::detail {
 
 void ScenarioParser::site(const Field& f) {
-  if (!r_.require(f) || !r_.expect_map(f, {"boundary", "points", "obstacles", "dxf", "layers", "scale"})) return;
+  if (!r_.require(f) || !r_.expect_map(f, "site")) return;
   if (r_.child(f, "dxf").present()) {
     drawn_site(f);  // the drawing first: YAML points and obstacles add to it
   } else {
@@ -87,7 +87,7 @@ void ScenarioParser::obstacles(const Field& f) {
 }
 
 std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
-  if (!r_.expect_map(f, {"id", "polygon", "rect", "initially"})) return std::nullopt;
+  if (!r_.expect_map(f, "site.obstacles.*")) return std::nullopt;
   Obstacle o;
   o.mark = mark_of(f.node);
   const Field id = r_.child(f, "id");
@@ -99,7 +99,7 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
     r_.diags().error(f.node, f.path, "needs exactly one of 'polygon' or 'rect'");
   } else if (poly.present()) {
     shape = r_.polygon(poly, &sc_.site);
-  } else if (r_.expect_map(rect, {"min", "max"})) {
+  } else if (r_.expect_map(rect, "site.obstacles.*.rect")) {
     const Field lo = r_.child(rect, "min");
     const Field hi = r_.child(rect, "max");
     auto a = r_.require(lo) ? r_.point(lo, &sc_.site) : std::nullopt;

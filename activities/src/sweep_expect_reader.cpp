@@ -8,7 +8,7 @@
 namespace sitesim::activities::detail {
 
 void ScenarioParser::sweep_expect(const Field& f) {
-  if (!r_.expect_map(f, {"set", "replications", "trends"})) return;
+  if (!r_.expect_map(f, "expect.sweep")) return;
   SweepExpectation sw;
   bool ok = true;
   const Field set = r_.child(f, "set");
@@ -42,7 +42,7 @@ void ScenarioParser::sweep_expect(const Field& f) {
 }
 
 std::optional<SweepTrend> ScenarioParser::sweep_trend(const Field& f) {
-  if (!r_.expect_map(f, {"metric", "trend", "spearman", "over"})) return std::nullopt;
+  if (!r_.expect_map(f, "expect.sweep.trends.*")) return std::nullopt;
   SweepTrend t;
   t.mark = mark_of(f.node);
   const Field metric = r_.child(f, "metric"), trend = r_.child(f, "trend");

@@ -1,5 +1,6 @@
 #include "yaml_reader.h"
 
+#include "format_keys.h"
 #include "input_guard.h"
 
 #include <algorithm>
@@ -25,6 +26,12 @@ bool too_small(double v) { return v != 0.0 && std::abs(v) < kMinMagnitude; }
 std::string join_choices(std::initializer_list<const char*> choices) {
   std::string out;
   for (const char* c : choices) out += std::string(out.empty() ? "" : ", ") + c;
+  return out;
+}
+
+std::string join_choices(const std::vector<std::string>& choices) {
+  std::string out;
+  for (const auto& c : choices) out += (out.empty() ? "" : ", ") + c;
   return out;
 }
 
@@ -143,6 +150,21 @@ std::string fmt_seconds(double seconds) {
   return o.str();
 }
 
+std::optional<SourceMark> tab_in_indentation(const std::string& text, int up_to_line) {
+  int line = 1;
+  for (std::size_t begin = 0; begin < text.size() && line <= up_to_line; ++line) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t content = text.find_first_not_of(" \t\r", begin);
+    if (content < end && text[content] != '#') {
+      const std::size_t tab = text.find('\t', begin);
+      if (tab < content) return SourceMark{line, static_cast<int>(tab - begin) + 1};
+    }
+    begin = end + 1;
+  }
+  return std::nullopt;
+}
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
@@ -194,11 +216,25 @@ bool Reader::require(const Field& f) {
 }
 
 bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allowed) {
+  return expect_map(f, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+bool Reader::expect_map(const Field& f, const char* section) {
+  const FormatSection* s = format_section(section);
+  if (!s) {  // a reader naming a section the table lacks: a defect, shown at once by any test of that reader
+    d_.error(f.blame(), f.path, std::string("internal error: no section '") + section + "' in the format's key table");
+    return false;
+  }
+  std::vector<std::string> names;
+  for (const FormatKey& k : s->keys) names.emplace_back(k.name);
+  return expect_map(f, names);
+}
+
+bool Reader::expect_map(const Field& f, const std::vector<std::string>& names) {
   if (!f.node.IsDefined() || !f.node.IsMap()) {
     d_.error(f.blame(), f.path, "expected a map, found " + describe(f.node));
     return false;
   }
-  std::vector<std::string> names(allowed.begin(), allowed.end());
   check_duplicate_keys(f);
   for (const auto& kv : f.node) {
     if (!kv.first.IsScalar()) {
@@ -209,7 +245,7 @@ bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allow
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
     std::string msg = "unknown key '" + key + "'";
     if (auto hint = closest_match(key, names); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
-    else msg += " (allowed: " + join_choices(allowed) + ")";
+    else msg += " (allowed: " + join_choices(names) + ")";
     d_.error(kv.first, f.path.empty() ? key : f.path + "." + key, msg);
   }
   return true;
@@ -450,6 +486,14 @@ std::optional<Polygon> Reader::polygon(const Field& f, const Site* site) {
     else ok = false;
   }
   if (!ok) return std::nullopt;
+  // The documented contract: a polygon is closed automatically, so a last
+  // point repeating the first is an error, reported at that last point.
+  if (poly.size() >= 2 && poly.back() == poly.front()) {
+    const std::size_t last = poly.size() - 1;
+    d_.error(item(f, last).node, f.path + "[" + std::to_string(last) + "]",
+             "the last point repeats the first: a polygon is closed automatically, so drop it");
+    return std::nullopt;
+  }
   if (auto defect = planning::simple_polygon_defect(poly)) {
     d_.error(f.node, f.path, "expected a simple polygon, but it " + *defect);
     return std::nullopt;

@@ -80,6 +80,10 @@ class Reader {
 
   /// A map's child; checks that `map` is a map with only `allowed` keys (did-you-mean for the rest).
   bool expect_map(const Field& f, std::initializer_list<const char*> allowed);
+  bool expect_map(const Field& f, const std::vector<std::string>& allowed);
+  /// Same, with the allowed keys of the format's section at `section`
+  /// (`planning`, `fleets.*`: format_keys.cpp, the one table of the keys).
+  bool expect_map(const Field& f, const char* section);
   Field child(const Field& map, const char* key) const;
   /// Records an error for every key that appears twice in the map `f`.
   void check_duplicate_keys(const Field& f);
@@ -134,6 +138,13 @@ std::string fmt_seconds(double seconds);
 /// of `.` `;` `,` `=`, which separate the parts of metric paths, the obstacle
 /// lists of epochs.csv and the keys and values of `--set KEY=V1,V2`.
 std::string id_defect(const std::string& name);
+
+/// The first tab character in the indentation of a line (the whitespace
+/// before its first other character) among lines 1..`up_to_line` of `text`
+/// (1-based; a blank line or a comment line does not count): its mark, or
+/// none. YAML indents with spaces only, and yaml-cpp's message for a tab
+/// does not say so.
+std::optional<SourceMark> tab_in_indentation(const std::string& text, int up_to_line);
 
 /// The closest of `candidates` within a small edit distance, or "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);

@@ -248,8 +248,8 @@ TEST(LoaderOverrides, MissingKeyNamesTheOverride) {
   ASSERT_FALSE(r.scenario);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].to_string(),
-            "o.yaml: error: --set fleets.truck.count: no key 'truck' under 'fleets' in the scenario (only existing "
-            "scalar keys can be set)");
+            "o.yaml: error: --set fleets.truck.count: unknown key 'fleets.truck.count' (did you mean "
+            "'fleets.trucks.count'?)");
 }
 
 TEST(LoaderOverrides, WrongTypeIsReportedAgainstTheOverrideWithoutCascading) {

@@ -1,0 +1,132 @@
+// The scenario format's keys (docs/scenario-format.md), section by section,
+// in the order the loader's "allowed: ..." messages list them.
+#include "format_keys.h"
+
+#include "sitesim/activities/loader.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace sitesim::activities::detail {
+namespace {
+
+constexpr KeyKind V = KeyKind::value;
+constexpr KeyKind S = KeyKind::section;
+constexpr KeyKind E = KeyKind::entries;
+constexpr KeyKind O = KeyKind::open;
+
+// A trip of a worker, or of an activity (which names its worker first).
+const std::vector<FormatKey> kTripKeys{{"from", V, ""},  {"to", V, ""},    {"path", V, ""},  {"depart", V, "0"},
+                                       {"every", V, ""}, {"start", V, "0"}, {"until", V, ""}};
+
+std::vector<FormatKey> activity_trip_keys() {
+  std::vector<FormatKey> keys{{"worker", V, ""}};
+  keys.insert(keys.end(), kTripKeys.begin(), kTripKeys.end());
+  return keys;
+}
+
+}  // namespace
+
+const std::vector<FormatSection>& format_sections() {
+  static const std::vector<FormatSection> sections{
+      {"",
+       {{"sitesim", V, ""},
+        {"name", V, ""},  // the file's stem
+        {"description", V, ""},
+        {"units", S, ""},
+        {"site", S, ""},
+        {"equipment", E, ""},
+        {"resources", E, ""},
+        {"fleets", E, ""},
+        {"workers", E, ""},
+        {"activities", E, ""},
+        {"planning", S, ""},
+        {"run", S, ""},
+        {"expect", O, ""}}},
+      {"units", {{"length", V, "m"}}},
+      {"site",
+       {{"boundary", V, ""},
+        {"points", O, ""},
+        {"obstacles", E, ""},
+        {"dxf", V, ""},
+        {"layers", S, ""},
+        {"scale", V, ""}}},  // from the drawing's $INSUNITS
+      {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
+      {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}}},
+      {"site.obstacles.*.rect", {{"min", V, ""}, {"max", V, ""}}},
+      {"equipment.*",
+       {{"id", V, ""},
+        {"radius", V, ""},
+        {"speed", V, ""},
+        {"route", V, ""},
+        {"pattern", V, "once"},
+        {"start", V, "0"},
+        {"until", V, ""},
+        {"dwell", V, "0"}}},
+      {"resources.*", {{"capacity", V, "1"}}},
+      {"fleets.*",
+       {{"id", V, ""},
+        {"count", V, ""},
+        {"radius", V, ""},
+        {"speed", V, ""},
+        {"start_at", V, ""},
+        {"cycle", E, ""},
+        {"breakdowns", S, ""}}},
+      {"fleets.*.cycle.*", {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}}},
+      {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
+      {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}}},
+      {"workers.*.trips.*", kTripKeys},
+      {"activities.*",
+       {{"id", V, ""},
+        {"after", E, ""},
+        {"duration", V, ""},
+        {"work", S, ""},
+        {"layout", S, ""},
+        {"on_finish", S, ""},
+        {"trips", E, ""}}},
+      {"activities.*.after.*", {{"id", V, ""}, {"lag", V, "0"}}},
+      {"activities.*.work", {{"fleet", V, ""}, {"cycles", V, ""}}},
+      {"activities.*.layout", {{"add", V, ""}, {"remove", V, ""}}},
+      {"activities.*.on_finish", {{"add", V, ""}, {"remove", V, ""}}},
+      {"activities.*.trips.*", activity_trip_keys()},
+      {"planning",
+       {{"sample_spacing", V, "2.0"},
+        {"margin", V, "0.5"},
+        {"alternatives", V, "5"},
+        {"velocity", V, "exact"},
+        {"safety_buffer", V, "1.0"},
+        {"rank", V, ""},    // format 1: [conflicts, length]; format 2: [arrival]
+        {"convexify", V, "false"},
+        {"search", V, ""}}},  // format 1: paths; format 2: roadmap
+      {"run", {{"seed", V, "42"}, {"replications", V, "1"}, {"horizon", V, "30d"}, {"max_trips", V, "1000000"}}},
+      {"expect.sweep", {{"set", V, ""}, {"replications", V, ""}, {"trends", E, ""}}},
+      {"expect.sweep.trends.*", {{"metric", V, ""}, {"trend", V, ""}, {"spearman", V, ""}, {"over", V, ""}}},
+  };
+  return sections;
+}
+
+const FormatSection* format_section(const std::string& path) {
+  const auto& all = format_sections();
+  const auto it = std::find_if(all.begin(), all.end(), [&](const FormatSection& s) { return path == s.path; });
+  return it == all.end() ? nullptr : &*it;
+}
+
+const FormatKey* format_key(const FormatSection& section, const std::string& name) {
+  const auto it = std::find_if(section.keys.begin(), section.keys.end(),
+                               [&](const FormatKey& k) { return name == k.name; });
+  return it == section.keys.end() ? nullptr : &*it;
+}
+
+}  // namespace sitesim::activities::detail
+
+namespace sitesim::activities {
+
+std::vector<FormatKeyInfo> format_keys() {
+  std::vector<FormatKeyInfo> out;
+  for (const auto& s : detail::format_sections())
+    for (const auto& k : s.keys)
+      out.push_back({std::string(s.path) + (*s.path ? "." : "") + k.name, k.kind == detail::KeyKind::value, k.fallback});
+  return out;
+}
+
+}  // namespace sitesim::activities
