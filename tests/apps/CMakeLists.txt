@@ -1,6 +1,6 @@
 # CLI tests: they run the built sitesim executable (SITESIM_BINARY_DIR/bin/sitesim).
 set(SITESIM_APPS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cpp)
-foreach(part sweep report roadmap outputs loader scale plan provenance)
+foreach(part cli sweep report roadmap outputs loader scale plan provenance)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
   endif()

@@ -32,7 +32,23 @@ TEST(Check, PassingExpectationsExitZeroAndShowExpectedAndGot) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("= 150"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("in [99, 101]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("5 expectations: 1 passed, 0 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5 expectations in 1 scenario: 5 passed, 0 failed\n"), std::string::npos) << r.out;
+}
+
+// The summary line counts expectations and scenarios apart: 2 + 1 expectations
+// in 4 scenarios, one of which has no expect: and one does not load.
+TEST(Check, SummaryLineCountsExpectationsAndScenariosSeparately) {
+  const auto dir = scratch_dir("check_counts");
+  write(dir / "suite", "a.yaml", scenario("expect:\n  makespan: 150\n  trips.count: 1\n"));
+  write(dir / "suite", "b.yaml", scenario("expect:\n  makespan: 150\n"));
+  write(dir / "suite", "c.yaml", scenario(""));
+  write(dir / "suite", "d.yaml", "sitesim: 1\n");
+  const auto r = run_sitesim("check " + (dir / "suite").string(), dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("3 expectations in 4 scenarios: 2 passed, 1 failed; 1 scenario without expect:; 1 scenario "
+                       "does not load\n"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(Check, FailedExpectationExitsOneAndSaysWhatItGot) {

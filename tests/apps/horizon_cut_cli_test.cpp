@@ -118,7 +118,7 @@ TEST(HorizonCutCli, ExpectOnAnAbsentFigureFailsSayingWhyAndFinishedIsExpressible
       << r.err;
   EXPECT_NE(r.err.find("metric 'activities.cleanup.start' does not exist in this run"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("finished: expected = 1, got 0"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("1 scenarios, 5 expectations: 0 passed, 1 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5 expectations in 1 scenario: 2 passed, 3 failed\n"), std::string::npos) << r.out;
   // finished_fraction 0 and the 49 cycles hold: a cut run's figures can be expected.
   EXPECT_EQ(r.err.find("finished_fraction:"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("fleets.trucks.cycles:"), std::string::npos) << r.err;

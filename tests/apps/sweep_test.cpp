@@ -60,6 +60,35 @@ TEST(Sweep, WritesOneRowPerVariantWithHandComputedMakespans) {
 
 // Common random numbers: variant count=3 of the sweep is exactly the file's
 // own `sitesim run` (count 3) with the same replications.
+// The file has no planning: section; --set takes the format's keys all the
+// same (docs/cli.md), and the two spellings of --set give one sweep.
+TEST(Sweep, SweepsKeysTheFileOmitsInBothSetForms) {
+  const auto dir = scratch_dir("sweep_omitted");
+  const auto r = run_sitesim("sweep " + kTravelBound + " --set planning.velocity=exact,paper --set planning.margin " +
+                                 "0.5,0.25 --set fleets.trucks.count=2 --replications 1 -q -o " + dir.string() + "/out",
+                             dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(read_file(dir / "out/sweep.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0][0], "planning.velocity");
+  EXPECT_EQ(rows[0][1], "planning.margin");
+  const std::size_t m = column(rows[0], "makespan");
+  const std::vector<std::pair<std::string, std::string>> variants{
+      {"exact", "0.5"}, {"exact", "0.25"}, {"paper", "0.5"}, {"paper", "0.25"}};
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    EXPECT_EQ(rows[v + 1][0], variants[v].first);
+    EXPECT_EQ(rows[v + 1][1], variants[v].second);
+    EXPECT_EQ(rows[v + 1][m], "510");  // the fleet's makespan (2 trucks), untouched by the planner's keys
+  }
+  const auto a = run_sitesim("sweep " + kTravelBound + " --set planning.velocity=exact,paper --list-runs", dir.string());
+  const auto b = run_sitesim("sweep " + kTravelBound + " --set planning.velocity exact,paper --list-runs", dir.string());
+  const auto c = run_sitesim("sweep " + kTravelBound + " --set=planning.velocity=exact,paper --list-runs", dir.string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(a.out, c.out);
+  EXPECT_NE(a.out.find("1,1,0,1,paper"), std::string::npos) << a.out;
+}
+
 TEST(Sweep, VariantEqualsTheSameScenarioRunOnItsOwn) {
   const auto dir = scratch_dir("sweep_crn");
   ASSERT_EQ(run_sitesim("sweep " + kFiniteSource + " --set fleets.trucks.count=2,3 --replications 3 -q -o " +
@@ -134,7 +163,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSweep{"--set fleets.trucks.count=abc", "--set fleets.trucks.count"},
         BadSweep{"--set fleets.trucks.count=1,2.5", "--set fleets.trucks.count"},
-        BadSweep{"--set fleets.truck.count=1..3", "--set fleets.truck.count: no key 'truck' under 'fleets'"},
+        BadSweep{"--set fleets.truck.count=1..3",
+                 "--set fleets.truck.count: unknown key 'fleets.truck.count' (did you mean 'fleets.trucks.count'?)"},
+        BadSweep{"--set planing.velocity=exact,paper",
+                 "--set planing.velocity: unknown key 'planing.velocity' (did you mean 'planning.velocity'?)"},
         BadSweep{"--set fleets.trucks.count=5..3", "--set fleets.trucks.count=5..3: empty range 5..3"},
         BadSweep{"--set fleets.trucks.count=1..3 --shard 4/3", "--shard 4/3 is out of range"},
         BadSweep{"--set fleets.trucks.count=1..3 --shard 0/3", "--shard 0/3 is out of range"},
