@@ -1,16 +1,16 @@
 # attack: an unknown command, an unknown option, an option without its value
 # args: frobnicate {file}
 # exit: 2
-# message: sitesim: unknown command 'frobnicate'
+# message: sitesim: error: unknown command 'frobnicate'
 # args: run {file} --bogus
 # exit: 2
-# message: sitesim run: unknown option '--bogus'
+# message: sitesim run: error: unknown option '--bogus'
 # args: run {file} -o
 # exit: 2
 # message: option --output needs a value
 # args: run
 # exit: 2
-# message: sitesim run: expected exactly one scenario file
+# message: sitesim run: error: expected exactly one scenario file
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
