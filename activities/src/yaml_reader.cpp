@@ -487,8 +487,10 @@ std::optional<Polygon> Reader::polygon(const Field& f, const Site* site) {
   }
   if (!ok) return std::nullopt;
   // The documented contract: a polygon is closed automatically, so a last
-  // point repeating the first is an error, reported at that last point.
-  if (poly.size() >= 2 && poly.back() == poly.front()) {
+  // point repeating the first is an error, reported at that last point
+  // when it is the polygon's only defect (else the defect says more).
+  if (poly.size() >= 4 && poly.back() == poly.front() &&
+      !planning::simple_polygon_defect(Polygon(poly.begin(), poly.end() - 1))) {
     const std::size_t last = poly.size() - 1;
     d_.error(item(f, last).node, f.path + "[" + std::to_string(last) + "]",
              "the last point repeats the first: a polygon is closed automatically, so drop it");

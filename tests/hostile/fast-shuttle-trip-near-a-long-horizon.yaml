@@ -5,7 +5,7 @@
 # exit: 0
 # args: check {file}
 # exit: 0
-# message: 1 passed, 0 failed
+# message: 2 expectations in 1 scenario: 2 passed, 0 failed
 # memory: 512
 # timeout: 60
 sitesim: 1
