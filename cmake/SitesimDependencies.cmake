@@ -12,6 +12,7 @@ find_package(PROJ CONFIG REQUIRED)
 if(PROJ_VERSION VERSION_LESS 8)
   message(FATAL_ERROR "sitesim needs PROJ 8 or later (found ${PROJ_VERSION})")
 endif()
+find_package(CLI11 2.1 CONFIG REQUIRED)     # the command line of apps/sitesim (header-only)
 
 if(NOT TARGET sitesim_dep::yaml)
   add_library(sitesim_dep_yaml INTERFACE)

@@ -73,7 +73,7 @@ void ScenarioParser::positive_numbers(const Field& entry,
   }
 }
 
-void ScenarioParser::body_shape(const Field& entry, double& radius, std::optional<planning::BoxFootprint>& box) {
+void ScenarioParser::body_shape(const Field& entry, const char* footprint_section, double& radius, std::optional<planning::BoxFootprint>& box) {
   // Exactly one of a disk (`radius`) or an oriented box (`footprint`).
   const Field r = r_.child(entry, "radius"), fp = r_.child(entry, "footprint");
   if (r.present() && fp.present()) {
@@ -84,7 +84,7 @@ void ScenarioParser::body_shape(const Field& entry, double& radius, std::optiona
     positive_numbers(entry, {{"radius", &radius}});
     return;
   }
-  if (!r_.expect_map(fp, {"length", "width"})) return;
+  if (!r_.expect_map(fp, footprint_section)) return;
   planning::BoxFootprint b;
   positive_numbers(fp, {{"length", &b.length}, {"width", &b.width}});
   if (b.length > 0.0 && b.width > 0.0) box = b;
@@ -94,11 +94,11 @@ void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "radius", "footprint", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
+    if (!r_.expect_map(e, "equipment.*")) continue;
     Equipment q;
     q.mark = mark_of(e.node);
     q.id = entry_id(e, "equipment");
-    body_shape(e, q.radius, q.footprint);
+    body_shape(e, "equipment.*.footprint", q.radius, q.footprint);
     positive_numbers(e, {{"speed", &q.speed}});
     warn_fast(e, q.speed, 40.0, "site equipment drives");
     const Field rt = r_.child(e, "route");
@@ -148,7 +148,7 @@ void ScenarioParser::resources(const Field& f) {
     const Field rf{kv.second, f.path + "." + name, f.node};
     if (!r_.check_id(kv.first, rf.path, name)) continue;
     ids_["resource"].add(name);  // defined even when its settings have errors
-    if (!r_.expect_map(rf, {"capacity"})) continue;
+    if (!r_.expect_map(rf, "resources.*")) continue;
     Resource res{name, 1};
     if (const Field c = r_.child(rf, "capacity"); c.present()) {
       // engine::Resource holds its capacity in an int.
@@ -161,7 +161,7 @@ void ScenarioParser::resources(const Field& f) {
 }
 
 std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
-  if (!r_.expect_map(f, {"use", "duration", "travel", "delay"})) return std::nullopt;
+  if (!r_.expect_map(f, "fleets.*.cycle.*")) return std::nullopt;
   const Field use = r_.child(f, "use");
   const Field travel = r_.child(f, "travel");
   const Field delay = r_.child(f, "delay");
@@ -203,7 +203,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
 }
 
 std::optional<Breakdowns> ScenarioParser::breakdowns(const Field& f) {
-  if (!r_.expect_map(f, {"every", "repair"})) return std::nullopt;
+  if (!r_.expect_map(f, "fleets.*.breakdowns")) return std::nullopt;
   const Field every = r_.child(f, "every"), repair = r_.child(f, "repair");
   auto e = r_.require(every) ? r_.distribution(every) : std::nullopt;
   auto r = r_.require(repair) ? r_.distribution(repair) : std::nullopt;
@@ -220,7 +220,7 @@ void ScenarioParser::fleets(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "count", "radius", "footprint", "speed", "start_at", "cycle", "breakdowns"})) continue;
+    if (!r_.expect_map(e, "fleets.*")) continue;
     Fleet fl;
     fl.mark = mark_of(e.node);
     fl.id = entry_id(e, "fleet");
@@ -231,7 +231,7 @@ void ScenarioParser::fleets(const Field& f) {
       }
       fl.count = *v;
     }
-    body_shape(e, fl.radius, fl.footprint);
+    body_shape(e, "fleets.*.footprint", fl.radius, fl.footprint);
     positive_numbers(e, {{"speed", &fl.speed}});
     warn_fast(e, fl.speed, 40.0, "site equipment drives");
     const Field sa = r_.child(e, "start_at");

@@ -79,7 +79,8 @@ class ScenarioParser {
   // motion_reader.cpp
   void equipment(const Field& f);
   /// `radius` or `footprint` of an equipment or fleet entry (exactly one).
-  void body_shape(const Field& entry, double& radius, std::optional<planning::BoxFootprint>& box);
+  void body_shape(const Field& entry, const char* footprint_section, double& radius,
+                  std::optional<planning::BoxFootprint>& box);
   void resources(const Field& f);
   void fleets(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);

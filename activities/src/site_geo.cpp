@@ -21,7 +21,7 @@ std::string fig(double v) {
 }  // namespace
 
 void ScenarioParser::site_geo(const Field& f) {
-  if (!r_.expect_map(f, {"origin", "rotation"})) return;
+  if (!r_.expect_map(f, "site.geo")) return;
   GeoReference g;
   g.mark = mark_of(f.node);
   bool ok = true;

@@ -313,9 +313,7 @@ std::optional<std::vector<int>> epoch_layout(const activities::Scenario& sc, con
 
 // ---------------------------------------------------------------------------
 
-int run_roadmap(const std::vector<std::string>& argv) {
-  const Args args(argv, {"epoch", "replication", "seed", "from", "to", "json", "svg"}, {"quiet", "list-epochs"},
-                  {{"-q", "--quiet"}});
+int run_roadmap(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("expects exactly one scenario file");
   const EpochChoice choice = epoch_choice(args);
   const std::string json_path = choice.list ? std::string() : args.required_output("json");
@@ -370,11 +368,21 @@ int run_roadmap(const std::vector<std::string>& argv) {
   return kExitOk;
 }
 
-const CommandRegistrar registrar{
-    {"roadmap",
-     "sitesim roadmap FILE [--epoch N [--replication R] [--seed S] | --list-epochs] [--from P --to Q] --json OUT.json "
-     "[--svg OUT.svg]",
-     "the GVD roadmap of a layout and, with --from/--to, the shortest path and alternatives", run_roadmap}};
-
 }  // namespace
+
+Command roadmap_command() {
+  return {"roadmap",
+          "sitesim roadmap FILE [--epoch N [--replication R] [--seed S] | --list-epochs] [--from P --to Q] "
+          "--json OUT.json [--svg OUT.svg] [--quiet]",
+          "the GVD roadmap of a layout and, with --from/--to, the shortest path and alternatives",
+          "FILE",
+          "the scenario file (YAML)",
+          {{"--epoch", "N", "layout epoch; only 0, the initial layout, is available here"},
+           {"--from", "P", "start of a path: a name from site.points or x,y (with --to)"},
+           {"--to", "Q", "goal of the path: a name from site.points or x,y (with --from)"},
+           {"--json", "OUT.json", "the roadmap as JSON (required; docs/roadmap.md)"},
+           {"--svg", "OUT.svg", "also draw the site, the roadmap and the paths"},
+           {"-q,--quiet", "", "do not print the loader's warnings"}},
+          run_roadmap};
+}
 }  // namespace sitesim::cli
