@@ -16,6 +16,7 @@ namespace {
 void BM_LargeProjectRun(benchmark::State& state) {
   sitesim::bench::LargeProject p;
   p.days = static_cast<int>(state.range(0));
+  p.format = static_cast<int>(state.range(2));
   const auto loaded = sitesim::activities::load_scenario_text(sitesim::bench::large_project_yaml(p), "large.yaml");
   if (!loaded.scenario) {
     state.SkipWithError(loaded.diagnostics.empty() ? "load failed" : loaded.diagnostics[0].to_string().c_str());
@@ -36,7 +37,18 @@ void BM_LargeProjectRun(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(trips) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
-// (days, jobs): the 30-day target case with 1 and 2 threads, and a 3-day case.
-BENCHMARK(BM_LargeProjectRun)->Args({1, 1})->Args({3, 2})->Args({30, 1})->Args({30, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+// (days, jobs, format): the 30-day target case with 1 and 2 threads, and a
+// 3-day case, in format 1 (one ranked path) and format 2 (the roadmap search,
+// its default).
+BENCHMARK(BM_LargeProjectRun)
+    ->Args({1, 1, 1})
+    ->Args({3, 2, 1})
+    ->Args({30, 1, 1})
+    ->Args({30, 2, 1})
+    ->Args({3, 2, 2})
+    ->Args({30, 2, 2})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

@@ -14,11 +14,14 @@ struct LargeProject {
   int workers = 200;
   int days = 30;
   int trip_every_min = 80;  ///< each worker departs every this many minutes
+  /// 1: the paper's ranked paths (one candidate); 2: format 2's default, the
+  /// roadmap search (docs/spacetime.md, "The roadmap search").
+  int format = 1;
 };
 
 inline std::string large_project_yaml(const LargeProject& p) {
   std::ostringstream y;
-  y << "sitesim: 1\nname: Large generated project\n";
+  y << "sitesim: " << p.format << "\nname: Large generated project\n";
   y << "site:\n  boundary: [[0, 0], [400, 0], [400, 300], [0, 300]]\n  points:\n";
   y << "    pit: [40, 150]\n    dump: [360, 150]\n    north: [200, 280]\n    south: [200, 20]\n";
   // Two rows of four buildings on either side of the haul road (y = 150);
@@ -51,7 +54,8 @@ inline std::string large_project_yaml(const LargeProject& p) {
   // Loader-bound production is about 2 loads / 40 s; enough cycles to keep the fleet busy for `days`.
   const long cycles = static_cast<long>(p.days) * 86400L / 20L;
   y << "activities:\n  - {id: earthworks, work: {fleet: trucks, cycles: " << cycles << "}}\n";
-  y << "planning: {sample_spacing: 4, alternatives: 1}\nrun: {seed: 1, horizon: " << p.days + 10 << "d}\n";
+  y << (p.format == 1 ? "planning: {sample_spacing: 4, alternatives: 1}\n" : "planning: {sample_spacing: 4}\n");
+  y << "run: {seed: 1, horizon: " << p.days + 10 << "d}\n";
   return y.str();
 }
 

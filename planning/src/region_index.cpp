@@ -8,7 +8,7 @@ namespace sitesim::planning::detail {
 namespace bgi = boost::geometry::index;
 
 RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
-  std::vector<Entry> entries;
+  std::vector<Entry>& entries = entries_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double R = query.worker_radius + bodies[b].radius + query.safety_buffer;
     R_.push_back(R);
@@ -20,7 +20,15 @@ RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuer
       refs_.push_back({b, k});
     }
   }
-  tree_ = decltype(tree_)(entries.begin(), entries.end());
+}
+
+const RegionIndex::Tree& RegionIndex::tree() const {
+  if (!built_) {
+    tree_ = Tree(entries_.begin(), entries_.end());
+    entries_ = {};
+    built_ = true;
+  }
+  return tree_;
 }
 
 std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart) const {
@@ -36,7 +44,7 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
     const double reach = depart + path.cum()[j] / query_.worker_speed;
     hits.clear();
     if (reach > until) break;  // no piece that starts by `until` is reached later
-    tree_.query(bgi::intersects(box3(a, b, 0.0, reach, until)), std::back_inserter(hits));
+    tree().query(bgi::intersects(box3(a, b, 0.0, reach, until)), std::back_inserter(hits));
     for (const Entry& h : hits) {
       const Ref& ref = refs_[h.second];
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
@@ -56,14 +64,12 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
 }
 
 bool RegionIndex::blocked_throughout(const Vec2& p, double t0, double t1) const {
-  std::vector<Entry> hits;
-  tree_.query(bgi::intersects(box3(p, p, 0.0, t0, t1)), std::back_inserter(hits));
   std::vector<std::pair<double, double>> spans;
-  for (const Entry& h : hits) {
-    const Ref& ref = refs_[h.second];
+  for (const Ref& ref : refs_) {
     const MotionPiece& mp = pieces_[ref.body][ref.piece];
     const double R = R_[ref.body];
     // |d0 - w (t - ta)| < R with d0 = p - pa: an open interval of t.
+    if (mp.tb < t0 || mp.ta > t1) continue;
     const Vec2 d0 = p - mp.pa;
     double lo = mp.ta, hi = mp.tb;
     const double ww = mp.w.squaredNorm();

@@ -26,8 +26,9 @@ class RegionIndex {
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart, double until) const;
 
-  /// True when some body comes within its combined radius of p at a time in
-  /// [t0, t1] (closed-form per motion piece).
+  /// True when bodies within their combined radius of p cover all of
+  /// [t0, t1] (closed-form per motion piece; a scan of the pieces, so that a
+  /// trip whose goal is covered never pays for the R-tree).
   bool blocked_throughout(const Vec2& p, double t0, double t1) const;
 
  private:
@@ -38,7 +39,11 @@ class RegionIndex {
   std::vector<std::vector<MotionPiece>> pieces_;
   std::vector<double> R_;
   std::vector<Ref> refs_;
-  boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>> tree_;
+  using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
+  const Tree& tree() const;
+  mutable std::vector<Entry> entries_;  // until the tree is built on first use
+  mutable Tree tree_;
+  mutable bool built_ = false;
   RegionQuery query_;
 };
 

@@ -63,6 +63,39 @@ bool same_interval(double a, double b) {
   return std::abs(a - b) <= 1e-7 + 1e-12 * std::max(std::abs(a), std::abs(b));
 }
 
+// The sweep closes a gap narrower than 1e-9 s: a walk is called clear only
+// with twice that room, so that it is one the sweep finds too.
+constexpr double kClear = 2e-9;
+
+// One arc's regions for one trip, with each piece's exact level range
+// computed once when a walk needs it. walk_clear(r): the MOVE line of level r
+// (t = r + s / v) stays out of every piece by kClear (the boxes screen, the
+// exact range of t - s / v over the piece decides).
+struct ArcRegions {
+  std::vector<RegionPiece> pieces;
+  std::vector<Interval> box_levels, levels;
+  std::vector<bool> exact;
+  double v;
+
+  ArcRegions(std::vector<RegionPiece> p, double speed) : pieces(std::move(p)), v(speed) {
+    for (const RegionPiece& x : pieces) box_levels.push_back({x.box.t_min - x.box.s_max / v, x.box.t_max - x.box.s_min / v});
+    levels.resize(pieces.size());
+    exact.assign(pieces.size(), false);
+  }
+  bool walk_clear(double r) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (!(box_levels[i].lo < r + kClear && box_levels[i].hi > r - kClear)) continue;
+      if (!exact[i]) {
+        exact[i] = true;
+        const auto range = piece_range(pieces[i], -1.0 / v, 1.0);
+        levels[i] = range ? *range : Interval{kInf, -kInf};
+      }
+      if (levels[i].lo < r + kClear && levels[i].hi > r - kClear) return false;
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 struct RoadmapSearch::Impl {
@@ -73,7 +106,15 @@ struct RoadmapSearch::Impl {
   RoadmapRoute shortest;
   std::map<std::pair<std::size_t, std::size_t>, ArcWalk> walks;  // (from, arc id)
   std::size_t expanded = 0;
+  // Chord distances to the goal (distances_to_goal), kept across calls.
+  std::vector<double> to_goal;
+  std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>>
+      frontier;
+  double reached = 0.0;
 
+  void distances_to_goal(double bound);
+  double lower_bound(std::size_t x) const;
+  std::optional<RoadmapRoute> pass(const detail::RegionIndex& index, const RoadmapTrip& trip, double horizon);
   const ArcWalk& walk(std::size_t from, std::size_t id);
   RoadmapRoute route(const std::vector<std::pair<std::size_t, std::size_t>>& arcs);
   std::optional<RoadmapRoute> search(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip);
@@ -157,6 +198,35 @@ std::optional<RoadmapRoute> RoadmapSearch::earliest(const std::vector<MovingBody
   return impl_->search(bodies, trip);
 }
 
+// Lower bounds of the walk to the goal: the shortest distance over the usable
+// arcs weighted by their chords (a walk along an arc, thinned or not, is never
+// shorter than its chord), by Dijkstra from the goal (arcs are symmetric). It
+// is consistent (h(u) <= chord(u, w) + h(w) <= walk(u, w) + h(w)) and much
+// tighter than the straight line where the roadmap is a grid of corridors.
+// Dijkstra stops past `bound`: a place not settled then is at least that far.
+void RoadmapSearch::Impl::distances_to_goal(double bound) {
+  const QueryGraph& q = *graph;
+  if (to_goal.empty()) {
+    to_goal.assign(q.num_vertices(), kInf);
+    to_goal[q.goal()] = 0.0;
+    frontier.push({0.0, q.goal()});
+  }
+  while (!frontier.empty() && frontier.top().first <= bound) {
+    const auto [d, x] = frontier.top();
+    frontier.pop();
+    if (d > to_goal[x]) continue;
+    q.for_each_arc(x, [&](const detail::Arc& a) {
+      if (!a.connector && a.clearance < query.min_clearance) return;
+      const double nd = d + (q.pos(a.to) - q.pos(x)).norm();
+      if (nd < to_goal[a.to]) {
+        to_goal[a.to] = nd;
+        frontier.push({nd, a.to});
+      }
+    });
+  }
+  reached = frontier.empty() ? kInf : frontier.top().first;
+}
+
 std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<MovingBody>& bodies,
                                                         const RoadmapTrip& trip) {
   const QueryGraph& q = *graph;
@@ -166,21 +236,57 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   const double earliest_possible = trip.depart + (goal - q.pos(q.start())).norm() / v;
   if (earliest_possible > trip.horizon || index.blocked_throughout(goal, earliest_possible, trip.horizon))
     return std::nullopt;
-  // The shortest route's own earliest arrival bounds the optimum: no state
-  // after it is needed, and every arc's sweep stops there (its gaps below it
-  // keep their exact ends; the one holding it ends at it).
+  // The shortest route walked without waiting, when that is clear, bounds
+  // the optimum (one pass below, with every sweep cut there).
   double horizon = trip.horizon;
   {
     const WorkerPath sp(shortest.points);
-    const auto lv = detail::sweep_levels(index.regions(sp, trip.depart), sp.length(), v, trip.depart, horizon);
-    if (lv) horizon = std::min(horizon, lv->levels.back() + sp.length() / v + 1e-6);
+    const double walk_end = trip.depart + sp.length() / v;
+    if (walk_end <= horizon && ArcRegions(index.regions(sp, trip.depart, walk_end), v).walk_clear(trip.depart))
+      horizon = walk_end + 1e-6;
   }
-  auto h = [&](std::size_t x) { return (q.pos(x) - goal).norm() * (1.0 - 1e-9); };
+  distances_to_goal((horizon - trip.depart) * v);
+  // Iterative deepening on the arrival (docs/spacetime.md, "The roadmap
+  // search"): a pass finds the earliest arrival by its horizon, every arc's
+  // sweep cut where a later arrival at its far end cannot reach the goal by
+  // then; a plan found is optimal (later passes only add later arrivals).
+  const double lowest = trip.depart + lower_bound(q.start()) / v;
+  for (double span = 30.0;; span *= 2.0) {
+    const double h_pass = std::min(horizon, lowest + span);
+    if (auto r = pass(index, trip, h_pass)) return r;
+    if (h_pass >= horizon) return std::nullopt;
+  }
+}
 
+double RoadmapSearch::Impl::lower_bound(std::size_t x) const {
+  // Fixed for the whole search (A* needs one heuristic): a settled place has
+  // its distance (<= reached), any other one is at least `reached` away (its
+  // tentative distance is not below the frontier's top).
+  const QueryGraph& q = *graph;
+  return std::max(std::min(to_goal[x], reached), (q.pos(x) - q.pos(q.goal())).norm()) * (1.0 - 1e-9);
+}
+
+std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex& index, const RoadmapTrip& trip,
+                                                      double horizon) {
+  const QueryGraph& q = *graph;
+  const double v = trip.worker_speed;
+  auto h = [&](std::size_t x) { return lower_bound(x); };
   std::vector<State> states;
   std::unordered_map<std::size_t, std::vector<std::size_t>> at;  // vertex -> its states
-  // (f, length + straight line, waits, state, version): deterministic order.
-  using Entry = std::tuple<double, double, int, std::size_t, unsigned>;
+  // Per arc from one end: its regions for this trip, built by the first
+  // (earliest: one place's states are taken in arrival order) state that
+  // walks it, up to the arc's cap.
+  std::unordered_map<std::uint64_t, ArcRegions> arc_regions;
+  // An arc whose walk without waiting was clear: its far end's later
+  // intervals are swept only if the search gets to them (their arrivals are
+  // at least the end of the first one).
+  struct Deferred {
+    std::size_t state, arc, to;
+  };
+  std::vector<Deferred> deferred;
+  // (f, length + lower bound, waits, kind, index, version): deterministic order;
+  // kind 0 = a state, 1 = a deferred sweep.
+  using Entry = std::tuple<double, double, int, int, std::size_t, unsigned>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   auto relax = [&](std::size_t vertex, double arrive, double ceiling, double length, int waits, std::size_t parent,
                    std::size_t arc) {
@@ -202,12 +308,36 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
     s.parent = parent;
     s.arc = arc;
     ++s.version;
-    open.push({arrive + h(vertex) / v, length + h(vertex), waits, idx, s.version});
+    open.push({arrive + h(vertex) / v, length + h(vertex), waits, 0, idx, s.version});
+  };
+  auto regions_of = [&](std::size_t from, std::size_t id, const WorkerPath& path, double depart,
+                        double cap) -> ArcRegions& {
+    const std::uint64_t key = (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(id);
+    auto it = arc_regions.find(key);
+    if (it == arc_regions.end()) it = arc_regions.emplace(key, ArcRegions(index.regions(path, depart, cap), v)).first;
+    return it->second;
+  };
+  auto sweep = [&](const State& s, std::size_t idx, std::size_t id, std::size_t to, const WorkerPath& path,
+                   ArcRegions& ar, double cap) {
+    const double L = path.length();
+    for (const Interval& gap : detail::sweep_arrivals(ar.pieces, L, v, s.arrive, cap)) {
+      const double arrive = gap.lo + L / v;
+      const bool waited = arrive > s.arrive + L / v + 1e-9 * (1.0 + std::abs(arrive));
+      relax(to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0), idx, id);
+    }
   };
   relax(q.start(), trip.depart, horizon, 0.0, 0, SIZE_MAX, 0);
   while (!open.empty()) {
-    const auto [f, lh, w, idx, version] = open.top();
+    const auto [f, lh, w, kind, idx, version] = open.top();
     open.pop();
+    if (kind == 1) {
+      const Deferred& d = deferred[idx];
+      const State s = states[d.state];
+      const ArcWalk& aw = walk(s.vertex, d.arc);
+      const double cap = horizon - h(d.to) / v;
+      sweep(s, d.state, d.arc, d.to, aw.path, regions_of(s.vertex, d.arc, aw.path, s.arrive, cap), cap);
+      continue;
+    }
     if (states[idx].closed || states[idx].version != version) continue;
     states[idx].closed = true;
     ++expanded;
@@ -237,11 +367,19 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
       // the cap is one per place, so the intervals it cuts keep one name.
       const double cap = horizon - h(a.to) / v;
       if (s.arrive + L / v > cap) continue;
-      const auto pieces = index.regions(aw.path, s.arrive, cap);
-      for (const Interval& gap : detail::sweep_arrivals(pieces, L, v, s.arrive, cap)) {
-        const double arrive = gap.lo + L / v;
-        const bool waited = arrive > s.arrive + L / v + 1e-9 * (1.0 + std::abs(arrive));
-        relax(a.to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0), idx, a.id);
+      ArcRegions& ar = regions_of(s.vertex, a.id, aw.path, s.arrive, cap);
+      if (!ar.walk_clear(s.arrive)) {
+        sweep(s, idx, a.id, a.to, aw.path, ar, cap);
+        continue;
+      }
+      // The walk without waiting is clear: it is the earliest arrival at
+      // a.to (nothing is faster), in the interval the sweep would name.
+      const double arrive = s.arrive + L / v;
+      const double end = detail::gap_ceiling(ar.pieces, L, v, s.arrive, cap) + L / v;
+      relax(a.to, arrive, std::min(end, cap), s.length + L, s.waits, idx, a.id);
+      if (end < cap) {
+        deferred.push_back({idx, a.id, a.to});
+        open.push({end + h(a.to) / v, s.length + L + h(a.to), s.waits + 1, 1, deferred.size() - 1, 0});
       }
     }
   }

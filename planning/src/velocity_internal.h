@@ -37,6 +37,14 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
 std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length, double v, double depart,
                                      double horizon);
 
+/// The end (tau) of the gap of the vertical s = length that holds `floor`,
+/// as sweep_arrivals(pieces, length, v, floor, horizon) computes it for that
+/// gap: the lowest closure chord bottom above floor + 1e-9 of the pieces
+/// present at s = length (+inf when none). For the roadmap search's no-wait
+/// traversals, which skip the sweep but must name the far end's interval as
+/// the sweep does.
+double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor, double horizon);
+
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge
 /// until its top (the upper-left corner), go on.

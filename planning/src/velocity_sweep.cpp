@@ -631,3 +631,25 @@ std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, dou
 }
 
 }  // namespace sitesim::planning::detail
+
+namespace sitesim::planning::detail {
+
+double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor, double horizon) {
+  // The pieces sweep_core keeps in its last slab (s-range ending at length,
+  // not entirely below floor nor above the top level) and its rule for the
+  // finals' ceilings.
+  const double top_level = horizon - length / v;
+  double ceiling = kInf;
+  for (const RegionPiece& p : pieces) {
+    const double a = std::max({p.box.s_min, p.s0, 0.0});
+    const double b = std::min({p.box.s_max, p.s1, length});
+    if (!(a < b) || b != length) continue;
+    const double ub = p.box.t_max - a / v, lb = p.box.t_min - b / v;
+    if (ub <= floor || lb >= top_level) continue;
+    const Chord c = end_chord(p, b, v);
+    if (!c.empty() && c.hi > floor + kGap) ceiling = std::min(ceiling, c.lo);
+  }
+  return ceiling;
+}
+
+}  // namespace sitesim::planning::detail
