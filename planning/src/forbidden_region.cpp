@@ -169,7 +169,10 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
 }
 
 std::vector<RegionComponent> merge_regions(const std::vector<RegionPiece>& pieces) {
-  // Union-find over box overlap, per body; a sweep in s_min order finds the overlaps.
+  // Union-find over box overlap, per body. The overlapping pairs come from a
+  // 2-D R-tree of the body's boxes grown by the tolerance (a body that crosses
+  // the path many times over a long window has hundreds of pieces on one
+  // s-range: a sweep in s alone would compare them all pairwise).
   std::vector<std::size_t> parent(pieces.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&parent](std::size_t i) {
@@ -182,15 +185,35 @@ std::vector<RegionComponent> merge_regions(const std::vector<RegionPiece>& piece
     return std::tie(pieces[a].body, pieces[a].box.s_min, a) < std::tie(pieces[b].body, pieces[b].box.s_min, b);
   });
   const double tol = 1e-9;
-  for (std::size_t x = 0; x < order.size(); ++x) {
-    const RegionPiece& a = pieces[order[x]];
-    for (std::size_t y = x + 1; y < order.size(); ++y) {
-      const RegionPiece& b = pieces[order[y]];
-      if (b.body != a.body || b.box.s_min > a.box.s_max + tol) break;
-      if (b.box.t_min <= a.box.t_max + tol && a.box.t_min <= b.box.t_max + tol) {
-        parent[find(order[x])] = find(order[y]);
+  using Point2 = bg::model::point<double, 2, bg::cs::cartesian>;
+  using Box2 = bg::model::box<Point2>;
+  using Entry2 = std::pair<Box2, std::size_t>;
+  auto grown = [&](const StBox& b) {
+    return Box2(Point2(b.s_min - tol, detail::finite_time(b.t_min - tol)),
+                Point2(b.s_max + tol, detail::finite_time(b.t_max + tol)));
+  };
+  std::vector<Entry2> entries, hits;
+  for (std::size_t x = 0; x < order.size();) {
+    std::size_t y = x;
+    entries.clear();
+    for (; y < order.size() && pieces[order[y]].body == pieces[order[x]].body; ++y)
+      entries.emplace_back(grown(pieces[order[y]].box), order[y]);
+    if (entries.size() > 1) {
+      const bgi::rtree<Entry2, bgi::rstar<16>> tree(entries.begin(), entries.end());
+      for (const Entry2& e : entries) {
+        const StBox& a = pieces[e.second].box;
+        hits.clear();
+        tree.query(bgi::intersects(e.first), std::back_inserter(hits));
+        for (const Entry2& h : hits) {
+          // The same test as before the index: boxes overlap or touch within tol.
+          const StBox& b = pieces[h.second].box;
+          if (b.s_min <= a.s_max + tol && a.s_min <= b.s_max + tol && b.t_min <= a.t_max + tol &&
+              a.t_min <= b.t_max + tol)
+            parent[find(e.second)] = find(h.second);
+        }
       }
     }
+    x = y;
   }
   std::vector<RegionComponent> comps;
   std::vector<std::size_t> slot(pieces.size(), pieces.size());
