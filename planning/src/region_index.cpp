@@ -36,6 +36,20 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
 }
 
 std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart, double until) const {
+  return regions_after(path, depart, -kBigTime * 2.0, until);
+}
+
+std::vector<RegionPiece> RegionIndex::walk_regions(const WorkerPath& path, double depart) const {
+  return regions_after(path, depart, -kBigTime * 2.0, depart + path.length() / query_.worker_speed, true);
+}
+
+std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after,
+                                                    double until) const {
+  return regions_after(path, depart, after, until, false);
+}
+
+std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after, double until,
+                                                    bool walk) const {
   std::vector<RegionPiece> out;
   std::vector<Entry> hits;
   for (std::size_t j = 0; j < path.segment_count(); ++j) {
@@ -44,8 +58,13 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
     const double reach = depart + path.cum()[j] / query_.worker_speed;
     hits.clear();
     if (reach > until) break;  // no piece that starts by `until` is reached later
-    tree().query(bgi::intersects(box3(a, b, 0.0, reach, until)), std::back_inserter(hits));
+    const double to = walk ? std::min(until, depart + path.cum()[j + 1] / query_.worker_speed) : until;
+    tree().query(bgi::intersects(box3(a, b, 0.0, reach, to)), std::back_inserter(hits));
+    // Hits of the window up to `after` too: every piece of the box whose time
+    // starts by then (the box's time range meets [reach, after] as well).
+    const bool seen = reach <= after;
     for (const Entry& h : hits) {
+      if (seen && bg::get<bg::min_corner, 2>(h.first) <= after) continue;
       const Ref& ref = refs_[h.second];
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
       const double R = R_[ref.body];

@@ -25,6 +25,14 @@ class RegionIndex {
   /// get none (no plan arriving by `until` walks them).
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart, double until) const;
+  /// The pieces of regions(path, depart, until) that regions(path, depart,
+  /// after) does not give (after <= until), in the same order: the roadmap
+  /// search widens an arc's window pass after pass without building it again.
+  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until) const;
+  /// The pieces that can meet the walk without stopping from `depart`:
+  /// segment j's over [depart + s_j / v, depart + s_{j+1} / v] only (a subset
+  /// of regions(path, depart), same order).
+  std::vector<RegionPiece> walk_regions(const WorkerPath& path, double depart) const;
 
   /// True when bodies within their combined radius of p cover all of
   /// [t0, t1] (closed-form per motion piece; a scan of the pieces, so that a
@@ -41,6 +49,8 @@ class RegionIndex {
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;
+  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until,
+                                         bool walk) const;
   mutable std::vector<Entry> entries_;  // until the tree is built on first use
   mutable Tree tree_;
   mutable bool built_ = false;

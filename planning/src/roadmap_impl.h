@@ -2,6 +2,7 @@
 // Private state of a Roadmap: the Boost.Graph of the GVD edges, an R-tree of
 // the edges (for attaching start and goal), and the layout's wall index.
 
+#include "arc_walks.h"
 #include "roadmap_obstacle_index.h"
 #include "sitesim/planning/roadmap.h"
 
@@ -51,6 +52,8 @@ struct Roadmap::Impl {
   detail::Graph graph;
   detail::BoxTree edge_tree;  ///< box of edge i -> i
   double extent = 0.0;        ///< larger side of the boundary's bounding box
+  /// Thinned chains of the roadmap search, filled by the trips searched on it.
+  std::shared_ptr<detail::ArcWalkCache> walks = std::make_shared<detail::ArcWalkCache>();
 };
 
 namespace detail {

@@ -33,11 +33,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// One arc walked from one of its ends, thinned.
-struct ArcWalk {
-  WorkerPath path;
-  double clearance = kInf;  ///< smallest roadmap clearance (inf for a connector)
-};
+using detail::ArcWalk;
 
 /// A search state: the earliest known arrival in one safe interval of a place.
 struct State {
@@ -77,6 +73,8 @@ struct ArcRegions {
   std::vector<bool> exact;
   double v;
 
+  double depart = 0.0, until = 0.0;  // the window they were built for
+
   ArcRegions(std::vector<RegionPiece> p, double speed) : pieces(std::move(p)), v(speed) {
     for (const RegionPiece& x : pieces) box_levels.push_back({x.box.t_min - x.box.s_max / v, x.box.t_max - x.box.s_min / v});
     levels.resize(pieces.size());
@@ -114,15 +112,23 @@ struct RoadmapSearch::Impl {
 
   void distances_to_goal(double bound);
   double lower_bound(std::size_t x) const;
-  std::optional<RoadmapRoute> pass(const detail::RegionIndex& index, const RoadmapTrip& trip, double horizon);
+  std::optional<RoadmapRoute> pass(const detail::RegionIndex& index, const RoadmapTrip& trip, double horizon,
+                                   std::unordered_map<std::uint64_t, ArcRegions>& arc_regions);
   const ArcWalk& walk(std::size_t from, std::size_t id);
   RoadmapRoute route(const std::vector<std::pair<std::size_t, std::size_t>>& arcs);
   std::optional<RoadmapRoute> search(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip);
 };
 
 const ArcWalk& RoadmapSearch::Impl::walk(std::size_t from, std::size_t id) {
-  auto it = walks.find({from, id});
-  if (it != walks.end()) return it->second;
+  // A whole chain's walk is the roadmap's (shared by every trip on it); the
+  // query's own arcs (to and from the feet) are this search's.
+  const bool chain = id < roadmap->impl().chains.size();
+  const detail::ArcWalkCache::Key key{id, from, query.min_clearance, query.simplify};
+  if (chain) {
+    if (const ArcWalk* w = roadmap->impl().walks->find(key)) return *w;
+  } else if (auto it = walks.find({from, id}); it != walks.end()) {
+    return it->second;
+  }
   detail::Trace t{{from}, {}, {}};
   graph->append(from, id, t);
   // Padded with zero-length connectors so that Douglas-Peucker thins the whole arc.
@@ -143,6 +149,7 @@ const ArcWalk& RoadmapSearch::Impl::walk(std::size_t from, std::size_t id) {
                                   std::min(clearance, query.min_clearance));
   }
   ArcWalk w{WorkerPath(raw.points), clearance};
+  if (chain) return roadmap->impl().walks->insert(key, std::move(w));
   return walks.emplace(std::make_pair(from, id), std::move(w)).first->second;
 }
 
@@ -242,7 +249,7 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   {
     const WorkerPath sp(shortest.points);
     const double walk_end = trip.depart + sp.length() / v;
-    if (walk_end <= horizon && ArcRegions(index.regions(sp, trip.depart, walk_end), v).walk_clear(trip.depart))
+    if (walk_end <= horizon && ArcRegions(index.walk_regions(sp, trip.depart), v).walk_clear(trip.depart))
       horizon = walk_end + 1e-6;
   }
   distances_to_goal((horizon - trip.depart) * v);
@@ -251,9 +258,13 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   // sweep cut where a later arrival at its far end cannot reach the goal by
   // then; a plan found is optimal (later passes only add later arrivals).
   const double lowest = trip.depart + lower_bound(q.start()) / v;
+  // Per arc from one end: its regions for this trip, built by the first
+  // (earliest: one place's states are taken in arrival order) state that
+  // walks it, up to the arc's cap, and widened by later passes.
+  std::unordered_map<std::uint64_t, ArcRegions> arc_regions;
   for (double span = 30.0;; span *= 2.0) {
     const double h_pass = std::min(horizon, lowest + span);
-    if (auto r = pass(index, trip, h_pass)) return r;
+    if (auto r = pass(index, trip, h_pass, arc_regions)) return r;
     if (h_pass >= horizon) return std::nullopt;
   }
 }
@@ -267,16 +278,13 @@ double RoadmapSearch::Impl::lower_bound(std::size_t x) const {
 }
 
 std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex& index, const RoadmapTrip& trip,
-                                                      double horizon) {
+                                                      double horizon,
+                                                      std::unordered_map<std::uint64_t, ArcRegions>& arc_regions) {
   const QueryGraph& q = *graph;
   const double v = trip.worker_speed;
   auto h = [&](std::size_t x) { return lower_bound(x); };
   std::vector<State> states;
   std::unordered_map<std::size_t, std::vector<std::size_t>> at;  // vertex -> its states
-  // Per arc from one end: its regions for this trip, built by the first
-  // (earliest: one place's states are taken in arrival order) state that
-  // walks it, up to the arc's cap.
-  std::unordered_map<std::uint64_t, ArcRegions> arc_regions;
   // An arc whose walk without waiting was clear: its far end's later
   // intervals are swept only if the search gets to them (their arrivals are
   // at least the end of the first one).
@@ -314,8 +322,29 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
                         double cap) -> ArcRegions& {
     const std::uint64_t key = (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(id);
     auto it = arc_regions.find(key);
-    if (it == arc_regions.end()) it = arc_regions.emplace(key, ArcRegions(index.regions(path, depart, cap), v)).first;
-    return it->second;
+    if (it != arc_regions.end() && depart >= it->second.depart && cap <= it->second.until) return it->second;
+    if (it != arc_regions.end() && depart >= it->second.depart) {
+      // A later pass: the same first arrival, a later cap. The pieces of the
+      // wider window, in index order (as index.regions gives them).
+      std::vector<RegionPiece> all = std::move(it->second.pieces);
+      const double from_t = it->second.depart;
+      for (RegionPiece& p : index.regions_after(path, from_t, it->second.until, cap)) all.push_back(p);
+      std::sort(all.begin(), all.end(), [](const RegionPiece& x, const RegionPiece& y) {
+        return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+      });
+      it->second = ArcRegions(std::move(all), v);
+      it->second.depart = from_t;
+      it->second.until = cap;
+      return it->second;
+    }
+    ArcRegions fresh(index.regions(path, depart, cap), v);
+    fresh.depart = depart;
+    fresh.until = cap;
+    if (it != arc_regions.end()) {
+      it->second = std::move(fresh);
+      return it->second;
+    }
+    return arc_regions.emplace(key, std::move(fresh)).first->second;
   };
   auto sweep = [&](const State& s, std::size_t idx, std::size_t id, std::size_t to, const WorkerPath& path,
                    ArcRegions& ar, double cap) {
