@@ -5,8 +5,11 @@
 // and anywhere on the arc where the model allows, and returns the earliest
 // arrival in every safe interval of the far end it reaches. The earliest
 // arrival in an interval dominates every later one (waiting there is safe), so
-// the first goal state taken off the heap is optimal (the heuristic, straight
-// line / speed, is consistent: an arc takes at least its chord's walk).
+// the first goal state taken off the heap is optimal (the heuristic, the
+// chord-weighted roadmap distance to the goal / speed, is consistent: an arc
+// takes at least its chord's walk). An arc walked without waiting is checked
+// in closed form first; only when that walk is blocked, or when the search
+// reaches the far end's later intervals, is the arc swept.
 #include "sitesim/planning/roadmap_search.h"
 
 #include "path_astar.h"
@@ -76,7 +79,8 @@ struct ArcRegions {
   double depart = 0.0, until = 0.0;  // the window they were built for
 
   ArcRegions(std::vector<RegionPiece> p, double speed) : pieces(std::move(p)), v(speed) {
-    for (const RegionPiece& x : pieces) box_levels.push_back({x.box.t_min - x.box.s_max / v, x.box.t_max - x.box.s_min / v});
+    for (const RegionPiece& x : pieces)
+      box_levels.push_back({x.box.t_min - x.box.s_max / v, x.box.t_max - x.box.s_min / v});
     levels.resize(pieces.size());
     exact.assign(pieces.size(), false);
   }

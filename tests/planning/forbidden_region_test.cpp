@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <tuple>
+#include <vector>
 
 namespace sitesim::planning {
 namespace {
@@ -173,6 +177,76 @@ TEST(ForbiddenRegion, MergesOverlappingBoxesOfOneBody) {
   ASSERT_EQ(comps.size(), 2u);
   EXPECT_DOUBLE_EQ(comps[0].box.s_max, 3.0);
   EXPECT_DOUBLE_EQ(comps[0].box.t_max, 3.0);
+}
+
+// Components against a brute-force union over every pair of boxes (same
+// body, overlapping or touching within 1e-9), on random sets where one body
+// crosses the path many times (many pieces on one s-range, as a shuttle over
+// a long window gives) and boxes touch exactly or reach to infinity.
+TEST(ForbiddenRegion, MergeEqualsThePairwiseUnion) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int multi = 0;
+  for (int inst = 0; inst < 300; ++inst) {
+    std::vector<RegionPiece> ps;
+    const int n = 1 + static_cast<int>(rng() % 60);
+    for (int i = 0; i < n; ++i) {
+      RegionPiece p;
+      p.body = rng() % 3;
+      const double s0 = std::floor(20.0 * u(rng)), t0 = std::floor(50.0 * u(rng));
+      p.box = {s0, s0 + 1.0 + std::floor(4.0 * u(rng)), t0, t0 + 1.0 + std::floor(3.0 * u(rng))};
+      if (u(rng) < 0.05) p.box.t_max = std::numeric_limits<double>::infinity();
+      if (u(rng) < 0.05) p.box.t_min = -std::numeric_limits<double>::infinity();
+      ps.push_back(p);
+    }
+    std::vector<std::size_t> root(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) root[i] = i;
+    auto find = [&](std::size_t i) {
+      while (root[i] != i) i = root[i];
+      return i;
+    };
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      for (std::size_t j = 0; j < ps.size(); ++j) {
+        const StBox &a = ps[i].box, &b = ps[j].box;
+        if (ps[i].body == ps[j].body && a.s_min <= b.s_max + 1e-9 && b.s_min <= a.s_max + 1e-9 &&
+            a.t_min <= b.t_max + 1e-9 && b.t_min <= a.t_max + 1e-9)
+          root[find(i)] = find(j);
+      }
+    std::vector<RegionComponent> want;
+    std::vector<std::size_t> slot(ps.size(), SIZE_MAX);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const std::size_t r = find(i);
+      if (slot[r] == SIZE_MAX) {
+        slot[r] = want.size();
+        want.push_back({ps[i].body, ps[i].box});
+        continue;
+      }
+      StBox& box = want[slot[r]].box;
+      box.s_min = std::min(box.s_min, ps[i].box.s_min);
+      box.s_max = std::max(box.s_max, ps[i].box.s_max);
+      box.t_min = std::min(box.t_min, ps[i].box.t_min);
+      box.t_max = std::max(box.t_max, ps[i].box.t_max);
+    }
+    std::sort(want.begin(), want.end(), [](const RegionComponent& a, const RegionComponent& b) {
+      return std::tie(a.body, a.box.s_min, a.box.t_min, a.box.s_max, a.box.t_max) <
+             std::tie(b.body, b.box.s_min, b.box.t_min, b.box.s_max, b.box.t_max);
+    });
+    auto got = merge_regions(ps);
+    std::sort(got.begin(), got.end(), [](const RegionComponent& a, const RegionComponent& b) {
+      return std::tie(a.body, a.box.s_min, a.box.t_min, a.box.s_max, a.box.t_max) <
+             std::tie(b.body, b.box.s_min, b.box.t_min, b.box.s_max, b.box.t_max);
+    });
+    ASSERT_EQ(got.size(), want.size()) << inst;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k].body, want[k].body) << inst;
+      EXPECT_EQ(got[k].box.s_min, want[k].box.s_min) << inst;
+      EXPECT_EQ(got[k].box.s_max, want[k].box.s_max) << inst;
+      EXPECT_EQ(got[k].box.t_min, want[k].box.t_min) << inst;
+      EXPECT_EQ(got[k].box.t_max, want[k].box.t_max) << inst;
+    }
+    multi += got.size() + 1 < ps.size();
+  }
+  EXPECT_GT(multi, 100);  // merges happen
 }
 
 }  // namespace
