@@ -15,7 +15,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <random>
+#include <thread>
+#include <vector>
 
 namespace sitesim::planning {
 namespace {
@@ -191,6 +194,52 @@ TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsCle
   RecordProperty("planned", planned);
   RecordProperty("off_shortest", off_shortest);
   RecordProperty("grid_none_search_found", grid_only_none);
+}
+
+// The thinned chains are kept with the roadmap and shared by later trips:
+// a search on a warm roadmap (several threads at once, as with --jobs) gives
+// the same route and arrival as on a freshly built copy of it.
+TEST(RoadmapSearch, WarmChainsGiveTheSameRoutesAsAFreshRoadmap) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> xy(1.0, 29.0), u(0.0, 1.0);
+  int compared = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Site site = random_site(rng);
+    const Roadmap warm = build_roadmap(site.boundary, site.obstacles, {2.0, false});
+    const auto bodies = random_bodies(rng, site);
+    const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng);
+    std::vector<PathQuery> queries;
+    for (int k = 0; k < 6; ++k) queries.push_back({{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, rw, true});
+    const RoadmapTrip trip{rw, v, 0.1, 0.0, 300.0};
+    // Warm the roadmap's chains from two threads at once.
+    std::vector<std::optional<RoadmapRoute>> first(queries.size());
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 2; ++t) {
+      threads.emplace_back([&, t] {
+        for (std::size_t k = static_cast<std::size_t>(t); k < queries.size(); k += 2) {
+          RoadmapSearch s(warm, queries[k]);
+          if (s.status() == PathStatus::found) first[k] = s.earliest(bodies, trip);
+        }
+      });
+    }
+    for (auto& th : threads) th.join();
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+      const Roadmap fresh = build_roadmap(site.boundary, site.obstacles, {2.0, false});
+      RoadmapSearch again(warm, queries[k]), cold(fresh, queries[k]);
+      ASSERT_EQ(again.status(), cold.status());
+      if (cold.status() != PathStatus::found) continue;
+      const auto a = again.earliest(bodies, trip), c = cold.earliest(bodies, trip);
+      ASSERT_EQ(a.has_value(), c.has_value()) << i << " " << k;
+      ASSERT_EQ(first[k].has_value(), c.has_value()) << i << " " << k;
+      if (!c) continue;
+      EXPECT_EQ(a->points, c->points) << i << " " << k;
+      EXPECT_EQ(first[k]->points, c->points) << i << " " << k;
+      EXPECT_EQ(a->arrive, c->arrive) << i << " " << k;
+      EXPECT_EQ(first[k]->arrive, c->arrive) << i << " " << k;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
 }
 
 TEST(RoadmapSearch, WithoutBodiesWalksTheShortestRoute) {
