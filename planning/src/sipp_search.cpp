@@ -266,8 +266,11 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   // (earliest: one place's states are taken in arrival order) state that
   // walks it, up to the arc's cap, and widened by later passes.
   std::unordered_map<std::uint64_t, ArcRegions> arc_regions;
-  for (double span = 30.0;; span *= 2.0) {
-    const double h_pass = std::min(horizon, lowest + span);
+  // At most six passes before the whole window: a trip without any plan
+  // (the costly case) pays at most about twice the single search.
+  double span = 30.0;
+  for (int n = 0;; ++n, span *= 2.0) {
+    const double h_pass = n < 6 ? std::min(horizon, lowest + span) : horizon;
     if (auto r = pass(index, trip, h_pass, arc_regions)) return r;
     if (h_pass >= horizon) return std::nullopt;
   }
