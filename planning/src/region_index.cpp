@@ -10,7 +10,7 @@ namespace sitesim::planning::detail {
 namespace bgi = boost::geometry::index;
 
 RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
-  std::vector<Entry> entries;
+  std::vector<Entry>& entries = entries_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const BodyShape shape = body_shape(bodies[b], query);
     const double R = shape.reach;
@@ -24,7 +24,15 @@ RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuer
       refs_.push_back({b, k});
     }
   }
-  tree_ = decltype(tree_)(entries.begin(), entries.end());
+}
+
+const RegionIndex::Tree& RegionIndex::tree() const {
+  if (!built_) {
+    tree_ = Tree(entries_.begin(), entries_.end());
+    entries_ = {};
+    built_ = true;
+  }
+  return tree_;
 }
 
 std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart) const {
@@ -32,6 +40,20 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
 }
 
 std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart, double until) const {
+  return regions_after(path, depart, -kBigTime * 2.0, until);
+}
+
+std::vector<RegionPiece> RegionIndex::walk_regions(const WorkerPath& path, double depart) const {
+  return regions_after(path, depart, -kBigTime * 2.0, depart + path.length() / query_.worker_speed, true);
+}
+
+std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after,
+                                                    double until) const {
+  return regions_after(path, depart, after, until, false);
+}
+
+std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after, double until,
+                                                    bool walk) const {
   std::vector<RegionPiece> out;
   std::vector<Entry> hits;
   for (std::size_t j = 0; j < path.segment_count(); ++j) {
@@ -40,8 +62,13 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
     const double reach = depart + path.cum()[j] / query_.worker_speed;
     hits.clear();
     if (reach > until) break;  // no piece that starts by `until` is reached later
-    tree_.query(bgi::intersects(box3(a, b, 0.0, reach, until)), std::back_inserter(hits));
+    const double to = walk ? std::min(until, depart + path.cum()[j + 1] / query_.worker_speed) : until;
+    tree().query(bgi::intersects(box3(a, b, 0.0, reach, to)), std::back_inserter(hits));
+    // Hits of the window up to `after` too: every piece of the box whose time
+    // starts by then (the box's time range meets [reach, after] as well).
+    const bool seen = reach <= after;
     for (const Entry& h : hits) {
+      if (seen && bg::get<bg::min_corner, 2>(h.first) <= after) continue;
       const Ref& ref = refs_[h.second];
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
       const BodyShape& shape = shapes_[ref.body];
@@ -62,15 +89,13 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
 }
 
 bool RegionIndex::blocked_throughout(const Vec2& p, double t0, double t1) const {
-  std::vector<Entry> hits;
-  tree_.query(bgi::intersects(box3(p, p, 0.0, t0, t1)), std::back_inserter(hits));
   std::vector<std::pair<double, double>> spans;
-  for (const Entry& h : hits) {
-    const Ref& ref = refs_[h.second];
+  for (const Ref& ref : refs_) {
     const MotionPiece& mp = pieces_[ref.body][ref.piece];
     const BodyShape& shape = shapes_[ref.body];
     const double R = shape.R;
     // |d0 - w (t - ta)| < R with d0 = p - pa: an open interval of t.
+    if (mp.tb < t0 || mp.ta > t1) continue;
     const Vec2 d0 = p - mp.pa;
     double lo = mp.ta, hi = mp.tb;
     const double ww = mp.w.squaredNorm();

@@ -26,9 +26,18 @@ class RegionIndex {
   /// get none (no plan arriving by `until` walks them).
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart, double until) const;
+  /// The pieces of regions(path, depart, until) that regions(path, depart,
+  /// after) does not give (after <= until), in the same order: the roadmap
+  /// search widens an arc's window pass after pass without building it again.
+  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until) const;
+  /// The pieces that can meet the walk without stopping from `depart`:
+  /// segment j's over [depart + s_j / v, depart + s_{j+1} / v] only (a subset
+  /// of regions(path, depart), same order).
+  std::vector<RegionPiece> walk_regions(const WorkerPath& path, double depart) const;
 
-  /// True when some body comes within its combined radius of p at a time in
-  /// [t0, t1] (closed-form per motion piece).
+  /// True when bodies within their combined radius of p cover all of
+  /// [t0, t1] (closed-form per motion piece; a scan of the pieces, so that a
+  /// trip whose goal is covered never pays for the R-tree).
   bool blocked_throughout(const Vec2& p, double t0, double t1) const;
 
  private:
@@ -40,7 +49,13 @@ class RegionIndex {
   std::vector<BodyShape> shapes_;
   std::vector<std::vector<Vec2>> headings_;  ///< per box body: its pieces' headings
   std::vector<Ref> refs_;
-  boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>> tree_;
+  using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
+  const Tree& tree() const;
+  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until,
+                                         bool walk) const;
+  mutable std::vector<Entry> entries_;  // until the tree is built on first use
+  mutable Tree tree_;
+  mutable bool built_ = false;
   RegionQuery query_;
 };
 
