@@ -9,6 +9,8 @@ function(sitesim_add_bench name)
   sitesim_set_warnings(${name})
 endfunction()
 sitesim_add_bench(engine_bench sitesim::engine)
+# The M/M/1 run beside simcpp20 and SimPy (bench/peers/README.md).
+sitesim_add_bench(engine_peers_bench sitesim::engine)
 sitesim_add_bench(roadmap_bench sitesim::planning)
 sitesim_add_bench(trip_search_bench sitesim::planning)
 # Benchmarks of what `sitesim run` does use its allocator settings in main().

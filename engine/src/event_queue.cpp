@@ -55,20 +55,16 @@ std::uint32_t EventQueue::allocate_slot() {
   return slots_used_++;
 }
 
+void EventQueue::shift_lane() {
+  // A lane that never drains is shifted down once its dead front dominates.
+  lane_.erase(lane_.begin(), lane_.begin() + static_cast<std::ptrdiff_t>(lane_head_));
+  lane_head_ = 0;
+}
+
 EventId EventQueue::push(double time, int priority, Callback callback, const char* label) {
-  SITESIM_ENGINE_ASSERT(!std::isnan(time), "event time must not be NaN");
-  SITESIM_ENGINE_ASSERT(priority >= kMinPriority && priority <= kMaxPriority, "priority out of range");
-  SITESIM_ENGINE_ASSERT(next_seq_ <= kSeqMask, "event sequence exhausted");
-  const std::uint32_t s = allocate_slot();
-  const std::uint64_t seq = next_seq_++;
+  const std::uint32_t s = open_slot(time, priority, label);
   slot_ref(s).callback = std::move(callback);
-  labels_[s] = label;
-  slot_seq_[s] = seq;
-  const auto biased = static_cast<std::uint64_t>(priority - kMinPriority);
-  slot_key_[s] = (Key{time_key(time)} << 64) | Key{(biased << 48) | seq};
-  insert(time + 0.0, s);
-  ++live_;
-  return EventId{seq, s};
+  return close_slot(time, s);
 }
 
 bool EventQueue::cancel(EventId id) noexcept {
@@ -182,37 +178,62 @@ void EventQueue::drop_stale_front() {
       vacant_root_ = true;
       settle();
     }
-    if (size_ > 0 || !refill()) return;
+    if (size_ > 0 || !refill()) break;
   }
+  drop_stale_lane_front();
 }
 
-bool EventQueue::pop_until(double limit, PoppedEvent& out) {
-  drop_stale_front();
-  if (size_ == 0 || static_cast<std::uint64_t>(key(0) >> 64) > time_key(limit)) return false;
-  const Key k = key(0);
-  const std::uint32_t s = slots_[0];
-  out = PoppedEvent{key_time(k), key_priority(k), seq_of(k), s};
-  slot_seq_[s] = 0;  // no longer cancellable: it is running
-  --live_;
-  vacant_root_ = true;
-  return true;
+void EventQueue::drop_stale_lane_front() noexcept {
+  while (lane_head_ < lane_.size() && is_stale_slot(lane_[lane_head_].slot)) drop_entry(lane_[lane_head_++].slot);
+  if (lane_head_ == lane_.size()) {
+    lane_.clear();
+    lane_head_ = 0;
+  }
 }
 
 double EventQueue::next_time() {
   drop_stale_front();
-  SITESIM_ENGINE_ASSERT(size_ > 0, "next_time() on an empty queue");
+  const bool lane = lane_head_ < lane_.size();
+  SITESIM_ENGINE_ASSERT(size_ > 0 || lane, "next_time() on an empty queue");
+  if (lane && (size_ == 0 || lane_[lane_head_].key < key(0))) return key_time(lane_[lane_head_].key);
   return key_time(key(0));
+}
+
+void EventQueue::spill_lane() {
+  for (std::size_t i = lane_head_; i < lane_.size(); ++i) overflow_.push_back(lane_[i].slot);
+  far_entries_ += lane_.size() - lane_head_;
+  lane_.clear();
+  lane_head_ = 0;
+}
+
+void EventQueue::purge_lane() noexcept {
+  std::size_t kept = 0;
+  for (std::size_t i = lane_head_; i < lane_.size(); ++i) {
+    if (is_stale_slot(lane_[i].slot)) {
+      drop_entry(lane_[i].slot);
+    } else {
+      lane_[kept++] = lane_[i];
+    }
+  }
+  lane_.resize(kept);
+  lane_head_ = 0;
+}
+
+void EventQueue::clear_lane() noexcept {
+  for (std::size_t i = lane_head_; i < lane_.size(); ++i) {
+    const std::uint32_t s = lane_[i].slot;
+    slot_seq_[s] = 0;
+    slot_ref(s).callback.reset();
+    labels_[s] = nullptr;
+    drop_entry(s);
+  }
+  lane_.clear();
+  lane_head_ = 0;
 }
 
 const char* EventQueue::label(std::uint32_t slot) const noexcept {
   const char* l = labels_[slot];
   return l != nullptr ? l : "";
-}
-
-void EventQueue::release(std::uint32_t slot) noexcept {
-  slot_ref(slot).callback.reset();
-  labels_[slot] = nullptr;
-  free_slots_.push_back(slot);
 }
 
 void EventQueue::purge_heap() noexcept {
@@ -235,6 +256,7 @@ void EventQueue::purge_heap() noexcept {
 
 void EventQueue::compact() noexcept {
   purge_heap();
+  purge_lane();
   purge_tiers();
 }
 
@@ -255,6 +277,7 @@ void EventQueue::clear_heap() noexcept {
 
 void EventQueue::clear() noexcept {
   clear_heap();
+  clear_lane();
   clear_tiers();
   live_ = 0;
 }

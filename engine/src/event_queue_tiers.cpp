@@ -26,6 +26,7 @@ void EventQueue::spill_heap() {
   // the overflow, and the next pop distributes it over buckets.
   for (std::size_t i = 0; i < size_; ++i) overflow_.push_back(slots_[i]);
   far_entries_ += size_;
+  spill_lane();
   keys_.assign(kPad + kArity, detail::kSentinel);
   slots_.clear();
   size_ = 0;

@@ -77,8 +77,17 @@ bool Simulation::step() {
   return true;
 }
 
+namespace {
+// The callback of a process wake-up, built in its queue slot (EventQueue::emplace).
+struct Resume {
+  ProcessHandle handle;
+  void operator()() const { handle.resume(); }
+};
+}  // namespace
+
 EventId Simulation::resume_later(ProcessHandle handle, double delay, int priority) {
-  return schedule(delay, [handle] { handle.resume(); }, priority, handle.promise().label());
+  SITESIM_ENGINE_ASSERT(delay >= 0.0, "delay must be >= 0 and not NaN");
+  return queue_.emplace(now_ + delay, priority, Resume{handle}, handle.promise().label());
 }
 
 void Simulation::cancel_wake(WaitSlot& slot, ProcessHandle handle) noexcept {

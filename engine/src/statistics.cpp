@@ -4,15 +4,6 @@
 
 namespace sitesim::engine {
 
-void Tally::add(double x) noexcept {
-  ++n_;
-  const double delta = x - mean_;
-  mean_ += delta / static_cast<double>(n_);
-  m2_ += delta * (x - mean_);
-  if (x < min_) min_ = x;
-  if (x > max_) max_ = x;
-}
-
 double Tally::variance() const noexcept {
   return n_ < 2 ? 0.0 : m2_ / static_cast<double>(n_ - 1);
 }
@@ -22,12 +13,6 @@ double Tally::sd() const noexcept { return std::sqrt(variance()); }
 double Tally::ci95_halfwidth() const noexcept {
   if (n_ < 2) return std::numeric_limits<double>::infinity();
   return student_t_975(n_ - 1) * sd() / std::sqrt(static_cast<double>(n_));
-}
-
-void TimeWeighted::update(double t, double v) noexcept {
-  area_ += value_ * (t - last_);
-  last_ = t;
-  value_ = v;
 }
 
 double TimeWeighted::mean(double t) const noexcept {

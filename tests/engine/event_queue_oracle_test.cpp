@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -28,7 +29,7 @@ struct Issued {
 
 class Driver {
  public:
-  explicit Driver(std::uint64_t seed) : gen_(seed) {}
+  explicit Driver(std::uint64_t seed, bool in_order = false) : gen_(seed), in_order_(in_order) {}
 
   void push_one() {
     const double t = draw_time();
@@ -107,6 +108,13 @@ class Driver {
   // the current time (the queue must not assume monotone pushes), a few
   // signed zeros and infinities.
   double draw_time() {
+    // In-order mode: most pushes at now (wake-ups) or after every earlier
+    // push (a rising clock), the queue's FIFO lane; the rest as below.
+    if (in_order_ && std::uniform_int_distribution<int>(0, 9)(gen_) < 8) {
+      if (std::uniform_int_distribution<int>(0, 1)(gen_) == 0) return now_;
+      rising_ = std::max(rising_, now_) + std::uniform_real_distribution<double>(0.0, 0.01)(gen_);
+      return rising_;
+    }
     const int kind = std::uniform_int_distribution<int>(0, 19)(gen_);
     if (kind == 0) return -0.0;
     if (kind == 1) return std::numeric_limits<double>::infinity();
@@ -121,6 +129,8 @@ class Driver {
   std::vector<Issued> issued_;
   double now_ = 0.0;
   int ran_ = -1;
+  bool in_order_ = false;
+  double rising_ = 0.0;
 };
 
 TEST(EventQueueOracle, MatchesAReferenceMapOnRandomInterleavedWorkloads) {
@@ -141,6 +151,32 @@ TEST(EventQueueOracle, MatchesAReferenceMapOnRandomInterleavedWorkloads) {
         d.pop_one(static_cast<int>(d.pick(3)), static_cast<int>(d.pick(10) == 0));
       }
       if (step % 97 == 0) d.check_front();
+      if (::testing::Test::HasFailure()) FAIL() << "seed " << seed << " step " << step;
+    }
+    d.drain();
+    if (::testing::Test::HasFailure()) FAIL() << "seed " << seed;
+  }
+}
+
+TEST(EventQueueOracle, MatchesTheReferenceWhenMostPushesArriveInOrder) {
+  // Pushes at now() or later than every earlier one go to the FIFO lane
+  // beside the heap; the rest interleave with them in the heap. Long lanes
+  // (shifted down), lanes spilled with a growing heap into the tiers, and
+  // cancellations of lane entries are all crossed.
+  for (std::uint64_t seed = 200; seed < 224; ++seed) {
+    Driver d(seed, true);
+    const int prefill = std::array<int, 4>{0, 100, 2000, 9000}[seed % 4];
+    for (int i = 0; i < prefill; ++i) d.push_one();
+    for (int step = 0; step < 6000; ++step) {
+      const std::size_t op = d.pick(10);
+      if (op < 4) {
+        d.push_one();
+      } else if (op < 5) {
+        d.cancel_one();
+      } else {
+        d.pop_one(static_cast<int>(d.pick(3)), static_cast<int>(d.pick(8) == 0));
+      }
+      if (step % 89 == 0) d.check_front();
       if (::testing::Test::HasFailure()) FAIL() << "seed " << seed << " step " << step;
     }
     d.drain();

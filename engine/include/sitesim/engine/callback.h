@@ -28,13 +28,18 @@ class Callback {
   template <class F, class D = std::decay_t<F>,
             class = std::enable_if_t<!std::is_same_v<D, Callback> && std::is_invocable_r_v<void, D&>>>
   Callback(F&& f) {  // NOLINT(google-explicit-constructor): lambdas convert implicitly
-    if constexpr (fits_inline<D>()) {
-      ::new (static_cast<void*>(buffer_)) D(std::forward<F>(f));
-      ops_ = &inline_ops<D>;
-    } else {
-      ::new (static_cast<void*>(buffer_)) D*(new D(std::forward<F>(f)));
-      ops_ = &heap_ops<D>;
-    }
+    construct<D>(std::forward<F>(f));
+  }
+
+  /// Replaces the target with `f`, built in place. Scheduling through this
+  /// (EventQueue::emplace) skips the move of a temporary Callback, whose
+  /// 48-byte copy reads back a buffer written moments ago by narrower stores
+  /// (a store-forwarding stall that showed as the M/M/1 bench's top cost).
+  template <class F, class D = std::decay_t<F>,
+            class = std::enable_if_t<!std::is_same_v<D, Callback> && std::is_invocable_r_v<void, D&>>>
+  void emplace(F&& f) {
+    reset();
+    construct<D>(std::forward<F>(f));
   }
 
   Callback(Callback&& other) noexcept { take(other); }
@@ -51,6 +56,12 @@ class Callback {
 
   /// Invokes the target; precondition: not empty.
   void operator()() { ops_->invoke(buffer_); }
+
+  /// True when a target of type D is stored inline and built without throwing.
+  template <class D>
+  static constexpr bool stores_inline_nothrow() {
+    return fits_inline<D>() && std::is_nothrow_constructible_v<D, D&&>;
+  }
 
   /// True when a target is held.
   explicit operator bool() const noexcept { return ops_ != nullptr; }
@@ -69,6 +80,17 @@ class Callback {
     void (*relocate)(void* from, void* to) noexcept;  // null: memcpy is enough
     void (*destroy)(void*) noexcept;                   // null: nothing to do
   };
+
+  template <class D, class F>
+  void construct(F&& f) {
+    if constexpr (fits_inline<D>()) {
+      ::new (static_cast<void*>(buffer_)) D(std::forward<F>(f));
+      ops_ = &inline_ops<D>;
+    } else {
+      ::new (static_cast<void*>(buffer_)) D*(new D(std::forward<F>(f)));
+      ops_ = &heap_ops<D>;
+    }
+  }
 
   template <class D>
   static constexpr bool fits_inline() {

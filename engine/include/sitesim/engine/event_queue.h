@@ -5,15 +5,41 @@
 // heappush(queue, (now + delay, priority, next(eid), event)): ties in time are
 // broken by priority, then by insertion order, never by addresses.
 
+#include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
 
+#include "sitesim/engine/assert.h"
 #include "sitesim/engine/cache_aligned.h"
 #include "sitesim/engine/callback.h"
 
 namespace sitesim::engine {
+
+namespace detail {
+
+__extension__ typedef unsigned __int128 Key;  // EventQueue::Key
+
+// Order-preserving map of a double onto uint64: flip all bits of negatives,
+// set the sign bit of non-negatives (+0.0 and -0.0 are made equal first).
+// +inf maps below all ones, so a sentinel never ties with a real key.
+inline std::uint64_t time_key(double t) noexcept {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t + 0.0);
+  return (bits >> 63) != 0 ? ~bits : bits | (std::uint64_t{1} << 63);
+}
+
+inline double key_time(Key k) noexcept {
+  const auto key = static_cast<std::uint64_t>(k >> 64);
+  return std::bit_cast<double>((key >> 63) != 0 ? key & ~(std::uint64_t{1} << 63) : ~key);
+}
+
+inline int key_priority(Key k) noexcept {
+  return static_cast<int>(static_cast<std::uint64_t>(k) >> 48) + -32768;
+}
+
+}  // namespace detail
 
 /// Names one scheduled event. `seq` is unique per queue and > 0 for a real
 /// event; a default-constructed id names nothing (cancelling it is a no-op).
@@ -54,6 +80,16 @@ class EventQueue {
   /// kMaxPriority]; at most 2^48 - 1 insertions per queue. `label` (may be null) must stay
   /// valid until the event runs or is cancelled; it is only read for tracing.
   EventId push(double time, int priority, Callback callback, const char* label);
+  /// push() with the callable built in its slot (no Callback temporary): the
+  /// hot path of process wake-ups. F must be stored inline and built without
+  /// throwing, so a slot is never left half-made.
+  template <class F>
+  EventId emplace(double time, int priority, F&& f, const char* label) {
+    static_assert(Callback::stores_inline_nothrow<std::decay_t<F>>(), "emplace() needs a small nothrow callable");
+    const std::uint32_t s = open_slot(time, priority, label);
+    slot_ref(s).callback.emplace(std::forward<F>(f));
+    return close_slot(time, s);
+  }
 
   /// Cancels a pending event. Returns false when it already ran, was cancelled,
   /// or `id` is invalid. O(1); the heap entry is dropped lazily.
@@ -67,7 +103,35 @@ class EventQueue {
   /// Removes the front live event if its time is <= `limit`; fills `out` and
   /// returns true. The caller must invoke callback(out.slot) and then
   /// release(out.slot), also when the callback throws.
-  bool pop_until(double limit, PoppedEvent& out);
+  bool pop_until(double limit, PoppedEvent& out) {
+    // Inline: it runs once per event. Stale fronts, a vacant root and an
+    // empty heap are the out-of-line cases.
+    if (vacant_root_ || size_ == 0 || is_stale_slot(slots_[0]) ||
+        (lane_head_ < lane_.size() && is_stale_slot(lane_[lane_head_].slot))) [[unlikely]] {
+      drop_stale_front();
+    }
+    const bool from_lane = lane_head_ < lane_.size() && (size_ == 0 || lane_[lane_head_].key < key(0));
+    if (!from_lane && size_ == 0) return false;
+    const Key k = from_lane ? lane_[lane_head_].key : key(0);
+    if (static_cast<std::uint64_t>(k >> 64) > detail::time_key(limit)) return false;
+    std::uint32_t s = 0;
+    if (from_lane) {
+      s = lane_[lane_head_++].slot;
+      if (lane_head_ == lane_.size()) {
+        lane_.clear();
+        lane_head_ = 0;
+      } else if (lane_head_ >= 1024 && 2 * lane_head_ >= lane_.size()) [[unlikely]] {
+        shift_lane();
+      }
+    } else {
+      s = slots_[0];
+      vacant_root_ = true;
+    }
+    out = PoppedEvent{detail::key_time(k), detail::key_priority(k), seq_of(k), s};
+    slot_seq_[s] = 0;  // no longer cancellable: it is running
+    --live_;
+    return true;
+  }
 
   /// Time of the front live event; precondition: !empty().
   double next_time();
@@ -75,11 +139,17 @@ class EventQueue {
   /// The stored callback of a popped event.
   Callback& callback(std::uint32_t slot) noexcept { return slot_ref(slot).callback; }
   /// Number of heap entries, live or stale (for tests of the purge policy).
-  std::size_t heap_entries() const noexcept { return size_ - (vacant_root_ ? 1 : 0) + far_entries_; }
+  std::size_t heap_entries() const noexcept {
+    return size_ - (vacant_root_ ? 1 : 0) + far_entries_ + (lane_.size() - lane_head_);
+  }
   /// The label of a popped event ("" when none was given).
   const char* label(std::uint32_t slot) const noexcept;
   /// Frees a popped event's storage (destroys its callback).
-  void release(std::uint32_t slot) noexcept;
+  void release(std::uint32_t slot) noexcept {
+    slot_ref(slot).callback.reset();
+    labels_[slot] = nullptr;
+    free_slots_.push_back(slot);
+  }
 
   /// Destroys every pending callback; the queue becomes empty.
   void clear() noexcept;
@@ -108,6 +178,41 @@ class EventQueue {
   // slot: its event was cancelled.
   bool is_stale_slot(std::uint32_t s) const noexcept { return slot_seq_[s] == 0; }
   std::uint32_t allocate_slot();
+  // push() in two halves around storing the callback: the slot with its key,
+  // sequence and label; then its entry in the heap or a tier.
+  std::uint32_t open_slot(double time, int priority, const char* label) {
+    check_push(time, priority);
+    std::uint32_t s = 0;
+    if (!free_slots_.empty()) [[likely]] {
+      s = free_slots_.back();
+      free_slots_.pop_back();
+    } else {
+      s = allocate_slot();
+    }
+    const std::uint64_t seq = next_seq_++;
+    labels_[s] = label;
+    slot_seq_[s] = seq;
+    const auto biased = static_cast<std::uint64_t>(priority - kMinPriority);
+    slot_key_[s] = (Key{detail::time_key(time)} << 64) | Key{(biased << 48) | seq};
+    return s;
+  }
+  EventId close_slot(double time, std::uint32_t s) {
+    const Key k = slot_key_[s];
+    // The lane's rule (see lane_): only while no tier is active.
+    if (bucket_count_ == 0 && time + 0.0 <= near_max_ && lane_admits(k)) [[likely]] {
+      lane_.push_back(LaneEntry{k, s});
+    } else {
+      insert(time + 0.0, s);
+    }
+    ++live_;
+    return EventId{slot_seq_[s], s};
+  }
+  void check_push(double time, int priority) const noexcept {
+    SITESIM_ENGINE_ASSERT(time == time, "event time must not be NaN");
+    SITESIM_ENGINE_ASSERT(priority >= kMinPriority && priority <= kMaxPriority, "priority out of range");
+    SITESIM_ENGINE_ASSERT(next_seq_ <= kSeqMask, "event sequence exhausted");
+  }
+  void shift_lane();
   void drop_entry(std::uint32_t s) noexcept { free_slots_.push_back(s); }
   void sift_up(std::size_t hole, std::size_t top, Key k, std::uint32_t s) noexcept;
   void sift_down(std::size_t hole, Key k, std::uint32_t s) noexcept;
@@ -115,6 +220,14 @@ class EventQueue {
   void remove_last() noexcept;
   void settle() noexcept;
   void drop_stale_front();
+  // The lane (see lane_ below).
+  bool lane_admits(Key k) const noexcept {
+    return lane_head_ == lane_.size() || lane_.back().key < k;
+  }
+  void drop_stale_lane_front() noexcept;
+  void spill_lane();
+  void purge_lane() noexcept;
+  void clear_lane() noexcept;
   void compact() noexcept;
   void purge_heap() noexcept;
   void clear_heap() noexcept;
@@ -135,6 +248,21 @@ class EventQueue {
   static constexpr std::size_t kPad = kArity - 1;
   std::vector<Key, CacheAlignedAllocator<Key>> keys_;
   std::vector<std::uint32_t> slots_;       // slot of heap key i
+  // The lane: a FIFO beside the heap for keys pushed in increasing order
+  // (a push whose key exceeds the lane's last one goes to its back), which
+  // is how most wake-ups arrive: a grant, a process start or a join at now()
+  // comes after every earlier one of that instant. The front live event is
+  // the smaller of the lane's front and the heap's root, so the order is
+  // exactly the heap's; such a push and its pop cost O(1) instead of two
+  // sifts. The lane is used only while the calendar tiers are idle (it is
+  // part of the near tier, and spilled with the heap), so every tier event
+  // is later than every lane event.
+  struct LaneEntry {
+    Key key;
+    std::uint32_t slot;
+  };
+  std::vector<LaneEntry> lane_;
+  std::size_t lane_head_ = 0;              // lane_[lane_head_..) are queued
   std::size_t size_ = 0;                   // heap keys, including a vacant root
   bool vacant_root_ = false;               // the front was popped; key(0) is garbage
   // The far future, in the manner of a calendar/ladder queue (Brown 1988;

@@ -31,7 +31,14 @@ double student_t_975(std::uint64_t df) noexcept;
 class Tally {
  public:
   /// Records one observation.
-  void add(double x) noexcept;
+  void add(double x) noexcept {  // inline: a resource grant adds one
+    ++n_;
+    const double delta = x - mean_;
+    mean_ += delta / static_cast<double>(n_);
+    m2_ += delta * (x - mean_);
+    if (x < min_) min_ = x;
+    if (x > max_) max_ = x;
+  }
   /// Number of observations.
   std::uint64_t count() const noexcept { return n_; }
   /// Sample mean; 0 when empty.
@@ -66,7 +73,11 @@ class TimeWeighted {
   explicit TimeWeighted(double t0 = 0.0, double v0 = 0.0) noexcept
       : start_(t0), last_(t0), value_(v0) {}
   /// The value changes to v at time t >= the previous update's time.
-  void update(double t, double v) noexcept;
+  void update(double t, double v) noexcept {
+    area_ += value_ * (t - last_);
+    last_ = t;
+    value_ = v;
+  }
   /// Current value.
   double value() const noexcept { return value_; }
   /// Integral of v from t0 to t (t >= last update time).
