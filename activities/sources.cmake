@@ -21,6 +21,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/overrides.cpp
   src/bodies.cpp
   src/schedule_model.cpp
+  src/equipment_breakdowns.cpp
   src/trip_requests.cpp
   src/trip_planner.cpp
   src/body_knots.cpp

@@ -77,7 +77,9 @@ double cycle_operating_mean(const Fleet& f) {
 }  // namespace
 
 void ScenarioParser::check_breakdown_limit(const Field& top) {
-  std::vector<double> expected(sc_.fleets.size(), 0.0);
+  // Expected failures: a fleet's from its activities' cycles, a scripted
+  // equipment body's from its operating span (start to until or the horizon).
+  std::vector<double> expected(sc_.fleets.size() + sc_.equipment.size(), 0.0);
   for (const Activity& a : sc_.activities) {
     if (!a.work) continue;
     for (std::size_t f = 0; f < sc_.fleets.size(); ++f) {
@@ -86,6 +88,12 @@ void ScenarioParser::check_breakdown_limit(const Field& top) {
       expected[f] += static_cast<double>(a.work->cycles) * cycle_operating_mean(fl) / fl.breakdowns->every.mean();
     }
   }
+  for (std::size_t q = 0; q < sc_.equipment.size(); ++q) {
+    const Equipment& e = sc_.equipment[q];
+    if (!e.breakdowns) continue;
+    const double end = std::min(e.until.value_or(sc_.run.horizon), sc_.run.horizon);
+    expected[sc_.fleets.size() + q] = std::max(0.0, end - e.start) / e.breakdowns->every.mean();
+  }
   double total = 0.0;
   std::size_t blamed = 0;
   for (std::size_t f = 0; f < expected.size(); ++f) {
@@ -93,10 +101,21 @@ void ScenarioParser::check_breakdown_limit(const Field& top) {
     if (expected[f] > expected[blamed]) blamed = f;
   }
   if (total <= limits::kMaxExpectedBreakdowns) return;
-  const Field ev = r_.child(r_.child(r_.item(r_.child(top, "fleets"), blamed), "breakdowns"), "every");
+  const bool fleet = blamed < sc_.fleets.size();
+  const std::string id = fleet ? sc_.fleets[blamed].id : sc_.equipment[blamed - sc_.fleets.size()].id;
+  // The entry is found by its id: invalid entries are not kept, so indices may differ.
+  const Field list = r_.child(top, fleet ? "fleets" : "equipment");
+  Field entry = r_.item(list, 0);
+  for (std::size_t i = 0; i < list.node.size(); ++i) {
+    const Field it = r_.item(list, i);
+    const YAML::Node n = it.node;  // const: a lookup must not add a key
+    if (n.IsMap() && n["id"] && n["id"].IsScalar() && n["id"].Scalar() == id) entry = it;
+  }
+  const Field ev = r_.child(r_.child(entry, "breakdowns"), "every");
   r_.diags().error(ev.node, ev.path,
-                   "the fleets' work would expect " + fig(std::round(total)) + " breakdowns per replication (fleet '" +
-                       sc_.fleets[blamed].id + "': " + fig(std::round(expected[blamed])) + "); at most " +
+                   std::string(fleet ? "the fleets' work" : "the equipment's motion") + " would expect " +
+                       fig(std::round(total)) + " breakdowns per replication (" + (fleet ? "fleet '" : "equipment '") +
+                       id + "': " + fig(std::round(expected[blamed])) + "); at most " +
                        fig(limits::kMaxExpectedBreakdowns) +
                        " (each failure adds events and motion knots): lengthen 'every' to a realistic time "
                        "between failures");

@@ -71,7 +71,7 @@ void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     const Field e = r_.item(f, i);
-    if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell"})) continue;
+    if (!r_.expect_map(e, {"id", "radius", "speed", "route", "pattern", "start", "until", "dwell", "breakdowns"})) continue;
     Equipment q;
     q.mark = mark_of(e.node);
     q.id = entry_id(e, "equipment");
@@ -104,6 +104,7 @@ void ScenarioParser::equipment(const Field& f) {
     if (const Field d = r_.child(e, "dwell"); d.present()) {
       if (auto v = r_.duration(d)) q.dwell = *v;
     }
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) q.breakdowns = breakdowns(bd);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (!q.id.empty()) sc_.equipment.push_back(std::move(q));

@@ -10,9 +10,11 @@
 #include "sitesim/activities/metric_intervals.h"
 #include "sitesim/activities/parallel.h"
 #include "body_knots.h"
+#include "equipment_breakdowns.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
 
+#include "sitesim/engine/random.h"
 #include "sitesim/engine/statistics.h"
 
 #include <algorithm>
@@ -29,6 +31,7 @@ struct Replication {
   ScheduleOutcome outcome;
   std::vector<TripRequest> trips;
   std::unique_ptr<detail::BodyTimeline> bodies;
+  std::vector<EquipmentRecord> equipment;  // failures of equipment with breakdowns
 };
 
 /// Each metric's value in every replication so far, in replication order.
@@ -63,6 +66,10 @@ void MetricValues::add(const ReplicationResult& r) {
       put("fleets." + f.id + ".breakdowns", static_cast<double>(f.breakdowns));
       put("fleets." + f.id + ".repair_time", f.repair_time);
     }
+  }
+  for (const auto& e : r.equipment) {
+    put("equipment." + e.id + ".breakdowns", static_cast<double>(e.breakdowns));
+    put("equipment." + e.id + ".repair_time", e.repair_time);
   }
   for (const auto& x : r.resources) {
     put("resources." + x.id + ".utilization", x.utilization);
@@ -116,8 +123,18 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   rep.outcome = detail::simulate_schedule(sc, seed, number, trace);
   rep.trips = detail::list_trips(sc, rep.outcome);
   std::vector<detail::BodyTimeline::Entry> bodies;
-  for (const Equipment& e : sc.equipment)
-    bodies.push_back({{e.id, e.radius, {}}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
+  for (const Equipment& e : sc.equipment) {
+    if (!e.breakdowns) {
+      bodies.push_back({{e.id, e.radius, {}}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
+      continue;
+    }
+    // Its own stream, made only for a body that fails: other streams keep their draws.
+    engine::RandomStream failures =
+        engine::make_stream(seed, static_cast<std::uint64_t>(number), "breakdowns/equipment/" + e.id);
+    detail::FailingMotion m = detail::failing_motion(e, failures, sc.run.horizon);
+    rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
+    bodies.push_back({{e.id, e.radius, std::move(m.trajectory)}, std::nullopt});
+  }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
   return rep;
@@ -175,6 +192,7 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   rr.activities = std::move(o.activities);
   rr.epochs = std::move(o.epochs);
   rr.fleets = std::move(o.fleets);
+  rr.equipment = std::move(rep.equipment);
   rr.resources = std::move(o.resources);
   rr.trace_csv = std::move(o.trace_csv);
   // The report's replay and equipment.csv read bodies only around trips:

@@ -160,6 +160,15 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
     fleets[f.id] = o;
   }
   j["fleets"] = fleets;
+  // Only equipment with breakdowns has figures; the key is absent without any.
+  ordered_json equipment = ordered_json::object();
+  for (const auto& e : sc.equipment) {
+    if (!e.breakdowns) continue;
+    ordered_json o;
+    for (const char* k : {"breakdowns", "repair_time"}) put(o, k, r, "equipment." + e.id + "." + k);
+    equipment[e.id] = o;
+  }
+  if (!equipment.empty()) j["equipment"] = equipment;
   ordered_json res = ordered_json::object();
   for (const auto& x : sc.resources) {
     ordered_json o;

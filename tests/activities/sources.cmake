@@ -5,6 +5,7 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/docs_examples_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runner_queueing_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/breakdowns_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/equipment_breakdowns_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runner_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/trip_replay_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/horizon_cut_test.cpp

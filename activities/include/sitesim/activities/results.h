@@ -114,6 +114,13 @@ struct FleetRecord {
   double repair_time = 0.0;     ///< s its units stood in repair (up to the end of the run)
 };
 
+/// Failures of a scripted equipment body with `breakdowns`, in one replication.
+struct EquipmentRecord {
+  std::string id;
+  std::int64_t breakdowns = 0;  ///< failures before the end of its motion
+  double repair_time = 0.0;     ///< s it stood in repair (up to that end)
+};
+
 /// Resource figures of one replication, time-averaged over the time that ran:
 /// [0, makespan], or [0, run.horizon] when the horizon cut the run.
 struct ResourceRecord {
@@ -136,6 +143,7 @@ struct ReplicationResult {
   std::vector<ActivityRecord> activities;
   std::vector<LayoutEpoch> epochs;
   std::vector<FleetRecord> fleets;
+  std::vector<EquipmentRecord> equipment;  ///< the equipment with `breakdowns`, in scenario order
   std::vector<ResourceRecord> resources;
   std::vector<TripRecord> trips;
   std::vector<ConflictRecord> conflicts;

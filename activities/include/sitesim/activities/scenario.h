@@ -66,6 +66,15 @@ struct Site {
 enum class Pattern { once, loop, back_and_forth };
 
 /// An individually scripted moving body (the paper's dump truck).
+/// Failures of a fleet unit or a scripted equipment body: after `every` of
+/// operating time (a unit: travelling, being served, in delays; equipment:
+/// moving along its route and dwelling at its waypoints) it stands where it
+/// is for `repair`.
+struct Breakdowns {
+  Distribution every;   ///< mean > 0
+  Distribution repair;
+};
+
 struct Equipment {
   std::string id;
   double radius = 0.0;          ///< disk footprint, > 0
@@ -75,6 +84,9 @@ struct Equipment {
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s, > start; stands where it is after
   double dwell = 0.0;           ///< s stopped at every waypoint, >= 0
+  /// None: it never fails. Else it stands for each repair where it failed and
+  /// then goes on along its route (the rest of the motion shifts later).
+  std::optional<Breakdowns> breakdowns;
   SourceMark mark;
 };
 
@@ -92,13 +104,6 @@ struct CycleStep {
   Distribution duration;     ///< use, delay
   std::vector<Vec2> route;   ///< travel: >= 2 points
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
-};
-
-/// Failures of a fleet unit: after `every` of operating time (travelling,
-/// being served, in delays) it stands where it is for `repair`.
-struct Breakdowns {
-  Distribution every;   ///< mean > 0
-  Distribution repair;
 };
 
 /// `count` identical units driven by the discrete-event model.
