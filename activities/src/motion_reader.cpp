@@ -129,6 +129,7 @@ void ScenarioParser::equipment(const Field& f) {
     if (const Field d = r_.child(e, "dwell"); d.present()) {
       if (auto v = r_.duration(d)) q.dwell = *v;
     }
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) q.breakdowns = breakdowns(bd);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (q.id.empty()) continue;
