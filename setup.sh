@@ -25,6 +25,7 @@ esac
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libboost-graph-dev
           libfcl-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           libdxflib-dev                      # site.dxf: CAD site layouts
+          libxml2-dev                        # schedule.import: MS Project (MSPDI) and Primavera P6 XML
           python3 python3-pytest python3-ezdxf  # the DXF tests (ezdxf drawings, pytest); the main job's and browser checks
           pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md)
           python3-pandas python3-shapely      # its tests and example: pandas tables, shapely geometry

@@ -14,6 +14,10 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/dxf_site_items.cpp
   src/motion_reader.cpp
   src/schedule_reader.cpp
+  src/xml_document.cpp
+  src/schedule_mspdi.cpp
+  src/schedule_p6.cpp
+  src/schedule_import_reader.cpp
   src/config_reader.cpp
   src/sweep_expect_reader.cpp
   src/limits.cpp

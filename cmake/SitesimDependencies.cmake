@@ -30,6 +30,9 @@ if(NOT TARGET sitesim_dep::dxflib)
   target_link_libraries(sitesim_dep_dxflib INTERFACE ${SITESIM_DXFLIB_LIBRARY})
 endif()
 
+# libxml2 (Debian libxml2-dev): schedule.import reads MSPDI and P6 XML.
+find_package(LibXml2 REQUIRED)
+
 # The Python module (SITESIM_PYTHON): Debian's interpreter, the one that
 # python3-numpy, -pandas and -pytest install into, before any python3 found
 # first on PATH (pyenv, a venv); -DPython3_EXECUTABLE=... chooses another.

@@ -115,7 +115,7 @@ void ScenarioParser::check_cycle_limit(const Field& top) {
     }
   }
   if (total <= static_cast<double>(limits::kMaxWorkCycles)) return;
-  const Field cy = r_.child(r_.child(r_.item(r_.child(top, "activities"), blamed), "work"), "cycles");
+  const Field cy = r_.child(r_.child(activity_entry(top, blamed), "work"), "cycles");
   r_.diags().error(cy.node, cy.path,
                    "the activities' work adds up to " + fig(total) + " fleet cycles per replication; at most " +
                        fig(static_cast<double>(limits::kMaxWorkCycles)) +
@@ -255,7 +255,7 @@ void ScenarioParser::check_trip_limit(const Field& top) {
     for (std::size_t k = 0; k < sc_.workers[w].trips.size(); ++k) consider(sc_.workers[w].trips[k], r_.item(trips, k));
   }
   for (std::size_t a = 0; a < sc_.activities.size(); ++a) {
-    const Field trips = r_.child(r_.item(r_.child(top, "activities"), a), "trips");
+    const Field trips = r_.child(activity_entry(top, a), "trips");
     for (std::size_t k = 0; k < sc_.activities[a].trips.size(); ++k)
       consider(sc_.activities[a].trips[k].trip, r_.item(trips, k));
   }

@@ -147,7 +147,7 @@ namespace detail {
 void ScenarioParser::parse(const YAML::Node& root) {
   const Field top{root, "", root};
   r_.expect_map(top, {"sitesim", "name", "description", "units", "site", "equipment", "resources", "fleets",
-                      "workers", "activities", "planning", "run", "expect"});
+                      "workers", "activities", "schedule", "planning", "run", "expect"});
   header(top);
   site(r_.child(top, "site"));
   if (const Field f = r_.child(top, "resources"); f.present()) resources(f);
@@ -155,6 +155,12 @@ void ScenarioParser::parse(const YAML::Node& root) {
   if (const Field f = r_.child(top, "fleets"); f.present()) fleets(f);
   if (const Field f = r_.child(top, "workers"); f.present()) workers(f);
   if (const Field f = r_.child(top, "activities"); f.present()) activities(f);
+  if (const Field f = r_.child(top, "schedule"); f.present()) {
+    if (r_.child(top, "activities").present())
+      r_.diags().error(f.node, f.path, "the activities come from 'schedule' or from 'activities', not both");
+    else
+      schedule(f);
+  }
   if (const Field f = r_.child(top, "planning"); f.present()) planning(f);
   if (const Field f = r_.child(top, "run"); f.present()) run(f);
   if (const Field f = r_.child(top, "expect"); f.present()) expect(f);

@@ -29,6 +29,8 @@ struct IdList {
   bool has(const std::string& id) const { return set.count(id) > 0; }
 };
 
+struct ImportedSchedule;  // schedule_import.h
+
 /// The first parts a metric path of `expect` may start with (config_reader.cpp).
 extern const std::vector<std::string> kSummaryRoots;
 
@@ -86,8 +88,15 @@ class ScenarioParser {
   void activities(const Field& f);
   std::optional<Activity> activity(const Field& f, const IdList& ids);
   void precedence(const Field& f, const IdList& ids, Activity& a);
+  std::optional<Work> fleet_work(const Field& f);
+  /// layout, on_finish and trips of an activity entry (or of a schedule.map entry).
+  bool activity_effects(const Field& f, Activity& a);
   LayoutEffect layout_effect(const Field& f);
-  void check_cycles(const Field& f);
+  /// `source` prefixes the message (the imported file: "plan.xml: ").
+  void check_cycles(const Field& f, const std::string& source = "");
+  // schedule_import_reader.cpp: schedule.import
+  void schedule(const Field& f);
+  void imported_activities(const Field& f, const Field& import, const std::string& name, const ImportedSchedule& plan, bool days);
   // config_reader.cpp
   void header(const Field& root);
   void planning(const Field& f);
@@ -143,6 +152,16 @@ class ScenarioParser {
   struct ObstacleBoxes;
   std::unique_ptr<ObstacleBoxes> obstacle_boxes_;
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
+  /// schedule.map entries of imported activities, by id: where their work
+  /// and trips are blamed.
+  std::unordered_map<std::string, Field> imported_entries_;
+  /// Lines of imported activities in the schedule file, by id (for the cycle message).
+  std::unordered_map<std::string, int> imported_lines_;
+  /// The YAML entry of sc_.activities[a]: activities[a], or its schedule.map entry.
+  Field activity_entry(const Field& top, std::size_t a) {
+    if (auto it = imported_entries_.find(sc_.activities[a].id); it != imported_entries_.end()) return it->second;
+    return r_.item(r_.child(top, "activities"), a);
+  }
   /// Obstacles and points drawn in site.dxf: id -> the entity, for messages.
   std::unordered_map<std::string, std::string> drawn_;
   std::unordered_map<std::string, std::string> drawn_points_;

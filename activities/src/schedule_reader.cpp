@@ -161,19 +161,27 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& i
   } else if (dur.present()) {
     a.duration = r_.distribution(dur);
     ok = ok && a.duration.has_value();
-  } else if (r_.expect_map(work, {"fleet", "cycles"})) {
-    Work w;
-    const Field fl = r_.child(work, "fleet"), cy = r_.child(work, "cycles");
-    auto name = r_.require(fl) ? r_.string(fl) : std::nullopt;
-    auto cycles = r_.require(cy) ? r_.integer(cy) : std::nullopt;
-    if (name && known(fl, *name, ids_["fleet"], "fleet") && cycles && r_.positive(cy, double(*cycles))) {
-      a.work = Work{*name, *cycles};
-    } else {
-      ok = false;
-    }
   } else {
-    ok = false;
+    a.work = fleet_work(work);
+    ok = a.work.has_value();
   }
+  ok = activity_effects(f, a) && ok;
+  if (!ok) return std::nullopt;
+  return a;
+}
+
+std::optional<Work> ScenarioParser::fleet_work(const Field& f) {
+  if (!r_.expect_map(f, {"fleet", "cycles"})) return std::nullopt;
+  const Field fl = r_.child(f, "fleet"), cy = r_.child(f, "cycles");
+  auto name = r_.require(fl) ? r_.string(fl) : std::nullopt;
+  auto cycles = r_.require(cy) ? r_.integer(cy) : std::nullopt;
+  if (name && known(fl, *name, ids_["fleet"], "fleet") && cycles && r_.positive(cy, double(*cycles)))
+    return Work{*name, *cycles};
+  return std::nullopt;
+}
+
+bool ScenarioParser::activity_effects(const Field& f, Activity& a) {
+  bool ok = true;
   if (const Field lay = r_.child(f, "layout"); lay.present()) a.layout = layout_effect(lay);
   if (const Field fin = r_.child(f, "on_finish"); fin.present()) a.on_finish = layout_effect(fin);
   if (const Field trips = r_.child(f, "trips"); trips.present() && r_.expect_sequence(trips)) {
@@ -191,8 +199,7 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& i
       else ok = false;
     }
   }
-  if (!ok) return std::nullopt;
-  return a;
+  return ok;
 }
 
 void ScenarioParser::activities(const Field& f) {
@@ -240,7 +247,7 @@ struct CycleFinder : boost::default_dfs_visitor {
 };
 }  // namespace
 
-void ScenarioParser::check_cycles(const Field& f) {
+void ScenarioParser::check_cycles(const Field& f, const std::string& source) {
   // Edge predecessor -> successor; a back edge closes a precedence cycle.
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
   const auto& acts = sc_.activities;
@@ -258,10 +265,15 @@ void ScenarioParser::check_cycles(const Field& f) {
   vis.cycle = &cycle;
   boost::depth_first_search(g, boost::visitor(vis));
   if (cycle.empty()) return;
+  // An imported activity is named with its line in the schedule file.
+  const auto name = [&](std::size_t v) {
+    const auto line = imported_lines_.find(acts[v].id);
+    return line == imported_lines_.end() ? acts[v].id : acts[v].id + " (line " + std::to_string(line->second) + ")";
+  };
   std::string names;
-  for (std::size_t v : cycle) names += acts[v].id + " -> ";
-  names += acts[cycle.front()].id;
-  r_.diags().error_at(acts[cycle.front()].mark, f.path, "precedence cycle (each must finish before the next starts): " + names);
+  for (std::size_t v : cycle) names += name(v) + " -> ";
+  names += name(cycle.front());
+  r_.diags().error_at(acts[cycle.front()].mark, f.path, source + "precedence cycle (each must finish before the next starts): " + names);
 }
 
 }  // namespace sitesim::activities::detail

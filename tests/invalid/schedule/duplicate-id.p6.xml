@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<APIBusinessObjects>
+  <Project>
+    <ObjectId>1</ObjectId>
+    <Activity><ObjectId>11</ObjectId><Id>A1000</Id><PlannedDuration>8</PlannedDuration></Activity>
+    <Activity><ObjectId>12</ObjectId><Id>A1010</Id><PlannedDuration>8</PlannedDuration></Activity>
+    <Activity><ObjectId>13</ObjectId><Id>A1000</Id><PlannedDuration>4</PlannedDuration></Activity>
+  </Project>
+</APIBusinessObjects>
