@@ -1,4 +1,5 @@
 #include "check_eval.h"
+#include "number_format.h"
 
 #include <cmath>
 #include <sstream>
@@ -8,12 +9,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::string show(double v) {
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
-}
+std::string show(double v) { return format_significant(v, 10); }
 
 std::string keys_of(const ordered_json& node) {
   std::string out;

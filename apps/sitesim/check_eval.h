@@ -27,7 +27,7 @@ struct CheckOutcome {
 std::optional<double> lookup_metric(const nlohmann::ordered_json& summary, const std::string& path, std::string& why);
 
 /// Checks one expectation: exact within 1e-9 relative (summary.json rounds
-/// to 12 significant digits), range min <= got <= max (either bound
+/// to 15 significant digits), range min <= got <= max (either bound
 /// optional), approx |got - value| <= rel * |value| (or 1e-9 when value is 0).
 CheckOutcome evaluate(const activities::Expectation& e, const nlohmann::ordered_json& summary);
 

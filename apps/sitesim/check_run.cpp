@@ -1,4 +1,5 @@
 #include "check_run.h"
+#include "number_format.h"
 #include "check_sweep.h"
 
 #include "sitesim/activities/parallel.h"
@@ -127,10 +128,8 @@ std::string check_table(const std::vector<ScenarioCheck>& checks) {
     }
     if (c.outcomes.empty()) o << std::setw(36) << file << std::setw(74) << "(no expect: block)" << "none\n";
     for (const CheckOutcome& r : c.outcomes) {
-      std::ostringstream got;
-      if (r.got) got << std::setprecision(8) << *r.got;
       o << std::setw(36) << file << std::setw(34) << cell(r.metric, 33) << std::setw(24) << cell(r.expected, 23)
-        << std::setw(16) << (r.got ? got.str() : "?") << (r.pass ? "pass" : "FAIL") << "\n";
+        << std::setw(16) << (r.got ? format_significant(*r.got, 8) : "?") << (r.pass ? "pass" : "FAIL") << "\n";
     }
   }
   return o.str();

@@ -1,4 +1,5 @@
 #include "check_trend.h"
+#include "number_format.h"
 
 #include <algorithm>
 #include <charconv>
@@ -11,12 +12,7 @@
 namespace sitesim::cli {
 namespace {
 
-std::string show(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
+std::string show(double v) { return format_significant(v, 6); }
 
 // A swept value as a number (YAML text such as "4" or "2.5"); nullopt otherwise.
 std::optional<double> as_number(const std::string& text) {

@@ -4,6 +4,7 @@
 // regions, STOP/MOVE plan, knots and conflicts (docs/cli.md); the SVG is the
 // paper's Figure 3 diagram of the chosen plan.
 #include "console_text.h"
+#include "json_numbers.h"
 #include "cli_util.h"
 #include "command.h"
 #include "number_format.h"
@@ -205,6 +206,7 @@ int run(const std::vector<std::string>& argv) {
   doc["forbidden_regions"] = regions_json(g, r);
   doc["conflicts"] = conflicts_json(r.conflicts);
   doc["naive"] = {{"arrive", t.naive_arrive}, {"conflicts", t.naive_conflicts}};
+  round_json_numbers(doc);
   write_file_atomic(out_json, doc.dump(2) + "\n");
   if (svg_path && !t.path.empty()) write_svg(*svg_path, sc, r, path, g);
   if (svg_path && t.path.empty() && !args.flag("quiet"))

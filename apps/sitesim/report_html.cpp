@@ -1,6 +1,7 @@
 // report.html: the page around the inline data (report_data.h) and the
 // embedded assets (report_assets.h).
 #include "report_html.h"
+#include "number_format.h"
 #include "xml_text.h"
 
 #include "report_assets.h"
@@ -30,13 +31,7 @@ std::string script_safe_json(const ordered_json& data) {
   return out;
 }
 
-std::string fmt(double v, int decimals = 1) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(decimals);
-  o << report::quantize(v, 9);
-  return o.str();
-}
+std::string fmt(double v, int decimals = 1) { return format_fixed(report::quantize(v, 9), decimals); }
 
 std::string summary_html(const activities::Scenario& sc, const activities::ReplicationResult& rep) {
   std::int64_t naive = 0, residual = 0, unreachable = 0;

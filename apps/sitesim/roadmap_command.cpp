@@ -4,6 +4,7 @@
 // the paper's Figure 2: site, labelled obstacles, roadmap coloured by
 // clearance, path and alternatives, named points, legend and scale bar.
 #include "cli_util.h"
+#include "json_numbers.h"
 #include "command.h"
 #include "xml_text.h"
 
@@ -82,13 +83,7 @@ std::string alt_style(std::size_t i) {
 }
 const char* const kNarrowStyle = "stroke:#9a9a9a;stroke-width:0.8;stroke-dasharray:2,2";
 
-std::string fmt(double v, int digits = 1) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+std::string fmt(double v, int digits = 1) { return format_fixed(v, digits); }
 
 // The roadmap coloured by clearance (under everything else); returns the largest clearance.
 double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
@@ -258,6 +253,7 @@ int run_roadmap(const std::vector<std::string>& argv) {
       out["status"] = planning::to_string(paths.front().status);
     }
   }
+  round_json_numbers(out);
   write_file_atomic(json_path, out.dump(1) + "\n");
   if (const auto& svg = svg_path) {
     std::string title = sc.name.empty() ? "roadmap" : sc.name;

@@ -26,12 +26,8 @@ std::size_t replication_count(const RunResult& r) {
   return std::max(r.replications.size(), static_cast<std::size_t>(std::max(0, r.replication_count)));
 }
 
-// Rounds to 12 significant digits so that JSON numbers stay short and stable.
-double tidy(double v) {
-  std::ostringstream o;
-  o << std::setprecision(12) << v;
-  return v == 0.0 ? 0.0 : std::stod(o.str());
-}
+// summary.json's numbers: the output policy of number_format.h.
+double tidy(double v) { return round_significant(v); }
 
 // The figure's summary, or nullopt when it exists in no replication (a cut
 // run's makespan, a never-started activity's start): written as null.
@@ -227,17 +223,15 @@ std::string summary_table(const RunResult& r) {
     if (it == r.metrics.end() || (!cut && std::string(key) == "finished_fraction")) continue;
     // A cut run's makespan is over the finished replications ("-": none finished).
     const std::string name = cut && std::string(key) == "makespan" ? "makespan (finished only)" : key;
-    out << std::left << std::setw(28) << name << std::right << std::setw(14) << std::setprecision(6);
+    out << std::left << std::setw(28) << name << std::right << std::setw(14);
     if (it->second.n == 0) {
       out << "-\n";
       continue;
     }
-    out << it->second.mean;
-    if (many) {
-      std::ostringstream ci;
-      ci << std::setprecision(6) << "[" << it->second.lo << ", " << it->second.hi << "]";
-      out << std::setw(28) << ci.str();
-    }
+    out << format_significant(it->second.mean, 6);
+    if (many)
+      out << std::setw(28)
+          << "[" + format_significant(it->second.lo, 6) + ", " + format_significant(it->second.hi, 6) + "]";
     out << "\n";
   }
   return out.str();
@@ -247,7 +241,7 @@ std::string horizon_cut_warning(const activities::Scenario& sc, const RunResult&
   const std::size_t cut = cut_count(r), n = replication_count(r);
   if (cut == 0) return "";
   std::ostringstream out;
-  out << std::setprecision(6) << "warning: run.horizon (" << sc.run.horizon << " s) cut the schedule short in " << cut
+  out << "warning: run.horizon (" << format_significant(sc.run.horizon, 6) << " s) cut the schedule short in " << cut
       << " of " << n << " replication(s): unfinished activities have no finish (summary.json null, activities.csv "
       << "empty cell), the makespan is over the finished replications only (null when none finished), fleet and "
          "resource figures cover the time up to the horizon; raise run.horizon to see the whole schedule\n";
@@ -258,8 +252,8 @@ std::string past_horizon_warning(const activities::Scenario& sc, const RunResult
   auto it = r.metrics.find("trips.past_horizon");
   if (it == r.metrics.end() || it->second.mean <= 0.0) return "";
   std::ostringstream out;
-  out << std::setprecision(6) << "warning: " << it->second.mean * static_cast<double>(replication_count(r))
-      << " trip(s) end after the run's horizon (" << sc.run.horizon
+  out << "warning: " << format_significant(it->second.mean * static_cast<double>(replication_count(r)), 6)
+      << " trip(s) end after the run's horizon (" << format_significant(sc.run.horizon, 6)
       << " s); motion past it is not known, so conflicts there are not counted (trips.csv reason past_horizon, "
          "summary.json trips.past_horizon): raise run.horizon to cover them\n";
   return out.str();

@@ -1,4 +1,5 @@
 #include "sweep_reading.h"
+#include "number_format.h"
 
 #include <cmath>
 #include <iomanip>
@@ -8,11 +9,7 @@
 namespace sitesim::cli {
 namespace {
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 std::optional<double> mean_of(const VariantRow& row, const std::string& metric) {
   const auto it = row.stats.find(metric);

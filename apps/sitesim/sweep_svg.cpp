@@ -1,4 +1,5 @@
 #include "sweep_svg.h"
+#include "number_format.h"
 #include "xml_text.h"
 
 #include <algorithm>
@@ -13,18 +14,12 @@ namespace {
 
 constexpr double kPanelW = 420, kPanelH = 320, kMargin = 60, kTop = 50;
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(1) << v;
-  return o.str();
-}
+std::string num(double v) { return format_fixed(v, 1); }
 
 // A tick label with as many decimals as the tick step needs (never e-notation).
 std::string label(double v, double step) {
-  std::ostringstream o;
   const int decimals = step >= 1 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  o << std::fixed << std::setprecision(decimals) << (std::abs(v) < step * 1e-6 ? 0.0 : v);
-  return o.str();
+  return format_fixed(std::abs(v) < step * 1e-6 ? 0.0 : v, decimals);
 }
 
 // The 1-2-5 step that gives about `n` ticks over `span`.

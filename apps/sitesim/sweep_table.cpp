@@ -24,11 +24,7 @@ int group_rank(const std::string& metric) {
   return static_cast<int>(it - order.begin());
 }
 
-std::string fixed(double v, int precision) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(precision) << v;
-  return o.str();
-}
+std::string fixed(double v, int precision) { return format_fixed(v, precision); }
 
 }  // namespace
 

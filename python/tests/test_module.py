@@ -18,6 +18,13 @@ SITESIM = os.environ.get("SITESIM", str(ROOT / "build" / "bin" / "sitesim"))
 EARTHMOVING = ROOT / "scenarios" / "earthmoving.yaml"
 
 
+def r15(values):
+    """The CLI's number policy (docs/cli.md): each value rounded to 15
+    significant digits; the module returns the simulation's doubles."""
+    a = np.asarray(values, dtype=float)
+    return np.array([float("%.15g" % x) if math.isfinite(x) else x for x in a.ravel()]).reshape(a.shape)
+
+
 def cli(*args):
     return subprocess.run([SITESIM, *map(str, args)], capture_output=True, text=True, timeout=300)
 
@@ -46,7 +53,7 @@ def test_summary_and_rows_equal_the_cli_files(cli_run):
         assert len(got) == len(want) and len(got) > 0 or name == "conflicts", name
         for col in want.columns:
             if want[col].dtype.kind == "f" or got[col].dtype.kind == "f":
-                np.testing.assert_array_equal(got[col].to_numpy(float), want[col].to_numpy(float), err_msg=col)
+                np.testing.assert_array_equal(r15(got[col].to_numpy(float)), want[col].to_numpy(float), err_msg=col)
             else:
                 assert got[col].astype(str).tolist() == want[col].astype(str).tolist(), (name, col)
 
@@ -92,11 +99,11 @@ def test_plan_is_the_runs_trip(cli_run):
     trips = pd.read_csv(cli_run / "trips.csv", float_precision="round_trip")
     first = trips[trips.replication == 0].iloc[1]
     p = sitesim.plan(sc, trip=int(first.trip))
-    assert p["status"] == first.status and p["depart"] == first.depart and p["arrive"] == first.arrive
+    assert p["status"] == first.status and r15(p["depart"]) == first.depart and r15(p["arrive"]) == first.arrive
     path = p["path"]
     assert path.shape[1] == 2
     assert math.isclose(np.hypot(*np.diff(path, axis=0).T).sum(), first.length, rel_tol=1e-12)
-    assert p["plan"][0]["t0"] == first.depart and p["plan"][-1]["s1"] == pytest.approx(first.length)
+    assert r15(p["plan"][0]["t0"]) == first.depart and p["plan"][-1]["s1"] == pytest.approx(first.length)
     with pytest.raises(IndexError):
         sitesim.plan(sc, trip=10**9)
 
@@ -107,9 +114,9 @@ def test_roadmap_is_the_cli_roadmap(tmp_path):
     assert r.returncode == 0, r.stderr
     want = json.loads((tmp_path / "rm.json").read_text())
     got = sitesim.roadmap(sc)
-    np.testing.assert_array_equal(got["vertices"], np.asarray(want["vertices"], dtype=float))
+    np.testing.assert_array_equal(r15(got["vertices"]), np.asarray(want["vertices"], dtype=float))
     np.testing.assert_array_equal(got["edges"]["a"], [e["a"] for e in want["edges"]])
-    np.testing.assert_array_equal(got["edges"]["clearance"], [e["clearance"] for e in want["edges"]])
+    np.testing.assert_array_equal(r15(got["edges"]["clearance"]), [e["clearance"] for e in want["edges"]])
 
 
 def test_site_and_scenario_facts():
