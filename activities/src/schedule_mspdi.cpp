@@ -122,16 +122,21 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
     tasks.push_back(std::move(t));
   }
   // The tasks a link to or from task i stands for: i itself, or for a summary
-  // task the tasks below it in the outline that are not summaries.
-  std::vector<std::vector<std::size_t>> leaves(tasks.size());
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    if (!tasks[i].summary) {
-      leaves[i] = {i};
-      continue;
-    }
-    for (std::size_t j = i + 1; j < tasks.size() && tasks[j].level > tasks[i].level; ++j)
-      if (!tasks[j].summary) leaves[i].push_back(j);
-  }
+  // task the tasks below it in the outline that are not summaries. Found on
+  // first use and kept, at most kMaxImportedLinks in all: nested summaries
+  // each holding every task below them would otherwise fill memory.
+  std::vector<std::optional<std::vector<std::size_t>>> leaf_cache(tasks.size());
+  std::size_t kept_leaves = 0;
+  const auto leaves = [&](std::size_t i) -> const std::vector<std::size_t>* {
+    if (leaf_cache[i]) return &*leaf_cache[i];
+    std::vector<std::size_t> out;
+    if (!tasks[i].summary) out.push_back(i);
+    for (std::size_t j = i + 1; tasks[i].summary && j < tasks.size() && tasks[j].level > tasks[i].level; ++j)
+      if (!tasks[j].summary) out.push_back(j);
+    if ((kept_leaves += out.size()) > kMaxImportedLinks) return nullptr;
+    leaf_cache[i] = std::move(out);
+    return &*leaf_cache[i];
+  };
   // Links, per successor: predecessor index -> the largest lag (two links
   // between the same tasks bind as the longer one).
   std::vector<std::map<std::size_t, double>> lag_of(tasks.size());
@@ -178,8 +183,15 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
         }
         lag = static_cast<double>(*v) * 6.0;  // tenths of a minute
       }
-      for (std::size_t p : leaves[it->second]) {
-        for (std::size_t q : leaves[s]) {
+      const std::vector<std::size_t>* from = leaves(it->second);
+      const std::vector<std::size_t>* to = from ? leaves(s) : nullptr;
+      if (!to) {
+        error = "the summary tasks the links name stand for more than " + std::to_string(kMaxImportedLinks) +
+                " tasks in all";
+        return std::nullopt;
+      }
+      for (std::size_t p : *from) {
+        for (std::size_t q : *to) {
           if (p == q) {
             error = who + " from UID " + pred + " makes task UID " + tasks[p].uid +
                     " come after itself (through a summary task)";

@@ -67,9 +67,11 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
       calendars[id] = h;
     }
   }
+  // Looked up once: the project's children are all its activities and relationships.
+  const auto default_calendar = xml_child_text(project, "ActivityDefaultCalendarObjectId");
   const auto calendar_hours = [&](const xmlNode* n, const std::string& who, double& h) {
     auto id = xml_child_text(n, "CalendarObjectId");
-    if (!id) id = xml_child_text(project, "ActivityDefaultCalendarObjectId");
+    if (!id) id = default_calendar;
     if (!id) return true;  // 8 h
     const auto it = calendars.find(*id);
     if (it == calendars.end()) {
