@@ -18,6 +18,10 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/route_layout_check.cpp
   src/plausibility_reader.cpp
   src/schedule_reader.cpp
+  src/xml_document.cpp
+  src/schedule_mspdi.cpp
+  src/schedule_p6.cpp
+  src/schedule_import_reader.cpp
   src/config_reader.cpp
   src/sweep_expect_reader.cpp
   src/limits.cpp

@@ -40,10 +40,12 @@ const std::vector<FormatSection>& format_sections() {
         {"fleets", E, ""},
         {"workers", E, ""},
         {"activities", E, ""},
+        {"schedule", S, ""},
         {"planning", S, ""},
         {"run", S, ""},
         {"expect", O, ""}}},
       {"units", {{"length", V, "m"}}},
+      {"schedule", {{"import", V, ""}, {"format", V, ""}, {"clock", V, ""}, {"map", O, ""}}},  // clock: working when omitted; set only beside an import
       {"site",
        {{"boundary", V, ""},
         {"points", O, ""},
@@ -52,7 +54,7 @@ const std::vector<FormatSection>& format_sections() {
         {"layers", S, ""},
         {"scale", V, ""},  // from the drawing's $INSUNITS
         {"geo", S, ""}}},
-      {"site.geo", {{"origin", V, ""}, {"rotation", V, "90"}}},
+      {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
       {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}}},
       {"site.obstacles.*.rect", {{"min", V, ""}, {"max", V, ""}}},

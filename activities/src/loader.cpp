@@ -160,6 +160,12 @@ void ScenarioParser::parse(const YAML::Node& root) {
   if (const Field f = r_.child(top, "fleets"); f.present()) fleets(f);
   if (const Field f = r_.child(top, "workers"); f.present()) workers(f);
   if (const Field f = r_.child(top, "activities"); f.present()) activities(f);
+  if (const Field f = r_.child(top, "schedule"); f.present()) {
+    if (r_.child(top, "activities").present())
+      r_.diags().error(f.node, f.path, "the activities come from 'schedule' or from 'activities', not both");
+    else
+      schedule(f);
+  }
   check_driven_routes();
   if (const Field f = r_.child(top, "planning"); f.present()) planning(f);
   if (const Field f = r_.child(top, "run"); f.present()) run(f);

@@ -4,6 +4,7 @@
 // the paper's Figure 2: site, labelled obstacles, roadmap coloured by
 // clearance, path and alternatives, named points, legend and scale bar.
 #include "cli_util.h"
+#include "json_numbers.h"
 #include "command.h"
 #include "xml_text.h"
 
@@ -89,13 +90,7 @@ const char* const kNarrowStyle = "stroke:#9a9a9a;stroke-width:0.8;stroke-dasharr
 const char* const kEquipmentRouteStyle = "stroke:#f39c12;stroke-width:9;stroke-opacity:0.45;stroke-linecap:round;stroke-linejoin:round";
 const char* const kFleetLegStyle = "stroke:#2980b9;stroke-width:9;stroke-opacity:0.35;stroke-linecap:round;stroke-linejoin:round";
 
-std::string fmt(double v, int digits = 1) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+std::string fmt(double v, int digits = 1) { return format_fixed(v, digits); }
 
 // The roadmap coloured by clearance (under everything else); returns the largest clearance.
 double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
@@ -353,6 +348,7 @@ int run_roadmap(const Args& args) {
       out["status"] = planning::to_string(paths.front().status);
     }
   }
+  round_json_numbers(out);
   write_file_atomic(json_path, out.dump(1) + "\n");
   if (const auto& svg = svg_path) {
     std::string title = sc.name.empty() ? "roadmap" : sc.name;
