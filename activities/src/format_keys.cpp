@@ -46,6 +46,7 @@ const std::vector<FormatSection>& format_sections() {
         {"expect", O, ""}}},
       {"units", {{"length", V, "m"}}},
       {"schedule", {{"import", V, ""}, {"format", V, ""}, {"clock", V, ""}, {"map", O, ""}}},  // clock: working when omitted; set only beside an import
+      {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}}},
       {"site",
        {{"boundary", V, ""},
         {"points", O, ""},

@@ -129,7 +129,7 @@ void ScenarioParser::equipment(const Field& f) {
     if (const Field d = r_.child(e, "dwell"); d.present()) {
       if (auto v = r_.duration(d)) q.dwell = *v;
     }
-    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) q.breakdowns = breakdowns(bd);
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) q.breakdowns = breakdowns(bd, "equipment.*.breakdowns");
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (q.id.empty()) continue;
@@ -203,8 +203,8 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   return step;
 }
 
-std::optional<Breakdowns> ScenarioParser::breakdowns(const Field& f) {
-  if (!r_.expect_map(f, "fleets.*.breakdowns")) return std::nullopt;
+std::optional<Breakdowns> ScenarioParser::breakdowns(const Field& f, const char* section) {
+  if (!r_.expect_map(f, section)) return std::nullopt;
   const Field every = r_.child(f, "every"), repair = r_.child(f, "repair");
   auto e = r_.require(every) ? r_.distribution(every) : std::nullopt;
   auto r = r_.require(repair) ? r_.distribution(repair) : std::nullopt;
@@ -251,7 +251,7 @@ void ScenarioParser::fleets(const Field& f) {
         fl.cycle.push_back(*s);
       }
     }
-    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd);
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (fl.id.empty()) continue;

@@ -13,7 +13,8 @@
 //
 // Timing: scripted equipment has fixed times, so a leg is cleared when the
 // obstacle is provably absent over the whole stretch the leg can be driven
-// (dwells counted as if taken before every leg). A fleet drives only while
+// (dwells counted as if taken before every leg); with `breakdowns` its
+// repairs push the motion later, so each leg may be driven until `until`. A fleet drives only while
 // one of its work activities runs; a leg is cleared for one of them when the
 // obstacle is provably added after that activity finishes or removed before
 // it starts (and not added again). Anything not provable counts as present.
@@ -215,7 +216,9 @@ void ScenarioParser::check_driven_routes() {
       const bool repeats = e.pattern != Pattern::once;
       for (std::size_t i = 0; i + 1 < d.points.size(); ++i) {
         const double drive = (d.points[i + 1] - d.points[i]).norm() / e.speed;
-        const double t0 = repeats ? e.start : t, t1 = repeats ? end : std::min(end, t + e.dwell + drive);
+        // Repairs push the rest of a failing body's motion later, up to `until`.
+        const double t0 = repeats ? e.start : t,
+                     t1 = repeats || e.breakdowns ? end : std::min(end, t + e.dwell + drive);
         if (t0 < end) per_leg[i].push_back({When{t0, t0}, When{t1, t1}});
         t += e.dwell + drive;
       }

@@ -86,7 +86,7 @@ class ScenarioParser {
   void resources(const Field& f);
   void fleets(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);
-  std::optional<Breakdowns> breakdowns(const Field& f);
+  std::optional<Breakdowns> breakdowns(const Field& f, const char* section);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
   void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});

@@ -113,7 +113,7 @@ void ScenarioParser::imported_activities(const Field& map, const Field& imp, con
     }
     if (auto it = extra.find(ia.id); it != extra.end()) {
       const Field& e = it->second;
-      if (!r_.expect_map(e, {"work", "layout", "on_finish", "trips"})) continue;
+      if (!r_.expect_map(e, "schedule.map.*")) continue;
       if (const Field w = r_.child(e, "work"); w.present()) {
         a.work = fleet_work(w);  // the fleet's cycles decide the duration, not the file's
         ok = ok && a.work.has_value();

@@ -56,6 +56,14 @@ std::string summary_html(const activities::Scenario& sc, const activities::Repli
   row("conflicts", std::to_string(naive) + " on the naive walks, " + std::to_string(residual) +
                        " in the executed plans");
   row("total waiting", fmt(wait) + " s");
+  // Scripted equipment that breaks down (fleets show theirs in the Gantt chart).
+  if (!rep.equipment.empty()) {
+    std::string v;
+    for (const auto& e : rep.equipment)
+      v += (v.empty() ? "" : "; ") + xml_escape(e.id) + ": " + std::to_string(e.breakdowns) + " breakdowns, " +
+           fmt(e.repair_time) + " s in repair";
+    row("equipment breakdowns", v);
+  }
   row("length unit", xml_escape(sc.length_unit));
   return s + "</table>";
 }

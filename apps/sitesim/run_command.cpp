@@ -107,6 +107,8 @@ Command run_command() {
            {"--trace", "", "also write events.csv, every engine event"},
            {"--no-report", "", "do not write report.html"},
            {"--report-replication", "K", "the replication report.html shows, 0 to R-1 (default 0)"},
+           {"--geojson", "MODE", "which replications the GeoJSON files hold: report (default), all or none"},
+           {"--no-geojson", "", "do not write the GeoJSON files (as --geojson none)"},
            {"-q,--quiet", "", "no progress, warnings or console table"}},
           run_run};
 }

@@ -53,6 +53,8 @@ class RegionIndex {
   const Tree& tree() const;
   std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until,
                                          bool walk) const;
+  // The tree is built on first use (a trip whose goal is covered never needs
+  // it), so the const queries are not thread-safe: one index per search.
   mutable std::vector<Entry> entries_;  // until the tree is built on first use
   mutable Tree tree_;
   mutable bool built_ = false;

@@ -160,7 +160,7 @@ TEST(Check, ExpectNamesPerWorkerFigures) {
                "  workers.crew.mean_wait: {approx: 4.4721, rel: 0.01}\n");
   const auto ok = run_sitesim("check " + (dir / "ok.yaml").string(), dir.string());
   EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
-  EXPECT_NE(ok.out.find("3 expectations: 1 passed, 0 failed"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("3 expectations in 1 scenario: 3 passed, 0 failed"), std::string::npos) << ok.out;
   write(dir / "bad", "bad.yaml", text + "expect:\n  workers.crew.total_wait: {max: 1}\n  workers.crew.min_separation: 0\n");
   const auto bad = run_sitesim("check " + (dir / "bad" / "bad.yaml").string(), dir.string());
   EXPECT_EQ(bad.exit_code, 1);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <regex>
 
 namespace sitesim::cli {
@@ -188,6 +189,30 @@ TEST(ReportCli, RunWritesReportUnlessAskedNot) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "without" / "summary.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "without" / "report.html"));
+}
+
+// A crane failing every 4 s of operating time for 3 s on its 10 s drive
+// fails twice (at operating times 4 and 8; 12 is past the end of the drive):
+// summary.json and the report's summary table both say so.
+TEST(ReportCli, EquipmentBreakdownsReachSummaryJsonAndTheReport) {
+  const auto dir = test::scratch_dir("report_equipment_breakdowns");
+  std::ofstream(dir / "crane.yaml") << "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+                                       "  points: {pit: [10, 50], dump: [110, 50]}\n"
+                                       "equipment:\n  - {id: crane, radius: 2, speed: 10, route: [pit, dump],"
+                                       " breakdowns: {every: 4, repair: 3}}\n"
+                                       "run: {seed: 5, horizon: 100}\n";
+  const auto r = test::run_sitesim("run " + (dir / "crane.yaml").string() + " -o " + (dir / "out").string() + " -q",
+                                   dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json summary = json::parse(test::read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["equipment"]["crane"]["breakdowns"], 2.0) << summary["equipment"].dump();
+  EXPECT_EQ(summary["equipment"]["crane"]["repair_time"], 6.0) << summary["equipment"].dump();
+  const std::string page = test::read_file(dir / "out" / "report.html");
+  EXPECT_NE(page.find("<tr><th>equipment breakdowns</th><td>crane: 2 breakdowns, 6.0 s in repair</td></tr>"),
+            std::string::npos);
+  // Without breakdowns the row is absent.
+  EXPECT_EQ(render_report_html(earthmoving().scenario, earthmoving().result).find("equipment breakdowns"),
+            std::string::npos);
 }
 
 TEST(ReportCli, ReportShowsTheReplicationAskedFor) {
