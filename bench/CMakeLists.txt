@@ -1,8 +1,5 @@
 # Google Benchmark programs, one per module area (bench/<area>_bench.cpp).
 function(sitesim_add_bench name)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
-  endif()
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark)

@@ -15,10 +15,14 @@ function(sitesim_add_test_exe name)
 endfunction()
 set(SITESIM_TEST_MODULES engine planning activities apps CACHE STRING
   "Modules whose test executables are built (a subset speeds up a local edit-test loop)")
+set(_sitesim_known_test_modules engine planning activities apps)
 foreach(module ${SITESIM_TEST_MODULES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
+  # A misspelt module is an error, not a silently empty test set.
+  if(NOT module IN_LIST _sitesim_known_test_modules)
+    message(FATAL_ERROR "SITESIM_TEST_MODULES: unknown module '${module}' "
+      "(known: ${_sitesim_known_test_modules})")
   endif()
+  add_subdirectory(${module})
 endforeach()
 
 # site.dxf on drawings written by an independent DXF writer (ezdxf).

@@ -4,6 +4,4 @@ list(APPEND SITESIM_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/geo_projection.cpp
   ${CMAKE_CURRENT_LIST_DIR}/geojson_writer.cpp
 )
-# The sitesim executable is created right after this file is included (same
-# directory scope): link_libraries hands it PROJ.
-link_libraries(PROJ::proj)
+list(APPEND SITESIM_APP_LIBS PROJ::proj)

@@ -20,8 +20,5 @@ add_library(sitesim_report STATIC
 target_include_directories(sitesim_report PUBLIC ${_report_dir})
 target_link_libraries(sitesim_report PUBLIC sitesim::activities sitesim::planning nlohmann_json::nlohmann_json)
 sitesim_set_warnings(sitesim_report)
-# The sitesim executable is created right after this file is included (same
-# directory scope): link_libraries hands it the renderer without editing
-# apps/sitesim/CMakeLists.txt.
-link_libraries(sitesim_report)
+list(APPEND SITESIM_APP_LIBS sitesim_report)
 list(APPEND SITESIM_APP_SOURCES ${_report_dir}/report_write.cpp)

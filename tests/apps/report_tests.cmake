@@ -3,9 +3,8 @@
 list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/report_html_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report_thin_test.cpp)
-# apps_tests is created right after this file is included (same directory
-# scope): link_libraries hands it the renderer library.
-link_libraries(sitesim_report)
+# apps_tests links the renderer library itself.
+list(APPEND SITESIM_APPS_TEST_LIBS sitesim_report)
 
 # The script exits 77 (skipped) when no Chromium is installed, so builds
 # without it still pass; `ctest -L browser` runs only this test.

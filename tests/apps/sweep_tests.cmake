@@ -17,8 +17,6 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sweep_svg_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_svg.cpp
 )
-# The helpers' private headers live beside them in apps/sitesim.
-include_directories(${PROJECT_SOURCE_DIR}/apps/sitesim)
 # The regression suite: every scenario's expect: block must hold.
 add_test(NAME regression_suite
   COMMAND $<TARGET_FILE:sitesim> check ${PROJECT_SOURCE_DIR}/scenarios/suites/regression --jobs 2 --quiet

@@ -1,9 +1,6 @@
 set(SITESIM_PLANNING_TEST_SOURCES geometry_test.cpp polygon_index_test.cpp)
-foreach(part roadmap spacetime)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_tests.cmake)
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_SOURCE_DIR}/roadmap_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/spacetime_tests.cmake)
 sitesim_add_test_exe(planning_tests SOURCES ${SITESIM_PLANNING_TEST_SOURCES}
   LIBS sitesim::planning Boost::boost sitesim_dep::fcl)
 # velocity_sweep_test.cpp calls the private planners (planning/src/velocity_internal.h).
