@@ -223,7 +223,10 @@ void RoadmapSearch::Impl::distances_to_goal(double bound) {
     frontier.push({0.0, q.goal()});
   }
   while (!frontier.empty() && frontier.top().first <= bound) {
-    const auto [d, x] = frontier.top();
+    // Plain names, not a structured binding: the lambda below captures them
+    // (clang 14, which builds the fuzz targets, cannot capture bindings).
+    const double d = frontier.top().first;
+    const auto x = frontier.top().second;
     frontier.pop();
     if (d > to_goal[x]) continue;
     q.for_each_arc(x, [&](const detail::Arc& a) {
