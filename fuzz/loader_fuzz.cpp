@@ -106,9 +106,17 @@ void check_site(const Scenario& sc) {
   }
 }
 
+// A body is a disk (radius > 0) or an oriented box (positive length and width,
+// radius 0): exactly one (docs/scenario-format.md, box footprints).
+template <class Body>
+bool one_shape(const Body& b) {
+  if (b.footprint) return b.radius == 0.0 && positive(b.footprint->length) && positive(b.footprint->width);
+  return positive(b.radius);
+}
+
 void check_bodies(const Scenario& sc) {
   for (const auto& e : sc.equipment) {
-    require(positive(e.radius) && positive(e.speed), "equipment radius/speed:", e.id);
+    require(one_shape(e) && positive(e.speed), "equipment shape/speed:", e.id);
     require(e.route.size() >= 2 && points_in_range(e.route), "equipment route:", e.id);
     require(non_negative(e.dwell) && in_range(e.start), "equipment dwell/start:", e.id);
     require(!e.until || (in_range(*e.until) && *e.until > e.start), "equipment until:", e.id);
@@ -116,7 +124,7 @@ void check_bodies(const Scenario& sc) {
   for (const auto& r : sc.resources) require(r.capacity > 0, "resource capacity:", r.id);
   for (const auto& f : sc.fleets) {
     require(f.count >= 1 && f.count <= 100000, "fleet count:", f.id);
-    require(positive(f.radius) && positive(f.speed) && in_range(f.start_at), "fleet radius/speed:", f.id);
+    require(one_shape(f) && positive(f.speed) && in_range(f.start_at), "fleet shape/speed:", f.id);
     require(!f.cycle.empty(), "fleet cycle empty:", f.id);
     for (const auto& step : f.cycle) {
       check_distribution(step.duration);
