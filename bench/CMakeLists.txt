@@ -19,9 +19,8 @@ sitesim_add_bench(project_bench sitesim::activities sitesim_bench_cli_main)
 sitesim_add_bench(fleet_bench sitesim::activities sitesim_bench_cli_main)
 # `sitesim merge` on 1,000 and 10,000 generated run records (the real binary).
 if(TARGET sitesim)
-  add_executable(merge_bench merge_bench.cpp ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_record.cpp)
-  target_include_directories(merge_bench PRIVATE ${PROJECT_SOURCE_DIR}/apps/sitesim)
-  target_link_libraries(merge_bench PRIVATE sitesim::activities nlohmann_json::nlohmann_json benchmark::benchmark)
+  add_executable(merge_bench merge_bench.cpp)
+  target_link_libraries(merge_bench PRIVATE sitesim_sweep sitesim::activities nlohmann_json::nlohmann_json benchmark::benchmark)
   target_compile_definitions(merge_bench PRIVATE SITESIM_EXE="$<TARGET_FILE:sitesim>"
                                                  SITESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(merge_bench sitesim)

@@ -3,15 +3,10 @@
 # `PYTHONPATH=build/python python3 -c 'import sitesim'` works after a build,
 # and installed into the interpreter's site-packages by `cmake --install`.
 set(SITESIM_PY_DIR ${PROJECT_BINARY_DIR}/python/sitesim)
-set(_apps ${PROJECT_SOURCE_DIR}/apps/sitesim)
 # summary.json is written by the CLI's own code, so the module's summary is the file's.
-pybind11_add_module(sitesim_python MODULE sitesim_module.cpp
-  ${_apps}/run_outputs.cpp ${_apps}/scenario_hash.cpp ${_apps}/sweep_record.cpp ${_apps}/number_format.cpp
-  ${_apps}/streamed_file.cpp ${_apps}/atomic_file.cpp ${_apps}/file_kind.cpp ${_apps}/cli_util.cpp
-  ${_apps}/console_text.cpp ${_apps}/command.cpp)
-target_include_directories(sitesim_python PRIVATE ${_apps})
-target_link_libraries(sitesim_python PRIVATE sitesim::activities sitesim::planning sitesim::engine
-  nlohmann_json::nlohmann_json Threads::Threads)
+pybind11_add_module(sitesim_python MODULE sitesim_module.cpp)
+target_link_libraries(sitesim_python PRIVATE sitesim_output sitesim_cli sitesim::activities
+  sitesim::planning sitesim::engine nlohmann_json::nlohmann_json Threads::Threads)
 sitesim_set_warnings(sitesim_python)
 set_target_properties(sitesim_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${SITESIM_PY_DIR})
 # The pure-Python part, copied next to it whenever it changes (a file

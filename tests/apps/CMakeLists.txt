@@ -13,7 +13,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/plan_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/provenance_tests.cmake)
 sitesim_add_test_exe(apps_tests SOURCES ${SITESIM_APPS_TEST_SOURCES}
   LIBS ${SITESIM_APPS_TEST_LIBS})
-# Unit tests of helpers compiled in from apps/sitesim include their private
-# headers, which live beside them.
-target_include_directories(apps_tests BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/apps/sitesim)
 add_dependencies(apps_tests sitesim)

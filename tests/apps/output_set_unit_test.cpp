@@ -1,4 +1,4 @@
-// OutputSet itself (apps/sitesim/output_set.h), linked in: both swap paths,
+// OutputSet itself (apps/sitesim/output/output_set.h), linked in: both swap paths,
 // an abandoned set, carried entries, the lock inside one process.
 #include "output_set.h"
 

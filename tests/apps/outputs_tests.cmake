@@ -1,7 +1,7 @@
 # Tests of how outputs are written (CLI level): escaping of user text in every
 # SVG/HTML/XML writer, special files as targets, the atomic output set and its
 # lock, SIGTERM during a run, CSV cells, console text and `check` on special
-# entries; unit tests of the pure helpers (compiled in from apps/sitesim).
+# entries; unit tests of the pure helpers (the app libraries they link).
 list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/escaping_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/breakdowns_cli_test.cpp
@@ -12,14 +12,8 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/streamed_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/text_cells_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/number_format_test.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/console_text.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/number_format.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/output_set.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/file_kind.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/staging_cleanup.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/streamed_file.cpp
 )
+list(APPEND SITESIM_APPS_TEST_LIBS sitesim_output)
 # Headless Chromium opens the SVGs and report.html of a scenario whose ids
 # are <script> elements; exits 77 (skipped) without Chromium.
 add_test(NAME svg_injection_browser

@@ -1,4 +1,4 @@
-// StreamedFile (apps/sitesim/streamed_file.h), linked in: it writes through
+// StreamedFile (apps/sitesim/output/streamed_file.h), linked in: it writes through
 // the same core as every output file (atomic_file.h), so it gets the same
 // unpredictable temporary name, permission rule and error messages.
 #include "streamed_file.h"

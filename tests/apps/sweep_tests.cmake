@@ -1,5 +1,5 @@
 # Tests of `sitesim sweep`, `merge` and `check` (CLI level), unit tests of
-# their pure helpers (compiled in from apps/sitesim), and the regression suite.
+# their pure helpers (the app libraries they link), and the regression suite.
 list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sweep_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_units_test.cpp
@@ -7,16 +7,10 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sweep_resume_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/horizon_cut_cli_test.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_spec.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_record.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/check_eval.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/check_trend.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_table.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_reading.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_trend_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_svg_test.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sitesim/sweep_svg.cpp
 )
+list(APPEND SITESIM_APPS_TEST_LIBS sitesim_check sitesim_sweep)
 # The regression suite: every scenario's expect: block must hold.
 add_test(NAME regression_suite
   COMMAND $<TARGET_FILE:sitesim> check ${PROJECT_SOURCE_DIR}/scenarios/suites/regression --jobs 2 --quiet

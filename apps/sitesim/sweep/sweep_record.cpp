@@ -91,17 +91,6 @@ std::map<std::string, double> metrics_from(const json& j, const std::string& ori
 
 }  // namespace
 
-std::string content_hash(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis and prime (64-bit)
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return std::string("fnv1a64:") + buf;
-}
-
 std::string record_checksum(const RunRecord& r) { return content_hash(figures_json(r).dump()); }
 
 ordered_json to_json(const RunRecord& r) {

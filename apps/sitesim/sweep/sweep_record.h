@@ -3,6 +3,8 @@
 // replication of one variant, plus the sweep's fingerprint so that `merge`
 // refuses shards of different sweeps, scenario versions or sitesim versions.
 
+#include "scenario_hash.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -24,10 +26,6 @@ struct SweepFingerprint {
   std::string version;                 ///< sitesim version that ran it
   std::size_t runs = 0;                ///< variants * R
 };
-
-/// The FNV-1a 64-bit hash of `bytes` as "fnv1a64:<hex>"; a stable content
-/// fingerprint (not a security hash: it only tells versions of a file apart).
-std::string content_hash(const std::string& bytes);
 
 /// One (variant, replication) run and its per-replication figures.
 struct RunRecord {

@@ -1,5 +1,5 @@
 #pragma once
-// The page's CSS and JS, embedded at build time from apps/sitesim/report_assets/
+// The page's CSS and JS, embedded at build time from apps/sitesim/report/report_assets/
 // (report_sources.cmake generates their definitions into the build tree).
 
 #include <string>
