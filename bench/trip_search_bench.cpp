@@ -83,13 +83,9 @@ void run_trip(benchmark::State& state, bool goal_blocked) {
     const auto route = search.earliest(s.bodies, trip);
     expanded = search.expanded();
     if (route) {
-      PlanOptions o;
-      o.safety_buffer = trip.safety_buffer;
-      o.horizon = trip.horizon;
-      o.least_exposure = false;
-      const auto plan = plan_velocity(WorkerPath(route->points), s.bodies, trip.worker_radius, trip.worker_speed, 0.0, o);
-      safe = plan.status == PlanStatus::safe;
-      benchmark::DoNotOptimize(plan.arrive);
+      // The executed plan comes with the route (planned and checked by the search).
+      safe = route->plan.status == PlanStatus::safe;
+      benchmark::DoNotOptimize(route->plan.arrive);
     } else {
       // As the runner: the long window, then the least-exposure plan of the shortest route.
       const double walk = search.shortest().length / trip.worker_speed;
@@ -98,8 +94,9 @@ void run_trip(benchmark::State& state, bool goal_blocked) {
       PlanOptions o;
       o.safety_buffer = trip.safety_buffer;
       o.horizon = trip.horizon;
-      const auto plan =
-          plan_velocity(WorkerPath(search.shortest().points), s.bodies, trip.worker_radius, trip.worker_speed, 0.0, o);
+      // No plan on any route, the shortest included: its least-exposure plan only.
+      const auto plan = least_exposure_plan(WorkerPath(search.shortest().points), s.bodies, trip.worker_radius,
+                                            trip.worker_speed, 0.0, o);
       benchmark::DoNotOptimize(plan.arrive);
     }
   }

@@ -1,8 +1,9 @@
 // The roadmap search of a from/to trip (planning.search: roadmap): the
 // earliest safe arrival over every route of the epoch's roadmap (with the
 // bodies that stand still for the whole window as obstacles), in the short
-// window and then the long one; the route found is planned once more by the
-// exact planner along it (same arrival, and its independent final check);
+// window and then the long one; the search plans the route found by the
+// exact planner along it on its own body index (same arrival, and the
+// independent final check);
 // without a safe plan the least-exposure plan of the shortest route is
 // executed.
 #include "trip_candidate.h"
@@ -10,7 +11,9 @@
 
 #include "sitesim/planning/roadmap_search.h"
 
+#include <algorithm>
 #include <array>
+#include <iterator>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -127,6 +130,40 @@ std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, pla
   return search.earliest(moving, trip);
 }
 
+// Waiting for a removal: when start and goal are not joined on the layout at
+// departure, the first later layout change that removes one of its obstacles
+// and joins them on the roadmap of the obstacles kept until then, within the
+// trip's long window on that roadmap's shortest route (a later removal only
+// shortens the route, hence the window, and comes later). The roadmap's
+// search, or none. The trip then searches each window on the roadmap of the
+// obstacles present all along it, the removed one a space-time obstacle until
+// it goes (docs/runner.md, "Layout changes during a trip").
+std::shared_ptr<const planning::Roadmap> opened_by_removal(const std::vector<LayoutEpoch>& epochs,
+                                                           const std::vector<int>& present, double depart,
+                                                           double speed, planning::RoadmapCache& roadmaps,
+                                                           const planning::RoadmapOptions& options,
+                                                           const planning::PathQuery& query,
+                                                           std::optional<planning::RoadmapSearch>& out) {
+  std::vector<int> kept = present;
+  std::sort(kept.begin(), kept.end());
+  auto e = std::upper_bound(epochs.begin(), epochs.end(), depart,
+                            [](double t, const LayoutEpoch& x) { return t < x.start; });
+  for (; e != epochs.end(); ++e) {
+    std::vector<int> now = e->present, both;
+    std::sort(now.begin(), now.end());
+    std::set_intersection(kept.begin(), kept.end(), now.begin(), now.end(), std::back_inserter(both));
+    if (both.size() == kept.size()) continue;  // nothing of the departure layout removed
+    kept = std::move(both);
+    auto roadmap = roadmaps.get(kept, options);
+    planning::RoadmapSearch search(*roadmap, query);
+    if (search.status() != planning::PathStatus::found) continue;
+    if (e->start > depart + long_window(search.shortest().length / speed)) return nullptr;
+    out.emplace(std::move(search));
+    return roadmap;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
@@ -137,12 +174,21 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   const planning::RoadmapOptions options{sc.planning.sample_spacing, sc.planning.convexify};
   const planning::PathQuery query{*req.trip->from, *req.trip->to, worker.radius + sc.planning.margin};
   const auto layout = roadmaps.get(present, options);
-  planning::RoadmapSearch plain(*layout, query);
-  if (plain.status() != planning::PathStatus::found) {
-    r.status = TripStatus::unreachable;
-    r.reason = planning::to_string(plain.status());
-    return;
+  std::optional<planning::RoadmapSearch> plain_search(std::in_place, *layout, query);
+  // Unreachable at departure: a removal inside the window may open the way
+  // (then every window without a layout change has no route).
+  std::shared_ptr<const planning::Roadmap> opened;
+  if (plain_search->status() != planning::PathStatus::found) {
+    std::optional<planning::RoadmapSearch> later;
+    opened = opened_by_removal(epochs, present, req.depart, worker.speed, roadmaps, options, query, later);
+    if (!opened) {
+      r.status = TripStatus::unreachable;
+      r.reason = planning::to_string(plain_search->status());
+      return;
+    }
+    plain_search = std::move(later);
   }
+  planning::RoadmapSearch& plain = *plain_search;
   const planning::RoadmapRoute& shortest = plain.shortest();
   const double naive_duration = shortest.length / worker.speed;
   const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
@@ -150,6 +196,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   std::vector<planning::MovingBody> bodies, moving;
   const std::vector<planning::MovingBody>* planned = &bodies;  // what the chosen route was planned against
   double t1 = req.depart;
+  bool shortest_unsafe = false;  // the last window's search found no plan on the shortest route's roadmap
   for (double window : windows) {
     t1 = req.depart + window;
     // A layout change inside the window: the roadmap of the obstacles present
@@ -163,6 +210,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
       window_roadmap = roadmaps.get(changes.present, options);
       window_search.emplace(*window_roadmap, query);
     }
+    if (opened && !window_search) continue;  // the departure layout: no way yet
     planning::RoadmapSearch& searched = window_search ? *window_search : plain;
     const std::vector<int>& layout_present = window_search ? changes.present : present;
     const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
@@ -173,6 +221,8 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // the earlier arrival wins, then the shorter route. The shortest route
     // walked without waiting is kept as it is.
     auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
+    // No plan on any route of the layout's roadmap, the shortest one included.
+    shortest_unsafe = !window_search && !route;
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
                        route->length <= shortest.length + 1e-9;
     const auto feet = walks ? std::vector<planning::Polygon>{}
@@ -197,16 +247,20 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     if (!route) continue;
     c.path = planning::WorkerPath(route->points);
     c.min_clearance = route->min_clearance;
-    c.plan = planning::plan_velocity(c.path, *planned, worker.radius, worker.speed, req.depart,
-                                     exact_options(sc, t1, false));
+    c.plan = route->plan;  // planned by the search against *planned, independently checked
     if (c.plan.status == planning::PlanStatus::safe) break;
     planned = &bodies;
   }
   if (c.plan.status != planning::PlanStatus::safe) {
     c.path = planning::WorkerPath(shortest.points);
     c.min_clearance = shortest.min_clearance;
-    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
-                                     exact_options(sc, t1, true));
+    // When the search already found no plan on the shortest route's roadmap
+    // in this window, the exact sweep along it would find none either (the
+    // search reaches every plan along it): only the least-exposure plan.
+    c.plan = shortest_unsafe ? planning::least_exposure_plan(c.path, bodies, worker.radius, worker.speed, req.depart,
+                                                             exact_options(sc, t1, true))
+                             : planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
+                                                       exact_options(sc, t1, true));
   }
   evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, *planned, timeline.entries().size());
   r.shortest_length = shortest.length;

@@ -3,11 +3,37 @@
 #include "box_math.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <tuple>
 
 namespace sitesim::planning::detail {
 namespace bgi = boost::geometry::index;
+
+namespace {
+
+// The times of [ta, tb] at which the body's reference point is within `reach`
+// of the box [lo, hi] in both coordinates (a slab test, grown by a relative
+// 1e-9 so that rounding never drops a time it holds); empty when lo > hi.
+// Every time at which the body is within `reach` of a point of the box is in it.
+Interval near_box(const MotionPiece& mp, const Vec2& lo, const Vec2& hi, double reach) {
+  const double r = reach * (1.0 + 1e-9) + 1e-9;
+  Interval t{mp.ta, mp.tb};
+  for (int c = 0; c < 2; ++c) {
+    const double a = lo[c] - r - mp.pa[c], b = hi[c] + r - mp.pa[c];  // offsets of the slab
+    if (mp.w[c] == 0.0) {
+      if (a > 0.0 || b < 0.0) return {1.0, 0.0};
+      continue;
+    }
+    const double t0 = a / mp.w[c], t1 = b / mp.w[c];
+    const double slack = 1e-9 * (1.0 + std::abs(mp.ta));
+    t.lo = std::max(t.lo, mp.ta + std::min(t0, t1) - slack);
+    t.hi = std::min(t.hi, mp.ta + std::max(t0, t1) + slack);
+  }
+  return t;
+}
+
+}  // namespace
 
 RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
   std::vector<Entry>& entries = entries_;
@@ -44,16 +70,21 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
 }
 
 std::vector<RegionPiece> RegionIndex::walk_regions(const WorkerPath& path, double depart) const {
-  return regions_after(path, depart, -kBigTime * 2.0, depart + path.length() / query_.worker_speed, true);
+  return regions_after(path, depart, -kBigTime * 2.0, depart + path.length() / query_.worker_speed, 0.0);
+}
+
+std::vector<RegionPiece> RegionIndex::regions_arriving_by(const WorkerPath& path, double depart, double arrive) const {
+  const double late = arrive - depart - path.length() / query_.worker_speed;
+  return regions_after(path, depart, -kBigTime * 2.0, std::min(arrive, query_.horizon), std::max(late, 0.0));
 }
 
 std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after,
                                                     double until) const {
-  return regions_after(path, depart, after, until, false);
+  return regions_after(path, depart, after, until, kBigTime * 2.0);
 }
 
 std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after, double until,
-                                                    bool walk) const {
+                                                    double late) const {
   std::vector<RegionPiece> out;
   std::vector<Entry> hits;
   for (std::size_t j = 0; j < path.segment_count(); ++j) {
@@ -62,16 +93,22 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
     const double reach = depart + path.cum()[j] / query_.worker_speed;
     hits.clear();
     if (reach > until) break;  // no piece that starts by `until` is reached later
-    const double to = walk ? std::min(until, depart + path.cum()[j + 1] / query_.worker_speed) : until;
+    // The worker leaves segment j by its walk's end + `late` at the latest.
+    const double to = std::min(until, depart + path.cum()[j + 1] / query_.worker_speed + late);
     tree().query(bgi::intersects(box3(a, b, 0.0, reach, to)), std::back_inserter(hits));
-    // Hits of the window up to `after` too: every piece of the box whose time
-    // starts by then (the box's time range meets [reach, after] as well).
-    const bool seen = reach <= after;
+    const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
     for (const Entry& h : hits) {
-      if (seen && bg::get<bg::min_corner, 2>(h.first) <= after) continue;
       const Ref& ref = refs_[h.second];
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
       const BodyShape& shape = shapes_[ref.body];
+      // Only a piece whose body comes near the segment while the worker can be
+      // on it: a region entirely before `reach` or after `to` meets no plan
+      // (docs/spacetime.md, "The roadmap search"). A hit of the window up to
+      // `after` as well was given by that call.
+      const Interval near = near_box(mp, lo, hi, shape.reach);
+      const double from = std::max(near.lo, reach);
+      if (!(from <= std::min(near.hi, to))) continue;
+      if (reach <= after && from <= std::min(near.hi, after)) continue;
       if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
       auto piece = shape.boxed ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R,
                                             headings_[ref.body][ref.piece], shape.ha, shape.hb)

@@ -34,6 +34,11 @@ class RegionIndex {
   /// segment j's over [depart + s_j / v, depart + s_{j+1} / v] only (a subset
   /// of regions(path, depart), same order).
   std::vector<RegionPiece> walk_regions(const WorkerPath& path, double depart) const;
+  /// The pieces that can meet a plan from `depart` arriving by `arrive`:
+  /// segment j's over [depart + s_j / v, arrive - (L - s_{j+1}) / v] only (a
+  /// subset of regions(path, depart), same order). A piece left out lies
+  /// entirely below the level depart or above arrive - L / v in t - s / v.
+  std::vector<RegionPiece> regions_arriving_by(const WorkerPath& path, double depart, double arrive) const;
 
   /// True when bodies within their combined radius of p cover all of
   /// [t0, t1] (closed-form per motion piece; a scan of the pieces, so that a
@@ -51,8 +56,9 @@ class RegionIndex {
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;
+  // Segment j's pieces over [depart + s_j / v, min(until, depart + s_{j+1} / v + late)].
   std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until,
-                                         bool walk) const;
+                                         double late) const;
   // The tree is built on first use (a trip whose goal is covered never needs
   // it), so the const queries are not thread-safe: one index per search.
   mutable std::vector<Entry> entries_;  // until the tree is built on first use

@@ -274,7 +274,21 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   double span = 30.0;
   for (int n = 0;; ++n, span *= 2.0) {
     const double h_pass = n < 6 ? std::min(horizon, lowest + span) : horizon;
-    if (auto r = pass(index, trip, h_pass, arc_regions)) return r;
+    if (auto r = pass(index, trip, h_pass, arc_regions)) {
+      // The executed plan: the exact planner along the route on the regions
+      // the index gives (no second pass over every body), then its
+      // independent final check. Only the pieces a plan arriving by the
+      // search's arrival (+ 1e-6 s) can meet: the others lie entirely above
+      // that plan's levels by more than the sweep's margins, or below its
+      // departure, so the sweep gives the plan it gives on all of them.
+      const WorkerPath path(r->points);
+      PlanOptions o{PlanMode::exact, trip.safety_buffer, trip.horizon};
+      o.least_exposure = false;
+      r->plan = path.empty() ? VelocityPlan{PlanStatus::unreachable, trip.depart, trip.depart, 0.0, {}}
+                             : detail::plan_on_regions(path, index.regions_arriving_by(path, trip.depart, r->arrive + 1e-6), bodies,
+                                                       trip.worker_radius, v, trip.depart, o);
+      return r;
+    }
     if (h_pass >= horizon) return std::nullopt;
   }
 }

@@ -45,6 +45,16 @@ std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, dou
 /// the sweep does.
 double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor, double horizon);
 
+/// plan_velocity on the regions of `path` already computed: the planner, the
+/// independent final safety check against `bodies`, and the fallback. The
+/// pieces are forbidden_regions' with the plan's depart and horizon; in exact
+/// mode without the least-exposure fallback they may leave out pieces no plan
+/// arriving by the horizon meets (a region entirely before the worker can
+/// reach its segment, or entirely after the horizon): the sweep ignores them.
+VelocityPlan plan_on_regions(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
+                             const std::vector<MovingBody>& bodies, double worker_radius, double worker_speed,
+                             double depart, const PlanOptions& options);
+
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge
 /// until its top (the upper-left corner), go on.

@@ -84,7 +84,21 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
   none.depart = none.arrive = depart;
   if (path.empty()) return none;
   const RegionQuery query{rw, options.safety_buffer, v, depart, options.horizon};
-  const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, query);
+  return detail::plan_on_regions(path, forbidden_regions(path, bodies, query), bodies, rw, v, depart, options);
+}
+
+VelocityPlan least_exposure_plan(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw, double v,
+                                 double depart, const PlanOptions& options) {
+  if (path.empty()) return plan_velocity(path, bodies, rw, v, depart, options);
+  const RegionQuery query{rw, options.safety_buffer, v, depart, options.horizon};
+  VelocityPlan best = detail::least_exposure(path, forbidden_regions(path, bodies, query), v, depart, options.horizon);
+  best.status = PlanStatus::unavoidable;
+  return best;
+}
+
+VelocityPlan detail::plan_on_regions(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
+                                     const std::vector<MovingBody>& bodies, double rw, double v, double depart,
+                                     const PlanOptions& options) {
   std::optional<detail::LevelPlan> levels;
   if (options.mode == PlanMode::exact) {
     levels = detail::sweep_levels(pieces, path.length(), v, depart, options.horizon);

@@ -102,6 +102,46 @@ TEST(TripLayoutChange, AWayOpensWhenTheFenceIsTakenDown) {
   EXPECT_GE(min_margin(rep, t, kFence, 0.5), -1e-6);
 }
 
+TEST(TripLayoutChange, AGoalCutOffAtDepartureIsReachedWhenTheWallIsRemoved) {
+  // A corridor 20 m wide (its roadmap: the centre line y = 50) closed by a
+  // wall at x in [48, 52] until an activity removes it at 40 s. The worker
+  // (radius 0.5, 1 m/s, buffer 0) walks from x = 20 to x = 80 at departure 0:
+  // unreachable at departure, it walks to the wall, waits until it goes and
+  // walks the 60 m straight route. While the wall stands its ring of stand-in
+  // disks (radius 0.15, centres every 20 / 67 m on its edges, the nearest
+  // 0.149 m off the centre line) keeps the worker sqrt(0.65^2 - 0.149^2) =
+  // 0.633 m off its west face, so the arrival is 40 s + (32 + 0.633) m / 1 m/s.
+  const std::string text = R"(sitesim: 2
+site:
+  boundary: [[0, 40], [100, 40], [100, 60], [0, 60]]
+  points: {west: [20, 50], east: [80, 50]}
+  obstacles:
+    - {id: wall, rect: {min: [48, 40], max: [52, 60]}}
+workers:
+  - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: west, to: east, depart: 0}]}
+activities:
+  - {id: strip, duration: 40, on_finish: {remove: [wall]}}
+planning: {search: roadmap, safety_buffer: 0}
+run: {horizon: 1h}
+)";
+  const RunResult r = run_scenario(load_text(text), {});
+  const ReplicationResult& rep = r.replications.at(0);
+  ASSERT_EQ(rep.trips.size(), 1u);
+  const TripRecord& t = rep.trips.at(0);
+  ASSERT_EQ(t.status, TripStatus::safe) << t.reason;
+  EXPECT_EQ(t.epoch, 0);
+  EXPECT_NEAR(t.length, 60.0, 1e-6);
+  EXPECT_NEAR(t.arrive, 40.0 + 32.0 + std::sqrt(0.65 * 0.65 - 0.149 * 0.149), 2e-3);
+  EXPECT_NEAR(t.wait, t.arrive - 60.0, 1e-9);
+  EXPECT_GE(min_margin(rep, t, {{48, 40, 52, 60}}, 0.5), -1e-6);
+  // Removed after the long window (max(10 x 60 s, 60 s + 1 h) = 3660 s): unreachable as before.
+  std::string late = text;
+  late.replace(late.find("duration: 40"), 12, "duration: 3700");
+  late.replace(late.find("horizon: 1h"), 11, "horizon: 2h");
+  const TripRecord& u = run_scenario(load_text(late), {}).replications.at(0).trips.at(0);
+  EXPECT_EQ(u.status, TripStatus::unreachable);
+}
+
 TEST(TripLayoutChange, PathsModeKeepsARemovedObstacleUntilArrival) {
   // The documented conservative rule of `paths` mode: the way round.
   const RunResult r = run_scenario(load_text(fence_site("paths", true, 0, 40, 0)), {});

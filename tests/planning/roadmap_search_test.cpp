@@ -27,20 +27,51 @@ Polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1,
 
 TEST(RegionIndex, GivesTheRegionsOfForbiddenRegions) {
   std::mt19937 rng(11);
+  std::size_t outside = 0;
   for (int i = 0; i < 200; ++i) {
     const auto in = oracle::random_instance(rng);
     const RegionQuery q{in.rw, in.buffer, in.v, in.depart, 200.0};
     const detail::RegionIndex index(in.bodies, q);
     const auto want = forbidden_regions(in.path, in.bodies, q);
-    const auto got = index.regions(in.path, in.depart);
-    ASSERT_EQ(got.size(), want.size()) << i;
-    for (std::size_t k = 0; k < got.size(); ++k) {
-      EXPECT_EQ(got[k].body, want[k].body);
-      EXPECT_EQ(got[k].segment, want[k].segment);
-      EXPECT_EQ(got[k].piece, want[k].piece);
-      EXPECT_EQ(got[k].box.t_min, want[k].box.t_min);
+    for (const double until : {q.horizon, in.depart + 0.5 * in.path.length() / in.v + 3.0}) {
+      // The index gives forbidden_regions' pieces (the same values, in order)
+      // but only those the worker can meet: a region entirely before the
+      // worker can reach its segment, or after `until`, is left out. Every
+      // other one is given (the box is the region's exact t-extent).
+      const auto got = index.regions(in.path, in.depart, until);
+      std::size_t k = 0, needed = 0;
+      for (const RegionPiece& w : want) {
+        const double reach = in.depart + in.path.cum()[w.segment] / in.v;
+        const bool meets = w.box.t_max >= reach && w.box.t_min <= until && reach <= until;
+        needed += meets;
+        if (k < got.size() && std::tie(got[k].body, got[k].segment, got[k].piece) ==
+                                  std::tie(w.body, w.segment, w.piece)) {
+          EXPECT_EQ(got[k].box.t_min, w.box.t_min) << i;
+          EXPECT_EQ(got[k].e, w.e) << i;
+          ++k;
+        } else {
+          EXPECT_FALSE(meets) << i << ": a piece the worker can meet is missing";
+        }
+      }
+      EXPECT_EQ(k, got.size()) << i << ": a piece forbidden_regions does not give";
+      outside += want.size() - needed;
+      // Widening the window gives the missing pieces exactly once.
+      if (until < q.horizon) {
+        auto both = index.regions(in.path, in.depart, until);
+        for (const RegionPiece& p : index.regions_after(in.path, in.depart, until, q.horizon)) both.push_back(p);
+        const auto all = index.regions(in.path, in.depart, q.horizon);
+        ASSERT_EQ(both.size(), all.size()) << i;
+        std::sort(both.begin(), both.end(), [](const RegionPiece& x, const RegionPiece& y) {
+          return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+        });
+        for (std::size_t j = 0; j < all.size(); ++j)
+          EXPECT_EQ(std::tie(both[j].body, both[j].segment, both[j].piece),
+                    std::tie(all[j].body, all[j].segment, all[j].piece))
+              << i;
+      }
     }
   }
+  EXPECT_GT(outside, 0u);  // the filter is exercised
 }
 
 TEST(SweepArrivals, LowestArrivalIsTheSweepsAndGapsAreOrderedAndFree) {
@@ -188,6 +219,22 @@ TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsCle
     ASSERT_EQ(plan.status, PlanStatus::safe) << instances;
     EXPECT_NEAR(plan.arrive, route->arrive, 1e-6) << instances;
     expect_clear(path, plan, bodies, rw, buffer, site, instances);
+    // The search's own executed plan (on its body index, without the pieces
+    // no plan arriving by its arrival meets) is plan_velocity's: the same
+    // arrival and wait to the bit, the same segments (a stop place may differ
+    // in the last bits: the sweep's iterative deepening stops at another
+    // cutoff when far pieces are absent, and the staircase's bisection
+    // follows the pieces it sees) and sampled clear on its own.
+    ASSERT_EQ(route->plan.status, PlanStatus::safe) << instances;
+    EXPECT_EQ(route->plan.arrive, plan.arrive) << instances;
+    EXPECT_EQ(route->plan.wait, plan.wait) << instances;
+    ASSERT_EQ(route->plan.segments.size(), plan.segments.size()) << instances;
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      EXPECT_EQ(route->plan.segments[k].action, plan.segments[k].action) << instances;
+      EXPECT_NEAR(route->plan.segments[k].t0, plan.segments[k].t0, 1e-9) << instances;
+      EXPECT_NEAR(route->plan.segments[k].s1, plan.segments[k].s1, 1e-9) << instances;
+    }
+    expect_clear(path, route->plan, bodies, rw, buffer, site, instances);
   }
   EXPECT_GT(planned, 200);
   EXPECT_GT(off_shortest, 20);  // instances where leaving the shortest route pays

@@ -7,6 +7,7 @@
 
 #include "sitesim/planning/moving_body.h"
 #include "sitesim/planning/path_search.h"
+#include "sitesim/planning/velocity_plan.h"
 
 #include <cstddef>
 #include <memory>
@@ -24,6 +25,12 @@ struct RoadmapRoute {
   double min_clearance = 0.0;  ///< smallest clearance of its roadmap arcs (connectors excluded)
   double arrive = 0.0;         ///< s: the search's arrival (shortest(): the walk without stopping)
   int waits = 0;               ///< arcs on which it waits (the tie-break after length)
+  /// earliest() only: the executed plan along `points`, what plan_velocity
+  /// (exact, horizon trip.horizon, no least-exposure fallback) gives against
+  /// the same bodies, computed on the search's own body index: the same
+  /// arrival as `arrive`, and `safe` only after the independent final safety
+  /// check (else the naive walk, `unavoidable`).
+  VelocityPlan plan;
 };
 
 /// What the worker is and how far ahead bodies are known.

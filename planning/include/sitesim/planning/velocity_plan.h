@@ -68,6 +68,15 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
                            double worker_radius, double worker_speed, double depart,
                            const PlanOptions& options = {});
 
+/// plan_velocity's least-exposure fallback alone (status `unavoidable`), for
+/// a caller that already knows that no collision-free plan along `path`
+/// arrives by options.horizon (the roadmap search found none on any route of
+/// a roadmap that holds this path, in the same window against the same
+/// bodies): the same plan as plan_velocity in exact mode, without its sweep.
+VelocityPlan least_exposure_plan(const WorkerPath& path, const std::vector<MovingBody>& bodies,
+                                 double worker_radius, double worker_speed, double depart,
+                                 const PlanOptions& options = {});
+
 /// The plan as a timed trajectory (one knot per segment boundary).
 Trajectory plan_trajectory(const WorkerPath& path, const VelocityPlan& plan);
 
