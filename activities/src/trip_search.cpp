@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <array>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <tuple>
@@ -199,6 +199,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   bool shortest_unsafe = false;  // the last window's search found no plan on the shortest route's roadmap
   for (double window : windows) {
     t1 = req.depart + window;
+    shortest_unsafe = false;
     // A layout change inside the window: the roadmap of the obstacles present
     // all along it (one removed during the window is absent, so the way it
     // opens is there), the others as space-time stand-ins while present.

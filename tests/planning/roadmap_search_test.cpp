@@ -326,3 +326,35 @@ TEST(RoadmapSearch, UnreachableEndsSaySo) {
 
 }  // namespace
 }  // namespace sitesim::planning
+
+namespace sitesim::planning {
+namespace {
+
+// least_exposure_plan is plan_velocity's fallback without the sweep: on every
+// random instance where plan_velocity finds no safe plan, the same plan.
+TEST(LeastExposurePlan, IsPlanVelocitysPlanWhenNoSafePlanExists) {
+  std::mt19937 rng(5);
+  int unavoidable = 0;
+  for (int i = 0; i < 400; ++i) {
+    const auto in = oracle::random_instance(rng);
+    PlanOptions o;
+    o.safety_buffer = in.buffer;
+    o.horizon = in.depart + 1.2 * in.path.length() / in.v + 5.0;  // short: many have no safe plan
+    const VelocityPlan want = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, o);
+    if (want.status == PlanStatus::safe) continue;
+    ++unavoidable;
+    const VelocityPlan got = least_exposure_plan(in.path, in.bodies, in.rw, in.v, in.depart, o);
+    EXPECT_EQ(got.status, PlanStatus::unavoidable) << i;
+    EXPECT_EQ(got.arrive, want.arrive) << i;
+    EXPECT_EQ(got.wait, want.wait) << i;
+    ASSERT_EQ(got.segments.size(), want.segments.size()) << i;
+    for (std::size_t k = 0; k < got.segments.size(); ++k) {
+      EXPECT_EQ(got.segments[k].t0, want.segments[k].t0) << i;
+      EXPECT_EQ(got.segments[k].s1, want.segments[k].s1) << i;
+    }
+  }
+  EXPECT_GT(unavoidable, 50);
+}
+
+}  // namespace
+}  // namespace sitesim::planning
