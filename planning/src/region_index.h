@@ -20,10 +20,14 @@ class RegionIndex {
   /// `query.depart` is ignored (each call to regions() gives its own).
   RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query);
 
-  /// forbidden_regions(path, bodies, query with depart and horizon `until`,
-  /// at most the index's) exactly: the same pieces in the same (body,
-  /// segment, piece) order, except that segments first reached after `until`
-  /// get none (no plan arriving by `until` walks them).
+  /// The pieces of forbidden_regions(path, bodies, query with depart and
+  /// horizon `until`, at most the index's) that a plan from `depart` arriving
+  /// by `until` can meet, with the same values in the same (body, segment,
+  /// piece) order: segment j's pieces whose body comes within reach of the
+  /// segment at some time of [depart + s_j / v, until]. Every piece left out
+  /// lies entirely before the worker can reach its segment (below the level
+  /// depart) or after `until`, so the sweep ignores it; segments first
+  /// reached after `until` get none.
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart, double until) const;
   /// The pieces of regions(path, depart, until) that regions(path, depart,
