@@ -20,10 +20,14 @@ class RegionIndex {
   /// `query.depart` is ignored (each call to regions() gives its own).
   RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query);
 
-  /// forbidden_regions(path, bodies, query with depart and horizon `until`,
-  /// at most the index's) exactly: the same pieces in the same (body,
-  /// segment, piece) order, except that segments first reached after `until`
-  /// get none (no plan arriving by `until` walks them).
+  /// The pieces of forbidden_regions(path, bodies, query with depart and
+  /// horizon `until`, at most the index's) that a plan from `depart` arriving
+  /// by `until` can meet, with the same values in the same (body, segment,
+  /// piece) order: segment j's pieces whose body comes within reach of the
+  /// segment at some time of [depart + s_j / v, until]. Every piece left out
+  /// lies entirely before the worker can reach its segment (below the level
+  /// depart) or after `until`, so the sweep ignores it; segments first
+  /// reached after `until` get none.
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart) const;
   std::vector<RegionPiece> regions(const WorkerPath& path, double depart, double until) const;
   /// The pieces of regions(path, depart, until) that regions(path, depart,
@@ -34,6 +38,11 @@ class RegionIndex {
   /// segment j's over [depart + s_j / v, depart + s_{j+1} / v] only (a subset
   /// of regions(path, depart), same order).
   std::vector<RegionPiece> walk_regions(const WorkerPath& path, double depart) const;
+  /// The pieces that can meet a plan from `depart` arriving by `arrive`:
+  /// segment j's over [depart + s_j / v, arrive - (L - s_{j+1}) / v] only (a
+  /// subset of regions(path, depart), same order). A piece left out lies
+  /// entirely below the level depart or above arrive - L / v in t - s / v.
+  std::vector<RegionPiece> regions_arriving_by(const WorkerPath& path, double depart, double arrive) const;
 
   /// True when bodies within their combined radius of p cover all of
   /// [t0, t1] (closed-form per motion piece; a scan of the pieces, so that a
@@ -51,8 +60,9 @@ class RegionIndex {
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;
+  // Segment j's pieces over [depart + s_j / v, min(until, depart + s_{j+1} / v + late)].
   std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until,
-                                         bool walk) const;
+                                         double late) const;
   // The tree is built on first use (a trip whose goal is covered never needs
   // it), so the const queries are not thread-safe: one index per search.
   mutable std::vector<Entry> entries_;  // until the tree is built on first use

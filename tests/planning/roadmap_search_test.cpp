@@ -27,20 +27,51 @@ Polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1,
 
 TEST(RegionIndex, GivesTheRegionsOfForbiddenRegions) {
   std::mt19937 rng(11);
+  std::size_t outside = 0;
   for (int i = 0; i < 200; ++i) {
     const auto in = oracle::random_instance(rng);
     const RegionQuery q{in.rw, in.buffer, in.v, in.depart, 200.0};
     const detail::RegionIndex index(in.bodies, q);
     const auto want = forbidden_regions(in.path, in.bodies, q);
-    const auto got = index.regions(in.path, in.depart);
-    ASSERT_EQ(got.size(), want.size()) << i;
-    for (std::size_t k = 0; k < got.size(); ++k) {
-      EXPECT_EQ(got[k].body, want[k].body);
-      EXPECT_EQ(got[k].segment, want[k].segment);
-      EXPECT_EQ(got[k].piece, want[k].piece);
-      EXPECT_EQ(got[k].box.t_min, want[k].box.t_min);
+    for (const double until : {q.horizon, in.depart + 0.5 * in.path.length() / in.v + 3.0}) {
+      // The index gives forbidden_regions' pieces (the same values, in order)
+      // but only those the worker can meet: a region entirely before the
+      // worker can reach its segment, or after `until`, is left out. Every
+      // other one is given (the box is the region's exact t-extent).
+      const auto got = index.regions(in.path, in.depart, until);
+      std::size_t k = 0, needed = 0;
+      for (const RegionPiece& w : want) {
+        const double reach = in.depart + in.path.cum()[w.segment] / in.v;
+        const bool meets = w.box.t_max >= reach && w.box.t_min <= until && reach <= until;
+        needed += meets;
+        if (k < got.size() && std::tie(got[k].body, got[k].segment, got[k].piece) ==
+                                  std::tie(w.body, w.segment, w.piece)) {
+          EXPECT_EQ(got[k].box.t_min, w.box.t_min) << i;
+          EXPECT_EQ(got[k].e, w.e) << i;
+          ++k;
+        } else {
+          EXPECT_FALSE(meets) << i << ": a piece the worker can meet is missing";
+        }
+      }
+      EXPECT_EQ(k, got.size()) << i << ": a piece forbidden_regions does not give";
+      outside += want.size() - needed;
+      // Widening the window gives the missing pieces exactly once.
+      if (until < q.horizon) {
+        auto both = index.regions(in.path, in.depart, until);
+        for (const RegionPiece& p : index.regions_after(in.path, in.depart, until, q.horizon)) both.push_back(p);
+        const auto all = index.regions(in.path, in.depart, q.horizon);
+        ASSERT_EQ(both.size(), all.size()) << i;
+        std::sort(both.begin(), both.end(), [](const RegionPiece& x, const RegionPiece& y) {
+          return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+        });
+        for (std::size_t j = 0; j < all.size(); ++j)
+          EXPECT_EQ(std::tie(both[j].body, both[j].segment, both[j].piece),
+                    std::tie(all[j].body, all[j].segment, all[j].piece))
+              << i;
+      }
     }
   }
+  EXPECT_GT(outside, 0u);  // the filter is exercised
 }
 
 TEST(SweepArrivals, LowestArrivalIsTheSweepsAndGapsAreOrderedAndFree) {
@@ -188,6 +219,22 @@ TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsCle
     ASSERT_EQ(plan.status, PlanStatus::safe) << instances;
     EXPECT_NEAR(plan.arrive, route->arrive, 1e-6) << instances;
     expect_clear(path, plan, bodies, rw, buffer, site, instances);
+    // The search's own executed plan (on its body index, without the pieces
+    // no plan arriving by its arrival meets) is plan_velocity's: the same
+    // arrival and wait to the bit, the same segments (a stop place may differ
+    // in the last bits: the sweep's iterative deepening stops at another
+    // cutoff when far pieces are absent, and the staircase's bisection
+    // follows the pieces it sees) and sampled clear on its own.
+    ASSERT_EQ(route->plan.status, PlanStatus::safe) << instances;
+    EXPECT_EQ(route->plan.arrive, plan.arrive) << instances;
+    EXPECT_EQ(route->plan.wait, plan.wait) << instances;
+    ASSERT_EQ(route->plan.segments.size(), plan.segments.size()) << instances;
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      EXPECT_EQ(route->plan.segments[k].action, plan.segments[k].action) << instances;
+      EXPECT_NEAR(route->plan.segments[k].t0, plan.segments[k].t0, 1e-9) << instances;
+      EXPECT_NEAR(route->plan.segments[k].s1, plan.segments[k].s1, 1e-9) << instances;
+    }
+    expect_clear(path, route->plan, bodies, rw, buffer, site, instances);
   }
   EXPECT_GT(planned, 200);
   EXPECT_GT(off_shortest, 20);  // instances where leaving the shortest route pays
@@ -275,6 +322,38 @@ TEST(RoadmapSearch, UnreachableEndsSaySo) {
   RoadmapSearch blocked(roadmap, {{2, 15}, {38, 15}, 0.5});
   const MovingBody on_goal{"truck", 2.0, {{{0.0, Vec2(38, 15)}}}};
   EXPECT_FALSE(blocked.earliest({on_goal}, {0.5, 1.5, 0.0, 0.0, 1e3}));
+}
+
+}  // namespace
+}  // namespace sitesim::planning
+
+namespace sitesim::planning {
+namespace {
+
+// least_exposure_plan is plan_velocity's fallback without the sweep: on every
+// random instance where plan_velocity finds no safe plan, the same plan.
+TEST(LeastExposurePlan, IsPlanVelocitysPlanWhenNoSafePlanExists) {
+  std::mt19937 rng(5);
+  int unavoidable = 0;
+  for (int i = 0; i < 400; ++i) {
+    const auto in = oracle::random_instance(rng);
+    PlanOptions o;
+    o.safety_buffer = in.buffer;
+    o.horizon = in.depart + 1.2 * in.path.length() / in.v + 5.0;  // short: many have no safe plan
+    const VelocityPlan want = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, o);
+    if (want.status == PlanStatus::safe) continue;
+    ++unavoidable;
+    const VelocityPlan got = least_exposure_plan(in.path, in.bodies, in.rw, in.v, in.depart, o);
+    EXPECT_EQ(got.status, PlanStatus::unavoidable) << i;
+    EXPECT_EQ(got.arrive, want.arrive) << i;
+    EXPECT_EQ(got.wait, want.wait) << i;
+    ASSERT_EQ(got.segments.size(), want.segments.size()) << i;
+    for (std::size_t k = 0; k < got.segments.size(); ++k) {
+      EXPECT_EQ(got.segments[k].t0, want.segments[k].t0) << i;
+      EXPECT_EQ(got.segments[k].s1, want.segments[k].s1) << i;
+    }
+  }
+  EXPECT_GT(unavoidable, 50);
 }
 
 }  // namespace
