@@ -37,6 +37,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/trip_layout.cpp
   src/run_scenario.cpp
   src/metric_intervals.cpp
+  src/metric_catalogue.cpp
   src/allocator.cpp
   src/version.cpp
 )

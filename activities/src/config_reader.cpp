@@ -3,13 +3,13 @@
 #include "scenario_parser.h"
 
 #include "sitesim/activities/limits.h"
+#include "sitesim/activities/metric_catalogue.h"
 
 #include <algorithm>
 
 namespace sitesim::activities::detail {
-const std::vector<std::string> kSummaryRoots{"makespan", "activities", "fleets", "resources", "trips", "conflicts",
-                                             "replications", "seed", "finished",
-                                             "finished_fraction", "workers"};
+// The metric catalogue's groups and summary.json's header keys (metric_catalogue.h).
+const std::vector<std::string> kSummaryRoots = summary_roots();
 
 void ScenarioParser::header(const Field& root) {
   const Field version = r_.child(root, "sitesim");

@@ -1,4 +1,5 @@
 #include "sitesim/activities/metric_intervals.h"
+#include "sitesim/activities/metric_catalogue.h"
 
 #include <boost/math/distributions/chi_squared.hpp>
 
@@ -21,11 +22,9 @@ double chi2_quantile(double p, double dof) {
 }  // namespace
 
 IntervalMethod interval_method(const std::string& metric) {
-  // Hazard events: counts whose t-interval would reach below 0 when they are rare.
-  if (metric == "conflicts.naive" || metric == "conflicts.residual" || metric == "trips.unreachable" ||
-      metric == "trips.past_horizon")
-    return IntervalMethod::poisson;
-  if (metric == "finished_fraction") return IntervalMethod::wilson;
+  // The catalogue says how each figure aggregates; a name it does not know
+  // (a figure of an older sweep record) is read by its form.
+  if (const MetricRef ref = find_metric(metric); ref.figure) return ref.figure->interval;
   if (ends_with(metric, ".utilization")) return IntervalMethod::t_unit;
   return IntervalMethod::t_positive;
 }

@@ -7,6 +7,7 @@
 
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/limits.h"
+#include "sitesim/activities/metric_catalogue.h"
 #include "sitesim/activities/metric_intervals.h"
 #include "sitesim/activities/parallel.h"
 #include "body_knots.h"
@@ -34,113 +35,18 @@ struct Replication {
   std::vector<EquipmentRecord> equipment;  // failures of equipment with breakdowns
 };
 
-/// Each metric's value in every replication so far, in replication order.
+/// Each metric's value in every replication so far, in replication order
+/// (the figures of the metric catalogue, metric_catalogue.h).
 class MetricValues {
  public:
-  void add(const Scenario& sc, const ReplicationResult& r);
+  void add(const Scenario& sc, const ReplicationResult& r) {
+    for (const auto& [key, v] : replication_metrics(sc, r)) values_[key].push_back(v);
+  }
   std::map<std::string, Stat> summarise() const;
 
  private:
-  void add_workers(const Scenario& sc, const ReplicationResult& r);
-  void put(const std::string& key, double v) { values_[key].push_back(v); }
   std::map<std::string, std::vector<double>> values_;
 };
-
-// NaN marks a figure that does not exist in a replication (summarise_present
-// leaves it out); no output ever prints it.
-constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
-
-void MetricValues::add(const Scenario& sc, const ReplicationResult& r) {
-  // A cut replication has no makespan: the horizon is not a finish time.
-  put("makespan", r.finished ? r.makespan : kAbsent);
-  put("finished_fraction", r.finished ? 1.0 : 0.0);
-  for (const auto& a : r.activities) {
-    put("activities." + a.id + ".start", a.started ? a.start : kAbsent);
-    put("activities." + a.id + ".finish", a.finished ? a.finish : kAbsent);
-  }
-  for (const auto& f : r.fleets) {
-    put("fleets." + f.id + ".count", static_cast<double>(f.count));
-    put("fleets." + f.id + ".cycles", static_cast<double>(f.cycles));
-    // A fleet that never worked (its activity not reached) has no utilisation.
-    put("fleets." + f.id + ".utilization", f.worked > 0.0 ? f.utilization : kAbsent);
-    if (f.breaks_down) {
-      put("fleets." + f.id + ".breakdowns", static_cast<double>(f.breakdowns));
-      put("fleets." + f.id + ".repair_time", f.repair_time);
-    }
-  }
-  for (const auto& e : r.equipment) {
-    put("equipment." + e.id + ".breakdowns", static_cast<double>(e.breakdowns));
-    put("equipment." + e.id + ".repair_time", e.repair_time);
-  }
-  for (const auto& x : r.resources) {
-    put("resources." + x.id + ".utilization", x.utilization);
-    put("resources." + x.id + ".mean_queue", x.mean_queue);
-    put("resources." + x.id + ".mean_wait", x.grants > 0 ? x.mean_wait : kAbsent);  // no request: no wait
-  }
-  double total_wait = 0.0, exposure = 0.0;
-  int unreachable = 0, naive = 0, residual = 0, planned = 0, past = 0;
-  for (const auto& t : r.trips) {
-    if (t.status == TripStatus::unreachable) {
-      ++unreachable;
-      continue;
-    }
-    ++planned;
-    total_wait += t.wait;
-    exposure += t.exposure;
-    naive += t.naive_conflicts;
-    residual += t.residual_conflicts;
-    past += t.reason == "past_horizon" ? 1 : 0;
-  }
-  put("trips.count", static_cast<double>(r.trips.size()));
-  put("trips.unreachable", unreachable);
-  put("trips.past_horizon", past);
-  put("trips.total_wait", total_wait);
-  put("trips.mean_wait", planned > 0 ? total_wait / planned : 0.0);
-  put("conflicts.naive", naive);
-  put("conflicts.residual", residual);
-  put("conflicts.exposure", exposure);
-  add_workers(sc, r);
-}
-
-// workers.<id>.*: the trip and conflict figures of one worker (docs/cli.md,
-// summary.json); every worker of the scenario has them, with or without trips.
-void MetricValues::add_workers(const Scenario& sc, const ReplicationResult& r) {
-  struct Figures {
-    int trips = 0, unreachable = 0, unavoidable = 0, planned = 0, conflicts = 0;
-    double total_wait = 0.0, exposure = 0.0, min_separation = kAbsent;
-  };
-  std::map<std::string, Figures> by_worker;
-  for (const auto& w : sc.workers) by_worker[w.id];
-  for (const auto& t : r.trips) {
-    Figures& f = by_worker[t.worker];
-    ++f.trips;
-    if (t.status == TripStatus::unreachable) {
-      ++f.unreachable;
-      continue;
-    }
-    ++f.planned;
-    f.unavoidable += t.status == TripStatus::unavoidable ? 1 : 0;
-    f.total_wait += t.wait;
-    f.exposure += t.exposure;
-    f.conflicts += t.residual_conflicts;
-  }
-  for (const auto& c : r.conflicts) {
-    if (!c.residual) continue;
-    double& m = by_worker[c.worker].min_separation;
-    m = std::isnan(m) ? c.min_separation : std::min(m, c.min_separation);
-  }
-  for (const auto& [id, f] : by_worker) {
-    const std::string k = "workers." + id + ".";
-    put(k + "trips", f.trips);
-    put(k + "unreachable", f.unreachable);
-    put(k + "unavoidable", f.unavoidable);
-    put(k + "total_wait", f.total_wait);
-    put(k + "mean_wait", f.planned > 0 ? f.total_wait / f.planned : 0.0);  // as trips.mean_wait
-    put(k + "conflicts", f.conflicts);
-    put(k + "exposure", f.exposure);
-    put(k + "min_separation", f.min_separation);  // absent without a conflict in the executed plans
-  }
-}
 
 std::map<std::string, Stat> MetricValues::summarise() const {
   std::map<std::string, Stat> out;

@@ -1,6 +1,8 @@
 #include "check_eval.h"
 #include "number_format.h"
 
+#include "sitesim/activities/metric_catalogue.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -44,10 +46,8 @@ bool holds(const activities::Expectation& e, double got) {
 std::optional<double> lookup_metric(const ordered_json& summary, const std::string& path, std::string& why) {
   const ordered_json* node = &summary;
   std::string walked;
-  std::size_t begin = 0;
-  while (begin <= path.size()) {
-    const std::size_t dot = std::min(path.find('.', begin), path.size());
-    const std::string part = path.substr(begin, dot - begin);
+  // The catalogue splits the path (an entity id may hold dots: metric_catalogue.h).
+  for (const std::string& part : activities::metric_path_parts(path)) {
     if (!node->is_object() || !node->contains(part)) {
       why = "unknown metric path '" + path + "': summary.json has no '" + part + "'" +
             (walked.empty() ? "" : " under '" + walked + "'") +
@@ -56,7 +56,6 @@ std::optional<double> lookup_metric(const ordered_json& summary, const std::stri
     }
     node = &(*node)[part];
     walked += (walked.empty() ? "" : ".") + part;
-    begin = dot + 1;
   }
   if (node->is_object() && node->contains("mean")) node = &(*node)["mean"];
   if (node->is_boolean()) return node->get<bool>() ? 1.0 : 0.0;

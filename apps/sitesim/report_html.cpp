@@ -7,7 +7,11 @@
 #include "report_assets.h"
 #include "report_data.h"
 
+#include "sitesim/activities/metric_catalogue.h"
+
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 namespace sitesim::cli {
@@ -33,14 +37,10 @@ std::string script_safe_json(const ordered_json& data) {
 
 std::string fmt(double v, int decimals = 1) { return format_fixed(report::quantize(v, 9), decimals); }
 
+// The replication's figures as the summary counts them (metric_catalogue.h).
 std::string summary_html(const activities::Scenario& sc, const activities::ReplicationResult& rep) {
-  std::int64_t naive = 0, residual = 0, unreachable = 0;
-  double wait = 0.0;
-  for (const auto& c : rep.conflicts) (c.residual ? residual : naive) += 1;
-  for (const auto& t : rep.trips) {
-    wait += t.wait;
-    unreachable += t.status == activities::TripStatus::unreachable ? 1 : 0;
-  }
+  const std::map<std::string, double> fig = activities::replication_metrics(sc, rep);
+  const auto count = [&fig](const std::string& name) { return std::to_string(std::llround(fig.at(name))); };
   std::string s = "<table class=\"summary\">";
   const auto row = [&s](const std::string& k, const std::string& v) {
     s += "<tr><th>" + k + "</th><td>" + v + "</td></tr>";
@@ -52,16 +52,16 @@ std::string summary_html(const activities::Scenario& sc, const activities::Repli
     row("makespan", "none: run.horizon cut the schedule short at " + fmt(rep.makespan) + " s (" +
                         fmt(rep.makespan / 3600.0, 2) + " h)");
   row("layout epochs", std::to_string(rep.epochs.size()));
-  row("worker trips", std::to_string(rep.trips.size()) + " (" + std::to_string(unreachable) + " unreachable)");
-  row("conflicts", std::to_string(naive) + " on the naive walks, " + std::to_string(residual) +
+  row("worker trips", count("trips.count") + " (" + count("trips.unreachable") + " unreachable)");
+  row("conflicts", count("conflicts.naive") + " on the naive walks, " + count("conflicts.residual") +
                        " in the executed plans");
-  row("total waiting", fmt(wait) + " s");
+  row("total waiting", fmt(fig.at("trips.total_wait")) + " s");
   // Scripted equipment that breaks down (fleets show theirs in the Gantt chart).
   if (!rep.equipment.empty()) {
     std::string v;
     for (const auto& e : rep.equipment)
-      v += (v.empty() ? "" : "; ") + xml_escape(e.id) + ": " + std::to_string(e.breakdowns) + " breakdowns, " +
-           fmt(e.repair_time) + " s in repair";
+      v += (v.empty() ? "" : "; ") + xml_escape(e.id) + ": " + count("equipment." + e.id + ".breakdowns") +
+           " breakdowns, " + fmt(fig.at("equipment." + e.id + ".repair_time")) + " s in repair";
     row("equipment breakdowns", v);
   }
   row("length unit", xml_escape(sc.length_unit));

@@ -5,6 +5,7 @@
 #include "number_format.h"
 #include "scenario_hash.h"
 
+#include "sitesim/activities/metric_catalogue.h"
 #include "sitesim/activities/version.h"
 
 #include <algorithm>
@@ -41,18 +42,37 @@ ordered_json number_or_null(const std::optional<Stat>& s, double Stat::*field) {
   return s ? ordered_json(tidy((*s).*field)) : ordered_json(nullptr);
 }
 
-void put(ordered_json& obj, const std::string& key, const RunResult& r, const std::string& metric) {
+// One figure under `key`, in the catalogue's summary form (metric_catalogue.h).
+void put(ordered_json& obj, const std::string& key, const RunResult& r, const std::string& metric,
+         activities::SummaryForm form) {
   const auto s = present(r, metric);
-  obj[key] = number_or_null(s, &Stat::mean);
-  if (replication_count(r) > 1)
-    obj[key + "_ci95"] = s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr);
+  switch (form) {
+    case activities::SummaryForm::mean_only:
+      if (s) obj[key] = tidy(s->mean);
+      return;
+    case activities::SummaryForm::spread:
+      obj[key] = {{"mean", number_or_null(s, &Stat::mean)},
+                  {"sd", number_or_null(s, &Stat::sd)},
+                  {"ci95", s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr)}};
+      return;
+    case activities::SummaryForm::mean_ci:
+      obj[key] = number_or_null(s, &Stat::mean);
+      if (replication_count(r) > 1)
+        obj[key + "_ci95"] = s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr);
+      return;
+  }
 }
 
-ordered_json spread(const RunResult& r, const std::string& metric) {
-  const auto s = present(r, metric);
-  return {{"mean", number_or_null(s, &Stat::mean)},
-          {"sd", number_or_null(s, &Stat::sd)},
-          {"ci95", s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr)}};
+// The console summary's figures: the catalogue's headline ones, in headline order.
+std::vector<std::string> headline_metrics() {
+  std::vector<std::pair<int, std::string>> ranked;
+  for (const activities::MetricGroup& g : activities::metric_groups())
+    for (const activities::MetricDef& m : g.figures)
+      if (m.headline > 0) ranked.emplace_back(m.headline, activities::metric_name(g, "", m));
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> out;
+  for (auto& [rank, name] : ranked) out.push_back(std::move(name));
+  return out;
 }
 
 // Cut replications among those run (finished_fraction is 1 or 0 per replication).
@@ -137,56 +157,28 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   bool finished = r.finished;
   for (const auto& rep : r.replications) finished = finished && rep.finished;
   j["finished"] = finished;
-  if (const auto f = present(r, "finished_fraction")) j["finished_fraction"] = tidy(f->mean);
-  j["makespan"] = spread(r, "makespan");
-  ordered_json acts = ordered_json::object();
-  for (const auto& a : sc.activities) {
-    ordered_json o;
-    put(o, "start", r, "activities." + a.id + ".start");
-    put(o, "finish", r, "activities." + a.id + ".finish");
-    acts[a.id] = o;
+  // The figures, group by group, as the metric catalogue lists them.
+  for (const activities::MetricGroup& g : activities::metric_groups()) {
+    const auto entities = activities::metric_entities(sc, g.scope);
+    if (g.omit_when_empty && entities.empty()) continue;
+    ordered_json group = g.scope == activities::MetricScope::run ? ordered_json() : ordered_json::object();
+    for (const activities::MetricEntity& e : entities) {
+      ordered_json entity;
+      ordered_json& into = g.scope == activities::MetricScope::run ? group : entity;
+      for (const activities::MetricDef& m : g.figures) {
+        if (m.breakdowns_only && !e.breaks_down) continue;
+        const std::string name = activities::metric_name(g, e.id, m);
+        put(into, std::string(m.field), r, name, m.form);
+      }
+      if (g.scope != activities::MetricScope::run) group[e.id] = entity;
+    }
+    // A group that is one figure (makespan) stands at the top level.
+    if (g.figures.size() == 1 && g.figures.front().field.empty()) {
+      if (group.contains("")) j[std::string(g.name)] = group[""];
+    } else {
+      j[std::string(g.name)] = group;
+    }
   }
-  j["activities"] = acts;
-  ordered_json fleets = ordered_json::object();
-  for (const auto& f : sc.fleets) {
-    ordered_json o;
-    for (const char* k : {"count", "cycles", "utilization"}) put(o, k, r, "fleets." + f.id + "." + k);
-    if (f.breakdowns)
-      for (const char* k : {"breakdowns", "repair_time"}) put(o, k, r, "fleets." + f.id + "." + k);
-    fleets[f.id] = o;
-  }
-  j["fleets"] = fleets;
-  // Only equipment with breakdowns has figures; the key is absent without any.
-  ordered_json equipment = ordered_json::object();
-  for (const auto& e : sc.equipment) {
-    if (!e.breakdowns) continue;
-    ordered_json o;
-    for (const char* k : {"breakdowns", "repair_time"}) put(o, k, r, "equipment." + e.id + "." + k);
-    equipment[e.id] = o;
-  }
-  if (!equipment.empty()) j["equipment"] = equipment;
-  ordered_json res = ordered_json::object();
-  for (const auto& x : sc.resources) {
-    ordered_json o;
-    for (const char* k : {"utilization", "mean_queue", "mean_wait"}) put(o, k, r, "resources." + x.id + "." + k);
-    res[x.id] = o;
-  }
-  j["resources"] = res;
-  ordered_json trips;
-  for (const char* k : {"count", "unreachable", "past_horizon", "mean_wait", "total_wait"}) put(trips, k, r, std::string("trips.") + k);
-  j["trips"] = trips;
-  ordered_json conflicts;
-  for (const char* k : {"naive", "residual", "exposure"}) put(conflicts, k, r, std::string("conflicts.") + k);
-  j["conflicts"] = conflicts;
-  ordered_json workers = ordered_json::object();
-  for (const auto& w : sc.workers) {
-    ordered_json o;
-    for (const char* k : {"trips", "unreachable", "unavoidable", "mean_wait", "total_wait", "conflicts", "exposure",
-                          "min_separation"})
-      put(o, k, r, "workers." + w.id + "." + k);
-    workers[w.id] = o;
-  }
-  j["workers"] = workers;
   return j;
 }
 
@@ -235,8 +227,7 @@ std::string summary_table(const RunResult& r) {
   out << std::left << std::setw(28) << "metric" << std::right << std::setw(14) << "mean";
   if (many) out << std::setw(28) << "95% CI";
   out << "\n";
-  for (const char* key : {"makespan", "finished_fraction", "trips.count", "trips.unreachable", "trips.mean_wait",
-                          "trips.total_wait", "conflicts.naive", "conflicts.residual", "conflicts.exposure"}) {
+  for (const std::string& key : headline_metrics()) {
     auto it = r.metrics.find(key);
     if (it == r.metrics.end() || (!cut && std::string(key) == "finished_fraction")) continue;
     // A cut run's makespan is over the finished replications ("-": none finished).

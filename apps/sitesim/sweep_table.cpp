@@ -3,25 +3,25 @@
 #include "number_format.h"
 #include "sweep_reading.h"
 
+#include "sitesim/activities/metric_catalogue.h"
 #include "sitesim/activities/metric_intervals.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
 namespace sitesim::cli {
 namespace {
 
-// Headline figures first (the fleet trade-off), then the detail groups.
+// The catalogue's sweep order of groups (metric_catalogue.h); a name it does
+// not know sorts last.
 int group_rank(const std::string& metric) {
-  const std::string root = metric.substr(0, metric.find('.'));
-  static const std::vector<std::string> order{"makespan", "finished_fraction", "conflicts", "trips",
-                                                "fleets", "resources", "activities"};
-  const auto it = std::find(order.begin(), order.end(), root);
-  return static_cast<int>(it - order.begin());
+  const activities::MetricRef ref = activities::find_metric(metric);
+  return ref.group ? ref.group->sweep_rank : std::numeric_limits<int>::max();
 }
 
 std::string fixed(double v, int precision) { return format_fixed(v, precision); }

@@ -16,6 +16,7 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/limits_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/loader_values_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/metric_intervals_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/metric_catalogue_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dxf_site_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/schedule_import_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/trip_search_test.cpp
