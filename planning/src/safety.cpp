@@ -142,6 +142,38 @@ std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, 
   return best;
 }
 
+/// The closest approach of one piece lowers the body's minimum separation.
+void note_closest(BodySafety& s, double dmin, double t, const Vec2& at) {
+  if (dmin < s.min_separation) {
+    s.min_separation = dmin;
+    s.min_time = t;
+    s.at = at;
+  }
+}
+
+/// A piece's conflict interval [b, e] with its closest approach (dmin at
+/// time t, place at): it extends the last conflict when they touch (within
+/// 1e-9 s), else opens a new one. Returns the new conflict (its TTC still
+/// to set), or null when it extended the last.
+Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, double b, double e, double dmin, double t,
+                          const Vec2& at) {
+  if (!found.empty() && b <= found.back().end + 1e-9) {
+    Conflict& c = found.back();
+    c.end = e;
+    if (dmin < c.min_separation) c.min_separation = dmin, c.min_time = t, c.at = at;
+    return nullptr;
+  }
+  Conflict c;
+  c.body = body;
+  c.begin = b;
+  c.end = e;
+  c.min_separation = dmin;
+  c.min_time = t;
+  c.at = at;
+  found.push_back(c);
+  return &found.back();
+}
+
 /// Conflicts and closest approach of the worker with one body. A box body's
 /// separation is the distance from the worker's centre to its rectangle
 /// (the heading of the body's piece at the interval's midpoint).
@@ -171,49 +203,26 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
       const std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
       const detail::BoxCore core{headings.empty() ? Vec2(1.0, 0.0) : headings[k], shape.ha, shape.hb};
       const auto [tmin, dmin] = box_closest(core, d0, v, T);
-      if (dmin < summary.min_separation) {
-        summary.min_separation = dmin;
-        summary.min_time = ta + tmin;
-        summary.at = m.w0 + m.vw * tmin;
-      }
+      note_closest(summary, dmin, ta + tmin, m.w0 + m.vw * tmin);
       if (dmin >= R) continue;
       auto c = detail::core_chord(core, R, d0, v);
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;
-      const double b = ta + lo, e = ta + hi;
-      if (!found.empty() && b <= found.back().end + 1e-9) {
-        Conflict& fc = found.back();
-        fc.end = e;
-        if (dmin < fc.min_separation) {
-          fc.min_separation = dmin, fc.min_time = ta + tmin, fc.at = m.w0 + m.vw * tmin;
-        }
-        continue;
-      }
-      Conflict fc;
-      fc.body = index;
-      fc.begin = b;
-      fc.end = e;
-      fc.min_separation = dmin;
-      fc.min_time = ta + tmin;
-      fc.at = m.w0 + m.vw * tmin;
+      Conflict* fc = append_conflict(found, index, ta + lo, ta + hi, dmin, ta + tmin, m.w0 + m.vw * tmin);
+      if (!fc) continue;
       // Time to contact with the box itself (separation r_worker), velocities of the onset kept.
       const Vec2 dl = d0 + v * lo;
       if (detail::core_dist2(core, dl) <= rw * rw) {
-        fc.ttc = 0.0;
+        fc->ttc = 0.0;
       } else if (auto touch = detail::core_chord(core, rw, dl, v); touch && touch->lo >= 0.0) {
-        fc.ttc = touch->lo;
+        fc->ttc = touch->lo;
       }
-      found.push_back(fc);
       continue;
     }
     const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
     const double dmin = (d0 + v * tmin).norm();
-    if (dmin < summary.min_separation) {
-      summary.min_separation = dmin;
-      summary.min_time = ta + tmin;
-      summary.at = m.w0 + m.vw * tmin;
-    }
+    note_closest(summary, dmin, ta + tmin, m.w0 + m.vw * tmin);
     if (dmin >= R) continue;
     // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
     double lo = 0.0, hi = T;
@@ -225,24 +234,8 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
       hi = std::min(T, mid + half);
     }
     if (hi <= lo) continue;
-    const double b = ta + lo, e = ta + hi;
-    if (!found.empty() && b <= found.back().end + 1e-9) {
-      Conflict& c = found.back();
-      c.end = e;
-      if (dmin < c.min_separation) {
-        c.min_separation = dmin, c.min_time = ta + tmin, c.at = m.w0 + m.vw * tmin;
-      }
-      continue;
-    }
-    Conflict c;
-    c.body = index;
-    c.begin = b;
-    c.end = e;
-    c.min_separation = dmin;
-    c.min_time = ta + tmin;
-    c.at = m.w0 + m.vw * tmin;
-    c.ttc = first_contact(d0 + v * lo, v, rw + body.radius);
-    found.push_back(c);
+    if (Conflict* c = append_conflict(found, index, ta + lo, ta + hi, dmin, ta + tmin, m.w0 + m.vw * tmin))
+      c->ttc = first_contact(d0 + v * lo, v, rw + body.radius);
   }
   for (Conflict& c : found) {
     c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
