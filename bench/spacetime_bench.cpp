@@ -45,8 +45,7 @@ Scene make_scene(int segments, int bodies, unsigned seed) {
   return s;
 }
 
-void run_plan(benchmark::State& state, int segments, int bodies) {
-  const Scene scene = make_scene(segments, bodies, 42);
+void run_plan(benchmark::State& state, const Scene& scene) {
   std::size_t waited = 0;
   for (auto _ : state) {
     const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
@@ -56,6 +55,8 @@ void run_plan(benchmark::State& state, int segments, int bodies) {
   state.counters["waits"] = static_cast<double>(waited) / static_cast<double>(state.iterations());
   state.counters["plans/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void run_plan(benchmark::State& state, int segments, int bodies) { run_plan(state, make_scene(segments, bodies, 42)); }
 
 void BM_PlanVelocityBodies(benchmark::State& state) {
   run_plan(state, 100, static_cast<int>(state.range(0)));
@@ -82,13 +83,7 @@ void BM_PlanVelocityTargetBoxes(benchmark::State& state) {
     b.radius = 0.0;
     b.box = BoxFootprint{6.0, 2.5};
   }
-  std::size_t waited = 0;
-  for (auto _ : state) {
-    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
-    waited += p.wait > 0.0;
-    benchmark::DoNotOptimize(p.arrive);
-  }
-  state.counters["waits"] = static_cast<double>(waited) / static_cast<double>(state.iterations());
+  run_plan(state, scene);
 }
 BENCHMARK(BM_PlanVelocityTargetBoxes)->Unit(benchmark::kMicrosecond);
 
