@@ -25,6 +25,20 @@ foreach(module ${SITESIM_TEST_MODULES})
   add_subdirectory(${module})
 endforeach()
 
+# A pytest directory as one ctest NAME, run against the built CLI ($SITESIM),
+# with Debian's python3 (where python3-ezdxf, -shapely and -pyproj are installed).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+function(sitesim_add_pytest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "" ${ARGN})
+  add_test(NAME ${name}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
+            --basetemp=${PROJECT_BINARY_DIR}/test-scratch/${name}-pytest)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "SITESIM=$<TARGET_FILE:sitesim>" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
 # site.dxf on drawings written by an independent DXF writer (ezdxf).
 add_subdirectory(dxf)
 
