@@ -2,6 +2,7 @@
 # STOP/MOVE velocity plans, trajectory safety and ranking of alternatives.
 list(APPEND SITESIM_PLANNING_SOURCES
   src/trajectory.cpp
+  src/trajectory_window.cpp
   src/moving_body.cpp
   src/route_timeline.cpp
   src/region_math.cpp

@@ -4,6 +4,7 @@
 #include "trip_layout.h"
 
 #include "sitesim/planning/path_search.h"
+#include "sitesim/planning/trajectory_window.h"
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/velocity_plan.h"
 
@@ -88,16 +89,8 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
   for (const auto& [b, route] : bodies_) {
     planning::MovingBody s{b.id, b.radius, {}, b.box};
     if (b.box) s.initial_heading = heading_before(b, route ? &*route : nullptr, t0);
-    if (route) {
-      s.trajectory = route->window(t0, t1);
-    } else {
-      const auto& k = b.trajectory.knots;
-      auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const planning::Knot& x, double t) { return x.t < t; });
-      auto hi = std::upper_bound(k.begin(), k.end(), t1, [](double t, const planning::Knot& x) { return t < x.t; });
-      if (lo != k.begin()) --lo;
-      if (hi != k.end()) ++hi;
-      s.trajectory.knots.assign(lo, hi);
-    }
+    // Both cut as planning::window (trajectory_window.h): the knots inside, and one either side.
+    s.trajectory = route ? route->window(t0, t1) : planning::window(b.trajectory, t0, t1);
     out.push_back(std::move(s));
   }
   return out;

@@ -28,8 +28,8 @@ class BodyTimeline {
     std::optional<planning::RouteTimeline> route;
   };
   explicit BodyTimeline(std::vector<Entry> bodies) : bodies_(std::move(bodies)) {}
-  /// Each body's motion restricted to [t0, t1] (positions outside are
-  /// clamped, as Trajectory does; exact inside the window), in entry order.
+  /// Each body's planning::window over [t0, t1] (trajectory_window.h: the knots
+  /// inside and one either side, exact on [t0, t1]), in entry order.
   std::vector<planning::MovingBody> window(double t0, double t1) const;
   const std::vector<Entry>& entries() const { return bodies_; }
 

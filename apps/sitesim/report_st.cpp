@@ -1,6 +1,7 @@
 #include "report_st.h"
 
 #include "sitesim/planning/forbidden_region.h"
+#include "sitesim/planning/trajectory_window.h"
 
 #include <algorithm>
 #include <optional>
@@ -9,22 +10,8 @@
 namespace sitesim::cli::report {
 namespace {
 
-using planning::Knot;
 using planning::MovingBody;
 using planning::RegionPiece;
-
-// The body's motion over [t0, t1] only, with interpolated end knots.
-MovingBody cut(const MovingBody& body, double t0, double t1) {
-  MovingBody out{body.id, body.radius, {}, body.box};
-  if (body.box) out.initial_heading = planning::body_heading(body, t0);
-  const auto& ks = body.trajectory.knots;
-  if (ks.empty()) return out;
-  out.trajectory.knots.push_back(Knot{t0, body.trajectory.position(t0)});
-  for (const Knot& k : ks)
-    if (k.t > t0 && k.t < t1) out.trajectory.knots.push_back(k);
-  out.trajectory.knots.push_back(Knot{t1, body.trajectory.position(t1)});
-  return out;
-}
 
 // The blocked t-interval at s, clamped to the diagram's time range.
 std::optional<planning::Interval> blocked(const RegionPiece& p, double s, const StQuery& q) {
@@ -64,13 +51,13 @@ std::vector<RegionOutline> trip_region_outlines(const std::vector<planning::Vec2
   const planning::WorkerPath wp(path);
   if (wp.segment_count() == 0 || !(query.t_min < query.t_max)) return out;
   std::vector<MovingBody> window;
-  for (const MovingBody& b : bodies) window.push_back(cut(b, query.t_min, query.t_max));
-  planning::RegionQuery rq;
-  rq.worker_radius = query.worker_radius;
-  rq.safety_buffer = query.safety_buffer;
-  rq.worker_speed = query.worker_speed;
-  rq.depart = query.t_min;
-  rq.horizon = query.t_max;
+  // The one window of body motion (trajectory_window.h).
+  for (const MovingBody& b : bodies) window.push_back(planning::window(b, query.t_min, query.t_max));
+  const planning::RegionQuery rq{.worker_radius = query.worker_radius,
+                                 .safety_buffer = query.safety_buffer,
+                                 .worker_speed = query.worker_speed,
+                                 .depart = query.t_min,
+                                 .horizon = query.t_max};
   for (const RegionPiece& p : planning::forbidden_regions(wp, window, rq))
     if (auto o = outline(p, query)) out.push_back(std::move(*o));
   std::sort(out.begin(), out.end(), [](const RegionOutline& a, const RegionOutline& b) {
