@@ -7,6 +7,7 @@ set(_apps ${PROJECT_SOURCE_DIR}/apps/sitesim)
 # summary.json is written by the CLI's own code, so the module's summary is the file's.
 pybind11_add_module(sitesim_python MODULE sitesim_module.cpp
   ${_apps}/run_outputs.cpp ${_apps}/scenario_hash.cpp ${_apps}/sweep_record.cpp ${_apps}/number_format.cpp
+  ${_apps}/csv_table.cpp ${_apps}/motion_rows.cpp
   ${_apps}/streamed_file.cpp ${_apps}/atomic_file.cpp ${_apps}/file_kind.cpp ${_apps}/cli_util.cpp
   ${_apps}/console_text.cpp ${_apps}/command.cpp)
 target_include_directories(sitesim_python PRIVATE ${_apps})

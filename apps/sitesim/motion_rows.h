@@ -5,12 +5,14 @@
 
 #include "sitesim/activities/results.h"
 
+#include "csv_table.h"
 #include "streamed_file.h"
 
 namespace sitesim::cli {
 
-inline constexpr const char* kTrajectoriesHeader = "replication,trip,t,x,y\n";
-inline constexpr const char* kEquipmentHeader = "replication,body,t,x,y,heading,on_site\n";
+/// The columns of trajectories.csv and equipment.csv (docs/cli.md).
+extern const CsvTable kTrajectories;
+extern const CsvTable kEquipment;
 
 /// One row per knot of each trip's executed plan (none for an unreachable
 /// trip), handed on in pieces of about 64 KiB.

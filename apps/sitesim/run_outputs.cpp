@@ -1,6 +1,7 @@
 #include "run_outputs.h"
 
 #include "cli_util.h"
+#include "csv_table.h"
 #include "motion_rows.h"
 #include "number_format.h"
 #include "scenario_hash.h"
@@ -82,50 +83,87 @@ std::size_t cut_count(const RunResult& r) {
   return static_cast<std::size_t>(std::llround((1.0 - s->mean) * static_cast<double>(replication_count(r))));
 }
 
-constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished,down_time\n";
-constexpr const char* kTripsHeader =
-    "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
-    "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance,shortest_length,shortest_arrive,detour\n";
-constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
-constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
-constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
+// The columns of each file (docs/cli.md, "Output file schemas"); every row
+// names its cells in this order (csv_table.h).
+const CsvTable kActivities({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"});
+const CsvTable kTrips({"replication", "trip", "worker", "source", "activity", "epoch", "depart", "status", "reason",
+                       "length", "arrive", "wait", "naive_arrive", "alternatives", "naive_conflicts",
+                       "residual_conflicts", "exposure", "min_clearance", "shortest_length", "shortest_arrive",
+                       "detour"});
+const CsvTable kConflicts(
+    {"replication", "trip", "worker", "body", "kind", "begin", "end", "min_separation", "x", "y", "ttc", "pet"});
+const CsvTable kEpochs({"replication", "epoch", "start", "obstacles"});
+const CsvTable kEvents({"replication", "time", "priority", "seq", "label"});
 
 // A start or finish the horizon came before is an empty cell, not 0.
 void activity_rows(const ReplicationResult& rep, std::string& out) {
   for (const auto& a : rep.activities)
-    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + (a.started ? format_number(a.start) : "") +
-           "," + (a.finished ? format_number(a.finish) : "") + "," + std::to_string(a.cycles) + "," +
-           (a.finished ? "true" : "false") + "," + format_number(a.down_time) + "\n";
+    kActivities.row(out)
+        .integer("replication", rep.replication)
+        .text("activity", a.id)
+        .raw("start", a.started ? format_number(a.start) : "")
+        .raw("finish", a.finished ? format_number(a.finish) : "")
+        .integer("cycles", a.cycles)
+        .boolean("finished", a.finished)
+        .number("down_time", a.down_time)
+        .end();
 }
 
 void trip_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& t : rep.trips) {
-    out += std::to_string(rep.replication) + "," + std::to_string(t.index) + "," + csv_cell(t.worker) + "," +
-           csv_cell(t.source) + "," + csv_cell(t.activity) + "," + std::to_string(t.epoch) + "," +
-           format_number(t.depart) + "," + activities::to_string(t.status) + "," + csv_cell(t.reason) + "," +
-           format_number(t.length) + "," + format_number(t.arrive) + "," + format_number(t.wait) + "," +
-           format_number(t.naive_arrive) + "," + std::to_string(t.alternatives) + "," +
-           std::to_string(t.naive_conflicts) + "," + std::to_string(t.residual_conflicts) + "," +
-           format_number(t.exposure) + "," + format_number(t.min_clearance) + "," + format_number(t.shortest_length) +
-           "," + format_optional(t.shortest_arrive) + "," + format_number(t.detour) + "\n";
-  }
+  for (const auto& t : rep.trips)
+    kTrips.row(out)
+        .integer("replication", rep.replication)
+        .integer("trip", t.index)
+        .text("worker", t.worker)
+        .text("source", t.source)
+        .text("activity", t.activity)
+        .integer("epoch", t.epoch)
+        .number("depart", t.depart)
+        .raw("status", activities::to_string(t.status))
+        .text("reason", t.reason)
+        .number("length", t.length)
+        .number("arrive", t.arrive)
+        .number("wait", t.wait)
+        .number("naive_arrive", t.naive_arrive)
+        .integer("alternatives", t.alternatives)
+        .integer("naive_conflicts", t.naive_conflicts)
+        .integer("residual_conflicts", t.residual_conflicts)
+        .number("exposure", t.exposure)
+        .number("min_clearance", t.min_clearance)
+        .number("shortest_length", t.shortest_length)
+        .optional("shortest_arrive", t.shortest_arrive)
+        .number("detour", t.detour)
+        .end();
 }
 
 void conflict_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& c : rep.conflicts) {
-    out += std::to_string(rep.replication) + "," + std::to_string(c.trip) + "," + csv_cell(c.worker) + "," +
-           csv_cell(c.body) + "," + (c.residual ? "residual" : "naive") + "," + format_number(c.begin) + "," +
-           format_number(c.end) + "," + format_number(c.min_separation) + "," + format_number(c.at.x()) + "," +
-           format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
-  }
+  for (const auto& c : rep.conflicts)
+    kConflicts.row(out)
+        .integer("replication", rep.replication)
+        .integer("trip", c.trip)
+        .text("worker", c.worker)
+        .text("body", c.body)
+        .raw("kind", c.residual ? "residual" : "naive")
+        .number("begin", c.begin)
+        .number("end", c.end)
+        .number("min_separation", c.min_separation)
+        .number("x", c.at.x())
+        .number("y", c.at.y())
+        .optional("ttc", c.ttc)
+        .optional("pet", c.pet)
+        .end();
 }
 
 void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
   for (std::size_t e = 0; e < rep.epochs.size(); ++e) {
     std::string ids;
     for (int i : rep.epochs[e].present) ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
-    out += std::to_string(rep.replication) + "," + std::to_string(e) + "," + format_number(rep.epochs[e].start) + "," +
-           csv_cell(ids) + "\n";
+    kEpochs.row(out)
+        .integer("replication", rep.replication)
+        .integer("epoch", static_cast<std::int64_t>(e))
+        .number("start", rep.epochs[e].start)
+        .text("obstacles", ids)
+        .end();
   }
 }
 
@@ -184,13 +222,13 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
 
 RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
     : scenario_(scenario), dir_(std::move(dir)) {
-  files_.emplace_back(dir_ + "/activities.csv", kActivitiesHeader);
-  files_.emplace_back(dir_ + "/trips.csv", kTripsHeader);
-  files_.emplace_back(dir_ + "/conflicts.csv", kConflictsHeader);
-  files_.emplace_back(dir_ + "/epochs.csv", kEpochsHeader);
-  if (trace) files_.emplace_back(dir_ + "/events.csv", kEventsHeader);
-  files_.emplace_back(dir_ + "/trajectories.csv", kTrajectoriesHeader);
-  files_.emplace_back(dir_ + "/equipment.csv", kEquipmentHeader);
+  files_.emplace_back(dir_ + "/activities.csv", kActivities.header());
+  files_.emplace_back(dir_ + "/trips.csv", kTrips.header());
+  files_.emplace_back(dir_ + "/conflicts.csv", kConflicts.header());
+  files_.emplace_back(dir_ + "/epochs.csv", kEpochs.header());
+  if (trace) files_.emplace_back(dir_ + "/events.csv", kEvents.header());
+  files_.emplace_back(dir_ + "/trajectories.csv", kTrajectories.header());
+  files_.emplace_back(dir_ + "/equipment.csv", kEquipment.header());
 }
 
 void RunOutputStream::add(const ReplicationResult& rep) {

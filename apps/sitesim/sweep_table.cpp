@@ -1,5 +1,6 @@
 #include "sweep_table.h"
 
+#include "csv_table.h"
 #include "number_format.h"
 #include "sweep_reading.h"
 
@@ -63,32 +64,40 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
 }
 
 std::string sweep_csv(const SweepTable& t) {
-  std::string out;
-  for (const auto& k : t.keys) out += csv_cell(k) + ",";
-  for (const auto& m : t.metrics) out += csv_cell(m) + "," + csv_cell(m + "_ci95_lo") + "," + csv_cell(m + "_ci95_hi") + ",";
-  out.back() = '\n';
+  std::vector<std::string> columns = t.keys;
+  for (const auto& m : t.metrics) {
+    columns.push_back(m);
+    columns.push_back(m + "_ci95_lo");
+    columns.push_back(m + "_ci95_hi");
+  }
+  const CsvTable table(std::move(columns));
+  std::string out = table.header();
   for (const VariantRow& row : t.rows) {
-    std::string line;
-    for (const auto& v : row.values) line += csv_cell(v) + ",";
+    auto line = table.row(out);
+    for (std::size_t k = 0; k < t.keys.size(); ++k) line.text(t.keys[k], k < row.values.size() ? row.values[k] : "");
     for (const auto& m : t.metrics) {
       const auto it = row.stats.find(m);
       if (it == row.stats.end()) {
-        line += ",,,";
+        line.raw(m, "").raw(m + "_ci95_lo", "").raw(m + "_ci95_hi", "");
         continue;
       }
-      line += format_number(it->second.mean) + "," + format_number(it->second.lo) + "," + format_number(it->second.hi) + ",";
+      line.number(m, it->second.mean).number(m + "_ci95_lo", it->second.lo).number(m + "_ci95_hi", it->second.hi);
     }
-    line.back() = '\n';
-    out += line;
+    line.end();
   }
   return out;
 }
 
 std::string intervals_csv(const SweepTable& t) {
-  std::string out = "metric,method,note\n";
+  const CsvTable table({"metric", "method", "note"});
+  std::string out = table.header();
   for (const auto& m : t.metrics) {
     const activities::IntervalMethod method = activities::interval_method(m);
-    out += csv_cell(m) + "," + activities::method_name(method) + "," + csv_cell(activities::method_note(method)) + "\n";
+    table.row(out)
+        .text("metric", m)
+        .raw("method", activities::method_name(method))
+        .text("note", activities::method_note(method))
+        .end();
   }
   return out;
 }

@@ -12,8 +12,10 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/streamed_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/text_cells_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/number_format_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/csv_table_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/console_text.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/number_format.cpp
+  ${PROJECT_SOURCE_DIR}/apps/sitesim/csv_table.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/output_set.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/apps/sitesim/file_kind.cpp
