@@ -1,6 +1,7 @@
 // Forbidden-region pieces (paper III.B, the ellipse per worker segment x body
 // segment) and the index that skips pairs that cannot interact.
 #include "sitesim/planning/forbidden_region.h"
+#include "sitesim/planning/assert.h"
 
 #include "box_math.h"
 #include "motion_pieces.h"
@@ -160,6 +161,12 @@ std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, con
 std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
                                            const std::vector<MovingBody>& bodies,
                                            const RegionQuery& q) {
+  SITESIM_PLANNING_EXPECTS(q.worker_radius >= 0.0, "forbidden_regions: worker radius must be >= 0");
+  SITESIM_PLANNING_EXPECTS(q.worker_speed > 0.0 && std::isfinite(q.worker_speed),
+                           "forbidden_regions: worker speed must be finite and > 0");
+  SITESIM_PLANNING_EXPECTS(q.safety_buffer >= 0.0, "forbidden_regions: safety buffer must be >= 0");
+  SITESIM_PLANNING_EXPECTS(std::isfinite(q.depart) && !(q.horizon < q.depart) && !std::isnan(q.horizon),
+                           "forbidden_regions: need a finite departure and horizon >= departure");
   std::vector<RegionPiece> out;
   const std::size_t m = path.segment_count();
   if (m == 0) return out;

@@ -5,6 +5,7 @@
 // (path_simplify.h).
 
 #include "sitesim/planning/path_search.h"
+#include "sitesim/planning/assert.h"
 
 #include "path_astar.h"
 #include "path_join.h"
@@ -178,6 +179,7 @@ std::vector<PathResult> simplified_results(const QueryGraph& q, const std::vecto
 }  // namespace
 
 std::vector<PathResult> k_shortest_paths(const Roadmap& roadmap, const PathQuery& query, int k) {
+  SITESIM_PLANNING_EXPECTS(k >= 1, "k_shortest_paths: k must be >= 1");
   auto j = detail::join(roadmap, query);
   if (auto* s = std::get_if<PathStatus>(&j)) return {failure(*s)};
   const QueryGraph& q = std::get<QueryGraph>(j);

@@ -4,6 +4,7 @@
 // edges through obstacles (R-tree) -> snap vertices -> exact clearances -> graph.
 
 #include "quantize.h"
+#include "sitesim/planning/assert.h"
 #include "roadmap_impl.h"
 #include "roadmap_samples.h"
 #include "roadmap_vertex_snap.h"
@@ -127,6 +128,9 @@ void finish_graph(Roadmap::Impl& m) {
 
 Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obstacles,
                       const RoadmapOptions& options) {
+  SITESIM_PLANNING_EXPECTS(options.sample_spacing > 0.0 && std::isfinite(options.sample_spacing),
+                           "build_roadmap: sample spacing must be finite and > 0");
+  SITESIM_PLANNING_EXPECTS(boundary.size() >= 3, "build_roadmap: the boundary needs at least 3 vertices");
   auto m = std::make_shared<Roadmap::Impl>();
   m->options = options;
   std::vector<Polygon> used = obstacles;

@@ -1,4 +1,5 @@
 #include "roadmap_samples.h"
+#include "sitesim/planning/assert.h"
 
 #include "sitesim/planning/roadmap.h"
 
@@ -118,6 +119,7 @@ std::vector<Sample> sample_walls(const ObstacleIndex& index, const std::vector<i
 namespace sitesim::planning {
 
 double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles, double spacing) {
+  SITESIM_PLANNING_EXPECTS(spacing > 0.0, "roadmap_sample_count: spacing must be > 0");
   double n = 0.0;
   auto add = [&](const Polygon& poly) {
     for (const Segment& e : edges(poly)) n += std::max(1.0, std::ceil((e.b - e.a).norm() / spacing - 1e-9));

@@ -1,5 +1,6 @@
 // Closed-form conflict detection per pair of linear pieces (paper Problem 2).
 #include "sitesim/planning/safety.h"
+#include "sitesim/planning/assert.h"
 
 #include "box_math.h"
 #include "motion_pieces.h"
@@ -257,6 +258,8 @@ void sort_conflicts(SafetyReport& out) {
 
 SafetyReport evaluate_safety(const Trajectory& worker, double worker_radius,
                              const std::vector<MovingBody>& bodies, double safety_buffer) {
+  SITESIM_PLANNING_EXPECTS(worker_radius >= 0.0 && safety_buffer >= 0.0,
+                           "evaluate_safety: worker radius and safety buffer must be >= 0");
   SafetyReport out;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, true);
@@ -267,6 +270,8 @@ SafetyReport evaluate_safety(const Trajectory& worker, double worker_radius,
 
 SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
                                 const std::vector<MovingBody>& bodies, double safety_buffer) {
+  SITESIM_PLANNING_EXPECTS(worker_radius >= 0.0 && safety_buffer >= 0.0,
+                           "evaluate_conflicts: worker radius and safety buffer must be >= 0");
   SafetyReport out;
   if (worker.knots.empty()) return out;
   const double t0 = worker.start_time(), t1 = worker.end_time();
@@ -281,6 +286,7 @@ SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
 }
 
 Trajectory naive_trajectory(const WorkerPath& path, double speed, double depart) {
+  SITESIM_PLANNING_EXPECTS(speed > 0.0 && std::isfinite(speed), "naive_trajectory: speed must be finite and > 0");
   Trajectory tr;
   for (std::size_t i = 0; i < path.points().size(); ++i) {
     tr.knots.push_back({depart + path.cum()[i] / speed, path.points()[i]});

@@ -1,6 +1,7 @@
 // plan_velocity: runs the chosen planner, checks the result with the safety
 // evaluator, and falls back to the least-exposure candidate when needed.
 #include "sitesim/planning/velocity_plan.h"
+#include "sitesim/planning/assert.h"
 
 #include "velocity_internal.h"
 
@@ -80,6 +81,11 @@ Trajectory plan_trajectory(const WorkerPath& path, const VelocityPlan& plan) {
 
 VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>& bodies,
                            double rw, double v, double depart, const PlanOptions& options) {
+  SITESIM_PLANNING_EXPECTS(rw >= 0.0, "plan_velocity: worker radius must be >= 0");
+  SITESIM_PLANNING_EXPECTS(v > 0.0 && std::isfinite(v), "plan_velocity: worker speed must be finite and > 0");
+  SITESIM_PLANNING_EXPECTS(std::isfinite(depart), "plan_velocity: departure must be finite");
+  SITESIM_PLANNING_EXPECTS(options.safety_buffer >= 0.0, "plan_velocity: safety buffer must be >= 0");
+  SITESIM_PLANNING_EXPECTS(!std::isnan(options.horizon), "plan_velocity: horizon must be a number");
   VelocityPlan none;
   none.depart = none.arrive = depart;
   if (path.empty()) return none;

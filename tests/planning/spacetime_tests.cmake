@@ -1,6 +1,7 @@
 # Space-time planning tests.
 list(APPEND SITESIM_PLANNING_TEST_SOURCES
   trajectory_test.cpp
+  preconditions_test.cpp
   route_timeline_test.cpp
   forbidden_region_test.cpp
   safety_test.cpp
