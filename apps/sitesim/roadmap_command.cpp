@@ -6,7 +6,7 @@
 #include "cli_util.h"
 #include "json_numbers.h"
 #include "command.h"
-#include "xml_text.h"
+#include "svg_writer.h"
 
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/limits.h"
@@ -39,34 +39,34 @@ nlohmann::json path_json(const PathResult& p) {
           {"mean_clearance", p.mean_clearance}, {"connector_clearance", p.connector_clearance}};
 }
 
-// Minimal SVG writer: y axis flipped so that north is up.
+// The site's frame on the SVG writer (svg_writer.h): y axis flipped so that north is up.
 struct Svg {
   double scale = 1.0, height = 0.0, pad = 40.0, top = 60.0;  // top: room for the title
   Vec2 lo{0, 0};
-  std::ostringstream out;
+  SvgWriter out;
   double x(const Vec2& p) const { return pad + (p.x() - lo.x()) * scale; }
   double y(const Vec2& p) const { return top + height - (p.y() - lo.y()) * scale; }
+  std::string points(const std::vector<Vec2>& pts) const {
+    std::vector<std::array<double, 2>> px;
+    for (const Vec2& p : pts) px.push_back({x(p), y(p)});
+    return out.points(px);
+  }
   void polygon(const planning::Polygon& poly, const std::string& style) {
-    out << "<polygon points=\"";
-    for (const Vec2& p : poly) out << x(p) << ',' << y(p) << ' ';
-    out << "\" style=\"" << style << "\"/>\n";
+    out.element("polygon", {{"points", points(poly)}, {"style", style}});
   }
   void polyline(const std::vector<Vec2>& pts, const std::string& style) {
-    out << "<polyline fill=\"none\" points=\"";
-    for (const Vec2& p : pts) out << x(p) << ',' << y(p) << ' ';
-    out << "\" style=\"" << style << "\"/>\n";
+    out.element("polyline", {{"fill", "none"}, {"points", points(pts)}, {"style", style}});
   }
   // Text at pixel position (px, py) with a white halo, readable over lines.
   void label(double px, double py, const std::string& s, int size, const char* anchor = "middle",
              const char* weight = "normal") {
-    out << "<text x=\"" << px << "\" y=\"" << py << "\" font-size=\"" << size << "\" text-anchor=\"" << anchor
-        << "\" font-weight=\"" << weight
-        << "\" font-family=\"sans-serif\" style=\"paint-order:stroke;stroke:white;stroke-width:3px\">"
-        << xml_escape(s) << "</text>\n";
+    out.text({out.num("x", px), out.num("y", py), {"font-size", std::to_string(size)}, {"text-anchor", anchor},
+              {"font-weight", weight}, {"font-family", "sans-serif"},
+              {"style", "paint-order:stroke;stroke:white;stroke-width:3px"}},
+             s);
   }
   void line(double x1, double y1, double x2, double y2, const std::string& style) {
-    out << "<line x1=\"" << x1 << "\" y1=\"" << y1 << "\" x2=\"" << x2 << "\" y2=\"" << y2 << "\" style=\"" << style
-        << "\"/>\n";
+    out.element("line", {out.num("x1", x1), out.num("y1", y1), out.num("x2", x2), out.num("y2", y2), {"style", style}});
   }
 };
 
@@ -106,7 +106,7 @@ double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
 
 // Equipment routes (closed for `loop`) and fleet travel legs, as written in the scenario.
 void draw_routes(Svg& s, const activities::Scenario& sc) {
-  s.out << "<g id=\"routes\">\n";
+  s.out.open("g", {{"id", "routes"}});
   for (const auto& e : sc.equipment) {
     std::vector<Vec2> route = e.route;
     if (e.pattern == activities::Pattern::loop) route.push_back(route.front());
@@ -115,7 +115,7 @@ void draw_routes(Svg& s, const activities::Scenario& sc) {
   for (const auto& f : sc.fleets)
     for (const auto& step : f.cycle)
       if (step.kind == activities::CycleStep::Kind::travel) s.polyline(step.route, kFleetLegStyle);
-  s.out << "</g>\n";
+  s.out.close("g");
 }
 
 // "a, b, c" or "a, b, c and 4 more": legend text stays one line.
@@ -152,9 +152,9 @@ void draw_obstacles(Svg& s, const activities::Scenario& sc, const std::vector<pl
     const int size = 0.53 * 12 * chars + 6 <= w_px ? 12 : 10;
     const double text_w = 0.53 * size * chars;
     if (text_w + 4 <= w_px && h_px >= size + 6.0 && !near_point_label(s, sc, s.x(c), s.y(c), text_w / 2)) {
-      s.out << "<text x=\"" << s.x(c) << "\" y=\"" << s.y(c) + size / 3.0 << "\" font-size=\"" << size
-            << "\" text-anchor=\"middle\" font-family=\"sans-serif\" fill=\"white\">" << xml_escape(names[i])
-            << "</text>\n";
+      s.out.text({s.out.num("x", s.x(c)), s.out.num("y", s.y(c) + size / 3.0), {"font-size", std::to_string(size)},
+                  {"text-anchor", "middle"}, {"font-family", "sans-serif"}, {"fill", "white"}},
+                 names[i]);
     } else if (s.y(hi) - 18.0 > s.top) {  // room above, inside the site
       s.label(s.x(c), s.y(hi) - 5, names[i], 12);
     } else {
@@ -170,8 +170,8 @@ void draw_paths_and_points(Svg& s, const activities::Scenario& sc, const std::ve
     s.polyline(paths[i].points, i == 0 ? std::string(kPathStyle) : alt_style(i));
   }
   for (const auto& p : sc.site.points) {
-    s.out << "<circle cx=\"" << s.x(p.xy) << "\" cy=\"" << s.y(p.xy)
-          << "\" r=\"4.5\" fill=\"black\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+    s.out.element("circle", {s.out.num("cx", s.x(p.xy)), s.out.num("cy", s.y(p.xy)), {"r", "4.5"}, {"fill", "black"},
+                             {"stroke", "white"}, {"stroke-width", "1.5"}});
     s.label(s.x(p.xy) + 7, s.y(p.xy) - 7, p.name, 15, "start", "bold");
   }
 }
@@ -180,11 +180,11 @@ void draw_paths_and_points(Svg& s, const activities::Scenario& sc, const std::ve
 void draw_scale_bar(Svg& s, double site_width, const std::string& unit) {
   const double bar = std::pow(10.0, std::floor(std::log10(site_width / 5))) * 2;
   const double bx = s.pad, by = s.top + s.height + 25, bw = bar * s.scale;
-  s.out << "<g id=\"scale-bar\">\n";
+  s.out.open("g", {{"id", "scale-bar"}});
   s.line(bx, by, bx + bw, by, "stroke:black;stroke-width:3");
   for (const double tx : {bx, bx + bw}) s.line(tx, by - 6, tx, by + 6, "stroke:black;stroke-width:2");
   s.label(bx + bw + 8, by + 5, fmt(bar, bar < 1 ? 2 : 0) + " " + unit, 13, "start");
-  s.out << "</g>\n";
+  s.out.close("g");
 }
 
 void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::vector<PathResult>& paths, double cmax,
@@ -195,7 +195,7 @@ void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::v
     s.line(lx, ly, lx + 32, ly, style);
     s.label(lx + 40, ly + 4, text, 12, "start");
   };
-  s.out << "<g id=\"legend\">\n";
+  s.out.open("g", {{"id", "legend"}});
   if (!paths.empty() && paths.front().status == planning::PathStatus::found)
     entry(kPathStyle, "shortest path, " + fmt(paths.front().length) + " " + unit);
   for (std::size_t i = 1; i < paths.size(); ++i)
@@ -214,7 +214,7 @@ void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::v
       fleets.push_back(f.id);
   if (!equipment.empty()) entry(kEquipmentRouteStyle, "equipment route: " + id_list(equipment));
   if (!fleets.empty()) entry(kFleetLegStyle, "fleet travel leg: " + id_list(fleets));
-  s.out << "</g>\n";
+  s.out.close("g");
 }
 
 // The site in the style of the paper's Figure 2: roadmap coloured by
@@ -234,8 +234,8 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   s.lo = lo;
   s.height = (hi.y() - lo.y()) * s.scale;
   const double w = (hi.x() - lo.x()) * s.scale + 2 * s.pad + 280, h = s.top + s.height + 60;
-  s.out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\">\n"
-        << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s.out.open_svg({s.out.num("width", w), s.out.num("height", h)});
+  s.out.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
   s.label(s.pad, 30, title, 16, "start", "bold");
   s.polygon(sc.site.boundary, "fill:#f7f7f2;stroke:black;stroke-width:2");
   draw_routes(s, sc);
@@ -244,7 +244,7 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   draw_paths_and_points(s, sc, paths);
   draw_scale_bar(s, hi.x() - lo.x(), sc.length_unit);
   draw_legend(s, sc, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance, sc.length_unit);
-  s.out << "</svg>\n";
+  s.out.close("svg");
   return s.out.str();
 }
 

@@ -5,11 +5,11 @@
 
 #include "sitesim/planning/forbidden_region.h"
 #include "sitesim/planning/velocity_plan.h"
-#include "xml_text.h"
+#include "svg_writer.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -46,62 +46,60 @@ struct Frame {
   double y(double t) const { return top + h - (std::clamp(t, t0, t1) - t0) / (t1 - t0) * h; }
 };
 
-inline void region(std::ostringstream& o, const Frame& f, const planning::RegionPiece& p) {
-  std::vector<std::pair<double, double>> lo, hi;
+inline void region(SvgWriter& o, const Frame& f, const planning::RegionPiece& p) {
+  std::vector<std::array<double, 2>> lo, hi;
   const int n = 48;
   for (int i = 0; i <= n; ++i) {
     const double s = p.box.s_min + (p.box.s_max - p.box.s_min) * i / n;
     if (auto w = p.t_interval(std::clamp(s, p.s0, p.s1))) {
-      lo.emplace_back(f.x(s), f.y(w->lo));
-      hi.emplace_back(f.x(s), f.y(w->hi));
+      lo.push_back({f.x(s), f.y(w->lo)});
+      hi.push_back({f.x(s), f.y(w->hi)});
     }
   }
   if (lo.empty()) return;
-  o << "<polygon class=\"region\" points=\"";
-  for (const auto& q : lo) o << q.first << ',' << q.second << ' ';
-  for (auto it = hi.rbegin(); it != hi.rend(); ++it) o << it->first << ',' << it->second << ' ';
-  o << "\"/>\n";
+  lo.insert(lo.end(), hi.rbegin(), hi.rend());
+  o.element("polygon", {{"class", "region"}, {"points", o.points(lo)}});
 }
 
-inline void plan_line(std::ostringstream& o, const Frame& f, const planning::VelocityPlan& p,
-                      const std::string& cls) {
-  o << "<polyline class=\"" << cls << "\" points=\"" << f.x(0.0) << ',' << f.y(p.depart) << ' ';
-  for (const auto& seg : p.segments) o << f.x(seg.s1) << ',' << f.y(seg.t1) << ' ';
-  o << "\"/>\n";
+inline void plan_line(SvgWriter& o, const Frame& f, const planning::VelocityPlan& p, const std::string& cls) {
+  std::vector<std::array<double, 2>> pts{{f.x(0.0), f.y(p.depart)}};
+  for (const auto& seg : p.segments) pts.push_back({f.x(seg.s1), f.y(seg.t1)});
+  o.element("polyline", {{"class", cls}, {"points", o.points(pts)}});
 }
 
-inline void axes(std::ostringstream& o, const Frame& f) {
-  o << "<rect x=\"" << f.left << "\" y=\"" << f.top << "\" width=\"" << f.w << "\" height=\"" << f.h
-    << "\" fill=\"none\" stroke=\"#333\"/>\n";
+inline void axes(SvgWriter& o, const Frame& f) {
+  o.element("rect", {o.num("x", f.left), o.num("y", f.top), o.num("width", f.w), o.num("height", f.h),
+                     {"fill", "none"}, {"stroke", "#333"}});
   const double ss = nice_step(f.s_max), ts = nice_step(f.t1 - f.t0);
   for (double s = 0.0; s <= f.s_max + 1e-9; s += ss) {
-    o << "<line x1=\"" << f.x(s) << "\" y1=\"" << f.top + f.h << "\" x2=\"" << f.x(s) << "\" y2=\""
-      << f.top + f.h + 5 << "\" stroke=\"#333\"/><text x=\"" << f.x(s) << "\" y=\"" << f.top + f.h + 18
-      << "\" text-anchor=\"middle\">" << s << "</text>\n";
+    o.element("line", {o.num("x1", f.x(s)), o.num("y1", f.top + f.h), o.num("x2", f.x(s)),
+                       o.num("y2", f.top + f.h + 5), {"stroke", "#333"}}, "");
+    o.text({o.num("x", f.x(s)), o.num("y", f.top + f.h + 18), {"text-anchor", "middle"}}, o.number(s));
   }
   for (double t = std::ceil(f.t0 / ts) * ts; t <= f.t1 + 1e-9; t += ts) {
-    o << "<line x1=\"" << f.left - 5 << "\" y1=\"" << f.y(t) << "\" x2=\"" << f.left << "\" y2=\"" << f.y(t)
-      << "\" stroke=\"#333\"/><text x=\"" << f.left - 8 << "\" y=\"" << f.y(t) + 4
-      << "\" text-anchor=\"end\">" << t << "</text>\n";
+    o.element("line", {o.num("x1", f.left - 5), o.num("y1", f.y(t)), o.num("x2", f.left), o.num("y2", f.y(t)),
+                       {"stroke", "#333"}}, "");
+    o.text({o.num("x", f.left - 8), o.num("y", f.y(t) + 4), {"text-anchor", "end"}}, o.number(t));
   }
-  o << "<text x=\"" << f.left + f.w / 2 << "\" y=\"" << f.top + f.h + 38
-    << "\" text-anchor=\"middle\">s: distance along the path</text>\n"
-    << "<text transform=\"translate(16," << f.top + f.h / 2 << ") rotate(-90)\" text-anchor=\"middle\">t (s)</text>\n";
+  o.text({o.num("x", f.left + f.w / 2), o.num("y", f.top + f.h + 38), {"text-anchor", "middle"}},
+         "s: distance along the path");
+  o.text({{"transform", "translate(16," + o.number(f.top + f.h / 2) + ") rotate(-90)"}, {"text-anchor", "middle"}},
+         "t (s)");
 }
 
-inline void legend(std::ostringstream& o, const Frame& f) {
+inline void legend(SvgWriter& o, const Frame& f) {
   const double x = f.left + f.w + 15;
   const char* items[][2] = {{"region", "forbidden region (exact)"}, {"box", "bounding box (paper)"},
                             {"plan", "STOP/MOVE plan"}, {"naive", "naive walk"}};
   for (int i = 0; i < 4; ++i) {
     const double y = f.top + 20 + 22 * i;
     if (i == 0) {
-      o << "<rect class=\"region\" x=\"" << x << "\" y=\"" << y - 8 << "\" width=\"20\" height=\"10\"/>";
+      o.element("rect", {{"class", "region"}, o.num("x", x), o.num("y", y - 8), {"width", "20"}, {"height", "10"}}, "");
     } else {
-      o << "<line class=\"" << items[i][0] << "\" x1=\"" << x << "\" y1=\"" << y - 3 << "\" x2=\"" << x + 20
-        << "\" y2=\"" << y - 3 << "\"/>";
+      o.element("line", {{"class", items[i][0]}, o.num("x1", x), o.num("y1", y - 3), o.num("x2", x + 20),
+                         o.num("y2", y - 3)}, "");
     }
-    o << "<text x=\"" << x + 26 << "\" y=\"" << y << "\">" << items[i][1] << "</text>\n";
+    o.text({o.num("x", x + 26), o.num("y", y)}, items[i][1]);
   }
 }
 
@@ -112,31 +110,31 @@ inline void legend(std::ostringstream& o, const Frame& f) {
 inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   using namespace svg_detail;
   Frame f{std::max(fig.path->length(), 1e-9), fig.t_begin, fig.t_end};
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"580\" font-family=\"sans-serif\" "
-       "font-size=\"11\">\n<style>.region{fill:#d62728;fill-opacity:0.45;stroke:#d62728}"
-       ".box{fill:none;stroke:#555;stroke-dasharray:4 3}.plan{fill:none;stroke:#2ca02c;stroke-width:2.5}"
-       ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}</style>\n"
-    << "<defs><clipPath id=\"plot\"><rect x=\"" << f.left << "\" y=\"" << f.top << "\" width=\"" << f.w
-    << "\" height=\"" << f.h << "\"/></clipPath></defs>\n"
-    << "<rect width=\"900\" height=\"580\" fill=\"white\"/>\n";
+  SvgWriter o;
+  o.open_svg({{"width", "900"}, {"height", "580"}, {"font-family", "sans-serif"}, {"font-size", "11"}});
+  o.style(".region{fill:#d62728;fill-opacity:0.45;stroke:#d62728}"
+          ".box{fill:none;stroke:#555;stroke-dasharray:4 3}.plan{fill:none;stroke:#2ca02c;stroke-width:2.5}"
+          ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}");
+  o.open("defs", {}, "").open("clipPath", {{"id", "plot"}}, "");
+  o.element("rect", {o.num("x", f.left), o.num("y", f.top), o.num("width", f.w), o.num("height", f.h)}, "");
+  o.close("clipPath", "").close("defs");
+  o.element("rect", {{"width", "900"}, {"height", "580"}, {"fill", "white"}});
   if (!fig.title.empty())
-    o << "<text id=\"title\" x=\"" << f.left << "\" y=\"24\" font-size=\"15\" font-weight=\"bold\">"
-      << xml_escape(fig.title) << "</text>\n";
-  o << "<g clip-path=\"url(#plot)\">\n";
+    o.text({{"id", "title"}, o.num("x", f.left), {"y", "24"}, {"font-size", "15"}, {"font-weight", "bold"}}, fig.title);
+  o.open("g", {{"clip-path", "url(#plot)"}});
   for (const auto& p : *fig.pieces) region(o, f, p);
   for (const auto& c : *fig.components) {
-    o << "<rect class=\"box\" x=\"" << f.x(c.box.s_min) << "\" y=\"" << f.y(c.box.t_max) << "\" width=\""
-      << f.x(c.box.s_max) - f.x(c.box.s_min) << "\" height=\"" << f.y(c.box.t_min) - f.y(c.box.t_max)
-      << "\"/>\n<text x=\"" << f.x(c.box.s_max) + 3 << "\" y=\"" << f.y(c.box.t_max) + 10 << "\">"
-      << xml_escape(fig.body_names[c.body]) << "</text>\n";
+    o.element("rect", {{"class", "box"}, o.num("x", f.x(c.box.s_min)), o.num("y", f.y(c.box.t_max)),
+                       o.num("width", f.x(c.box.s_max) - f.x(c.box.s_min)),
+                       o.num("height", f.y(c.box.t_min) - f.y(c.box.t_max))});
+    o.text({o.num("x", f.x(c.box.s_max) + 3), o.num("y", f.y(c.box.t_max) + 10)}, fig.body_names[c.body]);
   }
   plan_line(o, f, *fig.naive, "naive");
   plan_line(o, f, *fig.plan, "plan");
-  o << "</g>\n";
+  o.close("g");
   axes(o, f);
   legend(o, f);
-  o << "</svg>\n";
+  o.close("svg");
   return o.str();
 }
 

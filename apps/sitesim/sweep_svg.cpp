@@ -1,6 +1,6 @@
 #include "sweep_svg.h"
 #include "number_format.h"
-#include "xml_text.h"
+#include "svg_writer.h"
 
 #include <algorithm>
 #include <array>
@@ -67,25 +67,23 @@ std::string variant_label(const SweepTable& t, const VariantRow& row) {
   return s;
 }
 
-void frame(std::ostringstream& o, double x0, const Range& xr, const Range& yr, const std::string& ylabel) {
+void frame(SvgWriter& o, double x0, const Range& xr, const Range& yr, const std::string& ylabel) {
   const double y0 = kTop, x1 = x0 + kPanelW, y1 = kTop + kPanelH;
-  o << "<rect x=\"" << num(x0) << "\" y=\"" << num(y0) << "\" width=\"" << num(kPanelW) << "\" height=\""
-    << num(kPanelH) << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  o.element("rect", {o.num("x", x0), o.num("y", y0), o.num("width", kPanelW), o.num("height", kPanelH),
+                     {"fill", "none"}, {"stroke", "#444"}});
   // Ticks at whole steps (the range is widened to them); counted, not
   // accumulated, so no rounding drift adds or drops one.
   const long nx = std::lround((xr.hi - xr.lo) / xr.step), ny = std::lround((yr.hi - yr.lo) / yr.step);
   for (long i = 0; i <= nx; ++i) {
     const double fx = xr.lo + xr.step * static_cast<double>(i);
-    o << "<text x=\"" << num(xr.map(fx, x0, x1)) << "\" y=\"" << num(y1 + 16) << "\" text-anchor=\"middle\">"
-      << label(fx, xr.step) << "</text>\n";
+    o.text({o.num("x", xr.map(fx, x0, x1)), o.num("y", y1 + 16), {"text-anchor", "middle"}}, label(fx, xr.step));
   }
   for (long i = 0; i <= ny; ++i) {
     const double fy = yr.lo + yr.step * static_cast<double>(i);
-    o << "<text x=\"" << num(x0 - 6) << "\" y=\"" << num(yr.map(fy, y1, y0) + 4) << "\" text-anchor=\"end\">"
-      << label(fy, yr.step) << "</text>\n";
+    o.text({o.num("x", x0 - 6), o.num("y", yr.map(fy, y1, y0) + 4), {"text-anchor", "end"}}, label(fy, yr.step));
   }
-  o << "<text x=\"" << num((x0 + x1) / 2) << "\" y=\"" << num(y1 + 36) << "\" text-anchor=\"middle\">makespan (s)</text>\n";
-  o << "<text x=\"" << num(x0) << "\" y=\"" << num(y0 - 8) << "\">" << xml_escape(ylabel) << "</text>\n";
+  o.text({o.num("x", (x0 + x1) / 2), o.num("y", y1 + 36), {"text-anchor", "middle"}}, "makespan (s)");
+  o.text({o.num("x", x0), o.num("y", y0 - 8)}, ylabel);
 }
 
 // Text boxes already placed in a panel (11 px sans-serif: about 6.2 px per
@@ -119,11 +117,11 @@ std::array<double, 2> place_label(Placed& placed, double px, double py, std::siz
   return at;
 }
 
-void panel(std::ostringstream& o, const SweepTable& t, double x0, const std::string& metric, const std::string& ylabel) {
+void panel(SvgWriter& o, const SweepTable& t, double x0, const std::string& metric, const std::string& ylabel) {
   const Range xr = range_of(t, "makespan", false), yr = range_of(t, metric, true);
   frame(o, x0, xr, yr, ylabel);
   const double x1 = x0 + kPanelW, y0 = kTop, y1 = kTop + kPanelH;
-  std::string line;
+  std::vector<std::array<double, 2>> line;
   Placed placed;
   for (const auto& row : t.rows) {  // the points first: no label may hide one
     const auto mx = row.stats.find("makespan"), my = row.stats.find(metric);
@@ -135,33 +133,31 @@ void panel(std::ostringstream& o, const SweepTable& t, double x0, const std::str
     const auto mx = row.stats.find("makespan"), my = row.stats.find(metric);
     if (mx == row.stats.end() || my == row.stats.end()) continue;
     const double px = xr.map(mx->second.mean, x0, x1), py = yr.map(my->second.mean, y1, y0);
-    line += num(px) + "," + num(py) + " ";
-    o << "<line x1=\"" << num(xr.map(mx->second.lo, x0, x1)) << "\" y1=\"" << num(py) << "\" x2=\""
-      << num(xr.map(mx->second.hi, x0, x1)) << "\" y2=\"" << num(py) << "\" stroke=\"#888\"/>\n";
-    o << "<line x1=\"" << num(px) << "\" y1=\"" << num(yr.map(my->second.lo, y1, y0)) << "\" x2=\"" << num(px)
-      << "\" y2=\"" << num(yr.map(my->second.hi, y1, y0)) << "\" stroke=\"#888\"/>\n";
-    o << "<circle cx=\"" << num(px) << "\" cy=\"" << num(py) << "\" r=\"4\" fill=\"#c0392b\"/>\n";
+    line.push_back({px, py});
+    o.element("line", {o.num("x1", xr.map(mx->second.lo, x0, x1)), o.num("y1", py),
+                       o.num("x2", xr.map(mx->second.hi, x0, x1)), o.num("y2", py), {"stroke", "#888"}});
+    o.element("line", {o.num("x1", px), o.num("y1", yr.map(my->second.lo, y1, y0)), o.num("x2", px),
+                       o.num("y2", yr.map(my->second.hi, y1, y0)), {"stroke", "#888"}});
+    o.element("circle", {o.num("cx", px), o.num("cy", py), {"r", "4"}, {"fill", "#c0392b"}});
     const std::string text = variant_label(t, row);
     const auto at = place_label(placed, px, py, text.size(), x1);
-    o << "<text x=\"" << num(at[0]) << "\" y=\"" << num(at[1]) << "\">" << xml_escape(text) << "</text>\n";
+    o.text({o.num("x", at[0]), o.num("y", at[1])}, text);
   }
   if (!line.empty())
-    o << "<polyline points=\"" << line << "\" fill=\"none\" stroke=\"#c0392b\" stroke-opacity=\"0.4\"/>\n";
+    o.element("polyline", {{"points", o.points(line)}, {"fill", "none"}, {"stroke", "#c0392b"}, {"stroke-opacity", "0.4"}});
 }
 
 }  // namespace
 
 std::string sweep_svg(const SweepTable& t, const std::string& title) {
-  std::ostringstream o;
+  SvgWriter o(num);
   const double width = 2 * kPanelW + 3 * kMargin, height = kTop + kPanelH + 60;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height)
-    << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << num(kMargin) << "\" y=\"20\" font-size=\"14\">" << xml_escape(title)
-    << " (points: means; bars: 95% CI)</text>\n";
+  o.open_svg({o.num("width", width), o.num("height", height), {"font-family", "sans-serif"}, {"font-size", "11"}});
+  o.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
+  o.text({o.num("x", kMargin), {"y", "20"}, {"font-size", "14"}}, title + " (points: means; bars: 95% CI)");
   panel(o, t, kMargin, "conflicts.exposure", "exposure in conflict (s)");
   panel(o, t, 2 * kMargin + kPanelW, "trips.mean_wait", "mean worker wait per trip (s)");
-  o << "</svg>\n";
+  o.close("svg");
   return o.str();
 }
 
