@@ -10,6 +10,7 @@
 #include "sitesim/activities/version.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <optional>
@@ -174,12 +175,20 @@ void event_rows(const ReplicationResult& rep, std::string& out) {
   // The engine writes time,priority,seq,label raw; the label holds ids (quotes,
   // a leading '+'), so it goes through the same cell rule as every text cell.
   while (std::getline(in, line)) {
-    std::size_t cut = 0;  // just after the third comma: where the label starts
-    for (int field = 0; field < 3 && cut < line.size(); ++field) {
-      const std::size_t comma = line.find(',', cut);
-      cut = comma == std::string::npos ? line.size() : comma + 1;
+    std::string_view rest = line;
+    std::array<std::string_view, 3> cells;
+    for (auto& cell : cells) {
+      const std::size_t comma = rest.find(',');
+      cell = rest.substr(0, comma);
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
     }
-    out += std::to_string(rep.replication) + "," + line.substr(0, cut) + csv_cell(line.substr(cut)) + "\n";
+    kEvents.row(out)
+        .integer("replication", rep.replication)
+        .raw("time", cells[0])
+        .raw("priority", cells[1])
+        .raw("seq", cells[2])
+        .text("label", std::string(rest))
+        .end();
   }
 }
 
