@@ -48,7 +48,7 @@ Scene make_scene(int segments, int bodies, unsigned seed) {
 void run_plan(benchmark::State& state, const Scene& scene) {
   std::size_t waited = 0;
   for (auto _ : state) {
-    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
+    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {.mode = PlanMode::exact, .safety_buffer = 1.0, .horizon = 3600.0});
     waited += p.wait > 0.0;
     benchmark::DoNotOptimize(p.arrive);
   }
@@ -90,7 +90,7 @@ BENCHMARK(BM_PlanVelocityTargetBoxes)->Unit(benchmark::kMicrosecond);
 void BM_ForbiddenRegions(benchmark::State& state) {
   const Scene scene = make_scene(100, 100, 42);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(forbidden_regions(scene.path, scene.bodies, {0.5, 1.0, 1.5, 600.0, 3600.0}));
+    benchmark::DoNotOptimize(forbidden_regions(scene.path, scene.bodies, {.worker_radius = 0.5, .safety_buffer = 1.0, .worker_speed = 1.5, .depart = 600.0, .horizon = 3600.0}));
   }
 }
 BENCHMARK(BM_ForbiddenRegions)->Unit(benchmark::kMicrosecond);
@@ -118,7 +118,7 @@ void BM_PlanVelocityHaulRoad(benchmark::State& state) {
   const Scene scene = haul_road(7);
   std::size_t unavoidable = 0;
   for (auto _ : state) {
-    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {PlanMode::exact, 1.0, 3600.0});
+    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {.mode = PlanMode::exact, .safety_buffer = 1.0, .horizon = 3600.0});
     unavoidable += p.status == PlanStatus::unavoidable;
     benchmark::DoNotOptimize(p.arrive);
   }

@@ -187,8 +187,9 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   }
 
   const planning::PlanOptions opts{
-      sc.planning.velocity == VelocityMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
-      sc.planning.safety_buffer, 0.0};
+      .mode = sc.planning.velocity == VelocityMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
+      .safety_buffer = sc.planning.safety_buffer,
+      .horizon = 0.0};
   // Each candidate's own bodies: its window decides which obstacle stand-ins
   // follow the timeline's bodies, so conflict indices are per candidate.
   std::vector<std::vector<planning::MovingBody>> bodies_of(candidates.size());

@@ -20,9 +20,10 @@ namespace sitesim::activities::detail {
 namespace {
 
 planning::PlanOptions exact_options(const Scenario& sc, double horizon, bool least_exposure) {
-  planning::PlanOptions o{planning::PlanMode::exact, sc.planning.safety_buffer, horizon};
-  o.least_exposure = least_exposure;
-  return o;
+  return {.mode = planning::PlanMode::exact,
+          .safety_buffer = sc.planning.safety_buffer,
+          .horizon = horizon,
+          .least_exposure = least_exposure};
 }
 
 // The earliest safe arrival on the shortest route in the window of `bodies`.
@@ -134,7 +135,8 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
                        const BodyTimeline& timeline) {
   const Worker& worker = sc.workers[req.worker];
   TripRecord& r = out.record;
-  const planning::RoadmapOptions options{sc.planning.sample_spacing, sc.planning.convexify};
+  const planning::RoadmapOptions options{.sample_spacing = sc.planning.sample_spacing,
+                                         .convexify = sc.planning.convexify};
   const planning::PathQuery query{*req.trip->from, *req.trip->to, worker.radius + sc.planning.margin};
   const auto layout = roadmaps.get(present, options);
   planning::RoadmapSearch plain(*layout, query);

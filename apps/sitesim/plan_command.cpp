@@ -139,7 +139,11 @@ Regions regions(const activities::Scenario& sc, const activities::TripReplay& r,
   const double end = std::max({r.record.depart, r.record.arrive, r.record.naive_arrive});
   Regions out;
   out.t_end = end + 0.15 * (end - r.record.depart) + 1.0;  // inside the bodies' window (replay_trip)
-  const RegionQuery rq{w.radius, sc.planning.safety_buffer, w.speed, r.record.depart, out.t_end};
+  const RegionQuery rq{.worker_radius = w.radius,
+                       .safety_buffer = sc.planning.safety_buffer,
+                       .worker_speed = w.speed,
+                       .depart = r.record.depart,
+                       .horizon = out.t_end};
   out.pieces = forbidden_regions(path, r.bodies, rq);
   out.components = merge_regions(out.pieces);
   return out;
