@@ -4,8 +4,9 @@
 #   ./setup.sh          install what is missing, build Release into build/,
 #                       and run the main job: the flagship fleet-size sweep
 #                       (tools/main_job.sh; outputs in out/flagship/)
-#   ./setup.sh --test   the same set-up and build, then the whole test suite and
-#                       a bounded fuzzing run (tools/fuzz.sh, 60 s per target)
+#   ./setup.sh --test   the same set-up and build, then the whole test suite, the
+#                       sanitizer build and its test subset (tools/sanitize.sh)
+#                       and a bounded fuzzing run (tools/fuzz.sh, 60 s per target)
 #
 # Idempotent: packages already installed are not touched, and an unchanged
 # tree rebuilds in seconds. Environment: JOBS (build/test parallelism,
@@ -18,7 +19,7 @@ mode=run
 case "${1:-}" in
   "" ) ;;
   --test) mode=test ;;
-  -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
   *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
 esac
 
@@ -55,6 +56,8 @@ cmake --build build -j "$jobs"
 
 if [ "$mode" = test ]; then
   ctest --test-dir build --output-on-failure -j "$jobs"
+  # Debug + AddressSanitizer/UBSan in build-asan/ and the subset stated in tools/sanitize.sh.
+  JOBS="$jobs" tools/sanitize.sh
   JOBS="$jobs" FUZZ_SEED="${FUZZ_SEED:-1}" tools/fuzz.sh "${SITESIM_FUZZ_SECONDS:-60}"
 else
   tools/main_job.sh
