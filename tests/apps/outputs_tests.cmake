@@ -12,6 +12,7 @@ list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/streamed_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/text_cells_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/number_format_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/csv_table_test.cpp
 )
 list(APPEND SITESIM_APPS_TEST_LIBS sitesim_output)
 # Headless Chromium opens the SVGs and report.html of a scenario whose ids

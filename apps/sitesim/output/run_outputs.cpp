@@ -1,13 +1,16 @@
 #include "run_outputs.h"
 
 #include "cli_util.h"
+#include "csv_table.h"
 #include "motion_rows.h"
 #include "number_format.h"
 #include "scenario_hash.h"
 
+#include "sitesim/activities/metric_catalogue.h"
 #include "sitesim/activities/version.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <optional>
@@ -41,18 +44,37 @@ ordered_json number_or_null(const std::optional<Stat>& s, double Stat::*field) {
   return s ? ordered_json(tidy((*s).*field)) : ordered_json(nullptr);
 }
 
-void put(ordered_json& obj, const std::string& key, const RunResult& r, const std::string& metric) {
+// One figure under `key`, in the catalogue's summary form (metric_catalogue.h).
+void put(ordered_json& obj, const std::string& key, const RunResult& r, const std::string& metric,
+         activities::SummaryForm form) {
   const auto s = present(r, metric);
-  obj[key] = number_or_null(s, &Stat::mean);
-  if (replication_count(r) > 1)
-    obj[key + "_ci95"] = s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr);
+  switch (form) {
+    case activities::SummaryForm::mean_only:
+      if (s) obj[key] = tidy(s->mean);
+      return;
+    case activities::SummaryForm::spread:
+      obj[key] = {{"mean", number_or_null(s, &Stat::mean)},
+                  {"sd", number_or_null(s, &Stat::sd)},
+                  {"ci95", s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr)}};
+      return;
+    case activities::SummaryForm::mean_ci:
+      obj[key] = number_or_null(s, &Stat::mean);
+      if (replication_count(r) > 1)
+        obj[key + "_ci95"] = s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr);
+      return;
+  }
 }
 
-ordered_json spread(const RunResult& r, const std::string& metric) {
-  const auto s = present(r, metric);
-  return {{"mean", number_or_null(s, &Stat::mean)},
-          {"sd", number_or_null(s, &Stat::sd)},
-          {"ci95", s ? ordered_json{tidy(s->lo), tidy(s->hi)} : ordered_json(nullptr)}};
+// The console summary's figures: the catalogue's headline ones, in headline order.
+std::vector<std::string> headline_metrics() {
+  std::vector<std::pair<int, std::string>> ranked;
+  for (const activities::MetricGroup& g : activities::metric_groups())
+    for (const activities::MetricDef& m : g.figures)
+      if (m.headline > 0) ranked.emplace_back(m.headline, activities::metric_name(g, "", m));
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> out;
+  for (auto& [rank, name] : ranked) out.push_back(std::move(name));
+  return out;
 }
 
 // Cut replications among those run (finished_fraction is 1 or 0 per replication).
@@ -62,50 +84,87 @@ std::size_t cut_count(const RunResult& r) {
   return static_cast<std::size_t>(std::llround((1.0 - s->mean) * static_cast<double>(replication_count(r))));
 }
 
-constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cycles,finished,down_time\n";
-constexpr const char* kTripsHeader =
-    "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
-    "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance,shortest_length,shortest_arrive,detour\n";
-constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
-constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
-constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
+// The columns of each file (docs/cli.md, "Output file schemas"); every row
+// names its cells in this order (csv_table.h).
+const CsvTable kActivities({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"});
+const CsvTable kTrips({"replication", "trip", "worker", "source", "activity", "epoch", "depart", "status", "reason",
+                       "length", "arrive", "wait", "naive_arrive", "alternatives", "naive_conflicts",
+                       "residual_conflicts", "exposure", "min_clearance", "shortest_length", "shortest_arrive",
+                       "detour"});
+const CsvTable kConflicts(
+    {"replication", "trip", "worker", "body", "kind", "begin", "end", "min_separation", "x", "y", "ttc", "pet"});
+const CsvTable kEpochs({"replication", "epoch", "start", "obstacles"});
+const CsvTable kEvents({"replication", "time", "priority", "seq", "label"});
 
 // A start or finish the horizon came before is an empty cell, not 0.
 void activity_rows(const ReplicationResult& rep, std::string& out) {
   for (const auto& a : rep.activities)
-    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + (a.started ? format_number(a.start) : "") +
-           "," + (a.finished ? format_number(a.finish) : "") + "," + std::to_string(a.cycles) + "," +
-           (a.finished ? "true" : "false") + "," + format_number(a.down_time) + "\n";
+    kActivities.row(out)
+        .integer("replication", rep.replication)
+        .text("activity", a.id)
+        .raw("start", a.started ? format_number(a.start) : "")
+        .raw("finish", a.finished ? format_number(a.finish) : "")
+        .integer("cycles", a.cycles)
+        .boolean("finished", a.finished)
+        .number("down_time", a.down_time)
+        .end();
 }
 
 void trip_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& t : rep.trips) {
-    out += std::to_string(rep.replication) + "," + std::to_string(t.index) + "," + csv_cell(t.worker) + "," +
-           csv_cell(t.source) + "," + csv_cell(t.activity) + "," + std::to_string(t.epoch) + "," +
-           format_number(t.depart) + "," + activities::to_string(t.status) + "," + csv_cell(t.reason) + "," +
-           format_number(t.length) + "," + format_number(t.arrive) + "," + format_number(t.wait) + "," +
-           format_number(t.naive_arrive) + "," + std::to_string(t.alternatives) + "," +
-           std::to_string(t.naive_conflicts) + "," + std::to_string(t.residual_conflicts) + "," +
-           format_number(t.exposure) + "," + format_number(t.min_clearance) + "," + format_number(t.shortest_length) +
-           "," + format_optional(t.shortest_arrive) + "," + format_number(t.detour) + "\n";
-  }
+  for (const auto& t : rep.trips)
+    kTrips.row(out)
+        .integer("replication", rep.replication)
+        .integer("trip", t.index)
+        .text("worker", t.worker)
+        .text("source", t.source)
+        .text("activity", t.activity)
+        .integer("epoch", t.epoch)
+        .number("depart", t.depart)
+        .raw("status", activities::to_string(t.status))
+        .text("reason", t.reason)
+        .number("length", t.length)
+        .number("arrive", t.arrive)
+        .number("wait", t.wait)
+        .number("naive_arrive", t.naive_arrive)
+        .integer("alternatives", t.alternatives)
+        .integer("naive_conflicts", t.naive_conflicts)
+        .integer("residual_conflicts", t.residual_conflicts)
+        .number("exposure", t.exposure)
+        .number("min_clearance", t.min_clearance)
+        .number("shortest_length", t.shortest_length)
+        .optional("shortest_arrive", t.shortest_arrive)
+        .number("detour", t.detour)
+        .end();
 }
 
 void conflict_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& c : rep.conflicts) {
-    out += std::to_string(rep.replication) + "," + std::to_string(c.trip) + "," + csv_cell(c.worker) + "," +
-           csv_cell(c.body) + "," + (c.residual ? "residual" : "naive") + "," + format_number(c.begin) + "," +
-           format_number(c.end) + "," + format_number(c.min_separation) + "," + format_number(c.at.x()) + "," +
-           format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
-  }
+  for (const auto& c : rep.conflicts)
+    kConflicts.row(out)
+        .integer("replication", rep.replication)
+        .integer("trip", c.trip)
+        .text("worker", c.worker)
+        .text("body", c.body)
+        .raw("kind", c.residual ? "residual" : "naive")
+        .number("begin", c.begin)
+        .number("end", c.end)
+        .number("min_separation", c.min_separation)
+        .number("x", c.at.x())
+        .number("y", c.at.y())
+        .optional("ttc", c.ttc)
+        .optional("pet", c.pet)
+        .end();
 }
 
 void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
   for (std::size_t e = 0; e < rep.epochs.size(); ++e) {
     std::string ids;
     for (int i : rep.epochs[e].present) ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
-    out += std::to_string(rep.replication) + "," + std::to_string(e) + "," + format_number(rep.epochs[e].start) + "," +
-           csv_cell(ids) + "\n";
+    kEpochs.row(out)
+        .integer("replication", rep.replication)
+        .integer("epoch", static_cast<std::int64_t>(e))
+        .number("start", rep.epochs[e].start)
+        .text("obstacles", ids)
+        .end();
   }
 }
 
@@ -116,12 +175,20 @@ void event_rows(const ReplicationResult& rep, std::string& out) {
   // The engine writes time,priority,seq,label raw; the label holds ids (quotes,
   // a leading '+'), so it goes through the same cell rule as every text cell.
   while (std::getline(in, line)) {
-    std::size_t cut = 0;  // just after the third comma: where the label starts
-    for (int field = 0; field < 3 && cut < line.size(); ++field) {
-      const std::size_t comma = line.find(',', cut);
-      cut = comma == std::string::npos ? line.size() : comma + 1;
+    std::string_view rest = line;
+    std::array<std::string_view, 3> cells;
+    for (auto& cell : cells) {
+      const std::size_t comma = rest.find(',');
+      cell = rest.substr(0, comma);
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
     }
-    out += std::to_string(rep.replication) + "," + line.substr(0, cut) + csv_cell(line.substr(cut)) + "\n";
+    kEvents.row(out)
+        .integer("replication", rep.replication)
+        .raw("time", cells[0])
+        .raw("priority", cells[1])
+        .raw("seq", cells[2])
+        .text("label", std::string(rest))
+        .end();
   }
 }
 
@@ -137,68 +204,40 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   bool finished = r.finished;
   for (const auto& rep : r.replications) finished = finished && rep.finished;
   j["finished"] = finished;
-  if (const auto f = present(r, "finished_fraction")) j["finished_fraction"] = tidy(f->mean);
-  j["makespan"] = spread(r, "makespan");
-  ordered_json acts = ordered_json::object();
-  for (const auto& a : sc.activities) {
-    ordered_json o;
-    put(o, "start", r, "activities." + a.id + ".start");
-    put(o, "finish", r, "activities." + a.id + ".finish");
-    acts[a.id] = o;
+  // The figures, group by group, as the metric catalogue lists them.
+  for (const activities::MetricGroup& g : activities::metric_groups()) {
+    const auto entities = activities::metric_entities(sc, g.scope);
+    if (g.omit_when_empty && entities.empty()) continue;
+    ordered_json group = g.scope == activities::MetricScope::run ? ordered_json() : ordered_json::object();
+    for (const activities::MetricEntity& e : entities) {
+      ordered_json entity;
+      ordered_json& into = g.scope == activities::MetricScope::run ? group : entity;
+      for (const activities::MetricDef& m : g.figures) {
+        if (m.breakdowns_only && !e.breaks_down) continue;
+        const std::string name = activities::metric_name(g, e.id, m);
+        put(into, std::string(m.field), r, name, m.form);
+      }
+      if (g.scope != activities::MetricScope::run) group[e.id] = entity;
+    }
+    // A group that is one figure (makespan) stands at the top level.
+    if (g.figures.size() == 1 && g.figures.front().field.empty()) {
+      if (group.contains("")) j[std::string(g.name)] = group[""];
+    } else {
+      j[std::string(g.name)] = group;
+    }
   }
-  j["activities"] = acts;
-  ordered_json fleets = ordered_json::object();
-  for (const auto& f : sc.fleets) {
-    ordered_json o;
-    for (const char* k : {"count", "cycles", "utilization"}) put(o, k, r, "fleets." + f.id + "." + k);
-    if (f.breakdowns)
-      for (const char* k : {"breakdowns", "repair_time"}) put(o, k, r, "fleets." + f.id + "." + k);
-    fleets[f.id] = o;
-  }
-  j["fleets"] = fleets;
-  // Only equipment with breakdowns has figures; the key is absent without any.
-  ordered_json equipment = ordered_json::object();
-  for (const auto& e : sc.equipment) {
-    if (!e.breakdowns) continue;
-    ordered_json o;
-    for (const char* k : {"breakdowns", "repair_time"}) put(o, k, r, "equipment." + e.id + "." + k);
-    equipment[e.id] = o;
-  }
-  if (!equipment.empty()) j["equipment"] = equipment;
-  ordered_json res = ordered_json::object();
-  for (const auto& x : sc.resources) {
-    ordered_json o;
-    for (const char* k : {"utilization", "mean_queue", "mean_wait"}) put(o, k, r, "resources." + x.id + "." + k);
-    res[x.id] = o;
-  }
-  j["resources"] = res;
-  ordered_json trips;
-  for (const char* k : {"count", "unreachable", "past_horizon", "mean_wait", "total_wait"}) put(trips, k, r, std::string("trips.") + k);
-  j["trips"] = trips;
-  ordered_json conflicts;
-  for (const char* k : {"naive", "residual", "exposure"}) put(conflicts, k, r, std::string("conflicts.") + k);
-  j["conflicts"] = conflicts;
-  ordered_json workers = ordered_json::object();
-  for (const auto& w : sc.workers) {
-    ordered_json o;
-    for (const char* k : {"trips", "unreachable", "unavoidable", "mean_wait", "total_wait", "conflicts", "exposure",
-                          "min_separation"})
-      put(o, k, r, "workers." + w.id + "." + k);
-    workers[w.id] = o;
-  }
-  j["workers"] = workers;
   return j;
 }
 
 RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
     : scenario_(scenario), dir_(std::move(dir)) {
-  files_.emplace_back(dir_ + "/activities.csv", kActivitiesHeader);
-  files_.emplace_back(dir_ + "/trips.csv", kTripsHeader);
-  files_.emplace_back(dir_ + "/conflicts.csv", kConflictsHeader);
-  files_.emplace_back(dir_ + "/epochs.csv", kEpochsHeader);
-  if (trace) files_.emplace_back(dir_ + "/events.csv", kEventsHeader);
-  files_.emplace_back(dir_ + "/trajectories.csv", kTrajectoriesHeader);
-  files_.emplace_back(dir_ + "/equipment.csv", kEquipmentHeader);
+  files_.emplace_back(dir_ + "/activities.csv", kActivities.header());
+  files_.emplace_back(dir_ + "/trips.csv", kTrips.header());
+  files_.emplace_back(dir_ + "/conflicts.csv", kConflicts.header());
+  files_.emplace_back(dir_ + "/epochs.csv", kEpochs.header());
+  if (trace) files_.emplace_back(dir_ + "/events.csv", kEvents.header());
+  files_.emplace_back(dir_ + "/trajectories.csv", kTrajectories.header());
+  files_.emplace_back(dir_ + "/equipment.csv", kEquipment.header());
 }
 
 void RunOutputStream::add(const ReplicationResult& rep) {
@@ -235,8 +274,7 @@ std::string summary_table(const RunResult& r) {
   out << std::left << std::setw(28) << "metric" << std::right << std::setw(14) << "mean";
   if (many) out << std::setw(28) << "95% CI";
   out << "\n";
-  for (const char* key : {"makespan", "finished_fraction", "trips.count", "trips.unreachable", "trips.mean_wait",
-                          "trips.total_wait", "conflicts.naive", "conflicts.residual", "conflicts.exposure"}) {
+  for (const std::string& key : headline_metrics()) {
     auto it = r.metrics.find(key);
     if (it == r.metrics.end() || (!cut && std::string(key) == "finished_fraction")) continue;
     // A cut run's makespan is over the finished replications ("-": none finished).
