@@ -16,6 +16,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/dxf_site_items.cpp
   src/motion_reader.cpp
   src/route_layout_check.cpp
+  src/queue_reader.cpp
   src/plausibility_reader.cpp
   src/schedule_reader.cpp
   src/xml_document.cpp
@@ -29,6 +30,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/overrides.cpp
   src/bodies.cpp
   src/schedule_model.cpp
+  src/resource_queue.cpp
   src/equipment_breakdowns.cpp
   src/trip_requests.cpp
   src/trip_planner.cpp

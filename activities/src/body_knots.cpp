@@ -18,6 +18,22 @@ std::vector<BodyKnot> with_headings(const std::vector<Knot>& knots) {
   return out;
 }
 
+// A fleet unit's knots: those at the off-site point are listed off the site,
+// at the gate it left from (and comes back to), so that neither the position
+// nor the heading shows the jumps the planner sees.
+std::vector<BodyKnot> unit_knots(std::vector<Knot> knots, const std::optional<planning::Vec2>& away) {
+  if (!away) return with_headings(knots);
+  std::vector<bool> off(knots.size(), false);
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (knots[i].p != *away) continue;
+    off[i] = true;
+    if (i > 0) knots[i].p = knots[i - 1].p;  // a unit starts on the site: knot 0 is never away
+  }
+  std::vector<BodyKnot> out = with_headings(knots);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].on_site = !off[i];
+  return out;
+}
+
 // A window's knots with the headings of the true motion around them: the
 // window is generated again with a period (+1 s) either side, so the travel
 // before its first knot and after its last is known.
@@ -62,7 +78,7 @@ std::vector<BodyKnots> body_knots(const BodyTimeline& bodies, const std::vector<
   for (const auto& e : bodies.entries()) {
     BodyKnots b{e.body.id, {}};
     if (!e.route) {
-      b.knots = with_headings(e.body.trajectory.knots);
+      b.knots = unit_knots(e.body.trajectory.knots, bodies.offsite_point());
     } else {
       for (const auto& [t0, t1] : windows) {
         for (const BodyKnot& k : window_knots(*e.route, t0, t1)) {

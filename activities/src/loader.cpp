@@ -167,6 +167,7 @@ void ScenarioParser::parse(const YAML::Node& root) {
       schedule(f);
   }
   check_driven_routes();
+  check_queue_lines(top);
   if (const Field f = r_.child(top, "planning"); f.present()) planning(f);
   if (const Field f = r_.child(top, "run"); f.present()) run(f);
   if (const Field f = r_.child(top, "expect"); f.present()) expect(f);

@@ -157,6 +157,7 @@ void ScenarioParser::resources(const Field& f) {
       if (!v) continue;
       res.capacity = *v;
     }
+    res.place = queue_place(rf, res.capacity);  // queue_reader.cpp
     sc_.resources.push_back(res);
   }
 }
@@ -166,9 +167,10 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   const Field use = r_.child(f, "use");
   const Field travel = r_.child(f, "travel");
   const Field delay = r_.child(f, "delay");
-  const int kinds = int(use.present()) + int(travel.present()) + int(delay.present());
+  const Field offsite = r_.child(f, "offsite");
+  const int kinds = int(use.present()) + int(travel.present()) + int(delay.present()) + int(offsite.present());
   if (kinds != 1) {
-    r_.diags().error(f.node, f.path, "a cycle step has exactly one of 'use', 'travel' or 'delay'");
+    r_.diags().error(f.node, f.path, "a cycle step has exactly one of 'use', 'travel', 'delay' or 'offsite'");
     return std::nullopt;
   }
   CycleStep step;
@@ -187,6 +189,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
     r_.diags().error(dur.node, dur.path, "'duration' belongs to a 'use' step");
     return std::nullopt;
   }
+  if (offsite.present()) return offsite_step(offsite);  // queue_reader.cpp
   if (delay.present()) {
     step.kind = CycleStep::Kind::delay;
     auto d = r_.distribution(delay);

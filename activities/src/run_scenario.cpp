@@ -179,7 +179,7 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
     bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
-  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
+  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies), rep.outcome.offsite_point);
   return rep;
 }
 

@@ -92,6 +92,12 @@ class ScenarioParser {
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
   /// Every leg of `route` inside the site boundary (obstacles aside).
   void check_route_in_site(const Field& f, const std::vector<Vec2>& route);
+  // queue_reader.cpp: resources' queues in line and off-site cycle steps
+  std::optional<QueuePlace> queue_place(const Field& resource, std::int64_t capacity);
+  std::optional<CycleStep> offsite_step(const Field& f);
+  /// Once fleets and activities are read: spacing against the footprints that
+  /// queue, the line's length and its places in free space.
+  void check_queue_lines(const Field& top);
   // route_layout_check.cpp: equipment routes and fleet travel legs against
   // every obstacle that can be present while they are driven (checked once
   // the activities, which add and remove obstacles, are read).

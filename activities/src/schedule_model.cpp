@@ -1,5 +1,8 @@
 #include "schedule_model.h"
 
+#include "resource_queue.h"
+#include "trip_layout.h"
+
 #include "sitesim/activities/distribution_sample.h"
 
 #include "sitesim/engine/random.h"
@@ -53,8 +56,11 @@ struct FleetState {
 class ScheduleModel {
  public:
   ScheduleModel(const Scenario& sc, std::uint64_t seed, int rep) : sc_(sc), seed_(seed), rep_(rep) {
-    for (const auto& r : sc.resources)
+    for (const auto& r : sc.resources) {
       resources_[r.id] = std::make_unique<engine::Resource>(sim_, static_cast<int>(r.capacity));
+      if (r.place) lines_[r.id] = std::make_unique<QueueLine>(*r.place);
+    }
+    away_ = away_from(sc.site.boundary);
     for (const auto& f : sc.fleets) {
       FleetState fs;
       fs.lock = std::make_unique<engine::Resource>(sim_, 1);
@@ -178,12 +184,28 @@ class ScheduleModel {
           }
           continue;
         }
+        if (step.kind == CycleStep::Kind::offsite) {
+          const double d = sample(*unit.rng, step.duration);
+          go_offsite(unit, d);
+          unit.busy += d;
+          unit.busy_until = sim_.now() + d;
+          co_await sim_.timeout(d);
+          continue;
+        }
         engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
+        QueueLine* line = r ? queue_line(step.resource) : nullptr;
+        if (line) line->join(unit.trajectory, unit.pos, fleet.speed, sim_.now());
         if (r) co_await r->request();
+        if (line) {
+          // Granted: the unit is the head of the line; it is served once it has driven up to the place.
+          if (line->head_ready() > sim_.now()) co_await sim_.timeout(line->head_ready() - sim_.now());
+          unit.pos = unit.trajectory.knots.back().p;
+        }
         const double d = sample(*unit.rng, step.duration);
         unit.busy += d;
         unit.busy_until = sim_.now() + d;
         co_await sim_.timeout(d);
+        if (line) line->leave(sim_.now(), fleet.speed);
         if (r) r->release();
       }
       cycle_done(f, ws, activity_index);
@@ -225,6 +247,13 @@ class ScheduleModel {
         }
         engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
         double left = sample(*unit.rng, step.duration);
+        // Off the site for the whole step, repairs in it included (they happen away).
+        const Vec2 gate = unit.pos;
+        if (step.kind == CycleStep::Kind::offsite) {
+          add_knot(unit, sim_.now(), gate);
+          unit.pos = away_;
+          add_knot(unit, sim_.now(), away_);
+        }
         do {
           if (unit.to_failure <= 0.0) {
             co_await sim_.timeout(begin_repair(unit, fleet, activity_index));
@@ -236,6 +265,11 @@ class ScheduleModel {
           left -= run;
           if (r) r->release();
         } while (left > 0.0);
+        if (step.kind == CycleStep::Kind::offsite) {
+          add_knot(unit, sim_.now(), away_);
+          unit.pos = gate;
+          add_knot(unit, sim_.now(), gate);
+        }
       }
       cycle_done(f, ws, activity_index);
     }
@@ -264,6 +298,21 @@ class ScheduleModel {
     records_[activity_index].down_time += repair;
     unit.to_failure = sample(*unit.failures, fleet.breakdowns->every);
     return repair;
+  }
+
+  // An off-site leg of d s from now: the unit jumps to the point away from
+  // the site (no body on it, docs/runner.md) and back where it left.
+  void go_offsite(Unit& unit, double d) const {
+    const double t = sim_.now();
+    add_knot(unit, t, unit.pos);
+    add_knot(unit, t, away_);
+    add_knot(unit, t + d, away_);
+    add_knot(unit, t + d, unit.pos);
+  }
+
+  QueueLine* queue_line(const std::string& resource) const {
+    const auto it = lines_.find(resource);
+    return it == lines_.end() ? nullptr : it->second.get();
   }
 
   static void add_knot(Unit& unit, double t, const Vec2& p) {
@@ -307,6 +356,9 @@ class ScheduleModel {
       out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait(), res.grants()});
     }
     out.trace_csv = std::move(trace);
+    for (const Fleet& f : sc_.fleets)
+      for (const CycleStep& s : f.cycle)
+        if (s.kind == CycleStep::Kind::offsite) out.offsite_point = away_;
     return out;
   }
 
@@ -348,6 +400,8 @@ class ScheduleModel {
   int rep_;
   engine::Simulation sim_;
   std::map<std::string, std::unique_ptr<engine::Resource>> resources_;
+  std::map<std::string, std::unique_ptr<QueueLine>> lines_;  // resources with a place
+  Vec2 away_{0.0, 0.0};  // where off-site units are (outside the site, see trip_layout.h)
   std::vector<FleetState> fleets_;
   std::vector<std::unique_ptr<engine::Signal>> finished_;
   std::vector<std::unique_ptr<WorkState>> work_;

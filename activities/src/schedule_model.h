@@ -10,6 +10,7 @@
 #include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct ScheduleOutcome {
   std::vector<FleetRecord> fleets;
   std::vector<ResourceRecord> resources;
   std::vector<planning::MovingBody> units;  ///< fleet units' motion
+  /// Where units on an off-site leg are in `units` (a point outside the
+  /// site: no body there meets a worker); unset when no cycle leaves the site.
+  std::optional<Vec2> offsite_point;
   std::string trace_csv;
 };
 

@@ -34,18 +34,6 @@ std::vector<Presence> presence(const std::vector<LayoutEpoch>& epochs, int i, do
   return out;
 }
 
-// Where a stand-in waits while its obstacle is absent: outside the site's
-// bounding box by more than the box's own size, so it has no region on any
-// worker path whatever the site's coordinates.
-planning::Vec2 away_from(const planning::Polygon& boundary) {
-  double x1 = -kInf, y1 = -kInf, x0 = kInf, y0 = kInf;
-  for (const auto& p : boundary) {
-    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
-  }
-  const double size = std::max(x1 - x0, y1 - y0) + 1.0;
-  return {x1 + size, y1 + size};
-}
-
 // A stand-in parked at c while present, at `away` otherwise (jumps: two knots at one time).
 planning::Trajectory stand_in(const planning::Vec2& c, const planning::Vec2& away, const std::vector<Presence>& parts,
                               double t0, double t1) {
@@ -60,6 +48,19 @@ planning::Trajectory stand_in(const planning::Vec2& c, const planning::Vec2& awa
 }
 
 }  // namespace
+
+// Where a stand-in waits while its obstacle is absent: outside the site's
+// bounding box by more than the box's own size, so it has no region on any
+// worker path whatever the site's coordinates.
+planning::Vec2 away_from(const planning::Polygon& boundary) {
+  double x1 = -kInf, y1 = -kInf, x0 = kInf, y0 = kInf;
+  for (const auto& p : boundary) {
+    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+  }
+  if (boundary.empty()) x0 = y0 = x1 = y1 = 0.0;
+  const double size = std::max(x1 - x0, y1 - y0) + 1.0;
+  return {x1 + size, y1 + size};
+}
 
 void edge_points(const planning::Polygon& poly, double spacing, std::vector<planning::Vec2>& centres) {
   for (std::size_t k = 0; k < poly.size(); ++k) {

@@ -32,6 +32,11 @@ inline constexpr double kRingSpacing = 0.3;
 /// obstacle appears: a worker inside it then has no plan.
 inline constexpr double kAppearInstant = 1e-3;
 
+/// A point outside the site's bounding box by more than the box's own size:
+/// a body parked there has no region on any worker path (obstacle stand-ins
+/// while absent, fleet units on an off-site leg).
+planning::Vec2 away_from(const planning::Polygon& boundary);
+
 /// The layout of the window [t0, t1] given the epochs (sorted by start, the
 /// first at or before t0).
 TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1);

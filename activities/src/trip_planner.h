@@ -27,14 +27,18 @@ class BodyTimeline {
     planning::MovingBody body;
     std::optional<planning::RouteTimeline> route;
   };
-  explicit BodyTimeline(std::vector<Entry> bodies) : bodies_(std::move(bodies)) {}
+  /// `offsite_point`: where fleet units on an off-site leg are (ScheduleOutcome).
+  explicit BodyTimeline(std::vector<Entry> bodies, std::optional<planning::Vec2> offsite_point = std::nullopt)
+      : bodies_(std::move(bodies)), offsite_point_(offsite_point) {}
   /// Each body's motion restricted to [t0, t1] (positions outside are
   /// clamped, as Trajectory does; exact inside the window), in entry order.
   std::vector<planning::MovingBody> window(double t0, double t1) const;
   const std::vector<Entry>& entries() const { return bodies_; }
+  const std::optional<planning::Vec2>& offsite_point() const { return offsite_point_; }
 
  private:
   std::vector<Entry> bodies_;
+  std::optional<planning::Vec2> offsite_point_;
 };
 
 /// A box body's heading at t0 from its whole motion (for a window cut at t0).

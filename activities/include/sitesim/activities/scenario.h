@@ -105,18 +105,37 @@ struct Equipment {
   SourceMark mark;
 };
 
+/// Where the units of a resource queue in line (docs/scenario-format.md,
+/// "Queues in line"): the unit served stands at `at`, the k-th waiting one
+/// at arc length k * spacing along `line`, which runs from `at` back along
+/// the approach.
+struct QueuePlace {
+  Vec2 at{0.0, 0.0};
+  /// `approach: [dx, dy]`: the direction units drive in as they move up (unit
+  /// vector); the loader then makes `line` a straight one long enough for
+  /// every unit that uses the resource.
+  std::optional<Vec2> direction;
+  /// at, then the approach polyline's points (>= 2 points).
+  std::vector<Vec2> line;
+  double spacing = 0.0;  ///< > 0, centre to centre along the line
+};
+
 /// A capacity-limited server used by fleet cycles (a loader).
 struct Resource {
   std::string id;
   std::int64_t capacity = 1;  ///< > 0
+  /// None: units wait where they are (on one point); else in line at the place.
+  std::optional<QueuePlace> place{};
 };
 
 /// One step of a fleet unit's work cycle.
 struct CycleStep {
-  enum class Kind { use, travel, delay };
+  /// offsite: the unit leaves the site where it stands (no body) and comes
+  /// back there after `duration`.
+  enum class Kind { use, travel, delay, offsite };
   Kind kind = Kind::delay;
   std::string resource;      ///< use: the resource's id
-  Distribution duration;     ///< use, delay
+  Distribution duration;     ///< use, delay, offsite
   std::vector<Vec2> route;   ///< travel: >= 2 points
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
 };
