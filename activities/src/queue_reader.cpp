@@ -155,12 +155,20 @@ void ScenarioParser::check_queue_lines(const Field& top) {
     // The places and the line between them: in the site, out of the initial
     // obstacles; two neighbours' footprints apart also where the line bends.
     const auto n = static_cast<std::size_t>(units);
-    std::vector<Vec2> driven{q.at};
     for (std::size_t k = 0; k + 1 < n; ++k) {
+      // The move-up from place k + 1 to place k, against the site and the initial layout.
       const std::vector<Vec2> leg = queue_leg(q, k);
-      driven.insert(driven.end(), leg.rbegin() + 1, leg.rend());
+      const std::string between = "between queue places " + std::to_string(k) + " and " + std::to_string(k + 1);
+      for (std::size_t j = 0; j + 1 < leg.size(); ++j) {
+        const planning::Segment seg{leg[j], leg[j + 1]};
+        if (!sc_.site.boundary.empty() && !boundary_shape().covers(seg))
+          r_.diags().error(approach.node, approach.path, "the queue line leaves the site " + between);
+        for (const std::size_t o : present_near(leg[j].cwiseMin(leg[j + 1]), leg[j].cwiseMax(leg[j + 1]), {}))
+          if (obstacle_shape(o).crosses_interior(seg))
+            r_.diags().error(approach.node, approach.path,
+                             "the queue line crosses obstacle '" + sc_.site.obstacles[o].id + "' " + between);
+      }
     }
-    if (driven.size() >= 2) check_route_free(approach, driven);
     for (std::size_t k = 1; k < n; ++k) {
       const Vec2 p = queue_place_point(q, k);
       if (!sc_.site.boundary.empty() && boundary_shape().locate(p) == planning::Side::outside)
@@ -176,6 +184,7 @@ void ScenarioParser::check_queue_lines(const Field& top) {
       if (std::none_of(fl.cycle.begin(), fl.cycle.end(),
                        [&](const CycleStep& s) { return s.kind == CycleStep::Kind::use && s.resource == res.id; }))
         continue;
+      if (footprint_length(fl) > q.spacing) continue;  // already an error at `spacing`
       for (std::size_t k = 0; k + 1 < n; ++k) {
         const Vec2 a = queue_place_point(q, k), b = queue_place_point(q, k + 1);
         const bool overlap =
