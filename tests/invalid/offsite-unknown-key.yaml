@@ -1,0 +1,7 @@
+sitesim: 1
+site: {boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]}
+fleets:
+  - {id: t, count: 1, radius: 2, speed: 5, start_at: [90, 50], cycle: [{offsite: {duration: 1h, gate: [90, 50]}}]}
+activities:
+  - {id: haul, work: {fleet: t, cycles: 10}}
+# expect: 4:97: error: fleets[0].cycle[0].offsite.gate: unknown key 'gate' (allowed: duration)
