@@ -4,10 +4,13 @@ description: >
   A four-phase project (site preparation, excavation, foundations, structure)
   over about three weeks. Each phase changes the site layout: the excavation
   opens a pit and a spoil pile, the foundations bring a rebar yard, the
-  structure replaces the pit by the building's footprint. Trucks and mixers
-  park in the south-west corner when they are not working. Dump trucks haul
-  spoil during the excavation, concrete mixers drive in during the
-  foundations, and the crews walk between the site office and their work.
+  structure replaces the pit by the building's footprint. Dump trucks queue
+  in line west of the excavator at the pit's south edge and haul the spoil
+  off the site through the gate to a tip; concrete mixers come from the
+  batching plant through the gate and queue in line for the pump at the pour
+  point; both return to their parks in the south-west corner, where they
+  stand when they are not working. The crews walk between the site office
+  and their work.
 units: {length: m}
 
 site:
@@ -39,33 +42,36 @@ site:
       initially: absent
 
 resources:
-  excavator: {capacity: 1}
-  pump: {capacity: 1}
+  # Trucks (radius 2.5) stand 7 m apart west of pit-edge and move up eastwards.
+  excavator: {at: pit-edge, approach: [1, 0], spacing: 7}
+  # Mixers (radius 2) stand 5 m apart west of pour-point.
+  pump: {at: pour-point, approach: [1, 0], spacing: 5}
 
 fleets:
   - id: dump-trucks
-    count: 3
+    count: 5
     radius: 2.5
     speed: 5.0
     start_at: truck-park
     cycle:
-      - travel: [truck-park, [40, 25], pit-edge]
+      - travel: [truck-park, [30, 25], [35, 30]]           # to the end of the excavator's line
       - use: excavator
         duration: {triangular: {min: 90, mode: 120, max: 180}}
-      - travel: [pit-edge, [100, 25], [110, 70], spoil-tip]  # round the pit's south-east corner, not through it
-      - delay: 60
-      - travel: [spoil-tip, [110, 70], [100, 25], [40, 25], truck-park]
+      - travel: [pit-edge, [100, 25], [100, 75], [40, 75], gate]  # east off the place, round the pit
+      - offsite: {duration: {triangular: {min: 20min, mode: 25min, max: 40min}}}  # to the tip and back
+      - travel: [gate, truck-park]
   - id: mixers
     count: 2
     radius: 2.0
     speed: 4.0
     start_at: mixer-park
     cycle:
-      - travel: [mixer-park, [40, 25], pour-point]
+      - travel: [mixer-park, [20, 40], gate]
+      - offsite: {duration: {uniform: {min: 30min, max: 45min}}}   # to the batching plant and back
+      - travel: [gate, [40, 25], [55, 28]]                 # to the end of the pump's line
       - use: pump
         duration: {uniform: {min: 10min, max: 15min}}
-      - travel: [pour-point, [40, 25], mixer-park]
-      - delay: {exponential: {mean: 20min}}
+      - travel: [pour-point, [100, 25], [100, 75], [40, 75], [20, 40], mixer-park]
 
 workers:
   - id: crew
