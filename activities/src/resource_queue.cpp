@@ -63,7 +63,12 @@ void QueueLine::join(planning::Trajectory& trajectory, const Vec2& from, double 
   const Vec2 to = queue_place_point(q_, members_.size());
   const double drive = (to - from).norm() / speed;
   double start = now;
-  if (!members_.empty()) start = std::max({now, members_.back().start, members_.back().ready - drive});
+  if (!members_.empty()) {
+    start = std::max({now, members_.back().start, members_.back().ready - drive});
+  } else {
+    // Into an empty line: not within a spacing of the place before the last leaver is a spacing away.
+    start = std::max(now, cleared_ - std::max(0.0, drive - q_.spacing / speed));
+  }
   push(trajectory, now, from);
   push(trajectory, start, from);
   push(trajectory, start + drive, to);
@@ -72,6 +77,7 @@ void QueueLine::join(planning::Trajectory& trajectory, const Vec2& from, double 
 
 void QueueLine::leave(double now, double speed) {
   members_.pop_front();
+  cleared_ = now + q_.spacing / speed;
   double ahead_start = now + q_.spacing / speed, ahead_ready = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < members_.size(); ++i) {
     Member& m = members_[i];

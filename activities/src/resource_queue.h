@@ -38,7 +38,8 @@ class QueueLine {
 
   /// A unit standing at `from` joins at `now`: it drives straight to its
   /// place (the knots go into `trajectory`), arriving no earlier than the unit
-  /// ahead reaches its own.
+  /// ahead reaches its own; into an empty line, coming within a spacing of
+  /// the place no earlier than the last leaver is a spacing away.
   void join(planning::Trajectory& trajectory, const Vec2& from, double speed, double now);
   /// When the head (the unit granted the resource) stands at `at`.
   double head_ready() const { return members_.front().ready; }
@@ -57,6 +58,7 @@ class QueueLine {
   static void push(planning::Trajectory& tr, double t, const Vec2& p);
   const QueuePlace& q_;
   std::deque<Member> members_;
+  double cleared_ = -1e300;  // when the last unit to leave is a spacing away from the place
 };
 
 }  // namespace sitesim::activities::detail
