@@ -23,6 +23,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/schedule_p6.cpp
   src/schedule_import_reader.cpp
   src/config_reader.cpp
+  src/calendar_reader.cpp
   src/sweep_expect_reader.cpp
   src/limits.cpp
   src/limits_reader.cpp
@@ -30,6 +31,8 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/bodies.cpp
   src/schedule_model.cpp
   src/equipment_breakdowns.cpp
+  src/working_calendar.cpp
+  src/calendar_motion.cpp
   src/trip_requests.cpp
   src/trip_planner.cpp
   src/body_knots.cpp

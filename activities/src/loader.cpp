@@ -154,6 +154,7 @@ void ScenarioParser::parse(const YAML::Node& root) {
   const Field top{root, "", root};
   r_.expect_map(top, "");
   header(top);
+  if (const Field f = r_.child(top, "calendar"); f.present()) calendar(f);
   site(r_.child(top, "site"));
   if (const Field f = r_.child(top, "resources"); f.present()) resources(f);
   if (const Field f = r_.child(top, "equipment"); f.present()) equipment(f);

@@ -134,6 +134,7 @@ void ScenarioParser::equipment(const Field& f) {
     // references to it do not cascade into "unknown" errors.
     if (q.id.empty()) continue;
     if (!q.route.empty()) driven_routes_.push_back({rt, std::move(driven), sc_.equipment.size()});
+    q.on_calendar = on_calendar(e);
     sc_.equipment.push_back(std::move(q));
   }
 }
@@ -252,6 +253,7 @@ void ScenarioParser::fleets(const Field& f) {
       }
     }
     if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
+    fl.on_calendar = on_calendar(e);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (fl.id.empty()) continue;

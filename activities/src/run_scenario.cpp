@@ -10,6 +10,7 @@
 #include "sitesim/activities/metric_intervals.h"
 #include "sitesim/activities/parallel.h"
 #include "body_knots.h"
+#include "calendar_motion.h"
 #include "equipment_breakdowns.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
@@ -167,6 +168,17 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   std::vector<detail::BodyTimeline::Entry> bodies;
   for (const Equipment& e : sc.equipment) {
     const auto heading = planning::first_leg_heading(e.route);
+    if (sc.calendar && e.on_calendar) {
+      // On the calendar: an explicit trajectory with its stands outside working time.
+      std::optional<engine::RandomStream> failures;
+      if (e.breakdowns)
+        failures = engine::make_stream(seed, static_cast<std::uint64_t>(number), "breakdowns/equipment/" + e.id);
+      detail::FailingMotion m =
+          detail::calendar_equipment(*sc.calendar, e, sc.run.horizon, failures ? &*failures : nullptr);
+      if (e.breakdowns) rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
+      bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
+      continue;
+    }
     if (!e.breakdowns) {
       bodies.push_back({{e.id, e.radius, {}, e.footprint, heading}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
       continue;

@@ -124,6 +124,13 @@ class ScenarioParser {
   // schedule_import_reader.cpp: schedule.import
   void schedule(const Field& f);
   void imported_activities(const Field& f, const Field& import, const std::string& name, const ImportedSchedule& plan, bool days);
+  // calendar_reader.cpp
+  void calendar(const Field& f);
+  std::optional<DaySpan> day_span(const Field& f);
+  /// One span or a list of spans (or `off` when `allow_off`), sorted; overlaps are errors.
+  std::optional<std::vector<DaySpan>> day_spans(const Field& f, bool allow_off);
+  /// The entry's `calendar` key: false for `none` (it keeps elapsed time).
+  bool on_calendar(const Field& entry);
   // config_reader.cpp
   void header(const Field& root);
   void planning(const Field& f);

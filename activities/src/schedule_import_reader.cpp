@@ -20,6 +20,13 @@ void ScenarioParser::schedule(const Field& f) {
     auto c = r_.choice(clk, {"working", "days"});
     ok = c.has_value();
     days = c && *c == "days";
+    // clock: days already spreads the working hours over whole days.
+    if (days && sc_.calendar) {
+      r_.diags().error(clk.node, clk.path,
+                       "'clock: days' folds working time into days, which the top-level 'calendar' already models; "
+                       "use 'clock: working' with a calendar");
+      ok = false;
+    }
   }
   if (map.present() && !map.node.IsMap()) {
     r_.diags().error(map.node, map.path,

@@ -1,5 +1,7 @@
 #include "schedule_model.h"
 
+#include "calendar_motion.h"
+
 #include "sitesim/activities/distribution_sample.h"
 
 #include "sitesim/engine/random.h"
@@ -110,12 +112,15 @@ class ScheduleModel {
       FleetState& fleet = fleets_[fleet_index(a.work->fleet)];
       co_await fleet.lock->request();
     }
+    // A calendar activity starts with the next shift (docs/scenario-format.md, Calendar).
+    if (const WorkingCalendar* cal = calendar(a.on_calendar); cal && !cal->is_working(sim_.now()))
+      co_await sim_.timeout(cal->next_working(sim_.now()) - sim_.now());
     records_[i].start = sim_.now();
     records_[i].started = true;
     apply(a.layout);
     if (a.duration) {
       auto rng = engine::make_stream(seed_, static_cast<std::uint64_t>(rep_), "activity/" + a.id);
-      co_await sim_.timeout(sample(rng, *a.duration));
+      co_await sim_.timeout(elapsed(calendar(a.on_calendar), sample(rng, *a.duration)));
     } else {
       co_await start_work(i, *a.work).wait();
     }
@@ -150,7 +155,7 @@ class ScheduleModel {
     ++fleets_[f].cycles;
     ++records_[activity_index].cycles;
     if (ws->completed != ws->target) return;
-    fleets_[f].active += sim_.now() - records_[activity_index].start;
+    fleets_[f].active += worked(f, records_[activity_index].start, sim_.now());
     fleets_[f].working_since.reset();
     fleets_[f].lock->release();
     ws->done->fire();
@@ -172,7 +177,13 @@ class ScheduleModel {
             add_knot(unit, sim_.now(), unit.pos);
             unit.busy += dt;
             unit.busy_until = sim_.now() + dt;
-            co_await sim_.timeout(dt);
+            double wait = dt;
+            if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
+              // Mid-leg at a shift's end it stands where it is until the next one.
+              unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, target, dt, unit.trajectory.knots);
+              wait = unit.busy_until - sim_.now();
+            }
+            co_await sim_.timeout(wait);
             unit.pos = target;
             add_knot(unit, sim_.now(), target);
           }
@@ -182,8 +193,9 @@ class ScheduleModel {
         if (r) co_await r->request();
         const double d = sample(*unit.rng, step.duration);
         unit.busy += d;
-        unit.busy_until = sim_.now() + d;
-        co_await sim_.timeout(d);
+        const double wait = elapsed(calendar(fleet.on_calendar), d);
+        unit.busy_until = sim_.now() + wait;
+        co_await sim_.timeout(wait);
         if (r) r->release();
       }
       cycle_done(f, ws, activity_index);
@@ -215,9 +227,16 @@ class ScheduleModel {
               }
               add_knot(unit, sim_.now(), unit.pos);
               const double run = operate(unit, left);
-              co_await sim_.timeout(run);
-              left -= run;  // exactly 0 after the last stretch
-              unit.pos = left > 0.0 ? Vec2(from + (target - from) * ((dt - left) / dt)) : target;
+              const double rest = left - run;  // exactly 0 after the last stretch
+              const Vec2 to = rest > 0.0 ? Vec2(from + (target - from) * ((dt - rest) / dt)) : target;
+              double wait = run;
+              if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
+                unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, to, run, unit.trajectory.knots);
+                wait = unit.busy_until - sim_.now();
+              }
+              co_await sim_.timeout(wait);
+              left = rest;
+              unit.pos = to;
               add_knot(unit, sim_.now(), unit.pos);
             }
           }
@@ -232,7 +251,9 @@ class ScheduleModel {
           }
           if (r) co_await r->request();
           const double run = operate(unit, left);
-          co_await sim_.timeout(run);
+          const double wait = elapsed(calendar(fleet.on_calendar), run);
+          unit.busy_until = sim_.now() + wait;
+          co_await sim_.timeout(wait);
           left -= run;
           if (r) r->release();
         } while (left > 0.0);
@@ -259,11 +280,24 @@ class ScheduleModel {
     add_knot(unit, sim_.now(), unit.pos);
     ++unit.breakdowns;
     unit.repair_time += repair;
-    unit.repair_until = sim_.now() + repair;
+    const double wait = elapsed(calendar(fleet.on_calendar), repair);
+    unit.repair_until = sim_.now() + wait;
     unit.repair_activity = activity_index;
     records_[activity_index].down_time += repair;
     unit.to_failure = sample(*unit.failures, fleet.breakdowns->every);
-    return repair;
+    return wait;
+  }
+
+  // The site calendar when `on` (the entry did not opt out), else null.
+  const WorkingCalendar* calendar(bool on) const { return on && sc_.calendar ? &*sc_.calendar : nullptr; }
+  // Elapsed seconds from now that `work` seconds of working time take.
+  double elapsed(const WorkingCalendar* cal, double work) const {
+    return cal ? cal->add_working(sim_.now(), work) - sim_.now() : work;
+  }
+  // Seconds of fleet f's clock in [a, b]: working seconds on a calendar.
+  double worked(std::size_t f, double a, double b) const {
+    const WorkingCalendar* cal = calendar(sc_.fleets[f].on_calendar);
+    return cal ? cal->working_between(a, b) : b - a;
   }
 
   static void add_knot(Unit& unit, double t, const Vec2& p) {
@@ -289,6 +323,13 @@ class ScheduleModel {
     epochs_.push_back(std::move(e));
   }
 
+  // What a step or repair ending at `until` still had to do at the horizon,
+  // on the clock of fleet `fs` (working seconds on a calendar).
+  double remaining(const FleetState& fs, double until) const {
+    const auto f = static_cast<std::size_t>(&fs - fleets_.data());
+    return worked(f, std::min(until, sim_.now()), until);
+  }
+
   ScheduleOutcome outcome(std::string trace) {
     ScheduleOutcome out;
     out.finished = std::all_of(finished_.begin(), finished_.end(), [](const auto& s) { return s->fired(); });
@@ -299,7 +340,7 @@ class ScheduleModel {
     // A repair still running at the horizon counts up to it.
     for (const FleetState& fs : fleets_)
       for (const Unit& u : fs.units)
-        out.activities[u.repair_activity].down_time -= std::max(0.0, u.repair_until - sim_.now());
+        out.activities[u.repair_activity].down_time -= remaining(fs, u.repair_until);
     out.epochs = epochs_;
     for (std::size_t f = 0; f < sc_.fleets.size(); ++f) out.fleets.push_back(fleet_record(f, out));
     for (const auto& r : sc_.resources) {
@@ -319,13 +360,13 @@ class ScheduleModel {
     fr.breaks_down = sc_.fleets[f].breakdowns.has_value();
     double busy = 0.0;
     for (std::size_t u = 0; u < fs.units.size(); ++u) {
-      busy += fs.units[u].busy - std::max(0.0, fs.units[u].busy_until - sim_.now());
+      busy += fs.units[u].busy - remaining(fs, fs.units[u].busy_until);
       fr.breakdowns += fs.units[u].breakdowns;
-      fr.repair_time += fs.units[u].repair_time - std::max(0.0, fs.units[u].repair_until - sim_.now());
+      fr.repair_time += fs.units[u].repair_time - remaining(fs, fs.units[u].repair_until);
       out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory,
                            sc_.fleets[f].footprint});
     }
-    const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);
+    const double active = fs.active + (fs.working_since ? worked(f, *fs.working_since, sim_.now()) : 0.0);
     fr.worked = active;
     const double denom = static_cast<double>(fr.count) * active;
     fr.utilization = denom > 0.0 ? std::min(1.0, busy / denom) : 0.0;

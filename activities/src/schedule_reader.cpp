@@ -168,6 +168,7 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& i
     ok = a.work.has_value();
   }
   ok = activity_effects(f, a) && ok;
+  a.on_calendar = on_calendar(f);
   if (!ok) return std::nullopt;
   return a;
 }

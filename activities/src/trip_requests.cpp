@@ -10,8 +10,9 @@ namespace sitesim::activities::detail {
 namespace {
 
 // Departures of one template inside [begin, end): a one-off trip departs at
-// begin + depart; a recurring one at begin + start + k * every.
-void departures(const Trip& t, double begin, double end, std::vector<double>& out) {
+// begin + depart; a recurring one at begin + start + k * every, skipping
+// those outside the calendar's working time (docs/scenario-format.md, Calendar).
+void departures(const Trip& t, double begin, double end, const WorkingCalendar* cal, std::vector<double>& out) {
   if (!t.every) {
     if (begin + t.depart < end || t.depart == 0.0) out.push_back(begin + t.depart);
     return;
@@ -20,6 +21,7 @@ void departures(const Trip& t, double begin, double end, std::vector<double>& ou
   for (std::int64_t k = 0;; ++k) {
     const double d = begin + t.start + static_cast<double>(k) * *t.every;
     if (d >= stop) break;
+    if (cal && !cal->is_working(d)) continue;
     out.push_back(d);
   }
 }
@@ -32,11 +34,12 @@ std::vector<TripRequest> list_trips(const Scenario& sc, const ScheduleOutcome& o
   // horizon when the scenario has no activities).
   const double project_end = sc.activities.empty() ? sc.run.horizon : outcome.makespan;
   std::vector<double> times;
+  const WorkingCalendar* cal = sc.calendar ? &*sc.calendar : nullptr;
   for (std::size_t w = 0; w < sc.workers.size(); ++w) {
     for (std::size_t k = 0; k < sc.workers[w].trips.size(); ++k) {
       const Trip& t = sc.workers[w].trips[k];
       times.clear();
-      departures(t, 0.0, t.every ? project_end : sc.run.horizon, times);
+      departures(t, 0.0, t.every ? project_end : sc.run.horizon, cal, times);
       for (double d : times)
         out.push_back({d, w, &t, "workers[" + std::to_string(w) + "].trips[" + std::to_string(k) + "]", ""});
     }
@@ -51,7 +54,7 @@ std::vector<TripRequest> list_trips(const Scenario& sc, const ScheduleOutcome& o
       std::size_t w = 0;
       while (sc.workers[w].id != at.worker) ++w;
       times.clear();
-      departures(at.trip, rec.start, end, times);
+      departures(at.trip, rec.start, end, cal, times);
       for (double d : times)
         out.push_back({d, w, &at.trip, "activities[" + std::to_string(a) + "].trips[" + std::to_string(k) + "]",
                        act.id});

@@ -65,7 +65,23 @@ std::string summary_html(const activities::Scenario& sc, const activities::Repli
     row("equipment breakdowns", v);
   }
   row("length unit", xml_escape(sc.length_unit));
+  if (sc.calendar) {
+    row("project start", sc.calendar->wall_clock(0.0) + " local site time (calendar)");
+    if (rep.finished) row("project finish", sc.calendar->wall_clock(rep.makespan) + " local site time");
+  }
   return s + "</table>";
+}
+
+// With a calendar: each activity's start and finish as local site time
+// (the Gantt chart's axis stays in seconds from the start).
+std::string calendar_html(const activities::Scenario& sc, const activities::ReplicationResult& rep) {
+  if (!sc.calendar) return {};
+  std::string s = "<table class=\"summary\" id=\"activity-clock\"><tr><th>activity</th><th>start (local)</th>"
+                  "<th>finish (local)</th></tr>";
+  for (const auto& a : rep.activities)
+    s += "<tr><td>" + xml_escape(a.id) + "</td><td>" + (a.started ? sc.calendar->wall_clock(a.start) : "not started") +
+         "</td><td>" + (a.finished ? sc.calendar->wall_clock(a.finish) : "not finished") + "</td></tr>";
+  return s + "</table>\n";
 }
 
 std::string thinning_html(const ordered_json& th) {
@@ -136,7 +152,7 @@ std::string render_report_html(const activities::Scenario& sc, const activities:
                      title + "</title>\n<style>\n" + report::report_css() + "</style>\n</head>\n<body>\n<header><h1>" +
                      title + "</h1>\n<p class=\"note\">" + xml_escape(sc.description) + "</p>\n<p class=\"note\">Seed " +
                      std::to_string(result.seed) + ", replication " + std::to_string(rep.replication) + " of " +
-                     std::to_string(n) + " shown.</p>\n" + summary_html(sc, rep) + "\n" +
+                     std::to_string(n) + " shown.</p>\n" + summary_html(sc, rep) + "\n" + calendar_html(sc, rep) +
                      thinning_html(data["thinning"]) + "\n</header>\n<main>" + kBody + "</main>\n";
   page += "<script type=\"application/json\" id=\"sitesim-data\">" + script_safe_json(data) + "</script>\n";
   page += "<script>\n" + report::report_js() + "</script>\n</body>\n</html>\n";

@@ -70,15 +70,30 @@ constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begi
 constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
 constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
 
-// A start or finish the horizon came before is an empty cell, not 0.
-void activity_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& a : rep.activities)
-    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + (a.started ? format_number(a.start) : "") +
-           "," + (a.finished ? format_number(a.finish) : "") + "," + std::to_string(a.cycles) + "," +
-           (a.finished ? "true" : "false") + "," + format_number(a.down_time) + "\n";
+// With a calendar, activities.csv and trips.csv end with wall-clock columns
+// (local site time, docs/cli.md); the seconds columns stay as they are.
+std::string header(const char* base, const activities::Scenario& sc, const char* clock_columns) {
+  std::string h = base;
+  if (sc.calendar) h.insert(h.size() - 1, std::string(",") + clock_columns);
+  return h;
 }
 
-void trip_rows(const ReplicationResult& rep, std::string& out) {
+std::string clock_cell(const activities::Scenario& sc, bool known, double t) {
+  return known ? sc.calendar->wall_clock(t) : std::string();
+}
+
+// A start or finish the horizon came before is an empty cell, not 0.
+void activity_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
+  for (const auto& a : rep.activities) {
+    out += std::to_string(rep.replication) + "," + csv_cell(a.id) + "," + (a.started ? format_number(a.start) : "") +
+           "," + (a.finished ? format_number(a.finish) : "") + "," + std::to_string(a.cycles) + "," +
+           (a.finished ? "true" : "false") + "," + format_number(a.down_time);
+    if (sc.calendar) out += "," + clock_cell(sc, a.started, a.start) + "," + clock_cell(sc, a.finished, a.finish);
+    out += "\n";
+  }
+}
+
+void trip_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
   for (const auto& t : rep.trips) {
     out += std::to_string(rep.replication) + "," + std::to_string(t.index) + "," + csv_cell(t.worker) + "," +
            csv_cell(t.source) + "," + csv_cell(t.activity) + "," + std::to_string(t.epoch) + "," +
@@ -87,7 +102,9 @@ void trip_rows(const ReplicationResult& rep, std::string& out) {
            format_number(t.naive_arrive) + "," + std::to_string(t.alternatives) + "," +
            std::to_string(t.naive_conflicts) + "," + std::to_string(t.residual_conflicts) + "," +
            format_number(t.exposure) + "," + format_number(t.min_clearance) + "," + format_number(t.shortest_length) +
-           "," + format_optional(t.shortest_arrive) + "," + format_number(t.detour) + "\n";
+           "," + format_optional(t.shortest_arrive) + "," + format_number(t.detour);
+    if (sc.calendar) out += "," + clock_cell(sc, true, t.depart) + "," + clock_cell(sc, t.status != activities::TripStatus::unreachable, t.arrive);
+    out += "\n";
   }
 }
 
@@ -192,8 +209,8 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
 
 RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
     : scenario_(scenario), dir_(std::move(dir)) {
-  files_.emplace_back(dir_ + "/activities.csv", kActivitiesHeader);
-  files_.emplace_back(dir_ + "/trips.csv", kTripsHeader);
+  files_.emplace_back(dir_ + "/activities.csv", header(kActivitiesHeader, scenario, "start_clock,finish_clock"));
+  files_.emplace_back(dir_ + "/trips.csv", header(kTripsHeader, scenario, "depart_clock,arrive_clock"));
   files_.emplace_back(dir_ + "/conflicts.csv", kConflictsHeader);
   files_.emplace_back(dir_ + "/epochs.csv", kEpochsHeader);
   if (trace) files_.emplace_back(dir_ + "/events.csv", kEventsHeader);
@@ -203,10 +220,10 @@ RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::stri
 
 void RunOutputStream::add(const ReplicationResult& rep) {
   std::string rows;
-  activity_rows(rep, rows);
+  activity_rows(scenario_, rep, rows);
   files_[0].write(rows);
   rows.clear();
-  trip_rows(rep, rows);
+  trip_rows(scenario_, rep, rows);
   files_[1].write(rows);
   rows.clear();
   conflict_rows(rep, rows);

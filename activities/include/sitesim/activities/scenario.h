@@ -4,6 +4,7 @@
 /// every rule of the format's validation list; later stages never re-check.
 /// Lengths are in the scenario's length unit, times in seconds.
 
+#include "sitesim/activities/working_calendar.h"
 #include "sitesim/planning/geometry.h"
 #include "sitesim/planning/moving_body.h"
 
@@ -102,6 +103,9 @@ struct Equipment {
   /// None: it never fails. Else it stands for each repair where it failed and
   /// then goes on along its route (the rest of the motion shifts later).
   std::optional<Breakdowns> breakdowns;
+  /// Its motion (and breakdown operating time) progresses in the site's
+  /// working time only; false with `calendar: none` or without a calendar.
+  bool on_calendar = true;
   SourceMark mark;
 };
 
@@ -131,6 +135,7 @@ struct Fleet {
   Vec2 start_at{0.0, 0.0};
   std::vector<CycleStep> cycle;  ///< non-empty
   std::optional<Breakdowns> breakdowns;  ///< none: the units never fail
+  bool on_calendar = true;  ///< steps progress in working time (`calendar: none`: false)
   SourceMark mark;
 };
 
@@ -192,6 +197,9 @@ struct Activity {
   LayoutEffect layout;     ///< applied at the activity's start
   LayoutEffect on_finish;  ///< applied at its finish
   std::vector<ActivityTrip> trips;
+  /// Starts at the next working instant and its duration progresses in
+  /// working time; false with `calendar: none` (curing) or without a calendar.
+  bool on_calendar = true;
   SourceMark mark;
 };
 
@@ -259,6 +267,8 @@ struct Scenario {
   std::string name;
   std::string description;
   std::string length_unit = "m";
+  /// `calendar:`; none: every instant is working time (the clock of format 1).
+  std::optional<WorkingCalendar> calendar;
   Site site;
   std::vector<Equipment> equipment;
   std::vector<Resource> resources;

@@ -1,0 +1,147 @@
+// Runs on a working calendar (docs/scenario-format.md section 9.7) against
+// closed forms: activity durations, fleet legs and scripted motion progress
+// in working time only; recurring trips outside it are skipped.
+#include "sitesim/activities/loader.h"
+#include "sitesim/activities/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace sitesim::activities {
+namespace {
+
+constexpr double H = 3600.0, D = 86400.0;
+
+Scenario load(const std::string& calendar, const std::string& rest) {
+  std::ostringstream y;
+  y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [200, 0], [200, 100], [0, 100]]\n"
+    << "  points: {A: [10, 50], B: [110, 50], C: [10, 90], E: [110, 90]}\n"
+    << calendar << rest;
+  LoadResult r = load_scenario_text(y.str(), "calendar.yaml");
+  EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
+  EXPECT_TRUE(r.diagnostics.empty()) << r.diagnostics[0].to_string();
+  return *r.scenario;
+}
+
+// Mon-Fri 08:00-17:00 with a 12:00-13:00 lunch: 8 working hours a day.
+const char* kOffice =
+    "calendar:\n  start: 2026-03-02 08:00\n"
+    "  hours: {mon: 08:00-17:00, tue: 08:00-17:00, wed: 08:00-17:00, thu: 08:00-17:00, fri: 08:00-17:00}\n"
+    "  breaks: [12:00-13:00]\n";
+
+// 07:00-16:00 every weekday; t = 0 is Monday 15:59, a minute before the shift ends.
+const char* kLateStart =
+    "calendar:\n  start: 2026-03-02 15:59\n"
+    "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: 07:00-16:00}\n";
+
+Vec2 position(const BodyKnots& b, double t) {
+  planning::Trajectory tr;
+  for (const auto& k : b.knots) tr.knots.push_back({k.t, k.p});
+  return tr.position(t);
+}
+
+TEST(CalendarRun, FortyHoursOfWorkEndFridayAtFiveAndCuringRunsAroundTheClock) {
+  const Scenario sc = load(kOffice,
+                           "activities:\n"
+                           "  - {id: build, duration: 40h}\n"
+                           "  - {id: cure, after: [build], duration: 3d, calendar: none}\n"
+                           "  - {id: inspect, after: [{id: build, lag: 1h}], duration: 2h}\n");
+  const ReplicationResult rep = run_scenario(sc).replications.at(0);
+  // Monday 08:00 + 4 days + 9 h = Friday 17:00.
+  EXPECT_EQ(rep.activities.at(0).finish, 4 * D + 9 * H);
+  EXPECT_EQ(sc.calendar->wall_clock(rep.activities.at(0).finish), "2026-03-06T17:00:00");
+  // Curing opts out: 3 days of elapsed time from Friday 17:00.
+  EXPECT_EQ(rep.activities.at(1).start, 4 * D + 9 * H);
+  EXPECT_EQ(rep.activities.at(1).finish, 7 * D + 9 * H);
+  // The lag is elapsed (ready Friday 18:00); the work waits for Monday 08:00
+  // and ends at 10:00.
+  EXPECT_EQ(rep.activities.at(2).start, 7 * D);
+  EXPECT_EQ(rep.activities.at(2).finish, 7 * D + 2 * H);
+  EXPECT_EQ(rep.makespan, 7 * D + 9 * H);
+}
+
+TEST(CalendarRun, AUnitMidLegAtTheShiftEndStandsUntilTheNextShift) {
+  const std::string fleet =
+      "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{travel: [A, B]}]}\n"
+      "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 1}}\n";
+  RunOptions o;
+  o.body_knots = true;
+  const ReplicationResult rep = run_scenario(load(kLateStart, fleet), o).replications.at(0);
+  // 60 s of the 100 s leg before 16:00; the other 40 s from Tuesday 07:00 (t = 60 + 15 h).
+  EXPECT_EQ(rep.activities.at(0).finish, 60.0 + 15 * H + 40.0);
+  const BodyKnots& unit = rep.body_knots.at(0);
+  EXPECT_EQ(position(unit, 60.0), Vec2(70.0, 50.0));
+  EXPECT_EQ(position(unit, 8 * H), Vec2(70.0, 50.0));  // standing overnight
+  EXPECT_EQ(position(unit, 60.0 + 15 * H), Vec2(70.0, 50.0));
+  EXPECT_EQ(position(unit, 60.0 + 15 * H + 20.0), Vec2(90.0, 50.0));
+  // Utilisation over working time: it drove the whole 100 working seconds it worked.
+  EXPECT_DOUBLE_EQ(rep.fleets.at(0).utilization, 1.0);
+  EXPECT_DOUBLE_EQ(rep.fleets.at(0).worked, 100.0);
+}
+
+TEST(CalendarRun, AFleetThatOptsOutDrivesThroughTheNight) {
+  const std::string fleet =
+      "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{travel: [A, B]}, {delay: 60}],"
+      " calendar: none}\n"
+      "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 1}, calendar: none}\n";
+  const ReplicationResult rep = run_scenario(load(kLateStart, fleet)).replications.at(0);
+  EXPECT_EQ(rep.activities.at(0).finish, 160.0);
+}
+
+TEST(CalendarRun, ScriptedEquipmentStandsOutsideWorkingTime) {
+  const std::string eq =
+      "equipment:\n  - {id: roller, radius: 1, speed: 1, route: [A, B], start: 0}\n"
+      "  - {id: pump, radius: 1, speed: 1, route: [C, E], start: 0, calendar: none}\n";
+  RunOptions o;
+  o.body_knots = true;
+  Scenario sc = load(kLateStart, eq + "run: {horizon: 2d}\n");
+  const ReplicationResult rep = run_scenario(sc, o).replications.at(0);
+  const BodyKnots& roller = rep.body_knots.at(0);
+  EXPECT_EQ(position(roller, 30.0), Vec2(40.0, 50.0));
+  EXPECT_EQ(position(roller, 10 * H), Vec2(70.0, 50.0));
+  EXPECT_EQ(position(roller, 60.0 + 15 * H + 10.0), Vec2(80.0, 50.0));
+  EXPECT_EQ(position(roller, 60.0 + 15 * H + 40.0), Vec2(110.0, 50.0));
+  EXPECT_EQ(position(roller, 1.5 * D), Vec2(110.0, 50.0));
+  const BodyKnots& pump = rep.body_knots.at(1);
+  EXPECT_EQ(position(pump, 90.0), Vec2(100.0, 90.0));  // around the clock
+}
+
+// Hourly departures from 06:00 on a 07:00-16:00 day: 07:00 ... 15:00 depart
+// (9 trips); 06:00 is before the shift and 16:00 is its end. A lunch break
+// 12:00-13:00 takes the 12:00 departure too.
+TEST(CalendarRun, RecurringTripsOutsideWorkingTimeAreSkipped) {
+  const std::string day = "calendar:\n  start: 2026-03-02 00:00\n  hours: {mon: 07:00-16:00}\n";
+  const std::string crew =
+      "workers:\n  - id: crew\n    radius: 0.5\n    speed: 1.2\n"
+      "    trips: [{from: C, to: E, every: 1h, start: 6h, until: 20h}]\n"
+      "run: {horizon: 1d}\n";
+  const ReplicationResult rep = run_scenario(load(day, crew)).replications.at(0);
+  std::vector<double> departs;
+  for (const auto& t : rep.trips) departs.push_back(t.depart);
+  std::vector<double> expected;
+  for (int h = 7; h <= 15; ++h) expected.push_back(h * H);
+  EXPECT_EQ(departs, expected);
+
+  const ReplicationResult lunch =
+      run_scenario(load(day + "  breaks: [12:00-13:00]\n", crew)).replications.at(0);
+  departs.clear();
+  for (const auto& t : lunch.trips) departs.push_back(t.depart);
+  expected.erase(expected.begin() + 5);  // 12:00
+  EXPECT_EQ(departs, expected);
+}
+
+TEST(CalendarRun, NoneWithoutACalendarIsWarnedAbout) {
+  const LoadResult r = load_scenario_text(
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]\n"
+      "activities:\n  - {id: cure, duration: 3d, calendar: none}\n",
+      "none.yaml");
+  ASSERT_TRUE(r.scenario);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].to_string(),
+            "none.yaml:5:41: warning: activities[0].calendar: 'calendar: none' has no effect: the scenario has no "
+            "top-level 'calendar'");
+}
+
+}  // namespace
+}  // namespace sitesim::activities
