@@ -35,7 +35,16 @@ void ScenarioParser::header(const Field& root) {
   }
   if (const Field u = r_.child(root, "units"); u.present() && r_.expect_map(u, "units")) {
     if (const Field l = r_.child(u, "length"); l.present()) {
-      if (auto v = r_.string(l)) sc_.length_unit = *v;
+      // Plain numbers are in this unit and quantities with units convert to
+      // it, so it is a unit of the closed list, not a free label.
+      if (auto v = r_.string(l); v && (*v == "m" || *v == "ft")) {
+        sc_.length_unit = *v;
+        r_.set_length_unit(*v);
+      } else if (v) {
+        r_.diags().error(l.node, l.path,
+                         "unsupported length unit '" + *v + "': units.length is m or ft (plain numbers are in it); "
+                         "convert the file's lengths and speeds to one of them, or write each with its unit");
+      }
     }
   }
 }
@@ -45,11 +54,11 @@ void ScenarioParser::planning(const Field& f) {
     return;
   PlanningConfig& p = sc_.planning;
   if (const Field k = r_.child(f, "sample_spacing"); k.present()) {
-    if (auto v = r_.number(k); v && r_.positive(k, *v)) p.sample_spacing = *v;
+    if (auto v = r_.quantity(k, Dimension::length); v && r_.positive(k, *v)) p.sample_spacing = *v;
   }
   for (auto [key, dest] : {std::pair{"margin", &p.margin}, std::pair{"safety_buffer", &p.safety_buffer}}) {
     if (const Field k = r_.child(f, key); k.present()) {
-      if (auto v = r_.number(k); v && r_.non_negative(k, *v)) *dest = *v;
+      if (auto v = r_.quantity(k, Dimension::length); v && r_.non_negative(k, *v)) *dest = *v;
     }
   }
   if (const Field k = r_.child(f, "alternatives"); k.present()) {

@@ -68,7 +68,9 @@ void ScenarioParser::positive_numbers(const Field& entry,
                                       std::initializer_list<std::pair<const char*, double*>> keys) {
   for (auto [key, dest] : keys) {
     const Field k = r_.child(entry, key);
-    auto v = r_.require(k) ? r_.number(k) : std::nullopt;
+    // `speed` is a speed; `radius`, `length` and `width` are lengths (units allowed, section 2.2).
+    const Dimension dim = std::string(key) == "speed" ? Dimension::speed : Dimension::length;
+    auto v = r_.require(k) ? r_.quantity(k, dim) : std::nullopt;
     if (v && r_.positive(k, *v)) *dest = *v;
   }
 }

@@ -396,6 +396,82 @@ std::string id_defect(const std::string& name) {
   return {};
 }
 
+namespace {
+constexpr UnitInfo kUnits[] = {
+    {"m", Dimension::length, 1.0, 1.0},          {"ft", Dimension::length, 0.3048, 1.0},
+    {"m/s", Dimension::speed, 1.0, 1.0},         {"km/h", Dimension::speed, 1000.0, 3600.0},
+    {"mph", Dimension::speed, 1609.344, 3600.0}, {"ft/s", Dimension::speed, 0.3048, 1.0},
+    {"s", Dimension::duration, 1.0, 1.0},        {"min", Dimension::duration, 60.0, 1.0},
+    {"h", Dimension::duration, 3600.0, 1.0},     {"d", Dimension::duration, 86400.0, 1.0},
+};
+
+const char* dimension_name(Dimension d) {
+  return d == Dimension::length ? "length" : d == Dimension::speed ? "speed" : "duration";
+}
+
+std::string units_of(Dimension d) {
+  std::string out;
+  for (const UnitInfo& u : kUnits)
+    if (u.dim == d) out += std::string(out.empty() ? "" : ", ") + u.name;
+  return out;
+}
+}  // namespace
+
+const UnitInfo* find_unit(const std::string& name) {
+  for (const UnitInfo& u : kUnits)
+    if (name == u.name) return &u;
+  return nullptr;
+}
+
+double convert(double value, const UnitInfo& unit, const UnitInfo& to) {
+  if (&unit == &to || (unit.num == to.num && unit.den == to.den)) return value;
+  // In SI first (value * num / den), then into `to`.
+  return value * unit.num / unit.den * to.den / to.num;
+}
+
+std::optional<std::pair<double, std::string>> split_quantity(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
+                             text[i] == 'e' || text[i] == 'E' || text[i] == '+' || text[i] == '-')) {
+    ++i;
+  }
+  auto value = to_double(text.substr(0, i));
+  if (!value) return std::nullopt;
+  std::string unit = text.substr(i);
+  unit.erase(0, unit.find_first_not_of(' '));
+  return std::pair{*value, unit};
+}
+
+std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
+  const std::string per_second = dim == Dimension::speed ? "/s" : "";
+  const std::string what = std::string("expected a ") + dimension_name(dim) + " (a number in " + length_unit_ +
+                           per_second + " or with a unit: " + units_of(dim) + ")";
+  if (!f.node.IsScalar()) {
+    d_.error(f.blame(), f.path, what + ", found " + describe(f.node));
+    return std::nullopt;
+  }
+  const std::string& s = f.node.Scalar();
+  const auto q = split_quantity(s);
+  // A plain number (or text that is no number at all): number() says why.
+  if (!q || q->second.empty() || s.find_first_not_of("0123456789.eE+- ") == std::string::npos) return number(f);
+  const UnitInfo* unit = find_unit(q->second);
+  if (!unit) {
+    d_.error(f.node, f.path, what + ", found " + quoted(s) + " (unknown unit '" + q->second + "')");
+    return std::nullopt;
+  }
+  if (unit->dim != dim) {
+    d_.error(f.node, f.path, what + ", found a " + dimension_name(unit->dim) + " " + quoted(s));
+    return std::nullopt;
+  }
+  const UnitInfo* file_unit = find_unit(dim == Dimension::speed ? length_unit_ + "/s" : length_unit_);
+  const double v = file_unit ? convert(q->first, *unit, *file_unit) : q->first;
+  if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude || too_small(v)) {
+    d_.error(f.node, f.path, std::string(dimension_name(dim)) + " out of range: " + quoted(s));
+    return std::nullopt;
+  }
+  return v;
+}
+
 std::optional<double> parse_duration(const std::string& text) {
   std::size_t i = 0;
   while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
@@ -425,7 +501,11 @@ std::optional<double> Reader::duration(const Field& f) {
   auto v = parse_duration(s);
   if (!v && s.find_first_not_of("0123456789.eE+-") == std::string::npos) return number(f);  // says why
   if (!v) {
+    // A unit of another dimension (`5 m`) is named as such.
+    const auto q = split_quantity(s);
+    const UnitInfo* unit = q ? find_unit(q->second) : nullptr;
     d_.error(f.node, f.path, "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
+                                 (unit ? std::string("a ") + dimension_name(unit->dim) + " " : std::string()) +
                                  quoted(s));
     return std::nullopt;
   }

@@ -19,6 +19,28 @@ namespace sitesim::activities::detail {
 /// Tag prefix of values replaced by `--set KEY=VALUE` (see overrides.cpp).
 inline constexpr const char* kOverrideTag = "!sitesim-set:";
 
+/// What a quantity measures.
+enum class Dimension { length, speed, duration };
+
+/// A unit of the closed list: its dimension and its size in metres, metres
+/// per second or seconds as a ratio num / den (so that 7 km/h is 7 * 1000 / 3600).
+struct UnitInfo {
+  const char* name;
+  Dimension dim;
+  double num;
+  double den;
+};
+
+/// The unit named `name` (`m`, `ft`; `m/s`, `km/h`, `mph`, `ft/s`; `s`, `min`, `h`, `d`), or null.
+const UnitInfo* find_unit(const std::string& name);
+
+/// `value` given in `unit` expressed in `to` (a unit of the same dimension).
+double convert(double value, const UnitInfo& unit, const UnitInfo& to);
+
+/// Splits `text` into a number and the unit after it (spaces between
+/// allowed); none when the text does not start with a number.
+std::optional<std::pair<double, std::string>> split_quantity(const std::string& text);
+
 /// Collects diagnostics for one file.
 class Diagnostics {
  public:
@@ -105,6 +127,13 @@ class Reader {
   /// of comparisons so that many unknown references against many ids stay linear.
   std::string hint(const std::string& word, const std::vector<std::string>& candidates);
   std::optional<double> duration(const Field& f);      ///< seconds, >= 0
+  /// A length or a speed (docs/scenario-format.md section 2.2): a plain
+  /// number in units.length (per second), or a number with a unit of the
+  /// closed list (`1.5 m`, `7 km/h`), converted to units.length; a unit of
+  /// another dimension (`speed: 3 s`) is an error.
+  std::optional<double> quantity(const Field& f, Dimension dim);
+  /// Metres per units.length (1 for m, 0.3048 for ft), set once the header is read.
+  void set_length_unit(const std::string& unit) { length_unit_ = unit; }
   std::optional<Vec2> point(const Field& f, const Site* site);
   std::optional<Polygon> polygon(const Field& f, const Site* site);
   std::optional<Distribution> distribution(const Field& f);
@@ -118,6 +147,7 @@ class Reader {
  private:
   std::optional<Distribution> distribution_map(const Field& f);
   Diagnostics& d_;
+  std::string length_unit_ = "m";
   std::size_t hint_budget_ = 2'000'000;  ///< candidates left to compare for hints
   // Name -> position of site.points, built on first use (lookups are per reference).
   const Site* indexed_site_ = nullptr;

@@ -49,8 +49,11 @@ TEST(Plausibility, SpeedsAreJudgedInMetresPerSecond) {
   const auto w = warnings_of(scenario("ft", 10.0, 10.0, 10.0));  // 3.048 m/s
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].message.find("10 ft/s (3.048 m/s)"), std::string::npos) << w[0].message;
-  // A label that is no known unit is not judged.
-  EXPECT_TRUE(warnings_of(scenario("furlong", 50.0, 99.0, 99.0)).empty());
+  // A speed written with its unit is judged in m/s whatever units.length is.
+  const auto kmh = warnings_of("sitesim: 1\nunits: {length: ft}\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+                               "workers:\n  - {id: rigger, radius: 0.3, speed: 12 km/h}\n");
+  ASSERT_EQ(kmh.size(), 1u);
+  EXPECT_NE(kmh[0].message.find("(3.333 m/s)"), std::string::npos) << kmh[0].message;
 }
 
 TEST(Plausibility, FastEquipmentAndFleetsAreWarnings) {

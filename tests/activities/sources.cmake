@@ -25,4 +25,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/worker_figures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/working_calendar_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calendar_run_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/units_test.cpp
 )

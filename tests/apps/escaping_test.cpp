@@ -1,5 +1,5 @@
-// Script injection through user text: ids, point names, the unit and the
-// scenario name of tests/hostile/script-injection-ids-in-svg.yaml are
+// Script injection through user text: ids, point names and the scenario
+// name (units.length is m or ft, no free text) of tests/hostile/script-injection-ids-in-svg.yaml are
 // <script> elements with XML specials, and the worker / equipment / obstacle
 // ids and the name below are `<script>alert(1)</script>&"'`. Every SVG, HTML
 // and XML writer must show them as text: no raw "<script" other than
@@ -23,7 +23,7 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// The hostile corpus scenario with every id, the name, point name and unit set to kPayload.
+// The hostile corpus scenario with every id, the name and point name set to kPayload.
 std::string hostile_scenario(const std::filesystem::path& dir) {
   std::string text = read_file(source_path("tests/hostile/script-injection-ids-in-svg.yaml"));
   // YAML double-quoted form of kPayload.
@@ -31,7 +31,6 @@ std::string hostile_scenario(const std::filesystem::path& dir) {
   for (const char* key : {"name", "id"}) {
     text = std::regex_replace(text, std::regex(std::string("(\n *-? *") + key + ": ).*"), "$1" + yaml);
   }
-  text = std::regex_replace(text, std::regex("units: .*"), "units: {length: " + yaml + "}");
   const auto file = dir / "hostile.yaml";
   std::ofstream(file) << text;
   return file.string();
@@ -64,14 +63,14 @@ TEST_F(Escaping, PlanSvgShowsEquipmentIdAsText) {
   EXPECT_NE(read_file(dir / "st.svg").find(kEscaped), std::string::npos);
 }
 
-TEST_F(Escaping, RoadmapSvgShowsObstacleIdsPointNamesTitleAndUnitAsText) {
+TEST_F(Escaping, RoadmapSvgShowsObstacleIdsPointNamesAndTitleAsText) {
   ASSERT_EQ(sitesim("roadmap " + file + " --from C --to D --svg " + (dir / "r.svg").string() + " --json " +
                     (dir / "r.json").string())
                 .exit_code,
             0);
   expect_no_raw_script(dir / "r.svg");
-  // Title, obstacle label, point label and the legend's unit.
-  EXPECT_GE(count(read_file(dir / "r.svg"), kEscaped), 4u);
+  // Title, obstacle label and point label.
+  EXPECT_GE(count(read_file(dir / "r.svg"), kEscaped), 3u);
 }
 
 TEST_F(Escaping, ReportHtmlKeepsNamesInsideItsOwnScriptElements) {

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Browser test of script injection through user text: a scenario whose ids,
-# point names, unit and name are <script> elements (each would set a
+# point names and name are <script> elements (each would set a
 # data-pwned attribute on the document element) goes through `plan --svg`,
 # `roadmap --svg` and `run` (report.html); each file is opened in headless
 # Chromium and its DOM must have no data-pwned attribute and show the

@@ -15,7 +15,8 @@
 sitesim: 1
 name: "</script><script>document.documentElement.setAttribute('data-pwned','name')</script>&\"'"
 description: "</p><script>document.documentElement.setAttribute('data-pwned','description')</script>"
-units: {length: "<script>document.documentElement.setAttribute('data-pwned','unit')</script>"}
+# units.length is m or ft, no free text, so the unit carries no payload.
+units: {length: m}
 site:
   boundary: [[0, 0], [240, 0], [240, 100], [0, 100]]
   points:

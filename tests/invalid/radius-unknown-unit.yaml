@@ -1,0 +1,6 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 90]}
+workers:
+  - {id: w, radius: 2 furlong, speed: 1.2}

@@ -1,0 +1,6 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 90]}
+equipment:
+  - {id: truck, radius: 2, speed: 3 s, route: [A, B]}

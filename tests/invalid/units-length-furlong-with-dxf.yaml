@@ -1,0 +1,5 @@
+sitesim: 1
+units: {length: furlong}
+site:
+  dxf: dxf/millimetres.dxf
+  layers: {boundary: SITE}
