@@ -125,6 +125,11 @@ void ScenarioParser::calendar(const Field& f) {
   }
   const Field hours = r_.child(f, "hours");
   if (r_.require(hours) && r_.expect_map(hours, "calendar.hours")) {
+    // A misspelt day (reported by expect_map) is no day off: judge no working time then.
+    for (const auto& kv : hours.node)
+      if (!kv.first.IsScalar() ||
+          std::find(std::begin(kWeekdays), std::end(kWeekdays), kv.first.Scalar()) == std::end(kWeekdays))
+        ok = false;
     for (std::size_t w = 0; w < 7; ++w) {
       const Field d = r_.child(hours, kWeekdays[w]);
       if (!d.present()) continue;

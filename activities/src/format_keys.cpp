@@ -47,9 +47,9 @@ const std::vector<FormatSection>& format_sections() {
         {"expect", O, ""}}},
       {"units", {{"length", V, "m"}}},
       {"calendar", {{"start", V, ""}, {"hours", S, ""}, {"breaks", V, ""}, {"holidays", V, ""}}},
+      // A weekday not listed is off; no fallback, since a calendar needs its start first.
       {"calendar.hours",
-       {{"mon", V, "off"}, {"tue", V, "off"}, {"wed", V, "off"}, {"thu", V, "off"}, {"fri", V, "off"},
-        {"sat", V, "off"}, {"sun", V, "off"}}},
+       {{"mon", V, ""}, {"tue", V, ""}, {"wed", V, ""}, {"thu", V, ""}, {"fri", V, ""}, {"sat", V, ""}, {"sun", V, ""}}},
       {"schedule", {{"import", V, ""}, {"format", V, ""}, {"clock", V, ""}, {"map", O, ""}}},  // clock: working when omitted; set only beside an import
       {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}}},
       {"site",

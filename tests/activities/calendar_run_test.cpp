@@ -139,7 +139,7 @@ TEST(CalendarRun, NoneWithoutACalendarIsWarnedAbout) {
   ASSERT_TRUE(r.scenario);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].to_string(),
-            "none.yaml:5:41: warning: activities[0].calendar: 'calendar: none' has no effect: the scenario has no "
+            "none.yaml:5:40: warning: activities[0].calendar: 'calendar: none' has no effect: the scenario has no "
             "top-level 'calendar'");
 }
 

@@ -95,6 +95,11 @@ std::map<std::string, Case> cases() {
       {"run.replications", {"run.replications", "4", [](S s) { return text(s.run.replications); }}},
       {"run.horizon", {"run.horizon", "2d", [](S s) { return text(s.run.horizon); }}},
       {"run.max_trips", {"run.max_trips", "5000", [](S s) { return text(s.run.max_trips); }}},
+      {"equipment.*.calendar",
+       {"equipment.roller.calendar", "none", [](S s) { return text(s.equipment[0].on_calendar); }}},
+      {"fleets.*.calendar", {"fleets.trucks.calendar", "none", [](S s) { return text(s.fleets[0].on_calendar); }}},
+      {"activities.*.calendar",
+       {"activities.dig.calendar", "none", [](S s) { return text(s.activities[0].on_calendar); }}},
   };
   return {list.begin(), list.end()};
 }

@@ -149,8 +149,9 @@ TEST(WorkingCalendar, AgreesWithAMinuteByMinuteWalkOnRandomCalendars) {
       // Round trip: the work added and counted back.
       ASSERT_EQ(cal.working_between(t0, cal.add_working(t0, 60.0 * k)), 60.0 * k);
       // Half a minute in: a fraction of a minute of work in a worked minute.
-      if (worked[static_cast<std::size_t>(m0)])
+      if (worked[static_cast<std::size_t>(m0)]) {
         ASSERT_EQ(cal.add_working(t0, 30.0), t0 + 30.0);
+      }
     }
   }
 }

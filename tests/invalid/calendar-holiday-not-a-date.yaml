@@ -8,3 +8,4 @@ calendar:
   holidays: [2026-12-25, 2026-13-01]
 activities:
   - {id: a, duration: 8h}
+# expect: 8:26: error: calendar.holidays[1]: expected a date 'YYYY-MM-DD' (a real date), found '2026-13-01'

@@ -6,3 +6,4 @@ calendar:
   start: 2026-03-02 07:00
 activities:
   - {id: a, duration: 8h}
+# expect: 6:3: error: calendar.hours: missing required key 'hours'

@@ -8,3 +8,4 @@ calendar:
   breaks: [12:00-13:00]
 activities:
   - {id: a, duration: 8h}
+# expect: 7:10: error: calendar.hours: the calendar has no working time (every day is off or taken by the breaks)

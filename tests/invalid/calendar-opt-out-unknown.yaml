@@ -7,3 +7,4 @@ calendar:
   hours: {mon: 07:00-16:00}
 activities:
   - {id: a, duration: 8h, calendar: never}
+# expect: 9:37: error: activities[0].calendar: expected one of site, none, found 'never'

@@ -7,3 +7,4 @@ calendar:
   hours: {mon: 22:00-06:00}
 activities:
   - {id: a, duration: 8h}
+# expect: 7:16: error: calendar.hours.mon: a span must end after it starts on the same day (got 22:00-06:00); a shift across midnight is two spans: one to 24:00, one from 00:00 the next day

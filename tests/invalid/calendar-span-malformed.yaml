@@ -7,3 +7,4 @@ calendar:
   hours: {mon: 7-16}
 activities:
   - {id: a, duration: 8h}
+# expect: 7:16: error: calendar.hours.mon: expected a span 'HH:MM-HH:MM' (24:00 may end it), found '7-16'

@@ -8,3 +8,4 @@ calendar:
     mon: [07:00-12:00, 11:00-16:00]
 activities:
   - {id: a, duration: 8h}
+# expect: 8:10: error: calendar.hours.mon: spans overlap: 07:00-12:00 and 11:00-16:00

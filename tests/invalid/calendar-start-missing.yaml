@@ -6,3 +6,4 @@ calendar:
   hours: {mon: 07:00-16:00}
 activities:
   - {id: a, duration: 8h}
+# expect: 6:3: error: calendar.start: missing required key 'start'

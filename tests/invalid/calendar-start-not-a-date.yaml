@@ -7,3 +7,4 @@ calendar:
   hours: {mon: 07:00-16:00}
 activities:
   - {id: a, duration: 8h}
+# expect: 6:10: error: calendar.start: expected a local date and time 'YYYY-MM-DD HH:MM' (a real date), found '2026-02-30 07:00'

@@ -7,3 +7,4 @@ calendar:
   hours: {monday: 07:00-16:00}
 activities:
   - {id: a, duration: 8h}
+# expect: 7:11: error: calendar.hours.monday: unknown key 'monday' (allowed: mon, tue, wed, thu, fri, sat, sun)
