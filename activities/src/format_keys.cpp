@@ -41,10 +41,10 @@ const std::vector<FormatSection>& format_sections() {
         {"workers", E, ""},
         {"activities", E, ""},
         {"schedule", S, ""},
-        {"calendar", S, ""},
         {"planning", S, ""},
         {"run", S, ""},
-        {"expect", O, ""}}},
+        {"expect", O, ""},
+        {"calendar", S, ""}}},
       {"units", {{"length", V, "m"}}},
       {"calendar", {{"start", V, ""}, {"hours", S, ""}, {"breaks", V, ""}, {"holidays", V, ""}}},
       // A weekday not listed is off; no fallback, since a calendar needs its start first.
