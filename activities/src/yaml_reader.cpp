@@ -455,6 +455,9 @@ std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
   // A plain number (or text that is no number at all): number() says why.
   if (!q || q->second.empty() || s.find_first_not_of("0123456789.eE+- ") == std::string::npos) return number(f);
   const UnitInfo* unit = find_unit(q->second);
+  // Not a word after the number (`0x1p2000`, a hex float): no unit at all, number() says why.
+  if (!unit && q->second.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ/") != std::string::npos)
+    return number(f);
   if (!unit) {
     d_.error(f.node, f.path, what + ", found " + quoted(s) + " (unknown unit '" + q->second + "')");
     return std::nullopt;
