@@ -68,7 +68,9 @@ void ScenarioParser::positive_numbers(const Field& entry,
                                       std::initializer_list<std::pair<const char*, double*>> keys) {
   for (auto [key, dest] : keys) {
     const Field k = r_.child(entry, key);
-    auto v = r_.require(k) ? r_.number(k) : std::nullopt;
+    // `speed` is a speed; `radius`, `length` and `width` are lengths (units allowed, section 2.2).
+    const Dimension dim = std::string(key) == "speed" ? Dimension::speed : Dimension::length;
+    auto v = r_.require(k) ? r_.quantity(k, dim) : std::nullopt;
     if (v && r_.positive(k, *v)) *dest = *v;
   }
 }
@@ -134,6 +136,7 @@ void ScenarioParser::equipment(const Field& f) {
     // references to it do not cascade into "unknown" errors.
     if (q.id.empty()) continue;
     if (!q.route.empty()) driven_routes_.push_back({rt, std::move(driven), sc_.equipment.size()});
+    q.on_calendar = on_calendar(e);
     sc_.equipment.push_back(std::move(q));
   }
 }
@@ -255,6 +258,7 @@ void ScenarioParser::fleets(const Field& f) {
       }
     }
     if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
+    fl.on_calendar = on_calendar(e);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (fl.id.empty()) continue;

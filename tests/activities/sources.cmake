@@ -26,4 +26,7 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/worker_figures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/queue_line_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shipped_bodies_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/working_calendar_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calendar_run_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/units_test.cpp
 )

@@ -86,34 +86,58 @@ std::size_t cut_count(const RunResult& r) {
 
 // The columns of each file (docs/cli.md, "Output file schemas"); every row
 // names its cells in this order (csv_table.h).
-const CsvTable kActivities({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"});
-const CsvTable kTrips({"replication", "trip", "worker", "source", "activity", "epoch", "depart", "status", "reason",
-                       "length", "arrive", "wait", "naive_arrive", "alternatives", "naive_conflicts",
-                       "residual_conflicts", "exposure", "min_clearance", "shortest_length", "shortest_arrive",
-                       "detour"});
 const CsvTable kConflicts(
     {"replication", "trip", "worker", "body", "kind", "begin", "end", "min_separation", "x", "y", "ttc", "pet"});
 const CsvTable kEpochs({"replication", "epoch", "start", "obstacles"});
 const CsvTable kEvents({"replication", "time", "priority", "seq", "label"});
 
+// With a calendar, activities.csv and trips.csv end with wall-clock columns
+// (local site time, docs/cli.md); the seconds columns stay as they are.
+std::vector<std::string> with_clock(std::vector<std::string> columns, bool calendar,
+                                    std::initializer_list<const char*> clock_columns) {
+  if (calendar) columns.insert(columns.end(), clock_columns.begin(), clock_columns.end());
+  return columns;
+}
+
+CsvTable activities_table(const activities::Scenario& sc) {
+  return CsvTable(with_clock({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"},
+                             sc.calendar.has_value(), {"start_clock", "finish_clock"}));
+}
+
+CsvTable trips_table(const activities::Scenario& sc) {
+  return CsvTable(with_clock({"replication", "trip", "worker", "source", "activity", "epoch", "depart", "status",
+                              "reason", "length", "arrive", "wait", "naive_arrive", "alternatives", "naive_conflicts",
+                              "residual_conflicts", "exposure", "min_clearance", "shortest_length", "shortest_arrive",
+                              "detour"},
+                             sc.calendar.has_value(), {"depart_clock", "arrive_clock"}));
+}
+
+std::string clock_cell(const activities::Scenario& sc, bool known, double t) {
+  return known ? sc.calendar->wall_clock(t) : std::string();
+}
+
 // A start or finish the horizon came before is an empty cell, not 0.
-void activity_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& a : rep.activities)
-    kActivities.row(out)
-        .integer("replication", rep.replication)
+void activity_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep,
+                   std::string& out) {
+  for (const auto& a : rep.activities) {
+    CsvTable::Row row = table.row(out);
+    row.integer("replication", rep.replication)
         .text("activity", a.id)
         .raw("start", a.started ? format_number(a.start) : "")
         .raw("finish", a.finished ? format_number(a.finish) : "")
         .integer("cycles", a.cycles)
         .boolean("finished", a.finished)
-        .number("down_time", a.down_time)
-        .end();
+        .number("down_time", a.down_time);
+    if (sc.calendar)
+      row.text("start_clock", clock_cell(sc, a.started, a.start)).text("finish_clock", clock_cell(sc, a.finished, a.finish));
+    row.end();
+  }
 }
 
-void trip_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& t : rep.trips)
-    kTrips.row(out)
-        .integer("replication", rep.replication)
+void trip_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep, std::string& out) {
+  for (const auto& t : rep.trips) {
+    CsvTable::Row row = table.row(out);
+    row.integer("replication", rep.replication)
         .integer("trip", t.index)
         .text("worker", t.worker)
         .text("source", t.source)
@@ -133,8 +157,12 @@ void trip_rows(const ReplicationResult& rep, std::string& out) {
         .number("min_clearance", t.min_clearance)
         .number("shortest_length", t.shortest_length)
         .optional("shortest_arrive", t.shortest_arrive)
-        .number("detour", t.detour)
-        .end();
+        .number("detour", t.detour);
+    if (sc.calendar)
+      row.text("depart_clock", clock_cell(sc, true, t.depart))
+          .text("arrive_clock", clock_cell(sc, t.status != activities::TripStatus::unreachable, t.arrive));
+    row.end();
+  }
 }
 
 void conflict_rows(const ReplicationResult& rep, std::string& out) {
@@ -230,9 +258,9 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
 }
 
 RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
-    : scenario_(scenario), dir_(std::move(dir)) {
-  files_.emplace_back(dir_ + "/activities.csv", kActivities.header());
-  files_.emplace_back(dir_ + "/trips.csv", kTrips.header());
+    : scenario_(scenario), activities_(activities_table(scenario)), trips_(trips_table(scenario)), dir_(std::move(dir)) {
+  files_.emplace_back(dir_ + "/activities.csv", activities_.header());
+  files_.emplace_back(dir_ + "/trips.csv", trips_.header());
   files_.emplace_back(dir_ + "/conflicts.csv", kConflicts.header());
   files_.emplace_back(dir_ + "/epochs.csv", kEpochs.header());
   if (trace) files_.emplace_back(dir_ + "/events.csv", kEvents.header());
@@ -242,10 +270,10 @@ RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::stri
 
 void RunOutputStream::add(const ReplicationResult& rep) {
   std::string rows;
-  activity_rows(rep, rows);
+  activity_rows(scenario_, activities_, rep, rows);
   files_[0].write(rows);
   rows.clear();
-  trip_rows(rep, rows);
+  trip_rows(scenario_, trips_, rep, rows);
   files_[1].write(rows);
   rows.clear();
   conflict_rows(rep, rows);

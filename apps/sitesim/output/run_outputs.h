@@ -4,6 +4,7 @@
 #include "sitesim/activities/results.h"
 #include "sitesim/activities/scenario.h"
 
+#include "csv_table.h"
 #include "streamed_file.h"
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,8 @@ class RunOutputStream {
 
  private:
   const activities::Scenario& scenario_;
+  CsvTable activities_;  ///< activities.csv's columns (wall-clock ones with a calendar)
+  CsvTable trips_;       ///< trips.csv's columns
   std::string dir_;
   std::vector<StreamedFile> files_;
 };
