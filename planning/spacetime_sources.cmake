@@ -3,6 +3,9 @@
 list(APPEND SITESIM_PLANNING_SOURCES
   src/trajectory.cpp
   src/moving_body.cpp
+  src/machine.cpp
+  src/body_pieces.cpp
+  src/machine_safety.cpp
   src/route_timeline.cpp
   src/region_math.cpp
   src/forbidden_region.cpp

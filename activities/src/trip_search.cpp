@@ -78,6 +78,7 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
   std::vector<std::array<double, 3>> disks;
   std::vector<planning::Polygon> boxes;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].machine) continue;  // a machine's part swings: a space-time obstacle only
     const planning::Trajectory& tr = bodies[b].trajectory;
     const planning::Vec2 p = tr.position(t0);
     bool still = tr.position(t1) == p;

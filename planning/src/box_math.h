@@ -7,6 +7,7 @@
 // radius R at B's corners; it is convex, so a line meets it in one interval.
 
 #include "sitesim/planning/forbidden_region.h"
+#include "sitesim/planning/machine.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,6 +109,12 @@ struct BodyShape {
 
 inline BodyShape body_shape(const MovingBody& body, double worker_radius, double buffer) {
   BodyShape s;
+  if (body.machine) {
+    // An articulated part: a disk of its whole reach about the pivot, for the
+    // pair filters only (its pieces come from body_pieces).
+    s.R = s.reach = worker_radius + buffer + body.machine->extent(body.part) + body.machine->slice_bound();
+    return s;
+  }
   if (!body.box) {
     s.R = s.reach = worker_radius + body.radius + buffer;
     return s;

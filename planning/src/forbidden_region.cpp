@@ -2,6 +2,7 @@
 // segment) and the index that skips pairs that cannot interact.
 #include "sitesim/planning/forbidden_region.h"
 
+#include "body_pieces.h"
 #include "box_math.h"
 #include "motion_pieces.h"
 
@@ -170,21 +171,20 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
   }
   const bgi::rtree<Entry, bgi::rstar<16>> tree(entries.begin(), entries.end());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const detail::BodyShape shape = detail::body_shape(bodies[b], q);
-    const std::vector<MotionPiece> pieces = motion_pieces(bodies[b].trajectory);
-    const std::vector<Vec2> headings = shape.boxed ? detail::piece_headings(pieces, bodies[b].initial_heading) : std::vector<Vec2>();
+    const std::vector<detail::BodyPiece> pieces =
+        detail::body_pieces(bodies[b], q.worker_radius, q.safety_buffer, q.depart, q.horizon);
     for (std::size_t k = 0; k < pieces.size(); ++k) {
-      const MotionPiece& mp = pieces[k];
+      const detail::BodyPiece& bp = pieces[k];
+      const MotionPiece& mp = bp.mp;
       if (mp.ta > q.horizon) continue;
       std::vector<Entry> hits;
-      tree.query(bgi::intersects(box3(mp.pa, mp.end(), shape.reach, mp.ta, mp.tb)), std::back_inserter(hits));
+      tree.query(bgi::intersects(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb)), std::back_inserter(hits));
       for (const Entry& h : hits) {
         // Exact spatial pre-check: the swept segment must come within reach of the worker segment.
         const Segment ws{path.points()[h.second], path.points()[h.second + 1]};
-        if (distance(ws, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
-        auto piece = shape.boxed ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R, headings[k],
-                                              shape.ha, shape.hb)
-                                 : make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
+        if (distance(ws, Segment{mp.pa, mp.end()}) >= bp.reach) continue;
+        auto piece = bp.boxed() ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h, bp.ha, bp.hb)
+                                : make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, bp.R);
         if (!piece) continue;
         piece->body = b;
         piece->piece = k;

@@ -1,5 +1,6 @@
 #include "region_index.h"
 
+#include "body_pieces.h"
 #include "box_math.h"
 
 #include <algorithm>
@@ -12,15 +13,12 @@ namespace bgi = boost::geometry::index;
 RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
   std::vector<Entry>& entries = entries_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const BodyShape shape = body_shape(bodies[b], query);
-    const double R = shape.reach;
-    shapes_.push_back(shape);
-    pieces_.push_back(motion_pieces(bodies[b].trajectory));
-    headings_.push_back(shape.boxed ? piece_headings(pieces_[b], bodies[b].initial_heading) : std::vector<Vec2>());
+    pieces_.push_back(body_pieces(bodies[b], query.worker_radius, query.safety_buffer, -kBigTime, query.horizon));
     for (std::size_t k = 0; k < pieces_[b].size(); ++k) {
-      const MotionPiece& mp = pieces_[b][k];
+      const BodyPiece& bp = pieces_[b][k];
+      const MotionPiece& mp = bp.mp;
       if (mp.ta > query.horizon) continue;
-      entries.emplace_back(box3(mp.pa, mp.end(), R, mp.ta, mp.tb), refs_.size());
+      entries.emplace_back(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb), refs_.size());
       refs_.push_back({b, k});
     }
   }
@@ -70,12 +68,11 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
     for (const Entry& h : hits) {
       if (seen && bg::get<bg::min_corner, 2>(h.first) <= after) continue;
       const Ref& ref = refs_[h.second];
-      const MotionPiece& mp = pieces_[ref.body][ref.piece];
-      const BodyShape& shape = shapes_[ref.body];
-      if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
-      auto piece = shape.boxed ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R,
-                                            headings_[ref.body][ref.piece], shape.ha, shape.hb)
-                               : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
+      const BodyPiece& bp = pieces_[ref.body][ref.piece];
+      const MotionPiece& mp = bp.mp;
+      if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= bp.reach) continue;
+      auto piece = bp.boxed() ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h, bp.ha, bp.hb)
+                              : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, bp.R);
       if (!piece) continue;
       piece->body = ref.body;
       piece->piece = ref.piece;
@@ -91,17 +88,17 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
 bool RegionIndex::blocked_throughout(const Vec2& p, double t0, double t1) const {
   std::vector<std::pair<double, double>> spans;
   for (const Ref& ref : refs_) {
-    const MotionPiece& mp = pieces_[ref.body][ref.piece];
-    const BodyShape& shape = shapes_[ref.body];
-    const double R = shape.R;
+    const BodyPiece& bp = pieces_[ref.body][ref.piece];
+    const MotionPiece& mp = bp.mp;
+    const double R = bp.R;
     // |d0 - w (t - ta)| < R with d0 = p - pa: an open interval of t.
     if (mp.tb < t0 || mp.ta > t1) continue;
     const Vec2 d0 = p - mp.pa;
     double lo = mp.ta, hi = mp.tb;
     const double ww = mp.w.squaredNorm();
-    if (shape.boxed) {
+    if (bp.boxed()) {
       // dist(d0 - w (t - ta), box) < R: the rounded rectangle's chord.
-      auto c = core_chord({headings_[ref.body][ref.piece], shape.ha, shape.hb}, R, d0, -mp.w);
+      auto c = core_chord(bp.core(), R, d0, -mp.w);
       if (!c) continue;
       if (ww != 0.0) lo = std::max(lo, mp.ta + c->lo), hi = std::min(hi, mp.ta + c->hi);
     } else if (ww == 0.0) {

@@ -3,8 +3,7 @@
 // of many short paths (the roadmap search's arcs) cost what they meet, not a
 // pass over every body piece per path as forbidden_regions makes.
 
-#include "box_math.h"
-#include "motion_pieces.h"
+#include "body_pieces.h"
 
 #include "sitesim/planning/forbidden_region.h"
 
@@ -45,9 +44,7 @@ class RegionIndex {
     std::size_t body, piece;
   };
   using Entry = std::pair<Box3, std::size_t>;  // index into refs_
-  std::vector<std::vector<MotionPiece>> pieces_;
-  std::vector<BodyShape> shapes_;
-  std::vector<std::vector<Vec2>> headings_;  ///< per box body: its pieces' headings
+  std::vector<std::vector<BodyPiece>> pieces_;  ///< per body: its pieces with their shapes
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;

@@ -1,6 +1,7 @@
 // Closed-form conflict detection per pair of linear pieces (paper Problem 2).
 #include "sitesim/planning/safety.h"
 
+#include "body_pieces.h"
 #include "box_math.h"
 #include "motion_pieces.h"
 
@@ -147,6 +148,7 @@ std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, 
 /// (the heading of the body's piece at the interval's midpoint).
 void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
                    std::size_t index, SafetyReport& out, bool summaries) {
+  if (body.machine) return detail::evaluate_machine_part(worker, rw, body, buffer, index, out, summaries);
   BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
   const detail::BodyShape shape = detail::body_shape(body, rw, buffer);
   const double R = shape.R * (1.0 - 1e-9);

@@ -5,11 +5,15 @@
 
 #include "sitesim/planning/trajectory.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace sitesim::planning {
+
+class Machine;                             // sitesim/planning/machine.h
+enum class MachinePart : unsigned char;    // sitesim/planning/machine.h
 
 /// An oriented box footprint (length units): centred on the trajectory
 /// point, `length` along the heading, `width` across it. The heading is the
@@ -32,6 +36,13 @@ struct MovingBody {
   /// `trajectory`; unset: that travel's. Set when `trajectory` is a window cut
   /// from a longer motion (the heading of the travel before the window).
   std::optional<Vec2> initial_heading{};
+  /// Set: the body is part `part` of this articulated machine (machine.h;
+  /// docs/spacetime.md, "Articulated machines"); radius and box are unused,
+  /// and the trajectory stands at the machine's pivot: between its first and
+  /// last knot the part is covered by its certified time slices, outside by
+  /// a disk of its whole reach about the pivot.
+  std::shared_ptr<const Machine> machine{};
+  MachinePart part{};
 };
 
 /// The heading (unit) a box body has at time t by the rule of BoxFootprint

@@ -1,0 +1,154 @@
+#pragma once
+/// Articulated machines (docs/spacetime.md, "Articulated machines"; the
+/// paper's future work: bodies with several degrees of freedom as found in
+/// cranes and excavators): an excavator whose house swings about a fixed base
+/// between a dig and a dump angle, and a tower crane whose load slews about
+/// the mast and trolleys along the jib. Each part is a rounded rectangle (a
+/// core rectangle grown by a radius; a disk is a core of size 0) whose pose is
+/// a closed-form function of time. The space-time code covers a moving part by
+/// time slices: the part standing at its pose at the slice's middle, grown by
+/// the most any of its points moves in half the slice (a certified bound).
+
+#include "sitesim/planning/geometry.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace sitesim::planning {
+
+/// The parts of the machines. Their names (conflicts.csv `part`) are given by
+/// part_name only.
+enum class MachinePart : unsigned char { tail, boom, load, drop_zone };
+
+/// "tail", "boom", "load", "drop_zone".
+const char* part_name(MachinePart part);
+
+/// An excavator on a fixed base (angles in radians counter-clockwise from +x).
+/// The boom points along the house's heading, the counterweight (tail) away
+/// from it. One work cycle: swing from `dig` to `dump` (turning by dump - dig,
+/// the sign giving the sense), dwell `dwell_dump`, swing back, dwell
+/// `dwell_dig`. Between cycles it stands at `dig`.
+struct ExcavatorSpec {
+  Vec2 base{0.0, 0.0};
+  double dig = 0.0;          ///< rad
+  double dump = 0.0;         ///< rad, dump != dig
+  double swing_rate = 0.5;   ///< rad/s, > 0
+  double dwell_dig = 0.0;    ///< s, >= 0
+  double dwell_dump = 0.0;   ///< s, >= 0
+  double tail_radius = 3.0;  ///< how far the counterweight reaches behind the base, > 0
+  double house_width = 3.0;  ///< width of the house and counterweight, > 0
+  double reach = 8.0;        ///< how far the boom and stick reach ahead of the base, > 0
+  double boom_width = 1.0;   ///< > 0
+};
+
+/// A tower crane: the hook carries the load from `pick` to `place` slewing
+/// about `mast` (through the smaller angle, counter-clockwise on a tie) at
+/// `slew_rate` while trolleying along the jib at `trolley_speed`, both at
+/// once, each stopping when it arrives. One work cycle: hook on at `pick`
+/// (`dwell_pick`), the lifted travel, unhook at `place` (`dwell_place`), the
+/// empty hook's travel back. The load (a box along the jib, or a disk) and
+/// its drop zone (a disk of `drop_radius` about it) exist during the lifted
+/// travel only.
+struct CraneSpec {
+  Vec2 mast{0.0, 0.0};
+  double jib = 40.0;            ///< > 0; pick and place lie within it of the mast
+  Vec2 pick{10.0, 0.0};
+  Vec2 place{0.0, 10.0};
+  double slew_rate = 0.1;       ///< rad/s, > 0
+  double trolley_speed = 0.5;   ///< length/s, > 0
+  double dwell_pick = 0.0;      ///< s, >= 0
+  double dwell_place = 0.0;     ///< s, >= 0
+  double load_length = 0.0;     ///< a box load: > 0 with load_width (along the jib); 0 for a disk
+  double load_width = 0.0;
+  double load_radius = 0.0;     ///< a disk load: > 0 (when load_length is 0)
+  double drop_radius = 0.0;     ///< >= the load's half-diagonal (or radius)
+};
+
+/// When the work cycles run: back to back from `start` while a whole cycle
+/// ends by `until` (none: forever), or, when `starts` is not empty, at those
+/// times (sorted, at least a period apart: a fleet's loader, docs/spacetime.md).
+struct CycleSchedule {
+  double start = 0.0;
+  std::optional<double> until;
+  std::vector<double> starts;
+};
+
+/// A part at one instant: the points within `radius` of the rectangle centred
+/// at `centre`, half-length `ha` along the unit `heading`, half-width `hb`.
+struct PartPose {
+  Vec2 centre{0.0, 0.0};
+  Vec2 heading{1.0, 0.0};
+  double ha = 0.0, hb = 0.0;
+  double radius = 0.0;
+};
+
+/// A standing stand-in of a part over [t0, t1]: `pose` is its pose at the
+/// middle, and every point of the part stays within `grow` of where it is in
+/// `pose` throughout (grow = 0 while it stands).
+struct PartSlice {
+  double t0 = 0.0, t1 = 0.0;
+  PartPose pose;
+  double grow = 0.0;
+};
+
+/// An excavator or a tower crane with its cycle schedule.
+class Machine {
+ public:
+  Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice_bound);
+  Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bound);
+
+  bool is_crane() const { return crane_; }
+  /// The excavator's tail and boom, or the crane's load and drop zone.
+  std::vector<MachinePart> parts() const;
+  /// The base or the mast.
+  Vec2 pivot() const { return pivot_; }
+  /// One work cycle (s).
+  double period() const { return period_; }
+  /// The largest grow of a slice (length units, > 0).
+  double slice_bound() const { return slice_bound_; }
+  /// Every point the part can ever occupy lies within this of pivot().
+  double extent(MachinePart part) const;
+  /// The part's pose at t; nullopt while it does not exist (a crane's load
+  /// outside its lifted travel).
+  std::optional<PartPose> pose(MachinePart part, double t) const;
+  /// Slices covering the part over [t0, t1] in time order (gaps where it does
+  /// not exist), each moving one growing by at most slice_bound().
+  std::vector<PartSlice> slices(MachinePart part, double t0, double t1) const;
+  /// The cycles starting in [t0, t1]: their start times (for the report).
+  std::vector<double> cycle_starts(double t0, double t1) const;
+
+ private:
+  /// One phase of a cycle: the angle and the radius move linearly (each at
+  /// its own rate, stopping when it arrives) over `duration`.
+  struct Phase {
+    double duration = 0.0;
+    double a0 = 0.0, a1 = 0.0, ta = 0.0;  ///< angle from a0 to a1, arriving after ta
+    double r0 = 0.0, r1 = 0.0, tr = 0.0;  ///< radius from r0 to r1, arriving after tr
+    bool present = true;                  ///< a crane's load exists
+  };
+  std::optional<PartPose> part_at(MachinePart part, double angle, double radius) const;
+  /// Most speed of any point of the part during phase `p`.
+  double point_speed(MachinePart part, const Phase& p) const;
+  /// The cycle holding t: (its start, phase index, time into the phase), or
+  /// nullopt between cycles (at rest).
+  struct Where {
+    double cycle_start;
+    std::size_t phase;
+    double into;
+  };
+  std::optional<Where> where(double t) const;
+  void rest_slice(MachinePart part, double a, double b, std::vector<PartSlice>& out) const;
+
+  bool crane_ = false;
+  ExcavatorSpec ex_{};
+  CraneSpec cr_{};
+  CycleSchedule schedule_;
+  double slice_bound_ = 0.25;
+  Vec2 pivot_{0.0, 0.0};
+  double period_ = 0.0;
+  std::vector<Phase> phases_;
+  double rest_angle_ = 0.0, rest_radius_ = 0.0;
+};
+
+}  // namespace sitesim::planning

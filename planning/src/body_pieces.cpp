@@ -1,0 +1,57 @@
+// A body's linear pieces with their shapes (body_pieces.h).
+#include "body_pieces.h"
+
+#include "sitesim/planning/machine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sitesim::planning::detail {
+
+std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius, double buffer, double t_lo,
+                                   double t_hi) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<BodyPiece> out;
+  if (!body.machine) {
+    const BodyShape shape = body_shape(body, worker_radius, buffer);
+    const std::vector<MotionPiece> pieces = motion_pieces(body.trajectory);
+    const std::vector<Vec2> headings =
+        shape.boxed ? piece_headings(pieces, body.initial_heading) : std::vector<Vec2>();
+    out.reserve(pieces.size());
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      out.push_back({pieces[k], shape.boxed ? headings[k] : Vec2(1.0, 0.0), shape.ha, shape.hb, shape.R, 0.0, 0.0,
+                     shape.reach});
+    }
+    return out;
+  }
+  const Machine& m = *body.machine;
+  const double base = worker_radius + buffer, whole = base + m.extent(body.part);
+  const Vec2 pivot = m.pivot();
+  auto envelope = [&](double ta, double tb) {
+    out.push_back({{ta, tb, pivot, Vec2::Zero()}, Vec2(1.0, 0.0), 0.0, 0.0, whole, m.extent(body.part), 0.0, whole});
+  };
+  const auto& knots = body.trajectory.knots;
+  const double a = knots.empty() ? kInf : std::max(knots.front().t, t_lo);
+  const double b = knots.empty() ? -kInf : std::min(knots.back().t, t_hi);
+  if (!(a < b)) {
+    envelope(-kInf, kInf);
+    return out;
+  }
+  envelope(-kInf, a);
+  for (const PartSlice& s : m.slices(body.part, a, b)) {
+    const double R = base + s.pose.radius + s.grow;
+    out.push_back({{s.t0, s.t1, s.pose.centre, Vec2::Zero()},
+                   s.pose.heading,
+                   s.pose.ha,
+                   s.pose.hb,
+                   R,
+                   s.pose.radius,
+                   s.grow,
+                   R + std::hypot(s.pose.ha, s.pose.hb)});
+  }
+  envelope(b, kInf);
+  return out;
+}
+
+}  // namespace sitesim::planning::detail

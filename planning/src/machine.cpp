@@ -1,0 +1,241 @@
+// Articulated machines: closed-form poses of their parts over the work cycle
+// and the certified time slices the space-time code stands in for them
+// (docs/spacetime.md, "Articulated machines").
+#include "sitesim/planning/machine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sitesim::planning {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+/// Linear from x0 to x1 over [0, arrive], then x1 (x0 throughout when arrive is 0).
+double ramp(double x0, double x1, double arrive, double tau) {
+  if (!(arrive > 0.0)) return tau > 0.0 ? x1 : x0;
+  return x0 + (x1 - x0) * std::clamp(tau / arrive, 0.0, 1.0);
+}
+
+}  // namespace
+
+const char* part_name(MachinePart part) {
+  switch (part) {
+    case MachinePart::tail: return "tail";
+    case MachinePart::boom: return "boom";
+    case MachinePart::load: return "load";
+    case MachinePart::drop_zone: return "drop_zone";
+  }
+  return "body";
+}
+
+Machine::Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice_bound)
+    : ex_(spec), schedule_(std::move(schedule)), slice_bound_(slice_bound), pivot_(spec.base) {
+  const double swing = std::abs(spec.dump - spec.dig) / spec.swing_rate;
+  phases_ = {{swing, spec.dig, spec.dump, swing, 0.0, 0.0, 0.0, true},
+             {spec.dwell_dump, spec.dump, spec.dump, 0.0, 0.0, 0.0, 0.0, true},
+             {swing, spec.dump, spec.dig, swing, 0.0, 0.0, 0.0, true},
+             {spec.dwell_dig, spec.dig, spec.dig, 0.0, 0.0, 0.0, 0.0, true}};
+  rest_angle_ = spec.dig;
+  for (const Phase& p : phases_) period_ += p.duration;
+}
+
+Machine::Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bound)
+    : crane_(true), cr_(spec), schedule_(std::move(schedule)), slice_bound_(slice_bound), pivot_(spec.mast) {
+  const Vec2 p = spec.pick - spec.mast, q = spec.place - spec.mast;
+  const double ap = std::atan2(p.y(), p.x());
+  double turn = std::remainder(std::atan2(q.y(), q.x()) - ap, 2.0 * kPi);
+  if (std::abs(std::abs(turn) - kPi) < 1e-12) turn = kPi;  // a tie turns counter-clockwise
+  const double rp = p.norm(), rq = q.norm();
+  const double ta = std::abs(turn) / spec.slew_rate, tr = std::abs(rq - rp) / spec.trolley_speed;
+  const double travel = std::max(ta, tr);
+  phases_ = {{spec.dwell_pick, ap, ap, 0.0, rp, rp, 0.0, false},
+             {travel, ap, ap + turn, ta, rp, rq, tr, true},
+             {spec.dwell_place, ap + turn, ap + turn, 0.0, rq, rq, 0.0, false},
+             {travel, ap + turn, ap, ta, rq, rp, tr, false}};
+  rest_angle_ = ap;
+  rest_radius_ = rp;
+  for (const Phase& ph : phases_) period_ += ph.duration;
+}
+
+std::vector<MachinePart> Machine::parts() const {
+  if (crane_) return {MachinePart::load, MachinePart::drop_zone};
+  return {MachinePart::tail, MachinePart::boom};
+}
+
+double Machine::extent(MachinePart part) const {
+  switch (part) {
+    case MachinePart::tail: return std::hypot(ex_.tail_radius, 0.5 * ex_.house_width);
+    case MachinePart::boom: return std::hypot(ex_.reach, 0.5 * ex_.boom_width);
+    case MachinePart::load:
+      return cr_.jib + (cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width)
+                                              : cr_.load_radius);
+    case MachinePart::drop_zone: return cr_.jib + cr_.drop_radius;
+  }
+  return 0.0;
+}
+
+std::optional<PartPose> Machine::part_at(MachinePart part, double angle, double radius) const {
+  const Vec2 h = unit(angle);
+  PartPose out;
+  out.heading = h;
+  switch (part) {
+    case MachinePart::tail:
+      out.centre = pivot_ - h * (0.5 * ex_.tail_radius);
+      out.ha = 0.5 * ex_.tail_radius;
+      out.hb = 0.5 * ex_.house_width;
+      break;
+    case MachinePart::boom:
+      out.centre = pivot_ + h * (0.5 * ex_.reach);
+      out.ha = 0.5 * ex_.reach;
+      out.hb = 0.5 * ex_.boom_width;
+      break;
+    case MachinePart::load:
+      out.centre = pivot_ + h * radius;
+      if (cr_.load_length > 0.0) {
+        out.ha = 0.5 * cr_.load_length;
+        out.hb = 0.5 * cr_.load_width;
+      } else {
+        out.radius = cr_.load_radius;
+      }
+      break;
+    case MachinePart::drop_zone:
+      out.centre = pivot_ + h * radius;
+      out.radius = cr_.drop_radius;
+      break;
+  }
+  return out;
+}
+
+double Machine::point_speed(MachinePart part, const Phase& p) const {
+  const double omega = p.ta > 0.0 ? std::abs(p.a1 - p.a0) / p.ta : 0.0;
+  const double v = p.tr > 0.0 ? std::abs(p.r1 - p.r0) / p.tr : 0.0;
+  double r = 0.0;
+  if (!crane_) {
+    r = extent(part);
+  } else {
+    // A disk is turned into itself: only its centre's motion counts. A box
+    // load's corners are a half-diagonal further out.
+    r = std::max(p.r0, p.r1);
+    if (part == MachinePart::load && cr_.load_length > 0.0)
+      r += std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width);
+  }
+  return omega * r + v;
+}
+
+std::optional<Machine::Where> Machine::where(double t) const {
+  double start = 0.0;
+  if (!schedule_.starts.empty()) {
+    auto it = std::upper_bound(schedule_.starts.begin(), schedule_.starts.end(), t);
+    if (it == schedule_.starts.begin()) return std::nullopt;
+    start = *(it - 1);
+  } else {
+    if (t < schedule_.start || !(period_ > 0.0)) return std::nullopt;
+    const double k = std::floor((t - schedule_.start) / period_);
+    start = schedule_.start + k * period_;
+    if (start > t) start -= period_;  // rounding
+    if (schedule_.until && start + period_ > *schedule_.until) return std::nullopt;
+  }
+  double into = t - start;
+  if (!(into < period_)) return std::nullopt;
+  for (std::size_t i = 0; i < phases_.size(); ++i) {
+    if (into < phases_[i].duration) return Where{start, i, into};
+    into -= phases_[i].duration;
+  }
+  return std::nullopt;
+}
+
+std::optional<PartPose> Machine::pose(MachinePart part, double t) const {
+  const auto w = where(t);
+  if (!w) {
+    if (crane_) return std::nullopt;  // the hook is empty between cycles
+    return part_at(part, rest_angle_, rest_radius_);
+  }
+  const Phase& p = phases_[w->phase];
+  if (!p.present) return std::nullopt;
+  return part_at(part, ramp(p.a0, p.a1, p.ta, w->into), ramp(p.r0, p.r1, p.tr, w->into));
+}
+
+std::vector<double> Machine::cycle_starts(double t0, double t1) const {
+  std::vector<double> out;
+  if (!schedule_.starts.empty()) {
+    for (double s : schedule_.starts)
+      if (s >= t0 && s <= t1) out.push_back(s);
+    return out;
+  }
+  if (!(period_ > 0.0)) return out;
+  double k = std::max(0.0, std::ceil((t0 - schedule_.start) / period_));
+  for (;; k += 1.0) {
+    const double s = schedule_.start + k * period_;
+    if (s > t1 || (schedule_.until && s + period_ > *schedule_.until)) break;
+    out.push_back(s);
+  }
+  return out;
+}
+
+void Machine::rest_slice(MachinePart part, double a, double b, std::vector<PartSlice>& out) const {
+  if (crane_ || !(a < b)) return;
+  const auto pose = part_at(part, rest_angle_, rest_radius_);
+  if (!out.empty() && out.back().grow == 0.0 && out.back().t1 == a && out.back().pose.centre == pose->centre &&
+      out.back().pose.heading == pose->heading) {
+    out.back().t1 = b;  // standing on: one slice
+    return;
+  }
+  out.push_back({a, b, *pose, 0.0});
+}
+
+std::vector<PartSlice> Machine::slices(MachinePart part, double t0, double t1) const {
+  std::vector<PartSlice> out;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double t = t0;
+  while (t < t1) {
+    const auto w = where(t);
+    if (!w) {
+      // At rest until the next cycle starts.
+      double next = kInf;
+      if (!schedule_.starts.empty()) {
+        auto it = std::upper_bound(schedule_.starts.begin(), schedule_.starts.end(), t);
+        if (it != schedule_.starts.end()) next = *it;
+      } else if (t < schedule_.start) {
+        next = schedule_.start;
+      }
+      const double b = std::min(next, t1);
+      rest_slice(part, t, b, out);
+      if (!(b > t)) break;
+      t = b;
+      continue;
+    }
+    const Phase& p = phases_[w->phase];
+    const double ps = t - w->into, pe = ps + p.duration;
+    double b = std::min(pe, t1);
+    if (!(b > t)) b = std::nextafter(t, kInf);
+    if (p.present) {
+      const double speed = point_speed(part, p);
+      if (speed == 0.0) {
+        const auto pose = part_at(part, p.a1, p.r1);
+        out.push_back({t, b, *pose, 0.0});
+      } else {
+        // Slices aligned on the phase (the same whatever the window): n of
+        // them, each growing by speed * dt / 2 <= slice_bound.
+        const double n = std::max(1.0, std::ceil(speed * p.duration / (2.0 * slice_bound_)));
+        const double dt = p.duration / n;
+        double k = std::clamp(std::floor((t - ps) / dt), 0.0, n - 1.0);
+        for (; k < n; k += 1.0) {
+          const double sa = ps + k * dt, sb = k + 1.0 >= n ? pe : ps + (k + 1.0) * dt;
+          if (sb <= t) continue;
+          if (sa >= b) break;
+          const double mid = 0.5 * (sa + sb) - ps;
+          const auto pose = part_at(part, ramp(p.a0, p.a1, p.ta, mid), ramp(p.r0, p.r1, p.tr, mid));
+          out.push_back({std::max(sa, t), std::min(sb, b), *pose, speed * dt * 0.5});
+        }
+      }
+    }
+    t = b;
+  }
+  return out;
+}
+
+}  // namespace sitesim::planning
