@@ -15,6 +15,8 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/dxf_site.cpp
   src/dxf_site_items.cpp
   src/motion_reader.cpp
+  src/machine_reader.cpp
+  src/machine_timeline.cpp
   src/route_layout_check.cpp
   src/plausibility_reader.cpp
   src/schedule_reader.cpp

@@ -158,6 +158,7 @@ void ScenarioParser::parse(const YAML::Node& root) {
   if (const Field f = r_.child(top, "resources"); f.present()) resources(f);
   if (const Field f = r_.child(top, "equipment"); f.present()) equipment(f);
   if (const Field f = r_.child(top, "fleets"); f.present()) fleets(f);
+  if (const Field f = r_.child(top, "machines"); f.present()) machines(f);
   if (const Field f = r_.child(top, "workers"); f.present()) workers(f);
   if (const Field f = r_.child(top, "activities"); f.present()) activities(f);
   if (const Field f = r_.child(top, "schedule"); f.present()) {

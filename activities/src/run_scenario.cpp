@@ -11,6 +11,7 @@
 #include "sitesim/activities/parallel.h"
 #include "body_knots.h"
 #include "equipment_breakdowns.h"
+#include "machine_timeline.h"
 #include "schedule_model.h"
 #include "trip_planner.h"
 
@@ -179,6 +180,10 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
     bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
+  for (const MachineEntry& m : sc.machines) {
+    for (auto& b : planning::machine_bodies(m.id, detail::build_machine(m, rep.outcome), 0.0, sc.run.horizon))
+      bodies.push_back({std::move(b), std::nullopt});
+  }
   rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
   return rep;
 }

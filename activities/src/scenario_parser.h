@@ -85,6 +85,10 @@ class ScenarioParser {
                   std::optional<planning::BoxFootprint>& box);
   void resources(const Field& f);
   void fleets(const Field& f);
+  /// `machines` (machine_reader.cpp): excavators and tower cranes.
+  void machines(const Field& f);
+  void excavator(const Field& f, MachineEntry& m);
+  void crane(const Field& f, MachineEntry& m);
   std::optional<CycleStep> cycle_step(const Field& f);
   std::optional<Breakdowns> breakdowns(const Field& f, const char* section);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);

@@ -181,6 +181,7 @@ class ScheduleModel {
         engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
         if (r) co_await r->request();
         const double d = sample(*unit.rng, step.duration);
+        if (r) note_service(step.resource, d);
         unit.busy += d;
         unit.busy_until = sim_.now() + d;
         co_await sim_.timeout(d);
@@ -232,6 +233,7 @@ class ScheduleModel {
           }
           if (r) co_await r->request();
           const double run = operate(unit, left);
+          if (r) note_service(step.resource, run);
           co_await sim_.timeout(run);
           left -= run;
           if (r) r->release();
@@ -239,6 +241,13 @@ class ScheduleModel {
       }
       cycle_done(f, ws, activity_index);
     }
+  }
+
+  // A service of a resource that drives a machine (a loader: one swing
+  // cycle per bucket) from now for d s.
+  void note_service(const std::string& resource, double d) {
+    for (const MachineEntry& m : sc_.machines)
+      if (m.loader == resource) services_[resource].emplace_back(sim_.now(), sim_.now() + d);
   }
 
   // Books an operating stretch of at most `left` that ends at the next
@@ -307,6 +316,7 @@ class ScheduleModel {
       out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait(), res.grants()});
     }
     out.trace_csv = std::move(trace);
+    out.services = std::move(services_);
     return out;
   }
 
@@ -354,6 +364,7 @@ class ScheduleModel {
   std::vector<ActivityRecord> records_;
   std::vector<bool> present_;
   std::vector<LayoutEpoch> epochs_;
+  std::map<std::string, std::vector<std::pair<double, double>>> services_;
   std::size_t finished_count_ = 0;
   bool stopped_ = false;
 };

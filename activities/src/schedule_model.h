@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <map>
 #include <vector>
 
 namespace sitesim::activities::detail {
@@ -33,6 +34,9 @@ struct ScheduleOutcome {
   std::vector<FleetRecord> fleets;
   std::vector<ResourceRecord> resources;
   std::vector<planning::MovingBody> units;  ///< fleet units' motion
+  /// Per resource that drives a machine (MachineEntry::loader): its services
+  /// as [begin, end] in time order of their start.
+  std::map<std::string, std::vector<std::pair<double, double>>> services;
   std::string trace_csv;
 };
 

@@ -1,5 +1,7 @@
 #include "trip_planner.h"
 
+#include "sitesim/planning/machine.h"
+
 #include "trip_candidate.h"
 #include "trip_layout.h"
 
@@ -44,6 +46,7 @@ void add_conflicts(PlannedTrip& out, const planning::SafetyReport& report, const
   for (const auto& c : report.conflicts) {
     out.conflicts.push_back({out.record.index, out.record.worker, bodies[c.body].id, residual, c.begin, c.end,
                              c.min_separation, c.at, c.ttc, c.pet});
+    if (bodies[c.body].machine) out.conflicts.back().part = planning::part_name(bodies[c.body].part);
   }
 }
 
@@ -89,6 +92,12 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
     planning::MovingBody s{b.id, b.radius, {}, b.box};
     s.machine = b.machine;
     s.part = b.part;
+    if (b.machine) {
+      // The slices are built for the window only.
+      s.trajectory.knots = {{t0, b.machine->pivot()}, {t1, b.machine->pivot()}};
+      out.push_back(std::move(s));
+      continue;
+    }
     if (b.box) s.initial_heading = heading_before(b, route ? &*route : nullptr, t0);
     if (route) {
       s.trajectory = route->window(t0, t1);

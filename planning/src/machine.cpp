@@ -140,11 +140,17 @@ std::optional<Machine::Where> Machine::where(double t) const {
     if (schedule_.until && start + period_ > *schedule_.until) return std::nullopt;
   }
   double into = t - start;
-  if (!(into < period_)) return std::nullopt;
   for (std::size_t i = 0; i < phases_.size(); ++i) {
     if (into < phases_[i].duration) return Where{start, i, into};
     into -= phases_[i].duration;
   }
+  // Past the cycle's end (by rounding, for back-to-back cycles: the next one
+  // has begun).
+  if (!schedule_.starts.empty()) return std::nullopt;
+  start += period_;
+  if (schedule_.until && start + period_ > *schedule_.until) return std::nullopt;
+  for (std::size_t i = 0; i < phases_.size(); ++i)
+    if (phases_[i].duration > 0.0) return Where{start, i, std::max(0.0, t - start)};
   return std::nullopt;
 }
 
@@ -234,6 +240,20 @@ std::vector<PartSlice> Machine::slices(MachinePart part, double t0, double t1) c
       }
     }
     t = b;
+  }
+  return out;
+}
+
+std::vector<MovingBody> machine_bodies(const std::string& id, const std::shared_ptr<const Machine>& machine, double t0,
+                                       double t1) {
+  std::vector<MovingBody> out;
+  for (MachinePart part : machine->parts()) {
+    MovingBody b;
+    b.id = id;
+    b.trajectory.knots = {{t0, machine->pivot()}, {t1, machine->pivot()}};
+    b.machine = machine;
+    b.part = part;
+    out.push_back(std::move(b));
   }
   return out;
 }

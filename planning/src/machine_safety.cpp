@@ -56,6 +56,9 @@ std::pair<double, double> closest(const BodyPiece& bp, const Vec2& w0, const Vec
   const fcl::CollisionObjectd seg = segment_object(w0, w0 + v * T);
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
+  // FCL's independent GJK: the libccd one overestimates a segment's distance
+  // to a box by up to decimetres, which would make this bound unsafe.
+  request.gjk_solver_type = fcl::GJKSolverType::GST_INDEP;
   fcl::DistanceResultd result;
   fcl::distance(&part, &seg, request, result);
   const double vv = v.squaredNorm();

@@ -83,6 +83,9 @@ struct ConflictRecord {
   Vec2 at{0.0, 0.0};
   std::optional<double> ttc;
   std::optional<double> pet;
+  /// The machine part involved (planning::part_name: tail, boom, load,
+  /// drop_zone); empty for a disk or box body.
+  std::string part{};
 };
 
 /// One knot of a body's motion as equipment.csv lists it.

@@ -5,6 +5,7 @@
 /// Lengths are in the scenario's length unit, times in seconds.
 
 #include "sitesim/planning/geometry.h"
+#include "sitesim/planning/machine.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
@@ -102,6 +103,25 @@ struct Equipment {
   /// None: it never fails. Else it stands for each repair where it failed and
   /// then goes on along its route (the rest of the motion shifts later).
   std::optional<Breakdowns> breakdowns;
+  SourceMark mark;
+};
+
+/// An articulated machine (docs/scenario-format.md, section 5.2): an
+/// excavator swinging on a fixed base or a tower crane lifting loads, its
+/// parts covered by certified time slices (docs/spacetime.md, "Articulated
+/// machines"). Angles here are in radians, rates in rad/s.
+struct MachineEntry {
+  std::string id;
+  bool crane = false;
+  planning::ExcavatorSpec excavator;  ///< when !crane
+  planning::CraneSpec tower;          ///< when crane
+  double start = 0.0;                 ///< s: cycles back to back from then (own repeat)
+  std::optional<double> until;        ///< s, > start: whole cycles that end by then
+  /// A resource of capacity 1: the machine instead works one cycle per bucket
+  /// while a fleet unit holds it (back to back from the service's start,
+  /// whole cycles within it); start and until are unused then.
+  std::string loader;
+  double slice_bound = 0.25;          ///< length units, > 0: the largest grow of a slice
   SourceMark mark;
 };
 
@@ -261,6 +281,7 @@ struct Scenario {
   std::string length_unit = "m";
   Site site;
   std::vector<Equipment> equipment;
+  std::vector<MachineEntry> machines;
   std::vector<Resource> resources;
   std::vector<Fleet> fleets;
   std::vector<Worker> workers;

@@ -10,8 +10,9 @@
 /// the most any of its points moves in half the slice (a certified bound).
 
 #include "sitesim/planning/geometry.h"
+#include "sitesim/planning/moving_body.h"
 
-#include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -150,5 +151,11 @@ class Machine {
   std::vector<Phase> phases_;
   double rest_angle_ = 0.0, rest_radius_ = 0.0;
 };
+
+/// One body per part of `machine` (in parts() order), each with id `id`,
+/// standing at the pivot from t0 to t1: the span its slices cover (outside
+/// it the part's whole reach stands, conservatively; MovingBody::machine).
+std::vector<MovingBody> machine_bodies(const std::string& id, const std::shared_ptr<const Machine>& machine, double t0,
+                                       double t1);
 
 }  // namespace sitesim::planning
