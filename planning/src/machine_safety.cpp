@@ -92,12 +92,21 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       const BodyPiece& bp = pieces[k];
       if (!(bp.mp.ta <= tm && tm < bp.mp.tb)) continue;  // the part does not exist then
       const Vec2 vw = worker.velocity(tm), w0 = worker.position(tm) - vw * (tm - ta);
-      const auto [tau, dist] = closest(bp, w0, vw, T);
-      const double sep = std::max(0.0, dist - bp.grow);
-      if (sep < summary.min_separation) summary.min_separation = sep, summary.min_time = ta + tau, summary.at = w0 + vw * tau;
       // Within R (1 - 1e-9) of the grown stand-in's core, as for box bodies.
       const double R = bp.R * (1.0 - 1e-9);
       auto c = core_chord(bp.core(), R, w0 - bp.mp.pa, vw);
+      // FCL only where it can matter: in a conflict, or (for the summary)
+      // where the closest approach can beat the least so far (the distance to
+      // the core's centre less its half-diagonal and radius bounds it below).
+      if (!c) {
+        if (!summaries) continue;
+        const double coarse = distance(Segment{w0, w0 + vw * T}, Segment{bp.mp.pa, bp.mp.pa}) -
+                              std::hypot(bp.ha, bp.hb) - bp.radius - bp.grow;
+        if (coarse >= summary.min_separation) continue;
+      }
+      const auto [tau, dist] = closest(bp, w0, vw, T);
+      const double sep = std::max(0.0, dist - bp.grow);
+      if (sep < summary.min_separation) summary.min_separation = sep, summary.min_time = ta + tau, summary.at = w0 + vw * tau;
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;

@@ -219,11 +219,14 @@ TEST(MachineOracle, NoSafePlanComesWithinReachOfAPart) {
     ++safe;
     if (plan.wait > 1e-6) ++waited;
     const Trajectory tr = plan_trajectory(path, plan);
+    // The reach of this test's own kinematics: the crane's jib plus its load
+    // or drop zone, the excavator's boom or tail corner.
+    const double far = (in.crane ? in.cr.jib + in.cr.drop_radius + in.cr.load_length + in.cr.load_radius
+                                 : std::hypot(std::max(in.ex.reach, in.ex.tail_radius), in.ex.house_width)) +
+                       rw + buffer + 1.0;
     for (double t = tr.start_time(); t <= tr.end_time(); t += 0.01) {
       const Vec2 p = tr.position(t);
-      if ((p - pivot).norm() > in.machine->extent(MachinePart::tail) + in.machine->extent(MachinePart::boom) +
-                                   in.machine->extent(MachinePart::load) + in.machine->extent(MachinePart::drop_zone) + 2.0)
-        continue;  // out of every part's reach (extent: a bound of this test's own kinematics too)
+      if ((p - pivot).norm() > far) continue;  // out of every part's reach
       for (MachinePart part : in.machine->parts()) {
         const auto truth = in.truth(part, t);
         if (!truth) continue;

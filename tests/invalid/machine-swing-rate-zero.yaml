@@ -1,0 +1,7 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+resources: {loader: {capacity: 2}}
+machines:
+  - id: m
+    excavator: {base: [40, 20], dig: 0, dump: 90, swing_rate: 0, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
