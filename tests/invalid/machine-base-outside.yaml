@@ -5,3 +5,4 @@ resources: {loader: {capacity: 2}}
 machines:
   - id: m
     excavator: {base: [140, 20], dig: 0, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 7:23: error: machines[0].excavator.base: point lies outside the site boundary

@@ -5,3 +5,4 @@ resources: {loader: {capacity: 2}}
 machines:
   - id: m
     crane: {mast: [50, 50], jib: 40, pick: [20, 50], place: [50, 80], slew_rate: 6, trolley_speed: 0.5, load: {length: 6, width: 2, radius: 1}, drop_radius: 4}
+# expect: 7:111: error: machines[0].crane.load: give a box ('length' and 'width') or a disk ('radius')

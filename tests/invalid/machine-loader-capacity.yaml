@@ -6,3 +6,4 @@ machines:
   - id: m
     loader: loader
     excavator: {base: [40, 20], dig: 0, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 7:13: error: machines[0].loader: the loader resource 'loader' must have capacity 1 (one truck at a time; got 2)

@@ -1,9 +1,10 @@
 sitesim: 1
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
-resources: {loader: {capacity: 2}}
+resources: {loader: {capacity: 1}}
 machines:
   - id: m
     loader: loader
     start: 10
     excavator: {base: [40, 20], dig: 0, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 8:12: error: machines[0].start: a machine with 'loader' works while fleet units hold it: no 'start' or 'until'

@@ -6,3 +6,4 @@ machines:
   - id: m
     slice_bound: 0
     excavator: {base: [40, 20], dig: 0, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 7:18: error: machines[0].slice_bound: must be positive (got 0)

@@ -5,3 +5,4 @@ resources: {loader: {capacity: 2}}
 machines:
   - id: m
     excavator: {base: [40, 20], dig: 0, dump: 90, swing_rate: 0, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 7:63: error: machines[0].excavator.swing_rate: must be positive (got 0)

@@ -5,3 +5,4 @@ resources: {loader: {capacity: 2}}
 machines:
   - id: m
     excavator: {base: [40, 20], dig: 90, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 7:48: error: machines[0].excavator.dump: the swing dump - dig must be non-zero and less than 360 degrees (got 0)

@@ -14,9 +14,15 @@ description: >
   at 1 m/s from t = 0: at t = 8 s (x = 33, offset (-7, 5): 144.5 deg, 8.6 m
   out) the boom swinging back is at 150 deg, the worker 8.6 sin(5.5 deg) -
   0.6 = 0.23 m < r from it, and near t = 7.8 s the boom passes over the
-  worker's centre (offset 8.8 m < reach): a conflict with separation 0.
-  Trip 3, chainman, is planned from (25, 25) to (55, 25): its executed plan
-  has no conflict.
+  worker's centre (offset 8.8 m < reach): its naive walk has a conflict
+  with separation 0 (conflicts.csv). Its STOP/MOVE plan waits until the
+  loading ends: the 4th cycle's swing back ends at 54 s, and on y = 25 the
+  boom's reach (corner 9.02 m out, + r) begins at x = 40 - sqrt(10.02^2 -
+  5^2) = 31.3, 6.3 s from the start: a wait near 54 - 6.3 = 47.7 s (a little
+  less: the boom is already past the worker's angle near the swing's end).
+  Trip 3, chainman, is planned from (25, 25) to (55, 25) on the roadmap
+  (the same straight line): the same naive conflict and wait. Two naive
+  conflicts in all, none in the executed plans.
 units: {length: m}
 site:
   boundary: [[0, 0], [100, 0], [100, 50], [0, 50]]
@@ -71,7 +77,9 @@ expect:
   trips.count: 3
   trips.unreachable: 0
   workers.survey-line.conflicts: 0
-  workers.staff-line.conflicts: {min: 1}
-  workers.staff-line.min_separation: 0
+  conflicts.naive: 2
+  conflicts.residual: 0
+  workers.staff-line.conflicts: 0
+  workers.staff-line.total_wait: {min: 44, max: 48}
   workers.chainman.conflicts: 0
   fleets.trucks.cycles: 3

@@ -9,11 +9,15 @@ description: >
   The load passes 135 deg, the point (28.79, 71.21), at t = 37.5 s. The
   walkway runs along y = 71.21 from x = 10 to x = 50. Worker radius 0.5,
   no buffer. Trip 1 (finisher-a) walks it at 1 m/s from t = 18.71 s and is
-  at x = 28.79 at t = 37.5 s, under the load's centre: conflicts with the
-  load and the drop zone, separation 0. Trip 2 (finisher-b) walks it from
-  t = 46 s to t = 86 s, while the hook is empty (t in [45, 120)): no
-  conflict. Trip 3 (runner) is planned along the walkway from t = 18.71 s:
-  its executed plan has no conflict.
+  at x = 28.79 at t = 37.5 s, under the load's centre: its naive walk
+  conflicts with the load and with the drop zone (separation 0), so its
+  STOP/MOVE plan along the walkway waits (at least until the load has
+  passed: the load is gone from the walkway's neighbourhood by t = 45 s, so
+  the plan arrives by 45 + 40 - 18.79 = 66.2 s at the latest, a wait of at
+  most 66.2 - 58.71 = 7.5 s). Trip 2 (finisher-b) walks it from t = 46 s
+  to t = 86 s, while the hook is empty (t in [45, 120)): no conflict, no
+  wait. Trip 3 (runner) is planned on the roadmap from t = 18.71 s: its
+  executed plan has no conflict.
 units: {length: m}
 site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
@@ -47,7 +51,9 @@ run:
 expect:
   trips.count: 3
   trips.unreachable: 0
-  workers.finisher-a.conflicts: {min: 2}
-  workers.finisher-a.min_separation: 0
+  conflicts.naive: {min: 2}
+  conflicts.residual: 0
+  workers.finisher-a.total_wait: {min: 0.1, max: 7.5}
   workers.finisher-b.conflicts: 0
+  workers.finisher-b.total_wait: 0
   workers.runner.conflicts: 0
