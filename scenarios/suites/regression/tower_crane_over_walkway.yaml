@@ -8,7 +8,7 @@ description: >
   zone (radius 4) exist during the lifted travels only, t in [30, 45] mod 90.
   The load passes 135 deg, the point (28.79, 71.21), at t = 37.5 s. The
   walkway runs along y = 71.21 from x = 10 to x = 50. Worker radius 0.5,
-  no buffer. Trip 1 (finisher-a) walks it at 1 m/s from t = 18.71 s and is
+  safety buffer 0 (stated below). Trip 1 (finisher-a) walks it at 1 m/s from t = 18.71 s and is
   at x = 28.79 at t = 37.5 s, under the load's centre: its naive walk
   conflicts with the load and with the drop zone (separation 0), so its
   STOP/MOVE plan along the walkway waits (at least until the load has
@@ -45,13 +45,14 @@ workers:
       - {from: [10, 71.21], to: [50, 71.21], depart: 18.71}
 planning:
   velocity: exact
+  safety_buffer: 0
 run:
   seed: 1
   horizon: 1h
 expect:
   trips.count: 3
   trips.unreachable: 0
-  conflicts.naive: {min: 2}
+  conflicts.naive: 2
   conflicts.residual: 0
   workers.finisher-a.total_wait: {min: 0.1, max: 7.5}
   workers.finisher-b.conflicts: 0
