@@ -210,10 +210,10 @@ TEST(MachineOracle, NoSafePlanComesWithinReachOfAPart) {
     const Vec2 dir(std::cos(a), std::sin(a)), nrm(-dir.y(), dir.x());
     const Vec2 from = pivot + nrm * off - dir * (reach + 6), to = pivot + nrm * off + dir * (reach + 6);
     const WorkerPath path({from, to});
-    const auto bodies = machine_bodies("m", in.machine, 0.0, depart + 1000.0);
+    const auto bodies = machine_bodies("m", in.machine, 0.0, depart + 400.0);
     PlanOptions opt;
     opt.safety_buffer = buffer;
-    opt.horizon = depart + 900.0;
+    opt.horizon = depart + 300.0;
     const VelocityPlan plan = plan_velocity(path, bodies, rw, speed, depart, opt);
     if (plan.status != PlanStatus::safe) continue;
     ++safe;
