@@ -35,7 +35,7 @@ TEST(LoaderScaling, TwentyThousandUnknownKeysGiveTheFirstHundredAndACount) {
   for (std::size_t i = 0; i < 100; ++i) {
     EXPECT_EQ(r.diagnostics[i].line, static_cast<int>(4 + i));  // file order: k0 is on line 4
     EXPECT_EQ(r.diagnostics[i].message, "unknown key 'k" + std::to_string(i) + "' (allowed: sitesim, name, "
-              "description, units, site, equipment, resources, fleets, workers, activities, schedule, planning, run, expect)");
+              "description, units, site, equipment, machines, resources, fleets, workers, activities, schedule, planning, run, expect)");
   }
   EXPECT_EQ(r.diagnostics.back().to_string(),
             "u.yaml: error: ... and 19900 more errors (only the first 100 diagnostics of a file are reported)");

@@ -25,6 +25,11 @@ equipment:
 resources: {loader: {}}
 fleets:
   - {id: trucks, count: 2, radius: 2, speed: 5, start_at: A, cycle: [{use: loader, duration: 60}, {travel: [A, C]}]}
+machines:
+  - id: exc
+    excavator: {base: [20, 80], dig: 0, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+  - id: crane
+    crane: {mast: [80, 20], jib: 30, pick: [70, 20], place: [80, 30], slew_rate: 6, trolley_speed: 0.5, load: {radius: 1}, drop_radius: 2}
 workers:
   - id: w
     radius: 0.5
@@ -72,6 +77,17 @@ std::map<std::string, Case> cases() {
        {"equipment.roller.pattern", "loop", [](S s) { return text(int(s.equipment[0].pattern)); }}},
       {"equipment.*.start", {"equipment.roller.start", "10", [](S s) { return text(s.equipment[0].start); }}},
       {"equipment.*.dwell", {"equipment.roller.dwell", "5", [](S s) { return text(s.equipment[0].dwell); }}},
+      {"machines.*.start", {"machines.exc.start", "10", [](S s) { return text(s.machines[0].start); }}},
+      {"machines.*.slice_bound",
+       {"machines.exc.slice_bound", "0.5", [](S s) { return text(s.machines[0].slice_bound); }}},
+      {"machines.*.excavator.dwell_dig",
+       {"machines.exc.excavator.dwell_dig", "5", [](S s) { return text(s.machines[0].excavator.dwell_dig); }}},
+      {"machines.*.excavator.dwell_dump",
+       {"machines.exc.excavator.dwell_dump", "5", [](S s) { return text(s.machines[0].excavator.dwell_dump); }}},
+      {"machines.*.crane.dwell_pick",
+       {"machines.crane.crane.dwell_pick", "5", [](S s) { return text(s.machines[1].tower.dwell_pick); }}},
+      {"machines.*.crane.dwell_place",
+       {"machines.crane.crane.dwell_place", "5", [](S s) { return text(s.machines[1].tower.dwell_place); }}},
       {"resources.*.capacity", {"resources.loader.capacity", "3", [](S s) { return text(s.resources[0].capacity); }}},
       {"workers.*.trips.*.depart",
        {"workers.w.trips.0.depart", "60", [](S s) { return text(s.workers[0].trips[0].depart); }}},
