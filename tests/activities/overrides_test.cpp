@@ -185,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(
         Unknown{"fleets.dozers.count", "unknown key 'fleets.dozers.count': no 'dozers' under 'fleets' (there: trucks)"},
         Unknown{"workers.w.trips.5.depart", "unknown key 'workers.w.trips.5.depart': no '5' under 'workers.w.trips'"},
         Unknown{"zzz", "unknown key 'zzz': no 'zzz' at the top level (there: sitesim, name, description, units, site, "
-                       "equipment, resources, fleets, workers, activities, schedule, planning, ...)"},
+                       "equipment, machines, resources, fleets, workers, activities, schedule, ...)"},
         Unknown{"planning..margin", "unknown key 'planning..margin': no '' under 'planning' (there: sample_spacing, "
                                     "margin, alternatives, velocity, safety_buffer, rank, convexify, search)"},
         Unknown{"planning", "'planning' is a map, not a single value"},
