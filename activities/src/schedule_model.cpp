@@ -216,6 +216,7 @@ class ScheduleModel {
         const double d = sample(*unit.rng, step.duration);
         unit.busy += d;
         const double wait = elapsed(calendar(fleet.on_calendar), d);
+        if (r) note_service(step.resource, wait);
         unit.busy_until = sim_.now() + wait;
         co_await sim_.timeout(wait);
         if (line) line->leave(sim_.now(), fleet.speed);
@@ -282,6 +283,7 @@ class ScheduleModel {
           if (r) co_await r->request();
           const double run = operate(unit, left);
           const double wait = elapsed(calendar(fleet.on_calendar), run);
+          if (r) note_service(step.resource, wait);
           unit.busy_until = sim_.now() + wait;
           co_await sim_.timeout(wait);
           left -= run;
@@ -295,6 +297,13 @@ class ScheduleModel {
       }
       cycle_done(f, ws, activity_index);
     }
+  }
+
+  // A service of a resource that drives a machine (a loader: one swing
+  // cycle per bucket) from now for d s.
+  void note_service(const std::string& resource, double d) {
+    for (const MachineEntry& m : sc_.machines)
+      if (m.loader == resource) services_[resource].emplace_back(sim_.now(), sim_.now() + d);
   }
 
   // Books an operating stretch of at most `left` that ends at the next
@@ -401,6 +410,7 @@ class ScheduleModel {
     for (const Fleet& f : sc_.fleets)
       for (const CycleStep& s : f.cycle)
         if (s.kind == CycleStep::Kind::offsite) out.offsite_point = away_;
+    out.services = std::move(services_);
     return out;
   }
 
@@ -450,6 +460,7 @@ class ScheduleModel {
   std::vector<ActivityRecord> records_;
   std::vector<bool> present_;
   std::vector<LayoutEpoch> epochs_;
+  std::map<std::string, std::vector<std::pair<double, double>>> services_;
   std::size_t finished_count_ = 0;
   bool stopped_ = false;
 };

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <map>
 #include <vector>
 
 namespace sitesim::activities::detail {
@@ -37,6 +38,9 @@ struct ScheduleOutcome {
   /// Where units on an off-site leg are in `units` (a point outside the
   /// site: no body there meets a worker); unset when no cycle leaves the site.
   std::optional<Vec2> offsite_point;
+  /// Per resource that drives a machine (MachineEntry::loader): its services
+  /// as [begin, end] in time order of their start.
+  std::map<std::string, std::vector<std::pair<double, double>>> services;
   std::string trace_csv;
 };
 

@@ -6,6 +6,7 @@
 
 #include "sitesim/activities/working_calendar.h"
 #include "sitesim/planning/geometry.h"
+#include "sitesim/planning/machine.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
@@ -106,6 +107,25 @@ struct Equipment {
   /// Its motion (and breakdown operating time) progresses in the site's
   /// working time only; false with `calendar: none` or without a calendar.
   bool on_calendar = true;
+  SourceMark mark;
+};
+
+/// An articulated machine (docs/scenario-format.md, section 5.2): an
+/// excavator swinging on a fixed base or a tower crane lifting loads, its
+/// parts covered by certified time slices (docs/spacetime.md, "Articulated
+/// machines"). Angles here are in radians, rates in rad/s.
+struct MachineEntry {
+  std::string id;
+  bool crane = false;
+  planning::ExcavatorSpec excavator;  ///< when !crane
+  planning::CraneSpec tower;          ///< when crane
+  double start = 0.0;                 ///< s: cycles back to back from then (own repeat)
+  std::optional<double> until;        ///< s, > start: whole cycles that end by then
+  /// A resource of capacity 1: the machine instead works one cycle per bucket
+  /// while a fleet unit holds it (back to back from the service's start,
+  /// whole cycles within it); start and until are unused then.
+  std::string loader;
+  double slice_bound = 0.25;          ///< length units, > 0: the largest grow of a slice
   SourceMark mark;
 };
 
@@ -290,6 +310,7 @@ struct Scenario {
   std::optional<WorkingCalendar> calendar;
   Site site;
   std::vector<Equipment> equipment;
+  std::vector<MachineEntry> machines;
   std::vector<Resource> resources;
   std::vector<Fleet> fleets;
   std::vector<Worker> workers;
