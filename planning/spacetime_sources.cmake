@@ -4,6 +4,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/trajectory.cpp
   src/moving_body.cpp
   src/route_timeline.cpp
+  src/drive_profile.cpp
   src/region_math.cpp
   src/forbidden_region.cpp
   src/region_index.cpp)

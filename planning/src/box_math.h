@@ -8,6 +8,8 @@
 
 #include "sitesim/planning/forbidden_region.h"
 
+#include "motion_pieces.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -106,18 +108,31 @@ struct BodyShape {
   double reach = 0.0;
 };
 
+/// An accelerating body's chord slack grows R (docs/spacetime.md,
+/// "Accelerating bodies"): the true body lies within `slack` of the chord's.
 inline BodyShape body_shape(const MovingBody& body, double worker_radius, double buffer) {
   BodyShape s;
   if (!body.box) {
-    s.R = s.reach = worker_radius + body.radius + buffer;
+    s.R = s.reach = worker_radius + body.radius + buffer + body.slack;
     return s;
   }
   s.boxed = true;
-  s.R = worker_radius + buffer;
+  s.R = worker_radius + buffer + body.slack;
   s.ha = 0.5 * body.box->length;
   s.hb = 0.5 * body.box->width;
   s.reach = s.R + std::hypot(s.ha, s.hb);
   return s;
+}
+
+/// make_piece for motion piece `mp` of a body of `shape` against worker
+/// segment j: its box with `heading`, or while it turns in place the disk
+/// of radius R + the half-diagonal, which holds the box at every angle
+/// about its centre (docs/spacetime.md, "Turning in place").
+inline std::optional<RegionPiece> body_piece(const WorkerPath& path, std::size_t j, const MotionPiece& mp,
+                                             const BodyShape& shape, const Vec2& heading, bool turning) {
+  if (!shape.boxed) return make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
+  if (turning) return make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R + std::hypot(shape.ha, shape.hb));
+  return make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R, heading, shape.ha, shape.hb);
 }
 
 inline BodyShape body_shape(const MovingBody& body, const RegionQuery& q) {

@@ -173,6 +173,7 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
     const detail::BodyShape shape = detail::body_shape(bodies[b], q);
     const std::vector<MotionPiece> pieces = motion_pieces(bodies[b].trajectory);
     const std::vector<Vec2> headings = shape.boxed ? detail::piece_headings(pieces, bodies[b].initial_heading) : std::vector<Vec2>();
+    const std::vector<bool> turning = detail::turning_pieces(pieces, headings, bodies[b].turns_in_place);
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       const MotionPiece& mp = pieces[k];
       if (mp.ta > q.horizon) continue;
@@ -182,9 +183,7 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
         // Exact spatial pre-check: the swept segment must come within reach of the worker segment.
         const Segment ws{path.points()[h.second], path.points()[h.second + 1]};
         if (distance(ws, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
-        auto piece = shape.boxed ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R, headings[k],
-                                              shape.ha, shape.hb)
-                                 : make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
+        auto piece = detail::body_piece(path, h.second, mp, shape, shape.boxed ? headings[k] : Vec2(1.0, 0.0), turning[k]);
         if (!piece) continue;
         piece->body = b;
         piece->piece = k;

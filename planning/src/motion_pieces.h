@@ -75,4 +75,16 @@ inline std::vector<Vec2> piece_headings(const std::vector<MotionPiece>& pieces,
   return out;
 }
 
+/// Which pieces are turns of a box that turns in place (MovingBody::
+/// turns_in_place): a standing piece directly followed by a moving piece of
+/// another heading. All false when `turns` is false.
+inline std::vector<bool> turning_pieces(const std::vector<MotionPiece>& pieces, const std::vector<Vec2>& headings,
+                                        bool turns) {
+  std::vector<bool> out(pieces.size(), false);
+  if (!turns || headings.size() != pieces.size()) return out;
+  for (std::size_t k = 0; k + 1 < pieces.size(); ++k)
+    out[k] = pieces[k].w.isZero() && !pieces[k + 1].w.isZero() && (headings[k + 1] - headings[k]).norm() > 1e-9;
+  return out;
+}
+
 }  // namespace sitesim::planning::detail

@@ -3,8 +3,11 @@
 #include "motion_pieces.h"
 #include "route_cycle.h"
 
+#include "sitesim/planning/route_timeline.h"
+
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 
 namespace sitesim::planning {
 namespace {
@@ -36,6 +39,9 @@ bool append_cycle(const std::vector<Vec2>& waypoints, const RouteMotion& m, doub
 Trajectory route_trajectory(const RouteMotion& m, double horizon) {
   Trajectory out;
   if (m.route.empty()) return out;
+  // One generator for the periodic form and the full expansion of a driven motion.
+  if (m.driven()) return RouteTimeline(m, horizon).window(-std::numeric_limits<double>::infinity(),
+                                                          std::numeric_limits<double>::infinity());
   const double t0 = std::min(0.0, m.start);
   const double end = std::max(t0, m.until ? std::min(*m.until, horizon) : horizon);
   out.knots.push_back({t0, m.route.front()});
@@ -58,6 +64,11 @@ Vec2 body_heading(const MovingBody& body, double t) {
   auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
                              [](double x, const detail::MotionPiece& p) { return x < p.ta; });
   return headings[it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1];
+}
+
+void set_drive_allowances(MovingBody& body, const DriveDynamics& dynamics) {
+  body.slack = dynamics.accelerates() ? kChordSlack : 0.0;
+  body.turns_in_place = body.box.has_value() && dynamics.turn_rate > 0.0;
 }
 
 std::optional<Vec2> first_leg_heading(const std::vector<Vec2>& route) {

@@ -17,6 +17,7 @@ RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuer
     shapes_.push_back(shape);
     pieces_.push_back(motion_pieces(bodies[b].trajectory));
     headings_.push_back(shape.boxed ? piece_headings(pieces_[b], bodies[b].initial_heading) : std::vector<Vec2>());
+    turning_.push_back(turning_pieces(pieces_[b], headings_[b], bodies[b].turns_in_place));
     for (std::size_t k = 0; k < pieces_[b].size(); ++k) {
       const MotionPiece& mp = pieces_[b][k];
       if (mp.ta > query.horizon) continue;
@@ -73,9 +74,8 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
       const BodyShape& shape = shapes_[ref.body];
       if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
-      auto piece = shape.boxed ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R,
-                                            headings_[ref.body][ref.piece], shape.ha, shape.hb)
-                               : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
+      auto piece = body_piece(path, j, mp, shape, shape.boxed ? headings_[ref.body][ref.piece] : Vec2(1.0, 0.0),
+                              turning_[ref.body][ref.piece]);
       if (!piece) continue;
       piece->body = ref.body;
       piece->piece = ref.piece;

@@ -48,6 +48,7 @@ class RegionIndex {
   std::vector<std::vector<MotionPiece>> pieces_;
   std::vector<BodyShape> shapes_;
   std::vector<std::vector<Vec2>> headings_;  ///< per box body: its pieces' headings
+  std::vector<std::vector<bool>> turning_;  ///< per body: its pieces that turn in place
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;

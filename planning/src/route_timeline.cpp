@@ -36,6 +36,17 @@ class WindowFilter {
   std::vector<Knot> inside_;
 };
 
+/// The direction of the first leg of positive length from `at` through
+/// `wps[from..]`, if any.
+std::optional<Vec2> next_heading(Vec2 at, const std::vector<Vec2>& wps, std::size_t from) {
+  for (std::size_t i = from; i < wps.size(); ++i) {
+    const Vec2 d = wps[i] - at;
+    if (d.norm() > 1e-12) return Vec2(d.normalized());
+    at = wps[i];
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
@@ -46,6 +57,11 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
   lead_.push_back({t0, m.route.front()});
   if (m.start > t0) lead_.push_back({std::min(m.start, end_), m.route.front()});
   if (m.start >= end_ || m.speed <= 0.0) return;
+  repeats_ = m.pattern != MotionPattern::once;
+  if (m.driven()) {
+    driven_cycle(m);
+    return;
+  }
   // One cycle from route[0] at offset 0, zero-length legs skipped (no dwell).
   Vec2 at = m.route.front();
   double t = 0.0;
@@ -61,7 +77,36 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
     at = target;
   }
   period_ = cycle_.empty() ? 0.0 : t;
-  repeats_ = m.pattern != MotionPattern::once;
+}
+
+void RouteTimeline::driven_cycle(const RouteMotion& m) {
+  // Runs from rest to rest between stops (moving_body.h, route_trajectory):
+  // each run by drive_run, then the dwell, then the turn to the next leg.
+  const std::vector<Vec2> wps = detail::cycle_waypoints(m);
+  const std::optional<Vec2> first = next_heading(m.route.front(), wps, 0);
+  const std::size_t turn_around = m.pattern == MotionPattern::back_and_forth ? m.route.size() - 2 : wps.size();
+  std::vector<Vec2> run{m.route.front()};
+  double t = 0.0;
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    if ((wps[i] - run.back()).norm() <= 1e-12) continue;  // zero-length leg: no motion, no dwell
+    const Vec2 in = (wps[i] - run.back()).normalized();
+    run.push_back(wps[i]);
+    const bool last = i + 1 == wps.size();
+    std::optional<Vec2> out = next_heading(wps[i], wps, i + 1);
+    if (last && repeats_) out = first;
+    const double turn = out ? turn_seconds(in, *out, m.dynamics.turn_rate) : 0.0;
+    if (!(last || i == turn_around || m.dwell > 0.0 || turn > 0.0)) continue;  // keeps its speed through
+    for (const Knot& k : drive_run(speed_spans(run, m.speed, m.zones), m.dynamics, t))
+      cycle_.push_back({k.t, k.p, false});
+    t = cycle_.back().offset;
+    for (const double stand : {m.dwell, turn}) {
+      if (stand <= 0.0) continue;
+      t += stand;
+      cycle_.push_back({t, wps[i], true});
+    }
+    run.assign(1, wps[i]);
+  }
+  period_ = cycle_.empty() ? 0.0 : t;
 }
 
 Trajectory RouteTimeline::window(double t0, double t1) const {

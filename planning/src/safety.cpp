@@ -144,7 +144,11 @@ std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, 
 
 /// Conflicts and closest approach of the worker with one body. A box body's
 /// separation is the distance from the worker's centre to its rectangle
-/// (the heading of the body's piece at the interval's midpoint).
+/// (the heading of the body's piece at the interval's midpoint; while it
+/// turns in place, to the disk of its half-diagonal). An accelerating body's
+/// separations are lower bounds: the distance to its chord motion less the
+/// slack, and its conflicts are taken with R grown by it
+/// (docs/spacetime.md, "Accelerating bodies").
 void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
                    std::size_t index, SafetyReport& out, bool summaries) {
   BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
@@ -152,10 +156,13 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
   const double R = shape.R * (1.0 - 1e-9);
   std::vector<detail::MotionPiece> pieces;
   std::vector<Vec2> headings;
+  std::vector<bool> turning;
   if (shape.boxed) {
     pieces = detail::motion_pieces(body.trajectory);
     headings = detail::piece_headings(pieces, body.initial_heading);
+    turning = detail::turning_pieces(pieces, headings, body.turns_in_place);
   }
+  const double slack = body.slack;
   const std::vector<double> ts =
       breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
   std::vector<Conflict> found;
@@ -169,15 +176,20 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
       auto it = std::upper_bound(pieces.begin(), pieces.end(), tm,
                                  [](double t, const detail::MotionPiece& p) { return t < p.ta; });
       const std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
-      const detail::BoxCore core{headings.empty() ? Vec2(1.0, 0.0) : headings[k], shape.ha, shape.hb};
-      const auto [tmin, dmin] = box_closest(core, d0, v, T);
+      const bool turns = !turning.empty() && turning[k];
+      const detail::BoxCore core = turns ? detail::BoxCore{Vec2(1.0, 0.0), 0.0, 0.0}
+                                         : detail::BoxCore{headings.empty() ? Vec2(1.0, 0.0) : headings[k], shape.ha, shape.hb};
+      const double extra = turns ? std::hypot(shape.ha, shape.hb) : 0.0;  // the turning box's disk
+      const double Rk = turns ? (shape.R + extra) * (1.0 - 1e-9) : R;
+      const auto [tmin, raw] = box_closest(core, d0, v, T);
+      const double dmin = std::max(0.0, raw - extra - slack);
       if (dmin < summary.min_separation) {
         summary.min_separation = dmin;
         summary.min_time = ta + tmin;
         summary.at = m.w0 + m.vw * tmin;
       }
-      if (dmin >= R) continue;
-      auto c = detail::core_chord(core, R, d0, v);
+      if (raw >= Rk) continue;
+      auto c = detail::core_chord(core, Rk, d0, v);
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;
@@ -199,22 +211,23 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
       fc.at = m.w0 + m.vw * tmin;
       // Time to contact with the box itself (separation r_worker), velocities of the onset kept.
       const Vec2 dl = d0 + v * lo;
-      if (detail::core_dist2(core, dl) <= rw * rw) {
+      const double touch_r = rw + extra + slack;
+      if (detail::core_dist2(core, dl) <= touch_r * touch_r) {
         fc.ttc = 0.0;
-      } else if (auto touch = detail::core_chord(core, rw, dl, v); touch && touch->lo >= 0.0) {
+      } else if (auto touch = detail::core_chord(core, touch_r, dl, v); touch && touch->lo >= 0.0) {
         fc.ttc = touch->lo;
       }
       found.push_back(fc);
       continue;
     }
     const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
-    const double dmin = (d0 + v * tmin).norm();
+    const double raw = (d0 + v * tmin).norm(), dmin = std::max(0.0, raw - slack);
     if (dmin < summary.min_separation) {
       summary.min_separation = dmin;
       summary.min_time = ta + tmin;
       summary.at = m.w0 + m.vw * tmin;
     }
-    if (dmin >= R) continue;
+    if (raw >= R) continue;
     // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
     double lo = 0.0, hi = T;
     if (vv > 0.0) {
@@ -241,7 +254,7 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
     c.min_separation = dmin;
     c.min_time = ta + tmin;
     c.at = m.w0 + m.vw * tmin;
-    c.ttc = first_contact(d0 + v * lo, v, rw + body.radius);
+    c.ttc = first_contact(d0 + v * lo, v, rw + body.radius + slack);
     found.push_back(c);
   }
   for (Conflict& c : found) {

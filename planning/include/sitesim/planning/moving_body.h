@@ -3,6 +3,7 @@
 /// scripted route motion of the scenario's `equipment` entries (paper IV.A: the
 /// dump truck going back and forth between A and B).
 
+#include "sitesim/planning/drive_profile.h"
 #include "sitesim/planning/trajectory.h"
 
 #include <optional>
@@ -32,6 +33,16 @@ struct MovingBody {
   /// `trajectory`; unset: that travel's. Set when `trajectory` is a window cut
   /// from a longer motion (the heading of the travel before the window).
   std::optional<Vec2> initial_heading{};
+  /// A bound (length units) on the distance from the body's true position to
+  /// trajectory.position(t) at every t: an accelerating body's knots are
+  /// points of its motion and the chords between them stay within it
+  /// (kChordSlack; 0: the trajectory is the motion). Regions and conflicts
+  /// grow by it (docs/spacetime.md, "Accelerating bodies").
+  double slack = 0.0;
+  /// A box that turns at a finite rate while standing: a standing piece
+  /// followed by travel in another heading is its turn, covered by the disk
+  /// of the box's half-diagonal (docs/spacetime.md, "Turning in place").
+  bool turns_in_place = false;
 };
 
 /// The heading (unit) a box body has at time t by the rule of BoxFootprint
@@ -58,12 +69,26 @@ struct RouteMotion {
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s; stands where it is from then on
   double dwell = 0.0;           ///< s stopped on arrival at every waypoint, >= 0
+  /// Acceleration, deceleration and turn rate; zeros: constant speed, turns at once.
+  DriveDynamics dynamics{};
+  /// Speed-limit zones the route is slowed in (cut at their boundaries).
+  std::vector<SpeedZone> zones{};
+  /// True when dynamics or zones change the constant-speed motion.
+  bool driven() const { return dynamics.accelerates() || dynamics.turn_rate > 0.0 || !zones.empty(); }
 };
+
+/// The MovingBody fields that keep a route's regions conservative: the
+/// chord slack of an accelerating motion, turning in place at a finite rate.
+void set_drive_allowances(MovingBody& body, const DriveDynamics& dynamics);
 
 /// The knots of `motion` covering [min(0, start), horizon] (s): the body stands
 /// at route[0] until `start`, drives each leg at `speed` (zero-length legs are
 /// skipped, without dwell), dwells `dwell` on arrival at each waypoint, and is
-/// cut (with an interpolated knot) at min(until, horizon). Times are
+/// cut (with an interpolated knot) at min(until, horizon). A driven() motion
+/// goes from rest to rest between stops (the route's start and end, every
+/// waypoint with a dwell, a back-and-forth's turn-around, a lap's end, and
+/// with a turn rate every waypoint where the heading changes, where it turns
+/// after its dwell) by drive_run; docs/spacetime.md, "Accelerating bodies". Times are
 /// non-decreasing; the result has at least one knot when the route is non-empty.
 Trajectory route_trajectory(const RouteMotion& motion, double horizon);
 

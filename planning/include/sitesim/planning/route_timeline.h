@@ -34,6 +34,9 @@ class RouteTimeline {
     bool dwell_end = false;
   };
 
+  /// The cycle of a driven() motion (rest to rest between stops).
+  void driven_cycle(const RouteMotion& motion);
+
   std::vector<Knot> lead_;        ///< standing at route[0] until `start` (cut at the end)
   std::vector<CycleKnot> cycle_;  ///< empty: it never moves
   double start_ = 0.0;            ///< when cycle 0 begins
