@@ -54,7 +54,9 @@ const std::vector<FormatSection>& format_sections() {
         {"dxf", V, ""},
         {"layers", S, ""},
         {"scale", V, ""},  // from the drawing's $INSUNITS
-        {"geo", S, ""}}},
+        {"geo", S, ""},
+        {"zones", E, ""}}},
+      {"site.zones.*", {{"id", V, ""}, {"polygon", V, ""}, {"speed_limit", V, ""}}},
       {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
       {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}}},
@@ -69,7 +71,10 @@ const std::vector<FormatSection>& format_sections() {
         {"start", V, "0"},
         {"until", V, ""},
         {"dwell", V, "0"},
-        {"breakdowns", S, ""}}},
+        {"breakdowns", S, ""},
+        {"accel", V, ""},  // none: reaches its speed at once
+        {"decel", V, ""},  // accel when omitted
+        {"turn_rate", V, ""}}},  // none: turns at once
       {"equipment.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
       {"equipment.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"resources.*", {{"capacity", V, "1"}}},
@@ -81,8 +86,11 @@ const std::vector<FormatSection>& format_sections() {
         {"speed", V, ""},
         {"start_at", V, ""},
         {"cycle", E, ""},
-        {"breakdowns", S, ""}}},
-      {"fleets.*.cycle.*", {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}}},
+        {"breakdowns", S, ""},
+        {"accel", V, ""},
+        {"decel", V, ""},
+        {"turn_rate", V, ""}}},
+      {"fleets.*.cycle.*", {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}, {"speed", V, ""}}},
       {"fleets.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
       {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}}},

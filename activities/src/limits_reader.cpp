@@ -67,8 +67,9 @@ double cycle_operating_mean(const Fleet& f) {
       continue;
     }
     if (s.route.empty()) continue;
-    if (end) t += (s.route.front() - *end).norm() / f.speed;
-    for (std::size_t k = 0; k + 1 < s.route.size(); ++k) t += (s.route[k + 1] - s.route[k]).norm() / f.speed;
+    const double v = s.speed.value_or(f.speed);
+    if (end) t += (s.route.front() - *end).norm() / v;
+    for (std::size_t k = 0; k + 1 < s.route.size(); ++k) t += (s.route[k + 1] - s.route[k]).norm() / v;
     end = &s.route.back();
   }
   return t;
@@ -149,7 +150,15 @@ void ScenarioParser::check_speed_limits(const Field& top) {
     r_.diags().error(s.node, s.path, speed_message(speed));
   };
   for (std::size_t i = 0; i < sc_.equipment.size(); ++i) check("equipment", i, sc_.equipment[i].speed);
-  for (std::size_t i = 0; i < sc_.fleets.size(); ++i) check("fleets", i, sc_.fleets[i].speed);
+  for (std::size_t i = 0; i < sc_.fleets.size(); ++i) {
+    check("fleets", i, sc_.fleets[i].speed);
+    for (std::size_t k = 0; k < sc_.fleets[i].cycle.size(); ++k) {
+      const std::optional<double> v = sc_.fleets[i].cycle[k].speed;
+      if (!v || *v <= limits::kMaxSpeed) continue;
+      const Field s = r_.child(r_.item(r_.child(r_.item(r_.child(top, "fleets"), i), "cycle"), k), "speed");
+      r_.diags().error(s.node, s.path, speed_message(*v));
+    }
+  }
   for (std::size_t i = 0; i < sc_.workers.size(); ++i) check("workers", i, sc_.workers[i].speed);
 }
 

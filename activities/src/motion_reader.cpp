@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numbers>
 
 namespace sitesim::activities::detail {
 std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names) {
@@ -90,6 +91,23 @@ void ScenarioParser::body_shape(const Field& entry, const char* footprint_sectio
   if (b.length > 0.0 && b.width > 0.0) box = b;
 }
 
+planning::DriveDynamics ScenarioParser::drive_dynamics(const Field& entry) {
+  // docs/spacetime.md, "Accelerating bodies" and "Turning in place".
+  planning::DriveDynamics d;
+  auto read = [&](const char* key) -> double {
+    const Field k = r_.child(entry, key);
+    if (!k.present()) return 0.0;
+    auto v = r_.number(k);
+    return v && r_.positive(k, *v) ? *v : 0.0;
+  };
+  d.accel = read("accel");
+  d.decel = read("decel");
+  d.turn_rate = read("turn_rate") * std::numbers::pi / 180.0;  // deg/s in the file
+  if (const Field k = r_.child(entry, "decel"); k.present() && !r_.child(entry, "accel").present())
+    r_.diags().error(k.node, k.path, "'decel' needs 'accel' (a vehicle without it changes speed at once)");
+  return d;
+}
+
 void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
@@ -130,6 +148,7 @@ void ScenarioParser::equipment(const Field& f) {
       if (auto v = r_.duration(d)) q.dwell = *v;
     }
     if (const Field bd = r_.child(e, "breakdowns"); bd.present()) q.breakdowns = breakdowns(bd, "equipment.*.breakdowns");
+    q.dynamics = drive_dynamics(e);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (q.id.empty()) continue;
@@ -186,6 +205,15 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   if (dur.present()) {
     r_.diags().error(dur.node, dur.path, "'duration' belongs to a 'use' step");
     return std::nullopt;
+  }
+  if (const Field sp = r_.child(f, "speed"); sp.present()) {
+    if (!travel.present()) {
+      r_.diags().error(sp.node, sp.path, "'speed' belongs to a 'travel' step");
+      return std::nullopt;
+    }
+    auto v = r_.number(sp);
+    if (!v || !r_.positive(sp, *v)) return std::nullopt;
+    step.speed = *v;  // at most limits::kMaxSpeed: check_speed_limits
   }
   if (delay.present()) {
     step.kind = CycleStep::Kind::delay;
@@ -252,6 +280,7 @@ void ScenarioParser::fleets(const Field& f) {
       }
     }
     if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
+    fl.dynamics = drive_dynamics(e);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (fl.id.empty()) continue;

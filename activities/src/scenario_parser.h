@@ -85,6 +85,10 @@ class ScenarioParser {
                   std::optional<planning::BoxFootprint>& box);
   void resources(const Field& f);
   void fleets(const Field& f);
+  /// `accel`, `decel` and `turn_rate` of an equipment or fleet entry.
+  planning::DriveDynamics drive_dynamics(const Field& entry);
+  /// `site.zones`: speed-limit zones.
+  void speed_zones(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);
   std::optional<Breakdowns> breakdowns(const Field& f, const char* section);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);

@@ -27,6 +27,29 @@ void ScenarioParser::site(const Field& f) {
   if (const Field obs = r_.child(f, "obstacles"); obs.present()) obstacles(obs);
   check_obstacle_overlaps();
   if (const Field geo = r_.child(f, "geo"); geo.present()) site_geo(geo);
+  if (const Field z = r_.child(f, "zones"); z.present()) speed_zones(z);
+}
+
+void ScenarioParser::speed_zones(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field zf = r_.item(f, i);
+    if (!r_.expect_map(zf, "site.zones.*")) continue;
+    SpeedLimitZone z;
+    z.mark = mark_of(zf.node);
+    const Field id = r_.child(zf, "id"), poly = r_.child(zf, "polygon");
+    std::optional<std::string> idv = r_.require(id) ? r_.id(id) : std::nullopt;
+    std::optional<Polygon> shape = r_.require(poly) ? r_.polygon(poly, &sc_.site) : std::nullopt;
+    positive_numbers(zf, {{"speed_limit", &z.speed_limit}});
+    if (!idv || !shape || !(z.speed_limit > 0.0)) continue;
+    if (!ids_["zone"].add(*idv)) {
+      r_.diags().error(id.node, id.path, "duplicate zone id '" + *idv + "'");
+      continue;
+    }
+    z.id = *idv;
+    z.polygon = *shape;
+    sc_.site.zones.push_back(std::move(z));
+  }
 }
 
 bool ScenarioParser::inside_site(const Polygon& poly) {

@@ -11,6 +11,11 @@ namespace sitesim::activities {
 
 /// The scripted motion of one `equipment` entry.
 planning::RouteMotion route_motion(const Equipment& equipment);
+/// route_motion with the scenario's speed-limit zones.
+planning::RouteMotion route_motion(const Scenario& scenario, const Equipment& equipment);
+
+/// The site's speed-limit zones as planning zones.
+std::vector<planning::SpeedZone> speed_zones(const Site& site);
 
 /// One body per `equipment` entry, its motion covering [0, horizon] s (all
 /// knots: O(horizon x frequency); planning::RouteTimeline keeps it by its period).

@@ -53,6 +53,15 @@ struct Obstacle {
   SourceMark mark;
 };
 
+/// A speed-limit zone (`site.zones`): equipment drives at most `speed_limit`
+/// inside `polygon` (docs/scenario-format.md, "Speed-limit zones").
+struct SpeedLimitZone {
+  std::string id;
+  Polygon polygon;           ///< simple polygon
+  double speed_limit = 0.0;  ///< length units per second, > 0
+  SourceMark mark;
+};
+
 /// Where the site lies on the earth (`site.geo`, docs/scenario-format.md):
 /// the site's origin (0, 0) at WGS84 latitude/longitude `origin`, its +x axis
 /// pointing along the compass bearing `rotation` (degrees clockwise from
@@ -70,6 +79,7 @@ struct Site {
   std::vector<NamedPoint> points;  ///< in file order
   std::vector<Obstacle> obstacles; ///< in file order; ids unique
   std::optional<GeoReference> geo; ///< none: the site is not placed on the earth
+  std::vector<SpeedLimitZone> zones; ///< in file order; ids unique
   /// The named point, or nullptr.
   const NamedPoint* point(const std::string& name) const;
   /// Index of the obstacle with this id, or -1.
@@ -99,6 +109,8 @@ struct Equipment {
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s, > start; stands where it is after
   double dwell = 0.0;           ///< s stopped at every waypoint, >= 0
+  /// `accel`, `decel` (m/s^2) and `turn_rate` (read in deg/s, held in rad/s); zeros: constant speed.
+  planning::DriveDynamics dynamics{};
   /// None: it never fails. Else it stands for each repair where it failed and
   /// then goes on along its route (the rest of the motion shifts later).
   std::optional<Breakdowns> breakdowns;
@@ -119,6 +131,7 @@ struct CycleStep {
   Distribution duration;     ///< use, delay
   std::vector<Vec2> route;   ///< travel: >= 2 points
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
+  std::optional<double> speed;  ///< travel: its own speed (loaded/empty), > 0; none: the fleet's
 };
 
 /// `count` identical units driven by the discrete-event model.
@@ -130,6 +143,8 @@ struct Fleet {
   double speed = 0.0;      ///< > 0
   Vec2 start_at{0.0, 0.0};
   std::vector<CycleStep> cycle;  ///< non-empty
+  /// As Equipment::dynamics: each travel step runs from rest to rest.
+  planning::DriveDynamics dynamics{};
   std::optional<Breakdowns> breakdowns;  ///< none: the units never fail
   SourceMark mark;
 };
