@@ -12,14 +12,28 @@ planning::RouteMotion route_motion(const Equipment& e) {
   m.start = e.start;
   m.until = e.until;
   m.dwell = e.dwell;
+  m.dynamics = e.dynamics;
   return m;
+}
+
+planning::RouteMotion route_motion(const Scenario& sc, const Equipment& e) {
+  planning::RouteMotion m = route_motion(e);
+  m.zones = speed_zones(sc.site);
+  return m;
+}
+
+std::vector<planning::SpeedZone> speed_zones(const Site& site) {
+  std::vector<planning::SpeedZone> out;
+  for (const SpeedLimitZone& z : site.zones) out.push_back({z.polygon, z.speed_limit});
+  return out;
 }
 
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& sc, double horizon) {
   std::vector<planning::MovingBody> out;
   for (const Equipment& e : sc.equipment) {
-    out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(e), horizon), e.footprint,
+    out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(sc, e), horizon), e.footprint,
                    planning::first_leg_heading(e.route)});
+    planning::set_drive_allowances(out.back(), e.dynamics);
   }
   return out;
 }

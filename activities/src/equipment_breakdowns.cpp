@@ -20,9 +20,11 @@ void add_knot(std::vector<Knot>& out, double t, const planning::Vec2& p) {
 
 }  // namespace
 
-FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures, double horizon) {
+FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures, double horizon,
+                             const std::vector<planning::SpeedZone>& zones) {
   const Breakdowns& b = *e.breakdowns;
   planning::RouteMotion m = route_motion(e);
+  m.zones = zones;
   m.until.reset();  // cut below, on the clock the repairs have shifted
   const std::vector<Knot> scripted = planning::route_trajectory(m, horizon).knots;
   const double end = std::min(e.until.value_or(horizon), horizon);

@@ -26,6 +26,8 @@ struct FailingMotion {
 /// `every` and `repair` are drawn alternately from `failures`, `every` first.
 /// `until` is a clock time: the body stops there wherever the repairs have
 /// put it. A repair running at that end counts up to it.
-FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures, double horizon);
+/// `zones`: the site's speed-limit zones along its route.
+FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures, double horizon,
+                             const std::vector<planning::SpeedZone>& zones = {});
 
 }  // namespace sitesim::activities::detail

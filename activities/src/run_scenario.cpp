@@ -168,15 +168,17 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   for (const Equipment& e : sc.equipment) {
     const auto heading = planning::first_leg_heading(e.route);
     if (!e.breakdowns) {
-      bodies.push_back({{e.id, e.radius, {}, e.footprint, heading}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
+      bodies.push_back({{e.id, e.radius, {}, e.footprint, heading}, planning::RouteTimeline(route_motion(sc, e), sc.run.horizon)});
+      planning::set_drive_allowances(bodies.back().body, e.dynamics);
       continue;
     }
     // Its own stream, made only for a body that fails: other streams keep their draws.
     engine::RandomStream failures =
         engine::make_stream(seed, static_cast<std::uint64_t>(number), "breakdowns/equipment/" + e.id);
-    detail::FailingMotion m = detail::failing_motion(e, failures, sc.run.horizon);
+    detail::FailingMotion m = detail::failing_motion(e, failures, sc.run.horizon, speed_zones(sc.site));
     rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
     bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
+    planning::set_drive_allowances(bodies.back().body, e.dynamics);
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
@@ -251,6 +253,8 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
       rr.bodies.push_back({e.body.id, e.body.radius, windowed(*e.route, windows), e.body.box,
                            e.body.box && !windows.empty() ? std::optional(detail::heading_before(e.body, &*e.route, windows.front().first))
                                                           : std::nullopt});
+      rr.bodies.back().slack = e.body.slack;
+      rr.bodies.back().turns_in_place = e.body.turns_in_place;
     }
   }
   for (auto& p : planned) {

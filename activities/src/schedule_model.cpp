@@ -1,5 +1,6 @@
 #include "schedule_model.h"
 
+#include "sitesim/activities/bodies.h"
 #include "sitesim/activities/distribution_sample.h"
 
 #include "sitesim/engine/random.h"
@@ -29,6 +30,7 @@ struct WorkState {
 
 struct Unit {
   Vec2 pos;
+  std::optional<Vec2> heading;  // of its last travel (a driven fleet turns from it)
   planning::Trajectory trajectory;
   double busy = 0.0;  // s travelling, served or in delays (not queueing)
   double busy_until = 0.0;  // end of the step in progress (busy is counted ahead to it)
@@ -52,7 +54,8 @@ struct FleetState {
 
 class ScheduleModel {
  public:
-  ScheduleModel(const Scenario& sc, std::uint64_t seed, int rep) : sc_(sc), seed_(seed), rep_(rep) {
+  ScheduleModel(const Scenario& sc, std::uint64_t seed, int rep)
+      : sc_(sc), seed_(seed), rep_(rep), zones_(speed_zones(sc.site)) {
     for (const auto& r : sc.resources)
       resources_[r.id] = std::make_unique<engine::Resource>(sim_, static_cast<int>(r.capacity));
     for (const auto& f : sc.fleets) {
@@ -156,6 +159,57 @@ class ScheduleModel {
     ws->done->fire();
   }
 
+  // One stretch of a travel step: `dt` s to reach `to` (standing while it
+  // turns in place: `to` is where it is).
+  struct Move {
+    double dt;
+    Vec2 to;
+  };
+
+  // A travel step's stretches from where the unit is. A unit that is not at
+  // the route's first point drives straight there first. Constant speed: one
+  // stretch per leg. A driven fleet (accel, turn_rate or speed zones) goes
+  // from rest to rest by drive_run, stopping to turn at the step's start and
+  // where its heading changes when it has a turn rate (docs/spacetime.md,
+  // "Accelerating bodies").
+  std::vector<Move> travel_moves(Unit& unit, const CycleStep& step, const Fleet& fleet) const {
+    const double speed = step.speed.value_or(fleet.speed);
+    std::vector<Move> out;
+    const std::size_t first = unit.pos == step.route.front() ? 1 : 0;
+    if (!fleet.dynamics.accelerates() && !(fleet.dynamics.turn_rate > 0.0) && zones_.empty()) {
+      Vec2 at = unit.pos;
+      for (std::size_t k = first; k < step.route.size(); ++k) {
+        out.push_back({(step.route[k] - at).norm() / speed, step.route[k]});
+        at = step.route[k];
+      }
+      return out;
+    }
+    std::vector<Vec2> run{unit.pos};
+    double t = 0.0;
+    auto drive = [&]() {
+      for (const planning::Knot& k : planning::drive_run(planning::speed_spans(run, speed, zones_), fleet.dynamics, t)) {
+        out.push_back({k.t - t, k.p});
+        t = k.t;
+      }
+      run.assign(1, run.back());
+    };
+    for (std::size_t k = first; k < step.route.size(); ++k) {
+      const Vec2 leg = step.route[k] - run.back();
+      if (leg.norm() <= 1e-12) continue;
+      const Vec2 dir = leg.normalized();
+      const double turn = unit.heading ? planning::turn_seconds(*unit.heading, dir, fleet.dynamics.turn_rate) : 0.0;
+      if (turn > 0.0) {
+        if (run.size() > 1) drive();
+        out.push_back({turn, run.back()});
+        t += turn;
+      }
+      unit.heading = dir;
+      run.push_back(step.route[k]);
+    }
+    if (run.size() > 1) drive();
+    return out;
+  }
+
   Process unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
@@ -163,11 +217,9 @@ class ScheduleModel {
       ++ws->started;
       for (const CycleStep& step : fleet.cycle) {
         if (step.kind == CycleStep::Kind::travel) {
-          // A unit that is not at the route's first point drives straight there first.
-          const std::size_t first = unit.pos == step.route.front() ? 1 : 0;
-          for (std::size_t k = first; k < step.route.size(); ++k) {
-            const Vec2 target = step.route[k];
-            const double dt = (target - unit.pos).norm() / fleet.speed;
+          for (const Move& mv : travel_moves(unit, step, fleet)) {
+            const Vec2 target = mv.to;
+            const double dt = mv.dt;
             if (dt <= 0.0) continue;
             add_knot(unit, sim_.now(), unit.pos);
             unit.busy += dt;
@@ -204,10 +256,11 @@ class ScheduleModel {
       ++ws->started;
       for (const CycleStep& step : fleet.cycle) {
         if (step.kind == CycleStep::Kind::travel) {
-          const std::size_t first = unit.pos == step.route.front() ? 1 : 0;
-          for (std::size_t k = first; k < step.route.size(); ++k) {
-            const Vec2 from = unit.pos, target = step.route[k];
-            const double dt = (target - from).norm() / fleet.speed;
+          // A failure stops a driven unit at once where it is; the rest of
+          // its motion resumes after the repair (as scripted equipment's).
+          for (const Move& mv : travel_moves(unit, step, fleet)) {
+            const Vec2 from = unit.pos, target = mv.to;
+            const double dt = mv.dt;
             for (double left = dt; left > 0.0;) {
               if (unit.to_failure <= 0.0) {
                 co_await sim_.timeout(begin_repair(unit, fleet, activity_index));
@@ -324,6 +377,7 @@ class ScheduleModel {
       fr.repair_time += fs.units[u].repair_time - std::max(0.0, fs.units[u].repair_until - sim_.now());
       out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory,
                            sc_.fleets[f].footprint});
+      planning::set_drive_allowances(out.units.back(), sc_.fleets[f].dynamics);
     }
     const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);
     fr.worked = active;
@@ -346,6 +400,7 @@ class ScheduleModel {
   const Scenario& sc_;
   std::uint64_t seed_;
   int rep_;
+  std::vector<planning::SpeedZone> zones_;  // the site's speed-limit zones
   engine::Simulation sim_;
   std::map<std::string, std::unique_ptr<engine::Resource>> resources_;
   std::vector<FleetState> fleets_;

@@ -87,6 +87,8 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
   out.reserve(bodies_.size());
   for (const auto& [b, route] : bodies_) {
     planning::MovingBody s{b.id, b.radius, {}, b.box};
+    s.slack = b.slack;
+    s.turns_in_place = b.turns_in_place;
     if (b.box) s.initial_heading = heading_before(b, route ? &*route : nullptr, t0);
     if (route) {
       s.trajectory = route->window(t0, t1);

@@ -16,6 +16,8 @@ using planning::RegionPiece;
 // The body's motion over [t0, t1] only, with interpolated end knots.
 MovingBody cut(const MovingBody& body, double t0, double t1) {
   MovingBody out{body.id, body.radius, {}, body.box};
+  out.slack = body.slack;
+  out.turns_in_place = body.turns_in_place;
   if (body.box) out.initial_heading = planning::body_heading(body, t0);
   const auto& ks = body.trajectory.knots;
   if (ks.empty()) return out;
