@@ -1,0 +1,6 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  zones:
+    - {id: gate, polygon: [[40, 0], [60, 0], [60, 30], [40, 30]], speed_limit: 0}
+# expect: 5:80: error: site.zones[0].speed_limit: must be positive (got 0)
