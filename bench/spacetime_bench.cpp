@@ -131,4 +131,47 @@ void BM_PlanVelocityHaulRoad(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanVelocityHaulRoad)->Unit(benchmark::kMicrosecond);
 
+/// A worker crossing a haul road at x = 200 (40 m across) while 20 trucks
+/// drive back and forth along it (400 m, 5-15 m/s, dwells) for an hour; the
+/// accelerating variant gives every truck accel 1, decel 1.5 m/s^2
+/// (docs/spacetime.md, "Accelerating bodies": chord sub-pieces of at most
+/// sqrt(8 x 0.02 / 1.5) = 0.33 s on each speeding-up and slowing-down phase).
+Scene haul_crossing(unsigned seed, bool accelerating) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scene s{WorkerPath({Vec2(200, -20), Vec2(200, 20)}), {}};
+  for (int b = 0; b < 20; ++b) {
+    RouteMotion m;
+    m.route = {Vec2(0, 4.0 * u(rng) - 2.0), Vec2(400, 4.0 * u(rng) - 2.0)};
+    m.speed = 5.0 + 10.0 * u(rng);
+    m.pattern = MotionPattern::back_and_forth;
+    m.start = 600.0 * u(rng);
+    m.dwell = 30.0 * u(rng);
+    if (accelerating) m.dynamics = {1.0, 1.5, 0.0};
+    MovingBody body{"truck" + std::to_string(b), 2.5, route_trajectory(m, 3600.0)};
+    set_drive_allowances(body, m.dynamics);
+    s.bodies.push_back(body);
+  }
+  return s;
+}
+
+void run_crossing(benchmark::State& state, bool accelerating) {
+  const Scene scene = haul_crossing(11, accelerating);
+  std::size_t knots = 0, safe = 0;
+  for (const MovingBody& b : scene.bodies) knots += b.trajectory.knots.size();
+  for (auto _ : state) {
+    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 1200.0, {PlanMode::exact, 1.0, 3600.0});
+    safe += p.status == PlanStatus::safe;
+    benchmark::DoNotOptimize(p.arrive);
+  }
+  state.counters["knots"] = static_cast<double>(knots);
+  state.counters["safe"] = static_cast<double>(safe) / static_cast<double>(state.iterations());
+}
+
+void BM_PlanVelocityCrossing(benchmark::State& state) { run_crossing(state, false); }
+BENCHMARK(BM_PlanVelocityCrossing)->Unit(benchmark::kMicrosecond);
+
+void BM_PlanVelocityCrossingAccel(benchmark::State& state) { run_crossing(state, true); }
+BENCHMARK(BM_PlanVelocityCrossingAccel)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

@@ -1,0 +1,100 @@
+// Per-step speeds, speed-limit zones, acceleration and turn rates of fleets
+// and equipment (docs/scenario-format.md, sections 4.3, 5 and 7): loaded
+// values, and cycle times against hand-computed sums of legs at their speeds
+// and closed-form trapezoids.
+#include "sitesim/activities/bodies.h"
+#include "sitesim/activities/loader.h"
+#include "sitesim/activities/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace sitesim::activities {
+namespace {
+
+// One truck between pit (10, 50) and dump (110, 50); a zone x in [50, 70]
+// limited to 2; the haul at 4 (its own step speed), the return at the
+// fleet's 10; a 30 s dump; `extra` adds fleet keys.
+Scenario haul(const std::string& extra, int cycles) {
+  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+                        "  points: {pit: [10, 50], dump: [110, 50]}\n"
+                        "  zones:\n    - {id: office, polygon: [[50, 0], [70, 0], [70, 100], [50, 100]], speed_limit: 2}\n"
+                        "fleets:\n  - {id: t, count: 1, radius: 1, speed: 10, start_at: pit" + extra + ",\n"
+                        "     cycle: [{travel: [pit, dump], speed: 4}, {delay: 30}, {travel: [dump, pit]}]}\n"
+                        "activities:\n  - {id: haul, work: {fleet: t, cycles: " + std::to_string(cycles) + "}}\n"
+                        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+  LoadResult r = load_scenario_text(y, "haul.yaml");
+  EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
+  return *r.scenario;
+}
+
+TEST(DriveKeys, LoadedAsWritten) {
+  const Scenario sc = haul(", accel: 1.5, decel: 2, turn_rate: 45", 1);
+  ASSERT_EQ(sc.site.zones.size(), 1u);
+  EXPECT_EQ(sc.site.zones[0].id, "office");
+  EXPECT_EQ(sc.site.zones[0].speed_limit, 2.0);
+  const Fleet& f = sc.fleets.at(0);
+  EXPECT_EQ(f.dynamics.accel, 1.5);
+  EXPECT_EQ(f.dynamics.decel, 2.0);
+  EXPECT_NEAR(f.dynamics.turn_rate, std::numbers::pi / 4.0, 1e-15);  // deg/s in the file
+  ASSERT_TRUE(f.cycle[0].speed);
+  EXPECT_EQ(*f.cycle[0].speed, 4.0);
+  EXPECT_FALSE(f.cycle[2].speed);
+}
+
+// Constant speed: haul 40/4 + 20/2 + 40/4 = 30 s, return 40/10 + 20/2 +
+// 40/10 = 18 s, dump 30 s: 78 s a cycle, 5 cycles 390 s.
+TEST(FleetSpeeds, CycleTimeIsTheSumOfLegsAtTheirSpeeds) {
+  const RunResult r = run_scenario(haul("", 5), {});
+  ASSERT_EQ(r.replications.size(), 1u);
+  EXPECT_NEAR(r.replications[0].makespan, 5 * 78.0, 1e-9);
+}
+
+// With accel 1: the haul (limit 4, zone 2) enters and leaves the zone at
+// 2 m/s: [0, 40] 0 -> 4 -> 2 (4 s up over 8 m, 2 s down over 6 m, 26 m at
+// 4: 12.5 s), 10 s in the zone, 12.5 s out: 35 s. The return (limit 10)
+// never reaches 10 on [0, 40]: a triangle 0 -> sqrt(42) -> 2 (2 sqrt(42) -
+// 2 s), 10 s, and the mirror: 2 (2 sqrt(42) - 2) + 10.
+TEST(FleetSpeeds, AcceleratingCycleFollowsTheTrapezoids) {
+  const RunResult r = run_scenario(haul(", accel: 1", 5), {});
+  const double ret = 2.0 * (2.0 * std::sqrt(42.0) - 2.0) + 10.0;
+  EXPECT_NEAR(r.replications[0].makespan, 5 * (35.0 + 30.0 + ret), 1e-6);
+}
+
+// A box truck turning at 90 deg/s: no zone, no step speed; a half turn (2 s)
+// before each travel after the first: 3 cycles of 2 x 10 s travel + 5 turns.
+TEST(FleetSpeeds, TurnRateAddsTheHalfTurns) {
+  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+                        "  points: {pit: [10, 50], dump: [110, 50]}\n"
+                        "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: pit, turn_rate: 90,\n"
+                        "     cycle: [{travel: [pit, dump]}, {travel: [dump, pit]}]}\n"
+                        "activities:\n  - {id: haul, work: {fleet: t, cycles: 3}}\n"
+                        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+  LoadResult lr = load_scenario_text(y, "turn.yaml");
+  ASSERT_TRUE(lr.scenario);
+  const RunResult r = run_scenario(*lr.scenario, {});
+  EXPECT_NEAR(r.replications[0].makespan, 60.0 + 5 * 2.0, 1e-9);
+}
+
+// Scripted equipment with accel 1 on a 100 m leg at 10: a triangle that just
+// reaches 10 m/s, 20 s; every knot on x = 10 + t^2 / 2 while speeding up.
+TEST(EquipmentAccel, OnceRouteIsATriangleWithKnotsOnTheParabola) {
+  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+                        "equipment:\n  - {id: e, radius: 1, speed: 10, accel: 1, route: [[10, 50], [110, 50]], start: 5}\n"
+                        "run: {seed: 1, replications: 1, horizon: 1h}\n";
+  LoadResult lr = load_scenario_text(y, "eq.yaml");
+  ASSERT_TRUE(lr.scenario);
+  const auto bodies = scripted_bodies(*lr.scenario, 3600.0);
+  ASSERT_EQ(bodies.size(), 1u);
+  EXPECT_EQ(bodies[0].slack, planning::kChordSlack);
+  const auto& k = bodies[0].trajectory.knots;
+  EXPECT_NEAR(k.back().t, 25.0, 1e-9);
+  for (const auto& q : k)
+    if (q.t >= 5.0 && q.t <= 15.0) EXPECT_NEAR(q.p.x(), 10.0 + 0.5 * (q.t - 5.0) * (q.t - 5.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace sitesim::activities
