@@ -93,7 +93,9 @@ TEST(EquipmentAccel, OnceRouteIsATriangleWithKnotsOnTheParabola) {
   const auto& k = bodies[0].trajectory.knots;
   EXPECT_NEAR(k.back().t, 25.0, 1e-9);
   for (const auto& q : k)
-    if (q.t >= 5.0 && q.t <= 15.0) EXPECT_NEAR(q.p.x(), 10.0 + 0.5 * (q.t - 5.0) * (q.t - 5.0), 1e-9);
+    if (q.t >= 5.0 && q.t <= 15.0) {
+      EXPECT_NEAR(q.p.x(), 10.0 + 0.5 * (q.t - 5.0) * (q.t - 5.0), 1e-9);
+    }
 }
 
 }  // namespace

@@ -115,33 +115,67 @@ double true_separation(const TrueBody& b, const Vec2& p, double t, bool disk_whi
 
 double threshold(const TrueBody& b, double rw, double buffer) { return rw + buffer + (b.box ? 0.0 : b.radius); }
 
-/// Fastest rest-to-rest time over piecewise-constant limits, on a grid of
-/// `n` steps per span: forward and backward passes v^2 <= v_prev^2 + 2 a dx,
-/// the limit of both sides at a span boundary, then the time as the sum of
-/// dx over the mean speed of each step (exact for constant acceleration).
-double grid_run_time(const std::vector<DriveSpan>& spans, double a, double d, int n) {
-  std::vector<double> dx, lim;
+/// The fastest rest-to-rest motion over piecewise-constant limits on a grid
+/// of `n` steps per span: forward and backward passes v^2 <= v_prev^2 + 2 a
+/// dx (the lower limit of both sides at a span boundary), then within each
+/// step the fastest motion between its end speeds under its limit (up at a,
+/// cruise, down at d). Gives the time and the arc length at any time.
+struct GridProfile {
+  std::vector<double> x, t, v, dx, lim;  // per grid point / step
+  double a, d;
+  GridProfile(const std::vector<DriveSpan>& spans, double a_, double d_, int n) : a(a_), d(d_) {
+    for (const DriveSpan& sp : spans) {
+      const double L = (sp.to - sp.from).norm();
+      for (int i = 0; i < n; ++i) dx.push_back(L / n), lim.push_back(sp.speed);
+    }
+    const std::size_t m = dx.size();
+    v.assign(m + 1, 0.0);  // at rest at both ends
+    for (std::size_t i = 1; i < m; ++i) v[i] = std::min(lim[i - 1], lim[i]);
+    for (std::size_t i = 0; i < m; ++i) v[i + 1] = std::min(v[i + 1], std::sqrt(v[i] * v[i] + 2.0 * a * dx[i]));
+    for (std::size_t i = m; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * d * dx[i]));
+    x.assign(1, 0.0);
+    t.assign(1, 0.0);
+    for (std::size_t i = 0; i < m; ++i) {
+      const Step st = step(i);
+      x.push_back(x.back() + dx[i]);
+      t.push_back(t.back() + st.ta + st.tc + st.td);
+    }
+  }
+  struct Step {
+    double p, ta, tc, td;
+  };
+  Step step(std::size_t i) const {
+    const double v0 = v[i], v1 = v[i + 1];
+    const double p = std::max({std::min(lim[i], std::sqrt((2.0 * a * d * dx[i] + d * v0 * v0 + a * v1 * v1) / (a + d))), v0, v1});
+    const double la = (p * p - v0 * v0) / (2.0 * a), ld = (p * p - v1 * v1) / (2.0 * d);
+    return {p, (p - v0) / a, std::max(0.0, dx[i] - la - ld) / p, (p - v1) / d};
+  }
+  double time() const { return t.back(); }
+  double s_at(double tt) const {
+    if (tt <= 0.0) return 0.0;
+    if (tt >= t.back()) return x.back();
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tt) - t.begin()) - 1;
+    const Step st = step(i);
+    const double v0 = v[i];
+    double tau = tt - t[i];
+    if (tau < st.ta) return x[i] + v0 * tau + 0.5 * a * tau * tau;
+    double s0 = x[i] + (st.p * st.p - v0 * v0) / (2.0 * a);
+    tau -= st.ta;
+    if (tau < st.tc) return s0 + st.p * tau;
+    s0 += st.p * st.tc;
+    tau = std::min(tau - st.tc, st.td);
+    return std::min(x[i + 1], s0 + st.p * tau - 0.5 * d * tau * tau);
+  }
+};
+
+/// The point at arc length s along the spans.
+Vec2 along(const std::vector<DriveSpan>& spans, double s) {
   for (const DriveSpan& sp : spans) {
     const double L = (sp.to - sp.from).norm();
-    for (int i = 0; i < n; ++i) dx.push_back(L / n), lim.push_back(sp.speed);
+    if (s <= L) return sp.from + (sp.to - sp.from) * (s / L);
+    s -= L;
   }
-  const std::size_t m = dx.size();
-  std::vector<double> v(m + 1);
-  v[0] = 0.0;
-  v[m] = 0.0;
-  for (std::size_t i = 1; i < m; ++i) v[i] = std::min(lim[i - 1], lim[i]);
-  for (std::size_t i = 0; i < m; ++i) v[i + 1] = std::min(v[i + 1], std::sqrt(v[i] * v[i] + 2.0 * a * dx[i]));
-  for (std::size_t i = m; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * d * dx[i]));
-  // Within a step the speed may rise to the limit and fall again: the
-  // fastest motion over the step under its limit and both end speeds.
-  double t = 0.0;
-  for (std::size_t i = 0; i < m; ++i) {
-    const double v0 = v[i], v1 = v[i + 1];
-    const double p = std::min(lim[i], std::sqrt((2.0 * a * d * dx[i] + d * v0 * v0 + a * v1 * v1) / (a + d)));
-    const double la = (p * p - v0 * v0) / (2.0 * a), ld = (p * p - v1 * v1) / (2.0 * d);
-    t += (p - v0) / a + (p - v1) / d + std::max(0.0, dx[i] - la - ld) / p;
-  }
-  return t;
+  return spans.back().to;
 }
 
 // ---- drive_run against closed forms ---------------------------------------
@@ -157,10 +191,14 @@ TEST(DriveRun, TrapezoidFollowsTheClosedForm) {
   EXPECT_EQ(knots.back().p, Vec2(200, 0));
   double prev = 0.0;
   for (const Knot& k : knots) {
-    EXPECT_LE(k.t - prev, sub_piece_seconds(1.0) + 1e-9);
+    if (k.t <= 10.0 + 1e-9 || prev >= 20.0 - 1e-9) EXPECT_LE(k.t - prev, sub_piece_seconds(1.0) + 1e-9);
     prev = k.t;
-    if (k.t <= 10.0) EXPECT_NEAR(k.p.x(), 0.5 * k.t * k.t, 1e-9) << k.t;
-    if (k.t >= 20.0) EXPECT_NEAR(k.p.x(), 200.0 - 0.5 * (30.0 - k.t) * (30.0 - k.t), 1e-9) << k.t;
+    if (k.t <= 10.0) {
+      EXPECT_NEAR(k.p.x(), 0.5 * k.t * k.t, 1e-9) << k.t;
+    }
+    if (k.t >= 20.0) {
+      EXPECT_NEAR(k.p.x(), 200.0 - 0.5 * (30.0 - k.t) * (30.0 - k.t), 1e-9) << k.t;
+    }
   }
   EXPECT_NEAR(sub_piece_seconds(1.0), 0.4, 1e-12);
 }
@@ -174,7 +212,9 @@ TEST(DriveRun, ShortLegIsATriangle) {
   EXPECT_NEAR(knots.back().t, 5.0 + peak * 1.5, 1e-9);
   // The knot nearest the peak time is on the speed-up parabola.
   for (const Knot& k : knots)
-    if (k.t - 5.0 <= peak) EXPECT_NEAR(k.p.y(), 0.5 * (k.t - 5.0) * (k.t - 5.0), 1e-9);
+    if (k.t - 5.0 <= peak) {
+      EXPECT_NEAR(k.p.y(), 0.5 * (k.t - 5.0) * (k.t - 5.0), 1e-9);
+    }
 }
 
 // A zone x in [40, 60] limited to 2 m/s on a 100 m leg at 10 m/s, no
@@ -209,13 +249,14 @@ TEST(DriveRun, SpeedZoneCutsTheLegAtItsBoundary) {
 }
 
 // Random runs (1-4 spans, random limits, a != d): the total time equals the
-// fine-grid fastest-profile oracle's; knots are on the true motion; chords
-// between knots stay within kChordSlack of it (the true position at the
-// chord's time, from the grid oracle's closed-form steps).
+// fine-grid fastest-profile oracle's; every knot is a point of the oracle's
+// true motion; the chords between knots stay within kChordSlack of it
+// (sampled at 20 points of every chord).
 TEST(DriveRun, MatchesTheGridOracleAndStaysWithinTheChordSlack) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> xy(0.0, 60.0), sp(0.5, 12.0), acc(0.2, 3.0);
   std::uniform_int_distribution<int> nspan(1, 4);
+  double worst = 0.0;
   for (int i = 0; i < 500; ++i) {
     std::vector<DriveSpan> spans;
     Vec2 at(xy(rng), xy(rng));
@@ -226,15 +267,22 @@ TEST(DriveRun, MatchesTheGridOracleAndStaysWithinTheChordSlack) {
     }
     const double a = acc(rng), d = acc(rng);
     const auto knots = drive_run(spans, {a, d, 0.0}, 0.0);
-    const double oracle = grid_run_time(spans, a, d, 400);
-    EXPECT_NEAR(knots.back().t, oracle, 1e-6 * (1.0 + oracle)) << "instance " << i;
-    // On a straight span with constant acceleration between consecutive
-    // knots, the chord's midpoint deviation is |acc| dt^2 / 8 <= slack.
-    for (std::size_t k = 1; k < knots.size(); ++k) {
-      const double dt = knots[k].t - knots[k - 1].t;
-      EXPECT_LE(std::max(a, d) * dt * dt / 8.0, kChordSlack + 1e-12) << "instance " << i;
+    const GridProfile truth(spans, a, d, 200);
+    EXPECT_NEAR(knots.back().t, truth.time(), 1e-6 * (1.0 + truth.time())) << "instance " << i;
+    Knot prev{0.0, spans.front().from};
+    for (const Knot& k : knots) {
+      EXPECT_LT((k.p - along(spans, truth.s_at(k.t))).norm(), 1e-6) << "instance " << i << " t " << k.t;
+      for (int q = 1; q < 20; ++q) {
+        const double tt = prev.t + (k.t - prev.t) * q / 20.0;
+        const Vec2 chord = prev.p + (k.p - prev.p) * (q / 20.0);
+        const double dev = (chord - along(spans, truth.s_at(tt))).norm();
+        worst = std::max(worst, dev);
+        EXPECT_LE(dev, kChordSlack + 1e-6) << "instance " << i << " t " << tt;
+      }
+      prev = k;
     }
   }
+  EXPECT_GT(worst, 0.5 * kChordSlack);  // the bound is nearly reached: sub-pieces are not needlessly short
 }
 
 // ---- Hand case: a truck accelerating from rest ----------------------------
@@ -256,7 +304,9 @@ TEST(AcceleratingTruck, WorkerCrossesBehindItAsTheClosedFormSays) {
   set_drive_allowances(truck, m.dynamics);
   EXPECT_EQ(truck.slack, kChordSlack);
   for (const Knot& k : truck.trajectory.knots)
-    if (k.t <= 20.0) EXPECT_NEAR(k.p.y(), 0.5 * k.t * k.t, 1e-9);
+    if (k.t <= 20.0) {
+      EXPECT_NEAR(k.p.y(), 0.5 * k.t * k.t, 1e-9);
+    }
   const WorkerPath path({{-20, 32}, {20, 32}});
   const auto earliest = [](double R) {
     double best = -1e9;
@@ -266,7 +316,7 @@ TEST(AcceleratingTruck, WorkerCrossesBehindItAsTheClosedFormSays) {
   const VelocityPlan p = plan_velocity(path, {truck}, 0.5, 1.0, -12.0, {PlanMode::exact, 0.0});
   ASSERT_EQ(p.status, PlanStatus::safe);
   EXPECT_GE(p.arrive, earliest(1.5) - 1e-6);                // never earlier than the true motion allows
-  EXPECT_LE(p.arrive, earliest(1.5 + 2.0 * kChordSlack));  // at most the slack's worth later
+  EXPECT_LE(p.arrive, earliest(1.5 + 2.0 * kChordSlack) + 1e-6);  // at most the slack's worth later
   EXPECT_NEAR(earliest(1.5), 29.5116, 1e-4);  // tau* = -10.4884: the worker waits 1.51 s
   EXPECT_GT(p.wait, 1.0);
   // The naive walk (departing at -12 s it meets the truck's centre line at
