@@ -3,4 +3,4 @@ site:
   boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
 equipment:
   - {id: truck, radius: 2, speed: 5, route: [[10, 10], [90, 10]], accel: -1}
-# expect: 5:73: error: equipment[0].accel: must be positive (got -1)
+# expect: 5:74: error: equipment[0].accel: must be positive (got -1)

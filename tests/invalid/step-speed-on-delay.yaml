@@ -6,4 +6,4 @@ fleets:
      cycle: [{travel: [[10, 10], [90, 10]], speed: 4}, {delay: 60, speed: 4}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 10}}
-# expect: 6:71: error: fleets[0].cycle[1].speed: 'speed' belongs to a 'travel' step
+# expect: 6:75: error: fleets[0].cycle[1].speed: 'speed' belongs to a 'travel' step

@@ -6,4 +6,4 @@ fleets:
      cycle: [{travel: [[10, 10], [90, 10]], speed: 400}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 10}}
-# expect: 6:53: error: fleets[0].cycle[0].speed: must be at most 100 length units per second (got 400); no site vehicle or worker is faster (100 m/s is 360 km/h), so this is most likely a unit slip
+# expect: 6:52: error: fleets[0].cycle[0].speed: must be at most 100 length units per second (got 400); no site vehicle or worker is faster (100 m/s is 360 km/h), so this is most likely a unit slip

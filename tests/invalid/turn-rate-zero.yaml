@@ -6,4 +6,4 @@ fleets:
      cycle: [{travel: [[10, 10], [90, 10]]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 10}}
-# expect: 5:100: error: fleets[0].turn_rate: must be positive (got 0)
+# expect: 5:99: error: fleets[0].turn_rate: must be positive (got 0)
