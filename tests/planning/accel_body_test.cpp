@@ -191,7 +191,9 @@ TEST(DriveRun, TrapezoidFollowsTheClosedForm) {
   EXPECT_EQ(knots.back().p, Vec2(200, 0));
   double prev = 0.0;
   for (const Knot& k : knots) {
-    if (k.t <= 10.0 + 1e-9 || prev >= 20.0 - 1e-9) EXPECT_LE(k.t - prev, sub_piece_seconds(1.0) + 1e-9);
+    if (k.t <= 10.0 + 1e-9 || prev >= 20.0 - 1e-9) {
+      EXPECT_LE(k.t - prev, sub_piece_seconds(1.0) + 1e-9);
+    }
     prev = k.t;
     if (k.t <= 10.0) {
       EXPECT_NEAR(k.p.x(), 0.5 * k.t * k.t, 1e-9) << k.t;
