@@ -214,11 +214,14 @@ void ScenarioParser::check_driven_routes() {
       const double end = e.until.value_or(kInf);
       double t = e.start;
       const bool repeats = e.pattern != Pattern::once;
+      // Acceleration, turns and speed zones only make a leg end later than
+      // at constant speed: its window then runs to the end (conservative).
+      const bool slower = e.dynamics.accelerates() || e.dynamics.turn_rate > 0.0 || !sc_.site.zones.empty();
       for (std::size_t i = 0; i + 1 < d.points.size(); ++i) {
         const double drive = (d.points[i + 1] - d.points[i]).norm() / e.speed;
         // Repairs push the rest of a failing body's motion later, up to `until`.
         const double t0 = repeats ? e.start : t,
-                     t1 = repeats || e.breakdowns ? end : std::min(end, t + e.dwell + drive);
+                     t1 = repeats || e.breakdowns || slower ? end : std::min(end, t + e.dwell + drive);
         if (t0 < end) per_leg[i].push_back({When{t0, t0}, When{t1, t1}});
         t += e.dwell + drive;
       }
