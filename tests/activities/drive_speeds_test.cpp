@@ -100,3 +100,30 @@ TEST(EquipmentAccel, OnceRouteIsATriangleWithKnotsOnTheParabola) {
 
 }  // namespace
 }  // namespace sitesim::activities
+
+namespace sitesim::activities {
+namespace {
+
+// A once route of 100 m at 10 m/s ends at 10 s at constant speed, at 20 s
+// with accel 1 (a triangle). An obstacle put up across it at 15 s is past
+// the constant-speed drive, but the accelerating truck is still on the leg:
+// the layout check must then count the leg as driven (an error).
+TEST(DriveLayout, AnAcceleratingLegIsCheckedUntilItReallyEnds) {
+  auto load = [](const std::string& extra) {
+    const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+                          "  obstacles:\n    - {id: pump, rect: {min: [90, 45], max: [100, 55]}, initially: absent}\n"
+                          "equipment:\n  - {id: e, radius: 1, speed: 10" + extra + ", route: [[10, 50], [110, 50]]}\n"
+                          "activities:\n  - {id: setup, duration: 15, on_finish: {add: [pump]}}\n";
+    return load_scenario_text(y, "lay.yaml");
+  };
+  const LoadResult plain = load("");
+  EXPECT_TRUE(plain.scenario) << (plain.diagnostics.empty() ? "" : plain.diagnostics[0].to_string());
+  const LoadResult accel = load(", accel: 1");
+  ASSERT_FALSE(accel.scenario);
+  ASSERT_FALSE(accel.diagnostics.empty());
+  EXPECT_NE(accel.diagnostics[0].to_string().find("crosses obstacle 'pump'"), std::string::npos)
+      << accel.diagnostics[0].to_string();
+}
+
+}  // namespace
+}  // namespace sitesim::activities
