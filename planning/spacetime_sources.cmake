@@ -8,6 +8,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/body_pieces.cpp
   src/machine_safety.cpp
   src/route_timeline.cpp
+  src/drive_profile.cpp
   src/region_math.cpp
   src/forbidden_region.cpp
   src/region_index.cpp)

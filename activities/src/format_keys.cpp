@@ -60,7 +60,9 @@ const std::vector<FormatSection>& format_sections() {
         {"dxf", V, ""},
         {"layers", S, ""},
         {"scale", V, ""},  // from the drawing's $INSUNITS
-        {"geo", S, ""}}},
+        {"geo", S, ""},
+        {"zones", E, ""}}},
+      {"site.zones.*", {{"id", V, ""}, {"polygon", V, ""}, {"speed_limit", V, ""}}},
       {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
       {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}}},
@@ -76,7 +78,10 @@ const std::vector<FormatSection>& format_sections() {
         {"until", V, ""},
         {"dwell", V, "0"},
         {"breakdowns", S, ""},
-        {"calendar", V, "site"}}},
+        {"calendar", V, "site"},
+        {"accel", V, ""},  // none: reaches its speed at once
+        {"decel", V, ""},  // accel when omitted
+        {"turn_rate", V, ""}}},  // none: turns at once
       {"equipment.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
       {"equipment.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"machines.*",
@@ -120,9 +125,12 @@ const std::vector<FormatSection>& format_sections() {
         {"start_at", V, ""},
         {"cycle", E, ""},
         {"breakdowns", S, ""},
-        {"calendar", V, "site"}}},
+        {"calendar", V, "site"},
+        {"accel", V, ""},
+        {"decel", V, ""},
+        {"turn_rate", V, ""}}},
       {"fleets.*.cycle.*",
-       {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}, {"offsite", S, ""}}},
+       {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}, {"offsite", S, ""}, {"speed", V, ""}}},
       {"fleets.*.cycle.*.offsite", {{"duration", V, ""}}},
       {"fleets.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},

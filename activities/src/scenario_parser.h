@@ -89,6 +89,10 @@ class ScenarioParser {
   void machines(const Field& f);
   void excavator(const Field& f, MachineEntry& m);
   void crane(const Field& f, MachineEntry& m);
+  /// `accel`, `decel` and `turn_rate` of an equipment or fleet entry.
+  planning::DriveDynamics drive_dynamics(const Field& entry);
+  /// `site.zones`: speed-limit zones.
+  void speed_zones(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);
   std::optional<Breakdowns> breakdowns(const Field& f, const char* section);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);

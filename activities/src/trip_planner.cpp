@@ -91,6 +91,8 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
   out.reserve(bodies_.size());
   for (const auto& [b, route] : bodies_) {
     planning::MovingBody s{b.id, b.radius, {}, b.box};
+    s.slack = b.slack;
+    s.turns_in_place = b.turns_in_place;
     s.machine = b.machine;
     s.part = b.part;
     if (b.machine) {

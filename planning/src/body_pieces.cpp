@@ -18,8 +18,17 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
     const std::vector<MotionPiece> pieces = motion_pieces(body.trajectory);
     const std::vector<Vec2> headings =
         shape.boxed ? piece_headings(pieces, body.initial_heading) : std::vector<Vec2>();
+    // A box turning in place is, for that piece, the disk of R + its
+    // half-diagonal, which holds it at every angle (docs/spacetime.md,
+    // "Turning in place"). An accelerating body's slack is in shape.R.
+    const std::vector<bool> turning = turning_pieces(pieces, headings, body.turns_in_place);
     out.reserve(pieces.size());
     for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (turning[k]) {
+        const double R = shape.R + std::hypot(shape.ha, shape.hb);
+        out.push_back({pieces[k], Vec2(1.0, 0.0), 0.0, 0.0, R, 0.0, 0.0, R});
+        continue;
+      }
       out.push_back({pieces[k], shape.boxed ? headings[k] : Vec2(1.0, 0.0), shape.ha, shape.hb, shape.R, 0.0, 0.0,
                      shape.reach});
     }

@@ -9,6 +9,8 @@
 #include "sitesim/planning/forbidden_region.h"
 #include "sitesim/planning/machine.h"
 
+#include "motion_pieces.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -107,6 +109,8 @@ struct BodyShape {
   double reach = 0.0;
 };
 
+/// An accelerating body's chord slack grows R (docs/spacetime.md,
+/// "Accelerating bodies"): the true body lies within `slack` of the chord's.
 inline BodyShape body_shape(const MovingBody& body, double worker_radius, double buffer) {
   BodyShape s;
   if (body.machine) {
@@ -116,11 +120,11 @@ inline BodyShape body_shape(const MovingBody& body, double worker_radius, double
     return s;
   }
   if (!body.box) {
-    s.R = s.reach = worker_radius + body.radius + buffer;
+    s.R = s.reach = worker_radius + body.radius + buffer + body.slack;
     return s;
   }
   s.boxed = true;
-  s.R = worker_radius + buffer;
+  s.R = worker_radius + buffer + body.slack;
   s.ha = 0.5 * body.box->length;
   s.hb = 0.5 * body.box->width;
   s.reach = s.R + std::hypot(s.ha, s.hb);

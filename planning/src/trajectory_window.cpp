@@ -17,6 +17,10 @@ Trajectory window(const Trajectory& tr, double t0, double t1) {
 
 MovingBody window(const MovingBody& body, double t0, double t1) {
   MovingBody out{body.id, body.radius, window(body.trajectory, t0, t1), body.box};
+  out.slack = body.slack;
+  out.turns_in_place = body.turns_in_place;
+  out.machine = body.machine;
+  out.part = body.part;
   if (body.box) out.initial_heading = body_heading(body, t0);
   return out;
 }
