@@ -76,6 +76,7 @@ std::vector<double> knot_headings(const std::vector<Knot>& knots) {
 std::vector<BodyKnots> body_knots(const BodyTimeline& bodies, const std::vector<std::pair<double, double>>& windows) {
   std::vector<BodyKnots> out;
   for (const auto& e : bodies.entries()) {
+    if (e.body.machine) continue;  // machines are not listed (docs/scenario-format.md, section 5.2)
     BodyKnots b{e.body.id, {}};
     if (!e.route) {
       b.knots = unit_knots(e.body.trajectory.knots, bodies.offsite_point());

@@ -17,6 +17,8 @@ Trajectory window(const Trajectory& tr, double t0, double t1) {
 
 MovingBody window(const MovingBody& body, double t0, double t1) {
   MovingBody out{body.id, body.radius, window(body.trajectory, t0, t1), body.box};
+  out.machine = body.machine;  // a part stays its machine's (its slices come from it)
+  out.part = body.part;
   if (body.box) out.initial_heading = body_heading(body, t0);
   return out;
 }

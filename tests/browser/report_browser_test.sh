@@ -27,7 +27,7 @@ case "$verdict" in
   "SELFTEST PASS "*) ;;
   *) echo "FAIL: self-test did not pass (DOM in $work/dom.html)"; exit 1 ;;
 esac
-# The checks the issue names must each have run and passed.
+# The map, replay and trip-click checks must each have run and passed.
 for check in map replay trip_click; do
   echo "$verdict" | grep -q "\"$check\":true" || { echo "FAIL: check $check missing"; exit 1; }
 done

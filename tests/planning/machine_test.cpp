@@ -5,6 +5,7 @@
 // the closed-form time at which the boom reaches it.
 #include "sitesim/planning/machine.h"
 #include "sitesim/planning/safety.h"
+#include "sitesim/planning/trajectory_window.h"
 #include "sitesim/planning/velocity_plan.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -276,6 +277,43 @@ TEST(MachineHandCase, StandingWorkerMeetsTheSwingingBoomAtTheClosedFormTime) {
     EXPECT_EQ(c.min_separation, 0.0);  // the boom sweeps through the worker's centre
     // The tail swings on the other side: no conflict with it.
     for (const Conflict& x : r.conflicts) EXPECT_EQ(x.body, 1u);
+  }
+}
+
+// A machine part cut to a window (the report's (s, t) diagrams cut every
+// body with planning::window) is still that part: the same conflicts as the
+// whole body, not a disk at the pivot.
+TEST(MachineHandCase, AWindowedPartKeepsItsMachine) {
+  ExcavatorSpec e;
+  e.base = Vec2(0, 0);
+  e.dig = 0.0;
+  e.dump = kPi / 2;
+  e.swing_rate = 0.4;
+  e.dwell_dig = 5.0;
+  e.dwell_dump = 2.0;
+  e.tail_radius = 2.0;
+  e.house_width = 2.0;
+  e.reach = 9.0;
+  e.boom_width = 1.0;
+  auto m = std::make_shared<Machine>(e, CycleSchedule{0.0, std::nullopt, {}}, 0.1);
+  const Vec2 p(6.0 * std::cos(kPi / 4), 6.0 * std::sin(kPi / 4));
+  Trajectory worker;
+  worker.knots = {{0.0, p}, {20.0, p}};
+  const auto bodies = machine_bodies("exc", m, 0.0, 100.0);
+  std::vector<MovingBody> cut;
+  for (const MovingBody& b : bodies) {
+    cut.push_back(window(b, 0.0, 50.0));
+    EXPECT_EQ(cut.back().machine, b.machine);
+    EXPECT_EQ(cut.back().part, b.part);
+  }
+  const SafetyReport whole = evaluate_safety(worker, 0.5, bodies, 0.0);
+  const SafetyReport windowed = evaluate_safety(worker, 0.5, cut, 0.0);
+  ASSERT_FALSE(whole.conflicts.empty());
+  ASSERT_EQ(windowed.conflicts.size(), whole.conflicts.size());
+  for (std::size_t i = 0; i < whole.conflicts.size(); ++i) {
+    EXPECT_EQ(windowed.conflicts[i].body, whole.conflicts[i].body);
+    EXPECT_DOUBLE_EQ(windowed.conflicts[i].begin, whole.conflicts[i].begin);
+    EXPECT_DOUBLE_EQ(windowed.conflicts[i].end, whole.conflicts[i].end);
   }
 }
 

@@ -22,8 +22,8 @@ nlohmann::ordered_json summary_json(const activities::Scenario& scenario, const 
 /// The run's CSVs (activities, trips, conflicts, epochs, with `trace`
 /// events, then trajectories and equipment) written under `dir` row by row as replications arrive, so a run
 /// never holds more than one batch of them; each file is renamed into place
-/// by finish(), which writes summary.json too. The bytes are those of
-/// write_run_outputs() on the whole result.
+/// by finish(), which writes summary.json too. The bytes do not depend on
+/// how the replications were batched.
 class RunOutputStream {
  public:
   RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace);
