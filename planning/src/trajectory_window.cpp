@@ -19,7 +19,8 @@ MovingBody window(const MovingBody& body, double t0, double t1) {
   MovingBody out{body.id, body.radius, window(body.trajectory, t0, t1), body.box};
   out.slack = body.slack;
   out.turns_in_place = body.turns_in_place;
-  out.machine = body.machine;
+  out.machine = body.machine;  // a part stays its machine's (its slices come from it)
+  out.part = body.part;
   out.part = body.part;
   if (body.box) out.initial_heading = body_heading(body, t0);
   return out;
