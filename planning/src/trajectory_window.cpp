@@ -21,7 +21,6 @@ MovingBody window(const MovingBody& body, double t0, double t1) {
   out.turns_in_place = body.turns_in_place;
   out.machine = body.machine;  // a part stays its machine's (its slices come from it)
   out.part = body.part;
-  out.part = body.part;
   if (body.box) out.initial_heading = body_heading(body, t0);
   return out;
 }
