@@ -19,4 +19,5 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/velocity_plan.cpp
   src/velocity_fallback.cpp
   src/ranking.cpp
-  src/sipp_search.cpp)
+  src/sipp_search.cpp
+  src/roadmap_exposure.cpp)

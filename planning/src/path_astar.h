@@ -61,4 +61,9 @@ class AStar {
   std::uint32_t generation_ = 0;
 };
 
+/// Yen's spur step for found.back() (found: the loopless paths so far, in
+/// order): every deviation from it, with its length, added to `candidates`.
+void yen_spurs(const QueryGraph& q, AStar& search, const std::vector<Path>& found, double min_clearance,
+               std::set<std::pair<double, Path>>& candidates);
+
 }  // namespace sitesim::planning::detail

@@ -134,10 +134,9 @@ PathResult shortest_path(const Roadmap& roadmap, const PathQuery& query) {
   return to_result(q, p, query);
 }
 
-namespace {
-
-// Yen's spur step for found.back(): every deviation from it, added to the candidates.
-void yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Path>& found, double min_clearance,
+// Yen's spur step for found.back(): every deviation from it, added to the
+// candidates (also the roadmap search's routes, sipp_search.cpp).
+void detail::yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Path>& found, double min_clearance,
                std::set<std::pair<double, Path>>& candidates) {
   const Path& last = found.back();
   detail::Bans bans;
@@ -160,6 +159,8 @@ void yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Pat
     candidates.insert({len, std::move(total)});
   }
 }
+
+namespace {
 
 // Simplified results in increasing (simplified) length; a path whose
 // simplified polyline repeats an earlier one's is dropped.
@@ -188,7 +189,7 @@ std::vector<PathResult> k_shortest_paths(const Roadmap& roadmap, const PathQuery
   if (found.front().vertices.empty()) return {failure(PathStatus::unreachable)};
   std::set<std::pair<double, Path>> candidates;  // ordered: deterministic ties
   while (static_cast<int>(found.size()) < k) {
-    yen_spurs(q, search, found, query.min_clearance, candidates);
+    detail::yen_spurs(q, search, found, query.min_clearance, candidates);
     while (!candidates.empty() &&
            std::find(found.begin(), found.end(), candidates.begin()->second) != found.end()) {
       candidates.erase(candidates.begin());

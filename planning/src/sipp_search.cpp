@@ -24,6 +24,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 #include <variant>
@@ -202,6 +203,32 @@ RoadmapSearch& RoadmapSearch::operator=(RoadmapSearch&&) noexcept = default;
 PathStatus RoadmapSearch::status() const { return impl_->status; }
 const RoadmapRoute& RoadmapSearch::shortest() const { return impl_->shortest; }
 std::size_t RoadmapSearch::expanded() const { return impl_->expanded; }
+
+std::vector<RoadmapRoute> RoadmapSearch::routes(std::size_t k) {
+  Impl& m = *impl_;
+  std::vector<RoadmapRoute> out;
+  if (m.status != PathStatus::found || k == 0) return out;
+  const QueryGraph& q = *m.graph;
+  detail::AStar astar(q);
+  std::vector<detail::Path> found{astar.run(q.start(), m.query.min_clearance, {})};
+  std::set<std::pair<double, detail::Path>> candidates;  // ordered: deterministic ties
+  for (;;) {
+    const detail::Path& p = found.back();
+    std::vector<std::pair<std::size_t, std::size_t>> arcs;
+    for (std::size_t i = 0; i < p.arcs.size(); ++i) arcs.emplace_back(p.vertices[i], p.arcs[i]);
+    RoadmapRoute r = m.route(arcs);
+    const bool repeat = std::any_of(out.begin(), out.end(), [&](const RoadmapRoute& o) { return o.points == r.points; });
+    if (!repeat) out.push_back(std::move(r));
+    if (out.size() >= k) break;
+    detail::yen_spurs(q, astar, found, m.query.min_clearance, candidates);
+    while (!candidates.empty() && std::find(found.begin(), found.end(), candidates.begin()->second) != found.end())
+      candidates.erase(candidates.begin());
+    if (candidates.empty()) break;
+    found.push_back(candidates.begin()->second);
+    candidates.erase(candidates.begin());
+  }
+  return out;
+}
 
 std::optional<RoadmapRoute> RoadmapSearch::earliest(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip) {
   impl_->expanded = 0;

@@ -12,4 +12,5 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   velocity_plan_oracle_test.cpp
   velocity_sweep_test.cpp
   ranking_test.cpp
-  roadmap_search_test.cpp)
+  roadmap_search_test.cpp
+  roadmap_exposure_test.cpp)

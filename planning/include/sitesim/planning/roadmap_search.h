@@ -65,11 +65,34 @@ class RoadmapSearch {
   std::optional<RoadmapRoute> earliest(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip);
   /// States (place, safe interval) expanded by the last earliest().
   std::size_t expanded() const;
+  /// The loopless routes from start to goal by increasing roadmap length
+  /// of the search graph (Yen's k shortest paths; thinning may shorten a
+  /// route a little), walked as the search walks arcs, at most k; the first
+  /// is shortest(). `arrive` is left 0. A route whose polyline
+  /// repeats an earlier one's is left out. Empty unless status() == found.
+  std::vector<RoadmapRoute> routes(std::size_t k);
 
   struct Impl;
 
  private:
   std::unique_ptr<Impl> impl_;
 };
+
+/// The least-exposure plan over the roadmap (docs/spacetime.md, "Least
+/// exposure over the roadmap"), for a trip without any safe plan: over the
+/// loopless routes of search.routes() in increasing length, the first
+/// `max_routes` whose walk arrives by trip.horizon (the shortest route
+/// always), each route's least_exposure_plan (horizon trip.horizon), the one
+/// with the least exposure (evaluate_conflicts' time in conflict, summed over
+/// bodies) wins; ties (within 1e-9 s relative) by arrival, then length, then
+/// route order. The plan's status is `unavoidable`.
+struct ExposureRoute {
+  RoadmapRoute route;       ///< route.plan: the executed plan
+  double exposure = 0.0;    ///< s
+  std::size_t routes = 0;   ///< routes scored
+  bool complete = false;    ///< every loopless route arriving by the horizon was scored
+};
+ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<MovingBody>& bodies,
+                                   const RoadmapTrip& trip, std::size_t max_routes);
 
 }  // namespace sitesim::planning
