@@ -70,13 +70,14 @@ Scene make_scene(bool goal_blocked) {
 
 const RoadmapTrip kTrip{0.5, 1.3, 1.0, 0.0, 0.0};
 
-void run_trip(benchmark::State& state, bool goal_blocked) {
+void run_trip(benchmark::State& state, bool goal_blocked, std::size_t routes = 1) {
   const Scene s = make_scene(goal_blocked);
   const Roadmap roadmap = build_roadmap(s.boundary, s.obstacles, {2.0, false});
   const PathQuery q{{21, 21}, {220, 220}, 1.0};
   RoadmapTrip trip = kTrip;
   std::size_t expanded = 0;
   int safe = 0;
+  double exposure = 0.0, planned = 0.0;
   for (auto _ : state) {
     RoadmapSearch search(roadmap, q);
     trip.horizon = 2.0 * search.shortest().length / trip.worker_speed + 300.0;  // the short window
@@ -91,25 +92,34 @@ void run_trip(benchmark::State& state, bool goal_blocked) {
       const double walk = search.shortest().length / trip.worker_speed;
       trip.horizon = std::max(10.0 * walk, walk + 3600.0);
       if (search.earliest(s.bodies, trip)) state.SkipWithError("a plan in the long window");
-      PlanOptions o;
-      o.safety_buffer = trip.safety_buffer;
-      o.horizon = trip.horizon;
-      // No plan on any route, the shortest included: its least-exposure plan only.
-      const auto plan = least_exposure_plan(WorkerPath(search.shortest().points), s.bodies, trip.worker_radius,
-                                            trip.worker_speed, 0.0, o);
+      // No plan on any route: the least-exposure plan over the roadmap's
+      // loopless routes, the first `routes` of them by length (1: the
+      // shortest route's only, as before least exposure over the roadmap).
+      const auto least = least_exposure_route(search, s.bodies, trip, routes);
+      const auto& plan = least.route.plan;
+      exposure = least.exposure;
+      planned = static_cast<double>(least.routes);
       benchmark::DoNotOptimize(plan.arrive);
     }
   }
   state.counters["expanded"] = static_cast<double>(expanded);
   state.counters["safe"] = safe;
+  if (goal_blocked) {
+    state.counters["exposure"] = exposure;
+    state.counters["planned"] = planned;  // routes given a least-exposure plan
+  }
 }
 
 void BM_TripSearchSafe(benchmark::State& state) { run_trip(state, false); }
 BENCHMARK(BM_TripSearchSafe)->Unit(benchmark::kMillisecond);
 
 // The goal under a parked body for the whole window: no safe plan.
-void BM_TripSearchUnavoidable(benchmark::State& state) { run_trip(state, true); }
-BENCHMARK(BM_TripSearchUnavoidable)->Unit(benchmark::kMillisecond);
+// Argument: the routes the least-exposure plan is chosen among (the runner's
+// count is kExposureRoutes in activities/src/trip_search.cpp).
+void BM_TripSearchUnavoidable(benchmark::State& state) {
+  run_trip(state, true, static_cast<std::size_t>(state.range(0)));
+}
+BENCHMARK(BM_TripSearchUnavoidable)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
 void BM_StandingSetRoadmapBuild(benchmark::State& state) {
   const Scene s = make_scene(false);

@@ -4,7 +4,7 @@
 // window and then the long one; the search plans the route found by the
 // exact planner along it on its own body index (same arrival, and the
 // independent final check);
-// without a safe plan the least-exposure plan of the shortest route is
+// without a safe plan the least-exposure plan over the roadmap's routes is
 // executed.
 #include "trip_candidate.h"
 #include "trip_layout.h"
@@ -21,6 +21,11 @@
 
 namespace sitesim::activities::detail {
 namespace {
+
+// The loopless routes of the roadmap (by length) an unavoidable trip's
+// least-exposure plan is chosen among: each costs a least-exposure plan over
+// the long window (docs/performance.md, "Least exposure over the roadmap").
+constexpr std::size_t kExposureRoutes = 4;
 
 planning::PlanOptions exact_options(const Scenario& sc, double horizon, bool least_exposure) {
   return {.mode = planning::PlanMode::exact,
@@ -255,20 +260,28 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     if (c.plan.status == planning::PlanStatus::safe) break;
     planned = &bodies;
   }
-  if (c.plan.status != planning::PlanStatus::safe) {
+  if (c.plan.status != planning::PlanStatus::safe && shortest_unsafe) {
+    // No plan on any route of the layout's roadmap in the long window: the
+    // least-exposure plan over its first kExposureRoutes loopless routes
+    // (docs/spacetime.md, "Least exposure over the roadmap"), the shortest
+    // one's included.
+    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
+    auto least = planning::least_exposure_route(plain, bodies, trip, kExposureRoutes);
+    c.path = planning::WorkerPath(least.route.points);
+    c.min_clearance = least.route.min_clearance;
+    c.plan = std::move(least.route.plan);
+  } else if (c.plan.status != planning::PlanStatus::safe) {
+    // A layout change in the window: the shortest route, planned again (its
+    // exact sweep may find a plan the window's own roadmaps did not hold).
     c.path = planning::WorkerPath(shortest.points);
     c.min_clearance = shortest.min_clearance;
-    // When the search already found no plan on the shortest route's roadmap
-    // in this window, the exact sweep along it would find none either (the
-    // search reaches every plan along it): only the least-exposure plan.
-    c.plan = shortest_unsafe ? planning::least_exposure_plan(c.path, bodies, worker.radius, worker.speed, req.depart,
-                                                             exact_options(sc, t1, true))
-                             : planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
-                                                       exact_options(sc, t1, true));
+    c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
+                                     exact_options(sc, t1, true));
   }
   evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, *planned, timeline.entries().size());
   r.shortest_length = shortest.length;
-  r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
+  // No plan on any route of the layout's roadmap: none on the shortest either.
+  if (!shortest_unsafe) r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
   r.alternatives = 1;
   record_candidate(out, c, sc, worker, *planned);
 }

@@ -78,6 +78,7 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> xy(1.0, 29.0), u(0.0, 1.0);
   int instances = 0, off_shortest = 0, attempts = 0;
+  std::size_t pruned = 0;
   while (instances < 300) {
     ASSERT_LT(++attempts, 20000) << "too few unavoidable instances";
     const Roadmap roadmap = build_roadmap(box(0, 0, 30, 30), random_obstacles(rng), {2.0, false});
@@ -124,9 +125,14 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
         best_arrive = plan.arrive;
       }
     }
-    const ExposureRoute got = least_exposure_route(search, bodies, trip, 1000);
+    ExposureRoute got = least_exposure_route(search, bodies, trip, 1000);
+    if (walkable == 1) {
+      EXPECT_TRUE(std::isnan(got.exposure)) << instances;  // nothing to compare: not measured
+      got.exposure = exposure_of(WorkerPath(got.route.points), got.route.plan, bodies, rw, buffer);
+    }
     ASSERT_TRUE(got.complete) << instances;
-    EXPECT_EQ(got.routes, walkable) << instances;
+    EXPECT_EQ(got.routes + got.pruned, walkable) << instances;
+    pruned += got.pruned;
     EXPECT_EQ(got.route.plan.status, PlanStatus::unavoidable) << instances;
     // Its exposure is the plan's, as the safety evaluator measures it.
     EXPECT_NEAR(exposure_of(WorkerPath(got.route.points), got.route.plan, bodies, rw, buffer), got.exposure, 1e-9) << instances;
@@ -143,6 +149,7 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
     }
   }
   EXPECT_GT(off_shortest, 10);  // routes other than the shortest do win
+  EXPECT_GT(pruned, 0u);  // the exposure floor is exercised
 }
 
 TEST(RoadmapLeastExposure, TakesTheRouteRoundATruckParkedOnTheShortestOne) {

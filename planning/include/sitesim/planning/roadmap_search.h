@@ -80,17 +80,21 @@ class RoadmapSearch {
 
 /// The least-exposure plan over the roadmap (docs/spacetime.md, "Least
 /// exposure over the roadmap"), for a trip without any safe plan: over the
-/// loopless routes of search.routes() in increasing length, the first
-/// `max_routes` whose walk arrives by trip.horizon (the shortest route
-/// always), each route's least_exposure_plan (horizon trip.horizon), the one
-/// with the least exposure (evaluate_conflicts' time in conflict, summed over
-/// bodies) wins; ties (within 1e-9 s relative) by arrival, then length, then
-/// route order. The plan's status is `unavoidable`.
+/// loopless routes of search.routes(max_routes) (by increasing length) whose
+/// walk arrives by trip.horizon (the shortest route always), each route's
+/// least_exposure_plan (horizon trip.horizon), the one with the least
+/// exposure (evaluate_conflicts' time in conflict, summed over bodies) wins;
+/// ties (within 1e-9 s relative) by arrival, then length, then route order.
+/// A route is not planned when a lower bound of its exposure (a disk body
+/// standing on its goal or start: the stretch inside the disk walked at full
+/// speed) shows that it cannot win. The plan's status is `unavoidable`.
 struct ExposureRoute {
   RoadmapRoute route;       ///< route.plan: the executed plan
-  double exposure = 0.0;    ///< s
-  std::size_t routes = 0;   ///< routes scored
-  bool complete = false;    ///< every loopless route arriving by the horizon was scored
+  /// s; NaN when no other route was compared with the one chosen (not measured)
+  double exposure = 0.0;
+  std::size_t routes = 0;   ///< routes planned
+  std::size_t pruned = 0;   ///< routes whose exposure floor showed they cannot win
+  bool complete = false;    ///< Yen listed fewer than max_routes routes: every loopless one was considered
 };
 ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<MovingBody>& bodies,
                                    const RoadmapTrip& trip, std::size_t max_routes);
