@@ -143,6 +143,37 @@ TEST(TripSearch, AForkliftStandingOnTheGoalIsWaitedFor) {
   EXPECT_NE(t.status, TripStatus::unreachable);
 }
 
+TEST(TripSearch, AnUnavoidableTripTakesTheRouteOfLeastExposureNotTheShortest) {
+  // The door site with a truck parked in the door and a forklift standing on
+  // B for the whole run: no route has a safe plan. The door route pays the
+  // truck and the forklift, the way over the top only the forklift
+  // (docs/spacetime.md, "Least exposure over the roadmap").
+  const std::string text = R"(sitesim: 2
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 42], B: [90, 42]}
+  obstacles:
+    - {id: wall-south, rect: {min: [45, 0], max: [55, 40]}}
+    - {id: wall-north, rect: {min: [45, 44], max: [55, 90]}}
+equipment:
+  - {id: truck, radius: 1.5, speed: 1, route: [[50, 42], [50, 43]], start: 10h}
+  - {id: forklift, radius: 1.5, speed: 1, route: [[90, 42], [90, 43]], start: 10h}
+workers:
+  - {id: rigger, radius: 0.5, speed: 1.5, trips: [{from: A, to: B, depart: 3}]}
+run: {horizon: 2h}
+)";
+  const RunResult r = run_scenario(load_text(text), {});
+  const TripRecord& t = r.replications.at(0).trips.at(0);
+  ASSERT_EQ(t.status, TripStatus::unavoidable);
+  EXPECT_GT(t.length, 150.0);  // over the top (the door route is about 80 m)
+  EXPECT_GT(t.detour, 0.0);
+  EXPECT_FALSE(t.shortest_arrive);
+  // Only the forklift's disk (R = 0.5 + 1.5 + 1 = 3 round B) is entered: at
+  // least the last 3 m at 1.5 m/s, and no more than a walk through it.
+  EXPECT_GE(t.exposure, 3.0 / 1.5 - 1e-6);
+  EXPECT_LT(t.exposure, 6.0 / 1.5);
+}
+
 TEST(TripSearch, ThePapersCaseStudyIsUnchangedOnItsPrescribedPathInFormatTwo) {
   std::ifstream in(std::string(SITESIM_SOURCE_DIR) + "/scenarios/paper/case-study.yaml");
   std::stringstream text;
