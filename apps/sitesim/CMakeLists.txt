@@ -51,8 +51,8 @@ add_custom_command(OUTPUT ${_report_gen}
   DEPENDS ${_report_assets}/report.css ${_report_assets}/report.js ${_report_assets}/embed_assets.cmake
   COMMENT "Embedding report.html assets" VERBATIM)
 sitesim_app_library(sitesim_report report
-  SOURCES report_html.cpp report_layout.cpp report_replay.cpp report_st.cpp report_thin.cpp
-          report_write.cpp
+  SOURCES report_html.cpp report_layout.cpp report_machines.cpp report_replay.cpp report_st.cpp
+          report_thin.cpp report_write.cpp
   LIBS sitesim_output sitesim::activities sitesim::planning nlohmann_json::nlohmann_json)
 target_sources(sitesim_report PRIVATE ${_report_gen})
 

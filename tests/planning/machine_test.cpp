@@ -4,6 +4,7 @@
 // on 500 seeded instances, and a worker standing in the swing circle gets
 // the closed-form time at which the boom reaches it.
 #include "sitesim/planning/machine.h"
+#include "sitesim/planning/machine_motion.h"
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/trajectory_window.h"
 #include "sitesim/planning/velocity_plan.h"
@@ -16,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -341,6 +343,84 @@ TEST(MachineSafety, SeparationIsALowerBoundOfTheTrueDistance) {
       EXPECT_GE(s.min_separation, truth - 2 * in.machine->slice_bound() - 0.02) << "instance " << n;
     }
   }
+}
+
+// The report draws machines from their motion knots (docs/report.md,
+// "Machines"): each part's shape at the angle and hook radius interpolated
+// between two knots is the part of this test's own kinematics at every time,
+// and a crane's load exists exactly where the knot before says `loaded`.
+TEST(MachineKnots, InterpolateToTheTrueMotion) {
+  std::mt19937_64 g(20261223);
+  std::size_t checked = 0, absent = 0;
+  for (int n = 0; n < 300; ++n) {
+    const Instance in = random_machine(g);
+    const double t0 = uniform(g, 0.0, 20.0), t1 = t0 + uniform(g, 5.0, 200.0);
+    const auto knots = in.crane ? motion_knots(*in.machine, in.cr, t0, t1) : motion_knots(*in.machine, in.ex, t0, t1);
+    ASSERT_GE(knots.size(), 2u);
+    ASSERT_EQ(knots.front().t, t0);
+    ASSERT_EQ(knots.back().t, t1);
+    for (std::size_t k = 1; k < knots.size(); ++k) ASSERT_LT(knots[k - 1].t, knots[k].t);
+    // Compact: at most 4 phase starts and 2 arrivals per cycle, plus the ends.
+    const double cycles = std::ceil((t1 - t0) / in.machine->period()) + 1.0;
+    EXPECT_LE(static_cast<double>(knots.size()), 6.0 * cycles + 2.0) << "instance " << n;
+    for (int j = 0; j < 400; ++j) {
+      const double t = uniform(g, t0, t1);
+      auto it = std::upper_bound(knots.begin(), knots.end(), t,
+                                 [](double v, const MachineMotionKnot& k) { return v < k.t; });
+      const auto& a = *(it - 1);
+      const auto& b = it == knots.end() ? a : *it;
+      if (t - a.t < 1e-6 || (it != knots.end() && b.t - t < 1e-6)) continue;  // phase edges: either side
+      const double f = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0.0;
+      const double angle = a.angle + f * (b.angle - a.angle), radius = a.radius + f * (b.radius - a.radius);
+      for (MachinePart part : in.machine->parts()) {
+        const auto truth = in.truth(part, t);
+        ASSERT_EQ(a.loaded, truth.has_value()) << "instance " << n << " t " << t;
+        if (!truth) {
+          ++absent;
+          continue;
+        }
+        const MachinePartShape s = in.crane ? part_shape(in.cr, part) : part_shape(in.ex, part);
+        const Vec2 h(std::cos(angle), std::sin(angle));
+        const Vec2 c = in.machine->pivot() + h * (s.offset + (s.on_hook ? radius : 0.0));
+        ASSERT_NEAR((c - truth->c).norm(), 0.0, 1e-9) << "instance " << n << " part " << part_name(part) << " t " << t;
+        ASSERT_NEAR(std::remainder(angle - truth->angle, 2 * kPi), 0.0, 1e-9);
+        ASSERT_NEAR(s.ha, truth->ha, 1e-12);
+        ASSERT_NEAR(s.hb, truth->hb, 1e-12);
+        ASSERT_NEAR(s.radius, truth->radius, 1e-12);
+        // The planner's own pose agrees (one geometry for both).
+        const auto pose = in.machine->pose(part, t);
+        ASSERT_TRUE(pose);
+        ASSERT_NEAR((pose->centre - c).norm(), 0.0, 1e-9);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 50000u);
+  EXPECT_GT(absent, 5000u);
+}
+
+// Hand case: dig 180 deg, dump 90 deg at 30 deg/s (3 s swings), dwells 3 s
+// at dump and 6 s at dig, from t = 0: knots at 0, 3, 6, 9, 15, ...; a
+// quarter swing (t = 0.75 s) is at 157.5 deg.
+TEST(MachineKnots, ExcavatorCycleHandCase) {
+  ExcavatorSpec e;
+  e.base = Vec2(40, 20);
+  e.dig = kPi;
+  e.dump = kPi / 2;
+  e.swing_rate = kPi / 6;
+  e.dwell_dump = 3;
+  e.dwell_dig = 6;
+  const Machine m(e, CycleSchedule{0.0, 30.0, {}}, 0.25);
+  const auto k = motion_knots(m, e, 0.0, 40.0);
+  const std::vector<double> times{0, 3, 6, 9, 15, 18, 21, 24, 30, 40};
+  ASSERT_EQ(k.size(), times.size());
+  for (std::size_t i = 0; i < k.size(); ++i) EXPECT_NEAR(k[i].t, times[i], 1e-9) << i;
+  const std::vector<double> deg{180, 90, 90, 180, 180, 90, 90, 180, 180, 180};
+  for (std::size_t i = 0; i < k.size(); ++i) EXPECT_NEAR(k[i].angle * 180 / kPi, deg[i], 1e-9) << i;
+  const double quarter = k[0].angle + 0.25 * (k[1].angle - k[0].angle);
+  EXPECT_NEAR(quarter * 180 / kPi, 157.5, 1e-9);
+  EXPECT_NEAR(part_shape(e, MachinePart::boom).offset, e.reach / 2, 1e-12);
+  EXPECT_NEAR(part_shape(e, MachinePart::tail).offset, -e.tail_radius / 2, 1e-12);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "sitesim/activities/limits.h"
 #include "sitesim/activities/runner.h"
+#include "sitesim/planning/machine.h"
 
 #include <nlohmann/json.hpp>
 
@@ -167,7 +168,9 @@ void write_svg(const std::string& svg, const activities::Scenario& sc, const act
   std::string title = (sc.name.empty() ? std::string("plan") : sc.name) + ": trip " + std::to_string(t.index) + " (" +
                       t.worker + "), " + activities::to_string(t.status);
   SpacetimeFigure fig{&path, &g.pieces, &g.components, &plan, &naive, {}, t.depart, g.t_end, std::move(title)};
-  for (const auto& b : r.bodies) fig.body_names.push_back(b.id);
+  // A machine's parts are bodies of one id: the label names the part too.
+  for (const auto& b : r.bodies)
+    fig.body_names.push_back(b.machine ? b.id + " " + planning::part_name(b.part) : b.id);
   write_file_atomic(svg, spacetime_svg(fig));
 }
 

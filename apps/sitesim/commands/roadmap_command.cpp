@@ -11,6 +11,7 @@
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/limits.h"
 #include "sitesim/activities/runner.h"
+#include "sitesim/planning/machine_motion.h"
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/roadmap.h"
 
@@ -19,6 +20,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 namespace sitesim::cli {
@@ -118,6 +121,92 @@ void draw_routes(Svg& s, const activities::Scenario& sc) {
   s.out.close("g");
 }
 
+// Machines (docs/scenario-format.md section 5.2) as the routes are drawn:
+// where they reach, under the roadmap. An excavator's boom and tail swing
+// sectors (where its parts reach at every angle between dig and dump), the
+// parts at dig (Machine::pose), its base; a tower crane's jib circle,
+// the band its drop zone sweeps while the load is carried (one lifted travel
+// sampled from Machine::pose), the load at pick, its mast.
+const char* const kSwingZoneStyle = "fill:#f2b705;fill-opacity:0.22;stroke:#b58900;stroke-width:1;stroke-dasharray:5,3";
+const char* const kDropBandStyle = "stroke:#d62c2c;stroke-opacity:0.22;stroke-linecap:round;stroke-linejoin:round";
+const char* const kPartStyle = "fill:#f2b705;fill-opacity:0.85;stroke:#3b2a00;stroke-width:1";
+
+std::shared_ptr<const planning::Machine> scenario_machine(const activities::MachineEntry& m) {
+  const planning::CycleSchedule once{0.0, std::nullopt, {}};
+  return m.crane ? std::make_shared<const planning::Machine>(m.tower, once, m.slice_bound)
+                 : std::make_shared<const planning::Machine>(m.excavator, once, m.slice_bound);
+}
+
+// The part's outline in pose p: a disk, or its core rectangle (machine boxes have no rounding).
+void draw_part(Svg& s, const planning::PartPose& p, const std::string& style) {
+  if (p.ha == 0.0 && p.hb == 0.0) {
+    s.out.element("circle", {s.out.num("cx", s.x(p.centre)), s.out.num("cy", s.y(p.centre)),
+                             s.out.num("r", p.radius * s.scale), {"style", style}});
+    return;
+  }
+  const Vec2 n(-p.heading.y(), p.heading.x());
+  planning::Polygon box;
+  for (const auto& [a, b] : {std::pair(1, 1), std::pair(-1, 1), std::pair(-1, -1), std::pair(1, -1)})
+    box.push_back(p.centre + p.heading * (a * p.ha) + n * (b * p.hb));
+  s.polygon(box, style);
+}
+
+// The sector about `c` of radius r from angle a0 to a1 (rad, either sense).
+planning::Polygon sector(const Vec2& c, double r, double a0, double a1) {
+  planning::Polygon out{c};
+  const int n = std::max(8, static_cast<int>(std::ceil(std::abs(a1 - a0) / 0.05)));
+  for (int i = 0; i <= n; ++i) {
+    const double a = a0 + (a1 - a0) * i / n;
+    out.push_back(c + Vec2(std::cos(a), std::sin(a)) * r);
+  }
+  return out;
+}
+
+void draw_machines(Svg& s, const activities::Scenario& sc) {
+  if (sc.machines.empty()) return;
+  s.out.open("g", {{"id", "machines"}});
+  constexpr double kPi = 3.14159265358979323846;
+  for (const auto& entry : sc.machines) {
+    const auto m = scenario_machine(entry);
+    const Vec2 c = m->pivot();
+    if (!entry.crane) {
+      const auto& e = entry.excavator;
+      s.polygon(sector(c, m->extent(planning::MachinePart::boom), e.dig, e.dump), kSwingZoneStyle);
+      s.polygon(sector(c, m->extent(planning::MachinePart::tail), e.dig + kPi, e.dump + kPi), kSwingZoneStyle);
+      for (const auto part : m->parts()) draw_part(s, *m->pose(part, -1.0), kPartStyle);  // at rest: at dig
+    } else {
+      s.out.element("circle", {s.out.num("cx", s.x(c)), s.out.num("cy", s.y(c)), s.out.num("r", entry.tower.jib * s.scale),
+                               {"style", "fill:none;stroke:#3b2a00;stroke-width:1;stroke-dasharray:2,4"}});
+      // One lifted travel: the loaded interval of the first cycle.
+      std::vector<Vec2> path;
+      std::optional<double> lifted;
+      const auto knots = planning::motion_knots(*m, entry.tower, 0.0, m->period());
+      for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
+        if (!knots[k].loaded) continue;
+        if (!lifted) lifted = knots[k].t + 1e-9;
+        for (int i = 0; i <= 32; ++i) {
+          const double t = knots[k].t + (knots[k + 1].t - knots[k].t) * (i == 32 ? 1.0 - 1e-9 : i / 32.0);
+          if (const auto p = m->pose(planning::MachinePart::load, t)) path.push_back(p->centre);
+        }
+      }
+      s.polyline(path, std::string(kDropBandStyle) + ";stroke-width:" + fmt(2 * entry.tower.drop_radius * s.scale, 1));
+      s.polyline(path, "stroke:#6d4c41;stroke-width:1.5;stroke-dasharray:6,3");
+      // The jib at pick, with the load on the hook as it is lifted.
+      const Vec2 to_pick = entry.tower.pick - c;
+      const Vec2 tip = c + (to_pick.norm() > 0.0 ? to_pick.normalized() : Vec2(1.0, 0.0)) * entry.tower.jib;
+      s.line(s.x(c), s.y(c), s.x(tip), s.y(tip), "stroke:#3b2a00;stroke-width:2");
+      if (lifted)
+        if (const auto p = m->pose(planning::MachinePart::load, *lifted))
+          draw_part(s, *p, "fill:#6d4c41;fill-opacity:0.85;stroke:#3b2a00;stroke-width:1");
+    }
+    const double px = s.x(c), py = s.y(c);
+    s.out.element("rect", {s.out.num("x", px - 4), s.out.num("y", py - 4), {"width", "8"}, {"height", "8"},
+                           {"fill", "#3b2a00"}});
+    s.label(px + 7, py + 16, entry.id, 12, "start");
+  }
+  s.out.close("g");
+}
+
 // "a, b, c" or "a, b, c and 4 more": legend text stays one line.
 std::string id_list(const std::vector<std::string>& ids) {
   std::string out;
@@ -214,6 +303,10 @@ void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::v
       fleets.push_back(f.id);
   if (!equipment.empty()) entry(kEquipmentRouteStyle, "equipment route: " + id_list(equipment));
   if (!fleets.empty()) entry(kFleetLegStyle, "fleet travel leg: " + id_list(fleets));
+  std::vector<std::string> excavators, cranes;
+  for (const auto& m : sc.machines) (m.crane ? cranes : excavators).push_back(m.id);
+  if (!excavators.empty()) entry("stroke:#f2b705;stroke-width:9;stroke-opacity:0.5", "excavator swing zone: " + id_list(excavators));
+  if (!cranes.empty()) entry(std::string(kDropBandStyle) + ";stroke-width:9", "crane drop zone while lifting: " + id_list(cranes));
   s.out.close("g");
 }
 
@@ -239,6 +332,7 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   s.label(s.pad, 30, title, 16, "start", "bold");
   s.polygon(sc.site.boundary, "fill:#f7f7f2;stroke:black;stroke-width:2");
   draw_routes(s, sc);
+  draw_machines(s, sc);
   const double cmax = draw_roadmap(s, r, min_clearance);
   draw_obstacles(s, sc, obstacles, names);
   draw_paths_and_points(s, sc, paths);

@@ -3,6 +3,7 @@
 // describes every key). Private to the report writer.
 
 #include "report_html.h"
+#include "report_thin.h"
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,13 @@ nlohmann::ordered_json layout_data(const activities::Scenario& scenario, const a
 /// the conflict histogram and the thinning figures; merged into `data`.
 void replay_data(const activities::Scenario& scenario, const activities::ReplicationResult& rep,
                  const ReportOptions& options, nlohmann::ordered_json& data);
+
+/// The machines (excavators, tower cranes) of rep.bodies, each once: parts'
+/// shapes and motion knots [t, angle in degrees, hook radius, loaded, ...]
+/// over the replay windows. Marks each part's entry of `bodies` (the
+/// "bodies" array, in rep.bodies order) with its machine and part.
+nlohmann::ordered_json machines_json(const activities::Scenario& scenario, const activities::ReplicationResult& rep,
+                                     const std::vector<Window>& windows, nlohmann::ordered_json& bodies);
 
 /// The diagonal of the site boundary's bounding box (length units, >= 0).
 double site_diagonal(const activities::Scenario& scenario);

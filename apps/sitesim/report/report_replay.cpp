@@ -182,6 +182,9 @@ void replay_data(const activities::Scenario& sc, const ReplicationResult& rep, c
   const double tol = opt.knot_tolerance * site_diagonal(sc);
   std::size_t knots_in = 0, knots_out = 0;
   data["bodies"] = bodies_json(sc, rep, windows, tol, knots_in, knots_out);
+  // Only a run with machines gets the key: other pages keep their bytes.
+  if (ordered_json machines = machines_json(sc, rep, windows, data["bodies"]); !machines.empty())
+    data["machines"] = std::move(machines);
   data["trips"] = trips;
   data["conflicts"] = conflicts_json(rep, embedded, opt.max_conflicts);
   data["workers"] = workers_json(sc, rep);

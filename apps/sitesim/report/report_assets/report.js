@@ -152,7 +152,7 @@
     D.conflicts.forEach((c) => {
       if (ep && (c[3] < ep.start || c[3] >= ep.end) && !(c[3] === ep.end && ep === D.epochs[D.epochs.length - 1])) return;
       const m = el('circle', { class: c[2] ? 'marker residual' : 'marker', cx: X(c[6]), cy: Y(c[7]), r: markR }, layer.conflicts);
-      const body = c[1] >= 0 ? D.bodies[c[1]].id : '?';
+      const body = c[1] >= 0 ? bodyName(c[1]) : '?';
       el('title', {}, m).textContent = (c[2] ? 'executed plan' : 'naive walk') + ': trip ' + c[0] + ' vs ' + body +
         ' at ' + fmtTime(c[3]) + ', min separation ' + c[5];
       markers.push({ c: c, e: m, on: false });
@@ -241,6 +241,94 @@
     }
     return out;
   }
+  // ---- machines: excavators and tower cranes (docs/report.md, "Machines") ----
+  // Each part is the planner's rounded rectangle (a core grown by a radius;
+  // planning/machine_motion.h) at the heading angle and hook radius
+  // interpolated between the machine's knots (both move linearly between them).
+  const machines = D.machines || [];
+  const machineLayer = el('g', { id: 'layer-machines' });
+  map.insertBefore(machineLayer, layer.moving);
+  const partNames = { tail: 'house and counterweight (tail)', boom: 'boom and stick', load: 'load on the hook',
+    drop_zone: 'drop zone under the load' };
+  function bodyName(i) {
+    const b = D.bodies[i];
+    return !b ? '?' : b.part ? b.id + ' (' + b.part + ')' : b.id;
+  }
+  const machineViews = machines.map((m) => {
+    const g = el('g', { class: 'machine ' + m.kind, visibility: 'hidden', 'data-machine': m.id }, machineLayer);
+    const zones = el('g', {}, g);
+    const v = { g: g, parts: [], jib: null, hook: null };
+    if (m.kind === 'crane') {
+      v.jib = el('line', { class: 'jib' }, g);
+      el('title', {}, v.jib).textContent = m.id + ': jib (' + m.jib + ' ' + D.unit + ')';
+    }
+    const solids = el('g', {}, g);
+    m.parts.forEach((p) => {
+      const e = el('rect', { class: 'part ' + p.part.replace('_', '-'), 'data-part': p.part }, p.part === 'drop_zone' ? zones : solids);
+      el('title', {}, e).textContent = m.id + ': ' + (partNames[p.part] || p.part) + ' (' + m.kind + ')';
+      v.parts.push({ p: p, e: e, shown: true });
+    });
+    if (m.kind === 'crane') {
+      v.hook = el('circle', { class: 'hook', r: round(markR * 0.6, 3) }, g);
+      el('title', {}, v.hook).textContent = m.id + ': hook (trolley)';
+    }
+    const px = m.pivot[0], py = m.pivot[1];
+    const pv = el('rect', { class: 'pivot', x: round(X(px) - markR, 2), y: round(Y(py) - markR, 2),
+      width: round(2 * markR, 2), height: round(2 * markR, 2) }, g);
+    el('title', {}, pv).textContent = m.id + ': ' + (m.kind === 'crane' ? 'mast' : 'base (fixed)');
+    text(g, round(X(px) + 1.5 * markR, 2), round(Y(py) + 3 * markR, 2), m.id, labelAttrs(0.85));
+    return v;
+  });
+  if (machines.length) {
+    const lg = document.querySelector('#map-section .legend');
+    [['machine', 'machine part (tail, boom, load)'], ['drop-zone', 'drop zone while a load is carried']].forEach((k) => {
+      const sw = document.createElement('span');
+      sw.className = 'sw ' + k[0];
+      lg.appendChild(sw);
+      lg.appendChild(document.createTextNode(k[1] + ' '));
+    });
+  }
+  // Heading angle (degrees), hook radius and whether a load hangs at time t.
+  function machineState(m, t) {
+    const k = m.knots, n = k.length / 4;
+    if (n === 0) return null;
+    const i = Math.max(0, floorIndex(n, (j) => k[4 * j], t));
+    if (i >= n - 1) return { angle: k[4 * n - 3], radius: k[4 * n - 2], loaded: k[4 * n - 1] === 1 };
+    const t0 = k[4 * i], t1 = k[4 * i + 4];
+    const f = t1 > t0 ? Math.min(Math.max((t - t0) / (t1 - t0), 0), 1) : 1;
+    return { angle: k[4 * i + 1] + f * (k[4 * i + 5] - k[4 * i + 1]), radius: k[4 * i + 2] + f * (k[4 * i + 6] - k[4 * i + 2]),
+      loaded: k[4 * i + 3] === 1 };
+  }
+  // A part's centre (site coordinates) and heading angle in state s.
+  function partPose(m, p, s) {
+    const a = s.angle * Math.PI / 180, d = p.offset + (p.on_hook ? s.radius : 0);
+    return { x: m.pivot[0] + Math.cos(a) * d, y: m.pivot[1] + Math.sin(a) * d, angle: s.angle };
+  }
+  function drawMachines(t, inWindow) {
+    machines.forEach((m, mi) => {
+      const v = machineViews[mi], s = inWindow ? machineState(m, t) : null;
+      v.g.setAttribute('visibility', s ? 'visible' : 'hidden');
+      if (!s) return;
+      const a = s.angle * Math.PI / 180, ux = Math.cos(a), uy = Math.sin(a);
+      if (v.jib) {
+        v.jib.setAttribute('x1', X(m.pivot[0])); v.jib.setAttribute('y1', Y(m.pivot[1]));
+        v.jib.setAttribute('x2', X(m.pivot[0] + ux * m.jib)); v.jib.setAttribute('y2', Y(m.pivot[1] + uy * m.jib));
+        v.hook.setAttribute('cx', X(m.pivot[0] + ux * s.radius)); v.hook.setAttribute('cy', Y(m.pivot[1] + uy * s.radius));
+      }
+      v.parts.forEach((q) => {
+        // A crane's load and its drop zone exist only while it is carried.
+        const on = !q.p.on_hook || s.loaded;
+        if (on !== q.shown) { q.e.setAttribute('visibility', on ? 'visible' : 'hidden'); q.shown = on; }
+        if (!on) return;
+        const c = partPose(m, q.p, s), L = q.p.ha + q.p.radius, W = q.p.hb + q.p.radius, cx = X(c.x), cy = Y(c.y);
+        q.e.setAttribute('x', round(cx - L, 2)); q.e.setAttribute('y', round(cy - W, 2));
+        q.e.setAttribute('width', round(2 * L, 2)); q.e.setAttribute('height', round(2 * W, 2));
+        q.e.setAttribute('rx', round(q.p.radius, 2));
+        // The site's y axis points up: a counter-clockwise angle is a negative SVG rotation.
+        q.e.setAttribute('transform', 'rotate(' + round(-c.angle, 2) + ' ' + cx + ' ' + cy + ')');
+      });
+    });
+  }
   const replay = { time: 0, playing: false, last: 0 };
   const slider = $('slider');
   slider.max = String(endTime);
@@ -257,6 +345,7 @@
       if (p && b.footprint) bodyDots[i].setAttribute('points', boxPoints(b, p, replay.time));
       else if (p) { bodyDots[i].setAttribute('cx', X(p[0])); bodyDots[i].setAttribute('cy', Y(p[1])); }
     });
+    drawMachines(replay.time, w >= 0);
     trips.forEach((tr, i) => {
       const st = workerState(i, replay.time);
       if (!st && !workerShown[i]) return;
@@ -355,7 +444,7 @@
       const pts = [];
       for (let k = 0; k + 1 < p.st.length; k += 2) pts.push(sx(p.st[k]) + ',' + ty(p.st[k + 1]));
       const e = el('polygon', { class: 'region', points: pts.join(' ') }, regions);
-      el('title', {}, e).textContent = 'forbidden by ' + (D.bodies[p.body] ? D.bodies[p.body].id : '?');
+      el('title', {}, e).textContent = 'forbidden by ' + bodyName(p.body);
     });
     el('line', { class: 'naive', x1: sx(0), y1: ty(t0), x2: sx(t.length), y2: ty(t0 + t.length / t.st.speed) }, svg);
     if (t.trajectory.length >= 6) {
@@ -469,6 +558,36 @@
     }
     return null;
   }
+  // Every machine is drawn in its windows and its parts turn: between two
+  // knots of one window whose angles differ, the drawn rotation follows the
+  // interpolated angle; a crane's load is hidden while the hook is empty.
+  function machinesSelftest() {
+    return machines.every((m, mi) => {
+      const k = m.knots, v = machineViews[mi];
+      for (let i = 0; i + 7 < k.length; i += 4) {
+        if (k[i + 4] > k[i] && k[i + 5] !== k[i + 1] && windowAt(k[i]) >= 0 && windowAt(k[i]) === windowAt(k[i + 4])) {
+          const part = v.parts.find((q) => !q.p.on_hook || k[i + 3] === 1);
+          if (!part) continue;
+          const angleAt = (f) => {
+            slideTo(k[i] + f * (k[i + 4] - k[i]));
+            const tr = /rotate\(([-0-9.e]+) /.exec(part.e.getAttribute('transform') || '');
+            return v.g.getAttribute('visibility') === 'visible' && part.e.getAttribute('visibility') !== 'hidden' && tr ? -Number(tr[1]) : NaN;
+          };
+          const a1 = angleAt(0.25), a3 = angleAt(0.75);
+          const want = (f) => k[i + 1] + f * (k[i + 5] - k[i + 1]);
+          if (!(Math.abs(a1 - want(0.25)) < 0.02 && Math.abs(a3 - want(0.75)) < 0.02)) return false;
+          const empty = m.kind === 'crane' ? k.findIndex((x, j) => j % 4 === 3 && x === 0 && j + 1 < k.length &&
+            k[j + 1] > k[j - 3] && windowAt(k[j - 3]) >= 0 && windowAt(k[j - 3]) === windowAt(k[j + 1])) : -1;
+          if (empty >= 0) {
+            slideTo(0.5 * (k[empty - 3] + k[empty + 1]));
+            if (v.parts.some((q) => q.p.on_hook && q.e.getAttribute('visibility') !== 'hidden')) return false;
+          }
+          return true;
+        }
+      }
+      return false;  // no swing in any window: nothing was shown turning
+    });
+  }
   function selftest() {
     const r = {};
     const ep0 = D.epochs[0];
@@ -494,7 +613,7 @@
       const b = [bodyDots[mv.body].getAttribute('cx'), bodyDots[mv.body].getAttribute('cy')];
       r.replay = va === 'visible' && (a[0] !== b[0] || a[1] !== b[1]) && $('clock').textContent === fmtTime(mv.tb);
     } else {
-      r.replay = D.bodies.length === 0;
+      r.replay = D.bodies.every((b) => b.machine !== undefined);  // machines' parts: r.machines
     }
     const walker = trips.findIndex((t) => t.path.length >= 2 && t.trajectory.length >= 6);
     if (walker >= 0) {
@@ -522,6 +641,7 @@
     // The two kinds of conflicts stand side by side on the baseline, never stacked.
     r.conflicts_by_kind = Array.from($('conflict-chart').querySelectorAll('rect.bar:not(.key)')).every((b) =>
       Math.abs(Number(b.getAttribute('y')) + Number(b.getAttribute('height')) - 176) < 0.01);
+    if (machines.length) r.machines = machinesSelftest();
     r.thinning_note = ($('thinning') || { textContent: '' }).textContent.indexOf('tolerance') >= 0;
     const ok = Object.keys(r).every((k) => r[k] === true);
     // Cost of one replay frame (setTime) over the windows: a figure for docs, not a check.
@@ -541,6 +661,9 @@
     const i = trips.findIndex((t) => t.index === Number(wanted[1]));
     if (i >= 0) selectTrip(i);
   }
+  // ?t=SECONDS: open the replay at that time (screenshots, links).
+  const at = /[?&]t=([0-9]+(?:\.[0-9]+)?)/.exec(location.search);
+  if (at) setTime(Number(at[1]));
   if (/[?&]selftest=1\b/.test(location.search) || location.hash === '#selftest') {
     try { selftest(); } catch (e) { $('selftest-result').textContent = 'SELFTEST FAIL exception ' + e; $('selftest-result').hidden = false; }
   }
