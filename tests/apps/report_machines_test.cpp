@@ -22,7 +22,7 @@ using nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Run {
+struct MachineRun {
   activities::Scenario scenario;
   activities::RunResult result;
   json data;
@@ -36,19 +36,19 @@ json embedded_data(const std::string& page) {
   return json::parse(page.substr(a + open.size(), b - a - open.size()));
 }
 
-Run run(const std::string& rel) {
-  Run r{activities::load_scenario_or_throw(test::source_path(rel)), {}, {}};
+MachineRun run(const std::string& rel) {
+  MachineRun r{activities::load_scenario_or_throw(test::source_path(rel)), {}, {}};
   r.result = activities::run_scenario(r.scenario);
   r.data = embedded_data(render_report_html(r.scenario, r.result));
   return r;
 }
 
-const Run& excavator() {
-  static const Run r = run("scenarios/suites/regression/excavator_loading_beside_survey.yaml");
+const MachineRun& excavator() {
+  static const MachineRun r = run("scenarios/suites/regression/excavator_loading_beside_survey.yaml");
   return r;
 }
-const Run& crane() {
-  static const Run r = run("scenarios/suites/regression/tower_crane_over_walkway.yaml");
+const MachineRun& crane() {
+  static const MachineRun r = run("scenarios/suites/regression/tower_crane_over_walkway.yaml");
   return r;
 }
 
@@ -148,19 +148,19 @@ TEST(ReportMachines, CraneLoadAndDropZoneAtTheHandComputedTimes) {
   EXPECT_NEAR(state_at(m, 82.5).angle, 135, 0.01);  // the empty hook halfway back
 }
 
-// The page's pose of every part equals the planner's (Machine::pose) at 500
+// The page's pose of every part equals the planner's (Machine::pose) at 2000
 // random times of the replay windows, within the rounding of times to 0.01 s
 // (times within 0.01 s of a knot are left out: either side is right there).
 TEST(ReportMachines, PayloadGivesThePlannersPoseAtRandomTimes) {
   std::mt19937_64 g(1223);
-  for (const Run* r : {&excavator(), &crane()}) {
+  for (const MachineRun* r : {&excavator(), &crane()}) {
     const auto& rep = r->result.replications.at(0);
     const json& windows = r->data["windows"];
     ASSERT_FALSE(windows.empty());
     std::size_t checked = 0;
     for (const json& m : r->data["machines"]) {
       const auto k = m["knots"].get<std::vector<double>>();
-      for (int j = 0; j < 500; ++j) {
+      for (int j = 0; j < 2000; ++j) {
         const json& w = windows[g() % windows.size()];
         const double t = std::uniform_real_distribution<double>(w[0].get<double>(), w[1].get<double>())(g);
         bool near_knot = false;
@@ -183,14 +183,14 @@ TEST(ReportMachines, PayloadGivesThePlannersPoseAtRandomTimes) {
         }
       }
     }
-    EXPECT_GT(checked, 500u);
+    EXPECT_GT(checked, 500u);  // the crane's load exists in 30 of its 146 s
   }
 }
 
 // Compact: knots at phase boundaries and arrivals only (at most 6 per cycle
 // and 2 per window), never per frame.
 TEST(ReportMachines, KnotsStayProportionalToTheCycles) {
-  for (const Run* r : {&excavator(), &crane()}) {
+  for (const MachineRun* r : {&excavator(), &crane()}) {
     const auto& rep = r->result.replications.at(0);
     for (const json& m : r->data["machines"]) {
       const planning::MovingBody& b = rep.bodies.at(m["parts"][0]["body"].get<std::size_t>());
@@ -206,7 +206,7 @@ TEST(ReportMachines, KnotsStayProportionalToTheCycles) {
 }
 
 TEST(ReportMachines, SameBytesWhateverTheJobs) {
-  for (const Run* r : {&excavator(), &crane()}) {
+  for (const MachineRun* r : {&excavator(), &crane()}) {
     const std::string a = render_report_html(r->scenario, r->result);
     activities::RunOptions two_jobs;
     two_jobs.jobs = 2;
@@ -216,7 +216,7 @@ TEST(ReportMachines, SameBytesWhateverTheJobs) {
 
 // A page without machines keeps its data as before: no machine keys at all.
 TEST(ReportMachines, PagesWithoutMachinesCarryNoMachineKeys) {
-  const Run r = run("scenarios/earthmoving.yaml");
+  const MachineRun r = run("scenarios/earthmoving.yaml");
   EXPECT_FALSE(r.data.contains("machines"));
   for (const json& b : r.data["bodies"]) {
     EXPECT_FALSE(b.contains("machine"));
