@@ -155,6 +155,34 @@ TEST(RoadmapCli, SvgIsWellFormedWithLegendScaleBarAndLabels) {
     EXPECT_NE(svg.find(s), std::string::npos) << s;
 }
 
+// Machines as the routes are drawn (docs/cli.md): on these 100 m sites the
+// scale is 7 px/m from (40, 60 + site height). The excavator's boom at dig
+// (180 deg) is the box x in [31, 40], y in [19.4, 20.6]; its swing sector
+// starts at the base (40, 20) and reaches hypot(9, 0.6) = 9.02 m. The
+// crane's jib circle is 40 m, its drop zone (radius 4) sweeps a band 8 m
+// wide, and its 4 m x 2 m load hangs at pick (20, 50) along the jib.
+TEST(RoadmapCli, SvgDrawsMachinesWhereTheyReach) {
+  const auto dir = scratch_dir("roadmap-machines");
+  run_roadmap(source_path("scenarios/suites/regression/excavator_loading_beside_survey.yaml") + " --svg " +
+                  (dir / "e.svg").string(), dir);
+  const std::string e = read_file(dir / "e.svg");
+  EXPECT_EQ(xml_problem(e), "");
+  for (const char* s : {"id=\"machines\"", "<polygon points=\"257,274.2 320,274.2 320,265.8 257,265.8 \"",
+                        "<polygon points=\"320,270 256.86,270 ", ">excavator<", "excavator swing zone: excavator"})
+    EXPECT_NE(e.find(s), std::string::npos) << s;
+  run_roadmap(source_path("scenarios/suites/regression/tower_crane_over_walkway.yaml") + " --svg " +
+                  (dir / "c.svg").string(), dir);
+  const std::string c = read_file(dir / "c.svg");
+  EXPECT_EQ(xml_problem(c), "");
+  for (const char* s : {"<circle cx=\"390\" cy=\"410\" r=\"280\"", "stroke-width:56.0\"", "points=\"180,410 ",
+                        "<polygon points=\"166,417 194,417 194,403 166,403 \"", ">tower-crane<",
+                        "crane drop zone while lifting: tower-crane"})
+    EXPECT_NE(c.find(s), std::string::npos) << s;
+  // A site without machines draws none.
+  run_roadmap(source_path("scenarios/paper/site.yaml") + " --svg " + (dir / "p.svg").string(), dir);
+  EXPECT_EQ(read_file(dir / "p.svg").find("id=\"machines\""), std::string::npos);
+}
+
 TEST(RoadmapCli, OutputIsByteIdenticalAcrossRuns) {
   const auto dir = scratch_dir("roadmap-determinism");
   const std::string args = source_path("scenarios/paper/site.yaml") + " --from C --to D --svg ";
