@@ -50,7 +50,7 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
   envelope(-kInf, a);
   for (const PartSlice& s : m.slices(body.part, a, b)) {
     const double R = base + s.pose.radius + s.grow;
-    out.push_back({{s.t0, s.t1, s.pose.centre, Vec2::Zero()},
+    out.push_back({{s.t0, s.t1, s.pose.centre, s.velocity},
                    s.pose.heading,
                    s.pose.ha,
                    s.pose.hb,

@@ -41,6 +41,7 @@ Machine::Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice
              {spec.dwell_dig, spec.dig, spec.dig, 0.0, 0.0, 0.0, 0.0, true}};
   rest_angle_ = spec.dig;
   for (const Phase& p : phases_) period_ += p.duration;
+  build_cycle_slices();
 }
 
 Machine::Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bound)
@@ -59,6 +60,7 @@ Machine::Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bou
   rest_angle_ = ap;
   rest_radius_ = rp;
   for (const Phase& ph : phases_) period_ += ph.duration;
+  build_cycle_slices();
 }
 
 std::vector<MachinePart> Machine::parts() const {
@@ -108,22 +110,6 @@ std::optional<PartPose> Machine::part_at(MachinePart part, double angle, double 
       break;
   }
   return out;
-}
-
-double Machine::point_speed(MachinePart part, const Phase& p) const {
-  const double omega = p.ta > 0.0 ? std::abs(p.a1 - p.a0) / p.ta : 0.0;
-  const double v = p.tr > 0.0 ? std::abs(p.r1 - p.r0) / p.tr : 0.0;
-  double r = 0.0;
-  if (!crane_) {
-    r = extent(part);
-  } else {
-    // A disk is turned into itself: only its centre's motion counts. A box
-    // load's corners are a half-diagonal further out.
-    r = std::max(p.r0, p.r1);
-    if (part == MachinePart::load && cr_.load_length > 0.0)
-      r += std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width);
-  }
-  return omega * r + v;
 }
 
 std::optional<Machine::Where> Machine::where(double t) const {
@@ -185,12 +171,94 @@ std::vector<double> Machine::cycle_starts(double t0, double t1) const {
 void Machine::rest_slice(MachinePart part, double a, double b, std::vector<PartSlice>& out) const {
   if (crane_ || !(a < b)) return;
   const auto pose = part_at(part, rest_angle_, rest_radius_);
-  if (!out.empty() && out.back().grow == 0.0 && out.back().t1 == a && out.back().pose.centre == pose->centre &&
+  if (!out.empty() && out.back().grow == 0.0 && out.back().velocity.isZero() && out.back().t1 == a && out.back().pose.centre == pose->centre &&
       out.back().pose.heading == pose->heading) {
     out.back().t1 = b;  // standing on: one slice
     return;
   }
-  out.push_back({a, b, *pose, 0.0});
+  out.push_back({a, b, *pose, Vec2::Zero(), 0.0});
+}
+
+double Machine::part_offset(MachinePart part, double radius) const {
+  switch (part) {
+    case MachinePart::tail: return 0.5 * ex_.tail_radius;
+    case MachinePart::boom: return 0.5 * ex_.reach;
+    case MachinePart::load:
+    case MachinePart::drop_zone: return radius;
+  }
+  return 0.0;
+}
+
+double Machine::part_half_diagonal(MachinePart part) const {
+  switch (part) {
+    case MachinePart::tail: return std::hypot(0.5 * ex_.tail_radius, 0.5 * ex_.house_width);
+    case MachinePart::boom: return std::hypot(0.5 * ex_.reach, 0.5 * ex_.boom_width);
+    case MachinePart::load: return cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width) : 0.0;
+    case MachinePart::drop_zone: return 0.0;
+  }
+  return 0.0;
+}
+
+std::vector<Machine::Stretch> Machine::stretches(MachinePart part, const Phase& p) const {
+  // The angle and the radius each move linearly until they arrive: a stretch
+  // ends where either arrives, so that on each the part's centre is a smooth
+  // curve c(t) = pivot + r(t) (cos a(t), sin a(t)) with r and a linear.
+  const double lo = std::min(p.ta, p.tr), hi = std::max(p.ta, p.tr);
+  const double cuts[4] = {0.0, std::clamp(lo, 0.0, p.duration), std::clamp(hi, 0.0, p.duration), p.duration};
+  std::vector<Stretch> out;
+  for (int i = 0; i < 3; ++i) {
+    const double u0 = cuts[i], u1 = cuts[i + 1];
+    if (!(u1 > u0)) continue;
+    const double um = 0.5 * (u0 + u1);
+    const double omega = p.ta > 0.0 && um < p.ta ? std::abs(p.a1 - p.a0) / p.ta : 0.0;
+    const double v = p.tr > 0.0 && um < p.tr ? std::abs(p.r1 - p.r0) / p.tr : 0.0;
+    const double rmax = std::max(part_offset(part, ramp(p.r0, p.r1, p.tr, u0)),
+                                 part_offset(part, ramp(p.r0, p.r1, p.tr, u1)));
+    // |c''| = omega sqrt(4 v^2 + r^2 omega^2) (r'' = a'' = 0): the chord's
+    // interpolation error is at most dt^2 / 8 of it. The part turns about its
+    // centre by at most omega dt / 2 from the middle heading: a point at its
+    // half-diagonal moves by at most that times omega dt / 2.
+    const double accel = omega * std::sqrt(4.0 * v * v + rmax * rmax * omega * omega);
+    const double turn = omega * part_half_diagonal(part);
+    out.push_back({u0, u1, accel, turn, omega > 0.0 || v > 0.0});
+  }
+  return out;
+}
+
+void Machine::build_cycle_slices() {
+  // The slices of one cycle, per part and phase, in times into the phase:
+  // every cycle repeats them, so a trip's window only shifts and clips them.
+  auto centre = [&](MachinePart part, const Phase& p, double u) {
+    return part_at(part, ramp(p.a0, p.a1, p.ta, u), ramp(p.r0, p.r1, p.tr, u))->centre;
+  };
+  cycle_.assign(phases_.size() * kParts, {});
+  for (MachinePart part : parts()) {
+    for (std::size_t i = 0; i < phases_.size(); ++i) {
+      const Phase& p = phases_[i];
+      std::vector<CycleSlice>& out = cycle_[i * kParts + static_cast<std::size_t>(part)];
+      if (!p.present) continue;
+      for (const Stretch& st : stretches(part, p)) {
+        if (!st.moving) {
+          const auto pose = part_at(part, ramp(p.a0, p.a1, p.ta, st.u0), ramp(p.r0, p.r1, p.tr, st.u0));
+          out.push_back({st.u0, st.u1, *pose, Vec2::Zero(), 0.0});
+          continue;
+        }
+        const auto [n, grow] = slice_count(st);
+        const double dt = (st.u1 - st.u0) / n;
+        for (double k = 0.0; k < n; k += 1.0) {
+          // Slices aligned on the stretch (the same whatever the window).
+          const double ua = st.u0 + k * dt, ub = k + 1.0 >= n ? st.u1 : st.u0 + (k + 1.0) * dt;
+          // The stand-in: the part at its middle heading, its centre on the
+          // chord between the true centres at the slice's ends.
+          const double um = 0.5 * (ua + ub);
+          auto pose = *part_at(part, ramp(p.a0, p.a1, p.ta, um), ramp(p.r0, p.r1, p.tr, um));
+          const Vec2 ca = centre(part, p, ua), cb = centre(part, p, ub);
+          pose.centre = ca;
+          out.push_back({ua, ub, pose, (cb - ca) / (ub - ua), grow});
+        }
+      }
+    }
+  }
 }
 
 std::vector<PartSlice> Machine::slices(MachinePart part, double t0, double t1) const {
@@ -218,30 +286,38 @@ std::vector<PartSlice> Machine::slices(MachinePart part, double t0, double t1) c
     const double ps = t - w->into, pe = ps + p.duration;
     double b = std::min(pe, t1);
     if (!(b > t)) b = std::nextafter(t, kInf);
-    if (p.present) {
-      const double speed = point_speed(part, p);
-      if (speed == 0.0) {
-        const auto pose = part_at(part, p.a1, p.r1);
-        out.push_back({t, b, *pose, 0.0});
-      } else {
-        // Slices aligned on the phase (the same whatever the window): n of
-        // them, each growing by speed * dt / 2 <= slice_bound.
-        const double n = std::max(1.0, std::ceil(speed * p.duration / (2.0 * slice_bound_)));
-        const double dt = p.duration / n;
-        double k = std::clamp(std::floor((t - ps) / dt), 0.0, n - 1.0);
-        for (; k < n; k += 1.0) {
-          const double sa = ps + k * dt, sb = k + 1.0 >= n ? pe : ps + (k + 1.0) * dt;
-          if (sb <= t) continue;
-          if (sa >= b) break;
-          const double mid = 0.5 * (sa + sb) - ps;
-          const auto pose = part_at(part, ramp(p.a0, p.a1, p.ta, mid), ramp(p.r0, p.r1, p.tr, mid));
-          out.push_back({std::max(sa, t), std::min(sb, b), *pose, speed * dt * 0.5});
-        }
-      }
+    const std::vector<CycleSlice>& cs = cycle_[w->phase * kParts + static_cast<std::size_t>(part)];
+    // The first slice that can end after t (one before, for rounding).
+    std::size_t i = static_cast<std::size_t>(
+        std::partition_point(cs.begin(), cs.end(), [&](const CycleSlice& c) { return ps + c.ub <= t; }) - cs.begin());
+    for (i = i > 0 ? i - 1 : 0; i < cs.size(); ++i) {
+      const CycleSlice& c = cs[i];
+      const double sa = ps + c.ua, sb = c.ub >= p.duration ? pe : ps + c.ub;
+      if (sb <= t) continue;
+      if (sa >= b) break;
+      const double from = std::max(sa, t);
+      PartPose pose = c.pose;
+      if (!c.velocity.isZero()) pose.centre += c.velocity * (from - sa);
+      out.push_back({from, std::min(sb, b), pose, c.velocity, c.grow});
     }
     t = b;
   }
   return out;
+}
+
+std::pair<double, double> Machine::slice_count(const Stretch& st) const {
+  // grow(dt) = accel dt^2 / 8 + turn dt / 2 <= slice_bound: the largest dt
+  // solves the quadratic; n equal slices of the stretch.
+  const double d = st.u1 - st.u0;
+  auto grow = [&](double dt) { return st.accel * dt * dt / 8.0 + st.turn * dt / 2.0; };
+  if (!(grow(d) > slice_bound_)) return {1.0, grow(d)};
+  const double dt_max = st.accel > 0.0
+                            ? (-st.turn / 2.0 + std::sqrt(st.turn * st.turn / 4.0 + st.accel * slice_bound_ / 2.0)) /
+                                  (st.accel / 4.0)
+                            : 2.0 * slice_bound_ / st.turn;
+  double n = std::max(1.0, std::ceil(d / dt_max));
+  while (grow(d / n) > slice_bound_) n += 1.0;  // rounding
+  return {n, grow(d / n)};
 }
 
 std::vector<MovingBody> machine_bodies(const std::string& id, const std::shared_ptr<const Machine>& machine, double t0,

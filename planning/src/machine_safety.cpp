@@ -1,15 +1,15 @@
 // Safety evaluation of a worker trajectory against an articulated machine's
 // part (docs/spacetime.md, "Articulated machines"): per interval between the
-// worker's knots and the part's slice ends, the part stands at its slice's
-// pose grown by the slice's bound. Conflicts are that grown stand-in's chord
-// (closed form, as for a box body); the separation is FCL's distance between
-// the part's shape at the slice's pose and the worker's segment of the
-// interval, minus the bound: a lower bound on the true distance.
+// worker's knots and the part's slice ends, the part is its slice's stand-in
+// (translating along its chord) grown by the slice's bound. In the stand-in's
+// frame the worker moves on a segment: conflicts are the grown stand-in's
+// chord (closed form, as for a box body); the separation is FCL's distance
+// between a box stand-in and that relative segment (closed form for a disk),
+// minus the bound: a lower bound on the true distance.
 #include "body_pieces.h"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -23,12 +23,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// The part's shape at a slice's pose (a box or, for a disk part, a
-/// cylinder; 1 unit thick about z = 0).
+/// A box part's shape at the stand-in's pose centred at the origin (1 unit
+/// thick about z = 0).
 fcl::CollisionObjectd part_object(const BodyPiece& bp) {
   fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.translation() = fcl::Vector3d(bp.mp.pa.x(), bp.mp.pa.y(), 0.0);
-  if (!bp.boxed()) return fcl::CollisionObjectd(std::make_shared<fcl::Cylinderd>(bp.radius, 1.0), tf);
   tf.linear() = fcl::AngleAxisd(std::atan2(bp.h.y(), bp.h.x()), fcl::Vector3d::UnitZ()).toRotationMatrix();
   return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(2.0 * bp.ha, 2.0 * bp.hb, 1.0), tf);
 }
@@ -45,15 +43,21 @@ fcl::CollisionObjectd segment_object(const Vec2& w0, const Vec2& w1) {
   return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(0.0, d.norm()), tf);
 }
 
-/// (tau, distance) of the closest approach of the worker (w0 + v tau, tau in
-/// [0, T]) to the part's shape at the slice's pose.
-std::pair<double, double> closest(const BodyPiece& bp, const Vec2& w0, const Vec2& v, double T) {
-  const Vec2 d0 = w0 - bp.mp.pa;
+/// (tau, distance) of the closest approach of the worker's offset from the
+/// stand-in's centre (d0 + v tau, tau in [0, T]) to the stand-in's shape.
+std::pair<double, double> closest(const BodyPiece& bp, const Vec2& d0, const Vec2& v, double T) {
   // Crossing the shape: distance 0 where it enters (closed form).
   if (auto c = core_chord(bp.core(), std::max(bp.radius, 1e-300), d0, v); c && c->hi > 0.0 && c->lo < T)
     return {std::clamp(c->lo, 0.0, T), 0.0};
+  if (!bp.boxed()) {
+    // A disk part: the segment's distance to its centre, less its radius
+    // (closed form; FCL's GJK on a cylinder converges only to its tolerance).
+    const double vv = v.squaredNorm();
+    const double tau = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
+    return {tau, std::max(0.0, (d0 + v * tau).norm() - bp.radius)};
+  }
   const fcl::CollisionObjectd part = part_object(bp);
-  const fcl::CollisionObjectd seg = segment_object(w0, w0 + v * T);
+  const fcl::CollisionObjectd seg = segment_object(d0, d0 + v * T);
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   // FCL's independent GJK: the libccd one overestimates a segment's distance
@@ -63,7 +67,7 @@ std::pair<double, double> closest(const BodyPiece& bp, const Vec2& w0, const Vec
   fcl::distance(&part, &seg, request, result);
   const double vv = v.squaredNorm();
   const Vec2 p(result.nearest_points[1].x(), result.nearest_points[1].y());
-  const double tau = vv > 0.0 ? std::clamp((p - w0).dot(v) / vv, 0.0, T) : 0.0;
+  const double tau = vv > 0.0 ? std::clamp((p - d0).dot(v) / vv, 0.0, T) : 0.0;
   return {tau, std::max(0.0, result.min_distance)};
 }
 
@@ -92,19 +96,23 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       const BodyPiece& bp = pieces[k];
       if (!(bp.mp.ta <= tm && tm < bp.mp.tb)) continue;  // the part does not exist then
       const Vec2 vw = worker.velocity(tm), w0 = worker.position(tm) - vw * (tm - ta);
+      // The worker's offset from the stand-in's centre: d0 + vr tau.
+      // (A standing piece may start at -inf: no product with its zero velocity.)
+      const Vec2 at_ta = bp.mp.w.isZero() ? bp.mp.pa : Vec2(bp.mp.pa + bp.mp.w * (ta - bp.mp.ta));
+      const Vec2 d0 = w0 - at_ta, vr = vw - bp.mp.w;
       // Within R (1 - 1e-9) of the grown stand-in's core, as for box bodies.
       const double R = bp.R * (1.0 - 1e-9);
-      auto c = core_chord(bp.core(), R, w0 - bp.mp.pa, vw);
+      auto c = core_chord(bp.core(), R, d0, vr);
       // FCL only where it can matter: in a conflict, or (for the summary)
       // where the closest approach can beat the least so far (the distance to
       // the core's centre less its half-diagonal and radius bounds it below).
       if (!c) {
         if (!summaries) continue;
-        const double coarse = distance(Segment{w0, w0 + vw * T}, Segment{bp.mp.pa, bp.mp.pa}) -
+        const double coarse = distance(Segment{d0, d0 + vr * T}, Segment{Vec2::Zero(), Vec2::Zero()}) -
                               std::hypot(bp.ha, bp.hb) - bp.radius - bp.grow;
         if (coarse >= summary.min_separation) continue;
       }
-      const auto [tau, dist] = closest(bp, w0, vw, T);
+      const auto [tau, dist] = closest(bp, d0, vr, T);
       const double sep = std::max(0.0, dist - bp.grow);
       if (sep < summary.min_separation) summary.min_separation = sep, summary.min_time = ta + tau, summary.at = w0 + vw * tau;
       if (!c) continue;
@@ -124,11 +132,11 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       fc.min_time = ta + tau;
       fc.at = w0 + vw * tau;
       // Time to contact with the grown stand-in (the worker's radius from it), velocities of the onset kept.
-      const Vec2 dl = w0 - bp.mp.pa + vw * lo;
+      const Vec2 dl = d0 + vr * lo;
       const double touch_r = rw + bp.radius + bp.grow;
       if (core_dist2(bp.core(), dl) <= touch_r * touch_r) {
         fc.ttc = 0.0;
-      } else if (auto touch = core_chord(bp.core(), touch_r, dl, vw); touch && touch->lo >= 0.0) {
+      } else if (auto touch = core_chord(bp.core(), touch_r, dl, vr); touch && touch->lo >= 0.0) {
         fc.ttc = touch->lo;
       }
       found.push_back(fc);

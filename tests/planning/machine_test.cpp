@@ -144,9 +144,10 @@ Instance random_machine(std::mt19937_64& g) {
   return in;
 }
 
-// Every point of the part stays within the slice's grow of its pose at the
-// slice's middle: checked on the true part's corners (boxes: convex, so the
-// whole rectangle follows) and centre (disks), 25 samples per slice.
+// Every point of the part stays within the slice's grow of its translating
+// stand-in at the same instant: checked on the true part's corners (boxes:
+// convex, so the whole rectangle follows) and centre (disks), 25 samples per
+// slice.
 TEST(MachineSlices, CoverTheTrueMotion) {
   std::mt19937_64 g(20261222);
   std::size_t moving = 0;
@@ -170,12 +171,13 @@ TEST(MachineSlices, CoverTheTrueMotion) {
           ASSERT_TRUE(truth) << "slice where the part does not exist: instance " << n << " part " << part_name(part)
                              << " slice [" << s.t0 << ", " << s.t1 << "] grow " << s.grow << " t " << t;
           const Vec2 h(std::cos(truth->angle), std::sin(truth->angle)), n2(-h.y(), h.x());
-          const Vec2 ph = s.pose.heading, pn(-ph.y(), ph.x());
+          const PartPose stand_in = s.at(t);
+          const Vec2 ph = stand_in.heading, pn(-ph.y(), ph.x());
           for (const auto& [x, y] : {std::pair(1, 1), std::pair(1, -1), std::pair(-1, 1), std::pair(-1, -1)}) {
-            const Vec2 corner = truth->c + h * (x * truth->ha) + n2 * (y * truth->hb) - s.pose.centre;
-            const double dx = std::max(std::abs(corner.dot(ph)) - s.pose.ha, 0.0);
-            const double dy = std::max(std::abs(corner.dot(pn)) - s.pose.hb, 0.0);
-            ASSERT_LE(std::hypot(dx, dy) + truth->radius - s.pose.radius, s.grow + 1e-9)
+            const Vec2 corner = truth->c + h * (x * truth->ha) + n2 * (y * truth->hb) - stand_in.centre;
+            const double dx = std::max(std::abs(corner.dot(ph)) - stand_in.ha, 0.0);
+            const double dy = std::max(std::abs(corner.dot(pn)) - stand_in.hb, 0.0);
+            ASSERT_LE(std::hypot(dx, dy) + truth->radius - stand_in.radius, s.grow + 1e-9)
                 << "instance " << n << " part " << part_name(part) << " slice [" << s.t0 << ", " << s.t1 << "] t " << t;
           }
         }
@@ -192,6 +194,49 @@ TEST(MachineSlices, CoverTheTrueMotion) {
     }
   }
   EXPECT_GT(moving, 1000u);
+}
+
+// The closed-form grow of a translating stand-in (the chord's interpolation
+// error plus the turn about the centre) against FCL: on 600 seeded machines,
+// at random instants of random slices, FCL's distance from a random point to
+// the true part and to the stand-in differ by at most the slice's grow, and
+// the grow is used (some stand-ins are off by more than half of it).
+TEST(MachineSlices, StandInWithinItsGrowByFclDistance) {
+  std::mt19937_64 g(4242);
+  std::size_t checked = 0, tight = 0;
+  for (int n = 0; n < 600; ++n) {
+    const Instance in = random_machine(g);
+    const double t0 = uniform(g, 0.0, 20.0), t1 = t0 + uniform(g, 20.0, 60.0);
+    for (MachinePart part : in.machine->parts()) {
+      const auto slices = in.machine->slices(part, t0, t1);
+      for (int k = 0; k < 6 && !slices.empty(); ++k) {
+        const PartSlice& s = slices[g() % slices.size()];
+        if (!(s.grow > 0.0) || s.t1 - s.t0 < 1e-9) continue;  // (a rounding sliver at a phase's end)
+        const double t = s.t0 + (s.t1 - s.t0) * uniform(g, 0.01, 0.99);  // inside: the ends are the neighbours' too
+        const auto truth = in.truth(part, t);
+        ASSERT_TRUE(truth) << "instance " << n;
+        const PartPose p = s.at(t);
+        const TruePose stand_in{p.centre, std::atan2(p.heading.y(), p.heading.x()), p.ha, p.hb, p.radius};
+        const double reach = std::hypot(p.ha, p.hb) + p.radius + 3.0;
+        const Vec2 q = p.centre + Vec2(uniform(g, -reach, reach), uniform(g, -reach, reach));
+        const double d_true = fcl_distance(*truth, q), d_stand = fcl_distance(stand_in, q);
+        // Distances of 0 (inside) only bound one way.
+        if (d_true > 0.0) {
+          EXPECT_LE(d_stand, d_true + s.grow + 1e-6) << "instance " << n << " part " << part_name(part) << " t " << t;
+        }
+        if (d_stand > 0.0) {
+          EXPECT_LE(d_true, d_stand + s.grow + 1e-6) << "instance " << n << " part " << part_name(part) << " t " << t;
+        }
+        EXPECT_LE(s.grow, in.machine->slice_bound() * (1 + 1e-12));
+        ++checked;
+        // How far the stand-in is off at t (the centre's offset bounds it below).
+        const double off = (p.centre - truth->c).norm();
+        if (off > 0.5 * s.grow) ++tight;
+      }
+    }
+  }
+  EXPECT_GT(checked, 3000u);
+  EXPECT_GT(tight, 10u);
 }
 
 // 500 seeded trips past a machine: every plan reported safe keeps the worker
@@ -242,12 +287,9 @@ TEST(MachineOracle, NoSafePlanComesWithinReachOfAPart) {
   EXPECT_GT(waited, 50);
 }
 
-// A worker standing at polar (rho, phi) from the base while the boom swings
-// from 0 towards phi at omega: the conflict begins when the boom's near side
-// comes within r_worker of the worker's centre, at angle
-// phi - asin((r_worker + w/2) / rho), time (that angle) / omega; the slices
-// put it at most one slice earlier, never later.
-TEST(MachineHandCase, StandingWorkerMeetsTheSwingingBoomAtTheClosedFormTime) {
+/// The hand cases' excavator: at the origin, swinging a quarter turn from +x
+/// to +y at 0.4 rad/s (dwell 2 s at dump, 5 s at dig), reach 9, boom 1 wide.
+ExcavatorSpec hand_excavator() {
   ExcavatorSpec e;
   e.base = Vec2(0, 0);
   e.dig = 0.0;
@@ -259,6 +301,18 @@ TEST(MachineHandCase, StandingWorkerMeetsTheSwingingBoomAtTheClosedFormTime) {
   e.house_width = 2.0;
   e.reach = 9.0;
   e.boom_width = 1.0;
+  return e;
+}
+
+// A worker standing at polar (rho, phi) from the base while the boom swings
+// from 0 towards phi at omega: the conflict begins when the boom's near side
+// comes within r_worker of the worker's centre, at angle
+// phi - asin((r_worker + w/2) / rho), time (that angle) / omega. The slices
+// put it never later, and no earlier than the true boom comes within
+// r_worker + 2 slice_bound (the stand-in is within its grow of the part, and
+// the conflict is with the stand-in grown by it).
+TEST(MachineHandCase, StandingWorkerMeetsTheSwingingBoomAtTheClosedFormTime) {
+  const ExcavatorSpec e = hand_excavator();
   for (const double bound : {0.02, 0.1, 0.3}) {
     auto m = std::make_shared<Machine>(e, CycleSchedule{0.0, std::nullopt, {}}, bound);
     const double rho = 6.0, phi = kPi / 4, rw = 0.5;
@@ -268,12 +322,12 @@ TEST(MachineHandCase, StandingWorkerMeetsTheSwingingBoomAtTheClosedFormTime) {
     const auto bodies = machine_bodies("exc", m, 0.0, 100.0);
     const SafetyReport r = evaluate_safety(worker, rw, bodies, 0.0);
     const double closed = (phi - std::asin((rw + 0.5) / rho)) / e.swing_rate;
-    const double slice = 2.0 * bound / (e.swing_rate * std::hypot(e.reach, 0.5));
+    const double earliest = (phi - std::asin((rw + 0.5 + 2.0 * bound) / rho)) / e.swing_rate;
     ASSERT_FALSE(r.conflicts.empty());
     const Conflict& c = r.conflicts.front();
     EXPECT_EQ(c.body, 1u);  // the boom (parts: tail, boom)
     EXPECT_LE(c.begin, closed + 1e-9) << "bound " << bound;
-    EXPECT_GE(c.begin, closed - slice - 1e-9) << "bound " << bound;
+    EXPECT_GE(c.begin, earliest - 1e-9) << "bound " << bound;
     EXPECT_EQ(c.min_separation, 0.0);  // the boom sweeps through the worker's centre
     // The tail swings on the other side: no conflict with it.
     for (const Conflict& x : r.conflicts) EXPECT_EQ(x.body, 1u);
@@ -284,17 +338,7 @@ TEST(MachineHandCase, StandingWorkerMeetsTheSwingingBoomAtTheClosedFormTime) {
 // body with planning::window) is still that part: the same conflicts as the
 // whole body, not a disk at the pivot.
 TEST(MachineHandCase, AWindowedPartKeepsItsMachine) {
-  ExcavatorSpec e;
-  e.base = Vec2(0, 0);
-  e.dig = 0.0;
-  e.dump = kPi / 2;
-  e.swing_rate = 0.4;
-  e.dwell_dig = 5.0;
-  e.dwell_dump = 2.0;
-  e.tail_radius = 2.0;
-  e.house_width = 2.0;
-  e.reach = 9.0;
-  e.boom_width = 1.0;
+  const ExcavatorSpec e = hand_excavator();
   auto m = std::make_shared<Machine>(e, CycleSchedule{0.0, std::nullopt, {}}, 0.1);
   const Vec2 p(6.0 * std::cos(kPi / 4), 6.0 * std::sin(kPi / 4));
   Trajectory worker;
@@ -337,7 +381,7 @@ TEST(MachineSafety, SeparationIsALowerBoundOfTheTrueDistance) {
         const auto pose = in.truth(bodies[s.body].part, t);
         if (pose) truth = std::min(truth, fcl_distance(*pose, worker.position(t)));
       }
-      EXPECT_LE(s.min_separation, truth + 1e-6) << "instance " << n;
+      EXPECT_LE(s.min_separation, truth + 1e-6) << "instance " << n << " diff " << s.min_separation - truth << " part " << part_name(bodies[s.body].part);
       EXPECT_GE(s.min_separation, truth - 2 * in.machine->slice_bound() - 0.02) << "instance " << n;
     }
   }

@@ -6,14 +6,17 @@
 /// the mast and trolleys along the jib. Each part is a rounded rectangle (a
 /// core rectangle grown by a radius; a disk is a core of size 0) whose pose is
 /// a closed-form function of time. The space-time code covers a moving part by
-/// time slices: the part standing at its pose at the slice's middle, grown by
-/// the most any of its points moves in half the slice (a certified bound).
+/// time slices: over each, a stand-in that translates along the chord of the
+/// part's centre at the part's middle heading, grown by a certified bound on
+/// how far any point of the part strays from it (second order in the slice's
+/// length for the centre's curve, first order for the turn about the centre).
 
 #include "sitesim/planning/geometry.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace sitesim::planning {
@@ -84,13 +87,22 @@ struct PartPose {
   double radius = 0.0;
 };
 
-/// A standing stand-in of a part over [t0, t1]: `pose` is its pose at the
-/// middle, and every point of the part stays within `grow` of where it is in
-/// `pose` throughout (grow = 0 while it stands).
+/// A translating stand-in of a part over [t0, t1]: `pose` at t0, its centre
+/// moving at `velocity` (heading fixed), so at t it is `pose` shifted by
+/// velocity (t - t0). Every point of the part stays within `grow` of its
+/// counterpart in the stand-in at the same instant (grow = 0 and velocity 0
+/// while it stands; grow 0 for a pure trolley travel, which is exact).
 struct PartSlice {
   double t0 = 0.0, t1 = 0.0;
   PartPose pose;
+  Vec2 velocity{0.0, 0.0};
   double grow = 0.0;
+  /// The stand-in's pose at t.
+  PartPose at(double t) const {
+    PartPose p = pose;
+    p.centre += velocity * (t - t0);
+    return p;
+  }
 };
 
 /// An excavator or a tower crane with its cycle schedule.
@@ -114,7 +126,8 @@ class Machine {
   /// outside its lifted travel).
   std::optional<PartPose> pose(MachinePart part, double t) const;
   /// Slices covering the part over [t0, t1] in time order (gaps where it does
-  /// not exist), each moving one growing by at most slice_bound().
+  /// not exist), each moving one growing by at most slice_bound(). They are
+  /// aligned on the cycle's phases, so the same whatever the window.
   std::vector<PartSlice> slices(MachinePart part, double t0, double t1) const;
   /// The cycles starting in [t0, t1]: their start times (for the report).
   std::vector<double> cycle_starts(double t0, double t1) const;
@@ -129,8 +142,23 @@ class Machine {
     bool present = true;                  ///< a crane's load exists
   };
   std::optional<PartPose> part_at(MachinePart part, double angle, double radius) const;
-  /// Most speed of any point of the part during phase `p`.
-  double point_speed(MachinePart part, const Phase& p) const;
+  /// A stretch [u0, u1] of a phase (times into it) on which the angle and the
+  /// radius each move at a constant rate (or stand): the part's centre has
+  /// |c''| <= accel and the part turns about its centre so that its points
+  /// move at most at `turn` relative to it.
+  struct Stretch {
+    double u0, u1;
+    double accel, turn;
+    bool moving;
+  };
+  std::vector<Stretch> stretches(MachinePart part, const Phase& p) const;
+  /// (n, grow): the fewest equal slices of the stretch whose certified grow
+  /// accel dt^2 / 8 + turn dt / 2 is at most slice_bound(), and that grow.
+  std::pair<double, double> slice_count(const Stretch& st) const;
+  /// The distance of the part's centre from the pivot (a crane's hook at `radius`).
+  double part_offset(MachinePart part, double radius) const;
+  /// The distance from the part's centre to its core's corners (0 for a disk).
+  double part_half_diagonal(MachinePart part) const;
   /// The cycle holding t: (its start, phase index, time into the phase), or
   /// nullopt between cycles (at rest).
   struct Where {
@@ -140,6 +168,15 @@ class Machine {
   };
   std::optional<Where> where(double t) const;
   void rest_slice(MachinePart part, double a, double b, std::vector<PartSlice>& out) const;
+  /// A slice of one cycle: [ua, ub] into its phase, the stand-in's pose at ua.
+  struct CycleSlice {
+    double ua, ub;
+    PartPose pose;
+    Vec2 velocity;
+    double grow;
+  };
+  void build_cycle_slices();
+  static constexpr std::size_t kParts = 4;  ///< MachinePart's values
 
   bool crane_ = false;
   ExcavatorSpec ex_{};
@@ -150,6 +187,7 @@ class Machine {
   double period_ = 0.0;
   std::vector<Phase> phases_;
   double rest_angle_ = 0.0, rest_radius_ = 0.0;
+  std::vector<std::vector<CycleSlice>> cycle_;  ///< [phase * kParts + part]
 };
 
 /// One body per part of `machine` (in parts() order), each with id `id`,
