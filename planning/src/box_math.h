@@ -115,8 +115,11 @@ inline BodyShape body_shape(const MovingBody& body, double worker_radius, double
   BodyShape s;
   if (body.machine) {
     // An articulated part: a disk of its whole reach about the pivot, for the
-    // pair filters only (its pieces come from body_pieces).
-    s.R = s.reach = worker_radius + buffer + body.machine->extent(body.part) + body.machine->slice_bound();
+    // pair filters only (its pieces come from body_pieces). A slice's
+    // stand-in lies within its grow of the part, and forbids within
+    // r_worker + buffer + grow of itself: two slice bounds.
+    s.R = s.reach =
+        worker_radius + buffer + body.machine->extent(body.part) + 2.0 * body.machine->slice_bound();
     return s;
   }
   if (!body.box) {

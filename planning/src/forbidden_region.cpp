@@ -178,6 +178,17 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
   }
   const bgi::rtree<Entry, bgi::rstar<16>> tree(entries.begin(), entries.end());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
+    // A machine's part never leaves the disk of its whole reach about the
+    // pivot (its slices and the envelopes before and after them): a machine
+    // whose disk no segment meets has no piece, and its slices are not built.
+    if (bodies[b].machine) {
+      const Vec2 pivot = bodies[b].machine->pivot();
+      const double reach = detail::body_shape(bodies[b], q).reach;
+      bool near = false;
+      for (std::size_t j = 0; j < m && !near; ++j)
+        near = distance(Segment{path.points()[j], path.points()[j + 1]}, Segment{pivot, pivot}) < reach;
+      if (!near) continue;
+    }
     const std::vector<detail::BodyPiece> pieces =
         detail::body_pieces(bodies[b], q.worker_radius, q.safety_buffer, q.depart, q.horizon);
     for (std::size_t k = 0; k < pieces.size(); ++k) {

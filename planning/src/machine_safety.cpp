@@ -103,6 +103,8 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       // Within R (1 - 1e-9) of the grown stand-in's core, as for box bodies.
       const double R = bp.R * (1.0 - 1e-9);
       auto c = core_chord(bp.core(), R, d0, vr);
+      // The chord is the whole line's: a conflict only where it meets [0, T].
+      if (c && !(std::max(0.0, c->lo) < std::min(T, c->hi))) c.reset();
       // FCL only where it can matter: in a conflict, or (for the summary)
       // where the closest approach can beat the least so far (the distance to
       // the core's centre less its half-diagonal and radius bounds it below).

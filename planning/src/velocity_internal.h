@@ -20,9 +20,11 @@ struct LevelPlan {
 /// construction up to a 1e-9 s tolerance for touching chords; nullopt when
 /// none arrives by `horizon` (or the worker starts inside a region). Pieces
 /// of the bodies in `ignore` are left out (the fallback's relaxed plans).
+/// The level's iterative deepening starts at depart + first_span (a caller
+/// that knows no plan waits less skips the passes below).
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon,
-                                      const std::vector<std::size_t>& ignore = {});
+                                      const std::vector<std::size_t>& ignore = {}, double first_span = 30.0);
 
 /// Every earliest arrival the sweep reaches at s = length, one per gap of the
 /// vertical there: lo = the gap's lowest reachable level tau (arrival =

@@ -90,6 +90,32 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
   none.depart = none.arrive = depart;
   if (path.empty()) return none;
   const RegionQuery query{rw, options.safety_buffer, v, depart, options.horizon};
+  if (options.mode == PlanMode::exact) {
+    // Deepening on the horizon, as the sweep deepens on the level: the regions
+    // of a long window cost what the window holds (a machine's slices over
+    // all of it), while most plans arrive soon. A plan arriving by `until`
+    // meets only pieces that start by then, and those are the same whatever
+    // the horizon (a machine's part is covered past `until` by its envelope,
+    // which no such plan reaches), so it is the plan of the whole window.
+    // Without one by `until`, the window doubles, at most to a 480 s wait;
+    // the last pass is the whole window with its fallback (an infinite
+    // horizon, or a trip with no plan at all, ends there).
+    for (double span = 30.0; span <= 480.0; span *= 2.0) {
+      const double until = depart + path.length() / v + span;
+      if (!(until < options.horizon)) break;
+      RegionQuery q = query;
+      q.horizon = until;
+      const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, q);
+      // (The passes below span found no plan on the same pieces: skipped.)
+      const auto levels = detail::sweep_levels(pieces, path.length(), v, depart, until, {}, span);
+      if (!levels) continue;
+      if (!std::isfinite(levels->levels.back())) break;
+      VelocityPlan plan = plan_from_levels(path, v, levels->levels, levels->stops);
+      const SafetyReport check = evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
+      if (check.conflicts.empty() && plan.arrive <= until) return plan;
+      break;  // (not expected) the whole window decides, with its fallback
+    }
+  }
   return detail::plan_on_regions(path, forbidden_regions(path, bodies, query), bodies, rw, v, depart, options);
 }
 

@@ -600,7 +600,7 @@ std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, doub
 
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon,
-                                      const std::vector<std::size_t>& ignore) {
+                                      const std::vector<std::size_t>& ignore, double first_span) {
   // A worker that starts inside a region has no plan: at s = 0 only the gap
   // holding depart is reachable, and there is none when depart lies inside an
   // open chord (a chord that merely ends at depart, a body that jumps away at
@@ -611,12 +611,16 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
   // Iterative deepening on the level: most plans wait little, and a cutoff
   // drops every piece and interval above it (the pieces of a long horizon).
   // Past the highest piece bottom a cutoff ignores nothing: then top_level.
+  // The cutoff doubles: a pass costs about what its band of levels holds, so
+  // the passes together cost at most twice the last, and the last at most
+  // twice the band the plan needs (with steps of 4, up to four times: a
+  // trip among swinging machines whose plan waits 36 s swept a 120 s band).
   double max_bottom = depart;
   for (const RegionPiece& p : pieces) {
     const double lb = p.box.t_min - p.box.s_max / v;
     if (std::isfinite(lb)) max_bottom = std::max(max_bottom, lb);
   }
-  for (double span = 30.0;; span *= 4.0) {
+  for (double span = first_span;; span *= 2.0) {
     const double cutoff = depart + span >= max_bottom ? top_level : depart + span;
     bool cut = false;
     auto plan = sweep_core(pieces, length, v, depart, cutoff, ignore, cut);

@@ -9,6 +9,7 @@
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/velocity_plan.h"
 
+#include "box_oracle.h"
 #include "velocity_oracle.h"
 
 #include <boost/geometry.hpp>
@@ -442,11 +443,9 @@ TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
     if (e.status == PlanStatus::safe) {
       ++safe;
       waited += e.wait > 0.0;
-      const Trajectory tr = plan_trajectory(in.path, e);
-      double worst = INFINITY;
-      for (double t = e.depart; t <= e.arrive; t += 0.01)
-        for (const TrueBody& b : ai.truth)
-          worst = std::min(worst, true_separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
+      const double worst = box_oracle::sampled_min(in.path, e, ai.truth, [&](const TrueBody& b, const Vec2& q, double t) {
+        return true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
+      });
       EXPECT_GE(worst, -1e-6) << "instance " << i;
       if (e.arrive <= until) {
         ASSERT_TRUE(opt) << "instance " << i;

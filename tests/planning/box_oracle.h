@@ -126,16 +126,27 @@ inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt,
   return std::nullopt;
 }
 
-/// Smallest separation minus threshold over the plan, sampled every `step` s.
-inline double sampled_clearance(const oracle::Instance& in, const VelocityPlan& p, double step = 0.01) {
-  const Trajectory tr = plan_trajectory(in.path, p);
+/// The least of clearance(body, worker position, t) over `bodies` and the
+/// plan's instants every `step` s: the sampling oracle's loop, whatever the
+/// bodies' model (these boxes, or another test's true accelerating bodies).
+template <class Bodies, class Clearance>
+double sampled_min(const WorkerPath& path, const VelocityPlan& p, const Bodies& bodies, Clearance&& clearance,
+                   double step = 0.01) {
+  const Trajectory tr = plan_trajectory(path, p);
   double worst = INFINITY;
   for (double t = p.depart; t <= p.arrive; t += step) {
-    for (const auto& b : in.bodies) {
-      worst = std::min(worst, separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
-    }
+    const Vec2 q = tr.position(t);
+    for (const auto& b : bodies) worst = std::min(worst, clearance(b, q, t));
   }
   return worst;
+}
+
+/// Smallest separation minus threshold over the plan, sampled every `step` s.
+inline double sampled_clearance(const oracle::Instance& in, const VelocityPlan& p, double step = 0.01) {
+  return sampled_min(
+      in.path, p, in.bodies,
+      [&](const MovingBody& b, const Vec2& q, double t) { return separation(b, q, t) - threshold(b, in.rw, in.buffer); },
+      step);
 }
 
 }  // namespace sitesim::planning::box_oracle
