@@ -2,7 +2,7 @@
 // Private to the space-time code: a body's motion as linear pieces, each with
 // the shape it has on that piece (a rounded rectangle: a core rectangle grown
 // by R). A disk or box body has the same shape on each of its motion pieces;
-// an articulated machine's part is a standing stand-in per certified time
+// an articulated machine's part is a translating stand-in per certified time
 // slice (docs/spacetime.md, "Articulated machines"). forbidden_regions,
 // RegionIndex and the safety evaluation read bodies through this one list.
 
