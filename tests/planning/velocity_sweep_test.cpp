@@ -5,6 +5,7 @@
 #include "sitesim/planning/velocity_plan.h"
 #include "velocity_internal.h"
 
+#include "box_oracle.h"
 #include "velocity_oracle.h"
 
 #include <gtest/gtest.h>
@@ -291,6 +292,63 @@ TEST(VelocitySweepOracle, DegenerateScenesAreHandled) {
   EXPECT_GT(planned, 100);
   EXPECT_GT(waited, 20);
   EXPECT_GT(none, 10);
+}
+
+}  // namespace
+}  // namespace sitesim::planning
+
+namespace sitesim::planning {
+namespace {
+
+// plan_velocity deepens twice (regions up to depart + L/v + 30, 60, ... s,
+// and the sweep's level cutoff 30, 60, ... s): neither may change a plan. On
+// 600 seeded disk and box instances with a finite horizon, every plan has
+// the arrival, to the bit, and the segments (to 1e-9) of one sweep over the
+// whole window's regions without any cutoff (the same safety check
+// deciding), and the unavoidable ones are those where that sweep has no
+// checked plan either.
+TEST(SweepDeepening, PlansAreThoseOfOneSweepOverTheWholeWindow) {
+  std::mt19937 rng(31337);
+  int safe = 0, waited = 0, bits = 0;
+  for (int i = 0; i < 600; ++i) {
+    const oracle::Instance in = i % 2 ? oracle::random_instance(rng) : box_oracle::random_box_instance(rng);
+    PlanOptions opt;
+    opt.safety_buffer = in.buffer;
+    opt.horizon = in.depart + in.path.length() / in.v + (i % 3 ? 300.0 : 90.0);
+    const VelocityPlan a = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, opt);
+    const RegionQuery q{in.rw, in.buffer, in.v, in.depart, opt.horizon};
+    const auto whole = forbidden_regions(in.path, in.bodies, q);
+    const auto lv = detail::sweep_levels(whole, in.path.length(), in.v, in.depart, opt.horizon, {}, 1e300);
+    std::optional<VelocityPlan> b;
+    if (lv && std::isfinite(lv->levels.back())) {
+      const VelocityPlan p = plan_from_levels(in.path, in.v, lv->levels, lv->stops);
+      if (evaluate_conflicts(plan_trajectory(in.path, p), in.rw, in.bodies, in.buffer).conflicts.empty() &&
+          p.arrive <= opt.horizon)
+        b = p;
+    }
+    ASSERT_EQ(a.status == PlanStatus::safe, b.has_value()) << "instance " << i;
+    if (!b) continue;
+    ++safe;
+    waited += a.wait > 0.0;
+    ASSERT_EQ(a.segments.size(), b->segments.size()) << "instance " << i;
+    EXPECT_EQ(a.arrive, b->arrive) << "instance " << i;
+    bool same = true;
+    for (std::size_t k = 0; k < a.segments.size(); ++k) {
+      const PlanSegment &x = a.segments[k], &y = b->segments[k];
+      EXPECT_EQ(x.action, y.action) << "instance " << i;
+      // A stop place and its times may differ in the last bits: the
+      // staircase's bisection sees the pieces a cutoff keeps.
+      EXPECT_NEAR(x.t0, y.t0, 1e-9) << "instance " << i;
+      EXPECT_NEAR(x.t1, y.t1, 1e-9) << "instance " << i;
+      EXPECT_NEAR(x.s0, y.s0, 1e-9) << "instance " << i;
+      EXPECT_NEAR(x.s1, y.s1, 1e-9) << "instance " << i;
+      same = same && x.t0 == y.t0 && x.t1 == y.t1 && x.s0 == y.s0 && x.s1 == y.s1;
+    }
+    bits += !same;
+  }
+  EXPECT_GT(safe, 300);
+  EXPECT_GT(waited, 100);
+  EXPECT_LT(bits, 30);  // (12 of the 600 when written)
 }
 
 }  // namespace
