@@ -4,7 +4,8 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/roadmap_obstacle_index.cpp
   src/roadmap_samples.cpp
   src/roadmap_build.cpp
-  src/roadmap_chains.cpp)
+  src/roadmap_chains.cpp
+  src/roadmap_chain.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/path_join.cpp
   src/path_astar.cpp

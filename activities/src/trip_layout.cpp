@@ -142,6 +142,15 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
     }
     add_stand_ins(site.obstacles[static_cast<std::size_t>(i)], away, parts, t0, t1, out.changing);
   }
+  // The layouts in force in the window, from the one at t0 on.
+  for (auto e = after == epochs.begin() ? after : std::prev(after);
+       e != epochs.end() && e->start < t1 && out.layouts.size() < kWindowLayouts; ++e) {
+    const auto next = std::next(e);
+    if (next != epochs.end() && next->start <= std::max(e->start, t0)) continue;  // in force for no time
+    out.layouts.push_back(e->present);
+  }
+  out.layouts.push_back(out.present);
+  out.layouts.push_back(out.every);
   return out;
 }
 

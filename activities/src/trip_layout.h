@@ -22,7 +22,16 @@ struct TripLayout {
   /// Every obstacle present at some time of the window (a layout whose
   /// roadmap holds the ways round the obstacles put up in it).
   std::vector<int> every;
+  /// The layouts whose roadmaps are chained for the window's search (filled
+  /// only when a layout changes inside it): the layouts in force in the
+  /// window, the first kWindowLayouts of them, then `present` and `every`
+  /// (docs/runner.md, "Layout changes during a trip").
+  std::vector<std::vector<int>> layouts;
 };
+
+/// Most layouts in force in one window whose roadmaps are chained (later
+/// changes of a window stay space-time obstacles on the chained roadmap).
+inline constexpr std::size_t kWindowLayouts = 6;
 
 /// Spacing (length units) of the ring of stand-in disks on an obstacle's
 /// edges (radius half of it) that keeps a worker out while it stands; the

@@ -1,6 +1,7 @@
 // The roadmap search of a from/to trip (planning.search: roadmap): the
 // earliest safe arrival over every route of the epoch's roadmap (with the
-// bodies that stand still for the whole window as obstacles), in the short
+// bodies that stand still for the whole window as obstacles; a window with a
+// layout change: the chained roadmaps of its layouts), in the short
 // window and then the long one; the search plans the route found by the
 // exact planner along it on its own body index (same arrival, and the
 // independent final check);
@@ -117,9 +118,11 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
 
 // The earliest route on the roadmap of every obstacle present at some time
 // of the window, against the moving bodies only (every obstacle of the
-// window is static there, so its stand-ins are not needed): it holds the
-// ways round an obstacle put up mid-trip that the window's own roadmap
-// (without it) may lack.
+// window is static there, so its stand-ins are not needed). The chained
+// roadmap holds its ways too, but searched against the stand-ins, which keep
+// a worker radius + buffer (+ the ring's 0.15) off a changing obstacle where
+// a static one keeps radius + margin: this search keeps that way when it is
+// the earlier.
 std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, planning::RoadmapCache& roadmaps,
                                                   const planning::RoadmapOptions& options,
                                                   const planning::PathQuery& query,
@@ -137,8 +140,8 @@ std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, pla
 // and joins them on the roadmap of the obstacles kept until then, within the
 // trip's long window on that roadmap's shortest route (a later removal only
 // shortens the route, hence the window, and comes later). The roadmap's
-// search, or none. The trip then searches each window on the roadmap of the
-// obstacles present all along it, the removed one a space-time obstacle until
+// search, or none. The trip then searches each window on the chained
+// roadmaps of its layouts, the removed obstacle a space-time obstacle until
 // it goes (docs/runner.md, "Layout changes during a trip").
 std::shared_ptr<const planning::Roadmap> opened_by_removal(const std::vector<LayoutEpoch>& epochs,
                                                            const std::vector<int>& present, double depart,
@@ -203,15 +206,18 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   for (double window : windows) {
     t1 = req.depart + window;
     shortest_unsafe = false;
-    // A layout change inside the window: the roadmap of the obstacles present
-    // all along it (one removed during the window is absent, so the way it
-    // opens is there), the others as space-time stand-ins while present.
+    // A layout change inside the window: the roadmaps of the layouts in
+    // force in it chained at shared places (the ways a removal opens and the
+    // ways round an obstacle put up are both there), on the walls of the
+    // obstacles present all along; the others are space-time stand-ins while
+    // present, so an edge is walked only while the layout in force leaves it
+    // free (docs/runner.md, "Layout changes during a trip").
     TripLayout changes = trip_layout(sc.site, epochs, req.depart, t1);
     bodies = window_bodies(timeline, changes.changing, req.depart, t1);
     std::shared_ptr<const planning::Roadmap> window_roadmap;
     std::optional<planning::RoadmapSearch> window_search;
     if (!changes.changing.empty()) {
-      window_roadmap = roadmaps.get(changes.present, options);
+      window_roadmap = roadmaps.get_chained(changes.layouts, options);
       window_search.emplace(*window_roadmap, query);
     }
     if (opened && !window_search) continue;  // the departure layout: no way yet
@@ -225,6 +231,17 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // the earlier arrival wins, then the shorter route. The shortest route
     // walked without waiting is kept as it is.
     auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
+    if (window_search) {
+      // Start and goal join the chained graph at one foot each, the nearest
+      // edge of any of its layouts, which need not be on the best route: the
+      // roadmap of the obstacles present all along the window (one of the
+      // chained layouts) is searched on its own too, its feet its own.
+      const auto common = roadmaps.get(changes.present, options);
+      planning::RoadmapSearch own(*common, query);
+      auto alone = own.status() == planning::PathStatus::found ? own.earliest(bodies, trip) : std::nullopt;
+      if (alone && (!route || std::tie(alone->arrive, alone->length) < std::tie(route->arrive, route->length)))
+        route = std::move(alone);
+    }
     // No plan on any route of the layout's roadmap, the shortest one included.
     shortest_unsafe = !window_search && !route;
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&

@@ -64,7 +64,7 @@ PathResult to_result(const QueryGraph& q, const Path& p, const PathQuery& query)
     double roadmap_min = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < raw.clearance.size(); ++i)
       if (!raw.connector[i]) roadmap_min = std::min(roadmap_min, raw.clearance[i]);
-    raw = detail::douglas_peucker(q.roadmap().walls, raw, 0.25 * q.roadmap().options.sample_spacing,
+    raw = detail::douglas_peucker(q.roadmap().thinning_walls(), raw, 0.25 * q.roadmap().options.sample_spacing,
                                   std::min(roadmap_min, query.min_clearance));
   }
   PathResult r;

@@ -112,6 +112,9 @@ void add_edge(Roadmap::Impl& m, detail::VertexSnap& snap, std::set<std::pair<int
   m.edges.push_back({a, b, (s.b - s.a).norm(), m.walls.clearance(s)});
 }
 
+}  // namespace
+
+namespace detail {
 void finish_graph(Roadmap::Impl& m) {
   std::vector<detail::BoxId> boxes;
   boxes.reserve(m.edges.size());
@@ -124,7 +127,7 @@ void finish_graph(Roadmap::Impl& m) {
   detail::build_search_graph(m);
 }
 
-}  // namespace
+}  // namespace detail
 
 Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obstacles,
                       const RoadmapOptions& options) {
@@ -174,7 +177,7 @@ Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obsta
     }
   }
   m->vertices = std::move(kept);
-  finish_graph(*m);
+  detail::finish_graph(*m);
   return Roadmap(std::move(m));
 }
 

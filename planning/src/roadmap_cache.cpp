@@ -1,7 +1,10 @@
 #include "sitesim/planning/roadmap_cache.h"
 
+#include "sitesim/planning/roadmap_chain.h"
+
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -76,7 +79,60 @@ void RoadmapCache::evict_standing_set() {
 
 std::size_t RoadmapCache::size() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return built_.size();
+  return built_.size() + chained_.size();
+}
+
+std::shared_ptr<const Roadmap> RoadmapCache::get_chained(std::vector<std::vector<int>> layouts,
+                                                         const RoadmapOptions& options) {
+  for (auto& l : layouts) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  std::sort(layouts.begin(), layouts.end());
+  layouts.erase(std::unique(layouts.begin(), layouts.end()), layouts.end());
+  if (layouts.empty()) layouts.emplace_back();
+  if (layouts.size() == 1) return get(layouts.front(), options);
+  if (layouts.size() > kMaxChainedLayouts)
+    throw std::invalid_argument("RoadmapCache::get_chained: more than kMaxChainedLayouts layouts");
+  ChainKey key{layouts, options.sample_spacing, options.convexify};
+  std::promise<std::shared_ptr<const Roadmap>> promise;
+  std::shared_future<std::shared_ptr<const Roadmap>> future;
+  bool builder = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto [it, inserted] = chained_.try_emplace(key);
+    if (inserted) {
+      it->second = promise.get_future().share();
+      builder = true;
+    }
+    future = it->second;
+  }
+  if (!builder) return future.get();
+  try {
+    // The parts (cached layout roadmaps, each built once), the obstacles
+    // common to every layout and those of any.
+    std::vector<std::shared_ptr<const Roadmap>> held;
+    std::vector<const Roadmap*> parts;
+    std::vector<int> common = layouts.front(), any;
+    for (const auto& l : layouts) {
+      held.push_back(get(l, options));
+      parts.push_back(held.back().get());
+      std::vector<int> both, either;
+      std::set_intersection(common.begin(), common.end(), l.begin(), l.end(), std::back_inserter(both));
+      std::set_union(any.begin(), any.end(), l.begin(), l.end(), std::back_inserter(either));
+      common = std::move(both), any = std::move(either);
+    }
+    std::vector<Polygon> common_polys, every_polys;
+    for (int i : common) common_polys.push_back(obstacles_[static_cast<std::size_t>(i)]);
+    for (int i : any) every_polys.push_back(obstacles_[static_cast<std::size_t>(i)]);
+    auto roadmap =
+        std::make_shared<const Roadmap>(chain_roadmaps(boundary_, common_polys, every_polys, parts, options));
+    promise.set_value(roadmap);
+    return roadmap;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
 }
 
 }  // namespace sitesim::planning

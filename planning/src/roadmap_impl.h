@@ -46,6 +46,12 @@ struct Roadmap::Impl {
   std::vector<RoadmapEdge> edges;
   RoadmapOptions options;
   detail::ObstacleIndex walls;
+  /// A chained roadmap's walls of every obstacle of its layouts (roadmap_chain.h):
+  /// thinning keeps clear of them, so a way round an obstacle of one layout
+  /// is not cut through it. Null for a layout's own roadmap (then `walls`).
+  std::shared_ptr<const detail::ObstacleIndex> thin_walls;
+  /// The walls a chain's thinning keeps clear of.
+  const detail::ObstacleIndex& thinning_walls() const { return thin_walls ? *thin_walls : walls; }
   std::vector<detail::Chain> chains;
   std::vector<int> chain_of_edge;     ///< edge index -> index into chains
   std::vector<int> place_in_chain;    ///< edge index -> its position in chains[chain_of_edge[e]].edges
@@ -60,6 +66,8 @@ namespace detail {
 /// Fills m.chains, m.chain_of_edge, m.place_in_chain and m.graph from m.edges
 /// (deterministic: junctions and their edges in index order).
 void build_search_graph(Roadmap::Impl& m);
+/// Fills m.edge_tree from m.edges, then the search graph (build_search_graph).
+void finish_graph(Roadmap::Impl& m);
 }  // namespace detail
 
 }  // namespace sitesim::planning

@@ -149,7 +149,7 @@ const ArcWalk& RoadmapSearch::Impl::walk(std::size_t from, std::size_t id) {
   raw.clearance.push_back(0.0);
   raw.connector.push_back(true);
   if (query.simplify && std::isfinite(clearance)) {
-    raw = detail::douglas_peucker(roadmap->impl().walls, raw, 0.25 * roadmap->options().sample_spacing,
+    raw = detail::douglas_peucker(roadmap->impl().thinning_walls(), raw, 0.25 * roadmap->options().sample_spacing,
                                   std::min(clearance, query.min_clearance));
   }
   ArcWalk w{WorkerPath(raw.points), clearance};

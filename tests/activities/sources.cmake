@@ -21,6 +21,7 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/schedule_import_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/trip_search_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/trip_layout_change_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trip_epochs_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/route_layout_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plausibility_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/worker_figures_test.cpp

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -155,10 +156,15 @@ inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& s
 }
 
 /// Earliest grid arrival at the goal from `depart` (nullopt: none by `until`).
+/// `blocked(s, p, t)`, when given, also rules out the worker standing in state s (at p) at
+/// grid time t (obstacles present part of the time: the caller makes it
+/// conservative over the steps either side of t).
 inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std::vector<MovingBody>& bodies,
                                                    double rw, double buffer, double v, double depart, double dt,
                                                    double until, double vmax,
-                                                   std::vector<std::pair<double, Vec2>>* trace = nullptr) {
+                                                   std::vector<std::pair<double, Vec2>>* trace = nullptr,
+                                                   const std::function<bool(std::size_t, const Vec2&, double)>&
+                                                       blocked = {}) {
   const double margin = (v + vmax) * dt / 2 + 1e-9;
   std::vector<Vec2> at(bodies.size());
   auto free_at = [&](const Vec2& p) {
@@ -182,7 +188,7 @@ inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std
   std::vector<char> cur(N, 0), nxt(N, 0);
   std::vector<std::vector<int>> pred;  // per layer, when tracing
   for (std::size_t b = 0; b < bodies.size(); ++b) at[b] = bodies[b].trajectory.position(depart);
-  if (!free_at(P[g.start])) return std::nullopt;
+  if (!free_at(P[g.start]) || (blocked && blocked(g.start, P[g.start], depart))) return std::nullopt;
   cur[g.start] = 1;
   const auto K = static_cast<std::size_t>(std::ceil((until - depart) / dt));
   for (std::size_t k = 1; k <= K; ++k) {
@@ -214,7 +220,7 @@ inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std
     }
     if (!any) return std::nullopt;
     for (std::size_t s = 0; s < N; ++s)
-      if (nxt[s] && !free_at(P[s])) nxt[s] = 0;
+      if (nxt[s] && (!free_at(P[s]) || (blocked && blocked(s, P[s], t)))) nxt[s] = 0;
     if (nxt[g.goal]) {
       if (trace) {
         std::size_t s = static_cast<std::size_t>(g.goal);

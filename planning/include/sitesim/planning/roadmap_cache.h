@@ -34,7 +34,13 @@ class RoadmapCache {
   std::shared_ptr<const Roadmap> get(std::vector<int> present, const std::vector<Polygon>& extra,
                                      const RoadmapOptions& options);
 
-  /// Number of roadmaps held (built or being built).
+  /// The roadmaps of `layouts` (each as in get()) chained into one
+  /// (roadmap_chain.h), cached by the set of layouts (order and duplicates
+  /// ignored) and, like layout roadmaps, never evicted; the parts are the
+  /// cache's own layout roadmaps. One layout: that layout's roadmap.
+  std::shared_ptr<const Roadmap> get_chained(std::vector<std::vector<int>> layouts, const RoadmapOptions& options);
+
+  /// Number of roadmaps held (built or being built), chained ones included.
   std::size_t size() const;
 
   /// How many roadmaps with standing footprints stay cached (docs/runner.md).
@@ -54,6 +60,9 @@ class RoadmapCache {
   std::vector<Polygon> obstacles_;
   mutable std::mutex mutex_;
   std::map<Key, Entry> built_;
+  /// Chained roadmaps: sorted unique layouts, spacing, convexify.
+  using ChainKey = std::tuple<std::vector<std::vector<int>>, double, bool>;
+  std::map<ChainKey, std::shared_future<std::shared_ptr<const Roadmap>>> chained_;
   std::uint64_t uses_ = 0;
   std::size_t standing_sets_ = 0;
 };
