@@ -116,6 +116,16 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
   return out;
 }
 
+// A safe route that no route of `other` can beat: none arrives before its
+// shortest walk without waiting nor is shorter than it (up to thinning), so
+// its search is skipped.
+bool beats_any(const std::optional<planning::RoadmapRoute>& best, const planning::RoadmapSearch& other,
+               const planning::RoadmapTrip& trip) {
+  if (!best || best->plan.status != planning::PlanStatus::safe) return false;
+  const double length = other.shortest().length;
+  return best->arrive <= trip.depart + length / trip.worker_speed + 1e-9 && best->length <= length + 1e-9;
+}
+
 // The earliest route on the roadmap of every obstacle present at some time
 // of the window, against the moving bodies only (every obstacle of the
 // window is static there, so its stand-ins are not needed). The chained
@@ -127,11 +137,12 @@ std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, pla
                                                   const planning::RoadmapOptions& options,
                                                   const planning::PathQuery& query,
                                                   const std::vector<planning::MovingBody>& moving,
-                                                  const planning::RoadmapTrip& trip) {
+                                                  const planning::RoadmapTrip& trip,
+                                                  const std::optional<planning::RoadmapRoute>& best) {
   if (changes.every.size() == changes.present.size()) return std::nullopt;  // removals only
   const auto roadmap = roadmaps.get(changes.every, options);
   planning::RoadmapSearch search(*roadmap, query);
-  if (search.status() != planning::PathStatus::found) return std::nullopt;
+  if (search.status() != planning::PathStatus::found || beats_any(best, search, trip)) return std::nullopt;
   return search.earliest(moving, trip);
 }
 
@@ -238,7 +249,9 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
       // chained layouts) is searched on its own too, its feet its own.
       const auto common = roadmaps.get(changes.present, options);
       planning::RoadmapSearch own(*common, query);
-      auto alone = own.status() == planning::PathStatus::found ? own.earliest(bodies, trip) : std::nullopt;
+      auto alone = own.status() == planning::PathStatus::found && !beats_any(route, own, trip)
+                       ? own.earliest(bodies, trip)
+                       : std::nullopt;
       if (alone && (!route || std::tie(alone->arrive, alone->length) < std::tie(route->arrive, route->length)))
         route = std::move(alone);
     }
@@ -259,7 +272,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     moving.assign(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
     planned = &bodies;
     if (!changes.changing.empty()) {
-      auto round = round_every(changes, roadmaps, options, query, moving, trip);
+      auto round = round_every(changes, roadmaps, options, query, moving, trip, route);
       if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length))) {
         route = std::move(round);
         planned = &moving;

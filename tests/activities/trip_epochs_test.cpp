@@ -113,8 +113,8 @@ TEST(TripEpochs, RoundAFenceOfOneLayoutThenThroughAWallOfTheNext) {
   // (a way of the departure layout only) and through the wall's place (a way
   // of the layout after 80 s only): the chained roadmaps join them where the
   // layouts share the centre line between the two. Searched on either
-  // layout's roadmap alone the worker waits at the fence until 80 s and
-  // arrives at about 140.6 s.
+  // layout's roadmap alone (as before the chaining) the worker waits at the
+  // fence until 80 s and arrives at 144.6 s.
   const std::string text =
       corridor("", "  - {id: strip, duration: 80, on_finish: {remove: [wall, fence]}}\n");
   const RunResult r = run_scenario(load_text(text), {});

@@ -27,7 +27,7 @@ struct Chained {
   Roadmap chained;
 };
 
-Chained make(std::uint64_t seed) {
+Chained make(std::uint64_t seed, bool thin_by_common_only = false) {
   Chained c;
   const test::Site site = test::random_site(seed);
   test::Rng rng(seed + 101);
@@ -49,7 +49,8 @@ Chained make(std::uint64_t seed) {
   for (const auto& l : c.layouts) c.parts.push_back(build_roadmap(l.boundary, l.obstacles, {2.0, false}));
   std::vector<const Roadmap*> ptrs;
   for (const Roadmap& r : c.parts) ptrs.push_back(&r);
-  c.chained = chain_roadmaps(site.boundary, c.common.obstacles, c.every, ptrs, {2.0, false});
+  c.chained = chain_roadmaps(site.boundary, c.common.obstacles, thin_by_common_only ? c.common.obstacles : c.every,
+                             ptrs, {2.0, false});
   return c;
 }
 
@@ -109,14 +110,13 @@ TEST(ChainRoadmaps, HoldsEveryPartsEdgesFreeOfTheCommonObstaclesAndShortFreeLink
   EXPECT_GT(links, 20);  // the layouts do diverge and get linked
 }
 
-TEST(ChainRoadmaps, ThinningKeepsClearOfEveryLayoutsObstacles) {
-  // The walk thinned on the chained roadmap replaces a run by a chord only
-  // when the chord keeps the query's clearance from every obstacle of the
-  // layouts: its distance to each is at least that of the raw walk, or the
-  // query's clearance.
-  int checked = 0;
+// How often the thinned walk comes closer to an obstacle of the layouts than
+// both the raw walk and the query's clearance (0.5); `checked` counts the
+// (walk, obstacle) pairs.
+int thinning_cuts(bool thin_by_common_only, int& checked) {
+  int cuts = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
-    const Chained c = make(seed);
+    const Chained c = make(seed, thin_by_common_only);
     test::Rng rng(seed + 7);
     for (int k = 0; k < 5; ++k) {
       const Vec2 a(rng.uniform(2, 58), rng.uniform(2, 58)), b(rng.uniform(2, 58), rng.uniform(2, 58));
@@ -125,7 +125,7 @@ TEST(ChainRoadmaps, ThinningKeepsClearOfEveryLayoutsObstacles) {
       if (raw.status != PathStatus::found) continue;
       q.simplify = true;
       const PathResult thin = shortest_path(c.chained, q);
-      ASSERT_EQ(thin.status, PathStatus::found);
+      EXPECT_EQ(thin.status, PathStatus::found);
       for (const Polygon& o : c.every) {
         test::Site one{c.common.boundary, {o}, ""};
         double d_raw = 1e300, d_thin = 1e300;
@@ -134,12 +134,24 @@ TEST(ChainRoadmaps, ThinningKeepsClearOfEveryLayoutsObstacles) {
         for (std::size_t i = 1; i + 2 < thin.points.size(); ++i)
           d_thin = std::min(d_thin, test::brute_clearance(one, thin.points[i], thin.points[i + 1]));
         if (d_raw > 1e299) continue;
-        EXPECT_GE(d_thin, std::min(d_raw, 0.5) - 1e-9) << seed;
+        cuts += d_thin < std::min(d_raw, 0.5) - 1e-9;
         ++checked;
       }
     }
   }
+  return cuts;
+}
+
+TEST(ChainRoadmaps, ThinningKeepsClearOfEveryLayoutsObstacles) {
+  // The walk thinned on the chained roadmap replaces a run by a chord only
+  // when the chord keeps the query's clearance from every obstacle of the
+  // layouts: its distance to each is at least that of the raw walk, or the
+  // query's clearance. Thinned against the common obstacles only, some walks
+  // round an obstacle of one layout are cut closer to it (the check bites).
+  int checked = 0, unchecked = 0;
+  EXPECT_EQ(thinning_cuts(false, checked), 0);
   EXPECT_GT(checked, 100);
+  EXPECT_GT(thinning_cuts(true, unchecked), 0);
 }
 
 TEST(RoadmapCache, ChainsOneRoadmapPerSetOfLayouts) {
