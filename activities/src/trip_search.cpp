@@ -241,19 +241,25 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // bodies but also bend the medial axis where they are not in the way, so
     // the earlier arrival wins, then the shorter route. The shortest route
     // walked without waiting is kept as it is.
-    auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
+    std::optional<planning::RoadmapRoute> route;
     if (window_search) {
       // Start and goal join the chained graph at one foot each, the nearest
       // edge of any of its layouts, which need not be on the best route: the
       // roadmap of the obstacles present all along the window (one of the
-      // chained layouts) is searched on its own too, its feet its own.
+      // chained layouts) is searched on its own too, its feet its own, and
+      // first: when its route is safe and no route of the chained graph can
+      // beat it (it walks that graph's shortest length without waiting), the
+      // chained graph is not searched.
       const auto common = roadmaps.get(changes.present, options);
       planning::RoadmapSearch own(*common, query);
-      auto alone = own.status() == planning::PathStatus::found && !beats_any(route, own, trip)
-                       ? own.earliest(bodies, trip)
-                       : std::nullopt;
-      if (alone && (!route || std::tie(alone->arrive, alone->length) < std::tie(route->arrive, route->length)))
-        route = std::move(alone);
+      if (own.status() == planning::PathStatus::found) route = own.earliest(bodies, trip);
+      if (searched.status() == planning::PathStatus::found && !beats_any(route, searched, trip)) {
+        auto chained = searched.earliest(bodies, trip);
+        if (chained && (!route || std::tie(chained->arrive, chained->length) < std::tie(route->arrive, route->length)))
+          route = std::move(chained);
+      }
+    } else if (searched.status() == planning::PathStatus::found) {
+      route = searched.earliest(bodies, trip);
     }
     // No plan on any route of the layout's roadmap, the shortest one included.
     shortest_unsafe = !window_search && !route;
