@@ -10,6 +10,7 @@ sitesim_add_bench(engine_bench sitesim::engine)
 sitesim_add_bench(engine_peers_bench sitesim::engine)
 sitesim_add_bench(roadmap_bench sitesim::planning)
 sitesim_add_bench(trip_search_bench sitesim::planning)
+sitesim_add_bench(layout_chain_bench sitesim::planning)
 sitesim_add_bench(machines_bench sitesim::planning)
 # Benchmarks of what `sitesim run` does use its allocator settings in main().
 add_library(sitesim_bench_cli_main OBJECT cli_allocator_main.cpp)
