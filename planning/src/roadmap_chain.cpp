@@ -57,8 +57,10 @@ Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& comm
   };
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const Roadmap::Impl& p = parts[k]->impl();
-    for (const RoadmapEdge& e : p.edges)
-      add(vertex(p.vertices[static_cast<std::size_t>(e.a)], k), vertex(p.vertices[static_cast<std::size_t>(e.b)], k));
+    for (const RoadmapEdge& e : p.edges) {
+      const int a = vertex(p.vertices[static_cast<std::size_t>(e.a)], k);  // a first: ids in a fixed order
+      add(a, vertex(p.vertices[static_cast<std::size_t>(e.b)], k));
+    }
   }
   // Links: a vertex of some parts, within one sample spacing of a vertex of
   // another part it is not a vertex of, joins the nearest such vertex whose
@@ -68,9 +70,11 @@ Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& comm
   std::vector<PointTree> trees(parts.size());
   for (std::size_t k = 0; k < parts.size(); ++k) {
     std::vector<PointId> pts;
-    for (std::size_t v = 0; v < n; ++v)
-      if (in[v] >> k & 1u) pts.emplace_back(detail::BPoint(snap.point(static_cast<int>(v)).x(), snap.point(static_cast<int>(v)).y()),
-                                            static_cast<unsigned>(v));
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!(in[v] >> k & 1u)) continue;
+      const Vec2& p = snap.point(static_cast<int>(v));
+      pts.emplace_back(detail::BPoint(p.x(), p.y()), static_cast<unsigned>(v));
+    }
     trees[k] = PointTree(pts.begin(), pts.end());
   }
   const double reach = options.sample_spacing;
@@ -80,7 +84,8 @@ Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& comm
     for (std::size_t k = 0; k < parts.size(); ++k) {
       if (in[u] >> k & 1u) continue;
       std::vector<PointId> near;
-      const detail::BBox box(detail::BPoint(pu.x() - reach, pu.y() - reach), detail::BPoint(pu.x() + reach, pu.y() + reach));
+      const detail::BBox box(detail::BPoint(pu.x() - reach, pu.y() - reach),
+                             detail::BPoint(pu.x() + reach, pu.y() + reach));
       trees[k].query(detail::bgi::intersects(box), std::back_inserter(near));
       std::vector<std::pair<double, unsigned>> order;
       for (const PointId& q : near) {

@@ -274,7 +274,8 @@ TEST(TripEpochs, RandomSitesNeverLaterThanTheTimeExpandedGridOnTheChainedGraphAn
         for (const auto& [a, b] : in.presence[j]) {
           if (a > t + dt || b < t - dt) continue;
           reach = std::max(reach, kRingReach);
-          if (a > depart && std::abs(a - t) <= dt + detail::kAppearInstant) reach = std::max(reach, cover_reach(in.rects[j]));
+          if (a > depart && std::abs(a - t) <= dt + detail::kAppearInstant)
+            reach = std::max(reach, cover_reach(in.rects[j]));
         }
         if (reach >= 0.0 && dist[s][j] < rw + buffer + reach + v * dt / 2 + 1e-9) return true;
       }
