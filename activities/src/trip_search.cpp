@@ -1,6 +1,7 @@
 // The roadmap search of a from/to trip (planning.search: roadmap): the
 // earliest safe arrival over every route of the epoch's roadmap (with the
-// bodies that stand still for the whole window as obstacles), in the short
+// bodies that stand still for the whole window as obstacles; a window with a
+// layout change: the chained roadmaps of its layouts), in the short
 // window and then the long one; the search plans the route found by the
 // exact planner along it on its own body index (same arrival, and the
 // independent final check);
@@ -120,20 +121,33 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
   return out;
 }
 
+// A safe route that no route of `other` can beat: none arrives before its
+// shortest walk without waiting nor is shorter than it (up to thinning), so
+// its search is skipped.
+bool beats_any(const std::optional<planning::RoadmapRoute>& best, const planning::RoadmapSearch& other,
+               const planning::RoadmapTrip& trip) {
+  if (!best || best->plan.status != planning::PlanStatus::safe) return false;
+  const double length = other.shortest().length;
+  return best->arrive <= trip.depart + length / trip.worker_speed + 1e-9 && best->length <= length + 1e-9;
+}
+
 // The earliest route on the roadmap of every obstacle present at some time
 // of the window, against the moving bodies only (every obstacle of the
-// window is static there, so its stand-ins are not needed): it holds the
-// ways round an obstacle put up mid-trip that the window's own roadmap
-// (without it) may lack.
+// window is static there, so its stand-ins are not needed). The chained
+// roadmap holds its ways too, but searched against the stand-ins, which keep
+// a worker radius + buffer (+ the ring's 0.15) off a changing obstacle where
+// a static one keeps radius + margin: this search keeps that way when it is
+// the earlier.
 std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, planning::RoadmapCache& roadmaps,
                                                   const planning::RoadmapOptions& options,
                                                   const planning::PathQuery& query,
                                                   const std::vector<planning::MovingBody>& moving,
-                                                  const planning::RoadmapTrip& trip) {
+                                                  const planning::RoadmapTrip& trip,
+                                                  const std::optional<planning::RoadmapRoute>& best) {
   if (changes.every.size() == changes.present.size()) return std::nullopt;  // removals only
   const auto roadmap = roadmaps.get(changes.every, options);
   planning::RoadmapSearch search(*roadmap, query);
-  if (search.status() != planning::PathStatus::found) return std::nullopt;
+  if (search.status() != planning::PathStatus::found || beats_any(best, search, trip)) return std::nullopt;
   return search.earliest(moving, trip);
 }
 
@@ -142,8 +156,8 @@ std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, pla
 // and joins them on the roadmap of the obstacles kept until then, within the
 // trip's long window on that roadmap's shortest route (a later removal only
 // shortens the route, hence the window, and comes later). The roadmap's
-// search, or none. The trip then searches each window on the roadmap of the
-// obstacles present all along it, the removed one a space-time obstacle until
+// search, or none. The trip then searches each window on the chained
+// roadmaps of its layouts, the removed obstacle a space-time obstacle until
 // it goes (docs/runner.md, "Layout changes during a trip").
 std::shared_ptr<const planning::Roadmap> opened_by_removal(const std::vector<LayoutEpoch>& epochs,
                                                            const std::vector<int>& present, double depart,
@@ -208,15 +222,18 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   for (double window : windows) {
     t1 = req.depart + window;
     shortest_unsafe = false;
-    // A layout change inside the window: the roadmap of the obstacles present
-    // all along it (one removed during the window is absent, so the way it
-    // opens is there), the others as space-time stand-ins while present.
+    // A layout change inside the window: the roadmaps of the layouts in
+    // force in it chained at shared places (the ways a removal opens and the
+    // ways round an obstacle put up are both there), on the walls of the
+    // obstacles present all along; the others are space-time stand-ins while
+    // present, so an edge is walked only while the layout in force leaves it
+    // free (docs/runner.md, "Layout changes during a trip").
     TripLayout changes = trip_layout(sc.site, epochs, req.depart, t1);
     bodies = window_bodies(timeline, changes.changing, req.depart, t1);
     std::shared_ptr<const planning::Roadmap> window_roadmap;
     std::optional<planning::RoadmapSearch> window_search;
     if (!changes.changing.empty()) {
-      window_roadmap = roadmaps.get(changes.present, options);
+      window_roadmap = roadmaps.get_chained(changes.layouts, options);
       window_search.emplace(*window_roadmap, query);
     }
     if (opened && !window_search) continue;  // the departure layout: no way yet
@@ -229,7 +246,26 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // bodies but also bend the medial axis where they are not in the way, so
     // the earlier arrival wins, then the shorter route. The shortest route
     // walked without waiting is kept as it is.
-    auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
+    std::optional<planning::RoadmapRoute> route;
+    if (window_search) {
+      // Start and goal join the chained graph at one foot each, the nearest
+      // edge of any of its layouts, which need not be on the best route: the
+      // roadmap of the obstacles present all along the window (one of the
+      // chained layouts) is searched on its own too, its feet its own, and
+      // first: when its route is safe and no route of the chained graph can
+      // beat it (it walks that graph's shortest length without waiting), the
+      // chained graph is not searched.
+      const auto common = roadmaps.get(changes.present, options);
+      planning::RoadmapSearch own(*common, query);
+      if (own.status() == planning::PathStatus::found) route = own.earliest(bodies, trip);
+      if (searched.status() == planning::PathStatus::found && !beats_any(route, searched, trip)) {
+        auto chained = searched.earliest(bodies, trip);
+        if (chained && (!route || std::tie(chained->arrive, chained->length) < std::tie(route->arrive, route->length)))
+          route = std::move(chained);
+      }
+    } else if (searched.status() == planning::PathStatus::found) {
+      route = searched.earliest(bodies, trip);
+    }
     // No plan on any route of the layout's roadmap, the shortest one included.
     shortest_unsafe = !window_search && !route;
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
@@ -247,7 +283,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     moving.assign(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
     planned = &bodies;
     if (!changes.changing.empty()) {
-      auto round = round_every(changes, roadmaps, options, query, moving, trip);
+      auto round = round_every(changes, roadmaps, options, query, moving, trip, route);
       if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length))) {
         route = std::move(round);
         planned = &moving;
