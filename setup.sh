@@ -29,6 +29,7 @@ packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-de
           python3-pyproj                     # the GeoJSON test projects back independently (tests/geojson)
           libcli11-dev                       # the command line: options, --help, --version (apps/sitesim)
           libxml2-dev                        # schedule.import: MS Project (MSPDI) and Primavera P6 XML
+          libhowardhinnant-date-dev tzdata   # calendar.time_zone: IANA zones with daylight saving (date/tz.h, system tzdata)
           python3 python3-pytest python3-ezdxf  # the DXF tests (ezdxf drawings, pytest); the main job's and browser checks
           pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md)
           python3-pandas python3-shapely      # its tests and example: pandas tables, shapely geometry

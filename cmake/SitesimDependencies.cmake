@@ -13,6 +13,10 @@ if(PROJ_VERSION VERSION_LESS 8)
   message(FATAL_ERROR "sitesim needs PROJ 8 or later (found ${PROJ_VERSION})")
 endif()
 find_package(CLI11 2.1 CONFIG REQUIRED)     # the command line of apps/sitesim (header-only)
+# calendar.time_zone: local site time with its offset changes, from the
+# system's tz database (Debian libhowardhinnant-date-dev; date::date-tz reads
+# /usr/share/zoneinfo).
+find_package(date CONFIG REQUIRED)
 
 if(NOT TARGET sitesim_dep::yaml)
   add_library(sitesim_dep_yaml INTERFACE)

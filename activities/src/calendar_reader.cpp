@@ -123,6 +123,28 @@ void ScenarioParser::calendar(const Field& f) {
       ok = false;
     }
   }
+  const Field zone = r_.child(f, "time_zone");
+  bool zone_ok = true;
+  if (zone.present()) {
+    if (auto name = r_.string(zone)) {
+      if (const std::string why = time_zone_defect(*name); !why.empty()) {
+        r_.diags().error(zone.node, zone.path, why);
+        zone_ok = false;
+      } else {
+        spec.time_zone = *name;
+      }
+    } else {
+      zone_ok = false;
+    }
+    ok = ok && zone_ok;
+  }
+  // A start the zone's clocks skip or repeat names no single instant t = 0.
+  if (ok && !spec.time_zone.empty()) {
+    if (const std::string why = start_defect(spec); !why.empty()) {
+      r_.diags().error(start.node, start.path, why + " (got " + start.node.Scalar() + "); start at another time");
+      ok = false;
+    }
+  }
   const Field hours = r_.child(f, "hours");
   if (r_.require(hours) && r_.expect_map(hours, "calendar.hours")) {
     // A misspelt day (reported by expect_map) is no day off: judge no working time then.

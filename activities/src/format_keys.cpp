@@ -47,7 +47,7 @@ const std::vector<FormatSection>& format_sections() {
         {"expect", O, ""},
         {"calendar", S, ""}}},
       {"units", {{"length", V, "m"}}},
-      {"calendar", {{"start", V, ""}, {"hours", S, ""}, {"breaks", V, ""}, {"holidays", V, ""}}},
+      {"calendar", {{"start", V, ""}, {"time_zone", V, ""}, {"hours", S, ""}, {"breaks", V, ""}, {"holidays", V, ""}}},
       // A weekday not listed is off; no fallback, since a calendar needs its start first.
       {"calendar.hours",
        {{"mon", V, ""}, {"tue", V, ""}, {"wed", V, ""}, {"thu", V, ""}, {"fri", V, ""}, {"sat", V, ""}, {"sun", V, ""}}},

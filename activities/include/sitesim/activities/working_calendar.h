@@ -2,15 +2,24 @@
 /// The site's working calendar (docs/scenario-format.md, `calendar`): which
 /// instants of the run are working time. Instants are seconds elapsed since
 /// the project start (t = 0, the calendar's start date and time); working
-/// hours, breaks and holidays are written in local site time, a fixed offset
-/// from UTC (no daylight saving). The three operations below are all the
-/// schedule needs to make durations progress in working time only.
+/// hours, breaks and holidays are written in local site time. Without a time
+/// zone local time is a fixed offset from UTC (no daylight saving); with one
+/// (an IANA name, `Europe/Berlin`, read from the system's tz database through
+/// Howard Hinnant's date/tz library) it follows the zone's offset changes, so
+/// a 07:00 start stays 07:00 on the wall clock across a change and the day
+/// around it is an hour shorter or longer in elapsed time. The operations
+/// below are all the schedule needs to make durations progress in working
+/// time only.
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace date {
+class time_zone;
+}
 
 namespace sitesim::activities {
 
@@ -31,7 +40,17 @@ struct CalendarSpec {
   std::vector<DaySpan> breaks;
   /// Local dates that are not worked, as days since 1970-01-01 (sorted, unique).
   std::vector<std::int64_t> holidays;
+  /// IANA time zone of the site (`Europe/Berlin`); empty: a fixed offset, no daylight saving.
+  std::string time_zone;
 };
+
+/// Why `name` is no time zone of the system's tz database ("" when it is one).
+std::string time_zone_defect(const std::string& name);
+
+/// Why the local start of `spec` (in its `time_zone`) names no single instant
+/// ("" when it does): a wall-clock time skipped or repeated by a change of
+/// offset. Only for a spec whose `time_zone` has no defect.
+std::string start_defect(const CalendarSpec& spec);
 
 class WorkingCalendar {
  public:
@@ -51,18 +70,33 @@ class WorkingCalendar {
   double working_between(double a, double b) const;
   /// For a working instant `t`: the end of the working span that holds it.
   double span_end(double t) const;
-  /// Local wall-clock time of `t`, ISO 8601 without offset: `2026-03-02T07:00:00`
-  /// (fractions of a second are dropped, counting down).
+  /// Local wall-clock time of `t`, ISO 8601: without a time zone no offset
+  /// (`2026-03-02T07:00:00`), with one the zone's offset at `t`
+  /// (`2026-03-30T07:00:00+02:00`); fractions of a second are dropped, counting down.
   std::string wall_clock(double t) const;
 
  private:
   /// Working spans of local day `d` (days since the start date), in elapsed seconds.
   void day_spans(std::int64_t d, std::vector<std::pair<double, double>>& out) const;
   std::int64_t day_of(double t) const;
+  /// Local seconds of `t` counted from local midnight of the start date.
+  double local_of(double t) const;
+  /// The elapsed instant of local second `r` counted from local midnight of
+  /// the start date; a local time skipped by a change of offset maps to the
+  /// change, one repeated by it to its first occurrence (so the map never
+  /// decreases and a day's spans stay ordered and disjoint).
+  double elapsed_of_local(std::int64_t r) const;
+  /// UTC offset in seconds at elapsed `t` (0 without a time zone).
+  std::int64_t offset_at(double t) const;
   /// Most consecutive days without working time (holidays in a row plus a week).
   std::int64_t max_idle_days() const;
 
   CalendarSpec spec_;
+  /// The zone (null without `time_zone`), the UTC second of t = 0 and the
+  /// local second, from the Unix epoch, of the start date's midnight.
+  const date::time_zone* zone_ = nullptr;
+  std::int64_t utc0_ = 0;
+  std::int64_t midnight0_ = 0;
   /// Per weekday (Monday first): the spans with the breaks taken out, and their total.
   std::array<std::vector<DaySpan>, 7> worked_;
   std::array<double, 7> per_day_{};
