@@ -59,7 +59,7 @@ void ScenarioParser::machines(const Field& f) {
       }
     }
     if (const Field b = r_.child(e, "slice_bound"); b.present()) {
-      auto v = r_.number(b);
+      auto v = r_.quantity(b, Dimension::length);
       if (v && r_.positive(b, *v)) m.slice_bound = *v;
     }
     if (m.id.empty()) continue;

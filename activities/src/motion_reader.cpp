@@ -69,10 +69,14 @@ void ScenarioParser::positive_numbers(const Field& entry,
                                       std::initializer_list<std::pair<const char*, double*>> keys) {
   for (auto [key, dest] : keys) {
     const Field k = r_.child(entry, key);
-    // `speed` and `speed_limit` are speeds; `radius`, `length` and `width` are lengths (units allowed, section 2.2).
+    // Units allowed (section 2.2): a key naming a speed (`speed`,
+    // `speed_limit`, `trolley_speed`) is a speed; a turning rate (`swing_rate`,
+    // `slew_rate`, degrees per second) a plain number; every other key (`radius`,
+    // `length`, `width`, `reach`, `jib`, ...) a length.
     const std::string name = key;
-    const Dimension dim = name == "speed" || name == "speed_limit" ? Dimension::speed : Dimension::length;
-    auto v = r_.require(k) ? r_.quantity(k, dim) : std::nullopt;
+    const bool rate = name.size() > 5 && name.compare(name.size() - 5, 5, "_rate") == 0;
+    const Dimension dim = name.find("speed") != std::string::npos ? Dimension::speed : Dimension::length;
+    auto v = !r_.require(k) ? std::nullopt : rate ? r_.number(k) : r_.quantity(k, dim);
     if (v && r_.positive(k, *v)) *dest = *v;
   }
 }

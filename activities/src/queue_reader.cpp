@@ -45,7 +45,7 @@ std::optional<QueuePlace> ScenarioParser::queue_place(const Field& rf, std::int6
   } else {
     ok = false;
   }
-  if (auto s = r_.number(spacing); s && r_.positive(spacing, *s)) q.spacing = *s;
+  if (auto s = r_.quantity(spacing, Dimension::length); s && r_.positive(spacing, *s)) q.spacing = *s;
   else ok = false;
   if (capacity != 1) {
     // One place to be served at: two units served at once would stand on each other.

@@ -476,22 +476,14 @@ std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
 }
 
 std::optional<double> parse_duration(const std::string& text) {
-  std::size_t i = 0;
-  while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
-                             text[i] == 'e' || text[i] == 'E' || text[i] == '+' || text[i] == '-')) {
-    ++i;
-  }
-  auto value = to_double(text.substr(0, i));
-  if (!value) return std::nullopt;
-  std::string unit = text.substr(i);
-  unit.erase(0, unit.find_first_not_of(' '));
-  double scale = 0.0;
-  if (unit.empty() || unit == "s") scale = 1.0;
-  else if (unit == "min") scale = 60.0;
-  else if (unit == "h") scale = 3600.0;
-  else if (unit == "d") scale = 86400.0;
-  else return std::nullopt;
-  return *value * scale;
+  // One split of number and unit for every quantity (split_quantity); a
+  // plain number is seconds.
+  const auto q = split_quantity(text);
+  if (!q) return std::nullopt;
+  if (q->second.empty()) return q->first;
+  const UnitInfo* unit = find_unit(q->second);
+  if (!unit || unit->dim != Dimension::duration) return std::nullopt;
+  return q->first * unit->num / unit->den;
 }
 
 std::optional<double> Reader::duration(const Field& f) {
