@@ -1,5 +1,7 @@
 #include "resource_queue.h"
 
+#include "calendar_motion.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -59,41 +61,58 @@ void QueueLine::push(planning::Trajectory& tr, double t, const Vec2& p) {
   k.push_back({t, p});
 }
 
+double QueueLine::drive(planning::Trajectory& tr, const std::vector<Vec2>& points, double speed, double start,
+                        double at, double drive) const {
+  if (!cal_) {
+    double t = start;
+    for (std::size_t j = 0; j + 1 < points.size(); ++j) {
+      t += (points[j + 1] - points[j]).norm() / speed;
+      push(tr, j + 2 == points.size() ? start + drive : t, points[j + 1]);
+    }
+    return start + drive;
+  }
+  // Leg by leg on the working clock: the unit stands through every gap.
+  double t = at;
+  for (std::size_t j = 0; j + 1 < points.size(); ++j)
+    t = working_leg(*cal_, t, points[j], points[j + 1], (points[j + 1] - points[j]).norm() / speed, tr.knots);
+  return t;
+}
+
 void QueueLine::join(planning::Trajectory& trajectory, const Vec2& from, double speed, double now) {
   const Vec2 to = queue_place_point(q_, members_.size());
-  const double drive = (to - from).norm() / speed;
-  double start = now;
+  const double drive_time = (to - from).norm() / speed;
+  const double now_clock = clock(now);
+  double start = now_clock;
   if (!members_.empty()) {
-    start = std::max({now, members_.back().start, members_.back().ready - drive});
+    start = std::max({now_clock, members_.back().start, members_.back().ready - drive_time});
   } else {
     // Into an empty line: not within a spacing of the place before the last leaver is a spacing away.
-    start = std::max(now, cleared_ - std::max(0.0, drive - q_.spacing / speed));
+    start = std::max(now_clock, cleared_ - std::max(0.0, drive_time - q_.spacing / speed));
   }
+  const double at = instant(now, now_clock, start);
   push(trajectory, now, from);
-  push(trajectory, start, from);
-  push(trajectory, start + drive, to);
-  members_.push_back({&trajectory, speed, start, start + drive});
+  push(trajectory, at, from);
+  const double ready_at = drive(trajectory, {from, to}, speed, start, at, drive_time);
+  members_.push_back({&trajectory, speed, start, start + drive_time, ready_at});
 }
 
 void QueueLine::leave(double now, double speed) {
   members_.pop_front();
-  cleared_ = now + q_.spacing / speed;
-  double ahead_start = now + q_.spacing / speed, ahead_ready = -std::numeric_limits<double>::infinity();
+  const double now_clock = clock(now);
+  cleared_ = now_clock + q_.spacing / speed;
+  double ahead_start = now_clock + q_.spacing / speed, ahead_ready = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < members_.size(); ++i) {
     Member& m = members_[i];
     const std::vector<Vec2> leg = queue_leg(q_, i);
     double len = 0.0;
     for (std::size_t j = 0; j + 1 < leg.size(); ++j) len += (leg[j + 1] - leg[j]).norm();
-    const double drive = len / m.speed;
-    const double start = std::max({now, m.ready, ahead_start, ahead_ready - drive});
-    push(*m.trajectory, start, leg.front());
-    double t = start;
-    for (std::size_t j = 0; j + 1 < leg.size(); ++j) {
-      t += (leg[j + 1] - leg[j]).norm() / m.speed;
-      push(*m.trajectory, j + 2 == leg.size() ? start + drive : t, leg[j + 1]);
-    }
+    const double drive_time = len / m.speed;
+    const double start = std::max({now_clock, m.ready, ahead_start, ahead_ready - drive_time});
+    const double at = instant(now, now_clock, start);
+    push(*m.trajectory, at, leg.front());
+    m.ready_at = drive(*m.trajectory, leg, m.speed, start, at, drive_time);
     m.start = start;
-    m.ready = start + drive;
+    m.ready = start + drive_time;
     ahead_start = m.start;
     ahead_ready = m.ready;
   }

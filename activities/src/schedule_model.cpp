@@ -63,7 +63,7 @@ class ScheduleModel {
       : sc_(sc), seed_(seed), rep_(rep), zones_(speed_zones(sc.site)) {
     for (const auto& r : sc.resources) {
       resources_[r.id] = std::make_unique<engine::Resource>(sim_, static_cast<int>(r.capacity));
-      if (r.place) lines_[r.id] = std::make_unique<QueueLine>(*r.place);
+      if (r.place) lines_[r.id] = std::make_unique<QueueLine>(*r.place, line_calendar(r.id));
     }
     away_ = away_from(sc.site.boundary);
     for (const auto& f : sc.fleets) {
@@ -269,7 +269,7 @@ class ScheduleModel {
         const double d = sample(*unit.rng, step.duration);
         unit.busy += d;
         const double wait = elapsed(calendar(fleet.on_calendar), d);
-        if (r) note_service(step.resource, wait);
+        if (r) note_service(step.resource, wait, calendar(fleet.on_calendar));
         unit.busy_until = sim_.now() + wait;
         co_await sim_.timeout(wait);
         if (line) line->leave(sim_.now(), fleet.speed);
@@ -337,7 +337,7 @@ class ScheduleModel {
           if (r) co_await r->request();
           const double run = operate(unit, left);
           const double wait = elapsed(calendar(fleet.on_calendar), run);
-          if (r) note_service(step.resource, wait);
+          if (r) note_service(step.resource, wait, calendar(fleet.on_calendar));
           unit.busy_until = sim_.now() + wait;
           co_await sim_.timeout(wait);
           left -= run;
@@ -355,9 +355,23 @@ class ScheduleModel {
 
   // A service of a resource that drives a machine (a loader: one swing
   // cycle per bucket) from now for d s.
-  void note_service(const std::string& resource, double d) {
-    for (const MachineEntry& m : sc_.machines)
-      if (m.loader == resource) services_[resource].emplace_back(sim_.now(), sim_.now() + d);
+  // On a calendar (`cal`) only its working stretches: the machine stands
+  // outside working time like the unit it serves.
+  void note_service(const std::string& resource, double d, const WorkingCalendar* cal) {
+    for (const MachineEntry& m : sc_.machines) {
+      if (m.loader != resource) continue;
+      auto& out = services_[resource];
+      const double end = sim_.now() + d;
+      if (!cal) {
+        out.emplace_back(sim_.now(), end);
+        continue;
+      }
+      for (double t = cal->next_working(sim_.now()); t < end; t = cal->next_working(t)) {
+        const double e = std::min(cal->span_end(t), end);
+        out.emplace_back(t, e);
+        t = e;
+      }
+    }
   }
 
   // Books an operating stretch of at most `left` that ends at the next
@@ -406,6 +420,17 @@ class ScheduleModel {
     add_knot(unit, t, away_);
     add_knot(unit, t + d, away_);
     add_knot(unit, t + d, unit.pos);
+  }
+
+  // A queue line drives on the site calendar when every fleet that queues
+  // in it follows the calendar; with a fleet on `calendar: none` among them
+  // the line keeps elapsed time (docs/scenario-format.md section 9.7).
+  const WorkingCalendar* line_calendar(const std::string& resource) const {
+    if (!sc_.calendar) return nullptr;
+    for (const Fleet& f : sc_.fleets)
+      for (const CycleStep& step : f.cycle)
+        if (step.kind == CycleStep::Kind::use && step.resource == resource && !f.on_calendar) return nullptr;
+    return &*sc_.calendar;
   }
 
   QueueLine* queue_line(const std::string& resource) const {

@@ -3,6 +3,7 @@
 // in working time only; recurring trips outside it are skipped.
 #include "sitesim/activities/loader.h"
 #include "sitesim/activities/runner.h"
+#include "sitesim/planning/machine.h"
 
 #include <gtest/gtest.h>
 
@@ -129,6 +130,90 @@ TEST(CalendarRun, RecurringTripsOutsideWorkingTimeAreSkipped) {
   for (const auto& t : lunch.trips) departs.push_back(t.depart);
   expected.erase(expected.begin() + 5);  // 12:00
   EXPECT_EQ(departs, expected);
+}
+
+// 07:00-16:00 every weekday; t = 0 is Monday 15:00, an hour before the shift ends.
+const char* kLastHour =
+    "calendar:\n  start: 2026-03-02 15:00\n"
+    "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: 07:00-16:00}\n";
+
+TEST(CalendarRun, AQueueMoveUpStopsAtTheShiftEndAndGoesOnNextMorning) {
+  // Two trucks (speed 4) join a loader line at [100, 50] (spacing 8) from
+  // [60, 50] at t = 0: A drives 40 m to the place (10 s), B 32 m to place 1
+  // (8 s, arriving at 10 s). A is served 3587 s, [10, 3597]. B starts up
+  // once A is a spacing away (3597 + 8 / 4 = 3599), drives 1 s of its 2 s
+  // before 16:00 (t = 3600, at x = 96), stands overnight and arrives at
+  // Tuesday 07:00 + 1 s (t = 3600 + 15 h + 1 s = 57601). Its service of
+  // 3587 working seconds ends at 61188, its 120 m back at 61218.
+  const std::string fleet =
+      "resources: {loader: {at: [100, 50], approach: [1, 0], spacing: 8}}\n"
+      "fleets:\n  - {id: trucks, count: 2, radius: 2, speed: 4, start_at: [60, 50],\n"
+      "     cycle: [{use: loader, duration: 3587}, {travel: [[100, 50], [110, 50], [110, 80], [60, 80], [60, 50]]}]}\n"
+      "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 2}}\n";
+  RunOptions o;
+  o.body_knots = true;
+  const ReplicationResult rep = run_scenario(load(kLastHour, fleet), o).replications.at(0);
+  const BodyKnots& b = rep.body_knots.at(1);
+  EXPECT_EQ(position(b, 3599.0), Vec2(92.0, 50.0));
+  EXPECT_EQ(position(b, 3600.0), Vec2(96.0, 50.0));
+  EXPECT_EQ(position(b, 30000.0), Vec2(96.0, 50.0));  // standing overnight, mid move-up
+  EXPECT_EQ(position(b, 57600.5), Vec2(98.0, 50.0));
+  EXPECT_EQ(position(b, 57601.0), Vec2(100.0, 50.0));
+  EXPECT_EQ(rep.activities.at(0).finish, 61218.0);
+  // A drove 3 s of its way back before 16:00 (10 m east, 2 m north) and stood there.
+  EXPECT_EQ(position(rep.body_knots.at(0), 30000.0), Vec2(110.0, 52.0));
+}
+
+TEST(CalendarRun, AQueueLineWithAFleetOffTheCalendarKeepsElapsedTime) {
+  // The same line, the fleet on `calendar: none`: B moves up at once,
+  // [3599, 3601], and its service runs through the night.
+  const std::string fleet =
+      "resources: {loader: {at: [100, 50], approach: [1, 0], spacing: 8}}\n"
+      "fleets:\n  - {id: trucks, count: 2, radius: 2, speed: 4, start_at: [60, 50], calendar: none,\n"
+      "     cycle: [{use: loader, duration: 3587}, {travel: [[100, 50], [110, 50], [110, 80], [60, 80], [60, 50]]}]}\n"
+      "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 2}, calendar: none}\n";
+  RunOptions o;
+  o.body_knots = true;
+  const ReplicationResult rep = run_scenario(load(kLastHour, fleet), o).replications.at(0);
+  EXPECT_EQ(position(rep.body_knots.at(1), 3601.0), Vec2(100.0, 50.0));
+  EXPECT_EQ(rep.activities.at(0).finish, 3601.0 + 3587.0 + 30.0);
+}
+
+TEST(CalendarRun, ATimeZoneShiftsTheWorkingDayInElapsedTime) {
+  // Berlin, Friday 27 March 2026 07:00 (+01:00): 16 working hours on
+  // 07:00-16:00 days end on Monday 30 March 16:00 (+02:00), 3 d 8 h later.
+  const Scenario sc = load(
+      "calendar:\n  start: 2026-03-27 07:00\n  time_zone: Europe/Berlin\n"
+      "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: 07:00-16:00}\n"
+      "  breaks: 12:00-13:00\n",
+      "activities:\n  - {id: build, duration: 16h}\n");
+  const ReplicationResult rep = run_scenario(sc).replications.at(0);
+  EXPECT_EQ(rep.activities.at(0).finish, 3 * D + 8 * H);
+  EXPECT_EQ(sc.calendar->wall_clock(rep.activities.at(0).finish), "2026-03-30T16:00:00+02:00");
+  EXPECT_EQ(sc.calendar->wall_clock(0.0), "2026-03-27T07:00:00+01:00");
+}
+
+TEST(CalendarRun, ALoaderMachineCyclesOnlyInTheWorkingStretchesOfItsServices) {
+  // One service of 7200 working seconds from Monday 15:00: [0, 3600] and
+  // Tuesday [57600, 61200]. The excavator's cycle is 2 x 90 / 30 + 2 + 2 = 10 s:
+  // 360 whole cycles in each stretch, 720 in all (one per 10 s of service),
+  // none overnight (in elapsed time there would be 6120).
+  const std::string rest =
+      "resources: {loader: {}}\n"
+      "fleets:\n  - {id: trucks, count: 1, radius: 2, speed: 4, start_at: A, cycle: [{use: loader, duration: 7200}]}\n"
+      "machines:\n  - id: exc\n    loader: loader\n"
+      "    excavator: {base: [150, 30], dig: 0, dump: 90, swing_rate: 30, dwell_dig: 2, dwell_dump: 2,"
+      " tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}\n"
+      "activities:\n  - {id: load, work: {fleet: trucks, cycles: 1}}\n";
+  const ReplicationResult rep = run_scenario(load(kLastHour, rest)).replications.at(0);
+  std::vector<double> starts;
+  for (const auto& b : rep.bodies)
+    if (b.machine) starts = b.machine->cycle_starts(0.0, 100 * D);
+  ASSERT_EQ(starts.size(), 720u);
+  EXPECT_EQ(starts.front(), 0.0);
+  EXPECT_NEAR(starts[359], 3590.0, 1e-6);
+  EXPECT_EQ(starts[360], 57600.0);
+  EXPECT_NEAR(starts.back(), 61190.0, 1e-6);
 }
 
 TEST(CalendarRun, NoneWithoutACalendarIsWarnedAbout) {
