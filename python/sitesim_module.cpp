@@ -86,7 +86,10 @@ struct Columns {
   }
 };
 
-void activity_columns(const act::ReplicationResult& rep, Columns& c) {
+// With a calendar, the CSV files' wall-clock columns ("" where a cell is empty).
+std::string clock(const act::Scenario& sc, bool known, double t) { return known ? sc.calendar->wall_clock(t) : ""; }
+
+void activity_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Columns& c) {
   for (const auto& a : rep.activities) {
     c.add("replication", rep.replication);
     c.add("activity", a.id);
@@ -95,10 +98,13 @@ void activity_columns(const act::ReplicationResult& rep, Columns& c) {
     c.add("cycles", a.cycles);
     c.add("finished", a.finished);
     c.add("down_time", a.down_time);
+    if (!sc.calendar) continue;
+    c.add("start_clock", clock(sc, a.started, a.start));
+    c.add("finish_clock", clock(sc, a.finished, a.finish));
   }
 }
 
-void trip_columns(const act::ReplicationResult& rep, Columns& c) {
+void trip_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Columns& c) {
   for (const auto& t : rep.trips) {
     c.add("replication", rep.replication);
     c.add("trip", t.index);
@@ -121,6 +127,9 @@ void trip_columns(const act::ReplicationResult& rep, Columns& c) {
     c.add("shortest_length", t.shortest_length);
     c.add("shortest_arrive", t.shortest_arrive.value_or(std::numeric_limits<double>::quiet_NaN()));  // empty cell
     c.add("detour", t.detour);
+    if (!sc.calendar) continue;
+    c.add("depart_clock", clock(sc, true, t.depart));
+    c.add("arrive_clock", clock(sc, t.status != act::TripStatus::unreachable, t.arrive));
   }
 }
 
@@ -181,8 +190,8 @@ py::dict run(const act::Scenario& sc, std::optional<int> replications, int jobs,
   }
   Columns activities, trips, conflicts;
   for (const auto& rep : result.replications) {
-    activity_columns(rep, activities);
-    trip_columns(rep, trips);
+    activity_columns(sc, rep, activities);
+    trip_columns(sc, rep, trips);
     conflict_columns(rep, conflicts);
   }
   py::dict out;
@@ -190,6 +199,7 @@ py::dict run(const act::Scenario& sc, std::optional<int> replications, int jobs,
   out["activities"] = activities.cols;
   out["trips"] = trips.cols;
   out["conflicts"] = conflicts.cols;
+  out["calendar"] = sc.calendar.has_value();
   return out;
 }
 

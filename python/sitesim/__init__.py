@@ -30,12 +30,15 @@ class ScenarioError(ValueError):
 class Result:
     """What sitesim.run returns. `summary` is summary.json as a dict; `activities`,
     `trips` and `conflicts` are the CSV files' columns as NumPy arrays (NaN for an
-    empty number cell), so `pandas.DataFrame(res.trips)` is trips.csv."""
+    empty number cell, "" for an empty text cell), so `pandas.DataFrame(res.trips)`
+    is trips.csv (with a calendar, its wall-clock columns included)."""
 
     def __init__(self, raw, columns):
         self.summary = _json.loads(raw["summary"])
-        self.activities = _arrays(raw["activities"], columns["activities"])
-        self.trips = _arrays(raw["trips"], columns["trips"])
+        # With a calendar the tables end with wall-clock columns, as the CSV files do.
+        clocks = _CLOCK_COLUMNS if raw["calendar"] else {}
+        self.activities = _arrays(raw["activities"], columns["activities"] + clocks.get("activities", []))
+        self.trips = _arrays(raw["trips"], columns["trips"] + clocks.get("trips", []))
         self.conflicts = _arrays(raw["conflicts"], columns["conflicts"])
 
     def __repr__(self):
@@ -55,6 +58,13 @@ _COLUMNS = {
     "conflicts": [("replication", "i8"), ("trip", "i8"), ("worker", "U"), ("body", "U"), ("kind", "U"),
                   ("begin", "f8"), ("end", "f8"), ("min_separation", "f8"), ("x", "f8"), ("y", "f8"),
                   ("ttc", "f8"), ("pet", "f8")],
+}
+
+# With a calendar (docs/scenario-format.md section 9.7): local site time, ISO
+# 8601 (with the offset when the calendar has a time zone), "" where empty.
+_CLOCK_COLUMNS = {
+    "activities": [("start_clock", "U"), ("finish_clock", "U")],
+    "trips": [("depart_clock", "U"), ("arrive_clock", "U")],
 }
 
 

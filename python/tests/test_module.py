@@ -126,3 +126,43 @@ def test_site_and_scenario_facts():
     site = sc.site
     assert len(site["boundary"]) >= 3 and all(o["initially"] in ("present", "absent") for o in site["obstacles"])
     assert "pit" in site["points"]
+
+
+CALENDAR = """sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  points: {A: [10, 10], B: [90, 10]}
+calendar:
+  start: 2026-10-23 15:00
+  time_zone: Europe/Berlin
+  hours: {mon: 07:00-16:00, tue: 07:00-16:00, fri: 07:00-16:00}
+workers:
+  - {id: w, radius: 0.5, speed: 1, trips: [{from: A, to: B, depart: 30min}, {from: B, to: A, depart: 4d}]}
+activities:
+  - {id: build, duration: 3h}
+"""
+
+
+def test_calendar_tables_have_the_csv_wall_clock_columns(tmp_path):
+    """With a calendar the module's activities and trips end with the CSV
+    files' wall-clock columns, the same text (the offset of the time zone)."""
+    path = tmp_path / "cal.yaml"
+    path.write_text(CALENDAR)
+    out = tmp_path / "out"
+    r = cli("run", path, "-o", out, "--quiet", "--no-report")
+    assert r.returncode == 0, r.stderr
+    res = sitesim.run(sitesim.load(path))
+    for name, clocks in (("activities", ["start_clock", "finish_clock"]), ("trips", ["depart_clock", "arrive_clock"])):
+        want = pd.read_csv(out / f"{name}.csv", keep_default_na=False, dtype=str)
+        got = pd.DataFrame(getattr(res, name))
+        assert list(got.columns) == list(want.columns), name
+        assert list(got.columns)[-2:] == clocks
+        for col in clocks:
+            assert got[col].tolist() == want[col].tolist(), (name, col)
+    # 1 h on Friday 23 October (+02:00), 2 h from Monday 26 October 07:00 (+01:00).
+    assert res.activities["start_clock"].tolist() == ["2026-10-23T15:00:00+02:00"]
+    assert res.activities["finish_clock"].tolist() == ["2026-10-26T09:00:00+01:00"]
+    assert res.trips["depart_clock"].tolist() == ["2026-10-23T15:30:00+02:00", "2026-10-27T14:00:00+01:00"]
+    # Without a calendar there are no clock columns.
+    plain = sitesim.run(sitesim.load(EARTHMOVING), replications=1)
+    assert "depart_clock" not in plain.trips and "start_clock" not in plain.activities

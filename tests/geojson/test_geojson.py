@@ -274,3 +274,28 @@ def test_other_places_and_rotations(geo_site, origin, rotation):
     (d / "s.yaml").write_text(GEO_SITE.replace("ORIGIN", origin).replace("ROTATION", rotation))
     out = run(d / "s.yaml", d / "out")
     check_outputs(out, Geo(lat, lon, float(rotation), FT), {0})
+
+
+def test_calendar_adds_the_wall_clock_with_its_offset(geo_site, tmp_path):
+    """With a calendar in a time zone, paths.geojson carries trips.csv's
+    depart_clock and arrive_clock (with the UTC offset) like the CSV, byte
+    for byte the same across --jobs."""
+    text = (geo_site / "geo.yaml").read_text().replace(
+        "activities:\n",
+        "calendar:\n  start: 2026-03-29 01:50\n  time_zone: Europe/Berlin\n"
+        "  hours: {sun: 00:00-24:00, mon: 00:00-24:00}\n"
+        "activities:\n")
+    (tmp_path / "cal.yaml").write_text(text)
+    a = run(tmp_path / "cal.yaml", tmp_path / "j1", "--geojson", "all", "--jobs", "1")
+    b = run(tmp_path / "cal.yaml", tmp_path / "j2", "--geojson", "all", "--jobs", "2")
+    for name in ("paths.geojson", "trips.csv", "activities.csv"):
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+    _, paths, _ = check_outputs(a, Geo(48.8566, 2.3522, 30, FT), {0, 1})
+    clocks = [f["properties"]["depart_clock"] for f in paths["features"]]
+    # 01:50 +01:00 at t = 0; ten minutes later the clocks read 03:00 +02:00.
+    for f in paths["features"]:
+        p = f["properties"]
+        expect = "2026-03-29T01:" if p["depart"] < 600 else "2026-03-29T0"
+        assert p["depart_clock"].startswith(expect), p
+        assert p["depart_clock"].endswith("+01:00" if p["depart"] < 600 else "+02:00"), p
+    assert any(c.endswith("+02:00") for c in clocks) and any(c.endswith("+01:00") for c in clocks)

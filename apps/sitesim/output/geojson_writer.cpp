@@ -194,6 +194,12 @@ void GeojsonStream::add(const activities::ReplicationResult& rep) {
                    {"shortest_length", cell(t.shortest_length)},
                    {"shortest_arrive", optional_cell(t.shortest_arrive)},
                    {"detour", cell(t.detour)}};
+    // With a calendar, trips.csv's wall-clock columns too (null where its cell is empty).
+    if (sc_.calendar) {
+      p["depart_clock"] = sc_.calendar->wall_clock(t.depart);
+      p["arrive_clock"] = t.status != activities::TripStatus::unreachable ? ordered_json(sc_.calendar->wall_clock(t.arrive))
+                                                                          : ordered_json(nullptr);
+    }
     // The executed plan's knots (trajectories.csv): positions here, times beside.
     ordered_json geometry = nullptr;
     ordered_json times = ordered_json::array();
