@@ -45,5 +45,25 @@ TEST(CalendarOutputs, ActivitiesAndTripsGetWallClockColumns) {
   EXPECT_NE(page.find("2026-03-03T10:00:00 local site time"), std::string::npos);
 }
 
+TEST(CalendarOutputs, ATimeZoneWritesTheOffsetInForce) {
+  // Berlin: Friday 23 October 2026 15:00 is +02:00; after the change of
+  // Sunday 25 October the Monday is +01:00. 3 working hours from Friday
+  // 15:00 on 07:00-16:00 days: 1 h on Friday, 2 h from Monday 07:00.
+  const auto dir = scratch_dir("calendar_zone_outputs");
+  const auto file = dir / "zone.yaml";
+  std::ofstream(file) << "sitesim: 1\n"
+                         "site:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+                         "  points: {A: [10, 10], B: [90, 10]}\n"
+                         "calendar:\n  start: 2026-10-23 15:00\n  time_zone: Europe/Berlin\n"
+                         "  hours: {mon: 07:00-16:00, fri: 07:00-16:00}\n"
+                         "activities:\n  - {id: build, duration: 3h}\n";
+  ASSERT_EQ(run_sitesim("run " + file.string() + " -o " + (dir / "out").string() + " --quiet", dir.string()).exit_code,
+            0);
+  const auto acts = lines(read_file(dir / "out" / "activities.csv"));
+  ASSERT_EQ(acts.size(), 2u);
+  // Friday 13:00 UTC to Monday 08:00 UTC: 2 d 19 h = 241200 s (241200 - 3600 without the change).
+  EXPECT_EQ(acts[1], "0,build,0,241200,0,true,0,2026-10-23T15:00:00+02:00,2026-10-26T09:00:00+01:00");
+}
+
 }  // namespace
 }  // namespace sitesim::test
