@@ -67,7 +67,14 @@ class QueueLine {
   static void push(planning::Trajectory& tr, double t, const Vec2& p);
   /// The line's clock at elapsed `t`, and the elapsed instant at which the
   /// clock reads `w` >= clock(now) (a working instant, or a span's end).
-  double clock(double t) const { return cal_ ? cal_->working_between(0.0, t) : t; }
+  double clock(double t) const {
+    if (!cal_) return t;
+    // The run's instants only grow: count on from the last one asked.
+    if (t < clock_at_) clock_at_ = clock_ = 0.0;
+    clock_ += cal_->working_between(clock_at_, t);
+    clock_at_ = t;
+    return clock_;
+  }
   double instant(double now, double now_clock, double w) const {
     return !cal_ ? w : w <= now_clock ? now : cal_->add_working(now, w - now_clock);
   }
@@ -77,6 +84,7 @@ class QueueLine {
                double drive) const;
   const QueuePlace& q_;
   const WorkingCalendar* cal_;
+  mutable double clock_at_ = 0.0, clock_ = 0.0;  // clock(clock_at_) == clock_
   std::deque<Member> members_;
   double cleared_ = -1e300;  // when the last unit to leave is a spacing away from the place
 };
