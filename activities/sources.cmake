@@ -31,6 +31,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/schedule_model.cpp
   src/equipment_breakdowns.cpp
   src/trip_requests.cpp
+  src/stationary_work.cpp
   src/trip_planner.cpp
   src/body_knots.cpp
   src/trip_search.cpp

@@ -19,6 +19,15 @@ constexpr KeyKind O = KeyKind::open;
 const std::vector<FormatKey> kTripKeys{{"from", V, ""},  {"to", V, ""},    {"path", V, ""},  {"depart", V, "0"},
                                        {"every", V, ""}, {"start", V, "0"}, {"until", V, ""}};
 
+// Stationary work of a worker, or of an activity (which names its worker first).
+const std::vector<FormatKey> kWorkAtKeys{{"point", V, ""}, {"polygon", V, ""}, {"from", V, "0"}, {"until", V, ""}};
+
+std::vector<FormatKey> activity_work_at_keys() {
+  std::vector<FormatKey> keys{{"worker", V, ""}};
+  keys.insert(keys.end(), kWorkAtKeys.begin(), kWorkAtKeys.end());
+  return keys;
+}
+
 std::vector<FormatKey> activity_trip_keys() {
   std::vector<FormatKey> keys{{"worker", V, ""}};
   keys.insert(keys.end(), kTripKeys.begin(), kTripKeys.end());
@@ -46,7 +55,7 @@ const std::vector<FormatSection>& format_sections() {
         {"expect", O, ""}}},
       {"units", {{"length", V, "m"}}},
       {"schedule", {{"import", V, ""}, {"format", V, ""}, {"clock", V, ""}, {"map", O, ""}}},  // clock: working when omitted; set only beside an import
-      {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}}},
+      {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
       {"site",
        {{"boundary", V, ""},
         {"points", O, ""},
@@ -57,7 +66,7 @@ const std::vector<FormatSection>& format_sections() {
         {"geo", S, ""}}},
       {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
-      {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}}},
+      {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}, {"for", V, "all"}}},
       {"site.obstacles.*.rect", {{"min", V, ""}, {"max", V, ""}}},
       {"equipment.*",
        {{"id", V, ""},
@@ -85,8 +94,9 @@ const std::vector<FormatSection>& format_sections() {
       {"fleets.*.cycle.*", {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}}},
       {"fleets.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
-      {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}}},
+      {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
       {"workers.*.trips.*", kTripKeys},
+      {"workers.*.work_at.*", kWorkAtKeys},
       {"activities.*",
        {{"id", V, ""},
         {"after", E, ""},
@@ -94,12 +104,14 @@ const std::vector<FormatSection>& format_sections() {
         {"work", S, ""},
         {"layout", S, ""},
         {"on_finish", S, ""},
-        {"trips", E, ""}}},
+        {"trips", E, ""},
+        {"work_at", E, ""}}},
       {"activities.*.after.*", {{"id", V, ""}, {"lag", V, "0"}}},
       {"activities.*.work", {{"fleet", V, ""}, {"cycles", V, ""}}},
       {"activities.*.layout", {{"add", V, ""}, {"remove", V, ""}}},
       {"activities.*.on_finish", {{"add", V, ""}, {"remove", V, ""}}},
       {"activities.*.trips.*", activity_trip_keys()},
+      {"activities.*.work_at.*", activity_work_at_keys()},
       {"planning",
        {{"sample_spacing", V, "2.0"},
         {"margin", V, "0.5"},

@@ -23,12 +23,13 @@ std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vect
   return pts;
 }
 
-void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra) {
+void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra,
+                                         bool equipment) {
   if (!sc_.site.boundary.empty() && boundary_shape().locate(p) == planning::Side::outside) {
     r_.diags().error(f.node, f.path, "point lies outside the site boundary");
     return;
   }
-  for (const std::size_t k : present_near(p, p, extra)) {
+  for (const std::size_t k : present_near(p, p, extra, equipment)) {
     const auto& o = sc_.site.obstacles[k];
     if (obstacle_shape(k).locate(p) == planning::Side::inside) {
       r_.diags().error(f.node, f.path, "point lies inside obstacle '" + o.id + "'");
@@ -104,7 +105,7 @@ void ScenarioParser::equipment(const Field& f) {
     const Field rt = r_.child(e, "route");
     if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
       q.route = *pts;
-      for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {});
+      for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {}, true);
     }
     if (const Field p = r_.child(e, "pattern"); p.present()) {
       if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
@@ -198,7 +199,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   auto pts = route(travel, &step.route_names);
   if (!pts) return std::nullopt;
   step.route = *pts;
-  for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(travel, k), (*pts)[k], {});
+  for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(travel, k), (*pts)[k], {}, true);
   check_route_in_site(travel, *pts);  // obstacles: check_driven_routes, once the activities are read
   return step;
 }
@@ -238,7 +239,7 @@ void ScenarioParser::fleets(const Field& f) {
     const Field sa = r_.child(e, "start_at");
     if (auto p = r_.require(sa) ? r_.point(sa, &sc_.site) : std::nullopt) {
       fl.start_at = *p;
-      check_in_free_space(sa, *p, {});
+      check_in_free_space(sa, *p, {}, true);
     }
     const Field cyc = r_.child(e, "cycle");
     std::vector<DrivenRoute> travels;

@@ -265,7 +265,7 @@ void ScenarioParser::check_driven_routes() {
       if (drives.empty() || leg.a == leg.b) continue;
       const planning::Segment seg{leg.a, leg.b};
       for (const std::size_t k : obstacles_near(leg.a.cwiseMin(leg.b), leg.a.cwiseMax(leg.b))) {
-        if (!ever_present(k)) continue;
+        if (!ever_present(k) || sc_.site.obstacles[k].workers_only) continue;  // equipment may drive there
         const bool present = std::any_of(drives.begin(), drives.end(),
                                          [&](const auto& w) { return may_be_present(k, w.first, w.second); });
         if (!present) continue;

@@ -12,6 +12,7 @@
 #include "body_knots.h"
 #include "equipment_breakdowns.h"
 #include "schedule_model.h"
+#include "stationary_work.h"
 #include "trip_planner.h"
 
 #include "sitesim/engine/random.h"
@@ -32,6 +33,7 @@ struct Replication {
   std::vector<TripRequest> trips;
   std::unique_ptr<detail::BodyTimeline> bodies;
   std::vector<EquipmentRecord> equipment;  // failures of equipment with breakdowns
+  std::vector<detail::PlannedStation> stations;  // stationary work, evaluated
 };
 
 /// Each metric's value in every replication so far, in replication order.
@@ -129,6 +131,21 @@ void MetricValues::add_workers(const Scenario& sc, const ReplicationResult& r) {
     double& m = by_worker[c.worker].min_separation;
     m = std::isnan(m) ? c.min_separation : std::min(m, c.min_separation);
   }
+  // Stationary work counts like a trip's executed plan: its conflicts,
+  // exposure and least separation (there is no plan to avoid them).
+  std::map<std::string, std::pair<int, double>> stations;  // worker -> (count, exposure)
+  for (const auto& st : r.stations) {
+    Figures& f = by_worker[st.worker];
+    f.conflicts += st.conflicts;
+    f.exposure += st.exposure;
+    auto& [count, exposure] = stations[st.worker];
+    ++count;
+    exposure += st.exposure;
+  }
+  for (const auto& c : r.station_conflicts) {
+    double& m = by_worker[c.worker].min_separation;
+    m = std::isnan(m) ? c.min_separation : std::min(m, c.min_separation);
+  }
   for (const auto& [id, f] : by_worker) {
     const std::string k = "workers." + id + ".";
     put(k + "trips", f.trips);
@@ -139,6 +156,16 @@ void MetricValues::add_workers(const Scenario& sc, const ReplicationResult& r) {
     put(k + "conflicts", f.conflicts);
     put(k + "exposure", f.exposure);
     put(k + "min_separation", f.min_separation);  // absent without a conflict in the executed plans
+  }
+  // Only for workers with stationary work in the scenario (other summaries keep their bytes).
+  for (const auto& w : sc.workers) {
+    bool any = !w.work_at.empty();
+    for (const auto& a : sc.activities)
+      for (const auto& x : a.work_at) any = any || x.worker == w.id;
+    if (!any) continue;
+    const auto it = stations.find(w.id);
+    put("workers." + w.id + ".stations", it == stations.end() ? 0.0 : it->second.first);
+    put("workers." + w.id + ".station_exposure", it == stations.end() ? 0.0 : it->second.second);
   }
 }
 
@@ -179,7 +206,17 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
     bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
-  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));
+  // Workers standing at a point are bodies for the others' trips (after the
+  // equipment, so body indices of equipment do not move).
+  const std::vector<detail::StationRequest> stations = detail::list_stations(sc, rep.outcome);
+  std::vector<std::string> owners;
+  detail::add_station_bodies(sc, stations, bodies, owners);
+  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies), std::move(owners));
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    rep.stations.push_back(detail::evaluate_station(sc, stations[k], *rep.bodies));
+    rep.stations.back().record.index = static_cast<std::int64_t>(k);
+    for (auto& c : rep.stations.back().conflicts) c.trip = static_cast<std::int64_t>(k);
+  }
   return rep;
 }
 
@@ -241,9 +278,20 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   // The report's replay and equipment.csv read bodies only around trips:
   // scripted equipment gets the knots of those windows from its period, never the horizon's.
   const auto windows = replay_windows(planned, o.makespan, options.replay_pad);
-  if (options.body_knots) rr.body_knots = detail::body_knots(*rep.bodies, windows);
+  if (options.body_knots) {
+    rr.body_knots = detail::body_knots(*rep.bodies, windows);
+    // Standing workers are not equipment: stations.csv lists them.
+    for (std::size_t i = rr.body_knots.size(); i-- > 0;)
+      if (!rep.bodies->owner(i).empty()) rr.body_knots.erase(rr.body_knots.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  for (auto& st : rep.stations) {
+    rr.stations.push_back(std::move(st.record));
+    for (auto& c : st.conflicts) rr.station_conflicts.push_back(std::move(c));
+  }
   if (with_bodies) {
-    for (const auto& e : rep.bodies->entries()) {
+    for (std::size_t i = 0; i < rep.bodies->entries().size(); ++i) {
+      const auto& e = rep.bodies->entries()[i];
+      if (!rep.bodies->owner(i).empty()) continue;
       if (!e.route) {
         rr.bodies.push_back(e.body);
         continue;

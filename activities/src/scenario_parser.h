@@ -88,7 +88,9 @@ class ScenarioParser {
   std::optional<CycleStep> cycle_step(const Field& f);
   std::optional<Breakdowns> breakdowns(const Field& f, const char* section);
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
-  void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
+  /// `equipment`: a point of a body's route, which worker no-go areas (`for: workers`) do not block.
+  void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present,
+                           bool equipment = false);
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
   /// Every leg of `route` inside the site boundary (obstacles aside).
   void check_route_in_site(const Field& f, const std::vector<Vec2>& route);
@@ -112,6 +114,9 @@ class ScenarioParser {
   // schedule_reader.cpp
   void workers(const Field& f);
   std::optional<Trip> trip(const Field& f, const std::vector<std::string>& present);
+  /// `work_at`: one map or a list of maps (section `section`), each read by work_at_entry.
+  std::vector<Field> work_at_fields(const Field& f, const char* section);
+  std::optional<WorkAt> work_at_entry(const Field& f, const std::vector<std::string>& present);
   void activities(const Field& f);
   std::optional<Activity> activity(const Field& f, const IdList& ids);
   void precedence(const Field& f, const IdList& ids, Activity& a);
@@ -167,7 +172,8 @@ class ScenarioParser {
   /// their order, then the initial ones by index) whose bounding boxes meet
   /// the box [lo, hi]: the only candidates of a point or leg test (an R-tree of all obstacles' boxes, built on first
   /// use), so points x obstacles is never scanned.
-  std::vector<std::size_t> present_near(const Vec2& lo, const Vec2& hi, const std::vector<std::string>& extra);
+  std::vector<std::size_t> present_near(const Vec2& lo, const Vec2& hi, const std::vector<std::string>& extra,
+                                        bool equipment = false);
   /// Every obstacle, present or not, whose bounding box meets [lo, hi], by index.
   std::vector<std::size_t> obstacles_near(const Vec2& lo, const Vec2& hi);
 

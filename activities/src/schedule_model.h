@@ -24,6 +24,16 @@ struct TripRequest {
   std::string activity;      ///< owning activity id, or ""
 };
 
+/// A stationary work to evaluate: which template, and its absolute span.
+struct StationRequest {
+  std::size_t worker = 0;     ///< index into Scenario::workers
+  const WorkAt* work = nullptr;
+  double from = 0.0;
+  double until = 0.0;         ///< > from
+  std::string source;         ///< key path of the template
+  std::string activity;       ///< owning activity id, or ""
+};
+
 /// What the discrete-event model of one replication produced.
 struct ScheduleOutcome {
   bool finished = true;
@@ -41,5 +51,10 @@ ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, 
 
 /// Every trip departing in this replication, sorted by (depart, source order).
 std::vector<TripRequest> list_trips(const Scenario& scenario, const ScheduleOutcome& outcome);
+/// The stationary work of one replication, in order of `from`: a worker's
+/// from `from` to `until` (or the end of the project, as a recurring trip);
+/// an activity's at offsets from its start, cut at its finish; every span cut
+/// at run.horizon, and left out when nothing of it remains.
+std::vector<StationRequest> list_stations(const Scenario& scenario, const ScheduleOutcome& outcome);
 
 }  // namespace sitesim::activities::detail

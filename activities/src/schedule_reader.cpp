@@ -80,6 +80,61 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, const std::vector<std::
   return t;
 }
 
+std::vector<Field> ScenarioParser::work_at_fields(const Field& f, const char* section) {
+  std::vector<Field> out;
+  if (f.node.IsMap()) {
+    if (r_.expect_map(f, section)) out.push_back(f);
+    return out;
+  }
+  if (!r_.expect_sequence(f)) return out;
+  for (std::size_t k = 0; k < f.node.size(); ++k)
+    if (const Field e = r_.item(f, k); r_.expect_map(e, section)) out.push_back(e);
+  return out;
+}
+
+std::optional<WorkAt> ScenarioParser::work_at_entry(const Field& f, const std::vector<std::string>& present) {
+  WorkAt w;
+  w.mark = mark_of(f.node);
+  bool ok = true;
+  const Field point = r_.child(f, "point"), poly = r_.child(f, "polygon");
+  if (point.present() == poly.present()) {
+    r_.diags().error(f.node, f.path, "stationary work needs exactly one of 'point' or 'polygon'");
+    ok = false;
+  } else if (point.present()) {
+    if (auto p = r_.point(point, &sc_.site)) {
+      w.point = *p;
+      w.point_name = point.node.IsScalar() ? point.node.Scalar() : "";
+      check_in_free_space(point, *p, present);
+    } else {
+      ok = false;
+    }
+  } else if (auto a = r_.polygon(poly, &sc_.site)) {
+    w.area = *a;
+    if (!inside_site(w.area)) {
+      r_.diags().error(poly.node, poly.path, "the work area is not inside the site boundary");
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  if (const Field from = r_.child(f, "from"); from.present()) {
+    if (auto v = r_.duration(from)) w.from = *v;
+    else ok = false;
+  }
+  if (const Field until = r_.child(f, "until"); until.present()) {
+    auto v = r_.duration(until);
+    if (v && *v <= w.from) {
+      r_.diags().error(until.node, until.path,
+                       "must be after 'from' (got until " + fmt_seconds(*v) + ", from " + fmt_seconds(w.from) + ")");
+      ok = false;
+    }
+    if (v) w.until = *v;
+    else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return w;
+}
+
 void ScenarioParser::workers(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
@@ -98,6 +153,10 @@ void ScenarioParser::workers(const Field& f) {
         }
         if (auto t = trip(tf, {})) wk.trips.push_back(*t);
       }
+    }
+    if (const Field wa = r_.child(w, "work_at"); wa.present()) {
+      for (const Field& e : work_at_fields(wa, "workers.*.work_at.*"))
+        if (auto x = work_at_entry(e, {})) wk.work_at.push_back(*x);
     }
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
@@ -198,6 +257,16 @@ bool ScenarioParser::activity_effects(const Field& f, Activity& a) {
       bool wok = wname && known(wf, *wname, ids_["worker"], "worker");
       auto t = trip(tf, a.layout.add);
       if (wok && t) a.trips.push_back({*wname, *t});
+      else ok = false;
+    }
+  }
+  if (const Field wa = r_.child(f, "work_at"); wa.present()) {
+    for (const Field& e : work_at_fields(wa, "activities.*.work_at.*")) {
+      const Field wf = r_.child(e, "worker");
+      auto wname = r_.require(wf) ? r_.string(wf) : std::nullopt;
+      const bool wok = wname && known(wf, *wname, ids_["worker"], "worker");
+      auto x = work_at_entry(e, a.layout.add);
+      if (wok && x) a.work_at.push_back({*wname, *x});
       else ok = false;
     }
   }

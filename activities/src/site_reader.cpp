@@ -116,6 +116,9 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   if (const Field ini = r_.child(f, "initially"); ini.present()) {
     if (auto v = r_.choice(ini, {"present", "absent"})) o.initially_present = *v == "present";
   }
+  if (const Field who = r_.child(f, "for"); who.present()) {
+    if (auto v = r_.choice(who, {"all", "workers"})) o.workers_only = *v == "workers";
+  }
   if (!idv || !shape) return std::nullopt;
   o.id = *idv;
   o.polygon = *shape;
@@ -206,8 +209,10 @@ std::vector<std::size_t> ScenarioParser::obstacles_near(const Vec2& lo, const Ve
 }
 
 std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2& hi,
-                                                      const std::vector<std::string>& extra) {
-  const std::vector<std::size_t> near = obstacles_near(lo, hi);
+                                                      const std::vector<std::string>& extra, bool equipment) {
+  std::vector<std::size_t> near = obstacles_near(lo, hi);
+  // Equipment drives through worker no-go areas (`for: workers`).
+  if (equipment) std::erase_if(near, [&](std::size_t k) { return sc_.site.obstacles[k].workers_only; });
   // `extra` first, in its order, then the initial ones by index (message order).
   std::vector<std::size_t> out;
   for (const auto& id : extra)

@@ -34,10 +34,11 @@ struct Candidate {
 void evaluate_candidate(Candidate& c, const Worker& worker, double depart, double safety_buffer,
                         const std::vector<planning::MovingBody>& bodies, std::size_t timeline_bodies);
 
-/// The timeline's bodies over [t0, t1] followed by `changing` (stand-ins).
+/// The timeline's bodies over [t0, t1] followed by `changing` (stand-ins);
+/// `worker`'s own standing bodies are kept off the site.
 std::vector<planning::MovingBody> window_bodies(const BodyTimeline& timeline,
                                                 const std::vector<planning::MovingBody>& changing, double t0,
-                                                double t1);
+                                                double t1, const std::string& worker);
 
 /// The record's plan fields and conflicts from the chosen candidate.
 void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, const Worker& worker,

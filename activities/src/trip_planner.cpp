@@ -82,11 +82,22 @@ planning::Vec2 heading_before(const planning::MovingBody& body, const planning::
   return planning::body_heading(b, t0);
 }
 
-std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) const {
+const std::string& BodyTimeline::owner(std::size_t i) const {
+  static const std::string none;
+  return i < owners_.size() ? owners_[i] : none;
+}
+
+std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1, const std::string& skip) const {
   std::vector<planning::MovingBody> out;
   out.reserve(bodies_.size());
-  for (const auto& [b, route] : bodies_) {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const auto& [b, route] = bodies_[i];
     planning::MovingBody s{b.id, b.radius, {}, b.box};
+    if (!skip.empty() && owner(i) == skip && !b.trajectory.knots.empty()) {
+      s.trajectory.knots = {{t0, b.trajectory.knots.front().p}};  // its own standing body is not in its way
+      out.push_back(std::move(s));
+      continue;
+    }
     if (b.box) s.initial_heading = heading_before(b, route ? &*route : nullptr, t0);
     if (route) {
       s.trajectory = route->window(t0, t1);
@@ -121,8 +132,9 @@ void evaluate_candidate(Candidate& c, const Worker& worker, double depart, doubl
 }
 
 std::vector<planning::MovingBody> window_bodies(const BodyTimeline& timeline,
-                                                const std::vector<planning::MovingBody>& changing, double t0, double t1) {
-  auto bodies = timeline.window(t0, t1);
+                                                const std::vector<planning::MovingBody>& changing, double t0, double t1,
+                                                const std::string& worker) {
+  auto bodies = timeline.window(t0, t1, worker);
   bodies.insert(bodies.end(), changing.begin(), changing.end());
   return bodies;
 }
@@ -206,7 +218,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
     for (int w = 0; w < 2; ++w) {
       const double t1 = req.depart + windows[w];
-      bodies = window_bodies(timeline, added_during(sc, epochs, epoch, req.depart, t1), req.depart, t1);
+      bodies = window_bodies(timeline, added_during(sc, epochs, epoch, req.depart, t1), req.depart, t1, worker.id);
       planning::PlanOptions o = opts;
       o.horizon = t1;
       o.least_exposure = w == 1;  // a short window without a safe plan is planned again

@@ -28,13 +28,22 @@ class BodyTimeline {
     std::optional<planning::RouteTimeline> route;
   };
   explicit BodyTimeline(std::vector<Entry> bodies) : bodies_(std::move(bodies)) {}
+  /// `owners[i]`: the worker whose stationary work entry i is (a standing
+  /// worker's body, stationary_work.h), "" for equipment; one per entry.
+  BodyTimeline(std::vector<Entry> bodies, std::vector<std::string> owners)
+      : bodies_(std::move(bodies)), owners_(std::move(owners)) {}
   /// Each body's motion restricted to [t0, t1] (positions outside are
   /// clamped, as Trajectory does; exact inside the window), in entry order.
-  std::vector<planning::MovingBody> window(double t0, double t1) const;
+  /// The standing bodies of worker `skip` (its own, for its own trips) stay
+  /// where they wait off the site (their first knot) throughout.
+  std::vector<planning::MovingBody> window(double t0, double t1, const std::string& skip = "") const;
   const std::vector<Entry>& entries() const { return bodies_; }
+  /// The worker whose standing body entry i is, or "" for equipment.
+  const std::string& owner(std::size_t i) const;
 
  private:
   std::vector<Entry> bodies_;
+  std::vector<std::string> owners_;  ///< empty: every entry is equipment
 };
 
 /// A box body's heading at t0 from its whole motion (for a window cut at t0).

@@ -61,4 +61,32 @@ std::vector<TripRequest> list_trips(const Scenario& sc, const ScheduleOutcome& o
   return out;
 }
 
+std::vector<StationRequest> list_stations(const Scenario& sc, const ScheduleOutcome& outcome) {
+  std::vector<StationRequest> out;
+  const double project_end = sc.activities.empty() ? sc.run.horizon : outcome.makespan;
+  auto add = [&](std::size_t w, const WorkAt& x, double begin, double end, std::string source, const std::string& act) {
+    const double from = begin + x.from;
+    const double until = std::min({x.until ? begin + *x.until : end, end, sc.run.horizon});
+    if (from < until) out.push_back({w, &x, from, until, std::move(source), act});
+  };
+  for (std::size_t w = 0; w < sc.workers.size(); ++w)
+    for (std::size_t k = 0; k < sc.workers[w].work_at.size(); ++k)
+      add(w, sc.workers[w].work_at[k], 0.0, project_end,
+          "workers[" + std::to_string(w) + "].work_at[" + std::to_string(k) + "]", "");
+  for (std::size_t a = 0; a < sc.activities.size(); ++a) {
+    const Activity& act = sc.activities[a];
+    const ActivityRecord& rec = outcome.activities[a];
+    if (!rec.started) continue;
+    const double end = rec.finished ? rec.finish : sc.run.horizon;
+    for (std::size_t k = 0; k < act.work_at.size(); ++k) {
+      std::size_t w = 0;
+      while (sc.workers[w].id != act.work_at[k].worker) ++w;
+      add(w, act.work_at[k].work, rec.start, end,
+          "activities[" + std::to_string(a) + "].work_at[" + std::to_string(k) + "]", act.id);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const StationRequest& x, const StationRequest& y) { return x.from < y.from; });
+  return out;
+}
+
 }  // namespace sitesim::activities::detail

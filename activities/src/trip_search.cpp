@@ -156,7 +156,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // all along it (one removed during the window is absent, so the way it
     // opens is there), the others as space-time stand-ins while present.
     TripLayout changes = trip_layout(sc.site, epochs, req.depart, t1);
-    bodies = window_bodies(timeline, changes.changing, req.depart, t1);
+    bodies = window_bodies(timeline, changes.changing, req.depart, t1, worker.id);
     std::shared_ptr<const planning::Roadmap> window_roadmap;
     std::optional<planning::RoadmapSearch> window_search;
     if (!changes.changing.empty()) {

@@ -68,6 +68,8 @@ constexpr const char* kTripsHeader =
     "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance,shortest_length,shortest_arrive,detour\n";
 constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
 constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
+constexpr const char* kStationsHeader =
+    "replication,station,worker,source,activity,shape,x,y,from,until,conflicts,exposure,min_separation\n";
 constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
 
 // A start or finish the horizon came before is an empty cell, not 0.
@@ -97,6 +99,27 @@ void conflict_rows(const ReplicationResult& rep, std::string& out) {
            csv_cell(c.body) + "," + (c.residual ? "residual" : "naive") + "," + format_number(c.begin) + "," +
            format_number(c.end) + "," + format_number(c.min_separation) + "," + format_number(c.at.x()) + "," +
            format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
+  }
+}
+
+// Stationary work: its row in stations.csv; its conflicts follow the trips'
+// in conflicts.csv with kind `station` and the station's number as `trip`.
+void station_rows(const ReplicationResult& rep, std::string& out) {
+  for (const auto& s : rep.stations) {
+    out += std::to_string(rep.replication) + "," + std::to_string(s.index) + "," + csv_cell(s.worker) + "," +
+           csv_cell(s.source) + "," + csv_cell(s.activity) + "," + (s.area ? "polygon" : "point") + "," +
+           format_number(s.at.x()) + "," + format_number(s.at.y()) + "," + format_number(s.from) + "," +
+           format_number(s.until) + "," + std::to_string(s.conflicts) + "," + format_number(s.exposure) + "," +
+           format_optional(s.min_separation) + "\n";
+  }
+}
+
+void station_conflict_rows(const ReplicationResult& rep, std::string& out) {
+  for (const auto& c : rep.station_conflicts) {
+    out += std::to_string(rep.replication) + "," + std::to_string(c.trip) + "," + csv_cell(c.worker) + "," +
+           csv_cell(c.body) + ",station," + format_number(c.begin) + "," + format_number(c.end) + "," +
+           format_number(c.min_separation) + "," + format_number(c.at.x()) + "," + format_number(c.at.y()) + "," +
+           format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
   }
 }
 
@@ -184,6 +207,8 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
     for (const char* k : {"trips", "unreachable", "unavoidable", "mean_wait", "total_wait", "conflicts", "exposure",
                           "min_separation"})
       put(o, k, r, "workers." + w.id + "." + k);
+    for (const char* k : {"stations", "station_exposure"})  // only for a worker with stationary work
+      if (r.metrics.count("workers." + w.id + "." + k)) put(o, k, r, "workers." + w.id + "." + k);
     workers[w.id] = o;
   }
   j["workers"] = workers;
@@ -196,6 +221,7 @@ RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::stri
   files_.emplace_back(dir_ + "/trips.csv", kTripsHeader);
   files_.emplace_back(dir_ + "/conflicts.csv", kConflictsHeader);
   files_.emplace_back(dir_ + "/epochs.csv", kEpochsHeader);
+  files_.emplace_back(dir_ + "/stations.csv", kStationsHeader);
   if (trace) files_.emplace_back(dir_ + "/events.csv", kEventsHeader);
   files_.emplace_back(dir_ + "/trajectories.csv", kTrajectoriesHeader);
   files_.emplace_back(dir_ + "/equipment.csv", kEquipmentHeader);
@@ -210,14 +236,18 @@ void RunOutputStream::add(const ReplicationResult& rep) {
   files_[1].write(rows);
   rows.clear();
   conflict_rows(rep, rows);
+  station_conflict_rows(rep, rows);
   files_[2].write(rows);
   rows.clear();
   epoch_rows(scenario_, rep, rows);
   files_[3].write(rows);
-  if (files_.size() > 6) {
+  rows.clear();
+  station_rows(rep, rows);
+  files_[4].write(rows);
+  if (files_.size() > 7) {
     rows.clear();
     event_rows(rep, rows);
-    files_[4].write(rows);
+    files_[5].write(rows);
   }
   trajectory_rows(rep, files_[files_.size() - 2]);
   equipment_rows(rep, files_[files_.size() - 1]);

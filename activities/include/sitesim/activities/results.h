@@ -85,6 +85,23 @@ struct ConflictRecord {
   std::optional<double> pet;
 };
 
+/// One stationary work of a replication (stations.csv): a worker standing at
+/// a point or working in an area over [from, until], exposed to the bodies
+/// (its conflicts are ConflictRecords with `trip` = this index).
+struct StationRecord {
+  std::int64_t index = 0;  ///< order of `from` in the replication
+  std::string worker;
+  std::string source;      ///< "workers[0].work_at[1]" or "activities[2].work_at[0]"
+  std::string activity;    ///< the activity it belongs to, or ""
+  bool area = false;       ///< a polygon work area (else a point)
+  Vec2 at{0.0, 0.0};       ///< the point, or the area's first vertex
+  double from = 0.0;
+  double until = 0.0;
+  int conflicts = 0;
+  double exposure = 0.0;   ///< s in conflict
+  std::optional<double> min_separation;  ///< least over its conflicts; none without one
+};
+
 /// One knot of a body's motion as equipment.csv lists it.
 struct BodyKnot {
   double t = 0.0;        ///< s
@@ -147,6 +164,9 @@ struct ReplicationResult {
   std::vector<ResourceRecord> resources;
   std::vector<TripRecord> trips;
   std::vector<ConflictRecord> conflicts;
+  std::vector<StationRecord> stations;
+  /// The stations' conflicts (kind `station` in conflicts.csv; `trip` = StationRecord::index).
+  std::vector<ConflictRecord> station_conflicts;
   std::string trace_csv;  ///< engine trace, when requested
   /// Every moving body of the replication (scripted equipment, then fleet
   /// units) with its motion over the trips' span; conflict `body` ids name these.

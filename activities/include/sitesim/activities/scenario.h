@@ -51,6 +51,9 @@ struct Obstacle {
   Polygon polygon;               ///< simple polygon inside the site boundary
   bool initially_present = true; ///< `initially: absent` makes it false
   SourceMark mark;
+  /// `for: workers`: a worker no-go area (a haul road, a crane's swing zone):
+  /// in the workers' roadmap and trip checks, not in the equipment's.
+  bool workers_only = false;
 };
 
 /// Where the site lies on the earth (`site.geo`, docs/scenario-format.md):
@@ -150,11 +153,25 @@ struct Trip {
   SourceMark mark;
 };
 
+/// Stationary work (`work_at`): the worker stands at `point` (a disk of its
+/// radius there, a standing body for other workers' trips) or works anywhere
+/// in `area` (exposed while a body comes within the worker's radius plus
+/// the buffer of the polygon) from `from` until `until`.
+struct WorkAt {
+  std::optional<Vec2> point;    ///< exactly one of point, area
+  std::string point_name;       ///< as written, "" for [x, y]
+  Polygon area;                 ///< empty for a point
+  double from = 0.0;            ///< s
+  std::optional<double> until;  ///< s, > from; none: the end of the project (of the activity)
+  SourceMark mark;
+};
+
 struct Worker {
   std::string id;
   double radius = 0.0;  ///< > 0
   double speed = 0.0;   ///< > 0
   std::vector<Trip> trips;
+  std::vector<WorkAt> work_at;
   SourceMark mark;
 };
 
@@ -184,6 +201,13 @@ struct ActivityTrip {
   Trip trip;
 };
 
+/// Stationary work while its activity runs; `work.from`/`until` are offsets
+/// from the activity's start.
+struct ActivityWorkAt {
+  std::string worker;
+  WorkAt work;
+};
+
 struct Activity {
   std::string id;
   std::vector<Precedence> after;
@@ -192,6 +216,7 @@ struct Activity {
   LayoutEffect layout;     ///< applied at the activity's start
   LayoutEffect on_finish;  ///< applied at its finish
   std::vector<ActivityTrip> trips;
+  std::vector<ActivityWorkAt> work_at;
   SourceMark mark;
 };
 
