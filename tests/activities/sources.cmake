@@ -23,4 +23,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/route_layout_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plausibility_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/worker_figures_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stationary_work_test.cpp
 )

@@ -4,6 +4,7 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   route_timeline_test.cpp
   forbidden_region_test.cpp
   safety_test.cpp
+  area_safety_test.cpp
   box_body_test.cpp
   velocity_plan_test.cpp
   velocity_plan_oracle_test.cpp

@@ -171,8 +171,8 @@ struct Worker {
   double radius = 0.0;  ///< > 0
   double speed = 0.0;   ///< > 0
   std::vector<Trip> trips;
-  std::vector<WorkAt> work_at;
   SourceMark mark;
+  std::vector<WorkAt> work_at;  ///< stationary work (docs/scenario-format.md section 8.2)
 };
 
 /// A finish-to-start precedence with a lag (s, >= 0).
@@ -216,8 +216,8 @@ struct Activity {
   LayoutEffect layout;     ///< applied at the activity's start
   LayoutEffect on_finish;  ///< applied at its finish
   std::vector<ActivityTrip> trips;
-  std::vector<ActivityWorkAt> work_at;
   SourceMark mark;
+  std::vector<ActivityWorkAt> work_at;  ///< stationary work while it runs
 };
 
 enum class VelocityMode { exact, paper };
