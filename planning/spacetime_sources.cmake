@@ -10,6 +10,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
   src/area_safety.cpp
+  src/walkways.cpp
   src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp

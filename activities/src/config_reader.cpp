@@ -5,6 +5,7 @@
 #include "sitesim/activities/limits.h"
 
 #include <algorithm>
+#include <sstream>
 
 namespace sitesim::activities::detail {
 const std::vector<std::string> kSummaryRoots{"makespan", "activities", "fleets", "resources", "trips", "conflicts",
@@ -79,6 +80,19 @@ void ScenarioParser::planning(const Field& f) {
     }
   }
   search_mode(f);
+  if (const Field k = r_.child(f, "off_walkway_factor"); k.present()) {
+    if (auto v = r_.number(k)) {
+      if (*v < 1.0) {
+        std::ostringstream m;
+        m << "must be at least 1 (a route's length off the walkways counts this many times; got " << *v << ")";
+        r_.diags().error(k.node, k.path, m.str());
+      } else if (p.search != SearchMode::roadmap && *v != 1.0) {
+        r_.diags().error(k.node, k.path, "needs search: roadmap (the walkway preference is a cost of the roadmap search)");
+      } else {
+        p.off_walkway_factor = *v;
+      }
+    }
+  }
 }
 
 // `search: roadmap` plans route and timing together; the keys that rank given

@@ -63,7 +63,9 @@ const std::vector<FormatSection>& format_sections() {
         {"dxf", V, ""},
         {"layers", S, ""},
         {"scale", V, ""},  // from the drawing's $INSUNITS
-        {"geo", S, ""}}},
+        {"geo", S, ""},
+        {"walkways", E, ""}}},
+      {"site.walkways.*", {{"id", V, ""}, {"polygon", V, ""}, {"polyline", V, ""}, {"width", V, ""}}},
       {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
       {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}, {"for", V, "all"}}},
@@ -120,7 +122,8 @@ const std::vector<FormatSection>& format_sections() {
         {"safety_buffer", V, "1.0"},
         {"rank", V, ""},    // format 1: [conflicts, length]; format 2: [arrival]
         {"convexify", V, "false"},
-        {"search", V, ""}}},  // format 1: paths; format 2: roadmap
+        {"search", V, ""},  // format 1: paths; format 2: roadmap
+        {"off_walkway_factor", V, ""}}},  // 1 when omitted; other values only with search: roadmap
       {"run", {{"seed", V, "42"}, {"replications", V, "1"}, {"horizon", V, "30d"}, {"max_trips", V, "1000000"}}},
       {"expect.sweep", {{"set", V, ""}, {"replications", V, ""}, {"trends", E, ""}}},
       {"expect.sweep.trends.*", {{"metric", V, ""}, {"trend", V, ""}, {"spearman", V, ""}, {"over", V, ""}}},

@@ -52,6 +52,7 @@ class ScenarioParser {
   std::optional<Obstacle> obstacle(const Field& f);
   void check_obstacle_overlaps();
   // site_geo.cpp
+  void walkways(const Field& f);
   void site_geo(const Field& f);
   /// Inside the site boundary (touching allowed); true while there is none.
   bool inside_site(const Polygon& poly);

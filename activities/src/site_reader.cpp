@@ -1,6 +1,8 @@
 // site: boundary, named points, obstacles.
 #include "scenario_parser.h"
 
+#include "sitesim/planning/walkways.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
@@ -27,6 +29,7 @@ void ScenarioParser::site(const Field& f) {
   if (const Field obs = r_.child(f, "obstacles"); obs.present()) obstacles(obs);
   check_obstacle_overlaps();
   if (const Field geo = r_.child(f, "geo"); geo.present()) site_geo(geo);
+  if (const Field w = r_.child(f, "walkways"); w.present()) walkways(w);
 }
 
 bool ScenarioParser::inside_site(const Polygon& poly) {
@@ -84,6 +87,51 @@ void ScenarioParser::obstacles(const Field& f) {
     }
     obstacle_index_.emplace(o->id, sc_.site.obstacles.size());
     sc_.site.obstacles.push_back(std::move(*o));
+  }
+}
+
+// Walkways and crossings: areas the roadmap search prefers (planning.off_walkway_factor).
+void ScenarioParser::walkways(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field wf = r_.item(f, i);
+    if (!r_.expect_map(wf, "site.walkways.*")) continue;
+    Walkway w;
+    w.mark = mark_of(wf.node);
+    const Field id = r_.child(wf, "id");
+    std::optional<std::string> idv = r_.require(id) ? r_.id(id) : std::nullopt;
+    if (idv && !ids_["walkway"].add(*idv)) {
+      r_.diags().error(id.node, id.path, "duplicate walkway id '" + *idv + "'");
+      idv.reset();
+    }
+    const Field poly = r_.child(wf, "polygon"), line = r_.child(wf, "polyline"), width = r_.child(wf, "width");
+    if (poly.present() == line.present()) {
+      r_.diags().error(wf.node, wf.path, "a walkway needs exactly one of 'polygon' or 'polyline' (with 'width')");
+      continue;
+    }
+    if (poly.present()) {
+      if (width.present()) {
+        r_.diags().error(width.node, width.path, "'width' goes with 'polyline', not with 'polygon'");
+        continue;
+      }
+      auto p = r_.polygon(poly, &sc_.site);
+      if (!p) continue;
+      if (!inside_site(*p)) {
+        r_.diags().error(poly.node, poly.path, "the walkway is not inside the site boundary");
+        continue;
+      }
+      w.area.push_back(*p);
+    } else {
+      auto pts = route(line);
+      if (!r_.require(width)) continue;
+      auto wv = r_.number(width);
+      if (!pts || !wv || !r_.positive(width, *wv)) continue;
+      w.area = planning::walkway_outline(*pts, *wv);  // may reach past the boundary: only its part on site matters
+    }
+    if (idv) {
+      w.id = *idv;
+      sc_.site.walkways.push_back(std::move(w));
+    }
   }
 }
 

@@ -146,6 +146,24 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   const planning::RoadmapRoute& shortest = plain.shortest();
   const double naive_duration = shortest.length / worker.speed;
   const double windows[] = {short_window(naive_duration), long_window(naive_duration)};
+  // Walkway preference (planning.off_walkway_factor): the search's cost is
+  // arrival + (factor - 1) * length off the walkways / speed, and two routes
+  // compare by it (then by length); without it, by arrival.
+  const bool prefer = sc.planning.off_walkway_factor > 1.0 && !sc.site.walkways.empty();
+  planning::Walkways walkways;
+  if (prefer) {
+    std::vector<planning::Polygon> areas;
+    for (const Walkway& w : sc.site.walkways) areas.insert(areas.end(), w.area.begin(), w.area.end());
+    walkways = planning::Walkways(areas);
+  }
+  auto cost = [&](const planning::RoadmapRoute& x) {
+    return prefer ? x.arrive + (sc.planning.off_walkway_factor - 1.0) * walkways.off_length(x.points) / worker.speed
+                  : x.arrive;
+  };
+  auto before = [&](const planning::RoadmapRoute& a, const planning::RoadmapRoute& b) {
+    const double ca = cost(a), cb = cost(b);
+    return std::tie(ca, a.length) < std::tie(cb, b.length);
+  };
   Candidate c;
   std::vector<planning::MovingBody> bodies, moving;
   const std::vector<planning::MovingBody>* planned = &bodies;  // what the chosen route was planned against
@@ -165,7 +183,8 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     }
     planning::RoadmapSearch& searched = window_search ? *window_search : plain;
     const std::vector<int>& layout_present = window_search ? changes.present : present;
-    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
+    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1,
+                                     prefer ? &walkways : nullptr, sc.planning.off_walkway_factor};
     // The layout's roadmap first (standing bodies in space-time only); when
     // its best plan waits or there is none, the roadmap with the standing
     // bodies' footprints too (cached per set): they add ways round standing
@@ -174,7 +193,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // walked without waiting is kept as it is.
     auto route = searched.status() == planning::PathStatus::found ? searched.earliest(bodies, trip) : std::nullopt;
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
-                       route->length <= shortest.length + 1e-9;
+                       (prefer || route->length <= shortest.length + 1e-9);
     const auto feet = walks ? std::vector<planning::Polygon>{}
                             : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
                                                   query.start, query.goal);
@@ -182,14 +201,13 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
       const auto with_feet = roadmaps.get(layout_present, feet, options);
       planning::RoadmapSearch standing(*with_feet, query);
       auto round = standing.status() == planning::PathStatus::found ? standing.earliest(bodies, trip) : std::nullopt;
-      if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length)))
-        route = std::move(round);
+      if (round && (!route || before(*round, *route))) route = std::move(round);
     }
     moving.assign(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
     planned = &bodies;
     if (!changes.changing.empty()) {
       auto round = round_every(changes, roadmaps, options, query, moving, trip);
-      if (round && (!route || std::tie(round->arrive, round->length) < std::tie(route->arrive, route->length))) {
+      if (round && (!route || before(*round, *route))) {
         route = std::move(round);
         planned = &moving;
       }

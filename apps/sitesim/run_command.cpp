@@ -21,7 +21,8 @@ namespace {
 // Every file `run` may write: -o DIR is replaced as a whole, so it may hold only these.
 const std::vector<std::string> kRunFiles{"summary.json",      "activities.csv", "trips.csv",    "conflicts.csv",
                                          "epochs.csv",        "events.csv",     "report.html",  "trajectories.csv",
-                                         "equipment.csv",     "site.geojson",   "paths.geojson", "conflicts.geojson"};
+                                         "equipment.csv",     "site.geojson",   "paths.geojson", "conflicts.geojson",
+                                         "stations.csv"};
 
 // --geojson report|all|none (--no-geojson = none): which replications the GeoJSON files hold.
 GeojsonMode geojson_option(const Args& args) {

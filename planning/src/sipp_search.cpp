@@ -10,6 +10,10 @@
 // takes at least its chord's walk). An arc walked without waiting is checked
 // in closed form first; only when that walk is blocked, or when the search
 // reaches the far end's later intervals, is the arc swept.
+// With a walkway preference (RoadmapTrip::off_walkway_factor > 1) g is the
+// cost arrival + penalty and each safe interval keeps its cheapest label:
+// optimal in cost among the labels kept, always safe (docs/spacetime.md,
+// "Walkways").
 #include "sitesim/planning/roadmap_search.h"
 
 #include "path_astar.h"
@@ -49,10 +53,13 @@ struct State {
   std::size_t arc = 0;
   unsigned version = 0;
   bool closed = false;
+  double extra = 0.0;  ///< s: walkway penalty so far (0 without a walkway preference)
 };
 
-bool better(double a1, double l1, int w1, const State& s) {
-  return std::tie(a1, l1, w1) < std::tie(s.arrive, s.length, s.waits);
+// Compared by cost = arrival + walkway penalty (the arrival when there is none).
+bool better(double c1, double l1, int w1, const State& s) {
+  const double c = s.arrive + s.extra;
+  return std::tie(c1, l1, w1) < std::tie(c, s.length, s.waits);
 }
 
 // Two ceilings name the same safe interval (rounding of one place's chord
@@ -113,7 +120,14 @@ struct RoadmapSearch::Impl {
   std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>>
       frontier;
   double reached = 0.0;
+  // Walkway preference of the current search: the factor's excess per
+  // length unit off the walkways, in s (0: none), and each arc's off length.
+  const Walkways* walkways = nullptr;
+  double penalty_per_length = 0.0;
+  std::map<std::pair<std::size_t, std::size_t>, double> off_walkway;  // (from, arc id)
+  double found_extra = 0.0;  // the penalty of the route pass() returned
 
+  double penalty(std::size_t from, std::size_t id, const ArcWalk& w);
   void distances_to_goal(double bound);
   double lower_bound(std::size_t x) const;
   std::optional<RoadmapRoute> pass(const detail::RegionIndex& index, const RoadmapTrip& trip, double horizon,
@@ -203,6 +217,13 @@ PathStatus RoadmapSearch::status() const { return impl_->status; }
 const RoadmapRoute& RoadmapSearch::shortest() const { return impl_->shortest; }
 std::size_t RoadmapSearch::expanded() const { return impl_->expanded; }
 
+double RoadmapSearch::Impl::penalty(std::size_t from, std::size_t id, const ArcWalk& w) {
+  if (penalty_per_length == 0.0) return 0.0;
+  auto it = off_walkway.find({from, id});
+  if (it == off_walkway.end()) it = off_walkway.emplace(std::make_pair(from, id), walkways->off_length(w.path.points())).first;
+  return penalty_per_length * it->second;
+}
+
 std::optional<RoadmapRoute> RoadmapSearch::earliest(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip) {
   impl_->expanded = 0;
   if (impl_->status != PathStatus::found) return std::nullopt;
@@ -246,6 +267,10 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   const QueryGraph& q = *graph;
   const double v = trip.worker_speed;
   const Vec2 goal = q.pos(q.goal());
+  walkways = trip.walkways;
+  penalty_per_length = walkways && !walkways->empty() && trip.off_walkway_factor > 1.0
+                           ? (trip.off_walkway_factor - 1.0) / v
+                           : 0.0;
   const detail::RegionIndex index(bodies, {trip.worker_radius, trip.safety_buffer, v, trip.depart, trip.horizon});
   const double earliest_possible = trip.depart + (goal - q.pos(q.start())).norm() / v;
   if (earliest_possible > trip.horizon || index.blocked_throughout(goal, earliest_possible, trip.horizon))
@@ -256,8 +281,10 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   {
     const WorkerPath sp(shortest.points);
     const double walk_end = trip.depart + sp.length() / v;
+    // With a walkway preference the bound is its cost: a cheaper plan arrives before it (penalties are >= 0).
+    const double cost = walk_end + (penalty_per_length > 0.0 ? penalty_per_length * walkways->off_length(shortest.points) : 0.0);
     if (walk_end <= horizon && ArcRegions(index.walk_regions(sp, trip.depart), v).walk_clear(trip.depart))
-      horizon = walk_end + 1e-6;
+      horizon = std::min(horizon, cost + 1e-6);
   }
   distances_to_goal((horizon - trip.depart) * v);
   // Iterative deepening on the arrival (docs/spacetime.md, "The roadmap
@@ -274,7 +301,10 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   double span = 30.0;
   for (int n = 0;; ++n, span *= 2.0) {
     const double h_pass = n < 6 ? std::min(horizon, lowest + span) : horizon;
-    if (auto r = pass(index, trip, h_pass, arc_regions)) return r;
+    // A plan found is the cheapest when its cost is within the pass (any
+    // plan arriving later costs more); else a later pass may find a cheaper.
+    if (auto r = pass(index, trip, h_pass, arc_regions); r && (r->arrive + found_extra <= h_pass || h_pass >= horizon))
+      return r;
     if (h_pass >= horizon) return std::nullopt;
   }
 }
@@ -307,13 +337,13 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
   using Entry = std::tuple<double, double, int, int, std::size_t, unsigned>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   auto relax = [&](std::size_t vertex, double arrive, double ceiling, double length, int waits, std::size_t parent,
-                   std::size_t arc) {
+                   std::size_t arc, double extra) {
     if (arrive + h(vertex) / v > horizon) return;
     std::vector<std::size_t>& mine = at[vertex];
     std::size_t idx = SIZE_MAX;
     for (std::size_t i : mine)
       if (same_interval(states[i].ceiling, ceiling)) idx = i;
-    if (idx != SIZE_MAX && (states[idx].closed || !better(arrive, length, waits, states[idx]))) return;
+    if (idx != SIZE_MAX && (states[idx].closed || !better(arrive + extra, length, waits, states[idx]))) return;
     if (idx == SIZE_MAX) {
       idx = states.size();
       states.push_back({vertex, 0.0, ceiling, 0.0, 0, SIZE_MAX, 0, 0, false});
@@ -325,8 +355,9 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
     s.waits = waits;
     s.parent = parent;
     s.arc = arc;
+    s.extra = extra;
     ++s.version;
-    open.push({arrive + h(vertex) / v, length + h(vertex), waits, 0, idx, s.version});
+    open.push({arrive + extra + h(vertex) / v, length + h(vertex), waits, 0, idx, s.version});
   };
   auto regions_of = [&](std::size_t from, std::size_t id, const WorkerPath& path, double depart,
                         double cap) -> ArcRegions& {
@@ -357,15 +388,16 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
     return arc_regions.emplace(key, std::move(fresh)).first->second;
   };
   auto sweep = [&](const State& s, std::size_t idx, std::size_t id, std::size_t to, const WorkerPath& path,
-                   ArcRegions& ar, double cap) {
+                   ArcRegions& ar, double cap, double pen) {
     const double L = path.length();
     for (const Interval& gap : detail::sweep_arrivals(ar.pieces, L, v, s.arrive, cap)) {
       const double arrive = gap.lo + L / v;
       const bool waited = arrive > s.arrive + L / v + 1e-9 * (1.0 + std::abs(arrive));
-      relax(to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0), idx, id);
+      relax(to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0), idx, id,
+            s.extra + pen);
     }
   };
-  relax(q.start(), trip.depart, horizon, 0.0, 0, SIZE_MAX, 0);
+  relax(q.start(), trip.depart, horizon, 0.0, 0, SIZE_MAX, 0, 0.0);
   while (!open.empty()) {
     const auto [f, lh, w, kind, idx, version] = open.top();
     open.pop();
@@ -374,7 +406,8 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
       const State s = states[d.state];
       const ArcWalk& aw = walk(s.vertex, d.arc);
       const double cap = horizon - h(d.to) / v;
-      sweep(s, d.state, d.arc, d.to, aw.path, regions_of(s.vertex, d.arc, aw.path, s.arrive, cap), cap);
+      sweep(s, d.state, d.arc, d.to, aw.path, regions_of(s.vertex, d.arc, aw.path, s.arrive, cap), cap,
+            penalty(s.vertex, d.arc, aw));
       continue;
     }
     if (states[idx].closed || states[idx].version != version) continue;
@@ -389,6 +422,7 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
       RoadmapRoute r = route(arcs);
       r.arrive = s.arrive;
       r.waits = s.waits;
+      found_extra = s.extra;
       return r;
     }
     std::vector<detail::Arc> out;
@@ -399,26 +433,27 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
       const ArcWalk& aw = walk(s.vertex, a.id);
       const double L = aw.path.length();
       if (!(L > 0.0)) {
-        relax(a.to, s.arrive, s.ceiling, s.length, s.waits, idx, a.id);
+        relax(a.to, s.arrive, s.ceiling, s.length, s.waits, idx, a.id, s.extra);
         continue;
       }
+      const double pen = penalty(s.vertex, a.id, aw);
       // An arrival at a.to after `cap` cannot reach the goal by the horizon;
       // the cap is one per place, so the intervals it cuts keep one name.
       const double cap = horizon - h(a.to) / v;
       if (s.arrive + L / v > cap) continue;
       ArcRegions& ar = regions_of(s.vertex, a.id, aw.path, s.arrive, cap);
       if (!ar.walk_clear(s.arrive)) {
-        sweep(s, idx, a.id, a.to, aw.path, ar, cap);
+        sweep(s, idx, a.id, a.to, aw.path, ar, cap, pen);
         continue;
       }
       // The walk without waiting is clear: it is the earliest arrival at
       // a.to (nothing is faster), in the interval the sweep would name.
       const double arrive = s.arrive + L / v;
       const double end = detail::gap_ceiling(ar.pieces, L, v, s.arrive, cap) + L / v;
-      relax(a.to, arrive, std::min(end, cap), s.length + L, s.waits, idx, a.id);
+      relax(a.to, arrive, std::min(end, cap), s.length + L, s.waits, idx, a.id, s.extra + pen);
       if (end < cap) {
         deferred.push_back({idx, a.id, a.to});
-        open.push({end + h(a.to) / v, s.length + L + h(a.to), s.waits + 1, 1, deferred.size() - 1, 0});
+        open.push({end + s.extra + pen + h(a.to) / v, s.length + L + h(a.to), s.waits + 1, 1, deferred.size() - 1, 0});
       }
     }
   }

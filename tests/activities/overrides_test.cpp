@@ -32,12 +32,14 @@ workers:
     trips:
       - {from: A, to: B}
       - {from: A, to: B, every: 1h}
+    work_at: [{point: B}]
 activities:
   - id: dig
     work: {fleet: trucks, cycles: 3}
     trips:
       - {worker: w, from: C, to: A}
       - {worker: w, from: C, to: A, every: 30min}
+    work_at: [{worker: w, point: C}]
   - {id: fill, duration: 1h, after: [{id: dig}]}
 )";
 
@@ -68,6 +70,12 @@ std::map<std::string, Case> cases() {
       {"units.length", {"units.length", "ft", [](S s) { return s.length_unit; }}},
       {"site.obstacles.*.initially",
        {"site.obstacles.hut.initially", "absent", [](S s) { return text(s.site.obstacles[0].initially_present); }}},
+      {"site.obstacles.*.for",
+       {"site.obstacles.hut.for", "workers", [](S s) { return text(s.site.obstacles[0].workers_only); }}},
+      {"workers.*.work_at.*.from",
+       {"workers.w.work_at.0.from", "60", [](S s) { return text(s.workers[0].work_at[0].from); }}},
+      {"activities.*.work_at.*.from",
+       {"activities.dig.work_at.0.from", "60", [](S s) { return text(s.activities[0].work_at[0].work.from); }}},
       {"equipment.*.pattern",
        {"equipment.roller.pattern", "loop", [](S s) { return text(int(s.equipment[0].pattern)); }}},
       {"equipment.*.start", {"equipment.roller.start", "10", [](S s) { return text(s.equipment[0].start); }}},

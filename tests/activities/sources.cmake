@@ -24,4 +24,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/plausibility_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/worker_figures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stationary_work_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/walkway_test.cpp
 )

@@ -5,6 +5,7 @@
 list(APPEND SITESIM_APPS_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/escaping_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/breakdowns_cli_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stations_cli_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/output_files_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/output_set_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/output_set_unit_test.cpp

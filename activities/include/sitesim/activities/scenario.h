@@ -68,11 +68,19 @@ struct GeoReference {
   SourceMark mark;
 };
 
+/// A walkway or crossing (`site.walkways`): an area workers prefer.
+struct Walkway {
+  std::string id;
+  std::vector<Polygon> area;  ///< the polygon, or the outline of a polyline and width
+  SourceMark mark;
+};
+
 struct Site {
   Polygon boundary;                ///< simple polygon, either orientation
   std::vector<NamedPoint> points;  ///< in file order
   std::vector<Obstacle> obstacles; ///< in file order; ids unique
   std::optional<GeoReference> geo; ///< none: the site is not placed on the earth
+  std::vector<Walkway> walkways;   ///< in file order; ids unique
   /// The named point, or nullptr.
   const NamedPoint* point(const std::string& name) const;
   /// Index of the obstacle with this id, or -1.
@@ -235,6 +243,8 @@ struct PlanningConfig {
   std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};  ///< format 2: {arrival}
   SearchMode search = SearchMode::paths;                            ///< format 2: roadmap
   bool convexify = false;       ///< replace obstacles by their convex hulls (the paper's approximation)
+  /// A route's length off site.walkways counts this many times (>= 1; search: roadmap only).
+  double off_walkway_factor = 1.0;
 };
 
 struct RunConfig {

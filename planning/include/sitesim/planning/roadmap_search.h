@@ -7,6 +7,7 @@
 
 #include "sitesim/planning/moving_body.h"
 #include "sitesim/planning/path_search.h"
+#include "sitesim/planning/walkways.h"
 
 #include <cstddef>
 #include <memory>
@@ -33,6 +34,11 @@ struct RoadmapTrip {
   double safety_buffer = 0.0;  ///< >= 0
   double depart = 0.0;         ///< s
   double horizon = 1e300;      ///< s: a plan must arrive by then
+  /// Walkway preference (docs/spacetime.md, "Walkways"): with a factor f > 1
+  /// the search minimises arrival + (f - 1) * (length off `walkways`) / speed
+  /// instead of the arrival. f = 1 (or no walkways): the earliest arrival.
+  const Walkways* walkways = nullptr;
+  double off_walkway_factor = 1.0;  ///< >= 1
 };
 
 /// One trip's search on one roadmap: the join of start and goal and the
