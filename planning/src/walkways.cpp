@@ -46,11 +46,11 @@ Walkways::Walkways(const std::vector<Polygon>& areas) {
 double Walkways::off_length(const std::vector<Vec2>& polyline) const {
   BLine line;
   for (const Vec2& v : polyline) line.push_back({v.x(), v.y()});
-  const double total = bg::length(line);
+  const double total = static_cast<double>(bg::length(line));
   if (!impl_ || polyline.size() < 2) return total;
   bg::model::multi_linestring<BLine> on;
   bg::intersection(line, impl_->area, on);
-  return std::max(0.0, total - bg::length(on));
+  return std::max(0.0, total - static_cast<double>(bg::length(on)));
 }
 
 std::vector<Polygon> walkway_outline(const std::vector<Vec2>& centreline, double width) {
