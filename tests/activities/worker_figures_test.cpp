@@ -53,7 +53,7 @@ TEST(WorkerFigures, TripsAcrossTheWallAreAllUnreachable) {
 
 TEST(WorkerFigures, AWorkerWithoutTripsHasZerosAndNoSeparation) {
   Scenario sc = load("scenarios/suites/regression/crossing_right_angle_exact.yaml");
-  sc.workers.push_back(Worker{"idle", 0.5, 1.0, {}, {}});
+  sc.workers.push_back(Worker{"idle", 0.5, 1.0, {}, {}, {}});
   const RunResult r = run_scenario(sc);
   for (const char* k : {"trips", "unreachable", "unavoidable", "total_wait", "mean_wait", "conflicts", "exposure"})
     EXPECT_EQ(metric(r, std::string("workers.idle.") + k).mean, 0.0) << k;
