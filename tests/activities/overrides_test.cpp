@@ -179,7 +179,8 @@ INSTANTIATE_TEST_SUITE_P(
         Unknown{"zzz", "unknown key 'zzz': no 'zzz' at the top level (there: sitesim, name, description, units, site, "
                        "equipment, resources, fleets, workers, activities, schedule, planning, ...)"},
         Unknown{"planning..margin", "unknown key 'planning..margin': no '' under 'planning' (there: sample_spacing, "
-                                    "margin, alternatives, velocity, safety_buffer, rank, convexify, search)"},
+                                    "margin, alternatives, velocity, safety_buffer, rank, convexify, search, "
+                                    "off_walkway_factor)"},
         Unknown{"planning", "'planning' is a map, not a single value"},
         Unknown{"fleets", "'fleets' is not a single value (found a list)"},
         Unknown{"workers.w.trips", "'workers.w.trips' is not a single value (found a list)"},
