@@ -284,7 +284,7 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
     // With a walkway preference the bound is its cost: a cheaper plan arrives before it (penalties are >= 0).
     const double cost = walk_end + (penalty_per_length > 0.0 ? penalty_per_length * walkways->off_length(shortest.points) : 0.0);
     if (walk_end <= horizon && ArcRegions(index.walk_regions(sp, trip.depart), v).walk_clear(trip.depart))
-      horizon = std::min(horizon, cost + 1e-6);
+      horizon = penalty_per_length > 0.0 ? std::min(horizon, cost + 1e-6) : walk_end + 1e-6;
   }
   distances_to_goal((horizon - trip.depart) * v);
   // Iterative deepening on the arrival (docs/spacetime.md, "The roadmap
