@@ -14,6 +14,8 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/region_index.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
+  src/area_safety.cpp
+  src/walkways.cpp
   src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp

@@ -75,8 +75,10 @@ std::vector<double> knot_headings(const std::vector<Knot>& knots) {
 
 std::vector<BodyKnots> body_knots(const BodyTimeline& bodies, const std::vector<std::pair<double, double>>& windows) {
   std::vector<BodyKnots> out;
-  for (const auto& e : bodies.entries()) {
+  for (std::size_t i = 0; i < bodies.entries().size(); ++i) {
+    const auto& e = bodies.entries()[i];
     if (e.body.machine) continue;  // machines are not listed (docs/scenario-format.md, section 5.2)
+    if (!bodies.owner(i).empty()) continue;  // standing workers are not equipment: stations.csv lists them
     BodyKnots b{e.body.id, {}};
     if (!e.route) {
       b.knots = unit_knots(e.body.trajectory.knots, bodies.offsite_point());

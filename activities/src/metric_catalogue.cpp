@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace sitesim::activities {
 namespace {
@@ -87,7 +88,12 @@ std::vector<MetricGroup> make_groups() {
                  [](const MetricInput& in) { return static_cast<double>(in.worker->residual_conflicts); }},
                 {"exposure", "s", IM::t_positive, [](const MetricInput& in) { return in.worker->exposure; }},
                 // Absent without a conflict in the executed plans.
-                {"min_separation", "length", IM::t_positive, [](const MetricInput& in) { return in.worker->min_separation; }}}});
+                {"min_separation", "length", IM::t_positive, [](const MetricInput& in) { return in.worker->min_separation; }},
+                // Only for workers with stationary work in the scenario (other summaries keep their bytes).
+                {"stations", "count", IM::t_positive,
+                 [](const MetricInput& in) { return static_cast<double>(in.worker->stations); }, SF::mean_ci, true},
+                {"station_exposure", "s", IM::t_positive, [](const MetricInput& in) { return in.worker->station_exposure; },
+                 SF::mean_ci, true}}});
   return g;
 }
 
@@ -106,6 +112,16 @@ void count_trip(TripTally& f, const TripRecord& t) {
   f.exposure += t.exposure;
   f.naive_conflicts += t.naive_conflicts;
   f.residual_conflicts += t.residual_conflicts;
+}
+
+// Workers with stationary work in the scenario, their own or an activity's.
+std::set<std::string> workers_with_stations(const Scenario& sc) {
+  std::set<std::string> out;
+  for (const auto& w : sc.workers)
+    if (!w.work_at.empty()) out.insert(w.id);
+  for (const auto& a : sc.activities)
+    for (const auto& x : a.work_at) out.insert(x.worker);
+  return out;
 }
 
 const MetricGroup* find_group(std::string_view name) {
@@ -153,9 +169,11 @@ std::vector<MetricEntity> metric_entities(const Scenario& sc, MetricScope scope)
     case MetricScope::resource:
       for (const auto& x : sc.resources) out.push_back({x.id});
       break;
-    case MetricScope::worker:
-      for (const auto& w : sc.workers) out.push_back({w.id});
+    case MetricScope::worker: {
+      const std::set<std::string> working = workers_with_stations(sc);
+      for (const auto& w : sc.workers) out.push_back({w.id, working.count(w.id) > 0});
       break;
+    }
   }
   return out;
 }
@@ -231,10 +249,25 @@ std::map<std::string, double> replication_metrics(const Scenario& sc, const Repl
     double& m = by_worker[c.worker].min_separation;
     m = std::isnan(m) ? c.min_separation : std::min(m, c.min_separation);
   }
+  // Stationary work counts like a trip's executed plan: its conflicts,
+  // exposure and least separation (there is no plan to avoid them); not in
+  // the run's trip figures (conflicts.*).
+  for (const auto& st : rep.stations) {
+    TripTally& f = by_worker[st.worker];
+    f.residual_conflicts += st.conflicts;
+    f.exposure += st.exposure;
+    ++f.stations;
+    f.station_exposure += st.exposure;
+  }
+  for (const auto& c : rep.station_conflicts) {
+    double& m = by_worker[c.worker].min_separation;
+    m = std::isnan(m) ? c.min_separation : std::min(m, c.min_separation);
+  }
+  const std::set<std::string> working = workers_with_stations(sc);
   std::map<std::string, double> out;
-  const auto add = [&](const MetricGroup& g, const std::string& id, const MetricInput& in, bool breaks_down) {
+  const auto add = [&](const MetricGroup& g, const std::string& id, const MetricInput& in, bool has_conditional) {
     for (const MetricDef& m : g.figures)
-      if (!m.breakdowns_only || breaks_down) out[metric_name(g, id, m)] = m.value(in);
+      if (!m.conditional || has_conditional) out[metric_name(g, id, m)] = m.value(in);
   };
   for (const MetricGroup& g : metric_groups()) {
     switch (g.scope) {
@@ -252,7 +285,8 @@ std::map<std::string, double> replication_metrics(const Scenario& sc, const Repl
         for (const auto& x : rep.resources) add(g, x.id, {.rep = rep, .all_trips = all, .resource = &x}, false);
         break;
       case MetricScope::worker:
-        for (const auto& [id, w] : by_worker) add(g, id, {.rep = rep, .all_trips = all, .worker = &w}, false);
+        for (const auto& [id, w] : by_worker)
+          add(g, id, {.rep = rep, .all_trips = all, .worker = &w}, working.count(id) > 0);
         break;
     }
   }

@@ -27,18 +27,26 @@ class BodyTimeline {
     planning::MovingBody body;
     std::optional<planning::RouteTimeline> route;
   };
-  /// `offsite_point`: where fleet units on an off-site leg are (ScheduleOutcome).
-  explicit BodyTimeline(std::vector<Entry> bodies, std::optional<planning::Vec2> offsite_point = std::nullopt)
-      : bodies_(std::move(bodies)), offsite_point_(offsite_point) {}
+  /// `offsite_point`: where fleet units on an off-site leg are (ScheduleOutcome);
+  /// `owners[i]`: the worker whose stationary work entry i is (a standing
+  /// worker's body, stationary_work.h), "" for equipment; empty: every entry is equipment.
+  explicit BodyTimeline(std::vector<Entry> bodies, std::optional<planning::Vec2> offsite_point = std::nullopt,
+                        std::vector<std::string> owners = {})
+      : bodies_(std::move(bodies)), offsite_point_(offsite_point), owners_(std::move(owners)) {}
   /// Each body's planning::window over [t0, t1] (trajectory_window.h: the knots
   /// inside and one either side, exact on [t0, t1]), in entry order.
-  std::vector<planning::MovingBody> window(double t0, double t1) const;
+  /// The standing bodies of worker `skip` (its own, for its own trips) stay
+  /// where they wait off the site (their first knot) throughout.
+  std::vector<planning::MovingBody> window(double t0, double t1, const std::string& skip = "") const;
   const std::vector<Entry>& entries() const { return bodies_; }
   const std::optional<planning::Vec2>& offsite_point() const { return offsite_point_; }
+  /// The worker whose standing body entry i is, or "" for equipment.
+  const std::string& owner(std::size_t i) const;
 
  private:
   std::vector<Entry> bodies_;
   std::optional<planning::Vec2> offsite_point_;
+  std::vector<std::string> owners_;  ///< empty: every entry is equipment
 };
 
 /// A box body's heading at t0 from its whole motion (for a window cut at t0).

@@ -59,6 +59,22 @@ Case random_case(std::uint32_t seed) {
     }
     c.rep.trips.push_back(r);
   }
+  // Stationary work for every other worker (work_at in the scenario), with
+  // a few conflicts each.
+  for (std::size_t w = 0; w < c.sc.workers.size(); w += 2) {
+    c.sc.workers[w].work_at.push_back({});
+    for (int k = small(rng); k > 0; --k) {
+      StationRecord st;
+      st.index = static_cast<std::int64_t>(c.rep.stations.size());
+      st.worker = c.sc.workers[w].id;
+      st.exposure = time(rng) / 10.0;
+      st.conflicts = small(rng);
+      for (int j = 0; j < st.conflicts; ++j) {
+        c.rep.station_conflicts.push_back(conflict(st.index, st.worker, false, time(rng)));
+      }
+      c.rep.stations.push_back(st);
+    }
+  }
   for (int f = 0; f < 2; ++f) {
     FleetRecord fr;
     fr.id = "fleet" + std::to_string(f);
@@ -98,17 +114,39 @@ TEST(MetricCatalogue, EveryFigureEqualsAHandCount) {
     EXPECT_EQ(fig.count("fleets.fleet0.breakdowns"), 0u);
     EXPECT_EQ(fig.at("fleets.fleet1.breakdowns"), static_cast<double>(c.rep.fleets[1].breakdowns));
     for (const auto& w : c.sc.workers) {
-      int trips = 0, conflicts = 0;
-      double min_sep = INFINITY;
-      for (const auto& t : c.rep.trips) trips += t.worker == w.id;
+      int trips = 0, conflicts = 0, stations = 0;
+      double min_sep = INFINITY, station_exposure = 0.0, exposure = 0.0;
+      for (const auto& t : c.rep.trips) {
+        trips += t.worker == w.id;
+        if (t.worker == w.id && t.status != TripStatus::unreachable) exposure += t.exposure;
+      }
       for (const auto& k : c.rep.conflicts)
         if (k.residual && k.worker == w.id) {
           ++conflicts;
           min_sep = std::min(min_sep, k.min_separation);
         }
+      // A station's conflicts are the worker's too (stations.csv, conflicts.csv kind station).
+      for (const auto& k : c.rep.station_conflicts)
+        if (k.worker == w.id) {
+          ++conflicts;
+          min_sep = std::min(min_sep, k.min_separation);
+        }
+      for (const auto& st : c.rep.stations)
+        if (st.worker == w.id) {
+          ++stations;
+          station_exposure += st.exposure;
+        }
+      exposure += station_exposure;
       const std::string p = "workers." + w.id + ".";
       EXPECT_EQ(fig.at(p + "trips"), trips);
       EXPECT_EQ(fig.at(p + "conflicts"), conflicts);
+      EXPECT_NEAR(fig.at(p + "exposure"), exposure, 1e-9);
+      // Only a worker with work_at has the station figures.
+      EXPECT_EQ(fig.count(p + "stations"), w.work_at.empty() ? 0u : 1u);
+      if (!w.work_at.empty()) {
+        EXPECT_EQ(fig.at(p + "stations"), stations);
+        EXPECT_NEAR(fig.at(p + "station_exposure"), station_exposure, 1e-9);
+      }
       if (conflicts == 0)
         EXPECT_TRUE(std::isnan(fig.at(p + "min_separation")));
       else

@@ -30,4 +30,6 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/calendar_run_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/units_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drive_speeds_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stationary_work_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/walkway_test.cpp
 )

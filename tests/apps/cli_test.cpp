@@ -66,8 +66,8 @@ TEST(Cli, RunWritesEveryOutputFileAtomically) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   EXPECT_TRUE(r.err.empty()) << r.err;
-  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv",
-                        "trajectories.csv", "equipment.csv"})
+  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "stations.csv",
+                        "events.csv", "trajectories.csv", "equipment.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
   for (const auto& e : std::filesystem::directory_iterator(dir / "out"))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();

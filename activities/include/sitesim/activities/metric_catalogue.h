@@ -28,6 +28,10 @@ struct TripTally {
   int naive_conflicts = 0, residual_conflicts = 0;
   double total_wait = 0.0, exposure = 0.0;
   double min_separation = 0.0;  ///< NaN: no conflict in the executed plans
+  /// A worker's stationary work (stations.csv): its count and the share of
+  /// `exposure` it holds; its conflicts are in `residual_conflicts`.
+  int stations = 0;
+  double station_exposure = 0.0;
 };
 
 /// What an extractor reads: one replication and, in an entity group, the
@@ -58,7 +62,9 @@ struct MetricDef {
   /// replication's makespan): summarise_present leaves those out.
   double (*value)(const MetricInput&);
   SummaryForm form = SummaryForm::mean_ci;
-  bool breakdowns_only = false;  ///< a fleet figure that only fleets with `breakdowns` have
+  /// A figure only some entities of its group have: fleets with `breakdowns`,
+  /// workers with stationary work (`work_at`, their own or an activity's).
+  bool conditional = false;
   int headline = 0;              ///< position in the console summary (1 first); 0: not shown there
 };
 
@@ -89,7 +95,7 @@ std::vector<std::string> summary_roots();
 /// An entity of a scenario list that a group counts per.
 struct MetricEntity {
   std::string id;
-  bool breaks_down = false;
+  bool has_conditional = false;  ///< it has its group's `conditional` figures
 };
 
 /// The entities of `scope` in `sc`, in scenario order (one unnamed entity for `run`).

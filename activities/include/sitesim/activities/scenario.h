@@ -53,6 +53,9 @@ struct Obstacle {
   Polygon polygon;               ///< simple polygon inside the site boundary
   bool initially_present = true; ///< `initially: absent` makes it false
   SourceMark mark;
+  /// `for: workers`: a worker no-go area (a haul road, a crane's swing zone):
+  /// in the workers' roadmap and trip checks, not in the equipment's.
+  bool workers_only = false;
 };
 
 /// A speed-limit zone (`site.zones`): equipment drives at most `speed_limit`
@@ -76,12 +79,20 @@ struct GeoReference {
   SourceMark mark;
 };
 
+/// A walkway or crossing (`site.walkways`): an area workers prefer.
+struct Walkway {
+  std::string id;
+  std::vector<Polygon> area;  ///< the polygon, or the outline of a polyline and width
+  SourceMark mark;
+};
+
 struct Site {
   Polygon boundary;                ///< simple polygon, either orientation
   std::vector<NamedPoint> points;  ///< in file order
   std::vector<Obstacle> obstacles; ///< in file order; ids unique
   std::optional<GeoReference> geo; ///< none: the site is not placed on the earth
   std::vector<SpeedLimitZone> zones; ///< in file order; ids unique
+  std::vector<Walkway> walkways;   ///< in file order; ids unique
   /// The named point, or nullptr.
   const NamedPoint* point(const std::string& name) const;
   /// Index of the obstacle with this id, or -1.
@@ -209,12 +220,29 @@ struct Trip {
   SourceMark mark;
 };
 
+/// Stationary work (`work_at`): the worker stands at `point` (a disk of its
+/// radius there, a standing body for other workers' trips) or works anywhere
+/// in `area` (exposed while a body comes within the worker's radius plus
+/// the buffer of the polygon) from `from` until `until`.
+struct WorkAt {
+  std::optional<Vec2> point;    ///< exactly one of point, area
+  std::string point_name;       ///< as written, "" for [x, y]
+  Polygon area;                 ///< empty for a point
+  double from = 0.0;            ///< s
+  std::optional<double> until;  ///< s, > from; none: the end of the project (of the activity)
+  /// With a calendar, the work is there in working time only (one station
+  /// per working span); false with `calendar: none` (a night watch).
+  bool on_calendar = true;
+  SourceMark mark;
+};
+
 struct Worker {
   std::string id;
   double radius = 0.0;  ///< > 0
   double speed = 0.0;   ///< > 0
   std::vector<Trip> trips;
   SourceMark mark;
+  std::vector<WorkAt> work_at;  ///< stationary work (docs/scenario-format.md section 8.2)
 };
 
 /// A finish-to-start precedence with a lag (s, >= 0).
@@ -243,6 +271,13 @@ struct ActivityTrip {
   Trip trip;
 };
 
+/// Stationary work while its activity runs; `work.from`/`until` are offsets
+/// from the activity's start.
+struct ActivityWorkAt {
+  std::string worker;
+  WorkAt work;
+};
+
 struct Activity {
   std::string id;
   std::vector<Precedence> after;
@@ -255,6 +290,7 @@ struct Activity {
   /// working time; false with `calendar: none` (curing) or without a calendar.
   bool on_calendar = true;
   SourceMark mark;
+  std::vector<ActivityWorkAt> work_at;  ///< stationary work while it runs
 };
 
 enum class VelocityMode { exact, paper };
@@ -272,6 +308,8 @@ struct PlanningConfig {
   std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};  ///< format 2: {arrival}
   SearchMode search = SearchMode::paths;                            ///< format 2: roadmap
   bool convexify = false;       ///< replace obstacles by their convex hulls (the paper's approximation)
+  /// A route's length off site.walkways counts this many times (>= 1; search: roadmap only).
+  double off_walkway_factor = 1.0;
 };
 
 struct RunConfig {
