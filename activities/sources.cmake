@@ -38,6 +38,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/working_calendar.cpp
   src/calendar_motion.cpp
   src/trip_requests.cpp
+  src/stationary_work.cpp
   src/trip_planner.cpp
   src/body_knots.cpp
   src/trip_search.cpp

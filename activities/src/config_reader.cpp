@@ -6,6 +6,7 @@
 #include "sitesim/activities/metric_catalogue.h"
 
 #include <algorithm>
+#include <sstream>
 
 namespace sitesim::activities::detail {
 // The metric catalogue's groups and summary.json's header keys (metric_catalogue.h).
@@ -88,6 +89,19 @@ void ScenarioParser::planning(const Field& f) {
     }
   }
   search_mode(f);
+  if (const Field k = r_.child(f, "off_walkway_factor"); k.present()) {
+    if (auto v = r_.number(k)) {
+      if (*v < 1.0) {
+        std::ostringstream m;
+        m << "must be at least 1 (a route's length off the walkways counts this many times; got " << *v << ")";
+        r_.diags().error(k.node, k.path, m.str());
+      } else if (p.search != SearchMode::roadmap && *v != 1.0) {
+        r_.diags().error(k.node, k.path, "needs search: roadmap (the walkway preference is a cost of the roadmap search)");
+      } else {
+        p.off_walkway_factor = *v;
+      }
+    }
+  }
 }
 
 // `search: roadmap` plans route and timing together; the keys that rank given

@@ -19,6 +19,16 @@ constexpr KeyKind O = KeyKind::open;
 const std::vector<FormatKey> kTripKeys{{"from", V, ""},  {"to", V, ""},    {"path", V, ""},  {"depart", V, "0"},
                                        {"every", V, ""}, {"start", V, "0"}, {"until", V, ""}};
 
+// Stationary work of a worker, or of an activity (which names its worker first).
+const std::vector<FormatKey> kWorkAtKeys{
+    {"point", V, ""}, {"polygon", V, ""}, {"from", V, "0"}, {"until", V, ""}, {"calendar", V, "site"}};
+
+std::vector<FormatKey> activity_work_at_keys() {
+  std::vector<FormatKey> keys{{"worker", V, ""}};
+  keys.insert(keys.end(), kWorkAtKeys.begin(), kWorkAtKeys.end());
+  return keys;
+}
+
 std::vector<FormatKey> activity_trip_keys() {
   std::vector<FormatKey> keys{{"worker", V, ""}};
   keys.insert(keys.end(), kTripKeys.begin(), kTripKeys.end());
@@ -52,7 +62,7 @@ const std::vector<FormatSection>& format_sections() {
       {"calendar.hours",
        {{"mon", V, ""}, {"tue", V, ""}, {"wed", V, ""}, {"thu", V, ""}, {"fri", V, ""}, {"sat", V, ""}, {"sun", V, ""}}},
       {"schedule", {{"import", V, ""}, {"format", V, ""}, {"clock", V, ""}, {"map", O, ""}}},  // clock: working when omitted; set only beside an import
-      {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}}},
+      {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
       {"site",
        {{"boundary", V, ""},
         {"points", O, ""},
@@ -61,11 +71,13 @@ const std::vector<FormatSection>& format_sections() {
         {"layers", S, ""},
         {"scale", V, ""},  // from the drawing's $INSUNITS
         {"geo", S, ""},
-        {"zones", E, ""}}},
+        {"zones", E, ""},
+        {"walkways", E, ""}}},
       {"site.zones.*", {{"id", V, ""}, {"polygon", V, ""}, {"speed_limit", V, ""}}},
+      {"site.walkways.*", {{"id", V, ""}, {"polygon", V, ""}, {"polyline", V, ""}, {"width", V, ""}}},
       {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
-      {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}}},
+      {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}, {"for", V, "all"}}},
       {"site.obstacles.*.rect", {{"min", V, ""}, {"max", V, ""}}},
       {"equipment.*",
        {{"id", V, ""},
@@ -134,8 +146,9 @@ const std::vector<FormatSection>& format_sections() {
       {"fleets.*.cycle.*.offsite", {{"duration", V, ""}}},
       {"fleets.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
-      {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}}},
+      {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
       {"workers.*.trips.*", kTripKeys},
+      {"workers.*.work_at.*", kWorkAtKeys},
       {"activities.*",
        {{"id", V, ""},
         {"after", E, ""},
@@ -144,12 +157,14 @@ const std::vector<FormatSection>& format_sections() {
         {"layout", S, ""},
         {"on_finish", S, ""},
         {"trips", E, ""},
-        {"calendar", V, "site"}}},
+        {"calendar", V, "site"},
+        {"work_at", E, ""}}},
       {"activities.*.after.*", {{"id", V, ""}, {"lag", V, "0"}}},
       {"activities.*.work", {{"fleet", V, ""}, {"cycles", V, ""}}},
       {"activities.*.layout", {{"add", V, ""}, {"remove", V, ""}}},
       {"activities.*.on_finish", {{"add", V, ""}, {"remove", V, ""}}},
       {"activities.*.trips.*", activity_trip_keys()},
+      {"activities.*.work_at.*", activity_work_at_keys()},
       {"planning",
        {{"sample_spacing", V, "2.0"},
         {"margin", V, "0.5"},
@@ -158,7 +173,8 @@ const std::vector<FormatSection>& format_sections() {
         {"safety_buffer", V, "1.0"},
         {"rank", V, ""},    // format 1: [conflicts, length]; format 2: [arrival]
         {"convexify", V, "false"},
-        {"search", V, ""}}},  // format 1: paths; format 2: roadmap
+        {"search", V, ""},  // format 1: paths; format 2: roadmap
+        {"off_walkway_factor", V, ""}}},  // 1 when omitted; other values only with search: roadmap
       {"run", {{"seed", V, "42"}, {"replications", V, "1"}, {"horizon", V, "30d"}, {"max_trips", V, "1000000"}}},
       {"expect.sweep", {{"set", V, ""}, {"replications", V, ""}, {"trends", E, ""}}},
       {"expect.sweep.trends.*", {{"metric", V, ""}, {"trend", V, ""}, {"spearman", V, ""}, {"over", V, ""}}},

@@ -15,6 +15,7 @@
 #include "equipment_breakdowns.h"
 #include "machine_timeline.h"
 #include "schedule_model.h"
+#include "stationary_work.h"
 #include "trip_planner.h"
 
 #include "sitesim/engine/random.h"
@@ -35,6 +36,7 @@ struct Replication {
   std::vector<TripRequest> trips;
   std::unique_ptr<detail::BodyTimeline> bodies;
   std::vector<EquipmentRecord> equipment;  // failures of equipment with breakdowns
+  std::vector<detail::PlannedStation> stations;  // stationary work, evaluated
 };
 
 /// Each metric's value in every replication so far, in replication order
@@ -104,7 +106,17 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
     for (auto& b : planning::machine_bodies(m.id, detail::build_machine(m, rep.outcome), 0.0, sc.run.horizon))
       bodies.push_back({std::move(b), std::nullopt});
   }
-  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies), rep.outcome.offsite_point);
+  // Workers standing at a point are bodies for the others' trips (after the
+  // equipment, so body indices of equipment do not move).
+  const std::vector<detail::StationRequest> stations = detail::list_stations(sc, rep.outcome);
+  std::vector<std::string> owners;
+  detail::add_station_bodies(sc, stations, bodies, owners);
+  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies), rep.outcome.offsite_point, std::move(owners));
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    rep.stations.push_back(detail::evaluate_station(sc, stations[k], *rep.bodies));
+    rep.stations.back().record.index = static_cast<std::int64_t>(k);
+    for (auto& c : rep.stations.back().conflicts) c.trip = static_cast<std::int64_t>(k);
+  }
   return rep;
 }
 
@@ -166,9 +178,15 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   // The report's replay and equipment.csv read bodies only around trips:
   // scripted equipment gets the knots of those windows from its period, never the horizon's.
   const auto windows = replay_windows(planned, o.makespan, options.replay_pad);
-  if (options.body_knots) rr.body_knots = detail::body_knots(*rep.bodies, windows);
+  if (options.body_knots) rr.body_knots = detail::body_knots(*rep.bodies, windows);  // no standing workers
+  for (auto& st : rep.stations) {
+    rr.stations.push_back(std::move(st.record));
+    for (auto& c : st.conflicts) rr.station_conflicts.push_back(std::move(c));
+  }
   if (with_bodies) {
-    for (const auto& e : rep.bodies->entries()) {
+    for (std::size_t i = 0; i < rep.bodies->entries().size(); ++i) {
+      const auto& e = rep.bodies->entries()[i];
+      if (!rep.bodies->owner(i).empty()) continue;
       if (!e.route) {
         rr.bodies.push_back(e.body);
         continue;

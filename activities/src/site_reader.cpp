@@ -1,6 +1,8 @@
 // site: boundary, named points, obstacles.
 #include "scenario_parser.h"
 
+#include "sitesim/planning/walkways.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
@@ -28,6 +30,7 @@ void ScenarioParser::site(const Field& f) {
   check_obstacle_overlaps();
   if (const Field geo = r_.child(f, "geo"); geo.present()) site_geo(geo);
   if (const Field z = r_.child(f, "zones"); z.present()) speed_zones(z);
+  if (const Field w = r_.child(f, "walkways"); w.present()) walkways(w);
 }
 
 void ScenarioParser::speed_zones(const Field& f) {
@@ -110,6 +113,51 @@ void ScenarioParser::obstacles(const Field& f) {
   }
 }
 
+// Walkways and crossings: areas the roadmap search prefers (planning.off_walkway_factor).
+void ScenarioParser::walkways(const Field& f) {
+  if (!r_.expect_sequence(f)) return;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field wf = r_.item(f, i);
+    if (!r_.expect_map(wf, "site.walkways.*")) continue;
+    Walkway w;
+    w.mark = mark_of(wf.node);
+    const Field id = r_.child(wf, "id");
+    std::optional<std::string> idv = r_.require(id) ? r_.id(id) : std::nullopt;
+    if (idv && !ids_["walkway"].add(*idv)) {
+      r_.diags().error(id.node, id.path, "duplicate walkway id '" + *idv + "'");
+      idv.reset();
+    }
+    const Field poly = r_.child(wf, "polygon"), line = r_.child(wf, "polyline"), width = r_.child(wf, "width");
+    if (poly.present() == line.present()) {
+      r_.diags().error(wf.node, wf.path, "a walkway needs exactly one of 'polygon' or 'polyline' (with 'width')");
+      continue;
+    }
+    if (poly.present()) {
+      if (width.present()) {
+        r_.diags().error(width.node, width.path, "'width' goes with 'polyline', not with 'polygon'");
+        continue;
+      }
+      auto p = r_.polygon(poly, &sc_.site);
+      if (!p) continue;
+      if (!inside_site(*p)) {
+        r_.diags().error(poly.node, poly.path, "the walkway is not inside the site boundary");
+        continue;
+      }
+      w.area.push_back(*p);
+    } else {
+      auto pts = route(line);
+      if (!r_.require(width)) continue;
+      auto wv = r_.number(width);
+      if (!pts || !wv || !r_.positive(width, *wv)) continue;
+      w.area = planning::walkway_outline(*pts, *wv);  // may reach past the boundary: only its part on site matters
+    }
+    if (idv) {
+      w.id = *idv;
+      sc_.site.walkways.push_back(std::move(w));
+    }
+  }
+}
+
 std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   if (!r_.expect_map(f, "site.obstacles.*")) return std::nullopt;
   Obstacle o;
@@ -138,6 +186,9 @@ std::optional<Obstacle> ScenarioParser::obstacle(const Field& f) {
   }
   if (const Field ini = r_.child(f, "initially"); ini.present()) {
     if (auto v = r_.choice(ini, {"present", "absent"})) o.initially_present = *v == "present";
+  }
+  if (const Field who = r_.child(f, "for"); who.present()) {
+    if (auto v = r_.choice(who, {"all", "workers"})) o.workers_only = *v == "workers";
   }
   if (!idv || !shape) return std::nullopt;
   o.id = *idv;
@@ -229,8 +280,10 @@ std::vector<std::size_t> ScenarioParser::obstacles_near(const Vec2& lo, const Ve
 }
 
 std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2& hi,
-                                                      const std::vector<std::string>& extra) {
-  const std::vector<std::size_t> near = obstacles_near(lo, hi);
+                                                      const std::vector<std::string>& extra, bool equipment) {
+  std::vector<std::size_t> near = obstacles_near(lo, hi);
+  // Equipment drives through worker no-go areas (`for: workers`).
+  if (equipment) std::erase_if(near, [&](std::size_t k) { return sc_.site.obstacles[k].workers_only; });
   // `extra` first, in its order, then the initial ones by index (message order).
   std::vector<std::size_t> out;
   for (const auto& id : extra)

@@ -3,6 +3,8 @@
 // activity's start, existing while it runs).
 #include "schedule_model.h"
 
+#include "sitesim/activities/working_calendar.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -61,6 +63,47 @@ std::vector<TripRequest> list_trips(const Scenario& sc, const ScheduleOutcome& o
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const TripRequest& x, const TripRequest& y) { return x.depart < y.depart; });
+  return out;
+}
+
+std::vector<StationRequest> list_stations(const Scenario& sc, const ScheduleOutcome& outcome) {
+  std::vector<StationRequest> out;
+  const double project_end = sc.activities.empty() ? sc.run.horizon : outcome.makespan;
+  const WorkingCalendar* cal = sc.calendar ? &*sc.calendar : nullptr;
+  auto add = [&](std::size_t w, const WorkAt& x, double begin, double end, const std::string& source,
+                 const std::string& act) {
+    const double from = begin + x.from;
+    const double until = std::min({x.until ? begin + *x.until : end, end, sc.run.horizon});
+    if (!(from < until)) return;
+    if (!cal || !x.on_calendar) {
+      out.push_back({w, &x, from, until, source, act});
+      return;
+    }
+    // On the calendar the worker is there in working time only: one station
+    // per working span that meets [from, until] (docs/scenario-format.md, 8.2).
+    for (double t = cal->next_working(from); t < until; t = cal->next_working(t)) {
+      const double e = std::min(cal->span_end(t), until);
+      out.push_back({w, &x, t, e, source, act});
+      t = e;
+    }
+  };
+  for (std::size_t w = 0; w < sc.workers.size(); ++w)
+    for (std::size_t k = 0; k < sc.workers[w].work_at.size(); ++k)
+      add(w, sc.workers[w].work_at[k], 0.0, project_end,
+          "workers[" + std::to_string(w) + "].work_at[" + std::to_string(k) + "]", "");
+  for (std::size_t a = 0; a < sc.activities.size(); ++a) {
+    const Activity& act = sc.activities[a];
+    const ActivityRecord& rec = outcome.activities[a];
+    if (!rec.started) continue;
+    const double end = rec.finished ? rec.finish : sc.run.horizon;
+    for (std::size_t k = 0; k < act.work_at.size(); ++k) {
+      std::size_t w = 0;
+      while (sc.workers[w].id != act.work_at[k].worker) ++w;
+      add(w, act.work_at[k].work, rec.start, end,
+          "activities[" + std::to_string(a) + "].work_at[" + std::to_string(k) + "]", act.id);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const StationRequest& x, const StationRequest& y) { return x.from < y.from; });
   return out;
 }
 

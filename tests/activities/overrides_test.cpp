@@ -37,12 +37,14 @@ workers:
     trips:
       - {from: A, to: B}
       - {from: A, to: B, every: 1h}
+    work_at: [{point: B}]
 activities:
   - id: dig
     work: {fleet: trucks, cycles: 3}
     trips:
       - {worker: w, from: C, to: A}
       - {worker: w, from: C, to: A, every: 30min}
+    work_at: [{worker: w, point: C}]
   - {id: fill, duration: 1h, after: [{id: dig}]}
 )";
 
@@ -73,6 +75,17 @@ std::map<std::string, Case> cases() {
       {"units.length", {"units.length", "ft", [](S s) { return s.length_unit; }}},
       {"site.obstacles.*.initially",
        {"site.obstacles.hut.initially", "absent", [](S s) { return text(s.site.obstacles[0].initially_present); }}},
+      {"site.obstacles.*.for",
+       {"site.obstacles.hut.for", "workers", [](S s) { return text(s.site.obstacles[0].workers_only); }}},
+      {"workers.*.work_at.*.from",
+       {"workers.w.work_at.0.from", "60", [](S s) { return text(s.workers[0].work_at[0].from); }}},
+      {"activities.*.work_at.*.from",
+       {"activities.dig.work_at.0.from", "60", [](S s) { return text(s.activities[0].work_at[0].work.from); }}},
+      {"workers.*.work_at.*.calendar",
+       {"workers.w.work_at.0.calendar", "none", [](S s) { return text(s.workers[0].work_at[0].on_calendar); }}},
+      {"activities.*.work_at.*.calendar",
+       {"activities.dig.work_at.0.calendar", "none",
+        [](S s) { return text(s.activities[0].work_at[0].work.on_calendar); }}},
       {"equipment.*.pattern",
        {"equipment.roller.pattern", "loop", [](S s) { return text(int(s.equipment[0].pattern)); }}},
       {"equipment.*.start", {"equipment.roller.start", "10", [](S s) { return text(s.equipment[0].start); }}},
@@ -192,7 +205,8 @@ INSTANTIATE_TEST_SUITE_P(
         Unknown{"zzz", "unknown key 'zzz': no 'zzz' at the top level (there: sitesim, name, description, units, site, "
                        "equipment, machines, resources, fleets, workers, activities, schedule, ...)"},
         Unknown{"planning..margin", "unknown key 'planning..margin': no '' under 'planning' (there: sample_spacing, "
-                                    "margin, alternatives, velocity, safety_buffer, rank, convexify, search)"},
+                                    "margin, alternatives, velocity, safety_buffer, rank, convexify, search, "
+                                    "off_walkway_factor)"},
         Unknown{"planning", "'planning' is a map, not a single value"},
         Unknown{"fleets", "'fleets' is not a single value (found a list)"},
         Unknown{"workers.w.trips", "'workers.w.trips' is not a single value (found a list)"},

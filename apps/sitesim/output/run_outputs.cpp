@@ -112,6 +112,12 @@ CsvTable trips_table(const activities::Scenario& sc) {
                              sc.calendar.has_value(), {"depart_clock", "arrive_clock"}));
 }
 
+CsvTable stations_table(const activities::Scenario& sc) {
+  return CsvTable(with_clock({"replication", "station", "worker", "source", "activity", "shape", "x", "y", "from", "until",
+                              "conflicts", "exposure", "min_separation"},
+                             sc.calendar.has_value(), {"from_clock", "until_clock"}));
+}
+
 std::string clock_cell(const activities::Scenario& sc, bool known, double t) {
   return known ? sc.calendar->wall_clock(t) : std::string();
 }
@@ -165,14 +171,38 @@ void trip_rows(const activities::Scenario& sc, const CsvTable& table, const Repl
   }
 }
 
+// Stationary work: its row in stations.csv.
+void station_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep, std::string& out) {
+  for (const auto& s : rep.stations) {
+    CsvTable::Row row = table.row(out);
+    row.integer("replication", rep.replication)
+        .integer("station", s.index)
+        .text("worker", s.worker)
+        .text("source", s.source)
+        .text("activity", s.activity)
+        .raw("shape", s.area ? "polygon" : "point")
+        .number("x", s.at.x())
+        .number("y", s.at.y())
+        .number("from", s.from)
+        .number("until", s.until)
+        .integer("conflicts", s.conflicts)
+        .number("exposure", s.exposure)
+        .optional("min_separation", s.min_separation);
+    if (sc.calendar) row.text("from_clock", clock_cell(sc, true, s.from)).text("until_clock", clock_cell(sc, true, s.until));
+    row.end();
+  }
+}
+
+// The trips' conflicts, then the stations' (kind `station`, the station's
+// number as `trip`).
 void conflict_rows(const ReplicationResult& rep, std::string& out) {
-  for (const auto& c : rep.conflicts)
+  const auto add = [&](const activities::ConflictRecord& c, const char* kind) {
     kConflicts.row(out)
         .integer("replication", rep.replication)
         .integer("trip", c.trip)
         .text("worker", c.worker)
         .text("body", c.body)
-        .raw("kind", c.residual ? "residual" : "naive")
+        .raw("kind", kind)
         .number("begin", c.begin)
         .number("end", c.end)
         .number("min_separation", c.min_separation)
@@ -181,6 +211,9 @@ void conflict_rows(const ReplicationResult& rep, std::string& out) {
         .optional("ttc", c.ttc)
         .optional("pet", c.pet)
         .end();
+  };
+  for (const auto& c : rep.conflicts) add(c, c.residual ? "residual" : "naive");
+  for (const auto& c : rep.station_conflicts) add(c, "station");
 }
 
 void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
@@ -241,7 +274,7 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
       ordered_json entity;
       ordered_json& into = g.scope == activities::MetricScope::run ? group : entity;
       for (const activities::MetricDef& m : g.figures) {
-        if (m.breakdowns_only && !e.breaks_down) continue;
+        if (m.conditional && !e.has_conditional) continue;
         const std::string name = activities::metric_name(g, e.id, m);
         put(into, std::string(m.field), r, name, m.form);
       }
@@ -258,11 +291,16 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
 }
 
 RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::string dir, bool trace)
-    : scenario_(scenario), activities_(activities_table(scenario)), trips_(trips_table(scenario)), dir_(std::move(dir)) {
+    : scenario_(scenario),
+      activities_(activities_table(scenario)),
+      trips_(trips_table(scenario)),
+      stations_(stations_table(scenario)),
+      dir_(std::move(dir)) {
   files_.emplace_back(dir_ + "/activities.csv", activities_.header());
   files_.emplace_back(dir_ + "/trips.csv", trips_.header());
   files_.emplace_back(dir_ + "/conflicts.csv", kConflicts.header());
   files_.emplace_back(dir_ + "/epochs.csv", kEpochs.header());
+  files_.emplace_back(dir_ + "/stations.csv", stations_.header());
   if (trace) files_.emplace_back(dir_ + "/events.csv", kEvents.header());
   files_.emplace_back(dir_ + "/trajectories.csv", kTrajectories.header());
   files_.emplace_back(dir_ + "/equipment.csv", kEquipment.header());
@@ -281,10 +319,13 @@ void RunOutputStream::add(const ReplicationResult& rep) {
   rows.clear();
   epoch_rows(scenario_, rep, rows);
   files_[3].write(rows);
-  if (files_.size() > 6) {
+  rows.clear();
+  station_rows(scenario_, stations_, rep, rows);
+  files_[4].write(rows);
+  if (files_.size() > 7) {
     rows.clear();
     event_rows(rep, rows);
-    files_[4].write(rows);
+    files_[5].write(rows);
   }
   trajectory_rows(rep, files_[files_.size() - 2]);
   equipment_rows(rep, files_[files_.size() - 1]);

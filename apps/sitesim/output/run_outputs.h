@@ -19,8 +19,8 @@ namespace sitesim::cli {
 nlohmann::ordered_json summary_json(const activities::Scenario& scenario, const activities::RunResult& result);
 
 
-/// The run's CSVs (activities, trips, conflicts, epochs, with `trace`
-/// events, then trajectories and equipment) written under `dir` row by row as replications arrive, so a run
+/// The run's CSVs (activities, trips, conflicts, epochs, stations, with
+/// `trace` events, then trajectories and equipment) written under `dir` row by row as replications arrive, so a run
 /// never holds more than one batch of them; each file is renamed into place
 /// by finish(), which writes summary.json too. The bytes do not depend on
 /// how the replications were batched.
@@ -36,6 +36,7 @@ class RunOutputStream {
   const activities::Scenario& scenario_;
   CsvTable activities_;  ///< activities.csv's columns (wall-clock ones with a calendar)
   CsvTable trips_;       ///< trips.csv's columns
+  CsvTable stations_;    ///< stations.csv's columns
   std::string dir_;
   std::vector<StreamedFile> files_;
 };
