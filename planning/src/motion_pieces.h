@@ -29,10 +29,12 @@ inline Box3 box3(const Vec2& a, const Vec2& b, double grow, double t0, double t1
               Point3(std::max(a.x(), b.x()) + grow, std::max(a.y(), b.y()) + grow, finite_time(t1)));
 }
 
-/// One motion piece of a body: from (ta, pa) with velocity w until tb.
+/// One motion piece of a body: from (ta, pa) with velocity w until tb;
+/// `reverse`: it moves (w != 0) driven backwards (Knot::reverse of its first knot).
 struct MotionPiece {
   double ta, tb;
   Vec2 pa, w;
+  bool reverse = false;
   Vec2 end() const { return std::isinf(tb) || w.isZero() ? pa : Vec2(pa + w * (tb - ta)); }
 };
 
@@ -49,14 +51,16 @@ inline std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
     const double dt = b.t - a.t;
     if (dt <= 0.0) continue;
     const Vec2 w = (b.p - a.p) / dt;
-    out.push_back({a.t, b.t, a.p, w.squaredNorm() < 1e-24 ? Vec2(Vec2::Zero()) : w});
+    const bool moves = w.squaredNorm() >= 1e-24;
+    out.push_back({a.t, b.t, a.p, moves ? w : Vec2(Vec2::Zero()), moves && a.reverse});
   }
   out.push_back({tr.knots.back().t, kInf, tr.knots.back().p, Vec2::Zero()});
   return out;
 }
 
 /// The heading (unit) of a box body on each of its pieces: the direction of
-/// travel on a moving piece; a standing piece keeps the last travel's, and
+/// travel on a moving piece (its opposite when driven backwards: the body
+/// faces away from its motion); a standing piece keeps the last travel's, and
 /// before any travel takes the first travel's; +x for a body that never moves
 /// (docs/spacetime.md, "Box bodies"), or `before` when given.
 inline std::vector<Vec2> piece_headings(const std::vector<MotionPiece>& pieces,
@@ -68,7 +72,7 @@ inline std::vector<Vec2> piece_headings(const std::vector<MotionPiece>& pieces,
       if (k > 0) out[k] = out[k - 1];
       continue;
     }
-    out[k] = pieces[k].w.normalized();
+    out[k] = pieces[k].reverse ? Vec2(-pieces[k].w.normalized()) : Vec2(pieces[k].w.normalized());
     if (first == pieces.size()) first = k;
   }
   for (std::size_t k = 0; k < first && (before || first < pieces.size()); ++k) out[k] = before ? *before : out[first];

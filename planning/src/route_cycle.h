@@ -19,4 +19,15 @@ inline std::vector<Vec2> cycle_waypoints(const RouteMotion& m) {
   return w;
 }
 
+/// For each of cycle_waypoints(m): whether the leg arriving there is driven
+/// backwards (RouteMotion::reverse; the way back of back-and-forth forwards).
+inline std::vector<bool> cycle_reverse(const RouteMotion& m) {
+  auto flag = [&](std::size_t i) { return i < m.reverse.size() && m.reverse[i]; };
+  std::vector<bool> r;
+  for (std::size_t i = 1; i < m.route.size(); ++i) r.push_back(flag(i));
+  if (m.pattern == MotionPattern::loop) r.push_back(flag(0));
+  if (m.pattern == MotionPattern::back_and_forth) r.resize(2 * (m.route.size() - 1), false);
+  return r;
+}
+
 }  // namespace sitesim::planning::detail

@@ -49,9 +49,15 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
   // One cycle from route[0] at offset 0, zero-length legs skipped (no dwell).
   Vec2 at = m.route.front();
   double t = 0.0;
-  for (const Vec2& target : detail::cycle_waypoints(m)) {
+  const std::vector<Vec2> waypoints = detail::cycle_waypoints(m);
+  const std::vector<bool> reverse = detail::cycle_reverse(m);
+  std::optional<bool> first_reverse;  // the cycle's first leg: it leaves the lead's last knot
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const Vec2& target = waypoints[i];
     const double len = (target - at).norm();
     if (len <= 1e-12) continue;
+    if (!first_reverse) first_reverse = reverse[i];
+    else cycle_.back().reverse = reverse[i];
     t += len / m.speed;
     cycle_.push_back({t, target, false});
     if (m.dwell > 0.0) {
@@ -62,6 +68,10 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
   }
   period_ = cycle_.empty() ? 0.0 : t;
   repeats_ = m.pattern != MotionPattern::once;
+  if (first_reverse) {
+    lead_.back().reverse = *first_reverse && m.start < end_;
+    if (repeats_) cycle_.back().reverse = *first_reverse;  // its end starts the next cycle
+  }
 }
 
 Trajectory RouteTimeline::window(double t0, double t1) const {
@@ -76,12 +86,13 @@ Trajectory RouteTimeline::window(double t0, double t1) const {
     const double last = std::floor((end_ - start_) / period_);
     c = static_cast<std::int64_t>(std::max(0.0, std::min(std::floor((t0 - start_) / period_), last) - 2.0));
   }
-  Knot prev = c == 0 ? lead_.back() : Knot{start_ + static_cast<double>(c) * period_, cycle_.back().p};
+  Knot prev = c == 0 ? lead_.back()
+                     : Knot{start_ + static_cast<double>(c) * period_, cycle_.back().p, cycle_.back().reverse};
   for (;; ++c) {
     const double base = start_ + static_cast<double>(c) * period_;
     for (const CycleKnot& k : cycle_) {
       const double at = base + k.offset;
-      Knot next{std::min(at, end_), k.p};
+      Knot next{std::min(at, end_), k.p, k.reverse && at < end_};
       if (!k.dwell_end && at >= end_)  // cut while driving: where it is at the end
         next.p = prev.p + (k.p - prev.p) * ((end_ - prev.t) / (at - prev.t));
       if (!f.take(next) || at >= end_) return f.result();

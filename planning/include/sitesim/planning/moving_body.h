@@ -32,6 +32,11 @@ struct MovingBody {
   /// `trajectory`; unset: that travel's. Set when `trajectory` is a window cut
   /// from a longer motion (the heading of the travel before the window).
   std::optional<Vec2> initial_heading{};
+  /// Length (> 0, length units) of the reversing zone of a box body: while it
+  /// drives a piece backwards (Knot::reverse) a second box, `reversing_zone`
+  /// long and the footprint's width, is attached behind its rear; 0: none.
+  /// Ignored for a disk (the loader allows it only with a box footprint).
+  double reversing_zone = 0.0;
 };
 
 /// The heading (unit) a box body has at time t by the rule of BoxFootprint
@@ -42,6 +47,10 @@ Vec2 body_heading(const MovingBody& body, double t);
 /// The direction of the first leg of positive length of `route`, if any.
 std::optional<Vec2> first_leg_heading(const std::vector<Vec2>& route);
 
+/// True when the piece of the body's trajectory holding t (the one that
+/// starts at t when t is a knot time) moves and is driven backwards.
+bool body_reversing(const MovingBody& body, double t);
+
 /// How a scripted body repeats its route (the planning module's own enum;
 /// activities maps the scenario's Pattern onto it).
 enum class MotionPattern {
@@ -51,6 +60,12 @@ enum class MotionPattern {
 };
 
 /// A scripted motion along a route at constant speed.
+struct RouteMotion;
+
+/// The heading of the first leg of positive length of the motion's route
+/// (opposite to its direction when that leg is driven backwards), if any.
+std::optional<Vec2> first_leg_heading(const RouteMotion& motion);
+
 struct RouteMotion {
   std::vector<Vec2> route;      ///< >= 1 point (a single point: it stands there)
   double speed = 1.0;           ///< length units per second, > 0
@@ -58,12 +73,18 @@ struct RouteMotion {
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s; stands where it is from then on
   double dwell = 0.0;           ///< s stopped on arrival at every waypoint, >= 0
+  /// Empty, or one flag per route point: reverse[i] drives the leg arriving
+  /// at route[i] backwards (for `loop`, reverse[0] the closing leg). On the way
+  /// back of back-and-forth every leg is driven forwards (a leg reversed in
+  /// is driven out facing the same way, without turning).
+  std::vector<bool> reverse{};
 };
 
 /// The knots of `motion` covering [min(0, start), horizon] (s): the body stands
 /// at route[0] until `start`, drives each leg at `speed` (zero-length legs are
 /// skipped, without dwell), dwells `dwell` on arrival at each waypoint, and is
-/// cut (with an interpolated knot) at min(until, horizon). Times are
+/// cut (with an interpolated knot) at min(until, horizon); the knot that
+/// starts a reversed leg has Knot::reverse set. Times are
 /// non-decreasing; the result has at least one knot when the route is non-empty.
 Trajectory route_trajectory(const RouteMotion& motion, double horizon);
 

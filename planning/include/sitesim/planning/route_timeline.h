@@ -32,6 +32,7 @@ class RouteTimeline {
     double offset = 0.0;
     Vec2 p{0.0, 0.0};
     bool dwell_end = false;
+    bool reverse = false;  ///< the leg leaving it is driven backwards (Knot::reverse)
   };
 
   std::vector<Knot> lead_;        ///< standing at route[0] until `start` (cut at the end)

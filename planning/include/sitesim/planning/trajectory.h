@@ -11,9 +11,12 @@
 namespace sitesim::planning {
 
 /// One knot of a piecewise-linear trajectory: the position `p` at time `t` (s).
+/// `reverse`: the motion leaving this knot (to the next) is driven backwards,
+/// the body facing away from its motion (docs/spacetime.md, "Reversing").
 struct Knot {
   double t = 0.0;
   Vec2 p{0.0, 0.0};
+  bool reverse = false;
 };
 
 /// A piecewise-linear trajectory through knots with non-decreasing times.
