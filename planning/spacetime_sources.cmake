@@ -9,6 +9,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/region_index.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
+  src/box_pet.cpp
   src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp

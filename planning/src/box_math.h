@@ -103,7 +103,12 @@ struct BodyShape {
   bool boxed = false;
   double R = 0.0;
   double ha = 0.0, hb = 0.0;
-  double reach = 0.0;
+  double reach = 0.0;  ///< covers the reversing zone too
+  /// The reversing zone (docs/spacetime.md, "Reversing"): a box of
+  /// half-length zone_ha and half-width hb whose centre lies zone_offset
+  /// along the heading from the reference point (negative: behind). 0: none.
+  double zone_ha = 0.0;
+  double zone_offset = 0.0;
 };
 
 inline BodyShape body_shape(const MovingBody& body, double worker_radius, double buffer) {
@@ -117,11 +122,44 @@ inline BodyShape body_shape(const MovingBody& body, double worker_radius, double
   s.ha = 0.5 * body.box->length;
   s.hb = 0.5 * body.box->width;
   s.reach = s.R + std::hypot(s.ha, s.hb);
+  if (body.reversing_zone > 0.0) {
+    s.zone_ha = 0.5 * body.reversing_zone;
+    s.zone_offset = -(s.ha + s.zone_ha);
+    s.reach = s.R + std::hypot(s.ha + body.reversing_zone, s.hb);
+  }
   return s;
 }
 
 inline BodyShape body_shape(const MovingBody& body, const RegionQuery& q) {
   return body_shape(body, q.worker_radius, q.safety_buffer);
+}
+
+/// One part of a box body on one motion piece: its core about the point
+/// reference + offset (the heading is constant on a piece, so the part moves
+/// rigidly with the reference point: the same affine preimage, shifted).
+struct PartCore {
+  BodyPart part = BodyPart::body;
+  BoxCore core;
+  Vec2 offset{0.0, 0.0};
+};
+
+/// The parts present on a piece with heading h: the footprint, and on a
+/// piece driven backwards the reversing zone; returns how many (0..2) were
+/// written. A disk has the one part of core 0.
+inline int piece_parts(const BodyShape& s, const Vec2& h, bool reverse, PartCore (&out)[2]) {
+  out[0] = {BodyPart::body, {h, s.ha, s.hb}, Vec2::Zero()};
+  if (!s.boxed || !reverse || s.zone_ha <= 0.0) return 1;
+  out[1] = {BodyPart::reversing_zone, {h, s.zone_ha, s.hb}, Vec2(h * s.zone_offset)};
+  return 2;
+}
+
+/// The exact region piece of one part on worker segment j.
+inline std::optional<RegionPiece> part_piece(const WorkerPath& path, std::size_t j, const Vec2& pa, const Vec2& w,
+                                             double ta, double tb, const BodyShape& s, const PartCore& part) {
+  auto p = s.boxed ? make_piece(path, j, pa + part.offset, w, ta, tb, s.R, part.core.h, part.core.a, part.core.b)
+                   : make_piece(path, j, pa, w, ta, tb, s.R);
+  if (p) p->part = part.part;
+  return p;
 }
 
 }  // namespace sitesim::planning::detail

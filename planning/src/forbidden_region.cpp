@@ -182,18 +182,20 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
         // Exact spatial pre-check: the swept segment must come within reach of the worker segment.
         const Segment ws{path.points()[h.second], path.points()[h.second + 1]};
         if (distance(ws, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
-        auto piece = shape.boxed ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R, headings[k],
-                                              shape.ha, shape.hb)
-                                 : make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
-        if (!piece) continue;
-        piece->body = b;
-        piece->piece = k;
-        out.push_back(*piece);
+        detail::PartCore parts[2];
+        const int n = detail::piece_parts(shape, shape.boxed ? headings[k] : Vec2(1.0, 0.0), mp.reverse, parts);
+        for (int i = 0; i < n; ++i) {
+          auto piece = detail::part_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, shape, parts[i]);
+          if (!piece) continue;
+          piece->body = b;
+          piece->piece = k;
+          out.push_back(*piece);
+        }
       }
     }
   }
   std::sort(out.begin(), out.end(), [](const RegionPiece& x, const RegionPiece& y) {
-    return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+    return std::tie(x.body, x.segment, x.piece, x.part) < std::tie(y.body, y.segment, y.piece, y.part);
   });
   return out;
 }

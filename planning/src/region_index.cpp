@@ -73,17 +73,19 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
       const MotionPiece& mp = pieces_[ref.body][ref.piece];
       const BodyShape& shape = shapes_[ref.body];
       if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= shape.reach) continue;
-      auto piece = shape.boxed ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R,
-                                            headings_[ref.body][ref.piece], shape.ha, shape.hb)
-                               : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape.R);
-      if (!piece) continue;
-      piece->body = ref.body;
-      piece->piece = ref.piece;
-      out.push_back(*piece);
+      PartCore parts[2];
+      const int n = piece_parts(shape, shape.boxed ? headings_[ref.body][ref.piece] : Vec2(1.0, 0.0), mp.reverse, parts);
+      for (int i = 0; i < n; ++i) {
+        auto piece = part_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, shape, parts[i]);
+        if (!piece) continue;
+        piece->body = ref.body;
+        piece->piece = ref.piece;
+        out.push_back(*piece);
+      }
     }
   }
   std::sort(out.begin(), out.end(), [](const RegionPiece& x, const RegionPiece& y) {
-    return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+    return std::tie(x.body, x.segment, x.piece, x.part) < std::tie(y.body, y.segment, y.piece, y.part);
   });
   return out;
 }
@@ -100,10 +102,17 @@ bool RegionIndex::blocked_throughout(const Vec2& p, double t0, double t1) const 
     double lo = mp.ta, hi = mp.tb;
     const double ww = mp.w.squaredNorm();
     if (shape.boxed) {
-      // dist(d0 - w (t - ta), box) < R: the rounded rectangle's chord.
-      auto c = core_chord({headings_[ref.body][ref.piece], shape.ha, shape.hb}, R, d0, -mp.w);
-      if (!c) continue;
-      if (ww != 0.0) lo = std::max(lo, mp.ta + c->lo), hi = std::min(hi, mp.ta + c->hi);
+      // dist(d0 - w (t - ta), part) < R: the rounded rectangle's chord, per part.
+      PartCore parts[2];
+      const int n = piece_parts(shape, headings_[ref.body][ref.piece], mp.reverse, parts);
+      for (int i = 0; i < n; ++i) {
+        auto c = core_chord(parts[i].core, R, d0 - parts[i].offset, -mp.w);
+        if (!c) continue;
+        double plo = mp.ta, phi = mp.tb;
+        if (ww != 0.0) plo = std::max(plo, mp.ta + c->lo), phi = std::min(phi, mp.ta + c->hi);
+        if (plo < phi) spans.emplace_back(plo, phi);
+      }
+      continue;
     } else if (ww == 0.0) {
       if (d0.squaredNorm() >= R * R) continue;
     } else {

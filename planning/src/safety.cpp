@@ -2,6 +2,7 @@
 #include "sitesim/planning/safety.h"
 
 #include "box_math.h"
+#include "box_pet.h"
 #include "motion_pieces.h"
 
 #include <algorithm>
@@ -142,36 +143,54 @@ std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, 
   return best;
 }
 
-/// Conflicts and closest approach of the worker with one body. A box body's
-/// separation is the distance from the worker's centre to its rectangle
-/// (the heading of the body's piece at the interval's midpoint).
-void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
-                   std::size_t index, SafetyReport& out, bool summaries) {
-  BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
-  const detail::BodyShape shape = detail::body_shape(body, rw, buffer);
-  const double R = shape.R * (1.0 - 1e-9);
-  std::vector<detail::MotionPiece> pieces;
-  std::vector<Vec2> headings;
-  if (shape.boxed) {
-    pieces = detail::motion_pieces(body.trajectory);
-    headings = detail::piece_headings(pieces, body.initial_heading);
+/// Extends the last conflict of `found` or opens a new one for the open
+/// span (ta + lo, ta + hi) whose closest approach is (ta + tmin, dmin).
+Conflict* add_span(std::vector<Conflict>& found, std::size_t index, BodyPart part, double b, double e, double dmin,
+                   double tmin, const Vec2& at) {
+  if (!found.empty() && b <= found.back().end + 1e-9) {
+    Conflict& c = found.back();
+    c.end = e;
+    if (dmin < c.min_separation) c.min_separation = dmin, c.min_time = tmin, c.at = at;
+    return nullptr;
   }
-  const std::vector<double> ts =
-      breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
-  std::vector<Conflict> found;
+  Conflict c;
+  c.body = index;
+  c.part = part;
+  c.begin = b;
+  c.end = e;
+  c.min_separation = dmin;
+  c.min_time = tmin;
+  c.at = at;
+  found.push_back(c);
+  return &found.back();
+}
+
+/// Conflicts and closest approach of the worker with a box body, part by
+/// part: its rectangle, and its reversing zone's while it reverses (the
+/// heading of the body's piece at the interval's midpoint). The summary's
+/// separation is to the body's own rectangle.
+void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, const detail::BodyShape& shape,
+                  std::size_t index, BodySafety& summary, std::vector<Conflict>& out) {
+  const double R = shape.R * (1.0 - 1e-9);
+  const std::vector<detail::MotionPiece> pieces = detail::motion_pieces(body.trajectory);
+  const std::vector<Vec2> headings = detail::piece_headings(pieces, body.initial_heading);
+  const std::vector<double> ts = breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+  std::vector<Conflict> found[2];
   for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
     const double ta = ts[i], tb = ts[i + 1], T = tb - ta;
     const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
-    const Vec2 d0 = m.w0 - m.b0, v = m.vw - m.vb;
-    const double vv = v.squaredNorm();
-    if (shape.boxed) {
-      const double tm = 0.5 * (ta + tb);
-      auto it = std::upper_bound(pieces.begin(), pieces.end(), tm,
-                                 [](double t, const detail::MotionPiece& p) { return t < p.ta; });
-      const std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
-      const detail::BoxCore core{headings.empty() ? Vec2(1.0, 0.0) : headings[k], shape.ha, shape.hb};
+    const double tm = 0.5 * (ta + tb);
+    auto it = std::upper_bound(pieces.begin(), pieces.end(), tm,
+                               [](double t, const detail::MotionPiece& p) { return t < p.ta; });
+    const std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
+    detail::PartCore parts[2];
+    const int n = detail::piece_parts(shape, headings.empty() ? Vec2(1.0, 0.0) : headings[k],
+                                      !pieces.empty() && pieces[k].reverse, parts);
+    for (int pi = 0; pi < n; ++pi) {
+      const detail::BoxCore& core = parts[pi].core;
+      const Vec2 d0 = m.w0 - m.b0 - parts[pi].offset, v = m.vw - m.vb;
       const auto [tmin, dmin] = box_closest(core, d0, v, T);
-      if (dmin < summary.min_separation) {
+      if (parts[pi].part == BodyPart::body && dmin < summary.min_separation) {
         summary.min_separation = dmin;
         summary.min_time = ta + tmin;
         summary.at = m.w0 + m.vw * tmin;
@@ -181,72 +200,73 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;
-      const double b = ta + lo, e = ta + hi;
-      if (!found.empty() && b <= found.back().end + 1e-9) {
-        Conflict& fc = found.back();
-        fc.end = e;
-        if (dmin < fc.min_separation) {
-          fc.min_separation = dmin, fc.min_time = ta + tmin, fc.at = m.w0 + m.vw * tmin;
-        }
-        continue;
-      }
-      Conflict fc;
-      fc.body = index;
-      fc.begin = b;
-      fc.end = e;
-      fc.min_separation = dmin;
-      fc.min_time = ta + tmin;
-      fc.at = m.w0 + m.vw * tmin;
-      // Time to contact with the box itself (separation r_worker), velocities of the onset kept.
+      Conflict* fc = add_span(found[pi], index, parts[pi].part, ta + lo, ta + hi, dmin, ta + tmin, m.w0 + m.vw * tmin);
+      if (!fc) continue;
+      // Time to contact with the part's rectangle itself (separation r_worker), velocities of the onset kept.
       const Vec2 dl = d0 + v * lo;
       if (detail::core_dist2(core, dl) <= rw * rw) {
-        fc.ttc = 0.0;
+        fc->ttc = 0.0;
       } else if (auto touch = detail::core_chord(core, rw, dl, v); touch && touch->lo >= 0.0) {
-        fc.ttc = touch->lo;
+        fc->ttc = touch->lo;
       }
-      found.push_back(fc);
-      continue;
     }
-    const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
-    const double dmin = (d0 + v * tmin).norm();
-    if (dmin < summary.min_separation) {
-      summary.min_separation = dmin;
-      summary.min_time = ta + tmin;
-      summary.at = m.w0 + m.vw * tmin;
-    }
-    if (dmin >= R) continue;
-    // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
-    double lo = 0.0, hi = T;
-    if (vv > 0.0) {
-      const double perp = d0.x() * v.y() - d0.y() * v.x();
-      const double half = std::sqrt(std::max(0.0, R * R - perp * perp / vv) / vv);
-      const double mid = -d0.dot(v) / vv;
-      lo = std::max(0.0, mid - half);
-      hi = std::min(T, mid + half);
-    }
-    if (hi <= lo) continue;
-    const double b = ta + lo, e = ta + hi;
-    if (!found.empty() && b <= found.back().end + 1e-9) {
-      Conflict& c = found.back();
-      c.end = e;
-      if (dmin < c.min_separation) {
-        c.min_separation = dmin, c.min_time = ta + tmin, c.at = m.w0 + m.vw * tmin;
-      }
-      continue;
-    }
-    Conflict c;
-    c.body = index;
-    c.begin = b;
-    c.end = e;
-    c.min_separation = dmin;
-    c.min_time = ta + tmin;
-    c.at = m.w0 + m.vw * tmin;
-    c.ttc = first_contact(d0 + v * lo, v, rw + body.radius);
-    found.push_back(c);
   }
-  for (Conflict& c : found) {
-    c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
-    summary.exposure += c.end - c.begin;
+  for (auto& f : found) {
+    for (Conflict& c : f) {
+      c.pet = detail::box_post_encroachment(worker, body, shape, c.part, c.begin, c.end, worker.start_time(),
+                                            worker.end_time());
+    }
+    out.insert(out.end(), f.begin(), f.end());
+  }
+}
+
+/// Conflicts and closest approach of the worker with one body.
+void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
+                   std::size_t index, SafetyReport& out, bool summaries) {
+  BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
+  const detail::BodyShape shape = detail::body_shape(body, rw, buffer);
+  const double R = shape.R * (1.0 - 1e-9);
+  std::vector<Conflict> found;
+  if (shape.boxed) {
+    evaluate_box(worker, rw, body, shape, index, summary, found);
+  } else {
+    const std::vector<double> ts = breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+    for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+      const double ta = ts[i], tb = ts[i + 1], T = tb - ta;
+      const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
+      const Vec2 d0 = m.w0 - m.b0, v = m.vw - m.vb;
+      const double vv = v.squaredNorm();
+      const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
+      const double dmin = (d0 + v * tmin).norm();
+      if (dmin < summary.min_separation) {
+        summary.min_separation = dmin;
+        summary.min_time = ta + tmin;
+        summary.at = m.w0 + m.vw * tmin;
+      }
+      if (dmin >= R) continue;
+      // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
+      double lo = 0.0, hi = T;
+      if (vv > 0.0) {
+        const double perp = d0.x() * v.y() - d0.y() * v.x();
+        const double half = std::sqrt(std::max(0.0, R * R - perp * perp / vv) / vv);
+        const double mid = -d0.dot(v) / vv;
+        lo = std::max(0.0, mid - half);
+        hi = std::min(T, mid + half);
+      }
+      if (hi <= lo) continue;
+      Conflict* c = add_span(found, index, BodyPart::body, ta + lo, ta + hi, dmin, ta + tmin, m.w0 + m.vw * tmin);
+      if (c) c->ttc = first_contact(d0 + v * lo, v, rw + body.radius);
+    }
+    for (Conflict& c : found) c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
+  }
+  // Time in conflict with any part: the union of the spans (a body's and its zone's may overlap).
+  std::vector<std::pair<double, double>> spans;
+  for (const Conflict& c : found) spans.emplace_back(c.begin, c.end);
+  std::sort(spans.begin(), spans.end());
+  double reach = -kInf;
+  for (const auto& [b, e] : spans) {
+    summary.exposure += std::max(0.0, e - std::max(b, reach));
+    reach = std::max(reach, e);
   }
   summary.conflicts = found.size();
   out.exposure += summary.exposure;
@@ -256,7 +276,7 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
 
 void sort_conflicts(SafetyReport& out) {
   std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
-    return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
+    return std::tie(x.begin, x.body, x.part) < std::tie(y.begin, y.body, y.part);
   });
 }
 

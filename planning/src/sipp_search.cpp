@@ -340,7 +340,7 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
       const double from_t = it->second.depart;
       for (RegionPiece& p : index.regions_after(path, from_t, it->second.until, cap)) all.push_back(p);
       std::sort(all.begin(), all.end(), [](const RegionPiece& x, const RegionPiece& y) {
-        return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+        return std::tie(x.body, x.segment, x.piece, x.part) < std::tie(y.body, y.segment, y.piece, y.part);
       });
       it->second = ArcRegions(std::move(all), v);
       it->second.depart = from_t;

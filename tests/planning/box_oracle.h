@@ -18,39 +18,72 @@
 
 namespace sitesim::planning::box_oracle {
 
-/// Heading at time t: the direction of the knot pair holding t when it moves;
-/// standing, the last travel's before t; before any travel, the first
-/// travel's (or the body's initial heading); +x when it never moves.
+/// Heading at time t: the direction of the knot pair holding t when it moves
+/// (its opposite when the pair is driven backwards: Knot::reverse of its
+/// first knot); standing, the last travel's before t; before any travel, the
+/// first travel's (or the body's initial heading); +x when it never moves.
 inline Vec2 heading(const MovingBody& b, double t) {
   const auto& k = b.trajectory.knots;
   auto moving = [&](std::size_t i) { return k[i + 1].t > k[i].t && (k[i + 1].p - k[i].p).norm() > 1e-12; };
+  auto facing = [&](std::size_t i) {
+    const Vec2 d = (k[i + 1].p - k[i].p).normalized();
+    return k[i].reverse ? Vec2(-d) : d;
+  };
   std::optional<std::size_t> last, first;
   for (std::size_t i = 0; i + 1 < k.size(); ++i) {
     if (!moving(i)) continue;
     if (!first) first = i;
     if (k[i].t <= t) last = i;
   }
-  if (last) return (k[*last + 1].p - k[*last].p).normalized();
+  if (last) return facing(*last);
   if (b.initial_heading) return *b.initial_heading;
-  if (first) return (k[*first + 1].p - k[*first].p).normalized();
+  if (first) return facing(*first);
   return Vec2(1.0, 0.0);
 }
 
-/// Distance from p to the body at time t: to its rectangle (0 inside) for a
-/// box, to its centre for a disk.
-inline double separation(const MovingBody& b, const Vec2& p, double t) {
+/// Distance from p to the oriented rectangle centred at c, unit heading h,
+/// half-length a along h and half-width w across (Boost.Geometry).
+inline double rectangle_distance(const Vec2& p, const Vec2& c, const Vec2& h, double a, double w) {
   namespace bg = boost::geometry;
   using P = bg::model::d2::point_xy<double>;
-  const Vec2 c = b.trajectory.position(t);
-  if (!b.box) return (p - c).norm();
-  const Vec2 h = heading(b, t), n(-h.y(), h.x());
-  const double a = 0.5 * b.box->length, w = 0.5 * b.box->width;
+  const Vec2 n(-h.y(), h.x());
   bg::model::polygon<P, false> poly;  // counter-clockwise
   for (const auto& [x, y] : {std::pair(a, -w), std::pair(a, w), std::pair(-a, w), std::pair(-a, -w), std::pair(a, -w)}) {
     const Vec2 q = c + h * x + n * y;
     bg::append(poly.outer(), P(q.x(), q.y()));
   }
   return bg::distance(P(p.x(), p.y()), poly);
+}
+
+/// True when a knot pair driven backwards and moving holds t (closed: at
+/// its ends too, so the oracle never misses the zone at an instant).
+inline bool reversing(const MovingBody& b, double t) {
+  const auto& k = b.trajectory.knots;
+  for (std::size_t i = 0; i + 1 < k.size(); ++i)
+    if (k[i].reverse && k[i + 1].t > k[i].t && k[i].t <= t && t <= k[i + 1].t && (k[i + 1].p - k[i].p).norm() > 1e-12)
+      return true;
+  return false;
+}
+
+/// Distance from p to the reversing zone at t (the rectangle reversing_zone
+/// long, the footprint's width, behind the rear), +inf while it has none.
+inline double zone_separation(const MovingBody& b, const Vec2& p, double t) {
+  if (!b.box || b.reversing_zone <= 0.0 || !reversing(b, t)) return INFINITY;
+  const Vec2 h = heading(b, t), c = b.trajectory.position(t) - h * (0.5 * b.box->length + 0.5 * b.reversing_zone);
+  return rectangle_distance(p, c, h, 0.5 * b.reversing_zone, 0.5 * b.box->width);
+}
+
+/// Distance from p to the body at time t: to its rectangle (0 inside) for a
+/// box, to its centre for a disk.
+inline double separation(const MovingBody& b, const Vec2& p, double t) {
+  const Vec2 c = b.trajectory.position(t);
+  if (!b.box) return (p - c).norm();
+  return rectangle_distance(p, c, heading(b, t), 0.5 * b.box->length, 0.5 * b.box->width);
+}
+
+/// The smaller of separation() and zone_separation(): what the worker must keep.
+inline double nearest(const MovingBody& b, const Vec2& p, double t) {
+  return std::min(separation(b, p, t), zone_separation(b, p, t));
 }
 
 /// The distance below which the worker conflicts with the body.
@@ -81,6 +114,33 @@ inline oracle::Instance random_box_instance(std::mt19937& rng) {
   return in;
 }
 
+/// random_box_instance with reversing: each leg of a body's route driven
+/// backwards with probability 1/2 (back-and-forth: the way out; loop: the
+/// closing leg too) and a reversing zone 1..6 long behind it.
+inline oracle::Instance random_reversing_instance(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0), zone(1.0, 6.0),
+      u(0.0, 1.0);
+  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3), nroute(2, 3);
+  std::vector<Vec2> pts;
+  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
+  oracle::Instance in{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)};
+  const int n = nbody(rng);
+  for (int b = 0; b < n; ++b) {
+    RouteMotion m;
+    for (int k = nroute(rng); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
+    m.speed = sp(rng);
+    m.pattern = u(rng) < 0.5 ? MotionPattern::back_and_forth : MotionPattern::loop;
+    m.start = 10.0 * u(rng);
+    m.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    for (std::size_t k = 0; k < m.route.size(); ++k)
+      m.reverse.push_back((k > 0 || m.pattern == MotionPattern::loop) && u(rng) < 0.5);
+    MovingBody body{"b" + std::to_string(b), 0.0, route_trajectory(m, 400.0), BoxFootprint{len(rng), wid(rng)},
+                    first_leg_heading(m), zone(rng)};
+    in.bodies.push_back(body);
+  }
+  return in;
+}
+
 /// The same bodies as disks of the circumscribed radius.
 inline std::vector<MovingBody> circumscribed(const std::vector<MovingBody>& bodies) {
   std::vector<MovingBody> out;
@@ -102,9 +162,9 @@ inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt,
     for (const auto& b : in.bodies) {
       // Cheap reject first: the centre farther than the circumradius + threshold.
       const double reach = threshold(b, in.rw, in.buffer) + margin +
-                           (b.box ? std::hypot(0.5 * b.box->length, 0.5 * b.box->width) : 0.0);
+                           (b.box ? std::hypot(0.5 * b.box->length + b.reversing_zone, 0.5 * b.box->width) : 0.0);
       if ((pos[i] - b.trajectory.position(t)).norm() >= reach) continue;
-      if (separation(b, pos[i], t) < threshold(b, in.rw, in.buffer) + margin) return false;
+      if (nearest(b, pos[i], t) < threshold(b, in.rw, in.buffer) + margin) return false;
     }
     return true;
   };
@@ -132,7 +192,7 @@ inline double sampled_clearance(const oracle::Instance& in, const VelocityPlan& 
   double worst = INFINITY;
   for (double t = p.depart; t <= p.arrive; t += step) {
     for (const auto& b : in.bodies) {
-      worst = std::min(worst, separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
+      worst = std::min(worst, nearest(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
     }
   }
   return worst;

@@ -5,6 +5,7 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   forbidden_region_test.cpp
   safety_test.cpp
   box_body_test.cpp
+  reversing_test.cpp
   velocity_plan_test.cpp
   velocity_plan_oracle_test.cpp
   velocity_sweep_test.cpp

@@ -18,6 +18,7 @@
 /// preimage is convex, bounded by segments (the images of the box's sides) and
 /// elliptic arcs (the images of its rounded corners).
 
+#include "sitesim/planning/body_part.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <cstddef>
@@ -57,6 +58,9 @@ struct RegionPiece {
   double ha = 0.0;   ///< a box's half-length along h (0 for a disk)
   double hb = 0.0;   ///< a box's half-width across h (0 for a disk)
   StBox box;         ///< bounding box of the piece (the paper's quadrilateral)
+  /// The part of the body: its footprint, or (a reversing box) the zone
+  /// behind it, whose piece has the zone's centre in `e` and its half-length in `ha`.
+  BodyPart part = BodyPart::body;
 
   /// True when the body parks (w = 0): the piece is a vertical band of s.
   bool parked() const;
@@ -84,7 +88,7 @@ struct RegionQuery {
   double horizon = 1e300;       ///< s: body pieces that start after it are ignored
 };
 
-/// All non-empty pieces, in (body, segment, piece) order. Pairs that cannot
+/// All non-empty pieces, in (body, segment, piece, part) order. Pairs that cannot
 /// interact are skipped through a 3-D R-tree over (x, y, t) boxes: a worker
 /// segment's box grown by R and spanning [depart + s_j / speed, horizon]
 /// against each body piece's swept box and time window (no all-pairs loop).

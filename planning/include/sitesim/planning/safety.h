@@ -7,6 +7,7 @@
 /// rectangle (0 inside), its threshold r_worker + buffer (docs/spacetime.md,
 /// "Box bodies").
 
+#include "sitesim/planning/body_part.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <cstddef>
@@ -29,17 +30,24 @@ struct Conflict {
   std::optional<double> ttc;
   /// Post-encroachment time: |t_body - t_worker| at the point where the two
   /// centre paths travelled during the conflict cross (the smallest over
-  /// crossings); nullopt when they do not cross.
+  /// crossings); nullopt when they do not cross. A box part: the smallest
+  /// time between the worker's centre passing a point (during the conflict)
+  /// and the part's rectangle covering it (during the worker's trip), one
+  /// leaving the shared area and the other entering it; 0 when the rectangle
+  /// covers the worker's centre, nullopt when it covers none of its points.
   std::optional<double> pet;
+  /// The part of the body involved: its footprint, or the reversing zone of
+  /// a reversing box (then separations are to the zone's rectangle).
+  BodyPart part = BodyPart::body;
 };
 
 /// Per-body summary over the whole worker trajectory.
 struct BodySafety {
   std::size_t body = 0;
-  double min_separation = 0.0;  ///< over the worker's time span (+inf if empty)
+  double min_separation = 0.0;  ///< over the worker's time span (+inf if empty); a box: to its own rectangle
   double min_time = 0.0;        ///< s
   Vec2 at{0.0, 0.0};            ///< worker position at min_time
-  double exposure = 0.0;        ///< s spent in conflict with this body
+  double exposure = 0.0;        ///< s spent in conflict with this body (any part: the union of the spans)
   std::size_t conflicts = 0;
 };
 
