@@ -12,14 +12,16 @@ planning::RouteMotion route_motion(const Equipment& e) {
   m.start = e.start;
   m.until = e.until;
   m.dwell = e.dwell;
+  m.reverse = e.reverse;
   return m;
 }
 
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& sc, double horizon) {
   std::vector<planning::MovingBody> out;
   for (const Equipment& e : sc.equipment) {
-    out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(e), horizon), e.footprint,
-                   planning::first_leg_heading(e.route)});
+    const planning::RouteMotion m = route_motion(e);
+    out.push_back({e.id, e.radius, planning::route_trajectory(m, horizon), e.footprint, planning::first_leg_heading(m),
+                   e.reversing_zone});
   }
   return out;
 }

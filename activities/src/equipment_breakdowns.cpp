@@ -13,9 +13,14 @@ namespace {
 
 using planning::Knot;
 
-void add_knot(std::vector<Knot>& out, double t, const planning::Vec2& p) {
-  if (!out.empty() && out.back().t == t && out.back().p == p) return;
-  out.push_back({t, p});
+// `reverse`: the motion leaving the knot is driven backwards (the last word
+// for a knot added twice: it is what follows).
+void add_knot(std::vector<Knot>& out, double t, const planning::Vec2& p, bool reverse = false) {
+  if (!out.empty() && out.back().t == t && out.back().p == p) {
+    out.back().reverse = reverse;
+    return;
+  }
+  out.push_back({t, p, reverse});
 }
 
 }  // namespace
@@ -48,10 +53,10 @@ FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures,
       ++out.breakdowns;
       out.repair_time += std::min(repair, end - (fail + shift));
       shift += repair;
-      add_knot(knots, fail + shift, at);
+      add_knot(knots, fail + shift, at, a.reverse);  // then on along the leg, as it was driven
       fail += sample(failures, b.every);
     }
-    add_knot(knots, scripted[i].t + (scripted[i].t >= e.start ? shift : 0.0), scripted[i].p);
+    add_knot(knots, scripted[i].t + (scripted[i].t >= e.start ? shift : 0.0), scripted[i].p, scripted[i].reverse);
   }
   // Cut at the end of the motion, with an interpolated knot there.
   auto past = std::find_if(knots.begin(), knots.end(), [&](const Knot& k) { return k.t > end; });

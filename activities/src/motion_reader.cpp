@@ -5,12 +5,27 @@
 #include <limits>
 
 namespace sitesim::activities::detail {
-std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names) {
+std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names,
+                                                       std::vector<bool>* reverse) {
   if (!r_.expect_sequence(f, 2)) return std::nullopt;
   std::vector<Vec2> pts;
   bool ok = true;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
-    const Field pf = r_.item(f, i);
+    Field pf = r_.item(f, i);
+    if (reverse) {
+      // {reverse: P}: the leg arriving at P is driven backwards (docs/scenario-format.md).
+      const bool rev = pf.node.IsMap();
+      if (rev) {
+        const Field inner = r_.child(pf, "reverse");
+        if (pf.node.size() != 1 || !inner.present()) {
+          r_.diags().error(pf.node, pf.path, "a route point is [x, y], a name from site.points, or {reverse: POINT}");
+          ok = false;
+          continue;
+        }
+        pf = inner;
+      }
+      reverse->push_back(rev);
+    }
     auto p = r_.point(pf, &sc_.site);
     if (!p) {
       ok = false;
@@ -90,6 +105,21 @@ void ScenarioParser::body_shape(const Field& entry, const char* footprint_sectio
   if (b.length > 0.0 && b.width > 0.0) box = b;
 }
 
+void ScenarioParser::reversing_zone(const Field& entry, const std::optional<planning::BoxFootprint>& box,
+                                    bool reverses, double& zone) {
+  const Field z = r_.child(entry, "reversing_zone");
+  if (!z.present()) return;
+  auto v = r_.number(z);
+  if (!v || !r_.positive(z, *v)) return;
+  if (!box) {
+    // A disk has no rear: the zone is a box behind a box footprint.
+    r_.diags().error(z.node, z.path, "a reversing zone needs a box 'footprint' (a disk has no rear)");
+    return;
+  }
+  if (!reverses) r_.diags().warning(z.node, z.path, "no leg is driven backwards: the reversing zone never appears");
+  zone = *v;
+}
+
 void ScenarioParser::equipment(const Field& f) {
   if (!r_.expect_sequence(f)) return;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
@@ -102,7 +132,8 @@ void ScenarioParser::equipment(const Field& f) {
     positive_numbers(e, {{"speed", &q.speed}});
     warn_fast(e, q.speed, 40.0, "site equipment drives");
     const Field rt = r_.child(e, "route");
-    if (auto pts = r_.require(rt) ? route(rt) : std::nullopt) {
+    std::vector<bool> reverse;
+    if (auto pts = r_.require(rt) ? route(rt, nullptr, &reverse) : std::nullopt) {
       q.route = *pts;
       for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {});
     }
@@ -110,6 +141,15 @@ void ScenarioParser::equipment(const Field& f) {
       if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
         q.pattern = *v == "once" ? Pattern::once : *v == "loop" ? Pattern::loop : Pattern::back_and_forth;
     }
+    if (reverse.size() == q.route.size() && std::find(reverse.begin(), reverse.end(), true) != reverse.end()) {
+      if (reverse.front() && q.pattern != Pattern::loop) {
+        // Only a loop's closing leg arrives at the first point.
+        r_.diags().error(r_.item(rt, 0).node, r_.item(rt, 0).path,
+                         "no leg arrives at the first point of a route that is not a loop: nothing to drive backwards");
+      }
+      q.reverse = std::move(reverse);
+    }
+    reversing_zone(e, q.footprint, !q.reverse.empty(), q.reversing_zone);
     std::vector<Vec2> driven = q.route;
     if (!q.route.empty()) {
       if (q.pattern == Pattern::loop) driven.push_back(q.route.front());  // the closing leg is driven too
@@ -164,13 +204,15 @@ void ScenarioParser::resources(const Field& f) {
 std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   if (!r_.expect_map(f, "fleets.*.cycle.*")) return std::nullopt;
   const Field use = r_.child(f, "use");
-  const Field travel = r_.child(f, "travel");
+  const Field forward = r_.child(f, "travel");
+  const Field backward = r_.child(f, "reverse");
   const Field delay = r_.child(f, "delay");
-  const int kinds = int(use.present()) + int(travel.present()) + int(delay.present());
+  const int kinds = int(use.present()) + int(forward.present()) + int(backward.present()) + int(delay.present());
   if (kinds != 1) {
-    r_.diags().error(f.node, f.path, "a cycle step has exactly one of 'use', 'travel' or 'delay'");
+    r_.diags().error(f.node, f.path, "a cycle step has exactly one of 'use', 'travel', 'reverse' or 'delay'");
     return std::nullopt;
   }
+  const Field& travel = backward.present() ? backward : forward;
   CycleStep step;
   const Field dur = r_.child(f, "duration");
   if (use.present()) {
@@ -195,6 +237,7 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
     return step;
   }
   step.kind = CycleStep::Kind::travel;
+  step.reverse = backward.present();
   auto pts = route(travel, &step.route_names);
   if (!pts) return std::nullopt;
   step.route = *pts;
@@ -247,11 +290,15 @@ void ScenarioParser::fleets(const Field& f) {
         auto s = cycle_step(r_.item(cyc, k));
         if (!s) continue;
         if (s->kind == CycleStep::Kind::travel)
-          travels.push_back({r_.child(r_.item(cyc, k), "travel"), s->route, 0, sc_.fleets.size(), fl.cycle.size()});
+          travels.push_back({r_.child(r_.item(cyc, k), s->reverse ? "reverse" : "travel"), s->route, 0,
+                             sc_.fleets.size(), fl.cycle.size()});
         fl.cycle.push_back(*s);
       }
     }
     if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
+    reversing_zone(e, fl.footprint,
+                   std::any_of(fl.cycle.begin(), fl.cycle.end(), [](const CycleStep& c) { return c.reverse; }),
+                   fl.reversing_zone);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (fl.id.empty()) continue;

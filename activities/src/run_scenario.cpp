@@ -166,9 +166,10 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   rep.trips = detail::list_trips(sc, rep.outcome);
   std::vector<detail::BodyTimeline::Entry> bodies;
   for (const Equipment& e : sc.equipment) {
-    const auto heading = planning::first_leg_heading(e.route);
+    const auto heading = planning::first_leg_heading(route_motion(e));
     if (!e.breakdowns) {
-      bodies.push_back({{e.id, e.radius, {}, e.footprint, heading}, planning::RouteTimeline(route_motion(e), sc.run.horizon)});
+      bodies.push_back({{e.id, e.radius, {}, e.footprint, heading, e.reversing_zone},
+                        planning::RouteTimeline(route_motion(e), sc.run.horizon)});
       continue;
     }
     // Its own stream, made only for a body that fails: other streams keep their draws.
@@ -176,7 +177,7 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
         engine::make_stream(seed, static_cast<std::uint64_t>(number), "breakdowns/equipment/" + e.id);
     detail::FailingMotion m = detail::failing_motion(e, failures, sc.run.horizon);
     rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
-    bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
+    bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading, e.reversing_zone}, std::nullopt});
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies));

@@ -87,7 +87,12 @@ class ScenarioParser {
   void fleets(const Field& f);
   std::optional<CycleStep> cycle_step(const Field& f);
   std::optional<Breakdowns> breakdowns(const Field& f, const char* section);
-  std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr);
+  /// A route's points; with `reverse`, items may be {reverse: POINT} (one flag per point).
+  std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr,
+                                         std::vector<bool>* reverse = nullptr);
+  /// `reversing_zone` of an equipment or fleet entry: positive, only with a box footprint.
+  void reversing_zone(const Field& entry, const std::optional<planning::BoxFootprint>& box, bool reverses,
+                      double& zone);
   void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present);
   void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
   /// Every leg of `route` inside the site boundary (obstacles aside).

@@ -170,6 +170,8 @@ class ScheduleModel {
             const double dt = (target - unit.pos).norm() / fleet.speed;
             if (dt <= 0.0) continue;
             add_knot(unit, sim_.now(), unit.pos);
+            // A `reverse` step drives its route's legs backwards; the drive to its first point forwards.
+            unit.trajectory.knots.back().reverse = step.reverse && k > 0;
             unit.busy += dt;
             unit.busy_until = sim_.now() + dt;
             co_await sim_.timeout(dt);
@@ -214,6 +216,7 @@ class ScheduleModel {
                 add_knot(unit, sim_.now(), unit.pos);
               }
               add_knot(unit, sim_.now(), unit.pos);
+              unit.trajectory.knots.back().reverse = step.reverse && k > 0;
               const double run = operate(unit, left);
               co_await sim_.timeout(run);
               left -= run;  // exactly 0 after the last stretch
@@ -323,7 +326,7 @@ class ScheduleModel {
       fr.breakdowns += fs.units[u].breakdowns;
       fr.repair_time += fs.units[u].repair_time - std::max(0.0, fs.units[u].repair_until - sim_.now());
       out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory,
-                           sc_.fleets[f].footprint});
+                           sc_.fleets[f].footprint, std::nullopt, sc_.fleets[f].reversing_zone});
     }
     const double active = fs.active + (fs.working_since ? sim_.now() - *fs.working_since : 0.0);
     fr.worked = active;

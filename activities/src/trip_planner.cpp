@@ -43,7 +43,7 @@ void add_conflicts(PlannedTrip& out, const planning::SafetyReport& report, const
                    bool residual) {
   for (const auto& c : report.conflicts) {
     out.conflicts.push_back({out.record.index, out.record.worker, bodies[c.body].id, residual, c.begin, c.end,
-                             c.min_separation, c.at, c.ttc, c.pet});
+                             c.min_separation, c.at, c.ttc, c.pet, c.part});
   }
 }
 
@@ -86,7 +86,7 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
   std::vector<planning::MovingBody> out;
   out.reserve(bodies_.size());
   for (const auto& [b, route] : bodies_) {
-    planning::MovingBody s{b.id, b.radius, {}, b.box};
+    planning::MovingBody s{b.id, b.radius, {}, b.box, std::nullopt, b.reversing_zone};
     if (b.box) s.initial_heading = heading_before(b, route ? &*route : nullptr, t0);
     if (route) {
       s.trajectory = route->window(t0, t1);

@@ -99,6 +99,10 @@ struct Equipment {
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s, > start; stands where it is after
   double dwell = 0.0;           ///< s stopped at every waypoint, >= 0
+  /// Empty, or one flag per route point: the leg arriving there is driven
+  /// backwards (`{reverse: P}`; planning::RouteMotion::reverse).
+  std::vector<bool> reverse;
+  double reversing_zone = 0.0;  ///< m behind a box body while it reverses; 0: none
   /// None: it never fails. Else it stands for each repair where it failed and
   /// then goes on along its route (the rest of the motion shifts later).
   std::optional<Breakdowns> breakdowns;
@@ -119,6 +123,7 @@ struct CycleStep {
   Distribution duration;     ///< use, delay
   std::vector<Vec2> route;   ///< travel: >= 2 points
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
+  bool reverse = false;      ///< travel written `reverse:`: the route's legs driven backwards
 };
 
 /// `count` identical units driven by the discrete-event model.
@@ -131,6 +136,7 @@ struct Fleet {
   Vec2 start_at{0.0, 0.0};
   std::vector<CycleStep> cycle;  ///< non-empty
   std::optional<Breakdowns> breakdowns;  ///< none: the units never fail
+  double reversing_zone = 0.0;  ///< behind a box unit while it reverses; 0: none
   SourceMark mark;
 };
 
