@@ -40,7 +40,8 @@ std::vector<BodyKnot> window_knots(const planning::RouteTimeline& route, double 
 std::vector<double> knot_headings(const std::vector<Knot>& knots) {
   std::vector<std::optional<double>> leaving(knots.size());
   for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const planning::Vec2 d = knots[i + 1].p - knots[i].p;
+    planning::Vec2 d = knots[i + 1].p - knots[i].p;
+    if (knots[i].reverse) d = -d;  // driven backwards: it faces away from its motion
     if (d.x() != 0.0 || d.y() != 0.0) leaving[i] = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
   }
   double kept = 0.0;  // before any travel: the first travel's heading

@@ -12,7 +12,8 @@
 namespace sitesim::activities::detail {
 
 /// Headings (degrees counter-clockwise from +x) of consecutive knots of one
-/// motion: the direction of the travel leaving a knot; a standing knot keeps
+/// motion: the direction of the travel leaving a knot (its opposite when that
+/// travel is driven backwards: where the body faces); a standing knot keeps
 /// the last travel's; before any travel, the first travel's; 0 if it never moves.
 std::vector<double> knot_headings(const std::vector<planning::Knot>& knots);
 
