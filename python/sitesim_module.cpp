@@ -138,6 +138,7 @@ void conflict_columns(const act::ReplicationResult& rep, Columns& c) {
     c.add("y", k.at.y());
     c.add("ttc", k.ttc.value_or(kNaN));
     c.add("pet", k.pet.value_or(kNaN));
+    c.add("part", std::string(sitesim::planning::body_part_name(k.part)));
   }
 }
 

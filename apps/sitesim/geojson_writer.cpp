@@ -222,7 +222,8 @@ void GeojsonStream::add(const activities::ReplicationResult& rep) {
                    {"x", cell(c.at.x())},
                    {"y", cell(c.at.y())},
                    {"ttc", optional_cell(c.ttc)},
-                   {"pet", optional_cell(c.pet)}};
+                   {"pet", optional_cell(c.pet)},
+                   {"part", planning::body_part_name(c.part)}};
     emit(2, feature({{"type", "Point"}, {"coordinates", position(proj_, c.at)}}, std::move(p)).dump());
   }
 }

@@ -110,7 +110,7 @@ ordered_json conflicts_json(const std::vector<activities::ConflictRecord>& confl
   for (const auto& c : conflicts) {
     out.push_back({{"kind", c.residual ? "residual" : "naive"}, {"body", c.body}, {"begin", c.begin},
                    {"end", c.end}, {"min_separation", c.min_separation}, {"at", {c.at.x(), c.at.y()}},
-                   {"ttc", opt(c.ttc)}, {"pet", opt(c.pet)}});
+                   {"ttc", opt(c.ttc)}, {"pet", opt(c.pet)}, {"part", planning::body_part_name(c.part)}});
   }
   return out;
 }

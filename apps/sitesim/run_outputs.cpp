@@ -66,7 +66,7 @@ constexpr const char* kActivitiesHeader = "replication,activity,start,finish,cyc
 constexpr const char* kTripsHeader =
     "replication,trip,worker,source,activity,epoch,depart,status,reason,length,arrive,wait,naive_arrive,"
     "alternatives,naive_conflicts,residual_conflicts,exposure,min_clearance,shortest_length,shortest_arrive,detour\n";
-constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet\n";
+constexpr const char* kConflictsHeader = "replication,trip,worker,body,kind,begin,end,min_separation,x,y,ttc,pet,part\n";
 constexpr const char* kEpochsHeader = "replication,epoch,start,obstacles\n";
 constexpr const char* kEventsHeader = "replication,time,priority,seq,label\n";
 
@@ -96,7 +96,8 @@ void conflict_rows(const ReplicationResult& rep, std::string& out) {
     out += std::to_string(rep.replication) + "," + std::to_string(c.trip) + "," + csv_cell(c.worker) + "," +
            csv_cell(c.body) + "," + (c.residual ? "residual" : "naive") + "," + format_number(c.begin) + "," +
            format_number(c.end) + "," + format_number(c.min_separation) + "," + format_number(c.at.x()) + "," +
-           format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "\n";
+           format_number(c.at.y()) + "," + format_optional(c.ttc) + "," + format_optional(c.pet) + "," +
+           std::string(planning::body_part_name(c.part)) + "\n";
   }
 }
 

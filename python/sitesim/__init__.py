@@ -54,7 +54,7 @@ _COLUMNS = {
               ("shortest_length", "f8"), ("shortest_arrive", "f8"), ("detour", "f8")],
     "conflicts": [("replication", "i8"), ("trip", "i8"), ("worker", "U"), ("body", "U"), ("kind", "U"),
                   ("begin", "f8"), ("end", "f8"), ("min_separation", "f8"), ("x", "f8"), ("y", "f8"),
-                  ("ttc", "f8"), ("pet", "f8")],
+                  ("ttc", "f8"), ("pet", "f8"), ("part", "U")],
 }
 
 

@@ -4,6 +4,7 @@
 /// replications. Times in seconds, lengths in the scenario's unit.
 
 #include "sitesim/activities/scenario.h"
+#include "sitesim/planning/body_part.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
@@ -83,6 +84,7 @@ struct ConflictRecord {
   Vec2 at{0.0, 0.0};
   std::optional<double> ttc;
   std::optional<double> pet;
+  planning::BodyPart part = planning::BodyPart::body;  ///< the machine's part involved (conflicts.csv `part`)
 };
 
 /// One knot of a body's motion as equipment.csv lists it.
