@@ -15,11 +15,11 @@ using planning::RegionPiece;
 
 // The body's motion over [t0, t1] only, with interpolated end knots.
 MovingBody cut(const MovingBody& body, double t0, double t1) {
-  MovingBody out{body.id, body.radius, {}, body.box};
+  MovingBody out{body.id, body.radius, {}, body.box, std::nullopt, body.reversing_zone};
   if (body.box) out.initial_heading = planning::body_heading(body, t0);
   const auto& ks = body.trajectory.knots;
   if (ks.empty()) return out;
-  out.trajectory.knots.push_back(Knot{t0, body.trajectory.position(t0)});
+  out.trajectory.knots.push_back(Knot{t0, body.trajectory.position(t0), planning::body_reversing(body, t0)});
   for (const Knot& k : ks)
     if (k.t > t0 && k.t < t1) out.trajectory.knots.push_back(k);
   out.trajectory.knots.push_back(Knot{t1, body.trajectory.position(t1)});

@@ -57,7 +57,9 @@ inline void region(std::ostringstream& o, const Frame& f, const planning::Region
     }
   }
   if (lo.empty()) return;
-  o << "<polygon class=\"region\" points=\"";
+  // A reversing zone's region is shaded apart from the body's own (docs/spacetime.md, "Reversing").
+  o << "<polygon class=\"" << (p.part == planning::BodyPart::reversing_zone ? "region zone" : "region")
+    << "\" points=\"";
   for (const auto& q : lo) o << q.first << ',' << q.second << ' ';
   for (auto it = hi.rbegin(); it != hi.rend(); ++it) o << it->first << ',' << it->second << ' ';
   o << "\"/>\n";
@@ -89,10 +91,15 @@ inline void axes(std::ostringstream& o, const Frame& f) {
     << "<text transform=\"translate(16," << f.top + f.h / 2 << ") rotate(-90)\" text-anchor=\"middle\">t (s)</text>\n";
 }
 
-inline void legend(std::ostringstream& o, const Frame& f) {
+inline void legend(std::ostringstream& o, const Frame& f, bool zones) {
   const double x = f.left + f.w + 15;
   const char* items[][2] = {{"region", "forbidden region (exact)"}, {"box", "bounding box (paper)"},
                             {"plan", "STOP/MOVE plan"}, {"naive", "naive walk"}};
+  if (zones) {
+    const double y = f.top + 20 + 22 * 4;
+    o << "<rect class=\"region zone\" x=\"" << x << "\" y=\"" << y - 8 << "\" width=\"20\" height=\"10\"/>"
+      << "<text x=\"" << x + 26 << "\" y=\"" << y << "\">reversing zone (exact)</text>\n";
+  }
   for (int i = 0; i < 4; ++i) {
     const double y = f.top + 20 + 22 * i;
     if (i == 0) {
@@ -112,11 +119,16 @@ inline void legend(std::ostringstream& o, const Frame& f) {
 inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   using namespace svg_detail;
   Frame f{std::max(fig.path->length(), 1e-9), fig.t_begin, fig.t_end};
+  const bool zones = std::any_of(fig.pieces->begin(), fig.pieces->end(), [](const planning::RegionPiece& p) {
+    return p.part == planning::BodyPart::reversing_zone;
+  });
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"580\" font-family=\"sans-serif\" "
        "font-size=\"11\">\n<style>.region{fill:#d62728;fill-opacity:0.45;stroke:#d62728}"
        ".box{fill:none;stroke:#555;stroke-dasharray:4 3}.plan{fill:none;stroke:#2ca02c;stroke-width:2.5}"
-       ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}</style>\n"
+       ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}"
+    << (zones ? ".region.zone{fill:#ff7f0e;fill-opacity:0.3;stroke:#ff7f0e;stroke-dasharray:3 2}" : "")
+    << "</style>\n"
     << "<defs><clipPath id=\"plot\"><rect x=\"" << f.left << "\" y=\"" << f.top << "\" width=\"" << f.w
     << "\" height=\"" << f.h << "\"/></clipPath></defs>\n"
     << "<rect width=\"900\" height=\"580\" fill=\"white\"/>\n";
@@ -135,7 +147,7 @@ inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   plan_line(o, f, *fig.plan, "plan");
   o << "</g>\n";
   axes(o, f);
-  legend(o, f);
+  legend(o, f, zones);
   o << "</svg>\n";
   return o.str();
 }
