@@ -9,6 +9,7 @@
 #include "sitesim/planning/velocity_plan.h"
 
 #include "box_oracle.h"
+#include "region_index.h"
 
 #include <gtest/gtest.h>
 
@@ -213,6 +214,47 @@ TEST(ReversingPlanOracle, ExactPlansAreSafeFromBodyAndZoneAndAsEarlyAsTheGrid) {
   EXPECT_GT(safe, 250);
   EXPECT_GT(waited, 50);
   EXPECT_GT(zoned, 50);  // the zone is met often enough to matter
+}
+
+// The per-trip region index gives forbidden_regions' pieces, zones
+// included, and its covered-goal test is sound against sampling body and
+// zone (it may say "not covered" at a piece's end, where spans only touch).
+TEST(ReversingZone, TheRegionIndexGivesTheZonePiecesOfForbiddenRegions) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> xy(0.0, 20.0), u(0.0, 1.0);
+  int zones = 0, covered = 0;
+  for (int i = 0; i < 200; ++i) {
+    const auto in = box_oracle::random_reversing_instance(rng);
+    const RegionQuery q{in.rw, in.buffer, in.v, in.depart, 200.0};
+    const detail::RegionIndex index(in.bodies, q);
+    const auto want = forbidden_regions(in.path, in.bodies, q);
+    const auto got = index.regions(in.path, in.depart);
+    ASSERT_EQ(got.size(), want.size()) << i;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k].body, want[k].body);
+      EXPECT_EQ(got[k].piece, want[k].piece);
+      EXPECT_EQ(got[k].part, want[k].part);
+      EXPECT_EQ(got[k].box.t_min, want[k].box.t_min);
+      zones += got[k].part == BodyPart::reversing_zone;
+    }
+    for (int j = 0; j < 20; ++j) {
+      const Vec2 p(xy(rng), xy(rng));
+      const double t0 = 100.0 * u(rng), t1 = t0 + 3.0 * u(rng);
+      double worst = -INFINITY;  // the largest, over samples, of the least clearance to any body
+      for (double t = t0; t <= t1; t += 0.01) {
+        double best = INFINITY;
+        for (const auto& b : in.bodies) best = std::min(best, box_oracle::nearest(b, p, t) - in.rw - in.buffer);
+        worst = std::max(worst, best);
+      }
+      // Sound: covered throughout means no sample is clear of every body and zone.
+      if (index.blocked_throughout(p, t0, t1)) {
+        EXPECT_LT(worst, 1e-9) << i << " " << j;
+        ++covered;
+      }
+    }
+  }
+  EXPECT_GT(zones, 50);
+  EXPECT_GT(covered, 20);
 }
 
 // Conflicts with the zone against sampling of the exact distance to the
