@@ -251,7 +251,8 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
       }
       rr.bodies.push_back({e.body.id, e.body.radius, windowed(*e.route, windows), e.body.box,
                            e.body.box && !windows.empty() ? std::optional(detail::heading_before(e.body, &*e.route, windows.front().first))
-                                                          : std::nullopt});
+                                                          : std::nullopt,
+                           e.body.reversing_zone});
     }
   }
   for (auto& p : planned) {
