@@ -13,6 +13,7 @@ planning::RouteMotion route_motion(const Equipment& e) {
   m.until = e.until;
   m.dwell = e.dwell;
   m.dynamics = e.dynamics;
+  m.reverse = e.reverse;
   return m;
 }
 
@@ -31,9 +32,10 @@ std::vector<planning::SpeedZone> speed_zones(const Site& site) {
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& sc, double horizon) {
   std::vector<planning::MovingBody> out;
   for (const Equipment& e : sc.equipment) {
-    out.push_back({e.id, e.radius, planning::route_trajectory(route_motion(sc, e), horizon), e.footprint,
-                   planning::first_leg_heading(e.route)});
+    const planning::RouteMotion m = route_motion(sc, e);
+    out.push_back({e.id, e.radius, planning::route_trajectory(m, horizon), e.footprint, planning::first_leg_heading(m)});
     planning::set_drive_allowances(out.back(), e.dynamics);
+    out.back().reversing_zone = e.reversing_zone;
   }
   return out;
 }

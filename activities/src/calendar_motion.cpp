@@ -8,29 +8,34 @@
 namespace sitesim::activities::detail {
 namespace {
 
-void add_knot(std::vector<planning::Knot>& out, double t, const planning::Vec2& p) {
-  if (!out.empty() && out.back().t == t && out.back().p == p) return;
-  out.push_back({t, p});
+// `reverse`: the motion leaving the knot is driven backwards (the last word
+// for a knot added twice: it is what follows).
+void add_knot(std::vector<planning::Knot>& out, double t, const planning::Vec2& p, bool reverse = false) {
+  if (!out.empty() && out.back().t == t && out.back().p == p) {
+    out.back().reverse = reverse;
+    return;
+  }
+  out.push_back({t, p, reverse});
 }
 
 }  // namespace
 
 double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& from, const planning::Vec2& to,
-                   double work, std::vector<planning::Knot>& knots) {
+                   double work, std::vector<planning::Knot>& knots, bool reverse) {
   double now = t0, done = 0.0;
   planning::Vec2 at = from;
-  add_knot(knots, now, at);
+  add_knot(knots, now, at, reverse);
   while (done < work) {
     const double open = cal.next_working(now);
     if (open > now) {
-      add_knot(knots, open, at);  // stands through the gap
+      add_knot(knots, open, at, reverse);  // stands through the gap
       now = open;
     }
     const double piece = std::min(work - done, cal.span_end(now) - now);
     now += piece;
     done += piece;
     at = done >= work ? to : planning::Vec2(from + (to - from) * (done / work));
-    add_knot(knots, now, at);
+    add_knot(knots, now, at, reverse && done < work);
   }
   add_knot(knots, now, to);
   return now;
@@ -42,7 +47,7 @@ planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start, 
   double clock = start;  // the elapsed instant of the working-clock time `start`
   for (std::size_t i = 0; i < k.size(); ++i) {
     if (k[i].t <= start || i == 0) {
-      add_knot(out.knots, k[i].t, k[i].p);
+      add_knot(out.knots, k[i].t, k[i].p, k[i].reverse);
       continue;
     }
     const double from_t = std::max(k[i - 1].t, start);
@@ -51,7 +56,7 @@ planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start, 
             ? k[i - 1].p
             : planning::Vec2(k[i - 1].p + (k[i].p - k[i - 1].p) * ((start - k[i - 1].t) / (k[i].t - k[i - 1].t)));
     if (out.knots.empty() || out.knots.back().t < clock) add_knot(out.knots, clock, from_p);
-    clock = working_leg(cal, clock, from_p, k[i].p, k[i].t - from_t, out.knots);
+    clock = working_leg(cal, clock, from_p, k[i].p, k[i].t - from_t, out.knots, k[i - 1].reverse);
   }
   return out;
 }

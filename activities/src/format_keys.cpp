@@ -81,7 +81,8 @@ const std::vector<FormatSection>& format_sections() {
         {"calendar", V, "site"},
         {"accel", V, ""},  // none: reaches its speed at once
         {"decel", V, ""},  // accel when omitted
-        {"turn_rate", V, ""}}},  // none: turns at once
+        {"turn_rate", V, ""},  // none: turns at once
+        {"reversing_zone", V, ""}}},
       {"equipment.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
       {"equipment.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"machines.*",
@@ -128,9 +129,16 @@ const std::vector<FormatSection>& format_sections() {
         {"calendar", V, "site"},
         {"accel", V, ""},
         {"decel", V, ""},
-        {"turn_rate", V, ""}}},
+        {"turn_rate", V, ""},
+        {"reversing_zone", V, ""}}},
       {"fleets.*.cycle.*",
-       {{"use", V, ""}, {"duration", V, ""}, {"travel", V, ""}, {"delay", V, ""}, {"offsite", S, ""}, {"speed", V, ""}}},
+       {{"use", V, ""},
+        {"duration", V, ""},
+        {"travel", V, ""},
+        {"reverse", V, ""},
+        {"delay", V, ""},
+        {"offsite", S, ""},
+        {"speed", V, ""}}},
       {"fleets.*.cycle.*.offsite", {{"duration", V, ""}}},
       {"fleets.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},

@@ -74,7 +74,7 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   rep.trips = detail::list_trips(sc, rep.outcome);
   std::vector<detail::BodyTimeline::Entry> bodies;
   for (const Equipment& e : sc.equipment) {
-    const auto heading = planning::first_leg_heading(e.route);
+    const auto heading = planning::first_leg_heading(route_motion(e));
     if (sc.calendar && e.on_calendar) {
       // On the calendar: an explicit trajectory with its stands outside working time.
       std::optional<engine::RandomStream> failures;
@@ -84,11 +84,13 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
           detail::calendar_equipment(*sc.calendar, e, sc.run.horizon, failures ? &*failures : nullptr);
       if (e.breakdowns) rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
       bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
+      bodies.back().body.reversing_zone = e.reversing_zone;
       continue;
     }
     if (!e.breakdowns) {
       bodies.push_back({{e.id, e.radius, {}, e.footprint, heading}, planning::RouteTimeline(route_motion(sc, e), sc.run.horizon)});
       planning::set_drive_allowances(bodies.back().body, e.dynamics);
+      bodies.back().body.reversing_zone = e.reversing_zone;
       continue;
     }
     // Its own stream, made only for a body that fails: other streams keep their draws.
@@ -98,6 +100,7 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
     rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
     bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
     planning::set_drive_allowances(bodies.back().body, e.dynamics);
+    bodies.back().body.reversing_zone = e.reversing_zone;
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   for (const MachineEntry& m : sc.machines) {
@@ -178,6 +181,7 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
                                                           : std::nullopt});
       rr.bodies.back().slack = e.body.slack;
       rr.bodies.back().turns_in_place = e.body.turns_in_place;
+      rr.bodies.back().reversing_zone = e.body.reversing_zone;
     }
   }
   for (auto& p : planned) {

@@ -175,6 +175,7 @@ class ScheduleModel {
   struct Move {
     double dt;
     Vec2 to;
+    bool reverse = false;  ///< driven backwards (a `reverse:` step's legs)
   };
 
   // A travel step's stretches from where the unit is. A unit that is not at
@@ -182,7 +183,9 @@ class ScheduleModel {
   // stretch per leg. A driven fleet (accel, turn_rate or speed zones) goes
   // from rest to rest by drive_run, stopping to turn at the step's start and
   // where its heading changes when it has a turn rate (docs/spacetime.md,
-  // "Accelerating bodies").
+  // "Accelerating bodies"). A `reverse:` step drives its route's legs
+  // backwards (the unit facing away from its motion), the drive to its first
+  // point forwards; a driven unit stops between the two.
   std::vector<Move> travel_moves(Unit& unit, const CycleStep& step, const Fleet& fleet) const {
     const double speed = step.speed.value_or(fleet.speed);
     std::vector<Move> out;
@@ -190,16 +193,17 @@ class ScheduleModel {
     if (!fleet.dynamics.accelerates() && !(fleet.dynamics.turn_rate > 0.0) && zones_.empty()) {
       Vec2 at = unit.pos;
       for (std::size_t k = first; k < step.route.size(); ++k) {
-        out.push_back({(step.route[k] - at).norm() / speed, step.route[k]});
+        out.push_back({(step.route[k] - at).norm() / speed, step.route[k], step.reverse && k > 0});
         at = step.route[k];
       }
       return out;
     }
     std::vector<Vec2> run{unit.pos};
+    bool back = false;  // the run's legs are driven backwards
     double t = 0.0;
     auto drive = [&]() {
       for (const planning::Knot& k : planning::drive_run(planning::speed_spans(run, speed, zones_), fleet.dynamics, t)) {
-        out.push_back({k.t - t, k.p});
+        out.push_back({k.t - t, k.p, back});
         t = k.t;
       }
       run.assign(1, run.back());
@@ -207,14 +211,17 @@ class ScheduleModel {
     for (std::size_t k = first; k < step.route.size(); ++k) {
       const Vec2 leg = step.route[k] - run.back();
       if (leg.norm() <= 1e-12) continue;
-      const Vec2 dir = leg.normalized();
-      const double turn = unit.heading ? planning::turn_seconds(*unit.heading, dir, fleet.dynamics.turn_rate) : 0.0;
+      const bool reverse = step.reverse && k > 0;
+      if (reverse != back && run.size() > 1) drive();  // it stops to change between forwards and backwards
+      back = reverse;
+      const Vec2 facing = reverse ? Vec2(-leg.normalized()) : Vec2(leg.normalized());
+      const double turn = unit.heading ? planning::turn_seconds(*unit.heading, facing, fleet.dynamics.turn_rate) : 0.0;
       if (turn > 0.0) {
         if (run.size() > 1) drive();
         out.push_back({turn, run.back()});
         t += turn;
       }
-      unit.heading = dir;
+      unit.heading = facing;
       run.push_back(step.route[k]);
     }
     if (run.size() > 1) drive();
@@ -233,12 +240,13 @@ class ScheduleModel {
             const double dt = mv.dt;
             if (dt <= 0.0) continue;
             add_knot(unit, sim_.now(), unit.pos);
+            unit.trajectory.knots.back().reverse = mv.reverse;
             unit.busy += dt;
             unit.busy_until = sim_.now() + dt;
             double wait = dt;
             if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
               // Mid-leg at a shift's end it stands where it is until the next one.
-              unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, target, dt, unit.trajectory.knots);
+              unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, target, dt, unit.trajectory.knots, mv.reverse);
               wait = unit.busy_until - sim_.now();
             }
             co_await sim_.timeout(wait);
@@ -304,12 +312,13 @@ class ScheduleModel {
                 add_knot(unit, sim_.now(), unit.pos);
               }
               add_knot(unit, sim_.now(), unit.pos);
+              unit.trajectory.knots.back().reverse = mv.reverse;
               const double run = operate(unit, left);
               const double rest = left - run;  // exactly 0 after the last stretch
               const Vec2 to = rest > 0.0 ? Vec2(from + (target - from) * ((dt - rest) / dt)) : target;
               double wait = run;
               if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
-                unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, to, run, unit.trajectory.knots);
+                unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, to, run, unit.trajectory.knots, mv.reverse);
                 wait = unit.busy_until - sim_.now();
               }
               co_await sim_.timeout(wait);
@@ -483,6 +492,7 @@ class ScheduleModel {
       out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory,
                            sc_.fleets[f].footprint});
       planning::set_drive_allowances(out.units.back(), sc_.fleets[f].dynamics);
+      out.units.back().reversing_zone = sc_.fleets[f].reversing_zone;
     }
     const double active = fs.active + (fs.working_since ? worked(f, *fs.working_since, sim_.now()) : 0.0);
     fr.worked = active;

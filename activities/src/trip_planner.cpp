@@ -46,8 +46,7 @@ void add_conflicts(PlannedTrip& out, const planning::SafetyReport& report, const
                    bool residual) {
   for (const auto& c : report.conflicts) {
     out.conflicts.push_back({out.record.index, out.record.worker, bodies[c.body].id, residual, c.begin, c.end,
-                             c.min_separation, c.at, c.ttc, c.pet});
-    if (bodies[c.body].machine) out.conflicts.back().part = planning::part_name(bodies[c.body].part);
+                             c.min_separation, c.at, c.ttc, c.pet, std::string(planning::part_name(c.part))});
   }
 }
 
@@ -93,6 +92,7 @@ std::vector<planning::MovingBody> BodyTimeline::window(double t0, double t1) con
     planning::MovingBody s{b.id, b.radius, {}, b.box};
     s.slack = b.slack;
     s.turns_in_place = b.turns_in_place;
+    s.reversing_zone = b.reversing_zone;
     s.machine = b.machine;
     s.part = b.part;
     if (b.machine) {

@@ -106,7 +106,12 @@ struct BodyShape {
   bool boxed = false;
   double R = 0.0;
   double ha = 0.0, hb = 0.0;
-  double reach = 0.0;
+  double reach = 0.0;  ///< covers the reversing zone too
+  /// The reversing zone (docs/spacetime.md, "Reversing"): a box of
+  /// half-length zone_ha and half-width hb whose centre lies zone_offset
+  /// along the heading from the reference point (negative: behind). 0: none.
+  double zone_ha = 0.0;
+  double zone_offset = 0.0;
 };
 
 /// An accelerating body's chord slack grows R (docs/spacetime.md,
@@ -128,6 +133,11 @@ inline BodyShape body_shape(const MovingBody& body, double worker_radius, double
   s.ha = 0.5 * body.box->length;
   s.hb = 0.5 * body.box->width;
   s.reach = s.R + std::hypot(s.ha, s.hb);
+  if (body.reversing_zone > 0.0) {
+    s.zone_ha = 0.5 * body.reversing_zone;
+    s.zone_offset = -(s.ha + s.zone_ha);
+    s.reach = s.R + std::hypot(s.ha + body.reversing_zone, s.hb);
+  }
   return s;
 }
 

@@ -22,16 +22,6 @@ double ramp(double x0, double x1, double arrive, double tau) {
 
 }  // namespace
 
-const char* part_name(MachinePart part) {
-  switch (part) {
-    case MachinePart::tail: return "tail";
-    case MachinePart::boom: return "boom";
-    case MachinePart::load: return "load";
-    case MachinePart::drop_zone: return "drop_zone";
-  }
-  return "body";
-}
-
 Machine::Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice_bound)
     : ex_(spec), schedule_(std::move(schedule)), slice_bound_(slice_bound), pivot_(spec.base) {
   const double swing = std::abs(spec.dump - spec.dig) / spec.swing_rate;
@@ -74,6 +64,8 @@ double Machine::extent(MachinePart part) const {
       return cr_.jib + (cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width)
                                               : cr_.load_radius);
     case MachinePart::drop_zone: return cr_.jib + cr_.drop_radius;
+    case MachinePart::body:
+    case MachinePart::reversing_zone: break;  // not parts of a machine
   }
   return 0.0;
 }
@@ -106,6 +98,8 @@ std::optional<PartPose> Machine::part_at(MachinePart part, double angle, double 
       out.centre = pivot_ + h * radius;
       out.radius = cr_.drop_radius;
       break;
+    case MachinePart::body:
+    case MachinePart::reversing_zone: return std::nullopt;  // not parts of a machine
   }
   return out;
 }

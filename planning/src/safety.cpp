@@ -4,6 +4,7 @@
 
 #include "body_pieces.h"
 #include "box_math.h"
+#include "box_pet.h"
 #include "motion_pieces.h"
 
 #include <algorithm>
@@ -157,8 +158,8 @@ void note_closest(BodySafety& s, double dmin, double t, const Vec2& at) {
 /// time t, place at): it extends the last conflict when they touch (within
 /// 1e-9 s), else opens a new one. Returns the new conflict (its TTC still
 /// to set), or null when it extended the last.
-Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, double b, double e, double dmin, double t,
-                          const Vec2& at) {
+Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, BodyPart part, double b, double e,
+                          double dmin, double t, const Vec2& at) {
   if (!found.empty() && b <= found.back().end + 1e-9) {
     Conflict& c = found.back();
     c.end = e;
@@ -167,6 +168,7 @@ Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, double
   }
   Conflict c;
   c.body = body;
+  c.part = part;
   c.begin = b;
   c.end = e;
   c.min_separation = dmin;
@@ -176,86 +178,110 @@ Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, double
   return &found.back();
 }
 
-/// Conflicts and closest approach of the worker with one body. A box body's
-/// separation is the distance from the worker's centre to its rectangle
-/// (the heading of the body's piece at the interval's midpoint; while it
-/// turns in place, to the disk of its half-diagonal). An accelerating body's
+/// Conflicts and closest approach of the worker with a box body, part by
+/// part through its body_pieces: its rectangle (the heading of its piece at
+/// the interval's midpoint; while it turns in place, the disk of its
+/// half-diagonal) and, while it reverses, its reversing zone's. The
+/// summary's separation is to the body itself. An accelerating body's
 /// separations are lower bounds: the distance to its chord motion less the
-/// slack, and its conflicts are taken with R grown by it
-/// (docs/spacetime.md, "Accelerating bodies").
-void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
-                   std::size_t index, SafetyReport& out, bool summaries) {
-  if (body.machine) return detail::evaluate_machine_part(worker, rw, body, buffer, index, out, summaries);
-  BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
-  const detail::BodyShape shape = detail::body_shape(body, rw, buffer);
-  const double R = shape.R * (1.0 - 1e-9);
-  std::vector<detail::MotionPiece> pieces;
-  std::vector<Vec2> headings;
-  std::vector<bool> turning;
-  if (shape.boxed) {
-    pieces = detail::motion_pieces(body.trajectory);
-    headings = detail::piece_headings(pieces, body.initial_heading);
-    turning = detail::turning_pieces(pieces, headings, body.turns_in_place);
-  }
-  const double slack = body.slack;
-  const std::vector<double> ts =
-      breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
-  std::vector<Conflict> found;
+/// slack, and its conflicts are taken with R grown by it (docs/spacetime.md,
+/// "Accelerating bodies").
+void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, double buffer, std::size_t index,
+                  BodySafety& summary, std::vector<Conflict>& out) {
+  const std::vector<detail::BodyPiece> pieces = detail::body_pieces(body, rw, buffer);
+  if (pieces.empty()) return;
+  const std::vector<double> ts = breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+  std::vector<Conflict> found[2];  // the body's, its zone's
   for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-    const double ta = ts[i], tb = ts[i + 1], T = tb - ta;
+    const double ta = ts[i], tb = ts[i + 1], T = tb - ta, tm = 0.5 * (ta + tb);
     const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
-    const Vec2 d0 = m.w0 - m.b0, v = m.vw - m.vb;
-    const double vv = v.squaredNorm();
-    if (shape.boxed) {
-      const double tm = 0.5 * (ta + tb);
-      auto it = std::upper_bound(pieces.begin(), pieces.end(), tm,
-                                 [](double t, const detail::MotionPiece& p) { return t < p.ta; });
-      const std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
-      const bool turns = !turning.empty() && turning[k];
-      const detail::BoxCore core = turns ? detail::BoxCore{Vec2(1.0, 0.0), 0.0, 0.0}
-                                         : detail::BoxCore{headings.empty() ? Vec2(1.0, 0.0) : headings[k], shape.ha, shape.hb};
-      const double extra = turns ? std::hypot(shape.ha, shape.hb) : 0.0;  // the turning box's disk
-      const double Rk = turns ? (shape.R + extra) * (1.0 - 1e-9) : R;
+    auto it = std::upper_bound(pieces.begin(), pieces.end(), tm,
+                               [](double t, const detail::BodyPiece& p) { return t < p.mp.ta; });
+    std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
+    while (k > 0 && pieces[k].part != BodyPart::body) --k;  // the body's piece, then its zone's
+    for (std::size_t j = k; j < pieces.size() && (j == k || pieces[j].part != BodyPart::body); ++j) {
+      const detail::BodyPiece& bp = pieces[j];
+      const bool own = bp.part == BodyPart::body;
+      const detail::BoxCore core = bp.core();
+      // Of R, what the core does not hold: the slack, a turning box's half-diagonal.
+      const double extra = bp.R - rw - buffer;
+      const Vec2 d0 = m.w0 - m.b0 - (bp.mp.pa - pieces[k].mp.pa), v = m.vw - m.vb;
       const auto [tmin, raw] = box_closest(core, d0, v, T);
-      const double dmin = std::max(0.0, raw - extra - slack);
-      note_closest(summary, dmin, ta + tmin, m.w0 + m.vw * tmin);
-      if (raw >= Rk) continue;
-      auto c = detail::core_chord(core, Rk, d0, v);
+      const double dmin = std::max(0.0, raw - extra);
+      if (own) note_closest(summary, dmin, ta + tmin, m.w0 + m.vw * tmin);
+      const double R = bp.R * (1.0 - 1e-9);
+      if (raw >= R) continue;
+      auto c = detail::core_chord(core, R, d0, v);
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;
-      Conflict* fc = append_conflict(found, index, ta + lo, ta + hi, dmin, ta + tmin, m.w0 + m.vw * tmin);
+      Conflict* fc = append_conflict(found[own ? 0 : 1], index, bp.part, ta + lo, ta + hi, dmin, ta + tmin,
+                                     m.w0 + m.vw * tmin);
       if (!fc) continue;
-      // Time to contact with the box itself (separation r_worker), velocities of the onset kept.
+      // Time to contact with the part itself (separation r_worker), velocities of the onset kept.
       const Vec2 dl = d0 + v * lo;
-      const double touch_r = rw + extra + slack;
+      const double touch_r = rw + extra;
       if (detail::core_dist2(core, dl) <= touch_r * touch_r) {
         fc->ttc = 0.0;
       } else if (auto touch = detail::core_chord(core, touch_r, dl, v); touch && touch->lo >= 0.0) {
         fc->ttc = touch->lo;
       }
-      continue;
     }
-    const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
-    const double raw = (d0 + v * tmin).norm(), dmin = std::max(0.0, raw - slack);
-    note_closest(summary, dmin, ta + tmin, m.w0 + m.vw * tmin);
-    if (raw >= R) continue;
-    // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
-    double lo = 0.0, hi = T;
-    if (vv > 0.0) {
-      const double perp = d0.x() * v.y() - d0.y() * v.x();
-      const double half = std::sqrt(std::max(0.0, R * R - perp * perp / vv) / vv);
-      const double mid = -d0.dot(v) / vv;
-      lo = std::max(0.0, mid - half);
-      hi = std::min(T, mid + half);
-    }
-    if (hi <= lo) continue;
-    if (Conflict* c = append_conflict(found, index, ta + lo, ta + hi, dmin, ta + tmin, m.w0 + m.vw * tmin))
-      c->ttc = first_contact(d0 + v * lo, v, rw + body.radius + slack);
   }
-  for (Conflict& c : found) {
-    c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
-    summary.exposure += c.end - c.begin;
+  for (auto& f : found) {
+    for (Conflict& c : f)
+      c.pet = detail::box_post_encroachment(worker, pieces, c.part, c.begin, c.end, worker.start_time(),
+                                            worker.end_time());
+    out.insert(out.end(), f.begin(), f.end());
+  }
+}
+
+/// Conflicts and closest approach of the worker with one body (a disk here;
+/// a box in evaluate_box, a machine's part in evaluate_machine_part).
+void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
+                   std::size_t index, SafetyReport& out, bool summaries) {
+  if (body.machine) return detail::evaluate_machine_part(worker, rw, body, buffer, index, out, summaries);
+  BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
+  std::vector<Conflict> found;
+  if (body.box) {
+    evaluate_box(worker, rw, body, buffer, index, summary, found);
+  } else {
+    const double R = detail::body_shape(body, rw, buffer).R * (1.0 - 1e-9);
+    const double slack = body.slack;
+    const std::vector<double> ts = breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+    for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+      const double ta = ts[i], tb = ts[i + 1], T = tb - ta;
+      const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
+      const Vec2 d0 = m.w0 - m.b0, v = m.vw - m.vb;
+      const double vv = v.squaredNorm();
+      const double tmin = vv > 0.0 ? std::clamp(-d0.dot(v) / vv, 0.0, T) : 0.0;
+      const double raw = (d0 + v * tmin).norm(), dmin = std::max(0.0, raw - slack);
+      note_closest(summary, dmin, ta + tmin, m.w0 + m.vw * tmin);
+      if (raw >= R) continue;
+      // |d0 + v tau| < R on an open interval around tmin (all of [0, T] when v = 0).
+      double lo = 0.0, hi = T;
+      if (vv > 0.0) {
+        const double perp = d0.x() * v.y() - d0.y() * v.x();
+        const double half = std::sqrt(std::max(0.0, R * R - perp * perp / vv) / vv);
+        const double mid = -d0.dot(v) / vv;
+        lo = std::max(0.0, mid - half);
+        hi = std::min(T, mid + half);
+      }
+      if (hi <= lo) continue;
+      if (Conflict* c = append_conflict(found, index, BodyPart::body, ta + lo, ta + hi, dmin, ta + tmin,
+                                        m.w0 + m.vw * tmin))
+        c->ttc = first_contact(d0 + v * lo, v, rw + body.radius + slack);
+    }
+    for (Conflict& c : found) c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
+  }
+  // Time in conflict with any part: the union of the spans (a body's and its zone's may overlap).
+  std::vector<std::pair<double, double>> spans;
+  for (const Conflict& c : found) spans.emplace_back(c.begin, c.end);
+  std::sort(spans.begin(), spans.end());
+  double reach = -kInf;
+  for (const auto& [b, e] : spans) {
+    summary.exposure += std::max(0.0, e - std::max(b, reach));
+    reach = std::max(reach, e);
   }
   summary.conflicts = found.size();
   out.exposure += summary.exposure;
@@ -265,7 +291,7 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
 
 void sort_conflicts(SafetyReport& out) {
   std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
-    return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
+    return std::tie(x.begin, x.body, x.part) < std::tie(y.begin, y.body, y.part);
   });
 }
 

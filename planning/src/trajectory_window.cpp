@@ -19,6 +19,7 @@ MovingBody window(const MovingBody& body, double t0, double t1) {
   MovingBody out{body.id, body.radius, window(body.trajectory, t0, t1), body.box};
   out.slack = body.slack;
   out.turns_in_place = body.turns_in_place;
+  out.reversing_zone = body.reversing_zone;
   out.machine = body.machine;  // a part stays its machine's (its slices come from it)
   out.part = body.part;
   if (body.box) out.initial_heading = body_heading(body, t0);

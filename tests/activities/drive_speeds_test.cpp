@@ -1,7 +1,7 @@
 // Per-step speeds, speed-limit zones, acceleration and turn rates of fleets
 // and equipment (docs/scenario-format.md, sections 4.3, 5 and 7): loaded
 // values, and cycle times against hand-computed sums of legs at their speeds
-// and closed-form trapezoids.
+// and closed-form trapezoids; reversing steps with them.
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/loader.h"
 #include "sitesim/activities/runner.h"
@@ -123,6 +123,54 @@ TEST(DriveLayout, AnAcceleratingLegIsCheckedUntilItReallyEnds) {
   ASSERT_FALSE(accel.diagnostics.empty());
   EXPECT_NE(accel.diagnostics[0].to_string().find("crosses obstacle 'pump'"), std::string::npos)
       << accel.diagnostics[0].to_string();
+}
+
+// A box truck at 10 m/s on pit (10, 50) -> dump (110, 50), turning at 90
+// deg/s. `cycle` is its cycle; `extra` more fleet keys.
+Scenario reversing_truck(const std::string& cycle, const std::string& extra, int cycles) {
+  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+                        "  points: {pit: [10, 50], dump: [110, 50]}\n"
+                        "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: pit, turn_rate: 90,"
+                        " reversing_zone: 5" + extra + ",\n     cycle: " + cycle + "}\n"
+                        "activities:\n  - {id: haul, work: {fleet: t, cycles: " + std::to_string(cycles) + "}}\n"
+                        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+  LoadResult r = load_scenario_text(y, "reverse.yaml");
+  EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
+  return *r.scenario;
+}
+
+// Driving out forwards and reversing back, the truck faces +x throughout:
+// no half turns (3 cycles of 2 x 10 s, where travelling back forwards adds
+// 5 turns of 2 s: TurnRateAddsTheHalfTurns), and every knot's heading is 0
+// (equipment.csv: where it faces).
+TEST(FleetReverse, ReversingBackNeedsNoTurnAndFacesTheSameWay) {
+  const Scenario sc = reversing_truck("[{travel: [pit, dump]}, {reverse: [dump, pit]}]", "", 3);
+  RunOptions o;
+  o.body_knots = true;
+  const RunResult r = run_scenario(sc, o);
+  EXPECT_NEAR(r.replications[0].makespan, 60.0, 1e-9);
+  ASSERT_EQ(r.replications[0].body_knots.size(), 1u);
+  for (const BodyKnot& k : r.replications[0].body_knots[0].knots) {
+    EXPECT_EQ(k.heading, 0.0) << k.t;
+    EXPECT_FALSE(std::signbit(k.heading)) << k.t;  // equipment.csv would print -0
+  }
+}
+
+// With accel 1 each 100 m leg is a triangle to 10 m/s (20 s). A reverse
+// step whose first point is not where the unit stands drives there
+// forwards first and stops there to change direction: pit -> dump forwards
+// (20 s), dump -> pit backwards (20 s), facing +x throughout (no turn), 40 s
+// a cycle; one run through the reversal would keep its speed through dump.
+TEST(FleetReverse, ADrivenUnitStopsWhereItChangesToReversing) {
+  const Scenario sc = reversing_truck("[{reverse: [dump, pit]}]", ", accel: 1", 3);
+  RunOptions o;
+  o.body_knots = true;
+  const RunResult r = run_scenario(sc, o);
+  EXPECT_NEAR(r.replications[0].makespan, 3 * 40.0, 1e-6);
+  for (const BodyKnot& k : r.replications[0].body_knots[0].knots) {
+    EXPECT_EQ(k.heading, 0.0) << k.t;
+    EXPECT_FALSE(std::signbit(k.heading)) << k.t;  // equipment.csv would print -0
+  }
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Accelerating bodies and boxes turning in place (docs/spacetime.md,
-// "Accelerating bodies", "Turning in place"): drive_run against closed forms
+// "Accelerating bodies", "Turning in place", "Reversing"): drive_run against closed forms
 // and an independent fine-grid fastest-profile oracle; exact plans against
 // dense sampling of the TRUE motion (its closed-form trapezoids, dwells and
 // rotating boxes, not the planner's chords) and against fine-grid oracles.
@@ -51,23 +51,28 @@ struct Leg {
 
 /// A body going back and forth between A and B from `start`: each leg from
 /// rest to rest, then `dwell`, then (turn_rate > 0) a half turn at that rate.
+/// `reversing`: the leg to B is driven backwards (route A, {reverse: B}), so
+/// it faces A throughout and never turns; `zone` long behind it on that leg.
 struct TrueBody {
   Vec2 A, B;
   double speed, accel, decel, dwell, start, turn_rate;  // turn_rate rad/s
   std::optional<BoxFootprint> box;
   double radius;
+  bool reversing = false;
+  double zone = 0.0;
 
   Leg leg() const { return {(B - A).norm(), speed, accel, decel}; }
-  double turn() const { return turn_rate > 0.0 ? kPi / turn_rate : 0.0; }
+  double turn() const { return turn_rate > 0.0 && !reversing ? kPi / turn_rate : 0.0; }
   struct State {
     Vec2 p;
     double heading;  // radians
     bool turning;
+    bool zone = false;  // the reversing zone is behind it
   };
   State at(double t) const {
     const Vec2 d0 = (B - A).normalized();
     const double h0 = std::atan2(d0.y(), d0.x());
-    if (t <= start) return {A, h0, false};
+    if (t <= start) return {A, reversing ? h0 + kPi : h0, false};
     const Leg g = leg();
     const double half = g.time() + dwell + turn();
     const double tau = t - start;
@@ -75,8 +80,8 @@ struct TrueBody {
     const double r = tau - static_cast<double>(k) * half;
     const bool back = k % 2 == 1;
     const Vec2 P = back ? B : A, Q = back ? A : B, dir = back ? Vec2(-d0) : d0;
-    const double h = back ? h0 + kPi : h0;
-    if (r < g.time()) return {P + dir * g.s(r), h, false};
+    const double h = back || reversing ? h0 + kPi : h0;
+    if (r < g.time()) return {P + dir * g.s(r), h, false, reversing && !back && zone > 0.0};
     if (r < g.time() + dwell) return {Q, h, false};
     return {Q, h + turn_rate * (r - g.time() - dwell), true};
   }
@@ -88,8 +93,10 @@ struct TrueBody {
     m.start = start;
     m.dwell = dwell;
     m.dynamics = {accel, decel, turn_rate};
-    MovingBody b{"b", radius, route_trajectory(m, 400.0), box};
+    if (reversing) m.reverse = {false, true};
+    MovingBody b{"b", radius, route_trajectory(m, 400.0), box, first_leg_heading(m)};
     set_drive_allowances(b, m.dynamics);
+    b.reversing_zone = zone;
     return b;
   }
 };
@@ -105,12 +112,17 @@ double true_separation(const TrueBody& b, const Vec2& p, double t, bool disk_whi
   const double a = 0.5 * b.box->length, w = 0.5 * b.box->width;
   if (s.turning && disk_while_turning) return std::max(0.0, (p - s.p).norm() - std::hypot(a, w));
   const Vec2 h(std::cos(s.heading), std::sin(s.heading)), n(-h.y(), h.x());
-  bg::model::polygon<P, false> poly;
-  for (const auto& [x, y] : {std::pair(a, -w), std::pair(a, w), std::pair(-a, w), std::pair(-a, -w), std::pair(a, -w)}) {
-    const Vec2 q = s.p + h * x + n * y;
-    bg::append(poly.outer(), P(q.x(), q.y()));
-  }
-  return bg::distance(P(p.x(), p.y()), poly);
+  auto rectangle = [&](const Vec2& c, double ha) {
+    bg::model::polygon<P, false> poly;
+    for (const auto& [x, y] : {std::pair(ha, -w), std::pair(ha, w), std::pair(-ha, w), std::pair(-ha, -w), std::pair(ha, -w)}) {
+      const Vec2 q = c + h * x + n * y;
+      bg::append(poly.outer(), P(q.x(), q.y()));
+    }
+    return bg::distance(P(p.x(), p.y()), poly);
+  };
+  const double body = rectangle(s.p, a);
+  // Reversing: the zone's rectangle behind the rear (docs/spacetime.md, "Reversing").
+  return s.zone ? std::min(body, rectangle(s.p - h * (a + 0.5 * b.zone), 0.5 * b.zone)) : body;
 }
 
 double threshold(const TrueBody& b, double rw, double buffer) { return rw + buffer + (b.box ? 0.0 : b.radius); }
@@ -394,7 +406,8 @@ std::optional<double> true_grid_arrival(const AccelInstance& ai, double dt, doub
   for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
   auto free_at = [&](std::size_t i, double t) {
     for (const TrueBody& b : ai.truth) {
-      const double reach = threshold(b, in.rw, in.buffer) + margin + (b.box ? std::hypot(0.5 * b.box->length, 0.5 * b.box->width) : 0.0);
+      const double reach = threshold(b, in.rw, in.buffer) + margin +
+                           (b.box ? std::hypot(0.5 * b.box->length + b.zone, 0.5 * b.box->width) : 0.0);
       if ((pos[i] - b.at(t).p).norm() >= reach) continue;
       if (true_separation(b, pos[i], t, disk_while_turning) < threshold(b, in.rw, in.buffer) + margin) return false;
     }
@@ -483,6 +496,112 @@ TEST(AccelRoute, KnotsAreOnTheTrueMotionAndChordsWithinTheSlack) {
         EXPECT_LE((m.trajectory.position(s) - t.at(s).p).norm(), m.slack + 1e-6) << "instance " << i << " t " << s;
     }
   }
+}
+
+// ---- Reversing with acceleration ------------------------------------------
+
+/// Boxes only, most of them reversing to B with a zone behind; some turn in
+/// place (those that do not reverse) and some dwell.
+AccelInstance random_reversing_instance(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 3.0), acc(0.3, 3.0), u(0.0, 1.0);
+  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3);
+  std::vector<Vec2> pts;
+  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
+  AccelInstance out{{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
+  const int n = nbody(rng);
+  for (int b = 0; b < n; ++b) {
+    TrueBody t{{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, sp(rng), acc(rng), 0.0, 0.0, 10.0 * u(rng), 0.0, std::nullopt, 0.0};
+    t.decel = u(rng) < 0.5 ? t.accel : acc(rng);
+    t.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    t.box = BoxFootprint{2.0 + 5.0 * u(rng), 1.0 + 1.5 * u(rng)};
+    t.reversing = u(rng) < 0.7;
+    if (t.reversing) t.zone = 1.0 + 5.0 * u(rng);
+    if (u(rng) < 0.4) t.turn_rate = (30.0 + 90.0 * u(rng)) * kPi / 180.0;
+    out.truth.push_back(t);
+    out.in.bodies.push_back(t.planned());
+  }
+  return out;
+}
+
+// >= 500 random instances of accelerating boxes reversing with a zone: the
+// zone follows the drive profile (every knot of a reversed run is flagged),
+// grown by the same chord slack as the body. Every safe exact plan keeps
+// the worker clear of the TRUE body and zone (sampled every 0.01 s, exact
+// point-to-rectangle distance); it is never later than the conservative
+// grid on the true motion allows, nor earlier than the optimistic one.
+TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
+  std::mt19937 rng(4242);
+  const double dt = 0.1;
+  int safe = 0, waited = 0, zoned = 0;
+  for (int i = 0; i < 500; ++i) {
+    const AccelInstance ai = random_reversing_instance(rng);
+    const oracle::Instance& in = ai.in;
+    const VelocityPlan e = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const double until = in.depart + in.path.length() / in.v + 40.0;
+    double vmax = 0.0;
+    for (const TrueBody& b : ai.truth) vmax = std::max(vmax, b.speed);
+    const double vrel = in.v + vmax;
+    const auto cons = true_grid_arrival(ai, dt, vrel * dt + kChordSlack + 1e-6, true, until, true);
+    const auto opt = true_grid_arrival(ai, dt, -(in.v * dt + 1e-6), false, until + dt, false);
+    const SafetyReport naive =
+        evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
+    for (const Conflict& c : naive.conflicts) zoned += c.part == BodyPart::reversing_zone;
+    if (e.status == PlanStatus::safe) {
+      ++safe;
+      waited += e.wait > 0.0;
+      const Trajectory tr = plan_trajectory(in.path, e);
+      double worst = INFINITY;
+      // The planned bodies' motion is known up to 400 s (then they stand): sampled up to there.
+      for (double t = e.depart; t <= std::min(e.arrive, 399.0); t += 0.01)
+        for (const TrueBody& b : ai.truth)
+          worst = std::min(worst, true_separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
+      EXPECT_GE(worst, -1e-6) << "instance " << i;
+      if (e.arrive <= until) {
+        ASSERT_TRUE(opt) << "instance " << i;
+        EXPECT_LE(*opt, e.arrive + dt + 1e-9) << "instance " << i;
+      }
+    } else {
+      EXPECT_EQ(e.status, PlanStatus::unavoidable);
+    }
+    if (cons) {
+      ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
+      EXPECT_LE(e.arrive, *cons + 1e-6) << "instance " << i;
+    }
+  }
+  EXPECT_GT(safe, 250);
+  EXPECT_GT(waited, 50);
+  EXPECT_GT(zoned, 50);  // the zones are met, not just carried
+}
+
+// The route generator with reversing: every knot is on the true motion, the
+// chords stay within the slack, and the trajectory is flagged reversed (and
+// faces A) exactly while it drives to B.
+TEST(ReversingAccel, KnotsAreOnTheTrueMotionAndFlaggedWhileReversing) {
+  std::mt19937 rng(6);
+  int reversed = 0;
+  for (int i = 0; i < 100; ++i) {
+    const AccelInstance ai = random_reversing_instance(rng);
+    for (std::size_t b = 0; b < ai.truth.size(); ++b) {
+      const TrueBody& t = ai.truth[b];
+      const MovingBody& m = ai.in.bodies[b];
+      for (const Knot& k : m.trajectory.knots) {
+        if (k.t > 300.0) break;
+        EXPECT_LT((k.p - t.at(k.t).p).norm(), 1e-6) << "instance " << i << " t " << k.t;
+      }
+      for (double s = 0.005; s < 60.0; s += 0.05) {
+        EXPECT_LE((m.trajectory.position(s) - t.at(s).p).norm(), m.slack + 1e-6) << "instance " << i << " t " << s;
+        const TrueBody::State st = t.at(s);
+        if (st.turning) continue;
+        const bool moving = m.trajectory.velocity(s).norm() > 1e-9;
+        if (!moving) continue;  // the zone exists on moving pieces only
+        EXPECT_EQ(body_reversing(m, s), st.zone) << "instance " << i << " t " << s;
+        reversed += body_reversing(m, s);
+        const Vec2 h = body_heading(m, s);
+        EXPECT_LT((h - Vec2(std::cos(st.heading), std::sin(st.heading))).norm(), 1e-6) << "instance " << i << " t " << s;
+      }
+    }
+  }
+  EXPECT_GT(reversed, 500);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   box_body_test.cpp
   machine_test.cpp
   accel_body_test.cpp
+  reversing_test.cpp
   velocity_plan_test.cpp
   velocity_plan_oracle_test.cpp
   velocity_sweep_test.cpp

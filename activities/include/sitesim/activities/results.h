@@ -83,8 +83,8 @@ struct ConflictRecord {
   Vec2 at{0.0, 0.0};
   std::optional<double> ttc;
   std::optional<double> pet;
-  /// The machine part involved (planning::part_name: tail, boom, load,
-  /// drop_zone); empty for a disk or box body.
+  /// The part of the body involved (planning::part_name: body, or
+  /// reversing_zone, tail, boom, load, drop_zone; conflicts.csv `part`).
   std::string part{};
 };
 
