@@ -105,6 +105,20 @@ ordered_json bodies_json(const activities::Scenario& sc, const ReplicationResult
                    {"knots", flat}});
     // A box body: drawn as its rectangle turned to its heading (docs/report.md).
     if (b.box) out.back()["footprint"] = {b.box->length, b.box->width};
+    // Driven backwards: the spans [t0, t1] of reversed travel (it faces away
+    // from its motion) and the zone drawn behind it then (docs/report.md).
+    if (b.box) {
+      ordered_json spans = ordered_json::array();
+      for (std::size_t i = 0; i + 1 < ks.size(); ++i) {
+        if (!ks[i].reverse || !(ks[i + 1].t > ks[i].t) || ks[i + 1].p == ks[i].p) continue;
+        if (!spans.empty() && spans.back().get<double>() == quantize(ks[i].t)) spans.back() = quantize(ks[i + 1].t);
+        else spans.push_back(quantize(ks[i].t)), spans.push_back(quantize(ks[i + 1].t));
+      }
+      if (!spans.empty()) {
+        out.back()["reversing"] = spans;
+        if (b.reversing_zone > 0.0) out.back()["reversing_zone"] = b.reversing_zone;
+      }
+    }
   }
   return out;
 }

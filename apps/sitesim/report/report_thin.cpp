@@ -21,7 +21,12 @@ double deviation(const Knot& a, const Knot& b, const Knot& k) {
   return (a.p + f * (b.p - a.p) - k.p).norm();
 }
 
-Knot interpolate(const planning::Trajectory& tr, double t) { return Knot{t, tr.position(t)}; }
+// The knot at t, with the reverse flag of the knot pair that holds t.
+Knot interpolate(const planning::Trajectory& tr, double t) {
+  auto it = std::upper_bound(tr.knots.begin(), tr.knots.end(), t, [](double x, const Knot& k) { return x < k.t; });
+  const bool reverse = it != tr.knots.begin() && it != tr.knots.end() && (it - 1)->reverse;
+  return Knot{t, tr.position(t), reverse};
+}
 
 // Notable first: (residual, unavoidable, naive conflicts, wait) descending.
 bool more_notable(const activities::TripRecord& a, const activities::TripRecord& b) {
@@ -41,10 +46,19 @@ bool is_notable(const activities::TripRecord& t) {
 
 std::vector<Knot> decimate_knots(const std::vector<Knot>& knots, double tolerance) {
   if (knots.size() <= 2) return knots;
+  // Explicit stack: a month of truck cycles would overflow recursion. A knot
+  // where driving backwards begins or ends is kept (the zone is drawn by it),
+  // so each interval of the stack is driven one way.
+  std::vector<std::size_t> cuts{0};
+  for (std::size_t i = 1; i + 1 < knots.size(); ++i)
+    if (knots[i].reverse != knots[i - 1].reverse) cuts.push_back(i);
+  cuts.push_back(knots.size() - 1);
   std::vector<char> keep(knots.size(), 0);
-  keep.front() = keep.back() = 1;
-  // Explicit stack: a month of truck cycles would overflow recursion.
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, knots.size() - 1}};
+  std::vector<std::pair<std::size_t, std::size_t>> stack;
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    keep.at(cuts[c]) = 1;
+    if (c > 0) stack.emplace_back(cuts[c - 1], cuts[c]);
+  }
   // Douglas-Peucker is quadratic when every split peels off one knot (a
   // zigzag of growing amplitude); after kDecimateWorkPerKnot deviations per
   // knot, the intervals still pending keep all their knots: exact, less thin.

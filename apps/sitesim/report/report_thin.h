@@ -22,7 +22,8 @@ inline constexpr std::size_t kDecimateWorkPerKnot = 64;
 
 /// Douglas-Peucker on a trajectory in time (at most kDecimateWorkPerKnot
 /// deviations per knot; knots of intervals left when that budget is spent
-/// are all kept): keeps the first and last knot and
+/// are all kept): keeps the first and last knot, and every knot where
+/// Knot::reverse changes (driving backwards begins or ends there), and
 /// drops a knot only when the simplified motion stays within `tolerance`
 /// (length units, >= 0) of the original at every time. Both motions are
 /// piecewise linear with breakpoints among the original knots, so checking the

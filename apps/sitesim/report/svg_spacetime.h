@@ -58,7 +58,9 @@ inline void region(SvgWriter& o, const Frame& f, const planning::RegionPiece& p)
   }
   if (lo.empty()) return;
   lo.insert(lo.end(), hi.rbegin(), hi.rend());
-  o.element("polygon", {{"class", "region"}, {"points", o.points(lo)}});
+  // A reversing zone's region is shaded apart from the body's own (docs/spacetime.md, "Reversing").
+  const bool zone = p.part == planning::BodyPart::reversing_zone;
+  o.element("polygon", {{"class", zone ? "region zone" : "region"}, {"points", o.points(lo)}});
 }
 
 inline void plan_line(SvgWriter& o, const Frame& f, const planning::VelocityPlan& p, const std::string& cls) {
@@ -87,10 +89,15 @@ inline void axes(SvgWriter& o, const Frame& f) {
          "t (s)");
 }
 
-inline void legend(SvgWriter& o, const Frame& f) {
+inline void legend(SvgWriter& o, const Frame& f, bool zones) {
   const double x = f.left + f.w + 15;
   const char* items[][2] = {{"region", "forbidden region (exact)"}, {"box", "bounding box (paper)"},
                             {"plan", "STOP/MOVE plan"}, {"naive", "naive walk"}};
+  if (zones) {
+    const double y = f.top + 20 + 22 * 4;
+    o.element("rect", {{"class", "region zone"}, o.num("x", x), o.num("y", y - 8), {"width", "20"}, {"height", "10"}}, "");
+    o.text({o.num("x", x + 26), o.num("y", y)}, "reversing zone (exact)");
+  }
   for (int i = 0; i < 4; ++i) {
     const double y = f.top + 20 + 22 * i;
     if (i == 0) {
@@ -110,11 +117,15 @@ inline void legend(SvgWriter& o, const Frame& f) {
 inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   using namespace svg_detail;
   Frame f{std::max(fig.path->length(), 1e-9), fig.t_begin, fig.t_end};
+  const bool zones = std::any_of(fig.pieces->begin(), fig.pieces->end(), [](const planning::RegionPiece& p) {
+    return p.part == planning::BodyPart::reversing_zone;
+  });
   SvgWriter o;
   o.open_svg({{"width", "900"}, {"height", "580"}, {"font-family", "sans-serif"}, {"font-size", "11"}});
   o.style(".region{fill:#d62728;fill-opacity:0.45;stroke:#d62728}"
           ".box{fill:none;stroke:#555;stroke-dasharray:4 3}.plan{fill:none;stroke:#2ca02c;stroke-width:2.5}"
-          ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}");
+          ".naive{fill:none;stroke:#1f77b4;stroke-dasharray:6 4;stroke-width:1.5}" +
+          std::string(zones ? ".region.zone{fill:#ff7f0e;fill-opacity:0.3;stroke:#ff7f0e;stroke-dasharray:3 2}" : ""));
   o.open("defs", {}, "").open("clipPath", {{"id", "plot"}}, "");
   o.element("rect", {o.num("x", f.left), o.num("y", f.top), o.num("width", f.w), o.num("height", f.h)}, "");
   o.close("clipPath", "").close("defs");
@@ -133,7 +144,7 @@ inline std::string spacetime_svg(const SpacetimeFigure& fig) {
   plan_line(o, f, *fig.plan, "plan");
   o.close("g");
   axes(o, f);
-  legend(o, f);
+  legend(o, f, zones);
   o.close("svg");
   return o.str();
 }

@@ -178,6 +178,16 @@
 
   // ---- replay --------------------------------------------------------------
   function tripEnd(t) { return Math.max(t.depart, t.arrive, t.naive_arrive); }
+  // A reversing box's zone behind it, shaded while it reverses.
+  const zoneDots = D.bodies.map((b) => b.reversing_zone
+    ? el('polygon', { class: 'zone', visibility: 'hidden' }, layer.moving) : null);
+  // True when t lies in one of the body's reversing spans (flat [t0, t1, ...]).
+  function reversingAt(b, t) {
+    const r = b.reversing;
+    if (!r) return false;
+    for (let j = 0; j < r.length; j += 2) if (r[j] <= t && t < r[j + 1]) return true;
+    return false;
+  }
   const bodyDots = D.bodies.map((b) => {
     const c = b.footprint
       ? el('polygon', { class: 'body ' + b.kind, visibility: 'hidden' }, layer.moving)
@@ -185,21 +195,27 @@
     el('title', {}, c).textContent = b.id;
     return c;
   });
-  // A box body's heading at t: the direction of its travel; standing, the
-  // last travel's; before any travel, the first travel's (docs/spacetime.md).
+  // A box body's heading at t: the direction of its travel (the opposite
+  // while it reverses); standing, the last travel's; before any travel, the
+  // first travel's (docs/spacetime.md).
   function bodyHeading(b, t) {
     const k = b.knots, n = k.length / 3;
-    const dir = (j) => [k[3 * j + 4] - k[3 * j + 1], k[3 * j + 5] - k[3 * j + 2]];
+    const dir = (j) => {
+      const s = reversingAt(b, 0.5 * (k[3 * j] + k[3 * j + 3])) ? -1 : 1;
+      return [s * (k[3 * j + 4] - k[3 * j + 1]), s * (k[3 * j + 5] - k[3 * j + 2])];
+    };
     const moving = (j) => k[3 * j + 3] > k[3 * j] && (k[3 * j + 4] !== k[3 * j + 1] || k[3 * j + 5] !== k[3 * j + 2]);
     let i = Math.min(floorIndex(n, (j) => k[3 * j], t), n - 2);
     for (let j = i; j >= 0; j--) if (moving(j)) return dir(j);
     for (let j = Math.max(i, 0); j < n - 1; j++) if (moving(j)) return dir(j);
     return [1, 0];
   }
-  function boxPoints(b, p, t) {
+  // The rectangle [lo, hi] along the heading x [-w, w] across, at p.
+  function boxPoints(b, p, t, lo, hi) {
     const d = bodyHeading(b, t), m = Math.hypot(d[0], d[1]) || 1, hx = d[0] / m, hy = d[1] / m;
     const a = b.footprint[0] / 2, w = b.footprint[1] / 2;
-    return [[a, w], [-a, w], [-a, -w], [a, -w]]
+    const f = lo === undefined ? a : hi, r = lo === undefined ? -a : lo;
+    return [[f, w], [r, w], [r, -w], [f, -w]]
       .map(([x, y]) => X(p[0] + hx * x - hy * y) + ',' + Y(p[1] + hy * x + hx * y)).join(' ');
   }
   const workerDots = trips.map((t) => {
@@ -256,6 +272,12 @@
       bodyDots[i].setAttribute('visibility', p ? 'visible' : 'hidden');
       if (p && b.footprint) bodyDots[i].setAttribute('points', boxPoints(b, p, replay.time));
       else if (p) { bodyDots[i].setAttribute('cx', X(p[0])); bodyDots[i].setAttribute('cy', Y(p[1])); }
+      if (zoneDots[i]) {
+        const on = p && reversingAt(b, replay.time);
+        zoneDots[i].setAttribute('visibility', on ? 'visible' : 'hidden');
+        const a = b.footprint[0] / 2;
+        if (on) zoneDots[i].setAttribute('points', boxPoints(b, p, replay.time, -a - b.reversing_zone, -a));
+      }
     });
     trips.forEach((tr, i) => {
       const st = workerState(i, replay.time);
