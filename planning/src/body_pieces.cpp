@@ -52,6 +52,7 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
   const double b = knots.empty() ? -kInf : std::min(knots.back().t, t_hi);
   if (!(a < b)) {
     envelope(-kInf, kInf);
+    out.back().part = body.part;
     return out;
   }
   envelope(-kInf, a);
@@ -67,6 +68,7 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
                    R + std::hypot(s.pose.ha, s.pose.hb)});
   }
   envelope(b, kInf);
+  for (BodyPiece& bp : out) bp.part = body.part;  // every piece is of that part (its conflicts, its regions)
   return out;
 }
 

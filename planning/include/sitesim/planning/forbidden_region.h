@@ -58,8 +58,9 @@ struct RegionPiece {
   double ha = 0.0;   ///< a box's half-length along h (0 for a disk)
   double hb = 0.0;   ///< a box's half-width across h (0 for a disk)
   StBox box;         ///< bounding box of the piece (the paper's quadrilateral)
-  /// The part of the body: its footprint, or (a reversing box) the zone
-  /// behind it, whose piece has the zone's centre in `e` and its half-length in `ha`.
+  /// The part of the body: its footprint, (a reversing box) the zone behind
+  /// it, whose piece has the zone's centre in `e` and its half-length in
+  /// `ha`, or a machine's part (body_part.h).
   BodyPart part = BodyPart::body;
 
   /// True when the body parks (w = 0): the piece is a vertical band of s.

@@ -36,8 +36,9 @@ struct Conflict {
   /// leaving the shared area and the other entering it; 0 when the rectangle
   /// covers the worker's centre, nullopt when it covers none of its points.
   std::optional<double> pet;
-  /// The part of the body involved: its footprint, or the reversing zone of
-  /// a reversing box (then separations are to the zone's rectangle).
+  /// The part of the body involved: its footprint, the reversing zone of a
+  /// reversing box (then separations are to the zone's rectangle), or a
+  /// machine's part (body_part.h).
   BodyPart part = BodyPart::body;
 };
 
