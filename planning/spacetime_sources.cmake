@@ -17,6 +17,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
   src/area_safety.cpp
   src/walkways.cpp
+  src/box_pet.cpp
   src/velocity_levels.cpp
   src/velocity_sweep.cpp
   src/velocity_plan.cpp

@@ -16,8 +16,9 @@ namespace sitesim::activities::detail {
 /// Appends the knots of a straight move from `from` to `to` that takes `work`
 /// working seconds from instant `t0` (standing until the first working
 /// instant, and through every gap between spans); returns the instant it ends.
+/// `reverse`: the move is driven backwards (Knot::reverse on its knots).
 double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& from, const planning::Vec2& to,
-                   double work, std::vector<planning::Knot>& knots);
+                   double work, std::vector<planning::Knot>& knots, bool reverse = false);
 
 /// A trajectory written on the working clock from `start` (its knot times:
 /// `start` + working seconds since `start`; knots before `start` keep their

@@ -26,11 +26,18 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       if (turning[k]) {
         const double R = shape.R + std::hypot(shape.ha, shape.hb);
-        out.push_back({pieces[k], Vec2(1.0, 0.0), 0.0, 0.0, R, 0.0, 0.0, R});
+        out.push_back({pieces[k], Vec2(1.0, 0.0), 0.0, 0.0, R, std::hypot(shape.ha, shape.hb), 0.0, R});
         continue;
       }
-      out.push_back({pieces[k], shape.boxed ? headings[k] : Vec2(1.0, 0.0), shape.ha, shape.hb, shape.R, 0.0, 0.0,
-                     shape.reach});
+      const Vec2 h = shape.boxed ? headings[k] : Vec2(1.0, 0.0);
+      out.push_back({pieces[k], h, shape.ha, shape.hb, shape.R, 0.0, 0.0, shape.R + std::hypot(shape.ha, shape.hb)});
+      // Driven backwards, the zone moves rigidly with the box (its heading is
+      // constant on the piece): the same motion shifted behind the rear.
+      if (!pieces[k].reverse || shape.zone_ha <= 0.0) continue;
+      MotionPiece zone = pieces[k];
+      zone.pa += h * shape.zone_offset;
+      out.push_back({zone, h, shape.zone_ha, shape.hb, shape.R, 0.0, 0.0, shape.R + std::hypot(shape.zone_ha, shape.hb),
+                     BodyPart::reversing_zone});
     }
     return out;
   }
@@ -45,6 +52,7 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
   const double b = knots.empty() ? -kInf : std::min(knots.back().t, t_hi);
   if (!(a < b)) {
     envelope(-kInf, kInf);
+    out.back().part = body.part;
     return out;
   }
   envelope(-kInf, a);
@@ -60,6 +68,7 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
                    R + std::hypot(s.pose.ha, s.pose.hb)});
   }
   envelope(b, kInf);
+  for (BodyPiece& bp : out) bp.part = body.part;  // every piece is of that part (its conflicts, its regions)
   return out;
 }
 

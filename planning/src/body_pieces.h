@@ -21,14 +21,19 @@ struct BodyPiece {
   double ha = 0.0;        ///< core half-length along h (0: a disk)
   double hb = 0.0;        ///< core half-width across h
   double R = 0.0;         ///< forbidden within R of the core: r_worker + buffer (+ a disk's radius) + grow
-  double radius = 0.0;    ///< of R, the part's own radius (a disk part; 0 for ordinary bodies)
+  double radius = 0.0;    ///< of R, the part's own radius (a disk part, a box turning in place; 0 otherwise)
   double grow = 0.0;      ///< of R, the slice's certified bound (0 for ordinary bodies)
   double reach = 0.0;     ///< R + the core's half-diagonal: the pair indexes grow by it
+  /// Which part: a box reversing gives, for each piece it drives backwards,
+  /// its body's piece and then its reversing zone's (mp: the zone's centre,
+  /// rigidly attached behind the rear: docs/spacetime.md, "Reversing").
+  BodyPart part = BodyPart::body;
   bool boxed() const { return ha > 0.0 || hb > 0.0; }
   BoxCore core() const { return {h, ha, hb}; }
 };
 
-/// The pieces of `body` in time order (index = RegionPiece::piece). For a
+/// The pieces of `body` in time order (index = RegionPiece::piece; a
+/// reversing zone's piece follows its body's, over the same times). For a
 /// machine part, the slices cover [max(first knot, t_lo), min(last knot,
 /// t_hi)] and a disk of its whole reach about the pivot stands before and
 /// after (conservative where the slices are not built).

@@ -206,6 +206,7 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
         if (!piece) continue;
         piece->body = b;
         piece->piece = k;
+        piece->part = bp.part;
         out.push_back(*piece);
       }
     }

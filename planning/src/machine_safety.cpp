@@ -128,6 +128,7 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       }
       Conflict fc;
       fc.body = index;
+      fc.part = body.part;
       fc.begin = ta + lo;
       fc.end = ta + hi;
       fc.min_separation = sep;

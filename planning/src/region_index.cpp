@@ -113,6 +113,7 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
       if (!piece) continue;
       piece->body = ref.body;
       piece->piece = ref.piece;
+      piece->part = bp.part;
       out.push_back(*piece);
     }
   }

@@ -36,12 +36,15 @@ class WindowFilter {
   std::vector<Knot> inside_;
 };
 
-/// The direction of the first leg of positive length from `at` through
-/// `wps[from..]`, if any.
-std::optional<Vec2> next_heading(Vec2 at, const std::vector<Vec2>& wps, std::size_t from) {
+/// The first leg of positive length from `at` through `wps[from..]`, if any:
+/// the index of the waypoint it arrives at and the point it leaves.
+struct Leg {
+  std::size_t to;
+  Vec2 from;
+};
+std::optional<Leg> next_leg(Vec2 at, const std::vector<Vec2>& wps, std::size_t from) {
   for (std::size_t i = from; i < wps.size(); ++i) {
-    const Vec2 d = wps[i] - at;
-    if (d.norm() > 1e-12) return Vec2(d.normalized());
+    if ((wps[i] - at).norm() > 1e-12) return Leg{i, at};
     at = wps[i];
   }
   return std::nullopt;
@@ -58,16 +61,26 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
   if (m.start > t0) lead_.push_back({std::min(m.start, end_), m.route.front()});
   if (m.start >= end_ || m.speed <= 0.0) return;
   repeats_ = m.pattern != MotionPattern::once;
-  if (m.driven()) {
-    driven_cycle(m);
-    return;
+  const std::optional<bool> first_reverse = m.driven() ? driven_cycle(m) : constant_cycle(m);
+  if (first_reverse) {
+    lead_.back().reverse = *first_reverse;
+    if (repeats_) cycle_.back().reverse = *first_reverse;  // its end starts the next cycle
   }
+}
+
+std::optional<bool> RouteTimeline::constant_cycle(const RouteMotion& m) {
   // One cycle from route[0] at offset 0, zero-length legs skipped (no dwell).
   Vec2 at = m.route.front();
   double t = 0.0;
-  for (const Vec2& target : detail::cycle_waypoints(m)) {
+  const std::vector<Vec2> waypoints = detail::cycle_waypoints(m);
+  const std::vector<bool> reverse = detail::cycle_reverse(m);
+  std::optional<bool> first_reverse;  // the cycle's first leg: it leaves the lead's last knot
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const Vec2& target = waypoints[i];
     const double len = (target - at).norm();
     if (len <= 1e-12) continue;
+    if (!first_reverse) first_reverse = reverse[i];
+    else cycle_.back().reverse = reverse[i];
     t += len / m.speed;
     cycle_.push_back({t, target, false});
     if (m.dwell > 0.0) {
@@ -77,27 +90,41 @@ RouteTimeline::RouteTimeline(const RouteMotion& m, double horizon) {
     at = target;
   }
   period_ = cycle_.empty() ? 0.0 : t;
+  return first_reverse;
 }
 
-void RouteTimeline::driven_cycle(const RouteMotion& m) {
+std::optional<bool> RouteTimeline::driven_cycle(const RouteMotion& m) {
   // Runs from rest to rest between stops (moving_body.h, route_trajectory):
   // each run by drive_run, then the dwell, then the turn to the next leg.
+  // Headings are where the body faces (opposite to the motion on a reversed
+  // leg), and it stops where it changes between forwards and backwards.
   const std::vector<Vec2> wps = detail::cycle_waypoints(m);
-  const std::optional<Vec2> first = next_heading(m.route.front(), wps, 0);
+  const std::vector<bool> rev = detail::cycle_reverse(m);
+  auto facing = [&](const Vec2& from, std::size_t i) {
+    const Vec2 d = (wps[i] - from).normalized();
+    return rev[i] ? Vec2(-d) : d;
+  };
+  const std::optional<Leg> first = next_leg(m.route.front(), wps, 0);
   const std::size_t turn_around = m.pattern == MotionPattern::back_and_forth ? m.route.size() - 2 : wps.size();
   std::vector<Vec2> run{m.route.front()};
+  std::optional<bool> first_reverse;  // the cycle's first leg: it leaves the lead's last knot
   double t = 0.0;
   for (std::size_t i = 0; i < wps.size(); ++i) {
     if ((wps[i] - run.back()).norm() <= 1e-12) continue;  // zero-length leg: no motion, no dwell
-    const Vec2 in = (wps[i] - run.back()).normalized();
+    const Vec2 in = facing(run.back(), i);
+    const bool back = rev[i];  // every leg of a run has the leg's flag (a change stops below)
     run.push_back(wps[i]);
     const bool last = i + 1 == wps.size();
-    std::optional<Vec2> out = next_heading(wps[i], wps, i + 1);
-    if (last && repeats_) out = first;
-    const double turn = out ? turn_seconds(in, *out, m.dynamics.turn_rate) : 0.0;
-    if (!(last || i == turn_around || m.dwell > 0.0 || turn > 0.0)) continue;  // keeps its speed through
-    for (const Knot& k : drive_run(speed_spans(run, m.speed, m.zones), m.dynamics, t))
-      cycle_.push_back({k.t, k.p, false});
+    std::optional<Leg> next = next_leg(wps[i], wps, i + 1);
+    if (last && repeats_) next = first;
+    const double turn = next ? turn_seconds(in, facing(next->from, next->to), m.dynamics.turn_rate) : 0.0;
+    const bool gear = next && rev[next->to] != back;
+    if (!(last || i == turn_around || m.dwell > 0.0 || turn > 0.0 || gear)) continue;  // keeps its speed through
+    if (!first_reverse) first_reverse = back;
+    else cycle_.back().reverse = back;
+    const std::vector<Knot> knots = drive_run(speed_spans(run, m.speed, m.zones), m.dynamics, t);
+    for (std::size_t k = 0; k < knots.size(); ++k)
+      cycle_.push_back({knots[k].t, knots[k].p, false, back && k + 1 < knots.size()});
     t = cycle_.back().offset;
     for (const double stand : {m.dwell, turn}) {
       if (stand <= 0.0) continue;
@@ -107,6 +134,7 @@ void RouteTimeline::driven_cycle(const RouteMotion& m) {
     run.assign(1, wps[i]);
   }
   period_ = cycle_.empty() ? 0.0 : t;
+  return first_reverse;
 }
 
 Trajectory RouteTimeline::window(double t0, double t1) const {
@@ -121,12 +149,13 @@ Trajectory RouteTimeline::window(double t0, double t1) const {
     const double last = std::floor((end_ - start_) / period_);
     c = static_cast<std::int64_t>(std::max(0.0, std::min(std::floor((t0 - start_) / period_), last) - 2.0));
   }
-  Knot prev = c == 0 ? lead_.back() : Knot{start_ + static_cast<double>(c) * period_, cycle_.back().p};
+  Knot prev = c == 0 ? lead_.back()
+                     : Knot{start_ + static_cast<double>(c) * period_, cycle_.back().p, cycle_.back().reverse};
   for (;; ++c) {
     const double base = start_ + static_cast<double>(c) * period_;
     for (const CycleKnot& k : cycle_) {
       const double at = base + k.offset;
-      Knot next{std::min(at, end_), k.p};
+      Knot next{std::min(at, end_), k.p, k.reverse && at < end_};
       if (!k.dwell_end && at >= end_)  // cut while driving: where it is at the end
         next.p = prev.p + (k.p - prev.p) * ((end_ - prev.t) / (at - prev.t));
       if (!f.take(next) || at >= end_) return f.result();

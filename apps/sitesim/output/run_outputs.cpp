@@ -87,7 +87,7 @@ std::size_t cut_count(const RunResult& r) {
 // The columns of each file (docs/cli.md, "Output file schemas"); every row
 // names its cells in this order (csv_table.h).
 const CsvTable kConflicts(
-    {"replication", "trip", "worker", "body", "kind", "begin", "end", "min_separation", "x", "y", "ttc", "pet"});
+    {"replication", "trip", "worker", "body", "kind", "begin", "end", "min_separation", "x", "y", "ttc", "pet", "part"});
 const CsvTable kEpochs({"replication", "epoch", "start", "obstacles"});
 const CsvTable kEvents({"replication", "time", "priority", "seq", "label"});
 
@@ -210,6 +210,7 @@ void conflict_rows(const ReplicationResult& rep, std::string& out) {
         .number("y", c.at.y())
         .optional("ttc", c.ttc)
         .optional("pet", c.pet)
+        .raw("part", c.part)
         .end();
   };
   for (const auto& c : rep.conflicts) add(c, c.residual ? "residual" : "naive");

@@ -124,6 +124,10 @@ struct Equipment {
   double dwell = 0.0;           ///< s stopped at every waypoint, >= 0
   /// `accel`, `decel` (m/s^2) and `turn_rate` (read in deg/s, held in rad/s); zeros: constant speed.
   planning::DriveDynamics dynamics{};
+  /// Empty, or one flag per route point: the leg arriving there is driven
+  /// backwards (`{reverse: P}`; planning::RouteMotion::reverse).
+  std::vector<bool> reverse;
+  double reversing_zone = 0.0;  ///< m behind a box body while it reverses; 0: none
   /// None: it never fails. Else it stands for each repair where it failed and
   /// then goes on along its route (the rest of the motion shifts later).
   std::optional<Breakdowns> breakdowns;
@@ -186,6 +190,7 @@ struct CycleStep {
   std::vector<Vec2> route;   ///< travel: >= 2 points
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
   std::optional<double> speed;  ///< travel: its own speed (loaded/empty), > 0; none: the fleet's
+  bool reverse = false;      ///< travel written `reverse:`: the route's legs driven backwards
 };
 
 /// `count` identical units driven by the discrete-event model.
@@ -201,6 +206,7 @@ struct Fleet {
   planning::DriveDynamics dynamics{};
   std::optional<Breakdowns> breakdowns;  ///< none: the units never fail
   bool on_calendar = true;  ///< steps progress in working time (`calendar: none`: false)
+  double reversing_zone = 0.0;  ///< behind a box unit while it reverses; 0: none
   SourceMark mark;
 };
 

@@ -11,6 +11,7 @@
 /// how far any point of the part strays from it (second order in the slice's
 /// length for the centre's curve, first order for the turn about the centre).
 
+#include "sitesim/planning/body_part.h"
 #include "sitesim/planning/geometry.h"
 #include "sitesim/planning/moving_body.h"
 
@@ -21,12 +22,10 @@
 
 namespace sitesim::planning {
 
-/// The parts of the machines. Their names (conflicts.csv `part`) are given by
-/// part_name only.
-enum class MachinePart : unsigned char { tail, boom, load, drop_zone };
-
-/// "tail", "boom", "load", "drop_zone".
-const char* part_name(MachinePart part);
+/// The parts of the machines: tail and boom (an excavator), load and
+/// drop_zone (a crane) of the one part vocabulary (body_part.h, whose
+/// part_name names them).
+using MachinePart = BodyPart;
 
 /// An excavator on a fixed base (angles in radians counter-clockwise from +x).
 /// The boom points along the house's heading, the counterweight (tail) away

@@ -3,6 +3,7 @@
 /// scripted route motion of the scenario's `equipment` entries (paper IV.A: the
 /// dump truck going back and forth between A and B).
 
+#include "sitesim/planning/body_part.h"
 #include "sitesim/planning/drive_profile.h"
 #include "sitesim/planning/trajectory.h"
 
@@ -13,8 +14,7 @@
 
 namespace sitesim::planning {
 
-class Machine;                             // sitesim/planning/machine.h
-enum class MachinePart : unsigned char;    // sitesim/planning/machine.h
+class Machine;  // sitesim/planning/machine.h
 
 /// An oriented box footprint (length units): centred on the trajectory
 /// point, `length` along the heading, `width` across it. The heading is the
@@ -43,7 +43,7 @@ struct MovingBody {
   /// last knot the part is covered by its certified time slices, outside by
   /// a disk of its whole reach about the pivot.
   std::shared_ptr<const Machine> machine{};
-  MachinePart part{};
+  BodyPart part = BodyPart::body;
   /// A bound (length units) on the distance from the body's true position to
   /// trajectory.position(t) at every t: an accelerating body's knots are
   /// points of its motion and the chords between them stay within it
@@ -54,6 +54,11 @@ struct MovingBody {
   /// followed by travel in another heading is its turn, covered by the disk
   /// of the box's half-diagonal (docs/spacetime.md, "Turning in place").
   bool turns_in_place = false;
+  /// Length (> 0, length units) of the reversing zone of a box body: while it
+  /// drives a piece backwards (Knot::reverse) a second box, `reversing_zone`
+  /// long and the footprint's width, is attached behind its rear; 0: none.
+  /// Ignored for a disk (the loader allows it only with a box footprint).
+  double reversing_zone = 0.0;
 };
 
 /// The heading (unit) a box body has at time t by the rule of BoxFootprint
@@ -64,6 +69,10 @@ Vec2 body_heading(const MovingBody& body, double t);
 /// The direction of the first leg of positive length of `route`, if any.
 std::optional<Vec2> first_leg_heading(const std::vector<Vec2>& route);
 
+/// True when the piece of the body's trajectory holding t (the one that
+/// starts at t when t is a knot time) moves and is driven backwards.
+bool body_reversing(const MovingBody& body, double t);
+
 /// How a scripted body repeats its route (the planning module's own enum;
 /// activities maps the scenario's Pattern onto it).
 enum class MotionPattern {
@@ -73,6 +82,12 @@ enum class MotionPattern {
 };
 
 /// A scripted motion along a route at constant speed.
+struct RouteMotion;
+
+/// The heading of the first leg of positive length of the motion's route
+/// (opposite to its direction when that leg is driven backwards), if any.
+std::optional<Vec2> first_leg_heading(const RouteMotion& motion);
+
 struct RouteMotion {
   std::vector<Vec2> route;      ///< >= 1 point (a single point: it stands there)
   double speed = 1.0;           ///< length units per second, > 0
@@ -86,6 +101,11 @@ struct RouteMotion {
   std::vector<SpeedZone> zones{};
   /// True when dynamics or zones change the constant-speed motion.
   bool driven() const { return dynamics.accelerates() || dynamics.turn_rate > 0.0 || !zones.empty(); }
+  /// Empty, or one flag per route point: reverse[i] drives the leg arriving
+  /// at route[i] backwards (for `loop`, reverse[0] the closing leg). On the way
+  /// back of back-and-forth every leg is driven forwards (a leg reversed in
+  /// is driven out facing the same way, without turning).
+  std::vector<bool> reverse{};
 };
 
 /// The MovingBody fields that keep a route's regions conservative: the
@@ -99,8 +119,9 @@ void set_drive_allowances(MovingBody& body, const DriveDynamics& dynamics);
 /// goes from rest to rest between stops (the route's start and end, every
 /// waypoint with a dwell, a back-and-forth's turn-around, a lap's end, and
 /// with a turn rate every waypoint where the heading changes, where it turns
-/// after its dwell) by drive_run; docs/spacetime.md, "Accelerating bodies". Times are
-/// non-decreasing; the result has at least one knot when the route is non-empty.
+/// after its dwell) by drive_run; docs/spacetime.md, "Accelerating bodies".
+/// Every knot on a reversed leg (the leg's first and, for a driven() motion,
+/// its inner knots) has Knot::reverse set. Times are non-decreasing; the result has at least one knot when the route is non-empty.
 Trajectory route_trajectory(const RouteMotion& motion, double horizon);
 
 }  // namespace sitesim::planning

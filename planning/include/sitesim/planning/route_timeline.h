@@ -6,6 +6,7 @@
 
 #include "sitesim/planning/moving_body.h"
 
+#include <optional>
 #include <vector>
 
 namespace sitesim::planning {
@@ -32,10 +33,14 @@ class RouteTimeline {
     double offset = 0.0;
     Vec2 p{0.0, 0.0};
     bool dwell_end = false;
+    bool reverse = false;  ///< the leg leaving it is driven backwards (Knot::reverse)
   };
 
-  /// The cycle of a driven() motion (rest to rest between stops).
-  void driven_cycle(const RouteMotion& motion);
+  /// The cycle of a constant-speed motion, or of a driven() one (rest to
+  /// rest between stops); each returns whether the cycle's first leg is
+  /// driven backwards (unset: the cycle never moves).
+  std::optional<bool> constant_cycle(const RouteMotion& motion);
+  std::optional<bool> driven_cycle(const RouteMotion& motion);
 
   std::vector<Knot> lead_;        ///< standing at route[0] until `start` (cut at the end)
   std::vector<CycleKnot> cycle_;  ///< empty: it never moves
