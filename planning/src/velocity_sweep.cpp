@@ -42,17 +42,33 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
+#include <vector>
 
 namespace sitesim::planning::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kGap = 1e-9;       // tau gaps (s) narrower than this are closed
-constexpr double kMargin = 2.5e-10;  // plan levels stay this far below a ceiling
-constexpr double kTouch = 1e-12;     // a level may touch a floor by this much
-constexpr double kPhi = 0.6180339887498949;
+
+// Tolerances, in seconds of tau.
+constexpr double kGap = 1e-9;         // tau gaps narrower than this are closed
+constexpr double kMargin = 2.5e-10;   // plan levels stay this far below a ceiling
+constexpr double kTouch = 1e-12;      // a level may touch a floor by this much
 constexpr double kStartSlack = 1e-6;  // sweep_arrivals: a depart this far inside a chord's top waits it out
+
+// Limits of the numerics: iteration counts and the relative widths at which
+// a bracket counts as closed.
+constexpr double kPhi = 0.6180339887498949;   // golden-section ratio
+constexpr int kGoldenSteps = 120;             // dips_below: steps before the bracket is read as it is
+constexpr double kGoldenWidth = 1e-13;        // dips_below: bracket width, relative to 1 + |ends|
+constexpr int kFloorBisections = 200;         // Staircase::reach: where the floor crosses a level
+constexpr double kFloorWidth = 1e-14;         // ... relative to 1 + |s|
+constexpr int kLevelBisections = 100;         // Staircase: the highest level that fits
+constexpr double kLevelShare = 0.02;          // ... to this share of the climb
+constexpr double kLevelWidth = 1e-13;         // ... or this width relative to 1 + |level|
+constexpr int kMaxStairs = 100000;            // Staircase: steps before the fallback
+constexpr double kSingularJacobian = 1e-9;    // piece peak: (u, w) this close to parallel has no arc point
 
 /// A chord in tau, empty when lo > hi.
 struct Chord {
@@ -61,106 +77,142 @@ struct Chord {
   bool empty() const { return !(lo <= hi); }
 };
 
-/// A piece with its s-range, level bounds, end chords and argmax of hi.
-struct Piece {
-  const RegionPiece* rp = nullptr;
-  double a = 0.0, b = 0.0;  // s-range (box, clipped to the segment and path)
-  Chord ca, cb;             // closure chords at a and b
-  double m = 0.0;           // argmax of hi on [a, b]
-  bool m_done = false;
-  std::uint32_t ka = 0, kb = 0;  // boundary indices of a and b
-};
-
-Chord raw_chord(const RegionPiece& p, double s, double v) {
-  auto iv = p.t_interval(std::clamp(s, p.s0, p.s1));
+Chord raw_chord(const RegionPiece& region, double s, double speed) {
+  auto iv = region.t_interval(std::clamp(s, region.s0, region.s1));
   if (!iv) return {};
-  return {iv->lo - s / v, iv->hi - s / v};
+  return {iv->lo - s / speed, iv->hi - s / speed};
 }
 
 /// The closure chord at an end of the s-range: the open chord when it is not
 /// empty (a clip edge), else the single point where the closure meets the
 /// vertical: at fixed s, |e + u s - w t| is smallest at t = w.(e + u s)/|w|^2,
 /// clamped to [t0, t1] (tangent point or clip corner).
-Chord end_chord(const RegionPiece& p, double s, double v) {
-  if (p.boxed()) {
+Chord closure_chord(const RegionPiece& region, double s, double speed) {
+  if (region.boxed()) {
     // A box's sides map to vertical edges (docs/spacetime.md, "Box bodies"):
     // at the s-range's end the closure chord is a segment, not a point.
-    if (auto iv = p.closure_t_interval(std::clamp(s, p.s0, p.s1))) return {iv->lo - s / v, iv->hi - s / v};
+    if (auto iv = region.closure_t_interval(std::clamp(s, region.s0, region.s1))) {
+      return {iv->lo - s / speed, iv->hi - s / speed};
+    }
   }
-  Chord c = raw_chord(p, s, v);
-  if (!c.empty()) return c;
-  if (p.parked()) return {p.t0 - s / v, p.t1 - s / v};
-  const Vec2 q = p.e + p.u * s;
-  const double t = std::clamp(p.w.dot(q) / p.w.squaredNorm(), p.t0, p.t1);
-  return {t - s / v, t - s / v};
+  Chord chord = raw_chord(region, s, speed);
+  if (!chord.empty()) return chord;
+  if (region.parked()) return {region.t0 - s / speed, region.t1 - s / speed};
+  const Vec2 q = region.e + region.u * s;
+  const double t = std::clamp(region.w.dot(q) / region.w.squaredNorm(), region.t0, region.t1);
+  return {t - s / speed, t - s / speed};
 }
 
-struct Ctx {
-  double v = 1.0;
-  std::vector<Piece> ps;
+/// The part of the path [0, length] where a piece can matter to intervals
+/// whose floors lie in (floor, top_level): its box clipped to the segment and
+/// the path, nullopt when that is empty, entirely below floor or entirely at
+/// or above top_level.
+struct SRange {
+  double start, end;
+};
+std::optional<SRange> useful_range(const RegionPiece& region, double length, double speed, double floor,
+                                   double top_level) {
+  const SRange range{std::max({region.box.s_min, region.s0, 0.0}), std::min({region.box.s_max, region.s1, length})};
+  if (!(range.start < range.end)) return std::nullopt;
+  const double highest_top = region.box.t_max - range.start / speed;
+  const double lowest_bottom = region.box.t_min - range.end / speed;
+  if (highest_top <= floor || lowest_bottom >= top_level) return std::nullopt;
+  return range;
+}
 
-  Chord chord(const Piece& P, double s) const {
-    if (s <= P.a) return P.ca;
-    if (s >= P.b) return P.cb;
-    Chord c = raw_chord(*P.rp, s, v);
-    if (c.empty()) return s - P.a < P.b - s ? P.ca : P.cb;  // rounding at an end
+/// A piece in play: its s-range, the closure chords at its ends, the
+/// boundaries they fall on and (once asked) where its chord top peaks.
+struct Piece {
+  const RegionPiece* region = nullptr;
+  double start = 0.0, end = 0.0;
+  Chord start_chord, end_chord;
+  std::uint32_t first_boundary = 0, last_boundary = 0;
+  double peak = 0.0;  // argmax of hi on [start, end], valid once peak_known
+  bool peak_known = false;
+};
+
+/// Chords of the pieces in tau = t - s / speed.
+class PieceChords {
+ public:
+  explicit PieceChords(double speed) : speed_(speed) {}
+  double speed() const { return speed_; }
+
+  Chord chord(const Piece& piece, double s) const {
+    if (s <= piece.start) return piece.start_chord;
+    if (s >= piece.end) return piece.end_chord;
+    Chord c = raw_chord(*piece.region, s, speed_);
+    if (c.empty()) return s - piece.start < piece.end - s ? piece.start_chord : piece.end_chord;  // rounding at an end
     return c;
   }
-  double hi(const Piece& P, double s) const { return chord(P, s).hi; }
-  double lo(const Piece& P, double s) const { return chord(P, s).lo; }
+  double hi(const Piece& piece, double s) const { return chord(piece, s).hi; }
+  double lo(const Piece& piece, double s) const { return chord(piece, s).lo; }
 
-  /// argmax of the concave hi_P on [a, b], from closed-form candidates:
-  /// between them hi_P is smooth (the ellipse's upper arc minus s/v, or the
+  /// max of hi on [from, to] (from <= to): hi is concave, so it is hi at the
+  /// peak clamped into the range.
+  double running_max(Piece& piece, double from, double to) const {
+    return hi(piece, std::clamp(peak(piece), from, to));
+  }
+
+ private:
+  /// argmax of the concave hi on [start, end], from closed-form candidates:
+  /// between them hi is smooth (the ellipse's upper arc minus s/v, or the
   /// clip line t1 - s/v) without a stationary point, hence monotone, so the
-  /// maximum is at one of them: the ends a, b, the ellipse's support point in
+  /// maximum is at one of them: the ends, the ellipse's support point in
   /// direction (-1/v, 1) (the only stationary point of the arc), and the two
   /// places where the ellipse (or slanted band) meets the clip line t = t1
   /// (where hi switches between arc and clip line).
-  double argmax(Piece& P) const {
-    if (P.m_done) return P.m;
-    P.m_done = true;
-    const RegionPiece& p = *P.rp;
-    if (p.parked()) return P.m = P.a;  // hi = t1 - s/v decreases
-    if (p.boxed()) {
+  double peak(Piece& piece) const {
+    if (!piece.peak_known) {
+      piece.peak = find_peak(piece);
+      piece.peak_known = true;
+    }
+    return piece.peak;
+  }
+  double find_peak(const Piece& piece) const {
+    const RegionPiece& region = *piece.region;
+    if (region.parked()) return piece.start;  // hi = t1 - s/v decreases
+    if (region.boxed()) {
       // The rounded rectangle's preimage: its extreme point in direction (-1/v, 1).
-      auto z = piece_argmax(p, -1.0 / v, 1.0);
-      return P.m = z ? std::clamp(z->x(), P.a, P.b) : P.a;
+      auto extreme = piece_argmax(region, -1.0 / speed_, 1.0);
+      return extreme ? std::clamp(extreme->x(), piece.start, piece.end) : piece.start;
     }
-    double cand[5];
-    int n = 0;
-    cand[n++] = P.a;
-    cand[n++] = P.b;
-    const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();
-    if (std::abs(det) > 1e-9 * p.w.norm()) {
-      const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
-      const Vec2 g = row_s * (-1.0 / v) + row_t;  // J^-T n, n = (-1/v, 1)
-      const double gn = g.norm();
-      if (gn > 0.0) cand[n++] = -row_s.dot(p.e) + row_s.dot(g * (p.R / gn));
+    double candidates[5];
+    int count = 0;
+    candidates[count++] = piece.start;
+    candidates[count++] = piece.end;
+    const Vec2& u = region.u;
+    const Vec2& w = region.w;
+    const double det = -u.x() * w.y() + w.x() * u.y();
+    if (std::abs(det) > kSingularJacobian * w.norm()) {
+      const Vec2 row_s(-w.y() / det, w.x() / det), row_t(-u.y() / det, u.x() / det);
+      const Vec2 normal = row_s * (-1.0 / speed_) + row_t;  // J^-T n, n = (-1/v, 1)
+      const double normal_length = normal.norm();
+      if (normal_length > 0.0) {
+        candidates[count++] = -row_s.dot(region.e) + row_s.dot(normal * (region.R / normal_length));
+      }
     }
-    if (std::isfinite(p.t1)) {
+    if (std::isfinite(region.t1)) {
       // |q + u s| = R with q = e - w t1 (u is a unit vector).
-      const Vec2 q = p.e - p.w * p.t1;
-      const double uq = p.u.dot(q), disc = uq * uq - q.squaredNorm() + p.R * p.R;
+      const Vec2 q = region.e - w * region.t1;
+      const double uq = u.dot(q), disc = uq * uq - q.squaredNorm() + region.R * region.R;
       if (disc >= 0.0) {
-        cand[n++] = -uq - std::sqrt(disc);
-        cand[n++] = -uq + std::sqrt(disc);
+        candidates[count++] = -uq - std::sqrt(disc);
+        candidates[count++] = -uq + std::sqrt(disc);
       }
     }
-    double best = P.a, fbest = -kInf;
-    for (int i = 0; i < n; ++i) {
-      const double x = std::clamp(cand[i], P.a, P.b);
-      const double f = hi(P, x);
-      if (f > fbest) {
-        fbest = f;
-        best = x;
+    double best = piece.start, best_hi = -kInf;
+    for (int i = 0; i < count; ++i) {
+      const double s = std::clamp(candidates[i], piece.start, piece.end);
+      const double value = hi(piece, s);
+      if (value > best_hi) {
+        best_hi = value;
+        best = s;
       }
     }
-    return P.m = best;
+    return best;
   }
-  /// max of hi_P on [sa, s] (sa <= s).
-  double runmax(Piece& P, double sa, double s) {
-    return hi(P, std::clamp(argmax(P), sa, s));
-  }
+
+  double speed_;
 };
 
 /// Lower bound over [x, y] of the max of two lines (through the given points).
@@ -176,31 +228,32 @@ double min_max_lines(double xa, double fa, double xb, double fb, double xc, doub
   return best;
 }
 
-/// True when the convex g dips below th somewhere on [a, b]. Golden section
-/// with early exits: any value below th decides yes; the convexity lower bound
-/// (secant lines through the four bracket points) at or above th decides no.
+/// True when the convex g dips below threshold somewhere on [a, b]. Golden
+/// section with early exits: any value below threshold decides yes; the
+/// convexity lower bound (secant lines through the four bracket points) at or
+/// above threshold decides no.
 template <class G>
-bool dips_below(G&& g, double a, double b, double th) {
+bool dips_below(G&& g, double a, double b, double threshold) {
   double fa = g(a);
-  if (fa < th) return true;
+  if (fa < threshold) return true;
   if (!(b > a)) return false;
   double fb = g(b);
-  if (fb < th) return true;
+  if (fb < threshold) return true;
   double x1 = b - kPhi * (b - a), x2 = a + kPhi * (b - a);
   double f1 = g(x1);
-  if (f1 < th) return true;
+  if (f1 < threshold) return true;
   double f2 = g(x2);
-  if (f2 < th) return true;
-  for (int it = 0; it < 120; ++it) {
+  if (f2 < threshold) return true;
+  for (int step = 0; step < kGoldenSteps; ++step) {
     if (std::isfinite(fa) && std::isfinite(f1) && std::isfinite(f2) && std::isfinite(fb) && x1 > a &&
         x2 > x1 && b > x2) {
       const double s12 = (f2 - f1) / (x2 - x1);
       const double left = std::min(f1, f1 + s12 * (a - x1));
       const double right = std::min(f2, f2 + s12 * (b - x2));
       const double mid = min_max_lines(a, fa, x1, f1, x2, f2, b, fb, x1, x2);
-      if (std::min({left, right, mid}) >= th) return false;
+      if (std::min({left, right, mid}) >= threshold) return false;
     }
-    if (b - a <= 1e-13 * (1.0 + std::abs(a) + std::abs(b))) break;
+    if (b - a <= kGoldenWidth * (1.0 + std::abs(a) + std::abs(b))) break;
     if (f1 < f2 || (f1 == f2 && !std::isfinite(fa))) {
       b = x2;
       fb = f2;
@@ -208,7 +261,7 @@ bool dips_below(G&& g, double a, double b, double th) {
       f2 = f1;
       x1 = b - kPhi * (b - a);
       f1 = g(x1);
-      if (f1 < th) return true;
+      if (f1 < threshold) return true;
     } else {
       a = x1;
       fa = f1;
@@ -216,17 +269,17 @@ bool dips_below(G&& g, double a, double b, double th) {
       f1 = f2;
       x2 = a + kPhi * (b - a);
       f2 = g(x2);
-      if (f2 < th) return true;
+      if (f2 < threshold) return true;
     }
   }
-  return std::min({fa, f1, f2, fb}) < th;
+  return std::min({fa, f1, f2, fb}) < threshold;
 }
 
-/// Sorted union of chords; chords closer than kGap merge.
-void merge_into(std::vector<Chord>& v, std::vector<Chord>& out) {
-  std::sort(v.begin(), v.end(), [](const Chord& x, const Chord& y) { return x.lo < y.lo; });
+/// Sorted union of chords; chords closer than kGap merge. `chords` is sorted in place.
+void merge_into(std::vector<Chord>& chords, std::vector<Chord>& out) {
+  std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) { return x.lo < y.lo; });
   out.clear();
-  for (const Chord& c : v) {
+  for (const Chord& c : chords) {
     if (c.empty()) continue;
     if (!out.empty() && c.lo <= out.back().hi + kGap) {
       out.back().hi = std::max(out.back().hi, c.hi);
@@ -236,364 +289,499 @@ void merge_into(std::vector<Chord>& v, std::vector<Chord>& out) {
   }
 }
 
-/// One interval in one slab: floor at the slab start, at its end, and the
-/// interval of the previous slab it came from.
-struct Rec {
+/// What one sweep is asked. Every level above top_level is out of play:
+/// pieces entirely above it are ignored and intervals whose floor exceeds it
+/// are dropped (LevelSweep::cut() tells). At s = 0 a depart at most
+/// start_slack below the top of a chord waits that top out.
+struct SweepQuery {
+  double length = 0.0;
+  double speed = 1.0;
+  double depart = 0.0;
+  double top_level = kInf;
+  double start_slack = 0.0;
+};
+
+/// The pieces present over the slab after a boundary, and their chords at
+/// that boundary; next_joining indexes the pieces ordered by first boundary.
+struct ActiveSet {
+  std::vector<std::uint32_t> pieces;
+  std::vector<Chord> chords;
+  std::size_t next_joining = 0;
+};
+
+/// One interval in one slab: its floor at the slab start and the interval of
+/// the previous slab it came from (-1 at s = 0).
+struct IntervalRecord {
   std::int32_t parent = -1;
-  double r0 = 0.0;
-  double r_end = 0.0;
+  double floor_start = 0.0;
 };
 
-struct Live {
-  double r;           // floor at the current boundary
-  std::int32_t rec;   // record of the slab just finished (or -1 before s = 0)
+/// An interval alive at the current boundary.
+struct LiveInterval {
+  double floor;
+  std::int32_t record;  // record of the slab just finished (or -1 before s = 0)
 };
 
-/// Per lineage slab: floor pieces, ceiling pieces.
-struct Slab {
-  double a, b, r0;
-  std::uint32_t b0, b1, c0, c1;  // ranges into the pools
+/// A piece present over the slab being crossed: twice its chord's midpoint at
+/// the slab start (Below / Above test), the box bounds of its chord's top
+/// (at the start) and bottom (at the end) and, once asked, its running max
+/// of hi at the slab end.
+struct SlabPiece {
+  double mid2;
+  double top_bound;
+  double bottom_bound;
+  double running_max;
 };
 
-/// The sweep with every level above `top_level` out of play: pieces entirely
-/// above it are ignored and intervals whose floor exceeds it are dropped
-/// (`cut` is set then). A plan found is optimal for the full problem too
-/// (ignored pieces lie above every level of it); nullopt without `cut` means
-/// no plan at all. Pieces of the bodies in `ignore` are left out.
-/// With `finals` set, the plan is not built: every surviving interval at L is
-/// stored instead (its floor and the lowest chord bottom above it, in tau).
-std::optional<LevelPlan> sweep_core(const std::vector<RegionPiece>& pieces, double length, double v,
-                                    double depart, double top_level, const std::vector<std::size_t>& ignore, bool& cut,
-                                    std::vector<Interval>* finals = nullptr, double start_slack = 0.0) {
-  cut = false;
-  Ctx cx;
-  cx.v = v;
-  cx.ps.reserve(pieces.size());
-  std::vector<double> bounds{0.0, length};
-  bounds.reserve(2 * pieces.size() + 2);
-  for (const RegionPiece& p : pieces) {
-    if (std::find(ignore.begin(), ignore.end(), p.body) != ignore.end()) continue;
-    Piece P;
-    P.rp = &p;
-    P.a = std::max({p.box.s_min, p.s0, 0.0});
-    P.b = std::min({p.box.s_max, p.s1, length});
-    if (!(P.a < P.b)) continue;
-    const double ub = p.box.t_max - P.a / v, lb = p.box.t_min - P.b / v;
-    if (ub <= depart || lb >= top_level) continue;  // never a floor or ceiling of a useful interval
-    P.ca = end_chord(p, P.a, v);
-    P.cb = end_chord(p, P.b, v);
-    cx.ps.push_back(P);
-    bounds.push_back(P.a);
-    bounds.push_back(P.b);
+/// The winning interval's channel in one slab: its floor at the start, the
+/// pieces that may lift that floor and those that may come down to a level.
+struct ChannelSlab {
+  double start, end, floor_start;
+  std::uint32_t floors_begin, floors_end;      // into Channel::floor_pieces
+  std::uint32_t ceilings_begin, ceilings_end;  // into Channel::ceiling_pieces
+};
+
+/// The sweep (docs/spacetime.md, "Exact sweep (sweep_levels)"), in phases:
+/// the constructor gathers the pieces in play and the slab boundaries;
+/// sweep() carries the reachable intervals boundary by boundary
+/// (split_at_boundary) and slab by slab (cross_slab); then either
+/// final_gaps() lists every surviving interval at s = length, or plan()
+/// follows the lowest one's lineage back and builds its staircase.
+class LevelSweep {
+ public:
+  LevelSweep(const std::vector<RegionPiece>& regions, const std::vector<std::size_t>& ignore,
+             const SweepQuery& query);
+
+  /// False when no interval reaches s = length.
+  bool sweep();
+  /// True when some interval was dropped for lying above top_level: a failed
+  /// sweep then says nothing about the full problem.
+  bool cut() const { return cut_; }
+  /// After a successful sweep: every surviving interval at s = length (its
+  /// floor and the lowest chord bottom above it, in tau).
+  std::vector<Interval> final_gaps() const;
+  /// After a successful sweep: the plan of the lowest surviving interval.
+  LevelPlan plan();
+
+ private:
+  std::uint32_t boundary_of(double s) const;
+  /// Boundary k: pieces whose last boundary is k leave (into `ended`), those
+  /// whose first boundary is k join; their chords at the boundary are stored.
+  void advance(std::size_t boundary, ActiveSet& set, std::vector<std::uint32_t>* ended) const;
+  /// The intervals just after boundary k: each live one minus the chords of
+  /// the pieces joining there. False when none is left.
+  bool split_at_boundary(std::size_t boundary);
+  void split_interval(const LiveInterval& interval, std::size_t boundary);
+  void add_interval(std::size_t gap, double floor, std::int32_t parent);
+  /// Across the slab after boundary k: floors rise along Below pieces, Above
+  /// pieces may pinch an interval shut. False when none is left.
+  bool cross_slab(std::size_t boundary);
+  void measure_slab(double start, double end);
+  /// The floor at the slab end, nullopt when the interval dies in the slab.
+  std::optional<double> carry(double floor_start, double start, double end);
+  bool pinched(Piece& above, double floor_start, double floor_end, double start, double end);
+
+  SweepQuery query_;
+  PieceChords chords_;
+  std::vector<Piece> pieces_;
+  std::vector<double> boundaries_;        // sorted {0, length, every piece's ends}: slabs lie between
+  std::vector<std::uint32_t> by_first_;   // pieces ordered by first boundary
+  bool cut_ = false;
+
+  // Sweep state; scratch reused across boundaries (no per-step allocation once grown).
+  ActiveSet active_;
+  std::vector<std::uint32_t> ending_;
+  std::vector<Chord> scratch_, old_clusters_, new_clusters_;
+  std::vector<LiveInterval> live_, next_live_;
+  std::vector<IntervalRecord> records_;
+  std::size_t last_gap_ = 0;
+  std::vector<SlabPiece> slab_pieces_;
+  std::vector<std::uint32_t> by_mid_;     // slab pieces by midpoint
+  std::vector<double> top_bound_below_;   // running max of top_bound over by_mid_ from below
+  std::vector<double> bottom_bound_above_;  // running min of bottom_bound from above
+  std::vector<std::uint32_t> lifting_;    // Below pieces lifting the interval being carried
+};
+
+LevelSweep::LevelSweep(const std::vector<RegionPiece>& regions, const std::vector<std::size_t>& ignore,
+                       const SweepQuery& query)
+    : query_(query), chords_(query.speed) {
+  pieces_.reserve(regions.size());
+  boundaries_ = {0.0, query.length};
+  boundaries_.reserve(2 * regions.size() + 2);
+  for (const RegionPiece& region : regions) {
+    if (std::find(ignore.begin(), ignore.end(), region.body) != ignore.end()) continue;
+    // Never a floor or ceiling of a useful interval otherwise.
+    const auto range = useful_range(region, query.length, query.speed, query.depart, query.top_level);
+    if (!range) continue;
+    Piece piece;
+    piece.region = &region;
+    piece.start = range->start;
+    piece.end = range->end;
+    piece.start_chord = closure_chord(region, piece.start, query.speed);
+    piece.end_chord = closure_chord(region, piece.end, query.speed);
+    pieces_.push_back(piece);
+    boundaries_.push_back(piece.start);
+    boundaries_.push_back(piece.end);
   }
-  std::sort(bounds.begin(), bounds.end());
-  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
-  const std::size_t nb = bounds.size();  // slabs 0 .. nb-2
-  auto index_of = [&](double s) {
-    return static_cast<std::uint32_t>(std::lower_bound(bounds.begin(), bounds.end(), s) - bounds.begin());
-  };
-  std::vector<std::uint32_t> order(cx.ps.size());
-  for (std::size_t i = 0; i < cx.ps.size(); ++i) {
-    cx.ps[i].ka = index_of(cx.ps[i].a);
-    cx.ps[i].kb = index_of(cx.ps[i].b);
-    order[i] = static_cast<std::uint32_t>(i);
+  std::sort(boundaries_.begin(), boundaries_.end());
+  boundaries_.erase(std::unique(boundaries_.begin(), boundaries_.end()), boundaries_.end());
+  by_first_.resize(pieces_.size());
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    pieces_[i].first_boundary = boundary_of(pieces_[i].start);
+    pieces_[i].last_boundary = boundary_of(pieces_[i].end);
+    by_first_[i] = static_cast<std::uint32_t>(i);
   }
-  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return cx.ps[x].ka < cx.ps[y].ka; });
+  std::sort(by_first_.begin(), by_first_.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return pieces_[x].first_boundary < pieces_[y].first_boundary;
+  });
+  records_.reserve(4 * boundaries_.size());
+}
 
-  // Scratch, reused across boundaries (no per-step allocation once grown).
-  std::vector<std::uint32_t> active, ending;
-  std::vector<Chord> act_chord, tmp, old_cl, new_cl;
-  std::vector<double> act_mid2, act_up, act_dn, act_rm, up_max, dn_min;
-  std::vector<std::uint32_t> by_mid;
-  std::vector<Live> live, next_live;
-  std::vector<Rec> recs;
-  recs.reserve(4 * nb);
-  std::vector<std::uint32_t> below;
-  std::size_t next_piece = 0;
+std::uint32_t LevelSweep::boundary_of(double s) const {
+  return static_cast<std::uint32_t>(std::lower_bound(boundaries_.begin(), boundaries_.end(), s) -
+                                    boundaries_.begin());
+}
 
-  // Active-set maintenance shared by the sweep and the reconstruction pass:
-  // at boundary k, pieces with kb == k leave, pieces with ka == k join; the
-  // chords of the new active set at bounds[k] land in act_chord.
-  auto advance = [&](std::size_t k, std::size_t& next, std::vector<std::uint32_t>& act,
-                     std::vector<std::uint32_t>* ended) {
-    if (ended) ended->clear();
-    std::size_t w = 0;
-    for (std::uint32_t i : act) {
-      if (cx.ps[i].kb == k) {
-        if (ended) ended->push_back(i);
-      } else {
-        act[w++] = i;
-      }
+void LevelSweep::advance(std::size_t boundary, ActiveSet& set, std::vector<std::uint32_t>* ended) const {
+  if (ended) ended->clear();
+  std::size_t kept = 0;
+  for (std::uint32_t i : set.pieces) {
+    if (pieces_[i].last_boundary == boundary) {
+      if (ended) ended->push_back(i);
+    } else {
+      set.pieces[kept++] = i;
     }
-    act.resize(w);
-    for (; next < order.size() && cx.ps[order[next]].ka == k; ++next) act.push_back(order[next]);
-    act_chord.resize(act.size());
-    for (std::size_t j = 0; j < act.size(); ++j) act_chord[j] = cx.chord(cx.ps[act[j]], bounds[k]);
-  };
-
-  live.push_back({depart, -1});
-  for (std::size_t k = 0; k + 1 < nb; ++k) {
-    const double s = bounds[k];
-    advance(k, next_piece, active, &ending);
-    // Clusters before (spanning + ending) and after (spanning + starting) s.
-    tmp.clear();
-    for (std::size_t j = 0; j < active.size(); ++j) {
-      if (cx.ps[active[j]].ka < k) tmp.push_back(act_chord[j]);
-    }
-    for (std::uint32_t i : ending) tmp.push_back(cx.ps[i].cb);
-    merge_into(tmp, old_cl);
-    tmp.assign(act_chord.begin(), act_chord.end());
-    merge_into(tmp, new_cl);
-
-    // New intervals: each old [r, C_old) minus the new clusters, by new gap.
-    next_live.clear();
-    std::size_t gap_of_last = SIZE_MAX;
-    auto emit = [&](std::size_t gap, double g, std::int32_t parent) {
-      if (!std::isfinite(g)) return;  // blocked for good (a body parks on the path)
-      if (g > top_level) {
-        cut = true;
-        return;
-      }
-      if (gap == gap_of_last) return;  // same gap: the earlier (lower) floor wins
-      gap_of_last = gap;
-      recs.push_back({parent, g, g});
-      next_live.push_back({g, static_cast<std::int32_t>(recs.size() - 1)});
-    };
-    for (const Live& L : live) {
-      double C_old = kInf;
-      if (k > 0) {
-        bool dead = false;
-        for (const Chord& c : old_cl) {
-          if (c.hi <= L.r + kGap) continue;
-          if (c.lo < L.r - kGap) dead = true;  // floor inside a chord (rounding at a pinch)
-          C_old = c.lo;
-          break;
-        }
-        if (dead) continue;
-      }
-      double x = L.r;
-      std::size_t j = 0;
-      while (j < new_cl.size() && new_cl[j].hi <= x) ++j;
-      if (k == 0 && j < new_cl.size() && new_cl[j].lo < x && new_cl[j].hi - x <= start_slack) {
-        x = new_cl[j].hi;  // a depart that rounding put just inside a chord's top: wait it out
-        ++j;
-      }
-      for (;;) {
-        const double end = j < new_cl.size() ? std::min(new_cl[j].lo, C_old) : C_old;
-        if (end - x > kGap) emit(j, x, L.rec);
-        if (k == 0) break;  // at s = 0 only the gap holding depart is reachable
-        if (j >= new_cl.size() || new_cl[j].lo >= C_old) break;
-        x = std::max(x, new_cl[j].hi);
-        ++j;
-        while (j < new_cl.size() && new_cl[j].hi <= x) ++j;
-      }
-    }
-    if (next_live.empty()) return std::nullopt;
-
-    // The slab [s, sb]: floors rise along Below pieces, Above pieces may pinch.
-    const double sb = bounds[k + 1];
-    // Per active piece: twice its chord's midpoint (Below / Above test), the
-    // box bounds of hi and lo over the slab, and its runmax at sb (lazily).
-    const std::size_t na = active.size();
-    act_mid2.resize(na);
-    act_up.resize(na);
-    act_dn.resize(na);
-    act_rm.assign(na, std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t j = 0; j < na; ++j) {
-      const StBox& box = cx.ps[active[j]].rp->box;
-      const double mid2 = act_chord[j].lo + act_chord[j].hi;
-      act_mid2[j] = std::isnan(mid2) ? -kInf : mid2;  // a chord over all tau counts as Below (it lifts to +inf)
-      act_up[j] = box.t_max - s / v;
-      act_dn[j] = box.t_min - sb / v;
-    }
-    // The pieces by midpoint, with the running max of their upper bounds from
-    // below and min of their lower bounds from above: an interval scans only
-    // the Below pieces that can still lift it and the Above pieces that can
-    // still come down to it, not every piece of a tall stack of gaps.
-    by_mid.resize(na);
-    for (std::size_t j = 0; j < na; ++j) by_mid[j] = static_cast<std::uint32_t>(j);
-    std::sort(by_mid.begin(), by_mid.end(), [&](std::uint32_t x, std::uint32_t y) {
-      return act_mid2[x] < act_mid2[y] || (act_mid2[x] == act_mid2[y] && x < y);
-    });
-    up_max.resize(na);
-    dn_min.resize(na);
-    for (std::size_t i = 0; i < na; ++i) up_max[i] = std::max(i ? up_max[i - 1] : -kInf, act_up[by_mid[i]]);
-    for (std::size_t i = na; i-- > 0;) dn_min[i] = std::min(i + 1 < na ? dn_min[i + 1] : kInf, act_dn[by_mid[i]]);
-    live.clear();
-    for (const Live& L : next_live) {
-      const double r0 = L.r;
-      below.clear();
-      double r_end = r0;
-      // Above: midpoint over r0 (the chord is at or over the ceiling).
-      const std::size_t first_above = static_cast<std::size_t>(
-          std::upper_bound(by_mid.begin(), by_mid.end(), 2.0 * r0,
-                           [&](double x, std::uint32_t j) { return x < act_mid2[j]; }) -
-          by_mid.begin());
-      for (std::size_t i = first_above; i-- > 0 && up_max[i] > r0;) {
-        const std::uint32_t j = by_mid[i];
-        if (act_up[j] <= r0) continue;  // can never lift the floor here
-        if (std::isnan(act_rm[j])) act_rm[j] = cx.runmax(cx.ps[active[j]], s, sb);
-        const double rm = act_rm[j];
-        if (rm <= r0) continue;
-        below.push_back(active[j]);
-        r_end = std::max(r_end, rm);
-      }
-      if (!std::isfinite(r_end)) continue;  // blocked for good
-      if (r_end > top_level) {
-        cut = true;
-        continue;
-      }
-      bool dies = false;
-      for (std::size_t i = first_above; i < na && dn_min[i] < r_end + kGap && !dies; ++i) {
-        const std::uint32_t j = by_mid[i];
-        if (act_dn[j] >= r_end + kGap) continue;  // stays above the floor
-        Piece& A = cx.ps[active[j]];
-        auto loA = [&](double z) { return cx.lo(A, z); };
-        if (!dips_below(loA, s, sb, r_end + kGap)) continue;
-        if (dips_below([&](double z) { return loA(z) - r0; }, s, sb, kGap)) {
-          dies = true;
-          break;
-        }
-        for (std::size_t q = 0; q < below.size() && !dies; ++q) {
-          Piece& P = cx.ps[below[q]];
-          dies = dips_below([&](double z) { return loA(z) - cx.runmax(P, s, z); }, s, sb, kGap);
-        }
-      }
-      if (dies) continue;
-      recs[static_cast<std::size_t>(L.rec)].r_end = r_end;
-      live.push_back({r_end, L.rec});
-    }
-    if (live.empty()) return std::nullopt;
   }
+  set.pieces.resize(kept);
+  for (; set.next_joining < by_first_.size() && pieces_[by_first_[set.next_joining]].first_boundary == boundary;
+       ++set.next_joining) {
+    set.pieces.push_back(by_first_[set.next_joining]);
+  }
+  set.chords.resize(set.pieces.size());
+  for (std::size_t j = 0; j < set.pieces.size(); ++j) {
+    set.chords[j] = chords_.chord(pieces_[set.pieces[j]], boundaries_[boundary]);
+  }
+}
 
-  if (finals) {
-    // Every piece of the last slab ends at L: its closure chord there bounds the gaps.
-    for (const Live& L : live) {
-      double ceiling = kInf;
-      for (std::uint32_t i : active) {
-        const Chord& c = cx.ps[i].cb;
-        if (!c.empty() && c.hi > L.r + kGap) ceiling = std::min(ceiling, c.lo);
-      }
-      finals->push_back({L.r, ceiling});
+bool LevelSweep::sweep() {
+  cut_ = false;
+  live_.push_back({query_.depart, -1});
+  for (std::size_t boundary = 0; boundary + 1 < boundaries_.size(); ++boundary) {
+    advance(boundary, active_, &ending_);
+    if (!split_at_boundary(boundary)) return false;
+    if (!cross_slab(boundary)) return false;
+  }
+  return true;
+}
+
+bool LevelSweep::split_at_boundary(std::size_t boundary) {
+  // Clusters before (spanning + ending) and after (spanning + starting) the boundary.
+  scratch_.clear();
+  for (std::size_t j = 0; j < active_.pieces.size(); ++j) {
+    if (pieces_[active_.pieces[j]].first_boundary < boundary) scratch_.push_back(active_.chords[j]);
+  }
+  for (std::uint32_t i : ending_) scratch_.push_back(pieces_[i].end_chord);
+  merge_into(scratch_, old_clusters_);
+  scratch_.assign(active_.chords.begin(), active_.chords.end());
+  merge_into(scratch_, new_clusters_);
+
+  next_live_.clear();
+  last_gap_ = SIZE_MAX;
+  for (const LiveInterval& interval : live_) split_interval(interval, boundary);
+  return !next_live_.empty();
+}
+
+/// Each old [floor, ceiling) minus the new clusters, by new gap.
+void LevelSweep::split_interval(const LiveInterval& interval, std::size_t boundary) {
+  double old_ceiling = kInf;
+  if (boundary > 0) {
+    for (const Chord& c : old_clusters_) {
+      if (c.hi <= interval.floor + kGap) continue;
+      if (c.lo < interval.floor - kGap) return;  // floor inside a chord (rounding at a pinch)
+      old_ceiling = c.lo;
+      break;
     }
+  }
+  const std::vector<Chord>& clusters = new_clusters_;
+  double floor = interval.floor;
+  std::size_t gap = 0;
+  while (gap < clusters.size() && clusters[gap].hi <= floor) ++gap;
+  if (boundary == 0 && gap < clusters.size() && clusters[gap].lo < floor &&
+      clusters[gap].hi - floor <= query_.start_slack) {
+    floor = clusters[gap].hi;  // a depart that rounding put just inside a chord's top: wait it out
+    ++gap;
+  }
+  for (;;) {
+    const double gap_end = gap < clusters.size() ? std::min(clusters[gap].lo, old_ceiling) : old_ceiling;
+    if (gap_end - floor > kGap) add_interval(gap, floor, interval.record);
+    if (boundary == 0) break;  // at s = 0 only the gap holding depart is reachable
+    if (gap >= clusters.size() || clusters[gap].lo >= old_ceiling) break;
+    floor = std::max(floor, clusters[gap].hi);
+    ++gap;
+    while (gap < clusters.size() && clusters[gap].hi <= floor) ++gap;
+  }
+}
+
+void LevelSweep::add_interval(std::size_t gap, double floor, std::int32_t parent) {
+  if (!std::isfinite(floor)) return;  // blocked for good (a body parks on the path)
+  if (floor > query_.top_level) {
+    cut_ = true;
+    return;
+  }
+  if (gap == last_gap_) return;  // same gap: the earlier (lower) floor wins
+  last_gap_ = gap;
+  records_.push_back({parent, floor});
+  next_live_.push_back({floor, static_cast<std::int32_t>(records_.size() - 1)});
+}
+
+bool LevelSweep::cross_slab(std::size_t boundary) {
+  const double start = boundaries_[boundary], end = boundaries_[boundary + 1];
+  measure_slab(start, end);
+  live_.clear();
+  for (const LiveInterval& interval : next_live_) {
+    if (const auto floor_end = carry(interval.floor, start, end)) live_.push_back({*floor_end, interval.record});
+  }
+  return !live_.empty();
+}
+
+/// The slab pieces by midpoint, with the running max of their top bounds from
+/// below and min of their bottom bounds from above: an interval scans only
+/// the Below pieces that can still lift it and the Above pieces that can
+/// still come down to it, not every piece of a tall stack of gaps.
+void LevelSweep::measure_slab(double start, double end) {
+  const std::size_t count = active_.pieces.size();
+  slab_pieces_.resize(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const StBox& box = pieces_[active_.pieces[j]].region->box;
+    const double mid2 = active_.chords[j].lo + active_.chords[j].hi;
+    SlabPiece& sp = slab_pieces_[j];
+    sp.mid2 = std::isnan(mid2) ? -kInf : mid2;  // a chord over all tau counts as Below (it lifts to +inf)
+    sp.top_bound = box.t_max - start / query_.speed;
+    sp.bottom_bound = box.t_min - end / query_.speed;
+    sp.running_max = std::numeric_limits<double>::quiet_NaN();
+  }
+  by_mid_.resize(count);
+  for (std::size_t j = 0; j < count; ++j) by_mid_[j] = static_cast<std::uint32_t>(j);
+  std::sort(by_mid_.begin(), by_mid_.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return slab_pieces_[x].mid2 < slab_pieces_[y].mid2 || (slab_pieces_[x].mid2 == slab_pieces_[y].mid2 && x < y);
+  });
+  top_bound_below_.resize(count);
+  bottom_bound_above_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    top_bound_below_[i] = std::max(i ? top_bound_below_[i - 1] : -kInf, slab_pieces_[by_mid_[i]].top_bound);
+  }
+  for (std::size_t i = count; i-- > 0;) {
+    bottom_bound_above_[i] =
+        std::min(i + 1 < count ? bottom_bound_above_[i + 1] : kInf, slab_pieces_[by_mid_[i]].bottom_bound);
+  }
+}
+
+std::optional<double> LevelSweep::carry(double floor_start, double start, double end) {
+  const std::size_t count = active_.pieces.size();
+  lifting_.clear();
+  double floor_end = floor_start;
+  // Above: midpoint over floor_start (the chord is at or over the ceiling).
+  const std::size_t first_above = static_cast<std::size_t>(
+      std::upper_bound(by_mid_.begin(), by_mid_.end(), 2.0 * floor_start,
+                       [&](double x, std::uint32_t j) { return x < slab_pieces_[j].mid2; }) -
+      by_mid_.begin());
+  for (std::size_t i = first_above; i-- > 0 && top_bound_below_[i] > floor_start;) {
+    const std::uint32_t j = by_mid_[i];
+    SlabPiece& sp = slab_pieces_[j];
+    if (sp.top_bound <= floor_start) continue;  // can never lift the floor here
+    if (std::isnan(sp.running_max)) sp.running_max = chords_.running_max(pieces_[active_.pieces[j]], start, end);
+    if (sp.running_max <= floor_start) continue;
+    lifting_.push_back(active_.pieces[j]);
+    floor_end = std::max(floor_end, sp.running_max);
+  }
+  if (!std::isfinite(floor_end)) return std::nullopt;  // blocked for good
+  if (floor_end > query_.top_level) {
+    cut_ = true;
     return std::nullopt;
   }
-  // The answer: the lowest surviving floor at L (intervals are sorted by floor).
-  const Live win = live.front();
-  const double c_final = win.r;
+  for (std::size_t i = first_above; i < count && bottom_bound_above_[i] < floor_end + kGap; ++i) {
+    const std::uint32_t j = by_mid_[i];
+    if (slab_pieces_[j].bottom_bound >= floor_end + kGap) continue;  // stays above the floor
+    if (pinched(pieces_[active_.pieces[j]], floor_start, floor_end, start, end)) return std::nullopt;
+  }
+  return floor_end;
+}
 
-  // Lineage, slab by slab.
-  std::vector<std::int32_t> lin(nb - 1);
-  {
-    std::int32_t r = win.rec;
-    for (std::size_t k = nb - 1; k-- > 0;) {
-      lin[k] = r;
-      r = recs[static_cast<std::size_t>(r)].parent;
+/// The interval dies when the floor r(s) = max(floor_start, running maxima of
+/// the lifting pieces) meets the bottom of the Above piece: each difference is
+/// convex, so each is a dips_below question.
+bool LevelSweep::pinched(Piece& above, double floor_start, double floor_end, double start, double end) {
+  auto bottom = [&](double s) { return chords_.lo(above, s); };
+  if (!dips_below(bottom, start, end, floor_end + kGap)) return false;
+  if (dips_below([&](double s) { return bottom(s) - floor_start; }, start, end, kGap)) return true;
+  for (std::uint32_t i : lifting_) {
+    Piece& lifting = pieces_[i];
+    if (dips_below([&](double s) { return bottom(s) - chords_.running_max(lifting, start, s); }, start, end, kGap)) {
+      return true;
     }
   }
-  // Second pass: the floor and ceiling pieces of the lineage's interval per slab.
-  std::vector<Slab> slabs(nb - 1);
-  std::vector<std::uint32_t> floor_pool, ceil_pool;
-  {
-    std::vector<std::uint32_t> act;
-    std::size_t next = 0;
-    for (std::size_t k = 0; k + 1 < nb; ++k) {
-      advance(k, next, act, nullptr);
-      const double s = bounds[k], sb = bounds[k + 1];
-      const double r0 = recs[static_cast<std::size_t>(lin[k])].r0;
-      Slab& S = slabs[k];
-      S.a = s;
-      S.b = sb;
-      S.r0 = r0;
-      S.b0 = static_cast<std::uint32_t>(floor_pool.size());
-      S.c0 = static_cast<std::uint32_t>(ceil_pool.size());
-      for (std::size_t j = 0; j < act.size(); ++j) {
-        const Chord& c = act_chord[j];
-        Piece& P = cx.ps[act[j]];
-        if (c.lo + c.hi > 2.0 * r0) {
-          if (P.rp->box.t_min - sb / v < c_final + kGap) ceil_pool.push_back(act[j]);
-        } else if (P.rp->box.t_max - s / v > r0 && cx.runmax(P, s, sb) > r0) {
-          floor_pool.push_back(act[j]);
-        }
-      }
-      S.b1 = static_cast<std::uint32_t>(floor_pool.size());
-      S.c1 = static_cast<std::uint32_t>(ceil_pool.size());
+  return false;
+}
+
+std::vector<Interval> LevelSweep::final_gaps() const {
+  // Every piece of the last slab ends at length: its closure chord there bounds the gaps.
+  std::vector<Interval> finals;
+  for (const LiveInterval& interval : live_) {
+    double ceiling = kInf;
+    for (std::uint32_t i : active_.pieces) {
+      const Chord& c = pieces_[i].end_chord;
+      if (!c.empty() && c.hi > interval.floor + kGap) ceiling = std::min(ceiling, c.lo);
     }
+    finals.push_back({interval.floor, ceiling});
   }
-  const std::size_t ns = slabs.size();
-  auto floor_at = [&](std::size_t k, double s) {
-    const Slab& S = slabs[k];
-    double r = S.r0;
-    for (std::uint32_t q = S.b0; q < S.b1; ++q) r = std::max(r, cx.runmax(cx.ps[floor_pool[q]], S.a, s));
-    return r;
-  };
-  // Where the floor first exceeds level c, from (y, ky); done = reaches L.
+  return finals;
+}
+
+/// The winning interval's channel, slab by slab, and the staircase inside it:
+/// go up as high as the channel allows (at most to the answer), move until
+/// the floor catches up, repeat.
+class Staircase {
+ public:
+  Staircase(PieceChords& chords, std::vector<Piece>& pieces, double answer)
+      : chords_(chords), pieces_(pieces), answer_(answer) {}
+
+  void add_slab(double start, double end, double floor_start, const ActiveSet& active);
+  LevelPlan build(double depart);
+
+ private:
+  /// Where the floor first exceeds a level, from (s, slab); at_end: it never
+  /// does before s = length.
   struct Reach {
-    double y;
-    std::size_t k;
-    bool done;
+    double s;
+    std::size_t slab;
+    bool at_end;
   };
-  auto reach = [&](double c, double y, std::size_t ky) -> Reach {
-    for (std::size_t k = ky;; ++k) {
-      const Slab& S = slabs[k];
-      if (floor_at(k, S.b) <= c + kTouch) {
-        if (k + 1 == ns) return {S.b, k, true};
-        if (slabs[k + 1].r0 > c + kTouch) return {S.b, k, false};
-        continue;
-      }
-      double lo = k == ky ? y : S.a, hi = S.b;
-      for (int it = 0; it < 200 && hi - lo > 1e-14 * (1.0 + std::abs(hi)); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (floor_at(k, mid) <= c + kTouch ? lo : hi) = mid;
-      }
-      return {lo, k, false};
-    }
-  };
-  // Level c from y on stays below every ceiling until the floor catches up.
-  auto fits = [&](double c, double y, std::size_t ky) {
-    const Reach R = reach(c, y, ky);
-    for (std::size_t k = ky; k <= R.k; ++k) {
-      const Slab& S = slabs[k];
-      const double s0 = k == ky ? y : S.a, s1 = k == R.k ? R.y : S.b;
-      for (std::uint32_t q = S.c0; q < S.c1; ++q) {
-        Piece& A = cx.ps[ceil_pool[q]];
-        if (A.rp->box.t_min - s1 / v >= c + kMargin) continue;
-        if (dips_below([&](double z) { return cx.lo(A, z); }, s0, s1, c + kMargin)) return false;
-      }
-    }
-    return true;
-  };
+  double floor_at(std::size_t slab, double s) const;
+  Reach reach(double level, double s, std::size_t slab) const;
+  /// The level from (s, slab) on stays below every ceiling until the floor catches up.
+  bool fits(double level, double s, std::size_t slab) const;
 
-  LevelPlan plan{{depart}, {}};
-  double y = 0.0, c = depart;
-  std::size_t ky = 0;
-  for (int step = 0; step < 100000; ++step) {
-    const Reach R = reach(c, y, ky);
-    if (R.done) return plan;
-    double next = c_final;
-    if (!fits(c_final, R.y, R.k)) {
-      // The highest level that fits, to 2 % of the climb (a slightly lower
-      // step only costs another step; the bracket keeps lo feasible).
-      double lo = c, hi = c_final;
-      for (int it = 0; it < 100 && hi - lo > 0.02 * (hi - c) + 1e-13 * (1.0 + std::abs(hi)); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (fits(mid, R.y, R.k) ? lo : hi) = mid;
-      }
-      next = lo;
+  PieceChords& chords_;
+  std::vector<Piece>& pieces_;
+  double answer_;
+  std::vector<ChannelSlab> slabs_;
+  std::vector<std::uint32_t> floor_pieces_, ceiling_pieces_;
+};
+
+void Staircase::add_slab(double start, double end, double floor_start, const ActiveSet& active) {
+  ChannelSlab slab{start, end, floor_start, 0, 0, 0, 0};
+  slab.floors_begin = static_cast<std::uint32_t>(floor_pieces_.size());
+  slab.ceilings_begin = static_cast<std::uint32_t>(ceiling_pieces_.size());
+  const double speed = chords_.speed();
+  for (std::size_t j = 0; j < active.pieces.size(); ++j) {
+    const Chord& c = active.chords[j];
+    Piece& piece = pieces_[active.pieces[j]];
+    if (c.lo + c.hi > 2.0 * floor_start) {
+      if (piece.region->box.t_min - end / speed < answer_ + kGap) ceiling_pieces_.push_back(active.pieces[j]);
+    } else if (piece.region->box.t_max - start / speed > floor_start &&
+               chords_.running_max(piece, start, end) > floor_start) {
+      floor_pieces_.push_back(active.pieces[j]);
     }
-    if (!(next > c)) break;  // no room in the channel (should not happen)
-    plan.stops.push_back(R.y);
+  }
+  slab.floors_end = static_cast<std::uint32_t>(floor_pieces_.size());
+  slab.ceilings_end = static_cast<std::uint32_t>(ceiling_pieces_.size());
+  slabs_.push_back(slab);
+}
+
+double Staircase::floor_at(std::size_t slab, double s) const {
+  const ChannelSlab& cs = slabs_[slab];
+  double floor = cs.floor_start;
+  for (std::uint32_t q = cs.floors_begin; q < cs.floors_end; ++q) {
+    floor = std::max(floor, chords_.running_max(pieces_[floor_pieces_[q]], cs.start, s));
+  }
+  return floor;
+}
+
+Staircase::Reach Staircase::reach(double level, double s, std::size_t slab) const {
+  for (std::size_t k = slab;; ++k) {
+    const ChannelSlab& cs = slabs_[k];
+    if (floor_at(k, cs.end) <= level + kTouch) {
+      if (k + 1 == slabs_.size()) return {cs.end, k, true};
+      if (slabs_[k + 1].floor_start > level + kTouch) return {cs.end, k, false};
+      continue;
+    }
+    double below = k == slab ? s : cs.start, above = cs.end;
+    for (int step = 0; step < kFloorBisections && above - below > kFloorWidth * (1.0 + std::abs(above)); ++step) {
+      const double mid = 0.5 * (below + above);
+      (floor_at(k, mid) <= level + kTouch ? below : above) = mid;
+    }
+    return {below, k, false};
+  }
+}
+
+bool Staircase::fits(double level, double s, std::size_t slab) const {
+  const Reach caught = reach(level, s, slab);
+  const double speed = chords_.speed();
+  for (std::size_t k = slab; k <= caught.slab; ++k) {
+    const ChannelSlab& cs = slabs_[k];
+    const double from = k == slab ? s : cs.start, to = k == caught.slab ? caught.s : cs.end;
+    for (std::uint32_t q = cs.ceilings_begin; q < cs.ceilings_end; ++q) {
+      Piece& ceiling = pieces_[ceiling_pieces_[q]];
+      if (ceiling.region->box.t_min - to / speed >= level + kMargin) continue;
+      if (dips_below([&](double z) { return chords_.lo(ceiling, z); }, from, to, level + kMargin)) return false;
+    }
+  }
+  return true;
+}
+
+LevelPlan Staircase::build(double depart) {
+  LevelPlan plan{{depart}, {}};
+  double s = 0.0, level = depart;
+  std::size_t slab = 0;
+  for (int stair = 0; stair < kMaxStairs; ++stair) {
+    const Reach caught = reach(level, s, slab);
+    if (caught.at_end) return plan;
+    double next = answer_;
+    if (!fits(answer_, caught.s, caught.slab)) {
+      // The highest level that fits, to kLevelShare of the climb (a slightly
+      // lower step only costs another step; the bracket keeps `low` feasible).
+      double low = level, high = answer_;
+      for (int step = 0; step < kLevelBisections &&
+                         high - low > kLevelShare * (high - level) + kLevelWidth * (1.0 + std::abs(high));
+           ++step) {
+        const double mid = 0.5 * (low + high);
+        (fits(mid, caught.s, caught.slab) ? low : high) = mid;
+      }
+      next = low;
+    }
+    if (!(next > level)) break;  // no room in the channel (should not happen)
+    plan.stops.push_back(caught.s);
     plan.levels.push_back(next);
-    y = R.y;
-    ky = R.k;
-    c = next;
+    s = caught.s;
+    slab = caught.slab;
+    level = next;
   }
   // Fallback (not expected): step straight to the answer where the staircase stopped.
-  if (plan.levels.back() < c_final) {
-    plan.stops.push_back(y);
-    plan.levels.push_back(c_final);
+  if (plan.levels.back() < answer_) {
+    plan.stops.push_back(s);
+    plan.levels.push_back(answer_);
   }
   return plan;
+}
+
+LevelPlan LevelSweep::plan() {
+  // The answer: the lowest surviving floor at length (intervals are sorted by floor).
+  const LiveInterval winner = live_.front();
+  const std::size_t slab_count = boundaries_.size() - 1;
+  std::vector<std::int32_t> lineage(slab_count);
+  for (std::int32_t record = winner.record, k = static_cast<std::int32_t>(slab_count); k-- > 0;) {
+    lineage[static_cast<std::size_t>(k)] = record;
+    record = records_[static_cast<std::size_t>(record)].parent;
+  }
+  // Second pass: the floor and ceiling pieces of the lineage's interval per slab.
+  Staircase stairs(chords_, pieces_, winner.floor);
+  ActiveSet active;
+  for (std::size_t k = 0; k < slab_count; ++k) {
+    advance(k, active, nullptr);
+    stairs.add_slab(boundaries_[k], boundaries_[k + 1],
+                    records_[static_cast<std::size_t>(lineage[k])].floor_start, active);
+  }
+  return stairs.build(query_.depart);
 }
 
 }  // namespace
@@ -611,6 +799,8 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
   // Iterative deepening on the level: most plans wait little, and a cutoff
   // drops every piece and interval above it (the pieces of a long horizon).
   // Past the highest piece bottom a cutoff ignores nothing: then top_level.
+  // A plan found under a cutoff is optimal for the full problem too (ignored
+  // pieces lie above every level of it).
   double max_bottom = depart;
   for (const RegionPiece& p : pieces) {
     const double lb = p.box.t_min - p.box.s_max / v;
@@ -618,45 +808,34 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
   }
   for (double span = 30.0;; span *= 4.0) {
     const double cutoff = depart + span >= max_bottom ? top_level : depart + span;
-    bool cut = false;
-    auto plan = sweep_core(pieces, length, v, depart, cutoff, ignore, cut);
-    if (plan || !cut || cutoff >= top_level) return plan;
+    LevelSweep sweep(pieces, ignore, {.length = length, .speed = v, .depart = depart, .top_level = cutoff});
+    if (sweep.sweep()) return sweep.plan();
+    if (!sweep.cut() || cutoff >= top_level) return std::nullopt;
   }
 }
 
-}  // namespace sitesim::planning::detail
-
-namespace sitesim::planning::detail {
-
 std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length, double v, double depart,
                                      double horizon) {
-  std::vector<Interval> finals;
   const double top_level = horizon - length / v;
-  if (!(depart <= top_level) || !(length > 0.0)) return finals;
-  bool cut = false;
+  if (!(depart <= top_level) || !(length > 0.0)) return {};
   // The depart is an arrival computed at the far end of another arc: there the
   // same chord, computed along another segment, may end a rounding later.
-  sweep_core(pieces, length, v, depart, top_level, {}, cut, &finals, kStartSlack);
-  return finals;
+  LevelSweep sweep(pieces, {},
+                   {.length = length, .speed = v, .depart = depart, .top_level = top_level, .start_slack = kStartSlack});
+  if (!sweep.sweep()) return {};
+  return sweep.final_gaps();
 }
 
-}  // namespace sitesim::planning::detail
-
-namespace sitesim::planning::detail {
-
 double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor, double horizon) {
-  // The pieces sweep_core keeps in its last slab (s-range ending at length,
-  // not entirely below floor nor above the top level) and its rule for the
-  // finals' ceilings.
+  // The pieces LevelSweep keeps in its last slab (s-range ending at length,
+  // not entirely below floor nor above the top level) and final_gaps()'s rule
+  // for the ceilings.
   const double top_level = horizon - length / v;
   double ceiling = kInf;
   for (const RegionPiece& p : pieces) {
-    const double a = std::max({p.box.s_min, p.s0, 0.0});
-    const double b = std::min({p.box.s_max, p.s1, length});
-    if (!(a < b) || b != length) continue;
-    const double ub = p.box.t_max - a / v, lb = p.box.t_min - b / v;
-    if (ub <= floor || lb >= top_level) continue;
-    const Chord c = end_chord(p, b, v);
+    const auto range = useful_range(p, length, v, floor, top_level);
+    if (!range || range->end != length) continue;
+    const Chord c = closure_chord(p, range->end, v);
     if (!c.empty() && c.hi > floor + kGap) ceiling = std::min(ceiling, c.lo);
   }
   return ceiling;
