@@ -32,11 +32,11 @@ void BM_FleetSchedule(benchmark::State& state) {
     state.SkipWithError(loaded.diagnostics.empty() ? "load failed" : loaded.diagnostics[0].to_string().c_str());
     return;
   }
-  // The events of one run, counted once from its trace (one line each after the header).
+  // The events of one run, counted once from its trace (one record each).
   sitesim::activities::RunOptions traced;
   traced.trace = true;
-  const std::string trace = sitesim::activities::run_scenario(*loaded.scenario, traced).replications.at(0).trace_csv;
-  const double events = static_cast<double>(std::count(trace.begin(), trace.end(), '\n') - 1);
+  const double events =
+      static_cast<double>(sitesim::activities::run_scenario(*loaded.scenario, traced).replications.at(0).trace.size());
   std::int64_t failures = 0;
   for (auto _ : state) {
     const auto r = sitesim::activities::run_scenario(*loaded.scenario, {});

@@ -162,7 +162,7 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   rr.fleets = std::move(o.fleets);
   rr.equipment = std::move(rep.equipment);
   rr.resources = std::move(o.resources);
-  rr.trace_csv = std::move(o.trace_csv);
+  rr.trace = std::move(o.trace);
   // The report's replay and equipment.csv read bodies only around trips:
   // scripted equipment gets the knots of those windows from its period, never the horizon's.
   const auto windows = replay_windows(planned, o.makespan, options.replay_pad);

@@ -104,7 +104,7 @@ class ScheduleModel {
     stopped_ = sc_.activities.empty();
     while (!stopped_ && sim_.step()) {
     }
-    return outcome(trace ? recorder.csv() : std::string());
+    return outcome(recorder.take_records());
   }
 
  private:
@@ -443,7 +443,7 @@ class ScheduleModel {
     return worked(f, std::min(until, sim_.now()), until);
   }
 
-  ScheduleOutcome outcome(std::string trace) {
+  ScheduleOutcome outcome(std::vector<engine::TraceRecord> trace) {
     ScheduleOutcome out;
     out.finished = std::all_of(finished_.begin(), finished_.end(), [](const auto& s) { return s->fired(); });
     double makespan = 0.0;
@@ -460,7 +460,7 @@ class ScheduleModel {
       const engine::Resource& res = *resources_.at(r.id);
       out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait(), res.grants()});
     }
-    out.trace_csv = std::move(trace);
+    out.trace = std::move(trace);
     for (const Fleet& f : sc_.fleets)
       for (const CycleStep& s : f.cycle)
         if (s.kind == CycleStep::Kind::offsite) out.offsite_point = away_;

@@ -41,7 +41,7 @@ struct ScheduleOutcome {
   /// Per resource that drives a machine (MachineEntry::loader): its services
   /// as [begin, end] in time order of their start.
   std::map<std::string, std::vector<std::pair<double, double>>> services;
-  std::string trace_csv;
+  std::vector<engine::TraceRecord> trace;  ///< empty unless traced
 };
 
 /// Runs the schedule of replication `replication` under `seed` up to run.horizon.

@@ -94,6 +94,25 @@ TEST(NumberFormat, SumsOfDecimalsPrintWithoutNoise) {
   EXPECT_EQ(format_number(999999999999999.9), "1e+15");
 }
 
+// format_exact (the trace's times): reads back as the very same double, in
+// the fewest digits that do (printf/strtod as the oracle).
+TEST(NumberFormat, ExactFormReadsBackBitForBitInTheFewestDigits) {
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 100000; ++i) {
+    const std::uint64_t bits = rng();
+    double v = 0.0;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const std::string text = format_exact(v);
+    const double back = std::strtod(text.c_str(), nullptr);
+    ASSERT_EQ(std::memcmp(&back, &v, sizeof v), 0) << text;
+    ASSERT_EQ(digits_in(text), v == 0.0 ? 0 : shortest_digits(v)) << text;
+  }
+  EXPECT_EQ(format_exact(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(format_exact(86400.0), "86400");
+  EXPECT_EQ(format_exact(0.5), "0.5");
+}
+
 TEST(NumberFormat, ZeroAndNegativeZeroPrintZero) {
   EXPECT_EQ(format_number(0.0), "0");
   EXPECT_EQ(format_number(-0.0), "0");

@@ -50,6 +50,12 @@ std::string format_number(double v) {
   return res.ec == std::errc() ? std::string(buf, res.ptr) : std::string("nan");
 }
 
+std::string format_exact(double v) {
+  char buf[400];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
+}
+
 std::string format_fixed(double v, int decimals) {
   char buf[400];  // 1e308 in fixed notation has 309 digits
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);

@@ -20,6 +20,10 @@ double round_significant(double v);
 /// The shortest text that reads back as round_significant(v) ("0" for 0 and
 /// -0); "nan"/"inf" never occur in sitesim's outputs.
 std::string format_number(double v);
+/// The shortest text that reads back as exactly `v` (no rounding): the
+/// engine trace's event times (events.csv), which identify an event to the
+/// last bit and match the engine's own trace CSV.
+std::string format_exact(double v);
 /// format_number, or "" for nullopt (an empty CSV cell).
 std::string format_optional(const std::optional<double>& v);
 /// `v` with exactly `decimals` digits after the point (never e-notation;

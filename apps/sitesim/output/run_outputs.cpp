@@ -10,11 +10,9 @@
 #include "sitesim/activities/version.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <iomanip>
 #include <optional>
-#include <sstream>
 
 namespace sitesim::cli {
 namespace {
@@ -197,25 +195,15 @@ void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, st
 }
 
 void event_rows(const ReplicationResult& rep, std::string& out) {
-  std::istringstream in(rep.trace_csv);
-  std::string line;
-  std::getline(in, line);  // the engine's own header
-  // The engine writes time,priority,seq,label raw; the label holds ids (quotes,
-  // a leading '+'), so it goes through the same cell rule as every text cell.
-  while (std::getline(in, line)) {
-    std::string_view rest = line;
-    std::array<std::string_view, 3> cells;
-    for (auto& cell : cells) {
-      const std::size_t comma = rest.find(',');
-      cell = rest.substr(0, comma);
-      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-    }
+  // The label holds ids (quotes, a leading '+'), so it goes through the same
+  // cell rule as every text cell; times stay exact, as the engine traced them.
+  for (const engine::TraceRecord& event : rep.trace) {
     kEvents.row(out)
         .integer("replication", rep.replication)
-        .raw("time", cells[0])
-        .raw("priority", cells[1])
-        .raw("seq", cells[2])
-        .text("label", std::string(rest))
+        .raw("time", format_exact(event.time))
+        .integer("priority", event.priority)
+        .integer("seq", static_cast<std::int64_t>(event.seq))
+        .text("label", event.label)
         .end();
   }
 }

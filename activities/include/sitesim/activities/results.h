@@ -4,6 +4,7 @@
 /// replications. Times in seconds, lengths in the scenario's unit.
 
 #include "sitesim/activities/scenario.h"
+#include "sitesim/engine/trace.h"
 #include "sitesim/planning/moving_body.h"
 
 #include <cstdint>
@@ -150,7 +151,7 @@ struct ReplicationResult {
   std::vector<ResourceRecord> resources;
   std::vector<TripRecord> trips;
   std::vector<ConflictRecord> conflicts;
-  std::string trace_csv;  ///< engine trace, when requested
+  std::vector<engine::TraceRecord> trace;  ///< engine trace, when requested (written as events.csv)
   /// Every moving body of the replication (scripted equipment, then fleet
   /// units) with its motion over the trips' span; conflict `body` ids name these.
   std::vector<planning::MovingBody> bodies;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sitesim::engine {
@@ -25,28 +26,31 @@ class TraceSink {
   virtual void on_event(const TraceEvent& event) = 0;
 };
 
+/// One executed event as stored: a TraceEvent that owns its label.
+struct TraceRecord {
+  double time;
+  int priority;
+  std::uint64_t seq;
+  std::string label;
+};
+
 /// A trace sink that keeps the records in memory and writes them as CSV
 /// `time,priority,seq,label` (time in shortest round-trip form, so it is exact
 /// and identical on every platform).
 class TraceRecorder final : public TraceSink {
  public:
-  /// One stored record.
-  struct Record {
-    double time;
-    int priority;
-    std::uint64_t seq;
-    std::string label;
-  };
   void on_event(const TraceEvent& event) override;
   /// The records in execution order.
-  const std::vector<Record>& records() const noexcept { return records_; }
+  const std::vector<TraceRecord>& records() const noexcept { return records_; }
+  /// The records, moved out (the recorder is empty afterwards).
+  std::vector<TraceRecord> take_records() noexcept { return std::move(records_); }
   /// Writes the header line and one line per record.
   void write_csv(std::ostream& out) const;
   /// The CSV text that write_csv() writes.
   std::string csv() const;
 
  private:
-  std::vector<Record> records_;
+  std::vector<TraceRecord> records_;
 };
 
 }  // namespace sitesim::engine
