@@ -88,11 +88,14 @@ Process source(Simulation& sim, Resource& server, RandomStream& rng) {
   }
 }
 
-void BM_ProcessMM1(benchmark::State& state) {
+// One run of an M/M/1 model, 100 s of simulated time per iteration;
+// `customers` is the number served, from the server and the time simulated.
+template <class Server, class Source, class Customers>
+void run_mm1(benchmark::State& state, Source make_source, Customers customers) {
   Simulation sim;
-  Resource server(sim, 1);
+  Server server(sim, 1);
   RandomStream rng = sitesim::engine::make_stream(7, 0, "mm1");
-  sim.start(source(sim, server, rng));
+  sim.start(make_source(sim, server, rng));
   const std::uint64_t before = sim.executed();
   double t = 0.0;
   for (auto _ : state) {
@@ -101,9 +104,12 @@ void BM_ProcessMM1(benchmark::State& state) {
   }
   const auto events = static_cast<double>(sim.executed() - before);
   state.counters["events/s"] = benchmark::Counter(events, benchmark::Counter::kIsRate);
-  state.counters["customers/s"] =
-      benchmark::Counter(static_cast<double>(server.grants()), benchmark::Counter::kIsRate);
+  state.counters["customers/s"] = benchmark::Counter(customers(server, t), benchmark::Counter::kIsRate);
   state.SetItemsProcessed(static_cast<std::int64_t>(events));
+}
+
+void BM_ProcessMM1(benchmark::State& state) {
+  run_mm1<Resource>(state, source, [](const Resource& server, double) { return static_cast<double>(server.grants()); });
 }
 BENCHMARK(BM_ProcessMM1);
 
@@ -123,20 +129,8 @@ Process event_source(Simulation& sim, PriorityResource& server, RandomStream& rn
 }
 
 void BM_EventMM1(benchmark::State& state) {
-  Simulation sim;
-  PriorityResource server(sim, 1);
-  RandomStream rng = sitesim::engine::make_stream(7, 0, "mm1");
-  sim.start(event_source(sim, server, rng));
-  const std::uint64_t before = sim.executed();
-  double t = 0.0;
-  for (auto _ : state) {
-    t += 100.0;
-    sim.run_until(t);
-  }
-  const auto events = static_cast<double>(sim.executed() - before);
-  state.counters["events/s"] = benchmark::Counter(events, benchmark::Counter::kIsRate);
-  state.counters["customers/s"] = benchmark::Counter(t * 0.9, benchmark::Counter::kIsRate);
-  state.SetItemsProcessed(static_cast<std::int64_t>(events));
+  // PriorityResource counts no grants: the expected number served (rate 0.9).
+  run_mm1<PriorityResource>(state, event_source, [](const PriorityResource&, double t) { return t * 0.9; });
 }
 BENCHMARK(BM_EventMM1);
 
