@@ -68,7 +68,7 @@ void ScenarioParser::planning(const Field& f) {
     }
   }
   if (const Field k = r_.child(f, "velocity"); k.present()) {
-    if (auto v = r_.choice(k, {"exact", "paper"})) p.velocity = *v == "exact" ? VelocityMode::exact : VelocityMode::paper;
+    if (auto v = r_.choice(k, {"exact", "paper"})) p.velocity = *v == "exact" ? planning::PlanMode::exact : planning::PlanMode::paper;
   }
   if (const Field k = r_.child(f, "convexify"); k.present()) {
     if (auto v = r_.choice(k, {"true", "false"})) p.convexify = *v == "true";
@@ -96,7 +96,7 @@ void ScenarioParser::planning(const Field& f) {
 void ScenarioParser::search_mode(const Field& f) {
   PlanningConfig& p = sc_.planning;
   std::vector<std::pair<Field, std::string>> path_keys;
-  if (const Field k = r_.child(f, "velocity"); k.present() && p.velocity == VelocityMode::paper)
+  if (const Field k = r_.child(f, "velocity"); k.present() && p.velocity == planning::PlanMode::paper)
     path_keys.emplace_back(k, "velocity: paper plans the given candidate paths");
   if (const Field k = r_.child(f, "alternatives"); k.present())
     path_keys.emplace_back(k, "alternatives counts the candidate paths of search: paths");

@@ -52,7 +52,7 @@ void ScenarioParser::machines(const Field& f) {
       }
       auto name = r_.string(l);
       if (name && known(l, *name, ids_["resource"], "resource")) {
-        const Resource* res = sc_.resource(*name);
+        const ResourceSpec* res = sc_.resource(*name);
         if (res && res->capacity != 1)
           r_.diags().error(l.node, l.path, "the loader resource '" + *name + "' must have capacity 1 (one truck at a time; got " + std::to_string(res->capacity) + ")");
         m.loader = *name;

@@ -95,12 +95,12 @@ constexpr std::array<std::string_view, 3> kHeaderKeys{"replications", "seed", "f
 
 void count_trip(TripTally& f, const TripRecord& t) {
   ++f.trips;
-  if (t.status == TripStatus::unreachable) {
+  if (t.status == planning::PlanStatus::unreachable) {
     ++f.unreachable;
     return;
   }
   ++f.planned;
-  f.unavoidable += t.status == TripStatus::unavoidable ? 1 : 0;
+  f.unavoidable += t.status == planning::PlanStatus::unavoidable ? 1 : 0;
   f.past_horizon += t.reason == "past_horizon" ? 1 : 0;
   f.total_wait += t.wait;
   f.exposure += t.exposure;

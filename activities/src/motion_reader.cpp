@@ -173,7 +173,7 @@ void ScenarioParser::resources(const Field& f) {
     if (!r_.check_id(kv.first, rf.path, name)) continue;
     ids_["resource"].add(name);  // defined even when its settings have errors
     if (!r_.expect_map(rf, "resources.*")) continue;
-    Resource res{name, 1};
+    ResourceSpec res{name, 1};
     if (const Field c = r_.child(rf, "capacity"); c.present()) {
       // engine::Resource holds its capacity in an int.
       auto v = r_.integer(c, 1, std::numeric_limits<int>::max());

@@ -102,7 +102,7 @@ std::optional<CycleStep> ScenarioParser::offsite_step(const Field& f) {
 void ScenarioParser::check_queue_lines(const Field& top) {
   if (r_.diags().has_errors()) return;  // entries then line up with the file's items
   const Field resources = r_.child(top, "resources"), fleets = r_.child(top, "fleets");
-  for (Resource& res : sc_.resources) {
+  for (ResourceSpec& res : sc_.resources) {
     if (!res.place) continue;
     QueuePlace& q = *res.place;
     const Field rf = r_.child(resources, res.id.c_str());

@@ -235,11 +235,11 @@ Stat summarise_present(const std::vector<double>& values) {
   return {s.mean, s.sd, s.mean - half, s.mean + half, present.size()};
 }
 
-std::string to_string(TripStatus status) {
+std::string to_string(planning::PlanStatus status) {
   switch (status) {
-    case TripStatus::safe: return "safe";
-    case TripStatus::unavoidable: return "unavoidable";
-    case TripStatus::unreachable: return "unreachable";
+    case planning::PlanStatus::safe: return "safe";
+    case planning::PlanStatus::unavoidable: return "unavoidable";
+    case planning::PlanStatus::unreachable: return "unreachable";
   }
   return "unreachable";
 }

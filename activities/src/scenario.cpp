@@ -40,7 +40,7 @@ const T* find_by_id(const std::vector<T>& items, const std::string& id) {
 
 const Worker* Scenario::worker(const std::string& id) const { return find_by_id(workers, id); }
 const Fleet* Scenario::fleet(const std::string& id) const { return find_by_id(fleets, id); }
-const Resource* Scenario::resource(const std::string& id) const { return find_by_id(resources, id); }
+const ResourceSpec* Scenario::resource(const std::string& id) const { return find_by_id(resources, id); }
 const Activity* Scenario::activity(const std::string& id) const { return find_by_id(activities, id); }
 
 }  // namespace sitesim::activities

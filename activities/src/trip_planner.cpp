@@ -136,7 +136,7 @@ std::vector<planning::MovingBody> window_bodies(const BodyTimeline& timeline,
 void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, const Worker& worker,
                       const std::vector<planning::MovingBody>& bodies) {
   TripRecord& r = out.record;
-  r.status = c.plan.status == planning::PlanStatus::safe ? TripStatus::safe : TripStatus::unavoidable;
+  r.status = c.plan.status == planning::PlanStatus::safe ? planning::PlanStatus::safe : planning::PlanStatus::unavoidable;
   r.length = c.path.length();
   r.arrive = c.plan.arrive;
   r.wait = c.plan.wait;
@@ -192,7 +192,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     const planning::PathQuery q{*trip.from, *trip.to, worker.radius + sc.planning.margin};
     const auto paths = planning::k_shortest_paths(*roadmap, q, sc.planning.alternatives);
     if (paths.empty() || paths.front().status != planning::PathStatus::found) {
-      r.status = TripStatus::unreachable;
+      r.status = planning::PlanStatus::unreachable;
       r.reason = paths.empty() ? "unreachable" : planning::to_string(paths.front().status);
       return out;
     }
@@ -200,7 +200,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   }
 
   const planning::PlanOptions opts{
-      .mode = sc.planning.velocity == VelocityMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
+      .mode = sc.planning.velocity == planning::PlanMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
       .safety_buffer = sc.planning.safety_buffer,
       .horizon = 0.0};
   // Each candidate's own bodies: its window decides which obstacle stand-ins

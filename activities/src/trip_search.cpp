@@ -185,7 +185,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     std::optional<planning::RoadmapSearch> later;
     opened = opened_by_removal(epochs, present, req.depart, worker.speed, roadmaps, options, query, later);
     if (!opened) {
-      r.status = TripStatus::unreachable;
+      r.status = planning::PlanStatus::unreachable;
       r.reason = planning::to_string(plain_search->status());
       return;
     }

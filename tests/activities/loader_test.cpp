@@ -46,7 +46,7 @@ TEST(Loader, AppliesDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(r.scenario->planning.sample_spacing, 2.0);
   EXPECT_DOUBLE_EQ(r.scenario->planning.margin, 0.5);
   EXPECT_EQ(r.scenario->planning.alternatives, 5);
-  EXPECT_EQ(r.scenario->planning.velocity, VelocityMode::exact);
+  EXPECT_EQ(r.scenario->planning.velocity, planning::PlanMode::exact);
   EXPECT_EQ(r.scenario->run.seed, 42u);
   EXPECT_EQ(r.scenario->run.replications, 1);
   EXPECT_DOUBLE_EQ(r.scenario->run.horizon, 30 * 86400.0);

@@ -47,8 +47,8 @@ Case random_case(std::uint32_t seed) {
     TripRecord r;
     r.index = t;
     r.worker = c.sc.workers[rng() % c.sc.workers.size()].id;
-    r.status = static_cast<TripStatus>(rng() % 3);
-    if (r.status != TripStatus::unreachable) {
+    r.status = static_cast<planning::PlanStatus>(rng() % 3);
+    if (r.status != planning::PlanStatus::unreachable) {
       r.wait = time(rng);
       r.exposure = time(rng) / 10.0;
       r.reason = rng() % 4 == 0 ? "past_horizon" : "";
@@ -80,7 +80,7 @@ TEST(MetricCatalogue, EveryFigureEqualsAHandCount) {
     int unreachable = 0, naive = 0, residual = 0, past = 0;
     double wait = 0.0;
     for (const auto& t : c.rep.trips) {
-      unreachable += t.status == TripStatus::unreachable;
+      unreachable += t.status == planning::PlanStatus::unreachable;
       past += t.reason == "past_horizon";
       wait += t.wait;
     }

@@ -146,7 +146,7 @@ TEST(Overrides, SetsAKeyWhoseSectionTheFileOmits) {
   const LoadResult r = load_scenario_text(kOmitting, "o.yaml",
                                           {{"planning.velocity", "paper"}, {"run.horizon", "2h"}, {"units.length", "ft"}});
   ASSERT_TRUE(r.scenario) << errors(r);
-  EXPECT_EQ(r.scenario->planning.velocity, VelocityMode::paper);
+  EXPECT_EQ(r.scenario->planning.velocity, planning::PlanMode::paper);
   EXPECT_EQ(r.scenario->run.horizon, 7200.0);
   EXPECT_EQ(r.scenario->length_unit, "ft");
   // A section present but empty (`planning:`) is filled the same way.

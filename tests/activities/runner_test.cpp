@@ -102,7 +102,7 @@ activities:
   const std::vector<double> expected{5, 60, 660, 1260, 1860, 2460, 3060, 3720, 4140, 4560, 4980};
   EXPECT_EQ(departs, expected);
   for (const auto& t : r.replications[0].trips) {
-    EXPECT_EQ(t.status, TripStatus::safe);
+    EXPECT_EQ(t.status, planning::PlanStatus::safe);
     EXPECT_NEAR(t.length, std::sqrt(2.0) * 80.0, 1e-9);  // an empty site: the straight line
   }
 }
@@ -113,8 +113,8 @@ void expect_safe_trips_are_safe(const Scenario& sc, const RunResult& r) {
   int checked = 0;
   for (const auto& rep : r.replications) {
     for (const auto& trip : rep.trips) {
-      if (trip.status != TripStatus::safe) {
-        if (trip.status == TripStatus::unavoidable) {
+      if (trip.status != planning::PlanStatus::safe) {
+        if (trip.status == planning::PlanStatus::unavoidable) {
           EXPECT_GT(trip.residual_conflicts, 0);
         }
         continue;
@@ -133,7 +133,7 @@ void expect_safe_trips_are_safe(const Scenario& sc, const RunResult& r) {
     }
     for (const auto& c : rep.conflicts)
       if (c.residual) {
-        const bool safe = rep.trips.at(static_cast<std::size_t>(c.trip)).status == TripStatus::safe;
+        const bool safe = rep.trips.at(static_cast<std::size_t>(c.trip)).status == planning::PlanStatus::safe;
         EXPECT_FALSE(safe) << "residual conflict on a safe trip";
       }
   }
@@ -223,9 +223,9 @@ workers:
                                    {});
   const auto& trips = r.replications[0].trips;
   ASSERT_EQ(trips.size(), 2u);
-  EXPECT_EQ(trips[0].status, TripStatus::unreachable);
+  EXPECT_EQ(trips[0].status, planning::PlanStatus::unreachable);
   EXPECT_FALSE(trips[0].reason.empty());
-  EXPECT_EQ(trips[1].status, TripStatus::safe);
+  EXPECT_EQ(trips[1].status, planning::PlanStatus::safe);
   EXPECT_DOUBLE_EQ(r.metrics.at("trips.unreachable").mean, 1.0);
 }
 

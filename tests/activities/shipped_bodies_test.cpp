@@ -144,7 +144,7 @@ std::vector<std::string> body_problems(Scenario sc) {
           ++reported;
         }
     }
-    for (const Resource& res : sc.resources) {
+    for (const ResourceSpec& res : sc.resources) {
       if (!res.place) continue;
       std::vector<std::size_t> on_line;
       double units = 0;

@@ -79,8 +79,8 @@ TEST(TripLayoutChange, AFencePutUpMidTripIsNeverWalkedThrough) {
     const ReplicationResult& rep = r.replications.at(0);
     const TripRecord& t = rep.trips.at(0);
     EXPECT_EQ(t.epoch, 0);  // departs before the fence
-    ASSERT_NE(t.status, TripStatus::unreachable);
-    ASSERT_EQ(t.status, TripStatus::safe);
+    ASSERT_NE(t.status, planning::PlanStatus::unreachable);
+    ASSERT_EQ(t.status, planning::PlanStatus::safe);
     EXPECT_GT(t.arrive, 60.0 + 1.0);  // not the straight walk through the fence
     EXPECT_GE(min_margin(rep, t, kFence, 0.5), -1e-6);
   }
@@ -93,7 +93,7 @@ TEST(TripLayoutChange, AWayOpensWhenTheFenceIsTakenDown) {
   const RunResult r = run_scenario(load_text(fence_site("roadmap", true, 0, 40, 0)), {});
   const ReplicationResult& rep = r.replications.at(0);
   const TripRecord& t = rep.trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_GT(t.shortest_length, 120.0);  // the departure layout's shortest route
   EXPECT_LT(t.length, 90.0);
   EXPECT_LT(t.detour, -30.0);  // negative: the opened way is shorter
@@ -128,7 +128,7 @@ run: {horizon: 1h}
   const ReplicationResult& rep = r.replications.at(0);
   ASSERT_EQ(rep.trips.size(), 1u);
   const TripRecord& t = rep.trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe) << t.reason;
+  ASSERT_EQ(t.status, planning::PlanStatus::safe) << t.reason;
   EXPECT_EQ(t.epoch, 0);
   EXPECT_NEAR(t.length, 60.0, 1e-6);
   EXPECT_NEAR(t.arrive, 40.0 + 32.0 + std::sqrt(0.65 * 0.65 - 0.149 * 0.149), 2e-3);
@@ -139,14 +139,14 @@ run: {horizon: 1h}
   late.replace(late.find("duration: 40"), 12, "duration: 3700");
   late.replace(late.find("horizon: 1h"), 11, "horizon: 2h");
   const TripRecord& u = run_scenario(load_text(late), {}).replications.at(0).trips.at(0);
-  EXPECT_EQ(u.status, TripStatus::unreachable);
+  EXPECT_EQ(u.status, planning::PlanStatus::unreachable);
 }
 
 TEST(TripLayoutChange, PathsModeKeepsARemovedObstacleUntilArrival) {
   // The documented conservative rule of `paths` mode: the way round.
   const RunResult r = run_scenario(load_text(fence_site("paths", true, 0, 40, 0)), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_GT(t.arrive, 95.0);
 }
 
@@ -170,7 +170,7 @@ run: {horizon: 3h}
   const RunResult r = run_scenario(load_text(text), {});
   const ReplicationResult& rep = r.replications.at(0);
   const TripRecord& t = rep.trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_GT(t.length, 90.0 + 40.0);  // round the block
   EXPECT_GE(min_margin(rep, t, {{10, 10, 90, 90}}, 0.5), -1e-6);
 }
@@ -194,10 +194,10 @@ run: {horizon: 3h}
 )";
   };
   const RunResult late = run_scenario(load_text(text(100)), {});
-  EXPECT_EQ(late.replications.at(0).trips.at(0).status, TripStatus::safe);  // arrives at 60 s, before the block
+  EXPECT_EQ(late.replications.at(0).trips.at(0).status, planning::PlanStatus::safe);  // arrives at 60 s, before the block
   const RunResult early = run_scenario(load_text(text(30)), {});
   const TripRecord& t = early.replications.at(0).trips.at(0);
-  EXPECT_EQ(t.status, TripStatus::unavoidable);
+  EXPECT_EQ(t.status, planning::PlanStatus::unavoidable);
   EXPECT_GE(t.residual_conflicts, 1);
 }
 
@@ -250,7 +250,7 @@ TEST(TripLayoutChange, RandomSitesNeverPlanThroughAPresentObstacle) {
     const RunResult r = run_scenario(load_text(text), {});
     const ReplicationResult& rep = r.replications.at(0);
     for (const TripRecord& t : rep.trips) {
-      if (t.status != TripStatus::safe) continue;
+      if (t.status != planning::PlanStatus::safe) continue;
       ++trips;
       bool spans = false;
       for (const auto& e : rep.epochs) spans = spans || (e.start > t.depart && e.start < t.arrive);

@@ -70,7 +70,7 @@ void expect_same(const TripReplay& got, const ReplicationResult& run, std::size_
 // The executed knots start at (depart, start point), end at (arrive, goal)
 // and trace the chosen path: their polyline is as long as the path.
 void expect_knots_trace_the_record(const planning::Trajectory& tr, const TripRecord& t, const std::string& where) {
-  if (t.status == TripStatus::unreachable) {
+  if (t.status == planning::PlanStatus::unreachable) {
     EXPECT_TRUE(tr.knots.empty()) << where;
     return;
   }

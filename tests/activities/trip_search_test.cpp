@@ -46,7 +46,7 @@ workers:
 TEST(TripSearch, AShortWaitBeatsALongDetourByDefault) {
   const RunResult r = run_scenario(load_text(door_site(2, "")), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_LT(t.length, 100.0);  // the door route
   EXPECT_GT(t.wait, 0.0);
   EXPECT_GE(t.naive_conflicts, 1);
@@ -60,7 +60,7 @@ TEST(TripSearch, AShortWaitBeatsALongDetourByDefault) {
 TEST(TripSearch, ThePapersRankingStillPicksTheDetour) {
   const RunResult r = run_scenario(load_text(door_site(2, "planning: {rank: [conflicts, length]}\n")), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_GT(t.length, 150.0);  // over the top
   EXPECT_EQ(t.naive_conflicts, 0);
   EXPECT_LT(t.shortest_length, 100.0);
@@ -117,7 +117,7 @@ run: {horizon: 2h}
 TEST(TripSearch, AStandingForkliftInAnAisleIsWalkedPastInsideTheAisle) {
   const RunResult r = run_scenario(load_text(aisle_site("[100, 30]")), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_EQ(t.wait, 0.0);
   EXPECT_LT(t.length, 185.0);  // past it, inside the aisle (round the buildings: ~236 m)
   for (const auto& p : t.path) {
@@ -140,7 +140,7 @@ TEST(TripSearch, AForkliftStandingOnTheGoalIsWaitedFor) {
   // (it is never unreachable for that reason).
   const RunResult r = run_scenario(load_text(aisle_site("[190, 30]")), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
-  EXPECT_NE(t.status, TripStatus::unreachable);
+  EXPECT_NE(t.status, planning::PlanStatus::unreachable);
 }
 
 TEST(TripSearch, ThePapersCaseStudyIsUnchangedOnItsPrescribedPathInFormatTwo) {
@@ -153,7 +153,7 @@ TEST(TripSearch, ThePapersCaseStudyIsUnchangedOnItsPrescribedPathInFormatTwo) {
   const Scenario sc = load_text(v2);
   ASSERT_EQ(sc.planning.search, SearchMode::roadmap);
   const TripRecord& t = run_scenario(sc, {}).replications.at(0).trips.at(0);
-  EXPECT_EQ(t.status, TripStatus::safe);
+  EXPECT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_NEAR(t.arrive, 74.42, 0.005);  // docs/spacetime.md, the case study's exact arrival
   EXPECT_EQ(t.detour, 0.0);
 }

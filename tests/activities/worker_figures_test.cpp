@@ -78,12 +78,12 @@ TEST(WorkerFigures, AgreeWithTheRecordsOverReplications) {
       for (const TripRecord& t : rep.trips) {
         if (t.worker != w.id) continue;
         ++trips;
-        if (t.status == TripStatus::unreachable) {
+        if (t.status == planning::PlanStatus::unreachable) {
           ++unreachable;
           continue;
         }
         ++planned;
-        unavoidable += t.status == TripStatus::unavoidable;
+        unavoidable += t.status == planning::PlanStatus::unavoidable;
         wait += t.wait;
         conflicts += t.residual_conflicts;
         exposure += t.exposure;

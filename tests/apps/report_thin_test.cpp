@@ -119,7 +119,7 @@ std::vector<TripRecord> trips_with_notable(std::size_t n, const std::vector<std:
   std::vector<TripRecord> trips(n);
   for (std::size_t i = 0; i < n; ++i) {
     trips[i].index = static_cast<std::int64_t>(i);
-    trips[i].status = activities::TripStatus::safe;
+    trips[i].status = planning::PlanStatus::safe;
   }
   for (std::size_t i : notable) trips[i].naive_conflicts = 1;
   return trips;

@@ -76,7 +76,7 @@ Selection selection(const Args& args, const activities::Scenario& sc) {
 /// The executed plan back in the planner's form (for the SVG).
 VelocityPlan velocity_plan(const activities::TripRecord& t) {
   VelocityPlan p;
-  p.status = t.status == activities::TripStatus::safe ? PlanStatus::safe : PlanStatus::unavoidable;
+  p.status = t.status == planning::PlanStatus::safe ? PlanStatus::safe : PlanStatus::unavoidable;
   p.depart = t.depart;
   p.arrive = t.arrive;
   p.wait = t.wait;
@@ -174,7 +174,7 @@ void write_svg(const std::string& svg, const activities::Scenario& sc, const act
 // The console line: the row's figures in trips.csv's own number form.
 std::string summary_line(const activities::TripRecord& t) {
   std::string line = console_text(t.worker) + " trip " + std::to_string(t.index) + ": " + activities::to_string(t.status);
-  if (t.status == activities::TripStatus::unreachable) return line + " (" + console_text(t.reason) + ")\n";
+  if (t.status == planning::PlanStatus::unreachable) return line + " (" + console_text(t.reason) + ")\n";
   return line + ", length " + format_number(t.length) + ", arrive " + format_number(t.arrive) + " (naive " +
          format_number(t.naive_arrive) + ", " + std::to_string(t.naive_conflicts) + " naive conflicts), wait " +
          format_number(t.wait) + "\n";

@@ -158,7 +158,7 @@ void trip_rows(const activities::Scenario& sc, const CsvTable& table, const Repl
         .number("detour", t.detour);
     if (sc.calendar)
       row.text("depart_clock", clock_cell(sc, true, t.depart))
-          .text("arrive_clock", clock_cell(sc, t.status != activities::TripStatus::unreachable, t.arrive));
+          .text("arrive_clock", clock_cell(sc, t.status != planning::PlanStatus::unreachable, t.arrive));
     row.end();
   }
 }

@@ -143,7 +143,7 @@ ordered_json workers_json(const activities::Scenario& sc, const ReplicationResul
       if (t.worker != w.id) continue;
       ++trips;
       wait += t.wait;
-      unreachable += t.status == activities::TripStatus::unreachable ? 1 : 0;
+      unreachable += t.status == planning::PlanStatus::unreachable ? 1 : 0;
       naive += t.naive_conflicts;
       residual += t.residual_conflicts;
     }

@@ -26,7 +26,7 @@ Knot interpolate(const planning::Trajectory& tr, double t) { return Knot{t, tr.p
 // Notable first: (residual, unavoidable, naive conflicts, wait) descending.
 bool more_notable(const activities::TripRecord& a, const activities::TripRecord& b) {
   const auto key = [](const activities::TripRecord& t) {
-    return std::make_tuple(t.residual_conflicts, t.status == activities::TripStatus::unavoidable ? 1 : 0,
+    return std::make_tuple(t.residual_conflicts, t.status == planning::PlanStatus::unavoidable ? 1 : 0,
                            t.naive_conflicts, t.wait);
   };
   return key(a) > key(b);
@@ -34,7 +34,7 @@ bool more_notable(const activities::TripRecord& a, const activities::TripRecord&
 
 bool is_notable(const activities::TripRecord& t) {
   return t.residual_conflicts > 0 || t.naive_conflicts > 0 || t.wait > 0.0 ||
-         t.status != activities::TripStatus::safe;
+         t.status != planning::PlanStatus::safe;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "sitesim/activities/scenario.h"
 #include "sitesim/engine/trace.h"
 #include "sitesim/planning/moving_body.h"
+#include "sitesim/planning/velocity_plan.h"
 
 #include <cstdint>
 #include <map>
@@ -33,16 +34,6 @@ struct LayoutEpoch {
   std::vector<int> present;
 };
 
-/// How a trip's plan turned out.
-enum class TripStatus { safe, unavoidable, unreachable };
-
-/// One STOP or MOVE piece of an executed plan, in the path's (s, t) plane.
-struct PlanPiece {
-  bool stop = false;
-  double t0 = 0.0, t1 = 0.0;  ///< s
-  double s0 = 0.0, s1 = 0.0;  ///< arc length along the path
-};
-
 /// One planned worker trip.
 struct TripRecord {
   std::int64_t index = 0;  ///< order of departure in the replication
@@ -51,7 +42,7 @@ struct TripRecord {
   std::string activity;    ///< the activity it belongs to, or ""
   int epoch = 0;
   double depart = 0.0;
-  TripStatus status = TripStatus::unreachable;
+  planning::PlanStatus status = planning::PlanStatus::unreachable;
   /// Why unreachable ("goal_blocked", ...); `past_horizon` for a planned trip
   /// whose plan or naive walk ends after run.horizon (motion past it is not
   /// known, so conflicts there are missed); else "".
@@ -69,7 +60,7 @@ struct TripRecord {
   std::optional<double> shortest_arrive;  ///< earliest safe arrival on that route; absent when it has none
   double detour = 0.0;                    ///< length - shortest_length
   std::vector<Vec2> path;         ///< the chosen path (empty when unreachable)
-  std::vector<PlanPiece> plan;    ///< the executed STOP/MOVE plan
+  std::vector<planning::PlanSegment> plan;    ///< the executed STOP/MOVE plan
 };
 
 /// One struck-by conflict (SUMO-SSM-like record).
@@ -190,6 +181,6 @@ struct RunResult {
 };
 
 /// "safe", "unavoidable", "unreachable".
-std::string to_string(TripStatus status);
+std::string to_string(planning::PlanStatus status);
 
 }  // namespace sitesim::activities

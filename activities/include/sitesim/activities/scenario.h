@@ -8,6 +8,7 @@
 #include "sitesim/planning/geometry.h"
 #include "sitesim/planning/machine.h"
 #include "sitesim/planning/moving_body.h"
+#include "sitesim/planning/velocity_plan.h"
 
 #include <cstdint>
 #include <optional>
@@ -157,7 +158,7 @@ struct QueuePlace {
 };
 
 /// A capacity-limited server used by fleet cycles (a loader).
-struct Resource {
+struct ResourceSpec {
   std::string id;
   std::int64_t capacity = 1;  ///< > 0
   /// None: units wait where they are (on one point); else in line at the place.
@@ -257,7 +258,6 @@ struct Activity {
   SourceMark mark;
 };
 
-enum class VelocityMode { exact, paper };
 enum class RankKey { conflicts, length, arrival, wait, exposure, clearance };
 /// roadmap: the earliest safe arrival over the whole roadmap (format 2's
 /// default); paths: the ranked candidate paths of format 1 (the paper's).
@@ -267,7 +267,7 @@ struct PlanningConfig {
   double sample_spacing = 2.0;  ///< > 0
   double margin = 0.5;          ///< >= 0
   int alternatives = 5;         ///< >= 1
-  VelocityMode velocity = VelocityMode::exact;
+  planning::PlanMode velocity = planning::PlanMode::exact;
   double safety_buffer = 1.0;   ///< >= 0
   std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};  ///< format 2: {arrival}
   SearchMode search = SearchMode::paths;                            ///< format 2: roadmap
@@ -326,7 +326,7 @@ struct Scenario {
   Site site;
   std::vector<Equipment> equipment;
   std::vector<MachineEntry> machines;
-  std::vector<Resource> resources;
+  std::vector<ResourceSpec> resources;
   std::vector<Fleet> fleets;
   std::vector<Worker> workers;
   std::vector<Activity> activities;
@@ -337,7 +337,7 @@ struct Scenario {
 
   const Worker* worker(const std::string& id) const;
   const Fleet* fleet(const std::string& id) const;
-  const Resource* resource(const std::string& id) const;
+  const ResourceSpec* resource(const std::string& id) const;
   const Activity* activity(const std::string& id) const;
 };
 
