@@ -156,7 +156,7 @@ py::dict trip_plan(const act::TripRecord& t) {
   py::list pieces;
   for (const auto& p : t.plan) {
     py::dict e;
-    e["action"] = p.stop ? "STOP" : "MOVE";
+    e["action"] = p.action == sitesim::planning::PlanAction::stop ? "STOP" : "MOVE";
     e["t0"] = p.t0;
     e["t1"] = p.t1;
     e["s0"] = p.s0;

@@ -155,8 +155,7 @@ void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, 
   // plan's last segment end can differ from `arrive` in the last bit.
   out.trajectory = planning::plan_trajectory(c.path, c.plan);
   out.trajectory.knots.back().t = r.arrive;
-  for (const auto& seg : c.plan.segments)
-    r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
+  r.plan = c.plan.segments;
   // `bodies` are the chosen candidate's: one per timeline body, in order (report
   // indices match), then its window's obstacle stand-ins.
   add_conflicts(out, c.naive, bodies, false);
@@ -200,7 +199,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   }
 
   const planning::PlanOptions opts{
-      .mode = sc.planning.velocity == planning::PlanMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
+      .mode = sc.planning.velocity,
       .safety_buffer = sc.planning.safety_buffer,
       .horizon = 0.0};
   // Each candidate's own bodies: its window decides which obstacle stand-ins

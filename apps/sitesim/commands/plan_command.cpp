@@ -80,8 +80,7 @@ VelocityPlan velocity_plan(const activities::TripRecord& t) {
   p.depart = t.depart;
   p.arrive = t.arrive;
   p.wait = t.wait;
-  for (const auto& piece : t.plan)
-    p.segments.push_back({piece.stop ? PlanAction::stop : PlanAction::move, piece.t0, piece.t1, piece.s0, piece.s1});
+  p.segments = t.plan;
   return p;
 }
 
@@ -101,7 +100,7 @@ ordered_json record_json(const Selection& s, const activities::TripRecord& t) {
 ordered_json plan_json(const activities::TripRecord& t) {
   ordered_json segs = ordered_json::array();
   for (const auto& p : t.plan)
-    segs.push_back({{"action", p.stop ? "STOP" : "MOVE"}, {"t0", p.t0}, {"t1", p.t1}, {"s0", p.s0}, {"s1", p.s1}});
+    segs.push_back({{"action", p.action == PlanAction::stop ? "STOP" : "MOVE"}, {"t0", p.t0}, {"t1", p.t1}, {"s0", p.s0}, {"s1", p.s1}});
   return {{"status", activities::to_string(t.status)}, {"arrive", t.arrive}, {"wait", t.wait}, {"segments", segs}};
 }
 

@@ -70,7 +70,7 @@ ordered_json trip_json(const activities::Scenario& sc, const ReplicationResult& 
   const TripRecord& t = rep.trips[i];
   ordered_json plan = ordered_json::array();
   for (const auto& p : t.plan)
-    plan.push_back({p.stop ? 1 : 0, quantize(p.t0), quantize(p.t1), quantize(p.s0), quantize(p.s1)});
+    plan.push_back({p.action == planning::PlanAction::stop ? 1 : 0, quantize(p.t0), quantize(p.t1), quantize(p.s0), quantize(p.s1)});
   return {{"index", t.index},       {"worker", t.worker},
           {"source", t.source},     {"activity", t.activity},
           {"epoch", t.epoch},       {"depart", quantize(t.depart)},

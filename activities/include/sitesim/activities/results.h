@@ -155,6 +155,10 @@ struct ReplicationResult {
 
 /// Mean and spread of one figure over the replications where it exists (a
 /// cut replication has no makespan, an unfinished activity no finish).
+/// Not engine::Summary (which it is computed from): it adds what the outputs
+/// need and Summary has no notion of, n = 0 for a figure absent everywhere
+/// and a CI that collapses to the mean for one value (Summary's half-width
+/// is +inf below two values), stored as the interval's ends.
 struct Stat {
   double mean = 0.0;
   double sd = 0.0;

@@ -157,7 +157,8 @@ struct QueuePlace {
   double spacing = 0.0;  ///< > 0, centre to centre along the line
 };
 
-/// A capacity-limited server used by fleet cycles (a loader).
+/// A capacity-limited server used by fleet cycles (a loader), as the
+/// scenario describes it; engine::Resource is that server while the schedule runs.
 struct ResourceSpec {
   std::string id;
   std::int64_t capacity = 1;  ///< > 0
