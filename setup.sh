@@ -4,13 +4,16 @@
 #   ./setup.sh          install what is missing, build Release into build/,
 #                       and run the main job: the flagship fleet-size sweep
 #                       (tools/main_job.sh; outputs in out/flagship/)
-#   ./setup.sh --test   the same set-up and build, then the whole test suite and
-#                       a bounded fuzzing run (tools/fuzz.sh, 60 s per target)
+#   ./setup.sh --test   the same set-up and build, then the whole test suite,
+#                       the sanitizer job's CI subset (tools/sanitize.sh --ci:
+#                       a Debug ASan/UBSan build in build-asan/) and a bounded
+#                       fuzzing run (tools/fuzz.sh, 60 s per target)
 #
 # Idempotent: packages already installed are not touched, and an unchanged
 # tree rebuilds in seconds. Environment: JOBS (build/test parallelism,
 # default nproc), SITESIM_WERROR (ON by default: the build is warning-clean),
-# SITESIM_FUZZ_SECONDS (per fuzz target with --test, default 60; 0 builds only).
+# SITESIM_FUZZ_SECONDS (per fuzz target with --test, default 60; 0 builds only),
+# SITESIM_SANITIZE_SKIP (1 skips the sanitizer job, for a local run in a hurry).
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
 
@@ -55,6 +58,7 @@ cmake --build build -j "$jobs"
 
 if [ "$mode" = test ]; then
   ctest --test-dir build --output-on-failure -j "$jobs"
+  JOBS="$jobs" tools/sanitize.sh --ci  # Debug + ASan/UBSan, the engine and planning suites
   JOBS="$jobs" FUZZ_SEED="${FUZZ_SEED:-1}" tools/fuzz.sh "${SITESIM_FUZZ_SECONDS:-60}"
 else
   tools/main_job.sh

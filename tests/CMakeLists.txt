@@ -11,7 +11,9 @@ function(sitesim_add_test_exe name)
   sitesim_set_warnings(${name})
   # NO_PRETTY_VALUES: ctest names use the parameter index, not the printed
   # value (which for structs holding strings shows addresses that change).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
+  # LABELS: the executable's name, so that a job can pick whole modules
+  # (tools/sanitize.sh --ci runs the engine and planning executables).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 set(SITESIM_TEST_MODULES engine planning activities apps CACHE STRING
   "Modules whose test executables are built (a subset speeds up a local edit-test loop)")
