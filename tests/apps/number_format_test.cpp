@@ -94,8 +94,9 @@ TEST(NumberFormat, SumsOfDecimalsPrintWithoutNoise) {
   EXPECT_EQ(format_number(999999999999999.9), "1e+15");
 }
 
-// format_exact (the trace's times): reads back as the very same double, in
-// the fewest digits that do (printf/strtod as the oracle).
+// format_exact (the trace's times): reads back as the very same double and
+// is no longer than printf's "%.Pg" with the fewest digits P that do (large
+// integral values come out in fixed form, which is then shorter).
 TEST(NumberFormat, ExactFormReadsBackBitForBitInTheFewestDigits) {
   std::mt19937_64 rng(17);
   for (int i = 0; i < 100000; ++i) {
@@ -106,7 +107,9 @@ TEST(NumberFormat, ExactFormReadsBackBitForBitInTheFewestDigits) {
     const std::string text = format_exact(v);
     const double back = std::strtod(text.c_str(), nullptr);
     ASSERT_EQ(std::memcmp(&back, &v, sizeof v), 0) << text;
-    ASSERT_EQ(digits_in(text), v == 0.0 ? 0 : shortest_digits(v)) << text;
+    char shortest[64];
+    std::snprintf(shortest, sizeof shortest, "%.*g", shortest_digits(v), v);
+    ASSERT_LE(text.size(), std::strlen(shortest)) << text << " against " << shortest;
   }
   EXPECT_EQ(format_exact(0.1 + 0.2), "0.30000000000000004");
   EXPECT_EQ(format_exact(86400.0), "86400");
