@@ -177,7 +177,7 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   rr.fleets = std::move(o.fleets);
   rr.equipment = std::move(rep.equipment);
   rr.resources = std::move(o.resources);
-  rr.trace_csv = std::move(o.trace_csv);
+  rr.trace = std::move(o.trace);
   // The report's replay and equipment.csv read bodies only around trips:
   // scripted equipment gets the knots of those windows from its period, never the horizon's.
   const auto windows = replay_windows(planned, o.makespan, options.replay_pad);
@@ -257,11 +257,11 @@ Stat summarise_present(const std::vector<double>& values) {
   return {s.mean, s.sd, s.mean - half, s.mean + half, present.size()};
 }
 
-std::string to_string(TripStatus status) {
+std::string to_string(planning::PlanStatus status) {
   switch (status) {
-    case TripStatus::safe: return "safe";
-    case TripStatus::unavoidable: return "unavoidable";
-    case TripStatus::unreachable: return "unreachable";
+    case planning::PlanStatus::safe: return "safe";
+    case planning::PlanStatus::unavoidable: return "unavoidable";
+    case planning::PlanStatus::unreachable: return "unreachable";
   }
   return "unreachable";
 }

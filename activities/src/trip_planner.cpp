@@ -148,7 +148,7 @@ std::vector<planning::MovingBody> window_bodies(const BodyTimeline& timeline,
 void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, const Worker& worker,
                       const std::vector<planning::MovingBody>& bodies) {
   TripRecord& r = out.record;
-  r.status = c.plan.status == planning::PlanStatus::safe ? TripStatus::safe : TripStatus::unavoidable;
+  r.status = c.plan.status == planning::PlanStatus::safe ? planning::PlanStatus::safe : planning::PlanStatus::unavoidable;
   r.length = c.path.length();
   r.arrive = c.plan.arrive;
   r.wait = c.plan.wait;
@@ -167,8 +167,7 @@ void record_candidate(PlannedTrip& out, const Candidate& c, const Scenario& sc, 
   // plan's last segment end can differ from `arrive` in the last bit.
   out.trajectory = planning::plan_trajectory(c.path, c.plan);
   out.trajectory.knots.back().t = r.arrive;
-  for (const auto& seg : c.plan.segments)
-    r.plan.push_back({seg.action == planning::PlanAction::stop, seg.t0, seg.t1, seg.s0, seg.s1});
+  r.plan = c.plan.segments;
   // `bodies` are the chosen candidate's: one per timeline body, in order (report
   // indices match), then its window's obstacle stand-ins.
   add_conflicts(out, c.naive, bodies, false);
@@ -204,7 +203,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
     const planning::PathQuery q{*trip.from, *trip.to, worker.radius + sc.planning.margin};
     const auto paths = planning::k_shortest_paths(*roadmap, q, sc.planning.alternatives);
     if (paths.empty() || paths.front().status != planning::PathStatus::found) {
-      r.status = TripStatus::unreachable;
+      r.status = planning::PlanStatus::unreachable;
       r.reason = paths.empty() ? "unreachable" : planning::to_string(paths.front().status);
       return out;
     }
@@ -212,7 +211,7 @@ PlannedTrip plan_trip(const Scenario& sc, const TripRequest& req, const std::vec
   }
 
   const planning::PlanOptions opts{
-      .mode = sc.planning.velocity == VelocityMode::exact ? planning::PlanMode::exact : planning::PlanMode::paper,
+      .mode = sc.planning.velocity,
       .safety_buffer = sc.planning.safety_buffer,
       .horizon = 0.0};
   // Each candidate's own bodies: its window decides which obstacle stand-ins

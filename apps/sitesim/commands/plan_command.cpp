@@ -77,12 +77,11 @@ Selection selection(const Args& args, const activities::Scenario& sc) {
 /// The executed plan back in the planner's form (for the SVG).
 VelocityPlan velocity_plan(const activities::TripRecord& t) {
   VelocityPlan p;
-  p.status = t.status == activities::TripStatus::safe ? PlanStatus::safe : PlanStatus::unavoidable;
+  p.status = t.status == planning::PlanStatus::safe ? PlanStatus::safe : PlanStatus::unavoidable;
   p.depart = t.depart;
   p.arrive = t.arrive;
   p.wait = t.wait;
-  for (const auto& piece : t.plan)
-    p.segments.push_back({piece.stop ? PlanAction::stop : PlanAction::move, piece.t0, piece.t1, piece.s0, piece.s1});
+  p.segments = t.plan;
   return p;
 }
 
@@ -102,7 +101,7 @@ ordered_json record_json(const Selection& s, const activities::TripRecord& t) {
 ordered_json plan_json(const activities::TripRecord& t) {
   ordered_json segs = ordered_json::array();
   for (const auto& p : t.plan)
-    segs.push_back({{"action", p.stop ? "STOP" : "MOVE"}, {"t0", p.t0}, {"t1", p.t1}, {"s0", p.s0}, {"s1", p.s1}});
+    segs.push_back({{"action", p.action == PlanAction::stop ? "STOP" : "MOVE"}, {"t0", p.t0}, {"t1", p.t1}, {"s0", p.s0}, {"s1", p.s1}});
   return {{"status", activities::to_string(t.status)}, {"arrive", t.arrive}, {"wait", t.wait}, {"segments", segs}};
 }
 
@@ -177,7 +176,7 @@ void write_svg(const std::string& svg, const activities::Scenario& sc, const act
 // The console line: the row's figures in trips.csv's own number form.
 std::string summary_line(const activities::TripRecord& t) {
   std::string line = console_text(t.worker) + " trip " + std::to_string(t.index) + ": " + activities::to_string(t.status);
-  if (t.status == activities::TripStatus::unreachable) return line + " (" + console_text(t.reason) + ")\n";
+  if (t.status == planning::PlanStatus::unreachable) return line + " (" + console_text(t.reason) + ")\n";
   return line + ", length " + format_number(t.length) + ", arrive " + format_number(t.arrive) + " (naive " +
          format_number(t.naive_arrive) + ", " + std::to_string(t.naive_conflicts) + " naive conflicts), wait " +
          format_number(t.wait) + "\n";

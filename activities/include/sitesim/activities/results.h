@@ -4,7 +4,9 @@
 /// replications. Times in seconds, lengths in the scenario's unit.
 
 #include "sitesim/activities/scenario.h"
+#include "sitesim/engine/trace.h"
 #include "sitesim/planning/moving_body.h"
+#include "sitesim/planning/velocity_plan.h"
 
 #include <cstdint>
 #include <map>
@@ -32,16 +34,6 @@ struct LayoutEpoch {
   std::vector<int> present;
 };
 
-/// How a trip's plan turned out.
-enum class TripStatus { safe, unavoidable, unreachable };
-
-/// One STOP or MOVE piece of an executed plan, in the path's (s, t) plane.
-struct PlanPiece {
-  bool stop = false;
-  double t0 = 0.0, t1 = 0.0;  ///< s
-  double s0 = 0.0, s1 = 0.0;  ///< arc length along the path
-};
-
 /// One planned worker trip.
 struct TripRecord {
   std::int64_t index = 0;  ///< order of departure in the replication
@@ -50,7 +42,7 @@ struct TripRecord {
   std::string activity;    ///< the activity it belongs to, or ""
   int epoch = 0;
   double depart = 0.0;
-  TripStatus status = TripStatus::unreachable;
+  planning::PlanStatus status = planning::PlanStatus::unreachable;
   /// Why unreachable ("goal_blocked", ...); `past_horizon` for a planned trip
   /// whose plan or naive walk ends after run.horizon (motion past it is not
   /// known, so conflicts there are missed); else "".
@@ -68,7 +60,7 @@ struct TripRecord {
   std::optional<double> shortest_arrive;  ///< earliest safe arrival on that route; absent when it has none
   double detour = 0.0;                    ///< length - shortest_length
   std::vector<Vec2> path;         ///< the chosen path (empty when unreachable)
-  std::vector<PlanPiece> plan;    ///< the executed STOP/MOVE plan
+  std::vector<planning::PlanSegment> plan;    ///< the executed STOP/MOVE plan
 };
 
 /// One struck-by conflict (SUMO-SSM-like record).
@@ -170,7 +162,7 @@ struct ReplicationResult {
   std::vector<StationRecord> stations;
   /// The stations' conflicts (kind `station` in conflicts.csv; `trip` = StationRecord::index).
   std::vector<ConflictRecord> station_conflicts;
-  std::string trace_csv;  ///< engine trace, when requested
+  std::vector<engine::TraceRecord> trace;  ///< engine trace, when requested (written as events.csv)
   /// Every moving body of the replication (scripted equipment, then fleet
   /// units) with its motion over the trips' span; conflict `body` ids name these.
   std::vector<planning::MovingBody> bodies;
@@ -183,6 +175,10 @@ struct ReplicationResult {
 
 /// Mean and spread of one figure over the replications where it exists (a
 /// cut replication has no makespan, an unfinished activity no finish).
+/// Not engine::Summary (which it is computed from): it adds what the outputs
+/// need and Summary has no notion of, n = 0 for a figure absent everywhere
+/// and a CI that collapses to the mean for one value (Summary's half-width
+/// is +inf below two values), stored as the interval's ends.
 struct Stat {
   double mean = 0.0;
   double sd = 0.0;
@@ -209,6 +205,6 @@ struct RunResult {
 };
 
 /// "safe", "unavoidable", "unreachable".
-std::string to_string(TripStatus status);
+std::string to_string(planning::PlanStatus status);
 
 }  // namespace sitesim::activities
