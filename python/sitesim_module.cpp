@@ -129,7 +129,7 @@ void trip_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Co
     c.add("detour", t.detour);
     if (!sc.calendar) continue;
     c.add("depart_clock", clock(sc, true, t.depart));
-    c.add("arrive_clock", clock(sc, t.status != act::TripStatus::unreachable, t.arrive));
+    c.add("arrive_clock", clock(sc, t.status != sitesim::planning::PlanStatus::unreachable, t.arrive));
   }
 }
 

@@ -118,7 +118,7 @@ TEST(MetricCatalogue, EveryFigureEqualsAHandCount) {
       double min_sep = INFINITY, station_exposure = 0.0, exposure = 0.0;
       for (const auto& t : c.rep.trips) {
         trips += t.worker == w.id;
-        if (t.worker == w.id && t.status != TripStatus::unreachable) exposure += t.exposure;
+        if (t.worker == w.id && t.status != planning::PlanStatus::unreachable) exposure += t.exposure;
       }
       for (const auto& k : c.rep.conflicts)
         if (k.residual && k.worker == w.id) {

@@ -156,7 +156,7 @@ TEST(StationaryWork, AStandingFlaggerMakesTheOthersWaitUntilItLeaves) {
   const RunResult r = run_scenario(load(kCorridor));
   const ReplicationResult& rep = r.replications[0];
   ASSERT_EQ(rep.trips.size(), 2u);
-  EXPECT_EQ(rep.trips[0].status, TripStatus::safe);
+  EXPECT_EQ(rep.trips[0].status, planning::PlanStatus::safe);
   EXPECT_NEAR(rep.trips[0].arrive, 142.0, 1e-3);
   EXPECT_NEAR(rep.trips[0].wait, 62.0, 1e-3);
   EXPECT_EQ(rep.trips[0].residual_conflicts, 0);
@@ -275,7 +275,7 @@ TEST(StationaryWork, OnTheCalendarAStandingFlaggerLeavesForLunch) {
   const RunResult r = run_scenario(load(text));
   const ReplicationResult& rep = r.replications[0];
   ASSERT_EQ(rep.trips.size(), 2u);
-  EXPECT_EQ(rep.trips[0].status, TripStatus::safe);
+  EXPECT_EQ(rep.trips[0].status, planning::PlanStatus::safe);
   EXPECT_NEAR(rep.trips[0].arrive, 18042.0, 1e-3);
   EXPECT_NEAR(rep.trips[0].wait, 62.0, 1e-3);
   EXPECT_NEAR(rep.trips[1].wait, 0.0, 1e-9);
@@ -296,7 +296,7 @@ workers:
 )");
   const RunResult r = run_scenario(sc);
   const TripRecord& t = r.replications[0].trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe);
+  ASSERT_EQ(t.status, planning::PlanStatus::safe);
   // Round the square keeping 1 (radius + margin) from it: at least the path
   // over its corners, 2 * hypot(30, 11) > 80.
   EXPECT_GT(t.length, 2.0 * std::hypot(30.0, 11.0) - 1e-6);
@@ -352,7 +352,7 @@ TEST(NoGoArea, RandomSitesKeepTripsOutAndSafeTripsClearOfStandingWorkers) {
     const ReplicationResult& rep = r.replications.at(0);
     for (std::size_t t = 0; t < rep.trips.size(); ++t) {
       const TripRecord& tr = rep.trips[t];
-      if (tr.status == TripStatus::unreachable) continue;
+      if (tr.status == planning::PlanStatus::unreachable) continue;
       ++checked_trips;
       const auto& traj = rep.trajectories[t];
       for (double s = traj.start_time(); s <= traj.end_time(); s += 0.01) {
@@ -361,7 +361,7 @@ TEST(NoGoArea, RandomSitesKeepTripsOutAndSafeTripsClearOfStandingWorkers) {
           ASSERT_FALSE(planning::locate(p, q, 0.0) == planning::Side::inside &&
                        planning::boundary_distance(p, q) > 1e-6)
               << "trial " << trial << " trip " << t << " t " << s;
-        if (tr.status != TripStatus::safe || s > 400.0) continue;
+        if (tr.status != planning::PlanStatus::safe || s > 400.0) continue;
         for (const auto& post : posts) {
           const double d = (p - post).norm();
           near_stations += d < 4.0 ? 1 : 0;

@@ -94,7 +94,7 @@ TEST(TripEpochs, AWayOpenedByARemovalAndAWayRoundAFencePutUpInTheSameWindow) {
   const ReplicationResult& rep = r.replications.at(0);
   ASSERT_EQ(rep.trips.size(), 1u);
   const TripRecord& t = rep.trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe) << t.reason;
+  ASSERT_EQ(t.status, planning::PlanStatus::safe) << t.reason;
   EXPECT_NEAR(t.arrive, kHandArrival, 2e-3);
   EXPECT_NEAR(t.wait, t.arrive - t.length, 1e-6);  // one speed: what is not walking is waiting
   EXPECT_GT(t.length, 80.0 + 2.0);                 // round the fence
@@ -120,7 +120,7 @@ TEST(TripEpochs, RoundAFenceOfOneLayoutThenThroughAWallOfTheNext) {
   const RunResult r = run_scenario(load_text(text), {});
   const ReplicationResult& rep = r.replications.at(0);
   const TripRecord& t = rep.trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::safe) << t.reason;
+  ASSERT_EQ(t.status, planning::PlanStatus::safe) << t.reason;
   EXPECT_NEAR(t.arrive, kHandArrival, 2e-3);
   EXPECT_GT(t.length, 80.0 + 2.0);
   for (double s = t.depart; s <= t.arrive; s += 0.01) {

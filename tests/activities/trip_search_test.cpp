@@ -164,7 +164,7 @@ run: {horizon: 2h}
 )";
   const RunResult r = run_scenario(load_text(text), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
-  ASSERT_EQ(t.status, TripStatus::unavoidable);
+  ASSERT_EQ(t.status, planning::PlanStatus::unavoidable);
   EXPECT_GT(t.length, 150.0);  // over the top (the door route is about 80 m)
   EXPECT_GT(t.detour, 0.0);
   EXPECT_FALSE(t.shortest_arrive);

@@ -55,7 +55,7 @@ TEST(Walkways, TheWayUnderTheBlockIsTakenOnlyWhenTheFactorSaysSo) {
   EXPECT_LT(p.length, 120.0);  // over the top
   EXPECT_NEAR(l.length, p.length, 1e-9);
   EXPECT_GT(h.length, 125.0);  // under the block, on the walkway
-  EXPECT_EQ(h.status, TripStatus::safe);
+  EXPECT_EQ(h.status, planning::PlanStatus::safe);
   // Its arrival is its walk: the factor is a cost, not a slower walk.
   EXPECT_NEAR(h.arrive, h.length / 1.0, 1e-6);
   const planning::Walkways u({{{0, 0}, {100, 0}, {100, 40}, {80, 40}, {80, 10}, {20, 10}, {20, 40}, {0, 40}}});
@@ -94,12 +94,12 @@ TEST(Walkways, RandomSitesWithoutBodiesChooseTheCheapestWeightedRoute) {
     for (std::size_t t = 0; t < runs[0].replications[0].trips.size(); ++t) {
       for (std::size_t i = 0; i < 3; ++i) {
         const TripRecord& mine = runs[i].replications[0].trips[t];
-        if (mine.status != TripStatus::safe) continue;
+        if (mine.status != planning::PlanStatus::safe) continue;
         const double f = factors[i];
         const double c_mine = mine.length + (f - 1.0) * walk.off_length(mine.path);
         for (std::size_t j = 0; j < 3; ++j) {
           const TripRecord& other = runs[j].replications[0].trips[t];
-          if (other.status != TripStatus::safe) continue;
+          if (other.status != planning::PlanStatus::safe) continue;
           const double c_other = other.length + (f - 1.0) * walk.off_length(other.path);
           // The search's routes are thinned walks of roadmap arcs: a few
           // centimetres of slack for the thinning of a route's two ends.

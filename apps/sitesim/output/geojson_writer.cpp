@@ -197,7 +197,7 @@ void GeojsonStream::add(const activities::ReplicationResult& rep) {
     // With a calendar, trips.csv's wall-clock columns too (null where its cell is empty).
     if (sc_.calendar) {
       p["depart_clock"] = sc_.calendar->wall_clock(t.depart);
-      p["arrive_clock"] = t.status != activities::TripStatus::unreachable ? ordered_json(sc_.calendar->wall_clock(t.arrive))
+      p["arrive_clock"] = t.status != planning::PlanStatus::unreachable ? ordered_json(sc_.calendar->wall_clock(t.arrive))
                                                                           : ordered_json(nullptr);
     }
     // The executed plan's knots (trajectories.csv): positions here, times beside.
