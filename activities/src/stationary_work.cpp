@@ -63,7 +63,8 @@ PlannedStation evaluate_station(const Scenario& sc, const StationRequest& st, co
   r.exposure = rep.exposure;
   for (const auto& c : rep.conflicts) {
     r.min_separation = r.min_separation ? std::min(*r.min_separation, c.min_separation) : c.min_separation;
-    out.conflicts.push_back({0, w.id, bodies[c.body].id, false, c.begin, c.end, c.min_separation, c.at, c.ttc, c.pet});
+    out.conflicts.push_back({0, w.id, bodies[c.body].id, false, c.begin, c.end, c.min_separation, c.at, c.ttc, c.pet,
+                             std::string(planning::part_name(c.part))});
   }
   return out;
 }

@@ -179,6 +179,8 @@ double Machine::part_offset(MachinePart part, double radius) const {
     case MachinePart::boom: return 0.5 * ex_.reach;
     case MachinePart::load:
     case MachinePart::drop_zone: return radius;
+    case MachinePart::body:
+    case MachinePart::reversing_zone: break;  // not parts of a machine
   }
   return 0.0;
 }
@@ -188,7 +190,9 @@ double Machine::part_half_diagonal(MachinePart part) const {
     case MachinePart::tail: return std::hypot(0.5 * ex_.tail_radius, 0.5 * ex_.house_width);
     case MachinePart::boom: return std::hypot(0.5 * ex_.reach, 0.5 * ex_.boom_width);
     case MachinePart::load: return cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width) : 0.0;
-    case MachinePart::drop_zone: return 0.0;
+    case MachinePart::drop_zone:
+    case MachinePart::body:
+    case MachinePart::reversing_zone: break;  // no extent off the centre / not parts of a machine
   }
   return 0.0;
 }

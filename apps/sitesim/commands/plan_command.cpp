@@ -169,7 +169,7 @@ void write_svg(const std::string& svg, const activities::Scenario& sc, const act
   SpacetimeFigure fig{&path, &g.pieces, &g.components, &plan, &naive, {}, t.depart, g.t_end, std::move(title)};
   // A machine's parts are bodies of one id: the label names the part too.
   for (const auto& b : r.bodies)
-    fig.body_names.push_back(b.machine ? b.id + " " + planning::part_name(b.part) : b.id);
+    fig.body_names.push_back(b.machine ? b.id + " " + std::string(planning::part_name(b.part)) : b.id);
   write_file_atomic(svg, spacetime_svg(fig));
 }
 
