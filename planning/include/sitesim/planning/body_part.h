@@ -5,6 +5,7 @@
 /// the articulated machines (machine.h). Add a part here, with its name in
 /// part_name, and it is listed everywhere.
 
+#include <cstddef>
 #include <string_view>
 
 namespace sitesim::planning {
@@ -17,6 +18,9 @@ enum class BodyPart : unsigned char {
   load,            ///< a tower crane's load
   drop_zone,       ///< the zone under a crane's load
 };
+
+/// How many parts there are (tables indexed by a part's value).
+inline constexpr std::size_t kBodyParts = static_cast<std::size_t>(BodyPart::drop_zone) + 1;
 
 /// The part's name as written in outputs: "body", "reversing_zone", "tail",
 /// "boom", "load", "drop_zone".

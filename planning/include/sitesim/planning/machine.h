@@ -175,7 +175,7 @@ class Machine {
     double grow;
   };
   void build_cycle_slices();
-  static constexpr std::size_t kParts = 4;  ///< MachinePart's values
+  static constexpr std::size_t kParts = kBodyParts;  ///< MachinePart's values (body_part.h)
 
   bool crane_ = false;
   ExcavatorSpec ex_{};
