@@ -10,7 +10,8 @@
 #       that sanitize nothing of ours);
 #     - the Python tests (the module is not built: an instrumented extension
 #       cannot be loaded by an uninstrumented interpreter);
-#     - the long planning and runner oracles and the scaling tests named in
+#     - the long planning and runner oracles, the scaling tests and the three
+#       random-case checks that take minutes under ASan, named in
 #       SANITIZE_EXCLUDE below: the same code paths run in the shorter tests
 #       of their suites, and each of these alone takes minutes under ASan.
 #   tools/sanitize.sh --ci   the CI subset (./setup.sh --test runs it): only
@@ -37,7 +38,7 @@ case "${1:-}" in
 esac
 jobs=${JOBS:-$(nproc)}
 dir=build-asan
-SANITIZE_EXCLUDE='^(RoadmapOracle|RoadmapFclOracle|RoadmapSearchOracle|VelocityPlanOracle|VelocitySweepOracle|BoxPlanOracle|LoaderScaling)\.|^install_consumer$'
+SANITIZE_EXCLUDE='^(RoadmapOracle|RoadmapFclOracle|RoadmapSearchOracle|VelocityPlanOracle|VelocitySweepOracle|BoxPlanOracle|LoaderScaling)\.|^PolygonIndex\.AgreesWithTheScansOfGeometry$|^BoxRegion\.PiecesAgreeWithTheExactDistanceOnRandomCases$|^ForbiddenRegion\.LevelRangeMatchesSampling$|^install_consumer$'
 
 if [ ! -f "$dir/build.ninja" ]; then
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSITESIM_SANITIZE=ON -DSITESIM_PYTHON=OFF \
