@@ -39,16 +39,19 @@ void BM_EventQueueHold(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   EventQueue queue;
   Increments inc(static_cast<double>(n));
-  for (std::size_t i = 0; i < n; ++i) queue.push(inc(), 0, [] {}, nullptr);
+  for (std::size_t i = 0; i < n; ++i)
+    queue.push(
+        inc(), 0, [] {}, nullptr);
   PoppedEvent ev;
   for (auto _ : state) {
     queue.pop_until(1e300, ev);
     queue.callback(ev.slot)();
     queue.release(ev.slot);
-    queue.push(ev.time + inc(), 0, [] {}, nullptr);
+    queue.push(
+        ev.time + inc(), 0, [] {}, nullptr);
   }
-  state.counters["events/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  state.counters["events/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_EventQueueHold)->RangeMultiplier(10)->Range(1000, 1000000);
@@ -66,8 +69,8 @@ void BM_SimulationHold(benchmark::State& state) {
   Increments inc(static_cast<double>(n));
   for (std::size_t i = 0; i < n; ++i) sim.schedule(inc(), Rescheduler{&sim, &inc});
   for (auto _ : state) sim.step();
-  state.counters["events/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  state.counters["events/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SimulationHold)->RangeMultiplier(10)->Range(1000, 1000000);
@@ -104,12 +107,15 @@ void run_mm1(benchmark::State& state, Source make_source, Customers customers) {
   }
   const auto events = static_cast<double>(sim.executed() - before);
   state.counters["events/s"] = benchmark::Counter(events, benchmark::Counter::kIsRate);
-  state.counters["customers/s"] = benchmark::Counter(customers(server, t), benchmark::Counter::kIsRate);
+  state.counters["customers/s"] =
+      benchmark::Counter(customers(server, t), benchmark::Counter::kIsRate);
   state.SetItemsProcessed(static_cast<std::int64_t>(events));
 }
 
 void BM_ProcessMM1(benchmark::State& state) {
-  run_mm1<Resource>(state, source, [](const Resource& server, double) { return static_cast<double>(server.grants()); });
+  run_mm1<Resource>(state, source, [](const Resource& server, double) {
+    return static_cast<double>(server.grants());
+  });
 }
 BENCHMARK(BM_ProcessMM1);
 
@@ -130,7 +136,8 @@ Process event_source(Simulation& sim, PriorityResource& server, RandomStream& rn
 
 void BM_EventMM1(benchmark::State& state) {
   // PriorityResource counts no grants: the expected number served (rate 0.9).
-  run_mm1<PriorityResource>(state, event_source, [](const PriorityResource&, double t) { return t * 0.9; });
+  run_mm1<PriorityResource>(state, event_source,
+                            [](const PriorityResource&, double t) { return t * 0.9; });
 }
 BENCHMARK(BM_EventMM1);
 

@@ -72,8 +72,8 @@ void run_mm1(benchmark::State& state, Source make_source) {
     sim.run();
     end = sim.now();
   }
-  state.counters["customers/s"] =
-      benchmark::Counter(static_cast<double>(kCustomers), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["customers/s"] = benchmark::Counter(static_cast<double>(kCustomers),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
   // The peers print the same end time: the check that all ran one model.
   state.counters["end_time"] = end;
 }
@@ -83,8 +83,16 @@ void BM_PeerMM1Event(benchmark::State& state) { run_mm1<PriorityResource>(state,
 
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-BENCHMARK(BM_PeerMM1)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ComputeStatistics("min", min_of);
-BENCHMARK(BM_PeerMM1Event)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ComputeStatistics("min", min_of);
+BENCHMARK(BM_PeerMM1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_PeerMM1Event)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ComputeStatistics("min", min_of);
 
 }  // namespace
 

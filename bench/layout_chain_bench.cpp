@@ -56,7 +56,8 @@ Site make_site() {
     m.speed = 2 + 3 * unit(g);
     m.pattern = MotionPattern::back_and_forth;
     m.start = 60 * unit(g);
-    s.bodies.push_back({"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
+    s.bodies.push_back(
+        {"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
   }
   return s;
 }
@@ -76,8 +77,8 @@ struct Parts {
 
 Parts make_parts(const Site& s) {
   Parts p;
-  for (const auto& l : {layout(s, {0, 1}), layout(s, {1}), layout(s, {1, 2}), layout(s, {2, 3}), layout(s, {}),
-                        layout(s, {0, 1, 2, 3})})
+  for (const auto& l : {layout(s, {0, 1}), layout(s, {1}), layout(s, {1, 2}), layout(s, {2, 3}),
+                        layout(s, {}), layout(s, {0, 1, 2, 3})})
     p.roadmaps.push_back(build_roadmap(s.boundary, l, {2.0, false}));
   p.every = layout(s, {0, 1, 2, 3});
   return p;
@@ -113,7 +114,8 @@ BENCHMARK(BM_ChainedRoadmapBuild)->Unit(benchmark::kMillisecond);
 // One trip's join, shortest route and search (short window) on `roadmap`;
 // the roadmap and its thinned chains are warm after the first iteration, as
 // for the runner's later trips.
-void search(benchmark::State& state, const Roadmap& roadmap, const std::vector<MovingBody>& bodies) {
+void search(benchmark::State& state, const Roadmap& roadmap,
+            const std::vector<MovingBody>& bodies) {
   const PathQuery q{{21, 21}, {220, 220}, 1.0};
   RoadmapTrip trip{0.5, 1.3, 1.0, 0.0, 0.0};
   double arrive = 0.0;

@@ -72,14 +72,18 @@ std::vector<MovingBody> site_machines() {
   };
   for (int i = 0; i < 10; ++i)
     add("excavator-" + std::to_string(i),
-        std::make_shared<const Machine>(row_excavator(i), CycleSchedule{15.0 * u(g), std::nullopt, {}}, 0.25));
+        std::make_shared<const Machine>(row_excavator(i),
+                                        CycleSchedule{15.0 * u(g), std::nullopt, {}}, 0.25));
   for (int i = 0; i < 2; ++i)
     add("crane-" + std::to_string(i),
-        std::make_shared<const Machine>(site_crane(i), CycleSchedule{10.0 * i, std::nullopt, {}}, 0.25));
+        std::make_shared<const Machine>(site_crane(i), CycleSchedule{10.0 * i, std::nullopt, {}},
+                                        0.25));
   return out;
 }
 
-WorkerPath safe_path() { return WorkerPath({{0.0, 24.0}, {95.0, 24.0}, {100.0, 42.0}, {150.0, 44.0}, {200.0, 48.0}}); }
+WorkerPath safe_path() {
+  return WorkerPath({{0.0, 24.0}, {95.0, 24.0}, {100.0, 42.0}, {150.0, 44.0}, {200.0, 48.0}});
+}
 WorkerPath unavoidable_path() {
   return WorkerPath({{0.0, 12.0}, {60.0, 20.0}, {100.0, 40.0}, {150.0, 44.0}, {200.0, 48.0}});
 }

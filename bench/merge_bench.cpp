@@ -29,7 +29,8 @@ std::string slurp(const fs::path& p) {
 
 RunRecord template_record(const fs::path& root) {
   const std::string cmd = std::string(SITESIM_EXE) + " sweep " + SITESIM_SOURCE_DIR +
-                          "/scenarios/earthmoving.yaml --set fleets.trucks.count=1 --replications 1 -q --shard 1/1 -o " +
+                          "/scenarios/earthmoving.yaml --set fleets.trucks.count=1 --replications "
+                          "1 -q --shard 1/1 -o " +
                           (root / "template").string();
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("cannot run " + cmd);
   const fs::path file = root / "template" / sitesim::cli::run_file_name(0);
@@ -52,8 +53,10 @@ fs::path make_records(std::size_t runs) {
     r.variant = i / static_cast<std::size_t>(reps);
     r.replication = static_cast<int>(i % static_cast<std::size_t>(reps));
     r.values = {std::to_string(r.variant + 1)};
-    for (auto& [name, v] : r.metrics) v = base.metrics.at(name) * (1.0 + 1e-3 * static_cast<double>(i % 97));
-    std::ofstream(root / "d" / sitesim::cli::run_file_name(i)) << sitesim::cli::to_json(r).dump(1) << "\n";
+    for (auto& [name, v] : r.metrics)
+      v = base.metrics.at(name) * (1.0 + 1e-3 * static_cast<double>(i % 97));
+    std::ofstream(root / "d" / sitesim::cli::run_file_name(i))
+        << sitesim::cli::to_json(r).dump(1) << "\n";
   }
   return root;
 }
@@ -61,16 +64,22 @@ fs::path make_records(std::size_t runs) {
 void BM_MergeRecords(benchmark::State& state) {
   const auto runs = static_cast<std::size_t>(state.range(0));
   const fs::path root = make_records(runs);
-  const std::string cmd = std::string(SITESIM_EXE) + " merge " + (root / "d").string() + " -q -o " + (root / "out").string();
+  const std::string cmd = std::string(SITESIM_EXE) + " merge " + (root / "d").string() + " -q -o " +
+                          (root / "out").string();
   for (auto _ : state)
     if (std::system(cmd.c_str()) != 0) state.SkipWithError("merge failed");
   state.counters["records"] = static_cast<double>(runs);
-  state.counters["us_per_record"] = benchmark::Counter(static_cast<double>(runs) * static_cast<double>(state.iterations()),
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                                                       benchmark::Counter::kIs1000);
+  state.counters["us_per_record"] = benchmark::Counter(
+      static_cast<double>(runs) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
   fs::remove_all(root);
 }
-BENCHMARK(BM_MergeRecords)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_MergeRecords)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace
 

@@ -17,9 +17,11 @@ void BM_LargeProjectRun(benchmark::State& state) {
   sitesim::bench::LargeProject p;
   p.days = static_cast<int>(state.range(0));
   p.format = static_cast<int>(state.range(2));
-  const auto loaded = sitesim::activities::load_scenario_text(sitesim::bench::large_project_yaml(p), "large.yaml");
+  const auto loaded =
+      sitesim::activities::load_scenario_text(sitesim::bench::large_project_yaml(p), "large.yaml");
   if (!loaded.scenario) {
-    state.SkipWithError(loaded.diagnostics.empty() ? "load failed" : loaded.diagnostics[0].to_string().c_str());
+    state.SkipWithError(loaded.diagnostics.empty() ? "load failed"
+                                                   : loaded.diagnostics[0].to_string().c_str());
     return;
   }
   sitesim::activities::RunOptions opts;
@@ -34,7 +36,8 @@ void BM_LargeProjectRun(benchmark::State& state) {
   getrusage(RUSAGE_SELF, &usage);
   state.counters["trips"] = static_cast<double>(trips);
   state.counters["trips_per_s"] =
-      benchmark::Counter(static_cast<double>(trips) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(trips) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 // (days, jobs, format): the 30-day target case with 1 and 2 threads, and a

@@ -30,14 +30,16 @@ inline std::string large_project_yaml(const LargeProject& p) {
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 2; ++j) {
       const int x = 70 + i * 75, yb = j == 0 ? 60 : 200;
-      y << "    - {id: b" << i << j << ", rect: {min: [" << x << ", " << yb << "], max: [" << x + 40 << ", " << yb + 40
-        << "]}}\n";
+      y << "    - {id: b" << i << j << ", rect: {min: [" << x << ", " << yb << "], max: [" << x + 40
+        << ", " << yb + 40 << "]}}\n";
     }
   }
   y << "resources: {loader: {capacity: 2}}\n";
-  y << "fleets:\n  - id: trucks\n    count: " << p.trucks << "\n    radius: 2.5\n    speed: 6\n    start_at: pit\n"
+  y << "fleets:\n  - id: trucks\n    count: " << p.trucks
+    << "\n    radius: 2.5\n    speed: 6\n    start_at: pit\n"
     << "    cycle:\n      - {use: loader, duration: {exponential: {mean: 40}}}\n"
-    << "      - {travel: [pit, [200, 150], dump]}\n      - {delay: {triangular: {min: 30, mode: 45, max: 90}}}\n"
+    << "      - {travel: [pit, [200, 150], dump]}\n      - {delay: {triangular: {min: 30, mode: "
+       "45, max: 90}}}\n"
     << "      - {travel: [dump, [200, 150], pit]}\n";
   y << "workers:\n";
   for (int w = 0; w < p.workers; ++w) {
@@ -47,14 +49,15 @@ inline std::string large_project_yaml(const LargeProject& p) {
     // medial axis between the rows is the road itself).
     const int x0 = 90 + i * 75, x1 = w % 4 == 3 ? 90 + ((i + 1) % 4) * 75 : x0;
     const int y0 = j == 0 ? 105 : 195, y1 = j == 0 ? 195 : 105;  // across the haul road
-    y << "  - id: w" << w << "\n    radius: 0.5\n    speed: 1.3\n    trips:\n      - {from: [" << x0 << ", " << y0
-      << "], to: [" << x1 << ", " << y1 << "], every: " << p.trip_every_min << "min, start: " << (w * 37) % 3600
-      << "}\n";
+    y << "  - id: w" << w << "\n    radius: 0.5\n    speed: 1.3\n    trips:\n      - {from: [" << x0
+      << ", " << y0 << "], to: [" << x1 << ", " << y1 << "], every: " << p.trip_every_min
+      << "min, start: " << (w * 37) % 3600 << "}\n";
   }
   // Loader-bound production is about 2 loads / 40 s; enough cycles to keep the fleet busy for `days`.
   const long cycles = static_cast<long>(p.days) * 86400L / 20L;
   y << "activities:\n  - {id: earthworks, work: {fleet: trucks, cycles: " << cycles << "}}\n";
-  y << (p.format == 1 ? "planning: {sample_spacing: 4, alternatives: 1}\n" : "planning: {sample_spacing: 4}\n");
+  y << (p.format == 1 ? "planning: {sample_spacing: 4, alternatives: 1}\n"
+                      : "planning: {sample_spacing: 4}\n");
   y << "run: {seed: 1, horizon: " << p.days + 10 << "d}\n";
   return y.str();
 }

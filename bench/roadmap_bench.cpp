@@ -49,11 +49,15 @@ void BM_RoadmapBuild(benchmark::State& state) {
     benchmark::DoNotOptimize(edges);
   }
   state.counters["edges"] = static_cast<double>(edges);
-  state.counters["obstacles_per_s"] =
-      benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["obstacles_per_s"] = benchmark::Counter(
+      static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_RoadmapBuild)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_RoadmapBuild)
+    ->RangeMultiplier(10)
+    ->Range(10, 10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 
 // Corner-to-corner queries on the 1000-obstacle roadmap (the longest routes);
 // argument 1 = simplified path (the default), 0 = raw roadmap polyline.

@@ -29,7 +29,8 @@ Scene make_scene(int segments, int bodies, unsigned seed) {
   std::vector<Vec2> pts;
   for (int i = 0; i <= segments; ++i) {
     const double f = static_cast<double>(i) / segments;
-    pts.emplace_back(50.0 + 900.0 * f + jitter(rng), 500.0 + 60.0 * std::sin(12.0 * f) + jitter(rng));
+    pts.emplace_back(50.0 + 900.0 * f + jitter(rng),
+                     500.0 + 60.0 * std::sin(12.0 * f) + jitter(rng));
   }
   Scene s{WorkerPath(pts), {}};
   for (int b = 0; b < bodies; ++b) {
@@ -48,27 +49,40 @@ Scene make_scene(int segments, int bodies, unsigned seed) {
 void run_plan(benchmark::State& state, const Scene& scene) {
   std::size_t waited = 0;
   for (auto _ : state) {
-    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {.mode = PlanMode::exact, .safety_buffer = 1.0, .horizon = 3600.0});
+    const VelocityPlan p =
+        plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0,
+                      {.mode = PlanMode::exact, .safety_buffer = 1.0, .horizon = 3600.0});
     waited += p.wait > 0.0;
     benchmark::DoNotOptimize(p.arrive);
   }
   state.counters["waits"] = static_cast<double>(waited) / static_cast<double>(state.iterations());
-  state.counters["plans/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["plans/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void run_plan(benchmark::State& state, int segments, int bodies) { run_plan(state, make_scene(segments, bodies, 42)); }
+void run_plan(benchmark::State& state, int segments, int bodies) {
+  run_plan(state, make_scene(segments, bodies, 42));
+}
 
 void BM_PlanVelocityBodies(benchmark::State& state) {
   run_plan(state, 100, static_cast<int>(state.range(0)));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_PlanVelocityBodies)->RangeMultiplier(2)->Range(8, 256)->Complexity()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanVelocityBodies)
+    ->RangeMultiplier(2)
+    ->Range(8, 256)
+    ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PlanVelocitySegments(benchmark::State& state) {
   run_plan(state, static_cast<int>(state.range(0)), 100);
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_PlanVelocitySegments)->RangeMultiplier(2)->Range(8, 256)->Complexity()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanVelocitySegments)
+    ->RangeMultiplier(2)
+    ->Range(8, 256)
+    ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
 
 /// The target point itself: 100 segments x 100 bodies (<= 1 ms wanted).
 void BM_PlanVelocityTarget(benchmark::State& state) { run_plan(state, 100, 100); }
@@ -90,7 +104,12 @@ BENCHMARK(BM_PlanVelocityTargetBoxes)->Unit(benchmark::kMicrosecond);
 void BM_ForbiddenRegions(benchmark::State& state) {
   const Scene scene = make_scene(100, 100, 42);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(forbidden_regions(scene.path, scene.bodies, {.worker_radius = 0.5, .safety_buffer = 1.0, .worker_speed = 1.5, .depart = 600.0, .horizon = 3600.0}));
+    benchmark::DoNotOptimize(forbidden_regions(scene.path, scene.bodies,
+                                               {.worker_radius = 0.5,
+                                                .safety_buffer = 1.0,
+                                                .worker_speed = 1.5,
+                                                .depart = 600.0,
+                                                .horizon = 3600.0}));
   }
 }
 BENCHMARK(BM_ForbiddenRegions)->Unit(benchmark::kMicrosecond);
@@ -118,11 +137,14 @@ void BM_PlanVelocityHaulRoad(benchmark::State& state) {
   const Scene scene = haul_road(7);
   std::size_t unavoidable = 0;
   for (auto _ : state) {
-    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0, {.mode = PlanMode::exact, .safety_buffer = 1.0, .horizon = 3600.0});
+    const VelocityPlan p =
+        plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 600.0,
+                      {.mode = PlanMode::exact, .safety_buffer = 1.0, .horizon = 3600.0});
     unavoidable += p.status == PlanStatus::unavoidable;
     benchmark::DoNotOptimize(p.arrive);
   }
-  state.counters["unavoidable"] = static_cast<double>(unavoidable) / static_cast<double>(state.iterations());
+  state.counters["unavoidable"] =
+      static_cast<double>(unavoidable) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PlanVelocityHaulRoad)->Unit(benchmark::kMicrosecond);
 
@@ -155,7 +177,8 @@ void run_crossing(benchmark::State& state, bool accelerating) {
   std::size_t knots = 0, safe = 0;
   for (const MovingBody& b : scene.bodies) knots += b.trajectory.knots.size();
   for (auto _ : state) {
-    const VelocityPlan p = plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 1200.0, {PlanMode::exact, 1.0, 3600.0});
+    const VelocityPlan p =
+        plan_velocity(scene.path, scene.bodies, 0.5, 1.5, 1200.0, {PlanMode::exact, 1.0, 3600.0});
     safe += p.status == PlanStatus::safe;
     benchmark::DoNotOptimize(p.arrive);
   }

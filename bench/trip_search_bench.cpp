@@ -31,7 +31,8 @@ double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p
 Polygon footprint(const Vec2& c, double rho) {
   Polygon p;
   const double pi = std::acos(-1.0), outer = rho / std::cos(pi / 16);
-  for (int i = 0; i < 16; ++i) p.emplace_back(c.x() + outer * std::cos(pi * i / 8), c.y() + outer * std::sin(pi * i / 8));
+  for (int i = 0; i < 16; ++i)
+    p.emplace_back(c.x() + outer * std::cos(pi * i / 8), c.y() + outer * std::sin(pi * i / 8));
   return p;
 }
 
@@ -58,10 +59,13 @@ Scene make_scene(bool goal_blocked) {
     m.speed = 2 + 3 * unit(g);
     m.pattern = MotionPattern::back_and_forth;
     m.start = 60 * unit(g);
-    s.bodies.push_back({"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
+    s.bodies.push_back(
+        {"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
   }
   for (int b = 0; b < 20; ++b) {
-    const Vec2 c = b == 0 && goal_blocked ? Vec2(220, 220) : Vec2(20.0 * static_cast<double>(2 + g() % 10), 20.0 * static_cast<double>(2 + g() % 10));
+    const Vec2 c = b == 0 && goal_blocked ? Vec2(220, 220)
+                                          : Vec2(20.0 * static_cast<double>(2 + g() % 10),
+                                                 20.0 * static_cast<double>(2 + g() % 10));
     s.bodies.push_back({"parked" + std::to_string(b), 2.0, {{{0.0, c}}}});
     if (!(b == 0 && goal_blocked)) s.obstacles.push_back(footprint(c, 2.0 + 1.0));
   }

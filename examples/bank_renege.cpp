@@ -19,8 +19,8 @@ using engine::Simulation;
 struct Customer {
   double arrival, patience, service;
 };
-const std::vector<Customer> kCustomers = {{0, 5, 7},    {1, 3, 2},  {2, 6, 3},
-                                          {4, 6, 1},    {5, 10, 4}, {11, 3, 2},
+const std::vector<Customer> kCustomers = {{0, 5, 7},     {1, 3, 2},       {2, 6, 3},
+                                          {4, 6, 1},     {5, 10, 4},      {11, 3, 2},
                                           {12, 10, 2.5}, {16.5, 1, 1.25}, {20, 2, 1}};
 
 Process customer(Simulation& sim, const Log& log, std::string name, PriorityResource& counter,

@@ -46,7 +46,8 @@ Process setup(Simulation& sim, const Log& log, Carwash& cw) {
   for (; i < 4; ++i) sim.start(car(sim, log, "car" + std::to_string(i), cw));
   --i;
   for (;;) {
-    co_await sim.timeout(static_cast<double>(kInterArrival - 2 + static_cast<int>(gaps.next() % 5)));
+    co_await sim.timeout(
+        static_cast<double>(kInterArrival - 2 + static_cast<int>(gaps.next() % 5)));
     ++i;
     sim.start(car(sim, log, "car" + std::to_string(i), cw));
   }

@@ -71,7 +71,8 @@ ValueProcess<Value> main_process(Simulation& sim, const Log& log) {
     const Event a = timeout_event(sim, 1, text("a"));
     Event b(sim);
     const Event res_ev = a | b;
-    a.state()->callbacks.push_back({[b](const Event&) mutable { b.succeed(text("b")); }, {}, nullptr});
+    a.state()->callbacks.push_back(
+        {[b](const Event&) mutable { b.succeed(text("b")); }, {}, nullptr});
     log_on(log, b, "b processed");
     res = co_await res_ev;
     log("main", "any_of a|b -> " + show(res));  // b triggered, not processed

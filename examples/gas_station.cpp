@@ -30,8 +30,8 @@ Process car(Simulation& sim, const Log& log, std::string name, PriorityResource&
   log(name, "arrives");
   PriorityResource::Request req = pumps.request();
   co_await req;
-  log(name, "at pump, needs " + Log::fixed(liters) + " L, tank has " + Log::fixed(tank.level()) +
-                " L");
+  log(name,
+      "at pump, needs " + Log::fixed(liters) + " L, tank has " + Log::fixed(tank.level()) + " L");
   co_await tank.get(liters);
   log(name, "got " + Log::fixed(liters) + " L");
   co_await sim.timeout(liters / kRefuelingSpeed);

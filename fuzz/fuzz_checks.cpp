@@ -62,7 +62,8 @@ double extent(const Polygon& boundary) {
 Vec2 path_position(const std::vector<Vec2>& pts, double s) {
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const double len = (pts[i] - pts[i - 1]).norm();
-    if (s <= len) return pts[i - 1] + (pts[i] - pts[i - 1]) * (len > 0.0 ? std::max(s, 0.0) / len : 0.0);
+    if (s <= len)
+      return pts[i - 1] + (pts[i] - pts[i - 1]) * (len > 0.0 ? std::max(s, 0.0) / len : 0.0);
     s -= len;
   }
   return pts.back();
@@ -79,7 +80,8 @@ double path_length(const std::vector<Vec2>& pts) {
 Vec2 body_position(const planning::Trajectory& tr, double t) {
   const auto& k = tr.knots;
   if (k.empty()) return {0.0, 0.0};
-  const auto after = std::upper_bound(k.begin(), k.end(), t, [](double x, const planning::Knot& n) { return x < n.t; });
+  const auto after = std::upper_bound(k.begin(), k.end(), t,
+                                      [](double x, const planning::Knot& n) { return x < n.t; });
   if (after == k.begin()) return k.front().p;
   if (after == k.end()) return k.back().p;
   const auto& k0 = *(after - 1);  // the last knot at or before t
@@ -109,11 +111,12 @@ void check_shape(const VelocityPlan& plan, const PlanCheck& c, const std::string
   for (const auto& seg : plan.segments) {
     std::ostringstream o;
     o.precision(17);
-    o << mode << ": " << (seg.action == PlanAction::move ? "MOVE" : "STOP") << " s " << seg.s0 << ".." << seg.s1
-      << " t " << seg.t0 << ".." << seg.t1 << " (segment " << (&seg - plan.segments.data()) << " of "
-      << plan.segments.size() << ")";
+    o << mode << ": " << (seg.action == PlanAction::move ? "MOVE" : "STOP") << " s " << seg.s0
+      << ".." << seg.s1 << " t " << seg.t0 << ".." << seg.t1 << " (segment "
+      << (&seg - plan.segments.data()) << " of " << plan.segments.size() << ")";
     const std::string where = o.str();
-    require(std::isfinite(seg.t0) && std::isfinite(seg.t1) && std::isfinite(seg.s0) && std::isfinite(seg.s1),
+    require(std::isfinite(seg.t0) && std::isfinite(seg.t1) && std::isfinite(seg.s0) &&
+                std::isfinite(seg.s1),
             "segment not finite", where);
     require(close(seg.s0, s, scale) && close(seg.t0, t, scale), "segments not contiguous", where);
     require(seg.t1 > seg.t0, "segment without duration", where);
@@ -128,7 +131,8 @@ void check_shape(const VelocityPlan& plan, const PlanCheck& c, const std::string
     t = seg.t1;
   }
   require(close(s, length, scale), "plan does not reach the goal", mode);
-  require(close(t, plan.arrive, scale) && close(wait, plan.wait, scale), "arrive/wait inconsistent", mode);
+  require(close(t, plan.arrive, scale) && close(wait, plan.wait, scale), "arrive/wait inconsistent",
+          mode);
   require(close(plan.arrive, plan.depart + length / c.worker_speed + plan.wait, scale),
           "arrive != depart + length / speed + wait", mode);
 }
@@ -143,7 +147,8 @@ std::vector<double> sample_times(const VelocityPlan& plan, const PlanCheck& c) {
     for (std::size_t i = 1; i < b.trajectory.knots.size(); ++i) {
       const auto& k0 = b.trajectory.knots[i - 1];
       const auto& k1 = b.trajectory.knots[i];
-      if (k1.t > k0.t) speed = std::max(speed, c.worker_speed + (k1.p - k0.p).norm() / (k1.t - k0.t));
+      if (k1.t > k0.t)
+        speed = std::max(speed, c.worker_speed + (k1.p - k0.p).norm() / (k1.t - k0.t));
     }
   }
   const double span = plan.arrive - plan.depart;
@@ -170,8 +175,8 @@ void check_separation(const VelocityPlan& plan, const PlanCheck& c, const std::s
       if (d < R * (1.0 - 1e-6)) {
         std::ostringstream o;
         o.precision(17);
-        o << mode << ": at t=" << t << " worker " << describe(w) << " is " << d << " from body " << i
-          << " (combined radius " << R << ")";
+        o << mode << ": at t=" << t << " worker " << describe(w) << " is " << d << " from body "
+          << i << " (combined radius " << R << ")";
         violated("a plan reported safe conflicts with a body", o.str());
       }
     }
@@ -194,12 +199,13 @@ std::string describe(const Vec2& p) {
   return o.str();
 }
 
-Verdict segment_free(const Vec2& a, const Vec2& b, const Polygon& boundary, const std::vector<Polygon>& walls,
-                     double step) {
+Verdict segment_free(const Vec2& a, const Vec2& b, const Polygon& boundary,
+                     const std::vector<Polygon>& walls, double step) {
   const double tol = 1e-6 * extent(boundary);
   for (const Vec2& p : samples(a, b, step, nullptr)) {
     if (!finite(p)) return {false, "not finite " + describe(p)};
-    if (!inside(p, boundary) && edge_distance(p, boundary) > tol) return {false, "outside the site at " + describe(p)};
+    if (!inside(p, boundary) && edge_distance(p, boundary) > tol)
+      return {false, "outside the site at " + describe(p)};
     for (std::size_t i = 0; i < walls.size(); ++i)
       if (inside(p, walls[i]) && edge_distance(p, walls[i]) > tol)
         return {false, "inside obstacle " + std::to_string(i) + " at " + describe(p)};
@@ -217,7 +223,8 @@ SampledDistance sampled_wall_distance(const Vec2& a, const Vec2& b, const Polygo
   return out;
 }
 
-void check_plan(const VelocityPlan& plan, const PlanCheck& check, double horizon, const char* mode) {
+void check_plan(const VelocityPlan& plan, const PlanCheck& check, double horizon,
+                const char* mode) {
   require(plan.status != PlanStatus::unreachable, "a non-empty path reported unreachable", mode);
   check_shape(plan, check, mode);
   if (plan.status != PlanStatus::safe) return;

@@ -32,8 +32,8 @@ struct Verdict {
 
 /// Samples [a, b] at most `step` apart: every sample inside or on `boundary`
 /// and not deeper than a small tolerance inside any of `walls`.
-Verdict segment_free(const Vec2& a, const Vec2& b, const Polygon& boundary, const std::vector<Polygon>& walls,
-                     double step);
+Verdict segment_free(const Vec2& a, const Vec2& b, const Polygon& boundary,
+                     const std::vector<Polygon>& walls, double step);
 
 /// The smallest distance from samples of [a, b] (at most `step` apart; `step`
 /// holds the spacing used) to any edge of `boundary` or `walls`.
@@ -46,7 +46,7 @@ SampledDistance sampled_wall_distance(const Vec2& a, const Vec2& b, const Polygo
 
 /// What a plan is checked against.
 struct PlanCheck {
-  std::vector<Vec2> points;                     ///< the worker's path
+  std::vector<Vec2> points;  ///< the worker's path
   const std::vector<planning::MovingBody>& bodies;
   double worker_radius = 0.0;
   double worker_speed = 0.0;
@@ -58,6 +58,7 @@ struct PlanCheck {
 /// arrive) with consistent wait and arrival; finite throughout; when `safe`,
 /// it arrives by `horizon` and no body comes closer than the combined radius
 /// at any sampled time (fine steps over [depart, arrive], plus every knot).
-void check_plan(const planning::VelocityPlan& plan, const PlanCheck& check, double horizon, const char* mode);
+void check_plan(const planning::VelocityPlan& plan, const PlanCheck& check, double horizon,
+                const char* mode);
 
 }  // namespace sitesim::fuzz

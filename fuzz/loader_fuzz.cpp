@@ -102,7 +102,8 @@ void check_site(const Scenario& sc) {
   for (const auto& o : site.obstacles) {
     require(points_in_range(o.polygon) && !sitesim::planning::simple_polygon_defect(o.polygon),
             "obstacle not a simple polygon:", o.id);
-    require(sitesim::planning::within(o.polygon, site.boundary), "obstacle outside the site:", o.id);
+    require(sitesim::planning::within(o.polygon, site.boundary),
+            "obstacle outside the site:", o.id);
   }
 }
 
@@ -110,7 +111,8 @@ void check_site(const Scenario& sc) {
 // radius 0): exactly one (docs/scenario-format.md, box footprints).
 template <class Body>
 bool one_shape(const Body& b) {
-  if (b.footprint) return b.radius == 0.0 && positive(b.footprint->length) && positive(b.footprint->width);
+  if (b.footprint)
+    return b.radius == 0.0 && positive(b.footprint->length) && positive(b.footprint->width);
   return positive(b.radius);
 }
 
@@ -148,10 +150,12 @@ void check_people_and_work(const Scenario& sc) {
     for (const auto& t : w.trips) check_trip(t);
   }
   for (const auto& a : sc.activities) {
-    require(a.duration.has_value() != a.work.has_value(), "activity needs one of duration/work:", a.id);
+    require(a.duration.has_value() != a.work.has_value(),
+            "activity needs one of duration/work:", a.id);
     if (a.duration) check_distribution(*a.duration);
     if (a.work) require(a.work->cycles > 0 && sc.fleet(a.work->fleet), "activity work:", a.id);
-    for (const auto& p : a.after) require(non_negative(p.lag) && sc.activity(p.id), "activity after:", a.id);
+    for (const auto& p : a.after)
+      require(non_negative(p.lag) && sc.activity(p.id), "activity after:", a.id);
     for (const auto& t : a.trips) {
       require(sc.worker(t.worker) != nullptr, "activity trip worker:", a.id);
       check_trip(t.trip);

@@ -103,15 +103,17 @@ void print(const Scene& s) {
     for (const Vec2& v : p) o += sitesim::fuzz::describe(v) + " ";
     return o + "]";
   };
-  std::fprintf(stderr, "boundary %s spacing %.17g convexify %d\n", poly(s.boundary).c_str(), s.roadmap.sample_spacing,
-               int(s.roadmap.convexify));
+  std::fprintf(stderr, "boundary %s spacing %.17g convexify %d\n", poly(s.boundary).c_str(),
+               s.roadmap.sample_spacing, int(s.roadmap.convexify));
   for (const Polygon& o : s.obstacles) std::fprintf(stderr, "obstacle %s\n", poly(o).c_str());
-  std::fprintf(stderr, "worker %s -> %s radius %.17g speed %.17g depart %.17g buffer %.17g horizon %.17g\n",
-               sitesim::fuzz::describe(s.start).c_str(), sitesim::fuzz::describe(s.goal).c_str(), s.worker_radius,
-               s.worker_speed, s.depart, s.plan.safety_buffer, s.plan.horizon);
+  std::fprintf(stderr,
+               "worker %s -> %s radius %.17g speed %.17g depart %.17g buffer %.17g horizon %.17g\n",
+               sitesim::fuzz::describe(s.start).c_str(), sitesim::fuzz::describe(s.goal).c_str(),
+               s.worker_radius, s.worker_speed, s.depart, s.plan.safety_buffer, s.plan.horizon);
   for (const MovingBody& b : s.bodies) {
     std::fprintf(stderr, "body %s radius %.17g knots", b.id.c_str(), b.radius);
-    for (const Knot& k : b.trajectory.knots) std::fprintf(stderr, " %.17g:%s", k.t, sitesim::fuzz::describe(k.p).c_str());
+    for (const Knot& k : b.trajectory.knots)
+      std::fprintf(stderr, " %.17g:%s", k.t, sitesim::fuzz::describe(k.p).c_str());
     std::fprintf(stderr, "\n");
   }
 }
@@ -121,18 +123,25 @@ void print(const Scene& s) {
 void check_roadmap(const Roadmap& rm, const Scene& s, const std::vector<Polygon>& walls) {
   const auto& v = rm.vertices();
   for (const RoadmapEdge& e : rm.edges()) {
-    require(e.a != e.b && e.a >= 0 && e.b >= 0 && e.a < int(v.size()) && e.b < int(v.size()), "edge ends");
+    require(e.a != e.b && e.a >= 0 && e.b >= 0 && e.a < int(v.size()) && e.b < int(v.size()),
+            "edge ends");
     const Vec2 a = v[e.a], b = v[e.b];
     require(sitesim::fuzz::finite(a) && sitesim::fuzz::finite(b), "vertex not finite");
-    require(std::abs(e.length - (b - a).norm()) <= 1e-9 * (1.0 + e.length) && e.length > 0.0, "edge length");
-    const auto free = sitesim::fuzz::segment_free(a, b, s.boundary, walls, s.roadmap.sample_spacing / 2.0);
+    require(std::abs(e.length - (b - a).norm()) <= 1e-9 * (1.0 + e.length) && e.length > 0.0,
+            "edge length");
+    const auto free =
+        sitesim::fuzz::segment_free(a, b, s.boundary, walls, s.roadmap.sample_spacing / 2.0);
     require(free.ok, "roadmap edge leaves free space", free.detail);
-    const auto d = sitesim::fuzz::sampled_wall_distance(a, b, s.boundary, walls, s.roadmap.sample_spacing / 2.0);
+    const auto d = sitesim::fuzz::sampled_wall_distance(a, b, s.boundary, walls,
+                                                        s.roadmap.sample_spacing / 2.0);
     const double tol = 1e-7 * (1.0 + s.boundary[1].x());
-    const std::string what = "edge " + sitesim::fuzz::describe(a) + "-" + sitesim::fuzz::describe(b) +
-                             " clearance " + std::to_string(e.clearance) + ", sampled " + std::to_string(d.min);
-    require(e.clearance >= 0.0 && e.clearance <= d.min + tol, "edge clearance above a sampled distance", what);
-    require(e.clearance >= d.min - d.step / 2.0 - tol, "edge clearance below the sampled distances", what);
+    const std::string what = "edge " + sitesim::fuzz::describe(a) + "-" +
+                             sitesim::fuzz::describe(b) + " clearance " +
+                             std::to_string(e.clearance) + ", sampled " + std::to_string(d.min);
+    require(e.clearance >= 0.0 && e.clearance <= d.min + tol,
+            "edge clearance above a sampled distance", what);
+    require(e.clearance >= d.min - d.step / 2.0 - tol, "edge clearance below the sampled distances",
+            what);
   }
 }
 
@@ -156,20 +165,23 @@ void check_path(const PathResult& p, const Scene& s, const std::vector<Polygon>&
 
 void check_plans(const Scene& s, const std::vector<Vec2>& points) {
   const WorkerPath path(points);
-  const sitesim::fuzz::PlanCheck check{points, s.bodies, s.worker_radius, s.worker_speed, s.depart,
-                                       s.plan.safety_buffer};
+  const sitesim::fuzz::PlanCheck check{points,         s.bodies, s.worker_radius,
+                                       s.worker_speed, s.depart, s.plan.safety_buffer};
   PlanOptions exact = s.plan, paper = s.plan;
   exact.mode = PlanMode::exact;
   paper.mode = PlanMode::paper;
-  const VelocityPlan e = plan_velocity(path, s.bodies, s.worker_radius, s.worker_speed, s.depart, exact);
-  const VelocityPlan p = plan_velocity(path, s.bodies, s.worker_radius, s.worker_speed, s.depart, paper);
+  const VelocityPlan e =
+      plan_velocity(path, s.bodies, s.worker_radius, s.worker_speed, s.depart, exact);
+  const VelocityPlan p =
+      plan_velocity(path, s.bodies, s.worker_radius, s.worker_speed, s.depart, paper);
   sitesim::fuzz::check_plan(e, check, s.plan.horizon, "exact");
   sitesim::fuzz::check_plan(p, check, s.plan.horizon, "paper");
   // The exact planner is optimal among STOP/MOVE plans that avoid the exact
   // regions; the paper's plan is one of those (it avoids their bounding boxes).
   if (p.status == PlanStatus::safe) {
     require(e.status == PlanStatus::safe, "paper plan safe but exact plan not");
-    require(e.arrive <= p.arrive + 1e-6 * (1.0 + p.arrive), "exact plan arrives after the paper plan");
+    require(e.arrive <= p.arrive + 1e-6 * (1.0 + p.arrive),
+            "exact plan arrives after the paper plan");
   }
 }
 

@@ -40,7 +40,8 @@ py::list diagnostics(const std::vector<act::Diagnostic>& ds) {
 }
 
 /// (scenario or None, diagnostics): the package raises on None.
-py::tuple load(const std::string& path, const std::vector<std::pair<std::string, std::string>>& sets) {
+py::tuple load(const std::string& path,
+               const std::vector<std::pair<std::string, std::string>>& sets) {
   std::vector<act::Override> overrides;
   for (const auto& [k, v] : sets) overrides.push_back({k, v});
   act::LoadResult r;
@@ -87,7 +88,9 @@ struct Columns {
 };
 
 // With a calendar, the CSV files' wall-clock columns ("" where a cell is empty).
-std::string clock(const act::Scenario& sc, bool known, double t) { return known ? sc.calendar->wall_clock(t) : ""; }
+std::string clock(const act::Scenario& sc, bool known, double t) {
+  return known ? sc.calendar->wall_clock(t) : "";
+}
 
 void activity_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Columns& c) {
   for (const auto& a : rep.activities) {
@@ -125,11 +128,13 @@ void trip_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Co
     c.add("exposure", t.exposure);
     c.add("min_clearance", t.min_clearance);
     c.add("shortest_length", t.shortest_length);
-    c.add("shortest_arrive", t.shortest_arrive.value_or(std::numeric_limits<double>::quiet_NaN()));  // empty cell
+    c.add("shortest_arrive",
+          t.shortest_arrive.value_or(std::numeric_limits<double>::quiet_NaN()));  // empty cell
     c.add("detour", t.detour);
     if (!sc.calendar) continue;
     c.add("depart_clock", clock(sc, true, t.depart));
-    c.add("arrive_clock", clock(sc, t.status != sitesim::planning::PlanStatus::unreachable, t.arrive));
+    c.add("arrive_clock",
+          clock(sc, t.status != sitesim::planning::PlanStatus::unreachable, t.arrive));
   }
 }
 
@@ -178,7 +183,8 @@ py::dict trip_plan(const act::TripRecord& t) {
 }
 
 /// {summary (JSON text), activities, trips, conflicts (columns), plans (per trip, when asked)}.
-py::dict run(const act::Scenario& sc, std::optional<int> replications, int jobs, std::optional<std::uint64_t> seed) {
+py::dict run(const act::Scenario& sc, std::optional<int> replications, int jobs,
+             std::optional<std::uint64_t> seed) {
   act::RunOptions opts;
   opts.replications = replications;
   opts.jobs = jobs;
@@ -253,14 +259,16 @@ PYBIND11_MODULE(_native, m) {
       .def_readonly("description", &act::Scenario::description)
       .def_property_readonly("length_unit", [](const act::Scenario& s) { return s.length_unit; })
       .def_property_readonly("site", &site)
-      .def_property_readonly("hash", [](const act::Scenario& s) { return sitesim::cli::scenario_hash(s); })
+      .def_property_readonly("hash",
+                             [](const act::Scenario& s) { return sitesim::cli::scenario_hash(s); })
       .def_property_readonly("workers", [](const act::Scenario& s) {
         std::vector<std::string> ids;
         for (const auto& w : s.workers) ids.push_back(w.id);
         return ids;
       });
   m.def("load", &load, py::arg("path"), py::arg("sets"));
-  m.def("run", &run, py::arg("scenario"), py::arg("replications"), py::arg("jobs"), py::arg("seed"));
+  m.def("run", &run, py::arg("scenario"), py::arg("replications"), py::arg("jobs"),
+        py::arg("seed"));
   m.def("plan", &plan, py::arg("scenario"), py::arg("trip"), py::arg("seed"));
   m.def("roadmap", &roadmap, py::arg("scenario"));
 }

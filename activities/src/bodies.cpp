@@ -33,14 +33,16 @@ std::vector<planning::MovingBody> scripted_bodies(const Scenario& sc, double hor
   std::vector<planning::MovingBody> out;
   for (const Equipment& e : sc.equipment) {
     const planning::RouteMotion m = route_motion(sc, e);
-    out.push_back({e.id, e.radius, planning::route_trajectory(m, horizon), e.footprint, planning::first_leg_heading(m)});
+    out.push_back({e.id, e.radius, planning::route_trajectory(m, horizon), e.footprint,
+                   planning::first_leg_heading(m)});
     planning::set_drive_allowances(out.back(), e.dynamics);
     out.back().reversing_zone = e.reversing_zone;
   }
   return out;
 }
 
-std::vector<planning::Polygon> layout_polygons(const Scenario& sc, const std::vector<int>& present) {
+std::vector<planning::Polygon> layout_polygons(const Scenario& sc,
+                                               const std::vector<int>& present) {
   std::vector<planning::Polygon> out;
   for (int i : present) out.push_back(sc.site.obstacles[static_cast<std::size_t>(i)].polygon);
   return out;

@@ -14,14 +14,16 @@ std::vector<BodyKnot> with_headings(const std::vector<Knot>& knots) {
   const std::vector<double> h = knot_headings(knots);
   std::vector<BodyKnot> out;
   out.reserve(knots.size());
-  for (std::size_t i = 0; i < knots.size(); ++i) out.push_back({knots[i].t, knots[i].p, h[i], true});
+  for (std::size_t i = 0; i < knots.size(); ++i)
+    out.push_back({knots[i].t, knots[i].p, h[i], true});
   return out;
 }
 
 // A fleet unit's knots: those at the off-site point are listed off the site,
 // at the gate it left from (and comes back to), so that neither the position
 // nor the heading shows the jumps the planner sees.
-std::vector<BodyKnot> unit_knots(std::vector<Knot> knots, const std::optional<planning::Vec2>& away) {
+std::vector<BodyKnot> unit_knots(std::vector<Knot> knots,
+                                 const std::optional<planning::Vec2>& away) {
   if (!away) return with_headings(knots);
   std::vector<bool> off(knots.size(), false);
   for (std::size_t i = 0; i < knots.size(); ++i) {
@@ -59,7 +61,8 @@ std::vector<double> knot_headings(const std::vector<Knot>& knots) {
     planning::Vec2 d = knots[i + 1].p - knots[i].p;
     // Driven backwards it faces away from its motion (0 - d: no -0 to print as a heading of -0).
     if (knots[i].reverse) d = planning::Vec2(planning::Vec2::Zero() - d);
-    if (d.x() != 0.0 || d.y() != 0.0) leaving[i] = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
+    if (d.x() != 0.0 || d.y() != 0.0)
+      leaving[i] = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
   }
   double kept = 0.0;  // before any travel: the first travel's heading
   for (const auto& l : leaving)
@@ -75,19 +78,22 @@ std::vector<double> knot_headings(const std::vector<Knot>& knots) {
   return out;
 }
 
-std::vector<BodyKnots> body_knots(const BodyTimeline& bodies, const std::vector<std::pair<double, double>>& windows) {
+std::vector<BodyKnots> body_knots(const BodyTimeline& bodies,
+                                  const std::vector<std::pair<double, double>>& windows) {
   std::vector<BodyKnots> out;
   for (std::size_t i = 0; i < bodies.entries().size(); ++i) {
     const auto& e = bodies.entries()[i];
     if (e.body.machine) continue;  // machines are not listed (docs/scenario-format.md, section 5.2)
-    if (!bodies.owner(i).empty()) continue;  // standing workers are not equipment: stations.csv lists them
+    if (!bodies.owner(i).empty())
+      continue;  // standing workers are not equipment: stations.csv lists them
     BodyKnots b{e.body.id, {}};
     if (!e.route) {
       b.knots = unit_knots(e.body.trajectory.knots, bodies.offsite_point());
     } else {
       for (const auto& [t0, t1] : windows) {
         for (const BodyKnot& k : window_knots(*e.route, t0, t1)) {
-          if (!b.knots.empty() && (k.t < b.knots.back().t || (k.t == b.knots.back().t && k.p == b.knots.back().p)))
+          if (!b.knots.empty() &&
+              (k.t < b.knots.back().t || (k.t == b.knots.back().t && k.p == b.knots.back().p)))
             continue;  // the same knot of the one motion, already listed
           b.knots.push_back(k);
         }

@@ -20,6 +20,7 @@ std::vector<double> knot_headings(const std::vector<planning::Knot>& knots);
 /// Every body of `bodies`, in order; scripted ones over `windows` (sorted,
 /// disjoint [t0, t1] pairs), each window's knots with the one before and after
 /// it, a knot two windows share kept once.
-std::vector<BodyKnots> body_knots(const BodyTimeline& bodies, const std::vector<std::pair<double, double>>& windows);
+std::vector<BodyKnots> body_knots(const BodyTimeline& bodies,
+                                  const std::vector<std::pair<double, double>>& windows);
 
 }  // namespace sitesim::activities::detail

@@ -10,7 +10,8 @@ namespace {
 
 // `reverse`: the motion leaving the knot is driven backwards (the last word
 // for a knot added twice: it is what follows).
-void add_knot(std::vector<planning::Knot>& out, double t, const planning::Vec2& p, bool reverse = false) {
+void add_knot(std::vector<planning::Knot>& out, double t, const planning::Vec2& p,
+              bool reverse = false) {
   if (!out.empty() && out.back().t == t && out.back().p == p) {
     out.back().reverse = reverse;
     return;
@@ -20,8 +21,9 @@ void add_knot(std::vector<planning::Knot>& out, double t, const planning::Vec2& 
 
 }  // namespace
 
-double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& from, const planning::Vec2& to,
-                   double work, std::vector<planning::Knot>& knots, bool reverse) {
+double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& from,
+                   const planning::Vec2& to, double work, std::vector<planning::Knot>& knots,
+                   bool reverse) {
   double now = t0, done = 0.0;
   planning::Vec2 at = from;
   add_knot(knots, now, at, reverse);
@@ -41,7 +43,8 @@ double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& 
   return now;
 }
 
-planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start, const planning::Trajectory& scripted) {
+planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start,
+                                      const planning::Trajectory& scripted) {
   planning::Trajectory out;
   const auto& k = scripted.knots;
   double clock = start;  // the elapsed instant of the working-clock time `start`
@@ -54,7 +57,8 @@ planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start, 
     const planning::Vec2 from_p =
         k[i - 1].t >= start || k[i].t == k[i - 1].t
             ? k[i - 1].p
-            : planning::Vec2(k[i - 1].p + (k[i].p - k[i - 1].p) * ((start - k[i - 1].t) / (k[i].t - k[i - 1].t)));
+            : planning::Vec2(k[i - 1].p + (k[i].p - k[i - 1].p) *
+                                              ((start - k[i - 1].t) / (k[i].t - k[i - 1].t)));
     if (out.knots.empty() || out.knots.back().t < clock) add_knot(out.knots, clock, from_p);
     clock = working_leg(cal, clock, from_p, k[i].p, k[i].t - from_t, out.knots, k[i - 1].reverse);
   }
@@ -67,7 +71,8 @@ double working_clock(const WorkingCalendar& cal, double start, double t) {
 
 void cut_after(planning::Trajectory& tr, double end) {
   auto& knots = tr.knots;
-  auto past = std::find_if(knots.begin(), knots.end(), [&](const planning::Knot& k) { return k.t > end; });
+  auto past =
+      std::find_if(knots.begin(), knots.end(), [&](const planning::Knot& k) { return k.t > end; });
   if (past == knots.end()) return;
   if (past == knots.begin()) {
     knots.erase(past + 1, knots.end());
@@ -75,7 +80,8 @@ void cut_after(planning::Trajectory& tr, double end) {
   }
   const planning::Knot& a = *(past - 1);
   const double span = past->t - a.t;
-  const planning::Vec2 at = span > 0.0 ? planning::Vec2(a.p + (past->p - a.p) * ((end - a.t) / span)) : a.p;
+  const planning::Vec2 at =
+      span > 0.0 ? planning::Vec2(a.p + (past->p - a.p) * ((end - a.t) / span)) : a.p;
   knots.erase(past, knots.end());
   add_knot(knots, end, at);
 }

@@ -17,13 +17,15 @@ namespace sitesim::activities::detail {
 /// working seconds from instant `t0` (standing until the first working
 /// instant, and through every gap between spans); returns the instant it ends.
 /// `reverse`: the move is driven backwards (Knot::reverse on its knots).
-double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& from, const planning::Vec2& to,
-                   double work, std::vector<planning::Knot>& knots, bool reverse = false);
+double working_leg(const WorkingCalendar& cal, double t0, const planning::Vec2& from,
+                   const planning::Vec2& to, double work, std::vector<planning::Knot>& knots,
+                   bool reverse = false);
 
 /// A trajectory written on the working clock from `start` (its knot times:
 /// `start` + working seconds since `start`; knots before `start` keep their
 /// time) on the elapsed clock, with stands in the non-working gaps.
-planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start, const planning::Trajectory& scripted);
+planning::Trajectory on_working_clock(const WorkingCalendar& cal, double start,
+                                      const planning::Trajectory& scripted);
 
 /// The elapsed instant `t` on the working clock from `start` (the inverse of
 /// on_working_clock's time map; `t` itself before `start`).

@@ -18,24 +18,30 @@ bool digits(const std::string& s, std::size_t at, std::size_t n) {
     if (s[i] < '0' || s[i] > '9') return false;
   return true;
 }
-int number_at(const std::string& s, std::size_t at, std::size_t n) { return std::stoi(s.substr(at, n)); }
+int number_at(const std::string& s, std::size_t at, std::size_t n) {
+  return std::stoi(s.substr(at, n));
+}
 
 // `YYYY-MM-DD` as days since 1970-01-01; none when malformed or no such date.
 std::optional<std::int64_t> parse_date(const std::string& s) {
-  if (s.size() != 10 || !digits(s, 0, 4) || s[4] != '-' || !digits(s, 5, 2) || s[7] != '-' || !digits(s, 8, 2))
+  if (s.size() != 10 || !digits(s, 0, 4) || s[4] != '-' || !digits(s, 5, 2) || s[7] != '-' ||
+      !digits(s, 8, 2))
     return std::nullopt;
-  const std::chrono::year_month_day ymd{std::chrono::year{number_at(s, 0, 4)},
-                                        std::chrono::month{static_cast<unsigned>(number_at(s, 5, 2))},
-                                        std::chrono::day{static_cast<unsigned>(number_at(s, 8, 2))}};
+  const std::chrono::year_month_day ymd{
+      std::chrono::year{number_at(s, 0, 4)},
+      std::chrono::month{static_cast<unsigned>(number_at(s, 5, 2))},
+      std::chrono::day{static_cast<unsigned>(number_at(s, 8, 2))}};
   if (!ymd.ok()) return std::nullopt;
   return std::chrono::sys_days{ymd}.time_since_epoch().count();
 }
 
 // `HH:MM` or `HH:MM:SS` as seconds from midnight, up to 24:00 when `end`.
 std::optional<int> parse_clock(const std::string& s, bool end) {
-  if (!(s.size() == 5 || s.size() == 8) || !digits(s, 0, 2) || s[2] != ':' || !digits(s, 3, 2)) return std::nullopt;
+  if (!(s.size() == 5 || s.size() == 8) || !digits(s, 0, 2) || s[2] != ':' || !digits(s, 3, 2))
+    return std::nullopt;
   if (s.size() == 8 && (s[5] != ':' || !digits(s, 6, 2))) return std::nullopt;
-  const int h = number_at(s, 0, 2), m = number_at(s, 3, 2), sec = s.size() == 8 ? number_at(s, 6, 2) : 0;
+  const int h = number_at(s, 0, 2), m = number_at(s, 3, 2),
+            sec = s.size() == 8 ? number_at(s, 6, 2) : 0;
   if (m > 59 || sec > 59) return std::nullopt;
   const int v = h * 3600 + m * 60 + sec;
   if (v > 86400 || (v == 86400 && !end)) return std::nullopt;
@@ -44,8 +50,10 @@ std::optional<int> parse_clock(const std::string& s, bool end) {
 
 std::string clock_text(int s) {
   char buf[16];
-  if (s % 60) std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%02d:%02d", s / 3600, s / 60 % 60);
+  if (s % 60)
+    std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%02d:%02d", s / 3600, s / 60 % 60);
   return buf;
 }
 
@@ -66,9 +74,10 @@ std::optional<DaySpan> ScenarioParser::day_span(const Field& f) {
     return std::nullopt;
   }
   if (*b <= *a) {
-    r_.diags().error(f.node, f.path,
-                     "a span must end after it starts on the same day (got " + s +
-                         "); a shift across midnight is two spans: one to 24:00, one from 00:00 the next day");
+    r_.diags().error(
+        f.node, f.path,
+        "a span must end after it starts on the same day (got " + s +
+            "); a shift across midnight is two spans: one to 24:00, one from 00:00 the next day");
     return std::nullopt;
   }
   return DaySpan{*a, *b};
@@ -80,8 +89,10 @@ std::optional<std::vector<DaySpan>> ScenarioParser::day_spans(const Field& f, bo
   bool ok = true;
   if (f.node.IsSequence()) {
     for (std::size_t i = 0; i < f.node.size(); ++i) {
-      if (auto s = day_span(r_.item(f, i))) out.push_back(*s);
-      else ok = false;
+      if (auto s = day_span(r_.item(f, i)))
+        out.push_back(*s);
+      else
+        ok = false;
     }
   } else if (auto s = day_span(f)) {
     out.push_back(*s);
@@ -94,8 +105,9 @@ std::optional<std::vector<DaySpan>> ScenarioParser::day_spans(const Field& f, bo
   for (std::size_t i = 1; i < sorted.size(); ++i) {
     if (sorted[i].begin < sorted[i - 1].end) {
       r_.diags().error(f.node, f.path,
-                       "spans overlap: " + clock_text(sorted[i - 1].begin) + "-" + clock_text(sorted[i - 1].end) +
-                           " and " + clock_text(sorted[i].begin) + "-" + clock_text(sorted[i].end));
+                       "spans overlap: " + clock_text(sorted[i - 1].begin) + "-" +
+                           clock_text(sorted[i - 1].end) + " and " + clock_text(sorted[i].begin) +
+                           "-" + clock_text(sorted[i].end));
       return std::nullopt;
     }
   }
@@ -112,14 +124,16 @@ void ScenarioParser::calendar(const Field& f) {
     // `YYYY-MM-DD`, `YYYY-MM-DD HH:MM[:SS]` or with a `T` between.
     const auto day = parse_date(s.substr(0, 10));
     const auto sod = s.size() == 10 ? std::optional<int>(0)
-                     : s.size() > 11 && (s[10] == ' ' || s[10] == 'T') ? parse_clock(s.substr(11), false)
-                                                                        : std::nullopt;
+                     : s.size() > 11 && (s[10] == ' ' || s[10] == 'T')
+                         ? parse_clock(s.substr(11), false)
+                         : std::nullopt;
     if (day && sod) {
       spec.start_day = *day;
       spec.start_second = *sod;
     } else {
       r_.diags().error(start.blame(), start.path,
-                       "expected a local date and time 'YYYY-MM-DD HH:MM' (a real date), found " + describe(start.node));
+                       "expected a local date and time 'YYYY-MM-DD HH:MM' (a real date), found " +
+                           describe(start.node));
       ok = false;
     }
   }
@@ -141,7 +155,8 @@ void ScenarioParser::calendar(const Field& f) {
   // A start the zone's clocks skip or repeat names no single instant t = 0.
   if (ok && !spec.time_zone.empty()) {
     if (const std::string why = start_defect(spec); !why.empty()) {
-      r_.diags().error(start.node, start.path, why + " (got " + start.node.Scalar() + "); start at another time");
+      r_.diags().error(start.node, start.path,
+                       why + " (got " + start.node.Scalar() + "); start at another time");
       ok = false;
     }
   }
@@ -149,35 +164,41 @@ void ScenarioParser::calendar(const Field& f) {
   if (r_.require(hours) && r_.expect_map(hours, "calendar.hours")) {
     // A misspelt day (reported by expect_map) is no day off: judge no working time then.
     for (const auto& kv : hours.node)
-      if (!kv.first.IsScalar() ||
-          std::find(std::begin(kWeekdays), std::end(kWeekdays), kv.first.Scalar()) == std::end(kWeekdays))
+      if (!kv.first.IsScalar() || std::find(std::begin(kWeekdays), std::end(kWeekdays),
+                                            kv.first.Scalar()) == std::end(kWeekdays))
         ok = false;
     for (std::size_t w = 0; w < 7; ++w) {
       const Field d = r_.child(hours, kWeekdays[w]);
       if (!d.present()) continue;
-      if (auto spans = day_spans(d, true)) spec.week[w] = *spans;
-      else ok = false;
+      if (auto spans = day_spans(d, true))
+        spec.week[w] = *spans;
+      else
+        ok = false;
     }
   } else {
     ok = false;
   }
   if (const Field b = r_.child(f, "breaks"); b.present()) {
-    if (auto spans = day_spans(b, false)) spec.breaks = *spans;
-    else ok = false;
+    if (auto spans = day_spans(b, false))
+      spec.breaks = *spans;
+    else
+      ok = false;
   }
   if (const Field h = r_.child(f, "holidays"); h.present() && r_.expect_sequence(h)) {
     for (std::size_t i = 0; i < h.node.size(); ++i) {
       const Field d = r_.item(h, i);
       const auto v = d.node.IsScalar() ? parse_date(d.node.Scalar()) : std::nullopt;
       if (!v) {
-        r_.diags().error(d.blame(), d.path, "expected a date 'YYYY-MM-DD' (a real date), found " + describe(d.node));
+        r_.diags().error(d.blame(), d.path,
+                         "expected a date 'YYYY-MM-DD' (a real date), found " + describe(d.node));
         ok = false;
         continue;
       }
       spec.holidays.push_back(*v);
     }
     std::sort(spec.holidays.begin(), spec.holidays.end());
-    spec.holidays.erase(std::unique(spec.holidays.begin(), spec.holidays.end()), spec.holidays.end());
+    spec.holidays.erase(std::unique(spec.holidays.begin(), spec.holidays.end()),
+                        spec.holidays.end());
   }
   if (!ok) return;
   WorkingCalendar cal(spec);
@@ -196,7 +217,8 @@ bool ScenarioParser::on_calendar(const Field& entry) {
   auto v = r_.choice(c, {"site", "none"});
   if (!v) return true;
   if (*v == "none" && !sc_.calendar)
-    r_.diags().warning(c.node, c.path, "'calendar: none' has no effect: the scenario has no top-level 'calendar'");
+    r_.diags().warning(c.node, c.path,
+                       "'calendar: none' has no effect: the scenario has no top-level 'calendar'");
   return *v == "site";
 }
 

@@ -18,7 +18,8 @@ void ScenarioParser::header(const Field& root) {
     if (auto v = r_.integer(version)) {
       if (*v != 1 && *v != 2) {
         r_.diags().error(version.node, version.path,
-                         "unsupported format version " + std::to_string(*v) + " (this sitesim reads versions 1 and 2)");
+                         "unsupported format version " + std::to_string(*v) +
+                             " (this sitesim reads versions 1 and 2)");
       }
       sc_.version = static_cast<int>(*v);
       if (*v == 2) {  // format 2's defaults: route and timing searched together
@@ -31,8 +32,10 @@ void ScenarioParser::header(const Field& root) {
     if (auto v = r_.string(n)) sc_.name = *v;
   }
   if (const Field d = r_.child(root, "description"); d.present()) {
-    if (d.node.IsScalar()) sc_.description = d.node.Scalar();
-    else r_.diags().error(d.node, d.path, "expected text, found " + describe(d.node));
+    if (d.node.IsScalar())
+      sc_.description = d.node.Scalar();
+    else
+      r_.diags().error(d.node, d.path, "expected text, found " + describe(d.node));
   }
   if (const Field u = r_.child(root, "units"); u.present() && r_.expect_map(u, "units")) {
     if (const Field l = r_.child(u, "length"); l.present()) {
@@ -43,33 +46,38 @@ void ScenarioParser::header(const Field& root) {
         r_.set_length_unit(*v);
       } else if (v) {
         r_.diags().error(l.node, l.path,
-                         "unsupported length unit '" + *v + "': units.length is m or ft (plain numbers are in it); "
-                         "convert the file's lengths and speeds to one of them, or write each with its unit");
+                         "unsupported length unit '" + *v +
+                             "': units.length is m or ft (plain numbers are in it); "
+                             "convert the file's lengths and speeds to one of them, or write each "
+                             "with its unit");
       }
     }
   }
 }
 
 void ScenarioParser::planning(const Field& f) {
-  if (!r_.expect_map(f, "planning"))
-    return;
+  if (!r_.expect_map(f, "planning")) return;
   PlanningConfig& p = sc_.planning;
   if (const Field k = r_.child(f, "sample_spacing"); k.present()) {
     if (auto v = r_.quantity(k, Dimension::length); v && r_.positive(k, *v)) p.sample_spacing = *v;
   }
-  for (auto [key, dest] : {std::pair{"margin", &p.margin}, std::pair{"safety_buffer", &p.safety_buffer}}) {
+  for (auto [key, dest] :
+       {std::pair{"margin", &p.margin}, std::pair{"safety_buffer", &p.safety_buffer}}) {
     if (const Field k = r_.child(f, key); k.present()) {
       if (auto v = r_.quantity(k, Dimension::length); v && r_.non_negative(k, *v)) *dest = *v;
     }
   }
   if (const Field k = r_.child(f, "alternatives"); k.present()) {
     if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
-      if (*v > 100) r_.diags().error(k.node, k.path, "must be at most 100 (got " + std::to_string(*v) + ")");
-      else p.alternatives = static_cast<int>(*v);
+      if (*v > 100)
+        r_.diags().error(k.node, k.path, "must be at most 100 (got " + std::to_string(*v) + ")");
+      else
+        p.alternatives = static_cast<int>(*v);
     }
   }
   if (const Field k = r_.child(f, "velocity"); k.present()) {
-    if (auto v = r_.choice(k, {"exact", "paper"})) p.velocity = *v == "exact" ? planning::PlanMode::exact : planning::PlanMode::paper;
+    if (auto v = r_.choice(k, {"exact", "paper"}))
+      p.velocity = *v == "exact" ? planning::PlanMode::exact : planning::PlanMode::paper;
   }
   if (const Field k = r_.child(f, "convexify"); k.present()) {
     if (auto v = r_.choice(k, {"true", "false"})) p.convexify = *v == "true";
@@ -77,12 +85,13 @@ void ScenarioParser::planning(const Field& f) {
   if (const Field k = r_.child(f, "rank"); k.present() && r_.expect_sequence(k, 1)) {
     p.rank.clear();
     for (std::size_t i = 0; i < k.node.size(); ++i) {
-      auto v = r_.choice(r_.item(k, i), {"conflicts", "length", "arrival", "wait", "exposure", "clearance"});
+      auto v = r_.choice(r_.item(k, i),
+                         {"conflicts", "length", "arrival", "wait", "exposure", "clearance"});
       if (!v) continue;
-      const RankKey key = *v == "conflicts" ? RankKey::conflicts
-                          : *v == "length"  ? RankKey::length
-                          : *v == "arrival" ? RankKey::arrival
-                          : *v == "wait"    ? RankKey::wait
+      const RankKey key = *v == "conflicts"  ? RankKey::conflicts
+                          : *v == "length"   ? RankKey::length
+                          : *v == "arrival"  ? RankKey::arrival
+                          : *v == "wait"     ? RankKey::wait
                           : *v == "exposure" ? RankKey::exposure
                                              : RankKey::clearance;
       p.rank.push_back(key);
@@ -93,10 +102,13 @@ void ScenarioParser::planning(const Field& f) {
     if (auto v = r_.number(k)) {
       if (*v < 1.0) {
         std::ostringstream m;
-        m << "must be at least 1 (a route's length off the walkways counts this many times; got " << *v << ")";
+        m << "must be at least 1 (a route's length off the walkways counts this many times; got "
+          << *v << ")";
         r_.diags().error(k.node, k.path, m.str());
       } else if (p.search != SearchMode::roadmap && *v != 1.0) {
-        r_.diags().error(k.node, k.path, "needs search: roadmap (the walkway preference is a cost of the roadmap search)");
+        r_.diags().error(
+            k.node, k.path,
+            "needs search: roadmap (the walkway preference is a cost of the roadmap search)");
       } else {
         p.off_walkway_factor = *v;
       }
@@ -110,12 +122,15 @@ void ScenarioParser::planning(const Field& f) {
 void ScenarioParser::search_mode(const Field& f) {
   PlanningConfig& p = sc_.planning;
   std::vector<std::pair<Field, std::string>> path_keys;
-  if (const Field k = r_.child(f, "velocity"); k.present() && p.velocity == planning::PlanMode::paper)
+  if (const Field k = r_.child(f, "velocity");
+      k.present() && p.velocity == planning::PlanMode::paper)
     path_keys.emplace_back(k, "velocity: paper plans the given candidate paths");
   if (const Field k = r_.child(f, "alternatives"); k.present())
     path_keys.emplace_back(k, "alternatives counts the candidate paths of search: paths");
-  if (const Field k = r_.child(f, "rank"); k.present() && !(p.rank.size() == 1 && p.rank[0] == RankKey::arrival))
-    path_keys.emplace_back(k, "a rank other than [arrival] ranks the candidate paths of search: paths");
+  if (const Field k = r_.child(f, "rank");
+      k.present() && !(p.rank.size() == 1 && p.rank[0] == RankKey::arrival))
+    path_keys.emplace_back(
+        k, "a rank other than [arrival] ranks the candidate paths of search: paths");
   const Field k = r_.child(f, "search");
   if (!k.present()) {
     if (!path_keys.empty()) p.search = SearchMode::paths;
@@ -127,19 +142,24 @@ void ScenarioParser::search_mode(const Field& f) {
   if (p.search != SearchMode::roadmap) return;
   p.rank = {RankKey::arrival};
   for (const auto& [key, why] : path_keys)
-    r_.diags().error(key.node, key.path, "conflicts with search: roadmap (" + why + "; use search: paths)");
+    r_.diags().error(key.node, key.path,
+                     "conflicts with search: roadmap (" + why + "; use search: paths)");
 }
 
 void ScenarioParser::run(const Field& f) {
   if (!r_.expect_map(f, "run")) return;
   if (const Field k = r_.child(f, "seed"); k.present()) {
-    if (auto v = r_.integer(k); v && r_.non_negative(k, double(*v))) sc_.run.seed = static_cast<std::uint64_t>(*v);
+    if (auto v = r_.integer(k); v && r_.non_negative(k, double(*v)))
+      sc_.run.seed = static_cast<std::uint64_t>(*v);
   }
   if (const Field k = r_.child(f, "replications"); k.present()) {
     if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
       if (*v > limits::kMaxReplications)
-        r_.diags().error(k.node, k.path, "must be at most " + std::to_string(limits::kMaxReplications) + " (got " + std::to_string(*v) + ")");
-      else sc_.run.replications = static_cast<int>(*v);
+        r_.diags().error(k.node, k.path,
+                         "must be at most " + std::to_string(limits::kMaxReplications) + " (got " +
+                             std::to_string(*v) + ")");
+      else
+        sc_.run.replications = static_cast<int>(*v);
     }
   }
   if (const Field k = r_.child(f, "horizon"); k.present()) {
@@ -148,15 +168,19 @@ void ScenarioParser::run(const Field& f) {
   if (const Field k = r_.child(f, "max_trips"); k.present()) {
     if (auto v = r_.integer(k); v && r_.positive(k, double(*v))) {
       if (*v > limits::kMaxMaxTrips)
-        r_.diags().error(k.node, k.path, "must be at most " + std::to_string(limits::kMaxMaxTrips) + " (got " + std::to_string(*v) + ")");
-      else sc_.run.max_trips = *v;
+        r_.diags().error(k.node, k.path,
+                         "must be at most " + std::to_string(limits::kMaxMaxTrips) + " (got " +
+                             std::to_string(*v) + ")");
+      else
+        sc_.run.max_trips = *v;
     }
   }
 }
 
 void ScenarioParser::expect(const Field& f) {
   if (!f.node.IsMap()) {
-    r_.diags().error(f.node, f.path, "expected a map of metric: expectation, found " + describe(f.node));
+    r_.diags().error(f.node, f.path,
+                     "expected a map of metric: expectation, found " + describe(f.node));
     return;
   }
   r_.check_duplicate_keys(f);
@@ -170,7 +194,8 @@ void ScenarioParser::expect(const Field& f) {
     const std::string root = metric.substr(0, metric.find('.'));
     if (std::find(kSummaryRoots.begin(), kSummaryRoots.end(), root) == kSummaryRoots.end()) {
       std::string msg = "unknown metric '" + metric + "' (a path into summary.json";
-      if (auto hint = closest_match(root, kSummaryRoots); !hint.empty()) msg += "; did you mean '" + hint + "'?";
+      if (auto hint = closest_match(root, kSummaryRoots); !hint.empty())
+        msg += "; did you mean '" + hint + "'?";
       r_.diags().error(kv.first, ef.path, msg + ")");
       continue;
     }
@@ -178,7 +203,8 @@ void ScenarioParser::expect(const Field& f) {
     e.metric = metric;
     e.mark = mark_of(kv.first);
     if (ef.node.IsScalar() && (ef.node.Scalar() == "true" || ef.node.Scalar() == "false")) {
-      e.value = ef.node.Scalar() == "true" ? 1.0 : 0.0;  // `finished: true` (a boolean reads as 1 or 0)
+      e.value =
+          ef.node.Scalar() == "true" ? 1.0 : 0.0;  // `finished: true` (a boolean reads as 1 or 0)
     } else if (ef.node.IsScalar()) {
       auto v = r_.number(ef);
       if (!v) continue;

@@ -60,19 +60,23 @@ bool check(Diagnostics& d, const Field& f, const KindSpec& spec, const double* p
     case Kind::exponential:
       return p[0] > 0.0 || fail("mean must be positive (got " + fmt(p[0]) + ")");
     case Kind::uniform:
-      return p[0] <= p[1] || fail("needs min <= max (got min " + fmt(p[0]) + ", max " + fmt(p[1]) + ")");
+      return p[0] <= p[1] ||
+             fail("needs min <= max (got min " + fmt(p[0]) + ", max " + fmt(p[1]) + ")");
     case Kind::triangular:
     case Kind::pert:
       if (!(p[0] <= p[1] && p[1] <= p[2]))
-        return fail("needs min <= mode <= max (got " + fmt(p[0]) + ", " + fmt(p[1]) + ", " + fmt(p[2]) + ")");
-      return p[0] < p[2] || fail("needs min < max (got both " + fmt(p[0]) + "); use a fixed value instead");
+        return fail("needs min <= mode <= max (got " + fmt(p[0]) + ", " + fmt(p[1]) + ", " +
+                    fmt(p[2]) + ")");
+      return p[0] < p[2] ||
+             fail("needs min < max (got both " + fmt(p[0]) + "); use a fixed value instead");
     case Kind::normal:
       return p[1] >= 0.0 || fail("sd must not be negative (got " + fmt(p[1]) + ")");
     case Kind::lognormal:
       if (!(p[0] > 0.0)) return fail("mean must be positive (got " + fmt(p[0]) + ")");
       if (!(p[1] >= 0.0)) return fail("sd must not be negative (got " + fmt(p[1]) + ")");
       return lognormal_representable(p[0], p[1]) ||
-             fail("mean " + fmt(p[0]) + " and sd " + fmt(p[1]) + " give samples a double cannot hold");
+             fail("mean " + fmt(p[0]) + " and sd " + fmt(p[1]) +
+                  " give samples a double cannot hold");
     case Kind::fixed:
       return true;
   }
@@ -89,7 +93,8 @@ std::optional<Distribution> Reader::distribution(const Field& f) {
   }
   if (f.node.IsMap()) return distribution_map(f);
   d_.error(f.blame(), f.path,
-           "expected a duration or a distribution such as {exponential: {mean: 2min}}, found " + describe(f.node));
+           "expected a duration or a distribution such as {exponential: {mean: 2min}}, found " +
+               describe(f.node));
   return std::nullopt;
 }
 
@@ -97,8 +102,10 @@ std::optional<Distribution> Reader::distribution_map(const Field& f) {
   std::vector<std::string> names;
   for (const auto& k : kinds()) names.push_back(k.name);
   if (f.node.size() != 1) {
-    d_.error(f.node, f.path, "a distribution has exactly one key (exponential, uniform, triangular, normal, "
-                             "lognormal or pert), found " + std::to_string(f.node.size()));
+    d_.error(f.node, f.path,
+             "a distribution has exactly one key (exponential, uniform, triangular, normal, "
+             "lognormal or pert), found " +
+                 std::to_string(f.node.size()));
     return std::nullopt;
   }
   const auto kv = *f.node.begin();
@@ -108,8 +115,10 @@ std::optional<Distribution> Reader::distribution_map(const Field& f) {
     if (key == k.name) spec = &k;
   if (!spec) {
     std::string msg = "unknown distribution '" + key + "'";
-    if (auto hint = closest_match(key, names); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
-    else msg += " (expected exponential, uniform, triangular, normal, lognormal or pert)";
+    if (auto hint = closest_match(key, names); !hint.empty())
+      msg += " (did you mean '" + hint + "'?)";
+    else
+      msg += " (expected exponential, uniform, triangular, normal, lognormal or pert)";
     d_.error(kv.first, f.path, msg);
     return std::nullopt;
   }
@@ -123,7 +132,8 @@ std::optional<Distribution> Reader::distribution_map(const Field& f) {
     const std::string pk = p.first.IsScalar() ? p.first.Scalar() : "?";
     if (std::find(allowed.begin(), allowed.end(), pk) != allowed.end()) continue;
     std::string msg = "unknown parameter '" + pk + "' of " + key;
-    if (auto hint = closest_match(pk, allowed); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
+    if (auto hint = closest_match(pk, allowed); !hint.empty())
+      msg += " (did you mean '" + hint + "'?)";
     d_.error(p.first, body.path + "." + pk, msg);
   }
   double values[3] = {0.0, 0.0, 0.0};
@@ -137,8 +147,10 @@ std::optional<Distribution> Reader::distribution_map(const Field& f) {
     // Parameters accept duration strings; `normal`'s mean may not be negative either
     // (durations are non-negative), which duration() enforces.
     auto v = duration(pf);
-    if (v) values[i] = *v;
-    else ok = false;
+    if (v)
+      values[i] = *v;
+    else
+      ok = false;
   }
   if (!ok || !check(d_, f, *spec, values)) return std::nullopt;
   return Distribution{spec->kind, values[0], values[1], values[2]};

@@ -19,9 +19,10 @@ using planning::Vec2;
 
 /// Where an entity is in the DXF file: for messages.
 struct DxfRef {
-  std::string handle;  ///< group code 5 ("" when the file gives none); "INSERT/ENTITY" once exploded
-  std::string type;    ///< LWPOLYLINE, POLYLINE, TEXT, MTEXT, INSERT
-  int line = 0;        ///< 1-based line of the entity's group code 0
+  std::string
+      handle;        ///< group code 5 ("" when the file gives none); "INSERT/ENTITY" once exploded
+  std::string type;  ///< LWPOLYLINE, POLYLINE, TEXT, MTEXT, INSERT
+  int line = 0;      ///< 1-based line of the entity's group code 0
   std::string layer;
   /// `entity 2F (LWPOLYLINE on layer 'walls', line 120)`
   std::string describe() const;
@@ -29,12 +30,12 @@ struct DxfRef {
 
 struct DxfPolyline {
   DxfRef ref;
-  bool closed = false;          ///< flag 1 of group code 70
-  bool unsupported = false;     ///< a polyface or mesh (flags 16, 64): not an outline
-  bool mirrored = false;        ///< extrusion (0, 0, -1): the object x axis points the other way
-  bool tilted = false;          ///< any other extrusion: not in the XY plane
+  bool closed = false;       ///< flag 1 of group code 70
+  bool unsupported = false;  ///< a polyface or mesh (flags 16, 64): not an outline
+  bool mirrored = false;     ///< extrusion (0, 0, -1): the object x axis points the other way
+  bool tilted = false;       ///< any other extrusion: not in the XY plane
   std::vector<Vec2> points;
-  std::vector<double> bulges;   ///< per vertex: the arc to the next vertex
+  std::vector<double> bulges;  ///< per vertex: the arc to the next vertex
 };
 
 struct DxfText {
@@ -74,7 +75,7 @@ struct DxfDrawing {
   std::vector<std::string> layers;  ///< the LAYER table, in file order
   DxfEntities model;                ///< model space (paper space is dropped)
   std::map<std::string, DxfBlock> blocks;
-  std::optional<int> insunits;      ///< $INSUNITS
+  std::optional<int> insunits;  ///< $INSUNITS
 };
 
 /// Reads `path`; on failure returns nullopt and sets `error` to a message
@@ -85,7 +86,8 @@ std::optional<DxfDrawing> read_dxf(const std::string& path, std::string& error);
 /// flattened, `scale` applied); `defect` says why it cannot be one ("" when it can).
 struct DxfShape {
   DxfRef ref;
-  std::string layer;  ///< the listed layer it counts for (an INSERT's contents count for the INSERT's)
+  std::string
+      layer;  ///< the listed layer it counts for (an INSERT's contents count for the INSERT's)
   Polygon outline;
   std::string defect;
 };
@@ -107,7 +109,8 @@ struct DxfContent {
 
 /// The entities of the listed layers (compared without regard to ASCII case)
 /// in model-space order, each INSERT on them exploded in place.
-DxfContent explode_dxf(const DxfDrawing& drawing, const std::vector<std::string>& layers, double scale);
+DxfContent explode_dxf(const DxfDrawing& drawing, const std::vector<std::string>& layers,
+                       double scale);
 
 /// A TEXT's or MTEXT's plain text: formatting codes (`\P`, `{\fArial;...}`,
 /// `%%d`, ...) stripped, `\U+XXXX` decoded, white space runs made one space, trimmed.
@@ -118,12 +121,14 @@ std::string dxf_layer_key(const std::string& name);
 
 /// Arcs (bulges) become chords at most this far from the arc, in site length units.
 inline constexpr double kDxfArcTolerance = 0.01;
-inline constexpr int kDxfMaxArcChords = 1024;   ///< per arc, whatever the tolerance asks
-inline constexpr int kDxfMaxBlockDepth = 16;    ///< INSERTs inside blocks inside ...
+inline constexpr int kDxfMaxArcChords = 1024;  ///< per arc, whatever the tolerance asks
+inline constexpr int kDxfMaxBlockDepth = 16;   ///< INSERTs inside blocks inside ...
 
 /// Limits of what a drawing may hold (docs/scenario-format.md, section 4.1).
 inline constexpr std::size_t kMaxDxfBytes = std::size_t{64} << 20;
-inline constexpr long kMaxDxfCount = 1'000'000;   ///< a vertex, knot or control point count in one entity
-inline constexpr std::size_t kMaxDxfLine = 1023;  ///< a value; libdxflib's line buffer holds 1024 bytes
+inline constexpr long kMaxDxfCount =
+    1'000'000;  ///< a vertex, knot or control point count in one entity
+inline constexpr std::size_t kMaxDxfLine =
+    1023;  ///< a value; libdxflib's line buffer holds 1024 bytes
 
 }  // namespace sitesim::activities::detail

@@ -19,7 +19,8 @@
 namespace sitesim::activities::detail {
 
 std::string DxfRef::describe() const {
-  std::string out = "entity " + (handle.empty() ? std::string("without handle") : handle) + " (" + type;
+  std::string out =
+      "entity " + (handle.empty() ? std::string("without handle") : handle) + " (" + type;
   if (!layer.empty()) out += " on layer '" + layer + "'";
   if (line > 0) out += ", line " + std::to_string(line);
   return out + ")";
@@ -120,8 +121,8 @@ class Collector : public DL_CreationAdapter {
 };
 
 bool is_real_code(int c) {
-  return (c >= 10 && c <= 59) || (c >= 110 && c <= 149) || (c >= 210 && c <= 239) || (c >= 460 && c <= 469) ||
-         (c >= 1010 && c <= 1059);
+  return (c >= 10 && c <= 59) || (c >= 110 && c <= 149) || (c >= 210 && c <= 239) ||
+         (c >= 460 && c <= 469) || (c >= 1010 && c <= 1059);
 }
 
 // The count codes libdxflib allocates arrays for, by entity type.
@@ -149,7 +150,8 @@ std::optional<double> parse_real(std::string s) {
   if (!s.empty() && s[0] == '+') s.erase(0, 1);
   double v = 0.0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || !std::isfinite(v)) return std::nullopt;
+  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || !std::isfinite(v))
+    return std::nullopt;
   return v;
 }
 
@@ -196,7 +198,8 @@ std::string Scan::run() {
   std::string code_text, value;
   while (next_line(code_text)) {
     const int code_line = line_;
-    if (has_binary(code_text)) return at(code_line) + "binary data where a group code should be (not an ASCII DXF file)";
+    if (has_binary(code_text))
+      return at(code_line) + "binary data where a group code should be (not an ASCII DXF file)";
     const std::string ct = strip(code_text);
     int code = -1;
     auto [p, ec] = std::from_chars(ct.data(), ct.data() + ct.size(), code);
@@ -204,10 +207,13 @@ std::string Scan::run() {
       return at(code_line) + "expected a group code (a whole number 0 to 1071), found '" +
              (ct.size() > 20 ? ct.substr(0, 17) + "..." : ct) + "'";
     if (!next_line(value))
-      return at(code_line) + "the file ends after group code " + ct + " without its value (truncated?)";
+      return at(code_line) + "the file ends after group code " + ct +
+             " without its value (truncated?)";
     if (value.size() > kMaxDxfLine)
-      return at(line_) + "a value longer than " + std::to_string(kMaxDxfLine) + " characters" + in_entity();
-    if (has_binary(value)) return at(line_) + "binary data in a value (not an ASCII DXF file)" + in_entity();
+      return at(line_) + "a value longer than " + std::to_string(kMaxDxfLine) + " characters" +
+             in_entity();
+    if (has_binary(value))
+      return at(line_) + "binary data in a value (not an ASCII DXF file)" + in_entity();
     value = strip(value);
     if (std::string e = check(code, value); !e.empty()) return at(line_) + e + in_entity();
     if (code == 999) continue;  // a comment; libdxflib parses "dxflib ..." ones unchecked
@@ -221,7 +227,8 @@ std::string Scan::run() {
       feed(code, value);
     }
   }
-  return "the file ends at line " + std::to_string(line_) + " without its closing '0 / EOF' group (truncated?)";
+  return "the file ends at line " + std::to_string(line_) +
+         " without its closing '0 / EOF' group (truncated?)";
 }
 
 std::string Scan::check(int code, const std::string& value) {
@@ -232,8 +239,8 @@ std::string Scan::check(int code, const std::string& value) {
     long n = 0;
     auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
     if (ec != std::errc() || p != value.data() + value.size() || n < 0 || n > kMaxDxfCount)
-      return "count '" + value + "' (group code " + std::to_string(code) + ") is not a whole number from 0 to " +
-             std::to_string(kMaxDxfCount);
+      return "count '" + value + "' (group code " + std::to_string(code) +
+             ") is not a whole number from 0 to " + std::to_string(kMaxDxfCount);
   }
   return {};
 }
@@ -244,7 +251,8 @@ void Scan::track(int code, const std::string& value) {
   if (code == 5) cur_.ref.handle = value.size() > 16 ? value.substr(0, 16) : value;
   if (code == 8) cur_.ref.layer = value;
   if (code == 67) cur_.paper_space = value == "1";
-  if (code >= 210 && code <= 230 && code % 10 == 0) cur_.ext[(code - 210) / 10] = *parse_real(value);
+  if (code >= 210 && code <= 230 && code % 10 == 0)
+    cur_.ext[(code - 210) / 10] = *parse_real(value);
 }
 
 // A code 0 completes the previous entity: libdxflib makes its callbacks now.
@@ -255,9 +263,12 @@ void Scan::feed_entity_start(const std::string& value) {
   c_.entity_done(done == "POLYLINE" || done == "VERTEX");
   feed(0, value);
   if (done == "LWPOLYLINE") c_.close_polyline();
-  static const char* const used[] = {"LWPOLYLINE", "POLYLINE", "VERTEX", "SEQEND", "TEXT", "MTEXT", "INSERT",
-                                     "ATTRIB", "ATTDEF", "BLOCK", "ENDBLK", "SECTION", "ENDSEC", "EOF"};
-  if (drawing && !done.empty() && std::find(std::begin(used), std::end(used), done) == std::end(used)) c_.other_entity();
+  static const char* const used[] = {"LWPOLYLINE", "POLYLINE", "VERTEX", "SEQEND", "TEXT",
+                                     "MTEXT",      "INSERT",   "ATTRIB", "ATTDEF", "BLOCK",
+                                     "ENDBLK",     "SECTION",  "ENDSEC", "EOF"};
+  if (drawing && !done.empty() &&
+      std::find(std::begin(used), std::end(used), done) == std::end(used))
+    c_.other_entity();
   expect_section_name_ = value == "SECTION";
   if (value == "ENDSEC") section_.clear();
   cur_ = EntityInfo{};
@@ -285,7 +296,8 @@ std::optional<DxfDrawing> read_dxf(const std::string& path, std::string& error) 
   }
   char head[22] = {};
   in.read(head, sizeof head);
-  if (std::string(head, static_cast<std::size_t>(in.gcount())).rfind("AutoCAD Binary DXF", 0) == 0) {
+  if (std::string(head, static_cast<std::size_t>(in.gcount())).rfind("AutoCAD Binary DXF", 0) ==
+      0) {
     error = "a binary DXF file; save the drawing as ASCII DXF";
     return std::nullopt;
   }
@@ -298,7 +310,8 @@ std::optional<DxfDrawing> read_dxf(const std::string& path, std::string& error) 
   dxf.in(empty, &collector);  // initialises the reader's state; reads nothing
   try {
     error = Scan(in, dxf, collector).run();
-  } catch (const std::exception&) {  // a defect of the library's own parsing the scan did not foresee
+  } catch (
+      const std::exception&) {  // a defect of the library's own parsing the scan did not foresee
     error = "the DXF library could not read the file (a malformed group it does not expect)";
   }
   if (!error.empty()) return std::nullopt;

@@ -12,17 +12,36 @@ namespace {
 
 // Metres per unit of $INSUNITS 1 to 21 (0 is "unitless").
 double insunits_metres(int code) {
-  static const double m[] = {0,      0.0254, 0.3048, 1609.344, 0.001, 0.01,          1,           1000,
-                             2.54e-8, 2.54e-5, 0.9144, 1e-10,   1e-9,  1e-6,          0.1,         10,
-                             100,    1e9,    1.495978707e11, 9.4607304725808e15, 3.0856775814913673e16,
+  static const double m[] = {0,
+                             0.0254,
+                             0.3048,
+                             1609.344,
+                             0.001,
+                             0.01,
+                             1,
+                             1000,
+                             2.54e-8,
+                             2.54e-5,
+                             0.9144,
+                             1e-10,
+                             1e-9,
+                             1e-6,
+                             0.1,
+                             10,
+                             100,
+                             1e9,
+                             1.495978707e11,
+                             9.4607304725808e15,
+                             3.0856775814913673e16,
                              1200.0 / 3937.0};
   return code >= 1 && code <= 21 ? m[code] : 0.0;
 }
 
 const char* insunits_name(int code) {
-  static const char* const n[] = {"unitless", "in", "ft", "mi", "mm", "cm", "m", "km", "microinches", "mils", "yd",
-                                  "angstroms", "nm", "um", "dm", "dam", "hm", "Gm", "AU", "light years", "parsecs",
-                                  "US survey ft"};
+  static const char* const n[] = {
+      "unitless",    "in",   "ft", "mi",          "mm",      "cm",          "m",  "km",
+      "microinches", "mils", "yd", "angstroms",   "nm",      "um",          "dm", "dam",
+      "hm",          "Gm",   "AU", "light years", "parsecs", "US survey ft"};
   return code >= 0 && code <= 21 ? n[code] : "unknown";
 }
 
@@ -31,17 +50,29 @@ const char* insunits_name(int code) {
 // Metres per scenario length unit, 0 when the label is not a unit we know
 // (also site.geo's conversion to metres, site_geo.cpp).
 double label_metres(const std::string& label) {
-  static const std::pair<const char*, double> units[] = {
-      {"m", 1},      {"meter", 1},    {"meters", 1},     {"metre", 1}, {"metres", 1}, {"mm", 0.001},
-      {"cm", 0.01},  {"dm", 0.1},     {"km", 1000},      {"ft", 0.3048}, {"foot", 0.3048}, {"feet", 0.3048},
-      {"in", 0.0254}, {"inch", 0.0254}, {"yd", 0.9144}, {"mi", 1609.344}, {"us-ft", 1200.0 / 3937.0}};
+  static const std::pair<const char*, double> units[] = {{"m", 1},
+                                                         {"meter", 1},
+                                                         {"meters", 1},
+                                                         {"metre", 1},
+                                                         {"metres", 1},
+                                                         {"mm", 0.001},
+                                                         {"cm", 0.01},
+                                                         {"dm", 0.1},
+                                                         {"km", 1000},
+                                                         {"ft", 0.3048},
+                                                         {"foot", 0.3048},
+                                                         {"feet", 0.3048},
+                                                         {"in", 0.0254},
+                                                         {"inch", 0.0254},
+                                                         {"yd", 0.9144},
+                                                         {"mi", 1609.344},
+                                                         {"us-ft", 1200.0 / 3937.0}};
   for (const auto& [name, metres] : units)
     if (label == name) return metres;
   return 0.0;
 }
 
 namespace {
-
 
 // Coordinates nearer 0 than 1e-12 are rounding noise of the drawing (the
 // YAML rule rejects them): 0. False when one is beyond 1e12 or not finite.
@@ -60,8 +91,10 @@ std::optional<ScenarioParser::DxfLayers> ScenarioParser::dxf_layers(const Field&
   DxfLayers l;
   bool ok = true;
   const Field b = r_.child(f, "boundary");
-  if (auto v = r_.require(b) ? r_.string(b) : std::nullopt) l.boundary = {*v, b};
-  else ok = false;
+  if (auto v = r_.require(b) ? r_.string(b) : std::nullopt)
+    l.boundary = {*v, b};
+  else
+    ok = false;
   if (const Field o = r_.child(f, "obstacles"); o.present()) {
     if (o.node.IsScalar()) {
       if (auto v = r_.string(o)) l.obstacles.push_back({*v, o});
@@ -77,7 +110,8 @@ std::optional<ScenarioParser::DxfLayers> ScenarioParser::dxf_layers(const Field&
   std::set<std::string> seen{dxf_layer_key(l.boundary.first)};
   const auto once = [&](const std::pair<std::string, Field>& layer) {
     if (seen.insert(dxf_layer_key(layer.first)).second) return;
-    r_.diags().error(layer.second.node, layer.second.path, "layer '" + layer.first + "' is listed twice (one role per layer)");
+    r_.diags().error(layer.second.node, layer.second.path,
+                     "layer '" + layer.first + "' is listed twice (one role per layer)");
     ok = false;
   };
   for (const auto& o : l.obstacles) once(o);
@@ -85,8 +119,8 @@ std::optional<ScenarioParser::DxfLayers> ScenarioParser::dxf_layers(const Field&
   return ok ? std::optional<DxfLayers>(l) : std::nullopt;
 }
 
-std::optional<double> ScenarioParser::dxf_scale(const Field& site, const Field& dxf, const DxfDrawing& d,
-                                                const std::string& shown) {
+std::optional<double> ScenarioParser::dxf_scale(const Field& site, const Field& dxf,
+                                                const DxfDrawing& d, const std::string& shown) {
   if (const Field s = r_.child(site, "scale"); s.present()) {
     auto v = r_.number(s);
     return v && r_.positive(s, *v) ? v : std::nullopt;
@@ -96,26 +130,30 @@ std::optional<double> ScenarioParser::dxf_scale(const Field& site, const Field& 
     r_.diags().warning(dxf.node, dxf.path,
                        shown + " states no drawing units ($INSUNITS " +
                            (d.insunits ? std::string("0, unitless") : std::string("absent")) +
-                           "): its coordinates are taken as " + sc_.length_unit + "; give site.scale to say so");
+                           "): its coordinates are taken as " + sc_.length_unit +
+                           "; give site.scale to say so");
     return 1.0;
   }
   const double from = insunits_metres(code), to = label_metres(sc_.length_unit);
   if (from == 0.0) {
-    r_.diags().error(dxf.node, dxf.path, shown + ": unknown drawing units $INSUNITS " + std::to_string(code) +
-                                             " (0 to 21 are defined); give site.scale");
+    r_.diags().error(dxf.node, dxf.path,
+                     shown + ": unknown drawing units $INSUNITS " + std::to_string(code) +
+                         " (0 to 21 are defined); give site.scale");
     return std::nullopt;
   }
   if (to == 0.0) {
     r_.diags().error(dxf.node, dxf.path,
-                     shown + " is drawn in " + insunits_name(code) + " ($INSUNITS " + std::to_string(code) +
-                         "), which cannot be converted to the scenario's length unit '" + sc_.length_unit +
-                         "'; give site.scale (scenario units per drawing unit)");
+                     shown + " is drawn in " + insunits_name(code) + " ($INSUNITS " +
+                         std::to_string(code) +
+                         "), which cannot be converted to the scenario's length unit '" +
+                         sc_.length_unit + "'; give site.scale (scenario units per drawing unit)");
     return std::nullopt;
   }
   return from / to;
 }
 
-bool ScenarioParser::dxf_layers_exist(const DxfLayers& l, const DxfDrawing& d, const std::string& shown) {
+bool ScenarioParser::dxf_layers_exist(const DxfLayers& l, const DxfDrawing& d,
+                                      const std::string& shown) {
   std::set<std::string> have;
   std::vector<std::string> names = d.layers;
   for (const auto& n : d.layers) have.insert(dxf_layer_key(n));
@@ -137,7 +175,8 @@ bool ScenarioParser::dxf_layers_exist(const DxfLayers& l, const DxfDrawing& d, c
   for (const auto& [layer, field] : all) {
     if (have.count(dxf_layer_key(layer))) continue;
     std::string msg = "layer '" + layer + "' is not in " + shown;
-    if (auto h = r_.hint(layer, names); !h.empty()) msg += " (did you mean '" + h + "'?)";
+    if (auto h = r_.hint(layer, names); !h.empty())
+      msg += " (did you mean '" + h + "'?)";
     else if (names.size() <= 12) {
       std::string list;
       for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -152,12 +191,14 @@ bool ScenarioParser::dxf_layers_exist(const DxfLayers& l, const DxfDrawing& d, c
 void ScenarioParser::drawn_site(const Field& site) {
   const Field dxf = r_.child(site, "dxf");
   if (const Field b = r_.child(site, "boundary"); b.present())
-    r_.diags().error(b.node, b.path, "the boundary comes from site.dxf (layers.boundary); give one or the other");
+    r_.diags().error(b.node, b.path,
+                     "the boundary comes from site.dxf (layers.boundary); give one or the other");
   auto name = r_.string(dxf);
   auto layers = dxf_layers(r_.child(site, "layers"));
   if (!name || !layers) return;
   namespace fs = std::filesystem;
-  const fs::path path = fs::path(*name).is_absolute() ? fs::path(*name) : fs::path(sc_.file).parent_path() / *name;
+  const fs::path path =
+      fs::path(*name).is_absolute() ? fs::path(*name) : fs::path(sc_.file).parent_path() / *name;
   std::string error;
   auto drawing = read_dxf(path.string(), error);
   if (!drawing) {
@@ -192,11 +233,13 @@ std::optional<Polygon> ScenarioParser::drawn_polygon(const DrawnSite& s, const D
   Polygon poly;
   for (Vec2 p : shape.outline) {
     if (!tidy(p)) return fail("has a coordinate beyond 1e12 (site units, after scale)");
-    if (poly.empty() || !(poly.back() == p)) poly.push_back(p);  // CAD repeats vertices; they add nothing
+    if (poly.empty() || !(poly.back() == p))
+      poly.push_back(p);  // CAD repeats vertices; they add nothing
   }
   while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
   if (poly.size() < 3) return fail("has fewer than 3 distinct vertices");
-  if (auto defect = planning::simple_polygon_defect(poly)) return fail("is not a simple polygon: it " + *defect);
+  if (auto defect = planning::simple_polygon_defect(poly))
+    return fail("is not a simple polygon: it " + *defect);
   return poly;
 }
 
@@ -207,15 +250,17 @@ bool ScenarioParser::drawn_boundary(const DrawnSite& s) {
     if (dxf_layer_key(shape.layer) != key) continue;
     if (found) {
       r_.diags().error(s.layers.boundary.second.node, s.layers.boundary.second.path,
-                       "layer '" + s.layers.boundary.first + "' of " + s.name + " holds more than one outline (" +
-                           found->ref.describe() + " and " + shape.ref.describe() + "); the boundary is one");
+                       "layer '" + s.layers.boundary.first + "' of " + s.name +
+                           " holds more than one outline (" + found->ref.describe() + " and " +
+                           shape.ref.describe() + "); the boundary is one");
       return false;
     }
     found = &shape;
   }
   if (!found) {
     r_.diags().error(s.layers.boundary.second.node, s.layers.boundary.second.path,
-                     "layer '" + s.layers.boundary.first + "' of " + s.name + " holds no closed polyline for the boundary");
+                     "layer '" + s.layers.boundary.first + "' of " + s.name +
+                         " holds no closed polyline for the boundary");
     return false;
   }
   auto poly = drawn_polygon(s, *found);

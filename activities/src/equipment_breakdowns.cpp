@@ -49,7 +49,8 @@ FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures,
       const Knot& a = scripted[i - 1];
       const Knot& c = scripted[i];
       const double span = c.t - a.t;
-      const planning::Vec2 at = span > 0.0 ? planning::Vec2(a.p + (c.p - a.p) * ((fail - a.t) / span)) : c.p;
+      const planning::Vec2 at =
+          span > 0.0 ? planning::Vec2(a.p + (c.p - a.p) * ((fail - a.t) / span)) : c.p;
       const double repair = sample(failures, b.repair);
       add_knot(knots, fail + shift, at);
       ++out.breakdowns;
@@ -58,14 +59,16 @@ FailingMotion failing_motion(const Equipment& e, engine::RandomStream& failures,
       add_knot(knots, fail + shift, at, a.reverse);  // then on along the leg, as it was driven
       fail += sample(failures, b.every);
     }
-    add_knot(knots, scripted[i].t + (scripted[i].t >= e.start ? shift : 0.0), scripted[i].p, scripted[i].reverse);
+    add_knot(knots, scripted[i].t + (scripted[i].t >= e.start ? shift : 0.0), scripted[i].p,
+             scripted[i].reverse);
   }
   // Cut at the end of the motion, with an interpolated knot there.
   auto past = std::find_if(knots.begin(), knots.end(), [&](const Knot& k) { return k.t > end; });
   if (past != knots.end() && past != knots.begin()) {
     const Knot& a = *(past - 1);
     const double span = past->t - a.t;
-    const planning::Vec2 at = span > 0.0 ? planning::Vec2(a.p + (past->p - a.p) * ((end - a.t) / span)) : a.p;
+    const planning::Vec2 at =
+        span > 0.0 ? planning::Vec2(a.p + (past->p - a.p) * ((end - a.t) / span)) : a.p;
     knots.erase(past, knots.end());
     add_knot(knots, end, at);
   } else if (past != knots.end()) {

@@ -16,12 +16,16 @@ constexpr KeyKind E = KeyKind::entries;
 constexpr KeyKind O = KeyKind::open;
 
 // A trip of a worker, or of an activity (which names its worker first).
-const std::vector<FormatKey> kTripKeys{{"from", V, ""},  {"to", V, ""},    {"path", V, ""},  {"depart", V, "0"},
-                                       {"every", V, ""}, {"start", V, "0"}, {"until", V, ""}};
+const std::vector<FormatKey> kTripKeys{{"from", V, ""},    {"to", V, ""},    {"path", V, ""},
+                                       {"depart", V, "0"}, {"every", V, ""}, {"start", V, "0"},
+                                       {"until", V, ""}};
 
 // Stationary work of a worker, or of an activity (which names its worker first).
-const std::vector<FormatKey> kWorkAtKeys{
-    {"point", V, ""}, {"polygon", V, ""}, {"from", V, "0"}, {"until", V, ""}, {"calendar", V, "site"}};
+const std::vector<FormatKey> kWorkAtKeys{{"point", V, ""},
+                                         {"polygon", V, ""},
+                                         {"from", V, "0"},
+                                         {"until", V, ""},
+                                         {"calendar", V, "site"}};
 
 std::vector<FormatKey> activity_work_at_keys() {
   std::vector<FormatKey> keys{{"worker", V, ""}};
@@ -57,12 +61,32 @@ const std::vector<FormatSection>& format_sections() {
         {"expect", O, ""},
         {"calendar", S, ""}}},
       {"units", {{"length", V, "m"}}},
-      {"calendar", {{"start", V, ""}, {"time_zone", V, ""}, {"hours", S, ""}, {"breaks", V, ""}, {"holidays", V, ""}}},
+      {"calendar",
+       {{"start", V, ""},
+        {"time_zone", V, ""},
+        {"hours", S, ""},
+        {"breaks", V, ""},
+        {"holidays", V, ""}}},
       // A weekday not listed is off; no fallback, since a calendar needs its start first.
       {"calendar.hours",
-       {{"mon", V, ""}, {"tue", V, ""}, {"wed", V, ""}, {"thu", V, ""}, {"fri", V, ""}, {"sat", V, ""}, {"sun", V, ""}}},
-      {"schedule", {{"import", V, ""}, {"format", V, ""}, {"clock", V, ""}, {"map", O, ""}}},  // clock: working when omitted; set only beside an import
-      {"schedule.map.*", {{"work", S, ""}, {"layout", S, ""}, {"on_finish", S, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
+       {{"mon", V, ""},
+        {"tue", V, ""},
+        {"wed", V, ""},
+        {"thu", V, ""},
+        {"fri", V, ""},
+        {"sat", V, ""},
+        {"sun", V, ""}}},
+      {"schedule",
+       {{"import", V, ""},
+        {"format", V, ""},
+        {"clock", V, ""},
+        {"map", O, ""}}},  // clock: working when omitted; set only beside an import
+      {"schedule.map.*",
+       {{"work", S, ""},
+        {"layout", S, ""},
+        {"on_finish", S, ""},
+        {"trips", E, ""},
+        {"work_at", E, ""}}},
       {"site",
        {{"boundary", V, ""},
         {"points", O, ""},
@@ -74,10 +98,19 @@ const std::vector<FormatSection>& format_sections() {
         {"zones", E, ""},
         {"walkways", E, ""}}},
       {"site.zones.*", {{"id", V, ""}, {"polygon", V, ""}, {"speed_limit", V, ""}}},
-      {"site.walkways.*", {{"id", V, ""}, {"polygon", V, ""}, {"polyline", V, ""}, {"width", V, ""}}},
-      {"site.geo", {{"origin", V, ""}, {"rotation", V, ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
+      {"site.walkways.*",
+       {{"id", V, ""}, {"polygon", V, ""}, {"polyline", V, ""}, {"width", V, ""}}},
+      {"site.geo",
+       {{"origin", V, ""},
+        {"rotation", V,
+         ""}}},  // rotation 90 when omitted; no fallback here: it is set only beside an origin
       {"site.layers", {{"boundary", V, ""}, {"obstacles", V, ""}, {"points", V, ""}}},
-      {"site.obstacles.*", {{"id", V, ""}, {"polygon", V, ""}, {"rect", S, ""}, {"initially", V, "present"}, {"for", V, "all"}}},
+      {"site.obstacles.*",
+       {{"id", V, ""},
+        {"polygon", V, ""},
+        {"rect", S, ""},
+        {"initially", V, "present"},
+        {"for", V, "all"}}},
       {"site.obstacles.*.rect", {{"min", V, ""}, {"max", V, ""}}},
       {"equipment.*",
        {{"id", V, ""},
@@ -91,8 +124,8 @@ const std::vector<FormatSection>& format_sections() {
         {"dwell", V, "0"},
         {"breakdowns", S, ""},
         {"calendar", V, "site"},
-        {"accel", V, ""},  // none: reaches its speed at once
-        {"decel", V, ""},  // accel when omitted
+        {"accel", V, ""},      // none: reaches its speed at once
+        {"decel", V, ""},      // accel when omitted
         {"turn_rate", V, ""},  // none: turns at once
         {"reversing_zone", V, ""}}},
       {"equipment.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
@@ -128,7 +161,8 @@ const std::vector<FormatSection>& format_sections() {
         {"load", S, ""},
         {"drop_radius", V, ""}}},
       {"machines.*.crane.load", {{"length", V, ""}, {"width", V, ""}, {"radius", V, ""}}},
-      {"resources.*", {{"capacity", V, "1"}, {"at", V, ""}, {"approach", V, ""}, {"spacing", V, ""}}},
+      {"resources.*",
+       {{"capacity", V, "1"}, {"at", V, ""}, {"approach", V, ""}, {"spacing", V, ""}}},
       {"fleets.*",
        {{"id", V, ""},
         {"count", V, ""},
@@ -154,7 +188,8 @@ const std::vector<FormatSection>& format_sections() {
       {"fleets.*.cycle.*.offsite", {{"duration", V, ""}}},
       {"fleets.*.footprint", {{"length", V, ""}, {"width", V, ""}}},
       {"fleets.*.breakdowns", {{"every", V, ""}, {"repair", V, ""}}},
-      {"workers.*", {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
+      {"workers.*",
+       {{"id", V, ""}, {"radius", V, ""}, {"speed", V, ""}, {"trips", E, ""}, {"work_at", E, ""}}},
       {"workers.*.trips.*", kTripKeys},
       {"workers.*.work_at.*", kWorkAtKeys},
       {"activities.*",
@@ -179,20 +214,26 @@ const std::vector<FormatSection>& format_sections() {
         {"alternatives", V, "5"},
         {"velocity", V, "exact"},
         {"safety_buffer", V, "1.0"},
-        {"rank", V, ""},    // format 1: [conflicts, length]; format 2: [arrival]
+        {"rank", V, ""},  // format 1: [conflicts, length]; format 2: [arrival]
         {"convexify", V, "false"},
-        {"search", V, ""},  // format 1: paths; format 2: roadmap
+        {"search", V, ""},                // format 1: paths; format 2: roadmap
         {"off_walkway_factor", V, ""}}},  // 1 when omitted; other values only with search: roadmap
-      {"run", {{"seed", V, "42"}, {"replications", V, "1"}, {"horizon", V, "30d"}, {"max_trips", V, "1000000"}}},
+      {"run",
+       {{"seed", V, "42"},
+        {"replications", V, "1"},
+        {"horizon", V, "30d"},
+        {"max_trips", V, "1000000"}}},
       {"expect.sweep", {{"set", V, ""}, {"replications", V, ""}, {"trends", E, ""}}},
-      {"expect.sweep.trends.*", {{"metric", V, ""}, {"trend", V, ""}, {"spearman", V, ""}, {"over", V, ""}}},
+      {"expect.sweep.trends.*",
+       {{"metric", V, ""}, {"trend", V, ""}, {"spearman", V, ""}, {"over", V, ""}}},
   };
   return sections;
 }
 
 const FormatSection* format_section(const std::string& path) {
   const auto& all = format_sections();
-  const auto it = std::find_if(all.begin(), all.end(), [&](const FormatSection& s) { return path == s.path; });
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&](const FormatSection& s) { return path == s.path; });
   return it == all.end() ? nullptr : &*it;
 }
 
@@ -210,7 +251,8 @@ std::vector<FormatKeyInfo> format_keys() {
   std::vector<FormatKeyInfo> out;
   for (const auto& s : detail::format_sections())
     for (const auto& k : s.keys)
-      out.push_back({std::string(s.path) + (*s.path ? "." : "") + k.name, k.kind == detail::KeyKind::value, k.fallback});
+      out.push_back({std::string(s.path) + (*s.path ? "." : "") + k.name,
+                     k.kind == detail::KeyKind::value, k.fallback});
   return out;
 }
 

@@ -12,10 +12,10 @@ namespace sitesim::activities::detail {
 
 /// What a key holds.
 enum class KeyKind {
-  value,    ///< a value (a scalar, or a list or map read as one value: a point, a route, a distribution)
+  value,  ///< a value (a scalar, or a list or map read as one value: a point, a route, a distribution)
   section,  ///< a map of keys: its own row, at `PATH.KEY`
   entries,  ///< a list of entries (or a map of named entries) named by id or index: its own row, at `PATH.KEY.*`
-  open,     ///< a map of free names (site.points, expect): no row; only its existing keys can be set
+  open,  ///< a map of free names (site.points, expect): no row; only its existing keys can be set
 };
 
 struct FormatKey {

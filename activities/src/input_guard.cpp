@@ -14,10 +14,12 @@ bool check_encoding(const std::string& text, Diagnostics& diags) {
     const char c = text[i];
     char32_t cp = 0;
     const std::size_t n = utf8_decode(text, i, cp);
-    const bool control = c != '\n' && c != '\r' && c != '\t' && static_cast<unsigned char>(c) < 0x20;
+    const bool control =
+        c != '\n' && c != '\r' && c != '\t' && static_cast<unsigned char>(c) < 0x20;
     // Invalid UTF-8 (overlong, surrogate, out of range, truncated) or a control character.
     if (n == 0 || control) {
-      diags.error_at({at.line, at.column}, "", "the file is not a YAML text file (binary or non-UTF-8 data here)");
+      diags.error_at({at.line, at.column}, "",
+                     "the file is not a YAML text file (binary or non-UTF-8 data here)");
       return false;
     }
     if (c == '\n') {
@@ -54,8 +56,10 @@ bool check_nesting(const std::string& text, Diagnostics& diags) {
     ++at.column;
     if (comment) continue;
     if (quote) {
-      if (quote == '"' && c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') ++i;  // escaped character
-      else if (c == quote) quote = 0;
+      if (quote == '"' && c == '\\' && i + 1 < text.size() && text[i + 1] != '\n')
+        ++i;  // escaped character
+      else if (c == quote)
+        quote = 0;
       continue;
     }
     if (line_start && (c == ' ' || (c == '-' && i + 1 < text.size() && text[i + 1] == ' '))) {
@@ -63,13 +67,21 @@ bool check_nesting(const std::string& text, Diagnostics& diags) {
     } else {
       line_start = false;
     }
-    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) comment = true;
-    else if (c == '"' || c == '\'') quote = (i == 0 || text[i - 1] == ' ' || text[i - 1] == '[' || text[i - 1] == ',' || text[i - 1] == '{' || text[i - 1] == ':') ? c : 0;
-    else if (c == '[' || c == '{') ++flow;
-    else if ((c == ']' || c == '}') && flow > 0) --flow;
+    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n'))
+      comment = true;
+    else if (c == '"' || c == '\'')
+      quote = (i == 0 || text[i - 1] == ' ' || text[i - 1] == '[' || text[i - 1] == ',' ||
+               text[i - 1] == '{' || text[i - 1] == ':')
+                  ? c
+                  : 0;
+    else if (c == '[' || c == '{')
+      ++flow;
+    else if ((c == ']' || c == '}') && flow > 0)
+      --flow;
     if (flow + indent / 2 > kMaxNesting) {
-      diags.error_at({at.line, at.column - 1}, "",
-                     "the document is nested more than " + std::to_string(kMaxNesting) + " levels deep");
+      diags.error_at(
+          {at.line, at.column - 1}, "",
+          "the document is nested more than " + std::to_string(kMaxNesting) + " levels deep");
       return false;
     }
   }
@@ -111,7 +123,8 @@ bool valid_utf8(const std::string& s) {
 
 bool check_scenario_text(const std::string& text, Diagnostics& diags) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    diags.error_at({}, "", "the file is empty (expected a scenario map starting with 'sitesim: 1')");
+    diags.error_at({}, "",
+                   "the file is empty (expected a scenario map starting with 'sitesim: 1')");
     return false;
   }
   return check_encoding(text, diags) && check_nesting(text, diags);

@@ -31,12 +31,14 @@ double round_up(double x) {
 std::string describe_departures(const Trip& t, double horizon) {
   if (!t.every) return "a one-off trip";
   return "every " + fig(*t.every) + " s from " + fig(t.start) + " s until " +
-         (t.until && *t.until < horizon ? fig(*t.until) + " s" : "the horizon " + fig(horizon) + " s");
+         (t.until && *t.until < horizon ? fig(*t.until) + " s"
+                                        : "the horizon " + fig(horizon) + " s");
 }
 
 std::string speed_message(double v) {
   return "must be at most " + fig(limits::kMaxSpeed) + " length units per second (got " + fig(v) +
-         "); no site vehicle or worker is faster (100 m/s is 360 km/h), so this is most likely a unit slip";
+         "); no site vehicle or worker is faster (100 m/s is 360 km/h), so this is most likely a "
+         "unit slip";
 }
 
 }  // namespace
@@ -58,7 +60,8 @@ namespace {
 // the unit drives it too), delays and service.
 double cycle_operating_mean(const Fleet& f) {
   double t = 0.0;
-  const Vec2* end = nullptr;  // where the cycle's last travel step ends: the unit is there when a cycle starts
+  const Vec2* end =
+      nullptr;  // where the cycle's last travel step ends: the unit is there when a cycle starts
   for (const CycleStep& s : f.cycle)
     if (s.kind == CycleStep::Kind::travel && !s.route.empty()) end = &s.route.back();
   for (const CycleStep& s : f.cycle) {
@@ -69,7 +72,8 @@ double cycle_operating_mean(const Fleet& f) {
     if (s.route.empty()) continue;
     const double v = s.speed.value_or(f.speed);
     if (end) t += (s.route.front() - *end).norm() / v;
-    for (std::size_t k = 0; k + 1 < s.route.size(); ++k) t += (s.route[k + 1] - s.route[k]).norm() / v;
+    for (std::size_t k = 0; k + 1 < s.route.size(); ++k)
+      t += (s.route[k + 1] - s.route[k]).norm() / v;
     end = &s.route.back();
   }
   return t;
@@ -86,7 +90,8 @@ void ScenarioParser::check_breakdown_limit(const Field& top) {
     for (std::size_t f = 0; f < sc_.fleets.size(); ++f) {
       const Fleet& fl = sc_.fleets[f];
       if (fl.id != a.work->fleet || !fl.breakdowns) continue;
-      expected[f] += static_cast<double>(a.work->cycles) * cycle_operating_mean(fl) / fl.breakdowns->every.mean();
+      expected[f] += static_cast<double>(a.work->cycles) * cycle_operating_mean(fl) /
+                     fl.breakdowns->every.mean();
     }
   }
   for (std::size_t q = 0; q < sc_.equipment.size(); ++q) {
@@ -103,7 +108,8 @@ void ScenarioParser::check_breakdown_limit(const Field& top) {
   }
   if (total <= limits::kMaxExpectedBreakdowns) return;
   const bool fleet = blamed < sc_.fleets.size();
-  const std::string id = fleet ? sc_.fleets[blamed].id : sc_.equipment[blamed - sc_.fleets.size()].id;
+  const std::string id =
+      fleet ? sc_.fleets[blamed].id : sc_.equipment[blamed - sc_.fleets.size()].id;
   // The entry is found by its id: invalid entries are not kept, so indices may differ.
   const Field list = r_.child(top, fleet ? "fleets" : "equipment");
   Field entry = r_.item(list, 0);
@@ -113,13 +119,14 @@ void ScenarioParser::check_breakdown_limit(const Field& top) {
     if (n.IsMap() && n["id"] && n["id"].IsScalar() && n["id"].Scalar() == id) entry = it;
   }
   const Field ev = r_.child(r_.child(entry, "breakdowns"), "every");
-  r_.diags().error(ev.node, ev.path,
-                   std::string(fleet ? "the fleets' work" : "the equipment's motion") + " would expect " +
-                       fig(std::round(total)) + " breakdowns per replication (" + (fleet ? "fleet '" : "equipment '") +
-                       id + "': " + fig(std::round(expected[blamed])) + "); at most " +
-                       fig(limits::kMaxExpectedBreakdowns) +
-                       " (each failure adds events and motion knots): lengthen 'every' to a realistic time "
-                       "between failures");
+  r_.diags().error(
+      ev.node, ev.path,
+      std::string(fleet ? "the fleets' work" : "the equipment's motion") + " would expect " +
+          fig(std::round(total)) + " breakdowns per replication (" +
+          (fleet ? "fleet '" : "equipment '") + id + "': " + fig(std::round(expected[blamed])) +
+          "); at most " + fig(limits::kMaxExpectedBreakdowns) +
+          " (each failure adds events and motion knots): lengthen 'every' to a realistic time "
+          "between failures");
 }
 
 void ScenarioParser::check_cycle_limit(const Field& top) {
@@ -136,11 +143,12 @@ void ScenarioParser::check_cycle_limit(const Field& top) {
   }
   if (total <= static_cast<double>(limits::kMaxWorkCycles)) return;
   const Field cy = r_.child(r_.child(activity_entry(top, blamed), "work"), "cycles");
-  r_.diags().error(cy.node, cy.path,
-                   "the activities' work adds up to " + fig(total) + " fleet cycles per replication; at most " +
-                       fig(static_cast<double>(limits::kMaxWorkCycles)) +
-                       " (every cycle's events and motion are held while the replication's trips are planned): "
-                       "model larger loads per cycle");
+  r_.diags().error(
+      cy.node, cy.path,
+      "the activities' work adds up to " + fig(total) + " fleet cycles per replication; at most " +
+          fig(static_cast<double>(limits::kMaxWorkCycles)) +
+          " (every cycle's events and motion are held while the replication's trips are planned): "
+          "model larger loads per cycle");
 }
 
 void ScenarioParser::check_speed_limits(const Field& top) {
@@ -149,13 +157,15 @@ void ScenarioParser::check_speed_limits(const Field& top) {
     const Field s = r_.child(r_.item(r_.child(top, section), i), "speed");
     r_.diags().error(s.node, s.path, speed_message(speed));
   };
-  for (std::size_t i = 0; i < sc_.equipment.size(); ++i) check("equipment", i, sc_.equipment[i].speed);
+  for (std::size_t i = 0; i < sc_.equipment.size(); ++i)
+    check("equipment", i, sc_.equipment[i].speed);
   for (std::size_t i = 0; i < sc_.fleets.size(); ++i) {
     check("fleets", i, sc_.fleets[i].speed);
     for (std::size_t k = 0; k < sc_.fleets[i].cycle.size(); ++k) {
       const std::optional<double> v = sc_.fleets[i].cycle[k].speed;
       if (!v || *v <= limits::kMaxSpeed) continue;
-      const Field s = r_.child(r_.item(r_.child(r_.item(r_.child(top, "fleets"), i), "cycle"), k), "speed");
+      const Field s =
+          r_.child(r_.item(r_.child(r_.item(r_.child(top, "fleets"), i), "cycle"), k), "speed");
       r_.diags().error(s.node, s.path, speed_message(*v));
     }
   }
@@ -165,7 +175,8 @@ void ScenarioParser::check_speed_limits(const Field& top) {
 void ScenarioParser::check_route_limits(const Field& f) {
   for (std::size_t i = 0; i < sc_.equipment.size(); ++i) {
     // `once` drives its route once: a few knots whatever its figures.
-    if (sc_.equipment[i].pattern != Pattern::once) check_repeating_route(r_.item(f, i), sc_.equipment[i]);
+    if (sc_.equipment[i].pattern != Pattern::once)
+      check_repeating_route(r_.item(f, i), sc_.equipment[i]);
   }
 }
 
@@ -181,8 +192,9 @@ void ScenarioParser::check_repeating_route(const Field& entry, const Equipment& 
       const Field rt = r_.child(entry, "route");
       r_.diags().error(rt.node, rt.path,
                        "leg " + std::to_string(k) + " of a repeating route is " + fig(len) +
-                           " long; legs of a loop or back-and-forth route must be at least " + fig(min_leg) +
-                           " (1e-6 of the site's extent " + fig(limits::site_extent(sc_)) +
+                           " long; legs of a loop or back-and-forth route must be at least " +
+                           fig(min_leg) + " (1e-6 of the site's extent " +
+                           fig(limits::site_extent(sc_)) +
                            ", the roadmap's resolution): merge the points or use pattern: once");
       return;
     }
@@ -192,12 +204,14 @@ void ScenarioParser::check_repeating_route(const Field& entry, const Equipment& 
   const double there_and_back = e.pattern == Pattern::back_and_forth ? 2.0 : 1.0;
   const double cycle = there_and_back * (length / e.speed + stops);
   if (length > 0.0 && cycle < limits::kMinCycleSeconds) {
-    r_.diags().error(entry.node, entry.path,
-                     "one cycle of the repeating route takes " + fig(cycle) + " s (length " + fig(there_and_back * length) +
-                         " at speed " + fig(e.speed) + "); a loop or back-and-forth route must take at least " +
-                         fig(limits::kMinCycleSeconds) +
-                         " s per cycle, or a trip's window would hold a knot for every pass: lower the speed or "
-                         "lengthen the route");
+    r_.diags().error(
+        entry.node, entry.path,
+        "one cycle of the repeating route takes " + fig(cycle) + " s (length " +
+            fig(there_and_back * length) + " at speed " + fig(e.speed) +
+            "); a loop or back-and-forth route must take at least " +
+            fig(limits::kMinCycleSeconds) +
+            " s per cycle, or a trip's window would hold a knot for every pass: lower the speed or "
+            "lengthen the route");
   }
 }
 
@@ -219,14 +233,16 @@ void ScenarioParser::check_sample_limit(const Field& top) {
     for (const auto& e : planning::edges(poly)) walls += (e.b - e.a).norm();
   for (const auto& e : planning::edges(sc_.site.boundary)) walls += (e.b - e.a).norm();
   const double room = planning::kMaxRoadmapSamples - edges;
-  const std::string hint = room > 0.0 ? "set planning.sample_spacing to at least " + fig(round_up(walls / room))
-                                      : "the site has more edges than that";
+  const std::string hint =
+      room > 0.0 ? "set planning.sample_spacing to at least " + fig(round_up(walls / room))
+                 : "the site has more edges than that";
   const Field k = r_.child(r_.child(top, "planning"), "sample_spacing");
   const Field at = k.present() ? k : r_.child(r_.child(top, "site"), "boundary");
-  r_.diags().error(at.node, k.present() ? k.path : "planning.sample_spacing",
-                   "the site's walls (" + fig(walls) + " long, the site " + fig(limits::site_extent(sc_)) +
-                       " across) take " + fig(n) + " roadmap samples at spacing " + fig(spacing) +
-                       "; the roadmap takes at most " + fig(planning::kMaxRoadmapSamples) + ": " + hint);
+  r_.diags().error(
+      at.node, k.present() ? k.path : "planning.sample_spacing",
+      "the site's walls (" + fig(walls) + " long, the site " + fig(limits::site_extent(sc_)) +
+          " across) take " + fig(n) + " roadmap samples at spacing " + fig(spacing) +
+          "; the roadmap takes at most " + fig(planning::kMaxRoadmapSamples) + ": " + hint);
 }
 
 void ScenarioParser::warn_coarse_spacing(const Field& top) {
@@ -236,10 +252,12 @@ void ScenarioParser::warn_coarse_spacing(const Field& top) {
   const double extent = limits::site_extent(sc_), spacing = sc_.planning.sample_spacing;
   if (spacing <= extent / 4.0) return;
   const Field k = r_.child(r_.child(top, "planning"), "sample_spacing");
-  r_.diags().warning(k.blame(), "planning.sample_spacing",
-                     "spacing " + fig(spacing) + " is more than a quarter of the site's extent (" + fig(extent) +
-                         "): the roadmap keeps about one sample per edge and may miss passages, so trips may be "
-                         "reported unreachable; use at most " + fig(extent / 4.0));
+  r_.diags().warning(
+      k.blame(), "planning.sample_spacing",
+      "spacing " + fig(spacing) + " is more than a quarter of the site's extent (" + fig(extent) +
+          "): the roadmap keeps about one sample per edge and may miss passages, so trips may be "
+          "reported unreachable; use at most " +
+          fig(extent / 4.0));
 }
 
 void ScenarioParser::warn_tiny_obstacles() {
@@ -256,10 +274,12 @@ void ScenarioParser::warn_tiny_obstacles() {
     }
     const double size = std::max(hi.x() - lo.x(), hi.y() - lo.y());
     if (size >= resolution) continue;
-    r_.diags().warning_at(o.mark, "site.obstacles[" + std::to_string(i) + "]",
-                          "obstacle '" + o.id + "' is " + fig(size) + " across, below the roadmap's resolution on this site (" +
-                              fig(resolution) + ", 1e-6 of its extent " + fig(limits::site_extent(sc_)) +
-                              "): the roadmap cannot route around it, so trips near it may be reported unreachable");
+    r_.diags().warning_at(
+        o.mark, "site.obstacles[" + std::to_string(i) + "]",
+        "obstacle '" + o.id + "' is " + fig(size) +
+            " across, below the roadmap's resolution on this site (" + fig(resolution) +
+            ", 1e-6 of its extent " + fig(limits::site_extent(sc_)) +
+            "): the roadmap cannot route around it, so trips near it may be reported unreachable");
   }
 }
 
@@ -280,7 +300,8 @@ void ScenarioParser::check_trip_limit(const Field& top) {
   };
   for (std::size_t w = 0; w < sc_.workers.size(); ++w) {
     const Field trips = r_.child(r_.item(r_.child(top, "workers"), w), "trips");
-    for (std::size_t k = 0; k < sc_.workers[w].trips.size(); ++k) consider(sc_.workers[w].trips[k], r_.item(trips, k));
+    for (std::size_t k = 0; k < sc_.workers[w].trips.size(); ++k)
+      consider(sc_.workers[w].trips[k], r_.item(trips, k));
   }
   for (std::size_t a = 0; a < sc_.activities.size(); ++a) {
     const Field trips = r_.child(activity_entry(top, a), "trips");
@@ -289,10 +310,11 @@ void ScenarioParser::check_trip_limit(const Field& top) {
   }
   const Field mt = r_.child(r_.child(top, "run"), "max_trips");
   r_.diags().error(at.node, at.path,
-                   "this scenario has up to " + fig(n) + " trips per replication (this trip " + fig(most) + ": " +
-                       describe_departures(*blamed, sc_.run.horizon) + "); the limit is run.max_trips = " +
-                       std::to_string(sc_.run.max_trips) + (mt.present() ? "" : " (the default)") +
-                       ": raise run.max_trips (at most " + std::to_string(limits::kMaxMaxTrips) +
+                   "this scenario has up to " + fig(n) + " trips per replication (this trip " +
+                       fig(most) + ": " + describe_departures(*blamed, sc_.run.horizon) +
+                       "); the limit is run.max_trips = " + std::to_string(sc_.run.max_trips) +
+                       (mt.present() ? "" : " (the default)") + ": raise run.max_trips (at most " +
+                       std::to_string(limits::kMaxMaxTrips) +
                        ") if you mean it, or give recurring trips a longer 'every' or an 'until'");
 }
 

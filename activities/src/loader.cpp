@@ -44,10 +44,13 @@ class DocumentCounter : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
   void OnMapEnd() override {}
 };
 
@@ -60,20 +63,23 @@ std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags
     std::istringstream in(text);
     YAML::Parser parser(in);
     DocumentCounter docs;
-    while (!docs.stuck && parser.HandleNextDocument(docs)) {
-    }
+    while (!docs.stuck && parser.HandleNextDocument(docs)) {}
     if (docs.stuck) {
-      diags.error_at(source_mark(docs.last), "", "YAML syntax error: unexpected character (no document starts here)");
+      diags.error_at(source_mark(docs.last), "",
+                     "YAML syntax error: unexpected character (no document starts here)");
       return std::nullopt;
     }
     if (docs.count > 1) {
-      diags.error_at(source_mark(docs.second), "",
-                     "the file holds " + std::to_string(docs.count) + " YAML documents; a scenario is one");
+      diags.error_at(
+          source_mark(docs.second), "",
+          "the file holds " + std::to_string(docs.count) + " YAML documents; a scenario is one");
       return std::nullopt;
     }
     YAML::Node root = YAML::Load(text);
     if (docs.count == 0 || root.IsNull()) {
-      diags.error_at({}, "", "the file holds no YAML document (expected a scenario map starting with 'sitesim: 1')");
+      diags.error_at(
+          {}, "",
+          "the file holds no YAML document (expected a scenario map starting with 'sitesim: 1')");
       return std::nullopt;
     }
     return root;
@@ -81,7 +87,9 @@ std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags
     const SourceMark m = e.mark.is_null() ? SourceMark{} : source_mark(e.mark);
     // A tab in the indentation is the usual cause, and yaml-cpp does not name it.
     if (const auto tab = detail::tab_in_indentation(text, e.mark.is_null() ? INT32_MAX : m.line)) {
-      diags.error_at(*tab, "", "YAML syntax error: tab character in the indentation (YAML indents with spaces only)");
+      diags.error_at(
+          *tab, "",
+          "YAML syntax error: tab character in the indentation (YAML indents with spaces only)");
       return std::nullopt;
     }
     diags.error_at(m, "", "YAML syntax error: " + e.msg);
@@ -91,18 +99,23 @@ std::optional<YAML::Node> parse_yaml(const std::string& text, Diagnostics& diags
 
 }  // namespace
 
-LoadResult load_scenario_text(const std::string& text, const std::string& name, const std::vector<Override>& overrides) {
+LoadResult load_scenario_text(const std::string& text, const std::string& name,
+                              const std::vector<Override>& overrides) {
   Diagnostics diags(name);
   if (text.size() > detail::kMaxScenarioBytes) {
-    diags.error_at({}, "", "the file is too large (" + std::to_string(text.size()) + " bytes; the limit is " +
-                               std::to_string(detail::kMaxScenarioBytes >> 20) + " MiB)");
+    diags.error_at({}, "",
+                   "the file is too large (" + std::to_string(text.size()) +
+                       " bytes; the limit is " + std::to_string(detail::kMaxScenarioBytes >> 20) +
+                       " MiB)");
     return finish(diags, std::nullopt);
   }
   if (!detail::check_scenario_text(text, diags)) return finish(diags, std::nullopt);
   auto root = parse_yaml(text, diags);
   if (!root) return finish(diags, std::nullopt);
   if (!root->IsMap()) {
-    diags.error(*root, "", "expected a scenario map starting with 'sitesim: 1', found " + detail::describe(*root));
+    diags.error(
+        *root, "",
+        "expected a scenario map starting with 'sitesim: 1', found " + detail::describe(*root));
     return finish(diags, std::nullopt);
   }
   for (const Override& o : overrides) detail::apply_override(*root, o, diags);
@@ -127,8 +140,9 @@ LoadResult load_scenario_file(const std::string& path, const std::vector<Overrid
   const auto size = fs::file_size(path, ec);
   if (!ec && size > detail::kMaxScenarioBytes) {
     Diagnostics diags(path);
-    diags.error_at({}, "", "the file is too large (" + std::to_string(size) + " bytes; the limit is " +
-                               std::to_string(detail::kMaxScenarioBytes >> 20) + " MiB)");
+    diags.error_at({}, "",
+                   "the file is too large (" + std::to_string(size) + " bytes; the limit is " +
+                       std::to_string(detail::kMaxScenarioBytes >> 20) + " MiB)");
     return finish(diags, std::nullopt);
   }
   std::ifstream in(path, std::ios::binary);
@@ -164,7 +178,8 @@ void ScenarioParser::parse(const YAML::Node& root) {
   if (const Field f = r_.child(top, "activities"); f.present()) activities(f);
   if (const Field f = r_.child(top, "schedule"); f.present()) {
     if (r_.child(top, "activities").present())
-      r_.diags().error(f.node, f.path, "the activities come from 'schedule' or from 'activities', not both");
+      r_.diags().error(f.node, f.path,
+                       "the activities come from 'schedule' or from 'activities', not both");
     else
       schedule(f);
   }

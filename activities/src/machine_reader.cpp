@@ -41,20 +41,27 @@ void ScenarioParser::machines(const Field& f) {
     if (u.present()) {
       if (auto v = r_.duration(u)) {
         if (*v <= m.start)
-          r_.diags().error(u.node, u.path, "must be after 'start' (got until " + fmt_seconds(*v) + ", start " + fmt_seconds(m.start) + ")");
+          r_.diags().error(u.node, u.path,
+                           "must be after 'start' (got until " + fmt_seconds(*v) + ", start " +
+                               fmt_seconds(m.start) + ")");
         m.until = *v;
       }
     }
     if (l.present()) {
       if (s.present() || u.present()) {
         const Field& at = s.present() ? s : u;
-        r_.diags().error(at.node, at.path, "a machine with 'loader' works while fleet units hold it: no 'start' or 'until'");
+        r_.diags().error(
+            at.node, at.path,
+            "a machine with 'loader' works while fleet units hold it: no 'start' or 'until'");
       }
       auto name = r_.string(l);
       if (name && known(l, *name, ids_["resource"], "resource")) {
         const ResourceSpec* res = sc_.resource(*name);
         if (res && res->capacity != 1)
-          r_.diags().error(l.node, l.path, "the loader resource '" + *name + "' must have capacity 1 (one truck at a time; got " + std::to_string(res->capacity) + ")");
+          r_.diags().error(l.node, l.path,
+                           "the loader resource '" + *name +
+                               "' must have capacity 1 (one truck at a time; got " +
+                               std::to_string(res->capacity) + ")");
         m.loader = *name;
       }
     }
@@ -81,21 +88,29 @@ void ScenarioParser::excavator(const Field& f, MachineEntry& m) {
   for (auto [key, dest] : {std::pair("dig", &dig), std::pair("dump", &dump)}) {
     const Field k = r_.child(f, key);
     auto v = r_.require(k) ? r_.number(k) : std::nullopt;
-    if (v) *dest = *v;
-    else angles = false;
+    if (v)
+      *dest = *v;
+    else
+      angles = false;
   }
   if (angles) {
     const Field d = r_.child(f, "dump");
     if (dump == dig || std::abs(dump - dig) >= 360.0)
-      r_.diags().error(d.node, d.path, "the swing dump - dig must be non-zero and less than 360 degrees (got " + num(dump - dig) + ")");
+      r_.diags().error(d.node, d.path,
+                       "the swing dump - dig must be non-zero and less than 360 degrees (got " +
+                           num(dump - dig) + ")");
   }
   x.dig = dig * kDegree;
   x.dump = dump * kDegree;
   double rate = 0.0;
-  positive_numbers(f, {{"swing_rate", &rate}, {"tail_radius", &x.tail_radius}, {"house_width", &x.house_width},
-                       {"reach", &x.reach}, {"boom_width", &x.boom_width}});
+  positive_numbers(f, {{"swing_rate", &rate},
+                       {"tail_radius", &x.tail_radius},
+                       {"house_width", &x.house_width},
+                       {"reach", &x.reach},
+                       {"boom_width", &x.boom_width}});
   x.swing_rate = rate * kDegree;
-  for (auto [key, dest] : {std::pair("dwell_dig", &x.dwell_dig), std::pair("dwell_dump", &x.dwell_dump)}) {
+  for (auto [key, dest] :
+       {std::pair("dwell_dig", &x.dwell_dig), std::pair("dwell_dump", &x.dwell_dump)}) {
     if (const Field k = r_.child(f, key); k.present()) {
       if (auto v = r_.duration(k)) *dest = *v;
     }
@@ -103,7 +118,8 @@ void ScenarioParser::excavator(const Field& f, MachineEntry& m) {
   if (rate > 0.0 && angles && dump != dig) {
     const double period = 2.0 * std::abs(dump - dig) / rate + x.dwell_dig + x.dwell_dump;
     if (period < 1.0)
-      r_.diags().error(f.node, f.path, "one work cycle takes " + num(period) + " s: at least 1 s (section 14.3)");
+      r_.diags().error(f.node, f.path,
+                       "one work cycle takes " + num(period) + " s: at least 1 s (section 14.3)");
   }
 }
 
@@ -119,24 +135,31 @@ void ScenarioParser::crane(const Field& f, MachineEntry& m) {
     }
   }
   double slew = 0.0;
-  positive_numbers(f, {{"jib", &c.jib}, {"slew_rate", &slew}, {"trolley_speed", &c.trolley_speed},
+  positive_numbers(f, {{"jib", &c.jib},
+                       {"slew_rate", &slew},
+                       {"trolley_speed", &c.trolley_speed},
                        {"drop_radius", &c.drop_radius}});
   c.slew_rate = slew * kDegree;
-  for (auto [key, dest, ok] : {std::tuple("pick", &c.pick, &pick), std::tuple("place", &c.place, &place)}) {
+  for (auto [key, dest, ok] :
+       {std::tuple("pick", &c.pick, &pick), std::tuple("place", &c.place, &place)}) {
     const Field k = r_.child(f, key);
     if (!r_.require(k)) continue;
     auto p = r_.point(k, &sc_.site);
     if (!p) continue;
     *dest = *p;
     *ok = true;
-    if (mast && c.jib > 0.0 && ((*p - c.mast).norm() > c.jib || (*p - c.mast).norm() < 1e-9 * c.jib))
-      r_.diags().error(k.node, k.path, "the hook reaches from the mast out to the jib's length (" + num(c.jib) + "): got " + num((*p - c.mast).norm()) + " from the mast");
+    if (mast && c.jib > 0.0 &&
+        ((*p - c.mast).norm() > c.jib || (*p - c.mast).norm() < 1e-9 * c.jib))
+      r_.diags().error(k.node, k.path,
+                       "the hook reaches from the mast out to the jib's length (" + num(c.jib) +
+                           "): got " + num((*p - c.mast).norm()) + " from the mast");
   }
   if (pick && place && c.pick == c.place) {
     const Field k = r_.child(f, "place");
     r_.diags().error(k.node, k.path, "must differ from 'pick'");
   }
-  for (auto [key, dest] : {std::pair("dwell_pick", &c.dwell_pick), std::pair("dwell_place", &c.dwell_place)}) {
+  for (auto [key, dest] :
+       {std::pair("dwell_pick", &c.dwell_pick), std::pair("dwell_place", &c.dwell_place)}) {
     if (const Field k = r_.child(f, key); k.present()) {
       if (auto v = r_.duration(k)) *dest = *v;
     }
@@ -145,7 +168,8 @@ void ScenarioParser::crane(const Field& f, MachineEntry& m) {
   if (!r_.require(load) || !r_.expect_map(load, "machines.*.crane.load")) return;
   const Field len = r_.child(load, "length"), rad = r_.child(load, "radius");
   if (len.present() == rad.present()) {
-    r_.diags().error(load.node, load.path, "give a box ('length' and 'width') or a disk ('radius')");
+    r_.diags().error(load.node, load.path,
+                     "give a box ('length' and 'width') or a disk ('radius')");
     return;
   }
   double half = 0.0;
@@ -158,7 +182,9 @@ void ScenarioParser::crane(const Field& f, MachineEntry& m) {
   }
   if (c.drop_radius > 0.0 && half > 0.0 && c.drop_radius < half) {
     const Field d = r_.child(f, "drop_radius");
-    r_.diags().error(d.node, d.path, "the drop zone must cover the load: at least " + num(half) + " (got " + num(c.drop_radius) + ")");
+    r_.diags().error(d.node, d.path,
+                     "the drop zone must cover the load: at least " + num(half) + " (got " +
+                         num(c.drop_radius) + ")");
   }
 }
 

@@ -5,10 +5,13 @@
 
 namespace sitesim::activities::detail {
 
-std::shared_ptr<const planning::Machine> build_machine(const MachineEntry& m, const ScheduleOutcome& outcome) {
+std::shared_ptr<const planning::Machine> build_machine(const MachineEntry& m,
+                                                       const ScheduleOutcome& outcome) {
   auto make = [&](planning::CycleSchedule cs) {
-    return m.crane ? std::make_shared<const planning::Machine>(m.tower, std::move(cs), m.slice_bound)
-                   : std::make_shared<const planning::Machine>(m.excavator, std::move(cs), m.slice_bound);
+    return m.crane
+               ? std::make_shared<const planning::Machine>(m.tower, std::move(cs), m.slice_bound)
+               : std::make_shared<const planning::Machine>(m.excavator, std::move(cs),
+                                                           m.slice_bound);
   };
   if (m.loader.empty()) return make({m.start, m.until, {}});
   // One cycle per bucket: back to back from each service's start, the whole

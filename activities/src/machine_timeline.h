@@ -12,6 +12,7 @@
 
 namespace sitesim::activities::detail {
 
-std::shared_ptr<const planning::Machine> build_machine(const MachineEntry& m, const ScheduleOutcome& outcome);
+std::shared_ptr<const planning::Machine> build_machine(const MachineEntry& m,
+                                                       const ScheduleOutcome& outcome);
 
 }  // namespace sitesim::activities::detail

@@ -22,78 +22,121 @@ double mean_wait(const TripTally& t) { return t.planned > 0 ? t.total_wait / t.p
 // Fractions of time are clipped to [0, 1], other figures at 0 (docs/cli.md, "95% intervals").
 std::vector<MetricGroup> make_groups() {
   std::vector<MetricGroup> g;
-  g.push_back({"finished_fraction", MetricScope::run, 1,
-               {{"", "share", IM::wilson, [](const MetricInput& in) { return in.rep.finished ? 1.0 : 0.0; },
-                 SF::mean_only, false, 2}}});
+  g.push_back(
+      {"finished_fraction",
+       MetricScope::run,
+       1,
+       {{"", "share", IM::wilson, [](const MetricInput& in) { return in.rep.finished ? 1.0 : 0.0; },
+         SF::mean_only, false, 2}}});
   // A cut replication has no makespan: the horizon is not a finish time.
-  g.push_back({"makespan", MetricScope::run, 0,
-               {{"", "s", IM::t_positive, [](const MetricInput& in) { return in.rep.finished ? in.rep.makespan : kAbsent; },
+  g.push_back({"makespan",
+               MetricScope::run,
+               0,
+               {{"", "s", IM::t_positive,
+                 [](const MetricInput& in) { return in.rep.finished ? in.rep.makespan : kAbsent; },
                  SF::spread, false, 1}}});
-  g.push_back({"activities", MetricScope::activity, 6,
-               {{"start", "s", IM::t_positive,
-                 [](const MetricInput& in) { return in.activity->started ? in.activity->start : kAbsent; }},
-                {"finish", "s", IM::t_positive,
-                 [](const MetricInput& in) { return in.activity->finished ? in.activity->finish : kAbsent; }}}});
-  g.push_back({"fleets", MetricScope::fleet, 4,
-               {{"count", "count", IM::t_positive, [](const MetricInput& in) { return static_cast<double>(in.fleet->count); }},
+  g.push_back(
+      {"activities",
+       MetricScope::activity,
+       6,
+       {{"start", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.activity->started ? in.activity->start : kAbsent; }},
+        {"finish", "s", IM::t_positive, [](const MetricInput& in) {
+           return in.activity->finished ? in.activity->finish : kAbsent;
+         }}}});
+  g.push_back({"fleets",
+               MetricScope::fleet,
+               4,
+               {{"count", "count", IM::t_positive,
+                 [](const MetricInput& in) { return static_cast<double>(in.fleet->count); }},
                 {"cycles", "count", IM::t_positive,
                  [](const MetricInput& in) { return static_cast<double>(in.fleet->cycles); }},
                 // A fleet that never worked (its activity not reached) has no utilisation.
                 {"utilization", "fraction", IM::t_unit,
-                 [](const MetricInput& in) { return in.fleet->worked > 0.0 ? in.fleet->utilization : kAbsent; }},
+                 [](const MetricInput& in) {
+                   return in.fleet->worked > 0.0 ? in.fleet->utilization : kAbsent;
+                 }},
                 {"breakdowns", "count", IM::t_positive,
-                 [](const MetricInput& in) { return static_cast<double>(in.fleet->breakdowns); }, SF::mean_ci, true},
-                {"repair_time", "s", IM::t_positive, [](const MetricInput& in) { return in.fleet->repair_time; },
-                 SF::mean_ci, true}}});
-  g.push_back({"equipment", MetricScope::equipment, 7,
-               {{"breakdowns", "count", IM::t_positive,
-                 [](const MetricInput& in) { return static_cast<double>(in.equipment->breakdowns); }},
-                {"repair_time", "s", IM::t_positive, [](const MetricInput& in) { return in.equipment->repair_time; }}},
-               true});
-  g.push_back({"resources", MetricScope::resource, 5,
-               {{"utilization", "fraction", IM::t_unit, [](const MetricInput& in) { return in.resource->utilization; }},
-                {"mean_queue", "count", IM::t_positive, [](const MetricInput& in) { return in.resource->mean_queue; }},
+                 [](const MetricInput& in) { return static_cast<double>(in.fleet->breakdowns); },
+                 SF::mean_ci, true},
+                {"repair_time", "s", IM::t_positive,
+                 [](const MetricInput& in) { return in.fleet->repair_time; }, SF::mean_ci, true}}});
+  g.push_back(
+      {"equipment",
+       MetricScope::equipment,
+       7,
+       {{"breakdowns", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.equipment->breakdowns); }},
+        {"repair_time", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.equipment->repair_time; }}},
+       true});
+  g.push_back({"resources",
+               MetricScope::resource,
+               5,
+               {{"utilization", "fraction", IM::t_unit,
+                 [](const MetricInput& in) { return in.resource->utilization; }},
+                {"mean_queue", "count", IM::t_positive,
+                 [](const MetricInput& in) { return in.resource->mean_queue; }},
                 // No request granted: no wait.
-                {"mean_wait", "s", IM::t_positive,
-                 [](const MetricInput& in) { return in.resource->grants > 0 ? in.resource->mean_wait : kAbsent; }}}});
-  g.push_back({"trips", MetricScope::run, 3,
-               {{"count", "count", IM::t_positive, [](const MetricInput& in) { return static_cast<double>(in.all_trips.trips); },
-                 SF::mean_ci, false, 3},
-                {"unreachable", "count", IM::poisson,
-                 [](const MetricInput& in) { return static_cast<double>(in.all_trips.unreachable); }, SF::mean_ci, false, 4},
-                {"past_horizon", "count", IM::poisson,
-                 [](const MetricInput& in) { return static_cast<double>(in.all_trips.past_horizon); }},
-                {"mean_wait", "s", IM::t_positive, [](const MetricInput& in) { return mean_wait(in.all_trips); },
-                 SF::mean_ci, false, 5},
-                {"total_wait", "s", IM::t_positive, [](const MetricInput& in) { return in.all_trips.total_wait; },
-                 SF::mean_ci, false, 6}}});
-  g.push_back({"conflicts", MetricScope::run, 2,
-               {{"naive", "count", IM::poisson,
-                 [](const MetricInput& in) { return static_cast<double>(in.all_trips.naive_conflicts); }, SF::mean_ci, false, 7},
-                {"residual", "count", IM::poisson,
-                 [](const MetricInput& in) { return static_cast<double>(in.all_trips.residual_conflicts); }, SF::mean_ci,
-                 false, 8},
-                {"exposure", "s", IM::t_positive, [](const MetricInput& in) { return in.all_trips.exposure; }, SF::mean_ci,
-                 false, 9}}});
+                {"mean_wait", "s", IM::t_positive, [](const MetricInput& in) {
+                   return in.resource->grants > 0 ? in.resource->mean_wait : kAbsent;
+                 }}}});
+  g.push_back(
+      {"trips",
+       MetricScope::run,
+       3,
+       {{"count", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.all_trips.trips); }, SF::mean_ci,
+         false, 3},
+        {"unreachable", "count", IM::poisson,
+         [](const MetricInput& in) { return static_cast<double>(in.all_trips.unreachable); },
+         SF::mean_ci, false, 4},
+        {"past_horizon", "count", IM::poisson,
+         [](const MetricInput& in) { return static_cast<double>(in.all_trips.past_horizon); }},
+        {"mean_wait", "s", IM::t_positive,
+         [](const MetricInput& in) { return mean_wait(in.all_trips); }, SF::mean_ci, false, 5},
+        {"total_wait", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.all_trips.total_wait; }, SF::mean_ci, false, 6}}});
+  g.push_back(
+      {"conflicts",
+       MetricScope::run,
+       2,
+       {{"naive", "count", IM::poisson,
+         [](const MetricInput& in) { return static_cast<double>(in.all_trips.naive_conflicts); },
+         SF::mean_ci, false, 7},
+        {"residual", "count", IM::poisson,
+         [](const MetricInput& in) { return static_cast<double>(in.all_trips.residual_conflicts); },
+         SF::mean_ci, false, 8},
+        {"exposure", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.all_trips.exposure; }, SF::mean_ci, false, 9}}});
   // Per worker: every worker of the scenario has them, with or without trips.
-  g.push_back({"workers", MetricScope::worker, 7,
-               {{"trips", "count", IM::t_positive, [](const MetricInput& in) { return static_cast<double>(in.worker->trips); }},
-                {"unreachable", "count", IM::t_positive,
-                 [](const MetricInput& in) { return static_cast<double>(in.worker->unreachable); }},
-                {"unavoidable", "count", IM::t_positive,
-                 [](const MetricInput& in) { return static_cast<double>(in.worker->unavoidable); }},
-                {"mean_wait", "s", IM::t_positive, [](const MetricInput& in) { return mean_wait(*in.worker); }},
-                {"total_wait", "s", IM::t_positive, [](const MetricInput& in) { return in.worker->total_wait; }},
-                {"conflicts", "count", IM::t_positive,
-                 [](const MetricInput& in) { return static_cast<double>(in.worker->residual_conflicts); }},
-                {"exposure", "s", IM::t_positive, [](const MetricInput& in) { return in.worker->exposure; }},
-                // Absent without a conflict in the executed plans.
-                {"min_separation", "length", IM::t_positive, [](const MetricInput& in) { return in.worker->min_separation; }},
-                // Only for workers with stationary work in the scenario (other summaries keep their bytes).
-                {"stations", "count", IM::t_positive,
-                 [](const MetricInput& in) { return static_cast<double>(in.worker->stations); }, SF::mean_ci, true},
-                {"station_exposure", "s", IM::t_positive, [](const MetricInput& in) { return in.worker->station_exposure; },
-                 SF::mean_ci, true}}});
+  g.push_back(
+      {"workers",
+       MetricScope::worker,
+       7,
+       {{"trips", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.worker->trips); }},
+        {"unreachable", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.worker->unreachable); }},
+        {"unavoidable", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.worker->unavoidable); }},
+        {"mean_wait", "s", IM::t_positive,
+         [](const MetricInput& in) { return mean_wait(*in.worker); }},
+        {"total_wait", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.worker->total_wait; }},
+        {"conflicts", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.worker->residual_conflicts); }},
+        {"exposure", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.worker->exposure; }},
+        // Absent without a conflict in the executed plans.
+        {"min_separation", "length", IM::t_positive,
+         [](const MetricInput& in) { return in.worker->min_separation; }},
+        // Only for workers with stationary work in the scenario (other summaries keep their bytes).
+        {"stations", "count", IM::t_positive,
+         [](const MetricInput& in) { return static_cast<double>(in.worker->stations); },
+         SF::mean_ci, true},
+        {"station_exposure", "s", IM::t_positive,
+         [](const MetricInput& in) { return in.worker->station_exposure; }, SF::mean_ci, true}}});
   return g;
 }
 
@@ -155,7 +198,9 @@ std::vector<std::string> summary_roots() {
 std::vector<MetricEntity> metric_entities(const Scenario& sc, MetricScope scope) {
   std::vector<MetricEntity> out;
   switch (scope) {
-    case MetricScope::run: out.push_back({}); break;
+    case MetricScope::run:
+      out.push_back({});
+      break;
     case MetricScope::activity:
       for (const auto& a : sc.activities) out.push_back({a.id});
       break;
@@ -190,7 +235,8 @@ MetricRef find_metric(std::string_view name) {
   const std::size_t dot = name.find('.');
   ref.group = find_group(name.substr(0, dot));
   if (!ref.group) return {};
-  const std::string_view rest = dot == std::string_view::npos ? std::string_view{} : name.substr(dot + 1);
+  const std::string_view rest =
+      dot == std::string_view::npos ? std::string_view{} : name.substr(dot + 1);
   if (ref.group->scope == MetricScope::run) {
     ref.figure = find_figure(*ref.group, rest);
   } else {
@@ -210,9 +256,11 @@ std::vector<std::string> metric_path_parts(std::string_view path) {
     // The figure is the last part naming one of the group's figures (or its
     // `_ci95`); the id is what stands between.
     const std::string_view rest = path.substr(dot + 1);
-    for (std::size_t cut = rest.rfind('.'); cut != std::string_view::npos && cut > 0; cut = rest.rfind('.', cut - 1)) {
+    for (std::size_t cut = rest.rfind('.'); cut != std::string_view::npos && cut > 0;
+         cut = rest.rfind('.', cut - 1)) {
       std::string_view field = rest.substr(cut + 1);
-      if (const std::size_t sub = field.find('.'); sub != std::string_view::npos) field = field.substr(0, sub);
+      if (const std::size_t sub = field.find('.'); sub != std::string_view::npos)
+        field = field.substr(0, sub);
       if (field.ends_with("_ci95")) field.remove_suffix(5);
       if (!find_figure(*g, field)) continue;
       parts = {std::string(g->name), std::string(rest.substr(0, cut))};
@@ -227,14 +275,16 @@ std::vector<std::string> metric_path_parts(std::string_view path) {
   }
   for (std::size_t begin = 0;;) {
     const std::size_t d = path.find('.', begin);
-    parts.emplace_back(path.substr(begin, d == std::string_view::npos ? std::string_view::npos : d - begin));
+    parts.emplace_back(
+        path.substr(begin, d == std::string_view::npos ? std::string_view::npos : d - begin));
     if (d == std::string_view::npos) break;
     begin = d + 1;
   }
   return parts;
 }
 
-std::map<std::string, double> replication_metrics(const Scenario& sc, const ReplicationResult& rep) {
+std::map<std::string, double> replication_metrics(const Scenario& sc,
+                                                  const ReplicationResult& rep) {
   TripTally all;
   std::map<std::string, TripTally> by_worker;
   for (const auto& w : sc.workers) by_worker[w.id].min_separation = kAbsent;
@@ -265,24 +315,31 @@ std::map<std::string, double> replication_metrics(const Scenario& sc, const Repl
   }
   const std::set<std::string> working = workers_with_stations(sc);
   std::map<std::string, double> out;
-  const auto add = [&](const MetricGroup& g, const std::string& id, const MetricInput& in, bool has_conditional) {
+  const auto add = [&](const MetricGroup& g, const std::string& id, const MetricInput& in,
+                       bool has_conditional) {
     for (const MetricDef& m : g.figures)
       if (!m.conditional || has_conditional) out[metric_name(g, id, m)] = m.value(in);
   };
   for (const MetricGroup& g : metric_groups()) {
     switch (g.scope) {
-      case MetricScope::run: add(g, "", {rep, all}, false); break;
+      case MetricScope::run:
+        add(g, "", {rep, all}, false);
+        break;
       case MetricScope::activity:
-        for (const auto& a : rep.activities) add(g, a.id, {.rep = rep, .all_trips = all, .activity = &a}, false);
+        for (const auto& a : rep.activities)
+          add(g, a.id, {.rep = rep, .all_trips = all, .activity = &a}, false);
         break;
       case MetricScope::fleet:
-        for (const auto& f : rep.fleets) add(g, f.id, {.rep = rep, .all_trips = all, .fleet = &f}, f.breaks_down);
+        for (const auto& f : rep.fleets)
+          add(g, f.id, {.rep = rep, .all_trips = all, .fleet = &f}, f.breaks_down);
         break;
       case MetricScope::equipment:
-        for (const auto& e : rep.equipment) add(g, e.id, {.rep = rep, .all_trips = all, .equipment = &e}, true);
+        for (const auto& e : rep.equipment)
+          add(g, e.id, {.rep = rep, .all_trips = all, .equipment = &e}, true);
         break;
       case MetricScope::resource:
-        for (const auto& x : rep.resources) add(g, x.id, {.rep = rep, .all_trips = all, .resource = &x}, false);
+        for (const auto& x : rep.resources)
+          add(g, x.id, {.rep = rep, .all_trips = all, .resource = &x}, false);
         break;
       case MetricScope::worker:
         for (const auto& [id, w] : by_worker)

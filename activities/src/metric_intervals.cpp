@@ -31,10 +31,14 @@ IntervalMethod interval_method(const std::string& metric) {
 
 std::string method_name(IntervalMethod m) {
   switch (m) {
-    case IntervalMethod::poisson: return "poisson-exact";
-    case IntervalMethod::wilson: return "wilson";
-    case IntervalMethod::t_unit: return "t-clipped-0-1";
-    case IntervalMethod::t_positive: return "t-clipped-0";
+    case IntervalMethod::poisson:
+      return "poisson-exact";
+    case IntervalMethod::wilson:
+      return "wilson";
+    case IntervalMethod::t_unit:
+      return "t-clipped-0-1";
+    case IntervalMethod::t_positive:
+      return "t-clipped-0";
   }
   return "t-clipped-0";
 }
@@ -42,11 +46,15 @@ std::string method_name(IntervalMethod m) {
 std::string method_note(IntervalMethod m) {
   switch (m) {
     case IntervalMethod::poisson:
-      return "count of events: exact Poisson (Garwood) interval of the mean count, widened to the Student-t "
+      return "count of events: exact Poisson (Garwood) interval of the mean count, widened to the "
+             "Student-t "
              "interval (clipped at 0) when the replications vary more than a Poisson count";
-    case IntervalMethod::wilson: return "share of replications: Wilson score interval";
-    case IntervalMethod::t_unit: return "fraction: Student-t interval of the mean, clipped to [0, 1]";
-    case IntervalMethod::t_positive: return "non-negative figure: Student-t interval of the mean, clipped at 0";
+    case IntervalMethod::wilson:
+      return "share of replications: Wilson score interval";
+    case IntervalMethod::t_unit:
+      return "fraction: Student-t interval of the mean, clipped to [0, 1]";
+    case IntervalMethod::t_positive:
+      return "non-negative figure: Student-t interval of the mean, clipped at 0";
   }
   return "";
 }
@@ -58,11 +66,14 @@ std::pair<double, double> poisson_mean_interval(double total, std::uint64_t n) {
 }
 
 std::pair<double, double> wilson_interval(double successes, std::uint64_t n) {
-  const double nn = static_cast<double>(n), p = std::clamp(successes / nn, 0.0, 1.0), z2 = kZ975 * kZ975;
+  const double nn = static_cast<double>(n), p = std::clamp(successes / nn, 0.0, 1.0),
+               z2 = kZ975 * kZ975;
   const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
-  const double half = kZ975 / (1.0 + z2 / nn) * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
+  const double half =
+      kZ975 / (1.0 + z2 / nn) * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
   // At p = 0 (or 1) the bound is 0 (or 1) exactly; rounding must not lift it past p.
-  return {p == 0.0 ? 0.0 : std::clamp(centre - half, 0.0, p), p == 1.0 ? 1.0 : std::clamp(centre + half, p, 1.0)};
+  return {p == 0.0 ? 0.0 : std::clamp(centre - half, 0.0, p),
+          p == 1.0 ? 1.0 : std::clamp(centre + half, p, 1.0)};
 }
 
 Stat summarise_metric(const std::string& metric, const std::vector<double>& values) {
@@ -70,7 +81,8 @@ Stat summarise_metric(const std::string& metric, const std::vector<double>& valu
   if (s.n < 2) return s;
   const IntervalMethod m = interval_method(metric);
   const double n = static_cast<double>(s.n);
-  const std::pair<double, double> t{std::max(0.0, s.lo), m == IntervalMethod::t_unit ? std::min(1.0, s.hi) : s.hi};
+  const std::pair<double, double> t{std::max(0.0, s.lo),
+                                    m == IntervalMethod::t_unit ? std::min(1.0, s.hi) : s.hi};
   std::pair<double, double> r = t;
   if (m == IntervalMethod::poisson) {
     const auto p = poisson_mean_interval(s.mean * n, s.n);

@@ -6,7 +6,8 @@
 #include <numbers>
 
 namespace sitesim::activities::detail {
-std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vector<std::string>* names,
+std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f,
+                                                       std::vector<std::string>* names,
                                                        std::vector<bool>* reverse) {
   if (!r_.expect_sequence(f, 2)) return std::nullopt;
   std::vector<Vec2> pts;
@@ -19,7 +20,8 @@ std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vect
       if (rev) {
         const Field inner = r_.child(pf, "reverse");
         if (pf.node.size() != 1 || !inner.present()) {
-          r_.diags().error(pf.node, pf.path, "a route point is [x, y], a name from site.points, or {reverse: POINT}");
+          r_.diags().error(pf.node, pf.path,
+                           "a route point is [x, y], a name from site.points, or {reverse: POINT}");
           ok = false;
           continue;
         }
@@ -39,8 +41,8 @@ std::optional<std::vector<Vec2>> ScenarioParser::route(const Field& f, std::vect
   return pts;
 }
 
-void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra,
-                                         bool equipment) {
+void ScenarioParser::check_in_free_space(const Field& f, const Vec2& p,
+                                         const std::vector<std::string>& extra, bool equipment) {
   if (!sc_.site.boundary.empty() && boundary_shape().locate(p) == planning::Side::outside) {
     r_.diags().error(f.node, f.path, "point lies outside the site boundary");
     return;
@@ -65,8 +67,9 @@ void ScenarioParser::check_route_free(const Field& f, const std::vector<Vec2>& r
     for (const std::size_t k : present_near(lo, hi, extra)) {
       const auto& o = sc_.site.obstacles[k];
       if (obstacle_shape(k).crosses_interior(leg)) {
-        r_.diags().error(f.node, f.path,
-                         "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
+        r_.diags().error(
+            f.node, f.path,
+            "leg " + std::to_string(i) + " of the route crosses obstacle '" + o.id + "'");
       }
     }
   }
@@ -77,7 +80,8 @@ void ScenarioParser::check_route_in_site(const Field& f, const std::vector<Vec2>
   if (sc_.site.boundary.empty()) return;
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
     if (!boundary_shape().covers(planning::Segment{route[i], route[i + 1]}))
-      r_.diags().error(f.node, f.path, "leg " + std::to_string(i) + " of the route leaves the site");
+      r_.diags().error(f.node, f.path,
+                       "leg " + std::to_string(i) + " of the route leaves the site");
   }
 }
 
@@ -91,13 +95,15 @@ void ScenarioParser::positive_numbers(const Field& entry,
     // `length`, `width`, `reach`, `jib`, ...) a length.
     const std::string name = key;
     const bool rate = name.size() > 5 && name.compare(name.size() - 5, 5, "_rate") == 0;
-    const Dimension dim = name.find("speed") != std::string::npos ? Dimension::speed : Dimension::length;
+    const Dimension dim =
+        name.find("speed") != std::string::npos ? Dimension::speed : Dimension::length;
     auto v = !r_.require(k) ? std::nullopt : rate ? r_.number(k) : r_.quantity(k, dim);
     if (v && r_.positive(k, *v)) *dest = *v;
   }
 }
 
-void ScenarioParser::body_shape(const Field& entry, const char* footprint_section, double& radius, std::optional<planning::BoxFootprint>& box) {
+void ScenarioParser::body_shape(const Field& entry, const char* footprint_section, double& radius,
+                                std::optional<planning::BoxFootprint>& box) {
   // Exactly one of a disk (`radius`) or an oriented box (`footprint`).
   const Field r = r_.child(entry, "radius"), fp = r_.child(entry, "footprint");
   if (r.present() && fp.present()) {
@@ -127,22 +133,27 @@ planning::DriveDynamics ScenarioParser::drive_dynamics(const Field& entry) {
   d.decel = read("decel");
   d.turn_rate = read("turn_rate") * std::numbers::pi / 180.0;  // deg/s in the file
   if (const Field k = r_.child(entry, "decel"); k.present() && !r_.child(entry, "accel").present())
-    r_.diags().error(k.node, k.path, "'decel' needs 'accel' (a vehicle without it changes speed at once)");
+    r_.diags().error(k.node, k.path,
+                     "'decel' needs 'accel' (a vehicle without it changes speed at once)");
   return d;
 }
 
-void ScenarioParser::reversing_zone(const Field& entry, const std::optional<planning::BoxFootprint>& box,
-                                    bool reverses, double& zone) {
+void ScenarioParser::reversing_zone(const Field& entry,
+                                    const std::optional<planning::BoxFootprint>& box, bool reverses,
+                                    double& zone) {
   const Field z = r_.child(entry, "reversing_zone");
   if (!z.present()) return;
   auto v = r_.quantity(z, Dimension::length);  // a length: units allowed
   if (!v || !r_.positive(z, *v)) return;
   if (!box) {
     // A disk has no rear: the zone is a box behind a box footprint.
-    r_.diags().error(z.node, z.path, "a reversing zone needs a box 'footprint' (a disk has no rear)");
+    r_.diags().error(z.node, z.path,
+                     "a reversing zone needs a box 'footprint' (a disk has no rear)");
     return;
   }
-  if (!reverses) r_.diags().warning(z.node, z.path, "no leg is driven backwards: the reversing zone never appears");
+  if (!reverses)
+    r_.diags().warning(z.node, z.path,
+                       "no leg is driven backwards: the reversing zone never appears");
   zone = *v;
 }
 
@@ -161,25 +172,32 @@ void ScenarioParser::equipment(const Field& f) {
     std::vector<bool> reverse;
     if (auto pts = r_.require(rt) ? route(rt, nullptr, &reverse) : std::nullopt) {
       q.route = *pts;
-      for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(rt, k), (*pts)[k], {}, true);
+      for (std::size_t k = 0; k < pts->size(); ++k)
+        check_in_free_space(r_.item(rt, k), (*pts)[k], {}, true);
     }
     if (const Field p = r_.child(e, "pattern"); p.present()) {
       if (auto v = r_.choice(p, {"once", "loop", "back-and-forth"}))
-        q.pattern = *v == "once" ? Pattern::once : *v == "loop" ? Pattern::loop : Pattern::back_and_forth;
+        q.pattern = *v == "once"   ? Pattern::once
+                    : *v == "loop" ? Pattern::loop
+                                   : Pattern::back_and_forth;
     }
-    if (reverse.size() == q.route.size() && std::find(reverse.begin(), reverse.end(), true) != reverse.end()) {
+    if (reverse.size() == q.route.size() &&
+        std::find(reverse.begin(), reverse.end(), true) != reverse.end()) {
       if (reverse.front() && q.pattern != Pattern::loop) {
         // Only a loop's closing leg arrives at the first point.
         r_.diags().error(r_.item(rt, 0).node, r_.item(rt, 0).path,
-                         "no leg arrives at the first point of a route that is not a loop: nothing to drive backwards");
+                         "no leg arrives at the first point of a route that is not a loop: nothing "
+                         "to drive backwards");
       }
       q.reverse = std::move(reverse);
     }
     reversing_zone(e, q.footprint, !q.reverse.empty(), q.reversing_zone);
     std::vector<Vec2> driven = q.route;
     if (!q.route.empty()) {
-      if (q.pattern == Pattern::loop) driven.push_back(q.route.front());  // the closing leg is driven too
-      check_route_in_site(rt, driven);  // obstacles: check_driven_routes, once the activities are read
+      if (q.pattern == Pattern::loop)
+        driven.push_back(q.route.front());  // the closing leg is driven too
+      check_route_in_site(rt,
+                          driven);  // obstacles: check_driven_routes, once the activities are read
     }
     if (const Field s = r_.child(e, "start"); s.present()) {
       if (auto v = r_.duration(s)) q.start = *v;
@@ -187,7 +205,9 @@ void ScenarioParser::equipment(const Field& f) {
     if (const Field u = r_.child(e, "until"); u.present()) {
       if (auto v = r_.duration(u)) {
         if (*v <= q.start) {
-          r_.diags().error(u.node, u.path, "must be after 'start' (got until " + fmt_seconds(*v) + ", start " + fmt_seconds(q.start) + ")");
+          r_.diags().error(u.node, u.path,
+                           "must be after 'start' (got until " + fmt_seconds(*v) + ", start " +
+                               fmt_seconds(q.start) + ")");
         }
         q.until = *v;
       }
@@ -195,7 +215,8 @@ void ScenarioParser::equipment(const Field& f) {
     if (const Field d = r_.child(e, "dwell"); d.present()) {
       if (auto v = r_.duration(d)) q.dwell = *v;
     }
-    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) q.breakdowns = breakdowns(bd, "equipment.*.breakdowns");
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present())
+      q.breakdowns = breakdowns(bd, "equipment.*.breakdowns");
     q.dynamics = drive_dynamics(e);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
@@ -208,7 +229,8 @@ void ScenarioParser::equipment(const Field& f) {
 
 void ScenarioParser::resources(const Field& f) {
   if (!f.node.IsMap()) {
-    r_.diags().error(f.node, f.path, "expected a map of name: {capacity: N}, found " + describe(f.node));
+    r_.diags().error(f.node, f.path,
+                     "expected a map of name: {capacity: N}, found " + describe(f.node));
     return;
   }
   r_.check_duplicate_keys(f);
@@ -237,10 +259,12 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   const Field backward = r_.child(f, "reverse");
   const Field delay = r_.child(f, "delay");
   const Field offsite = r_.child(f, "offsite");
-  const int kinds =
-      int(use.present()) + int(forward.present()) + int(backward.present()) + int(delay.present()) + int(offsite.present());
+  const int kinds = int(use.present()) + int(forward.present()) + int(backward.present()) +
+                    int(delay.present()) + int(offsite.present());
   if (kinds != 1) {
-    r_.diags().error(f.node, f.path, "a cycle step has exactly one of 'use', 'travel', 'reverse', 'delay' or 'offsite'");
+    r_.diags().error(
+        f.node, f.path,
+        "a cycle step has exactly one of 'use', 'travel', 'reverse', 'delay' or 'offsite'");
     return std::nullopt;
   }
   const Field& travel = backward.present() ? backward : forward;
@@ -282,8 +306,10 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   auto pts = route(travel, &step.route_names);
   if (!pts) return std::nullopt;
   step.route = *pts;
-  for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(travel, k), (*pts)[k], {}, true);
-  check_route_in_site(travel, *pts);  // obstacles: check_driven_routes, once the activities are read
+  for (std::size_t k = 0; k < pts->size(); ++k)
+    check_in_free_space(r_.item(travel, k), (*pts)[k], {}, true);
+  check_route_in_site(travel,
+                      *pts);  // obstacles: check_driven_routes, once the activities are read
   return step;
 }
 
@@ -294,7 +320,8 @@ std::optional<Breakdowns> ScenarioParser::breakdowns(const Field& f, const char*
   auto r = r_.require(repair) ? r_.distribution(repair) : std::nullopt;
   if (e && !(e->mean() > 0.0)) {
     // A unit would fail again and again without ever operating.
-    r_.diags().error(every.node, every.path, "the operating time between failures must have a positive mean");
+    r_.diags().error(every.node, every.path,
+                     "the operating time between failures must have a positive mean");
     return std::nullopt;
   }
   if (!e || !r) return std::nullopt;
@@ -312,7 +339,8 @@ void ScenarioParser::fleets(const Field& f) {
     const Field count = r_.child(e, "count");
     if (auto v = r_.require(count) ? r_.integer(count) : std::nullopt) {
       if (r_.positive(count, double(*v)) && *v > 100000) {
-        r_.diags().error(count.node, count.path, "must be at most 100000 (got " + std::to_string(*v) + ")");
+        r_.diags().error(count.node, count.path,
+                         "must be at most 100000 (got " + std::to_string(*v) + ")");
       }
       fl.count = *v;
     }
@@ -331,17 +359,19 @@ void ScenarioParser::fleets(const Field& f) {
         auto s = cycle_step(r_.item(cyc, k));
         if (!s) continue;
         if (s->kind == CycleStep::Kind::travel)
-          travels.push_back({r_.child(r_.item(cyc, k), s->reverse ? "reverse" : "travel"), s->route, 0,
-                             sc_.fleets.size(), fl.cycle.size()});
+          travels.push_back({r_.child(r_.item(cyc, k), s->reverse ? "reverse" : "travel"), s->route,
+                             0, sc_.fleets.size(), fl.cycle.size()});
         fl.cycle.push_back(*s);
       }
     }
-    if (const Field bd = r_.child(e, "breakdowns"); bd.present()) fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
+    if (const Field bd = r_.child(e, "breakdowns"); bd.present())
+      fl.breakdowns = breakdowns(bd, "fleets.*.breakdowns");
     fl.on_calendar = on_calendar(e);
     fl.dynamics = drive_dynamics(e);
-    reversing_zone(e, fl.footprint,
-                   std::any_of(fl.cycle.begin(), fl.cycle.end(), [](const CycleStep& c) { return c.reverse; }),
-                   fl.reversing_zone);
+    reversing_zone(
+        e, fl.footprint,
+        std::any_of(fl.cycle.begin(), fl.cycle.end(), [](const CycleStep& c) { return c.reverse; }),
+        fl.reversing_zone);
     // Kept even when invalid (the scenario is then rejected anyway), so that
     // references to it do not cascade into "unknown" errors.
     if (fl.id.empty()) continue;

@@ -42,10 +42,12 @@ YAML::Node step(const YAML::Node& node, const std::string& part) {
   if (!node.IsSequence()) return none;
   std::size_t index = 0;
   auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), index);
-  if (ec == std::errc() && ptr == part.data() + part.size()) return index < node.size() ? node[index] : none;
+  if (ec == std::errc() && ptr == part.data() + part.size())
+    return index < node.size() ? node[index] : none;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
-    if (item.IsMap() && item["id"] && item["id"].IsScalar() && item["id"].Scalar() == part) return item;
+    if (item.IsMap() && item["id"] && item["id"].IsScalar() && item["id"].Scalar() == part)
+      return item;
   }
   return none;
 }
@@ -102,7 +104,8 @@ std::vector<std::string> names_at(const Place& at, const YAML::Node& node) {
 // "unknown key 'K' (did you mean 'K2'?)": part `i` of the key is not there;
 // the suggestion replaces it by the nearest name there, and every later part
 // that names a key of the table by the nearest key of its section.
-std::string unknown_key(const std::vector<std::string>& parts, std::size_t i, const Place& at, const YAML::Node& node) {
+std::string unknown_key(const std::vector<std::string>& parts, std::size_t i, const Place& at,
+                        const YAML::Node& node) {
   const std::string key = joined(parts, 0, parts.size());
   const std::vector<std::string> names = names_at(at, node);
   const std::string best = closest_match(parts[i], names);
@@ -110,7 +113,8 @@ std::string unknown_key(const std::vector<std::string>& parts, std::size_t i, co
     std::string list;
     for (std::size_t k = 0; k < names.size() && k < 12; ++k) list += (k ? ", " : "") + names[k];
     if (names.size() > 12) list += ", ...";
-    const std::string where = i == 0 ? std::string("at the top level") : "under '" + joined(parts, 0, i) + "'";
+    const std::string where =
+        i == 0 ? std::string("at the top level") : "under '" + joined(parts, 0, i) + "'";
     return "unknown key '" + key + "': no '" + parts[i] + "' " + where +
            (list.empty() ? std::string() : " (there: " + list + ")");
   }
@@ -162,8 +166,10 @@ void apply_override(YAML::Node& root, const Override& o, Diagnostics& diags) {
       node[part] = YAML::Node(YAML::NodeType::Map);
       next.reset(node[part]);
     } else if (absent && k && last) {
-      diags.error_at({}, who, "'" + o.key + "' is " + (k->kind == KeyKind::entries ? "a list of entries" : "a map") +
-                                  ", not a single value");
+      diags.error_at({}, who,
+                     "'" + o.key + "' is " +
+                         (k->kind == KeyKind::entries ? "a list of entries" : "a map") +
+                         ", not a single value");
       return;
     } else if (!next.IsDefined()) {
       diags.error_at({}, who, unknown_key(parts, i, at, node));
@@ -173,8 +179,12 @@ void apply_override(YAML::Node& root, const Override& o, Diagnostics& diags) {
     node.reset(next);
   }
   if (!node.IsScalar()) {
-    diags.error_at({}, who, "'" + o.key + "' is not a single value (found a " +
-                                std::string(node.IsMap() ? "map" : node.IsSequence() ? "list" : "null") + ")");
+    diags.error_at({}, who,
+                   "'" + o.key + "' is not a single value (found a " +
+                       std::string(node.IsMap()        ? "map"
+                                   : node.IsSequence() ? "list"
+                                                       : "null") +
+                       ")");
     return;
   }
   // Assign through the node (yaml-cpp assignment writes into the document).

@@ -38,14 +38,17 @@ void ScenarioParser::warn_fast(const Field& entry, double speed, double limit, c
   const Field k = r_.child(entry, "speed");
   std::string msg = fig(speed) + " " + sc_.length_unit + "/s";
   if (sc_.length_unit != "m") msg += " (" + fig(speed * scale) + " m/s)";
-  r_.diags().warning(k.blame(), k.path,
-                     msg + " is faster than " + what + " (more than " + fig(limit) +
-                         " m/s); speeds are in length units per second, so check the unit (7 km/h is 1.944 m/s)");
+  r_.diags().warning(
+      k.blame(), k.path,
+      msg + " is faster than " + what + " (more than " + fig(limit) +
+          " m/s); speeds are in length units per second, so check the unit (7 km/h is 1.944 m/s)");
 }
 
 void ScenarioParser::warn_round_trip(const Field& trip, const Trip& t) {
   if (!t.from || !t.to || *t.from != *t.to) return;
-  const std::string where = t.from_name.empty() ? "[" + fig(t.from->x()) + ", " + fig(t.from->y()) + "]" : "'" + t.from_name + "'";
+  const std::string where = t.from_name.empty()
+                                ? "[" + fig(t.from->x()) + ", " + fig(t.from->y()) + "]"
+                                : "'" + t.from_name + "'";
   r_.diags().warning(trip.node, trip.path,
                      "the trip starts and ends at the same point (" + where +
                          "): it has no walk to plan; check 'from' and 'to'");

@@ -61,8 +61,8 @@ void QueueLine::push(planning::Trajectory& tr, double t, const Vec2& p) {
   k.push_back({t, p});
 }
 
-double QueueLine::drive(planning::Trajectory& tr, const std::vector<Vec2>& points, double speed, double start,
-                        double at, double drive) const {
+double QueueLine::drive(planning::Trajectory& tr, const std::vector<Vec2>& points, double speed,
+                        double start, double at, double drive) const {
   if (!cal_) {
     double t = start;
     for (std::size_t j = 0; j + 1 < points.size(); ++j) {
@@ -74,7 +74,8 @@ double QueueLine::drive(planning::Trajectory& tr, const std::vector<Vec2>& point
   // Leg by leg on the working clock: the unit stands through every gap.
   double t = at;
   for (std::size_t j = 0; j + 1 < points.size(); ++j)
-    t = working_leg(*cal_, t, points[j], points[j + 1], (points[j + 1] - points[j]).norm() / speed, tr.knots);
+    t = working_leg(*cal_, t, points[j], points[j + 1], (points[j + 1] - points[j]).norm() / speed,
+                    tr.knots);
   return t;
 }
 
@@ -100,7 +101,8 @@ void QueueLine::leave(double now, double speed) {
   members_.pop_front();
   const double now_clock = clock(now);
   cleared_ = now_clock + q_.spacing / speed;
-  double ahead_start = now_clock + q_.spacing / speed, ahead_ready = -std::numeric_limits<double>::infinity();
+  double ahead_start = now_clock + q_.spacing / speed,
+         ahead_ready = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < members_.size(); ++i) {
     Member& m = members_[i];
     const std::vector<Vec2> leg = queue_leg(q_, i);

@@ -80,8 +80,8 @@ class QueueLine {
   }
   /// Appends the drive through `points` from clock time `start` (elapsed
   /// `at`) taking `drive` on the clock; returns the elapsed arrival.
-  double drive(planning::Trajectory& tr, const std::vector<Vec2>& points, double speed, double start, double at,
-               double drive) const;
+  double drive(planning::Trajectory& tr, const std::vector<Vec2>& points, double speed,
+               double start, double at, double drive) const;
   const QueuePlace& q_;
   const WorkingCalendar* cal_;
   mutable double clock_at_ = 0.0, clock_ = 0.0;  // clock(clock_at_) == clock_

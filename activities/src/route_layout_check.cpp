@@ -35,18 +35,24 @@ double least(const Distribution& d) {
     case Distribution::Kind::fixed:
     case Distribution::Kind::uniform:
     case Distribution::Kind::triangular:
-    case Distribution::Kind::pert: return d.a;
-    default: return 0.0;  // exponential, normal (truncated at 0), lognormal
+    case Distribution::Kind::pert:
+      return d.a;
+    default:
+      return 0.0;  // exponential, normal (truncated at 0), lognormal
   }
 }
 
 double greatest(const Distribution& d) {
   switch (d.kind) {
-    case Distribution::Kind::fixed: return d.a;
-    case Distribution::Kind::uniform: return d.b;
+    case Distribution::Kind::fixed:
+      return d.a;
+    case Distribution::Kind::uniform:
+      return d.b;
     case Distribution::Kind::triangular:
-    case Distribution::Kind::pert: return d.c;
-    default: return kInf;
+    case Distribution::Kind::pert:
+      return d.c;
+    default:
+      return kInf;
   }
 }
 
@@ -96,8 +102,8 @@ class Timing {
       // A work activity waits for its fleet while another activity holds it.
       if (a.work && fleet_users[a.work->fleet] > 1) hi = kInf;
       start_[i] = {lo, hi, static_cast<int>(i), false};
-      finish_[i] = {a.duration ? lo + least(*a.duration) : lo, a.duration ? hi + greatest(*a.duration) : kInf,
-                    static_cast<int>(i), true};
+      finish_[i] = {a.duration ? lo + least(*a.duration) : lo,
+                    a.duration ? hi + greatest(*a.duration) : kInf, static_cast<int>(i), true};
       for (std::size_t j : succ_[i])
         if (--indeg[j] == 0) ready.push_back(j);
     }
@@ -160,7 +166,8 @@ void ScenarioParser::check_driven_routes() {
   std::vector<Changes> changes(sc_.site.obstacles.size());
   for (std::size_t i = 0; i < sc_.activities.size(); ++i) {
     const Activity& a = sc_.activities[i];
-    for (auto [effect, at] : {std::pair{&a.layout, timing.start(i)}, std::pair{&a.on_finish, timing.finish(i)}}) {
+    for (auto [effect, at] :
+         {std::pair{&a.layout, timing.start(i)}, std::pair{&a.on_finish, timing.finish(i)}}) {
       if (!timing.can_happen(at)) continue;
       for (const auto& id : effect->add)
         if (auto it = obstacle_index_.find(id); it != obstacle_index_.end()) {
@@ -168,32 +175,41 @@ void ScenarioParser::check_driven_routes() {
           changes[it->second].adders.push_back(i);
         }
       for (const auto& id : effect->remove)
-        if (auto it = obstacle_index_.find(id); it != obstacle_index_.end()) changes[it->second].removes.push_back(at);
+        if (auto it = obstacle_index_.find(id); it != obstacle_index_.end())
+          changes[it->second].removes.push_back(at);
     }
   }
   // Can obstacle k be present at some instant of [from, to]?
   auto may_be_present = [&](std::size_t k, const When& from, const When& to) {
     const Changes& c = changes[k];
-    const bool late = std::all_of(c.adds.begin(), c.adds.end(), [&](const When& a) { return timing.before(to, a); });
+    const bool late = std::all_of(c.adds.begin(), c.adds.end(),
+                                  [&](const When& a) { return timing.before(to, a); });
     if (!sc_.site.obstacles[k].initially_present && late) return false;
     for (const When& r : c.removes) {
       if (!timing.before(r, from)) continue;
       // Gone before the drive, unless an add may come after this removal.
-      if (std::all_of(c.adds.begin(), c.adds.end(), [&](const When& a) { return timing.before(a, r) || timing.before(to, a); }))
+      if (std::all_of(c.adds.begin(), c.adds.end(),
+                      [&](const When& a) { return timing.before(a, r) || timing.before(to, a); }))
         return false;
     }
     return true;
   };
-  auto ever_present = [&](std::size_t k) { return sc_.site.obstacles[k].initially_present || !changes[k].adds.empty(); };
+  auto ever_present = [&](std::size_t k) {
+    return sc_.site.obstacles[k].initially_present || !changes[k].adds.empty();
+  };
   auto how_present = [&](std::size_t k) -> std::string {
     const Obstacle& o = sc_.site.obstacles[k];
     std::string out = "obstacle '" + o.id + "' (site.obstacles[" + std::to_string(k) + "]";
-    if (o.mark.line > 0) out += " at line " + std::to_string(o.mark.line) + ", column " + std::to_string(o.mark.column);
+    if (o.mark.line > 0)
+      out +=
+          " at line " + std::to_string(o.mark.line) + ", column " + std::to_string(o.mark.column);
     out += ")";
     if (o.initially_present) return out + ", present from the start,";
     const Activity& a = sc_.activities[changes[k].adders.front()];
     out += ", which activity '" + a.id + "'";
-    if (a.mark.line > 0) out += " (line " + std::to_string(a.mark.line) + ", column " + std::to_string(a.mark.column) + ")";
+    if (a.mark.line > 0)
+      out += " (line " + std::to_string(a.mark.line) + ", column " + std::to_string(a.mark.column) +
+             ")";
     return out + " adds,";
   };
 
@@ -216,12 +232,14 @@ void ScenarioParser::check_driven_routes() {
       const bool repeats = e.pattern != Pattern::once;
       // Acceleration, turns and speed zones only make a leg end later than
       // at constant speed: its window then runs to the end (conservative).
-      const bool slower = e.dynamics.accelerates() || e.dynamics.turn_rate > 0.0 || !sc_.site.zones.empty();
+      const bool slower =
+          e.dynamics.accelerates() || e.dynamics.turn_rate > 0.0 || !sc_.site.zones.empty();
       for (std::size_t i = 0; i + 1 < d.points.size(); ++i) {
         const double drive = (d.points[i + 1] - d.points[i]).norm() / e.speed;
         // Repairs push the rest of a failing body's motion later, up to `until`.
-        const double t0 = repeats ? e.start : t,
-                     t1 = repeats || e.breakdowns || slower ? end : std::min(end, t + e.dwell + drive);
+        const double t0 = repeats ? e.start : t, t1 = repeats || e.breakdowns || slower
+                                                          ? end
+                                                          : std::min(end, t + e.dwell + drive);
         if (t0 < end) per_leg[i].push_back({When{t0, t0}, When{t1, t1}});
         t += e.dwell + drive;
       }
@@ -248,33 +266,41 @@ void ScenarioParser::check_driven_routes() {
           break;
         }
       }
-      const bool first_travel = std::none_of(fl.cycle.begin(), fl.cycle.begin() + static_cast<std::ptrdiff_t>(d.step),
-                                             [](const CycleStep& s) { return s.kind == CycleStep::Kind::travel; });
+      const bool first_travel =
+          std::none_of(fl.cycle.begin(), fl.cycle.begin() + static_cast<std::ptrdiff_t>(d.step),
+                       [](const CycleStep& s) { return s.kind == CycleStep::Kind::travel; });
       const Field first = r_.item(d.route, 0);
       if (first_travel && fl.start_at != d.points.front())
         legs.push_back({fl.start_at, d.points.front(), std::string::npos, first,
                         "the drive from start_at to the route's first point"});
-      if (before_step && *before_step != d.points.front() && !(first_travel && *before_step == fl.start_at))
-        legs.push_back({*before_step, d.points.front(), std::string::npos, first,
-                        "the drive from the previous travel step's last point to the route's first point"});
+      if (before_step && *before_step != d.points.front() &&
+          !(first_travel && *before_step == fl.start_at))
+        legs.push_back(
+            {*before_step, d.points.front(), std::string::npos, first,
+             "the drive from the previous travel step's last point to the route's first point"});
     }
     for (std::size_t i = 0; i + 1 < d.points.size(); ++i) {
-      const std::size_t at = i + 1 < d.route.node.size() ? i : d.route.node.size() - 1;  // a loop's closing leg
-      legs.push_back({d.points[i], d.points[i + 1], d.fleet == std::string::npos ? i : std::string::npos,
-                      r_.item(d.route, at), "leg " + std::to_string(i) + " of the route"});
+      const std::size_t at =
+          i + 1 < d.route.node.size() ? i : d.route.node.size() - 1;  // a loop's closing leg
+      legs.push_back({d.points[i], d.points[i + 1],
+                      d.fleet == std::string::npos ? i : std::string::npos, r_.item(d.route, at),
+                      "leg " + std::to_string(i) + " of the route"});
     }
     for (const Leg& leg : legs) {
       const Drives& drives = leg.drives == std::string::npos ? fleet_drives : per_leg[leg.drives];
       if (drives.empty() || leg.a == leg.b) continue;
       const planning::Segment seg{leg.a, leg.b};
       for (const std::size_t k : obstacles_near(leg.a.cwiseMin(leg.b), leg.a.cwiseMax(leg.b))) {
-        if (!ever_present(k) || sc_.site.obstacles[k].workers_only) continue;  // equipment may drive there
-        const bool present = std::any_of(drives.begin(), drives.end(),
-                                         [&](const auto& w) { return may_be_present(k, w.first, w.second); });
+        if (!ever_present(k) || sc_.site.obstacles[k].workers_only)
+          continue;  // equipment may drive there
+        const bool present = std::any_of(drives.begin(), drives.end(), [&](const auto& w) {
+          return may_be_present(k, w.first, w.second);
+        });
         if (!present) continue;
         if (obstacle_shape(k).crosses_interior(seg))
-          r_.diags().error(leg.at.node, leg.at.path,
-                           leg.name + " crosses " + how_present(k) + " while the leg may be driven");
+          r_.diags().error(
+              leg.at.node, leg.at.path,
+              leg.name + " crosses " + how_present(k) + " while the leg may be driven");
       }
     }
   }

@@ -35,7 +35,7 @@ struct Replication {
   ScheduleOutcome outcome;
   std::vector<TripRequest> trips;
   std::unique_ptr<detail::BodyTimeline> bodies;
-  std::vector<EquipmentRecord> equipment;  // failures of equipment with breakdowns
+  std::vector<EquipmentRecord> equipment;        // failures of equipment with breakdowns
   std::vector<detail::PlannedStation> stations;  // stationary work, evaluated
 };
 
@@ -81,32 +81,38 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
       // On the calendar: an explicit trajectory with its stands outside working time.
       std::optional<engine::RandomStream> failures;
       if (e.breakdowns)
-        failures = engine::make_stream(seed, static_cast<std::uint64_t>(number), "breakdowns/equipment/" + e.id);
-      detail::FailingMotion m =
-          detail::calendar_equipment(*sc.calendar, e, sc.run.horizon, failures ? &*failures : nullptr);
+        failures = engine::make_stream(seed, static_cast<std::uint64_t>(number),
+                                       "breakdowns/equipment/" + e.id);
+      detail::FailingMotion m = detail::calendar_equipment(*sc.calendar, e, sc.run.horizon,
+                                                           failures ? &*failures : nullptr);
       if (e.breakdowns) rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
-      bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
+      bodies.push_back(
+          {{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
       bodies.back().body.reversing_zone = e.reversing_zone;
       continue;
     }
     if (!e.breakdowns) {
-      bodies.push_back({{e.id, e.radius, {}, e.footprint, heading}, planning::RouteTimeline(route_motion(sc, e), sc.run.horizon)});
+      bodies.push_back({{e.id, e.radius, {}, e.footprint, heading},
+                        planning::RouteTimeline(route_motion(sc, e), sc.run.horizon)});
       planning::set_drive_allowances(bodies.back().body, e.dynamics);
       bodies.back().body.reversing_zone = e.reversing_zone;
       continue;
     }
     // Its own stream, made only for a body that fails: other streams keep their draws.
-    engine::RandomStream failures =
-        engine::make_stream(seed, static_cast<std::uint64_t>(number), "breakdowns/equipment/" + e.id);
-    detail::FailingMotion m = detail::failing_motion(e, failures, sc.run.horizon, speed_zones(sc.site));
+    engine::RandomStream failures = engine::make_stream(seed, static_cast<std::uint64_t>(number),
+                                                        "breakdowns/equipment/" + e.id);
+    detail::FailingMotion m =
+        detail::failing_motion(e, failures, sc.run.horizon, speed_zones(sc.site));
     rep.equipment.push_back({e.id, m.breakdowns, m.repair_time});
-    bodies.push_back({{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
+    bodies.push_back(
+        {{e.id, e.radius, std::move(m.trajectory), e.footprint, heading}, std::nullopt});
     planning::set_drive_allowances(bodies.back().body, e.dynamics);
     bodies.back().body.reversing_zone = e.reversing_zone;
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   for (const MachineEntry& m : sc.machines) {
-    for (auto& b : planning::machine_bodies(m.id, detail::build_machine(m, rep.outcome), 0.0, sc.run.horizon))
+    for (auto& b :
+         planning::machine_bodies(m.id, detail::build_machine(m, rep.outcome), 0.0, sc.run.horizon))
       bodies.push_back({std::move(b), std::nullopt});
   }
   // Workers standing at a point are bodies for the others' trips (after the
@@ -114,7 +120,8 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   const std::vector<detail::StationRequest> stations = detail::list_stations(sc, rep.outcome);
   std::vector<std::string> owners;
   detail::add_station_bodies(sc, stations, bodies, owners);
-  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies), rep.outcome.offsite_point, std::move(owners));
+  rep.bodies = std::make_unique<detail::BodyTimeline>(std::move(bodies), rep.outcome.offsite_point,
+                                                      std::move(owners));
   for (std::size_t k = 0; k < stations.size(); ++k) {
     rep.stations.push_back(detail::evaluate_station(sc, stations[k], *rep.bodies));
     rep.stations.back().record.index = static_cast<std::int64_t>(k);
@@ -125,12 +132,13 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
 
 /// The time windows the report's replay reads: each trip, `pad` s either
 /// side, merged (sorted, disjoint); without trips, the first hour.
-std::vector<std::pair<double, double>> replay_windows(const std::vector<detail::PlannedTrip>& planned,
-                                                      double makespan, double pad) {
+std::vector<std::pair<double, double>> replay_windows(
+    const std::vector<detail::PlannedTrip>& planned, double makespan, double pad) {
   std::vector<std::pair<double, double>> ws;
   for (const auto& p : planned) {
     const TripRecord& t = p.record;
-    ws.emplace_back(std::max(0.0, t.depart - pad), std::max({t.depart, t.arrive, t.naive_arrive}) + pad);
+    ws.emplace_back(std::max(0.0, t.depart - pad),
+                    std::max({t.depart, t.arrive, t.naive_arrive}) + pad);
   }
   if (ws.empty()) ws.emplace_back(0.0, std::min(std::max(makespan, 1.0), 3600.0));
   std::sort(ws.begin(), ws.end());
@@ -149,7 +157,8 @@ std::vector<std::pair<double, double>> replay_windows(const std::vector<detail::
 /// knots (with the one before and after it); a knot two windows share, or
 /// one older than the last kept, is the same knot of the one motion and is
 /// kept once.
-planning::Trajectory windowed(const planning::RouteTimeline& route, const std::vector<std::pair<double, double>>& ws) {
+planning::Trajectory windowed(const planning::RouteTimeline& route,
+                              const std::vector<std::pair<double, double>>& ws) {
   planning::Trajectory out;
   for (const auto& [t0, t1] : ws) {
     for (const planning::Knot& k : route.window(t0, t1).knots) {
@@ -181,7 +190,8 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
   // The report's replay and equipment.csv read bodies only around trips:
   // scripted equipment gets the knots of those windows from its period, never the horizon's.
   const auto windows = replay_windows(planned, o.makespan, options.replay_pad);
-  if (options.body_knots) rr.body_knots = detail::body_knots(*rep.bodies, windows);  // no standing workers
+  if (options.body_knots)
+    rr.body_knots = detail::body_knots(*rep.bodies, windows);  // no standing workers
   for (auto& st : rep.stations) {
     rr.stations.push_back(std::move(st.record));
     for (auto& c : st.conflicts) rr.station_conflicts.push_back(std::move(c));
@@ -194,9 +204,11 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
         rr.bodies.push_back(e.body);
         continue;
       }
-      rr.bodies.push_back({e.body.id, e.body.radius, windowed(*e.route, windows), e.body.box,
-                           e.body.box && !windows.empty() ? std::optional(detail::heading_before(e.body, &*e.route, windows.front().first))
-                                                          : std::nullopt});
+      rr.bodies.push_back(
+          {e.body.id, e.body.radius, windowed(*e.route, windows), e.body.box,
+           e.body.box && !windows.empty()
+               ? std::optional(detail::heading_before(e.body, &*e.route, windows.front().first))
+               : std::nullopt});
       rr.bodies.back().slack = e.body.slack;
       rr.bodies.back().turns_in_place = e.body.turns_in_place;
       rr.bodies.back().reversing_zone = e.body.reversing_zone;
@@ -213,7 +225,8 @@ ReplicationResult finish(Replication& rep, std::vector<detail::PlannedTrip>& pla
 /// Trip number `t` of a scheduled replication, as trips.csv numbers it.
 detail::PlannedTrip plan_numbered(const Scenario& sc, const Replication& rep, std::size_t t,
                                   planning::RoadmapCache& cache) {
-  detail::PlannedTrip p = detail::plan_trip(sc, rep.trips[t], rep.outcome.epochs, *rep.bodies, cache);
+  detail::PlannedTrip p =
+      detail::plan_trip(sc, rep.trips[t], rep.outcome.epochs, *rep.bodies, cache);
   p.record.index = static_cast<std::int64_t>(t);
   for (auto& c : p.conflicts) c.trip = static_cast<std::int64_t>(t);
   return p;
@@ -227,9 +240,9 @@ planning::RoadmapCache layout_cache(const Scenario& sc) {
 }
 
 /// Every trip of a batch planned on `jobs` threads; results by replication and trip index.
-std::vector<std::vector<detail::PlannedTrip>> plan_batch(const Scenario& sc, const std::vector<Replication>& reps,
-                                                         planning::RoadmapCache& cache, int jobs,
-                                                         const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<std::vector<detail::PlannedTrip>> plan_batch(
+    const Scenario& sc, const std::vector<Replication>& reps, planning::RoadmapCache& cache,
+    int jobs, const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<std::pair<std::size_t, std::size_t>> work;
   for (std::size_t r = 0; r < reps.size(); ++r)
     for (std::size_t t = 0; t < reps[r].trips.size(); ++t) work.emplace_back(r, t);
@@ -259,9 +272,12 @@ Stat summarise_present(const std::vector<double>& values) {
 
 std::string to_string(planning::PlanStatus status) {
   switch (status) {
-    case planning::PlanStatus::safe: return "safe";
-    case planning::PlanStatus::unavoidable: return "unavoidable";
-    case planning::PlanStatus::unreachable: return "unreachable";
+    case planning::PlanStatus::safe:
+      return "safe";
+    case planning::PlanStatus::unavoidable:
+      return "unavoidable";
+    case planning::PlanStatus::unreachable:
+      return "unreachable";
   }
   return "unreachable";
 }
@@ -281,13 +297,15 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
     // 1. The schedules (discrete-event model), one per replication.
     std::vector<Replication> reps(static_cast<std::size_t>(count));
     parallel_for(reps.size(), options.jobs, [&](std::size_t i) {
-      reps[i] = schedule(sc, seed, options.first_replication + first + static_cast<int>(i), options.trace);
+      reps[i] = schedule(sc, seed, options.first_replication + first + static_cast<int>(i),
+                         options.trace);
     });
     // 2. Every trip of the batch, planned against known motion.
     // One batch: progress in trips, as before; several: in replications.
     const bool one_batch = count == n;
-    auto planned = plan_batch(sc, reps, cache, options.jobs,
-                              one_batch ? options.progress : std::function<void(std::size_t, std::size_t)>{});
+    auto planned =
+        plan_batch(sc, reps, cache, options.jobs,
+                   one_batch ? options.progress : std::function<void(std::size_t, std::size_t)>{});
     // 3. Handed on in replication order.
     for (std::size_t r = 0; r < reps.size(); ++r) {
       const int index = first + static_cast<int>(r);
@@ -300,7 +318,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
       reps[r] = Replication{};
       planned[r].clear();
       sink(std::move(rr));
-      if (!one_batch && options.progress) options.progress(static_cast<std::size_t>(index + 1), static_cast<std::size_t>(n));
+      if (!one_batch && options.progress)
+        options.progress(static_cast<std::size_t>(index + 1), static_cast<std::size_t>(n));
     }
   }
   out.metrics = metrics.summarise();
@@ -309,7 +328,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
   std::vector<ReplicationResult> reps;
-  RunResult out = run_scenario(sc, options, [&](ReplicationResult&& r) { reps.push_back(std::move(r)); });
+  RunResult out =
+      run_scenario(sc, options, [&](ReplicationResult&& r) { reps.push_back(std::move(r)); });
   // Every record names the layouts of the whole run, as the last one does.
   for (auto& r : reps) r.roadmaps = reps.empty() ? 0 : reps.back().roadmaps;
   out.replications = std::move(reps);

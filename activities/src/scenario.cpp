@@ -6,13 +6,20 @@ namespace sitesim::activities {
 
 double Distribution::mean() const {
   switch (kind) {
-    case Kind::fixed: return a;
-    case Kind::exponential: return a;
-    case Kind::uniform: return 0.5 * (a + b);
-    case Kind::triangular: return (a + b + c) / 3.0;
-    case Kind::normal: return a;
-    case Kind::lognormal: return a;
-    case Kind::pert: return (a + 4.0 * b + c) / 6.0;
+    case Kind::fixed:
+      return a;
+    case Kind::exponential:
+      return a;
+    case Kind::uniform:
+      return 0.5 * (a + b);
+    case Kind::triangular:
+      return (a + b + c) / 3.0;
+    case Kind::normal:
+      return a;
+    case Kind::lognormal:
+      return a;
+    case Kind::pert:
+      return (a + 4.0 * b + c) / 6.0;
   }
   return a;
 }
@@ -40,7 +47,11 @@ const T* find_by_id(const std::vector<T>& items, const std::string& id) {
 
 const Worker* Scenario::worker(const std::string& id) const { return find_by_id(workers, id); }
 const Fleet* Scenario::fleet(const std::string& id) const { return find_by_id(fleets, id); }
-const ResourceSpec* Scenario::resource(const std::string& id) const { return find_by_id(resources, id); }
-const Activity* Scenario::activity(const std::string& id) const { return find_by_id(activities, id); }
+const ResourceSpec* Scenario::resource(const std::string& id) const {
+  return find_by_id(resources, id);
+}
+const Activity* Scenario::activity(const std::string& id) const {
+  return find_by_id(activities, id);
+}
 
 }  // namespace sitesim::activities

@@ -70,12 +70,14 @@ class ScenarioParser {
   };
   void drawn_site(const Field& site);
   std::optional<DxfLayers> dxf_layers(const Field& f);
-  std::optional<double> dxf_scale(const Field& site, const Field& dxf, const DxfDrawing& d, const std::string& shown);
+  std::optional<double> dxf_scale(const Field& site, const Field& dxf, const DxfDrawing& d,
+                                  const std::string& shown);
   bool dxf_layers_exist(const DxfLayers& l, const DxfDrawing& d, const std::string& shown);
   std::optional<Polygon> drawn_polygon(const DrawnSite& s, const DxfShape& shape);
   bool drawn_boundary(const DrawnSite& s);
   void drawn_obstacles(const DrawnSite& s);
-  void add_drawn_obstacle(const DrawnSite& s, const std::string& id, const DxfRef& named_by, const Polygon& poly);
+  void add_drawn_obstacle(const DrawnSite& s, const std::string& id, const DxfRef& named_by,
+                          const Polygon& poly);
   void drawn_points(const DrawnSite& s);
   void drawn_ignored(const DrawnSite& s);
   bool drawn_obstacle_entry(const Field& of);
@@ -100,12 +102,13 @@ class ScenarioParser {
   std::optional<std::vector<Vec2>> route(const Field& f, std::vector<std::string>* names = nullptr,
                                          std::vector<bool>* reverse = nullptr);
   /// `reversing_zone` of an equipment or fleet entry: positive, only with a box footprint.
-  void reversing_zone(const Field& entry, const std::optional<planning::BoxFootprint>& box, bool reverses,
-                      double& zone);
+  void reversing_zone(const Field& entry, const std::optional<planning::BoxFootprint>& box,
+                      bool reverses, double& zone);
   /// `equipment`: a point of a body's route, which worker no-go areas (`for: workers`) do not block.
-  void check_in_free_space(const Field& f, const Vec2& p, const std::vector<std::string>& extra_present,
-                           bool equipment = false);
-  void check_route_free(const Field& f, const std::vector<Vec2>& route, const std::vector<std::string>& extra_present = {});
+  void check_in_free_space(const Field& f, const Vec2& p,
+                           const std::vector<std::string>& extra_present, bool equipment = false);
+  void check_route_free(const Field& f, const std::vector<Vec2>& route,
+                        const std::vector<std::string>& extra_present = {});
   /// Every leg of `route` inside the site boundary (obstacles aside).
   void check_route_in_site(const Field& f, const std::vector<Vec2>& route);
   // queue_reader.cpp: resources' queues in line and off-site cycle steps
@@ -118,11 +121,11 @@ class ScenarioParser {
   // every obstacle that can be present while they are driven (checked once
   // the activities, which add and remove obstacles, are read).
   struct DrivenRoute {
-    Field route;               ///< the `route` or `travel` key; its items are the points
-    std::vector<Vec2> points;  ///< as driven: a loop's closing leg appended
-    std::size_t equipment = 0; ///< index into sc_.equipment (fleet == npos)
+    Field route;                ///< the `route` or `travel` key; its items are the points
+    std::vector<Vec2> points;   ///< as driven: a loop's closing leg appended
+    std::size_t equipment = 0;  ///< index into sc_.equipment (fleet == npos)
     std::size_t fleet = std::string::npos;  ///< index into sc_.fleets
-    std::size_t step = 0;      ///< fleets: the step's index in the cycle
+    std::size_t step = 0;                   ///< fleets: the step's index in the cycle
   };
   void check_driven_routes();
   // plausibility_reader.cpp: warnings for values that are allowed but unlikely
@@ -148,7 +151,8 @@ class ScenarioParser {
   void check_cycles(const Field& f, const std::string& source = "");
   // schedule_import_reader.cpp: schedule.import
   void schedule(const Field& f);
-  void imported_activities(const Field& f, const Field& import, const std::string& name, const ImportedSchedule& plan, bool days);
+  void imported_activities(const Field& f, const Field& import, const std::string& name,
+                           const ImportedSchedule& plan, bool days);
   // calendar_reader.cpp
   void calendar(const Field& f);
   std::optional<DaySpan> day_span(const Field& f);
@@ -183,11 +187,13 @@ class ScenarioParser {
     const Field id = r_.child(entry, "id");
     auto v = r_.require(id) ? r_.id(id) : std::nullopt;
     if (!v) return {};
-    if (!ids_[kind].add(*v)) r_.diags().error(id.node, id.path, std::string("duplicate ") + kind + " id '" + *v + "'");
+    if (!ids_[kind].add(*v))
+      r_.diags().error(id.node, id.path, std::string("duplicate ") + kind + " id '" + *v + "'");
     return *v;
   }
   /// Reads the required, positive numbers `keys` of the map `entry` into their destinations.
-  void positive_numbers(const Field& entry, std::initializer_list<std::pair<const char*, double*>> keys);
+  void positive_numbers(const Field& entry,
+                        std::initializer_list<std::pair<const char*, double*>> keys);
 
   /// The reference `name` exists among `ids`; records an error with a hint otherwise.
   bool known(const Field& f, const std::string& name, const IdList& ids, const char* what);
@@ -199,7 +205,8 @@ class ScenarioParser {
   /// their order, then the initial ones by index) whose bounding boxes meet
   /// the box [lo, hi]: the only candidates of a point or leg test (an R-tree of all obstacles' boxes, built on first
   /// use), so points x obstacles is never scanned.
-  std::vector<std::size_t> present_near(const Vec2& lo, const Vec2& hi, const std::vector<std::string>& extra,
+  std::vector<std::size_t> present_near(const Vec2& lo, const Vec2& hi,
+                                        const std::vector<std::string>& extra,
                                         bool equipment = false);
   /// Every obstacle, present or not, whose bounding box meets [lo, hi], by index.
   std::vector<std::size_t> obstacles_near(const Vec2& lo, const Vec2& hi);
@@ -208,7 +215,8 @@ class ScenarioParser {
   Scenario& sc_;
   /// Ids read so far, by kind ("obstacle", "resource", "equipment", "fleet", "worker", "activity").
   std::map<std::string, IdList> ids_;
-  std::unordered_map<std::string, std::size_t> obstacle_index_;  ///< id -> index into site.obstacles
+  std::unordered_map<std::string, std::size_t>
+      obstacle_index_;  ///< id -> index into site.obstacles
   std::unique_ptr<planning::PolygonIndex> boundary_shape_;
   std::vector<std::unique_ptr<planning::PolygonIndex>> obstacle_shapes_;
   struct ObstacleBoxes;
@@ -222,7 +230,8 @@ class ScenarioParser {
   std::unordered_map<std::string, int> imported_lines_;
   /// The YAML entry of sc_.activities[a]: activities[a], or its schedule.map entry.
   Field activity_entry(const Field& top, std::size_t a) {
-    if (auto it = imported_entries_.find(sc_.activities[a].id); it != imported_entries_.end()) return it->second;
+    if (auto it = imported_entries_.find(sc_.activities[a].id); it != imported_entries_.end())
+      return it->second;
     return r_.item(r_.child(top, "activities"), a);
   }
   /// Obstacles and points drawn in site.dxf: id -> the entity, for messages.

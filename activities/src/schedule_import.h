@@ -15,13 +15,13 @@ namespace sitesim::activities::detail {
 /// A finish-to-start link from `id`'s finish, `lag` working seconds later.
 struct ImportedLink {
   std::string id;
-  double lag = 0.0;             ///< working seconds, >= 0
+  double lag = 0.0;                ///< working seconds, >= 0
   double lag_hours_per_day = 8.0;  ///< of the calendar the lag is counted in
 };
 
 struct ImportedActivity {
-  std::string id;    ///< the sitesim id: MSPDI UID, P6 Id
-  std::string name;  ///< the tool's name of it, for messages
+  std::string id;              ///< the sitesim id: MSPDI UID, P6 Id
+  std::string name;            ///< the tool's name of it, for messages
   double duration = 0.0;       ///< working seconds
   double hours_per_day = 8.0;  ///< working hours per day of its calendar
   bool milestone = false;

@@ -23,19 +23,22 @@ void ScenarioParser::schedule(const Field& f) {
     // clock: days already spreads the working hours over whole days.
     if (days && sc_.calendar) {
       r_.diags().error(clk.node, clk.path,
-                       "'clock: days' folds working time into days, which the top-level 'calendar' already models; "
+                       "'clock: days' folds working time into days, which the top-level 'calendar' "
+                       "already models; "
                        "use 'clock: working' with a calendar");
       ok = false;
     }
   }
   if (map.present() && !map.node.IsMap()) {
     r_.diags().error(map.node, map.path,
-                     "expected a map of activity id: {work, layout, on_finish, trips}, found " + describe(map.node));
+                     "expected a map of activity id: {work, layout, on_finish, trips}, found " +
+                         describe(map.node));
     ok = false;
   }
   if (!name || !format || !ok) return;
   namespace fs = std::filesystem;
-  const fs::path path = fs::path(*name).is_absolute() ? fs::path(*name) : fs::path(sc_.file).parent_path() / *name;
+  const fs::path path =
+      fs::path(*name).is_absolute() ? fs::path(*name) : fs::path(sc_.file).parent_path() / *name;
   std::string error;
   auto doc = read_xml(path.string(), error);
   if (!doc) {
@@ -51,10 +54,12 @@ void ScenarioParser::schedule(const Field& f) {
   imported_activities(map, imp, *name, *plan, days);
 }
 
-void ScenarioParser::imported_activities(const Field& map, const Field& imp, const std::string& name,
-                                         const ImportedSchedule& plan, bool days) {
+void ScenarioParser::imported_activities(const Field& map, const Field& imp,
+                                         const std::string& name, const ImportedSchedule& plan,
+                                         bool days) {
   const auto fail = [&](int line, const std::string& msg) {
-    r_.diags().error(imp.node, imp.path, name + ": " + (line > 0 ? "line " + std::to_string(line) + ": " : "") + msg);
+    r_.diags().error(imp.node, imp.path,
+                     name + ": " + (line > 0 ? "line " + std::to_string(line) + ": " : "") + msg);
   };
   IdList& ids = ids_["activity"];
   std::unordered_map<std::string, int> line_of;
@@ -64,7 +69,8 @@ void ScenarioParser::imported_activities(const Field& map, const Field& imp, con
       continue;
     }
     if (!ids.add(a.id)) {
-      fail(a.line, "duplicate activity id '" + a.id + "' (also at line " + std::to_string(line_of[a.id]) + ")");
+      fail(a.line, "duplicate activity id '" + a.id + "' (also at line " +
+                       std::to_string(line_of[a.id]) + ")");
       continue;
     }
     line_of[a.id] = a.line;
@@ -115,7 +121,8 @@ void ScenarioParser::imported_activities(const Field& map, const Field& imp, con
     }
     const double d = on_clock(ia.duration, ia.hours_per_day);
     if (d > 1e12 || (d > 0.0 && d < 1e-12)) {
-      fail(ia.line, "activity " + ia.id + ": its duration (" + fmt_seconds(d) + ") is outside 0 or 1e-12 to 1e12 s");
+      fail(ia.line, "activity " + ia.id + ": its duration (" + fmt_seconds(d) +
+                        ") is outside 0 or 1e-12 to 1e12 s");
       ok = false;
     }
     if (auto it = extra.find(ia.id); it != extra.end()) {

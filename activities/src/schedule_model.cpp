@@ -37,14 +37,14 @@ struct Unit {
   Vec2 pos;
   std::optional<Vec2> heading;  // of its last travel (a driven fleet turns from it)
   planning::Trajectory trajectory;
-  double busy = 0.0;  // s travelling, served or in delays (not queueing)
+  double busy = 0.0;        // s travelling, served or in delays (not queueing)
   double busy_until = 0.0;  // end of the step in progress (busy is counted ahead to it)
   std::unique_ptr<engine::RandomStream> rng;
   // Breakdowns only (the stream stays null without them):
   std::unique_ptr<engine::RandomStream> failures;  // own stream: `every` and `repair` draws
-  double to_failure = 0.0;    // operating time left before the next failure
+  double to_failure = 0.0;                         // operating time left before the next failure
   std::int64_t breakdowns = 0;
-  double repair_time = 0.0;   // counted ahead to repair_until
+  double repair_time = 0.0;  // counted ahead to repair_until
   double repair_until = 0.0;
   std::size_t repair_activity = 0;  // the activity whose work the last repair interrupted
 };
@@ -52,8 +52,8 @@ struct Unit {
 struct FleetState {
   std::vector<Unit> units;
   std::int64_t cycles = 0;
-  double active = 0.0;  // s the fleet spent working for activities
-  std::optional<double> working_since;  // start of the activity using it now
+  double active = 0.0;                     // s the fleet spent working for activities
+  std::optional<double> working_since;     // start of the activity using it now
   std::unique_ptr<engine::Resource> lock;  // one activity at a time uses the fleet
 };
 
@@ -73,11 +73,12 @@ class ScheduleModel {
         Unit unit;
         unit.pos = f.start_at;
         unit.trajectory.knots.push_back({0.0, f.start_at});
-        unit.rng = std::make_unique<engine::RandomStream>(
-            engine::make_stream(seed, static_cast<std::uint64_t>(rep), "fleet/" + f.id + "/" + std::to_string(u)));
+        unit.rng = std::make_unique<engine::RandomStream>(engine::make_stream(
+            seed, static_cast<std::uint64_t>(rep), "fleet/" + f.id + "/" + std::to_string(u)));
         if (f.breakdowns) {
-          unit.failures = std::make_unique<engine::RandomStream>(engine::make_stream(
-              seed, static_cast<std::uint64_t>(rep), "breakdowns/" + f.id + "/" + std::to_string(u)));
+          unit.failures = std::make_unique<engine::RandomStream>(
+              engine::make_stream(seed, static_cast<std::uint64_t>(rep),
+                                  "breakdowns/" + f.id + "/" + std::to_string(u)));
           unit.to_failure = sample(*unit.failures, f.breakdowns->every);
         }
         fs.units.push_back(std::move(unit));
@@ -89,7 +90,8 @@ class ScheduleModel {
       records_.push_back({sc.activities[i].id, 0.0, 0.0, 0, 0.0, false, false});
     }
     present_.assign(sc.site.obstacles.size(), false);
-    for (std::size_t i = 0; i < sc.site.obstacles.size(); ++i) present_[i] = sc.site.obstacles[i].initially_present;
+    for (std::size_t i = 0; i < sc.site.obstacles.size(); ++i)
+      present_[i] = sc.site.obstacles[i].initially_present;
     record_epoch();
   }
 
@@ -100,10 +102,10 @@ class ScheduleModel {
       sim_.start(activity(i), "activity:" + sc_.activities[i].id);
     // Stop at the horizon, or as soon as the last activity finishes, so that
     // time-averages (resource utilisation) cover [0, makespan].
-    sim_.schedule_at(sc_.run.horizon, [this] { stopped_ = true; }, engine::kNormalPriority, "horizon");
+    sim_.schedule_at(
+        sc_.run.horizon, [this] { stopped_ = true; }, engine::kNormalPriority, "horizon");
     stopped_ = sc_.activities.empty();
-    while (!stopped_ && sim_.step()) {
-    }
+    while (!stopped_ && sim_.step()) {}
     return outcome(recorder.take_records());
   }
 
@@ -152,8 +154,10 @@ class ScheduleModel {
     fleets_[f].working_since = sim_.now();
     for (std::size_t u = 0; u < fleets_[f].units.size(); ++u) {
       const std::string name = sc_.fleets[f].id + "#" + std::to_string(u + 1);
-      if (sc_.fleets[f].breakdowns) sim_.start(failing_unit_cycles(f, u, ws, i), name);
-      else sim_.start(unit_cycles(f, u, ws, i), name);
+      if (sc_.fleets[f].breakdowns)
+        sim_.start(failing_unit_cycles(f, u, ws, i), name);
+      else
+        sim_.start(unit_cycles(f, u, ws, i), name);
     }
     return *ws->done;
   }
@@ -202,7 +206,8 @@ class ScheduleModel {
     bool back = false;  // the run's legs are driven backwards
     double t = 0.0;
     auto drive = [&]() {
-      for (const planning::Knot& k : planning::drive_run(planning::speed_spans(run, speed, zones_), fleet.dynamics, t)) {
+      for (const planning::Knot& k :
+           planning::drive_run(planning::speed_spans(run, speed, zones_), fleet.dynamics, t)) {
         out.push_back({k.t - t, k.p, back});
         t = k.t;
       }
@@ -212,10 +217,13 @@ class ScheduleModel {
       const Vec2 leg = step.route[k] - run.back();
       if (leg.norm() <= 1e-12) continue;
       const bool reverse = step.reverse && k > 0;
-      if (reverse != back && run.size() > 1) drive();  // it stops to change between forwards and backwards
+      if (reverse != back && run.size() > 1)
+        drive();  // it stops to change between forwards and backwards
       back = reverse;
       const Vec2 facing = reverse ? Vec2(-leg.normalized()) : Vec2(leg.normalized());
-      const double turn = unit.heading ? planning::turn_seconds(*unit.heading, facing, fleet.dynamics.turn_rate) : 0.0;
+      const double turn =
+          unit.heading ? planning::turn_seconds(*unit.heading, facing, fleet.dynamics.turn_rate)
+                       : 0.0;
       if (turn > 0.0) {
         if (run.size() > 1) drive();
         out.push_back({turn, run.back()});
@@ -246,7 +254,8 @@ class ScheduleModel {
             double wait = dt;
             if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
               // Mid-leg at a shift's end it stands where it is until the next one.
-              unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, target, dt, unit.trajectory.knots, mv.reverse);
+              unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, target, dt,
+                                            unit.trajectory.knots, mv.reverse);
               wait = unit.busy_until - sim_.now();
             }
             co_await sim_.timeout(wait);
@@ -265,13 +274,15 @@ class ScheduleModel {
           co_await sim_.timeout(wait);
           continue;
         }
-        engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
+        engine::Resource* r =
+            step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
         QueueLine* line = r ? queue_line(step.resource) : nullptr;
         if (line) line->join(unit.trajectory, unit.pos, fleet.speed, sim_.now());
         if (r) co_await r->request();
         if (line) {
           // Granted: the unit is the head of the line; it is served once it has driven up to the place.
-          if (line->head_ready() > sim_.now()) co_await sim_.timeout(line->head_ready() - sim_.now());
+          if (line->head_ready() > sim_.now())
+            co_await sim_.timeout(line->head_ready() - sim_.now());
           unit.pos = unit.trajectory.knots.back().p;
         }
         const double d = sample(*unit.rng, step.duration);
@@ -294,7 +305,8 @@ class ScheduleModel {
   // resource). The unit stands for the repair where it is, then goes on with
   // what is left of the step. A failure in service releases the resource; the
   // unit queues again for the rest of its service.
-  Process failing_unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
+  Process failing_unit_cycles(std::size_t f, std::size_t u, WorkState* ws,
+                              std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
     while (ws->started < ws->target) {
@@ -315,10 +327,12 @@ class ScheduleModel {
               unit.trajectory.knots.back().reverse = mv.reverse;
               const double run = operate(unit, left);
               const double rest = left - run;  // exactly 0 after the last stretch
-              const Vec2 to = rest > 0.0 ? Vec2(from + (target - from) * ((dt - rest) / dt)) : target;
+              const Vec2 to =
+                  rest > 0.0 ? Vec2(from + (target - from) * ((dt - rest) / dt)) : target;
               double wait = run;
               if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
-                unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, to, run, unit.trajectory.knots, mv.reverse);
+                unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, to, run,
+                                              unit.trajectory.knots, mv.reverse);
                 wait = unit.busy_until - sim_.now();
               }
               co_await sim_.timeout(wait);
@@ -329,7 +343,8 @@ class ScheduleModel {
           }
           continue;
         }
-        engine::Resource* r = step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
+        engine::Resource* r =
+            step.kind == CycleStep::Kind::use ? resources_.at(step.resource).get() : nullptr;
         double left = sample(*unit.rng, step.duration);
         // Off the site for the whole step, repairs in it included (they happen away).
         const Vec2 gate = unit.pos;
@@ -410,7 +425,9 @@ class ScheduleModel {
   }
 
   // The site calendar when `on` (the entry did not opt out), else null.
-  const WorkingCalendar* calendar(bool on) const { return on && sc_.calendar ? &*sc_.calendar : nullptr; }
+  const WorkingCalendar* calendar(bool on) const {
+    return on && sc_.calendar ? &*sc_.calendar : nullptr;
+  }
   // Elapsed seconds from now that `work` seconds of working time take.
   double elapsed(const WorkingCalendar* cal, double work) const {
     return cal ? cal->add_working(sim_.now(), work) - sim_.now() : work;
@@ -438,7 +455,8 @@ class ScheduleModel {
     if (!sc_.calendar) return nullptr;
     for (const Fleet& f : sc_.fleets)
       for (const CycleStep& step : f.cycle)
-        if (step.kind == CycleStep::Kind::use && step.resource == resource && !f.on_calendar) return nullptr;
+        if (step.kind == CycleStep::Kind::use && step.resource == resource && !f.on_calendar)
+          return nullptr;
     return &*sc_.calendar;
   }
 
@@ -455,8 +473,10 @@ class ScheduleModel {
 
   void apply(const LayoutEffect& e) {
     if (e.empty()) return;
-    for (const auto& id : e.add) present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = true;
-    for (const auto& id : e.remove) present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = false;
+    for (const auto& id : e.add)
+      present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = true;
+    for (const auto& id : e.remove)
+      present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = false;
     record_epoch();
   }
 
@@ -479,7 +499,8 @@ class ScheduleModel {
 
   ScheduleOutcome outcome(std::vector<engine::TraceRecord> trace) {
     ScheduleOutcome out;
-    out.finished = std::all_of(finished_.begin(), finished_.end(), [](const auto& s) { return s->fired(); });
+    out.finished =
+        std::all_of(finished_.begin(), finished_.end(), [](const auto& s) { return s->fired(); });
     double makespan = 0.0;
     for (const auto& r : records_) makespan = std::max(makespan, r.finish);
     out.makespan = out.finished ? makespan : sc_.run.horizon;
@@ -492,7 +513,8 @@ class ScheduleModel {
     for (std::size_t f = 0; f < sc_.fleets.size(); ++f) out.fleets.push_back(fleet_record(f, out));
     for (const auto& r : sc_.resources) {
       const engine::Resource& res = *resources_.at(r.id);
-      out.resources.push_back({r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait(), res.grants()});
+      out.resources.push_back(
+          {r.id, res.utilisation(), res.mean_queue_length(), res.mean_wait(), res.grants()});
     }
     out.trace = std::move(trace);
     for (const Fleet& f : sc_.fleets)
@@ -514,12 +536,13 @@ class ScheduleModel {
       busy += fs.units[u].busy - remaining(fs, fs.units[u].busy_until);
       fr.breakdowns += fs.units[u].breakdowns;
       fr.repair_time += fs.units[u].repair_time - remaining(fs, fs.units[u].repair_until);
-      out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius, fs.units[u].trajectory,
-                           sc_.fleets[f].footprint});
+      out.units.push_back({sc_.fleets[f].id + "#" + std::to_string(u + 1), sc_.fleets[f].radius,
+                           fs.units[u].trajectory, sc_.fleets[f].footprint});
       planning::set_drive_allowances(out.units.back(), sc_.fleets[f].dynamics);
       out.units.back().reversing_zone = sc_.fleets[f].reversing_zone;
     }
-    const double active = fs.active + (fs.working_since ? worked(f, *fs.working_since, sim_.now()) : 0.0);
+    const double active =
+        fs.active + (fs.working_since ? worked(f, *fs.working_since, sim_.now()) : 0.0);
     fr.worked = active;
     const double denom = static_cast<double>(fr.count) * active;
     fr.utilization = denom > 0.0 ? std::min(1.0, busy / denom) : 0.0;
@@ -558,7 +581,8 @@ class ScheduleModel {
 
 }  // namespace
 
-ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, int replication, bool trace) {
+ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, int replication,
+                                  bool trace) {
   return ScheduleModel(scenario, seed, replication).run(trace);
 }
 

@@ -20,20 +20,20 @@ namespace sitesim::activities::detail {
 /// A worker trip to plan: which trip template and when it departs.
 struct TripRequest {
   double depart = 0.0;
-  std::size_t worker = 0;    ///< index into Scenario::workers
+  std::size_t worker = 0;  ///< index into Scenario::workers
   const Trip* trip = nullptr;
-  std::string source;        ///< key path of the trip template
-  std::string activity;      ///< owning activity id, or ""
+  std::string source;    ///< key path of the trip template
+  std::string activity;  ///< owning activity id, or ""
 };
 
 /// A stationary work to evaluate: which template, and its absolute span.
 struct StationRequest {
-  std::size_t worker = 0;     ///< index into Scenario::workers
+  std::size_t worker = 0;  ///< index into Scenario::workers
   const WorkAt* work = nullptr;
   double from = 0.0;
-  double until = 0.0;         ///< > from
-  std::string source;         ///< key path of the template
-  std::string activity;       ///< owning activity id, or ""
+  double until = 0.0;    ///< > from
+  std::string source;    ///< key path of the template
+  std::string activity;  ///< owning activity id, or ""
 };
 
 /// What the discrete-event model of one replication produced.
@@ -55,7 +55,8 @@ struct ScheduleOutcome {
 };
 
 /// Runs the schedule of replication `replication` under `seed` up to run.horizon.
-ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, int replication, bool trace);
+ScheduleOutcome simulate_schedule(const Scenario& scenario, std::uint64_t seed, int replication,
+                                  bool trace);
 
 /// Every trip departing in this replication, sorted by (depart, source order).
 std::vector<TripRequest> list_trips(const Scenario& scenario, const ScheduleOutcome& outcome);

@@ -34,19 +34,25 @@ struct Task {
 
 const char* link_type_name(long long t) {
   switch (t) {
-    case 0: return "finish-to-finish (FF, Type 0)";
-    case 2: return "start-to-finish (SF, Type 2)";
-    case 3: return "start-to-start (SS, Type 3)";
-    default: return "of an unknown Type";
+    case 0:
+      return "finish-to-finish (FF, Type 0)";
+    case 2:
+      return "start-to-finish (SF, Type 2)";
+    case 3:
+      return "start-to-start (SS, Type 3)";
+    default:
+      return "of an unknown Type";
   }
 }
 
 }  // namespace
 
 std::optional<double> parse_iso_duration(const std::string& text) {
-  static const std::regex form(R"(P(?:(\d+(?:\.\d+)?)D)?(?:T(?:(\d+(?:\.\d+)?)H)?(?:(\d+(?:\.\d+)?)M)?(?:(\d+(?:\.\d+)?)S)?)?)");
+  static const std::regex form(
+      R"(P(?:(\d+(?:\.\d+)?)D)?(?:T(?:(\d+(?:\.\d+)?)H)?(?:(\d+(?:\.\d+)?)M)?(?:(\d+(?:\.\d+)?)S)?)?)");
   std::smatch m;
-  if (text.size() > 64 || text == "P" || text == "PT" || !std::regex_match(text, m, form)) return std::nullopt;
+  if (text.size() > 64 || text == "P" || text == "PT" || !std::regex_match(text, m, form))
+    return std::nullopt;
   if (!text.empty() && text.back() == 'T') return std::nullopt;
   static const double unit[] = {0.0, 86400.0, 3600.0, 60.0, 1.0};
   double s = 0.0;
@@ -59,14 +65,16 @@ std::optional<double> parse_iso_duration(const std::string& text) {
 std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error) {
   const xmlNode* root = xmlDocGetRootElement(const_cast<xmlDoc*>(&doc));
   if (xml_name(root) != "Project") {
-    error = at(root) + "the root element is <" + xml_name(root) + ">, not MSPDI's <Project> (format: mspdi)";
+    error = at(root) + "the root element is <" + xml_name(root) +
+            ">, not MSPDI's <Project> (format: mspdi)";
     return std::nullopt;
   }
   double hours_per_day = 8.0;
   if (const xmlNode* mpd = xml_child(root, "MinutesPerDay")) {
     auto v = whole(xml_text(mpd));
     if (!v || *v < 1 || *v > 1440) {
-      error = at(mpd) + "MinutesPerDay must be a whole number from 1 to 1440, found '" + xml_text(mpd) + "'";
+      error = at(mpd) + "MinutesPerDay must be a whole number from 1 to 1440, found '" +
+              xml_text(mpd) + "'";
       return std::nullopt;
     }
     hours_per_day = static_cast<double>(*v) / 60.0;
@@ -80,12 +88,14 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
     return std::nullopt;
   }
   for (const xmlNode* n : nodes) {
-    if (xml_child_text(n, "IsNull").value_or("0") == "1") continue;  // a blank row of the task sheet
+    if (xml_child_text(n, "IsNull").value_or("0") == "1")
+      continue;  // a blank row of the task sheet
     Task t;
     t.node = n;
     const auto uid = xml_child_text(n, "UID");
     if (!uid || !whole(*uid)) {
-      error = at(n) + "a Task without a whole-number UID" + (uid ? " (found '" + *uid + "')" : std::string());
+      error = at(n) + "a Task without a whole-number UID" +
+              (uid ? " (found '" + *uid + "')" : std::string());
       return std::nullopt;
     }
     t.uid = std::to_string(*whole(*uid));
@@ -93,7 +103,8 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
     if (auto lv = xml_child_text(n, "OutlineLevel")) {
       auto v = whole(*lv);
       if (!v || *v < 0 || *v > 1000) {
-        error = at(n) + "task UID " + t.uid + ": OutlineLevel must be a whole number from 0 to 1000, found '" + *lv + "'";
+        error = at(n) + "task UID " + t.uid +
+                ": OutlineLevel must be a whole number from 0 to 1000, found '" + *lv + "'";
         return std::nullopt;
       }
       t.level = *v;
@@ -106,7 +117,8 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
       auto s = d ? parse_iso_duration(*d) : std::nullopt;
       if (!s) {
         error = at(n) + "task UID " + t.uid + ": " +
-                (d ? "Duration '" + *d + "' is not an ISO 8601 duration such as PT8H0M0S" : std::string("no Duration"));
+                (d ? "Duration '" + *d + "' is not an ISO 8601 duration such as PT8H0M0S"
+                   : std::string("no Duration"));
         return std::nullopt;
       }
       if (*s > 1e12) {
@@ -116,7 +128,8 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
       t.duration = *s;
     }
     if (!by_uid.emplace(t.uid, tasks.size()).second) {
-      error = at(n) + "duplicate task UID " + t.uid + " (also at line " + std::to_string(xml_line(tasks[by_uid[t.uid]].node)) + ")";
+      error = at(n) + "duplicate task UID " + t.uid + " (also at line " +
+              std::to_string(xml_line(tasks[by_uid[t.uid]].node)) + ")";
       return std::nullopt;
     }
     tasks.push_back(std::move(t));
@@ -131,7 +144,8 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
     if (leaf_cache[i]) return &*leaf_cache[i];
     std::vector<std::size_t> out;
     if (!tasks[i].summary) out.push_back(i);
-    for (std::size_t j = i + 1; tasks[i].summary && j < tasks.size() && tasks[j].level > tasks[i].level; ++j)
+    for (std::size_t j = i + 1;
+         tasks[i].summary && j < tasks.size() && tasks[j].level > tasks[i].level; ++j)
       if (!tasks[j].summary) out.push_back(j);
     if ((kept_leaves += out.size()) > kMaxImportedLinks) return nullptr;
     leaf_cache[i] = std::move(out);
@@ -154,7 +168,8 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
       }
       const std::string pred = std::to_string(*pv);
       if (xml_child_text(l, "CrossProject").value_or("0") == "1") {
-        error = who + " from UID " + pred + " is to another project (CrossProject); import one project";
+        error =
+            who + " from UID " + pred + " is to another project (CrossProject); import one project";
         return std::nullopt;
       }
       const auto it = by_uid.find(pred);
@@ -164,20 +179,24 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
       }
       const auto type = whole(xml_child_text(l, "Type").value_or("1"));
       if (!type || *type != 1) {
-        error = who + " from UID " + pred + " is " + (type ? link_type_name(*type) : "of an unknown Type") +
+        error = who + " from UID " + pred + " is " +
+                (type ? link_type_name(*type) : "of an unknown Type") +
                 "; sitesim's precedence is finish-to-start (FS, Type 1) only";
         return std::nullopt;
       }
       double lag = 0.0;
-      if (auto lf = xml_child_text(l, "LagFormat"); lf && (*lf == "19" || *lf == "20" || *lf == "51" || *lf == "52")) {
-        error = who + " from UID " + pred + " has a lag in percent of the predecessor's duration (LagFormat " + *lf +
+      if (auto lf = xml_child_text(l, "LagFormat");
+          lf && (*lf == "19" || *lf == "20" || *lf == "51" || *lf == "52")) {
+        error = who + " from UID " + pred +
+                " has a lag in percent of the predecessor's duration (LagFormat " + *lf +
                 "); give it as a time";
         return std::nullopt;
       }
       if (auto ll = xml_child_text(l, "LinkLag")) {
         auto v = whole(*ll);
         if (!v || *v < 0 || *v > 6'000'000'000'000LL) {
-          error = who + " from UID " + pred + ": LinkLag must be a whole number of tenths of a minute from 0 to 6e12, found '" +
+          error = who + " from UID " + pred +
+                  ": LinkLag must be a whole number of tenths of a minute from 0 to 6e12, found '" +
                   *ll + "' (sitesim has no negative lags, leads)";
           return std::nullopt;
         }
@@ -186,8 +205,8 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
       const std::vector<std::size_t>* from = leaves(it->second);
       const std::vector<std::size_t>* to = from ? leaves(s) : nullptr;
       if (!to) {
-        error = "the summary tasks the links name stand for more than " + std::to_string(kMaxImportedLinks) +
-                " tasks in all";
+        error = "the summary tasks the links name stand for more than " +
+                std::to_string(kMaxImportedLinks) + " tasks in all";
         return std::nullopt;
       }
       for (std::size_t p : *from) {
@@ -201,8 +220,9 @@ std::optional<ImportedSchedule> read_mspdi(const xmlDoc& doc, std::string& error
           if (fresh) {
             order[q].push_back(p);
             if (++links > kMaxImportedLinks) {
-              error = "the links expand (summary tasks stand for every task below them) to more than " +
-                      std::to_string(kMaxImportedLinks) + " precedences";
+              error =
+                  "the links expand (summary tasks stand for every task below them) to more than " +
+                  std::to_string(kMaxImportedLinks) + " precedences";
               return std::nullopt;
             }
           } else {

@@ -19,12 +19,14 @@ std::optional<double> real(std::string s) {
   if (!s.empty() && s[0] == '+') s.erase(0, 1);
   double v = 0.0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || !std::isfinite(v)) return std::nullopt;
+  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || !std::isfinite(v))
+    return std::nullopt;
   return v;
 }
 
 // Hours as seconds: nullopt (with `error`) unless 0 <= hours and the seconds are 0 or in [1e-12, 1e12].
-std::optional<double> hours(const xmlNode* where, const std::string& what, const std::string& text, std::string& error) {
+std::optional<double> hours(const xmlNode* where, const std::string& what, const std::string& text,
+                            std::string& error) {
   auto v = real(text);
   if (!v || *v < 0.0 || *v * 3600.0 > 1e12 || (*v > 0.0 && *v * 3600.0 < 1e-12)) {
     error = at(where) + what + " must be a number of hours from 0 to 2.7e8, found '" + text + "'" +
@@ -39,14 +41,16 @@ std::optional<double> hours(const xmlNode* where, const std::string& what, const
 std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
   const xmlNode* root = xmlDocGetRootElement(const_cast<xmlDoc*>(&doc));
   if (xml_name(root) != "APIBusinessObjects") {
-    error = at(root) + "the root element is <" + xml_name(root) + ">, not P6's <APIBusinessObjects> (format: p6)";
+    error = at(root) + "the root element is <" + xml_name(root) +
+            ">, not P6's <APIBusinessObjects> (format: p6)";
     return std::nullopt;
   }
   const auto projects = xml_children(root, "Project");
   if (projects.size() != 1) {
-    error = projects.empty() ? "the file holds no <Project>"
-                             : at(projects[1]) + "the file holds " + std::to_string(projects.size()) +
-                                   " projects; export the one to simulate";
+    error = projects.empty()
+                ? "the file holds no <Project>"
+                : at(projects[1]) + "the file holds " + std::to_string(projects.size()) +
+                      " projects; export the one to simulate";
     return std::nullopt;
   }
   const xmlNode* project = projects[0];
@@ -59,7 +63,8 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
       if (auto t = xml_child_text(c, "HoursPerDay")) {
         auto v = real(*t);
         if (!v || *v <= 0.0 || *v > 24.0) {
-          error = at(c) + "calendar " + id + ": HoursPerDay must be a number above 0 and at most 24, found '" + *t + "'";
+          error = at(c) + "calendar " + id +
+                  ": HoursPerDay must be a number above 0 and at most 24, found '" + *t + "'";
           return std::nullopt;
         }
         h = *v;
@@ -95,7 +100,8 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
     const auto object = xml_child_text(n, "ObjectId");
     const auto id = xml_child_text(n, "Id");
     if (!object || object->empty() || !id || id->empty()) {
-      error = at(n) + "an Activity without " + std::string(!object || object->empty() ? "an ObjectId" : "an Id");
+      error = at(n) + "an Activity without " +
+              std::string(!object || object->empty() ? "an ObjectId" : "an Id");
       return std::nullopt;
     }
     a.id = *id;
@@ -103,8 +109,9 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
     const std::string who = "activity " + a.id;
     const std::string type = xml_child_text(n, "Type").value_or("Task Dependent");
     if (type == "Level of Effort" || type == "WBS Summary") {
-      error = at(n) + who + " is a '" + type +
-              "' activity, whose dates follow other activities; sitesim imports tasks and milestones";
+      error =
+          at(n) + who + " is a '" + type +
+          "' activity, whose dates follow other activities; sitesim imports tasks and milestones";
       return std::nullopt;
     }
     if (type != "Task Dependent" && type != "Resource Dependent" && type != "Start Milestone" &&
@@ -134,13 +141,15 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
     for (const xmlNode* r : xml_children(parent, "Relationship")) {
       const auto pred = xml_child_text(r, "PredecessorActivityObjectId");
       const auto succ = xml_child_text(r, "SuccessorActivityObjectId");
-      const std::string who = "relationship " + xml_child_text(r, "ObjectId").value_or("without ObjectId");
+      const std::string who =
+          "relationship " + xml_child_text(r, "ObjectId").value_or("without ObjectId");
       const auto p = pred ? by_object.find(*pred) : by_object.end();
       const auto s = succ ? by_object.find(*succ) : by_object.end();
       if (p == by_object.end() || s == by_object.end()) {
         const bool bad_pred = p == by_object.end();
         const auto& v = bad_pred ? pred : succ;
-        error = at(r) + who + ": " + (bad_pred ? "PredecessorActivityObjectId " : "SuccessorActivityObjectId ") +
+        error = at(r) + who + ": " +
+                (bad_pred ? "PredecessorActivityObjectId " : "SuccessorActivityObjectId ") +
                 (v ? "'" + *v + "' is no activity of the project" : std::string("is missing"));
         return std::nullopt;
       }
@@ -168,7 +177,8 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
       }
       auto [slot, fresh] = lag_of[s->second].emplace(p->second, lag);
       if (fresh) {
-        to.after.push_back({from.id, lag, from.hours_per_day});  // P6 counts lags in the predecessor's calendar
+        to.after.push_back(
+            {from.id, lag, from.hours_per_day});  // P6 counts lags in the predecessor's calendar
       } else {
         slot->second = std::max(slot->second, lag);
         for (auto& l : to.after)

@@ -23,13 +23,15 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, const std::vector<std::
     auto pts = route(path);
     if (!pts) return std::nullopt;
     t.path = *pts;
-    for (std::size_t k = 0; k < pts->size(); ++k) check_in_free_space(r_.item(path, k), (*pts)[k], present);
+    for (std::size_t k = 0; k < pts->size(); ++k)
+      check_in_free_space(r_.item(path, k), (*pts)[k], present);
     check_route_free(path, *pts, present);
   } else if (!from.present() && !to.present()) {
     r_.diags().error(f.node, f.path, "a trip needs 'from' and 'to', or a 'path'");
     return std::nullopt;
   } else {
-    for (auto [field, dest, name] : {std::tuple{&from, &t.from, &t.from_name}, std::tuple{&to, &t.to, &t.to_name}}) {
+    for (auto [field, dest, name] :
+         {std::tuple{&from, &t.from, &t.from_name}, std::tuple{&to, &t.to, &t.to_name}}) {
       auto p = r_.require(*field) ? r_.point(*field, &sc_.site) : std::nullopt;
       if (!p) {
         ok = false;
@@ -44,35 +46,47 @@ std::optional<Trip> ScenarioParser::trip(const Field& f, const std::vector<std::
   const Field start = r_.child(f, "start"), until = r_.child(f, "until");
   if (every.present()) {
     if (depart.present()) {
-      r_.diags().error(depart.node, depart.path, "a recurring trip ('every') uses 'start', not 'depart'");
+      r_.diags().error(depart.node, depart.path,
+                       "a recurring trip ('every') uses 'start', not 'depart'");
       ok = false;
     }
     auto e = r_.duration(every);
-    if (e && r_.positive(every, *e)) t.every = *e;
-    else ok = false;
+    if (e && r_.positive(every, *e))
+      t.every = *e;
+    else
+      ok = false;
     if (start.present()) {
-      if (auto v = r_.duration(start)) t.start = *v;
-      else ok = false;
+      if (auto v = r_.duration(start))
+        t.start = *v;
+      else
+        ok = false;
     }
     if (until.present()) {
       auto v = r_.duration(until);
       if (v && *v <= t.start) {
-        r_.diags().error(until.node, until.path, "must be after 'start' (got until " + fmt_seconds(*v) + ", start " + fmt_seconds(t.start) + ")");
+        r_.diags().error(until.node, until.path,
+                         "must be after 'start' (got until " + fmt_seconds(*v) + ", start " +
+                             fmt_seconds(t.start) + ")");
         ok = false;
       }
-      if (v) t.until = *v;
-      else ok = false;
+      if (v)
+        t.until = *v;
+      else
+        ok = false;
     }
   } else {
     for (const Field* only_recurring : {&start, &until}) {
       if (only_recurring->present()) {
-        r_.diags().error(only_recurring->node, only_recurring->path, "only a recurring trip (with 'every') has this key");
+        r_.diags().error(only_recurring->node, only_recurring->path,
+                         "only a recurring trip (with 'every') has this key");
         ok = false;
       }
     }
     if (depart.present()) {
-      if (auto v = r_.duration(depart)) t.depart = *v;
-      else ok = false;
+      if (auto v = r_.duration(depart))
+        t.depart = *v;
+      else
+        ok = false;
     }
   }
   if (!ok) return std::nullopt;
@@ -92,7 +106,8 @@ std::vector<Field> ScenarioParser::work_at_fields(const Field& f, const char* se
   return out;
 }
 
-std::optional<WorkAt> ScenarioParser::work_at_entry(const Field& f, const std::vector<std::string>& present) {
+std::optional<WorkAt> ScenarioParser::work_at_entry(const Field& f,
+                                                    const std::vector<std::string>& present) {
   WorkAt w;
   w.mark = mark_of(f.node);
   bool ok = true;
@@ -118,18 +133,23 @@ std::optional<WorkAt> ScenarioParser::work_at_entry(const Field& f, const std::v
     ok = false;
   }
   if (const Field from = r_.child(f, "from"); from.present()) {
-    if (auto v = r_.duration(from)) w.from = *v;
-    else ok = false;
+    if (auto v = r_.duration(from))
+      w.from = *v;
+    else
+      ok = false;
   }
   if (const Field until = r_.child(f, "until"); until.present()) {
     auto v = r_.duration(until);
     if (v && *v <= w.from) {
       r_.diags().error(until.node, until.path,
-                       "must be after 'from' (got until " + fmt_seconds(*v) + ", from " + fmt_seconds(w.from) + ")");
+                       "must be after 'from' (got until " + fmt_seconds(*v) + ", from " +
+                           fmt_seconds(w.from) + ")");
       ok = false;
     }
-    if (v) w.until = *v;
-    else ok = false;
+    if (v)
+      w.until = *v;
+    else
+      ok = false;
   }
   w.on_calendar = on_calendar(f);
   if (!ok) return std::nullopt;
@@ -213,8 +233,10 @@ std::optional<Activity> ScenarioParser::activity(const Field& f, const IdList& i
   a.mark = mark_of(f.node);
   bool ok = true;
   const Field id = r_.child(f, "id");
-  if (auto v = r_.require(id) ? r_.id(id) : std::nullopt) a.id = *v;
-  else return std::nullopt;
+  if (auto v = r_.require(id) ? r_.id(id) : std::nullopt)
+    a.id = *v;
+  else
+    return std::nullopt;
   if (const Field after = r_.child(f, "after"); after.present()) precedence(after, ids, a);
   const Field dur = r_.child(f, "duration"), work = r_.child(f, "work");
   if (dur.present() == work.present()) {
@@ -238,7 +260,8 @@ std::optional<Work> ScenarioParser::fleet_work(const Field& f) {
   const Field fl = r_.child(f, "fleet"), cy = r_.child(f, "cycles");
   auto name = r_.require(fl) ? r_.string(fl) : std::nullopt;
   auto cycles = r_.require(cy) ? r_.integer(cy) : std::nullopt;
-  if (name && known(fl, *name, ids_["fleet"], "fleet") && cycles && r_.positive(cy, double(*cycles)))
+  if (name && known(fl, *name, ids_["fleet"], "fleet") && cycles &&
+      r_.positive(cy, double(*cycles)))
     return Work{*name, *cycles};
   return std::nullopt;
 }
@@ -258,8 +281,10 @@ bool ScenarioParser::activity_effects(const Field& f, Activity& a) {
       auto wname = r_.require(wf) ? r_.string(wf) : std::nullopt;
       bool wok = wname && known(wf, *wname, ids_["worker"], "worker");
       auto t = trip(tf, a.layout.add);
-      if (wok && t) a.trips.push_back({*wname, *t});
-      else ok = false;
+      if (wok && t)
+        a.trips.push_back({*wname, *t});
+      else
+        ok = false;
     }
   }
   if (const Field wa = r_.child(f, "work_at"); wa.present()) {
@@ -268,8 +293,10 @@ bool ScenarioParser::activity_effects(const Field& f, Activity& a) {
       auto wname = r_.require(wf) ? r_.string(wf) : std::nullopt;
       const bool wok = wname && known(wf, *wname, ids_["worker"], "worker");
       auto x = work_at_entry(e, a.layout.add);
-      if (wok && x) a.work_at.push_back({*wname, *x});
-      else ok = false;
+      if (wok && x)
+        a.work_at.push_back({*wname, *x});
+      else
+        ok = false;
     }
   }
   return ok;
@@ -341,12 +368,16 @@ void ScenarioParser::check_cycles(const Field& f, const std::string& source) {
   // An imported activity is named with its line in the schedule file.
   const auto name = [&](std::size_t v) {
     const auto line = imported_lines_.find(acts[v].id);
-    return line == imported_lines_.end() ? acts[v].id : acts[v].id + " (line " + std::to_string(line->second) + ")";
+    return line == imported_lines_.end()
+               ? acts[v].id
+               : acts[v].id + " (line " + std::to_string(line->second) + ")";
   };
   std::string names;
   for (std::size_t v : cycle) names += name(v) + " -> ";
   names += name(cycle.front());
-  r_.diags().error_at(acts[cycle.front()].mark, f.path, source + "precedence cycle (each must finish before the next starts): " + names);
+  r_.diags().error_at(
+      acts[cycle.front()].mark, f.path,
+      source + "precedence cycle (each must finish before the next starts): " + names);
 }
 
 }  // namespace sitesim::activities::detail

@@ -19,7 +19,8 @@ void ScenarioParser::site(const Field& f) {
   } else {
     for (const char* key : {"layers", "scale"})
       if (const Field k = r_.child(f, key); k.present())
-        r_.diags().error(k.node, k.path, std::string("'") + key + "' belongs to a drawn site; it needs 'dxf'");
+        r_.diags().error(k.node, k.path,
+                         std::string("'") + key + "' belongs to a drawn site; it needs 'dxf'");
     const Field boundary = r_.child(f, "boundary");
     if (r_.require(boundary)) {
       if (auto poly = r_.polygon(boundary, nullptr)) sc_.site.boundary = *poly;
@@ -59,9 +60,9 @@ bool ScenarioParser::inside_site(const Polygon& poly) {
   // Inside the (simply connected) site exactly when every edge is: O(edges log n)
   // with the boundary's index, however many vertices the boundary has.
   const auto edges = planning::edges(poly);
-  return sc_.site.boundary.empty() || std::all_of(edges.begin(), edges.end(), [&](const planning::Segment& e) {
-           return boundary_shape().covers(e);
-         });
+  return sc_.site.boundary.empty() ||
+         std::all_of(edges.begin(), edges.end(),
+                     [&](const planning::Segment& e) { return boundary_shape().covers(e); });
 }
 
 void ScenarioParser::named_points(const Field& f) {
@@ -87,7 +88,8 @@ void ScenarioParser::named_points(const Field& f) {
     if (auto drawn = drawn_points_.find(name); drawn != drawn_points_.end()) {
       const NamedPoint* same = sc_.site.point(name);
       if (!same || !(same->xy == *p))  // the same place again adds nothing; another is a conflict
-        r_.diags().error(kv.first, pf.path, "point '" + name + "' is drawn (" + drawn->second + ") at another place");
+        r_.diags().error(kv.first, pf.path,
+                         "point '" + name + "' is drawn (" + drawn->second + ") at another place");
       continue;
     }
     if (!sc_.site.boundary.empty() && boundary_shape().locate(*p) == planning::Side::outside) {
@@ -105,7 +107,8 @@ void ScenarioParser::obstacles(const Field& f) {
     auto o = obstacle(of);
     if (!o) continue;
     if (!ids_["obstacle"].add(o->id)) {
-      r_.diags().error(r_.child(of, "id").node, of.path + ".id", "duplicate obstacle id '" + o->id + "'");
+      r_.diags().error(r_.child(of, "id").node, of.path + ".id",
+                       "duplicate obstacle id '" + o->id + "'");
       continue;
     }
     obstacle_index_.emplace(o->id, sc_.site.obstacles.size());
@@ -127,14 +130,17 @@ void ScenarioParser::walkways(const Field& f) {
       r_.diags().error(id.node, id.path, "duplicate walkway id '" + *idv + "'");
       idv.reset();
     }
-    const Field poly = r_.child(wf, "polygon"), line = r_.child(wf, "polyline"), width = r_.child(wf, "width");
+    const Field poly = r_.child(wf, "polygon"), line = r_.child(wf, "polyline"),
+                width = r_.child(wf, "width");
     if (poly.present() == line.present()) {
-      r_.diags().error(wf.node, wf.path, "a walkway needs exactly one of 'polygon' or 'polyline' (with 'width')");
+      r_.diags().error(wf.node, wf.path,
+                       "a walkway needs exactly one of 'polygon' or 'polyline' (with 'width')");
       continue;
     }
     if (poly.present()) {
       if (width.present()) {
-        r_.diags().error(width.node, width.path, "'width' goes with 'polyline', not with 'polygon'");
+        r_.diags().error(width.node, width.path,
+                         "'width' goes with 'polyline', not with 'polygon'");
         continue;
       }
       auto p = r_.polygon(poly, &sc_.site);
@@ -149,7 +155,8 @@ void ScenarioParser::walkways(const Field& f) {
       if (!r_.require(width)) continue;
       auto wv = r_.number(width);
       if (!pts || !wv || !r_.positive(width, *wv)) continue;
-      w.area = planning::walkway_outline(*pts, *wv);  // may reach past the boundary: only its part on site matters
+      w.area = planning::walkway_outline(
+          *pts, *wv);  // may reach past the boundary: only its part on site matters
     }
     if (idv) {
       w.id = *idv;
@@ -229,21 +236,24 @@ void ScenarioParser::check_obstacle_overlaps() {
   for (const auto& [box, i] : boxes) {
     hits.clear();
     tree.query(bgi::intersects(box), std::back_inserter(hits));
-    std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    std::sort(hits.begin(), hits.end(),
+              [](const auto& x, const auto& y) { return x.second < y.second; });
     for (const auto& hit : hits) {
       const std::size_t j = hit.second;
       if (j <= i) continue;
       if (budget-- == 0) {
-        r_.diags().warning_at({}, "site.obstacles",
-                              "stopped checking obstacles for overlaps after " + std::to_string(kMaxOverlapTests) +
-                                  " pairs with overlapping bounding boxes (overlaps are merged for planning anyway)");
+        r_.diags().warning_at(
+            {}, "site.obstacles",
+            "stopped checking obstacles for overlaps after " + std::to_string(kMaxOverlapTests) +
+                " pairs with overlapping bounding boxes (overlaps are merged for planning anyway)");
         return;
       }
       const auto& a = sc_.site.obstacles[i];
       const auto& b = sc_.site.obstacles[j];
       if (planning::interiors_overlap(a.polygon, b.polygon)) {
-        r_.diags().warning_at(b.mark, "site.obstacles",
-                              "obstacles '" + a.id + "' and '" + b.id + "' overlap; they are merged for planning");
+        r_.diags().warning_at(
+            b.mark, "site.obstacles",
+            "obstacles '" + a.id + "' and '" + b.id + "' overlap; they are merged for planning");
       }
     }
   }
@@ -273,21 +283,25 @@ std::vector<std::size_t> ScenarioParser::obstacles_near(const Vec2& lo, const Ve
   }
   std::vector<std::size_t> near;
   const Box query(BoxPoint(lo.x(), lo.y()), BoxPoint(hi.x(), hi.y()));
-  for (auto it = obstacle_boxes_->tree.qbegin(bg::index::intersects(query)); it != obstacle_boxes_->tree.qend(); ++it)
+  for (auto it = obstacle_boxes_->tree.qbegin(bg::index::intersects(query));
+       it != obstacle_boxes_->tree.qend(); ++it)
     near.push_back(it->second);
   std::sort(near.begin(), near.end());
   return near;
 }
 
 std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2& hi,
-                                                      const std::vector<std::string>& extra, bool equipment) {
+                                                      const std::vector<std::string>& extra,
+                                                      bool equipment) {
   std::vector<std::size_t> near = obstacles_near(lo, hi);
   // Equipment drives through worker no-go areas (`for: workers`).
-  if (equipment) std::erase_if(near, [&](std::size_t k) { return sc_.site.obstacles[k].workers_only; });
+  if (equipment)
+    std::erase_if(near, [&](std::size_t k) { return sc_.site.obstacles[k].workers_only; });
   // `extra` first, in its order, then the initial ones by index (message order).
   std::vector<std::size_t> out;
   for (const auto& id : extra)
-    if (auto it = obstacle_index_.find(id); it != obstacle_index_.end() && std::binary_search(near.begin(), near.end(), it->second))
+    if (auto it = obstacle_index_.find(id);
+        it != obstacle_index_.end() && std::binary_search(near.begin(), near.end(), it->second))
       out.push_back(it->second);
   for (std::size_t k : near)
     if (sc_.site.obstacles[k].initially_present) out.push_back(k);
@@ -295,22 +309,27 @@ std::vector<std::size_t> ScenarioParser::present_near(const Vec2& lo, const Vec2
 }
 
 const planning::PolygonIndex& ScenarioParser::boundary_shape() {
-  if (!boundary_shape_) boundary_shape_ = std::make_unique<planning::PolygonIndex>(sc_.site.boundary);
+  if (!boundary_shape_)
+    boundary_shape_ = std::make_unique<planning::PolygonIndex>(sc_.site.boundary);
   return *boundary_shape_;
 }
 
 const planning::PolygonIndex& ScenarioParser::obstacle_shape(std::size_t k) {
   if (obstacle_shapes_.size() <= k) obstacle_shapes_.resize(sc_.site.obstacles.size());
-  if (!obstacle_shapes_[k]) obstacle_shapes_[k] = std::make_unique<planning::PolygonIndex>(sc_.site.obstacles[k].polygon);
+  if (!obstacle_shapes_[k])
+    obstacle_shapes_[k] = std::make_unique<planning::PolygonIndex>(sc_.site.obstacles[k].polygon);
   return *obstacle_shapes_[k];
 }
 
-bool ScenarioParser::known(const Field& f, const std::string& name, const IdList& defined, const char* what) {
+bool ScenarioParser::known(const Field& f, const std::string& name, const IdList& defined,
+                           const char* what) {
   if (defined.has(name)) return true;
   const std::vector<std::string>& ids = defined.names;
   std::string msg = std::string("unknown ") + what + " '" + name + "'";
-  if (auto hint = r_.hint(name, ids); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
-  else if (ids.empty()) msg += std::string(" (none defined)");
+  if (auto hint = r_.hint(name, ids); !hint.empty())
+    msg += " (did you mean '" + hint + "'?)";
+  else if (ids.empty())
+    msg += std::string(" (none defined)");
   else if (ids.size() <= 8) {
     std::string list;
     for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;

@@ -27,6 +27,7 @@ void add_station_bodies(const Scenario& scenario, const std::vector<StationReque
 /// `station` against the equipment bodies of `timeline` (not the standing
 /// workers): a point as a worker standing there (planning::evaluate_conflicts),
 /// an area by planning::evaluate_area.
-PlannedStation evaluate_station(const Scenario& scenario, const StationRequest& station, const BodyTimeline& timeline);
+PlannedStation evaluate_station(const Scenario& scenario, const StationRequest& station,
+                                const BodyTimeline& timeline);
 
 }  // namespace sitesim::activities::detail

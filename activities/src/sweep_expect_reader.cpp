@@ -17,8 +17,10 @@ void ScenarioParser::sweep_expect(const Field& f) {
     const auto spec = r_.string(set);
     const std::size_t eq = spec ? spec->find('=') : std::string::npos;
     if (spec && (eq == 0 || eq == std::string::npos || eq + 1 == spec->size())) {
-      r_.diags().error(set.node, set.path, "expected one sweep axis KEY=VALUES (as after --set), e.g. "
-                                           "'fleets.trucks.count=1..8', found '" + *spec + "'");
+      r_.diags().error(set.node, set.path,
+                       "expected one sweep axis KEY=VALUES (as after --set), e.g. "
+                       "'fleets.trucks.count=1..8', found '" +
+                           *spec + "'");
       ok = false;
     }
     if (spec) sw.set = *spec;
@@ -52,7 +54,8 @@ std::optional<SweepTrend> ScenarioParser::sweep_trend(const Field& f) {
   const std::string root = m->substr(0, m->find('.'));
   if (std::find(kSummaryRoots.begin(), kSummaryRoots.end(), root) == kSummaryRoots.end()) {
     std::string msg = "unknown metric '" + *m + "' (a sweep.csv metric, a path into summary.json";
-    if (auto hint = closest_match(root, kSummaryRoots); !hint.empty()) msg += "; did you mean '" + hint + "'?";
+    if (auto hint = closest_match(root, kSummaryRoots); !hint.empty())
+      msg += "; did you mean '" + hint + "'?";
     r_.diags().error(metric.node, metric.path, msg + ")");
     return std::nullopt;
   }
@@ -64,7 +67,8 @@ std::optional<SweepTrend> ScenarioParser::sweep_trend(const Field& f) {
     const auto v = r_.number(rho);
     if (!v) return std::nullopt;
     if (*v < -1.0 || *v > 1.0) {
-      r_.diags().error(rho.node, rho.path, "a rank correlation is between -1 and 1 (got " + rho.node.Scalar() + ")");
+      r_.diags().error(rho.node, rho.path,
+                       "a rank correlation is between -1 and 1 (got " + rho.node.Scalar() + ")");
       return std::nullopt;
     }
     t.spearman = *v;
@@ -72,7 +76,8 @@ std::optional<SweepTrend> ScenarioParser::sweep_trend(const Field& f) {
   if (const Field over = r_.child(f, "over"); over.present()) {
     if (!r_.expect_sequence(over, 2)) return std::nullopt;
     if (over.node.size() != 2) {
-      r_.diags().error(over.node, over.path, "expected [LOW, HIGH], the swept values the trend covers");
+      r_.diags().error(over.node, over.path,
+                       "expected [LOW, HIGH], the swept values the trend covers");
       return std::nullopt;
     }
     t.over_lo = r_.number(r_.item(over, 0));

@@ -12,13 +12,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-
 struct Presence {
   double from, to;
 };
 
 // The parts of [t0, t1] in which obstacle i is present, merged.
-std::vector<Presence> presence(const std::vector<LayoutEpoch>& epochs, int i, double t0, double t1) {
+std::vector<Presence> presence(const std::vector<LayoutEpoch>& epochs, int i, double t0,
+                               double t1) {
   std::vector<Presence> out;
   for (std::size_t k = 0; k < epochs.size(); ++k) {
     const double a = std::max(epochs[k].start, t0),
@@ -35,8 +35,8 @@ std::vector<Presence> presence(const std::vector<LayoutEpoch>& epochs, int i, do
 }
 
 // A stand-in parked at c while present, at `away` otherwise (jumps: two knots at one time).
-planning::Trajectory stand_in(const planning::Vec2& c, const planning::Vec2& away, const std::vector<Presence>& parts,
-                              double t0, double t1) {
+planning::Trajectory stand_in(const planning::Vec2& c, const planning::Vec2& away,
+                              const std::vector<Presence>& parts, double t0, double t1) {
   planning::Trajectory tr;
   for (const Presence& p : parts) {
     if (p.from > t0) tr.knots.push_back({p.from, away});
@@ -55,14 +55,16 @@ planning::Trajectory stand_in(const planning::Vec2& c, const planning::Vec2& awa
 planning::Vec2 away_from(const planning::Polygon& boundary) {
   double x1 = -kInf, y1 = -kInf, x0 = kInf, y0 = kInf;
   for (const auto& p : boundary) {
-    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()),
+    y1 = std::max(y1, p.y());
   }
   if (boundary.empty()) x0 = y0 = x1 = y1 = 0.0;
   const double size = std::max(x1 - x0, y1 - y0) + 1.0;
   return {x1 + size, y1 + size};
 }
 
-void edge_points(const planning::Polygon& poly, double spacing, std::vector<planning::Vec2>& centres) {
+void edge_points(const planning::Polygon& poly, double spacing,
+                 std::vector<planning::Vec2>& centres) {
   for (std::size_t k = 0; k < poly.size(); ++k) {
     const planning::Vec2& a = poly[k];
     const planning::Vec2& b = poly[(k + 1) % poly.size()];
@@ -74,14 +76,16 @@ void edge_points(const planning::Polygon& poly, double spacing, std::vector<plan
 double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& centres) {
   double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
   for (const auto& p : poly) {
-    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()),
+    y1 = std::max(y1, p.y());
   }
   // About 200 grid points for a compact polygon; a thin diagonal sliver (small
   // area, large box) or a long outline gets a coarser grid, so the work stays
   // at most ~2000 grid and ~4000 edge points (the cover stands only for an
   // instant, so coarse disks cost a plan little).
   double perimeter = 0.0;
-  for (std::size_t k = 0; k < poly.size(); ++k) perimeter += (poly[(k + 1) % poly.size()] - poly[k]).norm();
+  for (std::size_t k = 0; k < poly.size(); ++k)
+    perimeter += (poly[(k + 1) % poly.size()] - poly[k]).norm();
   const double g = std::max({kRingSpacing, std::sqrt(std::abs(planning::signed_area(poly)) / 200.0),
                              std::sqrt((x1 - x0) * (y1 - y0) / 2000.0), perimeter / 4000.0});
   edge_points(poly, g, centres);
@@ -99,8 +103,9 @@ namespace {
 // ring disk. Only at each appearance inside the window could a worker already
 // be inside: the coarse cover of the whole polygon stands for kAppearInstant
 // then.
-void add_stand_ins(const Obstacle& o, const planning::Vec2& away, const std::vector<Presence>& parts, double t0,
-                   double t1, std::vector<planning::MovingBody>& out) {
+void add_stand_ins(const Obstacle& o, const planning::Vec2& away,
+                   const std::vector<Presence>& parts, double t0, double t1,
+                   std::vector<planning::MovingBody>& out) {
   std::vector<planning::Vec2> ring;
   // The ring's spacing grows for a very long perimeter (at most about 8000 disks).
   double perimeter = 0.0;
@@ -120,7 +125,8 @@ void add_stand_ins(const Obstacle& o, const planning::Vec2& away, const std::vec
 
 }  // namespace
 
-TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1) {
+TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0,
+                       double t1) {
   TripLayout out;
   // The common case first: no epoch starts inside the window (one search, no
   // scan of the obstacles).
@@ -146,7 +152,8 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
   for (auto e = after == epochs.begin() ? after : std::prev(after);
        e != epochs.end() && e->start < t1 && out.layouts.size() < kWindowLayouts; ++e) {
     const auto next = std::next(e);
-    if (next != epochs.end() && next->start <= std::max(e->start, t0)) continue;  // in force for no time
+    if (next != epochs.end() && next->start <= std::max(e->start, t0))
+      continue;  // in force for no time
     out.layouts.push_back(e->present);
   }
   out.layouts.push_back(out.present);
@@ -154,8 +161,8 @@ TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs,
   return out;
 }
 
-void merge_stand_in_conflicts(planning::SafetyReport& report, const std::vector<planning::MovingBody>& bodies,
-                              std::size_t first) {
+void merge_stand_in_conflicts(planning::SafetyReport& report,
+                              const std::vector<planning::MovingBody>& bodies, std::size_t first) {
   std::vector<planning::Conflict> kept, stand_ins;
   for (auto& c : report.conflicts) (c.body < first ? kept : stand_ins).push_back(std::move(c));
   if (stand_ins.empty()) {
@@ -166,7 +173,8 @@ void merge_stand_in_conflicts(planning::SafetyReport& report, const std::vector<
     return std::tie(bodies[a.body].id, a.begin) < std::tie(bodies[b.body].id, b.begin);
   });
   for (auto& c : stand_ins) {
-    planning::Conflict* last = kept.size() > 0 && kept.back().body >= first ? &kept.back() : nullptr;
+    planning::Conflict* last =
+        kept.size() > 0 && kept.back().body >= first ? &kept.back() : nullptr;
     if (last && bodies[last->body].id == bodies[c.body].id && c.begin <= last->end) {
       last->end = std::max(last->end, c.end);
       if (c.min_separation < last->min_separation) {
@@ -176,8 +184,9 @@ void merge_stand_in_conflicts(planning::SafetyReport& report, const std::vector<
       kept.push_back(std::move(c));
     }
   }
-  std::stable_sort(kept.begin(), kept.end(),
-                   [](const auto& a, const auto& b) { return std::tie(a.begin, a.body) < std::tie(b.begin, b.body); });
+  std::stable_sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.begin, a.body) < std::tie(b.begin, b.body);
+  });
   report.exposure = 0.0;
   for (const auto& c : kept) report.exposure += c.end - c.begin;
   report.conflicts = std::move(kept);

@@ -48,10 +48,12 @@ planning::Vec2 away_from(const planning::Polygon& boundary);
 
 /// The layout of the window [t0, t1] given the epochs (sorted by start, the
 /// first at or before t0).
-TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0, double t1);
+TripLayout trip_layout(const Site& site, const std::vector<LayoutEpoch>& epochs, double t0,
+                       double t1);
 
 /// Centres (appended to `centres`) every `spacing` or less along each edge.
-void edge_points(const planning::Polygon& poly, double spacing, std::vector<planning::Vec2>& centres);
+void edge_points(const planning::Polygon& poly, double spacing,
+                 std::vector<planning::Vec2>& centres);
 
 /// Centres (appended to `centres`) and the one radius (returned) of disks
 /// whose union holds the whole polygon: edge points and interior grid points
@@ -64,7 +66,7 @@ double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& c
 /// The conflicts with the stand-ins (bodies from index `first` on) merged per
 /// obstacle into one conflict per overlapping run (a walk through an obstacle
 /// meets many of its disks); exposure recomputed as the total conflict time.
-void merge_stand_in_conflicts(planning::SafetyReport& report, const std::vector<planning::MovingBody>& bodies,
-                              std::size_t first);
+void merge_stand_in_conflicts(planning::SafetyReport& report,
+                              const std::vector<planning::MovingBody>& bodies, std::size_t first);
 
 }  // namespace sitesim::activities::detail

@@ -30,14 +30,16 @@ class BodyTimeline {
   /// `offsite_point`: where fleet units on an off-site leg are (ScheduleOutcome);
   /// `owners[i]`: the worker whose stationary work entry i is (a standing
   /// worker's body, stationary_work.h), "" for equipment; empty: every entry is equipment.
-  explicit BodyTimeline(std::vector<Entry> bodies, std::optional<planning::Vec2> offsite_point = std::nullopt,
+  explicit BodyTimeline(std::vector<Entry> bodies,
+                        std::optional<planning::Vec2> offsite_point = std::nullopt,
                         std::vector<std::string> owners = {})
       : bodies_(std::move(bodies)), offsite_point_(offsite_point), owners_(std::move(owners)) {}
   /// Each body's planning::window over [t0, t1] (trajectory_window.h: the knots
   /// inside and one either side, exact on [t0, t1]), in entry order.
   /// The standing bodies of worker `skip` (its own, for its own trips) stay
   /// where they wait off the site (their first knot) throughout.
-  std::vector<planning::MovingBody> window(double t0, double t1, const std::string& skip = "") const;
+  std::vector<planning::MovingBody> window(double t0, double t1,
+                                           const std::string& skip = "") const;
   const std::vector<Entry>& entries() const { return bodies_; }
   const std::optional<planning::Vec2>& offsite_point() const { return offsite_point_; }
   /// The worker whose standing body entry i is, or "" for equipment.
@@ -50,7 +52,8 @@ class BodyTimeline {
 };
 
 /// A box body's heading at t0 from its whole motion (for a window cut at t0).
-planning::Vec2 heading_before(const planning::MovingBody& body, const planning::RouteTimeline* route, double t0);
+planning::Vec2 heading_before(const planning::MovingBody& body,
+                              const planning::RouteTimeline* route, double t0);
 
 /// A planned trip: its record and its conflicts (naive and residual).
 struct PlannedTrip {
@@ -62,7 +65,8 @@ struct PlannedTrip {
 
 /// Plans `request` on the roadmap of its epoch, ranking up to
 /// planning.alternatives candidate paths by planning.rank.
-PlannedTrip plan_trip(const Scenario& scenario, const TripRequest& request, const std::vector<LayoutEpoch>& epochs,
-                      const BodyTimeline& bodies, planning::RoadmapCache& roadmaps);
+PlannedTrip plan_trip(const Scenario& scenario, const TripRequest& request,
+                      const std::vector<LayoutEpoch>& epochs, const BodyTimeline& bodies,
+                      planning::RoadmapCache& roadmaps);
 
 }  // namespace sitesim::activities::detail

@@ -14,7 +14,8 @@ namespace {
 // Departures of one template inside [begin, end): a one-off trip departs at
 // begin + depart; a recurring one at begin + start + k * every, skipping
 // those outside the calendar's working time (docs/scenario-format.md, Calendar).
-void departures(const Trip& t, double begin, double end, const WorkingCalendar* cal, std::vector<double>& out) {
+void departures(const Trip& t, double begin, double end, const WorkingCalendar* cal,
+                std::vector<double>& out) {
   if (!t.every) {
     if (begin + t.depart < end || t.depart == 0.0) out.push_back(begin + t.depart);
     return;
@@ -43,7 +44,8 @@ std::vector<TripRequest> list_trips(const Scenario& sc, const ScheduleOutcome& o
       times.clear();
       departures(t, 0.0, t.every ? project_end : sc.run.horizon, cal, times);
       for (double d : times)
-        out.push_back({d, w, &t, "workers[" + std::to_string(w) + "].trips[" + std::to_string(k) + "]", ""});
+        out.push_back(
+            {d, w, &t, "workers[" + std::to_string(w) + "].trips[" + std::to_string(k) + "]", ""});
     }
   }
   for (std::size_t a = 0; a < sc.activities.size(); ++a) {
@@ -58,11 +60,13 @@ std::vector<TripRequest> list_trips(const Scenario& sc, const ScheduleOutcome& o
       times.clear();
       departures(at.trip, rec.start, end, cal, times);
       for (double d : times)
-        out.push_back({d, w, &at.trip, "activities[" + std::to_string(a) + "].trips[" + std::to_string(k) + "]",
+        out.push_back({d, w, &at.trip,
+                       "activities[" + std::to_string(a) + "].trips[" + std::to_string(k) + "]",
                        act.id});
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const TripRequest& x, const TripRequest& y) { return x.depart < y.depart; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const TripRequest& x, const TripRequest& y) { return x.depart < y.depart; });
   return out;
 }
 
@@ -70,8 +74,8 @@ std::vector<StationRequest> list_stations(const Scenario& sc, const ScheduleOutc
   std::vector<StationRequest> out;
   const double project_end = sc.activities.empty() ? sc.run.horizon : outcome.makespan;
   const WorkingCalendar* cal = sc.calendar ? &*sc.calendar : nullptr;
-  auto add = [&](std::size_t w, const WorkAt& x, double begin, double end, const std::string& source,
-                 const std::string& act) {
+  auto add = [&](std::size_t w, const WorkAt& x, double begin, double end,
+                 const std::string& source, const std::string& act) {
     const double from = begin + x.from;
     const double until = std::min({x.until ? begin + *x.until : end, end, sc.run.horizon});
     if (!(from < until)) return;
@@ -103,7 +107,9 @@ std::vector<StationRequest> list_stations(const Scenario& sc, const ScheduleOutc
           "activities[" + std::to_string(a) + "].work_at[" + std::to_string(k) + "]", act.id);
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const StationRequest& x, const StationRequest& y) { return x.from < y.from; });
+  std::stable_sort(out.begin(), out.end(), [](const StationRequest& x, const StationRequest& y) {
+    return x.from < y.from;
+  });
   return out;
 }
 

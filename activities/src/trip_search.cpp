@@ -36,13 +36,16 @@ planning::PlanOptions exact_options(const Scenario& sc, double horizon, bool lea
 }
 
 // The earliest safe arrival on the shortest route in the window of `bodies`.
-std::optional<double> shortest_arrival(const Candidate& chosen, const planning::RoadmapRoute& shortest,
-                                       const Scenario& sc, const Worker& worker, double depart, double horizon,
+std::optional<double> shortest_arrival(const Candidate& chosen,
+                                       const planning::RoadmapRoute& shortest, const Scenario& sc,
+                                       const Worker& worker, double depart, double horizon,
                                        const std::vector<planning::MovingBody>& bodies) {
   const bool safe = chosen.plan.status == planning::PlanStatus::safe;
-  if (chosen.path.points() == shortest.points) return safe ? std::optional(chosen.plan.arrive) : std::nullopt;
-  const auto plan = planning::plan_velocity(planning::WorkerPath(shortest.points), bodies, worker.radius, worker.speed,
-                                            depart, exact_options(sc, horizon, false));
+  if (chosen.path.points() == shortest.points)
+    return safe ? std::optional(chosen.plan.arrive) : std::nullopt;
+  const auto plan =
+      planning::plan_velocity(planning::WorkerPath(shortest.points), bodies, worker.radius,
+                              worker.speed, depart, exact_options(sc, horizon, false));
   if (plan.status != planning::PlanStatus::safe) return std::nullopt;
   return plan.arrive;
 }
@@ -59,11 +62,13 @@ std::optional<double> shortest_arrival(const Candidate& chosen, const planning::
 planning::Polygon standing_box(const planning::MovingBody& body, double t0, double buffer) {
   constexpr int kSides = 16;
   const double pi = std::acos(-1.0), outer = buffer / std::cos(pi / kSides);
-  const planning::Vec2 p = body.trajectory.position(t0), h = planning::body_heading(body, t0), n(-h.y(), h.x());
+  const planning::Vec2 p = body.trajectory.position(t0), h = planning::body_heading(body, t0),
+                       n(-h.y(), h.x());
   const double a = 0.5 * body.box->length, b = 0.5 * body.box->width;
   planning::Polygon poly;
   if (!(outer > 0.0)) {  // no buffer: the rectangle itself
-    for (const auto& [x, y] : {std::pair(a, b), std::pair(-a, b), std::pair(-a, -b), std::pair(a, -b)})
+    for (const auto& [x, y] :
+         {std::pair(a, b), std::pair(-a, b), std::pair(-a, -b), std::pair(a, -b)})
       poly.push_back(p + h * x + n * y);
     return poly;
   }
@@ -82,8 +87,9 @@ double box_distance(const planning::MovingBody& body, double t0, const planning:
   return std::hypot(x, y);
 }
 
-std::vector<planning::Polygon> standing_footprints(const std::vector<planning::MovingBody>& bodies, double t0,
-                                                   double t1, double buffer, double rw, const planning::Vec2& from,
+std::vector<planning::Polygon> standing_footprints(const std::vector<planning::MovingBody>& bodies,
+                                                   double t0, double t1, double buffer, double rw,
+                                                   const planning::Vec2& from,
                                                    const planning::Vec2& to) {
   std::vector<std::array<double, 3>> disks;
   std::vector<planning::Polygon> boxes;
@@ -95,7 +101,8 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
     for (const planning::Knot& k : tr.knots)
       if (k.t > t0 && k.t < t1 && k.p != p) still = false;
     if (bodies[b].box) {
-      if (!still || box_distance(bodies[b], t0, from) < buffer + rw || box_distance(bodies[b], t0, to) < buffer + rw)
+      if (!still || box_distance(bodies[b], t0, from) < buffer + rw ||
+          box_distance(bodies[b], t0, to) < buffer + rw)
         continue;
       boxes.push_back(standing_box(bodies[b], t0, buffer));
       continue;
@@ -125,12 +132,13 @@ std::vector<planning::Polygon> standing_footprints(const std::vector<planning::M
 // shortest walk without waiting nor is shorter than it (up to thinning), so
 // its search is skipped. With a walkway preference a later route may cost
 // less, so nothing is skipped then.
-bool beats_any(const std::optional<planning::RoadmapRoute>& best, const planning::RoadmapSearch& other,
-               const planning::RoadmapTrip& trip) {
+bool beats_any(const std::optional<planning::RoadmapRoute>& best,
+               const planning::RoadmapSearch& other, const planning::RoadmapTrip& trip) {
   if (!best || best->plan.status != planning::PlanStatus::safe) return false;
   if (trip.walkways != nullptr && trip.off_walkway_factor > 1.0) return false;
   const double length = other.shortest().length;
-  return best->arrive <= trip.depart + length / trip.worker_speed + 1e-9 && best->length <= length + 1e-9;
+  return best->arrive <= trip.depart + length / trip.worker_speed + 1e-9 &&
+         best->length <= length + 1e-9;
 }
 
 // The earliest route on the roadmap of every obstacle present at some time
@@ -140,16 +148,16 @@ bool beats_any(const std::optional<planning::RoadmapRoute>& best, const planning
 // a worker radius + buffer (+ the ring's 0.15) off a changing obstacle where
 // a static one keeps radius + margin: this search keeps that way when it is
 // the earlier.
-std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, planning::RoadmapCache& roadmaps,
-                                                  const planning::RoadmapOptions& options,
-                                                  const planning::PathQuery& query,
-                                                  const std::vector<planning::MovingBody>& moving,
-                                                  const planning::RoadmapTrip& trip,
-                                                  const std::optional<planning::RoadmapRoute>& best) {
+std::optional<planning::RoadmapRoute> round_every(
+    const TripLayout& changes, planning::RoadmapCache& roadmaps,
+    const planning::RoadmapOptions& options, const planning::PathQuery& query,
+    const std::vector<planning::MovingBody>& moving, const planning::RoadmapTrip& trip,
+    const std::optional<planning::RoadmapRoute>& best) {
   if (changes.every.size() == changes.present.size()) return std::nullopt;  // removals only
   const auto roadmap = roadmaps.get(changes.every, options);
   planning::RoadmapSearch search(*roadmap, query);
-  if (search.status() != planning::PathStatus::found || beats_any(best, search, trip)) return std::nullopt;
+  if (search.status() != planning::PathStatus::found || beats_any(best, search, trip))
+    return std::nullopt;
   return search.earliest(moving, trip);
 }
 
@@ -161,12 +169,10 @@ std::optional<planning::RoadmapRoute> round_every(const TripLayout& changes, pla
 // search, or none. The trip then searches each window on the chained
 // roadmaps of its layouts, the removed obstacle a space-time obstacle until
 // it goes (docs/runner.md, "Layout changes during a trip").
-std::shared_ptr<const planning::Roadmap> opened_by_removal(const std::vector<LayoutEpoch>& epochs,
-                                                           const std::vector<int>& present, double depart,
-                                                           double speed, planning::RoadmapCache& roadmaps,
-                                                           const planning::RoadmapOptions& options,
-                                                           const planning::PathQuery& query,
-                                                           std::optional<planning::RoadmapSearch>& out) {
+std::shared_ptr<const planning::Roadmap> opened_by_removal(
+    const std::vector<LayoutEpoch>& epochs, const std::vector<int>& present, double depart,
+    double speed, planning::RoadmapCache& roadmaps, const planning::RoadmapOptions& options,
+    const planning::PathQuery& query, std::optional<planning::RoadmapSearch>& out) {
   std::vector<int> kept = present;
   std::sort(kept.begin(), kept.end());
   auto e = std::upper_bound(epochs.begin(), epochs.end(), depart,
@@ -174,7 +180,8 @@ std::shared_ptr<const planning::Roadmap> opened_by_removal(const std::vector<Lay
   for (; e != epochs.end(); ++e) {
     std::vector<int> now = e->present, both;
     std::sort(now.begin(), now.end());
-    std::set_intersection(kept.begin(), kept.end(), now.begin(), now.end(), std::back_inserter(both));
+    std::set_intersection(kept.begin(), kept.end(), now.begin(), now.end(),
+                          std::back_inserter(both));
     if (both.size() == kept.size()) continue;  // nothing of the departure layout removed
     kept = std::move(both);
     auto roadmap = roadmaps.get(kept, options);
@@ -189,14 +196,15 @@ std::shared_ptr<const planning::Roadmap> opened_by_removal(const std::vector<Lay
 
 }  // namespace
 
-void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req, planning::RoadmapCache& roadmaps,
-                       const std::vector<LayoutEpoch>& epochs, const std::vector<int>& present,
-                       const BodyTimeline& timeline) {
+void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& req,
+                       planning::RoadmapCache& roadmaps, const std::vector<LayoutEpoch>& epochs,
+                       const std::vector<int>& present, const BodyTimeline& timeline) {
   const Worker& worker = sc.workers[req.worker];
   TripRecord& r = out.record;
   const planning::RoadmapOptions options{.sample_spacing = sc.planning.sample_spacing,
                                          .convexify = sc.planning.convexify};
-  const planning::PathQuery query{*req.trip->from, *req.trip->to, worker.radius + sc.planning.margin};
+  const planning::PathQuery query{*req.trip->from, *req.trip->to,
+                                  worker.radius + sc.planning.margin};
   const auto layout = roadmaps.get(present, options);
   std::optional<planning::RoadmapSearch> plain_search(std::in_place, *layout, query);
   // Unreachable at departure: a removal inside the window may open the way
@@ -204,7 +212,8 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   std::shared_ptr<const planning::Roadmap> opened;
   if (plain_search->status() != planning::PathStatus::found) {
     std::optional<planning::RoadmapSearch> later;
-    opened = opened_by_removal(epochs, present, req.depart, worker.speed, roadmaps, options, query, later);
+    opened = opened_by_removal(epochs, present, req.depart, worker.speed, roadmaps, options, query,
+                               later);
     if (!opened) {
       r.status = planning::PlanStatus::unreachable;
       r.reason = planning::to_string(plain_search->status());
@@ -223,11 +232,13 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   planning::Walkways walkways;
   if (prefer) {
     std::vector<planning::Polygon> areas;
-    for (const Walkway& w : sc.site.walkways) areas.insert(areas.end(), w.area.begin(), w.area.end());
+    for (const Walkway& w : sc.site.walkways)
+      areas.insert(areas.end(), w.area.begin(), w.area.end());
     walkways = planning::Walkways(areas);
   }
   auto cost = [&](const planning::RoadmapRoute& x) {
-    return prefer ? x.arrive + (sc.planning.off_walkway_factor - 1.0) * walkways.off_length(x.points) / worker.speed
+    return prefer ? x.arrive + (sc.planning.off_walkway_factor - 1.0) *
+                                   walkways.off_length(x.points) / worker.speed
                   : x.arrive;
   };
   auto before = [&](const planning::RoadmapRoute& a, const planning::RoadmapRoute& b) {
@@ -236,9 +247,11 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
   };
   Candidate c;
   std::vector<planning::MovingBody> bodies, moving;
-  const std::vector<planning::MovingBody>* planned = &bodies;  // what the chosen route was planned against
+  const std::vector<planning::MovingBody>* planned =
+      &bodies;  // what the chosen route was planned against
   double t1 = req.depart;
-  bool shortest_unsafe = false;  // the last window's search found no plan on the shortest route's roadmap
+  bool shortest_unsafe =
+      false;  // the last window's search found no plan on the shortest route's roadmap
   for (double window : windows) {
     t1 = req.depart + window;
     shortest_unsafe = false;
@@ -259,8 +272,13 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     if (opened && !window_search) continue;  // the departure layout: no way yet
     planning::RoadmapSearch& searched = window_search ? *window_search : plain;
     const std::vector<int>& layout_present = window_search ? changes.present : present;
-    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1,
-                                     prefer ? &walkways : nullptr, sc.planning.off_walkway_factor};
+    const planning::RoadmapTrip trip{worker.radius,
+                                     worker.speed,
+                                     sc.planning.safety_buffer,
+                                     req.depart,
+                                     t1,
+                                     prefer ? &walkways : nullptr,
+                                     sc.planning.off_walkway_factor};
     // The layout's roadmap first (standing bodies in space-time only); when
     // its best plan waits or there is none, the roadmap with the standing
     // bodies' footprints too (cached per set): they add ways round standing
@@ -281,8 +299,7 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
       if (own.status() == planning::PathStatus::found) route = own.earliest(bodies, trip);
       if (searched.status() == planning::PathStatus::found && !beats_any(route, searched, trip)) {
         auto chained = searched.earliest(bodies, trip);
-        if (chained && (!route || before(*chained, *route)))
-          route = std::move(chained);
+        if (chained && (!route || before(*chained, *route))) route = std::move(chained);
       }
     } else if (searched.status() == planning::PathStatus::found) {
       route = searched.earliest(bodies, trip);
@@ -292,15 +309,18 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     const bool walks = route && route->arrive <= req.depart + route->length / worker.speed + 1e-9 &&
                        (prefer || route->length <= shortest.length + 1e-9);
     const auto feet = walks ? std::vector<planning::Polygon>{}
-                            : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer, worker.radius,
-                                                  query.start, query.goal);
+                            : standing_footprints(bodies, req.depart, t1, sc.planning.safety_buffer,
+                                                  worker.radius, query.start, query.goal);
     if (!feet.empty()) {
       const auto with_feet = roadmaps.get(layout_present, feet, options);
       planning::RoadmapSearch standing(*with_feet, query);
-      auto round = standing.status() == planning::PathStatus::found ? standing.earliest(bodies, trip) : std::nullopt;
+      auto round = standing.status() == planning::PathStatus::found
+                       ? standing.earliest(bodies, trip)
+                       : std::nullopt;
       if (round && (!route || before(*round, *route))) route = std::move(round);
     }
-    moving.assign(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
+    moving.assign(bodies.begin(),
+                  bodies.begin() + static_cast<std::ptrdiff_t>(timeline.entries().size()));
     planned = &bodies;
     if (!changes.changing.empty()) {
       auto round = round_every(changes, roadmaps, options, query, moving, trip, route);
@@ -321,7 +341,8 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     // least-exposure plan over its first kExposureRoutes loopless routes
     // (docs/spacetime.md, "Least exposure over the roadmap"), the shortest
     // one's included.
-    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer, req.depart, t1};
+    const planning::RoadmapTrip trip{worker.radius, worker.speed, sc.planning.safety_buffer,
+                                     req.depart, t1};
     auto least = planning::least_exposure_route(plain, bodies, trip, kExposureRoutes);
     c.path = planning::WorkerPath(least.route.points);
     c.min_clearance = least.route.min_clearance;
@@ -334,10 +355,12 @@ void plan_roadmap_trip(PlannedTrip& out, const Scenario& sc, const TripRequest& 
     c.plan = planning::plan_velocity(c.path, bodies, worker.radius, worker.speed, req.depart,
                                      exact_options(sc, t1, true));
   }
-  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, *planned, timeline.entries().size());
+  evaluate_candidate(c, worker, req.depart, sc.planning.safety_buffer, *planned,
+                     timeline.entries().size());
   r.shortest_length = shortest.length;
   // No plan on any route of the layout's roadmap: none on the shortest either.
-  if (!shortest_unsafe) r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
+  if (!shortest_unsafe)
+    r.shortest_arrive = shortest_arrival(c, shortest, sc, worker, req.depart, t1, bodies);
   r.alternatives = 1;
   record_candidate(out, c, sc, worker, *planned);
 }

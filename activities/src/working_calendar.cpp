@@ -52,7 +52,8 @@ date::local_seconds local_start(const CalendarSpec& spec) {
 std::string time_zone_defect(const std::string& name) {
   if (find_zone(name)) return {};
   return "unknown time zone '" + name +
-         "': give an IANA name of the system's tz database (/usr/share/zoneinfo), such as 'Europe/Berlin' or 'UTC'";
+         "': give an IANA name of the system's tz database (/usr/share/zoneinfo), such as "
+         "'Europe/Berlin' or 'UTC'";
 }
 
 std::string start_defect(const CalendarSpec& spec) {
@@ -60,9 +61,11 @@ std::string start_defect(const CalendarSpec& spec) {
   if (!z) return time_zone_defect(spec.time_zone);
   const date::local_info i = z->get_info(local_start(spec));
   if (i.result == date::local_info::nonexistent)
-    return "the local time does not exist in " + spec.time_zone + " (the clocks skip it as the offset changes)";
+    return "the local time does not exist in " + spec.time_zone +
+           " (the clocks skip it as the offset changes)";
   if (i.result == date::local_info::ambiguous)
-    return "the local time occurs twice in " + spec.time_zone + " (the clocks repeat it as the offset changes)";
+    return "the local time occurs twice in " + spec.time_zone +
+           " (the clocks repeat it as the offset changes)";
   return {};
 }
 
@@ -83,7 +86,8 @@ WorkingCalendar::WorkingCalendar(CalendarSpec spec) : spec_(std::move(spec)) {
 
 std::int64_t WorkingCalendar::offset_at(double t) const {
   if (!zone_) return 0;
-  const date::sys_seconds at{std::chrono::seconds{utc0_ + static_cast<std::int64_t>(std::floor(t))}};
+  const date::sys_seconds at{
+      std::chrono::seconds{utc0_ + static_cast<std::int64_t>(std::floor(t))}};
   return zone_->get_info(at).offset.count();
 }
 
@@ -98,7 +102,8 @@ double WorkingCalendar::elapsed_of_local(std::int64_t r) const {
   const date::local_seconds l{std::chrono::seconds{midnight0_ + r}};
   // earliest: a repeated local time is its first occurrence; a skipped one
   // (nonexistent) maps to the instant of the change with either choice.
-  return static_cast<double>(zone_->to_sys(l, date::choose::earliest).time_since_epoch().count() - utc0_);
+  return static_cast<double>(zone_->to_sys(l, date::choose::earliest).time_since_epoch().count() -
+                             utc0_);
 }
 
 std::int64_t WorkingCalendar::day_of(double t) const {
@@ -176,11 +181,13 @@ std::string WorkingCalendar::wall_clock(double t) const {
   const double local = std::floor(local_of(t));
   const auto day = static_cast<std::int64_t>(std::floor(local / kDay));
   const auto sod = static_cast<std::int64_t>(local - static_cast<double>(day) * kDay);
-  const std::chrono::year_month_day ymd{std::chrono::sys_days{std::chrono::days{spec_.start_day + day}}};
+  const std::chrono::year_month_day ymd{
+      std::chrono::sys_days{std::chrono::days{spec_.start_day + day}}};
   char buf[48];
   std::snprintf(buf, sizeof buf, "%04d-%02u-%02uT%02d:%02d:%02d", static_cast<int>(ymd.year()),
-                static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()), static_cast<int>(sod / 3600),
-                static_cast<int>(sod / 60 % 60), static_cast<int>(sod % 60));
+                static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()),
+                static_cast<int>(sod / 3600), static_cast<int>(sod / 60 % 60),
+                static_cast<int>(sod % 60));
   if (!zone_) return buf;
   const std::int64_t off = offset_at(t), mag = off < 0 ? -off : off;
   char zone[16];

@@ -59,27 +59,30 @@ std::optional<XmlDoc> read_xml(const std::string& path, std::string& error) {
   // A DOCTYPE is refused before libxml2 reads its entity declarations.
   if (const auto at = text.find("<!DOCTYPE"); at != std::string::npos) {
     error = "line " + std::to_string(line_of(text, at)) +
-            ": a document type declaration (<!DOCTYPE ...>) is not accepted (schedule exports have none)";
+            ": a document type declaration (<!DOCTYPE ...>) is not accepted (schedule exports have "
+            "none)";
     return std::nullopt;
   }
   static std::once_flag init;
   std::call_once(init, [] { xmlInitParser(); });
-  std::unique_ptr<xmlParserCtxt, void (*)(xmlParserCtxt*)> ctxt(xmlNewParserCtxt(), xmlFreeParserCtxt);
+  std::unique_ptr<xmlParserCtxt, void (*)(xmlParserCtxt*)> ctxt(xmlNewParserCtxt(),
+                                                                xmlFreeParserCtxt);
   if (!ctxt) {
     error = "the XML parser could not start (out of memory)";
     return std::nullopt;
   }
   // Without XML_PARSE_HUGE libxml2 keeps its own limits: 256 levels of
   // nesting, 10 MB per text node. No network, no entity substitution.
-  const int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES |
-                      XML_PARSE_NOCDATA;
-  xmlDoc* doc = xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), path.c_str(), nullptr,
-                                  options);
+  const int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING |
+                      XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+  xmlDoc* doc = xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
+                                  path.c_str(), nullptr, options);
   if (!doc || !ctxt->wellFormed) {
     if (doc) xmlFreeDoc(doc);
     const xmlError* e = xmlCtxtGetLastError(ctxt.get());
     std::string msg = e && e->message ? trim(e->message) : std::string("not well-formed XML");
-    if (msg.find("Excessive depth") != std::string::npos) msg = "elements nested more than 256 levels deep";
+    if (msg.find("Excessive depth") != std::string::npos)
+      msg = "elements nested more than 256 levels deep";
     error = "malformed XML";
     if (e && e->line > 0) {
       error = "line " + std::to_string(e->line);
@@ -91,7 +94,8 @@ std::optional<XmlDoc> read_xml(const std::string& path, std::string& error) {
   }
   if (doc->intSubset || doc->extSubset) {  // a DOCTYPE the scan above missed (another encoding)
     xmlFreeDoc(doc);
-    error = "a document type declaration (<!DOCTYPE ...>) is not accepted (schedule exports have none)";
+    error =
+        "a document type declaration (<!DOCTYPE ...>) is not accepted (schedule exports have none)";
     return std::nullopt;
   }
   if (!xmlDocGetRootElement(doc)) {
@@ -102,7 +106,9 @@ std::optional<XmlDoc> read_xml(const std::string& path, std::string& error) {
   return XmlDoc(doc);
 }
 
-std::string xml_name(const xmlNode* n) { return n && n->name ? reinterpret_cast<const char*>(n->name) : ""; }
+std::string xml_name(const xmlNode* n) {
+  return n && n->name ? reinterpret_cast<const char*>(n->name) : "";
+}
 
 int xml_line(const xmlNode* n) {
   const long l = xmlGetLineNo(n);
@@ -120,7 +126,9 @@ std::vector<const xmlNode*> xml_children(const xmlNode* n, const char* name) {
 
 const xmlNode* xml_child(const xmlNode* n, const char* name) {
   for (const xmlNode* c = n ? n->children : nullptr; c; c = c->next)
-    if (c->type == XML_ELEMENT_NODE && std::strcmp(reinterpret_cast<const char*>(c->name), name) == 0) return c;
+    if (c->type == XML_ELEMENT_NODE &&
+        std::strcmp(reinterpret_cast<const char*>(c->name), name) == 0)
+      return c;
   return nullptr;
 }
 

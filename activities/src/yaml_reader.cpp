@@ -71,7 +71,8 @@ namespace {
 std::string override_of(const YAML::Node& at) {
   if (!at.IsDefined()) return {};
   const std::string& tag = at.Tag();
-  return tag.rfind(kOverrideTag, 0) == 0 ? "--set " + tag.substr(std::string(kOverrideTag).size()) : std::string();
+  return tag.rfind(kOverrideTag, 0) == 0 ? "--set " + tag.substr(std::string(kOverrideTag).size())
+                                         : std::string();
 }
 }  // namespace
 
@@ -80,7 +81,8 @@ void Diagnostics::error(const YAML::Node& at, const std::string& path, const std
   if (!set.empty()) return error_at({}, path, message + " (from " + set + ")");
   error_at(mark_of(at), path, message);
 }
-void Diagnostics::warning(const YAML::Node& at, const std::string& path, const std::string& message) {
+void Diagnostics::warning(const YAML::Node& at, const std::string& path,
+                          const std::string& message) {
   warning_at(mark_of(at), path, message);
 }
 void Diagnostics::error_at(SourceMark m, const std::string& path, const std::string& message) {
@@ -119,9 +121,11 @@ std::vector<Diagnostic> Diagnostics::take() {
     if (dropped_errors_ > 0) msg += count(dropped_errors_, "error");
     if (dropped_errors_ > 0 && dropped_warnings_ > 0) msg += " and ";
     if (dropped_warnings_ > 0) msg += count(dropped_warnings_, "warning");
-    msg += " (only the first " + std::to_string(kMaxDiagnostics) + " diagnostics of a file are reported)";
-    out.push_back({dropped_errors_ > 0 ? Diagnostic::Severity::error : Diagnostic::Severity::warning, file_, 0, 0,
-                   "", msg});
+    msg += " (only the first " + std::to_string(kMaxDiagnostics) +
+           " diagnostics of a file are reported)";
+    out.push_back(
+        {dropped_errors_ > 0 ? Diagnostic::Severity::error : Diagnostic::Severity::warning, file_,
+         0, 0, "", msg});
   }
   return out;
 }
@@ -136,11 +140,16 @@ SourceMark mark_of(const YAML::Node& node) {
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing";
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Sequence: return "a list of " + std::to_string(node.size());
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar: return quoted(node.Scalar());
-    default: return "nothing";
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Sequence:
+      return "a list of " + std::to_string(node.size());
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      return quoted(node.Scalar());
+    default:
+      return "nothing";
   }
 }
 
@@ -169,7 +178,8 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
-    const std::size_t gap = c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    const std::size_t gap =
+        c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
     if (gap >= best_d) continue;  // the edit distance is at least the length difference
     const std::size_t d = edit_distance(word, c);
     if (d < best_d) {
@@ -222,7 +232,8 @@ bool Reader::expect_map(const Field& f, std::initializer_list<const char*> allow
 bool Reader::expect_map(const Field& f, const char* section) {
   const FormatSection* s = format_section(section);
   if (!s) {  // a reader naming a section the table lacks: a defect, shown at once by any test of that reader
-    d_.error(f.blame(), f.path, std::string("internal error: no section '") + section + "' in the format's key table");
+    d_.error(f.blame(), f.path,
+             std::string("internal error: no section '") + section + "' in the format's key table");
     return false;
   }
   std::vector<std::string> names;
@@ -244,8 +255,10 @@ bool Reader::expect_map(const Field& f, const std::vector<std::string>& names) {
     const std::string key = kv.first.Scalar();
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
     std::string msg = "unknown key '" + key + "'";
-    if (auto hint = closest_match(key, names); !hint.empty()) msg += " (did you mean '" + hint + "'?)";
-    else msg += " (allowed: " + join_choices(names) + ")";
+    if (auto hint = closest_match(key, names); !hint.empty())
+      msg += " (did you mean '" + hint + "'?)";
+    else
+      msg += " (allowed: " + join_choices(names) + ")";
     d_.error(kv.first, f.path.empty() ? key : f.path + "." + key, msg);
   }
   return true;
@@ -271,7 +284,8 @@ bool Reader::expect_sequence(const Field& f, std::size_t min_size) {
   }
   if (f.node.size() < min_size) {
     d_.error(f.node, f.path,
-             "expected at least " + std::to_string(min_size) + " entries, found " + std::to_string(f.node.size()));
+             "expected at least " + std::to_string(min_size) + " entries, found " +
+                 std::to_string(f.node.size()));
     return false;
   }
   return true;
@@ -286,10 +300,13 @@ std::optional<double> Reader::number(const Field& f) {
   auto v = to_double(s);
   if (!v) {
     std::string low = s;
-    std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(low.begin(), low.end(), low.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     if (low.find("nan") != std::string::npos || low.find("inf") != std::string::npos) {
       d_.error(f.node, f.path, "expected a finite number, found " + quoted(s));
-    } else if (std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(c) || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+'; })) {
+    } else if (std::all_of(s.begin(), s.end(), [](char c) {
+                 return std::isdigit(c) || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+';
+               })) {
       d_.error(f.node, f.path, "number out of range: " + quoted(s));
     } else {
       d_.error(f.node, f.path, "expected a number, found " + quoted(s));
@@ -301,7 +318,10 @@ std::optional<double> Reader::number(const Field& f) {
     return std::nullopt;
   }
   if (too_small(*v)) {
-    d_.error(f.node, f.path, "number out of range (a nonzero magnitude must be at least 1e-12; write 0 for zero): " + quoted(s));
+    d_.error(
+        f.node, f.path,
+        "number out of range (a nonzero magnitude must be at least 1e-12; write 0 for zero): " +
+            quoted(s));
     return std::nullopt;
   }
   return v;
@@ -322,13 +342,15 @@ std::optional<std::int64_t> Reader::integer(const Field& f, std::int64_t lo, std
   if (!v) return std::nullopt;
   if (*v < lo) {
     const std::string got = " (got " + std::to_string(*v) + ")";
-    d_.error(f.node, f.path, lo == 1 ? "must be positive" + got
-                             : lo == 0 ? "must not be negative" + got
-                                       : "must be at least " + std::to_string(lo) + got);
+    d_.error(f.node, f.path,
+             lo == 1   ? "must be positive" + got
+             : lo == 0 ? "must not be negative" + got
+                       : "must be at least " + std::to_string(lo) + got);
     return std::nullopt;
   }
   if (*v > hi) {
-    d_.error(f.node, f.path, "must be at most " + std::to_string(hi) + " (got " + std::to_string(*v) + ")");
+    d_.error(f.node, f.path,
+             "must be at most " + std::to_string(hi) + " (got " + std::to_string(*v) + ")");
     return std::nullopt;
   }
   return v;
@@ -361,12 +383,13 @@ bool Reader::check_id(const YAML::Node& at, const std::string& path, const std::
 
 namespace {
 bool is_space(char32_t c) {
-  return c == 0x20 || c == 0xA0 || c == 0x1680 || (c >= 0x2000 && c <= 0x200B) || c == 0x2028 || c == 0x2029 ||
-         c == 0x202F || c == 0x205F || c == 0x3000 || c == 0xFEFF;
+  return c == 0x20 || c == 0xA0 || c == 0x1680 || (c >= 0x2000 && c <= 0x200B) || c == 0x2028 ||
+         c == 0x2029 || c == 0x202F || c == 0x205F || c == 0x3000 || c == 0xFEFF;
 }
 // C0 and C1 controls, DEL, and the bidirectional overrides that reorder text on a terminal.
 bool is_control(char32_t c) {
-  return c < 0x20 || (c >= 0x7F && c <= 0x9F) || (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
+  return c < 0x20 || (c >= 0x7F && c <= 0x9F) || (c >= 0x202A && c <= 0x202E) ||
+         (c >= 0x2066 && c <= 0x2069);
 }
 }  // namespace
 
@@ -392,7 +415,8 @@ std::string id_defect(const std::string& name) {
     last = cp;
     i += n;
   }
-  if (is_space(first) || is_space(last)) return "id " + quoted(name) + " must not start or end with whitespace";
+  if (is_space(first) || is_space(last))
+    return "id " + quoted(name) + " must not start or end with whitespace";
   return {};
 }
 
@@ -431,8 +455,9 @@ double convert(double value, const UnitInfo& unit, const UnitInfo& to) {
 
 std::optional<std::pair<double, std::string>> split_quantity(const std::string& text) {
   std::size_t i = 0;
-  while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
-                             text[i] == 'e' || text[i] == 'E' || text[i] == '+' || text[i] == '-')) {
+  while (i < text.size() &&
+         (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' || text[i] == 'e' ||
+          text[i] == 'E' || text[i] == '+' || text[i] == '-')) {
     ++i;
   }
   auto value = to_double(text.substr(0, i));
@@ -444,8 +469,8 @@ std::optional<std::pair<double, std::string>> split_quantity(const std::string& 
 
 std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
   const std::string per_second = dim == Dimension::speed ? "/s" : "";
-  const std::string what = std::string("expected a ") + dimension_name(dim) + " (a number in " + length_unit_ +
-                           per_second + " or with a unit: " + units_of(dim) + ")";
+  const std::string what = std::string("expected a ") + dimension_name(dim) + " (a number in " +
+                           length_unit_ + per_second + " or with a unit: " + units_of(dim) + ")";
   if (!f.node.IsScalar()) {
     d_.error(f.blame(), f.path, what + ", found " + describe(f.node));
     return std::nullopt;
@@ -453,10 +478,12 @@ std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
   const std::string& s = f.node.Scalar();
   const auto q = split_quantity(s);
   // A plain number (or text that is no number at all): number() says why.
-  if (!q || q->second.empty() || s.find_first_not_of("0123456789.eE+- ") == std::string::npos) return number(f);
+  if (!q || q->second.empty() || s.find_first_not_of("0123456789.eE+- ") == std::string::npos)
+    return number(f);
   const UnitInfo* unit = find_unit(q->second);
   // Not a word after the number (`0x1p2000`, a hex float): no unit at all, number() says why.
-  if (!unit && q->second.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ/") != std::string::npos)
+  if (!unit && q->second.find_first_not_of(
+                   "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ/") != std::string::npos)
     return number(f);
   if (!unit) {
     d_.error(f.node, f.path, what + ", found " + quoted(s) + " (unknown unit '" + q->second + "')");
@@ -466,7 +493,8 @@ std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
     d_.error(f.node, f.path, what + ", found a " + dimension_name(unit->dim) + " " + quoted(s));
     return std::nullopt;
   }
-  const UnitInfo* file_unit = find_unit(dim == Dimension::speed ? length_unit_ + "/s" : length_unit_);
+  const UnitInfo* file_unit =
+      find_unit(dim == Dimension::speed ? length_unit_ + "/s" : length_unit_);
   const double v = file_unit ? convert(q->first, *unit, *file_unit) : q->first;
   if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude || too_small(v)) {
     d_.error(f.node, f.path, std::string(dimension_name(dim)) + " out of range: " + quoted(s));
@@ -488,20 +516,23 @@ std::optional<double> parse_duration(const std::string& text) {
 
 std::optional<double> Reader::duration(const Field& f) {
   if (!f.node.IsScalar()) {
-    d_.error(f.blame(), f.path, "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
-                                    describe(f.node));
+    d_.error(f.blame(), f.path,
+             "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
+                 describe(f.node));
     return std::nullopt;
   }
   const std::string& s = f.node.Scalar();
   auto v = parse_duration(s);
-  if (!v && s.find_first_not_of("0123456789.eE+-") == std::string::npos) return number(f);  // says why
+  if (!v && s.find_first_not_of("0123456789.eE+-") == std::string::npos)
+    return number(f);  // says why
   if (!v) {
     // A unit of another dimension (`5 m`) is named as such.
     const auto q = split_quantity(s);
     const UnitInfo* unit = q ? find_unit(q->second) : nullptr;
-    d_.error(f.node, f.path, "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
-                                 (unit ? std::string("a ") + dimension_name(unit->dim) + " " : std::string()) +
-                                 quoted(s));
+    d_.error(f.node, f.path,
+             "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
+                 (unit ? std::string("a ") + dimension_name(unit->dim) + " " : std::string()) +
+                 quoted(s));
     return std::nullopt;
   }
   if (!std::isfinite(*v) || std::abs(*v) > kMaxMagnitude) {
@@ -509,7 +540,10 @@ std::optional<double> Reader::duration(const Field& f) {
     return std::nullopt;
   }
   if (too_small(*v)) {
-    d_.error(f.node, f.path, "duration out of range (a nonzero duration must be at least 1e-12 s; write 0 for zero): " + quoted(s));
+    d_.error(
+        f.node, f.path,
+        "duration out of range (a nonzero duration must be at least 1e-12 s; write 0 for zero): " +
+            quoted(s));
     return std::nullopt;
   }
   if (*v < 0.0) {
@@ -534,15 +568,17 @@ std::optional<Vec2> Reader::point(const Field& f, const Site* site) {
     }
     if (auto it = point_index_.find(name); it != point_index_.end()) return it->second;
     std::string msg = "unknown point '" + name + "'";
-    if (auto h = hint(name, point_names_); !h.empty()) msg += " (did you mean '" + h + "'?)";
-    else msg += point_names_.empty() ? " (site.points is empty)" : " (not in site.points)";
+    if (auto h = hint(name, point_names_); !h.empty())
+      msg += " (did you mean '" + h + "'?)";
+    else
+      msg += point_names_.empty() ? " (site.points is empty)" : " (not in site.points)";
     d_.error(f.node, f.path, msg);
     return std::nullopt;
   }
   if (!f.node.IsSequence() || f.node.size() != 2) {
     d_.error(f.blame(), f.path,
-             std::string("expected a point [x, y]") + (site ? " or a name from site.points" : "") + ", found " +
-                 describe(f.node));
+             std::string("expected a point [x, y]") + (site ? " or a name from site.points" : "") +
+                 ", found " + describe(f.node));
     return std::nullopt;
   }
   auto x = number(item(f, 0));
@@ -557,8 +593,10 @@ std::optional<Polygon> Reader::polygon(const Field& f, const Site* site) {
   bool ok = true;
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     auto p = point(item(f, i), site);
-    if (p) poly.push_back(*p);
-    else ok = false;
+    if (p)
+      poly.push_back(*p);
+    else
+      ok = false;
   }
   if (!ok) return std::nullopt;
   // The documented contract: a polygon is closed automatically, so a last
@@ -578,13 +616,15 @@ std::optional<Polygon> Reader::polygon(const Field& f, const Site* site) {
   return poly;
 }
 
-std::optional<std::string> Reader::choice(const Field& f, std::initializer_list<const char*> choices) {
+std::optional<std::string> Reader::choice(const Field& f,
+                                          std::initializer_list<const char*> choices) {
   auto s = string(f);
   if (!s) return std::nullopt;
   for (const char* c : choices)
     if (*s == c) return s;
   std::string msg = "expected one of " + join_choices(choices) + ", found " + quoted(*s);
-  if (auto hint = closest_match(*s, std::vector<std::string>(choices.begin(), choices.end())); !hint.empty())
+  if (auto hint = closest_match(*s, std::vector<std::string>(choices.begin(), choices.end()));
+      !hint.empty())
     msg += " (did you mean '" + hint + "'?)";
   d_.error(f.node, f.path, msg);
   return std::nullopt;

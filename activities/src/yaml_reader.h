@@ -114,11 +114,11 @@ class Reader {
   /// Records "missing required key" against the parent when absent.
   bool require(const Field& f);
 
-  std::optional<double> number(const Field& f);        ///< finite; 0 or 1e-12 <= |x| <= 1e12
-  std::optional<std::int64_t> integer(const Field& f); ///< whole number
+  std::optional<double> number(const Field& f);         ///< finite; 0 or 1e-12 <= |x| <= 1e12
+  std::optional<std::int64_t> integer(const Field& f);  ///< whole number
   /// A whole number in [lo, hi] (the range of what it becomes: an int, a count, ...).
   std::optional<std::int64_t> integer(const Field& f, std::int64_t lo, std::int64_t hi);
-  std::optional<std::string> string(const Field& f);   ///< non-empty scalar, valid UTF-8
+  std::optional<std::string> string(const Field& f);  ///< non-empty scalar, valid UTF-8
   /// A string that follows the id rule (see id_defect).
   std::optional<std::string> id(const Field& f);
   /// Records an error at `at` when `name` breaks the id rule; false then.
@@ -126,7 +126,7 @@ class Reader {
   /// The closest of `candidates` (see closest_match), within a per-file budget
   /// of comparisons so that many unknown references against many ids stay linear.
   std::string hint(const std::string& word, const std::vector<std::string>& candidates);
-  std::optional<double> duration(const Field& f);      ///< seconds, >= 0
+  std::optional<double> duration(const Field& f);  ///< seconds, >= 0
   /// A length or a speed (docs/scenario-format.md section 2.2): a plain
   /// number in units.length (per second), or a number with a unit of the
   /// closed list (`1.5 m`, `7 km/h`), converted to units.length; a unit of

@@ -14,7 +14,8 @@
 
 namespace {
 
-simcpp20::process<> customer(simcpp20::simulation<>& sim, simcpp20::resource<>& server, double service) {
+simcpp20::process<> customer(simcpp20::simulation<>& sim, simcpp20::resource<>& server,
+                             double service) {
   co_await server.request();
   co_await sim.timeout(service);
   server.release();
@@ -54,5 +55,6 @@ int main() {
     best = std::min(best, cpu);
     std::printf("simcpp20 run %d: %.4f s CPU, end time %.17g\n", run + 1, cpu, end);
   }
-  std::printf("simcpp20 min of 5: %.4f s CPU, %.0f customers/s\n", best, static_cast<double>(kCustomers) / best);
+  std::printf("simcpp20 min of 5: %.4f s CPU, %.0f customers/s\n", best,
+              static_cast<double>(kCustomers) / best);
 }

@@ -25,9 +25,9 @@ struct ConditionState : EventState {
   void remove_checks() noexcept {
     for (Event& e : events) {
       auto& cbs = e.state()->callbacks;
-      cbs.erase(std::remove_if(cbs.begin(), cbs.end(),
-                               [this](const Entry& x) { return x.tag == this; }),
-                cbs.end());
+      cbs.erase(
+          std::remove_if(cbs.begin(), cbs.end(), [this](const Entry& x) { return x.tag == this; }),
+          cbs.end());
       if (e.state()->is_condition) static_cast<ConditionState*>(e.state())->remove_checks();
     }
   }

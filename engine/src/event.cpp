@@ -51,7 +51,8 @@ void Event::on_processed(EventCallback callback) {
 
 void EventState::schedule(double delay, int priority) {
   Event self(this);
-  sim->schedule(delay, [self] { self.state()->process(self); }, priority, "event");
+  sim->schedule(
+      delay, [self] { self.state()->process(self); }, priority, "event");
 }
 
 void EventState::process(const Event& self) {

@@ -48,7 +48,8 @@ std::uint32_t EventQueue::allocate_slot() {
     free_slots_.pop_back();
     return s;
   }
-  if ((slots_used_ & (kChunkSize - 1)) == 0) chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
+  if ((slots_used_ & (kChunkSize - 1)) == 0)
+    chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
   slot_key_.push_back(0);
   slot_seq_.push_back(0);
   labels_.push_back(nullptr);
@@ -184,7 +185,8 @@ void EventQueue::drop_stale_front() {
 }
 
 void EventQueue::drop_stale_lane_front() noexcept {
-  while (lane_head_ < lane_.size() && is_stale_slot(lane_[lane_head_].slot)) drop_entry(lane_[lane_head_++].slot);
+  while (lane_head_ < lane_.size() && is_stale_slot(lane_[lane_head_].slot))
+    drop_entry(lane_[lane_head_++].slot);
   if (lane_head_ == lane_.size()) {
     lane_.clear();
     lane_head_ = 0;
@@ -195,7 +197,8 @@ double EventQueue::next_time() {
   drop_stale_front();
   const bool lane = lane_head_ < lane_.size();
   SITESIM_ENGINE_ASSERT(size_ > 0 || lane, "next_time() on an empty queue");
-  if (lane && (size_ == 0 || lane_[lane_head_].key < key(0))) return key_time(lane_[lane_head_].key);
+  if (lane && (size_ == 0 || lane_[lane_head_].key < key(0)))
+    return key_time(lane_[lane_head_].key);
   return key_time(key(0));
 }
 

@@ -9,7 +9,8 @@ namespace sitesim::engine {
 Level::Level(Simulation& sim, double initial, double capacity)
     : sim_(&sim), amount_(initial), capacity_(capacity), history_(sim.now(), initial) {
   SITESIM_ENGINE_ASSERT(capacity > 0.0, "level capacity must be > 0");
-  SITESIM_ENGINE_ASSERT(initial >= 0.0 && initial <= capacity, "initial level outside [0, capacity]");
+  SITESIM_ENGINE_ASSERT(initial >= 0.0 && initial <= capacity,
+                        "initial level outside [0, capacity]");
 }
 
 bool Level::fits(double amount, bool is_get) const noexcept {
@@ -42,7 +43,8 @@ void Level::withdraw(WaitSlot& slot, ProcessHandle handle) {
     return;
   }
   for (std::deque<Waiter>* q : {&level->getters_, &level->putters_}) {
-    auto it = std::find_if(q->begin(), q->end(), [&](const Waiter& w) { return w.handle == handle; });
+    auto it =
+        std::find_if(q->begin(), q->end(), [&](const Waiter& w) { return w.handle == handle; });
     if (it != q->end()) q->erase(it);
   }
   level->serve_waiters();  // the withdrawn head may have blocked others

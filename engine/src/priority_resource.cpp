@@ -49,8 +49,9 @@ Event PriorityResource::release(const Event& request) {
 void PriorityResource::insert_put(Event request) {
   // Stable by key, as SimPy's SortedQueue (append, then a stable sort).
   const auto k = key(request_state(request));
-  auto it = std::upper_bound(put_queue_.begin(), put_queue_.end(), k,
-                             [](const auto& kk, const Event& e) { return kk < key(request_state(e)); });
+  auto it =
+      std::upper_bound(put_queue_.begin(), put_queue_.end(), k,
+                       [](const auto& kk, const Event& e) { return kk < key(request_state(e)); });
   put_queue_.insert(it, std::move(request));
 }
 

@@ -20,7 +20,8 @@ std::uint64_t splitmix64(std::uint64_t x) noexcept {
   return z ^ (z >> 31);
 }
 
-std::uint64_t stream_key(std::uint64_t seed, std::uint64_t replication, std::string_view name) noexcept {
+std::uint64_t stream_key(std::uint64_t seed, std::uint64_t replication,
+                         std::string_view name) noexcept {
   return splitmix64(splitmix64(splitmix64(seed) ^ replication) ^ fnv1a64(name));
 }
 

@@ -6,7 +6,8 @@
 
 namespace sitesim::engine {
 
-Holding::Holding(Resource& resource) noexcept : resource_(&resource), sim_(&resource.simulation()) {}
+Holding::Holding(Resource& resource) noexcept
+    : resource_(&resource), sim_(&resource.simulation()) {}
 
 Holding& Holding::operator=(Holding&& other) noexcept {
   if (this != &other) {
@@ -25,7 +26,11 @@ void Holding::release() noexcept {
 }
 
 Resource::Resource(Simulation& sim, int capacity, QueueDiscipline discipline)
-    : sim_(&sim), capacity_(capacity), discipline_(discipline), busy_(sim.now()), queue_(sim.now()) {
+    : sim_(&sim),
+      capacity_(capacity),
+      discipline_(discipline),
+      busy_(sim.now()),
+      queue_(sim.now()) {
   SITESIM_ENGINE_ASSERT(capacity >= 1, "resource capacity must be >= 1");
 }
 

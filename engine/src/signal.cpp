@@ -13,7 +13,8 @@ void Signal::fire() {
 void Signal::pulse() {
   // Swap first: a woken process may wait again, joining the next round.
   std::vector<ProcessHandle> woken = std::exchange(waiters_, {});
-  for (ProcessHandle h : woken) h.promise().wait.event = sim_->resume_later(h, 0.0, kUrgentPriority);
+  for (ProcessHandle h : woken)
+    h.promise().wait.event = sim_->resume_later(h, 0.0, kUrgentPriority);
 }
 
 void Signal::withdraw(WaitSlot& slot, ProcessHandle handle) {

@@ -65,7 +65,8 @@ void Simulation::run() { run_until(std::numeric_limits<double>::infinity()); }
 
 void Simulation::run_before(double t) {
   SITESIM_ENGINE_ASSERT(t > now_, "run_before(t) needs t > now()");
-  schedule_at(t, [this] { stop(); }, kUrgentPriority, "stop");
+  schedule_at(
+      t, [this] { stop(); }, kUrgentPriority, "stop");
   run();
   now_ = t;
 }
@@ -179,11 +180,13 @@ void Simulation::finish_process(ProcessHandle handle) noexcept {
   --live_processes_;
   // The completion event first (SimPy schedules the process event as the
   // body ends).
-  if (record.done) [[unlikely]] complete(std::exchange(record.done, Event{}), handle.promise());
+  if (record.done) [[unlikely]]
+    complete(std::exchange(record.done, Event{}), handle.promise());
   // Joiners wake in the order they started waiting. Scheduling can only fail
   // by running out of memory, which terminates (noexcept) as elsewhere.
   for (ProcessHandle joiner : record.joiners) {
-    joiner.promise().wait = WaitSlot{&cancel_wake, nullptr, resume_later(joiner, 0.0, kUrgentPriority)};
+    joiner.promise().wait =
+        WaitSlot{&cancel_wake, nullptr, resume_later(joiner, 0.0, kUrgentPriority)};
   }
   record.joiners.clear();
   free_processes_.push_back(handle.promise().index);

@@ -4,9 +4,7 @@
 
 namespace sitesim::engine {
 
-double Tally::variance() const noexcept {
-  return n_ < 2 ? 0.0 : m2_ / static_cast<double>(n_ - 1);
-}
+double Tally::variance() const noexcept { return n_ < 2 ? 0.0 : m2_ / static_cast<double>(n_ - 1); }
 
 double Tally::sd() const noexcept { return std::sqrt(variance()); }
 

@@ -8,7 +8,8 @@ namespace sitesim::engine {
 Container::Container(Simulation& sim, double capacity, double initial)
     : QueuedResource(sim), capacity_(capacity), level_(initial) {
   SITESIM_ENGINE_ASSERT(capacity > 0.0, "container capacity must be > 0");
-  SITESIM_ENGINE_ASSERT(initial >= 0.0 && initial <= capacity, "initial level outside [0, capacity]");
+  SITESIM_ENGINE_ASSERT(initial >= 0.0 && initial <= capacity,
+                        "initial level outside [0, capacity]");
 }
 
 Event Container::put(double amount) {

@@ -53,14 +53,16 @@ Span capsule_span(const Vec2& p, const Vec2& v, const Vec2& a, const Vec2& b, do
   const double len = ab.norm();
   if (len > 0.0) {
     const Vec2 e = ab / len, n{-e.y(), e.x()};
-    const Span u = slab((p - a).dot(e), v.dot(e), 0.0, len), w = slab((p - a).dot(n), v.dot(n), -r, r);
+    const Span u = slab((p - a).dot(e), v.dot(e), 0.0, len),
+               w = slab((p - a).dot(n), v.dot(n), -r, r);
     out.cover(Span{std::max(u.lo, w.lo), std::min(u.hi, w.hi)});
   }
   return out;
 }
 
 // The sub-intervals of [s0, s1] on which p + v s is strictly inside `poly`.
-void inside_spans(const Vec2& p, const Vec2& v, double s0, double s1, const Polygon& poly, std::vector<Span>& out) {
+void inside_spans(const Vec2& p, const Vec2& v, double s0, double s1, const Polygon& poly,
+                  std::vector<Span>& out) {
   std::vector<double> cuts{s0, s1};
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Vec2& a = poly[i];
@@ -75,12 +77,14 @@ void inside_spans(const Vec2& p, const Vec2& v, double s0, double s1, const Poly
   std::sort(cuts.begin(), cuts.end());
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (!(cuts[i] < cuts[i + 1])) continue;
-    if (locate(p + v * (0.5 * (cuts[i] + cuts[i + 1])), poly, 0.0) == Side::inside) out.push_back({cuts[i], cuts[i + 1]});
+    if (locate(p + v * (0.5 * (cuts[i] + cuts[i + 1])), poly, 0.0) == Side::inside)
+      out.push_back({cuts[i], cuts[i + 1]});
   }
 }
 
 // The times in [s0, s1] (sorted, merged) with p + v s within r of the area.
-std::vector<Span> near_spans(const Vec2& p, const Vec2& v, double s0, double s1, const Polygon& poly, double r) {
+std::vector<Span> near_spans(const Vec2& p, const Vec2& v, double s0, double s1,
+                             const Polygon& poly, double r) {
   std::vector<Span> parts;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     Span c = capsule_span(p, v, poly[i], poly[(i + 1) % poly.size()], r);
@@ -96,8 +100,10 @@ std::vector<Span> near_spans(const Vec2& p, const Vec2& v, double s0, double s1,
   std::sort(parts.begin(), parts.end(), [](const Span& a, const Span& b) { return a.lo < b.lo; });
   std::vector<Span> out;
   for (const Span& s : parts) {
-    if (!out.empty() && s.lo <= out.back().hi) out.back().hi = std::max(out.back().hi, s.hi);
-    else out.push_back(s);
+    if (!out.empty() && s.lo <= out.back().hi)
+      out.back().hi = std::max(out.back().hi, s.hi);
+    else
+      out.push_back(s);
   }
   return out;
 }
@@ -122,7 +128,8 @@ std::pair<double, Vec2> area_distance(const Vec2& x, const Polygon& poly) {
 // and where: at an end of the segment, at a crossing of the boundary (0), or
 // at the segment's point closest to a vertex (the distance between a segment
 // and an edge is reached at one of those).
-void closest_on(const Vec2& p, const Vec2& v, double s0, double s1, const Polygon& poly, double& best, double& when) {
+void closest_on(const Vec2& p, const Vec2& v, double s0, double s1, const Polygon& poly,
+                double& best, double& when) {
   auto consider = [&](double s) {
     const double d = area_distance(p + v * s, poly).first;
     if (d < best) {
@@ -142,8 +149,9 @@ void closest_on(const Vec2& p, const Vec2& v, double s0, double s1, const Polygo
 
 }  // namespace
 
-SafetyReport evaluate_area(const Polygon& area, double worker_radius, const std::vector<MovingBody>& bodies,
-                           double safety_buffer, double t0, double t1) {
+SafetyReport evaluate_area(const Polygon& area, double worker_radius,
+                           const std::vector<MovingBody>& bodies, double safety_buffer, double t0,
+                           double t1) {
   SafetyReport out;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const MovingBody& body = bodies[b];
@@ -164,8 +172,10 @@ SafetyReport evaluate_area(const Polygon& area, double worker_radius, const std:
       for (Span s : near_spans(p, v, 0.0, tb - ta, area, R)) {
         s.lo += ta;
         s.hi += ta;
-        if (!spans.empty() && s.lo <= spans.back().hi) spans.back().hi = std::max(spans.back().hi, s.hi);
-        else spans.push_back(s);
+        if (!spans.empty() && s.lo <= spans.back().hi)
+          spans.back().hi = std::max(spans.back().hi, s.hi);
+        else
+          spans.push_back(s);
       }
     }
     for (const Span& s : spans) {
@@ -205,8 +215,9 @@ SafetyReport evaluate_area(const Polygon& area, double worker_radius, const std:
       out.conflicts.push_back(c);
     }
   }
-  std::sort(out.conflicts.begin(), out.conflicts.end(),
-            [](const Conflict& x, const Conflict& y) { return std::tie(x.begin, x.body) < std::tie(y.begin, y.body); });
+  std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
+    return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
+  });
   return out;
 }
 

@@ -5,7 +5,8 @@
 
 namespace sitesim::planning::detail {
 
-void precondition_failed(const char* expr, const char* message, const char* file, int line) noexcept {
+void precondition_failed(const char* expr, const char* message, const char* file,
+                         int line) noexcept {
   std::fprintf(stderr, "%s:%d: planning precondition failed: %s (%s)\n", file, line, expr, message);
   std::abort();
 }

@@ -9,8 +9,8 @@
 
 namespace sitesim::planning::detail {
 
-std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius, double buffer, double t_lo,
-                                   double t_hi) {
+std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius, double buffer,
+                                   double t_lo, double t_hi) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<BodyPiece> out;
   if (!body.machine) {
@@ -26,18 +26,20 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       if (turning[k]) {
         const double R = shape.R + std::hypot(shape.ha, shape.hb);
-        out.push_back({pieces[k], Vec2(1.0, 0.0), 0.0, 0.0, R, std::hypot(shape.ha, shape.hb), 0.0, R});
+        out.push_back(
+            {pieces[k], Vec2(1.0, 0.0), 0.0, 0.0, R, std::hypot(shape.ha, shape.hb), 0.0, R});
         continue;
       }
       const Vec2 h = shape.boxed ? headings[k] : Vec2(1.0, 0.0);
-      out.push_back({pieces[k], h, shape.ha, shape.hb, shape.R, 0.0, 0.0, shape.R + std::hypot(shape.ha, shape.hb)});
+      out.push_back({pieces[k], h, shape.ha, shape.hb, shape.R, 0.0, 0.0,
+                     shape.R + std::hypot(shape.ha, shape.hb)});
       // Driven backwards, the zone moves rigidly with the box (its heading is
       // constant on the piece): the same motion shifted behind the rear.
       if (!pieces[k].reverse || shape.zone_ha <= 0.0) continue;
       MotionPiece zone = pieces[k];
       zone.pa += h * shape.zone_offset;
-      out.push_back({zone, h, shape.zone_ha, shape.hb, shape.R, 0.0, 0.0, shape.R + std::hypot(shape.zone_ha, shape.hb),
-                     BodyPart::reversing_zone});
+      out.push_back({zone, h, shape.zone_ha, shape.hb, shape.R, 0.0, 0.0,
+                     shape.R + std::hypot(shape.zone_ha, shape.hb), BodyPart::reversing_zone});
     }
     return out;
   }
@@ -45,7 +47,14 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
   const double base = worker_radius + buffer, whole = base + m.extent(body.part);
   const Vec2 pivot = m.pivot();
   auto envelope = [&](double ta, double tb) {
-    out.push_back({{ta, tb, pivot, Vec2::Zero()}, Vec2(1.0, 0.0), 0.0, 0.0, whole, m.extent(body.part), 0.0, whole});
+    out.push_back({{ta, tb, pivot, Vec2::Zero()},
+                   Vec2(1.0, 0.0),
+                   0.0,
+                   0.0,
+                   whole,
+                   m.extent(body.part),
+                   0.0,
+                   whole});
   };
   const auto& knots = body.trajectory.knots;
   const double a = knots.empty() ? kInf : std::max(knots.front().t, t_lo);
@@ -68,7 +77,8 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
                    R + std::hypot(s.pose.ha, s.pose.hb)});
   }
   envelope(b, kInf);
-  for (BodyPiece& bp : out) bp.part = body.part;  // every piece is of that part (its conflicts, its regions)
+  for (BodyPiece& bp : out)
+    bp.part = body.part;  // every piece is of that part (its conflicts, its regions)
   return out;
 }
 

@@ -17,13 +17,14 @@ namespace sitesim::planning::detail {
 
 struct BodyPiece {
   MotionPiece mp;
-  Vec2 h{1.0, 0.0};       ///< unit heading of the core
-  double ha = 0.0;        ///< core half-length along h (0: a disk)
-  double hb = 0.0;        ///< core half-width across h
-  double R = 0.0;         ///< forbidden within R of the core: r_worker + buffer (+ a disk's radius) + grow
-  double radius = 0.0;    ///< of R, the part's own radius (a disk part, a box turning in place; 0 otherwise)
-  double grow = 0.0;      ///< of R, the slice's certified bound (0 for ordinary bodies)
-  double reach = 0.0;     ///< R + the core's half-diagonal: the pair indexes grow by it
+  Vec2 h{1.0, 0.0};  ///< unit heading of the core
+  double ha = 0.0;   ///< core half-length along h (0: a disk)
+  double hb = 0.0;   ///< core half-width across h
+  double R = 0.0;  ///< forbidden within R of the core: r_worker + buffer (+ a disk's radius) + grow
+  double radius =
+      0.0;  ///< of R, the part's own radius (a disk part, a box turning in place; 0 otherwise)
+  double grow = 0.0;   ///< of R, the slice's certified bound (0 for ordinary bodies)
+  double reach = 0.0;  ///< R + the core's half-diagonal: the pair indexes grow by it
   /// Which part: a box reversing gives, for each piece it drives backwards,
   /// its body's piece and then its reversing zone's (mp: the zone's centre,
   /// rigidly attached behind the rear: docs/spacetime.md, "Reversing").
@@ -44,7 +45,7 @@ std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius,
 /// slices (each grown by its bound), the separation a lower bound on the
 /// distance to the part (the distance to the slice's pose, from FCL, minus
 /// the slice's grow).
-void evaluate_machine_part(const Trajectory& worker, double worker_radius, const MovingBody& body, double buffer,
-                           std::size_t index, SafetyReport& out, bool summaries);
+void evaluate_machine_part(const Trajectory& worker, double worker_radius, const MovingBody& body,
+                           double buffer, std::size_t index, SafetyReport& out, bool summaries);
 
 }  // namespace sitesim::planning::detail

@@ -42,7 +42,8 @@ inline double core_dist2(const BoxCore& k, const Vec2& d) {
 /// empty; (-inf, inf) when g = 0 and d0 lies inside. Union of the chords of
 /// the two grown rectangles (slab clipping) and the four corner disks (a
 /// quadratic each); the set is convex, so the union is one interval.
-inline std::optional<Interval> core_chord(const BoxCore& k, double R, const Vec2& d0, const Vec2& g) {
+inline std::optional<Interval> core_chord(const BoxCore& k, double R, const Vec2& d0,
+                                          const Vec2& g) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const Vec2 q0 = body_frame(k.h, d0), qg = body_frame(k.h, g);
   double lo = kInf, hi = -kInf;
@@ -123,8 +124,8 @@ inline BodyShape body_shape(const MovingBody& body, double worker_radius, double
     // pair filters only (its pieces come from body_pieces). A slice's
     // stand-in lies within its grow of the part, and forbids within
     // r_worker + buffer + grow of itself: two slice bounds.
-    s.R = s.reach =
-        worker_radius + buffer + body.machine->extent(body.part) + 2.0 * body.machine->slice_bound();
+    s.R = s.reach = worker_radius + buffer + body.machine->extent(body.part) +
+                    2.0 * body.machine->slice_bound();
     return s;
   }
   if (!body.box) {

@@ -28,15 +28,17 @@ Poly clip(const Poly& p, double alpha, const Vec2& beta, double c) {
     const Vec2& b = p.v[(i + 1) % p.n];
     const double fa = f(a), fb = f(b);
     if (fa <= 0.0) out.v[out.n++] = a;
-    if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) out.v[out.n++] = a + (b - a) * (fa / (fa - fb));
+    if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0))
+      out.v[out.n++] = a + (b - a) * (fa / (fa - fb));
   }
   return out;
 }
 
 }  // namespace
 
-std::optional<double> box_post_encroachment(const Trajectory& worker, const std::vector<BodyPiece>& pieces,
-                                            BodyPart part, double t0, double t1, double from, double to) {
+std::optional<double> box_post_encroachment(const Trajectory& worker,
+                                            const std::vector<BodyPiece>& pieces, BodyPart part,
+                                            double t0, double t1, double from, double to) {
   const std::vector<MotionPiece> wp = motion_pieces(worker);
   std::optional<double> best;
   for (const MotionPiece& w : wp) {
@@ -49,11 +51,14 @@ std::optional<double> box_post_encroachment(const Trajectory& worker, const std:
       if (!(sa < sb)) continue;
       const double ha = bp.boxed() ? bp.ha : bp.radius, hb = bp.boxed() ? bp.hb : bp.radius;
       // d(tau, t) = worker(tau) - centre(t) = d0 + w.w (tau - ta) - b.w (t - sa).
-      auto at = [](const MotionPiece& m, double t) { return m.w.isZero() ? m.pa : Vec2(m.pa + m.w * (t - m.ta)); };
+      auto at = [](const MotionPiece& m, double t) {
+        return m.w.isZero() ? m.pa : Vec2(m.pa + m.w * (t - m.ta));
+      };
       const Vec2 d0 = at(w, ta) - at(b, sa);
       const Vec2 h = bp.h, perp(-h.y(), h.x());
       Poly poly;
-      poly.v[0] = Vec2(ta, sa), poly.v[1] = Vec2(tb, sa), poly.v[2] = Vec2(tb, sb), poly.v[3] = Vec2(ta, sb);
+      poly.v[0] = Vec2(ta, sa), poly.v[1] = Vec2(tb, sa), poly.v[2] = Vec2(tb, sb),
+      poly.v[3] = Vec2(ta, sb);
       poly.n = 4;
       for (const auto& [axis, half] : {std::pair(h, ha), std::pair(perp, hb)}) {
         // q(tau, t) = axis . d = alpha + beta . (tau, t); |q| <= half.

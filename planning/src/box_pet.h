@@ -21,7 +21,8 @@ namespace sitesim::planning::detail {
 /// times) and |tau - t| is smallest at one of its vertices. `pieces` are the
 /// body's (body_pieces); a disk stand-in among them (a box turning in place)
 /// counts by its bounding square, which holds it (a PET no larger).
-std::optional<double> box_post_encroachment(const Trajectory& worker, const std::vector<BodyPiece>& pieces,
-                                            BodyPart part, double t0, double t1, double from, double to);
+std::optional<double> box_post_encroachment(const Trajectory& worker,
+                                            const std::vector<BodyPiece>& pieces, BodyPart part,
+                                            double t0, double t1, double from, double to);
 
 }  // namespace sitesim::planning::detail

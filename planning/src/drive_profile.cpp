@@ -12,7 +12,8 @@ namespace sitesim::planning {
 namespace {
 
 /// Parameters in (0, 1) where segment a-b crosses the polygon's edges.
-void boundary_crossings(const Vec2& a, const Vec2& b, const Polygon& poly, std::vector<double>& out) {
+void boundary_crossings(const Vec2& a, const Vec2& b, const Polygon& poly,
+                        std::vector<double>& out) {
   const Vec2 d = b - a;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Vec2& p = poly[i];
@@ -20,7 +21,8 @@ void boundary_crossings(const Vec2& a, const Vec2& b, const Polygon& poly, std::
     const double den = d.x() * e.y() - d.y() * e.x();
     if (std::abs(den) <= 1e-15 * d.norm() * e.norm()) continue;  // parallel: no single crossing
     const Vec2 r = p - a;
-    const double lam = (r.x() * e.y() - r.y() * e.x()) / den, mu = (r.x() * d.y() - r.y() * d.x()) / den;
+    const double lam = (r.x() * e.y() - r.y() * e.x()) / den,
+                 mu = (r.x() * d.y() - r.y() * d.x()) / den;
     if (lam > 1e-12 && lam < 1.0 - 1e-12 && mu >= 0.0 && mu <= 1.0) out.push_back(lam);
   }
 }
@@ -29,7 +31,8 @@ void boundary_crossings(const Vec2& a, const Vec2& b, const Polygon& poly, std::
 
 double sub_piece_seconds(double a) { return std::sqrt(8.0 * kChordSlack / a); }
 
-std::vector<DriveSpan> speed_spans(const std::vector<Vec2>& points, double speed, const std::vector<SpeedZone>& zones) {
+std::vector<DriveSpan> speed_spans(const std::vector<Vec2>& points, double speed,
+                                   const std::vector<SpeedZone>& zones) {
   std::vector<DriveSpan> out;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const Vec2 a = points[i], b = points[i + 1];
@@ -56,7 +59,8 @@ std::vector<DriveSpan> speed_spans(const std::vector<Vec2>& points, double speed
   return out;
 }
 
-std::vector<Knot> drive_run(const std::vector<DriveSpan>& spans, const DriveDynamics& dyn, double t0) {
+std::vector<Knot> drive_run(const std::vector<DriveSpan>& spans, const DriveDynamics& dyn,
+                            double t0) {
   std::vector<Knot> out;
   double t = t0;
   if (spans.empty()) return out;
@@ -75,15 +79,18 @@ std::vector<Knot> drive_run(const std::vector<DriveSpan>& spans, const DriveDyna
   std::vector<double> len(n), b(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) len[i] = (spans[i].to - spans[i].from).norm();
   for (std::size_t i = 1; i < n; ++i) b[i] = std::min(spans[i - 1].speed, spans[i].speed);
-  for (std::size_t i = 0; i < n; ++i) b[i + 1] = std::min(b[i + 1], std::sqrt(b[i] * b[i] + 2.0 * a * len[i]));
-  for (std::size_t i = n; i-- > 0;) b[i] = std::min(b[i], std::sqrt(b[i + 1] * b[i + 1] + 2.0 * d * len[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    b[i + 1] = std::min(b[i + 1], std::sqrt(b[i] * b[i] + 2.0 * a * len[i]));
+  for (std::size_t i = n; i-- > 0;)
+    b[i] = std::min(b[i], std::sqrt(b[i + 1] * b[i + 1] + 2.0 * d * len[i]));
   for (std::size_t i = 0; i < n; ++i) {
     const DriveSpan& sp = spans[i];
     const double L = len[i], v0 = b[i], v1 = b[i + 1];
     const Vec2 dir = (sp.to - sp.from) / L;
     const std::size_t before = out.size();
     // Peak speed: the limit, or where the speed-up and slow-down curves meet.
-    double p = std::min(sp.speed, std::sqrt((2.0 * a * d * L + d * v0 * v0 + a * v1 * v1) / (a + d)));
+    double p =
+        std::min(sp.speed, std::sqrt((2.0 * a * d * L + d * v0 * v0 + a * v1 * v1) / (a + d)));
     p = std::max({p, v0, v1});
     const double la = (p * p - v0 * v0) / (2.0 * a), ld = (p * p - v1 * v1) / (2.0 * d);
     const double lc = std::max(0.0, L - la - ld);
@@ -104,7 +111,7 @@ std::vector<Knot> drive_run(const std::vector<DriveSpan>& spans, const DriveDyna
     }
     if (p > v1) phase(la + lc, p, -d, (p - v1) / d);
     if (out.size() == before) out.push_back({t, sp.to});  // rounding: a span without a phase
-    out.back().p = sp.to;  // the span ends exactly at its point
+    out.back().p = sp.to;                                 // the span ends exactly at its point
   }
   return out;
 }

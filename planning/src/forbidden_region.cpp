@@ -166,8 +166,9 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
   SITESIM_PLANNING_EXPECTS(q.worker_speed > 0.0 && std::isfinite(q.worker_speed),
                            "forbidden_regions: worker speed must be finite and > 0");
   SITESIM_PLANNING_EXPECTS(q.safety_buffer >= 0.0, "forbidden_regions: safety buffer must be >= 0");
-  SITESIM_PLANNING_EXPECTS(std::isfinite(q.depart) && !(q.horizon < q.depart) && !std::isnan(q.horizon),
-                           "forbidden_regions: need a finite departure and horizon >= departure");
+  SITESIM_PLANNING_EXPECTS(
+      std::isfinite(q.depart) && !(q.horizon < q.depart) && !std::isnan(q.horizon),
+      "forbidden_regions: need a finite departure and horizon >= departure");
   std::vector<RegionPiece> out;
   const std::size_t m = path.segment_count();
   if (m == 0) return out;
@@ -186,7 +187,8 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
       const double reach = detail::body_shape(bodies[b], q).reach;
       bool near = false;
       for (std::size_t j = 0; j < m && !near; ++j)
-        near = distance(Segment{path.points()[j], path.points()[j + 1]}, Segment{pivot, pivot}) < reach;
+        near = distance(Segment{path.points()[j], path.points()[j + 1]}, Segment{pivot, pivot}) <
+               reach;
       if (!near) continue;
     }
     const std::vector<detail::BodyPiece> pieces =
@@ -196,12 +198,14 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
       const MotionPiece& mp = bp.mp;
       if (mp.ta > q.horizon) continue;
       std::vector<Entry> hits;
-      tree.query(bgi::intersects(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb)), std::back_inserter(hits));
+      tree.query(bgi::intersects(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb)),
+                 std::back_inserter(hits));
       for (const Entry& h : hits) {
         // Exact spatial pre-check: the swept segment must come within reach of the worker segment.
         const Segment ws{path.points()[h.second], path.points()[h.second + 1]};
         if (distance(ws, Segment{mp.pa, mp.end()}) >= bp.reach) continue;
-        auto piece = bp.boxed() ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h, bp.ha, bp.hb)
+        auto piece = bp.boxed() ? make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h,
+                                             bp.ha, bp.hb)
                                 : make_piece(path, h.second, mp.pa, mp.w, mp.ta, mp.tb, bp.R);
         if (!piece) continue;
         piece->body = b;
@@ -231,7 +235,8 @@ std::vector<RegionComponent> merge_regions(const std::vector<RegionPiece>& piece
   std::vector<std::size_t> order(pieces.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::tie(pieces[a].body, pieces[a].box.s_min, a) < std::tie(pieces[b].body, pieces[b].box.s_min, b);
+    return std::tie(pieces[a].body, pieces[a].box.s_min, a) <
+           std::tie(pieces[b].body, pieces[b].box.s_min, b);
   });
   const double tol = 1e-9;
   using Point2 = bg::model::point<double, 2, bg::cs::cartesian>;

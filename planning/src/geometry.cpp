@@ -148,7 +148,9 @@ bool crosses_interior(const Segment& s, const Polygon& poly) {
 
 namespace {
 
-bool lex_less(const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
+bool lex_less(const Vec2& a, const Vec2& b) {
+  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+}
 
 std::string crossing(std::size_t i, std::size_t j) {
   return "is self-intersecting: edge " + std::to_string(std::min(i, j)) + " crosses edge " +
@@ -226,8 +228,10 @@ class EdgeSweep {
         }
         where[ev.edge] = it;
         placed[ev.edge] = 1;
-        if (it != active.begin() && hit(*std::prev(it), ev.edge)) return std::pair{*std::prev(it), ev.edge};
-        if (std::next(it) != active.end() && hit(*std::next(it), ev.edge)) return std::pair{*std::next(it), ev.edge};
+        if (it != active.begin() && hit(*std::prev(it), ev.edge))
+          return std::pair{*std::prev(it), ev.edge};
+        if (std::next(it) != active.end() && hit(*std::next(it), ev.edge))
+          return std::pair{*std::next(it), ev.edge};
       } else {
         if (!placed[ev.edge]) continue;
         auto next = active.erase(where[ev.edge]);
@@ -257,11 +261,15 @@ class EdgeSweep {
     }
   };
   using Active = std::set<std::size_t, Below>;
-  bool adjacent(std::size_t i, std::size_t j) const { return (i + 1) % n_ == j || (j + 1) % n_ == i; }
+  bool adjacent(std::size_t i, std::size_t j) const {
+    return (i + 1) % n_ == j || (j + 1) % n_ == i;
+  }
   // On the edges as the polygon gives them: intersects() rounds near-collinear
   // cases by its operands' order, and every other caller (and the all-pairs
   // reference) sees the edges that way.
-  bool hit(std::size_t i, std::size_t j) const { return !adjacent(i, j) && intersects(given_[i], given_[j]); }
+  bool hit(std::size_t i, std::size_t j) const {
+    return !adjacent(i, j) && intersects(given_[i], given_[j]);
+  }
 
   std::size_t n_;
   std::vector<Segment> edges_;  ///< endpoints in sweep (lexicographic) order
@@ -281,12 +289,15 @@ std::optional<std::pair<std::size_t, std::size_t>> crossing_among_box_pairs(cons
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 &a = poly[i], &b = poly[(i + 1) % n];
     // Padded: intersects() also counts touches within its rounding tolerance.
-    const double pad = 1e-9 * (1.0 + std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())}));
+    const double pad =
+        1e-9 *
+        (1.0 + std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())}));
     boxes.emplace_back(Box(BPoint(std::min(a.x(), b.x()) - pad, std::min(a.y(), b.y()) - pad),
                            BPoint(std::max(a.x(), b.x()) + pad, std::max(a.y(), b.y()) + pad)),
                        i);
   }
-  const bg::index::rtree<std::pair<Box, std::size_t>, bg::index::rstar<16>> tree(boxes.begin(), boxes.end());
+  const bg::index::rtree<std::pair<Box, std::size_t>, bg::index::rstar<16>> tree(boxes.begin(),
+                                                                                 boxes.end());
   std::size_t budget = 8 * n + 100000;
   for (std::size_t i = 0; i < n; ++i) {
     const Segment si{poly[i], poly[(i + 1) % n]};
@@ -315,7 +326,8 @@ std::optional<std::string> simple_polygon_defect(const Polygon& poly) {
   if (auto r = repeated_vertex(poly)) return r;
   if (auto c = EdgeSweep(poly).first_crossing()) return crossing(c->first, c->second);
   if (auto c = crossing_among_box_pairs(poly)) return crossing(c->first, c->second);
-  if (std::abs(signed_area(poly)) <= 1e-12) return std::string("has zero area (all points collinear)");
+  if (std::abs(signed_area(poly)) <= 1e-12)
+    return std::string("has zero area (all points collinear)");
   return std::nullopt;
 }
 

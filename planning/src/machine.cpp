@@ -35,7 +35,11 @@ Machine::Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice
 }
 
 Machine::Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bound)
-    : crane_(true), cr_(spec), schedule_(std::move(schedule)), slice_bound_(slice_bound), pivot_(spec.mast) {
+    : crane_(true),
+      cr_(spec),
+      schedule_(std::move(schedule)),
+      slice_bound_(slice_bound),
+      pivot_(spec.mast) {
   const Vec2 p = spec.pick - spec.mast, q = spec.place - spec.mast;
   const double ap = std::atan2(p.y(), p.x());
   double turn = std::remainder(std::atan2(q.y(), q.x()) - ap, 2.0 * kPi);
@@ -60,14 +64,19 @@ std::vector<MachinePart> Machine::parts() const {
 
 double Machine::extent(MachinePart part) const {
   switch (part) {
-    case MachinePart::tail: return std::hypot(ex_.tail_radius, 0.5 * ex_.house_width);
-    case MachinePart::boom: return std::hypot(ex_.reach, 0.5 * ex_.boom_width);
+    case MachinePart::tail:
+      return std::hypot(ex_.tail_radius, 0.5 * ex_.house_width);
+    case MachinePart::boom:
+      return std::hypot(ex_.reach, 0.5 * ex_.boom_width);
     case MachinePart::load:
-      return cr_.jib + (cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width)
-                                              : cr_.load_radius);
-    case MachinePart::drop_zone: return cr_.jib + cr_.drop_radius;
+      return cr_.jib + (cr_.load_length > 0.0
+                            ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width)
+                            : cr_.load_radius);
+    case MachinePart::drop_zone:
+      return cr_.jib + cr_.drop_radius;
     case MachinePart::body:
-    case MachinePart::reversing_zone: break;  // not parts of a machine
+    case MachinePart::reversing_zone:
+      break;  // not parts of a machine
   }
   return 0.0;
 }
@@ -101,7 +110,8 @@ std::optional<PartPose> Machine::part_at(MachinePart part, double angle, double 
       out.radius = cr_.drop_radius;
       break;
     case MachinePart::body:
-    case MachinePart::reversing_zone: return std::nullopt;  // not parts of a machine
+    case MachinePart::reversing_zone:
+      return std::nullopt;  // not parts of a machine
   }
   return out;
 }
@@ -165,7 +175,8 @@ std::vector<double> Machine::cycle_starts(double t0, double t1) const {
 void Machine::rest_slice(MachinePart part, double a, double b, std::vector<PartSlice>& out) const {
   if (crane_ || !(a < b)) return;
   const auto pose = part_at(part, rest_angle_, rest_radius_);
-  if (!out.empty() && out.back().grow == 0.0 && out.back().velocity.isZero() && out.back().t1 == a && out.back().pose.centre == pose->centre &&
+  if (!out.empty() && out.back().grow == 0.0 && out.back().velocity.isZero() &&
+      out.back().t1 == a && out.back().pose.centre == pose->centre &&
       out.back().pose.heading == pose->heading) {
     out.back().t1 = b;  // standing on: one slice
     return;
@@ -175,24 +186,32 @@ void Machine::rest_slice(MachinePart part, double a, double b, std::vector<PartS
 
 double Machine::part_offset(MachinePart part, double radius) const {
   switch (part) {
-    case MachinePart::tail: return 0.5 * ex_.tail_radius;
-    case MachinePart::boom: return 0.5 * ex_.reach;
+    case MachinePart::tail:
+      return 0.5 * ex_.tail_radius;
+    case MachinePart::boom:
+      return 0.5 * ex_.reach;
     case MachinePart::load:
-    case MachinePart::drop_zone: return radius;
+    case MachinePart::drop_zone:
+      return radius;
     case MachinePart::body:
-    case MachinePart::reversing_zone: break;  // not parts of a machine
+    case MachinePart::reversing_zone:
+      break;  // not parts of a machine
   }
   return 0.0;
 }
 
 double Machine::part_half_diagonal(MachinePart part) const {
   switch (part) {
-    case MachinePart::tail: return std::hypot(0.5 * ex_.tail_radius, 0.5 * ex_.house_width);
-    case MachinePart::boom: return std::hypot(0.5 * ex_.reach, 0.5 * ex_.boom_width);
-    case MachinePart::load: return cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width) : 0.0;
+    case MachinePart::tail:
+      return std::hypot(0.5 * ex_.tail_radius, 0.5 * ex_.house_width);
+    case MachinePart::boom:
+      return std::hypot(0.5 * ex_.reach, 0.5 * ex_.boom_width);
+    case MachinePart::load:
+      return cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width) : 0.0;
     case MachinePart::drop_zone:
     case MachinePart::body:
-    case MachinePart::reversing_zone: break;  // no extent off the centre / not parts of a machine
+    case MachinePart::reversing_zone:
+      break;  // no extent off the centre / not parts of a machine
   }
   return 0.0;
 }
@@ -202,7 +221,8 @@ std::vector<Machine::Stretch> Machine::stretches(MachinePart part, const Phase& 
   // ends where either arrives, so that on each the part's centre is a smooth
   // curve c(t) = pivot + r(t) (cos a(t), sin a(t)) with r and a linear.
   const double lo = std::min(p.ta, p.tr), hi = std::max(p.ta, p.tr);
-  const double cuts[4] = {0.0, std::clamp(lo, 0.0, p.duration), std::clamp(hi, 0.0, p.duration), p.duration};
+  const double cuts[4] = {0.0, std::clamp(lo, 0.0, p.duration), std::clamp(hi, 0.0, p.duration),
+                          p.duration};
   std::vector<Stretch> out;
   for (int i = 0; i < 3; ++i) {
     const double u0 = cuts[i], u1 = cuts[i + 1];
@@ -237,7 +257,8 @@ void Machine::build_cycle_slices() {
       if (!p.present) continue;
       for (const Stretch& st : stretches(part, p)) {
         if (!st.moving) {
-          const auto pose = part_at(part, ramp(p.a0, p.a1, p.ta, st.u0), ramp(p.r0, p.r1, p.tr, st.u0));
+          const auto pose =
+              part_at(part, ramp(p.a0, p.a1, p.ta, st.u0), ramp(p.r0, p.r1, p.tr, st.u0));
           out.push_back({st.u0, st.u1, *pose, Vec2::Zero(), 0.0});
           continue;
         }
@@ -287,7 +308,9 @@ std::vector<PartSlice> Machine::slices(MachinePart part, double t0, double t1) c
     const std::vector<CycleSlice>& cs = cycle_[w->phase * kParts + static_cast<std::size_t>(part)];
     // The first slice that can end after t (one before, for rounding).
     std::size_t i = static_cast<std::size_t>(
-        std::partition_point(cs.begin(), cs.end(), [&](const CycleSlice& c) { return ps + c.ub <= t; }) - cs.begin());
+        std::partition_point(cs.begin(), cs.end(),
+                             [&](const CycleSlice& c) { return ps + c.ub <= t; }) -
+        cs.begin());
     for (i = i > 0 ? i - 1 : 0; i < cs.size(); ++i) {
       const CycleSlice& c = cs[i];
       const double sa = ps + c.ua, sb = c.ub >= p.duration ? pe : ps + c.ub;
@@ -309,16 +332,18 @@ std::pair<double, double> Machine::slice_count(const Stretch& st) const {
   const double d = st.u1 - st.u0;
   auto grow = [&](double dt) { return st.accel * dt * dt / 8.0 + st.turn * dt / 2.0; };
   if (!(grow(d) > slice_bound_)) return {1.0, grow(d)};
-  const double dt_max = st.accel > 0.0
-                            ? (-st.turn / 2.0 + std::sqrt(st.turn * st.turn / 4.0 + st.accel * slice_bound_ / 2.0)) /
-                                  (st.accel / 4.0)
-                            : 2.0 * slice_bound_ / st.turn;
+  const double dt_max =
+      st.accel > 0.0
+          ? (-st.turn / 2.0 + std::sqrt(st.turn * st.turn / 4.0 + st.accel * slice_bound_ / 2.0)) /
+                (st.accel / 4.0)
+          : 2.0 * slice_bound_ / st.turn;
   double n = std::max(1.0, std::ceil(d / dt_max));
   while (grow(d / n) > slice_bound_) n += 1.0;  // rounding
   return {n, grow(d / n)};
 }
 
-std::vector<MovingBody> machine_bodies(const std::string& id, const std::shared_ptr<const Machine>& machine, double t0,
+std::vector<MovingBody> machine_bodies(const std::string& id,
+                                       const std::shared_ptr<const Machine>& machine, double t0,
                                        double t1) {
   std::vector<MovingBody> out;
   for (MachinePart part : machine->parts()) {

@@ -16,7 +16,8 @@ using Knots = std::vector<MachineMotionKnot>;
 /// The state at t on `seq` (one or more cycles' knots, in time order; equal
 /// times allowed): interpolated between knots, the rest state outside.
 MachineMotionKnot state_at(const Knots& seq, const MachineMotionKnot& rest, double t) {
-  if (seq.empty() || t < seq.front().t || t >= seq.back().t) return {t, rest.angle, rest.radius, rest.loaded};
+  if (seq.empty() || t < seq.front().t || t >= seq.back().t)
+    return {t, rest.angle, rest.radius, rest.loaded};
   const auto it = std::upper_bound(seq.begin(), seq.end(), t,
                                    [](double v, const MachineMotionKnot& k) { return v < k.t; });
   const MachineMotionKnot& a = *(it - 1);
@@ -27,7 +28,8 @@ MachineMotionKnot state_at(const Knots& seq, const MachineMotionKnot& rest, doub
 
 /// The knots over [t0, t1] of cycles of `cycle` (offsets from a cycle's
 /// start) started at machine.cycle_starts, at `rest` between them.
-Knots windowed(const Machine& machine, const Knots& cycle, const MachineMotionKnot& rest, double t0, double t1) {
+Knots windowed(const Machine& machine, const Knots& cycle, const MachineMotionKnot& rest, double t0,
+               double t1) {
   Knots seq;
   for (double s : machine.cycle_starts(t0 - machine.period(), t1))
     for (const MachineMotionKnot& k : cycle) seq.push_back({s + k.t, k.angle, k.radius, k.loaded});
@@ -51,7 +53,8 @@ Knots windowed(const Machine& machine, const Knots& cycle, const MachineMotionKn
 }  // namespace
 
 MachinePartShape part_shape(const ExcavatorSpec& e, MachinePart part) {
-  if (part == MachinePart::boom) return {0.5 * e.reach, 0.5 * e.reach, 0.5 * e.boom_width, 0.0, false};
+  if (part == MachinePart::boom)
+    return {0.5 * e.reach, 0.5 * e.reach, 0.5 * e.boom_width, 0.0, false};
   return {-0.5 * e.tail_radius, 0.5 * e.tail_radius, 0.5 * e.house_width, 0.0, false};  // the tail
 }
 
@@ -62,7 +65,8 @@ MachinePartShape part_shape(const CraneSpec& c, MachinePart part) {
 }
 
 // Swing to dump, dwell, swing back, dwell; at rest at dig.
-std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const ExcavatorSpec& e, double t0, double t1) {
+std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const ExcavatorSpec& e,
+                                            double t0, double t1) {
   const double swing = std::abs(e.dump - e.dig) / e.swing_rate;
   const Knots cycle{{0.0, e.dig, 0.0, true},
                     {swing, e.dump, 0.0, true},
@@ -75,7 +79,8 @@ std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const Excava
 // Hook on at pick, the lifted travel (slewing the smaller way, counter-
 // clockwise on a tie, and trolleying at once, each stopping on arrival),
 // unhook at place, the empty hook back; at rest at pick, empty.
-std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const CraneSpec& c, double t0, double t1) {
+std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const CraneSpec& c, double t0,
+                                            double t1) {
   const Vec2 p = c.pick - c.mast, q = c.place - c.mast;
   const double ap = std::atan2(p.y(), p.x());
   double turn = std::remainder(std::atan2(q.y(), q.x()) - ap, 2.0 * kPi);
@@ -91,12 +96,9 @@ std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const CraneS
   const auto [ga, gr] = mid(ap, ap + turn, rp, rq);
   const auto [ba, br] = mid(ap + turn, ap, rq, rp);
   const double lift = c.dwell_pick, back = lift + travel + c.dwell_place;
-  const Knots cycle{{0.0, ap, rp, false},
-                    {lift, ap, rp, true},
-                    {lift + first, ga, gr, true},
-                    {lift + travel, ap + turn, rq, false},
-                    {back, ap + turn, rq, false},
-                    {back + first, ba, br, false},
+  const Knots cycle{{0.0, ap, rp, false},          {lift, ap, rp, true},
+                    {lift + first, ga, gr, true},  {lift + travel, ap + turn, rq, false},
+                    {back, ap + turn, rq, false},  {back + first, ba, br, false},
                     {back + travel, ap, rp, false}};
   return windowed(machine, cycle, {0.0, ap, rp, false}, t0, t1);
 }

@@ -27,7 +27,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// thick about z = 0).
 fcl::CollisionObjectd part_object(const BodyPiece& bp) {
   fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() = fcl::AngleAxisd(std::atan2(bp.h.y(), bp.h.x()), fcl::Vector3d::UnitZ()).toRotationMatrix();
+  tf.linear() =
+      fcl::AngleAxisd(std::atan2(bp.h.y(), bp.h.x()), fcl::Vector3d::UnitZ()).toRotationMatrix();
   return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(2.0 * bp.ha, 2.0 * bp.hb, 1.0), tf);
 }
 
@@ -38,8 +39,9 @@ fcl::CollisionObjectd segment_object(const Vec2& w0, const Vec2& w1) {
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   tf.translation() = fcl::Vector3d(mid.x(), mid.y(), 0.0);
   if (d.norm() > 0.0)
-    tf.linear() = fcl::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), fcl::Vector3d(d.x(), d.y(), 0.0))
-                      .toRotationMatrix();
+    tf.linear() =
+        fcl::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), fcl::Vector3d(d.x(), d.y(), 0.0))
+            .toRotationMatrix();
   return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(0.0, d.norm()), tf);
 }
 
@@ -47,7 +49,8 @@ fcl::CollisionObjectd segment_object(const Vec2& w0, const Vec2& w1) {
 /// stand-in's centre (d0 + v tau, tau in [0, T]) to the stand-in's shape.
 std::pair<double, double> closest(const BodyPiece& bp, const Vec2& d0, const Vec2& v, double T) {
   // Crossing the shape: distance 0 where it enters (closed form).
-  if (auto c = core_chord(bp.core(), std::max(bp.radius, 1e-300), d0, v); c && c->hi > 0.0 && c->lo < T)
+  if (auto c = core_chord(bp.core(), std::max(bp.radius, 1e-300), d0, v);
+      c && c->hi > 0.0 && c->lo < T)
     return {std::clamp(c->lo, 0.0, T), 0.0};
   if (!bp.boxed()) {
     // A disk part: the segment's distance to its centre, less its radius
@@ -73,8 +76,8 @@ std::pair<double, double> closest(const BodyPiece& bp, const Vec2& d0, const Vec
 
 }  // namespace
 
-void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
-                           std::size_t index, SafetyReport& out, bool summaries) {
+void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody& body,
+                           double buffer, std::size_t index, SafetyReport& out, bool summaries) {
   BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
   std::vector<Conflict> found;
   if (!worker.knots.empty()) {
@@ -110,20 +113,23 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       // the core's centre less its half-diagonal and radius bounds it below).
       if (!c) {
         if (!summaries) continue;
-        const double coarse = distance(Segment{d0, d0 + vr * T}, Segment{Vec2::Zero(), Vec2::Zero()}) -
-                              std::hypot(bp.ha, bp.hb) - bp.radius - bp.grow;
+        const double coarse =
+            distance(Segment{d0, d0 + vr * T}, Segment{Vec2::Zero(), Vec2::Zero()}) -
+            std::hypot(bp.ha, bp.hb) - bp.radius - bp.grow;
         if (coarse >= summary.min_separation) continue;
       }
       const auto [tau, dist] = closest(bp, d0, vr, T);
       const double sep = std::max(0.0, dist - bp.grow);
-      if (sep < summary.min_separation) summary.min_separation = sep, summary.min_time = ta + tau, summary.at = w0 + vw * tau;
+      if (sep < summary.min_separation)
+        summary.min_separation = sep, summary.min_time = ta + tau, summary.at = w0 + vw * tau;
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;
       if (!found.empty() && ta + lo <= found.back().end + 1e-9) {
         Conflict& fc = found.back();
         fc.end = ta + hi;
-        if (sep < fc.min_separation) fc.min_separation = sep, fc.min_time = ta + tau, fc.at = w0 + vw * tau;
+        if (sep < fc.min_separation)
+          fc.min_separation = sep, fc.min_time = ta + tau, fc.at = w0 + vw * tau;
         continue;
       }
       Conflict fc;

@@ -25,8 +25,9 @@ inline double finite_time(double x) { return std::clamp(x, -kBigTime, kBigTime);
 
 /// The box of segment a-b grown by `grow` in x and y, over [t0, t1].
 inline Box3 box3(const Vec2& a, const Vec2& b, double grow, double t0, double t1) {
-  return Box3(Point3(std::min(a.x(), b.x()) - grow, std::min(a.y(), b.y()) - grow, finite_time(t0)),
-              Point3(std::max(a.x(), b.x()) + grow, std::max(a.y(), b.y()) + grow, finite_time(t1)));
+  return Box3(
+      Point3(std::min(a.x(), b.x()) - grow, std::min(a.y(), b.y()) - grow, finite_time(t0)),
+      Point3(std::max(a.x(), b.x()) + grow, std::max(a.y(), b.y()) + grow, finite_time(t1)));
 }
 
 /// One motion piece of a body: from (ta, pa) with velocity w until tb;
@@ -75,19 +76,21 @@ inline std::vector<Vec2> piece_headings(const std::vector<MotionPiece>& pieces,
     out[k] = pieces[k].reverse ? Vec2(-pieces[k].w.normalized()) : Vec2(pieces[k].w.normalized());
     if (first == pieces.size()) first = k;
   }
-  for (std::size_t k = 0; k < first && (before || first < pieces.size()); ++k) out[k] = before ? *before : out[first];
+  for (std::size_t k = 0; k < first && (before || first < pieces.size()); ++k)
+    out[k] = before ? *before : out[first];
   return out;
 }
 
 /// Which pieces are turns of a box that turns in place (MovingBody::
 /// turns_in_place): a standing piece directly followed by a moving piece of
 /// another heading. All false when `turns` is false.
-inline std::vector<bool> turning_pieces(const std::vector<MotionPiece>& pieces, const std::vector<Vec2>& headings,
-                                        bool turns) {
+inline std::vector<bool> turning_pieces(const std::vector<MotionPiece>& pieces,
+                                        const std::vector<Vec2>& headings, bool turns) {
   std::vector<bool> out(pieces.size(), false);
   if (!turns || headings.size() != pieces.size()) return out;
   for (std::size_t k = 0; k + 1 < pieces.size(); ++k)
-    out[k] = pieces[k].w.isZero() && !pieces[k + 1].w.isZero() && (headings[k + 1] - headings[k]).norm() > 1e-9;
+    out[k] = pieces[k].w.isZero() && !pieces[k + 1].w.isZero() &&
+             (headings[k + 1] - headings[k]).norm() > 1e-9;
   return out;
 }
 

@@ -14,12 +14,12 @@ namespace {
 
 /// Appends knots for one pass over `waypoints`, stopping at `end`; returns false
 /// once the end time is reached.
-bool append_cycle(const std::vector<Vec2>& waypoints, const std::vector<bool>& reverse, const RouteMotion& m,
-                  double end, std::vector<Knot>& knots) {
+bool append_cycle(const std::vector<Vec2>& waypoints, const std::vector<bool>& reverse,
+                  const RouteMotion& m, double end, std::vector<Knot>& knots) {
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Vec2& target = waypoints[i];
     const double len = (target - knots.back().p).norm();
-    if (len <= 1e-12) continue;  // zero-length leg: no motion, no dwell
+    if (len <= 1e-12) continue;         // zero-length leg: no motion, no dwell
     knots.back().reverse = reverse[i];  // the knot the leg leaves
     const Knot from = knots.back();
     const double arrive = from.t + len / m.speed;
@@ -42,8 +42,9 @@ Trajectory route_trajectory(const RouteMotion& m, double horizon) {
   Trajectory out;
   if (m.route.empty()) return out;
   // One generator for the periodic form and the full expansion of a driven motion.
-  if (m.driven()) return RouteTimeline(m, horizon).window(-std::numeric_limits<double>::infinity(),
-                                                          std::numeric_limits<double>::infinity());
+  if (m.driven())
+    return RouteTimeline(m, horizon)
+        .window(-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
   const double t0 = std::min(0.0, m.start);
   const double end = std::max(t0, m.until ? std::min(*m.until, horizon) : horizon);
   out.knots.push_back({t0, m.route.front()});

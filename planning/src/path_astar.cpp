@@ -8,7 +8,10 @@
 namespace sitesim::planning::detail {
 
 AStar::AStar(const QueryGraph& q)
-    : q_(&q), dist_(q.num_vertices()), pred_(q.num_vertices()), pred_arc_(q.num_vertices()),
+    : q_(&q),
+      dist_(q.num_vertices()),
+      pred_(q.num_vertices()),
+      pred_arc_(q.num_vertices()),
       stamp_(q.num_vertices(), 0) {}
 
 double AStar::heuristic(std::size_t v) const {

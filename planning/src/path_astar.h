@@ -63,7 +63,7 @@ class AStar {
 
 /// Yen's spur step for found.back() (found: the loopless paths so far, in
 /// order): every deviation from it, with its length, added to `candidates`.
-void yen_spurs(const QueryGraph& q, AStar& search, const std::vector<Path>& found, double min_clearance,
-               std::set<std::pair<double, Path>>& candidates);
+void yen_spurs(const QueryGraph& q, AStar& search, const std::vector<Path>& found,
+               double min_clearance, std::set<std::pair<double, Path>>& candidates);
 
 }  // namespace sitesim::planning::detail

@@ -30,8 +30,9 @@ std::vector<Candidate> candidates(const Roadmap::Impl& m, const Vec2& p, double 
     const double d = distance(p, edge_segment(m, i));
     if (d > lo && d <= hi) out.push_back({d, i});
   }
-  std::sort(out.begin(), out.end(),
-            [](const Candidate& a, const Candidate& b) { return std::tie(a.dist, a.edge) < std::tie(b.dist, b.edge); });
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(a.dist, a.edge) < std::tie(b.dist, b.edge);
+  });
   return out;
 }
 
@@ -80,8 +81,9 @@ void QueryGraph::add_piece(Trace trace, bool connector) {
 void QueryGraph::split(int chain, std::vector<Foot> feet) {
   const Chain& c = m_->chains[static_cast<std::size_t>(chain)];
   hidden_[hidden_[0] == ~0u ? 0 : 1] = static_cast<unsigned>(chain);
-  std::sort(feet.begin(), feet.end(),
-            [](const Foot& a, const Foot& b) { return std::tie(a.along, a.place) < std::tie(b.along, b.place); });
+  std::sort(feet.begin(), feet.end(), [](const Foot& a, const Foot& b) {
+    return std::tie(a.along, a.place) < std::tie(b.along, b.place);
+  });
   Trace t{{static_cast<std::size_t>(c.vertices.front())}, {}, {}};
   auto exact_to = [&](std::size_t v) {
     t.clearance.push_back(m_->walls.clearance(Segment{pos(t.vertices.back()), pos(v)}));
@@ -89,7 +91,7 @@ void QueryGraph::split(int chain, std::vector<Foot> feet) {
   };
   std::size_t place = 0;  // t ends at c.vertices[place] (or at a foot on edge `place`)
   bool after_foot = false;
-  auto step = [&] {       // on to c.vertices[place + 1]
+  auto step = [&] {  // on to c.vertices[place + 1]
     const auto v = static_cast<std::size_t>(c.vertices[place + 1]);
     if (after_foot) {
       exact_to(v);
@@ -111,8 +113,8 @@ void QueryGraph::split(int chain, std::vector<Foot> feet) {
   add_piece(std::move(t), false);
 }
 
-QueryGraph::QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start, const Vec2& goal,
-                       const Attachment& at_goal)
+QueryGraph::QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start,
+                       const Vec2& goal, const Attachment& at_goal)
     : m_(&m), n_(m.vertices.size()), extra_pos_{at_start.foot, at_goal.foot, start, goal} {
   auto foot = [&](const Attachment& a, std::size_t vertex) {
     const auto e = static_cast<std::size_t>(a.edge);
@@ -130,8 +132,10 @@ QueryGraph::QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachme
     split(cs, {fs});
     split(cg, {fg});
   }
-  add_piece(Trace{{this->start(), n_}, {m.walls.clearance(Segment{start, at_start.foot})}, {}}, true);
-  add_piece(Trace{{n_ + 1, this->goal()}, {m.walls.clearance(Segment{at_goal.foot, goal})}, {}}, true);
+  add_piece(Trace{{this->start(), n_}, {m.walls.clearance(Segment{start, at_start.foot})}, {}},
+            true);
+  add_piece(Trace{{n_ + 1, this->goal()}, {m.walls.clearance(Segment{at_goal.foot, goal})}, {}},
+            true);
 }
 
 double QueryGraph::arc_length(std::size_t id) const {

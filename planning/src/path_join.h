@@ -33,7 +33,7 @@ struct Arc {
   double length = 0.0;     ///< length units
   double clearance = 0.0;  ///< smallest exact clearance along the arc (length units)
   bool connector = false;  ///< start/goal connector: usable whatever its clearance
-  std::size_t id = 0;      ///< chain index, or chains.size() + k for overlay arc k (both directions)
+  std::size_t id = 0;  ///< chain index, or chains.size() + k for overlay arc k (both directions)
 };
 
 /// A polyline through vertices of a QueryGraph with, per segment, its exact
@@ -53,8 +53,8 @@ struct Trace {
 /// must outlive it.
 class QueryGraph {
  public:
-  QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start, const Vec2& goal,
-             const Attachment& at_goal);
+  QueryGraph(const Roadmap::Impl& m, const Vec2& start, const Attachment& at_start,
+             const Vec2& goal, const Attachment& at_goal);
 
   std::size_t num_vertices() const { return n_ + 4; }
   std::size_t start() const { return n_ + 2; }
@@ -73,8 +73,10 @@ class QueryGraph {
       }
     }
     for (const Piece& p : pieces_) {
-      if (p.trace.vertices.front() == v) f(Arc{p.trace.vertices.back(), p.length, p.clearance, p.connector, p.id});
-      if (p.trace.vertices.back() == v) f(Arc{p.trace.vertices.front(), p.length, p.clearance, p.connector, p.id});
+      if (p.trace.vertices.front() == v)
+        f(Arc{p.trace.vertices.back(), p.length, p.clearance, p.connector, p.id});
+      if (p.trace.vertices.back() == v)
+        f(Arc{p.trace.vertices.front(), p.length, p.clearance, p.connector, p.id});
     }
   }
 
@@ -92,9 +94,10 @@ class QueryGraph {
     std::size_t id = 0;
   };
   struct Foot {
-    double along = 0.0;  ///< position along the chain: edge place + parameter in the chain's direction
+    double along =
+        0.0;  ///< position along the chain: edge place + parameter in the chain's direction
     std::size_t vertex = 0;
-    int place = 0;       ///< place of the edge in the chain
+    int place = 0;  ///< place of the edge in the chain
   };
   void add_piece(Trace trace, bool connector);
   void split(int chain, std::vector<Foot> feet);

@@ -37,7 +37,8 @@ std::vector<Vec2> drop_straight(const std::vector<Vec2>& pts) {
     if (out.size() >= 2) {
       const Vec2 u = out.back() - out[out.size() - 2];
       const Vec2 v = p - out.back();
-      const bool straight = std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm() && u.dot(v) > 0.0;
+      const bool straight =
+          std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm() && u.dot(v) > 0.0;
       if (straight) {
         out.back() = p;  // keep exact end points; drop the middle one
         continue;
@@ -64,7 +65,8 @@ PathResult to_result(const QueryGraph& q, const Path& p, const PathQuery& query)
     double roadmap_min = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < raw.clearance.size(); ++i)
       if (!raw.connector[i]) roadmap_min = std::min(roadmap_min, raw.clearance[i]);
-    raw = detail::douglas_peucker(q.roadmap().thinning_walls(), raw, 0.25 * q.roadmap().options.sample_spacing,
+    raw = detail::douglas_peucker(q.roadmap().thinning_walls(), raw,
+                                  0.25 * q.roadmap().options.sample_spacing,
                                   std::min(roadmap_min, query.min_clearance));
   }
   PathResult r;
@@ -114,12 +116,18 @@ std::variant<QueryGraph, PathStatus> join(const Roadmap& roadmap, const PathQuer
 
 std::string to_string(PathStatus status) {
   switch (status) {
-    case PathStatus::found: return "found";
-    case PathStatus::unreachable: return "unreachable";
-    case PathStatus::start_blocked: return "start_blocked";
-    case PathStatus::goal_blocked: return "goal_blocked";
-    case PathStatus::start_unconnected: return "start_unconnected";
-    case PathStatus::goal_unconnected: return "goal_unconnected";
+    case PathStatus::found:
+      return "found";
+    case PathStatus::unreachable:
+      return "unreachable";
+    case PathStatus::start_blocked:
+      return "start_blocked";
+    case PathStatus::goal_blocked:
+      return "goal_blocked";
+    case PathStatus::start_unconnected:
+      return "start_unconnected";
+    case PathStatus::goal_unconnected:
+      return "goal_unconnected";
   }
   return "unknown";
 }
@@ -136,8 +144,8 @@ PathResult shortest_path(const Roadmap& roadmap, const PathQuery& query) {
 
 // Yen's spur step for found.back(): every deviation from it, added to the
 // candidates (also the roadmap search's routes, sipp_search.cpp).
-void detail::yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Path>& found, double min_clearance,
-               std::set<std::pair<double, Path>>& candidates) {
+void detail::yen_spurs(const QueryGraph& q, detail::AStar& search, const std::vector<Path>& found,
+                       double min_clearance, std::set<std::pair<double, Path>>& candidates) {
   const Path& last = found.back();
   detail::Bans bans;
   for (std::size_t i = 0; i < last.arcs.size(); ++i) {
@@ -145,14 +153,18 @@ void detail::yen_spurs(const QueryGraph& q, detail::AStar& search, const std::ve
     bans.vertices.assign(q.num_vertices(), false);
     const auto root_end = static_cast<long>(i);
     for (const Path& p : found) {
-      if (p.arcs.size() > i && std::equal(last.vertices.begin(), last.vertices.begin() + root_end + 1, p.vertices.begin()) &&
+      if (p.arcs.size() > i &&
+          std::equal(last.vertices.begin(), last.vertices.begin() + root_end + 1,
+                     p.vertices.begin()) &&
           std::equal(last.arcs.begin(), last.arcs.begin() + root_end, p.arcs.begin()))
         bans.arcs.insert(p.arcs[i]);
     }
-    for (std::size_t r = 0; r < i; ++r) bans.vertices[last.vertices[r]] = true;  // keeps paths loopless
+    for (std::size_t r = 0; r < i; ++r)
+      bans.vertices[last.vertices[r]] = true;  // keeps paths loopless
     const Path spur = search.run(last.vertices[i], min_clearance, bans);
     if (spur.vertices.empty()) continue;
-    Path total{{last.vertices.begin(), last.vertices.begin() + root_end}, {last.arcs.begin(), last.arcs.begin() + root_end}};
+    Path total{{last.vertices.begin(), last.vertices.begin() + root_end},
+               {last.arcs.begin(), last.arcs.begin() + root_end}};
     total.vertices.insert(total.vertices.end(), spur.vertices.begin(), spur.vertices.end());
     total.arcs.insert(total.arcs.end(), spur.arcs.begin(), spur.arcs.end());
     const double len = path_length(q, total);
@@ -169,11 +181,12 @@ std::vector<PathResult> simplified_results(const QueryGraph& q, const std::vecto
   std::vector<PathResult> out;
   for (const Path& p : found) {
     PathResult r = to_result(q, p, query);
-    const bool repeat =
-        std::any_of(out.begin(), out.end(), [&](const PathResult& o) { return o.points == r.points; });
+    const bool repeat = std::any_of(out.begin(), out.end(),
+                                    [&](const PathResult& o) { return o.points == r.points; });
     if (!repeat) out.push_back(std::move(r));
   }
-  std::stable_sort(out.begin(), out.end(), [](const PathResult& a, const PathResult& b) { return a.length < b.length; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PathResult& a, const PathResult& b) { return a.length < b.length; });
   return out;
 }
 

@@ -34,8 +34,8 @@ struct Kept {
   std::vector<double> clearance;
 };
 
-Kept thin(const ObstacleIndex& walls, const RawPath& path, std::size_t first, std::size_t last, double tolerance,
-          double min_clearance) {
+Kept thin(const ObstacleIndex& walls, const RawPath& path, std::size_t first, std::size_t last,
+          double tolerance, double min_clearance) {
   const std::vector<Vec2>& p = path.points;
   Kept k{std::vector<bool>(p.size(), false), std::vector<double>(p.size(), -1.0)};
   k.keep[first] = k.keep[last] = true;
@@ -64,7 +64,8 @@ Kept thin(const ObstacleIndex& walls, const RawPath& path, std::size_t first, st
 
 }  // namespace
 
-RawPath douglas_peucker(const ObstacleIndex& walls, const RawPath& path, double tolerance, double min_clearance) {
+RawPath douglas_peucker(const ObstacleIndex& walls, const RawPath& path, double tolerance,
+                        double min_clearance) {
   const std::vector<Vec2>& p = path.points;
   if (p.size() < 5) return path;  // start, foot, foot, goal: nothing to drop
   // Roadmap part: points 1 .. n-2 (the first and last segments are connectors).

@@ -14,8 +14,8 @@ namespace sitesim::planning::detail {
 /// clearance and whether it is a start/goal connector.
 struct RawPath {
   std::vector<Vec2> points;
-  std::vector<double> clearance;   ///< size points.size() - 1, length units
-  std::vector<bool> connector;     ///< size points.size() - 1
+  std::vector<double> clearance;  ///< size points.size() - 1, length units
+  std::vector<bool> connector;    ///< size points.size() - 1
 };
 
 /// Douglas-Peucker over the roadmap part (the points between the two
@@ -24,6 +24,7 @@ struct RawPath {
 /// when every point is within the tolerance of the chord, the chord is free and
 /// its exact clearance is >= `min_clearance`. Segments of the result carry their
 /// own exact clearance; first and last point unchanged.
-RawPath douglas_peucker(const ObstacleIndex& walls, const RawPath& path, double tolerance, double min_clearance);
+RawPath douglas_peucker(const ObstacleIndex& walls, const RawPath& path, double tolerance,
+                        double min_clearance);
 
 }  // namespace sitesim::planning::detail

@@ -20,7 +20,8 @@ using BBox = bg::model::box<BPoint>;
 using Item = std::pair<BBox, unsigned>;
 
 BBox box(double x0, double y0, double x1, double y1) {
-  return BBox(BPoint(std::min(x0, x1), std::min(y0, y1)), BPoint(std::max(x0, x1), std::max(y0, y1)));
+  return BBox(BPoint(std::min(x0, x1), std::min(y0, y1)),
+              BPoint(std::max(x0, x1), std::max(y0, y1)));
 }
 
 }  // namespace
@@ -32,7 +33,8 @@ struct PolygonIndex::Impl {
 
   template <class F>
   void near(const BBox& b, F&& f) const {
-    tree.query(bgi::intersects(b), boost::make_function_output_iterator([&](const Item& it) { f(edges[it.second]); }));
+    tree.query(bgi::intersects(b),
+               boost::make_function_output_iterator([&](const Item& it) { f(edges[it.second]); }));
   }
 
   // Parity of the crossings of the shortest axis-parallel ray from p out of
@@ -41,7 +43,7 @@ struct PolygonIndex::Impl {
     const std::array<double, 4> reach{x1 - p.x(), p.x() - x0, y1 - p.y(), p.y() - y0};
     const int dir = static_cast<int>(std::min_element(reach.begin(), reach.end()) - reach.begin());
     const bool along_x = dir < 2;
-    const BBox ray = dir == 0 ? box(p.x(), p.y(), x1, p.y())
+    const BBox ray = dir == 0   ? box(p.x(), p.y(), x1, p.y())
                      : dir == 1 ? box(x0, p.y(), p.x(), p.y())
                      : dir == 2 ? box(p.x(), p.y(), p.x(), y1)
                                 : box(p.x(), y0, p.x(), p.y());
@@ -61,7 +63,8 @@ struct PolygonIndex::Impl {
   // Parameters in (0, 1) where s meets an edge near it (as crosses_interior).
   std::vector<double> cuts(const Segment& s) const {
     std::vector<double> out{0.0, 1.0};
-    near(box(s.a.x(), s.a.y(), s.b.x(), s.b.y()), [&](const Segment& e) { detail::add_segment_cuts(s, e, out); });
+    near(box(s.a.x(), s.a.y(), s.b.x(), s.b.y()),
+         [&](const Segment& e) { detail::add_segment_cuts(s, e, out); });
     std::sort(out.begin(), out.end());
     return out;
   }
@@ -96,7 +99,8 @@ Side PolygonIndex::locate(const Vec2& p, double tol) const {
   impl_->near(box(p.x() - tol, p.y() - tol, p.x() + tol, p.y() + tol),
               [&](const Segment& e) { on = on || distance(p, e) <= tol; });
   if (on) return Side::boundary;
-  if (p.x() < impl_->x0 || p.x() > impl_->x1 || p.y() < impl_->y0 || p.y() > impl_->y1) return Side::outside;
+  if (p.x() < impl_->x0 || p.x() > impl_->x1 || p.y() < impl_->y0 || p.y() > impl_->y1)
+    return Side::outside;
   return impl_->inside(p) ? Side::inside : Side::outside;
 }
 

@@ -7,11 +7,16 @@ namespace {
 
 double key_value(const RankedPath& r, RankKey k) {
   switch (k) {
-    case RankKey::conflicts: return static_cast<double>(r.naive_conflicts);
-    case RankKey::length: return r.length;
-    case RankKey::arrival: return r.plan.arrive;
-    case RankKey::wait: return r.plan.wait;
-    case RankKey::exposure: return r.plan_exposure;
+    case RankKey::conflicts:
+      return static_cast<double>(r.naive_conflicts);
+    case RankKey::length:
+      return r.length;
+    case RankKey::arrival:
+      return r.plan.arrive;
+    case RankKey::wait:
+      return r.plan.wait;
+    case RankKey::exposure:
+      return r.plan_exposure;
   }
   return 0.0;
 }
@@ -28,11 +33,13 @@ std::vector<RankedPath> rank_paths(const std::vector<WorkerPath>& paths,
     RankedPath r;
     r.index = i;
     r.length = paths[i].length();
-    const SafetyReport naive = evaluate_safety(naive_trajectory(paths[i], v, depart), rw, bodies, options.safety_buffer);
+    const SafetyReport naive =
+        evaluate_safety(naive_trajectory(paths[i], v, depart), rw, bodies, options.safety_buffer);
     r.naive_conflicts = naive.conflicts.size();
     r.naive_exposure = naive.exposure;
     r.plan = plan_velocity(paths[i], bodies, rw, v, depart, options);
-    const SafetyReport planned = evaluate_safety(plan_trajectory(paths[i], r.plan), rw, bodies, options.safety_buffer);
+    const SafetyReport planned =
+        evaluate_safety(plan_trajectory(paths[i], r.plan), rw, bodies, options.safety_buffer);
     r.plan_conflicts = planned.conflicts.size();
     r.plan_exposure = planned.exposure;
     out.push_back(r);

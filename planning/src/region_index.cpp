@@ -36,10 +36,12 @@ Interval near_box(const MotionPiece& mp, const Vec2& lo, const Vec2& hi, double 
 
 }  // namespace
 
-RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query) : query_(query) {
+RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query)
+    : query_(query) {
   std::vector<Entry>& entries = entries_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    pieces_.push_back(body_pieces(bodies[b], query.worker_radius, query.safety_buffer, -kBigTime, query.horizon));
+    pieces_.push_back(
+        body_pieces(bodies[b], query.worker_radius, query.safety_buffer, -kBigTime, query.horizon));
     for (std::size_t k = 0; k < pieces_[b].size(); ++k) {
       const BodyPiece& bp = pieces_[b][k];
       const MotionPiece& mp = bp.mp;
@@ -63,26 +65,30 @@ std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double dep
   return regions(path, depart, query_.horizon);
 }
 
-std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart, double until) const {
+std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart,
+                                              double until) const {
   return regions_after(path, depart, -kBigTime * 2.0, until);
 }
 
 std::vector<RegionPiece> RegionIndex::walk_regions(const WorkerPath& path, double depart) const {
-  return regions_after(path, depart, -kBigTime * 2.0, depart + path.length() / query_.worker_speed, 0.0);
+  return regions_after(path, depart, -kBigTime * 2.0, depart + path.length() / query_.worker_speed,
+                       0.0);
 }
 
-std::vector<RegionPiece> RegionIndex::regions_arriving_by(const WorkerPath& path, double depart, double arrive) const {
+std::vector<RegionPiece> RegionIndex::regions_arriving_by(const WorkerPath& path, double depart,
+                                                          double arrive) const {
   const double late = arrive - depart - path.length() / query_.worker_speed;
-  return regions_after(path, depart, -kBigTime * 2.0, std::min(arrive, query_.horizon), std::max(late, 0.0));
+  return regions_after(path, depart, -kBigTime * 2.0, std::min(arrive, query_.horizon),
+                       std::max(late, 0.0));
 }
 
-std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after,
-                                                    double until) const {
+std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart,
+                                                    double after, double until) const {
   return regions_after(path, depart, after, until, kBigTime * 2.0);
 }
 
-std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart, double after, double until,
-                                                    double late) const {
+std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, double depart,
+                                                    double after, double until, double late) const {
   std::vector<RegionPiece> out;
   std::vector<Entry> hits;
   for (std::size_t j = 0; j < path.segment_count(); ++j) {
@@ -108,8 +114,9 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
       if (!(from <= std::min(near.hi, to))) continue;
       if (reach <= after && from <= std::min(near.hi, after)) continue;
       if (distance(Segment{a, b}, Segment{mp.pa, mp.end()}) >= bp.reach) continue;
-      auto piece = bp.boxed() ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h, bp.ha, bp.hb)
-                              : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, bp.R);
+      auto piece = bp.boxed()
+                       ? make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h, bp.ha, bp.hb)
+                       : make_piece(path, j, mp.pa, mp.w, mp.ta, mp.tb, bp.R);
       if (!piece) continue;
       piece->body = ref.body;
       piece->piece = ref.piece;

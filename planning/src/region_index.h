@@ -32,7 +32,8 @@ class RegionIndex {
   /// The pieces of regions(path, depart, until) that regions(path, depart,
   /// after) does not give (after <= until), in the same order: the roadmap
   /// search widens an arc's window pass after pass without building it again.
-  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until) const;
+  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after,
+                                         double until) const;
   /// The pieces that can meet the walk without stopping from `depart`:
   /// segment j's over [depart + s_j / v, depart + s_{j+1} / v] only (a subset
   /// of regions(path, depart), same order).
@@ -41,7 +42,8 @@ class RegionIndex {
   /// segment j's over [depart + s_j / v, arrive - (L - s_{j+1}) / v] only (a
   /// subset of regions(path, depart), same order). A piece left out lies
   /// entirely below the level depart or above arrive - L / v in t - s / v.
-  std::vector<RegionPiece> regions_arriving_by(const WorkerPath& path, double depart, double arrive) const;
+  std::vector<RegionPiece> regions_arriving_by(const WorkerPath& path, double depart,
+                                               double arrive) const;
 
   /// True when bodies within their combined radius of p cover all of
   /// [t0, t1] (closed-form per motion piece; a scan of the pieces, so that a
@@ -52,14 +54,14 @@ class RegionIndex {
   struct Ref {
     std::size_t body, piece;
   };
-  using Entry = std::pair<Box3, std::size_t>;  // index into refs_
+  using Entry = std::pair<Box3, std::size_t>;   // index into refs_
   std::vector<std::vector<BodyPiece>> pieces_;  ///< per body: its pieces with their shapes
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;
   // Segment j's pieces over [depart + s_j / v, min(until, depart + s_{j+1} / v + late)].
-  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after, double until,
-                                         double late) const;
+  std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after,
+                                         double until, double late) const;
   // The tree is built on first use (a trip whose goal is covered never needs
   // it), so the const queries are not thread-safe: one index per search.
   mutable std::vector<Entry> entries_;  // until the tree is built on first use

@@ -22,7 +22,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Vec2 rel(const RegionPiece& p, const Vec2& z) { return p.e + p.u * z.x() - p.w * z.y(); }
 
 bool in_closure(const RegionPiece& p, const Vec2& z) {
-  if (p.boxed()) return detail::core_dist2(detail::core_of(p), rel(p, z)) <= p.R * p.R * (1.0 + 1e-12);
+  if (p.boxed())
+    return detail::core_dist2(detail::core_of(p), rel(p, z)) <= p.R * p.R * (1.0 + 1e-12);
   return rel(p, z).squaredNorm() <= p.R * p.R * (1.0 + 1e-12);
 }
 
@@ -62,7 +63,8 @@ std::optional<std::pair<Vec2, Vec2>> ellipse_support(const RegionPiece& p, const
   if (p.boxed()) {
     // n . z = g . (d - e) with d = J z + e: the rounded rectangle's support points.
     const detail::BoxCore k = detail::core_of(p);
-    const Vec2 hi = detail::rounded_support_point(k, p.R, g), lo = detail::rounded_support_point(k, p.R, -g);
+    const Vec2 hi = detail::rounded_support_point(k, p.R, g),
+               lo = detail::rounded_support_point(k, p.R, -g);
     return std::make_pair(Vec2(Jinv * (hi - p.e)), Vec2(Jinv * (lo - p.e)));
   }
   const Vec2 off = Jinv * (g * (p.R / g.norm()));
@@ -143,7 +145,8 @@ std::optional<Interval> piece_range(const RegionPiece& p, double a, double b) {
     if (!band) return std::nullopt;
     const double t_lo = b > 0.0 ? b * p.t0 : (b < 0.0 ? b * p.t1 : 0.0);
     const double t_hi = b > 0.0 ? b * p.t1 : (b < 0.0 ? b * p.t0 : 0.0);
-    return Interval{std::min(a * band->lo, a * band->hi) + t_lo, std::max(a * band->lo, a * band->hi) + t_hi};
+    return Interval{std::min(a * band->lo, a * band->hi) + t_lo,
+                    std::max(a * band->lo, a * band->hi) + t_hi};
   }
   return extremes_over_polygon(p, rect(p.s0, p.s1, p.t0, p.t1), Vec2(a, b));
 }
@@ -151,7 +154,8 @@ std::optional<Interval> piece_range(const RegionPiece& p, double a, double b) {
 std::optional<Vec2> piece_argmax(const RegionPiece& p, double a, double b) {
   if (p.parked()) {
     auto band = parked_band(p);
-    if (!band || (b > 0.0 && !std::isfinite(p.t1)) || (b < 0.0 && !std::isfinite(p.t0))) return std::nullopt;
+    if (!band || (b > 0.0 && !std::isfinite(p.t1)) || (b < 0.0 && !std::isfinite(p.t0)))
+      return std::nullopt;
     return Vec2(a >= 0.0 ? band->hi : band->lo, b > 0.0 ? p.t1 : p.t0);
   }
   Vec2 z;

@@ -43,7 +43,8 @@ QuantisedSites quantise(const std::vector<Sample>& samples, const detail::Quanti
   });
   QuantisedSites out;
   for (const Keyed& k : keyed) {
-    if (!out.points.empty() && out.points.back().x() == k.x && out.points.back().y() == k.y) continue;
+    if (!out.points.empty() && out.points.back().x() == k.x && out.points.back().y() == k.y)
+      continue;
     out.points.emplace_back(k.x, k.y);
     out.owner.push_back(k.owner);
   }
@@ -56,7 +57,8 @@ QuantisedSites quantise(const std::vector<Sample>& samples, const detail::Quanti
 Segment edge_segment(const bp::voronoi_edge<double>& e, const QuantisedSites& sites,
                      const detail::Quantizer& q, double far) {
   if (e.is_finite()) {
-    return {q.to_site(e.vertex0()->x(), e.vertex0()->y()), q.to_site(e.vertex1()->x(), e.vertex1()->y())};
+    return {q.to_site(e.vertex0()->x(), e.vertex0()->y()),
+            q.to_site(e.vertex1()->x(), e.vertex1()->y())};
   }
   const IPoint& p1 = sites.points[e.cell()->source_index()];
   const IPoint& p2 = sites.points[e.twin()->cell()->source_index()];
@@ -71,7 +73,8 @@ Segment edge_segment(const bp::voronoi_edge<double>& e, const QuantisedSites& si
 
 // GVD candidates: Voronoi edges whose two generating samples have different
 // owners (paper: bisectors b(O_i, O_j)); for point sites every edge is primary.
-std::vector<Segment> gvd_segments(const QuantisedSites& sites, const detail::Quantizer& q, double far) {
+std::vector<Segment> gvd_segments(const QuantisedSites& sites, const detail::Quantizer& q,
+                                  double far) {
   bp::voronoi_diagram<double> vd;
   bp::construct_voronoi(sites.points.begin(), sites.points.end(), &vd);
   std::vector<Segment> out;
@@ -120,7 +123,8 @@ void finish_graph(Roadmap::Impl& m) {
   boxes.reserve(m.edges.size());
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
     const RoadmapEdge& e = m.edges[i];
-    const Segment s{m.vertices[static_cast<std::size_t>(e.a)], m.vertices[static_cast<std::size_t>(e.b)]};
+    const Segment s{m.vertices[static_cast<std::size_t>(e.a)],
+                    m.vertices[static_cast<std::size_t>(e.b)]};
     boxes.emplace_back(detail::box_of(s), static_cast<unsigned>(i));
   }
   m.edge_tree = detail::BoxTree(boxes.begin(), boxes.end());
@@ -133,7 +137,8 @@ Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obsta
                       const RoadmapOptions& options) {
   SITESIM_PLANNING_EXPECTS(options.sample_spacing > 0.0 && std::isfinite(options.sample_spacing),
                            "build_roadmap: sample spacing must be finite and > 0");
-  SITESIM_PLANNING_EXPECTS(boundary.size() >= 3, "build_roadmap: the boundary needs at least 3 vertices");
+  SITESIM_PLANNING_EXPECTS(boundary.size() >= 3,
+                           "build_roadmap: the boundary needs at least 3 vertices");
   auto m = std::make_shared<Roadmap::Impl>();
   m->options = options;
   std::vector<Polygon> used = obstacles;
@@ -155,7 +160,8 @@ Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obsta
   m->extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
   const detail::Quantizer q(lo, hi);
   const auto groups = detail::ownership_groups(m->walls);
-  const QuantisedSites sites = quantise(detail::sample_walls(m->walls, groups, options.sample_spacing), q);
+  const QuantisedSites sites =
+      quantise(detail::sample_walls(m->walls, groups, options.sample_spacing), q);
   detail::VertexSnap snap(1e-6 * std::max(m->extent, 1e-9));
   std::set<std::pair<int, int>> seen;
   for (const Segment& s : gvd_segments(sites, q, 2.0 * m->extent)) {

@@ -13,17 +13,20 @@ namespace sitesim::planning {
 RoadmapCache::RoadmapCache(Polygon boundary, std::vector<Polygon> obstacles)
     : boundary_(std::move(boundary)), obstacles_(std::move(obstacles)) {}
 
-std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const RoadmapOptions& options) {
+std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present,
+                                                 const RoadmapOptions& options) {
   return get(std::move(present), {}, options);
 }
 
-std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const std::vector<Polygon>& extra,
+std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present,
+                                                 const std::vector<Polygon>& extra,
                                                  const RoadmapOptions& options) {
   std::sort(present.begin(), present.end());
   present.erase(std::unique(present.begin(), present.end()), present.end());
   for (int i : present) {
     if (i < 0 || static_cast<std::size_t>(i) >= obstacles_.size()) {
-      throw std::out_of_range("RoadmapCache::get: obstacle index " + std::to_string(i) + " out of range");
+      throw std::out_of_range("RoadmapCache::get: obstacle index " + std::to_string(i) +
+                              " out of range");
     }
   }
   std::vector<double> coords;
@@ -38,7 +41,8 @@ std::shared_ptr<const Roadmap> RoadmapCache::get(std::vector<int> present, const
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool standing = !std::get<1>(key).empty();
-    if (standing && standing_sets_ >= kMaxStandingSets && built_.find(key) == built_.end()) evict_standing_set();
+    if (standing && standing_sets_ >= kMaxStandingSets && built_.find(key) == built_.end())
+      evict_standing_set();
     auto [it, inserted] = built_.try_emplace(key);
     if (inserted) {
       it->second.roadmap = promise.get_future().share();
@@ -73,7 +77,7 @@ void RoadmapCache::evict_standing_set() {
     if (victim == built_.end() || it->second.last_use < victim->second.last_use) victim = it;
   }
   if (victim == built_.end()) return;  // all in construction: allow a few more for now
-  built_.erase(victim);  // callers keep their shared_ptr; a later request rebuilds it
+  built_.erase(victim);                // callers keep their shared_ptr; a later request rebuilds it
   --standing_sets_;
 }
 
@@ -118,15 +122,16 @@ std::shared_ptr<const Roadmap> RoadmapCache::get_chained(std::vector<std::vector
       held.push_back(get(l, options));
       parts.push_back(held.back().get());
       std::vector<int> both, either;
-      std::set_intersection(common.begin(), common.end(), l.begin(), l.end(), std::back_inserter(both));
+      std::set_intersection(common.begin(), common.end(), l.begin(), l.end(),
+                            std::back_inserter(both));
       std::set_union(any.begin(), any.end(), l.begin(), l.end(), std::back_inserter(either));
       common = std::move(both), any = std::move(either);
     }
     std::vector<Polygon> common_polys, every_polys;
     for (int i : common) common_polys.push_back(obstacles_[static_cast<std::size_t>(i)]);
     for (int i : any) every_polys.push_back(obstacles_[static_cast<std::size_t>(i)]);
-    auto roadmap =
-        std::make_shared<const Roadmap>(chain_roadmaps(boundary_, common_polys, every_polys, parts, options));
+    auto roadmap = std::make_shared<const Roadmap>(
+        chain_roadmaps(boundary_, common_polys, every_polys, parts, options));
     promise.set_value(roadmap);
     return roadmap;
   } catch (...) {

@@ -29,14 +29,16 @@ std::vector<Polygon> hulls(std::vector<Polygon> polys, bool convexify) {
 
 }  // namespace
 
-Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& common, const std::vector<Polygon>& every,
-                       const std::vector<const Roadmap*>& parts, const RoadmapOptions& options) {
+Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& common,
+                       const std::vector<Polygon>& every, const std::vector<const Roadmap*>& parts,
+                       const RoadmapOptions& options) {
   SITESIM_PLANNING_EXPECTS(!parts.empty() && parts.size() <= kMaxChainedLayouts,
                            "chain_roadmaps: between 1 and kMaxChainedLayouts parts");
   auto m = std::make_shared<Roadmap::Impl>();
   m->options = options;
   m->walls = detail::ObstacleIndex(boundary, hulls(common, options.convexify));
-  m->thin_walls = std::make_shared<const detail::ObstacleIndex>(boundary, hulls(every, options.convexify));
+  m->thin_walls =
+      std::make_shared<const detail::ObstacleIndex>(boundary, hulls(every, options.convexify));
   for (const Roadmap* p : parts) m->extent = std::max(m->extent, p->impl().extent);
   // The parts' own snap tolerance: a place two layouts share (the same
   // Voronoi vertex, or a clipped end on the same wall) becomes one vertex.
@@ -58,7 +60,8 @@ Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& comm
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const Roadmap::Impl& p = parts[k]->impl();
     for (const RoadmapEdge& e : p.edges) {
-      const int a = vertex(p.vertices[static_cast<std::size_t>(e.a)], k);  // a first: ids in a fixed order
+      const int a =
+          vertex(p.vertices[static_cast<std::size_t>(e.a)], k);  // a first: ids in a fixed order
       add(a, vertex(p.vertices[static_cast<std::size_t>(e.b)], k));
     }
   }

@@ -12,8 +12,12 @@ namespace {
 // Incident edges per vertex, in edge index order (CSR by hand: offsets + list).
 struct Incidence {
   std::vector<int> offset, edge;
-  std::size_t degree(std::size_t v) const { return static_cast<std::size_t>(offset[v + 1] - offset[v]); }
-  int at(std::size_t v, std::size_t k) const { return edge[static_cast<std::size_t>(offset[v]) + k]; }
+  std::size_t degree(std::size_t v) const {
+    return static_cast<std::size_t>(offset[v + 1] - offset[v]);
+  }
+  int at(std::size_t v, std::size_t k) const {
+    return edge[static_cast<std::size_t>(offset[v]) + k];
+  }
 };
 
 Incidence incidence(const Roadmap::Impl& m) {
@@ -27,7 +31,8 @@ Incidence incidence(const Roadmap::Impl& m) {
   in.edge.resize(2 * m.edges.size());
   std::vector<int> fill(in.offset.begin(), in.offset.end() - 1);
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
-    for (const int v : {m.edges[i].a, m.edges[i].b}) in.edge[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i);
+    for (const int v : {m.edges[i].a, m.edges[i].b})
+      in.edge[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i);
   }
   return in;
 }
@@ -35,7 +40,8 @@ Incidence incidence(const Roadmap::Impl& m) {
 int other_end(const RoadmapEdge& e, int v) { return e.a == v ? e.b : e.a; }
 
 // Walks from junction `from` along edge `first` until the next junction.
-void walk(Roadmap::Impl& m, const Incidence& in, const std::vector<bool>& junction, int from, int first) {
+void walk(Roadmap::Impl& m, const Incidence& in, const std::vector<bool>& junction, int from,
+          int first) {
   Chain c;
   c.vertices.push_back(from);
   c.clearance = std::numeric_limits<double>::infinity();
@@ -62,7 +68,8 @@ void make_csr(Roadmap::Impl& m) {
   std::vector<GraphArc> data;
   for (std::size_t i = 0; i < m.chains.size(); ++i) {
     const Chain& c = m.chains[i];
-    const auto a = static_cast<std::size_t>(c.vertices.front()), b = static_cast<std::size_t>(c.vertices.back());
+    const auto a = static_cast<std::size_t>(c.vertices.front()),
+               b = static_cast<std::size_t>(c.vertices.back());
     if (a == b) continue;
     const GraphArc d{c.length, c.clearance, static_cast<unsigned>(i)};
     arcs.emplace_back(a, b);
@@ -70,7 +77,8 @@ void make_csr(Roadmap::Impl& m) {
     data.push_back(d);
     data.push_back(d);
   }
-  m.graph = Graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), data.begin(), m.vertices.size());
+  m.graph = Graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), data.begin(),
+                  m.vertices.size());
 }
 
 }  // namespace
@@ -85,7 +93,8 @@ void build_search_graph(Roadmap::Impl& m) {
   auto walk_all_from = [&](std::size_t v) {
     for (std::size_t k = 0; k < in.degree(v); ++k) {
       const int e = in.at(v, k);
-      if (m.chain_of_edge[static_cast<std::size_t>(e)] < 0) walk(m, in, junction, static_cast<int>(v), e);
+      if (m.chain_of_edge[static_cast<std::size_t>(e)] < 0)
+        walk(m, in, junction, static_cast<int>(v), e);
     }
   };
   for (std::size_t v = 0; v < m.vertices.size(); ++v) {

@@ -43,7 +43,8 @@ double end_inside(const std::vector<Vec2>& pts, const Vec2& c, double r) {
     }
     // a outside, b inside: the crossing is the lower root of |a + t d - c| = r.
     const Vec2 d = b - a, e = a - c;
-    const double dd = d.squaredNorm(), ed = e.dot(d), disc = ed * ed - dd * (e.squaredNorm() - r * r);
+    const double dd = d.squaredNorm(), ed = e.dot(d),
+                 disc = ed * ed - dd * (e.squaredNorm() - r * r);
     const double t = (-ed - std::sqrt(std::max(disc, 0.0))) / dd;
     len += (1.0 - std::clamp(t, 0.0, 1.0)) * std::sqrt(dd);
     break;
@@ -57,8 +58,8 @@ double end_inside(const std::vector<Vec2>& pts, const Vec2& c, double r) {
 // speed, the route's last (first) stretch inside its disk. Shrunk by a
 // relative 1e-6 so that rounding never makes it exceed the evaluator's
 // exposure (which counts separations below R (1 - 1e-9)).
-double exposure_floor(const std::vector<Vec2>& pts, const std::vector<MovingBody>& bodies, const RoadmapTrip& trip,
-                      double until) {
+double exposure_floor(const std::vector<Vec2>& pts, const std::vector<MovingBody>& bodies,
+                      const RoadmapTrip& trip, double until) {
   if (pts.size() < 2) return 0.0;
   const std::vector<Vec2> back(pts.rbegin(), pts.rend());
   double total = 0.0;
@@ -87,7 +88,9 @@ ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<Movi
   auto exposure_of = [&](const RoadmapRoute& r) {
     const WorkerPath path(r.points);
     if (path.empty()) return 0.0;
-    return evaluate_conflicts(plan_trajectory(path, r.plan), trip.worker_radius, bodies, trip.safety_buffer).exposure;
+    return evaluate_conflicts(plan_trajectory(path, r.plan), trip.worker_radius, bodies,
+                              trip.safety_buffer)
+        .exposure;
   };
   // The best route's exposure is measured only once another route is
   // compared with it (a single candidate needs none: the caller evaluates
@@ -107,7 +110,8 @@ ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<Movi
     // its exposure floor is above the best, or it ties at best and cannot
     // arrive earlier (it walks at least its length).
     if (i > 0) {
-      const double floor = exposure_floor(r.points, bodies, trip, std::max(trip.horizon, trip.depart + r.length / v));
+      const double floor = exposure_floor(r.points, bodies, trip,
+                                          std::max(trip.horizon, trip.depart + r.length / v));
       const double tie = 1e-9 * (1.0 + best_exposure());
       if (floor > best.exposure + tie ||
           (floor >= best.exposure - tie && trip.depart + r.length / v >= best.route.plan.arrive)) {
@@ -116,10 +120,12 @@ ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<Movi
       }
     }
     ++best.routes;
-    r.plan = least_exposure_plan(WorkerPath(r.points), bodies, trip.worker_radius, v, trip.depart, o);
+    r.plan =
+        least_exposure_plan(WorkerPath(r.points), bodies, trip.worker_radius, v, trip.depart, o);
     r.arrive = r.plan.arrive;
-    r.waits = static_cast<int>(std::count_if(r.plan.segments.begin(), r.plan.segments.end(),
-                                             [](const PlanSegment& g) { return g.action == PlanAction::stop; }));
+    r.waits = static_cast<int>(
+        std::count_if(r.plan.segments.begin(), r.plan.segments.end(),
+                      [](const PlanSegment& g) { return g.action == PlanAction::stop; }));
     if (i == 0) {
       best.route = std::move(r);
       continue;

@@ -53,8 +53,9 @@ struct Roadmap::Impl {
   /// The walls a chain's thinning keeps clear of.
   const detail::ObstacleIndex& thinning_walls() const { return thin_walls ? *thin_walls : walls; }
   std::vector<detail::Chain> chains;
-  std::vector<int> chain_of_edge;     ///< edge index -> index into chains
-  std::vector<int> place_in_chain;    ///< edge index -> its position in chains[chain_of_edge[e]].edges
+  std::vector<int> chain_of_edge;  ///< edge index -> index into chains
+  std::vector<int>
+      place_in_chain;  ///< edge index -> its position in chains[chain_of_edge[e]].edges
   detail::Graph graph;
   detail::BoxTree edge_tree;  ///< box of edge i -> i
   double extent = 0.0;        ///< larger side of the boundary's bounding box

@@ -37,7 +37,8 @@ void add_cuts(const Segment& s, const Segment& e, std::vector<Cut>& cuts) {
   if (len2 == 0.0) return;
   for (const Vec2& q : {e.a, e.b}) {
     const double u = (q - s.a).dot(d) / len2;
-    if (u > 0.0 && u < 1.0 && distance(q, s) <= 1e-12 * (1.0 + std::sqrt(len2))) cuts.push_back({u, q});
+    if (u > 0.0 && u < 1.0 && distance(q, s) <= 1e-12 * (1.0 + std::sqrt(len2)))
+      cuts.push_back({u, q});
   }
 }
 

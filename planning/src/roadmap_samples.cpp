@@ -55,7 +55,8 @@ void sample_boundary(const Polygon& poly, double spacing, std::vector<Sample>& o
     if (i > 0) {
       const Vec2 u = es[i - 1].b - es[i - 1].a;
       const Vec2 v = es[i].b - es[i].a;
-      const bool straight = std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm() && u.dot(v) > 0;
+      const bool straight =
+          std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm() && u.dot(v) > 0;
       if (!straight) --owner;
     }
     sample_edge(es[i], owner, spacing, out);
@@ -118,11 +119,13 @@ std::vector<Sample> sample_walls(const ObstacleIndex& index, const std::vector<i
 
 namespace sitesim::planning {
 
-double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles, double spacing) {
+double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles,
+                            double spacing) {
   SITESIM_PLANNING_EXPECTS(spacing > 0.0, "roadmap_sample_count: spacing must be > 0");
   double n = 0.0;
   auto add = [&](const Polygon& poly) {
-    for (const Segment& e : edges(poly)) n += std::max(1.0, std::ceil((e.b - e.a).norm() / spacing - 1e-9));
+    for (const Segment& e : edges(poly))
+      n += std::max(1.0, std::ceil((e.b - e.a).norm() / spacing - 1e-9));
   };
   add(boundary);
   for (const Polygon& p : obstacles) add(p);

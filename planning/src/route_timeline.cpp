@@ -79,8 +79,10 @@ std::optional<bool> RouteTimeline::constant_cycle(const RouteMotion& m) {
     const Vec2& target = waypoints[i];
     const double len = (target - at).norm();
     if (len <= 1e-12) continue;
-    if (!first_reverse) first_reverse = reverse[i];
-    else cycle_.back().reverse = reverse[i];
+    if (!first_reverse)
+      first_reverse = reverse[i];
+    else
+      cycle_.back().reverse = reverse[i];
     t += len / m.speed;
     cycle_.push_back({t, target, false});
     if (m.dwell > 0.0) {
@@ -105,7 +107,8 @@ std::optional<bool> RouteTimeline::driven_cycle(const RouteMotion& m) {
     return rev[i] ? Vec2(-d) : d;
   };
   const std::optional<Leg> first = next_leg(m.route.front(), wps, 0);
-  const std::size_t turn_around = m.pattern == MotionPattern::back_and_forth ? m.route.size() - 2 : wps.size();
+  const std::size_t turn_around =
+      m.pattern == MotionPattern::back_and_forth ? m.route.size() - 2 : wps.size();
   std::vector<Vec2> run{m.route.front()};
   std::optional<bool> first_reverse;  // the cycle's first leg: it leaves the lead's last knot
   double t = 0.0;
@@ -117,11 +120,15 @@ std::optional<bool> RouteTimeline::driven_cycle(const RouteMotion& m) {
     const bool last = i + 1 == wps.size();
     std::optional<Leg> next = next_leg(wps[i], wps, i + 1);
     if (last && repeats_) next = first;
-    const double turn = next ? turn_seconds(in, facing(next->from, next->to), m.dynamics.turn_rate) : 0.0;
+    const double turn =
+        next ? turn_seconds(in, facing(next->from, next->to), m.dynamics.turn_rate) : 0.0;
     const bool gear = next && rev[next->to] != back;
-    if (!(last || i == turn_around || m.dwell > 0.0 || turn > 0.0 || gear)) continue;  // keeps its speed through
-    if (!first_reverse) first_reverse = back;
-    else cycle_.back().reverse = back;
+    if (!(last || i == turn_around || m.dwell > 0.0 || turn > 0.0 || gear))
+      continue;  // keeps its speed through
+    if (!first_reverse)
+      first_reverse = back;
+    else
+      cycle_.back().reverse = back;
     const std::vector<Knot> knots = drive_run(speed_spans(run, m.speed, m.zones), m.dynamics, t);
     for (std::size_t k = 0; k < knots.size(); ++k)
       cycle_.push_back({knots[k].t, knots[k].p, false, back && k + 1 < knots.size()});
@@ -147,10 +154,12 @@ Trajectory RouteTimeline::window(double t0, double t1) const {
   std::int64_t c = 0;
   if (repeats_ && t0 > start_ && std::isfinite(t0)) {
     const double last = std::floor((end_ - start_) / period_);
-    c = static_cast<std::int64_t>(std::max(0.0, std::min(std::floor((t0 - start_) / period_), last) - 2.0));
+    c = static_cast<std::int64_t>(
+        std::max(0.0, std::min(std::floor((t0 - start_) / period_), last) - 2.0));
   }
   Knot prev = c == 0 ? lead_.back()
-                     : Knot{start_ + static_cast<double>(c) * period_, cycle_.back().p, cycle_.back().reverse};
+                     : Knot{start_ + static_cast<double>(c) * period_, cycle_.back().p,
+                            cycle_.back().reverse};
   for (;; ++c) {
     const double base = start_ + static_cast<double>(c) * period_;
     for (const CycleKnot& k : cycle_) {

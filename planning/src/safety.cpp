@@ -112,7 +112,8 @@ Box2 span_box(const Trajectory& tr, double t0, double t1) {
   Box2 box;
   box.add(tr.position(t0));
   box.add(tr.position(t1));
-  auto lo = std::lower_bound(tr.knots.begin(), tr.knots.end(), t0, [](const Knot& k, double t) { return k.t < t; });
+  auto lo = std::lower_bound(tr.knots.begin(), tr.knots.end(), t0,
+                             [](const Knot& k, double t) { return k.t < t; });
   for (auto it = lo; it != tr.knots.end() && it->t <= t1; ++it) box.add(it->p);
   return box;
 }
@@ -121,7 +122,8 @@ Box2 span_box(const Trajectory& tr, double t0, double t1) {
 /// core: (tau, distance), exact. Outside the core the distance from a segment
 /// to a rectangle is reached at a segment end or at the foot of a corner;
 /// crossing the core it is 0 where it enters.
-std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, const Vec2& v, double T) {
+std::pair<double, double> box_closest(const detail::BoxCore& k, const Vec2& d0, const Vec2& v,
+                                      double T) {
   if (auto c = detail::core_chord(k, 1e-300, d0, v)) {
     const double tau = std::clamp(c->lo, 0.0, T);
     if (c->hi > 0.0 && c->lo < T) return {tau, std::sqrt(detail::core_dist2(k, d0 + v * tau))};
@@ -158,8 +160,8 @@ void note_closest(BodySafety& s, double dmin, double t, const Vec2& at) {
 /// time t, place at): it extends the last conflict when they touch (within
 /// 1e-9 s), else opens a new one. Returns the new conflict (its TTC still
 /// to set), or null when it extended the last.
-Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, BodyPart part, double b, double e,
-                          double dmin, double t, const Vec2& at) {
+Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, BodyPart part, double b,
+                          double e, double dmin, double t, const Vec2& at) {
   if (!found.empty() && b <= found.back().end + 1e-9) {
     Conflict& c = found.back();
     c.end = e;
@@ -186,11 +188,12 @@ Conflict* append_conflict(std::vector<Conflict>& found, std::size_t body, BodyPa
 /// separations are lower bounds: the distance to its chord motion less the
 /// slack, and its conflicts are taken with R grown by it (docs/spacetime.md,
 /// "Accelerating bodies").
-void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, double buffer, std::size_t index,
-                  BodySafety& summary, std::vector<Conflict>& out) {
+void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
+                  std::size_t index, BodySafety& summary, std::vector<Conflict>& out) {
   const std::vector<detail::BodyPiece> pieces = detail::body_pieces(body, rw, buffer);
   if (pieces.empty()) return;
-  const std::vector<double> ts = breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+  const std::vector<double> ts =
+      breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
   std::vector<Conflict> found[2];  // the body's, its zone's
   for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
     const double ta = ts[i], tb = ts[i + 1], T = tb - ta, tm = 0.5 * (ta + tb);
@@ -199,7 +202,8 @@ void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, d
                                [](double t, const detail::BodyPiece& p) { return t < p.mp.ta; });
     std::size_t k = it == pieces.begin() ? 0 : static_cast<std::size_t>(it - pieces.begin()) - 1;
     while (k > 0 && pieces[k].part != BodyPart::body) --k;  // the body's piece, then its zone's
-    for (std::size_t j = k; j < pieces.size() && (j == k || pieces[j].part != BodyPart::body); ++j) {
+    for (std::size_t j = k; j < pieces.size() && (j == k || pieces[j].part != BodyPart::body);
+         ++j) {
       const detail::BodyPiece& bp = pieces[j];
       const bool own = bp.part == BodyPart::body;
       const detail::BoxCore core = bp.core();
@@ -215,8 +219,8 @@ void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, d
       if (!c) continue;
       const double lo = std::max(0.0, c->lo), hi = std::min(T, c->hi);
       if (hi <= lo) continue;
-      Conflict* fc = append_conflict(found[own ? 0 : 1], index, bp.part, ta + lo, ta + hi, dmin, ta + tmin,
-                                     m.w0 + m.vw * tmin);
+      Conflict* fc = append_conflict(found[own ? 0 : 1], index, bp.part, ta + lo, ta + hi, dmin,
+                                     ta + tmin, m.w0 + m.vw * tmin);
       if (!fc) continue;
       // Time to contact with the part itself (separation r_worker), velocities of the onset kept.
       const Vec2 dl = d0 + v * lo;
@@ -230,8 +234,8 @@ void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, d
   }
   for (auto& f : found) {
     for (Conflict& c : f)
-      c.pet = detail::box_post_encroachment(worker, pieces, c.part, c.begin, c.end, worker.start_time(),
-                                            worker.end_time());
+      c.pet = detail::box_post_encroachment(worker, pieces, c.part, c.begin, c.end,
+                                            worker.start_time(), worker.end_time());
     out.insert(out.end(), f.begin(), f.end());
   }
 }
@@ -240,7 +244,8 @@ void evaluate_box(const Trajectory& worker, double rw, const MovingBody& body, d
 /// a box in evaluate_box, a machine's part in evaluate_machine_part).
 void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, double buffer,
                    std::size_t index, SafetyReport& out, bool summaries) {
-  if (body.machine) return detail::evaluate_machine_part(worker, rw, body, buffer, index, out, summaries);
+  if (body.machine)
+    return detail::evaluate_machine_part(worker, rw, body, buffer, index, out, summaries);
   BodySafety summary{index, kInf, 0.0, Vec2::Zero(), 0.0, 0};
   std::vector<Conflict> found;
   if (body.box) {
@@ -248,7 +253,8 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
   } else {
     const double R = detail::body_shape(body, rw, buffer).R * (1.0 - 1e-9);
     const double slack = body.slack;
-    const std::vector<double> ts = breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
+    const std::vector<double> ts =
+        breakpoints(worker, body.trajectory, worker.start_time(), worker.end_time());
     for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
       const double ta = ts[i], tb = ts[i + 1], T = tb - ta;
       const PieceMotion m = piece_motion(worker, body.trajectory, ta, tb);
@@ -268,8 +274,8 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
         hi = std::min(T, mid + half);
       }
       if (hi <= lo) continue;
-      if (Conflict* c = append_conflict(found, index, BodyPart::body, ta + lo, ta + hi, dmin, ta + tmin,
-                                        m.w0 + m.vw * tmin))
+      if (Conflict* c = append_conflict(found, index, BodyPart::body, ta + lo, ta + hi, dmin,
+                                        ta + tmin, m.w0 + m.vw * tmin))
         c->ttc = first_contact(d0 + v * lo, v, rw + body.radius + slack);
     }
     for (Conflict& c : found) c.pet = post_encroachment(worker, body.trajectory, c.begin, c.end);
@@ -327,7 +333,8 @@ SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
 }
 
 Trajectory naive_trajectory(const WorkerPath& path, double speed, double depart) {
-  SITESIM_PLANNING_EXPECTS(speed > 0.0 && std::isfinite(speed), "naive_trajectory: speed must be finite and > 0");
+  SITESIM_PLANNING_EXPECTS(speed > 0.0 && std::isfinite(speed),
+                           "naive_trajectory: speed must be finite and > 0");
   Trajectory tr;
   for (std::size_t i = 0; i < path.points().size(); ++i) {
     tr.knots.push_back({depart + path.cum()[i] / speed, path.points()[i]});

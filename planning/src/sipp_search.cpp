@@ -118,7 +118,8 @@ struct RoadmapSearch::Impl {
   std::size_t expanded = 0;
   // Chord distances to the goal (distances_to_goal), kept across calls.
   std::vector<double> to_goal;
-  std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>>
+  std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>,
+                      std::greater<>>
       frontier;
   double reached = 0.0;
   // Walkway preference of the current search: the factor's excess per
@@ -131,11 +132,13 @@ struct RoadmapSearch::Impl {
   double penalty(std::size_t from, std::size_t id, const ArcWalk& w);
   void distances_to_goal(double bound);
   double lower_bound(std::size_t x) const;
-  std::optional<RoadmapRoute> pass(const detail::RegionIndex& index, const RoadmapTrip& trip, double horizon,
+  std::optional<RoadmapRoute> pass(const detail::RegionIndex& index, const RoadmapTrip& trip,
+                                   double horizon,
                                    std::unordered_map<std::uint64_t, ArcRegions>& arc_regions);
   const ArcWalk& walk(std::size_t from, std::size_t id);
   RoadmapRoute route(const std::vector<std::pair<std::size_t, std::size_t>>& arcs);
-  std::optional<RoadmapRoute> search(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip);
+  std::optional<RoadmapRoute> search(const std::vector<MovingBody>& bodies,
+                                     const RoadmapTrip& trip);
 };
 
 const ArcWalk& RoadmapSearch::Impl::walk(std::size_t from, std::size_t id) {
@@ -164,7 +167,8 @@ const ArcWalk& RoadmapSearch::Impl::walk(std::size_t from, std::size_t id) {
   raw.clearance.push_back(0.0);
   raw.connector.push_back(true);
   if (query.simplify && std::isfinite(clearance)) {
-    raw = detail::douglas_peucker(roadmap->impl().thinning_walls(), raw, 0.25 * roadmap->options().sample_spacing,
+    raw = detail::douglas_peucker(roadmap->impl().thinning_walls(), raw,
+                                  0.25 * roadmap->options().sample_spacing,
                                   std::min(clearance, query.min_clearance));
   }
   ArcWalk w{WorkerPath(raw.points), clearance};
@@ -172,7 +176,8 @@ const ArcWalk& RoadmapSearch::Impl::walk(std::size_t from, std::size_t id) {
   return walks.emplace(std::make_pair(from, id), std::move(w)).first->second;
 }
 
-RoadmapRoute RoadmapSearch::Impl::route(const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
+RoadmapRoute RoadmapSearch::Impl::route(
+    const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
   RoadmapRoute r;
   r.min_clearance = kInf;
   double connector = kInf;
@@ -184,14 +189,17 @@ RoadmapRoute RoadmapSearch::Impl::route(const std::vector<std::pair<std::size_t,
     if (std::isfinite(w.clearance)) {
       r.min_clearance = std::min(r.min_clearance, w.clearance);
     } else if (w.path.segment_count() > 0) {
-      connector = std::min(connector, roadmap->clearance(Segment{w.path.points().front(), w.path.points().back()}));
+      connector = std::min(
+          connector, roadmap->clearance(Segment{w.path.points().front(), w.path.points().back()}));
     }
   }
-  if (!std::isfinite(r.min_clearance)) r.min_clearance = connector;  // as PathResult: connectors only
+  if (!std::isfinite(r.min_clearance))
+    r.min_clearance = connector;  // as PathResult: connectors only
   return r;
 }
 
-RoadmapSearch::RoadmapSearch(const Roadmap& roadmap, const PathQuery& query) : impl_(std::make_unique<Impl>()) {
+RoadmapSearch::RoadmapSearch(const Roadmap& roadmap, const PathQuery& query)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.roadmap = &roadmap;
   m.query = query;
@@ -231,11 +239,13 @@ std::vector<RoadmapRoute> RoadmapSearch::routes(std::size_t k) {
     std::vector<std::pair<std::size_t, std::size_t>> arcs;
     for (std::size_t i = 0; i < p.arcs.size(); ++i) arcs.emplace_back(p.vertices[i], p.arcs[i]);
     RoadmapRoute r = m.route(arcs);
-    const bool repeat = std::any_of(out.begin(), out.end(), [&](const RoadmapRoute& o) { return o.points == r.points; });
+    const bool repeat = std::any_of(out.begin(), out.end(),
+                                    [&](const RoadmapRoute& o) { return o.points == r.points; });
     if (!repeat) out.push_back(std::move(r));
     if (out.size() >= k) break;
     detail::yen_spurs(q, astar, found, m.query.min_clearance, candidates);
-    while (!candidates.empty() && std::find(found.begin(), found.end(), candidates.begin()->second) != found.end())
+    while (!candidates.empty() &&
+           std::find(found.begin(), found.end(), candidates.begin()->second) != found.end())
       candidates.erase(candidates.begin());
     if (candidates.empty()) break;
     found.push_back(candidates.begin()->second);
@@ -247,11 +257,13 @@ std::vector<RoadmapRoute> RoadmapSearch::routes(std::size_t k) {
 double RoadmapSearch::Impl::penalty(std::size_t from, std::size_t id, const ArcWalk& w) {
   if (penalty_per_length == 0.0) return 0.0;
   auto it = off_walkway.find({from, id});
-  if (it == off_walkway.end()) it = off_walkway.emplace(std::make_pair(from, id), walkways->off_length(w.path.points())).first;
+  if (it == off_walkway.end())
+    it = off_walkway.emplace(std::make_pair(from, id), walkways->off_length(w.path.points())).first;
   return penalty_per_length * it->second;
 }
 
-std::optional<RoadmapRoute> RoadmapSearch::earliest(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip) {
+std::optional<RoadmapRoute> RoadmapSearch::earliest(const std::vector<MovingBody>& bodies,
+                                                    const RoadmapTrip& trip) {
   impl_->expanded = 0;
   if (impl_->status != PathStatus::found) return std::nullopt;
   return impl_->search(bodies, trip);
@@ -298,9 +310,11 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   penalty_per_length = walkways && !walkways->empty() && trip.off_walkway_factor > 1.0
                            ? (trip.off_walkway_factor - 1.0) / v
                            : 0.0;
-  const detail::RegionIndex index(bodies, {trip.worker_radius, trip.safety_buffer, v, trip.depart, trip.horizon});
+  const detail::RegionIndex index(
+      bodies, {trip.worker_radius, trip.safety_buffer, v, trip.depart, trip.horizon});
   const double earliest_possible = trip.depart + (goal - q.pos(q.start())).norm() / v;
-  if (earliest_possible > trip.horizon || index.blocked_throughout(goal, earliest_possible, trip.horizon))
+  if (earliest_possible > trip.horizon ||
+      index.blocked_throughout(goal, earliest_possible, trip.horizon))
     return std::nullopt;
   // The shortest route walked without waiting, when that is clear, bounds
   // the optimum (one pass below, with every sweep cut there).
@@ -309,8 +323,11 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
     const WorkerPath sp(shortest.points);
     const double walk_end = trip.depart + sp.length() / v;
     // With a walkway preference the bound is its cost: a cheaper plan arrives before it (penalties are >= 0).
-    const double cost = walk_end + (penalty_per_length > 0.0 ? penalty_per_length * walkways->off_length(shortest.points) : 0.0);
-    if (walk_end <= horizon && ArcRegions(index.walk_regions(sp, trip.depart), v).walk_clear(trip.depart))
+    const double cost = walk_end + (penalty_per_length > 0.0
+                                        ? penalty_per_length * walkways->off_length(shortest.points)
+                                        : 0.0);
+    if (walk_end <= horizon &&
+        ArcRegions(index.walk_regions(sp, trip.depart), v).walk_clear(trip.depart))
       horizon = penalty_per_length > 0.0 ? std::min(horizon, cost + 1e-6) : walk_end + 1e-6;
   }
   distances_to_goal((horizon - trip.depart) * v);
@@ -330,7 +347,8 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
     const double h_pass = n < 6 ? std::min(horizon, lowest + span) : horizon;
     // A plan found is the cheapest when its cost is within the pass (any
     // plan arriving later costs more); else a later pass may find a cheaper.
-    if (auto r = pass(index, trip, h_pass, arc_regions); r && (r->arrive + found_extra <= h_pass || h_pass >= horizon)) {
+    if (auto r = pass(index, trip, h_pass, arc_regions);
+        r && (r->arrive + found_extra <= h_pass || h_pass >= horizon)) {
       // The executed plan: the exact planner along the route on the regions
       // the index gives (no second pass over every body), then its
       // independent final check. Only the pieces a plan arriving by the
@@ -340,9 +358,11 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
       const WorkerPath path(r->points);
       PlanOptions o{PlanMode::exact, trip.safety_buffer, trip.horizon};
       o.least_exposure = false;
-      r->plan = path.empty() ? VelocityPlan{PlanStatus::unreachable, trip.depart, trip.depart, 0.0, {}}
-                             : detail::plan_on_regions(path, index.regions_arriving_by(path, trip.depart, r->arrive + 1e-6), bodies,
-                                                       trip.worker_radius, v, trip.depart, o);
+      r->plan = path.empty()
+                    ? VelocityPlan{PlanStatus::unreachable, trip.depart, trip.depart, 0.0, {}}
+                    : detail::plan_on_regions(
+                          path, index.regions_arriving_by(path, trip.depart, r->arrive + 1e-6),
+                          bodies, trip.worker_radius, v, trip.depart, o);
       return r;
     }
     if (h_pass >= horizon) return std::nullopt;
@@ -354,12 +374,13 @@ double RoadmapSearch::Impl::lower_bound(std::size_t x) const {
   // its distance (<= reached), any other one is at least `reached` away (its
   // tentative distance is not below the frontier's top).
   const QueryGraph& q = *graph;
-  return std::max(std::min(to_goal[x], reached), (q.pos(x) - q.pos(q.goal())).norm()) * (1.0 - 1e-9);
+  return std::max(std::min(to_goal[x], reached), (q.pos(x) - q.pos(q.goal())).norm()) *
+         (1.0 - 1e-9);
 }
 
-std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex& index, const RoadmapTrip& trip,
-                                                      double horizon,
-                                                      std::unordered_map<std::uint64_t, ArcRegions>& arc_regions) {
+std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(
+    const detail::RegionIndex& index, const RoadmapTrip& trip, double horizon,
+    std::unordered_map<std::uint64_t, ArcRegions>& arc_regions) {
   const QueryGraph& q = *graph;
   const double v = trip.worker_speed;
   auto h = [&](std::size_t x) { return lower_bound(x); };
@@ -376,14 +397,16 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
   // kind 0 = a state, 1 = a deferred sweep.
   using Entry = std::tuple<double, double, int, int, std::size_t, unsigned>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  auto relax = [&](std::size_t vertex, double arrive, double ceiling, double length, int waits, std::size_t parent,
-                   std::size_t arc, double extra) {
+  auto relax = [&](std::size_t vertex, double arrive, double ceiling, double length, int waits,
+                   std::size_t parent, std::size_t arc, double extra) {
     if (arrive + h(vertex) / v > horizon) return;
     std::vector<std::size_t>& mine = at[vertex];
     std::size_t idx = SIZE_MAX;
     for (std::size_t i : mine)
       if (same_interval(states[i].ceiling, ceiling)) idx = i;
-    if (idx != SIZE_MAX && (states[idx].closed || !better(arrive + extra, length, waits, states[idx]))) return;
+    if (idx != SIZE_MAX &&
+        (states[idx].closed || !better(arrive + extra, length, waits, states[idx])))
+      return;
     if (idx == SIZE_MAX) {
       idx = states.size();
       states.push_back({vertex, 0.0, ceiling, 0.0, 0, SIZE_MAX, 0, 0, false});
@@ -401,15 +424,18 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
   };
   auto regions_of = [&](std::size_t from, std::size_t id, const WorkerPath& path, double depart,
                         double cap) -> ArcRegions& {
-    const std::uint64_t key = (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(id);
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(id);
     auto it = arc_regions.find(key);
-    if (it != arc_regions.end() && depart >= it->second.depart && cap <= it->second.until) return it->second;
+    if (it != arc_regions.end() && depart >= it->second.depart && cap <= it->second.until)
+      return it->second;
     if (it != arc_regions.end() && depart >= it->second.depart) {
       // A later pass: the same first arrival, a later cap. The pieces of the
       // wider window, in index order (as index.regions gives them).
       std::vector<RegionPiece> all = std::move(it->second.pieces);
       const double from_t = it->second.depart;
-      for (RegionPiece& p : index.regions_after(path, from_t, it->second.until, cap)) all.push_back(p);
+      for (RegionPiece& p : index.regions_after(path, from_t, it->second.until, cap))
+        all.push_back(p);
       std::sort(all.begin(), all.end(), [](const RegionPiece& x, const RegionPiece& y) {
         return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
       });
@@ -427,14 +453,14 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
     }
     return arc_regions.emplace(key, std::move(fresh)).first->second;
   };
-  auto sweep = [&](const State& s, std::size_t idx, std::size_t id, std::size_t to, const WorkerPath& path,
-                   ArcRegions& ar, double cap, double pen) {
+  auto sweep = [&](const State& s, std::size_t idx, std::size_t id, std::size_t to,
+                   const WorkerPath& path, ArcRegions& ar, double cap, double pen) {
     const double L = path.length();
     for (const Interval& gap : detail::sweep_arrivals(ar.pieces, L, v, s.arrive, cap)) {
       const double arrive = gap.lo + L / v;
       const bool waited = arrive > s.arrive + L / v + 1e-9 * (1.0 + std::abs(arrive));
-      relax(to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0), idx, id,
-            s.extra + pen);
+      relax(to, arrive, std::min(gap.hi + L / v, cap), s.length + L, s.waits + (waited ? 1 : 0),
+            idx, id, s.extra + pen);
     }
   };
   relax(q.start(), trip.depart, horizon, 0.0, 0, SIZE_MAX, 0, 0.0);
@@ -446,8 +472,8 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
       const State s = states[d.state];
       const ArcWalk& aw = walk(s.vertex, d.arc);
       const double cap = horizon - h(d.to) / v;
-      sweep(s, d.state, d.arc, d.to, aw.path, regions_of(s.vertex, d.arc, aw.path, s.arrive, cap), cap,
-            penalty(s.vertex, d.arc, aw));
+      sweep(s, d.state, d.arc, d.to, aw.path, regions_of(s.vertex, d.arc, aw.path, s.arrive, cap),
+            cap, penalty(s.vertex, d.arc, aw));
       continue;
     }
     if (states[idx].closed || states[idx].version != version) continue;
@@ -493,7 +519,8 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::pass(const detail::RegionIndex&
       relax(a.to, arrive, std::min(end, cap), s.length + L, s.waits, idx, a.id, s.extra + pen);
       if (end < cap) {
         deferred.push_back({idx, a.id, a.to});
-        open.push({end + s.extra + pen + h(a.to) / v, s.length + L + h(a.to), s.waits + 1, 1, deferred.size() - 1, 0});
+        open.push({end + s.extra + pen + h(a.to) / v, s.length + L + h(a.to), s.waits + 1, 1,
+                   deferred.size() - 1, 0});
       }
     }
   }

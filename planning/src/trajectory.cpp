@@ -50,7 +50,8 @@ WorkerPath::WorkerPath(const std::vector<Vec2>& points) {
 std::size_t WorkerPath::segment_at(double s) const {
   if (segment_count() == 0) return 0;
   auto it = std::upper_bound(cum_.begin(), cum_.end(), s);
-  std::size_t i = it == cum_.begin() ? 0 : static_cast<std::size_t>(std::distance(cum_.begin(), it)) - 1;
+  std::size_t i =
+      it == cum_.begin() ? 0 : static_cast<std::size_t>(std::distance(cum_.begin(), it)) - 1;
   return std::min(i, segment_count() - 1);
 }
 

@@ -6,8 +6,10 @@ namespace sitesim::planning {
 
 Trajectory window(const Trajectory& tr, double t0, double t1) {
   const auto& k = tr.knots;
-  auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
-  auto hi = std::upper_bound(k.begin(), k.end(), t1, [](double t, const Knot& x) { return t < x.t; });
+  auto lo =
+      std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
+  auto hi =
+      std::upper_bound(k.begin(), k.end(), t1, [](double t, const Knot& x) { return t < x.t; });
   if (lo != k.begin()) --lo;
   if (hi != k.end()) ++hi;
   Trajectory out;

@@ -51,8 +51,10 @@ class PieceIndex {
   /// Calls fn(piece) for every piece the segment can meet (a superset).
   template <class Fn>
   void for_each(const PlanSegment& seg, Fn&& fn) const {
-    const double lo = seg.t0 - std::max(seg.s0, seg.s1) / v_, hi = seg.t1 - std::min(seg.s0, seg.s1) / v_;
-    auto it = std::lower_bound(by_lo_.begin(), by_lo_.end(), std::make_pair(lo - span_, std::size_t{0}));
+    const double lo = seg.t0 - std::max(seg.s0, seg.s1) / v_,
+                 hi = seg.t1 - std::min(seg.s0, seg.s1) / v_;
+    auto it =
+        std::lower_bound(by_lo_.begin(), by_lo_.end(), std::make_pair(lo - span_, std::size_t{0}));
     for (; it != by_lo_.end() && it->first <= hi; ++it) fn(pieces_[it->second]);
     for (std::size_t i : wide_) fn(pieces_[i]);
   }
@@ -75,18 +77,22 @@ struct Hit {
 void segment_hits(const PieceIndex& index, const PlanSegment& seg, std::vector<Hit>& hits) {
   const double s_lo = std::min(seg.s0, seg.s1), s_hi = std::max(seg.s0, seg.s1);
   index.for_each(seg, [&](const RegionPiece& p) {
-    if (p.box.s_max < s_lo || p.box.s_min > s_hi || p.box.t_max < seg.t0 || p.box.t_min > seg.t1) return;
+    if (p.box.s_max < s_lo || p.box.s_min > s_hi || p.box.t_max < seg.t0 || p.box.t_min > seg.t1)
+      return;
     auto in = p.line_interval(seg.s0, seg.t0, seg.s1 - seg.s0, seg.t1 - seg.t0);
     if (!in) return;
     const double lo = std::max(0.0, in->lo), hi = std::min(1.0, in->hi);
-    if (hi > lo) hits.push_back({p.body, seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
+    if (hi > lo)
+      hits.push_back({p.body, seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
   });
 }
 
 /// Hits sorted by (body, t0) and merged per body (overlapping pieces of one
 /// body count once).
 std::vector<Hit> merged_hits(std::vector<Hit> hits) {
-  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return std::tie(a.body, a.t0) < std::tie(b.body, b.t0); });
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
+    return std::tie(a.body, a.t0) < std::tie(b.body, b.t0);
+  });
   std::vector<Hit> out;
   for (const Hit& h : hits) {
     if (!out.empty() && out.back().body == h.body && h.t0 <= out.back().t1) {
@@ -134,9 +140,11 @@ class StartWait {
   double until(double c) const {
     double total = 0.0;
     for (const Body& b : bodies_) {
-      auto it = std::lower_bound(b.hits.begin(), b.hits.end(), c, [](const Hit& h, double x) { return h.t0 < x; });
+      auto it = std::lower_bound(b.hits.begin(), b.hits.end(), c,
+                                 [](const Hit& h, double x) { return h.t0 < x; });
       if (it == b.hits.begin()) continue;
-      const std::size_t k = static_cast<std::size_t>(it - b.hits.begin()) - 1;  // last hit starting before c
+      const std::size_t k =
+          static_cast<std::size_t>(it - b.hits.begin()) - 1;  // last hit starting before c
       total += b.cum[k] + std::min(b.hits[k].t1, c) - b.hits[k].t0;
     }
     return total;
@@ -144,7 +152,7 @@ class StartWait {
 
  private:
   struct Body {
-    std::vector<Hit> hits;  // disjoint, sorted
+    std::vector<Hit> hits;    // disjoint, sorted
     std::vector<double> cum;  // time in the hits before each
   };
   std::vector<Body> bodies_;
@@ -155,8 +163,8 @@ class StartWait {
 // The naive walk is always a candidate, so the result is finite and its
 // residual conflicts are real (e.g. a body parked on the path for the whole
 // run: the walk through it, exposure = time within R).
-VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces, double v,
-                            double depart, double horizon) {
+VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
+                            double v, double depart, double horizon) {
   const PieceIndex index(pieces, v);
   Scored best{naive_plan(path, v, depart), std::numeric_limits<double>::infinity()};
   // Exposures within 1e-9 s (relative) are ties, which the earlier arrival
@@ -165,7 +173,8 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
   auto consider = [&](const VelocityPlan& c, double exposure) {
     if (!usable(c, horizon)) return;
     const double tie = 1e-9 * (1.0 + std::min(exposure, best.exposure));
-    if (exposure < best.exposure - tie || (std::abs(exposure - best.exposure) <= tie && c.arrive < best.plan.arrive)) {
+    if (exposure < best.exposure - tie ||
+        (std::abs(exposure - best.exposure) <= tie && c.arrive < best.plan.arrive)) {
       best = {c, exposure};
     }
   };
@@ -194,7 +203,8 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
   for (const RegionPiece& p : pieces) {
     if (std::find(bodies.begin(), bodies.end(), p.body) == bodies.end()) bodies.push_back(p.body);
     const bool blocks = (p.parked() && p.box.t_max >= horizon) || p.contains(0.0, depart);
-    if (blocks && std::find(blockers.begin(), blockers.end(), p.body) == blockers.end()) blockers.push_back(p.body);
+    if (blocks && std::find(blockers.begin(), blockers.end(), p.body) == blockers.end())
+      blockers.push_back(p.body);
   }
   if (bodies.size() <= 8) blockers = bodies;
   std::sort(blockers.begin(), blockers.end());

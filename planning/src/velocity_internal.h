@@ -24,7 +24,8 @@ struct LevelPlan {
 /// that knows no plan waits less skips the passes below).
 std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, double length,
                                       double v, double depart, double horizon,
-                                      const std::vector<std::size_t>& ignore = {}, double first_span = 30.0);
+                                      const std::vector<std::size_t>& ignore = {},
+                                      double first_span = 30.0);
 
 /// Every earliest arrival the sweep reaches at s = length, one per gap of the
 /// vertical there: lo = the gap's lowest reachable level tau (arrival =
@@ -36,8 +37,8 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
 /// that is another arc's arrival: the same chord computed along another
 /// segment differs by rounding). Empty when the worker starts inside a region,
 /// nothing arrives by `horizon`, or length <= 0.
-std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length, double v, double depart,
-                                     double horizon);
+std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length,
+                                     double v, double depart, double horizon);
 
 /// The end (tau) of the gap of the vertical s = length that holds `floor`,
 /// as sweep_arrivals(pieces, length, v, floor, horizon) computes it for that
@@ -45,7 +46,8 @@ std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, dou
 /// present at s = length (+inf when none). For the roadmap search's no-wait
 /// traversals, which skip the sweep but must name the far end's interval as
 /// the sweep does.
-double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor, double horizon);
+double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor,
+                   double horizon);
 
 /// plan_velocity on the regions of `path` already computed: the planner, the
 /// independent final safety check against `bodies`, and the fallback. The
@@ -54,8 +56,8 @@ double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double
 /// arriving by the horizon meets (a region entirely before the worker can
 /// reach its segment, or entirely after the horizon): the sweep ignores them.
 VelocityPlan plan_on_regions(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
-                             const std::vector<MovingBody>& bodies, double worker_radius, double worker_speed,
-                             double depart, const PlanOptions& options);
+                             const std::vector<MovingBody>& bodies, double worker_radius,
+                             double worker_speed, double depart, const PlanOptions& options);
 
 /// The paper's Algorithm 2 on the bounding boxes of the connected regions:
 /// walk until the MOVE line would enter a box, wait at the box's left edge
@@ -71,8 +73,8 @@ LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, do
 /// time inside the pieces (ties: the earlier arrival); waiting candidates must
 /// arrive by `horizon`. A heuristic, not the global minimum. Always finite
 /// (the naive walk is a candidate). Status left as plan_from_levels sets it.
-VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces, double v,
-                            double depart, double horizon);
+VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
+                            double v, double depart, double horizon);
 
 /// Candidate levels: tops (max of t - s/v) of the pieces above `depart`,
 /// nudged up by a rounding margin, sorted and unique.

@@ -20,7 +20,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// otherwise the exact clipped extremes (piece_range).
 std::optional<Interval> level_range(const RegionPiece& p, double v) {
   const StBox& b = p.box;
-  if (!p.parked() && !p.boxed() && b.s_min > p.s0 && b.s_max < p.s1 && b.t_min > p.t0 && b.t_max < p.t1) {
+  if (!p.parked() && !p.boxed() && b.s_min > p.s0 && b.s_max < p.s1 && b.t_min > p.t0 &&
+      b.t_max < p.t1) {
     const double det = -p.u.x() * p.w.y() + p.w.x() * p.u.y();
     const Vec2 row_s(-p.w.y() / det, p.w.x() / det), row_t(-p.u.y() / det, p.u.x() / det);
     const Vec2 row = row_t - row_s / v;  // tau as a row of J^-1 applied to (n - e)

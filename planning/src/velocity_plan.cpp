@@ -71,7 +71,8 @@ Trajectory plan_trajectory(const WorkerPath& path, const VelocityPlan& plan) {
       const double v = (seg.s1 - seg.s0) / (seg.t1 - seg.t0);
       for (std::size_t i = 0; i < path.cum().size(); ++i) {
         const double s = path.cum()[i];
-        if (s > seg.s0 && s < seg.s1) tr.knots.push_back({seg.t0 + (s - seg.s0) / v, path.points()[i]});
+        if (s > seg.s0 && s < seg.s1)
+          tr.knots.push_back({seg.t0 + (s - seg.s0) / v, path.points()[i]});
       }
     }
     tr.knots.push_back({seg.t1, path.position(seg.s1)});
@@ -79,12 +80,14 @@ Trajectory plan_trajectory(const WorkerPath& path, const VelocityPlan& plan) {
   return tr;
 }
 
-VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>& bodies,
-                           double rw, double v, double depart, const PlanOptions& options) {
+VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw,
+                           double v, double depart, const PlanOptions& options) {
   SITESIM_PLANNING_EXPECTS(rw >= 0.0, "plan_velocity: worker radius must be >= 0");
-  SITESIM_PLANNING_EXPECTS(v > 0.0 && std::isfinite(v), "plan_velocity: worker speed must be finite and > 0");
+  SITESIM_PLANNING_EXPECTS(v > 0.0 && std::isfinite(v),
+                           "plan_velocity: worker speed must be finite and > 0");
   SITESIM_PLANNING_EXPECTS(std::isfinite(depart), "plan_velocity: departure must be finite");
-  SITESIM_PLANNING_EXPECTS(options.safety_buffer >= 0.0, "plan_velocity: safety buffer must be >= 0");
+  SITESIM_PLANNING_EXPECTS(options.safety_buffer >= 0.0,
+                           "plan_velocity: safety buffer must be >= 0");
   SITESIM_PLANNING_EXPECTS(!std::isnan(options.horizon), "plan_velocity: horizon must be a number");
   VelocityPlan none;
   none.depart = none.arrive = depart;
@@ -111,26 +114,29 @@ VelocityPlan plan_velocity(const WorkerPath& path, const std::vector<MovingBody>
       if (!levels) continue;
       if (!std::isfinite(levels->levels.back())) break;
       VelocityPlan plan = plan_from_levels(path, v, levels->levels, levels->stops);
-      const SafetyReport check = evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
+      const SafetyReport check =
+          evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
       if (check.conflicts.empty() && plan.arrive <= until) return plan;
       break;  // (not expected) the whole window decides, with its fallback
     }
   }
-  return detail::plan_on_regions(path, forbidden_regions(path, bodies, query), bodies, rw, v, depart, options);
+  return detail::plan_on_regions(path, forbidden_regions(path, bodies, query), bodies, rw, v,
+                                 depart, options);
 }
 
-VelocityPlan least_exposure_plan(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw, double v,
-                                 double depart, const PlanOptions& options) {
+VelocityPlan least_exposure_plan(const WorkerPath& path, const std::vector<MovingBody>& bodies,
+                                 double rw, double v, double depart, const PlanOptions& options) {
   if (path.empty()) return plan_velocity(path, bodies, rw, v, depart, options);
   const RegionQuery query{rw, options.safety_buffer, v, depart, options.horizon};
-  VelocityPlan best = detail::least_exposure(path, forbidden_regions(path, bodies, query), v, depart, options.horizon);
+  VelocityPlan best = detail::least_exposure(path, forbidden_regions(path, bodies, query), v,
+                                             depart, options.horizon);
   best.status = PlanStatus::unavoidable;
   return best;
 }
 
 VelocityPlan detail::plan_on_regions(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
-                                     const std::vector<MovingBody>& bodies, double rw, double v, double depart,
-                                     const PlanOptions& options) {
+                                     const std::vector<MovingBody>& bodies, double rw, double v,
+                                     double depart, const PlanOptions& options) {
   std::optional<detail::LevelPlan> levels;
   if (options.mode == PlanMode::exact) {
     levels = detail::sweep_levels(pieces, path.length(), v, depart, options.horizon);
@@ -140,8 +146,10 @@ VelocityPlan detail::plan_on_regions(const WorkerPath& path, const std::vector<R
   if (levels && std::isfinite(levels->levels.back())) {
     VelocityPlan plan = plan_from_levels(path, v, levels->levels, levels->stops);
     // The final check: a plan that overlaps a body is never reported safe.
-    const SafetyReport check = evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
-    if (check.conflicts.empty() && plan.arrive <= options.horizon) return plan;  // inf <= inf: finite above
+    const SafetyReport check =
+        evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, options.safety_buffer);
+    if (check.conflicts.empty() && plan.arrive <= options.horizon)
+      return plan;                          // inf <= inf: finite above
     if (options.mode == PlanMode::paper) {  // reproduction: keep the paper's own plan
       plan.status = PlanStatus::unavoidable;
       return plan;

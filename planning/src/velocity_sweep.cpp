@@ -52,23 +52,25 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Tolerances, in seconds of tau.
-constexpr double kGap = 1e-9;         // tau gaps narrower than this are closed
-constexpr double kMargin = 2.5e-10;   // plan levels stay this far below a ceiling
-constexpr double kTouch = 1e-12;      // a level may touch a floor by this much
-constexpr double kStartSlack = 1e-6;  // sweep_arrivals: a depart this far inside a chord's top waits it out
+constexpr double kGap = 1e-9;        // tau gaps narrower than this are closed
+constexpr double kMargin = 2.5e-10;  // plan levels stay this far below a ceiling
+constexpr double kTouch = 1e-12;     // a level may touch a floor by this much
+constexpr double kStartSlack =
+    1e-6;  // sweep_arrivals: a depart this far inside a chord's top waits it out
 
 // Limits of the numerics: iteration counts and the relative widths at which
 // a bracket counts as closed.
-constexpr double kPhi = 0.6180339887498949;   // golden-section ratio
-constexpr int kGoldenSteps = 120;             // dips_below: steps before the bracket is read as it is
-constexpr double kGoldenWidth = 1e-13;        // dips_below: bracket width, relative to 1 + |ends|
-constexpr int kFloorBisections = 200;         // Staircase::reach: where the floor crosses a level
-constexpr double kFloorWidth = 1e-14;         // ... relative to 1 + |s|
-constexpr int kLevelBisections = 100;         // Staircase: the highest level that fits
-constexpr double kLevelShare = 0.02;          // ... to this share of the climb
-constexpr double kLevelWidth = 1e-13;         // ... or this width relative to 1 + |level|
-constexpr int kMaxStairs = 100000;            // Staircase: steps before the fallback
-constexpr double kSingularJacobian = 1e-9;    // piece peak: (u, w) this close to parallel has no arc point
+constexpr double kPhi = 0.6180339887498949;  // golden-section ratio
+constexpr int kGoldenSteps = 120;       // dips_below: steps before the bracket is read as it is
+constexpr double kGoldenWidth = 1e-13;  // dips_below: bracket width, relative to 1 + |ends|
+constexpr int kFloorBisections = 200;   // Staircase::reach: where the floor crosses a level
+constexpr double kFloorWidth = 1e-14;   // ... relative to 1 + |s|
+constexpr int kLevelBisections = 100;   // Staircase: the highest level that fits
+constexpr double kLevelShare = 0.02;    // ... to this share of the climb
+constexpr double kLevelWidth = 1e-13;   // ... or this width relative to 1 + |level|
+constexpr int kMaxStairs = 100000;      // Staircase: steps before the fallback
+constexpr double kSingularJacobian =
+    1e-9;  // piece peak: (u, w) this close to parallel has no arc point
 
 /// A chord in tau, empty when lo > hi.
 struct Chord {
@@ -110,9 +112,10 @@ Chord closure_chord(const RegionPiece& region, double s, double speed) {
 struct SRange {
   double start, end;
 };
-std::optional<SRange> useful_range(const RegionPiece& region, double length, double speed, double floor,
-                                   double top_level) {
-  const SRange range{std::max({region.box.s_min, region.s0, 0.0}), std::min({region.box.s_max, region.s1, length})};
+std::optional<SRange> useful_range(const RegionPiece& region, double length, double speed,
+                                   double floor, double top_level) {
+  const SRange range{std::max({region.box.s_min, region.s0, 0.0}),
+                     std::min({region.box.s_max, region.s1, length})};
   if (!(range.start < range.end)) return std::nullopt;
   const double highest_top = region.box.t_max - range.start / speed;
   const double lowest_bottom = region.box.t_min - range.end / speed;
@@ -141,7 +144,9 @@ class PieceChords {
     if (s <= piece.start) return piece.start_chord;
     if (s >= piece.end) return piece.end_chord;
     Chord c = raw_chord(*piece.region, s, speed_);
-    if (c.empty()) return s - piece.start < piece.end - s ? piece.start_chord : piece.end_chord;  // rounding at an end
+    if (c.empty())
+      return s - piece.start < piece.end - s ? piece.start_chord
+                                             : piece.end_chord;  // rounding at an end
     return c;
   }
   double hi(const Piece& piece, double s) const { return chord(piece, s).hi; }
@@ -245,8 +250,8 @@ bool dips_below(G&& g, double a, double b, double threshold) {
   double f2 = g(x2);
   if (f2 < threshold) return true;
   for (int step = 0; step < kGoldenSteps; ++step) {
-    if (std::isfinite(fa) && std::isfinite(f1) && std::isfinite(f2) && std::isfinite(fb) && x1 > a &&
-        x2 > x1 && b > x2) {
+    if (std::isfinite(fa) && std::isfinite(f1) && std::isfinite(f2) && std::isfinite(fb) &&
+        x1 > a && x2 > x1 && b > x2) {
       const double s12 = (f2 - f1) / (x2 - x1);
       const double left = std::min(f1, f1 + s12 * (a - x1));
       const double right = std::min(f2, f2 + s12 * (b - x2));
@@ -277,7 +282,8 @@ bool dips_below(G&& g, double a, double b, double threshold) {
 
 /// Sorted union of chords; chords closer than kGap merge. `chords` is sorted in place.
 void merge_into(std::vector<Chord>& chords, std::vector<Chord>& out) {
-  std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) { return x.lo < y.lo; });
+  std::sort(chords.begin(), chords.end(),
+            [](const Chord& x, const Chord& y) { return x.lo < y.lo; });
   out.clear();
   for (const Chord& c : chords) {
     if (c.empty()) continue;
@@ -384,8 +390,8 @@ class LevelSweep {
   SweepQuery query_;
   PieceChords chords_;
   std::vector<Piece> pieces_;
-  std::vector<double> boundaries_;        // sorted {0, length, every piece's ends}: slabs lie between
-  std::vector<std::uint32_t> by_first_;   // pieces ordered by first boundary
+  std::vector<double> boundaries_;  // sorted {0, length, every piece's ends}: slabs lie between
+  std::vector<std::uint32_t> by_first_;  // pieces ordered by first boundary
   bool cut_ = false;
 
   // Sweep state; scratch reused across boundaries (no per-step allocation once grown).
@@ -396,14 +402,14 @@ class LevelSweep {
   std::vector<IntervalRecord> records_;
   std::size_t last_gap_ = 0;
   std::vector<SlabPiece> slab_pieces_;
-  std::vector<std::uint32_t> by_mid_;     // slab pieces by midpoint
-  std::vector<double> top_bound_below_;   // running max of top_bound over by_mid_ from below
+  std::vector<std::uint32_t> by_mid_;       // slab pieces by midpoint
+  std::vector<double> top_bound_below_;     // running max of top_bound over by_mid_ from below
   std::vector<double> bottom_bound_above_;  // running min of bottom_bound from above
-  std::vector<std::uint32_t> lifting_;    // Below pieces lifting the interval being carried
+  std::vector<std::uint32_t> lifting_;      // Below pieces lifting the interval being carried
 };
 
-LevelSweep::LevelSweep(const std::vector<RegionPiece>& regions, const std::vector<std::size_t>& ignore,
-                       const SweepQuery& query)
+LevelSweep::LevelSweep(const std::vector<RegionPiece>& regions,
+                       const std::vector<std::size_t>& ignore, const SweepQuery& query)
     : query_(query), chords_(query.speed) {
   pieces_.reserve(regions.size());
   boundaries_ = {0.0, query.length};
@@ -411,7 +417,8 @@ LevelSweep::LevelSweep(const std::vector<RegionPiece>& regions, const std::vecto
   for (const RegionPiece& region : regions) {
     if (std::find(ignore.begin(), ignore.end(), region.body) != ignore.end()) continue;
     // Never a floor or ceiling of a useful interval otherwise.
-    const auto range = useful_range(region, query.length, query.speed, query.depart, query.top_level);
+    const auto range =
+        useful_range(region, query.length, query.speed, query.depart, query.top_level);
     if (!range) continue;
     Piece piece;
     piece.region = &region;
@@ -442,7 +449,8 @@ std::uint32_t LevelSweep::boundary_of(double s) const {
                                     boundaries_.begin());
 }
 
-void LevelSweep::advance(std::size_t boundary, ActiveSet& set, std::vector<std::uint32_t>* ended) const {
+void LevelSweep::advance(std::size_t boundary, ActiveSet& set,
+                         std::vector<std::uint32_t>* ended) const {
   if (ended) ended->clear();
   std::size_t kept = 0;
   for (std::uint32_t i : set.pieces) {
@@ -453,7 +461,8 @@ void LevelSweep::advance(std::size_t boundary, ActiveSet& set, std::vector<std::
     }
   }
   set.pieces.resize(kept);
-  for (; set.next_joining < by_first_.size() && pieces_[by_first_[set.next_joining]].first_boundary == boundary;
+  for (; set.next_joining < by_first_.size() &&
+         pieces_[by_first_[set.next_joining]].first_boundary == boundary;
        ++set.next_joining) {
     set.pieces.push_back(by_first_[set.next_joining]);
   }
@@ -512,7 +521,8 @@ void LevelSweep::split_interval(const LiveInterval& interval, std::size_t bounda
     ++gap;
   }
   for (;;) {
-    const double gap_end = gap < clusters.size() ? std::min(clusters[gap].lo, old_ceiling) : old_ceiling;
+    const double gap_end =
+        gap < clusters.size() ? std::min(clusters[gap].lo, old_ceiling) : old_ceiling;
     if (gap_end - floor > kGap) add_interval(gap, floor, interval.record);
     if (boundary == 0) break;  // at s = 0 only the gap holding depart is reachable
     if (gap >= clusters.size() || clusters[gap].lo >= old_ceiling) break;
@@ -539,7 +549,8 @@ bool LevelSweep::cross_slab(std::size_t boundary) {
   measure_slab(start, end);
   live_.clear();
   for (const LiveInterval& interval : next_live_) {
-    if (const auto floor_end = carry(interval.floor, start, end)) live_.push_back({*floor_end, interval.record});
+    if (const auto floor_end = carry(interval.floor, start, end))
+      live_.push_back({*floor_end, interval.record});
   }
   return !live_.empty();
 }
@@ -555,7 +566,8 @@ void LevelSweep::measure_slab(double start, double end) {
     const StBox& box = pieces_[active_.pieces[j]].region->box;
     const double mid2 = active_.chords[j].lo + active_.chords[j].hi;
     SlabPiece& sp = slab_pieces_[j];
-    sp.mid2 = std::isnan(mid2) ? -kInf : mid2;  // a chord over all tau counts as Below (it lifts to +inf)
+    sp.mid2 =
+        std::isnan(mid2) ? -kInf : mid2;  // a chord over all tau counts as Below (it lifts to +inf)
     sp.top_bound = box.t_max - start / query_.speed;
     sp.bottom_bound = box.t_min - end / query_.speed;
     sp.running_max = std::numeric_limits<double>::quiet_NaN();
@@ -563,16 +575,18 @@ void LevelSweep::measure_slab(double start, double end) {
   by_mid_.resize(count);
   for (std::size_t j = 0; j < count; ++j) by_mid_[j] = static_cast<std::uint32_t>(j);
   std::sort(by_mid_.begin(), by_mid_.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return slab_pieces_[x].mid2 < slab_pieces_[y].mid2 || (slab_pieces_[x].mid2 == slab_pieces_[y].mid2 && x < y);
+    return slab_pieces_[x].mid2 < slab_pieces_[y].mid2 ||
+           (slab_pieces_[x].mid2 == slab_pieces_[y].mid2 && x < y);
   });
   top_bound_below_.resize(count);
   bottom_bound_above_.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
-    top_bound_below_[i] = std::max(i ? top_bound_below_[i - 1] : -kInf, slab_pieces_[by_mid_[i]].top_bound);
+    top_bound_below_[i] =
+        std::max(i ? top_bound_below_[i - 1] : -kInf, slab_pieces_[by_mid_[i]].top_bound);
   }
   for (std::size_t i = count; i-- > 0;) {
-    bottom_bound_above_[i] =
-        std::min(i + 1 < count ? bottom_bound_above_[i + 1] : kInf, slab_pieces_[by_mid_[i]].bottom_bound);
+    bottom_bound_above_[i] = std::min(i + 1 < count ? bottom_bound_above_[i + 1] : kInf,
+                                      slab_pieces_[by_mid_[i]].bottom_bound);
   }
 }
 
@@ -589,7 +603,8 @@ std::optional<double> LevelSweep::carry(double floor_start, double start, double
     const std::uint32_t j = by_mid_[i];
     SlabPiece& sp = slab_pieces_[j];
     if (sp.top_bound <= floor_start) continue;  // can never lift the floor here
-    if (std::isnan(sp.running_max)) sp.running_max = chords_.running_max(pieces_[active_.pieces[j]], start, end);
+    if (std::isnan(sp.running_max))
+      sp.running_max = chords_.running_max(pieces_[active_.pieces[j]], start, end);
     if (sp.running_max <= floor_start) continue;
     lifting_.push_back(active_.pieces[j]);
     floor_end = std::max(floor_end, sp.running_max);
@@ -602,7 +617,8 @@ std::optional<double> LevelSweep::carry(double floor_start, double start, double
   for (std::size_t i = first_above; i < count && bottom_bound_above_[i] < floor_end + kGap; ++i) {
     const std::uint32_t j = by_mid_[i];
     if (slab_pieces_[j].bottom_bound >= floor_end + kGap) continue;  // stays above the floor
-    if (pinched(pieces_[active_.pieces[j]], floor_start, floor_end, start, end)) return std::nullopt;
+    if (pinched(pieces_[active_.pieces[j]], floor_start, floor_end, start, end))
+      return std::nullopt;
   }
   return floor_end;
 }
@@ -610,13 +626,15 @@ std::optional<double> LevelSweep::carry(double floor_start, double start, double
 /// The interval dies when the floor r(s) = max(floor_start, running maxima of
 /// the lifting pieces) meets the bottom of the Above piece: each difference is
 /// convex, so each is a dips_below question.
-bool LevelSweep::pinched(Piece& above, double floor_start, double floor_end, double start, double end) {
+bool LevelSweep::pinched(Piece& above, double floor_start, double floor_end, double start,
+                         double end) {
   auto bottom = [&](double s) { return chords_.lo(above, s); };
   if (!dips_below(bottom, start, end, floor_end + kGap)) return false;
   if (dips_below([&](double s) { return bottom(s) - floor_start; }, start, end, kGap)) return true;
   for (std::uint32_t i : lifting_) {
     Piece& lifting = pieces_[i];
-    if (dips_below([&](double s) { return bottom(s) - chords_.running_max(lifting, start, s); }, start, end, kGap)) {
+    if (dips_below([&](double s) { return bottom(s) - chords_.running_max(lifting, start, s); },
+                   start, end, kGap)) {
       return true;
     }
   }
@@ -677,7 +695,8 @@ void Staircase::add_slab(double start, double end, double floor_start, const Act
     const Chord& c = active.chords[j];
     Piece& piece = pieces_[active.pieces[j]];
     if (c.lo + c.hi > 2.0 * floor_start) {
-      if (piece.region->box.t_min - end / speed < answer_ + kGap) ceiling_pieces_.push_back(active.pieces[j]);
+      if (piece.region->box.t_min - end / speed < answer_ + kGap)
+        ceiling_pieces_.push_back(active.pieces[j]);
     } else if (piece.region->box.t_max - start / speed > floor_start &&
                chords_.running_max(piece, start, end) > floor_start) {
       floor_pieces_.push_back(active.pieces[j]);
@@ -706,7 +725,8 @@ Staircase::Reach Staircase::reach(double level, double s, std::size_t slab) cons
       continue;
     }
     double below = k == slab ? s : cs.start, above = cs.end;
-    for (int step = 0; step < kFloorBisections && above - below > kFloorWidth * (1.0 + std::abs(above)); ++step) {
+    for (int step = 0;
+         step < kFloorBisections && above - below > kFloorWidth * (1.0 + std::abs(above)); ++step) {
       const double mid = 0.5 * (below + above);
       (floor_at(k, mid) <= level + kTouch ? below : above) = mid;
     }
@@ -723,7 +743,8 @@ bool Staircase::fits(double level, double s, std::size_t slab) const {
     for (std::uint32_t q = cs.ceilings_begin; q < cs.ceilings_end; ++q) {
       Piece& ceiling = pieces_[ceiling_pieces_[q]];
       if (ceiling.region->box.t_min - to / speed >= level + kMargin) continue;
-      if (dips_below([&](double z) { return chords_.lo(ceiling, z); }, from, to, level + kMargin)) return false;
+      if (dips_below([&](double z) { return chords_.lo(ceiling, z); }, from, to, level + kMargin))
+        return false;
     }
   }
   return true;
@@ -741,8 +762,9 @@ LevelPlan Staircase::build(double depart) {
       // The highest level that fits, to kLevelShare of the climb (a slightly
       // lower step only costs another step; the bracket keeps `low` feasible).
       double low = level, high = answer_;
-      for (int step = 0; step < kLevelBisections &&
-                         high - low > kLevelShare * (high - level) + kLevelWidth * (1.0 + std::abs(high));
+      for (int step = 0;
+           step < kLevelBisections &&
+           high - low > kLevelShare * (high - level) + kLevelWidth * (1.0 + std::abs(high));
            ++step) {
         const double mid = 0.5 * (low + high);
         (fits(mid, caught.s, caught.slab) ? low : high) = mid;
@@ -812,25 +834,31 @@ std::optional<LevelPlan> sweep_levels(const std::vector<RegionPiece>& pieces, do
   }
   for (double span = first_span;; span *= 2.0) {
     const double cutoff = depart + span >= max_bottom ? top_level : depart + span;
-    LevelSweep sweep(pieces, ignore, {.length = length, .speed = v, .depart = depart, .top_level = cutoff});
+    LevelSweep sweep(pieces, ignore,
+                     {.length = length, .speed = v, .depart = depart, .top_level = cutoff});
     if (sweep.sweep()) return sweep.plan();
     if (!sweep.cut() || cutoff >= top_level) return std::nullopt;
   }
 }
 
-std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length, double v, double depart,
-                                     double horizon) {
+std::vector<Interval> sweep_arrivals(const std::vector<RegionPiece>& pieces, double length,
+                                     double v, double depart, double horizon) {
   const double top_level = horizon - length / v;
   if (!(depart <= top_level) || !(length > 0.0)) return {};
   // The depart is an arrival computed at the far end of another arc: there the
   // same chord, computed along another segment, may end a rounding later.
   LevelSweep sweep(pieces, {},
-                   {.length = length, .speed = v, .depart = depart, .top_level = top_level, .start_slack = kStartSlack});
+                   {.length = length,
+                    .speed = v,
+                    .depart = depart,
+                    .top_level = top_level,
+                    .start_slack = kStartSlack});
   if (!sweep.sweep()) return {};
   return sweep.final_gaps();
 }
 
-double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor, double horizon) {
+double gap_ceiling(const std::vector<RegionPiece>& pieces, double length, double v, double floor,
+                   double horizon) {
   // The pieces LevelSweep keeps in its last slab (s-range ending at length,
   // not entirely below floor nor above the top level) and final_gaps()'s rule
   // for the ceilings.

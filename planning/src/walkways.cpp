@@ -63,7 +63,8 @@ std::vector<Polygon> walkway_outline(const std::vector<Vec2>& centreline, double
   std::vector<Polygon> polys;
   for (const BPolygon& p : out) {
     Polygon q;
-    for (std::size_t i = 0; i + 1 < p.outer().size(); ++i) q.push_back({p.outer()[i].x(), p.outer()[i].y()});
+    for (std::size_t i = 0; i + 1 < p.outer().size(); ++i)
+      q.push_back({p.outer()[i].x(), p.outer()[i].y()});
     polys.push_back(std::move(q));
   }
   return polys;

@@ -17,9 +17,9 @@ namespace {
 Scenario scenario(const std::string& fleet, const std::string& extra, int cycles, int reps) {
   std::ostringstream y;
   y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-    << "  points: {pit: [10, 50], dump: [110, 50]}\n" << extra
-    << "fleets:\n  - id: trucks\n    radius: 2\n    speed: 10\n    start_at: pit\n" << fleet
-    << "activities:\n  - {id: haul, work: {fleet: trucks, cycles: " << cycles << "}}\n"
+    << "  points: {pit: [10, 50], dump: [110, 50]}\n"
+    << extra << "fleets:\n  - id: trucks\n    radius: 2\n    speed: 10\n    start_at: pit\n"
+    << fleet << "activities:\n  - {id: haul, work: {fleet: trucks, cycles: " << cycles << "}}\n"
     << "run: {seed: 5, replications: " << reps << ", horizon: 1000d}\n";
   LoadResult r = load_scenario_text(y.str(), "breakdowns.yaml");
   EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
@@ -94,7 +94,8 @@ TEST(Breakdowns, AUnitInRepairIsAStandingBody) {
 // 110. Were the loader held through repairs it would be 120.
 TEST(Breakdowns, AFailureInServiceReleasesTheResourceAndQueuesAgain) {
   const char* fleet =
-      "    count: 2\n    breakdowns: {every: 30, repair: 5}\n    cycle:\n      - {use: loader, duration: 50}\n"
+      "    count: 2\n    breakdowns: {every: 30, repair: 5}\n    cycle:\n      - {use: loader, "
+      "duration: 50}\n"
       "      - {delay: 10}\n";
   const RunResult r = run_scenario(scenario(fleet, "resources: {loader: {capacity: 1}}\n", 2, 1));
   const ReplicationResult& rep = r.replications.at(0);
@@ -113,7 +114,8 @@ TEST(Breakdowns, AFailureInServiceReleasesTheResourceAndQueuesAgain) {
 // standard errors of the mean over 300 replications.
 TEST(Breakdowns, ExponentialFailuresStretchTheMakespanByTheRepairShare) {
   const char* fleet =
-      "    count: 4\n    breakdowns: {every: {exponential: {mean: 600}}, repair: {exponential: {mean: 120}}}\n"
+      "    count: 4\n    breakdowns: {every: {exponential: {mean: 600}}, repair: {exponential: "
+      "{mean: 120}}}\n"
       "    cycle:\n      - {delay: 60}\n";
   const int reps = 300;
   const RunResult r = run_scenario(scenario(fleet, "", 400, reps));
@@ -127,7 +129,8 @@ TEST(Breakdowns, ExponentialFailuresStretchTheMakespanByTheRepairShare) {
   const double n = reps;
   m /= n;
   b /= n;
-  const double se_m = std::sqrt((m2 / n - m * m) / (n - 1.0)), se_b = std::sqrt((b2 / n - b * b) / (n - 1.0));
+  const double se_m = std::sqrt((m2 / n - m * m) / (n - 1.0)),
+               se_b = std::sqrt((b2 / n - b * b) / (n - 1.0));
   EXPECT_GE(m, 7200.0 - 3.0 * se_m);
   EXPECT_LE(m, 7272.0 + 3.0 * se_m);
   EXPECT_NEAR(b, 40.0, 3.0 * se_b);
@@ -138,8 +141,10 @@ TEST(Breakdowns, ExponentialFailuresStretchTheMakespanByTheRepairShare) {
 // the number of jobs.
 TEST(Breakdowns, ResultsDoNotDependOnJobs) {
   const char* fleet =
-      "    count: 3\n    breakdowns: {every: {exponential: {mean: 100}}, repair: {uniform: {min: 5, max: 30}}}\n"
-      "    cycle:\n      - {use: loader, duration: {exponential: {mean: 20}}}\n      - {travel: [pit, dump]}\n"
+      "    count: 3\n    breakdowns: {every: {exponential: {mean: 100}}, repair: {uniform: {min: "
+      "5, max: 30}}}\n"
+      "    cycle:\n      - {use: loader, duration: {exponential: {mean: 20}}}\n      - {travel: "
+      "[pit, dump]}\n"
       "      - {travel: [dump, pit]}\n";
   const Scenario sc = scenario(fleet, "resources: {loader: {capacity: 1}}\n", 60, 6);
   RunOptions one, two;

@@ -28,13 +28,15 @@ Scenario load(const std::string& calendar, const std::string& rest) {
 // Mon-Fri 08:00-17:00 with a 12:00-13:00 lunch: 8 working hours a day.
 const char* kOffice =
     "calendar:\n  start: 2026-03-02 08:00\n"
-    "  hours: {mon: 08:00-17:00, tue: 08:00-17:00, wed: 08:00-17:00, thu: 08:00-17:00, fri: 08:00-17:00}\n"
+    "  hours: {mon: 08:00-17:00, tue: 08:00-17:00, wed: 08:00-17:00, thu: 08:00-17:00, fri: "
+    "08:00-17:00}\n"
     "  breaks: [12:00-13:00]\n";
 
 // 07:00-16:00 every weekday; t = 0 is Monday 15:59, a minute before the shift ends.
 const char* kLateStart =
     "calendar:\n  start: 2026-03-02 15:59\n"
-    "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: 07:00-16:00}\n";
+    "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: "
+    "07:00-16:00}\n";
 
 Vec2 position(const BodyKnots& b, double t) {
   planning::Trajectory tr;
@@ -64,7 +66,8 @@ TEST(CalendarRun, FortyHoursOfWorkEndFridayAtFiveAndCuringRunsAroundTheClock) {
 
 TEST(CalendarRun, AUnitMidLegAtTheShiftEndStandsUntilTheNextShift) {
   const std::string fleet =
-      "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{travel: [A, B]}]}\n"
+      "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{travel: [A, "
+      "B]}]}\n"
       "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 1}}\n";
   RunOptions o;
   o.body_knots = true;
@@ -83,7 +86,8 @@ TEST(CalendarRun, AUnitMidLegAtTheShiftEndStandsUntilTheNextShift) {
 
 TEST(CalendarRun, AFleetThatOptsOutDrivesThroughTheNight) {
   const std::string fleet =
-      "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{travel: [A, B]}, {delay: 60}],"
+      "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: 1, start_at: A, cycle: [{travel: [A, "
+      "B]}, {delay: 60}],"
       " calendar: none}\n"
       "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 1}, calendar: none}\n";
   const ReplicationResult rep = run_scenario(load(kLateStart, fleet)).replications.at(0);
@@ -135,7 +139,8 @@ TEST(CalendarRun, RecurringTripsOutsideWorkingTimeAreSkipped) {
 // 07:00-16:00 every weekday; t = 0 is Monday 15:00, an hour before the shift ends.
 const char* kLastHour =
     "calendar:\n  start: 2026-03-02 15:00\n"
-    "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: 07:00-16:00}\n";
+    "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: "
+    "07:00-16:00}\n";
 
 TEST(CalendarRun, AQueueMoveUpStopsAtTheShiftEndAndGoesOnNextMorning) {
   // Two trucks (speed 4) join a loader line at [100, 50] (spacing 8) from
@@ -148,7 +153,8 @@ TEST(CalendarRun, AQueueMoveUpStopsAtTheShiftEndAndGoesOnNextMorning) {
   const std::string fleet =
       "resources: {loader: {at: [100, 50], approach: [1, 0], spacing: 8}}\n"
       "fleets:\n  - {id: trucks, count: 2, radius: 2, speed: 4, start_at: [60, 50],\n"
-      "     cycle: [{use: loader, duration: 3587}, {travel: [[100, 50], [110, 50], [110, 80], [60, 80], [60, 50]]}]}\n"
+      "     cycle: [{use: loader, duration: 3587}, {travel: [[100, 50], [110, 50], [110, 80], [60, "
+      "80], [60, 50]]}]}\n"
       "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 2}}\n";
   RunOptions o;
   o.body_knots = true;
@@ -169,8 +175,10 @@ TEST(CalendarRun, AQueueLineWithAFleetOffTheCalendarKeepsElapsedTime) {
   // [3599, 3601], and its service runs through the night.
   const std::string fleet =
       "resources: {loader: {at: [100, 50], approach: [1, 0], spacing: 8}}\n"
-      "fleets:\n  - {id: trucks, count: 2, radius: 2, speed: 4, start_at: [60, 50], calendar: none,\n"
-      "     cycle: [{use: loader, duration: 3587}, {travel: [[100, 50], [110, 50], [110, 80], [60, 80], [60, 50]]}]}\n"
+      "fleets:\n  - {id: trucks, count: 2, radius: 2, speed: 4, start_at: [60, 50], calendar: "
+      "none,\n"
+      "     cycle: [{use: loader, duration: 3587}, {travel: [[100, 50], [110, 50], [110, 80], [60, "
+      "80], [60, 50]]}]}\n"
       "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 2}, calendar: none}\n";
   RunOptions o;
   o.body_knots = true;
@@ -184,7 +192,8 @@ TEST(CalendarRun, ATimeZoneShiftsTheWorkingDayInElapsedTime) {
   // 07:00-16:00 days end on Monday 30 March 16:00 (+02:00), 3 d 8 h later.
   const Scenario sc = load(
       "calendar:\n  start: 2026-03-27 07:00\n  time_zone: Europe/Berlin\n"
-      "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: 07:00-16:00}\n"
+      "  hours: {mon: 07:00-16:00, tue: 07:00-16:00, wed: 07:00-16:00, thu: 07:00-16:00, fri: "
+      "07:00-16:00}\n"
       "  breaks: 12:00-13:00\n",
       "activities:\n  - {id: build, duration: 16h}\n");
   const ReplicationResult rep = run_scenario(sc).replications.at(0);
@@ -200,9 +209,11 @@ TEST(CalendarRun, ALoaderMachineCyclesOnlyInTheWorkingStretchesOfItsServices) {
   // none overnight (in elapsed time there would be 6120).
   const std::string rest =
       "resources: {loader: {}}\n"
-      "fleets:\n  - {id: trucks, count: 1, radius: 2, speed: 4, start_at: A, cycle: [{use: loader, duration: 7200}]}\n"
+      "fleets:\n  - {id: trucks, count: 1, radius: 2, speed: 4, start_at: A, cycle: [{use: loader, "
+      "duration: 7200}]}\n"
       "machines:\n  - id: exc\n    loader: loader\n"
-      "    excavator: {base: [150, 30], dig: 0, dump: 90, swing_rate: 30, dwell_dig: 2, dwell_dump: 2,"
+      "    excavator: {base: [150, 30], dig: 0, dump: 90, swing_rate: 30, dwell_dig: 2, "
+      "dwell_dump: 2,"
       " tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}\n"
       "activities:\n  - {id: load, work: {fleet: trucks, cycles: 1}}\n";
   const ReplicationResult rep = run_scenario(load(kLastHour, rest)).replications.at(0);
@@ -224,7 +235,8 @@ TEST(CalendarRun, NoneWithoutACalendarIsWarnedAbout) {
   ASSERT_TRUE(r.scenario);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].to_string(),
-            "none.yaml:5:40: warning: activities[0].calendar: 'calendar: none' has no effect: the scenario has no "
+            "none.yaml:5:40: warning: activities[0].calendar: 'calendar: none' has no effect: the "
+            "scenario has no "
             "top-level 'calendar'");
 }
 

@@ -36,10 +36,14 @@ const char* kBoundary[] = {
 };
 
 Distribution load(const std::string& dist) {
-  const std::string text = "sitesim: 1\nsite: {boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]}\n"
-                           "activities:\n  - {id: a, duration: " + dist + "}\n";
+  const std::string text =
+      "sitesim: 1\nsite: {boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]}\n"
+      "activities:\n  - {id: a, duration: " +
+      dist + "}\n";
   const LoadResult r = load_scenario_text(text, "d.yaml");
-  EXPECT_TRUE(r.scenario) << dist << (r.diagnostics.empty() ? "" : ": " + r.diagnostics.front().to_string());
+  EXPECT_TRUE(r.scenario) << dist
+                          << (r.diagnostics.empty() ? ""
+                                                    : ": " + r.diagnostics.front().to_string());
   if (!r.scenario) return {};
   return *r.scenario->activities.at(0).duration;
 }
@@ -58,8 +62,10 @@ TEST(DistributionBounds, AcceptedBoundaryParametersGiveFiniteSamples) {
 TEST(DistributionBounds, ParametersBeyondTheBoundsAreRejected) {
   for (const char* dist : {"{lognormal: {mean: 1e-160, sd: 1}}", "{exponential: {mean: 1e-320}}",
                            "{normal: {mean: 1, sd: 1e13}}", "{uniform: {min: 0, max: 5e-13}}"}) {
-    const std::string text = "sitesim: 1\nsite: {boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]}\n"
-                             "activities:\n  - {id: a, duration: " + std::string(dist) + "}\n";
+    const std::string text =
+        "sitesim: 1\nsite: {boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]}\n"
+        "activities:\n  - {id: a, duration: " +
+        std::string(dist) + "}\n";
     EXPECT_FALSE(load_scenario_text(text, "d.yaml").scenario) << dist;
   }
 }

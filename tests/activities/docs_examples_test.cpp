@@ -85,13 +85,15 @@ std::string read(const fs::path& file) {
 
 TEST(DocsExamples, ScenarioFormatReferenceHasCompleteExamples) {
   ASSERT_TRUE(fs::is_regular_file(kDoc)) << kDoc;
-  EXPECT_GE(examples(read(kDoc)).size(), 1u) << "no ```yaml block starting with 'sitesim: 1' in " << kDoc;
+  EXPECT_GE(examples(read(kDoc)).size(), 1u)
+      << "no ```yaml block starting with 'sitesim: 1' in " << kDoc;
 }
 
 TEST(DocsExamples, EveryCompleteExampleLoadsWithoutDiagnostics) {
   const std::vector<Example> all = examples(read(kDoc));
   for (const Example& ex : all) {
-    const std::string name = "scenario-format.md(example at line " + std::to_string(ex.first_line) + ")";
+    const std::string name =
+        "scenario-format.md(example at line " + std::to_string(ex.first_line) + ")";
     const LoadResult r = load_scenario_text(ex.text, name);
     std::string report;
     for (const Diagnostic& d : r.diagnostics) {

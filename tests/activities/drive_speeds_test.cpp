@@ -19,13 +19,19 @@ namespace {
 // limited to 2; the haul at 4 (its own step speed), the return at the
 // fleet's 10; a 30 s dump; `extra` adds fleet keys.
 Scenario haul(const std::string& extra, int cycles) {
-  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-                        "  points: {pit: [10, 50], dump: [110, 50]}\n"
-                        "  zones:\n    - {id: office, polygon: [[50, 0], [70, 0], [70, 100], [50, 100]], speed_limit: 2}\n"
-                        "fleets:\n  - {id: t, count: 1, radius: 1, speed: 10, start_at: pit" + extra + ",\n"
-                        "     cycle: [{travel: [pit, dump], speed: 4}, {delay: 30}, {travel: [dump, pit]}]}\n"
-                        "activities:\n  - {id: haul, work: {fleet: t, cycles: " + std::to_string(cycles) + "}}\n"
-                        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+  const std::string y =
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+      "  points: {pit: [10, 50], dump: [110, 50]}\n"
+      "  zones:\n    - {id: office, polygon: [[50, 0], [70, 0], [70, 100], [50, 100]], "
+      "speed_limit: 2}\n"
+      "fleets:\n  - {id: t, count: 1, radius: 1, speed: 10, start_at: pit" +
+      extra +
+      ",\n"
+      "     cycle: [{travel: [pit, dump], speed: 4}, {delay: 30}, {travel: [dump, pit]}]}\n"
+      "activities:\n  - {id: haul, work: {fleet: t, cycles: " +
+      std::to_string(cycles) +
+      "}}\n"
+      "run: {seed: 1, replications: 1, horizon: 1d}\n";
   LoadResult r = load_scenario_text(y, "haul.yaml");
   EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
   return *r.scenario;
@@ -67,12 +73,14 @@ TEST(FleetSpeeds, AcceleratingCycleFollowsTheTrapezoids) {
 // A box truck turning at 90 deg/s: no zone, no step speed; a half turn (2 s)
 // before each travel after the first: 3 cycles of 2 x 10 s travel + 5 turns.
 TEST(FleetSpeeds, TurnRateAddsTheHalfTurns) {
-  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-                        "  points: {pit: [10, 50], dump: [110, 50]}\n"
-                        "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: pit, turn_rate: 90,\n"
-                        "     cycle: [{travel: [pit, dump]}, {travel: [dump, pit]}]}\n"
-                        "activities:\n  - {id: haul, work: {fleet: t, cycles: 3}}\n"
-                        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+  const std::string y =
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+      "  points: {pit: [10, 50], dump: [110, 50]}\n"
+      "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: pit, "
+      "turn_rate: 90,\n"
+      "     cycle: [{travel: [pit, dump]}, {travel: [dump, pit]}]}\n"
+      "activities:\n  - {id: haul, work: {fleet: t, cycles: 3}}\n"
+      "run: {seed: 1, replications: 1, horizon: 1d}\n";
   LoadResult lr = load_scenario_text(y, "turn.yaml");
   ASSERT_TRUE(lr.scenario);
   const RunResult r = run_scenario(*lr.scenario, {});
@@ -82,9 +90,11 @@ TEST(FleetSpeeds, TurnRateAddsTheHalfTurns) {
 // Scripted equipment with accel 1 on a 100 m leg at 10: a triangle that just
 // reaches 10 m/s, 20 s; every knot on x = 10 + t^2 / 2 while speeding up.
 TEST(EquipmentAccel, OnceRouteIsATriangleWithKnotsOnTheParabola) {
-  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-                        "equipment:\n  - {id: e, radius: 1, speed: 10, accel: 1, route: [[10, 50], [110, 50]], start: 5}\n"
-                        "run: {seed: 1, replications: 1, horizon: 1h}\n";
+  const std::string y =
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+      "equipment:\n  - {id: e, radius: 1, speed: 10, accel: 1, route: [[10, 50], [110, 50]], "
+      "start: 5}\n"
+      "run: {seed: 1, replications: 1, horizon: 1h}\n";
   LoadResult lr = load_scenario_text(y, "eq.yaml");
   ASSERT_TRUE(lr.scenario);
   const auto bodies = scripted_bodies(*lr.scenario, 3600.0);
@@ -110,14 +120,18 @@ namespace {
 // the layout check must then count the leg as driven (an error).
 TEST(DriveLayout, AnAcceleratingLegIsCheckedUntilItReallyEnds) {
   auto load = [](const std::string& extra) {
-    const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-                          "  obstacles:\n    - {id: pump, rect: {min: [90, 45], max: [100, 55]}, initially: absent}\n"
-                          "equipment:\n  - {id: e, radius: 1, speed: 10" + extra + ", route: [[10, 50], [110, 50]]}\n"
-                          "activities:\n  - {id: setup, duration: 15, on_finish: {add: [pump]}}\n";
+    const std::string y =
+        "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+        "  obstacles:\n    - {id: pump, rect: {min: [90, 45], max: [100, 55]}, initially: absent}\n"
+        "equipment:\n  - {id: e, radius: 1, speed: 10" +
+        extra +
+        ", route: [[10, 50], [110, 50]]}\n"
+        "activities:\n  - {id: setup, duration: 15, on_finish: {add: [pump]}}\n";
     return load_scenario_text(y, "lay.yaml");
   };
   const LoadResult plain = load("");
-  EXPECT_TRUE(plain.scenario) << (plain.diagnostics.empty() ? "" : plain.diagnostics[0].to_string());
+  EXPECT_TRUE(plain.scenario) << (plain.diagnostics.empty() ? ""
+                                                            : plain.diagnostics[0].to_string());
   const LoadResult accel = load(", accel: 1");
   ASSERT_FALSE(accel.scenario);
   ASSERT_FALSE(accel.diagnostics.empty());
@@ -128,12 +142,18 @@ TEST(DriveLayout, AnAcceleratingLegIsCheckedUntilItReallyEnds) {
 // A box truck at 10 m/s on pit (10, 50) -> dump (110, 50), turning at 90
 // deg/s. `cycle` is its cycle; `extra` more fleet keys.
 Scenario reversing_truck(const std::string& cycle, const std::string& extra, int cycles) {
-  const std::string y = "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-                        "  points: {pit: [10, 50], dump: [110, 50]}\n"
-                        "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: pit, turn_rate: 90,"
-                        " reversing_zone: 5" + extra + ",\n     cycle: " + cycle + "}\n"
-                        "activities:\n  - {id: haul, work: {fleet: t, cycles: " + std::to_string(cycles) + "}}\n"
-                        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+  const std::string y =
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+      "  points: {pit: [10, 50], dump: [110, 50]}\n"
+      "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: pit, "
+      "turn_rate: 90,"
+      " reversing_zone: 5" +
+      extra + ",\n     cycle: " + cycle +
+      "}\n"
+      "activities:\n  - {id: haul, work: {fleet: t, cycles: " +
+      std::to_string(cycles) +
+      "}}\n"
+      "run: {seed: 1, replications: 1, horizon: 1d}\n";
   LoadResult r = load_scenario_text(y, "reverse.yaml");
   EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
   return *r.scenario;

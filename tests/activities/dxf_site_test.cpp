@@ -17,11 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string group(int code, const std::string& value) { return std::to_string(code) + "\n" + value + "\n"; }
+std::string group(int code, const std::string& value) {
+  return std::to_string(code) + "\n" + value + "\n";
+}
 
 // An LWPOLYLINE: points as "x y [bulge]" strings.
-std::string lwpolyline(const std::string& handle, const std::string& layer, const std::vector<std::string>& pts,
-                       bool closed = true) {
+std::string lwpolyline(const std::string& handle, const std::string& layer,
+                       const std::vector<std::string>& pts, bool closed = true) {
   std::string s = group(0, "LWPOLYLINE") + group(5, handle) + group(8, layer) +
                   group(90, std::to_string(pts.size())) + group(70, closed ? "1" : "0");
   for (const auto& p : pts) {
@@ -34,24 +36,27 @@ std::string lwpolyline(const std::string& handle, const std::string& layer, cons
   return s;
 }
 
-std::string text(const std::string& handle, const std::string& layer, double x, double y, const std::string& t,
-                 const char* type = "TEXT") {
+std::string text(const std::string& handle, const std::string& layer, double x, double y,
+                 const std::string& t, const char* type = "TEXT") {
   std::ostringstream xs, ys;
   xs << x;
   ys << y;
-  return group(0, type) + group(5, handle) + group(8, layer) + group(10, xs.str()) + group(20, ys.str()) +
-         group(40, "1") + group(1, t);
+  return group(0, type) + group(5, handle) + group(8, layer) + group(10, xs.str()) +
+         group(20, ys.str()) + group(40, "1") + group(1, t);
 }
 
 // A drawing with the layer table SITE, OBST, PTS.
-std::string dxf(const std::string& entities, const std::string& blocks = "", const std::string& header = "") {
+std::string dxf(const std::string& entities, const std::string& blocks = "",
+                const std::string& header = "") {
   std::string s;
   if (!header.empty()) s += group(0, "SECTION") + group(2, "HEADER") + header + group(0, "ENDSEC");
   s += group(0, "SECTION") + group(2, "TABLES") + group(0, "TABLE") + group(2, "LAYER");
-  for (const char* layer : {"SITE", "OBST", "PTS"}) s += group(0, "LAYER") + group(2, layer) + group(70, "0");
+  for (const char* layer : {"SITE", "OBST", "PTS"})
+    s += group(0, "LAYER") + group(2, layer) + group(70, "0");
   s += group(0, "ENDTAB") + group(0, "ENDSEC");
   if (!blocks.empty()) s += group(0, "SECTION") + group(2, "BLOCKS") + blocks + group(0, "ENDSEC");
-  return s + group(0, "SECTION") + group(2, "ENTITIES") + entities + group(0, "ENDSEC") + group(0, "EOF");
+  return s + group(0, "SECTION") + group(2, "ENTITIES") + entities + group(0, "ENDSEC") +
+         group(0, "EOF");
 }
 
 const std::string kSite = lwpolyline("A1", "SITE", {"0 0", "100 0", "100 60", "0 60"});
@@ -61,7 +66,8 @@ struct Loaded {
   std::string errors;  ///< every diagnostic, one a line
 };
 
-Loaded load(const std::string& drawing, const std::string& site_extra = "", const std::string& rest = "") {
+Loaded load(const std::string& drawing, const std::string& site_extra = "",
+            const std::string& rest = "") {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir = fs::path(SITESIM_BINARY_DIR) / "test-scratch" / "dxf_site" / info->name();
   fs::create_directories(dir);
@@ -76,14 +82,16 @@ Loaded load(const std::string& drawing, const std::string& site_extra = "", cons
 
 TEST(DxfSite, PolylinesTextsAndPointsBecomeTheSite) {
   const auto l = load(dxf(kSite + lwpolyline("B2", "OBST", {"10 10", "30 10", "30 20", "10 20"}) +
-                          text("C3", "OBST", 15, 15, "hut") + lwpolyline("B3", "obst", {"50 10", "60 10", "60 20"}) +
-                          text("D4", "PTS", 5, 5, "gate") + text("D5", "PTS", 95, 55, "{\\fArial|b1;Yard}\\PNorth", "MTEXT")));
+                          text("C3", "OBST", 15, 15, "hut") +
+                          lwpolyline("B3", "obst", {"50 10", "60 10", "60 20"}) +
+                          text("D4", "PTS", 5, 5, "gate") +
+                          text("D5", "PTS", 95, 55, "{\\fArial|b1;Yard}\\PNorth", "MTEXT")));
   ASSERT_TRUE(l.result.scenario) << l.errors;
   const Site& s = l.result.scenario->site;
   EXPECT_EQ(s.boundary.size(), 4u);
   ASSERT_EQ(s.obstacles.size(), 2u);
-  EXPECT_EQ(s.obstacles[0].id, "hut");   // the text inside it
-  EXPECT_EQ(s.obstacles[1].id, "B3");    // no text: its handle; layer names ignore case
+  EXPECT_EQ(s.obstacles[0].id, "hut");  // the text inside it
+  EXPECT_EQ(s.obstacles[1].id, "B3");   // no text: its handle; layer names ignore case
   ASSERT_EQ(s.points.size(), 2u);
   EXPECT_EQ(s.points[0].name, "gate");
   EXPECT_EQ(s.points[1].name, "Yard North");  // MTEXT codes stripped, \P a space
@@ -92,7 +100,8 @@ TEST(DxfSite, PolylinesTextsAndPointsBecomeTheSite) {
 
 TEST(DxfSite, BulgesAreFlattenedWithinTheTolerance) {
   // The top edge is a half circle (bulge 1) of radius 5 centred at (20, 20).
-  const auto l = load(dxf(kSite + lwpolyline("B2", "OBST", {"15 10", "25 10", "25 20 1", "15 20"})));
+  const auto l =
+      load(dxf(kSite + lwpolyline("B2", "OBST", {"15 10", "25 10", "25 20 1", "15 20"})));
   ASSERT_TRUE(l.result.scenario) << l.errors;
   const Polygon& p = l.result.scenario->site.obstacles.at(0).polygon;
   // Sagitta r (1 - cos(step / 2)) <= 0.01 gives a step of 2 acos(0.998) = 0.12652: 25 chords over pi.
@@ -108,18 +117,21 @@ TEST(DxfSite, BulgesAreFlattenedWithinTheTolerance) {
     area += a.x() * b.y() - b.x() * a.y();
   }
   const double exact = 100.0 + M_PI * 25.0 / 2.0;
-  EXPECT_NEAR(std::abs(area) / 2.0, exact, M_PI * 5.0 * 0.01);  // at most arc length x tolerance is cut off
+  EXPECT_NEAR(std::abs(area) / 2.0, exact,
+              M_PI * 5.0 * 0.01);  // at most arc length x tolerance is cut off
   EXPECT_LT(std::abs(area) / 2.0, exact);
 }
 
 TEST(DxfSite, InsertsOnListedLayersAreExplodedOthersIgnored) {
-  const std::string block = group(0, "BLOCK") + group(8, "0") + group(2, "PAD") + group(70, "0") + group(10, "1") +
-                            group(20, "1") + lwpolyline("E1", "0", {"1 1", "3 1", "3 2", "1 2"}) + group(0, "ENDBLK");
+  const std::string block =
+      group(0, "BLOCK") + group(8, "0") + group(2, "PAD") + group(70, "0") + group(10, "1") +
+      group(20, "1") + lwpolyline("E1", "0", {"1 1", "3 1", "3 2", "1 2"}) + group(0, "ENDBLK");
   const auto insert = [](const std::string& h, const std::string& layer, const char* angle) {
-    return group(0, "INSERT") + group(5, h) + group(8, layer) + group(2, "PAD") + group(10, "50") + group(20, "30") +
-           group(41, "2") + group(42, "2") + group(50, angle);
+    return group(0, "INSERT") + group(5, h) + group(8, layer) + group(2, "PAD") + group(10, "50") +
+           group(20, "30") + group(41, "2") + group(42, "2") + group(50, angle);
   };
-  const auto l = load(dxf(kSite + insert("F1", "OBST", "90") + insert("F2", "FURNITURE", "0"), block));
+  const auto l =
+      load(dxf(kSite + insert("F1", "OBST", "90") + insert("F2", "FURNITURE", "0"), block));
   ASSERT_TRUE(l.result.scenario) << l.errors;
   const auto& obs = l.result.scenario->site.obstacles;
   ASSERT_EQ(obs.size(), 1u);
@@ -138,7 +150,8 @@ TEST(DxfSite, InsunitsConvertsToTheScenarioUnit) {
   const fs::path dir = fs::path(SITESIM_BINARY_DIR) / "test-scratch" / "dxf_site" / info->name();
   fs::create_directories(dir);
   std::ofstream(dir / "plan.dxf", std::ios::binary) << drawing;
-  std::ofstream(dir / "s.yaml") << "sitesim: 1\nunits: {length: ft}\nsite:\n  dxf: plan.dxf\n  layers: {boundary: SITE}\n";
+  std::ofstream(dir / "s.yaml")
+      << "sitesim: 1\nunits: {length: ft}\nsite:\n  dxf: plan.dxf\n  layers: {boundary: SITE}\n";
   const LoadResult r = load_scenario_file((dir / "s.yaml").string());
   ASSERT_TRUE(r.scenario);
   EXPECT_NEAR(r.scenario->site.boundary[1].x(), 100.0 / 0.3048, 1e-9);
@@ -147,7 +160,8 @@ TEST(DxfSite, InsunitsConvertsToTheScenarioUnit) {
 TEST(DxfSite, YamlEntriesAddAttributesAndObstacles) {
   const auto l = load(dxf(kSite + lwpolyline("B2", "OBST", {"10 10", "30 10", "30 20", "10 20"})),
                       "  points: {office: [90, 50]}\n"
-                      "  obstacles:\n    - {id: B2, initially: absent}\n    - {id: shed, rect: {min: [70, 40], max: [80, 50]}}\n");
+                      "  obstacles:\n    - {id: B2, initially: absent}\n    - {id: shed, rect: "
+                      "{min: [70, 40], max: [80, 50]}}\n");
   ASSERT_TRUE(l.result.scenario) << l.errors;
   const Site& s = l.result.scenario->site;
   ASSERT_EQ(s.obstacles.size(), 2u);
@@ -157,39 +171,54 @@ TEST(DxfSite, YamlEntriesAddAttributesAndObstacles) {
 }
 
 TEST(DxfSite, ErrorsNameTheFileAndTheEntity) {
-  EXPECT_NE(load(dxf(kSite + lwpolyline("B7", "OBST", {"10 10", "30 10", "30 20"}, false))).errors.find(
-                "site.dxf: plan.dxf: entity B7 (LWPOLYLINE on layer 'OBST', line "),
+  EXPECT_NE(load(dxf(kSite + lwpolyline("B7", "OBST", {"10 10", "30 10", "30 20"}, false)))
+                .errors.find("site.dxf: plan.dxf: entity B7 (LWPOLYLINE on layer 'OBST', line "),
             std::string::npos);
-  const std::string bow = dxf(kSite + lwpolyline("B8", "OBST", {"10 10", "30 20", "30 10", "10 20"}));
-  const auto line = 1 + std::count(bow.begin(), bow.begin() + static_cast<long>(bow.find("0\nLWPOLYLINE\n5\nB8")), '\n');
-  EXPECT_NE(load(bow).errors.find("entity B8 (LWPOLYLINE on layer 'OBST', line " + std::to_string(line) +
-                                  ") is not a simple polygon: it is self-intersecting: edge 0 crosses edge 2"),
+  const std::string bow =
+      dxf(kSite + lwpolyline("B8", "OBST", {"10 10", "30 20", "30 10", "10 20"}));
+  const auto line =
+      1 + std::count(bow.begin(), bow.begin() + static_cast<long>(bow.find("0\nLWPOLYLINE\n5\nB8")),
+                     '\n');
+  EXPECT_NE(load(bow).errors.find(
+                "entity B8 (LWPOLYLINE on layer 'OBST', line " + std::to_string(line) +
+                ") is not a simple polygon: it is self-intersecting: edge 0 crosses edge 2"),
             std::string::npos)
       << load(bow).errors;
-  const std::string no_table = group(0, "SECTION") + group(2, "ENTITIES") + kSite + group(0, "ENDSEC") + group(0, "EOF");
+  const std::string no_table =
+      group(0, "SECTION") + group(2, "ENTITIES") + kSite + group(0, "ENDSEC") + group(0, "EOF");
   const auto missing = load(no_table);
-  EXPECT_NE(missing.errors.find("site.layers.obstacles[0]: layer 'OBST' is not in plan.dxf (its layers: SITE)"),
+  EXPECT_NE(missing.errors.find(
+                "site.layers.obstacles[0]: layer 'OBST' is not in plan.dxf (its layers: SITE)"),
             std::string::npos)
       << missing.errors;
   const std::string whole = dxf(kSite);
   const std::string no_eof = whole.substr(0, whole.size() - 6);  // without "0\nEOF\n"
-  EXPECT_NE(load(no_eof).errors.find("plan.dxf: the file ends at line "), std::string::npos) << load(no_eof).errors;
-  EXPECT_NE(load(no_eof).errors.find("without its closing '0 / EOF' group (truncated?)"), std::string::npos);
-  const std::string cut = whole.substr(0, whole.find("LWPOLYLINE") + 11) + "5\n";  // a code without its value
-  EXPECT_NE(load(cut).errors.find("the file ends after group code 5 without its value (truncated?)"),
-            std::string::npos) << load(cut).errors;
+  EXPECT_NE(load(no_eof).errors.find("plan.dxf: the file ends at line "), std::string::npos)
+      << load(no_eof).errors;
+  EXPECT_NE(load(no_eof).errors.find("without its closing '0 / EOF' group (truncated?)"),
+            std::string::npos);
+  const std::string cut =
+      whole.substr(0, whole.find("LWPOLYLINE") + 11) + "5\n";  // a code without its value
+  EXPECT_NE(
+      load(cut).errors.find("the file ends after group code 5 without its value (truncated?)"),
+      std::string::npos)
+      << load(cut).errors;
 }
 
 TEST(DxfSite, HostileCountsAndNestingAreLimited) {
-  std::string huge = dxf(kSite + group(0, "LWPOLYLINE") + group(5, "C1") + group(8, "OBST") + group(90, "2000000000"));
-  EXPECT_NE(load(huge).errors.find("count '2000000000' (group code 90) is not a whole number from 0 to 1000000"),
+  std::string huge = dxf(kSite + group(0, "LWPOLYLINE") + group(5, "C1") + group(8, "OBST") +
+                         group(90, "2000000000"));
+  EXPECT_NE(load(huge).errors.find(
+                "count '2000000000' (group code 90) is not a whole number from 0 to 1000000"),
             std::string::npos);
-  const std::string self = group(0, "BLOCK") + group(2, "LOOP") + group(10, "0") + group(20, "0") + group(0, "INSERT") +
-                           group(5, "L2") + group(8, "0") + group(2, "LOOP") + group(10, "1") + group(20, "0") +
-                           group(0, "ENDBLK");
-  const auto l = load(dxf(kSite + group(0, "INSERT") + group(5, "L1") + group(8, "OBST") + group(2, "LOOP") +
-                          group(10, "0") + group(20, "0"), self));
-  EXPECT_NE(l.errors.find("blocks nest more than 16 levels deep (block 'LOOP' inserts itself?)"), std::string::npos)
+  const std::string self = group(0, "BLOCK") + group(2, "LOOP") + group(10, "0") + group(20, "0") +
+                           group(0, "INSERT") + group(5, "L2") + group(8, "0") + group(2, "LOOP") +
+                           group(10, "1") + group(20, "0") + group(0, "ENDBLK");
+  const auto l = load(dxf(kSite + group(0, "INSERT") + group(5, "L1") + group(8, "OBST") +
+                              group(2, "LOOP") + group(10, "0") + group(20, "0"),
+                          self));
+  EXPECT_NE(l.errors.find("blocks nest more than 16 levels deep (block 'LOOP' inserts itself?)"),
+            std::string::npos)
       << l.errors;
 }
 

@@ -16,7 +16,8 @@ namespace sitesim::activities {
 namespace {
 
 // A straight road from [10, 50] to [110, 50]: 100 units at speed 10.
-Scenario scenario(const std::string& equipment, const std::string& extra, double horizon, int reps = 1) {
+Scenario scenario(const std::string& equipment, const std::string& extra, double horizon,
+                  int reps = 1) {
   std::ostringstream y;
   y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
     << "  points: {pit: [10, 50], dump: [110, 50]}\n"
@@ -42,7 +43,8 @@ RunResult run_with_knots(const Scenario& sc) {
 // stands at [50, 50] until 7; at operating time 8 (clock 8 + 3 = 11) at
 // [90, 50] until 14; it arrives at 10 + 6 = 16 and stands there.
 TEST(EquipmentBreakdowns, DeterministicFailuresGiveExactKnots) {
-  const RunResult r = run_with_knots(scenario("route: [pit, dump], breakdowns: {every: 4, repair: 3}", "", 100));
+  const RunResult r =
+      run_with_knots(scenario("route: [pit, dump], breakdowns: {every: 4, repair: 3}", "", 100));
   const ReplicationResult& rep = r.replications.at(0);
   ASSERT_EQ(rep.equipment.size(), 1u);
   EXPECT_EQ(rep.equipment[0].id, "crane");
@@ -67,8 +69,8 @@ TEST(EquipmentBreakdowns, DeterministicFailuresGiveExactKnots) {
 // dwell, so the dwell ends at 8 and the arrival is at 13; the next failure
 // (12) would be at the end of the last leg, where it stops operating.
 TEST(EquipmentBreakdowns, DwellsAreOperatingTime) {
-  const RunResult r =
-      run_with_knots(scenario("route: [pit, [60, 50], dump], dwell: 2, breakdowns: {every: 6, repair: 1}", "", 100));
+  const RunResult r = run_with_knots(scenario(
+      "route: [pit, [60, 50], dump], dwell: 2, breakdowns: {every: 6, repair: 1}", "", 100));
   const ReplicationResult& rep = r.replications.at(0);
   EXPECT_EQ(rep.equipment.at(0).breakdowns, 1);
   EXPECT_DOUBLE_EQ(rep.equipment.at(0).repair_time, 1.0);
@@ -84,8 +86,8 @@ TEST(EquipmentBreakdowns, DwellsAreOperatingTime) {
 // repair, then 2 more), so it stops at [70, 50]; the failure due at
 // operating time 8 (clock 11) never happens.
 TEST(EquipmentBreakdowns, UntilStopsTheShiftedMotion) {
-  const RunResult r =
-      run_with_knots(scenario("route: [pit, dump], until: 9, breakdowns: {every: 4, repair: 3}", "", 100));
+  const RunResult r = run_with_knots(
+      scenario("route: [pit, dump], until: 9, breakdowns: {every: 4, repair: 3}", "", 100));
   const ReplicationResult& rep = r.replications.at(0);
   EXPECT_EQ(rep.equipment.at(0).breakdowns, 1);
   EXPECT_DOUBLE_EQ(rep.equipment.at(0).repair_time, 3.0);
@@ -97,8 +99,8 @@ TEST(EquipmentBreakdowns, UntilStopsTheShiftedMotion) {
 // A repair running at the end of the motion counts up to it: until 5.5 cuts
 // the 4-7 repair after 1.5 s.
 TEST(EquipmentBreakdowns, ARepairCutAtTheEndCountsUpToIt) {
-  const RunResult r =
-      run_with_knots(scenario("route: [pit, dump], until: 5.5, breakdowns: {every: 4, repair: 3}", "", 100));
+  const RunResult r = run_with_knots(
+      scenario("route: [pit, dump], until: 5.5, breakdowns: {every: 4, repair: 3}", "", 100));
   EXPECT_EQ(r.replications.at(0).equipment.at(0).breakdowns, 1);
   EXPECT_DOUBLE_EQ(r.replications.at(0).equipment.at(0).repair_time, 1.5);
   EXPECT_EQ(crane_knots(r).back().p, Vec2(50.0, 50.0));
@@ -112,10 +114,10 @@ TEST(EquipmentBreakdowns, ARepairCutAtTheEndCountsUpToIt) {
 // where it stopped.
 TEST(EquipmentBreakdowns, SampledRepairsNeverMoveTheBody) {
   const double start = 50.0, horizon = 5000.0;
-  const RunResult r = run_with_knots(scenario(
-      "route: [pit, dump, [110, 90], [10, 90]], pattern: loop, start: 50, "
-      "breakdowns: {every: {exponential: {mean: 120}}, repair: {exponential: {mean: 30}}}",
-      "", horizon, 20));
+  const RunResult r = run_with_knots(
+      scenario("route: [pit, dump, [110, 90], [10, 90]], pattern: loop, start: 50, "
+               "breakdowns: {every: {exponential: {mean: 120}}, repair: {exponential: {mean: 30}}}",
+               "", horizon, 20));
   std::int64_t failures = 0;
   for (int rep = 0; rep < 20; ++rep) {
     const EquipmentRecord& e = r.replications.at(static_cast<std::size_t>(rep)).equipment.at(0);
@@ -154,8 +156,9 @@ TEST(EquipmentBreakdowns, OtherStreamsKeepTheirDraws) {
       "      - {travel: [dump, pit]}\n"
       "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 20}}\n";
   const RunResult a = run_with_knots(scenario("route: [[10, 10], [110, 10]]", fleet, 1e6, 3));
-  const RunResult b = run_with_knots(
-      scenario("route: [[10, 10], [110, 10]], breakdowns: {every: {exponential: {mean: 3}}, repair: 2}", fleet, 1e6, 3));
+  const RunResult b = run_with_knots(scenario(
+      "route: [[10, 10], [110, 10]], breakdowns: {every: {exponential: {mean: 3}}, repair: 2}",
+      fleet, 1e6, 3));
   for (std::size_t rep = 0; rep < 3; ++rep) {
     EXPECT_TRUE(a.replications[rep].equipment.empty());
     EXPECT_GT(b.replications[rep].equipment.at(0).breakdowns, 0);

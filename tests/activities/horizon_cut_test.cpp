@@ -22,7 +22,8 @@ Scenario load_text(const std::string& text) {
 // The scenario and its hand derivation: scenarios/suites/regression/horizon_cut_haul.yaml
 // (cut at 1110 s: 49 cycles, fleet busy 1706 s of 2 x 1010 s, loader busy 1010 of 1110 s).
 const std::string kCutHaul = [] {
-  std::ifstream in(std::string(SITESIM_SOURCE_DIR) + "/scenarios/suites/regression/horizon_cut_haul.yaml");
+  std::ifstream in(std::string(SITESIM_SOURCE_DIR) +
+                   "/scenarios/suites/regression/horizon_cut_haul.yaml");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -136,7 +137,8 @@ run: {seed: 9, replications: 40, horizon: 100}
   // Binomial(40, 1/2): both kinds occur (P(all one kind) ~ 2e-12).
   ASSERT_GT(finished, 1);
   ASSERT_LT(finished, 40);
-  const double mean = sum / finished, sd = std::sqrt((sq - finished * mean * mean) / (finished - 1));
+  const double mean = sum / finished,
+               sd = std::sqrt((sq - finished * mean * mean) / (finished - 1));
   const Stat& m = r.metrics.at("makespan");
   EXPECT_EQ(m.n, static_cast<std::size_t>(finished));
   EXPECT_NEAR(m.mean, mean, 1e-9);

@@ -52,7 +52,8 @@ TEST(LoaderRobustness, RandomBinaryJunkIsRejectedCleanly) {
 TEST(LoaderRobustness, EveryPrefixOfAValidScenarioLoadsOrFailsCleanly) {
   const std::string text = shipped("earthmoving.yaml");
   ASSERT_GT(text.size(), 500u);
-  for (std::size_t n = 0; n <= text.size(); n += 3) expect_well_formed(load_scenario_text(text.substr(0, n), "p.yaml"));
+  for (std::size_t n = 0; n <= text.size(); n += 3)
+    expect_well_formed(load_scenario_text(text.substr(0, n), "p.yaml"));
   EXPECT_TRUE(load_scenario_text(text, "p.yaml").scenario);
 }
 
@@ -66,9 +67,15 @@ TEST(LoaderRobustness, RandomMutationsOfAValidScenarioLoadOrFailCleanly) {
     for (int k = 0; k < edits; ++k) {
       const std::size_t pos = rng() % t.size();
       switch (rng() % 3) {
-        case 0: t[pos] = alphabet[rng() % alphabet.size()]; break;
-        case 1: t.erase(pos, 1 + rng() % 8); break;
-        default: t.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
+        case 0:
+          t[pos] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          t.erase(pos, 1 + rng() % 8);
+          break;
+        default:
+          t.insert(pos, 1, alphabet[rng() % alphabet.size()]);
+          break;
       }
     }
     expect_well_formed(load_scenario_text(t, "m.yaml"));
@@ -76,10 +83,12 @@ TEST(LoaderRobustness, RandomMutationsOfAValidScenarioLoadOrFailCleanly) {
 }
 
 TEST(LoaderRobustness, DeepFlowNestingIsRejectedBeforeParsing) {
-  const std::string text = "sitesim: 1\nsite: " + std::string(200000, '[') + std::string(200000, ']') + "\n";
+  const std::string text =
+      "sitesim: 1\nsite: " + std::string(200000, '[') + std::string(200000, ']') + "\n";
   const LoadResult r = load_scenario_text(text, "deep.yaml");
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_EQ(r.diagnostics[0].to_string(), "deep.yaml:2:71: error: the document is nested more than 64 levels deep");
+  EXPECT_EQ(r.diagnostics[0].to_string(),
+            "deep.yaml:2:71: error: the document is nested more than 64 levels deep");
 }
 
 TEST(LoaderRobustness, DeepBlockNestingIsRejectedBeforeParsing) {
@@ -97,7 +106,8 @@ TEST(LoaderRobustness, DeepBlockNestingIsRejectedBeforeParsing) {
 TEST(LoaderRobustness, QuotedBracketsDoNotCountAsNesting) {
   const std::string text = shipped("earthmoving.yaml") + "# " + std::string(500, '[') + "\n";
   EXPECT_TRUE(load_scenario_text(text, "q.yaml").scenario);
-  const std::string quoted = "sitesim: 1\nname: \"" + std::string(500, '{') + "\\\"\"\nsite: {boundary: [[0,0],[1,0],[1,1]]}\n";
+  const std::string quoted = "sitesim: 1\nname: \"" + std::string(500, '{') +
+                             "\\\"\"\nsite: {boundary: [[0,0],[1,0],[1,1]]}\n";
   EXPECT_TRUE(load_scenario_text(quoted, "q.yaml").scenario);
 }
 
@@ -111,7 +121,8 @@ TEST(LoaderRobustness, OversizedTextIsRejectedWithoutParsing) {
 
 TEST(LoaderRobustness, HugeAndNonFiniteNumbersAreErrors) {
   for (const char* v : {"1e400", "-1e400", ".inf", "-.inf", ".nan", "1e13", "0x1p2000"}) {
-    const std::string text = std::string("sitesim: 1\nsite: {boundary: [[0,0],[") + v + ",0],[1,1]]}\n";
+    const std::string text =
+        std::string("sitesim: 1\nsite: {boundary: [[0,0],[") + v + ",0],[1,1]]}\n";
     const LoadResult r = load_scenario_text(text, "n.yaml");
     EXPECT_FALSE(r.scenario) << v;
     expect_well_formed(r);

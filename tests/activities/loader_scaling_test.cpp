@@ -11,7 +11,8 @@
 namespace sitesim::activities {
 namespace {
 
-const std::string kHeader = "sitesim: 1\nsite:\n  boundary: [[0, 0], [1000, 0], [1000, 1000], [0, 1000]]\n";
+const std::string kHeader =
+    "sitesim: 1\nsite:\n  boundary: [[0, 0], [1000, 0], [1000, 1000], [0, 1000]]\n";
 
 std::string star_obstacle(int n, bool crossing) {
   std::string s = kHeader + "  obstacles:\n    - id: star\n      polygon: [";
@@ -20,7 +21,8 @@ std::string star_obstacle(int n, bool crossing) {
     double r = i % 2 == 0 ? 300.0 : 250.0;
     // Vertex n/2 pushed through the centre and out the far side: its two edges cross the star there.
     if (crossing && i == n / 2) r = -350.0;
-    s += (i ? ", [" : "[") + std::to_string(500 + r * std::cos(a)) + ", " + std::to_string(500 + r * std::sin(a)) + "]";
+    s += (i ? ", [" : "[") + std::to_string(500 + r * std::cos(a)) + ", " +
+         std::to_string(500 + r * std::sin(a)) + "]";
   }
   // Walls this long need a coarser roadmap spacing than the default (the sample budget).
   return s + "]\nplanning:\n  sample_spacing: 50\n";
@@ -34,12 +36,16 @@ TEST(LoaderScaling, TwentyThousandUnknownKeysGiveTheFirstHundredAndACount) {
   ASSERT_EQ(r.diagnostics.size(), 101u);
   for (std::size_t i = 0; i < 100; ++i) {
     EXPECT_EQ(r.diagnostics[i].line, static_cast<int>(4 + i));  // file order: k0 is on line 4
-    EXPECT_EQ(r.diagnostics[i].message, "unknown key 'k" + std::to_string(i) + "' (allowed: sitesim, name, "
-              "description, units, site, equipment, machines, resources, fleets, workers, activities, schedule, planning, run, expect, "
-              "calendar)");
+    EXPECT_EQ(r.diagnostics[i].message,
+              "unknown key 'k" + std::to_string(i) +
+                  "' (allowed: sitesim, name, "
+                  "description, units, site, equipment, machines, resources, fleets, workers, "
+                  "activities, schedule, planning, run, expect, "
+                  "calendar)");
   }
   EXPECT_EQ(r.diagnostics.back().to_string(),
-            "u.yaml: error: ... and 19900 more errors (only the first 100 diagnostics of a file are reported)");
+            "u.yaml: error: ... and 19900 more errors (only the first 100 diagnostics of a file "
+            "are reported)");
 }
 
 TEST(LoaderScaling, ManyDuplicateKeysAreEachReported) {
@@ -55,7 +61,8 @@ TEST(LoaderScaling, ManyDuplicateKeysAreEachReported) {
 TEST(LoaderScaling, FiftyThousandNamedPointsLoad) {
   std::string text = kHeader + "  points:\n";
   for (int i = 0; i < 50000; ++i)
-    text += "    p" + std::to_string(i) + ": [" + std::to_string(i % 1000) + ".5, " + std::to_string(i / 1000) + ".5]\n";
+    text += "    p" + std::to_string(i) + ": [" + std::to_string(i % 1000) + ".5, " +
+            std::to_string(i / 1000) + ".5]\n";
   text += "  obstacles:\n    - {id: o, rect: {min: p0, max: p49999}}\n";
   const LoadResult r = load_scenario_text(text, "p.yaml");
   ASSERT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics.front().to_string());
@@ -65,7 +72,8 @@ TEST(LoaderScaling, FiftyThousandNamedPointsLoad) {
 
 TEST(LoaderScaling, ManyEntriesWithUnknownReferencesStayCapped) {
   std::string text = kHeader + "workers:\n";
-  for (int i = 0; i < 10000; ++i) text += "  - {id: w" + std::to_string(i) + ", radius: 0.5, speed: 1}\n";
+  for (int i = 0; i < 10000; ++i)
+    text += "  - {id: w" + std::to_string(i) + ", radius: 0.5, speed: 1}\n";
   text += "activities:\n";
   for (int i = 0; i < 10000; ++i)
     text += "  - {id: a" + std::to_string(i) + ", duration: 1, after: [x" + std::to_string(i) +
@@ -85,7 +93,8 @@ TEST(LoaderScaling, AFiftyThousandVertexObstacleIsCheckedForSimplicity) {
   ASSERT_FALSE(bad.scenario);
   ASSERT_FALSE(bad.diagnostics.empty());
   const std::string msg = bad.diagnostics.front().to_string();
-  EXPECT_NE(msg.find("site.obstacles[0].polygon: expected a simple polygon, but it is self-intersecting: edge"),
+  EXPECT_NE(msg.find("site.obstacles[0].polygon: expected a simple polygon, but it is "
+                     "self-intersecting: edge"),
             std::string::npos)
       << msg;
 }
@@ -103,17 +112,20 @@ TEST(LoaderScaling, OverlapChecksOfSliversWithOverlappingBoxesStopWithAWarning) 
   ASSERT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics.front().to_string());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].to_string(),
-            "o.yaml: warning: site.obstacles: stopped checking obstacles for overlaps after 200000 pairs with "
+            "o.yaml: warning: site.obstacles: stopped checking obstacles for overlaps after 200000 "
+            "pairs with "
             "overlapping bounding boxes (overlaps are merged for planning anyway)");
 }
 
 TEST(LoaderScaling, OverlapsWithinTheBudgetAreStillWarned) {
-  const std::string text = kHeader + "  obstacles:\n    - {id: a, rect: {min: [10, 10], max: [20, 20]}}\n"
+  const std::string text = kHeader +
+                           "  obstacles:\n    - {id: a, rect: {min: [10, 10], max: [20, 20]}}\n"
                            "    - {id: b, rect: {min: [15, 15], max: [25, 25]}}\n"
                            "    - {id: c, rect: {min: [30, 30], max: [40, 40]}}\n";
   const LoadResult r = load_scenario_text(text, "o.yaml");
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_EQ(r.diagnostics[0].message, "obstacles 'a' and 'b' overlap; they are merged for planning");
+  EXPECT_EQ(r.diagnostics[0].message,
+            "obstacles 'a' and 'b' overlap; they are merged for planning");
 }
 
 }  // namespace

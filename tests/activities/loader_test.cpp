@@ -18,7 +18,9 @@ site:
     - {id: shed, polygon: [[70, 10], [80, 10], [75, 20]], initially: absent}
 )";
 
-LoadResult load(const std::string& extra) { return load_scenario_text(std::string(kSite) + extra, "t.yaml"); }
+LoadResult load(const std::string& extra) {
+  return load_scenario_text(std::string(kSite) + extra, "t.yaml");
+}
 
 std::vector<std::string> errors(const LoadResult& r) {
   std::vector<std::string> out;
@@ -78,7 +80,8 @@ TEST(Loader, ParsesEveryDistributionKind) {
   ASSERT_TRUE(r.scenario) << ::testing::PrintToString(errors(r));
   const auto& acts = r.scenario->activities;
   using K = Distribution::Kind;
-  const K kinds[] = {K::fixed, K::exponential, K::uniform, K::triangular, K::normal, K::lognormal, K::pert};
+  const K kinds[] = {K::fixed,  K::exponential, K::uniform, K::triangular,
+                     K::normal, K::lognormal,   K::pert};
   const double means[] = {900, 120, 15, 16.0 / 3.0 * 86400.0, 3600, 100, 2.5};
   for (std::size_t i = 0; i < 7; ++i) {
     EXPECT_EQ(acts[i].duration->kind, kinds[i]) << i;
@@ -162,29 +165,36 @@ TEST(Loader, WarnsAboutOverlappingObstaclesButAcceptsThem) {
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, Diagnostic::Severity::warning);
   EXPECT_EQ(r.diagnostics[0].to_string(),
-            "t.yaml:8:7: warning: site.obstacles: obstacles 'hut' and 'annex' overlap; they are merged for planning");
+            "t.yaml:8:7: warning: site.obstacles: obstacles 'hut' and 'annex' overlap; they are "
+            "merged for planning");
 }
 
 TEST(Loader, TouchingObstaclesDoNotOverlap) {
-  EXPECT_TRUE(load("    - {id: annex, rect: {min: [60, 40], max: [70, 60]}}\n").diagnostics.empty());
+  EXPECT_TRUE(
+      load("    - {id: annex, rect: {min: [60, 40], max: [70, 60]}}\n").diagnostics.empty());
 }
 
 TEST(Loader, RouteAlongAnObstacleWallIsFreeButThroughItIsNot) {
-  EXPECT_TRUE(load("equipment:\n  - {id: t, radius: 1, speed: 1, route: [[40, 40], [60, 40]]}\n").scenario);
-  EXPECT_FALSE(load("equipment:\n  - {id: t, radius: 1, speed: 1, route: [[40, 41], [60, 41]]}\n").scenario);
+  EXPECT_TRUE(
+      load("equipment:\n  - {id: t, radius: 1, speed: 1, route: [[40, 40], [60, 40]]}\n").scenario);
+  EXPECT_FALSE(
+      load("equipment:\n  - {id: t, radius: 1, speed: 1, route: [[40, 41], [60, 41]]}\n").scenario);
 }
 
 TEST(Loader, AbsentObstacleDoesNotBlockInitialRoutesButLayoutAddBlocksActivityTrips) {
   // shed is absent at first: a trip into it is fine on its own, but not in
   // an activity that adds the shed.
-  EXPECT_TRUE(load("workers:\n  - {id: w, radius: 0.5, speed: 1, trips: [{from: [75, 12], to: B}]}\n").scenario);
+  EXPECT_TRUE(
+      load("workers:\n  - {id: w, radius: 0.5, speed: 1, trips: [{from: [75, 12], to: B}]}\n")
+          .scenario);
   const LoadResult r = load(R"(workers:
   - {id: w, radius: 0.5, speed: 1}
 activities:
   - {id: a, duration: 1h, layout: {add: [shed]}, trips: [{worker: w, from: [75, 12], to: B, every: 1h}]}
 )");
   ASSERT_FALSE(r.scenario);
-  EXPECT_EQ(errors(r).at(0), "t.yaml:11:76: error: activities[0].trips[0].from: point lies inside obstacle 'shed'");
+  EXPECT_EQ(errors(r).at(0),
+            "t.yaml:11:76: error: activities[0].trips[0].from: point lies inside obstacle 'shed'");
 }
 
 TEST(Loader, MissingFileIsADiagnostic) {
@@ -195,7 +205,8 @@ TEST(Loader, MissingFileIsADiagnostic) {
 
 TEST(Loader, ThrowingVariantCarriesEveryDiagnostic) {
   try {
-    load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/tests/invalid/precedence-cycle.yaml");
+    load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) +
+                           "/tests/invalid/precedence-cycle.yaml");
     FAIL() << "expected ScenarioError";
   } catch (const ScenarioError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
@@ -206,12 +217,14 @@ TEST(Loader, ThrowingVariantCarriesEveryDiagnostic) {
 TEST(Loader, EveryShippedScenarioValidatesClean) {
   namespace fs = std::filesystem;
   int count = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SITESIM_SOURCE_DIR) / "scenarios")) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(SITESIM_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     ++count;
     const LoadResult r = load_scenario_file(entry.path().string());
     EXPECT_TRUE(r.scenario) << entry.path() << ": " << ::testing::PrintToString(errors(r));
-    for (const auto& d : r.diagnostics) ADD_FAILURE() << "shipped scenario has a diagnostic: " << d.to_string();
+    for (const auto& d : r.diagnostics)
+      ADD_FAILURE() << "shipped scenario has a diagnostic: " << d.to_string();
   }
   EXPECT_GE(count, 1);
 }
@@ -235,7 +248,8 @@ activities:
 
 TEST(LoaderOverrides, SetsScalarsByIdAndByIndex) {
   const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml",
-                                          {{"fleets.trucks.count", "7"}, {"activities.0.work.cycles", "25"},
+                                          {{"fleets.trucks.count", "7"},
+                                           {"activities.0.work.cycles", "25"},
                                            {"resources.loader.capacity", "3"}});
   ASSERT_TRUE(r.scenario);
   EXPECT_EQ(r.scenario->fleets[0].count, 7);
@@ -247,23 +261,27 @@ TEST(LoaderOverrides, MissingKeyNamesTheOverride) {
   const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.truck.count", "7"}});
   ASSERT_FALSE(r.scenario);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_EQ(r.diagnostics[0].to_string(),
-            "o.yaml: error: --set fleets.truck.count: unknown key 'fleets.truck.count' (did you mean "
-            "'fleets.trucks.count'?)");
+  EXPECT_EQ(
+      r.diagnostics[0].to_string(),
+      "o.yaml: error: --set fleets.truck.count: unknown key 'fleets.truck.count' (did you mean "
+      "'fleets.trucks.count'?)");
 }
 
 TEST(LoaderOverrides, WrongTypeIsReportedAgainstTheOverrideWithoutCascading) {
-  const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.trucks.count", "many"}});
+  const LoadResult r =
+      load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.trucks.count", "many"}});
   ASSERT_FALSE(r.scenario);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].to_string(),
-            "o.yaml: error: fleets[0].count: expected a number, found 'many' (from --set fleets.trucks.count)");
+            "o.yaml: error: fleets[0].count: expected a number, found 'many' (from --set "
+            "fleets.trucks.count)");
 }
 
 TEST(LoaderOverrides, NonScalarTargetIsAnError) {
   const LoadResult r = load_scenario_text(kFleetScenario, "o.yaml", {{"fleets.trucks.cycle", "3"}});
   ASSERT_FALSE(r.scenario);
-  EXPECT_NE(r.diagnostics.at(0).message.find("is not a single value (found a list)"), std::string::npos);
+  EXPECT_NE(r.diagnostics.at(0).message.find("is not a single value (found a list)"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ struct Case {
   ReplicationResult rep;
 };
 
-ConflictRecord conflict(std::int64_t trip, const std::string& worker, bool residual, double separation) {
+ConflictRecord conflict(std::int64_t trip, const std::string& worker, bool residual,
+                        double separation) {
   ConflictRecord k;
   k.trip = trip;
   k.worker = worker;
@@ -52,8 +53,10 @@ Case random_case(std::uint32_t seed) {
       r.wait = time(rng);
       r.exposure = time(rng) / 10.0;
       r.reason = rng() % 4 == 0 ? "past_horizon" : "";
-      for (int k = small(rng); k > 0; --k) c.rep.conflicts.push_back(conflict(t, r.worker, false, time(rng)));
-      for (int k = small(rng) / 2; k > 0; --k) c.rep.conflicts.push_back(conflict(t, r.worker, true, time(rng)));
+      for (int k = small(rng); k > 0; --k)
+        c.rep.conflicts.push_back(conflict(t, r.worker, false, time(rng)));
+      for (int k = small(rng) / 2; k > 0; --k)
+        c.rep.conflicts.push_back(conflict(t, r.worker, true, time(rng)));
       for (const auto& k : c.rep.conflicts)
         if (k.trip == t) (k.residual ? r.residual_conflicts : r.naive_conflicts) += 1;
     }
@@ -118,7 +121,8 @@ TEST(MetricCatalogue, EveryFigureEqualsAHandCount) {
       double min_sep = INFINITY, station_exposure = 0.0, exposure = 0.0;
       for (const auto& t : c.rep.trips) {
         trips += t.worker == w.id;
-        if (t.worker == w.id && t.status != planning::PlanStatus::unreachable) exposure += t.exposure;
+        if (t.worker == w.id && t.status != planning::PlanStatus::unreachable)
+          exposure += t.exposure;
       }
       for (const auto& k : c.rep.conflicts)
         if (k.residual && k.worker == w.id) {
@@ -172,14 +176,16 @@ TEST(MetricCatalogue, NamesAreUniqueAndGroupsAreSummaryRoots) {
   const auto roots = summary_roots();
   for (const auto& g : metric_groups()) {
     EXPECT_NE(std::find(roots.begin(), roots.end(), std::string(g.name)), roots.end());
-    for (const auto& m : g.figures) EXPECT_TRUE(seen.insert(std::string(g.name) + "." + std::string(m.field)).second);
+    for (const auto& m : g.figures)
+      EXPECT_TRUE(seen.insert(std::string(g.name) + "." + std::string(m.field)).second);
   }
 }
 
 TEST(MetricCatalogue, PathsSplitAtTheFigure) {
   using V = std::vector<std::string>;
   EXPECT_EQ(metric_path_parts("workers.crew.1.mean_wait"), (V{"workers", "crew.1", "mean_wait"}));
-  EXPECT_EQ(metric_path_parts("workers.crew.1.mean_wait_ci95"), (V{"workers", "crew.1", "mean_wait_ci95"}));
+  EXPECT_EQ(metric_path_parts("workers.crew.1.mean_wait_ci95"),
+            (V{"workers", "crew.1", "mean_wait_ci95"}));
   EXPECT_EQ(metric_path_parts("fleets.trucks.utilization"), (V{"fleets", "trucks", "utilization"}));
   EXPECT_EQ(metric_path_parts("makespan.sd"), (V{"makespan", "sd"}));
   EXPECT_EQ(metric_path_parts("trips.count"), (V{"trips", "count"}));

@@ -89,8 +89,8 @@ TEST(MetricIntervals, NoNonNegativeFigureGetsAnIntervalBelowZero) {
   std::mt19937_64 rng(7);
   std::bernoulli_distribution zero(0.7);
   std::exponential_distribution<double> size(0.2);
-  for (const std::string metric : {"conflicts.naive", "conflicts.exposure", "trips.mean_wait", "makespan",
-                                   "finished_fraction", "fleets.trucks.utilization"}) {
+  for (const std::string metric : {"conflicts.naive", "conflicts.exposure", "trips.mean_wait",
+                                   "makespan", "finished_fraction", "fleets.trucks.utilization"}) {
     for (int trial = 0; trial < 200; ++trial) {
       std::vector<double> xs(2 + trial % 9);
       for (double& x : xs) {

@@ -13,7 +13,9 @@ inline Vec2 worker_at(const TripRecord& trip, double t) {
   double s = 0.0;
   for (const auto& p : trip.plan) {
     if (t < p.t0) break;
-    s = p.action == planning::PlanAction::stop || p.t1 <= p.t0 ? p.s1 : p.s0 + (p.s1 - p.s0) * std::min(1.0, (t - p.t0) / (p.t1 - p.t0));
+    s = p.action == planning::PlanAction::stop || p.t1 <= p.t0
+            ? p.s1
+            : p.s0 + (p.s1 - p.s0) * std::min(1.0, (t - p.t0) / (p.t1 - p.t0));
   }
   for (std::size_t i = 0; i + 1 < trip.path.size(); ++i) {
     const double len = (trip.path[i + 1] - trip.path[i]).norm();

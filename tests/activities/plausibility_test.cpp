@@ -22,12 +22,16 @@ std::vector<Diagnostic> warnings_of(const std::string& text) {
 std::string scenario(const std::string& unit, double worker, double equipment, double fleet,
                      const std::string& to = "B") {
   return "sitesim: 1\nunits: {length: " + unit +
-         "}\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n  points: {A: [10, 10], B: [90, 90]}\n"
-         "equipment:\n  - {id: roller, radius: 1, speed: " + std::to_string(equipment) + ", route: [A, B]}\n"
-         "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: " + std::to_string(fleet) +
+         "}\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n  points: {A: [10, 10], "
+         "B: [90, 90]}\n"
+         "equipment:\n  - {id: roller, radius: 1, speed: " +
+         std::to_string(equipment) +
+         ", route: [A, B]}\n"
+         "fleets:\n  - {id: trucks, count: 1, radius: 1, speed: " +
+         std::to_string(fleet) +
          ", start_at: A, cycle: [{travel: [A, B, A]}]}\n"
-         "workers:\n  - id: rigger\n    radius: 0.3\n    speed: " + std::to_string(worker) +
-         "\n    trips:\n      - {from: A, to: " + to + ", depart: 10}\n";
+         "workers:\n  - id: rigger\n    radius: 0.3\n    speed: " +
+         std::to_string(worker) + "\n    trips:\n      - {from: A, to: " + to + ", depart: 10}\n";
 }
 
 TEST(Plausibility, PlausibleSpeedsAndTripsGiveNoWarning) {
@@ -41,7 +45,8 @@ TEST(Plausibility, AFastWorkerIsAWarningAtItsSpeed) {
   EXPECT_EQ(w[0].path, "workers[0].speed");
   EXPECT_EQ(w[0].line, 13);
   EXPECT_EQ(w[0].column, 12);
-  EXPECT_NE(w[0].message.find("12 m/s is faster than a worker walks (more than 3 m/s)"), std::string::npos)
+  EXPECT_NE(w[0].message.find("12 m/s is faster than a worker walks (more than 3 m/s)"),
+            std::string::npos)
       << w[0].message;
 }
 
@@ -50,8 +55,10 @@ TEST(Plausibility, SpeedsAreJudgedInMetresPerSecond) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].message.find("10 ft/s (3.048 m/s)"), std::string::npos) << w[0].message;
   // A speed written with its unit is judged in m/s whatever units.length is.
-  const auto kmh = warnings_of("sitesim: 1\nunits: {length: ft}\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
-                               "workers:\n  - {id: rigger, radius: 0.3, speed: 12 km/h}\n");
+  const auto kmh = warnings_of(
+      "sitesim: 1\nunits: {length: ft}\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, "
+      "100]]\n"
+      "workers:\n  - {id: rigger, radius: 0.3, speed: 12 km/h}\n");
   ASSERT_EQ(kmh.size(), 1u);
   EXPECT_NE(kmh[0].message.find("(3.333 m/s)"), std::string::npos) << kmh[0].message;
 }
@@ -61,7 +68,8 @@ TEST(Plausibility, FastEquipmentAndFleetsAreWarnings) {
   ASSERT_EQ(w.size(), 2u);
   EXPECT_EQ(w[0].path, "equipment[0].speed");
   EXPECT_EQ(w[1].path, "fleets[0].speed");
-  EXPECT_NE(w[1].message.find("55 m/s is faster than site equipment drives (more than 40 m/s)"), std::string::npos)
+  EXPECT_NE(w[1].message.find("55 m/s is faster than site equipment drives (more than 40 m/s)"),
+            std::string::npos)
       << w[1].message;
 }
 
@@ -70,7 +78,8 @@ TEST(Plausibility, ATripWhoseEndsCoincideIsAWarning) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].path, "workers[0].trips[0]");
   EXPECT_EQ(w[0].line, 15);
-  EXPECT_NE(w[0].message.find("starts and ends at the same point ('A')"), std::string::npos) << w[0].message;
+  EXPECT_NE(w[0].message.find("starts and ends at the same point ('A')"), std::string::npos)
+      << w[0].message;
   // The same place written once by name and once as coordinates.
   const auto xy = warnings_of(scenario("m", 1.0, 10.0, 10.0, "[10, 10]"));
   ASSERT_EQ(xy.size(), 1u);

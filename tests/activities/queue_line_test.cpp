@@ -37,15 +37,17 @@ Vec2 at_time(const std::vector<BodyKnot>& k, double t) {
 
 // `n` trucks (box l x w, speed v) start behind a pump's line and all join it at
 // t = 0; the pump serves each for `service` s.
-std::string pump_line(int n, double d, double l, double w, double v, double service, const std::string& approach,
-                      const std::string& at = "[100, 50]") {
+std::string pump_line(int n, double d, double l, double w, double v, double service,
+                      const std::string& approach, const std::string& at = "[100, 50]") {
   std::ostringstream y;
   y << std::setprecision(17);  // the scenario holds exactly the drawn numbers
   y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [300, 0], [300, 300], [0, 300]]\n"
-    << "resources:\n  pump: {at: " << at << ", approach: " << approach << ", spacing: " << d << "}\n"
-    << "fleets:\n  - id: trucks\n    count: " << n << "\n    footprint: {length: " << l << ", width: " << w
-    << "}\n    speed: " << v << "\n    start_at: [2, 50]\n    cycle:\n"
-    << "      - {use: pump, duration: " << service << "}\n      - {travel: [[100, 50], [150, 50], [150, 90], [2, 90], [2, 50]]}\n"
+    << "resources:\n  pump: {at: " << at << ", approach: " << approach << ", spacing: " << d
+    << "}\n"
+    << "fleets:\n  - id: trucks\n    count: " << n << "\n    footprint: {length: " << l
+    << ", width: " << w << "}\n    speed: " << v << "\n    start_at: [2, 50]\n    cycle:\n"
+    << "      - {use: pump, duration: " << service
+    << "}\n      - {travel: [[100, 50], [150, 50], [150, 90], [2, 90], [2, 50]]}\n"
     << "activities:\n  - {id: pour, work: {fleet: trucks, cycles: " << n << "}}\n"
     << "run: {horizon: 30d}\n";
   return y.str();
@@ -73,7 +75,8 @@ TEST(QueueLine, NUnitsAtSpacingDOccupyTheNPlacesOfTheLine) {
       xs.push_back(p.x());
     }
     std::sort(xs.begin(), xs.end());
-    for (int k = 0; k < n; ++k) EXPECT_NEAR(xs[static_cast<std::size_t>(n - 1 - k)], 100.0 - k * d, 1e-9) << "case " << c;
+    for (int k = 0; k < n; ++k)
+      EXPECT_NEAR(xs[static_cast<std::size_t>(n - 1 - k)], 100.0 - k * d, 1e-9) << "case " << c;
   }
 }
 
@@ -85,10 +88,12 @@ TEST(QueueLine, APolylineLineHoldsItsPlacesAtArcLengthSpacing) {
   const RunResult r = run_scenario(sc, o);
   std::vector<Vec2> got;
   for (const auto& b : r.replications.at(0).body_knots) got.push_back(at_time(b.knots, 400.0));
-  const std::vector<Vec2> want{{100, 50}, {90, 50}, {80, 50}, {70, 50}, {60, 50}, {60, 60}, {60, 70}};
+  const std::vector<Vec2> want{{100, 50}, {90, 50}, {80, 50}, {70, 50},
+                               {60, 50},  {60, 60}, {60, 70}};
   for (const Vec2& w : want)
-    EXPECT_TRUE(std::any_of(got.begin(), got.end(), [&](const Vec2& g) { return (g - w).norm() < 1e-9; }))
-        << w.transpose();
+    EXPECT_TRUE(std::any_of(got.begin(), got.end(), [&](const Vec2& g) {
+      return (g - w).norm() < 1e-9;
+    })) << w.transpose();
 }
 
 TEST(QueueLine, UnitsOnTheLineNeverOverlapAndMoveUpAtTheirSpeed) {
@@ -111,7 +116,8 @@ TEST(QueueLine, UnitsOnTheLineNeverOverlapAndMoveUpAtTheirSpeed) {
       std::vector<double> on_line;
       for (const auto& b : bodies) {
         const Vec2 p = at_time(b.knots, t);
-        if (std::abs(p.y() - 50.0) < 1e-9 && p.x() <= 100.0 + 1e-9 && p.x() > 2.0) on_line.push_back(p.x());
+        if (std::abs(p.y() - 50.0) < 1e-9 && p.x() <= 100.0 + 1e-9 && p.x() > 2.0)
+          on_line.push_back(p.x());
       }
       std::sort(on_line.begin(), on_line.end());
       for (std::size_t i = 1; i < on_line.size(); ++i)
@@ -119,7 +125,8 @@ TEST(QueueLine, UnitsOnTheLineNeverOverlapAndMoveUpAtTheirSpeed) {
     }
     for (const auto& b : bodies)
       for (std::size_t i = 1; i < b.knots.size(); ++i) {
-        const double len = (b.knots[i].p - b.knots[i - 1].p).norm(), dt = b.knots[i].t - b.knots[i - 1].t;
+        const double len = (b.knots[i].p - b.knots[i - 1].p).norm(),
+                     dt = b.knots[i].t - b.knots[i - 1].t;
         if (len > 1e-9) {
           EXPECT_NEAR(dt, len / v, 1e-6);  // every drive at the fleet's speed
         }
@@ -132,7 +139,8 @@ TEST(QueueLine, SpacingShorterThanTheFootprintIsALocatedError) {
   LoadResult r = load_scenario_text(pump_line(3, 5, 6, 2, 4, 10, "[1, 0]"), "short.yaml");
   ASSERT_FALSE(r.scenario);
   ASSERT_FALSE(r.diagnostics.empty());
-  EXPECT_NE(r.diagnostics[0].to_string().find("resources.pump.spacing"), std::string::npos) << r.diagnostics[0].to_string();
+  EXPECT_NE(r.diagnostics[0].to_string().find("resources.pump.spacing"), std::string::npos)
+      << r.diagnostics[0].to_string();
   EXPECT_NE(r.diagnostics[0].to_string().find("footprint length 6"), std::string::npos);
 }
 
@@ -144,18 +152,23 @@ TEST(QueueLine, FiniteSourceWithPositionsServesEveryCycleAndKeepsLittlesLaw) {
     std::ostringstream y;
     y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [400, 0], [400, 100], [0, 100]]\n"
       << "  points: {pit: [10, 50], dump: [310, 50], tail: [200, 50]}\n"
-      << "resources: {loader: {capacity: 1, at: pit, approach: [-1, 0], spacing: 5}}\nfleets:\n  - id: trucks\n"
-      << "    count: " << trucks << "\n    radius: 2\n    speed: 10\n    start_at: tail\n    cycle:\n"
-      << "      - {use: loader, duration: {exponential: {mean: 60}}}\n      - {travel: [pit, [10, 20], dump]}\n"
+      << "resources: {loader: {capacity: 1, at: pit, approach: [-1, 0], spacing: 5}}\nfleets:\n  - "
+         "id: trucks\n"
+      << "    count: " << trucks
+      << "\n    radius: 2\n    speed: 10\n    start_at: tail\n    cycle:\n"
+      << "      - {use: loader, duration: {exponential: {mean: 60}}}\n      - {travel: [pit, [10, "
+         "20], dump]}\n"
       << "      - {delay: 30}\n      - {travel: [dump, tail]}\n"
-      << "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 400}}\nrun: {seed: 3, replications: 4, horizon: 100d}\n";
+      << "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 400}}\nrun: {seed: 3, "
+         "replications: 4, horizon: 100d}\n";
     const Scenario sc = load(y.str());
     const RunResult r = run_scenario(sc, {});
     for (const auto& rep : r.replications) {
       EXPECT_EQ(rep.fleets.at(0).cycles, 400);
       EXPECT_EQ(rep.resources.at(0).grants, 400u);
       const double total_wait = rep.resources[0].mean_wait * 400.0;
-      EXPECT_NEAR(rep.resources[0].mean_queue * rep.makespan, total_wait, 1e-6 * rep.makespan) << trucks;
+      EXPECT_NEAR(rep.resources[0].mean_queue * rep.makespan, total_wait, 1e-6 * rep.makespan)
+          << trucks;
       EXPECT_LE(rep.resources[0].utilization, 1.0);
     }
   }
@@ -168,9 +181,11 @@ TEST(QueueLine, DeterministicLoaderBoundHaulAddsTheMoveUpToEachService) {
   const double load = 60, d = 8, v = 4;
   std::ostringstream y;
   y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [400, 0], [400, 100], [0, 100]]\n"
-    << "resources: {loader: {at: [100, 50], approach: [1, 0], spacing: " << d << "}}\nfleets:\n  - id: trucks\n"
+    << "resources: {loader: {at: [100, 50], approach: [1, 0], spacing: " << d
+    << "}}\nfleets:\n  - id: trucks\n"
     << "    count: 4\n    radius: 2\n    speed: " << v << "\n    start_at: [60, 50]\n    cycle:\n"
-    << "      - {use: loader, duration: " << load << "}\n      - {travel: [[100, 50], [110, 50], [110, 80], [60, 80], [60, 50]]}\n"
+    << "      - {use: loader, duration: " << load
+    << "}\n      - {travel: [[100, 50], [110, 50], [110, 80], [60, 80], [60, 50]]}\n"
     << "activities:\n  - {id: haul, work: {fleet: trucks, cycles: 40}}\n";
   const Scenario sc = load_scenario_text(y.str(), "bound.yaml").scenario.value();
   const RunResult r = run_scenario(sc, {});
@@ -183,8 +198,11 @@ TEST(QueueLine, DeterministicLoaderBoundHaulAddsTheMoveUpToEachService) {
 std::string offsite_haul(const std::string& leg) {
   return "sitesim: 1\nsite:\n  boundary: [[0, 0], [200, 0], [200, 100], [0, 100]]\n"
          "  points: {plant_gate: [190, 50], pump: [20, 50]}\n"
-         "fleets:\n  - id: mixers\n    count: 1\n    radius: 2\n    speed: 5\n    start_at: pump\n    cycle:\n"
-         "      - {travel: [pump, plant_gate]}\n      - " + leg + "\n      - {travel: [plant_gate, pump]}\n"
+         "fleets:\n  - id: mixers\n    count: 1\n    radius: 2\n    speed: 5\n    start_at: pump\n "
+         "   cycle:\n"
+         "      - {travel: [pump, plant_gate]}\n      - " +
+         leg +
+         "\n      - {travel: [plant_gate, pump]}\n"
          "      - {delay: 120}\n"
          "activities:\n  - {id: pour, work: {fleet: mixers, cycles: 3}}\n"
          "workers:\n  - id: w\n    radius: 0.5\n    speed: 1\n    trips:\n"

@@ -20,7 +20,9 @@ std::vector<Diagnostic> of(const std::vector<Diagnostic>& all, Diagnostic::Sever
     if (d.severity == s) out.push_back(d);
   return out;
 }
-std::vector<Diagnostic> errors(const LoadResult& r) { return of(r.diagnostics, Diagnostic::Severity::error); }
+std::vector<Diagnostic> errors(const LoadResult& r) {
+  return of(r.diagnostics, Diagnostic::Severity::error);
+}
 
 std::string dump(const LoadResult& r) {
   std::string out;
@@ -61,10 +63,13 @@ activities:
   EXPECT_EQ(e[0].path, "fleets[0].cycle[1].travel[0]");
   EXPECT_EQ(e[1].path, "fleets[0].cycle[2].travel[0]");
   for (const auto& d : e) {
-    EXPECT_NE(d.message.find("leg 0 of the route crosses obstacle 'pad' (site.obstacles[0] at line 6, column 7)"),
-              std::string::npos)
+    EXPECT_NE(
+        d.message.find(
+            "leg 0 of the route crosses obstacle 'pad' (site.obstacles[0] at line 6, column 7)"),
+        std::string::npos)
         << d.message;
-    EXPECT_NE(d.message.find("activity 'pump' (line 20, column 5) adds"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("activity 'pump' (line 20, column 5) adds"), std::string::npos)
+        << d.message;
   }
 }
 
@@ -135,7 +140,8 @@ activities:
   const auto e = errors(r);
   ASSERT_EQ(e.size(), 1u) << dump(r);
   EXPECT_EQ(e[0].path, "fleets[0].cycle[0].travel[0]");
-  EXPECT_NE(e[0].message.find("the drive from start_at to the route's first point crosses obstacle 'hut'"),
+  EXPECT_NE(e[0].message.find(
+                "the drive from start_at to the route's first point crosses obstacle 'hut'"),
             std::string::npos)
       << e[0].message;
 }
@@ -231,14 +237,16 @@ TEST(RouteLayout, RandomLayoutsAgreeWithABruteForceOracle) {
     std::vector<double> begin, end;
     std::vector<bool> initial;
     std::ostringstream y;
-    y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [1000, 0], [1000, 1000], [0, 1000]]\n  obstacles:\n";
+    y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [1000, 0], [1000, 1000], [0, 1000]]\n  "
+         "obstacles:\n";
     for (int k = 0; k < n_obs; ++k) {
       // Columns of width 60 at x = 100 + 140 k: disjoint, so never overlapping.
-      const double x0 = 100 + 140 * k + 10 * u(rng), y0 = 100 + 500 * u(rng), y1 = y0 + 50 + 300 * u(rng);
+      const double x0 = 100 + 140 * k + 10 * u(rng), y0 = 100 + 500 * u(rng),
+                   y1 = y0 + 50 + 300 * u(rng);
       rects.push_back({{x0, y0}, {x0 + 50, y0}, {x0 + 50, y1}, {x0, y1}});
       initial.push_back(u(rng) < 0.2);
-      y << "    - {id: o" << k << ", rect: {min: [" << x0 << ", " << y0 << "], max: [" << x0 + 50 << ", " << y1
-        << "]}" << (initial.back() ? "" : ", initially: absent") << "}\n";
+      y << "    - {id: o" << k << ", rect: {min: [" << x0 << ", " << y0 << "], max: [" << x0 + 50
+        << ", " << y1 << "]}" << (initial.back() ? "" : ", initially: absent") << "}\n";
     }
     // Route points in the free gaps between the columns (x = 100 + 140 k - 20).
     const int n_pts = 2 + static_cast<int>(u(rng) * 5);
@@ -248,15 +256,18 @@ TEST(RouteLayout, RandomLayoutsAgreeWithABruteForceOracle) {
       pts.emplace_back(100 + 140 * gap - 25 + 10 * u(rng), 20 + 960 * u(rng));
     }
     const double speed = 1 + 9 * u(rng), start = 300 * u(rng);
-    y << "equipment:\n  - {id: body, radius: 0.5, speed: " << speed << ", start: " << start << ", route: [";
-    for (int i = 0; i < n_pts; ++i) y << (i ? ", " : "") << "[" << pts[i].x() << ", " << pts[i].y() << "]";
+    y << "equipment:\n  - {id: body, radius: 0.5, speed: " << speed << ", start: " << start
+      << ", route: [";
+    for (int i = 0; i < n_pts; ++i)
+      y << (i ? ", " : "") << "[" << pts[i].x() << ", " << pts[i].y() << "]";
     y << "]}\nactivities:\n";
     for (int k = 0; k < n_obs; ++k) {
       begin.push_back(1 + 600 * u(rng));
       end.push_back(begin.back() + 1 + 600 * u(rng));
       y << "  - {id: w" << k << ", duration: " << begin.back() << "}\n";
       y << "  - {id: a" << k << ", after: [w" << k << "], duration: " << end.back() - begin.back();
-      if (!initial[static_cast<std::size_t>(k)]) y << ", layout: {add: [o" << k << "]}, on_finish: {remove: [o" << k << "]}";
+      if (!initial[static_cast<std::size_t>(k)])
+        y << ", layout: {add: [o" << k << "]}, on_finish: {remove: [o" << k << "]}";
       y << "}\n";
     }
     int expected = 0;
@@ -273,7 +284,8 @@ TEST(RouteLayout, RandomLayoutsAgreeWithABruteForceOracle) {
     }
     const LoadResult r = load_scenario_text(y.str(), "random.yaml");
     int got = 0;
-    for (const auto& d : errors(r)) got += d.message.find("crosses obstacle") != std::string::npos ? 1 : 0;
+    for (const auto& d : errors(r))
+      got += d.message.find("crosses obstacle") != std::string::npos ? 1 : 0;
     EXPECT_EQ(got, expected) << "case " << c << "\n" << y.str() << dump(r);
     EXPECT_EQ(errors(r).size(), static_cast<std::size_t>(got)) << dump(r);  // no other error
     flagged_total += expected;

@@ -13,13 +13,16 @@ namespace sitesim::activities {
 namespace {
 
 // A straight haul road of `distance` units at speed 10, dumping for `dump` s.
-Scenario haul_scenario(int trucks, const std::string& load, double distance, double dump, int cycles, int reps) {
+Scenario haul_scenario(int trucks, const std::string& load, double distance, double dump,
+                       int cycles, int reps) {
   std::ostringstream y;
   y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [" << distance + 20 << ", 0], [" << distance + 20
     << ", 100], [0, 100]]\n  points: {pit: [10, 50], dump: [" << distance + 10 << ", 50]}\n"
     << "resources: {loader: {capacity: 1}}\nfleets:\n  - id: trucks\n    count: " << trucks
-    << "\n    radius: 2\n    speed: 10\n    start_at: pit\n    cycle:\n      - {use: loader, duration: " << load
-    << "}\n      - {travel: [pit, dump]}\n      - {delay: " << dump << "}\n      - {travel: [dump, pit]}\n"
+    << "\n    radius: 2\n    speed: 10\n    start_at: pit\n    cycle:\n      - {use: loader, "
+       "duration: "
+    << load << "}\n      - {travel: [pit, dump]}\n      - {delay: " << dump
+    << "}\n      - {travel: [dump, pit]}\n"
     << "activities:\n  - {id: haul, work: {fleet: trucks, cycles: " << cycles << "}}\n"
     << "run: {seed: 3, replications: " << reps << ", horizon: 1000d}\n";
   LoadResult r = load_scenario_text(y.str(), "haul.yaml");
@@ -51,8 +54,9 @@ class FiniteSource : public ::testing::TestWithParam<Case> {};
 TEST_P(FiniteSource, ProductionAndLoaderUtilisationMatchTheFormula) {
   const Case c = GetParam();
   const int cycles = 5000, reps = 12;
-  const Scenario sc = haul_scenario(c.trucks, "{exponential: {mean: " + std::to_string(c.load_mean) + "}}",
-                                    c.distance, c.dump, cycles, reps);
+  const Scenario sc =
+      haul_scenario(c.trucks, "{exponential: {mean: " + std::to_string(c.load_mean) + "}}",
+                    c.distance, c.dump, cycles, reps);
   const RunResult r = run_scenario(sc, {});
   const double ret = 2.0 * c.distance / 10.0 + c.dump;  // deterministic return time, s
   const double u = finite_source_utilisation(c.trucks, 1.0 / ret, 1.0 / c.load_mean);
@@ -67,7 +71,8 @@ TEST_P(FiniteSource, ProductionAndLoaderUtilisationMatchTheFormula) {
     for (double x : v) m += x;
     m /= static_cast<double>(v.size());
     for (double x : v) s += (x - m) * (x - m);
-    return std::pair{m, std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()))};
+    return std::pair{
+        m, std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()))};
   };
   const auto [pm, pse] = mean_se(prod);
   const auto [um, use] = mean_se(util);
@@ -80,8 +85,8 @@ TEST_P(FiniteSource, ProductionAndLoaderUtilisationMatchTheFormula) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fleets, FiniteSource,
-                         ::testing::Values(Case{1, 120, 300, 60}, Case{3, 120, 300, 60}, Case{5, 60, 500, 30},
-                                           Case{8, 120, 200, 40}));
+                         ::testing::Values(Case{1, 120, 300, 60}, Case{3, 120, 300, 60},
+                                           Case{5, 60, 500, 30}, Case{8, 120, 200, 40}));
 
 TEST(DeterministicFleet, ProductionIsTheSmallerOfTruckAndLoaderRates) {
   const double load = 60.0, distance = 300.0, dump = 30.0;
@@ -93,7 +98,8 @@ TEST(DeterministicFleet, ProductionIsTheSmallerOfTruckAndLoaderRates) {
     const double expected = std::min(trucks / cycle, 1.0 / load);
     const double got = cycles / r.replications[0].makespan;
     // The first cycle of each truck starts staggered behind the loader: at most one cycle of transient.
-    EXPECT_NEAR(got, expected, expected * cycle * expected / cycles * trucks + 1e-9) << trucks << " trucks";
+    EXPECT_NEAR(got, expected, expected * cycle * expected / cycles * trucks + 1e-9)
+        << trucks << " trucks";
     EXPECT_EQ(r.replications[0].fleets[0].cycles, cycles);
   }
 }

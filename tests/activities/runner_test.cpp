@@ -36,7 +36,8 @@ TEST(Runner, FixedDurationScheduleMatchesTheCriticalPath) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 50; ++trial) {
     const int n = 2 + static_cast<int>(rng() % 12);
-    std::vector<double> dur(static_cast<std::size_t>(n)), start(static_cast<std::size_t>(n)), finish(static_cast<std::size_t>(n));
+    std::vector<double> dur(static_cast<std::size_t>(n)), start(static_cast<std::size_t>(n)),
+        finish(static_cast<std::size_t>(n));
     std::ostringstream y;
     y << kSite << "activities:\n";
     for (int i = 0; i < n; ++i) {
@@ -57,8 +58,11 @@ TEST(Runner, FixedDurationScheduleMatchesTheCriticalPath) {
     const auto& acts = r.replications.at(0).activities;
     double makespan = 0.0;
     for (int i = 0; i < n; ++i) {
-      EXPECT_DOUBLE_EQ(acts[static_cast<std::size_t>(i)].start, start[static_cast<std::size_t>(i)]) << trial << " a" << i;
-      EXPECT_DOUBLE_EQ(acts[static_cast<std::size_t>(i)].finish, finish[static_cast<std::size_t>(i)]) << trial << " a" << i;
+      EXPECT_DOUBLE_EQ(acts[static_cast<std::size_t>(i)].start, start[static_cast<std::size_t>(i)])
+          << trial << " a" << i;
+      EXPECT_DOUBLE_EQ(acts[static_cast<std::size_t>(i)].finish,
+                       finish[static_cast<std::size_t>(i)])
+          << trial << " a" << i;
       makespan = std::max(makespan, finish[static_cast<std::size_t>(i)]);
     }
     EXPECT_DOUBLE_EQ(r.replications[0].makespan, makespan);
@@ -67,8 +71,9 @@ TEST(Runner, FixedDurationScheduleMatchesTheCriticalPath) {
 
 TEST(Runner, HorizonCutsAnUnfinishedSchedule) {
   const RunResult r = run_scenario(
-      load_text(std::string(kSite) + "activities:\n  - {id: a, duration: 2d}\n  - {id: b, after: [a], duration: 1h}\n"
-                                     "run: {horizon: 1d}\n"),
+      load_text(std::string(kSite) +
+                "activities:\n  - {id: a, duration: 2d}\n  - {id: b, after: [a], duration: 1h}\n"
+                "run: {horizon: 1d}\n"),
       {});
   const auto& rep = r.replications.at(0);
   EXPECT_FALSE(rep.finished);
@@ -133,7 +138,8 @@ void expect_safe_trips_are_safe(const Scenario& sc, const RunResult& r) {
     }
     for (const auto& c : rep.conflicts)
       if (c.residual) {
-        const bool safe = rep.trips.at(static_cast<std::size_t>(c.trip)).status == planning::PlanStatus::safe;
+        const bool safe =
+            rep.trips.at(static_cast<std::size_t>(c.trip)).status == planning::PlanStatus::safe;
         EXPECT_FALSE(safe) << "residual conflict on a safe trip";
       }
   }
@@ -142,7 +148,8 @@ void expect_safe_trips_are_safe(const Scenario& sc, const RunResult& r) {
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyEarthmoving) {
   const Scenario sc = load_shipped("earthmoving.yaml");
-  expect_safe_trips_are_safe(sc, run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}, std::nullopt}));
+  expect_safe_trips_are_safe(sc,
+                             run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}, std::nullopt}));
 }
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyBuildingProject) {
@@ -166,7 +173,8 @@ Scenario load_shipped_v2(const std::string& name) {
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyEarthmovingRoadmapSearch) {
   const Scenario sc = load_shipped_v2("earthmoving.yaml");
-  expect_safe_trips_are_safe(sc, run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}, std::nullopt}));
+  expect_safe_trips_are_safe(sc,
+                             run_scenario(sc, {std::nullopt, 2, 0, 2, false, {}, std::nullopt}));
 }
 
 TEST(Runner, NoTripReportedSafeComesTooCloseToABodyBuildingProjectRoadmapSearch) {
@@ -186,8 +194,9 @@ TEST(Runner, BuildingProjectChangesItsRoadmapBetweenPhases) {
       EXPECT_GT(epochs[e].start, epochs[e - 1].start);
       EXPECT_NE(epochs[e].present, epochs[e - 1].present);
     }
-    const auto rm = planning::build_roadmap(sc.site.boundary, layout_polygons(sc, epochs[e].present),
-                                            {sc.planning.sample_spacing, false});
+    const auto rm =
+        planning::build_roadmap(sc.site.boundary, layout_polygons(sc, epochs[e].present),
+                                {sc.planning.sample_spacing, false});
     if (e == 0) open_site_edges = rm.edges().size();
     if (e == 1) pit_edges = rm.edges().size();
     // Every roadmap vertex is free in its own layout.

@@ -28,7 +28,8 @@ run: {horizon: 100d}
 fs::path fixtures() { return fs::path(SITESIM_SOURCE_DIR) / "tests" / "schedule"; }
 
 LoadResult load_in(const fs::path& dir, const std::string& schedule) {
-  return load_scenario_text("sitesim: 1\n" + kSite + schedule, (dir / "scenario.yaml").string(), {});
+  return load_scenario_text("sitesim: 1\n" + kSite + schedule, (dir / "scenario.yaml").string(),
+                            {});
 }
 
 std::string messages(const LoadResult& r) {
@@ -77,7 +78,8 @@ TEST(ScheduleImport, MspdiOnTheWorkingClock) {
 
 TEST(ScheduleImport, MspdiOnCalendarDays) {
   // MinutesPerDay 480: a working day of 8 h takes 24 h, durations and lags x 3.
-  const LoadResult r = load_in(fixtures(), "schedule: {import: plan.mspdi.xml, format: mspdi, clock: days}\n");
+  const LoadResult r =
+      load_in(fixtures(), "schedule: {import: plan.mspdi.xml, format: mspdi, clock: days}\n");
   ASSERT_TRUE(r.scenario) << messages(r);
   const Dates want{{"2", {0, 43200}},
                    {"3", {0, 16200}},
@@ -102,7 +104,8 @@ TEST(ScheduleImport, P6OnEachActivitysCalendar) {
   // A1030 is on the 10-hour calendar: 16 h take 38.4 h; the 1 h lag after it
   // is counted on its (the predecessor's) calendar: 2.4 h. The others are on
   // the project's default 8-hour calendar.
-  const LoadResult r = load_in(fixtures(), "schedule: {import: plan.p6.xml, format: p6, clock: days}\n");
+  const LoadResult r =
+      load_in(fixtures(), "schedule: {import: plan.p6.xml, format: p6, clock: days}\n");
   ASSERT_TRUE(r.scenario) << messages(r);
   const Dates want{{"A1000", {0, 43200}},
                    {"A1010", {0, 16200}},
@@ -115,9 +118,9 @@ TEST(ScheduleImport, P6OnEachActivitysCalendar) {
 // A random project: durations and lags in whole minutes, links only from
 // earlier to later tasks (a DAG), shuffled in the file.
 struct Project {
-  std::vector<int> minutes;                           // duration of task i
+  std::vector<int> minutes;                             // duration of task i
   std::vector<std::vector<std::pair<int, int>>> after;  // (predecessor, lag minutes)
-  std::vector<int> order;                             // file order of the tasks
+  std::vector<int> order;                               // file order of the tasks
 };
 
 Project random_project(std::mt19937_64& rng) {
@@ -129,7 +132,9 @@ Project random_project(std::mt19937_64& rng) {
     p.minutes[i] = std::uniform_int_distribution<int>(0, 600)(rng);
     for (int j = 0; j < i; ++j)
       if (std::bernoulli_distribution(0.2)(rng))
-        p.after[i].push_back({j, std::bernoulli_distribution(0.5)(rng) ? 0 : std::uniform_int_distribution<int>(1, 120)(rng)});
+        p.after[i].push_back({j, std::bernoulli_distribution(0.5)(rng)
+                                     ? 0
+                                     : std::uniform_int_distribution<int>(1, 120)(rng)});
   }
   p.order.resize(n);
   for (int i = 0; i < n; ++i) p.order[i] = i;
@@ -147,13 +152,17 @@ std::vector<double> early_start(const Project& p) {
 }
 
 std::string mspdi(const Project& p) {
-  std::string s = "<?xml version=\"1.0\"?>\n<Project xmlns=\"http://schemas.microsoft.com/project\">\n<Tasks>\n";
+  std::string s =
+      "<?xml version=\"1.0\"?>\n<Project "
+      "xmlns=\"http://schemas.microsoft.com/project\">\n<Tasks>\n";
   for (int i : p.order) {
-    s += "<Task><UID>" + std::to_string(i + 10) + "</UID><Duration>PT" + std::to_string(p.minutes[i] / 60) + "H" +
-         std::to_string(p.minutes[i] % 60) + "M0S</Duration>\n";
+    s += "<Task><UID>" + std::to_string(i + 10) + "</UID><Duration>PT" +
+         std::to_string(p.minutes[i] / 60) + "H" + std::to_string(p.minutes[i] % 60) +
+         "M0S</Duration>\n";
     for (auto [j, lag] : p.after[i])
-      s += "  <PredecessorLink><PredecessorUID>" + std::to_string(j + 10) + "</PredecessorUID><Type>1</Type><LinkLag>" +
-           std::to_string(lag * 10) + "</LinkLag><LagFormat>3</LagFormat></PredecessorLink>\n";
+      s += "  <PredecessorLink><PredecessorUID>" + std::to_string(j + 10) +
+           "</PredecessorUID><Type>1</Type><LinkLag>" + std::to_string(lag * 10) +
+           "</LinkLag><LagFormat>3</LagFormat></PredecessorLink>\n";
     s += "</Task>\n";
   }
   return s + "</Tasks>\n</Project>\n";
@@ -172,9 +181,10 @@ std::string p6(const Project& p) {
     for (auto [j, lag] : p.after[i]) {
       char h[32];
       std::snprintf(h, sizeof h, "%.17g", lag / 60.0);
-      s += "<Relationship><ObjectId>" + std::to_string(++rel) + "</ObjectId><PredecessorActivityObjectId>" +
-           std::to_string(500 + j) + "</PredecessorActivityObjectId><SuccessorActivityObjectId>" +
-           std::to_string(500 + i) + "</SuccessorActivityObjectId><Type>Finish to Start</Type><Lag>" + h +
+      s += "<Relationship><ObjectId>" + std::to_string(++rel) +
+           "</ObjectId><PredecessorActivityObjectId>" + std::to_string(500 + j) +
+           "</PredecessorActivityObjectId><SuccessorActivityObjectId>" + std::to_string(500 + i) +
+           "</SuccessorActivityObjectId><Type>Finish to Start</Type><Lag>" + h +
            "</Lag></Relationship>\n";
     }
   return s + "</Project></APIBusinessObjects>\n";
@@ -195,7 +205,8 @@ TEST(ScheduleImport, RandomProjectsMatchTheForwardPassInBothFormats) {
     for (const std::string format : {"mspdi", "p6"}) {
       const std::string file = "plan-" + std::to_string(round) + "." + format + ".xml";
       std::ofstream(dir / file) << (format == "mspdi" ? mspdi(p) : p6(p));
-      const LoadResult r = load_in(dir, "schedule: {import: " + file + ", format: " + format + "}\n");
+      const LoadResult r =
+          load_in(dir, "schedule: {import: " + file + ", format: " + format + "}\n");
       ASSERT_TRUE(r.scenario) << file << "\n" << messages(r);
       ASSERT_EQ(r.scenario->activities.size(), p.minutes.size());
       const Dates got = simulate(*r.scenario);
@@ -229,7 +240,8 @@ TEST(ScheduleImport, MapAttachesWorkLayoutAndTrips) {
 TEST(ScheduleImport, TheSameProjectWrittenAsYamlLoadsTheSame) {
   for (const char* pair : {"mspdi", "p6"}) {
     const LoadResult x = load_scenario_file((fixtures() / (std::string(pair) + ".yaml")).string());
-    const LoadResult y = load_scenario_file((fixtures() / (std::string(pair) + "-as-yaml.yaml")).string());
+    const LoadResult y =
+        load_scenario_file((fixtures() / (std::string(pair) + "-as-yaml.yaml")).string());
     ASSERT_TRUE(x.scenario && y.scenario) << messages(x) << messages(y);
     const auto& a = x.scenario->activities;
     const auto& b = y.scenario->activities;

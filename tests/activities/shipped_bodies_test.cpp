@@ -43,7 +43,8 @@ State state_at(const std::vector<BodyKnot>& k, double t) {
   if (k.empty()) return {{0, 0}, 0, false};
   if (t <= k.front().t) return {k.front().p, k.front().heading, k.front().on_site};
   // The first knot at or after t (the earliest of a jump's knots).
-  const auto it = std::lower_bound(k.begin(), k.end(), t, [](const BodyKnot& x, double v) { return x.t < v; });
+  const auto it =
+      std::lower_bound(k.begin(), k.end(), t, [](const BodyKnot& x, double v) { return x.t < v; });
   if (it == k.end()) return {k.back().p, k.back().heading, k.back().on_site};
   const std::size_t i = static_cast<std::size_t>(it - k.begin());
   if (k[i].t == t) {
@@ -53,7 +54,8 @@ State state_at(const std::vector<BodyKnot>& k, double t) {
     return {k[j].p, k[j].heading, k[j].on_site && k[i].on_site};
   }
   const double f = (t - k[i - 1].t) / (k[i].t - k[i - 1].t);
-  return {k[i - 1].p + (k[i].p - k[i - 1].p) * f, k[i - 1].heading, k[i - 1].on_site && k[i].on_site};
+  return {k[i - 1].p + (k[i].p - k[i - 1].p) * f, k[i - 1].heading,
+          k[i - 1].on_site && k[i].on_site};
 }
 
 std::vector<BodyKnot> knots_of(const planning::Trajectory& tr) {
@@ -109,13 +111,15 @@ std::vector<std::string> body_problems(Scenario sc) {
   std::vector<const Fleet*> fleet_of;
   const auto scripted = scripted_bodies(sc, end);
   for (std::size_t e = 0; e < sc.equipment.size(); ++e) {
-    bodies.push_back(sc.equipment[e].breakdowns ? rep.body_knots.at(e).knots : knots_of(scripted[e].trajectory));
+    bodies.push_back(sc.equipment[e].breakdowns ? rep.body_knots.at(e).knots
+                                                : knots_of(scripted[e].trajectory));
     fleet_of.push_back(nullptr);
   }
   for (std::size_t b = sc.equipment.size(); b < rep.body_knots.size(); ++b) {
     bodies.push_back(rep.body_knots[b].knots);
     const std::string id = rep.body_knots[b].id.substr(0, rep.body_knots[b].id.rfind('#'));
-    fleet_of.push_back(&*std::find_if(sc.fleets.begin(), sc.fleets.end(), [&](const Fleet& f) { return f.id == id; }));
+    fleet_of.push_back(&*std::find_if(sc.fleets.begin(), sc.fleets.end(),
+                                      [&](const Fleet& f) { return f.id == id; }));
   }
   // Sample times: every knot, every epoch start, and a grid.
   std::set<double> times;
@@ -130,7 +134,8 @@ std::vector<std::string> body_problems(Scenario sc) {
   for (double t : times) {
     const auto ep = std::upper_bound(rep.epochs.begin(), rep.epochs.end(), t,
                                      [](double x, const LayoutEpoch& e) { return x < e.start; });
-    const std::vector<int>& present = ep == rep.epochs.begin() ? rep.epochs.front().present : std::prev(ep)->present;
+    const std::vector<int>& present =
+        ep == rep.epochs.begin() ? rep.epochs.front().present : std::prev(ep)->present;
     std::vector<State> st;
     for (const auto& b : bodies) st.push_back(state_at(b, t));
     for (std::size_t b = 0; b < bodies.size() && reported < 5; ++b) {
@@ -155,7 +160,8 @@ std::vector<std::string> body_problems(Scenario sc) {
             break;
           }
       for (std::size_t b = 0; b < bodies.size(); ++b)
-        if (fleet_of[b] && st[b].on_site && line_distance(*res.place, (units - 1) * res.place->spacing, st[b].p) < 1e-6)
+        if (fleet_of[b] && st[b].on_site &&
+            line_distance(*res.place, (units - 1) * res.place->spacing, st[b].p) < 1e-6)
           on_line.push_back(b);
       for (std::size_t i = 0; i < on_line.size() && reported < 5; ++i)
         for (std::size_t j = i + 1; j < on_line.size(); ++j) {
@@ -166,8 +172,9 @@ std::vector<std::string> body_problems(Scenario sc) {
           for (const auto& p : common) area += bg::area(p);
           if (area > 1e-6) {
             std::ostringstream m;
-            m << "units " << a << " and " << c << " overlap in the line of '" << res.id << "' at t = " << t << " ("
-              << st[a].p.transpose() << " / " << st[c].p.transpose() << ")";
+            m << "units " << a << " and " << c << " overlap in the line of '" << res.id
+              << "' at t = " << t << " (" << st[a].p.transpose() << " / " << st[c].p.transpose()
+              << ")";
             problems.push_back(m.str());
             ++reported;
           }
@@ -181,7 +188,8 @@ std::vector<std::string> body_problems(Scenario sc) {
 TEST(ShippedScenarioBodies, NoBodyInAPresentObstacleAndNoOverlapInLine) {
   namespace fs = std::filesystem;
   std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SITESIM_SOURCE_DIR) / "scenarios"))
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(SITESIM_SOURCE_DIR) / "scenarios"))
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 3u);

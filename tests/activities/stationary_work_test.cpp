@@ -165,14 +165,16 @@ TEST(StationaryWork, AStandingFlaggerMakesTheOthersWaitUntilItLeaves) {
   EXPECT_FALSE(rep.conflicts[0].residual);
   EXPECT_NEAR(rep.conflicts[0].begin, 38.0, 1e-6);
   EXPECT_NEAR(rep.conflicts[0].end, 42.0, 1e-6);
-  EXPECT_NEAR(rep.trips[1].wait, 0.0, 1e-9);  // gone by then
+  EXPECT_NEAR(rep.trips[1].wait, 0.0, 1e-9);                           // gone by then
   for (const auto& b : rep.bodies) EXPECT_NE(b.id, "worker:flagger");  // not equipment
 }
 
 TEST(StationaryWork, AWorkersOwnStationIsNotInItsWay) {
   std::string text = kCorridor;
-  text.replace(text.find("id: walker"), 10, "id: walker\n    work_at: {point: [50, 10], until: 100}");
-  text.replace(text.find("  - {id: flagger"), text.find("  - id: walker") - text.find("  - {id: flagger"), "");
+  text.replace(text.find("id: walker"), 10,
+               "id: walker\n    work_at: {point: [50, 10], until: 100}");
+  text.replace(text.find("  - {id: flagger"),
+               text.find("  - id: walker") - text.find("  - {id: flagger"), "");
   const RunResult r = run_scenario(load(text));
   EXPECT_NEAR(r.replications[0].trips[0].wait, 0.0, 1e-9);
   EXPECT_TRUE(r.replications[0].conflicts.empty());
@@ -207,7 +209,8 @@ TEST(StationaryWork, OnTheCalendarTheWorkIsThereInWorkingSpansOnly) {
   const auto& st = r.replications[0].stations;
   ASSERT_EQ(st.size(), 3u);
   const double h = 3600.0;
-  const std::vector<std::pair<double, double>> spans{{0.0, 5 * h}, {6 * h, 9 * h}, {24 * h, 29 * h}};
+  const std::vector<std::pair<double, double>> spans{
+      {0.0, 5 * h}, {6 * h, 9 * h}, {24 * h, 29 * h}};
   for (std::size_t k = 0; k < st.size(); ++k) {
     EXPECT_EQ(st[k].from, spans[k].first) << k;
     EXPECT_EQ(st[k].until, spans[k].second) << k;
@@ -271,7 +274,8 @@ TEST(StationaryWork, OnTheCalendarAStandingFlaggerLeavesForLunch) {
   text.replace(text.find("until: 100"), 10, "until: 30h");
   text.replace(text.find("depart: 0"), 9, "depart: 17900");
   text.replace(text.find("depart: 200"), 11, "depart: 19800");
-  text.replace(text.find("run: {horizon: 1000}"), 20, std::string("run: {horizon: 2d}\n") + kCalendar);
+  text.replace(text.find("run: {horizon: 1000}"), 20,
+               std::string("run: {horizon: 2d}\n") + kCalendar);
   const RunResult r = run_scenario(load(text));
   const ReplicationResult& rep = r.replications[0];
   ASSERT_EQ(rep.trips.size(), 2u);
@@ -319,32 +323,34 @@ TEST(NoGoArea, RandomSitesKeepTripsOutAndSafeTripsClearOfStandingWorkers) {
     std::vector<planning::Polygon> nogo;
     for (int k = 0; k < 3; ++k) {
       const double x = 15 + 85 * u(rng), yy = 10 + 55 * u(rng), s = 5 + 8 * u(rng);
-      y << "    - {id: ng" << k << ", rect: {min: [" << x << ", " << yy << "], max: [" << x + s << ", " << yy + s
-        << "]}, for: workers}\n";
+      y << "    - {id: ng" << k << ", rect: {min: [" << x << ", " << yy << "], max: [" << x + s
+        << ", " << yy + s << "]}, for: workers}\n";
       nogo.push_back({{x, yy}, {x + s, yy}, {x + s, yy + s}, {x, yy + s}});
     }
-    y << "equipment:\n  - {id: truck, radius: 1.5, speed: 4, route: [[5, " << 10 + 60 * u(rng) << "], [115, "
-      << 10 + 60 * u(rng) << "]], pattern: back-and-forth}\n";
+    y << "equipment:\n  - {id: truck, radius: 1.5, speed: 4, route: [[5, " << 10 + 60 * u(rng)
+      << "], [115, " << 10 + 60 * u(rng) << "]], pattern: back-and-forth}\n";
     y << "workers:\n";
     std::vector<planning::Vec2> posts;
     auto free_point = [&]() {
       for (;;) {
         const planning::Vec2 p(3 + 114 * u(rng), 3 + 74 * u(rng));
         bool ok = true;
-        for (const auto& q : nogo) ok = ok && planning::boundary_distance(p, q) > 2.5 && planning::locate(p, q) == planning::Side::outside;
+        for (const auto& q : nogo)
+          ok = ok && planning::boundary_distance(p, q) > 2.5 &&
+               planning::locate(p, q) == planning::Side::outside;
         if (ok) return p;
       }
     };
     for (int k = 0; k < 2; ++k) {
       posts.push_back(free_point());
-      y << "  - {id: flagger" << k << ", radius: 0.5, speed: 1, work_at: {point: [" << posts.back().x() << ", "
-        << posts.back().y() << "], from: 0, until: 400}}\n";
+      y << "  - {id: flagger" << k << ", radius: 0.5, speed: 1, work_at: {point: ["
+        << posts.back().x() << ", " << posts.back().y() << "], from: 0, until: 400}}\n";
     }
     y << "  - id: walker\n    radius: 0.5\n    speed: 1.2\n    trips:\n";
     for (int k = 0; k < 6; ++k) {
       const planning::Vec2 a = free_point(), b = free_point();
-      y << "      - {from: [" << a.x() << ", " << a.y() << "], to: [" << b.x() << ", " << b.y() << "], depart: "
-        << 20 * k << "}\n";
+      y << "      - {from: [" << a.x() << ", " << a.y() << "], to: [" << b.x() << ", " << b.y()
+        << "], depart: " << 20 * k << "}\n";
     }
     y << "planning: {safety_buffer: 0.5}\nrun: {horizon: 3000}\n";
     const Scenario sc = load(y.str());
@@ -365,7 +371,8 @@ TEST(NoGoArea, RandomSitesKeepTripsOutAndSafeTripsClearOfStandingWorkers) {
         for (const auto& post : posts) {
           const double d = (p - post).norm();
           near_stations += d < 4.0 ? 1 : 0;
-          ASSERT_GE(d, (0.5 + 0.5 + 0.5) * (1.0 - 1e-6)) << "trial " << trial << " trip " << t << " t " << s;
+          ASSERT_GE(d, (0.5 + 0.5 + 0.5) * (1.0 - 1e-6))
+              << "trial " << trial << " trip " << t << " t " << s;
         }
       }
     }

@@ -29,7 +29,8 @@ namespace {
 
 Scenario load_text(const std::string& text) {
   LoadResult r = load_scenario_text(text, "t.yaml");
-  if (!r.scenario) ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
+  if (!r.scenario)
+    ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
   return r.scenario ? *r.scenario : Scenario{};
 }
 
@@ -38,7 +39,8 @@ struct Rect {
 };
 
 double rect_distance(const Vec2& p, const Rect& r) {
-  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}), dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
+  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}),
+               dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
   return std::hypot(dx, dy);
 }
 
@@ -65,7 +67,8 @@ site:
 workers:
   - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: west, to: east, depart: 0}]}
 activities:
-)" + activities + R"(planning: {search: roadmap, safety_buffer: 0}
+)" + activities +
+         R"(planning: {search: roadmap, safety_buffer: 0}
 run: {horizon: 1h}
 )";
 }
@@ -86,10 +89,11 @@ TEST(TripEpochs, AWayOpenedByARemovalAndAWayRoundAFencePutUpInTheSameWindow) {
   // centre line, which the fence cuts for good; the one of every obstacle of
   // the window (both) has no way through the wall. The layout from 80 s on
   // (fence, no wall) has both.
-  const std::string text = corridor(", initially: absent",
-                                    "  - {id: strip, duration: 80, on_finish: {remove: [wall]}}\n"
-                                    "  - {id: before, duration: 5}\n"
-                                    "  - {id: up, after: [before], duration: 1h, layout: {add: [fence]}}\n");
+  const std::string text =
+      corridor(", initially: absent",
+               "  - {id: strip, duration: 80, on_finish: {remove: [wall]}}\n"
+               "  - {id: before, duration: 5}\n"
+               "  - {id: up, after: [before], duration: 1h, layout: {add: [fence]}}\n");
   const RunResult r = run_scenario(load_text(text), {});
   const ReplicationResult& rep = r.replications.at(0);
   ASSERT_EQ(rep.trips.size(), 1u);
@@ -159,12 +163,14 @@ Instance random_instance(std::mt19937& rng) {
   const double kForever = 1e9;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (u(rng) < 0.8) add({15.0 * i + 3, 15.0 * j + 3, 15.0 * i + 12, 15.0 * j + 12}, {{0.0, kForever}});
+      if (u(rng) < 0.8)
+        add({15.0 * i + 3, 15.0 * j + 3, 15.0 * i + 12, 15.0 * j + 12}, {{0.0, kForever}});
   // Gates: across a corridor (x or y in [12, 18] or [27, 33]), between two
   // block rows, full width or leaving a 2.5 m side gap.
   const int gates = 2 + static_cast<int>(rng() % 4);
   for (int g = 0; g < gates; ++g) {
-    const double c = rng() % 2 ? 12.0 : 27.0, along = 15.0 * static_cast<double>(rng() % 3) + 6.0 + 3.0 * u(rng);
+    const double c = rng() % 2 ? 12.0 : 27.0,
+                 along = 15.0 * static_cast<double>(rng() % 3) + 6.0 + 3.0 * u(rng);
     const double gap = u(rng) < 0.4 ? 2.5 : 0.0;
     const bool left = rng() % 2;
     const double lo = c + (left ? gap : 0.0), hi = c + 6.0 - (left ? 0.0 : gap);
@@ -210,7 +216,8 @@ Instance random_instance(std::mt19937& rng) {
   // Up to two disks shuttling along a corridor.
   const int n = static_cast<int>(rng() % 3);
   for (int b = 0; b < n; ++b) {
-    const double line = 15.0 * static_cast<double>(1 + rng() % 2), a = 3 + 39 * u(rng), c = 3 + 39 * u(rng);
+    const double line = 15.0 * static_cast<double>(1 + rng() % 2), a = 3 + 39 * u(rng),
+                 c = 3 + 39 * u(rng);
     const bool vertical = rng() % 2;
     auto at = [&](double s) { return vertical ? Vec2(line, s) : Vec2(s, line); };
     const double speed = 0.5 + u(rng), leg = std::abs(c - a) / speed + 1.0;
@@ -227,15 +234,18 @@ Instance random_instance(std::mt19937& rng) {
 constexpr double kRingReach = 0.15;
 double cover_reach(const Rect& r) {
   const double area = (r.x1 - r.x0) * (r.y1 - r.y0), perimeter = 2 * (r.x1 - r.x0 + r.y1 - r.y0);
-  return 1.21 * std::max({detail::kRingSpacing, std::sqrt(area / 200.0), std::sqrt(area / 2000.0), perimeter / 4000.0});
+  return 1.21 * std::max({detail::kRingSpacing, std::sqrt(area / 200.0), std::sqrt(area / 2000.0),
+                          perimeter / 4000.0});
 }
 
-TEST(TripEpochs, RandomSitesNeverLaterThanTheTimeExpandedGridOnTheChainedGraphAndEverySafePlanIsClear) {
+TEST(TripEpochs,
+     RandomSitesNeverLaterThanTheTimeExpandedGridOnTheChainedGraphAndEverySafePlanIsClear) {
   std::mt19937 rng(2027);
   int instances = 0, planned = 0, grid_planned = 0, beats_single = 0;
   while (instances < 200) {
     Instance in = random_instance(rng);
-    const double rw = 0.5, v = 1.0, buffer = 0.3 * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const double rw = 0.5, v = 1.0,
+                 buffer = 0.3 * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
     const double depart = 0.0;
     std::vector<Polygon> polys;
     for (const auto& o : in.site.obstacles) polys.push_back(o.polygon);
@@ -287,9 +297,8 @@ TEST(TripEpochs, RandomSitesNeverLaterThanTheTimeExpandedGridOnTheChainedGraphAn
         const auto &x = b.trajectory.knots[k], &y = b.trajectory.knots[k + 1];
         vmax = std::max(vmax, (y.p - x.p).norm() / (y.t - x.t));
       }
-    const auto grid = planning::oracle::time_expanded_arrival(*tg, in.bodies, rw, buffer, v, depart, dt, horizon,
-                                                              vmax, nullptr,
-                                                              blocked);
+    const auto grid = planning::oracle::time_expanded_arrival(*tg, in.bodies, rw, buffer, v, depart,
+                                                              dt, horizon, vmax, nullptr, blocked);
     if (grid) {
       ++grid_planned;
       ASSERT_TRUE(route) << instances << ": the grid arrives at " << *grid;
@@ -324,7 +333,8 @@ TEST(TripEpochs, RandomSitesNeverLaterThanTheTimeExpandedGridOnTheChainedGraphAn
             << instances << " body " << b.id << " t " << t;
       for (std::size_t j = 0; j < in.rects.size(); ++j)
         if (present_at(in.epochs, static_cast<int>(j), t)) {
-          ASSERT_GE(rect_distance(p, in.rects[j]), rw + buffer - 1e-6) << instances << " obstacle " << j << " t " << t;
+          ASSERT_GE(rect_distance(p, in.rects[j]), rw + buffer - 1e-6)
+              << instances << " obstacle " << j << " t " << t;
         }
     }
   }

@@ -20,7 +20,8 @@ namespace {
 
 Scenario load_text(const std::string& text) {
   LoadResult r = load_scenario_text(text, "t.yaml");
-  if (!r.scenario) ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
+  if (!r.scenario)
+    ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
   return r.scenario ? *r.scenario : Scenario{};
 }
 
@@ -29,10 +30,10 @@ struct Rect {
 };
 
 double rect_distance(const Vec2& p, const Rect& r) {
-  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}), dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
+  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}),
+               dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
   return std::hypot(dx, dy);
 }
-
 
 bool present(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
   const LayoutEpoch* in = &epochs.front();
@@ -43,12 +44,14 @@ bool present(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
 
 // The smallest margin (distance from the rectangle - worker radius) of the
 // executed plan over every obstacle present at each sampled instant.
-double min_margin(const ReplicationResult& rep, const TripRecord& trip, const std::vector<Rect>& rects, double rw) {
+double min_margin(const ReplicationResult& rep, const TripRecord& trip,
+                  const std::vector<Rect>& rects, double rw) {
   double worst = 1e300;
   for (double t = trip.depart; t <= trip.arrive; t += 0.01) {
     const Vec2 p = test::worker_at(trip, t);
     for (std::size_t j = 0; j < rects.size(); ++j)
-      if (present(rep.epochs, static_cast<int>(j), t)) worst = std::min(worst, rect_distance(p, rects[j]) - rw);
+      if (present(rep.epochs, static_cast<int>(j), t))
+        worst = std::min(worst, rect_distance(p, rects[j]) - rw);
   }
   return worst;
 }
@@ -56,12 +59,15 @@ double min_margin(const ReplicationResult& rep, const TripRecord& trip, const st
 // A fence at x in [48, 52] from y = 10 to the top goes up at `up` (an
 // activity's start) and comes down at `down` (its finish); the worker walks
 // west (20, 50) -> east (80, 50) at 1 m/s from `depart`.
-std::string fence_site(const std::string& search, bool initially, double up, double down, double depart) {
+std::string fence_site(const std::string& search, bool initially, double up, double down,
+                       double depart) {
   std::ostringstream o;
   o << "sitesim: 2\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
     << "  points: {west: [20, 50], east: [80, 50]}\n  obstacles:\n"
-    << "    - {id: fence, rect: {min: [48, 10], max: [52, 100]}" << (initially ? "" : ", initially: absent") << "}\n"
-    << "workers:\n  - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: west, to: east, depart: " << depart << "}]}\n"
+    << "    - {id: fence, rect: {min: [48, 10], max: [52, 100]}"
+    << (initially ? "" : ", initially: absent") << "}\n"
+    << "workers:\n  - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: west, to: east, depart: "
+    << depart << "}]}\n"
     << "activities:\n  - {id: before, duration: " << up << "}\n"
     << "  - {id: fence-up, after: [before], duration: " << down - up
     << ", layout: {add: [fence]}, on_finish: {remove: [fence]}}\n"
@@ -188,13 +194,15 @@ site:
 workers:
   - {id: crew, radius: 0.5, speed: 1.0, trips: [{from: a, to: b, depart: 0}]}
 activities:
-  - {id: before, duration: )" + std::to_string(up) + R"(}
+  - {id: before, duration: )" +
+           std::to_string(up) + R"(}
   - {id: up, after: [before], duration: 1h, layout: {add: [block]}}
 run: {horizon: 3h}
 )";
   };
   const RunResult late = run_scenario(load_text(text(100)), {});
-  EXPECT_EQ(late.replications.at(0).trips.at(0).status, planning::PlanStatus::safe);  // arrives at 60 s, before the block
+  EXPECT_EQ(late.replications.at(0).trips.at(0).status,
+            planning::PlanStatus::safe);  // arrives at 60 s, before the block
   const RunResult early = run_scenario(load_text(text(30)), {});
   const TripRecord& t = early.replications.at(0).trips.at(0);
   EXPECT_EQ(t.status, planning::PlanStatus::unavoidable);
@@ -216,20 +224,21 @@ std::string random_site(std::mt19937& rng, std::vector<Rect>& rects, const std::
       const Rect r{x0, y0, x0 + 2 + 6 * u(rng), y0 + 2 + 6 * u(rng)};
       rects.push_back(r);
       const double kind = u(rng), t0 = 40 * u(rng), t1 = t0 + 1 + 40 * u(rng);
-      o << "    - {id: o" << id << ", rect: {min: [" << r.x0 << ", " << r.y0 << "], max: [" << r.x1 << ", " << r.y1
-        << "]}" << (kind < 0.6 ? ", initially: absent" : "") << "}\n";
+      o << "    - {id: o" << id << ", rect: {min: [" << r.x0 << ", " << r.y0 << "], max: [" << r.x1
+        << ", " << r.y1 << "]}" << (kind < 0.6 ? ", initially: absent" : "") << "}\n";
       if (kind < 0.6)  // put up at t0, taken down at t1 half the time
-        acts << "  - {id: a" << id << ", after: [{id: root, lag: " << t0 << "}], duration: " << t1 - t0
-             << ", layout: {add: [o" << id << "]}"
+        acts << "  - {id: a" << id << ", after: [{id: root, lag: " << t0
+             << "}], duration: " << t1 - t0 << ", layout: {add: [o" << id << "]}"
              << (kind < 0.3 ? ", on_finish: {remove: [o" + std::to_string(id) + "]}" : "") << "}\n";
       else if (kind < 0.8)  // taken down at t0
-        acts << "  - {id: a" << id << ", after: [{id: root, lag: " << t0 << "}], duration: 1, layout: {remove: [o" << id
-             << "]}}\n";
+        acts << "  - {id: a" << id << ", after: [{id: root, lag: " << t0
+             << "}], duration: 1, layout: {remove: [o" << id << "]}}\n";
       ++id;
     }
   // Points on the corridor lines x or y in {20, 40}: at least 4 m from every rectangle.
   auto point = [&] {
-    const std::string line = std::to_string(20 * (1 + rng() % 2)), along = std::to_string(1 + 58 * u(rng));
+    const std::string line = std::to_string(20 * (1 + rng() % 2)),
+                      along = std::to_string(1 + 58 * u(rng));
     return rng() % 2 ? "[" + line + ", " + along + "]" : "[" + along + ", " + line + "]";
   };
   const std::string a = point(), b = point();
@@ -277,10 +286,12 @@ TEST(TripLayoutChange, ConflictsWithAnObstacleNameThatObstacleWhateverTheCandida
     SCOPED_TRACE(text);
     const RunResult r = run_scenario(load_text(text), {});
     for (const ConflictRecord& c : r.replications.at(0).conflicts) {
-      if (c.body.size() < 2 || c.body[0] != 'o') continue;  // equipment has none here: every body is an obstacle
+      if (c.body.size() < 2 || c.body[0] != 'o')
+        continue;  // equipment has none here: every body is an obstacle
       const std::size_t i = std::stoul(c.body.substr(1));
       ASSERT_LT(i, rects.size()) << c.body;
-      EXPECT_LE(rect_distance(c.at, rects[i]), 0.5 + 1.0 + 1.0) << "trip " << c.trip << " names " << c.body;
+      EXPECT_LE(rect_distance(c.at, rects[i]), 0.5 + 1.0 + 1.0)
+          << "trip " << c.trip << " names " << c.body;
       ++named;
     }
   }

@@ -39,7 +39,8 @@ std::vector<std::size_t> trips_to_check(std::size_t n, unsigned seed) {
   return out;
 }
 
-void expect_same(const TripReplay& got, const ReplicationResult& run, std::size_t i, const std::string& where) {
+void expect_same(const TripReplay& got, const ReplicationResult& run, std::size_t i,
+                 const std::string& where) {
   const TripRecord& want = run.trips[i];
   const TripRecord& t = got.record;
   ASSERT_TRUE(got.found) << where;
@@ -69,7 +70,8 @@ void expect_same(const TripReplay& got, const ReplicationResult& run, std::size_
 
 // The executed knots start at (depart, start point), end at (arrive, goal)
 // and trace the chosen path: their polyline is as long as the path.
-void expect_knots_trace_the_record(const planning::Trajectory& tr, const TripRecord& t, const std::string& where) {
+void expect_knots_trace_the_record(const planning::Trajectory& tr, const TripRecord& t,
+                                   const std::string& where) {
   if (t.status == planning::PlanStatus::unreachable) {
     EXPECT_TRUE(tr.knots.empty()) << where;
     return;
@@ -80,7 +82,8 @@ void expect_knots_trace_the_record(const planning::Trajectory& tr, const TripRec
   EXPECT_LT((tr.knots.front().p - t.path.front()).norm(), 1e-9) << where;
   EXPECT_LT((tr.knots.back().p - t.path.back()).norm(), 1e-9) << where;
   double len = 0.0;
-  for (std::size_t k = 1; k < tr.knots.size(); ++k) len += (tr.knots[k].p - tr.knots[k - 1].p).norm();
+  for (std::size_t k = 1; k < tr.knots.size(); ++k)
+    len += (tr.knots[k].p - tr.knots[k - 1].p).norm();
   EXPECT_NEAR(len, t.length, 1e-9 * std::max(1.0, t.length)) << where;
 }
 
@@ -102,18 +105,20 @@ TEST_P(PlanEqualsRun, EveryCheckedTripOfReplicationZero) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, PlanEqualsRun, ::testing::ValuesIn(shipped_scenarios()),
-                         [](const ::testing::TestParamInfo<fs::path>& p) {
-                           std::string n = fs::relative(p.param, fs::path(SITESIM_SOURCE_DIR) / "scenarios").string();
-                           n = n.substr(0, n.size() - 5);
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Shipped, PlanEqualsRun, ::testing::ValuesIn(shipped_scenarios()),
+    [](const ::testing::TestParamInfo<fs::path>& p) {
+      std::string n = fs::relative(p.param, fs::path(SITESIM_SOURCE_DIR) / "scenarios").string();
+      n = n.substr(0, n.size() - 5);
+      for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
 
 TEST(PlanEqualsRun, OtherReplicationAndSeed) {
   // Replication 2 of a run with seed 7: its own schedule and trips.
-  const Scenario sc = load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/earthmoving.yaml");
+  const Scenario sc =
+      load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/earthmoving.yaml");
   RunOptions o;
   o.seed = 7;
   o.replications = 3;
@@ -121,12 +126,14 @@ TEST(PlanEqualsRun, OtherReplicationAndSeed) {
   const ReplicationResult& rep = run.replications.at(2);
   ASSERT_FALSE(rep.trips.empty());
   for (std::size_t i : trips_to_check(rep.trips.size(), 5)) {
-    expect_same(replay_trip(sc, 7, 2, static_cast<std::int64_t>(i)), rep, i, "replication 2 trip " + std::to_string(i));
+    expect_same(replay_trip(sc, 7, 2, static_cast<std::int64_t>(i)), rep, i,
+                "replication 2 trip " + std::to_string(i));
   }
 }
 
 TEST(PlanEqualsRun, ATemplateNamesItsFirstDeparture) {
-  const Scenario sc = load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/earthmoving.yaml");
+  const Scenario sc =
+      load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/earthmoving.yaml");
   RunOptions o;
   o.replications = 1;
   const ReplicationResult rep = run_scenario(sc, o).replications.at(0);
@@ -138,7 +145,8 @@ TEST(PlanEqualsRun, ATemplateNamesItsFirstDeparture) {
 }
 
 TEST(PlanEqualsRun, ATripOutsideTheReplicationIsNotFound) {
-  const Scenario sc = load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/earthmoving.yaml");
+  const Scenario sc =
+      load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/earthmoving.yaml");
   const TripReplay r = replay_trip(sc, sc.run.seed, 0, 100000);
   EXPECT_FALSE(r.found);
   EXPECT_GT(r.trips, 0u);

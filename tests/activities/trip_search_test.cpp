@@ -40,7 +40,8 @@ workers:
     radius: 0.5
     speed: 1.5
     trips: [{from: A, to: B, depart: 3}]
-)" + planning + "run: {horizon: 1h}\n";
+)" + planning +
+         "run: {horizon: 1h}\n";
 }
 
 TEST(TripSearch, AShortWaitBeatsALongDetourByDefault) {
@@ -58,7 +59,8 @@ TEST(TripSearch, AShortWaitBeatsALongDetourByDefault) {
 }
 
 TEST(TripSearch, ThePapersRankingStillPicksTheDetour) {
-  const RunResult r = run_scenario(load_text(door_site(2, "planning: {rank: [conflicts, length]}\n")), {});
+  const RunResult r =
+      run_scenario(load_text(door_site(2, "planning: {rank: [conflicts, length]}\n")), {});
   const TripRecord& t = r.replications.at(0).trips.at(0);
   ASSERT_EQ(t.status, planning::PlanStatus::safe);
   EXPECT_GT(t.length, 150.0);  // over the top
@@ -76,9 +78,12 @@ TEST(TripSearch, FormatOneKeepsThePapersDefaults) {
   const Scenario v2 = load_text(door_site(2, ""));
   EXPECT_EQ(v2.planning.search, SearchMode::roadmap);
   EXPECT_EQ(v2.planning.rank, std::vector<RankKey>{RankKey::arrival});
-  EXPECT_EQ(load_text(door_site(2, "planning: {alternatives: 3}\n")).planning.search, SearchMode::paths);
-  EXPECT_EQ(load_text(door_site(2, "planning: {velocity: paper}\n")).planning.search, SearchMode::paths);
-  EXPECT_EQ(load_text(door_site(1, "planning: {search: roadmap}\n")).planning.search, SearchMode::roadmap);
+  EXPECT_EQ(load_text(door_site(2, "planning: {alternatives: 3}\n")).planning.search,
+            SearchMode::paths);
+  EXPECT_EQ(load_text(door_site(2, "planning: {velocity: paper}\n")).planning.search,
+            SearchMode::paths);
+  EXPECT_EQ(load_text(door_site(1, "planning: {search: roadmap}\n")).planning.search,
+            SearchMode::roadmap);
   const RunResult r = run_scenario(v1, {});
   EXPECT_GT(r.replications.at(0).trips.at(0).length, 150.0);  // v1: the paper's choice, as before
 }

@@ -14,8 +14,10 @@ Scenario load(const std::string& unit, const std::string& radius, const std::str
               const std::string& planning = "") {
   std::ostringstream y;
   y << "sitesim: 1\nunits: {length: " << unit << "}\n"
-    << "site:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n  points: {A: [10, 10], B: [90, 90]}\n"
-    << "equipment:\n  - {id: roller, radius: " << radius << ", speed: " << speed << ", route: [A, B]}\n"
+    << "site:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n  points: {A: [10, 10], B: "
+       "[90, 90]}\n"
+    << "equipment:\n  - {id: roller, radius: " << radius << ", speed: " << speed
+    << ", route: [A, B]}\n"
     << "workers:\n  - {id: w, radius: 0.5, speed: 1}\n"
     << planning;
   LoadResult r = load_scenario_text(y.str(), "units.yaml");
@@ -47,7 +49,8 @@ TEST(Units, LengthsConvertToTheFileUnit) {
 }
 
 TEST(Units, PlanningLengthsTakeUnits) {
-  const Scenario sc = load("m", "1", "1", "planning: {sample_spacing: 2 ft, margin: 0.5 m, safety_buffer: 3 ft}\n");
+  const Scenario sc =
+      load("m", "1", "1", "planning: {sample_spacing: 2 ft, margin: 0.5 m, safety_buffer: 3 ft}\n");
   EXPECT_DOUBLE_EQ(sc.planning.sample_spacing, 0.6096);
   EXPECT_EQ(sc.planning.margin, 0.5);
   EXPECT_DOUBLE_EQ(sc.planning.safety_buffer, 0.9144);
@@ -55,17 +58,21 @@ TEST(Units, PlanningLengthsTakeUnits) {
 
 // A queue line, an excavator and a crane with every length written as `len`
 // (a unit or none) and the crane's trolley speed as `trolley`.
-LoadResult load_machines(const std::string& spacing, const std::string& len, const std::string& trolley,
-                         const std::string& swing = "30") {
+LoadResult load_machines(const std::string& spacing, const std::string& len,
+                         const std::string& trolley, const std::string& swing = "30") {
   std::ostringstream y;
-  y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n  points: {A: [90, 50], B: [60, 50]}\n"
+  y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n  points: {A: "
+       "[90, 50], B: [60, 50]}\n"
     << "resources:\n  loader: {at: [20, 50], approach: [-1, 0], spacing: " << spacing << "}\n"
     << "fleets:\n  - {id: t, count: 2, footprint: {length: 6, width: 2}, speed: 5, start_at: A,\n"
-    << "     cycle: [{travel: [A, B]}, {use: loader, duration: 60}, {travel: [[20, 50], [20, 80], [90, 80], A]}]}\n"
+    << "     cycle: [{travel: [A, B]}, {use: loader, duration: 60}, {travel: [[20, 50], [20, 80], "
+       "[90, 80], A]}]}\n"
     << "machines:\n  - id: exc\n    slice_bound: " << len << "\n"
-    << "    excavator: {base: [50, 20], dig: 0, dump: 90, swing_rate: " << swing << ", tail_radius: " << len
-    << ", house_width: " << len << ", reach: " << len << ", boom_width: " << len << "}\n"
-    << "  - id: crane\n    crane: {mast: [80, 20], jib: 30, pick: [70, 20], place: [80, 25], slew_rate: 6, trolley_speed: "
+    << "    excavator: {base: [50, 20], dig: 0, dump: 90, swing_rate: " << swing
+    << ", tail_radius: " << len << ", house_width: " << len << ", reach: " << len
+    << ", boom_width: " << len << "}\n"
+    << "  - id: crane\n    crane: {mast: [80, 20], jib: 30, pick: [70, 20], place: [80, 25], "
+       "slew_rate: 6, trolley_speed: "
     << trolley << ", load: {length: " << len << ", width: " << len << "}, drop_radius: 3}\n"
     << "activities:\n  - {id: haul, work: {fleet: t, cycles: 2}}\n";
   return load_scenario_text(y.str(), "machines.yaml");
@@ -83,7 +90,8 @@ TEST(Units, QueueSpacingAndMachineLengthsTakeUnits) {
   EXPECT_DOUBLE_EQ(f.resources.at(0).place->spacing, m.resources.at(0).place->spacing);
   ASSERT_EQ(f.machines.size(), 2u);
   const auto& x = f.machines.at(0).excavator;
-  for (double v : {x.tail_radius, x.house_width, x.reach, x.boom_width, f.machines.at(0).slice_bound})
+  for (double v :
+       {x.tail_radius, x.house_width, x.reach, x.boom_width, f.machines.at(0).slice_bound})
     EXPECT_DOUBLE_EQ(v, 0.3048);
   const auto& c = f.machines.at(1).tower;
   EXPECT_DOUBLE_EQ(c.load_length, 0.3048);
@@ -98,7 +106,8 @@ TEST(Units, QueueSpacingAndMachineLengthsTakeUnits) {
 TEST(Units, RatesAndSpeedsRefuseLengths) {
   const LoadResult swing = load_machines("9.144", "1", "1", "30 m");
   ASSERT_FALSE(swing.scenario);
-  EXPECT_NE(swing.diagnostics.at(0).to_string().find("machines[0].excavator.swing_rate"), std::string::npos)
+  EXPECT_NE(swing.diagnostics.at(0).to_string().find("machines[0].excavator.swing_rate"),
+            std::string::npos)
       << swing.diagnostics.at(0).to_string();
   const LoadResult trolley = load_machines("9.144", "1", "2 m");
   ASSERT_FALSE(trolley.scenario);
@@ -106,13 +115,16 @@ TEST(Units, RatesAndSpeedsRefuseLengths) {
       << trolley.diagnostics.at(0).to_string();
   const LoadResult spacing = load_machines("9 s", "1", "1");
   ASSERT_FALSE(spacing.scenario);
-  EXPECT_NE(spacing.diagnostics.at(0).to_string().find("resources.loader.spacing: expected a length"), std::string::npos)
+  EXPECT_NE(
+      spacing.diagnostics.at(0).to_string().find("resources.loader.spacing: expected a length"),
+      std::string::npos)
       << spacing.diagnostics.at(0).to_string();
 }
 
 // Random values in every unit against the SI factors.
 TEST(Units, RandomValuesConvertByTheirFactors) {
-  const std::pair<const char*, double> speeds[] = {{"m/s", 1.0}, {"km/h", 1000.0 / 3600.0}, {"mph", 1609.344 / 3600.0}, {"ft/s", 0.3048}};
+  const std::pair<const char*, double> speeds[] = {
+      {"m/s", 1.0}, {"km/h", 1000.0 / 3600.0}, {"mph", 1609.344 / 3600.0}, {"ft/s", 0.3048}};
   std::uint64_t x = 12345;
   for (int i = 0; i < 40; ++i) {
     x = x * 6364136223846793005ULL + 1442695040888963407ULL;

@@ -58,11 +58,13 @@ TEST(Walkways, TheWayUnderTheBlockIsTakenOnlyWhenTheFactorSaysSo) {
   EXPECT_EQ(h.status, planning::PlanStatus::safe);
   // Its arrival is its walk: the factor is a cost, not a slower walk.
   EXPECT_NEAR(h.arrive, h.length / 1.0, 1e-6);
-  const planning::Walkways u({{{0, 0}, {100, 0}, {100, 40}, {80, 40}, {80, 10}, {20, 10}, {20, 40}, {0, 40}}});
+  const planning::Walkways u(
+      {{{0, 0}, {100, 0}, {100, 40}, {80, 40}, {80, 10}, {20, 10}, {20, 40}, {0, 40}}});
   const double off_h = u.off_length(h.path), off_p = u.off_length(p.path);
-  EXPECT_LT(off_h, 1.0);                 // all but the ends on the walkway
-  EXPECT_GT(off_p, 0.8 * p.length);      // the top way is off it
-  EXPECT_LT(h.length - off_h + 2.0 * off_h, p.length - off_p + 2.0 * off_p);  // the cheaper at f = 2
+  EXPECT_LT(off_h, 1.0);             // all but the ends on the walkway
+  EXPECT_GT(off_p, 0.8 * p.length);  // the top way is off it
+  EXPECT_LT(h.length - off_h + 2.0 * off_h,
+            p.length - off_p + 2.0 * off_p);  // the cheaper at f = 2
 }
 
 TEST(Walkways, RandomSitesWithoutBodiesChooseTheCheapestWeightedRoute) {
@@ -74,21 +76,24 @@ TEST(Walkways, RandomSitesWithoutBodiesChooseTheCheapestWeightedRoute) {
     base << "sitesim: 2\nsite:\n  boundary: [[0, 0], [120, 0], [120, 80], [0, 80]]\n  obstacles:\n";
     for (int k = 0; k < 4; ++k) {
       const double x = 15 + 85 * u(rng), y = 10 + 55 * u(rng), s = 4 + 8 * u(rng);
-      base << "    - {id: o" << k << ", rect: {min: [" << x << ", " << y << "], max: [" << x + s << ", " << y + s
-           << "]}}\n";
+      base << "    - {id: o" << k << ", rect: {min: [" << x << ", " << y << "], max: [" << x + s
+           << ", " << y + s << "]}}\n";
     }
     std::vector<planning::Vec2> line;
     for (int k = 0; k < 4; ++k) line.emplace_back(5 + 110 * u(rng), 5 + 70 * u(rng));
     base << "  walkways:\n    - {id: path, width: 4, polyline: [";
-    for (std::size_t k = 0; k < line.size(); ++k) base << (k ? ", " : "") << "[" << line[k].x() << ", " << line[k].y() << "]";
+    for (std::size_t k = 0; k < line.size(); ++k)
+      base << (k ? ", " : "") << "[" << line[k].x() << ", " << line[k].y() << "]";
     base << "]}\n";
     base << "workers:\n  - id: w\n    radius: 0.5\n    speed: 1.3\n    trips:\n";
     for (int k = 0; k < 5; ++k)
-      base << "      - {from: [" << 2 + 10 * u(rng) << ", " << 5 + 70 * u(rng) << "], to: [" << 108 + 10 * u(rng) << ", "
-           << 5 + 70 * u(rng) << "], depart: " << k << "}\n";
+      base << "      - {from: [" << 2 + 10 * u(rng) << ", " << 5 + 70 * u(rng) << "], to: ["
+           << 108 + 10 * u(rng) << ", " << 5 + 70 * u(rng) << "], depart: " << k << "}\n";
     std::vector<RunResult> runs;
     const double factors[] = {1.0, 1.5, 3.0};
-    for (double f : factors) runs.push_back(run_scenario(load(base.str() + "planning: {off_walkway_factor: " + std::to_string(f) + "}\n")));
+    for (double f : factors)
+      runs.push_back(run_scenario(
+          load(base.str() + "planning: {off_walkway_factor: " + std::to_string(f) + "}\n")));
     const Scenario sc = load(base.str());
     const planning::Walkways walk(sc.site.walkways.at(0).area);
     for (std::size_t t = 0; t < runs[0].replications[0].trips.size(); ++t) {
@@ -103,7 +108,8 @@ TEST(Walkways, RandomSitesWithoutBodiesChooseTheCheapestWeightedRoute) {
           const double c_other = other.length + (f - 1.0) * walk.off_length(other.path);
           // The search's routes are thinned walks of roadmap arcs: a few
           // centimetres of slack for the thinning of a route's two ends.
-          EXPECT_LE(c_mine, c_other + 0.05) << "trial " << trial << " trip " << t << " f " << f << " vs " << factors[j];
+          EXPECT_LE(c_mine, c_other + 0.05)
+              << "trial " << trial << " trip " << t << " f " << f << " vs " << factors[j];
           differing += std::abs(mine.length - other.length) > 1e-6 ? 1 : 0;
         }
       }

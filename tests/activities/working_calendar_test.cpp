@@ -14,7 +14,9 @@ using std::chrono::days;
 using std::chrono::sys_days;
 
 std::int64_t date(int y, unsigned m, unsigned d) {
-  return sys_days{std::chrono::year{y} / std::chrono::month{m} / std::chrono::day{d}}.time_since_epoch().count();
+  return sys_days{std::chrono::year{y} / std::chrono::month{m} / std::chrono::day{d}}
+      .time_since_epoch()
+      .count();
 }
 
 constexpr int H = 3600;
@@ -84,7 +86,9 @@ bool brute_working(const CalendarSpec& s, std::int64_t m) {
   return in;
 }
 
-int rand_minute(std::mt19937_64& g, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(g); }
+int rand_minute(std::mt19937_64& g, int lo, int hi) {
+  return std::uniform_int_distribution<int>(lo, hi)(g);
+}
 
 CalendarSpec random_spec(std::mt19937_64& g) {
   CalendarSpec s;
@@ -111,10 +115,12 @@ CalendarSpec random_spec(std::mt19937_64& g) {
     }
     // Breaks could take every span away; the loader rejects that, so do the oracle.
     bool left = false;
-    for (std::int64_t m = 0; m < 7 * 1440 && !left; ++m) left = brute_working({s.start_day, 0, s.week, s.breaks, {}, {}}, m);
+    for (std::int64_t m = 0; m < 7 * 1440 && !left; ++m)
+      left = brute_working({s.start_day, 0, s.week, s.breaks, {}, {}}, m);
     any = left;
   }
-  for (int k = rand_minute(g, 0, 6); k > 0; --k) s.holidays.push_back(s.start_day + rand_minute(g, -2, 40));
+  for (int k = rand_minute(g, 0, 6); k > 0; --k)
+    s.holidays.push_back(s.start_day + rand_minute(g, -2, 40));
   std::sort(s.holidays.begin(), s.holidays.end());
   s.holidays.erase(std::unique(s.holidays.begin(), s.holidays.end()), s.holidays.end());
   return s;
@@ -127,24 +133,28 @@ TEST(WorkingCalendar, AgreesWithAMinuteByMinuteWalkOnRandomCalendars) {
     const CalendarSpec spec = random_spec(g);
     const WorkingCalendar cal(spec);
     std::vector<char> worked(kMinutes);
-    for (std::int64_t m = 0; m < kMinutes; ++m) worked[static_cast<std::size_t>(m)] = brute_working(spec, m);
+    for (std::int64_t m = 0; m < kMinutes; ++m)
+      worked[static_cast<std::size_t>(m)] = brute_working(spec, m);
     for (int q = 0; q < 40; ++q) {
       const std::int64_t m0 = rand_minute(g, 0, 30 * 1440);
       const double t0 = 60.0 * static_cast<double>(m0);
       // next_working: the first worked minute at or after m0.
       std::int64_t m = m0;
       while (!worked[static_cast<std::size_t>(m)]) ++m;
-      ASSERT_EQ(cal.next_working(t0), 60.0 * static_cast<double>(m)) << "calendar " << c << " t " << t0;
+      ASSERT_EQ(cal.next_working(t0), 60.0 * static_cast<double>(m))
+          << "calendar " << c << " t " << t0;
       ASSERT_EQ(cal.is_working(t0), m == m0);
       // add_working of k minutes: walk until k worked minutes are counted.
       const int k = rand_minute(g, 1, 4000);
       std::int64_t end = m0;
       for (int done = 0; done < k; ++end) done += worked[static_cast<std::size_t>(end)];
-      ASSERT_EQ(cal.add_working(t0, 60.0 * k), 60.0 * static_cast<double>(end)) << "calendar " << c << " t " << t0;
+      ASSERT_EQ(cal.add_working(t0, 60.0 * k), 60.0 * static_cast<double>(end))
+          << "calendar " << c << " t " << t0;
       // working_between over a random window: the worked minutes inside it.
       const std::int64_t m1 = m0 + rand_minute(g, 0, 20 * 1440);
       double sum = 0.0;
-      for (std::int64_t x = m0; x < m1; ++x) sum += worked[static_cast<std::size_t>(x)] ? 60.0 : 0.0;
+      for (std::int64_t x = m0; x < m1; ++x)
+        sum += worked[static_cast<std::size_t>(x)] ? 60.0 : 0.0;
       ASSERT_EQ(cal.working_between(t0, 60.0 * static_cast<double>(m1)), sum) << "calendar " << c;
       // Round trip: the work added and counted back.
       ASSERT_EQ(cal.working_between(t0, cal.add_working(t0, 60.0 * k)), 60.0 * k);
@@ -180,7 +190,8 @@ TEST(WorkingCalendarZone, SpringForwardShortensTheWeekendNotTheWorkingDay) {
   EXPECT_EQ(end, 3 * 86400.0 + 8 * H);
   EXPECT_EQ(cal.wall_clock(0.0), "2026-03-27T07:00:00+01:00");
   EXPECT_EQ(cal.wall_clock(end), "2026-03-30T16:00:00+02:00");
-  EXPECT_EQ(cal.next_working(9.0 * H), 3 * 86400.0 - 1.0 * H);  // Fri 16:00 -> Mon 07:00 (05:00 UTC)
+  EXPECT_EQ(cal.next_working(9.0 * H),
+            3 * 86400.0 - 1.0 * H);  // Fri 16:00 -> Mon 07:00 (05:00 UTC)
   CalendarSpec fixed = berlin_office(date(2026, 3, 27), 7);
   fixed.time_zone.clear();
   const WorkingCalendar plain(fixed);
@@ -223,7 +234,8 @@ TEST(WorkingCalendarZone, ADayAcrossAChangeIsItsLocalHours) {
   s.week[6] = {{2 * H + 600, 2 * H + 2400}, {4 * H, 5 * H}};
   const WorkingCalendar skipped(s);
   EXPECT_EQ(skipped.working_between(0.0, 86400.0), 1.0 * H);
-  EXPECT_EQ(skipped.next_working(0.0), 3.0 * H);  // 04:00 +02:00 is 02:00 UTC, 3 h after 00:00 +01:00
+  EXPECT_EQ(skipped.next_working(0.0),
+            3.0 * H);  // 04:00 +02:00 is 02:00 UTC, 3 h after 00:00 +01:00
 }
 
 TEST(WorkingCalendarZone, DefectsNameTheZoneOrTheStart) {
@@ -245,7 +257,11 @@ std::int64_t eu_offset(std::int64_t u) {
   using namespace std::chrono;
   const year y = year_month_day{floor<days>(sys_seconds{seconds{u}})}.year();
   const auto change = [&](month m) {
-    return (sys_days{year_month_weekday_last{y, m, weekday_last{Sunday}}}.time_since_epoch().count()) * 86400 + 3600;
+    return (sys_days{year_month_weekday_last{y, m, weekday_last{Sunday}}}
+                .time_since_epoch()
+                .count()) *
+               86400 +
+           3600;
   };
   return u >= change(March) && u < change(October) ? 2 * H : H;
 }
@@ -291,14 +307,16 @@ TEST(WorkingCalendarZone, AgreesWithAMinuteByMinuteWalkAcrossChanges) {
     spec.start_day = (c % 2 ? date(2026, 3, 29) : date(2026, 10, 25)) - rand_minute(g, 0, 21);
     for (auto& h : spec.holidays) h = spec.start_day + rand_minute(g, -2, 40);
     std::sort(spec.holidays.begin(), spec.holidays.end());
-    spec.holidays.erase(std::unique(spec.holidays.begin(), spec.holidays.end()), spec.holidays.end());
+    spec.holidays.erase(std::unique(spec.holidays.begin(), spec.holidays.end()),
+                        spec.holidays.end());
     spec.time_zone = "Europe/Berlin";
     const std::int64_t local0 = spec.start_day * 86400 + spec.start_second;
     const std::int64_t utc0 = eu_offset(local0 - H) == H ? local0 - H : local0 - 2 * H;
     const WorkingCalendar cal(spec);
     std::vector<char> worked(kMinutes);
     bool any = false;
-    for (std::int64_t m = 0; m < kMinutes; ++m) any |= worked[static_cast<std::size_t>(m)] = brute_zone_working(spec, utc0, m);
+    for (std::int64_t m = 0; m < kMinutes; ++m)
+      any |= worked[static_cast<std::size_t>(m)] = brute_zone_working(spec, utc0, m);
     if (!any) continue;
     ++checked;
     for (int q = 0; q < 40; ++q) {
@@ -306,14 +324,17 @@ TEST(WorkingCalendarZone, AgreesWithAMinuteByMinuteWalkAcrossChanges) {
       const double t0 = 60.0 * static_cast<double>(m0);
       std::int64_t m = m0;
       while (!worked[static_cast<std::size_t>(m)]) ++m;
-      ASSERT_EQ(cal.next_working(t0), 60.0 * static_cast<double>(m)) << "calendar " << c << " t " << t0;
+      ASSERT_EQ(cal.next_working(t0), 60.0 * static_cast<double>(m))
+          << "calendar " << c << " t " << t0;
       const int k = rand_minute(g, 1, 3000);
       std::int64_t end = m0;
       for (int done = 0; done < k; ++end) done += worked[static_cast<std::size_t>(end)];
-      ASSERT_EQ(cal.add_working(t0, 60.0 * k), 60.0 * static_cast<double>(end)) << "calendar " << c << " t " << t0;
+      ASSERT_EQ(cal.add_working(t0, 60.0 * k), 60.0 * static_cast<double>(end))
+          << "calendar " << c << " t " << t0;
       const std::int64_t m1 = m0 + rand_minute(g, 0, 20 * 1440);
       double sum = 0.0;
-      for (std::int64_t x = m0; x < m1; ++x) sum += worked[static_cast<std::size_t>(x)] ? 60.0 : 0.0;
+      for (std::int64_t x = m0; x < m1; ++x)
+        sum += worked[static_cast<std::size_t>(x)] ? 60.0 : 0.0;
       ASSERT_EQ(cal.working_between(t0, 60.0 * static_cast<double>(m1)), sum) << "calendar " << c;
       // The wall clock's offset is the hand rule's.
       const std::int64_t off = eu_offset(utc0 + 60 * m0);

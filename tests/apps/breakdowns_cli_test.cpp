@@ -34,8 +34,9 @@ run: {replications: 2}
 TEST(BreakdownsCli, SummaryGivesBreakdownsAndRepairTimeOfFleetsThatFail) {
   const auto dir = scratch_dir("breakdowns_cli");
   std::ofstream(dir / "haul.yaml") << kHaul;
-  const auto r = run_sitesim("run " + (dir / "haul.yaml").string() + " -o " + (dir / "out").string() + " --quiet",
-                             dir.string());
+  const auto r = run_sitesim(
+      "run " + (dir / "haul.yaml").string() + " -o " + (dir / "out").string() + " --quiet",
+      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(read_file(dir / "out/summary.json"));
   EXPECT_EQ(j["makespan"]["mean"], 370.0);
@@ -44,7 +45,8 @@ TEST(BreakdownsCli, SummaryGivesBreakdownsAndRepairTimeOfFleetsThatFail) {
   EXPECT_TRUE(j["fleets"]["trucks"].contains("breakdowns_ci95"));
   EXPECT_FALSE(j["fleets"]["spare"].contains("breakdowns"));  // no breakdowns: no such figures
   EXPECT_FALSE(j["fleets"]["spare"].contains("repair_time"));
-  EXPECT_NE(read_file(dir / "out/activities.csv").find("\n0,haul,0,370,4,true,90\n"), std::string::npos);
+  EXPECT_NE(read_file(dir / "out/activities.csv").find("\n0,haul,0,370,4,true,90\n"),
+            std::string::npos);
   // The unit standing in repair on the return leg: two knots at [60, 50].
   const std::string eq = read_file(dir / "out/equipment.csv");
   EXPECT_NE(eq.find("0,trucks#1,165,60,50,"), std::string::npos) << eq;

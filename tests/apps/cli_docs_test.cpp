@@ -71,7 +71,8 @@ std::set<std::string> doc_rows(const std::string& command) {
 
 TEST(CliDocs, EveryCommandIsListedAndDocumented) {
   const auto names = commands();
-  EXPECT_EQ(names, (std::vector<std::string>{"check", "merge", "plan", "roadmap", "run", "sweep", "validate"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"check", "merge", "plan", "roadmap", "run", "sweep",
+                                             "validate"}));
 }
 
 TEST(CliDocs, EveryOptionInTheHelpIsInDocsCliMdAndViceVersa) {
@@ -99,9 +100,10 @@ TEST(CliVersion, IsTheVersionSummaryJsonRecords) {
   const auto v = run_sitesim("--version", dir.string());
   ASSERT_EQ(v.exit_code, 0);
   ASSERT_EQ(v.out.rfind("sitesim ", 0), 0u) << v.out;
-  const auto r = run_sitesim("run " + source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml") +
-                                 " --no-report -q -o " + (dir / "out").string(),
-                             dir.string());
+  const auto r = run_sitesim(
+      "run " + source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml") +
+          " --no-report -q -o " + (dir / "out").string(),
+      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(read_file(dir / "out/summary.json"));
   EXPECT_EQ(v.out, "sitesim " + j["sitesim_version"].get<std::string>() + "\n");
@@ -116,8 +118,9 @@ class CliUsageError : public ::testing::TestWithParam<Usage> {};
 
 TEST_P(CliUsageError, IsOneLineThenTheUsageLineAndExitTwo) {
   const auto dir = scratch_dir("usage");
-  const std::string args = std::regex_replace(GetParam().args, std::regex("SCENARIO"),
-                                              source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml"));
+  const std::string args = std::regex_replace(
+      GetParam().args, std::regex("SCENARIO"),
+      source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml"));
   const auto r = run_sitesim(args, dir.string());
   EXPECT_EQ(r.exit_code, 2) << args;
   const auto nl = r.err.find('\n');
@@ -130,16 +133,20 @@ TEST_P(CliUsageError, IsOneLineThenTheUsageLineAndExitTwo) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliUsageError,
-    ::testing::Values(Usage{"run SCENARIO --bogus", "sitesim run: error: unknown option '--bogus'"},
-                      Usage{"run SCENARIO --seed", "sitesim run: error: option --seed needs a value"},
-                      Usage{"run SCENARIO --quiet=3", "sitesim run: error: option --quiet is a switch and takes no value"},
-                      Usage{"run SCENARIO --jobs zero", "sitesim run: error: --jobs expects an integer (got 'zero')"},
-                      Usage{"run SCENARIO --seed -1", "sitesim run: error: --seed must be at least 0 (got -1)"},
-                      Usage{"run SCENARIO --output=", "sitesim run: error: --output expects a path (got an empty one)"},
-                      Usage{"run", "sitesim run: error: expected exactly one scenario file"},
-                      Usage{"plan SCENARIO --json", "sitesim plan: error: option --json needs a value"},
-                      Usage{"sweep SCENARIO --set", "sitesim sweep: error: option --set needs a value"},
-                      Usage{"validate", "sitesim validate: error: no scenario file given"}));
+    ::testing::Values(
+        Usage{"run SCENARIO --bogus", "sitesim run: error: unknown option '--bogus'"},
+        Usage{"run SCENARIO --seed", "sitesim run: error: option --seed needs a value"},
+        Usage{"run SCENARIO --quiet=3",
+              "sitesim run: error: option --quiet is a switch and takes no value"},
+        Usage{"run SCENARIO --jobs zero",
+              "sitesim run: error: --jobs expects an integer (got 'zero')"},
+        Usage{"run SCENARIO --seed -1", "sitesim run: error: --seed must be at least 0 (got -1)"},
+        Usage{"run SCENARIO --output=",
+              "sitesim run: error: --output expects a path (got an empty one)"},
+        Usage{"run", "sitesim run: error: expected exactly one scenario file"},
+        Usage{"plan SCENARIO --json", "sitesim plan: error: option --json needs a value"},
+        Usage{"sweep SCENARIO --set", "sitesim sweep: error: option --set needs a value"},
+        Usage{"validate", "sitesim validate: error: no scenario file given"}));
 
 TEST(CliUsage, AnUnknownCommandListsTheCommands) {
   const auto dir = scratch_dir("unknown");
@@ -152,8 +159,10 @@ TEST(CliUsage, AnUnknownCommandListsTheCommands) {
 TEST(CliUsage, TheLastValueOfARepeatedOptionCounts) {
   const auto dir = scratch_dir("repeat");
   const std::string sc = source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml");
-  const auto a = run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "a.json").string(), dir.string());
-  const auto b = run_sitesim("plan " + sc + " --trip 99 --trip 0 --json=" + (dir / "b.json").string(), dir.string());
+  const auto a =
+      run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "a.json").string(), dir.string());
+  const auto b = run_sitesim(
+      "plan " + sc + " --trip 99 --trip 0 --json=" + (dir / "b.json").string(), dir.string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(read_file(dir / "a.json"), read_file(dir / "b.json"));

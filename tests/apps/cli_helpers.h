@@ -21,7 +21,9 @@ struct CommandResult {
 };
 
 inline std::string sitesim_binary() { return std::string(SITESIM_BINARY_DIR) + "/bin/sitesim"; }
-inline std::string source_path(const std::string& rel) { return std::string(SITESIM_SOURCE_DIR) + "/" + rel; }
+inline std::string source_path(const std::string& rel) {
+  return std::string(SITESIM_SOURCE_DIR) + "/" + rel;
+}
 
 inline std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

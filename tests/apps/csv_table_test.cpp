@@ -40,7 +40,13 @@ TEST(CsvTable, RowsReadBackIntoTheirColumns) {
     std::string out;
     const std::string id = ids[rng() % ids.size()];
     const double x = static_cast<double>(rng() % 1000) / 8.0;
-    t.row(out).text("id", id).number("x", x).boolean("ok", i % 2 == 0).integer("n", i).optional("maybe", std::nullopt).end();
+    t.row(out)
+        .text("id", id)
+        .number("x", x)
+        .boolean("ok", i % 2 == 0)
+        .integer("n", i)
+        .optional("maybe", std::nullopt)
+        .end();
     ASSERT_EQ(out.back(), '\n');
     const auto cells = split(out.substr(0, out.size() - 1));
     ASSERT_EQ(cells.size(), t.columns().size()) << out;
@@ -55,9 +61,10 @@ TEST(CsvTable, RowsReadBackIntoTheirColumns) {
 TEST(CsvTable, AMisplacedMissingOrExtraCellThrows) {
   const CsvTable t({"a", "b"});
   std::string out;
-  EXPECT_THROW(t.row(out).integer("b", 1), std::logic_error);             // out of order
-  EXPECT_THROW(t.row(out).integer("a", 1).end(), std::logic_error);       // missing b
-  EXPECT_THROW(t.row(out).integer("a", 1).integer("b", 2).integer("c", 3), std::logic_error);  // extra
+  EXPECT_THROW(t.row(out).integer("b", 1), std::logic_error);        // out of order
+  EXPECT_THROW(t.row(out).integer("a", 1).end(), std::logic_error);  // missing b
+  EXPECT_THROW(t.row(out).integer("a", 1).integer("b", 2).integer("c", 3),
+               std::logic_error);  // extra
   out.clear();
   t.row(out).integer("a", 1).integer("b", 2).end();
   EXPECT_EQ(out, "1,2\n");

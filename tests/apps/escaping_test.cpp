@@ -29,7 +29,8 @@ std::string hostile_scenario(const std::filesystem::path& dir) {
   // YAML double-quoted form of kPayload.
   const std::string yaml = "\"<script>alert(1)</script>&\\\"'\"";
   for (const char* key : {"name", "id"}) {
-    text = std::regex_replace(text, std::regex(std::string("(\n *-? *") + key + ": ).*"), "$1" + yaml);
+    text =
+        std::regex_replace(text, std::regex(std::string("(\n *-? *") + key + ": ).*"), "$1" + yaml);
   }
   const auto file = dir / "hostile.yaml";
   std::ofstream(file) << text;
@@ -56,7 +57,8 @@ class Escaping : public ::testing::Test {
 };
 
 TEST_F(Escaping, PlanSvgShowsEquipmentIdAsText) {
-  ASSERT_EQ(sitesim("plan " + file + " --svg " + (dir / "st.svg").string() + " --json " + (dir / "p.json").string())
+  ASSERT_EQ(sitesim("plan " + file + " --svg " + (dir / "st.svg").string() + " --json " +
+                    (dir / "p.json").string())
                 .exit_code,
             0);
   expect_no_raw_script(dir / "st.svg");
@@ -64,8 +66,8 @@ TEST_F(Escaping, PlanSvgShowsEquipmentIdAsText) {
 }
 
 TEST_F(Escaping, RoadmapSvgShowsObstacleIdsPointNamesAndTitleAsText) {
-  ASSERT_EQ(sitesim("roadmap " + file + " --from C --to D --svg " + (dir / "r.svg").string() + " --json " +
-                    (dir / "r.json").string())
+  ASSERT_EQ(sitesim("roadmap " + file + " --from C --to D --svg " + (dir / "r.svg").string() +
+                    " --json " + (dir / "r.json").string())
                 .exit_code,
             0);
   expect_no_raw_script(dir / "r.svg");
@@ -79,12 +81,13 @@ TEST_F(Escaping, ReportHtmlKeepsNamesInsideItsOwnScriptElements) {
   expect_no_raw_script(dir / "run" / "report.html", 2);  // the data block and the page's script
   EXPECT_NE(page.find("<title>sitesim report: " + kEscaped + "</title>"), std::string::npos);
   // Inside the JSON data block, < > & are \u escapes: "</script>" cannot end it.
-  EXPECT_NE(page.find("\\u003cscript\\u003ealert(1)\\u003c/script\\u003e\\u0026"), std::string::npos);
+  EXPECT_NE(page.find("\\u003cscript\\u003ealert(1)\\u003c/script\\u003e\\u0026"),
+            std::string::npos);
 }
 
 TEST_F(Escaping, SweepSvgAndPageShowTheScenarioNameAsText) {
-  ASSERT_EQ(sitesim("sweep " + file + " --set run.seed=1,2 --replications 1 -o " + (dir / "sw").string() +
-                    " --quiet")
+  ASSERT_EQ(sitesim("sweep " + file + " --set run.seed=1,2 --replications 1 -o " +
+                    (dir / "sw").string() + " --quiet")
                 .exit_code,
             0);
   expect_no_raw_script(dir / "sw" / "sweep.svg");
@@ -97,7 +100,8 @@ TEST_F(Escaping, JunitXmlShowsFileNamesAndMessagesAsText) {
   std::filesystem::create_directories(suite);
   std::string text = read_file(file) + "expect:\n  trips.count: 7\n";
   std::ofstream(suite / (kPayload.substr(0, 17) + ".yaml")) << text;  // "<script>alert(1)<"
-  const auto r = sitesim("check " + suite.string() + " --quiet --junit " + (dir / "j.xml").string());
+  const auto r =
+      sitesim("check " + suite.string() + " --quiet --junit " + (dir / "j.xml").string());
   ASSERT_EQ(r.exit_code, 1) << r.err;
   expect_no_raw_script(dir / "j.xml");
   EXPECT_NE(read_file(dir / "j.xml").find("&lt;script&gt;alert(1)&lt;.yaml"), std::string::npos);

@@ -13,8 +13,8 @@ namespace sitesim::test {
 namespace {
 
 std::vector<std::string> shipped() {
-  return {"earthmoving.yaml", "building-project.yaml", "paper/site.yaml", "paper/case-study.yaml",
-          "paper/case-study-r15.yaml", "flagship.yaml"};
+  return {"earthmoving.yaml",      "building-project.yaml",     "paper/site.yaml",
+          "paper/case-study.yaml", "paper/case-study-r15.yaml", "flagship.yaml"};
 }
 
 std::string golden_name(std::string rel, const std::string& file = "summary.json") {
@@ -27,22 +27,25 @@ class Golden : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Golden, RunReproducesTheRecordedSummary) {
   const auto dir = scratch_dir("golden");
-  const auto r = run_sitesim("run " + source_path("scenarios/" + GetParam()) + " --quiet --no-report -o " +
-                                 (dir / "out").string(),
+  const auto r = run_sitesim("run " + source_path("scenarios/" + GetParam()) +
+                                 " --quiet --no-report -o " + (dir / "out").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const char* update = std::getenv("SITESIM_UPDATE_GOLDEN");
   for (const std::string file : {"summary.json", "trajectories.csv", "equipment.csv"}) {
     const std::string got = read_file(dir / "out" / file);
-    const auto golden = std::filesystem::path(source_path("tests/golden")) / golden_name(GetParam(), file);
+    const auto golden =
+        std::filesystem::path(source_path("tests/golden")) / golden_name(GetParam(), file);
     if (update && std::string(update) == "1") {
       std::ofstream(golden, std::ios::binary) << got;
       continue;
     }
-    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing; run with SITESIM_UPDATE_GOLDEN=1";
+    ASSERT_TRUE(std::filesystem::exists(golden))
+        << golden << " is missing; run with SITESIM_UPDATE_GOLDEN=1";
     EXPECT_EQ(got, read_file(golden)) << file << " of " << GetParam() << " changed";
   }
-  if (update && std::string(update) == "1") GTEST_SKIP() << "regenerated the goldens of " << GetParam();
+  if (update && std::string(update) == "1")
+    GTEST_SKIP() << "regenerated the goldens of " << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Golden, ::testing::ValuesIn(shipped()),
@@ -57,7 +60,8 @@ TEST(Golden, EveryShippedTopLevelScenarioHasAGolden) {
   for (const auto& e : std::filesystem::directory_iterator(source_path("scenarios"))) {
     if (e.path().extension() != ".yaml") continue;
     const auto list = shipped();
-    EXPECT_NE(std::find(list.begin(), list.end(), e.path().filename().string()), list.end()) << e.path();
+    EXPECT_NE(std::find(list.begin(), list.end(), e.path().filename().string()), list.end())
+        << e.path();
   }
 }
 

@@ -15,24 +15,31 @@ namespace sitesim::test {
 namespace {
 
 const std::string kScenario = source_path("scenarios/suites/regression/fleet_finite_source.yaml");
-const std::string kSweep = " --set fleets.trucks.count=1..2 --set resources.loader.capacity=1,2 --replications 2 -q";
+const std::string kSweep =
+    " --set fleets.trucks.count=1..2 --set resources.loader.capacity=1,2 --replications 2 -q";
 
-void run_shards(const std::filesystem::path& dir, const std::string& scenario, const std::string& sweep, int n) {
+void run_shards(const std::filesystem::path& dir, const std::string& scenario,
+                const std::string& sweep, int n) {
   for (int k = 1; k <= n; ++k) {
-    const auto r = run_sitesim("sweep " + scenario + sweep + " --shard " + std::to_string(k) + "/" + std::to_string(n) +
-                                   " -o " + (dir / ("shard" + std::to_string(k))).string(),
-                               dir.string());
+    const auto r =
+        run_sitesim("sweep " + scenario + sweep + " --shard " + std::to_string(k) + "/" +
+                        std::to_string(n) + " -o " + (dir / ("shard" + std::to_string(k))).string(),
+                    dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
 }
 
 TEST(Merge, ThreeShardsGiveTheUnshardedSweepByteForByte) {
   const auto dir = scratch_dir("merge_bytes");
-  ASSERT_EQ(run_sitesim("sweep " + kScenario + kSweep + " -o " + (dir / "whole").string(), dir.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_sitesim("sweep " + kScenario + kSweep + " -o " + (dir / "whole").string(), dir.string())
+          .exit_code,
+      0);
   run_shards(dir, kScenario, kSweep, 3);
-  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " " +
-                                 (dir / "shard3").string() + " -o " + (dir / "merged").string(),
-                             dir.string());
+  const auto r =
+      run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " " +
+                      (dir / "shard3").string() + " -o " + (dir / "merged").string(),
+                  dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string whole = read_file(dir / "whole/sweep.csv");
   ASSERT_FALSE(whole.empty());
@@ -43,15 +50,17 @@ TEST(Merge, ThreeShardsGiveTheUnshardedSweepByteForByte) {
   // The shards hold disjoint slices: 3 + 3 + 2 of the 8 runs.
   std::size_t files = 0;
   for (int k = 1; k <= 3; ++k)
-    for (const auto& e : std::filesystem::directory_iterator(dir / ("shard" + std::to_string(k)) / "runs")) files += e.is_regular_file();
+    for (const auto& e :
+         std::filesystem::directory_iterator(dir / ("shard" + std::to_string(k)) / "runs"))
+      files += e.is_regular_file();
   EXPECT_EQ(files, 8u);
 }
 
 TEST(Merge, MissingShardIsAnErrorListingTheRuns) {
   const auto dir = scratch_dir("merge_missing");
   run_shards(dir, kScenario, kSweep, 3);
-  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard3").string() + " -o " +
-                                 (dir / "merged").string(),
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " +
+                                 (dir / "shard3").string() + " -o " + (dir / "merged").string(),
                              dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("3 of 8 runs are missing (run 1, 4, 7)"), std::string::npos) << r.err;
@@ -61,25 +70,36 @@ TEST(Merge, MissingShardIsAnErrorListingTheRuns) {
 TEST(Merge, ShardsOfDifferentSweepsAreRefused) {
   const auto dir = scratch_dir("merge_sweeps");
   run_shards(dir, kScenario, kSweep, 2);
-  const std::string other = " --set fleets.trucks.count=1..3 --set resources.loader.capacity=1,2 --replications 2 -q";
-  ASSERT_EQ(run_sitesim("sweep " + kScenario + other + " --shard 2/2 -o " + (dir / "other").string(), dir.string())
-                .exit_code, 0);
-  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "other").string() + " -o " +
-                                 (dir / "merged").string(),
+  const std::string other =
+      " --set fleets.trucks.count=1..3 --set resources.loader.capacity=1,2 --replications 2 -q";
+  ASSERT_EQ(
+      run_sitesim("sweep " + kScenario + other + " --shard 2/2 -o " + (dir / "other").string(),
+                  dir.string())
+          .exit_code,
+      0);
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "other").string() +
+                                 " -o " + (dir / "merged").string(),
                              dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot merge: the runs belong to different sweeps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot merge: the runs belong to different sweeps"), std::string::npos)
+      << r.err;
 }
 
 TEST(Merge, ShardsOfDifferentScenarioVersionsAreRefused) {
   const auto dir = scratch_dir("merge_versions");
   const auto copy = dir / "scenario.yaml";
   std::filesystem::copy_file(kScenario, copy);
-  ASSERT_EQ(run_sitesim("sweep " + copy.string() + kSweep + " --shard 1/2 -o " + (dir / "a").string(), dir.string())
-                .exit_code, 0);
+  ASSERT_EQ(
+      run_sitesim("sweep " + copy.string() + kSweep + " --shard 1/2 -o " + (dir / "a").string(),
+                  dir.string())
+          .exit_code,
+      0);
   std::ofstream(copy, std::ios::app) << "# edited after shard 1 ran\n";
-  ASSERT_EQ(run_sitesim("sweep " + copy.string() + kSweep + " --shard 2/2 -o " + (dir / "b").string(), dir.string())
-                .exit_code, 0);
+  ASSERT_EQ(
+      run_sitesim("sweep " + copy.string() + kSweep + " --shard 2/2 -o " + (dir / "b").string(),
+                  dir.string())
+          .exit_code,
+      0);
   const auto r = run_sitesim("merge " + (dir / "a").string() + " " + (dir / "b").string() + " -o " +
                                  (dir / "merged").string(),
                              dir.string());
@@ -98,8 +118,8 @@ TEST(Merge, RunsOfAnotherSitesimVersionAreRefused) {
     text.replace(at, std::string("\"version\": \"").size(), "\"version\": \"9.9.9-");
     std::ofstream(e.path(), std::ios::binary | std::ios::trunc) << text;
   }
-  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " -o " +
-                                 (dir / "merged").string(),
+  const auto r = run_sitesim("merge " + (dir / "shard1").string() + " " +
+                                 (dir / "shard2").string() + " -o " + (dir / "merged").string(),
                              dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("different sitesim versions"), std::string::npos) << r.err;
@@ -111,7 +131,8 @@ TEST(Merge, RunsOfAnotherSitesimVersionAreRefused) {
 template <class Edit>
 std::filesystem::path edit_first_record(const std::filesystem::path& dir, Edit edit) {
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir / "shard2/runs")) files.push_back(e.path());
+  for (const auto& e : std::filesystem::directory_iterator(dir / "shard2/runs"))
+    files.push_back(e.path());
   std::sort(files.begin(), files.end());
   const auto file = files.front();
   nlohmann::json j = nlohmann::json::parse(read_file(file));
@@ -127,8 +148,8 @@ std::filesystem::path edit_first_record(const std::filesystem::path& dir, Edit e
 }
 
 CommandResult merge_two(const std::filesystem::path& dir) {
-  return run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " -o " +
-                         (dir / "merged").string(),
+  return run_sitesim("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() +
+                         " -o " + (dir / "merged").string(),
                      dir.string());
 }
 
@@ -138,7 +159,8 @@ TEST(Merge, RecordWithAMetricMissingIsRefused) {
   const auto file = edit_first_record(dir, [](cli::RunRecord& r) { r.metrics.erase("makespan"); });
   const auto r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(file.string() + " does not report the metrics of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file.string() + " does not report the metrics of"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("(missing 'makespan')"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "merged/sweep.csv"));
 }
@@ -159,8 +181,14 @@ TEST(Merge, ResignedRecordsThatDoNotFitTheSweepAreRefused) {
     std::string message;
   };
   const std::vector<Case> cases{
-      {[](cli::RunRecord& r) { r.index = 0; r.variant = 0; r.replication = 0; }, "run 0 has different results in"},
-      {[](cli::RunRecord& r) { r.index = 99; }, "run 99 does not fit its sweep (8 runs, 2 replications)"},
+      {[](cli::RunRecord& r) {
+         r.index = 0;
+         r.variant = 0;
+         r.replication = 0;
+       },
+       "run 0 has different results in"},
+      {[](cli::RunRecord& r) { r.index = 99; },
+       "run 99 does not fit its sweep (8 runs, 2 replications)"},
       {[](cli::RunRecord& r) { r.values.assign(r.values.size(), "7"); },
        "names swept values that are not those of its variant"},
   };
@@ -182,7 +210,9 @@ TEST(Merge, HandEditedNumberIsCaughtByTheChecksum) {
   });
   const auto r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(file.string() + ": the record's figures do not match its checksum"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ": the record's figures do not match its checksum"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(Merge, NumberNoDoubleHoldsNamesTheFileNotTheJsonLibrary) {
@@ -197,7 +227,9 @@ TEST(Merge, NumberNoDoubleHoldsNamesTheFileNotTheJsonLibrary) {
   std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
   const auto r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(file.string() + ": not a valid run record (number overflow"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ": not a valid run record (number overflow"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
 }
 
@@ -209,19 +241,23 @@ TEST(Merge, FifoOrDanglingLinkNamedLikeARecordIsReported) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   auto r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(fifo.string() + ": a run record must be a regular file, not a FIFO (named pipe)"), std::string::npos)
+  EXPECT_NE(
+      r.err.find(fifo.string() + ": a run record must be a regular file, not a FIFO (named pipe)"),
+      std::string::npos)
       << r.err;
   std::filesystem::remove(fifo);
   std::filesystem::create_symlink(dir / "nowhere.json", fifo);
   r = merge_two(dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("must be a regular file, not a dangling symbolic link"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("must be a regular file, not a dangling symbolic link"), std::string::npos)
+      << r.err;
 }
 
 TEST(Merge, DirectoryWithoutRunsIsAnError) {
   const auto dir = scratch_dir("merge_empty");
   std::filesystem::create_directories(dir / "nothing");
-  const auto r = run_sitesim("merge " + (dir / "nothing").string() + " -o " + (dir / "merged").string(), dir.string());
+  const auto r = run_sitesim(
+      "merge " + (dir / "nothing").string() + " -o " + (dir / "merged").string(), dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no run files (run-*.json) found"), std::string::npos) << r.err;
 }

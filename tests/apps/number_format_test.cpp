@@ -51,8 +51,9 @@ void check_policy(double v) {
   const double back = std::strtod(text.c_str(), nullptr);
   const double want = printf_rounded(v);
   ASSERT_EQ(round_significant(v), want) << v;
-  ASSERT_EQ(back, want) << v << " -> " << text;                 // reads back as the rounded value
-  ASSERT_EQ(digits_in(text), shortest_digits(want)) << v << " -> " << text;  // and is the shortest such
+  ASSERT_EQ(back, want) << v << " -> " << text;  // reads back as the rounded value
+  ASSERT_EQ(digits_in(text), shortest_digits(want))
+      << v << " -> " << text;  // and is the shortest such
   ASSERT_LE(digits_in(text), 15) << text;
   ASSERT_EQ(format_number(back), text) << v;  // written again, unchanged
 }
@@ -89,7 +90,8 @@ TEST(NumberFormat, SumsOfDecimalsPrintWithoutNoise) {
   EXPECT_EQ(format_number(2.0 / 3.0), "0.666666666666667");
   EXPECT_EQ(format_number(0.1), "0.1");
   EXPECT_EQ(format_number(14400), "14400");
-  EXPECT_EQ(format_number(123456789012345678.0), "123456789012346000");  // shorter than 1.23456789012346e+17
+  EXPECT_EQ(format_number(123456789012345678.0),
+            "123456789012346000");  // shorter than 1.23456789012346e+17
   EXPECT_EQ(format_number(56113299888348798976.0), "5.61132998883488e+19");
   EXPECT_EQ(format_number(999999999999999.9), "1e+15");
 }

@@ -18,7 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kCrossing = source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml");
+const std::string kCrossing =
+    source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml");
 
 // Runs a shell command line (a time limit guards against a write that blocks).
 int shell(const std::string& cmd) {
@@ -46,7 +47,9 @@ TEST(OutputFiles, JsonToDevNullIsNotReplaced) {
   const std::string null = dev_null_target(dir);
   const struct stat before = stat_of(null);
   ASSERT_TRUE(S_ISCHR(before.st_mode));
-  const auto r = run_sitesim("plan " + kCrossing + " --json " + null + " --svg " + (dir / "st.svg").string(), dir.string());
+  const auto r =
+      run_sitesim("plan " + kCrossing + " --json " + null + " --svg " + (dir / "st.svg").string(),
+                  dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const struct stat after = stat_of(null);
   EXPECT_TRUE(S_ISCHR(after.st_mode));
@@ -61,7 +64,8 @@ TEST(OutputFiles, PlantedSymlinkToACharacterDeviceIsNotWrittenThrough) {
   const auto dir = scratch_dir("link-to-tty");
   const std::string device = dev_null_target(dir);  // stands for a terminal such as /dev/tty1
   fs::create_symlink(device, dir / "out.json");
-  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "out.json").string(), dir.string());
+  const auto r =
+      run_sitesim("plan " + kCrossing + " --json " + (dir / "out.json").string(), dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("cannot write " + (dir / "out.json").string() +
                        ": it is a symbolic link to a character device (not followed)"),
@@ -74,21 +78,26 @@ TEST(OutputFiles, DevStdoutIntoAPipeIsRefused) {
   const auto dir = scratch_dir("dev-stdout");
   if (!fs::is_symlink("/dev/stdout")) GTEST_SKIP() << "/dev/stdout is not a symbolic link here";
   const std::string err = (dir / "err.txt").string();
-  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json /dev/stdout 2>" + err + " | cat >/dev/null; exit 0");
+  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json /dev/stdout 2>" + err +
+                       " | cat >/dev/null; exit 0");
   EXPECT_EQ(rc, 0);
-  EXPECT_NE(read_file(err).find("cannot write /dev/stdout: it is a symbolic link to an open file descriptor"),
+  EXPECT_NE(read_file(err).find(
+                "cannot write /dev/stdout: it is a symbolic link to an open file descriptor"),
             std::string::npos)
       << read_file(err);
 }
 
 TEST(OutputFiles, DevStdoutIntoAFileIsRefusedAndTheLinkStays) {
   const auto dir = scratch_dir("stdout-link");
-  fs::create_symlink("/proc/self/fd/1", dir / "stdout");  // as /dev/stdout is: replacing it would replace /dev/stdout
+  fs::create_symlink("/proc/self/fd/1",
+                     dir / "stdout");  // as /dev/stdout is: replacing it would replace /dev/stdout
   const std::string err = (dir / "err.txt").string(), out = (dir / "out.txt").string();
-  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json " + (dir / "stdout").string() + " >" + out +
-                       " 2>" + err);
+  const int rc = shell(sitesim_binary() + " plan " + kCrossing + " --json " +
+                       (dir / "stdout").string() + " >" + out + " 2>" + err);
   EXPECT_EQ(rc, 2);
-  EXPECT_NE(read_file(err).find("it is a symbolic link to an open file descriptor (/proc/self/fd/1)"), std::string::npos)
+  EXPECT_NE(
+      read_file(err).find("it is a symbolic link to an open file descriptor (/proc/self/fd/1)"),
+      std::string::npos)
       << read_file(err);
   EXPECT_TRUE(fs::is_symlink(dir / "stdout"));
 }
@@ -97,18 +106,22 @@ TEST(OutputFiles, FifoTargetRefused) {
   const auto dir = scratch_dir("fifo");
   const std::string fifo = (dir / "plan.json").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-  const auto r = run_sitesim("plan " + kCrossing + " --json " + fifo, dir.string());  // no reader: would block
+  const auto r =
+      run_sitesim("plan " + kCrossing + " --json " + fifo, dir.string());  // no reader: would block
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot write " + fifo + ": it is a FIFO (named pipe)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot write " + fifo + ": it is a FIFO (named pipe)"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(S_ISFIFO(stat_of(fifo).st_mode));
 }
 
 TEST(OutputFiles, DirectoryTargetRefused) {
   const auto dir = scratch_dir("dir-target");
   fs::create_directories(dir / "p.json");
-  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "p.json").string(), dir.string());
+  const auto r =
+      run_sitesim("plan " + kCrossing + " --json " + (dir / "p.json").string(), dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot write " + (dir / "p.json").string() + ": it is a directory"), std::string::npos)
+  EXPECT_NE(r.err.find("cannot write " + (dir / "p.json").string() + ": it is a directory"),
+            std::string::npos)
       << r.err;
 }
 
@@ -117,7 +130,9 @@ TEST(OutputFiles, PathEndingInSlashIsRefusedWithoutCreatingIt) {
   const std::string target = (dir / "new").string() + "/";
   const auto r = run_sitesim("plan " + kCrossing + " --json " + target, dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot write " + target + ": expected a file name, not a directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot write " + target + ": expected a file name, not a directory"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir / "new"));
 }
 
@@ -138,7 +153,8 @@ TEST(OutputFiles, EmptyOutputDirRejected) {
   for (const auto& c : cases) {
     const auto r = run_sitesim(c, dir.string());
     EXPECT_EQ(r.exit_code, 2) << c;
-    EXPECT_NE(r.err.find("expects a path (got an empty one)"), std::string::npos) << c << "\n" << r.err;
+    EXPECT_NE(r.err.find("expects a path (got an empty one)"), std::string::npos) << c << "\n"
+                                                                                  << r.err;
     EXPECT_NE(r.err.find("usage: "), std::string::npos) << c;
   }
   EXPECT_FALSE(fs::exists(dir / "p.json"));  // refused before anything was written
@@ -148,8 +164,8 @@ TEST(OutputFiles, PlantedSymlinkAtTempNameNotFollowed) {
   const auto dir = scratch_dir("planted");
   std::ofstream(dir / "victim.txt") << "keep";
   // exec keeps the pid: the link sits at the name an older sitesim used for its temporary file.
-  const int rc = shell("cd " + dir.string() + " && ln -s victim.txt out.json.tmp.$$ && exec " + sitesim_binary() +
-                       " plan " + kCrossing + " --json out.json >/dev/null");
+  const int rc = shell("cd " + dir.string() + " && ln -s victim.txt out.json.tmp.$$ && exec " +
+                       sitesim_binary() + " plan " + kCrossing + " --json out.json >/dev/null");
   EXPECT_EQ(rc, 0);
   EXPECT_EQ(read_file(dir / "victim.txt"), "keep");
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "out.json")));
@@ -160,7 +176,8 @@ TEST(OutputFiles, SymlinkAtTargetIsReplacedNotFollowed) {
   const auto dir = scratch_dir("link-target");
   std::ofstream(dir / "victim.txt") << "keep";
   fs::create_symlink("victim.txt", dir / "out.json");
-  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "out.json").string(), dir.string());
+  const auto r =
+      run_sitesim("plan " + kCrossing + " --json " + (dir / "out.json").string(), dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_file(dir / "victim.txt"), "keep");
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "out.json")));
@@ -170,8 +187,8 @@ TEST(OutputFiles, ReplacedFileKeepsItsPermissionsAndNewFilesGetTheUmasks) {
   const auto dir = scratch_dir("modes");
   std::ofstream(dir / "old.json") << "{}";
   fs::permissions(dir / "old.json", fs::perms(0640));
-  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "old.json").string() + " --svg " +
-                                 (dir / "new.svg").string(),
+  const auto r = run_sitesim("plan " + kCrossing + " --json " + (dir / "old.json").string() +
+                                 " --svg " + (dir / "new.svg").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(stat_of((dir / "old.json").string()).st_mode & 07777, 0640u);
@@ -187,7 +204,8 @@ TEST(OutputFiles, UnwritableDirSaysPermissionDenied) {
   const std::string target = (dir / "ro" / "plan.json").string();
   // As root permissions do not bind: run as nobody (setpriv), with stdout/stderr to world-writable files.
   fs::permissions(dir, fs::perms(0777));
-  const std::string as = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  const std::string as =
+      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
   if (!as.empty() && shell(as + "true") != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
   const int rc = shell(as + sitesim_binary() + " plan " + kCrossing + " --json " + target + " >" +
                        (dir / "out.txt").string() + " 2>" + (dir / "err.txt").string());
@@ -203,7 +221,8 @@ TEST(OutputFiles, FullDeviceSaysNoSpaceLeft) {
   if (!fs::is_character_file("/dev/full")) GTEST_SKIP() << "no /dev/full";
   const auto r = run_sitesim("plan " + kCrossing + " --json /dev/full", dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot write /dev/full: No space left on device"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot write /dev/full: No space left on device"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(fs::is_character_file("/dev/full"));
 }
 
@@ -227,13 +246,16 @@ TEST(CheckSpecialEntries, FifoAndDanglingSymlinkAreReportedNotSkipped) {
   ASSERT_EQ(::mkfifo((suite / "notes").c_str(), 0644), 0);
   const auto r = run_sitesim("check " + suite.string() + " --quiet", dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find((suite / "pipe.yaml").string() + ": error: not a scenario file: it is a FIFO (named pipe)"),
+  EXPECT_NE(r.err.find((suite / "pipe.yaml").string() +
+                       ": error: not a scenario file: it is a FIFO (named pipe)"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find((suite / "gone.yaml").string() + ": error: not a scenario file: it is a dangling symbolic link"),
+  EXPECT_NE(r.err.find((suite / "gone.yaml").string() +
+                       ": error: not a scenario file: it is a dangling symbolic link"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("sitesim check: warning: " + (suite / "notes").string() + ": skipped: it is a FIFO"),
+  EXPECT_NE(r.err.find("sitesim check: warning: " + (suite / "notes").string() +
+                       ": skipped: it is a FIFO"),
             std::string::npos)
       << r.err;
 }
@@ -259,7 +281,10 @@ fs::path hostile_text_scenario(const fs::path& dir) {
 TEST(CsvInjection, FormulaIdsArePrefixedWithAQuote) {
   const auto dir = scratch_dir("csv-formula");
   const auto file = hostile_text_scenario(dir);
-  ASSERT_EQ(run_sitesim("run " + file.string() + " -o " + (dir / "out").string() + " --quiet", dir.string()).exit_code, 0);
+  ASSERT_EQ(run_sitesim("run " + file.string() + " -o " + (dir / "out").string() + " --quiet",
+                        dir.string())
+                .exit_code,
+            0);
   const std::string trips = read_file(dir / "out" / "trips.csv");
   EXPECT_NE(trips.find(",\"'+HYPERLINK(\"\"http://x\"\")\","), std::string::npos) << trips;
   EXPECT_NE(read_file(dir / "out" / "conflicts.csv").find(",\"'+HYPERLINK("), std::string::npos);
@@ -292,7 +317,8 @@ TEST(CsvInjection, TraceLabelsWithQuotesStayOneCell) {
   for (auto at = text.find("id: excavate"); at != std::string::npos; at = text.find("id: excavate"))
     text.replace(at, 12, "id: '+dig\"deep'");
   std::ofstream(dir / "s.yaml") << text;
-  ASSERT_EQ(run_sitesim("run " + (dir / "s.yaml").string() + " -o " + (dir / "out").string() + " --trace --quiet",
+  ASSERT_EQ(run_sitesim("run " + (dir / "s.yaml").string() + " -o " + (dir / "out").string() +
+                            " --trace --quiet",
                         dir.string())
                 .exit_code,
             0);
@@ -312,9 +338,11 @@ TEST(CsvInjection, TraceLabelsWithQuotesStayOneCell) {
 TEST(ConsoleControls, EscapeAndBellInANameAreShownEscaped) {
   const auto dir = scratch_dir("console-controls");
   const auto file = hostile_text_scenario(dir);
-  const auto r = run_sitesim("run " + file.string() + " -o " + (dir / "out").string(), dir.string());
+  const auto r =
+      run_sitesim("run " + file.string() + " -o " + (dir / "out").string(), dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("Bell\\x07 Esc\\x1b]0;retitled\\x07 CSI\\xc2\\x9b2J end"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Bell\\x07 Esc\\x1b]0;retitled\\x07 CSI\\xc2\\x9b2J end"), std::string::npos)
+      << r.out;
   for (char c : std::string("\x1b\x07")) EXPECT_EQ(r.out.find(c), std::string::npos);
   EXPECT_EQ(r.out.find("\xc2\x9b"), std::string::npos);
 }

@@ -15,7 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kScenario = source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml");
+const std::string kScenario =
+    source_path("scenarios/suites/regression/crossing_right_angle_exact.yaml");
 
 // name -> content of every file under `dir`.
 std::map<std::string, std::string> contents(const fs::path& dir) {
@@ -32,8 +33,10 @@ std::vector<std::string> names_in(const fs::path& dir) {
   return out;
 }
 
-CommandResult run_into(const fs::path& out, const fs::path& scratch, const std::string& extra = "") {
-  return run_sitesim("run " + kScenario + " -o " + out.string() + " --quiet" + extra, scratch.string());
+CommandResult run_into(const fs::path& out, const fs::path& scratch,
+                       const std::string& extra = "") {
+  return run_sitesim("run " + kScenario + " -o " + out.string() + " --quiet" + extra,
+                     scratch.string());
 }
 
 TEST(OutputSet, SecondRunReplacesTheWholeSet) {
@@ -42,10 +45,11 @@ TEST(OutputSet, SecondRunReplacesTheWholeSet) {
   ASSERT_EQ(run_into(dir / "out", dir, " --trace --seed 5").exit_code, 0);
   ASSERT_TRUE(fs::exists(dir / "out" / "events.csv"));
   ASSERT_EQ(run_into(dir / "out", dir).exit_code, 0);
-  EXPECT_EQ(contents(dir / "out"), contents(dir / "ref"));  // no events.csv left from the traced run
+  EXPECT_EQ(contents(dir / "out"),
+            contents(dir / "ref"));  // no events.csv left from the traced run
   // The lock files stay (removing a flock file races with its next opener).
-  EXPECT_EQ(names_in(dir),
-            (std::vector<std::string>{".out.sitesim-lock", ".ref.sitesim-lock", "out", "ref", "stderr.txt", "stdout.txt"}));
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{".out.sitesim-lock", ".ref.sitesim-lock",
+                                                     "out", "ref", "stderr.txt", "stdout.txt"}));
 }
 
 TEST(OutputSet, ForeignEntryInDirIsRefusedBeforeTheRun) {
@@ -54,7 +58,9 @@ TEST(OutputSet, ForeignEntryInDirIsRefusedBeforeTheRun) {
   std::ofstream(dir / "out" / "notes.txt") << "mine";
   const auto r = run_into(dir / "out", dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("it holds 'notes.txt', which this command does not write"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("it holds 'notes.txt', which this command does not write"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(names_in(dir / "out"), std::vector<std::string>{"notes.txt"});
 }
 
@@ -66,7 +72,8 @@ TEST(OutputSet, ConcurrentRunIntoSameDirIsRefused) {
   ASSERT_EQ(::flock(fd, LOCK_EX), 0);  // as a running sitesim holds it
   const auto r = run_into(dir / "out", dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find((dir / "out").string() + " is being written by another sitesim process"), std::string::npos)
+  EXPECT_NE(r.err.find((dir / "out").string() + " is being written by another sitesim process"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
   ::close(fd);  // the holder ends
@@ -75,7 +82,8 @@ TEST(OutputSet, ConcurrentRunIntoSameDirIsRefused) {
 
 TEST(OutputSet, StaleLockAndStagingLeftoversOfAKilledRunDoNotBlock) {
   const auto dir = scratch_dir("stale");
-  std::ofstream(dir / ".out.sitesim-lock") << "";  // a lock file nobody holds (its process was killed)
+  std::ofstream(dir / ".out.sitesim-lock")
+      << "";  // a lock file nobody holds (its process was killed)
   fs::create_directories(dir / "out.tmp-AbC123");
   std::ofstream(dir / "out.tmp-AbC123" / "summary.json") << "{";
   std::ofstream(dir / "out.tmp-AbC123" / ".sitesim-staging") << "";  // sitesim's marker
@@ -83,7 +91,8 @@ TEST(OutputSet, StaleLockAndStagingLeftoversOfAKilledRunDoNotBlock) {
   std::ofstream(dir / "out.old-XyZ789" / ".sitesim-staging") << "";
   const auto r = run_into(dir / "out", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{".out.sitesim-lock", "out", "stderr.txt", "stdout.txt"}));
+  EXPECT_EQ(names_in(dir),
+            (std::vector<std::string>{".out.sitesim-lock", "out", "stderr.txt", "stdout.txt"}));
 }
 
 TEST(OutputSet, UsersDirectoryNamedLikeALeftoverIsNotDeleted) {
@@ -95,7 +104,8 @@ TEST(OutputSet, UsersDirectoryNamedLikeALeftoverIsNotDeleted) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_file(dir / "out.old-backup" / "precious.txt"), "keep");
   EXPECT_TRUE(fs::is_directory(dir / "out.tmp-Ab12Cd"));
-  EXPECT_FALSE(fs::exists(dir / "out" / ".sitesim-staging"));  // the marker does not stay in the set
+  EXPECT_FALSE(
+      fs::exists(dir / "out" / ".sitesim-staging"));  // the marker does not stay in the set
 }
 
 TEST(OutputSet, OutputDirThatIsAFileLeavesNoLockFileBesideIt) {
@@ -121,13 +131,18 @@ TEST(OutputSet, UnwritableParentOfDirSaysPermissionDeniedAndWhy) {
   fs::permissions(dir / "ro" / "out", fs::perms(0777));
   fs::permissions(dir, fs::perms(0777));
   // As root permissions do not bind: run as nobody (setpriv).
-  const std::string as = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
-  if (!as.empty() && std::system((as + "true").c_str()) != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
+  const std::string as =
+      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  if (!as.empty() && std::system((as + "true").c_str()) != 0)
+    GTEST_SKIP() << "setpriv cannot drop to nobody here";
   const std::string out = (dir / "ro" / "out").string(), err = (dir / "err.txt").string();
-  const int status = std::system((as + sitesim_binary() + " run " + kScenario + " -o " + out + " --quiet 2>" + err).c_str());
+  const int status = std::system(
+      (as + sitesim_binary() + " run " + kScenario + " -o " + out + " --quiet 2>" + err).c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
   const std::string text = read_file(err);
-  EXPECT_NE(text.find("cannot write " + out + ": cannot create " + (dir / "ro" / ".out.sitesim-lock").string() + ": Permission denied (the lock and the "
+  EXPECT_NE(text.find("cannot write " + out + ": cannot create " +
+                      (dir / "ro" / ".out.sitesim-lock").string() +
+                      ": Permission denied (the lock and the "
                       "staging directory live beside DIR: its parent must be writable)"),
             std::string::npos)
       << text;
@@ -146,26 +161,31 @@ TEST(OutputSet, SymlinkedOutputDirStaysALink) {
 TEST(OutputSet, MergeIntoAShardDirectoryKeepsItsRuns) {
   const auto dir = scratch_dir("merge-into-shard");
   const std::string sweep = " --set run.seed=1,2 --replications 1 --quiet";
-  ASSERT_EQ(run_sitesim("sweep " + kScenario + sweep + " --shard 1/1 -o " + (dir / "s").string(), dir.string())
+  ASSERT_EQ(run_sitesim("sweep " + kScenario + sweep + " --shard 1/1 -o " + (dir / "s").string(),
+                        dir.string())
                 .exit_code,
             0);
   const auto runs = contents(dir / "s" / "runs");
   ASSERT_EQ(runs.size(), 2u);
   for (int i = 0; i < 2; ++i) {  // twice: the second replaces the first summary
-    const auto r = run_sitesim("merge " + (dir / "s").string() + " -o " + (dir / "s").string() + " --quiet",
-                               dir.string());
+    const auto r = run_sitesim(
+        "merge " + (dir / "s").string() + " -o " + (dir / "s").string() + " --quiet", dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_EQ(contents(dir / "s" / "runs"), runs);
-  EXPECT_EQ(names_in(dir / "s"), (std::vector<std::string>{"intervals.csv", "report.html", "runs", "sweep.csv", "sweep.svg"}));
+  EXPECT_EQ(names_in(dir / "s"), (std::vector<std::string>{"intervals.csv", "report.html", "runs",
+                                                           "sweep.csv", "sweep.svg"}));
 }
 
 TEST(OutputSet, UnshardedSweepReplacesItsRunsAsPartOfTheSet) {
   const auto dir = scratch_dir("sweep-set");
   const std::string sweep = " --replications 1 --quiet -o " + (dir / "s").string();
-  ASSERT_EQ(run_sitesim("sweep " + kScenario + " --set run.seed=1,2,3" + sweep, dir.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_sitesim("sweep " + kScenario + " --set run.seed=1,2,3" + sweep, dir.string()).exit_code,
+      0);
   ASSERT_EQ(contents(dir / "s" / "runs").size(), 3u);
-  ASSERT_EQ(run_sitesim("sweep " + kScenario + " --set run.seed=1,2" + sweep, dir.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_sitesim("sweep " + kScenario + " --set run.seed=1,2" + sweep, dir.string()).exit_code, 0);
   EXPECT_EQ(contents(dir / "s" / "runs").size(), 2u);  // no stale run-000002.json
 }
 

@@ -33,7 +33,7 @@ TEST_P(OutputSetSwap, CommitReplacesTheOldSetAndLeavesNothingBeside) {
   old_set(root / "out");
   {
     OutputSet set((root / "out").string(), {"a.csv", "b.csv"});
-    set.write("a.csv", "new a");  // b.csv is not part of the new set
+    set.write("a.csv", "new a");                            // b.csv is not part of the new set
     EXPECT_EQ(read_file(root / "out" / "a.csv"), "old a");  // readers still see the old set
     set.commit(GetParam());
   }
@@ -52,7 +52,9 @@ TEST_P(OutputSetSwap, EntryAddedToDirDuringTheRunIsNotDeletedByTheSwap) {
     set.commit(GetParam());
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("it holds 'notes.txt' (added during the run"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("it holds 'notes.txt' (added during the run"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(read_file(root / "out" / "notes.txt"), "mine");
   EXPECT_EQ(read_file(root / "out" / "a.csv"), "old a");
@@ -92,7 +94,8 @@ TEST(OutputSetUnit, WriteErrorsNameTheUsersPathNotTheStagingDir) {
     set.write("a.csv", "x");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("cannot write " + (root / "out" / "a.csv").string() + ": it is a directory", 0),
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "cannot write " + (root / "out" / "a.csv").string() + ": it is a directory", 0),
               0u)
         << e.what();
     EXPECT_EQ(std::string(e.what()).find(".tmp-"), std::string::npos) << e.what();
@@ -115,7 +118,8 @@ TEST(OutputSetUnit, CarriedEntriesSurviveTheSwap) {
 TEST(OutputSetUnit, SecondSetOnTheSameDirIsRefusedWhileTheFirstIsOpen) {
   const auto root = scratch_dir("twice");
   OutputSet first((root / "out").string(), {"a.csv"});
-  EXPECT_THROW(OutputSet((root / "out").string(), {"a.csv"}), std::runtime_error);  // flock is per open file
+  EXPECT_THROW(OutputSet((root / "out").string(), {"a.csv"}),
+               std::runtime_error);  // flock is per open file
 }
 
 }  // namespace

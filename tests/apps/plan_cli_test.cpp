@@ -46,24 +46,26 @@ std::vector<Row> read_csv(const std::filesystem::path& p) {
 double number(const std::string& cell) {
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-  EXPECT_TRUE(ec == std::errc() && ptr == cell.data() + cell.size()) << "not a number: '" << cell << "'";
+  EXPECT_TRUE(ec == std::errc() && ptr == cell.data() + cell.size())
+      << "not a number: '" << cell << "'";
   return v;
 }
 
 std::filesystem::path run_once(const std::string& scenario, const std::filesystem::path& dir,
                                const std::string& extra = "") {
-  const auto r = run_sitesim("run " + scenario + " --replications 1 --no-report --quiet " + extra + " -o " +
-                                 (dir / "run").string(),
+  const auto r = run_sitesim("run " + scenario + " --replications 1 --no-report --quiet " + extra +
+                                 " -o " + (dir / "run").string(),
                              dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return dir / "run";
 }
 
-nlohmann::json plan(const std::string& scenario, const std::string& selector, const std::filesystem::path& dir,
-                    CommandResult* result = nullptr) {
+nlohmann::json plan(const std::string& scenario, const std::string& selector,
+                    const std::filesystem::path& dir, CommandResult* result = nullptr) {
   const auto out = dir / "plan.json";
   std::filesystem::remove(out);
-  const auto r = run_sitesim("plan " + scenario + " " + selector + " --json " + out.string(), dir.string());
+  const auto r =
+      run_sitesim("plan " + scenario + " " + selector + " --json " + out.string(), dir.string());
   if (result) *result = r;
   EXPECT_EQ(r.exit_code, 0) << selector << ": " << r.err;
   if (r.exit_code != 0) return nullptr;
@@ -75,8 +77,10 @@ void expect_row(const nlohmann::json& j, const Row& row, const std::string& wher
   EXPECT_EQ(j["reason"].get<std::string>(), row.at("reason")) << where;
   EXPECT_EQ(j["worker"].get<std::string>(), row.at("worker")) << where;
   EXPECT_EQ(j["source"].get<std::string>(), row.at("source")) << where;
-  for (const char* k : {"depart", "length", "arrive", "wait", "naive_arrive", "exposure", "min_clearance"})
-    EXPECT_EQ(j[k].get<double>(), number(row.at(k))) << where << " " << k;  // the same double: the same shortest text
+  for (const char* k :
+       {"depart", "length", "arrive", "wait", "naive_arrive", "exposure", "min_clearance"})
+    EXPECT_EQ(j[k].get<double>(), number(row.at(k)))
+        << where << " " << k;  // the same double: the same shortest text
   for (const char* k : {"epoch", "alternatives", "naive_conflicts", "residual_conflicts"})
     EXPECT_EQ(std::to_string(j[k].get<long long>()), row.at(k)) << where << " " << k;
 }
@@ -106,8 +110,9 @@ TEST(PlanCli, JsonEqualsTheTripsCsvRowOfRun) {
 TEST(PlanCli, ReplicationSeedAndWorkerSelectors) {
   const auto dir = scratch_dir("plan-selectors");
   const std::string sc = source_path("scenarios/earthmoving.yaml");
-  const auto r = run_sitesim("run " + sc + " --replications 2 --seed 9 --no-report --quiet -o " + (dir / "run").string(),
-                             dir.string());
+  const auto r = run_sitesim(
+      "run " + sc + " --replications 2 --seed 9 --no-report --quiet -o " + (dir / "run").string(),
+      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<Row> second;
   for (const auto& row : read_csv(dir / "run" / "trips.csv"))
@@ -130,7 +135,8 @@ TEST(PlanCli, BadSelectorsAreUsageErrorsNamingTheRange) {
   const std::string n = std::to_string(rows.size());
   const std::string json = " --json " + (dir / "p.json").string();
   const std::vector<std::pair<std::string, std::string>> cases{
-      {"--trip " + n, "replication 0 (seed 42) has " + n + " trip(s) (0.." + std::to_string(rows.size() - 1) + ")"},
+      {"--trip " + n, "replication 0 (seed 42) has " + n + " trip(s) (0.." +
+                          std::to_string(rows.size() - 1) + ")"},
       {"--trip -1", "--trip"},
       {"--replication 100000", "replications are numbered 0..99999"},
       {"--worker nobody", "no worker 'nobody' (workers: material-supply)"},
@@ -149,8 +155,8 @@ TEST(PlanCli, BadSelectorsAreUsageErrorsNamingTheRange) {
 TEST(PlanCli, SvgShowsTheChosenPlan) {
   const auto dir = scratch_dir("plan-svg");
   const std::string sc = source_path("scenarios/paper/case-study.yaml");
-  const auto r = run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "p.json").string() + " --svg " +
-                                 (dir / "st.svg").string(),
+  const auto r = run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "p.json").string() +
+                                 " --svg " + (dir / "st.svg").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(read_file(dir / "p.json"));
@@ -166,8 +172,8 @@ TEST(PlanCli, SvgShowsTheChosenPlan) {
 TEST(PlanCli, SvgHasATitleAndClipsRegionsToThePlot) {
   const auto dir = scratch_dir("plan-svg-title");
   const std::string sc = source_path("scenarios/paper/case-study.yaml");
-  const auto r = run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "p.json").string() + " --svg " +
-                                 (dir / "st.svg").string(),
+  const auto r = run_sitesim("plan " + sc + " --trip 0 --json " + (dir / "p.json").string() +
+                                 " --svg " + (dir / "st.svg").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(read_file(dir / "p.json"));
@@ -177,16 +183,19 @@ TEST(PlanCli, SvgHasATitleAndClipsRegionsToThePlot) {
   const std::size_t t = svg.find(title);
   ASSERT_NE(t, std::string::npos);
   const std::string line = svg.substr(t, svg.find("</text>", t) - t);
-  for (const std::string& part : {std::string("Paper case study"), "trip 0 (" + j["worker"].get<std::string>() + ")",
-                                 j["status"].get<std::string>()})
+  for (const std::string& part :
+       {std::string("Paper case study"), "trip 0 (" + j["worker"].get<std::string>() + ")",
+        j["status"].get<std::string>()})
     EXPECT_NE(line.find(part), std::string::npos) << part << " in " << line;
   // The plot rectangle is the clip path; every region, box and plan line is inside the clipped group.
-  ASSERT_NE(svg.find("<clipPath id=\"plot\"><rect x=\"60\" y=\"44\" width=\"640\" height=\"480\"/></clipPath>"),
+  ASSERT_NE(svg.find("<clipPath id=\"plot\"><rect x=\"60\" y=\"44\" width=\"640\" "
+                     "height=\"480\"/></clipPath>"),
             std::string::npos);
   const std::size_t g0 = svg.find("<g clip-path=\"url(#plot)\">"), g1 = svg.find("</g>", g0);
   ASSERT_NE(g0, std::string::npos);
   std::size_t regions = 0;
-  for (const char* cls : {"class=\"region\"", "class=\"box\"", "class=\"plan\"", "class=\"naive\""}) {
+  for (const char* cls :
+       {"class=\"region\"", "class=\"box\"", "class=\"plan\"", "class=\"naive\""}) {
     for (std::size_t at = svg.find(cls); at != std::string::npos; at = svg.find(cls, at + 1)) {
       if (at > g1) {
         // Only the legend (after the plot) may draw these classes outside the group.
@@ -300,7 +309,8 @@ TEST(MotionFiles, EquipmentRecomputedForAScriptedRoute) {
     EXPECT_TRUE(std::any_of(times.begin(), times.end(), [&](double x) { return x >= hi; })) << hi;
   }
   // Between the two windows (t from about 240 to 1940) nothing is listed.
-  EXPECT_FALSE(std::any_of(times.begin(), times.end(), [](double x) { return x > 400.0 && x < 1800.0; }));
+  EXPECT_FALSE(
+      std::any_of(times.begin(), times.end(), [](double x) { return x > 400.0 && x < 1800.0; }));
 }
 
 TEST(MotionFiles, EquipmentHeadingIsKeptWhileTheBodyStands) {

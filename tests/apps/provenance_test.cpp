@@ -27,12 +27,14 @@ TEST(Provenance, Fnv1a64ReferenceVectors) {  // the published test vectors of th
 }
 
 const char* kDrawing =
-    "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n5\nA1\n8\nSITE\n90\n4\n70\n1\n10\n0\n20\n0\n10\n60\n20\n0\n10\n60\n20\n40\n"
+    "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n5\nA1\n8\nSITE\n90\n4\n70\n1\n10\n0\n20\n0\n10\n60\n20"
+    "\n0\n10\n60\n20\n40\n"
     "10\n0\n20\n40\n0\nENDSEC\n0\nEOF\n";
 
 nlohmann::json summary_of(const fs::path& scenario, const fs::path& dir) {
-  const auto r = run_sitesim("run " + scenario.string() + " -o " + (dir / "out").string() + " --quiet --no-report",
-                             dir.string());
+  const auto r = run_sitesim(
+      "run " + scenario.string() + " -o " + (dir / "out").string() + " --quiet --no-report",
+      dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
 }
@@ -40,7 +42,8 @@ nlohmann::json summary_of(const fs::path& scenario, const fs::path& dir) {
 TEST(Provenance, SummaryCarriesVersionAndHashOfScenarioAndDrawing) {
   const fs::path dir = scratch_dir("provenance");
   std::ofstream(dir / "plan.dxf", std::ios::binary) << kDrawing;
-  const std::string yaml = "sitesim: 1\nsite:\n  dxf: plan.dxf\n  scale: 1\n  layers: {boundary: SITE}\n";
+  const std::string yaml =
+      "sitesim: 1\nsite:\n  dxf: plan.dxf\n  scale: 1\n  layers: {boundary: SITE}\n";
   std::ofstream(dir / "s.yaml", std::ios::binary) << yaml;
   const auto version = run_sitesim("--version", dir.string());
   const nlohmann::json j = summary_of(dir / "s.yaml", dir);
@@ -56,8 +59,9 @@ TEST(Provenance, SummaryCarriesVersionAndHashOfScenarioAndDrawing) {
 TEST(Provenance, SweepRecordsCarryTheSameHashAndVersion) {
   const fs::path dir = scratch_dir("provenance-sweep");
   std::ofstream(dir / "plan.dxf", std::ios::binary) << kDrawing;
-  const std::string yaml = "sitesim: 1\nsite:\n  dxf: plan.dxf\n  scale: 1\n  layers: {boundary: SITE}\n"
-                           "run: {seed: 1}\n";
+  const std::string yaml =
+      "sitesim: 1\nsite:\n  dxf: plan.dxf\n  scale: 1\n  layers: {boundary: SITE}\n"
+      "run: {seed: 1}\n";
   std::ofstream(dir / "s.yaml", std::ios::binary) << yaml;
   const auto r = run_sitesim("sweep " + (dir / "s.yaml").string() + " --set run.seed=1,2 -o " +
                                  (dir / "sweep").string() + " --quiet",

@@ -24,7 +24,8 @@ struct Shipped {
 
 const Shipped& earthmoving() {
   static const Shipped s = [] {
-    Shipped out{activities::load_scenario_or_throw(test::source_path("scenarios/earthmoving.yaml")), {}};
+    Shipped out{activities::load_scenario_or_throw(test::source_path("scenarios/earthmoving.yaml")),
+                {}};
     out.result = activities::run_scenario(out.scenario);
     return out;
   }();
@@ -48,13 +49,15 @@ json embedded_data(const std::string& page) {
 TEST(ReportHtml, IsOneSelfContainedPage) {
   const std::string page = render_report_html(earthmoving().scenario, earthmoving().result);
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_EQ(count(page, "<script"), 2u);   // the data and the inline script, nothing else
+  EXPECT_EQ(count(page, "<script"), 2u);  // the data and the inline script, nothing else
   EXPECT_EQ(count(page, "<style"), 1u);
-  for (const char* banned : {" src=", "<link", "@import", "<iframe", "<img", "fetch(", "XMLHttpRequest"})
+  for (const char* banned :
+       {" src=", "<link", "@import", "<iframe", "<img", "fetch(", "XMLHttpRequest"})
     EXPECT_EQ(count(page, banned), 0u) << banned;
   // Links only to the page's own anchors; CSS url() only to in-page ids.
   const std::regex href(R"re(href\s*=\s*"([^"]*)")re");
-  for (auto it = std::sregex_iterator(page.begin(), page.end(), href); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), href); it != std::sregex_iterator();
+       ++it)
     EXPECT_EQ((*it)[1].str().rfind("#", 0), 0u) << (*it)[0].str();
   EXPECT_EQ(count(page, "url("), count(page, "url(#"));
   // The only http(s) text is the SVG namespace name, which browsers never fetch.
@@ -81,7 +84,8 @@ TEST(ReportHtml, EmbedsEveryEpochTripAndBodyOfTheShippedScenario) {
     EXPECT_EQ(d["trips"][i]["plan"].size(), rep.trips[i].plan.size());
   }
   ASSERT_EQ(d["bodies"].size(), rep.bodies.size());
-  for (std::size_t i = 0; i < rep.bodies.size(); ++i) EXPECT_EQ(d["bodies"][i]["id"], rep.bodies[i].id);
+  for (std::size_t i = 0; i < rep.bodies.size(); ++i)
+    EXPECT_EQ(d["bodies"][i]["id"], rep.bodies[i].id);
   EXPECT_EQ(d["conflicts"].size(), rep.conflicts.size());
   EXPECT_EQ(d["activities"].size(), rep.activities.size());
   EXPECT_EQ(d["thinning"]["trips_total"].get<std::size_t>(), rep.trips.size());
@@ -146,8 +150,9 @@ TEST(ReportHtml, CapsEmbeddedTripsAndKeepsTheNotableOnes) {
   EXPECT_EQ(d["thinning"]["trips_total"], s.result.replications[0].trips.size());
   for (const auto& t : s.result.replications[0].trips) {
     if (t.naive_conflicts == 0 && t.residual_conflicts == 0) continue;
-    const bool in = std::any_of(d["trips"].begin(), d["trips"].end(),
-                                [&](const json& j) { return j["index"].get<std::int64_t>() == t.index; });
+    const bool in = std::any_of(d["trips"].begin(), d["trips"].end(), [&](const json& j) {
+      return j["index"].get<std::int64_t>() == t.index;
+    });
     EXPECT_TRUE(in) << "trip " << t.index;
   }
   // The replay windows are those of the embedded trips only.
@@ -163,29 +168,35 @@ TEST(ReportHtml, StatesHowTheDataWasThinned) {
 }
 
 TEST(ReportHtml, SvgPageInlinesTheSvgWithoutItsProlog) {
-  const std::string page = render_svg_page("Trade-off <sweep>", "<?xml version=\"1.0\"?><svg><rect/></svg>");
+  const std::string page =
+      render_svg_page("Trade-off <sweep>", "<?xml version=\"1.0\"?><svg><rect/></svg>");
   EXPECT_NE(page.find("<section class=\"figure\"><svg><rect/></svg></section>"), std::string::npos);
   EXPECT_EQ(count(page, "<?xml"), 0u);
   EXPECT_NE(page.find("Trade-off &lt;sweep&gt;"), std::string::npos);
 }
 
 TEST(ReportHtml, SvgPageLeadsWithItsReadingAndEscapesIt) {
-  const std::string page = render_svg_page("t", "<svg/>", "From 1 to 8 <trucks> & more", "bars: <95%>");
+  const std::string page =
+      render_svg_page("t", "<svg/>", "From 1 to 8 <trucks> & more", "bars: <95%>");
   const std::size_t lead = page.find("<p id=\"reading\">From 1 to 8 &lt;trucks&gt; &amp; more</p>");
   ASSERT_NE(lead, std::string::npos) << page;
-  EXPECT_LT(lead, page.find("<section class=\"figure\">"));  // the reading comes first, then the chart
+  EXPECT_LT(lead,
+            page.find("<section class=\"figure\">"));  // the reading comes first, then the chart
   EXPECT_NE(page.find("<p class=\"note\">bars: &lt;95%&gt;</p></section>"), std::string::npos);
-  EXPECT_EQ(render_svg_page("t", "<svg/>").find("id=\"reading\""), std::string::npos);  // none without a lead
+  EXPECT_EQ(render_svg_page("t", "<svg/>").find("id=\"reading\""),
+            std::string::npos);  // none without a lead
 }
 
 TEST(ReportCli, RunWritesReportUnlessAskedNot) {
   const auto dir = test::scratch_dir("report_cli");
   const std::string scenario = test::source_path("scenarios/earthmoving.yaml");
-  auto r = test::run_sitesim("run " + scenario + " -o " + (dir / "with").string() + " -q", dir.string());
+  auto r =
+      test::run_sitesim("run " + scenario + " -o " + (dir / "with").string() + " -q", dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string page = test::read_file(dir / "with" / "report.html");
   EXPECT_EQ(page, render_report_html(earthmoving().scenario, earthmoving().result));
-  r = test::run_sitesim("run " + scenario + " -o " + (dir / "without").string() + " -q --no-report", dir.string());
+  r = test::run_sitesim("run " + scenario + " -o " + (dir / "without").string() + " -q --no-report",
+                        dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "without" / "summary.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "without" / "report.html"));
@@ -196,23 +207,28 @@ TEST(ReportCli, RunWritesReportUnlessAskedNot) {
 // summary.json and the report's summary table both say so.
 TEST(ReportCli, EquipmentBreakdownsReachSummaryJsonAndTheReport) {
   const auto dir = test::scratch_dir("report_equipment_breakdowns");
-  std::ofstream(dir / "crane.yaml") << "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
-                                       "  points: {pit: [10, 50], dump: [110, 50]}\n"
-                                       "equipment:\n  - {id: crane, radius: 2, speed: 10, route: [pit, dump],"
-                                       " breakdowns: {every: 4, repair: 3}}\n"
-                                       "run: {seed: 5, horizon: 100}\n";
-  const auto r = test::run_sitesim("run " + (dir / "crane.yaml").string() + " -o " + (dir / "out").string() + " -q",
-                                   dir.string());
+  std::ofstream(dir / "crane.yaml")
+      << "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+         "  points: {pit: [10, 50], dump: [110, 50]}\n"
+         "equipment:\n  - {id: crane, radius: 2, speed: 10, route: [pit, dump],"
+         " breakdowns: {every: 4, repair: 3}}\n"
+         "run: {seed: 5, horizon: 100}\n";
+  const auto r = test::run_sitesim(
+      "run " + (dir / "crane.yaml").string() + " -o " + (dir / "out").string() + " -q",
+      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json summary = json::parse(test::read_file(dir / "out" / "summary.json"));
   EXPECT_EQ(summary["equipment"]["crane"]["breakdowns"], 2.0) << summary["equipment"].dump();
   EXPECT_EQ(summary["equipment"]["crane"]["repair_time"], 6.0) << summary["equipment"].dump();
   const std::string page = test::read_file(dir / "out" / "report.html");
-  EXPECT_NE(page.find("<tr><th>equipment breakdowns</th><td>crane: 2 breakdowns, 6.0 s in repair</td></tr>"),
-            std::string::npos);
+  EXPECT_NE(
+      page.find(
+          "<tr><th>equipment breakdowns</th><td>crane: 2 breakdowns, 6.0 s in repair</td></tr>"),
+      std::string::npos);
   // Without breakdowns the row is absent.
-  EXPECT_EQ(render_report_html(earthmoving().scenario, earthmoving().result).find("equipment breakdowns"),
-            std::string::npos);
+  EXPECT_EQ(
+      render_report_html(earthmoving().scenario, earthmoving().result).find("equipment breakdowns"),
+      std::string::npos);
 }
 
 TEST(ReportCli, ReportShowsTheReplicationAskedFor) {
@@ -226,10 +242,13 @@ TEST(ReportCli, ReportShowsTheReplicationAskedFor) {
   EXPECT_NE(page.find("replication 1 of 2"), std::string::npos);
   EXPECT_EQ(page.find("replication 0 of 2"), std::string::npos);
   // Out of range: a usage error before anything runs, naming the valid range.
-  r = test::run_sitesim("run " + scenario + " -o " + (dir / "bad").string() + " -q --replications 2 --report-replication 2",
+  r = test::run_sitesim("run " + scenario + " -o " + (dir / "bad").string() +
+                            " -q --replications 2 --report-replication 2",
                         dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--report-replication 2: the run has 2 replications (0..1)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--report-replication 2: the run has 2 replications (0..1)"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "summary.json"));
 }
 

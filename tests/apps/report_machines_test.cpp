@@ -44,7 +44,8 @@ MachineRun run(const std::string& rel) {
 }
 
 const MachineRun& excavator() {
-  static const MachineRun r = run("scenarios/suites/regression/excavator_loading_beside_survey.yaml");
+  static const MachineRun r =
+      run("scenarios/suites/regression/excavator_loading_beside_survey.yaml");
   return r;
 }
 const MachineRun& crane() {
@@ -65,8 +66,8 @@ State state_at(const json& m, double t) {
   while (i + 1 < n && k[4 * (i + 1)] <= t) ++i;
   if (i + 1 >= n) return {k[4 * i + 1], k[4 * i + 2], k[4 * i + 3] == 1};
   const double f = std::clamp((t - k[4 * i]) / (k[4 * i + 4] - k[4 * i]), 0.0, 1.0);
-  return {k[4 * i + 1] + f * (k[4 * i + 5] - k[4 * i + 1]), k[4 * i + 2] + f * (k[4 * i + 6] - k[4 * i + 2]),
-          k[4 * i + 3] == 1};
+  return {k[4 * i + 1] + f * (k[4 * i + 5] - k[4 * i + 1]),
+          k[4 * i + 2] + f * (k[4 * i + 6] - k[4 * i + 2]), k[4 * i + 3] == 1};
 }
 const json& part(const json& m, const std::string& name) {
   for (const json& p : m["parts"])
@@ -76,8 +77,10 @@ const json& part(const json& m, const std::string& name) {
 }
 /// The part's centre in the page's geometry.
 planning::Vec2 centre(const json& m, const json& p, const State& s) {
-  const double a = s.angle * kPi / 180.0, d = p["offset"].get<double>() + (p["on_hook"] == 1 ? s.radius : 0.0);
-  return {m["pivot"][0].get<double>() + std::cos(a) * d, m["pivot"][1].get<double>() + std::sin(a) * d};
+  const double a = s.angle * kPi / 180.0,
+               d = p["offset"].get<double>() + (p["on_hook"] == 1 ? s.radius : 0.0);
+  return {m["pivot"][0].get<double>() + std::cos(a) * d,
+          m["pivot"][1].get<double>() + std::sin(a) * d};
 }
 
 // Dig 180 deg -> dump 90 deg at 30 deg/s (3 s), dwell 3 s, back 3 s, dwell
@@ -98,8 +101,9 @@ TEST(ReportMachines, ExcavatorBoomSwingsAtTheHandComputedAngles) {
   EXPECT_EQ(tail["ha"], 1.5);
   EXPECT_EQ(tail["hb"], 1.5);
   EXPECT_EQ(boom["radius"], 0);
-  const std::vector<std::pair<double, double>> expect{{0.75, 157.5}, {1.5, 135}, {4.5, 90},  {7.5, 135},
-                                                      {12, 180},     {15.75, 157.5}, {46.5, 135}, {70, 180}};
+  const std::vector<std::pair<double, double>> expect{{0.75, 157.5}, {1.5, 135}, {4.5, 90},
+                                                      {7.5, 135},    {12, 180},  {15.75, 157.5},
+                                                      {46.5, 135},   {70, 180}};
   for (const auto& [t, deg] : expect) {
     const State s = state_at(m, t);
     EXPECT_NEAR(s.angle, deg, 0.01) << "t " << t;
@@ -108,8 +112,12 @@ TEST(ReportMachines, ExcavatorBoomSwingsAtTheHandComputedAngles) {
   // A quarter swing: the boom's core centre 4.5 m out at 157.5 deg, the tail's 1.5 m behind.
   const State q = state_at(m, 0.75);
   const double a = 157.5 * kPi / 180;
-  EXPECT_NEAR((centre(m, boom, q) - planning::Vec2(40 + 4.5 * std::cos(a), 20 + 4.5 * std::sin(a))).norm(), 0, 0.01);
-  EXPECT_NEAR((centre(m, tail, q) - planning::Vec2(40 - 1.5 * std::cos(a), 20 - 1.5 * std::sin(a))).norm(), 0, 0.01);
+  EXPECT_NEAR(
+      (centre(m, boom, q) - planning::Vec2(40 + 4.5 * std::cos(a), 20 + 4.5 * std::sin(a))).norm(),
+      0, 0.01);
+  EXPECT_NEAR(
+      (centre(m, tail, q) - planning::Vec2(40 - 1.5 * std::cos(a), 20 - 1.5 * std::sin(a))).norm(),
+      0, 0.01);
   // Each part's body entry names its machine and part (tooltips, conflicts).
   for (const json* p : {&boom, &tail}) {
     const json& b = d["bodies"][(*p)["body"].get<std::size_t>()];
@@ -141,7 +149,8 @@ TEST(ReportMachines, CraneLoadAndDropZoneAtTheHandComputedTimes) {
   EXPECT_NEAR(s.radius, 30, 0.01);
   EXPECT_NEAR((centre(m, load, s) - planning::Vec2(28.79, 71.21)).norm(), 0, 0.01);
   EXPECT_NEAR((centre(m, zone, s) - planning::Vec2(28.79, 71.21)).norm(), 0, 0.01);
-  for (double t : {10.0, 29.9, 45.1, 60.0, 74.9, 100.0, 119.9}) EXPECT_FALSE(state_at(m, t).loaded) << "t " << t;
+  for (double t : {10.0, 29.9, 45.1, 60.0, 74.9, 100.0, 119.9})
+    EXPECT_FALSE(state_at(m, t).loaded) << "t " << t;
   for (double t : {30.1, 44.9, 120.1, 127.5}) EXPECT_TRUE(state_at(m, t).loaded) << "t " << t;
   EXPECT_NEAR(state_at(m, 127.5).angle, 135, 0.01);
   EXPECT_NEAR(state_at(m, 60).angle, 90, 0.01);     // unhooking at place
@@ -162,9 +171,11 @@ TEST(ReportMachines, PayloadGivesThePlannersPoseAtRandomTimes) {
       const auto k = m["knots"].get<std::vector<double>>();
       for (int j = 0; j < 2000; ++j) {
         const json& w = windows[g() % windows.size()];
-        const double t = std::uniform_real_distribution<double>(w[0].get<double>(), w[1].get<double>())(g);
+        const double t =
+            std::uniform_real_distribution<double>(w[0].get<double>(), w[1].get<double>())(g);
         bool near_knot = false;
-        for (std::size_t i = 0; i < k.size(); i += 4) near_knot = near_knot || std::abs(k[i] - t) < 0.01;
+        for (std::size_t i = 0; i < k.size(); i += 4)
+          near_knot = near_knot || std::abs(k[i] - t) < 0.01;
         if (near_knot) continue;
         const State s = state_at(m, t);
         for (const json& p : m["parts"]) {
@@ -173,9 +184,11 @@ TEST(ReportMachines, PayloadGivesThePlannersPoseAtRandomTimes) {
           const auto pose = b.machine->pose(b.part, t);
           ASSERT_EQ(pose.has_value(), p["on_hook"] == 0 || s.loaded) << m["id"] << " t " << t;
           if (!pose) continue;
-          EXPECT_LT((centre(m, p, s) - pose->centre).norm(), 0.05) << m["id"] << " " << p["part"] << " t " << t;
+          EXPECT_LT((centre(m, p, s) - pose->centre).norm(), 0.05)
+              << m["id"] << " " << p["part"] << " t " << t;
           const double heading = std::atan2(pose->heading.y(), pose->heading.x()) * 180 / kPi;
-          EXPECT_LT(std::abs(std::remainder(s.angle - heading, 360.0)), 0.1) << m["id"] << " t " << t;
+          EXPECT_LT(std::abs(std::remainder(s.angle - heading, 360.0)), 0.1)
+              << m["id"] << " t " << t;
           EXPECT_NEAR(p["ha"].get<double>(), pose->ha, 0.005);
           EXPECT_NEAR(p["hb"].get<double>(), pose->hb, 0.005);
           EXPECT_NEAR(p["radius"].get<double>(), pose->radius, 0.005);
@@ -196,7 +209,9 @@ TEST(ReportMachines, KnotsStayProportionalToTheCycles) {
       const planning::MovingBody& b = rep.bodies.at(m["parts"][0]["body"].get<std::size_t>());
       std::size_t cycles = 0, windows = 0;
       for (const json& w : r->data["windows"]) {
-        cycles += b.machine->cycle_starts(w[0].get<double>() - b.machine->period(), w[1].get<double>()).size();
+        cycles +=
+            b.machine->cycle_starts(w[0].get<double>() - b.machine->period(), w[1].get<double>())
+                .size();
         ++windows;
       }
       EXPECT_LE(m["knots"].size() / 4, 6 * cycles + 2 * windows + 2) << m["id"];

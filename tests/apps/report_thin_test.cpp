@@ -64,7 +64,8 @@ TEST(ReportThin, DecimatedMotionStaysWithinToleranceOnRandomTrajectories) {
 TEST(ReportThin, DecimationOfAGrowingZigzagIsBoundedAndExact) {
   Trajectory tr;
   const int n = 20000;
-  for (int i = 0; i < n; ++i) tr.knots.push_back({double(i), Vec2(0.0, (i % 2 ? 1.0 : -1.0) * i * 0.01)});
+  for (int i = 0; i < n; ++i)
+    tr.knots.push_back({double(i), Vec2(0.0, (i % 2 ? 1.0 : -1.0) * i * 0.01)});
   const Trajectory thin{decimate_knots(tr.knots, 0.5)};
   EXPECT_EQ(thin.knots.front().t, 0.0);
   EXPECT_EQ(thin.knots.back().t, double(n - 1));
@@ -100,7 +101,9 @@ TEST(ReportThin, MergedWindowsCoverExactlyTheUnion) {
     for (std::size_t i = 1; i < merged.size(); ++i) EXPECT_LT(merged[i - 1].t1, merged[i].t0);
     for (double t = 0.0; t <= 110.0; t += 0.137) {
       const auto in = [t](const Window& w) { return w.t0 <= t && t <= w.t1; };
-      EXPECT_EQ(std::any_of(ws.begin(), ws.end(), in), std::any_of(merged.begin(), merged.end(), in)) << t;
+      EXPECT_EQ(std::any_of(ws.begin(), ws.end(), in),
+                std::any_of(merged.begin(), merged.end(), in))
+          << t;
     }
   }
 }
@@ -111,7 +114,8 @@ TEST(ReportThin, ReplayKnotsFollowTheBodyInsideEveryWindow) {
   const std::vector<Window> ws = merge_windows({{10.0, 60.0}, {200.0, 260.5}, {500.0, 501.0}});
   const Trajectory replay{replay_knots(tr, ws, 0.2)};
   for (const Knot& k : replay.knots)
-    EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [&](const Window& w) { return w.t0 <= k.t && k.t <= w.t1; }));
+    EXPECT_TRUE(std::any_of(ws.begin(), ws.end(),
+                            [&](const Window& w) { return w.t0 <= k.t && k.t <= w.t1; }));
   for (const Window& w : ws) EXPECT_LE(max_deviation(tr, replay, w.t0, w.t1), 0.2 + 1e-9);
 }
 
@@ -137,7 +141,8 @@ TEST(ReportThin, SelectionKeepsNotableTripsAndSpreadsTheRest) {
   ASSERT_EQ(chosen.size(), 100u);
   EXPECT_TRUE(std::is_sorted(chosen.begin(), chosen.end()));
   EXPECT_EQ(std::adjacent_find(chosen.begin(), chosen.end()), chosen.end());
-  for (std::size_t i : {17u, 2500u, 4999u}) EXPECT_TRUE(std::binary_search(chosen.begin(), chosen.end(), i)) << i;
+  for (std::size_t i : {17u, 2500u, 4999u})
+    EXPECT_TRUE(std::binary_search(chosen.begin(), chosen.end(), i)) << i;
   // Evenly spread: no gap between picks much larger than 5000 / 100.
   for (std::size_t i = 1; i < chosen.size(); ++i) EXPECT_LE(chosen[i] - chosen[i - 1], 60u);
   EXPECT_EQ(chosen, select_trips(trips, 100));
@@ -149,7 +154,8 @@ TEST(ReportThin, NotableTripsTakeAtMostHalfTheCap) {
   const auto trips = trips_with_notable(1000, many);
   const auto chosen = select_trips(trips, 100);
   ASSERT_EQ(chosen.size(), 100u);
-  const auto notable = std::count_if(chosen.begin(), chosen.end(), [](std::size_t i) { return i < 300; });
+  const auto notable =
+      std::count_if(chosen.begin(), chosen.end(), [](std::size_t i) { return i < 300; });
   EXPECT_GE(notable, 50);
   EXPECT_LT(notable, 100);
 }
@@ -170,7 +176,8 @@ TEST(ReportSt, PerpendicularCrossingBlocksTwoRadiiOverSpeedClosedForm) {
   double s_lo = 1e9, s_hi = -1e9, t_lo = 1e9, t_hi = -1e9;
   for (const auto& v : outlines[0].st) {
     s_lo = std::min(s_lo, v[0]), s_hi = std::max(s_hi, v[0]);
-    if (std::abs(v[0] - 50.0) < 1e-9 + 2 * R / 40) t_lo = std::min(t_lo, v[1]), t_hi = std::max(t_hi, v[1]);
+    if (std::abs(v[0] - 50.0) < 1e-9 + 2 * R / 40)
+      t_lo = std::min(t_lo, v[1]), t_hi = std::max(t_hi, v[1]);
   }
   EXPECT_NEAR(s_hi - s_lo, 2 * R, 1e-6);
   EXPECT_NEAR(t_hi - t_lo, 2 * R / V, 1e-6);
@@ -182,7 +189,8 @@ TEST(ReportSt, OutlinesLieInTheForbiddenSetAndCoverItsCoreOnRandomCases) {
   std::uniform_real_distribution<double> xy(0.0, 60.0);
   int inside_checks = 0, core_checks = 0;
   for (int c = 0; c < 25; ++c) {
-    const std::vector<Vec2> pts{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))};
+    const std::vector<Vec2> pts{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)),
+                                Vec2(xy(rng), xy(rng))};
     std::vector<MovingBody> bodies;
     for (int b = 0; b < 2; ++b) {
       Trajectory tr;
@@ -208,11 +216,13 @@ TEST(ReportSt, OutlinesLieInTheForbiddenSetAndCoverItsCoreOnRandomCases) {
         for (std::size_t b = 0; b < bodies.size(); ++b) {
           // Pieces a worker cannot reach yet are pruned (RegionQuery::depart): skip t < s / speed.
           if (t < s / q.worker_speed || separation(wp, bodies[b], s, t) >= 0.9 * R) continue;
-          const bool covered = std::any_of(outlines.begin(), outlines.end(), [&](const RegionOutline& o) {
-            planning::Polygon poly;
-            for (const auto& v : o.st) poly.emplace_back(v[0], v[1]);
-            return o.body == b && planning::locate(Vec2(s, t), poly, 1e-6) != planning::Side::outside;
-          });
+          const bool covered =
+              std::any_of(outlines.begin(), outlines.end(), [&](const RegionOutline& o) {
+                planning::Polygon poly;
+                for (const auto& v : o.st) poly.emplace_back(v[0], v[1]);
+                return o.body == b &&
+                       planning::locate(Vec2(s, t), poly, 1e-6) != planning::Side::outside;
+              });
           EXPECT_TRUE(covered) << "case " << c << " s " << s << " t " << t;
           ++core_checks;
         }
@@ -224,8 +234,12 @@ TEST(ReportSt, OutlinesLieInTheForbiddenSetAndCoverItsCoreOnRandomCases) {
 }
 
 TEST(ReportSt, KeepsAtMostTheCapOfPieces) {
-  MovingBody body{"truck", 1.0, {{{0.0, Vec2(50.0, -10.0)}, {10.0, Vec2(50.0, 10.0)}, {20.0, Vec2(50.0, -10.0)},
-                                  {30.0, Vec2(50.0, 10.0)}}}};
+  MovingBody body{"truck",
+                  1.0,
+                  {{{0.0, Vec2(50.0, -10.0)},
+                    {10.0, Vec2(50.0, 10.0)},
+                    {20.0, Vec2(50.0, -10.0)},
+                    {30.0, Vec2(50.0, 10.0)}}}};
   StQuery q{0.5, 1.0, 0.0, 0.0, 40.0, 2, 8};
   EXPECT_EQ(trip_region_outlines({Vec2(0, 0), Vec2(100, 0)}, {body}, q).size(), 2u);
 }

@@ -29,7 +29,8 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 
 TEST(ReversingCli, TheNaiveConflictIsWithTheZoneAndTheTruckFacesAwayFromItsMotion) {
   const auto dir = scratch_dir("bay");
-  const auto r = run_sitesim("run " + source_path(kBay) + " -o " + (dir / "out").string() + " --no-report", dir.string());
+  const auto r = run_sitesim(
+      "run " + source_path(kBay) + " -o " + (dir / "out").string() + " --no-report", dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto conflicts = csv_rows(read_file(dir / "out" / "conflicts.csv"));
   ASSERT_EQ(conflicts.size(), 2u);  // the header and the naive walk's one conflict
@@ -48,8 +49,8 @@ TEST(ReversingCli, TheNaiveConflictIsWithTheZoneAndTheTruckFacesAwayFromItsMotio
 
 TEST(ReversingCli, TheSpacetimeSvgShadesTheZoneAndTheReportCarriesIt) {
   const auto dir = scratch_dir("bay-svg");
-  const auto r = run_sitesim("plan " + source_path(kBay) + " --trip 0 --json " + (dir / "p.json").string() +
-                                 " --svg " + (dir / "st.svg").string(),
+  const auto r = run_sitesim("plan " + source_path(kBay) + " --trip 0 --json " +
+                                 (dir / "p.json").string() + " --svg " + (dir / "st.svg").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string svg = read_file(dir / "st.svg");
@@ -57,7 +58,8 @@ TEST(ReversingCli, TheSpacetimeSvgShadesTheZoneAndTheReportCarriesIt) {
   EXPECT_NE(svg.find("reversing zone (exact)"), std::string::npos);
   const std::string json = read_file(dir / "p.json");
   EXPECT_NE(json.find("\"reversing_zone\""), std::string::npos) << json;  // a conflict's part
-  const auto run = run_sitesim("run " + source_path(kBay) + " -o " + (dir / "out").string(), dir.string());
+  const auto run =
+      run_sitesim("run " + source_path(kBay) + " -o " + (dir / "out").string(), dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string html = read_file(dir / "out" / "report.html");
   // Reversing from t = 28 s until it reaches the bay at 28 + 40 / 1.25 = 60 s.

@@ -17,8 +17,10 @@ namespace {
 
 using nlohmann::json;
 
-json run_roadmap(const std::string& args, const std::filesystem::path& dir, CommandResult* out = nullptr) {
-  const auto r = run_sitesim("roadmap " + args + " --json " + (dir / "r.json").string(), dir.string());
+json run_roadmap(const std::string& args, const std::filesystem::path& dir,
+                 CommandResult* out = nullptr) {
+  const auto r =
+      run_sitesim("roadmap " + args + " --json " + (dir / "r.json").string(), dir.string());
   if (out) *out = r;
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return json::parse(read_file(dir / "r.json"));
@@ -51,8 +53,10 @@ TEST(RoadmapCli, JsonHoldsVerticesEdgesPathAndAlternatives) {
     for (const char* k : {"a", "b", "length", "clearance"}) ASSERT_TRUE(e.contains(k)) << k;
     ASSERT_LT(e["a"].get<std::size_t>(), nv);
     ASSERT_LT(e["b"].get<std::size_t>(), nv);
-    const json &a = j["vertices"][e["a"].get<std::size_t>()], &b = j["vertices"][e["b"].get<std::size_t>()];
-    const double len = std::hypot(a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>());
+    const json &a = j["vertices"][e["a"].get<std::size_t>()],
+               &b = j["vertices"][e["b"].get<std::size_t>()];
+    const double len = std::hypot(a[0].get<double>() - b[0].get<double>(),
+                                  a[1].get<double>() - b[1].get<double>());
     EXPECT_NEAR(e["length"].get<double>(), len, 1e-9 * std::max(1.0, len));
     EXPECT_GE(e["clearance"].get<double>(), 0.0);
   }
@@ -79,7 +83,8 @@ TEST(RoadmapCli, WithoutFromAndToThereIsNoPath) {
 
 TEST(RoadmapCli, CoordinatesAreAcceptedForFromAndTo) {
   const auto dir = scratch_dir("roadmap-xy");
-  const json j = run_roadmap(source_path("scenarios/paper/site.yaml") + " --from 5,70 --to 135,60", dir);
+  const json j =
+      run_roadmap(source_path("scenarios/paper/site.yaml") + " --from 5,70 --to 135,60", dir);
   expect_path_contract(j["path"], 5, 70, 135, 60);
 }
 
@@ -92,8 +97,9 @@ TEST(RoadmapCli, UnreachableGoalIsANullPathWithAStatusAndExitZero) {
       "    - id: wall\n      rect: {min: [48, 0], max: [52, 50]}\n";
   { std::ofstream(dir / "split.yaml") << yaml; }
   CommandResult r;
-  const json j = run_roadmap((dir / "split.yaml").string() + " --from W --to E --svg " + (dir / "r.svg").string(),
-                             dir, &r);
+  const json j = run_roadmap(
+      (dir / "split.yaml").string() + " --from W --to E --svg " + (dir / "r.svg").string(), dir,
+      &r);
   EXPECT_TRUE(j.contains("path"));
   EXPECT_TRUE(j["path"].is_null());
   EXPECT_EQ(j["status"], "unreachable");
@@ -105,7 +111,8 @@ TEST(RoadmapCli, BadOptionsAreUsageErrors) {
   const auto dir = scratch_dir("roadmap-usage");
   const std::string sc = source_path("scenarios/paper/site.yaml");
   EXPECT_EQ(run_sitesim("roadmap " + sc, dir.string()).exit_code, 2);  // --json is required
-  const auto r = run_sitesim("roadmap " + sc + " --from C --json " + (dir / "r.json").string(), dir.string());
+  const auto r =
+      run_sitesim("roadmap " + sc + " --from C --json " + (dir / "r.json").string(), dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--from and --to go together"), std::string::npos) << r.err;
 }
@@ -116,16 +123,19 @@ std::string xml_problem(const std::string& s) {
   std::vector<std::string> open;
   const std::regex tag(R"(<(/?)([A-Za-z][\w:-]*)((?:\s+[\w:-]+="[^"<]*")*)\s*(/?)>)");
   std::size_t at = 0;
-  if (s.rfind("<svg", 0) != 0 && s.rfind("<?xml", 0) != 0) return "does not start with <svg or <?xml";
+  if (s.rfind("<svg", 0) != 0 && s.rfind("<?xml", 0) != 0)
+    return "does not start with <svg or <?xml";
   if (s.rfind("<?xml", 0) == 0) at = s.find("?>") + 2;
   while (at < s.size()) {
     const std::size_t lt = s.find('<', at);
     const std::string text = s.substr(at, (lt == std::string::npos ? s.size() : lt) - at);
-    if (std::regex_search(text, std::regex("&(?!(amp|lt|gt|quot|apos|#[0-9]+);)"))) return "bare & in " + text;
+    if (std::regex_search(text, std::regex("&(?!(amp|lt|gt|quot|apos|#[0-9]+);)")))
+      return "bare & in " + text;
     if (lt == std::string::npos) break;
     std::smatch m;
     const std::string rest = s.substr(lt, std::min<std::size_t>(4096, s.size() - lt));
-    if (!std::regex_search(rest, m, tag, std::regex_constants::match_continuous)) return "bad tag at " + rest.substr(0, 60);
+    if (!std::regex_search(rest, m, tag, std::regex_constants::match_continuous))
+      return "bad tag at " + rest.substr(0, 60);
     if (m[1] == "/") {
       if (open.empty() || open.back() != m[2]) return "unbalanced </" + m[2].str() + ">";
       open.pop_back();
@@ -147,11 +157,13 @@ TEST(RoadmapCli, TheXmlCheckRejectsBrokenDocuments) {
 
 TEST(RoadmapCli, SvgIsWellFormedWithLegendScaleBarAndLabels) {
   const auto dir = scratch_dir("roadmap-svg");
-  run_roadmap(source_path("scenarios/paper/site.yaml") + " --from C --to D --svg " + (dir / "r.svg").string(), dir);
+  run_roadmap(source_path("scenarios/paper/site.yaml") + " --from C --to D --svg " +
+                  (dir / "r.svg").string(),
+              dir);
   const std::string svg = read_file(dir / "r.svg");
   EXPECT_EQ(xml_problem(svg), "");
-  for (const char* s : {"shortest path", "alternative 2", "clearance", "building-1", "office", ">C<", ">D<",
-                        "id=\"legend\"", "id=\"scale-bar\"", " ft<"})
+  for (const char* s : {"shortest path", "alternative 2", "clearance", "building-1", "office",
+                        ">C<", ">D<", "id=\"legend\"", "id=\"scale-bar\"", " ft<"})
     EXPECT_NE(svg.find(s), std::string::npos) << s;
 }
 
@@ -163,20 +175,23 @@ TEST(RoadmapCli, SvgIsWellFormedWithLegendScaleBarAndLabels) {
 // wide, and its 4 m x 2 m load hangs at pick (20, 50) along the jib.
 TEST(RoadmapCli, SvgDrawsMachinesWhereTheyReach) {
   const auto dir = scratch_dir("roadmap-machines");
-  run_roadmap(source_path("scenarios/suites/regression/excavator_loading_beside_survey.yaml") + " --svg " +
-                  (dir / "e.svg").string(), dir);
+  run_roadmap(source_path("scenarios/suites/regression/excavator_loading_beside_survey.yaml") +
+                  " --svg " + (dir / "e.svg").string(),
+              dir);
   const std::string e = read_file(dir / "e.svg");
   EXPECT_EQ(xml_problem(e), "");
-  for (const char* s : {"id=\"machines\"", "<polygon points=\"257,274.2 320,274.2 320,265.8 257,265.8 \"",
-                        "<polygon points=\"320,270 256.86,270 ", ">excavator<", "excavator swing zone: excavator"})
+  for (const char* s :
+       {"id=\"machines\"", "<polygon points=\"257,274.2 320,274.2 320,265.8 257,265.8 \"",
+        "<polygon points=\"320,270 256.86,270 ", ">excavator<", "excavator swing zone: excavator"})
     EXPECT_NE(e.find(s), std::string::npos) << s;
   run_roadmap(source_path("scenarios/suites/regression/tower_crane_over_walkway.yaml") + " --svg " +
-                  (dir / "c.svg").string(), dir);
+                  (dir / "c.svg").string(),
+              dir);
   const std::string c = read_file(dir / "c.svg");
   EXPECT_EQ(xml_problem(c), "");
-  for (const char* s : {"<circle cx=\"390\" cy=\"410\" r=\"280\"", "stroke-width:56.0\"", "points=\"180,410 ",
-                        "<polygon points=\"166,417 194,417 194,403 166,403 \"", ">tower-crane<",
-                        "crane drop zone while lifting: tower-crane"})
+  for (const char* s : {"<circle cx=\"390\" cy=\"410\" r=\"280\"", "stroke-width:56.0\"",
+                        "points=\"180,410 ", "<polygon points=\"166,417 194,417 194,403 166,403 \"",
+                        ">tower-crane<", "crane drop zone while lifting: tower-crane"})
     EXPECT_NE(c.find(s), std::string::npos) << s;
   // A site without machines draws none.
   run_roadmap(source_path("scenarios/paper/site.yaml") + " --svg " + (dir / "p.svg").string(), dir);
@@ -196,10 +211,14 @@ TEST(RoadmapCli, OutputIsByteIdenticalAcrossRuns) {
 // A site whose layout changes twice: the pad goes up at 100 s, the fence
 // comes down at 200 s. The same three layouts written as static sites.
 std::string phased_site(const std::string& pad, const std::string& fence, bool with_activities) {
-  std::string s = "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 60], [0, 60]]\n  obstacles:\n"
-                  "    - {id: hut, rect: {min: [10, 10], max: [25, 30]}}\n"
-                  "    - {id: pad, rect: {min: [40, 20], max: [55, 40]}, initially: " + pad + "}\n"
-                  "    - {id: fence, rect: {min: [70, 0], max: [72, 45]}, initially: " + fence + "}\n";
+  std::string s =
+      "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 60], [0, 60]]\n  obstacles:\n"
+      "    - {id: hut, rect: {min: [10, 10], max: [25, 30]}}\n"
+      "    - {id: pad, rect: {min: [40, 20], max: [55, 40]}, initially: " +
+      pad +
+      "}\n"
+      "    - {id: fence, rect: {min: [70, 0], max: [72, 45]}, initially: " +
+      fence + "}\n";
   if (with_activities)
     s += "activities:\n  - {id: wait, duration: 100}\n"
          "  - {id: pour, after: [wait], duration: 100, layout: {add: [pad]}}\n"
@@ -222,15 +241,17 @@ TEST(RoadmapCli, EveryEpochOfARunMatchesTheRoadmapOfItsStaticLayout) {
     return dir / name;
   };
   const auto phased = write("phased.yaml", phased_site("absent", "present", true));
-  const std::vector<std::filesystem::path> statics{write("e0.yaml", phased_site("absent", "present", false)),
-                                                   write("e1.yaml", phased_site("present", "present", false)),
-                                                   write("e2.yaml", phased_site("present", "absent", false))};
+  const std::vector<std::filesystem::path> statics{
+      write("e0.yaml", phased_site("absent", "present", false)),
+      write("e1.yaml", phased_site("present", "present", false)),
+      write("e2.yaml", phased_site("present", "absent", false))};
   std::vector<std::string> seen;
   for (int e = 0; e < 3; ++e) {
     const json j = run_roadmap(phased.string() + " --epoch " + std::to_string(e), dir);
     EXPECT_EQ(j["epoch"], e);
     const std::string got = roadmap_without_epoch(phased, " --epoch " + std::to_string(e), dir);
-    EXPECT_EQ(got, roadmap_without_epoch(statics[static_cast<std::size_t>(e)], "", dir)) << "epoch " << e;
+    EXPECT_EQ(got, roadmap_without_epoch(statics[static_cast<std::size_t>(e)], "", dir))
+        << "epoch " << e;
     seen.push_back(got);
   }
   EXPECT_NE(seen[0], seen[1]);  // the layouts differ, so do their roadmaps
@@ -246,9 +267,12 @@ TEST(RoadmapCli, EpochZeroHoldsWhatChangesAtTimeZero) {
                      "activities:\n  - {id: pour, duration: 100, layout: {add: [pad]}}\n";
   std::ofstream(dir / "zero.yaml") << text;
   std::ofstream(dir / "static.yaml") << phased_site("present", "present", false);
-  EXPECT_EQ(roadmap_without_epoch(dir / "zero.yaml", " --epoch 0", dir), roadmap_without_epoch(dir / "static.yaml", "", dir));
-  const auto list = run_sitesim("roadmap " + (dir / "zero.yaml").string() + " --list-epochs", dir.string());
-  EXPECT_NE(list.out.find("epoch 0: from t = 0 s, obstacles: hut, pad, fence\n"), std::string::npos) << list.out;
+  EXPECT_EQ(roadmap_without_epoch(dir / "zero.yaml", " --epoch 0", dir),
+            roadmap_without_epoch(dir / "static.yaml", "", dir));
+  const auto list =
+      run_sitesim("roadmap " + (dir / "zero.yaml").string() + " --list-epochs", dir.string());
+  EXPECT_NE(list.out.find("epoch 0: from t = 0 s, obstacles: hut, pad, fence\n"), std::string::npos)
+      << list.out;
   EXPECT_EQ(list.out.find("epoch 1"), std::string::npos) << list.out;  // the pad stays: one epoch
 }
 
@@ -258,14 +282,17 @@ TEST(RoadmapCli, ListEpochsAndAnEpochOutOfRangeNameTheEpochs) {
   const std::string file = (dir / "phased.yaml").string();
   const auto list = run_sitesim("roadmap " + file + " --list-epochs", dir.string());
   EXPECT_EQ(list.exit_code, 0) << list.err;
-  const std::string want = "epoch 0: from t = 0 s, obstacles: hut, fence\n"
-                           "epoch 1: from t = 100 s, obstacles: hut, pad, fence\n"
-                           "epoch 2: from t = 200 s, obstacles: hut, pad\n";
+  const std::string want =
+      "epoch 0: from t = 0 s, obstacles: hut, fence\n"
+      "epoch 1: from t = 100 s, obstacles: hut, pad, fence\n"
+      "epoch 2: from t = 200 s, obstacles: hut, pad\n";
   EXPECT_NE(list.out.find(want), std::string::npos) << list.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
-  const auto bad = run_sitesim("roadmap " + file + " --epoch 3 --json " + (dir / "r.json").string(), dir.string());
+  const auto bad = run_sitesim("roadmap " + file + " --epoch 3 --json " + (dir / "r.json").string(),
+                               dir.string());
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.err.find("--epoch 3: replication 0 (seed 42) has epochs 0..2"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--epoch 3: replication 0 (seed 42) has epochs 0..2"), std::string::npos)
+      << bad.err;
   EXPECT_NE(bad.err.find(want), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
 }
@@ -276,7 +303,8 @@ std::vector<std::size_t> route_polylines(const std::string& svg) {
   const std::size_t begin = svg.find("<g id=\"routes\">"), end = svg.find("</g>", begin);
   std::vector<std::size_t> points;
   if (begin == std::string::npos || end == std::string::npos) return points;
-  for (std::size_t at = svg.find("<polyline", begin); at < end; at = svg.find("<polyline", at + 1)) {
+  for (std::size_t at = svg.find("<polyline", begin); at < end;
+       at = svg.find("<polyline", at + 1)) {
     const std::size_t p0 = svg.find("points=\"", at) + 8, p1 = svg.find('"', p0);
     std::istringstream in(svg.substr(p0, p1 - p0));
     std::string pair;
@@ -290,14 +318,16 @@ std::vector<std::size_t> route_polylines(const std::string& svg) {
 TEST(RoadmapCli, SvgDrawsEquipmentRoutesAndFleetLegsWithALegend) {
   const auto dir = scratch_dir("roadmap-routes");
   // The paper's site: one scripted truck going back and forth between A and B, no fleet.
-  run_roadmap(source_path("scenarios/paper/site.yaml") + " --svg " + (dir / "paper.svg").string(), dir);
+  run_roadmap(source_path("scenarios/paper/site.yaml") + " --svg " + (dir / "paper.svg").string(),
+              dir);
   const std::string paper = read_file(dir / "paper.svg");
   EXPECT_EQ(xml_problem(paper), "");
   EXPECT_EQ(route_polylines(paper), (std::vector<std::size_t>{2}));
   EXPECT_NE(paper.find(">equipment route: dump-truck<"), std::string::npos);
   EXPECT_EQ(paper.find("fleet travel leg"), std::string::npos);
   // Earthmoving: a truck fleet with two travel steps of three points each, no scripted equipment.
-  run_roadmap(source_path("scenarios/earthmoving.yaml") + " --svg " + (dir / "em.svg").string(), dir);
+  run_roadmap(source_path("scenarios/earthmoving.yaml") + " --svg " + (dir / "em.svg").string(),
+              dir);
   const std::string em = read_file(dir / "em.svg");
   EXPECT_EQ(route_polylines(em), (std::vector<std::size_t>{3, 3}));
   EXPECT_NE(em.find(">fleet travel leg: trucks<"), std::string::npos);

@@ -47,7 +47,8 @@ long peak_rss_kib(const std::vector<std::string>& args) {
   if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
   int status = 0;
   rusage usage{};
-  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1;
   return usage.ru_maxrss;
 }
 
@@ -63,25 +64,29 @@ TEST(StreamedRun, ManyBatchesGiveTheSameBytesWhateverTheJobs) {
   const auto dir = scratch_dir("jobs");
   const auto sc = source_path("scenarios/earthmoving.yaml");
   for (const char* jobs : {"1", "2", "3"}) {
-    const auto r = run_sitesim("run " + sc + " --replications 40 --trace --no-report --quiet --jobs " +
-                                   std::string(jobs) + " -o " + (dir / jobs).string(),
-                               dir.string());
+    const auto r =
+        run_sitesim("run " + sc + " --replications 40 --trace --no-report --quiet --jobs " +
+                        std::string(jobs) + " -o " + (dir / jobs).string(),
+                    dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv", "epochs.csv", "events.csv",
-                        "trajectories.csv", "equipment.csv"}) {
+  for (const char* f : {"summary.json", "activities.csv", "trips.csv", "conflicts.csv",
+                        "epochs.csv", "events.csv", "trajectories.csv", "equipment.csv"}) {
     EXPECT_EQ(read_file(dir / "1" / f), read_file(dir / "2" / f)) << f;
     EXPECT_EQ(read_file(dir / "1" / f), read_file(dir / "3" / f)) << f;
   }
-  for (const char* f : {"trajectories.csv", "equipment.csv"})  // every replication's rows, not just the first batch
-    EXPECT_NE(read_file(dir / "3" / f).find("\n39,"), std::string::npos) << f << " lacks the last replication";
+  for (const char* f :
+       {"trajectories.csv", "equipment.csv"})  // every replication's rows, not just the first batch
+    EXPECT_NE(read_file(dir / "3" / f).find("\n39,"), std::string::npos)
+        << f << " lacks the last replication";
 }
 
 TEST(StreamedRun, RowsAreThoseOfTheWholeRunInReplicationOrder) {
   // Reference: the library's collect-everything run_scenario, in process.
   const auto dir = scratch_dir("rows");
   const auto sc_path = write_scenario(dir, "small.yaml", kSmall);
-  const auto r = run_sitesim("run " + sc_path.string() + " --replications 30 --no-report --quiet --jobs 2 -o " +
+  const auto r = run_sitesim("run " + sc_path.string() +
+                                 " --replications 30 --no-report --quiet --jobs 2 -o " +
                                  (dir / "out").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -94,9 +99,11 @@ TEST(StreamedRun, RowsAreThoseOfTheWholeRunInReplicationOrder) {
   for (const auto& rep : whole.replications) {
     for (const auto& t : rep.trips) {
       ASSERT_LT(row, rows.size());
-      const std::string lead = std::to_string(rep.replication) + "," + std::to_string(t.index) + ",w,";
+      const std::string lead =
+          std::to_string(rep.replication) + "," + std::to_string(t.index) + ",w,";
       EXPECT_EQ(rows[row].rfind(lead, 0), 0u) << rows[row];
-      EXPECT_NE(rows[row].find("," + activities::to_string(t.status) + ","), std::string::npos) << rows[row];
+      EXPECT_NE(rows[row].find("," + activities::to_string(t.status) + ","), std::string::npos)
+          << rows[row];
       ++row;
     }
   }
@@ -108,53 +115,63 @@ TEST(StreamedRun, PeakMemoryDoesNotGrowWithTheReplicationCount) {
   // replication of this scenario: 3000 of them would add some 30 MiB.
   const auto dir = scratch_dir("memory");
   const auto sc = write_scenario(dir, "small.yaml", kSmall).string();
-  const long few = peak_rss_kib({"run", sc, "--replications", "200", "--quiet", "-o", (dir / "few").string()});
-  const long many = peak_rss_kib({"run", sc, "--replications", "3000", "--quiet", "-o", (dir / "many").string()});
+  const long few =
+      peak_rss_kib({"run", sc, "--replications", "200", "--quiet", "-o", (dir / "few").string()});
+  const long many =
+      peak_rss_kib({"run", sc, "--replications", "3000", "--quiet", "-o", (dir / "many").string()});
   ASSERT_GT(few, 0);
   ASSERT_GT(many, 0);
-  EXPECT_LT(many - few, 8 * 1024) << "peak RSS " << few << " KiB for 200 replications, " << many << " KiB for 3000";
+  EXPECT_LT(many - few, 8 * 1024) << "peak RSS " << few << " KiB for 200 replications, " << many
+                                  << " KiB for 3000";
   EXPECT_EQ(rows_of(read_file(dir / "many" / "trips.csv")).size(), 1u + 2u * 3000u);
 }
 
 TEST(RunLimits, ReplicationsOnTheCommandLineAreBoundedByTheFormatsMaximum) {
   const auto dir = scratch_dir("reps");
   const auto sc = write_scenario(dir, "small.yaml", kSmall).string();
-  const auto r = run_sitesim("run " + sc + " --replications 10000000 -o " + (dir / "out").string(), dir.string());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--replications must be at most 100000 (got 10000000)"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "out"));
-  const auto s = run_sitesim("sweep " + sc + " --set run.horizon=1h,2h --replications 100001 -o " + (dir / "sw").string(),
+  const auto r = run_sitesim("run " + sc + " --replications 10000000 -o " + (dir / "out").string(),
                              dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--replications must be at most 100000 (got 10000000)"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const auto s = run_sitesim(
+      "sweep " + sc + " --set run.horizon=1h,2h --replications 100001 -o " + (dir / "sw").string(),
+      dir.string());
   EXPECT_EQ(s.exit_code, 2);
-  EXPECT_NE(s.err.find("--replications must be at most 100000 (got 100001)"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("--replications must be at most 100000 (got 100001)"), std::string::npos)
+      << s.err;
 }
 
 // The truck crosses the worker's line at (50, 50) at t = 45 s; the worker is there at 45 s too.
 std::string crossing(const std::string& horizon) {
   return "sitesim: 1\nsite: {boundary: [[0,0],[100,0],[100,100],[0,100]]}\nequipment:\n"
          "  - {id: truck, radius: 2, speed: 1, route: [[50,95],[50,5]]}\nworkers:\n"
-         "  - {id: w, radius: 0.5, speed: 1, trips: [{path: [[5,50],[95,50]], depart: 0}]}\nrun: {horizon: " +
+         "  - {id: w, radius: 0.5, speed: 1, trips: [{path: [[5,50],[95,50]], depart: 0}]}\nrun: "
+         "{horizon: " +
          horizon + "}\n";
 }
 
 TEST(PastHorizon, ATripEndingAfterTheHorizonIsFlaggedNotCountedSafe) {
   const auto dir = scratch_dir("past");
-  const auto r = run_sitesim("run " + write_scenario(dir, "cut.yaml", crossing("20")).string() + " -o " +
-                                 (dir / "cut").string(),
+  const auto r = run_sitesim("run " + write_scenario(dir, "cut.yaml", crossing("20")).string() +
+                                 " -o " + (dir / "cut").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: 1 trip(s) end after the run's horizon (20 s)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: 1 trip(s) end after the run's horizon (20 s)"), std::string::npos)
+      << r.err;
   const auto trips = rows_of(read_file(dir / "cut" / "trips.csv"));
   ASSERT_EQ(trips.size(), 2u);
   EXPECT_NE(trips[1].find(",past_horizon,"), std::string::npos) << trips[1];
-  EXPECT_NE(read_file(dir / "cut" / "summary.json").find("\"past_horizon\": 1.0"), std::string::npos);
+  EXPECT_NE(read_file(dir / "cut" / "summary.json").find("\"past_horizon\": 1.0"),
+            std::string::npos);
 }
 
 TEST(PastHorizon, AHorizonCoveringTheTripFindsTheCrossingAndNoFlag) {
   // The same trip with the horizon past its end: the conflict the cut run could not see.
   const auto dir = scratch_dir("covered");
-  const auto r = run_sitesim("run " + write_scenario(dir, "full.yaml", crossing("200")).string() + " --quiet -o " +
-                                 (dir / "full").string(),
+  const auto r = run_sitesim("run " + write_scenario(dir, "full.yaml", crossing("200")).string() +
+                                 " --quiet -o " + (dir / "full").string(),
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto trips = rows_of(read_file(dir / "full" / "trips.csv"));
@@ -163,7 +180,8 @@ TEST(PastHorizon, AHorizonCoveringTheTripFindsTheCrossingAndNoFlag) {
   const auto conflicts = rows_of(read_file(dir / "full" / "conflicts.csv"));
   ASSERT_EQ(conflicts.size(), 2u);
   EXPECT_NE(conflicts[1].find(",truck,naive,"), std::string::npos) << conflicts[1];
-  EXPECT_NE(read_file(dir / "full" / "summary.json").find("\"past_horizon\": 0.0"), std::string::npos);
+  EXPECT_NE(read_file(dir / "full" / "summary.json").find("\"past_horizon\": 0.0"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -30,15 +30,17 @@ TEST_P(ImportedVersusYaml, GiveTheSameOutputs) {
   const std::string name = GetParam();
   const fs::path dir = scratch_dir("outputs");
   const fs::path x = dir / "imported", y = dir / "yaml";
-  for (const auto& [scenario, out] : {std::pair{name + ".yaml", x}, std::pair{name + "-as-yaml.yaml", y}}) {
-    const CommandResult r =
-        run_sitesim("run '" + source_path("tests/schedule/" + scenario) + "' -o '" + out.string() + "' --quiet --jobs 2",
-                    dir.string());
+  for (const auto& [scenario, out] :
+       {std::pair{name + ".yaml", x}, std::pair{name + "-as-yaml.yaml", y}}) {
+    const CommandResult r = run_sitesim("run '" + source_path("tests/schedule/" + scenario) +
+                                            "' -o '" + out.string() + "' --quiet --jobs 2",
+                                        dir.string());
     ASSERT_EQ(r.exit_code, 0) << scenario << "\n" << r.err;
   }
   const std::set<std::string> files = files_in(x);
   EXPECT_EQ(files, files_in(y));
-  EXPECT_TRUE(files.count("activities.csv") && files.count("trips.csv") && files.count("summary.json"));
+  EXPECT_TRUE(files.count("activities.csv") && files.count("trips.csv") &&
+              files.count("summary.json"));
   for (const std::string& f : files) {
     if (f == "summary.json") {
       auto a = nlohmann::json::parse(read_file(x / f)), b = nlohmann::json::parse(read_file(y / f));
@@ -72,9 +74,9 @@ std::map<std::string, std::pair<double, double>> dates(const std::string& csv) {
 
 TEST(ScheduleImportCli, ActivitiesCsvHoldsTheHandDerivedDates) {
   const fs::path dir = scratch_dir("dates");
-  const CommandResult r =
-      run_sitesim("run '" + source_path("tests/schedule/mspdi.yaml") + "' -o '" + (dir / "out").string() + "' --quiet",
-                  dir.string());
+  const CommandResult r = run_sitesim("run '" + source_path("tests/schedule/mspdi.yaml") +
+                                          "' -o '" + (dir / "out").string() + "' --quiet",
+                                      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto d = dates(read_file(dir / "out" / "activities.csv"));
   ASSERT_EQ(d.size(), 5u);

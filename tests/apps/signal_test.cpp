@@ -37,13 +37,15 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
   std::map<std::string, std::string> out;
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    out[fs::relative(e.path(), dir).string()] = e.is_regular_file() ? read_file(e.path()) : "(not a file)";
+    out[fs::relative(e.path(), dir).string()] =
+        e.is_regular_file() ? read_file(e.path()) : "(not a file)";
   return out;
 }
 
 pid_t spawn_run(const std::string& scenario, const fs::path& out, const std::string& seed) {
   const std::string bin = sitesim_binary(), dir = out.string();
-  std::vector<std::string> args{bin, "run", scenario, "-o", dir, "--seed", seed, "--replications", "2", "--quiet"};
+  std::vector<std::string> args{bin,      "run", scenario,         "-o", dir,
+                                "--seed", seed,  "--replications", "2",  "--quiet"};
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -73,35 +75,43 @@ TEST(SignalDuringRun, SigtermLeavesTheOldOrTheNewCompleteSet) {
   ASSERT_TRUE(old_set.count("report.html") && old_set.count("trips.csv"));
 
   std::mt19937 rng(20261216);
-  std::uniform_real_distribution<double> fraction(0.3, 1.3);  // mostly the output phase, and past the end
+  std::uniform_real_distribution<double> fraction(
+      0.3, 1.3);  // mostly the output phase, and past the end
   int saw_old = 0, saw_new = 0;
   const int trials = 16;
   for (int trial = 0; trial < trials; ++trial) {
     const fs::path out = dir / "out";
     fs::remove_all(out);
     fs::copy(dir / "old", out, fs::copy_options::recursive);
-    const double delay = trial == 0 ? 0.0 : trial == trials - 1 ? 3.0 * run_seconds + 0.3 : fraction(rng) * run_seconds;
+    const double delay = trial == 0            ? 0.0
+                         : trial == trials - 1 ? 3.0 * run_seconds + 0.3
+                                               : fraction(rng) * run_seconds;
     const pid_t pid = spawn_run(scenario, out, "2");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(pid, SIGTERM);
     const int status = wait_for(pid);
-    EXPECT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
+    EXPECT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) ||
+                (WIFEXITED(status) && WEXITSTATUS(status) == 0))
         << "trial " << trial << " status " << status;
     const auto now = contents(out);
     const bool is_old = now == old_set, is_new = now == new_set;
-    EXPECT_TRUE(is_old || is_new) << "trial " << trial << " (SIGTERM after " << delay << " s): a mixed set";
+    EXPECT_TRUE(is_old || is_new) << "trial " << trial << " (SIGTERM after " << delay
+                                  << " s): a mixed set";
     saw_old += is_old;
     saw_new += is_new;
     std::vector<std::string> beside;
     for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().filename() != ".out.sitesim-lock") beside.push_back(e.path().filename().string());  // killed before locking: none
+      if (e.path().filename() != ".out.sitesim-lock")
+        beside.push_back(e.path().filename().string());  // killed before locking: none
     std::sort(beside.begin(), beside.end());
-    EXPECT_EQ(beside, (std::vector<std::string>{".new.sitesim-lock", ".old.sitesim-lock", "new", "old", "out"}))
+    EXPECT_EQ(beside, (std::vector<std::string>{".new.sitesim-lock", ".old.sitesim-lock", "new",
+                                                "old", "out"}))
         << "trial " << trial << ": leftovers (the lock files stay)";
   }
   EXPECT_GE(saw_old, 1);
   EXPECT_GE(saw_new, 1);
-  std::cout << "SIGTERM trials: " << saw_old << " old set, " << saw_new << " new set (run " << run_seconds << " s)\n";
+  std::cout << "SIGTERM trials: " << saw_old << " old set, " << saw_new << " new set (run "
+            << run_seconds << " s)\n";
   EXPECT_EQ(wait_for(spawn_run(scenario, dir / "out", "2")), 0);  // nothing blocks the next run
   EXPECT_EQ(contents(dir / "out"), new_set);
 }

@@ -30,13 +30,16 @@ TEST(StationsCsv, AFlaggerBesideTheTruckRouteIsListedWithItsConflict) {
   {
     std::ofstream f(dir / "flagger.yaml");
     f << "sitesim: 2\nsite:\n  boundary: [[0, 0], [100, 0], [100, 60], [0, 60]]\n"
-         "equipment:\n  - {id: truck, radius: 2, speed: 5, route: [[10, 10], [90, 10]], pattern: once}\n"
-         "workers:\n  - {id: flagger, radius: 0.5, speed: 1.5, work_at: {point: [50, 12], until: 100}}\n"
+         "equipment:\n  - {id: truck, radius: 2, speed: 5, route: [[10, 10], [90, 10]], pattern: "
+         "once}\n"
+         "workers:\n  - {id: flagger, radius: 0.5, speed: 1.5, work_at: {point: [50, 12], until: "
+         "100}}\n"
          "planning: {safety_buffer: 1}\nrun: {horizon: 200}\n";
   }
   for (const char* jobs : {"1", "2"}) {
-    const auto r = run_sitesim("run " + (dir / "flagger.yaml").string() + " --quiet --no-report --replications 2 --jobs " +
-                                   jobs + " -o " + (dir / jobs).string(),
+    const auto r = run_sitesim("run " + (dir / "flagger.yaml").string() +
+                                   " --quiet --no-report --replications 2 --jobs " + jobs + " -o " +
+                                   (dir / jobs).string(),
                                dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
@@ -44,7 +47,8 @@ TEST(StationsCsv, AFlaggerBesideTheTruckRouteIsListedWithItsConflict) {
     EXPECT_EQ(read_file(dir / "1" / f), read_file(dir / "2" / f)) << f;
   const auto st = csv(read_file(dir / "1" / "stations.csv"));
   ASSERT_EQ(st.size(), 3u);  // header + one per replication
-  EXPECT_EQ(st[0][0] + "," + st[0][1] + "," + st[0][5] + "," + st[0][12], "replication,station,shape,min_separation");
+  EXPECT_EQ(st[0][0] + "," + st[0][1] + "," + st[0][5] + "," + st[0][12],
+            "replication,station,shape,min_separation");
   EXPECT_EQ(st[1][2], "flagger");
   EXPECT_EQ(st[1][3], "workers[0].work_at[0]");
   EXPECT_EQ(st[1][5], "point");

@@ -58,7 +58,10 @@ TEST(StreamedFile, ErrorsNameTheUsersPathNotTheStagingTempFile) {
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind("cannot write " + (root / "out" / "trips.csv").string() + ": it is a directory", 0), 0u)
+    EXPECT_EQ(
+        what.rfind("cannot write " + (root / "out" / "trips.csv").string() + ": it is a directory",
+                   0),
+        0u)
         << what;
     EXPECT_EQ(what.find(".tmp"), std::string::npos) << what;
   }

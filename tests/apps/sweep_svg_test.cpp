@@ -37,7 +37,8 @@ SweepTable crowded_table(std::mt19937& rng, int variants) {
     r.values = {std::to_string(k)};
     r.stats["makespan"] = stat(base / std::min(k, 6) * (1 + 0.02 * u(rng)), 0.03 * base);
     r.stats["conflicts.exposure"] = stat(scale * k * (1 + 0.1 * u(rng)), 0.1 * scale);
-    r.stats["trips.mean_wait"] = stat(0.1 * scale * std::sqrt(k) * (1 + 0.1 * u(rng)), 0.05 * scale);
+    r.stats["trips.mean_wait"] =
+        stat(0.1 * scale * std::sqrt(k) * (1 + 0.1 * u(rng)), 0.05 * scale);
     r.replications = 10;
     t.rows.push_back(r);
   }
@@ -52,7 +53,8 @@ struct Text {
 std::vector<Text> texts(const std::string& svg) {
   std::vector<Text> out;
   const std::regex re("<text x=\"([-0-9.]+)\" y=\"([-0-9.]+)\"[^>]*>([^<]*)</text>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator();
+       ++it)
     out.push_back({std::stod((*it)[1]), std::stod((*it)[2]), (*it)[3]});
   return out;
 }
@@ -61,7 +63,8 @@ TEST(SweepSvg, LabelsOverlapNoOtherLabelOnCrowdedRandomTables) {
   std::mt19937 rng(20261216);
   for (int c = 0; c < 50; ++c) {
     const std::string svg = sweep_svg(crowded_table(rng, 8), "t");
-    std::vector<std::array<double, 4>> boxes;  // the point labels "count=K", as the text metrics the layout assumes
+    std::vector<std::array<double, 4>>
+        boxes;  // the point labels "count=K", as the text metrics the layout assumes
     for (const Text& t : texts(svg)) {
       if (t.body.rfind("count=", 0) != 0) continue;
       boxes.push_back({t.x, t.y - 10, t.x + 6.2 * static_cast<double>(t.body.size()), t.y + 2});
@@ -92,8 +95,10 @@ TEST(SweepSvg, AxesAreRoundNumbersAndTheFiguresStartAtZero) {
     EXPECT_EQ(left_axis.front(), 0.0) << "case " << c;
     const double step = left_axis[1] - left_axis[0];
     const double p = std::pow(10.0, std::floor(std::log10(step) + 1e-9)), f = step / p;
-    EXPECT_TRUE(std::abs(f - 1) < 1e-6 || std::abs(f - 2) < 1e-6 || std::abs(f - 5) < 1e-6) << "step " << step;
-    for (std::size_t i = 1; i < left_axis.size(); ++i) EXPECT_NEAR(left_axis[i] - left_axis[i - 1], step, 1e-9 * step);
+    EXPECT_TRUE(std::abs(f - 1) < 1e-6 || std::abs(f - 2) < 1e-6 || std::abs(f - 5) < 1e-6)
+        << "step " << step;
+    for (std::size_t i = 1; i < left_axis.size(); ++i)
+      EXPECT_NEAR(left_axis[i] - left_axis[i - 1], step, 1e-9 * step);
   }
 }
 

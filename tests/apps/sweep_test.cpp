@@ -12,7 +12,8 @@ namespace sitesim::test {
 namespace {
 
 const std::string kTravelBound = source_path("scenarios/suites/regression/fleet_travel_bound.yaml");
-const std::string kFiniteSource = source_path("scenarios/suites/regression/fleet_finite_source.yaml");
+const std::string kFiniteSource =
+    source_path("scenarios/suites/regression/fleet_finite_source.yaml");
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
@@ -38,8 +39,10 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
 // starts cycles 1, 4, 7, 10 at 0, 100, 200, 300 and ends at 400.
 TEST(Sweep, WritesOneRowPerVariantWithHandComputedMakespans) {
   const auto dir = scratch_dir("sweep_rows");
-  const auto r = run_sitesim("sweep " + kTravelBound + " --set fleets.trucks.count=1..3 --replications 2 -o " +
-                                 dir.string() + "/out", dir.string());
+  const auto r =
+      run_sitesim("sweep " + kTravelBound + " --set fleets.trucks.count=1..3 --replications 2 -o " +
+                      dir.string() + "/out",
+                  dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(read_file(dir / "out/sweep.csv"));
   ASSERT_EQ(rows.size(), 4u);
@@ -64,9 +67,10 @@ TEST(Sweep, WritesOneRowPerVariantWithHandComputedMakespans) {
 // same (docs/cli.md), and the two spellings of --set give one sweep.
 TEST(Sweep, SweepsKeysTheFileOmitsInBothSetForms) {
   const auto dir = scratch_dir("sweep_omitted");
-  const auto r = run_sitesim("sweep " + kTravelBound + " --set planning.velocity=exact,paper --set planning.margin " +
-                                 "0.5,0.25 --set fleets.trucks.count=2 --replications 1 -q -o " + dir.string() + "/out",
-                             dir.string());
+  const auto r = run_sitesim(
+      "sweep " + kTravelBound + " --set planning.velocity=exact,paper --set planning.margin " +
+          "0.5,0.25 --set fleets.trucks.count=2 --replications 1 -q -o " + dir.string() + "/out",
+      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(read_file(dir / "out/sweep.csv"));
   ASSERT_EQ(rows.size(), 5u);
@@ -78,11 +82,15 @@ TEST(Sweep, SweepsKeysTheFileOmitsInBothSetForms) {
   for (std::size_t v = 0; v < variants.size(); ++v) {
     EXPECT_EQ(rows[v + 1][0], variants[v].first);
     EXPECT_EQ(rows[v + 1][1], variants[v].second);
-    EXPECT_EQ(rows[v + 1][m], "510");  // the fleet's makespan (2 trucks), untouched by the planner's keys
+    EXPECT_EQ(rows[v + 1][m],
+              "510");  // the fleet's makespan (2 trucks), untouched by the planner's keys
   }
-  const auto a = run_sitesim("sweep " + kTravelBound + " --set planning.velocity=exact,paper --list-runs", dir.string());
-  const auto b = run_sitesim("sweep " + kTravelBound + " --set planning.velocity exact,paper --list-runs", dir.string());
-  const auto c = run_sitesim("sweep " + kTravelBound + " --set=planning.velocity=exact,paper --list-runs", dir.string());
+  const auto a = run_sitesim(
+      "sweep " + kTravelBound + " --set planning.velocity=exact,paper --list-runs", dir.string());
+  const auto b = run_sitesim(
+      "sweep " + kTravelBound + " --set planning.velocity exact,paper --list-runs", dir.string());
+  const auto c = run_sitesim(
+      "sweep " + kTravelBound + " --set=planning.velocity=exact,paper --list-runs", dir.string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_EQ(a.out, b.out);
   EXPECT_EQ(a.out, c.out);
@@ -91,11 +99,16 @@ TEST(Sweep, SweepsKeysTheFileOmitsInBothSetForms) {
 
 TEST(Sweep, VariantEqualsTheSameScenarioRunOnItsOwn) {
   const auto dir = scratch_dir("sweep_crn");
-  ASSERT_EQ(run_sitesim("sweep " + kFiniteSource + " --set fleets.trucks.count=2,3 --replications 3 -q -o " +
+  ASSERT_EQ(run_sitesim("sweep " + kFiniteSource +
+                            " --set fleets.trucks.count=2,3 --replications 3 -q -o " +
                             dir.string() + "/sw",
-                        dir.string()).exit_code, 0);
-  ASSERT_EQ(run_sitesim("run " + kFiniteSource + " --replications 3 -q -o " + dir.string() + "/run", dir.string())
-                .exit_code, 0);
+                        dir.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_sitesim("run " + kFiniteSource + " --replications 3 -q -o " + dir.string() + "/run",
+                        dir.string())
+                .exit_code,
+            0);
   const auto summary = nlohmann::json::parse(read_file(dir / "run/summary.json"));
   const auto rows = csv_rows(read_file(dir / "sw/sweep.csv"));
   ASSERT_EQ(rows.size(), 3u);
@@ -109,7 +122,8 @@ TEST(Sweep, VariantEqualsTheSameScenarioRunOnItsOwn) {
 
 TEST(Sweep, OutputDoesNotDependOnJobs) {
   const auto dir = scratch_dir("sweep_jobs");
-  const std::string base = "sweep " + kFiniteSource + " --set fleets.trucks.count=1..3 --replications 2 -q -o ";
+  const std::string base =
+      "sweep " + kFiniteSource + " --set fleets.trucks.count=1..3 --replications 2 -q -o ";
   ASSERT_EQ(run_sitesim(base + dir.string() + "/j1 --jobs 1", dir.string()).exit_code, 0);
   ASSERT_EQ(run_sitesim(base + dir.string() + "/j2 --jobs 2", dir.string()).exit_code, 0);
   EXPECT_EQ(read_file(dir / "j1/sweep.csv"), read_file(dir / "j2/sweep.csv"));
@@ -118,13 +132,17 @@ TEST(Sweep, OutputDoesNotDependOnJobs) {
 
 TEST(Sweep, ListRunsGivesEveryRunItsVariantReplicationAndSeed) {
   const auto dir = scratch_dir("sweep_list");
-  const auto r = run_sitesim("sweep " + kTravelBound + " --set fleets.trucks.count=1,2 --set resources.loader.capacity=1..2"
-                             " --replications 2 --list-runs", dir.string());
+  const auto r =
+      run_sitesim("sweep " + kTravelBound +
+                      " --set fleets.trucks.count=1,2 --set resources.loader.capacity=1..2"
+                      " --replications 2 --list-runs",
+                  dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(r.out);
   ASSERT_EQ(rows.size(), 9u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"run", "variant", "replication", "seed", "fleets.trucks.count",
-                                               "resources.loader.capacity"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"run", "variant", "replication", "seed",
+                                      "fleets.trucks.count", "resources.loader.capacity"}));
   EXPECT_EQ(rows[1], (std::vector<std::string>{"0", "0", "0", "1", "1", "1"}));
   EXPECT_EQ(rows[4], (std::vector<std::string>{"3", "1", "1", "1", "1", "2"}));
   EXPECT_EQ(rows[8], (std::vector<std::string>{"7", "3", "1", "1", "2", "2"}));
@@ -133,8 +151,10 @@ TEST(Sweep, ListRunsGivesEveryRunItsVariantReplicationAndSeed) {
 
 TEST(Sweep, ListRunsOfAShardIsItsRoundRobinSlice) {
   const auto dir = scratch_dir("sweep_list_shard");
-  const auto r = run_sitesim("sweep " + kTravelBound + " --set fleets.trucks.count=1..4 --replications 2 --shard 2/3"
-                             " --list-runs", dir.string());
+  const auto r = run_sitesim("sweep " + kTravelBound +
+                                 " --set fleets.trucks.count=1..4 --replications 2 --shard 2/3"
+                                 " --list-runs",
+                             dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(r.out);
   ASSERT_EQ(rows.size(), 4u);  // runs 1, 4, 7 of 8
@@ -152,7 +172,9 @@ class SweepBadInput : public ::testing::TestWithParam<BadSweep> {};
 
 TEST_P(SweepBadInput, ExitsTwoWithAClearMessage) {
   const auto dir = scratch_dir("sweep_bad");
-  const auto r = run_sitesim("sweep " + kTravelBound + " " + GetParam().args + " -o " + dir.string() + "/out", dir.string());
+  const auto r =
+      run_sitesim("sweep " + kTravelBound + " " + GetParam().args + " -o " + dir.string() + "/out",
+                  dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out/sweep.csv"));
@@ -164,10 +186,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{"--set fleets.trucks.count=abc", "--set fleets.trucks.count"},
         BadSweep{"--set fleets.trucks.count=1,2.5", "--set fleets.trucks.count"},
         BadSweep{"--set fleets.truck.count=1..3",
-                 "--set fleets.truck.count: unknown key 'fleets.truck.count' (did you mean 'fleets.trucks.count'?)"},
+                 "--set fleets.truck.count: unknown key 'fleets.truck.count' (did you mean "
+                 "'fleets.trucks.count'?)"},
         BadSweep{"--set planing.velocity=exact,paper",
-                 "--set planing.velocity: unknown key 'planing.velocity' (did you mean 'planning.velocity'?)"},
-        BadSweep{"--set fleets.trucks.count=5..3", "--set fleets.trucks.count=5..3: empty range 5..3"},
+                 "--set planing.velocity: unknown key 'planing.velocity' (did you mean "
+                 "'planning.velocity'?)"},
+        BadSweep{"--set fleets.trucks.count=5..3",
+                 "--set fleets.trucks.count=5..3: empty range 5..3"},
         BadSweep{"--set fleets.trucks.count=1..3 --shard 4/3", "--shard 4/3 is out of range"},
         BadSweep{"--set fleets.trucks.count=1..3 --shard 0/3", "--shard 0/3 is out of range"},
         BadSweep{"", "a sweep needs at least one --set KEY=VALUES"},

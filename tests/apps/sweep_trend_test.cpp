@@ -31,7 +31,8 @@ SweepTable table(const std::map<std::string, std::vector<double>>& columns) {
   return t;
 }
 
-activities::SweepTrend trend(const std::string& metric, bool increasing, std::optional<double> rho = std::nullopt) {
+activities::SweepTrend trend(const std::string& metric, bool increasing,
+                             std::optional<double> rho = std::nullopt) {
   activities::SweepTrend t;
   t.metric = metric;
   t.increasing = increasing;
@@ -54,7 +55,8 @@ TEST(SweepTrend, StrictStepsPassAndAFlatStepFailsNamingIt) {
   auto all = trend("makespan", false);
   const auto bad = cli::evaluate_trend(all, t);
   EXPECT_FALSE(bad.pass);
-  EXPECT_NE(bad.message.find("from 3 to 4 its mean goes from 250 to 250"), std::string::npos) << bad.message;
+  EXPECT_NE(bad.message.find("from 3 to 4 its mean goes from 250 to 250"), std::string::npos)
+      << bad.message;
   all.over_lo = 1;
   all.over_hi = 3;
   const auto ok = cli::evaluate_trend(all, t);
@@ -63,7 +65,8 @@ TEST(SweepTrend, StrictStepsPassAndAFlatStepFailsNamingIt) {
 }
 
 TEST(SweepTrend, SpearmanThresholdInTheTrendsDirection) {
-  const SweepTable t = table({{"conflicts.naive", {1, 3, 2, 4}}, {"conflicts.exposure", {0, 0, 0, 0}}});
+  const SweepTable t =
+      table({{"conflicts.naive", {1, 3, 2, 4}}, {"conflicts.exposure", {0, 0, 0, 0}}});
   EXPECT_TRUE(cli::evaluate_trend(trend("conflicts.naive", true, 0.8), t).pass);
   EXPECT_FALSE(cli::evaluate_trend(trend("conflicts.naive", true, 0.81), t).pass);
   EXPECT_FALSE(cli::evaluate_trend(trend("conflicts.naive", false, 0.5), t).pass);
@@ -76,10 +79,12 @@ TEST(SweepTrend, MissingMetricOrTooFewVariantsFailSayingWhy) {
   const SweepTable t = table({{"makespan", {3, 2, 1}}});
   const auto missing = cli::evaluate_trend(trend("trips.mean_wait", true, 0.5), t);
   EXPECT_FALSE(missing.pass);
-  EXPECT_NE(missing.message.find("does not exist in variant fleets.trucks.count = 1"), std::string::npos);
+  EXPECT_NE(missing.message.find("does not exist in variant fleets.trucks.count = 1"),
+            std::string::npos);
   auto narrow = trend("makespan", false);
   narrow.over_lo = narrow.over_hi = 2;
-  EXPECT_NE(cli::evaluate_trend(narrow, t).message.find("fewer than two variants"), std::string::npos);
+  EXPECT_NE(cli::evaluate_trend(narrow, t).message.find("fewer than two variants"),
+            std::string::npos);
 }
 
 TEST(SweepReading, ComputedFromTheTable) {
@@ -91,8 +96,10 @@ TEST(SweepReading, ComputedFromTheTable) {
                               {"conflicts.naive", {1, 1, 1, 1}},
                               {"trips.mean_wait", {0.5, 0.5, 0.6, 0.6}}});
   EXPECT_EQ(cli::sweep_reading(t),
-            "From 1 to 4 trucks the job is 74% shorter (2.00 h to 0.51 h), while exposure in conflict rises "
-            "5.0-fold (2.0 s to 10.0 s), the count of naive conflicts stays at 1.0, the mean wait per trip rises (0.50 s to "
+            "From 1 to 4 trucks the job is 74% shorter (2.00 h to 0.51 h), while exposure in "
+            "conflict rises "
+            "5.0-fold (2.0 s to 10.0 s), the count of naive conflicts stays at 1.0, the mean wait "
+            "per trip rises (0.50 s to "
             "0.60 s); beyond 3 trucks each further step shortens the job by less than 10%.");
 }
 
@@ -103,7 +110,8 @@ TEST(SweepReading, NoReadingForTwoKeys) {
 }
 
 TEST(SweepIntervals, CompanionFileNamesEveryMetricsMethod) {
-  const SweepTable t = table({{"makespan", {2, 1}}, {"conflicts.naive", {1, 2}}, {"finished_fraction", {1, 1}}});
+  const SweepTable t =
+      table({{"makespan", {2, 1}}, {"conflicts.naive", {1, 2}}, {"finished_fraction", {1, 1}}});
   const std::string csv = cli::intervals_csv(t);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "metric,method,note");
   EXPECT_NE(csv.find("\nconflicts.naive,poisson-exact,"), std::string::npos) << csv;
@@ -115,7 +123,8 @@ TEST(SweepIntervals, CompanionFileNamesEveryMetricsMethod) {
 std::string swept(const std::string& trends) {
   return "sitesim: 1\nname: two steps\nsite:\n  boundary: [[0, 0], [10, 0], [10, 10], [0, 10]]\n"
          "activities:\n  - id: a\n    duration: 100\n  - id: b\n    after: [a]\n    duration: 50\n"
-         "expect:\n  sweep:\n    set: activities.a.duration=100,200,300\n    replications: 2\n    trends:\n" +
+         "expect:\n  sweep:\n    set: activities.a.duration=100,200,300\n    replications: 2\n    "
+         "trends:\n" +
          trends;
 }
 
@@ -126,27 +135,33 @@ std::filesystem::path write(const std::filesystem::path& dir, const std::string&
 
 TEST(CheckSweep, TrendThatHoldsPasses) {
   const auto dir = scratch_dir("pass");
-  const auto f = write(dir, swept("      - {metric: makespan, trend: increasing}\n"
-                                  "      - {metric: activities.b.start, trend: increasing, spearman: 1}\n"));
+  const auto f =
+      write(dir, swept("      - {metric: makespan, trend: increasing}\n"
+                       "      - {metric: activities.b.start, trend: increasing, spearman: 1}\n"));
   const auto r = run_sitesim("check " + f.string(), dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("sweep makespan"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("2 expectations in 1 scenario: 2 passed, 0 failed\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 expectations in 1 scenario: 2 passed, 0 failed\n"), std::string::npos)
+      << r.out;
 }
 
 TEST(CheckSweep, FlatOrReversedTrendFailsWithExitOne) {
   const auto dir = scratch_dir("flat");
-  const auto f = write(dir, swept("      - {metric: makespan, trend: decreasing}\n"
-                                  "      - {metric: trips.count, trend: increasing, spearman: 0.8}\n"));
+  const auto f =
+      write(dir, swept("      - {metric: makespan, trend: decreasing}\n"
+                       "      - {metric: trips.count, trend: increasing, spearman: 0.8}\n"));
   const auto r = run_sitesim("check " + f.string(), dir.string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.err.find("sweep makespan: expected decreasing each step over activities.a.duration, but from 100 to "
+  EXPECT_NE(r.err.find("sweep makespan: expected decreasing each step over activities.a.duration, "
+                       "but from 100 to "
                        "200 its mean goes from 150 to 250"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("sweep trips.count: expected increasing, rho >= 0.8 over activities.a.duration, got "
-                       "Spearman rho 0"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "sweep trips.count: expected increasing, rho >= 0.8 over activities.a.duration, got "
+          "Spearman rho 0"),
+      std::string::npos)
       << r.err;
 }
 
@@ -171,13 +186,16 @@ TEST(CheckSweep, FlagshipWithoutItsCrossingTrafficLosesItsTradeOffAndFails) {
   std::ofstream(dir / "flat.yaml") << text;
   const auto r = run_sitesim("check " + (dir / "flat.yaml").string(), dir.string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.err.find("sweep conflicts.naive: expected increasing, rho >= 0.8 over fleets.trucks.count, got "
-                       "Spearman rho 0"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "sweep conflicts.naive: expected increasing, rho >= 0.8 over fleets.trucks.count, got "
+          "Spearman rho 0"),
+      std::string::npos)
       << r.err;
   // The summary line counts expectations: as many failed as the table has FAIL rows.
   std::size_t fails = 0;
-  for (std::size_t f = r.out.find("FAIL"); f != std::string::npos; f = r.out.find("FAIL", f + 1)) ++fails;
+  for (std::size_t f = r.out.find("FAIL"); f != std::string::npos; f = r.out.find("FAIL", f + 1))
+    ++fails;
   EXPECT_GE(fails, 1u);
   EXPECT_NE(r.out.find("5 expectations in 1 scenario: " + std::to_string(5 - fails) + " passed, " +
                        std::to_string(fails) + " failed\n"),

@@ -30,7 +30,8 @@ TEST(SweepAxis, RejectsAnEmptyRangeWithTheSpec) {
     parse_axis("fleets.trucks.count=5..3");
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--set fleets.trucks.count=5..3: empty range 5..3 (lo must not exceed hi)");
+    EXPECT_STREQ(e.what(),
+                 "--set fleets.trucks.count=5..3: empty range 5..3 (lo must not exceed hi)");
   }
 }
 
@@ -42,9 +43,7 @@ TEST(SweepAxis, RejectsNonIntegerBoundsEmptyItemsAndMissingValues) {
   EXPECT_THROW(parse_axis("k"), UsageError);
 }
 
-TEST(SweepPlan, RejectsAKeySweptTwice) {
-  EXPECT_THROW(make_plan({"a=1,2", "a=3"}, 1), UsageError);
-}
+TEST(SweepPlan, RejectsAKeySweptTwice) { EXPECT_THROW(make_plan({"a=1,2", "a=3"}, 1), UsageError); }
 
 // Brute force: nested loops over the axes, last axis innermost, are the variants in order.
 TEST(SweepPlan, VariantsAreTheOdometerOfTheAxesOnRandomPlans) {
@@ -66,7 +65,8 @@ TEST(SweepPlan, VariantsAreTheOdometerOfTheAxesOnRandomPlans) {
       for (int d : digit) v.push_back(std::to_string(d + 1));
       expected.push_back(v);
       int a = axes - 1;
-      while (a >= 0 && ++digit[static_cast<std::size_t>(a)] == sizes[static_cast<std::size_t>(a)]) digit[static_cast<std::size_t>(a--)] = 0;
+      while (a >= 0 && ++digit[static_cast<std::size_t>(a)] == sizes[static_cast<std::size_t>(a)])
+        digit[static_cast<std::size_t>(a--)] = 0;
       if (a < 0) break;
     }
     ASSERT_EQ(plan.variants(), expected.size());
@@ -74,7 +74,9 @@ TEST(SweepPlan, VariantsAreTheOdometerOfTheAxesOnRandomPlans) {
     for (std::size_t v = 0; v < expected.size(); ++v) ASSERT_EQ(plan.values_of(v), expected[v]);
     for (std::size_t i = 0; i < plan.runs(); ++i) {
       const RunId id = run_id(plan, i);
-      ASSERT_EQ(id.variant * static_cast<std::size_t>(reps) + static_cast<std::size_t>(id.replication), i);
+      ASSERT_EQ(
+          id.variant * static_cast<std::size_t>(reps) + static_cast<std::size_t>(id.replication),
+          i);
     }
   }
 }
@@ -93,7 +95,8 @@ TEST(Shard, ShardsPartitionTheRunsOnRandomSizes) {
 }
 
 TEST(Shard, RejectsOutOfRangeAndMalformedSlices) {
-  for (const char* bad : {"4/3", "0/3", "1/0", "3", "a/b", "-1/3", "1/3x"}) EXPECT_THROW(parse_shard(bad), UsageError) << bad;
+  for (const char* bad : {"4/3", "0/3", "1/0", "3", "a/b", "-1/3", "1/3x"})
+    EXPECT_THROW(parse_shard(bad), UsageError) << bad;
   EXPECT_NO_THROW(parse_shard("3/3"));
 }
 
@@ -105,7 +108,8 @@ RunRecord sample_record() {
   r.replication = 1;
   r.seed = 42;
   r.values = {"2"};
-  r.metrics = {{"makespan", 0.1 + 0.2}, {"trips.count", 7}, {"x", 1e-300}, {"y", 123456789.123456789}};
+  r.metrics = {
+      {"makespan", 0.1 + 0.2}, {"trips.count", 7}, {"x", 1e-300}, {"y", 123456789.123456789}};
   return r;
 }
 
@@ -152,11 +156,19 @@ TEST(RunRecord, ChecksumDetectsEveryEditedFigureOnRandomEdits) {
         j["metrics"][it->first] = std::nextafter(it->second, 1e300);
         break;
       }
-      case 1: j["metrics"].erase(std::next(r.metrics.begin(), static_cast<long>(rng() % r.metrics.size()))->first); break;
-      case 2: j["metrics"]["added"] = 0.0; break;
-      default: j["seed"] = r.seed + 1 + rng() % 1000; break;
+      case 1:
+        j["metrics"].erase(
+            std::next(r.metrics.begin(), static_cast<long>(rng() % r.metrics.size()))->first);
+        break;
+      case 2:
+        j["metrics"]["added"] = 0.0;
+        break;
+      default:
+        j["seed"] = r.seed + 1 + rng() % 1000;
+        break;
     }
-    EXPECT_NE(error_of(j).find("do not match its checksum"), std::string::npos) << "trial " << trial << ": " << error_of(j);
+    EXPECT_NE(error_of(j).find("do not match its checksum"), std::string::npos)
+        << "trial " << trial << ": " << error_of(j);
   }
 }
 
@@ -181,17 +193,21 @@ TEST(RunRecord, AbsentFigureIsNullAndCoveredByTheChecksum) {
   EXPECT_EQ(to_json(back).dump(), text);
   nlohmann::json edited = nlohmann::json::parse(text);
   edited["metrics"]["makespan"] = 0.0;  // a null turned into a number by hand
-  EXPECT_NE(error_of(edited).find("do not match its checksum"), std::string::npos) << error_of(edited);
+  EXPECT_NE(error_of(edited).find("do not match its checksum"), std::string::npos)
+      << error_of(edited);
   nlohmann::json nulled = nlohmann::json::parse(to_json(sample_record()).dump());
   nulled["metrics"]["trips.count"] = nullptr;  // and a number into null
-  EXPECT_NE(error_of(nulled).find("do not match its checksum"), std::string::npos) << error_of(nulled);
+  EXPECT_NE(error_of(nulled).find("do not match its checksum"), std::string::npos)
+      << error_of(nulled);
 }
 
 TEST(RunRecord, RecordOfAnOlderFormatSaysToRunAgain) {
   nlohmann::json j = nlohmann::json::parse(to_json(sample_record()).dump());
   j["format"] = "sitesim-sweep-run/1";
-  EXPECT_NE(error_of(j).find("unknown record format 'sitesim-sweep-run/1' (this sitesim reads sitesim-sweep-run/2"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(j).find(
+          "unknown record format 'sitesim-sweep-run/1' (this sitesim reads sitesim-sweep-run/2"),
+      std::string::npos)
       << error_of(j);
 }
 
@@ -200,7 +216,8 @@ TEST(Fingerprint, SeedsThatDifferOnlyInWhereTheyCameFromSaySo) {
   SweepFingerprint b = a;
   b.seed_given = !a.seed_given;
   const std::string why = fingerprint_mismatch(a, "x", b, "y");
-  EXPECT_NE(why.find("seed 42 (run.seed of the scenario) vs seed 42 (--seed)"), std::string::npos) << why;
+  EXPECT_NE(why.find("seed 42 (run.seed of the scenario) vs seed 42 (--seed)"), std::string::npos)
+      << why;
 }
 
 TEST(Fingerprint, TellsScenarioVersionsSweepsAndSitesimVersionsApart) {
@@ -208,7 +225,8 @@ TEST(Fingerprint, TellsScenarioVersionsSweepsAndSitesimVersionsApart) {
   EXPECT_EQ(fingerprint_mismatch(a, "x", a, "y"), "");
   SweepFingerprint b = a;
   b.scenario_hash = content_hash("y");
-  EXPECT_NE(fingerprint_mismatch(a, "x", b, "y").find("different versions of the scenario file"), std::string::npos);
+  EXPECT_NE(fingerprint_mismatch(a, "x", b, "y").find("different versions of the scenario file"),
+            std::string::npos);
   b = a;
   b.sets = {"k=1..3"};
   EXPECT_NE(fingerprint_mismatch(a, "x", b, "y").find("different sweeps"), std::string::npos);
@@ -217,7 +235,8 @@ TEST(Fingerprint, TellsScenarioVersionsSweepsAndSitesimVersionsApart) {
   EXPECT_NE(fingerprint_mismatch(a, "x", b, "y").find("different sweeps"), std::string::npos);
   b = a;
   b.version = "0.2.0";
-  EXPECT_NE(fingerprint_mismatch(a, "x", b, "y").find("different sitesim versions"), std::string::npos);
+  EXPECT_NE(fingerprint_mismatch(a, "x", b, "y").find("different sitesim versions"),
+            std::string::npos);
   b = a;
   b.scenario = "elsewhere/a.yaml";  // the same file moved: still the same sweep
   EXPECT_EQ(fingerprint_mismatch(a, "x", b, "y"), "");

@@ -18,7 +18,8 @@ TEST(CsvCell, FormulaLikeTextGetsAQuotePrefix) {
 }
 
 TEST(CsvCell, FormulaWithCommaIsPrefixedThenQuoted) {
-  EXPECT_EQ(csv_cell("=HYPERLINK(\"http://x\",\"y\")"), "\"'=HYPERLINK(\"\"http://x\"\",\"\"y\"\")\"");
+  EXPECT_EQ(csv_cell("=HYPERLINK(\"http://x\",\"y\")"),
+            "\"'=HYPERLINK(\"\"http://x\"\",\"\"y\"\")\"");
 }
 
 TEST(CsvCell, NumbersAndOrdinaryTextStayAsTheyAre) {
@@ -42,15 +43,20 @@ TEST(ConsoleText, KeepsNewlinesAndTabsWhenAsked) {
 }
 
 TEST(ConsoleText, EscapesC1ControlsAndInvalidUtf8) {
-  EXPECT_EQ(console_text("\xc2\x9b" "2J"), "\\xc2\\x9b2J");  // CSI as U+009B
-  EXPECT_EQ(console_text("\x9b" "2J"), "\\x9b2J");          // a lone C1 byte
-  EXPECT_EQ(console_text("\xe2\x82"), "\\xe2\\x82");       // truncated sequence
-  EXPECT_EQ(console_text("\xc0\xaf"), "\\xc0\\xaf");       // overlong '/'
+  EXPECT_EQ(console_text("\xc2\x9b"
+                         "2J"),
+            "\\xc2\\x9b2J");  // CSI as U+009B
+  EXPECT_EQ(console_text("\x9b"
+                         "2J"),
+            "\\x9b2J");                                        // a lone C1 byte
+  EXPECT_EQ(console_text("\xe2\x82"), "\\xe2\\x82");           // truncated sequence
+  EXPECT_EQ(console_text("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
   EXPECT_EQ(console_text("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // surrogate
 }
 
 TEST(ConsoleText, LeavesOrdinaryUtf8Alone) {
-  const std::string text = "Baustelle M\xc3\xbcnchen \xe2\x86\x92 \xf0\x9f\x9a\xa7 \xc2\xa0nbsp \\ backslash";
+  const std::string text =
+      "Baustelle M\xc3\xbcnchen \xe2\x86\x92 \xf0\x9f\x9a\xa7 \xc2\xa0nbsp \\ backslash";
   EXPECT_EQ(console_text(text), text);
 }
 

@@ -33,15 +33,17 @@ TEST_P(ValidateAndRunAgree, BothExitTwoWithTheSameLocatedMessageBeforeAnySimulat
   EXPECT_EQ(v.exit_code, 2) << v.err;
   EXPECT_NE(v.err.find(located), std::string::npos) << v.err;
   const fs::path out = dir / "out";
-  const CommandResult r = run_sitesim("run '" + file.string() + "' -o '" + out.string() + "' --quiet", dir.string());
+  const CommandResult r =
+      run_sitesim("run '" + file.string() + "' -o '" + out.string() + "' --quiet", dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(located), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out)) << "run wrote outputs for a file validate rejects";
 }
 
 INSTANTIATE_TEST_SUITE_P(Attacks, ValidateAndRunAgree,
-                         ::testing::Values("subnormal-horizon", "overlong-utf8-id", "surrogate-utf8-name",
-                                           "utf8-above-max-code-point", "truncated-utf8", "lognormal-tiny-mean",
+                         ::testing::Values("subnormal-horizon", "overlong-utf8-id",
+                                           "surrogate-utf8-name", "utf8-above-max-code-point",
+                                           "truncated-utf8", "lognormal-tiny-mean",
                                            "capacity-above-int-range", "capacity-wraps-to-one",
                                            "semicolon-in-obstacle-id", "control-character-in-id"));
 

@@ -35,7 +35,8 @@ class Driver {
     const double t = draw_time();
     const int prio = std::uniform_int_distribution<int>(-2, 2)(gen_);
     const int tag = static_cast<int>(issued_.size());
-    const EventId id = queue_.push(t, prio, [this, tag] { ran_ = tag; }, nullptr);
+    const EventId id = queue_.push(
+        t, prio, [this, tag] { ran_ = tag; }, nullptr);
     ASSERT_TRUE(id.valid());
     const RefKey key{t + 0.0, prio, id.seq};
     issued_.push_back({id, key});
@@ -101,7 +102,9 @@ class Driver {
   }
 
   std::mt19937_64& gen() { return gen_; }
-  std::size_t pick(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(gen_); }
+  std::size_t pick(std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(gen_);
+  }
 
  private:
   // Half the times on a coarse grid (ties in time are frequent), a few before

@@ -44,7 +44,8 @@ TEST(EventQueue, OrdersByTimeThenPriorityThenInsertionOnRandomPlans) {
     Simulation sim;
     std::vector<int> order;
     for (const Planned& p : plan) {
-      sim.schedule_at(p.time, [&order, id = p.id] { order.push_back(id); }, p.priority);
+      sim.schedule_at(
+          p.time, [&order, id = p.id] { order.push_back(id); }, p.priority);
     }
     sim.run();
     ASSERT_EQ(order, oracle_order(plan)) << "trial " << trial;
@@ -62,9 +63,12 @@ TEST(EventQueue, BreaksTimeTiesByInsertionOrder) {
 TEST(EventQueue, LowerPriorityValueRunsFirstAtEqualTime) {
   Simulation sim;
   std::vector<int> order;
-  sim.schedule(1.0, [&order] { order.push_back(0); }, 5);
-  sim.schedule(1.0, [&order] { order.push_back(1); }, -3);
-  sim.schedule(0.5, [&order] { order.push_back(2); }, 100);
+  sim.schedule(
+      1.0, [&order] { order.push_back(0); }, 5);
+  sim.schedule(
+      1.0, [&order] { order.push_back(1); }, -3);
+  sim.schedule(
+      0.5, [&order] { order.push_back(2); }, 100);
   sim.run();
   EXPECT_EQ(order, (std::vector<int>{2, 1, 0}));
 }
@@ -77,7 +81,8 @@ TEST(EventQueue, CancelledEventsNeverRunAndOthersKeepTheirOrder) {
     std::vector<int> order;
     std::vector<EventId> ids;
     for (const Planned& p : plan) {
-      ids.push_back(sim.schedule_at(p.time, [&order, id = p.id] { order.push_back(id); }, p.priority));
+      ids.push_back(sim.schedule_at(
+          p.time, [&order, id = p.id] { order.push_back(id); }, p.priority));
     }
     // Cancel about 80%: large trials exceed the compaction threshold.
     std::vector<Planned> kept;

@@ -32,7 +32,9 @@ TEST(Event, SucceedGivesItsValueToTheAwaiterAfterEarlierCallbacks) {
   Simulation sim;
   Event e(sim);
   std::vector<std::string> order;
-  e.on_processed([&](const Event& ev) { order.push_back("callback " + std::any_cast<std::string>(ev.value())); });
+  e.on_processed([&](const Event& ev) {
+    order.push_back("callback " + std::any_cast<std::string>(ev.value()));
+  });
   std::any got;
   double at = -1;
   sim.start(await_into(e, got, at, sim));
@@ -83,10 +85,12 @@ TEST(Condition, AnyOfAndAllOfResolveAtTheFirstAndLastMember) {
   Simulation sim;
   std::any any_value, all_value;
   double any_at = -1, all_at = -1;
-  sim.start(await_into(any_of(sim, {timeout_event(sim, 3, s("slow")), timeout_event(sim, 1, s("fast"))}),
-                       any_value, any_at, sim));
-  sim.start(await_into(all_of(sim, {timeout_event(sim, 3, s("slow")), timeout_event(sim, 1, s("fast"))}),
-                       all_value, all_at, sim));
+  sim.start(
+      await_into(any_of(sim, {timeout_event(sim, 3, s("slow")), timeout_event(sim, 1, s("fast"))}),
+                 any_value, any_at, sim));
+  sim.start(
+      await_into(all_of(sim, {timeout_event(sim, 3, s("slow")), timeout_event(sim, 1, s("fast"))}),
+                 all_value, all_at, sim));
   sim.run();
   EXPECT_EQ(any_at, 1.0);
   EXPECT_EQ(strings(any_value), (std::vector<std::string>{"fast"}));

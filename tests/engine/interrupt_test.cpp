@@ -23,7 +23,8 @@ Process sleeper(Simulation& sim, double first, double then, std::vector<std::str
     co_await sim.timeout(first);
   } catch (const Interrupt& i) {
     interrupted = true;
-    log.push_back(std::to_string(sim.now()) + " interrupted " + std::any_cast<std::string>(i.cause()));
+    log.push_back(std::to_string(sim.now()) + " interrupted " +
+                  std::any_cast<std::string>(i.cause()));
   }
   if (interrupted) co_await sim.timeout(then);
   log.push_back(std::to_string(sim.now()) + " done");

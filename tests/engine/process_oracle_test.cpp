@@ -80,7 +80,8 @@ Process runner(Simulation& sim, const std::vector<Step>& script, std::vector<Ent
   }
 }
 
-std::vector<Entry> reference(const std::vector<Step>& script, const std::vector<double>& interrupts) {
+std::vector<Entry> reference(const std::vector<Step>& script,
+                             const std::vector<double>& interrupts) {
   std::vector<Entry> out;
   double cur = 0.0;
   std::size_t next = 0;
@@ -98,7 +99,8 @@ std::vector<Entry> reference(const std::vector<Step>& script, const std::vector<
     std::vector<int> values;
     for (std::size_t m = 0; m < s.delays.size(); ++m) {
       const bool processed = s.kind == Kind::all || cur + s.delays[m] == end;
-      if (s.kind != Kind::sleep && s.kind != Kind::event && processed) values.push_back(static_cast<int>(m));
+      if (s.kind != Kind::sleep && s.kind != Kind::event && processed)
+        values.push_back(static_cast<int>(m));
     }
     cur = end;
     out.push_back({cur, i, false, values});
@@ -117,13 +119,16 @@ TEST(ProcessOracle, InterruptsAndConditionsMatchTheReferenceOnRandomWorkloads) {
       const int steps = std::uniform_int_distribution<int>(1, 12)(gen);
       for (int i = 0; i < steps; ++i) {
         const auto kind = static_cast<Kind>(std::uniform_int_distribution<int>(0, 3)(gen));
-        const int k = kind == Kind::any || kind == Kind::all ? std::uniform_int_distribution<int>(1, 4)(gen) : 1;
+        const int k = kind == Kind::any || kind == Kind::all
+                          ? std::uniform_int_distribution<int>(1, 4)(gen)
+                          : 1;
         Step s{kind, {}};
         for (int m = 0; m < k; ++m) s.delays.push_back(delay(gen));
         scripts[p].push_back(s);
       }
       const int n = std::uniform_int_distribution<int>(0, 5)(gen);
-      for (int i = 0; i < n; ++i) interrupts[p].push_back(std::uniform_real_distribution<double>(0.0, 60.0)(gen));
+      for (int i = 0; i < n; ++i)
+        interrupts[p].push_back(std::uniform_real_distribution<double>(0.0, 60.0)(gen));
       std::sort(interrupts[p].begin(), interrupts[p].end());
     }
     Simulation sim;
@@ -139,7 +144,8 @@ TEST(ProcessOracle, InterruptsAndConditionsMatchTheReferenceOnRandomWorkloads) {
     sim.run();
     for (int p = 0; p < processes; ++p) {
       // Interrupts after the script's end are ignored by the reference too.
-      EXPECT_EQ(logs[p], reference(scripts[p], interrupts[p])) << "seed " << seed << " process " << p;
+      EXPECT_EQ(logs[p], reference(scripts[p], interrupts[p]))
+          << "seed " << seed << " process " << p;
     }
     EXPECT_EQ(sim.live_processes(), 0u);
   }

@@ -115,7 +115,8 @@ double finite_source_utilisation(int trucks, double load_mean, double travel_mea
   return 1.0 - 1.0 / sum;
 }
 
-void check_fleet(int trucks, const std::function<double(RandomStream&)>& travel, double travel_mean) {
+void check_fleet(int trucks, const std::function<double(RandomStream&)>& travel,
+                 double travel_mean) {
   const double load_mean = 2.0;
   std::vector<double> util;
   std::vector<double> prod;
@@ -134,15 +135,18 @@ void check_fleet(int trucks, const std::function<double(RandomStream&)>& travel,
 
 TEST(QueueingValidation, FiniteSourceLoaderUtilisationWithExponentialTravel) {
   for (const int n : {1, 3, 6}) {
-    check_fleet(n, [](RandomStream& r) { return r.exponential(10.0); }, 10.0);
+    check_fleet(
+        n, [](RandomStream& r) { return r.exponential(10.0); }, 10.0);
   }
 }
 
 TEST(QueueingValidation, FiniteSourceResultIsInsensitiveToTheTravelDistribution) {
   // The formula needs only the travel mean (exponential loading, any travel).
   for (const int n : {2, 5}) {
-    check_fleet(n, [](RandomStream& r) { return r.uniform(4.0, 16.0); }, 10.0);
-    check_fleet(n, [](RandomStream&) { return 10.0; }, 10.0);
+    check_fleet(
+        n, [](RandomStream& r) { return r.uniform(4.0, 16.0); }, 10.0);
+    check_fleet(
+        n, [](RandomStream&) { return 10.0; }, 10.0);
   }
 }
 

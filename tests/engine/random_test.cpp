@@ -41,7 +41,8 @@ TEST(Random, StreamsDifferBySeedReplicationAndName) {
   EXPECT_NE(make_stream(43, 3, "loader").next_u64(), base);
   EXPECT_NE(make_stream(42, 4, "loader").next_u64(), base);
   EXPECT_NE(make_stream(42, 3, "loader2").next_u64(), base);
-  EXPECT_NE(stream_key(1, 2, "x"), stream_key(2, 1, "x")) << "seed and replication must not commute";
+  EXPECT_NE(stream_key(1, 2, "x"), stream_key(2, 1, "x"))
+      << "seed and replication must not commute";
 }
 
 TEST(Random, StreamsWithDifferentNamesAreUncorrelated) {
@@ -125,10 +126,11 @@ Moments truncated_normal_moments(double mean, double sd) {
 
 TEST(Random, TruncatedNormalMomentsMatchClosedFormsInBothRegimes) {
   // Resampling regime (mean > 0) and tail regime (mean < 0, Robert's sampler).
-  for (const auto& [mean, sd] : {std::pair{10.0, 5.0}, std::pair{1.0, 2.0}, std::pair{-2.0, 1.0},
-                                std::pair{-30.0, 3.0}}) {
-    expect_moments("normal", [mean, sd](RandomStream& s) { return s.normal(mean, sd); },
-                   truncated_normal_moments(mean, sd));
+  for (const auto& [mean, sd] :
+       {std::pair{10.0, 5.0}, std::pair{1.0, 2.0}, std::pair{-2.0, 1.0}, std::pair{-30.0, 3.0}}) {
+    expect_moments(
+        "normal", [mean, sd](RandomStream& s) { return s.normal(mean, sd); },
+        truncated_normal_moments(mean, sd));
   }
 }
 

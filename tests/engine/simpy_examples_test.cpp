@@ -13,7 +13,8 @@ namespace sitesim::examples {
 namespace {
 
 std::string read_trace(const std::string& name) {
-  const std::string path = std::string(SITESIM_SOURCE_DIR) + "/tests/engine/simpy/" + name + ".trace";
+  const std::string path =
+      std::string(SITESIM_SOURCE_DIR) + "/tests/engine/simpy/" + name + ".trace";
   std::ifstream in(path, std::ios::binary);
   EXPECT_TRUE(in) << "cannot read " << path;
   std::ostringstream s;

@@ -16,15 +16,16 @@ std::string at(Simulation& sim, const std::string& what) {
   return std::to_string(static_cast<int>(sim.now())) + " " + what;
 }
 
-Process putter(Simulation& sim, Store<int>& store, std::vector<int> items, std::vector<std::string>& log) {
+Process putter(Simulation& sim, Store<int>& store, std::vector<int> items,
+               std::vector<std::string>& log) {
   for (int x : items) {
     co_await store.put(x);
     log.push_back(at(sim, "put " + std::to_string(x)));
   }
 }
 
-Process taker(Simulation& sim, Store<int>& store, double start, int n, std::vector<std::string>& log,
-              std::string name) {
+Process taker(Simulation& sim, Store<int>& store, double start, int n,
+              std::vector<std::string>& log, std::string name) {
   co_await sim.timeout(start);
   for (int i = 0; i < n; ++i) {
     const int x = std::any_cast<int>(co_await store.get());
@@ -40,8 +41,8 @@ TEST(Store, PutBlocksWhenFullAndItemsComeOutInOrder) {
   sim.start(putter(sim, store, {1, 2, 3}, log));
   sim.start(taker(sim, store, 5, 3, log, "t"));
   sim.run();
-  EXPECT_EQ(log, (std::vector<std::string>{"0 put 1", "0 put 2", "5 t got 1", "5 put 3", "6 t got 2",
-                                           "7 t got 3"}));
+  EXPECT_EQ(log, (std::vector<std::string>{"0 put 1", "0 put 2", "5 t got 1", "5 put 3",
+                                           "6 t got 2", "7 t got 3"}));
 }
 
 Process filter_taker(Simulation& sim, FilterStore<std::string>& store, char first,
@@ -65,8 +66,8 @@ TEST(FilterStore, EachGetterTakesTheFirstItemItAccepts) {
   EXPECT_EQ(store.size(), 1u);  // the washer nobody wanted
 }
 
-Process container_getter(Simulation& sim, Container& c, double amount, std::vector<std::string>& log,
-                         std::string name) {
+Process container_getter(Simulation& sim, Container& c, double amount,
+                         std::vector<std::string>& log, std::string name) {
   co_await c.get(amount);
   log.push_back(at(sim, name));
 }
@@ -99,8 +100,9 @@ Process holder(Simulation& sim, PriorityResource& r, int priority, double start,
     since = p.usage_since;
     EXPECT_EQ(p.resource, &r);
   }
-  log.push_back(at(sim, name + (bumped ? " preempted, since " + std::to_string(static_cast<int>(since))
-                                      : " done")));
+  log.push_back(at(
+      sim,
+      name + (bumped ? " preempted, since " + std::to_string(static_cast<int>(since)) : " done")));
 }
 
 TEST(PriorityResource, ServesTheLowestPriorityValueFirst) {
@@ -120,8 +122,8 @@ TEST(PriorityResource, APreemptiveOneInterruptsTheWorseHolder) {
   PriorityResource r(sim, 1, /*preemptive=*/true);
   std::vector<std::string> log;
   sim.start(holder(sim, r, 5, 0, 10, log, "routine"));
-  sim.start(holder(sim, r, 5, 1, 1, log, "equal"));               // same priority: waits
-  sim.start(holder(sim, r, 1, 3, 2, log, "nopreempt", false));    // may not preempt
+  sim.start(holder(sim, r, 5, 1, 1, log, "equal"));             // same priority: waits
+  sim.start(holder(sim, r, 1, 3, 2, log, "nopreempt", false));  // may not preempt
   sim.start(holder(sim, r, 0, 4, 2, log, "emergency"));
   sim.run();
   EXPECT_EQ(log, (std::vector<std::string>{"0 routine granted", "4 routine preempted, since 0",
@@ -130,10 +132,12 @@ TEST(PriorityResource, APreemptiveOneInterruptsTheWorseHolder) {
                                            "8 equal granted", "9 equal done"}));
 }
 
-Process impatient(Simulation& sim, PriorityResource& r, double patience, std::vector<std::string>& log) {
+Process impatient(Simulation& sim, PriorityResource& r, double patience,
+                  std::vector<std::string>& log) {
   PriorityResource::Request req = r.request();
   const std::any v = co_await (req.event() | timeout_event(sim, patience));
-  log.push_back(at(sim, std::any_cast<const ConditionValue&>(v).contains(req) ? "served" : "reneged"));
+  log.push_back(
+      at(sim, std::any_cast<const ConditionValue&>(v).contains(req) ? "served" : "reneged"));
 }
 
 TEST(PriorityResource, ARenegingRequestLeavesTheQueue) {

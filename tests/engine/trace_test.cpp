@@ -31,7 +31,8 @@ std::string traced_run(std::uint64_t seed) {
   Resource r(sim, 1);
   RandomStream rng = make_stream(seed, 0, "trace");
   sim.start(source(sim, r, rng), "source");
-  sim.schedule(50.0, [] {}, 3, "checkpoint");
+  sim.schedule(
+      50.0, [] {}, 3, "checkpoint");
   sim.run();
   return trace.csv();
 }
@@ -47,8 +48,10 @@ TEST(Trace, RecordsEveryExecutedEventWithItsLabel) {
   Simulation sim;
   TraceRecorder trace;
   sim.set_trace(&trace);
-  sim.schedule(0.5, [] {}, 2, "a");
-  const EventId gone = sim.schedule(0.75, [] {}, 0, "cancelled");
+  sim.schedule(
+      0.5, [] {}, 2, "a");
+  const EventId gone = sim.schedule(
+      0.75, [] {}, 0, "cancelled");
   sim.schedule(1.0, [] {});
   sim.cancel(gone);
   sim.run();

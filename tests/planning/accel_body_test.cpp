@@ -105,7 +105,8 @@ struct TrueBody {
 /// The exact distance from p to the true body at t (to its rectangle for a
 /// box, by Boost.Geometry; to its centre for a disk). `disk_while_turning`:
 /// a turning box as the disk of its half-diagonal (the planner's model).
-double true_separation(const TrueBody& b, const Vec2& p, double t, bool disk_while_turning = false) {
+double true_separation(const TrueBody& b, const Vec2& p, double t,
+                       bool disk_while_turning = false) {
   namespace bg = boost::geometry;
   using P = bg::model::d2::point_xy<double>;
   const TrueBody::State s = b.at(t);
@@ -115,7 +116,8 @@ double true_separation(const TrueBody& b, const Vec2& p, double t, bool disk_whi
   const Vec2 h(std::cos(s.heading), std::sin(s.heading)), n(-h.y(), h.x());
   auto rectangle = [&](const Vec2& c, double ha) {
     bg::model::polygon<P, false> poly;
-    for (const auto& [x, y] : {std::pair(ha, -w), std::pair(ha, w), std::pair(-ha, w), std::pair(-ha, -w), std::pair(ha, -w)}) {
+    for (const auto& [x, y] : {std::pair(ha, -w), std::pair(ha, w), std::pair(-ha, w),
+                               std::pair(-ha, -w), std::pair(ha, -w)}) {
       const Vec2 q = c + h * x + n * y;
       bg::append(poly.outer(), P(q.x(), q.y()));
     }
@@ -126,7 +128,9 @@ double true_separation(const TrueBody& b, const Vec2& p, double t, bool disk_whi
   return s.zone ? std::min(body, rectangle(s.p - h * (a + 0.5 * b.zone), 0.5 * b.zone)) : body;
 }
 
-double threshold(const TrueBody& b, double rw, double buffer) { return rw + buffer + (b.box ? 0.0 : b.radius); }
+double threshold(const TrueBody& b, double rw, double buffer) {
+  return rw + buffer + (b.box ? 0.0 : b.radius);
+}
 
 /// The fastest rest-to-rest motion over piecewise-constant limits on a grid
 /// of `n` steps per span: forward and backward passes v^2 <= v_prev^2 + 2 a
@@ -144,8 +148,10 @@ struct GridProfile {
     const std::size_t m = dx.size();
     v.assign(m + 1, 0.0);  // at rest at both ends
     for (std::size_t i = 1; i < m; ++i) v[i] = std::min(lim[i - 1], lim[i]);
-    for (std::size_t i = 0; i < m; ++i) v[i + 1] = std::min(v[i + 1], std::sqrt(v[i] * v[i] + 2.0 * a * dx[i]));
-    for (std::size_t i = m; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * d * dx[i]));
+    for (std::size_t i = 0; i < m; ++i)
+      v[i + 1] = std::min(v[i + 1], std::sqrt(v[i] * v[i] + 2.0 * a * dx[i]));
+    for (std::size_t i = m; i-- > 0;)
+      v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * d * dx[i]));
     x.assign(1, 0.0);
     t.assign(1, 0.0);
     for (std::size_t i = 0; i < m; ++i) {
@@ -159,7 +165,9 @@ struct GridProfile {
   };
   Step step(std::size_t i) const {
     const double v0 = v[i], v1 = v[i + 1];
-    const double p = std::max({std::min(lim[i], std::sqrt((2.0 * a * d * dx[i] + d * v0 * v0 + a * v1 * v1) / (a + d))), v0, v1});
+    const double p = std::max(
+        {std::min(lim[i], std::sqrt((2.0 * a * d * dx[i] + d * v0 * v0 + a * v1 * v1) / (a + d))),
+         v0, v1});
     const double la = (p * p - v0 * v0) / (2.0 * a), ld = (p * p - v1 * v1) / (2.0 * d);
     return {p, (p - v0) / a, std::max(0.0, dx[i] - la - ld) / p, (p - v1) / d};
   }
@@ -167,7 +175,8 @@ struct GridProfile {
   double s_at(double tt) const {
     if (tt <= 0.0) return 0.0;
     if (tt >= t.back()) return x.back();
-    const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tt) - t.begin()) - 1;
+    const std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tt) - t.begin()) - 1;
     const Step st = step(i);
     const double v0 = v[i];
     double tau = tt - t[i];
@@ -286,7 +295,8 @@ TEST(DriveRun, MatchesTheGridOracleAndStaysWithinTheChordSlack) {
     EXPECT_NEAR(knots.back().t, truth.time(), 1e-6 * (1.0 + truth.time())) << "instance " << i;
     Knot prev{0.0, spans.front().from};
     for (const Knot& k : knots) {
-      EXPECT_LT((k.p - along(spans, truth.s_at(k.t))).norm(), 1e-6) << "instance " << i << " t " << k.t;
+      EXPECT_LT((k.p - along(spans, truth.s_at(k.t))).norm(), 1e-6)
+          << "instance " << i << " t " << k.t;
       for (int q = 1; q < 20; ++q) {
         const double tt = prev.t + (k.t - prev.t) * q / 20.0;
         const Vec2 chord = prev.p + (k.p - prev.p) * (q / 20.0);
@@ -297,7 +307,8 @@ TEST(DriveRun, MatchesTheGridOracleAndStaysWithinTheChordSlack) {
       prev = k;
     }
   }
-  EXPECT_GT(worst, 0.5 * kChordSlack);  // the bound is nearly reached: sub-pieces are not needlessly short
+  EXPECT_GT(worst,
+            0.5 * kChordSlack);  // the bound is nearly reached: sub-pieces are not needlessly short
 }
 
 // ---- Hand case: a truck accelerating from rest ----------------------------
@@ -325,12 +336,14 @@ TEST(AcceleratingTruck, WorkerCrossesBehindItAsTheClosedFormSays) {
   const WorkerPath path({{-20, 32}, {20, 32}});
   const auto earliest = [](double R) {
     double best = -1e9;
-    for (double x = -R; x <= R; x += 1e-5) best = std::max(best, std::sqrt(2.0 * (32.0 + std::sqrt(std::max(0.0, R * R - x * x)))) - (x + 20.0));
+    for (double x = -R; x <= R; x += 1e-5)
+      best = std::max(
+          best, std::sqrt(2.0 * (32.0 + std::sqrt(std::max(0.0, R * R - x * x)))) - (x + 20.0));
     return best + 40.0;
   };
   const VelocityPlan p = plan_velocity(path, {truck}, 0.5, 1.0, -12.0, {PlanMode::exact, 0.0});
   ASSERT_EQ(p.status, PlanStatus::safe);
-  EXPECT_GE(p.arrive, earliest(1.5) - 1e-6);                // never earlier than the true motion allows
+  EXPECT_GE(p.arrive, earliest(1.5) - 1e-6);  // never earlier than the true motion allows
   EXPECT_LE(p.arrive, earliest(1.5 + 2.0 * kChordSlack) + 1e-6);  // at most the slack's worth later
   EXPECT_NEAR(earliest(1.5), 29.5116, 1e-4);  // tau* = -10.4884: the worker waits 1.51 s
   EXPECT_GT(p.wait, 1.0);
@@ -378,10 +391,20 @@ AccelInstance random_accel_instance(std::mt19937& rng) {
   std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3);
   std::vector<Vec2> pts;
   for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  AccelInstance out{{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
+  AccelInstance out{
+      {WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
-    TrueBody t{{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, sp(rng), acc(rng), 0.0, 0.0, 10.0 * u(rng), 0.0, std::nullopt, 0.0};
+    TrueBody t{{xy(rng), xy(rng)},
+               {xy(rng), xy(rng)},
+               sp(rng),
+               acc(rng),
+               0.0,
+               0.0,
+               10.0 * u(rng),
+               0.0,
+               std::nullopt,
+               0.0};
     t.decel = u(rng) < 0.5 ? t.accel : acc(rng);
     t.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
     if (u(rng) < 0.5) {
@@ -398,8 +421,8 @@ AccelInstance random_accel_instance(std::mt19937& rng) {
 
 /// Earliest arrival on the (s, t) grid against the true bodies (cells free
 /// when every body is at least threshold + margin away at the grid time).
-std::optional<double> true_grid_arrival(const AccelInstance& ai, double dt, double margin, bool conservative,
-                                        double until, bool disk_while_turning) {
+std::optional<double> true_grid_arrival(const AccelInstance& ai, double dt, double margin,
+                                        bool conservative, double until, bool disk_while_turning) {
   const oracle::Instance& in = ai.in;
   const double ds = in.v * dt, L = in.path.length();
   const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
@@ -407,10 +430,13 @@ std::optional<double> true_grid_arrival(const AccelInstance& ai, double dt, doub
   for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
   auto free_at = [&](std::size_t i, double t) {
     for (const TrueBody& b : ai.truth) {
-      const double reach = threshold(b, in.rw, in.buffer) + margin +
-                           (b.box ? std::hypot(0.5 * b.box->length + b.zone, 0.5 * b.box->width) : 0.0);
+      const double reach =
+          threshold(b, in.rw, in.buffer) + margin +
+          (b.box ? std::hypot(0.5 * b.box->length + b.zone, 0.5 * b.box->width) : 0.0);
       if ((pos[i] - b.at(t).p).norm() >= reach) continue;
-      if (true_separation(b, pos[i], t, disk_while_turning) < threshold(b, in.rw, in.buffer) + margin) return false;
+      if (true_separation(b, pos[i], t, disk_while_turning) <
+          threshold(b, in.rw, in.buffer) + margin)
+        return false;
     }
     return true;
   };
@@ -446,7 +472,8 @@ TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
     const AccelInstance ai = random_accel_instance(rng);
     const oracle::Instance& in = ai.in;
     for (const TrueBody& b : ai.truth) turning += b.turn_rate > 0.0;
-    const VelocityPlan e = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan e =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
     const double until = in.depart + in.path.length() / in.v + 40.0;
     double vmax = 0.0;
     for (const TrueBody& b : ai.truth) vmax = std::max(vmax, b.speed);
@@ -456,9 +483,10 @@ TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
     if (e.status == PlanStatus::safe) {
       ++safe;
       waited += e.wait > 0.0;
-      const double worst = box_oracle::sampled_min(in.path, e, ai.truth, [&](const TrueBody& b, const Vec2& q, double t) {
-        return true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
-      });
+      const double worst = box_oracle::sampled_min(
+          in.path, e, ai.truth, [&](const TrueBody& b, const Vec2& q, double t) {
+            return true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
+          });
       EXPECT_GE(worst, -1e-6) << "instance " << i;
       if (e.arrive <= until) {
         ASSERT_TRUE(opt) << "instance " << i;
@@ -492,7 +520,8 @@ TEST(AccelRoute, KnotsAreOnTheTrueMotionAndChordsWithinTheSlack) {
         EXPECT_LT((k.p - t.at(k.t).p).norm(), 1e-6) << "instance " << i << " t " << k.t;
       }
       for (double s = 0.0; s < 120.0; s += 0.01)
-        EXPECT_LE((m.trajectory.position(s) - t.at(s).p).norm(), m.slack + 1e-6) << "instance " << i << " t " << s;
+        EXPECT_LE((m.trajectory.position(s) - t.at(s).p).norm(), m.slack + 1e-6)
+            << "instance " << i << " t " << s;
     }
   }
 }
@@ -506,10 +535,20 @@ AccelInstance random_reversing_instance(std::mt19937& rng) {
   std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3);
   std::vector<Vec2> pts;
   for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  AccelInstance out{{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
+  AccelInstance out{
+      {WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
-    TrueBody t{{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, sp(rng), acc(rng), 0.0, 0.0, 10.0 * u(rng), 0.0, std::nullopt, 0.0};
+    TrueBody t{{xy(rng), xy(rng)},
+               {xy(rng), xy(rng)},
+               sp(rng),
+               acc(rng),
+               0.0,
+               0.0,
+               10.0 * u(rng),
+               0.0,
+               std::nullopt,
+               0.0};
     t.decel = u(rng) < 0.5 ? t.accel : acc(rng);
     t.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
     t.box = BoxFootprint{2.0 + 5.0 * u(rng), 1.0 + 1.5 * u(rng)};
@@ -535,7 +574,8 @@ TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
   for (int i = 0; i < 500; ++i) {
     const AccelInstance ai = random_reversing_instance(rng);
     const oracle::Instance& in = ai.in;
-    const VelocityPlan e = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan e =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
     const double until = in.depart + in.path.length() / in.v + 40.0;
     double vmax = 0.0;
     for (const TrueBody& b : ai.truth) vmax = std::max(vmax, b.speed);
@@ -553,7 +593,8 @@ TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
       // The planned bodies' motion is known up to 400 s (then they stand): sampled up to there.
       for (double t = e.depart; t <= std::min(e.arrive, 399.0); t += 0.01)
         for (const TrueBody& b : ai.truth)
-          worst = std::min(worst, true_separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
+          worst = std::min(worst,
+                           true_separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
       EXPECT_GE(worst, -1e-6) << "instance " << i;
       if (e.arrive <= until) {
         ASSERT_TRUE(opt) << "instance " << i;
@@ -588,7 +629,8 @@ TEST(ReversingAccel, KnotsAreOnTheTrueMotionAndFlaggedWhileReversing) {
         EXPECT_LT((k.p - t.at(k.t).p).norm(), 1e-6) << "instance " << i << " t " << k.t;
       }
       for (double s = 0.005; s < 60.0; s += 0.05) {
-        EXPECT_LE((m.trajectory.position(s) - t.at(s).p).norm(), m.slack + 1e-6) << "instance " << i << " t " << s;
+        EXPECT_LE((m.trajectory.position(s) - t.at(s).p).norm(), m.slack + 1e-6)
+            << "instance " << i << " t " << s;
         const TrueBody::State st = t.at(s);
         if (st.turning) continue;
         const bool moving = m.trajectory.velocity(s).norm() > 1e-9;
@@ -596,7 +638,8 @@ TEST(ReversingAccel, KnotsAreOnTheTrueMotionAndFlaggedWhileReversing) {
         EXPECT_EQ(body_reversing(m, s), st.zone) << "instance " << i << " t " << s;
         reversed += body_reversing(m, s);
         const Vec2 h = body_heading(m, s);
-        EXPECT_LT((h - Vec2(std::cos(st.heading), std::sin(st.heading))).norm(), 1e-6) << "instance " << i << " t " << s;
+        EXPECT_LT((h - Vec2(std::cos(st.heading), std::sin(st.heading))).norm(), 1e-6)
+            << "instance " << i << " t " << s;
       }
     }
   }

@@ -33,7 +33,7 @@ TEST(AreaSafety, ATruckPassingASquareZoneHasTheClosedFormConflict) {
   EXPECT_NEAR(c.end, (60.0 + h - 10.0) / 5.0, 1e-6);
   EXPECT_NEAR(c.min_separation, 2.0, 1e-9);
   EXPECT_NEAR(c.at.y(), 14.0, 1e-9);  // the zone's point closest to the truck
-  ASSERT_TRUE(c.ttc);                   // until the centre is 2.5 from the corner (40, 14)
+  ASSERT_TRUE(c.ttc);                 // until the centre is 2.5 from the corner (40, 14)
   EXPECT_NEAR(*c.ttc, ((40.0 - std::sqrt(2.5 * 2.5 - 4.0)) - (40.0 - h)) / 5.0, 1e-6);
   EXPECT_FALSE(c.pet);
   EXPECT_NEAR(r.exposure, c.end - c.begin, 1e-12);
@@ -48,7 +48,8 @@ TEST(AreaSafety, ABodyDrivingThroughTheZoneIsAtZeroSeparation) {
   EXPECT_NEAR(r.conflicts[0].end, 30.0 + 1.5, 1e-6);
   EXPECT_EQ(r.conflicts[0].min_separation, 0.0);
   ASSERT_TRUE(r.conflicts[0].ttc);
-  EXPECT_NEAR(*r.conflicts[0].ttc, 0.0, 1e-6);  // the 1.5 threshold and contact coincide without a buffer
+  EXPECT_NEAR(*r.conflicts[0].ttc, 0.0,
+              1e-6);  // the 1.5 threshold and contact coincide without a buffer
 }
 
 TEST(AreaSafety, AStandingBoxCountsAsItsCircumscribedDisk) {
@@ -87,7 +88,8 @@ TEST(AreaSafety, RandomZonesAndBodiesAgreeWithTheSampledDistance) {
     double t = 0.0;
     for (int k = 0; k < 5; ++k) {
       body.trajectory.knots.push_back({t, Vec2(pos(rng), pos(rng))});
-      if (k == 2) body.trajectory.knots.push_back({t + 1.0, body.trajectory.knots.back().p});  // a stop
+      if (k == 2)
+        body.trajectory.knots.push_back({t + 1.0, body.trajectory.knots.back().p});  // a stop
       t = body.trajectory.knots.back().t + dt(rng);
     }
     const double wr = 0.5, buffer = trial % 2 ? 1.0 : 0.0, t0 = 0.0, t1 = t;
@@ -112,7 +114,8 @@ TEST(AreaSafety, RandomZonesAndBodiesAgreeWithTheSampledDistance) {
         least = std::min(least, area_distance(body.trajectory.position(s), zone));
       EXPECT_LE(c.min_separation, least + 1e-9) << "trial " << trial;
       EXPECT_GE(c.min_separation, least - 0.2) << "trial " << trial;
-      EXPECT_NEAR(area_distance(body.trajectory.position(c.min_time), zone), c.min_separation, 1e-6);
+      EXPECT_NEAR(area_distance(body.trajectory.position(c.min_time), zone), c.min_separation,
+                  1e-6);
       EXPECT_LE(c.min_separation, R);
     }
   }

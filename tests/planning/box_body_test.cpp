@@ -21,7 +21,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// A box truck driving straight through `through` at time tc with velocity vel.
 MovingBody truck(const Vec2& through, const Vec2& vel, double tc, double length, double width) {
-  MovingBody b{"truck", 0.0, {{{tc - 100.0, through - vel * 100.0}, {tc + 100.0, through + vel * 100.0}}}};
+  MovingBody b{
+      "truck", 0.0, {{{tc - 100.0, through - vel * 100.0}, {tc + 100.0, through + vel * 100.0}}}};
   b.box = BoxFootprint{length, width};
   return b;
 }
@@ -34,7 +35,8 @@ MovingBody truck(const Vec2& through, const Vec2& vel, double tc, double length,
 TEST(BoxRegion, PerpendicularCrossingIsARoundedRectangle) {
   const double L = 10.0, W = 3.0, V = 2.0, r = 0.8;
   const WorkerPath path({Vec2(0, 0), Vec2(200, 0)});
-  const auto pieces = forbidden_regions(path, {truck(Vec2(100, 0), Vec2(0, V), 50.0, L, W)}, {0.5, 0.3, 1.0, -1e9, 1e9});
+  const auto pieces = forbidden_regions(path, {truck(Vec2(100, 0), Vec2(0, V), 50.0, L, W)},
+                                        {0.5, 0.3, 1.0, -1e9, 1e9});
   ASSERT_EQ(pieces.size(), 1u);
   const RegionPiece& p = pieces[0];
   EXPECT_TRUE(p.boxed());
@@ -64,12 +66,14 @@ TEST(BoxRegion, PerpendicularCrossingIsARoundedRectangle) {
 // rectangle in direction (-1, -cot th): (L/2 + W/2 |cot th| + r / sin th) / V.
 TEST(BoxRegion, ObliqueCrossingMatchesItsClosedForm) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> ang(0.3, kPi - 0.3), sp(0.5, 3.0), len(2.0, 12.0), wid(1.0, 3.5), u(0, 1);
+  std::uniform_real_distribution<double> ang(0.3, kPi - 0.3), sp(0.5, 3.0), len(2.0, 12.0),
+      wid(1.0, 3.5), u(0, 1);
   for (int i = 0; i < 200; ++i) {
     const double th = ang(rng), V = sp(rng), L = len(rng), W = wid(rng), r = 0.5;
     const WorkerPath path({Vec2(0, 0), Vec2(200, 0)});
-    const auto pieces = forbidden_regions(path, {truck(Vec2(100, 0), Vec2(std::cos(th), std::sin(th)) * V, 50.0, L, W)},
-                                          {r, 0.0, 1.0, -1e9, 1e9});
+    const auto pieces = forbidden_regions(
+        path, {truck(Vec2(100, 0), Vec2(std::cos(th), std::sin(th)) * V, 50.0, L, W)},
+        {r, 0.0, 1.0, -1e9, 1e9});
     ASSERT_EQ(pieces.size(), 1u);
     const RegionPiece& p = pieces[0];
     const double sh = std::sin(th), cot = std::cos(th) / sh;
@@ -82,7 +86,8 @@ TEST(BoxRegion, ObliqueCrossingMatchesItsClosedForm) {
     const double over = std::max(0.0, across - W / 2);
     auto iv = p.t_interval(s);
     ASSERT_TRUE(iv);
-    const double half = (L / 2 + std::sqrt(r * r - over * over)) / V, mid = 50.0 + (s - 100.0) * std::cos(th) / V;
+    const double half = (L / 2 + std::sqrt(r * r - over * over)) / V,
+                 mid = 50.0 + (s - 100.0) * std::cos(th) / V;
     EXPECT_NEAR(iv->lo, mid - half, 1e-7);
     EXPECT_NEAR(iv->hi, mid + half, 1e-7);
   }
@@ -116,7 +121,8 @@ TEST(BoxRegion, AStandingBoxIsAVerticalBandKeepingItsHeading) {
 // holds exactly the inside samples of its vertical.
 TEST(BoxRegion, PiecesAgreeWithTheExactDistanceOnRandomCases) {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> xy(-6.0, 6.0), vel(-2.0, 2.0), len(1.0, 8.0), wid(0.5, 3.0), ang(0, 2 * kPi);
+  std::uniform_real_distribution<double> xy(-6.0, 6.0), vel(-2.0, 2.0), len(1.0, 8.0),
+      wid(0.5, 3.0), ang(0, 2 * kPi);
   int nonempty = 0;
   for (int i = 0; i < 500; ++i) {
     const WorkerPath path({Vec2(-10, 0), Vec2(10, 0)});
@@ -148,7 +154,8 @@ TEST(BoxRegion, PiecesAgreeWithTheExactDistanceOnRandomCases) {
         }
         if (in) {
           any = true;
-          seen = {std::min(seen.s_min, s), std::max(seen.s_max, s), std::min(seen.t_min, t), std::max(seen.t_max, t)};
+          seen = {std::min(seen.s_min, s), std::max(seen.s_max, s), std::min(seen.t_min, t),
+                  std::max(seen.t_max, t)};
           auto iv = p->t_interval(s);
           ASSERT_TRUE(iv);
           EXPECT_GT(t, iv->lo - 1e-9);
@@ -182,9 +189,10 @@ TEST(BoxPlanOracle, ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks) {
   int safe = 0, waited = 0, earlier_than_disk = 0, disk_unavoidable_box_safe = 0;
   for (int i = 0; i < 500; ++i) {
     const oracle::Instance in = box_oracle::random_box_instance(rng);
-    const VelocityPlan e = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
-    const VelocityPlan d =
-        plan_velocity(in.path, box_oracle::circumscribed(in.bodies), in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan e =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan d = plan_velocity(in.path, box_oracle::circumscribed(in.bodies), in.rw, in.v,
+                                         in.depart, {PlanMode::exact, in.buffer});
     const double until = in.depart + in.path.length() / in.v + 40.0;
     const double vrel = in.v + oracle::max_body_speed(in.bodies);
     // A box turns at once at a waypoint: a full step of relative motion keeps
@@ -216,7 +224,8 @@ TEST(BoxPlanOracle, ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks) {
   }
   EXPECT_GT(safe, 250);
   EXPECT_GT(waited, 50);
-  EXPECT_GT(earlier_than_disk + disk_unavoidable_box_safe, 20);  // the box model frees workers the disk blocks
+  EXPECT_GT(earlier_than_disk + disk_unavoidable_box_safe,
+            20);  // the box model frees workers the disk blocks
 }
 
 // Safety measures of a box body against sampling: the conflicts' spans and
@@ -233,20 +242,23 @@ TEST(BoxSafety, ConflictsAndSeparationMatchSampling) {
       for (double t = w.start_time(); t <= w.end_time(); t += 0.005) {
         const double d = box_oracle::separation(in.bodies[b], w.position(t), t);
         best = std::min(best, d);
-        const bool in_conflict = d < box_oracle::threshold(in.bodies[b], in.rw, in.buffer) * (1.0 - 1e-6);
+        const bool in_conflict =
+            d < box_oracle::threshold(in.bodies[b], in.rw, in.buffer) * (1.0 - 1e-6);
         bool reported = false;
         for (const Conflict& c : rep.conflicts)
           if (c.body == b && t >= c.begin - 1e-9 && t <= c.end + 1e-9) reported = true;
         if (in_conflict) {
           EXPECT_TRUE(reported) << "instance " << i << " t " << t;
         }
-        if (std::abs(d - box_oracle::threshold(in.bodies[b], in.rw, in.buffer)) > 0.05 && !in_conflict) {
+        if (std::abs(d - box_oracle::threshold(in.bodies[b], in.rw, in.buffer)) > 0.05 &&
+            !in_conflict) {
           EXPECT_FALSE(reported) << "instance " << i << " t " << t;
         }
       }
       // Reported minimum is exact: no larger than the sampled one, and close to it.
       EXPECT_LE(rep.bodies[b].min_separation, best + 1e-9) << "instance " << i;
-      EXPECT_GE(rep.bodies[b].min_separation, best - 0.005 * (in.v + 2.5) - 1e-9) << "instance " << i;
+      EXPECT_GE(rep.bodies[b].min_separation, best - 0.005 * (in.v + 2.5) - 1e-9)
+          << "instance " << i;
     }
     conflicts += static_cast<int>(rep.conflicts.size());
   }

@@ -24,7 +24,9 @@ namespace sitesim::planning::box_oracle {
 /// first travel's (or the body's initial heading); +x when it never moves.
 inline Vec2 heading(const MovingBody& b, double t) {
   const auto& k = b.trajectory.knots;
-  auto moving = [&](std::size_t i) { return k[i + 1].t > k[i].t && (k[i + 1].p - k[i].p).norm() > 1e-12; };
+  auto moving = [&](std::size_t i) {
+    return k[i + 1].t > k[i].t && (k[i + 1].p - k[i].p).norm() > 1e-12;
+  };
   auto facing = [&](std::size_t i) {
     const Vec2 d = (k[i + 1].p - k[i].p).normalized();
     return k[i].reverse ? Vec2(-d) : d;
@@ -48,7 +50,8 @@ inline double rectangle_distance(const Vec2& p, const Vec2& c, const Vec2& h, do
   using P = bg::model::d2::point_xy<double>;
   const Vec2 n(-h.y(), h.x());
   bg::model::polygon<P, false> poly;  // counter-clockwise
-  for (const auto& [x, y] : {std::pair(a, -w), std::pair(a, w), std::pair(-a, w), std::pair(-a, -w), std::pair(a, -w)}) {
+  for (const auto& [x, y] :
+       {std::pair(a, -w), std::pair(a, w), std::pair(-a, w), std::pair(-a, -w), std::pair(a, -w)}) {
     const Vec2 q = c + h * x + n * y;
     bg::append(poly.outer(), P(q.x(), q.y()));
   }
@@ -60,7 +63,8 @@ inline double rectangle_distance(const Vec2& p, const Vec2& c, const Vec2& h, do
 inline bool reversing(const MovingBody& b, double t) {
   const auto& k = b.trajectory.knots;
   for (std::size_t i = 0; i + 1 < k.size(); ++i)
-    if (k[i].reverse && k[i + 1].t > k[i].t && k[i].t <= t && t <= k[i + 1].t && (k[i + 1].p - k[i].p).norm() > 1e-12)
+    if (k[i].reverse && k[i + 1].t > k[i].t && k[i].t <= t && t <= k[i + 1].t &&
+        (k[i + 1].p - k[i].p).norm() > 1e-12)
       return true;
   return false;
 }
@@ -69,7 +73,8 @@ inline bool reversing(const MovingBody& b, double t) {
 /// long, the footprint's width, behind the rear), +inf while it has none.
 inline double zone_separation(const MovingBody& b, const Vec2& p, double t) {
   if (!b.box || b.reversing_zone <= 0.0 || !reversing(b, t)) return INFINITY;
-  const Vec2 h = heading(b, t), c = b.trajectory.position(t) - h * (0.5 * b.box->length + 0.5 * b.reversing_zone);
+  const Vec2 h = heading(b, t),
+             c = b.trajectory.position(t) - h * (0.5 * b.box->length + 0.5 * b.reversing_zone);
   return rectangle_distance(p, c, h, 0.5 * b.reversing_zone, 0.5 * b.box->width);
 }
 
@@ -94,11 +99,13 @@ inline double threshold(const MovingBody& b, double rw, double buffer) {
 /// A random instance like oracle::random_instance, with box bodies (length
 /// 2..9, width 1..3) driving back and forth between 2-3 random points.
 inline oracle::Instance random_box_instance(std::mt19937& rng) {
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0), u(0.0, 1.0);
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0),
+      u(0.0, 1.0);
   std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3), nroute(2, 3);
   std::vector<Vec2> pts;
   for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  oracle::Instance in{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)};
+  oracle::Instance in{WorkerPath(pts), {},           0.3 + 0.5 * u(rng),
+                      1.0 + u(rng),    5.0 * u(rng), 0.5 * u(rng)};
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
     RouteMotion m;
@@ -118,12 +125,13 @@ inline oracle::Instance random_box_instance(std::mt19937& rng) {
 /// backwards with probability 1/2 (back-and-forth: the way out; loop: the
 /// closing leg too) and a reversing zone 1..6 long behind it.
 inline oracle::Instance random_reversing_instance(std::mt19937& rng) {
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0), zone(1.0, 6.0),
-      u(0.0, 1.0);
+  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0),
+      zone(1.0, 6.0), u(0.0, 1.0);
   std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3), nroute(2, 3);
   std::vector<Vec2> pts;
   for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  oracle::Instance in{WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)};
+  oracle::Instance in{WorkerPath(pts), {},           0.3 + 0.5 * u(rng),
+                      1.0 + u(rng),    5.0 * u(rng), 0.5 * u(rng)};
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
     RouteMotion m;
@@ -134,8 +142,8 @@ inline oracle::Instance random_reversing_instance(std::mt19937& rng) {
     m.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
     for (std::size_t k = 0; k < m.route.size(); ++k)
       m.reverse.push_back((k > 0 || m.pattern == MotionPattern::loop) && u(rng) < 0.5);
-    MovingBody body{"b" + std::to_string(b), 0.0, route_trajectory(m, 400.0), BoxFootprint{len(rng), wid(rng)},
-                    first_leg_heading(m)};
+    MovingBody body{"b" + std::to_string(b), 0.0, route_trajectory(m, 400.0),
+                    BoxFootprint{len(rng), wid(rng)}, first_leg_heading(m)};
     body.reversing_zone = zone(rng);
     in.bodies.push_back(body);
   }
@@ -146,15 +154,16 @@ inline oracle::Instance random_reversing_instance(std::mt19937& rng) {
 inline std::vector<MovingBody> circumscribed(const std::vector<MovingBody>& bodies) {
   std::vector<MovingBody> out;
   for (const MovingBody& b : bodies) {
-    out.push_back({b.id, b.box ? std::hypot(0.5 * b.box->length, 0.5 * b.box->width) : b.radius, b.trajectory});
+    out.push_back({b.id, b.box ? std::hypot(0.5 * b.box->length, 0.5 * b.box->width) : b.radius,
+                   b.trajectory});
   }
   return out;
 }
 
 /// oracle::grid_arrival with the true separation (cells free when every body
 /// is at least threshold + margin away at the grid time).
-inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt, double margin, bool conservative,
-                                          double until) {
+inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt, double margin,
+                                          bool conservative, double until) {
   const double ds = in.v * dt, L = in.path.length();
   const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
   std::vector<Vec2> pos(N + 1);
@@ -162,8 +171,9 @@ inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt,
   auto free_at = [&](std::size_t i, double t) {
     for (const auto& b : in.bodies) {
       // Cheap reject first: the centre farther than the circumradius + threshold.
-      const double reach = threshold(b, in.rw, in.buffer) + margin +
-                           (b.box ? std::hypot(0.5 * b.box->length + b.reversing_zone, 0.5 * b.box->width) : 0.0);
+      const double reach =
+          threshold(b, in.rw, in.buffer) + margin +
+          (b.box ? std::hypot(0.5 * b.box->length + b.reversing_zone, 0.5 * b.box->width) : 0.0);
       if ((pos[i] - b.trajectory.position(t)).norm() >= reach) continue;
       if (nearest(b, pos[i], t) < threshold(b, in.rw, in.buffer) + margin) return false;
     }
@@ -191,8 +201,8 @@ inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt,
 /// plan's instants every `step` s: the sampling oracle's loop, whatever the
 /// bodies' model (these boxes, or another test's true accelerating bodies).
 template <class Bodies, class Clearance>
-double sampled_min(const WorkerPath& path, const VelocityPlan& p, const Bodies& bodies, Clearance&& clearance,
-                   double step = 0.01) {
+double sampled_min(const WorkerPath& path, const VelocityPlan& p, const Bodies& bodies,
+                   Clearance&& clearance, double step = 0.01) {
   const Trajectory tr = plan_trajectory(path, p);
   double worst = INFINITY;
   for (double t = p.depart; t <= p.arrive; t += step) {
@@ -203,10 +213,13 @@ double sampled_min(const WorkerPath& path, const VelocityPlan& p, const Bodies& 
 }
 
 /// Smallest separation minus threshold over the plan, sampled every `step` s.
-inline double sampled_clearance(const oracle::Instance& in, const VelocityPlan& p, double step = 0.01) {
+inline double sampled_clearance(const oracle::Instance& in, const VelocityPlan& p,
+                                double step = 0.01) {
   return sampled_min(
       in.path, p, in.bodies,
-      [&](const MovingBody& b, const Vec2& q, double t) { return nearest(b, q, t) - threshold(b, in.rw, in.buffer); },
+      [&](const MovingBody& b, const Vec2& q, double t) {
+        return nearest(b, q, t) - threshold(b, in.rw, in.buffer);
+      },
       step);
 }
 

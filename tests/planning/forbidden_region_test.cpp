@@ -14,7 +14,8 @@ namespace {
 
 /// A body driving straight through (x0, y0) at time tc with velocity vel.
 MovingBody straight(const Vec2& through, const Vec2& vel, double tc, double radius) {
-  return {"b", radius, {{{tc - 100.0, through - vel * 100.0}, {tc + 100.0, through + vel * 100.0}}}};
+  return {
+      "b", radius, {{{tc - 100.0, through - vel * 100.0}, {tc + 100.0, through + vel * 100.0}}}};
 }
 
 TEST(ForbiddenRegion, CrossingBlocksTheCrossingPointFor2ROverV) {
@@ -72,8 +73,12 @@ RandomCase random_case(std::mt19937& rng) {
   for (int k = 0; k < 4; ++k) pts.emplace_back(xy(rng), xy(rng));
   RandomCase c{WorkerPath(pts), {}};
   for (int b = 0; b < 3; ++b) {
-    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng),
-                  MotionPattern::back_and_forth, st(rng), std::nullopt, 0.0};
+    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))},
+                  sp(rng),
+                  MotionPattern::back_and_forth,
+                  st(rng),
+                  std::nullopt,
+                  0.0};
     c.bodies.push_back({"b" + std::to_string(b), rad(rng), route_trajectory(m, 80.0)});
   }
   return c;
@@ -96,7 +101,8 @@ TEST(ForbiddenRegion, PiecesAgreeWithDirectDistanceOnRandomSamples) {
         for (const RegionPiece& p : pieces) {
           if (p.body != b) continue;
           in = in || p.contains(s, t);
-          in_box = in_box || (s >= p.box.s_min && s <= p.box.s_max && t >= p.box.t_min && t <= p.box.t_max);
+          in_box = in_box ||
+                   (s >= p.box.s_min && s <= p.box.s_max && t >= p.box.t_min && t <= p.box.t_max);
         }
         EXPECT_EQ(in, d < R) << "case " << i << " s=" << s << " t=" << t;
         if (d < R) {
@@ -126,7 +132,8 @@ TEST(ForbiddenRegion, IndexFindsEveryPieceAnAllPairsLoopFinds) {
         };
         count(kn.front().p, Vec2::Zero(), -INFINITY, kn.front().t);
         for (std::size_t k = 0; k + 1 < kn.size(); ++k) {
-          if (kn[k + 1].t > kn[k].t) count(kn[k].p, (kn[k + 1].p - kn[k].p) / (kn[k + 1].t - kn[k].t), kn[k].t, kn[k + 1].t);
+          if (kn[k + 1].t > kn[k].t)
+            count(kn[k].p, (kn[k + 1].p - kn[k].p) / (kn[k + 1].t - kn[k].t), kn[k].t, kn[k + 1].t);
         }
         count(kn.back().p, Vec2::Zero(), kn.back().t, INFINITY);
       }
@@ -159,7 +166,8 @@ TEST(ForbiddenRegion, LevelRangeMatchesSampling) {
       ASSERT_TRUE(range);
       EXPECT_LE(range->lo, lo + 1e-9);
       EXPECT_GE(range->hi, hi - 1e-9);
-      const double cell = (p.box.t_max - p.box.t_min) / 150.0 + (p.box.s_max - p.box.s_min) / (150.0 * v);
+      const double cell =
+          (p.box.t_max - p.box.t_min) / 150.0 + (p.box.s_max - p.box.s_min) / (150.0 * v);
       EXPECT_LT(lo - range->lo, cell + 1e-9);
       EXPECT_LT(range->hi - hi, cell + 1e-9);
       ++checked;
@@ -260,14 +268,16 @@ namespace {
 // exact extremes piece_max computes through the polygon on random pieces.
 TEST(ForbiddenRegion, BoxEqualsTheExactExtremesClippedOrNot) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> xy(-10.0, 10.0), vel(-3.0, 3.0), len(2.0, 40.0), dur(1.0, 30.0);
+  std::uniform_real_distribution<double> xy(-10.0, 10.0), vel(-3.0, 3.0), len(2.0, 40.0),
+      dur(1.0, 30.0);
   int unclipped = 0, clipped = 0;
   for (int i = 0; i < 2000; ++i) {
     const WorkerPath path({Vec2(0, 0), Vec2(len(rng), 0)});
     const double ta = xy(rng), tb = ta + dur(rng);
     auto p = make_piece(path, 0, Vec2(xy(rng), xy(rng)), Vec2(vel(rng), vel(rng)), ta, tb, 2.0);
     if (!p || p->parked()) continue;
-    const bool inside = p->box.s_min > p->s0 && p->box.s_max < p->s1 && p->box.t_min > p->t0 && p->box.t_max < p->t1;
+    const bool inside = p->box.s_min > p->s0 && p->box.s_max < p->s1 && p->box.t_min > p->t0 &&
+                        p->box.t_max < p->t1;
     (inside ? unclipped : clipped)++;
     const double tol = 1e-7 * (1.0 + std::abs(p->box.t_max) + std::abs(p->box.s_max));
     EXPECT_NEAR(p->box.s_max, *piece_max(*p, 1.0, 0.0), tol) << i;

@@ -25,8 +25,10 @@ double sampled_segment_distance(const Segment& s, const Segment& t) {
 TEST(Geometry, SegmentDistanceMatchesDenseSampling) {
   Rng rng(1);
   for (int k = 0; k < 500; ++k) {
-    const Segment s{{rng.uniform(0, 10), rng.uniform(0, 10)}, {rng.uniform(0, 10), rng.uniform(0, 10)}};
-    const Segment t{{rng.uniform(0, 10), rng.uniform(0, 10)}, {rng.uniform(0, 10), rng.uniform(0, 10)}};
+    const Segment s{{rng.uniform(0, 10), rng.uniform(0, 10)},
+                    {rng.uniform(0, 10), rng.uniform(0, 10)}};
+    const Segment t{{rng.uniform(0, 10), rng.uniform(0, 10)},
+                    {rng.uniform(0, 10), rng.uniform(0, 10)}};
     const double d = distance(s, t);
     // Sampling over-estimates by at most half a sample step times the slope.
     EXPECT_LE(d, sampled_segment_distance(s, t) + 1e-12);
@@ -38,7 +40,8 @@ TEST(Geometry, SegmentDistanceMatchesDenseSampling) {
 TEST(Geometry, PointDistanceAndClosestPointAgreeWithProjection) {
   Rng rng(2);
   for (int k = 0; k < 500; ++k) {
-    const Segment s{{rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-5, 5), rng.uniform(-5, 5)}};
+    const Segment s{{rng.uniform(-5, 5), rng.uniform(-5, 5)},
+                    {rng.uniform(-5, 5), rng.uniform(-5, 5)}};
     const Vec2 p(rng.uniform(-8, 8), rng.uniform(-8, 8));
     EXPECT_NEAR(distance(p, s), test::point_segment(p, s.a, s.b), 1e-12);
     EXPECT_NEAR((closest_point(p, s) - p).norm(), distance(p, s), 1e-12);
@@ -66,7 +69,8 @@ TEST(Geometry, IntersectsIffDistanceIsZero) {
 // the roadmap edge got clearance 0 (and was unusable) 3.2 length units away
 // from the obstacle.
 TEST(Geometry, NearlyCollinearSegmentsApartDoNotIntersect) {
-  const Segment edge{{7.528428865783706, 7.528428865783706}, {7.5706049349452176, 7.5706049349452176}};
+  const Segment edge{{7.528428865783706, 7.528428865783706},
+                     {7.5706049349452176, 7.5706049349452176}};
   const Segment wall{{0, 0}, {5.2926835536561407, 5.2926835536561505}};
   EXPECT_FALSE(intersects(edge, wall));
   EXPECT_FALSE(intersects(wall, edge));
@@ -77,7 +81,9 @@ TEST(Geometry, NearlyCollinearSegmentsApartDoNotIntersect) {
   for (int k = 0; k < 2000; ++k) {
     const Vec2 o(rng.uniform(-10, 10), rng.uniform(-10, 10));
     const Vec2 d = Vec2(rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized() * rng.uniform(0.1, 10);
-    auto at = [&](double u) -> Vec2 { return o + u * d + Vec2(rng.uniform(-1e-14, 1e-14), rng.uniform(-1e-14, 1e-14)); };
+    auto at = [&](double u) -> Vec2 {
+      return o + u * d + Vec2(rng.uniform(-1e-14, 1e-14), rng.uniform(-1e-14, 1e-14));
+    };
     const Segment s{at(0.0), at(rng.uniform(0.1, 1.0))};
     const Segment t{at(rng.uniform(1.2, 2.0)), at(rng.uniform(2.1, 3.0))};
     const double apart = test::segment_segment(s.a, s.b, t.a, t.b);
@@ -104,7 +110,8 @@ TEST(Geometry, CrossesInteriorMatchesDenseSampling) {
   for (int k = 0; k < 100; ++k) {
     const Polygon poly = test::star(rng, {0, 0}, 1.0, 5.0, 8);
     for (int q = 0; q < 20; ++q) {
-      const Segment s{{rng.uniform(-6, 6), rng.uniform(-6, 6)}, {rng.uniform(-6, 6), rng.uniform(-6, 6)}};
+      const Segment s{{rng.uniform(-6, 6), rng.uniform(-6, 6)},
+                      {rng.uniform(-6, 6), rng.uniform(-6, 6)}};
       bool sampled = false;
       for (int i = 1; i < 2000 && !sampled; ++i) {
         const Vec2 p = s.a + (i / 2000.0) * (s.b - s.a);
@@ -117,7 +124,7 @@ TEST(Geometry, CrossesInteriorMatchesDenseSampling) {
     }
   }
   const Polygon sq = test::rect(0, 0, 2, 2);
-  EXPECT_FALSE(crosses_interior({{0, 0}, {2, 0}}, sq));  // along an edge
+  EXPECT_FALSE(crosses_interior({{0, 0}, {2, 0}}, sq));   // along an edge
   EXPECT_FALSE(crosses_interior({{-1, 2}, {3, 2}}, sq));  // along the top edge, beyond it
   EXPECT_TRUE(crosses_interior({{-1, 1}, {3, 1}}, sq));
   EXPECT_FALSE(crosses_interior({{-1, -1}, {3, 3}}, test::rect(0, 2.5, 1, 4)));
@@ -176,11 +183,14 @@ TEST(Geometry, SimplePolygonSweepAgreesWithAllPairsOnDegenerateRandomPolygons) {
     Polygon poly(static_cast<std::size_t>(4 + rng.index(6)));
     for (Vec2& p : poly) p = Vec2(rng.index(5), rng.index(5));
     const auto defect = simple_polygon_defect(poly);
-    ASSERT_EQ(!defect.has_value(), simple_by_all_pairs(poly)) << k << ": " << defect.value_or("simple");
+    ASSERT_EQ(!defect.has_value(), simple_by_all_pairs(poly))
+        << k << ": " << defect.value_or("simple");
     simple += defect ? 0 : 1;
     if (defect && defect->rfind("is self-intersecting: edge ", 0) == 0) {
       std::size_t i = 0, j = 0;
-      ASSERT_EQ(std::sscanf(defect->c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j), 2);
+      ASSERT_EQ(
+          std::sscanf(defect->c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j),
+          2);
       EXPECT_TRUE(intersects(edges(poly)[i], edges(poly)[j])) << *defect;
     }
   }
@@ -199,7 +209,8 @@ TEST(Geometry, SimplePolygonCheckRefusesEveryTouchOnNearlyCollinearFloatPolygons
     Polygon poly(static_cast<std::size_t>(4 + rng.index(6)));
     const double offset = k % 2 == 0 ? 0.0 : 1e6;
     for (Vec2& p : poly) {
-      p = Vec2(offset + 0.1 * static_cast<double>(rng.index(5)), offset + 0.1 * static_cast<double>(rng.index(5)));
+      p = Vec2(offset + 0.1 * static_cast<double>(rng.index(5)),
+               offset + 0.1 * static_cast<double>(rng.index(5)));
       if (rng.index(3) == 0) p.x() = std::nextafter(p.x(), rng.index(2) ? 1e300 : -1e300);
       if (rng.index(3) == 0) p.y() = std::nextafter(p.y(), rng.index(2) ? 1e300 : -1e300);
     }
@@ -215,7 +226,8 @@ TEST(Geometry, SimplePolygonCheckRefusesEveryTouchOnNearlyCollinearFloatPolygons
       ASSERT_TRUE(defect.has_value()) << k << ": two edges touch but the polygon is called simple";
     }
     std::size_t i = 0, j = 0;
-    if (defect && std::sscanf(defect->c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j) == 2) {
+    if (defect && std::sscanf(defect->c_str(), "is self-intersecting: edge %zu crosses edge %zu",
+                              &i, &j) == 2) {
       EXPECT_TRUE(intersects(es[i], es[j])) << k << ": " << *defect;
     }
   }
@@ -233,7 +245,9 @@ TEST(Geometry, SimplePolygonCheckOfALargeStarFindsTheOneCrossing) {
   std::swap(star[100], star[102]);  // edges 99 .. 102 now cross each other
   const std::string defect = simple_polygon_defect(star).value_or("simple");
   std::size_t i = 0, j = 0;
-  ASSERT_EQ(std::sscanf(defect.c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j), 2) << defect;
+  ASSERT_EQ(std::sscanf(defect.c_str(), "is self-intersecting: edge %zu crosses edge %zu", &i, &j),
+            2)
+      << defect;
   EXPECT_TRUE(i >= 99 && i < j && j <= 102) << defect;
   EXPECT_TRUE(intersects(edges(star)[i], edges(star)[j])) << defect;
 }

@@ -28,7 +28,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double uniform(std::mt19937_64& g, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
+double uniform(std::mt19937_64& g, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(g);
+}
 
 /// The oracle's pose of a part: centre, heading angle, half-extents, radius.
 struct TruePose {
@@ -44,14 +46,17 @@ double excavator_angle(const ExcavatorSpec& e, double start, double t) {
   const double tau = std::fmod(t - start, period);
   if (tau < swing) return e.dig + (e.dump - e.dig) * tau / swing;
   if (tau < swing + e.dwell_dump) return e.dump;
-  if (tau < 2.0 * swing + e.dwell_dump) return e.dump + (e.dig - e.dump) * (tau - swing - e.dwell_dump) / swing;
+  if (tau < 2.0 * swing + e.dwell_dump)
+    return e.dump + (e.dig - e.dump) * (tau - swing - e.dwell_dump) / swing;
   return e.dig;
 }
 
-std::optional<TruePose> excavator_part(const ExcavatorSpec& e, double start, MachinePart part, double t) {
+std::optional<TruePose> excavator_part(const ExcavatorSpec& e, double start, MachinePart part,
+                                       double t) {
   const double a = excavator_angle(e, start, t);
   const Vec2 h(std::cos(a), std::sin(a));
-  if (part == MachinePart::boom) return TruePose{e.base + h * (e.reach / 2), a, e.reach / 2, e.boom_width / 2, 0.0};
+  if (part == MachinePart::boom)
+    return TruePose{e.base + h * (e.reach / 2), a, e.reach / 2, e.boom_width / 2, 0.0};
   return TruePose{e.base - h * (e.tail_radius / 2), a, e.tail_radius / 2, e.house_width / 2, 0.0};
 }
 
@@ -63,7 +68,8 @@ std::optional<TruePose> crane_part(const CraneSpec& c, double start, MachinePart
   double turn = std::atan2(q.y(), q.x()) - ap;
   while (turn > kPi) turn -= 2 * kPi;
   while (turn < -kPi) turn += 2 * kPi;
-  const double ta = std::abs(turn) / c.slew_rate, tr = std::abs(q.norm() - p.norm()) / c.trolley_speed;
+  const double ta = std::abs(turn) / c.slew_rate,
+               tr = std::abs(q.norm() - p.norm()) / c.trolley_speed;
   const double travel = std::max(ta, tr), period = c.dwell_pick + 2 * travel + c.dwell_place;
   if (t < start) return std::nullopt;
   const double tau = std::fmod(t - start, period) - c.dwell_pick;
@@ -82,8 +88,10 @@ double fcl_distance(const TruePose& pose, const Vec2& p) {
   tf.translation() = fcl::Vector3d(pose.c.x(), pose.c.y(), 0.0);
   tf.linear() = fcl::AngleAxisd(pose.angle, fcl::Vector3d::UnitZ()).toRotationMatrix();
   std::shared_ptr<fcl::CollisionGeometryd> g;
-  if (pose.radius > 0) g = std::make_shared<fcl::Cylinderd>(pose.radius, 1.0);
-  else g = std::make_shared<fcl::Boxd>(2 * pose.ha, 2 * pose.hb, 1.0);
+  if (pose.radius > 0)
+    g = std::make_shared<fcl::Cylinderd>(pose.radius, 1.0);
+  else
+    g = std::make_shared<fcl::Boxd>(2 * pose.ha, 2 * pose.hb, 1.0);
   fcl::CollisionObjectd part(g, tf);
   fcl::Transform3d tp = fcl::Transform3d::Identity();
   tp.translation() = fcl::Vector3d(p.x(), p.y(), 0.0);
@@ -161,26 +169,32 @@ TEST(MachineSlices, CoverTheTrueMotion) {
       for (std::size_t i = 0; i < slices.size(); ++i) {
         const PartSlice& s = slices[i];
         ASSERT_LT(s.t0, s.t1);
-        if (s.t1 - s.t0 < 1e-9) continue;  // a rounding-size sliver at a phase's end: covers more, never less
+        if (s.t1 - s.t0 < 1e-9)
+          continue;  // a rounding-size sliver at a phase's end: covers more, never less
         if (i > 0) {
           ASSERT_LE(slices[i - 1].t1, s.t0);
         }
         ASSERT_LE(s.grow, in.machine->slice_bound() * (1 + 1e-12));
         if (s.grow > 0) ++moving;
         for (int k = 0; k < 25; ++k) {
-          const double t = s.t0 + (s.t1 - s.t0) * (k + 0.5) / 25.0;  // inside: the ends are the neighbours' too
+          const double t =
+              s.t0 + (s.t1 - s.t0) * (k + 0.5) / 25.0;  // inside: the ends are the neighbours' too
           const auto truth = in.truth(part, t);
-          ASSERT_TRUE(truth) << "slice where the part does not exist: instance " << n << " part " << part_name(part)
-                             << " slice [" << s.t0 << ", " << s.t1 << "] grow " << s.grow << " t " << t;
+          ASSERT_TRUE(truth) << "slice where the part does not exist: instance " << n << " part "
+                             << part_name(part) << " slice [" << s.t0 << ", " << s.t1 << "] grow "
+                             << s.grow << " t " << t;
           const Vec2 h(std::cos(truth->angle), std::sin(truth->angle)), n2(-h.y(), h.x());
           const PartPose stand_in = s.at(t);
           const Vec2 ph = stand_in.heading, pn(-ph.y(), ph.x());
-          for (const auto& [x, y] : {std::pair(1, 1), std::pair(1, -1), std::pair(-1, 1), std::pair(-1, -1)}) {
-            const Vec2 corner = truth->c + h * (x * truth->ha) + n2 * (y * truth->hb) - stand_in.centre;
+          for (const auto& [x, y] :
+               {std::pair(1, 1), std::pair(1, -1), std::pair(-1, 1), std::pair(-1, -1)}) {
+            const Vec2 corner =
+                truth->c + h * (x * truth->ha) + n2 * (y * truth->hb) - stand_in.centre;
             const double dx = std::max(std::abs(corner.dot(ph)) - stand_in.ha, 0.0);
             const double dy = std::max(std::abs(corner.dot(pn)) - stand_in.hb, 0.0);
             ASSERT_LE(std::hypot(dx, dy) + truth->radius - stand_in.radius, s.grow + 1e-9)
-                << "instance " << n << " part " << part_name(part) << " slice [" << s.t0 << ", " << s.t1 << "] t " << t;
+                << "instance " << n << " part " << part_name(part) << " slice [" << s.t0 << ", "
+                << s.t1 << "] t " << t;
           }
         }
       }
@@ -213,21 +227,27 @@ TEST(MachineSlices, StandInWithinItsGrowByFclDistance) {
       const auto slices = in.machine->slices(part, t0, t1);
       for (int k = 0; k < 6 && !slices.empty(); ++k) {
         const PartSlice& s = slices[g() % slices.size()];
-        if (!(s.grow > 0.0) || s.t1 - s.t0 < 1e-9) continue;  // (a rounding sliver at a phase's end)
-        const double t = s.t0 + (s.t1 - s.t0) * uniform(g, 0.01, 0.99);  // inside: the ends are the neighbours' too
+        if (!(s.grow > 0.0) || s.t1 - s.t0 < 1e-9)
+          continue;  // (a rounding sliver at a phase's end)
+        const double t =
+            s.t0 +
+            (s.t1 - s.t0) * uniform(g, 0.01, 0.99);  // inside: the ends are the neighbours' too
         const auto truth = in.truth(part, t);
         ASSERT_TRUE(truth) << "instance " << n;
         const PartPose p = s.at(t);
-        const TruePose stand_in{p.centre, std::atan2(p.heading.y(), p.heading.x()), p.ha, p.hb, p.radius};
+        const TruePose stand_in{p.centre, std::atan2(p.heading.y(), p.heading.x()), p.ha, p.hb,
+                                p.radius};
         const double reach = std::hypot(p.ha, p.hb) + p.radius + 3.0;
         const Vec2 q = p.centre + Vec2(uniform(g, -reach, reach), uniform(g, -reach, reach));
         const double d_true = fcl_distance(*truth, q), d_stand = fcl_distance(stand_in, q);
         // Distances of 0 (inside) only bound one way.
         if (d_true > 0.0) {
-          EXPECT_LE(d_stand, d_true + s.grow + 1e-6) << "instance " << n << " part " << part_name(part) << " t " << t;
+          EXPECT_LE(d_stand, d_true + s.grow + 1e-6)
+              << "instance " << n << " part " << part_name(part) << " t " << t;
         }
         if (d_stand > 0.0) {
-          EXPECT_LE(d_true, d_stand + s.grow + 1e-6) << "instance " << n << " part " << part_name(part) << " t " << t;
+          EXPECT_LE(d_true, d_stand + s.grow + 1e-6)
+              << "instance " << n << " part " << part_name(part) << " t " << t;
         }
         EXPECT_LE(s.grow, in.machine->slice_bound() * (1 + 1e-12));
         ++checked;
@@ -249,14 +269,16 @@ TEST(MachineOracle, NoSafePlanComesWithinReachOfAPart) {
   int safe = 0, waited = 0;
   for (int n = 0; n < 500; ++n) {
     const Instance in = random_machine(g);
-    const double rw = uniform(g, 0.3, 0.6), buffer = uniform(g, 0.0, 0.5), speed = uniform(g, 1.0, 2.0);
+    const double rw = uniform(g, 0.3, 0.6), buffer = uniform(g, 0.0, 0.5),
+                 speed = uniform(g, 1.0, 2.0);
     const double depart = uniform(g, 0.0, 30.0);
     const Vec2 pivot = in.machine->pivot();
     const double reach = in.crane ? in.cr.jib : in.ex.reach;
     // A path across the machine's reach, its ends outside it.
     const double a = uniform(g, -kPi, kPi), off = uniform(g, -0.8, 0.8) * reach;
     const Vec2 dir(std::cos(a), std::sin(a)), nrm(-dir.y(), dir.x());
-    const Vec2 from = pivot + nrm * off - dir * (reach + 6), to = pivot + nrm * off + dir * (reach + 6);
+    const Vec2 from = pivot + nrm * off - dir * (reach + 6),
+               to = pivot + nrm * off + dir * (reach + 6);
     const WorkerPath path({from, to});
     const auto bodies = machine_bodies("m", in.machine, 0.0, depart + 400.0);
     PlanOptions opt;
@@ -269,9 +291,10 @@ TEST(MachineOracle, NoSafePlanComesWithinReachOfAPart) {
     const Trajectory tr = plan_trajectory(path, plan);
     // The reach of this test's own kinematics: the crane's jib plus its load
     // or drop zone, the excavator's boom or tail corner.
-    const double far = (in.crane ? in.cr.jib + in.cr.drop_radius + in.cr.load_length + in.cr.load_radius
-                                 : std::hypot(std::max(in.ex.reach, in.ex.tail_radius), in.ex.house_width)) +
-                       rw + buffer + 1.0;
+    const double far =
+        (in.crane ? in.cr.jib + in.cr.drop_radius + in.cr.load_length + in.cr.load_radius
+                  : std::hypot(std::max(in.ex.reach, in.ex.tail_radius), in.ex.house_width)) +
+        rw + buffer + 1.0;
     for (double t = tr.start_time(); t <= tr.end_time(); t += 0.01) {
       const Vec2 p = tr.position(t);
       if ((p - pivot).norm() > far) continue;  // out of every part's reach
@@ -383,7 +406,9 @@ TEST(MachineSafety, SeparationIsALowerBoundOfTheTrueDistance) {
         const auto pose = in.truth(bodies[s.body].part, t);
         if (pose) truth = std::min(truth, fcl_distance(*pose, worker.position(t)));
       }
-      EXPECT_LE(s.min_separation, truth + 1e-6) << "instance " << n << " diff " << s.min_separation - truth << " part " << part_name(bodies[s.body].part);
+      EXPECT_LE(s.min_separation, truth + 1e-6)
+          << "instance " << n << " diff " << s.min_separation - truth << " part "
+          << part_name(bodies[s.body].part);
       EXPECT_GE(s.min_separation, truth - 2 * in.machine->slice_bound() - 0.02) << "instance " << n;
     }
   }
@@ -399,7 +424,8 @@ TEST(MachineKnots, InterpolateToTheTrueMotion) {
   for (int n = 0; n < 300; ++n) {
     const Instance in = random_machine(g);
     const double t0 = uniform(g, 0.0, 20.0), t1 = t0 + uniform(g, 5.0, 200.0);
-    const auto knots = in.crane ? motion_knots(*in.machine, in.cr, t0, t1) : motion_knots(*in.machine, in.ex, t0, t1);
+    const auto knots = in.crane ? motion_knots(*in.machine, in.cr, t0, t1)
+                                : motion_knots(*in.machine, in.ex, t0, t1);
     ASSERT_GE(knots.size(), 2u);
     ASSERT_EQ(knots.front().t, t0);
     ASSERT_EQ(knots.back().t, t1);
@@ -413,9 +439,11 @@ TEST(MachineKnots, InterpolateToTheTrueMotion) {
                                  [](double v, const MachineMotionKnot& k) { return v < k.t; });
       const auto& a = *(it - 1);
       const auto& b = it == knots.end() ? a : *it;
-      if (t - a.t < 1e-6 || (it != knots.end() && b.t - t < 1e-6)) continue;  // phase edges: either side
+      if (t - a.t < 1e-6 || (it != knots.end() && b.t - t < 1e-6))
+        continue;  // phase edges: either side
       const double f = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0.0;
-      const double angle = a.angle + f * (b.angle - a.angle), radius = a.radius + f * (b.radius - a.radius);
+      const double angle = a.angle + f * (b.angle - a.angle),
+                   radius = a.radius + f * (b.radius - a.radius);
       for (MachinePart part : in.machine->parts()) {
         const auto truth = in.truth(part, t);
         ASSERT_EQ(a.loaded, truth.has_value()) << "instance " << n << " t " << t;
@@ -426,7 +454,8 @@ TEST(MachineKnots, InterpolateToTheTrueMotion) {
         const MachinePartShape s = in.crane ? part_shape(in.cr, part) : part_shape(in.ex, part);
         const Vec2 h(std::cos(angle), std::sin(angle));
         const Vec2 c = in.machine->pivot() + h * (s.offset + (s.on_hook ? radius : 0.0));
-        ASSERT_NEAR((c - truth->c).norm(), 0.0, 1e-9) << "instance " << n << " part " << part_name(part) << " t " << t;
+        ASSERT_NEAR((c - truth->c).norm(), 0.0, 1e-9)
+            << "instance " << n << " part " << part_name(part) << " t " << t;
         ASSERT_NEAR(std::remainder(angle - truth->angle, 2 * kPi), 0.0, 1e-9);
         ASSERT_NEAR(s.ha, truth->ha, 1e-12);
         ASSERT_NEAR(s.hb, truth->hb, 1e-12);

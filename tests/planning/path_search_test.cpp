@@ -32,7 +32,8 @@ std::optional<Foot> brute_attach(const Roadmap& r, const Vec2& p, double min_cle
   for (std::size_t i = 0; i < r.edges().size(); ++i) {
     const RoadmapEdge& e = r.edges()[i];
     if (e.clearance < min_clearance) continue;
-    const Vec2 a = r.vertices()[static_cast<std::size_t>(e.a)], b = r.vertices()[static_cast<std::size_t>(e.b)];
+    const Vec2 a = r.vertices()[static_cast<std::size_t>(e.a)],
+               b = r.vertices()[static_cast<std::size_t>(e.b)];
     const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
     const Vec2 foot = a + t * (b - a);
     const double d = (p - foot).norm();
@@ -43,19 +44,22 @@ std::optional<Foot> brute_attach(const Roadmap& r, const Vec2& p, double min_cle
   return best;
 }
 
-using OracleGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                          boost::property<boost::edge_weight_t, double>>;
+using OracleGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, double>>;
 
 // Shortest start -> goal length through the usable roadmap edges, split at the
 // feet (vertices n and n+1); nullopt when the goal's foot cannot be reached.
-std::optional<double> dijkstra_oracle(const Roadmap& r, const Vec2& s, const Foot& fs, const Vec2& g,
-                                      const Foot& fg, double min_clearance) {
+std::optional<double> dijkstra_oracle(const Roadmap& r, const Vec2& s, const Foot& fs,
+                                      const Vec2& g, const Foot& fg, double min_clearance) {
   const std::size_t n = r.vertices().size();
   OracleGraph graph(n + 2);
   std::vector<Vec2> pos = r.vertices();
   pos.push_back(fs.at);
   pos.push_back(fg.at);
-  auto link = [&](std::size_t a, std::size_t b) { boost::add_edge(a, b, (pos[a] - pos[b]).norm(), graph); };
+  auto link = [&](std::size_t a, std::size_t b) {
+    boost::add_edge(a, b, (pos[a] - pos[b]).norm(), graph);
+  };
   for (std::size_t i = 0; i < r.edges().size(); ++i) {
     const RoadmapEdge& e = r.edges()[i];
     const auto a = static_cast<std::size_t>(e.a), b = static_cast<std::size_t>(e.b);
@@ -100,13 +104,15 @@ TEST(PathSearch, ShortestPathLengthEqualsAFullDijkstraOracle) {
       query.simplify = false;
       const PathResult p = shortest_path(r, query);
       const auto oracle = dijkstra_oracle(r, a, *fa, b, *fb, mc);
-      ASSERT_EQ(p.status == PathStatus::found, oracle.has_value()) << "seed " << seed << " " << s.kind;
+      ASSERT_EQ(p.status == PathStatus::found, oracle.has_value())
+          << "seed " << seed << " " << s.kind;
       if (!oracle) {
         ++unreachable;
         continue;
       }
       ++found;
-      EXPECT_NEAR(p.length, *oracle, 1e-9 * std::max(1.0, *oracle)) << "seed " << seed << " " << s.kind;
+      EXPECT_NEAR(p.length, *oracle, 1e-9 * std::max(1.0, *oracle))
+          << "seed " << seed << " " << s.kind;
       EXPECT_EQ(p.points.front(), a);
       EXPECT_EQ(p.points.back(), b);
     }
@@ -182,7 +188,8 @@ TEST(PathSearch, AlternativesAreOrderedLooplessAndStartWithTheShortest) {
       if (i > 0) {
         EXPECT_GE(paths[i].length, paths[i - 1].length);
       }
-      for (std::size_t j = 0; j < i; ++j) EXPECT_NE(paths[i].points, paths[j].points) << "seed " << seed;
+      for (std::size_t j = 0; j < i; ++j)
+        EXPECT_NE(paths[i].points, paths[j].points) << "seed " << seed;
       EXPECT_EQ(paths[i].points.front(), query.start);
       EXPECT_EQ(paths[i].points.back(), query.goal);
     }

@@ -40,8 +40,10 @@ TEST(PolygonIndex, AgreesWithTheScansOfGeometry) {
       const Vec2 p = random_point(rng, poly), q = random_point(rng, poly);
       ASSERT_EQ(index.locate(p), locate(p, poly)) << k << " " << p.transpose();
       const Segment s{p, q};
-      ASSERT_EQ(index.crosses_interior(s), crosses_interior(s, poly)) << k << " " << p.transpose() << " " << q.transpose();
-      ASSERT_EQ(index.covers(s), covered_by_sampled(s, poly)) << k << " " << p.transpose() << " " << q.transpose();
+      ASSERT_EQ(index.crosses_interior(s), crosses_interior(s, poly))
+          << k << " " << p.transpose() << " " << q.transpose();
+      ASSERT_EQ(index.covers(s), covered_by_sampled(s, poly))
+          << k << " " << p.transpose() << " " << q.transpose();
     }
   }
 }

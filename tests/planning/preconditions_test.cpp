@@ -22,14 +22,17 @@ TEST(PlanningPreconditionsDeathTest, PlanVelocityNeedsAPositiveSpeedAndRadius) {
   EXPECT_DEATH(plan_velocity(kPath, {}, 0.5, 0.0, 0.0), "plan_velocity: worker speed");
   EXPECT_DEATH(plan_velocity(kPath, {}, -1.0, 1.0, 0.0), "plan_velocity: worker radius");
   EXPECT_DEATH(plan_velocity(kPath, {}, 0.5, 1.0, NAN), "plan_velocity: departure");
-  EXPECT_DEATH(plan_velocity(kPath, {}, 0.5, 1.0, 0.0, {.safety_buffer = -0.1}), "plan_velocity: safety buffer");
+  EXPECT_DEATH(plan_velocity(kPath, {}, 0.5, 1.0, 0.0, {.safety_buffer = -0.1}),
+               "plan_velocity: safety buffer");
   EXPECT_EQ(plan_velocity(kPath, {}, 0.5, 1.0, 0.0).arrive, 10.0);
 }
 
 TEST(PlanningPreconditionsDeathTest, ForbiddenRegionsNeedASpeedAndAHorizonAfterDeparture) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_DEATH(forbidden_regions(kPath, {}, {.worker_speed = 0.0}), "forbidden_regions: worker speed");
-  EXPECT_DEATH(forbidden_regions(kPath, {}, {.depart = 10.0, .horizon = 5.0}), "forbidden_regions: need a finite");
+  EXPECT_DEATH(forbidden_regions(kPath, {}, {.worker_speed = 0.0}),
+               "forbidden_regions: worker speed");
+  EXPECT_DEATH(forbidden_regions(kPath, {}, {.depart = 10.0, .horizon = 5.0}),
+               "forbidden_regions: need a finite");
   EXPECT_TRUE(forbidden_regions(kPath, {}, {.depart = 10.0, .horizon = 50.0}).empty());
 }
 
@@ -42,8 +45,10 @@ TEST(PlanningPreconditionsDeathTest, BuildRoadmapNeedsASpacingAndABoundary) {
 TEST(PlanningPreconditionsDeathTest, SafetyAndPathSearchCheckTheirArguments) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH(naive_trajectory(kPath, 0.0, 0.0), "naive_trajectory: speed");
-  EXPECT_DEATH(evaluate_conflicts(naive_trajectory(kPath, 1.0, 0.0), -0.5, {}, 0.0), "evaluate_conflicts");
-  EXPECT_DEATH(evaluate_safety(naive_trajectory(kPath, 1.0, 0.0), 0.5, {}, -1.0), "evaluate_safety");
+  EXPECT_DEATH(evaluate_conflicts(naive_trajectory(kPath, 1.0, 0.0), -0.5, {}, 0.0),
+               "evaluate_conflicts");
+  EXPECT_DEATH(evaluate_safety(naive_trajectory(kPath, 1.0, 0.0), 0.5, {}, -1.0),
+               "evaluate_safety");
   const Roadmap r = build_roadmap(kSite, {});
   EXPECT_DEATH(k_shortest_paths(r, {Vec2(1, 1), Vec2(39, 29)}, 0), "k_shortest_paths: k");
 }

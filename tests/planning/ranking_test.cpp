@@ -9,9 +9,9 @@ TEST(Ranking, PutsConflictFreePathsFirstThenShorterOnes) {
   // A truck parked at (50, 0) sits on the direct path only.
   const MovingBody truck{"truck", 2.0, {{{0.0, Vec2(50, 0)}, {1000.0, Vec2(50, 0)}}}};
   const std::vector<WorkerPath> paths{
-      WorkerPath({Vec2(0, 0), Vec2(100, 0)}),                             // blocked
-      WorkerPath({Vec2(0, 0), Vec2(50, 30), Vec2(100, 0)}),               // free, longer
-      WorkerPath({Vec2(0, 0), Vec2(0, 40), Vec2(100, 40), Vec2(100, 0)}), // free, longest
+      WorkerPath({Vec2(0, 0), Vec2(100, 0)}),                              // blocked
+      WorkerPath({Vec2(0, 0), Vec2(50, 30), Vec2(100, 0)}),                // free, longer
+      WorkerPath({Vec2(0, 0), Vec2(0, 40), Vec2(100, 40), Vec2(100, 0)}),  // free, longest
   };
   const auto ranked = rank_paths(paths, {truck}, 0.5, 1.0, 0.0, {});
   ASSERT_EQ(ranked.size(), 3u);

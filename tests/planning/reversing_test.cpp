@@ -23,8 +23,12 @@ namespace {
 /// A box truck whose reference point passes `through` at time tc with
 /// velocity vel, driven backwards when `reverse` (it then faces -vel), with a
 /// reversing zone `zone` long.
-MovingBody truck(const Vec2& through, const Vec2& vel, double tc, double L, double W, bool reverse, double zone) {
-  MovingBody b{"truck", 0.0, {{{tc - 100.0, through - vel * 100.0, reverse}, {tc + 100.0, through + vel * 100.0}}}};
+MovingBody truck(const Vec2& through, const Vec2& vel, double tc, double L, double W, bool reverse,
+                 double zone) {
+  MovingBody b{
+      "truck",
+      0.0,
+      {{{tc - 100.0, through - vel * 100.0, reverse}, {tc + 100.0, through + vel * 100.0}}}};
   b.box = BoxFootprint{L, W};
   b.reversing_zone = zone;
   return b;
@@ -47,8 +51,8 @@ const RegionPiece* find_part(const std::vector<RegionPiece>& pieces, BodyPart pa
 TEST(ReversingZone, ItsRegionIsTheRoundedRectangleAheadOfTheMotion) {
   const double L = 10.0, W = 3.0, V = 2.0, D = 6.0, r = 0.8;
   const WorkerPath path({Vec2(0, 0), Vec2(200, 0)});
-  const auto pieces = forbidden_regions(path, {truck(Vec2(100, 0), Vec2(0, V), 50.0, L, W, true, D)},
-                                        {0.5, 0.3, 1.0, -1e9, 1e9});
+  const auto pieces = forbidden_regions(
+      path, {truck(Vec2(100, 0), Vec2(0, V), 50.0, L, W, true, D)}, {0.5, 0.3, 1.0, -1e9, 1e9});
   const RegionPiece* zone = find_part(pieces, BodyPart::reversing_zone);
   const RegionPiece* body = find_part(pieces, BodyPart::body);
   ASSERT_NE(zone, nullptr);
@@ -69,8 +73,8 @@ TEST(ReversingZone, ItsRegionIsTheRoundedRectangleAheadOfTheMotion) {
     EXPECT_NEAR(iv->hi, centre + half, 1e-9) << x;
   }
   // Driven forwards the same truck has no zone; a disk never has one.
-  const auto forward = forbidden_regions(path, {truck(Vec2(100, 0), Vec2(0, V), 50.0, L, W, false, D)},
-                                         {0.5, 0.3, 1.0, -1e9, 1e9});
+  const auto forward = forbidden_regions(
+      path, {truck(Vec2(100, 0), Vec2(0, V), 50.0, L, W, false, D)}, {0.5, 0.3, 1.0, -1e9, 1e9});
   EXPECT_EQ(find_part(forward, BodyPart::reversing_zone), nullptr);
   EXPECT_NE(find_part(forward, BodyPart::body), nullptr);
 }
@@ -83,27 +87,31 @@ TEST(ReversingZone, ItsRegionIsTheRoundedRectangleAheadOfTheMotion) {
 // it waits for the body's upper-left arc to pass: it arrives at
 // 200/v + tc - 100/v + L/(2V) + W/(2v) + r sqrt(V^2 + v^2) / (V v).
 TEST(ReversingZone, AReversingTruckDelaysAWorkerThatPassesInFrontOfItDrivenForwards) {
-  const double L = 10.0, W = 3.0, V = 2.0, D = 6.0, rw = 0.5, buffer = 0.3, v = 1.5, r = rw + buffer;
+  const double L = 10.0, W = 3.0, V = 2.0, D = 6.0, rw = 0.5, buffer = 0.3, v = 1.5,
+               r = rw + buffer;
   const double k = r * std::hypot(V, v) / (V * v);
   // Forward: the gap in front is 1 s; with the zone it is (1 - D / V) s < 0.
   const double tc = 1.0 + 100.0 / v + L / (2 * V) + W / (2 * v) + k;
   const WorkerPath path({Vec2(0, 0), Vec2(200, 0)});
-  const VelocityPlan fwd = plan_velocity(path, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, D)}, rw, v, 0.0,
-                                         {PlanMode::exact, buffer});
+  const VelocityPlan fwd =
+      plan_velocity(path, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, D)}, rw, v, 0.0,
+                    {PlanMode::exact, buffer});
   ASSERT_EQ(fwd.status, PlanStatus::safe);
   EXPECT_NEAR(fwd.arrive, 200.0 / v, 1e-6);
   EXPECT_NEAR(fwd.wait, 0.0, 1e-9);
-  const VelocityPlan rev = plan_velocity(path, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, true, D)}, rw, v, 0.0,
-                                         {PlanMode::exact, buffer});
+  const VelocityPlan rev = plan_velocity(path, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, true, D)},
+                                         rw, v, 0.0, {PlanMode::exact, buffer});
   ASSERT_EQ(rev.status, PlanStatus::safe);
   EXPECT_NEAR(rev.arrive, 200.0 / v + tc - 100.0 / v + L / (2 * V) + W / (2 * v) + k, 1e-6);
   // Without its zone the reversing truck is the forward one turned round: the same gap in front.
-  const VelocityPlan bare = plan_velocity(path, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, true, 0.0)}, rw, v, 0.0,
-                                          {PlanMode::exact, buffer});
+  const VelocityPlan bare =
+      plan_velocity(path, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, true, 0.0)}, rw, v, 0.0,
+                    {PlanMode::exact, buffer});
   EXPECT_NEAR(bare.arrive, 200.0 / v, 1e-6);
   // The naive walk meets the zone, not the body: one conflict, part reversing_zone.
-  const SafetyReport naive = evaluate_safety(naive_trajectory(path, v, 0.0), rw,
-                                             {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, true, D)}, buffer);
+  const SafetyReport naive =
+      evaluate_safety(naive_trajectory(path, v, 0.0), rw,
+                      {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, true, D)}, buffer);
   ASSERT_EQ(naive.conflicts.size(), 1u);
   EXPECT_EQ(naive.conflicts[0].part, BodyPart::reversing_zone);
   EXPECT_EQ(part_name(naive.conflicts[0].part), "reversing_zone");
@@ -120,7 +128,8 @@ TEST(BoxSafety, PostEncroachmentTimeIsFromTheFootprintLeavingOrEntering) {
   const double tc = gap + L / (2 * V) + 100.0 / v + W / (2 * v);
   const WorkerPath path({Vec2(0, 0), Vec2(200, 0)});
   const Trajectory w = naive_trajectory(path, v, 0.0);
-  const SafetyReport rep = evaluate_safety(w, rw, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, 0.0)}, buffer);
+  const SafetyReport rep =
+      evaluate_safety(w, rw, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, 0.0)}, buffer);
   ASSERT_EQ(rep.conflicts.size(), 1u);
   ASSERT_TRUE(rep.conflicts[0].pet);
   EXPECT_NEAR(*rep.conflicts[0].pet, gap, 1e-9);
@@ -129,13 +138,15 @@ TEST(BoxSafety, PostEncroachmentTimeIsFromTheFootprintLeavingOrEntering) {
   // the worker enters at (100 - W/2)/v: PET = that minus the tail's passing.
   const double late = tc + L / (2 * V) + gap - (100.0 - W / 2) / v;
   const Trajectory behind = naive_trajectory(path, v, late);
-  const SafetyReport after = evaluate_safety(behind, rw, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, 0.0)}, buffer);
+  const SafetyReport after =
+      evaluate_safety(behind, rw, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, 0.0)}, buffer);
   ASSERT_EQ(after.conflicts.size(), 1u);
   ASSERT_TRUE(after.conflicts[0].pet);
   EXPECT_NEAR(*after.conflicts[0].pet, gap, 1e-9);
   // Walking into the footprint: 0.
   const Trajectory hit = naive_trajectory(path, v, tc - 100.0 / v);
-  const SafetyReport struck = evaluate_safety(hit, rw, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, 0.0)}, buffer);
+  const SafetyReport struck =
+      evaluate_safety(hit, rw, {truck(Vec2(100, 0), Vec2(0, V), tc, L, W, false, 0.0)}, buffer);
   ASSERT_FALSE(struck.conflicts.empty());
   ASSERT_TRUE(struck.conflicts[0].pet);
   EXPECT_EQ(*struck.conflicts[0].pet, 0.0);
@@ -146,13 +157,15 @@ TEST(BoxSafety, PostEncroachmentTimeIsFromTheFootprintLeavingOrEntering) {
 // take the smallest gap where the rectangle covers the worker's point.
 TEST(BoxSafety, PostEncroachmentTimeMatchesBruteForceOnRandomCrossings) {
   std::mt19937 rng(77);
-  std::uniform_real_distribution<double> ang(0.4, 2.7), sp(0.8, 2.5), len(3.0, 10.0), wid(1.0, 3.0), u(0.0, 1.0);
+  std::uniform_real_distribution<double> ang(0.4, 2.7), sp(0.8, 2.5), len(3.0, 10.0), wid(1.0, 3.0),
+      u(0.0, 1.0);
   int checked = 0;
   for (int i = 0; i < 40; ++i) {
     const double th = ang(rng), V = sp(rng), L = len(rng), W = wid(rng), v = 1.0 + u(rng);
     const bool back = u(rng) < 0.5;
-    const MovingBody b = truck(Vec2(50, 0), Vec2(std::cos(th), std::sin(th)) * V, 30.0 + 6.0 * (u(rng) - 0.5), L, W,
-                               back, back ? 1.0 + 4.0 * u(rng) : 0.0);
+    const MovingBody b =
+        truck(Vec2(50, 0), Vec2(std::cos(th), std::sin(th)) * V, 30.0 + 6.0 * (u(rng) - 0.5), L, W,
+              back, back ? 1.0 + 4.0 * u(rng) : 0.0);
     const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
     const Trajectory w = naive_trajectory(path, v, 30.0 - 50.0 / v);
     const SafetyReport rep = evaluate_safety(w, 0.5, {b}, 0.2);
@@ -162,7 +175,8 @@ TEST(BoxSafety, PostEncroachmentTimeMatchesBruteForceOnRandomCrossings) {
       for (double tau = c.begin; tau <= c.end; tau += step) {
         const Vec2 p = w.position(tau);
         for (double t = w.start_time(); t <= w.end_time(); t += step) {
-          const double d = c.part == BodyPart::body ? box_oracle::separation(b, p, t) : box_oracle::zone_separation(b, p, t);
+          const double d = c.part == BodyPart::body ? box_oracle::separation(b, p, t)
+                                                    : box_oracle::zone_separation(b, p, t);
           if (d <= 0.0) best = std::min(best, std::abs(t - tau));
         }
       }
@@ -189,12 +203,14 @@ TEST(ReversingPlanOracle, ExactPlansAreSafeFromBodyAndZoneAndAsEarlyAsTheGrid) {
   int safe = 0, waited = 0, zoned = 0;
   for (int i = 0; i < 500; ++i) {
     const oracle::Instance in = box_oracle::random_reversing_instance(rng);
-    const VelocityPlan e = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan e =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
     const double until = in.depart + in.path.length() / in.v + 40.0;
     const double vrel = in.v + oracle::max_body_speed(in.bodies);
     const auto cons = box_oracle::grid_arrival(in, dt, vrel * dt + 1e-6, true, until);
     const auto opt = box_oracle::grid_arrival(in, dt, -(in.v * dt + 1e-6), false, until + dt);
-    const SafetyReport naive = evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
+    const SafetyReport naive =
+        evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
     for (const Conflict& c : naive.conflicts) zoned += c.part == BodyPart::reversing_zone;
     if (e.status == PlanStatus::safe) {
       ++safe;
@@ -238,7 +254,8 @@ TEST(ReversingZone, TheRegionIndexGivesTheZonePiecesOfForbiddenRegions) {
     for (const RegionPiece& w : want) {
       const double reach = in.depart + in.path.cum()[w.segment] / in.v;
       const bool meets = w.box.t_max >= reach && w.box.t_min <= q.horizon && reach <= q.horizon;
-      if (k < got.size() && std::tie(got[k].body, got[k].segment, got[k].piece) == std::tie(w.body, w.segment, w.piece)) {
+      if (k < got.size() && std::tie(got[k].body, got[k].segment, got[k].piece) ==
+                                std::tie(w.body, w.segment, w.piece)) {
         EXPECT_EQ(got[k].part, w.part) << i;
         EXPECT_EQ(got[k].box.t_min, w.box.t_min) << i;
         zones += got[k].part == BodyPart::reversing_zone;
@@ -254,7 +271,8 @@ TEST(ReversingZone, TheRegionIndexGivesTheZonePiecesOfForbiddenRegions) {
       double worst = -INFINITY;  // the largest, over samples, of the least clearance to any body
       for (double t = t0; t <= t1; t += 0.01) {
         double best = INFINITY;
-        for (const auto& b : in.bodies) best = std::min(best, box_oracle::nearest(b, p, t) - in.rw - in.buffer);
+        for (const auto& b : in.bodies)
+          best = std::min(best, box_oracle::nearest(b, p, t) - in.rw - in.buffer);
         worst = std::max(worst, best);
       }
       // Sound: covered throughout means no sample is clear of every body and zone.
@@ -281,11 +299,13 @@ TEST(ReversingSafety, ConflictsOfEachPartMatchSampling) {
       const double thr = box_oracle::threshold(in.bodies[b], in.rw, in.buffer);
       for (double t = w.start_time(); t <= w.end_time(); t += 0.005) {
         for (const BodyPart part : {BodyPart::body, BodyPart::reversing_zone}) {
-          const double d = part == BodyPart::body ? box_oracle::separation(in.bodies[b], w.position(t), t)
-                                                  : box_oracle::zone_separation(in.bodies[b], w.position(t), t);
+          const double d = part == BodyPart::body
+                               ? box_oracle::separation(in.bodies[b], w.position(t), t)
+                               : box_oracle::zone_separation(in.bodies[b], w.position(t), t);
           bool reported = false;
           for (const Conflict& c : rep.conflicts)
-            if (c.body == b && c.part == part && t >= c.begin - 1e-9 && t <= c.end + 1e-9) reported = true;
+            if (c.body == b && c.part == part && t >= c.begin - 1e-9 && t <= c.end + 1e-9)
+              reported = true;
           if (d < thr * (1.0 - 1e-6)) {
             EXPECT_TRUE(reported) << "instance " << i << " t " << t;
           }
@@ -324,12 +344,14 @@ TEST(ReversingRoute, RouteTimelineCarriesTheFlagsOfTheFullExpansion) {
       const double t0 = horizon * unit(rng), t1 = t0 + 300.0 * unit(rng);
       const Trajectory got = periodic.window(t0, t1);
       const auto& k = full.knots;
-      auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
+      auto lo =
+          std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
       if (lo != k.begin()) --lo;
       ASSERT_LE(got.knots.size(), static_cast<std::size_t>(k.end() - lo));
       for (std::size_t i = 0; i < got.knots.size(); ++i) {
         EXPECT_NEAR(got.knots[i].t, lo[static_cast<std::ptrdiff_t>(i)].t, 1e-6) << c;
-        EXPECT_EQ(got.knots[i].reverse, lo[static_cast<std::ptrdiff_t>(i)].reverse) << c << " knot " << i;
+        EXPECT_EQ(got.knots[i].reverse, lo[static_cast<std::ptrdiff_t>(i)].reverse)
+            << c << " knot " << i;
       }
     }
     // Flags against the rule: the knot leaving towards route[i] is flagged

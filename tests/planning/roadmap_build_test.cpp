@@ -57,7 +57,10 @@ TEST(RoadmapCache, BuildsEachLayoutOnceWhateverTheOrderAndThreads) {
   std::vector<std::shared_ptr<const Roadmap>> got(8);
   std::vector<std::thread> threads;
   for (int t = 0; t < 8; ++t) {
-    threads.emplace_back([&, t] { got[static_cast<std::size_t>(t)] = cache.get(t % 2 ? std::vector<int>{1, 0} : std::vector<int>{0, 1, 1}); });
+    threads.emplace_back([&, t] {
+      got[static_cast<std::size_t>(t)] =
+          cache.get(t % 2 ? std::vector<int>{1, 0} : std::vector<int>{0, 1, 1});
+    });
   }
   for (auto& th : threads) th.join();
   for (const auto& r : got) EXPECT_EQ(r.get(), got[0].get());
@@ -68,7 +71,9 @@ TEST(RoadmapCache, BuildsEachLayoutOnceWhateverTheOrderAndThreads) {
 }
 
 // A tiny square footprint at (x, y): one standing body.
-Polygon footprint(double x, double y) { return {{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}}; }
+Polygon footprint(double x, double y) {
+  return {{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}};
+}
 
 // Bodies can stand at ever new places: the cache keeps a bounded number of
 // standing-set roadmaps, never evicts layouts, and rebuilds an evicted set
@@ -80,9 +85,10 @@ TEST(RoadmapCache, KeepsABoundedNumberOfStandingSetsAndRebuildsEvictedOnesIdenti
   const auto layout = cache.get({0}, options);
   const auto first = cache.get({0}, {footprint(1.0, 1.0)}, options);
   const std::size_t n = RoadmapCache::kMaxStandingSets + 8;
-  for (std::size_t i = 1; i < n; ++i) cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(i), 1.0)}, options);
+  for (std::size_t i = 1; i < n; ++i)
+    cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(i), 1.0)}, options);
   EXPECT_EQ(cache.size(), 1 + RoadmapCache::kMaxStandingSets);
-  EXPECT_EQ(cache.get({0}, options).get(), layout.get());  // the layout stayed
+  EXPECT_EQ(cache.get({0}, options).get(), layout.get());             // the layout stayed
   const auto again = cache.get({0}, {footprint(1.0, 1.0)}, options);  // the oldest set was evicted
   EXPECT_NE(again.get(), first.get());
   ASSERT_EQ(again->vertices().size(), first->vertices().size());
@@ -91,8 +97,11 @@ TEST(RoadmapCache, KeepsABoundedNumberOfStandingSetsAndRebuildsEvictedOnesIdenti
     EXPECT_EQ(again->vertices()[v].y(), first->vertices()[v].y());
   }
   // The most recently used set is still there.
-  const auto last = cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(n - 1), 1.0)}, options);
-  EXPECT_EQ(cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(n - 1), 1.0)}, options).get(), last.get());
+  const auto last =
+      cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(n - 1), 1.0)}, options);
+  EXPECT_EQ(
+      cache.get({0}, {footprint(1.0 + 0.01 * static_cast<double>(n - 1), 1.0)}, options).get(),
+      last.get());
 }
 
 }  // namespace

@@ -41,16 +41,19 @@ Chained make(std::uint64_t seed, bool thin_by_common_only = false) {
   for (int k = 0; k < n; ++k) {
     test::Site l = c.common;
     for (std::size_t i = 0; i < kind.size(); ++i)
-      if (kind[i] == 1 && rng.uniform(0, 1) < 0.5) l.obstacles.push_back(site.obstacles[i]), used[i] = true;
+      if (kind[i] == 1 && rng.uniform(0, 1) < 0.5)
+        l.obstacles.push_back(site.obstacles[i]), used[i] = true;
     c.layouts.push_back(l);
   }
   for (std::size_t i = 0; i < kind.size(); ++i)
     if (kind[i] == 0 || used[i]) c.every.push_back(site.obstacles[i]);
-  for (const auto& l : c.layouts) c.parts.push_back(build_roadmap(l.boundary, l.obstacles, {2.0, false}));
+  for (const auto& l : c.layouts)
+    c.parts.push_back(build_roadmap(l.boundary, l.obstacles, {2.0, false}));
   std::vector<const Roadmap*> ptrs;
   for (const Roadmap& r : c.parts) ptrs.push_back(&r);
-  c.chained = chain_roadmaps(site.boundary, c.common.obstacles, thin_by_common_only ? c.common.obstacles : c.every,
-                             ptrs, {2.0, false});
+  c.chained =
+      chain_roadmaps(site.boundary, c.common.obstacles,
+                     thin_by_common_only ? c.common.obstacles : c.every, ptrs, {2.0, false});
   return c;
 }
 
@@ -66,7 +69,8 @@ TEST(ChainRoadmaps, HoldsEveryPartsEdgesFreeOfTheCommonObstaclesAndShortFreeLink
     for (std::size_t v = 0; v < V.size(); ++v) by_x.emplace(V[v].x(), static_cast<int>(v));
     auto near_vertex = [&](const Vec2& p) {
       int best = -1;
-      for (auto it = by_x.lower_bound(p.x() - 1e-4); it != by_x.end() && it->first <= p.x() + 1e-4; ++it) {
+      for (auto it = by_x.lower_bound(p.x() - 1e-4); it != by_x.end() && it->first <= p.x() + 1e-4;
+           ++it) {
         const double d = (V[it->second] - p).norm();
         if (d < 1e-4 && (best < 0 || d < (V[best] - p).norm())) best = it->second;
       }
@@ -81,17 +85,19 @@ TEST(ChainRoadmaps, HoldsEveryPartsEdgesFreeOfTheCommonObstaclesAndShortFreeLink
         ASSERT_GE(a, 0) << seed;
         ASSERT_GE(b, 0) << seed;
         if (a == b) continue;
-        EXPECT_TRUE(has.count({std::min(a, b), std::max(a, b)})) << seed << ": a part's edge is missing";
+        EXPECT_TRUE(has.count({std::min(a, b), std::max(a, b)}))
+            << seed << ": a part's edge is missing";
         of_part[{std::min(a, b), std::max(a, b)}] = true;
       }
     }
     for (const RoadmapEdge& e : E) {
       const Vec2 &a = V[e.a], &b = V[e.b];
       // Free of the common obstacles (sampled) with its exact clearance (brute force).
-      for (int k = 0; k <= 50; ++k) ASSERT_TRUE(test::free_point(c.common, a + (b - a) * (k / 50.0)) ||
-                                                test::brute_clearance(c.common, a + (b - a) * (k / 50.0),
-                                                                      a + (b - a) * (k / 50.0)) < 1e-9)
-          << seed;
+      for (int k = 0; k <= 50; ++k)
+        ASSERT_TRUE(test::free_point(c.common, a + (b - a) * (k / 50.0)) ||
+                    test::brute_clearance(c.common, a + (b - a) * (k / 50.0),
+                                          a + (b - a) * (k / 50.0)) < 1e-9)
+            << seed;
       EXPECT_NEAR(e.clearance, test::brute_clearance(c.common, a, b), 1e-9) << seed;
       EXPECT_NEAR(e.length, (b - a).norm(), 1e-12 * (1 + e.length)) << seed;
       if (of_part.count({std::min(e.a, e.b), std::max(e.a, e.b)})) continue;
@@ -119,7 +125,8 @@ int thinning_cuts(bool thin_by_common_only, int& checked) {
     const Chained c = make(seed, thin_by_common_only);
     test::Rng rng(seed + 7);
     for (int k = 0; k < 5; ++k) {
-      const Vec2 a(rng.uniform(2, 58), rng.uniform(2, 58)), b(rng.uniform(2, 58), rng.uniform(2, 58));
+      const Vec2 a(rng.uniform(2, 58), rng.uniform(2, 58)),
+          b(rng.uniform(2, 58), rng.uniform(2, 58));
       PathQuery q{a, b, 0.5, false};
       const PathResult raw = shortest_path(c.chained, q);
       if (raw.status != PathStatus::found) continue;
@@ -161,9 +168,11 @@ TEST(RoadmapCache, ChainsOneRoadmapPerSetOfLayouts) {
   ASSERT_GE(n, 3);
   const std::vector<int> a{0, 1}, b{1, 2}, c{0};
   const auto one = cache.get_chained({a, b, c}, {2.0, false});
-  EXPECT_EQ(cache.get_chained({c, b, a, {1, 0}}, {2.0, false}), one);  // order and duplicates ignored
+  EXPECT_EQ(cache.get_chained({c, b, a, {1, 0}}, {2.0, false}),
+            one);  // order and duplicates ignored
   EXPECT_NE(cache.get_chained({a, b}, {2.0, false}), one);
-  EXPECT_EQ(cache.get_chained({a, {1, 0, 0}}, {2.0, false}), cache.get(a, {2.0, false}));  // one layout
+  EXPECT_EQ(cache.get_chained({a, {1, 0, 0}}, {2.0, false}),
+            cache.get(a, {2.0, false}));  // one layout
   // The chained roadmap's walls: the obstacles common to its layouts.
   EXPECT_EQ(one->obstacles().size(), 0u);
   EXPECT_EQ(cache.get_chained({a, b}, {2.0, false})->obstacles().size(), 1u);

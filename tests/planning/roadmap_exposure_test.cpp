@@ -19,7 +19,9 @@
 namespace sitesim::planning {
 namespace {
 
-Polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+Polygon box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 std::vector<Polygon> random_obstacles(std::mt19937& rng) {
   std::uniform_real_distribution<double> c(6.0, 24.0), half(1.5, 4.0);
@@ -38,15 +40,19 @@ std::vector<MovingBody> random_bodies(std::mt19937& rng, const Vec2& start, cons
   std::vector<MovingBody> out;
   for (int b = 3 + static_cast<int>(rng() % 5); b > 0; --b) {
     RouteMotion m;
-    for (int k = 2 + static_cast<int>(rng() % 2); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
+    for (int k = 2 + static_cast<int>(rng() % 2); k > 0; --k)
+      m.route.emplace_back(xy(rng), xy(rng));
     m.speed = sp(rng);
     m.pattern = MotionPattern::back_and_forth;
     m.start = 10.0 * u(rng);
     out.push_back({"m" + std::to_string(out.size()), rad(rng), route_trajectory(m, 300.0)});
   }
   const double pick = u(rng);
-  if (pick < 0.3) out.push_back({"on_goal", rad(rng), {{{0.0, goal + Vec2(u(rng) - 0.5, u(rng) - 0.5)}}}});
-  if (pick > 0.8) out.push_back({"near_start", rad(rng), {{{0.0, start + Vec2(2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0)}}}});
+  if (pick < 0.3)
+    out.push_back({"on_goal", rad(rng), {{{0.0, goal + Vec2(u(rng) - 0.5, u(rng) - 0.5)}}}});
+  if (pick > 0.8)
+    out.push_back(
+        {"near_start", rad(rng), {{{0.0, start + Vec2(2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0)}}}});
   return out;
 }
 
@@ -58,7 +64,8 @@ std::vector<Vec2> straight_dropped(const std::vector<Vec2>& pts) {
     if (!out.empty() && out.back() == p) continue;
     if (out.size() >= 2) {
       const Vec2 a = out.back() - out[out.size() - 2], b = p - out.back();
-      if (std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-12 * a.norm() * b.norm() && a.dot(b) > 0.0) {
+      if (std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-12 * a.norm() * b.norm() &&
+          a.dot(b) > 0.0) {
         out.back() = p;
         continue;
       }
@@ -68,8 +75,8 @@ std::vector<Vec2> straight_dropped(const std::vector<Vec2>& pts) {
   return out;
 }
 
-double exposure_of(const WorkerPath& path, const VelocityPlan& plan, const std::vector<MovingBody>& bodies,
-                   double rw, double buffer) {
+double exposure_of(const WorkerPath& path, const VelocityPlan& plan,
+                   const std::vector<MovingBody>& bodies, double rw, double buffer) {
   if (path.empty()) return 0.0;
   return evaluate_conflicts(plan_trajectory(path, plan), rw, bodies, buffer).exposure;
 }
@@ -82,7 +89,8 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
   while (instances < 300) {
     ASSERT_LT(++attempts, 20000) << "too few unavoidable instances";
     const Roadmap roadmap = build_roadmap(box(0, 0, 30, 30), random_obstacles(rng), {2.0, false});
-    const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng), buffer = 0.3 * u(rng), depart = 5.0 * u(rng);
+    const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng), buffer = 0.3 * u(rng),
+                 depart = 5.0 * u(rng);
     const Vec2 start(xy(rng), xy(rng)), goal(xy(rng), xy(rng));
     const PathQuery q{start, goal, rw, false};
     const auto all = k_shortest_paths(roadmap, q, 300);
@@ -102,7 +110,8 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
     ASSERT_EQ(routes.size(), all.size()) << instances;
     for (std::size_t k = 0; k < all.size(); ++k) {
       EXPECT_EQ(straight_dropped(routes[k].points), all[k].points) << instances << " route " << k;
-      EXPECT_NEAR(routes[k].length, all[k].length, 1e-9 * all[k].length) << instances << " route " << k;
+      EXPECT_NEAR(routes[k].length, all[k].length, 1e-9 * all[k].length)
+          << instances << " route " << k;
     }
     // The brute force: every loopless route (the shortest, and every other
     // one walkable by the horizon), its single-path least-exposure plan, the
@@ -110,7 +119,8 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
     PlanOptions o;
     o.safety_buffer = buffer;
     o.horizon = horizon;
-    double best = std::numeric_limits<double>::infinity(), best_arrive = 0.0, shortest_exposure = 0.0;
+    double best = std::numeric_limits<double>::infinity(), best_arrive = 0.0,
+           shortest_exposure = 0.0;
     std::size_t walkable = 0;
     for (std::size_t k = 0; k < routes.size(); ++k) {
       if (k > 0 && depart + routes[k].length / v > horizon) continue;
@@ -135,7 +145,9 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
     pruned += got.pruned;
     EXPECT_EQ(got.route.plan.status, PlanStatus::unavoidable) << instances;
     // Its exposure is the plan's, as the safety evaluator measures it.
-    EXPECT_NEAR(exposure_of(WorkerPath(got.route.points), got.route.plan, bodies, rw, buffer), got.exposure, 1e-9) << instances;
+    EXPECT_NEAR(exposure_of(WorkerPath(got.route.points), got.route.plan, bodies, rw, buffer),
+                got.exposure, 1e-9)
+        << instances;
     EXPECT_NEAR(got.exposure, best, 1e-6 * (1 + best)) << instances;
     if (std::abs(got.exposure - best) <= 1e-9 * (1 + best)) {
       EXPECT_NEAR(got.route.plan.arrive, best_arrive, 1e-6) << instances;
@@ -149,7 +161,7 @@ TEST(RoadmapLeastExposure, MatchesTheBruteForceOverEveryLooplessRoute) {
     }
   }
   EXPECT_GT(off_shortest, 10);  // routes other than the shortest do win
-  EXPECT_GT(pruned, 0u);  // the exposure floor is exercised
+  EXPECT_GT(pruned, 0u);        // the exposure floor is exercised
 }
 
 TEST(RoadmapLeastExposure, TakesTheRouteRoundATruckParkedOnTheShortestOne) {
@@ -172,7 +184,8 @@ TEST(RoadmapLeastExposure, TakesTheRouteRoundATruckParkedOnTheShortestOne) {
   PlanOptions o;
   o.horizon = trip.horizon;
   const WorkerPath shortest(search.shortest().points);
-  const double before = exposure_of(shortest, least_exposure_plan(shortest, bodies, 0.5, 1.5, 0.0, o), bodies, 0.5, 0.0);
+  const double before = exposure_of(
+      shortest, least_exposure_plan(shortest, bodies, 0.5, 1.5, 0.0, o), bodies, 0.5, 0.0);
   EXPECT_LT(got.exposure, before);
   EXPECT_GT(got.routes, 1u);
 }

@@ -54,7 +54,7 @@ namespace {
 using test::Site;
 using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
 
-constexpr int kSites = 240;  // as roadmap_oracle_test.cpp
+constexpr int kSites = 240;       // as roadmap_oracle_test.cpp
 constexpr double kSpacing = 1.0;  // as roadmap_oracle_test.cpp
 constexpr double kAbs = 1e-9;
 constexpr double kRel = 1e-6;
@@ -85,7 +85,8 @@ std::shared_ptr<Mesh> walls_mesh(const Polygon& p) {
 std::shared_ptr<Mesh> segment_mesh(const Vec2& a, const Vec2& b) {
   auto m = std::make_shared<Mesh>();
   m->beginModel(1, 3);
-  m->addTriangle(fcl::Vector3d(a.x(), a.y(), 0.0), fcl::Vector3d(b.x(), b.y(), 0.0), fcl::Vector3d(b.x(), b.y(), 0.0));
+  m->addTriangle(fcl::Vector3d(a.x(), a.y(), 0.0), fcl::Vector3d(b.x(), b.y(), 0.0),
+                 fcl::Vector3d(b.x(), b.y(), 0.0));
   m->endModel();
   return m;
 }
@@ -96,7 +97,8 @@ struct FclSite {
 
   explicit FclSite(const Site& s) {
     groups.push_back(std::make_unique<fcl::CollisionObjectd>(walls_mesh(s.boundary)));
-    for (const Polygon& o : s.obstacles) groups.push_back(std::make_unique<fcl::CollisionObjectd>(walls_mesh(o)));
+    for (const Polygon& o : s.obstacles)
+      groups.push_back(std::make_unique<fcl::CollisionObjectd>(walls_mesh(o)));
   }
 
   // FCL distance from segment a-b to every group.
@@ -152,21 +154,22 @@ TEST(RoadmapFclOracle, EdgeClearanceIsTheFclDistance) {
       // model (not the roadmap) is wrong.
       worst_vs_brute = std::max(worst_vs_brute, std::abs(fcl_d - test::brute_clearance(s, a, b)));
       ASSERT_NEAR(e.clearance, fcl_d, tol(fcl_d))
-          << "seed " << seed << " " << s.kind << " edge " << i << " (" << a.transpose() << ") -> (" << b.transpose()
-          << "): reported " << e.clearance << "; " << describe(d);
+          << "seed " << seed << " " << s.kind << " edge " << i << " (" << a.transpose() << ") -> ("
+          << b.transpose() << "): reported " << e.clearance << "; " << describe(d);
       // Free: lies in the free face (midpoint test) and touches no wall, except
       // the dead-end spokes of clearance 0 that the sampled GVD leaves where a
       // bisector of two samples meets a wall (at the site's corners, beside a
       // reflex boundary corner, in a hair-thin obstacle/boundary gap): those may
       // touch a wall at one end point only, never along the edge.
-      ASSERT_TRUE(test::free_point(s, 0.5 * (a + b))) << "seed " << seed << " edge " << i << " inside an obstacle";
+      ASSERT_TRUE(test::free_point(s, 0.5 * (a + b)))
+          << "seed " << seed << " edge " << i << " inside an obstacle";
       if (fcl_d == 0.0) {
         ++spokes;
         const double t = 1e-6;
         const double inner = min_of(f.distances(a + t * (b - a), b - t * (b - a)));
         const double ends = std::min(min_of(f.distances(a, a)), min_of(f.distances(b, b)));
-        ASSERT_GT(inner, 0.0) << "seed " << seed << " edge " << i << " (" << a.transpose() << ") -> ("
-                              << b.transpose() << ") runs along or through a wall";
+        ASSERT_GT(inner, 0.0) << "seed " << seed << " edge " << i << " (" << a.transpose()
+                              << ") -> (" << b.transpose() << ") runs along or through a wall";
         ASSERT_LE(ends, kAbs) << "seed " << seed << " edge " << i;
         continue;
       }
@@ -174,9 +177,12 @@ TEST(RoadmapFclOracle, EdgeClearanceIsTheFclDistance) {
     }
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[fcl oracle] %d edges on %d sites: %d with FCL distance > 0, %d zero-clearance spokes touching a wall "
-              "at one end; largest |reported - FCL| %.3g (seed %d), relative %.3g; largest |FCL - brute| %.3g; %.2f s\n",
-              edges, kSites, positive, spokes, worst_abs, worst_seed, worst_rel, worst_vs_brute, secs);
+  std::printf(
+      "[fcl oracle] %d edges on %d sites: %d with FCL distance > 0, %d zero-clearance spokes "
+      "touching a wall "
+      "at one end; largest |reported - FCL| %.3g (seed %d), relative %.3g; largest |FCL - brute| "
+      "%.3g; %.2f s\n",
+      edges, kSites, positive, spokes, worst_abs, worst_seed, worst_rel, worst_vs_brute, secs);
   EXPECT_GT(edges, 500);
   EXPECT_GT(positive, 500);
   EXPECT_LT(spokes, edges / 20) << "zero-clearance spokes are meant to be rare";
@@ -236,10 +242,11 @@ TEST(RoadmapFclOracle, PathSegmentsKeepTheQueryClearance) {
         ++segments;
         const bool end = i == 0 || i + 1 == n;
         const double need = end ? std::min(radius, p.connector_clearance) : radius;
-        ASSERT_GE(fcl_d, need - kAbs) << "seed " << seed << " " << s.kind << " radius " << radius << " segment " << i
-                                      << "/" << n << " (" << a.transpose() << ") -> (" << b.transpose() << "); "
-                                      << describe(d);
-        ASSERT_TRUE(test::free_point(s, 0.5 * (a + b)) || fcl_d == 0.0) << "seed " << seed << " segment " << i;
+        ASSERT_GE(fcl_d, need - kAbs)
+            << "seed " << seed << " " << s.kind << " radius " << radius << " segment " << i << "/"
+            << n << " (" << a.transpose() << ") -> (" << b.transpose() << "); " << describe(d);
+        ASSERT_TRUE(test::free_point(s, 0.5 * (a + b)) || fcl_d == 0.0)
+            << "seed " << seed << " segment " << i;
         if (!end) {
           ++roadmap_segments;
           ASSERT_GT(fcl_d, 0.0) << "seed " << seed << " segment " << i;
@@ -256,10 +263,13 @@ TEST(RoadmapFclOracle, PathSegmentsKeepTheQueryClearance) {
     }
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[fcl oracle] %d queries, %d paths found, %d segments (%d roadmap-part), smallest FCL distance - radius "
-              "on the roadmap part %.3g; largest |FCL - reported| path minimum %.3g; %d paths with a connector nearer "
-              "than the radius; %.2f s\n",
-              queries, found, segments, roadmap_segments, worst_margin, worst_report, exempt, secs);
+  std::printf(
+      "[fcl oracle] %d queries, %d paths found, %d segments (%d roadmap-part), smallest FCL "
+      "distance - radius "
+      "on the roadmap part %.3g; largest |FCL - reported| path minimum %.3g; %d paths with a "
+      "connector nearer "
+      "than the radius; %.2f s\n",
+      queries, found, segments, roadmap_segments, worst_margin, worst_report, exempt, secs);
   EXPECT_GT(found, 400);
   EXPECT_GT(roadmap_segments, 1000);
 }

@@ -55,8 +55,8 @@ TEST(RoadmapOracle, EveryEdgeIsFreeAndItsClearanceIsTheTrueWallDistance) {
     for (const RoadmapEdge& e : r.edges()) {
       const Vec2& a = r.vertices()[static_cast<std::size_t>(e.a)];
       const Vec2& b = r.vertices()[static_cast<std::size_t>(e.b)];
-      ASSERT_TRUE(free_by_de9im(s, a, b)) << "seed " << seed << " " << s.kind << " edge " << a.transpose() << " -> "
-                                          << b.transpose();
+      ASSERT_TRUE(free_by_de9im(s, a, b)) << "seed " << seed << " " << s.kind << " edge "
+                                          << a.transpose() << " -> " << b.transpose();
       const double truth = test::brute_clearance(s, a, b);
       ASSERT_NEAR(e.clearance, truth, 1e-9 + 1e-6 * truth) << "seed " << seed << " " << s.kind;
       ASSERT_NEAR(e.length, (b - a).norm(), 1e-12 * (1 + e.length));
@@ -71,7 +71,8 @@ TEST(RoadmapOracle, EveryEdgeIsFreeAndItsClearanceIsTheTrueWallDistance) {
 bool near_obstacle(const Site& s, const Vec2& p, double d) {
   auto on_boundary = [&](const Vec2& q) {
     for (std::size_t j = 0; j < s.boundary.size(); ++j) {
-      if (test::point_segment(q, s.boundary[j], s.boundary[(j + 1) % s.boundary.size()]) < 1e-9) return true;
+      if (test::point_segment(q, s.boundary[j], s.boundary[(j + 1) % s.boundary.size()]) < 1e-9)
+        return true;
     }
     return false;
   };
@@ -97,9 +98,14 @@ TEST(RoadmapOracle, PathIsFoundExactlyWhenStartAndGoalShareAFreeRegion) {
     const Site s = test::random_site(static_cast<std::uint64_t>(seed));
     const Roadmap r = build_roadmap(s.boundary, s.obstacles, {kSpacing, false});
     const test::Grid g = test::distance_grid(s, 0.5);
-    const auto clear = test::components(g, [&](int c) { return g.dist[static_cast<std::size_t>(c)] > g.h; }, false);
+    const auto clear = test::components(
+        g, [&](int c) { return g.dist[static_cast<std::size_t>(c)] > g.h; }, false);
     const auto maybe = test::components(
-        g, [&](int c) { return g.dist[static_cast<std::size_t>(c)] >= 0 || near_obstacle(s, g.centre(c), 0.71 * g.h); },
+        g,
+        [&](int c) {
+          return g.dist[static_cast<std::size_t>(c)] >= 0 ||
+                 near_obstacle(s, g.centre(c), 0.71 * g.h);
+        },
         true);
     std::vector<int> clear_cells;
     for (int c = 0; c < static_cast<int>(clear.size()); ++c) {
@@ -108,14 +114,16 @@ TEST(RoadmapOracle, PathIsFoundExactlyWhenStartAndGoalShareAFreeRegion) {
     if (clear_cells.empty()) continue;
     test::Rng rng(static_cast<std::uint64_t>(seed) + 1000);
     for (int q = 0; q < 6; ++q) {
-      const int a = clear_cells[static_cast<std::size_t>(rng.index(static_cast<int>(clear_cells.size())))];
-      const int b = clear_cells[static_cast<std::size_t>(rng.index(static_cast<int>(clear_cells.size())))];
+      const int a =
+          clear_cells[static_cast<std::size_t>(rng.index(static_cast<int>(clear_cells.size())))];
+      const int b =
+          clear_cells[static_cast<std::size_t>(rng.index(static_cast<int>(clear_cells.size())))];
       const PathResult p = shortest_path(r, {g.centre(a), g.centre(b), 0.0});
       const bool found = p.status == PathStatus::found;
       if (clear[static_cast<std::size_t>(a)] == clear[static_cast<std::size_t>(b)]) {
         ++same;
-        EXPECT_TRUE(found) << "seed " << seed << " " << s.kind << " " << g.centre(a).transpose() << " -> "
-                           << g.centre(b).transpose() << ": " << to_string(p.status);
+        EXPECT_TRUE(found) << "seed " << seed << " " << s.kind << " " << g.centre(a).transpose()
+                           << " -> " << g.centre(b).transpose() << ": " << to_string(p.status);
       } else if (maybe[static_cast<std::size_t>(a)] != maybe[static_cast<std::size_t>(b)]) {
         ++different;
         EXPECT_FALSE(found) << "seed " << seed << " " << s.kind;
@@ -151,11 +159,14 @@ double grid_bottleneck(const test::Grid& g, int a, int b) {
   for (int c : order) {
     parent[static_cast<std::size_t>(c)] = c;
     const int i = c % g.nx, j = c / g.nx;
-    const int nb[] = {i > 0 ? c - 1 : -1, i + 1 < g.nx ? c + 1 : -1, j > 0 ? c - g.nx : -1, j + 1 < g.ny ? c + g.nx : -1};
+    const int nb[] = {i > 0 ? c - 1 : -1, i + 1 < g.nx ? c + 1 : -1, j > 0 ? c - g.nx : -1,
+                      j + 1 < g.ny ? c + g.nx : -1};
     for (int n : nb) {
-      if (n >= 0 && parent[static_cast<std::size_t>(n)] >= 0) parent[static_cast<std::size_t>(find(n))] = find(c);
+      if (n >= 0 && parent[static_cast<std::size_t>(n)] >= 0)
+        parent[static_cast<std::size_t>(find(n))] = find(c);
     }
-    if (parent[static_cast<std::size_t>(a)] >= 0 && parent[static_cast<std::size_t>(b)] >= 0 && find(a) == find(b))
+    if (parent[static_cast<std::size_t>(a)] >= 0 && parent[static_cast<std::size_t>(b)] >= 0 &&
+        find(a) == find(b))
       return g.dist[static_cast<std::size_t>(c)];
   }
   return -1.0;
@@ -195,8 +206,9 @@ TEST(RoadmapOracle, BestBottleneckClearanceMatchesADistanceTransformWithinTheSpa
     const double oracle = grid_bottleneck(g, a, b);
     if (oracle < 0) continue;
     const Vec2 pa = g.centre(a), pb = g.centre(b);
-    const double mine = std::min({roadmap_bottleneck(r, pa, pb), g.dist[static_cast<std::size_t>(a)],
-                                  g.dist[static_cast<std::size_t>(b)]});
+    const double mine =
+        std::min({roadmap_bottleneck(r, pa, pb), g.dist[static_cast<std::size_t>(a)],
+                  g.dist[static_cast<std::size_t>(b)]});
     EXPECT_NEAR(mine, oracle, kSpacing + g.h) << "seed " << seed << " " << s.kind;
     ++checked;
   }

@@ -10,8 +10,9 @@
 namespace sitesim::planning {
 namespace {
 
-const std::vector<Vec2> kPrinted = {{71, 42},      {82.5, 42},     {82.5, 55},  {72.5, 63.34}, {72.5, 115.88},
-                                    {80, 121.06}, {90, 124.5}, {95, 124.5}, {95, 115}};
+const std::vector<Vec2> kPrinted = {{71, 42},      {82.5, 42},     {82.5, 55},
+                                    {72.5, 63.34}, {72.5, 115.88}, {80, 121.06},
+                                    {90, 124.5},   {95, 124.5},    {95, 115}};
 
 Roadmap paper_roadmap() {
   const std::vector<Polygon> obstacles = {test::rect(30, 60, 65, 109), test::rect(80, 70, 130, 109),
@@ -22,7 +23,8 @@ Roadmap paper_roadmap() {
 
 double to_polyline(const Vec2& p, const std::vector<Vec2>& line) {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) best = std::min(best, test::point_segment(p, line[i], line[i + 1]));
+  for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    best = std::min(best, test::point_segment(p, line[i], line[i + 1]));
   return best;
 }
 
@@ -34,7 +36,8 @@ double hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     const auto& to = pair == &a ? b : a;
     for (std::size_t i = 0; i + 1 < from.size(); ++i) {
       const int n = 1 + static_cast<int>((from[i + 1] - from[i]).norm() / 0.1);
-      for (int k = 0; k <= n; ++k) h = std::max(h, to_polyline(from[i] + (k / double(n)) * (from[i + 1] - from[i]), to));
+      for (int k = 0; k <= n; ++k)
+        h = std::max(h, to_polyline(from[i] + (k / double(n)) * (from[i + 1] - from[i]), to));
     }
   }
   return h;
@@ -59,14 +62,16 @@ TEST(PaperSite, SimplifiedPathDropsTheMedialAxisZigZagButKeepsItsShape) {
   EXPECT_LT(simple.points.size() * 4, raw.points.size());  // measured 66 -> 12 (docs/roadmap.md)
   EXPECT_LE(simple.length, raw.length);
   EXPECT_GT(simple.length, raw.length - 1.0);
-  EXPECT_LT(hausdorff(simple.points, raw.points), 0.5 + 1e-9);  // Douglas-Peucker tolerance = spacing / 4
+  EXPECT_LT(hausdorff(simple.points, raw.points),
+            0.5 + 1e-9);  // Douglas-Peucker tolerance = spacing / 4
   EXPECT_GE(simple.min_clearance, 1.0);
 }
 
 TEST(PaperSite, AlternativesAreLooplessAndOrderedByLength) {
   const auto paths = k_shortest_paths(paper_roadmap(), {{71, 42}, {95, 115}, 1.0}, 5);
   ASSERT_EQ(paths.size(), 5u);
-  EXPECT_DOUBLE_EQ(paths[0].length, shortest_path(paper_roadmap(), {{71, 42}, {95, 115}, 1.0}).length);
+  EXPECT_DOUBLE_EQ(paths[0].length,
+                   shortest_path(paper_roadmap(), {{71, 42}, {95, 115}, 1.0}).length);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (i > 0) {
       EXPECT_GE(paths[i].length, paths[i - 1].length);

@@ -35,8 +35,9 @@ struct TimeGraph {
 /// below min_clearance unusable (split edge parts at their exact clearance),
 /// runs that return to their own turning point without a foot dropped (the
 /// search has no arc for them), sampled at steps <= ds.
-inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& start, const Vec2& foot_s,
-                                           const Vec2& goal, const Vec2& foot_g, double min_clearance, double ds) {
+inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& start,
+                                           const Vec2& foot_s, const Vec2& goal, const Vec2& foot_g,
+                                           double min_clearance, double ds) {
   const auto& V = roadmap.vertices();
   const auto& E = roadmap.edges();
   // Split edges at the feet: a list of (a, b, clearance) over extended vertices.
@@ -49,7 +50,10 @@ inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& s
   pos.push_back(start);
   const int gl = static_cast<int>(pos.size());
   pos.push_back(goal);
-  struct E2 { int a, b; double c; };
+  struct E2 {
+    int a, b;
+    double c;
+  };
   std::vector<E2> es;
   std::vector<bool> on_foot(E.size(), false);
   auto on = [&](const Vec2& p, const RoadmapEdge& e) {
@@ -65,8 +69,10 @@ inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& s
     const RoadmapEdge& e = E[i];
     std::vector<std::pair<double, int>> cuts;
     const Vec2 d = V[e.b] - V[e.a];
-    if (static_cast<int>(i) == found_s) cuts.emplace_back((foot_s - V[e.a]).dot(d) / d.squaredNorm(), fs);
-    if (static_cast<int>(i) == found_g) cuts.emplace_back((foot_g - V[e.a]).dot(d) / d.squaredNorm(), fg);
+    if (static_cast<int>(i) == found_s)
+      cuts.emplace_back((foot_s - V[e.a]).dot(d) / d.squaredNorm(), fs);
+    if (static_cast<int>(i) == found_g)
+      cuts.emplace_back((foot_g - V[e.a]).dot(d) / d.squaredNorm(), fg);
     if (cuts.empty()) {
       es.push_back({e.a, e.b, e.clearance});
       continue;
@@ -109,11 +115,14 @@ inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& s
   std::vector<int> verts;
   double clear = 0.0;
   for (std::size_t v = 0; v < pos.size(); ++v)
-    if (turn[v]) for (int e : inc[v]) if (!seen[e]) walk_run(static_cast<int>(v), e, verts, clear);
+    if (turn[v])
+      for (int e : inc[v])
+        if (!seen[e]) walk_run(static_cast<int>(v), e, verts, clear);
   for (std::size_t v = 0; v < V.size(); ++v) {
     if (turn[v] || inc[v].empty() || seen[inc[v][0]]) continue;
     turn[v] = true;  // first (smallest) unvisited vertex of a pure cycle
-    for (int e : inc[v]) if (!seen[e]) walk_run(static_cast<int>(v), e, verts, clear);
+    for (int e : inc[v])
+      if (!seen[e]) walk_run(static_cast<int>(v), e, verts, clear);
   }
   // Directed runs, sampled; the connectors are runs of their own.
   std::fill(seen.begin(), seen.end(), false);
@@ -129,7 +138,8 @@ inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& s
     for (int dir = 0; dir < 2; ++dir) {
       Run r{tid(dir ? vs.back() : vs.front()), tid(dir ? vs.front() : vs.back()), {}};
       for (std::size_t k = 0; k + 1 < vs.size(); ++k) {
-        const Vec2 a = pos[dir ? vs[vs.size() - 1 - k] : vs[k]], b = pos[dir ? vs[vs.size() - 2 - k] : vs[k + 1]];
+        const Vec2 a = pos[dir ? vs[vs.size() - 1 - k] : vs[k]],
+                   b = pos[dir ? vs[vs.size() - 2 - k] : vs[k + 1]];
         const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / ds)));
         for (int i = 0; i < n; ++i) r.samples.push_back(a + (b - a) * (double(i) / n));
       }
@@ -159,12 +169,11 @@ inline std::optional<TimeGraph> time_graph(const Roadmap& roadmap, const Vec2& s
 /// `blocked(s, p, t)`, when given, also rules out the worker standing in state s (at p) at
 /// grid time t (obstacles present part of the time: the caller makes it
 /// conservative over the steps either side of t).
-inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std::vector<MovingBody>& bodies,
-                                                   double rw, double buffer, double v, double depart, double dt,
-                                                   double until, double vmax,
-                                                   std::vector<std::pair<double, Vec2>>* trace = nullptr,
-                                                   const std::function<bool(std::size_t, const Vec2&, double)>&
-                                                       blocked = {}) {
+inline std::optional<double> time_expanded_arrival(
+    const TimeGraph& g, const std::vector<MovingBody>& bodies, double rw, double buffer, double v,
+    double depart, double dt, double until, double vmax,
+    std::vector<std::pair<double, Vec2>>* trace = nullptr,
+    const std::function<bool(std::size_t, const Vec2&, double)>& blocked = {}) {
   const double margin = (v + vmax) * dt / 2 + 1e-9;
   std::vector<Vec2> at(bodies.size());
   auto free_at = [&](const Vec2& p) {
@@ -180,7 +189,8 @@ inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std
   const std::size_t N = base.back();
   auto place = [&](std::size_t s) -> Vec2 {
     if (s < g.turn_pos.size()) return g.turn_pos[s];
-    const std::size_t r = static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), s) - base.begin()) - 1;
+    const std::size_t r =
+        static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), s) - base.begin()) - 1;
     return g.runs[r].samples[s - base[r]];
   };
   std::vector<Vec2> P(N);
@@ -188,7 +198,8 @@ inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std
   std::vector<char> cur(N, 0), nxt(N, 0);
   std::vector<std::vector<int>> pred;  // per layer, when tracing
   for (std::size_t b = 0; b < bodies.size(); ++b) at[b] = bodies[b].trajectory.position(depart);
-  if (!free_at(P[g.start]) || (blocked && blocked(g.start, P[g.start], depart))) return std::nullopt;
+  if (!free_at(P[g.start]) || (blocked && blocked(g.start, P[g.start], depart)))
+    return std::nullopt;
   cur[g.start] = 1;
   const auto K = static_cast<std::size_t>(std::ceil((until - depart) / dt));
   for (std::size_t k = 1; k <= K; ++k) {
@@ -213,7 +224,9 @@ inline std::optional<double> time_expanded_arrival(const TimeGraph& g, const std
           go(g.runs[r].samples.size() == 2 ? static_cast<std::size_t>(g.runs[r].to) : base[r] + 1);
         }
       } else {
-        const std::size_t r = static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), s) - base.begin()) - 1;
+        const std::size_t r =
+            static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), s) - base.begin()) -
+            1;
         const std::size_t i = s - base[r];
         go(i + 2 == g.runs[r].samples.size() ? static_cast<std::size_t>(g.runs[r].to) : s + 1);
       }

@@ -23,7 +23,9 @@
 namespace sitesim::planning {
 namespace {
 
-Polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+Polygon box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 TEST(RegionIndex, GivesTheRegionsOfForbiddenRegions) {
   std::mt19937 rng(11);
@@ -58,7 +60,8 @@ TEST(RegionIndex, GivesTheRegionsOfForbiddenRegions) {
       // Widening the window gives the missing pieces exactly once.
       if (until < q.horizon) {
         auto both = index.regions(in.path, in.depart, until);
-        for (const RegionPiece& p : index.regions_after(in.path, in.depart, until, q.horizon)) both.push_back(p);
+        for (const RegionPiece& p : index.regions_after(in.path, in.depart, until, q.horizon))
+          both.push_back(p);
         const auto all = index.regions(in.path, in.depart, q.horizon);
         ASSERT_EQ(both.size(), all.size()) << i;
         std::sort(both.begin(), both.end(), [](const RegionPiece& x, const RegionPiece& y) {
@@ -80,7 +83,8 @@ TEST(SweepArrivals, LowestArrivalIsTheSweepsAndGapsAreOrderedAndFree) {
   for (int i = 0; i < 300; ++i) {
     const auto in = oracle::random_instance(rng);
     const double horizon = 400.0, L = in.path.length();
-    const auto pieces = forbidden_regions(in.path, in.bodies, {in.rw, in.buffer, in.v, in.depart, horizon});
+    const auto pieces =
+        forbidden_regions(in.path, in.bodies, {in.rw, in.buffer, in.v, in.depart, horizon});
     const auto plan = detail::sweep_levels(pieces, L, in.v, in.depart, horizon);
     const auto gaps = detail::sweep_arrivals(pieces, L, in.v, in.depart, horizon);
     ASSERT_EQ(plan.has_value(), !gaps.empty()) << i;
@@ -125,7 +129,8 @@ std::vector<MovingBody> random_bodies(std::mt19937& rng, const Site& s) {
   const int moving = 2 + static_cast<int>(rng() % 4), standing = static_cast<int>(rng() % 3);
   for (int b = 0; b < moving; ++b) {
     RouteMotion m;
-    for (int k = 2 + static_cast<int>(rng() % 2); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
+    for (int k = 2 + static_cast<int>(rng() % 2); k > 0; --k)
+      m.route.emplace_back(xy(rng), xy(rng));
     m.speed = sp(rng);
     m.pattern = MotionPattern::back_and_forth;
     m.start = 10.0 * u(rng);
@@ -141,14 +146,16 @@ std::vector<MovingBody> random_bodies(std::mt19937& rng, const Site& s) {
 }
 
 // Every 0.01 s of the plan: clear of every body (R (1 - 1e-6)) and of every obstacle.
-void expect_clear(const WorkerPath& path, const VelocityPlan& plan, const std::vector<MovingBody>& bodies,
-                  double rw, double buffer, const Site& site, int instance) {
+void expect_clear(const WorkerPath& path, const VelocityPlan& plan,
+                  const std::vector<MovingBody>& bodies, double rw, double buffer, const Site& site,
+                  int instance) {
   const Trajectory tr = plan_trajectory(path, plan);
   for (double t = plan.depart; t <= plan.arrive; t += 0.01) {
     const Vec2 p = tr.position(t);
     for (const auto& b : bodies) {
       const double R = rw + b.radius + buffer;
-      ASSERT_GE((p - b.trajectory.position(t)).norm(), R * (1 - 1e-6)) << instance << " body " << b.id << " t " << t;
+      ASSERT_GE((p - b.trajectory.position(t)).norm(), R * (1 - 1e-6))
+          << instance << " body " << b.id << " t " << t;
     }
     for (const Polygon& o : site.obstacles) ASSERT_NE(locate(p, o, 0.0), Side::inside) << instance;
   }
@@ -162,7 +169,8 @@ TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsCle
   while (instances < 300) {
     const Site site = random_site(rng);
     const Roadmap roadmap = build_roadmap(site.boundary, site.obstacles, {2.0, false});
-    const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng), buffer = 0.3 * u(rng), depart = 5.0 * u(rng);
+    const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng), buffer = 0.3 * u(rng),
+                 depart = 5.0 * u(rng);
     const Vec2 start(xy(rng), xy(rng)), goal(xy(rng), xy(rng));
     PathQuery q{start, goal, rw, false};
     const PathResult sp = shortest_path(roadmap, q);
@@ -170,7 +178,8 @@ TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsCle
     const auto bodies = random_bodies(rng, site);
     const double horizon = depart + 1.5 * sp.length / v + 40.0;
     const double dt = 0.1;
-    const auto tg = oracle::time_graph(roadmap, start, sp.points[1], goal, sp.points[sp.points.size() - 2], rw, v * dt);
+    const auto tg = oracle::time_graph(roadmap, start, sp.points[1], goal,
+                                       sp.points[sp.points.size() - 2], rw, v * dt);
     if (!tg) continue;
     ++instances;
     RoadmapSearch search(roadmap, q);
@@ -181,7 +190,8 @@ TEST(RoadmapSearchOracle, NeverLaterThanTheTimeExpandedGridAndEverySafePlanIsCle
                                                     oracle::max_body_speed(bodies));
     if (const char* dbg = std::getenv("SITESIM_ORACLE_DEBUG"); dbg && std::atoi(dbg) == instances) {
       std::vector<std::pair<double, Vec2>> tr;
-      oracle::time_expanded_arrival(*tg, bodies, rw, buffer, v, depart, dt, horizon, oracle::max_body_speed(bodies), &tr);
+      oracle::time_expanded_arrival(*tg, bodies, rw, buffer, v, depart, dt, horizon,
+                                    oracle::max_body_speed(bodies), &tr);
       std::printf("rw %g v %g buffer %g depart %g horizon %g\n", rw, v, buffer, depart, horizon);
       for (const auto& b : bodies) {
         std::printf("body %s r %g:", b.id.c_str(), b.radius);
@@ -256,7 +266,8 @@ TEST(RoadmapSearch, WarmChainsGiveTheSameRoutesAsAFreshRoadmap) {
     const auto bodies = random_bodies(rng, site);
     const double rw = 0.3 + 0.3 * u(rng), v = 1.0 + u(rng);
     std::vector<PathQuery> queries;
-    for (int k = 0; k < 6; ++k) queries.push_back({{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, rw, true});
+    for (int k = 0; k < 6; ++k)
+      queries.push_back({{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, rw, true});
     const RoadmapTrip trip{rw, v, 0.1, 0.0, 300.0};
     // Warm the roadmap's chains from two threads at once.
     std::vector<std::optional<RoadmapRoute>> first(queries.size());

@@ -37,7 +37,9 @@ class Rng {
   std::mt19937_64 gen_;
 };
 
-inline Polygon rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+inline Polygon rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 /// Closest distance between two segments, by minimising over the four
 /// endpoint-to-segment distances unless they cross (written independently of
@@ -53,16 +55,20 @@ inline double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
 inline double segment_segment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0.0;
-  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b), point_segment(d, a, b)});
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a),
+               o4 = orient(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+    return 0.0;
+  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b),
+                   point_segment(d, a, b)});
 }
 
 /// Brute-force clearance: distance from segment ab to every wall of the site.
 inline double brute_clearance(const Site& s, const Vec2& a, const Vec2& b) {
   double best = std::numeric_limits<double>::infinity();
   auto scan = [&](const Polygon& p) {
-    for (std::size_t i = 0; i < p.size(); ++i) best = std::min(best, segment_segment(a, b, p[i], p[(i + 1) % p.size()]));
+    for (std::size_t i = 0; i < p.size(); ++i)
+      best = std::min(best, segment_segment(a, b, p[i], p[(i + 1) % p.size()]));
   };
   scan(s.boundary);
   for (const Polygon& o : s.obstacles) scan(o);
@@ -75,7 +81,8 @@ inline bool inside(const Vec2& p, const Polygon& poly) {
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     const Vec2& a = poly[j];
     const Vec2& b = poly[i];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
       in = !in;
   }
   return in;
@@ -83,7 +90,8 @@ inline bool inside(const Vec2& p, const Polygon& poly) {
 
 inline bool free_point(const Site& s, const Vec2& p) {
   if (!inside(p, s.boundary)) return false;
-  return std::none_of(s.obstacles.begin(), s.obstacles.end(), [&](const Polygon& o) { return inside(p, o); });
+  return std::none_of(s.obstacles.begin(), s.obstacles.end(),
+                      [&](const Polygon& o) { return inside(p, o); });
 }
 
 /// Grid over the boundary's box: per cell centre, distance to the nearest wall
@@ -94,7 +102,8 @@ struct Grid {
   int nx = 0, ny = 0;
   std::vector<double> dist;
   int cell(const Vec2& p) const {
-    const int i = static_cast<int>((p.x() - lo.x()) / h), j = static_cast<int>((p.y() - lo.y()) / h);
+    const int i = static_cast<int>((p.x() - lo.x()) / h),
+              j = static_cast<int>((p.y() - lo.y()) / h);
     return (i < 0 || j < 0 || i >= nx || j >= ny) ? -1 : j * nx + i;
   }
   Vec2 centre(int c) const { return lo + Vec2((c % nx + 0.5) * h, (c / nx + 0.5) * h); }
@@ -126,7 +135,9 @@ std::vector<int> components(const Grid& g, Keep keep, bool diagonal) {
   std::vector<int> parent(g.dist.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
     return x;
   };
   for (int j = 0; j < g.ny; ++j) {
@@ -178,7 +189,8 @@ inline Vec2 bbox_hi(const Polygon& p) {
 /// True when the boxes of a and b, grown by gap, overlap.
 inline bool boxes_near(const Polygon& a, const Polygon& b, double gap) {
   const Vec2 alo = bbox_lo(a), ahi = bbox_hi(a), blo = bbox_lo(b), bhi = bbox_hi(b);
-  return alo.x() - gap < bhi.x() && blo.x() - gap < ahi.x() && alo.y() - gap < bhi.y() && blo.y() - gap < ahi.y();
+  return alo.x() - gap < bhi.x() && blo.x() - gap < ahi.x() && alo.y() - gap < bhi.y() &&
+         blo.y() - gap < ahi.y();
 }
 
 /// Site number `seed` of one of six kinds: rectangles, non-convex, near-touching,
@@ -189,15 +201,19 @@ inline Site random_site(std::uint64_t seed) {
   Site s;
   const double W = 60.0;
   const int kind = static_cast<int>(seed % 6);
-  s.boundary = (seed % 5 == 4) ? Polygon{{0, 0}, {W, 0}, {W, 30}, {30, 30}, {30, W}, {0, W}} : rect(0, 0, W, W);
+  s.boundary = (seed % 5 == 4) ? Polygon{{0, 0}, {W, 0}, {W, 30}, {30, 30}, {30, W}, {0, W}}
+                               : rect(0, 0, W, W);
   auto fits = [&](const Polygon& p, double gap) {
     const Vec2 lo = bbox_lo(p), hi = bbox_hi(p);
     if (lo.x() < 1 || lo.y() < 1 || hi.x() > W - 1 || hi.y() > W - 1) return false;
-    for (const Vec2& q : p) if (!inside(q, s.boundary)) return false;
+    for (const Vec2& q : p)
+      if (!inside(q, s.boundary)) return false;
     if (!within(p, s.boundary)) return false;
-    return std::none_of(s.obstacles.begin(), s.obstacles.end(), [&](const Polygon& o) { return boxes_near(o, p, gap); });
+    return std::none_of(s.obstacles.begin(), s.obstacles.end(),
+                        [&](const Polygon& o) { return boxes_near(o, p, gap); });
   };
-  const char* names[] = {"rectangles", "non-convex", "near-touching", "narrow-gaps", "wall", "touching"};
+  const char* names[] = {"rectangles",  "non-convex", "near-touching",
+                         "narrow-gaps", "wall",       "touching"};
   s.kind = names[kind];
   if (kind == 4) {
     const double x = rng.uniform(20, 26);
@@ -210,12 +226,14 @@ inline Site random_site(std::uint64_t seed) {
     }
   }
   const int count = 3 + rng.index(6);
-  for (int tries = 0; tries < 200 && static_cast<int>(s.obstacles.size()) < count + (kind == 4 ? 2 : 0); ++tries) {
+  for (int tries = 0;
+       tries < 200 && static_cast<int>(s.obstacles.size()) < count + (kind == 4 ? 2 : 0); ++tries) {
     const Vec2 c(rng.uniform(5, W - 5), rng.uniform(5, W - 5));
     const double w = rng.uniform(3, 10), h = rng.uniform(3, 10);
     Polygon p;
     if (kind == 1) {
-      p = (tries % 2) ? star(rng, c, 2.0, 6.0, 7 + rng.index(5)) : l_shape(c.x() - w / 2, c.y() - h / 2, w, h, 2.0);
+      p = (tries % 2) ? star(rng, c, 2.0, 6.0, 7 + rng.index(5))
+                      : l_shape(c.x() - w / 2, c.y() - h / 2, w, h, 2.0);
     } else {
       p = rect(c.x() - w / 2, c.y() - h / 2, c.x() + w / 2, c.y() + h / 2);
     }

@@ -18,8 +18,10 @@ namespace {
 // runner's BodyTimeline did before motions were kept by their period.
 Trajectory sliced(const Trajectory& full, double t0, double t1) {
   const auto& k = full.knots;
-  auto lo = std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
-  auto hi = std::upper_bound(k.begin(), k.end(), t1, [](double t, const Knot& x) { return t < x.t; });
+  auto lo =
+      std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
+  auto hi =
+      std::upper_bound(k.begin(), k.end(), t1, [](double t, const Knot& x) { return t < x.t; });
   if (lo != k.begin()) --lo;
   if (hi != k.end()) ++hi;
   Trajectory out;
@@ -32,8 +34,10 @@ RouteMotion random_motion(std::mt19937_64& rng) {
   RouteMotion m;
   const int points = 2 + static_cast<int>(rng() % 4);
   for (int i = 0; i < points; ++i) {
-    if (i > 0 && unit(rng) < 0.1) m.route.push_back(m.route.back());  // a zero-length leg
-    else m.route.emplace_back(coord(rng), coord(rng));
+    if (i > 0 && unit(rng) < 0.1)
+      m.route.push_back(m.route.back());  // a zero-length leg
+    else
+      m.route.emplace_back(coord(rng), coord(rng));
   }
   m.speed = 0.2 + 20.0 * unit(rng);
   m.pattern = static_cast<MotionPattern>(rng() % 3);
@@ -65,7 +69,8 @@ TEST(RouteTimeline, WindowsMatchTheSlicedFullExpansionOnRandomMotions) {
       const double t0 = -20.0 + (horizon + 40.0) * unit(rng);
       const double t1 = t0 + (unit(rng) < 0.2 ? 0.0 : 600.0 * unit(rng));
       expect_same_knots(periodic.window(t0, t1), sliced(full, t0, t1),
-                        "case " + std::to_string(c) + " window [" + std::to_string(t0) + ", " + std::to_string(t1) + "]");
+                        "case " + std::to_string(c) + " window [" + std::to_string(t0) + ", " +
+                            std::to_string(t1) + "]");
       if (HasFatalFailure()) return;
     }
   }
@@ -84,7 +89,8 @@ TEST(RouteTimeline, TheWholeWindowIsTheFullExpansion) {
 
 TEST(RouteTimeline, AWindowLateInALongHorizonHoldsOnlyItsOwnKnots) {
   // 1 s per pass over a 30-day horizon: 2.6 million knots expanded, a handful per window.
-  const RouteMotion m{{Vec2(0, 0), Vec2(1, 0)}, 2.0, MotionPattern::back_and_forth, 0.0, std::nullopt, 0.0};
+  const RouteMotion m{
+      {Vec2(0, 0), Vec2(1, 0)}, 2.0, MotionPattern::back_and_forth, 0.0, std::nullopt, 0.0};
   const RouteTimeline periodic(m, 30.0 * 86400.0);
   EXPECT_DOUBLE_EQ(periodic.period(), 1.0);
   const Trajectory w = periodic.window(2'000'000.25, 2'000'010.25);
@@ -95,7 +101,8 @@ TEST(RouteTimeline, AWindowLateInALongHorizonHoldsOnlyItsOwnKnots) {
 }
 
 TEST(RouteTimeline, OnceDrivesItsRouteOnceAndStands) {
-  const RouteMotion m{{Vec2(0, 0), Vec2(4, 0), Vec2(4, 3)}, 1.0, MotionPattern::once, 0.0, std::nullopt, 0.0};
+  const RouteMotion m{
+      {Vec2(0, 0), Vec2(4, 0), Vec2(4, 3)}, 1.0, MotionPattern::once, 0.0, std::nullopt, 0.0};
   const Trajectory w = RouteTimeline(m, 1000.0).window(500.0, 600.0);
   ASSERT_EQ(w.knots.size(), 1u);  // only the last knot: standing at the end
   EXPECT_NEAR((w.knots[0].p - Vec2(4, 3)).norm(), 0.0, 1e-12);

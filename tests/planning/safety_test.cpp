@@ -30,7 +30,8 @@ TEST(Safety, WorkerPassingAParkedBodyHasTheClosedFormConflict) {
 TEST(Safety, CrossingPathsGivePostEncroachmentTime) {
   const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
   const Trajectory worker = naive_trajectory(path, 1.0, 0.0);  // at x = 50 at t = 50
-  const MovingBody body{"truck", 2.0, {{{0.0, Vec2(50, -51)}, {102.0, Vec2(50, 51)}}}};  // at y = 0 at t = 51
+  const MovingBody body{
+      "truck", 2.0, {{{0.0, Vec2(50, -51)}, {102.0, Vec2(50, 51)}}}};  // at y = 0 at t = 51
   const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.0);
   ASSERT_EQ(r.conflicts.size(), 1u);
   ASSERT_TRUE(r.conflicts[0].pet);
@@ -40,7 +41,8 @@ TEST(Safety, CrossingPathsGivePostEncroachmentTime) {
 TEST(Safety, SeparatingBodiesHaveNoTimeToCollision) {
   const WorkerPath path({Vec2(0, 0), Vec2(10, 0)});
   const Trajectory worker = naive_trajectory(path, 1.0, 0.0);
-  const MovingBody body{"away", 1.0, {{{0.0, Vec2(0, 1)}, {10.0, Vec2(0, 11)}}}};  // starts in conflict, leaves
+  const MovingBody body{
+      "away", 1.0, {{{0.0, Vec2(0, 1)}, {10.0, Vec2(0, 11)}}}};  // starts in conflict, leaves
   const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 1.0);
   ASSERT_EQ(r.conflicts.size(), 1u);
   EXPECT_NEAR(r.conflicts[0].begin, 0.0, 1e-12);
@@ -55,8 +57,12 @@ TEST(Safety, AgreesWithBruteForceSamplingOnRandomTrajectories) {
   for (int i = 0; i < 200; ++i) {
     const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))});
     const Trajectory worker = naive_trajectory(path, sp(rng), 0.0);
-    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
-                  0.0, std::nullopt, 0.0};
+    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))},
+                  sp(rng),
+                  MotionPattern::back_and_forth,
+                  0.0,
+                  std::nullopt,
+                  0.0};
     const MovingBody body{"b", rad(rng), route_trajectory(m, 100.0)};
     const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.0);
     const double R = 0.5 + body.radius;
@@ -67,7 +73,8 @@ TEST(Safety, AgreesWithBruteForceSamplingOnRandomTrajectories) {
       exposure += d < R ? dt : 0.0;
       dmin = std::min(dmin, d);
     }
-    EXPECT_NEAR(r.exposure, exposure, 0.01 + 2e-3 * static_cast<double>(r.conflicts.size())) << "case " << i;
+    EXPECT_NEAR(r.exposure, exposure, 0.01 + 2e-3 * static_cast<double>(r.conflicts.size()))
+        << "case " << i;
     EXPECT_LE(r.bodies[0].min_separation, dmin + 1e-9);
     EXPECT_GE(r.bodies[0].min_separation, dmin - 5e-3);
     with_conflicts += !r.conflicts.empty();
@@ -87,8 +94,12 @@ TEST(Safety, ConflictsOnlyEvaluationEqualsTheFullOne) {
     const Trajectory worker = naive_trajectory(path, sp(rng), 3.0);
     std::vector<MovingBody> bodies;
     for (int b = 0; b < 6; ++b) {
-      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
-                    0.0, std::nullopt, 0.0};
+      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))},
+                    sp(rng),
+                    MotionPattern::back_and_forth,
+                    0.0,
+                    std::nullopt,
+                    0.0};
       bodies.push_back({"b" + std::to_string(b), rad(rng), route_trajectory(m, 200.0)});
     }
     const SafetyReport full = evaluate_safety(worker, 0.5, bodies, 0.2);
@@ -117,9 +128,14 @@ TEST(Safety, ConflictsOnlyEvaluationEqualsTheFullOne) {
 TEST(Safety, JumpsSplitTheMotionAtTheirTime) {
   const WorkerPath path({Vec2(0, 4), Vec2(12, 4)});
   const Trajectory worker = naive_trajectory(path, 1.0, 0.0);
-  const MovingBody body{"jumper", 1.5,
-                        {{{0.0, Vec2(0, 5)}, {5.0, Vec2(5, 5)}, {5.0, Vec2(50, -20)}, {8.0, Vec2(50, -20)},
-                          {8.0, Vec2(9, 4)}, {20.0, Vec2(9, 4)}}}};
+  const MovingBody body{"jumper",
+                        1.5,
+                        {{{0.0, Vec2(0, 5)},
+                          {5.0, Vec2(5, 5)},
+                          {5.0, Vec2(50, -20)},
+                          {8.0, Vec2(50, -20)},
+                          {8.0, Vec2(9, 4)},
+                          {20.0, Vec2(9, 4)}}}};
   const SafetyReport r = evaluate_safety(worker, 0.5, {body}, 0.0);
   ASSERT_EQ(r.conflicts.size(), 2u);
   EXPECT_NEAR(r.conflicts[0].begin, 0.0, 1e-9);

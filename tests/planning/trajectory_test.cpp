@@ -23,7 +23,11 @@ TEST(Trajectory, AJumpHasHappenedAtItsOwnTimeAlsoAtTheFirstKnot) {
   // Two knots at one time are a jump; at that time the later position holds,
   // at the first knot's time as at any other, and the motion leading up to a
   // jump is that of the piece before it.
-  const Trajectory tr{{{0.0, Vec2(0, 0)}, {0.0, Vec2(5, 5)}, {2.0, Vec2(7, 5)}, {2.0, Vec2(0, 9)}, {4.0, Vec2(0, 9)}}};
+  const Trajectory tr{{{0.0, Vec2(0, 0)},
+                       {0.0, Vec2(5, 5)},
+                       {2.0, Vec2(7, 5)},
+                       {2.0, Vec2(0, 9)},
+                       {4.0, Vec2(0, 9)}}};
   EXPECT_EQ(tr.position(-1.0), Vec2(0, 0));
   EXPECT_EQ(tr.position(0.0), Vec2(5, 5));
   EXPECT_EQ(tr.position(1.0), Vec2(6, 5));
@@ -42,7 +46,8 @@ TEST(WorkerPath, DropsRepeatedPointsAndMeasuresArcLength) {
 }
 
 TEST(RouteTrajectory, BackAndForthStandsAtStartUntilItDeparts) {
-  RouteMotion m{{Vec2(0, 0), Vec2(10, 0)}, 2.0, MotionPattern::back_and_forth, 3.0, std::nullopt, 0.0};
+  RouteMotion m{
+      {Vec2(0, 0), Vec2(10, 0)}, 2.0, MotionPattern::back_and_forth, 3.0, std::nullopt, 0.0};
   const Trajectory tr = route_trajectory(m, 100.0);
   EXPECT_NEAR(tr.position(1.0).x(), 0.0, kTol);
   EXPECT_NEAR(tr.position(3.0 + 2.5).x(), 5.0, kTol);   // out
@@ -61,8 +66,12 @@ TEST(RouteTrajectory, DwellsAtEveryWaypointAndStopsAtUntil) {
 }
 
 TEST(RouteTrajectory, LoopClosesTheRouteAndSkipsZeroLengthLegs) {
-  RouteMotion m{{Vec2(0, 0), Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)}, 1.0, MotionPattern::loop, 0.0,
-                std::nullopt, 0.0};
+  RouteMotion m{{Vec2(0, 0), Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)},
+                1.0,
+                MotionPattern::loop,
+                0.0,
+                std::nullopt,
+                0.0};
   const Trajectory tr = route_trajectory(m, 30.0);
   EXPECT_NEAR(tr.position(3.0).x(), 3.0, kTol);
   EXPECT_NEAR(tr.position(12.0).norm(), 0.0, kTol);  // 3 + 4 + 5: back at the start
@@ -70,7 +79,8 @@ TEST(RouteTrajectory, LoopClosesTheRouteAndSkipsZeroLengthLegs) {
 }
 
 TEST(RouteTrajectory, ASinglePointRouteStandsStill) {
-  RouteMotion m{{Vec2(1, 2), Vec2(1, 2)}, 1.0, MotionPattern::back_and_forth, 0.0, std::nullopt, 0.0};
+  RouteMotion m{
+      {Vec2(1, 2), Vec2(1, 2)}, 1.0, MotionPattern::back_and_forth, 0.0, std::nullopt, 0.0};
   const Trajectory tr = route_trajectory(m, 30.0);
   EXPECT_NEAR((tr.position(17.0) - Vec2(1, 2)).norm(), 0.0, kTol);
 }
@@ -92,7 +102,7 @@ TEST(Trajectory, WindowKeepsTheKnotsInsideAndOneEitherSide) {
     const double t0 = 700.0 * unit(rng) - 50.0, t1 = t0 + 200.0 * unit(rng);
     std::size_t first = tr.knots.size(), last = 0;
     for (std::size_t i = 0; i < tr.knots.size(); ++i) {
-      const bool before = tr.knots[i].t < t0, after = tr.knots[i].t > t1;
+      const bool before = tr.knots[i].t<t0, after = tr.knots[i].t> t1;
       const bool next_in = i + 1 < tr.knots.size() && tr.knots[i + 1].t >= t0;
       const bool prev_in = i > 0 && tr.knots[i - 1].t <= t1;
       const bool keep = (!before && !after) || (before && (next_in || i + 1 == tr.knots.size())) ||
@@ -116,7 +126,9 @@ TEST(Trajectory, WindowKeepsTheKnotsInsideAndOneEitherSide) {
 TEST(MovingBody, WindowTakesTheBoxHeadingFromTheWholeMotion) {
   // Driving +y until 10, standing after: a window from 20 on holds only
   // standing knots, yet its heading is the last travel's.
-  MovingBody b{"b", 0.0, {{{0.0, Vec2(0, 0)}, {10.0, Vec2(0, 10)}, {30.0, Vec2(0, 10)}, {40.0, Vec2(0, 10)}}},
+  MovingBody b{"b",
+               0.0,
+               {{{0.0, Vec2(0, 0)}, {10.0, Vec2(0, 10)}, {30.0, Vec2(0, 10)}, {40.0, Vec2(0, 10)}}},
                BoxFootprint{4.0, 2.0}};
   const MovingBody w = window(b, 35.0, 36.0);
   ASSERT_TRUE(w.initial_heading);

@@ -54,8 +54,8 @@ inline double max_body_speed(const std::vector<MovingBody>& bodies) {
 /// (i, k) -> (i+1, k+1) and STOP (i, k) -> (i, k+1), a cell being free when
 /// every body is at least R + margin away (margin > 0: conservative, < 0:
 /// optimistic). nullopt when the goal is not reached by `until`.
-inline std::optional<double> grid_arrival(const Instance& in, double dt, double margin, bool conservative,
-                                   double until) {
+inline std::optional<double> grid_arrival(const Instance& in, double dt, double margin,
+                                          bool conservative, double until) {
   const double ds = in.v * dt, L = in.path.length();
   const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
   std::vector<Vec2> pos(N + 1);

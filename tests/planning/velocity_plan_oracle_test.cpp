@@ -22,8 +22,10 @@ TEST(VelocityPlanOracle, ExactPlansAreSafeAndAsEarlyAsTheGridAllows) {
   int safe = 0, waited = 0, unavoidable = 0, paper_unsafe_exact_safe = 0, later_than_grid = 0;
   for (int i = 0; i < 500; ++i) {
     const Instance in = random_instance(rng);
-    const VelocityPlan e = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
-    const VelocityPlan p = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::paper, in.buffer});
+    const VelocityPlan e =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan p =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::paper, in.buffer});
     const double until = in.depart + in.path.length() / in.v + 40.0;
     const double vrel = in.v + max_body_speed(in.bodies);
     const auto cons = grid_arrival(in, dt, vrel * dt / 2 + 1e-6, true, until);
@@ -60,7 +62,8 @@ TEST(VelocityPlanOracle, ExactPlansAreSafeAndAsEarlyAsTheGridAllows) {
   EXPECT_GT(safe, 200);
   EXPECT_GT(waited, 50);
   EXPECT_GT(unavoidable, 5);
-  EXPECT_GT(paper_unsafe_exact_safe, 5);  // the greedy procedure misses plans the exact search finds
+  EXPECT_GT(paper_unsafe_exact_safe,
+            5);  // the greedy procedure misses plans the exact search finds
 }
 
 }  // namespace

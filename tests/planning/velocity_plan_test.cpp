@@ -61,7 +61,8 @@ TEST(VelocityPlan, PaperProcedureWaitsForTheWholeBoxAndArrivesNoEarlier) {
 
 TEST(VelocityPlan, WorkerStartingInsideARegionIsUnavoidable) {
   const WorkerPath path({Vec2(0, 0), Vec2(50, 0)});
-  const MovingBody body{"truck", 2.0, {{{0.0, Vec2(0, 1)}, {20.0, Vec2(0, 41)}}}};  // leaves upwards
+  const MovingBody body{
+      "truck", 2.0, {{{0.0, Vec2(0, 1)}, {20.0, Vec2(0, 41)}}}};  // leaves upwards
   const VelocityPlan p = plan_velocity(path, {body}, 0.5, 1.0, 0.0);
   EXPECT_EQ(p.status, PlanStatus::unavoidable);
   // The least exposure: leave at once (walking away along x beats waiting in place).
@@ -113,7 +114,8 @@ TEST(VelocityPlan, WithoutTheFallbackAnUnavoidableTripIsTheNaiveWalk) {
 // before each) and only walks past the parked truck: exposure 2 sqrt(R^2 - 0.5^2).
 TEST(VelocityPlan, LeastExposurePlanStopsMidPathToAvoidAllButTheBlockingBody) {
   auto shuttle = [](double x, double start, const char* id) {
-    RouteMotion m{{Vec2(x, -20), Vec2(x, 20)}, 10.0, MotionPattern::back_and_forth, start, std::nullopt, 0.0};
+    RouteMotion m{
+        {Vec2(x, -20), Vec2(x, 20)}, 10.0, MotionPattern::back_and_forth, start, std::nullopt, 0.0};
     return MovingBody{id, 1.0, route_trajectory(m, 600.0)};
   };
   const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
@@ -126,7 +128,8 @@ TEST(VelocityPlan, LeastExposurePlanStopsMidPathToAvoidAllButTheBlockingBody) {
   EXPECT_EQ(r.conflicts[0].body, 0u);
   EXPECT_NEAR(r.exposure, 2.0 * std::sqrt(1.5 * 1.5 - 0.25), 1e-6);
   int mid_path_stops = 0;
-  for (const PlanSegment& seg : p.segments) mid_path_stops += seg.action == PlanAction::stop && seg.s0 > 20.0;
+  for (const PlanSegment& seg : p.segments)
+    mid_path_stops += seg.action == PlanAction::stop && seg.s0 > 20.0;
   EXPECT_GE(mid_path_stops, 1);
   EXPECT_LE(p.arrive, 200.0);
 }
@@ -168,8 +171,8 @@ TEST(VelocityPlan, PlanTrajectoryHasAKnotAtEveryPathVertex) {
   const VelocityPlan p = plan_from_levels(path, 1.0, {0.0, 5.0}, {1.0});
   const Trajectory tr = plan_trajectory(path, p);
   EXPECT_NEAR((tr.position(1.0) - Vec2(1, 0)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((tr.position(4.0) - Vec2(1, 0)).norm(), 0.0, 1e-12);   // stopped
-  EXPECT_NEAR((tr.position(8.0) - Vec2(3, 0)).norm(), 0.0, 1e-12);   // at the corner
+  EXPECT_NEAR((tr.position(4.0) - Vec2(1, 0)).norm(), 0.0, 1e-12);  // stopped
+  EXPECT_NEAR((tr.position(8.0) - Vec2(3, 0)).norm(), 0.0, 1e-12);  // at the corner
   EXPECT_NEAR((tr.position(10.0) - Vec2(3, 2)).norm(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(p.wait, 5.0);
   EXPECT_DOUBLE_EQ(p.arrive, 12.0);
@@ -182,7 +185,8 @@ TEST(VelocityPlan, PlanTrajectoryHasAKnotAtEveryPathVertex) {
 TEST(VelocityPlan, MovesTooShortForTheClockAreNotSegments) {
   const WorkerPath path({Vec2(0, 0), Vec2(4, 0)});
   const double v = 3.0;
-  const std::vector<std::vector<double>> stop_sets{{1.0, 1.0 + 2e-14}, {1.0, 4.0 - 2e-14}, {4.0 - 2e-14}};
+  const std::vector<std::vector<double>> stop_sets{
+      {1.0, 1.0 + 2e-14}, {1.0, 4.0 - 2e-14}, {4.0 - 2e-14}};
   for (const auto& stops : stop_sets) {
     std::vector<double> levels{350.0};
     for (std::size_t i = 0; i < stops.size(); ++i) levels.push_back(levels.back() + 7.0);
@@ -222,10 +226,15 @@ struct DenseScene {
 
 DenseScene dense_scene(std::mt19937& rng) {
   std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), u(0.0, 1.0);
-  DenseScene sc{WorkerPath({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}), {}};
+  DenseScene sc{
+      WorkerPath({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}), {}};
   for (int b = 0; b < 5; ++b) {
-    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))}, sp(rng), MotionPattern::back_and_forth,
-                  2.0 * u(rng), std::nullopt, 0.0};
+    RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))},
+                  sp(rng),
+                  MotionPattern::back_and_forth,
+                  2.0 * u(rng),
+                  std::nullopt,
+                  0.0};
     sc.bodies.push_back({"b" + std::to_string(b), 1.0 + u(rng), route_trajectory(m, 300.0)});
   }
   sc.horizon = sc.depart + sc.path.length() / sc.v + 15.0;
@@ -245,7 +254,8 @@ TEST(VelocityPlan, LeastExposurePlanIsNoWorseThanTheNaiveWalk) {
     const WorkerPath& path = sc.path;
     const std::vector<MovingBody>& bodies = sc.bodies;
     const double v = sc.v, depart = sc.depart, horizon = sc.horizon;
-    const VelocityPlan p = plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
+    const VelocityPlan p =
+        plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
     if (p.status != PlanStatus::unavoidable) continue;
     ++unavoidable;
     auto exposure = [&](const VelocityPlan& q) {
@@ -274,18 +284,21 @@ TEST(VelocityPlan, LeastExposureHeuristicStaysNearTheGridMinimum) {
     const WorkerPath& path = sc.path;
     const std::vector<MovingBody>& bodies = sc.bodies;
     const double v = sc.v, depart = sc.depart, horizon = sc.horizon;
-    const VelocityPlan p = plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
+    const VelocityPlan p =
+        plan_velocity(path, bodies, 0.5, v, depart, {PlanMode::exact, 0.0, horizon});
     if (p.status != PlanStatus::unavoidable) continue;
     ++unavoidable;
     const double got = evaluate_safety(plan_trajectory(path, p), 0.5, bodies, 0.0).exposure;
-    const double grid = oracle::grid_min_exposure({path, bodies, 0.5, v, depart, 0.0}, 0.05, horizon);
+    const double grid =
+        oracle::grid_min_exposure({path, bodies, 0.5, v, depart, 0.0}, 0.05, horizon);
     const double gap = std::max(0.0, got - grid);
     worst = std::max(worst, gap);
     total += gap;
     close += gap <= 0.1;
   }
-  std::printf("least exposure vs grid minimum: %d trips, %d within 0.1 s, mean gap %.3f s, worst %.3f s\n",
-              unavoidable, close, total / unavoidable, worst);
+  std::printf(
+      "least exposure vs grid minimum: %d trips, %d within 0.1 s, mean gap %.3f s, worst %.3f s\n",
+      unavoidable, close, total / unavoidable, worst);
   ASSERT_GT(unavoidable, 50);
   EXPECT_LE(worst, 3.0);
   EXPECT_LE(total / unavoidable, 0.5);

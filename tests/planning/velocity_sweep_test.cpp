@@ -28,9 +28,10 @@ struct Planned {
   std::optional<VelocityPlan> sweep;
 };
 
-Planned plan_sweep(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw, double v,
-                   double depart, double buffer, double horizon = kInf) {
-  const std::vector<RegionPiece> pieces = forbidden_regions(path, bodies, {rw, buffer, v, depart, horizon});
+Planned plan_sweep(const WorkerPath& path, const std::vector<MovingBody>& bodies, double rw,
+                   double v, double depart, double buffer, double horizon = kInf) {
+  const std::vector<RegionPiece> pieces =
+      forbidden_regions(path, bodies, {rw, buffer, v, depart, horizon});
   Planned out;
   if (const auto s = detail::sweep_levels(pieces, path.length(), v, depart, horizon)) {
     out.sweep = plan_from_levels(path, v, s->levels, s->stops);
@@ -62,7 +63,8 @@ void run_oracle(unsigned seed, int count, Tally& tally) {
       ++tally.planned;
       const VelocityPlan& p = *r.sweep;
       EXPECT_GE(sampled_clearance(in, p), -1e-6) << "seed " << seed << " instance " << i;
-      EXPECT_TRUE(evaluator_clean(in.path, p, in.rw, in.bodies, in.buffer)) << "seed " << seed << " instance " << i;
+      EXPECT_TRUE(evaluator_clean(in.path, p, in.rw, in.bodies, in.buffer))
+          << "seed " << seed << " instance " << i;
       // Every STOP/MOVE plan maps onto the optimistic grid: it cannot be earlier.
       if (p.arrive <= until) {
         ASSERT_TRUE(opt) << "seed " << seed << " instance " << i;
@@ -83,8 +85,8 @@ TEST(VelocitySweepOracle, OptimalOnTheOracleInstances) {
   Tally a, b;
   run_oracle(2024, 500, a);
   run_oracle(99, 1000, b);
-  std::printf("seed 2024: %d of %d planned (%d wait); seed 99: %d of %d planned (%d wait)\n", a.planned,
-              a.instances, a.waited, b.planned, b.instances, b.waited);
+  std::printf("seed 2024: %d of %d planned (%d wait); seed 99: %d of %d planned (%d wait)\n",
+              a.planned, a.instances, a.waited, b.planned, b.instances, b.waited);
   EXPECT_GT(a.planned, 200);
   EXPECT_GT(a.waited, 50);
   EXPECT_GT(b.planned, 400);
@@ -130,7 +132,8 @@ TEST(VelocitySweep, SingleCrossingEllipseWaitsForItsTop) {
 TEST(VelocitySweep, ParkedBandWaitsUntilTheBodyLeaves) {
   const WorkerPath path({Vec2(0, 0), Vec2(100, 0)});
   // Parked on the path until t = 80, then gone upwards almost at once.
-  const MovingBody truck{"truck", 2.0, {{{0.0, Vec2(50, 0)}, {80.0, Vec2(50, 0)}, {80.001, Vec2(50, 1000)}}}};
+  const MovingBody truck{
+      "truck", 2.0, {{{0.0, Vec2(50, 0)}, {80.0, Vec2(50, 0)}, {80.001, Vec2(50, 1000)}}}};
   const Planned r = plan_sweep(path, {truck}, 0.5, 1.0, 0.0, 0.0);
   ASSERT_TRUE(r.sweep);
   // Reach s = 50 - R at t = 80 (within the 1 ms it takes the truck to clear).
@@ -155,7 +158,8 @@ TEST(VelocitySweep, WorkerStartingInsideARegionHasNoPlan) {
 }
 
 /// The instance as an oracle Instance (for the grid and the sampled clearance).
-Instance instance(const WorkerPath& path, std::vector<MovingBody> bodies, double rw, double v, double depart) {
+Instance instance(const WorkerPath& path, std::vector<MovingBody> bodies, double rw, double v,
+                  double depart) {
   return Instance{path, std::move(bodies), rw, v, depart, 0.0};
 }
 
@@ -181,8 +185,9 @@ TEST(VelocitySweep, TwoOverlappingEllipsesFormingAPinch) {
   // Two trucks crossing near s = 50, the second a little later and further on:
   // their regions overlap and leave a narrowing channel between them.
   for (double shift : {3.0, 4.5, 6.0}) {
-    const Instance in = instance(path, {crossing(1.0, 2.0, 50.0, 50.0), crossing(1.5, 2.0, 50.0 + shift, 50.0 + shift)},
-                                 0.5, 1.0, 0.0);
+    const Instance in = instance(
+        path, {crossing(1.0, 2.0, 50.0, 50.0), crossing(1.5, 2.0, 50.0 + shift, 50.0 + shift)}, 0.5,
+        1.0, 0.0);
     char what[64];
     std::snprintf(what, sizeof what, "pinch shift %.1f", shift);
     expect_optimal(in, what);
@@ -201,7 +206,8 @@ TEST(VelocitySweep, SlidesBehindABodyDrivingAheadAlongThePath) {
   EXPECT_NEAR(r.sweep->arrive, (100.0 + 12.5) / 0.8, 1e-6);
   EXPECT_TRUE(evaluator_clean(path, *r.sweep, 0.5, {body}, 0.0));
   // The same with a second body crossing in front: the climb is capped by a ceiling.
-  expect_optimal(instance(path, {body, crossing(1.0, 1.0, 90.0, 70.0)}, 0.5, 1.0, 20.0), "slide under a crossing");
+  expect_optimal(instance(path, {body, crossing(1.0, 1.0, 90.0, 70.0)}, 0.5, 1.0, 20.0),
+                 "slide under a crossing");
 }
 
 TEST(VelocitySweep, GluedPiecesAcrossPathVertices) {
@@ -229,29 +235,48 @@ Instance degenerate_instance(std::mt19937& rng) {
   for (int k = nseg(rng); k > 0; --k) {
     const Vec2& last = pts.back();
     switch (coin(rng)) {
-      case 0: pts.push_back(last); break;                               // repeated point
-      case 1: pts.emplace_back(last.x() + grid(rng) % 4 + 1, last.y()); break;  // collinear runs
-      default: pts.emplace_back(grid(rng), grid(rng));
+      case 0:
+        pts.push_back(last);
+        break;  // repeated point
+      case 1:
+        pts.emplace_back(last.x() + grid(rng) % 4 + 1, last.y());
+        break;  // collinear runs
+      default:
+        pts.emplace_back(grid(rng), grid(rng));
     }
   }
-  if ((pts.back() - pts.front()).norm() == 0.0) pts.emplace_back(pts.front().x() + 5.0, pts.front().y());
+  if ((pts.back() - pts.front()).norm() == 0.0)
+    pts.emplace_back(pts.front().x() + 5.0, pts.front().y());
   Instance in{WorkerPath(pts), {}, 0.5, 1.0, static_cast<double>(grid(rng) % 3), 0.0};
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
     Trajectory tr;
     double t = 0.0;
-    Vec2 at = coin(rng) == 0 ? pts[static_cast<std::size_t>(grid(rng)) % pts.size()] : Vec2(grid(rng), grid(rng));
+    Vec2 at = coin(rng) == 0 ? pts[static_cast<std::size_t>(grid(rng)) % pts.size()]
+                             : Vec2(grid(rng), grid(rng));
     for (int k = 0; k < 6; ++k) {
       tr.knots.push_back({t, at});
       switch (coin(rng)) {
-        case 0: t += 2.0; break;                                         // dwell
-        case 1: tr.knots.push_back({t, Vec2(grid(rng), grid(rng))}); at = tr.knots.back().p; t += 1.0; break;  // jump
-        case 2: at = Vec2(at.x() + grid(rng) % 5 - 2, at.y()); t += 1.0 + grid(rng) % 4; break;  // along x
-        default: at = Vec2(grid(rng), grid(rng)); t += 1.0 + grid(rng) % 6;
+        case 0:
+          t += 2.0;
+          break;  // dwell
+        case 1:
+          tr.knots.push_back({t, Vec2(grid(rng), grid(rng))});
+          at = tr.knots.back().p;
+          t += 1.0;
+          break;  // jump
+        case 2:
+          at = Vec2(at.x() + grid(rng) % 5 - 2, at.y());
+          t += 1.0 + grid(rng) % 4;
+          break;  // along x
+        default:
+          at = Vec2(grid(rng), grid(rng));
+          t += 1.0 + grid(rng) % 6;
       }
     }
     tr.knots.push_back({t, at});
-    in.bodies.push_back({"d" + std::to_string(b), static_cast<double>(1 + coin(rng) % 2) - 0.5, tr});
+    in.bodies.push_back(
+        {"d" + std::to_string(b), static_cast<double>(1 + coin(rng) % 2) - 0.5, tr});
   }
   return in;
 }
@@ -265,7 +290,8 @@ TEST(VelocitySweepOracle, DegenerateScenesAreHandled) {
   int planned = 0, waited = 0, none = 0;
   for (int i = 0; i < 400; ++i) {
     const Instance in = degenerate_instance(rng);
-    const VelocityPlan p = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
+    const VelocityPlan p =
+        plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, {PlanMode::exact, in.buffer});
     const double until = in.depart + in.path.length() / in.v + 40.0;
     const double vrel = in.v + max_body_speed(in.bodies);
     const auto cons = grid_arrival(in, dt, vrel * dt / 2 + 1e-6, true, until);
@@ -311,18 +337,21 @@ TEST(SweepDeepening, PlansAreThoseOfOneSweepOverTheWholeWindow) {
   std::mt19937 rng(31337);
   int safe = 0, waited = 0, bits = 0;
   for (int i = 0; i < 600; ++i) {
-    const oracle::Instance in = i % 2 ? oracle::random_instance(rng) : box_oracle::random_box_instance(rng);
+    const oracle::Instance in =
+        i % 2 ? oracle::random_instance(rng) : box_oracle::random_box_instance(rng);
     PlanOptions opt;
     opt.safety_buffer = in.buffer;
     opt.horizon = in.depart + in.path.length() / in.v + (i % 3 ? 300.0 : 90.0);
     const VelocityPlan a = plan_velocity(in.path, in.bodies, in.rw, in.v, in.depart, opt);
     const RegionQuery q{in.rw, in.buffer, in.v, in.depart, opt.horizon};
     const auto whole = forbidden_regions(in.path, in.bodies, q);
-    const auto lv = detail::sweep_levels(whole, in.path.length(), in.v, in.depart, opt.horizon, {}, 1e300);
+    const auto lv =
+        detail::sweep_levels(whole, in.path.length(), in.v, in.depart, opt.horizon, {}, 1e300);
     std::optional<VelocityPlan> b;
     if (lv && std::isfinite(lv->levels.back())) {
       const VelocityPlan p = plan_from_levels(in.path, in.v, lv->levels, lv->stops);
-      if (evaluate_conflicts(plan_trajectory(in.path, p), in.rw, in.bodies, in.buffer).conflicts.empty() &&
+      if (evaluate_conflicts(plan_trajectory(in.path, p), in.rw, in.bodies, in.buffer)
+              .conflicts.empty() &&
           p.arrive <= opt.horizon)
         b = p;
     }

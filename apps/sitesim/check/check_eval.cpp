@@ -22,8 +22,10 @@ std::string keys_of(const ordered_json& node) {
 std::string describe(const activities::Expectation& e) {
   using K = activities::Expectation::Kind;
   switch (e.kind) {
-    case K::exact: return "= " + show(e.value);
-    case K::approx: return "~" + show(e.value) + " (rel " + show(e.rel) + ")";
+    case K::exact:
+      return "= " + show(e.value);
+    case K::approx:
+      return "~" + show(e.value) + " (rel " + show(e.rel) + ")";
     case K::range:
       if (e.min && e.max) return "in [" + show(*e.min) + ", " + show(*e.max) + "]";
       return e.min ? ">= " + show(*e.min) : "<= " + show(*e.max);
@@ -34,16 +36,20 @@ std::string describe(const activities::Expectation& e) {
 bool holds(const activities::Expectation& e, double got) {
   using K = activities::Expectation::Kind;
   switch (e.kind) {
-    case K::exact: return std::abs(got - e.value) <= 1e-9 * std::max(1.0, std::abs(e.value));
-    case K::approx: return std::abs(got - e.value) <= (e.value == 0.0 ? 1e-9 : e.rel * std::abs(e.value));
-    case K::range: return (!e.min || got >= *e.min) && (!e.max || got <= *e.max);
+    case K::exact:
+      return std::abs(got - e.value) <= 1e-9 * std::max(1.0, std::abs(e.value));
+    case K::approx:
+      return std::abs(got - e.value) <= (e.value == 0.0 ? 1e-9 : e.rel * std::abs(e.value));
+    case K::range:
+      return (!e.min || got >= *e.min) && (!e.max || got <= *e.max);
   }
   return false;
 }
 
 }  // namespace
 
-std::optional<double> lookup_metric(const ordered_json& summary, const std::string& path, std::string& why) {
+std::optional<double> lookup_metric(const ordered_json& summary, const std::string& path,
+                                    std::string& why) {
   const ordered_json* node = &summary;
   std::string walked;
   // The catalogue splits the path (an entity id may hold dots: metric_catalogue.h).
@@ -60,7 +66,8 @@ std::optional<double> lookup_metric(const ordered_json& summary, const std::stri
   if (node->is_object() && node->contains("mean")) node = &(*node)["mean"];
   if (node->is_boolean()) return node->get<bool>() ? 1.0 : 0.0;
   if (node->is_null()) {  // absent in every replication (a cut run's makespan, an unfinished activity's finish)
-    why = "metric '" + path + "' does not exist in this run (null: run.horizon cut the schedule short before it; "
+    why = "metric '" + path +
+          "' does not exist in this run (null: run.horizon cut the schedule short before it; "
           "raise run.horizon, or expect finished: true / finished_fraction)";
     return std::nullopt;
   }

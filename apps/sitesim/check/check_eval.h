@@ -18,13 +18,14 @@ struct CheckOutcome {
   std::string expected;       ///< human form: "= 3", "in [1, 2]", ">= 10", "~3600 (rel 0.05)"
   std::optional<double> got;  ///< nullopt when the path names no number
   bool pass = false;
-  std::string message;        ///< why it failed ("" when it passed)
+  std::string message;  ///< why it failed ("" when it passed)
 };
 
 /// Looks up a dotted path in summary.json. A path ending at a
 /// `{mean, sd, ci95}` object means its mean (`makespan` = `makespan.mean`);
 /// `true`/`false` read as 1/0. Returns nullopt and sets `why` otherwise.
-std::optional<double> lookup_metric(const nlohmann::ordered_json& summary, const std::string& path, std::string& why);
+std::optional<double> lookup_metric(const nlohmann::ordered_json& summary, const std::string& path,
+                                    std::string& why);
 
 /// Checks one expectation: exact within 1e-9 relative (summary.json rounds
 /// to 15 significant digits), range min <= got <= max (either bound

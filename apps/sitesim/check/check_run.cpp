@@ -36,7 +36,8 @@ ScenarioCheck check_one(const std::string& file) {
   const auto t0 = std::chrono::steady_clock::now();
   activities::LoadResult r = activities::load_scenario_file(file);
   for (const auto& d : r.diagnostics)
-    if (d.severity == activities::Diagnostic::Severity::error) c.diagnostics += d.to_string() + "\n";
+    if (d.severity == activities::Diagnostic::Severity::error)
+      c.diagnostics += d.to_string() + "\n";
   if (!r.scenario) return c;
   c.loaded = true;
   c.name = r.scenario->name;
@@ -54,7 +55,8 @@ ScenarioCheck check_one(const std::string& file) {
     // only the figures are needed, not the replications' records.
     activities::RunOptions opts;
     opts.bodies_of = -1;  // expectations read figures only
-    const activities::RunResult result = activities::run_scenario(*r.scenario, opts, [](activities::ReplicationResult&&) {});
+    const activities::RunResult result =
+        activities::run_scenario(*r.scenario, opts, [](activities::ReplicationResult&&) {});
     const auto summary = summary_json(*r.scenario, result);
     for (const auto& e : r.scenario->expect) c.outcomes.push_back(evaluate(e, summary));
   }
@@ -69,14 +71,16 @@ std::string cell(const std::string& s, std::size_t width) {
 }  // namespace
 
 bool ScenarioCheck::failed() const {
-  return std::any_of(outcomes.begin(), outcomes.end(), [](const CheckOutcome& o) { return !o.pass; });
+  return std::any_of(outcomes.begin(), outcomes.end(),
+                     [](const CheckOutcome& o) { return !o.pass; });
 }
 
 std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths) {
   std::vector<std::string> out;
   for (const auto& p : paths) {
     std::error_code ec;
-    if (!fs::exists(p) && !fs::is_symlink(fs::symlink_status(p, ec))) throw UsageError("no such file or directory: " + p);
+    if (!fs::exists(p) && !fs::is_symlink(fs::symlink_status(p, ec)))
+      throw UsageError("no such file or directory: " + p);
     if (!fs::is_directory(p)) {
       out.push_back(p);
       continue;
@@ -87,9 +91,11 @@ std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths
       const std::string kind = special_file_kind(e.path().string());
       // A *.yaml that is not a regular file is an error of the suite (check_one
       // reports it); any other special entry gets a warning line.
-      if (is_scenario(e.path())) found.push_back(e.path().string());
+      if (is_scenario(e.path()))
+        found.push_back(e.path().string());
       else if (!kind.empty())
-        std::cerr << "sitesim check: warning: " << console_text(e.path().string()) << ": skipped: it is " << kind << "\n";
+        std::cerr << "sitesim check: warning: " << console_text(e.path().string())
+                  << ": skipped: it is " << kind << "\n";
     }
     if (found.empty()) throw UsageError("no scenario files (*.yaml, *.yml) under " + p);
     std::sort(found.begin(), found.end());
@@ -98,8 +104,9 @@ std::vector<std::string> collect_scenarios(const std::vector<std::string>& paths
   return out;
 }
 
-std::vector<ScenarioCheck> check_all(const std::vector<std::string>& files, int jobs,
-                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<ScenarioCheck> check_all(
+    const std::vector<std::string>& files, int jobs,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<ScenarioCheck> out(files.size());
   activities::parallel_for(
       files.size(), jobs,
@@ -118,18 +125,23 @@ std::vector<ScenarioCheck> check_all(const std::vector<std::string>& files, int 
 
 std::string check_table(const std::vector<ScenarioCheck>& checks) {
   std::ostringstream o;
-  o << std::left << std::setw(36) << "scenario" << std::setw(34) << "metric" << std::setw(24) << "expected"
-    << std::setw(16) << "got" << "result\n";
+  o << std::left << std::setw(36) << "scenario" << std::setw(34) << "metric" << std::setw(24)
+    << "expected" << std::setw(16) << "got"
+    << "result\n";
   for (const ScenarioCheck& c : checks) {
     const std::string file = cell(fs::path(c.file).filename().string(), 35);
     if (!c.loaded) {
-      o << std::setw(36) << file << std::setw(74) << "(does not load: see the diagnostics)" << "ERROR\n";
+      o << std::setw(36) << file << std::setw(74) << "(does not load: see the diagnostics)"
+        << "ERROR\n";
       continue;
     }
-    if (c.outcomes.empty()) o << std::setw(36) << file << std::setw(74) << "(no expect: block)" << "none\n";
+    if (c.outcomes.empty())
+      o << std::setw(36) << file << std::setw(74) << "(no expect: block)"
+        << "none\n";
     for (const CheckOutcome& r : c.outcomes) {
-      o << std::setw(36) << file << std::setw(34) << cell(r.metric, 33) << std::setw(24) << cell(r.expected, 23)
-        << std::setw(16) << (r.got ? format_significant(*r.got, 8) : "?") << (r.pass ? "pass" : "FAIL") << "\n";
+      o << std::setw(36) << file << std::setw(34) << cell(r.metric, 33) << std::setw(24)
+        << cell(r.expected, 23) << std::setw(16) << (r.got ? format_significant(*r.got, 8) : "?")
+        << (r.pass ? "pass" : "FAIL") << "\n";
     }
   }
   return o.str();

@@ -13,11 +13,11 @@ namespace sitesim::cli {
 /// What checking one scenario file gave.
 struct ScenarioCheck {
   std::string file;
-  std::string name;                   ///< the scenario's name ("" when it did not load)
-  bool loaded = false;                ///< false: bad input, see `diagnostics`
-  std::string diagnostics;            ///< the loader's errors, one a line
-  std::vector<CheckOutcome> outcomes; ///< one per expectation, in file order
-  double seconds = 0.0;               ///< wall time of the run (not written to files)
+  std::string name;                    ///< the scenario's name ("" when it did not load)
+  bool loaded = false;                 ///< false: bad input, see `diagnostics`
+  std::string diagnostics;             ///< the loader's errors, one a line
+  std::vector<CheckOutcome> outcomes;  ///< one per expectation, in file order
+  double seconds = 0.0;                ///< wall time of the run (not written to files)
   /// Whether any expectation failed.
   bool failed() const;
 };

@@ -18,7 +18,8 @@ std::string show(double v) { return format_significant(v, 6); }
 std::optional<double> as_number(const std::string& text) {
   double v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    return std::nullopt;
   return v;
 }
 
@@ -30,7 +31,8 @@ std::vector<double> ranks(const std::vector<double>& v) {
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i;
     while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
-    for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * static_cast<double>(i + j) + 1.0;  // mean rank of a tie
+    for (std::size_t k = i; k <= j; ++k)
+      r[order[k]] = 0.5 * static_cast<double>(i + j) + 1.0;  // mean rank of a tie
     i = j + 1;
   }
   return r;
@@ -38,8 +40,11 @@ std::vector<double> ranks(const std::vector<double>& v) {
 
 std::string describe(const activities::SweepTrend& t) {
   std::string s = t.increasing ? "increasing" : "decreasing";
-  if (t.spearman) s += ", rho " + std::string(t.increasing ? ">= " : "<= ") + show(t.increasing ? *t.spearman : -*t.spearman);
-  else s += " each step";
+  if (t.spearman)
+    s += ", rho " + std::string(t.increasing ? ">= " : "<= ") +
+         show(t.increasing ? *t.spearman : -*t.spearman);
+  else
+    s += " each step";
   if (t.over_lo) s += " on [" + show(*t.over_lo) + ", " + show(*t.over_hi) + "]";
   return s;
 }
@@ -60,13 +65,14 @@ Series series_of(const activities::SweepTrend& t, const SweepTable& table, std::
   for (std::size_t v = 0; v < table.rows.size(); ++v) {
     const auto x = as_number(table.rows[v].values[0]);
     if (!x) {
-      why = "the swept value '" + table.rows[v].values[0] + "' of " + table.keys[0] + " is not a number";
+      why = "the swept value '" + table.rows[v].values[0] + "' of " + table.keys[0] +
+            " is not a number";
       return s;
     }
     if ((t.over_lo && *x < *t.over_lo) || (t.over_hi && *x > *t.over_hi)) continue;
     if (!table.rows[v].stats.count(t.metric)) {
-      why = "metric '" + t.metric + "' does not exist in variant " + table.keys[0] + " = " + table.rows[v].values[0] +
-            " (sweep.csv has no value for it there)";
+      why = "metric '" + t.metric + "' does not exist in variant " + table.keys[0] + " = " +
+            table.rows[v].values[0] + " (sweep.csv has no value for it there)";
       return s;
     }
     points.emplace_back(*x, v);
@@ -77,7 +83,8 @@ Series series_of(const activities::SweepTrend& t, const SweepTable& table, std::
     s.y.push_back(table.rows[v].stats.at(t.metric).mean);
     s.labels.push_back(table.rows[v].values[0]);
   }
-  if (s.x.size() < 2) why = "fewer than two variants of " + table.keys[0] + " lie in the trend's range";
+  if (s.x.size() < 2)
+    why = "fewer than two variants of " + table.keys[0] + " lie in the trend's range";
   return s;
 }
 
@@ -119,9 +126,9 @@ CheckOutcome evaluate_trend(const activities::SweepTrend& t, const SweepTable& t
   for (std::size_t i = 0; i + 1 < s.y.size(); ++i) {
     const bool ok = t.increasing ? s.y[i + 1] > s.y[i] : s.y[i + 1] < s.y[i];
     if (ok) continue;
-    out.message = "sweep " + t.metric + ": expected " + out.expected + " over " + table.keys[0] + ", but from " +
-                  s.labels[i] + " to " + s.labels[i + 1] + " its mean goes from " + show(s.y[i]) + " to " +
-                  show(s.y[i + 1]);
+    out.message = "sweep " + t.metric + ": expected " + out.expected + " over " + table.keys[0] +
+                  ", but from " + s.labels[i] + " to " + s.labels[i + 1] + " its mean goes from " +
+                  show(s.y[i]) + " to " + show(s.y[i + 1]);
     return out;
   }
   out.pass = true;

@@ -21,22 +21,26 @@ Counts count(const ScenarioCheck& c) {
 }
 
 std::string attrs(const Counts& n) {
-  return " tests=\"" + std::to_string(n.tests) + "\" failures=\"" + std::to_string(n.failures) + "\" errors=\"" +
-         std::to_string(n.errors) + "\" skipped=\"" + std::to_string(n.skipped) + "\"";
+  return " tests=\"" + std::to_string(n.tests) + "\" failures=\"" + std::to_string(n.failures) +
+         "\" errors=\"" + std::to_string(n.errors) + "\" skipped=\"" + std::to_string(n.skipped) +
+         "\"";
 }
 
 void suite(std::ostringstream& o, const ScenarioCheck& c) {
   const std::string cls = xml_escape(c.file);
   o << "  <testsuite name=\"" << cls << "\"" << attrs(count(c)) << ">\n";
   if (!c.loaded) {
-    o << "    <testcase classname=\"" << cls << "\" name=\"load\">\n      <error message=\"the scenario does not load\">"
+    o << "    <testcase classname=\"" << cls
+      << "\" name=\"load\">\n      <error message=\"the scenario does not load\">"
       << xml_escape(c.diagnostics) << "</error>\n    </testcase>\n";
   } else if (c.outcomes.empty()) {
-    o << "    <testcase classname=\"" << cls << "\" name=\"expect\">\n      <skipped message=\"no expect: block\"/>\n"
+    o << "    <testcase classname=\"" << cls
+      << "\" name=\"expect\">\n      <skipped message=\"no expect: block\"/>\n"
       << "    </testcase>\n";
   }
   for (const auto& r : c.outcomes) {
-    o << "    <testcase classname=\"" << cls << "\" name=\"" << xml_escape(r.metric + " " + r.expected) << "\"";
+    o << "    <testcase classname=\"" << cls << "\" name=\""
+      << xml_escape(r.metric + " " + r.expected) << "\"";
     if (r.pass) {
       o << "/>\n";
       continue;
@@ -48,15 +52,16 @@ void suite(std::ostringstream& o, const ScenarioCheck& c) {
 
 }  // namespace
 
-
 std::string junit_xml(const std::vector<ScenarioCheck>& checks) {
   Counts total;
   for (const auto& c : checks) {
     const Counts n = count(c);
-    total = {total.tests + n.tests, total.failures + n.failures, total.errors + n.errors, total.skipped + n.skipped};
+    total = {total.tests + n.tests, total.failures + n.failures, total.errors + n.errors,
+             total.skipped + n.skipped};
   }
   std::ostringstream o;
-  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"sitesim check\"" << attrs(total) << ">\n";
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"sitesim check\""
+    << attrs(total) << ">\n";
   for (const auto& c : checks) suite(o, c);
   o << "</testsuites>\n";
   return o.str();

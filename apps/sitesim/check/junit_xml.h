@@ -16,5 +16,4 @@ namespace sitesim::cli {
 /// No timings, so the same suite gives the same bytes.
 std::string junit_xml(const std::vector<ScenarioCheck>& checks);
 
-
 }  // namespace sitesim::cli

@@ -18,11 +18,12 @@ std::string counted(std::size_t n, const char* one, const char* many) {
 
 // "12 expectations in 3 scenarios: 11 passed, 1 failed", then the scenarios
 // that could not be judged.
-std::string summary_line(std::size_t scenarios, std::size_t expectations, std::size_t failed, std::size_t without,
-                         std::size_t bad) {
+std::string summary_line(std::size_t scenarios, std::size_t expectations, std::size_t failed,
+                         std::size_t without, std::size_t bad) {
   std::string line = counted(expectations, "expectation", "expectations") + " in " +
-                     counted(scenarios, "scenario", "scenarios") + ": " + std::to_string(expectations - failed) +
-                     " passed, " + std::to_string(failed) + " failed";
+                     counted(scenarios, "scenario", "scenarios") + ": " +
+                     std::to_string(expectations - failed) + " passed, " + std::to_string(failed) +
+                     " failed";
   if (without > 0) line += "; " + counted(without, "scenario", "scenarios") + " without expect:";
   if (bad > 0) line += "; " + counted(bad, "scenario does", "scenarios do") + " not load";
   return line + "\n";
@@ -35,14 +36,18 @@ int run_check(const Args& args) {
   const std::optional<std::string> junit = args.output("junit");
   const std::vector<std::string> files = collect_scenarios(args.positional());
   Progress bar("checking scenarios", quiet);
-  const auto checks = check_all(files, jobs, [&](std::size_t d, std::size_t t) { bar.update(d, t); });
+  const auto checks =
+      check_all(files, jobs, [&](std::size_t d, std::size_t t) { bar.update(d, t); });
   bar.finish();
   std::size_t bad = 0, failed = 0, without = 0, expectations = 0, expectations_failed = 0;
   for (const auto& c : checks) {
     std::cerr << console_text(c.diagnostics, true);
-    if (!c.loaded) ++bad;
-    else if (c.outcomes.empty()) ++without;
-    else if (c.failed()) ++failed;
+    if (!c.loaded)
+      ++bad;
+    else if (c.outcomes.empty())
+      ++without;
+    else if (c.failed())
+      ++failed;
     for (const auto& o : c.outcomes) {
       ++expectations;
       if (o.pass) continue;
@@ -52,7 +57,8 @@ int run_check(const Args& args) {
   }
   if (junit) write_file_atomic(*junit, junit_xml(checks));
   if (!quiet)
-    std::cout << console_text(check_table(checks), true) << summary_line(checks.size(), expectations, expectations_failed, without, bad);
+    std::cout << console_text(check_table(checks), true)
+              << summary_line(checks.size(), expectations, expectations_failed, without, bad);
   if (bad > 0) return kExitBadInput;
   return failed > 0 ? kExitFound : kExitOk;
 }
@@ -62,7 +68,8 @@ int run_check(const Args& args) {
 Command check_command() {
   return {"check",
           "sitesim check FILE|DIR... [--junit OUT.xml] [--jobs J] [--quiet]",
-          "run the scenarios' expect: blocks, print expected against got; exit 1 on any failed expectation",
+          "run the scenarios' expect: blocks, print expected against got; exit 1 on any failed "
+          "expectation",
           "PATH",
           "scenario files, or directories searched for *.yaml and *.yml",
           {{"--junit", "OUT.xml", "also write the results as JUnit XML (for CI)"},

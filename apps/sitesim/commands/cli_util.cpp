@@ -54,7 +54,8 @@ long long Args::integer(const std::string& name, long long fallback, long long m
     throw UsageError("--" + name + " expects an integer (got '" + *v + "')");
   }
   if (out < min_value) {
-    throw UsageError("--" + name + " must be at least " + std::to_string(min_value) + " (got " + *v + ")");
+    throw UsageError("--" + name + " must be at least " + std::to_string(min_value) + " (got " +
+                     *v + ")");
   }
   return out;
 }
@@ -62,8 +63,9 @@ long long Args::integer(const std::string& name, long long fallback, long long m
 int replications_option(const Args& args) {
   const long long r = args.integer("replications", 1, 1);
   if (r > activities::limits::kMaxReplications) {
-    throw UsageError("--replications must be at most " + std::to_string(activities::limits::kMaxReplications) +
-                     " (got " + std::to_string(r) + "), as run.replications");
+    throw UsageError("--replications must be at most " +
+                     std::to_string(activities::limits::kMaxReplications) + " (got " +
+                     std::to_string(r) + "), as run.replications");
   }
   return static_cast<int>(r);
 }
@@ -71,8 +73,9 @@ int replications_option(const Args& args) {
 int jobs_option(const Args& args) {
   const long long j = args.integer("jobs", 1, 1);
   if (j > kMaxJobs) {
-    throw UsageError("--jobs must be at most " + std::to_string(kMaxJobs) + " (got " + std::to_string(j) +
-                     "): each job is a thread, and more than the machine's cores only adds overhead");
+    throw UsageError(
+        "--jobs must be at most " + std::to_string(kMaxJobs) + " (got " + std::to_string(j) +
+        "): each job is a thread, and more than the machine's cores only adds overhead");
   }
   return static_cast<int>(j);
 }
@@ -91,7 +94,8 @@ double Args::number(const std::string& name, double fallback) const {
 activities::Scenario load_or_exit(const std::string& path, bool quiet) {
   activities::LoadResult result = activities::load_scenario_file(path);
   for (const auto& d : result.diagnostics) {
-    if (d.severity == activities::Diagnostic::Severity::error || !quiet) std::cerr << console_text(d.to_string()) << "\n";
+    if (d.severity == activities::Diagnostic::Severity::error || !quiet)
+      std::cerr << console_text(d.to_string()) << "\n";
   }
   if (!result.scenario) throw ExitWith{kExitBadInput};
   return std::move(*result.scenario);
@@ -106,15 +110,15 @@ planning::Vec2 parse_point(const activities::Scenario& scenario, const std::stri
     const char* b = text.data();
     auto r1 = std::from_chars(b, b + comma, x);
     auto r2 = std::from_chars(b + comma + 1, b + text.size(), y);
-    if (r1.ec == std::errc() && r1.ptr == b + comma && r2.ec == std::errc() && r2.ptr == b + text.size() &&
-        std::isfinite(x) && std::isfinite(y)) {
+    if (r1.ec == std::errc() && r1.ptr == b + comma && r2.ec == std::errc() &&
+        r2.ptr == b + text.size() && std::isfinite(x) && std::isfinite(y)) {
       return {x, y};
     }
   }
   std::string names;
   for (const auto& p : scenario.site.points) names += (names.empty() ? "" : ", ") + p.name;
-  throw UsageError("--" + option + " expects a point name (" + (names.empty() ? "none defined" : names) +
-                   ") or x,y (got '" + text + "')");
+  throw UsageError("--" + option + " expects a point name (" +
+                   (names.empty() ? "none defined" : names) + ") or x,y (got '" + text + "')");
 }
 
 }  // namespace sitesim::cli

@@ -24,7 +24,9 @@ class UsageError : public std::runtime_error {
 /// positionals. Options may repeat (`--set A=1 --set B=2`).
 class Args {
  public:
-  void add_value(const std::string& name, const std::string& value) { values_[name].push_back(value); }
+  void add_value(const std::string& name, const std::string& value) {
+    values_[name].push_back(value);
+  }
   void add_flag(const std::string& name) { flags_.push_back(name); }
   void add_positional(const std::string& value) { positional_.push_back(value); }
 

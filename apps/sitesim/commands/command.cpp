@@ -13,7 +13,8 @@
 namespace sitesim::cli {
 namespace {
 
-const char* const kExitCodes = "exit codes: 0 success, 1 a check failed, 2 bad input or usage (docs/cli.md)";
+const char* const kExitCodes =
+    "exit codes: 0 success, 1 a check failed, 2 bad input or usage (docs/cli.md)";
 
 // The help's usage line is the command's own synopsis (which shows the
 // options that go together), not CLI11's generic `[OPTIONS]`.
@@ -22,7 +23,8 @@ class Formatter : public CLI::Formatter {
   explicit Formatter(std::map<std::string, std::string> usage) : usage_(std::move(usage)) {}
   std::string make_usage(const CLI::App* app, std::string name) const override {
     const auto it = usage_.find(app->get_name());
-    return it == usage_.end() ? CLI::Formatter::make_usage(app, std::move(name)) : "usage: " + it->second + "\n";
+    return it == usage_.end() ? CLI::Formatter::make_usage(app, std::move(name))
+                              : "usage: " + it->second + "\n";
   }
   // `sitesim --help` lists each command by its synopsis, its summary below.
   std::string make_subcommand(const CLI::App* sub) const override {
@@ -78,7 +80,8 @@ std::string usage_message(const CLI::ParseError& e) {
     return "option --" + what.substr(0, at) + " is a switch and takes no value";
   if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
     const auto colon = what.find(':');
-    if (colon != std::string::npos && what.rfind("--", 0) == 0 && what.find("required", colon) != std::string::npos)
+    if (colon != std::string::npos && what.rfind("--", 0) == 0 &&
+        what.find("required", colon) != std::string::npos)
       return "option " + what.substr(0, colon) + " needs a value";
   }
   return what;
@@ -86,16 +89,19 @@ std::string usage_message(const CLI::ParseError& e) {
 
 }  // namespace
 
-CommandLine parse_command_line(const std::vector<Command>& commands, const std::vector<std::string>& argv) {
+CommandLine parse_command_line(const std::vector<Command>& commands,
+                               const std::vector<std::string>& argv) {
   std::map<std::string, std::string> usage;
   for (const Command& c : commands) usage[c.name] = c.usage;
   usage["sitesim"] = "sitesim COMMAND [ARGS...] | sitesim --version | sitesim --help";
-  CLI::App app("sitesim: finds struck-by hazards on construction sites before the work starts.", "sitesim");
+  CLI::App app("sitesim: finds struck-by hazards on construction sites before the work starts.",
+               "sitesim");
   auto formatter = std::make_shared<Formatter>(usage);
   formatter->label("Positionals", "Arguments");
   formatter->label("Subcommands", "Commands");
   app.formatter(formatter);
-  app.set_version_flag("--version", std::string("sitesim ") + activities::version(), "print the version and exit");
+  app.set_version_flag("--version", std::string("sitesim ") + activities::version(),
+                       "print the version and exit");
   app.set_help_flag("-h,--help", "print this help and exit");
   app.footer(std::string("sitesim COMMAND --help lists a command's options.\n") + kExitCodes);
   struct Bound {
@@ -123,8 +129,10 @@ CommandLine parse_command_line(const std::vector<Command>& commands, const std::
       if (o.value.empty()) {
         opt = b->app->add_flag(o.names, o.help)->disable_flag_override();
       } else {
-        opt = b->app->add_option(o.names, o.help)->type_name(o.value)->expected(1)->multi_option_policy(
-            CLI::MultiOptionPolicy::TakeAll);
+        opt = b->app->add_option(o.names, o.help)
+                  ->type_name(o.value)
+                  ->expected(1)
+                  ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
       }
       if (o.hidden) opt->group("");
       b->options.push_back({long_name(o.names), o.value.empty(), opt});
@@ -132,8 +140,10 @@ CommandLine parse_command_line(const std::vector<Command>& commands, const std::
     bound.push_back(std::move(b));
   }
   CommandLine out;
-  std::vector<std::string> args = normalized(std::vector<std::string>(argv.begin() + (argv.empty() ? 0 : 1), argv.end()));
-  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes its arguments last first
+  std::vector<std::string> args =
+      normalized(std::vector<std::string>(argv.begin() + (argv.empty() ? 0 : 1), argv.end()));
+  std::vector<std::string> reversed(args.rbegin(),
+                                    args.rend());  // CLI11 takes its arguments last first
   try {
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {

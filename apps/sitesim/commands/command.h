@@ -21,16 +21,16 @@ inline constexpr int kExitBadInput = 2;
 
 /// One option of a command.
 struct OptionSpec {
-  std::string names;  ///< CLI11 form, long name last: `-o,--output`, `--seed`
-  std::string value;  ///< the value's name in the help (`DIR`); empty for a switch
-  std::string help;   ///< one line
+  std::string names;    ///< CLI11 form, long name last: `-o,--output`, `--seed`
+  std::string value;    ///< the value's name in the help (`DIR`); empty for a switch
+  std::string help;     ///< one line
   bool hidden = false;  ///< accepted but not listed (a retired option that explains itself)
 };
 
 struct Command {
   std::string name;
-  std::string usage;    ///< one line: `sitesim validate FILE... [--quiet]`
-  std::string summary;  ///< one sentence for `sitesim --help`
+  std::string usage;            ///< one line: `sitesim validate FILE... [--quiet]`
+  std::string summary;          ///< one sentence for `sitesim --help`
   std::string positional;       ///< the positional arguments' name in the help: `FILE`, `DIR`
   std::string positional_help;  ///< their help line
   std::vector<OptionSpec> options;
@@ -49,13 +49,15 @@ Command validate_command();
 /// What the command line asks for.
 struct CommandLine {
   enum class Action { run, help, version, usage_error } action = Action::usage_error;
-  const Command* command = nullptr;  ///< the command named (null for top-level help, version, errors)
+  const Command* command =
+      nullptr;  ///< the command named (null for top-level help, version, errors)
   Args args;
   std::string text;  ///< the help or version text, or the one-line error
 };
 
 /// Parses `argv` (argv[0] is the program) against `commands` with CLI11.
 /// Never throws for bad usage: that is Action::usage_error with `text`.
-CommandLine parse_command_line(const std::vector<Command>& commands, const std::vector<std::string>& argv);
+CommandLine parse_command_line(const std::vector<Command>& commands,
+                               const std::vector<std::string>& argv);
 
 }  // namespace sitesim::cli

@@ -15,10 +15,14 @@ std::size_t utf8_length(const std::string& text, std::size_t i) {
   const auto c = static_cast<unsigned char>(text[i]);
   std::size_t n = 0;
   unsigned min = 0;
-  if (c >= 0xc2 && c <= 0xdf) n = 2, min = 0x80;
-  else if (c >= 0xe0 && c <= 0xef) n = 3, min = 0x800;
-  else if (c >= 0xf0 && c <= 0xf4) n = 4, min = 0x10000;
-  else return 0;
+  if (c >= 0xc2 && c <= 0xdf)
+    n = 2, min = 0x80;
+  else if (c >= 0xe0 && c <= 0xef)
+    n = 3, min = 0x800;
+  else if (c >= 0xf0 && c <= 0xf4)
+    n = 4, min = 0x10000;
+  else
+    return 0;
   if (i + n > text.size()) return 0;
   unsigned cp = c & (0x7f >> n);
   for (std::size_t k = 1; k < n; ++k) {
@@ -39,15 +43,18 @@ std::string console_text(const std::string& text, bool keep_newlines) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c < 0x80) {
       const bool control = (c < 0x20 && c != '\t' && !(keep_newlines && c == '\n')) || c == 0x7f;
-      if (control) escape_byte(out, c);
-      else out += static_cast<char>(c);
+      if (control)
+        escape_byte(out, c);
+      else
+        out += static_cast<char>(c);
       ++i;
       continue;
     }
     const std::size_t n = utf8_length(text, i);
     const bool c1 = n == 2 && c == 0xc2 && static_cast<unsigned char>(text[i + 1]) < 0xa0;
     if (n == 0 || c1) {
-      for (std::size_t k = 0; k < (n == 0 ? 1 : n); ++k) escape_byte(out, static_cast<unsigned char>(text[i + k]));
+      for (std::size_t k = 0; k < (n == 0 ? 1 : n); ++k)
+        escape_byte(out, static_cast<unsigned char>(text[i + k]));
       i += n == 0 ? 1 : n;
       continue;
     }

@@ -14,8 +14,9 @@ namespace {
 // The command table: every subcommand, in the order `sitesim --help` lists them.
 const std::vector<sitesim::cli::Command>& command_table() {
   using namespace sitesim::cli;
-  static const std::vector<Command> table{check_command(), merge_command(), plan_command(), roadmap_command(),
-                                          run_command(),   sweep_command(), validate_command()};
+  static const std::vector<Command> table{check_command(),   merge_command(), plan_command(),
+                                          roadmap_command(), run_command(),   sweep_command(),
+                                          validate_command()};
   return table;
 }
 
@@ -24,7 +25,8 @@ const std::vector<sitesim::cli::Command>& command_table() {
 int main(int argc, char** argv) {
   using namespace sitesim::cli;
   sitesim::activities::keep_freed_memory();
-  const CommandLine line = parse_command_line(command_table(), std::vector<std::string>(argv, argv + argc));
+  const CommandLine line =
+      parse_command_line(command_table(), std::vector<std::string>(argv, argv + argc));
   switch (line.action) {
     case CommandLine::Action::help:
     case CommandLine::Action::version:
@@ -37,7 +39,8 @@ int main(int argc, char** argv) {
         return kExitBadInput;
       }
       std::cerr << "sitesim " << line.command->name << ": error: " << console_text(line.text, true)
-                << "\nusage: " << line.command->usage << "  (sitesim " << line.command->name << " --help)\n";
+                << "\nusage: " << line.command->usage << "  (sitesim " << line.command->name
+                << " --help)\n";
       return kExitBadInput;
     case CommandLine::Action::run:
       break;
@@ -48,14 +51,16 @@ int main(int argc, char** argv) {
   } catch (const ExitWith& e) {
     return e.code;
   } catch (const UsageError& e) {
-    std::cerr << "sitesim " << c.name << ": error: " << console_text(e.what(), true) << "\nusage: " << c.usage
-              << "  (sitesim " << c.name << " --help)\n";
+    std::cerr << "sitesim " << c.name << ": error: " << console_text(e.what(), true)
+              << "\nusage: " << c.usage << "  (sitesim " << c.name << " --help)\n";
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     // A scenario within the hard limits can still exceed a tight ulimit;
     // say so plainly instead of the library's "std::bad_alloc".
-    std::cerr << "sitesim " << c.name << ": error: out of memory: this run needs more memory than the process "
-              << "may use (ulimit -v, or the machine); docs/runner.md gives a run's memory budget\n";
+    std::cerr
+        << "sitesim " << c.name
+        << ": error: out of memory: this run needs more memory than the process "
+        << "may use (ulimit -v, or the machine); docs/runner.md gives a run's memory budget\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "sitesim " << c.name << ": error: " << console_text(e.what(), true) << "\n";

@@ -21,8 +21,9 @@ int run_merge(const Args& args) {
   const std::string table = write_sweep_outputs(records, outputs.staging());
   outputs.commit();
   if (!args.flag("quiet"))
-    std::cout << console_text(records.front().fingerprint.name) << ": " << records.size() << " runs merged from "
-              << args.positional().size() << " director" << (args.positional().size() == 1 ? "y" : "ies") << "\n"
+    std::cout << console_text(records.front().fingerprint.name) << ": " << records.size()
+              << " runs merged from " << args.positional().size() << " director"
+              << (args.positional().size() == 1 ? "y" : "ies") << "\n"
               << console_text(table, true) << "outputs in " << console_text(out)
               << "/ (sweep.csv, intervals.csv, sweep.svg, report.html)\n";
   return kExitOk;
@@ -31,13 +32,15 @@ int run_merge(const Args& args) {
 }  // namespace
 
 Command merge_command() {
-  return {"merge",
-          "sitesim merge DIR... -o OUT [--quiet]",
-          "combine the shard outputs of one sweep into sweep.csv, intervals.csv, sweep.svg and report.html",
-          "DIR",
-          "shard output directories (each holding runs/)",
-          {{"-o,--output", "OUT", "output directory (required); may be one of the shard directories"},
-           {"-q,--quiet", "", "no console table"}},
-          run_merge};
+  return {
+      "merge",
+      "sitesim merge DIR... -o OUT [--quiet]",
+      "combine the shard outputs of one sweep into sweep.csv, intervals.csv, sweep.svg and "
+      "report.html",
+      "DIR",
+      "shard output directories (each holding runs/)",
+      {{"-o,--output", "OUT", "output directory (required); may be one of the shard directories"},
+       {"-q,--quiet", "", "no console table"}},
+      run_merge};
 }
 }  // namespace sitesim::cli

@@ -19,8 +19,10 @@ void Progress::update(std::size_t done, std::size_t total) {
     drawn_ = true;
     const int width = 30;
     const int filled = static_cast<int>(frac * width);
-    std::fprintf(stderr, "\r%s [%s%s] %3d%% (%zu/%zu)", label_.c_str(), std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), static_cast<int>(frac * 100), done, total);
+    std::fprintf(stderr, "\r%s [%s%s] %3d%% (%zu/%zu)", label_.c_str(),
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(),
+                 static_cast<int>(frac * 100), done, total);
     std::fflush(stderr);
     return;
   }

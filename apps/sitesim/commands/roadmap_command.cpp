@@ -38,8 +38,11 @@ nlohmann::json points_json(const std::vector<Vec2>& pts) {
 }
 
 nlohmann::json path_json(const PathResult& p) {
-  return {{"length", p.length}, {"points", points_json(p.points)}, {"min_clearance", p.min_clearance},
-          {"mean_clearance", p.mean_clearance}, {"connector_clearance", p.connector_clearance}};
+  return {{"length", p.length},
+          {"points", points_json(p.points)},
+          {"min_clearance", p.min_clearance},
+          {"mean_clearance", p.mean_clearance},
+          {"connector_clearance", p.connector_clearance}};
 }
 
 // The site's frame on the SVG writer (svg_writer.h): y axis flipped so that north is up.
@@ -63,13 +66,21 @@ struct Svg {
   // Text at pixel position (px, py) with a white halo, readable over lines.
   void label(double px, double py, const std::string& s, int size, const char* anchor = "middle",
              const char* weight = "normal") {
-    out.text({out.num("x", px), out.num("y", py), {"font-size", std::to_string(size)}, {"text-anchor", anchor},
-              {"font-weight", weight}, {"font-family", "sans-serif"},
+    out.text({out.num("x", px),
+              out.num("y", py),
+              {"font-size", std::to_string(size)},
+              {"text-anchor", anchor},
+              {"font-weight", weight},
+              {"font-family", "sans-serif"},
               {"style", "paint-order:stroke;stroke:white;stroke-width:3px"}},
              s);
   }
   void line(double x1, double y1, double x2, double y2, const std::string& style) {
-    out.element("line", {out.num("x1", x1), out.num("y1", y1), out.num("x2", x2), out.num("y2", y2), {"style", style}});
+    out.element("line", {out.num("x1", x1),
+                         out.num("y1", y1),
+                         out.num("x2", x2),
+                         out.num("y2", y2),
+                         {"style", style}});
   }
 };
 
@@ -85,13 +96,16 @@ const char* const kPathStyle = "stroke:#d00000;stroke-width:4;stroke-linejoin:ro
 // Alternatives get distinct colours (they often share long stretches).
 const char* const kAltColours[] = {"#1f5fbf", "#8e44ad", "#00838f", "#8d6e63", "#e67e22"};
 std::string alt_style(std::size_t i) {
-  return std::string("stroke:") + kAltColours[(i - 1) % 5] + ";stroke-width:2.5;stroke-dasharray:8,4;opacity:0.9";
+  return std::string("stroke:") + kAltColours[(i - 1) % 5] +
+         ";stroke-width:2.5;stroke-dasharray:8,4;opacity:0.9";
 }
 const char* const kNarrowStyle = "stroke:#9a9a9a;stroke-width:0.8;stroke-dasharray:2,2";
 // Where the equipment drives: wide translucent bands under the roadmap, so
 // that they read as lanes, unlike the thin path and roadmap lines over them.
-const char* const kEquipmentRouteStyle = "stroke:#f39c12;stroke-width:9;stroke-opacity:0.45;stroke-linecap:round;stroke-linejoin:round";
-const char* const kFleetLegStyle = "stroke:#2980b9;stroke-width:9;stroke-opacity:0.35;stroke-linecap:round;stroke-linejoin:round";
+const char* const kEquipmentRouteStyle =
+    "stroke:#f39c12;stroke-width:9;stroke-opacity:0.45;stroke-linecap:round;stroke-linejoin:round";
+const char* const kFleetLegStyle =
+    "stroke:#2980b9;stroke-width:9;stroke-opacity:0.35;stroke-linecap:round;stroke-linejoin:round";
 
 std::string fmt(double v, int digits = 1) { return format_fixed(v, digits); }
 
@@ -100,9 +114,11 @@ double draw_roadmap(Svg& s, const Roadmap& r, double min_clearance) {
   double cmax = 0.0;
   for (const auto& e : r.edges()) cmax = std::max(cmax, e.clearance);
   for (const auto& e : r.edges()) {
-    const std::vector<Vec2> seg{r.vertices()[static_cast<std::size_t>(e.a)], r.vertices()[static_cast<std::size_t>(e.b)]};
-    s.polyline(seg, e.clearance >= min_clearance ? "stroke:" + ramp(e.clearance, cmax) + ";stroke-width:2"
-                                                 : std::string(kNarrowStyle));
+    const std::vector<Vec2> seg{r.vertices()[static_cast<std::size_t>(e.a)],
+                                r.vertices()[static_cast<std::size_t>(e.b)]};
+    s.polyline(seg, e.clearance >= min_clearance
+                        ? "stroke:" + ramp(e.clearance, cmax) + ";stroke-width:2"
+                        : std::string(kNarrowStyle));
   }
   return cmax;
 }
@@ -127,8 +143,10 @@ void draw_routes(Svg& s, const activities::Scenario& sc) {
 // parts at dig (Machine::pose), its base; a tower crane's jib circle,
 // the band its drop zone sweeps while the load is carried (one lifted travel
 // sampled from Machine::pose), the load at pick, its mast.
-const char* const kSwingZoneStyle = "fill:#f2b705;fill-opacity:0.22;stroke:#b58900;stroke-width:1;stroke-dasharray:5,3";
-const char* const kDropBandStyle = "stroke:#d62c2c;stroke-opacity:0.22;stroke-linecap:round;stroke-linejoin:round";
+const char* const kSwingZoneStyle =
+    "fill:#f2b705;fill-opacity:0.22;stroke:#b58900;stroke-width:1;stroke-dasharray:5,3";
+const char* const kDropBandStyle =
+    "stroke:#d62c2c;stroke-opacity:0.22;stroke-linecap:round;stroke-linejoin:round";
 const char* const kPartStyle = "fill:#f2b705;fill-opacity:0.85;stroke:#3b2a00;stroke-width:1";
 
 std::shared_ptr<const planning::Machine> scenario_machine(const activities::MachineEntry& m) {
@@ -140,13 +158,16 @@ std::shared_ptr<const planning::Machine> scenario_machine(const activities::Mach
 // The part's outline in pose p: a disk, or its core rectangle (machine boxes have no rounding).
 void draw_part(Svg& s, const planning::PartPose& p, const std::string& style) {
   if (p.ha == 0.0 && p.hb == 0.0) {
-    s.out.element("circle", {s.out.num("cx", s.x(p.centre)), s.out.num("cy", s.y(p.centre)),
-                             s.out.num("r", p.radius * s.scale), {"style", style}});
+    s.out.element("circle", {s.out.num("cx", s.x(p.centre)),
+                             s.out.num("cy", s.y(p.centre)),
+                             s.out.num("r", p.radius * s.scale),
+                             {"style", style}});
     return;
   }
   const Vec2 n(-p.heading.y(), p.heading.x());
   planning::Polygon box;
-  for (const auto& [a, b] : {std::pair(1, 1), std::pair(-1, 1), std::pair(-1, -1), std::pair(1, -1)})
+  for (const auto& [a, b] :
+       {std::pair(1, 1), std::pair(-1, 1), std::pair(-1, -1), std::pair(1, -1)})
     box.push_back(p.centre + p.heading * (a * p.ha) + n * (b * p.hb));
   s.polygon(box, style);
 }
@@ -172,11 +193,16 @@ void draw_machines(Svg& s, const activities::Scenario& sc) {
     if (!entry.crane) {
       const auto& e = entry.excavator;
       s.polygon(sector(c, m->extent(planning::MachinePart::boom), e.dig, e.dump), kSwingZoneStyle);
-      s.polygon(sector(c, m->extent(planning::MachinePart::tail), e.dig + kPi, e.dump + kPi), kSwingZoneStyle);
-      for (const auto part : m->parts()) draw_part(s, *m->pose(part, -1.0), kPartStyle);  // at rest: at dig
+      s.polygon(sector(c, m->extent(planning::MachinePart::tail), e.dig + kPi, e.dump + kPi),
+                kSwingZoneStyle);
+      for (const auto part : m->parts())
+        draw_part(s, *m->pose(part, -1.0), kPartStyle);  // at rest: at dig
     } else {
-      s.out.element("circle", {s.out.num("cx", s.x(c)), s.out.num("cy", s.y(c)), s.out.num("r", entry.tower.jib * s.scale),
-                               {"style", "fill:none;stroke:#3b2a00;stroke-width:1;stroke-dasharray:2,4"}});
+      s.out.element("circle",
+                    {s.out.num("cx", s.x(c)),
+                     s.out.num("cy", s.y(c)),
+                     s.out.num("r", entry.tower.jib * s.scale),
+                     {"style", "fill:none;stroke:#3b2a00;stroke-width:1;stroke-dasharray:2,4"}});
       // One lifted travel: the loaded interval of the first cycle.
       std::vector<Vec2> path;
       std::optional<double> lifted;
@@ -185,22 +211,28 @@ void draw_machines(Svg& s, const activities::Scenario& sc) {
         if (!knots[k].loaded) continue;
         if (!lifted) lifted = knots[k].t + 1e-9;
         for (int i = 0; i <= 32; ++i) {
-          const double t = knots[k].t + (knots[k + 1].t - knots[k].t) * (i == 32 ? 1.0 - 1e-9 : i / 32.0);
+          const double t =
+              knots[k].t + (knots[k + 1].t - knots[k].t) * (i == 32 ? 1.0 - 1e-9 : i / 32.0);
           if (const auto p = m->pose(planning::MachinePart::load, t)) path.push_back(p->centre);
         }
       }
-      s.polyline(path, std::string(kDropBandStyle) + ";stroke-width:" + fmt(2 * entry.tower.drop_radius * s.scale, 1));
+      s.polyline(path, std::string(kDropBandStyle) +
+                           ";stroke-width:" + fmt(2 * entry.tower.drop_radius * s.scale, 1));
       s.polyline(path, "stroke:#6d4c41;stroke-width:1.5;stroke-dasharray:6,3");
       // The jib at pick, with the load on the hook as it is lifted.
       const Vec2 to_pick = entry.tower.pick - c;
-      const Vec2 tip = c + (to_pick.norm() > 0.0 ? to_pick.normalized() : Vec2(1.0, 0.0)) * entry.tower.jib;
+      const Vec2 tip =
+          c + (to_pick.norm() > 0.0 ? to_pick.normalized() : Vec2(1.0, 0.0)) * entry.tower.jib;
       s.line(s.x(c), s.y(c), s.x(tip), s.y(tip), "stroke:#3b2a00;stroke-width:2");
       if (lifted)
         if (const auto p = m->pose(planning::MachinePart::load, *lifted))
           draw_part(s, *p, "fill:#6d4c41;fill-opacity:0.85;stroke:#3b2a00;stroke-width:1");
     }
     const double px = s.x(c), py = s.y(c);
-    s.out.element("rect", {s.out.num("x", px - 4), s.out.num("y", py - 4), {"width", "8"}, {"height", "8"},
+    s.out.element("rect", {s.out.num("x", px - 4),
+                           s.out.num("y", py - 4),
+                           {"width", "8"},
+                           {"height", "8"},
                            {"fill", "#3b2a00"}});
     s.label(px + 7, py + 16, entry.id, 12, "start");
   }
@@ -218,13 +250,15 @@ std::string id_list(const std::vector<std::string>& ids) {
 // Ids in white inside obstacles large enough for them, else in dark text just
 // above (below when the obstacle touches the site's top).
 // True when a named point's label would land on a label centred at pixel (px, py).
-bool near_point_label(const Svg& s, const activities::Scenario& sc, double px, double py, double half_width) {
+bool near_point_label(const Svg& s, const activities::Scenario& sc, double px, double py,
+                      double half_width) {
   return std::any_of(sc.site.points.begin(), sc.site.points.end(), [&](const auto& p) {
     return std::abs(s.x(p.xy) + 15 - px) < half_width + 20 && std::abs(s.y(p.xy) - 7 - py) < 18;
   });
 }
 
-void draw_obstacles(Svg& s, const activities::Scenario& sc, const std::vector<planning::Polygon>& obstacles,
+void draw_obstacles(Svg& s, const activities::Scenario& sc,
+                    const std::vector<planning::Polygon>& obstacles,
                     const std::vector<std::string>& names) {
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     s.polygon(obstacles[i], "fill:#8a8a8a;stroke:#333;stroke-width:1");
@@ -240,9 +274,14 @@ void draw_obstacles(Svg& s, const activities::Scenario& sc, const std::vector<pl
     const double chars = static_cast<double>(names[i].size());
     const int size = 0.53 * 12 * chars + 6 <= w_px ? 12 : 10;
     const double text_w = 0.53 * size * chars;
-    if (text_w + 4 <= w_px && h_px >= size + 6.0 && !near_point_label(s, sc, s.x(c), s.y(c), text_w / 2)) {
-      s.out.text({s.out.num("x", s.x(c)), s.out.num("y", s.y(c) + size / 3.0), {"font-size", std::to_string(size)},
-                  {"text-anchor", "middle"}, {"font-family", "sans-serif"}, {"fill", "white"}},
+    if (text_w + 4 <= w_px && h_px >= size + 6.0 &&
+        !near_point_label(s, sc, s.x(c), s.y(c), text_w / 2)) {
+      s.out.text({s.out.num("x", s.x(c)),
+                  s.out.num("y", s.y(c) + size / 3.0),
+                  {"font-size", std::to_string(size)},
+                  {"text-anchor", "middle"},
+                  {"font-family", "sans-serif"},
+                  {"fill", "white"}},
                  names[i]);
     } else if (s.y(hi) - 18.0 > s.top) {  // room above, inside the site
       s.label(s.x(c), s.y(hi) - 5, names[i], 12);
@@ -253,14 +292,19 @@ void draw_obstacles(Svg& s, const activities::Scenario& sc, const std::vector<pl
 }
 
 // Paths (alternatives first, so the shortest is on top) and named points.
-void draw_paths_and_points(Svg& s, const activities::Scenario& sc, const std::vector<PathResult>& paths) {
+void draw_paths_and_points(Svg& s, const activities::Scenario& sc,
+                           const std::vector<PathResult>& paths) {
   for (std::size_t i = paths.size(); i-- > 0;) {
     if (paths[i].status != planning::PathStatus::found) continue;
     s.polyline(paths[i].points, i == 0 ? std::string(kPathStyle) : alt_style(i));
   }
   for (const auto& p : sc.site.points) {
-    s.out.element("circle", {s.out.num("cx", s.x(p.xy)), s.out.num("cy", s.y(p.xy)), {"r", "4.5"}, {"fill", "black"},
-                             {"stroke", "white"}, {"stroke-width", "1.5"}});
+    s.out.element("circle", {s.out.num("cx", s.x(p.xy)),
+                             s.out.num("cy", s.y(p.xy)),
+                             {"r", "4.5"},
+                             {"fill", "black"},
+                             {"stroke", "white"},
+                             {"stroke-width", "1.5"}});
     s.label(s.x(p.xy) + 7, s.y(p.xy) - 7, p.name, 15, "start", "bold");
   }
 }
@@ -271,13 +315,15 @@ void draw_scale_bar(Svg& s, double site_width, const std::string& unit) {
   const double bx = s.pad, by = s.top + s.height + 25, bw = bar * s.scale;
   s.out.open("g", {{"id", "scale-bar"}});
   s.line(bx, by, bx + bw, by, "stroke:black;stroke-width:3");
-  for (const double tx : {bx, bx + bw}) s.line(tx, by - 6, tx, by + 6, "stroke:black;stroke-width:2");
+  for (const double tx : {bx, bx + bw})
+    s.line(tx, by - 6, tx, by + 6, "stroke:black;stroke-width:2");
   s.label(bx + bw + 8, by + 5, fmt(bar, bar < 1 ? 2 : 0) + " " + unit, 13, "start");
   s.out.close("g");
 }
 
-void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::vector<PathResult>& paths, double cmax,
-                 double min_clearance, const std::string& unit) {
+void draw_legend(Svg& s, const activities::Scenario& sc, double lx,
+                 const std::vector<PathResult>& paths, double cmax, double min_clearance,
+                 const std::string& unit) {
   int row = 0;
   auto entry = [&](const std::string& style, const std::string& text) {
     const double ly = s.top + 22.0 * row++;
@@ -288,11 +334,13 @@ void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::v
   if (!paths.empty() && paths.front().status == planning::PathStatus::found)
     entry(kPathStyle, "shortest path, " + fmt(paths.front().length) + " " + unit);
   for (std::size_t i = 1; i < paths.size(); ++i)
-    entry(alt_style(i), "alternative " + std::to_string(i + 1) + ", " + fmt(paths[i].length) + " " + unit);
+    entry(alt_style(i),
+          "alternative " + std::to_string(i + 1) + ", " + fmt(paths[i].length) + " " + unit);
   if (!paths.empty() && paths.front().status != planning::PathStatus::found)
     entry("stroke:none", "no path: " + planning::to_string(paths.front().status));
   entry("stroke:" + ramp(0, 1) + ";stroke-width:2", "roadmap, clearance 0 " + unit);
-  entry("stroke:" + ramp(0.5, 1) + ";stroke-width:2", "roadmap, clearance " + fmt(cmax / 2) + " " + unit);
+  entry("stroke:" + ramp(0.5, 1) + ";stroke-width:2",
+        "roadmap, clearance " + fmt(cmax / 2) + " " + unit);
   entry("stroke:" + ramp(1, 1) + ";stroke-width:2", "roadmap, clearance " + fmt(cmax) + " " + unit);
   entry(kNarrowStyle, "clearance < " + fmt(min_clearance, 2) + " " + unit + ": too narrow");
   std::vector<std::string> equipment, fleets;
@@ -305,8 +353,12 @@ void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::v
   if (!fleets.empty()) entry(kFleetLegStyle, "fleet travel leg: " + id_list(fleets));
   std::vector<std::string> excavators, cranes;
   for (const auto& m : sc.machines) (m.crane ? cranes : excavators).push_back(m.id);
-  if (!excavators.empty()) entry("stroke:#f2b705;stroke-width:9;stroke-opacity:0.5", "excavator swing zone: " + id_list(excavators));
-  if (!cranes.empty()) entry(std::string(kDropBandStyle) + ";stroke-width:9", "crane drop zone while lifting: " + id_list(cranes));
+  if (!excavators.empty())
+    entry("stroke:#f2b705;stroke-width:9;stroke-opacity:0.5",
+          "excavator swing zone: " + id_list(excavators));
+  if (!cranes.empty())
+    entry(std::string(kDropBandStyle) + ";stroke-width:9",
+          "crane drop zone while lifting: " + id_list(cranes));
   s.out.close("g");
 }
 
@@ -314,9 +366,11 @@ void draw_legend(Svg& s, const activities::Scenario& sc, double lx, const std::v
 // clearance, obstacles with their ids, path and alternatives, named points,
 // equipment routes and fleet travel legs as bands under the roadmap, title,
 // legend and scale bar.
-std::string svg_text(const activities::Scenario& sc, const std::vector<planning::Polygon>& obstacles,
-                     const std::vector<std::string>& names, const Roadmap& r, const std::vector<PathResult>& paths,
-                     double min_clearance, const std::string& title) {
+std::string svg_text(const activities::Scenario& sc,
+                     const std::vector<planning::Polygon>& obstacles,
+                     const std::vector<std::string>& names, const Roadmap& r,
+                     const std::vector<PathResult>& paths, double min_clearance,
+                     const std::string& title) {
   Vec2 lo = sc.site.boundary[0], hi = lo;
   for (const Vec2& p : sc.site.boundary) {
     lo = lo.cwiseMin(p);
@@ -337,7 +391,8 @@ std::string svg_text(const activities::Scenario& sc, const std::vector<planning:
   draw_obstacles(s, sc, obstacles, names);
   draw_paths_and_points(s, sc, paths);
   draw_scale_bar(s, hi.x() - lo.x(), sc.length_unit);
-  draw_legend(s, sc, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance, sc.length_unit);
+  draw_legend(s, sc, s.pad + (hi.x() - lo.x()) * s.scale + 25, paths, cmax, min_clearance,
+              sc.length_unit);
   s.out.close("svg");
   return s.out.str();
 }
@@ -360,14 +415,16 @@ EpochChoice epoch_choice(const Args& args) {
   if (args.value("seed")) c.seed = static_cast<std::uint64_t>(args.integer("seed", 0, 0));
   const long long replication = args.integer("replication", 0, 0);
   if (replication >= activities::limits::kMaxReplications)
-    throw UsageError("--replication " + std::to_string(replication) + ": replications are numbered 0.." +
+    throw UsageError("--replication " + std::to_string(replication) +
+                     ": replications are numbered 0.." +
                      std::to_string(activities::limits::kMaxReplications - 1));
   c.replication = static_cast<int>(replication);
   return c;
 }
 
 // One line per epoch: its number, start and the obstacles present.
-std::string epoch_list(const activities::Scenario& sc, const std::vector<activities::LayoutEpoch>& epochs) {
+std::string epoch_list(const activities::Scenario& sc,
+                       const std::vector<activities::LayoutEpoch>& epochs) {
   std::ostringstream o;
   for (std::size_t i = 0; i < epochs.size(); ++i) {
     o << "epoch " << i << ": from t = " << epochs[i].start << " s, obstacles:";
@@ -384,12 +441,14 @@ std::string epoch_list(const activities::Scenario& sc, const std::vector<activit
 std::optional<std::vector<int>> epoch_layout(const activities::Scenario& sc, const EpochChoice& c) {
   // Without layout effects there is one epoch, the initial layout; with them
   // epoch 0 may already hold what activities change at t = 0 (one instant, one epoch).
-  const bool changes = std::any_of(sc.activities.begin(), sc.activities.end(),
-                                   [](const auto& a) { return !a.layout.empty() || !a.on_finish.empty(); });
+  const bool changes = std::any_of(sc.activities.begin(), sc.activities.end(), [](const auto& a) {
+    return !a.layout.empty() || !a.on_finish.empty();
+  });
   if (c.epoch == 0 && !c.list && !changes) return activities::initial_layout(sc);
   const std::uint64_t seed = c.seed.value_or(sc.run.seed);
   const auto epochs = activities::layout_epochs(sc, seed, c.replication);
-  const std::string run = "replication " + std::to_string(c.replication) + " (seed " + std::to_string(seed) + ")";
+  const std::string run =
+      "replication " + std::to_string(c.replication) + " (seed " + std::to_string(seed) + ")";
   if (c.list) {
     std::cout << "layout epochs of " << run << ":\n" << epoch_list(sc, epochs);
     return std::nullopt;
@@ -426,16 +485,18 @@ int run_roadmap(const Args& args) {
   nlohmann::json out{{"epoch", epoch}, {"vertices", points_json(r.vertices())}};
   out["edges"] = nlohmann::json::array();
   for (const auto& e : r.edges())
-    out["edges"].push_back({{"a", e.a}, {"b", e.b}, {"length", e.length}, {"clearance", e.clearance}});
+    out["edges"].push_back(
+        {{"a", e.a}, {"b", e.b}, {"length", e.length}, {"clearance", e.clearance}});
   std::vector<PathResult> paths;
   if (args.value("from")) {
-    const planning::PathQuery q{parse_point(sc, *args.value("from"), "from"), parse_point(sc, *args.value("to"), "to"),
-                                min_clearance};
+    const planning::PathQuery q{parse_point(sc, *args.value("from"), "from"),
+                                parse_point(sc, *args.value("to"), "to"), min_clearance};
     paths = planning::k_shortest_paths(r, q, std::max(1, sc.planning.alternatives));
     if (paths.front().status == planning::PathStatus::found) {
       out["path"] = path_json(paths.front());
       out["alternatives"] = nlohmann::json::array();
-      for (std::size_t i = 1; i < paths.size(); ++i) out["alternatives"].push_back(path_json(paths[i]));
+      for (std::size_t i = 1; i < paths.size(); ++i)
+        out["alternatives"].push_back(path_json(paths[i]));
     } else {
       out["path"] = nullptr;
       out["alternatives"] = nlohmann::json::array();
@@ -452,7 +513,8 @@ int run_roadmap(const Args& args) {
   std::cout << "roadmap: " << r.vertices().size() << " vertices, " << r.edges().size() << " edges";
   if (!paths.empty()) {
     std::cout << "; path " << planning::to_string(paths.front().status);
-    if (paths.front().status == planning::PathStatus::found) std::cout << ", length " << paths.front().length;
+    if (paths.front().status == planning::PathStatus::found)
+      std::cout << ", length " << paths.front().length;
   }
   std::cout << "\n";
   return kExitOk;
@@ -462,12 +524,14 @@ int run_roadmap(const Args& args) {
 
 Command roadmap_command() {
   return {"roadmap",
-          "sitesim roadmap FILE [--epoch N [--replication R] [--seed S] | --list-epochs] [--from P --to Q] "
+          "sitesim roadmap FILE [--epoch N [--replication R] [--seed S] | --list-epochs] [--from P "
+          "--to Q] "
           "--json OUT.json [--svg OUT.svg] [--quiet]",
           "the GVD roadmap of a layout and, with --from/--to, the shortest path and alternatives",
           "FILE",
           "the scenario file (YAML)",
-          {{"--epoch", "N", "layout epoch N of a run (epochs.csv's numbering; default 0, the layout at t = 0)"},
+          {{"--epoch", "N",
+            "layout epoch N of a run (epochs.csv's numbering; default 0, the layout at t = 0)"},
            {"--replication", "R", "the replication whose epochs --epoch counts (default 0)"},
            {"--seed", "S", "the run's seed (default run.seed)"},
            {"--list-epochs", "", "print the run's epochs with their start and obstacles, and stop"},

@@ -46,34 +46,38 @@ void write_record(const std::string& dir, const RunRecord& r) {
 }
 
 // The runs still to do, after --resume has looked for complete records.
-ResumeState plan_resume(const SweepSetup& s, const std::string& dir, const std::vector<std::size_t>& wanted,
-                        bool resume, bool quiet, const std::string& what) {
+ResumeState plan_resume(const SweepSetup& s, const std::string& dir,
+                        const std::vector<std::size_t>& wanted, bool resume, bool quiet,
+                        const std::string& what) {
   if (!resume) return {wanted, {}, {}};
   ResumeState state = find_complete_records(dir, s.fingerprint, wanted);
   if (!quiet)
     std::cout << "resume: " << state.kept.size() << " of " << wanted.size() << " runs of " << what
-              << " have a complete record in " << console_text(dir) << "/runs/; running " << state.todo.size() << "\n";
+              << " have a complete record in " << console_text(dir) << "/runs/; running "
+              << state.todo.size() << "\n";
   return state;
 }
 
 void run_and_write(const SweepSetup& s, const std::vector<std::size_t>& todo, int jobs, bool quiet,
                    const std::string& dir) {
   Progress bar("sweep runs", quiet);
-  run_records(s, todo, jobs, [&](const RunRecord& r) { write_record(dir, r); },
-              [&](std::size_t d, std::size_t t) { bar.update(d, t); });
+  run_records(
+      s, todo, jobs, [&](const RunRecord& r) { write_record(dir, r); },
+      [&](std::size_t d, std::size_t t) { bar.update(d, t); });
   bar.finish();
 }
 
 // Shards write their run files straight into DIR/runs/, one atomic file
 // each, since several shards may share one directory.
-int run_shard(const SweepSetup& s, const Shard& shard, const std::string& dir, int jobs, bool quiet, bool resume) {
+int run_shard(const SweepSetup& s, const Shard& shard, const std::string& dir, int jobs, bool quiet,
+              bool resume) {
   const auto wanted = selected_runs(s.plan, shard);
   const std::string what = "shard " + std::to_string(shard.k) + "/" + std::to_string(shard.n);
   const ResumeState state = plan_resume(s, dir, wanted, resume, quiet, what);
   run_and_write(s, state.todo, jobs, quiet, dir);
   if (!quiet)
-    std::cout << what << ": " << wanted.size() << " of " << s.plan.runs() << " runs in " << console_text(dir)
-              << "/runs/ (combine with: sitesim merge DIR... -o OUT)\n";
+    std::cout << what << ": " << wanted.size() << " of " << s.plan.runs() << " runs in "
+              << console_text(dir) << "/runs/ (combine with: sitesim merge DIR... -o OUT)\n";
   return kExitOk;
 }
 
@@ -84,7 +88,8 @@ int run_whole(const SweepSetup& s, const std::string& dir, int jobs, bool quiet,
   std::vector<std::string> owned = kSweepSummaryFiles;
   owned.push_back("runs");
   OutputSet outputs(dir, owned);
-  const ResumeState state = plan_resume(s, dir, selected_runs(s.plan, std::nullopt), resume, quiet, "the sweep");
+  const ResumeState state =
+      plan_resume(s, dir, selected_runs(s.plan, std::nullopt), resume, quiet, "the sweep");
   for (std::size_t k = 0; k < state.kept.size(); ++k)
     write_file_atomic(outputs.staging() + "/" + run_file_name(state.kept[k].index), state.texts[k]);
   run_and_write(s, state.todo, jobs, quiet, outputs.staging());
@@ -96,8 +101,9 @@ int run_whole(const SweepSetup& s, const std::string& dir, int jobs, bool quiet,
   const std::string table = write_sweep_outputs(stored, outputs.staging());
   outputs.commit();
   if (!quiet)
-    std::cout << console_text(s.title) << ": " << s.plan.variants() << " variants x " << s.plan.replications
-              << " replications\n" << console_text(table, true) << "outputs in " << console_text(dir)
+    std::cout << console_text(s.title) << ": " << s.plan.variants() << " variants x "
+              << s.plan.replications << " replications\n"
+              << console_text(table, true) << "outputs in " << console_text(dir)
               << "/ (sweep.csv, intervals.csv, sweep.svg, report.html, runs/)\n";
   return kExitOk;
 }
@@ -105,10 +111,11 @@ int run_whole(const SweepSetup& s, const std::string& dir, int jobs, bool quiet,
 // --slurm: the submission script for this sweep, with absolute paths.
 int print_slurm(const Args& args, const SweepSetup& s, const std::string& dir) {
   const std::size_t runs = s.plan.runs();
-  const auto tasks = static_cast<std::size_t>(args.integer("tasks", static_cast<long long>(std::min<std::size_t>(runs, 1000)), 1));
+  const auto tasks = static_cast<std::size_t>(
+      args.integer("tasks", static_cast<long long>(std::min<std::size_t>(runs, 1000)), 1));
   if (tasks > runs)
-    throw UsageError("--tasks " + std::to_string(tasks) + " is more than the sweep's " + std::to_string(runs) +
-                     " runs (each task runs at least one)");
+    throw UsageError("--tasks " + std::to_string(tasks) + " is more than the sweep's " +
+                     std::to_string(runs) + " runs (each task runs at least one)");
   SlurmSweep sw;
   sw.binary = fs::read_symlink("/proc/self/exe").string();
   sw.version = SITESIM_VERSION;
@@ -128,11 +135,14 @@ int print_slurm(const Args& args, const SweepSetup& s, const std::string& dir) {
 // Options that contradict each other are refused before anything loads.
 void check_combinations(const Args& args) {
   const bool slurm = args.flag("slurm"), list = args.flag("list-runs");
-  if (args.value("tasks") && !slurm) throw UsageError("--tasks goes with --slurm (the number of array tasks)");
-  if (slurm && args.value("shard")) throw UsageError("--slurm writes the script for every shard; drop --shard");
+  if (args.value("tasks") && !slurm)
+    throw UsageError("--tasks goes with --slurm (the number of array tasks)");
+  if (slurm && args.value("shard"))
+    throw UsageError("--slurm writes the script for every shard; drop --shard");
   if (slurm && list) throw UsageError("--slurm and --list-runs cannot be combined");
   if (args.flag("resume") && (slurm || list))
-    throw UsageError("--resume runs the missing runs; it cannot be combined with --slurm or --list-runs");
+    throw UsageError(
+        "--resume runs the missing runs; it cannot be combined with --slurm or --list-runs");
 }
 
 int run_sweep(const Args& args) {
@@ -152,7 +162,8 @@ int run_sweep(const Args& args) {
     list_runs(setup, selected_runs(setup.plan, shard));
     return kExitOk;
   }
-  const std::string dir = args.output("output").value_or("out/" + fs::path(file).stem().string() + "-sweep");
+  const std::string dir =
+      args.output("output").value_or("out/" + fs::path(file).stem().string() + "-sweep");
   if (args.flag("slurm")) return print_slurm(args, setup, dir);
   if (shard) return run_shard(setup, *shard, dir, jobs, quiet, args.flag("resume"));
   return run_whole(setup, dir, jobs, quiet, args.flag("resume"));
@@ -161,24 +172,29 @@ int run_sweep(const Args& args) {
 }  // namespace
 
 Command sweep_command() {
-  return {"sweep",
-          "sitesim sweep FILE --set KEY=VALUES... [--replications R] [--jobs J] [-o DIR] [--seed S] [--shard K/N] "
-          "[--resume] [--list-runs] [--slurm [--tasks T]] [--quiet]",
-          "run every combination of the --set values (a,b,c or lo..hi) x R replications; sweep.csv, intervals.csv, "
-          "sweep.svg, report.html",
-          "FILE",
-          "the scenario file (YAML)",
-          {{"--set", "KEY=VALUES", "a swept key and its values a,b,c or lo..hi (repeat for more axes; also --set KEY VALUES)"},
-           {"--replications", "R", "replications of every variant, 1 to 100000 (default run.replications)"},
-           {"-j,--jobs", "J", "threads, 1 to 256 (default 1); the outputs do not depend on it"},
-           {"-o,--output", "DIR", "output directory (default out/<scenario file stem>-sweep)"},
-           {"--seed", "S", "base seed (default run.seed)"},
-           {"--shard", "K/N", "run only slice K of N, writing DIR/runs/ (combine with merge)"},
-           {"--resume", "", "run only the runs without a complete record in DIR/runs/"},
-           {"--list-runs", "", "print the run index (run,variant,replication,seed,KEY...) and exit"},
-           {"--slurm", "", "print a Slurm job-array script for the sweep instead of running it"},
-           {"--tasks", "T", "with --slurm: the number of array tasks (default the runs, at most 1000)"},
-           {"-q,--quiet", "", "no progress or console table"}},
-          run_sweep};
+  return {
+      "sweep",
+      "sitesim sweep FILE --set KEY=VALUES... [--replications R] [--jobs J] [-o DIR] [--seed S] "
+      "[--shard K/N] "
+      "[--resume] [--list-runs] [--slurm [--tasks T]] [--quiet]",
+      "run every combination of the --set values (a,b,c or lo..hi) x R replications; sweep.csv, "
+      "intervals.csv, "
+      "sweep.svg, report.html",
+      "FILE",
+      "the scenario file (YAML)",
+      {{"--set", "KEY=VALUES",
+        "a swept key and its values a,b,c or lo..hi (repeat for more axes; also --set KEY VALUES)"},
+       {"--replications", "R",
+        "replications of every variant, 1 to 100000 (default run.replications)"},
+       {"-j,--jobs", "J", "threads, 1 to 256 (default 1); the outputs do not depend on it"},
+       {"-o,--output", "DIR", "output directory (default out/<scenario file stem>-sweep)"},
+       {"--seed", "S", "base seed (default run.seed)"},
+       {"--shard", "K/N", "run only slice K of N, writing DIR/runs/ (combine with merge)"},
+       {"--resume", "", "run only the runs without a complete record in DIR/runs/"},
+       {"--list-runs", "", "print the run index (run,variant,replication,seed,KEY...) and exit"},
+       {"--slurm", "", "print a Slurm job-array script for the sweep instead of running it"},
+       {"--tasks", "T", "with --slurm: the number of array tasks (default the runs, at most 1000)"},
+       {"-q,--quiet", "", "no progress or console table"}},
+      run_sweep};
 }
 }  // namespace sitesim::cli

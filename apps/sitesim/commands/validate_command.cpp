@@ -22,14 +22,15 @@ int run_validate(const Args& args) {
     }
     if (!args.flag("quiet")) {
       const auto& s = *r.scenario;
-      std::cout << console_text(path) << ": ok (" << s.site.obstacles.size() << " obstacles, " << s.equipment.size()
-                << " equipment, " << s.fleets.size() << " fleets, " << s.workers.size() << " workers, "
-                << s.activities.size() << " activities)\n";
+      std::cout << console_text(path) << ": ok (" << s.site.obstacles.size() << " obstacles, "
+                << s.equipment.size() << " equipment, " << s.fleets.size() << " fleets, "
+                << s.workers.size() << " workers, " << s.activities.size() << " activities)\n";
       if (s.version == 1) {
-        std::cout << console_text(path)
-                  << ": note: format 1 plans trips on ranked candidate paths (the paper's method); with "
-                     "'sitesim: 2' they take the earliest safe arrival over the whole roadmap "
-                     "(docs/scenario-format.md, section 11.1)\n";
+        std::cout
+            << console_text(path)
+            << ": note: format 1 plans trips on ranked candidate paths (the paper's method); with "
+               "'sitesim: 2' they take the earliest safe arrival over the whole roadmap "
+               "(docs/scenario-format.md, section 11.1)\n";
       }
     }
   }

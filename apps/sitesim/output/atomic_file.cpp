@@ -53,11 +53,14 @@ Inspected inspect(const std::string& path) {
   if (S_ISCHR(st.st_mode)) return {Target::write_through, 0};
   struct stat to {};
   if (const std::string fd = S_ISLNK(st.st_mode) ? fd_link(path) : ""; !fd.empty())
-    throw std::runtime_error("cannot write " + shown_path(path) + ": it is a symbolic link to an open file descriptor (" +
-                             fd + "); write to a file by its own name");
-  if (S_ISLNK(st.st_mode) && (::stat(path.c_str(), &to) != 0 || S_ISREG(to.st_mode))) return {Target::replace, fresh};
-  throw std::runtime_error("cannot write " + shown_path(path) + ": it is " + special_file_kind(path) +
-                           "; sitesim writes regular files (and character devices such as /dev/null) only");
+    throw std::runtime_error("cannot write " + shown_path(path) +
+                             ": it is a symbolic link to an open file descriptor (" + fd +
+                             "); write to a file by its own name");
+  if (S_ISLNK(st.st_mode) && (::stat(path.c_str(), &to) != 0 || S_ISREG(to.st_mode)))
+    return {Target::replace, fresh};
+  throw std::runtime_error(
+      "cannot write " + shown_path(path) + ": it is " + special_file_kind(path) +
+      "; sitesim writes regular files (and character devices such as /dev/null) only");
 }
 
 void write_all(int fd, const char* p, std::size_t left, const std::string& path) {
@@ -78,7 +81,8 @@ int open_device(const std::string& path) {
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISCHR(st.st_mode)) {
     ::close(fd);
-    throw std::runtime_error("cannot write " + shown_path(path) + ": it changed while being opened");
+    throw std::runtime_error("cannot write " + shown_path(path) +
+                             ": it changed while being opened");
   }
   return fd;
 }
@@ -91,7 +95,8 @@ fs::path parent_of(const fs::path& target) {
 
 AtomicWriter::AtomicWriter(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw UsageError("an output path is empty");
-  if (path_.back() == '/') throw std::runtime_error("cannot write " + path_ + ": expected a file name, not a directory");
+  if (path_.back() == '/')
+    throw std::runtime_error("cannot write " + path_ + ": expected a file name, not a directory");
   const Inspected what = inspect(path_);
   if (what.how == Target::write_through) {
     fd_ = open_device(path_);
@@ -100,8 +105,9 @@ AtomicWriter::AtomicWriter(std::string path) : path_(std::move(path)) {
   const fs::path target(path_), dir = parent_of(target);
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot write " + shown_path(path_) + ": cannot create directory " +
-                                   shown_path(dir.string()) + ": " + os_reason(ec.value()));
+  if (ec)
+    throw std::runtime_error("cannot write " + shown_path(path_) + ": cannot create directory " +
+                             shown_path(dir.string()) + ": " + os_reason(ec.value()));
   // mkostemp: O_CREAT|O_EXCL under an unpredictable name, so nothing planted there is followed.
   std::string name = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   fd_ = ::mkostemp(name.data(), O_CLOEXEC);

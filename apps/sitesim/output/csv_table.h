@@ -24,11 +24,12 @@ class CsvTable {
   /// One row being appended to `out`; end() finishes it.
   class Row {
    public:
-    Row& number(std::string_view column, double v);                 ///< format_number
-    Row& optional(std::string_view column, const std::optional<double>& v);  ///< empty cell for nullopt
+    Row& number(std::string_view column, double v);  ///< format_number
+    Row& optional(std::string_view column,
+                  const std::optional<double>& v);  ///< empty cell for nullopt
     Row& integer(std::string_view column, std::int64_t v);
-    Row& text(std::string_view column, const std::string& v);       ///< csv_cell: quoted, formula-safe
-    Row& boolean(std::string_view column, bool v);                  ///< true / false
+    Row& text(std::string_view column, const std::string& v);  ///< csv_cell: quoted, formula-safe
+    Row& boolean(std::string_view column, bool v);             ///< true / false
     /// A cell whose text is already a valid cell (a shared prefix, a
     /// round-trip number): written as it is.
     Row& raw(std::string_view column, std::string_view cell);

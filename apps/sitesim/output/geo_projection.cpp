@@ -52,20 +52,22 @@ std::string site_pipeline(const activities::GeoReference& g) {
     s = std::sin(b);
     c = std::cos(b);
   }
-  return "+proj=pipeline +step +proj=affine +s11=" + num(m * s) + " +s12=" + num(-m * c) + " +s21=" + num(m * c) +
-         " +s22=" + num(m * s) + " +step +inv +proj=aeqd +lat_0=" + num(g.lat) + " +lon_0=" + num(g.lon) +
+  return "+proj=pipeline +step +proj=affine +s11=" + num(m * s) + " +s12=" + num(-m * c) +
+         " +s21=" + num(m * c) + " +s22=" + num(m * s) +
+         " +step +inv +proj=aeqd +lat_0=" + num(g.lat) + " +lon_0=" + num(g.lon) +
          " +ellps=WGS84 +step +proj=unitconvert +xy_in=rad +xy_out=deg";
 }
 
-SiteProjection::SiteProjection(const std::optional<activities::GeoReference>& geo) : ctx_(new Context) {
+SiteProjection::SiteProjection(const std::optional<activities::GeoReference>& geo)
+    : ctx_(new Context) {
   if (!geo) return;
   pipeline_ = site_pipeline(*geo);
   ctx_->ctx = proj_context_create();
   proj_log_level(ctx_->ctx, PJ_LOG_NONE);
   PJ* pj = proj_create(ctx_->ctx, pipeline_.c_str());
   if (!pj) {
-    throw std::runtime_error("PROJ refused the site's projection '" + pipeline_ +
-                             "': " + proj_context_errno_string(ctx_->ctx, proj_context_errno(ctx_->ctx)));
+    throw std::runtime_error("PROJ refused the site's projection '" + pipeline_ + "': " +
+                             proj_context_errno_string(ctx_->ctx, proj_context_errno(ctx_->ctx)));
   }
   pj_ = pj;
 }

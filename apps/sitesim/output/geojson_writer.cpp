@@ -12,8 +12,8 @@
 namespace sitesim::cli {
 namespace {
 
-using nlohmann::ordered_json;
 using activities::Vec2;
+using nlohmann::ordered_json;
 
 // A number as the CSVs write it, read back: the property equals the cell.
 double cell(double v) {
@@ -23,7 +23,9 @@ double cell(double v) {
   return out;
 }
 
-ordered_json optional_cell(const std::optional<double>& v) { return v ? ordered_json(cell(*v)) : ordered_json(nullptr); }
+ordered_json optional_cell(const std::optional<double>& v) {
+  return v ? ordered_json(cell(*v)) : ordered_json(nullptr);
+}
 
 ordered_json position(const SiteProjection& proj, const Vec2& p) {
   const auto q = proj(p);
@@ -55,7 +57,9 @@ ordered_json polygon(const SiteProjection& proj, const planning::Polygon& poly) 
 }
 
 ordered_json feature(ordered_json geometry, ordered_json properties) {
-  return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
+  return {{"type", "Feature"},
+          {"geometry", std::move(geometry)},
+          {"properties", std::move(properties)}};
 }
 
 std::string header(const activities::Scenario& sc, const SiteProjection& proj, GeojsonMode mode) {
@@ -77,7 +81,8 @@ std::string header(const activities::Scenario& sc, const SiteProjection& proj, G
 
 std::string ids_of(const activities::Scenario& sc, const std::vector<int>& present) {
   std::string ids;
-  for (int i : present) ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
+  for (int i : present)
+    ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
   return ids;
 }
 
@@ -92,27 +97,33 @@ std::optional<GeojsonMode> parse_geojson_mode(const std::string& text) {
   return std::nullopt;
 }
 
-GeojsonStream::GeojsonStream(const activities::Scenario& sc, const std::string& dir, GeojsonMode mode, int shown)
+GeojsonStream::GeojsonStream(const activities::Scenario& sc, const std::string& dir,
+                             GeojsonMode mode, int shown)
     : sc_(sc), mode_(mode), shown_(shown), proj_(sc.site.geo) {
   const std::string head = header(sc, proj_, mode);
-  for (const auto& name : kGeojsonFiles) files_.push_back({StreamedFile(dir + "/" + name, head), true});
+  for (const auto& name : kGeojsonFiles)
+    files_.push_back({StreamedFile(dir + "/" + name, head), true});
   // The parts of the site every replication shares.
   emit(0, feature(polygon(proj_, sc.site.boundary), {{"kind", "boundary"}}).dump());
   for (const auto& p : sc.site.points) {
-    emit(0, feature({{"type", "Point"}, {"coordinates", position(proj_, p.xy)}}, {{"kind", "point"}, {"name", p.name}})
-                   .dump());
+    emit(0, feature({{"type", "Point"}, {"coordinates", position(proj_, p.xy)}},
+                    {{"kind", "point"}, {"name", p.name}})
+                .dump());
   }
   for (const auto& e : sc.equipment) {
     std::vector<Vec2> route = e.route;
     if (e.pattern == activities::Pattern::loop) route.push_back(route.front());
-    emit(0, feature(line(proj_, route), {{"kind", "route"}, {"id", e.id}, {"body", "equipment"}, {"leg", 0}}).dump());
+    emit(0, feature(line(proj_, route),
+                    {{"kind", "route"}, {"id", e.id}, {"body", "equipment"}, {"leg", 0}})
+                .dump());
   }
   for (const auto& f : sc.fleets) {
     int leg = 0;
     for (const auto& step : f.cycle) {
       if (step.kind != activities::CycleStep::Kind::travel) continue;
-      emit(0, feature(line(proj_, step.route), {{"kind", "route"}, {"id", f.id}, {"body", "fleet"}, {"leg", leg++}})
-                     .dump());
+      emit(0, feature(line(proj_, step.route),
+                      {{"kind", "route"}, {"id", f.id}, {"body", "fleet"}, {"leg", leg++}})
+                  .dump());
     }
   }
 }
@@ -133,41 +144,44 @@ int GeojsonStream::layout(const std::vector<int>& present) {
   layouts_.emplace(key, id);
   std::vector<planning::Polygon> polys;
   for (int i : key) polys.push_back(sc_.site.obstacles[static_cast<std::size_t>(i)].polygon);
-  const planning::Roadmap rm =
-      planning::build_roadmap(sc_.site.boundary, polys, {sc_.planning.sample_spacing, sc_.planning.convexify});
+  const planning::Roadmap rm = planning::build_roadmap(
+      sc_.site.boundary, polys, {sc_.planning.sample_spacing, sc_.planning.convexify});
   const std::string ids = ids_of(sc_, key);
   for (const auto& e : rm.edges()) {
-    const std::vector<Vec2> seg{rm.vertices()[static_cast<std::size_t>(e.a)], rm.vertices()[static_cast<std::size_t>(e.b)]};
+    const std::vector<Vec2> seg{rm.vertices()[static_cast<std::size_t>(e.a)],
+                                rm.vertices()[static_cast<std::size_t>(e.b)]};
     emit(0, feature(line(proj_, seg), {{"kind", "roadmap"},
-                                           {"layout", id},
-                                           {"obstacles", ids},
-                                           {"a", e.a},
-                                           {"b", e.b},
-                                           {"length", cell(e.length)},
-                                           {"clearance", cell(e.clearance)}})
-                   .dump());
+                                       {"layout", id},
+                                       {"obstacles", ids},
+                                       {"a", e.a},
+                                       {"b", e.b},
+                                       {"length", cell(e.length)},
+                                       {"clearance", cell(e.clearance)}})
+                .dump());
   }
   return id;
 }
 
 void GeojsonStream::add(const activities::ReplicationResult& rep) {
-  if (mode_ == GeojsonMode::none || (mode_ == GeojsonMode::report && rep.replication != shown_)) return;
+  if (mode_ == GeojsonMode::none || (mode_ == GeojsonMode::report && rep.replication != shown_))
+    return;
   const int r = rep.replication;
   for (std::size_t e = 0; e < rep.epochs.size(); ++e) {
     const auto& ep = rep.epochs[e];
     const int lay = layout(ep.present);
     // The last epoch lasts to the end of the schedule, as report.html draws it.
-    const double end = e + 1 < rep.epochs.size() ? rep.epochs[e + 1].start : std::max(rep.makespan, ep.start);
+    const double end =
+        e + 1 < rep.epochs.size() ? rep.epochs[e + 1].start : std::max(rep.makespan, ep.start);
     for (int i : ep.present) {
       const auto& o = sc_.site.obstacles[static_cast<std::size_t>(i)];
       emit(0, feature(polygon(proj_, o.polygon), {{"kind", "obstacle"},
-                                                     {"id", o.id},
-                                                     {"replication", r},
-                                                     {"epoch", e},
-                                                     {"start", cell(ep.start)},
-                                                     {"end", cell(end)},
-                                                     {"layout", lay}})
-                     .dump());
+                                                  {"id", o.id},
+                                                  {"replication", r},
+                                                  {"epoch", e},
+                                                  {"start", cell(ep.start)},
+                                                  {"end", cell(end)},
+                                                  {"layout", lay}})
+                  .dump());
     }
   }
   for (std::size_t i = 0; i < rep.trips.size(); ++i) {
@@ -197,8 +211,9 @@ void GeojsonStream::add(const activities::ReplicationResult& rep) {
     // With a calendar, trips.csv's wall-clock columns too (null where its cell is empty).
     if (sc_.calendar) {
       p["depart_clock"] = sc_.calendar->wall_clock(t.depart);
-      p["arrive_clock"] = t.status != planning::PlanStatus::unreachable ? ordered_json(sc_.calendar->wall_clock(t.arrive))
-                                                                          : ordered_json(nullptr);
+      p["arrive_clock"] = t.status != planning::PlanStatus::unreachable
+                              ? ordered_json(sc_.calendar->wall_clock(t.arrive))
+                              : ordered_json(nullptr);
     }
     // The executed plan's knots (trajectories.csv): positions here, times beside.
     ordered_json geometry = nullptr;
@@ -211,7 +226,8 @@ void GeojsonStream::add(const activities::ReplicationResult& rep) {
         times.push_back(cell(k.t));
       }
       geometry = pts.size() >= 2 ? line(proj_, pts)
-                                 : ordered_json{{"type", "Point"}, {"coordinates", position(proj_, pts.front())}};
+                                 : ordered_json{{"type", "Point"},
+                                                {"coordinates", position(proj_, pts.front())}};
     }
     p["knot_times"] = std::move(times);
     emit(1, feature(std::move(geometry), std::move(p)).dump());
@@ -230,7 +246,8 @@ void GeojsonStream::add(const activities::ReplicationResult& rep) {
                    {"ttc", optional_cell(c.ttc)},
                    {"pet", optional_cell(c.pet)},
                    {"part", c.part}};
-    emit(2, feature({{"type", "Point"}, {"coordinates", position(proj_, c.at)}}, std::move(p)).dump());
+    emit(2,
+         feature({{"type", "Point"}, {"coordinates", position(proj_, c.at)}}, std::move(p)).dump());
   }
 }
 

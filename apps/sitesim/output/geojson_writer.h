@@ -31,7 +31,8 @@ class GeojsonStream {
  public:
   /// `shown`: the replication number (as in the CSVs' replication column)
   /// written in `report` mode. Throws std::runtime_error (files, PROJ).
-  GeojsonStream(const activities::Scenario& scenario, const std::string& dir, GeojsonMode mode, int shown);
+  GeojsonStream(const activities::Scenario& scenario, const std::string& dir, GeojsonMode mode,
+                int shown);
   /// One replication's features (replications in order; others than `shown` are skipped in report mode).
   void add(const activities::ReplicationResult& replication);
   /// Closes the collections and puts the files in place.
@@ -46,10 +47,11 @@ class GeojsonStream {
   GeojsonMode mode_;
   int shown_;
   SiteProjection proj_;
-  std::vector<Collection> files_;  ///< site, paths, conflicts
+  std::vector<Collection> files_;            ///< site, paths, conflicts
   std::map<std::vector<int>, int> layouts_;  ///< sorted obstacle indices -> layout number
 
-  void emit(std::size_t file, const std::string& json);  ///< one feature, comma-separated from the previous
+  void emit(std::size_t file,
+            const std::string& json);  ///< one feature, comma-separated from the previous
   int layout(const std::vector<int>& present);
 };
 

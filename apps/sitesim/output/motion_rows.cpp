@@ -28,7 +28,8 @@ void trajectory_rows(const activities::ReplicationResult& rep, StreamedFile& out
 }
 
 void equipment_rows(const activities::ReplicationResult& rep, StreamedFile& out) {
-  constexpr std::size_t kChunk = 1 << 16;  // handed on in small pieces: a month of knots is megabytes
+  constexpr std::size_t kChunk = 1
+                                 << 16;  // handed on in small pieces: a month of knots is megabytes
   std::string rows;
   for (const auto& b : rep.body_knots) {
     const std::string body = csv_cell(b.id);

@@ -10,7 +10,8 @@ double round_significant(double v) {
   if (v == 0.0 || !std::isfinite(v)) return v == 0.0 ? 0.0 : v;
   char buf[64];
   // d.dddddddddddddde+XX: 15 significant digits, correctly rounded.
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, kSignificantDigits - 1);
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific,
+                                 kSignificantDigits - 1);
   if (ec != std::errc()) return v;
   double r = 0.0;
   auto [p, rec] = std::from_chars(buf, end, r);
@@ -61,7 +62,8 @@ std::string format_fixed(double v, int decimals) {
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
   if (ec != std::errc()) return format_significant(v, 6);
   std::string out(buf, ptr);
-  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);  // -0.0
+  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos)
+    out.erase(0, 1);  // -0.0
   return out;
 }
 
@@ -72,7 +74,9 @@ std::string format_significant(double v, int digits) {
   return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
 }
 
-std::string format_optional(const std::optional<double>& v) { return v ? format_number(*v) : std::string(); }
+std::string format_optional(const std::optional<double>& v) {
+  return v ? format_number(*v) : std::string();
+}
 
 namespace {
 

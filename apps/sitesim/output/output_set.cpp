@@ -36,7 +36,8 @@ std::string absolute_dir(const std::string& dir) {
   if (p.filename().empty()) p = p.parent_path();
   std::error_code ec;
   if (fs::is_symlink(p, ec) && fs::is_directory(p, ec)) p = fs::canonical(p, ec);
-  if (p == p.root_path()) throw std::runtime_error("cannot write into " + dir + ": it is the root directory");
+  if (p == p.root_path())
+    throw std::runtime_error("cannot write into " + dir + ": it is the root directory");
   return p.string();
 }
 
@@ -64,17 +65,20 @@ bool staging_name(const std::string& name, const std::string& base) {
 // A real directory (not a link) holding the marker as a regular file.
 bool marked(const fs::path& dir) {
   std::error_code ec;
-  return fs::is_directory(fs::symlink_status(dir, ec)) && fs::is_regular_file(fs::symlink_status(dir / kMarker, ec));
+  return fs::is_directory(fs::symlink_status(dir, ec)) &&
+         fs::is_regular_file(fs::symlink_status(dir / kMarker, ec));
 }
 
 // Best effort: the set-aside old set is about to be removed anyway.
 void mark_quietly(const std::string& dir) {
-  const int fd = ::open((dir + "/" + kMarker).c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0600);
+  const int fd =
+      ::open((dir + "/" + kMarker).c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0600);
   if (fd >= 0) ::close(fd);
 }
 
 void mark(const std::string& dir, const std::string& user_dir) {
-  const int fd = ::open((dir + "/" + kMarker).c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+  const int fd = ::open((dir + "/" + kMarker).c_str(),
+                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
   if (fd < 0) throw_os_error(user_dir, errno);
   ::close(fd);
 }
@@ -112,15 +116,20 @@ class BlockTermination {
 std::string make_temp_dir(const std::string& pattern, const std::string& user_dir) {
   std::string name = pattern;
   if (::mkdtemp(name.data()) == nullptr)
-    throw std::runtime_error("cannot write " + user_dir + ": cannot create a directory beside it: " + os_reason(errno));
+    throw std::runtime_error("cannot write " + user_dir +
+                             ": cannot create a directory beside it: " + os_reason(errno));
   return name;
 }
 
 }  // namespace
 
-OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std::vector<std::string> carried)
-    : user_dir_(dir), dir_(absolute_dir(dir)),
-      lock_path_((fs::path(dir_).parent_path() / ("." + fs::path(dir_).filename().string() + ".sitesim-lock")).string()),
+OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned,
+                     std::vector<std::string> carried)
+    : user_dir_(dir),
+      dir_(absolute_dir(dir)),
+      lock_path_((fs::path(dir_).parent_path() /
+                  ("." + fs::path(dir_).filename().string() + ".sitesim-lock"))
+                     .string()),
       owned_(std::move(owned)),
       carried_(std::move(carried)) {
   std::error_code ec;
@@ -140,7 +149,8 @@ OutputSet::OutputSet(const std::string& dir, std::vector<std::string> owned, std
     name_staging(staging_, user_dir_);
     // mkdtemp makes 0700: give the set the old DIR's permissions, or the usual ones.
     struct stat st {};
-    const mode_t mode = ::stat(dir_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0777 & ~process_umask());
+    const mode_t mode =
+        ::stat(dir_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0777 & ~process_umask());
     ::chmod(staging_.c_str(), mode);
   } catch (...) {
     std::error_code ignored;
@@ -165,30 +175,35 @@ void OutputSet::write(const std::string& name, const std::string& content) const
 // unlinking it would let a process that has just opened the old inode and a
 // newcomer that creates a new one both hold "the" lock.
 void OutputSet::lock() {
-  const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_NONBLOCK | O_CLOEXEC | O_NOFOLLOW | O_NOCTTY,
-                        0666 & ~process_umask());
+  const int fd =
+      ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_NONBLOCK | O_CLOEXEC | O_NOFOLLOW | O_NOCTTY,
+             0666 & ~process_umask());
   if (fd < 0) {
     const int error = errno;
     const bool denied = error == EACCES || error == EPERM || error == EROFS;
-    throw std::runtime_error("cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(error) +
-                             (denied ? " (the lock and the staging directory live beside DIR: its parent must be "
-                                       "writable)"
-                                     : ""));
+    throw std::runtime_error(
+        "cannot write " + user_dir_ + ": cannot create " + lock_path_ + ": " + os_reason(error) +
+        (denied ? " (the lock and the staging directory live beside DIR: its parent must be "
+                  "writable)"
+                : ""));
   }
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    throw std::runtime_error("cannot write " + user_dir_ + ": its lock " + lock_path_ + " is not a regular file");
+    throw std::runtime_error("cannot write " + user_dir_ + ": its lock " + lock_path_ +
+                             " is not a regular file");
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     ::close(fd);
     if (error == EWOULDBLOCK)
-      throw std::runtime_error(user_dir_ + " is being written by another sitesim process (it holds " + lock_path_ +
-                               "); wait for it to finish or choose another output directory");
+      throw std::runtime_error(
+          user_dir_ + " is being written by another sitesim process (it holds " + lock_path_ +
+          "); wait for it to finish or choose another output directory");
     // A file system without flock: go on without the guard, but say so.
-    std::cerr << "sitesim: warning: cannot lock " << console_text(lock_path_) << " (" << os_reason(error)
-              << "); a concurrent run into " << console_text(user_dir_) << " would not be detected\n";
+    std::cerr << "sitesim: warning: cannot lock " << console_text(lock_path_) << " ("
+              << os_reason(error) << "); a concurrent run into " << console_text(user_dir_)
+              << " would not be detected\n";
     return;
   }
   lock_fd_ = fd;
@@ -198,7 +213,8 @@ void OutputSet::refuse_non_directory() const {
   std::error_code ec;
   const auto st = fs::symlink_status(dir_, ec);
   if (fs::exists(st) && !fs::is_directory(st))
-    throw std::runtime_error("cannot write into " + user_dir_ + ": it exists and is not a directory");
+    throw std::runtime_error("cannot write into " + user_dir_ +
+                             ": it exists and is not a directory");
 }
 
 // Replacing DIR removes what it held: only what this command writes may be there.
@@ -212,10 +228,11 @@ void OutputSet::check_existing(bool again) const {
     if (in(carried_, name) || own_leftover(owned_, name)) continue;
     const bool dir_entry = e.is_directory() && !e.is_symlink();
     if (in(owned_, name) && (dir_entry || (e.is_regular_file() && !e.is_symlink()))) continue;
-    throw std::runtime_error("cannot write into " + user_dir_ + ": it holds '" + name +
-                             (again ? "' (added during the run; the new outputs were discarded)" : "'") +
-                             ", which this command does not write (outputs replace the whole directory); "
-                             "choose a new or empty directory");
+    throw std::runtime_error(
+        "cannot write into " + user_dir_ + ": it holds '" + name +
+        (again ? "' (added during the run; the new outputs were discarded)" : "'") +
+        ", which this command does not write (outputs replace the whole directory); "
+        "choose a new or empty directory");
   }
 }
 
@@ -241,8 +258,8 @@ void OutputSet::carry_over() const {
     try {
       link_tree(from, fs::path(staging_) / name);
     } catch (const fs::filesystem_error& e) {
-      throw std::runtime_error("cannot write " + user_dir_ + ": cannot keep " + from.string() + ": " +
-                               os_reason(e.code().value()));
+      throw std::runtime_error("cannot write " + user_dir_ + ": cannot keep " + from.string() +
+                               ": " + os_reason(e.code().value()));
     }
   }
 }
@@ -273,7 +290,8 @@ void OutputSet::swap_in(Swap how) {
       ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
     mark_quietly(staging_);  // now the old set
     fs::remove_all(staging_, ignored);
-  } else if (!fs::exists(fs::symlink_status(dir_, ignored)) && ::rename(staging_.c_str(), dir_.c_str()) == 0) {
+  } else if (!fs::exists(fs::symlink_status(dir_, ignored)) &&
+             ::rename(staging_.c_str(), dir_.c_str()) == 0) {
     // no old set
   } else {
     const std::string old = make_temp_dir(dir_ + ".old-XXXXXX", user_dir_);

@@ -24,7 +24,8 @@ class OutputSet {
   /// naming `dir` (another process holds the lock, a foreign entry in DIR, an
   /// OS error with its reason). One set at a time per process: the signal
   /// cleanup names one staging directory.
-  OutputSet(const std::string& dir, std::vector<std::string> owned, std::vector<std::string> carried = {});
+  OutputSet(const std::string& dir, std::vector<std::string> owned,
+            std::vector<std::string> carried = {});
   ~OutputSet();  ///< removes the staging directory unless committed; releases the lock
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;

@@ -24,7 +24,8 @@ using nlohmann::ordered_json;
 
 // Replications a result stands for: streamed results hold none of them.
 std::size_t replication_count(const RunResult& r) {
-  return std::max(r.replications.size(), static_cast<std::size_t>(std::max(0, r.replication_count)));
+  return std::max(r.replications.size(),
+                  static_cast<std::size_t>(std::max(0, r.replication_count)));
 }
 
 // summary.json's numbers: the output policy of number_format.h.
@@ -79,13 +80,14 @@ std::vector<std::string> headline_metrics() {
 std::size_t cut_count(const RunResult& r) {
   const auto s = present(r, "finished_fraction");
   if (!s) return r.finished ? 0 : 1;
-  return static_cast<std::size_t>(std::llround((1.0 - s->mean) * static_cast<double>(replication_count(r))));
+  return static_cast<std::size_t>(
+      std::llround((1.0 - s->mean) * static_cast<double>(replication_count(r))));
 }
 
 // The columns of each file (docs/cli.md, "Output file schemas"); every row
 // names its cells in this order (csv_table.h).
-const CsvTable kConflicts(
-    {"replication", "trip", "worker", "body", "kind", "begin", "end", "min_separation", "x", "y", "ttc", "pet", "part"});
+const CsvTable kConflicts({"replication", "trip", "worker", "body", "kind", "begin", "end",
+                           "min_separation", "x", "y", "ttc", "pet", "part"});
 const CsvTable kEpochs({"replication", "epoch", "start", "obstacles"});
 const CsvTable kEvents({"replication", "time", "priority", "seq", "label"});
 
@@ -98,21 +100,25 @@ std::vector<std::string> with_clock(std::vector<std::string> columns, bool calen
 }
 
 CsvTable activities_table(const activities::Scenario& sc) {
-  return CsvTable(with_clock({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"},
-                             sc.calendar.has_value(), {"start_clock", "finish_clock"}));
+  return CsvTable(
+      with_clock({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"},
+                 sc.calendar.has_value(), {"start_clock", "finish_clock"}));
 }
 
 CsvTable trips_table(const activities::Scenario& sc) {
-  return CsvTable(with_clock({"replication", "trip", "worker", "source", "activity", "epoch", "depart", "status",
-                              "reason", "length", "arrive", "wait", "naive_arrive", "alternatives", "naive_conflicts",
-                              "residual_conflicts", "exposure", "min_clearance", "shortest_length", "shortest_arrive",
-                              "detour"},
-                             sc.calendar.has_value(), {"depart_clock", "arrive_clock"}));
+  return CsvTable(
+      with_clock({"replication",  "trip",          "worker",          "source",
+                  "activity",     "epoch",         "depart",          "status",
+                  "reason",       "length",        "arrive",          "wait",
+                  "naive_arrive", "alternatives",  "naive_conflicts", "residual_conflicts",
+                  "exposure",     "min_clearance", "shortest_length", "shortest_arrive",
+                  "detour"},
+                 sc.calendar.has_value(), {"depart_clock", "arrive_clock"}));
 }
 
 CsvTable stations_table(const activities::Scenario& sc) {
-  return CsvTable(with_clock({"replication", "station", "worker", "source", "activity", "shape", "x", "y", "from", "until",
-                              "conflicts", "exposure", "min_separation"},
+  return CsvTable(with_clock({"replication", "station", "worker", "source", "activity", "shape",
+                              "x", "y", "from", "until", "conflicts", "exposure", "min_separation"},
                              sc.calendar.has_value(), {"from_clock", "until_clock"}));
 }
 
@@ -121,8 +127,8 @@ std::string clock_cell(const activities::Scenario& sc, bool known, double t) {
 }
 
 // A start or finish the horizon came before is an empty cell, not 0.
-void activity_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep,
-                   std::string& out) {
+void activity_rows(const activities::Scenario& sc, const CsvTable& table,
+                   const ReplicationResult& rep, std::string& out) {
   for (const auto& a : rep.activities) {
     CsvTable::Row row = table.row(out);
     row.integer("replication", rep.replication)
@@ -133,12 +139,14 @@ void activity_rows(const activities::Scenario& sc, const CsvTable& table, const 
         .boolean("finished", a.finished)
         .number("down_time", a.down_time);
     if (sc.calendar)
-      row.text("start_clock", clock_cell(sc, a.started, a.start)).text("finish_clock", clock_cell(sc, a.finished, a.finish));
+      row.text("start_clock", clock_cell(sc, a.started, a.start))
+          .text("finish_clock", clock_cell(sc, a.finished, a.finish));
     row.end();
   }
 }
 
-void trip_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep, std::string& out) {
+void trip_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep,
+               std::string& out) {
   for (const auto& t : rep.trips) {
     CsvTable::Row row = table.row(out);
     row.integer("replication", rep.replication)
@@ -164,13 +172,15 @@ void trip_rows(const activities::Scenario& sc, const CsvTable& table, const Repl
         .number("detour", t.detour);
     if (sc.calendar)
       row.text("depart_clock", clock_cell(sc, true, t.depart))
-          .text("arrive_clock", clock_cell(sc, t.status != planning::PlanStatus::unreachable, t.arrive));
+          .text("arrive_clock",
+                clock_cell(sc, t.status != planning::PlanStatus::unreachable, t.arrive));
     row.end();
   }
 }
 
 // Stationary work: its row in stations.csv.
-void station_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep, std::string& out) {
+void station_rows(const activities::Scenario& sc, const CsvTable& table,
+                  const ReplicationResult& rep, std::string& out) {
   for (const auto& s : rep.stations) {
     CsvTable::Row row = table.row(out);
     row.integer("replication", rep.replication)
@@ -186,7 +196,9 @@ void station_rows(const activities::Scenario& sc, const CsvTable& table, const R
         .integer("conflicts", s.conflicts)
         .number("exposure", s.exposure)
         .optional("min_separation", s.min_separation);
-    if (sc.calendar) row.text("from_clock", clock_cell(sc, true, s.from)).text("until_clock", clock_cell(sc, true, s.until));
+    if (sc.calendar)
+      row.text("from_clock", clock_cell(sc, true, s.from))
+          .text("until_clock", clock_cell(sc, true, s.until));
     row.end();
   }
 }
@@ -218,7 +230,8 @@ void conflict_rows(const ReplicationResult& rep, std::string& out) {
 void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
   for (std::size_t e = 0; e < rep.epochs.size(); ++e) {
     std::string ids;
-    for (int i : rep.epochs[e].present) ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
+    for (int i : rep.epochs[e].present)
+      ids += (ids.empty() ? "" : ";") + sc.site.obstacles[static_cast<std::size_t>(i)].id;
     kEpochs.row(out)
         .integer("replication", rep.replication)
         .integer("epoch", static_cast<std::int64_t>(e))
@@ -258,7 +271,8 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
   for (const activities::MetricGroup& g : activities::metric_groups()) {
     const auto entities = activities::metric_entities(sc, g.scope);
     if (g.omit_when_empty && entities.empty()) continue;
-    ordered_json group = g.scope == activities::MetricScope::run ? ordered_json() : ordered_json::object();
+    ordered_json group =
+        g.scope == activities::MetricScope::run ? ordered_json() : ordered_json::object();
     for (const activities::MetricEntity& e : entities) {
       ordered_json entity;
       ordered_json& into = g.scope == activities::MetricScope::run ? group : entity;
@@ -336,7 +350,8 @@ std::string summary_table(const RunResult& r) {
     auto it = r.metrics.find(key);
     if (it == r.metrics.end() || (!cut && std::string(key) == "finished_fraction")) continue;
     // A cut run's makespan is over the finished replications ("-": none finished).
-    const std::string name = cut && std::string(key) == "makespan" ? "makespan (finished only)" : key;
+    const std::string name =
+        cut && std::string(key) == "makespan" ? "makespan (finished only)" : key;
     out << std::left << std::setw(28) << name << std::right << std::setw(14);
     if (it->second.n == 0) {
       out << "-\n";
@@ -345,7 +360,8 @@ std::string summary_table(const RunResult& r) {
     out << format_significant(it->second.mean, 6);
     if (many)
       out << std::setw(28)
-          << "[" + format_significant(it->second.lo, 6) + ", " + format_significant(it->second.hi, 6) + "]";
+          << "[" + format_significant(it->second.lo, 6) + ", " +
+                 format_significant(it->second.hi, 6) + "]";
     out << "\n";
   }
   return out.str();
@@ -355,10 +371,13 @@ std::string horizon_cut_warning(const activities::Scenario& sc, const RunResult&
   const std::size_t cut = cut_count(r), n = replication_count(r);
   if (cut == 0) return "";
   std::ostringstream out;
-  out << "warning: run.horizon (" << format_significant(sc.run.horizon, 6) << " s) cut the schedule short in " << cut
-      << " of " << n << " replication(s): unfinished activities have no finish (summary.json null, activities.csv "
-      << "empty cell), the makespan is over the finished replications only (null when none finished), fleet and "
-         "resource figures cover the time up to the horizon; raise run.horizon to see the whole schedule\n";
+  out << "warning: run.horizon (" << format_significant(sc.run.horizon, 6)
+      << " s) cut the schedule short in " << cut << " of " << n
+      << " replication(s): unfinished activities have no finish (summary.json null, activities.csv "
+      << "empty cell), the makespan is over the finished replications only (null when none "
+         "finished), fleet and "
+         "resource figures cover the time up to the horizon; raise run.horizon to see the whole "
+         "schedule\n";
   return out.str();
 }
 
@@ -366,9 +385,11 @@ std::string past_horizon_warning(const activities::Scenario& sc, const RunResult
   auto it = r.metrics.find("trips.past_horizon");
   if (it == r.metrics.end() || it->second.mean <= 0.0) return "";
   std::ostringstream out;
-  out << "warning: " << format_significant(it->second.mean * static_cast<double>(replication_count(r)), 6)
+  out << "warning: "
+      << format_significant(it->second.mean * static_cast<double>(replication_count(r)), 6)
       << " trip(s) end after the run's horizon (" << format_significant(sc.run.horizon, 6)
-      << " s); motion past it is not known, so conflicts there are not counted (trips.csv reason past_horizon, "
+      << " s); motion past it is not known, so conflicts there are not counted (trips.csv reason "
+         "past_horizon, "
          "summary.json trips.past_horizon): raise run.horizon to cover them\n";
   return out.str();
 }

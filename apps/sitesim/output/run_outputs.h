@@ -16,8 +16,8 @@ namespace sitesim::cli {
 
 /// summary.json's content: means over replications; with several
 /// replications a sibling `<key>_ci95` gives each figure's 95% CI.
-nlohmann::ordered_json summary_json(const activities::Scenario& scenario, const activities::RunResult& result);
-
+nlohmann::ordered_json summary_json(const activities::Scenario& scenario,
+                                    const activities::RunResult& result);
 
 /// The run's CSVs (activities, trips, conflicts, epochs, stations, with
 /// `trace` events, then trajectories and equipment) written under `dir` row by row as replications arrive, so a run
@@ -42,10 +42,12 @@ class RunOutputStream {
 };
 
 /// A warning line when some trips end after the horizon (trips.past_horizon > 0), else "".
-std::string past_horizon_warning(const activities::Scenario& scenario, const activities::RunResult& result);
+std::string past_horizon_warning(const activities::Scenario& scenario,
+                                 const activities::RunResult& result);
 
 /// A warning line when run.horizon cut the schedule of some replication short, else "".
-std::string horizon_cut_warning(const activities::Scenario& scenario, const activities::RunResult& result);
+std::string horizon_cut_warning(const activities::Scenario& scenario,
+                                const activities::RunResult& result);
 
 /// The short summary table printed on stdout.
 std::string summary_table(const activities::RunResult& result);

@@ -74,7 +74,8 @@ void install_once() {
   static const bool installed = [] {
     for (int sig : kSignals) {
       struct sigaction old {};
-      if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup etc.
+      if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN)
+        continue;  // nohup etc.
       struct sigaction sa {};
       sa.sa_handler = on_signal;
       sigemptyset(&sa.sa_mask);
@@ -87,7 +88,8 @@ void install_once() {
 }
 
 void copy_path(char* dst, const std::string& src) {
-  const std::size_t n = src.size() < kPathMax - 1 ? src.size() : 0;  // too long: not removed by a signal
+  const std::size_t n =
+      src.size() < kPathMax - 1 ? src.size() : 0;  // too long: not removed by a signal
   std::memcpy(dst, src.data(), n);
   dst[n] = '\0';
 }

@@ -7,7 +7,8 @@ constexpr std::size_t kBlock = 1 << 20;
 
 }  // namespace
 
-StreamedFile::StreamedFile(std::string path, const std::string& header) : file_(std::move(path)), buffer_(header) {}
+StreamedFile::StreamedFile(std::string path, const std::string& header)
+    : file_(std::move(path)), buffer_(header) {}
 
 void StreamedFile::write(const std::string& bytes) {
   buffer_ += bytes;

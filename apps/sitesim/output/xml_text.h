@@ -12,13 +12,20 @@ inline std::string xml_escape(const std::string& text) {
   out.reserve(text.size());
   for (char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else if (c == '\'') out += "&#39;";
-    else if (c < 0x20 && c != '\n' && c != '\t' && c != '\r') continue;
-    else out += ch;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else if (c == '\'')
+      out += "&#39;";
+    else if (c < 0x20 && c != '\n' && c != '\t' && c != '\r')
+      continue;
+    else
+      out += ch;
   }
   return out;
 }

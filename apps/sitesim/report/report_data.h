@@ -26,7 +26,8 @@ inline double quantize(double v, int decimals = 2) {
 nlohmann::ordered_json points_json(const std::vector<planning::Vec2>& pts);
 
 /// Site, routes, epochs with their layouts' roadmaps, activities (static parts).
-nlohmann::ordered_json layout_data(const activities::Scenario& scenario, const activities::ReplicationResult& rep,
+nlohmann::ordered_json layout_data(const activities::Scenario& scenario,
+                                   const activities::ReplicationResult& rep,
                                    const ReportOptions& options);
 
 /// Trips (selected), bodies (windowed, decimated), conflicts, per-worker waits,
@@ -38,8 +39,10 @@ void replay_data(const activities::Scenario& scenario, const activities::Replica
 /// shapes and motion knots [t, angle in degrees, hook radius, loaded, ...]
 /// over the replay windows. Marks each part's entry of `bodies` (the
 /// "bodies" array, in rep.bodies order) with its machine and part.
-nlohmann::ordered_json machines_json(const activities::Scenario& scenario, const activities::ReplicationResult& rep,
-                                     const std::vector<Window>& windows, nlohmann::ordered_json& bodies);
+nlohmann::ordered_json machines_json(const activities::Scenario& scenario,
+                                     const activities::ReplicationResult& rep,
+                                     const std::vector<Window>& windows,
+                                     nlohmann::ordered_json& bodies);
 
 /// The diagonal of the site boundary's bounding box (length units, >= 0).
 double site_diagonal(const activities::Scenario& scenario);

@@ -14,12 +14,16 @@ namespace {
 using nlohmann::ordered_json;
 
 ordered_json site_json(const activities::Scenario& sc, double tol) {
-  const auto outline = [&](const planning::Polygon& p) { return points_json(thin_outline(p, tol, kMaxOutlineVertices)); };
+  const auto outline = [&](const planning::Polygon& p) {
+    return points_json(thin_outline(p, tol, kMaxOutlineVertices));
+  };
   ordered_json obstacles = ordered_json::array();
   for (const auto& o : sc.site.obstacles)
-    obstacles.push_back({{"id", o.id}, {"polygon", outline(o.polygon)}, {"initially", o.initially_present}});
+    obstacles.push_back(
+        {{"id", o.id}, {"polygon", outline(o.polygon)}, {"initially", o.initially_present}});
   ordered_json points = ordered_json::array();
-  for (const auto& p : sc.site.points) points.push_back({{"name", p.name}, {"xy", points_json({p.xy})[0]}});
+  for (const auto& p : sc.site.points)
+    points.push_back({{"name", p.name}, {"xy", points_json({p.xy})[0]}});
   return {{"boundary", outline(sc.site.boundary)}, {"obstacles", obstacles}, {"points", points}};
 }
 
@@ -33,20 +37,25 @@ std::size_t obstacle_vertices(const activities::Scenario& sc, const std::vector<
 ordered_json routes_json(const activities::Scenario& sc) {
   ordered_json out = ordered_json::array();
   for (const auto& e : sc.equipment)
-    out.push_back({{"id", e.id}, {"kind", "equipment"}, {"closed", e.pattern == activities::Pattern::loop},
+    out.push_back({{"id", e.id},
+                   {"kind", "equipment"},
+                   {"closed", e.pattern == activities::Pattern::loop},
                    {"points", points_json(e.route)}});
   for (const auto& f : sc.fleets)
     for (const auto& step : f.cycle)
       if (step.kind == activities::CycleStep::Kind::travel)
-        out.push_back({{"id", f.id}, {"kind", "fleet"}, {"closed", false}, {"points", points_json(step.route)}});
+        out.push_back({{"id", f.id},
+                       {"kind", "fleet"},
+                       {"closed", false},
+                       {"points", points_json(step.route)}});
   return out;
 }
 
 ordered_json roadmap_json(const activities::Scenario& sc, const std::vector<int>& present) {
   std::vector<planning::Polygon> polys;
   for (int i : present) polys.push_back(sc.site.obstacles[static_cast<std::size_t>(i)].polygon);
-  const planning::Roadmap rm =
-      planning::build_roadmap(sc.site.boundary, polys, {sc.planning.sample_spacing, sc.planning.convexify});
+  const planning::Roadmap rm = planning::build_roadmap(
+      sc.site.boundary, polys, {sc.planning.sample_spacing, sc.planning.convexify});
   ordered_json edges = ordered_json::array();
   for (const auto& e : rm.edges()) edges.push_back({e.a, e.b, quantize(e.clearance)});
   return {{"vertices", points_json(rm.vertices())}, {"edges", edges}};
@@ -55,8 +64,12 @@ ordered_json roadmap_json(const activities::Scenario& sc, const std::vector<int>
 ordered_json activities_json(const activities::ReplicationResult& rep) {
   ordered_json out = ordered_json::array();
   for (const auto& a : rep.activities) {
-    out.push_back({{"id", a.id}, {"start", quantize(a.start)}, {"finish", quantize(a.finish)},
-                   {"started", a.started}, {"finished", a.finished}, {"cycles", a.cycles}});
+    out.push_back({{"id", a.id},
+                   {"start", quantize(a.start)},
+                   {"finish", quantize(a.finish)},
+                   {"started", a.started},
+                   {"finished", a.finished},
+                   {"cycles", a.cycles}});
     // Only activities whose fleet broke down carry it: other reports keep their data.
     if (a.down_time > 0.0) out.back()["down_time"] = quantize(a.down_time);
   }
@@ -94,17 +107,23 @@ ordered_json layout_data(const activities::Scenario& sc, const activities::Repli
     if (it == index.end()) {
       const int id = static_cast<int>(layouts.size());
       it = index.emplace(key, id).first;
-      const bool drawn = layouts.size() < opt.max_layouts && obstacle_vertices(sc, key) <= kMaxRoadmapObstacleVertices;
+      const bool drawn = layouts.size() < opt.max_layouts &&
+                         obstacle_vertices(sc, key) <= kMaxRoadmapObstacleVertices;
       ordered_json lay = {{"present", key}, {"drawn", drawn}};
       if (drawn) lay["roadmap"] = roadmap_json(sc, key);
       layouts.push_back(std::move(lay));
     }
-    const double end = i + 1 < rep.epochs.size() ? rep.epochs[i + 1].start : std::max(rep.makespan, ep.start);
-    epochs.push_back({{"start", quantize(ep.start)}, {"end", quantize(end)}, {"layout", it->second},
+    const double end =
+        i + 1 < rep.epochs.size() ? rep.epochs[i + 1].start : std::max(rep.makespan, ep.start);
+    epochs.push_back({{"start", quantize(ep.start)},
+                      {"end", quantize(end)},
+                      {"layout", it->second},
                       {"present", key}});
   }
-  return {{"site", site_json(sc, opt.knot_tolerance * site_diagonal(sc))}, {"routes", routes_json(sc)},
-          {"layouts", layouts},        {"epochs", epochs},
+  return {{"site", site_json(sc, opt.knot_tolerance * site_diagonal(sc))},
+          {"routes", routes_json(sc)},
+          {"layouts", layouts},
+          {"epochs", epochs},
           {"activities", activities_json(rep)}};
 }
 

@@ -25,8 +25,9 @@ ordered_json machines_json(const activities::Scenario& sc, const activities::Rep
   for (std::size_t i = 0; i < rep.bodies.size(); ++i) {
     const planning::MovingBody& b = rep.bodies[i];
     if (!b.machine) continue;
-    const auto entry_of = std::find_if(sc.machines.begin(), sc.machines.end(),
-                                       [&](const activities::MachineEntry& e) { return e.id == b.id; });
+    const auto entry_of =
+        std::find_if(sc.machines.begin(), sc.machines.end(),
+                     [&](const activities::MachineEntry& e) { return e.id == b.id; });
     if (entry_of == sc.machines.end()) continue;  // every machine body comes from an entry
     const activities::MachineEntry& spec = *entry_of;
     std::size_t k = 0;
@@ -48,18 +49,23 @@ ordered_json machines_json(const activities::Scenario& sc, const activities::Rep
           knots.push_back(kn.loaded ? 1 : 0);
         }
       }
-      ordered_json entry = {{"id", b.id}, {"kind", spec.crane ? "crane" : "excavator"},
+      ordered_json entry = {{"id", b.id},
+                            {"kind", spec.crane ? "crane" : "excavator"},
                             {"pivot", {quantize(m.pivot().x()), quantize(m.pivot().y())}}};
       if (spec.crane) entry["jib"] = quantize(spec.tower.jib);
       entry["parts"] = ordered_json::array();
       entry["knots"] = knots;
       out.push_back(std::move(entry));
     }
-    const planning::MachinePartShape s =
-        spec.crane ? planning::part_shape(spec.tower, b.part) : planning::part_shape(spec.excavator, b.part);
-    out[k]["parts"].push_back({{"part", planning::part_name(b.part)}, {"body", i},
-                               {"offset", quantize(s.offset)}, {"ha", quantize(s.ha)}, {"hb", quantize(s.hb)},
-                               {"radius", quantize(s.radius)}, {"on_hook", s.on_hook ? 1 : 0}});
+    const planning::MachinePartShape s = spec.crane ? planning::part_shape(spec.tower, b.part)
+                                                    : planning::part_shape(spec.excavator, b.part);
+    out[k]["parts"].push_back({{"part", planning::part_name(b.part)},
+                               {"body", i},
+                               {"offset", quantize(s.offset)},
+                               {"ha", quantize(s.ha)},
+                               {"hb", quantize(s.hb)},
+                               {"radius", quantize(s.radius)},
+                               {"on_hook", s.on_hook ? 1 : 0}});
     bodies[i]["machine"] = k;
     bodies[i]["part"] = planning::part_name(b.part);
   }

@@ -18,8 +18,8 @@ using nlohmann::ordered_json;
 
 double trip_end(const TripRecord& t) { return std::max({t.depart, t.arrive, t.naive_arrive}); }
 
-std::vector<Window> trip_windows(const ReplicationResult& rep, const std::vector<std::size_t>& chosen,
-                                 double pad) {
+std::vector<Window> trip_windows(const ReplicationResult& rep,
+                                 const std::vector<std::size_t>& chosen, double pad) {
   std::vector<Window> ws;
   for (std::size_t i : chosen) {
     const TripRecord& t = rep.trips[i];
@@ -30,8 +30,8 @@ std::vector<Window> trip_windows(const ReplicationResult& rep, const std::vector
   return merge_windows(std::move(ws));
 }
 
-ordered_json regions_json(const activities::Scenario& sc, const ReplicationResult& rep, const TripRecord& t,
-                          const ReportOptions& opt) {
+ordered_json regions_json(const activities::Scenario& sc, const ReplicationResult& rep,
+                          const TripRecord& t, const ReportOptions& opt) {
   const activities::Worker* w = sc.worker(t.worker);
   StQuery q;
   q.worker_radius = w ? w->radius : 0.5;
@@ -70,17 +70,28 @@ ordered_json trip_json(const activities::Scenario& sc, const ReplicationResult& 
   const TripRecord& t = rep.trips[i];
   ordered_json plan = ordered_json::array();
   for (const auto& p : t.plan)
-    plan.push_back({p.action == planning::PlanAction::stop ? 1 : 0, quantize(p.t0), quantize(p.t1), quantize(p.s0), quantize(p.s1)});
-  return {{"index", t.index},       {"worker", t.worker},
-          {"source", t.source},     {"activity", t.activity},
-          {"epoch", t.epoch},       {"depart", quantize(t.depart)},
-          {"arrive", quantize(t.arrive)}, {"naive_arrive", quantize(t.naive_arrive)},
-          {"status", activities::to_string(t.status)}, {"reason", t.reason},
-          {"length", quantize(t.length)}, {"wait", quantize(t.wait)},
-          {"naive_conflicts", t.naive_conflicts}, {"residual_conflicts", t.residual_conflicts},
-          {"exposure", quantize(t.exposure)}, {"min_clearance", quantize(t.min_clearance)},
+    plan.push_back({p.action == planning::PlanAction::stop ? 1 : 0, quantize(p.t0), quantize(p.t1),
+                    quantize(p.s0), quantize(p.s1)});
+  return {{"index", t.index},
+          {"worker", t.worker},
+          {"source", t.source},
+          {"activity", t.activity},
+          {"epoch", t.epoch},
+          {"depart", quantize(t.depart)},
+          {"arrive", quantize(t.arrive)},
+          {"naive_arrive", quantize(t.naive_arrive)},
+          {"status", activities::to_string(t.status)},
+          {"reason", t.reason},
+          {"length", quantize(t.length)},
+          {"wait", quantize(t.wait)},
+          {"naive_conflicts", t.naive_conflicts},
+          {"residual_conflicts", t.residual_conflicts},
+          {"exposure", quantize(t.exposure)},
+          {"min_clearance", quantize(t.min_clearance)},
           {"alternatives", t.alternatives},
-          {"path", points_json(t.path)}, {"plan", plan}, {"trajectory", trajectory_json(rep, i)},
+          {"path", points_json(t.path)},
+          {"plan", plan},
+          {"trajectory", trajectory_json(rep, i)},
           {"st", t.path.size() >= 2 ? regions_json(sc, rep, t, opt) : ordered_json()}};
 }
 
@@ -101,7 +112,9 @@ ordered_json bodies_json(const activities::Scenario& sc, const ReplicationResult
       flat.push_back(quantize(k.p.x()));
       flat.push_back(quantize(k.p.y()));
     }
-    out.push_back({{"id", b.id}, {"radius", b.radius}, {"kind", scripted ? "equipment" : "fleet"},
+    out.push_back({{"id", b.id},
+                   {"radius", b.radius},
+                   {"kind", scripted ? "equipment" : "fleet"},
                    {"knots", flat}});
     // A box body: drawn as its rectangle turned to its heading (docs/report.md).
     if (b.box) out.back()["footprint"] = {b.box->length, b.box->width};
@@ -111,8 +124,10 @@ ordered_json bodies_json(const activities::Scenario& sc, const ReplicationResult
       ordered_json spans = ordered_json::array();
       for (std::size_t i = 0; i + 1 < ks.size(); ++i) {
         if (!ks[i].reverse || !(ks[i + 1].t > ks[i].t) || ks[i + 1].p == ks[i].p) continue;
-        if (!spans.empty() && spans.back().get<double>() == quantize(ks[i].t)) spans.back() = quantize(ks[i + 1].t);
-        else spans.push_back(quantize(ks[i].t)), spans.push_back(quantize(ks[i + 1].t));
+        if (!spans.empty() && spans.back().get<double>() == quantize(ks[i].t))
+          spans.back() = quantize(ks[i + 1].t);
+        else
+          spans.push_back(quantize(ks[i].t)), spans.push_back(quantize(ks[i + 1].t));
       }
       if (!spans.empty()) {
         out.back()["reversing"] = spans;
@@ -128,7 +143,8 @@ ordered_json bodies_json(const activities::Scenario& sc, const ReplicationResult
 ordered_json conflicts_json(const ReplicationResult& rep, const std::vector<char>& embedded_trip,
                             std::size_t cap) {
   std::map<std::string, int> body_index;
-  for (std::size_t i = 0; i < rep.bodies.size(); ++i) body_index.emplace(rep.bodies[i].id, static_cast<int>(i));
+  for (std::size_t i = 0; i < rep.bodies.size(); ++i)
+    body_index.emplace(rep.bodies[i].id, static_cast<int>(i));
   std::vector<const ConflictRecord*> order;
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& c : rep.conflicts) {
@@ -142,8 +158,9 @@ ordered_json conflicts_json(const ReplicationResult& rep, const std::vector<char
   ordered_json out = ordered_json::array();
   for (const ConflictRecord* c : order) {
     auto it = body_index.find(c->body);
-    out.push_back({c->trip, it == body_index.end() ? -1 : it->second, c->residual ? 1 : 0, quantize(c->begin),
-                   quantize(c->end), quantize(c->min_separation), quantize(c->at.x()), quantize(c->at.y())});
+    out.push_back({c->trip, it == body_index.end() ? -1 : it->second, c->residual ? 1 : 0,
+                   quantize(c->begin), quantize(c->end), quantize(c->min_separation),
+                   quantize(c->at.x()), quantize(c->at.y())});
   }
   return out;
 }
@@ -161,9 +178,15 @@ ordered_json workers_json(const activities::Scenario& sc, const ReplicationResul
       naive += t.naive_conflicts;
       residual += t.residual_conflicts;
     }
-    out.push_back({{"id", w.id}, {"radius", w.radius}, {"speed", w.speed}, {"trips", trips},
-                   {"total_wait", quantize(wait)}, {"mean_wait", quantize(trips ? wait / static_cast<double>(trips) : 0.0)},
-                   {"unreachable", unreachable}, {"naive_conflicts", naive}, {"residual_conflicts", residual}});
+    out.push_back({{"id", w.id},
+                   {"radius", w.radius},
+                   {"speed", w.speed},
+                   {"trips", trips},
+                   {"total_wait", quantize(wait)},
+                   {"mean_wait", quantize(trips ? wait / static_cast<double>(trips) : 0.0)},
+                   {"unreachable", unreachable},
+                   {"naive_conflicts", naive},
+                   {"residual_conflicts", residual}});
   }
   return out;
 }
@@ -175,7 +198,8 @@ ordered_json histogram_json(const ReplicationResult& rep, int bins) {
   const double width = span / bins;
   std::vector<std::int64_t> naive(static_cast<std::size_t>(bins), 0), residual = naive;
   for (const auto& c : rep.conflicts) {
-    const auto b = static_cast<std::size_t>(std::clamp(static_cast<int>(c.begin / width), 0, bins - 1));
+    const auto b =
+        static_cast<std::size_t>(std::clamp(static_cast<int>(c.begin / width), 0, bins - 1));
     ++(c.residual ? residual : naive)[b];
   }
   return {{"bin_width", quantize(width, 3)}, {"naive", naive}, {"residual", residual}};
@@ -183,9 +207,10 @@ ordered_json histogram_json(const ReplicationResult& rep, int bins) {
 
 }  // namespace
 
-void replay_data(const activities::Scenario& sc, const ReplicationResult& rep, const ReportOptions& opt,
-                 ordered_json& data) {
-  const std::vector<std::size_t> chosen = select_trips(rep.trips, std::max<std::size_t>(opt.max_trips, 1));
+void replay_data(const activities::Scenario& sc, const ReplicationResult& rep,
+                 const ReportOptions& opt, ordered_json& data) {
+  const std::vector<std::size_t> chosen =
+      select_trips(rep.trips, std::max<std::size_t>(opt.max_trips, 1));
   std::vector<char> embedded(rep.trips.size(), 0);
   ordered_json trips = ordered_json::array();
   for (std::size_t i : chosen) {
@@ -210,12 +235,18 @@ void replay_data(const activities::Scenario& sc, const ReplicationResult& rep, c
     replay_span += w.t1 - w.t0;
   }
   data["windows"] = ws;
-  data["thinning"] = {{"trips_total", rep.trips.size()},        {"trips_embedded", chosen.size()},
-                      {"max_trips", opt.max_trips},             {"window_pad", opt.window_pad},
-                      {"windows", windows.size()},              {"replay_seconds", quantize(replay_span)},
-                      {"knot_tolerance", quantize(tol, 4)},  {"knots_total", knots_in},
-                      {"knots_embedded", knots_out},            {"conflicts_total", rep.conflicts.size()},
-                      {"conflicts_embedded", data["conflicts"].size()}, {"max_region_pieces", opt.max_region_pieces}};
+  data["thinning"] = {{"trips_total", rep.trips.size()},
+                      {"trips_embedded", chosen.size()},
+                      {"max_trips", opt.max_trips},
+                      {"window_pad", opt.window_pad},
+                      {"windows", windows.size()},
+                      {"replay_seconds", quantize(replay_span)},
+                      {"knot_tolerance", quantize(tol, 4)},
+                      {"knots_total", knots_in},
+                      {"knots_embedded", knots_out},
+                      {"conflicts_total", rep.conflicts.size()},
+                      {"conflicts_embedded", data["conflicts"].size()},
+                      {"max_region_pieces", opt.max_region_pieces}};
 }
 
 }  // namespace sitesim::cli::report

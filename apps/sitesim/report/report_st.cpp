@@ -46,13 +46,15 @@ std::optional<RegionOutline> outline(const RegionPiece& p, const StQuery& q) {
 }  // namespace
 
 std::vector<RegionOutline> trip_region_outlines(const std::vector<planning::Vec2>& path,
-                                                const std::vector<MovingBody>& bodies, const StQuery& query) {
+                                                const std::vector<MovingBody>& bodies,
+                                                const StQuery& query) {
   std::vector<RegionOutline> out;
   const planning::WorkerPath wp(path);
   if (wp.segment_count() == 0 || !(query.t_min < query.t_max)) return out;
   std::vector<MovingBody> window;
   // The one window of body motion (trajectory_window.h).
-  for (const MovingBody& b : bodies) window.push_back(planning::window(b, query.t_min, query.t_max));
+  for (const MovingBody& b : bodies)
+    window.push_back(planning::window(b, query.t_min, query.t_max));
   const planning::RegionQuery rq{.worker_radius = query.worker_radius,
                                  .safety_buffer = query.safety_buffer,
                                  .worker_speed = query.worker_speed,
@@ -61,7 +63,8 @@ std::vector<RegionOutline> trip_region_outlines(const std::vector<planning::Vec2
   for (const RegionPiece& p : planning::forbidden_regions(wp, window, rq))
     if (auto o = outline(p, query)) out.push_back(std::move(*o));
   std::sort(out.begin(), out.end(), [](const RegionOutline& a, const RegionOutline& b) {
-    return std::tie(a.st.front()[1], a.body, a.st.front()[0]) < std::tie(b.st.front()[1], b.body, b.st.front()[0]);
+    return std::tie(a.st.front()[1], a.body, a.st.front()[0]) <
+           std::tie(b.st.front()[1], b.body, b.st.front()[0]);
   });
   if (out.size() > query.max_pieces) out.resize(query.max_pieces);
   return out;

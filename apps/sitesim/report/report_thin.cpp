@@ -23,7 +23,8 @@ double deviation(const Knot& a, const Knot& b, const Knot& k) {
 
 // The knot at t, with the reverse flag of the knot pair that holds t.
 Knot interpolate(const planning::Trajectory& tr, double t) {
-  auto it = std::upper_bound(tr.knots.begin(), tr.knots.end(), t, [](double x, const Knot& k) { return x < k.t; });
+  auto it = std::upper_bound(tr.knots.begin(), tr.knots.end(), t,
+                             [](double x, const Knot& k) { return x < k.t; });
   const bool reverse = it != tr.knots.begin() && it != tr.knots.end() && (it - 1)->reverse;
   return Knot{t, tr.position(t), reverse};
 }
@@ -31,8 +32,9 @@ Knot interpolate(const planning::Trajectory& tr, double t) {
 // Notable first: (residual, unavoidable, naive conflicts, wait) descending.
 bool more_notable(const activities::TripRecord& a, const activities::TripRecord& b) {
   const auto key = [](const activities::TripRecord& t) {
-    return std::make_tuple(t.residual_conflicts, t.status == planning::PlanStatus::unavoidable ? 1 : 0,
-                           t.naive_conflicts, t.wait);
+    return std::make_tuple(t.residual_conflicts,
+                           t.status == planning::PlanStatus::unavoidable ? 1 : 0, t.naive_conflicts,
+                           t.wait);
   };
   return key(a) > key(b);
 }
@@ -67,7 +69,8 @@ std::vector<Knot> decimate_knots(const std::vector<Knot>& knots, double toleranc
     const auto [a, b] = stack.back();
     stack.pop_back();
     if (b - a - 1 > budget) {
-      std::fill(keep.begin() + static_cast<std::ptrdiff_t>(a), keep.begin() + static_cast<std::ptrdiff_t>(b), 1);
+      std::fill(keep.begin() + static_cast<std::ptrdiff_t>(a),
+                keep.begin() + static_cast<std::ptrdiff_t>(b), 1);
       continue;
     }
     budget -= b - a - 1;
@@ -105,14 +108,15 @@ std::vector<Window> merge_windows(std::vector<Window> windows) {
   return out;
 }
 
-std::vector<Knot> replay_knots(const planning::Trajectory& trajectory, const std::vector<Window>& windows,
-                               double tolerance) {
+std::vector<Knot> replay_knots(const planning::Trajectory& trajectory,
+                               const std::vector<Window>& windows, double tolerance) {
   std::vector<Knot> out;
   const auto& ks = trajectory.knots;
   if (ks.empty()) return out;
   for (const Window& w : windows) {
     std::vector<Knot> part{interpolate(trajectory, w.t0)};
-    auto it = std::upper_bound(ks.begin(), ks.end(), w.t0, [](double t, const Knot& k) { return t < k.t; });
+    auto it = std::upper_bound(ks.begin(), ks.end(), w.t0,
+                               [](double t, const Knot& k) { return t < k.t; });
     for (; it != ks.end() && it->t < w.t1; ++it) part.push_back(*it);
     part.push_back(interpolate(trajectory, w.t1));
     const std::vector<Knot> thin = decimate_knots(part, tolerance);
@@ -121,7 +125,8 @@ std::vector<Knot> replay_knots(const planning::Trajectory& trajectory, const std
   return out;
 }
 
-planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance, std::size_t max_vertices) {
+planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance,
+                               std::size_t max_vertices) {
   const std::size_t n = poly.size();
   if (n <= 3) return poly;
   std::vector<std::size_t> prev(n), next(n);
@@ -159,7 +164,8 @@ planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance, 
   return out;
 }
 
-std::vector<std::size_t> select_trips(const std::vector<activities::TripRecord>& trips, std::size_t max_trips) {
+std::vector<std::size_t> select_trips(const std::vector<activities::TripRecord>& trips,
+                                      std::size_t max_trips) {
   std::vector<std::size_t> all(trips.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   if (trips.size() <= max_trips) return all;

@@ -29,7 +29,8 @@ inline constexpr std::size_t kDecimateWorkPerKnot = 64;
 /// piecewise linear with breakpoints among the original knots, so checking the
 /// deviation at the original knots bounds it everywhere. At a jump (equal
 /// times) the deviation is the distance to the jump's segment.
-std::vector<planning::Knot> decimate_knots(const std::vector<planning::Knot>& knots, double tolerance);
+std::vector<planning::Knot> decimate_knots(const std::vector<planning::Knot>& knots,
+                                           double tolerance);
 
 /// Sorts windows and merges the overlapping or touching ones.
 std::vector<Window> merge_windows(std::vector<Window> windows);
@@ -52,12 +53,14 @@ inline constexpr std::size_t kMaxRoadmapObstacleVertices = 20000;
 /// while that distance is at most `tolerance` (length units) or more than
 /// `max_vertices` remain; never fewer than 3. The result is a subsequence of
 /// `poly` (same order, same first vertex kept unless it was dropped).
-planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance, std::size_t max_vertices);
+planning::Polygon thin_outline(const planning::Polygon& poly, double tolerance,
+                               std::size_t max_vertices);
 
 /// The indices (into `trips`, ascending) of at most `max_trips` trips to embed:
 /// first the notable ones (residual conflicts, unavoidable, naive conflicts,
 /// then the longest waits; ties by departure order), up to half the cap,
 /// then the others evenly spread over the departure order.
-std::vector<std::size_t> select_trips(const std::vector<activities::TripRecord>& trips, std::size_t max_trips);
+std::vector<std::size_t> select_trips(const std::vector<activities::TripRecord>& trips,
+                                      std::size_t max_trips);
 
 }  // namespace sitesim::cli::report

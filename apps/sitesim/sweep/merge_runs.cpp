@@ -67,10 +67,10 @@ void check_same_metrics(const RunRecord& r, const std::string& origin, const Run
     if (!r.metrics.count(k)) missing += (missing.empty() ? "'" : ", '") + k + "'";
   for (const auto& [k, v] : r.metrics)
     if (!first.metrics.count(k)) extra += (extra.empty() ? "'" : ", '") + k + "'";
-  throw std::runtime_error("cannot merge: " + origin + " does not report the metrics of " + first_origin + " (" +
-                           (missing.empty() ? "" : "missing " + missing) +
-                           (missing.empty() || extra.empty() ? "" : "; ") + (extra.empty() ? "" : "extra " + extra) +
-                           ")");
+  throw std::runtime_error("cannot merge: " + origin + " does not report the metrics of " +
+                           first_origin + " (" + (missing.empty() ? "" : "missing " + missing) +
+                           (missing.empty() || extra.empty() ? "" : "; ") +
+                           (extra.empty() ? "" : "extra " + extra) + ")");
 }
 
 // The sweep the fingerprint describes: its size and every variant's values
@@ -80,11 +80,13 @@ SweepPlan plan_of(const SweepFingerprint& f, const std::string& origin) {
   try {
     SweepPlan plan = make_plan(f.sets, f.replications);
     if (plan.runs() != f.runs)
-      throw std::runtime_error(origin + ": the record says the sweep has " + std::to_string(f.runs) +
-                               " runs, but its --set specs and replications make " + std::to_string(plan.runs()));
+      throw std::runtime_error(
+          origin + ": the record says the sweep has " + std::to_string(f.runs) +
+          " runs, but its --set specs and replications make " + std::to_string(plan.runs()));
     return plan;
   } catch (const UsageError& e) {
-    throw std::runtime_error(origin + ": the record's sweep cannot be read (" + std::string(e.what()) + ")");
+    throw std::runtime_error(origin + ": the record's sweep cannot be read (" +
+                             std::string(e.what()) + ")");
   }
 }
 
@@ -92,9 +94,11 @@ SweepPlan plan_of(const SweepFingerprint& f, const std::string& origin) {
 void check_consistent(const RunRecord& r, const std::string& origin) {
   const auto reps = static_cast<std::size_t>(std::max(1, r.fingerprint.replications));
   if (r.index >= r.fingerprint.runs || r.variant != r.index / reps ||
-      r.replication != static_cast<int>(r.index % reps) || r.values.size() != r.fingerprint.sets.size())
-    throw std::runtime_error(origin + ": run " + std::to_string(r.index) + " does not fit its sweep (" +
-                             std::to_string(r.fingerprint.runs) + " runs, " + std::to_string(reps) + " replications)");
+      r.replication != static_cast<int>(r.index % reps) ||
+      r.values.size() != r.fingerprint.sets.size())
+    throw std::runtime_error(origin + ": run " + std::to_string(r.index) +
+                             " does not fit its sweep (" + std::to_string(r.fingerprint.runs) +
+                             " runs, " + std::to_string(reps) + " replications)");
 }
 
 }  // namespace
@@ -144,25 +148,28 @@ std::vector<RunRecord> collect_runs(const std::vector<std::string>& dirs) {
         first_record = r;
         first = r.fingerprint;
         plan = plan_of(first, origin);
-      } else if (auto why = fingerprint_mismatch(first, first_origin, r.fingerprint, origin); !why.empty()) {
+      } else if (auto why = fingerprint_mismatch(first, first_origin, r.fingerprint, origin);
+                 !why.empty()) {
         throw std::runtime_error("cannot merge: " + why);
       }
       check_same_metrics(r, origin, first_record, first_origin);
       if (r.values != plan.values_of(r.variant))
         throw std::runtime_error("cannot merge: " + origin + ": run " + std::to_string(r.index) +
-                                 " names swept values that are not those of its variant " + std::to_string(r.variant));
+                                 " names swept values that are not those of its variant " +
+                                 std::to_string(r.variant));
       auto [it, fresh] = by_index.try_emplace(r.index, r, origin);
       if (!fresh && to_json(it->second.first).dump() != to_json(r).dump())
-        throw std::runtime_error("cannot merge: run " + std::to_string(r.index) + " has different results in " +
-                                 it->second.second + " and " + origin);
+        throw std::runtime_error("cannot merge: run " + std::to_string(r.index) +
+                                 " has different results in " + it->second.second + " and " +
+                                 origin);
     }
   }
   std::vector<bool> have(first.runs, false);
   for (const auto& [i, rec] : by_index) have[i] = true;
   if (by_index.size() != first.runs)
-    throw std::runtime_error("cannot merge: " + std::to_string(first.runs - by_index.size()) + " of " +
-                             std::to_string(first.runs) + " runs are missing (run " + missing_list(have) +
-                             "); merge the directories of all shards");
+    throw std::runtime_error("cannot merge: " + std::to_string(first.runs - by_index.size()) +
+                             " of " + std::to_string(first.runs) + " runs are missing (run " +
+                             missing_list(have) + "); merge the directories of all shards");
   std::vector<RunRecord> out;
   for (auto& [i, rec] : by_index) out.push_back(std::move(rec.first));
   return out;

@@ -34,9 +34,13 @@ std::string value_words(const std::string& key, const std::string& v) {
 
 // "rises 5.1-fold (7.4 s to 37.7 s)", "falls by 40% (...)", "stays at 0".
 std::string change(double from, double to, const std::string& unit, int decimals) {
-  const std::string span = "(" + fixed(from, decimals) + unit + " to " + fixed(to, decimals) + unit + ")";
-  if (std::abs(to - from) <= 1e-9 * std::max(1.0, std::abs(from))) return "stays at " + fixed(from, decimals) + unit;
-  if (to > from) return from > 0.0 && to / from >= 1.5 ? "rises " + fixed(to / from, 1) + "-fold " + span : "rises " + span;
+  const std::string span =
+      "(" + fixed(from, decimals) + unit + " to " + fixed(to, decimals) + unit + ")";
+  if (std::abs(to - from) <= 1e-9 * std::max(1.0, std::abs(from)))
+    return "stays at " + fixed(from, decimals) + unit;
+  if (to > from)
+    return from > 0.0 && to / from >= 1.5 ? "rises " + fixed(to / from, 1) + "-fold " + span
+                                          : "rises " + span;
   return "falls by " + fixed(100.0 * (1.0 - to / from), 0) + "% " + span;
 }
 
@@ -65,26 +69,35 @@ std::string sweep_reading(const SweepTable& t) {
   const VariantRow& b = *rows.back();
   const double ma = *mean_of(a, "makespan"), mb = *mean_of(b, "makespan");
   const std::string& key = t.keys[0];
-  std::string s = "From " + (fleet_of(key).empty() ? key + " = " + a.values[0] : a.values[0]) + " to " +
-                  value_words(key, b.values[0]) + " the job is ";
-  s += mb <= ma ? fixed(100.0 * (1.0 - mb / ma), 0) + "% shorter" : fixed(100.0 * (mb / ma - 1.0), 0) + "% longer";
+  std::string s = "From " + (fleet_of(key).empty() ? key + " = " + a.values[0] : a.values[0]) +
+                  " to " + value_words(key, b.values[0]) + " the job is ";
+  s += mb <= ma ? fixed(100.0 * (1.0 - mb / ma), 0) + "% shorter"
+                : fixed(100.0 * (mb / ma - 1.0), 0) + "% longer";
   s += " (" + fixed(ma / 3600.0, 2) + " h to " + fixed(mb / 3600.0, 2) + " h)";
-  const struct { const char* metric; const char* words; const char* unit; int decimals; } safety[] = {
-      {"conflicts.exposure", "exposure in conflict", " s", 1},
-      {"conflicts.naive", "the count of naive conflicts", "", 1},
-      {"trips.mean_wait", "the mean wait per trip", " s", 2}};
+  const struct {
+    const char* metric;
+    const char* words;
+    const char* unit;
+    int decimals;
+  } safety[] = {{"conflicts.exposure", "exposure in conflict", " s", 1},
+                {"conflicts.naive", "the count of naive conflicts", "", 1},
+                {"trips.mean_wait", "the mean wait per trip", " s", 2}};
   std::string parts;
   for (const auto& m : safety) {
     const auto fa = mean_of(a, m.metric), fb = mean_of(b, m.metric);
-    if (fa && fb) parts += (parts.empty() ? "" : ", ") + std::string(m.words) + " " + change(*fa, *fb, m.unit, m.decimals);
+    if (fa && fb)
+      parts += (parts.empty() ? "" : ", ") + std::string(m.words) + " " +
+               change(*fa, *fb, m.unit, m.decimals);
   }
   if (!parts.empty()) s += ", while " + parts;
   return s + diminishing(t, rows) + ".";
 }
 
 std::string interval_legend() {
-  return "Points are means over the replications; bars are 95% intervals: exact Poisson for counts of conflicts, "
-         "Student-t clipped at 0 for times and exposure (intervals.csv names the method of every figure).";
+  return "Points are means over the replications; bars are 95% intervals: exact Poisson for counts "
+         "of conflicts, "
+         "Student-t clipped at 0 for times and exposure (intervals.csv names the method of every "
+         "figure).";
 }
 
 }  // namespace sitesim::cli

@@ -22,12 +22,14 @@ std::string joined(const std::vector<std::string>& v) {
 // "seed 42 (--seed)" or "seed 42 (run.seed)": two sweeps may share the number
 // and still differ in where it came from (a swept run.seed is ignored under --seed).
 std::string seed_origin(const SweepFingerprint& f) {
-  return "seed " + std::to_string(f.seed) + (f.seed_given ? " (--seed)" : " (run.seed of the scenario)");
+  return "seed " + std::to_string(f.seed) +
+         (f.seed_given ? " (--seed)" : " (run.seed of the scenario)");
 }
 
 template <class T>
 T field(const json& j, const char* key, const std::string& origin) {
-  if (!j.is_object() || !j.contains(key)) throw std::runtime_error(origin + ": not a sweep run record (no '" + key + "')");
+  if (!j.is_object() || !j.contains(key))
+    throw std::runtime_error(origin + ": not a sweep run record (no '" + key + "')");
   try {
     return j.at(key).get<T>();
   } catch (const json::exception&) {
@@ -36,9 +38,15 @@ T field(const json& j, const char* key, const std::string& origin) {
 }
 
 ordered_json fingerprint_json(const SweepFingerprint& f) {
-  return {{"scenario", f.scenario}, {"name", f.name}, {"scenario_hash", f.scenario_hash}, {"sets", f.sets},
-          {"replications", f.replications}, {"seed", f.seed}, {"seed_given", f.seed_given},
-          {"version", f.version}, {"runs", f.runs}};
+  return {{"scenario", f.scenario},
+          {"name", f.name},
+          {"scenario_hash", f.scenario_hash},
+          {"sets", f.sets},
+          {"replications", f.replications},
+          {"seed", f.seed},
+          {"seed_given", f.seed_given},
+          {"version", f.version},
+          {"runs", f.runs}};
 }
 
 SweepFingerprint fingerprint_from(const json& j, const std::string& origin) {
@@ -67,9 +75,10 @@ SweepFingerprint fingerprint_from(const json& j, const std::string& origin) {
 ordered_json figures_json(const RunRecord& r) {
   ordered_json metrics = ordered_json::object();
   // NaN (absent in this replication) is JSON null, so the checksum covers it too.
-  for (const auto& [k, v] : r.metrics) metrics[k] = std::isnan(v) ? ordered_json(nullptr) : ordered_json(v);
-  return {{"run", r.index}, {"variant", r.variant}, {"replication", r.replication}, {"seed", r.seed},
-          {"values", r.values}, {"metrics", metrics}};
+  for (const auto& [k, v] : r.metrics)
+    metrics[k] = std::isnan(v) ? ordered_json(nullptr) : ordered_json(v);
+  return {{"run", r.index}, {"variant", r.variant}, {"replication", r.replication},
+          {"seed", r.seed}, {"values", r.values},   {"metrics", metrics}};
 }
 
 std::map<std::string, double> metrics_from(const json& j, const std::string& origin) {
@@ -81,9 +90,11 @@ std::map<std::string, double> metrics_from(const json& j, const std::string& ori
       continue;
     }
     if (!value.is_number())
-      throw std::runtime_error(origin + ": metric '" + name + "' is not a number (got " + value.dump() + ")");
+      throw std::runtime_error(origin + ": metric '" + name + "' is not a number (got " +
+                               value.dump() + ")");
     const double v = value.get<double>();
-    if (!std::isfinite(v)) throw std::runtime_error(origin + ": metric '" + name + "' is not finite");
+    if (!std::isfinite(v))
+      throw std::runtime_error(origin + ": metric '" + name + "' is not finite");
     out[name] = v;
   }
   return out;
@@ -103,7 +114,8 @@ ordered_json to_json(const RunRecord& r) {
 
 RunRecord record_from_json(const json& j, const std::string& origin) {
   if (const auto format = field<std::string>(j, "format", origin); format != kRecordFormat)
-    throw std::runtime_error(origin + ": unknown record format '" + format + "' (this sitesim reads " + kRecordFormat +
+    throw std::runtime_error(origin + ": unknown record format '" + format +
+                             "' (this sitesim reads " + kRecordFormat +
                              "; run the sweep again with this version)");
   RunRecord r;
   r.fingerprint = fingerprint_from(field<json>(j, "fingerprint", origin), origin);
@@ -114,8 +126,10 @@ RunRecord record_from_json(const json& j, const std::string& origin) {
   r.values = field<std::vector<std::string>>(j, "values", origin);
   r.metrics = metrics_from(field<json>(j, "metrics", origin), origin);
   if (field<std::string>(j, "checksum", origin) != record_checksum(r))
-    throw std::runtime_error(origin + ": the record's figures do not match its checksum (the file was edited or "
-                             "damaged; run this run again with --shard or a fresh sweep)");
+    throw std::runtime_error(
+        origin +
+        ": the record's figures do not match its checksum (the file was edited or "
+        "damaged; run this run again with --shard or a fresh sweep)");
   return r;
 }
 
@@ -131,22 +145,27 @@ std::string run_file_name(std::size_t index) {
   return buf;
 }
 
-std::string fingerprint_mismatch(const SweepFingerprint& a, const std::string& a_from, const SweepFingerprint& b,
-                                 const std::string& b_from) {
+std::string fingerprint_mismatch(const SweepFingerprint& a, const std::string& a_from,
+                                 const SweepFingerprint& b, const std::string& b_from) {
   const std::string where = " (" + a_from + " vs " + b_from + ")";
   if (a.version != b.version)
-    return "the runs were written by different sitesim versions: " + a.version + " vs " + b.version + where;
+    return "the runs were written by different sitesim versions: " + a.version + " vs " +
+           b.version + where;
   if (a.scenario_hash != b.scenario_hash)
-    return "the runs come from different versions of the scenario file (content " + a.scenario_hash + " vs " +
-           b.scenario_hash + ")" + where;
-  if (a.sets != b.sets) return "the runs belong to different sweeps: " + joined(a.sets) + " vs " + joined(b.sets) + where;
+    return "the runs come from different versions of the scenario file (content " +
+           a.scenario_hash + " vs " + b.scenario_hash + ")" + where;
+  if (a.sets != b.sets)
+    return "the runs belong to different sweeps: " + joined(a.sets) + " vs " + joined(b.sets) +
+           where;
   if (a.replications != b.replications)
-    return "the runs belong to different sweeps: --replications " + std::to_string(a.replications) + " vs " +
-           std::to_string(b.replications) + where;
+    return "the runs belong to different sweeps: --replications " + std::to_string(a.replications) +
+           " vs " + std::to_string(b.replications) + where;
   if (a.seed != b.seed || a.seed_given != b.seed_given)
-    return "the runs belong to different sweeps: " + seed_origin(a) + " vs " + seed_origin(b) + where;
+    return "the runs belong to different sweeps: " + seed_origin(a) + " vs " + seed_origin(b) +
+           where;
   if (a.runs != b.runs)
-    return "the runs disagree on the sweep's size: " + std::to_string(a.runs) + " vs " + std::to_string(b.runs) + where;
+    return "the runs disagree on the sweep's size: " + std::to_string(a.runs) + " vs " +
+           std::to_string(b.runs) + where;
   return "";
 }
 

@@ -16,25 +16,25 @@ namespace sitesim::cli {
 
 /// What identifies a sweep: equal fingerprints <=> the runs can be merged.
 struct SweepFingerprint {
-  std::string scenario;                ///< the scenario file as given (informative, not compared)
-  std::string name;                    ///< the scenario's name, the chart's title (informative, not compared)
-  std::string scenario_hash;           ///< "fnv1a64:<16 hex digits>" of the file's bytes
-  std::vector<std::string> sets;       ///< the --set specs as given, in order
-  int replications = 1;                ///< R
-  std::uint64_t seed = 0;              ///< the --seed, or the base scenario's run.seed
-  bool seed_given = false;             ///< whether --seed was given (a swept run.seed then is ignored)
-  std::string version;                 ///< sitesim version that ran it
-  std::size_t runs = 0;                ///< variants * R
+  std::string scenario;  ///< the scenario file as given (informative, not compared)
+  std::string name;      ///< the scenario's name, the chart's title (informative, not compared)
+  std::string scenario_hash;      ///< "fnv1a64:<16 hex digits>" of the file's bytes
+  std::vector<std::string> sets;  ///< the --set specs as given, in order
+  int replications = 1;           ///< R
+  std::uint64_t seed = 0;         ///< the --seed, or the base scenario's run.seed
+  bool seed_given = false;        ///< whether --seed was given (a swept run.seed then is ignored)
+  std::string version;            ///< sitesim version that ran it
+  std::size_t runs = 0;           ///< variants * R
 };
 
 /// One (variant, replication) run and its per-replication figures.
 struct RunRecord {
   SweepFingerprint fingerprint;
-  std::size_t index = 0;     ///< stable run index, < fingerprint.runs
+  std::size_t index = 0;  ///< stable run index, < fingerprint.runs
   std::size_t variant = 0;
   int replication = 0;
-  std::uint64_t seed = 0;    ///< the seed the run used
-  std::vector<std::string> values;        ///< the swept values, in axis order
+  std::uint64_t seed = 0;           ///< the seed the run used
+  std::vector<std::string> values;  ///< the swept values, in axis order
   /// Dotted name (as in summary.json) -> value of this replication; NaN (JSON
   /// null in the file) when the figure does not exist in it (a cut run's makespan).
   std::map<std::string, double> metrics;
@@ -65,7 +65,7 @@ std::string run_file_name(std::size_t index);
 
 /// Why two fingerprints cannot be merged, "" when they can. `a_from` and
 /// `b_from` name where each came from (file paths) for the message.
-std::string fingerprint_mismatch(const SweepFingerprint& a, const std::string& a_from, const SweepFingerprint& b,
-                                 const std::string& b_from);
+std::string fingerprint_mismatch(const SweepFingerprint& a, const std::string& a_from,
+                                 const SweepFingerprint& b, const std::string& b_from);
 
 }  // namespace sitesim::cli

@@ -15,7 +15,8 @@ namespace {
 // The record of run i at `path` when it is complete; nullopt (named on
 // stderr) when it is damaged or holds another run. Throws when it belongs to
 // another sweep.
-std::optional<RunRecord> complete_record(const std::string& path, std::size_t i, const SweepFingerprint& fingerprint,
+std::optional<RunRecord> complete_record(const std::string& path, std::size_t i,
+                                         const SweepFingerprint& fingerprint,
                                          const std::string& dir, std::string& text) {
   RunRecord r;
   try {
@@ -26,12 +27,14 @@ std::optional<RunRecord> complete_record(const std::string& path, std::size_t i,
     std::cerr << "sitesim sweep: " << console_text(e.what()) << "; running run " << i << " again\n";
     return std::nullopt;
   }
-  if (const std::string why = fingerprint_mismatch(r.fingerprint, path, fingerprint, "this sweep"); !why.empty())
-    throw std::runtime_error("cannot resume into " + dir + ": " + why +
-                             "; resume with the sweep's own options or choose another output directory");
+  if (const std::string why = fingerprint_mismatch(r.fingerprint, path, fingerprint, "this sweep");
+      !why.empty())
+    throw std::runtime_error(
+        "cannot resume into " + dir + ": " + why +
+        "; resume with the sweep's own options or choose another output directory");
   if (r.index != i) {
-    std::cerr << "sitesim sweep: " << console_text(path) << " holds run " << r.index << "; running run " << i
-              << " again\n";
+    std::cerr << "sitesim sweep: " << console_text(path) << " holds run " << r.index
+              << "; running run " << i << " again\n";
     return std::nullopt;
   }
   return r;
@@ -48,7 +51,8 @@ ResumeState find_complete_records(const std::string& dir, const SweepFingerprint
     std::error_code ec;
     std::string text;
     std::optional<RunRecord> r;
-    if (fs::exists(fs::symlink_status(path, ec))) r = complete_record(path, i, fingerprint, dir, text);
+    if (fs::exists(fs::symlink_status(path, ec)))
+      r = complete_record(path, i, fingerprint, dir, text);
     if (!r) {
       state.todo.push_back(i);
       continue;

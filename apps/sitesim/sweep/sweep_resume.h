@@ -12,9 +12,10 @@ namespace sitesim::cli {
 
 /// What a resumed sweep finds in its directory.
 struct ResumeState {
-  std::vector<std::size_t> todo;   ///< the wanted runs without a complete record, in order
-  std::vector<std::string> texts;  ///< the file text of each complete record found (to carry into a new set)
-  std::vector<RunRecord> kept;     ///< those records, in run order
+  std::vector<std::size_t> todo;  ///< the wanted runs without a complete record, in order
+  std::vector<std::string>
+      texts;  ///< the file text of each complete record found (to carry into a new set)
+  std::vector<RunRecord> kept;  ///< those records, in run order
 };
 
 /// Looks for `DIR/runs/run-NNNNNN.json` of every index in `wanted`. A record

@@ -18,31 +18,33 @@ namespace sitesim::cli {
 
 /// A sweep ready to run.
 struct SweepSetup {
-  std::string file;                           ///< the scenario file
-  std::string title;                          ///< the base scenario's name
+  std::string file;   ///< the scenario file
+  std::string title;  ///< the base scenario's name
   SweepPlan plan;
   SweepFingerprint fingerprint;
-  std::vector<activities::Scenario> variants; ///< variant v = base + plan.overrides_of(v)
-  std::optional<std::uint64_t> seed;          ///< --seed; otherwise each variant's run.seed
+  std::vector<activities::Scenario> variants;  ///< variant v = base + plan.overrides_of(v)
+  std::optional<std::uint64_t> seed;           ///< --seed; otherwise each variant's run.seed
 };
 
 /// Loads the base scenario and every variant. Prints every diagnostic (once
 /// each, even when all variants share it) and throws ExitWith{2} on any
 /// error, such as a `--set` key that does not exist or a value of the wrong type.
 SweepSetup prepare_sweep(const std::string& file, const std::vector<std::string>& specs,
-                         std::optional<int> replications, std::optional<std::uint64_t> seed, bool quiet);
+                         std::optional<int> replications, std::optional<std::uint64_t> seed,
+                         bool quiet);
 
 /// Runs the given run indices on `jobs` threads (>= 1); the records come back
 /// in the order of `indices` whatever `jobs` is. `done(record)` is called from
 /// the worker thread as soon as a run has finished (to store it at once, so a
 /// killed sweep keeps its finished runs); `progress(done, total)` is called
 /// under a lock from the worker threads.
-std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices, int jobs,
-                                   const std::function<void(const RunRecord&)>& done,
+std::vector<RunRecord> run_records(const SweepSetup& setup, const std::vector<std::size_t>& indices,
+                                   int jobs, const std::function<void(const RunRecord&)>& done,
                                    const std::function<void(std::size_t, std::size_t)>& progress);
 
 /// The summary files write_sweep_outputs writes.
-inline const std::vector<std::string> kSweepSummaryFiles{"sweep.csv", "intervals.csv", "sweep.svg", "report.html"};
+inline const std::vector<std::string> kSweepSummaryFiles{"sweep.csv", "intervals.csv", "sweep.svg",
+                                                         "report.html"};
 
 /// Writes sweep.csv and sweep.svg into `dir` from complete records (sorted by
 /// run index, one fingerprint, non-empty) and returns the console table: the

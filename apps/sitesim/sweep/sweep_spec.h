@@ -44,7 +44,8 @@ struct SweepPlan {
 
 /// Builds the plan; throws UsageError when a key is swept twice or the plan
 /// has more than `max_runs` runs (a typo such as 1..100000000).
-SweepPlan make_plan(const std::vector<std::string>& specs, int replications, std::size_t max_runs = 1000000);
+SweepPlan make_plan(const std::vector<std::string>& specs, int replications,
+                    std::size_t max_runs = 1000000);
 
 /// Run i's variant and replication.
 struct RunId {

@@ -58,8 +58,9 @@ SweepTable aggregate(const std::vector<std::string>& keys, const std::vector<Run
       t.rows[v].stats[k] = s;
     }
   t.metrics.assign(names.begin(), names.end());
-  std::stable_sort(t.metrics.begin(), t.metrics.end(),
-                   [](const std::string& a, const std::string& b) { return group_rank(a) < group_rank(b); });
+  std::stable_sort(
+      t.metrics.begin(), t.metrics.end(),
+      [](const std::string& a, const std::string& b) { return group_rank(a) < group_rank(b); });
   return t;
 }
 
@@ -74,14 +75,17 @@ std::string sweep_csv(const SweepTable& t) {
   std::string out = table.header();
   for (const VariantRow& row : t.rows) {
     auto line = table.row(out);
-    for (std::size_t k = 0; k < t.keys.size(); ++k) line.text(t.keys[k], k < row.values.size() ? row.values[k] : "");
+    for (std::size_t k = 0; k < t.keys.size(); ++k)
+      line.text(t.keys[k], k < row.values.size() ? row.values[k] : "");
     for (const auto& m : t.metrics) {
       const auto it = row.stats.find(m);
       if (it == row.stats.end()) {
         line.raw(m, "").raw(m + "_ci95_lo", "").raw(m + "_ci95_hi", "");
         continue;
       }
-      line.number(m, it->second.mean).number(m + "_ci95_lo", it->second.lo).number(m + "_ci95_hi", it->second.hi);
+      line.number(m, it->second.mean)
+          .number(m + "_ci95_lo", it->second.lo)
+          .number(m + "_ci95_hi", it->second.hi);
     }
     line.end();
   }
@@ -104,14 +108,16 @@ std::string intervals_csv(const SweepTable& t) {
 
 std::string sweep_console(const SweepTable& t) {
   std::ostringstream out;
-  for (const auto& k : t.keys) out << std::left << std::setw(std::max<int>(10, static_cast<int>(k.size()) + 2)) << k;
+  for (const auto& k : t.keys)
+    out << std::left << std::setw(std::max<int>(10, static_cast<int>(k.size()) + 2)) << k;
   const std::vector<std::pair<std::string, std::string>> cols{{"makespan", "makespan s [95% CI]"},
                                                               {"conflicts.exposure", "exposure s"},
                                                               {"trips.mean_wait", "mean wait s"},
                                                               {"conflicts.naive", "naive"},
                                                               {"conflicts.residual", "residual"}};
   out << std::right;
-  for (std::size_t c = 0; c < cols.size(); ++c) out << std::setw(c == 0 ? 32 : 13) << cols[c].second;
+  for (std::size_t c = 0; c < cols.size(); ++c)
+    out << std::setw(c == 0 ? 32 : 13) << cols[c].second;
   out << "\n";
   bool any_cut = false;
   for (const VariantRow& row : t.rows) {
@@ -119,14 +125,16 @@ std::string sweep_console(const SweepTable& t) {
     const bool cut = done != row.stats.end() && done->second.mean < 1.0;
     any_cut = any_cut || cut;
     for (std::size_t i = 0; i < row.values.size(); ++i)
-      out << std::left << std::setw(std::max<int>(10, static_cast<int>(t.keys[i].size()) + 2)) << row.values[i];
+      out << std::left << std::setw(std::max<int>(10, static_cast<int>(t.keys[i].size()) + 2))
+          << row.values[i];
     out << std::right;
     for (std::size_t c = 0; c < cols.size(); ++c) {
       const auto it = row.stats.find(cols[c].first);
       std::string cell = "-";
       if (it != row.stats.end()) {
         cell = fixed(it->second.mean, c == 0 ? 1 : 2);
-        if (c == 0 && row.replications > 1) cell += " [" + fixed(it->second.lo, 1) + ", " + fixed(it->second.hi, 1) + "]";
+        if (c == 0 && row.replications > 1)
+          cell += " [" + fixed(it->second.lo, 1) + ", " + fixed(it->second.hi, 1) + "]";
       }
       if (c == 0 && cut) cell += " *";
       out << std::setw(c == 0 ? 32 : 13) << cell;
@@ -134,7 +142,8 @@ std::string sweep_console(const SweepTable& t) {
     out << "\n";
   }
   if (any_cut)
-    out << "* run.horizon cut some replications of this variant short: its makespan is over the finished ones "
+    out << "* run.horizon cut some replications of this variant short: its makespan is over the "
+           "finished ones "
            "(\"-\": none finished; sweep.csv finished_fraction)\n";
   if (const std::string reading = sweep_reading(t); !reading.empty()) out << reading << "\n";
   return out.str();

@@ -14,15 +14,17 @@ namespace sitesim::cli {
 
 /// One variant: its swept values and each metric summarised over its replications.
 struct VariantRow {
-  std::vector<std::string> values;                ///< in axis order
-  std::map<std::string, activities::Stat> stats;  ///< mean, sd, 95% CI (lo = hi = mean with one replication)
+  std::vector<std::string> values;  ///< in axis order
+  std::map<std::string, activities::Stat>
+      stats;  ///< mean, sd, 95% CI (lo = hi = mean with one replication)
   std::size_t replications = 0;
 };
 
 /// All variants of a sweep, in variant order.
 struct SweepTable {
-  std::vector<std::string> keys;     ///< the swept keys
-  std::vector<std::string> metrics;  ///< column order: makespan, conflicts, trips, fleets, resources, activities
+  std::vector<std::string> keys;  ///< the swept keys
+  std::vector<std::string>
+      metrics;  ///< column order: makespan, conflicts, trips, fleets, resources, activities
   std::vector<VariantRow> rows;
 };
 

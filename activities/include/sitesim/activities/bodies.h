@@ -22,7 +22,8 @@ std::vector<planning::SpeedZone> speed_zones(const Site& site);
 std::vector<planning::MovingBody> scripted_bodies(const Scenario& scenario, double horizon);
 
 /// The obstacle polygons of a layout (indices into site.obstacles).
-std::vector<planning::Polygon> layout_polygons(const Scenario& scenario, const std::vector<int>& present);
+std::vector<planning::Polygon> layout_polygons(const Scenario& scenario,
+                                               const std::vector<int>& present);
 
 /// Indices of the obstacles present at the start (initially: present).
 std::vector<int> initial_layout(const Scenario& scenario);

@@ -12,8 +12,8 @@ struct Diagnostic {
   enum class Severity { error, warning };
   Severity severity = Severity::error;
   std::string file;
-  int line = 0;    ///< 1-based; 0 when unknown
-  int column = 0;  ///< 1-based; 0 when unknown
+  int line = 0;      ///< 1-based; 0 when unknown
+  int column = 0;    ///< 1-based; 0 when unknown
   std::string path;  ///< key path such as `activities[2].duration`; may be empty
   std::string message;
   /// `file:line:column: error: path: message`

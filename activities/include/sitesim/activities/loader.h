@@ -39,8 +39,9 @@ struct Override {
 /// entry of a list (named by its id or index) or of a map of named entries.
 struct FormatKeyInfo {
   std::string path;
-  bool is_value = false;  ///< holds a value (what `--set` can set even when the file omits it), not a section
-  std::string fallback;   ///< the value taken when omitted, as YAML text; "" when there is none
+  bool is_value =
+      false;  ///< holds a value (what `--set` can set even when the file omits it), not a section
+  std::string fallback;  ///< the value taken when omitted, as YAML text; "" when there is none
 };
 
 /// Every key of the format, section by section.

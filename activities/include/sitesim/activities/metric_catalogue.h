@@ -57,7 +57,8 @@ enum class SummaryForm {
 struct MetricDef {
   std::string_view field;  ///< the name's last part; "" for a group that is one figure (`makespan`)
   std::string_view unit;   ///< "s", "count", "fraction" (of time) or "share" (of replications)
-  IntervalMethod interval; ///< how its replications aggregate into a 95% interval (metric_intervals.h)
+  IntervalMethod
+      interval;  ///< how its replications aggregate into a 95% interval (metric_intervals.h)
   /// Its value in one replication; NaN when it does not exist there (a cut
   /// replication's makespan): summarise_present leaves those out.
   double (*value)(const MetricInput&);
@@ -65,7 +66,7 @@ struct MetricDef {
   /// A figure only some entities of its group have: fleets with `breakdowns`,
   /// workers with stationary work (`work_at`, their own or an activity's).
   bool conditional = false;
-  int headline = 0;              ///< position in the console summary (1 first); 0: not shown there
+  int headline = 0;  ///< position in the console summary (1 first); 0: not shown there
 };
 
 /// A group of figures: the first part of their dotted names and of their

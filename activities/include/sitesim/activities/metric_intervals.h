@@ -13,9 +13,9 @@ namespace sitesim::activities {
 
 /// How a metric's 95% interval is computed.
 enum class IntervalMethod {
-  poisson,    ///< event count: exact Poisson (Garwood), widened to the clipped t-interval when wider
-  wilson,     ///< share of replications (0 or 1 each): Wilson score interval
-  t_unit,     ///< fraction in [0, 1]: Student-t, clipped to [0, 1]
+  poisson,  ///< event count: exact Poisson (Garwood), widened to the clipped t-interval when wider
+  wilson,   ///< share of replications (0 or 1 each): Wilson score interval
+  t_unit,   ///< fraction in [0, 1]: Student-t, clipped to [0, 1]
   t_positive  ///< non-negative figure (times, other counts): Student-t, clipped at 0
 };
 

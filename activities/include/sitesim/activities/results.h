@@ -19,11 +19,12 @@ namespace sitesim::activities {
 /// When an activity ran in one replication.
 struct ActivityRecord {
   std::string id;
-  double start = 0.0;   ///< meaningful only when `started`
-  double finish = 0.0;  ///< meaningful only when `finished`
+  double start = 0.0;       ///< meaningful only when `started`
+  double finish = 0.0;      ///< meaningful only when `finished`
   std::int64_t cycles = 0;  ///< fleet cycles completed (work-driven activities)
-  double down_time = 0.0;   ///< s its fleet's units stood in repair during its work (up to the end of the run)
-  bool started = false;     ///< false when the horizon came first
+  double down_time =
+      0.0;  ///< s its fleet's units stood in repair during its work (up to the end of the run)
+  bool started = false;  ///< false when the horizon came first
   bool finished = false;
 };
 
@@ -38,8 +39,8 @@ struct LayoutEpoch {
 struct TripRecord {
   std::int64_t index = 0;  ///< order of departure in the replication
   std::string worker;
-  std::string source;      ///< "workers[0].trips[1]" or "activities[2].trips[0]"
-  std::string activity;    ///< the activity it belongs to, or ""
+  std::string source;    ///< "workers[0].trips[1]" or "activities[2].trips[0]"
+  std::string activity;  ///< the activity it belongs to, or ""
   int epoch = 0;
   double depart = 0.0;
   planning::PlanStatus status = planning::PlanStatus::unreachable;
@@ -48,19 +49,20 @@ struct TripRecord {
   /// known, so conflicts there are missed); else "".
   std::string reason;
   double length = 0.0;
-  double arrive = 0.0;     ///< safe/unavoidable only
+  double arrive = 0.0;  ///< safe/unavoidable only
   double wait = 0.0;
   double naive_arrive = 0.0;
-  int alternatives = 0;    ///< candidate paths ranked
+  int alternatives = 0;  ///< candidate paths ranked
   int naive_conflicts = 0;
   int residual_conflicts = 0;
-  double exposure = 0.0;   ///< s in conflict in the executed plan
+  double exposure = 0.0;  ///< s in conflict in the executed plan
   double min_clearance = 0.0;
-  double shortest_length = 0.0;           ///< the shortest roadmap route (the given path for a `path` trip)
-  std::optional<double> shortest_arrive;  ///< earliest safe arrival on that route; absent when it has none
-  double detour = 0.0;                    ///< length - shortest_length
-  std::vector<Vec2> path;         ///< the chosen path (empty when unreachable)
-  std::vector<planning::PlanSegment> plan;    ///< the executed STOP/MOVE plan
+  double shortest_length = 0.0;  ///< the shortest roadmap route (the given path for a `path` trip)
+  std::optional<double>
+      shortest_arrive;     ///< earliest safe arrival on that route; absent when it has none
+  double detour = 0.0;     ///< length - shortest_length
+  std::vector<Vec2> path;  ///< the chosen path (empty when unreachable)
+  std::vector<planning::PlanSegment> plan;  ///< the executed STOP/MOVE plan
 };
 
 /// One struck-by conflict (SUMO-SSM-like record).
@@ -86,23 +88,24 @@ struct ConflictRecord {
 struct StationRecord {
   std::int64_t index = 0;  ///< order of `from` in the replication
   std::string worker;
-  std::string source;      ///< "workers[0].work_at[1]" or "activities[2].work_at[0]"
-  std::string activity;    ///< the activity it belongs to, or ""
-  bool area = false;       ///< a polygon work area (else a point)
-  Vec2 at{0.0, 0.0};       ///< the point, or the area's first vertex
+  std::string source;    ///< "workers[0].work_at[1]" or "activities[2].work_at[0]"
+  std::string activity;  ///< the activity it belongs to, or ""
+  bool area = false;     ///< a polygon work area (else a point)
+  Vec2 at{0.0, 0.0};     ///< the point, or the area's first vertex
   double from = 0.0;
   double until = 0.0;
   int conflicts = 0;
-  double exposure = 0.0;   ///< s in conflict
+  double exposure = 0.0;                 ///< s in conflict
   std::optional<double> min_separation;  ///< least over its conflicts; none without one
 };
 
 /// One knot of a body's motion as equipment.csv lists it.
 struct BodyKnot {
-  double t = 0.0;        ///< s
+  double t = 0.0;  ///< s
   Vec2 p{0.0, 0.0};
-  double heading = 0.0;  ///< degrees counter-clockwise from +x, in (-180, 180]: the travel leaving the knot
-  bool on_site = true;   ///< the body is on the site (a standing body stays a body)
+  double heading =
+      0.0;  ///< degrees counter-clockwise from +x, in (-180, 180]: the travel leaving the knot
+  bool on_site = true;  ///< the body is on the site (a standing body stays a body)
 };
 
 /// A body's knots for equipment.csv: every knot of a fleet unit; a scripted
@@ -120,7 +123,7 @@ struct FleetRecord {
   /// Busy unit-time / (count * `worked`), both up to the end of the run (the
   /// horizon when it cut the run); 0 (and the metric absent) when `worked` is 0.
   double utilization = 0.0;
-  double worked = 0.0;  ///< s the fleet worked for activities (0: it never did)
+  double worked = 0.0;          ///< s the fleet worked for activities (0: it never did)
   bool breaks_down = false;     ///< the fleet has `breakdowns` (the two figures below exist)
   std::int64_t breakdowns = 0;  ///< failures of its units
   double repair_time = 0.0;     ///< s its units stood in repair (up to the end of the run)
@@ -139,7 +142,7 @@ struct ResourceRecord {
   std::string id;
   double utilization = 0.0;
   double mean_queue = 0.0;
-  double mean_wait = 0.0;        ///< over granted requests (0, and the metric absent, with none)
+  double mean_wait = 0.0;  ///< over granted requests (0, and the metric absent, with none)
   std::uint64_t grants = 0;
 };
 
@@ -196,8 +199,8 @@ struct RunResult {
   std::string scenario;
   std::uint64_t seed = 0;
   std::vector<ReplicationResult> replications;  ///< empty when streamed (runner.h)
-  int replication_count = 0;  ///< replications run
-  bool finished = true;       ///< every replication's schedule finished before the horizon
+  int replication_count = 0;                    ///< replications run
+  bool finished = true;  ///< every replication's schedule finished before the horizon
   /// Figures by dotted metric name (`makespan`, `trips.count`,
   /// `fleets.trucks.utilization`, `finished_fraction` (1 or 0 per
   /// replication), ...), summarised over the replications where they exist.

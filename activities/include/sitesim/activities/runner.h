@@ -18,8 +18,8 @@ struct RunOptions {
   /// Number of the first replication run: replications first, first + 1, ...
   /// (a shard of a sweep runs one replication k by itself; its streams are those of k).
   int first_replication = 0;
-  int jobs = 1;                       ///< worker threads (>= 1); output does not depend on it
-  bool trace = false;                 ///< keep the engine trace of each replication
+  int jobs = 1;        ///< worker threads (>= 1); output does not depend on it
+  bool trace = false;  ///< keep the engine trace of each replication
   /// Called from the calling thread as work completes: (done, total) units:
   /// trips when all replications fit one batch, else replications.
   std::function<void(std::size_t, std::size_t)> progress;
@@ -51,7 +51,8 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {})
 /// to `sink` as soon as its batch is done. Only each metric's per-replication
 /// values are kept, so memory follows one batch, not the replication count
 /// (docs/runner.md gives the budget). The result's `replications` is empty.
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options, const ReplicationSink& sink);
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options,
+                       const ReplicationSink& sink);
 
 /// One trip of a run planned again by itself (`sitesim plan --trip N`): the
 /// schedule of the replication is run as run_scenario runs it and the trip is
@@ -68,12 +69,13 @@ struct TripReplay {
 /// Trip number `trip` (trips.csv's `trip`) of replication `replication` of a
 /// run with `seed`; with a non-empty `source` (`workers[0].trips[1]`), the
 /// first trip of that template instead.
-TripReplay replay_trip(const Scenario& scenario, std::uint64_t seed, int replication, std::int64_t trip,
-                       const std::string& source = "");
+TripReplay replay_trip(const Scenario& scenario, std::uint64_t seed, int replication,
+                       std::int64_t trip, const std::string& source = "");
 
 /// The layout epochs of replication `replication` of a run with `seed`: the
 /// schedule model alone, run as run_scenario runs it (the same streams), so
 /// epoch N is epochs.csv's epoch N of that replication.
-std::vector<LayoutEpoch> layout_epochs(const Scenario& scenario, std::uint64_t seed, int replication);
+std::vector<LayoutEpoch> layout_epochs(const Scenario& scenario, std::uint64_t seed,
+                                       int replication);
 
 }  // namespace sitesim::activities

@@ -51,8 +51,8 @@ struct NamedPoint {
 /// A static obstacle (building, storage, fence, pit).
 struct Obstacle {
   std::string id;
-  Polygon polygon;               ///< simple polygon inside the site boundary
-  bool initially_present = true; ///< `initially: absent` makes it false
+  Polygon polygon;                ///< simple polygon inside the site boundary
+  bool initially_present = true;  ///< `initially: absent` makes it false
   SourceMark mark;
   /// `for: workers`: a worker no-go area (a haul road, a crane's swing zone):
   /// in the workers' roadmap and trip checks, not in the equipment's.
@@ -88,12 +88,12 @@ struct Walkway {
 };
 
 struct Site {
-  Polygon boundary;                ///< simple polygon, either orientation
-  std::vector<NamedPoint> points;  ///< in file order
-  std::vector<Obstacle> obstacles; ///< in file order; ids unique
-  std::optional<GeoReference> geo; ///< none: the site is not placed on the earth
-  std::vector<SpeedLimitZone> zones; ///< in file order; ids unique
-  std::vector<Walkway> walkways;   ///< in file order; ids unique
+  Polygon boundary;                   ///< simple polygon, either orientation
+  std::vector<NamedPoint> points;     ///< in file order
+  std::vector<Obstacle> obstacles;    ///< in file order; ids unique
+  std::optional<GeoReference> geo;    ///< none: the site is not placed on the earth
+  std::vector<SpeedLimitZone> zones;  ///< in file order; ids unique
+  std::vector<Walkway> walkways;      ///< in file order; ids unique
   /// The named point, or nullptr.
   const NamedPoint* point(const std::string& name) const;
   /// Index of the obstacle with this id, or -1.
@@ -109,16 +109,16 @@ enum class Pattern { once, loop, back_and_forth };
 /// moving along its route and dwelling at its waypoints) it stands where it
 /// is for `repair`.
 struct Breakdowns {
-  Distribution every;   ///< mean > 0
+  Distribution every;  ///< mean > 0
   Distribution repair;
 };
 
 struct Equipment {
   std::string id;
-  double radius = 0.0;          ///< disk footprint, > 0 (0 with a box footprint)
+  double radius = 0.0;  ///< disk footprint, > 0 (0 with a box footprint)
   std::optional<planning::BoxFootprint> footprint;  ///< oriented box instead of the disk
-  double speed = 0.0;           ///< length units per second, > 0
-  std::vector<Vec2> route;      ///< >= 2 points, in free space
+  double speed = 0.0;                               ///< length units per second, > 0
+  std::vector<Vec2> route;                          ///< >= 2 points, in free space
   Pattern pattern = Pattern::once;
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s, > start; stands where it is after
@@ -153,7 +153,7 @@ struct MachineEntry {
   /// while a fleet unit holds it (back to back from the service's start,
   /// whole cycles within it); start and until are unused then.
   std::string loader;
-  double slice_bound = 0.25;          ///< length units, > 0: the largest grow of a slice
+  double slice_bound = 0.25;  ///< length units, > 0: the largest grow of a slice
   SourceMark mark;
 };
 
@@ -187,27 +187,27 @@ struct CycleStep {
   /// back there after `duration`.
   enum class Kind { use, travel, delay, offsite };
   Kind kind = Kind::delay;
-  std::string resource;      ///< use: the resource's id
-  Distribution duration;     ///< use, delay, offsite
-  std::vector<Vec2> route;   ///< travel: >= 2 points
+  std::string resource;                  ///< use: the resource's id
+  Distribution duration;                 ///< use, delay, offsite
+  std::vector<Vec2> route;               ///< travel: >= 2 points
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
   std::optional<double> speed;  ///< travel: its own speed (loaded/empty), > 0; none: the fleet's
-  bool reverse = false;      ///< travel written `reverse:`: the route's legs driven backwards
+  bool reverse = false;         ///< travel written `reverse:`: the route's legs driven backwards
 };
 
 /// `count` identical units driven by the discrete-event model.
 struct Fleet {
   std::string id;
-  std::int64_t count = 1;  ///< > 0
-  double radius = 0.0;     ///< > 0 (0 with a box footprint)
+  std::int64_t count = 1;                           ///< > 0
+  double radius = 0.0;                              ///< > 0 (0 with a box footprint)
   std::optional<planning::BoxFootprint> footprint;  ///< oriented box instead of the disk
-  double speed = 0.0;      ///< > 0
+  double speed = 0.0;                               ///< > 0
   Vec2 start_at{0.0, 0.0};
   std::vector<CycleStep> cycle;  ///< non-empty
   /// As Equipment::dynamics: each travel step runs from rest to rest.
   planning::DriveDynamics dynamics{};
   std::optional<Breakdowns> breakdowns;  ///< none: the units never fail
-  bool on_calendar = true;  ///< steps progress in working time (`calendar: none`: false)
+  bool on_calendar = true;      ///< steps progress in working time (`calendar: none`: false)
   double reversing_zone = 0.0;  ///< behind a box unit while it reverses; 0: none
   SourceMark mark;
 };
@@ -218,13 +218,13 @@ struct Fleet {
 struct Trip {
   std::optional<Vec2> from;
   std::optional<Vec2> to;
-  std::string from_name;         ///< as written, "" for [x, y]
+  std::string from_name;  ///< as written, "" for [x, y]
   std::string to_name;
-  std::vector<Vec2> path;        ///< given trajectory; empty for from/to trips
+  std::vector<Vec2> path;  ///< given trajectory; empty for from/to trips
   double depart = 0.0;
-  std::optional<double> every;   ///< > 0
+  std::optional<double> every;  ///< > 0
   double start = 0.0;
-  std::optional<double> until;   ///< > start
+  std::optional<double> until;  ///< > start
   SourceMark mark;
 };
 
@@ -311,18 +311,18 @@ struct PlanningConfig {
   double margin = 0.5;          ///< >= 0
   int alternatives = 5;         ///< >= 1
   planning::PlanMode velocity = planning::PlanMode::exact;
-  double safety_buffer = 1.0;   ///< >= 0
+  double safety_buffer = 1.0;                                      ///< >= 0
   std::vector<RankKey> rank{RankKey::conflicts, RankKey::length};  ///< format 2: {arrival}
-  SearchMode search = SearchMode::paths;                            ///< format 2: roadmap
-  bool convexify = false;       ///< replace obstacles by their convex hulls (the paper's approximation)
+  SearchMode search = SearchMode::paths;                           ///< format 2: roadmap
+  bool convexify = false;  ///< replace obstacles by their convex hulls (the paper's approximation)
   /// A route's length off site.walkways counts this many times (>= 1; search: roadmap only).
   double off_walkway_factor = 1.0;
 };
 
 struct RunConfig {
   std::uint64_t seed = 42;
-  int replications = 1;          ///< >= 1
-  double horizon = 30.0 * 86400; ///< s, > 0
+  int replications = 1;              ///< >= 1
+  double horizon = 30.0 * 86400;     ///< s, > 0
   std::int64_t max_trips = 1000000;  ///< most trips one replication may list (limits.h), 1 to 1e7
 };
 
@@ -341,12 +341,13 @@ struct Expectation {
 /// One trend of a sweep expectation: how a metric's mean moves along the
 /// swept values (docs/scenario-format.md section 13.1).
 struct SweepTrend {
-  std::string metric;    ///< a sweep.csv metric (dotted path into summary.json)
+  std::string metric;  ///< a sweep.csv metric (dotted path into summary.json)
   bool increasing = true;
   /// Least Spearman rank correlation in the trend's direction; none: every
   /// step between neighbouring variants must go that way (strictly).
   std::optional<double> spearman;
-  std::optional<double> over_lo, over_hi;  ///< the swept values the trend covers (inclusive); none: all
+  std::optional<double> over_lo,
+      over_hi;  ///< the swept values the trend covers (inclusive); none: all
   SourceMark mark;
 };
 

@@ -11,6 +11,6 @@ namespace sitesim::engine::detail {
 
 /// Aborts with file:line when `cond` is false; active in every build type,
 /// because a violated precondition would otherwise corrupt the event order.
-#define SITESIM_ENGINE_ASSERT(cond, message)                                              \
-  ((cond) ? static_cast<void>(0)                                                          \
+#define SITESIM_ENGINE_ASSERT(cond, message) \
+  ((cond) ? static_cast<void>(0)             \
           : ::sitesim::engine::detail::assertion_failed(#cond, message, __FILE__, __LINE__))

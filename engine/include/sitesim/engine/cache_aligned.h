@@ -24,11 +24,11 @@ struct CacheAlignedAllocator {
 
   /// Storage for `n` objects, aligned to kCacheLineBytes; throws std::bad_alloc.
   T* allocate(std::size_t n) {
-    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kCacheLineBytes}));
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kCacheLineBytes}));
   }
   /// Frees storage obtained from allocate(n).
   void deallocate(T* p, std::size_t n) noexcept {
-    ::operator delete(p, n * sizeof(T), std::align_val_t{kCacheLineBytes});
+    ::operator delete (p, n * sizeof(T), std::align_val_t{kCacheLineBytes});
   }
   /// Stateless allocators are interchangeable.
   template <class U>

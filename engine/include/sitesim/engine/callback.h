@@ -25,8 +25,9 @@ class Callback {
   Callback() noexcept = default;
 
   /// Wraps any callable `f` with signature `void()`.
-  template <class F, class D = std::decay_t<F>,
-            class = std::enable_if_t<!std::is_same_v<D, Callback> && std::is_invocable_r_v<void, D&>>>
+  template <
+      class F, class D = std::decay_t<F>,
+      class = std::enable_if_t<!std::is_same_v<D, Callback> && std::is_invocable_r_v<void, D&>>>
   Callback(F&& f) {  // NOLINT(google-explicit-constructor): lambdas convert implicitly
     construct<D>(std::forward<F>(f));
   }
@@ -35,8 +36,9 @@ class Callback {
   /// (EventQueue::emplace) skips the move of a temporary Callback, whose
   /// 48-byte copy reads back a buffer written moments ago by narrower stores
   /// (a store-forwarding stall that showed as the M/M/1 bench's top cost).
-  template <class F, class D = std::decay_t<F>,
-            class = std::enable_if_t<!std::is_same_v<D, Callback> && std::is_invocable_r_v<void, D&>>>
+  template <
+      class F, class D = std::decay_t<F>,
+      class = std::enable_if_t<!std::is_same_v<D, Callback> && std::is_invocable_r_v<void, D&>>>
   void emplace(F&& f) {
     reset();
     construct<D>(std::forward<F>(f));
@@ -78,7 +80,7 @@ class Callback {
   struct Ops {
     void (*invoke)(void*);
     void (*relocate)(void* from, void* to) noexcept;  // null: memcpy is enough
-    void (*destroy)(void*) noexcept;                   // null: nothing to do
+    void (*destroy)(void*) noexcept;                  // null: nothing to do
   };
 
   template <class D, class F>

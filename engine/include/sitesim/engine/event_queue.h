@@ -85,7 +85,8 @@ class EventQueue {
   /// throwing, so a slot is never left half-made.
   template <class F>
   EventId emplace(double time, int priority, F&& f, const char* label) {
-    static_assert(Callback::stores_inline_nothrow<std::decay_t<F>>(), "emplace() needs a small nothrow callable");
+    static_assert(Callback::stores_inline_nothrow<std::decay_t<F>>(),
+                  "emplace() needs a small nothrow callable");
     const std::uint32_t s = open_slot(time, priority, label);
     slot_ref(s).callback.emplace(std::forward<F>(f));
     return close_slot(time, s);
@@ -110,7 +111,8 @@ class EventQueue {
         (lane_head_ < lane_.size() && is_stale_slot(lane_[lane_head_].slot))) [[unlikely]] {
       drop_stale_front();
     }
-    const bool from_lane = lane_head_ < lane_.size() && (size_ == 0 || lane_[lane_head_].key < key(0));
+    const bool from_lane =
+        lane_head_ < lane_.size() && (size_ == 0 || lane_[lane_head_].key < key(0));
     if (!from_lane && size_ == 0) return false;
     const Key k = from_lane ? lane_[lane_head_].key : key(0);
     if (static_cast<std::uint64_t>(k >> 64) > detail::time_key(limit)) return false;
@@ -171,7 +173,9 @@ class EventQueue {
   static constexpr std::uint64_t kSeqMask = (std::uint64_t{1} << 48) - 1;
 
   static std::uint64_t seq_of(Key k) noexcept { return static_cast<std::uint64_t>(k) & kSeqMask; }
-  Slot& slot_ref(std::uint32_t i) noexcept { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
+  Slot& slot_ref(std::uint32_t i) noexcept {
+    return chunks_[i >> kChunkBits][i & (kChunkSize - 1)];
+  }
   Key& key(std::size_t i) noexcept { return keys_[i + kPad]; }
   // A slot keeps its one queue entry until that entry is popped or dropped
   // (a cancelled slot is freed only then), so "stale" is a property of the
@@ -209,7 +213,8 @@ class EventQueue {
   }
   void check_push(double time, int priority) const noexcept {
     SITESIM_ENGINE_ASSERT(time == time, "event time must not be NaN");
-    SITESIM_ENGINE_ASSERT(priority >= kMinPriority && priority <= kMaxPriority, "priority out of range");
+    SITESIM_ENGINE_ASSERT(priority >= kMinPriority && priority <= kMaxPriority,
+                          "priority out of range");
     SITESIM_ENGINE_ASSERT(next_seq_ <= kSeqMask, "event sequence exhausted");
   }
   void shift_lane();
@@ -247,7 +252,7 @@ class EventQueue {
   static constexpr std::size_t kArity = 4;
   static constexpr std::size_t kPad = kArity - 1;
   std::vector<Key, CacheAlignedAllocator<Key>> keys_;
-  std::vector<std::uint32_t> slots_;       // slot of heap key i
+  std::vector<std::uint32_t> slots_;  // slot of heap key i
   // The lane: a FIFO beside the heap for keys pushed in increasing order
   // (a push whose key exceeds the lane's last one goes to its back), which
   // is how most wake-ups arrive: a grant, a process start or a join at now()
@@ -262,9 +267,9 @@ class EventQueue {
     std::uint32_t slot;
   };
   std::vector<LaneEntry> lane_;
-  std::size_t lane_head_ = 0;              // lane_[lane_head_..) are queued
-  std::size_t size_ = 0;                   // heap keys, including a vacant root
-  bool vacant_root_ = false;               // the front was popped; key(0) is garbage
+  std::size_t lane_head_ = 0;  // lane_[lane_head_..) are queued
+  std::size_t size_ = 0;       // heap keys, including a vacant root
+  bool vacant_root_ = false;   // the front was popped; key(0) is garbage
   // The far future, in the manner of a calendar/ladder queue (Brown 1988;
   // Tang et al. 2005) but exact: every time t maps to the bucket
   // floor((t - base_) * inv_width_), a monotone function, so the tiers are

@@ -17,9 +17,9 @@ class PriorityResource;
 
 /// The Interrupt cause given to a preempted holder (SimPy's Preempted).
 struct Preempted {
-  Event by;                     ///< the preempting request
-  double usage_since = 0.0;     ///< when the holder was granted the unit
-  PriorityResource* resource;   ///< the resource lost
+  Event by;                    ///< the preempting request
+  double usage_since = 0.0;    ///< when the holder was granted the unit
+  PriorityResource* resource;  ///< the resource lost
 };
 
 class PriorityResource : public QueuedResource {

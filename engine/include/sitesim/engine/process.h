@@ -102,7 +102,8 @@ class PromiseBase {
 
   /// Throws the pending Interrupt, if any (awaiters call it on resumption).
   void rethrow_interrupt() {
-    if (interrupted) [[unlikely]] throw_interrupt();
+    if (interrupted) [[unlikely]]
+      throw_interrupt();
   }
   /// The rarely used state, allocated on first use (keeps frames small: the
   /// M/M/1 bench starts one process per customer).
@@ -119,10 +120,10 @@ class PromiseBase {
   bool has_extras() const noexcept { return static_cast<bool>(extras_); }
 
   std::coroutine_handle<> frame;  ///< this promise's coroutine
-  Simulation* sim = nullptr;  ///< set by Simulation::start()
-  std::uint32_t index = 0;    ///< slot in the simulation's process table
-  bool interrupted = false;   ///< an Interrupt is due at the next resumption
-  WaitSlot wait;              ///< what the process is suspended on
+  Simulation* sim = nullptr;      ///< set by Simulation::start()
+  std::uint32_t index = 0;        ///< slot in the simulation's process table
+  bool interrupted = false;       ///< an Interrupt is due at the next resumption
+  WaitSlot wait;                  ///< what the process is suspended on
 
   /// The label used for this process's events in a trace.
   const char* label() const noexcept {

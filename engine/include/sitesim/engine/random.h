@@ -18,7 +18,8 @@ std::uint64_t fnv1a64(std::string_view text) noexcept;
 /// bijective 64-bit mixer.
 std::uint64_t splitmix64(std::uint64_t x) noexcept;
 /// The stream key mix(mix(mix(seed) ^ replication) ^ fnv1a64(name)).
-std::uint64_t stream_key(std::uint64_t seed, std::uint64_t replication, std::string_view name) noexcept;
+std::uint64_t stream_key(std::uint64_t seed, std::uint64_t replication,
+                         std::string_view name) noexcept;
 
 /// A random stream: std::mt19937_64 seeded through std::seed_seq with eight
 /// 32-bit words drawn from SplitMix64 of the stream key. Parameters are

@@ -98,10 +98,10 @@ class TimeWeighted {
 /// Mean, sd and 95% CI of per-replication values (one value per replication,
 /// treated as i.i.d.).
 struct Summary {
-  std::uint64_t n = 0;            ///< number of values
-  double mean = 0.0;              ///< sample mean
-  double sd = 0.0;                ///< sample sd (n - 1 denominator)
-  double ci95_halfwidth = 0.0;    ///< Student-t half-width; +inf when n < 2
+  std::uint64_t n = 0;          ///< number of values
+  double mean = 0.0;            ///< sample mean
+  double sd = 0.0;              ///< sample sd (n - 1 denominator)
+  double ci95_halfwidth = 0.0;  ///< Student-t half-width; +inf when n < 2
   /// Lower end of the 95% CI.
   double lower() const noexcept { return mean - ci95_halfwidth; }
   /// Upper end of the 95% CI.

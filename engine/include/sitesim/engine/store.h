@@ -78,7 +78,8 @@ class FilterStore : public AnyStore {
   /// `filter(const T&) -> bool`; no filter takes any item.
   template <class F>
   Event get(F filter) {
-    return AnyStore::get([f = std::move(filter)](const std::any& a) { return f(std::any_cast<const T&>(a)); });
+    return AnyStore::get(
+        [f = std::move(filter)](const std::any& a) { return f(std::any_cast<const T&>(a)); });
   }
   Event get() { return AnyStore::get(); }
 };

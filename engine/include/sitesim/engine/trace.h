@@ -12,10 +12,10 @@ namespace sitesim::engine {
 
 /// One executed event as seen by a trace sink.
 struct TraceEvent {
-  double time = 0.0;      ///< simulated time, seconds
-  int priority = 0;       ///< the event's priority
-  std::uint64_t seq = 0;  ///< insertion sequence number (1-based)
-  const char* label = ""; ///< event or process label; valid only during the call
+  double time = 0.0;       ///< simulated time, seconds
+  int priority = 0;        ///< the event's priority
+  std::uint64_t seq = 0;   ///< insertion sequence number (1-based)
+  const char* label = "";  ///< event or process label; valid only during the call
 };
 
 /// Receives every executed event, just before its callback runs.

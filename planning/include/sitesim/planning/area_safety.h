@@ -22,7 +22,8 @@ namespace sitesim::planning {
 /// inside), `at` the polygon's point closest to it, `ttc` the time until that
 /// distance reaches r_worker + r_body at the onset's velocity, `pet` unset.
 /// The threshold is R (1 - 1e-9), as evaluate_safety's. `bodies` is left empty.
-SafetyReport evaluate_area(const Polygon& area, double worker_radius, const std::vector<MovingBody>& bodies,
-                           double safety_buffer, double t0, double t1);
+SafetyReport evaluate_area(const Polygon& area, double worker_radius,
+                           const std::vector<MovingBody>& bodies, double safety_buffer, double t0,
+                           double t1);
 
 }  // namespace sitesim::planning

@@ -8,9 +8,11 @@
 
 namespace sitesim::planning::detail {
 /// Prints "file:line: planning precondition failed: expr (message)" to stderr and aborts.
-[[noreturn]] void precondition_failed(const char* expr, const char* message, const char* file, int line) noexcept;
+[[noreturn]] void precondition_failed(const char* expr, const char* message, const char* file,
+                                      int line) noexcept;
 }  // namespace sitesim::planning::detail
 
 /// Checks `cond` in every build type (the checks are a few comparisons per call).
 #define SITESIM_PLANNING_EXPECTS(cond, message) \
-  ((cond) ? static_cast<void>(0) : ::sitesim::planning::detail::precondition_failed(#cond, message, __FILE__, __LINE__))
+  ((cond) ? static_cast<void>(0)                \
+          : ::sitesim::planning::detail::precondition_failed(#cond, message, __FILE__, __LINE__))

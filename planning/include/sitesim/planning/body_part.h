@@ -26,12 +26,18 @@ inline constexpr std::size_t kBodyParts = static_cast<std::size_t>(BodyPart::dro
 /// "boom", "load", "drop_zone".
 constexpr std::string_view part_name(BodyPart p) {
   switch (p) {
-    case BodyPart::body: return "body";
-    case BodyPart::reversing_zone: return "reversing_zone";
-    case BodyPart::tail: return "tail";
-    case BodyPart::boom: return "boom";
-    case BodyPart::load: return "load";
-    case BodyPart::drop_zone: return "drop_zone";
+    case BodyPart::body:
+      return "body";
+    case BodyPart::reversing_zone:
+      return "reversing_zone";
+    case BodyPart::tail:
+      return "tail";
+    case BodyPart::boom:
+      return "boom";
+    case BodyPart::load:
+      return "load";
+    case BodyPart::drop_zone:
+      return "drop_zone";
   }
   return "body";
 }

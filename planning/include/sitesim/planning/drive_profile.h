@@ -20,9 +20,10 @@ struct SpeedZone {
 
 /// A vehicle's dynamics; zeros keep the constant-speed model.
 struct DriveDynamics {
-  double accel = 0.0;      ///< length/s^2, > 0; 0: reaches its speed at once
-  double decel = 0.0;      ///< length/s^2, > 0; 0: `accel` (and at once when both are 0)
-  double turn_rate = 0.0;  ///< rad/s, > 0: stops and turns at that rate where its heading changes; 0: at once
+  double accel = 0.0;  ///< length/s^2, > 0; 0: reaches its speed at once
+  double decel = 0.0;  ///< length/s^2, > 0; 0: `accel` (and at once when both are 0)
+  double turn_rate =
+      0.0;  ///< rad/s, > 0: stops and turns at that rate where its heading changes; 0: at once
   bool accelerates() const { return accel > 0.0; }
 };
 
@@ -44,7 +45,8 @@ struct DriveSpan {
 /// The legs of `points` (zero-length legs dropped) cut where they cross a
 /// zone's boundary; each span's speed is min(speed, the limits of the zones
 /// holding its midpoint).
-std::vector<DriveSpan> speed_spans(const std::vector<Vec2>& points, double speed, const std::vector<SpeedZone>& zones);
+std::vector<DriveSpan> speed_spans(const std::vector<Vec2>& points, double speed,
+                                   const std::vector<SpeedZone>& zones);
 
 /// The knots after `t0` of driving `spans` from rest to rest (the first knot,
 /// at (t0, spans[0].from), is not repeated), as fast as the limits and the
@@ -53,7 +55,8 @@ std::vector<DriveSpan> speed_spans(const std::vector<Vec2>& points, double speed
 /// up after it leaves it), lowered further where a stretch is too short to
 /// reach it. A knot at every span's end. Without acceleration each span is
 /// driven at its speed (knot times t0 + the running sum of length / speed).
-std::vector<Knot> drive_run(const std::vector<DriveSpan>& spans, const DriveDynamics& dyn, double t0);
+std::vector<Knot> drive_run(const std::vector<DriveSpan>& spans, const DriveDynamics& dyn,
+                            double t0);
 
 /// Seconds to turn from unit heading a to unit heading b at `rate` rad/s (0 when rate is 0).
 double turn_seconds(const Vec2& a, const Vec2& b, double rate);

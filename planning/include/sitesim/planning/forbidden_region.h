@@ -82,11 +82,12 @@ struct RegionPiece {
 
 /// What the regions are computed for.
 struct RegionQuery {
-  double worker_radius = 0.5;   ///< length units, > 0
-  double safety_buffer = 0.0;   ///< length units, >= 0
-  double worker_speed = 1.0;    ///< length/s, > 0: segment j is never reached before depart + s_j / speed
-  double depart = 0.0;          ///< s
-  double horizon = 1e300;       ///< s: body pieces that start after it are ignored
+  double worker_radius = 0.5;  ///< length units, > 0
+  double safety_buffer = 0.0;  ///< length units, >= 0
+  double worker_speed =
+      1.0;              ///< length/s, > 0: segment j is never reached before depart + s_j / speed
+  double depart = 0.0;  ///< s
+  double horizon = 1e300;  ///< s: body pieces that start after it are ignored
 };
 
 /// All non-empty pieces, in (body, segment, piece, part) order. Pairs that cannot

@@ -55,17 +55,17 @@ struct ExcavatorSpec {
 /// travel only.
 struct CraneSpec {
   Vec2 mast{0.0, 0.0};
-  double jib = 40.0;            ///< > 0; pick and place lie within it of the mast
+  double jib = 40.0;  ///< > 0; pick and place lie within it of the mast
   Vec2 pick{10.0, 0.0};
   Vec2 place{0.0, 10.0};
-  double slew_rate = 0.1;       ///< rad/s, > 0
-  double trolley_speed = 0.5;   ///< length/s, > 0
-  double dwell_pick = 0.0;      ///< s, >= 0
-  double dwell_place = 0.0;     ///< s, >= 0
-  double load_length = 0.0;     ///< a box load: > 0 with load_width (along the jib); 0 for a disk
+  double slew_rate = 0.1;      ///< rad/s, > 0
+  double trolley_speed = 0.5;  ///< length/s, > 0
+  double dwell_pick = 0.0;     ///< s, >= 0
+  double dwell_place = 0.0;    ///< s, >= 0
+  double load_length = 0.0;    ///< a box load: > 0 with load_width (along the jib); 0 for a disk
   double load_width = 0.0;
-  double load_radius = 0.0;     ///< a disk load: > 0 (when load_length is 0)
-  double drop_radius = 0.0;     ///< >= the load's half-diagonal (or radius)
+  double load_radius = 0.0;  ///< a disk load: > 0 (when load_length is 0)
+  double drop_radius = 0.0;  ///< >= the load's half-diagonal (or radius)
 };
 
 /// When the work cycles run: back to back from `start` while a whole cycle
@@ -192,7 +192,8 @@ class Machine {
 /// One body per part of `machine` (in parts() order), each with id `id`,
 /// standing at the pivot from t0 to t1: the span its slices cover (outside
 /// it the part's whole reach stands, conservatively; MovingBody::machine).
-std::vector<MovingBody> machine_bodies(const std::string& id, const std::shared_ptr<const Machine>& machine, double t0,
+std::vector<MovingBody> machine_bodies(const std::string& id,
+                                       const std::shared_ptr<const Machine>& machine, double t0,
                                        double t1);
 
 }  // namespace sitesim::planning

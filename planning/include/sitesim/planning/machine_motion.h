@@ -35,7 +35,9 @@ struct MachineMotionKnot {
 /// The knots of `machine` (built from `spec`) over [t0, t1], t0 < t1: the
 /// first at t0, the last at t1, one at every phase boundary and arrival
 /// between them, in increasing time.
-std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const ExcavatorSpec& spec, double t0, double t1);
-std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const CraneSpec& spec, double t0, double t1);
+std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const ExcavatorSpec& spec,
+                                            double t0, double t1);
+std::vector<MachineMotionKnot> motion_knots(const Machine& machine, const CraneSpec& spec,
+                                            double t0, double t1);
 
 }  // namespace sitesim::planning

@@ -89,8 +89,8 @@ struct RouteMotion;
 std::optional<Vec2> first_leg_heading(const RouteMotion& motion);
 
 struct RouteMotion {
-  std::vector<Vec2> route;      ///< >= 1 point (a single point: it stands there)
-  double speed = 1.0;           ///< length units per second, > 0
+  std::vector<Vec2> route;  ///< >= 1 point (a single point: it stands there)
+  double speed = 1.0;       ///< length units per second, > 0
   MotionPattern pattern = MotionPattern::once;
   double start = 0.0;           ///< s; stands at route[0] before
   std::optional<double> until;  ///< s; stands where it is from then on
@@ -100,7 +100,9 @@ struct RouteMotion {
   /// Speed-limit zones the route is slowed in (cut at their boundaries).
   std::vector<SpeedZone> zones{};
   /// True when dynamics or zones change the constant-speed motion.
-  bool driven() const { return dynamics.accelerates() || dynamics.turn_rate > 0.0 || !zones.empty(); }
+  bool driven() const {
+    return dynamics.accelerates() || dynamics.turn_rate > 0.0 || !zones.empty();
+  }
   /// Empty, or one flag per route point: reverse[i] drives the leg arriving
   /// at route[i] backwards (for `loop`, reverse[0] the closing leg). On the way
   /// back of back-and-forth every leg is driven forwards (a leg reversed in

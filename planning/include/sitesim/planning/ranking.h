@@ -21,14 +21,14 @@ enum class RankKey {
 
 /// One evaluated alternative.
 struct RankedPath {
-  std::size_t index = 0;      ///< position in the input list
-  std::size_t rank = 0;       ///< 1 = best
-  double length = 0.0;        ///< length units
+  std::size_t index = 0;  ///< position in the input list
+  std::size_t rank = 0;   ///< 1 = best
+  double length = 0.0;    ///< length units
   std::size_t naive_conflicts = 0;
   double naive_exposure = 0.0;  ///< s
-  VelocityPlan plan;          ///< the planned STOP/MOVE plan
+  VelocityPlan plan;            ///< the planned STOP/MOVE plan
   std::size_t plan_conflicts = 0;
-  double plan_exposure = 0.0;   ///< s
+  double plan_exposure = 0.0;  ///< s
 };
 
 /// Plans every path with `options` and sorts by `keys` lexicographically

@@ -23,10 +23,11 @@ struct RoadmapOptions {
 
 /// One roadmap edge between vertices a != b.
 struct RoadmapEdge {
-  int a = 0;               ///< index into Roadmap::vertices()
-  int b = 0;               ///< index into Roadmap::vertices()
-  double length = 0.0;     ///< Euclidean length, > 0
-  double clearance = 0.0;  ///< smallest distance from the edge to any obstacle or boundary edge, >= 0
+  int a = 0;            ///< index into Roadmap::vertices()
+  int b = 0;            ///< index into Roadmap::vertices()
+  double length = 0.0;  ///< Euclidean length, > 0
+  double clearance =
+      0.0;  ///< smallest distance from the edge to any obstacle or boundary edge, >= 0
 };
 
 /// An immutable roadmap; cheap to copy (shared state), safe to query from
@@ -85,6 +86,7 @@ inline constexpr double kMaxRoadmapSamples = 250000;
 /// How many wall samples build_roadmap() would take at `spacing` (> 0): one per
 /// started `spacing` of every boundary and obstacle edge, as a double (it may
 /// exceed any integer type for absurd inputs).
-double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles, double spacing);
+double roadmap_sample_count(const Polygon& boundary, const std::vector<Polygon>& obstacles,
+                            double spacing);
 
 }  // namespace sitesim::planning

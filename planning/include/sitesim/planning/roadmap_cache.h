@@ -38,7 +38,8 @@ class RoadmapCache {
   /// (roadmap_chain.h), cached by the set of layouts (order and duplicates
   /// ignored) and, like layout roadmaps, never evicted; the parts are the
   /// cache's own layout roadmaps. One layout: that layout's roadmap.
-  std::shared_ptr<const Roadmap> get_chained(std::vector<std::vector<int>> layouts, const RoadmapOptions& options);
+  std::shared_ptr<const Roadmap> get_chained(std::vector<std::vector<int>> layouts,
+                                             const RoadmapOptions& options);
 
   /// Number of roadmaps held (built or being built), chained ones included.
   std::size_t size() const;

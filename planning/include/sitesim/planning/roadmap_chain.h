@@ -26,7 +26,8 @@ inline constexpr std::size_t kMaxChainedLayouts = 64;
 /// get a link to the nearest such vertex whose segment is free in both
 /// layouts. Edge clearances are those of `common`. Deterministic for a given
 /// input (parts in the given order). 1 <= parts.size() <= kMaxChainedLayouts.
-Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& common, const std::vector<Polygon>& every,
-                       const std::vector<const Roadmap*>& parts, const RoadmapOptions& options);
+Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& common,
+                       const std::vector<Polygon>& every, const std::vector<const Roadmap*>& parts,
+                       const RoadmapOptions& options);
 
 }  // namespace sitesim::planning

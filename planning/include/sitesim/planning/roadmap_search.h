@@ -68,7 +68,8 @@ class RoadmapSearch {
   /// waits); nullopt when there is none. Optimal up to the sweep's 1e-9 s
   /// tolerance and the 1e-7 s within which two safe intervals of one place
   /// count as the same.
-  std::optional<RoadmapRoute> earliest(const std::vector<MovingBody>& bodies, const RoadmapTrip& trip);
+  std::optional<RoadmapRoute> earliest(const std::vector<MovingBody>& bodies,
+                                       const RoadmapTrip& trip);
   /// States (place, safe interval) expanded by the last earliest().
   std::size_t expanded() const;
   /// The loopless routes from start to goal by increasing roadmap length
@@ -95,12 +96,13 @@ class RoadmapSearch {
 /// standing on its goal or start: the stretch inside the disk walked at full
 /// speed) shows that it cannot win. The plan's status is `unavoidable`.
 struct ExposureRoute {
-  RoadmapRoute route;       ///< route.plan: the executed plan
+  RoadmapRoute route;  ///< route.plan: the executed plan
   /// s; NaN when no other route was compared with the one chosen (not measured)
   double exposure = 0.0;
-  std::size_t routes = 0;   ///< routes planned
-  std::size_t pruned = 0;   ///< routes whose exposure floor showed they cannot win
-  bool complete = false;    ///< Yen listed fewer than max_routes routes: every loopless one was considered
+  std::size_t routes = 0;  ///< routes planned
+  std::size_t pruned = 0;  ///< routes whose exposure floor showed they cannot win
+  bool complete =
+      false;  ///< Yen listed fewer than max_routes routes: every loopless one was considered
 };
 ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<MovingBody>& bodies,
                                    const RoadmapTrip& trip, std::size_t max_routes);

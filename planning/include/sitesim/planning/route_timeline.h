@@ -47,7 +47,7 @@ class RouteTimeline {
   double start_ = 0.0;            ///< when cycle 0 begins
   double end_ = 0.0;              ///< min(until, horizon): the motion is cut there
   double period_ = 0.0;
-  bool repeats_ = false;          ///< loop / back-and-forth
+  bool repeats_ = false;  ///< loop / back-and-forth
 };
 
 }  // namespace sitesim::planning

@@ -45,10 +45,11 @@ struct Conflict {
 /// Per-body summary over the whole worker trajectory.
 struct BodySafety {
   std::size_t body = 0;
-  double min_separation = 0.0;  ///< over the worker's time span (+inf if empty); a box: to its own rectangle
-  double min_time = 0.0;        ///< s
-  Vec2 at{0.0, 0.0};            ///< worker position at min_time
-  double exposure = 0.0;        ///< s spent in conflict with this body (any part: the union of the spans)
+  double min_separation =
+      0.0;  ///< over the worker's time span (+inf if empty); a box: to its own rectangle
+  double min_time = 0.0;  ///< s
+  Vec2 at{0.0, 0.0};      ///< worker position at min_time
+  double exposure = 0.0;  ///< s spent in conflict with this body (any part: the union of the spans)
   std::size_t conflicts = 0;
 };
 

@@ -13,7 +13,7 @@ namespace sitesim::planning {
 
 /// Outcome of planning one trip.
 enum class PlanStatus {
-  safe,         ///< the plan never comes closer than the threshold to any body (checked)
+  safe,  ///< the plan never comes closer than the threshold to any body (checked)
   unavoidable,  ///< no collision-free plan (within the horizon, for this mode): least-exposure plan returned
   unreachable,  ///< no path to walk (empty path)
 };
