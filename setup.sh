@@ -38,6 +38,7 @@ packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-de
           python3-pandas python3-shapely      # its tests and example: pandas tables, shapely geometry
           chromium   # chromium: the report's browser test (tests/browser)
           clang libfuzzer-14-dev   # the fuzz targets (fuzz/, tools/fuzz.sh)
+          clang-format             # the layout check (tools/format.sh, ctest format_check)
           slurm-wlm munge parallel)  # the cluster tests: a private Slurm and GNU parallel (tests/cluster)
 missing=()
 for p in "${packages[@]}"; do

@@ -53,6 +53,10 @@ add_subdirectory(hostile)
 # Sweeps on a private single-node Slurm and with GNU parallel (tests/cluster).
 add_subdirectory(cluster)
 
+# The C++ sources are in .clang-format's layout (tools/format.sh reformats them).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+set_tests_properties(format_check PROPERTIES LABELS lint)
+
 # The installed package works for a downstream CMake project.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}
