@@ -91,13 +91,14 @@ void ScenarioParser::positive_numbers(const Field& entry,
     const Field k = r_.child(entry, key);
     // Units allowed (section 2.2): a key naming a speed (`speed`,
     // `speed_limit`, `trolley_speed`) is a speed; a turning rate (`swing_rate`,
-    // `slew_rate`, degrees per second) a plain number; every other key (`radius`,
-    // `length`, `width`, `reach`, `jib`, ...) a length.
+    // `slew_rate`) an angle per second (plain: degrees per second); every
+    // other key (`radius`, `length`, `width`, `reach`, `jib`, ...) a length.
     const std::string name = key;
     const bool rate = name.size() > 5 && name.compare(name.size() - 5, 5, "_rate") == 0;
-    const Dimension dim =
-        name.find("speed") != std::string::npos ? Dimension::speed : Dimension::length;
-    auto v = !r_.require(k) ? std::nullopt : rate ? r_.number(k) : r_.quantity(k, dim);
+    const Dimension dim = rate                                      ? Dimension::turning_rate
+                          : name.find("speed") != std::string::npos ? Dimension::speed
+                                                                    : Dimension::length;
+    auto v = r_.require(k) ? r_.quantity(k, dim) : std::nullopt;
     if (v && r_.positive(k, *v)) *dest = *v;
   }
 }
@@ -123,15 +124,17 @@ void ScenarioParser::body_shape(const Field& entry, const char* footprint_sectio
 planning::DriveDynamics ScenarioParser::drive_dynamics(const Field& entry) {
   // docs/spacetime.md, "Accelerating bodies" and "Turning in place".
   planning::DriveDynamics d;
-  auto read = [&](const char* key) -> double {
+  // Units allowed (section 2.2): accelerations in units.length/s^2 or with
+  // `m/s^2`, `ft/s^2`; the turn rate in deg/s or with `deg/s`, `rad/s`.
+  auto read = [&](const char* key, Dimension dim) -> double {
     const Field k = r_.child(entry, key);
     if (!k.present()) return 0.0;
-    auto v = r_.number(k);
+    auto v = r_.quantity(k, dim);
     return v && r_.positive(k, *v) ? *v : 0.0;
   };
-  d.accel = read("accel");
-  d.decel = read("decel");
-  d.turn_rate = read("turn_rate") * std::numbers::pi / 180.0;  // deg/s in the file
+  d.accel = read("accel", Dimension::acceleration);
+  d.decel = read("decel", Dimension::acceleration);
+  d.turn_rate = read("turn_rate", Dimension::turning_rate) * std::numbers::pi / 180.0;  // deg/s
   if (const Field k = r_.child(entry, "decel"); k.present() && !r_.child(entry, "accel").present())
     r_.diags().error(k.node, k.path,
                      "'decel' needs 'accel' (a vehicle without it changes speed at once)");

@@ -4,8 +4,10 @@
 #include "input_guard.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <tuple>
 #include <unordered_set>
@@ -422,15 +424,76 @@ std::string id_defect(const std::string& name) {
 
 namespace {
 constexpr UnitInfo kUnits[] = {
-    {"m", Dimension::length, 1.0, 1.0},          {"ft", Dimension::length, 0.3048, 1.0},
-    {"m/s", Dimension::speed, 1.0, 1.0},         {"km/h", Dimension::speed, 1000.0, 3600.0},
-    {"mph", Dimension::speed, 1609.344, 3600.0}, {"ft/s", Dimension::speed, 0.3048, 1.0},
-    {"s", Dimension::duration, 1.0, 1.0},        {"min", Dimension::duration, 60.0, 1.0},
-    {"h", Dimension::duration, 3600.0, 1.0},     {"d", Dimension::duration, 86400.0, 1.0},
+    {"m", Dimension::length, 1.0, 1.0},
+    {"ft", Dimension::length, 0.3048, 1.0},
+    {"m/s", Dimension::speed, 1.0, 1.0},
+    {"km/h", Dimension::speed, 1000.0, 3600.0},
+    {"mph", Dimension::speed, 1609.344, 3600.0},
+    {"ft/s", Dimension::speed, 0.3048, 1.0},
+    {"s", Dimension::duration, 1.0, 1.0},
+    {"min", Dimension::duration, 60.0, 1.0},
+    {"h", Dimension::duration, 3600.0, 1.0},
+    {"d", Dimension::duration, 86400.0, 1.0},
+    {"m/s^2", Dimension::acceleration, 1.0, 1.0},
+    {"ft/s^2", Dimension::acceleration, 0.3048, 1.0},
+    {"deg/s", Dimension::turning_rate, std::numbers::pi, 180.0},
+    {"rad/s", Dimension::turning_rate, 1.0, 1.0},
 };
 
 const char* dimension_name(Dimension d) {
-  return d == Dimension::length ? "length" : d == Dimension::speed ? "speed" : "duration";
+  switch (d) {
+    case Dimension::length:
+      return "length";
+    case Dimension::speed:
+      return "speed";
+    case Dimension::duration:
+      return "duration";
+    case Dimension::acceleration:
+      return "acceleration";
+    case Dimension::turning_rate:
+      return "turning rate";
+  }
+  return "";
+}
+
+// "a length", "an acceleration".
+std::string with_article(Dimension d) {
+  const std::string name = dimension_name(d);
+  return (name.front() == 'a' ? "an " : "a ") + name;
+}
+
+// The unit a plain number of `dim` is in: the file's length unit (per second,
+// per second squared), degrees per second for a turning rate.
+std::string plain_unit(Dimension dim, const std::string& length_unit) {
+  switch (dim) {
+    case Dimension::speed:
+      return length_unit + "/s";
+    case Dimension::acceleration:
+      return length_unit + "/s^2";
+    case Dimension::turning_rate:
+      return "deg/s";
+    case Dimension::duration:
+      return "s";
+    case Dimension::length:
+      break;
+  }
+  return length_unit;
+}
+
+// A word that could name a unit (`furlong`, `m/s^3`), as opposed to the tail
+// of something that is no number at all (`0x1p2000`): letters and '/', with
+// an optional power `^N` at the end.
+bool unit_like(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size() && (std::isalpha(static_cast<unsigned char>(s[i])) || s[i] == '/')) ++i;
+  if (i == 0 || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  if (i < s.size() && s[i] == '^') {
+    ++i;
+    const std::size_t digits = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    if (i == digits) return false;
+  }
+  return i == s.size();
 }
 
 std::string units_of(Dimension d) {
@@ -468,9 +531,9 @@ std::optional<std::pair<double, std::string>> split_quantity(const std::string& 
 }
 
 std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
-  const std::string per_second = dim == Dimension::speed ? "/s" : "";
-  const std::string what = std::string("expected a ") + dimension_name(dim) + " (a number in " +
-                           length_unit_ + per_second + " or with a unit: " + units_of(dim) + ")";
+  const std::string plain = plain_unit(dim, length_unit_);
+  const std::string what = "expected " + with_article(dim) + " (a number in " + plain +
+                           " or with a unit: " + units_of(dim) + ")";
   if (!f.node.IsScalar()) {
     d_.error(f.blame(), f.path, what + ", found " + describe(f.node));
     return std::nullopt;
@@ -482,19 +545,16 @@ std::optional<double> Reader::quantity(const Field& f, Dimension dim) {
     return number(f);
   const UnitInfo* unit = find_unit(q->second);
   // Not a word after the number (`0x1p2000`, a hex float): no unit at all, number() says why.
-  if (!unit && q->second.find_first_not_of(
-                   "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ/") != std::string::npos)
-    return number(f);
+  if (!unit && !unit_like(q->second)) return number(f);
   if (!unit) {
     d_.error(f.node, f.path, what + ", found " + quoted(s) + " (unknown unit '" + q->second + "')");
     return std::nullopt;
   }
   if (unit->dim != dim) {
-    d_.error(f.node, f.path, what + ", found a " + dimension_name(unit->dim) + " " + quoted(s));
+    d_.error(f.node, f.path, what + ", found " + with_article(unit->dim) + " " + quoted(s));
     return std::nullopt;
   }
-  const UnitInfo* file_unit =
-      find_unit(dim == Dimension::speed ? length_unit_ + "/s" : length_unit_);
+  const UnitInfo* file_unit = find_unit(plain);
   const double v = file_unit ? convert(q->first, *unit, *file_unit) : q->first;
   if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude || too_small(v)) {
     d_.error(f.node, f.path, std::string(dimension_name(dim)) + " out of range: " + quoted(s));
@@ -531,8 +591,7 @@ std::optional<double> Reader::duration(const Field& f) {
     const UnitInfo* unit = q ? find_unit(q->second) : nullptr;
     d_.error(f.node, f.path,
              "expected a duration (seconds or a string like '90s', '15min', '2h', '3d'), found " +
-                 (unit ? std::string("a ") + dimension_name(unit->dim) + " " : std::string()) +
-                 quoted(s));
+                 (unit ? with_article(unit->dim) + " " : std::string()) + quoted(s));
     return std::nullopt;
   }
   if (!std::isfinite(*v) || std::abs(*v) > kMaxMagnitude) {

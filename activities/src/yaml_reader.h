@@ -19,11 +19,13 @@ namespace sitesim::activities::detail {
 /// Tag prefix of values replaced by `--set KEY=VALUE` (see overrides.cpp).
 inline constexpr const char* kOverrideTag = "!sitesim-set:";
 
-/// What a quantity measures.
-enum class Dimension { length, speed, duration };
+/// What a quantity measures: a turning rate is an angle per second (an
+/// excavator's swing, a crane's slew, a vehicle's turn in place).
+enum class Dimension { length, speed, duration, acceleration, turning_rate };
 
-/// A unit of the closed list: its dimension and its size in metres, metres
-/// per second or seconds as a ratio num / den (so that 7 km/h is 7 * 1000 / 3600).
+/// A unit of the closed list: its dimension and its size in its SI unit
+/// (metres, m/s, seconds, m/s^2, rad/s) as a ratio num / den (so that 7 km/h
+/// is 7 * 1000 / 3600 and 1 deg/s is pi / 180).
 struct UnitInfo {
   const char* name;
   Dimension dim;
@@ -31,7 +33,8 @@ struct UnitInfo {
   double den;
 };
 
-/// The unit named `name` (`m`, `ft`; `m/s`, `km/h`, `mph`, `ft/s`; `s`, `min`, `h`, `d`), or null.
+/// The unit named `name` (`m`, `ft`; `m/s`, `km/h`, `mph`, `ft/s`; `s`, `min`,
+/// `h`, `d`; `m/s^2`, `ft/s^2`; `deg/s`, `rad/s`), or null.
 const UnitInfo* find_unit(const std::string& name);
 
 /// `value` given in `unit` expressed in `to` (a unit of the same dimension).
@@ -127,10 +130,12 @@ class Reader {
   /// of comparisons so that many unknown references against many ids stay linear.
   std::string hint(const std::string& word, const std::vector<std::string>& candidates);
   std::optional<double> duration(const Field& f);  ///< seconds, >= 0
-  /// A length or a speed (docs/scenario-format.md section 2.2): a plain
-  /// number in units.length (per second), or a number with a unit of the
-  /// closed list (`1.5 m`, `7 km/h`), converted to units.length; a unit of
-  /// another dimension (`speed: 3 s`) is an error.
+  /// A length, speed, acceleration or turning rate (docs/scenario-format.md
+  /// section 2.2): a plain number in units.length (per second, per second
+  /// squared) or, for a turning rate, in degrees per second; or a number with
+  /// a unit of the closed list (`1.5 m`, `7 km/h`, `3 ft/s^2`, `0.5 rad/s`),
+  /// converted to that plain unit; a unit of another dimension (`speed: 3 s`)
+  /// is an error.
   std::optional<double> quantity(const Field& f, Dimension dim);
   /// Metres per units.length (1 for m, 0.3048 for ft), set once the header is read.
   void set_length_unit(const std::string& unit) { length_unit_ = unit; }

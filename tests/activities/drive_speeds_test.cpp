@@ -87,6 +87,48 @@ TEST(FleetSpeeds, TurnRateAddsTheHalfTurns) {
   EXPECT_NEAR(r.replications[0].makespan, 60.0 + 5 * 2.0, 1e-9);
 }
 
+// Accelerations and turn rates with units (docs/scenario-format.md section
+// 2.2) drive the same cycles as the plain numbers they convert to: 1 m/s^2
+// is 3.28083989501312 ft/s^2, 3.2808 ft/s^2 is 0.99998784 m/s^2 (the cycle
+// 1.2e-5 of it longer at most: every phase time scales as 1 / sqrt(a) or
+// less); 90 deg/s is pi / 2 rad/s.
+TEST(FleetSpeeds, AccelWithUnitsDrivesAsThePlainNumber) {
+  const double plain = run_scenario(haul(", accel: 1", 5), {}).replications[0].makespan;
+  const double exact =
+      run_scenario(haul(", accel: 3.280839895013123 ft/s^2", 5), {}).replications[0].makespan;
+  EXPECT_NEAR(exact, plain, 1e-9 * plain);
+  const double feet = run_scenario(haul(", accel: 3.2808 ft/s^2", 5), {}).replications[0].makespan;
+  EXPECT_NEAR(feet, plain, 1e-5 * plain);
+  EXPECT_GE(feet, plain);  // 0.99998784 m/s^2 is a little slower
+  const double si =
+      run_scenario(haul(", accel: 1 m/s^2, decel: 1m/s^2", 5), {}).replications[0].makespan;
+  EXPECT_EQ(si, plain);
+  const double ret = 2.0 * (2.0 * std::sqrt(42.0) - 2.0) + 10.0;  // as the trapezoid test above
+  EXPECT_NEAR(feet, 5 * (35.0 + 30.0 + ret), 1e-4 * feet);
+}
+
+TEST(FleetSpeeds, TurnRateWithUnitsTurnsAsThePlainNumber) {
+  auto makespan = [](const std::string& rate) {
+    const std::string y =
+        "sitesim: 1\nsite:\n  boundary: [[0, 0], [120, 0], [120, 100], [0, 100]]\n"
+        "  points: {pit: [10, 50], dump: [110, 50]}\n"
+        "fleets:\n  - {id: t, count: 1, footprint: {length: 8, width: 3}, speed: 10, start_at: "
+        "pit, turn_rate: " +
+        rate +
+        ",\n     cycle: [{travel: [pit, dump]}, {travel: [dump, pit]}]}\n"
+        "activities:\n  - {id: haul, work: {fleet: t, cycles: 3}}\n"
+        "run: {seed: 1, replications: 1, horizon: 1d}\n";
+    LoadResult lr = load_scenario_text(y, "turn.yaml");
+    EXPECT_TRUE(lr.scenario) << (lr.diagnostics.empty() ? "" : lr.diagnostics[0].to_string());
+    return lr.scenario ? run_scenario(*lr.scenario, {}).replications[0].makespan : -1.0;
+  };
+  // 5 half turns of 2 s at 90 deg/s (the test above), 4 s at 45 deg/s.
+  EXPECT_NEAR(makespan("90 deg/s"), 60.0 + 5 * 2.0, 1e-9);
+  EXPECT_NEAR(makespan("1.5707963267948966 rad/s"), 60.0 + 5 * 2.0, 1e-9);
+  EXPECT_NEAR(makespan("0.7853981633974483rad/s"), 60.0 + 5 * 4.0, 1e-9);
+  EXPECT_EQ(makespan("90 deg/s"), makespan("90"));
+}
+
 // Scripted equipment with accel 1 on a 100 m leg at 10: a triangle that just
 // reaches 10 m/s, 20 s; every knot on x = 10 + t^2 / 2 while speeding up.
 TEST(EquipmentAccel, OnceRouteIsATriangleWithKnotsOnTheParabola) {

@@ -1,10 +1,12 @@
-// Quantities with units (docs/scenario-format.md section 2.2): lengths and
-// speeds written with a unit of the closed list convert exactly to
-// units.length; plain numbers stay as written.
+// Quantities with units (docs/scenario-format.md section 2.2): lengths,
+// speeds, accelerations and turning rates written with a unit of the closed
+// list convert exactly to units.length (deg/s for rates); plain numbers stay
+// as written.
 #include "sitesim/activities/loader.h"
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <sstream>
 
 namespace sitesim::activities {
@@ -119,6 +121,86 @@ TEST(Units, RatesAndSpeedsRefuseLengths) {
       spacing.diagnostics.at(0).to_string().find("resources.loader.spacing: expected a length"),
       std::string::npos)
       << spacing.diagnostics.at(0).to_string();
+}
+
+// Equipment with `keys` (accel, decel, turn_rate) in a file in `unit`.
+Equipment dynamics(const std::string& unit, const std::string& keys) {
+  std::ostringstream y;
+  y << "sitesim: 1\nunits: {length: " << unit << "}\n"
+    << "site:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+    << "equipment:\n  - {id: e, footprint: {length: 4, width: 2}, speed: 5, route: [[10, 10], "
+       "[90, 10], [90, 90]], "
+    << keys << "}\n";
+  LoadResult r = load_scenario_text(y.str(), "dynamics.yaml");
+  EXPECT_TRUE(r.scenario) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
+  return r.scenario ? r.scenario->equipment.at(0) : Equipment{};
+}
+
+TEST(Units, AccelerationsConvertToTheFileUnitPerSecondSquared) {
+  EXPECT_EQ(dynamics("m", "accel: 1.5").dynamics.accel, 1.5);
+  EXPECT_EQ(dynamics("m", "accel: 1.5 m/s^2").dynamics.accel, 1.5);
+  EXPECT_DOUBLE_EQ(dynamics("m", "accel: 3.2808 ft/s^2").dynamics.accel, 3.2808 * 0.3048);
+  const Equipment both = dynamics("m", "accel: 10 ft/s^2, decel: 2m/s^2");
+  EXPECT_DOUBLE_EQ(both.dynamics.accel, 3.048);
+  EXPECT_EQ(both.dynamics.decel, 2.0);
+  // In a file in feet a plain number is ft/s^2; 1 m/s^2 = 1 / 0.3048 ft/s^2.
+  EXPECT_EQ(dynamics("ft", "accel: 4").dynamics.accel, 4.0);
+  EXPECT_EQ(dynamics("ft", "accel: 4 ft/s^2").dynamics.accel, 4.0);
+  EXPECT_DOUBLE_EQ(dynamics("ft", "accel: 1 m/s^2").dynamics.accel, 1.0 / 0.3048);
+}
+
+TEST(Units, TurnRatesAreDegreesOrRadiansPerSecond) {
+  // The loaded turn rate is in rad/s (docs/spacetime.md); the file's plain number in deg/s.
+  EXPECT_DOUBLE_EQ(dynamics("m", "turn_rate: 30").dynamics.turn_rate, std::numbers::pi / 6.0);
+  EXPECT_EQ(dynamics("m", "turn_rate: 30 deg/s").dynamics.turn_rate,
+            dynamics("m", "turn_rate: 30").dynamics.turn_rate);
+  EXPECT_DOUBLE_EQ(dynamics("m", "turn_rate: 0.5 rad/s").dynamics.turn_rate, 0.5);
+  EXPECT_DOUBLE_EQ(dynamics("ft", "turn_rate: 2rad/s").dynamics.turn_rate, 2.0);
+  // Machines' swing and slew rates take the same units (stored in rad/s).
+  const LoadResult plain = load_machines("9.144", "1", "1", "30");
+  const LoadResult rad = load_machines("9.144", "1", "1", "0.5235987755982988 rad/s");
+  const LoadResult deg = load_machines("9.144", "1", "1", "30 deg/s");
+  ASSERT_TRUE(plain.scenario && rad.scenario && deg.scenario);
+  const double want = plain.scenario->machines.at(0).excavator.swing_rate;
+  EXPECT_DOUBLE_EQ(want, std::numbers::pi / 6.0);
+  EXPECT_DOUBLE_EQ(rad.scenario->machines.at(0).excavator.swing_rate, want);
+  EXPECT_EQ(deg.scenario->machines.at(0).excavator.swing_rate, want);
+}
+
+TEST(Units, AccelerationsAndRatesRefuseOtherDimensions) {
+  for (const char* keys : {"accel: 2 m", "accel: 1 m/s", "decel: 1 s, accel: 1", "accel: 3 deg/s",
+                           "turn_rate: 5 m/s", "turn_rate: 1 m/s^2", "turn_rate: 1 h"}) {
+    std::ostringstream y;
+    y << "sitesim: 1\nsite:\n  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+      << "equipment:\n  - {id: e, radius: 1, speed: 5, route: [[10, 10], [90, 10]], " << keys
+      << "}\n";
+    const LoadResult r = load_scenario_text(y.str(), "wrong.yaml");
+    ASSERT_FALSE(r.scenario) << keys;
+    const std::string msg = r.diagnostics.at(0).to_string();
+    const bool rate = std::string(keys).starts_with("turn_rate");
+    EXPECT_NE(msg.find(rate ? "expected a turning rate" : "expected an acceleration"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find(", found a"), std::string::npos) << msg;  // names the dimension it got
+  }
+}
+
+// Random values in every acceleration and turning-rate unit against the SI factors.
+TEST(Units, RandomAccelerationsAndRatesConvertByTheirFactors) {
+  std::uint64_t x = 987654321;
+  for (int i = 0; i < 30; ++i) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double v = 0.1 + static_cast<double>(x >> 40) / static_cast<double>(1 << 24) * 5.0;
+    std::ostringstream text;
+    text.precision(17);
+    text << v;
+    const std::string t = text.str();
+    EXPECT_NEAR(dynamics("m", "accel: " + t + " ft/s^2").dynamics.accel, v * 0.3048, 1e-12 * v);
+    EXPECT_NEAR(dynamics("ft", "accel: " + t + " m/s^2").dynamics.accel, v / 0.3048, 1e-12 * v);
+    EXPECT_NEAR(dynamics("m", "turn_rate: " + t + " rad/s").dynamics.turn_rate, v, 1e-12 * v);
+    EXPECT_NEAR(dynamics("m", "turn_rate: " + t + " deg/s").dynamics.turn_rate,
+                v * std::numbers::pi / 180.0, 1e-12 * v);
+  }
 }
 
 // Random values in every unit against the SI factors.
