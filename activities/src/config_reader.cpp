@@ -12,6 +12,24 @@ namespace sitesim::activities::detail {
 // The metric catalogue's groups and summary.json's header keys (metric_catalogue.h).
 const std::vector<std::string> kSummaryRoots = summary_roots();
 
+std::string clock_metric_defect(const std::string& metric) {
+  // summary.json's clock fields are text beside a seconds figure (docs/cli.md);
+  // an activity id may hold dots, so the path is matched at its two ends.
+  std::string seconds;
+  if (metric == "makespan.finish_clock") {
+    seconds = "makespan";
+  } else if (metric.starts_with("activities.")) {
+    for (const char* field : {"start", "finish"}) {
+      const std::string clock = std::string(".") + field + "_clock";
+      if (metric.size() > 11 + clock.size() && metric.ends_with(clock))
+        seconds = metric.substr(0, metric.size() - clock.size()) + "." + field;
+    }
+  }
+  if (seconds.empty()) return "";
+  return "'" + metric + "' is a wall-clock time (text, local site time), not a figure: expect '" +
+         seconds + "' (seconds from the project start) instead";
+}
+
 void ScenarioParser::header(const Field& root) {
   const Field version = r_.child(root, "sitesim");
   if (r_.require(version)) {
@@ -197,6 +215,10 @@ void ScenarioParser::expect(const Field& f) {
       if (auto hint = closest_match(root, kSummaryRoots); !hint.empty())
         msg += "; did you mean '" + hint + "'?";
       r_.diags().error(kv.first, ef.path, msg + ")");
+      continue;
+    }
+    if (const std::string defect = clock_metric_defect(metric); !defect.empty()) {
+      r_.diags().error(kv.first, ef.path, defect);
       continue;
     }
     Expectation e;

@@ -34,6 +34,11 @@ struct ImportedSchedule;  // schedule_import.h
 /// The first parts a metric path of `expect` may start with (config_reader.cpp).
 extern const std::vector<std::string> kSummaryRoots;
 
+/// Why `metric` cannot be expected because it names one of summary.json's
+/// wall-clock texts (`makespan.finish_clock`, `activities.ID.start_clock`),
+/// with the seconds figure to expect instead; "" for any other path.
+std::string clock_metric_defect(const std::string& metric);
+
 /// Metres per scenario length unit ("m", "ft", ...), 0 for a label that is no known unit (dxf_site.cpp).
 double label_metres(const std::string& label);
 

@@ -59,6 +59,10 @@ std::optional<SweepTrend> ScenarioParser::sweep_trend(const Field& f) {
     r_.diags().error(metric.node, metric.path, msg + ")");
     return std::nullopt;
   }
+  if (const std::string defect = clock_metric_defect(*m); !defect.empty()) {
+    r_.diags().error(metric.node, metric.path, defect);
+    return std::nullopt;
+  }
   t.metric = *m;
   const auto dir = r_.choice(trend, {"increasing", "decreasing"});
   if (!dir) return std::nullopt;

@@ -36,7 +36,7 @@ sitesim_app_library(sitesim_cli commands
 # files in a directory; geo_projection.cpp places the site on the earth (PROJ).
 sitesim_app_library(sitesim_output output
   SOURCES number_format.cpp csv_table.cpp atomic_file.cpp file_kind.cpp output_set.cpp staging_cleanup.cpp
-          streamed_file.cpp run_outputs.cpp motion_rows.cpp scenario_hash.cpp
+          streamed_file.cpp run_outputs.cpp json_clock.cpp motion_rows.cpp scenario_hash.cpp
           geo_projection.cpp geojson_writer.cpp
   LIBS sitesim_cli sitesim::activities sitesim::planning sitesim::engine
        nlohmann_json::nlohmann_json PROJ::proj)

@@ -5,6 +5,7 @@
 // paper's Figure 3 diagram of the chosen plan.
 #include "console_text.h"
 #include "json_numbers.h"
+#include "json_clock.h"
 #include "cli_util.h"
 #include "command.h"
 #include "number_format.h"
@@ -250,6 +251,13 @@ int run(const Args& args) {
   const activities::TripReplay r = replay(sc, sel);
   const activities::TripRecord& t = r.record;
   ordered_json doc = record_json(sel, t);
+  if (sc.calendar) {
+    // trips.csv's clock columns, after the row's seconds fields as there.
+    doc["depart_clock"] = clock_json(*sc.calendar, t.depart);
+    doc["arrive_clock"] = clock_json(*sc.calendar, t.status != planning::PlanStatus::unreachable
+                                                       ? std::optional(t.arrive)
+                                                       : std::nullopt);
+  }
   const WorkerPath path(t.path);
   const Regions g = t.path.empty() ? Regions{} : regions(sc, r, path);
   doc["path"] = t.path.empty()

@@ -2,6 +2,7 @@
 
 #include "cli_util.h"
 #include "csv_table.h"
+#include "json_clock.h"
 #include "motion_rows.h"
 #include "number_format.h"
 #include "scenario_hash.h"
@@ -290,6 +291,7 @@ ordered_json summary_json(const activities::Scenario& sc, const RunResult& r) {
       j[std::string(g.name)] = group;
     }
   }
+  add_summary_clocks(sc, r, j);  // with a calendar: local site times (json_clock.h)
   return j;
 }
 
