@@ -6,4 +6,4 @@ fleets:
      cycle: [{travel: [[10, 10], [90, 10]]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 10}}
-# expect: 5:90: error: fleets[0].decel: expected an acceleration (a number in m/s^2 or with a unit: m/s^2, ft/s^2), found '2 m/s^3' (unknown unit 'm/s^3')
+# expect: 5:89: error: fleets[0].decel: expected an acceleration (a number in m/s^2 or with a unit: m/s^2, ft/s^2), found '2 m/s^3' (unknown unit 'm/s^3')
