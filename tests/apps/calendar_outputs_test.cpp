@@ -171,7 +171,7 @@ TEST(CalendarOutputs, SummaryJsonClockOfMeansAndOfUnfinishedActivities) {
   ASSERT_GT(mean, 3600.0);
   ASSERT_LT(mean, 3 * 3600.0);
   const auto s = static_cast<long>(std::floor(mean)) + 8 * 3600;
-  char want[32];
+  char want[64];
   std::snprintf(want, sizeof want, "2026-03-02T%02ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
   EXPECT_EQ(build["finish_clock"], want);
   EXPECT_EQ(j["makespan"]["finish_clock"], want);
