@@ -18,6 +18,8 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/machine_reader.cpp
   src/machine_timeline.cpp
   src/route_layout_check.cpp
+  src/road_network.cpp
+  src/roads_reader.cpp
   src/queue_reader.cpp
   src/plausibility_reader.cpp
   src/schedule_reader.cpp

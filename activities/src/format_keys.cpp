@@ -96,7 +96,11 @@ const std::vector<FormatSection>& format_sections() {
         {"scale", V, ""},  // from the drawing's $INSUNITS
         {"geo", S, ""},
         {"zones", E, ""},
-        {"walkways", E, ""}}},
+        {"walkways", E, ""},
+        {"roads", S, ""}}},
+      {"site.roads", {{"points", O, ""}, {"lanes", V, ""}}},
+      // A lane written as a map; a plain list of names is a two-way lane.
+      {"site.roads.lanes.*", {{"points", V, ""}, {"one_way", V, "false"}}},
       {"site.zones.*", {{"id", V, ""}, {"polygon", V, ""}, {"speed_limit", V, ""}}},
       {"site.walkways.*",
        {{"id", V, ""}, {"polygon", V, ""}, {"polyline", V, ""}, {"width", V, ""}}},

@@ -183,6 +183,7 @@ void ScenarioParser::parse(const YAML::Node& root) {
     else
       schedule(f);
   }
+  check_roads();
   check_driven_routes();
   check_queue_lines(top);
   if (const Field f = r_.child(top, "planning"); f.present()) planning(f);

@@ -306,10 +306,12 @@ std::optional<CycleStep> ScenarioParser::cycle_step(const Field& f) {
   auto pts = route(travel, &step.route_names);
   if (!pts) return std::nullopt;
   step.route = *pts;
+  road_step(travel, step);  // roads_reader.cpp
   for (std::size_t k = 0; k < pts->size(); ++k)
     check_in_free_space(r_.item(travel, k), (*pts)[k], {}, true);
-  check_route_in_site(travel,
-                      *pts);  // obstacles: check_driven_routes, once the activities are read
+  if (step.route_roads.empty())  // lanes are checked as lanes (roads_reader.cpp)
+    check_route_in_site(travel,
+                        *pts);  // obstacles: check_driven_routes, once the activities are read
   return step;
 }
 

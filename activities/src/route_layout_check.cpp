@@ -279,7 +279,11 @@ void ScenarioParser::check_driven_routes() {
             {*before_step, d.points.front(), std::string::npos, first,
              "the drive from the previous travel step's last point to the route's first point"});
     }
-    for (std::size_t i = 0; i + 1 < d.points.size(); ++i) {
+    // A step on site.roads drives lanes open when it starts, not its named
+    // points' straight legs (docs/scenario-format.md "Roads").
+    const bool on_roads =
+        d.fleet != std::string::npos && !sc_.fleets[d.fleet].cycle[d.step].route_roads.empty();
+    for (std::size_t i = 0; !on_roads && i + 1 < d.points.size(); ++i) {
       const std::size_t at =
           i + 1 < d.route.node.size() ? i : d.route.node.size() - 1;  // a loop's closing leg
       legs.push_back({d.points[i], d.points[i + 1],

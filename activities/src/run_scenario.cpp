@@ -315,6 +315,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& options, const Repl
       rr.roadmaps = cache.size();
       metrics.add(sc, rr);
       out.finished = out.finished && rr.finished;
+      for (const FleetRecord& fr : rr.fleets)
+        if (fr.lane_waiting > 0) ++out.lane_waiting[fr.id];
       reps[r] = Replication{};
       planned[r].clear();
       sink(std::move(rr));

@@ -51,6 +51,13 @@ class ScenarioParser {
   void obstacles(const Field& f);
   std::optional<Obstacle> obstacle(const Field& f);
   void check_obstacle_overlaps();
+  // roads_reader.cpp: site.roads (read after the obstacles)
+  void roads(const Field& f);
+  /// A travel step whose points are all road points drives lanes: sets step.route_roads.
+  void road_step(const Field& travel, CycleStep& step);
+  /// Once the activities are read: lanes through obstacles present
+  /// throughout, and road travel steps with no lane route in any layout.
+  void check_roads();
   // site_geo.cpp
   void walkways(const Field& f);
   void site_geo(const Field& f);
@@ -223,6 +230,11 @@ class ScenarioParser {
   std::unique_ptr<ObstacleBoxes> obstacle_boxes_;
   std::vector<YAML::Node> activity_nodes_;  ///< for cycle diagnostics
   std::vector<DrivenRoute> driven_routes_;  ///< checked by check_driven_routes
+  /// site.roads: point name -> index into Roads::points; names in file order;
+  /// each kept lane's point list (parallel to Roads::lanes), for messages.
+  std::unordered_map<std::string, std::size_t> road_index_;
+  std::vector<std::string> road_names_;
+  std::vector<Field> lane_fields_;
   /// schedule.map entries of imported activities, by id: where their work
   /// and trips are blamed.
   std::unordered_map<std::string, Field> imported_entries_;

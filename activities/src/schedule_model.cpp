@@ -2,6 +2,7 @@
 
 #include "calendar_motion.h"
 #include "resource_queue.h"
+#include "road_network.h"
 #include "trip_layout.h"
 
 #include "sitesim/activities/bodies.h"
@@ -55,6 +56,7 @@ struct FleetState {
   double active = 0.0;                     // s the fleet spent working for activities
   std::optional<double> working_since;     // start of the activity using it now
   std::unique_ptr<engine::Resource> lock;  // one activity at a time uses the fleet
+  std::int64_t lane_waiting = 0;           // units waiting now for a lane route to open
 };
 
 class ScheduleModel {
@@ -66,6 +68,8 @@ class ScheduleModel {
       if (r.place) lines_[r.id] = std::make_unique<QueueLine>(*r.place, line_calendar(r.id));
     }
     away_ = away_from(sc.site.boundary);
+    if (!sc.site.roads.points.empty()) roads_.emplace(sc.site);
+    layout_changed_ = std::make_unique<engine::Signal>(sim_);
     for (const auto& f : sc.fleets) {
       FleetState fs;
       fs.lock = std::make_unique<engine::Resource>(sim_, 1);
@@ -190,15 +194,17 @@ class ScheduleModel {
   // "Accelerating bodies"). A `reverse:` step drives its route's legs
   // backwards (the unit facing away from its motion), the drive to its first
   // point forwards; a driven unit stops between the two.
-  std::vector<Move> travel_moves(Unit& unit, const CycleStep& step, const Fleet& fleet) const {
+  // `route` is the step's route, or its lane route on site.roads.
+  std::vector<Move> travel_moves(Unit& unit, const CycleStep& step, const std::vector<Vec2>& route,
+                                 const Fleet& fleet) const {
     const double speed = step.speed.value_or(fleet.speed);
     std::vector<Move> out;
-    const std::size_t first = unit.pos == step.route.front() ? 1 : 0;
+    const std::size_t first = unit.pos == route.front() ? 1 : 0;
     if (!fleet.dynamics.accelerates() && !(fleet.dynamics.turn_rate > 0.0) && zones_.empty()) {
       Vec2 at = unit.pos;
-      for (std::size_t k = first; k < step.route.size(); ++k) {
-        out.push_back({(step.route[k] - at).norm() / speed, step.route[k], step.reverse && k > 0});
-        at = step.route[k];
+      for (std::size_t k = first; k < route.size(); ++k) {
+        out.push_back({(route[k] - at).norm() / speed, route[k], step.reverse && k > 0});
+        at = route[k];
       }
       return out;
     }
@@ -213,8 +219,8 @@ class ScheduleModel {
       }
       run.assign(1, run.back());
     };
-    for (std::size_t k = first; k < step.route.size(); ++k) {
-      const Vec2 leg = step.route[k] - run.back();
+    for (std::size_t k = first; k < route.size(); ++k) {
+      const Vec2 leg = route[k] - run.back();
       if (leg.norm() <= 1e-12) continue;
       const bool reverse = step.reverse && k > 0;
       if (reverse != back && run.size() > 1)
@@ -230,20 +236,46 @@ class ScheduleModel {
         t += turn;
       }
       unit.heading = facing;
-      run.push_back(step.route[k]);
+      run.push_back(route[k]);
     }
     if (run.size() > 1) drive();
+    return out;
+  }
+
+  // The shortest lane route of a step on site.roads through its road points
+  // in the layout present now, or none while a pair has no open lane route.
+  std::optional<std::vector<Vec2>> lane_route(const CycleStep& step) const {
+    std::vector<Vec2> out{step.route.front()};
+    for (std::size_t k = 0; k + 1 < step.route_roads.size(); ++k) {
+      auto r = roads_->route(step.route_roads[k], step.route_roads[k + 1], present_);
+      if (!r) return std::nullopt;
+      for (std::size_t i = 1; i < r->size(); ++i) out.push_back(roads_->at((*r)[i]));
+    }
+    if (out.size() == 1) out.push_back(out.front());  // from a road point to itself
     return out;
   }
 
   Process unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
+    std::vector<Vec2> lanes;
     while (ws->started < ws->target) {
       ++ws->started;
       for (const CycleStep& step : fleet.cycle) {
         if (step.kind == CycleStep::Kind::travel) {
-          for (const Move& mv : travel_moves(unit, step, fleet)) {
+          // On site.roads the unit stands where it is until a layout change
+          // opens a lane route (docs/scenario-format.md "Roads").
+          while (!step.route_roads.empty()) {
+            if (auto r = lane_route(step)) {
+              lanes = std::move(*r);
+              break;
+            }
+            ++fleets_[f].lane_waiting;
+            co_await layout_changed_->wait();
+            --fleets_[f].lane_waiting;
+          }
+          for (const Move& mv :
+               travel_moves(unit, step, step.route_roads.empty() ? step.route : lanes, fleet)) {
             const Vec2 target = mv.to;
             const double dt = mv.dt;
             if (dt <= 0.0) continue;
@@ -309,13 +341,26 @@ class ScheduleModel {
                               std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
+    std::vector<Vec2> lanes;
     while (ws->started < ws->target) {
       ++ws->started;
       for (const CycleStep& step : fleet.cycle) {
         if (step.kind == CycleStep::Kind::travel) {
+          // On site.roads the unit stands where it is until a layout change
+          // opens a lane route (docs/scenario-format.md "Roads").
+          while (!step.route_roads.empty()) {
+            if (auto r = lane_route(step)) {
+              lanes = std::move(*r);
+              break;
+            }
+            ++fleets_[f].lane_waiting;
+            co_await layout_changed_->wait();
+            --fleets_[f].lane_waiting;
+          }
           // A failure stops a driven unit at once where it is; the rest of
           // its motion resumes after the repair (as scripted equipment's).
-          for (const Move& mv : travel_moves(unit, step, fleet)) {
+          for (const Move& mv :
+               travel_moves(unit, step, step.route_roads.empty() ? step.route : lanes, fleet)) {
             const Vec2 from = unit.pos, target = mv.to;
             const double dt = mv.dt;
             for (double left = dt; left > 0.0;) {
@@ -478,6 +523,7 @@ class ScheduleModel {
     for (const auto& id : e.remove)
       present_[static_cast<std::size_t>(sc_.site.obstacle_index(id))] = false;
     record_epoch();
+    layout_changed_->pulse();  // units waiting for a lane route look again
   }
 
   void record_epoch() {
@@ -531,6 +577,7 @@ class ScheduleModel {
     const FleetState& fs = fleets_[f];
     FleetRecord fr{sc_.fleets[f].id, sc_.fleets[f].count, fs.cycles, 0.0, 0.0};
     fr.breaks_down = sc_.fleets[f].breakdowns.has_value();
+    fr.lane_waiting = fs.lane_waiting;
     double busy = 0.0;
     for (std::size_t u = 0; u < fs.units.size(); ++u) {
       busy += fs.units[u].busy - remaining(fs, fs.units[u].busy_until);
@@ -564,7 +611,9 @@ class ScheduleModel {
   std::uint64_t seed_;
   int rep_;
   std::vector<planning::SpeedZone> zones_;  // the site's speed-limit zones
+  std::optional<RoadNetwork> roads_;        // site.roads, when it has points
   engine::Simulation sim_;
+  std::unique_ptr<engine::Signal> layout_changed_;  // pulsed at every layout change
   std::map<std::string, std::unique_ptr<engine::Resource>> resources_;
   std::map<std::string, std::unique_ptr<QueueLine>> lines_;  // resources with a place
   Vec2 away_{0.0, 0.0};  // where off-site units are (outside the site, see trip_layout.h)

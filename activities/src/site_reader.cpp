@@ -32,6 +32,7 @@ void ScenarioParser::site(const Field& f) {
   if (const Field geo = r_.child(f, "geo"); geo.present()) site_geo(geo);
   if (const Field z = r_.child(f, "zones"); z.present()) speed_zones(z);
   if (const Field w = r_.child(f, "walkways"); w.present()) walkways(w);
+  if (const Field rd = r_.child(f, "roads"); rd.present()) roads(rd);  // roads_reader.cpp
 }
 
 void ScenarioParser::speed_zones(const Field& f) {

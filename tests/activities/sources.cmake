@@ -33,4 +33,5 @@ set(SITESIM_ACTIVITIES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/drive_speeds_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stationary_work_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/walkway_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/road_network_test.cpp
 )

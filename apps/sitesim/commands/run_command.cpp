@@ -86,7 +86,8 @@ int run_run(const Args& args) {
   result.replications.push_back(std::move(shown));
   report.replication = 0;
   if (!quiet)
-    std::cerr << console_text(horizon_cut_warning(sc, result) + past_horizon_warning(sc, result),
+    std::cerr << console_text(horizon_cut_warning(sc, result) + past_horizon_warning(sc, result) +
+                                  lane_waiting_warning(result),
                               true);
   if (!args.flag("no-report")) write_report(sc, result, staged.staging(), report);
   staged.commit();

@@ -367,6 +367,15 @@ std::string summary_table(const RunResult& r) {
   return out.str();
 }
 
+std::string lane_waiting_warning(const RunResult& r) {
+  std::ostringstream out;
+  for (const auto& [fleet, reps] : r.lane_waiting)
+    out << "warning: fleet '" << fleet << "' ended " << reps << " of " << replication_count(r)
+        << " replication(s) with units standing still: no lane of site.roads was open for their "
+           "travel step in the layout of the time (they wait for a layout change that opens one)\n";
+  return out.str();
+}
+
 std::string horizon_cut_warning(const activities::Scenario& sc, const RunResult& r) {
   const std::size_t cut = cut_count(r), n = replication_count(r);
   if (cut == 0) return "";

@@ -45,6 +45,10 @@ class RunOutputStream {
 std::string past_horizon_warning(const activities::Scenario& scenario,
                                  const activities::RunResult& result);
 
+/// "warning: ..." naming each fleet whose units were left waiting for a lane
+/// route of site.roads at the end of some replication ("" when none was).
+std::string lane_waiting_warning(const activities::RunResult& result);
+
 /// A warning line when run.horizon cut the schedule of some replication short, else "".
 std::string horizon_cut_warning(const activities::Scenario& scenario,
                                 const activities::RunResult& result);

@@ -127,6 +127,9 @@ struct FleetRecord {
   bool breaks_down = false;     ///< the fleet has `breakdowns` (the two figures below exist)
   std::int64_t breakdowns = 0;  ///< failures of its units
   double repair_time = 0.0;     ///< s its units stood in repair (up to the end of the run)
+  /// Units still waiting at the end of the run for a lane route of site.roads
+  /// that no layout opened (docs/scenario-format.md "Roads").
+  std::int64_t lane_waiting = 0;
 };
 
 /// Failures of a scripted equipment body with `breakdowns`, in one replication.
@@ -205,6 +208,9 @@ struct RunResult {
   /// `fleets.trucks.utilization`, `finished_fraction` (1 or 0 per
   /// replication), ...), summarised over the replications where they exist.
   std::map<std::string, Stat> metrics;
+  /// Fleet id -> replications that ended with a unit of it waiting for a
+  /// lane route of site.roads (none: no fleet was left waiting).
+  std::map<std::string, int> lane_waiting;
 };
 
 /// "safe", "unavoidable", "unreachable".

@@ -87,13 +87,31 @@ struct Walkway {
   SourceMark mark;
 };
 
+/// A lane of the road network (`site.roads.lanes`): a polyline through road
+/// points, driven both ways unless `one_way` (then from first to last).
+struct RoadLane {
+  std::vector<std::size_t> points;  ///< indices into Roads::points, >= 2, no zero-length leg
+  bool one_way = false;
+  SourceMark mark;
+};
+
+/// The optional road network (`site.roads`, docs/scenario-format.md "Roads"):
+/// a fleet travel step naming only road points drives the shortest lane
+/// route between consecutive ones that avoids the obstacles present when it starts.
+struct Roads {
+  std::vector<NamedPoint> points;  ///< in file order; also in Site::points (names are shared)
+  std::vector<RoadLane> lanes;     ///< in file order
+  bool empty() const { return lanes.empty(); }
+};
+
 struct Site {
   Polygon boundary;                   ///< simple polygon, either orientation
-  std::vector<NamedPoint> points;     ///< in file order
+  std::vector<NamedPoint> points;     ///< in file order (road points last)
   std::vector<Obstacle> obstacles;    ///< in file order; ids unique
   std::optional<GeoReference> geo;    ///< none: the site is not placed on the earth
   std::vector<SpeedLimitZone> zones;  ///< in file order; ids unique
   std::vector<Walkway> walkways;      ///< in file order; ids unique
+  Roads roads;                        ///< empty: no road network
   /// The named point, or nullptr.
   const NamedPoint* point(const std::string& name) const;
   /// Index of the obstacle with this id, or -1.
@@ -193,6 +211,10 @@ struct CycleStep {
   std::vector<std::string> route_names;  ///< travel: the names as written ("" for [x, y])
   std::optional<double> speed;  ///< travel: its own speed (loaded/empty), > 0; none: the fleet's
   bool reverse = false;         ///< travel written `reverse:`: the route's legs driven backwards
+  /// travel naming road points only: `route_roads` holds their indices into
+  /// Site::roads.points and each pair is joined by the shortest open lane
+  /// route when the step starts (`route` keeps the named points themselves).
+  std::vector<std::size_t> route_roads;
 };
 
 /// `count` identical units driven by the discrete-event model.
