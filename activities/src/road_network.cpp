@@ -74,7 +74,8 @@ std::optional<std::vector<std::size_t>> RoadNetwork::route(std::size_t a, std::s
           .distance_map(
               boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g)))
           .weight_map(boost::get(&ArcProps::length, g)));
-  if (dist[b] == std::numeric_limits<double>::infinity()) return std::nullopt;
+  // Dijkstra leaves an unreached vertex its own predecessor (b != a here).
+  if (pred[b] == b) return std::nullopt;
   std::vector<std::size_t> out{b};
   for (std::size_t v = b; v != a; v = pred[v]) out.push_back(pred[v]);
   std::reverse(out.begin(), out.end());

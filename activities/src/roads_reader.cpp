@@ -5,6 +5,7 @@
 #include "scenario_parser.h"
 
 #include <algorithm>
+#include <unordered_set>
 
 namespace sitesim::activities::detail {
 
@@ -19,7 +20,10 @@ void ScenarioParser::roads(const Field& f) {
     return;
   }
   Roads& roads = sc_.site.roads;
+  // Names given but rejected (their error is reported): lanes through them say nothing more.
+  std::unordered_set<std::string> rejected;
   for (const auto& kv : pts.node) {
+    if (kv.first.IsScalar()) rejected.insert(kv.first.Scalar());
     const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const Field pf{kv.second, pts.path + "." + name, pts.node};
     if (name.empty()) {
@@ -40,11 +44,18 @@ void ScenarioParser::roads(const Field& f) {
       r_.diags().error(kv.second, pf.path, "point lies outside the site boundary");
       continue;
     }
+    rejected.erase(name);
     road_index_.emplace(name, roads.points.size());
     road_names_.push_back(name);
     roads.points.push_back({name, *p});
   }
-  if (!have_lanes || !r_.expect_sequence(lanes, 1)) return;
+  // A broken entry drops its lane: travel steps are then not judged by reachability.
+  roads_broken_ = !rejected.empty();
+  if (!have_lanes || !r_.expect_sequence(lanes, 1)) {
+    roads_broken_ = true;
+    return;
+  }
+  std::size_t dropped = lanes.node.size();
   for (std::size_t i = 0; i < lanes.node.size(); ++i) {
     const Field lf = r_.item(lanes, i);
     RoadLane lane;
@@ -67,6 +78,10 @@ void ScenarioParser::roads(const Field& f) {
       const Field pf = r_.item(through, k);
       const std::string name = pf.node.IsScalar() ? pf.node.Scalar() : "";
       const auto it = road_index_.find(name);
+      if (it == road_index_.end() && rejected.count(name)) {
+        ok = false;
+        continue;
+      }
       if (it == road_index_.end()) {
         std::string msg = pf.node.IsScalar() ? "unknown road point '" + name + "'"
                                              : "expected a name from site.roads.points, found " +
@@ -94,10 +109,12 @@ void ScenarioParser::roads(const Field& f) {
       line.push_back(p);
     }
     if (!ok) continue;
+    --dropped;
     check_route_in_site(through, line);
     lane_fields_.push_back(through);
     roads.lanes.push_back(std::move(lane));
   }
+  if (dropped > 0) roads_broken_ = true;
   for (const NamedPoint& p : roads.points) sc_.site.points.push_back(p);
 }
 
@@ -138,6 +155,7 @@ void ScenarioParser::check_roads() {
       break;
     }
   }
+  if (roads_broken_) return;  // lanes are missing: their errors say why
   // A pair of road points with no lane route in any layout: every lane open
   // but those through obstacles present throughout (reported above).
   for (const DrivenRoute& d : driven_routes_) {

@@ -235,6 +235,7 @@ class ScenarioParser {
   std::unordered_map<std::string, std::size_t> road_index_;
   std::vector<std::string> road_names_;
   std::vector<Field> lane_fields_;
+  bool roads_broken_ = false;  ///< a road point or lane was dropped for its errors
   /// schedule.map entries of imported activities, by id: where their work
   /// and trips are blamed.
   std::unordered_map<std::string, Field> imported_entries_;

@@ -9,3 +9,4 @@ fleets:
   - {id: t, count: 1, radius: 1, speed: 10, start_at: a, cycle: [{travel: [a, b]}, {travel: [b, a]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 2}}
+# expect: 7:26: error: site.roads.lanes[0].oneway: unknown key 'oneway' (did you mean 'one_way'?)

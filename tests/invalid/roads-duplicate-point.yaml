@@ -9,3 +9,4 @@ fleets:
   - {id: t, count: 1, radius: 1, speed: 10, start_at: a, cycle: [{travel: [a, b]}, {travel: [b, a]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 2}}
+# expect: 6:14: error: site.roads.points.a: duplicate point name 'a' (site.points has it)

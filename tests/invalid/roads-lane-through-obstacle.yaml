@@ -10,3 +10,4 @@ fleets:
   - {id: t, count: 1, radius: 1, speed: 10, start_at: a, cycle: [{travel: [a, b]}, {travel: [b, a]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 2}}
+# expect: 8:25: error: site.roads.lanes[1][1]: leg 1 of the lane ('c' to 'd') crosses obstacle 'office', which is present throughout the run

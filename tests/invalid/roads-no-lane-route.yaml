@@ -9,3 +9,4 @@ fleets:
   - {id: t, count: 1, radius: 1, speed: 10, start_at: a, cycle: [{travel: [a, b]}, {travel: [b, a]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 2}}
+# expect: 9:97: error: fleets[0].cycle[1].travel[1]: no lane route from 'b' to 'a' in any layout (site.roads.lanes; mind one_way lanes)

@@ -8,3 +8,4 @@ fleets:
   - {id: t, count: 1, radius: 1, speed: 10, start_at: a, cycle: [{travel: [a, b]}, {travel: [b, a]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 2}}
+# expect: 6:17: error: site.roads.lanes[0][1]: unknown road point 'bb' (did you mean 'b'?)

@@ -8,3 +8,4 @@ fleets:
   - {id: t, count: 1, radius: 1, speed: 10, start_at: a, cycle: [{travel: [a, b]}, {travel: [b, a]}]}
 activities:
   - {id: haul, work: {fleet: t, cycles: 2}}
+# expect: 6:25: error: site.roads.lanes[1][1]: leg 0 of the lane has zero length ('b' and 'c' are at the same place)
