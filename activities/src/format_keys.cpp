@@ -100,7 +100,8 @@ const std::vector<FormatSection>& format_sections() {
         {"roads", S, ""}}},
       {"site.roads", {{"points", O, ""}, {"lanes", V, ""}}},
       // A lane written as a map; a plain list of names is a two-way lane.
-      {"site.roads.lanes.*", {{"points", V, ""}, {"one_way", V, "false"}}},
+      {"site.roads.lanes.*",
+       {{"points", V, ""}, {"one_way", V, ""}}},  // one_way: false when omitted
       {"site.zones.*", {{"id", V, ""}, {"polygon", V, ""}, {"speed_limit", V, ""}}},
       {"site.walkways.*",
        {{"id", V, ""}, {"polygon", V, ""}, {"polyline", V, ""}, {"width", V, ""}}},
