@@ -5,7 +5,6 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/trajectory_window.cpp
   src/moving_body.cpp
   src/machine.cpp
-  src/machine_motion.cpp
   src/body_pieces.cpp
   src/machine_safety.cpp
   src/route_timeline.cpp

@@ -24,11 +24,13 @@ double ramp(double x0, double x1, double arrive, double tau) {
 
 Machine::Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice_bound)
     : ex_(spec), schedule_(std::move(schedule)), slice_bound_(slice_bound), pivot_(spec.base) {
+  // Swing to dump, dwell, swing back, dwell; at rest at dig.
   const double swing = std::abs(spec.dump - spec.dig) / spec.swing_rate;
-  phases_ = {{swing, spec.dig, spec.dump, swing, 0.0, 0.0, 0.0, true},
-             {spec.dwell_dump, spec.dump, spec.dump, 0.0, 0.0, 0.0, 0.0, true},
-             {swing, spec.dump, spec.dig, swing, 0.0, 0.0, 0.0, true},
-             {spec.dwell_dig, spec.dig, spec.dig, 0.0, 0.0, 0.0, 0.0, true}};
+  phases_ = {{0.0, swing, spec.dig, spec.dump, swing, 0.0, 0.0, 0.0, true},
+             {swing, spec.dwell_dump, spec.dump, spec.dump, 0.0, 0.0, 0.0, 0.0, true},
+             {swing + spec.dwell_dump, swing, spec.dump, spec.dig, swing, 0.0, 0.0, 0.0, true},
+             {2.0 * swing + spec.dwell_dump, spec.dwell_dig, spec.dig, spec.dig, 0.0, 0.0, 0.0, 0.0,
+              true}};
   rest_angle_ = spec.dig;
   for (const Phase& p : phases_) period_ += p.duration;
   build_cycle_slices();
@@ -40,6 +42,9 @@ Machine::Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bou
       schedule_(std::move(schedule)),
       slice_bound_(slice_bound),
       pivot_(spec.mast) {
+  // Hook on at pick, the lifted travel (slewing the smaller way and
+  // trolleying at once, each stopping on arrival), unhook at place, the
+  // empty hook back; at rest at pick, empty.
   const Vec2 p = spec.pick - spec.mast, q = spec.place - spec.mast;
   const double ap = std::atan2(p.y(), p.x());
   double turn = std::remainder(std::atan2(q.y(), q.x()) - ap, 2.0 * kPi);
@@ -47,10 +52,11 @@ Machine::Machine(const CraneSpec& spec, CycleSchedule schedule, double slice_bou
   const double rp = p.norm(), rq = q.norm();
   const double ta = std::abs(turn) / spec.slew_rate, tr = std::abs(rq - rp) / spec.trolley_speed;
   const double travel = std::max(ta, tr);
-  phases_ = {{spec.dwell_pick, ap, ap, 0.0, rp, rp, 0.0, false},
-             {travel, ap, ap + turn, ta, rp, rq, tr, true},
-             {spec.dwell_place, ap + turn, ap + turn, 0.0, rq, rq, 0.0, false},
-             {travel, ap + turn, ap, ta, rq, rp, tr, false}};
+  const double lift = spec.dwell_pick, back = lift + travel + spec.dwell_place;
+  phases_ = {{0.0, spec.dwell_pick, ap, ap, 0.0, rp, rp, 0.0, false},
+             {lift, travel, ap, ap + turn, ta, rp, rq, tr, true},
+             {lift + travel, spec.dwell_place, ap + turn, ap + turn, 0.0, rq, rq, 0.0, false},
+             {back, travel, ap + turn, ap, ta, rq, rp, tr, false}};
   rest_angle_ = ap;
   rest_radius_ = rp;
   for (const Phase& ph : phases_) period_ += ph.duration;
@@ -81,38 +87,37 @@ double Machine::extent(MachinePart part) const {
   return 0.0;
 }
 
+MachinePartShape Machine::part_shape(MachinePart part) const {
+  switch (part) {
+    case MachinePart::tail:  // from the base back to tail_radius
+      return {-0.5 * ex_.tail_radius, 0.5 * ex_.tail_radius, 0.5 * ex_.house_width, 0.0, false};
+    case MachinePart::boom:  // from the base out to reach
+      return {0.5 * ex_.reach, 0.5 * ex_.reach, 0.5 * ex_.boom_width, 0.0, false};
+    case MachinePart::load:
+      if (cr_.load_length > 0.0)
+        return {0.0, 0.5 * cr_.load_length, 0.5 * cr_.load_width, 0.0,
+                true};                                // a box along the jib
+      return {0.0, 0.0, 0.0, cr_.load_radius, true};  // a disk
+    case MachinePart::drop_zone:
+      return {0.0, 0.0, 0.0, cr_.drop_radius, true};
+    case MachinePart::body:
+    case MachinePart::reversing_zone:
+      break;  // not parts of a machine
+  }
+  return {};
+}
+
 std::optional<PartPose> Machine::part_at(MachinePart part, double angle, double radius) const {
+  if (part == MachinePart::body || part == MachinePart::reversing_zone)
+    return std::nullopt;  // not parts of a machine
+  const MachinePartShape s = part_shape(part);
   const Vec2 h = unit(angle);
   PartPose out;
   out.heading = h;
-  switch (part) {
-    case MachinePart::tail:
-      out.centre = pivot_ - h * (0.5 * ex_.tail_radius);
-      out.ha = 0.5 * ex_.tail_radius;
-      out.hb = 0.5 * ex_.house_width;
-      break;
-    case MachinePart::boom:
-      out.centre = pivot_ + h * (0.5 * ex_.reach);
-      out.ha = 0.5 * ex_.reach;
-      out.hb = 0.5 * ex_.boom_width;
-      break;
-    case MachinePart::load:
-      out.centre = pivot_ + h * radius;
-      if (cr_.load_length > 0.0) {
-        out.ha = 0.5 * cr_.load_length;
-        out.hb = 0.5 * cr_.load_width;
-      } else {
-        out.radius = cr_.load_radius;
-      }
-      break;
-    case MachinePart::drop_zone:
-      out.centre = pivot_ + h * radius;
-      out.radius = cr_.drop_radius;
-      break;
-    case MachinePart::body:
-    case MachinePart::reversing_zone:
-      return std::nullopt;  // not parts of a machine
-  }
+  out.centre = pivot_ + h * (s.offset + (s.on_hook ? radius : 0.0));
+  out.ha = s.ha;
+  out.hb = s.hb;
+  out.radius = s.radius;
   return out;
 }
 
@@ -185,35 +190,13 @@ void Machine::rest_slice(MachinePart part, double a, double b, std::vector<PartS
 }
 
 double Machine::part_offset(MachinePart part, double radius) const {
-  switch (part) {
-    case MachinePart::tail:
-      return 0.5 * ex_.tail_radius;
-    case MachinePart::boom:
-      return 0.5 * ex_.reach;
-    case MachinePart::load:
-    case MachinePart::drop_zone:
-      return radius;
-    case MachinePart::body:
-    case MachinePart::reversing_zone:
-      break;  // not parts of a machine
-  }
-  return 0.0;
+  const MachinePartShape s = part_shape(part);
+  return std::abs(s.offset) + (s.on_hook ? radius : 0.0);
 }
 
 double Machine::part_half_diagonal(MachinePart part) const {
-  switch (part) {
-    case MachinePart::tail:
-      return std::hypot(0.5 * ex_.tail_radius, 0.5 * ex_.house_width);
-    case MachinePart::boom:
-      return std::hypot(0.5 * ex_.reach, 0.5 * ex_.boom_width);
-    case MachinePart::load:
-      return cr_.load_length > 0.0 ? std::hypot(0.5 * cr_.load_length, 0.5 * cr_.load_width) : 0.0;
-    case MachinePart::drop_zone:
-    case MachinePart::body:
-    case MachinePart::reversing_zone:
-      break;  // no extent off the centre / not parts of a machine
-  }
-  return 0.0;
+  const MachinePartShape s = part_shape(part);
+  return std::hypot(s.ha, s.hb);
 }
 
 std::vector<Machine::Stretch> Machine::stretches(MachinePart part, const Phase& p) const {
@@ -340,6 +323,57 @@ std::pair<double, double> Machine::slice_count(const Stretch& st) const {
   double n = std::max(1.0, std::ceil(d / dt_max));
   while (grow(d / n) > slice_bound_) n += 1.0;  // rounding
   return {n, grow(d / n)};
+}
+
+std::vector<MachineMotionKnot> Machine::cycle_knots() const {
+  // Each phase's start at its exact end values, an arrival of the angle or
+  // the radius inside a phase where the motion bends; the cycle ends at rest.
+  std::vector<MachineMotionKnot> out;
+  for (const Phase& p : phases_) {
+    out.push_back({p.start, p.a0, p.r0, p.present});
+    const double first = std::min(p.ta, p.tr);
+    if (first > 0.0 && first < p.duration)
+      out.push_back({p.start + first, ramp(p.a0, p.a1, p.ta, first), ramp(p.r0, p.r1, p.tr, first),
+                     p.present});
+  }
+  const Phase& last = phases_.back();
+  out.push_back({last.start + last.duration, last.a1, last.r1, !crane_});
+  return out;
+}
+
+std::vector<MachineMotionKnot> Machine::motion_knots(double t0, double t1) const {
+  using Knots = std::vector<MachineMotionKnot>;
+  const MachineMotionKnot rest{0.0, rest_angle_, rest_radius_, !crane_};
+  Knots seq;  // the cycles' knots near the window, in time order (equal times allowed)
+  const Knots cycle = cycle_knots();
+  for (double s : cycle_starts(t0 - period_, t1))
+    for (const MachineMotionKnot& k : cycle) seq.push_back({s + k.t, k.angle, k.radius, k.loaded});
+  // The state at t: interpolated between knots, the rest state outside.
+  const auto state_at = [&](double t) -> MachineMotionKnot {
+    if (seq.empty() || t < seq.front().t || t >= seq.back().t)
+      return {t, rest.angle, rest.radius, rest.loaded};
+    const auto it = std::upper_bound(seq.begin(), seq.end(), t,
+                                     [](double v, const MachineMotionKnot& k) { return v < k.t; });
+    const MachineMotionKnot& a = *(it - 1);
+    const MachineMotionKnot& b = *it;
+    const double f = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
+    return {t, a.angle + f * (b.angle - a.angle), a.radius + f * (b.radius - a.radius), a.loaded};
+  };
+  Knots out;
+  // Knots a rounding error apart are one (keep the first time, the later state).
+  const auto push = [&](const MachineMotionKnot& k) {
+    if (!out.empty() && k.t <= out.back().t + 1e-9 * std::max(1.0, std::abs(k.t))) {
+      out.back() = {out.back().t, k.angle, k.radius, k.loaded};
+      return;
+    }
+    out.push_back(k);
+  };
+  out.push_back(state_at(t0));
+  for (const MachineMotionKnot& k : seq)
+    if (k.t > t0 && k.t < t1) push(state_at(k.t));
+  if (out.size() > 1 && t1 <= out.back().t + 1e-9 * std::max(1.0, std::abs(t1))) out.pop_back();
+  out.push_back(state_at(t1));
+  return out;
 }
 
 std::vector<MovingBody> machine_bodies(const std::string& id,

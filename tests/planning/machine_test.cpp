@@ -4,7 +4,6 @@
 // on 500 seeded instances, and a worker standing in the swing circle gets
 // the closed-form time at which the boom reaches it.
 #include "sitesim/planning/machine.h"
-#include "sitesim/planning/machine_motion.h"
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/trajectory_window.h"
 #include "sitesim/planning/velocity_plan.h"
@@ -424,8 +423,7 @@ TEST(MachineKnots, InterpolateToTheTrueMotion) {
   for (int n = 0; n < 300; ++n) {
     const Instance in = random_machine(g);
     const double t0 = uniform(g, 0.0, 20.0), t1 = t0 + uniform(g, 5.0, 200.0);
-    const auto knots = in.crane ? motion_knots(*in.machine, in.cr, t0, t1)
-                                : motion_knots(*in.machine, in.ex, t0, t1);
+    const auto knots = in.machine->motion_knots(t0, t1);
     ASSERT_GE(knots.size(), 2u);
     ASSERT_EQ(knots.front().t, t0);
     ASSERT_EQ(knots.back().t, t1);
@@ -451,7 +449,7 @@ TEST(MachineKnots, InterpolateToTheTrueMotion) {
           ++absent;
           continue;
         }
-        const MachinePartShape s = in.crane ? part_shape(in.cr, part) : part_shape(in.ex, part);
+        const MachinePartShape s = in.machine->part_shape(part);
         const Vec2 h(std::cos(angle), std::sin(angle));
         const Vec2 c = in.machine->pivot() + h * (s.offset + (s.on_hook ? radius : 0.0));
         ASSERT_NEAR((c - truth->c).norm(), 0.0, 1e-9)
@@ -484,7 +482,7 @@ TEST(MachineKnots, ExcavatorCycleHandCase) {
   e.dwell_dump = 3;
   e.dwell_dig = 6;
   const Machine m(e, CycleSchedule{0.0, 30.0, {}}, 0.25);
-  const auto k = motion_knots(m, e, 0.0, 40.0);
+  const auto k = m.motion_knots(0.0, 40.0);
   const std::vector<double> times{0, 3, 6, 9, 15, 18, 21, 24, 30, 40};
   ASSERT_EQ(k.size(), times.size());
   for (std::size_t i = 0; i < k.size(); ++i) EXPECT_NEAR(k[i].t, times[i], 1e-9) << i;
@@ -492,8 +490,8 @@ TEST(MachineKnots, ExcavatorCycleHandCase) {
   for (std::size_t i = 0; i < k.size(); ++i) EXPECT_NEAR(k[i].angle * 180 / kPi, deg[i], 1e-9) << i;
   const double quarter = k[0].angle + 0.25 * (k[1].angle - k[0].angle);
   EXPECT_NEAR(quarter * 180 / kPi, 157.5, 1e-9);
-  EXPECT_NEAR(part_shape(e, MachinePart::boom).offset, e.reach / 2, 1e-12);
-  EXPECT_NEAR(part_shape(e, MachinePart::tail).offset, -e.tail_radius / 2, 1e-12);
+  EXPECT_NEAR(m.part_shape(MachinePart::boom).offset, e.reach / 2, 1e-12);
+  EXPECT_NEAR(m.part_shape(MachinePart::tail).offset, -e.tail_radius / 2, 1e-12);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "sitesim/activities/bodies.h"
 #include "sitesim/activities/limits.h"
 #include "sitesim/activities/runner.h"
-#include "sitesim/planning/machine_motion.h"
+#include "sitesim/planning/machine.h"
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/roadmap.h"
 
@@ -206,7 +206,7 @@ void draw_machines(Svg& s, const activities::Scenario& sc) {
       // One lifted travel: the loaded interval of the first cycle.
       std::vector<Vec2> path;
       std::optional<double> lifted;
-      const auto knots = planning::motion_knots(*m, entry.tower, 0.0, m->period());
+      const auto knots = m->motion_knots(0.0, m->period());
       for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
         if (!knots[k].loaded) continue;
         if (!lifted) lifted = knots[k].t + 1e-9;

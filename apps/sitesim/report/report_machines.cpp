@@ -1,10 +1,11 @@
 // Machines in report.html's data: each excavator or tower crane once, with
 // its parts' shapes and its motion as knots over the replay windows, so the
 // page draws every part at every frame from the planner's own geometry
-// (planning/machine_motion.h; docs/report.md, "Machines").
+// (Machine::motion_knots and Machine::part_shape, machine.h; docs/report.md,
+// "Machines").
 #include "report_data.h"
 
-#include "sitesim/planning/machine_motion.h"
+#include "sitesim/planning/machine.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,9 +41,7 @@ ordered_json machines_json(const activities::Scenario& sc, const activities::Rep
       ordered_json knots = ordered_json::array();
       for (const Window& w : windows) {
         if (!(w.t1 > w.t0)) continue;
-        const auto ks = spec.crane ? planning::motion_knots(m, spec.tower, w.t0, w.t1)
-                                   : planning::motion_knots(m, spec.excavator, w.t0, w.t1);
-        for (const auto& kn : ks) {
+        for (const auto& kn : m.motion_knots(w.t0, w.t1)) {
           knots.push_back(quantize(kn.t));
           knots.push_back(quantize(kn.angle * kDegrees));
           knots.push_back(quantize(kn.radius));
@@ -57,8 +56,7 @@ ordered_json machines_json(const activities::Scenario& sc, const activities::Rep
       entry["knots"] = knots;
       out.push_back(std::move(entry));
     }
-    const planning::MachinePartShape s = spec.crane ? planning::part_shape(spec.tower, b.part)
-                                                    : planning::part_shape(spec.excavator, b.part);
+    const planning::MachinePartShape s = m.part_shape(b.part);
     out[k]["parts"].push_back({{"part", planning::part_name(b.part)},
                                {"body", i},
                                {"offset", quantize(s.offset)},

@@ -104,7 +104,29 @@ struct PartSlice {
   }
 };
 
-/// An excavator or a tower crane with its cycle schedule.
+/// A part in the machine's frame: its core's centre lies `offset` along the
+/// heading from the pivot (plus the hook's radius when `on_hook`), with
+/// half-length `ha` along the heading and half-width `hb`, grown by `radius`.
+/// Poses, slices and the pictures (docs/report.md, "Machines") all place
+/// the part by it.
+struct MachinePartShape {
+  double offset = 0.0, ha = 0.0, hb = 0.0, radius = 0.0;
+  bool on_hook = false;
+};
+
+/// The machine's state at `t`, as pictures draw it: heading angle (rad,
+/// counter-clockwise from +x; not wrapped, so that interpolation turns the
+/// machine's own way), the hook's radius (a crane's; 0 for an excavator),
+/// and whether the parts exist until the next knot (a crane's load only
+/// during the lifted travel). Between two knots both move linearly.
+struct MachineMotionKnot {
+  double t = 0.0, angle = 0.0, radius = 0.0;
+  bool loaded = true;
+};
+
+/// An excavator or a tower crane with its cycle schedule. Its work cycle is
+/// one table of phases (times, angles, hook radius, whether the parts
+/// exist): pose, slices and motion_knots all read it.
 class Machine {
  public:
   Machine(const ExcavatorSpec& spec, CycleSchedule schedule, double slice_bound);
@@ -130,17 +152,28 @@ class Machine {
   std::vector<PartSlice> slices(MachinePart part, double t0, double t1) const;
   /// The cycles starting in [t0, t1]: their start times (for the report).
   std::vector<double> cycle_starts(double t0, double t1) const;
+  /// The part's shape in the machine's frame.
+  MachinePartShape part_shape(MachinePart part) const;
+  /// The knots over [t0, t1], t0 < t1: the first at t0, the last at t1, one
+  /// at every phase start and at every arrival of the angle or the radius
+  /// between them, in increasing time (knots a rounding error apart are one).
+  std::vector<MachineMotionKnot> motion_knots(double t0, double t1) const;
 
  private:
   /// One phase of a cycle: the angle and the radius move linearly (each at
-  /// its own rate, stopping when it arrives) over `duration`.
+  /// its own rate, stopping when it arrives) over `duration`, from `start`
+  /// into the cycle (the phases back to back).
   struct Phase {
+    double start = 0.0;
     double duration = 0.0;
     double a0 = 0.0, a1 = 0.0, ta = 0.0;  ///< angle from a0 to a1, arriving after ta
     double r0 = 0.0, r1 = 0.0, tr = 0.0;  ///< radius from r0 to r1, arriving after tr
     bool present = true;                  ///< a crane's load exists
   };
   std::optional<PartPose> part_at(MachinePart part, double angle, double radius) const;
+  /// The knots of one cycle, times into it (the phase starts and the
+  /// arrivals inside phases; the last at the cycle's end, at rest).
+  std::vector<MachineMotionKnot> cycle_knots() const;
   /// A stretch [u0, u1] of a phase (times into it) on which the angle and the
   /// radius each move at a constant rate (or stand): the part's centre has
   /// |c''| <= accel and the part turns about its centre so that its points
