@@ -14,6 +14,7 @@ list(APPEND SITESIM_PLANNING_SOURCES
   src/region_index.cpp)
 list(APPEND SITESIM_PLANNING_SOURCES
   src/safety.cpp
+  src/conflict_time.cpp
   src/area_safety.cpp
   src/walkways.cpp
   src/box_pet.cpp

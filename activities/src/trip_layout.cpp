@@ -5,6 +5,7 @@
 #include <limits>
 #include <tuple>
 
+#include "sitesim/planning/conflict_time.h"
 #include "sitesim/planning/geometry.h"
 
 namespace sitesim::activities::detail {
@@ -187,8 +188,7 @@ void merge_stand_in_conflicts(planning::SafetyReport& report,
   std::stable_sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) {
     return std::tie(a.begin, a.body) < std::tie(b.begin, b.body);
   });
-  report.exposure = 0.0;
-  for (const auto& c : kept) report.exposure += c.end - c.begin;
+  report.exposure = planning::conflict_time(kept, bodies);
   report.conflicts = std::move(kept);
 }
 

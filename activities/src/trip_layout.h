@@ -65,7 +65,8 @@ double cover_disks(const planning::Polygon& poly, std::vector<planning::Vec2>& c
 
 /// The conflicts with the stand-ins (bodies from index `first` on) merged per
 /// obstacle into one conflict per overlapping run (a walk through an obstacle
-/// meets many of its disks); exposure recomputed as the total conflict time.
+/// meets many of its disks); exposure recomputed as planning::conflict_time
+/// (a body's overlapping parts and stand-ins count once).
 void merge_stand_in_conflicts(planning::SafetyReport& report,
                               const std::vector<planning::MovingBody>& bodies, std::size_t first);
 

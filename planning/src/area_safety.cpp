@@ -4,6 +4,7 @@
 // line through a capsule, which is convex) and the intervals the centre
 // spends inside the polygon (between consecutive edge crossings).
 #include "sitesim/planning/area_safety.h"
+#include "sitesim/planning/conflict_time.h"
 
 #include <algorithm>
 #include <cmath>
@@ -211,13 +212,13 @@ SafetyReport evaluate_area(const Polygon& area, double worker_radius,
         const auto hit = near_spans(p, v, 0.0, 1e12, area, touch);
         if (!hit.empty()) c.ttc = hit.front().lo;
       }
-      out.exposure += c.end - c.begin;
       out.conflicts.push_back(c);
     }
   }
   std::sort(out.conflicts.begin(), out.conflicts.end(), [](const Conflict& x, const Conflict& y) {
     return std::tie(x.begin, x.body) < std::tie(y.begin, y.body);
   });
+  out.exposure = conflict_time(out.conflicts, bodies);
   return out;
 }
 

@@ -6,6 +6,8 @@
 // chord (closed form, as for a box body); the separation is FCL's distance
 // between a box stand-in and that relative segment (closed form for a disk),
 // minus the bound: a lower bound on the true distance.
+#include "sitesim/planning/conflict_time.h"
+
 #include "body_pieces.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -151,9 +153,10 @@ void evaluate_machine_part(const Trajectory& worker, double rw, const MovingBody
       found.push_back(fc);
     }
   }
-  for (const Conflict& c : found) summary.exposure += c.end - c.begin;
+  std::vector<std::pair<double, double>> spans;
+  for (const Conflict& c : found) spans.emplace_back(c.begin, c.end);
+  summary.exposure = union_length(std::move(spans));  // the report's: conflict_time, by the caller
   summary.conflicts = found.size();
-  out.exposure += summary.exposure;
   if (summaries) out.bodies.push_back(summary);
   out.conflicts.insert(out.conflicts.end(), found.begin(), found.end());
 }

@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
+#include <string_view>
 #include <tuple>
 
 namespace sitesim::planning {
@@ -55,20 +57,26 @@ double end_inside(const std::vector<Vec2>& pts, const Vec2& c, double r) {
 // A lower bound of the exposure of every plan along `pts` from `depart` that
 // ends by `until`: a body standing still all that time whose disk holds the
 // goal (the start) is in conflict at least while the worker walks, at full
-// speed, the route's last (first) stretch inside its disk. Shrunk by a
+// speed, the route's last (first) stretch inside its disk; of the disks of
+// one body (an obstacle's stand-ins) the largest such time counts, since
+// their conflicts count once (conflict_time). Shrunk by a
 // relative 1e-6 so that rounding never makes it exceed the evaluator's
 // exposure (which counts separations below R (1 - 1e-9)).
 double exposure_floor(const std::vector<Vec2>& pts, const std::vector<MovingBody>& bodies,
                       const RoadmapTrip& trip, double until) {
   if (pts.size() < 2) return 0.0;
   const std::vector<Vec2> back(pts.rbegin(), pts.rend());
-  double total = 0.0;
+  std::map<std::string_view, double> per_body;
   for (const MovingBody& b : bodies) {
     const auto c = standing(b, trip.depart, until);
     if (!c) continue;
     const double r = (trip.worker_radius + b.radius + trip.safety_buffer) * (1.0 - 1e-6);
-    total += std::max(end_inside(pts, *c, r), end_inside(back, *c, r)) / trip.worker_speed;
+    const double t = std::max(end_inside(pts, *c, r), end_inside(back, *c, r)) / trip.worker_speed;
+    double& best = per_body[b.id];
+    best = std::max(best, t);
   }
+  double total = 0.0;
+  for (const auto& [id, t] : per_body) total += t;
   return total * (1.0 - 1e-6);
 }
 

@@ -1,6 +1,7 @@
 // Closed-form conflict detection per pair of linear pieces (paper Problem 2).
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/assert.h"
+#include "sitesim/planning/conflict_time.h"
 
 #include "body_pieces.h"
 #include "box_math.h"
@@ -283,14 +284,8 @@ void evaluate_body(const Trajectory& worker, double rw, const MovingBody& body, 
   // Time in conflict with any part: the union of the spans (a body's and its zone's may overlap).
   std::vector<std::pair<double, double>> spans;
   for (const Conflict& c : found) spans.emplace_back(c.begin, c.end);
-  std::sort(spans.begin(), spans.end());
-  double reach = -kInf;
-  for (const auto& [b, e] : spans) {
-    summary.exposure += std::max(0.0, e - std::max(b, reach));
-    reach = std::max(reach, e);
-  }
+  summary.exposure = union_length(std::move(spans));
   summary.conflicts = found.size();
-  out.exposure += summary.exposure;
   if (summaries) out.bodies.push_back(summary);
   out.conflicts.insert(out.conflicts.end(), found.begin(), found.end());
 }
@@ -312,6 +307,7 @@ SafetyReport evaluate_safety(const Trajectory& worker, double worker_radius,
     evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, true);
   }
   sort_conflicts(out);
+  out.exposure = conflict_time(out.conflicts, bodies);
   return out;
 }
 
@@ -329,6 +325,7 @@ SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
     evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, false);
   }
   sort_conflicts(out);
+  out.exposure = conflict_time(out.conflicts, bodies);
   return out;
 }
 

@@ -34,7 +34,9 @@ bool usable(const VelocityPlan& c, double horizon) {
 /// (bodies parked for good) are kept aside and always checked.
 class PieceIndex {
  public:
-  PieceIndex(const std::vector<RegionPiece>& pieces, double v) : pieces_(pieces), v_(v) {
+  PieceIndex(const std::vector<RegionPiece>& pieces, double v,
+             const std::vector<std::size_t>& groups)
+      : pieces_(pieces), v_(v), groups_(groups) {
     for (std::size_t i = 0; i < pieces.size(); ++i) {
       const StBox& b = pieces[i].box;
       const double lo = b.t_min - b.s_max / v, hi = b.t_max - b.s_min / v;
@@ -59,15 +61,20 @@ class PieceIndex {
     for (std::size_t i : wide_) fn(pieces_[i]);
   }
 
+  /// The body whose exposure a piece of body `b` counts to (body_groups: one
+  /// machine's parts are one body).
+  std::size_t group(std::size_t b) const { return b < groups_.size() ? groups_[b] : b; }
+
  private:
   const std::vector<RegionPiece>& pieces_;
   double v_;
   double span_ = 0.0;
   std::vector<std::pair<double, std::size_t>> by_lo_;
   std::vector<std::size_t> wide_;
+  const std::vector<std::size_t>& groups_;
 };
 
-/// Time inside one body's region along a plan segment.
+/// Time inside one body's region along a plan segment (`body`: its group).
 struct Hit {
   std::size_t body;
   double t0, t1;
@@ -83,7 +90,8 @@ void segment_hits(const PieceIndex& index, const PlanSegment& seg, std::vector<H
     if (!in) return;
     const double lo = std::max(0.0, in->lo), hi = std::min(1.0, in->hi);
     if (hi > lo)
-      hits.push_back({p.body, seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
+      hits.push_back(
+          {index.group(p.body), seg.t0 + lo * (seg.t1 - seg.t0), seg.t0 + hi * (seg.t1 - seg.t0)});
   });
 }
 
@@ -104,8 +112,8 @@ std::vector<Hit> merged_hits(std::vector<Hit> hits) {
   return out;
 }
 
-/// Time the plan spends inside the pieces, per body, summed: the exposure
-/// evaluate_safety reports, computed from the exact regions (closed-form line
+/// Time the plan spends inside the pieces, per body (the union over its
+/// parts), summed: the exposure evaluate_safety reports (conflict_time), computed from the exact regions (closed-form line
 /// intervals) instead of the bodies' knots, which is much cheaper for scoring
 /// many candidate plans.
 double exposure_on_pieces(const PieceIndex& index, const VelocityPlan& plan) {
@@ -164,8 +172,9 @@ class StartWait {
 // residual conflicts are real (e.g. a body parked on the path for the whole
 // run: the walk through it, exposure = time within R).
 VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
-                            double v, double depart, double horizon) {
-  const PieceIndex index(pieces, v);
+                            const std::vector<std::size_t>& groups, double v, double depart,
+                            double horizon) {
+  const PieceIndex index(pieces, v, groups);
   Scored best{naive_plan(path, v, depart), std::numeric_limits<double>::infinity()};
   // Exposures within 1e-9 s (relative) are ties, which the earlier arrival
   // wins: the same conflict time summed over different segments differs in

@@ -73,8 +73,11 @@ LevelPlan paper_levels(const std::vector<RegionPiece>& pieces, double length, do
 /// time inside the pieces (ties: the earlier arrival); waiting candidates must
 /// arrive by `horizon`. A heuristic, not the global minimum. Always finite
 /// (the naive walk is a candidate). Status left as plan_from_levels sets it.
+/// `groups`: body_groups of the bodies the pieces index (the exposure of one
+/// body counts its parts' overlapping times once, as conflict_time does).
 VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiece>& pieces,
-                            double v, double depart, double horizon);
+                            const std::vector<std::size_t>& groups, double v, double depart,
+                            double horizon);
 
 /// Candidate levels: tops (max of t - s/v) of the pieces above `depart`,
 /// nudged up by a rounding margin, sorted and unique.

@@ -2,6 +2,7 @@
 // evaluator, and falls back to the least-exposure candidate when needed.
 #include "sitesim/planning/velocity_plan.h"
 #include "sitesim/planning/assert.h"
+#include "sitesim/planning/conflict_time.h"
 
 #include "velocity_internal.h"
 
@@ -128,8 +129,8 @@ VelocityPlan least_exposure_plan(const WorkerPath& path, const std::vector<Movin
                                  double rw, double v, double depart, const PlanOptions& options) {
   if (path.empty()) return plan_velocity(path, bodies, rw, v, depart, options);
   const RegionQuery query{rw, options.safety_buffer, v, depart, options.horizon};
-  VelocityPlan best = detail::least_exposure(path, forbidden_regions(path, bodies, query), v,
-                                             depart, options.horizon);
+  VelocityPlan best = detail::least_exposure(path, forbidden_regions(path, bodies, query),
+                                             body_groups(bodies), v, depart, options.horizon);
   best.status = PlanStatus::unavoidable;
   return best;
 }
@@ -160,7 +161,8 @@ VelocityPlan detail::plan_on_regions(const WorkerPath& path, const std::vector<R
     walk.status = PlanStatus::unavoidable;
     return walk;
   }
-  VelocityPlan best = detail::least_exposure(path, pieces, v, depart, options.horizon);
+  VelocityPlan best =
+      detail::least_exposure(path, pieces, body_groups(bodies), v, depart, options.horizon);
   best.status = PlanStatus::unavoidable;
   return best;
 }

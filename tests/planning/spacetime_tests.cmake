@@ -5,6 +5,7 @@ list(APPEND SITESIM_PLANNING_TEST_SOURCES
   route_timeline_test.cpp
   forbidden_region_test.cpp
   safety_test.cpp
+  conflict_time_test.cpp
   area_safety_test.cpp
   box_body_test.cpp
   machine_test.cpp

@@ -90,7 +90,7 @@ class RoadmapSearch {
 /// loopless routes of search.routes(max_routes) (by increasing length) whose
 /// walk arrives by trip.horizon (the shortest route always), each route's
 /// least_exposure_plan (horizon trip.horizon), the one with the least
-/// exposure (evaluate_conflicts' time in conflict, summed over bodies) wins;
+/// exposure (evaluate_conflicts' time in conflict, conflict_time.h) wins;
 /// ties (within 1e-9 s relative) by arrival, then length, then route order.
 /// A route is not planned when a lower bound of its exposure (a disk body
 /// standing on its goal or start: the stretch inside the disk walked at full

@@ -49,7 +49,9 @@ struct BodySafety {
       0.0;  ///< over the worker's time span (+inf if empty); a box: to its own rectangle
   double min_time = 0.0;  ///< s
   Vec2 at{0.0, 0.0};      ///< worker position at min_time
-  double exposure = 0.0;  ///< s spent in conflict with this body (any part: the union of the spans)
+  /// s spent in conflict with this body (a box: with its footprint or its
+  /// zone, the union of the spans; a machine's part: with that part alone).
+  double exposure = 0.0;
   std::size_t conflicts = 0;
 };
 
@@ -57,7 +59,10 @@ struct BodySafety {
 struct SafetyReport {
   std::vector<Conflict> conflicts;  ///< sorted by (begin, body)
   std::vector<BodySafety> bodies;   ///< one per body, in input order
-  double exposure = 0.0;            ///< s, sum over bodies of time in conflict
+  /// s, time in conflict (conflict_time.h): per body id the union of its
+  /// conflicts' spans (a machine's parts, a box's zone count once), summed
+  /// over the bodies.
+  double exposure = 0.0;
 };
 
 /// Evaluates `worker` (a disk of radius worker_radius > 0 on its knot span)
