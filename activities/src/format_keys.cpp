@@ -137,6 +137,7 @@ const std::vector<FormatSection>& format_sections() {
         {"start", V, "0"},
         {"until", V, ""},
         {"loader", V, ""},
+        {"calendar", V, "site"},
         {"slice_bound", V, "0.25"}}},
       {"machines.*.excavator",
        {{"base", V, ""},

@@ -65,6 +65,13 @@ void ScenarioParser::machines(const Field& f) {
         m.loader = *name;
       }
     }
+    if (const Field c = r_.child(e, "calendar"); c.present() && l.present()) {
+      r_.diags().error(c.node, c.path,
+                       "a machine with 'loader' follows the calendar of the fleet it serves: no "
+                       "'calendar'");
+    } else {
+      m.on_calendar = on_calendar(e);
+    }
     if (const Field b = r_.child(e, "slice_bound"); b.present()) {
       auto v = r_.quantity(b, Dimension::length);
       if (v && r_.positive(b, *v)) m.slice_bound = *v;

@@ -111,8 +111,12 @@ Replication schedule(const Scenario& sc, std::uint64_t seed, int number, bool tr
   }
   for (auto& u : rep.outcome.units) bodies.push_back({std::move(u), std::nullopt});
   for (const MachineEntry& m : sc.machines) {
-    for (auto& b :
-         planning::machine_bodies(m.id, detail::build_machine(m, rep.outcome), 0.0, sc.run.horizon))
+    for (auto& b : planning::machine_bodies(
+             m.id,
+             detail::build_machine(m, rep.outcome,
+                                   sc.calendar && m.on_calendar ? &*sc.calendar : nullptr,
+                                   sc.run.horizon),
+             0.0, sc.run.horizon))
       bodies.push_back({std::move(b), std::nullopt});
   }
   // Workers standing at a point are bodies for the others' trips (after the

@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace sitesim::activities {
 namespace {
@@ -225,6 +228,81 @@ TEST(CalendarRun, ALoaderMachineCyclesOnlyInTheWorkingStretchesOfItsServices) {
   EXPECT_NEAR(starts[359], 3590.0, 1e-6);
   EXPECT_EQ(starts[360], 57600.0);
   EXPECT_NEAR(starts.back(), 61190.0, 1e-6);
+}
+
+// An excavator with its own repeat on kOffice (t = 0 Monday 08:00; working
+// [0, 14400) and [18000, 32400) each weekday): swings of 90 / 30 = 3 s, dwells
+// 4 s at dump and 690 s at dig, a 700 s cycle. Whole cycles per span: 14400 /
+// 700 = 20.6, so 20 a span (the last from 13300 to 14000 in the morning, none
+// begun at 14000 since it would end at 14700, after 12:00).
+std::vector<double> machine_starts(const std::string& calendar, const std::string& repeat) {
+  const std::string rest =
+      "machines:\n  - id: exc\n" + repeat +
+      "    excavator: {base: [150, 30], dig: 0, dump: 90, swing_rate: 30, dwell_dig: 690, "
+      "dwell_dump: 4, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}\n";
+  const ReplicationResult rep = run_scenario(load(calendar, rest)).replications.at(0);
+  for (const auto& b : rep.bodies)
+    if (b.machine) return b.machine->cycle_starts(0.0, 100 * D);
+  ADD_FAILURE() << "no machine body";
+  return {};
+}
+
+TEST(CalendarRun, AMachineCyclesWholeCyclesInEachWorkingSpanAndRestsOverTheWeekend) {
+  const std::vector<double> s = machine_starts(kOffice, "");
+  // 40 a day, Monday to Friday, over the 30 days of the default horizon
+  // (from Monday 2 March: 22 working days, the last Tuesday 31 March).
+  ASSERT_EQ(s.size(), 22u * 40u);
+  EXPECT_EQ(s[0], 0.0);
+  EXPECT_NEAR(s[19], 13300.0, 1e-6);  // ends 14000 (11:53:20)
+  EXPECT_EQ(s[20], 18000.0);          // 13:00, after lunch
+  EXPECT_NEAR(s[39], 31300.0, 1e-6);  // ends 32000 (16:53:20)
+  EXPECT_EQ(s[40], D);                // Tuesday 08:00
+  // Friday's last, then Monday 9 March 08:00 (t = 7 days).
+  EXPECT_NEAR(s[5 * 40 - 1], 4 * D + 31300.0, 1e-6);
+  EXPECT_EQ(s[5 * 40], 7 * D);
+  // At rest at dig over lunch and the weekend; mid-swing 1.5 s into a cycle (45 degrees).
+  const Scenario sc = load(kOffice,
+                           "machines:\n  - id: exc\n    excavator: {base: [150, 30], dig: 0, dump: "
+                           "90, swing_rate: 30, dwell_dig: 690, dwell_dump: 4, tail_radius: 3, "
+                           "house_width: 3, reach: 9, boom_width: 1}\n");
+  const ReplicationResult rep = run_scenario(sc).replications.at(0);
+  for (const auto& b : rep.bodies) {
+    if (!b.machine || b.part != planning::MachinePart::boom) continue;
+    for (const double t : {15000.0, 5 * D + 3 * H}) {
+      const auto p = b.machine->pose(b.part, t);
+      ASSERT_TRUE(p);
+      EXPECT_NEAR((p->centre - Vec2(154.5, 30)).norm(), 0.0, 1e-9) << t;
+    }
+    const auto p = b.machine->pose(b.part, 18001.5);
+    ASSERT_TRUE(p);
+    EXPECT_NEAR(p->heading.x(), std::sqrt(0.5), 1e-9);
+    EXPECT_NEAR(p->heading.y(), std::sqrt(0.5), 1e-9);
+  }
+}
+
+TEST(CalendarRun, AMachineStartedBeforeAShiftEndResumesAfterTheBreakAndStopsByUntil) {
+  // From 11:30 (12600): 12600 and 13300 (ends 14000); 14000 would end 14700,
+  // after 12:00, so the next at 13:00 (18000), 18700, 19400 (ends 20100);
+  // 20100 would end 20800, after until = 5h40min = 20400.
+  const std::vector<double> s = machine_starts(kOffice, "    start: 3h30min\n    until: 5h40min\n");
+  ASSERT_EQ(s.size(), 5u);
+  const double want[] = {12600, 13300, 18000, 18700, 19400};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(s[i], want[i], 1e-6) << i;
+  // From Friday 16:00 (4 d + 28800): five cycles to 32300 (the sixth would
+  // end 33000, after 17:00), then Monday 08:00.
+  const std::vector<double> f = machine_starts(kOffice, "    start: 4d8h\n    until: 7d1h\n");
+  ASSERT_EQ(f.size(), 5u + 5u);  // Monday 08:00-09:00: 3600 / 700 = 5.1
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(f[i], 4 * D + 28800 + 700.0 * i, 1e-6) << i;
+  EXPECT_EQ(f[5], 7 * D);
+  EXPECT_NEAR(f[9], 7 * D + 2800, 1e-6);
+}
+
+TEST(CalendarRun, AMachineThatOptsOutCyclesInElapsedTime) {
+  // Back to back from 0 through the night: 86400 / 700 = 123.4, 123 whole cycles by 1 d.
+  const std::vector<double> s = machine_starts(kOffice, "    until: 1d\n    calendar: none\n");
+  ASSERT_EQ(s.size(), 123u);
+  EXPECT_NEAR(s[30], 21000.0, 1e-6);  // 13:50 on the wall clock, not shifted by lunch
+  EXPECT_NEAR(s.back(), 122 * 700.0, 1e-6);
 }
 
 TEST(CalendarRun, NoneWithoutACalendarIsWarnedAbout) {

@@ -153,6 +153,9 @@ struct MachineEntry {
   /// while a fleet unit holds it (back to back from the service's start,
   /// whole cycles within it); start and until are unused then.
   std::string loader;
+  /// With a calendar the own repeat cycles in working time, whole cycles per
+  /// working span; false with `calendar: none` or without a calendar.
+  bool on_calendar = true;
   double slice_bound = 0.25;  ///< length units, > 0: the largest grow of a slice
   SourceMark mark;
 };

@@ -1,0 +1,8 @@
+sitesim: 1
+site:
+  boundary: [[0, 0], [100, 0], [100, 100], [0, 100]]
+machines:
+  - id: m
+    calendar: nights
+    excavator: {base: [40, 20], dig: 0, dump: 90, swing_rate: 30, tail_radius: 3, house_width: 3, reach: 9, boom_width: 1}
+# expect: 6:15: error: machines[0].calendar: expected one of site, none, found 'nights'
