@@ -284,15 +284,16 @@ TEST(CalendarRun, AMachineStartedBeforeAShiftEndResumesAfterTheBreakAndStopsByUn
   // From 11:30 (12600): 12600 and 13300 (ends 14000); 14000 would end 14700,
   // after 12:00, so the next at 13:00 (18000), 18700, 19400 (ends 20100);
   // 20100 would end 20800, after until = 5h40min = 20400.
-  const std::vector<double> s = machine_starts(kOffice, "    start: 3h30min\n    until: 5h40min\n");
+  const std::vector<double> s = machine_starts(kOffice, "    start: 12600\n    until: 20400\n");
   ASSERT_EQ(s.size(), 5u);
   const double want[] = {12600, 13300, 18000, 18700, 19400};
   for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(s[i], want[i], 1e-6) << i;
   // From Friday 16:00 (4 d + 28800): five cycles to 32300 (the sixth would
-  // end 33000, after 17:00), then Monday 08:00.
-  const std::vector<double> f = machine_starts(kOffice, "    start: 4d8h\n    until: 7d1h\n");
+  // end 33000, after 17:00), then Monday 08:00 (7 d) to until = 7 d + 3600.
+  const std::vector<double> f = machine_starts(kOffice, "    start: 374400\n    until: 608400\n");
   ASSERT_EQ(f.size(), 5u + 5u);  // Monday 08:00-09:00: 3600 / 700 = 5.1
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(f[i], 4 * D + 28800 + 700.0 * i, 1e-6) << i;
+  for (int i = 0; i < 5; ++i)
+    EXPECT_NEAR(f[static_cast<std::size_t>(i)], 4 * D + 28800 + 700.0 * i, 1e-6) << i;
   EXPECT_EQ(f[5], 7 * D);
   EXPECT_NEAR(f[9], 7 * D + 2800, 1e-6);
 }
