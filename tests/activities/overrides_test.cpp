@@ -146,6 +146,8 @@ std::map<std::string, Case> cases() {
        {"equipment.roller.calendar", "none", [](S s) { return text(s.equipment[0].on_calendar); }}},
       {"fleets.*.calendar",
        {"fleets.trucks.calendar", "none", [](S s) { return text(s.fleets[0].on_calendar); }}},
+      {"machines.*.calendar",
+       {"machines.exc.calendar", "none", [](S s) { return text(s.machines[0].on_calendar); }}},
       {"activities.*.calendar",
        {"activities.dig.calendar", "none", [](S s) { return text(s.activities[0].on_calendar); }}},
   };
