@@ -3,6 +3,7 @@
 // seeded random routes, speeds, patterns, dwells and windows the windows must
 // hold the same knots (times and points equal up to rounding).
 #include "sitesim/planning/route_timeline.h"
+#include "sitesim/planning/trajectory_window.h"
 
 #include <gtest/gtest.h>
 
@@ -13,21 +14,6 @@
 
 namespace sitesim::planning {
 namespace {
-
-// The reference: every knot over the horizon, then [t0, t1] sliced as the
-// runner's BodyTimeline did before motions were kept by their period.
-Trajectory sliced(const Trajectory& full, double t0, double t1) {
-  const auto& k = full.knots;
-  auto lo =
-      std::lower_bound(k.begin(), k.end(), t0, [](const Knot& x, double t) { return x.t < t; });
-  auto hi =
-      std::upper_bound(k.begin(), k.end(), t1, [](double t, const Knot& x) { return t < x.t; });
-  if (lo != k.begin()) --lo;
-  if (hi != k.end()) ++hi;
-  Trajectory out;
-  out.knots.assign(lo, hi);
-  return out;
-}
 
 RouteMotion random_motion(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> coord(0.0, 100.0), unit(0.0, 1.0);
@@ -68,7 +54,10 @@ TEST(RouteTimeline, WindowsMatchTheSlicedFullExpansionOnRandomMotions) {
     for (int w = 0; w < 10; ++w) {
       const double t0 = -20.0 + (horizon + 40.0) * unit(rng);
       const double t1 = t0 + (unit(rng) < 0.2 ? 0.0 : 600.0 * unit(rng));
-      expect_same_knots(periodic.window(t0, t1), sliced(full, t0, t1),
+      // The reference slices the full expansion as the runner does (window(),
+      // itself checked against a linear scan in trajectory_test.cpp);
+      // RouteTimeline keeps only the period and never slices an expansion.
+      expect_same_knots(periodic.window(t0, t1), window(full, t0, t1),
                         "case " + std::to_string(c) + " window [" + std::to_string(t0) + ", " +
                             std::to_string(t1) + "]");
       if (HasFatalFailure()) return;
