@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/connected_components.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -207,34 +211,28 @@ TEST(ForbiddenRegion, MergeEqualsThePairwiseUnion) {
       if (u(rng) < 0.05) p.box.t_min = -std::numeric_limits<double>::infinity();
       ps.push_back(p);
     }
-    std::vector<std::size_t> root(ps.size());
-    for (std::size_t i = 0; i < ps.size(); ++i) root[i] = i;
-    auto find = [&](std::size_t i) {
-      while (root[i] != i) i = root[i];
-      return i;
-    };
+    // The pairwise overlap graph's connected components (Boost.Graph), each
+    // the bounding box of its pieces, keyed by component number.
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> overlap(ps.size());
     for (std::size_t i = 0; i < ps.size(); ++i)
-      for (std::size_t j = 0; j < ps.size(); ++j) {
+      for (std::size_t j = i + 1; j < ps.size(); ++j) {
         const StBox &a = ps[i].box, &b = ps[j].box;
         if (ps[i].body == ps[j].body && a.s_min <= b.s_max + 1e-9 && b.s_min <= a.s_max + 1e-9 &&
             a.t_min <= b.t_max + 1e-9 && b.t_min <= a.t_max + 1e-9)
-          root[find(i)] = find(j);
+          boost::add_edge(i, j, overlap);
       }
-    std::vector<RegionComponent> want;
-    std::vector<std::size_t> slot(ps.size(), SIZE_MAX);
+    std::vector<int> component(ps.size());
+    boost::connected_components(overlap, component.data());
+    std::map<int, RegionComponent> hull;
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      const std::size_t r = find(i);
-      if (slot[r] == SIZE_MAX) {
-        slot[r] = want.size();
-        want.push_back({ps[i].body, ps[i].box});
-        continue;
-      }
-      StBox& box = want[slot[r]].box;
-      box.s_min = std::min(box.s_min, ps[i].box.s_min);
-      box.s_max = std::max(box.s_max, ps[i].box.s_max);
-      box.t_min = std::min(box.t_min, ps[i].box.t_min);
-      box.t_max = std::max(box.t_max, ps[i].box.t_max);
+      auto [it, fresh] = hull.try_emplace(component[i], RegionComponent{ps[i].body, ps[i].box});
+      if (fresh) continue;
+      StBox& box = it->second.box;
+      box = {std::min(box.s_min, ps[i].box.s_min), std::max(box.s_max, ps[i].box.s_max),
+             std::min(box.t_min, ps[i].box.t_min), std::max(box.t_max, ps[i].box.t_max)};
     }
+    std::vector<RegionComponent> want;
+    for (const auto& [c, comp] : hull) want.push_back(comp);
     std::sort(want.begin(), want.end(), [](const RegionComponent& a, const RegionComponent& b) {
       return std::tie(a.body, a.box.s_min, a.box.t_min, a.box.s_max, a.box.t_max) <
              std::tie(b.body, b.box.s_min, b.box.t_min, b.box.s_max, b.box.t_max);
