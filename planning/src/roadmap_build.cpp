@@ -118,6 +118,22 @@ void add_edge(Roadmap::Impl& m, detail::VertexSnap& snap, std::set<std::pair<int
 }  // namespace
 
 namespace detail {
+void keep_used_vertices(Roadmap::Impl& m, const std::vector<Vec2>& points) {
+  std::vector<int> remap(points.size(), -1);
+  std::vector<Vec2> kept;
+  for (RoadmapEdge& e : m.edges) {
+    for (int* v : {&e.a, &e.b}) {
+      int& r = remap[static_cast<std::size_t>(*v)];
+      if (r < 0) {
+        r = static_cast<int>(kept.size());
+        kept.push_back(points[static_cast<std::size_t>(*v)]);
+      }
+      *v = r;
+    }
+  }
+  m.vertices = std::move(kept);
+}
+
 void finish_graph(Roadmap::Impl& m) {
   std::vector<detail::BoxId> boxes;
   boxes.reserve(m.edges.size());
@@ -167,22 +183,8 @@ Roadmap build_roadmap(const Polygon& boundary, const std::vector<Polygon>& obsta
   for (const Segment& s : gvd_segments(sites, q, 2.0 * m->extent)) {
     for (const Segment& piece : m->walls.clip_to_site(s)) add_edge(*m, snap, seen, piece);
   }
-  m->vertices = snap.points();
-  // Drop vertices that no kept edge uses and renumber, so that vertices() has
-  // no isolated points (edges through obstacles were dropped after snapping).
-  std::vector<int> remap(m->vertices.size(), -1);
-  std::vector<Vec2> kept;
-  for (RoadmapEdge& e : m->edges) {
-    for (int* v : {&e.a, &e.b}) {
-      int& r = remap[static_cast<std::size_t>(*v)];
-      if (r < 0) {
-        r = static_cast<int>(kept.size());
-        kept.push_back(m->vertices[static_cast<std::size_t>(*v)]);
-      }
-      *v = r;
-    }
-  }
-  m->vertices = std::move(kept);
+  // Edges through obstacles were dropped after snapping: their ends may be unused.
+  detail::keep_used_vertices(*m, snap.points());
   detail::finish_graph(*m);
   return Roadmap(std::move(m));
 }

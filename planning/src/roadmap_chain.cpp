@@ -104,20 +104,7 @@ Roadmap chain_roadmaps(const Polygon& boundary, const std::vector<Polygon>& comm
       }
     }
   }
-  // Only the vertices the kept edges use, renumbered in first use (as build_roadmap).
-  std::vector<int> remap(n, -1);
-  std::vector<Vec2> kept;
-  for (RoadmapEdge& e : m->edges) {
-    for (int* v : {&e.a, &e.b}) {
-      int& r = remap[static_cast<std::size_t>(*v)];
-      if (r < 0) {
-        r = static_cast<int>(kept.size());
-        kept.push_back(snap.point(*v));
-      }
-      *v = r;
-    }
-  }
-  m->vertices = std::move(kept);
+  detail::keep_used_vertices(*m, snap.points());
   detail::finish_graph(*m);
   return Roadmap(std::move(m));
 }

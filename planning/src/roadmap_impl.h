@@ -67,6 +67,9 @@ namespace detail {
 /// Fills m.chains, m.chain_of_edge, m.place_in_chain and m.graph from m.edges
 /// (deterministic: junctions and their edges in index order).
 void build_search_graph(Roadmap::Impl& m);
+/// m.vertices: only the `points` that m.edges use, renumbered in first use
+/// (so vertices() has no isolated points); m.edges' ends renumbered with them.
+void keep_used_vertices(Roadmap::Impl& m, const std::vector<Vec2>& points);
 /// Fills m.edge_tree from m.edges, then the search graph (build_search_graph).
 void finish_graph(Roadmap::Impl& m);
 }  // namespace detail
