@@ -236,6 +236,18 @@ class ScheduleModel {
     return out;
   }
 
+  // How long driving `run` seconds from unit.pos to `to` takes: `run`, or on
+  // the fleet's working calendar until the drive's end in working time
+  // (mid-leg at a shift's end it stands where it is until the next one; the
+  // standing knots are added and busy_until is that end).
+  double drive_wait(Unit& unit, const Fleet& fleet, const Vec2& to, double run, bool reverse) {
+    const WorkingCalendar* cal = calendar(fleet.on_calendar);
+    if (!cal) return run;
+    unit.busy_until =
+        working_leg(*cal, sim_.now(), unit.pos, to, run, unit.trajectory.knots, reverse);
+    return unit.busy_until - sim_.now();
+  }
+
   Process unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
@@ -251,14 +263,7 @@ class ScheduleModel {
             unit.trajectory.knots.back().reverse = mv.reverse;
             unit.busy += dt;
             unit.busy_until = sim_.now() + dt;
-            double wait = dt;
-            if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
-              // Mid-leg at a shift's end it stands where it is until the next one.
-              unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, target, dt,
-                                            unit.trajectory.knots, mv.reverse);
-              wait = unit.busy_until - sim_.now();
-            }
-            co_await sim_.timeout(wait);
+            co_await sim_.timeout(drive_wait(unit, fleet, target, dt, mv.reverse));
             unit.pos = target;
             add_knot(unit, sim_.now(), target);
           }
@@ -329,13 +334,7 @@ class ScheduleModel {
               const double rest = left - run;  // exactly 0 after the last stretch
               const Vec2 to =
                   rest > 0.0 ? Vec2(from + (target - from) * ((dt - rest) / dt)) : target;
-              double wait = run;
-              if (const WorkingCalendar* cal = calendar(fleet.on_calendar)) {
-                unit.busy_until = working_leg(*cal, sim_.now(), unit.pos, to, run,
-                                              unit.trajectory.knots, mv.reverse);
-                wait = unit.busy_until - sim_.now();
-              }
-              co_await sim_.timeout(wait);
+              co_await sim_.timeout(drive_wait(unit, fleet, to, run, mv.reverse));
               left = rest;
               unit.pos = to;
               add_knot(unit, sim_.now(), unit.pos);
