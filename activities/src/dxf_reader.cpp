@@ -4,6 +4,7 @@
 // group checked, and only then handed to libdxflib one group at a time; that
 // also gives every entity its line number for messages.
 #include "dxf_drawing.h"
+#include "number_text.h"
 
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
@@ -147,12 +148,7 @@ bool has_binary(const std::string& s) {
 std::optional<double> parse_real(std::string s) {
   for (char& c : s)
     if (c == ',') c = '.';  // as libdxflib: some writers use a decimal comma
-  if (!s.empty() && s[0] == '+') s.erase(0, 1);
-  double v = 0.0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || !std::isfinite(v))
-    return std::nullopt;
-  return v;
+  return finite_number(s);
 }
 
 /// Splits the text into groups, checks each, feeds libdxflib.

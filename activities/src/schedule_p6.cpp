@@ -3,9 +3,9 @@
 // (PredecessorActivityObjectId, SuccessorActivityObjectId, Type "Finish to
 // Start", Lag in hours); Calendar (ObjectId, HoursPerDay) at the top level or
 // in the project. docs/scenario-format.md, section 9.6.
+#include "number_text.h"
 #include "schedule_import.h"
 
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <unordered_map>
@@ -15,19 +15,10 @@ namespace {
 
 std::string at(const xmlNode* n) { return "line " + std::to_string(xml_line(n)) + ": "; }
 
-std::optional<double> real(std::string s) {
-  if (!s.empty() && s[0] == '+') s.erase(0, 1);
-  double v = 0.0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || !std::isfinite(v))
-    return std::nullopt;
-  return v;
-}
-
 // Hours as seconds: nullopt (with `error`) unless 0 <= hours and the seconds are 0 or in [1e-12, 1e12].
 std::optional<double> hours(const xmlNode* where, const std::string& what, const std::string& text,
                             std::string& error) {
-  auto v = real(text);
+  auto v = finite_number(text);
   if (!v || *v < 0.0 || *v * 3600.0 > 1e12 || (*v > 0.0 && *v * 3600.0 < 1e-12)) {
     error = at(where) + what + " must be a number of hours from 0 to 2.7e8, found '" + text + "'" +
             (v && *v < 0.0 ? " (sitesim has no negative lags, leads)" : "");
@@ -61,7 +52,7 @@ std::optional<ImportedSchedule> read_p6(const xmlDoc& doc, std::string& error) {
       const std::string id = xml_child_text(c, "ObjectId").value_or("");
       double h = 8.0;
       if (auto t = xml_child_text(c, "HoursPerDay")) {
-        auto v = real(*t);
+        auto v = finite_number(*t);
         if (!v || *v <= 0.0 || *v > 24.0) {
           error = at(c) + "calendar " + id +
                   ": HoursPerDay must be a number above 0 and at most 24, found '" + *t + "'";
