@@ -7,6 +7,7 @@
 #include "sitesim/planning/roadmap.h"
 
 #include "plan_position.h"
+#include "scenario_text.h"
 
 #include <gtest/gtest.h>
 
@@ -18,11 +19,7 @@
 namespace sitesim::activities {
 namespace {
 
-Scenario load_text(const std::string& text) {
-  LoadResult r = load_scenario_text(text, "t.yaml");
-  if (!r.scenario) ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
-  return r.scenario ? *r.scenario : Scenario{};
-}
+using test::load_text;
 
 Scenario load_shipped(const std::string& name) {
   return load_scenario_or_throw(std::string(SITESIM_SOURCE_DIR) + "/scenarios/" + name);

@@ -5,7 +5,9 @@
 // the same window), and seeded random sites against a brute-force
 // time-expanded search on the chained (union) graph, every safe plan sampled
 // every 0.01 s against every obstacle while present and every body.
+#include "layout_oracle.h"
 #include "plan_position.h"
+#include "scenario_text.h"
 #include "trip_layout.h"
 
 #include "../planning/roadmap_search_oracle.h"
@@ -27,29 +29,10 @@
 namespace sitesim::activities {
 namespace {
 
-Scenario load_text(const std::string& text) {
-  LoadResult r = load_scenario_text(text, "t.yaml");
-  if (!r.scenario)
-    ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
-  return r.scenario ? *r.scenario : Scenario{};
-}
-
-struct Rect {
-  double x0, y0, x1, y1;
-};
-
-double rect_distance(const Vec2& p, const Rect& r) {
-  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}),
-               dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
-  return std::hypot(dx, dy);
-}
-
-bool present_at(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
-  const LayoutEpoch* in = &epochs.front();
-  for (const auto& e : epochs)
-    if (e.start <= t) in = &e;
-  return std::find(in->present.begin(), in->present.end(), obstacle) != in->present.end();
-}
+using test::load_text;
+using test::present_at;
+using test::Rect;
+using test::rect_distance;
 
 // A corridor 20 m wide (y in [40, 60], its roadmap the centre line y = 50)
 // closed by a wall at x in [58, 62]; a fence at x in [26, 30] from the

@@ -2,7 +2,9 @@
 // walked through while it stands (the plan waits or goes round), one taken
 // down opens its way from then on; checked by sampling the executed plans
 // every 0.01 s against the obstacles present at each instant.
+#include "layout_oracle.h"
 #include "plan_position.h"
+#include "scenario_text.h"
 
 #include <gtest/gtest.h>
 
@@ -18,29 +20,9 @@
 namespace sitesim::activities {
 namespace {
 
-Scenario load_text(const std::string& text) {
-  LoadResult r = load_scenario_text(text, "t.yaml");
-  if (!r.scenario)
-    ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string()) << "\n" << text;
-  return r.scenario ? *r.scenario : Scenario{};
-}
-
-struct Rect {
-  double x0, y0, x1, y1;
-};
-
-double rect_distance(const Vec2& p, const Rect& r) {
-  const double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1}),
-               dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
-  return std::hypot(dx, dy);
-}
-
-bool present(const std::vector<LayoutEpoch>& epochs, int obstacle, double t) {
-  const LayoutEpoch* in = &epochs.front();
-  for (const auto& e : epochs)
-    if (e.start <= t) in = &e;
-  return std::find(in->present.begin(), in->present.end(), obstacle) != in->present.end();
-}
+using test::load_text;
+using test::Rect;
+using test::rect_distance;
 
 // The smallest margin (distance from the rectangle - worker radius) of the
 // executed plan over every obstacle present at each sampled instant.
@@ -50,7 +32,7 @@ double min_margin(const ReplicationResult& rep, const TripRecord& trip,
   for (double t = trip.depart; t <= trip.arrive; t += 0.01) {
     const Vec2 p = test::worker_at(trip, t);
     for (std::size_t j = 0; j < rects.size(); ++j)
-      if (present(rep.epochs, static_cast<int>(j), t))
+      if (test::present_at(rep.epochs, static_cast<int>(j), t))
         worst = std::min(worst, rect_distance(p, rects[j]) - rw);
   }
   return worst;

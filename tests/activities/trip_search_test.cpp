@@ -6,6 +6,8 @@
 #include "sitesim/activities/runner.h"
 #include "sitesim/planning/geometry.h"
 
+#include "scenario_text.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,11 +18,7 @@
 namespace sitesim::activities {
 namespace {
 
-Scenario load_text(const std::string& text) {
-  LoadResult r = load_scenario_text(text, "t.yaml");
-  if (!r.scenario) ADD_FAILURE() << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
-  return r.scenario ? *r.scenario : Scenario{};
-}
+using test::load_text;
 
 // A wall with a door at y in [40, 44] and a gap at the top (y > 90): the
 // door route A -> B is about 80 m, the way over the top about 175 m. A truck
