@@ -11,16 +11,17 @@
 #include "sitesim/planning/roadmap_chain.h"
 #include "sitesim/planning/roadmap_search.h"
 
+#include "bench_site.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace {
 
 using namespace sitesim::planning;
-
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
 
 struct Site {
   Polygon boundary;
@@ -29,36 +30,19 @@ struct Site {
   std::vector<MovingBody> bodies;
 };
 
-// roadmap_bench's site (cells of 20 x 20, one rectangle each) and
-// trip_search_bench's 100 trucks; fences 1 m thick across four corridor
-// crossings on the trip's diagonal.
+// roadmap_bench's site and trip_search_bench's 100 trucks (bench_site.h);
+// fences 1 m thick across four corridor crossings on the trip's diagonal.
 Site make_site() {
   std::mt19937_64 g(42);
+  sitesim::bench::BenchSite site = sitesim::bench::random_site(1000, g);
   Site s;
-  const int per_row = 32;
-  const double side = 20.0 * per_row;
-  s.boundary = {{0, 0}, {side, 0}, {side, side}, {0, side}};
-  for (int i = 0; i < 1000; ++i) {
-    const double cx = 20.0 * (i % per_row) + 10.0, cy = 20.0 * (i / per_row) + 10.0;
-    const double w = 4 + 8 * unit(g), h = 4 + 8 * unit(g);
-    const double dx = (unit(g) - 0.5) * (16 - w), dy = (unit(g) - 0.5) * (16 - h);
-    const double x0 = cx + dx - w / 2, y0 = cy + dy - h / 2;
-    s.base.push_back({{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}});
-  }
+  s.boundary = std::move(site.boundary);
+  s.base = std::move(site.obstacles);
   for (int k = 0; k < 4; ++k) {
     const double c = 60.0 + 40.0 * k;  // a corridor crossing (x = y = c)
     s.fences.push_back({{c - 0.5, c - 3}, {c + 0.5, c - 3}, {c + 0.5, c + 3}, {c - 0.5, c + 3}});
   }
-  for (int b = 0; b < 100; ++b) {
-    RouteMotion m;
-    const Vec2 a(40 + 180 * unit(g), 40 + 180 * unit(g));
-    m.route = {a, a + Vec2(120 * unit(g) - 60, 120 * unit(g) - 60)};
-    m.speed = 2 + 3 * unit(g);
-    m.pattern = MotionPattern::back_and_forth;
-    m.start = 60 * unit(g);
-    s.bodies.push_back(
-        {"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
-  }
+  s.bodies = sitesim::bench::random_trucks(100, g);
   return s;
 }
 

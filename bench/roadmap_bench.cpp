@@ -4,6 +4,8 @@
 #include "sitesim/planning/path_search.h"
 #include "sitesim/planning/roadmap.h"
 
+#include "bench_site.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -15,29 +17,11 @@ namespace {
 using sitesim::planning::Polygon;
 using sitesim::planning::Vec2;
 
-struct BenchSite {
-  Polygon boundary;
-  std::vector<Polygon> obstacles;
-  double side = 0.0;
-};
+using sitesim::bench::BenchSite;
 
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
-
-// Cells of 20 x 20 units; each holds one rectangle of 4..12 per side.
 BenchSite random_site(int n, std::uint64_t seed) {
   std::mt19937_64 g(seed);
-  const int per_row = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  BenchSite s;
-  s.side = 20.0 * per_row;
-  s.boundary = {{0, 0}, {s.side, 0}, {s.side, s.side}, {0, s.side}};
-  for (int i = 0; i < n; ++i) {
-    const double cx = 20.0 * (i % per_row) + 10.0, cy = 20.0 * (i / per_row) + 10.0;
-    const double w = 4 + 8 * unit(g), h = 4 + 8 * unit(g);
-    const double dx = (unit(g) - 0.5) * (16 - w), dy = (unit(g) - 0.5) * (16 - h);
-    const double x0 = cx + dx - w / 2, y0 = cy + dy - h / 2;
-    s.obstacles.push_back({{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}});
-  }
-  return s;
+  return sitesim::bench::random_site(n, g);
 }
 
 void BM_RoadmapBuild(benchmark::State& state) {

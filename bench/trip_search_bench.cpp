@@ -8,12 +8,15 @@
 #include "sitesim/planning/roadmap_search.h"
 #include "sitesim/planning/velocity_plan.h"
 
+#include "bench_site.h"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 
 namespace {
 
@@ -25,8 +28,6 @@ struct Scene {
   std::vector<MovingBody> bodies;  // 100 moving, then 20 standing
   double side = 0.0;
 };
-
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
 
 Polygon footprint(const Vec2& c, double rho) {
   Polygon p;
@@ -41,27 +42,12 @@ Polygon footprint(const Vec2& c, double rho) {
 // corridors (cell corners), safety buffer 1.
 Scene make_scene(bool goal_blocked) {
   std::mt19937_64 g(42);
+  sitesim::bench::BenchSite site = sitesim::bench::random_site(1000, g);
   Scene s;
-  const int per_row = 32;
-  s.side = 20.0 * per_row;
-  s.boundary = {{0, 0}, {s.side, 0}, {s.side, s.side}, {0, s.side}};
-  for (int i = 0; i < 1000; ++i) {
-    const double cx = 20.0 * (i % per_row) + 10.0, cy = 20.0 * (i / per_row) + 10.0;
-    const double w = 4 + 8 * unit(g), h = 4 + 8 * unit(g);
-    const double dx = (unit(g) - 0.5) * (16 - w), dy = (unit(g) - 0.5) * (16 - h);
-    const double x0 = cx + dx - w / 2, y0 = cy + dy - h / 2;
-    s.obstacles.push_back({{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}});
-  }
-  for (int b = 0; b < 100; ++b) {
-    RouteMotion m;
-    const Vec2 a(40 + 180 * unit(g), 40 + 180 * unit(g));
-    m.route = {a, a + Vec2(120 * unit(g) - 60, 120 * unit(g) - 60)};
-    m.speed = 2 + 3 * unit(g);
-    m.pattern = MotionPattern::back_and_forth;
-    m.start = 60 * unit(g);
-    s.bodies.push_back(
-        {"truck" + std::to_string(b), 1.0 + 1.5 * unit(g), route_trajectory(m, 4000.0)});
-  }
+  s.side = site.side;
+  s.boundary = std::move(site.boundary);
+  s.obstacles = std::move(site.obstacles);
+  s.bodies = sitesim::bench::random_trucks(100, g);
   for (int b = 0; b < 20; ++b) {
     const Vec2 c = b == 0 && goal_blocked ? Vec2(220, 220)
                                           : Vec2(20.0 * static_cast<double>(2 + g() % 10),
