@@ -386,13 +386,16 @@ struct AccelInstance {
   std::vector<TrueBody> truth;
 };
 
-AccelInstance random_accel_instance(std::mt19937& rng) {
+/// The worker of oracle::random_worker and 1-3 true bodies shuttling
+/// between two random points (speed 0.5..3, accel 0.3..3 and a decel equal
+/// to it half the time, start 0..10, a dwell 0..2 at the ends 30% of the
+/// time); `kind` then gives each its footprint and manner (a box turning in
+/// place, a disk, a reversing box) from the same generator.
+template <class Kind>
+AccelInstance random_true_instance(std::mt19937& rng, Kind&& kind) {
   std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 3.0), acc(0.3, 3.0), u(0.0, 1.0);
-  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3);
-  std::vector<Vec2> pts;
-  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  AccelInstance out{
-      {WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
+  std::uniform_int_distribution<int> nbody(1, 3);
+  AccelInstance out{oracle::random_worker(rng), {}};
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
     TrueBody t{{xy(rng), xy(rng)},
@@ -407,16 +410,23 @@ AccelInstance random_accel_instance(std::mt19937& rng) {
                0.0};
     t.decel = u(rng) < 0.5 ? t.accel : acc(rng);
     t.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    kind(t);
+    out.truth.push_back(t);
+    out.in.bodies.push_back(t.planned());
+  }
+  return out;
+}
+
+AccelInstance random_accel_instance(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return random_true_instance(rng, [&](TrueBody& t) {
     if (u(rng) < 0.5) {
       t.box = BoxFootprint{2.0 + 5.0 * u(rng), 1.0 + 1.5 * u(rng)};
       if (u(rng) < 0.6) t.turn_rate = (30.0 + 90.0 * u(rng)) * kPi / 180.0;
     } else {
       t.radius = 0.5 + 1.5 * u(rng);
     }
-    out.truth.push_back(t);
-    out.in.bodies.push_back(t.planned());
-  }
-  return out;
+  });
 }
 
 /// Earliest arrival on the (s, t) grid against the true bodies (cells free
@@ -424,38 +434,17 @@ AccelInstance random_accel_instance(std::mt19937& rng) {
 std::optional<double> true_grid_arrival(const AccelInstance& ai, double dt, double margin,
                                         bool conservative, double until, bool disk_while_turning) {
   const oracle::Instance& in = ai.in;
-  const double ds = in.v * dt, L = in.path.length();
-  const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
-  std::vector<Vec2> pos(N + 1);
-  for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
-  auto free_at = [&](std::size_t i, double t) {
+  return oracle::grid_search(in, dt, conservative, until, [&](const Vec2& p, double t) {
     for (const TrueBody& b : ai.truth) {
       const double reach =
           threshold(b, in.rw, in.buffer) + margin +
           (b.box ? std::hypot(0.5 * b.box->length + b.zone, 0.5 * b.box->width) : 0.0);
-      if ((pos[i] - b.at(t).p).norm() >= reach) continue;
-      if (true_separation(b, pos[i], t, disk_while_turning) <
-          threshold(b, in.rw, in.buffer) + margin)
+      if ((p - b.at(t).p).norm() >= reach) continue;
+      if (true_separation(b, p, t, disk_while_turning) < threshold(b, in.rw, in.buffer) + margin)
         return false;
     }
     return true;
-  };
-  std::vector<char> cur(N + 1, 0), nxt(N + 1, 0);
-  cur[0] = free_at(0, in.depart);
-  if (cur[0] && N == 0) return in.depart;
-  const auto K = static_cast<std::size_t>(std::ceil((until - in.depart) / dt));
-  for (std::size_t k = 1; k <= K; ++k) {
-    const double t = in.depart + double(k) * dt;
-    bool any = false;
-    for (std::size_t i = 0; i <= N; ++i) {
-      nxt[i] = (cur[i] || (i > 0 && cur[i - 1])) && free_at(i, t);
-      any = any || nxt[i];
-    }
-    if (nxt[N]) return t;
-    if (!any) return std::nullopt;
-    std::swap(cur, nxt);
-  }
-  return std::nullopt;
+  });
 }
 
 // >= 500 random instances with accelerating disks and boxes (some turning in
@@ -480,25 +469,18 @@ TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
     const double vrel = in.v + vmax;
     const auto cons = true_grid_arrival(ai, dt, vrel * dt + kChordSlack + 1e-6, true, until, true);
     const auto opt = true_grid_arrival(ai, dt, -(in.v * dt + 1e-6), false, until + dt, false);
-    if (e.status == PlanStatus::safe) {
-      ++safe;
-      waited += e.wait > 0.0;
-      const double worst = box_oracle::sampled_min(
-          in.path, e, ai.truth, [&](const TrueBody& b, const Vec2& q, double t) {
-            return true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
-          });
-      EXPECT_GE(worst, -1e-6) << "instance " << i;
-      if (e.arrive <= until) {
-        ASSERT_TRUE(opt) << "instance " << i;
-        EXPECT_LE(*opt, e.arrive + dt + 1e-9) << "instance " << i;
-      }
-    } else {
-      EXPECT_EQ(e.status, PlanStatus::unavoidable);
-    }
-    if (cons) {
-      ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
-      EXPECT_LE(e.arrive, *cons + 1e-6) << "instance " << i;
-    }
+    safe += e.status == PlanStatus::safe;
+    waited += e.status == PlanStatus::safe && e.wait > 0.0;
+    oracle::expect_between_grids(
+        e, cons, opt, until, dt,
+        [&] {
+          return box_oracle::sampled_min(
+              in.path, e, ai.truth, [&](const TrueBody& b, const Vec2& q, double t) {
+                return true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
+              });
+        },
+        "instance " + std::to_string(i));
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(safe, 250);
   EXPECT_GT(waited, 50);
@@ -531,34 +513,13 @@ TEST(AccelRoute, KnotsAreOnTheTrueMotionAndChordsWithinTheSlack) {
 /// Boxes only, most of them reversing to B with a zone behind; some turn in
 /// place (those that do not reverse) and some dwell.
 AccelInstance random_reversing_instance(std::mt19937& rng) {
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 3.0), acc(0.3, 3.0), u(0.0, 1.0);
-  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3);
-  std::vector<Vec2> pts;
-  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  AccelInstance out{
-      {WorkerPath(pts), {}, 0.3 + 0.5 * u(rng), 1.0 + u(rng), 5.0 * u(rng), 0.5 * u(rng)}, {}};
-  const int n = nbody(rng);
-  for (int b = 0; b < n; ++b) {
-    TrueBody t{{xy(rng), xy(rng)},
-               {xy(rng), xy(rng)},
-               sp(rng),
-               acc(rng),
-               0.0,
-               0.0,
-               10.0 * u(rng),
-               0.0,
-               std::nullopt,
-               0.0};
-    t.decel = u(rng) < 0.5 ? t.accel : acc(rng);
-    t.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return random_true_instance(rng, [&](TrueBody& t) {
     t.box = BoxFootprint{2.0 + 5.0 * u(rng), 1.0 + 1.5 * u(rng)};
     t.reversing = u(rng) < 0.7;
     if (t.reversing) t.zone = 1.0 + 5.0 * u(rng);
     if (u(rng) < 0.4) t.turn_rate = (30.0 + 90.0 * u(rng)) * kPi / 180.0;
-    out.truth.push_back(t);
-    out.in.bodies.push_back(t.planned());
-  }
-  return out;
+  });
 }
 
 // >= 500 random instances of accelerating boxes reversing with a zone: the
@@ -585,28 +546,21 @@ TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
     const SafetyReport naive =
         evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
     for (const Conflict& c : naive.conflicts) zoned += c.part == BodyPart::reversing_zone;
-    if (e.status == PlanStatus::safe) {
-      ++safe;
-      waited += e.wait > 0.0;
-      const Trajectory tr = plan_trajectory(in.path, e);
-      double worst = INFINITY;
-      // The planned bodies' motion is known up to 400 s (then they stand): sampled up to there.
-      for (double t = e.depart; t <= std::min(e.arrive, 399.0); t += 0.01)
-        for (const TrueBody& b : ai.truth)
-          worst = std::min(worst,
-                           true_separation(b, tr.position(t), t) - threshold(b, in.rw, in.buffer));
-      EXPECT_GE(worst, -1e-6) << "instance " << i;
-      if (e.arrive <= until) {
-        ASSERT_TRUE(opt) << "instance " << i;
-        EXPECT_LE(*opt, e.arrive + dt + 1e-9) << "instance " << i;
-      }
-    } else {
-      EXPECT_EQ(e.status, PlanStatus::unavoidable);
-    }
-    if (cons) {
-      ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
-      EXPECT_LE(e.arrive, *cons + 1e-6) << "instance " << i;
-    }
+    safe += e.status == PlanStatus::safe;
+    waited += e.status == PlanStatus::safe && e.wait > 0.0;
+    oracle::expect_between_grids(
+        e, cons, opt, until, dt,
+        [&] {
+          // The planned bodies' motion is known up to 400 s (then they
+          // stand): the body and its zone are sampled up to there.
+          return box_oracle::sampled_min(
+              in.path, e, ai.truth, [&](const TrueBody& b, const Vec2& q, double t) {
+                return t > 399.0 ? INFINITY
+                                 : true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
+              });
+        },
+        "instance " + std::to_string(i));
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(safe, 250);
   EXPECT_GT(waited, 50);

@@ -199,21 +199,12 @@ TEST(BoxPlanOracle, ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks) {
     // the conservative grid conservative across the turn.
     const auto cons = box_oracle::grid_arrival(in, dt, vrel * dt + 1e-6, true, until);
     const auto opt = box_oracle::grid_arrival(in, dt, -(in.v * dt + 1e-6), false, until + dt);
-    if (e.status == PlanStatus::safe) {
-      ++safe;
-      waited += e.wait > 0.0;
-      EXPECT_GE(box_oracle::sampled_clearance(in, e), -1e-6) << "instance " << i;
-      if (e.arrive <= until) {
-        ASSERT_TRUE(opt) << "instance " << i;
-        EXPECT_LE(*opt, e.arrive + dt + 1e-9) << "instance " << i;
-      }
-    } else {
-      EXPECT_EQ(e.status, PlanStatus::unavoidable);
-    }
-    if (cons) {
-      ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
-      EXPECT_LE(e.arrive, *cons + 1e-6) << "instance " << i;
-    }
+    safe += e.status == PlanStatus::safe;
+    waited += e.status == PlanStatus::safe && e.wait > 0.0;
+    oracle::expect_between_grids(
+        e, cons, opt, until, dt, [&] { return box_oracle::sampled_clearance(in, e); },
+        "instance " + std::to_string(i));
+    if (HasFatalFailure()) return;
     if (d.status == PlanStatus::safe) {
       ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
       EXPECT_LE(e.arrive, d.arrive + 1e-6) << "instance " << i;

@@ -99,21 +99,12 @@ inline double threshold(const MovingBody& b, double rw, double buffer) {
 /// A random instance like oracle::random_instance, with box bodies (length
 /// 2..9, width 1..3) driving back and forth between 2-3 random points.
 inline oracle::Instance random_box_instance(std::mt19937& rng) {
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0),
-      u(0.0, 1.0);
-  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3), nroute(2, 3);
-  std::vector<Vec2> pts;
-  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  oracle::Instance in{WorkerPath(pts), {},           0.3 + 0.5 * u(rng),
-                      1.0 + u(rng),    5.0 * u(rng), 0.5 * u(rng)};
+  std::uniform_real_distribution<double> len(2.0, 9.0), wid(1.0, 3.0);
+  std::uniform_int_distribution<int> nbody(1, 3);
+  oracle::Instance in = oracle::random_worker(rng);
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
-    RouteMotion m;
-    for (int k = nroute(rng); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
-    m.speed = sp(rng);
-    m.pattern = MotionPattern::back_and_forth;
-    m.start = 10.0 * u(rng);
-    m.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    const RouteMotion m = oracle::random_route(rng, 0.5, 2.5);
     MovingBody body{"b" + std::to_string(b), 0.0, route_trajectory(m, 400.0)};
     body.box = BoxFootprint{len(rng), wid(rng)};
     in.bodies.push_back(body);
@@ -125,21 +116,12 @@ inline oracle::Instance random_box_instance(std::mt19937& rng) {
 /// backwards with probability 1/2 (back-and-forth: the way out; loop: the
 /// closing leg too) and a reversing zone 1..6 long behind it.
 inline oracle::Instance random_reversing_instance(std::mt19937& rng) {
-  std::uniform_real_distribution<double> xy(0.0, 20.0), sp(0.5, 2.5), len(2.0, 9.0), wid(1.0, 3.0),
-      zone(1.0, 6.0), u(0.0, 1.0);
-  std::uniform_int_distribution<int> nseg(1, 3), nbody(1, 3), nroute(2, 3);
-  std::vector<Vec2> pts;
-  for (int k = 0; k <= nseg(rng); ++k) pts.emplace_back(xy(rng), xy(rng));
-  oracle::Instance in{WorkerPath(pts), {},           0.3 + 0.5 * u(rng),
-                      1.0 + u(rng),    5.0 * u(rng), 0.5 * u(rng)};
+  std::uniform_real_distribution<double> len(2.0, 9.0), wid(1.0, 3.0), zone(1.0, 6.0), u(0.0, 1.0);
+  std::uniform_int_distribution<int> nbody(1, 3);
+  oracle::Instance in = oracle::random_worker(rng);
   const int n = nbody(rng);
   for (int b = 0; b < n; ++b) {
-    RouteMotion m;
-    for (int k = nroute(rng); k > 0; --k) m.route.emplace_back(xy(rng), xy(rng));
-    m.speed = sp(rng);
-    m.pattern = u(rng) < 0.5 ? MotionPattern::back_and_forth : MotionPattern::loop;
-    m.start = 10.0 * u(rng);
-    m.dwell = u(rng) < 0.3 ? 2.0 * u(rng) : 0.0;
+    RouteMotion m = oracle::random_route(rng, 0.5, 2.5, true);
     for (std::size_t k = 0; k < m.route.size(); ++k)
       m.reverse.push_back((k > 0 || m.pattern == MotionPattern::loop) && u(rng) < 0.5);
     MovingBody body{"b" + std::to_string(b), 0.0, route_trajectory(m, 400.0),
@@ -164,37 +146,17 @@ inline std::vector<MovingBody> circumscribed(const std::vector<MovingBody>& bodi
 /// is at least threshold + margin away at the grid time).
 inline std::optional<double> grid_arrival(const oracle::Instance& in, double dt, double margin,
                                           bool conservative, double until) {
-  const double ds = in.v * dt, L = in.path.length();
-  const auto N = static_cast<std::size_t>(conservative ? std::ceil(L / ds) : std::floor(L / ds));
-  std::vector<Vec2> pos(N + 1);
-  for (std::size_t i = 0; i <= N; ++i) pos[i] = in.path.position(std::min(double(i) * ds, L));
-  auto free_at = [&](std::size_t i, double t) {
+  return oracle::grid_search(in, dt, conservative, until, [&](const Vec2& p, double t) {
     for (const auto& b : in.bodies) {
       // Cheap reject first: the centre farther than the circumradius + threshold.
       const double reach =
           threshold(b, in.rw, in.buffer) + margin +
           (b.box ? std::hypot(0.5 * b.box->length + b.reversing_zone, 0.5 * b.box->width) : 0.0);
-      if ((pos[i] - b.trajectory.position(t)).norm() >= reach) continue;
-      if (nearest(b, pos[i], t) < threshold(b, in.rw, in.buffer) + margin) return false;
+      if ((p - b.trajectory.position(t)).norm() >= reach) continue;
+      if (nearest(b, p, t) < threshold(b, in.rw, in.buffer) + margin) return false;
     }
     return true;
-  };
-  std::vector<char> cur(N + 1, 0), nxt(N + 1, 0);
-  cur[0] = free_at(0, in.depart);
-  if (cur[0] && N == 0) return in.depart;
-  const auto K = static_cast<std::size_t>(std::ceil((until - in.depart) / dt));
-  for (std::size_t k = 1; k <= K; ++k) {
-    const double t = in.depart + double(k) * dt;
-    bool any = false;
-    for (std::size_t i = 0; i <= N; ++i) {
-      nxt[i] = (cur[i] || (i > 0 && cur[i - 1])) && free_at(i, t);
-      any = any || nxt[i];
-    }
-    if (nxt[N]) return t;
-    if (!any) return std::nullopt;
-    std::swap(cur, nxt);
-  }
-  return std::nullopt;
+  });
 }
 
 /// The least of clearance(body, worker position, t) over `bodies` and the

@@ -212,21 +212,12 @@ TEST(ReversingPlanOracle, ExactPlansAreSafeFromBodyAndZoneAndAsEarlyAsTheGrid) {
     const SafetyReport naive =
         evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
     for (const Conflict& c : naive.conflicts) zoned += c.part == BodyPart::reversing_zone;
-    if (e.status == PlanStatus::safe) {
-      ++safe;
-      waited += e.wait > 0.0;
-      EXPECT_GE(box_oracle::sampled_clearance(in, e), -1e-6) << "instance " << i;
-      if (e.arrive <= until) {
-        ASSERT_TRUE(opt) << "instance " << i;
-        EXPECT_LE(*opt, e.arrive + dt + 1e-9) << "instance " << i;
-      }
-    } else {
-      EXPECT_EQ(e.status, PlanStatus::unavoidable);
-    }
-    if (cons) {
-      ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
-      EXPECT_LE(e.arrive, *cons + 1e-6) << "instance " << i;
-    }
+    safe += e.status == PlanStatus::safe;
+    waited += e.status == PlanStatus::safe && e.wait > 0.0;
+    oracle::expect_between_grids(
+        e, cons, opt, until, dt, [&] { return box_oracle::sampled_clearance(in, e); },
+        "instance " + std::to_string(i));
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(safe, 250);
   EXPECT_GT(waited, 50);
