@@ -2,6 +2,7 @@
 // loader, the runner, the roadmap and summary.json. The Python package
 // (python/sitesim/__init__.py) turns its plain values into NumPy arrays and
 // the error into sitesim.ScenarioError.
+#include "record_cells.h"
 #include "run_outputs.h"
 #include "scenario_hash.h"
 
@@ -14,7 +15,11 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
 
 namespace py = pybind11;
 namespace act = sitesim::activities;
@@ -76,84 +81,40 @@ py::dict site(const act::Scenario& sc) {
   return s;
 }
 
-// Columns as lists (the package makes NumPy arrays): the CSV files' columns,
-// with NaN for an empty number cell.
+// Columns as lists (the package makes NumPy arrays): the CSV files' columns
+// (record_cells.h, the cells' one definition), with NaN for an empty number
+// cell and "" for an empty wall-clock cell.
 struct Columns {
   py::dict cols;
   template <class T>
-  void add(const char* name, T value) {
-    if (!cols.contains(name)) cols[name] = py::list();
-    cols[name].cast<py::list>().append(value);
+  Columns& add(std::string_view name, T value) {
+    const py::str key(name.data(), name.size());
+    if (!cols.contains(key)) cols[key] = py::list();
+    cols[key].cast<py::list>().append(value);
+    return *this;
   }
+  Columns& number(std::string_view c, double v) { return add(c, v); }
+  Columns& optional(std::string_view c, const std::optional<double>& v) {
+    return add(c, v.value_or(kNaN));
+  }
+  Columns& integer(std::string_view c, std::int64_t v) { return add(c, v); }
+  Columns& text(std::string_view c, const std::string& v) { return add(c, v); }
+  Columns& boolean(std::string_view c, bool v) { return add(c, v); }
+  Columns& raw(std::string_view c, std::string_view v) { return add(c, std::string(v)); }
 };
 
-// With a calendar, the CSV files' wall-clock columns ("" where a cell is empty).
-std::string clock(const act::Scenario& sc, bool known, double t) {
-  return known ? sc.calendar->wall_clock(t) : "";
-}
-
 void activity_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Columns& c) {
-  for (const auto& a : rep.activities) {
-    c.add("replication", rep.replication);
-    c.add("activity", a.id);
-    c.add("start", a.started ? a.start : kNaN);
-    c.add("finish", a.finished ? a.finish : kNaN);
-    c.add("cycles", a.cycles);
-    c.add("finished", a.finished);
-    c.add("down_time", a.down_time);
-    if (!sc.calendar) continue;
-    c.add("start_clock", clock(sc, a.started, a.start));
-    c.add("finish_clock", clock(sc, a.finished, a.finish));
-  }
+  for (const auto& a : rep.activities) sitesim::cli::activity_cells(sc, rep.replication, a, c);
 }
 
 void trip_columns(const act::Scenario& sc, const act::ReplicationResult& rep, Columns& c) {
-  for (const auto& t : rep.trips) {
-    c.add("replication", rep.replication);
-    c.add("trip", t.index);
-    c.add("worker", t.worker);
-    c.add("source", t.source);
-    c.add("activity", t.activity);
-    c.add("epoch", t.epoch);
-    c.add("depart", t.depart);
-    c.add("status", act::to_string(t.status));
-    c.add("reason", t.reason);
-    c.add("length", t.length);
-    c.add("arrive", t.arrive);
-    c.add("wait", t.wait);
-    c.add("naive_arrive", t.naive_arrive);
-    c.add("alternatives", t.alternatives);
-    c.add("naive_conflicts", t.naive_conflicts);
-    c.add("residual_conflicts", t.residual_conflicts);
-    c.add("exposure", t.exposure);
-    c.add("min_clearance", t.min_clearance);
-    c.add("shortest_length", t.shortest_length);
-    c.add("shortest_arrive",
-          t.shortest_arrive.value_or(std::numeric_limits<double>::quiet_NaN()));  // empty cell
-    c.add("detour", t.detour);
-    if (!sc.calendar) continue;
-    c.add("depart_clock", clock(sc, true, t.depart));
-    c.add("arrive_clock",
-          clock(sc, t.status != sitesim::planning::PlanStatus::unreachable, t.arrive));
-  }
+  for (const auto& t : rep.trips) sitesim::cli::trip_cells(sc, rep.replication, t, c);
 }
 
+// The trips' conflicts (conflicts.csv without the stations').
 void conflict_columns(const act::ReplicationResult& rep, Columns& c) {
-  for (const auto& k : rep.conflicts) {
-    c.add("replication", rep.replication);
-    c.add("trip", k.trip);
-    c.add("worker", k.worker);
-    c.add("body", k.body);
-    c.add("kind", k.residual ? "residual" : "naive");
-    c.add("begin", k.begin);
-    c.add("end", k.end);
-    c.add("min_separation", k.min_separation);
-    c.add("x", k.at.x());
-    c.add("y", k.at.y());
-    c.add("ttc", k.ttc.value_or(kNaN));
-    c.add("pet", k.pet.value_or(kNaN));
-    c.add("part", k.part);
-  }
+  for (const auto& k : rep.conflicts)
+    sitesim::cli::conflict_cells(rep.replication, k, k.residual ? "residual" : "naive", c);
 }
 
 py::dict trip_plan(const act::TripRecord& t) {
@@ -182,6 +143,12 @@ py::dict trip_plan(const act::TripRecord& t) {
   return d;
 }
 
+// The run with the GIL released (other Python threads go on meanwhile).
+act::RunResult run_unlocked(const act::Scenario& sc, const act::RunOptions& opts) {
+  py::gil_scoped_release unlocked;
+  return act::run_scenario(sc, opts);
+}
+
 /// {summary (JSON text), activities, trips, conflicts (columns), plans (per trip, when asked)}.
 py::dict run(const act::Scenario& sc, std::optional<int> replications, int jobs,
              std::optional<std::uint64_t> seed) {
@@ -190,11 +157,7 @@ py::dict run(const act::Scenario& sc, std::optional<int> replications, int jobs,
   opts.jobs = jobs;
   opts.seed = seed;
   opts.bodies_of = -1;  // no replay data: the module returns records, not a report
-  act::RunResult result;
-  {
-    py::gil_scoped_release unlocked;
-    result = act::run_scenario(sc, opts);
-  }
+  const act::RunResult result = run_unlocked(sc, opts);
   Columns activities, trips, conflicts;
   for (const auto& rep : result.replications) {
     activity_columns(sc, rep, activities);
@@ -216,11 +179,7 @@ py::object plan(const act::Scenario& sc, std::int64_t trip, std::optional<std::u
   opts.replications = 1;
   opts.seed = seed;
   opts.bodies_of = -1;
-  act::RunResult result;
-  {
-    py::gil_scoped_release unlocked;
-    result = act::run_scenario(sc, opts);
-  }
+  const act::RunResult result = run_unlocked(sc, opts);
   for (const auto& t : result.replications.front().trips)
     if (t.index == trip) return trip_plan(t);
   return py::none();

@@ -4,6 +4,7 @@
 #include "csv_table.h"
 #include "motion_rows.h"
 #include "number_format.h"
+#include "record_cells.h"
 #include "scenario_hash.h"
 
 #include "sitesim/activities/metric_catalogue.h"
@@ -94,15 +95,15 @@ const CsvTable kEvents({"replication", "time", "priority", "seq", "label"});
 // With a calendar, activities.csv and trips.csv end with wall-clock columns
 // (local site time, docs/cli.md); the seconds columns stay as they are.
 std::vector<std::string> with_clock(std::vector<std::string> columns, bool calendar,
-                                    std::initializer_list<const char*> clock_columns) {
-  if (calendar) columns.insert(columns.end(), clock_columns.begin(), clock_columns.end());
+                                    const ClockColumns& clock) {
+  if (calendar) columns.insert(columns.end(), {clock.first, clock.second});
   return columns;
 }
 
 CsvTable activities_table(const activities::Scenario& sc) {
   return CsvTable(
       with_clock({"replication", "activity", "start", "finish", "cycles", "finished", "down_time"},
-                 sc.calendar.has_value(), {"start_clock", "finish_clock"}));
+                 sc.calendar.has_value(), kActivityClock));
 }
 
 CsvTable trips_table(const activities::Scenario& sc) {
@@ -113,118 +114,34 @@ CsvTable trips_table(const activities::Scenario& sc) {
                   "naive_arrive", "alternatives",  "naive_conflicts", "residual_conflicts",
                   "exposure",     "min_clearance", "shortest_length", "shortest_arrive",
                   "detour"},
-                 sc.calendar.has_value(), {"depart_clock", "arrive_clock"}));
+                 sc.calendar.has_value(), kTripClock));
 }
 
 CsvTable stations_table(const activities::Scenario& sc) {
   return CsvTable(with_clock({"replication", "station", "worker", "source", "activity", "shape",
                               "x", "y", "from", "until", "conflicts", "exposure", "min_separation"},
-                             sc.calendar.has_value(), {"from_clock", "until_clock"}));
+                             sc.calendar.has_value(), kStationClock));
 }
 
-std::string clock_cell(const activities::Scenario& sc, bool known, double t) {
-  return known ? sc.calendar->wall_clock(t) : std::string();
-}
-
-// A start or finish the horizon came before is an empty cell, not 0.
-void activity_rows(const activities::Scenario& sc, const CsvTable& table,
-                   const ReplicationResult& rep, std::string& out) {
-  for (const auto& a : rep.activities) {
+// One row of `table` per record, its cells record_cells.h's (shared with the
+// Python module): cells(record, row).
+template <class Records, class Cells>
+void table_rows(const CsvTable& table, const Records& records, std::string& out, Cells&& cells) {
+  for (const auto& record : records) {
     CsvTable::Row row = table.row(out);
-    row.integer("replication", rep.replication)
-        .text("activity", a.id)
-        .raw("start", a.started ? format_number(a.start) : "")
-        .raw("finish", a.finished ? format_number(a.finish) : "")
-        .integer("cycles", a.cycles)
-        .boolean("finished", a.finished)
-        .number("down_time", a.down_time);
-    if (sc.calendar)
-      row.text("start_clock", clock_cell(sc, a.started, a.start))
-          .text("finish_clock", clock_cell(sc, a.finished, a.finish));
+    cells(record, row);
     row.end();
   }
 }
 
-void trip_rows(const activities::Scenario& sc, const CsvTable& table, const ReplicationResult& rep,
-               std::string& out) {
-  for (const auto& t : rep.trips) {
-    CsvTable::Row row = table.row(out);
-    row.integer("replication", rep.replication)
-        .integer("trip", t.index)
-        .text("worker", t.worker)
-        .text("source", t.source)
-        .text("activity", t.activity)
-        .integer("epoch", t.epoch)
-        .number("depart", t.depart)
-        .raw("status", activities::to_string(t.status))
-        .text("reason", t.reason)
-        .number("length", t.length)
-        .number("arrive", t.arrive)
-        .number("wait", t.wait)
-        .number("naive_arrive", t.naive_arrive)
-        .integer("alternatives", t.alternatives)
-        .integer("naive_conflicts", t.naive_conflicts)
-        .integer("residual_conflicts", t.residual_conflicts)
-        .number("exposure", t.exposure)
-        .number("min_clearance", t.min_clearance)
-        .number("shortest_length", t.shortest_length)
-        .optional("shortest_arrive", t.shortest_arrive)
-        .number("detour", t.detour);
-    if (sc.calendar)
-      row.text("depart_clock", clock_cell(sc, true, t.depart))
-          .text("arrive_clock",
-                clock_cell(sc, t.status != planning::PlanStatus::unreachable, t.arrive));
-    row.end();
-  }
-}
-
-// Stationary work: its row in stations.csv.
-void station_rows(const activities::Scenario& sc, const CsvTable& table,
-                  const ReplicationResult& rep, std::string& out) {
-  for (const auto& s : rep.stations) {
-    CsvTable::Row row = table.row(out);
-    row.integer("replication", rep.replication)
-        .integer("station", s.index)
-        .text("worker", s.worker)
-        .text("source", s.source)
-        .text("activity", s.activity)
-        .raw("shape", s.area ? "polygon" : "point")
-        .number("x", s.at.x())
-        .number("y", s.at.y())
-        .number("from", s.from)
-        .number("until", s.until)
-        .integer("conflicts", s.conflicts)
-        .number("exposure", s.exposure)
-        .optional("min_separation", s.min_separation);
-    if (sc.calendar)
-      row.text("from_clock", clock_cell(sc, true, s.from))
-          .text("until_clock", clock_cell(sc, true, s.until));
-    row.end();
-  }
-}
-
-// The trips' conflicts, then the stations' (kind `station`, the station's
-// number as `trip`).
+// The trips' conflicts, then the stations'.
 void conflict_rows(const ReplicationResult& rep, std::string& out) {
-  const auto add = [&](const activities::ConflictRecord& c, const char* kind) {
-    kConflicts.row(out)
-        .integer("replication", rep.replication)
-        .integer("trip", c.trip)
-        .text("worker", c.worker)
-        .text("body", c.body)
-        .raw("kind", kind)
-        .number("begin", c.begin)
-        .number("end", c.end)
-        .number("min_separation", c.min_separation)
-        .number("x", c.at.x())
-        .number("y", c.at.y())
-        .optional("ttc", c.ttc)
-        .optional("pet", c.pet)
-        .raw("part", c.part)
-        .end();
-  };
-  for (const auto& c : rep.conflicts) add(c, c.residual ? "residual" : "naive");
-  for (const auto& c : rep.station_conflicts) add(c, "station");
+  table_rows(kConflicts, rep.conflicts, out, [&](const auto& c, CsvTable::Row& row) {
+    conflict_cells(rep.replication, c, c.residual ? "residual" : "naive", row);
+  });
+  table_rows(kConflicts, rep.station_conflicts, out, [&](const auto& c, CsvTable::Row& row) {
+    conflict_cells(rep.replication, c, "station", row);
+  });
 }
 
 void epoch_rows(const activities::Scenario& sc, const ReplicationResult& rep, std::string& out) {
@@ -311,10 +228,14 @@ RunOutputStream::RunOutputStream(const activities::Scenario& scenario, std::stri
 
 void RunOutputStream::add(const ReplicationResult& rep) {
   std::string rows;
-  activity_rows(scenario_, activities_, rep, rows);
+  const auto& sc = scenario_;
+  table_rows(activities_, rep.activities, rows, [&](const auto& a, CsvTable::Row& row) {
+    activity_cells(sc, rep.replication, a, row);
+  });
   files_[0].write(rows);
   rows.clear();
-  trip_rows(scenario_, trips_, rep, rows);
+  table_rows(trips_, rep.trips, rows,
+             [&](const auto& t, CsvTable::Row& row) { trip_cells(sc, rep.replication, t, row); });
   files_[1].write(rows);
   rows.clear();
   conflict_rows(rep, rows);
@@ -323,7 +244,9 @@ void RunOutputStream::add(const ReplicationResult& rep) {
   epoch_rows(scenario_, rep, rows);
   files_[3].write(rows);
   rows.clear();
-  station_rows(scenario_, stations_, rep, rows);
+  table_rows(stations_, rep.stations, rows, [&](const auto& s, CsvTable::Row& row) {
+    station_cells(sc, rep.replication, s, row);
+  });
   files_[4].write(rows);
   if (files_.size() > 7) {
     rows.clear();
