@@ -6,6 +6,7 @@ set(SITESIM_ACTIVITIES_SOURCES
   src/distribution_reader.cpp
   src/distribution_sample.cpp
   src/input_guard.cpp
+  src/input_file.cpp
   src/loader.cpp
   src/site_reader.cpp
   src/site_geo.cpp

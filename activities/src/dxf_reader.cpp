@@ -4,6 +4,7 @@
 // group checked, and only then handed to libdxflib one group at a time; that
 // also gives every entity its line number for messages.
 #include "dxf_drawing.h"
+#include "input_file.h"
 #include "number_text.h"
 
 #include <dxflib/dl_creationadapter.h>
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -274,22 +274,8 @@ void Scan::feed_entity_start(const std::string& value) {
 }  // namespace
 
 std::optional<DxfDrawing> read_dxf(const std::string& path, std::string& error) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    error = fs::exists(path, ec) ? "not a regular file" : "no such file";
-    return std::nullopt;
-  }
-  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxDxfBytes) {
-    error = "the file is too large (" + std::to_string(size) + " bytes; the limit is " +
-            std::to_string(kMaxDxfBytes >> 20) + " MiB)";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open the file for reading";
-    return std::nullopt;
-  }
+  std::ifstream in;
+  if (!open_input_file(path, kMaxDxfBytes, in, error)) return std::nullopt;
   char head[22] = {};
   in.read(head, sizeof head);
   if (std::string(head, static_cast<std::size_t>(in.gcount())).rfind("AutoCAD Binary DXF", 0) ==

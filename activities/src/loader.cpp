@@ -1,5 +1,6 @@
 #include "sitesim/activities/loader.h"
 
+#include "input_file.h"
 #include "input_guard.h"
 #include "overrides.h"
 #include "scenario_parser.h"
@@ -130,25 +131,10 @@ LoadResult load_scenario_text(const std::string& text, const std::string& name,
 LoadResult load_scenario_file(const std::string& path) { return load_scenario_file(path, {}); }
 
 LoadResult load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
+  std::ifstream in;
+  if (std::string error; !detail::open_input_file(path, detail::kMaxScenarioBytes, in, error)) {
     Diagnostics diags(path);
-    diags.error_at({}, "", fs::exists(path, ec) ? "not a regular file" : "no such file");
-    return finish(diags, std::nullopt);
-  }
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > detail::kMaxScenarioBytes) {
-    Diagnostics diags(path);
-    diags.error_at({}, "",
-                   "the file is too large (" + std::to_string(size) + " bytes; the limit is " +
-                       std::to_string(detail::kMaxScenarioBytes >> 20) + " MiB)");
-    return finish(diags, std::nullopt);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Diagnostics diags(path);
-    diags.error_at({}, "", "cannot open the file for reading");
+    diags.error_at({}, "", error);
     return finish(diags, std::nullopt);
   }
   std::ostringstream buf;

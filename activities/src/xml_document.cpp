@@ -1,10 +1,11 @@
 #include "xml_document.h"
 
+#include "input_file.h"
+
 #include <libxml/parser.h>
 #include <libxml/xmlerror.h>
 
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -29,22 +30,8 @@ int line_of(const std::string& text, std::size_t offset) {
 }  // namespace
 
 std::optional<XmlDoc> read_xml(const std::string& path, std::string& error) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    error = fs::exists(path, ec) ? "not a regular file" : "no such file";
-    return std::nullopt;
-  }
-  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxXmlBytes) {
-    error = "the file is too large (" + std::to_string(size) + " bytes; the limit is " +
-            std::to_string(kMaxXmlBytes >> 20) + " MiB)";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open the file for reading";
-    return std::nullopt;
-  }
+  std::ifstream in;
+  if (!open_input_file(path, kMaxXmlBytes, in, error)) return std::nullopt;
   std::ostringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
