@@ -2,11 +2,10 @@
 // format accepts but that are most likely slips of a unit or a name, such as a
 // walking speed of 12 m/s or a trip from a point to itself. Warnings, not
 // errors: the scenario still loads and runs.
+#include "number_text.h"
 #include "scenario_parser.h"
 
 #include "sitesim/activities/limits.h"
-
-#include <sstream>
 
 namespace sitesim::activities::detail {
 namespace {
@@ -22,12 +21,7 @@ double metres_per_unit(const std::string& unit) {
   return 0.0;
 }
 
-std::string fig(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
+std::string fig(double v) { return significant_text(v, 4); }
 
 }  // namespace
 

@@ -1,22 +1,17 @@
 // site.geo: where the site lies on the earth (docs/scenario-format.md,
 // "site.geo"), used by the GeoJSON outputs of `sitesim run`.
+#include "number_text.h"
 #include "scenario_parser.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace sitesim::activities::detail {
 namespace {
 
 constexpr double kMaxGeoReach = 100'000.0;  // m
 
-std::string fig(double v) {
-  std::ostringstream o;
-  o.precision(15);
-  o << v;
-  return o.str();
-}
+std::string fig(double v) { return significant_text(v, 15); }
 
 }  // namespace
 
