@@ -456,7 +456,8 @@ std::optional<double> true_grid_arrival(const AccelInstance& ai, double dt, doub
 TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
   std::mt19937 rng(2027);
   const double dt = 0.1;
-  int safe = 0, waited = 0, turning = 0;
+  oracle::PlanTally tally;
+  int turning = 0;
   for (int i = 0; i < 500; ++i) {
     const AccelInstance ai = random_accel_instance(rng);
     const oracle::Instance& in = ai.in;
@@ -469,8 +470,6 @@ TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
     const double vrel = in.v + vmax;
     const auto cons = true_grid_arrival(ai, dt, vrel * dt + kChordSlack + 1e-6, true, until, true);
     const auto opt = true_grid_arrival(ai, dt, -(in.v * dt + 1e-6), false, until + dt, false);
-    safe += e.status == PlanStatus::safe;
-    waited += e.status == PlanStatus::safe && e.wait > 0.0;
     oracle::expect_between_grids(
         e, cons, opt, until, dt,
         [&] {
@@ -479,11 +478,11 @@ TEST(AccelPlanOracle, SafePlansNeverTouchTheTrueBodyAndMatchTheGrid) {
                 return true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
               });
         },
-        "instance " + std::to_string(i));
+        "instance " + std::to_string(i), tally);
     if (HasFatalFailure()) return;
   }
-  EXPECT_GT(safe, 250);
-  EXPECT_GT(waited, 50);
+  EXPECT_GT(tally.safe, 250);
+  EXPECT_GT(tally.waited, 50);
   EXPECT_GT(turning, 100);
 }
 
@@ -531,7 +530,8 @@ AccelInstance random_reversing_instance(std::mt19937& rng) {
 TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
   std::mt19937 rng(4242);
   const double dt = 0.1;
-  int safe = 0, waited = 0, zoned = 0;
+  oracle::PlanTally tally;
+  int zoned = 0;
   for (int i = 0; i < 500; ++i) {
     const AccelInstance ai = random_reversing_instance(rng);
     const oracle::Instance& in = ai.in;
@@ -546,8 +546,6 @@ TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
     const SafetyReport naive =
         evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
     for (const Conflict& c : naive.conflicts) zoned += c.part == BodyPart::reversing_zone;
-    safe += e.status == PlanStatus::safe;
-    waited += e.status == PlanStatus::safe && e.wait > 0.0;
     oracle::expect_between_grids(
         e, cons, opt, until, dt,
         [&] {
@@ -559,11 +557,11 @@ TEST(ReversingAccel, SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid) {
                                  : true_separation(b, q, t) - threshold(b, in.rw, in.buffer);
               });
         },
-        "instance " + std::to_string(i));
+        "instance " + std::to_string(i), tally);
     if (HasFatalFailure()) return;
   }
-  EXPECT_GT(safe, 250);
-  EXPECT_GT(waited, 50);
+  EXPECT_GT(tally.safe, 250);
+  EXPECT_GT(tally.waited, 50);
   EXPECT_GT(zoned, 50);  // the zones are met, not just carried
 }
 

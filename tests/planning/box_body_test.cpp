@@ -186,7 +186,8 @@ TEST(BoxRegion, PiecesAgreeWithTheExactDistanceOnRandomCases) {
 TEST(BoxPlanOracle, ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks) {
   std::mt19937 rng(4242);
   const double dt = 0.1;
-  int safe = 0, waited = 0, earlier_than_disk = 0, disk_unavoidable_box_safe = 0;
+  oracle::PlanTally tally;
+  int earlier_than_disk = 0, disk_unavoidable_box_safe = 0;
   for (int i = 0; i < 500; ++i) {
     const oracle::Instance in = box_oracle::random_box_instance(rng);
     const VelocityPlan e =
@@ -199,11 +200,9 @@ TEST(BoxPlanOracle, ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks) {
     // the conservative grid conservative across the turn.
     const auto cons = box_oracle::grid_arrival(in, dt, vrel * dt + 1e-6, true, until);
     const auto opt = box_oracle::grid_arrival(in, dt, -(in.v * dt + 1e-6), false, until + dt);
-    safe += e.status == PlanStatus::safe;
-    waited += e.status == PlanStatus::safe && e.wait > 0.0;
     oracle::expect_between_grids(
         e, cons, opt, until, dt, [&] { return box_oracle::sampled_clearance(in, e); },
-        "instance " + std::to_string(i));
+        "instance " + std::to_string(i), tally);
     if (HasFatalFailure()) return;
     if (d.status == PlanStatus::safe) {
       ASSERT_EQ(e.status, PlanStatus::safe) << "instance " << i;
@@ -213,8 +212,8 @@ TEST(BoxPlanOracle, ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks) {
       ++disk_unavoidable_box_safe;
     }
   }
-  EXPECT_GT(safe, 250);
-  EXPECT_GT(waited, 50);
+  EXPECT_GT(tally.safe, 250);
+  EXPECT_GT(tally.waited, 50);
   EXPECT_GT(earlier_than_disk + disk_unavoidable_box_safe,
             20);  // the box model frees workers the disk blocks
 }

@@ -200,7 +200,8 @@ TEST(BoxSafety, PostEncroachmentTimeMatchesBruteForceOnRandomCrossings) {
 TEST(ReversingPlanOracle, ExactPlansAreSafeFromBodyAndZoneAndAsEarlyAsTheGrid) {
   std::mt19937 rng(9090);
   const double dt = 0.1;
-  int safe = 0, waited = 0, zoned = 0;
+  oracle::PlanTally tally;
+  int zoned = 0;
   for (int i = 0; i < 500; ++i) {
     const oracle::Instance in = box_oracle::random_reversing_instance(rng);
     const VelocityPlan e =
@@ -212,15 +213,13 @@ TEST(ReversingPlanOracle, ExactPlansAreSafeFromBodyAndZoneAndAsEarlyAsTheGrid) {
     const SafetyReport naive =
         evaluate_safety(naive_trajectory(in.path, in.v, in.depart), in.rw, in.bodies, in.buffer);
     for (const Conflict& c : naive.conflicts) zoned += c.part == BodyPart::reversing_zone;
-    safe += e.status == PlanStatus::safe;
-    waited += e.status == PlanStatus::safe && e.wait > 0.0;
     oracle::expect_between_grids(
         e, cons, opt, until, dt, [&] { return box_oracle::sampled_clearance(in, e); },
-        "instance " + std::to_string(i));
+        "instance " + std::to_string(i), tally);
     if (HasFatalFailure()) return;
   }
-  EXPECT_GT(safe, 250);
-  EXPECT_GT(waited, 50);
+  EXPECT_GT(tally.safe, 250);
+  EXPECT_GT(tally.waited, 50);
   EXPECT_GT(zoned, 50);  // the zone is met often enough to matter
 }
 

@@ -127,12 +127,18 @@ inline std::optional<double> grid_arrival(const Instance& in, double dt, double 
 /// clearance() >= -1e-6 and, arriving by `until`, is never earlier than the
 /// optimistic grid allows (one step dt: every STOP/MOVE plan maps onto it);
 /// a plan that is not safe is unavoidable; where the conservative grid
-/// arrives (a collision-free plan), the plan is safe and no later.
+/// arrives (a collision-free plan), the plan is safe and no later. `tally`
+/// counts the safe plans and those of them that wait.
+struct PlanTally {
+  int safe = 0, waited = 0;
+};
 template <class Clearance>
 void expect_between_grids(const VelocityPlan& e, const std::optional<double>& cons,
                           const std::optional<double>& opt, double until, double dt,
-                          Clearance&& clearance, const std::string& what) {
+                          Clearance&& clearance, const std::string& what, PlanTally& tally) {
   if (e.status == PlanStatus::safe) {
+    ++tally.safe;
+    tally.waited += e.wait > 0.0;
     EXPECT_GE(clearance(), -1e-6) << what;
     if (e.arrive <= until) {
       ASSERT_TRUE(opt) << what;
