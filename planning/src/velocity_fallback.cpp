@@ -158,6 +158,20 @@ class StartWait {
   std::vector<Body> bodies_;
 };
 
+/// True when the paper plan is known to wait for ever (so `usable` drops it)
+/// without building it: a piece reaching the goal (s_max = length) that is
+/// there from `depart` on and never ends (a body parked on the goal for
+/// good). Its merged component's box holds that piece's box, so from any
+/// (s < length, t >= depart) the MOVE line enters that box, and the greedy
+/// walk stops before it and waits until its top, +inf (paper_levels' rule).
+/// Merging a long window's pieces is the dearest part of the paper plan.
+bool paper_never_ends(const std::vector<RegionPiece>& pieces, double length, double depart) {
+  return std::any_of(pieces.begin(), pieces.end(), [&](const RegionPiece& p) {
+    return p.box.t_max == std::numeric_limits<double>::infinity() && p.box.t_min <= depart &&
+           p.box.s_max >= length && p.box.s_min < length;
+  });
+}
+
 }  // namespace
 
 // The naive walk is always a candidate, so the result is finite and its
@@ -216,9 +230,11 @@ VelocityPlan least_exposure(const WorkerPath& path, const std::vector<RegionPiec
     }
   };
   for (std::size_t body : blockers) relaxed({body});
-  const LevelPlan paper = paper_levels(pieces, path.length(), v, depart);
-  const VelocityPlan paper_plan = plan_from_levels(path, v, paper.levels, paper.stops);
-  if (usable(paper_plan, horizon)) consider(paper_plan, exposure_on_pieces(index, paper_plan));
+  if (!paper_never_ends(pieces, path.length(), depart)) {
+    const LevelPlan paper = paper_levels(pieces, path.length(), v, depart);
+    const VelocityPlan paper_plan = plan_from_levels(path, v, paper.levels, paper.stops);
+    if (usable(paper_plan, horizon)) consider(paper_plan, exposure_on_pieces(index, paper_plan));
+  }
   return best.plan;
 }
 
