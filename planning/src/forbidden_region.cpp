@@ -221,6 +221,101 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
   return out;
 }
 
+std::vector<std::vector<RegionPiece>> forbidden_regions(const std::vector<const WorkerPath*>& paths,
+                                                        const std::vector<MovingBody>& bodies,
+                                                        const RegionQuery& q) {
+  SITESIM_PLANNING_EXPECTS(q.worker_radius >= 0.0, "forbidden_regions: worker radius must be >= 0");
+  SITESIM_PLANNING_EXPECTS(q.worker_speed > 0.0 && std::isfinite(q.worker_speed),
+                           "forbidden_regions: worker speed must be finite and > 0");
+  SITESIM_PLANNING_EXPECTS(q.safety_buffer >= 0.0, "forbidden_regions: safety buffer must be >= 0");
+  SITESIM_PLANNING_EXPECTS(
+      std::isfinite(q.depart) && !(q.horizon < q.depart) && !std::isnan(q.horizon),
+      "forbidden_regions: need a finite departure and horizon >= departure");
+  std::vector<std::vector<RegionPiece>> out(paths.size());
+  if (paths.size() == 1) {
+    out[0] = forbidden_regions(*paths[0], bodies, q);
+    return out;
+  }
+  // Segment j of paths i and k with the same first j + 2 points has the same
+  // cum and direction, so the same pieces, bit for bit: it is indexed once,
+  // as a group of the paths that share it (the earliest one's geometry).
+  struct Group {
+    std::size_t path, segment;
+    std::vector<std::size_t> members;
+  };
+  std::vector<Group> groups;
+  std::vector<Entry> entries;
+  std::vector<std::vector<std::size_t>> group_of(paths.size());  // [path][segment]
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const WorkerPath& path = *paths[i];
+    const std::size_t m = path.segment_count();
+    constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    group_of[i].assign(m, kNone);
+    for (std::size_t j = 0; j < m; ++j) {
+      for (std::size_t k = 0; k < i && group_of[i][j] == kNone; ++k) {
+        const auto& a = paths[k]->points();
+        if (j < group_of[k].size() &&
+            std::equal(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(j + 2),
+                       path.points().begin()))
+          group_of[i][j] = group_of[k][j];
+      }
+      if (group_of[i][j] == kNone) {
+        const double reach = q.depart + path.cum()[j] / q.worker_speed;
+        entries.emplace_back(box3(path.points()[j], path.points()[j + 1], 0.0, reach, kBig),
+                             groups.size());
+        group_of[i][j] = groups.size();
+        groups.push_back({i, j, {}});
+      }
+      groups[group_of[i][j]].members.push_back(i);
+    }
+  }
+  if (entries.empty()) return out;
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(entries.begin(), entries.end());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].machine) {  // as forbidden_regions: a machine no segment reaches has no piece
+      const Vec2 pivot = bodies[b].machine->pivot();
+      const double reach = detail::body_shape(bodies[b], q).reach;
+      bool near = false;
+      for (std::size_t g = 0; g < groups.size() && !near; ++g) {
+        const auto& pts = paths[groups[g].path]->points();
+        near = distance(Segment{pts[groups[g].segment], pts[groups[g].segment + 1]},
+                        Segment{pivot, pivot}) < reach;
+      }
+      if (!near) continue;
+    }
+    const std::vector<detail::BodyPiece> pieces =
+        detail::body_pieces(bodies[b], q.worker_radius, q.safety_buffer, q.depart, q.horizon);
+    std::vector<Entry> hits;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      const detail::BodyPiece& bp = pieces[k];
+      const MotionPiece& mp = bp.mp;
+      if (mp.ta > q.horizon) continue;
+      hits.clear();
+      tree.query(bgi::intersects(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb)),
+                 std::back_inserter(hits));
+      for (const Entry& h : hits) {
+        const Group& g = groups[h.second];
+        const WorkerPath& path = *paths[g.path];
+        const Segment ws{path.points()[g.segment], path.points()[g.segment + 1]};
+        if (distance(ws, Segment{mp.pa, mp.end()}) >= bp.reach) continue;
+        auto piece = bp.boxed() ? make_piece(path, g.segment, mp.pa, mp.w, mp.ta, mp.tb, bp.R, bp.h,
+                                             bp.ha, bp.hb)
+                                : make_piece(path, g.segment, mp.pa, mp.w, mp.ta, mp.tb, bp.R);
+        if (!piece) continue;
+        piece->body = b;
+        piece->piece = k;
+        piece->part = bp.part;
+        for (std::size_t i : g.members) out[i].push_back(*piece);
+      }
+    }
+  }
+  for (auto& v : out)
+    std::sort(v.begin(), v.end(), [](const RegionPiece& x, const RegionPiece& y) {
+      return std::tie(x.body, x.segment, x.piece) < std::tie(y.body, y.segment, y.piece);
+    });
+  return out;
+}
+
 std::vector<RegionComponent> merge_regions(const std::vector<RegionPiece>& pieces) {
   // Union-find over box overlap, per body. The overlapping pairs come from a
   // 2-D R-tree of the body's boxes grown by the tolerance (a body that crosses
