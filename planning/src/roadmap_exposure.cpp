@@ -8,8 +8,6 @@
 // paths), so routes are enumerated rather than searched.
 #include "sitesim/planning/roadmap_search.h"
 
-#include "velocity_internal.h"
-
 #include "sitesim/planning/safety.h"
 #include "sitesim/planning/velocity_plan.h"
 
@@ -83,9 +81,9 @@ ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<Movi
   if (search.status() != PathStatus::found || max_routes == 0) return best;
   std::vector<RoadmapRoute> routes = search.routes(max_routes);
   best.complete = routes.size() < max_routes;  // Yen ran out of routes
-  // least_exposure_plan's regions: the long window from the departure.
-  const RegionQuery query{trip.worker_radius, trip.safety_buffer, trip.worker_speed, trip.depart,
-                          trip.horizon};
+  PlanOptions o;
+  o.safety_buffer = trip.safety_buffer;
+  o.horizon = trip.horizon;
   const double v = trip.worker_speed;
   auto exposure_of = [&](const RoadmapRoute& r) {
     const WorkerPath path(r.points);
@@ -102,65 +100,28 @@ ExposureRoute least_exposure_route(RoadmapSearch& search, const std::vector<Movi
     if (!measured) best.exposure = exposure_of(best.route), measured = true;
     return best.exposure;
   };
-  // Every route but the shortest must be walkable by the horizon (Yen gives
-  // them by roadmap length, thinning aside: a later one is skipped, not an
-  // end of the list). Such a route's walk ends by the horizon, so its floor
-  // is over [depart, horizon].
-  const std::size_t n = routes.size();
-  std::vector<WorkerPath> paths(n);
-  std::vector<double> floors(n, 0.0);
-  std::vector<std::size_t> walkable;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0 && trip.depart + routes[i].length / v > trip.horizon) continue;
-    walkable.push_back(i);
-    paths[i] = WorkerPath(routes[i].points);
-    if (i > 0)
-      floors[i] = exposure_floor(routes[i].points, bodies, trip,
-                                 std::max(trip.horizon, trip.depart + routes[i].length / v));
-  }
-  // A route that cannot do better than the best so far is not planned: its
-  // exposure floor is above the best, or it ties at best and cannot arrive
-  // earlier (it walks at least its length).
-  auto prunes = [&](std::size_t i) {
-    const double tie = 1e-9 * (1.0 + best_exposure());
-    return floors[i] > best.exposure + tie ||
-           (floors[i] >= best.exposure - tie &&
-            trip.depart + routes[i].length / v >= best.route.plan.arrive);
-  };
-  // The routes' regions in one pass over the bodies (they share most of
-  // their segments' beginnings): all of them at once when no floor can prune
-  // (every floor 0 prunes only against an exposure of 0); otherwise the
-  // shortest route's first, then those its plan does not prune.
-  std::vector<std::vector<RegionPiece>> pieces(n);
-  std::vector<bool> have(n, false);
-  auto regions_of = [&](const std::vector<std::size_t>& which) {
-    std::vector<const WorkerPath*> ps;
-    for (std::size_t i : which) ps.push_back(&paths[i]);
-    auto got = forbidden_regions(ps, bodies, query);
-    for (std::size_t k = 0; k < which.size(); ++k) {
-      pieces[which[k]] = std::move(got[k]);
-      have[which[k]] = true;
-    }
-  };
-  const bool prunable = std::any_of(floors.begin(), floors.end(), [](double f) { return f > 0.0; });
-  regions_of(prunable ? std::vector<std::size_t>{0} : walkable);
-  for (std::size_t i : walkable) {
+  for (std::size_t i = 0; i < routes.size(); ++i) {
     RoadmapRoute& r = routes[i];
-    if (i > 0 && prunes(i)) {
-      ++best.pruned;
-      continue;
-    }
-    if (!have[i]) {  // the shortest route is planned: the others it does not prune
-      std::vector<std::size_t> left;
-      for (std::size_t k : walkable)
-        if (k >= i && !have[k] && (k == i || !prunes(k))) left.push_back(k);
-      regions_of(left);
+    // Every route but the shortest must be walkable by the horizon (Yen gives
+    // them by roadmap length, thinning aside: a later one is skipped, not an
+    // end of the list).
+    if (i > 0 && trip.depart + r.length / v > trip.horizon) continue;
+    // A route that cannot do better than the best so far is not planned:
+    // its exposure floor is above the best, or it ties at best and cannot
+    // arrive earlier (it walks at least its length).
+    if (i > 0) {
+      const double floor = exposure_floor(r.points, bodies, trip,
+                                          std::max(trip.horizon, trip.depart + r.length / v));
+      const double tie = 1e-9 * (1.0 + best_exposure());
+      if (floor > best.exposure + tie ||
+          (floor >= best.exposure - tie && trip.depart + r.length / v >= best.route.plan.arrive)) {
+        ++best.pruned;
+        continue;
+      }
     }
     ++best.routes;
-    // least_exposure_plan on the regions already computed.
-    r.plan = detail::least_exposure(paths[i], pieces[i], v, trip.depart, trip.horizon);
-    r.plan.status = PlanStatus::unavoidable;
-    std::vector<RegionPiece>().swap(pieces[i]);
+    r.plan =
+        least_exposure_plan(WorkerPath(r.points), bodies, trip.worker_radius, v, trip.depart, o);
     r.arrive = r.plan.arrive;
     r.waits = static_cast<int>(
         std::count_if(r.plan.segments.begin(), r.plan.segments.end(),

@@ -1,5 +1,4 @@
 #include "sitesim/planning/forbidden_region.h"
-#include "sitesim/planning/moving_body.h"
 
 #include <gtest/gtest.h>
 
@@ -288,68 +287,6 @@ TEST(ForbiddenRegion, BoxEqualsTheExactExtremesClippedOrNot) {
   }
   EXPECT_GT(unclipped, 50);
   EXPECT_GT(clipped, 50);
-}
-
-// The many-path forbidden_regions against one call per path: the same pieces
-// in the same order, bit for bit, on random paths that share beginnings (a
-// copy, a prefix, a branch) and random disk and box bodies, moving or parked.
-TEST(ForbiddenRegion, ManyPathsGiveEachPathsOwnPiecesBitForBit) {
-  std::mt19937 rng(31);
-  std::uniform_real_distribution<double> xy(0.0, 40.0), u(0.0, 1.0);
-  auto walk = [&](std::vector<Vec2> pts, int more) {
-    for (; more > 0; --more) pts.emplace_back(xy(rng), xy(rng));
-    return pts;
-  };
-  std::size_t shared = 0, total = 0;
-  for (int c = 0; c < 200; ++c) {
-    const std::vector<Vec2> a = walk({}, 3 + static_cast<int>(rng() % 5));
-    const std::size_t cut = 1 + rng() % (a.size() - 1);
-    const std::vector<Vec2> prefix(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(cut + 1));
-    std::vector<WorkerPath> paths{WorkerPath(a), WorkerPath(walk(prefix, 2)), WorkerPath(a),
-                                  WorkerPath(walk({}, 4)), WorkerPath(prefix)};
-    std::vector<MovingBody> bodies;
-    for (int b = 3 + static_cast<int>(rng() % 4); b > 0; --b) {
-      RouteMotion m;
-      m.route = {Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))};
-      m.speed = 0.5 + 2.0 * u(rng);
-      m.pattern = MotionPattern::back_and_forth;
-      m.start = 10.0 * u(rng);
-      bodies.push_back({"m", 0.5 + u(rng), route_trajectory(m, 200.0)});
-      if (u(rng) < 0.3) bodies.back().box = BoxFootprint{3.0 + 2.0 * u(rng), 1.5 + u(rng)};
-    }
-    bodies.push_back({"parked", 1.0, {{{0.0, Vec2(xy(rng), xy(rng))}}}});
-    const RegionQuery q{0.3 + 0.4 * u(rng), 0.5 * u(rng), 1.0 + u(rng), 20.0 * u(rng),
-                        60.0 + 100.0 * u(rng)};
-    std::vector<const WorkerPath*> ps;
-    for (const WorkerPath& p : paths) ps.push_back(&p);
-    const auto many = forbidden_regions(ps, bodies, q);
-    ASSERT_EQ(many.size(), paths.size());
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      const auto one = forbidden_regions(paths[i], bodies, q);
-      ASSERT_EQ(many[i].size(), one.size()) << c << " path " << i;
-      total += one.size();
-      for (std::size_t k = 0; k < one.size(); ++k) {
-        const RegionPiece &x = many[i][k], &y = one[k];
-        ASSERT_EQ(std::tie(x.body, x.segment, x.piece), std::tie(y.body, y.segment, y.piece));
-        EXPECT_EQ(x.s0, y.s0);
-        EXPECT_EQ(x.s1, y.s1);
-        EXPECT_EQ(x.t0, y.t0);
-        EXPECT_EQ(x.t1, y.t1);
-        EXPECT_EQ(x.e, y.e);
-        EXPECT_EQ(x.u, y.u);
-        EXPECT_EQ(x.w, y.w);
-        EXPECT_EQ(x.R, y.R);
-        EXPECT_EQ(x.ha, y.ha);
-        EXPECT_EQ(x.hb, y.hb);
-        EXPECT_EQ(std::tie(x.box.s_min, x.box.s_max, x.box.t_min, x.box.t_max),
-                  std::tie(y.box.s_min, y.box.s_max, y.box.t_min, y.box.t_max));
-        EXPECT_EQ(x.part, y.part);
-      }
-      if (i == 2) shared += one.size();
-    }
-  }
-  EXPECT_GT(total, 1000u);  // the cases do meet bodies
-  EXPECT_GT(shared, 100u);
 }
 
 }  // namespace

@@ -98,14 +98,6 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
                                            const std::vector<MovingBody>& bodies,
                                            const RegionQuery& query);
 
-/// forbidden_regions of each path (same pieces, same order), in one pass over
-/// the bodies: a segment that several paths share with the same prefix (the
-/// k shortest routes of a roadmap share most of their beginnings) is indexed
-/// and cut once. Paths must outlive the call.
-std::vector<std::vector<RegionPiece>> forbidden_regions(const std::vector<const WorkerPath*>& paths,
-                                                        const std::vector<MovingBody>& bodies,
-                                                        const RegionQuery& query);
-
 /// The exact piece for worker segment j and the body motion from (ta, pa) with
 /// velocity w over [ta, tb], or nullopt when it is empty. Exposed for tests.
 std::optional<RegionPiece> make_piece(const WorkerPath& path, std::size_t j, const Vec2& pa,
