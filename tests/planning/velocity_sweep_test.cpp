@@ -16,6 +16,7 @@
 #include <optional>
 #include <random>
 #include <utility>
+#include <vector>
 
 namespace sitesim::planning {
 namespace {
@@ -378,6 +379,54 @@ TEST(SweepDeepening, PlansAreThoseOfOneSweepOverTheWholeWindow) {
   EXPECT_GT(safe, 300);
   EXPECT_GT(waited, 100);
   EXPECT_LT(bits, 30);  // (12 of the 600 when written)
+}
+
+// The least-exposure fallback skips the paper plan when a piece reaching the
+// goal is there from the departure on and never ends (velocity_fallback.cpp,
+// paper_never_ends): the premise is that paper_levels then waits until +inf.
+// Random paths and traffic with a body parked on the goal for good, checked
+// against paper_levels itself; the same scenes without that body give finite
+// paper plans (so the premise is not vacuous).
+TEST(PaperLevels, APieceParkedOnTheGoalForGoodMakesThePaperPlanWaitForEver) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> xy(0.0, 40.0), u(0.0, 1.0);
+  int covered = 0, finite_without = 0;
+  for (int c = 0; c < 200; ++c) {
+    std::vector<Vec2> pts;
+    for (int k = 2 + static_cast<int>(rng() % 4); k > 0; --k) pts.emplace_back(xy(rng), xy(rng));
+    const WorkerPath path(pts);
+    if (path.segment_count() == 0) continue;
+    std::vector<MovingBody> bodies;
+    for (int b = 1 + static_cast<int>(rng() % 4); b > 0; --b) {
+      RouteMotion m;
+      m.route = {Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))};
+      m.speed = 0.5 + 2.0 * u(rng);
+      m.pattern = MotionPattern::back_and_forth;
+      m.start = 10.0 * u(rng);
+      bodies.push_back({"m", 0.5 + u(rng), route_trajectory(m, 100.0)});
+    }
+    const double v = 1.0 + u(rng), depart = 1.0 + 5.0 * u(rng);
+    const RegionQuery q{0.5, 0.0, v, depart, 1e9};
+    const auto plan_end = [&](const std::vector<MovingBody>& bs) {
+      const auto pieces = forbidden_regions(path, bs, q);
+      bool never_ends = false;
+      for (const RegionPiece& p : pieces)
+        never_ends = never_ends || (p.box.t_max == kInf && p.box.t_min <= depart &&
+                                    p.box.s_max >= path.length() && p.box.s_min < path.length());
+      return std::pair(never_ends,
+                       detail::paper_levels(pieces, path.length(), v, depart).levels.back());
+    };
+    const auto [without_flag, without] = plan_end(bodies);
+    finite_without += !without_flag && std::isfinite(without);
+    bodies.push_back(
+        {"on_goal", 0.5 + u(rng), {{{0.0, pts.back() + Vec2(u(rng) - 0.5, u(rng) - 0.5)}}}});
+    const auto [flag, end] = plan_end(bodies);
+    ASSERT_TRUE(flag) << c;  // the goal's body gives such a piece
+    ++covered;
+    EXPECT_EQ(end, kInf) << c;
+  }
+  EXPECT_GT(covered, 150);
+  EXPECT_GT(finite_without, 100);
 }
 
 }  // namespace
