@@ -10,12 +10,15 @@
 namespace sitesim::planning::detail {
 
 std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius, double buffer,
-                                   double t_lo, double t_hi) {
+                                   double t_lo, double t_hi, double t_stop) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<BodyPiece> out;
   if (!body.machine) {
     const BodyShape shape = body_shape(body, worker_radius, buffer);
-    const std::vector<MotionPiece> pieces = motion_pieces(body.trajectory);
+    // A box's headings read later pieces (before any travel: the first
+    // travel's), so only a disk's list is cut.
+    const std::vector<MotionPiece> pieces =
+        motion_pieces(body.trajectory, shape.boxed ? kInf : t_stop);
     const std::vector<Vec2> headings =
         shape.boxed ? piece_headings(pieces, body.initial_heading) : std::vector<Vec2>();
     // A box turning in place is, for that piece, the disk of R + its

@@ -37,9 +37,14 @@ struct BodyPiece {
 /// reversing zone's piece follows its body's, over the same times). For a
 /// machine part, the slices cover [max(first knot, t_lo), min(last knot,
 /// t_hi)] and a disk of its whole reach about the pivot stands before and
-/// after (conservative where the slices are not built).
+/// after (conservative where the slices are not built). A disk body's list
+/// may end after its first piece starting after `t_stop` (a prefix: the
+/// indices are those of the whole list), for a caller that never reads later
+/// pieces: a trajectory planned far beyond the window costs what the window
+/// holds.
 std::vector<BodyPiece> body_pieces(const MovingBody& body, double worker_radius, double buffer,
-                                   double t_lo = -kBigTime, double t_hi = kBigTime);
+                                   double t_lo = -kBigTime, double t_hi = kBigTime,
+                                   double t_stop = kBigTime);
 
 /// evaluate_safety's per-body step for a machine part: conflicts against its
 /// slices (each grown by its bound), the separation a lower bound on the

@@ -41,12 +41,15 @@ struct MotionPiece {
 
 /// The body's pieces: parked before its first knot, each knot-to-knot piece of
 /// positive duration, parked after its last knot (index = position in list).
-inline std::vector<MotionPiece> motion_pieces(const Trajectory& tr) {
+/// The list ends after the first piece starting after `stop` (a prefix).
+inline std::vector<MotionPiece> motion_pieces(
+    const Trajectory& tr, double stop = std::numeric_limits<double>::infinity()) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<MotionPiece> out;
   if (tr.knots.empty()) return out;
   out.push_back({-kInf, tr.knots.front().t, tr.knots.front().p, Vec2::Zero()});
   for (std::size_t k = 0; k + 1 < tr.knots.size(); ++k) {
+    if (out.back().ta > stop) return out;
     const Knot& a = tr.knots[k];
     const Knot& b = tr.knots[k + 1];
     const double dt = b.t - a.t;

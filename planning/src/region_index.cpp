@@ -36,17 +36,33 @@ Interval near_box(const MotionPiece& mp, const Vec2& lo, const Vec2& hi, double 
 
 }  // namespace
 
+// The tree's time axis is clamped to [depart - 1, horizon + 1]: a monotone
+// map of both the entries' and the queries' times keeps every overlap (it may
+// add some, which the exact tests below drop). Clamped to +-kBigTime instead,
+// the pieces parked before a body's first knot or after its last ones have
+// centres 1e15 s apart, and the packing then splits the entries along time
+// only (its axis is the longest edge of the centres' box): every leaf a time
+// slab over the whole site, no spatial pruning at all.
+Box3 RegionIndex::clamp_time(Box3 box) const {
+  namespace bg = boost::geometry;
+  bg::set<bg::min_corner, 2>(box, std::clamp(bg::get<bg::min_corner, 2>(box), t_lo_, t_hi_));
+  bg::set<bg::max_corner, 2>(box, std::clamp(bg::get<bg::max_corner, 2>(box), t_lo_, t_hi_));
+  return box;
+}
+
 RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuery& query)
-    : query_(query) {
+    : t_lo_(finite_time(query.depart - 1.0)),
+      t_hi_(std::max(t_lo_, finite_time(query.horizon + 1.0))),
+      query_(query) {
   std::vector<Entry>& entries = entries_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    pieces_.push_back(
-        body_pieces(bodies[b], query.worker_radius, query.safety_buffer, -kBigTime, query.horizon));
+    pieces_.push_back(body_pieces(bodies[b], query.worker_radius, query.safety_buffer, -kBigTime,
+                                  query.horizon, query.horizon));
     for (std::size_t k = 0; k < pieces_[b].size(); ++k) {
       const BodyPiece& bp = pieces_[b][k];
       const MotionPiece& mp = bp.mp;
       if (mp.ta > query.horizon) continue;
-      entries.emplace_back(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb), refs_.size());
+      entries.emplace_back(clamp_time(box3(mp.pa, mp.end(), bp.reach, mp.ta, mp.tb)), refs_.size());
       refs_.push_back({b, k});
     }
   }
@@ -99,7 +115,7 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
     if (reach > until) break;  // no piece that starts by `until` is reached later
     // The worker leaves segment j by its walk's end + `late` at the latest.
     const double to = std::min(until, depart + path.cum()[j + 1] / query_.worker_speed + late);
-    tree().query(bgi::intersects(box3(a, b, 0.0, reach, to)), std::back_inserter(hits));
+    tree().query(bgi::intersects(clamp_time(box3(a, b, 0.0, reach, to))), std::back_inserter(hits));
     const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
     for (const Entry& h : hits) {
       const Ref& ref = refs_[h.second];

@@ -59,6 +59,8 @@ class RegionIndex {
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
   const Tree& tree() const;
+  Box3 clamp_time(Box3 box) const;  // the tree's time axis (region_index.cpp)
+  double t_lo_, t_hi_;
   // Segment j's pieces over [depart + s_j / v, min(until, depart + s_{j+1} / v + late)].
   std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after,
                                          double until, double late) const;

@@ -118,6 +118,67 @@ Box2 span_box(const Trajectory& tr, double t0, double t1) {
   return box;
 }
 
+/// A screen before the exact check of a body (evaluate_conflicts): the trip's
+/// time cut into slices of at most kScreenSlice s; a body whose box on every
+/// slice stays R from the worker's box on it never comes within R (the boxes
+/// hold the positions on the slice), so it has no conflict. Whole-trip boxes
+/// alone keep every body that crosses the worker's area at any time.
+constexpr double kScreenSlice = 4.0;
+constexpr std::size_t kScreenSlices = 256;
+
+std::vector<double> screen_cuts(double t0, double t1) {
+  const double span = t1 - t0;
+  const std::size_t n =
+      std::isfinite(span) && span > 0.0
+          ? std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(span / kScreenSlice)), 1,
+                                    kScreenSlices)
+          : 1;
+  std::vector<double> cuts(n + 1);
+  for (std::size_t i = 0; i <= n; ++i)
+    cuts[i] = i == n ? t1 : t0 + span * static_cast<double>(i) / static_cast<double>(n);
+  return cuts;
+}
+
+/// The box of the trajectory on each slice [cuts[i], cuts[i + 1]] (cuts
+/// increasing): its positions at both cuts and every knot in between, ends
+/// included (both sides of a jump at a cut), in one pass over the knots.
+std::vector<Box2> chunk_boxes(const Trajectory& tr, const std::vector<double>& cuts) {
+  const std::vector<Knot>& knots = tr.knots;
+  std::vector<Box2> out(cuts.size() - 1);
+  if (knots.empty()) {
+    for (Box2& b : out) b.add(Vec2::Zero());
+    return out;
+  }
+  // Positions at the cuts (clamped outside the knots' span, linear inside).
+  std::vector<Vec2> at(cuts.size());
+  std::size_t k = 0;  // the first knot with t >= the cut
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    while (k < knots.size() && knots[k].t < cuts[i]) ++k;
+    if (k == 0 || k == knots.size()) {
+      at[i] = k == 0 ? knots.front().p : knots.back().p;
+    } else {
+      const Knot& a = knots[k - 1];
+      const Knot& b = knots[k];
+      at[i] = b.t == cuts[i] ? b.p : Vec2(a.p + (b.p - a.p) * ((cuts[i] - a.t) / (b.t - a.t)));
+    }
+  }
+  k = 0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    while (k < knots.size() && knots[k].t < cuts[i]) ++k;
+    Box2& box = out[i];
+    box.add(at[i]);
+    box.add(at[i + 1]);
+    for (std::size_t j = k; j < knots.size() && knots[j].t <= cuts[i + 1]; ++j) box.add(knots[j].p);
+  }
+  return out;
+}
+
+bool apart_throughout(const std::vector<Box2>& a, const std::vector<Box2>& b, double R) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].distance(b[i]) < R) return false;
+  return true;
+}
+
 /// The closest approach of the offset d0 + v tau (tau in [0, T]) to the box
 /// core: (tau, distance), exact. Outside the core the distance from a segment
 /// to a rectangle is reached at a segment end or at the foot of a corner;
@@ -323,9 +384,12 @@ SafetyReport evaluate_conflicts(const Trajectory& worker, double worker_radius,
   if (worker.knots.empty()) return out;
   const double t0 = worker.start_time(), t1 = worker.end_time();
   const Box2 wbox = span_box(worker, t0, t1);
+  const std::vector<double> cuts = screen_cuts(t0, t1);
+  const std::vector<Box2> wboxes = chunk_boxes(worker, cuts);
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double R = detail::body_shape(bodies[b], worker_radius, safety_buffer).reach;
     if (wbox.distance(span_box(bodies[b].trajectory, t0, t1)) >= R) continue;
+    if (apart_throughout(wboxes, chunk_boxes(bodies[b].trajectory, cuts), R)) continue;
     evaluate_body(worker, worker_radius, bodies[b], safety_buffer, b, out, false);
   }
   sort_conflicts(out);
