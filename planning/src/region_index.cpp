@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <tuple>
 
 namespace sitesim::planning::detail {
@@ -68,13 +69,31 @@ RegionIndex::RegionIndex(const std::vector<MovingBody>& bodies, const RegionQuer
   }
 }
 
-const RegionIndex::Tree& RegionIndex::tree() const {
-  if (!built_) {
-    tree_ = Tree(entries_.begin(), entries_.end());
-    entries_ = {};
-    built_ = true;
+void RegionIndex::query(const Box3& box, std::vector<Entry>& hits) const {
+  namespace bg = boost::geometry;
+  const double t0 = bg::get<bg::min_corner, 2>(box), t1 = bg::get<bg::max_corner, 2>(box);
+  // Pack the entries starting by t1 (no later one meets the box), a quarter
+  // of the window at least at a time (few bands to query).
+  if (packed_ < entries_.size() && !(packed_until_ >= t1)) {
+    packed_until_ = std::max(t1, (bands_.empty() ? t_lo_ : packed_until_) + 0.25 * (t_hi_ - t_lo_));
+    const double until = packed_until_;
+    const auto first = entries_.begin() + static_cast<std::ptrdiff_t>(packed_);
+    const auto last = std::partition(first, entries_.end(), [until](const Entry& e) {
+      return bg::get<bg::min_corner, 2>(e.first) <= until;
+    });
+    const std::size_t end = static_cast<std::size_t>(last - entries_.begin());
+    Band band;
+    for (auto it = first; it != last; ++it)
+      band.max_end = std::max(band.max_end, bg::get<bg::max_corner, 2>(it->first));
+    if (end > packed_) {
+      band.tree = Tree(entries_.begin() + static_cast<std::ptrdiff_t>(packed_),
+                       entries_.begin() + static_cast<std::ptrdiff_t>(end));
+      bands_.push_back(std::move(band));
+      packed_ = end;
+    }
   }
-  return tree_;
+  for (const Band& b : bands_)
+    if (b.max_end >= t0) b.tree.query(bgi::intersects(box), std::back_inserter(hits));
 }
 
 std::vector<RegionPiece> RegionIndex::regions(const WorkerPath& path, double depart) const {
@@ -115,7 +134,7 @@ std::vector<RegionPiece> RegionIndex::regions_after(const WorkerPath& path, doub
     if (reach > until) break;  // no piece that starts by `until` is reached later
     // The worker leaves segment j by its walk's end + `late` at the latest.
     const double to = std::min(until, depart + path.cum()[j + 1] / query_.worker_speed + late);
-    tree().query(bgi::intersects(clamp_time(box3(a, b, 0.0, reach, to))), std::back_inserter(hits));
+    query(clamp_time(box3(a, b, 0.0, reach, to)), hits);
     const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
     for (const Entry& h : hits) {
       const Ref& ref = refs_[h.second];

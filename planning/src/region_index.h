@@ -9,6 +9,7 @@
 
 #include <boost/geometry/index/rtree.hpp>
 
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -58,17 +59,26 @@ class RegionIndex {
   std::vector<std::vector<BodyPiece>> pieces_;  ///< per body: its pieces with their shapes
   std::vector<Ref> refs_;
   using Tree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
-  const Tree& tree() const;
+  // The entries in bands of their start time, each band's tree packed when a
+  // query first reaches it: the roadmap search's passes end far before the
+  // window does, and the pieces starting later are never packed.
+  struct Band {
+    double max_end =
+        -std::numeric_limits<double>::infinity();  ///< latest (clamped) end of its entries
+    Tree tree;
+  };
+  void query(const Box3& box, std::vector<Entry>& hits) const;
   Box3 clamp_time(Box3 box) const;  // the tree's time axis (region_index.cpp)
   double t_lo_, t_hi_;
   // Segment j's pieces over [depart + s_j / v, min(until, depart + s_{j+1} / v + late)].
   std::vector<RegionPiece> regions_after(const WorkerPath& path, double depart, double after,
                                          double until, double late) const;
-  // The tree is built on first use (a trip whose goal is covered never needs
-  // it), so the const queries are not thread-safe: one index per search.
-  mutable std::vector<Entry> entries_;  // until the tree is built on first use
-  mutable Tree tree_;
-  mutable bool built_ = false;
+  // The bands are built on use (a trip whose goal is covered needs none), so
+  // the const queries are not thread-safe: one index per search.
+  mutable std::vector<Entry> entries_;  // [packed_, end): not packed yet
+  mutable std::vector<Band> bands_;
+  mutable std::size_t packed_ = 0;     // entries_[0, packed_) are in bands_
+  mutable double packed_until_ = 0.0;  // every entry starting by it is packed
   RegionQuery query_;
 };
 

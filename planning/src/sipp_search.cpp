@@ -330,7 +330,11 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
         ArcRegions(index.walk_regions(sp, trip.depart), v).walk_clear(trip.depart))
       horizon = penalty_per_length > 0.0 ? std::min(horizon, cost + 1e-6) : walk_end + 1e-6;
   }
-  distances_to_goal((horizon - trip.depart) * v);
+  // Chord distances as far as a pass needs them: the start's first (its
+  // chord distance is at most the shortest route's length), then each pass's
+  // horizon (a place not settled by then is pruned by the pass anyway: its
+  // bound, the frontier's distance, exceeds the pass's slack).
+  distances_to_goal(shortest.length);
   // Iterative deepening on the arrival (docs/spacetime.md, "The roadmap
   // search"): a pass finds the earliest arrival by its horizon, every arc's
   // sweep cut where a later arrival at its far end cannot reach the goal by
@@ -345,6 +349,7 @@ std::optional<RoadmapRoute> RoadmapSearch::Impl::search(const std::vector<Moving
   double span = 30.0;
   for (int n = 0;; ++n, span *= 2.0) {
     const double h_pass = n < 6 ? std::min(horizon, lowest + span) : horizon;
+    distances_to_goal((h_pass - trip.depart) * v);
     // A plan found is the cheapest when its cost is within the pass (any
     // plan arriving later costs more); else a later pass may find a cheaper.
     if (auto r = pass(index, trip, h_pass, arc_regions);
