@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -119,6 +120,58 @@ TEST(Safety, ConflictsOnlyEvaluationEqualsTheFullOne) {
   }
   EXPECT_GT(conflicts, 30);
   EXPECT_GT(culled_scenes, 100);
+}
+
+// The screen per time slice: long trips through traffic that crosses the
+// worker's area at other times (whole-trip boxes overlap, slices do not),
+// disks and boxes, bodies that jump (two knots at one time, also on a slice
+// cut): the conflicts and exposure stay those of the full evaluation.
+TEST(Safety, SliceScreenKeepsEveryConflict) {
+  std::mt19937 rng(1313);
+  std::uniform_real_distribution<double> xy(0.0, 80.0), sp(1.0, 4.0), rad(0.5, 2.0);
+  int conflicts = 0, near_but_clear = 0;
+  for (int i = 0; i < 60; ++i) {
+    const WorkerPath path({Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng)),
+                           Vec2(xy(rng), xy(rng))});
+    const Trajectory worker = naive_trajectory(path, 1.3, 4.0 * (i % 3));
+    std::vector<MovingBody> bodies;
+    for (int b = 0; b < 12; ++b) {
+      RouteMotion m{{Vec2(xy(rng), xy(rng)), Vec2(xy(rng), xy(rng))},
+                    sp(rng),
+                    MotionPattern::back_and_forth,
+                    20.0 * (b % 4),
+                    std::nullopt,
+                    0.0};
+      MovingBody body{"b" + std::to_string(b), rad(rng), route_trajectory(m, 400.0)};
+      if (b % 3 == 1) body.box = BoxFootprint{3.0, 1.5};
+      if (b % 4 == 2) {
+        // A jump at a time the worker walks (a slice cut falls on some).
+        const double t = worker.start_time() + 4.0 * (1 + b % 5);
+        // Cut there, jump to another place, drive on from it.
+        auto& k = body.trajectory.knots;
+        const Vec2 p = body.trajectory.position(t), q(xy(rng), xy(rng));
+        while (!k.empty() && k.back().t >= t) k.pop_back();
+        k.push_back({t, p});
+        k.push_back({t, q});
+        k.push_back({t + 30.0, q + Vec2(40.0, -20.0)});
+      }
+      bodies.push_back(std::move(body));
+    }
+    const SafetyReport full = evaluate_safety(worker, 0.5, bodies, 0.3);
+    const SafetyReport fast = evaluate_conflicts(worker, 0.5, bodies, 0.3);
+    ASSERT_EQ(fast.conflicts.size(), full.conflicts.size()) << "case " << i;
+    for (std::size_t k = 0; k < full.conflicts.size(); ++k) {
+      EXPECT_EQ(fast.conflicts[k].body, full.conflicts[k].body);
+      EXPECT_EQ(fast.conflicts[k].begin, full.conflicts[k].begin);
+      EXPECT_EQ(fast.conflicts[k].end, full.conflicts[k].end);
+    }
+    EXPECT_EQ(fast.exposure, full.exposure) << "case " << i;
+    for (const BodySafety& b : full.bodies)
+      near_but_clear += b.conflicts == 0 && b.min_separation < 10.0;
+    conflicts += static_cast<int>(full.conflicts.size());
+  }
+  EXPECT_GT(conflicts, 30);
+  EXPECT_GT(near_but_clear, 30);
 }
 
 // A body that jumps (two knots at one time): the motion up to the jump is that
