@@ -191,8 +191,9 @@ std::vector<RegionPiece> forbidden_regions(const WorkerPath& path,
                reach;
       if (!near) continue;
     }
-    const std::vector<detail::BodyPiece> pieces =
-        detail::body_pieces(bodies[b], q.worker_radius, q.safety_buffer, q.depart, q.horizon);
+    // Pieces starting after the horizon are skipped below: not built either.
+    const std::vector<detail::BodyPiece> pieces = detail::body_pieces(
+        bodies[b], q.worker_radius, q.safety_buffer, q.depart, q.horizon, q.horizon);
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       const detail::BodyPiece& bp = pieces[k];
       const MotionPiece& mp = bp.mp;
