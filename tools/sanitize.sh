@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer job: a Debug build with AddressSanitizer +
+# The sanitizer job: a Debug build (assertions on, -O1) with AddressSanitizer +
 # UndefinedBehaviorSanitizer (SITESIM_SANITIZE=ON) in build-asan/, then a
 # stated subset of the suite there. Any sanitizer report fails the test that
 # raised it (halt_on_error, and UBSan aborts instead of printing and going on).
@@ -10,10 +10,10 @@
 #       that sanitize nothing of ours);
 #     - the Python tests (the module is not built: an instrumented extension
 #       cannot be loaded by an uninstrumented interpreter);
-#     - the long planning and runner oracles, the scaling tests and the three
-#       random-case checks that take minutes under ASan, named in
+#     - the eight planning tests that take more than 30 CPU-s each under
+#       ASan, the loader's scaling tests and the install consumer, named in
 #       SANITIZE_EXCLUDE below: the same code paths run in the shorter tests
-#       of their suites, and each of these alone takes minutes under ASan.
+#       of their suites.
 #   tools/sanitize.sh --ci   the CI subset (./setup.sh --test runs it): only
 #       the engine and planning test executables (engine_tests,
 #       engine_simpy_examples_tests, planning_tests) and the libraries they
@@ -38,12 +38,20 @@ case "${1:-}" in
 esac
 jobs=${JOBS:-$(nproc)}
 dir=build-asan
-SANITIZE_EXCLUDE='^(RoadmapOracle|RoadmapFclOracle|RoadmapSearchOracle|VelocityPlanOracle|VelocitySweepOracle|BoxPlanOracle|LoaderScaling)\.|^PolygonIndex\.AgreesWithTheScansOfGeometry$|^BoxRegion\.PiecesAgreeWithTheExactDistanceOnRandomCases$|^ForbiddenRegion\.LevelRangeMatchesSampling$|^install_consumer$'
+# The tests that take more than 30 CPU-s each in this build (measured one by
+# one; docs/performance.md, "The sanitizer job"): their Release runs stay in
+# the suite, and the code they drive runs here in the shorter tests of their
+# suites. LoaderScaling and install_consumer only matter to the full job.
+SANITIZE_EXCLUDE='^(AccelPlanOracle\.SafePlansNeverTouchTheTrueBodyAndMatchTheGrid|BoxPlanOracle\.ExactPlansAreSafeAsEarlyAsTheGridAndNoLaterThanDisks|BoxSafety\.PostEncroachmentTimeMatchesBruteForceOnRandomCrossings|MachineOracle\.NoSafePlanComesWithinReachOfAPart|ReversingAccel\.KnotsAreOnTheTrueMotionAndFlaggedWhileReversing|ReversingAccel\.SafePlansNeverTouchTheTrueBodyOrZoneAndMatchTheGrid|ReversingPlanOracle\.ExactPlansAreSafeFromBodyAndZoneAndAsEarlyAsTheGrid|RoadmapOracle\.PathIsFoundExactlyWhenStartAndGoalShareAFreeRegion)$|^LoaderScaling\.|^install_consumer$'
 
-if [ ! -f "$dir/build.ninja" ]; then
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSITESIM_SANITIZE=ON -DSITESIM_PYTHON=OFF \
-        -DSITESIM_BUILD_BENCH=OFF -DSITESIM_WERROR="${SITESIM_WERROR:-ON}" >/dev/null
-fi
+# Debug keeps the assertions; -O1 (AddressSanitizer's recommended level) instead
+# of Debug's -O0, under which the Eigen/Boost-heavy planning tests ran 100-400x
+# slower than in Release; -g1 (line tables only) gives the reports' stack lines
+# at a fraction of -g's build time. Configured every time, so an older
+# build-asan/ picks the flags up.
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+      -DSITESIM_SANITIZE=ON -DSITESIM_PYTHON=OFF -DSITESIM_BUILD_BENCH=OFF \
+      -DSITESIM_WERROR="${SITESIM_WERROR:-ON}" >/dev/null
 ci_targets=(engine_tests engine_simpy_examples_tests planning_tests)
 start=$(date +%s)
 if [ "$mode" = ci ]; then
