@@ -270,24 +270,20 @@ class ScheduleModel {
   Process unit_cycles(std::size_t f, std::size_t u, WorkState* ws, std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
-    std::vector<Vec2> lanes;
+    std::optional<std::vector<Vec2>> lanes;
     while (ws->started < ws->target) {
       ++ws->started;
       for (const CycleStep& step : fleet.cycle) {
         if (step.kind == CycleStep::Kind::travel) {
           // On site.roads the unit stands where it is until a layout change
           // opens a lane route (docs/scenario-format.md "Roads").
-          while (!step.route_roads.empty()) {
-            if (auto r = lane_route(step)) {
-              lanes = std::move(*r);
-              break;
-            }
+          while (!step.route_roads.empty() && !(lanes = lane_route(step))) {
             ++fleets_[f].lane_waiting;
             co_await layout_changed_->wait();
             --fleets_[f].lane_waiting;
           }
           for (const Move& mv :
-               travel_moves(unit, step, step.route_roads.empty() ? step.route : lanes, fleet)) {
+               travel_moves(unit, step, step.route_roads.empty() ? step.route : *lanes, fleet)) {
             const Vec2 target = mv.to;
             const double dt = mv.dt;
             if (dt <= 0.0) continue;
@@ -346,18 +342,14 @@ class ScheduleModel {
                               std::size_t activity_index) {
     const Fleet& fleet = sc_.fleets[f];
     Unit& unit = fleets_[f].units[u];
-    std::vector<Vec2> lanes;
+    std::optional<std::vector<Vec2>> lanes;
     while (ws->started < ws->target) {
       ++ws->started;
       for (const CycleStep& step : fleet.cycle) {
         if (step.kind == CycleStep::Kind::travel) {
           // On site.roads the unit stands where it is until a layout change
           // opens a lane route (docs/scenario-format.md "Roads").
-          while (!step.route_roads.empty()) {
-            if (auto r = lane_route(step)) {
-              lanes = std::move(*r);
-              break;
-            }
+          while (!step.route_roads.empty() && !(lanes = lane_route(step))) {
             ++fleets_[f].lane_waiting;
             co_await layout_changed_->wait();
             --fleets_[f].lane_waiting;
@@ -365,7 +357,7 @@ class ScheduleModel {
           // A failure stops a driven unit at once where it is; the rest of
           // its motion resumes after the repair (as scripted equipment's).
           for (const Move& mv :
-               travel_moves(unit, step, step.route_roads.empty() ? step.route : lanes, fleet)) {
+               travel_moves(unit, step, step.route_roads.empty() ? step.route : *lanes, fleet)) {
             const Vec2 from = unit.pos, target = mv.to;
             const double dt = mv.dt;
             for (double left = dt; left > 0.0;) {
