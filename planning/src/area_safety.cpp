@@ -5,6 +5,7 @@
 // spends inside the polygon (between consecutive edge crossings).
 #include "sitesim/planning/area_safety.h"
 #include "sitesim/planning/conflict_time.h"
+#include "sitesim/planning/machine.h"
 
 #include <algorithm>
 #include <cmath>
@@ -148,6 +149,20 @@ void closest_on(const Vec2& p, const Vec2& v, double s0, double s1, const Polygo
   for (const Vec2& c : poly) consider(std::clamp((c - p).dot(v) / vv, s0, s1));
 }
 
+// How far from its trajectory's point a body can reach: the disk about it
+// that holds every point of the body, so that the zone test below never
+// misses a conflict (docs/spacetime.md, "Stationary work"). A box's
+// circumscribed disk, its reversing zone behind it included; an articulated
+// part's whole reach about the pivot (its trajectory stands there,
+// MovingBody::machine); grown by an accelerating body's chord slack.
+double reach_radius(const MovingBody& body) {
+  if (body.machine) return body.machine->extent(body.part);
+  if (body.box)
+    return std::hypot(0.5 * body.box->length + body.reversing_zone, 0.5 * body.box->width) +
+           body.slack;
+  return body.radius + body.slack;
+}
+
 }  // namespace
 
 SafetyReport evaluate_area(const Polygon& area, double worker_radius,
@@ -156,7 +171,7 @@ SafetyReport evaluate_area(const Polygon& area, double worker_radius,
   SafetyReport out;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const MovingBody& body = bodies[b];
-    const double rb = body.box ? 0.5 * std::hypot(body.box->length, body.box->width) : body.radius;
+    const double rb = reach_radius(body);
     const double R = (worker_radius + rb + safety_buffer) * (1.0 - 1e-9);
     const double touch = worker_radius + rb;
     // The body's linear pieces over [t0, t1] (clamped before and after).

@@ -2,6 +2,7 @@
 // and against a sampled oracle: the body centre's distance to the polygon
 // from planning::locate and planning::boundary_distance every 1 ms.
 #include "sitesim/planning/area_safety.h"
+#include "sitesim/planning/machine.h"
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,74 @@ TEST(AreaSafety, RandomZonesAndBodiesAgreeWithTheSampledDistance) {
     }
   }
   EXPECT_GT(with_conflicts, 15);  // the oracle is exercised
+}
+
+// An upper bound of the distance from a part's pose to the area: the least
+// over points of its rectangle (a 9 x 3 grid), less its rounding radius.
+double sampled_part_distance(const PartPose& p, const Polygon& a) {
+  const Vec2 side(-p.heading.y(), p.heading.x());
+  double best = 1e300;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 2; ++j) {
+      const Vec2 q =
+          p.centre + p.heading * (p.ha * (i / 4.0 - 1.0)) + side * (p.hb * (j / 1.0 - 1.0));
+      best = std::min(best, area_distance(q, a));
+    }
+  return std::max(0.0, best - p.radius);
+}
+
+TEST(AreaSafety, AnExcavatorsBoomOverTheZoneIsAConflictNotItsPivotAlone) {
+  // Standing at dig (boom along +x, reach 8) until its first cycle at 1000 s:
+  // the boom lies over the zone [6, 10] x [-1, 1] although the pivot is 6 away.
+  ExcavatorSpec e;
+  e.dig = 0.0;
+  e.dump = std::numbers::pi / 2;
+  const auto m = std::make_shared<Machine>(e, CycleSchedule{1000.0, std::nullopt, {}}, 0.25);
+  const Polygon zone{{6, -1}, {10, -1}, {10, 1}, {6, 1}};
+  const SafetyReport r =
+      evaluate_area(zone, 0.5, machine_bodies("ex", m, 0.0, 2000.0), 0.0, 0.0, 10.0);
+  ASSERT_FALSE(r.conflicts.empty());
+  EXPECT_NEAR(r.exposure, 10.0, 1e-9);  // the whole span, counted once for the machine
+  // Beyond every point the machine can reach (extent + the worker's radius): none.
+  double far = 0.0;
+  for (MachinePart part : m->parts()) far = std::max(far, m->extent(part));
+  const double x = far + 0.5 + 0.1;
+  const Polygon beyond{{x, -1}, {x + 4, -1}, {x + 4, 1}, {x, 1}};
+  EXPECT_TRUE(evaluate_area(beyond, 0.5, machine_bodies("ex", m, 0.0, 2000.0), 0.0, 0.0, 10.0)
+                  .conflicts.empty());
+}
+
+TEST(AreaSafety, RandomExcavatorsNeverComeNearTheZoneOutsideAConflict) {
+  // Whenever a sampled point of a part comes within r_w + buffer of the zone
+  // (so the part truly does), that part's body is in a reported conflict.
+  std::mt19937_64 rng(20261223);
+  std::uniform_real_distribution<double> pos(-12.0, 12.0), ang(-3.1, 3.1), rate(0.2, 1.0);
+  int near_samples = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    ExcavatorSpec e;
+    e.base = Vec2(pos(rng), pos(rng));
+    e.dig = ang(rng);
+    e.dump = e.dig + (trial % 2 ? 1.0 : -1.0) * (0.5 + std::abs(ang(rng)) * 0.8);
+    e.swing_rate = rate(rng);
+    e.dwell_dig = 2.0;
+    e.dwell_dump = 1.0;
+    const auto m = std::make_shared<Machine>(e, CycleSchedule{5.0, std::nullopt, {}}, 0.25);
+    const auto bodies = machine_bodies("ex", m, 0.0, 200.0);
+    const Polygon zone = star(rng, Vec2(0, 0), 3 + trial % 6);
+    const double wr = 0.5, buffer = trial % 2 ? 1.0 : 0.0, t0 = 0.0, t1 = 60.0;
+    const SafetyReport r = evaluate_area(zone, wr, bodies, buffer, t0, t1);
+    for (double s = t0; s < t1; s += 0.05)
+      for (std::size_t b = 0; b < bodies.size(); ++b) {
+        const auto pose = m->pose(bodies[b].part, s);
+        if (!pose || sampled_part_distance(*pose, zone) >= wr + buffer) continue;
+        ++near_samples;
+        bool in = false;
+        for (const Conflict& c : r.conflicts)
+          in = in || (c.body == b && s >= c.begin && s <= c.end);
+        EXPECT_TRUE(in) << "trial " << trial << " part " << part_name(bodies[b].part) << " t " << s;
+      }
+  }
+  EXPECT_GT(near_samples, 1000);  // the check is exercised
 }
 
 }  // namespace
